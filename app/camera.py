@@ -1,0 +1,105 @@
+"""View and projection matrices with gluLookAt / gluPerspective conventions, and light placement.
+
+Pure core: must not import moderngl, glfw or imgui_bundle. Matrices are (4, 4) float64 numpy arrays
+that act on column vectors (p_eye = view @ p_world), i.e. the math convention, not GL's storage order.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from app.model import Camera, Light
+
+
+def look_at(eye: np.ndarray, target: np.ndarray, up: np.ndarray) -> np.ndarray:
+    """gluLookAt: world → eye. The eye ends at the origin looking down −z with `up` along +y."""
+    eye = np.asarray(eye, dtype=np.float64)
+    forward = np.asarray(target, dtype=np.float64) - eye
+    forward /= np.linalg.norm(forward)
+    side = np.cross(forward, np.asarray(up, dtype=np.float64))
+    side /= np.linalg.norm(side)
+    true_up = np.cross(side, forward)
+    view = np.identity(4)
+    view[0, :3] = side
+    view[1, :3] = true_up
+    view[2, :3] = -forward
+    view[:3, 3] = -view[:3, :3] @ eye
+    return view
+
+
+def perspective(fov_y_deg: float, aspect: float, near: float, far: float) -> np.ndarray:
+    """gluPerspective: eye → clip space."""
+    f = 1.0 / math.tan(math.radians(fov_y_deg) / 2.0)
+    projection = np.zeros((4, 4))
+    projection[0, 0] = f / aspect
+    projection[1, 1] = f
+    projection[2, 2] = (far + near) / (near - far)
+    projection[2, 3] = 2.0 * far * near / (near - far)
+    projection[3, 2] = -1.0
+    return projection
+
+
+def view_matrix(camera: Camera) -> np.ndarray:
+    return look_at(np.array(camera.eye), np.array(camera.target), np.array(camera.up))
+
+
+def projection_matrix(camera: Camera, aspect: float) -> np.ndarray:
+    return perspective(camera.fov_y_deg, aspect, camera.near, camera.far)
+
+
+def light_in_eye_space(light: Light, view: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The light's position P_pli (4,) and spot direction s_dli (3,, unnormalised) in eye space.
+
+    An "eye" light is used as given (glLight under an identity modelview, a headlight). A "world"
+    light is transformed as glLight after gluLookAt: position by the full 4×4, direction by the 3×3.
+    """
+    position = np.asarray(light.position, dtype=np.float64)
+    direction = np.asarray(light.spot_direction, dtype=np.float64)
+    if light.space == "world":
+        return view @ position, view[:3, :3] @ direction
+    return position.copy(), direction.copy()
+
+
+def orbit(camera: Camera, yaw_deg: float, pitch_deg: float) -> None:
+    """Turn the eye around the target: yaw about the up axis, pitch about the camera's side axis.
+
+    Pitch stops 1° short of the poles so `up` never becomes parallel to the view direction.
+    """
+    target = np.array(camera.target, dtype=np.float64)
+    up = np.array(camera.up, dtype=np.float64)
+    up /= np.linalg.norm(up)
+    offset = np.array(camera.eye, dtype=np.float64) - target
+    radius = float(np.linalg.norm(offset))
+    direction = offset / radius
+    elevation = math.degrees(math.asin(float(np.clip(direction @ up, -1.0, 1.0))))
+    pitch_deg = float(np.clip(elevation + pitch_deg, -89.0, 89.0)) - elevation
+    offset = _rotate(offset, up, math.radians(yaw_deg))
+    side = np.cross(up, offset)
+    if np.linalg.norm(side) > 1e-12:
+        offset = _rotate(offset, side / np.linalg.norm(side), -math.radians(pitch_deg))
+    camera.eye = [float(v) for v in target + offset]
+
+
+def dolly(camera: Camera, factor: float, min_distance: float = 0.2, max_distance: float = 50.0) -> None:
+    """Move the eye toward (factor < 1) or away from (factor > 1) the target."""
+    target = np.array(camera.target, dtype=np.float64)
+    offset = np.array(camera.eye, dtype=np.float64) - target
+    distance = float(np.linalg.norm(offset))
+    new_distance = float(np.clip(distance * factor, min_distance, max_distance))
+    camera.eye = [float(v) for v in target + offset * (new_distance / distance)]
+
+
+def pan(camera: Camera, dx: float, dy: float) -> None:
+    """Shift eye and target together along the camera's side (dx) and up (dy) axes, in world units."""
+    view = view_matrix(camera)
+    shift = dx * view[0, :3] + dy * view[1, :3]
+    camera.eye = [float(v) for v in np.array(camera.eye) + shift]
+    camera.target = [float(v) for v in np.array(camera.target) + shift]
+
+
+def _rotate(v: np.ndarray, axis: np.ndarray, angle: float) -> np.ndarray:
+    """Rodrigues' rotation of v about the unit axis by angle (radians)."""
+    c, s = math.cos(angle), math.sin(angle)
+    return v * c + np.cross(axis, v) * s + axis * float(axis @ v) * (1.0 - c)
