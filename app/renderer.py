@@ -1,0 +1,211 @@
+"""Draws a Scene into any moderngl framebuffer; owns every GL object it creates.
+
+The same code draws into the app's viewport, into an offscreen EGL context for `lighting-lab render`,
+and in tests. It reads the scene and never writes it.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+from pathlib import Path
+
+import moderngl
+import numpy as np
+
+from app import geometry
+from app.camera import projection_matrix, view_matrix
+from app.lighting import eye_space_lights
+from app.model import MAX_LIGHTS, TERM_NAMES, Material, Scene
+from app.resources import shaders_dir
+
+GL_VERSION_REQUIRED = 330
+SHADINGS = ("per_vertex", "per_fragment")
+_INCLUDE = re.compile(r'^\s*#include\s+"([^"]+)"\s*$')
+
+
+class RendererError(RuntimeError):
+    """The GL context cannot run Lighting Lab (too old, or the shaders do not compile)."""
+
+
+def load_shader_source(path: Path) -> str:
+    """GLSL source with `#include "file"` lines replaced by the file, `#line` kept right after.
+
+    The included file is numbered as source string 1, so a compiler message "1:23" points at line 23
+    of the include and "0:12" at line 12 of the main file.
+    """
+    lines = []
+    for number, line in enumerate(path.read_text(encoding="utf-8").splitlines(), start=1):
+        match = _INCLUDE.match(line)
+        if match:
+            included = (path.parent / match.group(1)).read_text(encoding="utf-8")
+            lines += ["#line 1 1", included, f"#line {number + 1} 0"]
+        else:
+            lines.append(line)
+    return "\n".join(lines) + "\n"
+
+
+def _material_block(material: Material) -> list[float]:
+    return [*material.emission, *material.ambient, *material.diffuse, *material.specular,
+            material.shininess, 0.0, 0.0, 0.0]
+
+
+def lighting_block(scene: Scene, view: np.ndarray) -> bytes:
+    """The std140 bytes of the `LightingState` uniform block (shaders/lighting.glsl)."""
+    model = scene.light_model
+    eye_lights = eye_space_lights(scene, view)
+    floats = np.zeros(5 * 4 * 2 + 4, dtype=np.float32)
+    floats[:40] = _material_block(scene.material.front) + _material_block(scene.material.back)
+    floats[40:44] = model.ambient
+    flags = np.array([model.local_viewer, model.two_side, model.color_control == "separate_specular_color",
+                      len(eye_lights)], dtype=np.int32)
+    light_block = np.zeros((MAX_LIGHTS, 6, 4), dtype=np.float32)
+    for slot, eye_light in enumerate(eye_lights):
+        light = eye_light.light
+        light_block[slot] = [
+            light.ambient,
+            light.diffuse,
+            light.specular,
+            eye_light.position,
+            [*eye_light.spot_direction, light.spot_exponent],
+            [light.constant_attenuation, light.linear_attenuation, light.quadratic_attenuation,
+             eye_light.cos_cutoff if eye_light.is_spot else -1.0],
+        ]
+    return floats.tobytes() + flags.tobytes() + light_block.tobytes()
+
+
+def _column_major(matrix: np.ndarray) -> bytes:
+    return np.ascontiguousarray(matrix.T, dtype=np.float32).tobytes()
+
+
+@dataclass
+class _MeshBuffers:
+    vbo: moderngl.Buffer
+    ibo: moderngl.Buffer
+    vaos: dict[str, moderngl.VertexArray]
+
+    def release(self) -> None:
+        for vao in self.vaos.values():
+            vao.release()
+        self.vbo.release()
+        self.ibo.release()
+
+
+class Renderer:
+    """Draws scenes with one moderngl context. Call release() when done (or use it as a context manager)."""
+
+    def __init__(self, ctx: moderngl.Context) -> None:
+        if ctx.version_code < GL_VERSION_REQUIRED:
+            raise RendererError(
+                f"OpenGL {ctx.version_code // 100}.{ctx.version_code % 100 // 10} found; Lighting Lab needs 3.3. "
+                "Update the graphics driver, or run with Mesa (LIBGL_ALWAYS_SOFTWARE=1).")
+        self.ctx = ctx
+        self.programs: dict[str, moderngl.Program] = {}
+        self.shader_error: str | None = None
+        self._meshes: dict[tuple[str, int], _MeshBuffers] = {}
+        self._ubo = ctx.buffer(reserve=len(lighting_block(Scene(), np.identity(4))))
+        self._ubo_contents = b""
+        if not self.reload_shaders():
+            raise RendererError(f"the shaders do not compile: {self.shader_error}")
+
+    # ---- shaders ----
+
+    def reload_shaders(self) -> bool:
+        """(Re)compile both shading programs from shaders/. On failure keep the last good programs,
+        set `shader_error` to the compiler's log, and return False."""
+        folder = shaders_dir()
+        new_programs: dict[str, moderngl.Program] = {}
+        try:
+            for shading in SHADINGS:
+                new_programs[shading] = self.ctx.program(
+                    vertex_shader=load_shader_source(folder / f"{shading}.vert"),
+                    fragment_shader=load_shader_source(folder / f"{shading}.frag"),
+                )
+        except (moderngl.Error, OSError) as error:
+            for program in new_programs.values():
+                program.release()
+            self.shader_error = str(error).strip()
+            return False
+        for program in self.programs.values():
+            program.release()
+        self._release_meshes()  # their vertex arrays belong to the old programs
+        self.programs = new_programs
+        self.shader_error = None
+        return True
+
+    # ---- meshes ----
+
+    def _mesh(self, kind: str, tessellation: int, shading: str) -> tuple[moderngl.VertexArray, int]:
+        key = (kind, tessellation)
+        buffers = self._meshes.get(key)
+        if buffers is None:
+            mesh = geometry.build_mesh(kind, tessellation)
+            interleaved = np.hstack([mesh.positions, mesh.normals]).astype(np.float32)
+            buffers = _MeshBuffers(self.ctx.buffer(interleaved.tobytes()),
+                                   self.ctx.buffer(mesh.indices.astype(np.uint32).tobytes()), {})
+            self._meshes[key] = buffers
+        vao = buffers.vaos.get(shading)
+        if vao is None:
+            vao = self.ctx.vertex_array(
+                self.programs[shading], [(buffers.vbo, "3f 3f", "in_position", "in_normal")],
+                index_buffer=buffers.ibo, index_element_size=4)
+            buffers.vaos[shading] = vao
+        return vao, buffers.ibo.size // 4
+
+    def _release_meshes(self) -> None:
+        for buffers in self._meshes.values():
+            buffers.release()
+        self._meshes.clear()
+
+    # ---- drawing ----
+
+    def render(self, scene: Scene, framebuffer: moderngl.Framebuffer, shading: str | None = None) -> None:
+        """Clear `framebuffer` to the scene background and draw the lit object over its whole viewport.
+
+        shading: "per_vertex" or "per_fragment"; defaults to scene.view.shading.
+        """
+        shading = shading or scene.view.shading
+        width, height = framebuffer.size
+        framebuffer.use()
+        self.ctx.viewport = (0, 0, width, height)
+        self.ctx.enable(moderngl.DEPTH_TEST)
+        self.ctx.disable(moderngl.CULL_FACE | moderngl.BLEND)
+        self.ctx.front_face = "ccw"
+        framebuffer.clear(*scene.view.background, 1.0, depth=1.0)
+
+        program = self.programs[shading]
+        self.bind_scene(program, scene, width / max(height, 1))
+        vao, index_count = self._mesh(scene.view.object, scene.view.tessellation, shading)
+        vao.render(moderngl.TRIANGLES, vertices=index_count)
+
+    def bind_scene(self, program: moderngl.Program, scene: Scene, aspect: float) -> None:
+        """Set a lighting program's matrices, term switches and LightingState block from the scene.
+
+        The block is uploaded only when the lighting state changed since the last call.
+        """
+        view = view_matrix(scene.camera)
+        block = lighting_block(scene, view)
+        if block != self._ubo_contents:
+            self._ubo.write(block)
+            self._ubo_contents = block
+        model_view = view  # objects sit at the origin with an identity model matrix
+        program["model_view"].write(_column_major(model_view))
+        program["projection"].write(_column_major(projection_matrix(scene.camera, aspect)))
+        program["normal_matrix"].write(_column_major(np.linalg.inv(model_view[:3, :3]).T))
+        for name in TERM_NAMES:
+            program[f"term_{name}"].value = bool(getattr(scene.terms, name))
+        program["LightingState"].binding = 0
+        self._ubo.bind_to_uniform_block(0)
+
+    def release(self) -> None:
+        self._release_meshes()
+        for program in self.programs.values():
+            program.release()
+        self.programs.clear()
+        self._ubo.release()
+
+    def __enter__(self) -> Renderer:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.release()

@@ -1,0 +1,135 @@
+// The OpenGL 2.1 lighting equation (spec §2.14.1), shared by per_vertex and per_fragment.
+// Twin of app/lighting.py: the same functions with the same names. All vectors are in eye space.
+//
+//   c = e_cm + a_cm*a_cs + Σ_i att_i·spot_i·[ a_cm*a_cli + (n⊙VP_pli) d_cm*d_cli + f_i (n⊙ĥ_i)^s_rm s_cm*s_cli ]
+
+const int MAX_LIGHTS = 8;
+
+struct MaterialState {
+    vec4 emission;   // e_cm
+    vec4 ambient;    // a_cm
+    vec4 diffuse;    // d_cm; its alpha is the lit alpha
+    vec4 specular;   // s_cm, a colour
+    vec4 shininess;  // x: s_rm, a scalar exponent in [0, 128]
+};
+
+struct LightState {
+    vec4 ambient;         // a_cli
+    vec4 diffuse;         // d_cli
+    vec4 specular;        // s_cli
+    vec4 position;        // P_pli, eye space; w = 0: directional
+    vec4 spot_direction;  // xyz: ŝ_dli, unit, eye space; w: s_rli, the spot exponent
+    vec4 attenuation;     // xyz: k_0i, k_1i, k_2i; w: cos(c_rli), or -1.0 when c_rli = 180 (no spot)
+};
+
+// Uploaded once per change of the scene (std140); lights[] holds the enabled lights only, packed.
+layout(std140) uniform LightingState {
+    MaterialState front_material;
+    MaterialState back_material;
+    vec4 scene_ambient;  // a_cs
+    ivec4 model_flags;   // x: local viewer v_bs, y: two-sided t_bs, z: separate specular c_es, w: light count
+    LightState lights[MAX_LIGHTS];
+};
+
+// Term switches: false removes a term; attenuation/spot false set att_i = 1 / spot_i = 1.
+uniform bool term_emission;
+uniform bool term_global_ambient;
+uniform bool term_ambient;
+uniform bool term_diffuse;
+uniform bool term_specular;
+uniform bool term_attenuation;
+uniform bool term_spot;
+
+const float NO_SPOT = -1.0;  // cos(c_rli) sentinel for c_rli = 180, as gl_LightSource[i].spotCosCutoff
+
+// VP_pli, the unit vector from V to the light; `distance` gets ‖VP_pli‖ (positional lights only).
+vec3 light_vector(LightState light, vec3 V, out float distance) {
+    if (light.position.w == 0.0) {
+        distance = 0.0;
+        return normalize(light.position.xyz);
+    }
+    vec3 to_light = light.position.xyz / light.position.w - V;
+    distance = length(to_light);
+    return to_light / distance;
+}
+
+// att_i: GL 2.1 spec eq. 2.4. Exactly 1 for a directional light.
+float attenuation(LightState light, float distance) {
+    if (light.position.w == 0.0) return 1.0;
+    vec3 k = light.attenuation.xyz;
+    return 1.0 / (k.x + k.y * distance + k.z * distance * distance);
+}
+
+// spot_i: GL 2.1 spec eq. 2.5. Applies to directional lights too; 1 only when c_rli = 180.
+float spot_factor(LightState light, vec3 VP) {
+    float cos_cutoff = light.attenuation.w;
+    if (cos_cutoff == NO_SPOT) return 1.0;
+    float cos_angle = max(dot(-VP, light.spot_direction.xyz), 0.0);  // P_pliV ⊙ ŝ_dli
+    if (cos_angle < cos_cutoff) return 0.0;
+    float exponent = light.spot_direction.w;
+    return exponent == 0.0 ? 1.0 : pow(cos_angle, exponent);  // GLSL pow(0, 0) is undefined; GL's 0⁰ = 1
+}
+
+// VP_e: toward the viewer. Local viewer: normalize(−V); else the viewer at (0, 0, ∞).
+vec3 eye_vector(vec3 V, bool local_viewer) {
+    return local_viewer ? normalize(-V) : vec3(0.0, 0.0, 1.0);
+}
+
+// ĥ_i: GL 2.1 spec eq. 2.3, normalised.
+vec3 half_vector(vec3 VP, vec3 toward_eye) {
+    return normalize(VP + toward_eye);
+}
+
+// n⊙VP_pli from the unclamped n·VP_pli.
+float diffuse_factor(float n_dot_vp) {
+    return max(n_dot_vp, 0.0);
+}
+
+// f_i: GL 2.1 spec eq. 2.2. Keyed on n·VP_pli (the light in front of the surface), not on n·h.
+float specular_switch(float n_dot_vp) {
+    return n_dot_vp > 0.0 ? 1.0 : 0.0;
+}
+
+// f_i·(n⊙ĥ_i)^s_rm. With s_rm = 0 the factor is f_i (0⁰ = 1).
+float specular_factor(float n_dot_vp, float n_dot_h, float shininess) {
+    float f = specular_switch(n_dot_vp);
+    if (shininess == 0.0) return f;
+    return f * pow(max(n_dot_h, 0.0), shininess);
+}
+
+// c_pri and c_sec, each clamped to [0, 1] (spec §2.14.6), for vertex V with unit normal n.
+void lit_colors(vec3 V, vec3 n, MaterialState material, out vec4 primary, out vec4 secondary) {
+    vec3 unlit = vec3(0.0);  // the scene colour, never attenuated
+    if (term_emission) unlit += material.emission.rgb;
+    if (term_global_ambient) unlit += material.ambient.rgb * scene_ambient.rgb;
+    vec3 ambient_and_diffuse = vec3(0.0);
+    vec3 specular = vec3(0.0);
+    vec3 toward_eye = eye_vector(V, model_flags.x != 0);
+    for (int i = 0; i < model_flags.w; ++i) {
+        LightState light = lights[i];
+        float distance;
+        vec3 VP = light_vector(light, V, distance);
+        float att = term_attenuation ? attenuation(light, distance) : 1.0;
+        float spot = term_spot ? spot_factor(light, VP) : 1.0;
+        float scale = att * spot;  // scales all three terms, the per-light ambient included
+        float n_dot_vp = dot(n, VP);
+        float n_dot_h = dot(n, half_vector(VP, toward_eye));
+        if (term_ambient) ambient_and_diffuse += scale * material.ambient.rgb * light.ambient.rgb;
+        if (term_diffuse) ambient_and_diffuse += scale * diffuse_factor(n_dot_vp) * material.diffuse.rgb * light.diffuse.rgb;
+        if (term_specular) specular += scale * specular_factor(n_dot_vp, n_dot_h, material.shininess.x)
+                                       * material.specular.rgb * light.specular.rgb;
+    }
+    float alpha = clamp(material.diffuse.a, 0.0, 1.0);  // A is d_cm's alpha
+    if (model_flags.z != 0) {  // SEPARATE_SPECULAR_COLOR
+        primary = vec4(clamp(unlit + ambient_and_diffuse, 0.0, 1.0), alpha);
+        secondary = vec4(clamp(specular, 0.0, 1.0), 1.0);
+    } else {
+        primary = vec4(clamp(unlit + ambient_and_diffuse + specular, 0.0, 1.0), alpha);
+        secondary = vec4(0.0, 0.0, 0.0, 1.0);
+    }
+}
+
+// Colour sum (spec §3.9): clamp(c_pri + c_sec), alpha from c_pri.
+vec4 color_sum(vec4 primary, vec4 secondary) {
+    return vec4(clamp(primary.rgb + secondary.rgb, 0.0, 1.0), primary.a);
+}

@@ -1,0 +1,15 @@
+#version 330 core
+// Gouraud shading: picks the interpolated front or back colour by the window-space orientation.
+#include "lighting.glsl"
+
+in vec4 v_front_primary;
+in vec4 v_front_secondary;
+in vec4 v_back_primary;
+in vec4 v_back_secondary;
+
+out vec4 frag_color;
+
+void main() {
+    frag_color = gl_FrontFacing ? color_sum(v_front_primary, v_front_secondary)
+                                : color_sum(v_back_primary, v_back_secondary);
+}
