@@ -16,11 +16,14 @@ import numpy as np
 from app import geometry
 from app.camera import projection_matrix, view_matrix
 from app.lighting import eye_space_lights
+from app.markers import light_markers
 from app.model import MAX_LIGHTS, TERM_NAMES, Material, Scene
 from app.resources import shaders_dir
 
 GL_VERSION_REQUIRED = 330
 SHADINGS = ("per_vertex", "per_fragment")
+PROGRAMS = (*SHADINGS, "marker")
+MARKER_MESHES = {"point": ("sphere_marker", 16), "spot": ("cone", 24), "directional": ("arrow", 16)}
 _INCLUDE = re.compile(r'^\s*#include\s+"([^"]+)"\s*$')
 
 
@@ -74,6 +77,13 @@ def lighting_block(scene: Scene, view: np.ndarray) -> bytes:
     return floats.tobytes() + flags.tobytes() + light_block.tobytes()
 
 
+_MARKER_BUILDERS = {"sphere_marker": geometry.uv_sphere, "cone": geometry.cone, "arrow": geometry.arrow}
+
+
+def _marker_mesh(kind: str, segments: int) -> geometry.Mesh:
+    return _MARKER_BUILDERS[kind](segments)
+
+
 def _column_major(matrix: np.ndarray) -> bytes:
     return np.ascontiguousarray(matrix.T, dtype=np.float32).tobytes()
 
@@ -116,10 +126,10 @@ class Renderer:
         folder = shaders_dir()
         new_programs: dict[str, moderngl.Program] = {}
         try:
-            for shading in SHADINGS:
-                new_programs[shading] = self.ctx.program(
-                    vertex_shader=load_shader_source(folder / f"{shading}.vert"),
-                    fragment_shader=load_shader_source(folder / f"{shading}.frag"),
+            for name in PROGRAMS:
+                new_programs[name] = self.ctx.program(
+                    vertex_shader=load_shader_source(folder / f"{name}.vert"),
+                    fragment_shader=load_shader_source(folder / f"{name}.frag"),
                 )
         except (moderngl.Error, OSError) as error:
             for program in new_programs.values():
@@ -139,7 +149,8 @@ class Renderer:
         key = (kind, tessellation)
         buffers = self._meshes.get(key)
         if buffers is None:
-            mesh = geometry.build_mesh(kind, tessellation)
+            mesh = _marker_mesh(kind, tessellation) if kind in _MARKER_BUILDERS else geometry.build_mesh(
+                kind, tessellation)
             interleaved = np.hstack([mesh.positions, mesh.normals]).astype(np.float32)
             buffers = _MeshBuffers(self.ctx.buffer(interleaved.tobytes()),
                                    self.ctx.buffer(mesh.indices.astype(np.uint32).tobytes()), {})
@@ -159,10 +170,12 @@ class Renderer:
 
     # ---- drawing ----
 
-    def render(self, scene: Scene, framebuffer: moderngl.Framebuffer, shading: str | None = None) -> None:
+    def render(self, scene: Scene, framebuffer: moderngl.Framebuffer, shading: str | None = None,
+               show_lights: bool = False) -> None:
         """Clear `framebuffer` to the scene background and draw the lit object over its whole viewport.
 
         shading: "per_vertex" or "per_fragment"; defaults to scene.view.shading.
+        show_lights: also draw a marker for each enabled light (the viewport does; figures do not).
         """
         shading = shading or scene.view.shading
         width, height = framebuffer.size
@@ -177,6 +190,20 @@ class Renderer:
         self.bind_scene(program, scene, width / max(height, 1))
         vao, index_count = self._mesh(scene.view.object, scene.view.tessellation, shading)
         vao.render(moderngl.TRIANGLES, vertices=index_count)
+        if show_lights:
+            self._draw_markers(scene, width / max(height, 1))
+
+    def _draw_markers(self, scene: Scene, aspect: float) -> None:
+        program = self.programs["marker"]
+        view = view_matrix(scene.camera)
+        program["projection"].write(_column_major(projection_matrix(scene.camera, aspect)))
+        for marker in light_markers(scene, view):
+            model_view = view @ marker.model
+            program["model_view"].write(_column_major(model_view))
+            program["normal_matrix"].write(_column_major(np.linalg.inv(model_view[:3, :3]).T))
+            program["color"].value = marker.color
+            vao, index_count = self._mesh(*MARKER_MESHES[marker.kind], "marker")
+            vao.render(moderngl.TRIANGLES, vertices=index_count)
 
     def bind_scene(self, program: moderngl.Program, scene: Scene, aspect: float) -> None:
         """Set a lighting program's matrices, term switches and LightingState block from the scene.

@@ -1,0 +1,605 @@
+"""The window host: hello_imgui on GLFW with moderngl; menus, shortcuts, dialogs, the session.
+
+`run_app(preset)` is what `lighting-lab [PRESET]` runs. `LightingLab.runner_params()` builds the
+runner, so tests drive the very same app with the ImGui Test Engine.
+"""
+
+from __future__ import annotations
+
+import datetime
+import os
+import shutil
+import sys
+from collections.abc import Callable
+from pathlib import Path
+
+# isort: off
+# imgui_bundle first: pyGLFW then loads imgui-bundle's own libglfw, the one the runner uses.
+from imgui_bundle import hello_imgui, imgui, immapp
+from imgui_bundle import imguizmo as imguizmo_module
+from imgui_bundle import portable_file_dialogs as pfd
+import glfw
+# isort: on
+
+from app import presets
+from app.document import Document
+from app.model import OBJECTS, SHADINGS, TESSELLATION_RANGE, Camera
+from app.offscreen import write_png
+from app.resources import presets_dir
+
+TITLE = "Lighting Lab"
+PRESET_FILTERS = ["Lighting Lab presets (*.json)", "*.json", "All files", "*"]
+UI_SCALES = (0.75, 1.0, 1.25, 1.5, 2.0, 2.5, 3.0)
+KEYS_HELP = [
+    ("1 … 7", "switch a term on/off: emission, global ambient, ambient, diffuse, specular, attenuation, spot"),
+    ("Shift+1 … Shift+5", "solo a term (show it alone); again to restore"),
+    ("0", "all terms on"),
+    ("Ctrl+Z / Ctrl+Shift+Z, Ctrl+Y", "undo / redo"),
+    ("Ctrl+O / Ctrl+S / Ctrl+Shift+S", "open / save / save as"),
+    ("F11", "fullscreen"),
+    ("Tab", "hide or show the panel"),
+    ("F12", "screenshot of the 3D view to PNG"),
+    ("F1", "this help"),
+    ("Left drag / right drag / wheel", "orbit / pan / zoom the 3D view"),
+    ("Alt + hover (sphere, plane)", "the equation's terms at that point"),
+]
+
+
+def native_dialogs_available() -> bool:
+    """portable-file-dialogs needs zenity, kdialog, qarma or matedialog on Linux; elsewhere it is native."""
+    if os.environ.get("LIGHTING_LAB_NATIVE_DIALOGS") == "0":
+        return False
+    if sys.platform.startswith("linux"):
+        return any(shutil.which(tool) for tool in ("zenity", "kdialog", "qarma", "matedialog"))
+    return True
+
+
+def shipped_presets() -> dict[str, list[Path]]:
+    """The shipped presets grouped by folder: {"": [...top level...], "materials/metals": [...], ...}."""
+    return presets_by_folder(presets_dir())
+
+
+def presets_by_folder(root: Path) -> dict[str, list[Path]]:
+    groups: dict[str, list[Path]] = {}
+    if root.is_dir():
+        for path in sorted(root.rglob("*.json")):
+            group = "" if path.parent == root else path.parent.relative_to(root).as_posix()
+            groups.setdefault(group, []).append(path)
+    return groups
+
+
+class LightingLab:
+    """The app: one document, its viewport and panel, and the window around them."""
+
+    def __init__(self, preset: str | None = None, home: Path | None = None) -> None:
+        from app.panel import PanelState
+
+        self.document = Document(home)
+        self.startup_note = self.document.restore_session()
+        self.startup_preset = preset
+        self.panel_state = PanelState()
+        self.renderer = None
+        self.viewport = None
+        self.ctx = None
+        self.show_panel = True
+        self.show_help = False
+        self.status = ""
+        self.error_message: str | None = None  # shown in a popup until dismissed
+        self.pending_action: Callable[[], None] | None = None  # waits for "discard unsaved changes?"
+        self.pending_question = ""
+        self.quit_requested = False
+        self.path_dialog: tuple[str, Callable[[str], None]] | None = None  # in-app open/save fallback
+        self.path_text = ""
+        self.open_dialog: object | None = None  # a running portable-file-dialogs dialog
+        self.open_dialog_kind = ""
+        self.windowed_geometry: tuple[int, int, int, int] | None = None
+        self.last_title = ""
+        self.theme_applied: tuple[float, bool] | None = None
+        self.params: hello_imgui.RunnerParams | None = None
+
+    # ---- runner ----
+
+    def runner_params(self, window_size: tuple[int, int] = (1280, 720)) -> hello_imgui.RunnerParams:
+        params = hello_imgui.RunnerParams()
+        params.app_window_params.window_title = TITLE
+        params.app_window_params.window_geometry.size = window_size
+        params.imgui_window_params.show_menu_bar = True
+        params.imgui_window_params.show_menu_app = False
+        params.imgui_window_params.show_menu_view_themes = False
+        params.imgui_window_params.show_status_bar = True
+        params.imgui_window_params.show_status_fps = False
+        params.imgui_window_params.default_imgui_window_type = (
+            hello_imgui.DefaultImGuiWindowType.provide_full_screen_dock_space)
+        params.imgui_window_params.enable_viewports = False
+        params.fps_idling.fps_idle = 2.0  # an idle app redraws twice a second; input wakes it at once
+        params.ini_folder_type = hello_imgui.IniFolderType.absolute_path
+        params.ini_filename = str(self.document.home / "imgui-layout.ini")
+        params.docking_params = self._docking()
+        params.callbacks.post_init = self.post_init
+        params.callbacks.before_exit = self.before_exit
+        params.callbacks.show_menus = self.show_menus
+        params.callbacks.show_status = self.show_status
+        params.callbacks.show_gui = self.show_gui
+        params.callbacks.confirm_exit = self.confirm_exit
+        self.params = params
+        return params
+
+    def _docking(self) -> hello_imgui.DockingParams:
+        split = hello_imgui.DockingSplit("MainDockSpace", "PanelSpace", imgui.Dir.right, 0.38)
+        viewport = hello_imgui.DockableWindow("Viewport", "MainDockSpace", self.viewport_window)
+        viewport.can_be_closed = False
+        viewport.imgui_window_flags = imgui.WindowFlags_.no_scrollbar | imgui.WindowFlags_.no_scroll_with_mouse
+        panel = hello_imgui.DockableWindow("Lighting", "PanelSpace", self.panel_window)
+        panel.can_be_closed = False
+        docking = hello_imgui.DockingParams()
+        docking.docking_splits = [split]
+        docking.dockable_windows = [viewport, panel]
+        return docking
+
+    def post_init(self) -> None:
+        import moderngl
+
+        from app.renderer import Renderer, RendererError
+        from app.viewport import Viewport
+
+        self.ctx = moderngl.create_context()
+        try:
+            self.renderer = Renderer(self.ctx)
+        except RendererError as error:
+            print(f"lighting-lab: {error}", file=sys.stderr)
+            os._exit(1)  # the runner cannot be left cleanly from post_init; nothing is unsaved yet
+        self.viewport = Viewport(self.renderer)
+        glfw.set_drop_callback(self.glfw_window(), self.on_drop)
+        if self.startup_preset:
+            self.open_preset(self.startup_preset)
+        elif self.startup_note:
+            self.status = self.startup_note
+
+    def before_exit(self) -> None:
+        self.document.commit_edit()
+        self.document.save_session()
+        if self.viewport is not None:
+            self.viewport.release()
+        if self.renderer is not None:
+            self.renderer.release()
+
+    def glfw_window(self):  # type: ignore[no-untyped-def]
+        from imgui_bundle.glfw_utils import glfw_window_hello_imgui
+
+        return glfw_window_hello_imgui()
+
+    # ---- the frame ----
+
+    def show_gui(self) -> None:
+        imguizmo_module.im_guizmo.begin_frame()
+        self.apply_style()
+        self.handle_shortcuts()
+        self.poll_native_dialog()
+        self.modals()
+        if self.show_help:
+            self.help_window()
+        if not imgui.is_any_item_active() and not (self.viewport and self.viewport.gizmo_active):
+            self.document.commit_edit()
+        self.update_title()
+
+    def viewport_window(self) -> None:
+        if self.viewport is None:
+            return
+        scene = self.document.scene
+        self.viewport_toolbar()
+        if self.renderer is not None and self.renderer.shader_error:
+            imgui.text_colored(imgui.ImVec4(1, 0.4, 0.4, 1), "Shader error (showing the last good shaders):")
+            imgui.text_wrapped(self.renderer.shader_error)
+        self.viewport.gui(scene)
+
+    def viewport_toolbar(self) -> None:
+        view = self.document.scene.view
+        em = hello_imgui.em_size()
+        imgui.set_next_item_width(7 * em)
+        if imgui.begin_combo("Object", view.object):
+            for kind in OBJECTS:
+                if imgui.selectable(kind, kind == view.object)[0]:
+                    view.object = kind
+            imgui.end_combo()
+        imgui.same_line()
+        imgui.set_next_item_width(7 * em)
+        _, view.tessellation = imgui.slider_int("Tessellation", view.tessellation, *TESSELLATION_RANGE,
+                                                flags=imgui.SliderFlags_.always_clamp)
+        imgui.same_line()
+        for shading in SHADINGS:
+            if imgui.radio_button(shading.replace("_", "-"), view.shading == shading):
+                view.shading = shading
+            imgui.same_line()
+        if imgui.button("Reset view"):
+            self.document.scene.camera = Camera()
+        imgui.same_line()
+        assert self.viewport is not None
+        _, self.viewport.show_lights = imgui.checkbox("Show lights", self.viewport.show_lights)
+        imgui.same_line()
+        imgui.set_next_item_width(8 * em)
+        selected = self.viewport.selected_light
+        label = "none" if selected is None else f"GL_LIGHT{selected}"
+        if imgui.begin_combo("Move light", label):
+            if imgui.selectable("none", selected is None)[0]:
+                self.viewport.selected_light = None
+            for index, light in enumerate(self.document.scene.lights):
+                if light.enabled and imgui.selectable(f"GL_LIGHT{index}", selected == index)[0]:
+                    self.viewport.selected_light = index
+            imgui.end_combo()
+        imgui.set_item_tooltip("Drag the gizmo in the view to move this light's position.")
+
+    def panel_window(self) -> None:
+        from app.panel import draw_panel
+
+        scene = self.document.scene
+        if not self.show_panel:
+            return
+        if scene.name or scene.notes:
+            imgui.text(scene.name or "(untitled)")
+            if scene.notes:
+                imgui.push_text_wrap_pos(0.0)
+                imgui.text_disabled(scene.notes)
+                imgui.pop_text_wrap_pos()
+            imgui.separator()
+        draw_panel(scene, self.panel_state)
+
+    def show_status(self) -> None:
+        imgui.text(self.status or "Alt + hover the sphere or plane: the equation's terms at that point.  F1: keys")
+
+    # ---- menus ----
+
+    def show_menus(self) -> None:
+        if imgui.begin_menu("File"):
+            if imgui.menu_item("Open…", "Ctrl+O", False)[0]:
+                self.ask_open()
+            if imgui.menu_item("Save", "Ctrl+S", False)[0]:
+                self.save()
+            if imgui.menu_item("Save As…", "Ctrl+Shift+S", False)[0]:
+                self.ask_save_as()
+            if imgui.begin_menu("Recent files", bool(self.document.settings.recent_files)):
+                for path in self.document.settings.recent_files:
+                    if imgui.menu_item(path, "", False)[0]:
+                        self.guard_unsaved(lambda p=path: self.open_preset(p))
+                imgui.end_menu()
+            imgui.separator()
+            if imgui.menu_item("Reset to OpenGL defaults", "", False)[0]:
+                self.guard_unsaved(self.document.reset_to_defaults)
+            imgui.separator()
+            if imgui.menu_item("Quit", "Alt+F4", False)[0]:
+                self.request_quit()
+            imgui.end_menu()
+        if imgui.begin_menu("Edit"):
+            if imgui.menu_item("Undo", "Ctrl+Z", False, bool(self.document.history.undo_stack))[0]:
+                self.document.undo()
+            if imgui.menu_item("Redo", "Ctrl+Shift+Z", False, bool(self.document.history.redo_stack))[0]:
+                self.document.redo()
+            imgui.end_menu()
+        if imgui.begin_menu("Presets"):
+            self.preset_menu(shipped_presets())
+            for folder in self.document.settings.preset_folders:
+                if imgui.begin_menu(Path(folder).name or folder):
+                    self.preset_menu(presets_by_folder(Path(folder)), shipped=False)
+                    imgui.end_menu()
+            imgui.end_menu()
+        if imgui.begin_menu("View"):
+            settings = self.document.settings
+            if imgui.menu_item("Fullscreen", "F11", self.windowed_geometry is not None)[0]:
+                self.toggle_fullscreen()
+            if imgui.menu_item("Show panel", "Tab", self.show_panel)[0]:
+                self.show_panel = not self.show_panel
+            if imgui.menu_item("Screenshot of the 3D view", "F12", False)[0]:
+                self.screenshot()
+            if imgui.begin_menu("UI scale"):
+                for scale in UI_SCALES:
+                    if imgui.menu_item(f"{scale:g}×", "", settings.ui_scale == scale)[0]:
+                        settings.ui_scale = scale
+                        self.document.save_session()
+                imgui.end_menu()
+            if imgui.menu_item("High-contrast theme", "", settings.high_contrast)[0]:
+                settings.high_contrast = not settings.high_contrast
+                self.document.save_session()
+            imgui.end_menu()
+        if imgui.begin_menu("Help"):
+            if imgui.menu_item("Keys", "F1", self.show_help)[0]:
+                self.show_help = not self.show_help
+            imgui.end_menu()
+
+    def preset_menu(self, groups: dict[str, list[Path]], shipped: bool = True) -> None:
+        for group, paths in groups.items():
+            if group and not imgui.begin_menu(group):
+                continue
+            for path in paths:
+                if imgui.menu_item(path.stem.replace("-", " "), "", False)[0]:
+                    self.guard_unsaved(lambda p=path: self.open_preset(p, shipped))
+            if group:
+                imgui.end_menu()
+
+    # ---- actions ----
+
+    def open_preset(self, path: str | os.PathLike[str], shipped: bool = False) -> bool:
+        """Open a preset; on failure show the loader's message and leave the scene untouched."""
+        try:
+            if shipped:
+                self.document.open_shipped(Path(path))
+            else:
+                self.document.open(path)
+        except presets.PresetError as error:
+            self.error_message = str(error)
+            self.status = f"Not opened: {error}"
+            return False
+        self.status = f"Opened {Path(path).name}"
+        return True
+
+    def save(self) -> None:
+        if self.document.path is None:
+            self.ask_save_as()
+            return
+        self.save_to(str(self.document.path))
+
+    def save_to(self, path: str) -> bool:
+        try:
+            self.document.save(path)
+        except presets.PresetError as error:
+            self.error_message = str(error)
+            self.status = f"Not saved: {error}"
+            return False
+        self.status = f"Saved {path}"
+        return True
+
+    def ask_open(self) -> None:
+        def choose() -> None:
+            if native_dialogs_available():
+                self.open_dialog = pfd.open_file("Open a preset", str(presets_dir()), PRESET_FILTERS)
+                self.open_dialog_kind = "open"
+            else:
+                self.ask_path("Open preset", self.open_preset)
+        self.guard_unsaved(choose)
+
+    def ask_save_as(self) -> None:
+        if native_dialogs_available():
+            default = str(self.document.path or Path.cwd() / "scene.json")
+            self.open_dialog = pfd.save_file("Save the preset as", default, PRESET_FILTERS)
+            self.open_dialog_kind = "save"
+        else:
+            self.ask_path("Save preset as", self.save_to)
+
+    def ask_path(self, title: str, action: Callable[[str], object]) -> None:
+        self.path_dialog = (title, lambda path: action(path))
+        self.path_text = str(self.document.path or Path.cwd() / "scene.json")
+
+    def poll_native_dialog(self) -> None:
+        dialog = self.open_dialog
+        if dialog is None or not dialog.ready(0):  # type: ignore[attr-defined]
+            return
+        result = dialog.result()  # type: ignore[attr-defined]
+        self.open_dialog = None
+        if self.open_dialog_kind == "open" and result:
+            self.open_preset(result[0])
+        elif self.open_dialog_kind == "save" and result:
+            self.save_to(result if result.endswith(".json") else result + ".json")
+
+    def on_drop(self, _window: object, paths: list[str]) -> None:
+        """A file dropped onto the window opens as a preset (the first one, if several)."""
+        if paths:
+            self.guard_unsaved(lambda: self.open_preset(paths[0]))
+
+    def guard_unsaved(self, action: Callable[[], object]) -> None:
+        """Run `action` now, or after the user agrees to discard unsaved changes to a named file."""
+        if self.document.dirty and self.document.path is not None:
+            self.pending_action = lambda: action()
+            self.pending_question = f"{self.document.path.name} has unsaved changes. Discard them?"
+        else:
+            action()
+
+    def request_quit(self) -> None:
+        if self.confirm_exit():
+            assert self.params is not None
+            self.params.app_shall_exit = True
+
+    def confirm_exit(self) -> bool:
+        """Closing asks first only if a named file has unsaved changes (the session keeps the rest)."""
+        if self.document.dirty and self.document.path is not None and not self.quit_requested:
+            self.pending_question = f"Save the changes to {self.document.path.name} before closing?"
+            self.pending_action = self._quit_without_saving
+            return False
+        return True
+
+    def _quit_without_saving(self) -> None:
+        self.quit_requested = True
+        assert self.params is not None
+        self.params.app_shall_exit = True
+
+    def screenshot(self) -> Path | None:
+        if self.viewport is None or self.viewport.framebuffer is None:
+            return None
+        folder = screenshot_folder()
+        stamp = datetime.datetime.now().strftime("%Y%m%d-%H%M%S")
+        path = folder / f"lighting-lab-{stamp}.png"
+        try:
+            folder.mkdir(parents=True, exist_ok=True)
+            write_png(self.viewport.read_pixels(), path)
+        except OSError as error:
+            self.error_message = f"The screenshot could not be written to {path}: {error.strerror or error}"
+            return None
+        self.status = f"Screenshot saved to {path}"
+        return path
+
+    def toggle_fullscreen(self) -> None:
+        window = self.glfw_window()
+        if self.windowed_geometry is None:
+            x, y = glfw.get_window_pos(window)
+            width, height = glfw.get_window_size(window)
+            monitor = glfw.get_primary_monitor()
+            mode = glfw.get_video_mode(monitor)
+            self.windowed_geometry = (x, y, width, height)
+            glfw.set_window_monitor(window, monitor, 0, 0, mode.size.width, mode.size.height, mode.refresh_rate)
+        else:
+            x, y, width, height = self.windowed_geometry
+            self.windowed_geometry = None
+            glfw.set_window_monitor(window, None, x, y, width, height, 0)
+
+    # ---- keys ----
+
+    def handle_shortcuts(self) -> None:
+        from app import term_switches
+
+        io = imgui.get_io()
+        if io.want_text_input:
+            return  # typing into a field: the keys belong to it
+        ctrl, shift = io.key_ctrl, io.key_shift
+
+        def pressed(key: imgui.Key) -> bool:
+            return imgui.is_key_pressed(key, False)
+
+        if ctrl:
+            if pressed(imgui.Key.z):
+                self.document.redo() if shift else self.document.undo()
+            elif pressed(imgui.Key.y):
+                self.document.redo()
+            elif pressed(imgui.Key.o):
+                self.ask_open()
+            elif pressed(imgui.Key.s):
+                self.ask_save_as() if shift else self.save()
+            return
+        if pressed(imgui.Key.f11):
+            self.toggle_fullscreen()
+        if pressed(imgui.Key.f12):
+            self.screenshot()
+        if pressed(imgui.Key.f1):
+            self.show_help = not self.show_help
+        if pressed(imgui.Key.tab) and not imgui.is_any_item_active():
+            self.show_panel = not self.show_panel
+        for shortcut in term_switches.SHORTCUTS:
+            key = getattr(imgui.Key, f"_{shortcut.key}")
+            if shortcut.shift == shift and pressed(key):
+                term_switches.apply_shortcut(self.document.scene.terms, self.panel_state.terms, shortcut)
+
+    # ---- popups ----
+
+    def modals(self) -> None:
+        em = hello_imgui.em_size()
+        if self.error_message is not None:
+            imgui.open_popup("Problem")
+        imgui.set_next_window_size(imgui.ImVec2(34 * em, 0))
+        if imgui.begin_popup_modal("Problem", None, imgui.WindowFlags_.always_auto_resize)[0]:
+            imgui.push_text_wrap_pos(32 * em)
+            imgui.text(self.error_message or "")
+            imgui.pop_text_wrap_pos()
+            imgui.text_disabled("The current scene was left as it was.")
+            if imgui.button("OK", imgui.ImVec2(8 * em, 0)) or imgui.is_key_pressed(imgui.Key.escape):
+                self.error_message = None
+                imgui.close_current_popup()
+            imgui.end_popup()
+
+        if self.pending_action is not None:
+            imgui.open_popup("Unsaved changes")
+        if imgui.begin_popup_modal("Unsaved changes", None, imgui.WindowFlags_.always_auto_resize)[0]:
+            imgui.text(self.pending_question)
+            if self.document.path is not None and imgui.button("Save", imgui.ImVec2(8 * em, 0)):
+                if self.save_to(str(self.document.path)):
+                    self._run_pending()
+                imgui.close_current_popup()
+            imgui.same_line()
+            if imgui.button("Discard changes", imgui.ImVec2(10 * em, 0)):
+                self._run_pending()
+                imgui.close_current_popup()
+            imgui.same_line()
+            if imgui.button("Cancel", imgui.ImVec2(8 * em, 0)) or imgui.is_key_pressed(imgui.Key.escape):
+                self.pending_action = None
+                imgui.close_current_popup()
+            imgui.end_popup()
+
+        if self.path_dialog is not None:
+            imgui.open_popup(self.path_dialog[0])
+            title, action = self.path_dialog
+            imgui.set_next_window_size(imgui.ImVec2(40 * em, 0))
+            if imgui.begin_popup_modal(title, None, imgui.WindowFlags_.always_auto_resize)[0]:
+                imgui.text("File path:")
+                imgui.set_next_item_width(38 * em)
+                entered, self.path_text = imgui.input_text("##path", self.path_text,
+                                                           imgui.InputTextFlags_.enter_returns_true)
+                if imgui.button("OK", imgui.ImVec2(8 * em, 0)) or entered:
+                    self.path_dialog = None
+                    imgui.close_current_popup()
+                    action(self.path_text)
+                imgui.same_line()
+                if imgui.button("Cancel", imgui.ImVec2(8 * em, 0)):
+                    self.path_dialog = None
+                    imgui.close_current_popup()
+                imgui.end_popup()
+
+    def _run_pending(self) -> None:
+        action, self.pending_action = self.pending_action, None
+        if action is not None:
+            action()
+
+    def help_window(self) -> None:
+        em = hello_imgui.em_size()
+        imgui.set_next_window_size(imgui.ImVec2(44 * em, 0), imgui.Cond_.appearing)
+        visible, self.show_help = imgui.begin("Keys", self.show_help)
+        if visible and imgui.begin_table("keys", 2, imgui.TableFlags_.row_bg | imgui.TableFlags_.borders_inner_v):
+            for key, meaning in KEYS_HELP:
+                imgui.table_next_row()
+                imgui.table_next_column()
+                imgui.text(key)
+                imgui.table_next_column()
+                imgui.text_wrapped(meaning)
+            imgui.end_table()
+        imgui.end()
+
+    # ---- look ----
+
+    def apply_style(self) -> None:
+        """Theme and UI scale (a projector multiplier on top of the monitor's DPI scale)."""
+        settings = self.document.settings
+        wanted = (settings.ui_scale, settings.high_contrast)
+        if wanted == self.theme_applied:
+            return
+        theme = (hello_imgui.ImGuiTheme_.white_is_white if settings.high_contrast
+                 else hello_imgui.ImGuiTheme_.darcula_darker)
+        hello_imgui.apply_theme(theme)
+        style = imgui.get_style()
+        style.scale_all_sizes(settings.ui_scale)
+        style.font_scale_main = settings.ui_scale
+        self.theme_applied = wanted
+
+    def update_title(self) -> None:
+        title = self.document.title
+        if title != self.last_title:
+            glfw.set_window_title(self.glfw_window(), title)
+            self.last_title = title
+
+
+def screenshot_folder() -> Path:
+    pictures = Path.home() / "Pictures"
+    return (pictures if pictures.is_dir() else Path.cwd()) / "Lighting Lab"
+
+
+def check_display() -> str | None:
+    """None if a window can be opened, else a one-line reason with what to do."""
+    if sys.platform.startswith("linux") and not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
+        return ("no display found (DISPLAY is not set): start it from a desktop session, or under a virtual "
+                "screen with `xvfb-run -a lighting-lab`; `lighting-lab render` makes PNGs without one")
+    if not glfw.init():
+        return "GLFW could not open the display; check DISPLAY, or run under `xvfb-run -a lighting-lab`"
+    glfw.terminate()
+    return None
+
+
+def run_app(preset: str | None = None) -> int:
+    """Open the app (optionally with a preset). Returns the process exit status."""
+    problem = check_display()
+    if problem:
+        print(f"lighting-lab: {problem}", file=sys.stderr)
+        return 1
+    if preset is not None and not Path(preset).is_file():
+        print(f"lighting-lab: {preset}: no such file; give the path of a preset (.json)", file=sys.stderr)
+        return 2
+    app = LightingLab(preset)
+    try:
+        immapp.run(app.runner_params())
+    except RuntimeError as error:
+        print(f"lighting-lab: the window could not start ({error}); it needs OpenGL 3.3 "
+              "(update the graphics driver, or try LIBGL_ALWAYS_SOFTWARE=1)", file=sys.stderr)
+        return 1
+    return 0

@@ -1,0 +1,89 @@
+"""Where the viewport draws each enabled light: a sphere, an arrow or a cone, placed in world space.
+
+Pure core: must not import moderngl, glfw or imgui_bundle. Matrices are (4, 4) float64, column vectors.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Literal
+
+import numpy as np
+from numpy.typing import NDArray
+
+from app.model import Light, Scene
+
+FloatArray = NDArray[np.float64]
+MarkerKind = Literal["point", "directional", "spot"]
+
+POINT_RADIUS = 0.08  # world units; the objects fit the unit sphere
+ARROW_LENGTH = 0.7
+ARROW_DISTANCE = 2.2  # a directional light's arrow ends this far from the origin, pointing at it
+CONE_HEIGHT = 0.4
+MAX_CONE_HALF_ANGLE_DEG = 80.0  # a 90° cone is a flat disc; draw it a little narrower so it stays visible
+
+
+@dataclass(frozen=True)
+class Marker:
+    index: int  # i of GL_LIGHTi
+    kind: MarkerKind
+    model: FloatArray  # (4, 4) marker mesh → world
+    color: tuple[float, float, float]  # the light's diffuse colour, clamped to [0, 1]
+    position_world: FloatArray  # (3,) where the gizmo sits: the light, or the arrow's tail
+
+
+def light_in_world_space(light: Light, view: FloatArray) -> tuple[FloatArray, FloatArray]:
+    """The light's position (4,) and spot direction (3,) in world space (an "eye" light moves with the eye)."""
+    position = np.asarray(light.position, dtype=np.float64)
+    direction = np.asarray(light.spot_direction, dtype=np.float64)
+    if light.space == "eye":
+        inverse = np.linalg.inv(view)
+        return inverse @ position, inverse[:3, :3] @ direction
+    return position, direction
+
+
+def frame_pointing_along(direction: FloatArray) -> FloatArray:
+    """(3, 3) rotation that maps −z onto the unit vector along `direction`."""
+    z_axis = -direction / np.linalg.norm(direction)
+    helper = np.array([0.0, 1.0, 0.0]) if abs(z_axis[1]) < 0.9 else np.array([1.0, 0.0, 0.0])
+    x_axis = np.cross(helper, z_axis)
+    x_axis /= np.linalg.norm(x_axis)
+    y_axis = np.cross(z_axis, x_axis)
+    return np.column_stack([x_axis, y_axis, z_axis])
+
+
+def _transform(rotation: FloatArray, scale: FloatArray, origin: FloatArray) -> FloatArray:
+    model = np.identity(4)
+    model[:3, :3] = rotation @ np.diag(scale)
+    model[:3, 3] = origin
+    return model
+
+
+def light_markers(scene: Scene, view: FloatArray) -> list[Marker]:
+    """One marker per enabled light: point light → sphere, spot light → cone at the light along its
+    spot direction opening by its cutoff, directional light → arrow along the direction light travels."""
+    markers = []
+    for index, light in enumerate(scene.lights):
+        if not light.enabled:
+            continue
+        r, g, b = (float(np.clip(c, 0.0, 1.0)) for c in light.diffuse[:3])
+        color = (r, g, b)
+        position, spot_direction = light_in_world_space(light, view)
+        if position[3] == 0.0:
+            travel = -position[:3] / np.linalg.norm(position[:3])  # light travels along −P.xyz
+            tail = -travel * (ARROW_DISTANCE + ARROW_LENGTH)
+            model = _transform(frame_pointing_along(travel), np.full(3, ARROW_LENGTH), tail)
+            markers.append(Marker(index, "directional", model, color, tail))
+            continue
+        point = position[:3] / position[3]
+        if light.is_spot:
+            half_angle = math.radians(min(light.spot_cutoff, MAX_CONE_HALF_ANGLE_DEG))
+            radius = CONE_HEIGHT * math.tan(half_angle)
+            scale = np.array([radius, radius, CONE_HEIGHT])
+            model = _transform(frame_pointing_along(spot_direction), scale, point)
+            markers.append(Marker(index, "spot", model, color, point))
+        else:
+            model = _transform(np.identity(3), np.full(3, POINT_RADIUS), point)
+            markers.append(Marker(index, "point", model, color, point))
+    return markers

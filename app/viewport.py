@@ -1,0 +1,224 @@
+"""The 3D view: the renderer's framebuffer shown in a dockable ImGui window, with orbit/zoom/pan and
+a gizmo to drag the selected light. Redraws the scene only when the scene or the size changed."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import moderngl
+import numpy as np
+from imgui_bundle import imgui
+from imgui_bundle import imguizmo as imguizmo_module
+
+from app import camera as camera_math
+from app.lighting import evaluate
+from app.markers import light_in_world_space
+from app.model import Camera, Scene
+from app.renderer import Renderer
+
+gizmo = imguizmo_module.im_guizmo
+
+ORBIT_DEG_PER_EM = 6.0  # mouse drag → camera turn, per em of mouse travel
+ZOOM_PER_WHEEL_STEP = 0.9
+MIN_SIZE = 16
+
+
+@dataclass
+class Probe:
+    """What the numpy equation says about the pixel under the mouse (shown as a tooltip)."""
+
+    pixel: tuple[int, int]
+    rgb_screen: tuple[int, int, int]
+    lines: list[str] = field(default_factory=list)
+
+
+class Viewport:
+    """Owns the texture the scene is drawn into; the renderer owns every other GL object."""
+
+    def __init__(self, renderer: Renderer) -> None:
+        self.renderer = renderer
+        self.ctx: moderngl.Context = renderer.ctx
+        self.size = (0, 0)
+        self.texture: moderngl.Texture | None = None
+        self.depth: moderngl.Renderbuffer | None = None
+        self.framebuffer: moderngl.Framebuffer | None = None
+        self._drawn: Scene | None = None  # the scene as last drawn; redraw only when it changes
+        self._drawn_options: tuple[object, ...] = ()
+        self.show_lights = True
+        self.selected_light: int | None = None  # the light the gizmo moves
+        self.gizmo_active = False
+        self.hovered = False
+        self.default_camera = Camera()
+
+    # ---- GL ----
+
+    def _resize(self, size: tuple[int, int]) -> None:
+        if size == self.size and self.framebuffer is not None:
+            return
+        self.release()
+        self.size = size
+        self.texture = self.ctx.texture(size, 4)
+        self.texture.filter = (moderngl.NEAREST, moderngl.NEAREST)  # pixels are the lit colours, unfiltered
+        self.depth = self.ctx.depth_renderbuffer(size)
+        self.framebuffer = self.ctx.framebuffer(color_attachments=[self.texture], depth_attachment=self.depth)
+        self._drawn = None
+
+    def draw_scene(self, scene: Scene, size: tuple[int, int]) -> bool:
+        """Render into the viewport texture if the scene or size changed. Returns True if it drew."""
+        self._resize((max(size[0], MIN_SIZE), max(size[1], MIN_SIZE)))
+        options = (self.show_lights, self.size)
+        if self._drawn == scene and self._drawn_options == options:
+            return False
+        assert self.framebuffer is not None
+        previous = self.ctx.fbo  # the window's framebuffer: give it back to ImGui as we found it
+        self.renderer.render(scene, self.framebuffer, show_lights=self.show_lights)
+        previous.use()
+        self._drawn = scene.copy()
+        self._drawn_options = options
+        return True
+
+    def read_pixels(self) -> np.ndarray:
+        """The viewport image as (H, W, 3) uint8, top row first (for F12 screenshots and tests)."""
+        assert self.framebuffer is not None
+        data = np.frombuffer(self.framebuffer.read(components=3, alignment=1), dtype=np.uint8)
+        return data.reshape(self.size[1], self.size[0], 3)[::-1].copy()
+
+    def release(self) -> None:
+        for resource in (self.framebuffer, self.depth, self.texture):
+            if resource is not None:
+                resource.release()
+        self.framebuffer = self.depth = self.texture = None
+        self._drawn = None
+
+    # ---- ImGui ----
+
+    def gui(self, scene: Scene) -> None:
+        """Draw the viewport window's contents: the image, the light gizmo, then mouse handling.
+
+        The image is an invisible button, so a drag that starts on it belongs to the camera and a
+        drag that starts on a panel slider never does.
+        """
+        available = imgui.get_content_region_avail()
+        self.draw_scene(scene, (int(available.x), int(available.y)))
+        assert self.texture is not None
+        origin = imgui.get_cursor_screen_pos()
+        size = imgui.ImVec2(*self.size)
+        buttons = (imgui.ButtonFlags_.mouse_button_left | imgui.ButtonFlags_.mouse_button_right
+                   | imgui.ButtonFlags_.mouse_button_middle)
+        imgui.invisible_button("##viewport", size, buttons)
+        self.hovered = imgui.is_item_hovered()
+        dragging = imgui.is_item_active()
+        imgui.get_window_draw_list().add_image(
+            imgui.ImTextureRef(self.texture.glo), origin, imgui.ImVec2(origin.x + size.x, origin.y + size.y),
+            imgui.ImVec2(0, 1), imgui.ImVec2(1, 0))  # GL rows are bottom-up
+        self._light_gizmo(scene, origin)
+        if not self.gizmo_active:
+            self._mouse(scene.camera, dragging)
+        if self.hovered and imgui.get_io().key_alt:
+            self._probe_tooltip(scene, origin)
+
+    def _mouse(self, cam: Camera, dragging: bool) -> None:
+        """Left drag orbits, right or middle drag pans, the wheel zooms."""
+        io = imgui.get_io()
+        if self.hovered and io.mouse_wheel != 0.0:
+            camera_math.dolly(cam, ZOOM_PER_WHEEL_STEP ** io.mouse_wheel)
+        if not dragging:
+            return
+        delta = io.mouse_delta
+        if delta.x == 0.0 and delta.y == 0.0:
+            return
+        em = imgui.get_font_size()
+        if imgui.is_mouse_down(imgui.MouseButton_.left):
+            camera_math.orbit(cam, -delta.x / em * ORBIT_DEG_PER_EM, -delta.y / em * ORBIT_DEG_PER_EM)
+        else:
+            distance = float(np.linalg.norm(np.subtract(cam.eye, cam.target)))
+            world_per_pixel = distance * np.tan(np.radians(cam.fov_y_deg) / 2) * 2 / max(self.size[1], 1)
+            camera_math.pan(cam, -delta.x * world_per_pixel, delta.y * world_per_pixel)
+
+    def _light_gizmo(self, scene: Scene, origin: imgui.ImVec2) -> None:
+        """A translate gizmo on the selected light; dragging it moves the light's position."""
+        self.gizmo_active = False
+        index = self.selected_light
+        if index is None or not scene.lights[index].enabled:
+            return
+        light = scene.lights[index]
+        view = camera_math.view_matrix(scene.camera)
+        position, _ = light_in_world_space(light, view)
+        directional = position[3] == 0.0
+        anchor = (position[:3] / np.linalg.norm(position[:3]) * 2.2) if directional else position[:3] / position[3]
+        projection = camera_math.projection_matrix(scene.camera, self.size[0] / max(self.size[1], 1))
+        model = np.identity(4)
+        model[:3, 3] = anchor
+        object_matrix = gizmo.Matrix16(list(model.T.reshape(-1)))
+        gizmo.set_drawlist()
+        gizmo.set_rect(origin.x, origin.y, float(self.size[0]), float(self.size[1]))
+        gizmo.set_orthographic(False)
+        gizmo.push_id(index)
+        changed = gizmo.manipulate(gizmo.Matrix16(list(view.T.reshape(-1))),
+                                   gizmo.Matrix16(list(projection.T.reshape(-1))),
+                                   gizmo.OPERATION.translate, gizmo.MODE.world, object_matrix)
+        gizmo.pop_id()
+        self.gizmo_active = gizmo.is_using() or gizmo.is_over()
+        if not changed:
+            return
+        moved = np.array(object_matrix.values, dtype=np.float64).reshape(4, 4).T[:3, 3]
+        world = np.append(moved, 0.0 if directional else 1.0)
+        if directional:
+            world[:3] /= np.linalg.norm(world[:3]) or 1.0
+        new_position = world if light.space == "world" else view @ world
+        if not directional:
+            new_position *= light.position[3]  # keep the user's w; the point is still xyz/w
+        light.position = [float(v) for v in new_position]
+
+    def _probe_tooltip(self, scene: Scene, origin: imgui.ImVec2) -> None:
+        """Alt + hover: the numpy equation's terms at the surface point under the mouse (plane and
+        sphere, whose surface is known exactly)."""
+        mouse = imgui.get_mouse_pos()
+        x, y = mouse.x - origin.x, mouse.y - origin.y
+        hit = surface_under_pixel(scene, (x, y), self.size)
+        if hit is None:
+            return
+        position_eye, normal_eye, face = hit
+        result = evaluate(scene, position_eye[None], normal_eye[None], face)
+        imgui.begin_tooltip()
+        r, g, b, a = result.color[0]
+        imgui.text(f"{face} face   c = ({r:.3f}, {g:.3f}, {b:.3f}, {a:.3f})")
+        imgui.text(f"e_cm {tuple(round(v, 3) for v in result.emission[0])}   "
+                   f"a_cm*a_cs {tuple(round(v, 3) for v in result.global_ambient[0])}")
+        for term in result.lights:
+            imgui.text(f"light {term.index}: att {term.att[0]:.3f}  spot {term.spot[0]:.3f}  "
+                       f"n.VP {term.n_dot_vp[0]:.3f}  n.h {term.n_dot_h[0]:.3f}  f {term.f[0]:.0f}")
+        imgui.end_tooltip()
+
+
+def surface_under_pixel(scene: Scene, pixel: tuple[float, float], size: tuple[int, int]
+                        ) -> tuple[np.ndarray, np.ndarray, str] | None:
+    """Eye-space point, normal and face ("front"/"back") of the sphere or plane under a viewport pixel
+    (x right, y down, in pixels), from the exact surface; None for other objects or a miss."""
+    width, height = size
+    projection = camera_math.projection_matrix(scene.camera, width / max(height, 1))
+    view = camera_math.view_matrix(scene.camera)
+    ndc = np.array([2.0 * pixel[0] / width - 1.0, 1.0 - 2.0 * pixel[1] / height])
+    ray = np.array([ndc[0] / projection[0, 0], ndc[1] / projection[1, 1], -1.0])
+    ray /= np.linalg.norm(ray)
+    if scene.view.object == "sphere":
+        center = view[:3, 3]
+        b = float(ray @ center)
+        disc = b * b - float(center @ center) + 1.0
+        if disc < 0.0:
+            return None
+        t = b - np.sqrt(disc)
+        point = t * ray
+        return point, point - center, "front"
+    if scene.view.object == "plane":
+        normal = view[:3, :3] @ np.array([0.0, 1.0, 0.0])
+        denominator = float(ray @ normal)
+        if abs(denominator) < 1e-9:
+            return None
+        t = float(view[:3, 3] @ normal) / denominator
+        point = t * ray
+        world = np.linalg.inv(view) @ np.append(point, 1.0)
+        if t <= 0 or abs(world[0]) > 2.0 or abs(world[2]) > 2.0:
+            return None
+        return point, normal, "front" if denominator < 0 else "back"
+    return None
