@@ -1,0 +1,610 @@
+"""Presets: defaults filled in, exact round trip, atomic save, shipped presets, malformed files refused."""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import math
+import os
+import pickle
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+from typing import Any
+
+import pytest
+from hypothesis import HealthCheck, assume, given, settings
+from hypothesis import strategies as st
+
+from app import presets
+from app.model import (
+    COLOR_CONTROLS,
+    MAX_LIGHTS,
+    OBJECTS,
+    SHADINGS,
+    SPACES,
+    TERM_NAMES,
+    Camera,
+    Light,
+    LightModel,
+    Material,
+    Materials,
+    Scene,
+    Terms,
+    View,
+    default_light,
+    opengl_defaults,
+)
+from app.presets import PresetError, dumps, load, loads, save
+
+REPO = Path(__file__).resolve().parent.parent
+PRESETS_DIR = REPO / "presets"
+HEADER = {"format": "lighting-lab-preset", "version": 1}
+
+
+def preset(**sections: Any) -> str:
+    return json.dumps({**HEADER, **sections})
+
+
+def float_fields(obj: Any, path: str = "") -> list[tuple[str, Any]]:
+    """Every (path, value) of a scene's number and colour fields, to check their Python types."""
+    found: list[tuple[str, Any]] = []
+    for f in dataclasses.fields(obj):
+        value = getattr(obj, f.name)
+        where = f"{path}.{f.name}"
+        if dataclasses.is_dataclass(value):
+            found += float_fields(value, where)
+        elif isinstance(value, list) and value and dataclasses.is_dataclass(value[0]):
+            for i, item in enumerate(value):
+                found += float_fields(item, f"{where}[{i}]")
+        elif isinstance(value, list):
+            found += [(f"{where}[{i}]", v) for i, v in enumerate(value)]
+        elif isinstance(value, float | int) and not isinstance(value, bool) and f.name != "tessellation":
+            found.append((where, value))
+    return found
+
+
+# ---- defaults filled in ----
+
+
+def test_minimal_preset_is_the_default_scene_with_all_lights_off() -> None:
+    scene = loads(preset())
+    assert scene == Scene()
+    assert not any(light.enabled for light in scene.lights)
+    assert len(scene.lights) == MAX_LIGHTS
+
+
+def test_listed_light_zero_is_enabled_with_white_diffuse_and_specular() -> None:
+    scene = loads(preset(lights=[{}]))
+    assert scene.lights[0].enabled
+    assert scene.lights[0].diffuse == [1.0, 1.0, 1.0, 1.0]
+    assert scene.lights[0].specular == [1.0, 1.0, 1.0, 1.0]
+    assert scene.lights[1:] == [default_light(i) for i in range(1, MAX_LIGHTS)]
+    assert not any(light.enabled for light in scene.lights[1:])
+
+
+def test_listed_light_three_is_enabled_with_gl_black_diffuse() -> None:
+    scene = loads(preset(lights=[{"enabled": False}, {}, {}, {"position": [1, 2, 3, 1]}]))
+    light = scene.lights[3]
+    assert light.enabled
+    assert light.diffuse == [0.0, 0.0, 0.0, 1.0]
+    assert light.specular == [0.0, 0.0, 0.0, 1.0]
+    assert light.position == [1.0, 2.0, 3.0, 1.0]
+    assert not scene.lights[0].enabled
+    assert scene.lights[0].diffuse == [1.0, 1.0, 1.0, 1.0]
+    assert not scene.lights[4].enabled
+
+
+def test_missing_back_material_takes_gl_defaults_not_the_front() -> None:
+    front = {"emission": [0.1, 0, 0], "ambient": [1, 0, 0, 1], "diffuse": [0, 1, 0, 1],
+             "specular": [1, 1, 1, 1], "shininess": 50}
+    scene = loads(preset(material={"front": front}))
+    assert scene.material.front.shininess == 50.0
+    assert scene.material.front.diffuse == [0.0, 1.0, 0.0, 1.0]
+    assert scene.material.back == Material()
+
+
+def test_missing_front_material_takes_gl_defaults() -> None:
+    scene = loads(preset(material={"back": {"shininess": 3}}))
+    assert scene.material.front == Material()
+    assert scene.material.back.shininess == 3.0
+
+
+def test_three_component_colours_get_alpha_one() -> None:
+    scene = loads(preset(
+        material={"front": {"diffuse": [0.5, 0.25, 1]}},
+        light_model={"ambient": [-0.5, 2, 0]},
+        lights=[{"ambient": [0.1, 0.2, 0.3]}],
+    ))
+    assert scene.material.front.diffuse == [0.5, 0.25, 1.0, 1.0]
+    assert scene.light_model.ambient == [-0.5, 2.0, 0.0, 1.0]
+    assert scene.lights[0].ambient == [0.1, 0.2, 0.3, 1.0]
+
+
+def test_numbers_written_as_integers_load_as_floats() -> None:
+    scene = loads(preset(
+        material={"front": {"shininess": 10, "diffuse": [1, 0, 0, 1]}},
+        lights=[{"spot_cutoff": 45, "spot_exponent": 2, "position": [0, 1, 0, 0]}],
+        camera={"eye": [0, 0, 9], "fov_y_deg": 60, "near": 1, "far": 20},
+    ))
+    for where, value in float_fields(scene):
+        assert type(value) is float, where
+    assert type(scene.view.tessellation) is int
+    assert type(scene.material.front.diffuse) is list
+
+
+def test_every_key_given_is_read() -> None:
+    text = dumps(opengl_defaults())
+    data = json.loads(text)
+    data["lights"][5].update(enabled=True, space="world", spot_cutoff=30, linear_attenuation=0.5)
+    data["terms"]["specular"] = False
+    data["view"].update(object="teapot", shading="per_vertex", tessellation=16, background=[1, 0, 0])
+    data["camera"].update(eye=[1, 2, 3], target=[0, 1, 0], up=[0, 0, 1], fov_y_deg=30, near=0.5, far=50)
+    data["light_model"].update(local_viewer=True, two_side=True, color_control="separate_specular_color")
+    scene = loads(json.dumps(data))
+    light = scene.lights[5]
+    assert (light.enabled, light.space, light.spot_cutoff, light.linear_attenuation) == (True, "world", 30.0, 0.5)
+    assert not scene.terms.specular
+    assert scene.view == View("teapot", "per_vertex", 16, [1.0, 0.0, 0.0])
+    assert scene.camera == Camera([1.0, 2.0, 3.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0], 30.0, 0.5, 50.0)
+    assert scene.light_model == LightModel([0.2, 0.2, 0.2, 1.0], True, True, "separate_specular_color")
+
+
+def test_byte_order_mark_is_accepted(tmp_path: Path) -> None:
+    path = tmp_path / "bom.json"
+    path.write_bytes(b"\xef\xbb\xbf" + preset(name="x").encode())
+    assert load(path).name == "x"
+
+
+# ---- writing ----
+
+
+def test_dumps_writes_every_key_in_design_order_with_all_lights() -> None:
+    text = dumps(Scene())
+    data = json.loads(text)
+    assert list(data) == ["format", "version", "name", "notes", "material", "light_model", "lights", "terms",
+                          "view", "camera"]
+    assert data["format"] == "lighting-lab-preset" and data["version"] == 1
+    assert list(data["material"]) == ["front", "back"]
+    assert list(data["material"]["back"]) == [f.name for f in dataclasses.fields(Material)]
+    assert list(data["light_model"]) == [f.name for f in dataclasses.fields(LightModel)]
+    assert len(data["lights"]) == MAX_LIGHTS
+    for light in data["lights"]:
+        assert list(light) == [f.name for f in dataclasses.fields(Light)]
+        assert light["enabled"] is False
+    assert list(data["terms"]) == list(TERM_NAMES) == [f.name for f in dataclasses.fields(Terms)]
+    assert list(data["view"]) == [f.name for f in dataclasses.fields(View)]
+    assert list(data["camera"]) == [f.name for f in dataclasses.fields(Camera)]
+
+
+def test_dumps_layout_two_space_indent_utf8_trailing_newline() -> None:
+    scene = Scene(name="Ünïcode — 光", notes="line one\nline two")
+    text = dumps(scene)
+    assert text.endswith("}\n") and not text.endswith("\n\n")
+    assert '\n  "format": "lighting-lab-preset",\n' in text
+    assert '"name": "Ünïcode — 光"' in text
+    assert '"notes": "line one\\nline two"' in text
+    assert '"diffuse": [0.8, 0.8, 0.8, 1]' in text  # colours on one line, 1.0 written as 1
+    assert loads(text) == scene
+
+
+def test_negative_zero_and_huge_floats_round_trip_exactly() -> None:
+    scene = Scene()
+    scene.material.front.emission = [-0.0, 1e300, 5e-324, 2.0**53]
+    scene.light_model.ambient = [0.1 + 0.2, -1 / 3, 123456789.125, -7.0]
+    back = loads(dumps(scene))
+    assert repr(back) == repr(scene)
+    assert math.copysign(1.0, back.material.front.emission[0]) == -1.0
+
+
+def test_dumps_refuses_an_illegal_scene_naming_the_field() -> None:
+    scene = Scene()
+    scene.lights[2].spot_cutoff = 120.0
+    with pytest.raises(PresetError) as caught:
+        dumps(scene)
+    assert caught.value.path == "lights[2].spot_cutoff"
+    assert str(caught.value) == "<scene>: lights[2].spot_cutoff: 120 is not allowed; use 0–90, or 180 for no spot"
+
+
+@pytest.mark.parametrize(("change", "path"), [
+    (lambda s: setattr(s.material.back, "diffuse", [0.0, math.nan, 0.0, 1.0]), "material.back.diffuse[1]"),
+    (lambda s: setattr(s.lights[7], "enabled", 1), "lights[7].enabled"),
+    (lambda s: setattr(s.view, "tessellation", 2), "view.tessellation"),
+    (lambda s: setattr(s.camera, "far", 0.05), "camera.far"),
+    (lambda s: setattr(s.terms, "spot", None), "terms.spot"),
+    (lambda s: s.lights.pop(), "lights"),
+    (lambda s: setattr(s, "name", 3), "name"),
+], ids=["nan-colour", "int-bool", "tessellation", "far", "null-term", "seven-lights", "name-int"])
+def test_dumps_refuses_illegal_values(change: Any, path: str) -> None:
+    scene = Scene()
+    change(scene)
+    with pytest.raises(PresetError) as caught:
+        dumps(scene)
+    assert caught.value.path == path
+
+
+# ---- exact round trip of any valid scene ----
+
+finite = st.floats(allow_nan=False, allow_infinity=False)
+colours = st.lists(finite, min_size=4, max_size=4)
+coordinates = st.floats(min_value=-1e3, max_value=1e3, allow_nan=False)
+
+
+@st.composite
+def lights(draw: st.DrawFn) -> Light:
+    factors = draw(st.lists(st.floats(min_value=0.0, max_value=1e300), min_size=3, max_size=3))
+    assume(any(k > 0.0 for k in factors))
+    direction = draw(st.lists(finite, min_size=3, max_size=3))
+    assume(any(v != 0.0 for v in direction))
+    return Light(
+        enabled=draw(st.booleans()),
+        space=draw(st.sampled_from(SPACES)),
+        position=draw(st.lists(finite, min_size=4, max_size=4)),
+        ambient=draw(colours), diffuse=draw(colours), specular=draw(colours),
+        spot_direction=direction,
+        spot_exponent=draw(st.floats(min_value=0.0, max_value=128.0)),
+        spot_cutoff=draw(st.one_of(st.just(180.0), st.floats(min_value=0.0, max_value=90.0))),
+        constant_attenuation=factors[0], linear_attenuation=factors[1], quadratic_attenuation=factors[2],
+    )
+
+
+def materials(draw: st.DrawFn) -> Material:
+    return Material(draw(colours), draw(colours), draw(colours), draw(colours),
+                    draw(st.floats(min_value=0.0, max_value=128.0)))
+
+
+@st.composite
+def cameras(draw: st.DrawFn) -> Camera:
+    eye, target, up = (draw(st.lists(coordinates, min_size=3, max_size=3)) for _ in range(3))
+    forward = [t - e for t, e in zip(target, eye, strict=True)]
+    length_f, length_u = math.hypot(*forward), math.hypot(*up)
+    assume(length_f > 1e-3 and length_u > 1e-3)
+    cross = [forward[1] * up[2] - forward[2] * up[1], forward[2] * up[0] - forward[0] * up[2],
+             forward[0] * up[1] - forward[1] * up[0]]
+    assume(math.hypot(*cross) / (length_f * length_u) > 1e-3)  # clearly not parallel
+    near = draw(st.floats(min_value=0.0, max_value=1e6, exclude_min=True))
+    far = draw(st.floats(min_value=near, max_value=1e12, exclude_min=True))
+    fov = draw(st.floats(min_value=0.0, max_value=180.0, exclude_min=True, exclude_max=True))
+    return Camera(eye, target, up, fov, near, far)
+
+
+@st.composite
+def scenes(draw: st.DrawFn) -> Scene:
+    return Scene(
+        name=draw(st.text(max_size=30)),
+        notes=draw(st.text(max_size=100)),
+        material=Materials(materials(draw), materials(draw)),
+        light_model=LightModel(draw(colours), draw(st.booleans()), draw(st.booleans()),
+                               draw(st.sampled_from(COLOR_CONTROLS))),
+        lights=[draw(lights()) for _ in range(MAX_LIGHTS)],
+        terms=Terms(*(draw(st.booleans()) for _ in TERM_NAMES)),
+        view=View(draw(st.sampled_from(OBJECTS)), draw(st.sampled_from(SHADINGS)),
+                  draw(st.integers(min_value=4, max_value=256)), draw(st.lists(finite, min_size=3, max_size=3))),
+        camera=draw(cameras()),
+    )
+
+
+@settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(scenes())
+def test_round_trip_is_exact(scene: Scene) -> None:
+    text = dumps(scene)
+    back = loads(text)
+    assert back == scene
+    assert repr(back) == repr(scene)  # also tells -0.0 from 0.0 and float from int
+    assert dumps(back) == text
+
+
+@settings(max_examples=25, deadline=None)
+@given(scenes())
+def test_save_then_load_is_equal(scene: Scene) -> None:
+    with tempfile.TemporaryDirectory() as folder:
+        path = Path(folder) / "scene.json"
+        save(scene, path)
+        assert load(path) == scene
+        assert path.read_bytes() == dumps(scene).encode("utf-8")
+        assert os.listdir(folder) == ["scene.json"]
+
+
+# ---- atomic save ----
+
+
+def saved_file(tmp_path: Path) -> tuple[Path, bytes]:
+    path = tmp_path / "lesson.json"
+    save(opengl_defaults(), path)
+    return path, path.read_bytes()
+
+
+def changed_scene() -> Scene:
+    scene = opengl_defaults()
+    scene.name = "changed"
+    scene.material.front.shininess = 99.0
+    return scene
+
+
+def test_save_overwrites_an_existing_preset(tmp_path: Path) -> None:
+    path, _ = saved_file(tmp_path)
+    save(changed_scene(), path)
+    assert load(path) == changed_scene()
+    assert os.listdir(tmp_path) == ["lesson.json"]
+
+
+@pytest.mark.parametrize("failing", ["os.replace", "os.fsync"])
+def test_failed_save_leaves_the_old_file_and_no_temporary(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, failing: str
+) -> None:
+    path, before = saved_file(tmp_path)
+
+    def fail(*args: object) -> None:
+        raise OSError(28, "No space left on device")
+
+    monkeypatch.setattr(os, failing.removeprefix("os."), fail)
+    with pytest.raises(PresetError) as caught:
+        save(changed_scene(), path)
+    assert "No space left on device" in str(caught.value)
+    assert "\n" not in str(caught.value)
+    assert caught.value.source == str(path)
+    assert path.read_bytes() == before
+    assert os.listdir(tmp_path) == ["lesson.json"]
+
+
+def test_save_interrupted_mid_write_leaves_the_old_file(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    path, before = saved_file(tmp_path)
+    real_named_temporary_file = tempfile.NamedTemporaryFile
+
+    class Interrupted(Exception):
+        pass
+
+    def half_writing_file(*args: Any, **kwargs: Any) -> Any:
+        file = real_named_temporary_file(*args, **kwargs)
+        real_write = file.write
+
+        def write(data: bytes) -> int:
+            real_write(data[: len(data) // 2])
+            file.flush()
+            raise Interrupted
+
+        file.write = write
+        return file
+
+    monkeypatch.setattr(tempfile, "NamedTemporaryFile", half_writing_file)
+    with pytest.raises(Interrupted):
+        save(changed_scene(), path)
+    assert path.read_bytes() == before
+    assert os.listdir(tmp_path) == ["lesson.json"]
+
+
+def test_save_refuses_an_illegal_scene_and_writes_nothing(tmp_path: Path) -> None:
+    scene = Scene()
+    scene.material.front.shininess = 200.0
+    path = tmp_path / "bad.json"
+    with pytest.raises(PresetError) as caught:
+        save(scene, path)
+    assert caught.value.path == "material.front.shininess"
+    assert str(caught.value).startswith(f"{path}: material.front.shininess: 200")
+    assert os.listdir(tmp_path) == []
+
+
+def test_save_into_a_missing_folder_is_a_preset_error(tmp_path: Path) -> None:
+    path = tmp_path / "no such folder" / "lesson.json"
+    with pytest.raises(PresetError) as caught:
+        save(Scene(), path)
+    message = str(caught.value)
+    assert message.startswith(f"{path}: ") and "does not exist" in message and "\n" not in message
+    assert not (tmp_path / "no such folder").exists()
+
+
+def test_save_onto_a_folder_is_a_preset_error(tmp_path: Path) -> None:
+    (tmp_path / "folder.json").mkdir()
+    with pytest.raises(PresetError):
+        save(Scene(), tmp_path / "folder.json")
+    assert os.listdir(tmp_path) == ["folder.json"]
+    assert os.listdir(tmp_path / "folder.json") == []
+
+
+@pytest.mark.skipif(not hasattr(os, "geteuid") or os.geteuid() == 0, reason="root ignores permissions")
+def test_save_into_a_read_only_folder_is_a_preset_error(tmp_path: Path) -> None:
+    folder = tmp_path / "read-only"
+    folder.mkdir()
+    folder.chmod(0o500)
+    try:
+        with pytest.raises(PresetError) as caught:
+            save(Scene(), folder / "lesson.json")
+        assert "\n" not in str(caught.value)
+    finally:
+        folder.chmod(0o700)
+
+
+# ---- shipped presets ----
+
+
+@pytest.mark.parametrize("path", sorted(PRESETS_DIR.glob("*.json")), ids=lambda p: p.name)
+def test_every_shipped_preset_loads(path: Path) -> None:
+    scene = load(path)
+    assert scene.name, "a shipped preset should have a name"
+    assert loads(dumps(scene)) == scene
+
+
+def test_opengl_defaults_preset_is_gl_state_written_in_full() -> None:
+    path = PRESETS_DIR / "opengl-defaults.json"
+    scene = load(path)
+    expected = opengl_defaults()
+    expected.notes = scene.notes
+    assert scene == expected
+    assert scene.name == "OpenGL defaults" and "GL_LIGHT0" in scene.notes
+    assert path.read_text(encoding="utf-8") == dumps(scene)  # every key, as save writes it
+
+
+# ---- malformed presets, each refused with its field path, in one line ----
+
+OVERSIZED = '{"format": "lighting-lab-preset", "version": 1}' + " " * (1024 * 1024)
+LIGHT0 = '{"format": "lighting-lab-preset", "version": 1, "lights": [{%s}]}'
+CAMERA = '{"format": "lighting-lab-preset", "version": 1, "camera": {%s}}'
+MISSING = object()
+
+BAD: list[tuple[str, Any, str, str]] = [
+    # (id, file content: str, bytes, or MISSING for no file, expected field path, text the message contains)
+    ("string-for-number", preset(material={"front": {"shininess": "10"}}), "material.front.shininess",
+     '"10" is not a number'),
+    ("string-in-colour", preset(lights=[{"diffuse": ["1", 1, 1, 1]}]), "lights[0].diffuse[0]", "not a number"),
+    ("one-for-true", preset(light_model={"local_viewer": 1}), "light_model.local_viewer", "write true or false"),
+    ("true-for-number", preset(camera={"near": True}), "camera.near", "true is not a number"),
+    ("string-for-bool", preset(terms={"spot": "false"}), "terms.spot", "not true or false"),
+    ("null-for-colour", preset(view={"background": None}), "view.background", "null is not an array"),
+    ("list-for-object", preset(material=[]), "material", "an array is not an object"),
+    ("list-for-light", preset(lights=[[]]), "lights[0]", "not an object"),
+    ("object-for-lights", preset(lights={}), "lights", "not an array"),
+    ("number-for-name", preset(name=5), "name", "not a string"),
+    ("lone-surrogate-name", '{"format": "lighting-lab-preset", "version": 1, "name": "\\ud800"}', "name",
+     "surrogate"),
+    ("nan", '{"format": "lighting-lab-preset", "version": 1, "light_model": {"ambient": [NaN, 0, 0, 1]}}',
+     "light_model.ambient[0]", "NaN is not allowed"),
+    ("infinity", CAMERA % '"fov_y_deg": Infinity', "camera.fov_y_deg", "Infinity is not allowed"),
+    ("minus-infinity", LIGHT0 % '"position": [0, 0, -Infinity, 1]', "lights[0].position[2]",
+     "-Infinity is not allowed"),
+    ("overflowing-float", CAMERA % '"far": 1e999', "camera.far", "not a finite number"),
+    ("overflowing-int", CAMERA % ('"far": ' + "9" * 500), "camera.far", "not a finite number"),
+    ("shininess-129", preset(material={"front": {"shininess": 129}}), "material.front.shininess",
+     "129 is not allowed; use 0–128"),
+    ("shininess-minus-1", preset(material={"back": {"shininess": -1}}), "material.back.shininess",
+     "-1 is not allowed; use 0–128"),
+    ("spot-exponent-128.5", LIGHT0 % '"spot_exponent": 128.5', "lights[0].spot_exponent", "128.5 is not allowed"),
+    ("spot-cutoff-91", LIGHT0 % '"spot_cutoff": 91', "lights[0].spot_cutoff", "use 0–90, or 180 for no spot"),
+    ("spot-cutoff-179", preset(lights=[{}, {}, {"spot_cutoff": 179}]), "lights[2].spot_cutoff",
+     "179 is not allowed; use 0–90, or 180 for no spot"),
+    ("spot-cutoff-minus-1", LIGHT0 % '"spot_cutoff": -1', "lights[0].spot_cutoff", "or 180 for no spot"),
+    ("negative-attenuation", preset(lights=[{}, {"linear_attenuation": -0.5}]), "lights[1].linear_attenuation",
+     "≥ 0"),
+    ("all-zero-attenuation", LIGHT0 % '"constant_attenuation": 0', "lights[0]", "all three attenuation factors"),
+    ("unknown-top-key", preset(nmae="x"), "nmae", "unknown key; did you mean 'name'?"),
+    ("unknown-top-key-no-match", preset(zzz=1), "zzz", "unknown key; the keys here are 'format'"),
+    ("unknown-material-face", preset(material={"frnt": {}}), "material.frnt", "did you mean 'front'?"),
+    ("unknown-material-key", preset(material={"front": {"shinyness": 10}}), "material.front.shinyness",
+     "unknown key; did you mean 'shininess'?"),
+    ("unknown-light-key", LIGHT0 % '"spot_cuttoff": 10', "lights[0].spot_cuttoff", "did you mean 'spot_cutoff'?"),
+    ("unknown-light-key-case", LIGHT0 % '"Diffuse": [1, 1, 1]', "lights[0].Diffuse", "did you mean 'diffuse'?"),
+    ("unknown-terms-key", preset(terms={"specualr": False}), "terms.specualr", "did you mean 'specular'?"),
+    ("unknown-camera-key", CAMERA % '"fov": 45', "camera.fov", "did you mean 'fov_y_deg'?"),
+    ("unknown-key-with-space", preset(**{"light model": {}}), '["light model"]', "did you mean 'light_model'?"),
+    ("duplicate-key", '{"format": "lighting-lab-preset", "version": 1, "name": "a", "name": "b"}', "name",
+     "appears twice"),
+    ("colour-length-2", preset(material={"front": {"ambient": [1, 1]}}), "material.front.ambient",
+     "has 2 entries"),
+    ("colour-length-5", LIGHT0 % '"specular": [1, 1, 1, 1, 1]', "lights[0].specular", "has 5 entries"),
+    ("position-length-3", LIGHT0 % '"position": [0, 0, 1]', "lights[0].position", "has 3 entries; write 4"),
+    ("spot-direction-zero", LIGHT0 % '"spot_direction": [0, 0, 0]', "lights[0].spot_direction",
+     "give a non-zero vector"),
+    ("spot-direction-length-4", LIGHT0 % '"spot_direction": [0, 0, -1, 0]', "lights[0].spot_direction",
+     "has 4 entries"),
+    ("background-rgba", preset(view={"background": [0, 0, 0, 1]}), "view.background", "write 3 numbers"),
+    ("nine-lights", preset(lights=[{}] * 9), "lights", "has 9 entries; GL has 8 lights"),
+    ("bad-color-control", preset(light_model={"color_control": "separate"}), "light_model.color_control",
+     'use one of "single_color", "separate_specular_color"'),
+    ("bad-space", LIGHT0 % '"space": "object"', "lights[0].space", 'use one of "eye", "world"'),
+    ("bad-object", preset(view={"object": "cylinder"}), "view.object", '"cylinder" is not allowed; use one of'),
+    ("bad-shading", preset(view={"shading": "phong"}), "view.shading", '"per_vertex", "per_fragment"'),
+    ("enum-not-string", preset(view={"shading": 1}), "view.shading", "1 is not allowed"),
+    ("tessellation-3", preset(view={"tessellation": 3}), "view.tessellation", "3 is not allowed; use 4–256"),
+    ("tessellation-257", preset(view={"tessellation": 257}), "view.tessellation", "use 4–256"),
+    ("tessellation-64.5", preset(view={"tessellation": 64.5}), "view.tessellation", "not an integer"),
+    ("tessellation-64.0", preset(view={"tessellation": 64.0}), "view.tessellation", "not an integer"),
+    ("fov-0", CAMERA % '"fov_y_deg": 0', "camera.fov_y_deg", "strictly between 0 and 180"),
+    ("fov-180", CAMERA % '"fov_y_deg": 180', "camera.fov_y_deg", "strictly between 0 and 180"),
+    ("near-0", CAMERA % '"near": 0', "camera.near", "near must be > 0"),
+    ("near-equals-far", CAMERA % '"near": 10, "far": 10', "camera.far", "greater than near (10)"),
+    ("near-beyond-far", CAMERA % '"near": 5, "far": 1', "camera.far", "greater than near (5)"),
+    ("near-beyond-default-far", CAMERA % '"near": 500', "camera.near", "less than far (100, the default)"),
+    ("far-below-default-near", CAMERA % '"far": 0.05', "camera.far", "greater than near (0.1)"),
+    ("eye-equals-target", CAMERA % '"eye": [1, 2, 3], "target": [1, 2, 3]', "camera.target",
+     "equals the eye"),
+    ("up-parallel", CAMERA % '"up": [0, 0, 2]', "camera.up", "parallel to the view direction"),
+    ("up-antiparallel", CAMERA % '"eye": [0, 3, 0], "up": [0, -1, 0]', "camera.up", "such as [1, 0, 0]"),
+    ("up-zero", CAMERA % '"up": [0, 0, 0]', "camera.up", "non-zero"),
+    ("truncated-json", '{\n  "format": "lighting-lab-preset",\n  "version": 1,\n  "name": "x"', "",
+     "not valid JSON at line 4"),
+    ("missing-comma", '{\n  "format": "lighting-lab-preset"\n  "version": 1}', "", "at line 3, column 3"),
+    ("trailing-comma", '{"format": "lighting-lab-preset", "version": 1,}', "", "line 1"),
+    ("empty-file", "", "", "is empty"),
+    ("deeply-nested", "[" * 100_000, "", "nested too deeply"),
+    ("not-utf8", b'{"format": "lighting-lab-preset", "version": 1,\n "name": "caf\xe9"}', "",
+     "not valid UTF-8 (byte 0xe9 on line 2)"),
+    ("utf16", preset().encode("utf-16"), "", "not valid UTF-8"),
+    ("larger-than-1-mib", OVERSIZED, "", "larger than 1 MiB"),
+    ("top-level-list", "[]", "", "the top level is an array, not an object"),
+    ("top-level-string", '"lighting-lab-preset"', "", "not an object"),
+    ("missing-format", '{"version": 1}', "format", "missing"),
+    ("wrong-format", '{"format": "blender-scene", "version": 1}', "format", "not a Lighting Lab preset"),
+    ("missing-version", '{"format": "lighting-lab-preset"}', "version", 'add "version": 1'),
+    ("version-2", '{"format": "lighting-lab-preset", "version": 2, "new_key": {}}', "version",
+     "from a newer Lighting Lab (this one reads version 1); upgrade Lighting Lab"),
+    ("version-string", '{"format": "lighting-lab-preset", "version": "1"}', "version", '"1" is not an integer'),
+    ("version-float", '{"format": "lighting-lab-preset", "version": 1.0}', "version", "not an integer"),
+    ("version-true", '{"format": "lighting-lab-preset", "version": true}', "version", "not an integer"),
+    ("version-0", '{"format": "lighting-lab-preset", "version": 0}', "version", "the first version is 1"),
+    ("missing-file", MISSING, "", "no such file"),
+]
+
+
+@pytest.mark.parametrize(("content", "path", "fragment"), [case[1:] for case in BAD], ids=[case[0] for case in BAD])
+def test_malformed_preset_is_refused(tmp_path: Path, content: Any, path: str, fragment: str) -> None:
+    file = tmp_path / "lesson.json"
+    if isinstance(content, str):
+        file.write_text(content, encoding="utf-8")
+    elif isinstance(content, bytes):
+        file.write_bytes(content)
+    with pytest.raises(PresetError) as caught:
+        load(file)
+    error = caught.value
+    message = str(error)
+    assert "\n" not in message and len(message.splitlines()) == 1, message
+    assert error.path == path, message
+    assert error.source == str(file)
+    expected_start = f"{file}: {path}: " if path else f"{file}: "
+    assert message.startswith(expected_start), message
+    assert fragment in message, message
+    assert error.rule in message
+
+
+def test_loads_names_text_without_a_file() -> None:
+    with pytest.raises(PresetError) as caught:
+        loads(preset(view={"tessellation": 3}))
+    assert str(caught.value) == "<text>: view.tessellation: 3 is not allowed; use 4–256"
+    assert (caught.value.source, caught.value.path) == ("<text>", "view.tessellation")
+
+
+def test_loads_refuses_text_over_one_mib() -> None:
+    with pytest.raises(PresetError, match="larger than 1 MiB"):
+        loads(OVERSIZED, "big.json")
+
+
+def test_line_breaks_in_names_and_keys_stay_on_one_line() -> None:
+    for key in ["bad\nkey", "bad\u2028key", "bad\rkey"]:
+        with pytest.raises(PresetError) as caught:
+            loads(json.dumps({**HEADER, key: 1}), "odd\nname.json")
+        assert len(str(caught.value).splitlines()) == 1
+        assert "\n" not in str(caught.value)
+
+
+def test_loading_a_folder_is_a_preset_error(tmp_path: Path) -> None:
+    with pytest.raises(PresetError) as caught:
+        load(tmp_path)
+    assert caught.value.path == "" and "\n" not in str(caught.value)
+
+
+def test_preset_error_is_a_value_error_and_survives_pickling() -> None:
+    error = PresetError("a.json", "lights[2].spot_cutoff", "120 is not allowed; use 0–90, or 180 for no spot")
+    assert isinstance(error, ValueError)
+    copy = pickle.loads(pickle.dumps(error))
+    assert (copy.source, copy.path, copy.rule, str(copy)) == (error.source, error.path, error.rule, str(error))
+    assert str(PresetError("a.json", "", "is empty")) == "a.json: is empty"
+
+
+# ---- pure core ----
+
+
+def test_presets_module_imports_no_gl_or_ui_package() -> None:
+    code = ("import sys, app.presets; "
+            "print([m for m in ('moderngl', 'glfw', 'imgui_bundle', 'OpenGL') if m in sys.modules])")
+    result = subprocess.run([sys.executable, "-c", code], cwd=REPO, capture_output=True, text=True, check=True)
+    assert result.stdout.strip() == "[]"
+    assert presets.__doc__ and len(presets.__doc__.strip().splitlines()) <= 3
