@@ -47,11 +47,18 @@ def eye_space_lights(scene: Scene, view: FloatArray | None = None) -> list[EyeLi
             index=index,
             position=position,
             spot_direction=direction / np.linalg.norm(direction),
-            cos_cutoff=max(math.cos(math.radians(light.spot_cutoff)), 0.0),
+            cos_cutoff=cos_cutoff(light.spot_cutoff),
             is_spot=light.is_spot,
             light=light,
         ))
     return lights
+
+
+def cos_cutoff(spot_cutoff_deg: float) -> float:
+    """cos(c_rli), exactly 0 at 90° (math.cos gives 6e-17, which would put the 90° boundary outside)."""
+    if spot_cutoff_deg == 90.0:
+        return 0.0
+    return max(math.cos(math.radians(spot_cutoff_deg)), 0.0)
 
 
 # ---- one function per term, twins of shaders/lighting.glsl ----
