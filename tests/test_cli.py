@@ -1,0 +1,138 @@
+"""Tier 5: the `lighting-lab` command as a subprocess, good and bad input, and the installed wheel."""
+
+from __future__ import annotations
+
+import json
+import os
+import site
+import subprocess
+import sys
+import venv
+from pathlib import Path
+
+import numpy as np
+import pytest
+from PIL import Image
+
+from app import presets
+from app.camera import view_matrix
+from app.lighting import evaluate
+from app.model import opengl_defaults
+from tests.conftest import PRESETS, REPO
+
+
+def lighting_lab(*args: str, env: dict[str, str] | None = None, cwd: Path = REPO,
+                 python: str = sys.executable) -> subprocess.CompletedProcess[str]:
+    return subprocess.run([python, "-m", "app", *args], cwd=cwd, capture_output=True, text=True, timeout=120,
+                          env=env)
+
+
+def assert_one_line_error(result: subprocess.CompletedProcess[str], status: int, *needles: str) -> None:
+    assert result.returncode == status, result.stderr
+    assert result.stdout == ""
+    lines = result.stderr.strip().splitlines()
+    assert len(lines) == 1, result.stderr
+    assert "Traceback" not in result.stderr
+    for needle in needles:
+        assert needle in lines[0], lines[0]
+
+
+def test_version() -> None:
+    result = lighting_lab("--version")
+    assert result.returncode == 0
+    assert result.stdout.strip() == "lighting-lab 0.1.0"
+
+
+@pytest.mark.gl
+def test_render_writes_an_rgb_png_of_the_lit_colours(tmp_path) -> None:
+    scene = opengl_defaults()
+    scene.view.object = "plane"
+    scene.camera.eye = [0.0, 5.0, 0.5]  # looking down onto the plane: it fills the centre of the image
+    scene.lights[0].space = "world"
+    scene.lights[0].position = [0.0, 1.0, 1.0, 0.0]
+    preset = tmp_path / "plane.json"
+    presets.save(scene, preset)
+    out = tmp_path / "plane.png"
+    result = lighting_lab("render", str(preset), "-o", str(out), "--size", "64x48", "--shading", "per_vertex")
+    assert result.returncode == 0, result.stderr
+    image = Image.open(out)
+    assert image.mode == "RGB" and image.size == (64, 48)
+    pixel = np.array(image)[24, 32] / 255.0
+    view = view_matrix(scene.camera)
+    expected = evaluate(scene, view[:3, 3][None], (view[:3, :3] @ [0.0, 1.0, 0.0])[None]).color[0, :3]
+    # A directional light on a flat plane with an infinite viewer gives one colour: cos 45° · 0.8 + 0.04.
+    assert expected == pytest.approx([0.04 + 0.8 * np.sqrt(0.5)] * 3)
+    assert np.abs(pixel - expected).max() <= 1 / 255  # no gamma step
+
+
+BAD_INPUT = [
+    (["render", "missing.json", "-o", "{tmp}/out.png"], "missing.json"),
+    (["render", "{tmp}/broken.json", "-o", "{tmp}/out.png"], "lights[0].spot_cutoff"),
+    (["render", "{tmp}/good.json", "-o", "{tmp}/out.png", "--size", "big"], "WIDTHxHEIGHT"),
+    (["render", "{tmp}/good.json", "-o", "{tmp}/out.png", "--size", "0x10"], "1–16384"),
+    (["render", "{tmp}/good.json", "-o", "{tmp}/out.png", "--shading", "flat"], "invalid choice"),
+    (["render", "{tmp}/good.json"], "-o"),
+    (["render", "{tmp}/good.json", "-o", "{tmp}/no/such/folder/out.png"], "does not exist"),
+    (["render", "{tmp}/good.json", "-o", "{tmp}"], "is a folder"),
+    (["--frobnicate"], "unrecognized arguments"),
+]
+
+
+@pytest.mark.parametrize(("args", "needle"), BAD_INPUT, ids=[needle for _, needle in BAD_INPUT])
+def test_bad_input_gets_one_line_exit_2_and_no_file(tmp_path, args, needle) -> None:
+    (tmp_path / "good.json").write_text(presets.dumps(opengl_defaults()))
+    broken = json.loads(presets.dumps(opengl_defaults()))
+    broken["lights"][0]["spot_cutoff"] = 120
+    (tmp_path / "broken.json").write_text(json.dumps(broken))
+    result = lighting_lab(*[arg.format(tmp=tmp_path) for arg in args])
+    assert_one_line_error(result, 2, needle)
+    assert not (tmp_path / "out.png").exists()
+
+
+def test_render_without_egl_says_what_to_install(tmp_path) -> None:
+    (tmp_path / "good.json").write_text(presets.dumps(opengl_defaults()))
+    env = dict(os.environ, EGL_PLATFORM="no-such-platform", LIBGL_DRIVERS_PATH=str(tmp_path),
+               __EGL_VENDOR_LIBRARY_FILENAMES=str(tmp_path / "none.json"))
+    result = lighting_lab("render", str(tmp_path / "good.json"), "-o", str(tmp_path / "out.png"), env=env)
+    assert_one_line_error(result, 1, "EGL")
+    assert not (tmp_path / "out.png").exists()
+
+
+def test_the_app_without_a_display_says_what_to_do() -> None:
+    env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
+    result = lighting_lab(env=env)
+    assert_one_line_error(result, 1, "no display", "xvfb-run")
+
+
+@pytest.mark.gl
+@pytest.mark.slow
+def test_the_built_wheel_installs_and_renders_every_shipped_preset(tmp_path) -> None:
+    """A non-editable install must find shaders/ and presets/ inside the package."""
+    wheel_dir = tmp_path / "wheel"
+    built = subprocess.run([sys.executable, "-m", "pip", "wheel", "--no-deps", "--no-build-isolation", "-q",
+                            "-w", str(wheel_dir), str(REPO)], capture_output=True, text=True, timeout=300)
+    assert built.returncode == 0, built.stderr
+    (wheel,) = wheel_dir.glob("lighting_lab-*.whl")
+    env_dir = tmp_path / "venv"
+    venv.EnvBuilder(with_pip=True).create(env_dir)
+    python = str(env_dir / "bin" / "python")
+    installed = subprocess.run([python, "-m", "pip", "install", "--no-deps", "-q", str(wheel)],
+                               capture_output=True, text=True, timeout=300)
+    assert installed.returncode == 0, installed.stderr
+    # The dependencies come from this interpreter's site-packages, appended after the new venv's own,
+    # so `app` itself is the installed wheel (the editable checkout's .pth files are not processed).
+    new_site = subprocess.run([python, "-c", "import sysconfig; print(sysconfig.get_path('purelib'))"],
+                              capture_output=True, text=True).stdout.strip()
+    Path(new_site, "dependencies.pth").write_text("\n".join(site.getsitepackages()) + "\n")
+    outside = tmp_path / "elsewhere"  # not the repo: the package must not find the checkout's folders
+    outside.mkdir()
+    where = subprocess.run([python, "-c", "import app.resources as r; print(r.shaders_dir()); print(r.presets_dir())"],
+                           cwd=outside, capture_output=True, text=True, timeout=60)
+    assert where.returncode == 0, where.stderr
+    assert all("site-packages" in line for line in where.stdout.splitlines()), where.stdout
+    for preset in sorted(PRESETS.rglob("*.json")):
+        out = outside / f"{preset.stem}.png"
+        result = lighting_lab("render", str(preset), "-o", str(out), "--size", "80x60", cwd=outside,
+                              python=str(env_dir / "bin" / "python"))
+        assert result.returncode == 0, f"{preset.name}: {result.stderr}"
+        assert Image.open(out).size == (80, 60)

@@ -1,0 +1,97 @@
+"""The project's own rules: the pure core stays pure, the code is lint- and type-clean, the README's
+commands are the ones CI runs, and the shipped presets all load and render."""
+
+from __future__ import annotations
+
+import ast
+import re
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from tests.conftest import PRESETS, REPO
+
+PURE_MODULES = ["model", "lighting", "geometry", "camera", "presets", "resources", "files", "markers",
+                "document", "help_text", "term_switches", "teapot_data"]
+GL_AND_UI = {"moderngl", "glfw", "imgui_bundle", "glcontext", "OpenGL"}
+
+
+def imported_modules(path: Path) -> set[str]:
+    names: set[str] = set()
+    for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+        if isinstance(node, ast.Import):
+            names.update(alias.name.split(".")[0] for alias in node.names)
+        elif isinstance(node, ast.ImportFrom) and node.module and node.level == 0:
+            names.add(node.module.split(".")[0])
+    return names
+
+
+@pytest.mark.parametrize("module", PURE_MODULES)
+def test_pure_core_imports_no_gl_or_ui(module) -> None:
+    path = REPO / "app" / f"{module}.py"
+    if not path.exists():
+        pytest.skip(f"app/{module}.py is not written yet")
+    assert not imported_modules(path) & GL_AND_UI
+    assert "must not import" in (ast.get_docstring(ast.parse(path.read_text())) or "")
+
+
+def test_pure_core_loads_no_gl_or_ui_package_at_run_time() -> None:
+    code = ("import sys\n" + "".join(f"import app.{m}\n" for m in PURE_MODULES if (REPO / "app" / f"{m}.py").exists())
+            + f"print(sorted(set(m.split('.')[0] for m in sys.modules) & {GL_AND_UI!r}))")
+    result = subprocess.run([sys.executable, "-c", code], cwd=REPO, capture_output=True, text=True, timeout=60)
+    assert result.returncode == 0, result.stderr
+    assert result.stdout.strip() == "[]"
+
+
+def tool(name: str) -> str:
+    found = shutil.which(name, path=str(Path(sys.executable).parent)) or shutil.which(name)
+    if found is None:
+        pytest.skip(f"{name} is not installed (pip install -e '.[test]')")
+    return found
+
+
+def test_ruff_is_clean() -> None:
+    result = subprocess.run([tool("ruff"), "check", "app", "tests"], cwd=REPO, capture_output=True, text=True)
+    assert result.returncode == 0, result.stdout + result.stderr
+
+
+def test_mypy_is_clean_on_the_pure_core() -> None:
+    result = subprocess.run([tool("mypy")], cwd=REPO, capture_output=True, text=True, timeout=300)
+    assert result.returncode == 0, result.stdout + result.stderr
+
+
+def readme_commands() -> list[str]:
+    """The shell commands in the README's first code block."""
+    text = (REPO / "README.md").read_text(encoding="utf-8")
+    block = re.search(r"```(?:sh|bash|shell)?\n(.*?)```", text, re.S)
+    assert block, "the README must start with a code block of commands"
+    return [line for line in block.group(1).splitlines() if line.strip() and not line.lstrip().startswith("#")]
+
+
+def test_readme_starts_with_the_run_and_test_commands_and_ci_runs_the_test_one() -> None:
+    commands = readme_commands()
+    assert len(commands) == 2, commands
+    run, test = commands
+    assert "lighting-lab" in run and "pip install" in run
+    assert "pytest" in test and ".[test]" in test
+    ci = (REPO / ".ci" / "run").read_text(encoding="utf-8")
+    assert test in ci.splitlines(), "the README's test command must be the one .ci/run runs"
+
+
+def test_every_shipped_preset_loads_and_renders(renderer) -> None:
+    import numpy as np
+
+    from app import presets
+    from app.offscreen import render_image
+
+    files = sorted(PRESETS.rglob("*.json"))
+    assert files, "presets/ is empty"
+    for path in files:
+        scene = presets.load(path)
+        pixels = render_image(renderer, scene, (96, 72))
+        background = np.round(np.array(scene.view.background) * 255)
+        lit = np.abs(pixels.astype(float) - background).max(axis=2) > 2
+        assert lit.mean() > 0.02, f"{path.name}: the object is not visible"
