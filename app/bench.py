@@ -1,0 +1,64 @@
+"""`python -m app.bench`: how fast the numpy equation and the renderer are on this machine.
+
+Benchmarks report speed; the tests assert behaviour. Numbers are medians of several runs.
+"""
+
+from __future__ import annotations
+
+import statistics
+import time
+from collections.abc import Callable
+
+import numpy as np
+
+from app import lighting
+from app.model import Scene, opengl_defaults
+
+
+def busy_scene(object_kind: str = "sphere", tessellation: int = 64) -> Scene:
+    """Eight enabled positional spot lights with attenuation and a shiny material: the slowest case."""
+    scene = opengl_defaults()
+    scene.view.object = object_kind  # type: ignore[assignment]
+    scene.view.tessellation = tessellation
+    scene.material.front.specular = [1.0, 1.0, 1.0, 1.0]
+    scene.material.front.shininess = 40.0
+    for index, light in enumerate(scene.lights):
+        light.enabled = True
+        light.position = [np.cos(index), 1.5, np.sin(index) + 2.0, 1.0]
+        light.diffuse = [0.3, 0.3, 0.3, 1.0]
+        light.spot_cutoff, light.spot_exponent, light.linear_attenuation = 50.0, 4.0, 0.2
+    return scene
+
+
+def median_seconds(run: Callable[[], object], repeats: int) -> float:
+    run()  # warm up: caches, shader compilation, first allocation
+    times = []
+    for _ in range(repeats):
+        start = time.perf_counter()
+        run()
+        times.append(time.perf_counter() - start)
+    return statistics.median(times)
+
+
+def main() -> None:
+    rng = np.random.default_rng(0)
+    count = 1_000_000
+    positions, normals = rng.normal(size=(count, 3)), rng.normal(size=(count, 3))
+    scene = busy_scene()
+    seconds = median_seconds(lambda: lighting.evaluate(scene, positions, normals), 3)
+    print(f"numpy equation: {count:,} vertices × 8 lights in {seconds:.2f} s ({count / seconds / 1e6:.2f} M/s)")
+
+    from app.offscreen import headless_renderer, render_image
+
+    with headless_renderer() as renderer:
+        print(f"renderer: {renderer.ctx.info['GL_RENDERER']}")
+        for kind in ("sphere", "teapot"):
+            for shading in ("per_vertex", "per_fragment"):
+                scene = busy_scene(kind)
+                seconds = median_seconds(lambda s=scene, sh=shading: render_image(renderer, s, (1280, 720), sh), 5)
+                print(f"  {kind:7} {shading:12} 1280×720, 8 lights: {seconds * 1000:6.1f} ms a frame "
+                      f"(incl. read-back)")
+
+
+if __name__ == "__main__":
+    main()
