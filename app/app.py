@@ -105,7 +105,7 @@ class LightingLab:
         params.app_window_params.window_geometry.size = window_size
         params.imgui_window_params.show_menu_bar = True
         params.imgui_window_params.show_menu_app = False
-        params.imgui_window_params.show_menu_view_themes = False
+        params.imgui_window_params.show_menu_view = False  # the app's own View menu replaces it
         params.imgui_window_params.show_status_bar = True
         params.imgui_window_params.show_status_fps = False
         params.imgui_window_params.default_imgui_window_type = (
@@ -207,9 +207,9 @@ class LightingLab:
                                                 flags=imgui.SliderFlags_.always_clamp)
         imgui.same_line()
         for shading in SHADINGS:
+            imgui.same_line()
             if imgui.radio_button(shading.replace("_", "-"), view.shading == shading):
                 view.shading = shading
-            imgui.same_line()
         if imgui.button("Reset view"):
             self.document.scene.camera = Camera()
         imgui.same_line()
@@ -470,8 +470,7 @@ class LightingLab:
         if pressed(imgui.Key.tab) and not imgui.is_any_item_active():
             self.show_panel = not self.show_panel
         for shortcut in term_switches.SHORTCUTS:
-            key = getattr(imgui.Key, f"_{shortcut.key}")
-            if shortcut.shift == shift and pressed(key):
+            if shortcut.key.shift == shift and pressed(getattr(imgui.Key, f"_{shortcut.key.name}")):
                 term_switches.apply_shortcut(self.document.scene.terms, self.panel_state.terms, shortcut)
 
     # ---- popups ----

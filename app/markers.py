@@ -21,7 +21,10 @@ POINT_RADIUS = 0.08  # world units; the objects fit the unit sphere
 ARROW_LENGTH = 0.7
 ARROW_DISTANCE = 2.2  # a directional light's arrow ends this far from the origin, pointing at it
 CONE_HEIGHT = 0.4
-MAX_CONE_HALF_ANGLE_DEG = 80.0  # a 90° cone is a flat disc; draw it a little narrower so it stays visible
+MAX_CONE_HALF_ANGLE_DEG = 80.0
+# An arrow seen nearly end-on is a disc in the middle of the object that looks like a highlight: skip it
+# (the viewport's legend still lists the light).
+END_ON_COSINE = 0.9  # a 90° cone is a flat disc; draw it a little narrower so it stays visible
 
 
 @dataclass(frozen=True)
@@ -61,8 +64,9 @@ def _transform(rotation: FloatArray, scale: FloatArray, origin: FloatArray) -> F
 
 
 def light_markers(scene: Scene, view: FloatArray) -> list[Marker]:
-    """One marker per enabled light: point light → sphere, spot light → cone at the light along its
-    spot direction opening by its cutoff, directional light → arrow along the direction light travels."""
+    """A marker per enabled light: point light → sphere, spot light → cone at the light along its spot
+    direction opening by its cutoff, directional light → arrow along the direction light travels (none
+    when the arrow would be seen end-on)."""
     markers = []
     for index, light in enumerate(scene.lights):
         if not light.enabled:
@@ -72,6 +76,8 @@ def light_markers(scene: Scene, view: FloatArray) -> list[Marker]:
         position, spot_direction = light_in_world_space(light, view)
         if position[3] == 0.0:
             travel = -position[:3] / np.linalg.norm(position[:3])  # light travels along −P.xyz
+            if abs(float(view[2, :3] @ travel)) > END_ON_COSINE:
+                continue
             tail = -travel * (ARROW_DISTANCE + ARROW_LENGTH)
             model = _transform(frame_pointing_along(travel), np.full(3, ARROW_LENGTH), tail)
             markers.append(Marker(index, "directional", model, color, tail))

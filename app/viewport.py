@@ -111,11 +111,35 @@ class Viewport:
         imgui.get_window_draw_list().add_image(
             imgui.ImTextureRef(self.texture.glo), origin, imgui.ImVec2(origin.x + size.x, origin.y + size.y),
             imgui.ImVec2(0, 1), imgui.ImVec2(1, 0))  # GL rows are bottom-up
+        if self.show_lights:
+            self._legend(scene, origin)
         self._light_gizmo(scene, origin)
         if not self.gizmo_active:
             self._mouse(scene.camera, dragging)
         if self.hovered and imgui.get_io().key_alt:
             self._probe_tooltip(scene, origin)
+
+    def _legend(self, scene: Scene, origin: imgui.ImVec2) -> None:
+        """The enabled lights, each with its diffuse colour and kind, in the image's top-left corner."""
+        draw_list = imgui.get_window_draw_list()
+        em = imgui.get_font_size()
+        y = origin.y + 0.4 * em
+        for index, light in enumerate(scene.lights):
+            if not light.enabled:
+                continue
+            kind = "directional" if light.is_directional else "point"
+            if light.is_spot:
+                kind += " spot"
+            r, g, b = (float(np.clip(c, 0.0, 1.0)) for c in light.diffuse[:3])
+            x = origin.x + 0.5 * em
+            draw_list.add_rect_filled(imgui.ImVec2(x, y + 0.15 * em), imgui.ImVec2(x + 0.7 * em, y + 0.85 * em),
+                                      imgui.color_convert_float4_to_u32(imgui.ImVec4(r, g, b, 1.0)))
+            draw_list.add_rect(imgui.ImVec2(x, y + 0.15 * em), imgui.ImVec2(x + 0.7 * em, y + 0.85 * em),
+                               imgui.color_convert_float4_to_u32(imgui.ImVec4(0.6, 0.6, 0.6, 1.0)))
+            draw_list.add_text(imgui.ImVec2(x + 1.0 * em, y),
+                               imgui.color_convert_float4_to_u32(imgui.ImVec4(0.85, 0.85, 0.85, 1.0)),
+                               f"GL_LIGHT{index}  {kind}, {light.space} space")
+            y += 1.1 * em
 
     def _mouse(self, cam: Camera, dragging: bool) -> None:
         """Left drag orbits, right or middle drag pans, the wheel zooms."""

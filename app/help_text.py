@@ -1,0 +1,294 @@
+"""Tooltip texts for the control panel: symbol, GL name, meaning, range, GL default and the usual misconception.
+
+Pure core: must not import moderngl, glfw or imgui_bundle. Sources: spec.md §1.2 (symbols), §2 (defaults,
+ranges), §5 (a student's summary vs the spec). Equation numbers are those of the GL 2.1 spec, §2.14.1.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+ANY_COLOUR = "any finite real per component; negative and > 1 are legal (only the lit result is clamped to [0, 1])"
+C_PRI = "c_pri, GL 2.1 §2.14.1 p. 62"
+NOT_GL_STATE = "Lighting Lab switch (not GL state)"
+
+
+@dataclass(frozen=True)
+class HelpEntry:
+    symbol: str  # as in spec.md §1.2, e.g. "s_rm"
+    gl_name: str  # e.g. "GL_SHININESS (glMaterial)"
+    meaning: str
+    legal_range: str = ""
+    default: str = ""  # GL's initial value; names light 0 and lights 1-7 where they differ
+    equation: str = ""  # where it appears in the equation, with the spec's equation number
+    misconception: str = ""  # the summary's mistake (spec.md §5), if it makes one
+
+    @property
+    def gl_token(self) -> str:
+        """The GL name without the command in parentheses: "GL_SHININESS"."""
+        return self.gl_name.split(" (")[0]
+
+
+_F_I = (
+    "f_i = 1 only if n·VP_pli > 0 (eq. 2.2): the test is on the direction to the light, not on n·h_i. "
+    "The highlight disappears when the light is behind the surface, even where n·ĥ_i > 0."
+)
+_ATT_MISCONCEPTION = (
+    "att_i is not 'about 1/distance': it is 1/(k_0i + k_1i·d + k_2i·d²), which is 1/d only for k = (0, 1, 0). "
+    "It scales the light's ambient term too, not only diffuse and specular, and it is exactly 1 for a "
+    "directional light (w = 0)."
+)
+_ATT_EQUATION = (
+    "att_i = 1 / (k_0i + k_1i·d + k_2i·d²), d = ‖VP_pli‖ = distance from the vertex to the light, for a "
+    "positional light; att_i = 1 for a directional light (eq. 2.4). It multiplies all three per-light terms."
+)
+_ATT_RANGE = "≥ 0 (GL_INVALID_VALUE if negative); not all three 0 (that would divide by zero)"
+_SPOT_EQUATION = (
+    "spot_i = (P_pliV·ŝ_dli)^s_rli if P_pliV·ŝ_dli ≥ cos(c_rli); 0 outside the cone; 1 if c_rli = 180 (eq. 2.5). "
+    "P_pliV = unit vector from the light to the vertex."
+)
+_SPOT_ANY_LIGHT = (
+    "spot_i = 1 only when c_rli = 180, for directional lights too: a directional light with c_rli ≠ 180 "
+    "gets one constant spot factor for the whole object (possibly 0)."
+)
+
+ENTRIES: dict[str, HelpEntry] = {
+    # ---- material (front and back are independent, same defaults) ----
+    "material.emission": HelpEntry(
+        "e_cm", "GL_EMISSION (glMaterial)",
+        "Emissive colour of the material: light the surface gives off itself. Added unconditionally; no "
+        "light, normal, attenuation or spot affects it.",
+        ANY_COLOUR, "(0, 0, 0, 1)", f"c = e_cm + … (first term of {C_PRI})",
+        "e_cm is not the object's 'basic colour' (that is mostly d_cm): it shows even with every light off.",
+    ),
+    "material.ambient": HelpEntry(
+        "a_cm", "GL_AMBIENT (glMaterial)",
+        "Ambient reflectance of the material.",
+        ANY_COLOUR, "(0.2, 0.2, 0.2, 1)",
+        f"a_cm*a_cs (scene ambient) and att_i·spot_i·a_cm*a_cli (each light), {C_PRI}",
+        "a_cm is not a 'global' colour of its own: it multiplies the scene ambient a_cs and every light's a_cli.",
+    ),
+    "material.diffuse": HelpEntry(
+        "d_cm", "GL_DIFFUSE (glMaterial)",
+        "Diffuse reflectance of the material: the object's main colour under white light. Its alpha is the "
+        "alpha of the lit colour.",
+        ANY_COLOUR, "(0.8, 0.8, 0.8, 1)",
+        f"att_i·spot_i·max(n·VP_pli, 0)·d_cm*d_cli, VP_pli = unit vector from the vertex to light i, {C_PRI}",
+    ),
+    "material.specular": HelpEntry(
+        "s_cm", "GL_SPECULAR (glMaterial)",
+        "Specular colour of the material (a colour, Phong's k_s). The default black means no highlight.",
+        ANY_COLOUR, "(0, 0, 0, 1)",
+        "att_i·spot_i·f_i·max(n·ĥ_i, 0)^s_rm·s_cm*s_cli; " + _F_I,
+        "s_cm is the colour of the highlight, not its size: the size is set by the exponent s_rm.",
+    ),
+    "material.shininess": HelpEntry(
+        "s_rm", "GL_SHININESS (glMaterial)",
+        "Specular exponent of the material (one real number, Phong's n): larger = smaller, sharper highlight. "
+        "0 gives s_cm*s_cli wherever the light is in front of the surface (0^0 = 1).",
+        "[0, 128] (GL_INVALID_VALUE outside)", "0",
+        "max(n·ĥ_i, 0)^s_rm in the specular term; ĥ_i = normalised half vector h_i (eq. 2.3)",
+        "s_rm is a scalar exponent, not a colour vector; the specular colour is s_cm.",
+    ),
+    # ---- light model ----
+    "light_model.ambient": HelpEntry(
+        "a_cs", "GL_LIGHT_MODEL_AMBIENT (glLightModel)",
+        "Ambient colour of the scene: there even with every light disabled. Never attenuated.",
+        ANY_COLOUR, "(0.2, 0.2, 0.2, 1)", f"a_cm*a_cs, {C_PRI}",
+    ),
+    "light_model.local_viewer": HelpEntry(
+        "v_bs", "GL_LIGHT_MODEL_LOCAL_VIEWER (glLightModel)",
+        "On: the viewer is at the eye (0, 0, 0) and the view direction changes over the object. Off: the "
+        "viewer is infinitely far away along +z, view direction (0, 0, 1). Changes only the specular term.",
+        "TRUE / FALSE", "FALSE",
+        "h_i = VP_pli + VP_e (on) or h_i = VP_pli + (0, 0, 1) (off), eq. 2.3",
+    ),
+    "light_model.two_side": HelpEntry(
+        "t_bs", "GL_LIGHT_MODEL_TWO_SIDE (glLightModel)",
+        "On: back faces are lit with the back material and the reversed normal −n. Off: both sides use the "
+        "front material with n, so the inside of an open object stays dark.",
+        "TRUE / FALSE", "FALSE", "GL 2.1 §2.14.1 p. 63: the back colour replaces n with −n",
+    ),
+    "light_model.color_control": HelpEntry(
+        "c_es", "GL_LIGHT_MODEL_COLOR_CONTROL (glLightModel)",
+        "SINGLE_COLOR: the specular term is part of the primary colour. SEPARATE_SPECULAR_COLOR: it goes into a "
+        "secondary colour c_sec, added after texturing, so a texture does not darken the highlight. Without "
+        "texture the image is the same unless a colour is negative.",
+        "GL_SINGLE_COLOR or GL_SEPARATE_SPECULAR_COLOR (GL 1.2+)", "GL_SINGLE_COLOR",
+        f"{C_PRI}; colour sum §3.9",
+    ),
+    # ---- lights ----
+    "light.enabled": HelpEntry(
+        "i", "GL_LIGHTi (glEnable)",
+        "Only enabled lights are summed: a disabled light's whole term, its ambient included, is removed.",
+        "TRUE / FALSE", "FALSE for every light", "Σ over the enabled lights i",
+    ),
+    "light.space": HelpEntry(
+        "—", "modelview at glLight time",
+        "eye: position and spot direction are eye coordinates, as glLight under an identity modelview (the light "
+        "moves with the camera: a headlight). world: the camera's view matrix moves them every frame, as glLight "
+        "after gluLookAt (position by the 4×4 matrix, spot direction by its upper 3×3).",
+        "eye / world", "eye (this app)", "lighting is always computed in eye coordinates (spec.md §3)",
+    ),
+    "light.position": HelpEntry(
+        "P_pli", "GL_POSITION (glLight)",
+        "Homogeneous position (x, y, z, w). w = 0: a directional light coming from direction (x, y, z), the "
+        "same at every vertex. w ≠ 0: a positional light at (x/w, y/w, z/w).",
+        "4 finite numbers; a directional light needs (x, y, z) ≠ 0", "(0, 0, 1, 0): directional, shining along −z",
+        "VP_pli = unit vector from the vertex to the light; att_i uses the distance ‖VP_pli‖ (eq. 2.4)",
+        "The unit vector VP_pli and the distance ‖VP_pli‖ are two different quantities.",
+    ),
+    "light.directional": HelpEntry(
+        "w of P_pli", "GL_POSITION w (glLight)",
+        "Directional sets w = 0: (x, y, z) is then the direction towards the light. Positional sets w = 1, "
+        "keeping (x, y, z): the light sits at that point.",
+        "w = 0 or w ≠ 0", "w = 0 (directional)",
+        "att_i = 1 exactly for a directional light (eq. 2.4); spot_i still applies if c_rli ≠ 180 (eq. 2.5)",
+    ),
+    "light.ambient": HelpEntry(
+        "a_cli", "GL_AMBIENT (glLight)",
+        "Ambient intensity of light i: a property of the light, not of the material.",
+        ANY_COLOUR, "(0, 0, 0, 1) for every light",
+        f"att_i·spot_i·a_cm*a_cli, {C_PRI}",
+        "a_cli is not a 'local ambient reflection colour': it is the light's ambient intensity, multiplied by "
+        "the material's a_cm and by att_i·spot_i.",
+    ),
+    "light.diffuse": HelpEntry(
+        "d_cli", "GL_DIFFUSE (glLight)",
+        "Diffuse intensity of light i.",
+        ANY_COLOUR, "light 0: (1, 1, 1, 1); lights 1–7: (0, 0, 0, 1)",
+        f"att_i·spot_i·max(n·VP_pli, 0)·d_cm*d_cli, {C_PRI}",
+    ),
+    "light.specular": HelpEntry(
+        "s_cli", "GL_SPECULAR (glLight)",
+        "Specular intensity of light i.",
+        ANY_COLOUR, "light 0: (1, 1, 1, 1); lights 1–7: (0, 0, 0, 1)",
+        "att_i·spot_i·f_i·max(n·ĥ_i, 0)^s_rm·s_cm*s_cli",
+        _F_I,
+    ),
+    "light.spot_direction": HelpEntry(
+        "s_dli", "GL_SPOT_DIRECTION (glLight)",
+        "Axis of the spot cone, used normalised (ŝ_dli). Matters only when c_rli ≠ 180.",
+        "3 finite numbers, not all 0", "(0, 0, −1)", _SPOT_EQUATION,
+    ),
+    "light.spot_exponent": HelpEntry(
+        "s_rli", "GL_SPOT_EXPONENT (glLight)",
+        "Spot exponent: inside the cone the light is scaled by cos(angle to the axis)^s_rli. Larger = more "
+        "concentrated on the axis; 0 = even across the cone.",
+        "[0, 128] (GL_INVALID_VALUE outside)", "0", _SPOT_EQUATION,
+        "s_rli is an exponent, not an angle; the cone's half-angle is c_rli.",
+    ),
+    "light.spot_cutoff": HelpEntry(
+        "c_rli", "GL_SPOT_CUTOFF (glLight)",
+        "Half-angle of the spot cone in degrees (the full cone is 2·c_rli). Outside the cone spot_i = 0. The "
+        "test compares cosines: inside when P_pliV·ŝ_dli ≥ cos(c_rli).",
+        "[0, 90], or exactly 180 = no spot (anything else, e.g. 120, is GL_INVALID_VALUE)", "180 (no spot)",
+        _SPOT_EQUATION, _SPOT_ANY_LIGHT,
+    ),
+    "light.no_spot": HelpEntry(
+        "c_rli = 180", "GL_SPOT_CUTOFF 180 (glLight)",
+        "Checked: c_rli = 180, so spot_i = 1 whatever the spot direction and exponent. Unchecked: a cone with "
+        "half-angle c_rli in [0, 90]; values between 90 and 180 are illegal in GL.",
+        "180, or [0, 90]", "180 (checked)", _SPOT_EQUATION, _SPOT_ANY_LIGHT,
+    ),
+    "light.constant_attenuation": HelpEntry(
+        "k_0i", "GL_CONSTANT_ATTENUATION (glLight)",
+        "Constant part of the attenuation denominator.",
+        _ATT_RANGE, "1 (so the default att_i = 1: no fall-off)", _ATT_EQUATION, _ATT_MISCONCEPTION,
+    ),
+    "light.linear_attenuation": HelpEntry(
+        "k_1i", "GL_LINEAR_ATTENUATION (glLight)",
+        "Linear part of the attenuation denominator: multiplied by the distance d.",
+        _ATT_RANGE, "0", _ATT_EQUATION, _ATT_MISCONCEPTION,
+    ),
+    "light.quadratic_attenuation": HelpEntry(
+        "k_2i", "GL_QUADRATIC_ATTENUATION (glLight)",
+        "Quadratic part of the attenuation denominator: multiplied by d² (physical fall-off).",
+        _ATT_RANGE, "0", _ATT_EQUATION, _ATT_MISCONCEPTION,
+    ),
+    "light.reset": HelpEntry(
+        "—", "GL_LIGHTi initial state",
+        "Sets every parameter of this light to GL's initial state and keeps nothing, so the light ends up "
+        "disabled. Light 0 gets white diffuse and specular, lights 1–7 black (spec.md §2.2).",
+    ),
+    # ---- term switches (not GL state) ----
+    "term.emission": HelpEntry(
+        "e_cm", NOT_GL_STATE,
+        "Off: removes the emission e_cm from the sum. Solo: only e_cm, a flat colour no light changes.",
+        equation=f"first term of {C_PRI}",
+    ),
+    "term.global_ambient": HelpEntry(
+        "a_cm*a_cs", NOT_GL_STATE,
+        "Off: removes the scene ambient a_cm*a_cs. Solo: only a_cm*a_cs, a flat colour no light changes.",
+        equation=f"second term of {C_PRI}, never attenuated",
+    ),
+    "term.ambient": HelpEntry(
+        "att_i·spot_i·a_cm*a_cli", NOT_GL_STATE,
+        "Off: removes every light's ambient term. Solo: only those, still multiplied by att_i·spot_i, so a spot "
+        "cone and distance fall-off show even in the ambient.",
+        equation=f"first per-light term of {C_PRI}",
+    ),
+    "term.diffuse": HelpEntry(
+        "att_i·spot_i·max(n·VP_pli, 0)·d_cm*d_cli", NOT_GL_STATE,
+        "Off: removes every light's diffuse term. Solo: only the Lambert shading, brightest where the surface "
+        "faces the light.",
+        equation=f"second per-light term of {C_PRI}",
+    ),
+    "term.specular": HelpEntry(
+        "att_i·spot_i·f_i·max(n·ĥ_i, 0)^s_rm·s_cm*s_cli", NOT_GL_STATE,
+        "Off: removes every light's specular term (c_sec with SEPARATE_SPECULAR_COLOR). Solo: only the highlights "
+        "(black everywhere if s_cm is black, the default).",
+        equation=f"third per-light term of {C_PRI}; f_i: eq. 2.2, h_i: eq. 2.3",
+        misconception=_F_I,
+    ),
+    "term.attenuation": HelpEntry(
+        "att_i", NOT_GL_STATE,
+        "A factor, not a term: it multiplies each light's ambient, diffuse and specular. Off: att_i = 1 for every "
+        "light (no distance fall-off). Solo leaves it as it is.",
+        equation=_ATT_EQUATION, misconception=_ATT_MISCONCEPTION,
+    ),
+    "term.spot": HelpEntry(
+        "spot_i", NOT_GL_STATE,
+        "A factor, not a term: it multiplies each light's ambient, diffuse and specular. Off: spot_i = 1 for every "
+        "light (no cones). Solo leaves it as it is.",
+        equation=_SPOT_EQUATION, misconception=_SPOT_ANY_LIGHT,
+    ),
+    "term.solo": HelpEntry(
+        "solo", NOT_GL_STATE,
+        "Show only this term: it goes on, the other four added terms go off. Press Solo again (or its Shift+key) "
+        "to restore the switches as they were before. Soloing another term moves the solo. The factors "
+        "attenuation and spot stay as they are; the sum is clamped to [0, 1] after the switches.",
+    ),
+    "term.all_on": HelpEntry(
+        "all on", NOT_GL_STATE,
+        "Switches every term and factor on: the full GL equation. Forgets any solo.",
+    ),
+}
+
+
+def entry(key: str) -> HelpEntry:
+    try:
+        return ENTRIES[key]
+    except KeyError:
+        raise KeyError(f"no help text for {key!r}") from None
+
+
+def label(key: str) -> str:
+    """The visible widget label: symbol and GL name, e.g. "s_rm  GL_SHININESS" (no ## suffix)."""
+    found = entry(key)
+    return f"{found.symbol}  {found.gl_token}"
+
+
+def tooltip(key: str) -> str:
+    """The entry as multi-line text for a help marker: header, meaning, then the lines that apply."""
+    found = entry(key)
+    lines = [f"{found.symbol}   {found.gl_name}", found.meaning]
+    if found.legal_range:
+        lines.append(f"Range: {found.legal_range}")
+    if found.default:
+        lines.append(f"GL default: {found.default}")
+    if found.equation:
+        lines.append(f"Equation: {found.equation}")
+    if found.misconception:
+        lines.append(f"Common mistake: {found.misconception}")
+    return "\n".join(lines)

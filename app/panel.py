@@ -1,0 +1,482 @@
+"""The "Lighting" control panel: term switches, material, light model and lights 0-7, editing a Scene in place.
+
+UI layer: imgui_bundle widgets only, no GL. The host begins the window and calls draw_panel(scene, ui) each frame.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+from imgui_bundle import hello_imgui, imgui
+
+from app import help_text, term_switches
+from app.model import (
+    COLOR_CONTROLS,
+    SHININESS_RANGE,
+    SPACES,
+    SPOT_CUTOFF_MAX_CONE,
+    SPOT_CUTOFF_NONE,
+    SPOT_EXPONENT_RANGE,
+    Light,
+    LightModel,
+    Material,
+    Scene,
+    Terms,
+    check_attenuation,
+    check_direction,
+    check_finite,
+    check_range,
+    check_spot_cutoff,
+    default_light,
+)
+
+FLT_MAX = 3.4028234663852886e38  # largest float32: "no upper bound" for ImGui widgets
+# Colours may be any finite real in GL: Float shows 0.000 values, HDR lifts ImGui's 0..1 limits (also for
+# typed values). NoOptions hides the RGB/HSV/Hex menu, whose Hex and 0..255 modes would clamp to [0, 1].
+COLOR_FLAGS = (
+    imgui.ColorEditFlags_.float
+    | imgui.ColorEditFlags_.hdr
+    | imgui.ColorEditFlags_.display_rgb
+    | imgui.ColorEditFlags_.input_rgb
+    | imgui.ColorEditFlags_.alpha_preview_half
+    | imgui.ColorEditFlags_.no_options
+)
+CLAMP = imgui.SliderFlags_.always_clamp  # Ctrl+click typed values are clamped into the legal range too
+DEFAULT_CONE_DEG = 30.0  # c_rli given to a light when "180 = no spot" is first unticked
+NOTE_COLOUR = imgui.ImVec4(1.0, 0.7, 0.3, 1.0)
+SOLO_COLOUR = imgui.ImVec4(0.85, 0.45, 0.1, 1.0)  # the active Solo button: visible from the back row
+SOLO_ROW_COLOUR = imgui.ImVec4(0.85, 0.45, 0.1, 0.3)
+
+TERM_DISPLAY: dict[str, tuple[str, str]] = {  # term -> (name shown, symbol shown)
+    "emission": ("emission", "e_cm"),
+    "global_ambient": ("global ambient", "a_cm*a_cs"),
+    "ambient": ("ambient", "a_cm*a_cli"),
+    "diffuse": ("diffuse", "(n·VP_pli) d_cm*d_cli"),
+    "specular": ("specular", "f_i (n·ĥ_i)^s_rm s_cm*s_cli"),
+    "attenuation": ("attenuation", "× att_i   factor"),
+    "spot": ("spot", "× spot_i   factor"),
+}
+EQUATION = (
+    "c = e_cm + a_cm*a_cs + Σ_i att_i·spot_i·[ a_cm*a_cli + (n·VP_pli) d_cm*d_cli "
+    "+ f_i (n·ĥ_i)^s_rm s_cm*s_cli ]"
+)
+
+
+@dataclass
+class PanelState:
+    """UI-only state of the panel; nothing here is part of the scene."""
+
+    terms: term_switches.TermSwitchState = field(default_factory=term_switches.TermSwitchState)
+    # One-line notes saying why an edit was refused, keyed by the widget's scope and field
+    # ("light3.attenuation", "front.emission"); cleared by that widget's next accepted edit.
+    notes: dict[str, str] = field(default_factory=dict)
+    # c_rli to go back to when "180 = no spot" is unticked, per light index.
+    cone_cutoff: dict[int, float] = field(default_factory=dict)
+
+
+# ---- labels: the host's tests drive the panel by these ----
+
+
+def widget_label(key: str, scope: str) -> str:
+    """The full ImGui label of a parameter widget, e.g. widget_label("material.shininess", "front")
+    == "s_rm  GL_SHININESS##front". Scopes: "front", "back", "model", "light0".."light7"."""
+    return f"{help_text.label(key)}##{scope}"
+
+
+def term_label(name: str) -> str:
+    """The on/off checkbox of a term, e.g. "global ambient##term"."""
+    return f"{TERM_DISPLAY[name][0]}##term"
+
+
+def solo_label(name: str) -> str:
+    return f"Solo##{name}"
+
+
+def light_header_label(index: int) -> str:
+    return f"GL_LIGHT{index}"
+
+
+def light_enabled_label(index: int) -> str:
+    return f"enabled##light{index}"
+
+
+def no_spot_label(index: int) -> str:
+    return f"c_rli = 180  no spot##light{index}"
+
+
+def directional_label(index: int) -> str:
+    return f"directional (w = 0)##light{index}"
+
+
+def positional_label(index: int) -> str:
+    return f"positional (w = 1)##light{index}"
+
+
+def space_label(index: int) -> str:
+    return f"space  eye / world##light{index}"
+
+
+def reset_label(index: int) -> str:
+    return f"Reset GL_LIGHT{index} to GL defaults##light{index}"
+
+
+ALL_ON_LABEL = "All on##terms"
+
+
+# ---- small helpers ----
+
+
+def em(n: float) -> float:
+    return hello_imgui.em_size(n)
+
+
+def _tidy(value: float) -> float:
+    """ImGui edits float32: keep the shortest decimal of the edited value (76.8, not 76.80000305175781)."""
+    return float(str(np.float32(value)))
+
+
+def push_label_room(*keys: str) -> None:
+    """Item width that leaves room, right of each widget, for the longest "symbol  GL_NAME (?)" of `keys`.
+
+    Measured in the current font, so it follows any font scaling; pair with imgui.pop_item_width().
+    """
+    style = imgui.get_style()
+    longest = max(imgui.calc_text_size(help_text.label(key)).x for key in keys)
+    marker = imgui.calc_text_size("(?)").x
+    imgui.push_item_width(-(longest + marker + 2 * style.item_inner_spacing.x + style.item_spacing.x + em(0.5)))
+
+
+def help_marker(key: str) -> None:
+    """A "(?)" on the same line that shows help_text.tooltip(key) when hovered, as in the Dear ImGui demo."""
+    imgui.same_line()
+    imgui.text_disabled("(?)")
+    if imgui.begin_item_tooltip():
+        imgui.push_text_wrap_pos(em(32))
+        imgui.text_unformatted(help_text.tooltip(key))
+        imgui.pop_text_wrap_pos()
+        imgui.end_tooltip()
+
+
+def _refuse(ui: PanelState, note_key: str, why: str | None) -> bool:
+    """Record why an edit was refused (why is not None) or clear the note; True if the edit is accepted."""
+    if why is None:
+        ui.notes.pop(note_key, None)
+        return True
+    ui.notes[note_key] = why
+    return False
+
+
+def _show_note(ui: PanelState, note_key: str) -> None:
+    note = ui.notes.get(note_key)
+    if note is not None:
+        imgui.push_style_color(imgui.Col_.text, NOTE_COLOUR)
+        imgui.text_wrapped(f"Refused: {note}")
+        imgui.pop_style_color()
+
+
+def _color(ui: PanelState, owner: Material | LightModel | Light, attr: str, key: str, scope: str) -> None:
+    """An RGBA colour parameter: any finite real per component; a non-finite edit is refused."""
+    values: list[float] = getattr(owner, attr)
+    changed, new = imgui.color_edit4(widget_label(key, scope), values, COLOR_FLAGS)
+    help_marker(key)
+    note_key = f"{scope}.{attr}"
+    if changed:
+        bad = next((check_finite(v) for v in new if check_finite(v) is not None), None)
+        if _refuse(ui, note_key, bad):
+            setattr(owner, attr, [_tidy(v) for v in new])
+    _show_note(ui, note_key)
+
+
+def _exponent(ui: PanelState, owner: Material | Light, attr: str, key: str, scope: str) -> None:
+    """s_rm or s_rli: a slider in [0, 128]."""
+    low, high = SHININESS_RANGE if attr == "shininess" else SPOT_EXPONENT_RANGE
+    changed, value = imgui.slider_float(widget_label(key, scope), getattr(owner, attr), low, high, "%.3f", CLAMP)
+    help_marker(key)
+    note_key = f"{scope}.{attr}"
+    if changed and _refuse(ui, note_key, check_range(value, low, high)):
+        setattr(owner, attr, _tidy(value))
+    _show_note(ui, note_key)
+
+
+# ---- sections ----
+
+
+def draw_term_switches(terms: Terms, ui: PanelState) -> None:
+    """The seven switches: a table with name, symbol, on/off, Solo and the keyboard shortcut."""
+    imgui.separator_text("Terms of the equation")
+    imgui.push_text_wrap_pos(0.0)
+    imgui.text_disabled(EQUATION)
+    imgui.pop_text_wrap_pos()
+
+    solo_now = term_switches.active_solo(terms, ui.terms)
+    flags = imgui.TableFlags_.row_bg | imgui.TableFlags_.borders_inner_h | imgui.TableFlags_.sizing_fixed_fit
+    if imgui.begin_table("terms", 4, flags):
+        imgui.table_setup_column("term (on)")
+        imgui.table_setup_column("symbol", imgui.TableColumnFlags_.width_stretch)
+        imgui.table_setup_column("solo")
+        imgui.table_setup_column("key")
+        imgui.table_headers_row()
+        for name in term_switches.ALL_TERMS:
+            imgui.table_next_row()
+            imgui.table_next_column()
+            changed, on = imgui.checkbox(term_label(name), term_switches.get(terms, name))
+            if changed:
+                term_switches.set_term(terms, name, on)
+            imgui.table_next_column()
+            imgui.align_text_to_frame_padding()
+            imgui.text_unformatted(TERM_DISPLAY[name][1])
+            help_marker(f"term.{name}")
+            imgui.table_next_column()
+            keys = term_switches.shortcut_label("toggle", name)
+            if name in term_switches.ADDITIVE_TERMS:
+                _solo_button(terms, ui, name, active=solo_now == name)
+                keys += "   " + term_switches.shortcut_label("solo", name)
+            else:
+                imgui.align_text_to_frame_padding()
+                imgui.text_disabled("factor")
+            imgui.table_next_column()
+            imgui.align_text_to_frame_padding()
+            imgui.text_disabled(keys)
+        imgui.end_table()
+
+    if imgui.button(ALL_ON_LABEL):
+        term_switches.all_on(terms, ui.terms)
+    imgui.same_line()
+    imgui.text_disabled(f"key {term_switches.shortcut_label('all_on', None)}")
+    help_marker("term.all_on")
+    imgui.same_line(0.0, em(2.0))
+    imgui.text_disabled("how Solo works")
+    help_marker("term.solo")
+    imgui.push_text_wrap_pos(0.0)
+    if solo_now is not None:
+        key = term_switches.shortcut_label("solo", solo_now)
+        imgui.text_unformatted(f"Solo: {TERM_DISPLAY[solo_now][0]}. Press Solo again ({key}) to restore.")
+    imgui.text_disabled("att_i and spot_i are factors of each light's ambient, diffuse and specular; Solo leaves "
+                        "them as they are.")
+    imgui.pop_text_wrap_pos()
+
+
+def _solo_button(terms: Terms, ui: PanelState, name: str, *, active: bool) -> None:
+    """A toggle button: drawn pressed while this term is the active solo."""
+    if active:
+        imgui.table_set_bg_color(imgui.TableBgTarget_.row_bg1, imgui.get_color_u32(SOLO_ROW_COLOUR))
+        imgui.push_style_color(imgui.Col_.button, SOLO_COLOUR)
+        imgui.push_style_color(imgui.Col_.button_hovered, SOLO_COLOUR)
+    if imgui.button(solo_label(name), imgui.ImVec2(em(3.5), 0.0)):
+        term_switches.solo(terms, ui.terms, name)
+    if active:
+        imgui.pop_style_color(2)
+
+
+def draw_material(material: Material, face: str, ui: PanelState) -> None:
+    """One face's glMaterial state (face is "front" or "back")."""
+    imgui.push_id(face)
+    push_label_room("material.emission", "material.ambient", "material.diffuse", "material.specular",
+                    "material.shininess")
+    _color(ui, material, "emission", "material.emission", face)
+    _color(ui, material, "ambient", "material.ambient", face)
+    _color(ui, material, "diffuse", "material.diffuse", face)
+    _color(ui, material, "specular", "material.specular", face)
+    _exponent(ui, material, "shininess", "material.shininess", face)
+    imgui.pop_item_width()
+    imgui.pop_id()
+
+
+def draw_materials(scene: Scene, ui: PanelState) -> None:
+    """Front and back material as two tabs."""
+    imgui.separator_text("Material  (glMaterial)")
+    if imgui.begin_tab_bar("faces"):
+        if imgui.begin_tab_item_simple("front  GL_FRONT"):
+            draw_material(scene.material.front, "front", ui)
+            imgui.end_tab_item()
+        if imgui.begin_tab_item_simple("back  GL_BACK"):
+            if not scene.light_model.two_side:
+                imgui.push_text_wrap_pos(0.0)
+                imgui.text_disabled("Used only with t_bs GL_LIGHT_MODEL_TWO_SIDE on; otherwise back faces use the "
+                                    "front material.")
+                imgui.pop_text_wrap_pos()
+            draw_material(scene.material.back, "back", ui)
+            imgui.end_tab_item()
+        imgui.end_tab_bar()
+
+
+def draw_light_model(model: LightModel, ui: PanelState) -> None:
+    """glLightModel state: a_cs, local viewer, two-sided, colour control."""
+    imgui.separator_text("Light model  (glLightModel)")
+    imgui.push_id("model")
+    push_label_room("light_model.ambient", "light_model.local_viewer", "light_model.two_side",
+                    "light_model.color_control")
+    _color(ui, model, "ambient", "light_model.ambient", "model")
+    _, model.local_viewer = imgui.checkbox(widget_label("light_model.local_viewer", "model"), model.local_viewer)
+    help_marker("light_model.local_viewer")
+    _, model.two_side = imgui.checkbox(widget_label("light_model.two_side", "model"), model.two_side)
+    help_marker("light_model.two_side")
+    names = ["GL_SINGLE_COLOR", "GL_SEPARATE_SPECULAR_COLOR"]
+    changed, index = imgui.combo(widget_label("light_model.color_control", "model"),
+                                 COLOR_CONTROLS.index(model.color_control), names)
+    if changed:
+        model.color_control = COLOR_CONTROLS[index]
+    help_marker("light_model.color_control")
+    imgui.pop_item_width()
+    imgui.pop_id()
+
+
+def _light_summary(light: Light) -> str:
+    kind = "directional" if light.is_directional else "positional"
+    return f"{kind}, spot {light.spot_cutoff:g}°" if light.is_spot else kind
+
+
+def draw_light_header(scene: Scene, index: int) -> bool:
+    """The collapsing header "GL_LIGHTi" with its enabled checkbox and a swatch of d_cli on the same row."""
+    light = scene.lights[index]
+    imgui.set_next_item_allow_overlap()
+    opened = imgui.collapsing_header(light_header_label(index))
+    imgui.same_line(em(7.0))
+    _, light.enabled = imgui.checkbox(light_enabled_label(index), light.enabled)
+    imgui.same_line()
+    imgui.color_button(f"d_cli##swatch{index}", imgui.ImVec4(*light.diffuse), COLOR_FLAGS,
+                       imgui.ImVec2(em(1.6), imgui.get_frame_height()))
+    imgui.same_line()
+    imgui.text_disabled(_light_summary(light))
+    return opened
+
+
+def draw_light(scene: Scene, index: int, ui: PanelState) -> None:
+    """The body of light `index`: every glLight parameter, spot and attenuation, and a reset button."""
+    light = scene.lights[index]
+    scope = f"light{index}"
+    push_label_room("light.position", "light.spot_direction", "light.constant_attenuation",
+                    "light.linear_attenuation", "light.quadratic_attenuation")
+
+    changed, space = imgui.combo(space_label(index), SPACES.index(light.space), list(SPACES))
+    if changed:
+        light.space = SPACES[space]
+    help_marker("light.space")
+
+    _position(ui, light, index)
+    _color(ui, light, "ambient", "light.ambient", scope)
+    _color(ui, light, "diffuse", "light.diffuse", scope)
+    _color(ui, light, "specular", "light.specular", scope)
+
+    imgui.separator_text("spot  spot_i, eq. 2.5")
+    _spot(ui, light, index)
+
+    imgui.separator_text("attenuation  att_i, eq. 2.4")
+    _attenuation(ui, light, index)
+
+    imgui.pop_item_width()
+    imgui.spacing()
+    if imgui.button(reset_label(index)):
+        scene.lights[index] = default_light(index)
+        ui.cone_cutoff.pop(index, None)
+        for note_key in [k for k in ui.notes if k.startswith(f"{scope}.")]:
+            del ui.notes[note_key]
+    help_marker("light.reset")
+
+
+def _position(ui: PanelState, light: Light, index: int) -> None:
+    scope = f"light{index}"
+    note_key = f"{scope}.position"
+    xyz = light.position[:3]
+    if imgui.radio_button(directional_label(index), light.is_directional) and not light.is_directional:
+        if _refuse(ui, note_key, _directional_rule(xyz)):
+            light.position = [*xyz, 0.0]
+    imgui.same_line()
+    if imgui.radio_button(positional_label(index), not light.is_directional) and light.is_directional:
+        _refuse(ui, note_key, None)
+        light.position = [*xyz, 1.0]
+    help_marker("light.directional")
+
+    changed, new = imgui.drag_float4(widget_label("light.position", scope), light.position, 0.02)
+    help_marker("light.position")
+    if changed:
+        bad = next((check_finite(v) for v in new if check_finite(v) is not None), None)
+        if bad is None and new[3] == 0.0:
+            bad = _directional_rule(new[:3])
+        if _refuse(ui, note_key, bad):
+            light.position = [_tidy(v) for v in new]
+    _show_note(ui, note_key)
+
+
+def _directional_rule(xyz: list[float]) -> str | None:
+    if all(v == 0.0 for v in xyz):
+        return "a directional light (w = 0) needs a direction (x, y, z) ≠ (0, 0, 0)"
+    return None
+
+
+def _spot(ui: PanelState, light: Light, index: int) -> None:
+    scope = f"light{index}"
+    changed, new = imgui.drag_float3(widget_label("light.spot_direction", scope), light.spot_direction, 0.02)
+    help_marker("light.spot_direction")
+    note_key = f"{scope}.spot_direction"
+    if changed and _refuse(ui, note_key, check_direction(new)):
+        light.spot_direction = [_tidy(v) for v in new]
+    _show_note(ui, note_key)
+
+    _exponent(ui, light, "spot_exponent", "light.spot_exponent", scope)
+
+    changed, no_spot = imgui.checkbox(no_spot_label(index), not light.is_spot)
+    help_marker("light.no_spot")
+    if changed:
+        if no_spot:
+            ui.cone_cutoff[index] = light.spot_cutoff
+            light.spot_cutoff = SPOT_CUTOFF_NONE
+        else:
+            light.spot_cutoff = ui.cone_cutoff.get(index, DEFAULT_CONE_DEG)
+
+    imgui.begin_disabled(not light.is_spot)
+    changed, cutoff = imgui.slider_float(widget_label("light.spot_cutoff", scope), light.spot_cutoff,
+                                         0.0, SPOT_CUTOFF_MAX_CONE, "%.2f°", CLAMP)
+    imgui.end_disabled()
+    help_marker("light.spot_cutoff")
+    note_key = f"{scope}.spot_cutoff"
+    if changed and light.is_spot and _refuse(ui, note_key, check_spot_cutoff(cutoff)):
+        light.spot_cutoff = _tidy(cutoff)
+    _show_note(ui, note_key)
+
+
+def _attenuation(ui: PanelState, light: Light, index: int) -> None:
+    scope = f"light{index}"
+    note_key = f"{scope}.attenuation"
+    names = ("constant_attenuation", "linear_attenuation", "quadratic_attenuation")
+    for attr in names:
+        key = f"light.{attr}"
+        changed, value = imgui.drag_float(widget_label(key, scope), getattr(light, attr), 0.01, 0.0, FLT_MAX,
+                                          "%.4f", CLAMP)
+        help_marker(key)
+        if changed:
+            k = [_tidy(value) if other == attr else getattr(light, other) for other in names]
+            if _refuse(ui, note_key, _attenuation_rule(k)):
+                setattr(light, attr, k[names.index(attr)])
+    if light.is_directional:
+        imgui.text_disabled("Directional light: att_i = 1 whatever k (eq. 2.4).")
+    _show_note(ui, note_key)
+
+
+def _attenuation_rule(k: list[float]) -> str | None:
+    why = check_attenuation(k[0], k[1], k[2])
+    if why is not None and all(math.isfinite(v) and v >= 0.0 for v in k):
+        return "k_0i, k_1i and k_2i cannot all be 0 (att_i = 1/0); raise another factor first"
+    return why
+
+
+def draw_lights(scene: Scene, ui: PanelState) -> None:
+    """Lights 0-7, each under its own collapsing header."""
+    imgui.separator_text("Lights  (glLight)")
+    for index in range(len(scene.lights)):
+        imgui.push_id(f"light{index}")
+        if draw_light_header(scene, index):
+            imgui.indent()
+            draw_light(scene, index, ui)
+            imgui.unindent()
+        imgui.pop_id()
+
+
+def draw_panel(scene: Scene, ui: PanelState) -> None:
+    """Draw the contents of the already-begun "Lighting" window and edit `scene` in place."""
+    draw_term_switches(scene.terms, ui)
+    draw_materials(scene, ui)
+    draw_light_model(scene.light_model, ui)
+    draw_lights(scene, ui)
