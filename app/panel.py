@@ -44,7 +44,7 @@ COLOR_FLAGS = (
     | imgui.ColorEditFlags_.no_options
 )
 CLAMP = imgui.SliderFlags_.always_clamp  # Ctrl+click typed values are clamped into the legal range too
-DEFAULT_CONE_DEG = 30.0  # c_rli given to a light when "180 = no spot" is first unticked
+DEFAULT_CONE_DEG = 30.0  # c_rli given to a light when "c_rli = 180  no spot" is first unticked
 NOTE_COLOUR = imgui.ImVec4(1.0, 0.7, 0.3, 1.0)
 SOLO_COLOUR = imgui.ImVec4(0.85, 0.45, 0.1, 1.0)  # the active Solo button: visible from the back row
 SOLO_ROW_COLOUR = imgui.ImVec4(0.85, 0.45, 0.1, 0.3)
@@ -380,9 +380,9 @@ def _position(ui: PanelState, light: Light, index: int) -> None:
     scope = f"light{index}"
     note_key = f"{scope}.position"
     xyz = light.position[:3]
-    if imgui.radio_button(directional_label(index), light.is_directional) and not light.is_directional:
-        if _refuse(ui, note_key, _directional_rule(xyz)):
-            light.position = [*xyz, 0.0]
+    clicked = imgui.radio_button(directional_label(index), light.is_directional)
+    if clicked and not light.is_directional and _refuse(ui, note_key, _directional_rule(xyz)):
+        light.position = [*xyz, 0.0]
     imgui.same_line()
     if imgui.radio_button(positional_label(index), not light.is_directional) and light.is_directional:
         _refuse(ui, note_key, None)

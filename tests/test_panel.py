@@ -1,0 +1,246 @@
+"""Tier 4: the control panel driven by the ImGui Test Engine under Xvfb, in a subprocess.
+
+Run as a script (`python tests/test_panel.py OUT.json SHOTS_DIR`), this file hosts draw_panel in a tiny
+test GUI, drives it by label and writes the resulting scene as JSON; the pytest test checks the values.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+from typing import Any
+
+import pytest
+
+REPO = Path(__file__).resolve().parent.parent
+XVFB = ["xvfb-run", "-a", "-s", "-screen 0 1280x800x24 -nolisten tcp"]
+WINDOW_SIZE = (1280, 800)
+
+
+# ---------------------------------------------------------------- the GUI session (subprocess side)
+
+
+def run_session(out_json: Path, shots: Path) -> None:
+    """Host the panel in a "Lighting" window, drive it, and write the scene and checkpoints to out_json."""
+    from imgui_bundle import hello_imgui, imgui
+    from imgui_bundle.immapp import testing
+
+    from app import panel
+    from app.model import opengl_defaults
+
+    scene = opengl_defaults()
+    ui = panel.PanelState()
+    checkpoints: dict[str, Any] = {}
+
+    def gui() -> None:
+        viewport = imgui.get_main_viewport()
+        imgui.set_next_window_pos(viewport.work_pos)
+        imgui.set_next_window_size(imgui.ImVec2(hello_imgui.em_size(36), viewport.work_size.y))
+        imgui.begin("Lighting")
+        panel.draw_panel(scene, ui)
+        imgui.end()
+
+    def terms() -> dict[str, bool]:
+        return dataclasses.asdict(scene.terms)
+
+    def drive(ctx: imgui.test_engine.TestContext) -> None:
+        ctx.set_ref("//Lighting")
+        ctx.yield_(3)  # a new window takes a couple of frames before it accepts input
+        testing.capture(ctx, str(shots / "panel_initial.png"))
+
+        # material: an illegal shininess typed in is clamped into [0, 128]
+        ctx.item_input_value("**/" + panel.widget_label("material.shininess", "front"), 500.0)
+        checkpoints["shininess_500"] = scene.material.front.shininess
+        ctx.item_input_value("**/" + panel.widget_label("material.shininess", "front"), 76.8)
+        checkpoints["shininess_76.8"] = scene.material.front.shininess
+        # hover the slider's "(?)": right of the widget and its label
+        slider = ctx.item_info("**/" + panel.widget_label("material.shininess", "front")).rect_full
+        style = imgui.get_style()
+        label_width = imgui.calc_text_size(panel.widget_label("material.shininess", "front"), True).x
+        marker_x = (slider.max.x + style.item_inner_spacing.x + label_width + style.item_spacing.x
+                    + imgui.calc_text_size("(?)").x / 2)
+        ctx.mouse_move_to_pos(imgui.ImVec2(marker_x, (slider.min.y + slider.max.y) / 2))
+        ctx.sleep_no_skip(0.6, 0.05)
+        testing.capture(ctx, str(shots / "panel_tooltip.png"))
+        # a colour above 1 is legal in GL (HDR); a value that overflows to inf is refused
+        diffuse = "**/" + panel.widget_label("material.diffuse", "front")
+        ctx.item_input_value(diffuse + "/##X", 1.5)
+        ctx.item_input_value(diffuse + "/##Y", "1e39")
+        checkpoints["diffuse_note"] = ui.notes.get("front.diffuse", "")
+
+        # light model
+        ctx.item_click("**/" + panel.widget_label("light_model.local_viewer", "model"))
+
+        # GL_LIGHT1: enable it from its header row, then spot and attenuation
+        ctx.item_open("**/" + panel.light_header_label(1))
+        ctx.item_click("**/" + panel.light_enabled_label(1))
+        ctx.item_click("**/" + panel.no_spot_label(1))
+        checkpoints["cutoff_after_untick"] = scene.lights[1].spot_cutoff
+        ctx.item_input_value("**/" + panel.widget_label("light.spot_cutoff", "light1"), 120.0)
+        checkpoints["cutoff_120"] = scene.lights[1].spot_cutoff
+        ctx.item_input_value("**/" + panel.widget_label("light.spot_exponent", "light1"), 200.0)
+        ctx.item_input_value("**/" + panel.widget_label("light.linear_attenuation", "light1"), 0.5)
+        ctx.item_input_value("**/" + panel.widget_label("light.constant_attenuation", "light1"), 0.0)
+        ctx.item_input_value("**/" + panel.widget_label("light.linear_attenuation", "light1"), 0.0)  # refused
+        checkpoints["attenuation_note"] = ui.notes.get("light1.attenuation", "")
+        ctx.item_click("**/" + panel.positional_label(1))
+        testing.capture(ctx, str(shots / "panel_light1.png"))
+
+        # term switches: a factor off, solo, move the solo, unsolo
+        ctx.item_click("**/" + panel.term_label("attenuation"))
+        ctx.item_click("**/" + panel.solo_label("specular"))
+        checkpoints["solo_specular"] = terms()
+        ctx.item_click("**/" + panel.solo_label("diffuse"))
+        checkpoints["solo_diffuse"] = terms()
+        testing.capture(ctx, str(shots / "panel_solo.png"))
+        ctx.item_click("**/" + panel.solo_label("diffuse"))
+        checkpoints["unsolo"] = terms()
+
+    params = hello_imgui.SimpleRunnerParams()
+    params.gui_function = gui
+    params.window_title = "panel test"
+    params.window_size = WINDOW_SIZE
+    params.fps_idle = 0.0  # idling would throttle the engine's frames to 10 fps
+    runner_params = params.to_runner_params()
+    runner_params.ini_disable = True
+    runner_params.renderer_backend_options.open_gl_options.anti_aliasing_samples = 0  # 2x faster on llvmpipe
+    testing.run(test_function=drive, runner_params=runner_params)
+    out_json.write_text(json.dumps({"scene": dataclasses.asdict(scene), "checkpoints": checkpoints}))
+
+
+# ---------------------------------------------------------------- the help texts (pure, no window)
+
+PARAMETER_KEYS = (
+    "material.emission", "material.ambient", "material.diffuse", "material.specular", "material.shininess",
+    "light_model.ambient", "light_model.local_viewer", "light_model.two_side", "light_model.color_control",
+    "light.enabled", "light.space", "light.position", "light.directional", "light.ambient", "light.diffuse",
+    "light.specular", "light.spot_direction", "light.spot_exponent", "light.spot_cutoff", "light.no_spot",
+    "light.constant_attenuation", "light.linear_attenuation", "light.quadratic_attenuation",
+)
+
+
+def test_every_parameter_and_switch_has_a_full_entry() -> None:
+    from app import help_text
+    from app.model import TERM_NAMES
+
+    term_keys = {f"term.{name}" for name in TERM_NAMES} | {"term.solo", "term.all_on"}
+    assert set(help_text.ENTRIES) == set(PARAMETER_KEYS) | term_keys | {"light.reset"}
+    for key in PARAMETER_KEYS:
+        found = help_text.entry(key)
+        assert found.symbol and found.gl_name and found.meaning and found.legal_range and found.default, key
+        text = help_text.tooltip(key)
+        assert text.count("\n") >= 3 and found.symbol in text and found.gl_token in text, key
+        assert "Range: " in text and "GL default: " in text, key
+    for name in TERM_NAMES:
+        assert "Off:" in help_text.entry(f"term.{name}").meaning
+    assert help_text.label("material.shininess") == "s_rm  GL_SHININESS"
+    with pytest.raises(KeyError, match="no help text"):
+        help_text.tooltip("material.shinyness")
+
+
+def test_help_texts_name_the_misconceptions_and_the_spec() -> None:
+    from app.help_text import entry, tooltip
+
+    for key in ("material.specular", "light.specular", "term.specular"):
+        assert "n·VP_pli > 0" in tooltip(key) and "not on n·h_i" in tooltip(key) and "eq. 2.2" in tooltip(key)
+    assert "scalar" in entry("material.shininess").misconception and "s_cm" in entry("material.shininess").misconception
+    assert "[0, 128]" in entry("material.shininess").legal_range
+    cutoff = tooltip("light.spot_cutoff")
+    assert "c_rli = 180" in cutoff and "directional lights too" in cutoff and "cos(c_rli)" in cutoff
+    assert "eq. 2.5" in cutoff and "[0, 90], or exactly 180" in cutoff
+    assert "exponent, not an angle" in entry("light.spot_exponent").misconception
+    for key in ("light.constant_attenuation", "light.linear_attenuation", "light.quadratic_attenuation"):
+        text = tooltip(key)
+        assert "ambient term too" in text and "exactly 1" in text and "eq. 2.4" in text
+    assert "ambient intensity" in entry("light.ambient").misconception
+    assert "basic colour" in entry("material.emission").misconception
+    assert "a_cs" in entry("material.ambient").misconception and "a_cli" in entry("material.ambient").misconception
+    assert "eq. 2.3" in tooltip("light_model.local_viewer")
+    for key in ("light.diffuse", "light.specular"):
+        assert entry(key).default == "light 0: (1, 1, 1, 1); lights 1–7: (0, 0, 0, 1)"
+    assert "Solo leaves it" in entry("term.attenuation").meaning and "Solo leaves it" in entry("term.spot").meaning
+
+
+# ---------------------------------------------------------------- the pytest side
+
+
+def _gui_command(script_args: list[str]) -> list[str]:
+    command = [sys.executable, str(Path(__file__).resolve()), *script_args]
+    if os.environ.get("DISPLAY"):
+        return command
+    if shutil.which("xvfb-run") is None:
+        pytest.skip("no DISPLAY and no xvfb-run (apt-get install xvfb xauth)")
+    return XVFB + command
+
+
+@pytest.fixture(scope="module")
+def session(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Any]:
+    folder = tmp_path_factory.mktemp("panel")
+    out_json = folder / "result.json"
+    env = {**os.environ, "PYTHONPATH": str(REPO)}
+    done = subprocess.run(_gui_command([str(out_json), str(folder)]), cwd=REPO, env=env,
+                          capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, f"GUI session failed:\n{done.stdout[-4000:]}\n{done.stderr[-4000:]}"
+    result: dict[str, Any] = json.loads(out_json.read_text())
+    result["folder"] = folder
+    return result
+
+
+@pytest.mark.window
+def test_material_and_light_model(session: dict[str, Any]) -> None:
+    checks = session["checkpoints"]
+    front = session["scene"]["material"]["front"]
+    assert checks["shininess_500"] == 128.0
+    assert checks["shininess_76.8"] == 76.8 == front["shininess"]
+    assert front["diffuse"] == [1.5, 0.8, 0.8, 1.0]  # HDR colour kept; the overflow to inf refused
+    assert "not a finite number" in checks["diffuse_note"]
+    assert session["scene"]["material"]["back"] == {
+        "emission": [0.0, 0.0, 0.0, 1.0], "ambient": [0.2, 0.2, 0.2, 1.0], "diffuse": [0.8, 0.8, 0.8, 1.0],
+        "specular": [0.0, 0.0, 0.0, 1.0], "shininess": 0.0,
+    }
+    assert session["scene"]["light_model"]["local_viewer"] is True
+    assert session["scene"]["light_model"]["two_side"] is False
+
+
+@pytest.mark.window
+def test_light_controls(session: dict[str, Any]) -> None:
+    checks = session["checkpoints"]
+    light = session["scene"]["lights"][1]
+    assert light["enabled"] is True
+    assert checks["cutoff_after_untick"] == 30.0
+    assert checks["cutoff_120"] == 90.0 == light["spot_cutoff"]
+    assert light["spot_exponent"] == 128.0
+    assert (light["constant_attenuation"], light["linear_attenuation"], light["quadratic_attenuation"]) == (
+        0.0, 0.5, 0.0)
+    assert "cannot all be 0" in checks["attenuation_note"]
+    assert light["position"] == [0.0, 0.0, 1.0, 1.0]  # positional keeps xyz, sets w = 1
+    assert light["diffuse"] == [0.0, 0.0, 0.0, 1.0]  # nothing else of light 1 changed
+    assert session["scene"]["lights"][0]["enabled"] is True
+    assert all(not other["enabled"] for other in session["scene"]["lights"][2:])
+
+
+@pytest.mark.window
+def test_term_switch_table(session: dict[str, Any]) -> None:
+    checks = session["checkpoints"]
+    factors_off = {"attenuation": False, "spot": True}
+    additive = ("emission", "global_ambient", "ambient", "diffuse", "specular")
+    assert checks["solo_specular"] == {**{t: t == "specular" for t in additive}, **factors_off}
+    assert checks["solo_diffuse"] == {**{t: t == "diffuse" for t in additive}, **factors_off}
+    assert checks["unsolo"] == {**{t: True for t in additive}, **factors_off}
+    assert session["scene"]["terms"] == checks["unsolo"]
+
+
+@pytest.mark.window
+def test_screenshots_written(session: dict[str, Any]) -> None:
+    for name in ("panel_initial.png", "panel_tooltip.png", "panel_light1.png", "panel_solo.png"):
+        shot = session["folder"] / name
+        assert shot.is_file() and shot.stat().st_size > 10_000, name
+
+
+if __name__ == "__main__":
+    run_session(Path(sys.argv[1]), Path(sys.argv[2]))
