@@ -1,0 +1,379 @@
+"""Tier-2 test oracle: the installed driver's real fixed-function lighting, read back through GL_FEEDBACK.
+
+A helper module for tests, not a test file. It opens a legacy compatibility-profile context through
+EGL (no window, no X), loads a `Scene` into glLight/glMaterial/glLightModel state and returns the lit
+vertex colours GL computes, as floats (spec.md §4.5 used the same method for its measured vectors).
+"""
+
+from __future__ import annotations
+
+import ctypes
+import os
+from collections.abc import Iterator
+from contextlib import contextmanager
+from types import ModuleType
+from typing import Any
+
+import numpy as np
+
+from app.camera import view_matrix
+from app.model import MAX_LIGHTS, Material, Scene
+
+# GL_3D_COLOR in RGBA mode: x, y, z (window space), r, g, b, a per vertex (GL 2.1 spec §5.3, Table 5.2).
+_VERTEX_FLOATS = 7
+_POINT_RECORD = 1 + _VERTEX_FLOATS  # GL_POINT_TOKEN, vertex
+_TRIANGLE_RECORD = 2 + 3 * _VERTEX_FLOATS  # GL_POLYGON_TOKEN, count (= 3), 3 vertices
+_BATCH = 8192  # vertices per feedback call: 8192 * 23 floats = 750 KiB of feedback buffer
+_PBUFFER_SIZE = 64
+
+
+class FixedFunctionUnavailable(RuntimeError):
+    """No EGL display, no desktop-GL binding or no compatibility-profile context on this machine."""
+
+
+@contextmanager
+def _environment(**values: str) -> Iterator[None]:
+    """Set environment variables for the duration of the block, then restore the old values."""
+    saved = {name: os.environ.get(name) for name in values}
+    os.environ.update(values)
+    try:
+        yield
+    finally:
+        for name, old in saved.items():
+            if old is None:
+                os.environ.pop(name, None)
+            else:
+                os.environ[name] = old
+
+
+def _import_gl() -> tuple[ModuleType, ModuleType]:
+    """PyOpenGL picks its platform once, at the first `import OpenGL`: it has to be EGL here."""
+    with _environment(PYOPENGL_PLATFORM="egl"):
+        import OpenGL.platform
+
+        if type(OpenGL.platform.PLATFORM).__name__ != "EGLPlatform":
+            raise FixedFunctionUnavailable(
+                f"PyOpenGL was imported earlier with the {type(OpenGL.platform.PLATFORM).__name__} platform; "
+                "set PYOPENGL_PLATFORM=egl before anything imports OpenGL"
+            )
+        from OpenGL import EGL, GL
+    return EGL, GL
+
+
+class FixedFunctionGL:
+    """A compatibility-profile GL context (EGL, surfaceless, pbuffer) whose fixed-function lighting is the oracle.
+
+    Use as a context manager, one per thread at a time. `close()` releases the context, the EGL thread
+    state and the display, so that a later moderngl/GLX context in the same process still works
+    (setup-notes.md, "EGL then GLX").
+    """
+
+    def __init__(self) -> None:
+        try:
+            self._EGL, self._GL = _import_gl()
+        except ImportError as error:
+            raise FixedFunctionUnavailable(f"PyOpenGL's EGL binding cannot be imported: {error}") from error
+        self._display: Any = None
+        self._surface: Any = None
+        self._context: Any = None
+        try:
+            self._open()
+        except FixedFunctionUnavailable:
+            self.close()
+            raise
+        except Exception as error:  # ctypes/EGL errors of every kind mean "no oracle here"
+            self.close()
+            raise FixedFunctionUnavailable(f"no EGL compatibility context: {error!r}") from error
+
+    # ---- context lifetime ----
+
+    def _open(self) -> None:
+        EGL, GL = self._EGL, self._GL
+        with _environment(EGL_PLATFORM="surfaceless"):
+            self._display = EGL.eglGetDisplay(EGL.EGL_DEFAULT_DISPLAY)
+        if not self._display:
+            raise FixedFunctionUnavailable("eglGetDisplay returned no display")
+        major, minor = EGL.EGLint(), EGL.EGLint()
+        if not EGL.eglInitialize(self._display, ctypes.pointer(major), ctypes.pointer(minor)):
+            raise FixedFunctionUnavailable("eglInitialize failed")
+        config_attributes = (EGL.EGLint * 13)(
+            EGL.EGL_SURFACE_TYPE, EGL.EGL_PBUFFER_BIT,
+            EGL.EGL_RENDERABLE_TYPE, EGL.EGL_OPENGL_BIT,
+            EGL.EGL_RED_SIZE, 8, EGL.EGL_GREEN_SIZE, 8, EGL.EGL_BLUE_SIZE, 8, EGL.EGL_ALPHA_SIZE, 8,
+            EGL.EGL_NONE,
+        )
+        config, count = EGL.EGLConfig(), EGL.EGLint()
+        if not EGL.eglChooseConfig(self._display, config_attributes, ctypes.pointer(config), 1,
+                                   ctypes.pointer(count)) or count.value < 1:
+            raise FixedFunctionUnavailable("no EGL config with a pbuffer and desktop OpenGL")
+        size = (EGL.EGLint * 5)(EGL.EGL_WIDTH, _PBUFFER_SIZE, EGL.EGL_HEIGHT, _PBUFFER_SIZE, EGL.EGL_NONE)
+        self._surface = EGL.eglCreatePbufferSurface(self._display, config, size)
+        if not self._surface:
+            raise FixedFunctionUnavailable("eglCreatePbufferSurface failed")
+        if not EGL.eglBindAPI(EGL.EGL_OPENGL_API):
+            raise FixedFunctionUnavailable("eglBindAPI(EGL_OPENGL_API) failed")
+        # No context attributes: Mesa then gives its highest compatibility-profile version.
+        self._context = EGL.eglCreateContext(self._display, config, EGL.EGL_NO_CONTEXT, None)
+        if not self._context:
+            raise FixedFunctionUnavailable("eglCreateContext failed")
+        self._make_current()
+        renderer = GL.glGetString(GL.GL_RENDERER)
+        version = GL.glGetString(GL.GL_VERSION)
+        if not renderer or not version:
+            raise FixedFunctionUnavailable("glGetString(GL_RENDERER) returned nothing")
+        self.renderer = renderer.decode()
+        self.version = version.decode()
+        profile = GL.glGetIntegerv(GL.GL_CONTEXT_PROFILE_MASK) if int(self.version.split(".")[0]) >= 3 else 0
+        if int(profile) & GL.GL_CONTEXT_CORE_PROFILE_BIT:
+            raise FixedFunctionUnavailable(f"{self.renderer} gave a core-profile context ({self.version})")
+        if int(GL.glGetIntegerv(GL.GL_MAX_LIGHTS)) < MAX_LIGHTS:
+            raise FixedFunctionUnavailable(f"{self.renderer} has fewer than {MAX_LIGHTS} lights")
+        GL.glViewport(0, 0, _PBUFFER_SIZE, _PBUFFER_SIZE)
+        GL.glEnableClientState(GL.GL_VERTEX_ARRAY)
+        GL.glEnableClientState(GL.GL_NORMAL_ARRAY)
+
+    def _make_current(self) -> None:
+        EGL = self._EGL
+        if not EGL.eglMakeCurrent(self._display, self._surface, self._surface, self._context):
+            raise FixedFunctionUnavailable("eglMakeCurrent failed")
+
+    def close(self) -> None:
+        """Release the context, the surface, this thread's EGL state and the display. Idempotent."""
+        EGL = self._EGL
+        if self._display:
+            EGL.eglMakeCurrent(self._display, EGL.EGL_NO_SURFACE, EGL.EGL_NO_SURFACE, EGL.EGL_NO_CONTEXT)
+            if self._context:
+                EGL.eglDestroyContext(self._display, self._context)
+            if self._surface:
+                EGL.eglDestroySurface(self._display, self._surface)
+            EGL.eglReleaseThread()
+            EGL.eglTerminate(self._display)
+        self._display = self._surface = self._context = None
+
+    def __enter__(self) -> FixedFunctionGL:
+        return self
+
+    def __exit__(self, *exc_info: object) -> None:
+        self.close()
+
+    # ---- the oracle ----
+
+    def lit_colors(self, scene: Scene, positions_eye: np.ndarray, normals_eye: np.ndarray,
+                   face: str = "front") -> np.ndarray:
+        """GL's lit colour of each vertex: (N, 4) float64 RGBA, clamped to [0, 1].
+
+        positions_eye, normals_eye: (N, 3), eye space (drawn under MODELVIEW = identity, GL_NORMALIZE on).
+        face: "front" draws GL_POINTS (points always take the front colour); "back" draws one clockwise
+        triangle per vertex, which GL lights with the back colour (the back material and −n when
+        two_side is on, else the front colour).
+        With SEPARATE_SPECULAR_COLOR the result is the colour sum clamp(c_pri + c_sec) of GL 2.1 §3.9,
+        what the framebuffer would get; `primary_secondary` gives the two parts.
+        """
+        primary, secondary = self.primary_secondary(scene, positions_eye, normals_eye, face)
+        if secondary is None:
+            return primary
+        summed = primary.copy()
+        summed[:, :3] = np.clip(primary[:, :3] + secondary[:, :3], 0.0, 1.0)
+        return summed
+
+    def primary_secondary(self, scene: Scene, positions_eye: np.ndarray, normals_eye: np.ndarray,
+                          face: str = "front") -> tuple[np.ndarray, np.ndarray | None]:
+        """GL's clamped (c_pri, c_sec), each (N, 4); c_sec is None with SINGLE_COLOR.
+
+        Feedback returns only the primary colour. c_sec is measured with a second draw of the same scene
+        in SINGLE_COLOR mode with every term but the specular one zeroed: that colour is exactly the
+        clamped specular sum Σ att·spot·f·(n⊙ĥ)^s_rm s_cm*s_cli (GL 2.1 §2.14.1), alpha aside (c_sec.a = 1).
+        """
+        primary = self._lit(scene, positions_eye, normals_eye, face)
+        if scene.light_model.color_control != "separate_specular_color":
+            return primary, None
+        specular_only = scene.copy()
+        specular_only.light_model.color_control = "single_color"
+        for name in ("emission", "global_ambient", "ambient", "diffuse"):
+            setattr(specular_only.terms, name, False)
+        secondary = self._lit(scene_with_terms_as_gl_state(specular_only), positions_eye, normals_eye, face)
+        secondary[:, 3] = 1.0
+        return primary, secondary
+
+    def _lit(self, scene: Scene, positions_eye: np.ndarray, normals_eye: np.ndarray, face: str) -> np.ndarray:
+        positions = np.ascontiguousarray(positions_eye, dtype=np.float32).reshape(-1, 3)
+        normals = np.ascontiguousarray(normals_eye, dtype=np.float32).reshape(-1, 3)
+        if positions.shape != normals.shape:
+            raise ValueError(f"positions {positions.shape} and normals {normals.shape} differ in shape")
+        if face not in ("front", "back"):
+            raise ValueError(f"face {face!r} is not allowed; use 'front' or 'back'")
+        if not all(getattr(scene.terms, name) for name in vars(scene.terms)):
+            raise ValueError("GL has no term switches: pass scene_with_terms_as_gl_state(scene)")
+        self._make_current()
+        self._load_lighting_state(scene)
+        # A CW triangle (V, V + (0,d,0), V + (d,0,0)): window-space area −d²/2 < 0 with an orthographic
+        # projection, so glFrontFace(GL_CCW) makes it back-facing. Only V's own colour is read.
+        offset = 0.05 * max(1.0, float(np.ptp(positions[:, :2]))) if len(positions) else 1.0
+        self._load_projection(positions, offset)
+        colors = np.empty((len(positions), 4))
+        for start in range(0, len(positions), _BATCH):
+            stop = min(start + _BATCH, len(positions))
+            if face == "front":
+                colors[start:stop] = self._feedback_points(positions[start:stop], normals[start:stop])
+            else:
+                colors[start:stop] = self._feedback_back_triangles(
+                    positions[start:stop], normals[start:stop], offset)
+        return colors
+
+    def _load_lighting_state(self, scene: Scene) -> None:
+        GL = self._GL
+        GL.glGetError()  # stale errors from elsewhere must not be blamed on this scene
+        for gl_face, material in ((GL.GL_FRONT, scene.material.front), (GL.GL_BACK, scene.material.back)):
+            _load_material(GL, gl_face, material)
+        model = scene.light_model
+        GL.glLightModelfv(GL.GL_LIGHT_MODEL_AMBIENT, _rgba(model.ambient))
+        GL.glLightModeli(GL.GL_LIGHT_MODEL_LOCAL_VIEWER, int(model.local_viewer))
+        GL.glLightModeli(GL.GL_LIGHT_MODEL_TWO_SIDE, int(model.two_side))
+        GL.glLightModeli(GL.GL_LIGHT_MODEL_COLOR_CONTROL,
+                         GL.GL_SEPARATE_SPECULAR_COLOR if model.color_control == "separate_specular_color"
+                         else GL.GL_SINGLE_COLOR)
+        # GL stores matrices column-major: the transpose of our row-major (math-convention) array.
+        view_gl = np.ascontiguousarray(view_matrix(scene.camera).T, dtype=np.float64)
+        GL.glMatrixMode(GL.GL_MODELVIEW)
+        for index, light in enumerate(scene.lights):
+            gl_light = GL.GL_LIGHT0 + index
+            # Position and spot direction are transformed by the modelview current when they are given.
+            if light.space == "world":
+                GL.glLoadMatrixd(view_gl)
+            else:
+                GL.glLoadIdentity()
+            GL.glLightfv(gl_light, GL.GL_POSITION, np.asarray(light.position, dtype=np.float32))
+            GL.glLightfv(gl_light, GL.GL_SPOT_DIRECTION, np.asarray(light.spot_direction, dtype=np.float32))
+            GL.glLoadIdentity()
+            GL.glLightfv(gl_light, GL.GL_AMBIENT, _rgba(light.ambient))
+            GL.glLightfv(gl_light, GL.GL_DIFFUSE, _rgba(light.diffuse))
+            GL.glLightfv(gl_light, GL.GL_SPECULAR, _rgba(light.specular))
+            GL.glLightf(gl_light, GL.GL_SPOT_EXPONENT, float(light.spot_exponent))
+            GL.glLightf(gl_light, GL.GL_SPOT_CUTOFF, float(light.spot_cutoff))
+            GL.glLightf(gl_light, GL.GL_CONSTANT_ATTENUATION, float(light.constant_attenuation))
+            GL.glLightf(gl_light, GL.GL_LINEAR_ATTENUATION, float(light.linear_attenuation))
+            GL.glLightf(gl_light, GL.GL_QUADRATIC_ATTENUATION, float(light.quadratic_attenuation))
+            (GL.glEnable if light.enabled else GL.glDisable)(gl_light)
+        GL.glLoadIdentity()  # vertices and normals are already in eye space
+        GL.glEnable(GL.GL_LIGHTING)
+        GL.glEnable(GL.GL_NORMALIZE)
+        GL.glDisable(GL.GL_RESCALE_NORMAL)
+        GL.glDisable(GL.GL_COLOR_MATERIAL)
+        GL.glDisable(GL.GL_CULL_FACE)
+        GL.glDisable(GL.GL_TEXTURE_2D)
+        GL.glDisable(GL.GL_FOG)
+        GL.glShadeModel(GL.GL_SMOOTH)
+        GL.glFrontFace(GL.GL_CCW)
+        GL.glPolygonMode(GL.GL_FRONT_AND_BACK, GL.GL_FILL)
+        error = GL.glGetError()
+        if error != GL.GL_NO_ERROR:
+            raise ValueError(f"GL refused the scene's lighting state (GL error 0x{error:04x}); "
+                             "check shininess, spot exponent/cutoff and attenuation ranges")
+
+    def _load_projection(self, positions: np.ndarray, offset: float) -> None:
+        """An orthographic box around all points (and the triangles' extra corners): nothing is clipped.
+
+        Lighting happens in eye space before projection, so the projection only has to keep every
+        vertex inside the view volume; near/far come from the data because eye z can be anything.
+        """
+        GL = self._GL
+        if len(positions):
+            low = positions.min(axis=0).astype(np.float64)
+            high = positions.max(axis=0).astype(np.float64)
+        else:
+            low = high = np.zeros(3)
+        high = high.copy()
+        high[:2] += offset
+        margin = 0.01 * float(np.max(high - low)) + 1.0
+        low, high = low - margin, high + margin
+        GL.glMatrixMode(GL.GL_PROJECTION)
+        GL.glLoadIdentity()
+        # glOrtho's near/far are distances along −z: eye z ∈ [low_z, high_z] ⇔ near = −high_z, far = −low_z.
+        GL.glOrtho(low[0], high[0], low[1], high[1], -high[2], -low[2])
+        GL.glMatrixMode(GL.GL_MODELVIEW)
+
+    def _feedback(self, mode: int, positions: np.ndarray, normals: np.ndarray, floats: int) -> np.ndarray:
+        """Draw the arrays in GL_FEEDBACK mode (GL_3D_COLOR) and return the raw feedback floats."""
+        GL = self._GL
+        from OpenGL.raw.GL.VERSION import GL_1_0 as raw  # the wrapped calls would parse records in Python
+
+        buffer = np.zeros(floats + 16, dtype=np.float32)
+        raw.glFeedbackBuffer(buffer.size, GL.GL_3D_COLOR, buffer.ctypes.data_as(ctypes.POINTER(ctypes.c_float)))
+        GL.glVertexPointer(3, GL.GL_FLOAT, 0, positions)
+        GL.glNormalPointer(GL.GL_FLOAT, 0, normals)
+        raw.glRenderMode(GL.GL_FEEDBACK)
+        GL.glDrawArrays(mode, 0, len(positions))
+        written = raw.glRenderMode(GL.GL_RENDER)
+        if written != floats:
+            raise RuntimeError(f"feedback wrote {written} floats, expected {floats} (clipped or overflowed)")
+        return buffer[:floats]
+
+    def _feedback_points(self, positions: np.ndarray, normals: np.ndarray) -> np.ndarray:
+        GL = self._GL
+        records = self._feedback(GL.GL_POINTS, positions, normals, len(positions) * _POINT_RECORD)
+        records = records.reshape(len(positions), _POINT_RECORD)
+        if not np.all(records[:, 0] == GL.GL_POINT_TOKEN):
+            raise RuntimeError("feedback records are not all GL_POINT_TOKEN")
+        return records[:, 4:8].astype(np.float64)
+
+    def _feedback_back_triangles(self, positions: np.ndarray, normals: np.ndarray, offset: float) -> np.ndarray:
+        GL = self._GL
+        corners = np.repeat(positions, 3, axis=0)
+        corners[1::3, 1] += offset  # V + (0, d, 0)
+        corners[2::3, 0] += offset  # V + (d, 0, 0)
+        records = self._feedback(GL.GL_TRIANGLES, corners, np.repeat(normals, 3, axis=0),
+                                 len(positions) * _TRIANGLE_RECORD)
+        records = records.reshape(len(positions), _TRIANGLE_RECORD)
+        if not (np.all(records[:, 0] == GL.GL_POLYGON_TOKEN) and np.all(records[:, 1] == 3)):
+            raise RuntimeError("feedback records are not all 3-vertex GL_POLYGON_TOKEN records (clipped?)")
+        vertices = records[:, 2:].reshape(len(positions), 3, _VERTEX_FLOATS)
+        # V is the corner with the smallest window x + y, whichever order GL reports the corners in.
+        first = np.argmin(vertices[:, :, 0] + vertices[:, :, 1], axis=1)
+        return vertices[np.arange(len(positions)), first, 3:7].astype(np.float64)
+
+
+def _rgba(color: list[float]) -> np.ndarray:
+    return np.asarray(color, dtype=np.float32)
+
+
+def _load_material(GL: ModuleType, gl_face: int, material: Material) -> None:
+    GL.glMaterialfv(gl_face, GL.GL_EMISSION, _rgba(material.emission))
+    GL.glMaterialfv(gl_face, GL.GL_AMBIENT, _rgba(material.ambient))
+    GL.glMaterialfv(gl_face, GL.GL_DIFFUSE, _rgba(material.diffuse))
+    GL.glMaterialfv(gl_face, GL.GL_SPECULAR, _rgba(material.specular))
+    GL.glMaterialf(gl_face, GL.GL_SHININESS, float(material.shininess))
+
+
+def scene_with_terms_as_gl_state(scene: Scene) -> Scene:
+    """A copy of `scene` with every term switch on and the switched-off terms zeroed in GL state instead.
+
+    GL 2.1 §2.14.1 (spec.md §1.3) term by term:
+    emission off        ⇔ e_cm.rgb = 0, both faces (alpha comes from d_cm, so e_cm.a is kept);
+    global_ambient off  ⇔ a_cs.rgb = 0 (a_cm*a_cs is its only use);
+    ambient off         ⇔ a_cli.rgb = 0 for every light (a_cm*a_cli, the per-light ambient);
+    diffuse off         ⇔ d_cli.rgb = 0 (d_cm keeps its alpha, the lit alpha);
+    specular off        ⇔ s_cli.rgb = 0 (so c_sec = 0 as well);
+    attenuation off     ⇔ (k0, k1, k2) = (1, 0, 0), att_i = 1;
+    spot off            ⇔ spot cutoff 180, spot_i = 1.
+    """
+    gl_scene = scene.copy()
+    terms = gl_scene.terms
+    if not terms.emission:
+        for material in (gl_scene.material.front, gl_scene.material.back):
+            material.emission = [0.0, 0.0, 0.0, material.emission[3]]
+    if not terms.global_ambient:
+        gl_scene.light_model.ambient = [0.0, 0.0, 0.0, gl_scene.light_model.ambient[3]]
+    for light in gl_scene.lights:
+        if not terms.ambient:
+            light.ambient = [0.0, 0.0, 0.0, light.ambient[3]]
+        if not terms.diffuse:
+            light.diffuse = [0.0, 0.0, 0.0, light.diffuse[3]]
+        if not terms.specular:
+            light.specular = [0.0, 0.0, 0.0, light.specular[3]]
+        if not terms.attenuation:
+            light.constant_attenuation, light.linear_attenuation, light.quadratic_attenuation = 1.0, 0.0, 0.0
+        if not terms.spot:
+            light.spot_cutoff = 180.0
+    for name in vars(terms):
+        setattr(terms, name, True)
+    return gl_scene

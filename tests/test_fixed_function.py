@@ -1,0 +1,707 @@
+"""Tier 2: the numpy lighting equation against the driver's real fixed-function lighting (Mesa via EGL).
+
+Part 1 reproduces spec.md §4.5's measured vectors through the harness (tests/ffgl.py), which shows the
+harness sets GL state and reads colours back correctly. Part 2 compares app.lighting.evaluate with GL
+on hundreds of seeded random scenes, with the implementation-defined corners of spec §4 excluded by
+name; part 3 checks the spec's own value at each of those corners against evaluate alone.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import subprocess
+import sys
+from collections import Counter
+from collections.abc import Iterator
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from app.camera import view_matrix
+from app.lighting import LightingResult, evaluate
+from app.model import MAX_LIGHTS, Material, Scene, Terms, check_attenuation, default_light, opengl_defaults
+from tests.ffgl import FixedFunctionGL, FixedFunctionUnavailable, scene_with_terms_as_gl_state
+
+pytestmark = pytest.mark.gl
+
+TOLERANCE = 1e-4  # per channel, absolute: float32 rsq/pow in llvmpipe vs float64 (spec §4.3 step 9)
+REPO = Path(__file__).resolve().parent.parent
+
+
+@pytest.fixture(scope="module")
+def ffgl() -> Iterator[FixedFunctionGL]:
+    """One compatibility-profile EGL context for the whole module, closed at its end."""
+    try:
+        context = FixedFunctionGL()
+    except FixedFunctionUnavailable as error:
+        if os.environ.get("LIGHTING_LAB_REQUIRE_FFGL"):
+            pytest.fail(f"fixed-function GL is required here but unavailable: {error}")
+        pytest.skip(f"no fixed-function GL reference: {error}")
+    with context:
+        yield context
+
+
+# ---- part 1: spec.md §4.5 measured vectors, through the harness ----
+
+
+def _defaults_with(front: dict[str, object] | None = None, light0: dict[str, object] | None = None,
+                   model: dict[str, object] | None = None, back: Material | None = None) -> Scene:
+    """GL's defaults with LIGHT0 on (spec §4.5's starting point), changed as given."""
+    scene = opengl_defaults()
+    for target, values in ((scene.material.front, front), (scene.lights[0], light0), (scene.light_model, model)):
+        for name, value in (values or {}).items():
+            setattr(target, name, value)
+    if back is not None:
+        scene.material.back = back
+    return scene
+
+
+EMERALD = dict(ambient=[0.0215, 0.1745, 0.0215, 1.0], diffuse=[0.07568, 0.61424, 0.07568, 1.0],
+               specular=[0.633, 0.727811, 0.633, 1.0], shininess=76.8)
+E5_LIGHT = dict(position=[0.0, 0.0, 0.0, 1.0], ambient=[0.1, 0.1, 0.1, 1.0], spot_direction=[0.0, 0.0, -1.0],
+                spot_cutoff=30.0, spot_exponent=2.0, constant_attenuation=1.0, linear_attenuation=0.5,
+                quadratic_attenuation=0.25)
+E5_MATERIAL = dict(specular=[0.5, 0.5, 0.5, 1.0], shininess=10.0)
+E7_SPOT = dict(spot_cutoff=30.0, spot_exponent=4.0)
+E12_BACK = Material(ambient=[0.0, 0.0, 1.0, 1.0], diffuse=[1.0, 0.0, 0.0, 0.25])
+SIN60, COS60 = math.sin(math.radians(60.0)), 0.5
+
+
+def _grey(value: float, alpha: float = 1.0) -> tuple[float, float, float, float]:
+    return (value, value, value, alpha)
+
+
+@dataclass
+class MeasuredVector:
+    """One row of spec.md §4.5: a scene, one vertex (eye space) and Mesa's measured colour."""
+
+    name: str
+    scene: Scene
+    position: tuple[float, float, float]
+    normal: tuple[float, float, float]
+    expected: tuple[float, float, float, float]
+    face: str = "front"
+
+
+MEASURED = [
+    MeasuredVector("E1", _defaults_with(), (0, 0, -5), (0, 0, 1), _grey(0.84)),
+    MeasuredVector("E2", _defaults_with(), (0, 0, -5), (SIN60, 0, COS60), _grey(0.44)),
+    MeasuredVector("E2b", _defaults_with(), (0, 0, -5), (0, 0, -1), _grey(0.04)),
+    MeasuredVector("E3", _defaults_with(front=dict(specular=[1.0, 1.0, 1.0, 1.0], shininess=0.0)),
+                   (0, 0, -5), (SIN60, 0, COS60), _grey(1.0)),
+    MeasuredVector("E4", _defaults_with(front=EMERALD, light0=dict(position=[0.0, 3.0, 3.0, 0.0])),
+                   (0, 0, -5), (0, 0, 1), (0.059261, 0.470898, 0.059261, 1.0)),
+    # §4.5 gives E4b to 4 digits (0.7072), and its rounded normal alone moves the value by up to 2e-5.
+    MeasuredVector("E4b", _defaults_with(front=EMERALD, light0=dict(position=[0.0, 3.0, 3.0, 0.0])),
+                   (0, 0, -5), (0, 0.382683, 0.923880), (0.7072, 1.0, 0.7072, 1.0)),
+    MeasuredVector("E5", _defaults_with(front=E5_MATERIAL, light0=E5_LIGHT), (0.5, 0, -2), (0, 0, 1),
+                   _grey(0.423341)),
+    MeasuredVector("E5b", _defaults_with(front=E5_MATERIAL, light0=E5_LIGHT), (1.5, 0, -2), (0, 0, 1),
+                   _grey(0.04)),
+    MeasuredVector("E5c", _defaults_with(front=E5_MATERIAL, light0=E5_LIGHT, model=dict(local_viewer=True)),
+                   (0.5, 0, -2), (0, 0, 1), _grey(0.394581)),
+    # E5d: the colour sum clamp(c_pri + c_sec) is E5's value; test_e5d_parts checks c_pri and c_sec.
+    MeasuredVector("E5d", _defaults_with(front=E5_MATERIAL, light0=E5_LIGHT,
+                                         model=dict(color_control="separate_specular_color")),
+                   (0.5, 0, -2), (0, 0, 1), _grey(0.423341)),
+    MeasuredVector("E6", _defaults_with(front=dict(specular=[1.0, 1.0, 1.0, 1.0], shininess=1.0),
+                                        light0=dict(position=[0.0, 1.0, -0.2, 0.0])),
+                   (0, 0, -5), (0, 0, 1), _grey(0.04)),
+    MeasuredVector("E7", _defaults_with(light0=dict(spot_direction=[0.0, 0.0, -1.0], **E7_SPOT)),
+                   (0, 0, -5), (0, 0, 1), _grey(0.84)),
+    MeasuredVector("E7b", _defaults_with(light0=dict(spot_direction=[1.0, 0.0, 0.0], **E7_SPOT)),
+                   (0, 0, -5), (0, 0, 1), _grey(0.04)),
+    MeasuredVector("E7c", _defaults_with(light0=dict(spot_direction=[0.5, 0.0, -1.0], **E7_SPOT)),
+                   (0, 0, -5), (0, 0, 1), _grey(0.552)),
+    MeasuredVector("E11", _defaults_with(front=dict(specular=[1.0, 1.0, 1.0, 1.0], shininess=0.0,
+                                                    diffuse=[0.0, 0.0, 0.0, 1.0]),
+                                         light0=dict(position=[0.1, -1.0, 0.0, 0.0]), model=dict(local_viewer=True)),
+                   (5, 0, 0), (1, 0, 0), _grey(1.0)),
+    MeasuredVector("E12 two_side=1", _defaults_with(back=E12_BACK, model=dict(two_side=True)),
+                   (0, 0, -5), (0, 0, -1), (1.0, 0.0, 0.2, 0.25), face="back"),
+    MeasuredVector("E12 two_side=0", _defaults_with(back=E12_BACK), (0, 0, -5), (0, 0, -1), _grey(0.04),
+                   face="back"),
+]
+
+
+@pytest.mark.parametrize("vector", MEASURED, ids=[v.name for v in MEASURED])
+def test_measured_vector_through_harness(ffgl: FixedFunctionGL, vector: MeasuredVector) -> None:
+    got = ffgl.lit_colors(vector.scene, np.array([vector.position]), np.array([vector.normal]), vector.face)
+    np.testing.assert_allclose(got[0], vector.expected, rtol=0, atol=TOLERANCE,
+                               err_msg=f"{vector.name} through FixedFunctionGL")
+
+
+def test_e5d_parts(ffgl: FixedFunctionGL) -> None:
+    """E5d: feedback returns c_pri only; c_sec is measured by the specular-only single-colour draw."""
+    scene = next(v.scene for v in MEASURED if v.name == "E5d")
+    primary, secondary = ffgl.primary_secondary(scene, np.array([[0.5, 0, -2]]), np.array([[0, 0, 1.0]]))
+    assert secondary is not None
+    np.testing.assert_allclose(primary[0], _grey(0.282230), atol=TOLERANCE)
+    np.testing.assert_allclose(secondary[0], _grey(0.141111), atol=TOLERANCE)
+
+
+@pytest.mark.parametrize("name", ["E8", "E9", "E10"])
+def test_measured_vectors_outside_the_scene_model(name: str) -> None:
+    pytest.skip(f"{name} needs ColorMaterial, NORMALIZE off or a scaled modelview; the scene model has none")
+
+
+# ---- the harness itself ----
+
+
+def test_harness_reports_its_driver(ffgl: FixedFunctionGL) -> None:
+    assert ffgl.renderer and ffgl.version  # FixedFunctionGL refuses core-profile contexts itself
+
+
+def test_colours_do_not_depend_on_projection_or_batching(ffgl: FixedFunctionGL) -> None:
+    """Lighting is in eye space: a far-away extra point (other glOrtho box) or many batches change nothing."""
+    rng = np.random.default_rng(7)
+    scene = next(v.scene for v in MEASURED if v.name == "E5c")
+    positions = rng.uniform(-3, 3, (20000, 3)) + (0, 0, -3)
+    normals = rng.normal(size=(20000, 3))
+    for face in ("front", "back"):
+        whole = ffgl.lit_colors(scene, positions, normals, face)
+        small = ffgl.lit_colors(scene, positions[:10], normals[:10], face)
+        far = ffgl.lit_colors(scene, np.vstack([positions[:10], [[900, -700, 5000]]]),
+                              np.vstack([normals[:10], [[0, 0, 1]]]), face)
+        np.testing.assert_array_equal(whole[:10], small)
+        np.testing.assert_array_equal(far[:10], small)
+
+
+def test_scene_with_terms_as_gl_state() -> None:
+    scene = opengl_defaults()
+    scene.material.front.emission = [0.3, 0.2, 0.1, 0.7]
+    scene.lights[0].ambient = [0.5, 0.5, 0.5, 0.9]
+    scene.lights[0].spot_cutoff = 30.0
+    scene.lights[0].linear_attenuation = 2.0
+    scene.terms = Terms(emission=False, global_ambient=False, ambient=False, diffuse=False, specular=False,
+                        attenuation=False, spot=False)
+    gl_scene = scene_with_terms_as_gl_state(scene)
+    assert gl_scene.terms == Terms()
+    assert gl_scene.material.front.emission == [0.0, 0.0, 0.0, 0.7]
+    assert gl_scene.light_model.ambient[:3] == [0.0, 0.0, 0.0]
+    light = gl_scene.lights[0]
+    assert light.ambient[:3] == light.diffuse[:3] == light.specular[:3] == [0.0, 0.0, 0.0]
+    assert (light.constant_attenuation, light.linear_attenuation, light.quadratic_attenuation) == (1, 0, 0)
+    assert light.spot_cutoff == 180.0
+    assert gl_scene.material.front.diffuse == scene.material.front.diffuse  # d_cm.a is the lit alpha
+    assert scene.terms.emission is False  # the input is not modified
+
+
+def test_lit_colors_refuses_term_switches(ffgl: FixedFunctionGL) -> None:
+    scene = opengl_defaults()
+    scene.terms.specular = False
+    with pytest.raises(ValueError, match="scene_with_terms_as_gl_state"):
+        ffgl.lit_colors(scene, np.zeros((1, 3)), np.array([[0, 0, 1.0]]))
+
+
+def test_close_leaves_the_process_usable_for_other_contexts() -> None:
+    """After close(), a moderngl EGL context (and GLX, where there is a display) still works."""
+    script = "\n".join([
+        "import os, sys",
+        "sys.path.insert(0, sys.argv[1])",
+        "import moderngl, numpy as np",
+        "from app.model import opengl_defaults",
+        "from tests.ffgl import FixedFunctionGL",
+        "with FixedFunctionGL() as gl:",
+        "    gl.lit_colors(opengl_defaults(), np.zeros((1, 3)), np.array([[0.0, 0.0, 1.0]]))",
+        "moderngl.create_standalone_context(backend='egl').release()",
+        "if os.environ.get('DISPLAY'):",
+        "    moderngl.create_standalone_context().release()  # GLX",
+        "with FixedFunctionGL():",
+        "    pass",
+        "print('ok')",
+    ])
+    result = subprocess.run([sys.executable, "-c", script, str(REPO)], capture_output=True, text=True,
+                            timeout=60)
+    assert result.returncode == 0 and result.stdout.strip().endswith("ok"), result.stderr[-2000:]
+
+
+# ---- part 2: evaluate vs GL on random scenes ----
+
+# Mesa compiles one fixed-function shader per state key (which lights are on, directional, spot or
+# attenuated; local viewer; two-sided; separate specular; s_rm = 0), 0.1–0.7 s each on llvmpipe. So the
+# scenes come in families that share a key and differ in every continuous value.
+N_FAMILIES = 48
+SCENES_PER_FAMILY = 6
+VERTICES_PER_FACE = 320
+SEED = 20240611
+BLOCKS = 4  # test cases the families are spread over, so that a failure report stays short
+
+# Corner cases that are implementation-defined (spec §4) or ill-conditioned in float32, EXCLUDED from
+# the random data: a vertex where GL and the spec may legitimately disagree is dropped (per-vertex masks,
+# counted per reason), a state Mesa gets wrong is not generated. Part 3 checks the spec's own value at
+# each of them against evaluate alone, and the Mesa tests there show why each exclusion exists.
+CONE_MARGIN = 1e-4  # [cone] Mesa's cone test is strict, cos > cos c_rli; the spec has ≥ (§4.3 step 3):
+#   keep |P_pliV·ŝ_dli − cos c_rli| > 1e-4.
+N_DOT_VP_MARGIN = 1e-4  # [f_i] f_i jumps at n·VP = 0 and float32 rounding picks either side: keep |n·VP| > 1e-4.
+H_MIN = 1e-3  # [h = 0] ‖h_i‖ ≈ 0 (the light shines straight into the viewer): ĥ_i undefined (§1.5).
+DISTANCE_MIN = 0.25  # [light on vertex] ‖VP_pli‖ ≈ 0: VP_pli undefined.
+POW_SLOPE_MAX = 128.0  # [pow near 0] b^e with 0 < e < 1 has slope e·b^(e−1) → ∞ as b → 0+, so float32's
+#   ~1e-6 error in the base b (a dot product of renormalised vectors) grows past the tolerance. Dropped
+#   where the slope exceeds 128, the slope of b^128 at b = 1 which the tolerance must absorb anyway; this
+#   applies to n⊙ĥ_i with a small s_rm and to the spot cosine with a small s_rli.
+ZERO_POW_BASE = 1e-4  # [0⁰] s_rm = 0 and n⊙ĥ_i ≤ 0: the spec's 0⁰ = 1. Mesa agrees when every lit face
+#   has s_rm = 0 (emit_degenerate_lit); otherwise its pow(0, 0) gives 0: there keep n⊙ĥ_i > 1e-4.
+# [all-zero attenuation] k = (0, 0, 0) gives att = 1/0 (the model refuses it): never generated.
+# [Mesa: s_rm = 0 with a spot or attenuated light] when every lit face has s_rm = 0, Mesa's shader feeds
+#   n·VP as the LIT exponent (ffvertex_prog.c build_lighting: dots = replicate(n·VP), then emit_lit), so
+#   the specular factor of a spot or attenuated light is (n·VP)^(n·VP), not 1: never generated.
+
+
+@dataclass
+class Structure:
+    """What Mesa's fixed-function shader key depends on; the scenes of one family share it."""
+
+    enabled: list[bool]
+    directional: list[bool]
+    spot: list[bool]
+    attenuated: list[bool]
+    local_viewer: bool
+    two_side: bool
+    color_control: str
+    zero_shininess: tuple[bool, bool]  # front, back
+    terms: Terms
+
+
+def _f32(values: object) -> list[float]:
+    """Float32-representable values, so GL and evaluate start from the same numbers."""
+    return [float(v) for v in np.asarray(values, dtype=np.float32).reshape(-1)]
+
+
+def _unit(rng: np.random.Generator, count: int | None = None) -> np.ndarray:
+    v = rng.normal(size=(3,) if count is None else (count, 3))
+    return v / np.linalg.norm(v, axis=-1, keepdims=True)
+
+
+def _random_structure(rng: np.random.Generator) -> Structure:
+    count = int(rng.integers(1, MAX_LIGHTS + 1))
+    enabled = np.zeros(MAX_LIGHTS, dtype=bool)
+    enabled[rng.choice(MAX_LIGHTS, size=count, replace=False)] = True
+    structure = Structure(
+        enabled=enabled.tolist(),
+        directional=(rng.random(MAX_LIGHTS) < 0.4).tolist(),
+        spot=(rng.random(MAX_LIGHTS) < 0.6).tolist(),
+        attenuated=(rng.random(MAX_LIGHTS) < 0.6).tolist(),
+        local_viewer=bool(rng.random() < 0.5),
+        two_side=bool(rng.random() < 0.5),
+        color_control="separate_specular_color" if rng.random() < 0.4 else "single_color",
+        zero_shininess=(bool(rng.random() < 0.2), bool(rng.random() < 0.2)),
+        terms=Terms(**{name: bool(rng.random() < 0.8) for name in vars(Terms())}),
+    )
+    every_lit_face_zero = structure.zero_shininess[0] and (structure.zero_shininess[1] or not structure.two_side)
+    if every_lit_face_zero and structure.terms.specular:  # [Mesa: s_rm = 0 with a spot or attenuated light]
+        structure.spot = [False] * MAX_LIGHTS
+        structure.attenuated = [False] * MAX_LIGHTS
+    return structure
+
+
+def _color(rng: np.random.Generator) -> list[float]:
+    kind = rng.random()
+    if kind < 0.1:
+        return [0.0, 0.0, 0.0, 1.0]
+    if kind < 0.35:
+        return _f32(np.append(rng.uniform(0.0, 1.0, 3), 1.0))
+    return _f32(np.append(rng.uniform(-0.5, 1.5, 3), rng.uniform(-0.25, 1.25)))  # negative and > 1 too
+
+
+def _exponent(rng: np.random.Generator, p_zero: float) -> float:
+    """s_rm or s_rli in [0, 128], with extra weight on 0, 128 and (0, 1)."""
+    kind = rng.random()
+    if kind < p_zero:
+        return 0.0
+    if kind < p_zero + 0.12:
+        return 128.0
+    if kind < p_zero + 0.27:
+        return _f32(rng.uniform(0.0, 1.0))[0] or 0.5
+    return _f32(rng.uniform(0.0, 128.0))[0] or 1.0
+
+
+def _material(rng: np.random.Generator, zero_shininess: bool) -> Material:
+    return Material(emission=_color(rng), ambient=_color(rng), diffuse=_color(rng), specular=_color(rng),
+                    shininess=0.0 if zero_shininess else _exponent(rng, p_zero=0.0))
+
+
+def _random_scene(rng: np.random.Generator, structure: Structure) -> tuple[Scene, np.ndarray]:
+    """A scene of the family `structure` with random values for everything else, and the world-space
+    centre of its vertex cloud."""
+    scene = Scene(name="random")
+    scene.material.front = _material(rng, structure.zero_shininess[0])
+    scene.material.back = _material(rng, structure.zero_shininess[1])
+    model = scene.light_model
+    model.ambient = _color(rng)
+    model.local_viewer, model.two_side = structure.local_viewer, structure.two_side
+    model.color_control = structure.color_control  # type: ignore[assignment]
+    scene.terms = Terms(**vars(structure.terms))
+    target = rng.uniform(-1.0, 1.0, 3)
+    eye = target + _unit(rng) * rng.uniform(2.0, 12.0)
+    up = _unit(rng)
+    while abs(up @ (target - eye)) > 0.95 * np.linalg.norm(target - eye):
+        up = _unit(rng)
+    scene.camera.eye, scene.camera.target, scene.camera.up = _f32(eye), _f32(target), _f32(up)
+    view = view_matrix(scene.camera)
+    target_eye = (view @ np.append(target, 1.0))[:3]
+
+    for index in range(MAX_LIGHTS):  # disabled lights get random state too: it must be ignored
+        light = scene.lights[index] = default_light(index)
+        light.enabled = structure.enabled[index]
+        light.space = "world" if rng.random() < 0.5 else "eye"
+        centre = target if light.space == "world" else target_eye  # the vertex cloud, in the light's space
+        if structure.directional[index]:
+            direction = [0.0, 0.0, 1.0] if rng.random() < 0.1 else _unit(rng) * rng.uniform(0.2, 3.0)
+            light.position = _f32(np.append(direction, 0.0))
+            aim = -np.asarray(light.position[:3])
+        else:
+            w = float(rng.choice([1.0, 1.0, 1.0, 2.0, 0.5, -1.0]))
+            point = centre + _unit(rng) * rng.uniform(1.0, 7.0)
+            light.position = _f32(np.append(point * w, w))
+            aim = centre - np.asarray(light.position[:3]) / light.position[3]
+        light.ambient, light.diffuse, light.specular = _color(rng), _color(rng), _color(rng)
+        aim = aim / np.linalg.norm(aim)
+        light.spot_direction = _f32(_unit(rng) * 2.0 if rng.random() < 0.2 else aim + 0.4 * rng.normal(size=3))
+        light.spot_exponent = _exponent(rng, p_zero=0.25)
+        if structure.spot[index]:
+            kind = rng.random()
+            light.spot_cutoff = 90.0 if kind < 0.15 else 0.0 if kind < 0.2 else _f32(rng.uniform(0.0, 90.0))[0]
+        if structure.attenuated[index]:
+            k = [0.0 if rng.random() < 0.3 else rng.uniform(0.2, 2.0),
+                 0.0 if rng.random() < 0.3 else rng.uniform(0.0, 1.0),
+                 0.0 if rng.random() < 0.4 else rng.uniform(0.0, 0.3)]
+            if k[0] < 0.2 and k[1] < 0.2 and k[2] < 0.05:  # att stays ≤ 1/(0.2·d); never (0, 0, 0)
+                k[1] = rng.uniform(0.2, 1.0)
+            if k == [1.0, 0.0, 0.0]:
+                k[1] = 0.5
+            light.constant_attenuation, light.linear_attenuation, light.quadratic_attenuation = _f32(k)
+    return scene, target
+
+
+def _random_vertices(rng: np.random.Generator, scene: Scene, centre_world: np.ndarray,
+                     count: int) -> tuple[np.ndarray, np.ndarray]:
+    """Eye-space positions (N, 3) around the scene's target, none at the eye, and normals (N, 3);
+    15% of the normals point along one light's ĥ, where high shininess matters."""
+    view = view_matrix(scene.camera)
+    V = (centre_world + rng.uniform(-3.0, 3.0, (count, 3))) @ view[:3, :3].T + view[:3, 3]
+    V[np.linalg.norm(V, axis=1) < 0.2] += (0.0, 0.0, -1.0)
+    n = _unit(rng, count)
+    enabled = [light for light in scene.lights if light.enabled]
+    light = enabled[int(rng.integers(len(enabled)))]
+    position = np.asarray(light.position, dtype=np.float64)
+    if light.space == "world":
+        position = view @ position
+    to_light = np.broadcast_to(position[:3], V.shape) if position[3] == 0.0 else position[:3] / position[3] - V
+    toward_eye = -V / np.linalg.norm(V, axis=1, keepdims=True) if scene.light_model.local_viewer else (0, 0, 1)
+    h = to_light / np.linalg.norm(to_light, axis=1, keepdims=True) + toward_eye
+    aimed = rng.random(count) < 0.15
+    n[aimed] = h[aimed] / np.maximum(np.linalg.norm(h[aimed], axis=1, keepdims=True), 1e-12)
+    n[aimed] += 0.02 * rng.normal(size=(int(aimed.sum()), 3))
+    if rng.random() < 0.3:
+        n *= rng.uniform(0.3, 3.0, (count, 1))  # not unit: GL_NORMALIZE and evaluate normalise
+    return np.array(_f32(V)).reshape(-1, 3), np.array(_f32(n)).reshape(-1, 3)
+
+
+def _random_cases(block: int = 0, blocks: int = 1) -> Iterator[tuple[str, Scene, np.ndarray, np.ndarray]]:
+    """(name, scene, positions (N, 3) eye space, normals (N, 3) eye space), deterministic."""
+    for family in range(block, N_FAMILIES, blocks):
+        structure = _random_structure(np.random.default_rng([SEED, family]))
+        for member in range(SCENES_PER_FAMILY):
+            rng = np.random.default_rng([SEED, family, member])
+            scene, centre = _random_scene(rng, structure)
+            V, n = _random_vertices(rng, scene, centre, VERTICES_PER_FACE)
+            yield f"{family}.{member}", scene, V, n
+
+
+@dataclass
+class EyeGeometry:
+    """Per enabled light (rows) and vertex (columns), float64, eye space, from the GL state."""
+
+    n_dot_vp: np.ndarray  # n·VP_pli with the face's normal (−n on a two-sided back face)
+    n_dot_h: np.ndarray  # n·ĥ_i
+    h_length: np.ndarray  # ‖h_i‖ before normalising
+    distance: np.ndarray  # ‖VP_pli‖, inf for directional lights
+    spot_cos: np.ndarray  # P_pliV→·ŝ_dli
+
+
+def _eye_geometry(gl_scene: Scene, V: np.ndarray, n: np.ndarray, face: str) -> EyeGeometry:
+    view = view_matrix(gl_scene.camera)
+    unit_n = n / np.linalg.norm(n, axis=1, keepdims=True)
+    if face == "back" and gl_scene.light_model.two_side:
+        unit_n = -unit_n
+    toward_eye = (-V / np.linalg.norm(V, axis=1, keepdims=True) if gl_scene.light_model.local_viewer
+                  else np.array([0.0, 0.0, 1.0]))
+    rows: list[tuple[np.ndarray, ...]] = []
+    for light in (light for light in gl_scene.lights if light.enabled):
+        position = np.asarray(light.position, dtype=np.float64)
+        direction = np.asarray(light.spot_direction, dtype=np.float64)
+        if light.space == "world":
+            position, direction = view @ position, view[:3, :3] @ direction
+        if position[3] == 0.0:
+            VP = np.broadcast_to(position[:3] / np.linalg.norm(position[:3]), V.shape)
+            distance = np.full(len(V), np.inf)
+        else:
+            to_light = position[:3] / position[3] - V
+            distance = np.linalg.norm(to_light, axis=1)
+            VP = to_light / distance[:, None]
+        h = VP + toward_eye
+        h_length = np.linalg.norm(h, axis=1)
+        rows.append((np.sum(unit_n * VP, axis=1), np.sum(unit_n * h, axis=1) / np.maximum(h_length, 1e-300),
+                     h_length, distance, -(VP @ (direction / np.linalg.norm(direction)))))
+    return EyeGeometry(*(np.array(column) for column in zip(*rows, strict=True)))
+
+
+def _excluded(gl_scene: Scene, V: np.ndarray, n: np.ndarray, face: str,
+              reasons: Counter[str] | None = None) -> np.ndarray:
+    """(N,) bool: the vertices at one of the excluded corners listed above (counted in `reasons`)."""
+    g = _eye_geometry(gl_scene, V, n, face)
+    lights = [light for light in gl_scene.lights if light.enabled]
+    material = (gl_scene.material.back if face == "back" and gl_scene.light_model.two_side
+                else gl_scene.material.front)
+    lit_faces = [gl_scene.material.front, gl_scene.material.back][: 2 if gl_scene.light_model.two_side else 1]
+    degenerate_lit = all(face_material.shininess == 0.0 for face_material in lit_faces)
+    excluded = np.zeros(len(V), dtype=bool)
+
+    def drop(reason: str, mask: np.ndarray) -> None:
+        if reasons is not None:
+            reasons[reason] += int(np.count_nonzero(mask & ~excluded))
+        excluded[:] |= mask
+
+    for i, light in enumerate(lights):
+        attenuation = (light.constant_attenuation, light.linear_attenuation, light.quadratic_attenuation)
+        assert attenuation != (0.0, 0.0, 0.0), "[all-zero attenuation] is never generated"
+        drop("light on vertex", g.distance[i] < DISTANCE_MIN)
+        drop("f_i: |n·VP| <= 1e-4", np.abs(g.n_dot_vp[i]) <= N_DOT_VP_MARGIN)
+        drop("h = 0", g.h_length[i] < H_MIN)
+        shininess, base = material.shininess, g.n_dot_h[i]
+        specular_on = (g.n_dot_vp[i] > 0) & bool(any(material.specular[:3]) and any(light.specular[:3]))
+        with np.errstate(divide="ignore", over="ignore"):
+            if shininess == 0.0 and not degenerate_lit:
+                drop("0^0: s_rm = 0, n.h ~ 0", specular_on & (base <= ZERO_POW_BASE))
+            elif shininess < 1.0:
+                slope = shininess * np.maximum(base, 1e-300) ** (shininess - 1.0)
+                drop("pow near 0: n.h", specular_on & (base > 0) & (slope > POW_SLOPE_MAX))
+            if light.spot_cutoff != 180.0:
+                cos_cutoff = max(math.cos(math.radians(light.spot_cutoff)), 0.0)
+                cosine, exponent = g.spot_cos[i], light.spot_exponent
+                drop("cone boundary", np.abs(cosine - cos_cutoff) <= CONE_MARGIN)
+                if 0.0 < exponent < 1.0:
+                    slope = exponent * np.maximum(cosine, 1e-300) ** (exponent - 1.0)
+                    drop("pow near 0: spot", (cosine > cos_cutoff) & (slope > POW_SLOPE_MAX))
+    return excluded
+
+
+def _describe(scene: Scene) -> str:
+    lines = [f"front={scene.material.front}", f"back={scene.material.back}", f"light_model={scene.light_model}",
+             f"terms={scene.terms}", f"camera={scene.camera}"]
+    lines += [f"lights[{i}]={light}" for i, light in enumerate(scene.lights) if light.enabled]
+    return "\n  ".join(lines)
+
+
+def _compare(ffgl: FixedFunctionGL, scene: Scene, V: np.ndarray, n: np.ndarray, face: str) -> tuple[float, str]:
+    """max |evaluate − GL| over the kept vertices and channels (colour, and c_pri, c_sec when separate),
+    with a report of the worst vertex."""
+    gl_scene = scene_with_terms_as_gl_state(scene)
+    keep = np.flatnonzero(~_excluded(gl_scene, V, n, face))
+    primary, secondary = ffgl.primary_secondary(gl_scene, V[keep], n[keep], face)
+    ours = evaluate(scene, V[keep], n[keep], face=face)
+    gl_color = primary
+    diff = np.abs(ours.primary - primary)
+    if secondary is not None:
+        gl_color = primary.copy()
+        gl_color[:, :3] = np.clip(primary[:, :3] + secondary[:, :3], 0.0, 1.0)
+        diff = np.maximum(diff, np.abs(ours.secondary - secondary))
+    diff = np.maximum(diff, np.abs(ours.color - gl_color))
+    if not diff.size:
+        return 0.0, ""
+    row = int(np.argmax(diff.max(axis=1)))
+    vertex = keep[row]
+    report = (f"face={face}: max |evaluate − GL| = {diff.max():.3g} at vertex {vertex}: "
+              f"V={V[vertex].tolist()} n={n[vertex].tolist()}\n"
+              f"  GL color={gl_color[row].tolist()}  evaluate color={ours.color[row].tolist()}\n")
+    if secondary is not None:
+        report += (f"  GL c_pri={primary[row].tolist()} c_sec={secondary[row].tolist()}  evaluate "
+                   f"c_pri={ours.primary[row].tolist()} c_sec={ours.secondary[row].tolist()}\n")
+    return float(diff.max()), report + "  " + _describe(scene)
+
+
+@pytest.mark.parametrize("block", range(BLOCKS))
+def test_evaluate_matches_fixed_function_gl_on_random_scenes(ffgl: FixedFunctionGL, block: int) -> None:
+    failures = []
+    for name, scene, V, n in _random_cases(block, BLOCKS):
+        for face in ("front", "back"):
+            worst, report = _compare(ffgl, scene, V, n, face)
+            if worst > TOLERANCE:
+                failures.append(f"scene {name} {report}")
+    assert not failures, f"{len(failures)} scene/face pairs differ by > {TOLERANCE}:\n" + "\n".join(failures[:3])
+
+
+def test_random_scenes_cover_every_parameter() -> None:
+    """The random data reach every parameter and corner they should, and the exclusions stay rare."""
+    seen: Counter[str] = Counter()
+    reasons: Counter[str] = Counter()
+    vertices = 0
+    for _, scene, V, n in _random_cases():
+        gl_scene = scene_with_terms_as_gl_state(scene)
+        model = scene.light_model
+        lights = [light for light in scene.lights if light.enabled]
+        seen[f"{len(lights)} lights"] += 1
+        seen["local viewer"] += model.local_viewer
+        seen["two-sided"] += model.two_side
+        seen["separate specular"] += model.color_control == "separate_specular_color"
+        for name in vars(Terms()):
+            seen[f"{name} off"] += not getattr(scene.terms, name)
+        for material in (scene.material.front, scene.material.back):
+            seen["s_rm = 0"] += material.shininess == 0.0
+            seen["s_rm = 128"] += material.shininess == 128.0
+            seen["0 < s_rm < 1"] += 0.0 < material.shininess < 1.0
+            colours = np.array([material.emission, material.ambient, material.diffuse, material.specular])
+            seen["negative material colour"] += bool((colours < 0).any())
+            seen["material colour > 1"] += bool((colours > 1).any())
+        for light, gl_light in zip(lights, (light for light in gl_scene.lights if light.enabled), strict=True):
+            seen[f"{light.space} light"] += 1
+            seen["directional" if light.is_directional else "positional"] += 1
+            seen["w not 0 or 1"] += light.position[3] not in (0.0, 1.0)
+            seen["negative light colour"] += bool((np.array([light.ambient, light.diffuse, light.specular]) < 0).any())
+            seen["spot, cutoff 90"] += gl_light.spot_cutoff == 90.0
+            seen["spot, cutoff 0"] += gl_light.spot_cutoff == 0.0
+            seen["spot, cutoff in (0, 90)"] += 0.0 < gl_light.spot_cutoff < 90.0
+            seen["spot exponent 0"] += gl_light.is_spot and light.spot_exponent == 0.0
+            seen["spot exponent 128"] += gl_light.is_spot and light.spot_exponent == 128.0
+            seen["spot exponent in (0, 1)"] += gl_light.is_spot and 0.0 < light.spot_exponent < 1.0
+            attenuation = (gl_light.constant_attenuation, gl_light.linear_attenuation,
+                           gl_light.quadratic_attenuation)
+            positional = not light.is_directional
+            seen["attenuated"] += positional and attenuation != (1.0, 0.0, 0.0)
+            seen["linear attenuation"] += positional and attenuation[1] > 0.0
+            seen["quadratic attenuation"] += positional and attenuation[2] > 0.0
+            seen["k0 = 0"] += positional and attenuation[0] == 0.0
+        for face in ("front", "back"):
+            _excluded(gl_scene, V, n, face, reasons)
+            vertices += len(V)
+    assert sum(seen[f"{k} lights"] for k in range(1, MAX_LIGHTS + 1)) == N_FAMILIES * SCENES_PER_FAMILY
+    assert seen["1 lights"] and seen[f"{MAX_LIGHTS} lights"], seen
+    for feature in ("local viewer", "two-sided", "separate specular", "s_rm = 0", "s_rm = 128", "0 < s_rm < 1",
+                    "negative material colour", "material colour > 1", "eye light", "world light", "directional",
+                    "positional", "w not 0 or 1", "negative light colour", "spot, cutoff 90", "spot, cutoff 0",
+                    "spot, cutoff in (0, 90)", "spot exponent 0", "spot exponent 128", "spot exponent in (0, 1)",
+                    "attenuated", "linear attenuation", "quadratic attenuation", "k0 = 0",
+                    *(f"{name} off" for name in vars(Terms()))):
+        assert seen[feature] >= 6, f"only {seen[feature]} scenes/lights with {feature}: {dict(seen)}"
+    assert sum(reasons.values()) < 0.05 * vertices, f"{sum(reasons.values())} of {vertices} excluded: {reasons}"
+
+
+# ---- part 3: the spec's own value at each excluded corner (evaluate alone), and why GL is excluded ----
+
+
+def _lit_one(scene: Scene, position: tuple[float, ...], normal: tuple[float, ...]) -> LightingResult:
+    return evaluate(scene, np.array([position], dtype=np.float64), np.array([normal], dtype=np.float64))
+
+
+def _spot_at_origin(direction: list[float], cutoff: float, exponent: float) -> Scene:
+    return _defaults_with(light0=dict(position=[0.0, 0.0, 0.0, 1.0], spot_direction=direction,
+                                      spot_cutoff=cutoff, spot_exponent=exponent))
+
+
+def test_spec_cone_boundary_is_inside() -> None:
+    """[cone] eq. 2.5 has ≥: a vertex exactly on the cone gets (P_pliV⊙ŝ_dli)^s_rli."""
+    on_axis = _lit_one(_spot_at_origin([0.0, 0.0, -1.0], cutoff=0.0, exponent=3.0), (0, 0, -3), (0, 0, 1))
+    assert on_axis.lights[0].spot[0] == 1.0  # cos = 1 = cos 0°
+    np.testing.assert_allclose(on_axis.color[0], _grey(0.84), atol=1e-12)
+    edge = _spot_at_origin([1.0, 0.0, 0.0], cutoff=90.0, exponent=0.0)  # P_pliV ⊥ ŝ: cos = 0 = cos 90°
+    assert _lit_one(edge, (0, 0, -3), (0, 0, 1)).lights[0].spot[0] == 1.0  # 0⁰ = 1
+    edge.lights[0].spot_exponent = 2.0
+    assert _lit_one(edge, (0, 0, -3), (0, 0, 1)).lights[0].spot[0] == 0.0  # 0² = 0
+
+
+def test_spec_f_i_is_zero_unless_n_dot_vp_is_positive() -> None:
+    """[f_i] eq. 2.2: no highlight when n·VP ≤ 0, even where n⊙ĥ > 0 and s_rm = 0; full one when n·VP > 0."""
+    front = dict(specular=[0.5, 0.5, 0.5, 1.0], shininess=0.0, diffuse=[0.0, 0.0, 0.0, 1.0])
+    for position, specular in (([1.0, 0.0, 0.0, 0.0], 0.0), ([1.0, 0.0, -0.5, 0.0], 0.0),
+                               ([1.0, 0.0, 1e-6, 0.0], 0.5)):
+        result = _lit_one(_defaults_with(front=front, light0=dict(position=position)), (0, 0, -5), (0, 0, 1))
+        assert result.lights[0].n_dot_h[0] > 0.5
+        np.testing.assert_allclose(result.color[0], _grey(0.04 + specular), atol=1e-12, err_msg=str(position))
+
+
+def test_spec_zero_shininess_gives_the_full_highlight_where_the_light_is_in_front() -> None:
+    """[0⁰] s_rm = 0 and n·VP > 0: the factor is 1 even where n⊙ĥ = 0 (E11), and for an attenuated or
+    spot light too ([Mesa: s_rm = 0 with a spot or attenuated light])."""
+    front = dict(specular=[0.5, 0.25, 0.125, 1.0], shininess=0.0, diffuse=[0.0, 0.0, 0.0, 1.0])
+    e11 = _defaults_with(front=front, light0=dict(position=[0.1, -1.0, 0.0, 0.0]),
+                         model=dict(local_viewer=True, ambient=[0.0, 0.0, 0.0, 1.0]))
+    result = _lit_one(e11, (5, 0, 0), (1, 0, 0))
+    assert result.lights[0].n_dot_h[0] == 0.0
+    np.testing.assert_allclose(result.color[0], (0.5, 0.25, 0.125, 1.0), atol=1e-12)
+    attenuated = _defaults_with(front=front, light0=dict(position=[0.0, 0.0, 4.0, 1.0], constant_attenuation=2.0,
+                                                         spot_direction=[0.0, 0.0, -1.0], spot_cutoff=60.0),
+                                model=dict(ambient=[0.0, 0.0, 0.0, 1.0]))
+    result = _lit_one(attenuated, (0, 0, -1), (SIN60, 0, COS60))  # n·VP = 0.5
+    np.testing.assert_allclose(result.color[0], (0.25, 0.125, 0.0625, 1.0), atol=1e-12)
+
+
+def test_spec_pow_with_a_tiny_exponent_near_a_zero_base() -> None:
+    """[pow near 0] b^e is continuous in b: (1e-6)^0.01 = 0.871, for the highlight and the spot factor."""
+    base = 1e-6 / math.sqrt(1.0 + 1e-12)
+    highlight = _defaults_with(front=dict(specular=[1.0, 1.0, 1.0, 1.0], shininess=0.01, diffuse=[0, 0, 0, 1.0]),
+                               model=dict(ambient=[0.0, 0.0, 0.0, 1.0]))
+    result = _lit_one(highlight, (0, 0, -5), (1, 0, 1e-6))  # ĥ = (0, 0, 1): n⊙ĥ = base
+    np.testing.assert_allclose(result.color[0, :3], base ** 0.01, rtol=1e-9)
+    spot = _spot_at_origin([0.0, 0.0, -1.0], cutoff=90.0, exponent=0.01)
+    spot.light_model.ambient = [0.0, 0.0, 0.0, 1.0]
+    result = _lit_one(spot, (1, 0, -1e-6), (-1, 0, 1e-6))  # P_pliV·ŝ = base; n faces the light
+    np.testing.assert_allclose(result.color[0, :3], 0.8 * base ** 0.01, rtol=1e-9)
+
+
+def test_all_zero_attenuation_is_refused_by_the_model() -> None:
+    """[all-zero attenuation] att = 1/0 has no value; the scene model refuses it instead (spec §2.4)."""
+    assert check_attenuation(0.0, 0.0, 0.0) is not None
+    assert check_attenuation(0.0, 0.0, 1e-3) is None
+
+
+def _driver_differs(ffgl: FixedFunctionGL, scene: Scene, position: tuple[float, ...], normal: tuple[float, ...],
+                    driver_value: tuple[float, ...]) -> None:
+    """Assert GL gives `driver_value` where the spec (evaluate) gives something else; skip if GL agrees."""
+    spec = _lit_one(scene, position, normal).color[0]
+    gl = ffgl.lit_colors(scene, np.array([position]), np.array([normal]))[0]
+    if np.allclose(gl, spec, atol=TOLERANCE):
+        pytest.skip(f"{ffgl.renderer} follows the spec here: this exclusion could be narrowed")
+    assert not np.allclose(spec, driver_value, atol=TOLERANCE)
+    np.testing.assert_allclose(gl, driver_value, atol=TOLERANCE)
+
+
+def test_why_excluded_mesa_cone_test_is_strict(ffgl: FixedFunctionGL) -> None:
+    """[cone] on the axis of a 0° cone the spec's ≥ gives 0.84; Mesa's > leaves only the scene ambient."""
+    scene = _spot_at_origin([0.0, 0.0, -1.0], cutoff=0.0, exponent=3.0)
+    _driver_differs(ffgl, scene, (0, 0, -3), (0, 0, 1), _grey(0.04))
+
+
+def test_why_excluded_mesa_zero_shininess_with_attenuation(ffgl: FixedFunctionGL) -> None:
+    """[Mesa: s_rm = 0 with a spot or attenuated light] Mesa's factor is (n·VP)^(n·VP)·att, not att."""
+    scene = _defaults_with(front=dict(specular=[1.0, 1.0, 1.0, 1.0], shininess=0.0, diffuse=[0, 0, 0, 1.0]),
+                           light0=dict(position=[0.0, 0.0, 4.0, 1.0], constant_attenuation=2.0),
+                           model=dict(ambient=[0.0, 0.0, 0.0, 1.0]))
+    _driver_differs(ffgl, scene, (0, 0, -1), (SIN60, 0, COS60), _grey(0.5 ** 0.5 / 2.0))  # spec: 0.5
+
+
+def test_why_excluded_mesa_zero_to_the_zero(ffgl: FixedFunctionGL) -> None:
+    """[0⁰] E11 with a two-sided back material of s_rm = 5: Mesa's pow(0, 0) = 0 drops the front highlight."""
+    scene = next(v.scene for v in MEASURED if v.name == "E11").copy()
+    scene.light_model.two_side = True
+    scene.material.back.shininess = 5.0
+    _driver_differs(ffgl, scene, (5, 0, 0), (1, 0, 0), _grey(0.04))
+
+
+def test_behind_a_90_degree_spot_light_is_outside_the_cone(ffgl: FixedFunctionGL) -> None:
+    """A vertex behind a spotlight (P_pliV·ŝ_dli < 0) gets no light from it, even with c_rli = 90, s_rli = 0.
+
+    Real GL tests the unclamped cosine (Mesa ffvertex `cosCutoff < dot(−VP, ŝ)`; legacy tnl the same). Taken
+    literally, eq. 2.5's ⊙ would make P⊙ŝ = 0 = cos 90° for every vertex behind the light and 0⁰ = 1 would
+    light the whole half-space behind it: not what any GL does. This is not a measure-zero corner.
+    """
+    scene = _spot_at_origin([0.0, 0.0, 1.0], cutoff=90.0, exponent=0.0)  # shines toward +z
+    position, normal = (0.0, 0.0, -3.0), (0.0, 0.0, 1.0)  # behind the light, facing it
+    gl = ffgl.lit_colors(scene, np.array([position]), np.array([normal]))[0]
+    np.testing.assert_allclose(gl, _grey(0.04), atol=TOLERANCE)
+    ours = _lit_one(scene, position, normal)
+    np.testing.assert_allclose(ours.color[0], gl, atol=TOLERANCE,
+                               err_msg=f"evaluate spot_i = {ours.lights[0].spot[0]} behind a 90° spot light")
