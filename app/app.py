@@ -263,7 +263,7 @@ class LightingLab:
                 imgui.end_menu()
             imgui.separator()
             if imgui.menu_item("Reset to OpenGL defaults", "", False)[0]:
-                self.guard_unsaved(self.document.reset_to_defaults)
+                self.document.reset_to_defaults()  # one undo step: nothing is lost, so no question
             imgui.separator()
             if imgui.menu_item("Quit", "Alt+F4", False)[0]:
                 self.request_quit()

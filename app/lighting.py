@@ -102,10 +102,12 @@ def spot_factor(eye_light: EyeLight, VP: FloatArray) -> FloatArray:
     cone (cosine ≥ cos c_rli) and 0 outside. Directional lights get it too: one constant for all V."""
     if not eye_light.is_spot:
         return np.ones(len(VP))
-    cos_angle = np.maximum(-dot(VP, eye_light.spot_direction), 0.0)  # P_pliV ⊙ ŝ_dli, P_pliV = −VP_pli
+    cos_angle = -dot(VP, eye_light.spot_direction)  # P_pliV·ŝ_dli, P_pliV = −VP_pli
+    # The cone test uses the unclamped cosine, as every GL does: clamped first, a 90° cone would take in
+    # the whole half-space behind the light (0 ≥ cos 90°).
     inside = cos_angle >= eye_light.cos_cutoff
     exponent = eye_light.light.spot_exponent
-    in_cone = np.ones_like(cos_angle) if exponent == 0.0 else np.power(cos_angle, exponent)  # 0⁰ = 1
+    in_cone = np.ones_like(cos_angle) if exponent == 0.0 else np.power(np.maximum(cos_angle, 0.0), exponent)
     return np.where(inside, in_cone, 0.0)
 
 
@@ -116,8 +118,11 @@ def eye_vector(V: FloatArray, local_viewer: bool) -> FloatArray:
 
 
 def half_vector(VP: FloatArray, toward_eye: FloatArray) -> FloatArray:
-    """ĥ_i (N, 3), unit (eq. 2.3): normalize(VP_pli + VP_e)."""
-    return normalize(VP + toward_eye)
+    """ĥ_i (N, 3), unit (eq. 2.3): normalize(VP_pli + VP_e). Where the light shines straight at the
+    viewer h_i = 0 and the spec leaves ĥ_i undefined; it is taken as 0 here (no highlight, as Mesa)."""
+    h = VP + toward_eye
+    length = np.sqrt(dot(h, h))
+    return h * np.divide(1.0, length, out=np.zeros_like(length), where=length > 0.0)[..., None]
 
 
 def diffuse_factor(n_dot_vp: FloatArray) -> FloatArray:

@@ -3,8 +3,6 @@ a gizmo to drag the selected light. Redraws the scene only when the scene or the
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
-
 import moderngl
 import numpy as np
 from imgui_bundle import imgui
@@ -23,15 +21,6 @@ ZOOM_PER_WHEEL_STEP = 0.9
 MIN_SIZE = 16
 
 
-@dataclass
-class Probe:
-    """What the numpy equation says about the pixel under the mouse (shown as a tooltip)."""
-
-    pixel: tuple[int, int]
-    rgb_screen: tuple[int, int, int]
-    lines: list[str] = field(default_factory=list)
-
-
 class Viewport:
     """Owns the texture the scene is drawn into; the renderer owns every other GL object."""
 
@@ -48,7 +37,10 @@ class Viewport:
         self.selected_light: int | None = None  # the light the gizmo moves
         self.gizmo_active = False
         self.hovered = False
-        self.default_camera = Camera()
+        self.image_origin = (0.0, 0.0)  # where the image was last drawn, in window pixels
+        # read_pixels() must run on the GUI thread (the GL context's); others ask through this flag.
+        self.pixels_requested = False
+        self.pixels: np.ndarray | None = None
 
     # ---- GL ----
 
@@ -101,7 +93,11 @@ class Viewport:
         available = imgui.get_content_region_avail()
         self.draw_scene(scene, (int(available.x), int(available.y)))
         assert self.texture is not None
+        if self.pixels_requested:
+            self.pixels = self.read_pixels()
+            self.pixels_requested = False
         origin = imgui.get_cursor_screen_pos()
+        self.image_origin = (origin.x, origin.y)
         size = imgui.ImVec2(*self.size)
         buttons = (imgui.ButtonFlags_.mouse_button_left | imgui.ButtonFlags_.mouse_button_right
                    | imgui.ButtonFlags_.mouse_button_middle)

@@ -64,10 +64,10 @@ float attenuation(LightState light, float distance) {
 float spot_factor(LightState light, vec3 VP) {
     float cos_cutoff = light.attenuation.w;
     if (cos_cutoff == NO_SPOT) return 1.0;
-    float cos_angle = max(dot(-VP, light.spot_direction.xyz), 0.0);  // P_pliV ⊙ ŝ_dli
-    if (cos_angle < cos_cutoff) return 0.0;
+    float cos_angle = dot(-VP, light.spot_direction.xyz);  // P_pliV·ŝ_dli
+    if (cos_angle < cos_cutoff) return 0.0;  // unclamped, as every GL: else a 90° cone lights behind it
     float exponent = light.spot_direction.w;
-    return exponent == 0.0 ? 1.0 : pow(cos_angle, exponent);  // GLSL pow(0, 0) is undefined; GL's 0⁰ = 1
+    return exponent == 0.0 ? 1.0 : pow(max(cos_angle, 0.0), exponent);  // GLSL pow(0, 0) is undefined
 }
 
 // VP_e: toward the viewer. Local viewer: normalize(−V); else the viewer at (0, 0, ∞).
@@ -75,9 +75,11 @@ vec3 eye_vector(vec3 V, bool local_viewer) {
     return local_viewer ? normalize(-V) : vec3(0.0, 0.0, 1.0);
 }
 
-// ĥ_i: GL 2.1 spec eq. 2.3, normalised.
+// ĥ_i: GL 2.1 spec eq. 2.3, normalised; 0 where the light shines straight at the viewer (h_i = 0).
 vec3 half_vector(vec3 VP, vec3 toward_eye) {
-    return normalize(VP + toward_eye);
+    vec3 h = VP + toward_eye;
+    float len = length(h);
+    return len > 0.0 ? h / len : vec3(0.0);
 }
 
 // n⊙VP_pli from the unclamped n·VP_pli.

@@ -155,6 +155,14 @@ def lit_scenes() -> dict[str, Scene]:
     third.spot_cutoff = 60.0
     third.spot_exponent = 2.0
     third.diffuse = [0.3, 0.3, 0.0, 1.0]
+    fourth = scene.lights[2]  # a 90° cone pointing away: nothing behind it is lit
+    fourth.enabled = True
+    fourth.space = "world"
+    fourth.position = [0.0, 0.6, 0.0, 1.0]
+    fourth.spot_direction = [0.0, 1.0, 0.0]
+    fourth.spot_cutoff = 90.0
+    fourth.diffuse = [0.0, 0.8, 0.2, 1.0]
+    fourth.ambient = [0.0, 0.3, 0.0, 1.0]
     scenes["spots_attenuation_local_viewer"] = scene
 
     scene = opengl_defaults()  # spec.md §5 item 1: f_i is keyed on n·VP, not on n·h

@@ -1,0 +1,334 @@
+"""Drives the real Lighting Lab app with the ImGui Test Engine, as a user would (mouse, keys, menus).
+
+Run by tests/test_app.py in a subprocess under Xvfb (the app's runner owns its process's GL/GLX state):
+    python -m tests.app_driver SCENARIO HOME OUT
+It writes OUT/result.json ({"checks": [...], "failures": [...]}) and screenshots into OUT.
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+import traceback
+from collections.abc import Callable
+from pathlib import Path
+
+# isort: off
+from imgui_bundle import imgui
+from imgui_bundle.immapp import testing
+# isort: on
+
+import numpy as np
+
+from app import presets
+from app.app import LightingLab
+from app.camera import projection_matrix, view_matrix
+from app.lighting import evaluate
+from app.model import opengl_defaults
+
+Context = imgui.test_engine.TestContext
+TOLERANCE = 3 / 255  # per-fragment pixels vs the numpy equation at the analytic sphere point
+
+
+class Checks:
+    def __init__(self) -> None:
+        self.passed: list[str] = []
+        self.failures: list[str] = []
+
+    def check(self, ok: bool, what: str) -> None:
+        (self.passed if ok else self.failures).append(what)
+
+
+def chord(key: imgui.Key, *mods: imgui.Key) -> int:
+    value = int(key)
+    for mod in mods:
+        value |= int(mod)
+    return value
+
+
+def settle(ctx: Context, frames: int = 4) -> None:
+    ctx.yield_(frames)
+
+
+def sphere_pixel(app: LightingLab, normal_world: np.ndarray) -> tuple[tuple[int, int], np.ndarray]:
+    """Where the unit sphere's point with this outward normal lands in the viewport image, and what
+    the numpy equation says its colour is there (eye space from the scene camera)."""
+    scene = app.document.scene
+    assert app.viewport is not None
+    width, height = app.viewport.size
+    view = view_matrix(scene.camera)
+    point = normal_world / np.linalg.norm(normal_world)
+    eye_point = view @ np.append(point, 1.0)
+    clip = projection_matrix(scene.camera, width / height) @ eye_point
+    ndc = clip[:3] / clip[3]
+    pixel = (int((ndc[0] + 1) / 2 * width), int((1 - ndc[1]) / 2 * height))
+    expected = evaluate(scene, eye_point[None, :3], (view[:3, :3] @ point)[None]).color[0, :3]
+    return pixel, expected
+
+
+def viewport_image(ctx: Context, app: LightingLab) -> np.ndarray:
+    """The viewport's pixels, read on the GUI thread (the test function runs on another one)."""
+    assert app.viewport is not None
+    app.viewport.pixels_requested = True
+    settle(ctx, 2)
+    assert app.viewport.pixels is not None and not app.viewport.pixels_requested
+    return app.viewport.pixels
+
+
+def viewport_rgb(ctx: Context, app: LightingLab, pixel: tuple[int, int]) -> np.ndarray:
+    return viewport_image(ctx, app)[pixel[1], pixel[0]].astype(float) / 255.0
+
+
+SHININESS = "//**/s_rm  GL_SHININESS##front"
+
+
+def scenario_edit(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> None:
+    """Move the shininess slider, switch and solo terms with keys and checkboxes, undo and redo."""
+    scene = app.document.scene
+    scene.material.front.specular = [1.0, 1.0, 1.0, 1.0]  # so shininess shows (the default s_cm is 0)
+    settle(ctx)
+    app.document.commit_edit()
+    probe = np.array([0.25, 0.2, 1.0])  # a point near the highlight of the headlight
+    colours = {}
+    for shininess in (5.0, 60.0):
+        ctx.item_input_value(SHININESS, shininess)
+        settle(ctx)
+        checks.check(scene.material.front.shininess == shininess, f"the slider set s_rm = {shininess}")
+        pixel, expected = sphere_pixel(app, probe)
+        got = viewport_rgb(ctx, app, pixel)
+        colours[shininess] = got
+        checks.check(float(np.abs(got - expected).max()) <= TOLERANCE,
+                     f"s_rm {shininess}: viewport pixel {got.round(3)} = evaluate {expected.round(3)}")
+    checks.check(float(np.abs(colours[5.0] - colours[60.0]).max()) > 0.1, "the slider visibly changed the pixel")
+
+    # The window on screen shows that colour where the viewport's image is drawn.
+    from PIL import Image
+
+    testing.capture(ctx, str(out / "app-shininess.png"))
+    screen = np.array(Image.open(out / "app-shininess.png").convert("RGB")).astype(float) / 255.0
+    assert app.viewport is not None
+    x0, y0 = app.viewport.image_origin
+    on_screen = screen[int(y0) + pixel[1], int(x0) + pixel[0]]
+    checks.check(float(np.abs(on_screen - colours[60.0]).max()) <= 1 / 255,
+                 f"the window shows the viewport's colour: {on_screen.round(3)}")
+
+    ctx.key_press(chord(imgui.Key._4))  # diffuse off
+    settle(ctx)
+    checks.check(not scene.terms.diffuse, "key 4 switched diffuse off")
+    pixel, expected = sphere_pixel(app, probe)
+    checks.check(float(np.abs(viewport_rgb(ctx, app, pixel) - expected).max()) <= TOLERANCE,
+                 "with diffuse off the viewport matches evaluate")
+    ctx.key_press(chord(imgui.Key._5, imgui.Key.mod_shift))  # solo specular
+    settle(ctx)
+    terms = scene.terms
+    checks.check(terms.specular and not (terms.emission or terms.global_ambient or terms.ambient or terms.diffuse),
+                 "Shift+5 soloed specular")
+    pixel, expected = sphere_pixel(app, np.array([-0.8, -0.5, 0.4]))  # far from the highlight: black
+    checks.check(float(viewport_rgb(ctx, app, pixel).max()) <= 2 / 255 and float(expected.max()) < 1e-3,
+                 "solo specular leaves the unlit part black")
+    ctx.key_press(chord(imgui.Key._5, imgui.Key.mod_shift))  # unsolo: back to diffuse off, others on
+    settle(ctx)
+    checks.check(terms.emission and terms.global_ambient and terms.ambient and not terms.diffuse
+                 and terms.specular, "Shift+5 again restored the switches")
+    ctx.item_click("//**/diffuse##term")
+    settle(ctx)
+    checks.check(terms.diffuse, "the diffuse checkbox switched it back on")
+    testing.capture(ctx, str(out / "app-edit.png"))
+
+    before_undo = scene.material.front.shininess
+    ctx.key_press(chord(imgui.Key.z, imgui.Key.mod_ctrl))
+    settle(ctx)
+    checks.check(not app.document.scene.terms.diffuse, "Ctrl+Z undid the checkbox")
+    for _ in range(4):  # the solo's restore, the solo, key 4, then s_rm = 60
+        ctx.key_press(chord(imgui.Key.z, imgui.Key.mod_ctrl))
+        settle(ctx)
+    checks.check(app.document.scene.material.front.shininess == 5.0, "Ctrl+Z went back to s_rm = 5")
+    ctx.key_press(chord(imgui.Key.z, imgui.Key.mod_ctrl, imgui.Key.mod_shift))
+    settle(ctx)
+    checks.check(app.document.scene.material.front.shininess == before_undo, "Ctrl+Shift+Z redid s_rm = 60")
+    ctx.item_input_value(SHININESS, 500.0)
+    settle(ctx)
+    checks.check(app.document.scene.material.front.shininess == 128.0, "typing 500 into s_rm gives 128")
+
+
+def open_by_path(ctx: Context, title: str, path: Path) -> None:
+    """File > Open… / Save As… with the in-app path dialog (no native dialog tool on this machine)."""
+    ctx.menu_click(f"//##MainMenuBar/File/{title}")
+    settle(ctx, 3)
+    popup = "Open preset" if title.startswith("Open") else "Save preset as"
+    ctx.item_click(f"//{popup}/##path")
+    ctx.key_chars_replace(str(path))
+    ctx.item_click(f"//{popup}/OK")
+    settle(ctx, 3)
+
+
+def scenario_files(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> None:
+    """Open a good preset and a broken one, save as, reopen, and the unsaved-changes question."""
+    good = out / "good.json"
+    scene = opengl_defaults()
+    scene.name = "good scene"
+    scene.material.front.diffuse = [0.9, 0.2, 0.1, 1.0]
+    scene.view.object = "torus"
+    presets.save(scene, good)
+    broken = out / "broken.json"
+    broken.write_text(good.read_text().replace('"shininess": 0', '"shininess": 300', 1))
+    settle(ctx)
+
+    open_by_path(ctx, "Open…", good)
+    checks.check(app.document.scene == presets.load(good), "File > Open loaded the preset")
+    checks.check(app.document.path == good.resolve(), "the document now has the file's path")
+    before = app.document.scene.copy()
+    open_by_path(ctx, "Open…", broken)
+    checks.check(app.error_message is not None and "material.front.shininess" in app.error_message,
+                 f"the loader's message is shown: {app.error_message}")
+    checks.check(app.document.scene == before, "a broken preset leaves the scene untouched")
+    testing.capture(ctx, str(out / "app-broken-preset.png"))
+    ctx.item_click("//Problem/OK")
+    settle(ctx)
+    checks.check(app.error_message is None, "OK dismissed the message")
+
+    ctx.item_input_value(SHININESS, 33.0)
+    settle(ctx)
+    checks.check(app.document.dirty, "an edit makes the document dirty")
+    checks.check("*" in app.document.title, "the title shows unsaved changes")
+    saved = out / "saved.json"
+    open_by_path(ctx, "Save As…", saved)
+    checks.check(saved.exists() and presets.load(saved) == app.document.scene, "Save As wrote the scene")
+    checks.check(not app.document.dirty and "*" not in app.document.title, "after saving nothing is unsaved")
+
+    ctx.item_input_value(SHININESS, 99.0)
+    settle(ctx)
+    ctx.menu_click("//##MainMenuBar/File/Open…")
+    settle(ctx, 3)
+    checks.check(ctx.item_exists("//Unsaved changes/Cancel"), "opening asks before discarding changes")
+    ctx.item_click("//Unsaved changes/Cancel")
+    settle(ctx)
+    checks.check(app.document.scene.material.front.shininess == 99.0, "Cancel kept the edit")
+    ctx.menu_click("//##MainMenuBar/File/Open…")
+    settle(ctx, 3)
+    ctx.item_click("//Unsaved changes/Discard changes")
+    settle(ctx, 3)
+    ctx.item_click("//Open preset/##path")
+    ctx.key_chars_replace(str(saved))
+    ctx.item_click("//Open preset/OK")
+    settle(ctx, 3)
+    reopened = app.document.scene
+    checks.check(reopened.material.front.shininess == 33.0 and reopened.view.object == "torus",
+                 "reopening the saved file gives the saved scene")
+
+    ctx.menu_click("//##MainMenuBar/File/Reset to OpenGL defaults")
+    settle(ctx, 3)
+    checks.check(app.document.scene == opengl_defaults(), "Reset gives GL's defaults (no question: undoable)")
+    ctx.key_press(chord(imgui.Key.z, imgui.Key.mod_ctrl))
+    settle(ctx)
+    checks.check(app.document.scene == presets.load(saved), "Ctrl+Z undid the reset")
+    app.on_drop(None, [str(good)])  # what GLFW's drop callback receives for a file dropped on the window
+    settle(ctx)
+    checks.check(not ctx.item_exists("//Unsaved changes/Cancel"), "no question: nothing was unsaved")
+    checks.check(app.document.scene == presets.load(good), "a dropped preset opens")
+
+
+def scenario_session_write(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> None:
+    ctx.item_input_value(SHININESS, 42.0)
+    app.document.scene.lights[3].enabled = True
+    settle(ctx)
+    checks.check(app.document.scene.material.front.shininess == 42.0, "edited before closing")
+
+
+def scenario_session_read(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> None:
+    settle(ctx)
+    scene = app.document.scene
+    checks.check(scene.material.front.shininess == 42.0 and scene.lights[3].enabled,
+                 "the next start restored the last session")
+    ctx.key_press(chord(imgui.Key.z, imgui.Key.mod_ctrl))
+    settle(ctx)
+    checks.check(app.document.scene.material.front.shininess == 42.0, "a restored session starts a fresh history")
+
+
+def scenario_presentation(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> None:
+    """F11 fullscreen, Tab hides the panel, F12 screenshot, F1 help, UI scale and the high-contrast theme."""
+    import glfw
+
+    settle(ctx)
+    window = app.glfw_window()
+    windowed = glfw.get_window_size(window)
+    ctx.key_press(chord(imgui.Key.f11))
+    settle(ctx, 6)
+    mode = glfw.get_video_mode(glfw.get_primary_monitor())
+    checks.check(glfw.get_window_size(window) == (mode.size.width, mode.size.height),
+                 f"F11: fullscreen {glfw.get_window_size(window)}")
+    testing.capture(ctx, str(out / "app-fullscreen.png"))
+    ctx.key_press(chord(imgui.Key.f11))
+    settle(ctx, 6)
+    checks.check(glfw.get_window_size(window) == windowed, "F11 again: back to the window")
+
+    ctx.key_press(chord(imgui.Key.tab))
+    settle(ctx)
+    checks.check(not app.show_panel and not ctx.item_exists(SHININESS), "Tab hid the panel")
+    ctx.key_press(chord(imgui.Key.tab))
+    settle(ctx)
+    checks.check(app.show_panel, "Tab showed it again")
+
+    ctx.key_press(chord(imgui.Key.f12))
+    settle(ctx)
+    shots = sorted((out / "Pictures" / "Lighting Lab").glob("lighting-lab-*.png"))
+    checks.check(len(shots) == 1, f"F12 wrote a screenshot: {shots}")
+    if shots:
+        from PIL import Image
+
+        assert app.viewport is not None
+        checks.check(np.array_equal(np.array(Image.open(shots[0])), viewport_image(ctx, app)),
+                     "the screenshot holds the viewport's pixels")
+
+    ctx.key_press(chord(imgui.Key.f1))
+    settle(ctx)
+    checks.check(app.show_help and ctx.item_exists("//Keys"), "F1 opened the keys help")
+    testing.capture(ctx, str(out / "app-help.png"))
+    ctx.key_press(chord(imgui.Key.f1))
+
+    font_before = imgui.get_font_size()
+    ctx.menu_click("//##MainMenuBar/View/UI scale/2×")
+    settle(ctx, 4)
+    checks.check(app.document.settings.ui_scale == 2.0, "View > UI scale > 2× set the scale")
+    checks.check(imgui.get_font_size() >= 1.9 * font_before, f"fonts doubled: {font_before} → {imgui.get_font_size()}")
+    testing.capture(ctx, str(out / "app-scale-2x.png"))
+    ctx.menu_click("//##MainMenuBar/View/UI scale/1×")
+    ctx.menu_click("//##MainMenuBar/View/High-contrast theme")
+    settle(ctx, 4)
+    checks.check(app.document.settings.high_contrast, "the high-contrast theme is on")
+    testing.capture(ctx, str(out / "app-high-contrast.png"))
+
+
+SCENARIOS: dict[str, Callable[[Context, LightingLab, Path, Checks], None]] = {
+    "edit": scenario_edit,
+    "files": scenario_files,
+    "session_write": scenario_session_write,
+    "session_read": scenario_session_read,
+    "presentation": scenario_presentation,
+}
+
+
+def main(scenario: str, home: Path, out: Path) -> int:
+    checks = Checks()
+    app = LightingLab(None, home)
+    params = app.runner_params((1280, 720))
+    params.ini_disable = True
+
+    def test(ctx: Context) -> None:
+        try:
+            SCENARIOS[scenario](ctx, app, out, checks)
+        except Exception:  # noqa: BLE001 — reported as a failure with its traceback
+            checks.failures.append(traceback.format_exc())
+        if ctx.is_error():
+            checks.failures.append("the test engine reported an error (an item was not found?)")
+
+    try:
+        testing.run(test_function=test, runner_params=params)
+    except RuntimeError as error:
+        checks.failures.append(f"test engine: {error}")
+    (out / "result.json").write_text(json.dumps({"checks": checks.passed, "failures": checks.failures}, indent=1))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main(sys.argv[1], Path(sys.argv[2]), Path(sys.argv[3])))

@@ -1,0 +1,64 @@
+"""Tier 4: the real app under Xvfb, driven by the ImGui Test Engine (tests/app_driver.py).
+
+Each scenario runs in its own process: the app's GLFW/GLX context must not share a process with the
+EGL contexts of the other tests (setup-notes.md).
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from tests.conftest import REPO
+
+pytestmark = pytest.mark.window
+XVFB_SCREEN = "-screen 0 1280x800x24 -nolisten tcp"
+
+
+def run_scenario(scenario: str, home: Path, out: Path, extra_env: dict[str, str] | None = None) -> dict:
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "Pictures").mkdir(exist_ok=True)
+    env = dict(os.environ, LIGHTING_LAB_HOME=str(home), LIGHTING_LAB_NATIVE_DIALOGS="0", HOME=str(out),
+               **(extra_env or {}))
+    command = [sys.executable, "-m", "tests.app_driver", scenario, str(home), str(out)]
+    if not env.get("DISPLAY"):
+        if shutil.which("xvfb-run") is None:
+            pytest.skip("no display and no xvfb-run (apt install xvfb xauth)")
+        command = ["xvfb-run", "-a", "-s", XVFB_SCREEN, *command]
+    result = subprocess.run(command, cwd=REPO, env=env, capture_output=True, text=True, timeout=180)
+    report = out / "result.json"
+    assert report.exists(), f"the app did not finish the scenario:\n{result.stdout[-3000:]}\n{result.stderr[-3000:]}"
+    outcome = json.loads(report.read_text())
+    assert not outcome["failures"], "\n".join(outcome["failures"]) + "\n" + result.stdout[-2000:]
+    return outcome
+
+
+def test_sliders_terms_and_undo_change_the_viewport_as_the_equation_predicts(tmp_path) -> None:
+    outcome = run_scenario("edit", tmp_path / "home", tmp_path)
+    assert len(outcome["checks"]) >= 15
+    assert (tmp_path / "app-edit.png").exists()
+
+
+def test_open_save_reopen_broken_preset_and_unsaved_changes(tmp_path) -> None:
+    outcome = run_scenario("files", tmp_path / "home", tmp_path)
+    assert len(outcome["checks"]) >= 14
+
+
+def test_the_session_survives_closing_the_app(tmp_path) -> None:
+    home = tmp_path / "home"
+    run_scenario("session_write", home, tmp_path / "first")
+    assert (home / "session.json").exists()
+    run_scenario("session_read", home, tmp_path / "second")
+
+
+def test_fullscreen_panel_screenshot_help_scale_and_theme(tmp_path) -> None:
+    outcome = run_scenario("presentation", tmp_path / "home", tmp_path)
+    assert len(outcome["checks"]) >= 10
+    for name in ("app-fullscreen.png", "app-scale-2x.png", "app-high-contrast.png"):
+        assert (tmp_path / name).exists()
