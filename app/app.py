@@ -131,6 +131,7 @@ class LightingLab:
         viewport.imgui_window_flags = imgui.WindowFlags_.no_scrollbar | imgui.WindowFlags_.no_scroll_with_mouse
         panel = hello_imgui.DockableWindow("Lighting", "PanelSpace", self.panel_window)
         panel.can_be_closed = False
+        panel.imgui_window_flags = imgui.WindowFlags_.horizontal_scrollbar
         docking = hello_imgui.DockingParams()
         docking.docking_splits = [split]
         docking.dockable_windows = [viewport, panel]
@@ -193,38 +194,53 @@ class LightingLab:
         self.viewport.gui(scene)
 
     def viewport_toolbar(self) -> None:
+        """Object, tessellation, shading, view and light controls; they wrap onto more lines when narrow."""
         view = self.document.scene.view
+        viewport = self.viewport
+        assert viewport is not None
         em = hello_imgui.em_size()
+        text_width = imgui.calc_text_size
+        right_edge = imgui.get_cursor_screen_pos().x + imgui.get_content_region_avail().x
+
+        def next_item(width: float, first: bool = False) -> None:
+            """Stay on this line if an item `width` wide still fits, else start a new line."""
+            if first:
+                return
+            if imgui.get_item_rect_max().x + imgui.get_style().item_spacing.x + width < right_edge:
+                imgui.same_line()
+
+        label_gap = imgui.get_style().item_inner_spacing.x
+        next_item(7 * em + label_gap + text_width("Object").x, first=True)
         imgui.set_next_item_width(7 * em)
         if imgui.begin_combo("Object", view.object):
             for kind in OBJECTS:
                 if imgui.selectable(kind, kind == view.object)[0]:
                     view.object = kind
             imgui.end_combo()
-        imgui.same_line()
+        next_item(7 * em + label_gap + text_width("Tessellation").x)
         imgui.set_next_item_width(7 * em)
         _, view.tessellation = imgui.slider_int("Tessellation", view.tessellation, *TESSELLATION_RANGE,
                                                 flags=imgui.SliderFlags_.always_clamp)
-        imgui.same_line()
         for shading in SHADINGS:
-            imgui.same_line()
-            if imgui.radio_button(shading.replace("_", "-"), view.shading == shading):
+            label = shading.replace("_", "-")
+            next_item(imgui.get_frame_height() + label_gap + text_width(label).x)
+            if imgui.radio_button(label, view.shading == shading):
                 view.shading = shading
+        next_item(text_width("Reset view").x + 2 * imgui.get_style().frame_padding.x)
         if imgui.button("Reset view"):
             self.document.scene.camera = Camera()
-        imgui.same_line()
-        assert self.viewport is not None
-        _, self.viewport.show_lights = imgui.checkbox("Show lights", self.viewport.show_lights)
-        imgui.same_line()
+        next_item(imgui.get_frame_height() + label_gap + text_width("Show lights").x)
+        _, viewport.show_lights = imgui.checkbox("Show lights", viewport.show_lights)
+        next_item(8 * em + label_gap + text_width("Move light").x)
         imgui.set_next_item_width(8 * em)
-        selected = self.viewport.selected_light
+        selected = viewport.selected_light
         label = "none" if selected is None else f"GL_LIGHT{selected}"
         if imgui.begin_combo("Move light", label):
             if imgui.selectable("none", selected is None)[0]:
-                self.viewport.selected_light = None
+                viewport.selected_light = None
             for index, light in enumerate(self.document.scene.lights):
                 if light.enabled and imgui.selectable(f"GL_LIGHT{index}", selected == index)[0]:
-                    self.viewport.selected_light = index
+                    viewport.selected_light = index
             imgui.end_combo()
         imgui.set_item_tooltip("Drag the gizmo in the view to move this light's position.")
 

@@ -132,6 +132,18 @@ def em(n: float) -> float:
     return hello_imgui.em_size(n)
 
 
+def _term_table_width() -> float:
+    """The width the term table needs to show every cell in full, in the current font."""
+    style = imgui.get_style()
+    text = imgui.calc_text_size
+    checkbox = imgui.get_frame_height() + style.item_inner_spacing.x
+    symbol = max(text(TERM_DISPLAY[name][1]).x for name in term_switches.ALL_TERMS) + text("  (?)").x
+    solo = text("Solo").x + 2 * style.frame_padding.x
+    keys = text("5   Shift+5").x
+    return (checkbox + text("global ambient").x + symbol + solo + keys + 8 * style.cell_padding.x
+            + 4 * style.item_spacing.x)
+
+
 def _tidy(value: float) -> float:
     """ImGui edits float32: keep the shortest decimal of the edited value (76.8, not 76.80000305175781)."""
     return float(str(np.float32(value)))
@@ -212,7 +224,9 @@ def draw_term_switches(terms: Terms, ui: PanelState) -> None:
 
     solo_now = term_switches.active_solo(terms, ui.terms)
     flags = imgui.TableFlags_.row_bg | imgui.TableFlags_.borders_inner_h | imgui.TableFlags_.sizing_fixed_fit
-    if imgui.begin_table("terms", 4, flags):
+    # Never narrower than its content: in a narrow panel (a big UI scale) the window scrolls sideways.
+    width = max(imgui.get_content_region_avail().x, _term_table_width())
+    if imgui.begin_table("terms", 4, flags, imgui.ImVec2(width, 0.0)):
         imgui.table_setup_column("term (on)")
         imgui.table_setup_column("symbol", imgui.TableColumnFlags_.width_stretch)
         imgui.table_setup_column("solo")
