@@ -5,17 +5,16 @@ Pure core: must not import moderngl, glfw or imgui_bundle (a test checks it).
 
 from __future__ import annotations
 
-import contextlib
 import difflib
 import json
 import math
 import numbers
 import os
-import tempfile
 import unicodedata
 from collections.abc import Callable, Sequence
 from typing import NoReturn, TypeVar
 
+from app.files import atomic_write_bytes
 from app.model import (
     COLOR_CONTROLS,
     MAX_LIGHTS,
@@ -478,48 +477,15 @@ def save(scene: Scene, path: str | os.PathLike[str]) -> None:
     """
     source = os.fsdecode(path)
     data = _dumps(scene, source).encode("utf-8")
-    target = os.path.realpath(path)  # a symlinked preset stays a symlink; its target is replaced
-    folder = os.path.dirname(target)
+    folder = os.path.dirname(os.path.realpath(path))
     if not os.path.isdir(folder):
         _fail(source, "", f"the folder {folder} does not exist; create it or choose another folder")
     try:
-        mode = os.stat(target).st_mode & 0o777
-    except OSError:
-        mode = 0o644
-    temporary_name = ""
-    try:
-        with tempfile.NamedTemporaryFile(
-            "wb", dir=folder, prefix=f".{os.path.basename(target)}.", suffix=".tmp", delete=False
-        ) as temporary:
-            temporary_name = temporary.name
-            temporary.write(data)
-            temporary.flush()
-            os.fsync(temporary.fileno())
-        os.chmod(temporary_name, mode)
-        os.replace(temporary_name, target)
-    except BaseException as error:
-        if temporary_name:
-            with contextlib.suppress(OSError):
-                os.unlink(temporary_name)
-        if isinstance(error, OSError):
-            reason = error.strerror or str(error)
-            raise PresetError(source, "", f"cannot be written ({reason}); check that the folder is writable "
-                              "and the disk is not full, or choose another place") from error
-        raise
-    _sync_folder(folder)
-
-
-def _sync_folder(folder: str) -> None:
-    """Make the rename itself durable where the OS allows it (POSIX); a failure here loses nothing."""
-    try:
-        descriptor = os.open(folder, os.O_RDONLY)
-    except OSError:
-        return
-    try:
-        with contextlib.suppress(OSError):
-            os.fsync(descriptor)
-    finally:
-        os.close(descriptor)
+        atomic_write_bytes(path, data)
+    except OSError as error:
+        reason = error.strerror or str(error)
+        raise PresetError(source, "", f"cannot be written ({reason}); check that the folder is writable "
+                          "and the disk is not full, or choose another place") from error
 
 
 def _dumps(scene: Scene, source: str) -> str:
