@@ -591,14 +591,31 @@ def screenshot_folder() -> Path:
 
 
 def check_display() -> str | None:
-    """None if a window can be opened, else a one-line reason with what to do."""
+    """None if a window with OpenGL 3.3 can be opened, else a one-line reason with what to do."""
     if sys.platform.startswith("linux") and not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
         return ("no display found (DISPLAY is not set): start it from a desktop session, or under a virtual "
                 "screen with `xvfb-run -a lighting-lab`; `lighting-lab render` makes PNGs without one")
-    if not glfw.init():
-        return "GLFW could not open the display; check DISPLAY, or run under `xvfb-run -a lighting-lab`"
-    glfw.terminate()
-    return None
+    reporting, glfw.ERROR_REPORTING = glfw.ERROR_REPORTING, "ignore"  # the reason is reported here instead
+    try:
+        if not glfw.init():
+            return "GLFW could not open the display; check DISPLAY, or run under `xvfb-run -a lighting-lab`"
+        # The runner's window needs an OpenGL 3.3 core context: try for one in a hidden window first, so
+        # a driver without it gets this message rather than a failed assertion.
+        glfw.default_window_hints()
+        glfw.window_hint(glfw.VISIBLE, glfw.FALSE)
+        glfw.window_hint(glfw.CONTEXT_VERSION_MAJOR, 3)
+        glfw.window_hint(glfw.CONTEXT_VERSION_MINOR, 3)
+        glfw.window_hint(glfw.OPENGL_PROFILE, glfw.OPENGL_CORE_PROFILE)
+        glfw.window_hint(glfw.OPENGL_FORWARD_COMPAT, glfw.TRUE)
+        probe = glfw.create_window(32, 32, TITLE, None, None)
+        if not probe:
+            return ("this display offers no OpenGL 3.3 core context; update the graphics driver, or use Mesa's "
+                    "software renderer (LIBGL_ALWAYS_SOFTWARE=1)")
+        glfw.destroy_window(probe)
+        return None
+    finally:
+        glfw.terminate()
+        glfw.ERROR_REPORTING = reporting
 
 
 def run_app(preset: str | None = None) -> int:

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import json
 import sys
+import time
 import traceback
 from collections.abc import Callable
 from pathlib import Path
@@ -309,12 +310,15 @@ SCENARIOS: dict[str, Callable[[Context, LightingLab, Path, Checks], None]] = {
 
 
 def main(scenario: str, home: Path, out: Path) -> int:
+    started = time.perf_counter()
     checks = Checks()
     app = LightingLab(None, home)
     params = app.runner_params((1280, 720))
     params.ini_disable = True
 
     def test(ctx: Context) -> None:
+        first_frame = time.perf_counter() - started
+        checks.check(first_frame < 5.0, f"the first frame came {first_frame:.2f} s after start")
         try:
             SCENARIOS[scenario](ctx, app, out, checks)
         except Exception:  # noqa: BLE001 — reported as a failure with its traceback

@@ -62,3 +62,15 @@ def test_fullscreen_panel_screenshot_help_scale_and_theme(tmp_path) -> None:
     assert len(outcome["checks"]) >= 10
     for name in ("app-fullscreen.png", "app-scale-2x.png", "app-high-contrast.png"):
         assert (tmp_path / name).exists()
+
+
+def test_without_opengl_3_3_the_app_says_so_in_one_line(tmp_path) -> None:
+    env = dict(os.environ, LIGHTING_LAB_HOME=str(tmp_path), MESA_GL_VERSION_OVERRIDE="3.0",
+               MESA_GLSL_VERSION_OVERRIDE="130")
+    command = [sys.executable, "-m", "app"]
+    if not env.get("DISPLAY"):
+        command = ["xvfb-run", "-a", "-s", XVFB_SCREEN, *command]
+    result = subprocess.run(command, cwd=REPO, env=env, capture_output=True, text=True, timeout=120)
+    assert result.returncode == 1
+    lines = result.stderr.strip().splitlines()
+    assert len(lines) == 1 and "OpenGL 3.3" in lines[0] and "Traceback" not in result.stderr, result.stderr
