@@ -111,7 +111,7 @@ class LightingLab:
         params.imgui_window_params.default_imgui_window_type = (
             hello_imgui.DefaultImGuiWindowType.provide_full_screen_dock_space)
         params.imgui_window_params.enable_viewports = False
-        params.fps_idling.fps_idle = 2.0  # an idle app redraws twice a second; input wakes it at once
+        params.fps_idling.fps_idle = 0.5  # idle: a frame every 2 s (a clock-free UI); input wakes it at once
         params.ini_folder_type = hello_imgui.IniFolderType.absolute_path
         params.ini_filename = str(self.document.home / "imgui-layout.ini")
         params.docking_params = self._docking()
@@ -426,7 +426,7 @@ class LightingLab:
         self.params.app_shall_exit = True
 
     def screenshot(self) -> Path | None:
-        if self.viewport is None or self.viewport.framebuffer is None:
+        if self.viewport is None or self.viewport.target is None:
             return None
         folder = screenshot_folder()
         stamp = datetime.datetime.now().strftime("%Y%m%d-%H%M%S")

@@ -42,19 +42,12 @@ def render_image(renderer: Renderer, scene: Scene, size: tuple[int, int], shadin
 
     The pixels are the clamped lit colours quantised to 8 bits, with no gamma step.
     """
-    width, height = size
-    ctx = renderer.ctx
-    color = ctx.renderbuffer((width, height), components=4)
-    depth = ctx.depth_renderbuffer((width, height))
-    framebuffer = ctx.framebuffer(color_attachments=[color], depth_attachment=depth)
+    target = renderer.create_target(size)
     try:
-        renderer.render(scene, framebuffer, shading)
-        pixels = np.frombuffer(framebuffer.read(components=3, alignment=1), dtype=np.uint8)
+        renderer.render(scene, target.framebuffer, shading)
+        return target.read_rgb()
     finally:
-        framebuffer.release()
-        color.release()
-        depth.release()
-    return pixels.reshape(height, width, 3)[::-1].copy()  # GL rows are bottom-up
+        renderer.release_target(target)
 
 
 def write_png(pixels: np.ndarray, path: str | os.PathLike[str]) -> None:

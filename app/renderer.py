@@ -101,6 +101,32 @@ class _MeshBuffers:
         self.ibo.release()
 
 
+class RenderTarget:
+    """A colour texture with a depth buffer to draw a scene into; made and released by the Renderer."""
+
+    def __init__(self, ctx: moderngl.Context, size: tuple[int, int]) -> None:
+        self.size = size
+        self.texture = ctx.texture(size, 4)
+        self.texture.filter = (moderngl.NEAREST, moderngl.NEAREST)  # pixels are the lit colours, unfiltered
+        self.depth = ctx.depth_renderbuffer(size)
+        self.framebuffer = ctx.framebuffer(color_attachments=[self.texture], depth_attachment=self.depth)
+
+    @property
+    def texture_id(self) -> int:
+        """The GL texture name, for imgui.image."""
+        return int(self.texture.glo)
+
+    def read_rgb(self) -> np.ndarray:
+        """The pixels as (H, W, 3) uint8, top row first (GL's rows are bottom-up)."""
+        width, height = self.size
+        data = np.frombuffer(self.framebuffer.read(components=3, alignment=1), dtype=np.uint8)
+        return data.reshape(height, width, 3)[::-1].copy()
+
+    def release(self) -> None:
+        for resource in (self.framebuffer, self.depth, self.texture):
+            resource.release()
+
+
 class Renderer:
     """Draws scenes with one moderngl context. Call release() when done (or use it as a context manager)."""
 
@@ -113,6 +139,7 @@ class Renderer:
         self.programs: dict[str, moderngl.Program] = {}
         self.shader_error: str | None = None
         self._meshes: dict[tuple[str, int], _MeshBuffers] = {}
+        self._targets: list[RenderTarget] = []
         self._ubo = ctx.buffer(reserve=len(lighting_block(Scene(), np.identity(4))))
         self._ubo_contents = b""
         if not self.reload_shaders():
@@ -167,6 +194,26 @@ class Renderer:
         for buffers in self._meshes.values():
             buffers.release()
         self._meshes.clear()
+
+    # ---- targets ----
+
+    def create_target(self, size: tuple[int, int]) -> RenderTarget:
+        """A texture target of `size` (width, height); release it with release_target (or release())."""
+        target = RenderTarget(self.ctx, size)
+        self._targets.append(target)
+        return target
+
+    def release_target(self, target: RenderTarget) -> None:
+        if target in self._targets:
+            self._targets.remove(target)
+            target.release()
+
+    def render_to_target(self, scene: Scene, target: RenderTarget, shading: str | None = None,
+                         show_lights: bool = False) -> None:
+        """Draw into `target`, then rebind the framebuffer that was bound before (the window's, for ImGui)."""
+        previous = self.ctx.fbo
+        self.render(scene, target.framebuffer, shading, show_lights)
+        previous.use()
 
     # ---- drawing ----
 
@@ -225,6 +272,9 @@ class Renderer:
         self._ubo.bind_to_uniform_block(0)
 
     def release(self) -> None:
+        for target in self._targets:
+            target.release()
+        self._targets.clear()
         self._release_meshes()
         for program in self.programs.values():
             program.release()

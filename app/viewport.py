@@ -3,7 +3,6 @@ a gizmo to drag the selected light. Redraws the scene only when the scene or the
 
 from __future__ import annotations
 
-import moderngl
 import numpy as np
 from imgui_bundle import imgui
 from imgui_bundle import imguizmo as imguizmo_module
@@ -12,7 +11,7 @@ from app import camera as camera_math
 from app.lighting import evaluate
 from app.markers import light_in_world_space
 from app.model import Camera, Scene
-from app.renderer import Renderer
+from app.renderer import Renderer, RenderTarget
 
 gizmo = imguizmo_module.im_guizmo
 
@@ -22,15 +21,12 @@ MIN_SIZE = 16
 
 
 class Viewport:
-    """Owns the texture the scene is drawn into; the renderer owns every other GL object."""
+    """Shows the scene drawn by the renderer into a target the size of the window's content region."""
 
     def __init__(self, renderer: Renderer) -> None:
         self.renderer = renderer
-        self.ctx: moderngl.Context = renderer.ctx
         self.size = (0, 0)
-        self.texture: moderngl.Texture | None = None
-        self.depth: moderngl.Renderbuffer | None = None
-        self.framebuffer: moderngl.Framebuffer | None = None
+        self.target: RenderTarget | None = None
         self._drawn: Scene | None = None  # the scene as last drawn; redraw only when it changes
         self._drawn_options: tuple[object, ...] = ()
         self.show_lights = True
@@ -45,15 +41,11 @@ class Viewport:
     # ---- GL ----
 
     def _resize(self, size: tuple[int, int]) -> None:
-        if size == self.size and self.framebuffer is not None:
+        if size == self.size and self.target is not None:
             return
         self.release()
         self.size = size
-        self.texture = self.ctx.texture(size, 4)
-        self.texture.filter = (moderngl.NEAREST, moderngl.NEAREST)  # pixels are the lit colours, unfiltered
-        self.depth = self.ctx.depth_renderbuffer(size)
-        self.framebuffer = self.ctx.framebuffer(color_attachments=[self.texture], depth_attachment=self.depth)
-        self._drawn = None
+        self.target = self.renderer.create_target(size)
 
     def draw_scene(self, scene: Scene, size: tuple[int, int]) -> bool:
         """Render into the viewport texture if the scene or size changed. Returns True if it drew."""
@@ -61,25 +53,21 @@ class Viewport:
         options = (self.show_lights, self.size)
         if self._drawn == scene and self._drawn_options == options:
             return False
-        assert self.framebuffer is not None
-        previous = self.ctx.fbo  # the window's framebuffer: give it back to ImGui as we found it
-        self.renderer.render(scene, self.framebuffer, show_lights=self.show_lights)
-        previous.use()
+        assert self.target is not None
+        self.renderer.render_to_target(scene, self.target, show_lights=self.show_lights)
         self._drawn = scene.copy()
         self._drawn_options = options
         return True
 
     def read_pixels(self) -> np.ndarray:
         """The viewport image as (H, W, 3) uint8, top row first (for F12 screenshots and tests)."""
-        assert self.framebuffer is not None
-        data = np.frombuffer(self.framebuffer.read(components=3, alignment=1), dtype=np.uint8)
-        return data.reshape(self.size[1], self.size[0], 3)[::-1].copy()
+        assert self.target is not None
+        return self.target.read_rgb()
 
     def release(self) -> None:
-        for resource in (self.framebuffer, self.depth, self.texture):
-            if resource is not None:
-                resource.release()
-        self.framebuffer = self.depth = self.texture = None
+        if self.target is not None:
+            self.renderer.release_target(self.target)
+        self.target = None
         self._drawn = None
 
     # ---- ImGui ----
@@ -92,7 +80,7 @@ class Viewport:
         """
         available = imgui.get_content_region_avail()
         self.draw_scene(scene, (int(available.x), int(available.y)))
-        assert self.texture is not None
+        assert self.target is not None
         if self.pixels_requested:
             self.pixels = self.read_pixels()
             self.pixels_requested = False
@@ -105,7 +93,7 @@ class Viewport:
         self.hovered = imgui.is_item_hovered()
         dragging = imgui.is_item_active()
         imgui.get_window_draw_list().add_image(
-            imgui.ImTextureRef(self.texture.glo), origin, imgui.ImVec2(origin.x + size.x, origin.y + size.y),
+            imgui.ImTextureRef(self.target.texture_id), origin, imgui.ImVec2(origin.x + size.x, origin.y + size.y),
             imgui.ImVec2(0, 1), imgui.ImVec2(1, 0))  # GL rows are bottom-up
         if self.show_lights:
             self._legend(scene, origin)
