@@ -22,6 +22,7 @@ import glfw
 # isort: on
 
 from app import presets
+from app.browser import PresetBrowser, Source, group_title, scan
 from app.document import Document
 from app.model import OBJECTS, SHADINGS, TESSELLATION_RANGE, Camera
 from app.offscreen import write_png
@@ -54,20 +55,6 @@ def native_dialogs_available() -> bool:
     return True
 
 
-def shipped_presets() -> dict[str, list[Path]]:
-    """The shipped presets grouped by folder: {"": [...top level...], "materials/metals": [...], ...}."""
-    return presets_by_folder(presets_dir())
-
-
-def presets_by_folder(root: Path) -> dict[str, list[Path]]:
-    groups: dict[str, list[Path]] = {}
-    if root.is_dir():
-        for path in sorted(root.rglob("*.json")):
-            group = "" if path.parent == root else path.parent.relative_to(root).as_posix()
-            groups.setdefault(group, []).append(path)
-    return groups
-
-
 class LightingLab:
     """The app: one document, its viewport and panel, and the window around them."""
 
@@ -80,6 +67,7 @@ class LightingLab:
         self.panel_state = PanelState()
         self.renderer = None
         self.viewport = None
+        self.browser: PresetBrowser | None = None
         self.ctx = None
         self.show_panel = True
         self.show_help = False
@@ -132,9 +120,12 @@ class LightingLab:
         panel = hello_imgui.DockableWindow("Lighting", "PanelSpace", self.panel_window)
         panel.can_be_closed = False
         panel.imgui_window_flags = imgui.WindowFlags_.horizontal_scrollbar
+        panel.focus_window_at_next_frame = True  # the panel's tab is in front at start
+        browser = hello_imgui.DockableWindow("Presets", "PanelSpace", self.browser_window)
+        browser.can_be_closed = False
         docking = hello_imgui.DockingParams()
         docking.docking_splits = [split]
-        docking.dockable_windows = [viewport, panel]
+        docking.dockable_windows = [viewport, browser, panel]
         return docking
 
     def post_init(self) -> None:
@@ -150,6 +141,7 @@ class LightingLab:
             print(f"lighting-lab: {error}", file=sys.stderr)
             os._exit(1)  # the runner cannot be left cleanly from post_init; nothing is unsaved yet
         self.viewport = Viewport(self.renderer)
+        self.browser = PresetBrowser(self.renderer)
         glfw.set_drop_callback(self.glfw_window(), self.on_drop)
         if self.startup_preset:
             self.open_preset(self.startup_preset)
@@ -161,6 +153,8 @@ class LightingLab:
         self.document.save_session()
         if self.viewport is not None:
             self.viewport.release()
+        if self.browser is not None:
+            self.browser.release()
         if self.renderer is not None:
             self.renderer.release()
 
@@ -259,6 +253,46 @@ class LightingLab:
             imgui.separator()
         draw_panel(scene, self.panel_state)
 
+    def preset_sources(self) -> list[Source]:
+        return [Source("Shipped presets", presets_dir(), True)] + [
+            Source(f"Your folder: {Path(folder).name or folder}", Path(folder), False)
+            for folder in self.document.settings.preset_folders]
+
+    def browser_window(self) -> None:
+        if self.browser is None:
+            return
+        self.browser.gui(
+            self.preset_sources(),
+            open_preset=lambda path, shipped: self.guard_unsaved(lambda: self.open_preset(path, shipped)),
+            add_folder=self.ask_preset_folder,
+            remove_folder=self.remove_preset_folder,
+        )
+
+    def ask_preset_folder(self) -> None:
+        if native_dialogs_available():
+            self.open_dialog = pfd.select_folder("Add a folder of presets", str(Path.home()))
+            self.open_dialog_kind = "folder"
+        else:
+            self.ask_path("Add a folder of presets", self.add_preset_folder)
+            self.path_text = str(Path.home())
+
+    def add_preset_folder(self, folder: str) -> None:
+        path = Path(folder).expanduser().resolve()
+        if not path.is_dir():
+            self.error_message = f"{folder} is not a folder; choose a folder that holds preset (.json) files"
+            return
+        folders = self.document.settings.preset_folders
+        if str(path) not in folders:
+            folders.append(str(path))
+            self.document.save_session()
+        self.status = f"Added the preset folder {path}"
+
+    def remove_preset_folder(self, folder: Path) -> None:
+        folders = self.document.settings.preset_folders
+        if str(folder) in folders:
+            folders.remove(str(folder))
+            self.document.save_session()
+
     def show_status(self) -> None:
         imgui.text(self.status or "Alt + hover the sphere or plane: the equation's terms at that point.  F1: keys")
 
@@ -291,11 +325,15 @@ class LightingLab:
                 self.document.redo()
             imgui.end_menu()
         if imgui.begin_menu("Presets"):
-            self.preset_menu(shipped_presets())
-            for folder in self.document.settings.preset_folders:
-                if imgui.begin_menu(Path(folder).name or folder):
-                    self.preset_menu(presets_by_folder(Path(folder)), shipped=False)
+            for index, source in enumerate(self.preset_sources()):
+                if index == 0:
+                    self.preset_menu(scan(source.folder))
+                elif imgui.begin_menu(source.title):
+                    self.preset_menu(scan(source.folder), shipped=False)
                     imgui.end_menu()
+            imgui.separator()
+            if imgui.menu_item("Add a folder of presets…", "", False)[0]:
+                self.ask_preset_folder()
             imgui.end_menu()
         if imgui.begin_menu("View"):
             settings = self.document.settings
@@ -322,7 +360,7 @@ class LightingLab:
 
     def preset_menu(self, groups: dict[str, list[Path]], shipped: bool = True) -> None:
         for group, paths in groups.items():
-            if group and not imgui.begin_menu(group):
+            if group and not imgui.begin_menu(group_title(group)):
                 continue
             for path in paths:
                 if imgui.menu_item(path.stem.replace("-", " "), "", False)[0]:
@@ -393,6 +431,8 @@ class LightingLab:
             self.open_preset(result[0])
         elif self.open_dialog_kind == "save" and result:
             self.save_to(result if result.endswith(".json") else result + ".json")
+        elif self.open_dialog_kind == "folder" and result:
+            self.add_preset_folder(result)
 
     def on_drop(self, _window: object, paths: list[str]) -> None:
         """A file dropped onto the window opens as a preset (the first one, if several)."""

@@ -300,12 +300,57 @@ def scenario_presentation(ctx: Context, app: LightingLab, out: Path, checks: Che
     testing.capture(ctx, str(out / "app-high-contrast.png"))
 
 
+def scenario_browser(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> None:
+    """The preset browser: thumbnails render, one click opens a shipped lesson; a teacher's folder."""
+    from app.resources import presets_dir
+
+    ctx.window_focus("//Presets")
+    settle(ctx, 40)  # a few thumbnails a frame
+    assert app.browser is not None
+    lessons = sorted((presets_dir() / "lessons").glob("*.json"))
+    checks.check(len(lessons) >= 10, f"{len(lessons)} lessons are shipped")
+    drawn = [app.browser.entries[p].thumbnail is not None for p in lessons if p in app.browser.entries]
+    checks.check(len(drawn) == len(lessons) and all(drawn), "every lesson has a thumbnail")
+    testing.capture(ctx, str(out / "app-browser.png"))
+    lesson = lessons[0]
+    ctx.item_click(f"//**/##{lesson.stem}")
+    settle(ctx)
+    checks.check(app.document.scene == presets.load(lesson), f"one click opened {lesson.name}")
+    checks.check(app.document.path is None, "a shipped preset opens as an untitled copy (Save never writes into it)")
+
+    own = out / "my-presets"
+    own.mkdir()
+    mine = opengl_defaults()
+    mine.name = "my own scene"
+    mine.view.object = "cube"
+    presets.save(mine, own / "mine.json")
+    (own / "broken.json").write_text("{ not json")
+    ctx.item_click("//**/Add a folder of presets…")
+    settle(ctx, 3)
+    ctx.item_click("//Add a folder of presets/##path")
+    ctx.key_chars_replace(str(own))
+    ctx.item_click("//Add a folder of presets/OK")
+    settle(ctx, 30)
+    checks.check(str(own.resolve()) in app.document.settings.preset_folders, "the folder was added and is remembered")
+    broken_entry = app.browser.entries.get(own.resolve() / "broken.json")
+    checks.check(broken_entry is not None and broken_entry.error is not None and "broken.json" in broken_entry.error,
+                 "a broken preset in the folder shows the loader's message")
+    ctx.scroll_to_bottom("//Presets")  # the teacher's folder is listed after the shipped presets
+    settle(ctx, 3)
+    ctx.item_click("//**/##mine")
+    settle(ctx)
+    checks.check(app.document.scene == mine and app.document.path == (own / "mine.json").resolve(),
+                 "one click opened the teacher's own preset as that file")
+    testing.capture(ctx, str(out / "app-browser-own-folder.png"))
+
+
 SCENARIOS: dict[str, Callable[[Context, LightingLab, Path, Checks], None]] = {
     "edit": scenario_edit,
     "files": scenario_files,
     "session_write": scenario_session_write,
     "session_read": scenario_session_read,
     "presentation": scenario_presentation,
+    "browser": scenario_browser,
 }
 
 

@@ -64,6 +64,11 @@ def test_fullscreen_panel_screenshot_help_scale_and_theme(tmp_path) -> None:
         assert (tmp_path / name).exists()
 
 
+def test_the_preset_browser_opens_a_lesson_and_a_teachers_folder(tmp_path) -> None:
+    outcome = run_scenario("browser", tmp_path / "home", tmp_path)
+    assert len(outcome["checks"]) >= 8
+
+
 def test_without_opengl_3_3_the_app_says_so_in_one_line(tmp_path) -> None:
     env = dict(os.environ, LIGHTING_LAB_HOME=str(tmp_path), MESA_GL_VERSION_OVERRIDE="3.0",
                MESA_GLSL_VERSION_OVERRIDE="130")

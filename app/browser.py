@@ -1,0 +1,189 @@
+"""The preset browser: a thumbnail, name and notes for every shipped preset and every preset in the
+teacher's own folders, grouped by folder; one click opens one."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+
+from imgui_bundle import hello_imgui, imgui
+
+from app import presets
+from app.model import Scene
+from app.renderer import Renderer, RenderTarget
+
+THUMBNAIL_EM = (8.0, 6.0)  # width, height of a thumbnail, in em
+THUMBNAILS_PER_FRAME = 2  # render a few a frame so the window stays responsive
+RESCAN_SECONDS = 2.0
+
+
+@dataclass
+class Entry:
+    """One preset file as the browser shows it."""
+
+    path: Path
+    mtime: float
+    scene: Scene | None  # None if the file does not load
+    error: str | None  # the loader's one-line message
+    thumbnail: RenderTarget | None = None
+
+    @property
+    def name(self) -> str:
+        if self.scene is not None and self.scene.name:
+            return self.scene.name
+        return self.path.stem.replace("-", " ")
+
+    @property
+    def notes(self) -> str:
+        return self.scene.notes if self.scene is not None else ""
+
+
+@dataclass
+class Source:
+    """A folder of presets: the shipped one, or one the teacher added."""
+
+    title: str
+    folder: Path
+    shipped: bool
+
+
+def group_title(relative: str) -> str:
+    """'lessons' → 'Lessons', 'materials/gems' → 'Materials · gems', '' → 'General'."""
+    if not relative:
+        return "General"
+    parts = relative.split("/")
+    return " · ".join([parts[0].capitalize(), *parts[1:]])
+
+
+def scan(folder: Path) -> dict[str, list[Path]]:
+    """The presets under `folder`, grouped by sub-folder ('' for the top level), sorted by name."""
+    groups: dict[str, list[Path]] = {}
+    if folder.is_dir():
+        for path in sorted(folder.rglob("*.json")):
+            relative = "" if path.parent == folder else path.parent.relative_to(folder).as_posix()
+            groups.setdefault(relative, []).append(path)
+    return dict(sorted(groups.items(), key=lambda item: (item[0] != "lessons", item[0])))
+
+
+class PresetBrowser:
+    """Keeps the entries and their thumbnails; the renderer owns the thumbnails' GL objects."""
+
+    def __init__(self, renderer: Renderer) -> None:
+        self.renderer = renderer
+        self.entries: dict[Path, Entry] = {}
+        self.groups: dict[Path, dict[str, list[Path]]] = {}
+        self.last_scan = -RESCAN_SECONDS
+        self.thumbnail_size = (0, 0)
+
+    def _entry(self, path: Path) -> Entry:
+        try:
+            mtime = path.stat().st_mtime
+        except OSError:
+            mtime = 0.0
+        entry = self.entries.get(path)
+        if entry is not None and entry.mtime == mtime:
+            return entry
+        if entry is not None and entry.thumbnail is not None:
+            self.renderer.release_target(entry.thumbnail)
+        try:
+            entry = Entry(path, mtime, presets.load(path), None)
+        except presets.PresetError as error:
+            entry = Entry(path, mtime, None, str(error))
+        self.entries[path] = entry
+        return entry
+
+    def rescan(self, sources: list[Source]) -> None:
+        self.groups = {source.folder: scan(source.folder) for source in sources}
+        self.last_scan = imgui.get_time()
+
+    def _render_pending(self, size: tuple[int, int]) -> bool:
+        """Render up to THUMBNAILS_PER_FRAME missing thumbnails. Returns True if some are still missing."""
+        if size != self.thumbnail_size:  # the UI scale changed: draw them all again at the new size
+            for entry in self.entries.values():
+                if entry.thumbnail is not None:
+                    self.renderer.release_target(entry.thumbnail)
+                    entry.thumbnail = None
+            self.thumbnail_size = size
+        budget = THUMBNAILS_PER_FRAME
+        for paths in (p for groups in self.groups.values() for p in groups.values()):
+            for path in paths:
+                entry = self._entry(path)
+                if entry.scene is None or entry.thumbnail is not None:
+                    continue
+                if budget == 0:
+                    return True
+                entry.thumbnail = self.renderer.create_target(size)
+                self.renderer.render_to_target(entry.scene, entry.thumbnail)
+                budget -= 1
+        return False
+
+    def gui(self, sources: list[Source], open_preset: Callable[[Path, bool], None],
+            add_folder: Callable[[], None], remove_folder: Callable[[Path], None]) -> None:
+        """Draw the browser window's contents."""
+        em = hello_imgui.em_size()
+        if imgui.get_time() - self.last_scan > RESCAN_SECONDS or set(self.groups) != {s.folder for s in sources}:
+            self.rescan(sources)
+        size = (int(THUMBNAIL_EM[0] * em), int(THUMBNAIL_EM[1] * em))
+        if self._render_pending(size):
+            hello_imgui.request_refresh()  # keep frames coming until every thumbnail is drawn
+
+        if imgui.button("Add a folder of presets…"):
+            add_folder()
+        imgui.set_item_tooltip("Your own presets appear here with the shipped ones, and are remembered.")
+        for source_index, source in enumerate(sources):
+            imgui.separator_text(source.title)
+            if not source.shipped:
+                imgui.push_id(f"folder_{source_index}")
+                imgui.text_disabled(str(source.folder))
+                imgui.same_line()
+                if imgui.small_button("Remove from the list"):
+                    remove_folder(source.folder)
+                imgui.pop_id()
+            groups = self.groups.get(source.folder, {})
+            if not groups:
+                imgui.text_disabled("No presets (.json files) in this folder.")
+            for relative, paths in groups.items():
+                flags = imgui.TreeNodeFlags_.default_open if relative in ("lessons", "") else 0
+                # IDs without "/": the test engine reads "/" in a reference as a path separator.
+                group_id = f"{source_index}_{relative.replace('/', '_')}"
+                if imgui.collapsing_header(f"{group_title(relative)}  ({len(paths)})###{group_id}", flags):
+                    self._grid(paths, group_id, source, open_preset, em)
+
+    def _grid(self, paths: list[Path], group_id: str, source: Source, open_preset: Callable[[Path, bool], None],
+              em: float) -> None:
+        cell = THUMBNAIL_EM[0] * em + imgui.get_style().item_spacing.x * 2
+        columns = max(1, int(imgui.get_content_region_avail().x // cell))
+        if not imgui.begin_table(f"grid_{group_id}", columns):
+            return
+        for path in paths:
+            entry = self._entry(path)
+            imgui.table_next_column()
+            size = imgui.ImVec2(THUMBNAIL_EM[0] * em, THUMBNAIL_EM[1] * em)
+            # A plain button (its ID "##<stem>" lets tests find it) with the thumbnail drawn on it.
+            label = "(cannot open)" if entry.error else ("" if entry.thumbnail else "…")
+            clicked = imgui.button(f"{label}##{path.stem}", size)
+            if entry.thumbnail is not None:
+                inset = imgui.get_style().frame_padding.y
+                low, high = imgui.get_item_rect_min(), imgui.get_item_rect_max()
+                imgui.get_window_draw_list().add_image(
+                    imgui.ImTextureRef(entry.thumbnail.texture_id), imgui.ImVec2(low.x + inset, low.y + inset),
+                    imgui.ImVec2(high.x - inset, high.y - inset), imgui.ImVec2(0, 1), imgui.ImVec2(1, 0))
+            if imgui.begin_item_tooltip():
+                imgui.push_text_wrap_pos(28 * em)
+                imgui.text(entry.name)
+                imgui.text_disabled(entry.error or entry.notes or path.name)
+                imgui.pop_text_wrap_pos()
+                imgui.end_tooltip()
+            imgui.push_text_wrap_pos(imgui.get_cursor_pos_x() + THUMBNAIL_EM[0] * em)
+            imgui.text_wrapped(entry.name)
+            imgui.pop_text_wrap_pos()
+            if clicked:
+                open_preset(path, source.shipped)
+        imgui.end_table()
+
+    def release(self) -> None:
+        for entry in self.entries.values():
+            if entry.thumbnail is not None:
+                self.renderer.release_target(entry.thumbnail)
+                entry.thumbnail = None
