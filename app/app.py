@@ -116,13 +116,17 @@ class LightingLab:
         split = hello_imgui.DockingSplit("MainDockSpace", "PanelSpace", imgui.Dir.right, 0.38)
         viewport = hello_imgui.DockableWindow("Viewport", "MainDockSpace", self.viewport_window)
         viewport.can_be_closed = False
-        viewport.imgui_window_flags = imgui.WindowFlags_.no_scrollbar | imgui.WindowFlags_.no_scroll_with_mouse
+        # Tab belongs to the app (hide the panel), so ImGui must not also use it to move between fields.
+        no_tabbing = imgui.WindowFlags_.no_nav_inputs
+        viewport.imgui_window_flags = (imgui.WindowFlags_.no_scrollbar | imgui.WindowFlags_.no_scroll_with_mouse
+                                       | no_tabbing)
         panel = hello_imgui.DockableWindow("Lighting", "PanelSpace", self.panel_window)
         panel.can_be_closed = False
-        panel.imgui_window_flags = imgui.WindowFlags_.horizontal_scrollbar
+        panel.imgui_window_flags = imgui.WindowFlags_.horizontal_scrollbar | no_tabbing
         panel.focus_window_at_next_frame = True  # the panel's tab is in front at start
         browser = hello_imgui.DockableWindow("Presets", "PanelSpace", self.browser_window)
         browser.can_be_closed = False
+        browser.imgui_window_flags = no_tabbing
         docking = hello_imgui.DockingParams()
         docking.docking_splits = [split]
         docking.dockable_windows = [viewport, browser, panel]

@@ -273,7 +273,7 @@ def scenario_presentation(ctx: Context, app: LightingLab, out: Path, checks: Che
     ctx.key_press(chord(imgui.Key.f12))
     settle(ctx)
     shots = sorted((out / "Pictures" / "Lighting Lab").glob("lighting-lab-*.png"))
-    checks.check(len(shots) == 1, f"F12 wrote a screenshot: {shots}")
+    checks.check(len(shots) == 1, f"F12 wrote a screenshot: {shots} ({app.status})")
     if shots:
         from PIL import Image
 
