@@ -18,8 +18,8 @@ FloatArray = NDArray[np.float64]
 MarkerKind = Literal["point", "directional", "spot"]
 
 POINT_RADIUS = 0.08  # world units; the objects fit the unit sphere
-ARROW_LENGTH = 0.7
-ARROW_DISTANCE = 2.2  # a directional light's arrow ends this far from the origin, pointing at it
+ARROW_LENGTH = 0.6
+ARROW_DISTANCE = 1.3  # a directional light's arrow ends this far from the origin, pointing at it
 CONE_HEIGHT = 0.4
 MAX_CONE_HALF_ANGLE_DEG = 80.0
 # An arrow seen nearly end-on is a disc in the middle of the object that looks like a highlight: skip it

@@ -9,7 +9,7 @@ from imgui_bundle import imguizmo as imguizmo_module
 
 from app import camera as camera_math
 from app.lighting import evaluate
-from app.markers import light_in_world_space
+from app.markers import ARROW_DISTANCE, ARROW_LENGTH, light_in_world_space
 from app.model import Camera, Scene
 from app.renderer import Renderer, RenderTarget
 
@@ -153,7 +153,10 @@ class Viewport:
         view = camera_math.view_matrix(scene.camera)
         position, _ = light_in_world_space(light, view)
         directional = position[3] == 0.0
-        anchor = (position[:3] / np.linalg.norm(position[:3]) * 2.2) if directional else position[:3] / position[3]
+        # A directional light's gizmo sits at its arrow's tail; dragging it turns the direction.
+        tail_distance = ARROW_DISTANCE + ARROW_LENGTH
+        anchor = (position[:3] / np.linalg.norm(position[:3]) * tail_distance if directional
+                  else position[:3] / position[3])
         projection = camera_math.projection_matrix(scene.camera, self.size[0] / max(self.size[1], 1))
         model = np.identity(4)
         model[:3, 3] = anchor

@@ -153,8 +153,9 @@ def test_each_lesson_has_a_name_notes_with_the_keys_and_a_small_picture() -> Non
     with Image.open(sheet) as image:
         assert image.width <= 1200
     assert sheet.stat().st_size < 150_000
+    readme_pictures = ["materials.png", "opengl-defaults.png", "app.png"]
     assert sorted(p.name for p in PICTURES.iterdir()) == sorted([*(f"{s}.png" for s in LESSON_STEMS),
-                                                                  "materials.png"])
+                                                                  *readme_pictures])
 
 
 # ---- the 24 classic materials (spec.md §6, teapots.c) ----

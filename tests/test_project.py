@@ -95,3 +95,21 @@ def test_every_shipped_preset_loads_and_renders(renderer) -> None:
         background = np.round(np.array(scene.view.background) * 255)
         lit = np.abs(pixels.astype(float) - background).max(axis=2) > 2
         assert lit.mean() > 0.02, f"{path.name}: the object is not visible"
+
+
+def test_the_readme_pictures_are_what_render_gives_today(renderer) -> None:
+    """A lesson picture that no longer matches its preset (or the renderer) would mislead the reader."""
+    import numpy as np
+    from PIL import Image
+
+    from app import presets
+    from app.offscreen import render_image
+
+    pictures = sorted((PRESETS / "pictures").glob("[0-9][0-9]-*.png")) + [PRESETS / "pictures" / "opengl-defaults.png"]
+    assert len(pictures) >= 17
+    for picture in pictures:
+        preset = next(PRESETS.rglob(f"{picture.stem}.json"))
+        shipped = np.array(Image.open(picture).convert("RGB")).astype(int)
+        height, width = shipped.shape[:2]
+        rendered = render_image(renderer, presets.load(preset), (width, height)).astype(int)
+        assert np.abs(rendered - shipped).max() <= 2, f"{picture.name} is out of date: render {preset.name} again"
