@@ -33,6 +33,7 @@ class Viewport:
         self.selected_light: int | None = None  # the light the gizmo moves
         self.gizmo_active = False
         self.hovered = False
+        self.drag_button: int | None = None  # the mouse button of a camera drag under way
         self.image_origin = (0.0, 0.0)  # where the image was last drawn, in window pixels
         # read_pixels() must run on the GUI thread (the GL context's); others ask through this flag.
         self.pixels_requested = False
@@ -75,8 +76,9 @@ class Viewport:
     def gui(self, scene: Scene) -> None:
         """Draw the viewport window's contents: the image, the light gizmo, then mouse handling.
 
-        The image is an invisible button, so a drag that starts on it belongs to the camera and a
-        drag that starts on a panel slider never does.
+        A drag belongs to the camera only if it started on the image (and not on the gizmo), so a drag
+        that starts on a panel slider never turns the camera. The image is a plain image, not a button:
+        ImGuizmo only takes the mouse when no ImGui item is hovered.
         """
         available = imgui.get_content_region_avail()
         self.draw_scene(scene, (int(available.x), int(available.y)))
@@ -86,22 +88,26 @@ class Viewport:
             self.pixels_requested = False
         origin = imgui.get_cursor_screen_pos()
         self.image_origin = (origin.x, origin.y)
-        size = imgui.ImVec2(*self.size)
-        buttons = (imgui.ButtonFlags_.mouse_button_left | imgui.ButtonFlags_.mouse_button_right
-                   | imgui.ButtonFlags_.mouse_button_middle)
-        imgui.invisible_button("##viewport", size, buttons)
+        imgui.image(imgui.ImTextureRef(self.target.texture_id), imgui.ImVec2(*self.size),
+                    imgui.ImVec2(0, 1), imgui.ImVec2(1, 0))  # GL rows are bottom-up
         self.hovered = imgui.is_item_hovered()
-        dragging = imgui.is_item_active()
-        imgui.get_window_draw_list().add_image(
-            imgui.ImTextureRef(self.target.texture_id), origin, imgui.ImVec2(origin.x + size.x, origin.y + size.y),
-            imgui.ImVec2(0, 1), imgui.ImVec2(1, 0))  # GL rows are bottom-up
         if self.show_lights:
             self._legend(scene, origin)
         self._light_gizmo(scene, origin)
+        self._track_drag()
         if not self.gizmo_active:
-            self._mouse(scene.camera, dragging)
+            self._mouse(scene.camera, self.drag_button is not None)
         if self.hovered and imgui.get_io().key_alt:
             self._probe_tooltip(scene, origin)
+
+    def _track_drag(self) -> None:
+        """A camera drag starts with a click on the image (not on the gizmo) and ends on release."""
+        if self.drag_button is not None and not imgui.is_mouse_down(self.drag_button):
+            self.drag_button = None
+        if self.drag_button is None and self.hovered and not self.gizmo_active:
+            for button in (imgui.MouseButton_.left, imgui.MouseButton_.right, imgui.MouseButton_.middle):
+                if imgui.is_mouse_clicked(button):
+                    self.drag_button = button
 
     def _legend(self, scene: Scene, origin: imgui.ImVec2) -> None:
         """The enabled lights, each with its diffuse colour and kind, in the image's top-left corner."""
@@ -136,7 +142,7 @@ class Viewport:
         if delta.x == 0.0 and delta.y == 0.0:
             return
         em = imgui.get_font_size()
-        if imgui.is_mouse_down(imgui.MouseButton_.left):
+        if self.drag_button == imgui.MouseButton_.left:
             camera_math.orbit(cam, -delta.x / em * ORBIT_DEG_PER_EM, -delta.y / em * ORBIT_DEG_PER_EM)
         else:
             distance = float(np.linalg.norm(np.subtract(cam.eye, cam.target)))

@@ -344,6 +344,87 @@ def scenario_browser(ctx: Context, app: LightingLab, out: Path, checks: Checks) 
     testing.capture(ctx, str(out / "app-browser-own-folder.png"))
 
 
+def screen_position(app: LightingLab, point_world: np.ndarray) -> tuple[float, float]:
+    """Where a world point appears in the window, in pixels (through the viewport's image)."""
+    scene = app.document.scene
+    assert app.viewport is not None
+    width, height = app.viewport.size
+    clip = projection_matrix(scene.camera, width / height) @ view_matrix(scene.camera) @ np.append(point_world, 1.0)
+    ndc = clip[:3] / clip[3]
+    x0, y0 = app.viewport.image_origin
+    return x0 + (ndc[0] + 1) / 2 * width, y0 + (1 - ndc[1]) / 2 * height
+
+
+def viewport_centre(app: LightingLab) -> imgui.ImVec2:
+    assert app.viewport is not None
+    x0, y0 = app.viewport.image_origin
+    return imgui.ImVec2(x0 + app.viewport.size[0] * 0.3, y0 + app.viewport.size[1] * 0.5)
+
+
+def scenario_viewport(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> None:
+    """Orbit, zoom and pan with the mouse; a slider drag never turns the camera; light markers; the gizmo."""
+    scene = app.document.scene
+    settle(ctx)
+    eye = np.array(scene.camera.eye)
+    ctx.mouse_move_to_pos(viewport_centre(app))
+    ctx.mouse_drag_with_delta(imgui.ImVec2(120, 0))
+    settle(ctx)
+    moved = np.array(scene.camera.eye)
+    checks.check(not np.allclose(moved, eye), f"a left drag orbited the camera: {eye} → {moved.round(3)}")
+    checks.check(abs(np.linalg.norm(moved) - np.linalg.norm(eye)) < 1e-6, "orbiting keeps the distance")
+    ctx.mouse_move_to_pos(viewport_centre(app))
+    ctx.mouse_wheel_y(-2.0)
+    settle(ctx)
+    checks.check(np.linalg.norm(scene.camera.eye) > np.linalg.norm(moved) * 1.1, "the wheel zoomed out")
+    target = np.array(scene.camera.target)
+    ctx.mouse_move_to_pos(viewport_centre(app))
+    ctx.mouse_drag_with_delta(imgui.ImVec2(0, 60), imgui.MouseButton_.right)
+    settle(ctx)
+    checks.check(not np.allclose(scene.camera.target, target), "a right drag panned the view")
+    ctx.item_click("//**/Reset view")
+    settle(ctx)
+    checks.check(scene.camera.eye == [0.0, 0.0, 5.0] and scene.camera.target == [0.0, 0.0, 0.0],
+                 "Reset view restored the camera")
+
+    camera_before = scene.camera.eye[:]
+    ctx.item_drag_with_delta(SHININESS, imgui.ImVec2(80, 0))
+    settle(ctx)
+    checks.check(scene.material.front.shininess > 0.0, "dragging the s_rm slider changed it")
+    checks.check(scene.camera.eye == camera_before, "a slider drag did not turn the camera")
+
+    light = scene.lights[1]
+    light.enabled = True
+    light.space = "world"
+    light.position = [1.2, 0.9, 1.0, 1.0]
+    light.diffuse = [1.0, 0.1, 0.1, 1.0]
+    settle(ctx)
+    x, y = screen_position(app, np.array(light.position[:3]))
+    image = viewport_image(ctx, app)
+    x0, y0 = app.viewport.image_origin if app.viewport else (0.0, 0.0)
+    marker = image[int(y - y0), int(x - x0)].astype(int)
+    checks.check(marker[0] > 150 and marker[1] < 80 and marker[2] < 80,
+                 f"the point light is drawn as a red marker where it is: {marker}")
+
+    ctx.set_ref("//Viewport")
+    ctx.combo_click("Move light/GL_LIGHT1")
+    ctx.set_ref("")
+    settle(ctx, 3)
+    checks.check(app.viewport is not None and app.viewport.selected_light == 1, "GL_LIGHT1 picked for the gizmo")
+    before = light.position[:]
+    ctx.mouse_move_to_pos(imgui.ImVec2(x, y))
+    settle(ctx, 2)
+    ctx.mouse_down(0)
+    for step in range(1, 9):
+        ctx.mouse_move_to_pos(imgui.ImVec2(x + 6 * step, y))
+        settle(ctx, 1)
+    ctx.mouse_up(0)
+    settle(ctx, 3)
+    checks.check(light.position != before and light.position[3] == 1.0,
+                 f"dragging the gizmo moved the light: {before} → {[round(v, 3) for v in light.position]}")
+    checks.check(scene.camera.eye == [0.0, 0.0, 5.0], "the gizmo drag did not turn the camera")
+    testing.capture(ctx, str(out / "app-gizmo.png"))
+
+
 SCENARIOS: dict[str, Callable[[Context, LightingLab, Path, Checks], None]] = {
     "edit": scenario_edit,
     "files": scenario_files,
@@ -351,6 +432,7 @@ SCENARIOS: dict[str, Callable[[Context, LightingLab, Path, Checks], None]] = {
     "session_read": scenario_session_read,
     "presentation": scenario_presentation,
     "browser": scenario_browser,
+    "viewport": scenario_viewport,
 }
 
 

@@ -69,6 +69,11 @@ def test_the_preset_browser_opens_a_lesson_and_a_teachers_folder(tmp_path) -> No
     assert len(outcome["checks"]) >= 8
 
 
+def test_orbit_zoom_pan_markers_and_the_light_gizmo(tmp_path) -> None:
+    outcome = run_scenario("viewport", tmp_path / "home", tmp_path)
+    assert len(outcome["checks"]) >= 11
+
+
 def test_without_opengl_3_3_the_app_says_so_in_one_line(tmp_path) -> None:
     env = dict(os.environ, LIGHTING_LAB_HOME=str(tmp_path), MESA_GL_VERSION_OVERRIDE="3.0",
                MESA_GLSL_VERSION_OVERRIDE="130")
