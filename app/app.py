@@ -311,8 +311,8 @@ class LightingLab:
             if imgui.menu_item("Save As…", "Ctrl+Shift+S", False)[0]:
                 self.ask_save_as()
             if imgui.begin_menu("Recent files", bool(self.document.settings.recent_files)):
-                for path in self.document.settings.recent_files:
-                    if imgui.menu_item(path, "", False)[0]:
+                for index, path in enumerate(self.document.settings.recent_files):
+                    if imgui.menu_item(f"{path}###recent{index}", "", False)[0]:
                         self.guard_unsaved(lambda p=path: self.open_preset(p))
                 imgui.end_menu()
             imgui.separator()

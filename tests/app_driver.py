@@ -223,7 +223,15 @@ def scenario_files(ctx: Context, app: LightingLab, out: Path, checks: Checks) ->
     ctx.key_press(chord(imgui.Key.z, imgui.Key.mod_ctrl))
     settle(ctx)
     checks.check(app.document.scene == presets.load(saved), "Ctrl+Z undid the reset")
-    app.on_drop(None, [str(good)])  # what GLFW's drop callback receives for a file dropped on the window
+    recent = app.document.settings.recent_files
+    checks.check(recent[:2] == [str(saved.resolve()), str(good.resolve())], f"recent files, newest first: {recent}")
+    ctx.menu_click("//##MainMenuBar/File/Recent files/###recent1")
+    settle(ctx, 3)
+    checks.check(app.document.path == good.resolve(), "File > Recent files reopened good.json")
+    app.on_drop(None, [str(saved)])  # what GLFW's drop callback receives for a file dropped on the window
+    settle(ctx)
+    checks.check(app.document.scene == presets.load(saved), "a dropped preset opens")
+    app.on_drop(None, [str(good)])
     settle(ctx)
     checks.check(not ctx.item_exists("//Unsaved changes/Cancel"), "no question: nothing was unsaved")
     checks.check(app.document.scene == presets.load(good), "a dropped preset opens")
@@ -425,6 +433,20 @@ def scenario_viewport(ctx: Context, app: LightingLab, out: Path, checks: Checks)
     testing.capture(ctx, str(out / "app-gizmo.png"))
 
 
+def scenario_hidpi(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> None:
+    """On a 192-dpi screen everything is twice as big, the UI scale multiplies on top."""
+    from imgui_bundle import hello_imgui
+
+    settle(ctx)
+    factor = hello_imgui.dpi_window_size_factor()
+    checks.check(abs(factor - 2.0) < 0.05, f"the DPI factor is 2: {factor}")
+    em = hello_imgui.em_size()
+    checks.check(em >= 26.0, f"fonts follow the DPI: 1 em = {em} px")
+    assert app.viewport is not None
+    checks.check(app.viewport.size[0] >= 1000, f"the 3D view uses the bigger window: {app.viewport.size}")
+    testing.capture(ctx, str(out / "app-hidpi.png"))
+
+
 SCENARIOS: dict[str, Callable[[Context, LightingLab, Path, Checks], None]] = {
     "edit": scenario_edit,
     "files": scenario_files,
@@ -433,6 +455,7 @@ SCENARIOS: dict[str, Callable[[Context, LightingLab, Path, Checks], None]] = {
     "presentation": scenario_presentation,
     "browser": scenario_browser,
     "viewport": scenario_viewport,
+    "hidpi": scenario_hidpi,
 }
 
 

@@ -74,6 +74,20 @@ def test_orbit_zoom_pan_markers_and_the_light_gizmo(tmp_path) -> None:
     assert len(outcome["checks"]) >= 11
 
 
+def test_a_hidpi_screen_scales_the_whole_ui(tmp_path) -> None:
+    if os.environ.get("DISPLAY") or not shutil.which("xrdb") or not shutil.which("xvfb-run"):
+        pytest.skip("needs our own Xvfb and xrdb (apt install xvfb x11-xserver-utils)")
+    out, home = tmp_path, tmp_path / "home"
+    env = dict(os.environ, LIGHTING_LAB_HOME=str(home), LIGHTING_LAB_NATIVE_DIALOGS="0", HOME=str(out))
+    script = ('echo "Xft.dpi: 192" | xrdb -nocpp -merge && exec "$0" -m tests.app_driver hidpi "$1" "$2"')
+    command = ["xvfb-run", "-a", "-s", "-screen 0 2560x1600x24 -nolisten tcp -noreset", "sh", "-c", script,
+               sys.executable, str(home), str(out)]
+    subprocess.run(command, cwd=REPO, env=env, capture_output=True, text=True, timeout=180)
+    outcome = json.loads((out / "result.json").read_text())
+    assert not outcome["failures"], outcome["failures"]
+    assert (out / "app-hidpi.png").exists()
+
+
 def test_without_opengl_3_3_the_app_says_so_in_one_line(tmp_path) -> None:
     env = dict(os.environ, LIGHTING_LAB_HOME=str(tmp_path), MESA_GL_VERSION_OVERRIDE="3.0",
                MESA_GLSL_VERSION_OVERRIDE="130")
