@@ -26,6 +26,7 @@ from app.browser import PresetBrowser, Source, group_title, scan
 from app.document import Document
 from app.model import OBJECTS, SHADINGS, TESSELLATION_RANGE, Camera
 from app.offscreen import write_png
+from app.panel import PanelState, draw_panel
 from app.resources import presets_dir
 
 TITLE = "Lighting Lab"
@@ -59,8 +60,6 @@ class LightingLab:
     """The app: one document, its viewport and panel, and the window around them."""
 
     def __init__(self, preset: str | None = None, home: Path | None = None) -> None:
-        from app.panel import PanelState
-
         self.document = Document(home)
         self.startup_note = self.document.restore_session()
         self.startup_preset = preset
@@ -175,6 +174,8 @@ class LightingLab:
         self.handle_shortcuts()
         self.poll_native_dialog()
         self.modals()
+        if not self.show_panel:
+            self.full_window_view()
         if self.show_help:
             self.help_window()
         if not imgui.is_any_item_active() and not (self.viewport and self.viewport.gizmo_active):
@@ -184,12 +185,31 @@ class LightingLab:
     def viewport_window(self) -> None:
         if self.viewport is None:
             return
+        if not self.show_panel:
+            imgui.text_disabled("The 3D view fills the window; Tab brings the panel back.")
+            return
         scene = self.document.scene
         self.viewport_toolbar()
         if self.renderer is not None and self.renderer.shader_error:
             imgui.text_colored(imgui.ImVec4(1, 0.4, 0.4, 1), "Shader error (showing the last good shaders):")
             imgui.text_wrapped(self.renderer.shader_error)
         self.viewport.gui(scene)
+
+    def full_window_view(self) -> None:
+        """With the panel hidden (Tab), the 3D view alone fills the window: for presenting."""
+        if self.viewport is None:
+            return
+        work = imgui.get_main_viewport()
+        imgui.set_next_window_pos(work.work_pos)
+        imgui.set_next_window_size(work.work_size)
+        flags = (imgui.WindowFlags_.no_decoration | imgui.WindowFlags_.no_saved_settings
+                 | imgui.WindowFlags_.no_nav_inputs | imgui.WindowFlags_.no_docking
+                 | imgui.WindowFlags_.no_scroll_with_mouse)
+        imgui.push_style_var(imgui.StyleVar_.window_padding, imgui.ImVec2(0, 0))
+        if imgui.begin("##full window view", None, flags)[0]:
+            self.viewport.gui(self.document.scene)
+        imgui.end()
+        imgui.pop_style_var()
 
     def viewport_toolbar(self) -> None:
         """Object, tessellation, shading, view and light controls; they wrap onto more lines when narrow."""
@@ -243,8 +263,6 @@ class LightingLab:
         imgui.set_item_tooltip("Drag the gizmo in the view to move this light's position.")
 
     def panel_window(self) -> None:
-        from app.panel import draw_panel
-
         scene = self.document.scene
         if not self.show_panel:
             return
@@ -529,6 +547,8 @@ class LightingLab:
             self.show_help = not self.show_help
         if pressed(imgui.Key.tab) and not imgui.is_any_item_active():
             self.show_panel = not self.show_panel
+            if not self.show_panel:
+                imgui.set_window_focus("##full window view")
         for shortcut in term_switches.SHORTCUTS:
             if shortcut.key.shift == shift and pressed(getattr(imgui.Key, f"_{shortcut.key.name}")):
                 term_switches.apply_shortcut(self.document.scene.terms, self.panel_state.terms, shortcut)

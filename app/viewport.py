@@ -192,7 +192,7 @@ class Viewport:
         sphere, whose surface is known exactly)."""
         mouse = imgui.get_mouse_pos()
         x, y = mouse.x - origin.x, mouse.y - origin.y
-        hit = surface_under_pixel(scene, (x, y), self.size)
+        hit = camera_math.surface_under_pixel(scene, (x, y), self.size)
         if hit is None:
             return
         position_eye, normal_eye, face = hit
@@ -206,36 +206,3 @@ class Viewport:
             imgui.text(f"light {term.index}: att {term.att[0]:.3f}  spot {term.spot[0]:.3f}  "
                        f"n.VP {term.n_dot_vp[0]:.3f}  n.h {term.n_dot_h[0]:.3f}  f {term.f[0]:.0f}")
         imgui.end_tooltip()
-
-
-def surface_under_pixel(scene: Scene, pixel: tuple[float, float], size: tuple[int, int]
-                        ) -> tuple[np.ndarray, np.ndarray, str] | None:
-    """Eye-space point, normal and face ("front"/"back") of the sphere or plane under a viewport pixel
-    (x right, y down, in pixels), from the exact surface; None for other objects or a miss."""
-    width, height = size
-    projection = camera_math.projection_matrix(scene.camera, width / max(height, 1))
-    view = camera_math.view_matrix(scene.camera)
-    ndc = np.array([2.0 * pixel[0] / width - 1.0, 1.0 - 2.0 * pixel[1] / height])
-    ray = np.array([ndc[0] / projection[0, 0], ndc[1] / projection[1, 1], -1.0])
-    ray /= np.linalg.norm(ray)
-    if scene.view.object == "sphere":
-        center = view[:3, 3]
-        b = float(ray @ center)
-        disc = b * b - float(center @ center) + 1.0
-        if disc < 0.0:
-            return None
-        t = b - np.sqrt(disc)
-        point = t * ray
-        return point, point - center, "front"
-    if scene.view.object == "plane":
-        normal = view[:3, :3] @ np.array([0.0, 1.0, 0.0])
-        denominator = float(ray @ normal)
-        if abs(denominator) < 1e-9:
-            return None
-        t = float(view[:3, 3] @ normal) / denominator
-        point = t * ray
-        world = np.linalg.inv(view) @ np.append(point, 1.0)
-        if t <= 0 or abs(world[0]) > 2.0 or abs(world[2]) > 2.0:
-            return None
-        return point, normal, "front" if denominator < 0 else "back"
-    return None

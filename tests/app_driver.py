@@ -274,6 +274,9 @@ def scenario_presentation(ctx: Context, app: LightingLab, out: Path, checks: Che
     ctx.key_press(chord(imgui.Key.tab))
     settle(ctx)
     checks.check(not app.show_panel and not ctx.item_exists(SHININESS), "Tab hid the panel")
+    assert app.viewport is not None
+    checks.check(app.viewport.size[0] >= 1260, f"the 3D view fills the window: {app.viewport.size}")
+    testing.capture(ctx, str(out / "app-panel-hidden.png"))
     ctx.key_press(chord(imgui.Key.tab))
     settle(ctx)
     checks.check(app.show_panel, "Tab showed it again")

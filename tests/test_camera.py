@@ -1,0 +1,117 @@
+"""Pure: the camera matrices against pyglm's gluLookAt/gluPerspective, camera moves, light placement,
+the probe's surface reconstruction and the viewport's light markers."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from pyglm import glm
+
+from app import camera
+from app.markers import ARROW_DISTANCE, light_markers
+from app.model import Camera, Scene, opengl_defaults
+
+vectors = st.tuples(*[st.floats(-10, 10, allow_nan=False)] * 3)
+
+
+def glm_matrix(matrix) -> np.ndarray:
+    return np.array(matrix.to_list()).T  # pyglm lists columns; numpy here holds rows
+
+
+@settings(max_examples=50, deadline=None)
+@given(vectors, vectors)
+def test_look_at_matches_glm(eye, target) -> None:
+    if np.linalg.norm(np.subtract(eye, target)) < 1e-3:
+        return
+    up = (0.0, 1.0, 0.0)
+    if np.linalg.norm(np.cross(np.subtract(target, eye), up)) < 1e-3:
+        return
+    expected = glm_matrix(glm.lookAt(glm.vec3(eye), glm.vec3(target), glm.vec3(up)))
+    np.testing.assert_allclose(camera.look_at(np.array(eye), np.array(target), np.array(up)), expected, atol=1e-5)
+
+
+@pytest.mark.parametrize(("fov", "aspect", "near", "far"), [(45, 4 / 3, 0.1, 100), (90, 1, 1, 10), (20, 2.5, 0.5, 7)])
+def test_perspective_matches_glm(fov, aspect, near, far) -> None:
+    expected = glm_matrix(glm.perspective(glm.radians(fov), aspect, near, far))
+    np.testing.assert_allclose(camera.perspective(fov, aspect, near, far), expected, atol=1e-6)
+
+
+def test_orbit_keeps_distance_target_and_stops_short_of_the_pole() -> None:
+    cam = Camera(eye=[0.0, 0.0, 5.0])
+    camera.orbit(cam, 90.0, 0.0)
+    np.testing.assert_allclose(cam.eye, [5.0, 0.0, 0.0], atol=1e-9)
+    camera.orbit(cam, 0.0, 200.0)
+    assert np.linalg.norm(cam.eye) == pytest.approx(5.0)
+    elevation = math.degrees(math.asin(cam.eye[1] / 5.0))
+    assert elevation == pytest.approx(89.0)
+    camera.view_matrix(cam)  # still a valid view: up is not parallel to the view direction
+
+
+def test_dolly_and_pan() -> None:
+    cam = Camera()
+    camera.dolly(cam, 0.5)
+    assert cam.eye == pytest.approx([0.0, 0.0, 2.5])
+    camera.dolly(cam, 1e-6)
+    assert np.linalg.norm(cam.eye) == pytest.approx(0.2)
+    camera.pan(cam, 1.0, 2.0)
+    assert cam.eye == pytest.approx([1.0, 2.0, 0.2]) and cam.target == pytest.approx([1.0, 2.0, 0.0])
+
+
+def test_world_lights_are_transformed_like_gl_light_after_glu_look_at() -> None:
+    scene = opengl_defaults()
+    scene.camera.eye = [5.0, 0.0, 0.0]
+    light = scene.lights[0]
+    light.space = "world"
+    light.position = [0.0, 0.0, 2.0, 1.0]
+    light.spot_direction = [0.0, 0.0, -2.0]
+    view = camera.view_matrix(scene.camera)
+    position, direction = camera.light_in_eye_space(light, view)
+    np.testing.assert_allclose(position, view @ [0.0, 0.0, 2.0, 1.0])
+    np.testing.assert_allclose(direction, view[:3, :3] @ [0.0, 0.0, -2.0])  # unnormalised, as GL stores it
+    light.space = "eye"
+    np.testing.assert_allclose(camera.light_in_eye_space(light, view)[0], [0.0, 0.0, 2.0, 1.0])
+
+
+def test_surface_under_the_centre_pixel_of_the_sphere_and_the_plane() -> None:
+    scene = Scene()
+    point, normal, face = camera.surface_under_pixel(scene, (320.0, 240.0), (640, 480))
+    np.testing.assert_allclose(point, [0.0, 0.0, -4.0], atol=1e-9)
+    np.testing.assert_allclose(normal, [0.0, 0.0, 1.0], atol=1e-9)
+    assert face == "front"
+    assert camera.surface_under_pixel(scene, (2.0, 2.0), (640, 480)) is None
+    scene.view.object = "plane"
+    scene.camera.eye = [0.0, -4.0, 0.5]  # below the plane: its back face
+    point, normal, face = camera.surface_under_pixel(scene, (320.0, 240.0), (640, 480))
+    world = np.linalg.inv(camera.view_matrix(scene.camera)) @ np.append(point, 1.0)
+    assert world[1] == pytest.approx(0.0, abs=1e-9) and face == "back"
+    scene.view.object = "teapot"
+    assert camera.surface_under_pixel(scene, (320.0, 240.0), (640, 480)) is None
+
+
+def test_markers_for_point_spot_and_directional_lights() -> None:
+    scene = opengl_defaults()  # light 0: a headlight straight at the object, seen end-on: no arrow
+    scene.camera.eye = [0.0, 0.0, 5.0]
+    point, spot, sun = scene.lights[1], scene.lights[2], scene.lights[3]
+    for light in (point, spot, sun):
+        light.enabled = True
+        light.space = "world"
+    point.position = [1.0, 2.0, 0.0, 2.0]  # the point is xyz/w
+    spot.position = [0.0, 2.0, 0.0, 1.0]
+    spot.spot_direction = [0.0, -1.0, 0.0]
+    spot.spot_cutoff = 30.0
+    sun.position = [1.0, 0.0, 0.0, 0.0]
+    markers = {m.index: m for m in light_markers(scene, camera.view_matrix(scene.camera))}
+    assert sorted(markers) == [1, 2, 3]
+    assert markers[1].kind == "point" and markers[1].position_world == pytest.approx([0.5, 1.0, 0.0])
+    assert markers[2].kind == "spot"
+    # The cone's axis (its −z) points along the spot direction, and its radius/height is tan(cutoff).
+    axis = markers[2].model[:3, :3] @ [0.0, 0.0, -1.0]
+    assert axis / np.linalg.norm(axis) == pytest.approx([0.0, -1.0, 0.0])
+    radius = np.linalg.norm(markers[2].model[:3, 0])
+    assert radius / np.linalg.norm(axis) == pytest.approx(math.tan(math.radians(30.0)))
+    tip = markers[3].model @ [0.0, 0.0, -1.0, 1.0]
+    assert markers[3].kind == "directional" and tip[:3] == pytest.approx([ARROW_DISTANCE, 0.0, 0.0])
