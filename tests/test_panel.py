@@ -101,6 +101,26 @@ def run_session(out_json: Path, shots: Path) -> None:
         ctx.item_click("**/" + panel.solo_label("diffuse"))
         checkpoints["unsolo"] = terms()
 
+        # the rest of the light model, the back material, and light 2's space and reset
+        ctx.item_click("**/" + panel.widget_label("light_model.two_side", "model"))
+        # Combos are not found by "**/" wildcards: give their full ID path in the window.
+        ctx.item_click("model/" + panel.widget_label("light_model.color_control", "model"))
+        ctx.yield_(2)
+        ctx.item_click("//$FOCUSED/$$1/GL_SEPARATE_SPECULAR_COLOR")  # imgui.combo pushes each item's index
+        ctx.item_click("**/back  GL_BACK")
+        ctx.item_input_value("**/" + panel.widget_label("material.shininess", "back"), 20.0)
+        checkpoints["front_shininess_after_back_edit"] = scene.material.front.shininess
+        ctx.item_open("**/" + panel.light_header_label(2))
+        ctx.item_click("**/" + panel.light_enabled_label(2))
+        ctx.item_click("light2/" + panel.space_label(2).replace("/", "\\/"))  # a "/" in a label is escaped
+        ctx.yield_(2)
+        ctx.item_click("//$FOCUSED/$$1/world")
+        checkpoints["light2_space"] = scene.lights[2].space
+        ctx.item_click("**/" + panel.directional_label(1))
+        checkpoints["light1_directional"] = list(scene.lights[1].position)
+        ctx.item_click("**/" + panel.reset_label(2))
+        checkpoints["light2_after_reset"] = dataclasses.asdict(scene.lights[2])
+
     params = hello_imgui.SimpleRunnerParams()
     params.gui_function = gui
     params.window_title = "panel test"
@@ -199,12 +219,11 @@ def test_material_and_light_model(session: dict[str, Any]) -> None:
     assert checks["shininess_76.8"] == 76.8 == front["shininess"]
     assert front["diffuse"] == [1.5, 0.8, 0.8, 1.0]  # HDR colour kept; the overflow to inf refused
     assert "not a finite number" in checks["diffuse_note"]
-    assert session["scene"]["material"]["back"] == {
+    assert session["scene"]["material"]["back"] == {  # only the back tab's own edit reached it
         "emission": [0.0, 0.0, 0.0, 1.0], "ambient": [0.2, 0.2, 0.2, 1.0], "diffuse": [0.8, 0.8, 0.8, 1.0],
-        "specular": [0.0, 0.0, 0.0, 1.0], "shininess": 0.0,
+        "specular": [0.0, 0.0, 0.0, 1.0], "shininess": 20.0,
     }
     assert session["scene"]["light_model"]["local_viewer"] is True
-    assert session["scene"]["light_model"]["two_side"] is False
 
 
 @pytest.mark.window
@@ -233,6 +252,21 @@ def test_term_switch_table(session: dict[str, Any]) -> None:
     assert checks["solo_diffuse"] == {**{t: t == "diffuse" for t in additive}, **factors_off}
     assert checks["unsolo"] == {**{t: True for t in additive}, **factors_off}
     assert session["scene"]["terms"] == checks["unsolo"]
+
+
+@pytest.mark.window
+def test_light_model_back_material_space_and_reset(session: dict[str, Any]) -> None:
+    from app.model import default_light
+
+    checks = session["checkpoints"]
+    scene = session["scene"]
+    assert scene["light_model"]["two_side"] is True
+    assert scene["light_model"]["color_control"] == "separate_specular_color"
+    assert scene["material"]["back"]["shininess"] == 20.0
+    assert checks["front_shininess_after_back_edit"] == 76.8  # the back tab edits only the back
+    assert checks["light2_space"] == "world"
+    assert checks["light1_directional"] == [0.0, 0.0, 1.0, 0.0]  # directional sets w = 0, keeps xyz
+    assert checks["light2_after_reset"] == dataclasses.asdict(default_light(2))
 
 
 @pytest.mark.window
