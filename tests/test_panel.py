@@ -89,6 +89,7 @@ def run_session(out_json: Path, shots: Path) -> None:
         ctx.item_input_value("**/" + panel.widget_label("light.linear_attenuation", "light1"), 0.0)  # refused
         checkpoints["attenuation_note"] = ui.notes.get("light1.attenuation", "")
         ctx.item_click("**/" + panel.positional_label(1))
+        checkpoints["light1_positional"] = list(scene.lights[1].position)
         testing.capture(ctx, str(shots / "panel_light1.png"))
 
         # term switches: a factor off, solo, move the solo, unsolo
@@ -237,7 +238,7 @@ def test_light_controls(session: dict[str, Any]) -> None:
     assert (light["constant_attenuation"], light["linear_attenuation"], light["quadratic_attenuation"]) == (
         0.0, 0.5, 0.0)
     assert "cannot all be 0" in checks["attenuation_note"]
-    assert light["position"] == [0.0, 0.0, 1.0, 1.0]  # positional keeps xyz, sets w = 1
+    assert checks["light1_positional"] == [0.0, 0.0, 1.0, 1.0]  # positional keeps xyz, sets w = 1
     assert light["diffuse"] == [0.0, 0.0, 0.0, 1.0]  # nothing else of light 1 changed
     assert session["scene"]["lights"][0]["enabled"] is True
     assert all(not other["enabled"] for other in session["scene"]["lights"][2:])
