@@ -113,3 +113,17 @@ def test_the_readme_pictures_are_what_render_gives_today(renderer) -> None:
         height, width = shipped.shape[:2]
         rendered = render_image(renderer, presets.load(preset), (width, height)).astype(int)
         assert np.abs(rendered - shipped).max() <= 2, f"{picture.name} is out of date: render {preset.name} again"
+
+
+def test_the_readme_example_preset_loads_and_shows_its_spot(renderer) -> None:
+    import numpy as np
+
+    from app import presets
+    from app.offscreen import render_image
+
+    text = (REPO / "README.md").read_text(encoding="utf-8")
+    example = re.search(r"```json\n(.*?)```", text, re.S)
+    assert example, "the README shows an example preset"
+    scene = presets.loads(example.group(1), "README.md")
+    pixels = render_image(renderer, scene, (120, 90)).astype(int)
+    assert (pixels[:, :, 0] - pixels[:, :, 2] > 60).sum() > 50, "the red spot is visible"
