@@ -116,8 +116,6 @@ def test_the_readme_pictures_are_what_render_gives_today(renderer) -> None:
 
 
 def test_the_readme_example_preset_loads_and_shows_its_spot(renderer) -> None:
-    import numpy as np
-
     from app import presets
     from app.offscreen import render_image
 
