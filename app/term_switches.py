@@ -119,12 +119,6 @@ class Shortcut:
     action: Action
     term: str | None  # None for "all_on"
 
-    @property
-    def description(self) -> str:
-        if self.action == "all_on":
-            return "all terms and factors on"
-        return f"{self.action} {self.term}"
-
 
 SHORTCUTS: tuple[Shortcut, ...] = (
     *(Shortcut(Key(str(n)), "toggle", term) for n, term in enumerate(ALL_TERMS, start=1)),
