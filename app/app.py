@@ -462,12 +462,15 @@ class LightingLab:
             self.guard_unsaved(lambda: self.open_preset(paths[0]))
 
     def guard_unsaved(self, action: Callable[[], object]) -> None:
-        """Run `action` now, or after the user agrees to discard unsaved changes to a named file."""
-        if self.document.dirty and self.document.path is not None:
-            self.pending_action = lambda: action()
+        """Run `action` (which replaces the scene) now, or after the user agrees to discard unsaved changes."""
+        if not self.document.dirty:
+            action()
+            return
+        self.pending_action = lambda: action()
+        if self.document.path is not None:
             self.pending_question = f"{self.document.path.name} has unsaved changes. Discard them?"
         else:
-            action()
+            self.pending_question = "This scene has changes that are not saved in any file. Discard them?"
 
     def request_quit(self) -> None:
         if self.confirm_exit():
@@ -574,11 +577,14 @@ class LightingLab:
             imgui.open_popup("Unsaved changes")
         if imgui.begin_popup_modal("Unsaved changes", None, imgui.WindowFlags_.always_auto_resize)[0]:
             imgui.text(self.pending_question)
-            if self.document.path is not None and imgui.button("Save", imgui.ImVec2(8 * em, 0)):
-                if self.save_to(str(self.document.path)):
-                    self._run_pending()
-                imgui.close_current_popup()
-            imgui.same_line()
+            if self.document.path is not None:
+                if imgui.button("Save", imgui.ImVec2(8 * em, 0)):
+                    if self.save_to(str(self.document.path)):
+                        self._run_pending()
+                    else:
+                        self.pending_action = None  # the save failed: its message shows; nothing else happens
+                    imgui.close_current_popup()
+                imgui.same_line()
             if imgui.button("Discard changes", imgui.ImVec2(10 * em, 0)):
                 self._run_pending()
                 imgui.close_current_popup()

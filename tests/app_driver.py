@@ -328,6 +328,14 @@ def scenario_browser(ctx: Context, app: LightingLab, out: Path, checks: Checks) 
     settle(ctx)
     checks.check(app.document.scene == presets.load(lesson), f"one click opened {lesson.name}")
     checks.check(app.document.path is None, "a shipped preset opens as an untitled copy (Save never writes into it)")
+    app.document.scene.material.front.shininess = 7.0  # an edit to the untitled copy
+    settle(ctx)
+    ctx.item_click(f"//**/##{lessons[1].stem}")
+    settle(ctx, 3)
+    checks.check(ctx.item_exists("//Unsaved changes/Discard changes"), "an edited lesson is not discarded unasked")
+    ctx.item_click("//Unsaved changes/Discard changes")
+    settle(ctx, 3)
+    checks.check(app.document.scene == presets.load(lessons[1]), "after Discard the next lesson opened")
 
     own = out / "my-presets"
     own.mkdir()
