@@ -458,6 +458,55 @@ def scenario_hidpi(ctx: Context, app: LightingLab, out: Path, checks: Checks) ->
     testing.capture(ctx, str(out / "app-hidpi.png"))
 
 
+def type_into_dialog(title: str, path: Path, location_shortcut: bool) -> None:
+    """Type a path into a zenity (GTK) file dialog with xdotool, as a user would, and press Enter."""
+    import subprocess
+
+    subprocess.run(["xdotool", "search", "--sync", "--name", title, "windowfocus", "--sync"], timeout=30,
+                   check=True)
+    time.sleep(0.5)  # GTK needs a moment before it takes keys
+    if location_shortcut:
+        subprocess.run(["xdotool", "key", "ctrl+l"], timeout=10, check=True)  # the open dialog's location field
+        time.sleep(0.3)
+    else:
+        subprocess.run(["xdotool", "key", "ctrl+a"], timeout=10, check=True)  # replace the suggested name
+    subprocess.run(["xdotool", "type", "--delay", "5", str(path)], timeout=30, check=True)
+    subprocess.run(["xdotool", "key", "Return"], timeout=10, check=True)
+
+
+def wait_for(ctx: Context, condition: Callable[[], bool], seconds: float = 10.0) -> bool:
+    deadline = time.monotonic() + seconds
+    while time.monotonic() < deadline:
+        ctx.yield_(1)
+        if condition():
+            return True
+        time.sleep(0.05)
+    return False
+
+
+def scenario_native_dialogs(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> None:
+    """File > Open… and Save As… through the native dialogs (portable-file-dialogs → zenity)."""
+    good = out / "native.json"
+    scene = opengl_defaults()
+    scene.name = "opened through zenity"
+    presets.save(scene, good)
+    settle(ctx)
+    ctx.menu_click("//##MainMenuBar/File/Open…")
+    settle(ctx, 2)
+    type_into_dialog("Open a preset", good, location_shortcut=True)
+    checks.check(wait_for(ctx, lambda: app.document.scene.name == "opened through zenity"),
+                 "the native Open dialog opened the preset")
+    app.document.scene.material.front.shininess = 12.0
+    settle(ctx)
+    saved = out / "saved-natively.json"
+    ctx.menu_click("//##MainMenuBar/File/Save As…")
+    settle(ctx, 2)
+    type_into_dialog("Save the preset as", saved, location_shortcut=False)
+    checks.check(wait_for(ctx, saved.exists), "the native Save As dialog wrote the file")
+    if saved.exists():
+        checks.check(presets.load(saved).material.front.shininess == 12.0, "with the edited scene")
+
+
 SCENARIOS: dict[str, Callable[[Context, LightingLab, Path, Checks], None]] = {
     "edit": scenario_edit,
     "files": scenario_files,
@@ -467,6 +516,7 @@ SCENARIOS: dict[str, Callable[[Context, LightingLab, Path, Checks], None]] = {
     "browser": scenario_browser,
     "viewport": scenario_viewport,
     "hidpi": scenario_hidpi,
+    "native_dialogs": scenario_native_dialogs,
 }
 
 

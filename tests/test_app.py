@@ -21,11 +21,11 @@ pytestmark = pytest.mark.window
 XVFB_SCREEN = "-screen 0 1280x800x24 -nolisten tcp"
 
 
-def run_scenario(scenario: str, home: Path, out: Path, extra_env: dict[str, str] | None = None) -> dict:
+def run_scenario(scenario: str, home: Path, out: Path, native_dialogs: bool = False) -> dict:
     out.mkdir(parents=True, exist_ok=True)
     (out / "Pictures").mkdir(exist_ok=True)
-    env = dict(os.environ, LIGHTING_LAB_HOME=str(home), LIGHTING_LAB_NATIVE_DIALOGS="0", HOME=str(out),
-               **(extra_env or {}))
+    env = dict(os.environ, LIGHTING_LAB_HOME=str(home), HOME=str(out))
+    env["LIGHTING_LAB_NATIVE_DIALOGS"] = "1" if native_dialogs else "0"
     command = [sys.executable, "-m", "tests.app_driver", scenario, str(home), str(out)]
     if not env.get("DISPLAY"):
         if shutil.which("xvfb-run") is None:
@@ -86,6 +86,13 @@ def test_a_hidpi_screen_scales_the_whole_ui(tmp_path) -> None:
     outcome = json.loads((out / "result.json").read_text())
     assert not outcome["failures"], outcome["failures"]
     assert (out / "app-hidpi.png").exists()
+
+
+def test_native_open_and_save_dialogs(tmp_path) -> None:
+    if not (shutil.which("zenity") and shutil.which("xdotool")):
+        pytest.skip("needs zenity (the native dialogs on Linux) and xdotool (apt install zenity xdotool)")
+    outcome = run_scenario("native_dialogs", tmp_path / "home", tmp_path, native_dialogs=True)
+    assert len(outcome["checks"]) >= 4
 
 
 def test_without_opengl_3_3_the_app_says_so_in_one_line(tmp_path) -> None:
