@@ -7,6 +7,7 @@ and in tests. It reads the scene and never writes it.
 from __future__ import annotations
 
 import re
+from collections import OrderedDict
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -24,6 +25,7 @@ GL_VERSION_REQUIRED = 330
 SHADINGS = ("per_vertex", "per_fragment")
 PROGRAMS = (*SHADINGS, "marker")
 MARKER_MESHES = {"point": ("sphere_marker", 16), "spot": ("cone", 24), "directional": ("arrow", 16)}
+MAX_CACHED_MESHES = 16
 _INCLUDE = re.compile(r'^\s*#include\s+"([^"]+)"\s*$')
 
 
@@ -138,7 +140,7 @@ class Renderer:
         self.ctx = ctx
         self.programs: dict[str, moderngl.Program] = {}
         self.shader_error: str | None = None
-        self._meshes: dict[tuple[str, int], _MeshBuffers] = {}
+        self._meshes: OrderedDict[tuple[str, int], _MeshBuffers] = OrderedDict()  # least recently used first
         self._targets: list[RenderTarget] = []
         self._ubo = ctx.buffer(reserve=len(lighting_block(Scene(), np.identity(4))))
         self._ubo_contents = b""
@@ -182,6 +184,10 @@ class Renderer:
             buffers = _MeshBuffers(self.ctx.buffer(interleaved.tobytes()),
                                    self.ctx.buffer(mesh.indices.astype(np.uint32).tobytes()), {})
             self._meshes[key] = buffers
+            while len(self._meshes) > MAX_CACHED_MESHES:  # a tessellation slider must not fill the GPU
+                _, oldest = self._meshes.popitem(last=False)
+                oldest.release()
+        self._meshes.move_to_end(key)
         vao = buffers.vaos.get(shading)
         if vao is None:
             vao = self.ctx.vertex_array(

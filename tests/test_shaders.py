@@ -334,3 +334,15 @@ def test_shaders_compile_on_a_context_that_is_exactly_gl_3_3() -> None:
     result = subprocess.run([sys.executable, "-c", code], cwd=REPO, env=env, capture_output=True, text=True,
                             timeout=120)
     assert result.returncode == 0 and result.stdout.strip() == "ok", result.stderr
+
+
+def test_the_mesh_cache_stays_bounded_as_the_tessellation_slider_moves(renderer) -> None:
+    from app.renderer import MAX_CACHED_MESHES
+
+    scene = opengl_defaults()
+    for tessellation in range(4, 40):
+        scene.view.tessellation = tessellation
+        render_image(renderer, scene, (32, 24))
+    assert len(renderer._meshes) <= MAX_CACHED_MESHES
+    scene.view.tessellation = 4  # long evicted: built again, and still drawn right
+    assert render_image(renderer, scene, SIZE)[SIZE[1] // 2, SIZE[0] // 2].tolist() == [214, 214, 214]
