@@ -1,7 +1,8 @@
 """The OpenGL 2.1 lighting equation (spec §2.14.1) in numpy: the executable spec of shaders/lighting.glsl.
 
-Pure core: must not import moderngl, glfw or imgui_bundle. Every function here has a twin of the same
-name in the GLSL. All vectors are in eye space; arrays are float64 and vectorised over N vertices.
+Pure core: must not import moderngl, glfw or imgui_bundle. Each term's function below has a twin of the
+same name in the GLSL (light_vector, attenuation, spot_factor, eye_vector, half_vector, diffuse_factor,
+specular_switch, specular_factor). All vectors are in eye space; arrays are float64, vectorised over N.
 
     c = e_cm + a_cm*a_cs + Σ_i att_i·spot_i·[ a_cm*a_cli + (n⊙VP_pli) d_cm*d_cli + f_i (n⊙ĥ_i)^s_rm s_cm*s_cli ]
 """
