@@ -95,6 +95,34 @@ def test_native_open_and_save_dialogs(tmp_path) -> None:
     assert len(outcome["checks"]) >= 4
 
 
+def test_the_lighting_lab_command_opens_a_preset_in_a_window(tmp_path) -> None:
+    """The production start-up path (immapp.run, no test engine), as `lighting-lab PRESET` runs it."""
+    import signal
+    import time
+
+    from app import presets
+
+    lesson = REPO / "presets" / "lessons" / "16-coloured-lights.json"
+    home = tmp_path / "home"
+    env = dict(os.environ, LIGHTING_LAB_HOME=str(home))
+    command = [sys.executable, "-m", "app", str(lesson)]
+    if not env.get("DISPLAY"):
+        command = ["xvfb-run", "-a", "-s", XVFB_SCREEN, *command]
+    process = subprocess.Popen(command, cwd=REPO, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                               start_new_session=True)
+    try:
+        deadline = time.monotonic() + 30
+        session = home / "session.json"
+        while time.monotonic() < deadline and process.poll() is None and not session.exists():
+            time.sleep(0.2)
+        time.sleep(1.0)  # a few frames more: it must keep running
+        assert process.poll() is None, process.communicate()[1].decode()[-2000:]
+        assert presets.load(session) == presets.load(lesson)
+    finally:
+        os.killpg(process.pid, signal.SIGTERM)
+        process.wait(timeout=30)
+
+
 def test_without_opengl_3_3_the_app_says_so_in_one_line(tmp_path) -> None:
     env = dict(os.environ, LIGHTING_LAB_HOME=str(tmp_path), MESA_GL_VERSION_OVERRIDE="3.0",
                MESA_GLSL_VERSION_OVERRIDE="130")
