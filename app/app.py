@@ -43,7 +43,7 @@ KEYS_HELP = [
     ("F12", "screenshot of the 3D view to PNG"),
     ("F1", "this help"),
     ("Left drag / right drag / wheel", "orbit / pan / zoom the 3D view"),
-    ("Alt + hover (sphere, plane)", "the equation's terms at that point"),
+    ("Alt + hover the object", "the equation's terms at that point"),
 ]
 
 
@@ -316,7 +316,7 @@ class LightingLab:
             self.document.save_session()
 
     def show_status(self) -> None:
-        imgui.text(self.status or "Alt + hover the sphere or plane: the equation's terms at that point.  F1: keys")
+        imgui.text(self.status or "Alt + hover the object: the equation's terms at that point.  F1: keys")
 
     # ---- menus ----
 

@@ -9,11 +9,8 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numpy.typing import NDArray
 
-from app.model import Camera, Light, Scene
-
-FloatArray = NDArray[np.float64]
+from app.model import Camera, Light
 
 
 def look_at(eye: np.ndarray, target: np.ndarray, up: np.ndarray) -> np.ndarray:
@@ -106,36 +103,3 @@ def _rotate(v: np.ndarray, axis: np.ndarray, angle: float) -> np.ndarray:
     """Rodrigues' rotation of v about the unit axis by angle (radians)."""
     c, s = math.cos(angle), math.sin(angle)
     return v * c + np.cross(axis, v) * s + axis * float(axis @ v) * (1.0 - c)
-
-
-def surface_under_pixel(scene: Scene, pixel: tuple[float, float], size: tuple[int, int]
-                        ) -> tuple[FloatArray, FloatArray, str] | None:
-    """Eye-space point, normal and face ("front"/"back") of the sphere or plane under a viewport pixel
-    (x right, y down, in pixels), from the exact surface; None for other objects or a miss."""
-    width, height = size
-    projection = projection_matrix(scene.camera, width / max(height, 1))
-    view = view_matrix(scene.camera)
-    ndc = np.array([2.0 * pixel[0] / width - 1.0, 1.0 - 2.0 * pixel[1] / height])
-    ray = np.array([ndc[0] / projection[0, 0], ndc[1] / projection[1, 1], -1.0])
-    ray /= np.linalg.norm(ray)
-    if scene.view.object == "sphere":
-        center = view[:3, 3]
-        b = float(ray @ center)
-        disc = b * b - float(center @ center) + 1.0
-        if disc < 0.0:
-            return None
-        t = b - np.sqrt(disc)
-        point = t * ray
-        return point, point - center, "front"
-    if scene.view.object == "plane":
-        normal = view[:3, :3] @ np.array([0.0, 1.0, 0.0])
-        denominator = float(ray @ normal)
-        if abs(denominator) < 1e-9:
-            return None
-        t = float(view[:3, 3] @ normal) / denominator
-        point = t * ray
-        world = np.linalg.inv(view) @ np.append(point, 1.0)
-        if t <= 0 or abs(world[0]) > 2.0 or abs(world[2]) > 2.0:
-            return None
-        return point, normal, "front" if denominator < 0 else "back"
-    return None

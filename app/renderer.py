@@ -23,7 +23,14 @@ from app.resources import shaders_dir
 
 GL_VERSION_REQUIRED = 330
 SHADINGS = ("per_vertex", "per_fragment")
-PROGRAMS = (*SHADINGS, "marker")
+# Each program's vertex and fragment shader in shaders/. The probe shares per_fragment's vertex stage, so
+# it sees the very position and normal that per-pixel shading lights.
+PROGRAMS = {
+    "per_vertex": ("per_vertex.vert", "per_vertex.frag"),
+    "per_fragment": ("per_fragment.vert", "per_fragment.frag"),
+    "marker": ("marker.vert", "marker.frag"),
+    "probe": ("per_fragment.vert", "probe.frag"),
+}
 MARKER_MESHES = {"point": ("sphere_marker", 16), "spot": ("cone", 24), "directional": ("arrow", 16)}
 MAX_CACHED_MESHES = 16
 _INCLUDE = re.compile(r'^\s*#include\s+"([^"]+)"\s*$')
@@ -142,6 +149,8 @@ class Renderer:
         self.shader_error: str | None = None
         self._meshes: OrderedDict[tuple[str, int], _MeshBuffers] = OrderedDict()  # least recently used first
         self._targets: list[RenderTarget] = []
+        # The probe's float targets, kept for the last size: (size, framebuffer, its attachments).
+        self._probe_target: tuple[tuple[int, int], moderngl.Framebuffer, list[object]] | None = None
         self._ubo = ctx.buffer(reserve=len(lighting_block(Scene(), np.identity(4))))
         self._ubo_contents = b""
         if not self.reload_shaders():
@@ -150,15 +159,15 @@ class Renderer:
     # ---- shaders ----
 
     def reload_shaders(self) -> bool:
-        """(Re)compile both shading programs from shaders/. On failure keep the last good programs,
+        """(Re)compile every program from shaders/. On failure keep the last good programs,
         set `shader_error` to the compiler's log, and return False."""
         folder = shaders_dir()
         new_programs: dict[str, moderngl.Program] = {}
         try:
-            for name in PROGRAMS:
+            for name, (vertex, fragment) in PROGRAMS.items():
                 new_programs[name] = self.ctx.program(
-                    vertex_shader=load_shader_source(folder / f"{name}.vert"),
-                    fragment_shader=load_shader_source(folder / f"{name}.frag"),
+                    vertex_shader=load_shader_source(folder / vertex),
+                    fragment_shader=load_shader_source(folder / fragment),
                 )
         except (moderngl.Error, OSError) as error:
             for program in new_programs.values():
@@ -216,10 +225,13 @@ class Renderer:
 
     def render_to_target(self, scene: Scene, target: RenderTarget, shading: str | None = None,
                          show_lights: bool = False) -> None:
-        """Draw into `target`, then rebind the framebuffer that was bound before (the window's, for ImGui)."""
-        previous = self.ctx.fbo
+        """Draw into `target`, then bind the window's framebuffer again (ImGui draws into it next)."""
         self.render(scene, target.framebuffer, shading, show_lights)
-        previous.use()
+        self._use_window_framebuffer()
+
+    def _use_window_framebuffer(self) -> None:
+        if self.ctx.screen is not None:  # a headless context has no window framebuffer
+            self.ctx.screen.use()
 
     # ---- drawing ----
 
@@ -268,16 +280,67 @@ class Renderer:
         if block != self._ubo_contents:
             self._ubo.write(block)
             self._ubo_contents = block
-        model_view = view  # objects sit at the origin with an identity model matrix
-        program["model_view"].write(_column_major(model_view))
-        program["projection"].write(_column_major(projection_matrix(scene.camera, aspect)))
-        program["normal_matrix"].write(_column_major(np.linalg.inv(model_view[:3, :3]).T))
+        self._bind_matrices(program, scene, aspect)
         for name in TERM_NAMES:
             program[f"term_{name}"].value = bool(getattr(scene.terms, name))
         program["LightingState"].binding = 0
         self._ubo.bind_to_uniform_block(0)
 
+    @staticmethod
+    def _bind_matrices(program: moderngl.Program, scene: Scene, aspect: float) -> None:
+        model_view = view_matrix(scene.camera)  # objects sit at the origin with an identity model matrix
+        program["model_view"].write(_column_major(model_view))
+        program["projection"].write(_column_major(projection_matrix(scene.camera, aspect)))
+        program["normal_matrix"].write(_column_major(np.linalg.inv(model_view[:3, :3]).T))
+
+    # ---- the probe ----
+
+    def probe(self, scene: Scene, size: tuple[int, int], pixel: tuple[int, int]
+              ) -> tuple[np.ndarray, np.ndarray, str] | None:
+        """The surface under `pixel` (x right, y down) of a view `size` (width, height) of the scene:
+        its eye-space position (3,), unit normal (3,) and face ("front"/"back"), as per-pixel shading
+        sees them; None where the object does not cover the pixel."""
+        width, height = size
+        x, y = pixel[0], height - 1 - pixel[1]  # GL rows are bottom-up
+        if not (0 <= x < width and 0 <= y < height):
+            return None
+        if self._probe_target is None or self._probe_target[0] != size:
+            self._release_probe_target()
+            attachments = [self.ctx.texture(size, 4, dtype="f4") for _ in range(2)]
+            depth = self.ctx.depth_renderbuffer(size)
+            framebuffer = self.ctx.framebuffer(color_attachments=attachments, depth_attachment=depth)
+            self._probe_target = (size, framebuffer, [*attachments, depth])
+        _, framebuffer, _ = self._probe_target
+        framebuffer.use()
+        self.ctx.viewport = (0, 0, width, height)
+        self.ctx.scissor = (x, y, 1, 1)  # only the one pixel is rasterised
+        self.ctx.enable(moderngl.DEPTH_TEST)
+        self.ctx.disable(moderngl.CULL_FACE | moderngl.BLEND)
+        framebuffer.clear(0.0, 0.0, 0.0, 0.0, depth=1.0)
+        program = self.programs["probe"]
+        self._bind_matrices(program, scene, width / max(height, 1))
+        vao, index_count = self._mesh(scene.view.object, scene.view.tessellation, "probe")
+        vao.render(moderngl.TRIANGLES, vertices=index_count)
+        self.ctx.scissor = None
+        position, normal = (
+            np.frombuffer(framebuffer.read(viewport=(x, y, 1, 1), components=4, attachment=i, dtype="f4"),
+                          dtype=np.float32).astype(np.float64)
+            for i in range(2))
+        self._use_window_framebuffer()
+        if position[3] < 0.5:
+            return None
+        return position[:3], normal[:3], "front" if normal[3] > 0.5 else "back"
+
+    def _release_probe_target(self) -> None:
+        if self._probe_target is not None:
+            _, framebuffer, resources = self._probe_target
+            framebuffer.release()
+            for resource in resources:
+                resource.release()  # type: ignore[attr-defined]
+        self._probe_target = None
+
     def release(self) -> None:
+        self._release_probe_target()
         for target in self._targets:
             target.release()
         self._targets.clear()

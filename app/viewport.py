@@ -188,21 +188,27 @@ class Viewport:
         light.position = [float(v) for v in new_position]
 
     def _probe_tooltip(self, scene: Scene, origin: imgui.ImVec2) -> None:
-        """Alt + hover: the numpy equation's terms at the surface point under the mouse (plane and
-        sphere, whose surface is known exactly)."""
+        """Alt + hover: the numpy equation's terms at the surface point under the mouse, from the
+        renderer's probe (the position and normal per-pixel shading uses there)."""
         mouse = imgui.get_mouse_pos()
-        x, y = mouse.x - origin.x, mouse.y - origin.y
-        hit = camera_math.surface_under_pixel(scene, (x, y), self.size)
+        hit = self.renderer.probe(scene, self.size, (int(mouse.x - origin.x), int(mouse.y - origin.y)))
         if hit is None:
             return
         position_eye, normal_eye, face = hit
         result = evaluate(scene, position_eye[None], normal_eye[None], face)
         imgui.begin_tooltip()
-        r, g, b, a = result.color[0]
-        imgui.text(f"{face} face   c = ({r:.3f}, {g:.3f}, {b:.3f}, {a:.3f})")
-        imgui.text(f"e_cm {tuple(round(v, 3) for v in result.emission[0])}   "
-                   f"a_cm*a_cs {tuple(round(v, 3) for v in result.global_ambient[0])}")
+        imgui.text(f"{face} face at V = {_triple(position_eye)}, n = {_triple(normal_eye)}  (eye space)")
+        imgui.text(f"c = {_triple(result.color[0])}")
+        imgui.separator()
+        imgui.text(f"e_cm            {_triple(result.emission[0])}")
+        imgui.text(f"a_cm*a_cs       {_triple(result.global_ambient[0])}")
         for term in result.lights:
-            imgui.text(f"light {term.index}: att {term.att[0]:.3f}  spot {term.spot[0]:.3f}  "
-                       f"n.VP {term.n_dot_vp[0]:.3f}  n.h {term.n_dot_h[0]:.3f}  f {term.f[0]:.0f}")
+            imgui.text(f"GL_LIGHT{term.index}: att_i {term.att[0]:.3f}  spot_i {term.spot[0]:.3f}  "
+                       f"n·VP {term.n_dot_vp[0]:.3f}  n·ĥ {term.n_dot_h[0]:.3f}  f_i {term.f[0]:.0f}")
+            imgui.text(f"   ambient {_triple(term.ambient[0])}  diffuse {_triple(term.diffuse[0])}  "
+                       f"specular {_triple(term.specular[0])}")
         imgui.end_tooltip()
+
+
+def _triple(values: np.ndarray) -> str:
+    return "(" + ", ".join(f"{float(v):.3f}" for v in values) + ")"

@@ -1,5 +1,5 @@
-"""Pure: the camera matrices against pyglm's gluLookAt/gluPerspective, camera moves, light placement,
-the probe's surface reconstruction and the viewport's light markers."""
+"""Pure: the camera matrices against pyglm's gluLookAt/gluPerspective, camera moves, light placement
+and the viewport's light markers."""
 
 from __future__ import annotations
 
@@ -13,7 +13,7 @@ from pyglm import glm
 
 from app import camera
 from app.markers import ARROW_DISTANCE, light_markers
-from app.model import Camera, Scene, opengl_defaults
+from app.model import Camera, opengl_defaults
 
 vectors = st.tuples(*[st.floats(-10, 10, allow_nan=False)] * 3)
 
@@ -74,22 +74,6 @@ def test_world_lights_are_transformed_like_gl_light_after_glu_look_at() -> None:
     np.testing.assert_allclose(direction, view[:3, :3] @ [0.0, 0.0, -2.0])  # unnormalised, as GL stores it
     light.space = "eye"
     np.testing.assert_allclose(camera.light_in_eye_space(light, view)[0], [0.0, 0.0, 2.0, 1.0])
-
-
-def test_surface_under_the_centre_pixel_of_the_sphere_and_the_plane() -> None:
-    scene = Scene()
-    point, normal, face = camera.surface_under_pixel(scene, (320.0, 240.0), (640, 480))
-    np.testing.assert_allclose(point, [0.0, 0.0, -4.0], atol=1e-9)
-    np.testing.assert_allclose(normal, [0.0, 0.0, 1.0], atol=1e-9)
-    assert face == "front"
-    assert camera.surface_under_pixel(scene, (2.0, 2.0), (640, 480)) is None
-    scene.view.object = "plane"
-    scene.camera.eye = [0.0, -4.0, 0.5]  # below the plane: its back face
-    point, normal, face = camera.surface_under_pixel(scene, (320.0, 240.0), (640, 480))
-    world = np.linalg.inv(camera.view_matrix(scene.camera)) @ np.append(point, 1.0)
-    assert world[1] == pytest.approx(0.0, abs=1e-9) and face == "back"
-    scene.view.object = "teapot"
-    assert camera.surface_under_pixel(scene, (320.0, 240.0), (640, 480)) is None
 
 
 def test_markers_for_point_spot_and_directional_lights() -> None:

@@ -346,3 +346,31 @@ def test_the_mesh_cache_stays_bounded_as_the_tessellation_slider_moves(renderer)
     assert len(renderer._meshes) <= MAX_CACHED_MESHES
     scene.view.tessellation = 4  # long evicted: built again, and still drawn right
     assert render_image(renderer, scene, SIZE)[SIZE[1] // 2, SIZE[0] // 2].tolist() == [214, 214, 214]
+
+
+def test_the_probe_finds_the_surface_that_per_pixel_shading_lights(renderer) -> None:
+    """The viewport's Alt+hover probe: evaluate at the probed point reproduces the rendered pixel."""
+    scene = lit_scenes()["spots_attenuation_local_viewer"]
+    scene.light_model.two_side = True
+    rng = np.random.default_rng(7)
+    for kind in ("sphere", "teapot", "torus", "plane"):
+        scene.view.object = kind
+        scene.view.tessellation = 24
+        scene.camera.eye = [1.5, 1.8, 3.0]
+        image = render_image(renderer, scene, SIZE, "per_fragment").astype(np.float64) / 255.0
+        hits = 0
+        for x, y in zip(rng.integers(0, SIZE[0], 60), rng.integers(0, SIZE[1], 60), strict=True):
+            hit = renderer.probe(scene, SIZE, (int(x), int(y)))
+            if hit is None:
+                continue
+            hits += 1
+            position, normal, face = hit
+            assert np.linalg.norm(normal) == pytest.approx(1.0, abs=1e-5)
+            lit = evaluate(scene, position[None], normal[None], face).color[0, :3]
+            assert np.abs(lit - image[y, x]).max() <= PIXEL_TOLERANCE, (kind, x, y)
+        assert hits >= 5, f"{kind}: the probe found too few surface pixels"
+    scene.view.object = "sphere"
+    scene.camera.eye = [0.0, 0.0, 5.0]
+    assert renderer.probe(scene, SIZE, (0, 0)) is None  # the corner shows only the background
+    position, normal, face = renderer.probe(scene, SIZE, (SIZE[0] // 2, SIZE[1] // 2))
+    assert face == "front" and position[2] == pytest.approx(-4.0, abs=1e-2) and normal[2] > 0.999
