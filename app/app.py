@@ -35,6 +35,7 @@ UI_SCALES = (0.75, 1.0, 1.25, 1.5, 2.0, 2.5, 3.0)
 KEYS_HELP = [
     ("1 … 7", "switch a term on/off: emission, global ambient, ambient, diffuse, specular, attenuation, spot"),
     ("Shift+1 … Shift+5", "solo a term (show it alone); again to restore"),
+    ("Shift+6, Shift+7", "show the factor att_i or spot_i alone; again to return"),
     ("0", "all terms on"),
     ("Ctrl+Z / Ctrl+Shift+Z, Ctrl+Y", "undo / redo"),
     ("Ctrl+O / Ctrl+S / Ctrl+Shift+S", "open / save / save as"),
@@ -185,6 +186,7 @@ class LightingLab:
     def viewport_window(self) -> None:
         if self.viewport is None:
             return
+        self.viewport.factor_view = self.panel_state.terms.factor_view
         if not self.show_panel:
             imgui.text_disabled("The 3D view fills the window; Tab brings the panel back.")
             return
@@ -199,6 +201,7 @@ class LightingLab:
         """With the panel hidden (Tab), the 3D view alone fills the window: for presenting."""
         if self.viewport is None:
             return
+        self.viewport.factor_view = self.panel_state.terms.factor_view
         work = imgui.get_main_viewport()
         imgui.set_next_window_pos(work.work_pos)
         imgui.set_next_window_size(work.work_size)

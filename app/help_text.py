@@ -259,9 +259,16 @@ ENTRIES: dict[str, HelpEntry] = {
         "to restore the switches as they were before. Soloing another term moves the solo. The factors "
         "attenuation and spot stay as they are; the sum is clamped to [0, 1] after the switches.",
     ),
+    "term.show": HelpEntry(
+        "show", NOT_GL_STATE,
+        "Draws one factor alone instead of the lit colour: every enabled light adds its att_i (or spot_i) "
+        "times its own colour d_cli, with no material and no n·VP, so the view shows where attenuation falls "
+        "off or where the spot cone reaches (per vertex, too: see how Gouraud shading smears a cone). Press "
+        "Show again (or Shift+6 / Shift+7) to return to the lit colour. Nothing of the scene changes.",
+    ),
     "term.all_on": HelpEntry(
         "all on", NOT_GL_STATE,
-        "Switches every term and factor on: the full GL equation. Forgets any solo.",
+        "Switches every term and factor on: the full GL equation. Forgets any solo and any factor view.",
     ),
 }
 

@@ -304,3 +304,18 @@ def evaluate(
         global_ambient=np.broadcast_to(global_ambient, (count, 3)),
         lights=lights,
     )
+
+
+def factor_view_colors(scene: Scene, result: LightingResult, factor: str) -> FloatArray:
+    """The factor view (the "Show" of attenuation or spot): Σ_i factor_i · d_cli, clamped, alpha 1 (N, 4).
+
+    Each enabled light paints its att_i (factor "attenuation") or spot_i ("spot") in its own diffuse
+    colour, with no material and no n⊙VP, so the image shows where that factor reaches. Twin of the
+    factor_view branch of lit_colors in shaders/lighting.glsl.
+    """
+    count = len(result.color)
+    shown = np.zeros((count, 3))
+    for term in result.lights:
+        value = term.att if factor == "attenuation" else term.spot
+        shown += value[:, None] * rgb(scene.lights[term.index].diffuse)
+    return np.hstack([np.clip(shown, 0.0, 1.0), np.ones((count, 1))])

@@ -94,6 +94,11 @@ def solo_label(name: str) -> str:
     return f"Solo##{name}"
 
 
+def show_label(name: str) -> str:
+    """The "Show" button of a factor, e.g. "Show##spot"."""
+    return f"Show##{name}"
+
+
 def light_header_label(index: int) -> str:
     return f"GL_LIGHT{index}"
 
@@ -229,7 +234,7 @@ def draw_term_switches(terms: Terms, ui: PanelState) -> None:
     if imgui.begin_table("terms", 4, flags, imgui.ImVec2(width, 0.0)):
         imgui.table_setup_column("term (on)")
         imgui.table_setup_column("symbol", imgui.TableColumnFlags_.width_stretch)
-        imgui.table_setup_column("solo")
+        imgui.table_setup_column("solo / show")
         imgui.table_setup_column("key")
         imgui.table_headers_row()
         for name in term_switches.ALL_TERMS:
@@ -248,8 +253,8 @@ def draw_term_switches(terms: Terms, ui: PanelState) -> None:
                 _solo_button(terms, ui, name, active=solo_now == name)
                 keys += "   " + term_switches.shortcut_label("solo", name)
             else:
-                imgui.align_text_to_frame_padding()
-                imgui.text_disabled("factor")
+                _show_button(ui, name, active=ui.terms.factor_view == name)
+                keys += "   " + term_switches.shortcut_label("show", name)
             imgui.table_next_column()
             imgui.align_text_to_frame_padding()
             imgui.text_disabled(keys)
@@ -267,9 +272,26 @@ def draw_term_switches(terms: Terms, ui: PanelState) -> None:
     if solo_now is not None:
         key = term_switches.shortcut_label("solo", solo_now)
         imgui.text_unformatted(f"Solo: {TERM_DISPLAY[solo_now][0]}. Press Solo again ({key}) to restore.")
+    if ui.terms.factor_view is not None:
+        name = ui.terms.factor_view
+        key = term_switches.shortcut_label("show", name)
+        imgui.text_unformatted(f"The view shows {TERM_DISPLAY[name][0]} alone. Press Show again ({key}) to return.")
     imgui.text_disabled("att_i and spot_i are factors of each light's ambient, diffuse and specular; Solo leaves "
-                        "them as they are.")
+                        "them as they are, and Show draws one of them alone.")
     imgui.pop_text_wrap_pos()
+
+
+def _show_button(ui: PanelState, name: str, *, active: bool) -> None:
+    """A factor's "solo": shows the factor alone in the view (drawn pressed while it is shown)."""
+    if active:
+        imgui.table_set_bg_color(imgui.TableBgTarget_.row_bg1, imgui.get_color_u32(SOLO_ROW_COLOUR))
+        imgui.push_style_color(imgui.Col_.button, SOLO_COLOUR)
+        imgui.push_style_color(imgui.Col_.button_hovered, SOLO_COLOUR)
+    if imgui.button(show_label(name), imgui.ImVec2(em(3.5), 0.0)):
+        term_switches.show_factor(ui.terms, name)
+    imgui.set_item_tooltip(help_text.tooltip("term.show"))
+    if active:
+        imgui.pop_style_color(2)
 
 
 def _solo_button(terms: Terms, ui: PanelState, name: str, *, active: bool) -> None:

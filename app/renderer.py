@@ -33,6 +33,7 @@ PROGRAMS = {
 }
 MARKER_MESHES = {"point": ("sphere_marker", 16), "spot": ("cone", 24), "directional": ("arrow", 16)}
 MAX_CACHED_MESHES = 16
+FACTOR_VIEWS = {None: 0, "attenuation": 1, "spot": 2}  # the factor_view uniform of shaders/lighting.glsl
 _INCLUDE = re.compile(r'^\s*#include\s+"([^"]+)"\s*$')
 
 
@@ -224,9 +225,9 @@ class Renderer:
             target.release()
 
     def render_to_target(self, scene: Scene, target: RenderTarget, shading: str | None = None,
-                         show_lights: bool = False) -> None:
+                         show_lights: bool = False, factor_view: str | None = None) -> None:
         """Draw into `target`, then bind the window's framebuffer again (ImGui draws into it next)."""
-        self.render(scene, target.framebuffer, shading, show_lights)
+        self.render(scene, target.framebuffer, shading, show_lights, factor_view)
         self._use_window_framebuffer()
 
     def _use_window_framebuffer(self) -> None:
@@ -236,11 +237,12 @@ class Renderer:
     # ---- drawing ----
 
     def render(self, scene: Scene, framebuffer: moderngl.Framebuffer, shading: str | None = None,
-               show_lights: bool = False) -> None:
+               show_lights: bool = False, factor_view: str | None = None) -> None:
         """Clear `framebuffer` to the scene background and draw the lit object over its whole viewport.
 
         shading: "per_vertex" or "per_fragment"; defaults to scene.view.shading.
         show_lights: also draw a marker for each enabled light (the viewport does; figures do not).
+        factor_view: "attenuation" or "spot" shows that factor alone (lighting.factor_view_colors).
         """
         shading = shading or scene.view.shading
         width, height = framebuffer.size
@@ -252,7 +254,7 @@ class Renderer:
         framebuffer.clear(*scene.view.background, 1.0, depth=1.0)
 
         program = self.programs[shading]
-        self.bind_scene(program, scene, width / max(height, 1))
+        self.bind_scene(program, scene, width / max(height, 1), factor_view)
         vao, index_count = self._mesh(scene.view.object, scene.view.tessellation, shading)
         vao.render(moderngl.TRIANGLES, vertices=index_count)
         if show_lights:
@@ -270,8 +272,9 @@ class Renderer:
             vao, index_count = self._mesh(*MARKER_MESHES[marker.kind], "marker")
             vao.render(moderngl.TRIANGLES, vertices=index_count)
 
-    def bind_scene(self, program: moderngl.Program, scene: Scene, aspect: float) -> None:
-        """Set a lighting program's matrices, term switches and LightingState block from the scene.
+    def bind_scene(self, program: moderngl.Program, scene: Scene, aspect: float,
+                   factor_view: str | None = None) -> None:
+        """Set a lighting program's matrices, term switches, factor view and LightingState block.
 
         The block is uploaded only when the lighting state changed since the last call.
         """
@@ -283,6 +286,7 @@ class Renderer:
         self._bind_matrices(program, scene, aspect)
         for name in TERM_NAMES:
             program[f"term_{name}"].value = bool(getattr(scene.terms, name))
+        program["factor_view"].value = FACTOR_VIEWS[factor_view]
         program["LightingState"].binding = 0
         self._ubo.bind_to_uniform_block(0)
 

@@ -17,7 +17,7 @@ ADDITIVE_TERMS: tuple[str, ...] = ("emission", "global_ambient", "ambient", "dif
 FACTOR_TERMS: tuple[str, ...] = ("attenuation", "spot")
 ALL_TERMS: tuple[str, ...] = ADDITIVE_TERMS + FACTOR_TERMS
 
-Action = Literal["toggle", "solo", "all_on"]
+Action = Literal["toggle", "solo", "show", "all_on"]
 
 
 def _check_name(name: str, allowed: tuple[str, ...]) -> None:
@@ -36,6 +36,9 @@ class TermSwitchState:
 
     solo_term: str | None = None
     saved: dict[str, bool] = field(default_factory=dict)
+    # The factor shown alone ("attenuation" or "spot"), or None for the lit colour: the factors' own
+    # "solo". A view of the scene (like the light markers), not GL state, so presets do not keep it.
+    factor_view: str | None = None
 
     def forget(self) -> None:
         """Drop the remembered solo (e.g. after the host replaced the whole scene)."""
@@ -83,6 +86,7 @@ def solo(terms: Terms, state: TermSwitchState, name: str) -> None:
             set_term(terms, term, on)
         state.forget()
         return
+    state.factor_view = None  # a solo shows the lit colour again
     if current is None:
         state.saved = {term: get(terms, term) for term in ADDITIVE_TERMS}
     for term in ADDITIVE_TERMS:
@@ -90,12 +94,20 @@ def solo(terms: Terms, state: TermSwitchState, name: str) -> None:
     state.solo_term = name
 
 
+def show_factor(state: TermSwitchState, name: str) -> None:
+    """Show the factor `name` alone: each light's att_i (or spot_i) times its colour d_cli, so the image
+    shows where that factor reaches. Showing the same factor again returns to the lit colour."""
+    _check_name(name, FACTOR_TERMS)
+    state.factor_view = None if state.factor_view == name else name
+
+
 def all_on(terms: Terms, state: TermSwitchState | None = None) -> None:
-    """Every term and factor on (GL's equation as written); forgets any solo."""
+    """Every term and factor on (GL's equation as written); forgets any solo and factor view."""
     for term in ALL_TERMS:
         set_term(terms, term, True)
     if state is not None:
         state.forget()
+        state.factor_view = None
 
 
 # ---- keyboard shortcuts, as data: the host maps Key to its key codes and calls apply_shortcut ----
@@ -123,6 +135,8 @@ class Shortcut:
 SHORTCUTS: tuple[Shortcut, ...] = (
     *(Shortcut(Key(str(n)), "toggle", term) for n, term in enumerate(ALL_TERMS, start=1)),
     *(Shortcut(Key(str(n), shift=True), "solo", term) for n, term in enumerate(ADDITIVE_TERMS, start=1)),
+    *(Shortcut(Key(str(n), shift=True), "show", term)
+      for n, term in enumerate(FACTOR_TERMS, start=len(ADDITIVE_TERMS) + 1)),
     Shortcut(Key("0"), "all_on", None),
 )
 
@@ -147,5 +161,7 @@ def apply_shortcut(terms: Terms, state: TermSwitchState, shortcut: Shortcut) -> 
         raise ValueError(f"shortcut {shortcut.key.label} ({shortcut.action}) has no term")
     elif shortcut.action == "toggle":
         toggle(terms, shortcut.term)
+    elif shortcut.action == "show":
+        show_factor(state, shortcut.term)
     else:
         solo(terms, state, shortcut.term)

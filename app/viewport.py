@@ -30,6 +30,7 @@ class Viewport:
         self._drawn: Scene | None = None  # the scene as last drawn; redraw only when it changes
         self._drawn_options: tuple[object, ...] = ()
         self.show_lights = True
+        self.factor_view: str | None = None  # "attenuation" or "spot": show that factor alone
         self.selected_light: int | None = None  # the light the gizmo moves
         self.gizmo_active = False
         self.hovered = False
@@ -51,11 +52,12 @@ class Viewport:
     def draw_scene(self, scene: Scene, size: tuple[int, int]) -> bool:
         """Render into the viewport texture if the scene or size changed. Returns True if it drew."""
         self._resize((max(size[0], MIN_SIZE), max(size[1], MIN_SIZE)))
-        options = (self.show_lights, self.size)
+        options = (self.show_lights, self.factor_view, self.size)
         if self._drawn == scene and self._drawn_options == options:
             return False
         assert self.target is not None
-        self.renderer.render_to_target(scene, self.target, show_lights=self.show_lights)
+        self.renderer.render_to_target(scene, self.target, show_lights=self.show_lights,
+                                       factor_view=self.factor_view)
         self._drawn = scene.copy()
         self._drawn_options = options
         return True
@@ -93,6 +95,8 @@ class Viewport:
         self.hovered = imgui.is_item_hovered()
         if self.show_lights:
             self._legend(scene, origin)
+        if self.factor_view is not None:
+            self._factor_view_banner(origin)
         self._light_gizmo(scene, origin)
         self._track_drag()
         if not self.gizmo_active:
@@ -130,6 +134,21 @@ class Viewport:
                                imgui.color_convert_float4_to_u32(imgui.ImVec4(0.85, 0.85, 0.85, 1.0)),
                                f"GL_LIGHT{index}  {kind}, {light.space} space")
             y += 1.1 * em
+
+    def _factor_view_banner(self, origin: imgui.ImVec2) -> None:
+        """Say plainly that the image is not the lit colour but one factor."""
+        symbol = "att_i" if self.factor_view == "attenuation" else "spot_i"
+        text = f"Showing {symbol} alone: each light's {symbol} times its colour d_cli (Show again to return)"
+        em = imgui.get_font_size()
+        width = imgui.calc_text_size(text).x
+        x = origin.x + (self.size[0] - width) / 2
+        y = origin.y + self.size[1] - 1.6 * em
+        draw_list = imgui.get_window_draw_list()
+        draw_list.add_rect_filled(imgui.ImVec2(x - 0.5 * em, y - 0.2 * em),
+                                  imgui.ImVec2(x + width + 0.5 * em, y + 1.2 * em),
+                                  imgui.color_convert_float4_to_u32(imgui.ImVec4(0.0, 0.0, 0.0, 0.7)))
+        draw_list.add_text(imgui.ImVec2(x, y), imgui.color_convert_float4_to_u32(imgui.ImVec4(1.0, 0.8, 0.3, 1.0)),
+                           text)
 
     def _mouse(self, cam: Camera, dragging: bool) -> None:
         """Left drag orbits, right or middle drag pans, the wheel zooms."""

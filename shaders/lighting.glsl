@@ -40,6 +40,11 @@ uniform bool term_specular;
 uniform bool term_attenuation;
 uniform bool term_spot;
 
+// The factor view (the "Show" of a factor): 0 = the lit colour; 1 = Σ_i att_i·d_cli; 2 = Σ_i spot_i·d_cli.
+uniform int factor_view;
+const int FACTOR_VIEW_ATTENUATION = 1;
+const int FACTOR_VIEW_SPOT = 2;
+
 const float NO_SPOT = -1.0;  // cos(c_rli) sentinel for c_rli = 180, as gl_LightSource[i].spotCosCutoff
 
 // VP_pli, the unit vector from V to the light; `distance` gets ‖VP_pli‖ (positional lights only).
@@ -106,6 +111,7 @@ void lit_colors(vec3 V, vec3 n, MaterialState material, out vec4 primary, out ve
     if (term_global_ambient) unlit += material.ambient.rgb * scene_ambient.rgb;
     vec3 ambient_and_diffuse = vec3(0.0);
     vec3 specular = vec3(0.0);
+    vec3 factor_shown = vec3(0.0);  // the factor view: each light's att_i or spot_i in its colour d_cli
     vec3 toward_eye = eye_vector(V, model_flags.x != 0);
     for (int i = 0; i < model_flags.w; ++i) {
         LightState light = lights[i];
@@ -114,6 +120,7 @@ void lit_colors(vec3 V, vec3 n, MaterialState material, out vec4 primary, out ve
         float att = term_attenuation ? attenuation(light, distance) : 1.0;
         float spot = term_spot ? spot_factor(light, VP) : 1.0;
         float scale = att * spot;  // scales all three terms, the per-light ambient included
+        factor_shown += (factor_view == FACTOR_VIEW_SPOT ? spot : att) * light.diffuse.rgb;
         float n_dot_vp = dot(n, VP);
         float n_dot_h = dot(n, half_vector(VP, toward_eye));
         if (term_ambient) ambient_and_diffuse += scale * material.ambient.rgb * light.ambient.rgb;
@@ -122,7 +129,10 @@ void lit_colors(vec3 V, vec3 n, MaterialState material, out vec4 primary, out ve
                                        * material.specular.rgb * light.specular.rgb;
     }
     float alpha = clamp(material.diffuse.a, 0.0, 1.0);  // A is d_cm's alpha
-    if (model_flags.z != 0) {  // SEPARATE_SPECULAR_COLOR
+    if (factor_view != 0) {
+        primary = vec4(clamp(factor_shown, 0.0, 1.0), 1.0);
+        secondary = vec4(0.0, 0.0, 0.0, 1.0);
+    } else if (model_flags.z != 0) {  // SEPARATE_SPECULAR_COLOR
         primary = vec4(clamp(unlit + ambient_and_diffuse, 0.0, 1.0), alpha);
         secondary = vec4(clamp(specular, 0.0, 1.0), 1.0);
     } else {

@@ -152,6 +152,37 @@ def scenario_edit(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> 
     checks.check(app.document.scene.material.front.shininess == 128.0, "typing 500 into s_rm gives 128")
 
 
+def scenario_factor_view(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> None:
+    """Show a factor alone (Shift+7: spot_i) on the spot lesson, per fragment and per vertex."""
+    from app.resources import presets_dir
+
+    lesson = presets_dir() / "lessons" / "10-spot-per-fragment.json"
+    checks.check(app.open_preset(lesson, shipped=True), "the spot lesson opened")
+    settle(ctx)
+    scene = app.document.scene
+    before = scene.copy()
+    ctx.item_click("//**/Show lights")  # the white cone marker would count as lit pixels
+    ctx.key_press(chord(imgui.Key._7, imgui.Key.mod_shift))
+    settle(ctx, 3)
+    checks.check(app.panel_state.terms.factor_view == "spot", "Shift+7 shows spot_i alone")
+    checks.check(app.document.scene == before, "showing a factor changes nothing in the scene")
+    image = viewport_image(ctx, app).astype(int)
+    # spot_i · d_cli with a white light: white inside the cone, black (0, not the ambient) outside it.
+    lit = image.max(axis=2)
+    checks.check(lit.max() >= 250 and (lit > 200).sum() > 500, "the cone shows as white")
+    background = np.round(np.array(scene.view.background) * 255).astype(int)
+    surface = np.abs(image - background).max(axis=2) > 1
+    checks.check(int(((lit < 2) & surface).sum()) > 5000, "the plane outside the cone is black: no ambient")
+    testing.capture(ctx, str(out / "app-factor-view.png"))
+    ctx.item_click("//**/per-vertex")
+    settle(ctx, 3)
+    checks.check(int((viewport_image(ctx, app).max(axis=2) > 200).sum()) == 0,
+                 "per vertex the cone falls between the vertices: spot_i is 0 at all of them")
+    ctx.item_click("//**/Show##spot")
+    settle(ctx, 3)
+    checks.check(app.panel_state.terms.factor_view is None, "Show again returns to the lit colour")
+
+
 def open_by_path(ctx: Context, title: str, path: Path) -> None:
     """File > Open… / Save As… with the in-app path dialog (no native dialog tool on this machine)."""
     ctx.menu_click(f"//##MainMenuBar/File/{title}")
@@ -525,6 +556,7 @@ SCENARIOS: dict[str, Callable[[Context, LightingLab, Path, Checks], None]] = {
     "viewport": scenario_viewport,
     "hidpi": scenario_hidpi,
     "native_dialogs": scenario_native_dialogs,
+    "factor_view": scenario_factor_view,
 }
 
 

@@ -88,6 +88,11 @@ def test_a_hidpi_screen_scales_the_whole_ui(tmp_path) -> None:
     assert (out / "app-hidpi.png").exists()
 
 
+def test_showing_the_spot_factor_alone(tmp_path) -> None:
+    outcome = run_scenario("factor_view", tmp_path / "home", tmp_path)
+    assert len(outcome["checks"]) >= 7
+
+
 def test_native_open_and_save_dialogs(tmp_path) -> None:
     if not (shutil.which("zenity") and shutil.which("xdotool")):
         pytest.skip("needs zenity (the native dialogs on Linux) and xdotool (apt install zenity xdotool)")

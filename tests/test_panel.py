@@ -149,7 +149,7 @@ def test_every_parameter_and_switch_has_a_full_entry() -> None:
     from app import help_text
     from app.model import TERM_NAMES
 
-    term_keys = {f"term.{name}" for name in TERM_NAMES} | {"term.solo", "term.all_on"}
+    term_keys = {f"term.{name}" for name in TERM_NAMES} | {"term.solo", "term.show", "term.all_on"}
     assert set(help_text.ENTRIES) == set(PARAMETER_KEYS) | term_keys | {"light.reset"}
     for key in PARAMETER_KEYS:
         found = help_text.entry(key)

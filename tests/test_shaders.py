@@ -18,7 +18,7 @@ import pytest
 
 from app import geometry
 from app.camera import projection_matrix, view_matrix
-from app.lighting import evaluate
+from app.lighting import evaluate, factor_view_colors
 from app.model import Material, Scene, opengl_defaults
 from app.offscreen import render_image
 from app.renderer import Renderer, load_shader_source
@@ -74,8 +74,9 @@ def triangle_ids(ctx: moderngl.Context, scene: Scene, mesh: geometry.Mesh) -> np
     return data[::-1].astype(np.int64)
 
 
-def expected_pixels(scene: Scene, mesh: geometry.Mesh, ids: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """The numpy equation at every pixel whose 3×3 neighbourhood lies on the mesh.
+def expected_pixels(scene: Scene, mesh: geometry.Mesh, ids: np.ndarray, factor_view: str | None = None
+                    ) -> tuple[np.ndarray, np.ndarray]:
+    """The numpy equation (or its factor view) at every pixel whose 3×3 neighbourhood lies on the mesh.
 
     Returns (mask (H, W) bool, colours (count, 3)) for the masked pixels in row-major order.
     """
@@ -117,7 +118,9 @@ def expected_pixels(scene: Scene, mesh: geometry.Mesh, ids: np.ndarray) -> tuple
     colors = np.empty((len(rows), 3))
     for face, selected in (("front", front), ("back", ~front)):
         if selected.any():
-            colors[selected] = evaluate(scene, position[selected], normal[selected], face, view).color[:, :3]
+            result = evaluate(scene, position[selected], normal[selected], face, view)
+            shown = result.color if factor_view is None else factor_view_colors(scene, result, factor_view)
+            colors[selected] = shown[:, :3]
     return interior, colors
 
 
@@ -201,10 +204,15 @@ def cameras() -> dict[str, tuple[list[float], list[float]]]:
     return {"above": ([1.0, 3.5, 4.0], [0.0, 0.0, 0.0]), "below": ([0.5, -3.0, 3.5], [0.0, 0.3, 0.0])}
 
 
-def render_and_compare(renderer: Renderer, scene: Scene) -> float:
+def render_and_compare(renderer: Renderer, scene: Scene, factor_view: str | None = None) -> float:
     mesh = geometry.build_mesh(scene.view.object, scene.view.tessellation)
-    pixels = render_image(renderer, scene, SIZE, "per_fragment").astype(np.float64) / 255.0
-    mask, expected = expected_pixels(scene, mesh, triangle_ids(renderer.ctx, scene, mesh))
+    target = renderer.create_target(SIZE)
+    try:
+        renderer.render(scene, target.framebuffer, "per_fragment", factor_view=factor_view)
+        pixels = target.read_rgb().astype(np.float64) / 255.0
+    finally:
+        renderer.release_target(target)
+    mask, expected = expected_pixels(scene, mesh, triangle_ids(renderer.ctx, scene, mesh), factor_view)
     assert mask.sum() > 500, "the object covers too few pixels for a meaningful comparison"
     return float(np.abs(pixels[mask] - expected).max())
 
@@ -231,6 +239,39 @@ def test_per_fragment_objects_match_numpy_on_every_pixel(renderer, kind) -> None
     scene.camera.eye = [1.5, 1.0, 3.0]
     scene.light_model.two_side = True
     assert render_and_compare(renderer, scene) <= PIXEL_TOLERANCE
+
+
+@pytest.mark.parametrize("factor", ["attenuation", "spot"])
+@pytest.mark.parametrize("kind", ["plane", "sphere"])
+def test_the_factor_view_matches_numpy_on_every_pixel(renderer, factor, kind) -> None:
+    scene = lit_scenes()["spots_attenuation_local_viewer"]
+    scene.view.object = kind
+    scene.view.tessellation = 16
+    scene.camera.eye, scene.camera.target = cameras()["above"]
+    assert render_and_compare(renderer, scene, factor) <= PIXEL_TOLERANCE
+
+
+def test_the_factor_view_is_drawn_per_vertex_too(renderer) -> None:
+    """Per vertex the factor is computed at the vertices: the coarse plane's spot lands between them."""
+    scene = opengl_defaults()
+    scene.view.object = "plane"
+    scene.view.tessellation = 4
+    scene.camera.eye = [0.0, 4.0, 3.0]
+    light = scene.lights[0]
+    light.space = "world"
+    light.position = [0.5, 1.0, 0.5, 1.0]  # above the middle of one 1×1 cell: no vertex is in the cone
+    light.spot_direction = [0.0, -1.0, 0.0]
+    light.spot_cutoff = 20.0
+    bright = {}
+    for shading in SHADINGS_FOR_FACTOR:
+        target = renderer.create_target(SIZE)
+        renderer.render(scene, target.framebuffer, shading, factor_view="spot")
+        bright[shading] = int((target.read_rgb().max(axis=2) > 128).sum())
+        renderer.release_target(target)
+    assert bright["per_fragment"] > 200 and bright["per_vertex"] == 0
+
+
+SHADINGS_FOR_FACTOR = ("per_vertex", "per_fragment")
 
 
 VARYINGS = ["v_front_primary", "v_front_secondary", "v_back_primary", "v_back_secondary"]

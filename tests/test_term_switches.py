@@ -127,6 +127,7 @@ def test_shortcut_table() -> None:
         "7": ("toggle", "spot"),
         "Shift+1": ("solo", "emission"), "Shift+2": ("solo", "global_ambient"), "Shift+3": ("solo", "ambient"),
         "Shift+4": ("solo", "diffuse"), "Shift+5": ("solo", "specular"),
+        "Shift+6": ("show", "attenuation"), "Shift+7": ("show", "spot"),
         "0": ("all_on", None),
     }
     assert len({s.key for s in SHORTCUTS}) == len(SHORTCUTS)
@@ -134,8 +135,30 @@ def test_shortcut_table() -> None:
     assert shortcut_label("solo", "specular") == "Shift+5"
     assert shortcut_label("toggle", "spot") == "7"
     assert shortcut_label("solo", "spot") == ""
-    assert find_shortcut("6", shift=True) is None
+    assert find_shortcut("8", shift=True) is None
+    assert shortcut_label("show", "spot") == "Shift+7"
     assert find_shortcut("0", shift=False) == SHORTCUTS[-1]
+
+
+def test_show_factor_toggles_the_view_and_a_solo_or_all_on_ends_it() -> None:
+    from app.term_switches import show_factor
+
+    terms = Terms()
+    state = TermSwitchState()
+    show_factor(state, "spot")
+    assert state.factor_view == "spot" and terms == Terms()  # a view: the switches stay as they are
+    show_factor(state, "attenuation")
+    assert state.factor_view == "attenuation"
+    show_factor(state, "attenuation")
+    assert state.factor_view is None
+    show_factor(state, "spot")
+    solo(terms, state, "diffuse")
+    assert state.factor_view is None
+    show_factor(state, "spot")
+    all_on(terms, state)
+    assert state.factor_view is None
+    with pytest.raises(ValueError):
+        show_factor(state, "diffuse")
 
 
 def test_apply_shortcut_drives_the_switches() -> None:
