@@ -218,6 +218,8 @@ class Viewport:
         imgui.begin_tooltip()
         imgui.text(f"{face} face at V = {_triple(position_eye)}, n = {_triple(normal_eye)}  (eye space)")
         imgui.text(f"c = {_triple(result.color[0])}")
+        if scene.view.shading == "per_vertex":
+            imgui.text_disabled("the equation at this point; per-vertex shading shows the vertices' colours blended")
         imgui.separator()
         imgui.text(f"e_cm            {_triple(result.emission[0])}")
         imgui.text(f"a_cm*a_cs       {_triple(result.global_ambient[0])}")
