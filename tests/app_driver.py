@@ -501,8 +501,15 @@ def type_into_dialog(title: str, path: Path, location_shortcut: bool) -> None:
     """Type a path into a zenity (GTK) file dialog with xdotool, as a user would, and press Enter."""
     import subprocess
 
-    subprocess.run(["xdotool", "search", "--sync", "--name", title, "windowfocus", "--sync"], timeout=30,
-                   check=True)
+    deadline = time.monotonic() + 30
+    while True:  # the dialog process may take a while to map its window on a busy machine
+        found = subprocess.run(["xdotool", "search", "--onlyvisible", "--name", title, "windowfocus", "--sync"],
+                               timeout=30, capture_output=True)
+        if found.returncode == 0:
+            break
+        if time.monotonic() > deadline:
+            raise RuntimeError(f"no visible window {title!r}: {found.stderr.decode().strip()}")
+        time.sleep(0.3)
     time.sleep(0.5)  # GTK needs a moment before it takes keys
     if location_shortcut:
         subprocess.run(["xdotool", "key", "ctrl+l"], timeout=10, check=True)  # the open dialog's location field
