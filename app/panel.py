@@ -281,29 +281,29 @@ def draw_term_switches(terms: Terms, ui: PanelState) -> None:
     imgui.pop_text_wrap_pos()
 
 
-def _show_button(ui: PanelState, name: str, *, active: bool) -> None:
-    """A factor's "solo": shows the factor alone in the view (drawn pressed while it is shown)."""
+def _pressed_button(label: str, *, active: bool) -> bool:
+    """A button drawn pressed (and its table row tinted) while `active`; returns True when clicked."""
     if active:
         imgui.table_set_bg_color(imgui.TableBgTarget_.row_bg1, imgui.get_color_u32(SOLO_ROW_COLOUR))
         imgui.push_style_color(imgui.Col_.button, SOLO_COLOUR)
         imgui.push_style_color(imgui.Col_.button_hovered, SOLO_COLOUR)
-    if imgui.button(show_label(name), imgui.ImVec2(em(3.5), 0.0)):
-        term_switches.show_factor(ui.terms, name)
-    imgui.set_item_tooltip(help_text.tooltip("term.show"))
+    clicked = imgui.button(label, imgui.ImVec2(em(3.5), 0.0))
     if active:
         imgui.pop_style_color(2)
+    return clicked
+
+
+def _show_button(ui: PanelState, name: str, *, active: bool) -> None:
+    """A factor's "solo": shows the factor alone in the view."""
+    if _pressed_button(show_label(name), active=active):
+        term_switches.show_factor(ui.terms, name)
+    imgui.set_item_tooltip(help_text.tooltip("term.show"))
 
 
 def _solo_button(terms: Terms, ui: PanelState, name: str, *, active: bool) -> None:
-    """A toggle button: drawn pressed while this term is the active solo."""
-    if active:
-        imgui.table_set_bg_color(imgui.TableBgTarget_.row_bg1, imgui.get_color_u32(SOLO_ROW_COLOUR))
-        imgui.push_style_color(imgui.Col_.button, SOLO_COLOUR)
-        imgui.push_style_color(imgui.Col_.button_hovered, SOLO_COLOUR)
-    if imgui.button(solo_label(name), imgui.ImVec2(em(3.5), 0.0)):
+    """Show only this additive term; drawn pressed while it is the active solo."""
+    if _pressed_button(solo_label(name), active=active):
         term_switches.solo(terms, ui.terms, name)
-    if active:
-        imgui.pop_style_color(2)
 
 
 def draw_material(material: Material, face: str, ui: PanelState) -> None:
