@@ -31,6 +31,7 @@ from app.resources import presets_dir
 
 TITLE = "Lighting Lab"
 PRESET_FILTERS = ["Lighting Lab presets (*.json)", "*.json", "All files", "*"]
+DEFAULT_FONT_SIZE = 14.5  # hello_imgui's default font size; the merged symbols match it
 UI_SCALES = (0.75, 1.0, 1.25, 1.5, 2.0, 2.5, 3.0)
 KEYS_HELP = [
     ("1 … 7", "switch a term on/off: emission, global ambient, ambient, diffuse, specular, attenuation, spot"),
@@ -103,6 +104,7 @@ class LightingLab:
         params.ini_folder_type = hello_imgui.IniFolderType.absolute_path
         params.ini_filename = str(self.document.home / "imgui-layout.ini")
         params.docking_params = self._docking()
+        params.callbacks.load_additional_fonts = load_fonts
         params.callbacks.post_init = self.post_init
         params.callbacks.before_exit = self.before_exit
         params.callbacks.show_menus = self.show_menus
@@ -269,13 +271,14 @@ class LightingLab:
         scene = self.document.scene
         if not self.show_panel:
             return
-        if scene.name or scene.notes:
-            imgui.text(scene.name or "(untitled)")
-            if scene.notes:
+        if scene.notes:  # the lesson's notes, in full contrast for a projector; folds away when known
+            title = f"{scene.name or 'Notes'}###scene notes"
+            if imgui.collapsing_header(title, imgui.TreeNodeFlags_.default_open):
                 imgui.push_text_wrap_pos(0.0)
-                imgui.text_disabled(scene.notes)
+                imgui.text_unformatted(scene.notes)
                 imgui.pop_text_wrap_pos()
-            imgui.separator()
+        elif scene.name:
+            imgui.text(scene.name)
         draw_panel(scene, self.panel_state)
 
     def preset_sources(self) -> list[Source]:
@@ -656,6 +659,14 @@ class LightingLab:
         if title != self.last_title:
             glfw.set_window_title(self.glfw_window(), title)
             self.last_title = title
+
+
+def load_fonts() -> None:
+    """hello_imgui's default font, with the math symbols it lacks (⊙, ∈, →, ≠ …) merged in from the Latin
+    Modern Math font that imgui-bundle ships, so the spec's notation shows as written."""
+    hello_imgui.imgui_default_settings.load_default_font_with_font_awesome_icons()
+    hello_imgui.load_font("fonts/latex/latinmodern-math.otf", DEFAULT_FONT_SIZE,
+                          hello_imgui.FontLoadingParams(merge_to_last_font=True))
 
 
 def screenshot_folder() -> Path:

@@ -53,14 +53,14 @@ TERM_DISPLAY: dict[str, tuple[str, str]] = {  # term -> (name shown, symbol show
     "emission": ("emission", "e_cm"),
     "global_ambient": ("global ambient", "a_cm*a_cs"),
     "ambient": ("ambient", "a_cm*a_cli"),
-    "diffuse": ("diffuse", "(n·VP_pli) d_cm*d_cli"),
-    "specular": ("specular", "f_i (n·ĥ_i)^s_rm s_cm*s_cli"),
+    "diffuse": ("diffuse", "(n⊙VP_pli) d_cm*d_cli"),
+    "specular": ("specular", "f_i (n⊙ĥ_i)^s_rm s_cm*s_cli"),
     "attenuation": ("attenuation", "× att_i   factor"),
     "spot": ("spot", "× spot_i   factor"),
 }
 EQUATION = (
-    "c = e_cm + a_cm*a_cs + Σ_i att_i·spot_i·[ a_cm*a_cli + (n·VP_pli) d_cm*d_cli "
-    "+ f_i (n·ĥ_i)^s_rm s_cm*s_cli ]"
+    "c = e_cm + a_cm*a_cs + Σ_i att_i·spot_i·[ a_cm*a_cli + (n⊙VP_pli) d_cm*d_cli "
+    "+ f_i (n⊙ĥ_i)^s_rm s_cm*s_cli ]   (⊙: the dot product clamped at 0)"
 )
 
 
