@@ -126,15 +126,13 @@ class Document:
         self.commit_edit()
 
     def undo(self) -> bool:
-        scene = self.history.undo()
-        if scene is None:
-            return False
-        self.scene = scene
-        self.save_session()
-        return True
+        return self._step_to(self.history.undo())
 
     def redo(self) -> bool:
-        scene = self.history.redo()
+        return self._step_to(self.history.redo())
+
+    def _step_to(self, scene: Scene | None) -> bool:
+        """Show a scene from the history (None: there was no step to take)."""
         if scene is None:
             return False
         self.scene = scene
@@ -145,22 +143,22 @@ class Document:
 
     def open(self, path: str | os.PathLike[str]) -> None:
         """Load a preset as the new document. Raises presets.PresetError and changes nothing on failure."""
-        scene = presets.load(path)
-        self.scene = scene
-        self.path = Path(path).resolve()
-        self.saved_scene = scene.copy()
-        self.history.reset(scene)
-        self.settings.add_recent(self.path)
+        target = Path(path).resolve()
+        self._adopt(presets.load(path), target)
+        self.settings.add_recent(target)
         self.save_session()
 
     def open_shipped(self, path: Path) -> None:
         """Open a shipped preset as an untitled copy, so Save never writes into the installed package."""
-        scene = presets.load(path)
+        self._adopt(presets.load(path), None)
+        self.save_session()
+
+    def _adopt(self, scene: Scene, path: Path | None) -> None:
+        """Make a freshly loaded scene the document: nothing unsaved, a new history."""
         self.scene = scene
-        self.path = None
+        self.path = path
         self.saved_scene = scene.copy()
         self.history.reset(scene)
-        self.save_session()
 
     def save(self, path: str | os.PathLike[str] | None = None) -> None:
         """Save to `path` (or the current file). Raises presets.PresetError; the old file stays intact."""
