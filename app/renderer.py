@@ -90,11 +90,19 @@ def lighting_block(scene: Scene, view: np.ndarray) -> bytes:
 _MARKER_BUILDERS = {"sphere_marker": geometry.uv_sphere, "cone": geometry.cone, "arrow": geometry.arrow}
 
 
+def _bind_matrices(program: moderngl.Program, model_view: np.ndarray, projection: np.ndarray) -> None:
+    """A program's model_view, projection and normal_matrix (the inverse transpose of model_view's 3×3)."""
+    program["model_view"].write(column_major(model_view))
+    program["projection"].write(column_major(projection))
+    program["normal_matrix"].write(column_major(np.linalg.inv(model_view[:3, :3]).T))
+
+
 def _marker_mesh(kind: str, segments: int) -> geometry.Mesh:
     return _MARKER_BUILDERS[kind](segments)
 
 
-def _column_major(matrix: np.ndarray) -> bytes:
+def column_major(matrix: np.ndarray) -> bytes:
+    """A (4, 4) or (3, 3) matrix (numpy's row-major, acting on column vectors) as GL uniform bytes."""
     return np.ascontiguousarray(matrix.T, dtype=np.float32).tobytes()
 
 
@@ -112,14 +120,20 @@ class _MeshBuffers:
 
 
 class RenderTarget:
-    """A colour texture with a depth buffer to draw a scene into; made and released by the Renderer."""
+    """Colour texture(s) with a depth buffer to draw a scene into; made and released by the Renderer.
 
-    def __init__(self, ctx: moderngl.Context, size: tuple[int, int]) -> None:
+    The first colour texture holds what is shown (8-bit RGBA by default); the probe's target has two
+    float textures instead.
+    """
+
+    def __init__(self, ctx: moderngl.Context, size: tuple[int, int], colours: int = 1, dtype: str = "f1") -> None:
         self.size = size
-        self.texture = ctx.texture(size, 4)
-        self.texture.filter = (moderngl.NEAREST, moderngl.NEAREST)  # pixels are the lit colours, unfiltered
+        self.textures = [ctx.texture(size, 4, dtype=dtype) for _ in range(colours)]
+        for texture in self.textures:
+            texture.filter = (moderngl.NEAREST, moderngl.NEAREST)  # pixels are the lit colours, unfiltered
+        self.texture = self.textures[0]
         self.depth = ctx.depth_renderbuffer(size)
-        self.framebuffer = ctx.framebuffer(color_attachments=[self.texture], depth_attachment=self.depth)
+        self.framebuffer = ctx.framebuffer(color_attachments=self.textures, depth_attachment=self.depth)
 
     @property
     def texture_id(self) -> int:
@@ -132,8 +146,13 @@ class RenderTarget:
         data = np.frombuffer(self.framebuffer.read(components=3, alignment=1), dtype=np.uint8)
         return data.reshape(height, width, 3)[::-1].copy()
 
+    def read_float_pixel(self, x: int, y: int, attachment: int) -> np.ndarray:
+        """One pixel (x, y in GL's bottom-up rows) of a float colour texture: (4,) float64."""
+        data = self.framebuffer.read(viewport=(x, y, 1, 1), components=4, attachment=attachment, dtype="f4")
+        return np.frombuffer(data, dtype=np.float32).astype(np.float64)
+
     def release(self) -> None:
-        for resource in (self.framebuffer, self.depth, self.texture):
+        for resource in (self.framebuffer, self.depth, *self.textures):
             resource.release()
 
 
@@ -150,8 +169,7 @@ class Renderer:
         self.shader_error: str | None = None
         self._meshes: OrderedDict[tuple[str, int], _MeshBuffers] = OrderedDict()  # least recently used first
         self._targets: list[RenderTarget] = []
-        # The probe's float targets, kept for the last size: (size, framebuffer, its attachments).
-        self._probe_target: tuple[tuple[int, int], moderngl.Framebuffer, list[object]] | None = None
+        self._probe_target: RenderTarget | None = None  # the probe's float target, kept for the last size
         self._ubo = ctx.buffer(reserve=len(lighting_block(Scene(), np.identity(4))))
         self._ubo_contents = b""
         if not self.reload_shaders():
@@ -246,13 +264,7 @@ class Renderer:
         """
         shading = shading or scene.view.shading
         width, height = framebuffer.size
-        framebuffer.use()
-        self.ctx.viewport = (0, 0, width, height)
-        self.ctx.enable(moderngl.DEPTH_TEST)
-        self.ctx.disable(moderngl.CULL_FACE | moderngl.BLEND)
-        self.ctx.front_face = "ccw"
-        framebuffer.clear(*scene.view.background, 1.0, depth=1.0)
-
+        self._begin_pass(framebuffer, (*scene.view.background, 1.0))
         program = self.programs[shading]
         self.bind_scene(program, scene, width / max(height, 1), factor_view)
         vao, index_count = self._mesh(scene.view.object, scene.view.tessellation, shading)
@@ -260,14 +272,21 @@ class Renderer:
         if show_lights:
             self._draw_markers(scene, width / max(height, 1))
 
+    def _begin_pass(self, framebuffer: moderngl.Framebuffer, clear_color: tuple[float, ...]) -> None:
+        """The GL state every pass needs, set at its start (no pass relies on what the last one left)."""
+        framebuffer.use()
+        self.ctx.viewport = (0, 0, *framebuffer.size)
+        self.ctx.enable(moderngl.DEPTH_TEST)
+        self.ctx.disable(moderngl.CULL_FACE | moderngl.BLEND)
+        self.ctx.front_face = "ccw"
+        framebuffer.clear(*clear_color, depth=1.0)
+
     def _draw_markers(self, scene: Scene, aspect: float) -> None:
         program = self.programs["marker"]
         view = view_matrix(scene.camera)
-        program["projection"].write(_column_major(projection_matrix(scene.camera, aspect)))
+        projection = projection_matrix(scene.camera, aspect)
         for marker in light_markers(scene, view):
-            model_view = view @ marker.model
-            program["model_view"].write(_column_major(model_view))
-            program["normal_matrix"].write(_column_major(np.linalg.inv(model_view[:3, :3]).T))
+            _bind_matrices(program, view @ marker.model, projection)
             program["color"].value = marker.color
             vao, index_count = self._mesh(*MARKER_MESHES[marker.kind], "marker")
             vao.render(moderngl.TRIANGLES, vertices=index_count)
@@ -283,19 +302,12 @@ class Renderer:
         if block != self._ubo_contents:
             self._ubo.write(block)
             self._ubo_contents = block
-        self._bind_matrices(program, scene, aspect)
+        _bind_matrices(program, view, projection_matrix(scene.camera, aspect))  # identity model matrix
         for name in TERM_NAMES:
             program[f"term_{name}"].value = bool(getattr(scene.terms, name))
         program["factor_view"].value = FACTOR_VIEWS[factor_view]
         program["LightingState"].binding = 0
         self._ubo.bind_to_uniform_block(0)
-
-    @staticmethod
-    def _bind_matrices(program: moderngl.Program, scene: Scene, aspect: float) -> None:
-        model_view = view_matrix(scene.camera)  # objects sit at the origin with an identity model matrix
-        program["model_view"].write(_column_major(model_view))
-        program["projection"].write(_column_major(projection_matrix(scene.camera, aspect)))
-        program["normal_matrix"].write(_column_major(np.linalg.inv(model_view[:3, :3]).T))
 
     # ---- the probe ----
 
@@ -308,43 +320,28 @@ class Renderer:
         x, y = pixel[0], height - 1 - pixel[1]  # GL rows are bottom-up
         if not (0 <= x < width and 0 <= y < height):
             return None
-        if self._probe_target is None or self._probe_target[0] != size:
-            self._release_probe_target()
-            attachments = [self.ctx.texture(size, 4, dtype="f4") for _ in range(2)]
-            depth = self.ctx.depth_renderbuffer(size)
-            framebuffer = self.ctx.framebuffer(color_attachments=attachments, depth_attachment=depth)
-            self._probe_target = (size, framebuffer, [*attachments, depth])
-        _, framebuffer, _ = self._probe_target
-        framebuffer.use()
-        self.ctx.viewport = (0, 0, width, height)
+        if self._probe_target is None or self._probe_target.size != size:
+            if self._probe_target is not None:
+                self._probe_target.release()
+            self._probe_target = RenderTarget(self.ctx, size, colours=2, dtype="f4")  # position, normal
+        target = self._probe_target
+        self._begin_pass(target.framebuffer, (0.0, 0.0, 0.0, 0.0))
         self.ctx.scissor = (x, y, 1, 1)  # only the one pixel is rasterised
-        self.ctx.enable(moderngl.DEPTH_TEST)
-        self.ctx.disable(moderngl.CULL_FACE | moderngl.BLEND)
-        framebuffer.clear(0.0, 0.0, 0.0, 0.0, depth=1.0)
         program = self.programs["probe"]
-        self._bind_matrices(program, scene, width / max(height, 1))
+        _bind_matrices(program, view_matrix(scene.camera), projection_matrix(scene.camera, width / max(height, 1)))
         vao, index_count = self._mesh(scene.view.object, scene.view.tessellation, "probe")
         vao.render(moderngl.TRIANGLES, vertices=index_count)
         self.ctx.scissor = None
-        position, normal = (
-            np.frombuffer(framebuffer.read(viewport=(x, y, 1, 1), components=4, attachment=i, dtype="f4"),
-                          dtype=np.float32).astype(np.float64)
-            for i in range(2))
+        position, normal = (target.read_float_pixel(x, y, attachment) for attachment in (0, 1))
         self._use_window_framebuffer()
         if position[3] < 0.5:
             return None
         return position[:3], normal[:3], "front" if normal[3] > 0.5 else "back"
 
-    def _release_probe_target(self) -> None:
-        if self._probe_target is not None:
-            _, framebuffer, resources = self._probe_target
-            framebuffer.release()
-            for resource in resources:
-                resource.release()  # type: ignore[attr-defined]
-        self._probe_target = None
-
     def release(self) -> None:
-        self._release_probe_target()
+        if self._probe_target is not None:
+            self._probe_target.release()
+            self._probe_target = None
         for target in self._targets:
             target.release()
         self._targets.clear()

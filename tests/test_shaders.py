@@ -21,7 +21,7 @@ from app.camera import projection_matrix, view_matrix
 from app.lighting import evaluate, factor_view_colors
 from app.model import Material, Scene, opengl_defaults
 from app.offscreen import render_image
-from app.renderer import Renderer, load_shader_source
+from app.renderer import Renderer, column_major, load_shader_source
 from app.resources import shaders_dir
 from tests.conftest import REPO
 
@@ -44,15 +44,11 @@ void main() { triangle_id = uint(gl_PrimitiveID + 1); }
 """
 
 
-def _column_major(matrix: np.ndarray) -> bytes:
-    return np.ascontiguousarray(matrix.T, dtype=np.float32).tobytes()
-
-
 def triangle_ids(ctx: moderngl.Context, scene: Scene, mesh: geometry.Mesh) -> np.ndarray:
     """(H, W) int array, top row first: 1 + the index of the triangle covering each pixel, 0 for none."""
     program = ctx.program(vertex_shader=ID_VERTEX_SHADER, fragment_shader=ID_FRAGMENT_SHADER)
-    program["model_view"].write(_column_major(view_matrix(scene.camera)))
-    program["projection"].write(_column_major(projection_matrix(scene.camera, SIZE[0] / SIZE[1])))
+    program["model_view"].write(column_major(view_matrix(scene.camera)))
+    program["projection"].write(column_major(projection_matrix(scene.camera, SIZE[0] / SIZE[1])))
     vbo = ctx.buffer(mesh.positions.astype(np.float32).tobytes())
     ibo = ctx.buffer(mesh.indices.astype(np.uint32).tobytes())
     vao = ctx.vertex_array(program, [(vbo, "3f", "in_position")], index_buffer=ibo, index_element_size=4)
