@@ -76,25 +76,32 @@ class PresetBrowser:
         self.last_scan = -RESCAN_SECONDS
         self.thumbnail_size = (0, 0)
 
-    def _entry(self, path: Path) -> Entry:
+    def _refresh(self, path: Path) -> None:
+        """Load (or reload, if the file changed) one preset's entry."""
         try:
             mtime = path.stat().st_mtime
         except OSError:
             mtime = 0.0
         entry = self.entries.get(path)
         if entry is not None and entry.mtime == mtime:
-            return entry
+            return
         if entry is not None and entry.thumbnail is not None:
             self.renderer.release_target(entry.thumbnail)
         try:
-            entry = Entry(path, mtime, presets.load(path), None)
+            self.entries[path] = Entry(path, mtime, presets.load(path), None)
         except presets.PresetError as error:
-            entry = Entry(path, mtime, None, str(error))
-        self.entries[path] = entry
-        return entry
+            self.entries[path] = Entry(path, mtime, None, str(error))
 
     def rescan(self, sources: list[Source]) -> None:
+        """Look at the folders again (every RESCAN_SECONDS, not every frame): new, changed, gone files."""
         self.groups = {source.folder: scan(source.folder) for source in sources}
+        listed = {path for groups in self.groups.values() for paths in groups.values() for path in paths}
+        for path in listed:
+            self._refresh(path)
+        for path in set(self.entries) - listed:
+            gone = self.entries.pop(path)
+            if gone.thumbnail is not None:
+                self.renderer.release_target(gone.thumbnail)
         self.last_scan = imgui.get_time()
 
     def _render_pending(self, size: tuple[int, int]) -> bool:
@@ -108,7 +115,7 @@ class PresetBrowser:
         budget = THUMBNAILS_PER_FRAME
         for paths in (p for groups in self.groups.values() for p in groups.values()):
             for path in paths:
-                entry = self._entry(path)
+                entry = self.entries[path]
                 if entry.scene is None or entry.thumbnail is not None:
                     continue
                 if budget == 0:
@@ -157,7 +164,7 @@ class PresetBrowser:
         if not imgui.begin_table(f"grid_{group_id}", columns):
             return
         for path in paths:
-            entry = self._entry(path)
+            entry = self.entries[path]
             imgui.table_next_column()
             size = imgui.ImVec2(THUMBNAIL_EM[0] * em, THUMBNAIL_EM[1] * em)
             # A plain button (its ID "##<stem>" lets tests find it) with the thumbnail drawn on it.
