@@ -69,15 +69,14 @@ class LightingLab:
         self.renderer = None
         self.viewport = None
         self.browser: PresetBrowser | None = None
-        self.ctx = None
         self.show_panel = True
         self.show_help = False
         self.status = ""
         self.error_message: str | None = None  # shown in a popup until dismissed
-        self.pending_action: Callable[[], None] | None = None  # waits for "discard unsaved changes?"
+        self.pending_action: Callable[[], object] | None = None  # waits for "discard unsaved changes?"
         self.pending_question = ""
         self.quit_requested = False
-        self.path_dialog: tuple[str, Callable[[str], None]] | None = None  # in-app open/save fallback
+        self.path_dialog: tuple[str, Callable[[str], object]] | None = None  # in-app open/save fallback
         self.path_text = ""
         self.open_dialog: object | None = None  # a running portable-file-dialogs dialog
         self.open_dialog_kind = ""
@@ -140,9 +139,8 @@ class LightingLab:
         from app.renderer import Renderer, RendererError
         from app.viewport import Viewport
 
-        self.ctx = moderngl.create_context()
         try:
-            self.renderer = Renderer(self.ctx)
+            self.renderer = Renderer(moderngl.create_context())
         except RendererError as error:
             print(f"lighting-lab: {error}", file=sys.stderr)
             os._exit(1)  # the runner cannot be left cleanly from post_init; nothing is unsaved yet
@@ -400,17 +398,8 @@ class LightingLab:
 
     def open_preset(self, path: str | os.PathLike[str], shipped: bool = False) -> bool:
         """Open a preset; on failure show the loader's message and leave the scene untouched."""
-        try:
-            if shipped:
-                self.document.open_shipped(Path(path))
-            else:
-                self.document.open(path)
-        except presets.PresetError as error:
-            self.error_message = str(error)
-            self.status = f"Not opened: {error}"
-            return False
-        self.status = f"Opened {Path(path).name}"
-        return True
+        opener = self.document.open_shipped if shipped else self.document.open
+        return self._file_action(lambda: opener(Path(path)), f"Opened {Path(path).name}", "Not opened")
 
     def save(self) -> None:
         if self.document.path is None:
@@ -419,13 +408,17 @@ class LightingLab:
         self.save_to(str(self.document.path))
 
     def save_to(self, path: str) -> bool:
+        return self._file_action(lambda: self.document.save(path), f"Saved {path}", "Not saved")
+
+    def _file_action(self, action: Callable[[], None], done: str, failed: str) -> bool:
+        """Run a document file action; a PresetError is shown in the UI (one line) instead of raised."""
         try:
-            self.document.save(path)
+            action()
         except presets.PresetError as error:
             self.error_message = str(error)
-            self.status = f"Not saved: {error}"
+            self.status = f"{failed}: {error}"
             return False
-        self.status = f"Saved {path}"
+        self.status = done
         return True
 
     def ask_open(self) -> None:
@@ -446,7 +439,7 @@ class LightingLab:
             self.ask_path("Save preset as", self.save_to)
 
     def ask_path(self, title: str, action: Callable[[str], object]) -> None:
-        self.path_dialog = (title, lambda path: action(path))
+        self.path_dialog = (title, action)
         self.path_text = str(self.document.path or Path.cwd() / "scene.json")
 
     def poll_native_dialog(self) -> None:
@@ -472,7 +465,7 @@ class LightingLab:
         if not self.document.dirty:
             action()
             return
-        self.pending_action = lambda: action()
+        self.pending_action = action
         if self.document.path is not None:
             self.pending_question = f"{self.document.path.name} has unsaved changes. Discard them?"
         else:
