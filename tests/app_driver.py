@@ -56,15 +56,22 @@ def sphere_pixel(app: LightingLab, normal_world: np.ndarray) -> tuple[tuple[int,
     the numpy equation says its colour is there (eye space from the scene camera)."""
     scene = app.document.scene
     assert app.viewport is not None
-    width, height = app.viewport.size
     view = view_matrix(scene.camera)
     point = normal_world / np.linalg.norm(normal_world)
+    x, y = image_position(app, point)
     eye_point = view @ np.append(point, 1.0)
-    clip = projection_matrix(scene.camera, width / height) @ eye_point
-    ndc = clip[:3] / clip[3]
-    pixel = (int((ndc[0] + 1) / 2 * width), int((1 - ndc[1]) / 2 * height))
     expected = evaluate(scene, eye_point[None, :3], (view[:3, :3] @ point)[None]).color[0, :3]
-    return pixel, expected
+    return (int(x), int(y)), expected
+
+
+def image_position(app: LightingLab, point_world: np.ndarray) -> tuple[float, float]:
+    """Where a world point appears in the viewport's image, in pixels from its top-left corner."""
+    scene = app.document.scene
+    assert app.viewport is not None
+    width, height = app.viewport.size
+    clip = projection_matrix(scene.camera, width / height) @ view_matrix(scene.camera) @ np.append(point_world, 1.0)
+    ndc = clip[:3] / clip[3]
+    return (ndc[0] + 1) / 2 * width, (1 - ndc[1]) / 2 * height
 
 
 def viewport_image(ctx: Context, app: LightingLab) -> np.ndarray:
@@ -396,13 +403,10 @@ def scenario_browser(ctx: Context, app: LightingLab, out: Path, checks: Checks) 
 
 def screen_position(app: LightingLab, point_world: np.ndarray) -> tuple[float, float]:
     """Where a world point appears in the window, in pixels (through the viewport's image)."""
-    scene = app.document.scene
     assert app.viewport is not None
-    width, height = app.viewport.size
-    clip = projection_matrix(scene.camera, width / height) @ view_matrix(scene.camera) @ np.append(point_world, 1.0)
-    ndc = clip[:3] / clip[3]
+    x, y = image_position(app, point_world)
     x0, y0 = app.viewport.image_origin
-    return x0 + (ndc[0] + 1) / 2 * width, y0 + (1 - ndc[1]) / 2 * height
+    return x0 + x, y0 + y
 
 
 def viewport_centre(app: LightingLab) -> imgui.ImVec2:
