@@ -12,7 +12,7 @@ import os
 from collections.abc import Iterator
 from contextlib import contextmanager
 from types import ModuleType
-from typing import Any
+from typing import Any, NoReturn
 
 import numpy as np
 
@@ -31,6 +31,27 @@ class FixedFunctionUnavailable(RuntimeError):
     """No EGL display, no desktop-GL binding or no compatibility-profile context on this machine."""
 
 
+#: Set (to anything but "" or "0") where the reference must be there: `.ci/run` sets it to 1.
+REQUIRE_REFERENCE = "LIGHTING_LAB_REQUIRE_REFERENCE"
+
+
+def reference_required() -> bool:
+    return os.environ.get(REQUIRE_REFERENCE, "") not in ("", "0")
+
+
+def reference_unavailable(reason: object) -> NoReturn:
+    """The one way a test reacts to a missing reference: it fails where one is required, else it skips.
+
+    Both say why, so a machine that lost its fixed-function GL is never mistaken for a green run.
+    """
+    import pytest
+
+    if reference_required():
+        pytest.fail(f"the fixed-function GL reference is required here ({REQUIRE_REFERENCE}=1) but unavailable: "
+                    f"{reason}", pytrace=False)
+    pytest.skip(f"no fixed-function GL reference ({REQUIRE_REFERENCE}=1 would make this a failure): {reason}")
+
+
 @contextmanager
 def _environment(**values: str) -> Iterator[None]:
     """Set environment variables for the duration of the block, then restore the old values."""
@@ -47,17 +68,48 @@ def _environment(**values: str) -> Iterator[None]:
 
 
 def _import_gl() -> tuple[ModuleType, ModuleType]:
-    """PyOpenGL picks its platform once, at the first `import OpenGL`: it has to be EGL here."""
+    """PyOpenGL's EGL and GL modules, on a platform that can bind GL to an EGL context.
+
+    PyOpenGL picks its platform once, at the first `import OpenGL`, so PYOPENGL_PLATFORM=egl is set
+    around this import. Whether the platform really serves EGL is checked by what it can do, not by
+    its class name (3.1.x calls it EGLPlatform; 4.x uses LinuxPlatform for EGL and GLX alike): it must
+    load libEGL here, and `_check_platform_sees` later checks that it sees the EGL context as current.
+    """
     with _environment(PYOPENGL_PLATFORM="egl"):
         import OpenGL.platform
-
-        if type(OpenGL.platform.PLATFORM).__name__ != "EGLPlatform":
-            raise FixedFunctionUnavailable(
-                f"PyOpenGL was imported earlier with the {type(OpenGL.platform.PLATFORM).__name__} platform; "
-                "set PYOPENGL_PLATFORM=egl before anything imports OpenGL"
-            )
         from OpenGL import EGL, GL
+    platform = OpenGL.platform.PLATFORM
+    try:
+        library = platform.EGL
+    except Exception as error:  # 3.1.x raises ImportError or OSError, 4.x returns None
+        library = None
+        reason = f": {error}"
+    else:
+        reason = ""
+    if not library:
+        raise FixedFunctionUnavailable(f"PyOpenGL's {_platform_name(platform)} platform cannot load libEGL{reason}")
     return EGL, GL
+
+
+def _platform_name(platform: object) -> str:
+    return f"{type(platform).__module__}.{type(platform).__name__}"
+
+
+def _check_platform_sees(context: Any) -> None:
+    """PyOpenGL's GL calls go to the context its platform reports as current: it has to be this EGL one."""
+    import OpenGL.platform
+
+    platform = OpenGL.platform.PLATFORM
+    seen = ctypes.cast(platform.GetCurrentContext() or 0, ctypes.c_void_p).value or 0
+    expected = ctypes.cast(context, ctypes.c_void_p).value or 0
+    # PyOpenGL 3.1.7 declares eglGetCurrentContext as returning a C int: only the low 32 bits survive.
+    if not seen or (seen - expected) % 2**32:
+        raise FixedFunctionUnavailable(
+            f"PyOpenGL's {_platform_name(platform)} platform does not see the current EGL context "
+            "(something imported OpenGL before tests/ffgl.py, without PYOPENGL_PLATFORM=egl, and PyOpenGL "
+            "chose a platform that looks for GLX contexts only); set PYOPENGL_PLATFORM=egl before anything "
+            "imports OpenGL"
+        )
 
 
 class FixedFunctionGL:
@@ -71,8 +123,8 @@ class FixedFunctionGL:
     def __init__(self) -> None:
         try:
             self._EGL, self._GL = _import_gl()
-        except ImportError as error:
-            raise FixedFunctionUnavailable(f"PyOpenGL's EGL binding cannot be imported: {error}") from error
+        except (ImportError, AttributeError, OSError) as error:  # no PyOpenGL, no libEGL, no GL library
+            raise FixedFunctionUnavailable(f"PyOpenGL's EGL binding cannot be imported: {error!r}") from error
         self._display: Any = None
         self._surface: Any = None
         self._context: Any = None
@@ -117,6 +169,7 @@ class FixedFunctionGL:
         if not self._context:
             raise FixedFunctionUnavailable("eglCreateContext failed")
         self._make_current()
+        _check_platform_sees(self._context)
         renderer = GL.glGetString(GL.GL_RENDERER)
         version = GL.glGetString(GL.GL_VERSION)
         if not renderer or not version:

@@ -23,7 +23,13 @@ import pytest
 from app.camera import view_matrix
 from app.lighting import LightingResult, evaluate
 from app.model import MAX_LIGHTS, Material, Scene, Terms, check_attenuation, default_light, opengl_defaults
-from tests.ffgl import FixedFunctionGL, FixedFunctionUnavailable, scene_with_terms_as_gl_state
+from tests.ffgl import (
+    REQUIRE_REFERENCE,
+    FixedFunctionGL,
+    FixedFunctionUnavailable,
+    reference_unavailable,
+    scene_with_terms_as_gl_state,
+)
 
 pytestmark = pytest.mark.gl
 
@@ -37,9 +43,7 @@ def ffgl() -> Iterator[FixedFunctionGL]:
     try:
         context = FixedFunctionGL()
     except FixedFunctionUnavailable as error:
-        if os.environ.get("LIGHTING_LAB_REQUIRE_FFGL"):
-            pytest.fail(f"fixed-function GL is required here but unavailable: {error}")
-        pytest.skip(f"no fixed-function GL reference: {error}")
+        reference_unavailable(error)
     with context:
         yield context
 
@@ -204,8 +208,13 @@ def test_close_leaves_the_process_usable_for_other_contexts() -> None:
         "sys.path.insert(0, sys.argv[1])",
         "import moderngl, numpy as np",
         "from app.model import opengl_defaults",
-        "from tests.ffgl import FixedFunctionGL",
-        "with FixedFunctionGL() as gl:",
+        "from tests.ffgl import FixedFunctionGL, FixedFunctionUnavailable",
+        "try:",
+        "    gl = FixedFunctionGL()",
+        "except FixedFunctionUnavailable as error:",
+        "    print('unavailable:', error)",
+        "    sys.exit(3)",
+        "with gl:",
         "    gl.lit_colors(opengl_defaults(), np.zeros((1, 3)), np.array([[0.0, 0.0, 1.0]]))",
         "moderngl.create_standalone_context(backend='egl').release()",
         "if os.environ.get('DISPLAY'):",
@@ -216,7 +225,44 @@ def test_close_leaves_the_process_usable_for_other_contexts() -> None:
     ])
     result = subprocess.run([sys.executable, "-c", script, str(REPO)], capture_output=True, text=True,
                             timeout=60)
+    if result.returncode == 3 and result.stdout.startswith("unavailable:"):
+        reference_unavailable(result.stdout.removeprefix("unavailable:").strip())
     assert result.returncode == 0 and result.stdout.strip().endswith("ok"), result.stderr[-2000:]
+
+
+HIDE_REFERENCE_PLUGIN = """
+import tests.ffgl
+
+
+def _hidden():
+    raise tests.ffgl.FixedFunctionUnavailable("hidden by the test's plugin")
+
+
+tests.ffgl._import_gl = _hidden
+"""
+
+
+def test_without_the_reference_ci_fails_and_says_why(tmp_path: Path) -> None:
+    """Under LIGHTING_LAB_REQUIRE_REFERENCE=1 (.ci/run) a missing reference fails the tests, not skips them."""
+    (tmp_path / "hide_reference.py").write_text(HIDE_REFERENCE_PLUGIN, encoding="utf-8")
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(tmp_path), str(REPO)]), **{REQUIRE_REFERENCE: "1"})
+    result = subprocess.run(
+        [sys.executable, "-m", "pytest", "-p", "hide_reference", "-p", "no:cacheprovider", "-q", "-rfEs",
+         "tests/test_fixed_function.py::test_harness_reports_its_driver"],
+        cwd=REPO, env=env, capture_output=True, text=True, timeout=120)
+    output = result.stdout + result.stderr
+    assert result.returncode == 1, output
+    assert "1 error" in output and "skipped" not in output, output
+    assert f"required here ({REQUIRE_REFERENCE}=1) but unavailable: hidden by the test's plugin" in output, output
+
+
+def test_without_the_reference_elsewhere_the_tests_skip_and_say_why(monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.delenv(REQUIRE_REFERENCE, raising=False)
+    with pytest.raises(pytest.skip.Exception, match="no fixed-function GL reference .*: no libEGL"):
+        reference_unavailable("no libEGL")
+    monkeypatch.setenv(REQUIRE_REFERENCE, "1")
+    with pytest.raises(pytest.fail.Exception, match="required here .* but unavailable: no libEGL"):
+        reference_unavailable("no libEGL")
 
 
 # ---- part 2: evaluate vs GL on random scenes ----
