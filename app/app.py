@@ -21,7 +21,7 @@ from imgui_bundle import portable_file_dialogs as pfd
 import glfw
 # isort: on
 
-from app import presets
+from app import help_text, presets
 from app.browser import PresetBrowser, Source, group_title, scan
 from app.document import Document
 from app.model import OBJECTS, SHADINGS, TESSELLATION_RANGE, Camera
@@ -247,6 +247,7 @@ class LightingLab:
             next_item(imgui.get_frame_height() + label_gap + text_width(label).x)
             if imgui.radio_button(label, view.shading == shading):
                 view.shading = shading
+            imgui.set_item_tooltip(help_text.SHADING[shading])
         next_item(text_width("Reset view").x + 2 * imgui.get_style().frame_padding.x)
         if imgui.button("Reset view"):
             self.document.scene.camera = Camera()

@@ -44,8 +44,10 @@ _ATT_EQUATION = (
 )
 _ATT_RANGE = "≥ 0 (GL_INVALID_VALUE if negative); not all three 0 (that would divide by zero)"
 _SPOT_EQUATION = (
-    "spot_i = (P_pliV·ŝ_dli)^s_rli if P_pliV·ŝ_dli ≥ cos(c_rli); 0 outside the cone; 1 if c_rli = 180 (eq. 2.5). "
-    "P_pliV = unit vector from the light to the vertex."
+    "spot_i = (P_pliV⊙ŝ_dli)^s_rli if P_pliV⊙ŝ_dli ≥ cos(c_rli); 0 outside the cone; 1 if c_rli = 180 (eq. 2.5). "
+    "P_pliV = unit vector from the light to the vertex. Lighting Lab, like Mesa, makes the cone test on the "
+    "unclamped cosine P_pliV·ŝ_dli: a deviation from eq. 2.5 that matters only at c_rli = 90 with s_rli = 0, "
+    "where eq. 2.5 would also light the half-space behind the light (spot_i = 0⁰ = 1 there)."
 )
 _SPOT_ANY_LIGHT = (
     "spot_i = 1 only when c_rli = 180, for directional lights too: a directional light with c_rli ≠ 180 "
@@ -105,15 +107,19 @@ ENTRIES: dict[str, HelpEntry] = {
     ),
     "light_model.two_side": HelpEntry(
         "t_bs", "GL_LIGHT_MODEL_TWO_SIDE (glLightModel)",
-        "On: back faces are lit with the back material and the reversed normal −n. Off: both sides use the "
-        "front material with n, so the inside of an open object stays dark.",
+        "On: back faces are lit with the back material and the reversed normal −n. Off: back faces get the "
+        "front material and the outward n, as if they were outside: the inside of an open object is dark when "
+        "the light is on the viewer's side, and lit when the light is behind the object.",
         "TRUE / FALSE", "FALSE", "GL 2.1 §2.14.1 p. 63: the back colour replaces n with −n",
     ),
     "light_model.color_control": HelpEntry(
         "c_es", "GL_LIGHT_MODEL_COLOR_CONTROL (glLightModel)",
         "SINGLE_COLOR: the specular term is part of the primary colour. SEPARATE_SPECULAR_COLOR: it goes into a "
         "secondary colour c_sec, added after texturing, so a texture does not darken the highlight. Without "
-        "texture the image is the same unless a colour is negative.",
+        "texture, and with no negative colour, both modes give the same colour at any one point, so per-fragment "
+        "pictures are the same. Per vertex (what GL draws) they differ wherever a vertex has c_pri + c_sec > 1: "
+        "c_pri and c_sec are clamped at each vertex (§2.14.6), interpolated separately, and only then summed "
+        "and clamped (§3.9).",
         "GL_SINGLE_COLOR or GL_SEPARATE_SPECULAR_COLOR (GL 1.2+)", "GL_SINGLE_COLOR",
         f"{C_PRI}; colour sum §3.9",
     ),
@@ -128,7 +134,7 @@ ENTRIES: dict[str, HelpEntry] = {
         "eye: position and spot direction are eye coordinates, as glLight under an identity modelview (the light "
         "moves with the camera: a headlight). world: the camera's view matrix moves them every frame, as glLight "
         "after gluLookAt (position by the 4×4 matrix, spot direction by its upper 3×3).",
-        "eye / world", "eye (this app)", "lighting is always computed in eye coordinates (spec.md §3)",
+        "eye / world", "eye (this app)", "lighting is always computed in eye coordinates (GL 2.1 §2.14.1)",
     ),
     "light.position": HelpEntry(
         "P_pli", "GL_POSITION (glLight)",
@@ -209,7 +215,7 @@ ENTRIES: dict[str, HelpEntry] = {
     "light.reset": HelpEntry(
         "—", "GL_LIGHTi initial state",
         "Sets every parameter of this light to GL's initial state and keeps nothing, so the light ends up "
-        "disabled. Light 0 gets white diffuse and specular, lights 1–7 black (spec.md §2.2).",
+        "disabled. Light 0 gets white diffuse and specular, lights 1–7 black (GL 2.1 Table 2.10).",
     ),
     # ---- term switches (not GL state) ----
     "term.emission": HelpEntry(
@@ -269,6 +275,30 @@ ENTRIES: dict[str, HelpEntry] = {
     "term.all_on": HelpEntry(
         "all on", NOT_GL_STATE,
         "Switches every term and factor on: the full GL equation. Forgets any solo and any factor view.",
+    ),
+}
+
+
+# The shading control's tooltips: which picture is GL's.
+SHADING: dict[str, str] = {
+    "per_vertex": (
+        "Per vertex (Gouraud): the equation at each vertex, its colours c_pri and c_sec interpolated across "
+        "each triangle (GL 2.1 §2.14.7). This is what OpenGL 1.x/2.1 fixed-function lighting computes."
+    ),
+    "per_fragment": (
+        "Per fragment: the same equation at every pixel, with the interpolated eye position and the renormalised "
+        "normal. Not what OpenGL 1.x/2.1 computes (it lights the vertices only): it is what a fragment shader "
+        "gives, with sharper highlights and spot cones on a coarse mesh."
+    ),
+}
+
+# The probe's (Alt + hover) line under its colour: whether the pixel is the equation at that point.
+PROBE_NOTE: dict[str, str] = {
+    "per_vertex": (
+        "the equation at this point; the pixel, per vertex as GL 1.x/2.1 draws it, blends the vertices' colours"
+    ),
+    "per_fragment": (
+        "the equation at this point, as per-fragment shading draws it; GL 1.x/2.1 lights the vertices only"
     ),
 }
 

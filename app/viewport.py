@@ -8,6 +8,7 @@ from imgui_bundle import imgui
 from imgui_bundle import imguizmo as imguizmo_module
 
 from app import camera as camera_math
+from app import help_text
 from app.lighting import evaluate
 from app.markers import ARROW_DISTANCE, ARROW_LENGTH, light_in_world_space
 from app.model import Camera, Scene
@@ -218,8 +219,7 @@ class Viewport:
         imgui.begin_tooltip()
         imgui.text(f"{face} face at V = {_triple(position_eye)}, n = {_triple(normal_eye)}  (eye space)")
         imgui.text(f"c = {_triple(result.color[0])}")
-        if scene.view.shading == "per_vertex":
-            imgui.text_disabled("the equation at this point; per-vertex shading shows the vertices' colours blended")
+        imgui.text_disabled(help_text.PROBE_NOTE[scene.view.shading])
         imgui.separator()
         imgui.text(f"e_cm            {_triple(result.emission[0])}")
         imgui.text(f"a_cm*a_cs       {_triple(result.global_ambient[0])}")

@@ -187,6 +187,54 @@ def test_help_texts_name_the_misconceptions_and_the_spec() -> None:
     assert "Solo leaves it" in entry("term.attenuation").meaning and "Solo leaves it" in entry("term.spot").meaning
 
 
+def test_help_texts_say_which_shading_is_gl_and_what_per_vertex_changes() -> None:
+    from app.help_text import PROBE_NOTE, SHADING, entry, tooltip
+    from app.model import SHADINGS
+
+    assert set(SHADING) == set(PROBE_NOTE) == set(SHADINGS)
+    assert "what OpenGL 1.x/2.1 fixed-function lighting computes" in SHADING["per_vertex"]
+    assert "Gouraud" in SHADING["per_vertex"] and "§2.14.7" in SHADING["per_vertex"]
+    assert "Not what OpenGL 1.x/2.1 computes" in SHADING["per_fragment"]
+    assert "same equation at every pixel" in SHADING["per_fragment"]
+    assert "as GL 1.x/2.1 draws it" in PROBE_NOTE["per_vertex"] and "blends" in PROBE_NOTE["per_vertex"]
+    assert "GL 1.x/2.1 lights the vertices only" in PROBE_NOTE["per_fragment"]
+    # Separate specular is not "the same picture without texture": per vertex the two modes differ.
+    colour_control = entry("light_model.color_control").meaning
+    assert "Per vertex (what GL draws) they differ" in colour_control
+    assert "§2.14.6" in colour_control and "§3.9" in colour_control
+    # Two-sided off: back faces are dark only when the light is on the viewer's side.
+    two_side = entry("light_model.two_side").meaning
+    assert "stays dark" not in two_side and "lit when the light is behind the object" in two_side
+    # The spot factor with its ⊙, and the unclamped cone test named as the deviation it is.
+    spot = tooltip("light.spot_cutoff")
+    assert "(P_pliV⊙ŝ_dli)^s_rli if P_pliV⊙ŝ_dli ≥ cos(c_rli)" in spot
+    assert "deviation from eq. 2.5" in spot and "like Mesa" in spot and "c_rli = 90 with s_rli = 0" in spot
+
+
+def test_the_unclamped_cone_test_differs_from_eq_2_5_only_at_90_degrees_with_exponent_0() -> None:
+    """What the spot tooltip says about the deviation, checked against eq. 2.5 written with its ⊙."""
+    import numpy as np
+
+    from app.lighting import EyeLight, cos_cutoff, spot_factor
+    from app.model import default_light
+
+    rng = np.random.default_rng(7)
+    VP = rng.normal(size=(4000, 3))
+    VP /= np.linalg.norm(VP, axis=1, keepdims=True)  # unit vectors from the vertices to the light
+    axis = np.array([0.0, 0.0, -1.0])
+    for cutoff in (0.0, 10.0, 45.0, 89.0, 90.0):
+        for exponent in (0.0, 0.5, 2.0, 128.0):
+            light = default_light(0)
+            light.spot_cutoff, light.spot_exponent = cutoff, exponent
+            eye_light = EyeLight(0, np.array([0.0, 0.0, 0.0, 1.0]), axis, cos_cutoff(cutoff), True, light)
+            clamped = np.maximum(-VP @ axis, 0.0)  # P_pliV⊙ŝ_dli
+            inside = clamped >= cos_cutoff(cutoff)
+            with np.errstate(divide="ignore"):
+                eq_2_5 = np.where(inside, np.power(clamped, exponent), 0.0)
+            differs = np.abs(spot_factor(eye_light, VP) - eq_2_5) > 1e-12
+            assert differs.any() == (cutoff == 90.0 and exponent == 0.0), (cutoff, exponent)
+
+
 # ---------------------------------------------------------------- the pytest side
 
 
