@@ -1,22 +1,24 @@
-"""The shipped preset library: the 24 classic materials hold spec.md §6's numbers exactly, and every
-lesson scene shows what its notes claim (checked with the numpy equation, or on rendered pixels)."""
+"""The shipped preset library: the 24 classic materials hold spec.md §6's numbers exactly, every lesson
+scene shows what its notes claim (checked with the numpy equation, or on rendered pixels, each claim in
+the direction its sentence states), and no shipped text cites the internal spec.md."""
 
 from __future__ import annotations
 
+import ast
 import math
+import re
 from pathlib import Path
 
 import numpy as np
 import pytest
 
-from app import presets
-from app.camera import orbit, view_matrix
+from app import presets, term_switches
+from app.camera import orbit, projection_matrix, view_matrix
 from app.geometry import build_mesh
-from app.lighting import evaluate, eye_space_lights
+from app.lighting import evaluate, eye_space_lights, eye_vector, half_vector, light_vector
 from app.model import TERM_NAMES, Scene
-from app.offscreen import render_image
 from app.renderer import Renderer
-from tests.conftest import PRESETS
+from tests.conftest import PRESETS, REPO
 
 MATERIALS = PRESETS / "materials"
 LESSONS = PRESETS / "lessons"
@@ -212,6 +214,69 @@ def test_material_preset_is_lit_as_in_teapots_c(path: Path) -> None:
 
 
 # ---- lesson scenes: what the notes say, checked ----
+#
+# Every sentence of a note that claims a visible effect ("press 6: the centre darkens") has an assertion
+# here, in the direction the sentence states and on the region it names. Keys are pressed as the app
+# presses them (term_switches.apply_shortcut); pictures are rendered with the lesson's own shading
+# unless the sentence names the other one.
+
+SHADING_SENTENCE = {
+    "per_vertex": "Shading: per vertex (Gouraud), as GL 1.x/2.1 draws it.",
+    "per_fragment": "Shading: per fragment, the same equation at every pixel, which GL 1.x/2.1 does not do",
+}
+PER_FRAGMENT_LESSONS = {"04-specular-low-shininess", "05-specular-high-shininess", "10-spot-per-fragment",
+                        "11-light-behind-surface"}
+
+
+def press(scene: Scene, *keys: str) -> Scene:
+    """A copy of the scene after pressing the keys as the app does, e.g. press(scene, "6", "Shift+5")."""
+    pressed = scene.copy()
+    state = term_switches.TermSwitchState()
+    for key in keys:
+        shortcut = term_switches.find_shortcut(key.removeprefix("Shift+"), key.startswith("Shift+"))
+        assert shortcut is not None and shortcut.action != "show", key
+        term_switches.apply_shortcut(pressed.terms, state, shortcut)
+    return pressed
+
+
+def picture(renderer: Renderer, scene: Scene, shading: str | None = None,
+            factor_view: str | None = None) -> np.ndarray:
+    """The scene rendered at SMALL as (H, W, 3) int16, so that differences may be negative."""
+    target = renderer.create_target(SMALL)
+    try:
+        renderer.render(scene, target.framebuffer, shading, factor_view=factor_view)
+        return target.read_rgb().astype(np.int16)
+    finally:
+        renderer.release_target(target)
+
+
+def pixel_of(scene: Scene, world_points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Rows and columns (top row first) of world points (N, 3) in a SMALL picture of the scene."""
+    width, height = SMALL
+    points = np.hstack([np.asarray(world_points, dtype=np.float64), np.ones((len(world_points), 1))])
+    clip = points @ (projection_matrix(scene.camera, width / height) @ view_matrix(scene.camera)).T
+    ndc = clip[:, :2] / clip[:, 3:]
+    columns = np.floor((ndc[:, 0] + 1.0) / 2.0 * width).astype(int)
+    rows = np.floor((1.0 - ndc[:, 1]) / 2.0 * height).astype(int)
+    assert ((columns >= 0) & (columns < width) & (rows >= 0) & (rows < height)).all(), "a point is out of view"
+    return rows, columns
+
+
+def brightness(pixels: np.ndarray) -> np.ndarray:
+    summed: np.ndarray = pixels.astype(np.int16).sum(axis=-1)
+    return summed
+
+
+def test_each_lesson_says_which_shading_its_picture_is() -> None:
+    """GL 1.x/2.1 lights per vertex; a per-fragment lesson says so, and why it is per fragment."""
+    for stem in LESSON_STEMS:
+        scene = lesson(stem)
+        assert scene.view.shading == ("per_fragment" if stem in PER_FRAGMENT_LESSONS else "per_vertex"), stem
+        assert SHADING_SENTENCE[scene.view.shading] in scene.notes, stem
+        other = "per_fragment" if scene.view.shading == "per_vertex" else "per_vertex"
+        assert SHADING_SENTENCE[other] not in scene.notes, stem
+        if scene.view.shading == "per_fragment":
+            assert "per-vertex" in scene.notes, f"{stem}: say what GL's per-vertex picture shows"
 
 
 def test_01_emission_alone_is_e_cm_everywhere(renderer: Renderer) -> None:
@@ -220,16 +285,20 @@ def test_01_emission_alone_is_e_cm_everywhere(renderer: Renderer) -> None:
     e_cm = rgb(scene.material.front.emission)
     assert e_cm.max() > 0.3
     assert np.array_equal(evaluate(scene, V, n).color[:, :3], np.broadcast_to(e_cm, V.shape))
-    pixels = render_image(renderer, scene, SMALL).astype(np.int16)
+    pixels = picture(renderer, scene)
     inside = object_mask(pixels, scene)
     assert inside.sum() > 5000
     assert np.abs(pixels[inside] - np.round(e_cm * 255)).max() <= 1  # a flat disc: no shape at all
-    lit = scene.copy()
-    lit.terms.diffuse = lit.terms.specular = True  # the material is lit once the other terms are switched on
-    assert np.ptp(evaluate(lit, V, n).color[:, :3], axis=0).max() > 0.3
+    # Press 0: the shading appears on top of the glow, and no point gets darker.
+    all_on = picture(renderer, press(scene, "0"))
+    assert np.ptp(brightness(all_on[inside])) > 150
+    assert (all_on[inside] >= pixels[inside] - 1).all()
+    # Press 1: with the other terms off the disc goes black; press 1 again: the glow is back.
+    assert picture(renderer, press(scene, "1"))[inside].max() == 0
+    assert np.array_equal(picture(renderer, press(scene, "1", "1")), pixels)
 
 
-def test_02_global_ambient_only_is_one_colour_a_cm_times_a_cs() -> None:
+def test_02_global_ambient_only_is_one_colour_a_cm_times_a_cs(renderer: Renderer) -> None:
     scene = lesson("02-global-ambient-only")
     _, V, n = mesh_in_eye_space(scene)
     expected = rgb(scene.material.front.ambient) * rgb(scene.light_model.ambient)
@@ -237,12 +306,28 @@ def test_02_global_ambient_only_is_one_colour_a_cm_times_a_cs() -> None:
     for face in ("front", "back"):
         color = evaluate(scene, V, n, face).color[:, :3]
         assert np.allclose(color, expected, rtol=0, atol=1e-15)
-    shaded = scene.copy()
-    shaded.terms.diffuse = shaded.terms.specular = True
-    assert np.ptp(evaluate(shaded, V, n).color[:, :3], axis=0).max() > 0.3  # n brings the shape back
+    pixels = picture(renderer, scene)
+    inside = object_mask(pixels, scene)
+    assert inside.sum() > 5000 and np.ptp(pixels[inside], axis=0).max() <= 1  # a flat cut-out
+    # 4, 5 or 0: the terms with n in them bring the shape back.
+    for keys in (("4",), ("5",), ("0",)):
+        assert np.ptp(brightness(picture(renderer, press(scene, *keys))[inside])) > 60, keys
+    # 1 and 3 add nothing: e_cm is black and light 0's a_cli is (0, 0, 0).
+    assert scene.material.front.emission[:3] == [0.0, 0.0, 0.0]
+    assert scene.lights[0].ambient[:3] == [0.0, 0.0, 0.0]
+    for key in ("1", "3"):
+        assert np.array_equal(picture(renderer, press(scene, key)), pixels), key
+    # Drag a_cs up: the whole silhouette brightens evenly, by a_cm times the step.
+    brighter = scene.copy()
+    brighter.light_model.ambient = [c + 0.1 for c in scene.light_model.ambient[:3]] + [1.0]
+    raised = picture(renderer, brighter)
+    assert np.ptp(raised[inside], axis=0).max() <= 1
+    step = raised[inside] - pixels[inside]
+    assert np.abs(step - rgb(scene.material.front.ambient) * 0.1 * 255).max() <= 1.5
+    assert (step.sum(axis=1) > 20).all()
 
 
-def test_03_lambert_diffuse_is_n_dot_vp_times_d_cm_d_cli_and_follows_the_light() -> None:
+def test_03_lambert_diffuse_is_n_dot_vp_times_d_cm_d_cli_and_follows_the_light(renderer: Renderer) -> None:
     scene = lesson("03-lambert-diffuse")
     light = scene.lights[0]
     assert light.space == "world" and light.position[3] == 0.0
@@ -267,22 +352,62 @@ def test_03_lambert_diffuse_is_n_dot_vp_times_d_cm_d_cli_and_follows_the_light()
     orbit(turned.camera, 70.0, 20.0)
     _, V2, n2 = mesh_in_eye_space(turned)
     assert np.allclose(evaluate(turned, V2, n2).lights[0].diffuse, result.lights[0].diffuse, atol=1e-12)
+    # In the picture: Shift+4 leaves the diffuse term alone, and the side away from the light goes black.
+    pixels = picture(renderer, scene)
+    inside = object_mask(pixels, scene)
+    diffuse_only = picture(renderer, press(scene, "Shift+4"))
+    dark_side = inside & (diffuse_only.max(axis=2) == 0)
+    lit_side = inside & (diffuse_only.min(axis=2) > 40)
+    assert dark_side.sum() > 0.15 * inside.sum() and lit_side.sum() > 0.3 * inside.sum()
+    assert pixels[dark_side].min() > 0  # with every term on, the ambient keeps it visible
+    # Press 2: the dark side goes black and the lit side loses the same small amount, a_cm*a_cs.
+    no_global = picture(renderer, press(scene, "2"))
+    assert no_global[dark_side].max() == 0
+    a_cm_a_cs = rgb(scene.material.front.ambient) * rgb(scene.light_model.ambient) * 255
+    loss = pixels[lit_side] - no_global[lit_side]
+    unclamped = pixels[lit_side].max(axis=1) < 250
+    assert np.abs(loss[unclamped] - a_cm_a_cs).max() <= 1.5
+    assert (loss[unclamped].sum(axis=1) > 40).all()
+    # Key 3 changes nothing: a_cli = (0, 0, 0), GL's default, so a_cm*a_cli = 0.
+    assert light.ambient[:3] == [0.0, 0.0, 0.0]
+    assert np.array_equal(picture(renderer, press(scene, "3")), pixels)
 
 
 def bright_highlight_pixels(pixels: np.ndarray) -> int:
     return int((pixels.min(axis=2) > 200).sum())  # white: the red diffuse alone has little green or blue
 
 
-def test_04_05_higher_shininess_gives_a_smaller_highlight(renderer: Renderer) -> None:
+def test_04_05_higher_shininess_gives_a_smaller_highlight_with_the_same_peak(renderer: Renderer) -> None:
     low, high = lesson("04-specular-low-shininess"), lesson("05-specular-high-shininess")
     assert low.material.front.shininess < high.material.front.shininess
     same = without_text(high)
     same.material.front.shininess = low.material.front.shininess
     assert same == without_text(low)  # nothing else differs
-    low_count = bright_highlight_pixels(render_image(renderer, low, SMALL))
-    high_count = bright_highlight_pixels(render_image(renderer, high, SMALL))
+    low_count = bright_highlight_pixels(picture(renderer, low))
+    high_count = bright_highlight_pixels(picture(renderer, high))
     assert high_count > 20
     assert low_count > 5 * high_count
+    # Where n = ĥ_i the specular term is s_cm*s_cli = (0.8, 0.8, 0.8) for every s_rm.
+    peak = rgb(low.material.front.specular) * rgb(low.lights[0].specular)
+    assert np.allclose(peak, 0.8)
+    (eye_light,) = eye_space_lights(low)
+    h = unit(unit(eye_light.position[:3]) + np.array([0.0, 0.0, 1.0]))  # directional light, infinite viewer
+    for shininess in (0.0, 6.0, 50.0, 100.0, 128.0):
+        scene = low.copy()
+        scene.material.front.shininess = shininess
+        assert np.allclose(evaluate(scene, h[None] * -3.0, h[None]).lights[0].specular[0], peak, atol=1e-12)
+    # Shift+5: the brightest pixel of the highlight alone is 204/255 in both lessons.
+    for scene in (low, high):
+        specular_only = picture(renderer, press(scene, "Shift+5"))
+        assert np.abs(specular_only.max(axis=(0, 1)) - 204).max() <= 1
+        # On the lit sphere it looks almost white only because the red diffuse is added and clamped.
+        full = picture(renderer, scene)
+        brightest = full.reshape(-1, 3)[int(np.argmax(brightness(full)))]
+        assert brightest[0] == 255 and brightest[1:].min() > 205
+    # Per vertex, what GL draws, the vertices miss lesson 5's small highlight: smaller and dimmer.
+    gl_high = picture(renderer, high, "per_vertex")
+    assert bright_highlight_pixels(gl_high) < 0.5 * high_count
+    assert picture(renderer, press(high, "Shift+5"), "per_vertex").max() < 200
 
 
 def highlight_point(scene: Scene) -> np.ndarray:
@@ -292,7 +417,7 @@ def highlight_point(scene: Scene) -> np.ndarray:
     return point
 
 
-def test_06_07_local_viewer_changes_h_and_moves_the_highlight(renderer: Renderer) -> None:
+def test_06_07_local_viewer_changes_vp_e_and_moves_the_highlight(renderer: Renderer) -> None:
     infinite, local = lesson("06-infinite-viewer"), lesson("07-local-viewer")
     assert not infinite.light_model.local_viewer and local.light_model.local_viewer
     same = without_text(local)
@@ -300,25 +425,41 @@ def test_06_07_local_viewer_changes_h_and_moves_the_highlight(renderer: Renderer
     assert same == without_text(infinite)
     assert local.view.object == "plane"
     _, V, n = mesh_in_eye_space(local)
-    h_infinite = evaluate(infinite, V, n).lights[0].n_dot_h
-    h_local = evaluate(local, V, n).lights[0].n_dot_h
-    assert np.abs(h_local - h_infinite).max() > 0.3
+    # Lesson 6: VP_e is (0, 0, 1) everywhere, yet ĥ_i changes across the plane: the light is positional.
+    (eye_light,) = eye_space_lights(infinite)
+    assert eye_light.position[3] != 0.0
+    VP, _ = light_vector(eye_light.position, V)
+    h_infinite = half_vector(VP, eye_vector(V, False))
+    assert np.array_equal(eye_vector(V, False), [0.0, 0.0, 1.0])
+    spread = np.degrees(np.arccos(np.clip(h_infinite @ h_infinite[0], -1.0, 1.0)))
+    assert spread.max() > 25.0
+    # Lesson 7: what the local viewer changes is VP_e (VP_pli is the same), and with it ĥ_i.
+    toward_eye = eye_vector(V, True)
+    assert np.allclose(toward_eye, unit(-V))
+    h_local = half_vector(VP, toward_eye)
+    assert np.degrees(np.arccos(np.clip((h_local * h_infinite).sum(axis=1), -1.0, 1.0))).max() > 20.0
+    assert np.abs(evaluate(local, V, n).lights[0].n_dot_h - evaluate(infinite, V, n).lights[0].n_dot_h).max() > 0.3
     # Local viewer: the highlight is where a mirror shows the light, on the line from the eye to the
-    # light's mirror image below the plane. Infinite viewer: far from there.
+    # light's mirror image below the plane. Infinite viewer: far from there, nearer to you.
     light = np.asarray(local.lights[0].position[:3]) / local.lights[0].position[3]
     eye = np.asarray(local.camera.eye)
     mirrored = light * [1.0, -1.0, 1.0]
     mirror_point = eye + (mirrored - eye) * (eye[1] / (eye[1] - mirrored[1]))
     assert np.linalg.norm(highlight_point(local) - mirror_point) < 0.1
     assert np.linalg.norm(highlight_point(infinite) - mirror_point) > 0.8
-    # In the pictures: the centre of the highlight moves.
-    centres = []
+    assert np.linalg.norm(highlight_point(infinite) - eye) < np.linalg.norm(mirror_point - eye) - 0.4
+    # In the pictures: lesson 6's highlight is stretched towards you, down to the bottom of the view;
+    # the local viewer's jumps (its centre moves) and is smaller.
+    highlights = []
     for scene in (infinite, local):
-        pixels = render_image(renderer, scene, SMALL)
-        rows, cols = np.nonzero(pixels.min(axis=2) > 200)
+        rows, cols = np.nonzero(picture(renderer, scene).min(axis=2) > 200)
         assert len(rows) > 100
-        centres.append(np.array([rows.mean(), cols.mean()]))
-    assert np.linalg.norm(centres[0] - centres[1]) > 30
+        highlights.append((rows, cols))
+    (rows_6, cols_6), (rows_7, cols_7) = highlights
+    assert rows_6.max() == SMALL[1] - 1 and rows_7.max() < SMALL[1] - 20
+    assert np.ptp(rows_6) > 1.5 * np.ptp(rows_7)
+    assert len(rows_7) < 0.5 * len(rows_6)
+    assert np.hypot(rows_6.mean() - rows_7.mean(), cols_6.mean() - cols_7.mean()) > 30
 
 
 def test_08_attenuation_falls_off_monotonically_from_the_point_under_the_light() -> None:
@@ -335,15 +476,65 @@ def test_08_attenuation_falls_off_monotonically_from_the_point_under_the_light()
         V = to_eye(scene, world)
         n = plane_normal_eye(scene, len(V))
         result = evaluate(scene, V, n)
-        brightness = result.color[:, :3].sum(axis=1)
-        assert np.all(np.diff(brightness) < 0)  # strictly darker with distance, no clamped plateau
+        brightness_along = result.color[:, :3].sum(axis=1)
+        assert np.all(np.diff(brightness_along) < 0)  # strictly darker with distance, no clamped plateau
         assert np.all(np.diff(result.lights[0].att) < 0)
         assert result.lights[0].att[-1] < 0.35 * result.lights[0].att[0]
-        unattenuated = scene.copy()
-        unattenuated.terms.attenuation = False  # key 6: only the cosine is left, a much gentler fall-off
+        unattenuated = press(scene, "6")  # only the cosine is left, a much gentler fall-off
         plain = evaluate(unattenuated, V, n).lights[0].diffuse_scale
         with_att = result.lights[0].diffuse_scale
         assert with_att[-1] / with_att[0] < 0.5 * plain[-1] / plain[0]
+        # The plane shows att × n⊙VP_pli times d_cm*d_cli (plus the flat a_cm*a_cs).
+        assert np.allclose(with_att, result.lights[0].att * result.lights[0].n_dot_vp, atol=1e-15)
+
+
+def test_08_att_is_above_1_under_the_light_so_key_6_darkens_the_centre(renderer: Renderer) -> None:
+    scene = lesson("08-attenuation")
+    light = scene.lights[0]
+    k = (light.constant_attenuation, light.linear_attenuation, light.quadratic_attenuation)
+    assert k == (0.2, 0.3, 0.5)
+    height = light.position[1] / light.position[3]
+    assert height == 0.8
+    under = np.array([[0.0, 0.0, 0.0]])
+    att_under = evaluate(scene, to_eye(scene, under), plane_normal_eye(scene, 1)).lights[0].att[0]
+    assert att_under == pytest.approx(1 / (0.2 + 0.24 + 0.32)) and att_under == pytest.approx(1.32, abs=0.005)
+    # att < 1 only where d > 1: more than 0.6 from the centre.
+    for radius, below_one in ((0.55, False), (0.65, True)):
+        point = np.array([[radius, 0.0, 0.0]])
+        att = evaluate(scene, to_eye(scene, point), plane_normal_eye(scene, 1)).lights[0].att[0]
+        assert (att < 1.0) == below_one
+    assert math.hypot(0.6, height) == pytest.approx(1.0)
+    # Press 6 (att = 1): the centre darkens and the outside brightens.
+    before = picture(renderer, scene)
+    after = picture(renderer, press(scene, "6"))
+    angles = np.linspace(0.0, 2 * math.pi, 12, endpoint=False)
+    for radius, darkens in ((0.0, True), (0.3, True), (0.5, True), (0.8, False), (1.2, False), (1.7, False)):
+        ring = np.stack([radius * np.cos(angles), np.zeros_like(angles), radius * np.sin(angles)], axis=1)
+        rows, cols = pixel_of(scene, ring)
+        change = brightness(after[rows, cols]) - brightness(before[rows, cols])
+        assert ((change < -10) if darkens else (change > 10)).all(), (radius, change)
+    rows, cols = pixel_of(scene, under)
+    assert brightness(before[rows, cols])[0] - brightness(after[rows, cols])[0] > 100  # 253 → 196 in red
+    # Shift+6 shows att alone: clamp(att·d_cli), brightest under the light.
+    att_only = picture(renderer, scene, factor_view="attenuation")
+    expected = np.round(np.clip(att_under * rgb(light.diffuse), 0.0, 1.0) * 255)
+    assert np.abs(att_only[rows, cols][0] - expected).max() <= 2
+    far_rows, far_cols = pixel_of(scene, np.array([[1.5, 0.0, 0.0]]))
+    assert brightness(att_only[far_rows, far_cols])[0] < 0.5 * brightness(att_only[rows, cols])[0]
+
+
+def test_08_a_plain_1_over_d_needs_k0_0_too() -> None:
+    scene = lesson("08-attenuation")
+    world = np.stack([np.linspace(0.0, 1.9, 20), np.zeros(20), np.zeros(20)], axis=1)
+    V, n = to_eye(scene, world), plane_normal_eye(scene, 20)
+    d = np.linalg.norm(world - np.asarray(scene.lights[0].position[:3]), axis=1)
+    plain = scene.copy()
+    plain.lights[0].constant_attenuation, plain.lights[0].linear_attenuation = 0.0, 1.0
+    plain.lights[0].quadratic_attenuation = 0.0
+    assert np.allclose(evaluate(plain, V, n).lights[0].att * d, 1.0, atol=1e-12)  # k = (0, 1, 0): 1/d
+    k0_left = plain.copy()
+    k0_left.lights[0].constant_attenuation = 0.2  # k2 = 0, k1 = 1 alone: 1/(0.2 + d), not 1/d
+    assert np.abs(evaluate(k0_left, V, n).lights[0].att * d - 1.0).max() > 0.15
 
 
 def bright_pixels(pixels: np.ndarray) -> int:
@@ -356,18 +547,52 @@ def test_09_10_coarse_plane_per_vertex_loses_the_spot_per_fragment_shows_it(rend
     same = without_text(fine)
     same.view.shading = "per_vertex"
     assert same == without_text(coarse)
-    assert coarse.view.object == "plane" and coarse.view.tessellation <= 8
+    assert coarse.view.object == "plane" and coarse.view.tessellation == 4  # 4 × 4 cells of 1 × 1
     light = coarse.lights[0]
     assert light.is_spot and light.position[3] != 0.0
     _, V, n = mesh_in_eye_space(coarse)
     assert not evaluate(coarse, V, n).lights[0].spot.any()  # every vertex is outside the cone
     under = np.asarray(light.position[:3]) / light.position[3] * [1.0, 0.0, 1.0]
+    assert np.array_equal(under, [0.5, 0.0, 0.5])  # the centre of one cell
     at_centre = evaluate(coarse, to_eye(coarse, under[None]), plane_normal_eye(coarse, 1)).lights[0]
     assert at_centre.spot[0] > 0.9
-    per_vertex = bright_pixels(render_image(renderer, coarse, SMALL))
-    per_fragment = bright_pixels(render_image(renderer, fine, SMALL))
+    # The lit disc has radius 0.55: over the cell's edges (0.5 away) but short of its corners (0.71).
+    radius = light.position[1] / light.position[3] * math.tan(math.radians(light.spot_cutoff))
+    assert radius == pytest.approx(0.55, abs=0.005)
+    for offset, lit in (([0.0, 0.0, 0.53], True), ([0.53, 0.0, 0.0], True), ([0.0, 0.0, 0.57], False)):
+        point = (under + offset)[None]
+        assert (evaluate(coarse, to_eye(coarse, point), plane_normal_eye(coarse, 1)).lights[0].spot[0] > 0) == lit
+    per_vertex = bright_pixels(picture(renderer, coarse))
+    per_fragment = bright_pixels(picture(renderer, fine))
     assert per_fragment > 1000
     assert per_vertex < 0.05 * per_fragment
+
+
+def test_09_a_light_over_a_vertex_flashes_up_a_patch_larger_than_the_cone(renderer: Renderer) -> None:
+    scene = lesson("09-spot-per-vertex-coarse")
+    unlit = scene.copy()
+    unlit.lights[0].enabled = False
+    dark = picture(renderer, unlit)
+    over_vertex = scene.copy()
+    over_vertex.lights[0].position = [1.0, 1.5, 1.0, 1.0]  # above the vertex (1, 0, 1)
+    gouraud = np.abs(picture(renderer, over_vertex) - dark).max(axis=2) > 20
+    cone = np.abs(picture(renderer, over_vertex, "per_fragment") - dark).max(axis=2) > 20
+    assert cone.sum() > 1000
+    assert gouraud.sum() > 2 * cone.sum()  # blocky, angular and far larger than the real cone
+    # The classic fix, a finer mesh: at tessellation 64 the spot is back, per vertex.
+    finer = scene.copy()
+    finer.view.tessellation = 64
+    assert bright_pixels(picture(renderer, finer)) > 0.8 * bright_pixels(picture(renderer, finer, "per_fragment"))
+
+
+@pytest.mark.parametrize("stem", ["09-spot-per-vertex-coarse", "10-spot-per-fragment"])
+def test_09_10_key_7_lights_the_whole_plane(renderer: Renderer, stem: str) -> None:
+    scene = lesson(stem)
+    before = picture(renderer, scene)
+    after = picture(renderer, press(scene, "7"))  # spot_i = 1 everywhere
+    surface = object_mask(before, scene)
+    assert surface.sum() > 0.3 * surface.size
+    assert (brightness(after[surface]) > brightness(before[surface]) + 30).mean() > 0.97
 
 
 def test_11_light_behind_the_surface_gives_no_highlight_although_n_dot_h_is_positive() -> None:
@@ -394,38 +619,79 @@ def test_11_light_behind_the_surface_gives_no_highlight_although_n_dot_h_is_posi
     assert (summary_color - result.color[behind, :3]).max() > 0.4
 
 
+def test_11_the_cut_is_a_sharp_line_per_fragment_and_smeared_per_vertex(renderer: Renderer) -> None:
+    scene = press(lesson("11-light-behind-surface"), "Shift+5")
+    assert scene.view.shading == "per_fragment"
+    for shading, sharp in (("per_fragment", True), ("per_vertex", False)):
+        highlight = picture(renderer, scene, shading).max(axis=2)
+        rows = highlight.max(axis=1) > 100
+        assert rows.sum() > 80
+        steepest = np.median(np.diff(highlight, axis=1).max(axis=1)[rows])  # the rise across the cut
+        assert (steepest > 60) if sharp else (steepest < 30), (shading, steepest)
+
+
 def test_12_directional_spot_is_one_constant_between_zero_and_one() -> None:
     scene = lesson("12-directional-spot")
     light = scene.lights[0]
-    assert light.position[3] == 0.0 and light.spot_cutoff != 180.0 and light.spot_exponent > 0
+    assert light.position[3] == 0.0 and light.spot_cutoff == 40.0 and light.spot_exponent == 6.0
     _, V, n = mesh_in_eye_space(scene)
     result = evaluate(scene, V, n)
     spot = result.lights[0].spot
     assert np.ptp(spot) == 0.0
     travel = -unit(light.position[:3])  # P_pliV: from the light towards every point
     cosine = float(travel @ unit(light.spot_direction))
-    assert cosine > math.cos(math.radians(light.spot_cutoff))
+    assert math.degrees(math.acos(cosine)) == pytest.approx(25.0, abs=0.01)
     assert 0.0 < spot[0] < 1.0
     assert spot[0] == pytest.approx(cosine**light.spot_exponent, rel=1e-12)
-    unspotted = scene.copy()
-    unspotted.terms.spot = False  # key 7: everything brightens by the same factor
-    assert np.allclose(evaluate(unspotted, V, n).lights[0].diffuse * spot[0], result.lights[0].diffuse, atol=1e-12)
+    assert spot[0] == pytest.approx(0.55, abs=0.005)
+    # Key 7: the light's terms grow by 1/spot_i ≈ 1.8; a_cm*a_cs, which spot_i does not multiply, stays.
+    unspotted = evaluate(press(scene, "7"), V, n)
+    for part in ("ambient", "diffuse", "specular"):
+        assert np.allclose(getattr(unspotted.lights[0], part) * spot[0], getattr(result.lights[0], part), atol=1e-12)
+    assert 1 / spot[0] == pytest.approx(1.8, abs=0.01)
+    assert np.array_equal(unspotted.global_ambient, result.global_ambient) and result.global_ambient.any()
+
+
+def test_12_key_7_brightens_the_lit_side_and_leaves_the_rest(renderer: Renderer) -> None:
+    scene = lesson("12-directional-spot")
+    unlit = scene.copy()
+    unlit.lights[0].enabled = False
+    only_a_cm_a_cs = picture(renderer, unlit)
+    before = picture(renderer, scene)
+    after = picture(renderer, press(scene, "7"))
+    surface = object_mask(before, scene)
+    lit = surface & (brightness(before) > brightness(only_a_cm_a_cs) + 30)
+    unreached = surface & (np.abs(before - only_a_cm_a_cs).max(axis=2) <= 1)
+    assert lit.sum() > 3000 and unreached.sum() > 300
+    assert (brightness(after[lit]) > brightness(before[lit])).mean() > 0.99
+    assert 0.5 < np.median(brightness(before[lit]) / brightness(after[lit])) < 0.75  # 0.55, and the unscaled ambient
+    assert np.abs(after[unreached] - before[unreached]).max() <= 1  # the side the light does not reach
+    # More than 40° away the whole light goes out (spot_i = 0): only a_cm*a_cs is left.
+    away = scene.copy()
+    tilt = math.radians(45.0)
+    travel = -unit(scene.lights[0].position[:3])
+    side = unit(np.cross(travel, [0.0, 1.0, 0.0]))
+    away.lights[0].spot_direction = [float(c) for c in math.cos(tilt) * travel + math.sin(tilt) * side]
+    _, V, n = mesh_in_eye_space(away)
+    assert not evaluate(away, V, n).lights[0].spot.any()
+    assert np.abs(picture(renderer, away) - only_a_cm_a_cs).max() <= 1
 
 
 def test_13_two_sided_back_faces_show_the_back_material(renderer: Renderer) -> None:
     scene = lesson("13-two-sided")
     front, back = scene.material.front, scene.material.back
     assert scene.light_model.two_side and front != back
+    assert scene.lights[0].space == "eye" and scene.lights[0].position[2] > 0  # a headlight, on your side
     _, V, n = mesh_in_eye_space(scene)
     as_front = scene.copy()
     as_front.material.front = back
     assert np.array_equal(evaluate(scene, V, n, "back").color, evaluate(as_front, V, -n, "front").color)
     # In the picture both faces are visible: the inside (back faces, seen through the near-plane cut)
     # is blue, the outside gold; one-sided, the inside goes dark.
-    two = render_image(renderer, scene, SMALL).astype(np.int16)
+    two = picture(renderer, scene)
     one_sided = scene.copy()
     one_sided.light_model.two_side = False
-    one = render_image(renderer, one_sided, SMALL).astype(np.int16)
+    one = picture(renderer, one_sided)
     inside = np.abs(two - one).max(axis=2) > 40
     outside = object_mask(two, scene) & ~inside
     assert inside.sum() > 0.1 * two.shape[0] * two.shape[1]
@@ -433,21 +699,64 @@ def test_13_two_sided_back_faces_show_the_back_material(renderer: Renderer) -> N
     assert np.median(two[inside][:, 2] - two[inside][:, 0]) > 60  # blue back material
     assert np.median(two[outside][:, 0] - two[outside][:, 2]) > 60  # gold front material
     assert np.median(one[inside].sum(axis=1)) < np.median(two[inside].sum(axis=1)) / 3
+    # Back faces are not always dark one-sided: with the light behind the sphere the inside is lit gold
+    # (the front material, the outward n facing that light), while the outside goes dark.
+    behind = one_sided.copy()
+    behind.lights[0].position = [-0.3, -0.4, -1.0, 0.0]
+    lit_from_behind = picture(renderer, behind)
+    assert np.median(lit_from_behind[inside][:, 0] - lit_from_behind[inside][:, 2]) > 60
+    assert np.median(brightness(lit_from_behind[inside])) > 3 * np.median(brightness(one[inside]))
+    assert np.median(brightness(lit_from_behind[outside])) < np.median(brightness(two[outside])) / 3
 
 
-def test_14_separate_specular_differs_from_single_colour_only_because_of_a_negative_colour() -> None:
+def test_14_separate_specular_keeps_the_highlight_over_a_negative_diffuse(renderer: Renderer) -> None:
     scene = lesson("14-separate-specular")
     assert scene.light_model.color_control == "separate_specular_color"
+    assert scene.lights[0].diffuse[:3] == [-0.6, -0.6, -0.6]
     _, V, n = mesh_in_eye_space(scene)
+    result = evaluate(scene, V, n)
+    n_dot_vp = result.lights[0].n_dot_vp
+    # c_pri loses its red beyond n⊙VP = 0.31, its green beyond 0.63, and is black only beyond 0.94.
+    primary = result.primary[:, :3]
+    for channel, threshold in ((0, 0.3125), (1, 0.625), (2, 0.9375)):
+        assert np.array_equal(primary[:, channel] <= 1e-12, n_dot_vp >= threshold - 1e-12), channel
+    black = primary.max(axis=1) <= 1e-12
+    assert black.any() and n_dot_vp[black].min() > 0.94 - 1e-3
+    # c_sec is added after that clamp: on the black patch the colour is the highlight at full strength.
+    assert np.allclose(result.color[black, :3], result.secondary[black, :3], atol=1e-12)
+    assert result.secondary[black, :3].max() > 0.9
+    # Single colour: the negative diffuse eats the highlight (dimmer, smaller).
     single = scene.copy()
     single.light_model.color_control = "single_color"
-    separate_color = evaluate(scene, V, n).color
-    assert np.abs(separate_color - evaluate(single, V, n).color).max() > 0.3
-    assert min(scene.lights[0].diffuse[:3]) < 0  # the negative light colour is what makes the difference
-    positive, positive_single = scene.copy(), single.copy()
-    for s in (positive, positive_single):
-        s.lights[0].diffuse = [abs(c) for c in s.lights[0].diffuse]
-    assert np.allclose(evaluate(positive, V, n).color, evaluate(positive_single, V, n).color, atol=1e-12)
+    separate_picture, single_picture = picture(renderer, scene), picture(renderer, single)
+    assert bright_highlight_pixels(single_picture) < 0.5 * bright_highlight_pixels(separate_picture)
+    assert bright_highlight_pixels(separate_picture) > 100
+    assert brightness(single_picture).max() < brightness(separate_picture).max() - 60
+    assert (brightness(single_picture) <= brightness(separate_picture) + 1).all()
+
+
+def test_14_with_colours_at_least_0_the_modes_agree_per_fragment_but_not_per_vertex(renderer: Renderer) -> None:
+    scene = lesson("14-separate-specular")
+    assert scene.view.shading == "per_vertex" and scene.view.tessellation == 64
+    positive = scene.copy()
+    positive.lights[0].diffuse = [0.6, 0.6, 0.6, 1.0]
+    single = positive.copy()
+    single.light_model.color_control = "single_color"
+    _, V, n = mesh_in_eye_space(positive)
+    assert np.array_equal(evaluate(positive, V, n).color, evaluate(single, V, n).color)  # at any one point
+    assert np.abs(picture(renderer, positive, "per_fragment") - picture(renderer, single, "per_fragment")).max() <= 1
+    # Per vertex c_pri and c_sec are clamped at the vertices, interpolated and summed per pixel:
+    # between vertices with c_pri + c_sec > 1 separate specular is brighter, by up to about 20/255 here.
+    over_one = evaluate(positive, V, n)
+    assert ((over_one.primary[:, :3] + over_one.secondary[:, :3]) > 1.0).any()
+    largest = {}
+    for tessellation in (64, 16):
+        positive.view.tessellation = single.view.tessellation = tessellation
+        separate_pixels, single_pixels = picture(renderer, positive), picture(renderer, single)
+        assert (separate_pixels >= single_pixels - 1).all()
+        largest[tessellation] = int((separate_pixels - single_pixels).max())
+    assert 12 <= largest[64] <= 30
+    assert largest[16] > largest[64] + 10  # more on a coarser mesh
 
 
 def test_15_orbiting_moves_the_world_light_in_eye_space_not_the_eye_light() -> None:
@@ -466,7 +775,7 @@ def test_15_orbiting_moves_the_world_light_in_eye_space_not_the_eye_light() -> N
     assert np.abs(lights_before[0].diffuse - lights_after[0].diffuse).max() > 0.3
 
 
-def test_16_each_coloured_light_adds_its_own_hue() -> None:
+def test_16_each_coloured_light_adds_its_own_hue_and_all_three_make_a_grey(renderer: Renderer) -> None:
     scene = lesson("16-coloured-lights")
     enabled = [light for light in scene.lights if light.enabled]
     assert len(enabled) == 3
@@ -484,5 +793,76 @@ def test_16_each_coloured_light_adds_its_own_hue() -> None:
         peak = int(np.argmax(terms.diffuse_scale))
         color = result.color[peak, :3]
         assert color[channel] > color[others].max() + 0.4
-    assert (np.sort(result.color[:, :3], axis=1)[:, 1] > 0.3).any()  # where two lights overlap, hues add
+        # Untick its Enabled box: its hue leaves the sphere (only a_cm*a_cs is left in that channel).
+        without = scene.copy()
+        without.lights[terms.index].enabled = False
+        assert evaluate(without, V, n).color[:, channel].max() == pytest.approx(0.8 * 0.05)
+    # Where two overlap the colours add: yellow, cyan and magenta.
+    c = result.color[:, :3]
+    for pair in ((0, 1), (1, 2), (0, 2)):
+        rest = 3 - sum(pair)
+        assert ((c[:, pair].min(axis=1) > 0.3) & (c[:, rest] < 0.1)).any(), pair
+    # Where all three reach, around the point that faces you, a neutral grey (0.36, 0.36, 0.40), not white.
+    facing = int(np.argmax(unit(n)[:, 2]))
+    assert all(terms.n_dot_vp[facing] > 0 for terms in result.lights)
+    assert np.allclose(c[facing], [0.36, 0.36, 0.40], atol=0.005)
+    assert [round(float(terms.n_dot_vp[facing]), 2) for terms in result.lights] == [0.39, 0.39, 0.45]
+    assert c.min(axis=1).max() < 0.45  # nowhere white
+    centre = picture(renderer, scene)[SMALL[1] // 2, SMALL[0] // 2]
+    assert np.abs(centre - c[facing] * 255).max() <= 2
 
+
+# ---- the texts a student sees ----
+
+INTERNAL_CITATIONS = [
+    re.compile(r"spec\.md"),
+    re.compile(r"(?<!GL 2\.1 )(?<!GL 1\.5 )\bspec\s*(?:§|E\d)"),  # "spec §5 item 1", "spec E7"
+    re.compile(r"\bE\d{1,2}[a-d]?\b"),  # the measured test vectors' ids: E5d, E7–E7c
+]
+
+
+def shipped_texts() -> list[tuple[str, str]]:
+    """(where, text) for everything a student can read: preset names and notes, the app's strings
+    (docstrings excluded: those are for developers), and the README."""
+    texts = [("README.md", (REPO / "README.md").read_text(encoding="utf-8"))]
+    for path in sorted(PRESETS.rglob("*.json")):
+        scene = presets.load(path)
+        texts += [(f"{path.name} name", scene.name), (f"{path.name} notes", scene.notes)]
+    for path in sorted((REPO / "app").glob("*.py")):
+        tree = ast.parse(path.read_text(encoding="utf-8"))
+        docstrings = {id(node.body[0].value) for node in ast.walk(tree)
+                      if isinstance(node, (ast.Module, ast.ClassDef, ast.FunctionDef, ast.AsyncFunctionDef))
+                      and node.body and isinstance(node.body[0], ast.Expr)
+                      and isinstance(node.body[0].value, ast.Constant)}
+        texts += [(f"app/{path.name}:{node.lineno}", node.value) for node in ast.walk(tree)
+                  if isinstance(node, ast.Constant) and isinstance(node.value, str) and id(node) not in docstrings]
+    return texts
+
+
+def test_no_shipped_text_cites_the_internal_reference() -> None:
+    """spec.md is not shipped: cite the GL 2.1 specification by its own sections and equations."""
+    texts = shipped_texts()
+    assert len(texts) > 100
+    found = [(where, match.group(0)) for where, text in texts for pattern in INTERNAL_CITATIONS
+             for match in pattern.finditer(text)]
+    assert not found, found
+    # The check catches what the lessons used to say.
+    for old in ("(spec §5 item 1)", "(spec E7–E7c)", "(spec §1.8, E5d)", "(spec.md §3)"):
+        assert any(pattern.search(old) for pattern in INTERNAL_CITATIONS), old
+
+
+def test_the_readme_says_which_shading_each_picture_is() -> None:
+    text = (REPO / "README.md").read_text(encoding="utf-8")
+    for stem in LESSON_STEMS:
+        (row,) = [line for line in text.splitlines() if line.startswith(f"| {int(stem[:2])} · ")]
+        shading = row.split("|")[3].strip()
+        expected = "per vertex (GL)" if lesson(stem).view.shading == "per_vertex" else "per fragment"
+        assert shading == expected, stem
+        assert f"presets/pictures/{stem}.png" in row
+    (caption,) = [p for p in text.split("\n\n") if "`presets/opengl-defaults.json` (GL's initial state" in p]
+    defaults = presets.load(PRESETS / "opengl-defaults.json").view.shading
+    assert defaults.replace("_", " ") in caption
+    materials = [presets.load(p).view.shading for p in MATERIALS.rglob("*.json")]
+    (paragraph,) = [p for p in text.split("\n\n") if "presets/materials/" in p]
+    assert set(materials) == {"per_vertex"} and "per vertex" in paragraph and "two-sided" in paragraph
+    assert "GL 1.x/2.1 computes" in text and "not what GL 1.x/2.1 draws" in text
