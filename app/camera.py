@@ -13,13 +13,18 @@ import numpy as np
 from app.model import Camera, Light
 
 
+def unit(vector: np.ndarray) -> np.ndarray:
+    """vector / |vector| for one non-zero vector (3,), scaled first so tiny or huge components stay exact."""
+    scaled = vector / np.max(np.abs(vector))
+    result: np.ndarray = scaled / np.sqrt(scaled @ scaled)
+    return result
+
+
 def look_at(eye: np.ndarray, target: np.ndarray, up: np.ndarray) -> np.ndarray:
     """gluLookAt: world → eye. The eye ends at the origin looking down −z with `up` along +y."""
     eye = np.asarray(eye, dtype=np.float64)
-    forward = np.asarray(target, dtype=np.float64) - eye
-    forward /= np.linalg.norm(forward)
-    side = np.cross(forward, np.asarray(up, dtype=np.float64))
-    side /= np.linalg.norm(side)
+    forward = unit(np.asarray(target, dtype=np.float64) - eye)
+    side = unit(np.cross(forward, unit(np.asarray(up, dtype=np.float64))))
     true_up = np.cross(side, forward)
     view = np.identity(4)
     view[0, :3] = side

@@ -1,8 +1,14 @@
-"""The OpenGL 2.1 lighting equation (spec §2.14.1) in numpy: the executable spec of shaders/lighting.glsl.
+"""The OpenGL 2.1 lighting equation (GL 2.1 §2.14.1) in numpy: the executable spec of shaders/lighting.glsl.
 
 Pure core: must not import moderngl, glfw or imgui_bundle. Each term's function below has a twin of the
 same name in the GLSL (light_vector, attenuation, spot_factor, eye_vector, half_vector, diffuse_factor,
-specular_switch, specular_factor). All vectors are in eye space; arrays are float64, vectorised over N.
+specular_switch, specular_factor, safe_normalize). All vectors are in eye space; arrays are float64, vectorised over N.
+
+Where GL leaves a result undefined, this module (and its GLSL twin) gives it one meaning, so that no legal
+scene (app.model's rules) yields NaN or inf: a unit vector of a zero vector is 0 (VP_pli at the light
+itself, ĥ_i when the light shines straight at the viewer, VP_e at the eye), and att_i's denominator
+k0 + k1·d + k2·d² is taken as at least ATTENUATION_DENOMINATOR_MIN, so att_i ≤ 10⁶ where GL would divide
+by (nearly) zero. Both only touch points at or next to a light, or straight behind it for the viewer.
 
     c = e_cm + a_cm*a_cs + Σ_i att_i·spot_i·[ a_cm*a_cli + (n⊙VP_pli) d_cm*d_cli + f_i (n⊙ĥ_i)^s_rm s_cm*s_cli ]
 """
@@ -16,8 +22,8 @@ from typing import Literal
 import numpy as np
 from numpy.typing import NDArray
 
-from app.camera import light_in_eye_space, view_matrix
-from app.model import Light, Material, Scene, Terms
+from app.camera import light_in_eye_space, unit, view_matrix
+from app.model import ATTENUATION_DENOMINATOR_MIN, Light, Material, Scene, Terms
 
 FloatArray = NDArray[np.float64]
 Face = Literal["front", "back"]
@@ -28,7 +34,7 @@ class EyeLight:
     """One enabled light, reduced to what the equation uses, in eye space (uploaded as-is to the GPU)."""
 
     index: int  # i of GL_LIGHTi
-    position: FloatArray  # P_pli (4,), eye space; w = 0: directional
+    position: FloatArray  # P_pli (4,), eye space: (x/w, y/w, z/w, 1) for a point, (unit xyz, 0) for a direction
     spot_direction: FloatArray  # ŝ_dli (3,), unit, eye space
     cos_cutoff: float  # cos(c_rli); only meaningful when is_spot
     is_spot: bool  # c_rli ≠ 180
@@ -46,13 +52,20 @@ def eye_space_lights(scene: Scene, view: FloatArray | None = None) -> list[EyeLi
         position, direction = light_in_eye_space(light, view)
         lights.append(EyeLight(
             index=index,
-            position=position,
-            spot_direction=direction / np.linalg.norm(direction),
+            position=dehomogenize(position),
+            spot_direction=unit(direction),
             cos_cutoff=cos_cutoff(light.spot_cutoff),
             is_spot=light.is_spot,
             light=light,
         ))
     return lights
+
+
+def dehomogenize(position: FloatArray) -> FloatArray:
+    """P_pli (4,) as the equation uses it: the point (x/w, y/w, z/w, 1), or the unit direction (xyz, 0)."""
+    if position[3] == 0.0:
+        return np.append(unit(position[:3]), 0.0)
+    return np.append(position[:3] / position[3], 1.0)
 
 
 def cos_cutoff(spot_cutoff_deg: float) -> float:
@@ -71,31 +84,34 @@ def dot(a: FloatArray, b: FloatArray) -> FloatArray:
     return result
 
 
-def normalize(v: FloatArray) -> FloatArray:
-    """Unit vectors along the rows of v (N, 3)."""
-    return v * (1.0 / np.sqrt(dot(v, v)))[..., None]
+def safe_normalize(v: FloatArray) -> FloatArray:
+    """Unit vectors along the rows of v (N, 3); a zero row stays 0 (its direction is undefined)."""
+    length = np.sqrt(dot(v, v))
+    return v * np.divide(1.0, length, out=np.zeros_like(length), where=length > 0.0)[..., None]
 
 
 def light_vector(position: FloatArray, V: FloatArray) -> tuple[FloatArray, FloatArray]:
     """VP_pli (N, 3), the unit vector from V to the light, and the distance ‖VP_pli‖ (N,), eye space.
 
-    Directional light (w = 0): VP_pli = normalize(P.xyz) for every vertex, distance +inf (unused).
-    Positional light: the light point is P.xyz / w (spec §1.1).
+    position: P_pli as `dehomogenize` gives it. Directional light (w = 0): VP_pli = P.xyz (unit) for every
+    vertex, distance 0 (unused: att_i = 1). Positional light: VP_pli points to P.xyz; 0 at the light itself.
     """
     if position[3] == 0.0:
-        direction = position[:3] / np.linalg.norm(position[:3])
-        return np.broadcast_to(direction, V.shape), np.full(len(V), np.inf)
-    to_light = position[:3] / position[3] - V
-    distance = np.sqrt(dot(to_light, to_light))
-    return to_light * (1.0 / distance)[:, None], distance
+        return np.broadcast_to(position[:3], V.shape), np.zeros(len(V))
+    to_light = position[:3] - V
+    return safe_normalize(to_light), np.sqrt(dot(to_light, to_light))
 
 
 def attenuation(light: Light, distance: FloatArray) -> FloatArray:
-    """att_i (N,): 1/(k0 + k1·d + k2·d²) for a positional light, exactly 1 for a directional one (eq. 2.4)."""
+    """att_i (N,): 1/(k0 + k1·d + k2·d²) for a positional light, exactly 1 for a directional one (eq. 2.4).
+
+    A denominator below ATTENUATION_DENOMINATOR_MIN (only at or next to the light with k0 ≈ 0) counts as
+    that minimum, so att_i ≤ 10⁶ and is never 1/0.
+    """
     if light.is_directional:
         return np.ones_like(distance)
     k0, k1, k2 = light.constant_attenuation, light.linear_attenuation, light.quadratic_attenuation
-    return 1.0 / (k0 + k1 * distance + k2 * distance * distance)
+    return 1.0 / np.maximum(k0 + k1 * distance + k2 * distance * distance, ATTENUATION_DENOMINATOR_MIN)
 
 
 def spot_factor(eye_light: EyeLight, VP: FloatArray) -> FloatArray:
@@ -113,17 +129,15 @@ def spot_factor(eye_light: EyeLight, VP: FloatArray) -> FloatArray:
 
 
 def eye_vector(V: FloatArray, local_viewer: bool) -> FloatArray:
-    """VP_e, the unit vector from V toward the viewer: normalize(−V) (N, 3) for a local viewer, else
+    """VP_e, the unit vector from V toward the viewer: normalised −V (N, 3) for a local viewer, else
     (0, 0, 1) (3,), the viewer at (0, 0, ∞)."""
-    return normalize(-V) if local_viewer else np.array([0.0, 0.0, 1.0])
+    return safe_normalize(-V) if local_viewer else np.array([0.0, 0.0, 1.0])
 
 
 def half_vector(VP: FloatArray, toward_eye: FloatArray) -> FloatArray:
-    """ĥ_i (N, 3), unit (eq. 2.3): normalize(VP_pli + VP_e). Where the light shines straight at the
+    """ĥ_i (N, 3), unit (eq. 2.3): normalised VP_pli + VP_e. Where the light shines straight at the
     viewer h_i = 0 and the spec leaves ĥ_i undefined; it is taken as 0 here (no highlight, as Mesa)."""
-    h = VP + toward_eye
-    length = np.sqrt(dot(h, h))
-    return h * np.divide(1.0, length, out=np.zeros_like(length), where=length > 0.0)[..., None]
+    return safe_normalize(VP + toward_eye)
 
 
 def diffuse_factor(n_dot_vp: FloatArray) -> FloatArray:
@@ -261,7 +275,7 @@ def evaluate(
     "world" space; defaults to the scene camera's view matrix.
     """
     V = np.asarray(positions, dtype=np.float64).reshape(-1, 3)
-    n = normalize(np.asarray(normals, dtype=np.float64).reshape(-1, 3))
+    n = safe_normalize(np.asarray(normals, dtype=np.float64).reshape(-1, 3))
     count = len(V)
     if face == "back" and scene.light_model.two_side:
         n = -n
@@ -293,7 +307,7 @@ def evaluate(
     else:
         np.clip(unlit + ambient_and_diffuse + specular, 0.0, 1.0, out=primary[:, :3])
         secondary[:, :3] = 0.0
-    # Colour sum (spec §3.9): c = clamp(c_pri + c_sec), alpha from c_pri.
+    # Colour sum (GL 2.1 §3.9): c = clamp(c_pri + c_sec), alpha from c_pri.
     color = primary.copy()
     np.clip(primary[:, :3] + secondary[:, :3], 0.0, 1.0, out=color[:, :3])
     return LightingResult(

@@ -2,7 +2,7 @@
 
 Pure core: must not import moderngl, glfw or imgui_bundle (a test checks it). The scene is the
 single source of truth: the panel edits it in place, the renderer reads it, presets serialise it.
-References are to spec.md (GL 2.1 spec §2.14.1, Tables 2.10, 6.12, 6.13).
+References are to the GL 2.1 specification (§2.14.1, Tables 2.10, 6.12, 6.13).
 """
 
 from __future__ import annotations
@@ -12,7 +12,7 @@ import math
 from dataclasses import dataclass, field
 from typing import Literal
 
-MAX_LIGHTS = 8  # GL_MAX_LIGHTS on Mesa; the spec's minimum (spec.md §2.2)
+MAX_LIGHTS = 8  # GL_MAX_LIGHTS on Mesa; the minimum GL 2.1 §2.14.1 allows
 
 SHININESS_RANGE = (0.0, 128.0)  # GL_SHININESS s_rm, Table 2.10
 SPOT_EXPONENT_RANGE = (0.0, 128.0)  # GL_SPOT_EXPONENT s_rli
@@ -163,38 +163,219 @@ def opengl_defaults() -> Scene:
     return scene
 
 
-# ---- legal values: one function per rule, each returning None or the rule broken, for presets and UI ----
+# ---- legal values ----
+# One function per rule, each returning None or the rule broken in words that say what to do. The preset
+# loader, the panel, the CLI and the JSON Schema's tests all use these, so a rule is stated once.
+
+MAX_MAGNITUDE = 1e6  # this app's bound on every number: GL computes in 32-bit floats, which overflow past 3.4e38
+ATTENUATION_DENOMINATOR_MIN = 1e-6  # k0 + k1·d + k2·d² below this is taken as this: att_i ≤ 10⁶, never 1/0
+FOV_MIN_DEG = 0.01  # fov_y_deg ≥ this and < 180: a narrower angle overflows the 32-bit projection matrix
+
+
+def _number_text(value: float) -> str:
+    """A number as a user wrote it: 120 for 120.0, 1e+06 for a million."""
+    if math.isfinite(value) and float(value).is_integer() and abs(value) < 1e15:
+        return str(int(value))
+    return f"{value:g}" if math.isfinite(value) else str(value)
 
 
 def check_finite(value: float) -> str | None:
-    return None if math.isfinite(value) else f"{value} is not a finite number"
+    """A finite number within ±MAX_MAGNITUDE."""
+    if not math.isfinite(value):
+        return f"{_number_text(value)} is not a finite number; write a plain number"
+    if abs(value) > MAX_MAGNITUDE:
+        return (f"{_number_text(value)} is too large; Lighting Lab takes numbers within ±1e6 "
+                "(GL computes in 32-bit floats, where larger values overflow the equation)")
+    return None
+
+
+def check_numbers(values: list[float]) -> str | None:
+    """The first component that breaks check_finite, named by its index."""
+    for index, value in enumerate(values):
+        problem = check_finite(value)
+        if problem is not None:
+            return f"[{index}] {problem}"
+    return None
 
 
 def check_range(value: float, low: float, high: float) -> str | None:
     if not math.isfinite(value) or not low <= value <= high:
-        return f"{value} is not allowed; use {low:g}–{high:g}"
+        return f"{_number_text(value)} is not allowed; use {low:g}–{high:g}"
     return None
 
 
 def check_spot_cutoff(value: float) -> str | None:
     if math.isfinite(value) and (0.0 <= value <= SPOT_CUTOFF_MAX_CONE or value == SPOT_CUTOFF_NONE):
         return None
-    return f"{value} is not allowed; use 0–90, or 180 for no spot"
+    return f"{_number_text(value)} is not allowed; use 0–90, or 180 for no spot"
+
+
+def check_attenuation_factor(value: float) -> str | None:
+    """One of k_0i, k_1i, k_2i: ≥ 0 (GL_INVALID_VALUE otherwise, GL 2.1 Table 2.10)."""
+    problem = check_finite(value)
+    if problem is not None:
+        return problem
+    if value < 0.0:
+        return f"{_number_text(value)} is not allowed; attenuation factors must be ≥ 0 (GL 2.1 Table 2.10)"
+    return None
+
+
+ALL_ZERO_ATTENUATION = (
+    "k_0i, k_1i and k_2i are all 0; GL allows that (Table 2.10 asks only for ≥ 0), but att_i = 1/0 "
+    "follows, so Lighting Lab refuses it: make one of them > 0"
+)
 
 
 def check_attenuation(k0: float, k1: float, k2: float) -> str | None:
-    """Each factor ≥ 0 (GL_INVALID_VALUE otherwise), and not all 0 (att = 1/0)."""
+    """Each factor ≥ 0, as GL requires; and, as this app requires, not all three 0 (att_i = 1/0)."""
     for k in (k0, k1, k2):
-        if not math.isfinite(k) or k < 0.0:
-            return f"{k} is not allowed; attenuation factors must be finite and ≥ 0"
+        problem = check_attenuation_factor(k)
+        if problem is not None:
+            return problem
     if k0 == 0.0 and k1 == 0.0 and k2 == 0.0:
-        return "all three attenuation factors are 0, which divides by zero; make one of them > 0"
+        return ALL_ZERO_ATTENUATION
     return None
 
 
 def check_direction(values: list[float]) -> str | None:
-    if not all(math.isfinite(v) for v in values):
-        return f"{values} has a component that is not a finite number"
+    """A direction (spot direction, camera up): finite components, not all 0."""
+    problem = check_numbers(values)
+    if problem is not None:
+        return problem
     if all(v == 0.0 for v in values):
-        return "the direction (0, 0, 0) has no direction; give a non-zero vector"
+        return "(0, 0, 0) has no direction; give a non-zero vector"
     return None
+
+
+def check_position(values: list[float]) -> str | None:
+    """P_pli (x, y, z, w): w = 0 is a direction, which (0, 0, 0) is not; otherwise the point is xyz/w."""
+    problem = check_numbers(values)
+    if problem is not None:
+        return problem
+    xyz, w = values[:3], values[3]
+    if w == 0.0:
+        if all(v == 0.0 for v in xyz):
+            return ("(0, 0, 0, 0) is no light: w = 0 makes it directional, and (x, y, z) = (0, 0, 0) has no "
+                    "direction; give x, y or z a value, or set w = 1 for a light at a point")
+        return None
+    if any(abs(v) > MAX_MAGNITUDE * abs(w) for v in xyz):
+        return (f"the light's point xyz/w lies beyond ±1e6 (w = {_number_text(w)}); make w larger, or set w = 0 "
+                "for a directional light")
+    return None
+
+
+def check_fov(value: float) -> str | None:
+    if math.isfinite(value) and FOV_MIN_DEG <= value < 180.0:
+        return None
+    return f"{_number_text(value)} is not allowed; use an angle of at least 0.01° and less than 180°, such as 45"
+
+
+def check_near(value: float) -> str | None:
+    if math.isfinite(value) and value > 0.0:
+        return None
+    return f"{_number_text(value)} is not allowed; near must be > 0, such as 0.1"
+
+
+def check_far(near: float, far: float) -> str | None:
+    if far > near:
+        return None
+    return (f"{_number_text(far)} is not allowed; far must be greater than near "
+            f"({_number_text(near)})")
+
+
+_PARALLEL_SINE = 1e-6  # |up × view direction| of unit vectors below this counts as parallel
+
+
+def _unit(vector: list[float]) -> list[float]:
+    """vector / |vector|, scaled first so that tiny finite components neither vanish nor overflow."""
+    largest = max(abs(v) for v in vector)
+    scaled = [v / largest for v in vector]
+    length = math.hypot(*scaled)
+    return [v / length for v in scaled]
+
+
+def check_target(eye: list[float], target: list[float]) -> str | None:
+    if all(t == e for t, e in zip(target, eye, strict=True)):
+        return "equals the eye, so there is no view direction; move the eye or the target"
+    return None
+
+
+def check_up(eye: list[float], target: list[float], up: list[float]) -> str | None:
+    """`up` must cross the view direction, or the camera's roll is undefined (gluLookAt)."""
+    forward, unit_up = _unit([t - e for t, e in zip(target, eye, strict=True)]), _unit(up)
+    side = [forward[1] * unit_up[2] - forward[2] * unit_up[1], forward[2] * unit_up[0] - forward[0] * unit_up[2],
+            forward[0] * unit_up[1] - forward[1] * unit_up[0]]
+    if math.hypot(*side) >= _PARALLEL_SINE:
+        return None
+    across = min(([1, 0, 0], [0, 1, 0], [0, 0, 1]), key=lambda axis: abs(forward[axis.index(1)]))
+    shown = ", ".join(_number_text(v) for v in up)
+    return (f"[{shown}] is parallel to the view direction (eye to target), so the camera's roll is undefined; "
+            f"use an up vector across it, such as {across}")
+
+
+def scene_problem(scene: Scene) -> tuple[str, str] | None:
+    """The first rule `scene` breaks, as (field path, rule), or None if the whole scene is legal.
+
+    The same rules, in the same words, as the preset loader applies to a file (field paths as in presets).
+    """
+    for face in ("front", "back"):
+        material: Material = getattr(scene.material, face)
+        for key in ("emission", "ambient", "diffuse", "specular"):
+            problem = check_numbers(getattr(material, key))
+            if problem is not None:
+                return f"material.{face}.{key}", problem
+        problem = check_range(material.shininess, *SHININESS_RANGE)
+        if problem is not None:
+            return f"material.{face}.shininess", problem
+    problem = check_numbers(scene.light_model.ambient)
+    if problem is not None:
+        return "light_model.ambient", problem
+    if len(scene.lights) != MAX_LIGHTS:
+        return "lights", f"the scene holds {len(scene.lights)} lights; a scene holds exactly {MAX_LIGHTS}"
+    for index, light in enumerate(scene.lights):
+        found = _light_problem(light)
+        if found is not None:
+            return f"lights[{index}].{found[0]}".rstrip("."), found[1]
+    view = scene.view
+    if not TESSELLATION_RANGE[0] <= view.tessellation <= TESSELLATION_RANGE[1]:
+        return "view.tessellation", check_range(view.tessellation, *TESSELLATION_RANGE) or ""
+    problem = check_numbers(view.background)
+    if problem is not None:
+        return "view.background", problem
+    return _camera_problem(scene.camera)
+
+
+def _light_problem(light: Light) -> tuple[str, str] | None:
+    checks: list[tuple[str, str | None]] = [
+        ("position", check_position(light.position)),
+        *((key, check_numbers(getattr(light, key))) for key in ("ambient", "diffuse", "specular")),
+        ("spot_direction", check_direction(light.spot_direction)),
+        ("spot_exponent", check_range(light.spot_exponent, *SPOT_EXPONENT_RANGE)),
+        ("spot_cutoff", check_spot_cutoff(light.spot_cutoff)),
+        *((key, check_attenuation_factor(getattr(light, key))) for key in ATTENUATION_KEYS),
+        ("", check_attenuation(light.constant_attenuation, light.linear_attenuation,
+                               light.quadratic_attenuation)),
+    ]
+    return next(((key, problem) for key, problem in checks if problem is not None), None)
+
+
+ATTENUATION_KEYS = ("constant_attenuation", "linear_attenuation", "quadratic_attenuation")
+
+
+def _camera_problem(camera: Camera) -> tuple[str, str] | None:
+    checks: list[tuple[str, str | None]] = [
+        ("eye", check_numbers(camera.eye)),
+        ("target", check_numbers(camera.target)),
+        ("up", check_direction(camera.up)),
+        ("fov_y_deg", check_fov(camera.fov_y_deg)),
+        ("near", check_near(camera.near) or check_finite(camera.near)),
+        ("far", check_finite(camera.far) or check_far(camera.near, camera.far)),
+    ]
+    found = next(((key, problem) for key, problem in checks if problem is not None), None)
+    if found is not None:
+        return f"camera.{found[0]}", found[1]
+    problem = check_target(camera.eye, camera.target)
+    if problem is not None:
+        return "camera.target", problem
+    problem = check_up(camera.eye, camera.target, camera.up)
+    return ("camera.up", problem) if problem is not None else None

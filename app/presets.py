@@ -16,6 +16,8 @@ from typing import NoReturn, TypeVar
 
 from app.files import atomic_write_bytes
 from app.model import (
+    ALL_ZERO_ATTENUATION,
+    ATTENUATION_KEYS,
     COLOR_CONTROLS,
     MAX_LIGHTS,
     OBJECTS,
@@ -34,10 +36,17 @@ from app.model import (
     Terms,
     View,
     check_attenuation,
+    check_attenuation_factor,
     check_direction,
+    check_far,
     check_finite,
+    check_fov,
+    check_near,
+    check_position,
     check_range,
     check_spot_cutoff,
+    check_target,
+    check_up,
     default_light,
 )
 
@@ -56,7 +65,6 @@ _LIGHT_KEYS = (
     "enabled", "space", "position", "ambient", "diffuse", "specular", "spot_direction", "spot_exponent",
     "spot_cutoff", "constant_attenuation", "linear_attenuation", "quadratic_attenuation",
 )
-_ATTENUATION_KEYS = ("constant_attenuation", "linear_attenuation", "quadratic_attenuation")
 _VIEW_KEYS = ("object", "shading", "tessellation", "background")
 _CAMERA_KEYS = ("eye", "target", "up", "fov_y_deg", "near", "far")
 
@@ -64,7 +72,6 @@ _COLOR = "4 numbers [r, g, b, a], or 3 [r, g, b] for alpha 1"
 _POSITION = "4 numbers [x, y, z, w], w = 0 for a directional light"
 _DIRECTION = "3 numbers [x, y, z]"
 _RGB = "3 numbers [r, g, b]"
-_PARALLEL_SINE = 1e-6  # |up × view direction| of unit vectors below this counts as parallel
 _LONGEST_INT_TEXT = 400  # longer integer literals are beyond any float; parse them as ±inf
 
 _Choice = TypeVar("_Choice", bound=str)
@@ -257,7 +264,7 @@ def _read_light(section: _Section, index: int) -> Light:
     light = Light(
         enabled=section.boolean("enabled", True),
         space=section.choice("space", default.space, SPACES),
-        position=section.vector("position", default.position, (4,), _POSITION),
+        position=section.vector("position", default.position, (4,), _POSITION, check_position),
         ambient=section.color("ambient", default.ambient),
         diffuse=section.color("diffuse", default.diffuse),
         specular=section.color("specular", default.specular),
@@ -266,15 +273,10 @@ def _read_light(section: _Section, index: int) -> Light:
         ),
         spot_exponent=section.number("spot_exponent", default.spot_exponent, _in_range(SPOT_EXPONENT_RANGE)),
         spot_cutoff=section.number("spot_cutoff", default.spot_cutoff, check_spot_cutoff),
-        constant_attenuation=section.number("constant_attenuation", default.constant_attenuation),
-        linear_attenuation=section.number("linear_attenuation", default.linear_attenuation),
-        quadratic_attenuation=section.number("quadratic_attenuation", default.quadratic_attenuation),
+        **{key: section.number(key, getattr(default, key), check_attenuation_factor) for key in ATTENUATION_KEYS},
     )
-    factors = (light.constant_attenuation, light.linear_attenuation, light.quadratic_attenuation)
-    problem = check_attenuation(*factors)
-    if problem is not None:
-        negative = [key for key, k in zip(_ATTENUATION_KEYS, factors, strict=True) if k < 0.0]
-        section.fail(negative[0] if negative else "", problem)
+    if check_attenuation(light.constant_attenuation, light.linear_attenuation, light.quadratic_attenuation):
+        section.fail("", ALL_ZERO_ATTENUATION)  # each factor alone passed, so the three are all 0
     return light
 
 
@@ -299,51 +301,27 @@ def _read_camera(section: _Section) -> Camera:
         eye=section.vector("eye", default.eye, (3,), _DIRECTION),
         target=section.vector("target", default.target, (3,), _DIRECTION),
         up=section.vector("up", default.up, (3,), _DIRECTION, check_direction),
-        fov_y_deg=section.number("fov_y_deg", default.fov_y_deg, _check_fov),
-        near=section.number("near", default.near, _check_near),
+        fov_y_deg=section.number("fov_y_deg", default.fov_y_deg, check_fov),
+        near=section.number("near", default.near, check_near),
         far=section.number("far", default.far),
     )
-    if not camera.far > camera.near and "far" not in section.values:
+    problem = check_far(camera.near, camera.far)
+    if problem is not None and "far" not in section.values:
         section.fail("near", f"{_number_text(camera.near)} is not allowed; near must be less than far "
                      f"({_number_text(camera.far)}, the default), or give a larger far")
-    if not camera.far > camera.near:
-        section.fail("far", f"{_number_text(camera.far)} is not allowed; far must be greater than near "
-                     f"({_number_text(camera.near)})")
-    view_direction = [t - e for t, e in zip(camera.target, camera.eye, strict=True)]
-    if all(v == 0.0 for v in view_direction):
-        section.fail("target", "equals the eye, so there is no view direction; move the eye or the target")
-    if not all(math.isfinite(v) for v in view_direction):
-        section.fail("target", "is so far from the eye that the distance overflows; use smaller coordinates")
-    forward, up = _unit(view_direction), _unit(camera.up)
-    side = [forward[1] * up[2] - forward[2] * up[1], forward[2] * up[0] - forward[0] * up[2],
-            forward[0] * up[1] - forward[1] * up[0]]
-    if math.hypot(*side) < _PARALLEL_SINE:
-        across = min(([1, 0, 0], [0, 1, 0], [0, 0, 1]), key=lambda axis: abs(forward[axis.index(1)]))
-        section.fail("up", f"{_list_text(camera.up)} is parallel to the view direction (eye to target), so "
-                     f"the camera's roll is undefined; use an up vector across it, such as {across}")
+    if problem is not None:
+        section.fail("far", problem)
+    problem = check_target(camera.eye, camera.target)
+    if problem is not None:
+        section.fail("target", problem)
+    problem = check_up(camera.eye, camera.target, camera.up)
+    if problem is not None:
+        section.fail("up", problem)
     return camera
-
-
-def _check_fov(value: float) -> str | None:
-    if 0.0 < value < 180.0:
-        return None
-    return f"{_number_text(value)} is not allowed; use an angle strictly between 0 and 180°, such as 45"
-
-
-def _check_near(value: float) -> str | None:
-    return None if value > 0.0 else f"{_number_text(value)} is not allowed; near must be > 0, such as 0.1"
 
 
 def _in_range(bounds: tuple[float, float]) -> _Check:
     return lambda value: check_range(value, *bounds)
-
-
-def _unit(vector: list[float]) -> list[float]:
-    """vector / |vector|, scaled first so that huge or tiny finite components neither overflow nor vanish."""
-    largest = max(abs(v) for v in vector)
-    scaled = [v / largest for v in vector]
-    length = math.hypot(*scaled)
-    return [v / length for v in scaled]
 
 
 class _Section:
@@ -451,7 +429,7 @@ def _number(source: str, path: str, value: object, check: _Check | None = None) 
         number = math.copysign(math.inf, value)
     problem = check_finite(number)
     if problem is not None:
-        _fail(source, path, f"{problem}; write a plain number within ±1.7e308")
+        _fail(source, path, problem)
     problem = check(value) if check is not None else None
     if problem is not None:
         _fail(source, path, problem)
@@ -610,10 +588,6 @@ def _number_text(value: float) -> str:
     if isinstance(value, float) and value.is_integer() and abs(value) < 1e16:
         return str(int(value))
     return repr(value)
-
-
-def _list_text(values: list[float]) -> str:
-    return "[" + ", ".join(_number_text(v) for v in values) + "]"
 
 
 _LINE_BREAKS = frozenset("\n\r\v\f\x1c\x1d\x1e\x85\u2028\u2029")

@@ -1,5 +1,7 @@
-// The OpenGL 2.1 lighting equation (spec §2.14.1), shared by per_vertex and per_fragment.
+// The OpenGL 2.1 lighting equation (GL 2.1 §2.14.1), shared by per_vertex and per_fragment.
 // Twin of app/lighting.py: the same functions with the same names. All vectors are in eye space.
+// Where GL leaves a result undefined, both give it one meaning (no NaN, no inf): the unit vector of a zero
+// vector is 0, and att_i's denominator is at least ATTENUATION_DENOMINATOR_MIN.
 //
 //   c = e_cm + a_cm*a_cs + Σ_i att_i·spot_i·[ a_cm*a_cli + (n⊙VP_pli) d_cm*d_cli + f_i (n⊙ĥ_i)^s_rm s_cm*s_cli ]
 
@@ -17,7 +19,7 @@ struct LightState {
     vec4 ambient;         // a_cli
     vec4 diffuse;         // d_cli
     vec4 specular;        // s_cli
-    vec4 position;        // P_pli, eye space; w = 0: directional
+    vec4 position;        // P_pli, eye space: (x/w, y/w, z/w, 1) for a point, (unit xyz, 0) for a direction
     vec4 spot_direction;  // xyz: ŝ_dli, unit, eye space; w: s_rli, the spot exponent
     vec4 attenuation;     // xyz: k_0i, k_1i, k_2i; w: cos(c_rli), or -1.0 when c_rli = 180 (no spot)
 };
@@ -46,23 +48,31 @@ const int FACTOR_VIEW_ATTENUATION = 1;
 const int FACTOR_VIEW_SPOT = 2;
 
 const float NO_SPOT = -1.0;  // cos(c_rli) sentinel for c_rli = 180, as gl_LightSource[i].spotCosCutoff
+const float ATTENUATION_DENOMINATOR_MIN = 1e-6;  // app.model: att_i ≤ 10⁶, never 1/0
 
-// VP_pli, the unit vector from V to the light; `distance` gets ‖VP_pli‖ (positional lights only).
+// v / |v|, or 0 where v = 0 (GLSL's normalize is undefined there).
+vec3 safe_normalize(vec3 v) {
+    float len = length(v);
+    return len > 0.0 ? v / len : vec3(0.0);
+}
+
+// VP_pli, the unit vector from V to the light (0 at the light itself); `distance` gets ‖VP_pli‖,
+// 0 for a directional light, whose position is already a unit direction.
 vec3 light_vector(LightState light, vec3 V, out float distance) {
     if (light.position.w == 0.0) {
         distance = 0.0;
-        return normalize(light.position.xyz);
+        return light.position.xyz;
     }
-    vec3 to_light = light.position.xyz / light.position.w - V;
+    vec3 to_light = light.position.xyz - V;
     distance = length(to_light);
-    return to_light / distance;
+    return safe_normalize(to_light);
 }
 
 // att_i: GL 2.1 spec eq. 2.4. Exactly 1 for a directional light.
 float attenuation(LightState light, float distance) {
     if (light.position.w == 0.0) return 1.0;
     vec3 k = light.attenuation.xyz;
-    return 1.0 / (k.x + k.y * distance + k.z * distance * distance);
+    return 1.0 / max(k.x + k.y * distance + k.z * distance * distance, ATTENUATION_DENOMINATOR_MIN);
 }
 
 // spot_i: GL 2.1 spec eq. 2.5. Applies to directional lights too; 1 only when c_rli = 180.
@@ -77,14 +87,12 @@ float spot_factor(LightState light, vec3 VP) {
 
 // VP_e: toward the viewer. Local viewer: normalize(−V); else the viewer at (0, 0, ∞).
 vec3 eye_vector(vec3 V, bool local_viewer) {
-    return local_viewer ? normalize(-V) : vec3(0.0, 0.0, 1.0);
+    return local_viewer ? safe_normalize(-V) : vec3(0.0, 0.0, 1.0);
 }
 
 // ĥ_i: GL 2.1 spec eq. 2.3, normalised; 0 where the light shines straight at the viewer (h_i = 0).
 vec3 half_vector(vec3 VP, vec3 toward_eye) {
-    vec3 h = VP + toward_eye;
-    float len = length(h);
-    return len > 0.0 ? h / len : vec3(0.0);
+    return safe_normalize(VP + toward_eye);
 }
 
 // n⊙VP_pli from the unclamped n·VP_pli.
@@ -104,7 +112,7 @@ float specular_factor(float n_dot_vp, float n_dot_h, float shininess) {
     return f * pow(max(n_dot_h, 0.0), shininess);
 }
 
-// c_pri and c_sec, each clamped to [0, 1] (spec §2.14.6), for vertex V with unit normal n.
+// c_pri and c_sec, each clamped to [0, 1] (GL 2.1 §2.14.6), for vertex V with unit normal n.
 void lit_colors(vec3 V, vec3 n, MaterialState material, out vec4 primary, out vec4 secondary) {
     vec3 unlit = vec3(0.0);  // the scene colour, never attenuated
     if (term_emission) unlit += material.emission.rgb;
@@ -141,7 +149,7 @@ void lit_colors(vec3 V, vec3 n, MaterialState material, out vec4 primary, out ve
     }
 }
 
-// Colour sum (spec §3.9): clamp(c_pri + c_sec), alpha from c_pri.
+// Colour sum (GL 2.1 §3.9): clamp(c_pri + c_sec), alpha from c_pri.
 vec4 color_sum(vec4 primary, vec4 secondary) {
     return vec4(clamp(primary.rgb + secondary.rgb, 0.0, 1.0), primary.a);
 }

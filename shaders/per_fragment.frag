@@ -8,7 +8,7 @@ in vec3 v_normal_eye;
 out vec4 frag_color;
 
 void main() {
-    vec3 n = normalize(v_normal_eye);  // eye space, unit
+    vec3 n = safe_normalize(v_normal_eye);  // eye space, unit (0 where the interpolated normal vanishes)
     vec4 primary;
     vec4 secondary;
     if (gl_FrontFacing || model_flags.y == 0) {

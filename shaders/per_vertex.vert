@@ -17,7 +17,7 @@ out vec4 v_back_secondary;
 void main() {
     vec4 position_eye = model_view * vec4(in_position, 1.0);
     vec3 V = position_eye.xyz;                       // eye space
-    vec3 n = normalize(normal_matrix * in_normal);   // eye space, unit
+    vec3 n = safe_normalize(normal_matrix * in_normal);  // eye space, unit
     lit_colors(V, n, front_material, v_front_primary, v_front_secondary);
     if (model_flags.y != 0) {  // two-sided: the back material with −n
         lit_colors(V, -n, back_material, v_back_primary, v_back_secondary);

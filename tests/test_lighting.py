@@ -12,7 +12,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from app import lighting
-from app.model import Scene, opengl_defaults
+from app.model import ATTENUATION_DENOMINATOR_MIN, Scene, opengl_defaults, scene_problem
+from tests.strategies import scenes
 
 SIN60, COS60 = math.sin(math.radians(60)), 0.5
 
@@ -276,3 +277,57 @@ def test_a_million_points_with_eight_lights_take_about_a_second() -> None:
     start = time.perf_counter()
     lighting.evaluate(scene, V, n)
     assert time.perf_counter() - start < 6.0  # ~1.5 s here; generous for a loaded 2-core CI machine
+
+
+# ---- no legal scene gives NaN or inf (app.model's rules, the whole parameter space) ----
+
+
+def special_points(scene: Scene) -> np.ndarray:
+    """Eye-space points where GL's equation is undefined or extreme: each light's own point (d = 0), a
+    point right next to it, the eye itself (VP_e of a local viewer), and points far away."""
+    points = [np.zeros(3), np.array([0.0, 0.0, -1e6]), np.array([3e6, -3e6, 3e6])]
+    for eye_light in lighting.eye_space_lights(scene):
+        if eye_light.position[3] != 0.0:
+            points += [eye_light.position[:3], eye_light.position[:3] + 1e-9]
+    return np.array(points)
+
+
+@settings(max_examples=150, deadline=None)
+@given(scene=scenes(), random_points=st.lists(st.lists(st.floats(-10.0, 10.0), min_size=6, max_size=6),
+                                              min_size=1, max_size=8))
+def test_no_legal_scene_gives_nan_or_inf_anywhere(scene: Scene, random_points: list[list[float]]) -> None:
+    assert scene_problem(scene) is None
+    random = np.array(random_points)
+    V = np.vstack([random[:, :3], special_points(scene)])
+    n = np.vstack([random[:, 3:], np.tile([0.0, 1.0, 0.0], (len(V) - len(random), 1))])
+    for face in ("front", "back"):
+        result = lighting.evaluate(scene, V, n, face)
+        arrays = [result.color, result.primary, result.secondary]
+        for term in result.lights:
+            arrays += [term.att, term.spot, term.n_dot_vp, term.n_dot_h, term.f, term.ambient, term.diffuse,
+                       term.specular]
+        for array in arrays:
+            assert np.all(np.isfinite(array))
+        assert np.all((result.color >= 0.0) & (result.color <= 1.0))
+
+
+def test_a_vertex_at_a_positional_light_gets_no_diffuse_and_bounded_att() -> None:
+    """At d = 0 GL divides by zero; here VP_pli = 0 (no diffuse, f_i = 0) and att_i = 1/max(k0, 10⁻⁶)."""
+    scene = opengl_defaults()
+    light = scene.lights[0]
+    light.position = [0.0, 0.0, -2.0, 1.0]
+    light.constant_attenuation, light.quadratic_attenuation = 0.0, 1.0
+    light.ambient = [0.5, 0.5, 0.5, 1.0]
+    term = lit(scene, (0.0, 0.0, -2.0), (0.0, 0.0, 1.0)).lights[0]
+    assert term.n_dot_vp[0] == 0.0 and term.f[0] == 0.0
+    assert term.att[0] == pytest.approx(1.0 / ATTENUATION_DENOMINATOR_MIN)
+
+
+def test_a_directional_light_at_any_scale_of_xyz_has_the_same_direction() -> None:
+    """Only P_pli's direction matters for w = 0: tiny and huge (x, y, z) light alike."""
+    colours = []
+    for scale in (1e-300, 1.0, 1e6):
+        scene = opengl_defaults()
+        scene.lights[0].position = [0.0, scale, scale, 0.0]
+        colours.append(color(scene, (0.0, 0.0, -5.0), (0.0, 0.0, 1.0)))
+    assert np.allclose(colours[0], colours[1]) and np.allclose(colours[1], colours[2])

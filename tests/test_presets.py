@@ -14,22 +14,16 @@ from pathlib import Path
 from typing import Any
 
 import pytest
-from hypothesis import HealthCheck, assume, given, settings
-from hypothesis import strategies as st
+from hypothesis import HealthCheck, given, settings
 
 from app import presets
 from app.model import (
-    COLOR_CONTROLS,
     MAX_LIGHTS,
-    OBJECTS,
-    SHADINGS,
-    SPACES,
     TERM_NAMES,
     Camera,
     Light,
     LightModel,
     Material,
-    Materials,
     Scene,
     Terms,
     View,
@@ -37,6 +31,7 @@ from app.model import (
     opengl_defaults,
 )
 from app.presets import PresetError, dumps, load, loads, save
+from tests.strategies import scenes
 
 REPO = Path(__file__).resolve().parent.parent
 PRESETS_DIR = REPO / "presets"
@@ -189,10 +184,10 @@ def test_dumps_layout_two_space_indent_utf8_trailing_newline() -> None:
     assert loads(text) == scene
 
 
-def test_negative_zero_and_huge_floats_round_trip_exactly() -> None:
+def test_negative_zero_and_extreme_floats_round_trip_exactly() -> None:
     scene = Scene()
-    scene.material.front.emission = [-0.0, 1e300, 5e-324, 2.0**53]
-    scene.light_model.ambient = [0.1 + 0.2, -1 / 3, 123456789.125, -7.0]
+    scene.material.front.emission = [-0.0, 1e6, 5e-324, 2.0**-60]
+    scene.light_model.ambient = [0.1 + 0.2, -1 / 3, 123456.125, -7.0]
     back = loads(dumps(scene))
     assert repr(back) == repr(scene)
     assert math.copysign(1.0, back.material.front.emission[0]) == -1.0
@@ -225,65 +220,6 @@ def test_dumps_refuses_illegal_values(change: Any, path: str) -> None:
 
 
 # ---- exact round trip of any valid scene ----
-
-finite = st.floats(allow_nan=False, allow_infinity=False)
-colours = st.lists(finite, min_size=4, max_size=4)
-coordinates = st.floats(min_value=-1e3, max_value=1e3, allow_nan=False)
-
-
-@st.composite
-def lights(draw: st.DrawFn) -> Light:
-    factors = draw(st.lists(st.floats(min_value=0.0, max_value=1e300), min_size=3, max_size=3))
-    assume(any(k > 0.0 for k in factors))
-    direction = draw(st.lists(finite, min_size=3, max_size=3))
-    assume(any(v != 0.0 for v in direction))
-    return Light(
-        enabled=draw(st.booleans()),
-        space=draw(st.sampled_from(SPACES)),
-        position=draw(st.lists(finite, min_size=4, max_size=4)),
-        ambient=draw(colours), diffuse=draw(colours), specular=draw(colours),
-        spot_direction=direction,
-        spot_exponent=draw(st.floats(min_value=0.0, max_value=128.0)),
-        spot_cutoff=draw(st.one_of(st.just(180.0), st.floats(min_value=0.0, max_value=90.0))),
-        constant_attenuation=factors[0], linear_attenuation=factors[1], quadratic_attenuation=factors[2],
-    )
-
-
-def materials(draw: st.DrawFn) -> Material:
-    return Material(draw(colours), draw(colours), draw(colours), draw(colours),
-                    draw(st.floats(min_value=0.0, max_value=128.0)))
-
-
-@st.composite
-def cameras(draw: st.DrawFn) -> Camera:
-    eye, target, up = (draw(st.lists(coordinates, min_size=3, max_size=3)) for _ in range(3))
-    forward = [t - e for t, e in zip(target, eye, strict=True)]
-    length_f, length_u = math.hypot(*forward), math.hypot(*up)
-    assume(length_f > 1e-3 and length_u > 1e-3)
-    cross = [forward[1] * up[2] - forward[2] * up[1], forward[2] * up[0] - forward[0] * up[2],
-             forward[0] * up[1] - forward[1] * up[0]]
-    assume(math.hypot(*cross) / (length_f * length_u) > 1e-3)  # clearly not parallel
-    near = draw(st.floats(min_value=0.0, max_value=1e6, exclude_min=True))
-    far = draw(st.floats(min_value=near, max_value=1e12, exclude_min=True))
-    fov = draw(st.floats(min_value=0.0, max_value=180.0, exclude_min=True, exclude_max=True))
-    return Camera(eye, target, up, fov, near, far)
-
-
-@st.composite
-def scenes(draw: st.DrawFn) -> Scene:
-    return Scene(
-        name=draw(st.text(max_size=30)),
-        notes=draw(st.text(max_size=100)),
-        material=Materials(materials(draw), materials(draw)),
-        light_model=LightModel(draw(colours), draw(st.booleans()), draw(st.booleans()),
-                               draw(st.sampled_from(COLOR_CONTROLS))),
-        lights=[draw(lights()) for _ in range(MAX_LIGHTS)],
-        terms=Terms(*(draw(st.booleans()) for _ in TERM_NAMES)),
-        view=View(draw(st.sampled_from(OBJECTS)), draw(st.sampled_from(SHADINGS)),
-                  draw(st.integers(min_value=4, max_value=256)), draw(st.lists(finite, min_size=3, max_size=3))),
-        camera=draw(cameras()),
-    )
-
 
 @settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(scenes())
@@ -475,7 +411,16 @@ BAD: list[tuple[str, Any, str, str]] = [
     ("spot-cutoff-minus-1", LIGHT0 % '"spot_cutoff": -1', "lights[0].spot_cutoff", "or 180 for no spot"),
     ("negative-attenuation", preset(lights=[{}, {"linear_attenuation": -0.5}]), "lights[1].linear_attenuation",
      "≥ 0"),
-    ("all-zero-attenuation", LIGHT0 % '"constant_attenuation": 0', "lights[0]", "all three attenuation factors"),
+    ("all-zero-attenuation", LIGHT0 % '"constant_attenuation": 0', "lights[0]",
+     "GL allows that (Table 2.10 asks only for ≥ 0), but att_i = 1/0 follows, so Lighting Lab refuses it"),
+    ("zero-position", LIGHT0 % '"position": [0, 0, 0, 0]', "lights[0].position", "(0, 0, 0, 0) is no light"),
+    ("point-beyond-limit", LIGHT0 % '"position": [1, 0, 0, 1e-9]', "lights[0].position",
+     "the light's point xyz/w lies beyond ±1e6"),
+    ("colour-beyond-limit", preset(material={"front": {"diffuse": [2e6, 0, 0]}}), "material.front.diffuse[0]",
+     "2000000 is too large; Lighting Lab takes numbers within ±1e6"),
+    ("attenuation-beyond-limit", LIGHT0 % '"quadratic_attenuation": 1e7', "lights[0].quadratic_attenuation",
+     "too large"),
+    ("far-beyond-limit", CAMERA % '"far": 1e12', "camera.far", "too large"),
     ("unknown-top-key", preset(nmae="x"), "nmae", "unknown key; did you mean 'name'?"),
     ("unknown-top-key-no-match", preset(zzz=1), "zzz", "unknown key; the keys here are 'format'"),
     ("unknown-material-face", preset(material={"frnt": {}}), "material.frnt", "did you mean 'front'?"),
@@ -508,8 +453,9 @@ BAD: list[tuple[str, Any, str, str]] = [
     ("tessellation-257", preset(view={"tessellation": 257}), "view.tessellation", "use 4–256"),
     ("tessellation-64.5", preset(view={"tessellation": 64.5}), "view.tessellation", "not an integer"),
     ("tessellation-64.0", preset(view={"tessellation": 64.0}), "view.tessellation", "not an integer"),
-    ("fov-0", CAMERA % '"fov_y_deg": 0', "camera.fov_y_deg", "strictly between 0 and 180"),
-    ("fov-180", CAMERA % '"fov_y_deg": 180', "camera.fov_y_deg", "strictly between 0 and 180"),
+    ("fov-0", CAMERA % '"fov_y_deg": 0', "camera.fov_y_deg", "at least 0.01° and less than 180°"),
+    ("fov-tiny", CAMERA % '"fov_y_deg": 1e-9', "camera.fov_y_deg", "at least 0.01° and less than 180°"),
+    ("fov-180", CAMERA % '"fov_y_deg": 180', "camera.fov_y_deg", "at least 0.01° and less than 180°"),
     ("near-0", CAMERA % '"near": 0', "camera.near", "near must be > 0"),
     ("near-equals-far", CAMERA % '"near": 10, "far": 10', "camera.far", "greater than near (10)"),
     ("near-beyond-far", CAMERA % '"near": 5, "far": 1', "camera.far", "greater than near (5)"),

@@ -15,6 +15,8 @@ import sys
 import moderngl
 import numpy as np
 import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
 from app import geometry
 from app.camera import projection_matrix, view_matrix
@@ -23,7 +25,9 @@ from app.model import Material, Scene, opengl_defaults
 from app.offscreen import render_image
 from app.renderer import Renderer, column_major, load_shader_source
 from app.resources import shaders_dir
+from tests import strategies
 from tests.conftest import REPO
+from tests.test_lighting import special_points
 
 pytestmark = pytest.mark.gl
 
@@ -411,3 +415,87 @@ def test_the_probe_finds_the_surface_that_per_pixel_shading_lights(renderer) -> 
     assert renderer.probe(scene, SIZE, (0, 0)) is None  # the corner shows only the background
     position, normal, face = renderer.probe(scene, SIZE, (SIZE[0] // 2, SIZE[1] // 2))
     assert face == "front" and position[2] == pytest.approx(-4.0, abs=1e-2) and normal[2] > 0.999
+
+
+# ---- no legal scene makes the shaders compute NaN or inf ----
+# The final colours are clamped, and clamp() may hide a NaN (llvmpipe turns it into 0), so a test-only
+# vertex shader captures every raw factor the equation's GLSL functions compute, by transform feedback.
+
+RAW_VERTEX_SHADER = """
+#version 330 core
+#include "lighting.glsl"
+uniform mat4 model_view;
+uniform mat4 projection;
+uniform mat3 normal_matrix;
+uniform int slot;        // which enabled light to take apart
+in vec3 in_position;     // V, eye space
+in vec3 in_normal;       // n, eye space
+out vec4 colors;         // c_pri.rgb + c_sec.r from lit_colors (clamped)
+out vec4 vp_distance;    // VP_pli, ‖VP_pli‖
+out vec4 factors;        // att_i, spot_i, n·VP_pli, n·ĥ_i
+out vec4 terms;          // f_i·(n⊙ĥ_i)^s_rm, n⊙VP_pli, |VP_e|, the light's unclamped ambient+diffuse+specular (r)
+void main() {
+    vec3 n = safe_normalize(in_normal);
+    vec4 primary, secondary;
+    lit_colors(in_position, n, front_material, primary, secondary);
+    colors = vec4(primary.rgb, secondary.r);
+    LightState light = lights[slot];
+    float distance;
+    vec3 VP = light_vector(light, in_position, distance);
+    vec3 toward_eye = eye_vector(in_position, model_flags.x != 0);
+    float att = attenuation(light, distance);
+    float spot = spot_factor(light, VP);
+    float n_dot_vp = dot(n, VP);
+    float n_dot_h = dot(n, half_vector(VP, toward_eye));
+    float specular = specular_factor(n_dot_vp, n_dot_h, front_material.shininess.x);
+    float sum = att * spot * (front_material.ambient.r * light.ambient.r
+                              + diffuse_factor(n_dot_vp) * front_material.diffuse.r * light.diffuse.r
+                              + specular * front_material.specular.r * light.specular.r);
+    vp_distance = vec4(VP, distance);
+    factors = vec4(att, spot, n_dot_vp, n_dot_h);
+    terms = vec4(specular, diffuse_factor(n_dot_vp), length(toward_eye), sum);
+    gl_Position = projection * model_view * vec4(in_position, 1.0) + vec4(normal_matrix * in_normal, 0.0);
+}
+"""
+RAW_VARYINGS = ["colors", "vp_distance", "factors", "terms"]
+
+
+@pytest.fixture(scope="module")
+def raw_program(renderer, tmp_path_factory):
+    folder = tmp_path_factory.mktemp("raw")
+    (folder / "lighting.glsl").write_text((shaders_dir() / "lighting.glsl").read_text())
+    (folder / "raw.vert").write_text(RAW_VERTEX_SHADER)
+    program = renderer.ctx.program(vertex_shader=load_shader_source(folder / "raw.vert"), varyings=RAW_VARYINGS)
+    yield program
+    program.release()
+
+
+def raw_factors(renderer: Renderer, program: moderngl.Program, scene: Scene, V: np.ndarray, n: np.ndarray,
+                slot: int) -> np.ndarray:
+    """The raw GLSL factors at eye-space points V (N, 3) with normals n (N, 3): (N, 4 varyings, 4)."""
+    ctx = renderer.ctx
+    vbo = ctx.buffer(np.hstack([V, n]).astype(np.float32).tobytes())
+    vao = ctx.vertex_array(program, [(vbo, "3f 3f", "in_position", "in_normal")])
+    out = ctx.buffer(reserve=len(V) * len(RAW_VARYINGS) * 16)
+    target = ctx.simple_framebuffer((1, 1))
+    try:
+        target.use()
+        renderer.bind_scene(program, scene, 1.0)
+        program["slot"].value = slot
+        vao.transform(out, moderngl.POINTS, vertices=len(V))
+        return np.frombuffer(out.read(), dtype=np.float32).reshape(-1, len(RAW_VARYINGS), 4)
+    finally:
+        for resource in (target, out, vao, vbo):
+            resource.release()
+
+
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(scene=strategies.scenes(), seed=st.integers(0, 2**32 - 1))
+def test_no_legal_scene_makes_the_shaders_compute_nan_or_inf(renderer, raw_program, scene, seed) -> None:
+    rng = np.random.default_rng(seed)
+    V = np.vstack([rng.uniform(-10.0, 10.0, (16, 3)), special_points(scene)])
+    n = np.vstack([rng.normal(size=(16, 3)), np.tile([0.0, 1.0, 0.0], (len(V) - 16, 1))])
+    scene.lights[0].enabled = True  # at least one light to take apart
+    for slot in range(sum(light.enabled for light in scene.lights)):
+        values = raw_factors(renderer, raw_program, scene, V, n, slot)
+        assert np.all(np.isfinite(values)), (slot, values[~np.isfinite(values).all(axis=(1, 2))])

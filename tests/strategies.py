@@ -1,0 +1,104 @@
+"""Hypothesis strategies for the whole legal parameter space of a scene (app.model's rules).
+
+A helper module for tests, not a test file. Numbers range over everything the rules allow, ±1e6
+(app.model.MAX_MAGNITUDE) included; each draw is filtered by the model's own checks, so a strategy and
+the rules cannot drift apart.
+"""
+
+from __future__ import annotations
+
+from hypothesis import assume
+from hypothesis import strategies as st
+
+from app.model import (
+    COLOR_CONTROLS,
+    FOV_MIN_DEG,
+    MAX_LIGHTS,
+    MAX_MAGNITUDE,
+    OBJECTS,
+    SHADINGS,
+    SPACES,
+    TERM_NAMES,
+    Camera,
+    Light,
+    LightModel,
+    Material,
+    Materials,
+    Scene,
+    Terms,
+    View,
+    check_attenuation,
+    check_position,
+    check_up,
+)
+
+# Any legal number, with the small values and exact zeros lessons use drawn often.
+legal = st.one_of(
+    st.floats(min_value=-MAX_MAGNITUDE, max_value=MAX_MAGNITUDE, allow_nan=False, allow_infinity=False),
+    st.floats(min_value=-4.0, max_value=4.0),
+    st.sampled_from([0.0, -0.0, 1.0, -1.0, 0.5]),
+)
+colours = st.lists(legal, min_size=4, max_size=4)
+coordinates = st.one_of(st.floats(min_value=-1e3, max_value=1e3, allow_nan=False),
+                        st.sampled_from([1e-300, -1e-300, 5e-324]))
+attenuation_factor = st.one_of(st.floats(min_value=0.0, max_value=MAX_MAGNITUDE), st.sampled_from([0.0, 1.0]))
+
+
+@st.composite
+def positions(draw: st.DrawFn) -> list[float]:
+    """P_pli: directional (w = 0), at a point (w = 1), or any legal homogeneous 4-vector."""
+    xyz = draw(st.lists(legal, min_size=3, max_size=3))
+    w = draw(st.one_of(st.just(0.0), st.just(1.0), legal))
+    position = [*xyz, w]
+    assume(check_position(position) is None)
+    return position
+
+
+@st.composite
+def lights(draw: st.DrawFn) -> Light:
+    factors = draw(st.lists(attenuation_factor, min_size=3, max_size=3))
+    assume(check_attenuation(*factors) is None)
+    direction = draw(st.lists(legal, min_size=3, max_size=3))
+    assume(any(v != 0.0 for v in direction))
+    return Light(
+        enabled=draw(st.booleans()),
+        space=draw(st.sampled_from(SPACES)),
+        position=draw(positions()),
+        ambient=draw(colours), diffuse=draw(colours), specular=draw(colours),
+        spot_direction=direction,
+        spot_exponent=draw(st.one_of(st.floats(min_value=0.0, max_value=128.0), st.just(0.0))),
+        spot_cutoff=draw(st.one_of(st.just(180.0), st.just(90.0), st.floats(min_value=0.0, max_value=90.0))),
+        constant_attenuation=factors[0], linear_attenuation=factors[1], quadratic_attenuation=factors[2],
+    )
+
+
+def materials(draw: st.DrawFn) -> Material:
+    return Material(draw(colours), draw(colours), draw(colours), draw(colours),
+                    draw(st.one_of(st.floats(min_value=0.0, max_value=128.0), st.just(0.0))))
+
+
+@st.composite
+def cameras(draw: st.DrawFn) -> Camera:
+    eye, target, up = (draw(st.lists(coordinates, min_size=3, max_size=3)) for _ in range(3))
+    assume(eye != target and any(v != 0.0 for v in up))
+    assume(check_up(eye, target, up) is None)
+    near = draw(st.floats(min_value=0.0, max_value=MAX_MAGNITUDE / 2, exclude_min=True))
+    far = draw(st.floats(min_value=near, max_value=MAX_MAGNITUDE, exclude_min=True))
+    fov = draw(st.floats(min_value=FOV_MIN_DEG, max_value=180.0, exclude_max=True))
+    return Camera(eye, target, up, fov, near, far)
+
+
+@st.composite
+def scenes(draw: st.DrawFn) -> Scene:
+    return Scene(
+        name=draw(st.text(max_size=30)),
+        notes=draw(st.text(max_size=100)),
+        material=Materials(materials(draw), materials(draw)),
+        light_model=LightModel(draw(colours), draw(st.booleans()), draw(st.booleans()),
+                               draw(st.sampled_from(COLOR_CONTROLS))),
+        lights=[draw(lights()) for _ in range(MAX_LIGHTS)],
+        terms=Terms(*(draw(st.booleans()) for _ in TERM_NAMES)),
+        view=View(draw(st.sampled_from(OBJECTS)), draw(st.sampled_from(SHADINGS)),
+                  draw(st.integers(min_value=4, max_value=256)), draw(st.lists(legal, min_size=3, max_size=3))),
+        camera=draw(cameras()),
+    )
