@@ -190,12 +190,8 @@ def check_finite(value: float) -> str | None:
 
 
 def check_numbers(values: list[float]) -> str | None:
-    """The first component that breaks check_finite, named by its index."""
-    for index, value in enumerate(values):
-        problem = check_finite(value)
-        if problem is not None:
-            return f"[{index}] {problem}"
-    return None
+    """check_finite for each component of a colour or vector: the first problem found."""
+    return next((problem for problem in map(check_finite, values) if problem is not None), None)
 
 
 def check_range(value: float, low: float, high: float) -> str | None:

@@ -5,7 +5,6 @@ UI layer: imgui_bundle widgets only, no GL. The host begins the window and calls
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -14,6 +13,7 @@ from imgui_bundle import hello_imgui, imgui
 from app import help_text, term_switches
 from app.model import (
     COLOR_CONTROLS,
+    MAX_MAGNITUDE,
     SHININESS_RANGE,
     SPACES,
     SPOT_CUTOFF_MAX_CONE,
@@ -26,13 +26,13 @@ from app.model import (
     Terms,
     check_attenuation,
     check_direction,
-    check_finite,
+    check_numbers,
+    check_position,
     check_range,
     check_spot_cutoff,
     default_light,
 )
 
-FLT_MAX = 3.4028234663852886e38  # largest float32: "no upper bound" for ImGui widgets
 # Colours may be any finite real in GL: Float shows 0.000 values, HDR lifts ImGui's 0..1 limits (also for
 # typed values). NoOptions hides the RGB/HSV/Hex menu, whose Hex and 0..255 modes would clamp to [0, 1].
 COLOR_FLAGS = (
@@ -199,10 +199,8 @@ def _color(ui: PanelState, owner: Material | LightModel | Light, attr: str, key:
     changed, new = imgui.color_edit4(widget_label(key, scope), values, COLOR_FLAGS)
     help_marker(key)
     note_key = f"{scope}.{attr}"
-    if changed:
-        bad = next((check_finite(v) for v in new if check_finite(v) is not None), None)
-        if _refuse(ui, note_key, bad):
-            setattr(owner, attr, [_tidy(v) for v in new])
+    if changed and _refuse(ui, note_key, check_numbers(new)):
+        setattr(owner, attr, [_tidy(v) for v in new])
     _show_note(ui, note_key)
 
 
@@ -417,7 +415,7 @@ def _position(ui: PanelState, light: Light, index: int) -> None:
     note_key = f"{scope}.position"
     xyz = light.position[:3]
     clicked = imgui.radio_button(directional_label(index), light.is_directional)
-    if clicked and not light.is_directional and _refuse(ui, note_key, _directional_rule(xyz)):
+    if clicked and not light.is_directional and _refuse(ui, note_key, check_position([*xyz, 0.0])):
         light.position = [*xyz, 0.0]
     imgui.same_line()
     if imgui.radio_button(positional_label(index), not light.is_directional) and light.is_directional:
@@ -427,19 +425,9 @@ def _position(ui: PanelState, light: Light, index: int) -> None:
 
     changed, new = imgui.drag_float4(widget_label("light.position", scope), light.position, 0.02)
     help_marker("light.position")
-    if changed:
-        bad = next((check_finite(v) for v in new if check_finite(v) is not None), None)
-        if bad is None and new[3] == 0.0:
-            bad = _directional_rule(new[:3])
-        if _refuse(ui, note_key, bad):
-            light.position = [_tidy(v) for v in new]
+    if changed and _refuse(ui, note_key, check_position(new)):
+        light.position = [_tidy(v) for v in new]
     _show_note(ui, note_key)
-
-
-def _directional_rule(xyz: list[float]) -> str | None:
-    if all(v == 0.0 for v in xyz):
-        return "a directional light (w = 0) needs a direction (x, y, z) ≠ (0, 0, 0)"
-    return None
 
 
 def _spot(ui: PanelState, light: Light, index: int) -> None:
@@ -479,23 +467,16 @@ def _attenuation(ui: PanelState, light: Light, index: int) -> None:
     names = ("constant_attenuation", "linear_attenuation", "quadratic_attenuation")
     for attr in names:
         key = f"light.{attr}"
-        changed, value = imgui.drag_float(widget_label(key, scope), getattr(light, attr), 0.01, 0.0, FLT_MAX,
+        changed, value = imgui.drag_float(widget_label(key, scope), getattr(light, attr), 0.01, 0.0, MAX_MAGNITUDE,
                                           "%.4f", CLAMP)
         help_marker(key)
         if changed:
             k = [_tidy(value) if other == attr else getattr(light, other) for other in names]
-            if _refuse(ui, note_key, _attenuation_rule(k)):
+            if _refuse(ui, note_key, check_attenuation(*k)):
                 setattr(light, attr, k[names.index(attr)])
     if light.is_directional:
         imgui.text_disabled("Directional light: att_i = 1 whatever k (eq. 2.4).")
     _show_note(ui, note_key)
-
-
-def _attenuation_rule(k: list[float]) -> str | None:
-    why = check_attenuation(k[0], k[1], k[2])
-    if why is not None and all(math.isfinite(v) and v >= 0.0 for v in k):
-        return "k_0i, k_1i and k_2i cannot all be 0 (att_i = 1/0); raise another factor first"
-    return why
 
 
 def draw_lights(scene: Scene, ui: PanelState) -> None:

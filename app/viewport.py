@@ -11,7 +11,7 @@ from app import camera as camera_math
 from app import help_text
 from app.lighting import evaluate
 from app.markers import ARROW_DISTANCE, ARROW_LENGTH, light_in_world_space
-from app.model import Camera, Scene
+from app.model import Camera, Scene, check_position
 from app.renderer import Renderer, RenderTarget
 
 gizmo = imguizmo_module.im_guizmo
@@ -205,7 +205,9 @@ class Viewport:
         new_position = world if light.space == "world" else view @ world
         if not directional:
             new_position *= light.position[3]  # keep the user's w; the point is still xyz/w
-        light.position = [float(v) for v in new_position]
+        position = [float(v) for v in new_position]
+        if check_position(position) is None:  # the same rule as the panel and presets (no drag to a NaN)
+            light.position = position
 
     def _probe_tooltip(self, scene: Scene, origin: imgui.ImVec2) -> None:
         """Alt + hover: the numpy equation's terms at the surface point under the mouse, from the

@@ -17,6 +17,8 @@ from typing import Any
 
 import pytest
 
+from app.model import ALL_ZERO_ATTENUATION, check_position
+
 REPO = Path(__file__).resolve().parent.parent
 XVFB = ["xvfb-run", "-a", "-s", "-screen 0 1280x800x24 -nolisten tcp"]
 WINDOW_SIZE = (1280, 800)
@@ -72,6 +74,8 @@ def run_session(out_json: Path, shots: Path) -> None:
         ctx.item_input_value(diffuse + "/##X", 1.5)
         ctx.item_input_value(diffuse + "/##Y", "1e39")
         checkpoints["diffuse_note"] = ui.notes.get("front.diffuse", "")
+        ctx.item_input_value(diffuse + "/##Z", "2e6")  # finite, but beyond this app's ±1e6
+        checkpoints["diffuse_note_large"] = ui.notes.get("front.diffuse", "")
 
         # light model
         ctx.item_click("**/" + panel.widget_label("light_model.local_viewer", "model"))
@@ -88,6 +92,10 @@ def run_session(out_json: Path, shots: Path) -> None:
         ctx.item_input_value("**/" + panel.widget_label("light.constant_attenuation", "light1"), 0.0)
         ctx.item_input_value("**/" + panel.widget_label("light.linear_attenuation", "light1"), 0.0)  # refused
         checkpoints["attenuation_note"] = ui.notes.get("light1.attenuation", "")
+        position = "//Lighting/light1/" + panel.widget_label("light.position", "light1")
+        ctx.item_input_value(position + "/$$2", 0.0)  # (0, 0, 0, 0): refused, as the preset loader does
+        checkpoints["position_note"] = ui.notes.get("light1.position", "")
+        checkpoints["position_after_zero"] = list(scene.lights[1].position)
         ctx.item_click("**/" + panel.positional_label(1))
         checkpoints["light1_positional"] = list(scene.lights[1].position)
         testing.capture(ctx, str(shots / "panel_light1.png"))
@@ -268,6 +276,7 @@ def test_material_and_light_model(session: dict[str, Any]) -> None:
     assert checks["shininess_76.8"] == 76.8 == front["shininess"]
     assert front["diffuse"] == [1.5, 0.8, 0.8, 1.0]  # HDR colour kept; the overflow to inf refused
     assert "not a finite number" in checks["diffuse_note"]
+    assert "too large; Lighting Lab takes numbers within ±1e6" in checks["diffuse_note_large"]
     assert session["scene"]["material"]["back"] == {  # only the back tab's own edit reached it
         "emission": [0.0, 0.0, 0.0, 1.0], "ambient": [0.2, 0.2, 0.2, 1.0], "diffuse": [0.8, 0.8, 0.8, 1.0],
         "specular": [0.0, 0.0, 0.0, 1.0], "shininess": 20.0,
@@ -285,7 +294,9 @@ def test_light_controls(session: dict[str, Any]) -> None:
     assert light["spot_exponent"] == 128.0
     assert (light["constant_attenuation"], light["linear_attenuation"], light["quadratic_attenuation"]) == (
         0.0, 0.5, 0.0)
-    assert "cannot all be 0" in checks["attenuation_note"]
+    assert checks["attenuation_note"] == ALL_ZERO_ATTENUATION  # the loader's words (app.model)
+    assert checks["position_note"] == check_position([0.0, 0.0, 0.0, 0.0])
+    assert checks["position_after_zero"] == [0.0, 0.0, 1.0, 0.0]
     assert checks["light1_positional"] == [0.0, 0.0, 1.0, 1.0]  # positional keeps xyz, sets w = 1
     assert light["diffuse"] == [0.0, 0.0, 0.0, 1.0]  # nothing else of light 1 changed
     assert session["scene"]["lights"][0]["enabled"] is True
