@@ -60,7 +60,7 @@ def scan(folder: Path) -> dict[str, list[Path]]:
     """The presets under `folder`, grouped by sub-folder ('' for the top level), sorted by name."""
     groups: dict[str, list[Path]] = {}
     if folder.is_dir():
-        for path in sorted(folder.rglob("*.json")):
+        for path in presets.preset_files(folder):
             relative = "" if path.parent == folder else path.parent.relative_to(folder).as_posix()
             groups.setdefault(relative, []).append(path)
     return dict(sorted(groups.items(), key=lambda item: (item[0] != "lessons", item[0])))

@@ -8,7 +8,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-ANY_COLOUR = "any finite real per component; negative and > 1 are legal (only the lit result is clamped to [0, 1])"
+ANY_COLOUR = ("any real per component, as in GL: negative and > 1 are legal (only the lit result is clamped to "
+              "[0, 1]); Lighting Lab keeps every number within ±1e6")
 C_PRI = "c_pri, GL 2.1 §2.14.1 p. 62"
 NOT_GL_STATE = "Lighting Lab switch (not GL state)"
 
@@ -42,7 +43,10 @@ _ATT_EQUATION = (
     "att_i = 1 / (k_0i + k_1i·d + k_2i·d²), d = ‖VP_pli‖ = distance from the vertex to the light, for a "
     "positional light; att_i = 1 for a directional light (eq. 2.4). It multiplies all three per-light terms."
 )
-_ATT_RANGE = "≥ 0 (GL_INVALID_VALUE if negative); not all three 0 (that would divide by zero)"
+_ATT_RANGE = (
+    "≥ 0 (GL_INVALID_VALUE if negative, GL 2.1 Table 2.10). All three 0 is legal in GL, but att_i = 1/0 follows, "
+    "so refusing it is Lighting Lab's own rule"
+)
 _SPOT_EQUATION = (
     "spot_i = (P_pliV⊙ŝ_dli)^s_rli if P_pliV⊙ŝ_dli ≥ cos(c_rli); 0 outside the cone; 1 if c_rli = 180 (eq. 2.5). "
     "P_pliV = unit vector from the light to the vertex. Lighting Lab, like Mesa, makes the cone test on the "
@@ -140,7 +144,8 @@ ENTRIES: dict[str, HelpEntry] = {
         "P_pli", "GL_POSITION (glLight)",
         "Homogeneous position (x, y, z, w). w = 0: a directional light coming from direction (x, y, z), the "
         "same at every vertex. w ≠ 0: a positional light at (x/w, y/w, z/w).",
-        "4 finite numbers; a directional light needs (x, y, z) ≠ 0", "(0, 0, 1, 0): directional, shining along −z",
+        "4 numbers within ±1e6; a directional light (w = 0) needs (x, y, z) ≠ 0; a point xyz/w stays within ±1e6",
+        "(0, 0, 1, 0): directional, shining along −z",
         "VP_pli = unit vector from the vertex to the light; att_i uses the distance ‖VP_pli‖ (eq. 2.4)",
         "The unit vector VP_pli and the distance ‖VP_pli‖ are two different quantities.",
     ),
@@ -175,7 +180,7 @@ ENTRIES: dict[str, HelpEntry] = {
     "light.spot_direction": HelpEntry(
         "s_dli", "GL_SPOT_DIRECTION (glLight)",
         "Axis of the spot cone, used normalised (ŝ_dli). Matters only when c_rli ≠ 180.",
-        "3 finite numbers, not all 0", "(0, 0, −1)", _SPOT_EQUATION,
+        "3 numbers within ±1e6, not all 0", "(0, 0, −1)", _SPOT_EQUATION,
     ),
     "light.spot_exponent": HelpEntry(
         "s_rli", "GL_SPOT_EXPONENT (glLight)",

@@ -120,8 +120,9 @@ def spot_factor(eye_light: EyeLight, VP: FloatArray) -> FloatArray:
     if not eye_light.is_spot:
         return np.ones(len(VP))
     cos_angle = -dot(VP, eye_light.spot_direction)  # P_pliV·ŝ_dli, P_pliV = −VP_pli
-    # The cone test uses the unclamped cosine, as every GL does: clamped first, a 90° cone would take in
-    # the whole half-space behind the light (0 ≥ cos 90°).
+    # The cone test uses the unclamped cosine, where eq. 2.5 writes the clamped P_pliV⊙ŝ_dli: a deviation
+    # shared with Mesa, visible only at c_rli = 90 with s_rli = 0 (eq. 2.5 as written would light the whole
+    # half-space behind the light there, since 0 ≥ cos 90°).
     inside = cos_angle >= eye_light.cos_cutoff
     exponent = eye_light.light.spot_exponent
     in_cone = np.ones_like(cos_angle) if exponent == 0.0 else np.power(np.maximum(cos_angle, 0.0), exponent)

@@ -12,6 +12,7 @@ import numbers
 import os
 import unicodedata
 from collections.abc import Callable, Sequence
+from pathlib import Path
 from typing import NoReturn, TypeVar
 
 from app.files import atomic_write_bytes
@@ -49,6 +50,7 @@ from app.model import (
     check_up,
     default_light,
 )
+from app.resources import presets_dir
 
 FORMAT = "lighting-lab-preset"
 VERSION = 1
@@ -56,7 +58,7 @@ MAX_PRESET_BYTES = 1024 * 1024  # a larger file is refused before it is parsed
 
 # The keys of each object, in the order of design.md's example; dumps writes them in this order.
 _TOP_KEYS = (
-    "format", "version", "name", "notes", "material", "light_model", "lights", "terms", "view", "camera",
+    "$schema", "format", "version", "name", "notes", "material", "light_model", "lights", "terms", "view", "camera",
 )
 _MATERIALS_KEYS = ("front", "back")
 _MATERIAL_KEYS = ("emission", "ambient", "diffuse", "specular", "shininess")
@@ -182,6 +184,7 @@ def _read_scene(source: str, data: object) -> Scene:
               f'{{"format": "{FORMAT}", "version": {VERSION}, ...}}')
     _check_format_and_version(source, data)
     top = _Section(source, "", data, _TOP_KEYS)
+    top.string("$schema", "")  # where an editor finds the JSON Schema; nothing for the scene
     return Scene(
         name=top.string("name", ""),
         notes=top.string("notes", ""),
@@ -439,12 +442,41 @@ def _number(source: str, path: str, value: object, check: _Check | None = None) 
 # ---- writing ----
 
 
-def dumps(scene: Scene) -> str:
+SCHEMA_NAME = "preset.schema.json"  # the JSON Schema (draft 2020-12) of this format, in the presets folder
+
+
+def schema_path() -> Path:
+    """The JSON Schema shipped with Lighting Lab (presets/preset.schema.json; inside the package when installed)."""
+    return presets_dir() / SCHEMA_NAME
+
+
+def schema_reference(path: str | os.PathLike[str]) -> str:
+    """The `$schema` value for a preset saved at `path`: "./preset.schema.json" if the folder holds a copy
+    of the schema (a teacher's shared folder); relative ("./…", "../…") inside Lighting Lab's own presets
+    folder, so the shipped presets move with it; else the file:// URI of the installed schema."""
+    schema = schema_path().resolve()
+    folder = Path(os.path.realpath(path)).parent
+    if (folder / SCHEMA_NAME).is_file():
+        return f"./{SCHEMA_NAME}"
+    if folder.is_relative_to(schema.parent):
+        relative = os.path.relpath(schema, folder).replace(os.sep, "/")
+        return relative if relative.startswith("../") else f"./{relative}"
+    return schema.as_uri()
+
+
+def preset_files(folder: Path) -> list[Path]:
+    """The preset files under `folder`, sorted: every .json file except JSON Schemas (*.schema.json)."""
+    return sorted(path for path in folder.rglob("*.json") if not path.name.endswith(".schema.json"))
+
+
+def dumps(scene: Scene, schema: str | None = None) -> str:
     """The scene as preset JSON text with every key, all 8 lights, 2-space indent and a final newline.
 
-    Raises PresetError naming the field if the scene holds an illegal value. loads(dumps(s)) == s exactly.
+    schema: the `$schema` value (an editor's link to the JSON Schema); defaults to the installed schema's
+    file:// URI. Raises PresetError naming the field if the scene holds an illegal value.
+    loads(dumps(s)) == s exactly.
     """
-    return _dumps(scene, "<scene>")
+    return _dumps(scene, "<scene>", schema_path().resolve().as_uri() if schema is None else schema)
 
 
 def save(scene: Scene, path: str | os.PathLike[str]) -> None:
@@ -454,7 +486,7 @@ def save(scene: Scene, path: str | os.PathLike[str]) -> None:
     scene holds an illegal value or the file cannot be written.
     """
     source = os.fsdecode(path)
-    data = _dumps(scene, source).encode("utf-8")
+    data = _dumps(scene, source, schema_reference(path)).encode("utf-8")
     folder = os.path.dirname(os.path.realpath(path))
     if not os.path.isdir(folder):
         _fail(source, "", f"the folder {folder} does not exist; create it or choose another folder")
@@ -466,11 +498,11 @@ def save(scene: Scene, path: str | os.PathLike[str]) -> None:
                           "and the disk is not full, or choose another place") from error
 
 
-def _dumps(scene: Scene, source: str) -> str:
+def _dumps(scene: Scene, source: str, schema: str) -> str:
     if len(scene.lights) != MAX_LIGHTS:
         _fail(source, "lights", f"the scene holds {len(scene.lights)} lights; a scene holds exactly "
               f"{MAX_LIGHTS}")
-    data = _scene_to_json(scene)
+    data = {"$schema": schema, **_scene_to_json(scene)}
     _read_scene(source, data)  # the same rules as loading: an illegal value is never written
     return _format_json(data) + "\n"
 

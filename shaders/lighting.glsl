@@ -80,7 +80,7 @@ float spot_factor(LightState light, vec3 VP) {
     float cos_cutoff = light.attenuation.w;
     if (cos_cutoff == NO_SPOT) return 1.0;
     float cos_angle = dot(-VP, light.spot_direction.xyz);  // P_pliV·ŝ_dli
-    if (cos_angle < cos_cutoff) return 0.0;  // unclamped, as every GL: else a 90° cone lights behind it
+    if (cos_angle < cos_cutoff) return 0.0;  // unclamped, unlike eq. 2.5's ⊙: a deviation shared with Mesa
     float exponent = light.spot_direction.w;
     return exponent == 0.0 ? 1.0 : pow(max(cos_angle, 0.0), exponent);  // GLSL pow(0, 0) is undefined
 }

@@ -1,8 +1,8 @@
 """Hypothesis strategies for the whole legal parameter space of a scene (app.model's rules).
 
 A helper module for tests, not a test file. Numbers range over everything the rules allow, ±1e6
-(app.model.MAX_MAGNITUDE) included; each draw is filtered by the model's own checks, so a strategy and
-the rules cannot drift apart.
+(app.model.MAX_MAGNITUDE) included; each draw is checked with the model's own rules (and repaired or
+filtered), so a strategy and the rules cannot drift apart.
 """
 
 from __future__ import annotations
@@ -49,17 +49,19 @@ def positions(draw: st.DrawFn) -> list[float]:
     """P_pli: directional (w = 0), at a point (w = 1), or any legal homogeneous 4-vector."""
     xyz = draw(st.lists(legal, min_size=3, max_size=3))
     w = draw(st.one_of(st.just(0.0), st.just(1.0), legal))
-    position = [*xyz, w]
-    assume(check_position(position) is None)
-    return position
+    if check_position([*xyz, w]) is not None:  # (0, 0, 0, 0), or a point xyz/w beyond ±1e6: repaired, not
+        xyz, w = (xyz if any(xyz) else [0.0, 0.0, 1.0]), (w if w == 0.0 else 1.0)  # filtered, so draws stay cheap
+    return [*xyz, w]
 
 
 @st.composite
 def lights(draw: st.DrawFn) -> Light:
     factors = draw(st.lists(attenuation_factor, min_size=3, max_size=3))
-    assume(check_attenuation(*factors) is None)
+    if check_attenuation(*factors) is not None:  # all three 0
+        factors[0] = 1.0
     direction = draw(st.lists(legal, min_size=3, max_size=3))
-    assume(any(v != 0.0 for v in direction))
+    if not any(direction):
+        direction = [0.0, 0.0, -1.0]
     return Light(
         enabled=draw(st.booleans()),
         space=draw(st.sampled_from(SPACES)),

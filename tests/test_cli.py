@@ -130,7 +130,7 @@ def test_the_built_wheel_installs_and_renders_every_shipped_preset(tmp_path) -> 
                            cwd=outside, capture_output=True, text=True, timeout=60)
     assert where.returncode == 0, where.stderr
     assert all("site-packages" in line for line in where.stdout.splitlines()), where.stdout
-    for preset in sorted(PRESETS.rglob("*.json")):
+    for preset in presets.preset_files(PRESETS):
         out = outside / f"{preset.stem}.png"
         result = lighting_lab("render", str(preset), "-o", str(out), "--size", "80x60", cwd=outside,
                               python=str(env_dir / "bin" / "python"))

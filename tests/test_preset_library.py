@@ -126,7 +126,7 @@ def object_mask(pixels: np.ndarray, scene: Scene) -> np.ndarray:
 
 
 def test_every_preset_under_presets_loads() -> None:
-    files = sorted(PRESETS.rglob("*.json"))
+    files = presets.preset_files(PRESETS)
     assert len(files) >= 1 + 24 + len(LESSON_STEMS)
     for path in files:
         presets.load(path)  # raises PresetError with the file name
@@ -825,7 +825,7 @@ def shipped_texts() -> list[tuple[str, str]]:
     """(where, text) for everything a student can read: preset names and notes, the app's strings
     (docstrings excluded: those are for developers), and the README."""
     texts = [("README.md", (REPO / "README.md").read_text(encoding="utf-8"))]
-    for path in sorted(PRESETS.rglob("*.json")):
+    for path in presets.preset_files(PRESETS):
         scene = presets.load(path)
         texts += [(f"{path.name} name", scene.name), (f"{path.name} notes", scene.notes)]
     for path in sorted((REPO / "app").glob("*.py")):

@@ -158,8 +158,9 @@ def test_byte_order_mark_is_accepted(tmp_path: Path) -> None:
 def test_dumps_writes_every_key_in_design_order_with_all_lights() -> None:
     text = dumps(Scene())
     data = json.loads(text)
-    assert list(data) == ["format", "version", "name", "notes", "material", "light_model", "lights", "terms",
-                          "view", "camera"]
+    assert list(data) == ["$schema", "format", "version", "name", "notes", "material", "light_model", "lights",
+                          "terms", "view", "camera"]
+    assert data["$schema"] == presets.schema_path().resolve().as_uri()
     assert data["format"] == "lighting-lab-preset" and data["version"] == 1
     assert list(data["material"]) == ["front", "back"]
     assert list(data["material"]["back"]) == [f.name for f in dataclasses.fields(Material)]
@@ -238,7 +239,7 @@ def test_save_then_load_is_equal(scene: Scene) -> None:
         path = Path(folder) / "scene.json"
         save(scene, path)
         assert load(path) == scene
-        assert path.read_bytes() == dumps(scene).encode("utf-8")
+        assert path.read_bytes() == dumps(scene, presets.schema_reference(path)).encode("utf-8")
         assert os.listdir(folder) == ["scene.json"]
 
 
@@ -354,7 +355,8 @@ def test_save_into_a_read_only_folder_is_a_preset_error(tmp_path: Path) -> None:
 # ---- shipped presets ----
 
 
-@pytest.mark.parametrize("path", sorted(PRESETS_DIR.glob("*.json")), ids=lambda p: p.name)
+@pytest.mark.parametrize("path", [p for p in presets.preset_files(PRESETS_DIR) if p.parent == PRESETS_DIR],
+                         ids=lambda p: p.name)
 def test_every_shipped_preset_loads(path: Path) -> None:
     scene = load(path)
     assert scene.name, "a shipped preset should have a name"
@@ -368,7 +370,7 @@ def test_opengl_defaults_preset_is_gl_state_written_in_full() -> None:
     expected.notes = scene.notes
     assert scene == expected
     assert scene.name == "OpenGL defaults" and "GL_LIGHT0" in scene.notes
-    assert path.read_text(encoding="utf-8") == dumps(scene)  # every key, as save writes it
+    assert path.read_text(encoding="utf-8") == dumps(scene, "./preset.schema.json")  # every key, as save writes it
 
 
 # ---- malformed presets, each refused with its field path, in one line ----
@@ -422,7 +424,7 @@ BAD: list[tuple[str, Any, str, str]] = [
      "too large"),
     ("far-beyond-limit", CAMERA % '"far": 1e12', "camera.far", "too large"),
     ("unknown-top-key", preset(nmae="x"), "nmae", "unknown key; did you mean 'name'?"),
-    ("unknown-top-key-no-match", preset(zzz=1), "zzz", "unknown key; the keys here are 'format'"),
+    ("unknown-top-key-no-match", preset(zzz=1), "zzz", "unknown key; the keys here are '$schema', 'format'"),
     ("unknown-material-face", preset(material={"frnt": {}}), "material.frnt", "did you mean 'front'?"),
     ("unknown-material-key", preset(material={"front": {"shinyness": 10}}), "material.front.shinyness",
      "unknown key; did you mean 'shininess'?"),

@@ -91,7 +91,7 @@ def test_every_shipped_preset_loads_and_renders(renderer) -> None:
     from app import presets
     from app.offscreen import render_image
 
-    files = sorted(PRESETS.rglob("*.json"))
+    files = presets.preset_files(PRESETS)
     assert files, "presets/ is empty"
     for path in files:
         scene = presets.load(path)
