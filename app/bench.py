@@ -12,7 +12,7 @@ from collections.abc import Callable
 import numpy as np
 
 from app import lighting
-from app.model import Scene, opengl_defaults
+from app.model import SHADINGS, Scene, opengl_defaults
 
 
 def busy_scene(object_kind: str = "sphere", tessellation: int = 64) -> Scene:
@@ -53,7 +53,7 @@ def main() -> None:
     with headless_renderer() as renderer:
         print(f"renderer: {renderer.ctx.info['GL_RENDERER']}")
         for kind in ("sphere", "teapot"):
-            for shading in ("per_vertex", "per_fragment"):
+            for shading in SHADINGS:
                 scene = busy_scene(kind)
                 seconds = median_seconds(lambda s=scene, sh=shading: render_image(renderer, s, (1280, 720), sh), 5)
                 print(f"  {kind:7} {shading:12} 1280×720, 8 lights: {seconds * 1000:6.1f} ms a frame "

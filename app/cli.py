@@ -14,6 +14,7 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from app import __version__
+from app.model import SHADINGS
 
 EXIT_BAD_INPUT = 2
 EXIT_NO_GL = 1
@@ -46,7 +47,7 @@ def _render_parser() -> argparse.ArgumentParser:
     parser.add_argument("-o", "--output", required=True, help="the PNG file to write")
     parser.add_argument("--size", type=_image_size, default=(800, 600), metavar="WxH",
                         help="image size in pixels (default 800x600)")
-    parser.add_argument("--shading", choices=("per_vertex", "per_fragment"),
+    parser.add_argument("--shading", choices=SHADINGS,
                         help="override the preset's shading mode")
     return parser
 

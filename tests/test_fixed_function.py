@@ -147,9 +147,8 @@ def test_e5d_parts(ffgl: FixedFunctionGL) -> None:
     np.testing.assert_allclose(secondary[0], _grey(0.141111), atol=TOLERANCE)
 
 
-@pytest.mark.parametrize("name", ["E8", "E9", "E10"])
-def test_measured_vectors_outside_the_scene_model(name: str) -> None:
-    pytest.skip(f"{name} needs ColorMaterial, NORMALIZE off or a scaled modelview; the scene model has none")
+# The measured vectors E8 (ColorMaterial), E9 (GL_NORMALIZE off) and E10 (a scaled modelview) need state the
+# scene model does not have yet; they join MEASURED when it does (the "rest of GL's lighting state" issue).
 
 
 # ---- the harness itself ----

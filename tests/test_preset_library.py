@@ -136,7 +136,7 @@ def test_every_preset_under_presets_loads() -> None:
                          ids=lambda p: f"{p.parent.name}/{p.name}")
 def test_library_files_are_written_by_dumps_with_every_key(path: Path) -> None:
     """Written with app.presets.dumps: every key explicit, all 8 lights, and loading gives them back exactly."""
-    assert path.read_text(encoding="utf-8") == presets.dumps(presets.load(path))
+    assert path.read_text(encoding="utf-8") == presets.dumps(presets.load(path), presets.schema_reference(path))
 
 
 def test_each_lesson_has_a_name_notes_with_the_keys_and_a_small_picture() -> None:
