@@ -11,8 +11,8 @@ from collections.abc import Callable
 
 import numpy as np
 
-from app import lighting
-from app.model import SHADINGS, Scene, opengl_defaults
+from app.core import lighting
+from app.core.model import SHADINGS, Scene, opengl_defaults
 
 
 def busy_scene(object_kind: str = "sphere", tessellation: int = 64) -> Scene:
@@ -48,7 +48,7 @@ def main() -> None:
     seconds = median_seconds(lambda: lighting.evaluate(scene, positions, normals), 3)
     print(f"numpy equation: {count:,} vertices × 8 lights in {seconds:.2f} s ({count / seconds / 1e6:.2f} M/s)")
 
-    from app.offscreen import headless_renderer, render_image
+    from app.gpu.offscreen import headless_renderer, render_image
 
     with headless_renderer() as renderer:
         print(f"renderer: {renderer.ctx.info['GL_RENDERER']}")

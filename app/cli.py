@@ -14,7 +14,7 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from app import __version__
-from app.model import SHADINGS
+from app.core.model import SHADINGS
 
 EXIT_BAD_INPUT = 2
 EXIT_NO_GL = 1
@@ -63,7 +63,7 @@ def _main_parser() -> argparse.ArgumentParser:
 
 
 def render_command(argv: Sequence[str]) -> int:
-    from app import presets
+    from app.core import presets
 
     args = _render_parser().parse_args(argv)
     output = Path(args.output)
@@ -80,8 +80,8 @@ def render_command(argv: Sequence[str]) -> int:
         print(f"lighting-lab render: {error}", file=sys.stderr)
         return EXIT_BAD_INPUT
 
-    from app.offscreen import headless_renderer, render_image, write_png
-    from app.renderer import RendererError
+    from app.gpu.offscreen import headless_renderer, render_image, write_png
+    from app.gpu.renderer import RendererError
 
     try:
         with headless_renderer() as renderer:
@@ -102,6 +102,6 @@ def main(argv: Sequence[str] | None = None) -> int:
     if argv and argv[0] == "render":
         return render_command(argv[1:])
     args = _main_parser().parse_args(argv)
-    from app.app import run_app
+    from app.ui.host import run_app
 
     return run_app(args.preset)

@@ -21,11 +21,11 @@ from imgui_bundle.immapp import testing
 
 import numpy as np
 
-from app import presets
-from app.app import LightingLab
-from app.camera import projection_matrix, view_matrix
-from app.lighting import evaluate
-from app.model import opengl_defaults
+from app.core import presets
+from app.core.camera import projection_matrix, view_matrix
+from app.core.lighting import evaluate
+from app.core.model import opengl_defaults
+from app.ui.host import LightingLab
 
 Context = imgui.test_engine.TestContext
 TOLERANCE = 3 / 255  # per-fragment pixels vs the numpy equation at the analytic sphere point
@@ -161,7 +161,7 @@ def scenario_edit(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> 
 
 def scenario_factor_view(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> None:
     """Show a factor alone (Shift+7: spot_i) on the spot lesson, per fragment and per vertex."""
-    from app.resources import presets_dir
+    from app.core.resources import presets_dir
 
     lesson = presets_dir() / "lessons" / "10-spot-per-fragment.json"
     checks.check(app.open_preset(lesson, shipped=True), "the spot lesson opened")
@@ -351,7 +351,7 @@ def scenario_presentation(ctx: Context, app: LightingLab, out: Path, checks: Che
 
 def scenario_browser(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> None:
     """The preset browser: thumbnails render, one click opens a shipped lesson; a teacher's folder."""
-    from app.resources import presets_dir
+    from app.core.resources import presets_dir
 
     ctx.window_focus("//Presets")
     settle(ctx, 40)  # a few thumbnails a frame

@@ -14,7 +14,7 @@ PRESETS = REPO / "presets"
 @pytest.fixture(scope="module")
 def renderer() -> Iterator[object]:
     """A Renderer on a fresh headless EGL context, one per test module (one live context at a time)."""
-    from app.offscreen import headless_renderer
+    from app.gpu.offscreen import headless_renderer
 
     with headless_renderer() as instance:
         yield instance

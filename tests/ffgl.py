@@ -16,8 +16,8 @@ from typing import Any, NoReturn
 
 import numpy as np
 
-from app.camera import view_matrix
-from app.model import MAX_LIGHTS, Material, Scene
+from app.core.camera import view_matrix
+from app.core.model import MAX_LIGHTS, Material, Scene
 
 # GL_3D_COLOR in RGBA mode: x, y, z (window space), r, g, b, a per vertex (GL 2.1 spec §5.3, Table 5.2).
 _VERTEX_FLOATS = 7

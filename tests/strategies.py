@@ -10,7 +10,7 @@ from __future__ import annotations
 from hypothesis import assume
 from hypothesis import strategies as st
 
-from app.model import (
+from app.core.model import (
     COLOR_CONTROLS,
     FOV_MIN_DEG,
     MAX_LIGHTS,

@@ -105,7 +105,7 @@ def test_the_lighting_lab_command_opens_a_preset_in_a_window(tmp_path) -> None:
     import signal
     import time
 
-    from app import presets
+    from app.core import presets
 
     lesson = REPO / "presets" / "lessons" / "16-coloured-lights.json"
     home = tmp_path / "home"

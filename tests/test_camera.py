@@ -11,9 +11,9 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from pyglm import glm
 
-from app import camera
-from app.markers import ARROW_DISTANCE, light_markers
-from app.model import Camera, opengl_defaults
+from app.core import camera
+from app.core.markers import ARROW_DISTANCE, light_markers
+from app.core.model import Camera, opengl_defaults
 
 vectors = st.tuples(*[st.floats(-10, 10, allow_nan=False)] * 3)
 

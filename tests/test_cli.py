@@ -14,10 +14,10 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from app import presets
-from app.camera import view_matrix
-from app.lighting import evaluate
-from app.model import opengl_defaults
+from app.core import presets
+from app.core.camera import view_matrix
+from app.core.lighting import evaluate
+from app.core.model import opengl_defaults
 from tests.conftest import PRESETS, REPO
 
 
@@ -126,8 +126,8 @@ def test_the_built_wheel_installs_and_renders_every_shipped_preset(tmp_path) -> 
     Path(new_site, "dependencies.pth").write_text("\n".join(site.getsitepackages()) + "\n")
     outside = tmp_path / "elsewhere"  # not the repo: the package must not find the checkout's folders
     outside.mkdir()
-    where = subprocess.run([python, "-c", "import app.resources as r; print(r.shaders_dir()); print(r.presets_dir())"],
-                           cwd=outside, capture_output=True, text=True, timeout=60)
+    code = "import app.core.resources as r; print(r.shaders_dir()); print(r.presets_dir())"
+    where = subprocess.run([python, "-c", code], cwd=outside, capture_output=True, text=True, timeout=60)
     assert where.returncode == 0, where.stderr
     assert all("site-packages" in line for line in where.stdout.splitlines()), where.stdout
     for preset in presets.preset_files(PRESETS):

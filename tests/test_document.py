@@ -7,9 +7,9 @@ import json
 
 import pytest
 
-from app import presets
-from app.document import MAX_RECENT, MAX_UNDO, Document
-from app.model import opengl_defaults
+from app.core import presets
+from app.core.document import MAX_RECENT, MAX_UNDO, Document
+from app.core.model import opengl_defaults
 
 
 def test_edits_become_undo_steps_and_redo_is_cleared_by_a_new_edit(tmp_path) -> None:

@@ -20,9 +20,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from app.camera import view_matrix
-from app.lighting import LightingResult, evaluate
-from app.model import MAX_LIGHTS, Material, Scene, Terms, check_attenuation, default_light, opengl_defaults
+from app.core.camera import view_matrix
+from app.core.lighting import LightingResult, evaluate
+from app.core.model import MAX_LIGHTS, Material, Scene, Terms, check_attenuation, default_light, opengl_defaults
 from tests.ffgl import (
     REQUIRE_REFERENCE,
     FixedFunctionGL,
@@ -206,7 +206,7 @@ def test_close_leaves_the_process_usable_for_other_contexts() -> None:
         "import os, sys",
         "sys.path.insert(0, sys.argv[1])",
         "import moderngl, numpy as np",
-        "from app.model import opengl_defaults",
+        "from app.core.model import opengl_defaults",
         "from tests.ffgl import FixedFunctionGL, FixedFunctionUnavailable",
         "try:",
         "    gl = FixedFunctionGL()",

@@ -3,17 +3,14 @@
 from __future__ import annotations
 
 import math
-import subprocess
-import sys
 import time
 from collections.abc import Callable
-from pathlib import Path
 
 import numpy as np
 import pytest
 
-from app import geometry
-from app.geometry import Mesh, build_mesh
+from app.core import geometry
+from app.core.geometry import Mesh, build_mesh
 
 KINDS = ("sphere", "teapot", "torus", "cube", "plane")
 TESSELLATIONS = (4, 5, 17, 64)
@@ -71,15 +68,6 @@ def winding_number(mesh: Mesh, points: np.ndarray) -> np.ndarray:
                        + np.einsum("qtc,qtc->qt", a, d) * lb + np.einsum("qtc,qtc->qt", b, d) * la)
         result.append(2.0 * np.arctan2(numerator, denominator).sum(axis=1) / (4.0 * math.pi))
     return np.concatenate(result)
-
-
-def test_module_imports_no_gl_or_ui_package() -> None:
-    code = ("import sys, app.geometry; "
-            "print(sorted({m.split('.')[0] for m in sys.modules} & "
-            "{'moderngl', 'glfw', 'imgui_bundle', 'OpenGL', 'PIL', 'glm'}))")
-    root = Path(__file__).resolve().parents[1]
-    out = subprocess.run([sys.executable, "-c", code], cwd=root, capture_output=True, text=True, check=True)
-    assert out.stdout.strip() == "[]"
 
 
 @pytest.mark.parametrize("tessellation", TESSELLATIONS)

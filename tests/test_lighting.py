@@ -11,8 +11,8 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from app import lighting
-from app.model import ATTENUATION_DENOMINATOR_MIN, Scene, opengl_defaults, scene_problem
+from app.core import lighting
+from app.core.model import ATTENUATION_DENOMINATOR_MIN, Scene, opengl_defaults, scene_problem
 from tests.strategies import scenes
 
 SIN60, COS60 = math.sin(math.radians(60)), 0.5

@@ -17,7 +17,7 @@ from typing import Any
 
 import pytest
 
-from app.model import ALL_ZERO_ATTENUATION, check_position
+from app.core.model import ALL_ZERO_ATTENUATION, check_position
 
 REPO = Path(__file__).resolve().parent.parent
 XVFB = ["xvfb-run", "-a", "-s", "-screen 0 1280x800x24 -nolisten tcp"]
@@ -32,8 +32,8 @@ def run_session(out_json: Path, shots: Path) -> None:
     from imgui_bundle import hello_imgui, imgui
     from imgui_bundle.immapp import testing
 
-    from app import panel
-    from app.model import opengl_defaults
+    from app.core.model import opengl_defaults
+    from app.ui.views import panel
 
     scene = opengl_defaults()
     ui = panel.PanelState()
@@ -154,8 +154,8 @@ PARAMETER_KEYS = (
 
 
 def test_every_parameter_and_switch_has_a_full_entry() -> None:
-    from app import help_text
-    from app.model import TERM_NAMES
+    from app.core import help_text
+    from app.core.model import TERM_NAMES
 
     term_keys = {f"term.{name}" for name in TERM_NAMES} | {"term.solo", "term.show", "term.all_on"}
     assert set(help_text.ENTRIES) == set(PARAMETER_KEYS) | term_keys | {"light.reset"}
@@ -173,7 +173,7 @@ def test_every_parameter_and_switch_has_a_full_entry() -> None:
 
 
 def test_help_texts_name_the_misconceptions_and_the_spec() -> None:
-    from app.help_text import entry, tooltip
+    from app.core.help_text import entry, tooltip
 
     for key in ("material.specular", "light.specular", "term.specular"):
         assert "n·VP_pli > 0" in tooltip(key) and "not on n·h_i" in tooltip(key) and "eq. 2.2" in tooltip(key)
@@ -196,8 +196,8 @@ def test_help_texts_name_the_misconceptions_and_the_spec() -> None:
 
 
 def test_help_texts_say_which_shading_is_gl_and_what_per_vertex_changes() -> None:
-    from app.help_text import PROBE_NOTE, SHADING, entry, tooltip
-    from app.model import SHADINGS
+    from app.core.help_text import PROBE_NOTE, SHADING, entry, tooltip
+    from app.core.model import SHADINGS
 
     assert set(SHADING) == set(PROBE_NOTE) == set(SHADINGS)
     assert "what OpenGL 1.x/2.1 fixed-function lighting computes" in SHADING["per_vertex"]
@@ -223,8 +223,8 @@ def test_the_unclamped_cone_test_differs_from_eq_2_5_only_at_90_degrees_with_exp
     """What the spot tooltip says about the deviation, checked against eq. 2.5 written with its ⊙."""
     import numpy as np
 
-    from app.lighting import EyeLight, cos_cutoff, spot_factor
-    from app.model import default_light
+    from app.core.lighting import EyeLight, cos_cutoff, spot_factor
+    from app.core.model import default_light
 
     rng = np.random.default_rng(7)
     VP = rng.normal(size=(4000, 3))
@@ -316,7 +316,7 @@ def test_term_switch_table(session: dict[str, Any]) -> None:
 
 @pytest.mark.window
 def test_light_model_back_material_space_and_reset(session: dict[str, Any]) -> None:
-    from app.model import default_light
+    from app.core.model import default_light
 
     checks = session["checkpoints"]
     scene = session["scene"]

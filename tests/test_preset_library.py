@@ -12,12 +12,12 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from app import presets, term_switches
-from app.camera import orbit, projection_matrix, view_matrix
-from app.geometry import build_mesh
-from app.lighting import evaluate, eye_space_lights, eye_vector, half_vector, light_vector
-from app.model import TERM_NAMES, Scene
-from app.renderer import Renderer
+from app.core import presets, term_switches
+from app.core.camera import orbit, projection_matrix, view_matrix
+from app.core.geometry import build_mesh
+from app.core.lighting import evaluate, eye_space_lights, eye_vector, half_vector, light_vector
+from app.core.model import TERM_NAMES, Scene
+from app.gpu.renderer import Renderer
 from tests.conftest import PRESETS, REPO
 
 MATERIALS = PRESETS / "materials"
@@ -828,7 +828,7 @@ def shipped_texts() -> list[tuple[str, str]]:
     for path in presets.preset_files(PRESETS):
         scene = presets.load(path)
         texts += [(f"{path.name} name", scene.name), (f"{path.name} notes", scene.notes)]
-    for path in sorted((REPO / "app").glob("*.py")):
+    for path in sorted((REPO / "app").rglob("*.py")):
         tree = ast.parse(path.read_text(encoding="utf-8"))
         docstrings = {id(node.body[0].value) for node in ast.walk(tree)
                       if isinstance(node, (ast.Module, ast.ClassDef, ast.FunctionDef, ast.AsyncFunctionDef))

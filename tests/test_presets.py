@@ -7,8 +7,6 @@ import json
 import math
 import os
 import pickle
-import subprocess
-import sys
 import tempfile
 from pathlib import Path
 from typing import Any
@@ -16,8 +14,8 @@ from typing import Any
 import pytest
 from hypothesis import HealthCheck, given, settings
 
-from app import presets
-from app.model import (
+from app.core import presets
+from app.core.model import (
     MAX_LIGHTS,
     TERM_NAMES,
     Camera,
@@ -30,7 +28,7 @@ from app.model import (
     default_light,
     opengl_defaults,
 )
-from app.presets import PresetError, dumps, load, loads, save
+from app.core.presets import PresetError, dumps, load, loads, save
 from tests.strategies import scenes
 
 REPO = Path(__file__).resolve().parent.parent
@@ -548,11 +546,3 @@ def test_preset_error_is_a_value_error_and_survives_pickling() -> None:
 
 
 # ---- pure core ----
-
-
-def test_presets_module_imports_no_gl_or_ui_package() -> None:
-    code = ("import sys, app.presets; "
-            "print([m for m in ('moderngl', 'glfw', 'imgui_bundle', 'OpenGL') if m in sys.modules])")
-    result = subprocess.run([sys.executable, "-c", code], cwd=REPO, capture_output=True, text=True, check=True)
-    assert result.stdout.strip() == "[]"
-    assert presets.__doc__ and len(presets.__doc__.strip().splitlines()) <= 3

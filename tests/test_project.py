@@ -18,36 +18,64 @@ from packaging.version import Version
 
 from tests.conftest import PRESETS, REPO
 
-PURE_MODULES = ["model", "lighting", "geometry", "camera", "presets", "resources", "files", "markers",
-                "document", "help_text", "term_switches", "teapot_data"]
+CORE = sorted((REPO / "app" / "core").glob("*.py"))
+GPU = sorted((REPO / "app" / "gpu").glob("*.py"))
 GL_AND_UI = {"moderngl", "glfw", "imgui_bundle", "glcontext", "OpenGL"}
+UI = {"glfw", "imgui_bundle"}
 
 
 def imported_modules(path: Path) -> set[str]:
+    """Every module `path` imports, as dotted names (relative imports are not used in this project)."""
     names: set[str] = set()
     for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
         if isinstance(node, ast.Import):
-            names.update(alias.name.split(".")[0] for alias in node.names)
+            names.update(alias.name for alias in node.names)
         elif isinstance(node, ast.ImportFrom) and node.module and node.level == 0:
-            names.add(node.module.split(".")[0])
+            names.add(node.module)
+            names.update(f"{node.module}.{alias.name}" for alias in node.names)
     return names
 
 
-@pytest.mark.parametrize("module", PURE_MODULES)
-def test_pure_core_imports_no_gl_or_ui(module) -> None:
-    path = REPO / "app" / f"{module}.py"
-    if not path.exists():
-        pytest.skip(f"app/{module}.py is not written yet")
-    assert not imported_modules(path) & GL_AND_UI
-    assert "must not import" in (ast.get_docstring(ast.parse(path.read_text())) or "")
+def roots(names: set[str]) -> set[str]:
+    return {name.split(".")[0] for name in names}
 
 
-def test_pure_core_loads_no_gl_or_ui_package_at_run_time() -> None:
-    code = ("import sys\n" + "".join(f"import app.{m}\n" for m in PURE_MODULES if (REPO / "app" / f"{m}.py").exists())
+def test_the_tree_shows_the_layers() -> None:
+    assert len(CORE) >= 10 and len(GPU) >= 2
+    assert (REPO / "app" / "ui" / "host.py").is_file() and (REPO / "app" / "ui" / "views").is_dir()
+
+
+@pytest.mark.parametrize("path", CORE, ids=lambda p: p.name)
+def test_the_core_imports_no_gl_no_ui_and_no_other_layer(path: Path) -> None:
+    names = imported_modules(path)
+    assert not roots(names) & GL_AND_UI, f"{path.name} imports GL or UI"
+    assert not {n for n in names if n.startswith(("app.gpu", "app.ui"))}, f"{path.name} imports another layer"
+    if path.name != "__init__.py":
+        assert "must not import" in (ast.get_docstring(ast.parse(path.read_text())) or "")
+
+
+@pytest.mark.parametrize("path", GPU, ids=lambda p: p.name)
+def test_the_gpu_layer_imports_no_ui(path: Path) -> None:
+    names = imported_modules(path)
+    assert not roots(names) & UI and not {n for n in names if n.startswith("app.ui")}, f"{path.name} imports UI"
+
+
+def test_the_core_loads_no_gl_or_ui_package_at_run_time() -> None:
+    code = ("import sys\n" + "".join(f"import app.core.{p.stem}\n" for p in CORE if p.name != "__init__.py")
             + f"print(sorted(set(m.split('.')[0] for m in sys.modules) & {GL_AND_UI!r}))")
     result = subprocess.run([sys.executable, "-c", code], cwd=REPO, capture_output=True, text=True, timeout=60)
     assert result.returncode == 0, result.stderr
     assert result.stdout.strip() == "[]"
+
+
+def test_the_scripting_api_keeps_its_documented_names() -> None:
+    from app import lighting, presets
+    from app.core import lighting as core_lighting
+    from app.core import presets as core_presets
+
+    assert lighting.evaluate is core_lighting.evaluate
+    for name in ("load", "loads", "save", "dumps", "PresetError"):
+        assert getattr(presets, name) is getattr(core_presets, name)
 
 
 def tool(name: str) -> str:
@@ -88,8 +116,8 @@ def test_readme_starts_with_the_run_and_test_commands_and_ci_runs_the_test_one()
 def test_every_shipped_preset_loads_and_renders(renderer) -> None:
     import numpy as np
 
-    from app import presets
-    from app.offscreen import render_image
+    from app.core import presets
+    from app.gpu.offscreen import render_image
 
     files = presets.preset_files(PRESETS)
     assert files, "presets/ is empty"
@@ -106,8 +134,8 @@ def test_the_readme_pictures_are_what_render_gives_today(renderer) -> None:
     import numpy as np
     from PIL import Image
 
-    from app import presets
-    from app.offscreen import render_image
+    from app.core import presets
+    from app.gpu.offscreen import render_image
 
     pictures = sorted((PRESETS / "pictures").glob("[0-9][0-9]-*.png")) + [PRESETS / "pictures" / "opengl-defaults.png"]
     assert len(pictures) >= 17
@@ -120,8 +148,8 @@ def test_the_readme_pictures_are_what_render_gives_today(renderer) -> None:
 
 
 def test_the_readme_example_preset_loads_and_shows_its_spot(renderer) -> None:
-    from app import presets
-    from app.offscreen import render_image
+    from app.core import presets
+    from app.gpu.offscreen import render_image
 
     text = (REPO / "README.md").read_text(encoding="utf-8")
     example = re.search(r"```json\n(.*?)```", text, re.S)

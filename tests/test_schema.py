@@ -17,8 +17,8 @@ import jsonschema
 import pytest
 from hypothesis import HealthCheck, given, settings
 
-from app import presets
-from app.model import Scene, opengl_defaults
+from app.core import presets
+from app.core.model import Scene, opengl_defaults
 from tests import strategies
 from tests.conftest import PRESETS
 from tests.test_presets import BAD, MISSING

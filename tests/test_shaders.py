@@ -18,13 +18,13 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from app import geometry
-from app.camera import projection_matrix, view_matrix
-from app.lighting import evaluate, factor_view_colors
-from app.model import Material, Scene, opengl_defaults
-from app.offscreen import render_image
-from app.renderer import Renderer, column_major, load_shader_source
-from app.resources import shaders_dir
+from app.core import geometry
+from app.core.camera import projection_matrix, view_matrix
+from app.core.lighting import evaluate, factor_view_colors
+from app.core.model import Material, Scene, opengl_defaults
+from app.core.resources import shaders_dir
+from app.gpu.offscreen import render_image
+from app.gpu.renderer import Renderer, column_major, load_shader_source
 from tests import strategies
 from tests.conftest import REPO
 from tests.test_lighting import special_points
@@ -345,7 +345,7 @@ def test_a_shader_that_fails_to_compile_keeps_the_last_good_program(renderer, tm
         (broken / source.name).write_text(source.read_text())
     (broken / "lighting.glsl").write_text((broken / "lighting.glsl").read_text().replace(
         "return max(n_dot_vp, 0.0);", "return max(n_dot_vp, 0.0) + undefined_name;"))
-    monkeypatch.setattr("app.renderer.shaders_dir", lambda: broken)
+    monkeypatch.setattr("app.gpu.renderer.shaders_dir", lambda: broken)
     assert renderer.reload_shaders() is False
     assert "undefined_name" in renderer.shader_error
     assert renderer.programs == good
@@ -365,8 +365,8 @@ def test_include_keeps_line_numbers_of_the_main_file(tmp_path) -> None:
 def test_shaders_compile_on_a_context_that_is_exactly_gl_3_3() -> None:
     """MESA_GL_VERSION_OVERRIDE makes llvmpipe report 3.3 core, so GLSL above 330 would fail here."""
     env = dict(os.environ, MESA_GL_VERSION_OVERRIDE="3.3", MESA_GLSL_VERSION_OVERRIDE="330")
-    code = ("from app.offscreen import headless_renderer, render_image\n"
-            "from app.model import opengl_defaults\n"
+    code = ("from app.gpu.offscreen import headless_renderer, render_image\n"
+            "from app.core.model import opengl_defaults\n"
             "with headless_renderer() as r:\n"
             "    assert r.ctx.version_code == 330, r.ctx.version_code\n"
             "    for shading in ('per_vertex', 'per_fragment'):\n"
@@ -378,7 +378,7 @@ def test_shaders_compile_on_a_context_that_is_exactly_gl_3_3() -> None:
 
 
 def test_the_mesh_cache_stays_bounded_as_the_tessellation_slider_moves(renderer) -> None:
-    from app.renderer import MAX_CACHED_MESHES
+    from app.gpu.renderer import MAX_CACHED_MESHES
 
     scene = opengl_defaults()
     for tessellation in range(4, 40):

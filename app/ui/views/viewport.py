@@ -7,12 +7,12 @@ import numpy as np
 from imgui_bundle import imgui
 from imgui_bundle import imguizmo as imguizmo_module
 
-from app import camera as camera_math
-from app import help_text
-from app.lighting import evaluate
-from app.markers import ARROW_DISTANCE, ARROW_LENGTH, light_in_world_space
-from app.model import Camera, Scene, check_position
-from app.renderer import Renderer, RenderTarget
+from app.core import camera as camera_math
+from app.core import help_text
+from app.core.lighting import evaluate
+from app.core.markers import ARROW_DISTANCE, ARROW_LENGTH, light_in_world_space
+from app.core.model import Camera, Scene, check_position
+from app.gpu.renderer import Renderer, RenderTarget
 
 gizmo = imguizmo_module.im_guizmo
 

@@ -12,7 +12,7 @@ from typing import Literal
 import numpy as np
 from numpy.typing import NDArray
 
-from app.model import Light, Scene
+from app.core.model import Light, Scene
 
 FloatArray = NDArray[np.float64]
 MarkerKind = Literal["point", "directional", "spot"]

@@ -10,9 +10,9 @@ from contextlib import contextmanager
 import moderngl
 import numpy as np
 
-from app.files import atomic_write_bytes
-from app.model import Scene
-from app.renderer import GL_VERSION_REQUIRED, Renderer, RendererError
+from app.core.files import atomic_write_bytes
+from app.core.model import Scene
+from app.gpu.renderer import GL_VERSION_REQUIRED, Renderer, RendererError
 
 
 def create_headless_context() -> moderngl.Context:

@@ -12,9 +12,9 @@ import sys
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from app import presets
-from app.files import atomic_write_bytes
-from app.model import Scene, opengl_defaults
+from app.core import presets
+from app.core.files import atomic_write_bytes
+from app.core.model import Scene, opengl_defaults
 
 MAX_UNDO = 200
 MAX_RECENT = 10

@@ -21,13 +21,13 @@ from imgui_bundle import portable_file_dialogs as pfd
 import glfw
 # isort: on
 
-from app import help_text, presets
-from app.browser import PresetBrowser, Source, group_title, scan
-from app.document import Document
-from app.model import OBJECTS, SHADINGS, TESSELLATION_RANGE, Camera
-from app.offscreen import write_png
-from app.panel import PanelState, draw_panel
-from app.resources import presets_dir
+from app.core import help_text, presets
+from app.core.document import Document
+from app.core.model import OBJECTS, SHADINGS, TESSELLATION_RANGE, Camera
+from app.core.resources import presets_dir
+from app.gpu.offscreen import write_png
+from app.ui.views.browser import PresetBrowser, Source, group_title, scan
+from app.ui.views.panel import PanelState, draw_panel
 
 TITLE = "Lighting Lab"
 PRESET_FILTERS = ["Lighting Lab presets (*.json)", "*.json", "All files", "*"]
@@ -136,8 +136,8 @@ class LightingLab:
     def post_init(self) -> None:
         import moderngl
 
-        from app.renderer import Renderer, RendererError
-        from app.viewport import Viewport
+        from app.gpu.renderer import Renderer, RendererError
+        from app.ui.views.viewport import Viewport
 
         try:
             self.renderer = Renderer(moderngl.create_context())
@@ -522,7 +522,7 @@ class LightingLab:
     # ---- keys ----
 
     def handle_shortcuts(self) -> None:
-        from app import term_switches
+        from app.core import term_switches
 
         io = imgui.get_io()
         if io.want_text_input:

@@ -14,12 +14,12 @@ from pathlib import Path
 import moderngl
 import numpy as np
 
-from app import geometry
-from app.camera import projection_matrix, view_matrix
-from app.lighting import eye_space_lights
-from app.markers import light_markers
-from app.model import MAX_LIGHTS, TERM_NAMES, Material, Scene
-from app.resources import shaders_dir
+from app.core import geometry
+from app.core.camera import projection_matrix, view_matrix
+from app.core.lighting import eye_space_lights
+from app.core.markers import light_markers
+from app.core.model import MAX_LIGHTS, TERM_NAMES, Material, Scene
+from app.core.resources import shaders_dir
 
 GL_VERSION_REQUIRED = 330
 SHADINGS = ("per_vertex", "per_fragment")

@@ -9,9 +9,9 @@ from pathlib import Path
 
 from imgui_bundle import hello_imgui, imgui
 
-from app import presets
-from app.model import Scene
-from app.renderer import Renderer, RenderTarget
+from app.core import presets
+from app.core.model import Scene
+from app.gpu.renderer import Renderer, RenderTarget
 
 THUMBNAIL_EM = (8.0, 6.0)  # width, height of a thumbnail, in em
 THUMBNAILS_PER_FRAME = 2  # render a few a frame so the window stays responsive

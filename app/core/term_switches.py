@@ -9,7 +9,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Literal
 
-from app.model import Terms
+from app.core.model import Terms
 
 # The five terms that are added up (they can be soloed), then the two factors that multiply every
 # per-light term (att_i, spot_i: solo leaves them as they are). Order as in the equation.

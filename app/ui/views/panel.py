@@ -10,8 +10,8 @@ from dataclasses import dataclass, field
 import numpy as np
 from imgui_bundle import hello_imgui, imgui
 
-from app import help_text, term_switches
-from app.model import (
+from app.core import help_text, term_switches
+from app.core.model import (
     COLOR_CONTROLS,
     MAX_MAGNITUDE,
     SHININESS_RANGE,

@@ -12,8 +12,8 @@ from functools import lru_cache
 
 import numpy as np
 
-from app import teapot_data
-from app.model import OBJECTS, TESSELLATION_RANGE
+from app.core import teapot_data
+from app.core.model import OBJECTS, TESSELLATION_RANGE
 
 TORUS_MAJOR_RADIUS = 0.7  # R: centre of the tube to the y axis; R + r = 1 fits the unit sphere
 TORUS_MINOR_RADIUS = 0.3  # r: radius of the tube

@@ -10,7 +10,7 @@ import math
 
 import numpy as np
 
-from app.model import Camera, Light
+from app.core.model import Camera, Light
 
 
 def unit(vector: np.ndarray) -> np.ndarray:

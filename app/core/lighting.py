@@ -1,0 +1,336 @@
+"""The OpenGL 2.1 lighting equation (GL 2.1 §2.14.1) in numpy: the executable spec of shaders/lighting.glsl.
+
+Pure core: must not import moderngl, glfw or imgui_bundle. Each term's function below has a twin of the
+same name in the GLSL (light_vector, attenuation, spot_factor, eye_vector, half_vector, diffuse_factor,
+specular_switch, specular_factor, safe_normalize). All vectors are in eye space; arrays are float64, vectorised over N.
+
+Where GL leaves a result undefined, this module (and its GLSL twin) gives it one meaning, so that no legal
+scene (app.model's rules) yields NaN or inf: a unit vector of a zero vector is 0 (VP_pli at the light
+itself, ĥ_i when the light shines straight at the viewer, VP_e at the eye), and att_i's denominator
+k0 + k1·d + k2·d² is taken as at least ATTENUATION_DENOMINATOR_MIN, so att_i ≤ 10⁶ where GL would divide
+by (nearly) zero. Both only touch points at or next to a light, or straight behind it for the viewer.
+
+    c = e_cm + a_cm*a_cs + Σ_i att_i·spot_i·[ a_cm*a_cli + (n⊙VP_pli) d_cm*d_cli + f_i (n⊙ĥ_i)^s_rm s_cm*s_cli ]
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Literal
+
+import numpy as np
+from numpy.typing import NDArray
+
+from app.core.camera import light_in_eye_space, unit, view_matrix
+from app.core.model import ATTENUATION_DENOMINATOR_MIN, Light, Material, Scene, Terms
+
+FloatArray = NDArray[np.float64]
+Face = Literal["front", "back"]
+
+
+@dataclass(frozen=True)
+class EyeLight:
+    """One enabled light, reduced to what the equation uses, in eye space (uploaded as-is to the GPU)."""
+
+    index: int  # i of GL_LIGHTi
+    position: FloatArray  # P_pli (4,), eye space: (x/w, y/w, z/w, 1) for a point, (unit xyz, 0) for a direction
+    spot_direction: FloatArray  # ŝ_dli (3,), unit, eye space
+    cos_cutoff: float  # cos(c_rli); only meaningful when is_spot
+    is_spot: bool  # c_rli ≠ 180
+    light: Light  # the scene's light, for its colours, exponent and attenuation factors
+
+
+def eye_space_lights(scene: Scene, view: FloatArray | None = None) -> list[EyeLight]:
+    """The enabled lights of `scene` in eye space. `view` defaults to the scene camera's view matrix."""
+    if view is None:
+        view = view_matrix(scene.camera)
+    lights = []
+    for index, light in enumerate(scene.lights):
+        if not light.enabled:
+            continue
+        position, direction = light_in_eye_space(light, view)
+        lights.append(EyeLight(
+            index=index,
+            position=dehomogenize(position),
+            spot_direction=unit(direction),
+            cos_cutoff=cos_cutoff(light.spot_cutoff),
+            is_spot=light.is_spot,
+            light=light,
+        ))
+    return lights
+
+
+def dehomogenize(position: FloatArray) -> FloatArray:
+    """P_pli (4,) as the equation uses it: the point (x/w, y/w, z/w, 1), or the unit direction (xyz, 0)."""
+    if position[3] == 0.0:
+        return np.append(unit(position[:3]), 0.0)
+    return np.append(position[:3] / position[3], 1.0)
+
+
+def cos_cutoff(spot_cutoff_deg: float) -> float:
+    """cos(c_rli), exactly 0 at 90° (math.cos gives 6e-17, which would put the 90° boundary outside)."""
+    if spot_cutoff_deg == 90.0:
+        return 0.0
+    return max(math.cos(math.radians(spot_cutoff_deg)), 0.0)
+
+
+# ---- one function per term, twins of shaders/lighting.glsl ----
+
+
+def dot(a: FloatArray, b: FloatArray) -> FloatArray:
+    """Row-wise dot product of (N, 3) arrays (or an (N, 3) array and a (3,) vector): shape (N,)."""
+    result: FloatArray = np.einsum("...i,...i->...", a, b)
+    return result
+
+
+def safe_normalize(v: FloatArray) -> FloatArray:
+    """Unit vectors along the rows of v (N, 3); a zero row stays 0 (its direction is undefined)."""
+    length = np.sqrt(dot(v, v))
+    return v * np.divide(1.0, length, out=np.zeros_like(length), where=length > 0.0)[..., None]
+
+
+def light_vector(position: FloatArray, V: FloatArray) -> tuple[FloatArray, FloatArray]:
+    """VP_pli (N, 3), the unit vector from V to the light, and the distance ‖VP_pli‖ (N,), eye space.
+
+    position: P_pli as `dehomogenize` gives it. Directional light (w = 0): VP_pli = P.xyz (unit) for every
+    vertex, distance 0 (unused: att_i = 1). Positional light: VP_pli points to P.xyz; 0 at the light itself.
+    """
+    if position[3] == 0.0:
+        return np.broadcast_to(position[:3], V.shape), np.zeros(len(V))
+    to_light = position[:3] - V
+    return safe_normalize(to_light), np.sqrt(dot(to_light, to_light))
+
+
+def attenuation(light: Light, distance: FloatArray) -> FloatArray:
+    """att_i (N,): 1/(k0 + k1·d + k2·d²) for a positional light, exactly 1 for a directional one (eq. 2.4).
+
+    A denominator below ATTENUATION_DENOMINATOR_MIN (only at or next to the light with k0 ≈ 0) counts as
+    that minimum, so att_i ≤ 10⁶ and is never 1/0.
+    """
+    if light.is_directional:
+        return np.ones_like(distance)
+    k0, k1, k2 = light.constant_attenuation, light.linear_attenuation, light.quadratic_attenuation
+    return 1.0 / np.maximum(k0 + k1 * distance + k2 * distance * distance, ATTENUATION_DENOMINATOR_MIN)
+
+
+def spot_factor(eye_light: EyeLight, VP: FloatArray) -> FloatArray:
+    """spot_i (N,) (eq. 2.5): 1 when c_rli = 180, for any light; else (P_pliV⊙ŝ_dli)^s_rli inside the
+    cone (cosine ≥ cos c_rli) and 0 outside. Directional lights get it too: one constant for all V."""
+    if not eye_light.is_spot:
+        return np.ones(len(VP))
+    cos_angle = -dot(VP, eye_light.spot_direction)  # P_pliV·ŝ_dli, P_pliV = −VP_pli
+    # The cone test uses the unclamped cosine, where eq. 2.5 writes the clamped P_pliV⊙ŝ_dli: a deviation
+    # shared with Mesa, visible only at c_rli = 90 with s_rli = 0 (eq. 2.5 as written would light the whole
+    # half-space behind the light there, since 0 ≥ cos 90°).
+    inside = cos_angle >= eye_light.cos_cutoff
+    exponent = eye_light.light.spot_exponent
+    in_cone = np.ones_like(cos_angle) if exponent == 0.0 else np.power(np.maximum(cos_angle, 0.0), exponent)
+    return np.where(inside, in_cone, 0.0)
+
+
+def eye_vector(V: FloatArray, local_viewer: bool) -> FloatArray:
+    """VP_e, the unit vector from V toward the viewer: normalised −V (N, 3) for a local viewer, else
+    (0, 0, 1) (3,), the viewer at (0, 0, ∞)."""
+    return safe_normalize(-V) if local_viewer else np.array([0.0, 0.0, 1.0])
+
+
+def half_vector(VP: FloatArray, toward_eye: FloatArray) -> FloatArray:
+    """ĥ_i (N, 3), unit (eq. 2.3): normalised VP_pli + VP_e. Where the light shines straight at the
+    viewer h_i = 0 and the spec leaves ĥ_i undefined; it is taken as 0 here (no highlight, as Mesa)."""
+    return safe_normalize(VP + toward_eye)
+
+
+def diffuse_factor(n_dot_vp: FloatArray) -> FloatArray:
+    """n⊙VP_pli (N,): Lambert's cosine, clamped at 0. Takes n·VP_pli unclamped."""
+    return np.maximum(n_dot_vp, 0.0)
+
+
+def specular_switch(n_dot_vp: FloatArray) -> FloatArray:
+    """f_i (N,) (eq. 2.2): 1 where n⊙VP_pli ≠ 0, i.e. n·VP_pli > 0 (the light is in front of the
+    surface), else 0. Keyed on n·VP, NOT on n·h: a light behind the surface gives no highlight."""
+    return (n_dot_vp > 0.0).astype(np.float64)
+
+
+def specular_factor(n_dot_vp: FloatArray, n_dot_h: FloatArray, shininess: float) -> FloatArray:
+    """f_i·(n⊙ĥ_i)^s_rm (N,) from n·VP_pli and n·ĥ_i. s_rm is a scalar exponent; 0⁰ = 1, so with
+    s_rm = 0 the factor is f_i even where n⊙ĥ_i = 0."""
+    f = specular_switch(n_dot_vp)
+    if shininess == 0.0:
+        return f
+    return f * np.power(np.maximum(n_dot_h, 0.0), shininess)
+
+
+# ---- the whole equation ----
+
+
+@dataclass(frozen=True)
+class LightTerms:
+    """What light i contributes at each of N vertices, with every factor of its term.
+
+    Each RGB contribution is a per-vertex scale (N,) times a colour product (3,); the properties
+    `ambient`, `diffuse` and `specular` give them as (N, 3) arrays.
+    """
+
+    index: int  # i of GL_LIGHTi
+    att: FloatArray  # att_i (N,), 1 where the attenuation switch is off
+    spot: FloatArray  # spot_i (N,), 1 where the spot switch is off
+    n_dot_vp: FloatArray  # n⊙VP_pli (N,)
+    n_dot_h: FloatArray  # n⊙ĥ_i (N,)
+    f: FloatArray  # f_i (N,)
+    ambient_scale: FloatArray  # att·spot (N,); 0 where the ambient switch is off
+    diffuse_scale: FloatArray  # att·spot·(n⊙VP_pli) (N,); 0 where the diffuse switch is off
+    specular_scale: FloatArray  # att·spot·f_i·(n⊙ĥ_i)^s_rm (N,); 0 where the specular switch is off
+    ambient_color: FloatArray  # a_cm*a_cli (3,)
+    diffuse_color: FloatArray  # d_cm*d_cli (3,)
+    specular_color: FloatArray  # s_cm*s_cli (3,)
+
+    @property
+    def ambient(self) -> FloatArray:
+        """att·spot·a_cm*a_cli (N, 3)."""
+        return self.ambient_scale[:, None] * self.ambient_color
+
+    @property
+    def diffuse(self) -> FloatArray:
+        """att·spot·(n⊙VP_pli) d_cm*d_cli (N, 3)."""
+        return self.diffuse_scale[:, None] * self.diffuse_color
+
+    @property
+    def specular(self) -> FloatArray:
+        """att·spot·f_i (n⊙ĥ_i)^s_rm s_cm*s_cli (N, 3)."""
+        return self.specular_scale[:, None] * self.specular_color
+
+
+@dataclass(frozen=True)
+class LightingResult:
+    """The lit colour of N vertices and every term that made it (unclamped, RGB, unless stated)."""
+
+    color: FloatArray  # (N, 4) the final colour: clamp(c_pri + c_sec), alpha = d_cm alpha
+    primary: FloatArray  # (N, 4) c_pri, clamped to [0, 1]
+    secondary: FloatArray  # (N, 4) c_sec, clamped; (0,0,0,1) under single_color
+    emission: FloatArray  # (N, 3) e_cm (a read-only broadcast view)
+    global_ambient: FloatArray  # (N, 3) a_cm*a_cs (a read-only broadcast view)
+    lights: list[LightTerms]  # one per enabled light, in index order
+
+
+def material_for(scene: Scene, face: Face) -> Material:
+    """The back material lights back faces only in two-sided mode; otherwise the front one does."""
+    if face == "back" and scene.light_model.two_side:
+        return scene.material.back
+    return scene.material.front
+
+
+def rgb(color: list[float]) -> FloatArray:
+    return np.asarray(color[:3], dtype=np.float64)
+
+
+def light_terms(
+    eye_light: EyeLight, material: Material, terms: Terms, V: FloatArray, n: FloatArray, toward_eye: FloatArray
+) -> LightTerms:
+    """Light i's term of the sum at N vertices V (N, 3) with unit normals n (N, 3), eye space."""
+    light = eye_light.light
+    VP, distance = light_vector(eye_light.position, V)
+    count = len(V)
+    att = attenuation(light, distance) if terms.attenuation else np.ones(count)
+    spot = spot_factor(eye_light, VP) if terms.spot else np.ones(count)
+    h = half_vector(VP, toward_eye)
+    n_dot_vp = dot(n, VP)  # unclamped: f_i needs its sign
+    n_dot_h = dot(n, h)
+    scale = att * spot  # att_i·spot_i scales all three terms, the per-light ambient included
+    zero = np.zeros(count)
+    return LightTerms(
+        index=eye_light.index,
+        att=att,
+        spot=spot,
+        n_dot_vp=diffuse_factor(n_dot_vp),
+        n_dot_h=np.maximum(n_dot_h, 0.0),
+        f=specular_switch(n_dot_vp),
+        ambient_scale=scale if terms.ambient else zero,
+        diffuse_scale=scale * diffuse_factor(n_dot_vp) if terms.diffuse else zero,
+        specular_scale=scale * specular_factor(n_dot_vp, n_dot_h, material.shininess) if terms.specular else zero,
+        ambient_color=rgb(material.ambient) * rgb(light.ambient),
+        diffuse_color=rgb(material.diffuse) * rgb(light.diffuse),
+        specular_color=rgb(material.specular) * rgb(light.specular),
+    )
+
+
+def _sum_of(scales: list[FloatArray], colors: list[FloatArray], count: int) -> FloatArray:
+    """Σ_k scales[k] (N,) × colors[k] (3,) as (N, 3), in one matrix product."""
+    if not scales:
+        return np.zeros((count, 3))
+    return (np.asarray(colors).T @ np.asarray(scales)).T
+
+
+def evaluate(
+    scene: Scene,
+    positions: FloatArray,
+    normals: FloatArray,
+    face: Face = "front",
+    view: FloatArray | None = None,
+) -> LightingResult:
+    """Light N vertices as GL would.
+
+    positions: (N, 3) vertex positions V, eye space. normals: (N, 3) normals n, eye space; they are
+    normalised here (GL_NORMALIZE). face: "back" lights the back face (the back material and −n when
+    two-sided; the front material and n otherwise, as GL does). view: world → eye (4, 4) for lights in
+    "world" space; defaults to the scene camera's view matrix.
+    """
+    V = np.asarray(positions, dtype=np.float64).reshape(-1, 3)
+    n = safe_normalize(np.asarray(normals, dtype=np.float64).reshape(-1, 3))
+    count = len(V)
+    if face == "back" and scene.light_model.two_side:
+        n = -n
+    material = material_for(scene, face)
+    terms = scene.terms
+    model = scene.light_model
+
+    emission = rgb(material.emission) if terms.emission else np.zeros(3)  # e_cm
+    global_ambient = rgb(material.ambient) * rgb(model.ambient) if terms.global_ambient else np.zeros(3)
+
+    toward_eye = eye_vector(V, model.local_viewer)
+    lights = [light_terms(eye_light, material, terms, V, n, toward_eye)
+              for eye_light in eye_space_lights(scene, view)]
+
+    ambient_and_diffuse = _sum_of(
+        [t.ambient_scale for t in lights] + [t.diffuse_scale for t in lights],
+        [t.ambient_color for t in lights] + [t.diffuse_color for t in lights], count)
+    specular = _sum_of([t.specular_scale for t in lights], [t.specular_color for t in lights], count)
+    unlit = emission + global_ambient  # the scene colour, never attenuated
+
+    alpha = float(np.clip(material.diffuse[3], 0.0, 1.0))  # A is d_cm's alpha
+    primary = np.empty((count, 4))
+    secondary = np.empty((count, 4))
+    secondary[:, 3] = 1.0
+    primary[:, 3] = alpha
+    if model.color_control == "separate_specular_color":
+        np.clip(unlit + ambient_and_diffuse, 0.0, 1.0, out=primary[:, :3])
+        np.clip(specular, 0.0, 1.0, out=secondary[:, :3])
+    else:
+        np.clip(unlit + ambient_and_diffuse + specular, 0.0, 1.0, out=primary[:, :3])
+        secondary[:, :3] = 0.0
+    # Colour sum (GL 2.1 §3.9): c = clamp(c_pri + c_sec), alpha from c_pri.
+    color = primary.copy()
+    np.clip(primary[:, :3] + secondary[:, :3], 0.0, 1.0, out=color[:, :3])
+    return LightingResult(
+        color=color,
+        primary=primary,
+        secondary=secondary,
+        emission=np.broadcast_to(emission, (count, 3)),
+        global_ambient=np.broadcast_to(global_ambient, (count, 3)),
+        lights=lights,
+    )
+
+
+def factor_view_colors(scene: Scene, result: LightingResult, factor: str) -> FloatArray:
+    """The factor view (the "Show" of attenuation or spot): Σ_i factor_i · d_cli, clamped, alpha 1 (N, 4).
+
+    Each enabled light paints its att_i (factor "attenuation") or spot_i ("spot") in its own diffuse
+    colour, with no material and no n⊙VP, so the image shows where that factor reaches. Twin of the
+    factor_view branch of lit_colors in shaders/lighting.glsl.
+    """
+    count = len(result.color)
+    shown = np.zeros((count, 3))
+    for term in result.lights:
+        value = term.att if factor == "attenuation" else term.spot
+        shown += value[:, None] * rgb(scene.lights[term.index].diffuse)
+    return np.hstack([np.clip(shown, 0.0, 1.0), np.ones((count, 1))])

@@ -1,0 +1,634 @@
+"""Presets: JSON files in format version 1 (design.md) to and from a Scene, with one-line errors.
+
+Pure core: must not import moderngl, glfw or imgui_bundle (a test checks it).
+"""
+
+from __future__ import annotations
+
+import difflib
+import json
+import math
+import numbers
+import os
+import unicodedata
+from collections.abc import Callable, Sequence
+from pathlib import Path
+from typing import NoReturn, TypeVar
+
+from app.core.files import atomic_write_bytes
+from app.core.model import (
+    ALL_ZERO_ATTENUATION,
+    ATTENUATION_KEYS,
+    COLOR_CONTROLS,
+    MAX_LIGHTS,
+    OBJECTS,
+    SHADINGS,
+    SHININESS_RANGE,
+    SPACES,
+    SPOT_EXPONENT_RANGE,
+    TERM_NAMES,
+    TESSELLATION_RANGE,
+    Camera,
+    Light,
+    LightModel,
+    Material,
+    Materials,
+    Scene,
+    Terms,
+    View,
+    check_attenuation,
+    check_attenuation_factor,
+    check_direction,
+    check_far,
+    check_finite,
+    check_fov,
+    check_near,
+    check_position,
+    check_range,
+    check_spot_cutoff,
+    check_target,
+    check_up,
+    default_light,
+)
+from app.core.resources import presets_dir
+
+FORMAT = "lighting-lab-preset"
+VERSION = 1
+MAX_PRESET_BYTES = 1024 * 1024  # a larger file is refused before it is parsed
+
+# The keys of each object, in the order of design.md's example; dumps writes them in this order.
+_TOP_KEYS = (
+    "$schema", "format", "version", "name", "notes", "material", "light_model", "lights", "terms", "view", "camera",
+)
+_MATERIALS_KEYS = ("front", "back")
+_MATERIAL_KEYS = ("emission", "ambient", "diffuse", "specular", "shininess")
+_LIGHT_MODEL_KEYS = ("ambient", "local_viewer", "two_side", "color_control")
+_LIGHT_KEYS = (
+    "enabled", "space", "position", "ambient", "diffuse", "specular", "spot_direction", "spot_exponent",
+    "spot_cutoff", "constant_attenuation", "linear_attenuation", "quadratic_attenuation",
+)
+_VIEW_KEYS = ("object", "shading", "tessellation", "background")
+_CAMERA_KEYS = ("eye", "target", "up", "fov_y_deg", "near", "far")
+
+_COLOR = "4 numbers [r, g, b, a], or 3 [r, g, b] for alpha 1"
+_POSITION = "4 numbers [x, y, z, w], w = 0 for a directional light"
+_DIRECTION = "3 numbers [x, y, z]"
+_RGB = "3 numbers [r, g, b]"
+_LONGEST_INT_TEXT = 400  # longer integer literals are beyond any float; parse them as ±inf
+
+_Choice = TypeVar("_Choice", bound=str)
+_Check = Callable[[float], str | None]
+
+
+class PresetError(ValueError):
+    """A preset that cannot be read or written. str(error) is one line: `source: path: rule`.
+
+    source: the file name, or "<text>"; path: the field (`lights[2].spot_cutoff`), "" for the whole file;
+    rule: what is wrong and what to do.
+    """
+
+    def __init__(self, source: str, path: str, rule: str) -> None:
+        self.source = source
+        self.path = path
+        self.rule = rule
+        where = f"{source}: {path}: " if path else f"{source}: "
+        super().__init__(_one_line(where + rule))
+
+    def __reduce__(self) -> tuple[type[PresetError], tuple[str, str, str]]:
+        return (PresetError, (self.source, self.path, self.rule))
+
+
+# ---- reading ----
+
+
+def load(path: str | os.PathLike[str]) -> Scene:
+    """Read a preset file. Raises PresetError (one line) if it is missing, unreadable or not a preset."""
+    source = os.fsdecode(path)
+    try:
+        with open(path, "rb") as file:
+            data = file.read(MAX_PRESET_BYTES + 1)
+    except FileNotFoundError as error:
+        raise PresetError(source, "", "no such file; check the file name and folder") from error
+    except IsADirectoryError as error:
+        raise PresetError(source, "", "is a folder, not a preset file; choose a .json file") from error
+    except PermissionError as error:
+        rule = "permission denied; make the file readable or copy it elsewhere"
+        raise PresetError(source, "", rule) from error
+    except OSError as error:
+        rule = f"cannot be read ({error.strerror or error}); check the file"
+        raise PresetError(source, "", rule) from error
+    if len(data) > MAX_PRESET_BYTES:
+        _fail(source, "", "is larger than 1 MiB, far more than any preset; check that this is the right file")
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as error:
+        line = data.count(b"\n", 0, error.start) + 1
+        rule = f"is not valid UTF-8 (byte 0x{data[error.start]:02x} on line {line}); save it as UTF-8"
+        raise PresetError(source, "", rule) from error
+    return loads(text, source)
+
+
+def loads(text: str, source: str = "<text>") -> Scene:
+    """Read a preset from JSON text; `source` names it in error messages. Raises PresetError."""
+    if len(text) > MAX_PRESET_BYTES or len(text.encode("utf-8", "surrogatepass")) > MAX_PRESET_BYTES:
+        _fail(source, "", "is larger than 1 MiB, far more than any preset; check that this is the right text")
+    text = text.removeprefix("\ufeff")  # a UTF-8 byte order mark, as some Windows editors write
+    if not text.strip():
+        _fail(source, "", f'is empty; a preset is one JSON object {{"format": "{FORMAT}", "version": '
+              f'{VERSION}, ...}}')
+    try:
+        data = json.loads(
+            text, object_pairs_hook=_JsonObject.from_pairs, parse_constant=_NonFinite, parse_int=_parse_int
+        )
+    except json.JSONDecodeError as error:
+        problem = error.msg.removesuffix(" at").removesuffix(" starting")  # "Unterminated string starting at"
+        rule = (f"is not valid JSON at line {error.lineno}, column {error.colno} ({problem}); fix the text there "
+                "(often a missing comma, quote or bracket)")
+        raise PresetError(source, "", rule) from error
+    except RecursionError as error:
+        rule = "is nested too deeply to be a preset; check that this is the right file"
+        raise PresetError(source, "", rule) from error
+    return _read_scene(source, data)
+
+
+class _JsonObject(dict[str, object]):
+    """A JSON object that remembers keys written twice, which plain json.loads keeps silently."""
+
+    duplicates: list[str]
+
+    @classmethod
+    def from_pairs(cls, pairs: list[tuple[str, object]]) -> _JsonObject:
+        obj = cls()
+        obj.duplicates = []
+        for key, value in pairs:
+            if key in obj and key not in obj.duplicates:
+                obj.duplicates.append(key)
+            obj[key] = value
+        return obj
+
+
+class _NonFinite:
+    """NaN, Infinity or -Infinity as written in the file (Python's json accepts them); refused as a number."""
+
+    def __init__(self, text: str) -> None:
+        self.text = text
+
+
+def _parse_int(text: str) -> int | float:
+    return int(text) if len(text) <= _LONGEST_INT_TEXT else float(text)
+
+
+def _read_scene(source: str, data: object) -> Scene:
+    if not isinstance(data, dict):
+        _fail(source, "", f"the top level is {_describe(data)}, not an object; a preset is one JSON object "
+              f'{{"format": "{FORMAT}", "version": {VERSION}, ...}}')
+    _check_format_and_version(source, data)
+    top = _Section(source, "", data, _TOP_KEYS)
+    top.string("$schema", "")  # where an editor finds the JSON Schema; nothing for the scene
+    return Scene(
+        name=top.string("name", ""),
+        notes=top.string("notes", ""),
+        material=_read_materials(top.section("material", _MATERIALS_KEYS)),
+        light_model=_read_light_model(top.section("light_model", _LIGHT_MODEL_KEYS)),
+        lights=_read_lights(top),
+        terms=_read_terms(top.section("terms", TERM_NAMES)),
+        view=_read_view(top.section("view", _VIEW_KEYS)),
+        camera=_read_camera(top.section("camera", _CAMERA_KEYS)),
+    )
+
+
+def _check_format_and_version(source: str, data: dict[str, object]) -> None:
+    """Checked before anything else: a newer file may hold keys this version does not know."""
+    if "format" not in data:
+        _fail(source, "format", f'missing; a Lighting Lab preset starts with "format": "{FORMAT}"')
+    if data["format"] != FORMAT:
+        _fail(source, "format", f'{_describe(data["format"])} is not "{FORMAT}", so this is not a '
+              "Lighting Lab preset; choose a preset file")
+    if "version" not in data:
+        _fail(source, "version", f'missing; add "version": {VERSION}')
+    version = data["version"]
+    if isinstance(version, bool) or not isinstance(version, int):
+        _fail(source, "version", f'{_describe(version)} is not an integer; write "version": {VERSION} '
+              "(no quotes)")
+    if version > VERSION:
+        _fail(source, "version", f"{version} is from a newer Lighting Lab (this one reads version "
+              f"{VERSION}); upgrade Lighting Lab to open this preset")
+    if version < VERSION:
+        _fail(source, "version", f'{version} is not allowed; the first version is {VERSION}, write '
+              f'"version": {VERSION}')
+
+
+def _read_materials(section: _Section) -> Materials:
+    """A missing face takes GL's default material (the back does not copy the front)."""
+    return Materials(
+        front=_read_material(section.section("front", _MATERIAL_KEYS)),
+        back=_read_material(section.section("back", _MATERIAL_KEYS)),
+    )
+
+
+def _read_material(section: _Section) -> Material:
+    default = Material()
+    return Material(
+        emission=section.color("emission", default.emission),
+        ambient=section.color("ambient", default.ambient),
+        diffuse=section.color("diffuse", default.diffuse),
+        specular=section.color("specular", default.specular),
+        shininess=section.number("shininess", default.shininess, _in_range(SHININESS_RANGE)),
+    )
+
+
+def _read_light_model(section: _Section) -> LightModel:
+    default = LightModel()
+    return LightModel(
+        ambient=section.color("ambient", default.ambient),
+        local_viewer=section.boolean("local_viewer", default.local_viewer),
+        two_side=section.boolean("two_side", default.two_side),
+        color_control=section.choice("color_control", default.color_control, COLOR_CONTROLS),
+    )
+
+
+def _read_lights(top: _Section) -> list[Light]:
+    """Entry i is GL_LIGHTi, enabled unless it says otherwise; unlisted lights keep GL's defaults (off)."""
+    lights = [default_light(i) for i in range(MAX_LIGHTS)]
+    entries = top.values.get("lights", [])
+    if not isinstance(entries, list):
+        _fail(top.source, "lights", f"{_describe(entries)} is not an array; write a list of light objects "
+              "[{...}]")
+    if len(entries) > MAX_LIGHTS:
+        _fail(top.source, "lights", f"has {len(entries)} entries; GL has {MAX_LIGHTS} lights (GL_LIGHT0..7), "
+              f"remove {len(entries) - MAX_LIGHTS}")
+    for index, entry in enumerate(entries):
+        lights[index] = _read_light(_Section(top.source, f"lights[{index}]", entry, _LIGHT_KEYS), index)
+    return lights
+
+
+def _read_light(section: _Section, index: int) -> Light:
+    default = default_light(index)
+    light = Light(
+        enabled=section.boolean("enabled", True),
+        space=section.choice("space", default.space, SPACES),
+        position=section.vector("position", default.position, (4,), _POSITION, check_position),
+        ambient=section.color("ambient", default.ambient),
+        diffuse=section.color("diffuse", default.diffuse),
+        specular=section.color("specular", default.specular),
+        spot_direction=section.vector(
+            "spot_direction", default.spot_direction, (3,), _DIRECTION, check_direction
+        ),
+        spot_exponent=section.number("spot_exponent", default.spot_exponent, _in_range(SPOT_EXPONENT_RANGE)),
+        spot_cutoff=section.number("spot_cutoff", default.spot_cutoff, check_spot_cutoff),
+        **{key: section.number(key, getattr(default, key), check_attenuation_factor) for key in ATTENUATION_KEYS},
+    )
+    if check_attenuation(light.constant_attenuation, light.linear_attenuation, light.quadratic_attenuation):
+        section.fail("", ALL_ZERO_ATTENUATION)  # each factor alone passed, so the three are all 0
+    return light
+
+
+def _read_terms(section: _Section) -> Terms:
+    default = Terms()
+    return Terms(**{name: section.boolean(name, getattr(default, name)) for name in TERM_NAMES})
+
+
+def _read_view(section: _Section) -> View:
+    default = View()
+    return View(
+        object=section.choice("object", default.object, OBJECTS),
+        shading=section.choice("shading", default.shading, SHADINGS),
+        tessellation=section.integer("tessellation", default.tessellation, _in_range(TESSELLATION_RANGE)),
+        background=section.vector("background", default.background, (3,), _RGB),
+    )
+
+
+def _read_camera(section: _Section) -> Camera:
+    default = Camera()
+    camera = Camera(
+        eye=section.vector("eye", default.eye, (3,), _DIRECTION),
+        target=section.vector("target", default.target, (3,), _DIRECTION),
+        up=section.vector("up", default.up, (3,), _DIRECTION, check_direction),
+        fov_y_deg=section.number("fov_y_deg", default.fov_y_deg, check_fov),
+        near=section.number("near", default.near, check_near),
+        far=section.number("far", default.far),
+    )
+    problem = check_far(camera.near, camera.far)
+    if problem is not None and "far" not in section.values:
+        section.fail("near", f"{_number_text(camera.near)} is not allowed; near must be less than far "
+                     f"({_number_text(camera.far)}, the default), or give a larger far")
+    if problem is not None:
+        section.fail("far", problem)
+    problem = check_target(camera.eye, camera.target)
+    if problem is not None:
+        section.fail("target", problem)
+    problem = check_up(camera.eye, camera.target, camera.up)
+    if problem is not None:
+        section.fail("up", problem)
+    return camera
+
+
+def _in_range(bounds: tuple[float, float]) -> _Check:
+    return lambda value: check_range(value, *bounds)
+
+
+class _Section:
+    """One JSON object of a preset, read key by key; every error names the key's field path."""
+
+    def __init__(self, source: str, path: str, value: object, keys: Sequence[str]) -> None:
+        if not isinstance(value, dict):
+            _fail(source, path, f"{_describe(value)} is not an object; write {{...}} with keys such as "
+                  f"{_quoted(keys[:3])}")
+        for key in value.duplicates if isinstance(value, _JsonObject) else ():
+            _fail(source, _join(path, key), "appears twice in one object; keep one of them")
+        for key in value:
+            if key not in keys:
+                _fail(source, _join(path, key), _unknown_key_rule(key, keys))
+        self.source = source
+        self.path = path
+        self.values: dict[str, object] = value
+
+    def fail(self, key: str, rule: str) -> NoReturn:
+        _fail(self.source, _join(self.path, key) if key else self.path, rule)
+
+    def section(self, key: str, keys: Sequence[str]) -> _Section:
+        """The object under key; an empty one (all defaults) when the key is missing."""
+        return _Section(self.source, _join(self.path, key), self.values.get(key, {}), keys)
+
+    def number(self, key: str, default: float, check: _Check | None = None) -> float:
+        if key not in self.values:
+            return default
+        return _number(self.source, _join(self.path, key), self.values[key], check)
+
+    def integer(self, key: str, default: int, check: _Check) -> int:
+        if key not in self.values:
+            return default
+        value = self.values[key]
+        if isinstance(value, bool) or not isinstance(value, int):
+            self.fail(key, f"{_describe(value)} is not an integer; write a whole number, no decimal point")
+        problem = check(value)
+        if problem is not None:
+            self.fail(key, problem)
+        return value
+
+    def boolean(self, key: str, default: bool) -> bool:
+        if key not in self.values:
+            return default
+        value = self.values[key]
+        if not isinstance(value, bool):
+            self.fail(key, f"{_describe(value)} is not true or false; write true or false (no quotes)")
+        return value
+
+    def string(self, key: str, default: str) -> str:
+        if key not in self.values:
+            return default
+        value = self.values[key]
+        if not isinstance(value, str):
+            self.fail(key, f"{_describe(value)} is not a string; write text in double quotes")
+        try:
+            value.encode("utf-8")
+        except UnicodeEncodeError as error:
+            self.fail(key, f"holds an unpaired UTF-16 surrogate (\\u{ord(value[error.start]):04x}) at "
+                      f"character {error.start}, which UTF-8 cannot store; remove it")
+        return value
+
+    def choice(self, key: str, default: _Choice, allowed: tuple[_Choice, ...]) -> _Choice:
+        if key not in self.values:
+            return default
+        value = self.values[key]
+        for option in allowed:
+            if isinstance(value, str) and value == option:
+                return option
+        self.fail(key, f"{_describe(value)} is not allowed; use one of {_quoted(allowed, quote=chr(34))}")
+
+    def color(self, key: str, default: list[float]) -> list[float]:
+        rgba = self.vector(key, default, (4, 3), _COLOR)
+        return rgba if len(rgba) == 4 else [*rgba, 1.0]
+
+    def vector(
+        self, key: str, default: list[float], lengths: tuple[int, ...], meaning: str,
+        check: Callable[[list[float]], str | None] | None = None,
+    ) -> list[float]:
+        if key not in self.values:
+            return list(default)
+        path = _join(self.path, key)
+        value = self.values[key]
+        if not isinstance(value, list):
+            _fail(self.source, path, f"{_describe(value)} is not an array; write {meaning}")
+        if len(value) not in lengths:
+            entries = "entry" if len(value) == 1 else "entries"
+            _fail(self.source, path, f"has {len(value)} {entries}; write {meaning}")
+        vector = [_number(self.source, f"{path}[{i}]", v) for i, v in enumerate(value)]
+        problem = check(vector) if check is not None else None
+        if problem is not None:
+            _fail(self.source, path, problem)
+        return vector
+
+
+def _number(source: str, path: str, value: object, check: _Check | None = None) -> float:
+    """A finite JSON number (int or float, never true/false), returned as a float."""
+    if isinstance(value, _NonFinite):
+        _fail(source, path, f"{value.text} is not allowed; presets hold finite numbers only, write a number")
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        _fail(source, path, f"{_describe(value)} is not a number; write a number such as 0.5 (no quotes)")
+    try:
+        number = float(value)
+    except OverflowError:
+        number = math.copysign(math.inf, value)
+    problem = check_finite(number)
+    if problem is not None:
+        _fail(source, path, problem)
+    problem = check(value) if check is not None else None
+    if problem is not None:
+        _fail(source, path, problem)
+    return number
+
+
+# ---- writing ----
+
+
+SCHEMA_NAME = "preset.schema.json"  # the JSON Schema (draft 2020-12) of this format, in the presets folder
+
+
+def schema_path() -> Path:
+    """The JSON Schema shipped with Lighting Lab (presets/preset.schema.json; inside the package when installed)."""
+    return presets_dir() / SCHEMA_NAME
+
+
+def schema_reference(path: str | os.PathLike[str]) -> str:
+    """The `$schema` value for a preset saved at `path`: "./preset.schema.json" if the folder holds a copy
+    of the schema (a teacher's shared folder); relative ("./…", "../…") inside Lighting Lab's own presets
+    folder, so the shipped presets move with it; else the file:// URI of the installed schema."""
+    schema = schema_path().resolve()
+    folder = Path(os.path.realpath(path)).parent
+    if (folder / SCHEMA_NAME).is_file():
+        return f"./{SCHEMA_NAME}"
+    if folder.is_relative_to(schema.parent):
+        relative = os.path.relpath(schema, folder).replace(os.sep, "/")
+        return relative if relative.startswith("../") else f"./{relative}"
+    return schema.as_uri()
+
+
+def preset_files(folder: Path) -> list[Path]:
+    """The preset files under `folder`, sorted: every .json file except JSON Schemas (*.schema.json)."""
+    return sorted(path for path in folder.rglob("*.json") if not path.name.endswith(".schema.json"))
+
+
+def dumps(scene: Scene, schema: str | None = None) -> str:
+    """The scene as preset JSON text with every key, all 8 lights, 2-space indent and a final newline.
+
+    schema: the `$schema` value (an editor's link to the JSON Schema); defaults to the installed schema's
+    file:// URI. Raises PresetError naming the field if the scene holds an illegal value.
+    loads(dumps(s)) == s exactly.
+    """
+    return _dumps(scene, "<scene>", schema_path().resolve().as_uri() if schema is None else schema)
+
+
+def save(scene: Scene, path: str | os.PathLike[str]) -> None:
+    """Write the scene to a preset file atomically: a temporary file in its folder, renamed over the target.
+
+    On any error the target is left as it was and the temporary file is removed. Raises PresetError if the
+    scene holds an illegal value or the file cannot be written.
+    """
+    source = os.fsdecode(path)
+    data = _dumps(scene, source, schema_reference(path)).encode("utf-8")
+    folder = os.path.dirname(os.path.realpath(path))
+    if not os.path.isdir(folder):
+        _fail(source, "", f"the folder {folder} does not exist; create it or choose another folder")
+    try:
+        atomic_write_bytes(path, data)
+    except OSError as error:
+        reason = error.strerror or str(error)
+        raise PresetError(source, "", f"cannot be written ({reason}); check that the folder is writable "
+                          "and the disk is not full, or choose another place") from error
+
+
+def _dumps(scene: Scene, source: str, schema: str) -> str:
+    if len(scene.lights) != MAX_LIGHTS:
+        _fail(source, "lights", f"the scene holds {len(scene.lights)} lights; a scene holds exactly "
+              f"{MAX_LIGHTS}")
+    data = {"$schema": schema, **_scene_to_json(scene)}
+    _read_scene(source, data)  # the same rules as loading: an illegal value is never written
+    return _format_json(data) + "\n"
+
+
+def _scene_to_json(scene: Scene) -> dict[str, object]:
+    material, model, view, camera = scene.material, scene.light_model, scene.view, scene.camera
+    return {
+        "format": FORMAT,
+        "version": VERSION,
+        "name": scene.name,
+        "notes": scene.notes,
+        "material": {"front": _material_to_json(material.front), "back": _material_to_json(material.back)},
+        "light_model": {
+            "ambient": _out(model.ambient), "local_viewer": model.local_viewer, "two_side": model.two_side,
+            "color_control": model.color_control,
+        },
+        "lights": [_light_to_json(light) for light in scene.lights],
+        "terms": {name: getattr(scene.terms, name) for name in TERM_NAMES},
+        "view": {
+            "object": view.object, "shading": view.shading, "tessellation": _out(view.tessellation),
+            "background": _out(view.background),
+        },
+        "camera": {key: _out(getattr(camera, key)) for key in _CAMERA_KEYS},
+    }
+
+
+def _material_to_json(material: Material) -> dict[str, object]:
+    return {key: _out(getattr(material, key)) for key in _MATERIAL_KEYS}
+
+
+def _light_to_json(light: Light) -> dict[str, object]:
+    return {key: light.enabled if key == "enabled" else _out(getattr(light, key)) for key in _LIGHT_KEYS}
+
+
+def _out(value: object) -> object:
+    """A scene value for JSON: integral floats as ints (1.0 → 1; exact, since loads makes them floats again).
+
+    Non-numbers, booleans and non-finite numbers pass unchanged so that validation names them.
+    """
+    if isinstance(value, list | tuple):
+        return [_out(v) for v in value]
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        return value
+    if isinstance(value, numbers.Integral):
+        return int(value)
+    number = float(value)
+    negative_zero = number == 0.0 and math.copysign(1.0, number) < 0.0  # kept as -0.0, not 0
+    if number.is_integer() and abs(number) < 2.0**53 and not negative_zero:
+        return int(number)
+    return number
+
+
+def _format_json(value: object, depth: int = 0) -> str:
+    """JSON with objects and lists of objects one item per line, and lists of numbers on one line."""
+    inner = "  " * (depth + 1)
+    if isinstance(value, dict) and value:
+        items = [f"{inner}{json.dumps(k, ensure_ascii=False)}: {_format_json(v, depth + 1)}"
+                 for k, v in value.items()]
+        return "{\n" + ",\n".join(items) + "\n" + "  " * depth + "}"
+    if isinstance(value, list) and any(isinstance(v, dict | list) for v in value):
+        items = [inner + _format_json(v, depth + 1) for v in value]
+        return "[\n" + ",\n".join(items) + "\n" + "  " * depth + "]"
+    return json.dumps(value, ensure_ascii=False, allow_nan=False)
+
+
+# ---- messages ----
+
+
+def _fail(source: str, path: str, rule: str) -> NoReturn:
+    raise PresetError(source, path, rule)
+
+
+def _join(path: str, key: str) -> str:
+    segment = key if key.isidentifier() else f"[{json.dumps(key, ensure_ascii=False)}]"
+    return segment if not path else f"{path}{segment}" if segment.startswith("[") else f"{path}.{segment}"
+
+
+def _unknown_key_rule(key: str, keys: Sequence[str]) -> str:
+    close = difflib.get_close_matches(key, keys, n=1) or difflib.get_close_matches(key.lower(), keys, n=1)
+    if not close and len(key) >= 3:  # an abbreviation: "fov" for "fov_y_deg"
+        close = [known for known in keys if known.startswith(key.lower())]
+        close = close if len(close) == 1 else []
+    if close:
+        return f"unknown key; did you mean '{close[0]}'?"
+    return f"unknown key; the keys here are {_quoted(keys)}"
+
+
+def _quoted(words: Sequence[str], quote: str = "'") -> str:
+    return ", ".join(f"{quote}{word}{quote}" for word in words)
+
+
+def _describe(value: object) -> str:
+    """A short JSON-like picture of a value for a message: "10", true, null, an array, an object."""
+    if value is None:
+        return "null"
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, _NonFinite):
+        return value.text
+    if isinstance(value, str):
+        return json.dumps(value if len(value) <= 40 else value[:40] + "…", ensure_ascii=False)
+    if isinstance(value, int | float):
+        return _number_text(value)
+    if isinstance(value, dict):
+        return "an object"
+    if isinstance(value, list):
+        return "an array"
+    return f"a {type(value).__name__}"
+
+
+def _number_text(value: float) -> str:
+    """A number as written: 120 for 120.0, so messages echo what the user typed."""
+    if isinstance(value, int) and value.bit_length() > 128:
+        return "a huge integer"
+    if isinstance(value, float) and value.is_integer() and abs(value) < 1e16:
+        return str(int(value))
+    return repr(value)
+
+
+_LINE_BREAKS = frozenset("\n\r\v\f\x1c\x1d\x1e\x85\u2028\u2029")
+
+
+def _one_line(text: str) -> str:
+    """Escape line breaks, control characters and lone surrogates: a message is always one printable line."""
+    return "".join(
+        ch.encode("unicode_escape").decode("ascii")
+        if ch in _LINE_BREAKS or unicodedata.category(ch) in ("Cc", "Cs") else ch
+        for ch in text
+    )
