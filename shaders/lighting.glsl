@@ -1,36 +1,51 @@
 // The OpenGL 2.1 lighting equation (GL 2.1 §2.14.1), shared by per_vertex and per_fragment.
-// Twin of app/lighting.py: the same functions with the same names. All vectors are in eye space.
+// Twin of app/core/lighting.py: the same functions with the same names. All vectors are in eye space.
 // Where GL leaves a result undefined, both give it one meaning (no NaN, no inf): the unit vector of a zero
 // vector is 0, and att_i's denominator is at least ATTENUATION_DENOMINATOR_MIN.
 //
 //   c = e_cm + a_cm*a_cs + Σ_i att_i·spot_i·[ a_cm*a_cli + (n⊙VP_pli) d_cm*d_cli + f_i (n⊙ĥ_i)^s_rm s_cm*s_cli ]
+//
+// The state is GL's (GL 2.1 Table 2.10), each member named after its GL name (GL_SPOT_EXPONENT: spot_exponent)
+// or GLSL 1.20's built-in (gl_LightSource[i].spotCosCutoff: spot_cos_cutoff); app/gpu/uniforms.py packs it
+// by these names.
 
 const int MAX_LIGHTS = 8;
 
 struct MaterialState {
-    vec4 emission;   // e_cm
-    vec4 ambient;    // a_cm
-    vec4 diffuse;    // d_cm; its alpha is the lit alpha
-    vec4 specular;   // s_cm, a colour
-    vec4 shininess;  // x: s_rm, a scalar exponent in [0, 128]
+    vec4 emission;    // e_cm, GL_EMISSION
+    vec4 ambient;     // a_cm, GL_AMBIENT
+    vec4 diffuse;     // d_cm, GL_DIFFUSE; its alpha is the lit alpha
+    vec4 specular;    // s_cm, GL_SPECULAR
+    float shininess;  // s_rm, GL_SHININESS, the specular exponent in [0, 128]
 };
 
 struct LightState {
-    vec4 ambient;         // a_cli
-    vec4 diffuse;         // d_cli
-    vec4 specular;        // s_cli
-    vec4 position;        // P_pli, eye space: (x/w, y/w, z/w, 1) for a point, (unit xyz, 0) for a direction
-    vec4 spot_direction;  // xyz: ŝ_dli, unit, eye space; w: s_rli, the spot exponent
-    vec4 attenuation;     // xyz: k_0i, k_1i, k_2i; w: cos(c_rli), or -1.0 when c_rli = 180 (no spot)
+    vec4 ambient;                 // a_cli, GL_AMBIENT
+    vec4 diffuse;                 // d_cli, GL_DIFFUSE
+    vec4 specular;                // s_cli, GL_SPECULAR
+    vec4 position;                // P_pli, eye space: (x/w, y/w, z/w, 1) for a point, (unit xyz, 0) for a direction
+    vec3 spot_direction;          // ŝ_dli, GL_SPOT_DIRECTION, unit, eye space
+    float spot_exponent;          // s_rli, GL_SPOT_EXPONENT, in [0, 128]
+    float constant_attenuation;   // k_0i, GL_CONSTANT_ATTENUATION
+    float linear_attenuation;     // k_1i, GL_LINEAR_ATTENUATION
+    float quadratic_attenuation;  // k_2i, GL_QUADRATIC_ATTENUATION
+    float spot_cos_cutoff;        // cos(c_rli), GL_SPOT_CUTOFF's cosine; NO_SPOT when c_rli = 180
 };
 
-// Uploaded once per change of the scene (std140); lights[] holds the enabled lights only, packed.
+struct LightModelState {
+    vec4 ambient;                  // a_cs, GL_LIGHT_MODEL_AMBIENT
+    bool local_viewer;             // v_bs, GL_LIGHT_MODEL_LOCAL_VIEWER
+    bool two_side;                 // t_bs, GL_LIGHT_MODEL_TWO_SIDE
+    bool separate_specular_color;  // c_es = SEPARATE_SPECULAR_COLOR, GL_LIGHT_MODEL_COLOR_CONTROL
+};
+
+// Uploaded once per change of the scene (std140).
 layout(std140) uniform LightingState {
     MaterialState front_material;
     MaterialState back_material;
-    vec4 scene_ambient;  // a_cs
-    ivec4 model_flags;   // x: local viewer v_bs, y: two-sided t_bs, z: separate specular c_es, w: light count
-    LightState lights[MAX_LIGHTS];
+    LightModelState light_model;
+    int light_count;                // how many lights are enabled: lights[0 .. light_count-1]
+    LightState lights[MAX_LIGHTS];  // the enabled lights only, packed in index order
 };
 
 // Term switches: false removes a term; attenuation/spot false set att_i = 1 / spot_i = 1.
@@ -71,17 +86,16 @@ vec3 light_vector(LightState light, vec3 V, out float distance) {
 // att_i: GL 2.1 spec eq. 2.4. Exactly 1 for a directional light.
 float attenuation(LightState light, float distance) {
     if (light.position.w == 0.0) return 1.0;
-    vec3 k = light.attenuation.xyz;
-    return 1.0 / max(k.x + k.y * distance + k.z * distance * distance, ATTENUATION_DENOMINATOR_MIN);
+    float k0 = light.constant_attenuation, k1 = light.linear_attenuation, k2 = light.quadratic_attenuation;
+    return 1.0 / max(k0 + k1 * distance + k2 * distance * distance, ATTENUATION_DENOMINATOR_MIN);
 }
 
 // spot_i: GL 2.1 spec eq. 2.5. Applies to directional lights too; 1 only when c_rli = 180.
 float spot_factor(LightState light, vec3 VP) {
-    float cos_cutoff = light.attenuation.w;
-    if (cos_cutoff == NO_SPOT) return 1.0;
-    float cos_angle = dot(-VP, light.spot_direction.xyz);  // P_pliV·ŝ_dli
-    if (cos_angle < cos_cutoff) return 0.0;  // unclamped, unlike eq. 2.5's ⊙: a deviation shared with Mesa
-    float exponent = light.spot_direction.w;
+    if (light.spot_cos_cutoff == NO_SPOT) return 1.0;
+    float cos_angle = dot(-VP, light.spot_direction);  // P_pliV·ŝ_dli
+    if (cos_angle < light.spot_cos_cutoff) return 0.0;  // unclamped, unlike eq. 2.5's ⊙: a deviation shared with Mesa
+    float exponent = light.spot_exponent;
     return exponent == 0.0 ? 1.0 : pow(max(cos_angle, 0.0), exponent);  // GLSL pow(0, 0) is undefined
 }
 
@@ -95,52 +109,54 @@ vec3 half_vector(vec3 VP, vec3 toward_eye) {
     return safe_normalize(VP + toward_eye);
 }
 
-// n⊙VP_pli from the unclamped n·VP_pli.
+// n⊙VP_pli = max(n·VP_pli, 0), from the unclamped n·VP_pli.
 float diffuse_factor(float n_dot_vp) {
     return max(n_dot_vp, 0.0);
 }
 
-// f_i: GL 2.1 spec eq. 2.2. Keyed on n·VP_pli (the light in front of the surface), not on n·h.
+// f_i: GL 2.1 spec eq. 2.2. Keyed on n·VP_pli (the light in front of the surface), not on n·ĥ_i.
 float specular_switch(float n_dot_vp) {
     return n_dot_vp > 0.0 ? 1.0 : 0.0;
 }
 
-// f_i·(n⊙ĥ_i)^s_rm. With s_rm = 0 the factor is f_i (0⁰ = 1).
+// f_i·(n⊙ĥ_i)^s_rm from the unclamped n·VP_pli and n·ĥ_i. With s_rm = 0 the factor is f_i (0⁰ = 1).
 float specular_factor(float n_dot_vp, float n_dot_h, float shininess) {
     float f = specular_switch(n_dot_vp);
     if (shininess == 0.0) return f;
-    return f * pow(max(n_dot_h, 0.0), shininess);
+    float n_odot_h = max(n_dot_h, 0.0);  // n⊙ĥ_i
+    return f * pow(n_odot_h, shininess);
 }
 
 // c_pri and c_sec, each clamped to [0, 1] (GL 2.1 §2.14.6), for vertex V with unit normal n.
+// The factor view is a branch of it: c_pri = Σ_i att_i·d_cli or Σ_i spot_i·d_cli, c_sec = 0.
 void lit_colors(vec3 V, vec3 n, MaterialState material, out vec4 primary, out vec4 secondary) {
     vec3 unlit = vec3(0.0);  // the scene colour, never attenuated
-    if (term_emission) unlit += material.emission.rgb;
-    if (term_global_ambient) unlit += material.ambient.rgb * scene_ambient.rgb;
+    if (term_emission) unlit += material.emission.rgb;  // e_cm
+    if (term_global_ambient) unlit += material.ambient.rgb * light_model.ambient.rgb;  // a_cm*a_cs
     vec3 ambient_and_diffuse = vec3(0.0);
     vec3 specular = vec3(0.0);
     vec3 factor_shown = vec3(0.0);  // the factor view: each light's att_i or spot_i in its colour d_cli
-    vec3 toward_eye = eye_vector(V, model_flags.x != 0);
-    for (int i = 0; i < model_flags.w; ++i) {
+    vec3 toward_eye = eye_vector(V, light_model.local_viewer);  // VP_e, eye space
+    for (int i = 0; i < light_count; ++i) {
         LightState light = lights[i];
         float distance;
-        vec3 VP = light_vector(light, V, distance);
+        vec3 VP = light_vector(light, V, distance);  // VP_pli, unit, eye space
         float att = term_attenuation ? attenuation(light, distance) : 1.0;
         float spot = term_spot ? spot_factor(light, VP) : 1.0;
         float scale = att * spot;  // scales all three terms, the per-light ambient included
         factor_shown += (factor_view == FACTOR_VIEW_SPOT ? spot : att) * light.diffuse.rgb;
-        float n_dot_vp = dot(n, VP);
-        float n_dot_h = dot(n, half_vector(VP, toward_eye));
+        float n_dot_vp = dot(n, VP);  // n·VP_pli, unclamped: f_i needs its sign
+        float n_dot_h = dot(n, half_vector(VP, toward_eye));  // n·ĥ_i, unclamped
         if (term_ambient) ambient_and_diffuse += scale * material.ambient.rgb * light.ambient.rgb;
         if (term_diffuse) ambient_and_diffuse += scale * diffuse_factor(n_dot_vp) * material.diffuse.rgb * light.diffuse.rgb;
-        if (term_specular) specular += scale * specular_factor(n_dot_vp, n_dot_h, material.shininess.x)
+        if (term_specular) specular += scale * specular_factor(n_dot_vp, n_dot_h, material.shininess)
                                        * material.specular.rgb * light.specular.rgb;
     }
     float alpha = clamp(material.diffuse.a, 0.0, 1.0);  // A is d_cm's alpha
     if (factor_view != 0) {
         primary = vec4(clamp(factor_shown, 0.0, 1.0), 1.0);
         secondary = vec4(0.0, 0.0, 0.0, 1.0);
-    } else if (model_flags.z != 0) {  // SEPARATE_SPECULAR_COLOR
+    } else if (light_model.separate_specular_color) {
         primary = vec4(clamp(unlit + ambient_and_diffuse, 0.0, 1.0), alpha);
         secondary = vec4(clamp(specular, 0.0, 1.0), 1.0);
     } else {

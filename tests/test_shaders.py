@@ -442,12 +442,12 @@ void main() {
     LightState light = lights[slot];
     float distance;
     vec3 VP = light_vector(light, in_position, distance);
-    vec3 toward_eye = eye_vector(in_position, model_flags.x != 0);
+    vec3 toward_eye = eye_vector(in_position, light_model.local_viewer);
     float att = attenuation(light, distance);
     float spot = spot_factor(light, VP);
     float n_dot_vp = dot(n, VP);
     float n_dot_h = dot(n, half_vector(VP, toward_eye));
-    float specular = specular_factor(n_dot_vp, n_dot_h, front_material.shininess.x);
+    float specular = specular_factor(n_dot_vp, n_dot_h, front_material.shininess);
     float sum = att * spot * (front_material.ambient.r * light.ambient.r
                               + diffuse_factor(n_dot_vp) * front_material.diffuse.r * light.diffuse.r
                               + specular * front_material.specular.r * light.specular.r);

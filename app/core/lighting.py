@@ -28,6 +28,8 @@ from app.core.model import ATTENUATION_DENOMINATOR_MIN, Light, Material, Scene, 
 FloatArray = NDArray[np.float64]
 Face = Literal["front", "back"]
 
+NO_SPOT = -1.0  # spot_cos_cutoff for c_rli = 180 (no spot), as GLSL 1.20's gl_LightSource[i].spotCosCutoff
+
 
 @dataclass(frozen=True)
 class EyeLight:
@@ -36,7 +38,7 @@ class EyeLight:
     index: int  # i of GL_LIGHTi
     position: FloatArray  # P_pli (4,), eye space: (x/w, y/w, z/w, 1) for a point, (unit xyz, 0) for a direction
     spot_direction: FloatArray  # ŝ_dli (3,), unit, eye space
-    cos_cutoff: float  # cos(c_rli); only meaningful when is_spot
+    spot_cos_cutoff: float  # cos(c_rli), or NO_SPOT when c_rli = 180
     is_spot: bool  # c_rli ≠ 180
     light: Light  # the scene's light, for its colours, exponent and attenuation factors
 
@@ -54,7 +56,7 @@ def eye_space_lights(scene: Scene, view: FloatArray | None = None) -> list[EyeLi
             index=index,
             position=dehomogenize(position),
             spot_direction=unit(direction),
-            cos_cutoff=cos_cutoff(light.spot_cutoff),
+            spot_cos_cutoff=cos_cutoff(light.spot_cutoff) if light.is_spot else NO_SPOT,
             is_spot=light.is_spot,
             light=light,
         ))
@@ -123,7 +125,7 @@ def spot_factor(eye_light: EyeLight, VP: FloatArray) -> FloatArray:
     # The cone test uses the unclamped cosine, where eq. 2.5 writes the clamped P_pliV⊙ŝ_dli: a deviation
     # shared with Mesa, visible only at c_rli = 90 with s_rli = 0 (eq. 2.5 as written would light the whole
     # half-space behind the light there, since 0 ≥ cos 90°).
-    inside = cos_angle >= eye_light.cos_cutoff
+    inside = cos_angle >= eye_light.spot_cos_cutoff
     exponent = eye_light.light.spot_exponent
     in_cone = np.ones_like(cos_angle) if exponent == 0.0 else np.power(np.maximum(cos_angle, 0.0), exponent)
     return np.where(inside, in_cone, 0.0)

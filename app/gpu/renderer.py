@@ -16,10 +16,10 @@ import numpy as np
 
 from app.core import geometry
 from app.core.camera import projection_matrix, view_matrix
-from app.core.lighting import eye_space_lights
 from app.core.markers import light_markers
-from app.core.model import MAX_LIGHTS, TERM_NAMES, Material, Scene
+from app.core.model import TERM_NAMES, Scene
 from app.core.resources import shaders_dir
+from app.gpu.uniforms import lighting_block
 
 GL_VERSION_REQUIRED = 330
 SHADINGS = ("per_vertex", "per_fragment")
@@ -56,35 +56,6 @@ def load_shader_source(path: Path) -> str:
         else:
             lines.append(line)
     return "\n".join(lines) + "\n"
-
-
-def _material_block(material: Material) -> list[float]:
-    return [*material.emission, *material.ambient, *material.diffuse, *material.specular,
-            material.shininess, 0.0, 0.0, 0.0]
-
-
-def lighting_block(scene: Scene, view: np.ndarray) -> bytes:
-    """The std140 bytes of the `LightingState` uniform block (shaders/lighting.glsl)."""
-    model = scene.light_model
-    eye_lights = eye_space_lights(scene, view)
-    floats = np.zeros(5 * 4 * 2 + 4, dtype=np.float32)
-    floats[:40] = _material_block(scene.material.front) + _material_block(scene.material.back)
-    floats[40:44] = model.ambient
-    flags = np.array([model.local_viewer, model.two_side, model.color_control == "separate_specular_color",
-                      len(eye_lights)], dtype=np.int32)
-    light_block = np.zeros((MAX_LIGHTS, 6, 4), dtype=np.float32)
-    for slot, eye_light in enumerate(eye_lights):
-        light = eye_light.light
-        light_block[slot] = [
-            light.ambient,
-            light.diffuse,
-            light.specular,
-            eye_light.position,
-            [*eye_light.spot_direction, light.spot_exponent],
-            [light.constant_attenuation, light.linear_attenuation, light.quadratic_attenuation,
-             eye_light.cos_cutoff if eye_light.is_spot else -1.0],
-        ]
-    return floats.tobytes() + flags.tobytes() + light_block.tobytes()
 
 
 _MARKER_BUILDERS = {"sphere_marker": geometry.uv_sphere, "cone": geometry.cone, "arrow": geometry.arrow}
