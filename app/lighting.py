@@ -3,6 +3,6 @@
 The code lives in app/core/lighting.py; this name stays for scripts and notebooks.
 """
 
-from app.core.lighting import LightingResult, LightTerms, evaluate, eye_space_lights, factor_view_colors
+from app.core.lighting import LightingResult, LightTerms, color_sum, evaluate, eye_space_lights, lit_colors
 
-__all__ = ["LightTerms", "LightingResult", "evaluate", "eye_space_lights", "factor_view_colors"]
+__all__ = ["LightTerms", "LightingResult", "color_sum", "evaluate", "eye_space_lights", "lit_colors"]

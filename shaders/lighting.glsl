@@ -8,6 +8,7 @@
 // The state is GL's (GL 2.1 Table 2.10), each member named after its GL name (GL_SPOT_EXPONENT: spot_exponent)
 // or GLSL 1.20's built-in (gl_LightSource[i].spotCosCutoff: spot_cos_cutoff); app/gpu/uniforms.py packs it
 // by these names.
+// tests/test_twins.py checks that each function here has its numpy twin and the names match the scene's.
 
 const int MAX_LIGHTS = 8;
 

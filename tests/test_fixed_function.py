@@ -664,7 +664,7 @@ def test_spec_f_i_is_zero_unless_n_dot_vp_is_positive() -> None:
     for position, specular in (([1.0, 0.0, 0.0, 0.0], 0.0), ([1.0, 0.0, -0.5, 0.0], 0.0),
                                ([1.0, 0.0, 1e-6, 0.0], 0.5)):
         result = _lit_one(_defaults_with(front=front, light0=dict(position=position)), (0, 0, -5), (0, 0, 1))
-        assert result.lights[0].n_dot_h[0] > 0.5
+        assert result.lights[0].n_odot_h[0] > 0.5
         np.testing.assert_allclose(result.color[0], _grey(0.04 + specular), atol=1e-12, err_msg=str(position))
 
 
@@ -675,7 +675,7 @@ def test_spec_zero_shininess_gives_the_full_highlight_where_the_light_is_in_fron
     e11 = _defaults_with(front=front, light0=dict(position=[0.1, -1.0, 0.0, 0.0]),
                          model=dict(local_viewer=True, ambient=[0.0, 0.0, 0.0, 1.0]))
     result = _lit_one(e11, (5, 0, 0), (1, 0, 0))
-    assert result.lights[0].n_dot_h[0] == 0.0
+    assert result.lights[0].n_odot_h[0] == 0.0
     np.testing.assert_allclose(result.color[0], (0.5, 0.25, 0.125, 1.0), atol=1e-12)
     attenuated = _defaults_with(front=front, light0=dict(position=[0.0, 0.0, 4.0, 1.0], constant_attenuation=2.0,
                                                          spot_direction=[0.0, 0.0, -1.0], spot_cutoff=60.0),

@@ -113,7 +113,7 @@ def test_e6_f_is_keyed_on_n_dot_vp_not_on_n_dot_h() -> None:
     result = lit(scene, (0, 0, -5), (0, 0, 1))
     np.testing.assert_allclose(result.color[0], grey(0.04), atol=1e-6)
     term = result.lights[0]
-    assert term.n_dot_h[0] == pytest.approx(0.633988, abs=1e-6)  # the summary's rule would light it: 0.674
+    assert term.n_odot_h[0] == pytest.approx(0.633988, abs=1e-6)  # the summary's rule would light it: 0.674
     assert term.f[0] == 0.0
 
 
@@ -129,14 +129,14 @@ def test_e7_spot_factor_applies_to_directional_lights(direction, expected) -> No
     np.testing.assert_allclose(color(scene, (0, 0, -5), (0, 0, 1)), grey(expected), atol=1e-6)
 
 
-def test_e11_zero_to_the_zero_is_one_where_n_dot_h_is_zero() -> None:
+def test_e11_zero_to_the_zero_is_one_where_n_odot_h_is_zero() -> None:
     scene = opengl_defaults()
     scene.material.front.specular = [1, 1, 1, 1]
     scene.material.front.diffuse = [0, 0, 0, 1]
     scene.light_model.local_viewer = True
     scene.lights[0].position = [0.1, -1.0, 0.0, 0.0]
     result = lit(scene, (5, 0, 0), (1, 0, 0))
-    assert result.lights[0].n_dot_h[0] == 0.0
+    assert result.lights[0].n_odot_h[0] == 0.0
     np.testing.assert_allclose(result.color[0], grey(1.0), atol=1e-6)
 
 
@@ -304,7 +304,7 @@ def test_no_legal_scene_gives_nan_or_inf_anywhere(scene: Scene, random_points: l
         result = lighting.evaluate(scene, V, n, face)
         arrays = [result.color, result.primary, result.secondary]
         for term in result.lights:
-            arrays += [term.att, term.spot, term.n_dot_vp, term.n_dot_h, term.f, term.ambient, term.diffuse,
+            arrays += [term.att, term.spot, term.n_odot_vp, term.n_odot_h, term.f, term.ambient, term.diffuse,
                        term.specular]
         for array in arrays:
             assert np.all(np.isfinite(array))
@@ -319,7 +319,7 @@ def test_a_vertex_at_a_positional_light_gets_no_diffuse_and_bounded_att() -> Non
     light.constant_attenuation, light.quadratic_attenuation = 0.0, 1.0
     light.ambient = [0.5, 0.5, 0.5, 1.0]
     term = lit(scene, (0.0, 0.0, -2.0), (0.0, 0.0, 1.0)).lights[0]
-    assert term.n_dot_vp[0] == 0.0 and term.f[0] == 0.0
+    assert term.n_odot_vp[0] == 0.0 and term.f[0] == 0.0
     assert term.att[0] == pytest.approx(1.0 / ATTENUATION_DENOMINATOR_MIN)
 
 

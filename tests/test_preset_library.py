@@ -327,20 +327,20 @@ def test_02_global_ambient_only_is_one_colour_a_cm_times_a_cs(renderer: Renderer
     assert (step.sum(axis=1) > 20).all()
 
 
-def test_03_lambert_diffuse_is_n_dot_vp_times_d_cm_d_cli_and_follows_the_light(renderer: Renderer) -> None:
+def test_03_lambert_diffuse_is_n_odot_vp_times_d_cm_d_cli_and_follows_the_light(renderer: Renderer) -> None:
     scene = lesson("03-lambert-diffuse")
     light = scene.lights[0]
     assert light.space == "world" and light.position[3] == 0.0
     assert scene.material.front.specular[:3] == [0.0, 0.0, 0.0]
     _, V, n = mesh_in_eye_space(scene)
     world_normals = unit(build_mesh(scene.view.object, scene.view.tessellation).normals.astype(np.float64))
-    n_dot_vp = np.maximum(world_normals @ unit(light.position[:3]), 0.0)  # in world space: dots don't change
+    n_odot_vp = np.maximum(world_normals @ unit(light.position[:3]), 0.0)  # in world space: dots don't change
     result = evaluate(scene, V, n)
     diffuse_color = rgb(scene.material.front.diffuse) * rgb(light.diffuse)
-    assert np.allclose(result.lights[0].diffuse, n_dot_vp[:, None] * diffuse_color, rtol=0, atol=1e-12)
+    assert np.allclose(result.lights[0].diffuse, n_odot_vp[:, None] * diffuse_color, rtol=0, atol=1e-12)
     assert not result.lights[0].specular.any()
     facing_viewer = n[:, 2] > 0.2
-    assert (n_dot_vp[facing_viewer] == 0).mean() > 0.1  # the shadow line crosses the visible side
+    assert (n_odot_vp[facing_viewer] == 0).mean() > 0.1  # the shadow line crosses the visible side
     # Move the light: the brightest point moves to the normal that points at it.
     for direction in ([-1.0, 0.2, 0.8], [0.0, 1.0, 0.0]):
         moved = scene.copy()
@@ -438,7 +438,7 @@ def test_06_07_local_viewer_changes_vp_e_and_moves_the_highlight(renderer: Rende
     assert np.allclose(toward_eye, unit(-V))
     h_local = half_vector(VP, toward_eye)
     assert np.degrees(np.arccos(np.clip((h_local * h_infinite).sum(axis=1), -1.0, 1.0))).max() > 20.0
-    assert np.abs(evaluate(local, V, n).lights[0].n_dot_h - evaluate(infinite, V, n).lights[0].n_dot_h).max() > 0.3
+    assert np.abs(evaluate(local, V, n).lights[0].n_odot_h - evaluate(infinite, V, n).lights[0].n_odot_h).max() > 0.3
     # Local viewer: the highlight is where a mirror shows the light, on the line from the eye to the
     # light's mirror image below the plane. Infinite viewer: far from there, nearer to you.
     light = np.asarray(local.lights[0].position[:3]) / local.lights[0].position[3]
@@ -485,7 +485,7 @@ def test_08_attenuation_falls_off_monotonically_from_the_point_under_the_light()
         with_att = result.lights[0].diffuse_scale
         assert with_att[-1] / with_att[0] < 0.5 * plain[-1] / plain[0]
         # The plane shows att × n⊙VP_pli times d_cm*d_cli (plus the flat a_cm*a_cs).
-        assert np.allclose(with_att, result.lights[0].att * result.lights[0].n_dot_vp, atol=1e-15)
+        assert np.allclose(with_att, result.lights[0].att * result.lights[0].n_odot_vp, atol=1e-15)
 
 
 def test_08_att_is_above_1_under_the_light_so_key_6_darkens_the_centre(renderer: Renderer) -> None:
@@ -715,13 +715,13 @@ def test_14_separate_specular_keeps_the_highlight_over_a_negative_diffuse(render
     assert scene.lights[0].diffuse[:3] == [-0.6, -0.6, -0.6]
     _, V, n = mesh_in_eye_space(scene)
     result = evaluate(scene, V, n)
-    n_dot_vp = result.lights[0].n_dot_vp
+    n_odot_vp = result.lights[0].n_odot_vp
     # c_pri loses its red beyond n⊙VP = 0.31, its green beyond 0.63, and is black only beyond 0.94.
     primary = result.primary[:, :3]
     for channel, threshold in ((0, 0.3125), (1, 0.625), (2, 0.9375)):
-        assert np.array_equal(primary[:, channel] <= 1e-12, n_dot_vp >= threshold - 1e-12), channel
+        assert np.array_equal(primary[:, channel] <= 1e-12, n_odot_vp >= threshold - 1e-12), channel
     black = primary.max(axis=1) <= 1e-12
-    assert black.any() and n_dot_vp[black].min() > 0.94 - 1e-3
+    assert black.any() and n_odot_vp[black].min() > 0.94 - 1e-3
     # c_sec is added after that clamp: on the black patch the colour is the highlight at full strength.
     assert np.allclose(result.color[black, :3], result.secondary[black, :3], atol=1e-12)
     assert result.secondary[black, :3].max() > 0.9
@@ -804,9 +804,9 @@ def test_16_each_coloured_light_adds_its_own_hue_and_all_three_make_a_grey(rende
         assert ((c[:, pair].min(axis=1) > 0.3) & (c[:, rest] < 0.1)).any(), pair
     # Where all three reach, around the point that faces you, a neutral grey (0.36, 0.36, 0.40), not white.
     facing = int(np.argmax(unit(n)[:, 2]))
-    assert all(terms.n_dot_vp[facing] > 0 for terms in result.lights)
+    assert all(terms.n_odot_vp[facing] > 0 for terms in result.lights)
     assert np.allclose(c[facing], [0.36, 0.36, 0.40], atol=0.005)
-    assert [round(float(terms.n_dot_vp[facing]), 2) for terms in result.lights] == [0.39, 0.39, 0.45]
+    assert [round(float(terms.n_odot_vp[facing]), 2) for terms in result.lights] == [0.39, 0.39, 0.45]
     assert c.min(axis=1).max() < 0.45  # nowhere white
     centre = picture(renderer, scene)[SMALL[1] // 2, SMALL[0] // 2]
     assert np.abs(centre - c[facing] * 255).max() <= 2

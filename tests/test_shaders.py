@@ -20,7 +20,7 @@ from hypothesis import strategies as st
 
 from app.core import geometry
 from app.core.camera import projection_matrix, view_matrix
-from app.core.lighting import evaluate, factor_view_colors
+from app.core.lighting import evaluate
 from app.core.model import Material, Scene, opengl_defaults
 from app.core.resources import shaders_dir
 from app.gpu.offscreen import render_image
@@ -118,9 +118,8 @@ def expected_pixels(scene: Scene, mesh: geometry.Mesh, ids: np.ndarray, factor_v
     colors = np.empty((len(rows), 3))
     for face, selected in (("front", front), ("back", ~front)):
         if selected.any():
-            result = evaluate(scene, position[selected], normal[selected], face, view)
-            shown = result.color if factor_view is None else factor_view_colors(scene, result, factor_view)
-            colors[selected] = shown[:, :3]
+            result = evaluate(scene, position[selected], normal[selected], face, view, factor_view)
+            colors[selected] = result.color[:, :3]
     return interior, colors
 
 

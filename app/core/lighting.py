@@ -1,8 +1,11 @@
 """The OpenGL 2.1 lighting equation (GL 2.1 §2.14.1) in numpy: the executable spec of shaders/lighting.glsl.
 
-Pure core: must not import moderngl, glfw or imgui_bundle. Each term's function below has a twin of the
-same name in the GLSL (light_vector, attenuation, spot_factor, eye_vector, half_vector, diffuse_factor,
-specular_switch, specular_factor, safe_normalize). All vectors are in eye space; arrays are float64, vectorised over N.
+Pure core: must not import moderngl, glfw or imgui_bundle. Each function of the GLSL has a twin of the same
+name here (safe_normalize, light_vector, attenuation, spot_factor, eye_vector, half_vector, diffuse_factor,
+specular_switch, specular_factor, lit_colors, color_sum; tests/test_twins.py checks it), and one name means one
+quantity in both: n_dot_vp is the unclamped n·VP_pli, n_odot_vp the clamped n⊙VP_pli, likewise n_dot_h and
+n_odot_h. The factor view is a branch of lit_colors in both. All vectors are in eye space; arrays are
+float64, vectorised over N.
 
 Where GL leaves a result undefined, this module (and its GLSL twin) gives it one meaning, so that no legal
 scene (app.model's rules) yields NaN or inf: a unit vector of a zero vector is 0 (VP_pli at the light
@@ -23,10 +26,11 @@ import numpy as np
 from numpy.typing import NDArray
 
 from app.core.camera import light_in_eye_space, unit, view_matrix
-from app.core.model import ATTENUATION_DENOMINATOR_MIN, Light, Material, Scene, Terms
+from app.core.model import ATTENUATION_DENOMINATOR_MIN, Light, LightModel, Material, Scene, Terms
 
 FloatArray = NDArray[np.float64]
 Face = Literal["front", "back"]
+FactorView = Literal["attenuation", "spot"]  # the factor view of lit_colors: that factor alone
 
 NO_SPOT = -1.0  # spot_cos_cutoff for c_rli = 180 (no spot), as GLSL 1.20's gl_LightSource[i].spotCosCutoff
 
@@ -144,7 +148,7 @@ def half_vector(VP: FloatArray, toward_eye: FloatArray) -> FloatArray:
 
 
 def diffuse_factor(n_dot_vp: FloatArray) -> FloatArray:
-    """n⊙VP_pli (N,): Lambert's cosine, clamped at 0. Takes n·VP_pli unclamped."""
+    """n⊙VP_pli = max(n·VP_pli, 0) (N,): Lambert's cosine, from the unclamped n·VP_pli."""
     return np.maximum(n_dot_vp, 0.0)
 
 
@@ -155,12 +159,13 @@ def specular_switch(n_dot_vp: FloatArray) -> FloatArray:
 
 
 def specular_factor(n_dot_vp: FloatArray, n_dot_h: FloatArray, shininess: float) -> FloatArray:
-    """f_i·(n⊙ĥ_i)^s_rm (N,) from n·VP_pli and n·ĥ_i. s_rm is a scalar exponent; 0⁰ = 1, so with
-    s_rm = 0 the factor is f_i even where n⊙ĥ_i = 0."""
+    """f_i·(n⊙ĥ_i)^s_rm (N,) from the unclamped n·VP_pli and n·ĥ_i. s_rm is a scalar exponent; 0⁰ = 1, so
+    with s_rm = 0 the factor is f_i even where n⊙ĥ_i = 0."""
     f = specular_switch(n_dot_vp)
     if shininess == 0.0:
         return f
-    return f * np.power(np.maximum(n_dot_h, 0.0), shininess)
+    n_odot_h = np.maximum(n_dot_h, 0.0)  # n⊙ĥ_i
+    return f * np.power(n_odot_h, shininess)
 
 
 # ---- the whole equation ----
@@ -177,8 +182,8 @@ class LightTerms:
     index: int  # i of GL_LIGHTi
     att: FloatArray  # att_i (N,), 1 where the attenuation switch is off
     spot: FloatArray  # spot_i (N,), 1 where the spot switch is off
-    n_dot_vp: FloatArray  # n⊙VP_pli (N,)
-    n_dot_h: FloatArray  # n⊙ĥ_i (N,)
+    n_odot_vp: FloatArray  # n⊙VP_pli (N,), clamped at 0
+    n_odot_h: FloatArray  # n⊙ĥ_i (N,), clamped at 0
     f: FloatArray  # f_i (N,)
     ambient_scale: FloatArray  # att·spot (N,); 0 where the ambient switch is off
     diffuse_scale: FloatArray  # att·spot·(n⊙VP_pli) (N,); 0 where the diffuse switch is off
@@ -204,15 +209,21 @@ class LightTerms:
 
 
 @dataclass(frozen=True)
-class LightingResult:
-    """The lit colour of N vertices and every term that made it (unclamped, RGB, unless stated)."""
+class LitColors:
+    """What lit_colors gives at N vertices: c_pri and c_sec, and every term they were summed from."""
 
-    color: FloatArray  # (N, 4) the final colour: clamp(c_pri + c_sec), alpha = d_cm alpha
     primary: FloatArray  # (N, 4) c_pri, clamped to [0, 1]
     secondary: FloatArray  # (N, 4) c_sec, clamped; (0,0,0,1) under single_color
-    emission: FloatArray  # (N, 3) e_cm (a read-only broadcast view)
-    global_ambient: FloatArray  # (N, 3) a_cm*a_cs (a read-only broadcast view)
+    emission: FloatArray  # (N, 3) e_cm (a read-only broadcast view); 0 where the switch is off
+    global_ambient: FloatArray  # (N, 3) a_cm*a_cs (a read-only broadcast view); 0 where the switch is off
     lights: list[LightTerms]  # one per enabled light, in index order
+
+
+@dataclass(frozen=True)
+class LightingResult(LitColors):
+    """The lit colour of N vertices and every term that made it (unclamped, RGB, unless stated)."""
+
+    color: FloatArray  # (N, 4) the final colour: color_sum(c_pri, c_sec), alpha = d_cm alpha
 
 
 def material_for(scene: Scene, face: Face) -> Material:
@@ -229,23 +240,23 @@ def rgb(color: list[float]) -> FloatArray:
 def light_terms(
     eye_light: EyeLight, material: Material, terms: Terms, V: FloatArray, n: FloatArray, toward_eye: FloatArray
 ) -> LightTerms:
-    """Light i's term of the sum at N vertices V (N, 3) with unit normals n (N, 3), eye space."""
+    """Light i's term of the sum at N vertices V (N, 3) with unit normals n (N, 3), eye space: the body
+    of lit_colors' loop over the lights."""
     light = eye_light.light
-    VP, distance = light_vector(eye_light.position, V)
+    VP, distance = light_vector(eye_light.position, V)  # VP_pli, unit, eye space
     count = len(V)
     att = attenuation(light, distance) if terms.attenuation else np.ones(count)
     spot = spot_factor(eye_light, VP) if terms.spot else np.ones(count)
-    h = half_vector(VP, toward_eye)
-    n_dot_vp = dot(n, VP)  # unclamped: f_i needs its sign
-    n_dot_h = dot(n, h)
     scale = att * spot  # att_i·spot_i scales all three terms, the per-light ambient included
+    n_dot_vp = dot(n, VP)  # n·VP_pli, unclamped: f_i needs its sign
+    n_dot_h = dot(n, half_vector(VP, toward_eye))  # n·ĥ_i, unclamped
     zero = np.zeros(count)
     return LightTerms(
         index=eye_light.index,
         att=att,
         spot=spot,
-        n_dot_vp=diffuse_factor(n_dot_vp),
-        n_dot_h=np.maximum(n_dot_h, 0.0),
+        n_odot_vp=diffuse_factor(n_dot_vp),
+        n_odot_h=np.maximum(n_dot_h, 0.0),
         f=specular_switch(n_dot_vp),
         ambient_scale=scale if terms.ambient else zero,
         diffuse_scale=scale * diffuse_factor(n_dot_vp) if terms.diffuse else zero,
@@ -263,58 +274,51 @@ def _sum_of(scales: list[FloatArray], colors: list[FloatArray], count: int) -> F
     return (np.asarray(colors).T @ np.asarray(scales)).T
 
 
-def evaluate(
-    scene: Scene,
-    positions: FloatArray,
-    normals: FloatArray,
-    face: Face = "front",
-    view: FloatArray | None = None,
-) -> LightingResult:
-    """Light N vertices as GL would.
+def lit_colors(
+    V: FloatArray,
+    n: FloatArray,
+    material: Material,
+    eye_lights: list[EyeLight],
+    light_model: LightModel,
+    terms: Terms,
+    factor_view: FactorView | None = None,
+) -> LitColors:
+    """c_pri and c_sec (N, 4), each clamped to [0, 1] (GL 2.1 §2.14.6), at N vertices V (N, 3) with unit
+    normals n (N, 3), eye space, lit with `material` (the face's).
 
-    positions: (N, 3) vertex positions V, eye space. normals: (N, 3) normals n, eye space; they are
-    normalised here (GL_NORMALIZE). face: "back" lights the back face (the back material and −n when
-    two-sided; the front material and n otherwise, as GL does). view: world → eye (4, 4) for lights in
-    "world" space; defaults to the scene camera's view matrix.
+    The GLSL twin reads eye_lights, light_model, terms and factor_view from its uniforms and writes only
+    the two colours; this one also returns the terms they were summed from. factor_view "attenuation" or
+    "spot" is the factor view: c_pri = Σ_i att_i·d_cli or Σ_i spot_i·d_cli (no material, no n⊙VP_pli),
+    clamped, alpha 1, and c_sec = 0; the terms stay those of the lit colour.
     """
-    V = np.asarray(positions, dtype=np.float64).reshape(-1, 3)
-    n = safe_normalize(np.asarray(normals, dtype=np.float64).reshape(-1, 3))
     count = len(V)
-    if face == "back" and scene.light_model.two_side:
-        n = -n
-    material = material_for(scene, face)
-    terms = scene.terms
-    model = scene.light_model
-
     emission = rgb(material.emission) if terms.emission else np.zeros(3)  # e_cm
-    global_ambient = rgb(material.ambient) * rgb(model.ambient) if terms.global_ambient else np.zeros(3)
-
-    toward_eye = eye_vector(V, model.local_viewer)
-    lights = [light_terms(eye_light, material, terms, V, n, toward_eye)
-              for eye_light in eye_space_lights(scene, view)]
-
+    global_ambient = rgb(material.ambient) * rgb(light_model.ambient) if terms.global_ambient else np.zeros(3)
+    unlit = emission + global_ambient  # the scene colour, never attenuated
+    toward_eye = eye_vector(V, light_model.local_viewer)  # VP_e, eye space
+    lights = [light_terms(eye_light, material, terms, V, n, toward_eye) for eye_light in eye_lights]
     ambient_and_diffuse = _sum_of(
         [t.ambient_scale for t in lights] + [t.diffuse_scale for t in lights],
         [t.ambient_color for t in lights] + [t.diffuse_color for t in lights], count)
     specular = _sum_of([t.specular_scale for t in lights], [t.specular_color for t in lights], count)
-    unlit = emission + global_ambient  # the scene colour, never attenuated
 
     alpha = float(np.clip(material.diffuse[3], 0.0, 1.0))  # A is d_cm's alpha
     primary = np.empty((count, 4))
-    secondary = np.empty((count, 4))
+    secondary = np.zeros((count, 4))
     secondary[:, 3] = 1.0
-    primary[:, 3] = alpha
-    if model.color_control == "separate_specular_color":
+    if factor_view is not None:
+        factor_shown = _sum_of([t.spot if factor_view == "spot" else t.att for t in lights],
+                               [rgb(eye_light.light.diffuse) for eye_light in eye_lights], count)
+        np.clip(factor_shown, 0.0, 1.0, out=primary[:, :3])
+        primary[:, 3] = 1.0
+    elif light_model.color_control == "separate_specular_color":
         np.clip(unlit + ambient_and_diffuse, 0.0, 1.0, out=primary[:, :3])
         np.clip(specular, 0.0, 1.0, out=secondary[:, :3])
+        primary[:, 3] = alpha
     else:
         np.clip(unlit + ambient_and_diffuse + specular, 0.0, 1.0, out=primary[:, :3])
-        secondary[:, :3] = 0.0
-    # Colour sum (GL 2.1 §3.9): c = clamp(c_pri + c_sec), alpha from c_pri.
-    color = primary.copy()
-    np.clip(primary[:, :3] + secondary[:, :3], 0.0, 1.0, out=color[:, :3])
-    return LightingResult(
-        color=color,
+        primary[:, 3] = alpha
+    return LitColors(
         primary=primary,
         secondary=secondary,
         emission=np.broadcast_to(emission, (count, 3)),
@@ -323,16 +327,40 @@ def evaluate(
     )
 
 
-def factor_view_colors(scene: Scene, result: LightingResult, factor: str) -> FloatArray:
-    """The factor view (the "Show" of attenuation or spot): Σ_i factor_i · d_cli, clamped, alpha 1 (N, 4).
+def color_sum(primary: FloatArray, secondary: FloatArray) -> FloatArray:
+    """Colour sum (GL 2.1 §3.9): clamp(c_pri + c_sec) (N, 4), alpha from c_pri."""
+    color = primary.copy()
+    np.clip(primary[:, :3] + secondary[:, :3], 0.0, 1.0, out=color[:, :3])
+    return color
 
-    Each enabled light paints its att_i (factor "attenuation") or spot_i ("spot") in its own diffuse
-    colour, with no material and no n⊙VP, so the image shows where that factor reaches. Twin of the
-    factor_view branch of lit_colors in shaders/lighting.glsl.
+
+def evaluate(
+    scene: Scene,
+    positions: FloatArray,
+    normals: FloatArray,
+    face: Face = "front",
+    view: FloatArray | None = None,
+    factor_view: FactorView | None = None,
+) -> LightingResult:
+    """Light N vertices as GL would: lit_colors, then color_sum.
+
+    positions: (N, 3) vertex positions V, eye space. normals: (N, 3) normals n, eye space; they are
+    normalised here (GL_NORMALIZE). face: "back" lights the back face (the back material and −n when
+    two-sided; the front material and n otherwise, as GL does). view: world → eye (4, 4) for lights in
+    "world" space; defaults to the scene camera's view matrix. factor_view: "attenuation" or "spot" gives
+    the colours the renderer's factor view shows (lit_colors' branch), with the same terms.
     """
-    count = len(result.color)
-    shown = np.zeros((count, 3))
-    for term in result.lights:
-        value = term.att if factor == "attenuation" else term.spot
-        shown += value[:, None] * rgb(scene.lights[term.index].diffuse)
-    return np.hstack([np.clip(shown, 0.0, 1.0), np.ones((count, 1))])
+    V = np.asarray(positions, dtype=np.float64).reshape(-1, 3)
+    n = safe_normalize(np.asarray(normals, dtype=np.float64).reshape(-1, 3))  # unit, eye space
+    if face == "back" and scene.light_model.two_side:
+        n = -n
+    lit = lit_colors(V, n, material_for(scene, face), eye_space_lights(scene, view), scene.light_model,
+                     scene.terms, factor_view)
+    return LightingResult(
+        primary=lit.primary,
+        secondary=lit.secondary,
+        emission=lit.emission,
+        global_ambient=lit.global_ambient,
+        lights=lit.lights,
+        color=color_sum(lit.primary, lit.secondary),
+    )

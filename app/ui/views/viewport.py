@@ -227,7 +227,7 @@ class Viewport:
         imgui.text(f"a_cm*a_cs       {_triple(result.global_ambient[0])}")
         for term in result.lights:
             imgui.text(f"GL_LIGHT{term.index}: att_i {term.att[0]:.3f}  spot_i {term.spot[0]:.3f}  "
-                       f"n⊙VP {term.n_dot_vp[0]:.3f}  n⊙ĥ {term.n_dot_h[0]:.3f}  f_i {term.f[0]:.0f}")
+                       f"n⊙VP {term.n_odot_vp[0]:.3f}  n⊙ĥ {term.n_odot_h[0]:.3f}  f_i {term.f[0]:.0f}")
             imgui.text(f"   ambient {_triple(term.ambient[0])}  diffuse {_triple(term.diffuse[0])}  "
                        f"specular {_triple(term.specular[0])}")
         imgui.end_tooltip()
