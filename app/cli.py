@@ -80,7 +80,8 @@ def render_command(argv: Sequence[str]) -> int:
         print(f"lighting-lab render: {error}", file=sys.stderr)
         return EXIT_BAD_INPUT
 
-    from app.gpu.offscreen import headless_renderer, render_image, write_png
+    from app.core.files import write_png
+    from app.gpu.offscreen import headless_renderer, render_image
     from app.gpu.renderer import RendererError
 
     try:

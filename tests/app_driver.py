@@ -21,11 +21,14 @@ from imgui_bundle.immapp import testing
 
 import numpy as np
 
-from app.core import presets
+from app.core import actions, presets
 from app.core.camera import projection_matrix, view_matrix
 from app.core.lighting import evaluate
 from app.core.model import opengl_defaults
-from app.ui.host import LightingLab
+from app.ui.dialogs import TITLES
+from app.ui.host import ADD_ONS, LightingLab
+from app.ui.views.browser import PresetBrowser
+from app.ui.views.viewport import Viewport
 
 Context = imgui.test_engine.TestContext
 TOLERANCE = 3 / 255  # per-fragment pixels vs the numpy equation at the analytic sphere point
@@ -54,8 +57,7 @@ def settle(ctx: Context, frames: int = 4) -> None:
 def sphere_pixel(app: LightingLab, normal_world: np.ndarray) -> tuple[tuple[int, int], np.ndarray]:
     """Where the unit sphere's point with this outward normal lands in the viewport image, and what
     the numpy equation says its colour is there (eye space from the scene camera)."""
-    scene = app.document.scene
-    assert app.viewport is not None
+    scene = app.state.scene
     view = view_matrix(scene.camera)
     point = normal_world / np.linalg.norm(normal_world)
     x, y = image_position(app, point)
@@ -66,21 +68,33 @@ def sphere_pixel(app: LightingLab, normal_world: np.ndarray) -> tuple[tuple[int,
 
 def image_position(app: LightingLab, point_world: np.ndarray) -> tuple[float, float]:
     """Where a world point appears in the viewport's image, in pixels from its top-left corner."""
-    scene = app.document.scene
-    assert app.viewport is not None
-    width, height = app.viewport.size
+    scene = app.state.scene
+    width, height = viewport(app).size
     clip = projection_matrix(scene.camera, width / height) @ view_matrix(scene.camera) @ np.append(point_world, 1.0)
     ndc = clip[:3] / clip[3]
     return (ndc[0] + 1) / 2 * width, (1 - ndc[1]) / 2 * height
 
 
+def viewport(app: LightingLab) -> Viewport:
+    view = app.view("Viewport")
+    assert isinstance(view, Viewport)
+    return view
+
+
+def browser(app: LightingLab) -> PresetBrowser:
+    view = app.view("Presets")
+    assert isinstance(view, PresetBrowser)
+    return view
+
+
 def viewport_image(ctx: Context, app: LightingLab) -> np.ndarray:
-    """The viewport's pixels, read on the GUI thread (the test function runs on another one)."""
-    assert app.viewport is not None
-    app.viewport.pixels_requested = True
+    """The 3D view's pixels (its texture, without the legend drawn over it), read on the GUI thread:
+    the test function runs on another one, and GL belongs to the GUI thread."""
+    read: list[np.ndarray] = []
+    app.call_soon(lambda: read.append(viewport(app).read_pixels()))
     settle(ctx, 2)
-    assert app.viewport.pixels is not None and not app.viewport.pixels_requested
-    return app.viewport.pixels
+    assert read, "the GUI thread did not run the read"
+    return read[0]
 
 
 def viewport_rgb(ctx: Context, app: LightingLab, pixel: tuple[int, int]) -> np.ndarray:
@@ -92,10 +106,10 @@ SHININESS = "//**/s_rm  GL_SHININESS##front"
 
 def scenario_edit(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> None:
     """Move the shininess slider, switch and solo terms with keys and checkboxes, undo and redo."""
-    scene = app.document.scene
+    scene = app.state.scene
     scene.material.front.specular = [1.0, 1.0, 1.0, 1.0]  # so shininess shows (the default s_cm is 0)
     settle(ctx)
-    app.document.commit_edit()
+    app.state.document.commit_edit()
     probe = np.array([0.25, 0.2, 1.0])  # a point near the highlight of the headlight
     colours = {}
     for shininess in (5.0, 60.0):
@@ -114,8 +128,7 @@ def scenario_edit(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> 
 
     testing.capture(ctx, str(out / "app-shininess.png"))
     screen = np.array(Image.open(out / "app-shininess.png").convert("RGB")).astype(float) / 255.0
-    assert app.viewport is not None
-    x0, y0 = app.viewport.image_origin
+    x0, y0 = viewport(app).image_origin
     on_screen = screen[int(y0) + pixel[1], int(x0) + pixel[0]]
     checks.check(float(np.abs(on_screen - colours[60.0]).max()) <= 1 / 255,
                  f"the window shows the viewport's colour: {on_screen.round(3)}")
@@ -146,17 +159,17 @@ def scenario_edit(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> 
     before_undo = scene.material.front.shininess
     ctx.key_press(chord(imgui.Key.z, imgui.Key.mod_ctrl))
     settle(ctx)
-    checks.check(not app.document.scene.terms.diffuse, "Ctrl+Z undid the checkbox")
+    checks.check(not app.state.scene.terms.diffuse, "Ctrl+Z undid the checkbox")
     for _ in range(4):  # the solo's restore, the solo, key 4, then s_rm = 60
         ctx.key_press(chord(imgui.Key.z, imgui.Key.mod_ctrl))
         settle(ctx)
-    checks.check(app.document.scene.material.front.shininess == 5.0, "Ctrl+Z went back to s_rm = 5")
+    checks.check(app.state.scene.material.front.shininess == 5.0, "Ctrl+Z went back to s_rm = 5")
     ctx.key_press(chord(imgui.Key.z, imgui.Key.mod_ctrl, imgui.Key.mod_shift))
     settle(ctx)
-    checks.check(app.document.scene.material.front.shininess == before_undo, "Ctrl+Shift+Z redid s_rm = 60")
+    checks.check(app.state.scene.material.front.shininess == before_undo, "Ctrl+Shift+Z redid s_rm = 60")
     ctx.item_input_value(SHININESS, 500.0)
     settle(ctx)
-    checks.check(app.document.scene.material.front.shininess == 128.0, "typing 500 into s_rm gives 128")
+    checks.check(app.state.scene.material.front.shininess == 128.0, "typing 500 into s_rm gives 128")
 
 
 def scenario_factor_view(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> None:
@@ -164,15 +177,15 @@ def scenario_factor_view(ctx: Context, app: LightingLab, out: Path, checks: Chec
     from app.core.resources import presets_dir
 
     lesson = presets_dir() / "lessons" / "10-spot-per-fragment.json"
-    checks.check(app.open_preset(lesson, shipped=True), "the spot lesson opened")
+    checks.check(actions.open_preset(app.state, lesson, shipped=True), "the spot lesson opened")
     settle(ctx)
-    scene = app.document.scene
+    scene = app.state.scene
     before = scene.copy()
     ctx.item_click("//**/Show lights")  # the white cone marker would count as lit pixels
     ctx.key_press(chord(imgui.Key._7, imgui.Key.mod_shift))
     settle(ctx, 3)
-    checks.check(app.panel_state.terms.factor_view == "spot", "Shift+7 shows spot_i alone")
-    checks.check(app.document.scene == before, "showing a factor changes nothing in the scene")
+    checks.check(app.state.lens.factor_view == "spot", "Shift+7 shows spot_i alone")
+    checks.check(app.state.scene == before, "showing a factor changes nothing in the scene")
     image = viewport_image(ctx, app).astype(int)
     # spot_i · d_cli with a white light: white inside the cone, black (0, not the ambient) outside it.
     lit = image.max(axis=2)
@@ -187,14 +200,14 @@ def scenario_factor_view(ctx: Context, app: LightingLab, out: Path, checks: Chec
                  "per vertex the cone falls between the vertices: spot_i is 0 at all of them")
     ctx.item_click("//**/Show##spot")
     settle(ctx, 3)
-    checks.check(app.panel_state.terms.factor_view is None, "Show again returns to the lit colour")
+    checks.check(app.state.lens.factor_view is None, "Show again returns to the lit colour")
 
 
 def open_by_path(ctx: Context, title: str, path: Path) -> None:
     """File > Open… / Save As… with the in-app path dialog (no native dialog tool on this machine)."""
     ctx.menu_click(f"//##MainMenuBar/File/{title}")
     settle(ctx, 3)
-    popup = "Open preset" if title.startswith("Open") else "Save preset as"
+    popup = TITLES["open"] if title.startswith("Open") else TITLES["save"]
     ctx.item_click(f"//{popup}/##path")
     ctx.key_chars_replace(str(path))
     ctx.item_click(f"//{popup}/OK")
@@ -214,26 +227,27 @@ def scenario_files(ctx: Context, app: LightingLab, out: Path, checks: Checks) ->
     settle(ctx)
 
     open_by_path(ctx, "Open…", good)
-    checks.check(app.document.scene == presets.load(good), "File > Open loaded the preset")
-    checks.check(app.document.path == good.resolve(), "the document now has the file's path")
-    before = app.document.scene.copy()
+    checks.check(app.state.scene == presets.load(good), "File > Open loaded the preset")
+    checks.check(app.state.document.path == good.resolve(), "the document now has the file's path")
+    before = app.state.scene.copy()
     open_by_path(ctx, "Open…", broken)
-    checks.check(app.error_message is not None and "material.front.shininess" in app.error_message,
-                 f"the loader's message is shown: {app.error_message}")
-    checks.check(app.document.scene == before, "a broken preset leaves the scene untouched")
+    checks.check(app.state.error is not None and "material.front.shininess" in app.state.error,
+                 f"the loader's message is shown: {app.state.error}")
+    checks.check(app.state.scene == before, "a broken preset leaves the scene untouched")
     testing.capture(ctx, str(out / "app-broken-preset.png"))
     ctx.item_click("//Problem/OK")
     settle(ctx)
-    checks.check(app.error_message is None, "OK dismissed the message")
+    checks.check(app.state.error is None, "OK dismissed the message")
 
     ctx.item_input_value(SHININESS, 33.0)
     settle(ctx)
-    checks.check(app.document.dirty, "an edit makes the document dirty")
-    checks.check("*" in app.document.title, "the title shows unsaved changes")
+    checks.check(app.state.document.dirty, "an edit makes the document dirty")
+    checks.check("*" in app.state.document.title, "the title shows unsaved changes")
     saved = out / "saved.json"
     open_by_path(ctx, "Save As…", saved)
-    checks.check(saved.exists() and presets.load(saved) == app.document.scene, "Save As wrote the scene")
-    checks.check(not app.document.dirty and "*" not in app.document.title, "after saving nothing is unsaved")
+    checks.check(saved.exists() and presets.load(saved) == app.state.scene, "Save As wrote the scene")
+    checks.check(not app.state.document.dirty and "*" not in app.state.document.title,
+                 "after saving nothing is unsaved")
 
     ctx.item_input_value(SHININESS, 99.0)
     settle(ctx)
@@ -242,54 +256,54 @@ def scenario_files(ctx: Context, app: LightingLab, out: Path, checks: Checks) ->
     checks.check(ctx.item_exists("//Unsaved changes/Cancel"), "opening asks before discarding changes")
     ctx.item_click("//Unsaved changes/Cancel")
     settle(ctx)
-    checks.check(app.document.scene.material.front.shininess == 99.0, "Cancel kept the edit")
+    checks.check(app.state.scene.material.front.shininess == 99.0, "Cancel kept the edit")
     ctx.menu_click("//##MainMenuBar/File/Open…")
     settle(ctx, 3)
     ctx.item_click("//Unsaved changes/Discard changes")
     settle(ctx, 3)
-    ctx.item_click("//Open preset/##path")
+    ctx.item_click(f"//{TITLES['open']}/##path")
     ctx.key_chars_replace(str(saved))
-    ctx.item_click("//Open preset/OK")
+    ctx.item_click(f"//{TITLES['open']}/OK")
     settle(ctx, 3)
-    reopened = app.document.scene
+    reopened = app.state.scene
     checks.check(reopened.material.front.shininess == 33.0 and reopened.view.object == "torus",
                  "reopening the saved file gives the saved scene")
 
     ctx.menu_click("//##MainMenuBar/File/Reset to OpenGL defaults")
     settle(ctx, 3)
-    checks.check(app.document.scene == opengl_defaults(), "Reset gives GL's defaults (no question: undoable)")
+    checks.check(app.state.scene == opengl_defaults(), "Reset gives GL's defaults (no question: undoable)")
     ctx.key_press(chord(imgui.Key.z, imgui.Key.mod_ctrl))
     settle(ctx)
-    checks.check(app.document.scene == presets.load(saved), "Ctrl+Z undid the reset")
-    recent = app.document.settings.recent_files
+    checks.check(app.state.scene == presets.load(saved), "Ctrl+Z undid the reset")
+    recent = app.state.document.settings.recent_files
     checks.check(recent[:2] == [str(saved.resolve()), str(good.resolve())], f"recent files, newest first: {recent}")
     ctx.menu_click("//##MainMenuBar/File/Recent files/###recent1")
     settle(ctx, 3)
-    checks.check(app.document.path == good.resolve(), "File > Recent files reopened good.json")
+    checks.check(app.state.document.path == good.resolve(), "File > Recent files reopened good.json")
     app.on_drop(None, [str(saved)])  # what GLFW's drop callback receives for a file dropped on the window
     settle(ctx)
-    checks.check(app.document.scene == presets.load(saved), "a dropped preset opens")
+    checks.check(app.state.scene == presets.load(saved), "a dropped preset opens")
     app.on_drop(None, [str(good)])
     settle(ctx)
     checks.check(not ctx.item_exists("//Unsaved changes/Cancel"), "no question: nothing was unsaved")
-    checks.check(app.document.scene == presets.load(good), "a dropped preset opens")
+    checks.check(app.state.scene == presets.load(good), "a dropped preset opens")
 
 
 def scenario_session_write(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> None:
     ctx.item_input_value(SHININESS, 42.0)
-    app.document.scene.lights[3].enabled = True
+    app.state.scene.lights[3].enabled = True
     settle(ctx)
-    checks.check(app.document.scene.material.front.shininess == 42.0, "edited before closing")
+    checks.check(app.state.scene.material.front.shininess == 42.0, "edited before closing")
 
 
 def scenario_session_read(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> None:
     settle(ctx)
-    scene = app.document.scene
+    scene = app.state.scene
     checks.check(scene.material.front.shininess == 42.0 and scene.lights[3].enabled,
                  "the next start restored the last session")
     ctx.key_press(chord(imgui.Key.z, imgui.Key.mod_ctrl))
     settle(ctx)
-    checks.check(app.document.scene.material.front.shininess == 42.0, "a restored session starts a fresh history")
+    checks.check(app.state.scene.material.front.shininess == 42.0, "a restored session starts a fresh history")
 
 
 def scenario_presentation(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> None:
@@ -311,41 +325,39 @@ def scenario_presentation(ctx: Context, app: LightingLab, out: Path, checks: Che
 
     ctx.key_press(chord(imgui.Key.tab))
     settle(ctx)
-    checks.check(not app.show_panel and not ctx.item_exists(SHININESS), "Tab hid the panel")
-    assert app.viewport is not None
-    checks.check(app.viewport.size[0] >= 1260, f"the 3D view fills the window: {app.viewport.size}")
+    checks.check(not app.state.show_panel and not ctx.item_exists(SHININESS), "Tab hid the panel")
+    checks.check(viewport(app).size[0] >= 1260, f"the 3D view fills the window: {viewport(app).size}")
     testing.capture(ctx, str(out / "app-panel-hidden.png"))
     ctx.key_press(chord(imgui.Key.tab))
     settle(ctx)
-    checks.check(app.show_panel, "Tab showed it again")
+    checks.check(app.state.show_panel, "Tab showed it again")
 
     ctx.key_press(chord(imgui.Key.f12))
     settle(ctx)
     shots = sorted((out / "Pictures" / "Lighting Lab").glob("lighting-lab-*.png"))
-    checks.check(len(shots) == 1, f"F12 wrote a screenshot: {shots} ({app.status})")
+    checks.check(len(shots) == 1, f"F12 wrote a screenshot: {shots} ({app.state.status})")
     if shots:
         from PIL import Image
 
-        assert app.viewport is not None
         checks.check(np.array_equal(np.array(Image.open(shots[0])), viewport_image(ctx, app)),
                      "the screenshot holds the viewport's pixels")
 
     ctx.key_press(chord(imgui.Key.f1))
     settle(ctx)
-    checks.check(app.show_help and ctx.item_exists("//Keys"), "F1 opened the keys help")
+    checks.check(app.state.show_keys and ctx.item_exists("//Keys"), "F1 opened the keys help")
     testing.capture(ctx, str(out / "app-help.png"))
     ctx.key_press(chord(imgui.Key.f1))
 
     font_before = imgui.get_font_size()
     ctx.menu_click("//##MainMenuBar/View/UI scale/2×")
     settle(ctx, 4)
-    checks.check(app.document.settings.ui_scale == 2.0, "View > UI scale > 2× set the scale")
+    checks.check(app.state.document.settings.ui_scale == 2.0, "View > UI scale > 2× set the scale")
     checks.check(imgui.get_font_size() >= 1.9 * font_before, f"fonts doubled: {font_before} → {imgui.get_font_size()}")
     testing.capture(ctx, str(out / "app-scale-2x.png"))
     ctx.menu_click("//##MainMenuBar/View/UI scale/1×")
     ctx.menu_click("//##MainMenuBar/View/High-contrast theme")
     settle(ctx, 4)
-    checks.check(app.document.settings.high_contrast, "the high-contrast theme is on")
+    checks.check(app.state.document.settings.high_contrast, "the high-contrast theme is on")
     testing.capture(ctx, str(out / "app-high-contrast.png"))
 
 
@@ -355,25 +367,25 @@ def scenario_browser(ctx: Context, app: LightingLab, out: Path, checks: Checks) 
 
     ctx.window_focus("//Presets")
     settle(ctx, 40)  # a few thumbnails a frame
-    assert app.browser is not None
     lessons = sorted((presets_dir() / "lessons").glob("*.json"))
     checks.check(len(lessons) >= 10, f"{len(lessons)} lessons are shipped")
-    drawn = [app.browser.entries[p].thumbnail is not None for p in lessons if p in app.browser.entries]
+    drawn = [browser(app).entries[p].thumbnail is not None for p in lessons if p in browser(app).entries]
     checks.check(len(drawn) == len(lessons) and all(drawn), "every lesson has a thumbnail")
     testing.capture(ctx, str(out / "app-browser.png"))
     lesson = lessons[0]
     ctx.item_click(f"//**/##{lesson.stem}")
     settle(ctx)
-    checks.check(app.document.scene == presets.load(lesson), f"one click opened {lesson.name}")
-    checks.check(app.document.path is None, "a shipped preset opens as an untitled copy (Save never writes into it)")
-    app.document.scene.material.front.shininess = 7.0  # an edit to the untitled copy
+    checks.check(app.state.scene == presets.load(lesson), f"one click opened {lesson.name}")
+    checks.check(app.state.document.path is None,
+                 "a shipped preset opens as an untitled copy (Save never writes into it)")
+    app.state.scene.material.front.shininess = 7.0  # an edit to the untitled copy
     settle(ctx)
     ctx.item_click(f"//**/##{lessons[1].stem}")
     settle(ctx, 3)
     checks.check(ctx.item_exists("//Unsaved changes/Discard changes"), "an edited lesson is not discarded unasked")
     ctx.item_click("//Unsaved changes/Discard changes")
     settle(ctx, 3)
-    checks.check(app.document.scene == presets.load(lessons[1]), "after Discard the next lesson opened")
+    checks.check(app.state.scene == presets.load(lessons[1]), "after Discard the next lesson opened")
 
     own = out / "my-presets"
     own.mkdir()
@@ -388,36 +400,35 @@ def scenario_browser(ctx: Context, app: LightingLab, out: Path, checks: Checks) 
     ctx.key_chars_replace(str(own))
     ctx.item_click("//Add a folder of presets/OK")
     settle(ctx, 30)
-    checks.check(str(own.resolve()) in app.document.settings.preset_folders, "the folder was added and is remembered")
-    broken_entry = app.browser.entries.get(own.resolve() / "broken.json")
+    checks.check(str(own.resolve()) in app.state.document.settings.preset_folders,
+                 "the folder was added and is remembered")
+    broken_entry = browser(app).entries.get(own.resolve() / "broken.json")
     checks.check(broken_entry is not None and broken_entry.error is not None and "broken.json" in broken_entry.error,
                  "a broken preset in the folder shows the loader's message")
     ctx.scroll_to_bottom("//Presets")  # the teacher's folder is listed after the shipped presets
     settle(ctx, 3)
     ctx.item_click("//**/##mine")
     settle(ctx)
-    checks.check(app.document.scene == mine and app.document.path == (own / "mine.json").resolve(),
+    checks.check(app.state.scene == mine and app.state.document.path == (own / "mine.json").resolve(),
                  "one click opened the teacher's own preset as that file")
     testing.capture(ctx, str(out / "app-browser-own-folder.png"))
 
 
 def screen_position(app: LightingLab, point_world: np.ndarray) -> tuple[float, float]:
     """Where a world point appears in the window, in pixels (through the viewport's image)."""
-    assert app.viewport is not None
     x, y = image_position(app, point_world)
-    x0, y0 = app.viewport.image_origin
+    x0, y0 = viewport(app).image_origin
     return x0 + x, y0 + y
 
 
 def viewport_centre(app: LightingLab) -> imgui.ImVec2:
-    assert app.viewport is not None
-    x0, y0 = app.viewport.image_origin
-    return imgui.ImVec2(x0 + app.viewport.size[0] * 0.3, y0 + app.viewport.size[1] * 0.5)
+    x0, y0 = viewport(app).image_origin
+    return imgui.ImVec2(x0 + viewport(app).size[0] * 0.3, y0 + viewport(app).size[1] * 0.5)
 
 
 def scenario_viewport(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> None:
     """Orbit, zoom and pan with the mouse; a slider drag never turns the camera; light markers; the gizmo."""
-    scene = app.document.scene
+    scene = app.state.scene
     settle(ctx)
     eye = np.array(scene.camera.eye)
     ctx.mouse_move_to_pos(viewport_centre(app))
@@ -437,8 +448,8 @@ def scenario_viewport(ctx: Context, app: LightingLab, out: Path, checks: Checks)
     checks.check(not np.allclose(scene.camera.target, target), "a right drag panned the view")
     ctx.item_click("//**/Reset view")
     settle(ctx)
-    x0, y0 = app.viewport.image_origin if app.viewport else (0.0, 0.0)
-    ctx.mouse_move_to_pos(imgui.ImVec2(x0 + app.viewport.size[0] / 2, y0 + app.viewport.size[1] / 2))
+    x0, y0 = viewport(app).image_origin
+    ctx.mouse_move_to_pos(imgui.ImVec2(x0 + viewport(app).size[0] / 2, y0 + viewport(app).size[1] / 2))
     ctx.key_down(chord(imgui.Key.left_alt))
     settle(ctx, 3)
     checks.check(ctx.item_exists("//##Tooltip_00"), "Alt + hover shows the probe's tooltip")
@@ -462,7 +473,7 @@ def scenario_viewport(ctx: Context, app: LightingLab, out: Path, checks: Checks)
     settle(ctx)
     x, y = screen_position(app, np.array(light.position[:3]))
     image = viewport_image(ctx, app)
-    x0, y0 = app.viewport.image_origin if app.viewport else (0.0, 0.0)
+    x0, y0 = viewport(app).image_origin
     marker = image[int(y - y0), int(x - x0)].astype(int)
     checks.check(marker[0] > 150 and marker[1] < 80 and marker[2] < 80,
                  f"the point light is drawn as a red marker where it is: {marker}")
@@ -471,7 +482,7 @@ def scenario_viewport(ctx: Context, app: LightingLab, out: Path, checks: Checks)
     ctx.combo_click("Move light/GL_LIGHT1")
     ctx.set_ref("")
     settle(ctx, 3)
-    checks.check(app.viewport is not None and app.viewport.selected_light == 1, "GL_LIGHT1 picked for the gizmo")
+    checks.check(app.state.lens.selected_light == 1, "GL_LIGHT1 picked for the gizmo")
     before = light.position[:]
     ctx.mouse_move_to_pos(imgui.ImVec2(x, y))
     settle(ctx, 2)
@@ -496,8 +507,7 @@ def scenario_hidpi(ctx: Context, app: LightingLab, out: Path, checks: Checks) ->
     checks.check(abs(factor - 2.0) < 0.05, f"the DPI factor is 2: {factor}")
     em = hello_imgui.em_size()
     checks.check(em >= 26.0, f"fonts follow the DPI: 1 em = {em} px")
-    assert app.viewport is not None
-    checks.check(app.viewport.size[0] >= 1000, f"the 3D view uses the bigger window: {app.viewport.size}")
+    checks.check(viewport(app).size[0] >= 1000, f"the 3D view uses the bigger window: {viewport(app).size}")
     testing.capture(ctx, str(out / "app-hidpi.png"))
 
 
@@ -544,9 +554,9 @@ def scenario_native_dialogs(ctx: Context, app: LightingLab, out: Path, checks: C
     ctx.menu_click("//##MainMenuBar/File/Open…")
     settle(ctx, 2)
     type_into_dialog("Open a preset", good, location_shortcut=True)
-    checks.check(wait_for(ctx, lambda: app.document.scene.name == "opened through zenity"),
+    checks.check(wait_for(ctx, lambda: app.state.scene.name == "opened through zenity"),
                  "the native Open dialog opened the preset")
-    app.document.scene.material.front.shininess = 12.0
+    app.state.scene.material.front.shininess = 12.0
     settle(ctx)
     saved = out / "saved-natively.json"
     ctx.menu_click("//##MainMenuBar/File/Save As…")
@@ -589,7 +599,7 @@ def main(scenario: str, home: Path, out: Path) -> int:
             checks.failures.append("the test engine reported an error (an item was not found?)")
 
     try:
-        testing.run(test_function=test, runner_params=params)
+        testing.run(test_function=test, runner_params=params, add_ons_params=ADD_ONS)
     except RuntimeError as error:
         checks.failures.append(f"test engine: {error}")
     (out / "result.json").write_text(json.dumps({"checks": checks.passed, "failures": checks.failures}, indent=1))

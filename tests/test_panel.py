@@ -33,10 +33,12 @@ def run_session(out_json: Path, shots: Path) -> None:
     from imgui_bundle.immapp import testing
 
     from app.core.model import opengl_defaults
+    from app.core.state import Lens
+    from app.core.term_switches import TermSwitchState
     from app.ui.views import panel
 
     scene = opengl_defaults()
-    ui = panel.PanelState()
+    ui, switches, lens = panel.PanelState(), TermSwitchState(), Lens()
     checkpoints: dict[str, Any] = {}
 
     def gui() -> None:
@@ -44,7 +46,7 @@ def run_session(out_json: Path, shots: Path) -> None:
         imgui.set_next_window_pos(viewport.work_pos)
         imgui.set_next_window_size(imgui.ImVec2(hello_imgui.em_size(36), viewport.work_size.y))
         imgui.begin("Lighting")
-        panel.draw_panel(scene, ui)
+        panel.draw_panel(scene, ui, switches, lens)
         imgui.end()
 
     def terms() -> dict[str, bool]:

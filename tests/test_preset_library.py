@@ -17,6 +17,7 @@ from app.core.camera import orbit, projection_matrix, view_matrix
 from app.core.geometry import build_mesh
 from app.core.lighting import evaluate, eye_space_lights, eye_vector, half_vector, light_vector
 from app.core.model import TERM_NAMES, Scene
+from app.core.state import Lens
 from app.gpu.renderer import Renderer
 from tests.conftest import PRESETS, REPO
 
@@ -235,7 +236,7 @@ def press(scene: Scene, *keys: str) -> Scene:
     for key in keys:
         shortcut = term_switches.find_shortcut(key.removeprefix("Shift+"), key.startswith("Shift+"))
         assert shortcut is not None and shortcut.action != "show", key
-        term_switches.apply_shortcut(pressed.terms, state, shortcut)
+        term_switches.apply_shortcut(pressed.terms, state, Lens(), shortcut)
     return pressed
 
 
@@ -244,7 +245,7 @@ def picture(renderer: Renderer, scene: Scene, shading: str | None = None,
     """The scene rendered at SMALL as (H, W, 3) int16, so that differences may be negative."""
     target = renderer.create_target(SMALL)
     try:
-        renderer.render(scene, target.framebuffer, shading, factor_view=factor_view)
+        renderer.render(scene, target.framebuffer, Lens(show_lights=False, shading=shading, factor_view=factor_view))
         return target.read_rgb().astype(np.int16)
     finally:
         renderer.release_target(target)

@@ -223,3 +223,13 @@ def test_the_readme_gives_the_command_that_made_the_lock() -> None:
     refresh = next(line for line in section.splitlines() if "uv pip compile" in line)
     assert refresh.split("&& ")[-1].replace(".venv/bin/", "").replace(" --upgrade", "") == made_with
     assert f"-c requirements/{LOCK.name}" in readme_commands()[1], "the tests install the locked versions"
+
+
+def test_the_readme_scripting_example_runs(tmp_path: Path) -> None:
+    readme = (REPO / "README.md").read_text(encoding="utf-8")
+    section = readme[readme.index("## Scripting"):]
+    code = section[section.index("```python\n") + len("```python\n"):section.index("```\n", 10)]
+    code = code.replace('"copy.json"', repr(str(tmp_path / "copy.json")))
+    result = subprocess.run([sys.executable, "-c", code], cwd=REPO, capture_output=True, text=True, timeout=60)
+    assert result.returncode == 0, result.stderr
+    assert (tmp_path / "copy.json").is_file() and result.stdout.strip()

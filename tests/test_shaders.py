@@ -23,6 +23,7 @@ from app.core.camera import projection_matrix, view_matrix
 from app.core.lighting import evaluate
 from app.core.model import Material, Scene, opengl_defaults
 from app.core.resources import shaders_dir
+from app.core.state import Lens
 from app.gpu.offscreen import render_image
 from app.gpu.renderer import Renderer, column_major, load_shader_source
 from tests import strategies
@@ -207,7 +208,8 @@ def render_and_compare(renderer: Renderer, scene: Scene, factor_view: str | None
     mesh = geometry.build_mesh(scene.view.object, scene.view.tessellation)
     target = renderer.create_target(SIZE)
     try:
-        renderer.render(scene, target.framebuffer, "per_fragment", factor_view=factor_view)
+        lens = Lens(show_lights=False, shading="per_fragment", factor_view=factor_view)
+        renderer.render(scene, target.framebuffer, lens)
         pixels = target.read_rgb().astype(np.float64) / 255.0
     finally:
         renderer.release_target(target)
@@ -264,7 +266,7 @@ def test_the_factor_view_is_drawn_per_vertex_too(renderer) -> None:
     bright = {}
     for shading in SHADINGS_FOR_FACTOR:
         target = renderer.create_target(SIZE)
-        renderer.render(scene, target.framebuffer, shading, factor_view="spot")
+        renderer.render(scene, target.framebuffer, Lens(show_lights=False, shading=shading, factor_view="spot"))
         bright[shading] = int((target.read_rgb().max(axis=2) > 128).sum())
         renderer.release_target(target)
     assert bright["per_fragment"] > 200 and bright["per_vertex"] == 0

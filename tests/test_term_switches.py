@@ -9,6 +9,7 @@ import pytest
 
 from app.core import model, term_switches
 from app.core.model import Terms
+from app.core.state import Lens
 from app.core.term_switches import (
     ADDITIVE_TERMS,
     ALL_TERMS,
@@ -142,21 +143,21 @@ def test_show_factor_toggles_the_view_and_a_solo_or_all_on_ends_it() -> None:
     from app.core.term_switches import show_factor
 
     terms = Terms()
-    state = TermSwitchState()
-    show_factor(state, "spot")
-    assert state.factor_view == "spot" and terms == Terms()  # a view: the switches stay as they are
-    show_factor(state, "attenuation")
-    assert state.factor_view == "attenuation"
-    show_factor(state, "attenuation")
-    assert state.factor_view is None
-    show_factor(state, "spot")
-    solo(terms, state, "diffuse")
-    assert state.factor_view is None
-    show_factor(state, "spot")
-    all_on(terms, state)
-    assert state.factor_view is None
+    state, lens = TermSwitchState(), Lens()
+    show_factor(lens, "spot")
+    assert lens.factor_view == "spot" and terms == Terms()  # a view: the switches stay as they are
+    show_factor(lens, "attenuation")
+    assert lens.factor_view == "attenuation"
+    show_factor(lens, "attenuation")
+    assert lens.factor_view is None
+    show_factor(lens, "spot")
+    solo(terms, state, "diffuse", lens)
+    assert lens.factor_view is None
+    show_factor(lens, "spot")
+    all_on(terms, state, lens)
+    assert lens.factor_view is None
     with pytest.raises(ValueError):
-        show_factor(state, "diffuse")
+        show_factor(lens, "diffuse")
 
 
 def test_apply_shortcut_drives_the_switches() -> None:
@@ -166,7 +167,7 @@ def test_apply_shortcut_drives_the_switches() -> None:
     def press(name: str, shift: bool = False) -> None:
         shortcut = find_shortcut(name, shift)
         assert shortcut is not None
-        apply_shortcut(terms, state, shortcut)
+        apply_shortcut(terms, state, Lens(), shortcut)
 
     press("6")
     assert terms.attenuation is False

@@ -67,6 +67,16 @@ def light_in_eye_space(light: Light, view: np.ndarray) -> tuple[np.ndarray, np.n
     return position.copy(), direction.copy()
 
 
+def light_in_world_space(light: Light, view: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The light's position (4,) and spot direction (3,) in world space (an "eye" light moves with the eye)."""
+    position = np.asarray(light.position, dtype=np.float64)
+    direction = np.asarray(light.spot_direction, dtype=np.float64)
+    if light.space == "eye":
+        inverse = np.linalg.inv(view)
+        return inverse @ position, inverse[:3, :3] @ direction
+    return position, direction
+
+
 def orbit(camera: Camera, yaw_deg: float, pitch_deg: float) -> None:
     """Turn the eye around the target: yaw about the up axis, pitch about the camera's side axis.
 

@@ -1,4 +1,4 @@
-"""Atomic file writes: a crash or error mid-write never leaves a half-written file.
+"""Atomic file writes (presets, the session, PNG images): a crash mid-write never leaves a half-written file.
 
 Pure core: must not import moderngl, glfw or imgui_bundle.
 """
@@ -6,8 +6,11 @@ Pure core: must not import moderngl, glfw or imgui_bundle.
 from __future__ import annotations
 
 import contextlib
+import io
 import os
 import tempfile
+
+import numpy as np
 
 
 def atomic_write_bytes(path: str | os.PathLike[str], data: bytes) -> None:
@@ -53,3 +56,12 @@ def _sync_folder(folder: str) -> None:
             os.fsync(descriptor)
     finally:
         os.close(descriptor)
+
+
+def write_png(pixels: np.ndarray, path: str | os.PathLike[str]) -> None:
+    """Write an (H, W, 3) uint8 array as an RGB PNG, atomically."""
+    from PIL import Image  # imported here: only screenshots and figures need it
+
+    encoded = io.BytesIO()
+    Image.fromarray(pixels, mode="RGB").save(encoded, format="PNG")
+    atomic_write_bytes(path, encoded.getvalue())

@@ -12,6 +12,7 @@ from typing import Literal
 import numpy as np
 from numpy.typing import NDArray
 
+from app.core.camera import light_in_world_space
 from app.core.model import Light, Scene
 
 FloatArray = NDArray[np.float64]
@@ -36,16 +37,6 @@ class Marker:
     position_world: FloatArray  # (3,) where the gizmo sits: the light, or the arrow's tail
 
 
-def light_in_world_space(light: Light, view: FloatArray) -> tuple[FloatArray, FloatArray]:
-    """The light's position (4,) and spot direction (3,) in world space (an "eye" light moves with the eye)."""
-    position = np.asarray(light.position, dtype=np.float64)
-    direction = np.asarray(light.spot_direction, dtype=np.float64)
-    if light.space == "eye":
-        inverse = np.linalg.inv(view)
-        return inverse @ position, inverse[:3, :3] @ direction
-    return position, direction
-
-
 def frame_pointing_along(direction: FloatArray) -> FloatArray:
     """(3, 3) rotation that maps −z onto the unit vector along `direction`."""
     z_axis = -direction / np.linalg.norm(direction)
@@ -63,6 +54,12 @@ def _transform(rotation: FloatArray, scale: FloatArray, origin: FloatArray) -> F
     return model
 
 
+def swatch_color(light: Light) -> tuple[float, float, float]:
+    """The colour a light's marker and legend swatch are drawn in: its d_cli, clamped to [0, 1]."""
+    r, g, b = (float(np.clip(c, 0.0, 1.0)) for c in light.diffuse[:3])
+    return r, g, b
+
+
 def light_markers(scene: Scene, view: FloatArray) -> list[Marker]:
     """A marker per enabled light: point light → sphere, spot light → cone at the light along its spot
     direction opening by its cutoff, directional light → arrow along the direction light travels (none
@@ -71,8 +68,7 @@ def light_markers(scene: Scene, view: FloatArray) -> list[Marker]:
     for index, light in enumerate(scene.lights):
         if not light.enabled:
             continue
-        r, g, b = (float(np.clip(c, 0.0, 1.0)) for c in light.diffuse[:3])
-        color = (r, g, b)
+        color = swatch_color(light)
         position, spot_direction = light_in_world_space(light, view)
         if position[3] == 0.0:
             travel = -position[:3] / np.linalg.norm(position[:3])  # light travels along −P.xyz

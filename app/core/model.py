@@ -88,6 +88,12 @@ class Light:
     def is_spot(self) -> bool:
         return self.spot_cutoff != SPOT_CUTOFF_NONE
 
+    @property
+    def kind(self) -> str:
+        """In GL's words: "directional" (w = 0) or "positional", with " spot" when c_rli ≠ 180."""
+        kind = "directional" if self.is_directional else "positional"
+        return f"{kind} spot" if self.is_spot else kind
+
 
 def default_light(index: int) -> Light:
     """GL's initial state of GL_LIGHT<index>: light 0 has white diffuse and specular, the others black."""

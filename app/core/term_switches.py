@@ -7,9 +7,12 @@ apply_shortcut(); the panel calls toggle(), solo() and all_on().
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Literal
+from typing import TYPE_CHECKING, Literal
 
 from app.core.model import Terms
+
+if TYPE_CHECKING:
+    from app.core.state import Lens
 
 # The five terms that are added up (they can be soloed), then the two factors that multiply every
 # per-light term (att_i, spot_i: solo leaves them as they are). Order as in the equation.
@@ -36,9 +39,6 @@ class TermSwitchState:
 
     solo_term: str | None = None
     saved: dict[str, bool] = field(default_factory=dict)
-    # The factor shown alone ("attenuation" or "spot"), or None for the lit colour: the factors' own
-    # "solo". A view of the scene (like the light markers), not GL state, so presets do not keep it.
-    factor_view: str | None = None
 
     def forget(self) -> None:
         """Drop the remembered solo (e.g. after the host replaced the whole scene)."""
@@ -73,7 +73,7 @@ def active_solo(terms: Terms, state: TermSwitchState) -> str | None:
     return None
 
 
-def solo(terms: Terms, state: TermSwitchState, name: str) -> None:
+def solo(terms: Terms, state: TermSwitchState, name: str, lens: Lens | None = None) -> None:
     """Show only the additive term `name`; if it is already the solo, restore the switches from before.
 
     Soloing another term while a solo is active switches the solo and keeps the original switches to
@@ -86,7 +86,8 @@ def solo(terms: Terms, state: TermSwitchState, name: str) -> None:
             set_term(terms, term, on)
         state.forget()
         return
-    state.factor_view = None  # a solo shows the lit colour again
+    if lens is not None:
+        lens.factor_view = None  # a solo shows the lit colour again
     if current is None:
         state.saved = {term: get(terms, term) for term in ADDITIVE_TERMS}
     for term in ADDITIVE_TERMS:
@@ -94,20 +95,21 @@ def solo(terms: Terms, state: TermSwitchState, name: str) -> None:
     state.solo_term = name
 
 
-def show_factor(state: TermSwitchState, name: str) -> None:
+def show_factor(lens: Lens, name: str) -> None:
     """Show the factor `name` alone: each light's att_i (or spot_i) times its colour d_cli, so the image
     shows where that factor reaches. Showing the same factor again returns to the lit colour."""
     _check_name(name, FACTOR_TERMS)
-    state.factor_view = None if state.factor_view == name else name
+    lens.factor_view = None if lens.factor_view == name else name  # type: ignore[assignment]
 
 
-def all_on(terms: Terms, state: TermSwitchState | None = None) -> None:
+def all_on(terms: Terms, state: TermSwitchState | None = None, lens: Lens | None = None) -> None:
     """Every term and factor on (GL's equation as written); forgets any solo and factor view."""
     for term in ALL_TERMS:
         set_term(terms, term, True)
     if state is not None:
         state.forget()
-        state.factor_view = None
+    if lens is not None:
+        lens.factor_view = None
 
 
 # ---- keyboard shortcuts, as data: the host maps Key to its key codes and calls apply_shortcut ----
@@ -153,15 +155,15 @@ def shortcut_label(action: Action, term: str | None) -> str:
     return found.key.label if found is not None else ""
 
 
-def apply_shortcut(terms: Terms, state: TermSwitchState, shortcut: Shortcut) -> None:
-    """Do what the shortcut says to the scene's term switches."""
+def apply_shortcut(terms: Terms, state: TermSwitchState, lens: Lens, shortcut: Shortcut) -> None:
+    """Do what the shortcut says to the scene's term switches (and to the lens, for Show)."""
     if shortcut.action == "all_on":
-        all_on(terms, state)
+        all_on(terms, state, lens)
     elif shortcut.term is None:
         raise ValueError(f"shortcut {shortcut.key.label} ({shortcut.action}) has no term")
     elif shortcut.action == "toggle":
         toggle(terms, shortcut.term)
     elif shortcut.action == "show":
-        show_factor(state, shortcut.term)
+        show_factor(lens, shortcut.term)
     else:
-        solo(terms, state, shortcut.term)
+        solo(terms, state, shortcut.term, lens)

@@ -2,16 +2,14 @@
 
 from __future__ import annotations
 
-import io
-import os
 from collections.abc import Iterator
 from contextlib import contextmanager
 
 import moderngl
 import numpy as np
 
-from app.core.files import atomic_write_bytes
-from app.core.model import Scene
+from app.core.model import Scene, Shading
+from app.core.state import Lens
 from app.gpu.renderer import GL_VERSION_REQUIRED, Renderer, RendererError
 
 
@@ -37,23 +35,16 @@ def headless_renderer() -> Iterator[Renderer]:
         ctx.release()
 
 
-def render_image(renderer: Renderer, scene: Scene, size: tuple[int, int], shading: str | None = None) -> np.ndarray:
-    """The scene rendered at size (width, height): an (height, width, 3) uint8 RGB array, top row first.
+def render_image(renderer: Renderer, scene: Scene, size: tuple[int, int], shading: Shading | None = None
+                 ) -> np.ndarray:
+    """A figure of the scene at size (width, height), in its own shading or `shading`: an (height, width, 3)
+    uint8 RGB array, top row first.
 
     The pixels are the clamped lit colours quantised to 8 bits, with no gamma step.
     """
     target = renderer.create_target(size)
     try:
-        renderer.render(scene, target.framebuffer, shading)
+        renderer.render(scene, target.framebuffer, Lens(show_lights=False, shading=shading))
         return target.read_rgb()
     finally:
         renderer.release_target(target)
-
-
-def write_png(pixels: np.ndarray, path: str | os.PathLike[str]) -> None:
-    """Write an (H, W, 3) uint8 array as an RGB PNG, atomically."""
-    from PIL import Image
-
-    encoded = io.BytesIO()
-    Image.fromarray(pixels, mode="RGB").save(encoded, format="PNG")
-    atomic_write_bytes(path, encoded.getvalue())

@@ -19,6 +19,7 @@ from app.core.camera import projection_matrix, view_matrix
 from app.core.markers import light_markers
 from app.core.model import TERM_NAMES, Scene
 from app.core.resources import shaders_dir
+from app.core.state import FIGURE, Lens
 from app.gpu.uniforms import lighting_block
 
 GL_VERSION_REQUIRED = 330
@@ -213,10 +214,9 @@ class Renderer:
             self._targets.remove(target)
             target.release()
 
-    def render_to_target(self, scene: Scene, target: RenderTarget, shading: str | None = None,
-                         show_lights: bool = False, factor_view: str | None = None) -> None:
+    def render_to_target(self, scene: Scene, target: RenderTarget, lens: Lens = FIGURE) -> None:
         """Draw into `target`, then bind the window's framebuffer again (ImGui draws into it next)."""
-        self.render(scene, target.framebuffer, shading, show_lights, factor_view)
+        self.render(scene, target.framebuffer, lens)
         self._use_window_framebuffer()
 
     def _use_window_framebuffer(self) -> None:
@@ -225,22 +225,18 @@ class Renderer:
 
     # ---- drawing ----
 
-    def render(self, scene: Scene, framebuffer: moderngl.Framebuffer, shading: str | None = None,
-               show_lights: bool = False, factor_view: str | None = None) -> None:
-        """Clear `framebuffer` to the scene background and draw the lit object over its whole viewport.
-
-        shading: "per_vertex" or "per_fragment"; defaults to scene.view.shading.
-        show_lights: also draw a marker for each enabled light (the viewport does; figures do not).
-        factor_view: "attenuation" or "spot" shows that factor alone (lighting.factor_view_colors).
-        """
-        shading = shading or scene.view.shading
+    def render(self, scene: Scene, framebuffer: moderngl.Framebuffer, lens: Lens = FIGURE) -> None:
+        """Clear `framebuffer` to the scene background and draw the lit object over its whole viewport,
+        as `lens` asks: its shading (default the scene's), a factor shown alone, the light markers.
+        The default lens draws a figure: the object alone, in the scene's shading."""
+        shading = lens.shading or scene.view.shading
         width, height = framebuffer.size
         self._begin_pass(framebuffer, (*scene.view.background, 1.0))
         program = self.programs[shading]
-        self.bind_scene(program, scene, width / max(height, 1), factor_view)
+        self.bind_scene(program, scene, width / max(height, 1), lens)
         vao, index_count = self._mesh(scene.view.object, scene.view.tessellation, shading)
         vao.render(moderngl.TRIANGLES, vertices=index_count)
-        if show_lights:
+        if lens.show_lights:
             self._draw_markers(scene, width / max(height, 1))
 
     def _begin_pass(self, framebuffer: moderngl.Framebuffer, clear_color: tuple[float, ...]) -> None:
@@ -262,8 +258,7 @@ class Renderer:
             vao, index_count = self._mesh(*MARKER_MESHES[marker.kind], "marker")
             vao.render(moderngl.TRIANGLES, vertices=index_count)
 
-    def bind_scene(self, program: moderngl.Program, scene: Scene, aspect: float,
-                   factor_view: str | None = None) -> None:
+    def bind_scene(self, program: moderngl.Program, scene: Scene, aspect: float, lens: Lens = FIGURE) -> None:
         """Set a lighting program's matrices, term switches, factor view and LightingState block.
 
         The block is uploaded only when the lighting state changed since the last call.
@@ -276,7 +271,7 @@ class Renderer:
         _bind_matrices(program, view, projection_matrix(scene.camera, aspect))  # identity model matrix
         for name in TERM_NAMES:
             program[f"term_{name}"].value = bool(getattr(scene.terms, name))
-        program["factor_view"].value = FACTOR_VIEWS[factor_view]
+        program["factor_view"].value = FACTOR_VIEWS[lens.factor_view]
         program["LightingState"].binding = 0
         self._ubo.bind_to_uniform_block(0)
 

@@ -1,1 +1,44 @@
-"""The dockable views, one module each with `gui(...)`, and the registry the host docks them from."""
+"""The dockable views and the registry the host docks them from: to add a view, write views/NAME.py with a
+class whose `gui(state)` draws it (and `release()` frees what it holds), then add one line to VIEWS.
+
+UI layer.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Protocol
+
+from app.core.state import LabState
+from app.gpu.renderer import Renderer
+from app.ui.views.browser import PresetBrowser
+from app.ui.views.panel import PanelView
+from app.ui.views.viewport import Viewport
+
+MAIN = "MainDockSpace"  # the big area on the left: the 3D view
+SIDE = "PanelSpace"  # the column on the right: the panel and the presets
+
+
+class View(Protocol):
+    def gui(self, state: LabState) -> None: ...
+
+    def release(self) -> None: ...
+
+
+@dataclass(frozen=True)
+class ViewSpec:
+    """One dockable view: its window title, where it docks, and how to make it once GL is up."""
+
+    title: str
+    dock: str
+    make: Callable[[Renderer], View]
+    scrolls: bool = True  # False for the 3D view: the mouse wheel zooms it
+    focus_at_start: bool = False  # its tab is in front when the app opens
+
+
+VIEWS: tuple[ViewSpec, ...] = (
+    ViewSpec("Viewport", MAIN, Viewport, scrolls=False),
+    ViewSpec("Presets", SIDE, PresetBrowser),
+    ViewSpec("Lighting", SIDE, lambda renderer: PanelView(), focus_at_start=True),
+)

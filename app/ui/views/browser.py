@@ -3,14 +3,15 @@ teacher's own folders, grouped by folder; one click opens one."""
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
 from imgui_bundle import hello_imgui, imgui
 
-from app.core import presets
+from app.core import actions, presets
 from app.core.model import Scene
+from app.core.resources import presets_dir
+from app.core.state import LabState
 from app.gpu.renderer import Renderer, RenderTarget
 
 THUMBNAIL_EM = (8.0, 6.0)  # width, height of a thumbnail, in em
@@ -46,6 +47,12 @@ class Source:
     title: str
     folder: Path
     shipped: bool
+
+
+def preset_sources(state: LabState) -> list[Source]:
+    """The shipped presets, then each folder the teacher added."""
+    return [Source("Shipped presets", presets_dir(), True)] + [
+        Source(f"Your folder: {folder.name or folder}", folder, False) for folder in state.preset_folders()]
 
 
 def group_title(relative: str) -> str:
@@ -125,9 +132,9 @@ class PresetBrowser:
                 budget -= 1
         return False
 
-    def gui(self, sources: list[Source], open_preset: Callable[[Path, bool], None],
-            add_folder: Callable[[], None], remove_folder: Callable[[Path], None]) -> None:
-        """Draw the browser window's contents."""
+    def gui(self, state: LabState) -> None:
+        """Draw the browser window's contents; a click opens a preset (asking first about unsaved changes)."""
+        sources = preset_sources(state)
         em = hello_imgui.em_size()
         if imgui.get_time() - self.last_scan > RESCAN_SECONDS or set(self.groups) != {s.folder for s in sources}:
             self.rescan(sources)
@@ -136,7 +143,7 @@ class PresetBrowser:
             hello_imgui.request_refresh()  # keep frames coming until every thumbnail is drawn
 
         if imgui.button("Add a folder of presets…"):
-            add_folder()
+            actions.ask_preset_folder(state)
         imgui.set_item_tooltip("Your own presets appear here with the shipped ones, and are remembered.")
         for source_index, source in enumerate(sources):
             imgui.separator_text(source.title)
@@ -145,7 +152,7 @@ class PresetBrowser:
                 imgui.text_disabled(str(source.folder))
                 imgui.same_line()
                 if imgui.small_button("Remove from the list"):
-                    remove_folder(source.folder)
+                    actions.remove_preset_folder(state, source.folder)
                 imgui.pop_id()
             groups = self.groups.get(source.folder, {})
             if not groups:
@@ -155,10 +162,9 @@ class PresetBrowser:
                 # IDs without "/": the test engine reads "/" in a reference as a path separator.
                 group_id = f"{source_index}_{relative.replace('/', '_')}"
                 if imgui.collapsing_header(f"{group_title(relative)}  ({len(paths)})###{group_id}", flags):
-                    self._grid(paths, group_id, source, open_preset, em)
+                    self._grid(state, paths, group_id, source, em)
 
-    def _grid(self, paths: list[Path], group_id: str, source: Source, open_preset: Callable[[Path, bool], None],
-              em: float) -> None:
+    def _grid(self, state: LabState, paths: list[Path], group_id: str, source: Source, em: float) -> None:
         cell = THUMBNAIL_EM[0] * em + imgui.get_style().item_spacing.x * 2
         columns = max(1, int(imgui.get_content_region_avail().x // cell))
         if not imgui.begin_table(f"grid_{group_id}", columns):
@@ -186,7 +192,7 @@ class PresetBrowser:
             imgui.text_wrapped(entry.name)
             imgui.pop_text_wrap_pos()
             if clicked:
-                open_preset(path, source.shipped)
+                actions.open_guarded(state, path, source.shipped)
         imgui.end_table()
 
     def release(self) -> None:

@@ -1,6 +1,6 @@
 """The "Lighting" control panel: term switches, material, light model and lights 0-7, editing a Scene in place.
 
-UI layer: imgui_bundle widgets only, no GL. The host begins the window and calls draw_panel(scene, ui) each frame.
+UI layer: imgui_bundle widgets only, no GL. PanelView.gui(state) draws the docked "Lighting" view each frame.
 """
 
 from __future__ import annotations
@@ -32,6 +32,8 @@ from app.core.model import (
     check_spot_cutoff,
     default_light,
 )
+from app.core.state import LabState, Lens
+from app.core.term_switches import TermSwitchState
 
 # Colours may be any finite real in GL: Float shows 0.000 values, HDR lifts ImGui's 0..1 limits (also for
 # typed values). NoOptions hides the RGB/HSV/Hex menu, whose Hex and 0..255 modes would clamp to [0, 1].
@@ -68,7 +70,6 @@ EQUATION = (
 class PanelState:
     """UI-only state of the panel; nothing here is part of the scene."""
 
-    terms: term_switches.TermSwitchState = field(default_factory=term_switches.TermSwitchState)
     # One-line notes saying why an edit was refused, keyed by the widget's scope and field
     # ("light3.attenuation", "front.emission"); cleared by that widget's next accepted edit.
     notes: dict[str, str] = field(default_factory=dict)
@@ -133,10 +134,6 @@ ALL_ON_LABEL = "All on##terms"
 # ---- small helpers ----
 
 
-def em(n: float) -> float:
-    return hello_imgui.em_size(n)
-
-
 def _term_table_width() -> float:
     """The width the term table needs to show every cell in full, in the current font."""
     style = imgui.get_style()
@@ -162,7 +159,8 @@ def push_label_room(*keys: str) -> None:
     style = imgui.get_style()
     longest = max(imgui.calc_text_size(help_text.label(key)).x for key in keys)
     marker = imgui.calc_text_size("(?)").x
-    imgui.push_item_width(-(longest + marker + 2 * style.item_inner_spacing.x + style.item_spacing.x + em(0.5)))
+    room = longest + marker + 2 * style.item_inner_spacing.x + style.item_spacing.x + hello_imgui.em_size(0.5)
+    imgui.push_item_width(-room)
 
 
 def help_marker(key: str) -> None:
@@ -170,7 +168,7 @@ def help_marker(key: str) -> None:
     imgui.same_line()
     imgui.text_disabled("(?)")
     if imgui.begin_item_tooltip():
-        imgui.push_text_wrap_pos(em(32))
+        imgui.push_text_wrap_pos(hello_imgui.em_size(32))
         imgui.text_unformatted(help_text.tooltip(key))
         imgui.pop_text_wrap_pos()
         imgui.end_tooltip()
@@ -218,14 +216,14 @@ def _exponent(ui: PanelState, owner: Material | Light, attr: str, key: str, scop
 # ---- sections ----
 
 
-def draw_term_switches(terms: Terms, ui: PanelState) -> None:
+def draw_term_switches(terms: Terms, switches: TermSwitchState, lens: Lens) -> None:
     """The seven switches: a table with name, symbol, on/off, Solo and the keyboard shortcut."""
     imgui.separator_text("Terms of the equation")
     imgui.push_text_wrap_pos(0.0)
     imgui.text_disabled(EQUATION)
     imgui.pop_text_wrap_pos()
 
-    solo_now = term_switches.active_solo(terms, ui.terms)
+    solo_now = term_switches.active_solo(terms, switches)
     flags = imgui.TableFlags_.row_bg | imgui.TableFlags_.borders_inner_h | imgui.TableFlags_.sizing_fixed_fit
     # Never narrower than its content: in a narrow panel (a big UI scale) the window scrolls sideways.
     width = max(imgui.get_content_region_avail().x, _term_table_width())
@@ -248,10 +246,13 @@ def draw_term_switches(terms: Terms, ui: PanelState) -> None:
             imgui.table_next_column()
             keys = term_switches.shortcut_label("toggle", name)
             if name in term_switches.ADDITIVE_TERMS:
-                _solo_button(terms, ui, name, active=solo_now == name)
+                if _pressed_button(solo_label(name), active=solo_now == name):
+                    term_switches.solo(terms, switches, name, lens)
                 keys += "   " + term_switches.shortcut_label("solo", name)
             else:
-                _show_button(ui, name, active=ui.terms.factor_view == name)
+                if _pressed_button(show_label(name), active=lens.factor_view == name):
+                    term_switches.show_factor(lens, name)
+                imgui.set_item_tooltip(help_text.tooltip("term.show"))
                 keys += "   " + term_switches.shortcut_label("show", name)
             imgui.table_next_column()
             imgui.align_text_to_frame_padding()
@@ -259,19 +260,19 @@ def draw_term_switches(terms: Terms, ui: PanelState) -> None:
         imgui.end_table()
 
     if imgui.button(ALL_ON_LABEL):
-        term_switches.all_on(terms, ui.terms)
+        term_switches.all_on(terms, switches, lens)
     imgui.same_line()
     imgui.text_disabled(f"key {term_switches.shortcut_label('all_on', None)}")
     help_marker("term.all_on")
-    imgui.same_line(0.0, em(2.0))
+    imgui.same_line(0.0, hello_imgui.em_size(2.0))
     imgui.text_disabled("how Solo works")
     help_marker("term.solo")
     imgui.push_text_wrap_pos(0.0)
     if solo_now is not None:
         key = term_switches.shortcut_label("solo", solo_now)
         imgui.text_unformatted(f"Solo: {TERM_DISPLAY[solo_now][0]}. Press Solo again ({key}) to restore.")
-    if ui.terms.factor_view is not None:
-        name = ui.terms.factor_view
+    if lens.factor_view is not None:
+        name = lens.factor_view
         key = term_switches.shortcut_label("show", name)
         imgui.text_unformatted(f"The view shows {TERM_DISPLAY[name][0]} alone. Press Show again ({key}) to return.")
     imgui.text_disabled("att_i and spot_i are factors of each light's ambient, diffuse and specular; Solo leaves "
@@ -285,23 +286,10 @@ def _pressed_button(label: str, *, active: bool) -> bool:
         imgui.table_set_bg_color(imgui.TableBgTarget_.row_bg1, imgui.get_color_u32(SOLO_ROW_COLOUR))
         imgui.push_style_color(imgui.Col_.button, SOLO_COLOUR)
         imgui.push_style_color(imgui.Col_.button_hovered, SOLO_COLOUR)
-    clicked = imgui.button(label, imgui.ImVec2(em(3.5), 0.0))
+    clicked = imgui.button(label, imgui.ImVec2(hello_imgui.em_size(3.5), 0.0))
     if active:
         imgui.pop_style_color(2)
     return clicked
-
-
-def _show_button(ui: PanelState, name: str, *, active: bool) -> None:
-    """A factor's "solo": shows the factor alone in the view."""
-    if _pressed_button(show_label(name), active=active):
-        term_switches.show_factor(ui.terms, name)
-    imgui.set_item_tooltip(help_text.tooltip("term.show"))
-
-
-def _solo_button(terms: Terms, ui: PanelState, name: str, *, active: bool) -> None:
-    """Show only this additive term; drawn pressed while it is the active solo."""
-    if _pressed_button(solo_label(name), active=active):
-        term_switches.solo(terms, ui.terms, name)
 
 
 def draw_material(material: Material, face: str, ui: PanelState) -> None:
@@ -358,8 +346,7 @@ def draw_light_model(model: LightModel, ui: PanelState) -> None:
 
 
 def _light_summary(light: Light) -> str:
-    kind = "directional" if light.is_directional else "positional"
-    return f"{kind}, spot {light.spot_cutoff:g}°" if light.is_spot else kind
+    return f"{light.kind} {light.spot_cutoff:g}°" if light.is_spot else light.kind
 
 
 def draw_light_header(scene: Scene, index: int) -> bool:
@@ -367,11 +354,11 @@ def draw_light_header(scene: Scene, index: int) -> bool:
     light = scene.lights[index]
     imgui.set_next_item_allow_overlap()
     opened = imgui.collapsing_header(light_header_label(index))
-    imgui.same_line(em(7.0))
+    imgui.same_line(hello_imgui.em_size(7.0))
     _, light.enabled = imgui.checkbox(light_enabled_label(index), light.enabled)
     imgui.same_line()
     imgui.color_button(f"d_cli##swatch{index}", imgui.ImVec4(*light.diffuse), COLOR_FLAGS,
-                       imgui.ImVec2(em(1.6), imgui.get_frame_height()))
+                       imgui.ImVec2(hello_imgui.em_size(1.6), imgui.get_frame_height()))
     imgui.same_line()
     imgui.text_disabled(_light_summary(light))
     return opened
@@ -491,9 +478,33 @@ def draw_lights(scene: Scene, ui: PanelState) -> None:
         imgui.pop_id()
 
 
-def draw_panel(scene: Scene, ui: PanelState) -> None:
-    """Draw the contents of the already-begun "Lighting" window and edit `scene` in place."""
-    draw_term_switches(scene.terms, ui)
+def draw_panel(scene: Scene, ui: PanelState, switches: TermSwitchState, lens: Lens) -> None:
+    """Draw the contents of the already-begun "Lighting" window and edit `scene` (and `lens`) in place."""
+    draw_term_switches(scene.terms, switches, lens)
     draw_materials(scene, ui)
     draw_light_model(scene.light_model, ui)
     draw_lights(scene, ui)
+
+
+class PanelView:
+    """The "Lighting" view: the lesson's notes, then every term and parameter of the equation."""
+
+    def __init__(self) -> None:
+        self.ui = PanelState()
+
+    def gui(self, state: LabState) -> None:
+        if not state.show_panel:
+            return
+        scene = state.scene
+        if scene.notes:  # the lesson's notes, in full contrast for a projector; folds away when known
+            title = f"{scene.name or 'Notes'}###scene notes"
+            if imgui.collapsing_header(title, imgui.TreeNodeFlags_.default_open):
+                imgui.push_text_wrap_pos(0.0)
+                imgui.text_unformatted(scene.notes)
+                imgui.pop_text_wrap_pos()
+        elif scene.name:
+            imgui.text(scene.name)
+        draw_panel(scene, self.ui, state.switches, state.lens)
+
+    def release(self) -> None:
+        """Nothing to release: the panel holds no GPU objects."""

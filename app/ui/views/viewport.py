@@ -1,20 +1,25 @@
-"""The 3D view: the renderer's framebuffer shown in a dockable ImGui window, with orbit/zoom/pan and
-a gizmo to drag the selected light. Redraws the scene only when the scene or the size changed."""
+"""The 3D view: the renderer's framebuffer in a dockable window, with its toolbar, orbit/zoom/pan and a
+gizmo to drag the selected light. Redraws the scene only when the scene, the lens or the size changed."""
 
 from __future__ import annotations
 
+import copy
+
 import numpy as np
-from imgui_bundle import imgui
+from imgui_bundle import hello_imgui, imgui
 from imgui_bundle import imguizmo as imguizmo_module
 
 from app.core import camera as camera_math
 from app.core import help_text
+from app.core.camera import light_in_world_space
 from app.core.lighting import evaluate
-from app.core.markers import ARROW_DISTANCE, ARROW_LENGTH, light_in_world_space
-from app.core.model import Camera, Scene, check_position
+from app.core.markers import ARROW_DISTANCE, ARROW_LENGTH, swatch_color
+from app.core.model import OBJECTS, SHADINGS, TESSELLATION_RANGE, Camera, Scene, check_position
+from app.core.state import LabState, Lens
 from app.gpu.renderer import Renderer, RenderTarget
 
 gizmo = imguizmo_module.im_guizmo
+FULL_WINDOW = "##full window view"  # the window the 3D view fills while the panel is hidden
 
 ORBIT_DEG_PER_EM = 6.0  # mouse drag → camera turn, per em of mouse travel
 ZOOM_PER_WHEEL_STEP = 0.9
@@ -22,24 +27,21 @@ MIN_SIZE = 16
 
 
 class Viewport:
-    """Shows the scene drawn by the renderer into a target the size of the window's content region."""
+    """Shows the scene drawn by the renderer into a target the size of the window's content region.
+
+    Public, for the host and tests: `size` (the image in pixels), `image_origin` (its top-left corner in
+    window pixels), `gizmo_active` (a light is being dragged), `read_pixels()`.
+    """
 
     def __init__(self, renderer: Renderer) -> None:
         self.renderer = renderer
         self.size = (0, 0)
         self.target: RenderTarget | None = None
-        self._drawn: Scene | None = None  # the scene as last drawn; redraw only when it changes
-        self._drawn_options: tuple[object, ...] = ()
-        self.show_lights = True
-        self.factor_view: str | None = None  # "attenuation" or "spot": show that factor alone
-        self.selected_light: int | None = None  # the light the gizmo moves
+        self._drawn: tuple[Scene, Lens, tuple[int, int]] | None = None  # what was last drawn
         self.gizmo_active = False
         self.hovered = False
         self.drag_button: int | None = None  # the mouse button of a camera drag under way
         self.image_origin = (0.0, 0.0)  # where the image was last drawn, in window pixels
-        # read_pixels() must run on the GUI thread (the GL context's); others ask through this flag.
-        self.pixels_requested = False
-        self.pixels: np.ndarray | None = None
 
     # ---- GL ----
 
@@ -50,17 +52,14 @@ class Viewport:
         self.size = size
         self.target = self.renderer.create_target(size)
 
-    def draw_scene(self, scene: Scene, size: tuple[int, int]) -> bool:
-        """Render into the viewport texture if the scene or size changed. Returns True if it drew."""
+    def draw_scene(self, scene: Scene, lens: Lens, size: tuple[int, int]) -> bool:
+        """Render into the viewport texture if the scene, the lens or the size changed. True if it drew."""
         self._resize((max(size[0], MIN_SIZE), max(size[1], MIN_SIZE)))
-        options = (self.show_lights, self.factor_view, self.size)
-        if self._drawn == scene and self._drawn_options == options:
+        if self._drawn == (scene, lens, self.size):
             return False
         assert self.target is not None
-        self.renderer.render_to_target(scene, self.target, show_lights=self.show_lights,
-                                       factor_view=self.factor_view)
-        self._drawn = scene.copy()
-        self._drawn_options = options
+        self.renderer.render_to_target(scene, self.target, lens)
+        self._drawn = (scene.copy(), copy.copy(lens), self.size)
         return True
 
     def read_pixels(self) -> np.ndarray:
@@ -76,29 +75,52 @@ class Viewport:
 
     # ---- ImGui ----
 
-    def gui(self, scene: Scene) -> None:
-        """Draw the viewport window's contents: the image, the light gizmo, then mouse handling.
+    def gui(self, state: LabState) -> None:
+        """The docked window: the toolbar, then the image (or a note while the image fills the window)."""
+        if not state.show_panel:
+            imgui.text_disabled("The 3D view fills the window; Tab brings the panel back.")
+            return
+        toolbar(state)
+        if self.renderer.shader_error:
+            imgui.text_colored(imgui.ImVec4(1, 0.4, 0.4, 1), "Shader error (showing the last good shaders):")
+            imgui.text_wrapped(self.renderer.shader_error)
+        self.image(state)
+
+    def full_window(self, state: LabState) -> None:
+        """With the panel hidden (Tab), the 3D view alone fills the window: for presenting."""
+        work = imgui.get_main_viewport()
+        imgui.set_next_window_pos(work.work_pos)
+        imgui.set_next_window_size(work.work_size)
+        flags = (imgui.WindowFlags_.no_decoration | imgui.WindowFlags_.no_saved_settings
+                 | imgui.WindowFlags_.no_nav_inputs | imgui.WindowFlags_.no_docking
+                 | imgui.WindowFlags_.no_scroll_with_mouse)
+        imgui.push_style_var(imgui.StyleVar_.window_padding, imgui.ImVec2(0, 0))
+        if imgui.begin(FULL_WINDOW, None, flags)[0]:
+            self.image(state)
+        imgui.end()
+        imgui.pop_style_var()
+
+    def image(self, state: LabState) -> None:
+        """The image, the light gizmo, then mouse handling.
 
         A drag belongs to the camera only if it started on the image (and not on the gizmo), so a drag
         that starts on a panel slider never turns the camera. The image is a plain image, not a button:
         ImGuizmo only takes the mouse when no ImGui item is hovered.
         """
+        scene, lens = state.scene, state.lens
         available = imgui.get_content_region_avail()
-        self.draw_scene(scene, (int(available.x), int(available.y)))
+        self.draw_scene(scene, lens, (int(available.x), int(available.y)))
         assert self.target is not None
-        if self.pixels_requested:
-            self.pixels = self.read_pixels()
-            self.pixels_requested = False
         origin = imgui.get_cursor_screen_pos()
         self.image_origin = (origin.x, origin.y)
         imgui.image(imgui.ImTextureRef(self.target.texture_id), imgui.ImVec2(*self.size),
                     imgui.ImVec2(0, 1), imgui.ImVec2(1, 0))  # GL rows are bottom-up
         self.hovered = imgui.is_item_hovered()
-        if self.show_lights:
+        if lens.show_lights:
             self._legend(scene, origin)
-        if self.factor_view is not None:
-            self._factor_view_banner(origin)
-        self._light_gizmo(scene, origin)
+        if lens.factor_view is not None:
+            self._factor_view_banner(lens.factor_view, origin)
+        self._light_gizmo(scene, lens.selected_light, origin)
         self._track_drag()
         if not self.gizmo_active:
             self._mouse(scene.camera, self.drag_button is not None)
@@ -122,10 +144,7 @@ class Viewport:
         for index, light in enumerate(scene.lights):
             if not light.enabled:
                 continue
-            kind = "directional" if light.is_directional else "point"
-            if light.is_spot:
-                kind += " spot"
-            r, g, b = (float(np.clip(c, 0.0, 1.0)) for c in light.diffuse[:3])
+            r, g, b = swatch_color(light)
             x = origin.x + 0.5 * em
             draw_list.add_rect_filled(imgui.ImVec2(x, y + 0.15 * em), imgui.ImVec2(x + 0.7 * em, y + 0.85 * em),
                                       imgui.color_convert_float4_to_u32(imgui.ImVec4(r, g, b, 1.0)))
@@ -133,12 +152,12 @@ class Viewport:
                                imgui.color_convert_float4_to_u32(imgui.ImVec4(0.6, 0.6, 0.6, 1.0)))
             draw_list.add_text(imgui.ImVec2(x + 1.0 * em, y),
                                imgui.color_convert_float4_to_u32(imgui.ImVec4(0.85, 0.85, 0.85, 1.0)),
-                               f"GL_LIGHT{index}  {kind}, {light.space} space")
+                               f"GL_LIGHT{index}  {light.kind}, {light.space} space")
             y += 1.1 * em
 
-    def _factor_view_banner(self, origin: imgui.ImVec2) -> None:
+    def _factor_view_banner(self, factor_view: str, origin: imgui.ImVec2) -> None:
         """Say plainly that the image is not the lit colour but one factor."""
-        symbol = "att_i" if self.factor_view == "attenuation" else "spot_i"
+        symbol = "att_i" if factor_view == "attenuation" else "spot_i"
         text = f"Showing {symbol} alone: each light's {symbol} times its colour d_cli (Show again to return)"
         em = imgui.get_font_size()
         width = imgui.calc_text_size(text).x
@@ -169,10 +188,9 @@ class Viewport:
             world_per_pixel = distance * np.tan(np.radians(cam.fov_y_deg) / 2) * 2 / max(self.size[1], 1)
             camera_math.pan(cam, -delta.x * world_per_pixel, delta.y * world_per_pixel)
 
-    def _light_gizmo(self, scene: Scene, origin: imgui.ImVec2) -> None:
+    def _light_gizmo(self, scene: Scene, index: int | None, origin: imgui.ImVec2) -> None:
         """A translate gizmo on the selected light; dragging it moves the light's position."""
         self.gizmo_active = False
-        index = self.selected_light
         if index is None or not scene.lights[index].enabled:
             return
         light = scene.lights[index]
@@ -231,6 +249,57 @@ class Viewport:
             imgui.text(f"   ambient {_triple(term.ambient[0])}  diffuse {_triple(term.diffuse[0])}  "
                        f"specular {_triple(term.specular[0])}")
         imgui.end_tooltip()
+
+
+def toolbar(state: LabState) -> None:
+    """Object, tessellation, shading, view and light controls; they wrap onto more lines when narrow."""
+    view, lens = state.scene.view, state.lens
+    em = hello_imgui.em_size()
+    text_width = imgui.calc_text_size
+    right_edge = imgui.get_cursor_screen_pos().x + imgui.get_content_region_avail().x
+
+    def next_item(width: float, first: bool = False) -> None:
+        """Stay on this line if an item `width` wide still fits, else start a new line."""
+        if first:
+            return
+        if imgui.get_item_rect_max().x + imgui.get_style().item_spacing.x + width < right_edge:
+            imgui.same_line()
+
+    label_gap = imgui.get_style().item_inner_spacing.x
+    next_item(7 * em + label_gap + text_width("Object").x, first=True)
+    imgui.set_next_item_width(7 * em)
+    if imgui.begin_combo("Object", view.object):
+        for kind in OBJECTS:
+            if imgui.selectable(kind, kind == view.object)[0]:
+                view.object = kind
+        imgui.end_combo()
+    next_item(7 * em + label_gap + text_width("Tessellation").x)
+    imgui.set_next_item_width(7 * em)
+    _, view.tessellation = imgui.slider_int("Tessellation", view.tessellation, *TESSELLATION_RANGE,
+                                            flags=imgui.SliderFlags_.always_clamp)
+    for shading in SHADINGS:
+        label = shading.replace("_", "-")
+        next_item(imgui.get_frame_height() + label_gap + text_width(label).x)
+        if imgui.radio_button(label, view.shading == shading):
+            view.shading = shading
+        imgui.set_item_tooltip(help_text.SHADING[shading])
+    next_item(text_width("Reset view").x + 2 * imgui.get_style().frame_padding.x)
+    if imgui.button("Reset view"):
+        state.scene.camera = Camera()
+    next_item(imgui.get_frame_height() + label_gap + text_width("Show lights").x)
+    _, lens.show_lights = imgui.checkbox("Show lights", lens.show_lights)
+    next_item(8 * em + label_gap + text_width("Move light").x)
+    imgui.set_next_item_width(8 * em)
+    selected = lens.selected_light
+    label = "none" if selected is None else f"GL_LIGHT{selected}"
+    if imgui.begin_combo("Move light", label):
+        if imgui.selectable("none", selected is None)[0]:
+            lens.selected_light = None
+        for index, light in enumerate(state.scene.lights):
+            if light.enabled and imgui.selectable(f"GL_LIGHT{index}", selected == index)[0]:
+                lens.selected_light = index
+        imgui.end_combo()
+    imgui.set_item_tooltip("Drag the gizmo in the view to move this light's position.")
 
 
 def _triple(values: np.ndarray) -> str:

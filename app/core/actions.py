@@ -1,0 +1,157 @@
+"""What the user can do to the lab, without any UI: open, save, guard unsaved changes, quit, preset folders.
+
+Pure core: must not import moderngl, glfw or imgui_bundle. An action that needs the user says so in the
+LabState (`question`, `wants_path`, `error`, `status`) and the UI asks; no action opens a dialog itself.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Callable
+from pathlib import Path
+
+from app.core import presets, term_switches
+from app.core.state import LabState, Question
+
+
+def open_preset(state: LabState, path: str | os.PathLike[str], shipped: bool = False) -> bool:
+    """Open a preset now; on failure the loader's one-line message is the error and the scene stays."""
+    document = state.document
+    opener = document.open_shipped if shipped else document.open
+    ok = _file_action(state, lambda: opener(Path(path)), f"Opened {Path(path).name}", "Not opened")
+    if ok:
+        state.switches.forget()
+    return ok
+
+
+def open_guarded(state: LabState, path: str | os.PathLike[str], shipped: bool = False) -> None:
+    """Open a preset, after asking if unsaved changes would be lost (a click in the browser, a drop)."""
+    guard(state, lambda: open_preset(state, path, shipped))
+
+
+def ask_open(state: LabState) -> None:
+    """File > Open: ask for a file (after the unsaved-changes question, if any)."""
+    guard(state, lambda: setattr(state, "wants_path", "open"))
+
+
+def save(state: LabState) -> bool:
+    """Save into the scene's file; with no file yet, ask for one (Save As)."""
+    if state.document.path is None:
+        state.wants_path = "save"
+        return False
+    return save_to(state, state.document.path)
+
+
+def save_to(state: LabState, path: str | os.PathLike[str]) -> bool:
+    target = os.fsdecode(path)
+    return _file_action(state, lambda: state.document.save(target), f"Saved {target}", "Not saved")
+
+
+def ask_save_as(state: LabState) -> None:
+    state.wants_path = "save"
+
+
+def chosen_path(state: LabState, path: str | None) -> None:
+    """The answer to `wants_path`: a file or folder, or None if the user cancelled."""
+    kind, state.wants_path = state.wants_path, None
+    if not path:
+        return
+    if kind == "open":
+        open_preset(state, path)
+    elif kind == "save":
+        save_to(state, path if path.endswith(".json") else path + ".json")
+    elif kind == "folder":
+        add_preset_folder(state, path)
+
+
+def guard(state: LabState, action: Callable[[], object]) -> None:
+    """Run `action` (which replaces the scene) now, or after the user agrees to lose unsaved changes."""
+    document = state.document
+    if not document.dirty:
+        action()
+        return
+    if document.path is not None:
+        text = f"{document.path.name} has unsaved changes. Discard them?"
+    else:
+        text = "This scene has changes that are not saved in any file. Discard them?"
+    state.question = Question(text, action, can_save=document.path is not None)
+
+
+def answer(state: LabState, choice: str) -> None:
+    """The user's answer to `question`: "save" (then go on, unless the save failed), "discard" or "cancel"."""
+    question, state.question = state.question, None
+    if question is None or choice == "cancel":
+        return
+    if choice == "save" and not save(state):
+        return  # the save failed and says why; the action does not run
+    question.action()
+
+
+def request_quit(state: LabState) -> bool:
+    """File > Quit or closing the window: True to close now. A named file with unsaved changes asks first
+    (everything else survives in the session)."""
+    document = state.document
+    if document.dirty and document.path is not None and not state.quit_confirmed:
+        state.question = Question(f"Save the changes to {document.path.name} before closing?",
+                                  lambda: _confirm_quit(state), can_save=True)
+        return False
+    state.exit_requested = True
+    return True
+
+
+def _confirm_quit(state: LabState) -> None:
+    state.quit_confirmed = True
+    state.exit_requested = True
+
+
+def ask_preset_folder(state: LabState) -> None:
+    state.wants_path = "folder"
+
+
+def add_preset_folder(state: LabState, folder: str | os.PathLike[str]) -> bool:
+    path = Path(folder).expanduser().resolve()
+    if not path.is_dir():
+        state.error = f"{folder} is not a folder; choose a folder that holds preset (.json) files"
+        return False
+    folders = state.document.settings.preset_folders
+    if str(path) not in folders:
+        folders.append(str(path))
+        state.document.save_session()
+    state.status = f"Added the preset folder {path}"
+    return True
+
+
+def remove_preset_folder(state: LabState, folder: Path) -> None:
+    folders = state.document.settings.preset_folders
+    if str(folder) in folders:
+        folders.remove(str(folder))
+        state.document.save_session()
+
+
+def undo(state: LabState) -> None:
+    state.document.undo()
+
+
+def redo(state: LabState) -> None:
+    state.document.redo()
+
+
+def reset_to_defaults(state: LabState) -> None:
+    """GL's initial state with GL_LIGHT0 on; one undo step, so nothing is lost and nothing is asked."""
+    state.document.reset_to_defaults()
+
+
+def apply_term_shortcut(state: LabState, shortcut: term_switches.Shortcut) -> None:
+    term_switches.apply_shortcut(state.scene.terms, state.switches, state.lens, shortcut)
+
+
+def _file_action(state: LabState, action: Callable[[], None], done: str, failed: str) -> bool:
+    """Run a document file action; a PresetError becomes the one-line error instead of an exception."""
+    try:
+        action()
+    except presets.PresetError as error:
+        state.error = str(error)
+        state.status = f"{failed}: {error}"
+        return False
+    state.status = done
+    return True

@@ -1,0 +1,69 @@
+"""The lab's state: the document (the scene, its file, undo) and the Lens (how the scene is shown).
+
+Pure core: must not import moderngl, glfw or imgui_bundle. Every view draws from a LabState and writes
+into it; the renderer draws a Scene as a Lens asks; nothing here is GL state that a preset would keep.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Literal
+
+from app.core.document import Document
+from app.core.model import Scene, Shading
+from app.core.term_switches import TermSwitchState
+
+FactorView = Literal["attenuation", "spot"]
+PathRequest = Literal["open", "save", "folder"]
+
+
+@dataclass
+class Lens:
+    """What is shown of the scene and how (a view's choice, not GL state: presets do not keep it)."""
+
+    factor_view: FactorView | None = None  # show att_i or spot_i alone (the factors' "solo")
+    show_lights: bool = True  # a marker for every enabled light
+    selected_light: int | None = None  # the light the gizmo moves
+    shading: Shading | None = None  # overrides scene.view.shading (the command line's --shading)
+
+
+FIGURE = Lens(show_lights=False)  # a figure for slides: the object alone, in the scene's own shading
+
+
+@dataclass
+class Question:
+    """A yes/no question the UI must ask before `action` runs (it replaces or closes the scene)."""
+
+    text: str
+    action: Callable[[], object]
+    can_save: bool  # offer "Save" (the scene has a file to save into) besides "Discard" and "Cancel"
+
+
+@dataclass
+class LabState:
+    """Everything the views read and write. The host draws `question`, `error` and `wants_path`."""
+
+    document: Document
+    lens: Lens = field(default_factory=Lens)
+    switches: TermSwitchState = field(default_factory=TermSwitchState)  # what a solo restores
+    show_panel: bool = True
+    show_keys: bool = False  # the F1 list of commands
+    status: str = ""  # one line in the status bar
+    error: str | None = None  # one line, shown until dismissed; the scene is left as it was
+    question: Question | None = None
+    wants_path: PathRequest | None = None  # an action that needs a file or folder chosen
+    quit_confirmed: bool = False  # the user agreed to close without saving
+    exit_requested: bool = False  # the host should close the window now
+
+    @property
+    def scene(self) -> Scene:
+        return self.document.scene
+
+    @property
+    def shading(self) -> Shading:
+        return self.lens.shading or self.document.scene.view.shading
+
+    def preset_folders(self) -> list[Path]:
+        return [Path(folder) for folder in self.document.settings.preset_folders]

@@ -1,0 +1,129 @@
+"""Every command of the app as data: one table drives the menus, the keyboard and the F1 list of keys.
+
+UI layer. A command's `run` gets the host (LightingLab); most only call a UI-free action on its state.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+from imgui_bundle import imgui
+
+from app.core import actions, term_switches
+
+if TYPE_CHECKING:
+    from app.ui.host import LightingLab
+
+
+@dataclass(frozen=True)
+class Keys:
+    """A key with its modifiers; `key` names an imgui.Key member ("z", "f11", "_4", "tab")."""
+
+    key: str
+    ctrl: bool = False
+    shift: bool = False
+
+    @property
+    def label(self) -> str:
+        name = self.key.removeprefix("_").upper() if len(self.key.removeprefix("_")) == 1 else self.key.upper()
+        name = {"TAB": "Tab"}.get(name, name)
+        return "+".join([*(["Ctrl"] if self.ctrl else []), *(["Shift"] if self.shift else []), name])
+
+    def pressed(self) -> bool:
+        io = imgui.get_io()
+        return (io.key_ctrl == self.ctrl and io.key_shift == self.shift
+                and imgui.is_key_pressed(getattr(imgui.Key, self.key), False))
+
+
+@dataclass(frozen=True)
+class Command:
+    """One thing the user can do: `menu` places it ("File/…"), `keys` bind it, F1 lists it."""
+
+    id: str
+    label: str
+    run: Callable[[LightingLab], object]
+    menu: str | None = None  # "File", "Edit", "Terms", "View", "Help"; None: keys only
+    keys: tuple[Keys, ...] = ()
+    enabled: Callable[[LightingLab], bool] | None = None
+    checked: Callable[[LightingLab], bool] | None = None
+
+    @property
+    def key_label(self) -> str:
+        return " / ".join(keys.label for keys in self.keys)
+
+
+def _term_command(shortcut: term_switches.Shortcut) -> Command:
+    names = {"toggle": "Switch {} on/off", "solo": "Solo {} (again: restore)", "show": "Show {} alone (again: return)"}
+    label = "All terms on" if shortcut.term is None else names[shortcut.action].format(
+        shortcut.term.replace("_", " "))
+    return Command(
+        id=f"terms.{shortcut.action}.{shortcut.term or 'all'}", label=label, menu="Terms",
+        keys=(Keys(f"_{shortcut.key.name}", shift=shortcut.key.shift),),
+        run=lambda app: actions.apply_term_shortcut(app.state, shortcut),
+    )
+
+
+def _toggle_panel(app: LightingLab) -> None:
+    if imgui.is_any_item_active():
+        return  # Tab inside a field belongs to the field
+    app.state.show_panel = not app.state.show_panel
+
+
+COMMANDS: tuple[Command, ...] = (
+    Command("file.open", "Open…", lambda app: actions.ask_open(app.state), "File", (Keys("o", ctrl=True),)),
+    Command("file.save", "Save", lambda app: actions.save(app.state), "File", (Keys("s", ctrl=True),)),
+    Command("file.save_as", "Save As…", lambda app: actions.ask_save_as(app.state), "File",
+            (Keys("s", ctrl=True, shift=True),)),
+    Command("file.reset", "Reset to OpenGL defaults", lambda app: actions.reset_to_defaults(app.state), "File"),
+    Command("file.quit", "Quit", lambda app: actions.request_quit(app.state), "File"),
+    Command("edit.undo", "Undo", lambda app: actions.undo(app.state), "Edit", (Keys("z", ctrl=True),),
+            enabled=lambda app: bool(app.state.document.history.undo_stack)),
+    Command("edit.redo", "Redo", lambda app: actions.redo(app.state), "Edit",
+            (Keys("z", ctrl=True, shift=True), Keys("y", ctrl=True)),
+            enabled=lambda app: bool(app.state.document.history.redo_stack)),
+    *(_term_command(shortcut) for shortcut in term_switches.SHORTCUTS),
+    Command("view.fullscreen", "Fullscreen", lambda app: app.toggle_fullscreen(), "View", (Keys("f11"),),
+            checked=lambda app: app.windowed_geometry is not None),
+    Command("view.panel", "Show panel", _toggle_panel, "View", (Keys("tab"),),
+            checked=lambda app: app.state.show_panel),
+    Command("view.screenshot", "Screenshot of the 3D view", lambda app: app.screenshot(), "View", (Keys("f12"),)),
+    Command("view.high_contrast", "High-contrast theme", lambda app: app.toggle_high_contrast(), "View",
+            checked=lambda app: app.state.document.settings.high_contrast),
+    Command("help.keys", "Keys", lambda app: setattr(app.state, "show_keys", not app.state.show_keys), "Help",
+            (Keys("f1"),), checked=lambda app: app.state.show_keys),
+)
+BY_ID = {command.id: command for command in COMMANDS}
+
+# What F1 lists besides the commands: the mouse, which no table of keys can hold.
+MOUSE_HELP = (
+    ("Left drag / right drag / wheel", "orbit / pan / zoom the 3D view"),
+    ("Alt + hover the object", "the equation's terms at that point"),
+)
+
+
+def handle_keys(app: LightingLab) -> None:
+    """Run every command whose key was pressed this frame (not while typing into a field)."""
+    if imgui.get_io().want_text_input:
+        return
+    for command in COMMANDS:
+        if any(keys.pressed() for keys in command.keys) and (command.enabled is None or command.enabled(app)):
+            command.run(app)
+
+
+def menu_items(app: LightingLab, menu: str) -> None:
+    """The table's items of one menu, in table order."""
+    for command in COMMANDS:
+        if command.menu != menu:
+            continue
+        enabled = command.enabled is None or command.enabled(app)
+        checked = command.checked is not None and command.checked(app)
+        shortcut = command.keys[0].label if command.keys else ""
+        if imgui.menu_item(command.label, shortcut, checked, enabled)[0]:
+            command.run(app)
+
+
+def keys_help() -> list[tuple[str, str]]:
+    """(keys, meaning) for F1: every command that has a key, then the mouse."""
+    return [(command.key_label, command.label) for command in COMMANDS if command.keys] + list(MOUSE_HELP)

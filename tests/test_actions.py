@@ -1,0 +1,115 @@
+"""Tier 1: the UI-free actions on a LabState (open, save, the unsaved-changes question, quit, folders),
+and the command table that drives the menus, the keys and F1."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from app.core import actions, presets
+from app.core.document import Document
+from app.core.model import opengl_defaults
+from app.core.state import LabState
+
+
+@pytest.fixture
+def state(tmp_path: Path) -> LabState:
+    return LabState(Document(tmp_path / "home"))
+
+
+def a_preset(tmp_path: Path, name: str, shininess: float = 10.0) -> Path:
+    scene = opengl_defaults()
+    scene.name, scene.material.front.shininess = name, shininess
+    path = tmp_path / f"{name}.json"
+    presets.save(scene, path)
+    return path
+
+
+def edit(state: LabState) -> None:
+    state.scene.material.front.shininess = 77.0
+    state.document.commit_edit()
+
+
+def test_open_sets_the_scene_and_a_broken_file_leaves_it_with_one_line(state: LabState, tmp_path: Path) -> None:
+    good = a_preset(tmp_path, "good")
+    assert actions.open_preset(state, good) and state.scene.name == "good"
+    broken = tmp_path / "broken.json"
+    broken.write_text('{"format": "lighting-lab-preset", "version": 1, "material": {"front": {"shininess": 300}}}')
+    assert not actions.open_preset(state, broken)
+    assert state.scene.name == "good" and state.error is not None and "\n" not in state.error
+    assert "material.front.shininess" in state.error
+
+
+def test_guard_asks_only_when_something_is_unsaved(state: LabState, tmp_path: Path) -> None:
+    first, second = a_preset(tmp_path, "first"), a_preset(tmp_path, "second")
+    actions.open_guarded(state, first)
+    assert state.question is None and state.scene.name == "first"
+    edit(state)
+    actions.open_guarded(state, second)
+    assert state.question is not None and state.question.can_save and state.scene.name == "first"
+    actions.answer(state, "cancel")
+    assert state.question is None and state.scene.material.front.shininess == 77.0
+    actions.open_guarded(state, second)
+    actions.answer(state, "discard")
+    assert state.scene.name == "second"
+
+
+def test_answer_save_saves_then_goes_on(state: LabState, tmp_path: Path) -> None:
+    first, second = a_preset(tmp_path, "first"), a_preset(tmp_path, "second")
+    actions.open_preset(state, first)
+    edit(state)
+    actions.open_guarded(state, second)
+    actions.answer(state, "save")
+    assert presets.load(first).material.front.shininess == 77.0 and state.scene.name == "second"
+
+
+def test_save_without_a_file_asks_for_a_path_and_the_answer_saves(state: LabState, tmp_path: Path) -> None:
+    assert not actions.save(state) and state.wants_path == "save"
+    actions.chosen_path(state, str(tmp_path / "new"))
+    assert state.wants_path is None and (tmp_path / "new.json").is_file()
+    assert state.document.path == (tmp_path / "new.json").resolve()
+
+
+def test_cancelling_a_path_changes_nothing(state: LabState) -> None:
+    actions.ask_open(state)
+    assert state.wants_path == "open"
+    actions.chosen_path(state, None)
+    assert state.wants_path is None and state.error is None and state.scene == opengl_defaults()
+
+
+def test_quit_asks_only_for_a_named_file_with_unsaved_changes(state: LabState, tmp_path: Path) -> None:
+    assert actions.request_quit(state) and state.exit_requested
+    state.exit_requested = False
+    actions.open_preset(state, a_preset(tmp_path, "named"))
+    edit(state)
+    assert not actions.request_quit(state) and state.question is not None and not state.exit_requested
+    actions.answer(state, "discard")
+    assert state.exit_requested and actions.request_quit(state)
+
+
+def test_preset_folders_are_added_once_remembered_and_removed(state: LabState, tmp_path: Path) -> None:
+    folder = tmp_path / "mine"
+    folder.mkdir()
+    assert actions.add_preset_folder(state, folder) and actions.add_preset_folder(state, folder)
+    assert state.preset_folders() == [folder.resolve()]
+    assert not actions.add_preset_folder(state, tmp_path / "missing") and "is not a folder" in (state.error or "")
+    actions.remove_preset_folder(state, folder.resolve())
+    assert state.preset_folders() == []
+
+
+def test_the_command_table_has_unique_ids_and_keys_and_f1_lists_every_key() -> None:
+    pytest.importorskip("imgui_bundle")
+    from app.ui import commands
+
+    ids = [command.id for command in commands.COMMANDS]
+    assert len(ids) == len(set(ids))
+    keys = [keys for command in commands.COMMANDS for keys in command.keys]
+    assert len(keys) == len(set(keys)), "two commands share a key"
+    listed = dict(commands.keys_help())
+    for command in commands.COMMANDS:
+        if command.keys:
+            assert listed[command.key_label] == command.label
+    assert {command.menu for command in commands.COMMANDS} <= {"File", "Edit", "Terms", "View", "Help", None}
+    labels = {keys.label for keys in keys}
+    assert {"Ctrl+Z", "Ctrl+Shift+Z", "Ctrl+Y", "F11", "F12", "F1", "Tab", "1", "Shift+7", "0"} <= labels
