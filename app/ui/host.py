@@ -24,15 +24,12 @@ from app.core import actions
 from app.core.document import Document
 from app.core.files import write_png
 from app.core.state import LabState
-from app.ui import commands
+from app.ui import commands, window
 from app.ui.dialogs import Dialogs
 from app.ui.views import VIEWS, View
 from app.ui.views.browser import PresetBrowser, group_title, preset_sources
 from app.ui.views.viewport import FULL_WINDOW, Viewport
 
-TITLE = "Lighting Lab"
-DEFAULT_FONT_SIZE = 14.5  # hello_imgui's default font size; the merged symbols match it
-UI_SCALES = (0.75, 1.0, 1.25, 1.5, 2.0, 2.5, 3.0)
 ADD_ONS = immapp.AddOnsParams(with_implot=True)  # ImPlot, for the views that plot the equation's curves
 
 
@@ -69,7 +66,7 @@ class LightingLab:
 
     def runner_params(self, window_size: tuple[int, int] = (1280, 720)) -> hello_imgui.RunnerParams:
         params = hello_imgui.RunnerParams()
-        params.app_window_params.window_title = TITLE
+        params.app_window_params.window_title = window.TITLE
         params.app_window_params.window_geometry.size = window_size
         params.imgui_window_params.show_menu_bar = True
         params.imgui_window_params.show_menu_app = False
@@ -83,7 +80,7 @@ class LightingLab:
         params.ini_folder_type = hello_imgui.IniFolderType.absolute_path
         params.ini_filename = str(self.state.document.home / "imgui-layout.ini")
         params.docking_params = self._docking()
-        params.callbacks.load_additional_fonts = load_fonts
+        params.callbacks.load_additional_fonts = window.load_fonts
         params.callbacks.post_init = self.post_init
         params.callbacks.before_exit = self.before_exit
         params.callbacks.show_menus = self.show_menus
@@ -151,7 +148,10 @@ class LightingLab:
         while self.soon:
             self.soon.pop(0)()
         imguizmo_module.im_guizmo.begin_frame()
-        self.apply_style()
+        settings = state.document.settings
+        if (settings.ui_scale, settings.high_contrast) != self.theme_applied:
+            window.apply_style(settings)
+            self.theme_applied = (settings.ui_scale, settings.high_contrast)
         was_shown = state.show_panel
         commands.handle_keys(self)
         if was_shown and not state.show_panel:
@@ -196,7 +196,7 @@ class LightingLab:
         if imgui.begin_menu("View"):
             commands.menu_items(self, "View")
             if imgui.begin_menu("UI scale"):
-                for scale in UI_SCALES:
+                for scale in window.UI_SCALES:
                     if imgui.menu_item(f"{scale:g}×", "", settings.ui_scale == scale)[0]:
                         settings.ui_scale = scale
                         self.state.document.save_session()
@@ -236,7 +236,7 @@ class LightingLab:
         viewport = self.views.get("Viewport")
         if not isinstance(viewport, Viewport) or viewport.target is None:
             return None
-        folder = screenshot_folder()
+        folder = window.screenshot_folder()
         stamp = datetime.datetime.now().strftime("%Y%m%d-%H%M%S")
         path = folder / f"lighting-lab-{stamp}.png"
         try:
@@ -249,39 +249,12 @@ class LightingLab:
         return path
 
     def toggle_fullscreen(self) -> None:
-        window = self.glfw_window()
-        if self.windowed_geometry is None:
-            x, y = glfw.get_window_pos(window)
-            width, height = glfw.get_window_size(window)
-            monitor = glfw.get_primary_monitor()
-            mode = glfw.get_video_mode(monitor)
-            self.windowed_geometry = (x, y, width, height)
-            glfw.set_window_monitor(window, monitor, 0, 0, mode.size.width, mode.size.height, mode.refresh_rate)
-        else:
-            x, y, width, height = self.windowed_geometry
-            self.windowed_geometry = None
-            glfw.set_window_monitor(window, None, x, y, width, height, 0)
+        self.windowed_geometry = window.toggle_fullscreen(self.glfw_window(), self.windowed_geometry)
 
     def toggle_high_contrast(self) -> None:
         settings = self.state.document.settings
         settings.high_contrast = not settings.high_contrast
         self.state.document.save_session()
-
-    # ---- look ----
-
-    def apply_style(self) -> None:
-        """Theme and UI scale (a projector multiplier on top of the monitor's DPI scale)."""
-        settings = self.state.document.settings
-        wanted = (settings.ui_scale, settings.high_contrast)
-        if wanted == self.theme_applied:
-            return
-        theme = (hello_imgui.ImGuiTheme_.white_is_white if settings.high_contrast
-                 else hello_imgui.ImGuiTheme_.darcula_darker)
-        hello_imgui.apply_theme(theme)
-        style = imgui.get_style()
-        style.scale_all_sizes(settings.ui_scale)
-        style.font_scale_main = settings.ui_scale
-        self.theme_applied = wanted
 
     def update_title(self) -> None:
         title = self.state.document.title
@@ -290,50 +263,9 @@ class LightingLab:
             self.last_title = title
 
 
-def load_fonts() -> None:
-    """hello_imgui's default font, with the math symbols it lacks (⊙, ∈, →, ≠ …) merged in from the Latin
-    Modern Math font that imgui-bundle ships, so the spec's notation shows as written."""
-    hello_imgui.imgui_default_settings.load_default_font_with_font_awesome_icons()
-    hello_imgui.load_font("fonts/latex/latinmodern-math.otf", DEFAULT_FONT_SIZE,
-                          hello_imgui.FontLoadingParams(merge_to_last_font=True))
-
-
-def screenshot_folder() -> Path:
-    pictures = Path.home() / "Pictures"
-    return (pictures if pictures.is_dir() else Path.cwd()) / "Lighting Lab"
-
-
-def check_display() -> str | None:
-    """None if a window with OpenGL 3.3 can be opened, else a one-line reason with what to do."""
-    if sys.platform.startswith("linux") and not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
-        return ("no display found (DISPLAY is not set): start it from a desktop session, or under a virtual "
-                "screen with `xvfb-run -a lighting-lab`; `lighting-lab render` makes PNGs without one")
-    reporting, glfw.ERROR_REPORTING = glfw.ERROR_REPORTING, "ignore"  # the reason is reported here instead
-    try:
-        if not glfw.init():
-            return "GLFW could not open the display; check DISPLAY, or run under `xvfb-run -a lighting-lab`"
-        # The runner's window needs an OpenGL 3.3 core context: try for one in a hidden window first, so
-        # a driver without it gets this message rather than a failed assertion.
-        glfw.default_window_hints()
-        glfw.window_hint(glfw.VISIBLE, glfw.FALSE)
-        glfw.window_hint(glfw.CONTEXT_VERSION_MAJOR, 3)
-        glfw.window_hint(glfw.CONTEXT_VERSION_MINOR, 3)
-        glfw.window_hint(glfw.OPENGL_PROFILE, glfw.OPENGL_CORE_PROFILE)
-        glfw.window_hint(glfw.OPENGL_FORWARD_COMPAT, glfw.TRUE)
-        probe = glfw.create_window(32, 32, TITLE, None, None)
-        if not probe:
-            return ("this display offers no OpenGL 3.3 core context; update the graphics driver, or use Mesa's "
-                    "software renderer (LIBGL_ALWAYS_SOFTWARE=1)")
-        glfw.destroy_window(probe)
-        return None
-    finally:
-        glfw.terminate()
-        glfw.ERROR_REPORTING = reporting
-
-
 def run_app(preset: str | None = None) -> int:
     """Open the app (optionally with a preset). Returns the process exit status."""
-    problem = check_display()
+    problem = window.check_display()
     if problem:
         print(f"lighting-lab: {problem}", file=sys.stderr)
         return 1

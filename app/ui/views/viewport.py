@@ -11,8 +11,8 @@ from imgui_bundle import imguizmo as imguizmo_module
 
 from app.core import camera as camera_math
 from app.core import help_text
+from app.core.analysis import probe_readout
 from app.core.camera import light_in_world_space
-from app.core.lighting import evaluate
 from app.core.markers import ARROW_DISTANCE, ARROW_LENGTH, swatch_color
 from app.core.model import OBJECTS, SHADINGS, TESSELLATION_RANGE, Camera, Scene, check_position
 from app.core.state import LabState, Lens
@@ -234,20 +234,14 @@ class Viewport:
         hit = self.renderer.probe(scene, self.size, (int(mouse.x - origin.x), int(mouse.y - origin.y)))
         if hit is None:
             return
-        position_eye, normal_eye, face = hit
-        result = evaluate(scene, position_eye[None], normal_eye[None], face)
+        readout = probe_readout(scene, *hit, scene.view.shading)
         imgui.begin_tooltip()
-        imgui.text(f"{face} face at V = {_triple(position_eye)}, n = {_triple(normal_eye)}  (eye space)")
-        imgui.text(f"c = {_triple(result.color[0])}")
-        imgui.text_disabled(help_text.PROBE_NOTE[scene.view.shading])
+        imgui.text(readout.heading[0])
+        imgui.text(readout.heading[1])
+        imgui.text_disabled(readout.heading[2])
         imgui.separator()
-        imgui.text(f"e_cm            {_triple(result.emission[0])}")
-        imgui.text(f"a_cm*a_cs       {_triple(result.global_ambient[0])}")
-        for term in result.lights:
-            imgui.text(f"GL_LIGHT{term.index}: att_i {term.att[0]:.3f}  spot_i {term.spot[0]:.3f}  "
-                       f"n⊙VP {term.n_odot_vp[0]:.3f}  n⊙ĥ {term.n_odot_h[0]:.3f}  f_i {term.f[0]:.0f}")
-            imgui.text(f"   ambient {_triple(term.ambient[0])}  diffuse {_triple(term.diffuse[0])}  "
-                       f"specular {_triple(term.specular[0])}")
+        for line in readout.terms:
+            imgui.text(line)
         imgui.end_tooltip()
 
 
@@ -300,7 +294,3 @@ def toolbar(state: LabState) -> None:
                 lens.selected_light = index
         imgui.end_combo()
     imgui.set_item_tooltip("Drag the gizmo in the view to move this light's position.")
-
-
-def _triple(values: np.ndarray) -> str:
-    return "(" + ", ".join(f"{float(v):.3f}" for v in values) + ")"

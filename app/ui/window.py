@@ -1,0 +1,87 @@
+"""The OS window around the app: the display check before it opens, fonts, theme and scale, fullscreen.
+
+UI layer (GLFW and hello_imgui).
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+from pathlib import Path
+
+# isort: off
+from imgui_bundle import hello_imgui, imgui
+import glfw
+# isort: on
+
+from app.core.document import Settings
+
+TITLE = "Lighting Lab"
+DEFAULT_FONT_SIZE = 14.5  # hello_imgui's default font size; the merged symbols match it
+UI_SCALES = (0.75, 1.0, 1.25, 1.5, 2.0, 2.5, 3.0)
+
+
+def apply_style(settings: Settings) -> None:
+    """Theme and UI scale (a projector multiplier on top of the monitor's DPI scale)."""
+    theme = (hello_imgui.ImGuiTheme_.white_is_white if settings.high_contrast
+             else hello_imgui.ImGuiTheme_.darcula_darker)
+    hello_imgui.apply_theme(theme)
+    style = imgui.get_style()
+    style.scale_all_sizes(settings.ui_scale)
+    style.font_scale_main = settings.ui_scale
+
+
+def toggle_fullscreen(window: object, windowed: tuple[int, int, int, int] | None) -> tuple[int, int, int, int] | None:
+    """Fullscreen on the primary monitor, or back to `windowed` (x, y, width, height); returns the new
+    windowed geometry to remember (None while windowed)."""
+    if windowed is None:
+        x, y = glfw.get_window_pos(window)
+        width, height = glfw.get_window_size(window)
+        monitor = glfw.get_primary_monitor()
+        mode = glfw.get_video_mode(monitor)
+        glfw.set_window_monitor(window, monitor, 0, 0, mode.size.width, mode.size.height, mode.refresh_rate)
+        return (x, y, width, height)
+    x, y, width, height = windowed
+    glfw.set_window_monitor(window, None, x, y, width, height, 0)
+    return None
+
+
+def load_fonts() -> None:
+    """hello_imgui's default font, with the math symbols it lacks (⊙, ∈, →, ≠ …) merged in from the Latin
+    Modern Math font that imgui-bundle ships, so the spec's notation shows as written."""
+    hello_imgui.imgui_default_settings.load_default_font_with_font_awesome_icons()
+    hello_imgui.load_font("fonts/latex/latinmodern-math.otf", DEFAULT_FONT_SIZE,
+                          hello_imgui.FontLoadingParams(merge_to_last_font=True))
+
+
+def screenshot_folder() -> Path:
+    pictures = Path.home() / "Pictures"
+    return (pictures if pictures.is_dir() else Path.cwd()) / "Lighting Lab"
+
+
+def check_display() -> str | None:
+    """None if a window with OpenGL 3.3 can be opened, else a one-line reason with what to do."""
+    if sys.platform.startswith("linux") and not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
+        return ("no display found (DISPLAY is not set): start it from a desktop session, or under a virtual "
+                "screen with `xvfb-run -a lighting-lab`; `lighting-lab render` makes PNGs without one")
+    reporting, glfw.ERROR_REPORTING = glfw.ERROR_REPORTING, "ignore"  # the reason is reported here instead
+    try:
+        if not glfw.init():
+            return "GLFW could not open the display; check DISPLAY, or run under `xvfb-run -a lighting-lab`"
+        # The runner's window needs an OpenGL 3.3 core context: try for one in a hidden window first, so
+        # a driver without it gets this message rather than a failed assertion.
+        glfw.default_window_hints()
+        glfw.window_hint(glfw.VISIBLE, glfw.FALSE)
+        glfw.window_hint(glfw.CONTEXT_VERSION_MAJOR, 3)
+        glfw.window_hint(glfw.CONTEXT_VERSION_MINOR, 3)
+        glfw.window_hint(glfw.OPENGL_PROFILE, glfw.OPENGL_CORE_PROFILE)
+        glfw.window_hint(glfw.OPENGL_FORWARD_COMPAT, glfw.TRUE)
+        probe = glfw.create_window(32, 32, TITLE, None, None)
+        if not probe:
+            return ("this display offers no OpenGL 3.3 core context; update the graphics driver, or use Mesa's "
+                    "software renderer (LIBGL_ALWAYS_SOFTWARE=1)")
+        glfw.destroy_window(probe)
+        return None
+    finally:
+        glfw.terminate()
+        glfw.ERROR_REPORTING = reporting
