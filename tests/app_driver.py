@@ -22,7 +22,7 @@ from imgui_bundle.immapp import testing
 import numpy as np
 
 from app.core import actions, presets
-from app.core.camera import projection_matrix, view_matrix
+from app.core.camera import projection_matrix, to_eye_space, view_matrix
 from app.core.lighting import evaluate
 from app.core.model import opengl_defaults
 from app.ui.dialogs import TITLES
@@ -61,8 +61,7 @@ def sphere_pixel(app: LightingLab, normal_world: np.ndarray) -> tuple[tuple[int,
     view = view_matrix(scene.camera)
     point = normal_world / np.linalg.norm(normal_world)
     x, y = image_position(app, point)
-    eye_point = view @ np.append(point, 1.0)
-    expected = evaluate(scene, eye_point[None, :3], (view[:3, :3] @ point)[None]).color[0, :3]
+    expected = evaluate(scene, *to_eye_space(view, point, point)).color[0, :3]  # the unit sphere: n = V
     return (int(x), int(y)), expected
 
 

@@ -19,7 +19,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from app.core import geometry
-from app.core.camera import projection_matrix, view_matrix
+from app.core.camera import projection_matrix, to_eye_space, view_matrix
 from app.core.lighting import evaluate
 from app.core.model import Material, Scene, opengl_defaults
 from app.core.resources import shaders_dir
@@ -94,7 +94,7 @@ def expected_pixels(scene: Scene, mesh: geometry.Mesh, ids: np.ndarray, factor_v
 
     view = view_matrix(scene.camera)
     projection = projection_matrix(scene.camera, width / height)
-    positions_eye = (view[:3, :3] @ mesh.positions.astype(np.float64).T).T + view[:3, 3]
+    positions_eye, _ = to_eye_space(view, mesh.positions, mesh.normals)
     normals_eye = (np.linalg.inv(view[:3, :3]).T @ mesh.normals.astype(np.float64).T).T
     # The ray from the eye through each pixel centre, eye space (rows are top-down, NDC y is up).
     ndc_x = 2.0 * (cols + 0.5) / width - 1.0
@@ -311,8 +311,7 @@ def test_per_vertex_colours_match_numpy_at_the_vertices(renderer, name, two_side
     mesh = geometry.build_mesh(kind, 16)
     got = vertex_colors(renderer, scene, mesh)
     view = view_matrix(scene.camera)
-    positions = (view[:3, :3] @ mesh.positions.T.astype(np.float64)).T + view[:3, 3]
-    normals = (view[:3, :3] @ mesh.normals.T.astype(np.float64)).T
+    positions, normals = to_eye_space(view, mesh.positions, mesh.normals)
     for column, face in ((0, "front"), (2, "back")):
         expected = evaluate(scene, positions, normals, face, view)
         np.testing.assert_allclose(got[:, column], expected.primary, atol=1e-4)

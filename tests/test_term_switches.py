@@ -12,7 +12,7 @@ from app.core.model import Terms
 from app.core.state import Lens
 from app.core.term_switches import (
     ADDITIVE_TERMS,
-    ALL_TERMS,
+    FACTOR_TERMS,
     SHORTCUTS,
     Key,
     TermSwitchState,
@@ -37,7 +37,7 @@ def only(name: str, **factors: bool) -> dict[str, bool]:
 
 
 def test_names_match_the_model() -> None:
-    assert ALL_TERMS == model.TERM_NAMES == tuple(f.name for f in dataclasses.fields(Terms))
+    assert ADDITIVE_TERMS + FACTOR_TERMS == model.TERM_NAMES == tuple(f.name for f in dataclasses.fields(Terms))
 
 
 def test_toggle_flips_one_term_only() -> None:

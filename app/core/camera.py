@@ -50,6 +50,15 @@ def view_matrix(camera: Camera) -> np.ndarray:
     return look_at(np.array(camera.eye), np.array(camera.target), np.array(camera.up))
 
 
+def to_eye_space(view: np.ndarray, positions: np.ndarray, normals: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """World (N, 3) positions and normals to eye space by `view`, as GL's modelview does under an identity
+    model matrix; the normal matrix is view's 3×3 itself, since gluLookAt's view is a rigid motion."""
+    rotation = view[:3, :3]
+    positions = np.asarray(positions, dtype=np.float64).reshape(-1, 3)
+    normals = np.asarray(normals, dtype=np.float64).reshape(-1, 3)
+    return positions @ rotation.T + view[:3, 3], normals @ rotation.T
+
+
 def projection_matrix(camera: Camera, aspect: float) -> np.ndarray:
     return perspective(camera.fov_y_deg, aspect, camera.near, camera.far)
 

@@ -9,7 +9,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Literal
 
-from app.core.model import Terms
+from app.core.model import TERM_NAMES, Terms
 
 if TYPE_CHECKING:
     from app.core.state import Lens
@@ -18,7 +18,6 @@ if TYPE_CHECKING:
 # per-light term (att_i, spot_i: solo leaves them as they are). Order as in the equation.
 ADDITIVE_TERMS: tuple[str, ...] = ("emission", "global_ambient", "ambient", "diffuse", "specular")
 FACTOR_TERMS: tuple[str, ...] = ("attenuation", "spot")
-ALL_TERMS: tuple[str, ...] = ADDITIVE_TERMS + FACTOR_TERMS
 
 Action = Literal["toggle", "solo", "show", "all_on"]
 
@@ -47,13 +46,13 @@ class TermSwitchState:
 
 
 def get(terms: Terms, name: str) -> bool:
-    _check_name(name, ALL_TERMS)
+    _check_name(name, TERM_NAMES)
     value: bool = getattr(terms, name)
     return value
 
 
 def set_term(terms: Terms, name: str, on: bool) -> None:
-    _check_name(name, ALL_TERMS)
+    _check_name(name, TERM_NAMES)
     setattr(terms, name, on)
 
 
@@ -104,7 +103,7 @@ def show_factor(lens: Lens, name: str) -> None:
 
 def all_on(terms: Terms, state: TermSwitchState | None = None, lens: Lens | None = None) -> None:
     """Every term and factor on (GL's equation as written); forgets any solo and factor view."""
-    for term in ALL_TERMS:
+    for term in TERM_NAMES:
         set_term(terms, term, True)
     if state is not None:
         state.forget()
@@ -135,7 +134,7 @@ class Shortcut:
 
 
 SHORTCUTS: tuple[Shortcut, ...] = (
-    *(Shortcut(Key(str(n)), "toggle", term) for n, term in enumerate(ALL_TERMS, start=1)),
+    *(Shortcut(Key(str(n)), "toggle", term) for n, term in enumerate(TERM_NAMES, start=1)),
     *(Shortcut(Key(str(n), shift=True), "solo", term) for n, term in enumerate(ADDITIVE_TERMS, start=1)),
     *(Shortcut(Key(str(n), shift=True), "show", term)
       for n, term in enumerate(FACTOR_TERMS, start=len(ADDITIVE_TERMS) + 1)),

@@ -19,6 +19,7 @@ from app.core.model import (
     SPOT_CUTOFF_MAX_CONE,
     SPOT_CUTOFF_NONE,
     SPOT_EXPONENT_RANGE,
+    TERM_NAMES,
     Light,
     LightModel,
     Material,
@@ -139,7 +140,7 @@ def _term_table_width() -> float:
     style = imgui.get_style()
     text = imgui.calc_text_size
     checkbox = imgui.get_frame_height() + style.item_inner_spacing.x
-    symbol = max(text(TERM_DISPLAY[name][1]).x for name in term_switches.ALL_TERMS) + text("  (?)").x
+    symbol = max(text(TERM_DISPLAY[name][1]).x for name in TERM_NAMES) + text("  (?)").x
     solo = text("Solo").x + 2 * style.frame_padding.x
     keys = text("5   Shift+5").x
     return (checkbox + text("global ambient").x + symbol + solo + keys + 8 * style.cell_padding.x
@@ -233,7 +234,7 @@ def draw_term_switches(terms: Terms, switches: TermSwitchState, lens: Lens) -> N
         imgui.table_setup_column("solo / show")
         imgui.table_setup_column("key")
         imgui.table_headers_row()
-        for name in term_switches.ALL_TERMS:
+        for name in TERM_NAMES:
             imgui.table_next_row()
             imgui.table_next_column()
             changed, on = imgui.checkbox(term_label(name), term_switches.get(terms, name))
