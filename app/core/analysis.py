@@ -1,48 +1,282 @@
-"""What the views show in numbers: the equation taken apart at one surface point, as lines of text.
+"""What the views show in numbers: the equation taken apart at one surface point.
 
-Pure core: must not import moderngl, glfw or imgui_bundle. Every number comes from app.core.lighting;
-the views only draw these lines (the Alt+hover probe today; the probe panel and plots build on it).
+Pure core: must not import moderngl, glfw or imgui_bundle. Every number comes from app.core.lighting (the
+same functions the shaders twin); the probe view, the tooltip, `lighting-lab probe` and the plots only
+lay these numbers out. Vectors are in eye space.
 """
 
 from __future__ import annotations
 
+import dataclasses
+import math
 from dataclasses import dataclass
+from typing import Literal
 
 import numpy as np
 
 from app.core import help_text
-from app.core.lighting import Face, LightingResult, evaluate
+from app.core.camera import to_eye_space, view_matrix
+from app.core.lighting import (
+    EyeLight,
+    Face,
+    LightingResult,
+    attenuation,
+    dot,
+    evaluate,
+    eye_space_lights,
+    eye_vector,
+    half_vector,
+    light_vector,
+    material_for,
+    safe_normalize,
+    spot_factor,
+)
 from app.core.model import Scene, Shading
+from app.core.state import Pin
+from app.core.term_switches import ADDITIVE_TERMS
+
+TermKind = Literal["emission", "global_ambient", "ambient", "diffuse", "specular"]
+
+
+@dataclass(frozen=True)
+class Term:
+    """One term of the sum at the point: what it adds with its switch on, and whether it is on."""
+
+    kind: TermKind
+    symbol: str  # as the equation writes it, e.g. "att_0·spot_0·(n⊙VP_pl0) d_cm*d_cl0"
+    value: np.ndarray  # (3,) RGB it adds when on (unclamped; GL allows negative colours)
+    on: bool  # its term switch
+    light: int | None = None  # i of GL_LIGHTi for the per-light terms
+
+    @property
+    def added(self) -> np.ndarray:
+        """(3,) what it adds to the sum now: its value, or 0 while switched off."""
+        return self.value if self.on else np.zeros(3)
+
+
+@dataclass(frozen=True)
+class LightFactors:
+    """Every factor of light i's term at the point, raw and clamped, with the reasons for f_i and spot_i."""
+
+    index: int  # i of GL_LIGHTi
+    kind: str  # "directional", "positional", "positional spot", …
+    VP: np.ndarray  # VP_pli (3,), unit, from V toward the light
+    distance: float | None  # ‖VP_pli‖, the distance to the light; None for a directional light
+    denominator: float | None  # k_0i + k_1i·d + k_2i·d² (eq. 2.4); None for a directional light
+    att: float  # att_i as the equation uses it (1 while the attenuation switch is off)
+    att_formula: float  # att_i by eq. 2.4, whatever the switch
+    spot_cos: float | None  # P_pliV·ŝ_dli, the cosine of the angle off the spot axis; None when c_rli = 180
+    spot_cos_cutoff: float | None  # cos(c_rli); None when c_rli = 180
+    spot: float  # spot_i as the equation uses it (1 while the spot switch is off)
+    spot_formula: float  # spot_i by eq. 2.5, whatever the switch
+    h: np.ndarray  # ĥ_i (3,), unit half vector (eq. 2.3)
+    n_dot_vp: float  # n·VP_pli, unclamped
+    n_odot_vp: float  # n⊙VP_pli = max(n·VP_pli, 0)
+    n_dot_h: float  # n·ĥ_i, unclamped
+    n_odot_h: float  # n⊙ĥ_i = max(n·ĥ_i, 0)
+    f: int  # f_i (eq. 2.2)
+    f_reason: str
+    specular_power: float  # (n⊙ĥ_i)^s_rm, 0⁰ = 1
+    spot_reason: str
+
+    @property
+    def angle_to_light_deg(self) -> float:
+        """θ between n and VP_pli, in degrees."""
+        return math.degrees(math.acos(float(np.clip(self.n_dot_vp, -1.0, 1.0))))
+
+    @property
+    def spot_angle_deg(self) -> float | None:
+        """The angle between the spot axis and the ray from the light to V, in degrees."""
+        return None if self.spot_cos is None else math.degrees(math.acos(float(np.clip(self.spot_cos, -1, 1))))
 
 
 @dataclass(frozen=True)
 class Readout:
-    """The equation at one point: V and n (eye space), its face, every term, and the text to show."""
+    """The equation at one point, term by term and light by light, before and after the clamp."""
 
     position: np.ndarray  # V (3,), eye space
-    normal: np.ndarray  # n (3,), unit, eye space
+    normal: np.ndarray  # n (3,), unit, eye space, as the face is lit (−n for a two-sided back face)
     face: Face
-    result: LightingResult  # evaluate() at that one point
-    heading: list[str]  # where, the colour, and which shading the pixel is
-    terms: list[str]  # one line per term, then two per light
+    local_viewer: bool
+    toward_eye: np.ndarray  # VP_e (3,): normalised −V for a local viewer, else (0, 0, 1)
+    separate_specular: bool  # c_es = SEPARATE_SPECULAR_COLOR: the specular terms go into c_sec
+    terms: list[Term]  # e_cm, a_cm*a_cs, then per light: ambient, diffuse, specular
+    lights: list[LightFactors]
+    result: LightingResult  # evaluate() at the point, with the scene's switches
+
+    @property
+    def primary_sum(self) -> np.ndarray:
+        """(3,) c_pri before its clamp: every term that is on, less the specular ones under c_es = separate."""
+        return sum((t.added for t in self.terms if not (self.separate_specular and t.kind == "specular")),
+                   np.zeros(3))
+
+    @property
+    def secondary_sum(self) -> np.ndarray:
+        """(3,) c_sec before its clamp (0 under c_es = single colour)."""
+        if not self.separate_specular:
+            return np.zeros(3)
+        return sum((t.added for t in self.terms if t.kind == "specular"), np.zeros(3))
+
+    @property
+    def color(self) -> np.ndarray:
+        """(4,) the final colour at the point: clamp(c_pri) + clamp(c_sec), clamped (GL 2.1 §2.14.6, §3.9)."""
+        color: np.ndarray = self.result.color[0]
+        return color
+
+
+def _f_reason(n_dot_vp: float, n_dot_h: float) -> str:
+    if n_dot_vp > 0.0:
+        return f"f_i = 1: n·VP_pli = {n_dot_vp:.3f} > 0, the light is in front of the surface (eq. 2.2)"
+    behind = f"f_i = 0: n·VP_pli = {n_dot_vp:.3f} ≤ 0, the light is behind the surface (eq. 2.2)"
+    if n_dot_h > 0.0:
+        behind += f"; no highlight although n·ĥ_i = {n_dot_h:.3f} > 0"
+    return behind
+
+
+def _spot_reason(eye_light: EyeLight, spot_cos: float | None, spot: float) -> str:
+    if spot_cos is None:
+        return "spot_i = 1: c_rli = 180, not a spot light (eq. 2.5)"
+    cutoff = eye_light.light.spot_cutoff
+    if spot_cos >= eye_light.spot_cos_cutoff:
+        return (f"inside the cone: P_pliV·ŝ_dli = {spot_cos:.3f} ≥ cos({cutoff:g}°) = {eye_light.spot_cos_cutoff:.3f}, "
+                f"spot_i = {spot_cos:.3f}^{eye_light.light.spot_exponent:g} = {spot:.3f} (eq. 2.5)")
+    return (f"outside the cone: P_pliV·ŝ_dli = {spot_cos:.3f} < cos({cutoff:g}°) = {eye_light.spot_cos_cutoff:.3f}, "
+            "spot_i = 0 (eq. 2.5)")
+
+
+def light_factors(scene: Scene, eye_light: EyeLight, V: np.ndarray, n: np.ndarray, face: Face) -> LightFactors:
+    """Light i's factors at eye-space point V (3,) with unit normal n (3,) as lit (already −n if so)."""
+    light = eye_light.light
+    points = V[None]
+    VP, distance = light_vector(eye_light.position, points)
+    toward_eye = eye_vector(points, scene.light_model.local_viewer)
+    h = half_vector(VP, toward_eye)[0]
+    n_dot_vp = float(dot(n, VP[0]))
+    n_dot_h = float(dot(n, h))
+    att_formula = float(attenuation(light, distance)[0])
+    spot_formula = float(spot_factor(eye_light, VP)[0])
+    spot_cos = float(-dot(VP[0], eye_light.spot_direction)) if eye_light.is_spot else None
+    shininess = material_for(scene, face).shininess
+    power = 1.0 if shininess == 0.0 else max(n_dot_h, 0.0) ** shininess
+    positional = not light.is_directional
+    d = float(distance[0])
+    return LightFactors(
+        index=eye_light.index,
+        kind=light.kind,
+        VP=np.array(VP[0]),
+        distance=d if positional else None,
+        denominator=(light.constant_attenuation + light.linear_attenuation * d + light.quadratic_attenuation * d * d)
+        if positional else None,
+        att=att_formula if scene.terms.attenuation else 1.0,
+        att_formula=att_formula,
+        spot_cos=spot_cos,
+        spot_cos_cutoff=eye_light.spot_cos_cutoff if eye_light.is_spot else None,
+        spot=spot_formula if scene.terms.spot else 1.0,
+        spot_formula=spot_formula,
+        h=h,
+        n_dot_vp=n_dot_vp,
+        n_odot_vp=max(n_dot_vp, 0.0),
+        n_dot_h=n_dot_h,
+        n_odot_h=max(n_dot_h, 0.0),
+        f=int(n_dot_vp > 0.0),
+        f_reason=_f_reason(n_dot_vp, n_dot_h),
+        specular_power=power,
+        spot_reason=_spot_reason(eye_light, spot_cos, spot_formula),
+    )
+
+
+def readout(scene: Scene, position: np.ndarray, normal: np.ndarray, face: Face = "front") -> Readout:
+    """The equation at eye-space point `position` (3,) with normal `normal` (3,) on `face`, taken apart."""
+    V = np.asarray(position, dtype=np.float64).reshape(3)
+    given = safe_normalize(np.asarray(normal, dtype=np.float64).reshape(1, 3))  # (1, 3)
+    n = -given[0] if face == "back" and scene.light_model.two_side else given[0]  # as the face is lit
+    result = evaluate(scene, V[None], given, face)
+    every = scene.copy()  # the same equation with every additive term on: what each term would add
+    every.terms = dataclasses.replace(every.terms, **dict.fromkeys(ADDITIVE_TERMS, True))
+    parts = evaluate(every, V[None], given, face)
+    switches = scene.terms
+    terms = [Term("emission", "e_cm", parts.emission[0].copy(), switches.emission),
+             Term("global_ambient", "a_cm*a_cs", parts.global_ambient[0].copy(), switches.global_ambient)]
+    for light_terms in parts.lights:
+        i = light_terms.index
+        factor = f"att_{i}·spot_{i}·"
+        terms += [
+            Term("ambient", f"{factor}a_cm*a_cl{i}", light_terms.ambient[0].copy(), switches.ambient, i),
+            Term("diffuse", f"{factor}(n⊙VP_pl{i}) d_cm*d_cl{i}", light_terms.diffuse[0].copy(), switches.diffuse, i),
+            Term("specular", f"{factor}f_{i}·(n⊙ĥ_{i})^s_rm s_cm*s_cl{i}", light_terms.specular[0].copy(),
+                 switches.specular, i),
+        ]
+    lights = [light_factors(scene, eye_light, V, n, face) for eye_light in eye_space_lights(scene)]
+    return Readout(
+        position=V, normal=n, face=face, local_viewer=scene.light_model.local_viewer,
+        toward_eye=eye_vector(V[None], scene.light_model.local_viewer).reshape(-1, 3)[0],
+        separate_specular=scene.light_model.color_control == "separate_specular_color",
+        terms=terms, lights=lights, result=result,
+    )
+
+
+# ---- text: the tooltip, Copy, and `lighting-lab probe` ----
 
 
 def triple(values: np.ndarray) -> str:
     return "(" + ", ".join(f"{float(v):.3f}" for v in values) + ")"
 
 
-def probe_readout(scene: Scene, position: np.ndarray, normal: np.ndarray, face: Face, shading: Shading) -> Readout:
-    """The numpy equation at eye-space point `position` with normal `normal`, written out line by line."""
-    result = evaluate(scene, position[None], normal[None], face)
-    heading = [
-        f"{face} face at V = {triple(position)}, n = {triple(normal)}  (eye space)",
-        f"c = {triple(result.color[0])}",
+def text_lines(r: Readout, shading: Shading) -> list[str]:
+    """The readout as lines of plain text, the equation written out with the numbers of this point."""
+    lines = [
+        f"{r.face} face at V = {triple(r.position)}, n = {triple(r.normal)}  (eye space)",
+        "VP_e = " + triple(r.toward_eye) + ("  (local viewer: toward the eye)" if r.local_viewer
+                                             else "  (infinite viewer: (0, 0, 1))"),
         help_text.PROBE_NOTE[shading],
+        "c = e_cm + a_cm*a_cs + Σ_i att_i·spot_i·[ a_cm*a_cli + (n⊙VP_pli) d_cm*d_cli + f_i (n⊙ĥ_i)^s_rm s_cm*s_cli ]",
     ]
-    terms = [f"e_cm            {triple(result.emission[0])}", f"a_cm*a_cs       {triple(result.global_ambient[0])}"]
-    for term in result.lights:
-        terms.append(f"GL_LIGHT{term.index}: att_i {term.att[0]:.3f}  spot_i {term.spot[0]:.3f}  "
-                     f"n⊙VP {term.n_odot_vp[0]:.3f}  n⊙ĥ {term.n_odot_h[0]:.3f}  f_i {term.f[0]:.0f}")
-        terms.append(f"   ambient {triple(term.ambient[0])}  diffuse {triple(term.diffuse[0])}  "
-                     f"specular {triple(term.specular[0])}")
-    return Readout(position, normal, face, result, heading, terms)
+    for term in r.terms:
+        state = "" if term.on else "   [switched off: adds nothing]"
+        lines.append(f"  {term.symbol:<44} {triple(term.value)}{state}")
+    for f in r.lights:
+        lines.append(f"GL_LIGHT{f.index} ({f.kind}): VP_pl{f.index} = {triple(f.VP)}")
+        if f.distance is not None and f.denominator is not None:
+            lines.append(f"  ‖VP_pli‖ = {f.distance:.3f};  k_0i + k_1i·d + k_2i·d² = {f.denominator:.4f};  "
+                         f"att_i = {f.att_formula:.4f} (eq. 2.4)")
+        else:
+            lines.append("  directional: att_i = 1 (eq. 2.4)")
+        lines.append(f"  {f.spot_reason}")
+        lines.append(f"  n·VP_pli = {f.n_dot_vp:.4f} → n⊙VP_pli = {f.n_odot_vp:.4f}  (θ = {f.angle_to_light_deg:.1f}°)")
+        lines.append(f"  ĥ_i = {triple(f.h)};  n·ĥ_i = {f.n_dot_h:.4f} → n⊙ĥ_i = {f.n_odot_h:.4f};  "
+                     f"(n⊙ĥ_i)^s_rm = {f.specular_power:.4f}")
+        lines.append(f"  {f.f_reason}")
+    before = r.primary_sum + r.secondary_sum
+    split = f"  (c_pri {triple(r.primary_sum)} + c_sec {triple(r.secondary_sum)})" if r.separate_specular else ""
+    lines.append(f"sum before the clamp = {triple(before)}{split}")
+    lines.append(f"c = {triple(r.color[:3])}, alpha {r.color[3]:.3f}  (each colour clamped to [0, 1], GL 2.1 §2.14.6)")
+    return lines
+
+
+def as_json(r: Readout) -> dict[str, object]:
+    """Every number of the readout keyed by its symbol (for `lighting-lab probe --json` and Export)."""
+    def vec(v: np.ndarray) -> list[float]:
+        return [float(x) for x in v]
+
+    return {
+        "V": vec(r.position), "n": vec(r.normal), "face": r.face, "VP_e": vec(r.toward_eye),
+        "terms": [{"term": t.kind, "symbol": t.symbol, "light": t.light, "value": vec(t.value), "on": t.on}
+                  for t in r.terms],
+        "lights": [{
+            "i": f.index, "kind": f.kind, "VP_pli": vec(f.VP), "‖VP_pli‖": f.distance,
+            "k_0i + k_1i·d + k_2i·d²": f.denominator, "att_i": f.att, "att_i (eq. 2.4)": f.att_formula,
+            "P_pliV·ŝ_dli": f.spot_cos, "cos(c_rli)": f.spot_cos_cutoff, "spot_i": f.spot,
+            "spot_i (eq. 2.5)": f.spot_formula, "ĥ_i": vec(f.h), "n·VP_pli": f.n_dot_vp, "n⊙VP_pli": f.n_odot_vp,
+            "n·ĥ_i": f.n_dot_h, "n⊙ĥ_i": f.n_odot_h, "f_i": f.f, "(n⊙ĥ_i)^s_rm": f.specular_power,
+        } for f in r.lights],
+        "c_pri before the clamp": vec(r.primary_sum), "c_sec before the clamp": vec(r.secondary_sum),
+        "c_pri": vec(r.result.primary[0]), "c_sec": vec(r.result.secondary[0]), "c": vec(r.color),
+    }
+
+
+def pinned_readout(scene: Scene, pin: Pin | None) -> Readout | None:
+    """The readout at a pin (world space), seen from the scene's camera; None without a pin."""
+    if pin is None:
+        return None
+    V, n = to_eye_space(view_matrix(scene.camera), np.array(pin.position), np.array(pin.normal))
+    return readout(scene, V[0], n[0], pin.face)

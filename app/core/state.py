@@ -12,11 +12,24 @@ from pathlib import Path
 from typing import Literal
 
 from app.core.document import Document
+from app.core.lighting import Face
 from app.core.model import Scene, Shading
 from app.core.term_switches import TermSwitchState
 
 FactorView = Literal["attenuation", "spot"]
 PathRequest = Literal["open", "save", "folder"]
+VectorName = Literal["n", "VP", "VP_e", "h", "spot"]
+VECTOR_NAMES: tuple[VectorName, ...] = ("n", "VP", "VP_e", "h", "spot")
+
+
+@dataclass
+class Pin:
+    """A point pinned on the object's surface, in world space (objects sit at the origin with the identity
+    model matrix), so it stays on its surface point while the teacher orbits, edits or switches terms."""
+
+    position: list[float]  # (3,) world space
+    normal: list[float]  # (3,) unit, world space, the outward normal of the front face
+    face: Face  # the side of the surface that was clicked
 
 
 @dataclass
@@ -27,6 +40,16 @@ class Lens:
     show_lights: bool = True  # a marker for every enabled light
     selected_light: int | None = None  # the light the gizmo moves
     shading: Shading | None = None  # overrides scene.view.shading (the command line's --shading)
+    pins: list[Pin] = field(default_factory=list)  # numbered 1, 2, … in the view
+    active_pin: int | None = None  # the pin the probe view reads out and the vectors are drawn at
+    vectors: set[VectorName] = field(default_factory=lambda: set(VECTOR_NAMES))  # drawn at the active pin
+
+    @property
+    def pin(self) -> Pin | None:
+        """The active pin, if any."""
+        if self.active_pin is None or not 0 <= self.active_pin < len(self.pins):
+            return None
+        return self.pins[self.active_pin]
 
 
 FIGURE = Lens(show_lights=False)  # a figure for slides: the object alone, in the scene's own shading

@@ -9,9 +9,8 @@ import numpy as np
 from imgui_bundle import hello_imgui, imgui
 from imgui_bundle import imguizmo as imguizmo_module
 
+from app.core import analysis, help_text
 from app.core import camera as camera_math
-from app.core import help_text
-from app.core.analysis import probe_readout
 from app.core.camera import light_in_world_space
 from app.core.markers import ARROW_DISTANCE, ARROW_LENGTH, swatch_color
 from app.core.model import OBJECTS, SHADINGS, TESSELLATION_RANGE, Camera, Scene, check_position
@@ -234,13 +233,9 @@ class Viewport:
         hit = self.renderer.probe(scene, self.size, (int(mouse.x - origin.x), int(mouse.y - origin.y)))
         if hit is None:
             return
-        readout = probe_readout(scene, *hit, scene.view.shading)
+        lines = analysis.text_lines(analysis.readout(scene, *hit), scene.view.shading)
         imgui.begin_tooltip()
-        imgui.text(readout.heading[0])
-        imgui.text(readout.heading[1])
-        imgui.text_disabled(readout.heading[2])
-        imgui.separator()
-        for line in readout.terms:
+        for line in lines:
             imgui.text(line)
         imgui.end_tooltip()
 
