@@ -566,6 +566,69 @@ def scenario_native_dialogs(ctx: Context, app: LightingLab, out: Path, checks: C
         checks.check(presets.load(saved).material.front.shininess == 12.0, "with the edited scene")
 
 
+def scenario_probe(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> None:
+    """Pin points by clicking the object; the Probe view reads them out live; Copy; the vectors are drawn."""
+    from app.core import analysis
+    from app.core.resources import presets_dir
+
+    lesson = presets_dir() / "lessons" / "11-light-behind-surface.json"
+    checks.check(actions.open_preset(app.state, lesson, shipped=True), "lesson 11 opened")
+    settle(ctx, 3)
+    scene = app.state.scene
+    centre = np.array([0.0, 0.0, 1.0])  # faces the viewer; the light is behind the surface there
+    x, y = screen_position(app, centre)
+    ctx.mouse_move_to_pos(imgui.ImVec2(x, y))
+    ctx.mouse_click(0)
+    settle(ctx, 3)
+    lens = app.state.lens
+    checks.check(len(lens.pins) == 1 and lens.active_pin == 0, f"a click pinned one point: {lens.pins}")
+    if lens.pin is not None:
+        checks.check(float(np.abs(np.array(lens.pin.position) - centre).max()) < 0.02,
+                     f"the pin sits where the click was: {np.round(lens.pin.position, 3)}")
+    readout = analysis.pinned_readout(scene, lens.pin)
+    checks.check(readout is not None and readout.lights[0].f == 0 and readout.lights[0].n_dot_h > 0.3,
+                 "on the dark side f_i = 0 although n·ĥ_i > 0")
+    checks.check(scene.camera.eye == [0.0, 0.0, 3.6], "the click did not turn the camera")
+    ctx.window_focus("//Probe")
+    settle(ctx, 3)
+    checks.check(ctx.item_exists("//Probe/Copy"), "the Probe view shows the readout")
+    ctx.item_click("//Probe/Copy")
+    settle(ctx)
+    checks.check("f_i = 0" in imgui.get_clipboard_text() and "n·ĥ_i" in imgui.get_clipboard_text(),
+                 "Copy put the readout on the clipboard")
+    testing.capture(ctx, str(out / "app-probe-dark-side.png"))
+
+    # A second pin near the highlight: the pixel and (n⊙ĥ)^s_rm change together with the shininess.
+    h = readout.lights[0].h if readout is not None else np.array([0.7, 0.3, 0.6])
+    near_highlight = (h + 0.6 * centre) / np.linalg.norm(h + 0.6 * centre)
+    x, y = screen_position(app, near_highlight)
+    ctx.mouse_move_to_pos(imgui.ImVec2(x, y))
+    ctx.mouse_click(0)
+    settle(ctx, 3)
+    checks.check(len(lens.pins) == 2 and lens.active_pin == 1, "a second click added pin 2")
+    powers, pixels = [], []
+    ctx.window_focus("//Lighting")
+    settle(ctx, 3)
+    ctx.item_click("//Lighting/###scene notes")  # fold the lesson's notes: the material comes into view
+    settle(ctx, 3)
+    for shininess in (3.0, 30.0):
+        ctx.item_input_value(SHININESS, shininess)
+        settle(ctx, 3)
+        pinned = analysis.pinned_readout(app.state.scene, lens.pin)
+        assert pinned is not None
+        powers.append(pinned.lights[0].specular_power)
+        px, py = image_position(app, np.array(lens.pins[1].position))
+        shown = viewport_image(ctx, app)[int(py), int(px)].astype(float) / 255.0
+        pixels.append(shown)
+        checks.check(float(np.abs(shown - pinned.color[:3]).max()) <= TOLERANCE,
+                     f"s_rm {shininess}: the pixel {shown.round(3)} is the readout's c {pinned.color[:3].round(3)}")
+    checks.check(powers[1] < powers[0] - 0.1 and pixels[1].sum() < pixels[0].sum() - 0.1,
+                 f"raising s_rm lowers (n⊙ĥ)^s_rm {np.round(powers, 3)} and darkens the pixel")
+    ctx.window_focus("//Probe")
+    settle(ctx, 3)
+    testing.capture(ctx, str(out / "app-probe-vectors.png"))
+
+
 SCENARIOS: dict[str, Callable[[Context, LightingLab, Path, Checks], None]] = {
     "edit": scenario_edit,
     "files": scenario_files,
@@ -577,6 +640,7 @@ SCENARIOS: dict[str, Callable[[Context, LightingLab, Path, Checks], None]] = {
     "hidpi": scenario_hidpi,
     "native_dialogs": scenario_native_dialogs,
     "factor_view": scenario_factor_view,
+    "probe": scenario_probe,
 }
 
 

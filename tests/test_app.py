@@ -93,6 +93,11 @@ def test_showing_the_spot_factor_alone(tmp_path) -> None:
     assert len(outcome["checks"]) >= 7
 
 
+def test_pinning_a_point_reads_it_out_in_the_probe_view(tmp_path) -> None:
+    outcome = run_scenario("probe", tmp_path / "home", tmp_path)
+    assert len(outcome["checks"]) >= 10
+
+
 def test_native_open_and_save_dialogs(tmp_path) -> None:
     if not (shutil.which("zenity") and shutil.which("xdotool")):
         pytest.skip("needs zenity (the native dialogs on Linux) and xdotool (apt install zenity xdotool)")

@@ -7,20 +7,24 @@ lay these numbers out. Vectors are in eye space.
 
 from __future__ import annotations
 
+import csv
 import dataclasses
+import io
 import math
 from dataclasses import dataclass
-from typing import Literal
+from typing import Literal, cast
 
 import numpy as np
 
 from app.core import help_text
 from app.core.camera import to_eye_space, view_matrix
+from app.core.geometry import build_mesh
 from app.core.lighting import (
     EyeLight,
     Face,
     LightingResult,
     attenuation,
+    color_sum,
     dot,
     evaluate,
     eye_space_lights,
@@ -280,3 +284,196 @@ def pinned_readout(scene: Scene, pin: Pin | None) -> Readout | None:
         return None
     V, n = to_eye_space(view_matrix(scene.camera), np.array(pin.position), np.array(pin.normal))
     return readout(scene, V[0], n[0], pin.face)
+
+
+VECTOR_LENGTH = 0.7  # how long the vectors at a pinned point are drawn, in world (= eye) units
+
+
+@dataclass(frozen=True)
+class Segment:
+    """A vector of the equation drawn at the pinned point: from `start` to `end` (eye space)."""
+
+    name: str  # "n", "VP", "VP_e", "h", "spot" (Lens.vectors)
+    label: str  # what the view writes beside it, with its angle where one belongs
+    start: np.ndarray  # (3,) eye space
+    end: np.ndarray  # (3,) eye space
+    light: int | None = None  # whose vector it is (drawn in that light's colour)
+    dashed: bool = False  # a direction with no point behind it: the infinite viewer's (0, 0, 1)
+
+
+def vector_segments(scene: Scene, r: Readout, length: float = VECTOR_LENGTH) -> list[Segment]:
+    """The vectors the equation uses at the readout's point V, each a unit vector drawn `length` long from V:
+    n, VP_pli and ĥ_i per light, VP_e, and for a spot light its axis ŝ_dli drawn from the light (positional)
+    to show the angle to the cutoff."""
+    V = r.position
+    segments = [Segment("n", "n", V, V + length * r.normal)]
+    viewer = "VP_e (local viewer)" if r.local_viewer else "VP_e = (0, 0, 1): viewer at infinity"
+    segments.append(Segment("VP_e", viewer, V, V + length * r.toward_eye, dashed=not r.local_viewer))
+    for f, eye_light in zip(r.lights, eye_space_lights(scene), strict=True):
+        i = f.index
+        segments.append(Segment("VP", f"VP_pl{i}  θ = {f.angle_to_light_deg:.0f}° to n", V, V + length * f.VP, i))
+        if float(np.linalg.norm(f.h)) > 0.0:
+            segments.append(Segment("h", f"ĥ_{i}  n·ĥ = {f.n_dot_h:.2f}", V, V + length * f.h, i))
+        if f.spot_angle_deg is not None:
+            cutoff = eye_light.light.spot_cutoff
+            source = eye_light.position[:3] if eye_light.position[3] != 0.0 else V - 2.0 * length * f.VP
+            segments.append(Segment("spot", f"ŝ_d{i}: {f.spot_angle_deg:.0f}° off the axis, cutoff {cutoff:g}°",
+                                    source, source + length * eye_light.spot_direction, i))
+    return segments
+
+
+# ---- per vertex: the pixel is the three vertices' colours, interpolated ----
+
+
+@dataclass(frozen=True)
+class VertexBlend:
+    """Per vertex (Gouraud, as GL 1.x/2.1 draws it) a pixel is not the equation at its point: it is the
+    colours lit at the triangle's three vertices, interpolated (GL 2.1 §3.5.1), then summed (§3.9)."""
+
+    vertices: np.ndarray  # (3,) int, the triangle's rows of the mesh's positions and normals
+    positions: np.ndarray  # V_k (3, 3), the vertices, eye space
+    normals: np.ndarray  # n_k (3, 3), unit, eye space, as the mesh gives them (evaluate takes −n itself)
+    face: Face  # the face GL selects for the whole triangle from its window-space orientation
+    primary: np.ndarray  # c_pri at each vertex (3, 4), clamped to [0, 1] (GL 2.1 §2.14.6)
+    secondary: np.ndarray  # c_sec at each vertex (3, 4), clamped; (0, 0, 0, 1) under single colour
+    weights: np.ndarray  # w_k (3,), Σ w_k = 1: the barycentric coordinates of the point in the eye-space
+    # triangle, which are GL's perspective-correct weights at the pixel
+
+    @property
+    def primary_blend(self) -> np.ndarray:
+        """(4,) Σ_k w_k·c_pri,k: the interpolated primary colour."""
+        blended: np.ndarray = self.weights @ self.primary
+        return blended
+
+    @property
+    def secondary_blend(self) -> np.ndarray:
+        """(4,) Σ_k w_k·c_sec,k: the interpolated secondary colour."""
+        blended: np.ndarray = self.weights @ self.secondary
+        return blended
+
+    @property
+    def color(self) -> np.ndarray:
+        """(4,) the pixel: clamp(Σ w_k·c_pri,k + Σ w_k·c_sec,k), alpha from c_pri (GL 2.1 §3.9)."""
+        color: np.ndarray = color_sum(self.primary_blend[None], self.secondary_blend[None])[0]
+        return color
+
+
+def barycentric(triangle: np.ndarray, point: np.ndarray) -> np.ndarray:
+    """The weights w (3,), Σ w = 1, with Σ w_k·triangle[k] = `point` (3,) projected onto the plane of
+    `triangle` (3, 3); negative outside it."""
+    a, b, c = np.asarray(triangle, dtype=np.float64).reshape(3, 3)
+    p = np.asarray(point, dtype=np.float64).reshape(3)
+    normal = np.cross(b - a, c - a)
+    area2 = float(normal @ normal)  # (2 × the area)²
+    if area2 == 0.0:
+        raise ValueError("the triangle has no area, so a point in it has no barycentric coordinates")
+    w_a = float(np.cross(b - p, c - p) @ normal) / area2
+    w_b = float(np.cross(c - p, a - p) @ normal) / area2
+    return np.array([w_a, w_b, 1.0 - w_a - w_b])
+
+
+def vertex_blend(scene: Scene, mesh_positions: np.ndarray, mesh_normals: np.ndarray,
+                 triangle_vertices: np.ndarray, position_eye: np.ndarray, face: Face) -> VertexBlend:
+    """How per-vertex shading colours the point `position_eye` (3,), eye space, of one triangle.
+
+    mesh_positions, mesh_normals: (N, 3) the object's mesh, object (= world) space; triangle_vertices: (3,)
+    the triangle's rows of them (a row of Mesh.indices); face: the face drawn there. Each vertex is lit
+    with evaluate, the front or back colour as GL selects (the per_vertex shader's twin).
+    """
+    vertices = np.asarray(triangle_vertices, dtype=np.int64).reshape(3)
+    positions, normals = to_eye_space(view_matrix(scene.camera), np.asarray(mesh_positions)[vertices],
+                                      np.asarray(mesh_normals)[vertices])
+    lit = evaluate(scene, positions, normals, face)
+    return VertexBlend(vertices=vertices, positions=positions, normals=safe_normalize(normals), face=face,
+                       primary=lit.primary, secondary=lit.secondary, weights=barycentric(positions, position_eye))
+
+
+def triangle_blend(scene: Scene, triangle: int, position_eye: np.ndarray, face: Face) -> VertexBlend:
+    """vertex_blend on triangle `triangle` (a row of Mesh.indices, as the renderer's probe names it) of the
+    scene's object, at its tessellation."""
+    mesh = build_mesh(scene.view.object, scene.view.tessellation)
+    return vertex_blend(scene, mesh.positions, mesh.normals, mesh.indices[triangle], position_eye, face)
+
+
+def blend_lines(blend: VertexBlend) -> list[str]:
+    """The per-vertex blend as lines of plain text: each vertex's colours and weight, and the pixel."""
+    lines = ["per vertex (Gouraud, as GL 1.x/2.1 draws it) the pixel is not the equation at V: it is interpolated "
+             "from the three vertices' colours, with w_k the barycentric coordinates of V in the triangle "
+             "(perspective-correct, GL 2.1 §3.5.1)"]
+    for k in range(3):
+        lines.append(f"  vertex {k + 1} (#{int(blend.vertices[k])}) at V = {triple(blend.positions[k])}, "
+                     f"w_{k + 1} = {blend.weights[k]:.4f}:  c_pri = {triple(blend.primary[k, :3])}, "
+                     f"c_sec = {triple(blend.secondary[k, :3])}")
+    lines.append(f"pixel = clamp(Σ w_k·c_pri + Σ w_k·c_sec) = clamp({triple(blend.primary_blend[:3])} + "
+                 f"{triple(blend.secondary_blend[:3])}) = {triple(blend.color[:3])}  (colour sum, GL 2.1 §3.9)")
+    return lines
+
+
+def shown_lines(r: Readout, shown: np.ndarray, blend: VertexBlend | None = None) -> list[str]:
+    """The colour a rendered image shows at the probed pixel, `shown` (3,) 8-bit, beside the equation's
+    value at the point, and per vertex (`blend` given) beside the vertices' blend the pixel really is."""
+    pixel = np.asarray(shown, dtype=np.float64).reshape(3)
+    eight_bit = ", ".join(str(int(v)) for v in pixel)
+    lines = [f"shown at the pixel = ({eight_bit})/255 = {triple(pixel / 255.0)}"]
+    if blend is None:
+        lines.append(f"  the equation at V: c = {triple(r.color[:3])}  (per fragment the pixel is c, in 8 bits)")
+    else:
+        lines.append(f"  the vertices' blend: {triple(blend.color[:3])}  (per vertex the pixel is this blend, "
+                     f"in 8 bits; the equation at V gives c = {triple(r.color[:3])})")
+    return lines
+
+
+def blend_json(blend: VertexBlend) -> dict[str, object]:
+    """The blend's numbers keyed by their symbols (k = 1, 2, 3 in each list)."""
+    return {
+        "vertices": [int(v) for v in blend.vertices], "face": blend.face,
+        "V_k": blend.positions.tolist(), "n_k": blend.normals.tolist(), "w_k": blend.weights.tolist(),
+        "c_pri_k": blend.primary.tolist(), "c_sec_k": blend.secondary.tolist(),
+        "Σ w_k·c_pri_k": blend.primary_blend.tolist(), "Σ w_k·c_sec_k": blend.secondary_blend.tolist(),
+        "c (interpolated)": blend.color.tolist(),
+    }
+
+
+CSV_HEADER = ("symbol", "light", "r or x", "g or y", "b or z", "value")
+
+
+def as_csv(r: Readout, shown: np.ndarray | None = None, blend: VertexBlend | None = None) -> str:
+    """The readout as CSV text, one row per symbol with as_json's keys: a colour or a vector fills the three
+    component columns (a colour's alpha goes into value), a number fills value, a term's value is its switch
+    (on/off). With `shown` (3,) 8-bit and `blend`, their rows follow."""
+    out = io.StringIO()
+    writer = csv.writer(out, lineterminator="\n")
+    writer.writerow(CSV_HEADER)
+
+    def row(symbol: str, light: int | None, value: object) -> None:
+        cells: list[object] = [symbol, "" if light is None else light]
+        if isinstance(value, list) and len(value) in (3, 4):
+            cells += [f"{float(v):.6g}" for v in value[:3]] + ([f"{float(value[3]):.6g}"] if len(value) == 4 else [""])
+        elif isinstance(value, float):
+            cells += ["", "", "", f"{value:.6g}"]
+        else:
+            cells += ["", "", "", "" if value is None else value]
+        writer.writerow(cells)
+
+    data = as_json(r)
+    for key in ("face", "V", "n", "VP_e"):
+        row(key, None, data[key])
+    for term in r.terms:
+        writer.writerow([term.symbol, "" if term.light is None else term.light,
+                         *(f"{float(v):.6g}" for v in term.value), "on" if term.on else "off"])
+    for f, factors in zip(r.lights, cast(list[dict[str, object]], data["lights"]), strict=True):
+        for key, value in factors.items():
+            if key != "i":
+                row(key, f.index, value)
+    for key in ("c_pri before the clamp", "c_sec before the clamp", "c_pri", "c_sec", "c"):
+        row(key, None, data[key])
+    if blend is not None:
+        for k in range(3):
+            row(f"V_{k + 1} (vertex #{int(blend.vertices[k])})", None, blend.positions[k].tolist())
+            row(f"w_{k + 1}", None, float(blend.weights[k]))
+            row(f"c_pri_{k + 1}", None, blend.primary[k].tolist())
+            row(f"c_sec_{k + 1}", None, blend.secondary[k].tolist())
+        row("c (interpolated)", None, blend.color.tolist())
+    if shown is not None:
+        row("shown (8-bit/255)", None, [float(v) / 255.0 for v in np.asarray(shown).reshape(3)])
+    return out.getvalue()

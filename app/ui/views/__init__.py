@@ -14,6 +14,7 @@ from app.core.state import LabState
 from app.gpu.renderer import Renderer
 from app.ui.views.browser import PresetBrowser
 from app.ui.views.panel import PanelView
+from app.ui.views.probe import ProbeView
 from app.ui.views.viewport import Viewport
 
 MAIN = "MainDockSpace"  # the big area on the left: the 3D view
@@ -41,4 +42,5 @@ VIEWS: tuple[ViewSpec, ...] = (
     ViewSpec("Viewport", MAIN, Viewport, scrolls=False),
     ViewSpec("Presets", SIDE, PresetBrowser),
     ViewSpec("Lighting", SIDE, lambda renderer: PanelView(), focus_at_start=True),
+    ViewSpec("Probe", SIDE, ProbeView),
 )

@@ -14,11 +14,14 @@ from app.core import camera as camera_math
 from app.core.camera import light_in_world_space
 from app.core.markers import ARROW_DISTANCE, ARROW_LENGTH, swatch_color
 from app.core.model import OBJECTS, SHADINGS, TESSELLATION_RANGE, Camera, Scene, check_position
-from app.core.state import LabState, Lens
+from app.core.state import LabState, Lens, Pin
 from app.gpu.renderer import Renderer, RenderTarget
 
 gizmo = imguizmo_module.im_guizmo
 FULL_WINDOW = "##full window view"  # the window the 3D view fills while the panel is hidden
+CLICK_SLOP = 4.0  # a left press and release closer than this (px) is a click: it pins the point
+MAX_PINS = 9
+VECTOR_COLOURS = {"n": (1.0, 1.0, 1.0), "VP_e": (0.3, 0.9, 1.0), "h": (1.0, 0.55, 0.9)}  # VP, ŝ: the light's
 
 ORBIT_DEG_PER_EM = 6.0  # mouse drag → camera turn, per em of mouse travel
 ZOOM_PER_WHEEL_STEP = 0.9
@@ -41,6 +44,7 @@ class Viewport:
         self.hovered = False
         self.drag_button: int | None = None  # the mouse button of a camera drag under way
         self.image_origin = (0.0, 0.0)  # where the image was last drawn, in window pixels
+        self.press: tuple[float, float] | None = None  # where a left press on the image began (a click pins)
 
     # ---- GL ----
 
@@ -120,20 +124,106 @@ class Viewport:
         if lens.factor_view is not None:
             self._factor_view_banner(lens.factor_view, origin)
         self._light_gizmo(scene, lens.selected_light, origin)
-        self._track_drag()
+        self._overlay(state, origin)
+        self._track_drag(state, origin)
         if not self.gizmo_active:
             self._mouse(scene.camera, self.drag_button is not None)
         if self.hovered and imgui.get_io().key_alt:
             self._probe_tooltip(scene, origin)
 
-    def _track_drag(self) -> None:
-        """A camera drag starts with a click on the image (not on the gizmo) and ends on release."""
+    def _track_drag(self, state: LabState, origin: imgui.ImVec2) -> None:
+        """A camera drag starts with a click on the image (not on the gizmo) and ends on release; a left
+        click that does not move (less than CLICK_SLOP px) pins the surface point under it instead."""
         if self.drag_button is not None and not imgui.is_mouse_down(self.drag_button):
-            self.drag_button = None
+            if self.drag_button == imgui.MouseButton_.left and self.press is not None:
+                mouse = imgui.get_mouse_pos()
+                if abs(mouse.x - self.press[0]) + abs(mouse.y - self.press[1]) < CLICK_SLOP:
+                    self.pin_at(state, (int(mouse.x - origin.x), int(mouse.y - origin.y)))
+            self.drag_button, self.press = None, None
         if self.drag_button is None and self.hovered and not self.gizmo_active:
             for button in (imgui.MouseButton_.left, imgui.MouseButton_.right, imgui.MouseButton_.middle):
                 if imgui.is_mouse_clicked(button):
                     self.drag_button = button
+                    mouse = imgui.get_mouse_pos()
+                    self.press = (mouse.x, mouse.y)
+
+    def pin_at(self, state: LabState, pixel: tuple[int, int]) -> bool:
+        """Pin the surface point under `pixel` of the image (x right, y down); False off the object."""
+        scene = state.scene
+        hit = self.renderer.probe(scene, self.size, pixel)
+        if hit is None:
+            return False
+        position_eye, normal_eye, face = hit
+        inverse = np.linalg.inv(camera_math.view_matrix(scene.camera))
+        world = inverse @ np.append(position_eye, 1.0)
+        normal = inverse[:3, :3] @ normal_eye
+        lens = state.lens
+        if len(lens.pins) >= MAX_PINS:
+            lens.pins.pop(0)
+        lens.pins.append(Pin([float(v) for v in world[:3]], [float(v) for v in normal / np.linalg.norm(normal)],
+                             face))
+        lens.active_pin = len(lens.pins) - 1
+        state.status = f"Pinned point {len(lens.pins)}: the Probe view reads it out"
+        return True
+
+    def _screen(self, scene: Scene, origin: imgui.ImVec2, point_eye: np.ndarray) -> imgui.ImVec2 | None:
+        """Where an eye-space point lands on screen, or None behind the eye."""
+        clip = camera_math.projection_matrix(scene.camera, self.size[0] / max(self.size[1], 1)) @ np.append(
+            point_eye, 1.0)
+        if clip[3] <= 1e-6:
+            return None
+        x, y = clip[0] / clip[3], clip[1] / clip[3]
+        return imgui.ImVec2(origin.x + (x + 1) / 2 * self.size[0], origin.y + (1 - y) / 2 * self.size[1])
+
+    def _overlay(self, state: LabState, origin: imgui.ImVec2) -> None:
+        """The pins, numbered, and the equation's vectors at the active pin, labelled, over the image."""
+        scene, lens = state.scene, state.lens
+        if not lens.pins:
+            return
+        draw = imgui.get_window_draw_list()
+        em = imgui.get_font_size()
+        view = camera_math.view_matrix(scene.camera)
+        imgui.push_clip_rect(origin, imgui.ImVec2(origin.x + self.size[0], origin.y + self.size[1]), True)
+        for number, pin in enumerate(lens.pins, start=1):
+            eye = view @ np.append(pin.position, 1.0)
+            where = self._screen(scene, origin, eye[:3])
+            if where is None:
+                continue
+            facing = float(np.dot(view[:3, :3] @ pin.normal, -eye[:3])) > 0.0  # seen, or round the back
+            active = lens.active_pin == number - 1
+            fill = imgui.ImVec4(1.0, 0.85, 0.2, 1.0) if active else imgui.ImVec4(0.95, 0.95, 0.95, 1.0)
+            if not facing:
+                fill.w = 0.45
+            draw.add_circle_filled(where, 0.55 * em, imgui.color_convert_float4_to_u32(fill))
+            draw.add_circle(where, 0.55 * em, imgui.color_convert_float4_to_u32(imgui.ImVec4(0, 0, 0, 1)), 0, 2.0)
+            label = str(number)
+            size = imgui.calc_text_size(label)
+            draw.add_text(imgui.ImVec2(where.x - size.x / 2, where.y - size.y / 2),
+                          imgui.color_convert_float4_to_u32(imgui.ImVec4(0, 0, 0, 1)), label)
+        readout = analysis.pinned_readout(scene, lens.pin)
+        if readout is not None:
+            self._vectors(state, readout, origin, draw, em)
+        imgui.pop_clip_rect()
+
+    def _vectors(self, state: LabState, readout: analysis.Readout, origin: imgui.ImVec2, draw: imgui.ImDrawList,
+                 em: float) -> None:
+        scene = state.scene
+        for segment in analysis.vector_segments(scene, readout):
+            if segment.name not in state.lens.vectors:
+                continue
+            start, end = self._screen(scene, origin, segment.start), self._screen(scene, origin, segment.end)
+            if start is None or end is None:
+                continue
+            colour = VECTOR_COLOURS.get(segment.name, (1.0, 1.0, 1.0))
+            if segment.light is not None and segment.name in ("VP", "spot"):
+                colour = swatch_color(scene.lights[segment.light])
+            u32 = imgui.color_convert_float4_to_u32(imgui.ImVec4(*colour, 1.0))
+            outline = imgui.color_convert_float4_to_u32(imgui.ImVec4(0, 0, 0, 0.8))
+            _arrow(draw, start, end, outline, 5.0, em, segment.dashed)  # an outline keeps dark colours visible
+            _arrow(draw, start, end, u32, 2.5, em, segment.dashed)
+            width = imgui.calc_text_size(segment.label).x
+            left = end.x + 0.3 * em if end.x + 0.3 * em + width < origin.x + self.size[0] else end.x - 0.3 * em - width
+            draw.add_text(imgui.ImVec2(left, end.y - 0.5 * em), u32, segment.label)  # inside the image
 
     def _legend(self, scene: Scene, origin: imgui.ImVec2) -> None:
         """The enabled lights, each with its diffuse colour and kind, in the image's top-left corner."""
@@ -238,6 +328,23 @@ class Viewport:
         for line in lines:
             imgui.text(line)
         imgui.end_tooltip()
+
+
+def _arrow(draw: imgui.ImDrawList, start: imgui.ImVec2, end: imgui.ImVec2, colour: int, thickness: float,
+           em: float, dashed: bool) -> None:
+    """A line from start to end with an arrow head at the end; dashed in eight pieces if asked."""
+    dx, dy = end.x - start.x, end.y - start.y
+    length = max((dx * dx + dy * dy) ** 0.5, 1e-6)
+    pieces = 8 if dashed else 1
+    for k in range(pieces):
+        if dashed and k % 2:
+            continue
+        a, b = k / pieces, (k + 1) / pieces
+        draw.add_line(imgui.ImVec2(start.x + a * dx, start.y + a * dy),
+                      imgui.ImVec2(start.x + b * dx, start.y + b * dy), colour, thickness)
+    ux, uy = dx / length * 0.6 * em, dy / length * 0.6 * em  # the head: 0.6 em long, 0.48 em wide
+    draw.add_triangle_filled(end, imgui.ImVec2(end.x - ux + 0.4 * uy, end.y - uy - 0.4 * ux),
+                             imgui.ImVec2(end.x - ux - 0.4 * uy, end.y - uy + 0.4 * ux), colour)
 
 
 def toolbar(state: LabState) -> None:

@@ -1,0 +1,165 @@
+"""The Probe view: the equation at a pinned point, written out with its live numbers, term by term and
+light by light, each term in its colour; switched-off terms greyed, not hidden. Copy and Export.
+
+UI layer: it lays out app.core.analysis's numbers and computes none of its own.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+from imgui_bundle import hello_imgui, imgui
+
+from app.core import analysis
+from app.core.files import atomic_write_bytes
+from app.core.state import VECTOR_NAMES, LabState
+from app.gpu.renderer import Renderer
+
+# One colour per kind of term, the same as the vectors' in the 3D view where they share a meaning.
+TERM_COLOURS = {
+    "emission": imgui.ImVec4(1.0, 0.62, 0.25, 1.0),
+    "global_ambient": imgui.ImVec4(0.65, 0.75, 1.0, 1.0),
+    "ambient": imgui.ImVec4(0.55, 0.85, 0.95, 1.0),
+    "diffuse": imgui.ImVec4(0.55, 1.0, 0.55, 1.0),
+    "specular": imgui.ImVec4(1.0, 0.55, 0.9, 1.0),
+}
+VECTOR_LABELS = {"n": "n", "VP": "VP_pli", "VP_e": "VP_e", "h": "ĥ_i", "spot": "ŝ_dli"}
+
+
+def _swatch(rgb: np.ndarray, size: float) -> None:
+    """A small square of the colour (clamped, as a pixel would show it)."""
+    r, g, b = (float(np.clip(v, 0.0, 1.0)) for v in rgb[:3])
+    imgui.color_button("##swatch", imgui.ImVec4(r, g, b, 1.0), imgui.ColorEditFlags_.no_tooltip,
+                       imgui.ImVec2(size, size))
+
+
+class ProbeView:
+    """The dockable "Probe" view."""
+
+    def __init__(self, renderer: Renderer | None = None) -> None:
+        self.export_note = ""
+
+    def release(self) -> None:
+        """Nothing to release: the view holds no GPU objects."""
+
+    def gui(self, state: LabState) -> None:
+        lens = state.lens
+        em = hello_imgui.em_size()
+        imgui.push_text_wrap_pos(0.0)
+        if not lens.pins:
+            imgui.text_unformatted("Click the object in the 3D view to pin a point: its numbers appear here and "
+                                   "its vectors are drawn there. Alt + hover previews any point.")
+            imgui.pop_text_wrap_pos()
+            return
+        self._pins(state)
+        readout = analysis.pinned_readout(state.scene, lens.pin)
+        if readout is None:
+            imgui.text_unformatted("Choose a pin above.")
+            imgui.pop_text_wrap_pos()
+            return
+        lines = analysis.text_lines(readout, state.shading)
+        if imgui.button("Copy"):
+            imgui.set_clipboard_text("\n".join(lines))
+            state.status = "The readout is on the clipboard"
+        imgui.set_item_tooltip("Put the whole readout on the clipboard as text, for slides.")
+        imgui.same_line()
+        if imgui.button("Export JSON"):
+            self.export_note = export(readout, Path.cwd() / "lighting-lab-probe.json")
+        imgui.set_item_tooltip("Write every number with its symbol as the key to lighting-lab-probe.json here.")
+        if self.export_note:
+            imgui.same_line()
+            imgui.text_disabled(self.export_note)
+        for line in lines[:3]:
+            imgui.text_unformatted(line)
+        imgui.separator_text("c = e_cm + a_cm*a_cs + Σ_i att_i·spot_i·[ … ]")
+        imgui.pop_text_wrap_pos()  # tables size their columns to their text: no wrapping inside them
+        self._terms(readout, em)
+        for factors in readout.lights:
+            self._light(factors)
+        imgui.push_text_wrap_pos(0.0)
+        imgui.separator()
+        for line in lines[-2:]:
+            imgui.text_unformatted(line)
+        imgui.pop_text_wrap_pos()
+
+    def _pins(self, state: LabState) -> None:
+        lens = state.lens
+        imgui.text("Pins:")
+        for index, pin in enumerate(lens.pins):
+            imgui.same_line()
+            if imgui.radio_button(f"{index + 1}##pin", lens.active_pin == index):
+                lens.active_pin = index
+            imgui.set_item_tooltip(f"{pin.face} face at {analysis.triple(np.array(pin.position))} (world space)")
+        imgui.same_line()
+        if imgui.small_button("Clear pins"):
+            lens.pins.clear()
+            lens.active_pin = None
+        imgui.text("Vectors:")
+        for name in VECTOR_NAMES:
+            imgui.same_line()
+            changed, shown = imgui.checkbox(f"{VECTOR_LABELS[name]}##vector", name in lens.vectors)
+            if changed:
+                lens.vectors.symmetric_difference_update({name})
+
+    def _terms(self, readout: analysis.Readout, em: float) -> None:
+        flags = imgui.TableFlags_.row_bg | imgui.TableFlags_.sizing_fixed_fit
+        if not imgui.begin_table("terms", 3, flags):
+            return
+        for index, term in enumerate(readout.terms):
+            imgui.push_id(index)
+            imgui.table_next_row()
+            imgui.table_next_column()
+            _swatch(term.value, em)
+            imgui.table_next_column()
+            colour = TERM_COLOURS[term.kind] if term.on else imgui.get_style().color_(imgui.Col_.text_disabled)
+            imgui.text_colored(colour, ("+ " if index else "  ") + term.symbol)
+            imgui.table_next_column()
+            text = analysis.triple(term.value) + ("" if term.on else "  off: adds nothing")
+            imgui.text_colored(colour, text)
+            imgui.pop_id()
+        imgui.end_table()
+
+    def _light(self, f: analysis.LightFactors) -> None:
+        if not imgui.collapsing_header(f"GL_LIGHT{f.index}  {f.kind}###light{f.index}",
+                                       imgui.TreeNodeFlags_.default_open):
+            return
+        att_note = "" if f.att == f.att_formula else "  (switched off: the equation uses 1)"
+        spot_note = "" if f.spot == f.spot_formula else "  (switched off: the equation uses 1)"
+        rows = [("VP_pli (unit, toward the light)", analysis.triple(f.VP))]
+        if f.distance is not None and f.denominator is not None:
+            rows += [("‖VP_pli‖ (distance)", f"{f.distance:.4f}"),
+                     ("k_0i + k_1i·d + k_2i·d²", f"{f.denominator:.4f}"),
+                     ("att_i (eq. 2.4)", f"{f.att_formula:.4f}{att_note}")]
+        else:
+            rows.append(("att_i (eq. 2.4)", "1: directional"))
+        if f.spot_cos is not None and f.spot_cos_cutoff is not None:
+            rows += [("P_pliV·ŝ_dli vs cos(c_rli)", f"{f.spot_cos:.4f} vs {f.spot_cos_cutoff:.4f}")]
+        rows += [("spot_i (eq. 2.5)", f"{f.spot_formula:.4f}{spot_note}"),
+                 ("n·VP_pli → n⊙VP_pli", f"{f.n_dot_vp:.4f} → {f.n_odot_vp:.4f}   θ = {f.angle_to_light_deg:.1f}°"),
+                 ("ĥ_i (eq. 2.3)", analysis.triple(f.h)),
+                 ("n·ĥ_i → n⊙ĥ_i", f"{f.n_dot_h:.4f} → {f.n_odot_h:.4f}"),
+                 ("(n⊙ĥ_i)^s_rm", f"{f.specular_power:.4f}")]
+        if imgui.begin_table(f"factors{f.index}", 2, imgui.TableFlags_.sizing_fixed_fit):
+            for name, value in rows:
+                imgui.table_next_row()
+                imgui.table_next_column()
+                imgui.text_disabled(name)
+                imgui.table_next_column()
+                imgui.text_unformatted(value)
+            imgui.end_table()
+        imgui.push_text_wrap_pos(0.0)
+        imgui.text_unformatted(f.spot_reason)
+        imgui.text_unformatted(f.f_reason)
+        imgui.pop_text_wrap_pos()
+
+
+def export(readout: analysis.Readout, path: Path) -> str:
+    """Write the readout's numbers as JSON, atomically; returns a one-line note of what happened."""
+    try:
+        atomic_write_bytes(path, (json.dumps(analysis.as_json(readout), ensure_ascii=False, indent=1) + "\n")
+                           .encode("utf-8"))
+    except OSError as error:
+        return f"Not written: {path}: {error.strerror or error}"
+    return f"Written: {path}"
