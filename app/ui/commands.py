@@ -99,6 +99,7 @@ BY_ID = {command.id: command for command in COMMANDS}
 # What F1 lists besides the commands: the mouse, which no table of keys can hold.
 MOUSE_HELP = (
     ("Left drag / right drag / wheel", "orbit / pan / zoom the 3D view"),
+    ("Click the object", "pin that point: the Probe view reads it out, the vectors are drawn there"),
     ("Alt + hover the object", "the equation's terms at that point"),
 )
 
