@@ -1,14 +1,17 @@
-"""The `lighting-lab` command: open the app, or `render` a preset to PNG headless.
+"""The `lighting-lab` command: open the app, `render` a preset to PNG headless, or `probe` one pixel of it.
 
     lighting-lab [PRESET.json]
     lighting-lab render PRESET.json -o OUT.png [--size WxH] [--shading per_vertex|per_fragment]
+    lighting-lab probe PRESET.json --pixel X,Y [--size WxH] [--shading per_vertex|per_fragment] [--json]
 
-Bad input gets one line on stderr and exit status 2; a missing GL or display gets one line and 1.
+Bad input gets one line on stderr and exit status 2; a missing GL or display gets one line and 1, and so
+does a probed pixel that shows the background.
 """
 
 from __future__ import annotations
 
 import argparse
+import json
 import sys
 from collections.abc import Sequence
 from pathlib import Path
@@ -18,6 +21,7 @@ from app.core.model import SHADINGS
 
 EXIT_BAD_INPUT = 2
 EXIT_NO_GL = 1
+EXIT_OFF_THE_OBJECT = 1
 MAX_IMAGE_SIDE = 16384
 
 
@@ -38,6 +42,13 @@ def _image_size(text: str) -> tuple[int, int]:
     return size
 
 
+def _pixel(text: str) -> tuple[int, int]:
+    x, sep, y = text.replace(" ", "").partition(",")
+    if not sep or not x.isdigit() or not y.isdigit():
+        raise argparse.ArgumentTypeError(f"pixel '{text}' is not X,Y (X right, Y down from the top-left), e.g. 400,300")
+    return int(x), int(y)
+
+
 def _render_parser() -> argparse.ArgumentParser:
     parser = _OneLineParser(
         prog="lighting-lab render",
@@ -52,11 +63,34 @@ def _render_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _probe_parser() -> argparse.ArgumentParser:
+    parser = _OneLineParser(
+        prog="lighting-lab probe",
+        description="The lighting equation taken apart at one pixel of a preset's picture (headless, through "
+                    "EGL): every term, every light's factors raw and clamped, the sums before and after the "
+                    "clamp, and the colour the picture shows there. Per vertex it also shows the three "
+                    "vertices' colours and weights the pixel is interpolated from.")
+    parser.add_argument("preset", help="the preset file (.json) to probe")
+    parser.add_argument("--pixel", type=_pixel, required=True, metavar="X,Y",
+                        help="the pixel: X right, Y down from the top-left, as in the PNG that render writes "
+                             "at the same --size")
+    parser.add_argument("--size", type=_image_size, default=(800, 600), metavar="WxH",
+                        help="picture size in pixels (default 800x600, as render's)")
+    parser.add_argument("--shading", choices=SHADINGS,
+                        help="override the preset's shading mode")
+    parser.add_argument("--json", action="store_true",
+                        help="print every number as JSON, keyed by its symbol")
+    return parser
+
+
 def _main_parser() -> argparse.ArgumentParser:
     parser = _OneLineParser(
         prog="lighting-lab",
-        description="Lighting Lab: the OpenGL 1.x/2.1 lighting equation, term by term. "
-                    "`lighting-lab render --help` renders presets to PNG.")
+        description="Lighting Lab: the OpenGL 1.x/2.1 lighting equation, term by term.",
+        epilog="commands without a window:\n"
+               "  render   render a preset to PNG (lighting-lab render --help)\n"
+               "  probe    the equation at one pixel of a preset's picture (lighting-lab probe --help)",
+        formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("preset", nargs="?", help="a preset to open (default: the last session)")
     parser.add_argument("--version", action="version", version=f"lighting-lab {__version__}")
     return parser
@@ -98,10 +132,58 @@ def render_command(argv: Sequence[str]) -> int:
     return 0
 
 
+def probe_command(argv: Sequence[str]) -> int:
+    from app.core import analysis, presets
+
+    args = _probe_parser().parse_args(argv)
+    (width, height), (x, y) = args.size, args.pixel
+    if not (x < width and y < height):
+        print(f"lighting-lab probe: pixel {x},{y} is outside the {width}x{height} picture; "
+              f"use X 0–{width - 1} and Y 0–{height - 1}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    try:
+        scene = presets.load(args.preset)
+    except presets.PresetError as error:
+        print(f"lighting-lab probe: {error}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    shading = args.shading or scene.view.shading
+
+    from app.gpu.offscreen import headless_renderer, render_image
+    from app.gpu.renderer import RendererError
+
+    try:
+        with headless_renderer() as renderer:
+            shown = render_image(renderer, scene, args.size, shading)[y, x]
+            hit = renderer.probe_hit(scene, args.size, (x, y))
+    except RendererError as error:
+        print(f"lighting-lab probe: {error}", file=sys.stderr)
+        return EXIT_NO_GL
+    if hit is None:
+        print(f"lighting-lab probe: pixel {x},{y} of the {width}x{height} picture shows the background, not the "
+              "object; pick a pixel on the object", file=sys.stderr)
+        return EXIT_OFF_THE_OBJECT
+    readout = analysis.readout(scene, hit.position, hit.normal, hit.face)
+    blend = analysis.triangle_blend(scene, hit.triangle, hit.position, hit.face) if shading == "per_vertex" else None
+    if args.json:
+        report = {"preset": args.preset, "size": [width, height], "pixel": [x, y], "shading": shading,
+                  **analysis.as_json(readout), "shown": [int(v) / 255.0 for v in shown]}
+        if blend is not None:
+            report["blend"] = analysis.blend_json(blend)
+        print(json.dumps(report, ensure_ascii=False, indent=2))
+    else:
+        lines = analysis.text_lines(readout, shading)
+        if blend is not None:
+            lines += analysis.blend_lines(blend)
+        print("\n".join(lines + analysis.shown_lines(readout, shown, blend)))
+    return 0
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
     if argv and argv[0] == "render":
         return render_command(argv[1:])
+    if argv and argv[0] == "probe":
+        return probe_command(argv[1:])
     args = _main_parser().parse_args(argv)
     from app.ui.host import run_app
 

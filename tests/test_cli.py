@@ -75,10 +75,18 @@ BAD_INPUT = [
     (["render", "{tmp}/good.json", "-o", "{tmp}/no/such/folder/out.png"], "does not exist"),
     (["render", "{tmp}/good.json", "-o", "{tmp}"], "is a folder"),
     (["--frobnicate"], "unrecognized arguments"),
+    (["probe", "missing.json", "--pixel", "1,1"], "missing.json"),
+    (["probe", "{tmp}/broken.json", "--pixel", "1,1"], "lights[0].spot_cutoff"),
+    (["probe", "{tmp}/good.json"], "--pixel"),
+    (["probe", "{tmp}/good.json", "--pixel", "1;1"], "X,Y"),
+    (["probe", "{tmp}/good.json", "--pixel", "-1,1"], "--pixel"),
+    (["probe", "{tmp}/good.json", "--pixel", "80,10", "--size", "80x60"], "outside the 80x60 picture"),
+    (["probe", "{tmp}/good.json", "--pixel", "1,1", "--size", "0x10"], "1–16384"),
+    (["probe", "{tmp}/good.json", "--pixel", "1,1", "--shading", "flat"], "invalid choice"),
 ]
 
 
-@pytest.mark.parametrize(("args", "needle"), BAD_INPUT, ids=[needle for _, needle in BAD_INPUT])
+@pytest.mark.parametrize(("args", "needle"), BAD_INPUT, ids=[f"{args[0]}: {needle}" for args, needle in BAD_INPUT])
 def test_bad_input_gets_one_line_exit_2_and_no_file(tmp_path, args, needle) -> None:
     (tmp_path / "good.json").write_text(presets.dumps(opengl_defaults()))
     broken = json.loads(presets.dumps(opengl_defaults()))
@@ -87,6 +95,75 @@ def test_bad_input_gets_one_line_exit_2_and_no_file(tmp_path, args, needle) -> N
     result = lighting_lab(*[arg.format(tmp=tmp_path) for arg in args])
     assert_one_line_error(result, 2, needle)
     assert not (tmp_path / "out.png").exists()
+
+
+def test_help_lists_the_commands_without_a_window() -> None:
+    result = lighting_lab("--help")
+    assert result.returncode == 0
+    commands = [line.split()[0] for line in result.stdout.split("commands without a window:")[1].splitlines()
+                if line.strip()]
+    assert commands == ["render", "probe"]
+    assert lighting_lab("probe", "--help").returncode == 0
+
+
+PROBED = [("11-light-behind-surface", "per_fragment"), ("13-two-sided", "per_vertex")]
+PROBE_SIZE = (96, 72)
+
+
+@pytest.mark.gl
+@pytest.mark.parametrize(("name", "shading"), PROBED)
+def test_probe_names_the_colour_of_renders_png_at_that_pixel(tmp_path, name, shading) -> None:
+    """X right and Y down from the top-left, as in the PNG: the probe reads the same pixel, and per
+    fragment the equation there, per vertex the vertices' blend, is its colour."""
+    preset = str(PRESETS / "lessons" / f"{name}.json")
+    out = tmp_path / "figure.png"
+    size = "{}x{}".format(*PROBE_SIZE)
+    rendered = lighting_lab("render", preset, "-o", str(out), "--size", size, "--shading", shading)
+    assert rendered.returncode == 0, rendered.stderr
+    png = np.array(Image.open(out)).astype(int)
+    background = np.round(np.array(presets.load(preset).view.background) * 255)
+    on_object = np.argwhere(np.abs(png - background).max(axis=2) > 10)  # (row, column) = (y, x)
+    rows = on_object[np.linspace(0, len(on_object) - 1, 3).round().astype(int)]
+    for y, x in rows.tolist():
+        pixel = png[y, x]
+        text = lighting_lab("probe", preset, "--size", size, "--pixel", f"{x},{y}", "--shading", shading)
+        assert text.returncode == 0, text.stderr
+        assert f"shown at the pixel = ({pixel[0]}, {pixel[1]}, {pixel[2]})/255" in text.stdout
+        assert ("interpolated from the three vertices' colours" in text.stdout) == (shading == "per_vertex")
+        found = lighting_lab("probe", preset, "--size", size, "--pixel", f"{x},{y}", "--shading", shading, "--json")
+        assert found.returncode == 0, found.stderr
+        report = json.loads(found.stdout)
+        assert report["pixel"] == [x, y] and report["shading"] == shading
+        np.testing.assert_allclose(report["shown"], pixel / 255.0)
+        colour = report["c"] if shading == "per_fragment" else report["blend"]["c (interpolated)"]
+        assert np.abs(np.array(colour[:3]) - pixel / 255.0).max() <= 2 / 255, (x, y)
+
+
+@pytest.mark.gl
+def test_probe_json_keys_every_number_by_its_symbol() -> None:
+    preset = str(PRESETS / "lessons" / "13-two-sided.json")
+    result = lighting_lab("probe", preset, "--size", "96x72", "--pixel", "48,36", "--json")
+    assert result.returncode == 0, result.stderr
+    report = json.loads(result.stdout)
+    assert {"pixel", "shown", "V", "n", "face", "VP_e", "terms", "lights", "c_pri before the clamp",
+            "c_sec before the clamp", "c_pri", "c_sec", "c", "blend"} <= report.keys()
+    assert {"VP_pli", "‖VP_pli‖", "att_i", "spot_i", "ĥ_i", "n·VP_pli", "n⊙VP_pli", "n·ĥ_i", "n⊙ĥ_i", "f_i",
+            "(n⊙ĥ_i)^s_rm"} <= report["lights"][0].keys()
+    assert {t["symbol"] for t in report["terms"]} >= {"e_cm", "a_cm*a_cs", "att_0·spot_0·(n⊙VP_pl0) d_cm*d_cl0"}
+    assert {"V_k", "n_k", "w_k", "c_pri_k", "c_sec_k", "c (interpolated)"} <= report["blend"].keys()
+    assert sum(report["blend"]["w_k"]) == pytest.approx(1.0)
+    per_fragment = lighting_lab("probe", preset, "--size", "96x72", "--pixel", "48,36", "--json",
+                                "--shading", "per_fragment")
+    assert "blend" not in json.loads(per_fragment.stdout)
+
+
+@pytest.mark.gl
+@pytest.mark.parametrize("as_json", [False, True])
+def test_probe_off_the_object_gets_one_line_and_exit_1(tmp_path, as_json) -> None:
+    (tmp_path / "good.json").write_text(presets.dumps(opengl_defaults()))
+    result = lighting_lab("probe", str(tmp_path / "good.json"), "--size", "80x60", "--pixel", "0,0",
+                          *(["--json"] if as_json else []))
+    assert_one_line_error(result, 1, "0,0", "background")
 
 
 def test_render_without_egl_says_what_to_install(tmp_path) -> None:

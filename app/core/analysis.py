@@ -438,9 +438,9 @@ CSV_HEADER = ("symbol", "light", "r or x", "g or y", "b or z", "value")
 
 
 def as_csv(r: Readout, shown: np.ndarray | None = None, blend: VertexBlend | None = None) -> str:
-    """The readout as CSV text, one row per symbol with as_json's keys: a colour or a vector fills the three
-    component columns (a colour's alpha goes into value), a number fills value, a term's value is its switch
-    (on/off). With `shown` (3,) 8-bit and `blend`, their rows follow."""
+    """The readout as CSV text, one row per symbol with as_json's keys, every number at full precision: a
+    colour or a vector fills the three component columns (a colour's alpha goes into value), a number fills
+    value, a term's value is its switch (on/off). With `shown` (3,) 8-bit and `blend`, their rows follow."""
     out = io.StringIO()
     writer = csv.writer(out, lineterminator="\n")
     writer.writerow(CSV_HEADER)
@@ -448,9 +448,9 @@ def as_csv(r: Readout, shown: np.ndarray | None = None, blend: VertexBlend | Non
     def row(symbol: str, light: int | None, value: object) -> None:
         cells: list[object] = [symbol, "" if light is None else light]
         if isinstance(value, list) and len(value) in (3, 4):
-            cells += [f"{float(v):.6g}" for v in value[:3]] + ([f"{float(value[3]):.6g}"] if len(value) == 4 else [""])
+            cells += [float(v) for v in value[:3]] + ([float(value[3])] if len(value) == 4 else [""])
         elif isinstance(value, float):
-            cells += ["", "", "", f"{value:.6g}"]
+            cells += ["", "", "", value]
         else:
             cells += ["", "", "", "" if value is None else value]
         writer.writerow(cells)
@@ -460,7 +460,7 @@ def as_csv(r: Readout, shown: np.ndarray | None = None, blend: VertexBlend | Non
         row(key, None, data[key])
     for term in r.terms:
         writer.writerow([term.symbol, "" if term.light is None else term.light,
-                         *(f"{float(v):.6g}" for v in term.value), "on" if term.on else "off"])
+                         *(float(v) for v in term.value), "on" if term.on else "off"])
     for f, factors in zip(r.lights, cast(list[dict[str, object]], data["lights"]), strict=True):
         for key, value in factors.items():
             if key != "i":

@@ -16,6 +16,7 @@ import numpy as np
 
 from app.core import geometry
 from app.core.camera import projection_matrix, view_matrix
+from app.core.lighting import Face
 from app.core.markers import light_markers
 from app.core.model import TERM_NAMES, Scene
 from app.core.resources import shaders_dir
@@ -91,10 +92,20 @@ class _MeshBuffers:
         self.ibo.release()
 
 
+@dataclass(frozen=True)
+class ProbeHit:
+    """The surface under one pixel, as the renderer's probe finds it."""
+
+    position: np.ndarray  # V (3,), eye space, interpolated as per-fragment shading interpolates it
+    normal: np.ndarray  # n (3,), unit, eye space, the interpolated normal renormalised (not yet −n)
+    face: Face  # "front" or "back", as GL selects it from the window-space orientation
+    triangle: int  # gl_PrimitiveID: the row of the object's Mesh.indices drawn at the pixel
+
+
 class RenderTarget:
     """Colour texture(s) with a depth buffer to draw a scene into; made and released by the Renderer.
 
-    The first colour texture holds what is shown (8-bit RGBA by default); the probe's target has two
+    The first colour texture holds what is shown (8-bit RGBA by default); the probe's target has three
     float textures instead.
     """
 
@@ -278,10 +289,16 @@ class Renderer:
     # ---- the probe ----
 
     def probe(self, scene: Scene, size: tuple[int, int], pixel: tuple[int, int]
-              ) -> tuple[np.ndarray, np.ndarray, str] | None:
+              ) -> tuple[np.ndarray, np.ndarray, Face] | None:
         """The surface under `pixel` (x right, y down) of a view `size` (width, height) of the scene:
         its eye-space position (3,), unit normal (3,) and face ("front"/"back"), as per-pixel shading
-        sees them; None where the object does not cover the pixel."""
+        sees them; None where the object does not cover the pixel. probe_hit also names the triangle."""
+        hit = self.probe_hit(scene, size, pixel)
+        return None if hit is None else (hit.position, hit.normal, hit.face)
+
+    def probe_hit(self, scene: Scene, size: tuple[int, int], pixel: tuple[int, int]) -> ProbeHit | None:
+        """The surface under `pixel` (x right, y down from the top-left) of a view `size` (width, height)
+        of the scene, with the triangle drawn there; None where the object does not cover the pixel."""
         width, height = size
         x, y = pixel[0], height - 1 - pixel[1]  # GL rows are bottom-up
         if not (0 <= x < width and 0 <= y < height):
@@ -289,7 +306,7 @@ class Renderer:
         if self._probe_target is None or self._probe_target.size != size:
             if self._probe_target is not None:
                 self._probe_target.release()
-            self._probe_target = RenderTarget(self.ctx, size, colours=2, dtype="f4")  # position, normal
+            self._probe_target = RenderTarget(self.ctx, size, colours=3, dtype="f4")  # position, normal, triangle
         target = self._probe_target
         self._begin_pass(target.framebuffer, (0.0, 0.0, 0.0, 0.0))
         self.ctx.scissor = (x, y, 1, 1)  # only the one pixel is rasterised
@@ -298,11 +315,11 @@ class Renderer:
         vao, index_count = self._mesh(scene.view.object, scene.view.tessellation, "probe")
         vao.render(moderngl.TRIANGLES, vertices=index_count)
         self.ctx.scissor = None
-        position, normal = (target.read_float_pixel(x, y, attachment) for attachment in (0, 1))
+        position, normal, triangle = (target.read_float_pixel(x, y, attachment) for attachment in (0, 1, 2))
         self._use_window_framebuffer()
         if position[3] < 0.5:
             return None
-        return position[:3], normal[:3], "front" if normal[3] > 0.5 else "back"
+        return ProbeHit(position[:3], normal[:3], "front" if normal[3] > 0.5 else "back", int(round(triangle[0])))
 
     def release(self) -> None:
         if self._probe_target is not None:
