@@ -55,6 +55,14 @@ class Lens:
 FIGURE = Lens(show_lights=False)  # a figure for slides: the object alone, in the scene's own shading
 
 
+@dataclass(frozen=True)
+class PinPixel:
+    """What the 3D view shows where the active pin is: the 8-bit colour and the triangle drawn there."""
+
+    rgb: tuple[int, int, int]  # the image's pixel, 0–255
+    triangle: int  # the row of the object's Mesh.indices under the pixel (its vertices blend per vertex)
+
+
 @dataclass
 class Question:
     """A yes/no question the UI must ask before `action` runs (it replaces or closes the scene)."""
@@ -76,6 +84,7 @@ class LabState:
     status: str = ""  # one line in the status bar
     error: str | None = None  # one line, shown until dismissed; the scene is left as it was
     question: Question | None = None
+    pin_pixel: PinPixel | None = None  # set by the 3D view each time it draws; None while the pin is hidden
     wants_path: PathRequest | None = None  # an action that needs a file or folder chosen
     quit_confirmed: bool = False  # the user agreed to close without saving
     exit_requested: bool = False  # the host should close the window now

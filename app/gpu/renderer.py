@@ -129,6 +129,12 @@ class RenderTarget:
         data = np.frombuffer(self.framebuffer.read(components=3, alignment=1), dtype=np.uint8)
         return data.reshape(height, width, 3)[::-1].copy()
 
+    def read_rgb_pixel(self, x: int, y: int) -> tuple[int, int, int]:
+        """One pixel (x right, y down from the top-left, as read_rgb's rows) of the shown 8-bit image."""
+        data = self.framebuffer.read(viewport=(x, self.size[1] - 1 - y, 1, 1), components=3, alignment=1)
+        r, g, b = data[:3]
+        return r, g, b
+
     def read_float_pixel(self, x: int, y: int, attachment: int) -> np.ndarray:
         """One pixel (x, y in GL's bottom-up rows) of a float colour texture: (4,) float64."""
         data = self.framebuffer.read(viewport=(x, y, 1, 1), components=4, attachment=attachment, dtype="f4")

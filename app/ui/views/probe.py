@@ -66,13 +66,18 @@ class ProbeView:
         imgui.set_item_tooltip("Put the whole readout on the clipboard as text, for slides.")
         imgui.same_line()
         if imgui.button("Export JSON"):
-            self.export_note = export(readout, Path.cwd() / "lighting-lab-probe.json")
+            self.export_note = export(analysis.as_json(readout), Path.cwd() / "lighting-lab-probe.json")
         imgui.set_item_tooltip("Write every number with its symbol as the key to lighting-lab-probe.json here.")
+        imgui.same_line()
+        if imgui.button("Export CSV"):
+            self.export_note = export(analysis.as_csv(readout), Path.cwd() / "lighting-lab-probe.csv")
+        imgui.set_item_tooltip("Write every number, one row per symbol, to lighting-lab-probe.csv here.")
         if self.export_note:
             imgui.same_line()
             imgui.text_disabled(self.export_note)
         for line in lines[:3]:
             imgui.text_unformatted(line)
+        self._shown(state, readout)
         imgui.separator_text("c = e_cm + a_cm*a_cs + Σ_i att_i·spot_i·[ … ]")
         imgui.pop_text_wrap_pos()  # tables size their columns to their text: no wrapping inside them
         self._terms(readout, em)
@@ -83,6 +88,26 @@ class ProbeView:
         for line in lines[-2:]:
             imgui.text_unformatted(line)
         imgui.pop_text_wrap_pos()
+
+    def _shown(self, state: LabState, readout: analysis.Readout) -> None:
+        """The colour the 3D view shows at the pin beside the equation's; per vertex, the vertices' blend."""
+        shown = state.pin_pixel
+        if shown is None:
+            imgui.text_disabled("The pin is hidden from this view (behind the object or off the image).")
+            return
+        blend = None
+        if state.shading == "per_vertex":
+            blend = analysis.triangle_blend(state.scene, shown.triangle, readout.position, readout.face)
+        _swatch(np.array(shown.rgb) / 255.0, hello_imgui.em_size())
+        imgui.same_line()
+        imgui.begin_group()
+        for line in analysis.shown_lines(readout, np.array(shown.rgb), blend):
+            imgui.text_unformatted(line)
+        imgui.end_group()
+        if blend is not None and imgui.tree_node("The three vertices"):
+            for line in analysis.blend_lines(blend):
+                imgui.text_unformatted(line)
+            imgui.tree_pop()
 
     def _pins(self, state: LabState) -> None:
         lens = state.lens
@@ -155,11 +180,11 @@ class ProbeView:
         imgui.pop_text_wrap_pos()
 
 
-def export(readout: analysis.Readout, path: Path) -> str:
-    """Write the readout's numbers as JSON, atomically; returns a one-line note of what happened."""
+def export(numbers: dict[str, object] | str, path: Path) -> str:
+    """Write the readout's numbers (JSON data, or CSV text) atomically; returns a one-line note of it."""
+    text = numbers if isinstance(numbers, str) else json.dumps(numbers, ensure_ascii=False, indent=1) + "\n"
     try:
-        atomic_write_bytes(path, (json.dumps(analysis.as_json(readout), ensure_ascii=False, indent=1) + "\n")
-                           .encode("utf-8"))
+        atomic_write_bytes(path, text.encode("utf-8"))
     except OSError as error:
         return f"Not written: {path}: {error.strerror or error}"
     return f"Written: {path}"

@@ -14,13 +14,14 @@ from app.core import camera as camera_math
 from app.core.camera import light_in_world_space
 from app.core.markers import ARROW_DISTANCE, ARROW_LENGTH, swatch_color
 from app.core.model import OBJECTS, SHADINGS, TESSELLATION_RANGE, Camera, Scene, check_position
-from app.core.state import LabState, Lens, Pin
+from app.core.state import LabState, Lens, Pin, PinPixel
 from app.gpu.renderer import Renderer, RenderTarget
 
 gizmo = imguizmo_module.im_guizmo
 FULL_WINDOW = "##full window view"  # the window the 3D view fills while the panel is hidden
 CLICK_SLOP = 4.0  # a left press and release closer than this (px) is a click: it pins the point
 MAX_PINS = 9
+PIN_SEEN_DISTANCE = 0.02  # the surface under the pin's pixel is the pin's own if this close (world units)
 VECTOR_COLOURS = {"n": (1.0, 1.0, 1.0), "VP_e": (0.3, 0.9, 1.0), "h": (1.0, 0.55, 0.9)}  # VP, ŝ: the light's
 
 ORBIT_DEG_PER_EM = 6.0  # mouse drag → camera turn, per em of mouse travel
@@ -45,6 +46,7 @@ class Viewport:
         self.drag_button: int | None = None  # the mouse button of a camera drag under way
         self.image_origin = (0.0, 0.0)  # where the image was last drawn, in window pixels
         self.press: tuple[float, float] | None = None  # where a left press on the image began (a click pins)
+        self._pin_seen: tuple[int | None, int] = (None, 0)  # the pins when the pin's pixel was last read
 
     # ---- GL ----
 
@@ -112,8 +114,10 @@ class Viewport:
         """
         scene, lens = state.scene, state.lens
         available = imgui.get_content_region_avail()
-        self.draw_scene(scene, lens, (int(available.x), int(available.y)))
+        drew = self.draw_scene(scene, lens, (int(available.x), int(available.y)))
         assert self.target is not None
+        if drew or self._pin_seen != (lens.active_pin, len(lens.pins)):
+            self._read_pin_pixel(state)
         origin = imgui.get_cursor_screen_pos()
         self.image_origin = (origin.x, origin.y)
         imgui.image(imgui.ImTextureRef(self.target.texture_id), imgui.ImVec2(*self.size),
@@ -165,6 +169,26 @@ class Viewport:
         lens.active_pin = len(lens.pins) - 1
         state.status = f"Pinned point {len(lens.pins)}: the Probe view reads it out"
         return True
+
+    def _read_pin_pixel(self, state: LabState) -> None:
+        """Read what the image shows at the active pin, and the triangle there, into state.pin_pixel (None if
+        the pin is off the image or hidden behind other surface)."""
+        lens, scene = state.lens, state.scene
+        self._pin_seen = (lens.active_pin, len(lens.pins))
+        state.pin_pixel = None
+        pin = lens.pin
+        if pin is None or self.target is None:
+            return
+        view = camera_math.view_matrix(scene.camera)
+        eye = (view @ np.append(pin.position, 1.0))[:3]
+        where = self._screen(scene, imgui.ImVec2(0.0, 0.0), eye)
+        if where is None or not (0 <= where.x < self.size[0] and 0 <= where.y < self.size[1]):
+            return
+        pixel = (int(where.x), int(where.y))
+        hit = self.renderer.probe_hit(scene, self.size, pixel)
+        if hit is None or float(np.linalg.norm(hit.position - eye)) > PIN_SEEN_DISTANCE:
+            return  # another surface is in front of the pin
+        state.pin_pixel = PinPixel(self.target.read_rgb_pixel(*pixel), hit.triangle)
 
     def _screen(self, scene: Scene, origin: imgui.ImVec2, point_eye: np.ndarray) -> imgui.ImVec2 | None:
         """Where an eye-space point lands on screen, or None behind the eye."""
