@@ -629,6 +629,94 @@ def scenario_probe(ctx: Context, app: LightingLab, out: Path, checks: Checks) ->
     testing.capture(ctx, str(out / "app-probe-vectors.png"))
 
 
+def scenario_plots(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> None:
+    """The Plots view marks a pin on its four plots; dragging the cutoff line sets c_rli, clamped, undoably."""
+    from app.core import analysis, curves
+    from app.core.state import Pin
+    from app.ui.views.plots import PlotsView
+
+    scene = opengl_defaults()
+    light = scene.lights[0]
+    light.space = "world"
+    light.position = [0.6, 1.6, 1.8, 1.0]
+    light.spot_direction = [-0.6, -1.6, -1.8]  # at the sphere's centre
+    light.spot_cutoff, light.spot_exponent = 30.0, 4.0
+    light.constant_attenuation, light.linear_attenuation, light.quadratic_attenuation = 0.5, 0.2, 0.1
+    scene.material.front.specular = [1.0, 1.0, 1.0, 1.0]
+    scene.material.front.shininess = 30.0
+    app.state.document.replace_scene(scene)
+    point = np.array([0.3, 0.5, 0.8]) / np.linalg.norm([0.3, 0.5, 0.8])  # on the unit sphere, inside the cone
+    app.state.lens.pins.append(Pin(position=point.tolist(), normal=point.tolist(), face="front"))
+    app.state.lens.active_pin = len(app.state.lens.pins) - 1
+    ctx.window_focus("//Plots")
+    settle(ctx, 4)
+    view = app.view("Plots")
+    assert isinstance(view, PlotsView)
+    for plot in ("##attenuation", "##spot", "##angle", "##lobes"):
+        checks.check(ctx.item_exists(f"//Plots/{plot}"), f"the Plots view shows {plot[2:]}")
+    readout = analysis.pinned_readout(app.state.scene, app.state.lens.pin)
+    mark = curves.marked(readout, 0) if readout is not None else None
+    checks.check(view.marked == mark, "the view marks the pin's readout on its plots")
+    checks.check(mark is not None and mark.attenuation is not None and mark.attenuation[1] < 1.0
+                 and mark.spot is not None and 0.0 < mark.spot[1] < 1.0 and mark.specular[1] > 0.0,
+                 f"the pin is lit, inside the cone and attenuated: {mark}")
+    testing.capture(ctx, str(out / "app-plots.png"))
+
+    checks.check(view.cutoff_line is not None, "the spot plot draws the cutoff line")
+    if view.cutoff_line is None:
+        return
+    app.state.document.commit_edit()
+    before = app.state.scene.lights[0].spot_cutoff
+    x, y = view.cutoff_line
+    ctx.mouse_move_to_pos(imgui.ImVec2(x, y))
+    settle(ctx, 2)
+    ctx.mouse_down(0)
+    active = []
+    for step in range(1, 9):
+        ctx.mouse_move_to_pos(imgui.ImVec2(x + 5 * step, y))
+        settle(ctx, 1)
+        active.append(view.dragging_cutoff and imgui.is_any_item_active())
+    ctx.mouse_up(0)
+    settle(ctx, 3)
+    dragged = app.state.scene.lights[0].spot_cutoff
+    checks.check(all(active), f"while dragged the line is ImGui's active item, so no undo step is cut: {active}")
+    checks.check(before < dragged <= 90.0, f"dragging the cutoff line right widened the cone: {before} → {dragged}")
+    testing.capture(ctx, str(out / "app-plots-dragged.png"))
+    ctx.key_press(chord(imgui.Key.z, imgui.Key.mod_ctrl))
+    settle(ctx)
+    checks.check(app.state.scene.lights[0].spot_cutoff == before, "one Ctrl+Z undid the whole drag")
+    ctx.key_press(chord(imgui.Key.z, imgui.Key.mod_ctrl, imgui.Key.mod_shift))
+    settle(ctx)
+    checks.check(app.state.scene.lights[0].spot_cutoff == dragged, "Ctrl+Shift+Z redid it")
+
+    settle(ctx, 2)
+    x, y = view.cutoff_line
+    ctx.mouse_move_to_pos(imgui.ImVec2(x, y))
+    settle(ctx, 2)
+    ctx.mouse_down(0)
+    for step in range(1, 6):
+        ctx.mouse_move_to_pos(imgui.ImVec2(x + 80 * step, y))  # far past the right end of the plot
+        settle(ctx, 1)
+    ctx.mouse_up(0)
+    settle(ctx, 3)
+    checks.check(app.state.scene.lights[0].spot_cutoff == 90.0,
+                 f"c_rli stops at GL's 90: {app.state.scene.lights[0].spot_cutoff}")
+
+    app.state.scene.lights[0].spot_exponent = 40.0  # as the s_rli slider would: the plot follows the scene
+    settle(ctx, 3)
+    ctx.scroll_to_bottom("//Plots")
+    settle(ctx, 3)
+    testing.capture(ctx, str(out / "app-plots-lobes.png"))
+    readout = analysis.pinned_readout(app.state.scene, app.state.lens.pin)
+    checks.check(readout is not None and view.marked == curves.marked(readout, 0) and view.marked.spot is not None
+                 and view.marked.spot[1] == readout.lights[0].spot_formula,
+                 "after the edits the marks are the new readout's")
+    app.state.lens.pins.clear()
+    app.state.lens.active_pin = None
+    settle(ctx, 3)
+    checks.check(view.marked is None, "without a pin nothing is marked")
+
+
 SCENARIOS: dict[str, Callable[[Context, LightingLab, Path, Checks], None]] = {
     "edit": scenario_edit,
     "files": scenario_files,
@@ -641,6 +729,7 @@ SCENARIOS: dict[str, Callable[[Context, LightingLab, Path, Checks], None]] = {
     "native_dialogs": scenario_native_dialogs,
     "factor_view": scenario_factor_view,
     "probe": scenario_probe,
+    "plots": scenario_plots,
 }
 
 

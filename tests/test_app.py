@@ -143,3 +143,10 @@ def test_without_opengl_3_3_the_app_says_so_in_one_line(tmp_path) -> None:
     assert result.returncode == 1
     lines = result.stderr.strip().splitlines()
     assert len(lines) == 1 and "OpenGL 3.3" in lines[0] and "Traceback" not in result.stderr, result.stderr
+
+
+def test_the_plots_mark_the_pin_and_dragging_the_cutoff_line_is_undoable(tmp_path) -> None:
+    outcome = run_scenario("plots", tmp_path / "home", tmp_path)
+    assert len(outcome["checks"]) >= 15
+    for name in ("app-plots.png", "app-plots-dragged.png", "app-plots-lobes.png"):
+        assert (tmp_path / name).exists()

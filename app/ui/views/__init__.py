@@ -14,6 +14,7 @@ from app.core.state import LabState
 from app.gpu.renderer import Renderer
 from app.ui.views.browser import PresetBrowser
 from app.ui.views.panel import PanelView
+from app.ui.views.plots import PlotsView
 from app.ui.views.probe import ProbeView
 from app.ui.views.viewport import Viewport
 
@@ -43,4 +44,5 @@ VIEWS: tuple[ViewSpec, ...] = (
     ViewSpec("Presets", SIDE, PresetBrowser),
     ViewSpec("Lighting", SIDE, lambda renderer: PanelView(), focus_at_start=True),
     ViewSpec("Probe", SIDE, ProbeView),
+    ViewSpec("Plots", SIDE, PlotsView),
 )
