@@ -624,6 +624,19 @@ def scenario_probe(ctx: Context, app: LightingLab, out: Path, checks: Checks) ->
                      f"s_rm {shininess}: the pixel {shown.round(3)} is the readout's c {pinned.color[:3].round(3)}")
     checks.check(powers[1] < powers[0] - 0.1 and pixels[1].sum() < pixels[0].sum() - 0.1,
                  f"raising s_rm lowers (n⊙ĥ)^s_rm {np.round(powers, 3)} and darkens the pixel")
+    shown = app.state.pin_pixel
+    checks.check(shown is not None and np.allclose(np.array(shown.rgb) / 255.0, pixels[1], atol=0.5 / 255),
+                 f"the Probe view's shown colour is the image's pixel at the pin: {shown}")
+    ctx.item_click("//**/per-vertex")
+    settle(ctx, 4)
+    shown = app.state.pin_pixel
+    pinned = analysis.pinned_readout(app.state.scene, lens.pin)
+    if shown is not None and pinned is not None:
+        blend = analysis.triangle_blend(app.state.scene, shown.triangle, pinned.position, pinned.face)
+        checks.check(float(np.abs(blend.color[:3] - np.array(shown.rgb) / 255.0).max()) <= 2 / 255,
+                     f"per vertex the three vertices' blend {blend.color[:3].round(3)} is the pixel {shown.rgb}")
+    else:
+        checks.check(False, "per vertex the pin's pixel and readout are there")
     ctx.window_focus("//Probe")
     settle(ctx, 3)
     testing.capture(ctx, str(out / "app-probe-vectors.png"))
