@@ -8,11 +8,16 @@ from __future__ import annotations
 import statistics
 import time
 from collections.abc import Callable
+from typing import TYPE_CHECKING
 
 import numpy as np
 
-from app.core import lighting
+from app.core import analysis, curves, lighting
 from app.core.model import SHADINGS, Scene, opengl_defaults
+from app.core.state import Pin
+
+if TYPE_CHECKING:
+    from app.gpu.renderer import Renderer
 
 
 def busy_scene(object_kind: str = "sphere", tessellation: int = 64) -> Scene:
@@ -58,6 +63,40 @@ def main() -> None:
                 seconds = median_seconds(lambda s=scene, sh=shading: render_image(renderer, s, (1280, 720), sh), 5)
                 print(f"  {kind:7} {shading:12} 1280×720, 8 lights: {seconds * 1000:6.1f} ms a frame "
                       f"(incl. read-back)")
+        teaching_views(renderer)
+
+
+def teaching_views(renderer: Renderer) -> None:
+    """What the Probe and Plots views and the pin cost each time their inputs change (they do nothing on other
+    frames), against one scene pass of the same scene and size, measured in this run."""
+    scene = busy_scene()
+    size = (1280, 720)
+    target = renderer.create_target(size)
+    try:
+        scene_pass = median_seconds(lambda: (renderer.render_to_target(scene, target), renderer.ctx.finish()), 9)
+        pin = Pin([0.0, 0.6, 0.8], [0.0, 0.6, 0.8], "front")
+        readout = analysis.pinned_readout(scene, pin)
+        assert readout is not None
+        costs = {
+            "Probe view: the readout at the pin, 8 lights": lambda: analysis.pinned_readout(scene, pin),
+            "the vectors at the pin": lambda: analysis.vector_segments(scene, readout),
+            "the pin's pixel and triangle (probe pass + 1-pixel read)": lambda: (
+                renderer.probe_hit(scene, size, (640, 200)), target.read_rgb_pixel(640, 200)),
+            "Plots view: the four curves of one light": lambda: _curves(scene, readout),
+        }
+        print(f"teaching views, when their inputs change (scene pass at 1280×720: {scene_pass * 1000:.1f} ms):")
+        for name, run in costs.items():
+            seconds = median_seconds(run, 9)
+            print(f"  {name:58} {seconds * 1000:6.2f} ms = {seconds / scene_pass:5.2f}× the scene pass")
+    finally:
+        renderer.release_target(target)
+
+
+def _curves(scene: Scene, readout: analysis.Readout) -> object:
+    eye_light = lighting.eye_space_lights(scene)[0]
+    plane = curves.sweep_plane(readout, readout.lights[0])
+    return (curves.attenuation_curve(eye_light.light), curves.spot_curve(eye_light),
+            curves.angle_curves(plane, scene.material.front.shininess), curves.marked(readout, 0))
 
 
 if __name__ == "__main__":

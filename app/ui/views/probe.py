@@ -40,6 +40,20 @@ class ProbeView:
 
     def __init__(self, renderer: Renderer | None = None) -> None:
         self.export_note = ""
+        self._inputs: tuple[object, ...] | None = None  # (scene, pin, shading) the readout was made for
+        self._readout: analysis.Readout | None = None
+        self._lines: list[str] = []
+
+    def readout(self, state: LabState) -> tuple[analysis.Readout | None, list[str]]:
+        """The readout at the active pin and its text, computed again only when the scene, pin or shading
+        changed (not on frames where only the mouse moved)."""
+        pin = state.lens.pin
+        inputs = (state.scene, None if pin is None else (tuple(pin.position), pin.face), state.shading)
+        if inputs != self._inputs:
+            self._readout = analysis.pinned_readout(state.scene, pin)
+            self._lines = [] if self._readout is None else analysis.text_lines(self._readout, state.shading)
+            self._inputs = (state.scene.copy(), *inputs[1:])
+        return self._readout, self._lines
 
     def release(self) -> None:
         """Nothing to release: the view holds no GPU objects."""
@@ -54,12 +68,11 @@ class ProbeView:
             imgui.pop_text_wrap_pos()
             return
         self._pins(state)
-        readout = analysis.pinned_readout(state.scene, lens.pin)
+        readout, lines = self.readout(state)
         if readout is None:
             imgui.text_unformatted("Choose a pin above.")
             imgui.pop_text_wrap_pos()
             return
-        lines = analysis.text_lines(readout, state.shading)
         if imgui.button("Copy"):
             imgui.set_clipboard_text("\n".join(lines))
             state.status = "The readout is on the clipboard"

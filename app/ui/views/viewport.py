@@ -47,6 +47,7 @@ class Viewport:
         self.image_origin = (0.0, 0.0)  # where the image was last drawn, in window pixels
         self.press: tuple[float, float] | None = None  # where a left press on the image began (a click pins)
         self._pin_seen: tuple[int | None, int] = (None, 0)  # the pins when the pin's pixel was last read
+        self._segments_for: tuple[Scene, object, list[analysis.Segment]] | None = None
 
     # ---- GL ----
 
@@ -224,15 +225,22 @@ class Viewport:
             size = imgui.calc_text_size(label)
             draw.add_text(imgui.ImVec2(where.x - size.x / 2, where.y - size.y / 2),
                           imgui.color_convert_float4_to_u32(imgui.ImVec4(0, 0, 0, 1)), label)
-        readout = analysis.pinned_readout(scene, lens.pin)
-        if readout is not None:
-            self._vectors(state, readout, origin, draw, em)
+        self._vectors(state, origin, draw, em)
         imgui.pop_clip_rect()
 
-    def _vectors(self, state: LabState, readout: analysis.Readout, origin: imgui.ImVec2, draw: imgui.ImDrawList,
-                 em: float) -> None:
+    def _segments(self, state: LabState) -> list[analysis.Segment]:
+        """The vectors at the active pin, computed again only when the scene or the pin changed."""
+        pin = state.lens.pin
+        key = None if pin is None else (tuple(pin.position), pin.face)
+        if self._segments_for is None or self._segments_for[0] != state.scene or self._segments_for[1] != key:
+            readout = analysis.pinned_readout(state.scene, pin)
+            segments = [] if readout is None else analysis.vector_segments(state.scene, readout)
+            self._segments_for = (state.scene.copy(), key, segments)
+        return self._segments_for[2]
+
+    def _vectors(self, state: LabState, origin: imgui.ImVec2, draw: imgui.ImDrawList, em: float) -> None:
         scene = state.scene
-        for segment in analysis.vector_segments(scene, readout):
+        for segment in self._segments(state):
             if segment.name not in state.lens.vectors:
                 continue
             start, end = self._screen(scene, origin, segment.start), self._screen(scene, origin, segment.end)
