@@ -150,3 +150,62 @@ def test_the_plots_mark_the_pin_and_dragging_the_cutoff_line_is_undoable(tmp_pat
     assert len(outcome["checks"]) >= 15
     for name in ("app-plots.png", "app-plots-dragged.png", "app-plots-lobes.png"):
         assert (tmp_path / name).exists()
+
+
+@pytest.mark.parametrize("signal_name", ["SIGINT", "SIGTERM", "SIGHUP"])
+def test_a_signal_ends_the_app_as_quit_does(tmp_path, signal_name) -> None:
+    """Ctrl+C in the terminal, a logout or `kill`: the app closes without a traceback and saves the session
+    and the layout, as File > Quit does."""
+    import signal
+    import time
+
+    from app.core import presets
+
+    lesson = REPO / "presets" / "lessons" / "12-directional-spot.json"
+    home, pid_file = tmp_path / "home", tmp_path / "app.pid"
+    env = dict(os.environ, LIGHTING_LAB_HOME=str(home))
+    # The app's own pid (xvfb-run is its parent): it writes it, then becomes the app with exec.
+    launch = (f"import os, sys; open({str(pid_file)!r}, 'w').write(str(os.getpid())); "
+              f"os.execv(sys.executable, [sys.executable, '-m', 'app', {str(lesson)!r}])")
+    command = [sys.executable, "-c", launch]
+    if not env.get("DISPLAY"):
+        command = ["xvfb-run", "-a", "-s", XVFB_SCREEN, *command]
+    process = subprocess.Popen(command, cwd=REPO, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                               start_new_session=True)
+    try:
+        deadline = time.monotonic() + 30
+        session = home / "session.json"
+        while time.monotonic() < deadline and process.poll() is None and not (session.exists() and pid_file.exists()):
+            time.sleep(0.2)
+        time.sleep(1.0)  # running, idle
+        assert process.poll() is None, process.communicate()[1].decode()[-2000:]
+        app_pid = int(pid_file.read_text())
+        os.kill(app_pid, getattr(signal, signal_name))
+        _, stderr = process.communicate(timeout=30)
+        assert process.returncode == 0, stderr.decode()[-2000:]
+        assert "Traceback" not in stderr.decode() and "KeyboardInterrupt" not in stderr.decode()
+        assert presets.load(session) == presets.load(lesson)
+        assert (home / "imgui-layout.ini").is_file(), "the layout was saved on the way out"
+    finally:
+        if process.poll() is None:
+            os.killpg(process.pid, signal.SIGKILL)
+            process.wait(timeout=30)
+
+
+def test_a_second_signal_saves_the_session_and_forces_the_exit(tmp_path) -> None:
+    home = tmp_path / "home"
+    code = ("import os, signal\n"
+            "from pathlib import Path\n"
+            "from app.ui.host import LightingLab\n"
+            f"app = LightingLab(None, Path({str(home)!r}))\n"
+            "app.handle_signals()\n"
+            "app.state.scene.material.front.shininess = 42.0  # an edit not yet committed\n"
+            "os.kill(os.getpid(), signal.SIGTERM)\n"
+            "assert app.state.exit_requested and app.state.quit_confirmed\n"
+            "os.kill(os.getpid(), signal.SIGTERM)\n"
+            "print('still running')\n")
+    result = subprocess.run([sys.executable, "-c", code], cwd=REPO, capture_output=True, text=True, timeout=60)
+    assert result.returncode == 128 + 15 and "still running" not in result.stdout, result.stderr
+    from app.core import presets
+
+    assert presets.load(home / "session.json").material.front.shininess == 42.0  # committed and saved

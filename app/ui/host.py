@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import datetime
 import os
+import signal
 import sys
 from collections.abc import Callable
 from pathlib import Path
@@ -31,6 +32,7 @@ from app.ui.views.browser import PresetBrowser, group_title, preset_sources
 from app.ui.views.viewport import FULL_WINDOW, Viewport
 
 ADD_ONS = immapp.AddOnsParams(with_implot=True)  # ImPlot, for the views that plot the equation's curves
+SIGNALS = tuple(getattr(signal, name) for name in ("SIGINT", "SIGTERM", "SIGHUP") if hasattr(signal, name))
 
 
 class LightingLab:
@@ -53,6 +55,24 @@ class LightingLab:
         """Run `function` at the start of the next frame, on the GUI thread (where GL may be used): for
         code on another thread, such as a Test Engine test or a script driving the app."""
         self.soon.append(function)
+
+    def handle_signals(self) -> None:
+        """SIGINT (Ctrl+C), SIGTERM and SIGHUP end the app as File > Quit does, with no question (nobody may
+        be there to answer, and the session keeps unsaved changes): the edit in progress is committed, the
+        session and the layout are saved. A second signal before that is done forces the exit."""
+        def on_signal(signum: int, _frame: object) -> None:
+            if self.state.exit_requested:  # asked twice: save what can be saved, then go now
+                self.state.document.commit_edit()
+                self.state.document.save_session()
+                os._exit(128 + signum)
+            self.state.quit_confirmed = True
+            self.state.exit_requested = True
+            self.state.status = f"Closing ({signal.Signals(signum).name})…"
+            if self.params is not None:
+                self.params.app_shall_exit = True
+
+        for signum in SIGNALS:
+            signal.signal(signum, on_signal)
 
     def view(self, title: str) -> View:
         """The view of that title (after the window started), e.g. view("Viewport")."""
@@ -274,6 +294,7 @@ def run_app(preset: str | None = None) -> int:
         print(f"lighting-lab: {preset}: no such file; give the path of a preset (.json)", file=sys.stderr)
         return 2
     app = LightingLab(preset)
+    app.handle_signals()
     try:
         immapp.run(app.runner_params(), add_ons_params=ADD_ONS)
     except RuntimeError as error:
