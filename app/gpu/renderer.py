@@ -220,6 +220,16 @@ class Renderer:
 
     # ---- targets ----
 
+    @property
+    def cached_mesh_count(self) -> int:
+        """Meshes held on the GPU (at most MAX_CACHED_MESHES), for the soak's report."""
+        return len(self._meshes)
+
+    @property
+    def target_count(self) -> int:
+        """Render targets made and not yet released (the viewport's, thumbnails), for the soak's report."""
+        return len(self._targets)
+
     def create_target(self, size: tuple[int, int]) -> RenderTarget:
         """A texture target of `size` (width, height); release it with release_target (or release())."""
         target = RenderTarget(self.ctx, size)
