@@ -23,7 +23,7 @@ import glfw
 
 from app.core import actions
 from app.core.document import Document
-from app.core.files import write_png
+from app.core.files import one_line, write_new_png
 from app.core.state import LabState
 from app.ui import commands, window
 from app.ui.dialogs import Dialogs
@@ -115,16 +115,16 @@ class LightingLab:
         docking.docking_splits = [hello_imgui.DockingSplit("MainDockSpace", "PanelSpace", imgui.Dir.right, 0.38)]
         # Tab belongs to the app (hide the panel), so ImGui must not also use it to move between fields.
         no_tabbing = imgui.WindowFlags_.no_nav_inputs
-        windows = []
+        dockables = []
         for spec in VIEWS:
-            window = hello_imgui.DockableWindow(spec.title, spec.dock, lambda title=spec.title: self._view_gui(title))
-            window.can_be_closed = False
-            window.imgui_window_flags = no_tabbing | (
+            dockable = hello_imgui.DockableWindow(spec.title, spec.dock, lambda title=spec.title: self._view_gui(title))
+            dockable.can_be_closed = False
+            dockable.imgui_window_flags = no_tabbing | (
                 imgui.WindowFlags_.horizontal_scrollbar if spec.scrolls
                 else imgui.WindowFlags_.no_scrollbar | imgui.WindowFlags_.no_scroll_with_mouse)
-            window.focus_window_at_next_frame = spec.focus_at_start
-            windows.append(window)
-        docking.dockable_windows = windows
+            dockable.focus_window_at_next_frame = spec.focus_at_start
+            dockables.append(dockable)
+        docking.dockable_windows = dockables
         return docking
 
     def _view_gui(self, title: str) -> None:
@@ -254,19 +254,20 @@ class LightingLab:
     # ---- commands that need the window ----
 
     def screenshot(self) -> Path | None:
+        """F12: the 3D view as lighting-lab-YYYYMMDD-HHMMSS.png in the screenshot folder; another one in the
+        same second is …-2.png, …-3.png: a screenshot never replaces one."""
         viewport = self.views.get("Viewport")
         if not isinstance(viewport, Viewport) or viewport.target is None:
             return None
         folder = window.screenshot_folder()
         stamp = datetime.datetime.now().strftime("%Y%m%d-%H%M%S")
-        path = folder / f"lighting-lab-{stamp}.png"
         try:
             folder.mkdir(parents=True, exist_ok=True)
-            write_png(viewport.read_pixels(), path)
+            path = write_new_png(viewport.read_pixels(), folder, f"lighting-lab-{stamp}")
         except OSError as error:
-            self.state.error = f"The screenshot could not be written to {path}: {error.strerror or error}"
+            self.state.error = one_line(f"The screenshot could not be written to {folder}: {error.strerror or error}")
             return None
-        self.state.status = f"Screenshot saved to {path}"
+        self.state.status = one_line(f"Screenshot saved to {path}")
         return path
 
     def toggle_fullscreen(self) -> None:
