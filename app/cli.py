@@ -5,18 +5,21 @@
     lighting-lab probe PRESET.json --pixel X,Y [--size WxH] [--shading per_vertex|per_fragment] [--json]
 
 Bad input gets one line on stderr and exit status 2; a missing GL or display gets one line and 1, and so
-does a probed pixel that shows the background.
+does a probed pixel that shows the background. Every message is one line, with line breaks in file names
+escaped; a preset or an output that is not a regular file (a FIFO, a device, a folder) is refused.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
 from collections.abc import Sequence
 from pathlib import Path
 
 from app import __version__
+from app.core.files import is_symlink_loop, kind_of, one_line
 from app.core.model import SHADINGS
 
 EXIT_BAD_INPUT = 2
@@ -29,7 +32,30 @@ class _OneLineParser(argparse.ArgumentParser):
     """argparse, but an error is one line (no usage dump) and exits with status 2."""
 
     def error(self, message: str) -> None:  # type: ignore[override]
-        self.exit(EXIT_BAD_INPUT, f"{self.prog}: {message} (see {self.prog} --help)\n")
+        self.exit(EXIT_BAD_INPUT, one_line(f"{self.prog}: {message} (see {self.prog} --help)") + "\n")
+
+
+def _say(command: str, message: str) -> None:
+    """One line on stderr: `lighting-lab render: message`, line breaks in file names escaped."""
+    print(one_line(f"lighting-lab {command}: {message}"), file=sys.stderr)
+
+
+def _output_problem(output: Path) -> str | None:
+    """Why `render -o OUTPUT` cannot write there, or None: the PNG replaces only a regular file, never a
+    FIFO, device or folder (nor a symbolic link loop)."""
+    if not output.parent.is_dir():
+        return f"the folder '{output.parent}' for {output.name} does not exist; create it first"
+    try:
+        kind = kind_of(os.stat(output).st_mode)
+    except FileNotFoundError:
+        return None
+    except OSError as error:
+        if is_symlink_loop(error):
+            return f"'{output}' is a symbolic link loop (the link leads back to itself); remove it or give another name"
+        return f"cannot check '{output}' ({error.strerror or error}); give another file name"
+    if kind is not None:
+        return f"'{output}' is {kind}, not a file that a PNG can replace; give a file name such as out.png"
+    return None
 
 
 def _image_size(text: str) -> tuple[int, int]:
@@ -101,17 +127,14 @@ def render_command(argv: Sequence[str]) -> int:
 
     args = _render_parser().parse_args(argv)
     output = Path(args.output)
-    if not output.parent.is_dir():
-        print(f"lighting-lab render: the folder '{output.parent}' for {output.name} does not exist; "
-              "create it first", file=sys.stderr)
-        return EXIT_BAD_INPUT
-    if output.is_dir():
-        print(f"lighting-lab render: '{output}' is a folder; give a file name such as out.png", file=sys.stderr)
+    problem = _output_problem(output)
+    if problem is not None:
+        _say("render", problem)
         return EXIT_BAD_INPUT
     try:
         scene = presets.load(args.preset)
     except presets.PresetError as error:
-        print(f"lighting-lab render: {error}", file=sys.stderr)
+        _say("render", str(error))
         return EXIT_BAD_INPUT
 
     from app.core.files import write_png
@@ -122,12 +145,12 @@ def render_command(argv: Sequence[str]) -> int:
         with headless_renderer() as renderer:
             pixels = render_image(renderer, scene, args.size, args.shading)
     except RendererError as error:
-        print(f"lighting-lab render: {error}", file=sys.stderr)
+        _say("render", str(error))
         return EXIT_NO_GL
     try:
-        write_png(pixels, output)
+        write_png(pixels, output)  # refuses a FIFO or device swapped in while it rendered, too
     except OSError as error:
-        print(f"lighting-lab render: cannot write {output}: {error.strerror or error}", file=sys.stderr)
+        _say("render", f"cannot write {output}: {error.strerror or error}")
         return EXIT_BAD_INPUT
     return 0
 
@@ -138,13 +161,13 @@ def probe_command(argv: Sequence[str]) -> int:
     args = _probe_parser().parse_args(argv)
     (width, height), (x, y) = args.size, args.pixel
     if not (x < width and y < height):
-        print(f"lighting-lab probe: pixel {x},{y} is outside the {width}x{height} picture; "
-              f"use X 0–{width - 1} and Y 0–{height - 1}", file=sys.stderr)
+        _say("probe", f"pixel {x},{y} is outside the {width}x{height} picture; use X 0–{width - 1} and "
+             f"Y 0–{height - 1}")
         return EXIT_BAD_INPUT
     try:
         scene = presets.load(args.preset)
     except presets.PresetError as error:
-        print(f"lighting-lab probe: {error}", file=sys.stderr)
+        _say("probe", str(error))
         return EXIT_BAD_INPUT
     shading = args.shading or scene.view.shading
 
@@ -156,11 +179,11 @@ def probe_command(argv: Sequence[str]) -> int:
             shown = render_image(renderer, scene, args.size, shading)[y, x]
             hit = renderer.probe_hit(scene, args.size, (x, y))
     except RendererError as error:
-        print(f"lighting-lab probe: {error}", file=sys.stderr)
+        _say("probe", str(error))
         return EXIT_NO_GL
     if hit is None:
-        print(f"lighting-lab probe: pixel {x},{y} of the {width}x{height} picture shows the background, not the "
-              "object; pick a pixel on the object", file=sys.stderr)
+        _say("probe", f"pixel {x},{y} of the {width}x{height} picture shows the background, not the object; "
+             "pick a pixel on the object")
         return EXIT_OFF_THE_OBJECT
     readout = analysis.readout(scene, hit.position, hit.normal, hit.face)
     blend = analysis.triangle_blend(scene, hit.triangle, hit.position, hit.face) if shading == "per_vertex" else None

@@ -340,6 +340,12 @@ def scenario_presentation(ctx: Context, app: LightingLab, out: Path, checks: Che
 
         checks.check(np.array_equal(np.array(Image.open(shots[0])), viewport_image(ctx, app)),
                      "the screenshot holds the viewport's pixels")
+    taken: list[Path | None] = []
+    app.call_soon(lambda: taken.extend([app.screenshot(), app.screenshot()]))  # within one second, mostly
+    settle(ctx, 2)
+    shots = sorted((out / "Pictures" / "Lighting Lab").glob("lighting-lab-*.png"))
+    checks.check(len(taken) == 2 and None not in taken and len(set(taken)) == 2 and len(shots) == 3,
+                 f"two screenshots at once are two more files (-2, -3 … in the same second): {shots}")
 
     ctx.key_press(chord(imgui.Key.f1))
     settle(ctx)

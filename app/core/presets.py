@@ -10,12 +10,18 @@ import json
 import math
 import numbers
 import os
-import unicodedata
 from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import NoReturn, TypeVar
 
-from app.core.files import atomic_write_bytes
+from app.core.files import (
+    FileTooLarge,
+    NotARegularFile,
+    atomic_write_bytes,
+    is_symlink_loop,
+    one_line,
+    read_regular_file,
+)
 from app.core.model import (
     ALL_ZERO_ATTENUATION,
     ATTENUATION_KEYS,
@@ -92,7 +98,7 @@ class PresetError(ValueError):
         self.path = path
         self.rule = rule
         where = f"{source}: {path}: " if path else f"{source}: "
-        super().__init__(_one_line(where + rule))
+        super().__init__(one_line(where + rule))
 
     def __reduce__(self) -> tuple[type[PresetError], tuple[str, str, str]]:
         return (PresetError, (self.source, self.path, self.rule))
@@ -102,23 +108,26 @@ class PresetError(ValueError):
 
 
 def load(path: str | os.PathLike[str]) -> Scene:
-    """Read a preset file. Raises PresetError (one line) if it is missing, unreadable or not a preset."""
+    """Read a preset file. Raises PresetError (one line) if it is missing, unreadable or not a preset.
+
+    Only a regular file (or a symbolic link to one) is read: a folder, a FIFO, a device or a symbolic link
+    loop is refused before it is opened, and nothing here waits on a pipe (the file is opened non-blocking).
+    """
     source = os.fsdecode(path)
     try:
-        with open(path, "rb") as file:
-            data = file.read(MAX_PRESET_BYTES + 1)
+        data = read_regular_file(path, MAX_PRESET_BYTES)
     except FileNotFoundError as error:
         raise PresetError(source, "", "no such file; check the file name and folder") from error
-    except IsADirectoryError as error:
-        raise PresetError(source, "", "is a folder, not a preset file; choose a .json file") from error
+    except FileTooLarge as error:
+        rule = "is larger than 1 MiB, far more than any preset; check that this is the right file"
+        raise PresetError(source, "", rule) from error
     except PermissionError as error:
         rule = "permission denied; make the file readable or copy it elsewhere"
         raise PresetError(source, "", rule) from error
     except OSError as error:
-        rule = f"cannot be read ({error.strerror or error}); check the file"
+        rule = _file_problem(error, "not a preset file; choose a .json file") or (
+            f"cannot be read ({error.strerror or error}); check the file")
         raise PresetError(source, "", rule) from error
-    if len(data) > MAX_PRESET_BYTES:
-        _fail(source, "", "is larger than 1 MiB, far more than any preset; check that this is the right file")
     try:
         text = data.decode("utf-8")
     except UnicodeDecodeError as error:
@@ -464,9 +473,15 @@ def schema_reference(path: str | os.PathLike[str]) -> str:
     return schema.as_uri()
 
 
+def is_preset_name(name: str) -> bool:
+    """A preset's file name: a .json file that is not a JSON Schema (*.schema.json)."""
+    return name.endswith(".json") and not name.endswith(".schema.json")
+
+
 def preset_files(folder: Path) -> list[Path]:
-    """The preset files under `folder`, sorted: every .json file except JSON Schemas (*.schema.json)."""
-    return sorted(path for path in folder.rglob("*.json") if not path.name.endswith(".schema.json"))
+    """The preset files under `folder`, sorted (the shipped library; the browser walks folders with bounds,
+    in core/preset_folders)."""
+    return sorted(path for path in folder.rglob("*.json") if is_preset_name(path.name))
 
 
 def dumps(scene: Scene, schema: str | None = None) -> str:
@@ -494,8 +509,10 @@ def save(scene: Scene, path: str | os.PathLike[str]) -> None:
         atomic_write_bytes(path, data)
     except OSError as error:
         reason = error.strerror or str(error)
-        raise PresetError(source, "", f"cannot be written ({reason}); check that the folder is writable "
-                          "and the disk is not full, or choose another place") from error
+        rule = _file_problem(error, "not a file to save into; choose another file name") or (
+            f"cannot be written ({reason}); check that the folder is writable and the disk is not full, or "
+            "choose another place")
+        raise PresetError(source, "", rule) from error
 
 
 def _dumps(scene: Scene, source: str, schema: str) -> str:
@@ -622,13 +639,11 @@ def _number_text(value: float) -> str:
     return repr(value)
 
 
-_LINE_BREAKS = frozenset("\n\r\v\f\x1c\x1d\x1e\x85\u2028\u2029")
-
-
-def _one_line(text: str) -> str:
-    """Escape line breaks, control characters and lone surrogates: a message is always one printable line."""
-    return "".join(
-        ch.encode("unicode_escape").decode("ascii")
-        if ch in _LINE_BREAKS or unicodedata.category(ch) in ("Cc", "Cs") else ch
-        for ch in text
-    )
+def _file_problem(error: OSError, not_a_file: str) -> str | None:
+    """The rule for a path that is no regular file (`not_a_file` says what to do), or None for other errors."""
+    if isinstance(error, NotARegularFile):
+        return f"is {error.kind}, {not_a_file}"
+    if is_symlink_loop(error):
+        return ("is a symbolic link loop (the link leads back to itself); fix or remove the link, or choose the "
+                "file it should point to")
+    return None

@@ -15,6 +15,7 @@ import glfw
 # isort: on
 
 from app.core.document import Settings
+from app.core.files import one_line
 
 TITLE = "Lighting Lab"
 DEFAULT_FONT_SIZE = 14.5  # hello_imgui's default font size; the merged symbols match it
@@ -60,14 +61,21 @@ def screenshot_folder() -> Path:
 
 
 def check_display() -> str | None:
-    """None if a window with OpenGL 3.3 can be opened, else a one-line reason with what to do."""
+    """None if a window with OpenGL 3.3 can be opened, else a one-line reason with what to do, carrying
+    GLFW's own words (e.g. "X11: Failed to open display :1")."""
     if sys.platform.startswith("linux") and not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
         return ("no display found (DISPLAY is not set): start it from a desktop session, or under a virtual "
                 "screen with `xvfb-run -a lighting-lab`; `lighting-lab render` makes PNGs without one")
-    reporting, glfw.ERROR_REPORTING = glfw.ERROR_REPORTING, "ignore"  # the reason is reported here instead
+    reasons: list[str] = []
+
+    def keep_reason(_code: int, description: bytes | None) -> None:  # reported in the message instead
+        reasons.append((description or b"").decode("utf-8", "replace"))
+
+    previous = glfw.set_error_callback(keep_reason)
     try:
         if not glfw.init():
-            return "GLFW could not open the display; check DISPLAY, or run under `xvfb-run -a lighting-lab`"
+            return one_line(f"GLFW could not open the display ({_said(reasons)}); check DISPLAY, or run under "
+                            "`xvfb-run -a lighting-lab`")
         # The runner's window needs an OpenGL 3.3 core context: try for one in a hidden window first, so
         # a driver without it gets this message rather than a failed assertion.
         glfw.default_window_hints()
@@ -78,10 +86,15 @@ def check_display() -> str | None:
         glfw.window_hint(glfw.OPENGL_FORWARD_COMPAT, glfw.TRUE)
         probe = glfw.create_window(32, 32, TITLE, None, None)
         if not probe:
-            return ("this display offers no OpenGL 3.3 core context; update the graphics driver, or use Mesa's "
-                    "software renderer (LIBGL_ALWAYS_SOFTWARE=1)")
+            return one_line(f"this display offers no OpenGL 3.3 core context ({_said(reasons)}); update the "
+                            "graphics driver, or use Mesa's software renderer (LIBGL_ALWAYS_SOFTWARE=1)")
         glfw.destroy_window(probe)
         return None
     finally:
         glfw.terminate()
-        glfw.ERROR_REPORTING = reporting
+        glfw.set_error_callback(previous)
+
+
+def _said(reasons: list[str]) -> str:
+    """GLFW's error descriptions, as it gave them ("GLFW gave no reason" if it gave none)."""
+    return "; ".join(dict.fromkeys(reason for reason in reasons if reason)) or "GLFW gave no reason"

@@ -1,14 +1,18 @@
 """The preset browser: a thumbnail, name and notes for every shipped preset and every preset in the
-teacher's own folders, grouped by folder; one click opens one."""
+teacher's own folders, grouped by folder; one click opens one. Folders are walked with bounds and looked
+at again only when their tree changed (core/preset_folders)."""
 
 from __future__ import annotations
 
+import time
+from collections import deque
 from dataclasses import dataclass
 from pathlib import Path
 
 from imgui_bundle import hello_imgui, imgui
 
-from app.core import actions, presets
+from app.core import actions, preset_folders, presets
+from app.core.files import one_line
 from app.core.model import Scene
 from app.core.resources import presets_dir
 from app.core.state import LabState
@@ -16,7 +20,9 @@ from app.gpu.renderer import Renderer, RenderTarget
 
 THUMBNAIL_EM = (8.0, 6.0)  # width, height of a thumbnail, in em
 THUMBNAILS_PER_FRAME = 2  # render a few a frame so the window stays responsive
-RESCAN_SECONDS = 2.0
+RESCAN_SECONDS = 2.0  # how often the folders are stat'ed for changes
+CHECKS_PER_RESCAN = 200  # preset files whose mtime is checked each time, in turn: an edit in place shows up
+READ_SECONDS_PER_FRAME = 0.008  # new presets are read a few ms a frame: a folder of 2000 never stalls one
 
 
 @dataclass
@@ -33,7 +39,7 @@ class Entry:
     def name(self) -> str:
         if self.scene is not None and self.scene.name:
             return self.scene.name
-        return self.path.stem.replace("-", " ")
+        return one_line(self.path.stem.replace("-", " "))
 
     @property
     def notes(self) -> str:
@@ -52,7 +58,8 @@ class Source:
 def preset_sources(state: LabState) -> list[Source]:
     """The shipped presets, then each folder the teacher added."""
     return [Source("Shipped presets", presets_dir(), True)] + [
-        Source(f"Your folder: {folder.name or folder}", folder, False) for folder in state.preset_folders()]
+        Source(one_line(f"Your folder: {folder.name or folder}"), folder, False)
+        for folder in state.preset_folders()]
 
 
 def group_title(relative: str) -> str:
@@ -60,16 +67,11 @@ def group_title(relative: str) -> str:
     if not relative:
         return "General"
     parts = relative.split("/")
-    return " · ".join([parts[0].capitalize(), *parts[1:]])
+    return one_line(" · ".join([parts[0].capitalize(), *parts[1:]]))
 
 
-def scan(folder: Path) -> dict[str, list[Path]]:
-    """The presets under `folder`, grouped by sub-folder ('' for the top level), sorted by name."""
-    groups: dict[str, list[Path]] = {}
-    if folder.is_dir():
-        for path in presets.preset_files(folder):
-            relative = "" if path.parent == folder else path.parent.relative_to(folder).as_posix()
-            groups.setdefault(relative, []).append(path)
+def ordered(groups: dict[str, list[Path]]) -> dict[str, list[Path]]:
+    """The groups in the order the browser shows them: the lessons first, then by sub-folder."""
     return dict(sorted(groups.items(), key=lambda item: (item[0] != "lessons", item[0])))
 
 
@@ -79,7 +81,11 @@ class PresetBrowser:
     def __init__(self, renderer: Renderer) -> None:
         self.renderer = renderer
         self.entries: dict[Path, Entry] = {}
+        self.scans: dict[Path, preset_folders.FolderScan] = {}
         self.groups: dict[Path, dict[str, list[Path]]] = {}
+        self.listed: list[Path] = []  # every preset shown, in the order the round of mtime checks takes
+        self.next_check = 0  # where that round goes on
+        self.unread: deque[Path] = deque()  # listed presets not read yet (read_unread reads them, frame by frame)
         self.last_scan = -RESCAN_SECONDS
         self.thumbnail_size = (0, 0)
 
@@ -100,16 +106,51 @@ class PresetBrowser:
             self.entries[path] = Entry(path, mtime, None, str(error))
 
     def rescan(self, sources: list[Source]) -> None:
-        """Look at the folders again (every RESCAN_SECONDS, not every frame): new, changed, gone files."""
-        self.groups = {source.folder: scan(source.folder) for source in sources}
-        listed = {path for groups in self.groups.values() for paths in groups.values() for path in paths}
-        for path in listed:
-            self._refresh(path)
-        for path in set(self.entries) - listed:
+        """Look at the folders again (every RESCAN_SECONDS, not every frame). A folder whose tree changed is
+        walked again and its new, changed and gone files are seen; otherwise only its folders are stat'ed,
+        and CHECKS_PER_RESCAN presets in turn, for a file edited in place."""
+        folders = [source.folder for source in sources]
+        walked = False
+        for folder in folders:
+            known = self.scans.get(folder)
+            if known is None or known.changed():
+                self.scans[folder] = preset_folders.scan(folder)
+                walked = True
+        for folder in set(self.scans) - set(folders):
+            del self.scans[folder]
+            walked = True
+        if not walked:
+            self._check_in_turn()
+            return
+        self.groups = {folder: ordered(self.scans[folder].groups) for folder in folders}
+        self.listed = [path for groups in self.groups.values() for paths in groups.values() for path in paths]
+        for path in self.listed:
+            if path in self.entries:
+                self._refresh(path)
+        self.unread = deque(path for path in self.listed if path not in self.entries)
+        for path in set(self.entries) - set(self.listed):
             gone = self.entries.pop(path)
             if gone.thumbnail is not None:
                 self.renderer.release_target(gone.thumbnail)
-        self.last_scan = imgui.get_time()
+
+    def _check_in_turn(self) -> None:
+        if not self.listed:
+            return
+        count = min(CHECKS_PER_RESCAN, len(self.listed))
+        for step in range(count):
+            path = self.listed[(self.next_check + step) % len(self.listed)]
+            if path in self.entries:
+                self._refresh(path)
+        self.next_check = (self.next_check + count) % len(self.listed)
+
+    def read_unread(self, seconds: float = READ_SECONDS_PER_FRAME) -> bool:
+        """Read new presets for about `seconds` (one at least). Returns True if some are still unread."""
+        deadline = time.perf_counter() + seconds
+        while self.unread:
+            self._refresh(self.unread.popleft())
+            if time.perf_counter() >= deadline:
+                break
+        return bool(self.unread)
 
     def _render_pending(self, size: tuple[int, int]) -> bool:
         """Render up to THUMBNAILS_PER_FRAME missing thumbnails. Returns True if some are still missing."""
@@ -122,8 +163,8 @@ class PresetBrowser:
         budget = THUMBNAILS_PER_FRAME
         for paths in (p for groups in self.groups.values() for p in groups.values()):
             for path in paths:
-                entry = self.entries[path]
-                if entry.scene is None or entry.thumbnail is not None:
+                entry = self.entries.get(path)
+                if entry is None or entry.scene is None or entry.thumbnail is not None:
                     continue
                 if budget == 0:
                     return True
@@ -136,11 +177,14 @@ class PresetBrowser:
         """Draw the browser window's contents; a click opens a preset (asking first about unsaved changes)."""
         sources = preset_sources(state)
         em = hello_imgui.em_size()
-        if imgui.get_time() - self.last_scan > RESCAN_SECONDS or set(self.groups) != {s.folder for s in sources}:
+        now = imgui.get_time()
+        if now - self.last_scan > RESCAN_SECONDS or set(self.groups) != {s.folder for s in sources}:
             self.rescan(sources)
+            self.last_scan = now
         size = (int(THUMBNAIL_EM[0] * em), int(THUMBNAIL_EM[1] * em))
-        if self._render_pending(size):
-            hello_imgui.request_refresh()  # keep frames coming until every thumbnail is drawn
+        unread = self.read_unread()
+        if self._render_pending(size) or unread:
+            hello_imgui.request_refresh()  # keep frames coming until every preset is read and drawn
 
         if imgui.button("Add a folder of presets…"):
             actions.ask_preset_folder(state)
@@ -149,11 +193,16 @@ class PresetBrowser:
             imgui.separator_text(source.title)
             if not source.shipped:
                 imgui.push_id(f"folder_{source_index}")
-                imgui.text_disabled(str(source.folder))
+                imgui.text_disabled(one_line(str(source.folder)))
                 imgui.same_line()
                 if imgui.small_button("Remove from the list"):
                     actions.remove_preset_folder(state, source.folder)
                 imgui.pop_id()
+            folder_scan = self.scans.get(source.folder)
+            if folder_scan is not None and folder_scan.note:
+                imgui.push_text_wrap_pos(0.0)
+                imgui.text_disabled(folder_scan.note)
+                imgui.pop_text_wrap_pos()
             groups = self.groups.get(source.folder, {})
             if not groups:
                 imgui.text_disabled("No presets (.json files) in this folder.")
@@ -170,7 +219,7 @@ class PresetBrowser:
         if not imgui.begin_table(f"grid_{group_id}", columns):
             return
         for path in paths:
-            entry = self.entries[path]
+            entry = self.entries.get(path) or Entry(path, 0.0, None, None)  # not read yet: "…"
             imgui.table_next_column()
             size = imgui.ImVec2(THUMBNAIL_EM[0] * em, THUMBNAIL_EM[1] * em)
             # A plain button (its ID "##<stem>" lets tests find it) with the thumbnail drawn on it.
