@@ -305,6 +305,47 @@ def scenario_session_read(ctx: Context, app: LightingLab, out: Path, checks: Che
     checks.check(app.state.scene.material.front.shininess == 42.0, "a restored session starts a fresh history")
 
 
+def scenario_odd_home(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> None:
+    """Started on a settings.json with ui_scale 0 and a broken session.json (test_app writes them): the window
+    opens, says what it repaired; Ctrl+S onto a read-only file asks; a failing autosave shows in the status."""
+    import errno
+
+    from app.core import document as document_module
+
+    settle(ctx)
+    checks.check("ui_scale: 0 is not allowed" in app.state.status and "session.json could not be read"
+                 in app.state.status, f"the status line says what was repaired: {app.state.status}")
+    checks.check(app.state.document.settings.ui_scale == 1.0, "ui_scale reset to 1")
+    lesson = out / "read-only.json"
+    presets.save(opengl_defaults(), lesson)
+    lesson.chmod(0o444)
+    actions.open_preset(app.state, lesson)
+    ctx.item_input_value(SHININESS, 21.0)
+    settle(ctx)
+    ctx.key_press(chord(imgui.Key.s, imgui.Key.mod_ctrl))
+    settle(ctx, 3)
+    checks.check(ctx.item_exists("//Unsaved changes/Overwrite"), "Ctrl+S onto a read-only file asks")
+    testing.capture(ctx, str(out / "app-read-only.png"))
+    checks.check(presets.load(lesson).material.front.shininess == 0.0, "nothing written before the answer")
+    ctx.item_click("//Unsaved changes/Overwrite")
+    settle(ctx, 3)
+    checks.check(presets.load(lesson).material.front.shininess == 21.0, "Overwrite saved it")
+
+    def full(path: object, data: bytes) -> None:
+        raise OSError(errno.ENOSPC, "No space left on device", str(path))
+
+    real_write = document_module.atomic_write_bytes
+    document_module.atomic_write_bytes = full  # type: ignore[assignment]
+    ctx.item_input_value(SHININESS, 22.0)
+    settle(ctx)
+    error = app.state.document.autosave_error or ""
+    checks.check("No space left on device" in error, f"a failing autosave is reported: {error}")
+    testing.capture(ctx, str(out / "app-autosave-failed.png"))
+    document_module.atomic_write_bytes = real_write
+    app.state.document.save_session()
+    checks.check(app.state.document.autosave_error is None, "the next autosave that works clears it")
+
+
 def scenario_presentation(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> None:
     """F11 fullscreen, Tab hides the panel, F12 screenshot, F1 help, UI scale and the high-contrast theme."""
     import glfw
@@ -741,6 +782,7 @@ SCENARIOS: dict[str, Callable[[Context, LightingLab, Path, Checks], None]] = {
     "files": scenario_files,
     "session_write": scenario_session_write,
     "session_read": scenario_session_read,
+    "odd_home": scenario_odd_home,
     "presentation": scenario_presentation,
     "browser": scenario_browser,
     "viewport": scenario_viewport,

@@ -15,10 +15,19 @@ from pathlib import Path
 
 import pytest
 
+from app.core.document import Document
+from app.core.model import Scene
 from tests.conftest import REPO
 
 pytestmark = pytest.mark.window
 XVFB_SCREEN = "-screen 0 1280x800x24 -nolisten tcp"
+
+
+def session_scene(home: Path) -> Scene:
+    """The scene of the autosaved session, as the next start restores it."""
+    document = Document(home)
+    document.restore_session()
+    return document.scene
 
 
 def run_scenario(scenario: str, home: Path, out: Path, native_dialogs: bool = False) -> dict:
@@ -55,6 +64,16 @@ def test_the_session_survives_closing_the_app(tmp_path) -> None:
     run_scenario("session_write", home, tmp_path / "first")
     assert (home / "session.json").exists()
     run_scenario("session_read", home, tmp_path / "second")
+
+
+def test_the_app_starts_on_odd_settings_asks_before_overwriting_and_shows_autosave_failures(tmp_path) -> None:
+    home = tmp_path / "home"
+    home.mkdir()
+    (home / "settings.json").write_text('{"format": "lighting-lab-settings", "version": 1, "ui_scale": 0}')
+    (home / "session.json").write_text("{ broken")
+    outcome = run_scenario("odd_home", home, tmp_path)
+    assert len(outcome["checks"]) >= 8
+    assert (home / "settings.json.bad").is_file() and (home / "session.json.bad").read_text() == "{ broken"
 
 
 def test_fullscreen_panel_screenshot_help_scale_and_theme(tmp_path) -> None:
@@ -127,7 +146,7 @@ def test_the_lighting_lab_command_opens_a_preset_in_a_window(tmp_path) -> None:
             time.sleep(0.2)
         time.sleep(1.0)  # a few frames more: it must keep running
         assert process.poll() is None, process.communicate()[1].decode()[-2000:]
-        assert presets.load(session) == presets.load(lesson)
+        assert session_scene(home) == presets.load(lesson)
     finally:
         os.killpg(process.pid, signal.SIGTERM)
         process.wait(timeout=30)
@@ -184,7 +203,7 @@ def test_a_signal_ends_the_app_as_quit_does(tmp_path, signal_name) -> None:
         _, stderr = process.communicate(timeout=30)
         assert process.returncode == 0, stderr.decode()[-2000:]
         assert "Traceback" not in stderr.decode() and "KeyboardInterrupt" not in stderr.decode()
-        assert presets.load(session) == presets.load(lesson)
+        assert session_scene(home) == presets.load(lesson)
         assert (home / "imgui-layout.ini").is_file(), "the layout was saved on the way out"
     finally:
         if process.poll() is None:
@@ -206,6 +225,4 @@ def test_a_second_signal_saves_the_session_and_forces_the_exit(tmp_path) -> None
             "print('still running')\n")
     result = subprocess.run([sys.executable, "-c", code], cwd=REPO, capture_output=True, text=True, timeout=60)
     assert result.returncode == 128 + 15 and "still running" not in result.stdout, result.stderr
-    from app.core import presets
-
-    assert presets.load(home / "session.json").material.front.shininess == 42.0  # committed and saved
+    assert session_scene(home).material.front.shininess == 42.0  # committed and saved

@@ -115,4 +115,4 @@ def test_saving_the_session_never_touches_the_users_files(tmp_path) -> None:
     document.scene.material.front.shininess = 5.0
     document.commit_edit()
     assert target.read_bytes() == original
-    assert json.loads((home / "session.json").read_text())["material"]["front"]["shininess"] == 5.0
+    assert json.loads((home / "session.json").read_text())["scene"]["material"]["front"]["shininess"] == 5.0

@@ -178,13 +178,8 @@ ROUTES = {"File > Open": file_open, "drop or Recent": drop_or_recent, "browser c
 
 @pytest.mark.parametrize("route", list(ROUTES))
 def test_every_open_route_refuses_in_one_line_and_keeps_the_scene(
-        route: str, state: LabState, special: tuple[str, Path, str], request: pytest.FixtureRequest) -> None:
-    kind, path, needle = special
-    if kind == "symlink loop":
-        request.applymarker(pytest.mark.xfail(
-            raises=RuntimeError, strict=False,
-            reason="document.py's Document.open calls Path.resolve() before presets.load, and on Python 3.11 "
-                   "it raises RuntimeError for a loop (issue 12, item 3; document.py's owner fixes it)"))
+        route: str, state: LabState, special: tuple[str, Path, str]) -> None:
+    _, path, needle = special
     before = state.scene.copy()
     within_deadline(lambda: ROUTES[route](state, path))
     assert_one_line(state.error, path.name, needle)

@@ -34,16 +34,29 @@ def ask_open(state: LabState) -> None:
     guard(state, lambda: setattr(state, "wants_path", "open"))
 
 
-def save(state: LabState) -> bool:
-    """Save into the scene's file; with no file yet, ask for one (Save As)."""
+def save(state: LabState, then: Callable[[], object] | None = None) -> bool:
+    """Save into the scene's file; with no file yet, ask for one (Save As). `then` runs after a save that
+    had to ask first (the file is read-only or changed on disk) and was agreed to."""
     if state.document.path is None:
         state.wants_path = "save"
         return False
-    return save_to(state, state.document.path)
+    return save_to(state, state.document.path, then=then)
 
 
-def save_to(state: LabState, path: str | os.PathLike[str]) -> bool:
+def save_to(state: LabState, path: str | os.PathLike[str], overwrite: bool = False,
+            then: Callable[[], object] | None = None) -> bool:
+    """Save into `path`. Onto a read-only file, or onto the scene's file after it changed on disk since it
+    was opened or saved, nothing is written yet: the question asks, and Overwrite saves (then runs `then`)."""
     target = os.fsdecode(path)
+    question = None if overwrite else state.document.save_question(target)
+    if question is not None:
+        def overwrite_then() -> None:
+            if save_to(state, target, overwrite=True) and then is not None:
+                then()
+
+        state.question = Question(question, overwrite_then, can_save=False, proceed="overwrite")
+        state.status = f"Not saved yet: {question}"
+        return False
     return _file_action(state, lambda: state.document.save(target), f"Saved {target}", "Not saved")
 
 
@@ -78,12 +91,13 @@ def guard(state: LabState, action: Callable[[], object]) -> None:
 
 
 def answer(state: LabState, choice: str) -> None:
-    """The user's answer to `question`: "save" (then go on, unless the save failed), "discard" or "cancel"."""
+    """The user's answer to `question`: "save" (then go on, unless the save failed or must ask first),
+    the question's `proceed` ("discard" or "overwrite": go on) or "cancel"."""
     question, state.question = state.question, None
     if question is None or choice == "cancel":
         return
-    if choice == "save" and not save(state):
-        return  # the save failed and says why; the action does not run
+    if choice == "save" and not save(state, then=question.action):
+        return  # the save failed and says why, or asks first and goes on if agreed to
     question.action()
 
 

@@ -1,23 +1,33 @@
 """The open scene as a document: its file, unsaved changes, undo/redo, and the autosaved session.
 
 Pure core: must not import moderngl, glfw or imgui_bundle. Loading never half-applies: a preset that
-fails to load leaves the current scene exactly as it was.
+fails to load leaves the current scene exactly as it was. The session record (the scene, its file and
+that file's fingerprint) is one file written at once, so no crash pairs a scene with the wrong file.
 """
 
 from __future__ import annotations
 
+import contextlib
+import hashlib
 import json
 import os
+import re
+import stat
 import sys
+import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TypeVar
 
 from app.core import presets
-from app.core.files import atomic_write_bytes
-from app.core.model import Scene, opengl_defaults
+from app.core.files import FileTooLarge, NotARegularFile, atomic_write_bytes, new_file, one_line, read_regular_file
+from app.core.model import Scene, check_range, opengl_defaults
 
 MAX_UNDO = 200
 MAX_RECENT = 10
+UI_SCALE_RANGE = (0.5, 4.0)  # settings.json's ui_scale; the View > UI scale menu offers steps inside it
+AUTOSAVE_RETRY_S = 5.0  # while the autosave fails, commit_edit tries again this often
 
 
 def home_dir() -> Path:
@@ -95,9 +105,16 @@ class Document:
         self.scene = opengl_defaults()
         self.path: Path | None = None  # the preset file the scene came from or was saved to
         self.saved_scene = self.scene.copy()  # the scene as it is on disk at `path`
+        self.fingerprint: str | None = None  # "sha256:…" of the bytes at `path` as last loaded or saved here
         self.history = History()
         self.history.reset(self.scene)
         self.settings = Settings()
+        self.notes: list[str] = []  # one line per session or settings file that restore_session had to repair
+        self.autosave_error: str | None = None  # one line while the autosave fails; None once it works again
+        self._written: dict[Path, bytes] = {}  # what the last autosave put in each file (unchanged: not rewritten)
+        self._held: set[Path] = set()  # files found unusable that could not be moved aside: never overwritten
+        self._retry_at = 0.0  # time.monotonic() after which a failed autosave is tried again
+        self._repair = False  # restore_session found something to rewrite in the current format
 
     # ---- state ----
 
@@ -114,10 +131,13 @@ class Document:
     # ---- editing ----
 
     def commit_edit(self) -> bool:
-        """Make the current scene an undo step if it changed; autosave the session if so."""
+        """Make the current scene an undo step if it changed; autosave the session if so. While the autosave
+        fails, this also tries it again every AUTOSAVE_RETRY_S seconds (the host calls it every frame)."""
         if self.history.commit(self.scene):
             self.save_session()
             return True
+        if self.autosave_error is not None and time.monotonic() >= self._retry_at:
+            self.save_session()
         return False
 
     def replace_scene(self, scene: Scene) -> None:
@@ -143,33 +163,72 @@ class Document:
 
     def open(self, path: str | os.PathLike[str]) -> None:
         """Load a preset as the new document. Raises presets.PresetError and changes nothing on failure."""
-        target = Path(path).resolve()
-        self._adopt(presets.load(path), target)
+        fingerprint = _fingerprint_of(Path(path))  # before loading: if the file changes meanwhile, Save asks
+        scene = presets.load(path)
+        target = Path(path).resolve()  # after loading, which refuses a symbolic link loop in one line
+        self._adopt(scene, target, fingerprint)
         self.settings.add_recent(target)
         self.save_session()
 
     def open_shipped(self, path: Path) -> None:
         """Open a shipped preset as an untitled copy, so Save never writes into the installed package."""
-        self._adopt(presets.load(path), None)
+        self._adopt(presets.load(path), None, None)
         self.save_session()
 
-    def _adopt(self, scene: Scene, path: Path | None) -> None:
+    def _adopt(self, scene: Scene, path: Path | None, fingerprint: str | None) -> None:
         """Make a freshly loaded scene the document: nothing unsaved, a new history."""
         self.scene = scene
         self.path = path
+        self.fingerprint = fingerprint
         self.saved_scene = scene.copy()
         self.history.reset(scene)
 
     def save(self, path: str | os.PathLike[str] | None = None) -> None:
-        """Save to `path` (or the current file). Raises presets.PresetError; the old file stays intact."""
+        """Save to `path` (or the current file). Raises presets.PresetError; the old file stays intact.
+
+        Writes whatever is there: ask `save_question` first, as actions.save does."""
         target = Path(path) if path is not None else self.path
         if target is None:
             raise presets.PresetError("<scene>", "", "the scene has no file yet; use Save As")
         presets.save(self.scene, target)
         self.path = target.resolve()
+        self.fingerprint = _fingerprint(_preset_bytes(self.scene, target))  # what was written, not re-read
         self.saved_scene = self.scene.copy()
         self.settings.add_recent(self.path)
         self.save_session()
+
+    def save_question(self, path: str | os.PathLike[str]) -> str | None:
+        """What to ask, in one line, before saving onto `path`; None when nothing of anyone's would be lost.
+
+        It asks when the file is read-only (its mode bits say so, or this user may not write it), or when it
+        is the scene's own file and changed on disk since it was opened or last saved here (another program
+        or another Lighting Lab wrote it, or the session's fingerprint is unknown).
+        """
+        target = Path(path)
+        reasons = []
+        if _read_only(target):
+            reasons.append("is read-only (it stays read-only)")
+        if self._changed_on_disk(target):
+            reasons.append("changed on disk since it was opened or last saved here")
+        if not reasons:
+            return None
+        return one_line(f"{target.name} {' and '.join(reasons)}. Overwrite it with this scene?")
+
+    def _changed_on_disk(self, target: Path) -> bool:
+        try:
+            if self.path is None or target.resolve() != self.path:
+                return False
+            data = read_regular_file(target, presets.MAX_PRESET_BYTES)
+        except FileNotFoundError:
+            return False  # gone: saving writes it again and replaces nothing
+        except (OSError, RuntimeError):
+            return True  # it cannot be checked (unreadable, a folder, a link loop): ask
+        if _fingerprint(data) == self.fingerprint:
+            return False
+        try:
+            return data != _preset_bytes(self.scene, target)  # equal: it already holds what Save would write
+        except presets.PresetError:
+            return True
 
     def reset_to_defaults(self) -> None:
         self.replace_scene(opengl_defaults())
@@ -184,50 +243,404 @@ class Document:
     def settings_file(self) -> Path:
         return self.home / "settings.json"
 
-    def save_session(self) -> None:
-        """Autosave the scene, its file name and the settings. Failures are not fatal (returns silently
-        after a best effort): the session is a convenience, the user's files are never touched."""
+    def save_session(self) -> bool:
+        """Autosave the session record (scene, file, fingerprint) and the settings: each file in one atomic
+        write, and only when its content changed. The user's preset files are never touched.
+
+        Returns True when both are on disk. A failure is not fatal: `autosave_error` says so in one line
+        until an autosave succeeds, and commit_edit tries again every AUTOSAVE_RETRY_S seconds.
+        """
         try:
-            self.home.mkdir(parents=True, exist_ok=True)
-            presets.save(self.scene, self.session_file)
-            state = {
-                "path": str(self.path) if self.path else None,
-                "saved_scene": json.loads(presets.dumps(self.saved_scene)),
-                "recent_files": self.settings.recent_files,
-                "ui_scale": self.settings.ui_scale,
-                "high_contrast": self.settings.high_contrast,
-                "preset_folders": self.settings.preset_folders,
-            }
-            atomic_write_bytes(self.settings_file, (json.dumps(state, indent=2) + "\n").encode("utf-8"))
-        except (OSError, presets.PresetError):
-            pass
+            writes = ((self.session_file, self._session_bytes()), (self.settings_file, self._settings_bytes()))
+        except presets.PresetError as error:
+            return self._autosaved([f"nothing saved: the scene holds an illegal value ({error})"])
+        failures = []
+        for (file, data), what in zip(writes, ("the scene is", "the settings are"), strict=True):
+            if file in self._held:
+                failures.append(f"{what} not saved: {file.name} was left as found, since it could not be moved "
+                                "aside; move it away and restart")
+                continue
+            if self._written.get(file) == data:
+                continue
+            try:
+                self.home.mkdir(parents=True, exist_ok=True)
+                atomic_write_bytes(file, data)
+            except OSError as error:
+                failures.append(f"{what} not saved: {file.name} could not be written in {self.home} "
+                                f"({error.strerror or error})")
+            else:
+                self._written[file] = data
+        return self._autosaved(failures)
+
+    def _autosaved(self, failures: list[str]) -> bool:
+        if not failures:
+            self.autosave_error = None
+            return True
+        self.autosave_error = one_line(f"Autosave failed, {'; '.join(failures)} (retrying every "
+                                       f"{AUTOSAVE_RETRY_S:g} s)")
+        self._retry_at = time.monotonic() + AUTOSAVE_RETRY_S
+        return False
+
+    def _session_bytes(self) -> bytes:
+        record = {
+            "format": SESSION_FORMAT,
+            "version": RECORD_VERSION,
+            "path": str(self.path) if self.path else None,
+            "fingerprint": self.fingerprint,
+            "saved_scene": _preset_json(self.saved_scene),
+            "scene": _preset_json(self.scene),
+        }
+        return (json.dumps(record, indent=2) + "\n").encode("ascii")
+
+    def _settings_bytes(self) -> bytes:
+        settings = self.settings
+        record = {
+            "format": SETTINGS_FORMAT,
+            "version": RECORD_VERSION,
+            "ui_scale": settings.ui_scale,
+            "high_contrast": settings.high_contrast,
+            "recent_files": settings.recent_files,
+            "preset_folders": settings.preset_folders,
+        }
+        return (json.dumps(record, indent=2) + "\n").encode("ascii")
 
     def restore_session(self) -> str | None:
-        """Restore the last session's scene and settings. Returns a one-line note if something could
-        not be restored (the defaults are kept for that part), else None."""
-        note = None
-        try:
-            state = json.loads(self.settings_file.read_text(encoding="utf-8"))
-            self.settings = Settings(
-                recent_files=[str(p) for p in state.get("recent_files", [])][:MAX_RECENT],
-                ui_scale=float(state.get("ui_scale", 1.0)),
-                high_contrast=bool(state.get("high_contrast", False)),
-                preset_folders=[str(p) for p in state.get("preset_folders", [])],
-            )
-            path = state.get("path")
-            self.path = Path(path) if path else None
-            if state.get("saved_scene") is not None:
-                self.saved_scene = presets.loads(json.dumps(state["saved_scene"]), "settings.json")
-        except FileNotFoundError:
-            pass
-        except (OSError, ValueError, TypeError, AttributeError) as error:
-            note = f"the saved settings could not be read ({error}); starting with defaults"
-        if self.session_file.exists():
-            try:
-                self.scene = presets.load(self.session_file)
-            except presets.PresetError as error:
-                note = f"the last session could not be restored: {error}"
-                self.path = None
-                self.saved_scene = self.scene.copy()
+        """Restore the last session's scene, its file and the settings, from whatever the home folder holds.
+
+        A bad settings field takes its default and the other fields are kept; a bad field of the session
+        record leaves the scene untitled (or, for the scene itself, GL's defaults). Such a file is kept
+        beside as NAME.bad and rewritten. A file that cannot be read at all, or one from a newer Lighting
+        Lab, is moved aside (NAME.bad, NAME.newer) and never overwritten. `notes` gets one line per file;
+        returns them as one line, or None if everything was restored.
+        """
+        self.notes = []
+        self._repair = False
+        legacy = self._restore_settings()
+        self._restore_scene(legacy)
         self.history.reset(self.scene)
-        return note
+        if self._repair:
+            self.save_session()
+        return " · ".join(self.notes) or None
+
+    def _restore_settings(self) -> dict[str, object] | None:
+        """Read settings.json. Returns it if it is in the format from before the session record (it paired
+        the scene with its file: "path" and "saved_scene"), for _restore_scene to migrate."""
+        file = self.settings_file
+        try:
+            found = _read_record(file, MAX_SETTINGS_BYTES)
+            if found is None:
+                return None
+            data, record = found
+            legacy = "format" not in record and "version" not in record
+            if not legacy:
+                _check_format(record, SETTINGS_FORMAT, "a Lighting Lab settings file")
+        except _Unusable as problem:
+            self._set_aside(file, problem, "using the default settings")
+            return None
+        fields = _Fields(file.name, record, _SETTINGS_KEYS + (_LEGACY_KEYS if legacy else ()))
+        self.settings = Settings(
+            recent_files=fields.paths("recent_files", MAX_RECENT),
+            ui_scale=fields.number("ui_scale", 1.0, _check_ui_scale, "reset to 1"),
+            high_contrast=fields.boolean("high_contrast", False, "reset to false"),
+            preset_folders=fields.paths("preset_folders", None),
+        )
+        if fields.problems:
+            self._keep_beside(file, data, fields.problems)
+        self._repair = self._repair or legacy
+        return record if legacy else None
+
+    def _restore_scene(self, legacy: dict[str, object] | None) -> None:
+        """Read session.json: the scene paired with its file (path, fingerprint, the scene as saved there)."""
+        file = self.session_file
+        try:
+            found = _read_record(file, MAX_SESSION_BYTES)
+            if found is None:
+                return
+            data, record = found
+            if record.get("format") == presets.FORMAT:
+                self._migrate(_read_scene(file.name, record), legacy)
+                return
+            _check_format(record, SESSION_FORMAT, "a Lighting Lab session")
+        except _Unusable as problem:
+            self._set_aside(file, problem, "starting with GL's defaults")
+            return
+        fields = _Fields(file.name, record, _SESSION_KEYS, required=_SESSION_KEYS)
+        scene = fields.scene("scene", "the scene starts from GL's defaults")
+        problems = len(fields.problems)
+        path = fields.path("path", _UNTITLED)
+        fingerprint = fields.fingerprint("fingerprint", _UNTITLED)
+        saved_scene = fields.scene("saved_scene", _UNTITLED)
+        if scene is not None:
+            paired = len(fields.problems) == problems and saved_scene is not None
+            self.scene = scene
+            self.path = Path(path) if paired and path is not None else None
+            self.fingerprint = fingerprint if self.path is not None else None
+            self.saved_scene = saved_scene if paired and saved_scene is not None else opengl_defaults()
+        if fields.problems:
+            self._keep_beside(file, data, fields.problems)
+
+    def _migrate(self, scene: Scene, legacy: dict[str, object] | None) -> None:
+        """The session from before the session record: the scene alone in session.json, its file named in
+        settings.json. The two were written apart, so the file is kept only if it still holds the scene
+        as saved (else the scene stays, untitled)."""
+        self.scene = scene
+        self.saved_scene = opengl_defaults()
+        self._repair = True
+        path = legacy.get("path") if legacy is not None else None
+        if legacy is None or not isinstance(path, str) or _path_problem(path) is not None:
+            return
+        fingerprint = _fingerprint_of(Path(path))
+        try:
+            saved_scene = _read_scene(self.settings_file.name, legacy.get("saved_scene"))
+            confirmed = fingerprint is not None and presets.load(path) == saved_scene
+        except (_Unusable, presets.PresetError):
+            confirmed = False
+        if confirmed:
+            self.path, self.fingerprint, self.saved_scene = Path(path), fingerprint, saved_scene
+        else:
+            self.notes.append(one_line(f"{self.session_file.name}: the last scene is kept, untitled: "
+                                       f"{Path(path).name} no longer holds it as saved (use Save As)"))
+
+    def _keep_beside(self, file: Path, data: bytes, problems: list[str]) -> None:
+        """A file with bad fields: a copy of it is kept as NAME.bad (NAME-2.bad…), then it is rewritten
+        from what was restored. If no copy can be made, it is never overwritten."""
+        copy: Path | None = None
+        try:
+            copy = new_file(self.home, file.name, ".bad")
+            atomic_write_bytes(copy, data)
+        except OSError as error:
+            if copy is not None:
+                with contextlib.suppress(OSError):
+                    copy.unlink()
+            self._held.add(file)
+            kept = (f"it could not be copied aside ({error.strerror or error}), so it is left as it is and not "
+                    "autosaved")
+        else:
+            kept = f"the file was kept as {copy.name}"
+            self._repair = True
+        self.notes.append(one_line(f"{file.name}: {'; '.join(problems)} ({kept})"))
+
+    def _set_aside(self, file: Path, problem: _Unusable, consequence: str) -> None:
+        """A file that cannot be used at all: moved aside as NAME.bad or NAME.newer, never overwritten."""
+        aside: Path | None = None
+        try:
+            aside = new_file(self.home, file.name, ".newer" if problem.newer else ".bad")
+            if file.is_dir() and not file.is_symlink():
+                aside.unlink()  # a folder cannot be renamed over the file that holds its new name
+            os.replace(file, aside)
+        except OSError as error:
+            if aside is not None:
+                with contextlib.suppress(OSError):
+                    aside.unlink()
+            self._held.add(file)
+            kept = (f"it could not be moved aside ({error.strerror or error}), so it is left as it is and not "
+                    "autosaved")
+        else:
+            kept = f"the file was moved to {aside.name}"
+        self.notes.append(one_line(f"{file.name} could not be read: it {problem.rule}; {consequence} ({kept})"))
+
+
+# ---- the session and settings files, read as presets are (the same parser and rules) ----
+
+
+SESSION_FORMAT = "lighting-lab-session"
+SETTINGS_FORMAT = "lighting-lab-settings"
+RECORD_VERSION = 1  # of both files
+MAX_SESSION_BYTES = 4 * presets.MAX_PRESET_BYTES  # two scenes, with room to spare
+MAX_SETTINGS_BYTES = presets.MAX_PRESET_BYTES
+_UNTITLED = "the scene is kept, untitled (use Save As)"
+_SESSION_KEYS = ("format", "version", "path", "fingerprint", "saved_scene", "scene")
+_SETTINGS_KEYS = ("format", "version", "ui_scale", "high_contrast", "recent_files", "preset_folders")
+_LEGACY_KEYS = ("path", "saved_scene")  # settings.json before the session record
+_FINGERPRINT = re.compile(r"sha256:[0-9a-f]{64}")
+_T = TypeVar("_T")
+
+
+class _Unusable(Exception):
+    """A session or settings file that cannot be used at all. rule: what it is ("is not valid JSON…")."""
+
+    def __init__(self, rule: str, newer: bool = False) -> None:
+        super().__init__(rule)
+        self.rule = rule
+        self.newer = newer  # from a newer Lighting Lab: moved aside as NAME.newer
+
+
+def _read_record(file: Path, limit: int) -> tuple[bytes, dict[str, object]] | None:
+    """The file's bytes and its JSON object, parsed as presets are (keys written twice remembered, NaN and
+    Infinity kept apart from numbers); None if there is no file. Raises _Unusable."""
+    try:
+        data = read_regular_file(file, limit)
+    except FileNotFoundError:
+        return None
+    except NotARegularFile as error:
+        raise _Unusable(f"is {error.kind}, not a file") from error
+    except FileTooLarge as error:
+        raise _Unusable(f"is larger than {limit // presets.MAX_PRESET_BYTES} MiB") from error
+    except OSError as error:
+        raise _Unusable(f"cannot be opened ({error.strerror or error})") from error
+    try:
+        text = data.decode("utf-8").removeprefix("\ufeff")
+        record = json.loads(text, object_pairs_hook=presets._JsonObject.from_pairs,
+                            parse_constant=presets._NonFinite, parse_int=presets._parse_int)
+    except UnicodeDecodeError as error:
+        raise _Unusable(f"is not valid UTF-8 (byte 0x{data[error.start]:02x} at offset {error.start})") from error
+    except json.JSONDecodeError as error:
+        raise _Unusable(f"is not valid JSON at line {error.lineno}, column {error.colno} ({error.msg})") from error
+    except RecursionError as error:
+        raise _Unusable("is nested too deeply") from error
+    if not isinstance(record, dict):
+        raise _Unusable(f"holds {presets._describe(record)}, not an object")
+    return data, record
+
+
+def _check_format(record: dict[str, object], name: str, what: str) -> None:
+    """Checked before any field: a newer file may hold fields this version does not know."""
+    if record.get("format") != name:
+        raise _Unusable(f'is not {what} (its "format" is {presets._describe(record.get("format"))}, not "{name}")')
+    version = record.get("version")
+    if isinstance(version, bool) or not isinstance(version, int):
+        raise _Unusable(f'has "version" {presets._describe(version)}, not an integer')
+    if version > RECORD_VERSION:
+        raise _Unusable(f"is from a newer Lighting Lab (version {version}; this one reads version {RECORD_VERSION})",
+                        newer=True)
+    if version < RECORD_VERSION:
+        raise _Unusable(f"has version {version}, which no Lighting Lab wrote")
+
+
+def _read_scene(source: str, value: object) -> Scene:
+    """A scene written into a session or settings file as a preset's JSON object. Raises _Unusable."""
+    try:
+        return presets._read_scene(source, value)
+    except presets.PresetError as error:
+        raise _Unusable(f"holds a scene that is not valid ({error.path + ': ' if error.path else ''}"
+                        f"{error.rule})") from error
+
+
+class _Fields:
+    """A settings or session object read field by field with the presets' rules: a bad field gives its
+    default and one problem naming it ('ui_scale: "big" is not a number; reset to 1'); the others are read."""
+
+    def __init__(self, source: str, record: dict[str, object], keys: tuple[str, ...],
+                 required: tuple[str, ...] = ()) -> None:
+        self.source = source
+        self.record = record
+        duplicates: list[str] = getattr(record, "duplicates", [])
+        self.problems = [f"{key}: appears twice; the last one was read" for key in duplicates]
+        self.problems += [f"{key}: {_unknown_key(key, keys)}; dropped" for key in record if key not in keys]
+        self.problems += [f"{key}: missing" for key in required if key not in record]
+
+    def _read(self, key: str, default: _T, consequence: str, read: Callable[[presets._Section], _T]) -> _T:
+        if key not in self.record:
+            return default
+        try:
+            return read(presets._Section(self.source, "", {key: self.record[key]}, (key,)))
+        except presets.PresetError as error:
+            self.problems.append(f"{error.path}: {_gist(error.rule)}; {consequence}")
+            return default
+
+    def number(self, key: str, default: float, check: Callable[[float], str | None], consequence: str) -> float:
+        return self._read(key, default, consequence, lambda section: section.number(key, default, check))
+
+    def boolean(self, key: str, default: bool, consequence: str) -> bool:
+        return self._read(key, default, consequence, lambda section: section.boolean(key, default))
+
+    def paths(self, key: str, limit: int | None) -> list[str]:
+        """A list of absolute paths; a bad entry is dropped, the others kept (at most `limit`)."""
+        value = self.record.get(key, [])
+        if not isinstance(value, list):
+            self.problems.append(f"{key}: {presets._describe(value)} is not an array; reset to an empty list")
+            return []
+        paths: list[str] = []
+        for index, entry in enumerate(value):
+            problem = _path_problem(entry)
+            if problem is not None:
+                self.problems.append(f"{key}[{index}]: {problem}; dropped")
+            elif entry not in paths:
+                paths.append(entry)
+        return paths[:limit]
+
+    def path(self, key: str, consequence: str) -> str | None:
+        value = self.record.get(key)
+        problem = None if value is None else _path_problem(value)
+        if problem is not None:
+            self.problems.append(f"{key}: {problem}; {consequence}")
+        return value if isinstance(value, str) and problem is None else None
+
+    def fingerprint(self, key: str, consequence: str) -> str | None:
+        value = self.record.get(key)
+        if value is None or (isinstance(value, str) and _FINGERPRINT.fullmatch(value)):
+            return value
+        self.problems.append(f"{key}: {presets._describe(value)} is not a sha256 fingerprint; {consequence}")
+        return None
+
+    def scene(self, key: str, consequence: str) -> Scene | None:
+        if key not in self.record:
+            return None
+        try:
+            return presets._read_scene(self.source, self.record[key])
+        except presets.PresetError as error:
+            where = f"{key}.{error.path}" if error.path else key
+            self.problems.append(f"{where}: {_gist(error.rule)}; {consequence}")
+            return None
+
+
+def _gist(rule: str) -> str:
+    """A rule without the loader's advice on writing the file ("…; write a number such as 0.5"), which does
+    not fit a file the app repairs itself; a range to use ("use 0.5–4") is kept, in brackets."""
+    what, _, advice = rule.partition("; ")
+    return f"{what} ({advice})" if advice.startswith("use ") else what
+
+
+def _unknown_key(key: str, keys: tuple[str, ...]) -> str:
+    """ "unknown key", with the loader's guess at the key meant if it has one ("(did you mean 'ui_scale'?)")."""
+    _, _, guess = presets._unknown_key_rule(key, keys).partition("; ")
+    return f"unknown key ({guess})" if guess.startswith("did you mean") else "unknown key"
+
+
+def _path_problem(value: object) -> str | None:
+    """Why `value` is not a file or folder path as the app writes them (absolute), or None."""
+    if not isinstance(value, str):
+        return f"{presets._describe(value)} is not a string"
+    if "\0" in value:
+        return f"{presets._describe(value)} holds a NUL character, which no path can"
+    if not os.path.isabs(value):
+        return f"{presets._describe(value)} is not an absolute path"
+    return None
+
+
+def _check_ui_scale(scale: float) -> str | None:
+    return check_range(scale, *UI_SCALE_RANGE)
+
+
+def _preset_json(scene: Scene) -> dict[str, object]:
+    """The scene as a preset's JSON object (without "$schema"). Raises PresetError for an illegal value."""
+    record: dict[str, object] = json.loads(presets.dumps(scene, schema=""))
+    del record["$schema"]
+    return record
+
+
+def _preset_bytes(scene: Scene, path: Path) -> bytes:
+    """The bytes presets.save writes for `scene` at `path`."""
+    return presets.dumps(scene, presets.schema_reference(path)).encode("utf-8")
+
+
+def _fingerprint(data: bytes) -> str:
+    return "sha256:" + hashlib.sha256(data).hexdigest()
+
+
+def _fingerprint_of(path: Path) -> str | None:
+    """The fingerprint of the file's bytes, or None if it cannot be read."""
+    try:
+        return _fingerprint(read_regular_file(path, presets.MAX_PRESET_BYTES))
+    except OSError:
+        return None
+
+
+def _read_only(path: Path) -> bool:
+    """True if `path` is a file that its mode bits (read even as root, whom they do not stop) or this
+    user's rights keep from being written."""
+    try:
+        mode = os.stat(path).st_mode
+    except OSError:
+        return False
+    return stat.S_ISREG(mode) and (mode & 0o222 == 0 or not os.access(path, os.W_OK))

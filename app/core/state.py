@@ -18,6 +18,7 @@ from app.core.term_switches import TermSwitchState
 
 FactorView = Literal["attenuation", "spot"]
 PathRequest = Literal["open", "save", "folder"]
+Proceed = Literal["discard", "overwrite"]
 VectorName = Literal["n", "VP", "VP_e", "h", "spot"]
 VECTOR_NAMES: tuple[VectorName, ...] = ("n", "VP", "VP_e", "h", "spot")
 
@@ -65,11 +66,13 @@ class PinPixel:
 
 @dataclass
 class Question:
-    """A yes/no question the UI must ask before `action` runs (it replaces or closes the scene)."""
+    """A yes/no question the UI must ask before `action` runs (it replaces or closes the scene, or overwrites
+    a file)."""
 
     text: str
     action: Callable[[], object]
-    can_save: bool  # offer "Save" (the scene has a file to save into) besides "Discard" and "Cancel"
+    can_save: bool  # offer "Save" (the scene has a file to save into) besides `proceed` and "Cancel"
+    proceed: Proceed = "discard"  # the button that runs `action`: "Discard changes" or "Overwrite"
 
 
 @dataclass

@@ -22,6 +22,7 @@ from app.ui import commands
 
 PRESET_FILTERS = ["Lighting Lab presets (*.json)", "*.json", "All files", "*"]
 TITLES = {"open": "Open a preset", "save": "Save the preset as", "folder": "Add a folder of presets"}
+PROCEED_LABELS = {"discard": "Discard changes", "overwrite": "Overwrite"}  # Question.proceed's button
 
 
 def native_dialogs_available() -> bool:
@@ -126,8 +127,9 @@ def _question_popup(state: LabState, em: float) -> None:
         if imgui.button("Save", imgui.ImVec2(8 * em, 0)):
             choice = "save"
         imgui.same_line()
-    if imgui.button("Discard changes", imgui.ImVec2(10 * em, 0)):
-        choice = "discard"
+    proceed = question.proceed if question is not None else "discard"
+    if imgui.button(PROCEED_LABELS[proceed], imgui.ImVec2(10 * em, 0)):
+        choice = proceed
     imgui.same_line()
     if imgui.button("Cancel", imgui.ImVec2(8 * em, 0)) or imgui.is_key_pressed(imgui.Key.escape):
         choice = "cancel"

@@ -187,8 +187,8 @@ class LightingLab:
         self.update_title()
 
     def show_status(self) -> None:
-        imgui.text(self.state.status or "Click the object to pin a point (Probe view); Alt + hover previews one. "
-                   "F1: keys")
+        imgui.text(self.state.document.autosave_error or self.state.status
+                   or "Click the object to pin a point (Probe view); Alt + hover previews one. F1: keys")
 
     def on_drop(self, _window: object, paths: list[str]) -> None:
         """A file dropped onto the window opens as a preset (the first one, if several)."""
