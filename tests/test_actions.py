@@ -113,3 +113,11 @@ def test_the_command_table_has_unique_ids_and_keys_and_f1_lists_every_key() -> N
     assert {command.menu for command in commands.COMMANDS} <= {"File", "Edit", "Terms", "View", "Help", None}
     labels = {keys.label for keys in keys}
     assert {"Ctrl+Z", "Ctrl+Shift+Z", "Ctrl+Y", "F11", "F12", "F1", "Tab", "1", "Shift+7", "0"} <= labels
+
+
+def test_adding_a_symbolic_link_loop_as_a_folder_says_so_in_one_line(state: LabState, tmp_path: Path) -> None:
+    loop = tmp_path / "loop"
+    loop.symlink_to(tmp_path / "loop")
+    assert not actions.add_preset_folder(state, f"{loop}\nsecond line")
+    assert state.error is not None and "\n" not in state.error and "is not a folder" in state.error
+    assert state.preset_folders() == []

@@ -213,3 +213,18 @@ def test_the_built_wheel_installs_and_renders_every_shipped_preset(tmp_path) -> 
                               python=str(env_dir / "bin" / "python"))
         assert result.returncode == 0, f"{preset.name}: {result.stderr}"
         assert Image.open(out).size == (80, 60)
+
+
+@pytest.mark.parametrize("kind", ["missing", "fifo", "folder"])
+def test_the_app_refuses_a_preset_that_is_no_file_before_it_opens_a_window(tmp_path: Path, kind: str) -> None:
+    target = tmp_path / "p.json"
+    if kind == "fifo":
+        os.mkfifo(target)
+    elif kind == "folder":
+        target.mkdir()
+    env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
+    result = subprocess.run([sys.executable, "-m", "app", str(target)], cwd=REPO, env=env, capture_output=True,
+                            text=True, timeout=60)
+    assert result.returncode == 2, result.stderr
+    lines = result.stderr.strip().splitlines()
+    assert len(lines) == 1 and str(target) in lines[0] and "Traceback" not in result.stderr, result.stderr

@@ -11,6 +11,7 @@ from collections.abc import Callable
 from pathlib import Path
 
 from app.core import presets, term_switches
+from app.core.files import one_line
 from app.core.state import LabState, Question
 
 
@@ -123,15 +124,16 @@ def ask_preset_folder(state: LabState) -> None:
 
 
 def add_preset_folder(state: LabState, folder: str | os.PathLike[str]) -> bool:
-    path = Path(folder).expanduser().resolve()
+    path = Path(os.path.realpath(os.path.expanduser(folder)))  # a symbolic link loop is no folder: no raise
     if not path.is_dir():
-        state.error = f"{folder} is not a folder; choose a folder that holds preset (.json) files"
+        state.error = one_line(f"{os.fsdecode(folder)} is not a folder; choose a folder that holds preset "
+                               "(.json) files")
         return False
     folders = state.document.settings.preset_folders
     if str(path) not in folders:
         folders.append(str(path))
         state.document.save_session()
-    state.status = f"Added the preset folder {path}"
+    state.status = one_line(f"Added the preset folder {path}")
     return True
 
 
@@ -167,5 +169,5 @@ def _file_action(state: LabState, action: Callable[[], None], done: str, failed:
         state.error = str(error)
         state.status = f"{failed}: {error}"
         return False
-    state.status = done
+    state.status = one_line(done)
     return True

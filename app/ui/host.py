@@ -21,7 +21,7 @@ from imgui_bundle import imguizmo as imguizmo_module
 import glfw
 # isort: on
 
-from app.core import actions
+from app.core import actions, presets
 from app.core.document import Document
 from app.core.files import one_line, write_new_png
 from app.core.state import LabState
@@ -187,8 +187,8 @@ class LightingLab:
         self.update_title()
 
     def show_status(self) -> None:
-        imgui.text(self.state.document.autosave_error or self.state.status
-                   or "Click the object to pin a point (Probe view); Alt + hover previews one. F1: keys")
+        imgui.text(one_line(self.state.document.autosave_error or self.state.status
+                            or "Click the object to pin a point (Probe view); Alt + hover previews one. F1: keys"))
 
     def on_drop(self, _window: object, paths: list[str]) -> None:
         """A file dropped onto the window opens as a preset (the first one, if several)."""
@@ -203,7 +203,7 @@ class LightingLab:
             commands.menu_items(self, "File")
             if imgui.begin_menu("Recent files", bool(settings.recent_files)):
                 for index, path in enumerate(settings.recent_files):
-                    if imgui.menu_item(f"{path}###recent{index}", "", False)[0]:
+                    if imgui.menu_item(f"{one_line(path)}###recent{index}", "", False)[0]:
                         actions.open_guarded(self.state, path)
                 imgui.end_menu()
             imgui.end_menu()
@@ -287,19 +287,22 @@ class LightingLab:
 
 def run_app(preset: str | None = None) -> int:
     """Open the app (optionally with a preset). Returns the process exit status."""
+    if preset is not None:  # before any window: a broken, missing or odd file (a FIFO…) gets the loader's line
+        try:
+            presets.load(preset)
+        except presets.PresetError as error:
+            print(f"lighting-lab: {error}", file=sys.stderr)
+            return 2
     problem = window.check_display()
     if problem:
-        print(f"lighting-lab: {problem}", file=sys.stderr)
+        print(one_line(f"lighting-lab: {problem}"), file=sys.stderr)
         return 1
-    if preset is not None and not Path(preset).is_file():
-        print(f"lighting-lab: {preset}: no such file; give the path of a preset (.json)", file=sys.stderr)
-        return 2
     app = LightingLab(preset)
     app.handle_signals()
     try:
         immapp.run(app.runner_params(), add_ons_params=ADD_ONS)
     except RuntimeError as error:
-        print(f"lighting-lab: the window could not start ({error}); it needs OpenGL 3.3 "
-              "(update the graphics driver, or try LIBGL_ALWAYS_SOFTWARE=1)", file=sys.stderr)
+        print(one_line(f"lighting-lab: the window could not start ({error}); it needs OpenGL 3.3 "
+                       "(update the graphics driver, or try LIBGL_ALWAYS_SOFTWARE=1)"), file=sys.stderr)
         return 1
     return 0
