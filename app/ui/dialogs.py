@@ -22,6 +22,7 @@ from app.ui import commands
 
 PRESET_FILTERS = ["Lighting Lab presets (*.json)", "*.json", "All files", "*"]
 TITLES = {"open": "Open a preset", "save": "Save the preset as", "folder": "Add a folder of presets"}
+QUESTION_TITLE = "Before going on"  # unsaved changes, or a file that is read-only or changed on disk
 PROCEED_LABELS = {"discard": "Discard changes", "overwrite": "Overwrite"}  # Question.proceed's button
 
 
@@ -118,8 +119,8 @@ def _error_popup(state: LabState, em: float) -> None:
 def _question_popup(state: LabState, em: float) -> None:
     question = state.question
     if question is not None:
-        imgui.open_popup("Unsaved changes")
-    if not imgui.begin_popup_modal("Unsaved changes", None, imgui.WindowFlags_.always_auto_resize)[0]:
+        imgui.open_popup(QUESTION_TITLE)
+    if not imgui.begin_popup_modal(QUESTION_TITLE, None, imgui.WindowFlags_.always_auto_resize)[0]:
         return
     imgui.text(question.text if question is not None else "")
     choice = None
