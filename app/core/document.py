@@ -480,8 +480,7 @@ def _read_record(file: Path, limit: int) -> tuple[bytes, dict[str, object]] | No
         raise _Unusable(f"cannot be opened ({error.strerror or error})") from error
     try:
         text = data.decode("utf-8").removeprefix("\ufeff")
-        record = json.loads(text, object_pairs_hook=presets._JsonObject.from_pairs,
-                            parse_constant=presets._NonFinite, parse_int=presets._parse_int)
+        record = presets.parse_json(text)
     except UnicodeDecodeError as error:
         raise _Unusable(f"is not valid UTF-8 (byte 0x{data[error.start]:02x} at offset {error.start})") from error
     except json.JSONDecodeError as error:
@@ -489,17 +488,17 @@ def _read_record(file: Path, limit: int) -> tuple[bytes, dict[str, object]] | No
     except RecursionError as error:
         raise _Unusable("is nested too deeply") from error
     if not isinstance(record, dict):
-        raise _Unusable(f"holds {presets._describe(record)}, not an object")
+        raise _Unusable(f"holds {presets.describe(record)}, not an object")
     return data, record
 
 
 def _check_format(record: dict[str, object], name: str, what: str) -> None:
     """Checked before any field: a newer file may hold fields this version does not know."""
     if record.get("format") != name:
-        raise _Unusable(f'is not {what} (its "format" is {presets._describe(record.get("format"))}, not "{name}")')
+        raise _Unusable(f'is not {what} (its "format" is {presets.describe(record.get("format"))}, not "{name}")')
     version = record.get("version")
     if isinstance(version, bool) or not isinstance(version, int):
-        raise _Unusable(f'has "version" {presets._describe(version)}, not an integer')
+        raise _Unusable(f'has "version" {presets.describe(version)}, not an integer')
     if version > RECORD_VERSION:
         raise _Unusable(f"is from a newer Lighting Lab (version {version}; this one reads version {RECORD_VERSION})",
                         newer=True)
@@ -510,7 +509,7 @@ def _check_format(record: dict[str, object], name: str, what: str) -> None:
 def _read_scene(source: str, value: object) -> Scene:
     """A scene written into a session or settings file as a preset's JSON object. Raises _Unusable."""
     try:
-        return presets._read_scene(source, value)
+        return presets.read_scene(source, value)
     except presets.PresetError as error:
         raise _Unusable(f"holds a scene that is not valid ({error.path + ': ' if error.path else ''}"
                         f"{error.rule})") from error
@@ -529,11 +528,11 @@ class _Fields:
         self.problems += [f"{key}: {_unknown_key(key, keys)}; dropped" for key in record if key not in keys]
         self.problems += [f"{key}: missing" for key in required if key not in record]
 
-    def _read(self, key: str, default: _T, consequence: str, read: Callable[[presets._Section], _T]) -> _T:
+    def _read(self, key: str, default: _T, consequence: str, read: Callable[[presets.Section], _T]) -> _T:
         if key not in self.record:
             return default
         try:
-            return read(presets._Section(self.source, "", {key: self.record[key]}, (key,)))
+            return read(presets.Section(self.source, "", {key: self.record[key]}, (key,)))
         except presets.PresetError as error:
             self.problems.append(f"{error.path}: {_gist(error.rule)}; {consequence}")
             return default
@@ -548,7 +547,7 @@ class _Fields:
         """A list of absolute paths; a bad entry is dropped, the others kept (at most `limit`)."""
         value = self.record.get(key, [])
         if not isinstance(value, list):
-            self.problems.append(f"{key}: {presets._describe(value)} is not an array; reset to an empty list")
+            self.problems.append(f"{key}: {presets.describe(value)} is not an array; reset to an empty list")
             return []
         paths: list[str] = []
         for index, entry in enumerate(value):
@@ -570,14 +569,14 @@ class _Fields:
         value = self.record.get(key)
         if value is None or (isinstance(value, str) and _FINGERPRINT.fullmatch(value)):
             return value
-        self.problems.append(f"{key}: {presets._describe(value)} is not a sha256 fingerprint; {consequence}")
+        self.problems.append(f"{key}: {presets.describe(value)} is not a sha256 fingerprint; {consequence}")
         return None
 
     def scene(self, key: str, consequence: str) -> Scene | None:
         if key not in self.record:
             return None
         try:
-            return presets._read_scene(self.source, self.record[key])
+            return presets.read_scene(self.source, self.record[key])
         except presets.PresetError as error:
             where = f"{key}.{error.path}" if error.path else key
             self.problems.append(f"{where}: {_gist(error.rule)}; {consequence}")
@@ -593,18 +592,18 @@ def _gist(rule: str) -> str:
 
 def _unknown_key(key: str, keys: tuple[str, ...]) -> str:
     """ "unknown key", with the loader's guess at the key meant if it has one ("(did you mean 'ui_scale'?)")."""
-    _, _, guess = presets._unknown_key_rule(key, keys).partition("; ")
+    _, _, guess = presets.unknown_key_rule(key, keys).partition("; ")
     return f"unknown key ({guess})" if guess.startswith("did you mean") else "unknown key"
 
 
 def _path_problem(value: object) -> str | None:
     """Why `value` is not a file or folder path as the app writes them (absolute), or None."""
     if not isinstance(value, str):
-        return f"{presets._describe(value)} is not a string"
+        return f"{presets.describe(value)} is not a string"
     if "\0" in value:
-        return f"{presets._describe(value)} holds a NUL character, which no path can"
+        return f"{presets.describe(value)} holds a NUL character, which no path can"
     if not os.path.isabs(value):
-        return f"{presets._describe(value)} is not an absolute path"
+        return f"{presets.describe(value)} is not an absolute path"
     return None
 
 

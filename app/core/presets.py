@@ -146,9 +146,7 @@ def loads(text: str, source: str = "<text>") -> Scene:
         _fail(source, "", f'is empty; a preset is one JSON object {{"format": "{FORMAT}", "version": '
               f'{VERSION}, ...}}')
     try:
-        data = json.loads(
-            text, object_pairs_hook=_JsonObject.from_pairs, parse_constant=_NonFinite, parse_int=_parse_int
-        )
+        data = parse_json(text)
     except json.JSONDecodeError as error:
         problem = error.msg.removesuffix(" at").removesuffix(" starting")  # "Unterminated string starting at"
         rule = (f"is not valid JSON at line {error.lineno}, column {error.colno} ({problem}); fix the text there "
@@ -157,7 +155,14 @@ def loads(text: str, source: str = "<text>") -> Scene:
     except RecursionError as error:
         rule = "is nested too deeply to be a preset; check that this is the right file"
         raise PresetError(source, "", rule) from error
-    return _read_scene(source, data)
+    return read_scene(source, data)
+
+
+def parse_json(text: str) -> object:
+    """JSON text as Python values the preset rules can read: objects remember keys written twice, NaN and
+    Infinity come back as markers to refuse, huge integer literals as floats. Raises json.JSONDecodeError."""
+    return json.loads(text, object_pairs_hook=_JsonObject.from_pairs, parse_constant=_NonFinite,
+                      parse_int=_parse_int)
 
 
 class _JsonObject(dict[str, object]):
@@ -187,12 +192,12 @@ def _parse_int(text: str) -> int | float:
     return int(text) if len(text) <= _LONGEST_INT_TEXT else float(text)
 
 
-def _read_scene(source: str, data: object) -> Scene:
+def read_scene(source: str, data: object) -> Scene:
     if not isinstance(data, dict):
-        _fail(source, "", f"the top level is {_describe(data)}, not an object; a preset is one JSON object "
+        _fail(source, "", f"the top level is {describe(data)}, not an object; a preset is one JSON object "
               f'{{"format": "{FORMAT}", "version": {VERSION}, ...}}')
     _check_format_and_version(source, data)
-    top = _Section(source, "", data, _TOP_KEYS)
+    top = Section(source, "", data, _TOP_KEYS)
     top.string("$schema", "")  # where an editor finds the JSON Schema; nothing for the scene
     return Scene(
         name=top.string("name", ""),
@@ -211,13 +216,13 @@ def _check_format_and_version(source: str, data: dict[str, object]) -> None:
     if "format" not in data:
         _fail(source, "format", f'missing; a Lighting Lab preset starts with "format": "{FORMAT}"')
     if data["format"] != FORMAT:
-        _fail(source, "format", f'{_describe(data["format"])} is not "{FORMAT}", so this is not a '
+        _fail(source, "format", f'{describe(data["format"])} is not "{FORMAT}", so this is not a '
               "Lighting Lab preset; choose a preset file")
     if "version" not in data:
         _fail(source, "version", f'missing; add "version": {VERSION}')
     version = data["version"]
     if isinstance(version, bool) or not isinstance(version, int):
-        _fail(source, "version", f'{_describe(version)} is not an integer; write "version": {VERSION} '
+        _fail(source, "version", f'{describe(version)} is not an integer; write "version": {VERSION} '
               "(no quotes)")
     if version > VERSION:
         _fail(source, "version", f"{version} is from a newer Lighting Lab (this one reads version "
@@ -227,7 +232,7 @@ def _check_format_and_version(source: str, data: dict[str, object]) -> None:
               f'"version": {VERSION}')
 
 
-def _read_materials(section: _Section) -> Materials:
+def _read_materials(section: Section) -> Materials:
     """A missing face takes GL's default material (the back does not copy the front)."""
     return Materials(
         front=_read_material(section.section("front", _MATERIAL_KEYS)),
@@ -235,7 +240,7 @@ def _read_materials(section: _Section) -> Materials:
     )
 
 
-def _read_material(section: _Section) -> Material:
+def _read_material(section: Section) -> Material:
     default = Material()
     return Material(
         emission=section.color("emission", default.emission),
@@ -246,7 +251,7 @@ def _read_material(section: _Section) -> Material:
     )
 
 
-def _read_light_model(section: _Section) -> LightModel:
+def _read_light_model(section: Section) -> LightModel:
     default = LightModel()
     return LightModel(
         ambient=section.color("ambient", default.ambient),
@@ -256,22 +261,22 @@ def _read_light_model(section: _Section) -> LightModel:
     )
 
 
-def _read_lights(top: _Section) -> list[Light]:
+def _read_lights(top: Section) -> list[Light]:
     """Entry i is GL_LIGHTi, enabled unless it says otherwise; unlisted lights keep GL's defaults (off)."""
     lights = [default_light(i) for i in range(MAX_LIGHTS)]
     entries = top.values.get("lights", [])
     if not isinstance(entries, list):
-        _fail(top.source, "lights", f"{_describe(entries)} is not an array; write a list of light objects "
+        _fail(top.source, "lights", f"{describe(entries)} is not an array; write a list of light objects "
               "[{...}]")
     if len(entries) > MAX_LIGHTS:
         _fail(top.source, "lights", f"has {len(entries)} entries; GL has {MAX_LIGHTS} lights (GL_LIGHT0..7), "
               f"remove {len(entries) - MAX_LIGHTS}")
     for index, entry in enumerate(entries):
-        lights[index] = _read_light(_Section(top.source, f"lights[{index}]", entry, _LIGHT_KEYS), index)
+        lights[index] = _read_light(Section(top.source, f"lights[{index}]", entry, _LIGHT_KEYS), index)
     return lights
 
 
-def _read_light(section: _Section, index: int) -> Light:
+def _read_light(section: Section, index: int) -> Light:
     default = default_light(index)
     light = Light(
         enabled=section.boolean("enabled", True),
@@ -292,12 +297,12 @@ def _read_light(section: _Section, index: int) -> Light:
     return light
 
 
-def _read_terms(section: _Section) -> Terms:
+def _read_terms(section: Section) -> Terms:
     default = Terms()
     return Terms(**{name: section.boolean(name, getattr(default, name)) for name in TERM_NAMES})
 
 
-def _read_view(section: _Section) -> View:
+def _read_view(section: Section) -> View:
     default = View()
     return View(
         object=section.choice("object", default.object, OBJECTS),
@@ -307,7 +312,7 @@ def _read_view(section: _Section) -> View:
     )
 
 
-def _read_camera(section: _Section) -> Camera:
+def _read_camera(section: Section) -> Camera:
     default = Camera()
     camera = Camera(
         eye=section.vector("eye", default.eye, (3,), _DIRECTION),
@@ -336,18 +341,18 @@ def _in_range(bounds: tuple[float, float]) -> _Check:
     return lambda value: check_range(value, *bounds)
 
 
-class _Section:
+class Section:
     """One JSON object of a preset, read key by key; every error names the key's field path."""
 
     def __init__(self, source: str, path: str, value: object, keys: Sequence[str]) -> None:
         if not isinstance(value, dict):
-            _fail(source, path, f"{_describe(value)} is not an object; write {{...}} with keys such as "
+            _fail(source, path, f"{describe(value)} is not an object; write {{...}} with keys such as "
                   f"{_quoted(keys[:3])}")
         for key in value.duplicates if isinstance(value, _JsonObject) else ():
             _fail(source, _join(path, key), "appears twice in one object; keep one of them")
         for key in value:
             if key not in keys:
-                _fail(source, _join(path, key), _unknown_key_rule(key, keys))
+                _fail(source, _join(path, key), unknown_key_rule(key, keys))
         self.source = source
         self.path = path
         self.values: dict[str, object] = value
@@ -355,9 +360,9 @@ class _Section:
     def fail(self, key: str, rule: str) -> NoReturn:
         _fail(self.source, _join(self.path, key) if key else self.path, rule)
 
-    def section(self, key: str, keys: Sequence[str]) -> _Section:
+    def section(self, key: str, keys: Sequence[str]) -> Section:
         """The object under key; an empty one (all defaults) when the key is missing."""
-        return _Section(self.source, _join(self.path, key), self.values.get(key, {}), keys)
+        return Section(self.source, _join(self.path, key), self.values.get(key, {}), keys)
 
     def number(self, key: str, default: float, check: _Check | None = None) -> float:
         if key not in self.values:
@@ -369,7 +374,7 @@ class _Section:
             return default
         value = self.values[key]
         if isinstance(value, bool) or not isinstance(value, int):
-            self.fail(key, f"{_describe(value)} is not an integer; write a whole number, no decimal point")
+            self.fail(key, f"{describe(value)} is not an integer; write a whole number, no decimal point")
         problem = check(value)
         if problem is not None:
             self.fail(key, problem)
@@ -380,7 +385,7 @@ class _Section:
             return default
         value = self.values[key]
         if not isinstance(value, bool):
-            self.fail(key, f"{_describe(value)} is not true or false; write true or false (no quotes)")
+            self.fail(key, f"{describe(value)} is not true or false; write true or false (no quotes)")
         return value
 
     def string(self, key: str, default: str) -> str:
@@ -388,7 +393,7 @@ class _Section:
             return default
         value = self.values[key]
         if not isinstance(value, str):
-            self.fail(key, f"{_describe(value)} is not a string; write text in double quotes")
+            self.fail(key, f"{describe(value)} is not a string; write text in double quotes")
         try:
             value.encode("utf-8")
         except UnicodeEncodeError as error:
@@ -403,7 +408,7 @@ class _Section:
         for option in allowed:
             if isinstance(value, str) and value == option:
                 return option
-        self.fail(key, f"{_describe(value)} is not allowed; use one of {_quoted(allowed, quote=chr(34))}")
+        self.fail(key, f"{describe(value)} is not allowed; use one of {_quoted(allowed, quote=chr(34))}")
 
     def color(self, key: str, default: list[float]) -> list[float]:
         rgba = self.vector(key, default, (4, 3), _COLOR)
@@ -418,7 +423,7 @@ class _Section:
         path = _join(self.path, key)
         value = self.values[key]
         if not isinstance(value, list):
-            _fail(self.source, path, f"{_describe(value)} is not an array; write {meaning}")
+            _fail(self.source, path, f"{describe(value)} is not an array; write {meaning}")
         if len(value) not in lengths:
             entries = "entry" if len(value) == 1 else "entries"
             _fail(self.source, path, f"has {len(value)} {entries}; write {meaning}")
@@ -434,7 +439,7 @@ def _number(source: str, path: str, value: object, check: _Check | None = None) 
     if isinstance(value, _NonFinite):
         _fail(source, path, f"{value.text} is not allowed; presets hold finite numbers only, write a number")
     if isinstance(value, bool) or not isinstance(value, (int, float)):
-        _fail(source, path, f"{_describe(value)} is not a number; write a number such as 0.5 (no quotes)")
+        _fail(source, path, f"{describe(value)} is not a number; write a number such as 0.5 (no quotes)")
     try:
         number = float(value)
     except OverflowError:
@@ -520,7 +525,7 @@ def _dumps(scene: Scene, source: str, schema: str) -> str:
         _fail(source, "lights", f"the scene holds {len(scene.lights)} lights; a scene holds exactly "
               f"{MAX_LIGHTS}")
     data = {"$schema": schema, **_scene_to_json(scene)}
-    _read_scene(source, data)  # the same rules as loading: an illegal value is never written
+    read_scene(source, data)  # the same rules as loading: an illegal value is never written
     return _format_json(data) + "\n"
 
 
@@ -597,7 +602,7 @@ def _join(path: str, key: str) -> str:
     return segment if not path else f"{path}{segment}" if segment.startswith("[") else f"{path}.{segment}"
 
 
-def _unknown_key_rule(key: str, keys: Sequence[str]) -> str:
+def unknown_key_rule(key: str, keys: Sequence[str]) -> str:
     close = difflib.get_close_matches(key, keys, n=1) or difflib.get_close_matches(key.lower(), keys, n=1)
     if not close and len(key) >= 3:  # an abbreviation: "fov" for "fov_y_deg"
         close = [known for known in keys if known.startswith(key.lower())]
@@ -611,7 +616,7 @@ def _quoted(words: Sequence[str], quote: str = "'") -> str:
     return ", ".join(f"{quote}{word}{quote}" for word in words)
 
 
-def _describe(value: object) -> str:
+def describe(value: object) -> str:
     """A short JSON-like picture of a value for a message: "10", true, null, an array, an object."""
     if value is None:
         return "null"
