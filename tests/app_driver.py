@@ -394,13 +394,23 @@ def scenario_presentation(ctx: Context, app: LightingLab, out: Path, checks: Che
     testing.capture(ctx, str(out / "app-help.png"))
     ctx.key_press(chord(imgui.Key.f1))
 
-    font_before = imgui.get_font_size()
+    from app.ui import window
+
+    font_before, sizes_before = imgui.get_font_size(), window.style_sizes()
     ctx.menu_click("//##MainMenuBar/View/UI scale/2×")
     settle(ctx, 4)
     checks.check(app.state.document.settings.ui_scale == 2.0, "View > UI scale > 2× set the scale")
     checks.check(imgui.get_font_size() >= 1.9 * font_before, f"fonts doubled: {font_before} → {imgui.get_font_size()}")
     testing.capture(ctx, str(out / "app-scale-2x.png"))
+    ctx.menu_click("//##MainMenuBar/View/High-contrast theme")
+    ctx.menu_click("//##MainMenuBar/View/UI scale/1.5×")
     ctx.menu_click("//##MainMenuBar/View/UI scale/1×")
+    ctx.menu_click("//##MainMenuBar/View/High-contrast theme")
+    settle(ctx, 4)
+    changed = {name: (value, sizes_before[name]) for name, value in window.style_sizes().items()
+               if name in sizes_before and value != sizes_before[name]}
+    checks.check(not changed, f"2× → high contrast → 1.5× → 1× → default theme: every style size as at the start "
+                              f"({changed})")
     ctx.menu_click("//##MainMenuBar/View/High-contrast theme")
     settle(ctx, 4)
     checks.check(app.state.document.settings.high_contrast, "the high-contrast theme is on")

@@ -22,8 +22,33 @@ DEFAULT_FONT_SIZE = 14.5  # hello_imgui's default font size; the merged symbols 
 UI_SCALES = (0.75, 1.0, 1.25, 1.5, 2.0, 2.5, 3.0)
 
 
+_PRISTINE: dict[str, object] = {}  # the style's sizes before the app first scaled it (after the DPI scale)
+_NOT_RESTORED = {"font_scale_dpi", "font_size_base"}  # the runner's own, from the monitor
+
+
+def style_sizes() -> dict[str, object]:
+    """Every size of the current ImGui style (floats and (x, y) pairs), by name, as plain values."""
+    style = imgui.get_style()
+    sizes: dict[str, object] = {}
+    for name in dir(style):
+        value = getattr(style, name, None) if not name.startswith("_") else None
+        if isinstance(value, float):
+            sizes[name] = value
+        elif isinstance(value, imgui.ImVec2):
+            sizes[name] = (value.x, value.y)
+    return sizes
+
+
 def apply_style(settings: Settings) -> None:
-    """Theme and UI scale (a projector multiplier on top of the monitor's DPI scale)."""
+    """Theme and UI scale (a projector multiplier on top of the monitor's DPI scale), rebuilt from the
+    style as it was before the first change: any order of changes gives what a fresh start with these
+    settings gives (scaling the current style again would pile each scale on the last)."""
+    style = imgui.get_style()
+    if not _PRISTINE:
+        _PRISTINE.update(style_sizes())
+    for name, value in _PRISTINE.items():
+        if name not in _NOT_RESTORED:
+            setattr(style, name, imgui.ImVec2(*value) if isinstance(value, tuple) else value)
     theme = (hello_imgui.ImGuiTheme_.white_is_white if settings.high_contrast
              else hello_imgui.ImGuiTheme_.darcula_darker)
     hello_imgui.apply_theme(theme)
