@@ -368,6 +368,11 @@ def scenario_presentation(ctx: Context, app: LightingLab, out: Path, checks: Che
     checks.check(not app.state.show_panel and not ctx.item_exists(SHININESS), "Tab hid the panel")
     checks.check(viewport(app).size[0] >= 1260, f"the 3D view fills the window: {viewport(app).size}")
     testing.capture(ctx, str(out / "app-panel-hidden.png"))
+    ctx.key_press(chord(imgui.Key._4))  # diffuse off with the panel hidden: the view says so
+    settle(ctx)
+    testing.capture(ctx, str(out / "app-panel-hidden-diffuse-off.png"))
+    ctx.key_press(chord(imgui.Key._4))
+    settle(ctx)
     ctx.key_press(chord(imgui.Key.tab))
     settle(ctx)
     checks.check(app.state.show_panel, "Tab showed it again")
@@ -697,6 +702,13 @@ def scenario_probe(ctx: Context, app: LightingLab, out: Path, checks: Checks) ->
     ctx.window_focus("//Probe")
     settle(ctx, 3)
     testing.capture(ctx, str(out / "app-probe-vectors.png"))
+    ctx.mouse_move_to_pos(viewport_centre(app))
+    ctx.mouse_drag_with_delta(imgui.ImVec2(90, 0))
+    settle(ctx)
+    checks.check(app.state.scene.camera.eye != [0.0, 0.0, 3.6], "orbited")
+    ctx.item_click("//**/Reset view")
+    settle(ctx)
+    checks.check(app.state.scene.camera.eye == [0.0, 0.0, 3.6], "Reset view returns to the lesson's own camera")
 
 
 def scenario_plots(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> None:

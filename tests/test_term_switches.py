@@ -182,3 +182,16 @@ def test_apply_shortcut_drives_the_switches() -> None:
 
 def test_module_is_pure_by_its_docstring() -> None:
     assert "must not import" in (term_switches.__doc__ or "")
+
+
+def test_the_caption_says_what_the_picture_leaves_out() -> None:
+    from app.core.term_switches import caption
+
+    terms, state = Terms(), TermSwitchState()
+    assert caption(terms, state, None) == ""
+    toggle(terms, "diffuse")
+    toggle(terms, "spot")
+    assert caption(terms, state, None) == "off: diffuse, spot"
+    solo(terms, state, "specular")
+    assert caption(terms, state, None) == "solo: specular; off: spot"  # the solo's others are not listed
+    assert caption(terms, state, "attenuation") == "showing att_i alone"

@@ -166,3 +166,17 @@ def apply_shortcut(terms: Terms, state: TermSwitchState, lens: Lens, shortcut: S
         show_factor(lens, shortcut.term)
     else:
         solo(terms, state, shortcut.term, lens)
+
+
+def caption(terms: Terms, state: TermSwitchState, factor_view: str | None) -> str:
+    """One line saying what the picture leaves out or shows alone ("" when every term is on and nothing is
+    shown alone), for the 3D view while the panel, and with it the term table, is hidden."""
+    if factor_view is not None:
+        return f"showing {'att_i' if factor_view == 'attenuation' else 'spot_i'} alone"
+    solo_term = active_solo(terms, state)
+    parts = [f"solo: {solo_term.replace('_', ' ')}"] if solo_term is not None else []
+    off = [name.replace("_", " ") for name in TERM_NAMES if not get(terms, name)
+           and (solo_term is None or name in FACTOR_TERMS)]
+    if off:
+        parts.append("off: " + ", ".join(off))
+    return "; ".join(parts)

@@ -55,6 +55,8 @@ def apply_style(settings: Settings) -> None:
     style = imgui.get_style()
     style.scale_all_sizes(settings.ui_scale)
     style.font_scale_main = settings.ui_scale
+    popup = style.color_(imgui.Col_.popup_bg)  # tooltips and popups opaque: readable over the panel's text
+    style.set_color_(imgui.Col_.popup_bg, imgui.ImVec4(popup.x, popup.y, popup.z, 1.0))
 
 
 def toggle_fullscreen(window: object, windowed: tuple[int, int, int, int] | None) -> tuple[int, int, int, int] | None:
@@ -81,8 +83,8 @@ def load_fonts() -> None:
 
 
 def screenshot_folder() -> Path:
-    pictures = Path.home() / "Pictures"
-    return (pictures if pictures.is_dir() else Path.cwd()) / "Lighting Lab"
+    """~/Pictures/Lighting Lab (made if missing), never the folder the app happened to start in."""
+    return Path.home() / "Pictures" / "Lighting Lab"
 
 
 def check_display() -> str | None:

@@ -9,7 +9,7 @@ import numpy as np
 from imgui_bundle import hello_imgui, imgui
 from imgui_bundle import imguizmo as imguizmo_module
 
-from app.core import analysis, help_text
+from app.core import analysis, help_text, term_switches
 from app.core import camera as camera_math
 from app.core.camera import light_in_world_space
 from app.core.markers import ARROW_DISTANCE, ARROW_LENGTH, swatch_color
@@ -128,6 +128,8 @@ class Viewport:
             self._legend(scene, origin)
         if lens.factor_view is not None:
             self._factor_view_banner(lens.factor_view, origin)
+        elif not state.show_panel:
+            self._term_caption(state, origin)
         self._light_gizmo(scene, lens.selected_light, origin)
         self._overlay(state, origin)
         self._track_drag(state, origin)
@@ -276,10 +278,20 @@ class Viewport:
                                f"GL_LIGHT{index}  {light.kind}, {light.space} space")
             y += 1.1 * em
 
+    def _term_caption(self, state: LabState, origin: imgui.ImVec2) -> None:
+        """With the panel hidden, say which terms are off or soloed, so a key press is never a silent change."""
+        text = term_switches.caption(state.scene.terms, state.switches, state.lens.factor_view)
+        if text:
+            self._banner(f"Terms {text}  (Tab shows the panel)", origin)
+
     def _factor_view_banner(self, factor_view: str, origin: imgui.ImVec2) -> None:
         """Say plainly that the image is not the lit colour but one factor."""
         symbol = "att_i" if factor_view == "attenuation" else "spot_i"
-        text = f"Showing {symbol} alone: each light's {symbol} times its colour d_cli (Show again to return)"
+        self._banner(f"Showing {symbol} alone: each light's {symbol} times its colour d_cli (Show again to return)",
+                     origin)
+
+    def _banner(self, text: str, origin: imgui.ImVec2) -> None:
+        """A line of text on a dark band at the bottom of the image."""
         em = imgui.get_font_size()
         width = imgui.calc_text_size(text).x
         x = origin.x + (self.size[0] - width) / 2
@@ -412,8 +424,8 @@ def toolbar(state: LabState) -> None:
             view.shading = shading
         imgui.set_item_tooltip(help_text.SHADING[shading])
     next_item(text_width("Reset view").x + 2 * imgui.get_style().frame_padding.x)
-    if imgui.button("Reset view"):
-        state.scene.camera = Camera()
+    if imgui.button("Reset view"):  # the camera the scene was opened or saved with (GL's default for new ones)
+        state.scene.camera = copy.deepcopy(state.document.saved_scene.camera)
     next_item(imgui.get_frame_height() + label_gap + text_width("Show lights").x)
     _, lens.show_lights = imgui.checkbox("Show lights", lens.show_lights)
     next_item(8 * em + label_gap + text_width("Move light").x)
