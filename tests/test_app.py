@@ -124,32 +124,47 @@ def test_native_open_and_save_dialogs(tmp_path) -> None:
     assert len(outcome["checks"]) >= 4
 
 
-def test_the_lighting_lab_command_opens_a_preset_in_a_window(tmp_path) -> None:
-    """The production start-up path (immapp.run, no test engine), as `lighting-lab PRESET` runs it."""
-    import signal
+def start_app(tmp_path: Path, lesson: Path) -> tuple[subprocess.Popen[bytes], Path, int]:
+    """`lighting-lab LESSON` as a user starts it (immapp.run, no test engine), under Xvfb if there is no
+    display, with its own config folder; returns once it is up and idle: (process, home, the app's pid)."""
     import time
 
-    from app.core import presets
-
-    lesson = REPO / "presets" / "lessons" / "16-coloured-lights.json"
-    home = tmp_path / "home"
+    home, pid_file = tmp_path / "home", tmp_path / "app.pid"
     env = dict(os.environ, LIGHTING_LAB_HOME=str(home))
-    command = [sys.executable, "-m", "app", str(lesson)]
+    # The app's own pid (xvfb-run is its parent): it writes it, then becomes the app with exec.
+    launch = (f"import os, sys; open({str(pid_file)!r}, 'w').write(str(os.getpid())); "
+              f"os.execv(sys.executable, [sys.executable, '-m', 'app', {str(lesson)!r}])")
+    command = [sys.executable, "-c", launch]
     if not env.get("DISPLAY"):
         command = ["xvfb-run", "-a", "-s", XVFB_SCREEN, *command]
     process = subprocess.Popen(command, cwd=REPO, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                                start_new_session=True)
+    deadline = time.monotonic() + 30
+    session = home / "session.json"
+    while time.monotonic() < deadline and process.poll() is None and not (session.exists() and pid_file.exists()):
+        time.sleep(0.2)
+    time.sleep(1.0)  # a few frames more: it must keep running
+    assert process.poll() is None, process.communicate()[1].decode()[-2000:]
+    return process, home, int(pid_file.read_text())
+
+
+def stop(process: subprocess.Popen[bytes]) -> None:
+    import signal
+
+    if process.poll() is None:
+        os.killpg(process.pid, signal.SIGKILL)
+        process.wait(timeout=30)
+
+
+def test_the_lighting_lab_command_opens_a_preset_in_a_window(tmp_path) -> None:
+    from app.core import presets
+
+    lesson = REPO / "presets" / "lessons" / "16-coloured-lights.json"
+    process, home, _ = start_app(tmp_path, lesson)
     try:
-        deadline = time.monotonic() + 30
-        session = home / "session.json"
-        while time.monotonic() < deadline and process.poll() is None and not session.exists():
-            time.sleep(0.2)
-        time.sleep(1.0)  # a few frames more: it must keep running
-        assert process.poll() is None, process.communicate()[1].decode()[-2000:]
         assert session_scene(home) == presets.load(lesson)
     finally:
-        os.killpg(process.pid, signal.SIGTERM)
-        process.wait(timeout=30)
+        stop(process)
 
 
 def test_without_opengl_3_3_the_app_says_so_in_one_line(tmp_path) -> None:
@@ -174,31 +189,14 @@ def test_the_plots_mark_the_pin_and_dragging_the_cutoff_line_is_undoable(tmp_pat
 @pytest.mark.parametrize("signal_name", ["SIGINT", "SIGTERM", "SIGHUP"])
 def test_a_signal_ends_the_app_as_quit_does(tmp_path, signal_name) -> None:
     """Ctrl+C in the terminal, a logout or `kill`: the app closes without a traceback and saves the session
-    and the layout, as File > Quit does."""
+    and the layout."""
     import signal
-    import time
 
     from app.core import presets
 
     lesson = REPO / "presets" / "lessons" / "12-directional-spot.json"
-    home, pid_file = tmp_path / "home", tmp_path / "app.pid"
-    env = dict(os.environ, LIGHTING_LAB_HOME=str(home))
-    # The app's own pid (xvfb-run is its parent): it writes it, then becomes the app with exec.
-    launch = (f"import os, sys; open({str(pid_file)!r}, 'w').write(str(os.getpid())); "
-              f"os.execv(sys.executable, [sys.executable, '-m', 'app', {str(lesson)!r}])")
-    command = [sys.executable, "-c", launch]
-    if not env.get("DISPLAY"):
-        command = ["xvfb-run", "-a", "-s", XVFB_SCREEN, *command]
-    process = subprocess.Popen(command, cwd=REPO, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                               start_new_session=True)
+    process, home, app_pid = start_app(tmp_path, lesson)
     try:
-        deadline = time.monotonic() + 30
-        session = home / "session.json"
-        while time.monotonic() < deadline and process.poll() is None and not (session.exists() and pid_file.exists()):
-            time.sleep(0.2)
-        time.sleep(1.0)  # running, idle
-        assert process.poll() is None, process.communicate()[1].decode()[-2000:]
-        app_pid = int(pid_file.read_text())
         os.kill(app_pid, getattr(signal, signal_name))
         _, stderr = process.communicate(timeout=30)
         assert process.returncode == 0, stderr.decode()[-2000:]
@@ -206,9 +204,7 @@ def test_a_signal_ends_the_app_as_quit_does(tmp_path, signal_name) -> None:
         assert session_scene(home) == presets.load(lesson)
         assert (home / "imgui-layout.ini").is_file(), "the layout was saved on the way out"
     finally:
-        if process.poll() is None:
-            os.killpg(process.pid, signal.SIGKILL)
-            process.wait(timeout=30)
+        stop(process)
 
 
 def test_a_second_signal_saves_the_session_and_forces_the_exit(tmp_path) -> None:
