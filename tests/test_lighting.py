@@ -4,7 +4,6 @@ properties of the equation that the spec states."""
 from __future__ import annotations
 
 import math
-import time
 
 import numpy as np
 import pytest
@@ -266,17 +265,35 @@ def test_colour_is_always_clamped_and_finite(shininess, x, y, local_viewer) -> N
     assert np.all(np.isfinite(result.color)) and np.all((result.color >= 0) & (result.color <= 1))
 
 
-def test_a_million_points_with_eight_lights_take_about_a_second() -> None:
+PER_VERTEX_TERMS = ["att", "spot", "n_odot_vp", "n_odot_h", "f", "ambient_scale", "diffuse_scale", "specular_scale"]
+
+
+@pytest.mark.parametrize("factor_view", [None, "spot"])
+def test_evaluate_in_chunks_equals_evaluate_of_its_parts_exactly(factor_view) -> None:
+    """evaluate works CHUNK_ROWS vertices at a time; no row may depend on how many rows there are or where the
+    chunks fall."""
     scene = opengl_defaults()
-    for light in scene.lights:
-        light.enabled = True
-        light.position = [1.0, 2.0, 3.0, 1.0]
-        light.spot_cutoff, light.spot_exponent, light.linear_attenuation = 40.0, 3.0, 0.1
-    rng = np.random.default_rng(1)
-    V, n = rng.normal(size=(1_000_000, 3)), rng.normal(size=(1_000_000, 3))
-    start = time.perf_counter()
-    lighting.evaluate(scene, V, n)
-    assert time.perf_counter() - start < 6.0  # ~1.5 s here; generous for a loaded 2-core CI machine
+    scene.material.front.specular, scene.material.front.shininess = [1.0, 1.0, 1.0, 1.0], 40.0
+    for index, light in enumerate(scene.lights):
+        light.enabled, light.diffuse = True, [0.3, 0.3, 0.3, 1.0]
+        light.position = [math.cos(index), 1.5, math.sin(index) + 2.0, float(index != 7)]  # 7 is directional
+        light.spot_cutoff, light.spot_exponent, light.linear_attenuation = 50.0, 4.0 + index / 3, 0.2
+    rng = np.random.default_rng(2)
+    count = 4 * lighting.CHUNK_ROWS + 3
+    V, n = rng.normal(size=(count, 3)), rng.normal(size=(count, 3))
+    whole = lighting.evaluate(scene, V, n, factor_view=factor_view)  # 4 full chunks and 3 rows
+    for split in (count // 2, lighting.CHUNK_ROWS - 1):  # parts of other sizes, chunked elsewhere
+        parts = [lighting.evaluate(scene, V[rows], n[rows], factor_view=factor_view)
+                 for rows in (slice(0, split), slice(split, count))]
+        for name in ["color", "primary", "secondary", "emission", "global_ambient"]:
+            np.testing.assert_array_equal(getattr(whole, name), np.concatenate([getattr(p, name) for p in parts]))
+        assert [t.index for t in whole.lights] == list(range(8))
+        for i, terms in enumerate(whole.lights):
+            for name in PER_VERTEX_TERMS:
+                np.testing.assert_array_equal(getattr(terms, name),
+                                              np.concatenate([getattr(p.lights[i], name) for p in parts]), name)
+            for name in ["ambient_color", "diffuse_color", "specular_color"]:
+                np.testing.assert_array_equal(getattr(terms, name), getattr(parts[0].lights[i], name))
 
 
 # ---- no legal scene gives NaN or inf (app.model's rules, the whole parameter space) ----

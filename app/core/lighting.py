@@ -19,8 +19,10 @@ by (nearly) zero. Both only touch points at or next to a light, or straight behi
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
-from typing import Literal
+import os
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import dataclass, replace
+from typing import Any, Literal
 
 import numpy as np
 from numpy.typing import NDArray
@@ -33,6 +35,9 @@ Face = Literal["front", "back"]
 FactorView = Literal["attenuation", "spot"]  # the factor view of lit_colors: that factor alone
 
 NO_SPOT = -1.0  # spot_cos_cutoff for c_rli = 180 (no spot), as GLSL 1.20's gl_LightSource[i].spotCosCutoff
+# evaluate lights this many vertices at a time, so that each term's temporaries stay in the CPU's cache; every
+# step is row by row, so the result does not depend on it
+CHUNK_ROWS = 16_384
 
 
 @dataclass(frozen=True)
@@ -86,14 +91,22 @@ def cos_cutoff(spot_cutoff_deg: float) -> float:
 
 def dot(a: FloatArray, b: FloatArray) -> FloatArray:
     """Row-wise dot product of (N, 3) arrays (or an (N, 3) array and a (3,) vector): shape (N,)."""
-    result: FloatArray = np.einsum("...i,...i->...", a, b)
+    result: FloatArray = a[..., 0] * b[..., 0]  # written out: several times faster than einsum for 3 terms
+    result += a[..., 1] * b[..., 1]
+    result += a[..., 2] * b[..., 2]
     return result
 
 
 def safe_normalize(v: FloatArray) -> FloatArray:
     """Unit vectors along the rows of v (N, 3); a zero row stays 0 (its direction is undefined)."""
+    return _unit_and_length(v)[0]
+
+
+def _unit_and_length(v: FloatArray) -> tuple[FloatArray, FloatArray]:
+    """safe_normalize(v) (N, 3) and the lengths ‖v‖ (N,) it divided by, computed once for both."""
     length = np.sqrt(dot(v, v))
-    return v * np.divide(1.0, length, out=np.zeros_like(length), where=length > 0.0)[..., None]
+    inverse = np.divide(1.0, length, out=np.zeros_like(length), where=length > 0.0)
+    return v * inverse[..., None], length
 
 
 def light_vector(position: FloatArray, V: FloatArray) -> tuple[FloatArray, FloatArray]:
@@ -104,8 +117,7 @@ def light_vector(position: FloatArray, V: FloatArray) -> tuple[FloatArray, Float
     """
     if position[3] == 0.0:
         return np.broadcast_to(position[:3], V.shape), np.zeros(len(V))
-    to_light = position[:3] - V
-    return safe_normalize(to_light), np.sqrt(dot(to_light, to_light))
+    return _unit_and_length(position[:3] - V)
 
 
 def attenuation(light: Light, distance: FloatArray) -> FloatArray:
@@ -117,7 +129,10 @@ def attenuation(light: Light, distance: FloatArray) -> FloatArray:
     if light.is_directional:
         return np.ones_like(distance)
     k0, k1, k2 = light.constant_attenuation, light.linear_attenuation, light.quadratic_attenuation
-    return 1.0 / np.maximum(k0 + k1 * distance + k2 * distance * distance, ATTENUATION_DENOMINATOR_MIN)
+    denominator = k1 * distance + k0  # k0 + k1·d, then + k2·d², in place
+    denominator += k2 * distance * distance
+    np.maximum(denominator, ATTENUATION_DENOMINATOR_MIN, out=denominator)
+    return np.divide(1.0, denominator, out=denominator)
 
 
 def spot_factor(eye_light: EyeLight, VP: FloatArray) -> FloatArray:
@@ -125,14 +140,17 @@ def spot_factor(eye_light: EyeLight, VP: FloatArray) -> FloatArray:
     cone (cosine ≥ cos c_rli) and 0 outside. Directional lights get it too: one constant for all V."""
     if not eye_light.is_spot:
         return np.ones(len(VP))
-    cos_angle = -dot(VP, eye_light.spot_direction)  # P_pliV·ŝ_dli, P_pliV = −VP_pli
+    cos_angle = dot(VP, -eye_light.spot_direction)  # P_pliV·ŝ_dli, P_pliV = −VP_pli
     # The cone test uses the unclamped cosine, where eq. 2.5 writes the clamped P_pliV⊙ŝ_dli: a deviation
     # shared with Mesa, visible only at c_rli = 90 with s_rli = 0 (eq. 2.5 as written would light the whole
     # half-space behind the light there, since 0 ≥ cos 90°).
     inside = cos_angle >= eye_light.spot_cos_cutoff
     exponent = eye_light.light.spot_exponent
-    in_cone = np.ones_like(cos_angle) if exponent == 0.0 else np.power(np.maximum(cos_angle, 0.0), exponent)
-    return np.where(inside, in_cone, 0.0)
+    if exponent == 0.0:
+        return inside.astype(np.float64)
+    in_cone = _power(np.maximum(cos_angle, 0.0, out=cos_angle), exponent)
+    in_cone *= inside  # 0 outside the cone
+    return in_cone
 
 
 def eye_vector(V: FloatArray, local_viewer: bool) -> FloatArray:
@@ -165,7 +183,35 @@ def specular_factor(n_dot_vp: FloatArray, n_dot_h: FloatArray, shininess: float)
     if shininess == 0.0:
         return f
     n_odot_h = np.maximum(n_dot_h, 0.0)  # n⊙ĥ_i
-    return f * np.power(n_odot_h, shininess)
+    f *= _power(n_odot_h, shininess)
+    return f
+
+
+def _power(base: FloatArray, exponent: float) -> FloatArray:
+    """base^exponent (N,) for base ≥ 0 and exponent > 0 (s_rm, s_rli: 0–128), equal to np.power's within a few
+    ulp, at a fraction of its cost."""
+    if float(exponent).is_integer() and exponent <= 128.0:
+        return _whole_power(base, int(exponent))
+    # At base 0 np.power leaves its vector loop for a slow path (5× slower over a clamped cosine that is 0 at
+    # half the points), so 0 is raised as 1 and the result set to 0 there.
+    is_zero = base == 0.0
+    result: FloatArray = np.power(base + is_zero, exponent)
+    result *= ~is_zero
+    return result
+
+
+def _whole_power(base: FloatArray, exponent: int) -> FloatArray:
+    """base^exponent (N,) for a whole exponent ≥ 1 by repeated squaring: at most 14 multiplications for 128."""
+    result: FloatArray | None = None
+    square = base  # base^(2^k)
+    while True:
+        if exponent & 1:
+            result = square.copy() if result is None else np.multiply(result, square, out=result)
+        exponent >>= 1
+        if exponent == 0:
+            assert result is not None
+            return result
+        square = square * square if square is base else np.multiply(square, square, out=square)
 
 
 # ---- the whole equation ----
@@ -250,16 +296,17 @@ def light_terms(
     scale = att * spot  # att_i·spot_i scales all three terms, the per-light ambient included
     n_dot_vp = dot(n, VP)  # n·VP_pli, unclamped: f_i needs its sign
     n_dot_h = dot(n, half_vector(VP, toward_eye))  # n·ĥ_i, unclamped
+    n_odot_vp = diffuse_factor(n_dot_vp)
     zero = np.zeros(count)
     return LightTerms(
         index=eye_light.index,
         att=att,
         spot=spot,
-        n_odot_vp=diffuse_factor(n_dot_vp),
+        n_odot_vp=n_odot_vp,
         n_odot_h=np.maximum(n_dot_h, 0.0),
         f=specular_switch(n_dot_vp),
         ambient_scale=scale if terms.ambient else zero,
-        diffuse_scale=scale * diffuse_factor(n_dot_vp) if terms.diffuse else zero,
+        diffuse_scale=scale * n_odot_vp if terms.diffuse else zero,
         specular_scale=scale * specular_factor(n_dot_vp, n_dot_h, material.shininess) if terms.specular else zero,
         ambient_color=rgb(material.ambient) * rgb(light.ambient),
         diffuse_color=rgb(material.diffuse) * rgb(light.diffuse),
@@ -268,10 +315,12 @@ def light_terms(
 
 
 def _sum_of(scales: list[FloatArray], colors: list[FloatArray], count: int) -> FloatArray:
-    """Σ_k scales[k] (N,) × colors[k] (3,) as (N, 3), in one matrix product."""
-    if not scales:
-        return np.zeros((count, 3))
-    return (np.asarray(colors).T @ np.asarray(scales)).T
+    """Σ_k scales[k] (N,) × colors[k] (3,) as (N, 3), term by term in order, so that every row is rounded the
+    same way whatever N is (a matrix product's rounding depends on N, and evaluate works in chunks)."""
+    total, product = np.zeros((3, count)), np.empty((3, count))  # one row per channel, returned transposed
+    for scale, color in zip(scales, colors, strict=True):
+        total += np.multiply(color[:, None], scale, out=product)
+    return total.T
 
 
 def lit_colors(
@@ -349,18 +398,53 @@ def evaluate(
     two-sided; the front material and n otherwise, as GL does). view: world → eye (4, 4) for lights in
     "world" space; defaults to the scene camera's view matrix. factor_view: "attenuation" or "spot" gives
     the colours the renderer's factor view shows (lit_colors' branch), with the same terms.
+
+    More than CHUNK_ROWS vertices are lit CHUNK_ROWS at a time, on every core; the result is the same, bit for
+    bit, as lighting them in one go.
     """
     V = np.asarray(positions, dtype=np.float64).reshape(-1, 3)
-    n = safe_normalize(np.asarray(normals, dtype=np.float64).reshape(-1, 3))  # unit, eye space
-    if face == "back" and scene.light_model.two_side:
-        n = -n
-    lit = lit_colors(V, n, material_for(scene, face), eye_space_lights(scene, view), scene.light_model,
-                     scene.terms, factor_view)
-    return LightingResult(
-        primary=lit.primary,
-        secondary=lit.secondary,
-        emission=lit.emission,
-        global_ambient=lit.global_ambient,
-        lights=lit.lights,
-        color=color_sum(lit.primary, lit.secondary),
-    )
+    normals = np.asarray(normals, dtype=np.float64).reshape(-1, 3)
+    material, eye_lights = material_for(scene, face), eye_space_lights(scene, view)
+    flip = face == "back" and scene.light_model.two_side
+
+    def lit_chunk(rows: slice) -> LitColors:
+        n = safe_normalize(np.asfortranarray(normals[rows]))  # unit, eye space
+        if flip:
+            n = -n
+        # column-major: each coordinate of the chunk's (rows, 3) vectors is one contiguous run
+        return lit_colors(np.asfortranarray(V[rows]), n, material, eye_lights, scene.light_model, scene.terms,
+                          factor_view)
+
+    count = len(V)
+    if count <= CHUNK_ROWS:
+        lit = lit_chunk(slice(0, count))
+        return LightingResult(primary=lit.primary, secondary=lit.secondary, emission=lit.emission,
+                              global_ambient=lit.global_ambient, lights=lit.lights,
+                              color=color_sum(lit.primary, lit.secondary))
+    primary, secondary, color = np.empty((count, 4)), np.empty((count, 4)), np.empty((count, 4))
+    per_vertex = {name: [np.empty(count) for _ in eye_lights] for name in _PER_VERTEX_TERMS}
+
+    def fill(start: int) -> LitColors:
+        rows = slice(start, start + CHUNK_ROWS)
+        lit = lit_chunk(rows)
+        primary[rows], secondary[rows] = lit.primary, lit.secondary
+        color[rows] = color_sum(lit.primary, lit.secondary)
+        for name, arrays in per_vertex.items():
+            for array, chunk_terms in zip(arrays, lit.lights, strict=True):
+                array[rows] = getattr(chunk_terms, name)
+        return lit
+
+    # numpy lets go of the GIL inside each operation, so chunks on other cores run while one thread is in Python
+    with ThreadPoolExecutor(max_workers=os.cpu_count() or 1) as pool:
+        *_, lit = pool.map(fill, range(0, count, CHUNK_ROWS))
+    lights = []
+    for i, chunk_terms in enumerate(lit.lights):  # the last chunk's colour products serve for all
+        whole: dict[str, Any] = {name: arrays[i] for name, arrays in per_vertex.items()}
+        lights.append(replace(chunk_terms, **whole))
+    return LightingResult(primary=primary, secondary=secondary,
+                          emission=np.broadcast_to(lit.emission[0], (count, 3)),
+                          global_ambient=np.broadcast_to(lit.global_ambient[0], (count, 3)),
+                          lights=lights, color=color)
+
+
+_PER_VERTEX_TERMS = ("att", "spot", "n_odot_vp", "n_odot_h", "f", "ambient_scale", "diffuse_scale", "specular_scale")
