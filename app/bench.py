@@ -64,6 +64,44 @@ def main() -> None:
                 print(f"  {kind:7} {shading:12} 1280×720, 8 lights: {seconds * 1000:6.1f} ms a frame "
                       f"(incl. read-back)")
         teaching_views(renderer)
+    idle_cpu()
+
+
+def idle_cpu(seconds: float = 20.0) -> None:
+    """The real app, started as `lighting-lab` is, left alone: its CPU use over `seconds` once idle."""
+    import os
+    import shutil
+    import subprocess
+    import sys
+    import tempfile
+    from pathlib import Path
+
+    command = [sys.executable, "-c", "import os, sys; print(os.getpid(), flush=True); "
+               "os.execv(sys.executable, [sys.executable, '-m', 'app'])"]
+    if not os.environ.get("DISPLAY"):
+        if not shutil.which("xvfb-run"):
+            print("idle app: skipped (no display and no xvfb-run)")
+            return
+        command = ["xvfb-run", "-a", "-s", "-screen 0 1280x720x24 -nolisten tcp", *command]
+    with tempfile.TemporaryDirectory() as home:
+        process = subprocess.Popen(command, env=dict(os.environ, LIGHTING_LAB_HOME=home), stdout=subprocess.PIPE,
+                                   stderr=subprocess.DEVNULL, start_new_session=True)
+        try:
+            assert process.stdout is not None
+            pid = int(process.stdout.readline())
+            time.sleep(6.0)  # started, then past the 3 s of full speed after the last event
+
+            def cpu_seconds() -> float:
+                fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+                return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+
+            before, start = cpu_seconds(), time.monotonic()
+            time.sleep(seconds)
+            share = (cpu_seconds() - before) / (time.monotonic() - start)
+            print(f"idle app: {share:.2%} of one core over {seconds:.0f} s (no frame while nothing happens)")
+        finally:
+            os.killpg(process.pid, 15)
+            process.wait(timeout=30)
 
 
 def teaching_views(renderer: Renderer) -> None:

@@ -822,6 +822,9 @@ def main(scenario: str, home: Path, out: Path) -> int:
     app = LightingLab(None, home)
     params = app.runner_params((1280, 720))
     params.ini_disable = True
+    # The Test Engine steps frames itself; the app's true idle (tested on the real start-up path in
+    # tests/test_app.py) would make it wait for input between its steps.
+    params.fps_idling.enable_idling = False
 
     def test(ctx: Context) -> None:
         first_frame = time.perf_counter() - started

@@ -222,3 +222,40 @@ def test_a_second_signal_saves_the_session_and_forces_the_exit(tmp_path) -> None
     result = subprocess.run([sys.executable, "-c", code], cwd=REPO, capture_output=True, text=True, timeout=60)
     assert result.returncode == 128 + 15 and "still running" not in result.stdout, result.stderr
     assert session_scene(home).material.front.shininess == 42.0  # committed and saved
+
+
+def test_the_idle_app_draws_nothing_yet_a_key_wakes_it_at_once(tmp_path) -> None:
+    """A true idle (no frame while nothing happens) must not cost responsiveness: a key pressed after the app
+    went idle still acts within a moment (here: 4 switches diffuse off, which the autosave records)."""
+    import time
+
+    if not shutil.which("xdotool"):
+        pytest.skip("needs xdotool (apt install xdotool)")
+    lesson = REPO / "presets" / "lessons" / "03-lambert-diffuse.json"
+    process, home, app_pid = start_app(tmp_path, lesson)
+    try:
+        environ = dict(item.split("=", 1) for item in
+                       Path(f"/proc/{app_pid}/environ").read_bytes().decode().split("\0") if "=" in item)
+        x_env = {**os.environ, **{k: environ[k] for k in ("DISPLAY", "XAUTHORITY") if k in environ}}
+        time.sleep(4.0)  # past hello_imgui's 3 s of full speed after the last event: idle now
+        ticks = os.sysconf("SC_CLK_TCK")
+
+        def cpu_seconds() -> float:
+            fields = Path(f"/proc/{app_pid}/stat").read_text().rsplit(")", 1)[1].split()
+            return (int(fields[11]) + int(fields[12])) / ticks
+
+        before, start = cpu_seconds(), time.monotonic()
+        time.sleep(3.0)
+        idle_share = (cpu_seconds() - before) / (time.monotonic() - start)
+        assert idle_share < 0.02, f"the idle app used {idle_share:.1%} of a core"
+        window = subprocess.run(["xdotool", "search", "--name", "Lighting Lab"], env=x_env, capture_output=True,
+                                text=True, timeout=30).stdout.split()
+        assert window, "the app's window is not on the display"
+        subprocess.run(["xdotool", "windowactivate", "--sync", window[0]], env=x_env, timeout=30)
+        subprocess.run(["xdotool", "key", "4"], env=x_env, timeout=30, check=True)
+        deadline = time.monotonic() + 5
+        while time.monotonic() < deadline and session_scene(home).terms.diffuse:
+            time.sleep(0.1)
+        assert not session_scene(home).terms.diffuse, "the key press did not reach the idle app"
+    finally:
+        stop(process)

@@ -32,6 +32,7 @@ from app.ui.views.browser import PresetBrowser, group_title, preset_sources
 from app.ui.views.viewport import FULL_WINDOW, Viewport
 
 ADD_ONS = immapp.AddOnsParams(with_implot=True)  # ImPlot, for the views that plot the equation's curves
+IDLE_FPS = 1 / 600  # with no input, a frame every 10 minutes: the app waits for events and uses no CPU
 SIGNALS = tuple(getattr(signal, name) for name in ("SIGINT", "SIGTERM", "SIGHUP") if hasattr(signal, name))
 
 
@@ -50,6 +51,8 @@ class LightingLab:
         self.theme_applied: tuple[float, bool] | None = None
         self.params: hello_imgui.RunnerParams | None = None
         self.soon: list[Callable[[], object]] = []  # run at the start of the next frame, on the GUI thread
+        self.waker: window.Waker | None = None
+        self.folders_seen: tuple[float, ...] = ()
 
     def call_soon(self, function: Callable[[], object]) -> None:
         """Run `function` at the start of the next frame, on the GUI thread (where GL may be used): for
@@ -61,18 +64,22 @@ class LightingLab:
         be there to answer, and the session keeps unsaved changes): the edit in progress is committed, the
         session and the layout are saved. A second signal before that is done forces the exit."""
         def on_signal(signum: int, _frame: object) -> None:
-            if self.state.exit_requested:  # asked twice: save what can be saved, then go now
-                self.state.document.commit_edit()
-                self.state.document.save_session()
-                os._exit(128 + signum)
-            self.state.quit_confirmed = True
-            self.state.exit_requested = True
-            self.state.status = f"Closing ({signal.Signals(signum).name})…"
-            if self.params is not None:
-                self.params.app_shall_exit = True
+            if self.waker is None:  # once the window is up, the Waker's thread handles signals
+                self.close_for_signal(signum)
 
         for signum in SIGNALS:
             signal.signal(signum, on_signal)
+
+    def close_for_signal(self, signum: int) -> None:
+        if self.state.exit_requested:  # asked twice: save what can be saved, then go now
+            self.state.document.commit_edit()
+            self.state.document.save_session()
+            os._exit(128 + signum)
+        self.state.quit_confirmed = True
+        self.state.exit_requested = True
+        self.state.status = f"Closing ({signal.Signals(signum).name})…"
+        if self.params is not None:
+            self.params.app_shall_exit = True
 
     def view(self, title: str) -> View:
         """The view of that title (after the window started), e.g. view("Viewport")."""
@@ -96,7 +103,7 @@ class LightingLab:
         params.imgui_window_params.default_imgui_window_type = (
             hello_imgui.DefaultImGuiWindowType.provide_full_screen_dock_space)
         params.imgui_window_params.enable_viewports = False
-        params.fps_idling.fps_idle = 0.5  # idle: a frame every 2 s (a clock-free UI); input wakes it at once
+        params.fps_idling.fps_idle = IDLE_FPS  # a true idle: the Waker brings the frames that are needed
         params.ini_folder_type = hello_imgui.IniFolderType.absolute_path
         params.ini_filename = str(self.state.document.home / "imgui-layout.ini")
         params.docking_params = self._docking()
@@ -143,12 +150,22 @@ class LightingLab:
             os._exit(1)  # the runner cannot be left cleanly from post_init; nothing is unsaved yet
         self.views = {spec.title: spec.make(self.renderer) for spec in VIEWS}
         glfw.set_drop_callback(self.glfw_window(), self.on_drop)
+        self.waker = window.Waker(self._needs_frame, self.close_for_signal)
         if self.startup_preset:
             actions.open_preset(self.state, self.startup_preset)
         elif self.startup_note:
             self.state.status = self.startup_note
 
+    def _needs_frame(self) -> bool:
+        """Asked by the Waker every 2 s while the app idles: a preset folder changed (the browser shows it),
+        or the autosave failed and should be tried again."""
+        folders = [source.folder for source in preset_sources(self.state)]
+        seen, self.folders_seen = self.folders_seen, window.folders_signature(folders)
+        return self.state.document.autosave_error is not None or (bool(seen) and seen != self.folders_seen)
+
     def before_exit(self) -> None:
+        if self.waker is not None:
+            self.waker.stop()
         self.state.document.commit_edit()
         self.state.document.save_session()
         for view in self.views.values():
@@ -177,6 +194,8 @@ class LightingLab:
         if was_shown and not state.show_panel:
             imgui.set_window_focus(FULL_WINDOW)  # keys and the mouse go to the full-window view
         self.dialogs.gui(state)
+        if self.dialogs.native is not None:
+            hello_imgui.request_refresh()  # poll the running file dialog until it answers
         viewport = self.views.get("Viewport")
         if not state.show_panel and isinstance(viewport, Viewport):
             viewport.full_window(state)

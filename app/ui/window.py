@@ -5,8 +5,14 @@ UI layer (GLFW and hello_imgui).
 
 from __future__ import annotations
 
+import contextlib
 import os
+import select
+import signal
+import socket
 import sys
+import threading
+from collections.abc import Callable
 from pathlib import Path
 
 # isort: off
@@ -125,3 +131,69 @@ def check_display() -> str | None:
 def _said(reasons: list[str]) -> str:
     """GLFW's error descriptions, as it gave them ("GLFW gave no reason" if it gave none)."""
     return "; ".join(dict.fromkeys(reason for reason in reasons if reason)) or "GLFW gave no reason"
+
+
+class Waker:
+    """Wakes the idle app, which waits for input with no frame at all (a true idle): at once for a signal
+    (SIGINT, SIGTERM, SIGHUP reach it through Python's wakeup fd, and `on_signal` handles them on this
+    thread, since the waiting main thread runs no Python), and every `period` seconds for whatever
+    `should_wake()` says needs a frame (a changed preset folder, an autosave to retry). It wakes the main
+    thread with glfw.post_empty_event(), which GLFW allows from any thread."""
+
+    def __init__(self, should_wake: Callable[[], bool], on_signal: Callable[[int], None], period: float = 2.0) -> None:
+        self.should_wake = should_wake
+        self.on_signal = on_signal
+        self.period = period
+        self.stopped = threading.Event()
+        self.reader, self.writer = socket.socketpair()
+        self.reader.setblocking(False)
+        self.writer.setblocking(False)
+        signal.set_wakeup_fd(self.writer.fileno(), warn_on_full_buffer=False)
+        self.thread = threading.Thread(target=self._run, name="lighting-lab waker", daemon=True)
+        self.thread.start()
+
+    def _run(self) -> None:
+        while not self.stopped.is_set():
+            readable, _, _ = select.select([self.reader], [], [], self.period)
+            if self.stopped.is_set():
+                return
+            if readable:
+                with contextlib.suppress(OSError):
+                    for signum in self.reader.recv(64):  # the idle main thread runs no Python: act here
+                        if signum:
+                            self.on_signal(signum)
+            if readable or self._asks():
+                glfw.post_empty_event()
+
+    def _asks(self) -> bool:
+        try:
+            return self.should_wake()
+        except Exception:  # noqa: BLE001 — a question that fails must not stop the waking
+            return False
+
+    def stop(self) -> None:
+        self.stopped.set()
+        signal.set_wakeup_fd(-1)
+        self.writer.send(b"\0")  # out of select at once
+        self.thread.join(timeout=2.0)
+        self.reader.close()
+        self.writer.close()
+
+
+def folders_signature(folders: list[Path]) -> tuple[float, ...]:
+    """The modification times of each folder and the folders in it, two levels down: a preset added,
+    removed or renamed there changes it. Only stats folders; cheap enough for every 2 s."""
+    times: list[float] = []
+    for folder in folders:
+        level = [folder]
+        for _ in range(3):
+            next_level = []
+            for path in level:
+                try:
+                    times.append(path.stat().st_mtime)
+                    next_level += [child for child in path.iterdir()
+                                   if child.is_dir() and not child.name.startswith(".")]
+                except OSError:
+                    times.append(-1.0)
+            level = next_level
+    return tuple(times)
