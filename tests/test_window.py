@@ -1,0 +1,53 @@
+"""The window's waker: what brings a frame to the truly idle app (a signal, a changed preset folder, an
+autosave to retry), without a window: glfw.post_empty_event is replaced by a recorder."""
+
+from __future__ import annotations
+
+import os
+import signal
+import time
+from pathlib import Path
+
+import pytest
+
+pytest.importorskip("imgui_bundle")
+
+from app.ui import window  # noqa: E402  (after the skip: it needs imgui_bundle and glfw)
+
+
+def wait_for(condition, seconds: float = 3.0) -> bool:  # type: ignore[no-untyped-def]
+    deadline = time.monotonic() + seconds
+    while time.monotonic() < deadline:
+        if condition():
+            return True
+        time.sleep(0.02)
+    return False
+
+
+def test_the_waker_wakes_for_a_signal_at_once_and_for_what_should_wake_asks(monkeypatch) -> None:
+    posted: list[float] = []
+    monkeypatch.setattr(window.glfw, "post_empty_event", lambda: posted.append(time.monotonic()))
+    signals: list[int] = []
+    asked = {"wake": False}
+    previous = signal.signal(signal.SIGUSR1, lambda *_: None)  # Python must handle it to write the fd
+    waker = window.Waker(lambda: asked["wake"], signals.append, period=0.2)
+    try:
+        time.sleep(0.5)
+        assert posted == [], "nothing to do: no frame"
+        os.kill(os.getpid(), signal.SIGUSR1)
+        assert wait_for(lambda: signals == [signal.SIGUSR1] and len(posted) == 1), (signals, posted)
+        asked["wake"] = True
+        assert wait_for(lambda: len(posted) >= 2), "should_wake asked for a frame"
+    finally:
+        waker.stop()
+        signal.signal(signal.SIGUSR1, previous)
+    assert not waker.thread.is_alive()
+
+
+def test_a_new_preset_in_a_folder_changes_the_signature(tmp_path: Path) -> None:
+    (tmp_path / "lessons" / "deep").mkdir(parents=True)
+    before = window.folders_signature([tmp_path])
+    time.sleep(0.02)
+    (tmp_path / "lessons" / "deep" / "new.json").write_text("{}")
+    assert window.folders_signature([tmp_path]) != before
+    assert window.folders_signature([tmp_path / "missing"]) == (-1.0,)
