@@ -25,10 +25,10 @@ from app.core import actions, presets
 from app.core.document import Document
 from app.core.files import one_line, write_new_png
 from app.core.state import LabState
-from app.ui import commands, window
+from app.ui import commands, menus, window
 from app.ui.dialogs import Dialogs
 from app.ui.views import VIEWS, View
-from app.ui.views.browser import PresetBrowser, group_title, preset_sources
+from app.ui.views.browser import preset_sources
 from app.ui.views.viewport import FULL_WINDOW, Viewport
 
 ADD_ONS = immapp.AddOnsParams(with_implot=True)  # ImPlot, for the views that plot the equation's curves
@@ -110,7 +110,7 @@ class LightingLab:
         params.callbacks.load_additional_fonts = window.load_fonts
         params.callbacks.post_init = self.post_init
         params.callbacks.before_exit = self.before_exit
-        params.callbacks.show_menus = self.show_menus
+        params.callbacks.show_menus = lambda: menus.show_menus(self)
         params.callbacks.show_status = self.show_status
         params.callbacks.show_gui = self.show_gui
         params.callbacks.confirm_exit = lambda: actions.request_quit(self.state)
@@ -213,62 +213,6 @@ class LightingLab:
         """A file dropped onto the window opens as a preset (the first one, if several)."""
         if paths:
             actions.open_guarded(self.state, paths[0])
-
-    # ---- menus: the command table, plus the lists that change (recent files, presets, scales) ----
-
-    def show_menus(self) -> None:
-        settings = self.state.document.settings
-        if imgui.begin_menu("File"):
-            commands.menu_items(self, "File")
-            if imgui.begin_menu("Recent files", bool(settings.recent_files)):
-                for index, path in enumerate(settings.recent_files):
-                    if imgui.menu_item(f"{one_line(path)}###recent{index}", "", False)[0]:
-                        actions.open_guarded(self.state, path)
-                imgui.end_menu()
-            imgui.end_menu()
-        for menu in ("Edit", "Terms"):
-            if imgui.begin_menu(menu):
-                commands.menu_items(self, menu)
-                imgui.end_menu()
-        if imgui.begin_menu("Presets"):
-            self.presets_menu()
-            imgui.end_menu()
-        if imgui.begin_menu("View"):
-            commands.menu_items(self, "View")
-            if imgui.begin_menu("UI scale"):
-                for scale in window.UI_SCALES:
-                    if imgui.menu_item(f"{scale:g}×", "", settings.ui_scale == scale)[0]:
-                        settings.ui_scale = scale
-                        self.state.document.save_session()
-                imgui.end_menu()
-            imgui.end_menu()
-        if imgui.begin_menu("Help"):
-            commands.menu_items(self, "Help")
-            imgui.end_menu()
-
-    def presets_menu(self) -> None:
-        """The browser's folders as menus, named as its thumbnails are (its cache: no rescan per frame)."""
-        browser = self.views.get("Presets")
-        if not isinstance(browser, PresetBrowser):
-            return
-        for index, source in enumerate(preset_sources(self.state)):
-            if index > 0 and not imgui.begin_menu(source.title):
-                continue
-            for group, paths in browser.groups.get(source.folder, {}).items():
-                if group and not imgui.begin_menu(group_title(group)):
-                    continue
-                for path in paths:
-                    entry = browser.entries.get(path)
-                    label = entry.name if entry is not None else path.stem
-                    if imgui.menu_item(f"{label}###{path}", "", False)[0]:
-                        actions.open_guarded(self.state, path, source.shipped)
-                if group:
-                    imgui.end_menu()
-            if index > 0:
-                imgui.end_menu()
-        imgui.separator()
-        if imgui.menu_item("Add a folder of presets…", "", False)[0]:
-            actions.ask_preset_folder(self.state)
 
     # ---- commands that need the window ----
 
