@@ -1,7 +1,8 @@
 """Tooltip texts for the control panel: symbol, GL name, meaning, range, GL default and the usual misconception.
 
-Pure core: must not import moderngl, glfw or imgui_bundle. Sources: spec.md §1.2 (symbols), §2 (defaults,
-ranges), §5 (a student's summary vs the spec). Equation numbers are those of the GL 2.1 spec, §2.14.1.
+Pure core: must not import moderngl, glfw or imgui_bundle. Sources: the GL 2.1 specification, §2.14.1 (the
+symbols, Table 2.10 ranges and eqs. 2.2–2.5) and Tables 6.12–6.13 (defaults); the misconceptions are those of
+a student's summary of the equation that the project answers.
 """
 
 from __future__ import annotations
@@ -16,13 +17,13 @@ NOT_GL_STATE = "Lighting Lab switch (not GL state)"
 
 @dataclass(frozen=True)
 class HelpEntry:
-    symbol: str  # as in spec.md §1.2, e.g. "s_rm"
+    symbol: str  # as GL 2.1 Table 2.10 writes it, e.g. "s_rm"
     gl_name: str  # e.g. "GL_SHININESS (glMaterial)"
     meaning: str
     legal_range: str = ""
     default: str = ""  # GL's initial value; names light 0 and lights 1-7 where they differ
     equation: str = ""  # where it appears in the equation, with the spec's equation number
-    misconception: str = ""  # the summary's mistake (spec.md §5), if it makes one
+    misconception: str = ""  # the student's summary's mistake about it, if it makes one
 
     @property
     def gl_token(self) -> str:
