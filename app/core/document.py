@@ -404,40 +404,39 @@ class Document:
     def _keep_beside(self, file: Path, data: bytes, problems: list[str]) -> None:
         """A file with bad fields: a copy of it is kept as NAME.bad (NAME-2.bad…), then it is rewritten
         from what was restored. If no copy can be made, it is never overwritten."""
-        copy: Path | None = None
-        try:
-            copy = new_file(self.home, file.name, ".bad")
-            atomic_write_bytes(copy, data)
-        except OSError as error:
-            if copy is not None:
-                with contextlib.suppress(OSError):
-                    copy.unlink()
-            self._held.add(file)
-            kept = (f"it could not be copied aside ({error.strerror or error}), so it is left as it is and not "
-                    "autosaved")
-        else:
-            kept = f"the file was kept as {copy.name}"
+        aside, kept = self._aside(file, ".bad", lambda copy: atomic_write_bytes(copy, data), "copied aside")
+        if aside is not None:
             self._repair = True
+            kept = f"the file was kept as {aside.name}"
         self.notes.append(one_line(f"{file.name}: {'; '.join(problems)} ({kept})"))
 
     def _set_aside(self, file: Path, problem: _Unusable, consequence: str) -> None:
         """A file that cannot be used at all: moved aside as NAME.bad or NAME.newer, never overwritten."""
-        aside: Path | None = None
-        try:
-            aside = new_file(self.home, file.name, ".newer" if problem.newer else ".bad")
+        def move(aside: Path) -> None:
             if file.is_dir() and not file.is_symlink():
                 aside.unlink()  # a folder cannot be renamed over the file that holds its new name
             os.replace(file, aside)
+
+        aside, kept = self._aside(file, ".newer" if problem.newer else ".bad", move, "moved aside")
+        if aside is not None:
+            kept = f"the file was moved to {aside.name}"
+        self.notes.append(one_line(f"{file.name} could not be read: it {problem.rule}; {consequence} ({kept})"))
+
+    def _aside(self, file: Path, suffix: str, put: Callable[[Path], None], done: str) -> tuple[Path | None, str]:
+        """Put `file` aside under a new NAME<suffix> with `put`: (that path, ""). On failure the half-made
+        name is removed and `file` held (never autosaved over): (None, why, in words for the note)."""
+        aside: Path | None = None
+        try:
+            aside = new_file(self.home, file.name, suffix)
+            put(aside)
         except OSError as error:
             if aside is not None:
                 with contextlib.suppress(OSError):
                     aside.unlink()
             self._held.add(file)
-            kept = (f"it could not be moved aside ({error.strerror or error}), so it is left as it is and not "
-                    "autosaved")
-        else:
-            kept = f"the file was moved to {aside.name}"
-        self.notes.append(one_line(f"{file.name} could not be read: it {problem.rule}; {consequence} ({kept})"))
+            return None, (f"it could not be {done} ({error.strerror or error}), so it is left as it is and "
+                          "not autosaved")
+        return aside, ""
 
 
 # ---- the session and settings files, read as presets are (the same parser and rules) ----
