@@ -51,3 +51,20 @@ def test_a_new_preset_in_a_folder_changes_the_signature(tmp_path: Path) -> None:
     (tmp_path / "lessons" / "deep" / "new.json").write_text("{}")
     assert window.folders_signature([tmp_path]) != before
     assert window.folders_signature([tmp_path / "missing"]) == (-1.0,)
+
+
+def test_the_idle_app_asks_for_a_frame_when_a_preset_folder_changes_or_the_autosave_failed(tmp_path: Path) -> None:
+    from app.core import actions
+    from app.ui.host import LightingLab
+
+    own = tmp_path / "mine"
+    own.mkdir()
+    app = LightingLab(None, tmp_path / "home")
+    actions.add_preset_folder(app.state, own)
+    assert not app._needs_frame() and not app._needs_frame()  # the first look only learns the folders
+    time.sleep(0.02)
+    (own / "new.json").write_text("{}")
+    assert app._needs_frame(), "a preset added to the teacher's folder brings a frame (the browser shows it)"
+    assert not app._needs_frame()
+    app.state.document.autosave_error = "Autosave failed: the disk is full"
+    assert app._needs_frame(), "a failed autosave brings frames to retry it"
