@@ -7,7 +7,7 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 from app.core import analysis, curves
@@ -188,4 +188,7 @@ def test_every_marked_point_is_on_its_curve_for_any_legal_scene(scene: Scene, se
     V = rng.uniform(-3.0, 3.0, 3)
     n = rng.normal(size=3)
     readout = analysis.readout(scene, V, n / np.linalg.norm(n), face)  # type: ignore[arg-type]
+    # A light shining straight at the viewer has h_i = 0 and no ĥ_i (eq. 2.3 leaves it undefined; both
+    # take it as 0): the swept curve, which rebuilds VP_pli from θ, is off by rounding there. Not a pin.
+    assume(all(float(np.linalg.norm(f.VP + readout.toward_eye)) > 1e-6 for f in readout.lights))
     check_marks_on_curves(scene, readout, interpolate=False)
