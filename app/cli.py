@@ -3,6 +3,7 @@
     lighting-lab [PRESET.json]
     lighting-lab render PRESET.json -o OUT.png [--size WxH] [--shading per_vertex|per_fragment]
     lighting-lab probe PRESET.json --pixel X,Y [--size WxH] [--shading per_vertex|per_fragment] [--json]
+    lighting-lab export PRESET.json (--c OUT.c [--size WxH] | --c-snippet [OUT])
 
 Bad input gets one line on stderr and exit status 2; a missing GL or display gets one line and 1, and so
 does a probed pixel that shows the background. Every message is one line, with line breaks in file names
@@ -109,6 +110,24 @@ def _probe_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _export_parser() -> argparse.ArgumentParser:
+    parser = _OneLineParser(
+        prog="lighting-lab export",
+        description="Write a preset as OpenGL 1.x/2.1 C code: the glLight/glMaterial/glLightModel calls that set "
+                    "what differs from GL's defaults, each commented with its spec symbol (--c-snippet), or a "
+                    "complete GLFW 3 program that draws the preset's per-vertex picture with fixed-function "
+                    "lighting (--c). Nothing needs GL to write them.")
+    parser.add_argument("preset", help="the preset file (.json) to export")
+    what = parser.add_mutually_exclusive_group(required=True)
+    what.add_argument("--c", metavar="OUT.c", help="write a complete C program (build and run: see its first lines)")
+    what.add_argument("--c-snippet", nargs="?", const="-", metavar="OUT",
+                      help="write the lighting calls as one C function (to standard output without OUT)")
+    parser.add_argument("--size", type=_image_size, default=(800, 600), metavar="WxH",
+                        help="the program's window size (default 800x600, as render's); the program also "
+                             "takes --size WxH")
+    return parser
+
+
 def _main_parser() -> argparse.ArgumentParser:
     parser = _OneLineParser(
         prog="lighting-lab",
@@ -201,12 +220,49 @@ def probe_command(argv: Sequence[str]) -> int:
     return 0
 
 
+def export_command(argv: Sequence[str]) -> int:
+    from app.core import export_c, presets
+    from app.core.files import NotARegularFile, atomic_write_bytes
+
+    args = _export_parser().parse_args(argv)
+    try:
+        scene = presets.load(args.preset)
+    except presets.PresetError as error:
+        _say("export", str(error))
+        return EXIT_BAD_INPUT
+    if args.c is not None:
+        output, text = args.c, export_c.c_program(scene, args.size)
+    else:
+        output, text = args.c_snippet, export_c.c_snippet(scene)
+    if output == "-":
+        sys.stdout.flush()
+        sys.stdout.buffer.write(text.encode("utf-8"))  # UTF-8 whatever the locale, as in the file
+        sys.stdout.buffer.flush()
+        return 0
+    path = Path(output)
+    if not path.parent.is_dir():
+        _say("export", f"the folder '{path.parent}' for {path.name} does not exist; create it first")
+        return EXIT_BAD_INPUT
+    try:
+        atomic_write_bytes(path, text.encode("utf-8"))
+    except NotARegularFile as error:
+        _say("export", f"'{path}' is {error.kind}, not a file that C code can replace; give a file name such as "
+             "scene.c")
+        return EXIT_BAD_INPUT
+    except OSError as error:
+        _say("export", f"cannot write {path}: {error.strerror or error}")
+        return EXIT_BAD_INPUT
+    return 0
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
     if argv and argv[0] == "render":
         return render_command(argv[1:])
     if argv and argv[0] == "probe":
         return probe_command(argv[1:])
+    if argv and argv[0] == "export":
+        return export_command(argv[1:])
     args = _main_parser().parse_args(argv)
     from app.ui.host import run_app
 

@@ -1,0 +1,544 @@
+"""The scene as OpenGL 1.x/2.1 C code: the glLight/glMaterial/glLightModel calls that set it (`c_snippet`),
+and a whole GLFW 3 program that draws the app's per-vertex picture with fixed-function lighting (`c_program`).
+
+Pure core: must not import moderngl, glfw or imgui_bundle; it writes text and runs nothing.
+The snippet sets only state that differs from GL's initial values (GL 2.1 Tables 6.12, 6.13) and can change
+the picture, each call commented with the spec symbol it sets; tests/test_export.py compiles the program for
+every shipped preset and compares its frame with `lighting-lab render --shading per_vertex`.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+
+import numpy as np
+
+from app.core.camera import light_in_eye_space, view_matrix
+from app.core.geometry import build_mesh
+from app.core.model import (
+    MAX_LIGHTS,
+    SPOT_CUTOFF_NONE,
+    LightModel,
+    Material,
+    Scene,
+    default_light,
+)
+
+DEFAULT_WINDOW_SIZE = (800, 600)  # as `lighting-lab render`
+SNIPPET_FUNCTION = "set_up_lighting"
+
+# What each term switch of the app becomes in GL state, which has no switches (GL 2.1 §2.14.1 term by term).
+TERM_AS_GL_STATE = {
+    "emission": "e_cm = 0 (both faces)",
+    "global_ambient": "a_cs = 0",
+    "ambient": "a_cli = 0 (every light)",
+    "diffuse": "d_cli = 0 (every light; d_cm keeps its alpha, the lit alpha)",
+    "specular": "s_cli = 0 (every light)",
+    "attenuation": "k_0i, k_1i, k_2i = 1, 0, 0 (att_i = 1)",
+    "spot": "c_rli = 180 (spot_i = 1)",
+}
+# One GL parameter: (scene attribute, GL name, symbol, meaning, the term switch that zeroes it or None).
+_Parameter = tuple[str, str, str, str, str | None]
+_MATERIAL_PARAMETERS: tuple[_Parameter, ...] = (
+    ("emission", "GL_EMISSION", "e_cm", "emissive colour", "emission"),
+    ("ambient", "GL_AMBIENT", "a_cm", "ambient reflectance", None),
+    ("diffuse", "GL_DIFFUSE", "d_cm", "diffuse reflectance (its alpha is the lit alpha)", None),
+    ("specular", "GL_SPECULAR", "s_cm", "specular colour", None),
+)
+_SHININESS: _Parameter = ("shininess", "GL_SHININESS", "s_rm", "specular exponent", None)
+_LIGHT_COLOURS: tuple[_Parameter, ...] = (  # the symbol without the light's number
+    ("ambient", "GL_AMBIENT", "a_cl", "ambient intensity", "ambient"),
+    ("diffuse", "GL_DIFFUSE", "d_cl", "diffuse intensity", "diffuse"),
+    ("specular", "GL_SPECULAR", "s_cl", "specular intensity", "specular"),
+)
+_LIGHT_SCALARS: tuple[_Parameter, ...] = (  # {i}: the light's number
+    ("spot_exponent", "GL_SPOT_EXPONENT", "s_rl{i}", "spot exponent", None),
+    ("spot_cutoff", "GL_SPOT_CUTOFF", "c_rl{i}", "spot cutoff, the cone's half-angle in degrees", "spot"),
+    ("constant_attenuation", "GL_CONSTANT_ATTENUATION", "k_0{i}", "constant attenuation", "attenuation"),
+    ("linear_attenuation", "GL_LINEAR_ATTENUATION", "k_1{i}", "linear attenuation", "attenuation"),
+    ("quadratic_attenuation", "GL_QUADRATIC_ATTENUATION", "k_2{i}", "quadratic attenuation", "attenuation"),
+)
+_DEFAULT_POSITION = [0.0, 0.0, 1.0, 0.0]  # P_pli, eye space (GL 2.1 Table 6.13)
+_DEFAULT_SPOT_DIRECTION = [0.0, 0.0, -1.0]  # s_dli, eye space
+_COLOR_CONTROL_TOKENS = (  # GL 1.2 names, absent from the GL 1.1 <GL/gl.h> of some systems
+    ("GL_LIGHT_MODEL_COLOR_CONTROL", "0x81F8"),
+    ("GL_SINGLE_COLOR", "0x81F9"),
+    ("GL_SEPARATE_SPECULAR_COLOR", "0x81FA"),
+)
+
+
+def scene_as_gl_state(scene: Scene) -> Scene:
+    """A copy of `scene` with every term switch on and each switched-off term zeroed in GL state instead.
+
+    GL has no term switches, but each has an exact equivalent in GL state (TERM_AS_GL_STATE; GL 2.1
+    §2.14.1): the copy gives GL's picture of the scene as the app shows it with its switches. A solo is
+    the other additive terms switched off, so it is covered too. Alphas are kept (the lit alpha is d_cm's).
+    """
+    gl_scene = scene.copy()
+    terms = gl_scene.terms
+    if not terms.emission:
+        for material in (gl_scene.material.front, gl_scene.material.back):
+            material.emission = [0.0, 0.0, 0.0, material.emission[3]]
+    if not terms.global_ambient:
+        gl_scene.light_model.ambient = [0.0, 0.0, 0.0, gl_scene.light_model.ambient[3]]
+    for light in gl_scene.lights:
+        if not terms.ambient:
+            light.ambient = [0.0, 0.0, 0.0, light.ambient[3]]
+        if not terms.diffuse:
+            light.diffuse = [0.0, 0.0, 0.0, light.diffuse[3]]
+        if not terms.specular:
+            light.specular = [0.0, 0.0, 0.0, light.specular[3]]
+        if not terms.attenuation:
+            light.constant_attenuation, light.linear_attenuation, light.quadratic_attenuation = 1.0, 0.0, 0.0
+        if not terms.spot:
+            light.spot_cutoff = SPOT_CUTOFF_NONE
+    for name in vars(terms):
+        setattr(terms, name, True)
+    return gl_scene
+
+
+# ---- C text ----
+
+
+def c_float(value: float) -> str:
+    """A C float literal that rounds to the same float32 as the app's uniform: 0.8f, 76.8f, 1e-06f."""
+    text = repr(float(value))
+    return f"{text}f" if ("." in text or "e" in text) else f"{text}.0f"
+
+
+def _c_vector(values: Iterable[float]) -> str:
+    return "{" + ", ".join(c_float(v) for v in values) + "}"
+
+
+def _c_comment(text: str) -> str:
+    """`text` made safe inside /* */ (a preset's name or notes may hold anything)."""
+    safe = "".join(ch if ch.isprintable() else " " for ch in text)
+    return safe.replace("*/", "* /").replace("/*", "/ *")
+
+
+def _c_string(text: str) -> str:
+    """A C string literal of `text`, ASCII only (other characters as \\x escapes of their UTF-8 bytes)."""
+    out = []
+    for byte in text.encode("utf-8"):
+        ch = chr(byte)
+        if ch in '"\\':
+            out.append("\\" + ch)
+        elif 32 <= byte < 127 and ch != "?":  # '?' escaped: no trigraphs
+            out.append(ch)
+        else:
+            out.append(f"\\{byte:03o}")
+    return '"' + "".join(out) + '"'
+
+
+def _vector_call(lines: list[str], function: str, arguments: str, name: str, values: list[float],
+                 comment: str) -> None:
+    """`const GLfloat name[] = {...};` and the call that takes it: glLightfv(GL_LIGHT0, GL_DIFFUSE, d_cl0)."""
+    lines.append(f"    const GLfloat {name}[] = {_c_vector(values)};")
+    lines.append(f"    {function}({arguments}, {name});  /* {comment} */")
+
+
+def _switched_off(note: str | None, terms_off: set[str]) -> str:
+    return f"; 0 here: the app's {note} term is off" if note in terms_off else ""
+
+
+_FACE_WORDS = {"GL_FRONT": "", "GL_BACK": ", back face", "GL_FRONT_AND_BACK": ", both faces"}
+
+
+def _material_lines(gl_scene: Scene, terms_off: set[str]) -> list[str]:
+    """glMaterial calls for what differs from GL's initial material (Table 6.12), front and back.
+
+    One-sided lighting uses only the front material, so the back one is left out then; a value both faces
+    share is set once, for GL_FRONT_AND_BACK.
+    """
+    default = Material()
+    front, back = gl_scene.material.front, gl_scene.material.back
+    two_side = gl_scene.light_model.two_side
+    lines: list[str] = []
+    for attribute, pname, symbol, meaning, note in (*_MATERIAL_PARAMETERS, _SHININESS):
+        values = {"GL_FRONT": getattr(front, attribute), "GL_BACK": getattr(back, attribute)}
+        faces = [face for face in ("GL_FRONT", "GL_BACK") if (face == "GL_FRONT" or two_side)
+                 and values[face] != getattr(default, attribute)]
+        if len(faces) == 2 and values["GL_FRONT"] == values["GL_BACK"]:
+            faces = ["GL_FRONT_AND_BACK"]
+        for face in faces:
+            value = values["GL_BACK" if face == "GL_BACK" else "GL_FRONT"]
+            comment = f"{symbol}: {meaning}{_FACE_WORDS[face]}{_switched_off(note, terms_off)}"
+            if isinstance(value, list):
+                name = f"{symbol}_back" if face == "GL_BACK" else symbol
+                _vector_call(lines, "glMaterialfv", f"{face}, {pname}", name, value, comment)
+            else:
+                lines.append(f"    glMaterialf({face}, {pname}, {c_float(value)});  /* {comment} */")
+    return lines
+
+
+def _light_model_lines(gl_scene: Scene, terms_off: set[str]) -> list[str]:
+    """glLightModel calls for what differs from GL's initial light model (Table 6.12)."""
+    model, default = gl_scene.light_model, LightModel()
+    lines: list[str] = []
+    if model.ambient != default.ambient:
+        _vector_call(lines, "glLightModelfv", "GL_LIGHT_MODEL_AMBIENT", "a_cs", model.ambient,
+                     f"a_cs: the scene's ambient colour{_switched_off('global_ambient', terms_off)}")
+    if model.local_viewer != default.local_viewer:
+        lines.append("    glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, GL_TRUE);  "
+                     "/* v_bs: local viewer, at (0, 0, 0) in eye coordinates */")
+    if model.two_side != default.two_side:
+        lines.append("    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);  "
+                     "/* t_bs: two-sided, back faces lit with the back material and -n */")
+    if model.color_control != default.color_control:
+        lines.append("    glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SEPARATE_SPECULAR_COLOR);  "
+                     "/* c_es: specular in the secondary colour, added after interpolation */")
+    return lines
+
+
+def _light_lines(gl_scene: Scene, index: int, terms_off: set[str]) -> list[str]:
+    """glLight calls for light `index`'s colours, spot and attenuation that differ from its initial state
+    (Table 6.13: light 0 has white diffuse and specular, the others black), then glEnable(GL_LIGHTi)."""
+    light, default = gl_scene.lights[index], default_light(index)
+    target = f"GL_LIGHT{index}"
+    lines: list[str] = []
+    for attribute, pname, stem, meaning, note in _LIGHT_COLOURS:
+        values = getattr(light, attribute)
+        if values != getattr(default, attribute):
+            _vector_call(lines, "glLightfv", f"{target}, {pname}", f"{stem}{index}", values,
+                         f"{stem}{index}: {meaning} of light {index}{_switched_off(note, terms_off)}")
+    for attribute, pname, symbol, meaning, note in _LIGHT_SCALARS:
+        value = getattr(light, attribute)
+        if attribute == "spot_exponent" and not light.is_spot:
+            continue  # s_rli is used only inside a cone
+        if value != getattr(default, attribute):
+            name = symbol.format(i=index)
+            lines.append(f"    glLightf({target}, {pname}, {c_float(value)});  "
+                         f"/* {name}: {meaning}{_switched_off(note, terms_off)} */")
+    lines.append(f"    glEnable({target});  /* light {index} on: its terms join the sum */")
+    return lines
+
+
+def _placement_lines(gl_scene: Scene, view: np.ndarray) -> tuple[list[str], list[str]]:
+    """glLightfv(GL_POSITION / GL_SPOT_DIRECTION) calls of the enabled lights, (eye-space, world-space).
+
+    GL multiplies a position (4×4) and a spot direction (upper 3×3) by the modelview current at the call and
+    keeps the result in eye coordinates (GL 2.1 §2.14.2): an "eye" light is given under the identity, a
+    "world" light after the view matrix. A call is written where the stored eye-space value differs from
+    GL's initial (0, 0, 1, 0) and (0, 0, −1); a spot direction only for a spot light (c_rli ≠ 180).
+    """
+    eye_lines: list[str] = []
+    world_lines: list[str] = []
+    for index, light in enumerate(gl_scene.lights):
+        if not light.enabled:
+            continue
+        position, direction = light_in_eye_space(light, view)
+        lines = world_lines if light.space == "world" else eye_lines
+        space = "world space, moved by the view" if light.space == "world" else "eye space"
+        kind = "directional" if light.is_directional else "positional"
+        if [float(v) for v in position] != _DEFAULT_POSITION:
+            _vector_call(lines, "glLightfv", f"GL_LIGHT{index}, GL_POSITION", f"P_pl{index}", light.position,
+                         f"P_pl{index}: light {index}'s position, {space}; w = {light.position[3]:g}: {kind}")
+        if light.is_spot and [float(v) for v in direction] != _DEFAULT_SPOT_DIRECTION:
+            _vector_call(lines, "glLightfv", f"GL_LIGHT{index}, GL_SPOT_DIRECTION", f"s_dl{index}",
+                         light.spot_direction, f"s_dl{index}: light {index}'s spot direction, {space}")
+    return eye_lines, world_lines
+
+
+def _has_world_placement(scene: Scene) -> bool:
+    return bool(_placement_lines(scene_as_gl_state(scene), view_matrix(scene.camera))[1])
+
+
+def _header_lines(scene: Scene, gl_scene: Scene) -> list[str]:
+    terms_off = [name for name in TERM_AS_GL_STATE if not getattr(scene.terms, name)]
+    lines = [
+        f"/* Lighting Lab scene \"{_c_comment(scene.name or 'untitled')}\" as OpenGL 1.x/2.1 lighting state",
+        " * (GL 2.1 spec §2.14; each call is commented with the symbol it sets).",
+        " * Only what differs from GL's initial state (GL 2.1 Tables 6.12, 6.13) and can change the picture is",
+        " * set: state that cannot (disabled lights, the back material of one-sided lighting, the spot",
+        " * direction and exponent of a light with c_rli = 180) is left out.",
+    ]
+    if terms_off:
+        lines.append(" * GL has no term switches; the app's switched-off terms are written as the GL state that")
+        lines.append(" * gives the same picture:")
+        lines += [f" *   {name} off: {TERM_AS_GL_STATE[name]}" for name in terms_off]
+    if scene.view.shading == "per_fragment":
+        lines.append(" * The preset shades per fragment, which GL 1.x/2.1 cannot: GL lights each vertex and")
+        lines.append(" * interpolates the colours (glShadeModel(GL_SMOOTH), its default), as the app's per-vertex")
+        lines.append(" * shading does.")
+    disabled = [i for i, light in enumerate(gl_scene.lights) if not light.enabled
+                and _light_differs(gl_scene, i)]
+    if disabled:
+        names = ", ".join(f"GL_LIGHT{i}" for i in disabled)
+        lines.append(f" * {names}: off in this scene; its settings are left out.")
+    lines.append(" */")
+    return lines
+
+
+def _light_differs(scene: Scene, index: int) -> bool:
+    light, default = scene.lights[index], default_light(index)
+    default.enabled, default.space = light.enabled, light.space
+    return light != default
+
+
+def c_snippet(scene: Scene) -> str:
+    """The scene's lighting as a C function `set_up_lighting` of GL 1.x/2.1 calls, with a comment.
+
+    The function takes the view matrix (16 GLfloats, column-major, what gluLookAt loads) when a light is in
+    world space, else nothing. It keeps the caller's modelview matrix (glPushMatrix/glPopMatrix) and leaves
+    GL_MODELVIEW as the matrix mode. The text starts with the header comment and ends with a newline.
+    """
+    gl_scene = scene_as_gl_state(scene)
+    terms_off = {name for name in TERM_AS_GL_STATE if not getattr(scene.terms, name)}
+    view = view_matrix(scene.camera)
+    lines = _header_lines(scene, gl_scene)
+    material = _material_lines(gl_scene, terms_off)
+    model = _light_model_lines(gl_scene, terms_off)
+    eye_lines, world_lines = _placement_lines(gl_scene, view)
+    uses_color_control = gl_scene.light_model.color_control != LightModel().color_control
+    if uses_color_control:
+        for token, value in _COLOR_CONTROL_TOKENS:
+            lines += [f"#ifndef {token}", f"#define {token} {value}", "#endif"]
+    parameter = "const GLfloat view[16]" if world_lines else "void"
+    lines += [f"static void {SNIPPET_FUNCTION}({parameter})", "{",
+              "    glEnable(GL_LIGHTING);  /* lighting on: each vertex gets the lit colour c (GL 2.1 §2.14.1) */"]
+    if material:
+        lines += ["", "    /* the material (glMaterial) */", *material]
+    if model:
+        lines += ["", "    /* the light model (glLightModel) */", *model]
+    for index in range(MAX_LIGHTS):
+        light = gl_scene.lights[index]
+        if light.enabled:
+            space = "world space" if light.space == "world" else "eye space (it moves with the eye)"
+            lines += ["", f"    /* light {index}: {light.kind}, in {space} */",
+                      *_light_lines(gl_scene, index, terms_off)]
+    if eye_lines or world_lines:
+        lines += ["",
+                  "    /* positions and spot directions: GL transforms them by the modelview current at the call",
+                  "       and keeps them in eye coordinates (GL 2.1 §2.14.2) */",
+                  "    glMatrixMode(GL_MODELVIEW);",
+                  "    glPushMatrix();"]
+        if eye_lines:
+            lines += ["    glLoadIdentity();  /* eye-space lights: given in eye coordinates, as a headlight */",
+                      *eye_lines]
+        if world_lines:
+            lines += ["    glLoadMatrixf(view);  /* world-space lights: after the view matrix, as after gluLookAt */",
+                      *world_lines]
+        lines.append("    glPopMatrix();")
+    lines.append("}")
+    return "\n".join(lines) + "\n"
+
+
+# ---- the whole program ----
+
+
+def _c_rows(array: np.ndarray, per_line: int) -> str:
+    """Rows of a numeric (N, k) array as C initialiser text: `{a, b, c}, ` groups, `per_line` rows a line.
+
+    Floats are written with 9 significant digits, which give back the same float32.
+    """
+    formatted = [("{" + ", ".join(_c_number(v) for v in row) + "}") for row in array.tolist()]
+    return ",\n".join("    " + ", ".join(formatted[i:i + per_line]) for i in range(0, len(formatted), per_line))
+
+
+def _c_number(value: float | int) -> str:
+    return str(value) if isinstance(value, int) else f"{value:.9g}"
+
+
+def _flat(values: np.ndarray) -> str:
+    return ", ".join(_c_number(v) for v in values.tolist())
+
+
+def c_program(scene: Scene, size: tuple[int, int] = DEFAULT_WINDOW_SIZE) -> str:
+    """A complete C program (GLFW 3 and GL 1.x/2.1) that draws the scene as the app's per-vertex renderer does.
+
+    The same mesh (app/core/geometry.py, as static arrays drawn with glDrawElements), the app's own view
+    matrix and projection (app/core/camera.py), the background, the depth test, and the lighting state of
+    c_snippet(scene). `size` (width, height) is the window's default; `--size WxH` changes it at run time and
+    `--ppm FILE` writes the first frame as a binary PPM and exits. The text ends with a newline.
+    """
+    width, height = size
+    camera = scene.camera
+    view = view_matrix(camera)
+    mesh = build_mesh(scene.view.object, scene.view.tessellation)
+    view_gl = np.asarray(view.T, dtype=np.float32).reshape(-1)  # column-major, float32 as the app uploads it
+    red, green, blue = scene.view.background
+    calls_view = _has_world_placement(scene)
+    eye, target, up = (", ".join(f"{v:g}" for v in vector) for vector in (camera.eye, camera.target, camera.up))
+    name = _c_comment(scene.name or "untitled")
+    parts = [
+        f"/* \"{name}\": a Lighting Lab scene as an OpenGL 1.x/2.1 program with fixed-function lighting.",
+        " * Written by `lighting-lab export PRESET --c FILE.c`; it draws what `lighting-lab render PRESET",
+        " * --shading per_vertex` draws.",
+        " *",
+        " * Build: cc FILE.c $(pkg-config --cflags --libs glfw3 gl) -lm -o scene",
+        f" * Run:   ./scene [--size WxH] [--ppm OUT.ppm]   (window {width}x{height} by default; Esc closes it)",
+        " *        --ppm draws one frame, writes it as a binary PPM and exits (headless: xvfb-run -a ./scene ...).",
+        " */",
+        "#include <GLFW/glfw3.h>",
+        "#include <math.h>",
+        "#include <stdio.h>",
+        "#include <stdlib.h>",
+        "#include <string.h>",
+        "",
+        "/* ---- the lighting (lighting-lab export PRESET --c-snippet) ---- */",
+        "",
+        c_snippet(scene).rstrip("\n"),
+        "",
+        "/* ---- the camera: the app's own matrices (app/core/camera.py) ---- */",
+        "",
+        f"/* gluLookAt(eye {eye}, target {target}, up {up}): world to eye, column-major */",
+        f"static const GLfloat camera_view[16] = {{{_flat(view_gl)}}};",
+        "",
+        f"/* gluPerspective({camera.fov_y_deg!r}, width / height, {camera.near!r}, {camera.far!r}), written out */",
+        "static void load_projection(int width, int height)",
+        "{",
+        "    const double pi = 3.14159265358979323846;",
+        f"    const double fov_y_deg = {camera.fov_y_deg!r}, near = {camera.near!r}, far = {camera.far!r};",
+        "    const double aspect = (double)width / (double)(height > 0 ? height : 1);",
+        "    const double f = 1.0 / tan(fov_y_deg * (pi / 180.0) / 2.0);",
+        "    GLdouble projection[16] = {0};  /* column-major */",
+        "    projection[0] = f / aspect;",
+        "    projection[5] = f;",
+        "    projection[10] = (far + near) / (near - far);",
+        "    projection[11] = -1.0;",
+        "    projection[14] = 2.0 * far * near / (near - far);",
+        "    glMatrixMode(GL_PROJECTION);",
+        "    glLoadMatrixd(projection);",
+        "}",
+        "",
+        f"/* ---- the mesh: Lighting Lab's {scene.view.object}, tessellation {scene.view.tessellation} "
+        "(app/core/geometry.py), object space = world space ---- */",
+        "",
+        f"#define VERTEX_COUNT {len(mesh.positions)}",
+        f"#define INDEX_COUNT {mesh.indices.size}",
+        "static const GLfloat positions[VERTEX_COUNT][3] = {",
+        _c_rows(mesh.positions, 4),
+        "};",
+        "static const GLfloat normals[VERTEX_COUNT][3] = {  /* unit length */",
+        _c_rows(mesh.normals, 4),
+        "};",
+        "static const GLuint indices[INDEX_COUNT] = {  /* triangles, counter-clockwise seen from outside */",
+        _c_rows(mesh.indices.astype(np.int64), 6).replace("{", "").replace("}", ""),
+        "};",
+        "",
+        "/* ---- drawing ---- */",
+        "",
+        "static void draw(int width, int height)",
+        "{",
+        "    glViewport(0, 0, width, height);",
+        f"    glClearColor({c_float(red)}, {c_float(green)}, {c_float(blue)}, 1.0f);",
+        "    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);",
+        "    load_projection(width, height);",
+        "    glMatrixMode(GL_MODELVIEW);",
+        "    glLoadMatrixf(camera_view);  /* the object's model matrix is the identity */",
+        "    glEnableClientState(GL_VERTEX_ARRAY);",
+        "    glEnableClientState(GL_NORMAL_ARRAY);",
+        "    glVertexPointer(3, GL_FLOAT, 0, positions);",
+        "    glNormalPointer(GL_FLOAT, 0, normals);",
+        "    glDrawElements(GL_TRIANGLES, INDEX_COUNT, GL_UNSIGNED_INT, indices);",
+        "}",
+        "",
+        _PROGRAM_MAIN.replace("@WIDTH@", str(width)).replace("@HEIGHT@", str(height))
+        .replace("@TITLE@", _c_string(f"Lighting Lab: {scene.name or 'untitled'}"))
+        .replace("@SET_UP_LIGHTING@", f"{SNIPPET_FUNCTION}({'camera_view' if calls_view else ''})"),
+    ]
+    return "\n".join(parts)
+
+
+_PROGRAM_MAIN = r"""/* The frame in the back buffer (what the next swap shows) as a binary PPM, top row first. */
+static int write_ppm(const char *path, int width, int height)
+{
+    unsigned char *pixels = malloc((size_t)width * (size_t)height * 3);
+    FILE *file;
+    int row, ok;
+    if (!pixels) {
+        fprintf(stderr, "scene: out of memory for a %dx%d picture\n", width, height);
+        return 0;
+    }
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadBuffer(GL_BACK);
+    glReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, pixels);
+    file = fopen(path, "wb");
+    if (!file) {
+        fprintf(stderr, "scene: cannot write %s\n", path);
+        free(pixels);
+        return 0;
+    }
+    fprintf(file, "P6\n%d %d\n255\n", width, height);
+    for (row = height - 1; row >= 0; --row)  /* GL's rows run bottom-up */
+        fwrite(pixels + (size_t)row * (size_t)width * 3, 3, (size_t)width, file);
+    ok = fclose(file) == 0;
+    free(pixels);
+    if (!ok)
+        fprintf(stderr, "scene: cannot write %s\n", path);
+    return ok;
+}
+
+static void on_glfw_error(int code, const char *description)
+{
+    fprintf(stderr, "scene: GLFW error 0x%x: %s\n", code, description);
+}
+
+static void on_key(GLFWwindow *window, int key, int scancode, int action, int mods)
+{
+    (void)scancode;
+    (void)mods;
+    if (key == GLFW_KEY_ESCAPE && action == GLFW_PRESS)
+        glfwSetWindowShouldClose(window, GLFW_TRUE);
+}
+
+int main(int argc, char **argv)
+{
+    int width = @WIDTH@, height = @HEIGHT@, i;
+    const char *ppm = NULL;
+    GLFWwindow *window;
+    GLenum error;
+    for (i = 1; i < argc; ++i) {
+        if (strcmp(argv[i], "--ppm") == 0 && i + 1 < argc) {
+            ppm = argv[++i];
+        } else if (strcmp(argv[i], "--size") == 0 && i + 1 < argc) {
+            char end;
+            if (sscanf(argv[++i], "%dx%d%c", &width, &height, &end) != 2 || width < 1 || height < 1) {
+                fprintf(stderr, "scene: size '%s' is not WIDTHxHEIGHT, e.g. 800x600\n", argv[i]);
+                return 2;
+            }
+        } else {
+            fprintf(stderr, "scene: unknown argument '%s'; use [--size WxH] [--ppm OUT.ppm]\n", argv[i]);
+            return 2;
+        }
+    }
+    glfwSetErrorCallback(on_glfw_error);
+    if (!glfwInit())
+        return 1;
+    glfwWindowHint(GLFW_SAMPLES, 0);  /* no multisampling, as the app's figures */
+    glfwWindowHint(GLFW_SRGB_CAPABLE, GLFW_FALSE);  /* no gamma step: the framebuffer gets the lit colour */
+    glfwWindowHint(GLFW_DEPTH_BITS, 24);
+    glfwWindowHint(GLFW_RESIZABLE, ppm ? GLFW_FALSE : GLFW_TRUE);
+    window = glfwCreateWindow(width, height, @TITLE@, NULL, NULL);
+    if (!window) {
+        glfwTerminate();
+        return 1;
+    }
+    glfwMakeContextCurrent(window);
+    glfwSetKeyCallback(window, on_key);
+    glfwSwapInterval(1);
+
+    @SET_UP_LIGHTING@;
+    glEnable(GL_DEPTH_TEST);  /* the nearest surface wins, as in the app */
+    glEnable(GL_NORMALIZE);  /* the app renormalises each eye-space normal; the mesh's are unit already */
+    error = glGetError();
+    if (error != GL_NO_ERROR)
+        fprintf(stderr, "scene: GL error 0x%04x while setting up the lighting\n", error);
+
+    while (!glfwWindowShouldClose(window)) {
+        int frame_width, frame_height;
+        glfwGetFramebufferSize(window, &frame_width, &frame_height);
+        draw(frame_width, frame_height);
+        if (ppm) {
+            int ok = write_ppm(ppm, frame_width, frame_height) && glGetError() == GL_NO_ERROR
+                     && error == GL_NO_ERROR;
+            glfwTerminate();
+            return ok ? 0 : 1;
+        }
+        glfwSwapBuffers(window);
+        glfwPollEvents();
+    }
+    glfwTerminate();
+    return 0;
+}
+"""

@@ -1,0 +1,388 @@
+"""`lighting-lab export`: the C snippet sets exactly the scene's non-default GL state, and the C program, built
+with the system's C compiler and run under Xvfb, draws what `lighting-lab render --shading per_vertex` draws.
+
+The compiled tests need cc, pkg-config, GLFW 3 and libGL development files and Xvfb (Debian: apt install
+build-essential pkg-config libglfw3-dev libgl-dev xvfb). Where LIGHTING_LAB_REQUIRE_REFERENCE=1 (CI) a missing
+one fails the tests with the reason; elsewhere they skip, saying why.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import shlex
+import shutil
+import subprocess
+import sys
+from collections.abc import Iterator
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+from typing import NoReturn
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+
+from app.core import presets
+from app.core.camera import light_in_eye_space, view_matrix
+from app.core.export_c import c_program, c_snippet, scene_as_gl_state
+from app.core.model import MAX_LIGHTS, LightModel, Material, Scene, default_light, opengl_defaults
+from tests.conftest import PRESETS, REPO
+from tests.ffgl import REQUIRE_REFERENCE, reference_required
+from tests.strategies import scenes
+
+SIZE = (320, 240)  # the pictures compared: small enough to be quick, large enough that edges are < 1%
+TOLERANCE = 3  # of 255, per channel
+SHARE_WITHIN = 0.99  # of the object's pixels
+SHIPPED = presets.preset_files(PRESETS)
+
+
+# ---- a reader of the snippet: GL's state after its calls, starting from GL's defaults ----
+
+_ARRAY = re.compile(r"const GLfloat (\w+)\[\] = \{([^}]*)\};")
+_CALL = re.compile(r"^\s*(gl\w+)\((.*)\);\s*(?:/\*(.*)\*/)?\s*$")
+_BOOLEANS = {"GL_TRUE": True, "GL_FALSE": False}
+_MATERIAL_NAMES = {"GL_EMISSION": "emission", "GL_AMBIENT": "ambient", "GL_DIFFUSE": "diffuse",
+                   "GL_SPECULAR": "specular", "GL_SHININESS": "shininess"}
+_LIGHT_NAMES = {"GL_AMBIENT": "ambient", "GL_DIFFUSE": "diffuse", "GL_SPECULAR": "specular",
+                "GL_POSITION": "position", "GL_SPOT_DIRECTION": "spot_direction",
+                "GL_SPOT_EXPONENT": "spot_exponent", "GL_SPOT_CUTOFF": "spot_cutoff",
+                "GL_CONSTANT_ATTENUATION": "constant_attenuation", "GL_LINEAR_ATTENUATION": "linear_attenuation",
+                "GL_QUADRATIC_ATTENUATION": "quadratic_attenuation"}
+
+
+def _number(text: str) -> float:
+    return float(text.strip().removesuffix("f"))
+
+
+def calls(snippet: str) -> list[tuple[str, list[str], str]]:
+    """The GL calls of the snippet's function, in order: (name, arguments, comment)."""
+    found = []
+    for line in snippet.splitlines():
+        match = _CALL.match(line)
+        if match:
+            arguments = [argument.strip() for argument in match.group(2).split(",")]
+            found.append((match.group(1), arguments, (match.group(3) or "").strip()))
+    return found
+
+
+class GLState:
+    """The lighting state GL would hold after the snippet's calls: GL's defaults, then each call applied."""
+
+    def __init__(self, view: np.ndarray) -> None:
+        self.lighting = False
+        self.front, self.back = Material(), Material()
+        self.model = LightModel()
+        self.lights = [default_light(i) for i in range(MAX_LIGHTS)]
+        self.eye_positions = [np.array([0.0, 0.0, 1.0, 0.0]) for _ in range(MAX_LIGHTS)]
+        self.eye_directions = [np.array([0.0, 0.0, -1.0]) for _ in range(MAX_LIGHTS)]
+        self.view = view
+        self.modelview: np.ndarray | None = None  # None: the caller's, unknown
+
+    def run(self, snippet: str) -> None:
+        arrays = {name: [_number(v) for v in values.split(",")] for name, values in _ARRAY.findall(snippet)}
+        stack: list[np.ndarray | None] = []
+        for name, args, _ in calls(snippet):
+            if name == "glEnable" and args[0] == "GL_LIGHTING":
+                self.lighting = True
+            elif name == "glEnable":
+                self.lights[int(args[0].removeprefix("GL_LIGHT"))].enabled = True
+            elif name in ("glMaterialfv", "glMaterialf"):
+                value = arrays[args[2]] if name == "glMaterialfv" else _number(args[2])
+                faces = {"GL_FRONT": [self.front], "GL_BACK": [self.back],
+                         "GL_FRONT_AND_BACK": [self.front, self.back]}[args[0]]
+                for material in faces:
+                    setattr(material, _MATERIAL_NAMES[args[1]], value)
+            elif name == "glLightModelfv":
+                self.model.ambient = arrays[args[1]]
+            elif name == "glLightModeli":
+                if args[0] == "GL_LIGHT_MODEL_COLOR_CONTROL":
+                    self.model.color_control = ("separate_specular_color" if args[1] == "GL_SEPARATE_SPECULAR_COLOR"
+                                                else "single_color")
+                else:
+                    key = {"GL_LIGHT_MODEL_LOCAL_VIEWER": "local_viewer", "GL_LIGHT_MODEL_TWO_SIDE": "two_side"}
+                    setattr(self.model, key[args[0]], _BOOLEANS[args[1]])
+            elif name in ("glLightfv", "glLightf"):
+                self._light(int(args[0].removeprefix("GL_LIGHT")), _LIGHT_NAMES[args[1]],
+                            arrays[args[2]] if name == "glLightfv" else _number(args[2]))
+            elif name == "glMatrixMode":
+                assert args == ["GL_MODELVIEW"]
+            elif name == "glPushMatrix":
+                stack.append(self.modelview)
+            elif name == "glPopMatrix":
+                self.modelview = stack.pop()
+            elif name == "glLoadIdentity":
+                self.modelview = np.identity(4)
+            elif name == "glLoadMatrixf":
+                assert args == ["view"]
+                self.modelview = self.view
+            else:
+                raise AssertionError(f"the snippet calls {name}, which this reader does not know")
+        assert not stack, "every glPushMatrix has its glPopMatrix"
+
+    def _light(self, index: int, key: str, value: float | list[float]) -> None:
+        if key in ("position", "spot_direction"):
+            assert self.modelview is not None, f"light {index}'s {key} is given under the caller's modelview"
+            assert isinstance(value, list)
+            if key == "position":
+                self.eye_positions[index] = self.modelview @ np.array(value)
+            else:
+                self.eye_directions[index] = self.modelview[:3, :3] @ np.array(value)
+        setattr(self.lights[index], key, value)
+
+
+def assert_gives_the_scene(snippet: str, scene: Scene) -> None:
+    """After the snippet GL holds the scene's state (term switches as GL state), wherever it can change the
+    picture: the enabled lights, the front material, the back one if two-sided, the light model."""
+    gl_scene = scene_as_gl_state(scene)
+    view = view_matrix(scene.camera)
+    state = GLState(view)
+    state.run(snippet)
+    assert state.lighting
+    assert state.model == gl_scene.light_model
+    assert state.front == gl_scene.material.front
+    if gl_scene.light_model.two_side:
+        assert state.back == gl_scene.material.back
+    for index, (light, wanted) in enumerate(zip(state.lights, gl_scene.lights, strict=True)):
+        assert light.enabled == wanted.enabled, f"light {index}"
+        if not wanted.enabled:
+            continue
+        for key in ("ambient", "diffuse", "specular", "spot_cutoff", "constant_attenuation", "linear_attenuation",
+                    "quadratic_attenuation"):
+            assert getattr(light, key) == getattr(wanted, key), f"light {index}'s {key}"
+        position, direction = light_in_eye_space(wanted, view)
+        assert np.array_equal(state.eye_positions[index], position), f"light {index}'s eye-space position"
+        if wanted.is_spot:
+            assert light.spot_exponent == wanted.spot_exponent, f"light {index}'s spot exponent"
+            assert np.array_equal(state.eye_directions[index], direction), f"light {index}'s spot direction"
+
+
+# ---- the snippet, without a compiler ----
+
+
+def test_the_default_scene_needs_only_lighting_and_light_0_on() -> None:
+    snippet = c_snippet(opengl_defaults())
+    assert [(name, args) for name, args, _ in calls(snippet)] == [("glEnable", ["GL_LIGHTING"]),
+                                                                  ("glEnable", ["GL_LIGHT0"])]
+    assert "static void set_up_lighting(void)" in snippet
+
+
+def test_a_changed_value_is_set_once_with_its_symbol() -> None:
+    scene = opengl_defaults()
+    scene.material.front.shininess = 40.0
+    scene.lights[3].enabled = True
+    scene.lights[3].diffuse = [0.5, 0.25, 0.0, 1.0]
+    scene.lights[3].linear_attenuation = 0.5
+    scene.light_model.local_viewer = True
+    snippet = c_snippet(scene)
+    assert "glMaterialf(GL_FRONT, GL_SHININESS, 40.0f);  /* s_rm: specular exponent */" in snippet
+    assert "const GLfloat d_cl3[] = {0.5f, 0.25f, 0.0f, 1.0f};" in snippet
+    assert "glLightfv(GL_LIGHT3, GL_DIFFUSE, d_cl3);  /* d_cl3: diffuse intensity of light 3 */" in snippet
+    assert "glLightf(GL_LIGHT3, GL_LINEAR_ATTENUATION, 0.5f);  /* k_13: linear attenuation */" in snippet
+    assert "glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, GL_TRUE);  /* v_bs:" in snippet
+    names = [(name, *args[:2]) for name, args, _ in calls(snippet)]
+    assert len(names) == len(set(names)), "each piece of state is set once"
+    assert "GL_LIGHT1" not in snippet and "GL_SPECULAR" not in snippet and "GL_POSITION" not in snippet
+    for name, _, comment in calls(snippet):
+        if name not in ("glMatrixMode", "glPushMatrix", "glPopMatrix"):
+            assert re.match(r"[a-z]_\w+: |light \d on|lighting on", comment), f"{name} has no symbol: {comment!r}"
+    assert_gives_the_scene(snippet, scene)
+
+
+def test_switched_off_terms_become_zero_colours_and_say_so() -> None:
+    scene = presets.load(PRESETS / "lessons" / "01-emission-alone.json")
+    snippet = c_snippet(scene)
+    assert " *   diffuse off: d_cli = 0" in snippet
+    assert "const GLfloat d_cl0[] = {0.0f, 0.0f, 0.0f, 1.0f};" in snippet
+    assert "/* d_cl0: diffuse intensity of light 0; 0 here: the app's diffuse term is off */" in snippet
+    scene.terms.spot = False
+    scene.lights[0].spot_cutoff = 30.0
+    assert "GL_SPOT_CUTOFF" not in c_snippet(scene), "spot off is c_rli = 180, GL's default"
+    assert_gives_the_scene(c_snippet(scene), scene)
+
+
+def test_eye_lights_come_under_the_identity_and_world_lights_after_the_view() -> None:
+    scene = presets.load(PRESETS / "lessons" / "15-eye-vs-world-light.json")
+    snippet = c_snippet(scene)
+    assert "static void set_up_lighting(const GLfloat view[16])" in snippet
+    order = [name if name != "glLightfv" else f"{args[0]} {args[1]}" for name, args, _ in calls(snippet)
+             if name in ("glLoadIdentity", "glLoadMatrixf") or args[1:2] == ["GL_POSITION"]]
+    assert order == ["glLoadIdentity", "GL_LIGHT0 GL_POSITION", "glLoadMatrixf", "GL_LIGHT1 GL_POSITION"]
+    assert_gives_the_scene(snippet, scene)
+
+
+def test_what_cannot_change_the_picture_is_left_out() -> None:
+    scene = opengl_defaults()
+    scene.material.back.diffuse = [1.0, 0.0, 0.0, 1.0]  # one-sided: the back material is unused
+    scene.lights[5].diffuse = [1.0, 1.0, 1.0, 1.0]  # light 5 is off
+    scene.lights[0].spot_direction = [1.0, 0.0, 0.0]  # not a spot (c_rl0 = 180)
+    scene.lights[0].spot_exponent = 10.0
+    scene.name = "a */ name\nwith a line break"
+    snippet = c_snippet(scene)
+    assert [name for name, _, _ in calls(snippet)] == ["glEnable", "glEnable"]
+    assert " * GL_LIGHT5: off in this scene; its settings are left out." in snippet
+    assert "*/ name" not in snippet and "\nwith" not in snippet
+
+
+@settings(max_examples=150, deadline=None)
+@given(scenes())
+def test_the_snippet_gives_gl_the_scenes_state(scene: Scene) -> None:
+    assert_gives_the_scene(c_snippet(scene), scene)
+
+
+# ---- the command ----
+
+
+def lighting_lab(*args: str) -> subprocess.CompletedProcess[str]:
+    return subprocess.run([sys.executable, "-m", "app", *args], cwd=REPO, capture_output=True, text=True,
+                          timeout=120)
+
+
+def test_export_writes_the_snippet_or_the_program(tmp_path: Path) -> None:
+    preset = PRESETS / "lessons" / "16-coloured-lights.json"
+    scene = presets.load(preset)
+    shown = subprocess.run([sys.executable, "-m", "app", "export", str(preset), "--c-snippet"], cwd=REPO,
+                           capture_output=True, timeout=120)
+    assert shown.returncode == 0, shown.stderr
+    assert shown.stdout.decode("utf-8") == c_snippet(scene)
+    result = lighting_lab("export", str(preset), "--c-snippet", str(tmp_path / "lights.c"))
+    assert result.returncode == 0 and result.stdout == "", result.stderr
+    assert (tmp_path / "lights.c").read_text(encoding="utf-8") == c_snippet(scene)
+    result = lighting_lab("export", str(preset), "--c", str(tmp_path / "scene.c"), "--size", "320x200")
+    assert result.returncode == 0 and result.stdout == "", result.stderr
+    assert (tmp_path / "scene.c").read_text(encoding="utf-8") == c_program(scene, (320, 200))
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["lights.c", "scene.c"], "no temporary file is left"
+
+
+@pytest.mark.parametrize(("args", "needle"), [
+    (["{tmp}/missing.json", "--c-snippet"], "missing.json"),
+    (["{tmp}/broken.json", "--c", "{tmp}/out.c"], "lights[0].spot_cutoff"),
+    (["{good}"], "--c --c-snippet"),
+    (["{good}", "--c", "{tmp}/out.c", "--c-snippet"], "not allowed with"),
+    (["{good}", "--c", "{tmp}/no-such-folder/out.c"], "does not exist"),
+    (["{good}", "--c", "{tmp}"], "is a folder"),
+    (["{good}", "--c", "{tmp}/out.c", "--size", "0x10"], "1–16384"),
+])
+def test_export_bad_input_gets_one_line_exit_2_and_no_file(tmp_path: Path, args: list[str], needle: str) -> None:
+    broken = presets.dumps(opengl_defaults()).replace('"spot_cutoff": 180', '"spot_cutoff": 120', 1)
+    (tmp_path / "broken.json").write_text(broken)
+    good = PRESETS / "opengl-defaults.json"
+    result = lighting_lab("export", *[arg.format(tmp=tmp_path, good=good) for arg in args])
+    assert result.returncode == 2, result.stderr
+    assert result.stdout == "" and "Traceback" not in result.stderr
+    assert len(result.stderr.strip().splitlines()) == 1 and needle in result.stderr, result.stderr
+    assert not (tmp_path / "out.c").exists()
+
+
+# ---- the program, compiled and run ----
+
+
+def toolchain_unavailable(reason: str) -> NoReturn:
+    """A missing compiler, library or Xvfb: a failure where the reference is required (CI), else a skip."""
+    if reference_required():
+        pytest.fail(f"the C toolchain is required here ({REQUIRE_REFERENCE}=1) but unavailable: {reason}",
+                    pytrace=False)
+    pytest.skip(f"no C toolchain ({REQUIRE_REFERENCE}=1 would make this a failure): {reason}")
+
+
+@pytest.fixture(scope="module")
+def build_flags() -> list[str]:
+    """cc and the flags to build against GLFW 3 and libGL, from pkg-config."""
+    for tool in ("cc", "pkg-config", "Xvfb"):
+        if shutil.which(tool) is None:
+            toolchain_unavailable(f"{tool} is not installed (Debian: apt install build-essential pkg-config "
+                                  "libglfw3-dev libgl-dev xvfb)")
+    flags = subprocess.run(["pkg-config", "--cflags", "--libs", "glfw3", "gl"], capture_output=True, text=True)
+    if flags.returncode != 0:
+        toolchain_unavailable(f"pkg-config finds no glfw3 or gl: {flags.stderr.strip()} "
+                              "(Debian: apt install libglfw3-dev libgl-dev)")
+    return shlex.split(flags.stdout)
+
+
+@pytest.fixture(scope="module")
+def display(build_flags: list[str]) -> Iterator[str]:
+    """One Xvfb server for the module's programs: its DISPLAY, e.g. ":99"."""
+    read, write = os.pipe()
+    server = subprocess.Popen(["Xvfb", "-displayfd", str(write), "-screen", "0", "1280x800x24", "-nolisten", "tcp"],
+                              pass_fds=(write,), stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    os.close(write)
+    try:
+        with os.fdopen(read) as pipe:
+            number = pipe.readline().strip()
+        if not number:
+            server.kill()
+            toolchain_unavailable(f"Xvfb did not start: {server.communicate(timeout=10)[1].decode()[-500:]}")
+        yield f":{number}"
+    finally:
+        if server.poll() is None:
+            server.terminate()
+            server.wait(timeout=10)
+
+
+@pytest.fixture(scope="module")
+def programs(build_flags: list[str], tmp_path_factory: pytest.TempPathFactory) -> dict[Path, Path]:
+    """Every shipped preset's exported program, compiled (in parallel) with warnings as errors: preset → binary."""
+    folder = tmp_path_factory.mktemp("programs")
+
+    def build(preset: Path) -> tuple[Path, Path]:
+        source = folder / f"{preset.stem}.c"
+        source.write_text(c_program(presets.load(preset), SIZE), encoding="utf-8")
+        binary = folder / preset.stem
+        result = subprocess.run(["cc", "-std=c99", "-pedantic", "-Wall", "-Wextra", "-Werror", str(source),
+                                 *build_flags, "-lm", "-o", str(binary)], capture_output=True, text=True, timeout=300)
+        assert result.returncode == 0, f"{source.name} does not compile:\n{result.stderr[-3000:]}"
+        return preset, binary
+
+    with ThreadPoolExecutor(max_workers=max(2, os.cpu_count() or 2)) as pool:
+        return dict(pool.map(build, SHIPPED))
+
+
+def run_program(binary: Path, display: str, size: tuple[int, int], out: Path) -> np.ndarray:
+    """The program's first frame at `size`, as an (H, W, 3) uint8 array, top row first."""
+    from PIL import Image
+
+    env = {key: value for key, value in os.environ.items() if key not in ("WAYLAND_DISPLAY", "XAUTHORITY")}
+    env["DISPLAY"] = display
+    result = subprocess.run([str(binary), "--size", f"{size[0]}x{size[1]}", "--ppm", str(out)], env=env,
+                            capture_output=True, text=True, timeout=60)
+    assert result.returncode == 0 and result.stderr == "", f"{binary.name}: {result.stderr}"
+    with Image.open(out) as image:
+        return np.array(image.convert("RGB"))
+
+
+def compare(program: np.ndarray, rendered: np.ndarray, background: list[float]) -> tuple[float, int, int]:
+    """(share of object pixels within TOLERANCE, the largest difference, object pixels); the object is every
+    pixel that differs from the background in either picture."""
+    assert program.shape == rendered.shape
+    clear = np.round(np.array(background) * 255.0)
+    on_object = ((np.abs(program - clear).max(axis=2) > 0) | (np.abs(rendered - clear).max(axis=2) > 0))
+    difference = np.abs(program.astype(int) - rendered.astype(int)).max(axis=2)[on_object]
+    return float((difference <= TOLERANCE).mean()), int(difference.max()), int(on_object.sum())
+
+
+@pytest.mark.gl
+@pytest.mark.parametrize("preset", SHIPPED, ids=lambda path: path.stem)
+def test_the_exported_program_draws_what_render_draws(preset: Path, programs: dict[Path, Path], display: str,
+                                                      renderer, tmp_path: Path) -> None:
+    from app.gpu.offscreen import render_image
+
+    scene = presets.load(preset)
+    drawn = run_program(programs[preset], display, SIZE, tmp_path / "frame.ppm")
+    rendered = render_image(renderer, scene, SIZE, "per_vertex")
+    share, largest, count = compare(drawn, rendered, scene.view.background)
+    assert count > 0.02 * SIZE[0] * SIZE[1], "the object is visible"
+    assert share >= SHARE_WITHIN, f"{preset.stem}: only {share:.2%} of {count} pixels within {TOLERANCE}/255 " \
+                                  f"(largest difference {largest})"
+
+
+@pytest.mark.gl
+def test_the_program_takes_its_window_size_from_the_export(programs: dict[Path, Path], display: str,
+                                                           tmp_path: Path) -> None:
+    env = dict(os.environ, DISPLAY=display)
+    binary = programs[PRESETS / "opengl-defaults.json"]
+    result = subprocess.run([str(binary), "--ppm", str(tmp_path / "frame.ppm")], env=env, capture_output=True,
+                            timeout=60)
+    assert result.returncode == 0, result.stderr
+    assert (tmp_path / "frame.ppm").read_bytes().startswith(f"P6\n{SIZE[0]} {SIZE[1]}\n255\n".encode())
+    bad = subprocess.run([str(binary), "--size", "12"], env=env, capture_output=True, text=True, timeout=60)
+    assert bad.returncode == 2 and "WIDTHxHEIGHT" in bad.stderr
