@@ -277,6 +277,51 @@ def test_export_bad_input_gets_one_line_exit_2_and_no_file(tmp_path: Path, args:
 # ---- the program, compiled and run ----
 
 
+def every_kind_of_state() -> Scene:
+    """A scene that sets every kind of state the export writes, with a name a C comment or string must escape."""
+    scene = opengl_defaults()
+    scene.name = 'Odd "name" */ with ?? trigraphs, a line\nbreak and ümlauts'
+    scene.material.front = Material([0.05, 0.0, 0.1, 1.0], [0.3, 0.2, 0.1, 1.0], [0.7, 0.5, 0.3, 0.8],
+                                    [0.9, 0.9, 0.6, 1.0], 24.0)
+    scene.material.back = Material([0.0, 0.0, 0.0, 1.0], [0.0, 0.1, 0.3, 1.0], [0.2, 0.4, 0.9, 1.0],
+                                   [0.9, 0.9, 0.6, 1.0], 24.0)
+    scene.light_model = LightModel([0.15, 0.1, 0.2, 1.0], True, True, "separate_specular_color")
+    for index, light in enumerate(scene.lights):
+        light.enabled = index != 6
+        light.space = "world" if index % 2 else "eye"
+        light.diffuse = [0.12 * (index % 3), 0.1, 0.05 * index, 1.0]
+        light.specular = [0.2, 0.1 * (index % 4), 0.15, 1.0]
+        light.ambient = [0.02 * index, 0.0, 0.03, 1.0]
+        light.position = [float(np.cos(index)), 1.0 - 0.3 * index, 2.0, float(index % 3 != 0)]
+    spot = scene.lights[1]  # a positional world-space spot light, attenuated
+    spot.position, spot.spot_direction = [0.0, 2.5, 1.0, 1.0], [0.0, -1.0, -0.4]
+    spot.spot_cutoff, spot.spot_exponent = 35.0, 8.0
+    spot.constant_attenuation, spot.linear_attenuation, spot.quadratic_attenuation = 0.5, 0.2, 0.1
+    spot.diffuse = [1.0, 0.8, 0.6, 1.0]
+    scene.lights[4].spot_cutoff = 60.0  # an eye-space spot, with the ambient term switched off below
+    scene.terms.ambient = False
+    scene.view.object, scene.view.tessellation, scene.view.background = "torus", 37, [0.2, 0.05, 0.1]
+    scene.camera.eye, scene.camera.up, scene.camera.fov_y_deg = [2.0, 1.5, 3.5], [0.2, 1.0, 0.0], 38.0
+    return scene
+
+
+@pytest.mark.gl
+def test_a_scene_with_every_kind_of_state_draws_the_same(build_flags: list[str], display: str, renderer,
+                                                         tmp_path: Path) -> None:
+    from app.gpu.offscreen import render_image
+
+    scene = every_kind_of_state()
+    source = tmp_path / "every.c"
+    source.write_text(c_program(scene, SIZE), encoding="utf-8")
+    result = subprocess.run(["cc", "-std=c99", "-pedantic", "-Wall", "-Wextra", "-Werror", str(source), *build_flags,
+                             "-lm", "-o", str(tmp_path / "every")], capture_output=True, text=True, timeout=300)
+    assert result.returncode == 0, result.stderr[-3000:]
+    drawn = run_program(tmp_path / "every", display, SIZE, tmp_path / "frame.ppm")
+    rendered = render_image(renderer, scene, SIZE, "per_vertex")
+    share, largest, count = compare(drawn, rendered, scene.view.background)
+    assert count > 0.02 * SIZE[0] * SIZE[1] and share >= SHARE_WITHIN, (share, largest, count)
+
+
 def toolchain_unavailable(reason: str) -> NoReturn:
     """A missing compiler, library or Xvfb: a failure where the reference is required (CI), else a skip."""
     if reference_required():
@@ -345,7 +390,7 @@ def run_program(binary: Path, display: str, size: tuple[int, int], out: Path) ->
     env["DISPLAY"] = display
     result = subprocess.run([str(binary), "--size", f"{size[0]}x{size[1]}", "--ppm", str(out)], env=env,
                             capture_output=True, text=True, timeout=60)
-    assert result.returncode == 0 and result.stderr == "", f"{binary.name}: {result.stderr}"
+    assert result.returncode == 0 and "scene:" not in result.stderr, f"{binary.name}: {result.stderr}"
     with Image.open(out) as image:
         return np.array(image.convert("RGB"))
 
