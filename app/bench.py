@@ -1,13 +1,21 @@
 """`python -m app.bench`: how fast the numpy equation and the renderer are on this machine.
 
-Benchmarks report speed; the tests assert behaviour. Numbers are medians of several runs.
+Benchmarks report speed; the tests assert behaviour. Numbers are medians of several runs; each ratio is
+measured in the same run, its two sides alternating.
 """
 
 from __future__ import annotations
 
+import argparse
+import json
+import os
 import statistics
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
+from concurrent.futures import ThreadPoolExecutor
+from contextlib import contextmanager
+from dataclasses import dataclass, field
+from pathlib import Path
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -15,9 +23,13 @@ import numpy as np
 from app.core import analysis, curves, lighting
 from app.core.model import SHADINGS, Scene, opengl_defaults
 from app.core.state import Pin
+from app.gpu.programs import PROGRAM_BINARY_NOTE
 
 if TYPE_CHECKING:
+    import moderngl
+
     from app.gpu.renderer import Renderer
+    from tests.ffgl import FixedFunctionGL
 
 
 def busy_scene(object_kind: str = "sphere", tessellation: int = 64) -> Scene:
@@ -45,26 +57,313 @@ def median_seconds(run: Callable[[], object], repeats: int) -> float:
     return statistics.median(times)
 
 
-def main() -> None:
+def paired_medians(runs: dict[str, Callable[[], float | None]], repeats: int) -> dict[str, float]:
+    """The median seconds of each run, measured in rounds that run each once, in an order that rotates from
+    round to round (so neither side always runs first, after the other has warmed or heated the caches).
+
+    A run that returns a number has timed itself (the fixed-function draw, on its own thread); that is used.
+    """
+    for run in runs.values():
+        run()  # warm up
+    names = list(runs)
+    times: dict[str, list[float]] = {name: [] for name in names}
+    for round_number in range(repeats):
+        shift = round_number % len(names)
+        for name in names[shift:] + names[:shift]:
+            start = time.perf_counter()
+            measured = runs[name]()
+            times[name].append(time.perf_counter() - start if measured is None else measured)
+    return {name: statistics.median(values) for name, values in times.items()}
+
+
+@dataclass
+class Figure:
+    """One measured figure, with the baseline it is compared with in the same run."""
+
+    name: str
+    seconds: float
+    baseline: str | None = None
+    baseline_seconds: float | None = None
+
+    @property
+    def ratio(self) -> float | None:
+        return None if self.baseline_seconds is None else self.seconds / self.baseline_seconds
+
+
+@dataclass
+class Report:
+    """What a run measured: printed as it goes, and written with --json."""
+
+    figures: list[Figure] = field(default_factory=list)
+    notes: list[str] = field(default_factory=list)
+
+    def add(self, figure: Figure, unit: str = "ms") -> None:
+        self.figures.append(figure)
+        value = f"{figure.seconds * 1000:7.1f} ms" if unit == "ms" else f"{figure.seconds:6.2f} s"
+        versus = "" if figure.ratio is None else f"  = {figure.ratio:4.2f}× {figure.baseline}"
+        print(f"  {figure.name:58} {value}{versus}")
+
+    def note(self, text: str) -> None:
+        self.notes.append(text)
+        print(f"  note: {text}")
+
+    def write_json(self, path: Path) -> None:
+        figures = [{"name": f.name, "seconds": f.seconds, "baseline": f.baseline,
+                    "baseline_seconds": f.baseline_seconds, "ratio": f.ratio} for f in self.figures]
+        path.write_text(json.dumps({"figures": figures, "notes": self.notes}, indent=2) + "\n", encoding="utf-8")
+
+
+SIZES = ((1280, 720), (1920, 1080))
+MESHES = (("sphere", 64), ("sphere", 256), ("teapot", 64))
+FRAME_REPEATS = 11
+
+
+def main(argv: list[str] | None = None) -> None:
+    parser = argparse.ArgumentParser(prog="python -m app.bench", description=__doc__)
+    parser.add_argument("--json", type=Path, metavar="FILE", help="also write every figure to FILE")
+    parser.add_argument("--no-idle", action="store_true", help="skip the 26 s measurement of the idle app")
+    args = parser.parse_args(argv)
+    report = Report()
+
     rng = np.random.default_rng(0)
     count = 1_000_000
     positions, normals = rng.normal(size=(count, 3)), rng.normal(size=(count, 3))
     scene = busy_scene()
     seconds = median_seconds(lambda: lighting.evaluate(scene, positions, normals), 3)
     print(f"numpy equation: {count:,} vertices × 8 lights in {seconds:.2f} s ({count / seconds / 1e6:.2f} M/s)")
+    report.figures.append(Figure(f"numpy equation, {count:,} vertices × 8 lights", seconds))
 
-    from app.gpu.offscreen import headless_renderer, render_image
+    from app.gpu.offscreen import headless_renderer
 
+    print("time to first frame (a new process: start, import, EGL context, renderer, first image read back):")
+    first_frame(report)
     with headless_renderer() as renderer:
-        print(f"renderer: {renderer.ctx.info['GL_RENDERER']}")
-        for kind in ("sphere", "teapot"):
-            for shading in SHADINGS:
-                scene = busy_scene(kind)
-                seconds = median_seconds(lambda s=scene, sh=shading: render_image(renderer, s, (1280, 720), sh), 5)
-                print(f"  {kind:7} {shading:12} 1280×720, 8 lights: {seconds * 1000:6.1f} ms a frame "
-                      f"(incl. read-back)")
+        print(f"renderer: {renderer.ctx.info['GL_RENDERER']}; frames of busy_scene (8 positional spot lights, "
+              "attenuated, shiny), each drawn and finished (glFinish), median of "
+              f"{FRAME_REPEATS} rounds that alternate their order:")
+        report.note(PROGRAM_BINARY_NOTE)
+        with fixed_function_gl(report) as fixed_function:
+            frame_figures(renderer, fixed_function, report)
+        warm_figures(renderer, report)
         teaching_views(renderer)
-    idle_cpu()
+    if not args.no_idle:
+        idle_cpu()
+    if args.json:
+        report.write_json(args.json)
+        print(f"wrote {args.json}")
+
+
+def frame_figures(renderer: Renderer, fixed_function: FixedFunctionDraw | None, report: Report) -> None:
+    """Specialised against uniform-driven frames, and per vertex against the driver's fixed-function lighting
+    (whose image must be ours: a like-for-like comparison, checked in the same run)."""
+    from app.core.state import Lens
+
+    for size in SIZES:
+        target = renderer.create_target(size)
+        try:
+            for kind, tessellation in MESHES:
+                scene = busy_scene(kind, tessellation)
+                for shading in SHADINGS:
+                    lens = Lens(show_lights=False, shading=shading)
+
+                    def frame(specialised: bool, scene: Scene = scene, lens: Lens = lens,
+                              framebuffer: moderngl.Framebuffer = target.framebuffer) -> None:
+                        renderer.specialised = specialised
+                        renderer.render(scene, framebuffer, lens)
+                        renderer.ctx.finish()
+
+                    runs: dict[str, Callable[[], float | None]] = {"specialised": lambda: frame(True),
+                                                                   "uniform": lambda: frame(False)}
+                    if fixed_function is not None and shading == "per_vertex":
+                        fixed_function.prepare(scene, size)
+                        runs["fixed-function"] = fixed_function.draw
+                    medians = paired_medians(runs, FRAME_REPEATS)
+                    renderer.specialised = True
+                    name = f"{kind} {tessellation} {shading} {size[0]}×{size[1]}"
+                    report.add(Figure(f"{name}, specialised", medians["specialised"], "uniform-driven",
+                                      medians["uniform"]))
+                    if fixed_function is not None and "fixed-function" in medians:
+                        report.add(Figure(f"{name}, specialised", medians["specialised"],
+                                          "Mesa fixed-function", medians["fixed-function"]))
+                        frame(True)
+                        differ = np.abs(target.read_rgb().astype(int) - fixed_function.read_rgb(size)).max()
+                        if differ > 2:
+                            report.note(f"{name}: the fixed-function image differs by {differ}/255")
+        finally:
+            renderer.release_target(target)
+
+
+def warm_figures(renderer: Renderer, report: Report) -> None:
+    """What Renderer.warm costs when a lesson opens: the variants one toggle away from busy_scene."""
+    from app.core.state import Lens
+
+    scene, lens = busy_scene(), Lens(show_lights=False)
+    renderer.variants.clear()
+    before = renderer.variants.compiled
+    start = time.perf_counter()
+    renderer.warm(scene, lens)
+    seconds = time.perf_counter() - start
+    count = renderer.variants.compiled - before
+    cache = "off" if os.environ.get("MESA_SHADER_CACHE_DISABLE", "") not in ("", "0", "false") else "on"
+    report.add(Figure(f"warm(busy_scene): {count} variants compiled and drawn once (Mesa cache {cache})", seconds),
+               unit="s")
+
+
+FIRST_FRAME_SCRIPT = """
+import sys, time
+from app.core.model import opengl_defaults
+from app.gpu.offscreen import headless_renderer, render_image
+with headless_renderer() as renderer:
+    render_image(renderer, opengl_defaults(), (1280, 720))
+    sys.stdout.write("frame\\n")
+    sys.stdout.flush()
+"""
+
+
+def first_frame(report: Report, repeats: int = 5) -> None:
+    """Process start to the first image of the headless renderer (the defaults scene, 1280×720, read back),
+    in a subprocess, with Mesa's on-disk shader cache as it is and with it disabled (a machine's first run)."""
+    import subprocess
+    import sys
+
+    root = Path(__file__).resolve().parent.parent
+    for label, extra in (("Mesa shader cache as it is", {}),
+                         ("Mesa shader cache off", {"MESA_SHADER_CACHE_DISABLE": "true"})):
+        times = []
+        for _ in range(repeats):
+            start = time.perf_counter()
+            process = subprocess.Popen([sys.executable, "-c", FIRST_FRAME_SCRIPT], cwd=root, stdout=subprocess.PIPE,
+                                       env=dict(os.environ, **extra), text=True)
+            assert process.stdout is not None
+            line = process.stdout.readline()
+            times.append(time.perf_counter() - start)
+            process.wait(timeout=60)
+            if line.strip() != "frame" or process.returncode != 0:
+                report.note(f"time to first frame ({label}): the subprocess failed (exit {process.returncode})")
+                break
+        else:
+            report.add(Figure(f"time to first frame ({label}), goal ≤ 0.8 s", statistics.median(times)), unit="s")
+
+
+class FixedFunctionDraw:
+    """The driver's own fixed-function lighting drawing busy_scene's mesh into a framebuffer of its own, on the
+    compatibility-profile EGL context of tests/ffgl.py (PyOpenGL): the per-vertex shader's reference.
+
+    Its context lives on a thread of its own (each thread has its own current context, so neither side ever
+    switches contexts), and that thread times each draw itself. The lighting state is loaded once per scene
+    (glLight, glMaterial) and not timed: the driver's best case.
+    """
+
+    def __init__(self, reference: FixedFunctionGL, worker: ThreadPoolExecutor) -> None:
+        self.reference = reference
+        self.GL = reference._GL
+        self._worker = worker
+        self._objects: list[tuple[str, int]] = []
+        self._count = 0
+        self._index_type = 0
+
+    def prepare(self, scene: Scene, size: tuple[int, int]) -> None:
+        """Load `scene`'s mesh and lighting state and a framebuffer of `size` (width, height)."""
+        self._worker.submit(self._prepare, scene, size).result()
+
+    def draw(self) -> float:
+        """Clear, draw and glFinish; returns the seconds that took on the reference's thread."""
+        return self._worker.submit(self._draw).result()
+
+    def read_rgb(self, size: tuple[int, int]) -> np.ndarray:
+        """The last frame as (H, W, 3) uint8, top row first."""
+        return self._worker.submit(self._read_rgb, size).result()
+
+    def _prepare(self, scene: Scene, size: tuple[int, int]) -> None:
+        import ctypes
+
+        from app.core import geometry
+        from app.core.camera import projection_matrix, view_matrix
+
+        GL = self.GL
+        self._release()
+        width, height = size
+        framebuffer = GL.glGenFramebuffers(1)
+        GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, framebuffer)
+        colour, depth = GL.glGenRenderbuffers(2)
+        for renderbuffer, storage, attachment in ((colour, GL.GL_RGBA8, GL.GL_COLOR_ATTACHMENT0),
+                                                  (depth, GL.GL_DEPTH_COMPONENT24, GL.GL_DEPTH_ATTACHMENT)):
+            GL.glBindRenderbuffer(GL.GL_RENDERBUFFER, renderbuffer)
+            GL.glRenderbufferStorage(GL.GL_RENDERBUFFER, storage, width, height)
+            GL.glFramebufferRenderbuffer(GL.GL_FRAMEBUFFER, attachment, GL.GL_RENDERBUFFER, renderbuffer)
+        mesh = geometry.build_mesh(scene.view.object, scene.view.tessellation)
+        vertices = np.ascontiguousarray(np.hstack([mesh.positions, mesh.normals]), dtype=np.float32)
+        index_type = np.uint16 if len(mesh.positions) <= 1 << 16 else np.uint32  # as the renderer's meshes
+        indices = np.ascontiguousarray(mesh.indices, dtype=index_type)
+        vertex_buffer, index_buffer = GL.glGenBuffers(2)
+        GL.glBindBuffer(GL.GL_ARRAY_BUFFER, vertex_buffer)
+        GL.glBufferData(GL.GL_ARRAY_BUFFER, vertices.nbytes, vertices, GL.GL_STATIC_DRAW)
+        GL.glBindBuffer(GL.GL_ELEMENT_ARRAY_BUFFER, index_buffer)
+        GL.glBufferData(GL.GL_ELEMENT_ARRAY_BUFFER, indices.nbytes, indices, GL.GL_STATIC_DRAW)
+        self._objects = [("framebuffer", framebuffer), ("renderbuffer", colour), ("renderbuffer", depth),
+                         ("buffer", vertex_buffer), ("buffer", index_buffer)]
+        self._count = indices.size
+        self._index_type = GL.GL_UNSIGNED_SHORT if index_type is np.uint16 else GL.GL_UNSIGNED_INT
+        self.reference._load_lighting_state(scene)
+        GL.glViewport(0, 0, width, height)
+        GL.glMatrixMode(GL.GL_PROJECTION)
+        GL.glLoadMatrixd(np.ascontiguousarray(projection_matrix(scene.camera, width / height).T))
+        GL.glMatrixMode(GL.GL_MODELVIEW)
+        GL.glLoadMatrixd(np.ascontiguousarray(view_matrix(scene.camera).T))
+        GL.glVertexPointer(3, GL.GL_FLOAT, 24, ctypes.c_void_p(0))
+        GL.glNormalPointer(GL.GL_FLOAT, 24, ctypes.c_void_p(12))
+        GL.glEnable(GL.GL_DEPTH_TEST)
+        GL.glClearColor(*scene.view.background, 1.0)
+
+    def _draw(self) -> float:
+        import ctypes
+
+        GL = self.GL
+        start = time.perf_counter()
+        GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)
+        GL.glDrawElements(GL.GL_TRIANGLES, self._count, self._index_type, ctypes.c_void_p(0))
+        GL.glFinish()
+        return time.perf_counter() - start
+
+    def _read_rgb(self, size: tuple[int, int]) -> np.ndarray:
+        data = self.GL.glReadPixels(0, 0, *size, self.GL.GL_RGB, self.GL.GL_UNSIGNED_BYTE)
+        return np.frombuffer(data, dtype=np.uint8).reshape(size[1], size[0], 3)[::-1]
+
+    def _release(self) -> None:
+        GL = self.GL
+        delete = {"framebuffer": GL.glDeleteFramebuffers, "renderbuffer": GL.glDeleteRenderbuffers,
+                  "buffer": GL.glDeleteBuffers}
+        for kind, name in self._objects:
+            delete[kind](1, [name])
+        self._objects = []
+
+    def close(self) -> None:
+        """Release the GL objects and the reference's context (on its thread)."""
+        self._worker.submit(lambda: (self._release(), self.reference.close())).result()
+
+
+@contextmanager
+def fixed_function_gl(report: Report) -> Iterator[FixedFunctionDraw | None]:
+    """The fixed-function reference, or None (with the reason in the report) where PyOpenGL, EGL or a
+    compatibility-profile context is missing; the app itself never needs PyOpenGL."""
+    try:
+        from tests.ffgl import FixedFunctionGL, FixedFunctionUnavailable
+    except ImportError as error:  # an installed app without its tests/ folder, or no PyOpenGL
+        report.note(f"fixed-function comparison skipped: tests/ffgl.py cannot be imported ({error})")
+        yield None
+        return
+    with ThreadPoolExecutor(max_workers=1, thread_name_prefix="fixed-function") as worker:
+        try:
+            reference = worker.submit(FixedFunctionGL).result()
+        except FixedFunctionUnavailable as error:
+            report.note(f"fixed-function comparison skipped: {error}")
+            yield None
+            return
+        draw = FixedFunctionDraw(reference, worker)
+        try:
+            yield draw
+        finally:
+            draw.close()
 
 
 def idle_cpu(seconds: float = 20.0) -> None:

@@ -49,7 +49,35 @@ layout(std140) uniform LightingState {
     LightState lights[MAX_LIGHTS];  // the enabled lights only, packed in index order
 };
 
+const float NO_SPOT = -1.0;  // cos(c_rli) sentinel for c_rli = 180, as gl_LightSource[i].spotCosCutoff
+
+// ---- what a program variant fixes ----
+// One source, two kinds of program. A specialised variant (app/gpu/programs.py) is compiled with #defines
+// for what a lesson toggles: the number of enabled lights, each light's kind, the term switches, the factor
+// view and the light-model flags. They are constants there, so the compiler unrolls the loop over the lights
+// and removes every branch and term that cannot apply (as three.js's program cache and Mesa's own
+// fixed-function programs do). Without SPECIALISED the same names read the uniforms: the uniform-driven
+// fallback (LIGHTING_LAB_UNIFORM_SHADERS=1), which tests/test_specialised.py compares with the variants.
+//
 // Term switches: false removes a term; attenuation/spot false set att_i = 1 / spot_i = 1.
+// The factor view (the "Show" of a factor): 0 = the lit colour; 1 = Σ_i att_i·d_cli; 2 = Σ_i spot_i·d_cli.
+#ifdef SPECIALISED
+const bool term_emission = TERM_EMISSION;
+const bool term_global_ambient = TERM_GLOBAL_AMBIENT;
+const bool term_ambient = TERM_AMBIENT;
+const bool term_diffuse = TERM_DIFFUSE;
+const bool term_specular = TERM_SPECULAR;
+const bool term_attenuation = TERM_ATTENUATION;
+const bool term_spot = TERM_SPOT;
+const int factor_view = FACTOR_VIEW;
+// Each enabled light's kind: lights[i] is at a point (P_pli's w ≠ 0), lights[i] has a cone (c_rli ≠ 180).
+// A loop that indexes an array of its own trip count is unrolled by Mesa whatever its size, and then each
+// light's kind is a constant.
+const bool positional_light[] = bool[](POSITIONAL_LIGHTS);
+const bool spot_light[] = bool[](SPOT_LIGHTS);
+#define IS_POSITIONAL(i) positional_light[i]
+#define IS_SPOT(i) spot_light[i]
+#else
 uniform bool term_emission;
 uniform bool term_global_ambient;
 uniform bool term_ambient;
@@ -57,13 +85,17 @@ uniform bool term_diffuse;
 uniform bool term_specular;
 uniform bool term_attenuation;
 uniform bool term_spot;
-
-// The factor view (the "Show" of a factor): 0 = the lit colour; 1 = Σ_i att_i·d_cli; 2 = Σ_i spot_i·d_cli.
 uniform int factor_view;
+#define LIGHT_COUNT light_count
+#define LOCAL_VIEWER light_model.local_viewer
+#define TWO_SIDE light_model.two_side
+#define SEPARATE_SPECULAR_COLOR light_model.separate_specular_color
+#define IS_POSITIONAL(i) (lights[i].position.w != 0.0)
+#define IS_SPOT(i) (lights[i].spot_cos_cutoff != NO_SPOT)
+#endif
 const int FACTOR_VIEW_ATTENUATION = 1;
 const int FACTOR_VIEW_SPOT = 2;
 
-const float NO_SPOT = -1.0;  // cos(c_rli) sentinel for c_rli = 180, as gl_LightSource[i].spotCosCutoff
 const float ATTENUATION_DENOMINATOR_MIN = 1e-6;  // app.model: att_i ≤ 10⁶, never 1/0
 
 // v / |v|, or 0 where v = 0 (GLSL's normalize is undefined there).
@@ -73,9 +105,9 @@ vec3 safe_normalize(vec3 v) {
 }
 
 // VP_pli, the unit vector from V to the light (0 at the light itself); `distance` gets ‖VP_pli‖,
-// 0 for a directional light, whose position is already a unit direction.
-vec3 light_vector(LightState light, vec3 V, out float distance) {
-    if (light.position.w == 0.0) {
+// 0 for a directional light, whose position is already a unit direction. positional: P_pli's w ≠ 0.
+vec3 light_vector(LightState light, bool positional, vec3 V, out float distance) {
+    if (!positional) {
         distance = 0.0;
         return light.position.xyz;
     }
@@ -85,15 +117,15 @@ vec3 light_vector(LightState light, vec3 V, out float distance) {
 }
 
 // att_i: GL 2.1 spec eq. 2.4. Exactly 1 for a directional light.
-float attenuation(LightState light, float distance) {
-    if (light.position.w == 0.0) return 1.0;
+float attenuation(LightState light, bool positional, float distance) {
+    if (!positional) return 1.0;
     float k0 = light.constant_attenuation, k1 = light.linear_attenuation, k2 = light.quadratic_attenuation;
     return 1.0 / max(k0 + k1 * distance + k2 * distance * distance, ATTENUATION_DENOMINATOR_MIN);
 }
 
-// spot_i: GL 2.1 spec eq. 2.5. Applies to directional lights too; 1 only when c_rli = 180.
-float spot_factor(LightState light, vec3 VP) {
-    if (light.spot_cos_cutoff == NO_SPOT) return 1.0;
+// spot_i: GL 2.1 spec eq. 2.5. Applies to directional lights too; 1 only when c_rli = 180 (is_spot false).
+float spot_factor(LightState light, bool is_spot, vec3 VP) {
+    if (!is_spot) return 1.0;
     float cos_angle = dot(-VP, light.spot_direction);  // P_pliV·ŝ_dli
     if (cos_angle < light.spot_cos_cutoff) return 0.0;  // unclamped, unlike eq. 2.5's ⊙: a deviation shared with Mesa
     float exponent = light.spot_exponent;
@@ -137,13 +169,13 @@ void lit_colors(vec3 V, vec3 n, MaterialState material, out vec4 primary, out ve
     vec3 ambient_and_diffuse = vec3(0.0);
     vec3 specular = vec3(0.0);
     vec3 factor_shown = vec3(0.0);  // the factor view: each light's att_i or spot_i in its colour d_cli
-    vec3 toward_eye = eye_vector(V, light_model.local_viewer);  // VP_e, eye space
-    for (int i = 0; i < light_count; ++i) {
+    vec3 toward_eye = eye_vector(V, LOCAL_VIEWER);  // VP_e, eye space
+    for (int i = 0; i < LIGHT_COUNT; ++i) {
         LightState light = lights[i];
         float distance;
-        vec3 VP = light_vector(light, V, distance);  // VP_pli, unit, eye space
-        float att = term_attenuation ? attenuation(light, distance) : 1.0;
-        float spot = term_spot ? spot_factor(light, VP) : 1.0;
+        vec3 VP = light_vector(light, IS_POSITIONAL(i), V, distance);  // VP_pli, unit, eye space
+        float att = term_attenuation ? attenuation(light, IS_POSITIONAL(i), distance) : 1.0;
+        float spot = term_spot ? spot_factor(light, IS_SPOT(i), VP) : 1.0;
         float scale = att * spot;  // scales all three terms, the per-light ambient included
         factor_shown += (factor_view == FACTOR_VIEW_SPOT ? spot : att) * light.diffuse.rgb;
         float n_dot_vp = dot(n, VP);  // n·VP_pli, unclamped: f_i needs its sign
@@ -157,7 +189,7 @@ void lit_colors(vec3 V, vec3 n, MaterialState material, out vec4 primary, out ve
     if (factor_view != 0) {
         primary = vec4(clamp(factor_shown, 0.0, 1.0), 1.0);
         secondary = vec4(0.0, 0.0, 0.0, 1.0);
-    } else if (light_model.separate_specular_color) {
+    } else if (SEPARATE_SPECULAR_COLOR) {
         primary = vec4(clamp(unlit + ambient_and_diffuse, 0.0, 1.0), alpha);
         secondary = vec4(clamp(specular, 0.0, 1.0), 1.0);
     } else {

@@ -11,7 +11,7 @@ void main() {
     vec3 n = safe_normalize(v_normal_eye);  // eye space, unit (0 where the interpolated normal vanishes)
     vec4 primary;
     vec4 secondary;
-    if (gl_FrontFacing || !light_model.two_side) {
+    if (gl_FrontFacing || !TWO_SIDE) {
         lit_colors(v_position_eye, n, front_material, primary, secondary);
     } else {  // a back face, two-sided: the back material with −n
         lit_colors(v_position_eye, -n, back_material, primary, secondary);

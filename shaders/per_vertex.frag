@@ -10,6 +10,8 @@ in vec4 v_back_secondary;
 out vec4 frag_color;
 
 void main() {
-    frag_color = gl_FrontFacing ? color_sum(v_front_primary, v_front_secondary)
-                                : color_sum(v_back_primary, v_back_secondary);
+    // One-sided, the back colours equal the front ones; a one-sided variant reads only the front pair, so
+    // the back pair is neither passed on nor interpolated.
+    frag_color = gl_FrontFacing || !TWO_SIDE ? color_sum(v_front_primary, v_front_secondary)
+                                             : color_sum(v_back_primary, v_back_secondary);
 }

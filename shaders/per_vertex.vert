@@ -19,7 +19,7 @@ void main() {
     vec3 V = position_eye.xyz;                       // eye space
     vec3 n = safe_normalize(normal_matrix * in_normal);  // eye space, unit
     lit_colors(V, n, front_material, v_front_primary, v_front_secondary);
-    if (light_model.two_side) {  // t_bs: the back material with −n
+    if (TWO_SIDE) {  // t_bs: the back material with −n
         lit_colors(V, -n, back_material, v_back_primary, v_back_secondary);
     } else {
         v_back_primary = v_front_primary;

@@ -441,10 +441,10 @@ void main() {
     colors = vec4(primary.rgb, secondary.r);
     LightState light = lights[slot];
     float distance;
-    vec3 VP = light_vector(light, in_position, distance);
-    vec3 toward_eye = eye_vector(in_position, light_model.local_viewer);
-    float att = attenuation(light, distance);
-    float spot = spot_factor(light, VP);
+    vec3 VP = light_vector(light, IS_POSITIONAL(slot), in_position, distance);
+    vec3 toward_eye = eye_vector(in_position, LOCAL_VIEWER);
+    float att = attenuation(light, IS_POSITIONAL(slot), distance);
+    float spot = spot_factor(light, IS_SPOT(slot), VP);
     float n_dot_vp = dot(n, VP);
     float n_dot_h = dot(n, half_vector(VP, toward_eye));
     float specular = specular_factor(n_dot_vp, n_dot_h, front_material.shininess);

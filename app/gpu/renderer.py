@@ -6,25 +6,32 @@ and in tests. It reads the scene and never writes it.
 
 from __future__ import annotations
 
-import re
+import time
 from collections import OrderedDict
 from dataclasses import dataclass
-from pathlib import Path
 
 import moderngl
 import numpy as np
 
 from app.core import geometry
 from app.core.camera import projection_matrix, view_matrix
-from app.core.lighting import Face
+from app.core.lighting import EyeLight, Face, eye_space_lights
 from app.core.markers import light_markers
-from app.core.model import TERM_NAMES, Scene
+from app.core.model import SHADINGS, TERM_NAMES, Scene, Shading
 from app.core.resources import shaders_dir
 from app.core.state import FIGURE, Lens
+from app.gpu.programs import (
+    FACTOR_VIEWS,
+    Variant,
+    VariantCache,
+    load_shader_source,
+    uniform_shaders_forced,
+    variant_for,
+    variants_to_warm,
+)
 from app.gpu.uniforms import lighting_block
 
 GL_VERSION_REQUIRED = 330
-SHADINGS = ("per_vertex", "per_fragment")
 # Each program's vertex and fragment shader in shaders/. The probe shares per_fragment's vertex stage, so
 # it sees the very position and normal that per-pixel shading lights.
 PROGRAMS = {
@@ -35,39 +42,25 @@ PROGRAMS = {
 }
 MARKER_MESHES = {"point": ("sphere_marker", 16), "spot": ("cone", 24), "directional": ("arrow", 16)}
 MAX_CACHED_MESHES = 16
-FACTOR_VIEWS = {None: 0, "attenuation": 1, "spot": 2}  # the factor_view uniform of shaders/lighting.glsl
-_INCLUDE = re.compile(r'^\s*#include\s+"([^"]+)"\s*$')
+WARM_MESH = ("cube", 4)  # what warm() draws each variant with: the vertex layout of every object, 768 triangles
 
 
 class RendererError(RuntimeError):
     """The GL context cannot run Lighting Lab (too old, or the shaders do not compile)."""
 
 
-def load_shader_source(path: Path) -> str:
-    """GLSL source with `#include "file"` lines replaced by the file, `#line` kept right after.
-
-    The included file is numbered as source string 1, so a compiler message "1:23" points at line 23
-    of the include and "0:12" at line 12 of the main file.
-    """
-    lines = []
-    for number, line in enumerate(path.read_text(encoding="utf-8").splitlines(), start=1):
-        match = _INCLUDE.match(line)
-        if match:
-            included = (path.parent / match.group(1)).read_text(encoding="utf-8")
-            lines += ["#line 1 1", included, f"#line {number + 1} 0"]
-        else:
-            lines.append(line)
-    return "\n".join(lines) + "\n"
-
-
 _MARKER_BUILDERS = {"sphere_marker": geometry.uv_sphere, "cone": geometry.cone, "arrow": geometry.arrow}
 
 
 def _bind_matrices(program: moderngl.Program, model_view: np.ndarray, projection: np.ndarray) -> None:
-    """A program's model_view, projection and normal_matrix (the inverse transpose of model_view's 3×3)."""
+    """A program's model_view, projection and normal_matrix (the inverse transpose of model_view's 3×3).
+
+    A variant that needs no normal (no diffuse or specular term) has no normal_matrix: the compiler drops it.
+    """
     program["model_view"].write(column_major(model_view))
     program["projection"].write(column_major(projection))
-    program["normal_matrix"].write(column_major(np.linalg.inv(model_view[:3, :3]).T))
+    if "normal_matrix" in program:
+        program["normal_matrix"].write(column_major(np.linalg.inv(model_view[:3, :3]).T))
 
 
 def _marker_mesh(kind: str, segments: int) -> geometry.Mesh:
@@ -83,7 +76,8 @@ def column_major(matrix: np.ndarray) -> bytes:
 class _MeshBuffers:
     vbo: moderngl.Buffer
     ibo: moderngl.Buffer
-    vaos: dict[str, moderngl.VertexArray]
+    vaos: dict[str | Variant, moderngl.VertexArray]  # one per program that drew it: a name of PROGRAMS, or a variant
+    index_size: int  # bytes per index: 2, or 4 for a mesh of more than 65536 vertices
 
     def release(self) -> None:
         for vao in self.vaos.values():
@@ -146,15 +140,23 @@ class RenderTarget:
 
 
 class Renderer:
-    """Draws scenes with one moderngl context. Call release() when done (or use it as a context manager)."""
+    """Draws scenes with one moderngl context. Call release() when done (or use it as a context manager).
 
-    def __init__(self, ctx: moderngl.Context) -> None:
+    The object is lit by a specialised program variant (app/gpu/programs.py) unless `specialised` is False,
+    which draws with the uniform-driven programs of `programs`; by default it is False only where
+    LIGHTING_LAB_UNIFORM_SHADERS is set. Call warm() when a scene is opened, so that a toggle never waits
+    for a compile.
+    """
+
+    def __init__(self, ctx: moderngl.Context, specialised: bool | None = None) -> None:
         if ctx.version_code < GL_VERSION_REQUIRED:
             raise RendererError(
                 f"OpenGL {ctx.version_code // 100}.{ctx.version_code % 100 // 10} found; Lighting Lab needs 3.3. "
                 "Update the graphics driver, or run with Mesa (LIBGL_ALWAYS_SOFTWARE=1).")
         self.ctx = ctx
-        self.programs: dict[str, moderngl.Program] = {}
+        self.programs: dict[str, moderngl.Program] = {}  # by PROGRAMS' names; per_vertex/per_fragment: the fallback
+        self.specialised = not uniform_shaders_forced() if specialised is None else specialised
+        self.variants = VariantCache(ctx, self._drop_vertex_arrays)
         self.shader_error: str | None = None
         self._meshes: OrderedDict[tuple[str, int], _MeshBuffers] = OrderedDict()  # least recently used first
         self._targets: list[RenderTarget] = []
@@ -167,21 +169,29 @@ class Renderer:
     # ---- shaders ----
 
     def reload_shaders(self) -> bool:
-        """(Re)compile every program from shaders/. On failure keep the last good programs,
-        set `shader_error` to the compiler's log, and return False."""
+        """(Re)compile every program from shaders/ and forget the variants of the old sources. On failure
+        keep the last good programs and variants, set `shader_error` to the compiler's log, and return False.
+
+        The sources are kept in memory, so variants compiled later come from the same text as `programs`.
+        """
         folder = shaders_dir()
         new_programs: dict[str, moderngl.Program] = {}
         try:
-            for name, (vertex, fragment) in PROGRAMS.items():
-                new_programs[name] = self.ctx.program(
-                    vertex_shader=load_shader_source(folder / vertex),
-                    fragment_shader=load_shader_source(folder / fragment),
-                )
+            sources = {name: (load_shader_source(folder / vertex), load_shader_source(folder / fragment))
+                       for name, (vertex, fragment) in PROGRAMS.items()}
+            for name, (vertex, fragment) in sources.items():
+                new_programs[name] = self.ctx.program(vertex_shader=vertex, fragment_shader=fragment)
+            check = VariantCache(self.ctx, lambda variant: None)  # the defines' code paths must compile too
+            check.set_sources({shading: sources[shading] for shading in SHADINGS})
+            for shading in SHADINGS:
+                check.program(variant_for(Scene(), shading))
+            check.clear()
         except (moderngl.Error, OSError) as error:
             for program in new_programs.values():
                 program.release()
             self.shader_error = str(error).strip()
             return False
+        self.variants.set_sources({shading: sources[shading] for shading in SHADINGS})
         for program in self.programs.values():
             program.release()
         self._release_meshes()  # their vertex arrays belong to the old programs
@@ -189,29 +199,96 @@ class Renderer:
         self.shader_error = None
         return True
 
+    def lighting_program(self, scene: Scene, lens: Lens = FIGURE, eye_lights: list[EyeLight] | None = None
+                         ) -> tuple[str | Variant, moderngl.Program]:
+        """The program that lights `scene` as `lens` asks, with its key: a Variant, compiled now if it is new,
+        or the shading's name for the uniform-driven fallback (`specialised` False). eye_lights:
+        eye_space_lights(scene), where the caller has them already.
+
+        A variant that fails to compile (a bug in the defines' code paths) turns specialisation off, says so
+        in `shader_error`, and the fallback draws: the lesson goes on.
+        """
+        shading: Shading = lens.shading or scene.view.shading
+        if self.specialised:
+            variant = variant_for(scene, shading, lens.factor_view, eye_lights)
+            try:
+                return variant, self.variants.program(variant)
+            except moderngl.Error as error:
+                self.specialised = False
+                self.shader_error = f"a specialised shader failed, the uniform-driven one draws: {str(error).strip()}"
+        return shading, self.programs[shading]
+
+    def warm(self, scene: Scene, lens: Lens = FIGURE, seconds: float | None = None) -> int:
+        """Make ready every variant that draws `scene` as `lens` shows it or one toggle away from it (the other
+        shading, a term switched or soloed, a factor shown, a light-model flag, a light switched on or off, made
+        directional or positional, given a cone or not: programs.variants_to_warm), nearest first: compile it
+        and draw it once off screen, since llvmpipe compiles a program's machine code at its first draw.
+
+        Call it when a scene is opened, so that a toggle never waits for a compile. With `seconds` it stops
+        once that much time has passed; call it again (on a later frame) while it returns more than 0.
+        Returns how many of those variants are still not ready; 0 with the uniform-driven fallback.
+        """
+        if not self.specialised:
+            return 0
+        start = time.perf_counter()
+        cold = [variant for variant in variants_to_warm(scene, lens) if variant not in self.variants]
+        target = RenderTarget(self.ctx, (8, 8))  # the viewport's formats: 8-bit RGBA and a depth buffer
+        try:
+            while cold and (seconds is None or time.perf_counter() - start < seconds):
+                variant = cold.pop(0)
+                self._begin_pass(target.framebuffer, (0.0, 0.0, 0.0, 1.0))
+                program = self.variants.program(variant)
+                self.bind_scene(program, scene, 1.0, lens)
+                vao, index_count = self._mesh(*WARM_MESH, variant)
+                vao.render(moderngl.TRIANGLES, vertices=index_count)
+                self.ctx.finish()
+        except moderngl.Error as error:
+            self.specialised = False
+            self.shader_error = f"a specialised shader failed, the uniform-driven one draws: {str(error).strip()}"
+            cold = []
+        finally:
+            target.release()
+            self._use_window_framebuffer()
+        return len(cold)
+
+    def _drop_vertex_arrays(self, key: str | Variant) -> None:
+        """Release the vertex arrays of a program about to be released."""
+        for buffers in self._meshes.values():
+            vao = buffers.vaos.pop(key, None)
+            if vao is not None:
+                vao.release()
+
     # ---- meshes ----
 
-    def _mesh(self, kind: str, tessellation: int, shading: str) -> tuple[moderngl.VertexArray, int]:
+    def _mesh(self, kind: str, tessellation: int, program_key: str | Variant) -> tuple[moderngl.VertexArray, int]:
+        """The mesh's vertex array for the program `program_key` (a name of PROGRAMS, or a variant), and its
+        index count."""
         key = (kind, tessellation)
         buffers = self._meshes.get(key)
         if buffers is None:
             mesh = _marker_mesh(kind, tessellation) if kind in _MARKER_BUILDERS else geometry.build_mesh(
                 kind, tessellation)
             interleaved = np.hstack([mesh.positions, mesh.normals]).astype(np.float32)
+            # 16-bit indices where they reach every vertex: half the index bytes for the driver to read
+            index_type = np.uint16 if len(mesh.positions) <= 1 << 16 else np.uint32
             buffers = _MeshBuffers(self.ctx.buffer(interleaved.tobytes()),
-                                   self.ctx.buffer(mesh.indices.astype(np.uint32).tobytes()), {})
+                                   self.ctx.buffer(mesh.indices.astype(index_type).tobytes()), {},
+                                   np.dtype(index_type).itemsize)
             self._meshes[key] = buffers
             while len(self._meshes) > MAX_CACHED_MESHES:  # a tessellation slider must not fill the GPU
                 _, oldest = self._meshes.popitem(last=False)
                 oldest.release()
         self._meshes.move_to_end(key)
-        vao = buffers.vaos.get(shading)
+        vao = buffers.vaos.get(program_key)
         if vao is None:
-            vao = self.ctx.vertex_array(
-                self.programs[shading], [(buffers.vbo, "3f 3f", "in_position", "in_normal")],
-                index_buffer=buffers.ibo, index_element_size=4)
-            buffers.vaos[shading] = vao
-        return vao, buffers.ibo.size // 4
+            program = (self.variants.program(program_key) if isinstance(program_key, Variant)
+                       else self.programs[program_key])
+            # A variant with no diffuse or specular term reads no normal: the compiler dropped in_normal.
+            attributes = ("3f 3f", "in_position", "in_normal") if "in_normal" in program else ("3f 12x", "in_position")
+            vao = self.ctx.vertex_array(program, [(buffers.vbo, *attributes)],
+                                        index_buffer=buffers.ibo, index_element_size=buffers.index_size)
+            buffers.vaos[program_key] = vao
+        return vao, buffers.ibo.size // buffers.index_size
 
     def _release_meshes(self) -> None:
         for buffers in self._meshes.values():
@@ -256,12 +333,13 @@ class Renderer:
         """Clear `framebuffer` to the scene background and draw the lit object over its whole viewport,
         as `lens` asks: its shading (default the scene's), a factor shown alone, the light markers.
         The default lens draws a figure: the object alone, in the scene's shading."""
-        shading = lens.shading or scene.view.shading
         width, height = framebuffer.size
         self._begin_pass(framebuffer, (*scene.view.background, 1.0))
-        program = self.programs[shading]
-        self.bind_scene(program, scene, width / max(height, 1), lens)
-        vao, index_count = self._mesh(scene.view.object, scene.view.tessellation, shading)
+        view = view_matrix(scene.camera)
+        eye_lights = eye_space_lights(scene, view)
+        key, program = self.lighting_program(scene, lens, eye_lights)
+        self.bind_scene(program, scene, width / max(height, 1), lens, view, eye_lights)
+        vao, index_count = self._mesh(scene.view.object, scene.view.tessellation, key)
         vao.render(moderngl.TRIANGLES, vertices=index_count)
         if lens.show_lights:
             self._draw_markers(scene, width / max(height, 1))
@@ -285,20 +363,25 @@ class Renderer:
             vao, index_count = self._mesh(*MARKER_MESHES[marker.kind], "marker")
             vao.render(moderngl.TRIANGLES, vertices=index_count)
 
-    def bind_scene(self, program: moderngl.Program, scene: Scene, aspect: float, lens: Lens = FIGURE) -> None:
-        """Set a lighting program's matrices, term switches, factor view and LightingState block.
+    def bind_scene(self, program: moderngl.Program, scene: Scene, aspect: float, lens: Lens = FIGURE,
+                   view: np.ndarray | None = None, eye_lights: list[EyeLight] | None = None) -> None:
+        """Set a lighting program's matrices, term switches, factor view and LightingState block (a variant
+        has the switches and the factor view as constants instead of uniforms).
 
-        The block is uploaded only when the lighting state changed since the last call.
+        The block is uploaded only when the lighting state changed since the last call. view (4, 4) and
+        eye_lights: the scene camera's view matrix and eye_space_lights(scene, view), where the caller has them.
         """
-        view = view_matrix(scene.camera)
-        block = lighting_block(scene, view)
+        if view is None:
+            view = view_matrix(scene.camera)
+        block = lighting_block(scene, view, eye_lights)
         if block != self._ubo_contents:
             self._ubo.write(block)
             self._ubo_contents = block
         _bind_matrices(program, view, projection_matrix(scene.camera, aspect))  # identity model matrix
-        for name in TERM_NAMES:
-            program[f"term_{name}"].value = bool(getattr(scene.terms, name))
-        program["factor_view"].value = FACTOR_VIEWS[lens.factor_view]
+        if "factor_view" in program:  # the uniform-driven fallback
+            for name in TERM_NAMES:
+                program[f"term_{name}"].value = bool(getattr(scene.terms, name))
+            program["factor_view"].value = FACTOR_VIEWS[lens.factor_view]
         program["LightingState"].binding = 0
         self._ubo.bind_to_uniform_block(0)
 
@@ -345,6 +428,7 @@ class Renderer:
             target.release()
         self._targets.clear()
         self._release_meshes()
+        self.variants.clear()
         for program in self.programs.values():
             program.release()
         self.programs.clear()

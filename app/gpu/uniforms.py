@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from app.core.lighting import eye_space_lights
+from app.core.lighting import EyeLight, eye_space_lights
 from app.core.model import MAX_LIGHTS, Material, Scene
 
 # std140 base alignment and size in bytes of the GLSL types the block uses, and their numpy layout.
@@ -114,8 +114,11 @@ def _fill_material(state: np.ndarray, material: Material) -> None:
     state["shininess"] = material.shininess
 
 
-def lighting_block(scene: Scene, view: np.ndarray) -> bytes:
-    """The std140 bytes of the `LightingState` uniform block for `scene` seen through `view` (4, 4)."""
+def lighting_block(scene: Scene, view: np.ndarray, eye_lights: list[EyeLight] | None = None) -> bytes:
+    """The std140 bytes of the `LightingState` uniform block for `scene` seen through `view` (4, 4).
+
+    eye_lights: eye_space_lights(scene, view), where the caller has them already.
+    """
     block = np.zeros((), dtype=LIGHTING_STATE)
     _fill_material(block["front_material"], scene.material.front)
     _fill_material(block["back_material"], scene.material.back)
@@ -124,7 +127,8 @@ def lighting_block(scene: Scene, view: np.ndarray) -> bytes:
     block["light_model"]["local_viewer"] = model.local_viewer
     block["light_model"]["two_side"] = model.two_side
     block["light_model"]["separate_specular_color"] = model.color_control == "separate_specular_color"
-    eye_lights = eye_space_lights(scene, view)
+    if eye_lights is None:
+        eye_lights = eye_space_lights(scene, view)
     block["light_count"] = len(eye_lights)
     for state, eye_light in zip(block["lights"], eye_lights, strict=False):
         light = eye_light.light

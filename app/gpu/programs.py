@@ -1,0 +1,214 @@
+"""The lighting programs: one GLSL source, specialised by #defines into variants compiled on first use and cached.
+
+A variant fixes what a lesson toggles (shaders/lighting.glsl, "what a program variant fixes"); the
+uniform-driven programs, compiled from the same source without the defines, are the fallback.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import time
+from collections import OrderedDict
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+
+import moderngl
+
+from app.core.lighting import EyeLight, eye_space_lights
+from app.core.model import SHADINGS, SPOT_CUTOFF_NONE, TERM_NAMES, Scene, Shading
+from app.core.state import FactorView, Lens
+from app.core.term_switches import ADDITIVE_TERMS
+
+#: Set (to anything but "" or "0") to draw with the uniform-driven programs only, never a variant.
+UNIFORM_SHADERS = "LIGHTING_LAB_UNIFORM_SHADERS"
+FACTOR_VIEWS: dict[FactorView | None, int] = {None: 0, "attenuation": 1, "spot": 2}  # lighting.glsl's factor_view
+MAX_CACHED_VARIANTS = 96  # random edits (app/soak.py) must not fill the GPU with programs
+# Why compiled variants are not kept on disk by this module (bench prints it): say so rather than fake it.
+PROGRAM_BINARY_NOTE = (
+    "variants are not stored with glProgramBinary: moderngl 5.13 exposes neither glGetProgramBinary nor "
+    "glProgramBinary and cannot wrap a program object it did not link itself, so a binary could not be "
+    "turned back into a moderngl.Program; Mesa's own on-disk shader cache (~/.cache/mesa_shader_cache, "
+    "on unless MESA_SHADER_CACHE_DISABLE is set) keeps the compiled code of each variant between runs")
+_INCLUDE = re.compile(r'^\s*#include\s+"([^"]+)"\s*$')
+
+
+def uniform_shaders_forced() -> bool:
+    """Whether LIGHTING_LAB_UNIFORM_SHADERS asks for the uniform-driven fallback."""
+    return os.environ.get(UNIFORM_SHADERS, "") not in ("", "0")
+
+
+def load_shader_source(path: Path) -> str:
+    """GLSL source with `#include "file"` lines replaced by the file, `#line` kept right after.
+
+    The included file is numbered as source string 1, so a compiler message "1:23" points at line 23
+    of the include and "0:12" at line 12 of the main file.
+    """
+    lines = []
+    for number, line in enumerate(path.read_text(encoding="utf-8").splitlines(), start=1):
+        match = _INCLUDE.match(line)
+        if match:
+            included = (path.parent / match.group(1)).read_text(encoding="utf-8")
+            lines += ["#line 1 1", included, f"#line {number + 1} 0"]
+        else:
+            lines.append(line)
+    return "\n".join(lines) + "\n"
+
+
+def with_defines(source: str, defines: dict[str, str]) -> str:
+    """`source` with `#define NAME value` lines right after its `#version` line, and `#line 2 0` after them
+    so that compiler messages still give the file's own line numbers."""
+    version, rest = source.split("\n", 1)
+    lines = [f"#define {name} {value}".rstrip() for name, value in defines.items()]
+    return "\n".join([version, *lines, "#line 2 0", rest])
+
+
+@dataclass(frozen=True)
+class Variant:
+    """What one specialised lighting program fixes. Two scenes with equal variants draw with one program.
+
+    Fields that cannot change the colour are normalised (for instance the spot bits when the spot term is
+    off), so that fewer variants are compiled; tests/test_specialised.py checks every variant against the
+    uniform-driven program, which reads all of it from uniforms.
+    """
+
+    shading: Shading
+    light_count: int  # enabled lights, packed into lights[0 .. light_count-1] in index order
+    positional: int  # bit i: lights[i] is at a point (w ≠ 0), else a direction
+    spot: int  # bit i: lights[i] has a cone (c_rli ≠ 180)
+    terms: tuple[bool, ...]  # the term switches, in TERM_NAMES order
+    factor_view: int  # FACTOR_VIEWS' value: 0 the lit colour, 1 att_i, 2 spot_i
+    local_viewer: bool  # v_bs
+    two_side: bool  # t_bs
+    separate_specular_color: bool  # c_es = SEPARATE_SPECULAR_COLOR
+
+    def defines(self) -> dict[str, str]:
+        """The #defines of this variant, named as shaders/lighting.glsl reads them."""
+        glsl = {True: "true", False: "false"}
+        slots = range(max(self.light_count, 1))  # GLSL has no empty arrays: one unread entry for no light
+        defines = {"SPECIALISED": "", "LIGHT_COUNT": str(self.light_count),
+                   "POSITIONAL_LIGHTS": ", ".join(glsl[bool(self.positional >> slot & 1)] for slot in slots),
+                   "SPOT_LIGHTS": ", ".join(glsl[bool(self.spot >> slot & 1)] for slot in slots)}
+        defines |= {f"TERM_{name.upper()}": glsl[on] for name, on in zip(TERM_NAMES, self.terms, strict=True)}
+        defines |= {"FACTOR_VIEW": str(self.factor_view), "LOCAL_VIEWER": glsl[self.local_viewer],
+                    "TWO_SIDE": glsl[self.two_side], "SEPARATE_SPECULAR_COLOR": glsl[self.separate_specular_color]}
+        return defines
+
+
+def variant_for(scene: Scene, shading: Shading, factor_view: FactorView | None = None,
+                eye_lights: list[EyeLight] | None = None) -> Variant:
+    """The variant that draws `scene` in `shading`, showing the lit colour or the factor `factor_view`.
+
+    eye_lights: eye_space_lights(scene), where the caller has them already.
+    """
+    terms = {name: bool(getattr(scene.terms, name)) for name in TERM_NAMES}
+    model = scene.light_model
+    local_viewer, two_side = model.local_viewer, model.two_side
+    separate_specular_color = model.color_control == "separate_specular_color"
+    shown = FACTOR_VIEWS[factor_view]
+    if shown:  # the factor view shows Σ att_i·d_cli or Σ spot_i·d_cli: no material, no n, no other term
+        terms |= {name: True for name in ("emission", "global_ambient", "ambient", "diffuse", "specular")}
+        local_viewer = two_side = separate_specular_color = False
+    if not terms["specular"]:  # VP_e and c_sec only serve the specular term
+        local_viewer = separate_specular_color = False
+    lit_by_lights = shown or terms["ambient"] or terms["diffuse"] or terms["specular"]
+    if not lit_by_lights:
+        eye_lights = []
+    elif eye_lights is None:
+        eye_lights = eye_space_lights(scene)
+    positional = sum(1 << slot for slot, light in enumerate(eye_lights) if light.position[3] != 0.0)
+    spot = sum(1 << slot for slot, light in enumerate(eye_lights) if light.is_spot) if terms["spot"] else 0
+    return Variant(shading, len(eye_lights), positional, spot, tuple(terms.values()), shown, local_viewer, two_side,
+                   separate_specular_color)
+
+
+def variants_to_warm(scene: Scene, lens: Lens) -> list[Variant]:
+    """The variants that draw `scene` as `lens` shows it and one toggle away from it, nearest first, each once:
+    the scene itself; in the other shading; each term switched; each additive term soloed; all terms on; each
+    factor shown (or no longer shown); each light-model flag switched; then for each light: switched on or off,
+    directional or positional, with a cone or without."""
+    shading: Shading = lens.shading or scene.view.shading
+    factor_view = lens.factor_view
+    variants = [variant_for(scene, shading, factor_view),
+                *(variant_for(scene, other, factor_view) for other in SHADINGS if other != shading)]
+
+    def changed(edit: Callable[[Scene], object], shown: FactorView | None = factor_view) -> None:
+        copy = scene.copy()
+        edit(copy)
+        variants.append(variant_for(copy, shading, shown))
+
+    for name in TERM_NAMES:
+        changed(lambda copy, name=name: setattr(copy.terms, name, not getattr(copy.terms, name)))
+    for name in ADDITIVE_TERMS:  # a solo shows the lit colour again (term_switches.solo)
+        changed(lambda copy, name=name: [setattr(copy.terms, term, term == name) for term in ADDITIVE_TERMS], None)
+    changed(lambda copy: [setattr(copy.terms, term, True) for term in TERM_NAMES], None)
+    for shown in ("attenuation", "spot"):
+        changed(lambda copy: None, None if factor_view == shown else shown)  # type: ignore[arg-type]
+    changed(lambda copy: setattr(copy.light_model, "local_viewer", not copy.light_model.local_viewer))
+    changed(lambda copy: setattr(copy.light_model, "two_side", not copy.light_model.two_side))
+    changed(lambda copy: setattr(copy.light_model, "color_control", "single_color"
+                                 if copy.light_model.color_control == "separate_specular_color"
+                                 else "separate_specular_color"))
+    for index in range(len(scene.lights)):
+        changed(lambda copy, index=index: setattr(copy.lights[index], "enabled", not copy.lights[index].enabled))
+        changed(lambda copy, index=index: _switch_directional(copy, index))
+        changed(lambda copy, index=index: setattr(copy.lights[index], "spot_cutoff", 45.0
+                                                  if copy.lights[index].is_spot else SPOT_CUTOFF_NONE))
+    return list(dict.fromkeys(variants))
+
+
+def _switch_directional(scene: Scene, index: int) -> None:
+    light = scene.lights[index]
+    xyz = light.position[:3] if any(light.position[:3]) else [0.0, 0.0, 1.0]
+    light.position = [*xyz, 1.0 if light.is_directional else 0.0]
+
+
+class VariantCache:
+    """Specialised lighting programs by Variant, compiled on first use; the least recently used beyond
+    MAX_CACHED_VARIANTS are released (`on_release` is told first, to drop what uses the program)."""
+
+    def __init__(self, ctx: moderngl.Context, on_release: Callable[[Variant], None]) -> None:
+        self.ctx = ctx
+        self._on_release = on_release
+        self._programs: OrderedDict[Variant, moderngl.Program] = OrderedDict()  # least recently used first
+        self._sources: dict[Shading, tuple[str, str]] = {}
+        self.compiled = 0  # variants compiled since the cache was made, for the bench and tests
+        self.compile_seconds = 0.0  # the time those compiles took (link only; the driver may JIT at first draw)
+
+    def __len__(self) -> int:
+        return len(self._programs)
+
+    def __contains__(self, variant: Variant) -> bool:
+        return variant in self._programs
+
+    def set_sources(self, sources: dict[Shading, tuple[str, str]]) -> None:
+        """The (vertex, fragment) sources of each shading, as load_shader_source gives them; drops every
+        variant compiled from older sources."""
+        self.clear()
+        self._sources = dict(sources)
+
+    def program(self, variant: Variant) -> moderngl.Program:
+        """The variant's program, compiled now if it is not cached (raises moderngl.Error if it fails)."""
+        program = self._programs.get(variant)
+        if program is None:
+            vertex, fragment = self._sources[variant.shading]
+            defines = variant.defines()
+            start = time.perf_counter()
+            program = self.ctx.program(vertex_shader=with_defines(vertex, defines),
+                                       fragment_shader=with_defines(fragment, defines))
+            self.compile_seconds += time.perf_counter() - start
+            self.compiled += 1
+            self._programs[variant] = program
+            while len(self._programs) > MAX_CACHED_VARIANTS:
+                self._release(next(iter(self._programs)))
+        self._programs.move_to_end(variant)
+        return program
+
+    def _release(self, variant: Variant) -> None:
+        self._on_release(variant)
+        self._programs.pop(variant).release()
+
+    def clear(self) -> None:
+        for variant in list(self._programs):
+            self._release(variant)
