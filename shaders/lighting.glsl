@@ -180,10 +180,13 @@ void lit_colors(vec3 V, vec3 n, MaterialState material, out vec4 primary, out ve
         factor_shown += (factor_view == FACTOR_VIEW_SPOT ? spot : att) * light.diffuse.rgb;
         float n_dot_vp = dot(n, VP);  // n·VP_pli, unclamped: f_i needs its sign
         float n_dot_h = dot(n, half_vector(VP, toward_eye));  // n·ĥ_i, unclamped
-        if (term_ambient) ambient_and_diffuse += scale * material.ambient.rgb * light.ambient.rgb;
-        if (term_diffuse) ambient_and_diffuse += scale * diffuse_factor(n_dot_vp) * material.diffuse.rgb * light.diffuse.rgb;
+        // Each term is a per-vertex scale times a product of two uniform colours (as app/core/lighting.py has
+        // it): the product is computed once for all the vertices a SIMD lane group shades.
+        if (term_ambient) ambient_and_diffuse += scale * (material.ambient.rgb * light.ambient.rgb);
+        if (term_diffuse) ambient_and_diffuse += scale * diffuse_factor(n_dot_vp)
+                                                 * (material.diffuse.rgb * light.diffuse.rgb);
         if (term_specular) specular += scale * specular_factor(n_dot_vp, n_dot_h, material.shininess)
-                                       * material.specular.rgb * light.specular.rgb;
+                                       * (material.specular.rgb * light.specular.rgb);
     }
     float alpha = clamp(material.diffuse.a, 0.0, 1.0);  // A is d_cm's alpha
     if (factor_view != 0) {

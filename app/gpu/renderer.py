@@ -163,6 +163,8 @@ class Renderer:
         self._probe_target: RenderTarget | None = None  # the probe's float target, kept for the last size
         self._ubo = ctx.buffer(reserve=len(lighting_block(Scene(), np.identity(4))))
         self._ubo_contents = b""
+        self._eye_space_key: tuple[object, ...] | None = None
+        self._eye_space_cache: tuple[np.ndarray, list[EyeLight]] = (np.identity(4), [])
         if not self.reload_shaders():
             raise RendererError(f"the shaders do not compile: {self.shader_error}")
 
@@ -335,14 +337,28 @@ class Renderer:
         The default lens draws a figure: the object alone, in the scene's shading."""
         width, height = framebuffer.size
         self._begin_pass(framebuffer, (*scene.view.background, 1.0))
-        view = view_matrix(scene.camera)
-        eye_lights = eye_space_lights(scene, view)
+        view, eye_lights = self._eye_space(scene)
         key, program = self.lighting_program(scene, lens, eye_lights)
         self.bind_scene(program, scene, width / max(height, 1), lens, view, eye_lights)
         vao, index_count = self._mesh(scene.view.object, scene.view.tessellation, key)
         vao.render(moderngl.TRIANGLES, vertices=index_count)
         if lens.show_lights:
             self._draw_markers(scene, width / max(height, 1))
+
+    def _eye_space(self, scene: Scene) -> tuple[np.ndarray, list[EyeLight]]:
+        """The camera's view matrix (4, 4) and eye_space_lights(scene, view), computed again only when what they
+        are made of changed (a quarter of a millisecond a frame in numpy): the camera's placement, and each
+        light's object, switch, space, position, spot direction and cutoff. The cached lights keep their
+        objects alive, so an id in the key cannot be reused by another light."""
+        camera = scene.camera
+        key = (tuple(camera.eye), tuple(camera.target), tuple(camera.up),
+               tuple((id(light), light.enabled, light.space, tuple(light.position), tuple(light.spot_direction),
+                      light.spot_cutoff) for light in scene.lights))
+        if key != self._eye_space_key:
+            view = view_matrix(camera)
+            self._eye_space_cache = (view, eye_space_lights(scene, view))
+            self._eye_space_key = key
+        return self._eye_space_cache
 
     def _begin_pass(self, framebuffer: moderngl.Framebuffer, clear_color: tuple[float, ...]) -> None:
         """The GL state every pass needs, set at its start (no pass relies on what the last one left)."""

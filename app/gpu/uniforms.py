@@ -7,6 +7,8 @@ GLSL gives its members. tests/test_uniforms.py checks every offset against what 
 
 from __future__ import annotations
 
+import struct
+
 import numpy as np
 
 from app.core.lighting import EyeLight, eye_space_lights
@@ -106,40 +108,57 @@ def block_members(layout: np.dtype = LIGHTING_STATE, prefix: str = "") -> dict[s
     return members
 
 
-def _fill_material(state: np.ndarray, material: Material) -> None:
-    state["emission"] = material.emission
-    state["ambient"] = material.ambient
-    state["diffuse"] = material.diffuse
-    state["specular"] = material.specular
-    state["shininess"] = material.shininess
+def _struct_format(kind: np.dtype) -> str:
+    """The `struct` format of a basic member: "<4f" for a vec4, "<I" for a bool."""
+    return f"<{kind.shape[0] if kind.shape else ''}{kind.base.char}"
+
+
+# name → (byte offset, struct format) of every basic member: lighting_block writes them by name.
+_PACKING = {name: (offset, _struct_format(kind)) for name, (offset, kind) in block_members().items()}
+
+
+def _put(block: bytearray, name: str, *values: float) -> None:
+    """Write member `name` (`lights[2].spot_exponent`) of the block: its float32, int or bool value(s)."""
+    offset, layout = _PACKING[name]
+    struct.pack_into(layout, block, offset, *values)
+
+
+def _fill_material(block: bytearray, name: str, material: Material) -> None:
+    _put(block, f"{name}.emission", *material.emission)
+    _put(block, f"{name}.ambient", *material.ambient)
+    _put(block, f"{name}.diffuse", *material.diffuse)
+    _put(block, f"{name}.specular", *material.specular)
+    _put(block, f"{name}.shininess", material.shininess)
 
 
 def lighting_block(scene: Scene, view: np.ndarray, eye_lights: list[EyeLight] | None = None) -> bytes:
-    """The std140 bytes of the `LightingState` uniform block for `scene` seen through `view` (4, 4).
+    """The std140 bytes of the `LightingState` uniform block for `scene` seen through `view` (4, 4); the slots
+    of lights that are not enabled stay 0.
 
-    eye_lights: eye_space_lights(scene, view), where the caller has them already.
+    eye_lights: eye_space_lights(scene, view), where the caller has them already. Written member by member with
+    `struct` (the renderer calls this every frame: a tenth of the time of filling the structured array).
     """
-    block = np.zeros((), dtype=LIGHTING_STATE)
-    _fill_material(block["front_material"], scene.material.front)
-    _fill_material(block["back_material"], scene.material.back)
+    block = bytearray(LIGHTING_STATE.itemsize)
+    _fill_material(block, "front_material", scene.material.front)
+    _fill_material(block, "back_material", scene.material.back)
     model = scene.light_model
-    block["light_model"]["ambient"] = model.ambient
-    block["light_model"]["local_viewer"] = model.local_viewer
-    block["light_model"]["two_side"] = model.two_side
-    block["light_model"]["separate_specular_color"] = model.color_control == "separate_specular_color"
+    _put(block, "light_model.ambient", *model.ambient)
+    _put(block, "light_model.local_viewer", model.local_viewer)
+    _put(block, "light_model.two_side", model.two_side)
+    _put(block, "light_model.separate_specular_color", model.color_control == "separate_specular_color")
     if eye_lights is None:
         eye_lights = eye_space_lights(scene, view)
-    block["light_count"] = len(eye_lights)
-    for state, eye_light in zip(block["lights"], eye_lights, strict=False):
-        light = eye_light.light
-        state["ambient"] = light.ambient
-        state["diffuse"] = light.diffuse
-        state["specular"] = light.specular
-        state["position"] = eye_light.position
-        state["spot_direction"] = eye_light.spot_direction
-        state["spot_exponent"] = light.spot_exponent
-        state["constant_attenuation"] = light.constant_attenuation
-        state["linear_attenuation"] = light.linear_attenuation
-        state["quadratic_attenuation"] = light.quadratic_attenuation
-        state["spot_cos_cutoff"] = eye_light.spot_cos_cutoff
-    return block.tobytes()
+    _put(block, "light_count", len(eye_lights))
+    for slot, eye_light in enumerate(eye_lights):
+        light, state = eye_light.light, f"lights[{slot}]"
+        _put(block, f"{state}.ambient", *light.ambient)
+        _put(block, f"{state}.diffuse", *light.diffuse)
+        _put(block, f"{state}.specular", *light.specular)
+        _put(block, f"{state}.position", *eye_light.position)
+        _put(block, f"{state}.spot_direction", *eye_light.spot_direction)
+        _put(block, f"{state}.spot_exponent", light.spot_exponent)
+        _put(block, f"{state}.constant_attenuation", light.constant_attenuation)
+        _put(block, f"{state}.linear_attenuation", light.linear_attenuation)
+        _put(block, f"{state}.quadratic_attenuation", light.quadratic_attenuation)
+        _put(block, f"{state}.spot_cos_cutoff", eye_light.spot_cos_cutoff)
+    return bytes(block)
