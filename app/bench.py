@@ -339,7 +339,11 @@ class FixedFunctionDraw:
 
     def close(self) -> None:
         """Release the GL objects and the reference's context (on its thread)."""
-        self._worker.submit(lambda: (self._release(), self.reference.close())).result()
+        self._worker.submit(self._close).result()
+
+    def _close(self) -> None:
+        self._release()
+        self.reference.close()
 
 
 @contextmanager

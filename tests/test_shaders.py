@@ -4,6 +4,8 @@ Per fragment, pixel by pixel: a test-only pass writes each pixel's triangle id, 
 position and normal are then reconstructed exactly (ray–triangle barycentrics = perspective-correct
 interpolation) and lit with the numpy equation. Per vertex: transform feedback captures the colours
 the vertex shader computes at every vertex, and flat-coloured pixels check the fragment stage.
+The renderer draws with its specialised variants (app/gpu/programs.py); transform feedback checks both a
+variant and the uniform-driven program, and tests/test_specialised.py compares the two on random scenes.
 """
 
 from __future__ import annotations
@@ -25,6 +27,7 @@ from app.core.model import Material, Scene, opengl_defaults
 from app.core.resources import shaders_dir
 from app.core.state import Lens
 from app.gpu.offscreen import render_image
+from app.gpu.programs import variant_for, with_defines
 from app.gpu.renderer import Renderer, column_major, load_shader_source
 from tests import strategies
 from tests.conftest import REPO
@@ -278,12 +281,17 @@ SHADINGS_FOR_FACTOR = ("per_vertex", "per_fragment")
 VARYINGS = ["v_front_primary", "v_front_secondary", "v_back_primary", "v_back_secondary"]
 
 
-def vertex_colors(renderer: Renderer, scene: Scene, mesh: geometry.Mesh) -> np.ndarray:
-    """The per_vertex shader's outputs at every vertex, by transform feedback: (N, 4 varyings, 4)."""
+def vertex_colors(renderer: Renderer, scene: Scene, mesh: geometry.Mesh, specialised: bool = False) -> np.ndarray:
+    """The per_vertex shader's outputs at every vertex, by transform feedback: (N, 4 varyings, 4); from the
+    uniform-driven program, or from the scene's specialised variant."""
     ctx = renderer.ctx
-    program = ctx.program(vertex_shader=load_shader_source(shaders_dir() / "per_vertex.vert"), varyings=VARYINGS)
+    source = load_shader_source(shaders_dir() / "per_vertex.vert")
+    if specialised:
+        source = with_defines(source, variant_for(scene, "per_vertex").defines())
+    program = ctx.program(vertex_shader=source, varyings=VARYINGS)
     vbo = ctx.buffer(np.hstack([mesh.positions, mesh.normals]).astype(np.float32).tobytes())
-    vao = ctx.vertex_array(program, [(vbo, "3f 3f", "in_position", "in_normal")])
+    attributes = ("3f 3f", "in_position", "in_normal") if "in_normal" in program else ("3f 12x", "in_position")
+    vao = ctx.vertex_array(program, [(vbo, *attributes)])
     out = ctx.buffer(reserve=len(mesh.positions) * len(VARYINGS) * 16)
     # A headless context has no default framebuffer, and a draw without one fails even when rasterizer
     # discard makes it draw nothing.
@@ -303,13 +311,14 @@ def vertex_colors(renderer: Renderer, scene: Scene, mesh: geometry.Mesh) -> np.n
 @pytest.mark.parametrize("name", lit_scenes())
 @pytest.mark.parametrize("two_side", [False, True])
 @pytest.mark.parametrize("kind", ["sphere", "plane"])
-def test_per_vertex_colours_match_numpy_at_the_vertices(renderer, name, two_side, kind) -> None:
+@pytest.mark.parametrize("specialised", [True, False], ids=["specialised", "uniform-driven"])
+def test_per_vertex_colours_match_numpy_at_the_vertices(renderer, name, two_side, kind, specialised) -> None:
     scene = lit_scenes()[name]
     scene.view.object = kind
     scene.light_model.two_side = two_side
     scene.material.back.diffuse = [0.1, 0.9, 0.2, 0.5]
     mesh = geometry.build_mesh(kind, 16)
-    got = vertex_colors(renderer, scene, mesh)
+    got = vertex_colors(renderer, scene, mesh, specialised)
     view = view_matrix(scene.camera)
     positions, normals = to_eye_space(view, mesh.positions, mesh.normals)
     for column, face in ((0, "front"), (2, "back")):

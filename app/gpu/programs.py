@@ -10,7 +10,7 @@ import os
 import re
 import time
 from collections import OrderedDict
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -129,39 +129,48 @@ def variants_to_warm(scene: Scene, lens: Lens) -> list[Variant]:
     factor shown (or no longer shown); each light-model flag switched; then for each light: switched on or off,
     directional or positional, with a cone or without."""
     shading: Shading = lens.shading or scene.view.shading
-    factor_view = lens.factor_view
-    variants = [variant_for(scene, shading, factor_view),
-                *(variant_for(scene, other, factor_view) for other in SHADINGS if other != shading)]
-
-    def changed(edit: Callable[[Scene], object], shown: FactorView | None = factor_view) -> None:
-        copy = scene.copy()
-        edit(copy)
-        variants.append(variant_for(copy, shading, shown))
-
-    for name in TERM_NAMES:
-        changed(lambda copy, name=name: setattr(copy.terms, name, not getattr(copy.terms, name)))
-    for name in ADDITIVE_TERMS:  # a solo shows the lit colour again (term_switches.solo)
-        changed(lambda copy, name=name: [setattr(copy.terms, term, term == name) for term in ADDITIVE_TERMS], None)
-    changed(lambda copy: [setattr(copy.terms, term, True) for term in TERM_NAMES], None)
-    for shown in ("attenuation", "spot"):
-        changed(lambda copy: None, None if factor_view == shown else shown)  # type: ignore[arg-type]
-    changed(lambda copy: setattr(copy.light_model, "local_viewer", not copy.light_model.local_viewer))
-    changed(lambda copy: setattr(copy.light_model, "two_side", not copy.light_model.two_side))
-    changed(lambda copy: setattr(copy.light_model, "color_control", "single_color"
-                                 if copy.light_model.color_control == "separate_specular_color"
-                                 else "separate_specular_color"))
-    for index in range(len(scene.lights)):
-        changed(lambda copy, index=index: setattr(copy.lights[index], "enabled", not copy.lights[index].enabled))
-        changed(lambda copy, index=index: _switch_directional(copy, index))
-        changed(lambda copy, index=index: setattr(copy.lights[index], "spot_cutoff", 45.0
-                                                  if copy.lights[index].is_spot else SPOT_CUTOFF_NONE))
+    variants = [variant_for(scene, shading, lens.factor_view),
+                *(variant_for(scene, other, lens.factor_view) for other in SHADINGS if other != shading)]
+    variants += [variant_for(toggled, shading, shown) for toggled, shown in _one_toggle_away(scene, lens.factor_view)]
     return list(dict.fromkeys(variants))
 
 
-def _switch_directional(scene: Scene, index: int) -> None:
-    light = scene.lights[index]
-    xyz = light.position[:3] if any(light.position[:3]) else [0.0, 0.0, 1.0]
-    light.position = [*xyz, 1.0 if light.is_directional else 0.0]
+def _one_toggle_away(scene: Scene, factor_view: FactorView | None) -> Iterator[tuple[Scene, FactorView | None]]:
+    """Copies of `scene` with one switch changed, and the factor view they are shown with."""
+    for name in TERM_NAMES:
+        toggled = scene.copy()
+        setattr(toggled.terms, name, not getattr(toggled.terms, name))
+        yield toggled, factor_view
+    for solo in (*ADDITIVE_TERMS, None):  # each solo, then all on: both show the lit colour (term_switches)
+        toggled = scene.copy()
+        for term in TERM_NAMES:
+            if solo is None or term in ADDITIVE_TERMS:
+                setattr(toggled.terms, term, solo is None or term == solo)
+        yield toggled, None
+    for shown in FACTOR_VIEWS:
+        if shown is not None:  # show the factor, or stop showing it
+            yield scene, None if factor_view == shown else shown
+    for flag in ("local_viewer", "two_side", "color_control"):
+        toggled = scene.copy()
+        model = toggled.light_model
+        if flag == "color_control":
+            separate = model.color_control == "separate_specular_color"
+            model.color_control = "single_color" if separate else "separate_specular_color"
+        else:
+            setattr(model, flag, not getattr(model, flag))
+        yield toggled, factor_view
+    for index in range(len(scene.lights)):
+        for edit in ("enabled", "directional", "cone"):
+            toggled = scene.copy()
+            light = toggled.lights[index]
+            if edit == "enabled":
+                light.enabled = not light.enabled
+            elif edit == "directional":
+                xyz = light.position[:3] if any(light.position[:3]) else [0.0, 0.0, 1.0]
+                light.position = [*xyz, 1.0 if light.is_directional else 0.0]
+            else:
+                light.spot_cutoff = SPOT_CUTOFF_NONE if light.is_spot else 45.0
+            yield toggled, factor_view
 
 
 class VariantCache:
