@@ -144,8 +144,9 @@ def main(argv: list[str] | None = None) -> None:
         report.note(PROGRAM_BINARY_NOTE)
         with fixed_function_gl(report) as fixed_function:
             frame_figures(renderer, fixed_function, report)
-        warm_figures(renderer, report)
         teaching_views(renderer)
+    print("Renderer.warm when a lesson opens (a new process; compile, and draw once, every variant a toggle needs):")
+    warm_figures(report)
     if not args.no_idle:
         idle_cpu()
     if args.json:
@@ -193,20 +194,35 @@ def frame_figures(renderer: Renderer, fixed_function: FixedFunctionDraw | None, 
             renderer.release_target(target)
 
 
-def warm_figures(renderer: Renderer, report: Report) -> None:
-    """What Renderer.warm costs when a lesson opens: the variants one toggle away from busy_scene."""
-    from app.core.state import Lens
-
-    scene, lens = busy_scene(), Lens(show_lights=False)
-    renderer.variants.clear()
-    before = renderer.variants.compiled
+WARM_SCRIPT = """
+import time
+from app.bench import busy_scene
+from app.core.state import Lens
+from app.gpu.offscreen import headless_renderer
+with headless_renderer() as renderer:
     start = time.perf_counter()
-    renderer.warm(scene, lens)
-    seconds = time.perf_counter() - start
-    count = renderer.variants.compiled - before
-    cache = "off" if os.environ.get("MESA_SHADER_CACHE_DISABLE", "") not in ("", "0", "false") else "on"
-    report.add(Figure(f"warm(busy_scene): {count} variants compiled and drawn once (Mesa cache {cache})", seconds),
-               unit="s")
+    renderer.warm(busy_scene(), Lens(show_lights=False))
+    print(time.perf_counter() - start, renderer.variants.compiled)
+"""
+
+
+def warm_figures(report: Report) -> None:
+    """What Renderer.warm costs when a lesson opens (the variants one toggle away from busy_scene), in a new
+    process: with Mesa's on-disk shader cache as it is (after the first run: each variant found there), and
+    with it off (a machine's first run: each variant compiled)."""
+    import subprocess
+    import sys
+
+    root = Path(__file__).resolve().parent.parent
+    for label, extra in (("Mesa shader cache as it is", {}),
+                         ("Mesa shader cache off", {"MESA_SHADER_CACHE_DISABLE": "true"})):
+        result = subprocess.run([sys.executable, "-c", WARM_SCRIPT], cwd=root, env=dict(os.environ, **extra),
+                                capture_output=True, text=True, timeout=300)
+        if result.returncode != 0:
+            report.note(f"warm ({label}): the subprocess failed (exit {result.returncode})")
+            continue
+        seconds, count = result.stdout.split()
+        report.add(Figure(f"warm(busy_scene), {count} variants ({label})", float(seconds)), unit="s")
 
 
 FIRST_FRAME_SCRIPT = """
