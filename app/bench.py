@@ -115,7 +115,7 @@ class Report:
 
 SIZES = ((1280, 720), (1920, 1080))
 MESHES = (("sphere", 64), ("sphere", 256), ("teapot", 64))
-FRAME_REPEATS = 11
+FRAME_REPEATS = 15
 
 
 def main(argv: list[str] | None = None) -> None:
