@@ -108,57 +108,66 @@ def block_members(layout: np.dtype = LIGHTING_STATE, prefix: str = "") -> dict[s
     return members
 
 
-def _struct_format(kind: np.dtype) -> str:
-    """The `struct` format of a basic member: "<4f" for a vec4, "<I" for a bool."""
-    return f"<{kind.shape[0] if kind.shape else ''}{kind.base.char}"
+def _packer(layout: np.dtype) -> struct.Struct:
+    """A `struct` packer of one std140 struct of basic members laid out as `layout`: its members' values in
+    declaration order, the padding between them skipped ("<4f4f4f4f3ffffff" for a LightState)."""
+    parts, end = ["<"], 0
+    for name in layout.names or ():
+        kind, offset = layout.fields[name][:2]  # type: ignore[index]
+        padding = f"{offset - end}x" if offset > end else ""
+        parts.append(f"{padding}{kind.shape[0] if kind.shape else ''}{kind.base.char}")
+        end = offset + kind.itemsize
+    return struct.Struct("".join(parts))
 
 
-# name → (byte offset, struct format) of every basic member: lighting_block writes them by name.
-_PACKING = {name: (offset, _struct_format(kind)) for name, (offset, kind) in block_members().items()}
+_MEMBERS = block_members()  # "lights[2].spot_exponent" → (byte offset, dtype)
+_MATERIAL = _packer(MATERIAL_STATE)
+_LIGHT_MODEL = _packer(LIGHT_MODEL_STATE)
+_LIGHT = _packer(LIGHT_STATE)
 
 
-def _put(block: bytearray, name: str, *values: float) -> None:
-    """Write member `name` (`lights[2].spot_exponent`) of the block: its float32, int or bool value(s)."""
-    offset, layout = _PACKING[name]
-    struct.pack_into(layout, block, offset, *values)
+def _put(block: bytearray, packer: struct.Struct, name: str, layout: np.dtype, values: dict[str, object]) -> None:
+    """Write the struct `name` (`lights[2]`) of the block from its members' values by name (layout's names)."""
+    flat: list[object] = []
+    for member in layout.names or ():
+        value = values[member]
+        if isinstance(value, (list, tuple, np.ndarray)):  # a vector
+            flat.extend(value)
+        else:
+            flat.append(value)
+    offset = _MEMBERS[f"{name}.{layout.names[0]}"][0]  # type: ignore[index]
+    packer.pack_into(block, offset, *flat)
 
 
 def _fill_material(block: bytearray, name: str, material: Material) -> None:
-    _put(block, f"{name}.emission", *material.emission)
-    _put(block, f"{name}.ambient", *material.ambient)
-    _put(block, f"{name}.diffuse", *material.diffuse)
-    _put(block, f"{name}.specular", *material.specular)
-    _put(block, f"{name}.shininess", material.shininess)
+    _put(block, _MATERIAL, name, MATERIAL_STATE, {
+        "emission": material.emission, "ambient": material.ambient, "diffuse": material.diffuse,
+        "specular": material.specular, "shininess": material.shininess})
 
 
 def lighting_block(scene: Scene, view: np.ndarray, eye_lights: list[EyeLight] | None = None) -> bytes:
     """The std140 bytes of the `LightingState` uniform block for `scene` seen through `view` (4, 4); the slots
     of lights that are not enabled stay 0.
 
-    eye_lights: eye_space_lights(scene, view), where the caller has them already. Written member by member with
+    eye_lights: eye_space_lights(scene, view), where the caller has them already. Written struct by struct with
     `struct` (the renderer calls this every frame: a tenth of the time of filling the structured array).
     """
     block = bytearray(LIGHTING_STATE.itemsize)
     _fill_material(block, "front_material", scene.material.front)
     _fill_material(block, "back_material", scene.material.back)
     model = scene.light_model
-    _put(block, "light_model.ambient", *model.ambient)
-    _put(block, "light_model.local_viewer", model.local_viewer)
-    _put(block, "light_model.two_side", model.two_side)
-    _put(block, "light_model.separate_specular_color", model.color_control == "separate_specular_color")
+    _put(block, _LIGHT_MODEL, "light_model", LIGHT_MODEL_STATE, {
+        "ambient": model.ambient, "local_viewer": model.local_viewer, "two_side": model.two_side,
+        "separate_specular_color": model.color_control == "separate_specular_color"})
     if eye_lights is None:
         eye_lights = eye_space_lights(scene, view)
-    _put(block, "light_count", len(eye_lights))
+    struct.pack_into("<i", block, _MEMBERS["light_count"][0], len(eye_lights))
     for slot, eye_light in enumerate(eye_lights):
-        light, state = eye_light.light, f"lights[{slot}]"
-        _put(block, f"{state}.ambient", *light.ambient)
-        _put(block, f"{state}.diffuse", *light.diffuse)
-        _put(block, f"{state}.specular", *light.specular)
-        _put(block, f"{state}.position", *eye_light.position)
-        _put(block, f"{state}.spot_direction", *eye_light.spot_direction)
-        _put(block, f"{state}.spot_exponent", light.spot_exponent)
-        _put(block, f"{state}.constant_attenuation", light.constant_attenuation)
-        _put(block, f"{state}.linear_attenuation", light.linear_attenuation)
-        _put(block, f"{state}.quadratic_attenuation", light.quadratic_attenuation)
-        _put(block, f"{state}.spot_cos_cutoff", eye_light.spot_cos_cutoff)
+        light = eye_light.light
+        _put(block, _LIGHT, f"lights[{slot}]", LIGHT_STATE, {
+            "ambient": light.ambient, "diffuse": light.diffuse, "specular": light.specular,
+            "position": eye_light.position, "spot_direction": eye_light.spot_direction,
+            "spot_exponent": light.spot_exponent, "constant_attenuation": light.constant_attenuation,
+            "linear_attenuation": light.linear_attenuation, "quadratic_attenuation": light.quadratic_attenuation,
+            "spot_cos_cutoff": eye_light.spot_cos_cutoff})
     return bytes(block)
