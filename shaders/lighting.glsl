@@ -98,10 +98,11 @@ const int FACTOR_VIEW_SPOT = 2;
 
 const float ATTENUATION_DENOMINATOR_MIN = 1e-6;  // app.model: att_i ≤ 10⁶, never 1/0
 
-// v / |v|, or 0 where v = 0 (GLSL's normalize is undefined there).
+// v / |v|, or 0 where v = 0 (GLSL's normalize is undefined there). A multiplication by the inverse square
+// root, as Mesa's fixed-function programs normalise: no division and no square root, the slow ones on a CPU.
 vec3 safe_normalize(vec3 v) {
-    float len = length(v);
-    return len > 0.0 ? v / len : vec3(0.0);
+    float squared = dot(v, v);
+    return squared > 0.0 ? v * inversesqrt(squared) : vec3(0.0);
 }
 
 // VP_pli, the unit vector from V to the light (0 at the light itself); `distance` gets ‖VP_pli‖,
@@ -112,8 +113,10 @@ vec3 light_vector(LightState light, bool positional, vec3 V, out float distance)
         return light.position.xyz;
     }
     vec3 to_light = light.position.xyz - V;
-    distance = length(to_light);
-    return safe_normalize(to_light);
+    float squared = dot(to_light, to_light);
+    float inverse = squared > 0.0 ? inversesqrt(squared) : 0.0;  // 1/‖VP_pli‖, as safe_normalize has it
+    distance = squared * inverse;
+    return to_light * inverse;
 }
 
 // att_i: GL 2.1 spec eq. 2.4. Exactly 1 for a directional light.
