@@ -208,14 +208,14 @@ with headless_renderer() as renderer:
 
 def warm_figures(report: Report) -> None:
     """What Renderer.warm costs when a lesson opens (the variants one toggle away from busy_scene), in a new
-    process: with Mesa's on-disk shader cache as it is (after the first run: each variant found there), and
-    with it off (a machine's first run: each variant compiled)."""
+    process each time: with Mesa's on-disk shader cache off (a machine's first run: each variant compiled),
+    with the cache as it is, and once more (now each variant is found in the cache)."""
     import subprocess
     import sys
 
     root = Path(__file__).resolve().parent.parent
-    for label, extra in (("Mesa shader cache as it is", {}),
-                         ("Mesa shader cache off", {"MESA_SHADER_CACHE_DISABLE": "true"})):
+    for label, extra in (("Mesa shader cache off", {"MESA_SHADER_CACHE_DISABLE": "true"}),
+                         ("Mesa shader cache as it was", {}), ("again, from Mesa's shader cache", {})):
         result = subprocess.run([sys.executable, "-c", WARM_SCRIPT], cwd=root, env=dict(os.environ, **extra),
                                 capture_output=True, text=True, timeout=300)
         if result.returncode != 0:
