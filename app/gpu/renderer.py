@@ -216,9 +216,12 @@ class Renderer:
             try:
                 return variant, self.variants.program(variant)
             except moderngl.Error as error:
-                self.specialised = False
-                self.shader_error = f"a specialised shader failed, the uniform-driven one draws: {str(error).strip()}"
+                self._stop_specialising(error)
         return shading, self.programs[shading]
+
+    def _stop_specialising(self, error: moderngl.Error) -> None:
+        self.specialised = False
+        self.shader_error = f"a specialised shader failed, the uniform-driven one draws: {str(error).strip()}"
 
     def warm(self, scene: Scene, lens: Lens = FIGURE, seconds: float | None = None) -> int:
         """Make ready every variant that draws `scene` as `lens` shows it or one toggle away from it (the other
@@ -245,8 +248,7 @@ class Renderer:
                 vao.render(moderngl.TRIANGLES, vertices=index_count)
                 self.ctx.finish()
         except moderngl.Error as error:
-            self.specialised = False
-            self.shader_error = f"a specialised shader failed, the uniform-driven one draws: {str(error).strip()}"
+            self._stop_specialising(error)
             cold = []
         finally:
             target.release()
