@@ -120,15 +120,18 @@ class LightingLab:
     def _docking(self) -> hello_imgui.DockingParams:
         docking = hello_imgui.DockingParams()
         docking.docking_splits = [hello_imgui.DockingSplit("MainDockSpace", "PanelSpace", imgui.Dir.right, 0.38)]
+        # The 3D view alone in its node needs no tab: the height goes to the picture (40% of the window
+        # at 2× on 1280×720); the side's views keep their tabs.
+        docking.main_dock_space_node_flags |= imgui.DockNodeFlags_.auto_hide_tab_bar
         # Tab belongs to the app (hide the panel), so ImGui must not also use it to move between fields.
         no_tabbing = imgui.WindowFlags_.no_nav_inputs
         dockables = []
         for spec in VIEWS:
             dockable = hello_imgui.DockableWindow(spec.title, spec.dock, lambda title=spec.title: self._view_gui(title))
             dockable.can_be_closed = False
+            # Never a horizontal scrollbar: the views wrap and stack to their width (app/ui/layout.py).
             dockable.imgui_window_flags = no_tabbing | (
-                imgui.WindowFlags_.horizontal_scrollbar if spec.scrolls
-                else imgui.WindowFlags_.no_scrollbar | imgui.WindowFlags_.no_scroll_with_mouse)
+                0 if spec.scrolls else imgui.WindowFlags_.no_scrollbar | imgui.WindowFlags_.no_scroll_with_mouse)
             dockable.focus_window_at_next_frame = spec.focus_at_start
             dockables.append(dockable)
         docking.dockable_windows = dockables
@@ -203,6 +206,11 @@ class LightingLab:
             state.document.commit_edit()
         if state.exit_requested and self.params is not None:
             self.params.app_shall_exit = True
+        if imgui.get_current_context().input_events_queue.size() > 0:
+            # ImGui spreads events of one instant over frames (a presenter remote's Shift+6 arrives as four at
+            # once): draw the next frame now, or the idle app would keep the rest, and Shift held, till the
+            # next input.
+            hello_imgui.request_refresh()
         self.update_title()
 
     def show_status(self) -> None:

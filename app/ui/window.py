@@ -22,6 +22,7 @@ import glfw
 
 from app.core.document import Settings
 from app.core.files import one_line
+from app.ui import theme
 
 TITLE = "Lighting Lab"
 DEFAULT_FONT_SIZE = 14.5  # hello_imgui's default font size; the merged symbols match it
@@ -55,14 +56,10 @@ def apply_style(settings: Settings) -> None:
     for name, value in _PRISTINE.items():
         if name not in _NOT_RESTORED:
             setattr(style, name, imgui.ImVec2(*value) if isinstance(value, tuple) else value)
-    theme = (hello_imgui.ImGuiTheme_.white_is_white if settings.high_contrast
-             else hello_imgui.ImGuiTheme_.darcula_darker)
-    hello_imgui.apply_theme(theme)
+    theme.apply_colours(settings.high_contrast)
     style = imgui.get_style()
     style.scale_all_sizes(settings.ui_scale)
     style.font_scale_main = settings.ui_scale
-    popup = style.color_(imgui.Col_.popup_bg)  # tooltips and popups opaque: readable over the panel's text
-    style.set_color_(imgui.Col_.popup_bg, imgui.ImVec4(popup.x, popup.y, popup.z, 1.0))
 
 
 def toggle_fullscreen(window: object, windowed: tuple[int, int, int, int] | None) -> tuple[int, int, int, int] | None:

@@ -35,6 +35,10 @@ from app.core.model import (
 )
 from app.core.state import LabState, Lens
 from app.core.term_switches import TermSwitchState
+from app.ui import theme
+from app.ui.layout import Fields, checkbox, help_marker, same_line_if_fits, swatch_button, widget_label, wrapped
+
+__all__ = ["PanelView", "draw_panel", "widget_label"]
 
 # Colours may be any finite real in GL: Float shows 0.000 values, HDR lifts ImGui's 0..1 limits (also for
 # typed values). NoOptions hides the RGB/HSV/Hex menu, whose Hex and 0..255 modes would clamp to [0, 1].
@@ -48,9 +52,6 @@ COLOR_FLAGS = (
 )
 CLAMP = imgui.SliderFlags_.always_clamp  # Ctrl+click typed values are clamped into the legal range too
 DEFAULT_CONE_DEG = 30.0  # c_rli given to a light when "c_rli = 180  no spot" is first unticked
-NOTE_COLOUR = imgui.ImVec4(1.0, 0.7, 0.3, 1.0)
-SOLO_COLOUR = imgui.ImVec4(0.85, 0.45, 0.1, 1.0)  # the active Solo button: visible from the back row
-SOLO_ROW_COLOUR = imgui.ImVec4(0.85, 0.45, 0.1, 0.3)
 
 TERM_DISPLAY: dict[str, tuple[str, str]] = {  # term -> (name shown, symbol shown)
     "emission": ("emission", "e_cm"),
@@ -81,12 +82,6 @@ class PanelState:
 # ---- labels: the host's tests drive the panel by these ----
 
 
-def widget_label(key: str, scope: str) -> str:
-    """The full ImGui label of a parameter widget, e.g. widget_label("material.shininess", "front")
-    == "s_rm  GL_SHININESS##front". Scopes: "front", "back", "model", "light0".."light7"."""
-    return f"{help_text.label(key)}##{scope}"
-
-
 def term_label(name: str) -> str:
     """The on/off checkbox of a term, e.g. "global ambient##term"."""
     return f"{TERM_DISPLAY[name][0]}##term"
@@ -105,12 +100,16 @@ def light_header_label(index: int) -> str:
     return f"GL_LIGHT{index}"
 
 
-def light_enabled_label(index: int) -> str:
-    return f"enabled##light{index}"
+def light_enabled_label(index: int, text: str = "enabled") -> str:
+    return f"{text}###light{index}.enabled"
+
+
+NO_SPOT_TEXT = "c_rli = 180  no spot"
+SPACE_TEXT = "space  eye / world"
 
 
 def no_spot_label(index: int) -> str:
-    return f"c_rli = 180  no spot##light{index}"
+    return f"{NO_SPOT_TEXT}###light{index}.light.no_spot"
 
 
 def directional_label(index: int) -> str:
@@ -122,11 +121,11 @@ def positional_label(index: int) -> str:
 
 
 def space_label(index: int) -> str:
-    return f"space  eye / world##light{index}"
+    return f"{SPACE_TEXT}###light{index}.light.space"
 
 
 def reset_label(index: int) -> str:
-    return f"Reset GL_LIGHT{index} to GL defaults##light{index}"
+    return f"Reset to GL defaults###reset light{index}"
 
 
 ALL_ON_LABEL = "All on##terms"
@@ -152,29 +151,6 @@ def _tidy(value: float) -> float:
     return float(str(np.float32(value)))
 
 
-def push_label_room(*keys: str) -> None:
-    """Item width that leaves room, right of each widget, for the longest "symbol  GL_NAME (?)" of `keys`.
-
-    Measured in the current font, so it follows any font scaling; pair with imgui.pop_item_width().
-    """
-    style = imgui.get_style()
-    longest = max(imgui.calc_text_size(help_text.label(key)).x for key in keys)
-    marker = imgui.calc_text_size("(?)").x
-    room = longest + marker + 2 * style.item_inner_spacing.x + style.item_spacing.x + hello_imgui.em_size(0.5)
-    imgui.push_item_width(-room)
-
-
-def help_marker(key: str) -> None:
-    """A "(?)" on the same line that shows help_text.tooltip(key) when hovered, as in the Dear ImGui demo."""
-    imgui.same_line()
-    imgui.text_disabled("(?)")
-    if imgui.begin_item_tooltip():
-        imgui.push_text_wrap_pos(hello_imgui.em_size(32))
-        imgui.text_unformatted(help_text.tooltip(key))
-        imgui.pop_text_wrap_pos()
-        imgui.end_tooltip()
-
-
 def _refuse(ui: PanelState, note_key: str, why: str | None) -> bool:
     """Record why an edit was refused (why is not None) or clear the note; True if the edit is accepted."""
     if why is None:
@@ -187,27 +163,26 @@ def _refuse(ui: PanelState, note_key: str, why: str | None) -> bool:
 def _show_note(ui: PanelState, note_key: str) -> None:
     note = ui.notes.get(note_key)
     if note is not None:
-        imgui.push_style_color(imgui.Col_.text, NOTE_COLOUR)
-        imgui.text_wrapped(f"Refused: {note}")
-        imgui.pop_style_color()
+        wrapped(f"Refused: {note}", theme.vec4(theme.palette().note))
 
 
-def _color(ui: PanelState, owner: Material | LightModel | Light, attr: str, key: str, scope: str) -> None:
+def _color(ui: PanelState, fields: Fields, owner: Material | LightModel | Light, attr: str, key: str,
+           scope: str) -> None:
     """An RGBA colour parameter: any finite real per component; a non-finite edit is refused."""
     values: list[float] = getattr(owner, attr)
-    changed, new = imgui.color_edit4(widget_label(key, scope), values, COLOR_FLAGS)
-    help_marker(key)
+    changed, new = imgui.color_edit4(fields.label(key, scope), values, COLOR_FLAGS)
+    fields.help(key)
     note_key = f"{scope}.{attr}"
     if changed and _refuse(ui, note_key, check_numbers(new)):
         setattr(owner, attr, [_tidy(v) for v in new])
     _show_note(ui, note_key)
 
 
-def _exponent(ui: PanelState, owner: Material | Light, attr: str, key: str, scope: str) -> None:
+def _exponent(ui: PanelState, fields: Fields, owner: Material | Light, attr: str, key: str, scope: str) -> None:
     """s_rm or s_rli: a slider in [0, 128]."""
     low, high = SHININESS_RANGE if attr == "shininess" else SPOT_EXPONENT_RANGE
-    changed, value = imgui.slider_float(widget_label(key, scope), getattr(owner, attr), low, high, "%.3f", CLAMP)
-    help_marker(key)
+    changed, value = imgui.slider_float(fields.label(key, scope), getattr(owner, attr), low, high, "%.3f", CLAMP)
+    fields.help(key)
     note_key = f"{scope}.{attr}"
     if changed and _refuse(ui, note_key, check_range(value, low, high)):
         setattr(owner, attr, _tidy(value))
@@ -218,21 +193,21 @@ def _exponent(ui: PanelState, owner: Material | Light, attr: str, key: str, scop
 
 
 def draw_term_switches(terms: Terms, switches: TermSwitchState, lens: Lens) -> None:
-    """The seven switches: a table with name, symbol, on/off, Solo and the keyboard shortcut."""
+    """The seven switches: a table with name, symbol, on/off, Solo and the keyboard shortcut, in four columns
+    where the panel is wide enough, else in two (the symbol under the name, the key under the button)."""
     imgui.separator_text("Terms of the equation")
-    imgui.push_text_wrap_pos(0.0)
-    imgui.text_disabled(EQUATION)
-    imgui.pop_text_wrap_pos()
+    wrapped(EQUATION, disabled=True)
 
     solo_now = term_switches.active_solo(terms, switches)
+    wide = imgui.get_content_region_avail().x >= _term_table_width()
     flags = imgui.TableFlags_.row_bg | imgui.TableFlags_.borders_inner_h | imgui.TableFlags_.sizing_fixed_fit
-    # Never narrower than its content: in a narrow panel (a big UI scale) the window scrolls sideways.
-    width = max(imgui.get_content_region_avail().x, _term_table_width())
-    if imgui.begin_table("terms", 4, flags, imgui.ImVec2(width, 0.0)):
-        imgui.table_setup_column("term (on)")
-        imgui.table_setup_column("symbol", imgui.TableColumnFlags_.width_stretch)
+    if imgui.begin_table("terms", 4 if wide else 2, flags):
+        imgui.table_setup_column("term (on)", imgui.TableColumnFlags_.width_stretch if not wide else 0)
+        if wide:
+            imgui.table_setup_column("symbol", imgui.TableColumnFlags_.width_stretch)
         imgui.table_setup_column("solo / show")
-        imgui.table_setup_column("key")
+        if wide:
+            imgui.table_setup_column("key")
         imgui.table_headers_row()
         for name in TERM_NAMES:
             imgui.table_next_row()
@@ -240,70 +215,78 @@ def draw_term_switches(terms: Terms, switches: TermSwitchState, lens: Lens) -> N
             changed, on = imgui.checkbox(term_label(name), term_switches.get(terms, name))
             if changed:
                 term_switches.set_term(terms, name, on)
-            imgui.table_next_column()
-            imgui.align_text_to_frame_padding()
-            imgui.text_unformatted(TERM_DISPLAY[name][1])
+            if wide:
+                imgui.table_next_column()
+                imgui.align_text_to_frame_padding()
+            wrapped(TERM_DISPLAY[name][1])
             help_marker(f"term.{name}")
             imgui.table_next_column()
-            keys = term_switches.shortcut_label("toggle", name)
-            if name in term_switches.ADDITIVE_TERMS:
-                if _pressed_button(solo_label(name), active=solo_now == name):
-                    term_switches.solo(terms, switches, name, lens)
-                keys += "   " + term_switches.shortcut_label("solo", name)
+            keys = _term_button(terms, switches, lens, name, solo_now)
+            if wide:  # the table is as wide as its widest keys: no wrapping (a fit column would shrink to it)
+                imgui.table_next_column()
+                imgui.align_text_to_frame_padding()
+                imgui.text_disabled(keys)
             else:
-                if _pressed_button(show_label(name), active=lens.factor_view == name):
-                    term_switches.show_factor(lens, name)
-                imgui.set_item_tooltip(help_text.tooltip("term.show"))
-                keys += "   " + term_switches.shortcut_label("show", name)
-            imgui.table_next_column()
-            imgui.align_text_to_frame_padding()
-            imgui.text_disabled(keys)
+                wrapped(keys, disabled=True)
         imgui.end_table()
 
     if imgui.button(ALL_ON_LABEL):
         term_switches.all_on(terms, switches, lens)
     imgui.same_line()
-    imgui.text_disabled(f"key {term_switches.shortcut_label('all_on', None)}")
+    imgui.begin_group()
+    wrapped(f"key {term_switches.shortcut_label('all_on', None)}", disabled=True)
+    imgui.end_group()
     help_marker("term.all_on")
-    imgui.same_line(0.0, hello_imgui.em_size(2.0))
-    imgui.text_disabled("how Solo works")
+    how = "how Solo works"
+    same_line_if_fits(imgui.calc_text_size(how).x, hello_imgui.em_size(2.0))
+    imgui.text_disabled(how)
     help_marker("term.solo")
-    imgui.push_text_wrap_pos(0.0)
     if solo_now is not None:
         key = term_switches.shortcut_label("solo", solo_now)
-        imgui.text_unformatted(f"Solo: {TERM_DISPLAY[solo_now][0]}. Press Solo again ({key}) to restore.")
+        wrapped(f"Solo: {TERM_DISPLAY[solo_now][0]}. Press Solo again ({key}) to restore.")
     if lens.factor_view is not None:
         name = lens.factor_view
         key = term_switches.shortcut_label("show", name)
-        imgui.text_unformatted(f"The view shows {TERM_DISPLAY[name][0]} alone. Press Show again ({key}) to return.")
-    imgui.text_disabled("att_i and spot_i are factors of each light's ambient, diffuse and specular; Solo leaves "
-                        "them as they are, and Show draws one of them alone.")
-    imgui.pop_text_wrap_pos()
+        wrapped(f"The view shows {TERM_DISPLAY[name][0]} alone. Press Show again ({key}) to return.")
+    wrapped("att_i and spot_i are factors of each light's ambient, diffuse and specular; Solo leaves them as they "
+            "are, and Show draws one of them alone.", disabled=True)
+
+
+def _term_button(terms: Terms, switches: TermSwitchState, lens: Lens, name: str, solo_now: str | None) -> str:
+    """A term's Solo button (additive terms) or Show button (the factors att_i and spot_i); returns its keys."""
+    keys = term_switches.shortcut_label("toggle", name)
+    if name in term_switches.ADDITIVE_TERMS:
+        if _pressed_button(solo_label(name), active=solo_now == name):
+            term_switches.solo(terms, switches, name, lens)
+        return keys + "   " + term_switches.shortcut_label("solo", name)
+    if _pressed_button(show_label(name), active=lens.factor_view == name):
+        term_switches.show_factor(lens, name)
+    imgui.set_item_tooltip(help_text.tooltip("term.show"))
+    return keys + "   " + term_switches.shortcut_label("show", name)
 
 
 def _pressed_button(label: str, *, active: bool) -> bool:
     """A button drawn pressed (and its table row tinted) while `active`; returns True when clicked."""
+    colours = theme.palette()
     if active:
-        imgui.table_set_bg_color(imgui.TableBgTarget_.row_bg1, imgui.get_color_u32(SOLO_ROW_COLOUR))
-        imgui.push_style_color(imgui.Col_.button, SOLO_COLOUR)
-        imgui.push_style_color(imgui.Col_.button_hovered, SOLO_COLOUR)
+        imgui.table_set_bg_color(imgui.TableBgTarget_.row_bg1, theme.u32(colours.active_row))
+        imgui.push_style_color(imgui.Col_.button, theme.vec4(colours.active))
+        imgui.push_style_color(imgui.Col_.button_hovered, theme.vec4(colours.active))
+        imgui.push_style_color(imgui.Col_.text, theme.vec4(colours.active_text))
     clicked = imgui.button(label, imgui.ImVec2(hello_imgui.em_size(3.5), 0.0))
     if active:
-        imgui.pop_style_color(2)
+        imgui.pop_style_color(3)
     return clicked
 
 
 def draw_material(material: Material, face: str, ui: PanelState) -> None:
     """One face's glMaterial state (face is "front" or "back")."""
     imgui.push_id(face)
-    push_label_room("material.emission", "material.ambient", "material.diffuse", "material.specular",
-                    "material.shininess")
-    _color(ui, material, "emission", "material.emission", face)
-    _color(ui, material, "ambient", "material.ambient", face)
-    _color(ui, material, "diffuse", "material.diffuse", face)
-    _color(ui, material, "specular", "material.specular", face)
-    _exponent(ui, material, "shininess", "material.shininess", face)
-    imgui.pop_item_width()
+    with Fields("material.emission", "material.ambient", "material.diffuse", "material.specular",
+                "material.shininess") as fields:
+        for attr in ("emission", "ambient", "diffuse", "specular"):
+            _color(ui, fields, material, attr, f"material.{attr}", face)
+        _exponent(ui, fields, material, "shininess", "material.shininess", face)
     imgui.pop_id()
 
 
@@ -316,10 +299,8 @@ def draw_materials(scene: Scene, ui: PanelState) -> None:
             imgui.end_tab_item()
         if imgui.begin_tab_item_simple("back  GL_BACK"):
             if not scene.light_model.two_side:
-                imgui.push_text_wrap_pos(0.0)
-                imgui.text_disabled("Used only with t_bs GL_LIGHT_MODEL_TWO_SIDE on; otherwise back faces use the "
-                                    "front material.")
-                imgui.pop_text_wrap_pos()
+                wrapped("Used only with t_bs GL_LIGHT_MODEL_TWO_SIDE on; otherwise back faces use the front "
+                        "material.", disabled=True)
             draw_material(scene.material.back, "back", ui)
             imgui.end_tab_item()
         imgui.end_tab_bar()
@@ -329,20 +310,16 @@ def draw_light_model(model: LightModel, ui: PanelState) -> None:
     """glLightModel state: a_cs, local viewer, two-sided, colour control."""
     imgui.separator_text("Light model  (glLightModel)")
     imgui.push_id("model")
-    push_label_room("light_model.ambient", "light_model.local_viewer", "light_model.two_side",
-                    "light_model.color_control")
-    _color(ui, model, "ambient", "light_model.ambient", "model")
-    _, model.local_viewer = imgui.checkbox(widget_label("light_model.local_viewer", "model"), model.local_viewer)
-    help_marker("light_model.local_viewer")
-    _, model.two_side = imgui.checkbox(widget_label("light_model.two_side", "model"), model.two_side)
-    help_marker("light_model.two_side")
-    names = ["GL_SINGLE_COLOR", "GL_SEPARATE_SPECULAR_COLOR"]
-    changed, index = imgui.combo(widget_label("light_model.color_control", "model"),
-                                 COLOR_CONTROLS.index(model.color_control), names)
-    if changed:
-        model.color_control = COLOR_CONTROLS[index]
-    help_marker("light_model.color_control")
-    imgui.pop_item_width()
+    with Fields("light_model.ambient", "light_model.color_control") as fields:
+        _color(ui, fields, model, "ambient", "light_model.ambient", "model")
+        _, model.local_viewer = checkbox("light_model.local_viewer", "model", model.local_viewer)
+        _, model.two_side = checkbox("light_model.two_side", "model", model.two_side)
+        names = ["GL_SINGLE_COLOR", "GL_SEPARATE_SPECULAR_COLOR"]
+        changed, index = imgui.combo(fields.label("light_model.color_control", "model"),
+                                     COLOR_CONTROLS.index(model.color_control), names)
+        if changed:
+            model.color_control = COLOR_CONTROLS[index]
+        fields.help("light_model.color_control")
     imgui.pop_id()
 
 
@@ -351,17 +328,23 @@ def _light_summary(light: Light) -> str:
 
 
 def draw_light_header(scene: Scene, index: int) -> bool:
-    """The collapsing header "GL_LIGHTi" with its enabled checkbox and a swatch of d_cli on the same row."""
+    """The collapsing header "GL_LIGHTi" with its enabled checkbox, a swatch of d_cli and the light's kind on
+    the same row, as many of them as the row has room for (the checkbox always)."""
     light = scene.lights[index]
     imgui.set_next_item_allow_overlap()
     opened = imgui.collapsing_header(light_header_label(index))
-    imgui.same_line(hello_imgui.em_size(7.0))
-    _, light.enabled = imgui.checkbox(light_enabled_label(index), light.enabled)
-    imgui.same_line()
-    imgui.color_button(f"d_cli##swatch{index}", imgui.ImVec4(*light.diffuse), COLOR_FLAGS,
-                       imgui.ImVec2(hello_imgui.em_size(1.6), imgui.get_frame_height()))
-    imgui.same_line()
-    imgui.text_disabled(_light_summary(light))
+    style = imgui.get_style()
+    imgui.same_line(imgui.calc_text_size(light_header_label(index)).x + imgui.get_frame_height()
+                    + 2 * style.frame_padding.x + hello_imgui.em_size(0.5))
+    box = imgui.get_frame_height() + style.item_inner_spacing.x
+    text = "enabled" if imgui.get_content_region_avail().x >= box + imgui.calc_text_size("enabled").x else ""
+    _, light.enabled = imgui.checkbox(light_enabled_label(index, text), light.enabled)
+    swatch = imgui.ImVec2(hello_imgui.em_size(1.6), imgui.get_frame_height())
+    if same_line_if_fits(swatch.x):
+        swatch_button(f"d_cli##swatch{index}", light, swatch)
+        summary = _light_summary(light)
+        if same_line_if_fits(imgui.calc_text_size(summary).x):
+            imgui.text_disabled(summary)
     return opened
 
 
@@ -369,26 +352,24 @@ def draw_light(scene: Scene, index: int, ui: PanelState) -> None:
     """The body of light `index`: every glLight parameter, spot and attenuation, and a reset button."""
     light = scene.lights[index]
     scope = f"light{index}"
-    push_label_room("light.position", "light.spot_direction", "light.constant_attenuation",
-                    "light.linear_attenuation", "light.quadratic_attenuation")
+    with Fields("light.position", "light.spot_direction", "light.constant_attenuation", "light.linear_attenuation",
+                "light.quadratic_attenuation", "light.ambient", "light.spot_cutoff") as fields:
+        changed, space = imgui.combo(fields.label("light.space", scope, SPACE_TEXT), SPACES.index(light.space),
+                                     list(SPACES))
+        if changed:
+            light.space = SPACES[space]
+        fields.help("light.space")
 
-    changed, space = imgui.combo(space_label(index), SPACES.index(light.space), list(SPACES))
-    if changed:
-        light.space = SPACES[space]
-    help_marker("light.space")
+        _position(ui, fields, light, index)
+        for attr in ("ambient", "diffuse", "specular"):
+            _color(ui, fields, light, attr, f"light.{attr}", scope)
 
-    _position(ui, light, index)
-    _color(ui, light, "ambient", "light.ambient", scope)
-    _color(ui, light, "diffuse", "light.diffuse", scope)
-    _color(ui, light, "specular", "light.specular", scope)
+        imgui.separator_text("spot  spot_i, eq. 2.5")
+        _spot(ui, fields, light, index)
 
-    imgui.separator_text("spot  spot_i, eq. 2.5")
-    _spot(ui, light, index)
+        imgui.separator_text("attenuation  att_i, eq. 2.4")
+        _attenuation(ui, fields, light, index)
 
-    imgui.separator_text("attenuation  att_i, eq. 2.4")
-    _attenuation(ui, light, index)
-
-    imgui.pop_item_width()
     imgui.spacing()
     if imgui.button(reset_label(index)):
         scene.lights[index] = default_light(index)
@@ -398,39 +379,39 @@ def draw_light(scene: Scene, index: int, ui: PanelState) -> None:
     help_marker("light.reset")
 
 
-def _position(ui: PanelState, light: Light, index: int) -> None:
+def _position(ui: PanelState, fields: Fields, light: Light, index: int) -> None:
     scope = f"light{index}"
     note_key = f"{scope}.position"
     xyz = light.position[:3]
     clicked = imgui.radio_button(directional_label(index), light.is_directional)
     if clicked and not light.is_directional and _refuse(ui, note_key, check_position([*xyz, 0.0])):
         light.position = [*xyz, 0.0]
-    imgui.same_line()
-    if imgui.radio_button(positional_label(index), not light.is_directional) and light.is_directional:
+    positional = positional_label(index)
+    same_line_if_fits(imgui.calc_text_size(positional, True).x + 2 * imgui.get_frame_height())
+    if imgui.radio_button(positional, not light.is_directional) and light.is_directional:
         _refuse(ui, note_key, None)
         light.position = [*xyz, 1.0]
     help_marker("light.directional")
 
-    changed, new = imgui.drag_float4(widget_label("light.position", scope), light.position, 0.02)
-    help_marker("light.position")
+    changed, new = imgui.drag_float4(fields.label("light.position", scope), light.position, 0.02)
+    fields.help("light.position")
     if changed and _refuse(ui, note_key, check_position(new)):
         light.position = [_tidy(v) for v in new]
     _show_note(ui, note_key)
 
 
-def _spot(ui: PanelState, light: Light, index: int) -> None:
+def _spot(ui: PanelState, fields: Fields, light: Light, index: int) -> None:
     scope = f"light{index}"
-    changed, new = imgui.drag_float3(widget_label("light.spot_direction", scope), light.spot_direction, 0.02)
-    help_marker("light.spot_direction")
+    changed, new = imgui.drag_float3(fields.label("light.spot_direction", scope), light.spot_direction, 0.02)
+    fields.help("light.spot_direction")
     note_key = f"{scope}.spot_direction"
     if changed and _refuse(ui, note_key, check_direction(new)):
         light.spot_direction = [_tidy(v) for v in new]
     _show_note(ui, note_key)
 
-    _exponent(ui, light, "spot_exponent", "light.spot_exponent", scope)
+    _exponent(ui, fields, light, "spot_exponent", "light.spot_exponent", scope)
 
-    changed, no_spot = imgui.checkbox(no_spot_label(index), not light.is_spot)
-    help_marker("light.no_spot")
+    changed, no_spot = checkbox("light.no_spot", scope, not light.is_spot, NO_SPOT_TEXT)
     if changed:
         if no_spot:
             ui.cone_cutoff[index] = light.spot_cutoff
@@ -439,31 +420,31 @@ def _spot(ui: PanelState, light: Light, index: int) -> None:
             light.spot_cutoff = ui.cone_cutoff.get(index, DEFAULT_CONE_DEG)
 
     imgui.begin_disabled(not light.is_spot)
-    changed, cutoff = imgui.slider_float(widget_label("light.spot_cutoff", scope), light.spot_cutoff,
+    changed, cutoff = imgui.slider_float(fields.label("light.spot_cutoff", scope), light.spot_cutoff,
                                          0.0, SPOT_CUTOFF_MAX_CONE, "%.2f°", CLAMP)
     imgui.end_disabled()
-    help_marker("light.spot_cutoff")
+    fields.help("light.spot_cutoff")
     note_key = f"{scope}.spot_cutoff"
     if changed and light.is_spot and _refuse(ui, note_key, check_spot_cutoff(cutoff)):
         light.spot_cutoff = _tidy(cutoff)
     _show_note(ui, note_key)
 
 
-def _attenuation(ui: PanelState, light: Light, index: int) -> None:
+def _attenuation(ui: PanelState, fields: Fields, light: Light, index: int) -> None:
     scope = f"light{index}"
     note_key = f"{scope}.attenuation"
     names = ("constant_attenuation", "linear_attenuation", "quadratic_attenuation")
     for attr in names:
         key = f"light.{attr}"
-        changed, value = imgui.drag_float(widget_label(key, scope), getattr(light, attr), 0.01, 0.0, MAX_MAGNITUDE,
+        changed, value = imgui.drag_float(fields.label(key, scope), getattr(light, attr), 0.01, 0.0, MAX_MAGNITUDE,
                                           "%.4f", CLAMP)
-        help_marker(key)
+        fields.help(key)
         if changed:
             k = [_tidy(value) if other == attr else getattr(light, other) for other in names]
             if _refuse(ui, note_key, check_attenuation(*k)):
                 setattr(light, attr, k[names.index(attr)])
     if light.is_directional:
-        imgui.text_disabled("Directional light: att_i = 1 whatever k (eq. 2.4).")
+        wrapped("Directional light: att_i = 1 whatever k (eq. 2.4).", disabled=True)
     _show_note(ui, note_key)
 
 
@@ -500,11 +481,9 @@ class PanelView:
         if scene.notes:  # the lesson's notes, in full contrast for a projector; folds away when known
             title = f"{scene.name or 'Notes'}###scene notes"
             if imgui.collapsing_header(title, imgui.TreeNodeFlags_.default_open):
-                imgui.push_text_wrap_pos(0.0)
-                imgui.text_unformatted(scene.notes)
-                imgui.pop_text_wrap_pos()
+                wrapped(scene.notes)
         elif scene.name:
-            imgui.text(scene.name)
+            wrapped(scene.name)
         draw_panel(scene, self.ui, state.switches, state.lens)
 
     def release(self) -> None:

@@ -21,25 +21,32 @@ from app.core.lighting import eye_space_lights, material_for
 from app.core.model import SPOT_CUTOFF_MAX_CONE, Light, Scene
 from app.core.state import LabState
 from app.gpu.renderer import Renderer
-from app.ui.views.panel import help_marker
+from app.ui import theme
+from app.ui.layout import help_marker, next_item_width, wrapped
 
 NO_PIN = "pin a point on the object (click it) to mark it here"
 PLOT_HEIGHT_EM = 11.0
-LEGEND_ROOM_EM = 1.5  # added to a plot whose legend sits above it
+LEGEND_ROOM_EM = 1.5  # added to a plot per entry of its legend, which sits above it, an entry a line
 LOBE_ASPECT = 0.6  # the polar view's height / width: it shows x ∈ [−1.25, 1.25], y ∈ [−0.25, 1.25]
 DASH_SAMPLES = 10  # a dashed curve: this many samples drawn, this many left out
 ATT_SHOWN_MAX = 4.0  # the att_i axis stops here (att_i → 1/k_0i, up to 10⁶, as d → 0)
 CUTOFF_DECIMALS = 1  # a dragged c_rli is rounded to 0.1°, clamped to GL's 0–90
 
-ATT_COLOUR = imgui.ImVec4(0.25, 0.75, 0.35, 1.0)
-SPOT_COLOUR = imgui.ImVec4(0.9, 0.65, 0.0, 1.0)
-CUTOFF_COLOUR = imgui.ImVec4(1.0, 0.35, 0.3, 1.0)
-DIFFUSE_COLOUR = imgui.ImVec4(0.95, 0.55, 0.15, 1.0)
-SPECULAR_COLOUR = imgui.ImVec4(0.35, 0.6, 1.0, 1.0)
-GREY = imgui.ImVec4(0.55, 0.55, 0.55, 1.0)
-EYE_COLOUR = imgui.ImVec4(0.3, 0.85, 0.95, 1.0)
+
+
+def ink(name: str) -> imgui.ImVec4:
+    """A plot line's colour in the current theme (attenuation, spot, cutoff, diffuse, specular, grey, eye)."""
+    return theme.vec4(theme.palette().plot[name])
+
+
 PLOT_FLAGS = implot.Flags_.no_inputs | implot.Flags_.no_menus  # fixed axes; the mouse wheel scrolls the view
-LEGEND_ABOVE = implot.LegendFlags_.outside | implot.LegendFlags_.horizontal  # off the curves and their labels
+LEGEND_ABOVE = implot.LegendFlags_.outside  # off the curves and their labels; an entry a line, never cut
+
+
+def axis_label(*choices: str) -> str:
+    """The longest of `choices` (longest first) that fits across the plot about to begin, else the last."""
+    room = imgui.get_content_region_avail().x - hello_imgui.em_size(4.0)  # less the other axis and its ticks
+    return next((label for label in choices if imgui.calc_text_size(label).x <= room), choices[-1])
 
 
 def dashed(xs: np.ndarray, ys: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -143,12 +150,12 @@ class PlotsView:
         enabled = [index for index, light in enumerate(scene.lights) if light.enabled]
         self.cutoff_line, self.marked = None, None
         if not enabled:
-            imgui.text_wrapped("No light is enabled: switch one on in the Lighting view to plot its factors.")
+            wrapped("No light is enabled: switch one on in the Lighting view to plot its factors.")
             return
         if self.light_index not in enabled:
             self.light_index = enabled[0]
         index = self.light_index
-        imgui.set_next_item_width(hello_imgui.em_size(14))
+        next_item_width(14, "Light##plots")
         if imgui.begin_combo("Light##plots", f"GL_LIGHT{index} ({scene.lights[index].kind})"):
             for i in enabled:
                 if imgui.selectable(f"GL_LIGHT{i} ({scene.lights[i].kind})", i == index)[0]:
@@ -159,11 +166,11 @@ class PlotsView:
         readout = self._pinned_readout(state)
         mark = self.marked = curves.marked(readout, index) if readout is not None else None
         if readout is None or mark is None or state.lens.active_pin is None:
-            imgui.text_wrapped(NO_PIN.capitalize() + ".")
+            wrapped(NO_PIN.capitalize() + ".")
             pin = ""
         else:
             pin = f"pin {state.lens.active_pin + 1}"
-            imgui.text_wrapped(f"Marked on each plot: {pin} ({readout.face} face), with the Probe view's numbers.")
+            wrapped(f"Marked on each plot: {pin} ({readout.face} face), with the Probe view's numbers.")
 
         self._attenuation(scene, light, index, mark, pin)
         self._spot(scene, light, index, mark, pin)
@@ -185,15 +192,15 @@ class PlotsView:
         data: AttenuationPlot = self._cached("att", (light.is_directional, k, d_max),
                                              lambda: attenuation_plot(light, d_max))
         y_max = max(data.y_max, marked[1] * 1.15) if marked is not None else data.y_max
-        size = imgui.ImVec2(-1, hello_imgui.em_size(PLOT_HEIGHT_EM + LEGEND_ROOM_EM))
+        size = imgui.ImVec2(-1, hello_imgui.em_size(PLOT_HEIGHT_EM + 2 * LEGEND_ROOM_EM))
         if implot.begin_plot("##attenuation", size, PLOT_FLAGS):
-            implot.setup_axes("d = ‖VP_pli‖ (distance to the light)", f"att_{i}")
+            implot.setup_axes(axis_label("d = ‖VP_pli‖ (distance to the light)", "d = ‖VP_pli‖"), f"att_{i}")
             implot.setup_axes_limits(0.0, d_max, 0.0, y_max, imgui.Cond_.always)
             implot.setup_legend(implot.Location_.north, LEGEND_ABOVE)
-            implot.plot_line("min(att_i, 1), textbook", *data.textbook_dashes, spec=line_spec(GREY, dash=True))
-            implot.plot_line("att_i, GL", data.curve.distance, data.curve.att, spec=line_spec(ATT_COLOUR, 2.5))
+            implot.plot_line("min(att_i, 1), textbook", *data.textbook_dashes, spec=line_spec(ink("grey"), dash=True))
+            implot.plot_line("att_i, GL", data.curve.distance, data.curve.att, spec=line_spec(ink("attenuation"), 2.5))
             if marked is not None:
-                mark_point(*marked, ATT_COLOUR, f"{pin}: att_{i} = {marked[1]:.4g} at d = {marked[0]:.3g}",
+                mark_point(*marked, ink("attenuation"), f"{pin}: att_{i} = {marked[1]:.4g} at d = {marked[0]:.3g}",
                            left=marked[0] > 0.5 * d_max)
             implot.end_plot()
         if light.is_directional:
@@ -218,23 +225,24 @@ class PlotsView:
         wide = not light.is_spot or (marked is not None and marked[0] > SPOT_CUTOFF_MAX_CONE)
         self.dragging_cutoff = False
         if implot.begin_plot("##spot", imgui.ImVec2(-1, hello_imgui.em_size(PLOT_HEIGHT_EM)), PLOT_FLAGS):
-            implot.setup_axes("angle between ŝ_dli and the ray from the light to V (degrees)", f"spot_{i}")
+            implot.setup_axes(axis_label("angle between ŝ_dli and the ray from the light to V (degrees)",
+                                         "angle of ŝ_dli to the ray to V (°)", "angle (°)"), f"spot_{i}")
             implot.setup_axes_limits(0.0, 180.0 if wide else SPOT_CUTOFF_MAX_CONE, 0.0, 1.15, imgui.Cond_.always)
             implot.setup_legend(implot.Location_.north_east)
             implot.plot_line(f"spot_i, s_rli = {light.spot_exponent:g}", curve.angle_deg, curve.spot,
-                             spec=line_spec(SPOT_COLOUR, 2.5))
+                             spec=line_spec(ink("spot"), 2.5))
             if light.is_spot:
                 thickness = 0.2 * hello_imgui.em_size()
-                changed, cutoff, _, _, held = implot.drag_line_x(0, light.spot_cutoff, CUTOFF_COLOUR, thickness,
+                changed, cutoff, _, _, held = implot.drag_line_x(0, light.spot_cutoff, ink("cutoff"), thickness,
                                                                    out_held=False)
                 if changed:
                     light.spot_cutoff = round(min(max(cutoff, 0.0), SPOT_CUTOFF_MAX_CONE), CUTOFF_DECIMALS)
-                implot.tag_x(light.spot_cutoff, CUTOFF_COLOUR, f"c_rli {light.spot_cutoff:g}°")
+                implot.tag_x(light.spot_cutoff, ink("cutoff"), f"c_rli {light.spot_cutoff:g}°")
                 at = implot.plot_to_pixels(light.spot_cutoff, 0.5)
                 self.cutoff_line = (at.x, at.y)
                 self.dragging_cutoff = bool(held)
             if marked is not None:
-                mark_point(*marked, SPOT_COLOUR, f"{pin}: spot_{i} = {marked[1]:.4g} at {marked[0]:.1f}°",
+                mark_point(*marked, ink("spot"), f"{pin}: spot_{i} = {marked[1]:.4g} at {marked[0]:.1f}°",
                            left=marked[0] > 0.6 * (180.0 if wide else SPOT_CUTOFF_MAX_CONE))
             implot.end_plot()
         if light.is_spot:
@@ -253,18 +261,19 @@ class PlotsView:
         title("n⊙VP_pli and f_i·(n⊙ĥ_i)^s_rm over θ   eqs. 2.2, 2.3", "material.shininess")
         size = imgui.ImVec2(-1, hello_imgui.em_size(PLOT_HEIGHT_EM + 4 * LEGEND_ROOM_EM))
         if implot.begin_plot("##angle", size, PLOT_FLAGS):
-            implot.setup_axes(f"θ = angle from n to VP_pl{i} (degrees)", "factor")
+            implot.setup_axes(axis_label(f"θ = angle from n to VP_pl{i} (degrees)", "θ (°)"), "factor")
             implot.setup_axes_limits(0.0, 180.0, 0.0, 1.15, imgui.Cond_.always)
-            implot.setup_legend(implot.Location_.north, implot.LegendFlags_.outside)  # four entries: one a line
-            implot.plot_line("if f_i tested n·ĥ_i (wrong)", *data.misread_dashes, spec=line_spec(GREY, dash=True))
-            implot.plot_line("n⊙VP_pli, diffuse", data.theta, data.n_odot_vp, spec=line_spec(DIFFUSE_COLOUR, 2.5))
+            implot.setup_legend(implot.Location_.north, LEGEND_ABOVE)
+            implot.plot_line("if f_i tested n·ĥ_i (wrong)", *data.misread_dashes,
+                             spec=line_spec(ink("grey"), dash=True))
+            implot.plot_line("n⊙VP_pli, diffuse", data.theta, data.n_odot_vp, spec=line_spec(ink("diffuse"), 2.5))
             implot.plot_line(f"f_i·(n⊙ĥ_i)^s_rm, s_rm = {shininess:g}", data.theta, data.specular,
-                             spec=line_spec(SPECULAR_COLOUR, 2.5))
+                             spec=line_spec(ink("specular"), 2.5))
             implot.plot_inf_lines("θ > 90°: light behind the surface, f_i = 0", np.array([curves.F_CUT_DEG]),
-                                  spec=line_spec(CUTOFF_COLOUR, 1.5))
+                                  spec=line_spec(ink("cutoff"), 1.5))
             if mark is not None:  # the diffuse value up and left, the specular one right: apart where they meet
-                mark_point(*mark.diffuse, DIFFUSE_COLOUR, f"n⊙VP = {mark.diffuse[1]:.3g}", left=True)
-                mark_point(*mark.specular, SPECULAR_COLOUR, f"spec = {mark.specular[1]:.3g}",
+                mark_point(*mark.diffuse, ink("diffuse"), f"n⊙VP = {mark.diffuse[1]:.3g}", left=True)
+                mark_point(*mark.specular, ink("specular"), f"spec = {mark.specular[1]:.3g}",
                            below=mark.specular[1] > 0.3)
             implot.end_plot()
         if facing:
@@ -281,22 +290,23 @@ class PlotsView:
     def _lobe(self, data: AnglePlot, plane: curves.SweepPlane, i: int, mark: curves.Marked | None, pin: str) -> None:
         title("polar lobes: the same factors around n", "material.shininess")
         width = imgui.get_content_region_avail().x
-        size = imgui.ImVec2(-1, max(width * LOBE_ASPECT, hello_imgui.em_size(8)))
+        legend = hello_imgui.em_size(2 * LEGEND_ROOM_EM)
+        size = imgui.ImVec2(-1, max(width * LOBE_ASPECT, hello_imgui.em_size(8)) + legend)
         if implot.begin_plot("##lobes", size, PLOT_FLAGS | implot.Flags_.equal):
             implot.setup_axes("along t (in the surface)", "along n")
             implot.setup_axes_limits(-1.25, 1.25, -0.25, 1.25, imgui.Cond_.always)
             implot.setup_legend(implot.Location_.north, LEGEND_ABOVE)
             implot.plot_line("##surface", np.array([-1.25, 1.25]), np.array([0.0, 0.0]),
-                             spec=line_spec(GREY, 1.5, legend=False))
-            implot.plot_line("n⊙VP_pli", *data.diffuse_lobe, spec=line_spec(DIFFUSE_COLOUR, 2.5))
-            implot.plot_line("f_i·(n⊙ĥ_i)^s_rm", *data.specular_lobe, spec=line_spec(SPECULAR_COLOUR, 2.5))
+                             spec=line_spec(ink("grey"), 1.5, legend=False))
+            implot.plot_line("n⊙VP_pli", *data.diffuse_lobe, spec=line_spec(ink("diffuse"), 2.5))
+            implot.plot_line("f_i·(n⊙ĥ_i)^s_rm", *data.specular_lobe, spec=line_spec(ink("specular"), 2.5))
             ray("n", (0.0, 1.0), imgui.get_style_color_vec4(imgui.Col_.text))
-            ray("VP_e", plane.in_plane(plane.toward_eye), EYE_COLOUR, label_aside=True)
+            ray("VP_e", plane.in_plane(plane.toward_eye), ink("eye"), label_aside=True)
             if mark is not None:
                 theta = np.radians(mark.diffuse[0])
-                ray(f"VP_pl{i}", (float(np.sin(theta)), float(np.cos(theta))), CUTOFF_COLOUR)
-                mark_point(*mark.diffuse_lobe, DIFFUSE_COLOUR, f"{mark.diffuse[1]:.3g}", left=True)
-                mark_point(*mark.specular_lobe, SPECULAR_COLOUR, f"{mark.specular[1]:.3g}")
+                ray(f"VP_pl{i}", (float(np.sin(theta)), float(np.cos(theta))), ink("cutoff"))
+                mark_point(*mark.diffuse_lobe, ink("diffuse"), f"{mark.diffuse[1]:.3g}", left=True)
+                mark_point(*mark.specular_lobe, ink("specular"), f"{mark.specular[1]:.3g}")
             implot.end_plot()
         eye_note = "" if abs(float(plane.toward_eye @ np.cross(plane.normal, plane.tangent))) < 1e-6 else \
             " (VP_e leaves the plane: drawn projected onto it)"
@@ -307,14 +317,12 @@ class PlotsView:
 def title(text: str, help_key: str) -> None:
     imgui.spacing()
     imgui.separator()
-    imgui.text(text)
+    wrapped(text)
     help_marker(help_key)
 
 
 def caption(text: str) -> None:
-    imgui.push_text_wrap_pos(0.0)
-    imgui.text_unformatted(text)
-    imgui.pop_text_wrap_pos()
+    wrapped(text)
 
 
 def ray(label: str, direction: tuple[float, float], colour: imgui.ImVec4, label_aside: bool = False) -> None:

@@ -16,15 +16,9 @@ from app.core import analysis
 from app.core.files import atomic_write_bytes
 from app.core.state import VECTOR_NAMES, LabState
 from app.gpu.renderer import Renderer
+from app.ui import theme
+from app.ui.layout import button_width, fits_columns, same_line_if_fits, toggle_width, wrapped
 
-# One colour per kind of term, the same as the vectors' in the 3D view where they share a meaning.
-TERM_COLOURS = {
-    "emission": imgui.ImVec4(1.0, 0.62, 0.25, 1.0),
-    "global_ambient": imgui.ImVec4(0.65, 0.75, 1.0, 1.0),
-    "ambient": imgui.ImVec4(0.55, 0.85, 0.95, 1.0),
-    "diffuse": imgui.ImVec4(0.55, 1.0, 0.55, 1.0),
-    "specular": imgui.ImVec4(1.0, 0.55, 0.9, 1.0),
-}
 VECTOR_LABELS = {"n": "n", "VP": "VP_pli", "VP_e": "VP_e", "h": "ĥ_i", "spot": "ŝ_dli"}
 
 
@@ -61,46 +55,40 @@ class ProbeView:
     def gui(self, state: LabState) -> None:
         lens = state.lens
         em = hello_imgui.em_size()
-        imgui.push_text_wrap_pos(0.0)
         if not lens.pins:
-            imgui.text_unformatted("Click the object in the 3D view to pin a point: its numbers appear here and "
-                                   "its vectors are drawn there. Alt + hover previews any point.")
-            imgui.pop_text_wrap_pos()
+            wrapped("Click the object in the 3D view to pin a point: its numbers appear here and its vectors are "
+                    "drawn there. Alt + hover previews any point.")
             return
         self._pins(state)
         readout, lines = self.readout(state)
         if readout is None:
-            imgui.text_unformatted("Choose a pin above.")
-            imgui.pop_text_wrap_pos()
+            wrapped("Choose a pin above.")
             return
         if imgui.button("Copy"):
             imgui.set_clipboard_text("\n".join(lines))
             state.status = "The readout is on the clipboard"
         imgui.set_item_tooltip("Put the whole readout on the clipboard as text, for slides.")
-        imgui.same_line()
+        same_line_if_fits(button_width("Export JSON"))
         if imgui.button("Export JSON"):
             self.export_note = export(analysis.as_json(readout), Path.cwd() / "lighting-lab-probe.json")
         imgui.set_item_tooltip("Write every number with its symbol as the key to lighting-lab-probe.json here.")
-        imgui.same_line()
+        same_line_if_fits(button_width("Export CSV"))
         if imgui.button("Export CSV"):
             self.export_note = export(analysis.as_csv(readout), Path.cwd() / "lighting-lab-probe.csv")
         imgui.set_item_tooltip("Write every number, one row per symbol, to lighting-lab-probe.csv here.")
         if self.export_note:
-            imgui.same_line()
-            imgui.text_disabled(self.export_note)
+            wrapped(self.export_note, disabled=True)
         for line in lines[:3]:
-            imgui.text_unformatted(line)
+            wrapped(line)
         self._shown(state, readout)
-        imgui.separator_text("c = e_cm + a_cm*a_cs + Σ_i att_i·spot_i·[ … ]")
-        imgui.pop_text_wrap_pos()  # tables size their columns to their text: no wrapping inside them
+        imgui.separator()
+        wrapped("c = e_cm + a_cm*a_cs + Σ_i att_i·spot_i·[ … ]")
         self._terms(readout, em)
         for factors in readout.lights:
             self._light(factors)
-        imgui.push_text_wrap_pos(0.0)
         imgui.separator()
         for line in lines[-2:]:
-            imgui.text_unformatted(line)
-        imgui.pop_text_wrap_pos()
+            wrapped(line)
 
     def _shown(self, state: LabState, readout: analysis.Readout) -> None:
         """The colour the 3D view shows at the pin beside the equation's; per vertex, the vertices' blend."""
@@ -115,47 +103,61 @@ class ProbeView:
         imgui.same_line()
         imgui.begin_group()
         for line in analysis.shown_lines(readout, np.array(shown.rgb), blend):
-            imgui.text_unformatted(line)
+            wrapped(line)
         imgui.end_group()
         if blend is not None and imgui.tree_node("The three vertices"):
             for line in analysis.blend_lines(blend):
-                imgui.text_unformatted(line)
+                wrapped(line)
             imgui.tree_pop()
 
     def _pins(self, state: LabState) -> None:
         lens = state.lens
         imgui.text("Pins:")
         for index, pin in enumerate(lens.pins):
-            imgui.same_line()
+            same_line_if_fits(toggle_width(f"{index + 1}"))
             if imgui.radio_button(f"{index + 1}##pin", lens.active_pin == index):
                 lens.active_pin = index
             imgui.set_item_tooltip(f"{pin.face} face at {analysis.triple(np.array(pin.position))} (world space)")
-        imgui.same_line()
+        same_line_if_fits(imgui.calc_text_size("Clear pins").x + 2 * imgui.get_style().frame_padding.x)
         if imgui.small_button("Clear pins"):
             lens.pins.clear()
             lens.active_pin = None
         imgui.text("Vectors:")
         for name in VECTOR_NAMES:
-            imgui.same_line()
+            same_line_if_fits(toggle_width(VECTOR_LABELS[name]))
             changed, shown = imgui.checkbox(f"{VECTOR_LABELS[name]}##vector", name in lens.vectors)
             if changed:
                 lens.vectors.symmetric_difference_update({name})
 
     def _terms(self, readout: analysis.Readout, em: float) -> None:
+        """The terms, a row each: swatch, symbol and value side by side, or the value under the symbol where
+        the view is too narrow for both."""
+        def colour(term: analysis.Term) -> imgui.ImVec4:
+            return (theme.vec4(theme.palette().terms[term.kind]) if term.on
+                    else imgui.get_style().color_(imgui.Col_.text_disabled))
+
+        symbols = [("+ " if index else "  ") + term.symbol for index, term in enumerate(readout.terms)]
+        values = [analysis.triple(term.value) + ("" if term.on else "  off: adds nothing") for term in readout.terms]
+        side_by_side = fits_columns(em, symbols, values)
         flags = imgui.TableFlags_.row_bg | imgui.TableFlags_.sizing_fixed_fit
-        if not imgui.begin_table("terms", 3, flags):
+        if not imgui.begin_table("terms", 3 if side_by_side else 2, flags):
             return
+        if not side_by_side:
+            imgui.table_setup_column("swatch")
+            imgui.table_setup_column("term", imgui.TableColumnFlags_.width_stretch)
         for index, term in enumerate(readout.terms):
             imgui.push_id(index)
             imgui.table_next_row()
             imgui.table_next_column()
             _swatch(term.value, em)
             imgui.table_next_column()
-            colour = TERM_COLOURS[term.kind] if term.on else imgui.get_style().color_(imgui.Col_.text_disabled)
-            imgui.text_colored(colour, ("+ " if index else "  ") + term.symbol)
-            imgui.table_next_column()
-            text = analysis.triple(term.value) + ("" if term.on else "  off: adds nothing")
-            imgui.text_colored(colour, text)
+            if side_by_side:  # checked to fit: unwrapped (a fit column would shrink to wrapped text)
+                imgui.text_colored(colour(term), symbols[index])
+                imgui.table_next_column()
+                imgui.text_colored(colour(term), values[index])
+            else:
+                wrapped(symbols[index], colour(term))
+                wrapped(values[index], colour(term))
             imgui.pop_id()
         imgui.end_table()
 
@@ -179,7 +181,13 @@ class ProbeView:
                  ("ĥ_i (eq. 2.3)", analysis.triple(f.h)),
                  ("n·ĥ_i → n⊙ĥ_i", f"{f.n_dot_h:.4f} → {f.n_odot_h:.4f}"),
                  ("(n⊙ĥ_i)^s_rm", f"{f.specular_power:.4f}")]
-        if imgui.begin_table(f"factors{f.index}", 2, imgui.TableFlags_.sizing_fixed_fit):
+        if not fits_columns(0.0, [name for name, _ in rows], [value for _, value in rows]):
+            for name, value in rows:  # too narrow for two columns: each value under its name
+                wrapped(name, disabled=True)
+                imgui.indent()
+                wrapped(value)
+                imgui.unindent()
+        elif imgui.begin_table(f"factors{f.index}", 2, imgui.TableFlags_.sizing_fixed_fit):
             for name, value in rows:
                 imgui.table_next_row()
                 imgui.table_next_column()
@@ -187,10 +195,8 @@ class ProbeView:
                 imgui.table_next_column()
                 imgui.text_unformatted(value)
             imgui.end_table()
-        imgui.push_text_wrap_pos(0.0)
-        imgui.text_unformatted(f.spot_reason)
-        imgui.text_unformatted(f.f_reason)
-        imgui.pop_text_wrap_pos()
+        wrapped(f.spot_reason)
+        wrapped(f.f_reason)
 
 
 def export(numbers: dict[str, object] | str, path: Path) -> str:

@@ -1,0 +1,193 @@
+"""Layout that adapts to the width it is given: text wrapped by words with room between lines, and rows of a
+widget beside its label that stack (label above, widget full width) where a big UI scale leaves too little
+room. Nothing is ever cut at the right edge or given zero width.
+
+UI layer (imgui only); `wrap_lines` is plain text arithmetic, tested without a window.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+from imgui_bundle import hello_imgui, imgui
+
+from app.core import help_text
+from app.core.markers import swatch_color
+from app.core.model import Light
+from app.ui import theme
+
+FLT_MIN = 1.175494e-38  # ImGui's "-FLT_MIN item width": as wide as the space left
+_WRAPPED: dict[tuple[str, float, float], list[str]] = {}  # (text, width, font size) -> lines, for the frames to come
+_WRAPPED_MAX = 512
+
+
+def wrap_lines(text: str, width: float, measure: Callable[[str], float]) -> list[str]:
+    """`text` broken into lines no wider than `width` (as `measure` gives widths): at spaces where it can,
+    inside a word only where the word alone is wider than the line. Newlines are kept; so are runs of spaces
+    inside a line ("d_cm  GL_DIFFUSE")."""
+    lines: list[str] = []
+    for paragraph in text.split("\n"):
+        line = ""
+        for word in paragraph.split(" "):
+            candidate = f"{line} {word}" if line else word
+            if not line or measure(candidate) <= width:
+                line = candidate
+            else:
+                lines.append(line)
+                line = word
+            while len(line) > 1 and measure(line) > width:  # one word wider than the line: cut it
+                cut = max(1, max((n for n in range(1, len(line)) if measure(line[:n]) <= width), default=1))
+                lines.append(line[:cut])
+                line = line[cut:]
+        lines.append(line)
+    return lines
+
+
+def _lines(text: str, width: float) -> list[str]:
+    """wrap_lines in the current font, remembered for the frames to come."""
+    key = (text, round(width), imgui.get_font_size())
+    lines = _WRAPPED.get(key)
+    if lines is None:
+        if len(_WRAPPED) > _WRAPPED_MAX:
+            _WRAPPED.clear()
+        lines = _WRAPPED[key] = wrap_lines(text, width, lambda s: imgui.calc_text_size(s).x)
+    return lines
+
+
+def wrapped(text: str, colour: imgui.ImVec4 | None = None, *, disabled: bool = False) -> None:
+    """Text wrapped to the space left on the line, each line its own item: ImGui's item spacing between them
+    keeps an accent (ĥ) clear of the line above, which ImGui's own wrapping packs too tight."""
+    lines = _lines(text, max(imgui.get_content_region_avail().x, hello_imgui.em_size(2.0)))
+    if disabled:
+        colour = imgui.get_style().color_(imgui.Col_.text_disabled)
+    if colour is not None:
+        imgui.push_style_color(imgui.Col_.text, colour)
+    imgui.begin_group()
+    for line in lines:
+        imgui.text_unformatted(line)
+    imgui.end_group()
+    if colour is not None:
+        imgui.pop_style_color()
+
+
+def help_marker(key: str) -> None:
+    """A "(?)" after the last item that shows help_text.tooltip(key) when hovered, as in the Dear ImGui demo;
+    on the next line where this one has no room for it."""
+    same_line_if_fits(imgui.calc_text_size("(?)").x)
+    imgui.text_disabled("(?)")
+    tooltip(help_text.tooltip(key))
+
+
+def same_line_if_fits(width: float, spacing: float = -1.0) -> bool:
+    """imgui.same_line() if an item `width` wide still fits right of the last item (`spacing` apart, ImGui's
+    item spacing by default); else leave the next item on a line of its own. Deciding before same_line()
+    matters: a new_line() after it would count the abandoned position as content and widen the window."""
+    gap = imgui.get_style().item_spacing.x if spacing < 0.0 else spacing
+    right_edge = imgui.get_cursor_screen_pos().x + imgui.get_content_region_avail().x
+    if imgui.get_item_rect_max().x + gap + width <= right_edge:
+        imgui.same_line(0.0, gap)
+        return True
+    return False
+
+
+def tooltip(text: str) -> None:
+    """The hovered item's tooltip: opaque (the theme's popup_bg), wrapped at 32 em, a line per item."""
+    if imgui.begin_item_tooltip():
+        for line in _lines(text, hello_imgui.em_size(32)):
+            imgui.text_unformatted(line)
+        imgui.end_tooltip()
+
+
+def button_width(label: str) -> float:
+    """The width of imgui.button(label)."""
+    return imgui.calc_text_size(label, True).x + 2 * imgui.get_style().frame_padding.x
+
+
+def toggle_width(label: str) -> float:
+    """The width of a checkbox or radio button with this label."""
+    return imgui.get_frame_height() + imgui.get_style().item_inner_spacing.x + imgui.calc_text_size(label, True).x
+
+
+def fits_columns(first: float, *columns: list[str]) -> bool:
+    """True if a table with a first column `first` pixels wide and columns of these texts fits the space left
+    (cell padding included)."""
+    padding = imgui.get_style().cell_padding.x * 2 * (len(columns) + 1)
+    widest = sum(max((imgui.calc_text_size(text).x for text in column), default=0.0) for column in columns)
+    return first + widest + padding <= imgui.get_content_region_avail().x
+
+
+def next_item_width(preferred_em: float, label: str = "") -> None:
+    """The next widget `preferred_em` wide, or narrower so that it and its `label` fit what is left of the
+    line (never under 4 em)."""
+    room = imgui.get_content_region_avail().x
+    if label:
+        room -= imgui.calc_text_size(label, True).x + imgui.get_style().item_inner_spacing.x
+    imgui.set_next_item_width(max(min(hello_imgui.em_size(preferred_em), room), hello_imgui.em_size(4.0)))
+
+
+class Fields:
+    """A group of parameter widgets, each with its "symbol  GL_NAME (?)" label on the right, aligned on the
+    longest label of the group; where the panel is too narrow for the widget and the label side by side
+    (a big UI scale), each label goes on its own line above a full-width widget.
+
+    The widgets keep one ImGui ID ("label###scope.key") in both layouts, so a test finds them in either.
+    """
+
+    def __init__(self, *keys: str, min_width_em: float = 12.0) -> None:
+        style = imgui.get_style()
+        longest = max(imgui.calc_text_size(help_text.label(key)).x for key in keys)
+        marker = imgui.calc_text_size("(?)").x
+        self.room = longest + marker + 2 * style.item_inner_spacing.x + style.item_spacing.x + hello_imgui.em_size(0.5)
+        self.stacked = imgui.get_content_region_avail().x - self.room < hello_imgui.em_size(min_width_em)
+
+    def __enter__(self) -> Fields:
+        imgui.push_item_width(-FLT_MIN if self.stacked else -self.room)
+        return self
+
+    def __exit__(self, *_: object) -> None:
+        imgui.pop_item_width()
+
+    def label(self, key: str, scope: str, text: str | None = None) -> str:
+        """The ImGui label to give the widget of `key` (drawing the label line first when stacked); `text`
+        is what the label says, help_text.label(key) by default."""
+        text = help_text.label(key) if text is None else text
+        if self.stacked:
+            wrapped(text)
+            help_marker(key)
+            return f"###{scope}.{key}"
+        return f"{text}###{scope}.{key}"
+
+    def help(self, key: str) -> None:
+        """The (?) after the widget, when its label is beside it."""
+        if not self.stacked:
+            help_marker(key)
+
+
+def widget_label(key: str, scope: str) -> str:
+    """The full ImGui label of a parameter widget, e.g. widget_label("material.shininess", "front")
+    == "s_rm  GL_SHININESS###front.material.shininess". Scopes: "front", "back", "model", "light0".."light7"."""
+    return f"{help_text.label(key)}###{scope}.{key}"
+
+
+def checkbox(key: str, scope: str, value: bool, text: str | None = None) -> tuple[bool, bool]:
+    """A checkbox for `key` with its label (`text`, help_text.label(key) by default) wrapped beside it and
+    the (?) after it, so a long GL name never runs off the panel."""
+    changed, value = imgui.checkbox(f"###{scope}.{key}", value)
+    imgui.same_line()
+    imgui.begin_group()
+    imgui.align_text_to_frame_padding()
+    wrapped(help_text.label(key) if text is None else text)
+    help_marker(key)
+    imgui.end_group()
+    return changed, value
+
+
+def swatch_button(label: str, light: Light, size: imgui.ImVec2) -> None:
+    """A light's swatch in its marker colour (d_cli clamped to [0, 1]) with an outline, so a black or
+    negative light is still a visible square; the tooltip gives d_cli as set."""
+    r, g, b = swatch_color(light)
+    imgui.color_button(label, imgui.ImVec4(r, g, b, 1.0), imgui.ColorEditFlags_.no_tooltip, size)
+    imgui.get_window_draw_list().add_rect(imgui.get_item_rect_min(), imgui.get_item_rect_max(),
+                                          theme.u32(theme.palette().marker_outline), 0.0, 1.5)
+    if imgui.is_item_hovered():
+        imgui.set_tooltip("d_cli = (" + ", ".join(f"{v:g}" for v in light.diffuse) + ")")

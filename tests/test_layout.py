@@ -1,0 +1,61 @@
+"""The layout's word wrapping and the themes' contrast rule, without a window (the real app is checked at
+every resolution, scale and theme by tests/test_app.py's layout scenario)."""
+
+from __future__ import annotations
+
+import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+from imgui_bundle import imgui
+
+from app.ui import theme
+from app.ui.layout import wrap_lines
+
+
+def width_of(text: str) -> float:
+    """A monospaced measure: 10 px a character."""
+    return 10.0 * len(text)
+
+
+def test_text_wraps_at_spaces_and_keeps_double_spaces() -> None:
+    assert wrap_lines("d_cm  GL_DIFFUSE is the diffuse colour", 170, width_of) == [
+        "d_cm  GL_DIFFUSE", "is the diffuse", "colour"]
+    assert wrap_lines("one\ntwo", 1000, width_of) == ["one", "two"]
+
+
+def test_a_word_wider_than_the_line_is_cut_inside_it() -> None:
+    assert wrap_lines("GL_LIGHT_MODEL_COLOR_CONTROL", 100, width_of) == ["GL_LIGHT_M", "ODEL_COLOR", "_CONTROL"]
+
+
+@given(st.text(alphabet="ab ĥ⊙_\n", max_size=80), st.integers(min_value=10, max_value=300))
+def test_no_line_is_wider_than_the_room_and_nothing_is_lost(text: str, room: int) -> None:
+    lines = wrap_lines(text, room, width_of)
+    assert all(width_of(line) <= room for line in lines)
+    assert "".join(lines).replace(" ", "") == text.replace(" ", "").replace("\n", "")
+
+
+def test_wcag_contrast_ratio() -> None:
+    assert theme.contrast_ratio((0, 0, 0), (1, 1, 1)) == pytest.approx(21.0)
+    assert theme.contrast_ratio((0.5, 0.5, 0.5), (0.5, 0.5, 0.5)) == pytest.approx(1.0)
+    assert theme.contrast_ratio((0.4627, 0.4627, 0.4627), (1, 1, 1)) == pytest.approx(4.54, abs=0.01)  # #767676
+    assert theme.over((1.0, 1.0, 1.0, 0.5), (0.0, 0.0, 0.0, 1.0)) == (0.5, 0.5, 0.5, 1.0)
+
+
+@pytest.fixture
+def imgui_context():
+    context = imgui.create_context()
+    yield
+    imgui.destroy_context(context)
+
+
+@pytest.mark.parametrize("high_contrast", [False, True], ids=["dark", "high contrast"])
+def test_both_themes_meet_wcag_aa(imgui_context, high_contrast: bool) -> None:
+    theme.apply_colours(high_contrast)
+    assert theme.low_contrast_pairs() == []
+    assert theme.palette() is (theme.HIGH_CONTRAST if high_contrast else theme.DARK)
+
+
+def test_the_rule_catches_grey_on_white(imgui_context) -> None:
+    theme.apply_colours(True)
+    imgui.get_style().set_color_(imgui.Col_.text_disabled, imgui.ImVec4(0.6, 0.6, 0.6, 1.0))  # white_is_white's
+    assert any(line.startswith("text_disabled on window_bg") for line in theme.low_contrast_pairs())
