@@ -12,7 +12,7 @@ from hypothesis import strategies as st
 from pyglm import glm
 
 from app.core import camera
-from app.core.markers import ARROW_DISTANCE, light_markers
+from app.core.markers import ARROW_DISTANCE, light_anchors, light_markers
 from app.core.model import Camera, opengl_defaults
 
 vectors = st.tuples(*[st.floats(-10, 10, allow_nan=False)] * 3)
@@ -31,7 +31,10 @@ def test_look_at_matches_glm(eye, target) -> None:
     if np.linalg.norm(np.cross(np.subtract(target, eye), up)) < 1e-3:
         return
     expected = glm_matrix(glm.lookAt(glm.vec3(eye), glm.vec3(target), glm.vec3(up)))
-    np.testing.assert_allclose(camera.look_at(np.array(eye), np.array(target), np.array(up)), expected, atol=1e-5)
+    # glm computes in float32: the translation, a dot product with the eye, is good to ~1e-6 of |eye|
+    scale = max(1.0, float(np.linalg.norm(eye)))
+    np.testing.assert_allclose(camera.look_at(np.array(eye), np.array(target), np.array(up)), expected,
+                               atol=1e-5 * scale)
 
 
 @pytest.mark.parametrize(("fov", "aspect", "near", "far"), [(45, 4 / 3, 0.1, 100), (90, 1, 1, 10), (20, 2.5, 0.5, 7)])
@@ -99,3 +102,33 @@ def test_markers_for_point_spot_and_directional_lights() -> None:
     assert radius / np.linalg.norm(axis) == pytest.approx(math.tan(math.radians(30.0)))
     tip = markers[3].model @ [0.0, 0.0, -1.0, 1.0]
     assert markers[3].kind == "directional" and tip[:3] == pytest.approx([ARROW_DISTANCE, 0.0, 0.0])
+
+
+def test_every_enabled_light_has_an_anchor_and_end_on_arrows_say_which_way() -> None:
+    scene = opengl_defaults()  # light 0: GL's headlight (0, 0, 1, 0) in eye space, its light going away
+    scene.camera.eye = [0.0, 0.0, 5.0]
+    view = camera.view_matrix(scene.camera)
+    behind = scene.lights[1]
+    behind.enabled, behind.space, behind.position = True, "world", [0.0, 0.0, -1.0, 0.0]  # towards the eye
+    tilted = scene.lights[2]
+    tilted.enabled, tilted.space = True, "eye"
+    tilted.position = [math.sin(math.radians(22.0)), 0.0, math.cos(math.radians(22.0)), 0.0]  # 22° off axis
+    anchors = {a.index: a for a in light_anchors(scene, view)}
+    assert sorted(anchors) == [0, 1, 2]
+    assert anchors[0].end_on and not anchors[0].toward_viewer  # ⊗: GL's headlight seen from behind
+    assert anchors[1].end_on and anchors[1].toward_viewer  # ⊙
+    assert not anchors[2].end_on  # 22° off the line of sight: the arrow itself is drawn
+    assert sorted(m.index for m in light_markers(scene, view)) == [2]  # end-on arrows: the sign instead
+
+
+@pytest.mark.parametrize(("clip", "expected"), [
+    ((0.0, 0.0, 0.5, 1.0), None),  # on the image
+    ((3.0, 0.0, 0.5, 1.0), (190.0, 50.0, 1.0, 0.0)),  # right of it: on the right edge, pointing right
+    ((0.0, 2.0, 0.5, 1.0), (100.0, 10.0, 0.0, -1.0)),  # above it: on the top edge, pointing up
+    ((1.0, 0.0, 0.5, -1.0), (190.0, 50.0, 1.0, 0.0)),  # behind the eye, to its right: turn right
+])
+def test_a_light_off_the_image_is_pointed_at_from_its_edge(clip, expected) -> None:
+    from app.ui.views.viewport import edge_position
+
+    got = edge_position(np.array(clip), (200, 100), 10.0)
+    assert got == (None if expected is None else pytest.approx(expected))

@@ -23,9 +23,10 @@ ARROW_LENGTH = 0.6
 ARROW_DISTANCE = 1.3  # a directional light's arrow ends this far from the origin, pointing at it
 CONE_HEIGHT = 0.4
 MAX_CONE_HALF_ANGLE_DEG = 80.0
-# An arrow seen nearly end-on is a disc in the middle of the object that looks like a highlight: skip it
-# (the viewport's legend still lists the light).
-END_ON_COSINE = 0.9  # a 90° cone is a flat disc; draw it a little narrower so it stays visible
+# An arrow seen nearly end-on (within END_ON_DEG of the line of sight) is a disc in the middle of the object
+# that looks like a highlight: light_markers draws none, and the viewport draws the light as ⊙ or ⊗ instead.
+END_ON_DEG = 15.0
+END_ON_COSINE = math.cos(math.radians(END_ON_DEG))
 
 
 @dataclass(frozen=True)
@@ -60,6 +61,40 @@ def swatch_color(light: Light) -> tuple[float, float, float]:
     return r, g, b
 
 
+@dataclass(frozen=True)
+class Anchor:
+    """Where a light is shown, for the viewport's labels and its off-screen and end-on markers."""
+
+    index: int  # i of GL_LIGHTi
+    kind: MarkerKind
+    position_world: FloatArray  # (3,) the light's point, or a directional light's arrow tail
+    end_on: bool  # a directional light whose arrow is seen end-on (light_markers leaves it out)
+    toward_viewer: bool  # a directional light whose light travels towards the viewer (⊙), not away (⊗)
+
+
+def _travel(position_world: FloatArray) -> FloatArray:
+    """(3,) unit: the way a directional light's light travels, −P.xyz (world space)."""
+    return -position_world[:3] / np.linalg.norm(position_world[:3])
+
+
+def light_anchors(scene: Scene, view: FloatArray) -> list[Anchor]:
+    """An anchor per enabled light, end-on arrows included: what the viewport labels and keeps in sight."""
+    anchors = []
+    for index, light in enumerate(scene.lights):
+        if not light.enabled:
+            continue
+        position, _ = light_in_world_space(light, view)
+        if position[3] == 0.0:
+            travel = _travel(position)
+            along_sight = float(view[2, :3] @ travel)  # the eye looks along −z: > 0 means towards the eye
+            anchors.append(Anchor(index, "directional", -travel * (ARROW_DISTANCE + ARROW_LENGTH),
+                                  abs(along_sight) > END_ON_COSINE, along_sight > 0.0))
+        else:
+            anchors.append(Anchor(index, "spot" if light.is_spot else "point", position[:3] / position[3], False,
+                                  False))
+    return anchors
+
+
 def light_markers(scene: Scene, view: FloatArray) -> list[Marker]:
     """A marker per enabled light: point light → sphere, spot light → cone at the light along its spot
     direction opening by its cutoff, directional light → arrow along the direction light travels (none
@@ -71,7 +106,7 @@ def light_markers(scene: Scene, view: FloatArray) -> list[Marker]:
         color = swatch_color(light)
         position, spot_direction = light_in_world_space(light, view)
         if position[3] == 0.0:
-            travel = -position[:3] / np.linalg.norm(position[:3])  # light travels along −P.xyz
+            travel = _travel(position)
             if abs(float(view[2, :3] @ travel)) > END_ON_COSINE:
                 continue
             tail = -travel * (ARROW_DISTANCE + ARROW_LENGTH)

@@ -12,10 +12,12 @@ from imgui_bundle import imguizmo as imguizmo_module
 from app.core import analysis, help_text, term_switches
 from app.core import camera as camera_math
 from app.core.camera import light_in_world_space
-from app.core.markers import ARROW_DISTANCE, ARROW_LENGTH, swatch_color
+from app.core.markers import ARROW_DISTANCE, ARROW_LENGTH, light_anchors, swatch_color
 from app.core.model import OBJECTS, SHADINGS, TESSELLATION_RANGE, Camera, Scene, check_position
 from app.core.state import LabState, Lens, Pin, PinPixel
 from app.gpu.renderer import Renderer, RenderTarget
+from app.ui import theme
+from app.ui.layout import wrap_lines
 
 gizmo = imguizmo_module.im_guizmo
 FULL_WINDOW = "##full window view"  # the window the 3D view fills while the panel is hidden
@@ -88,7 +90,7 @@ class Viewport:
             return
         toolbar(state)
         if self.renderer.shader_error:
-            imgui.text_colored(imgui.ImVec4(1, 0.4, 0.4, 1), "Shader error (showing the last good shaders):")
+            imgui.text_colored(theme.vec4(theme.palette().error), "Shader error (showing the last good shaders):")
             imgui.text_wrapped(self.renderer.shader_error)
         self.image(state)
 
@@ -125,6 +127,7 @@ class Viewport:
                     imgui.ImVec2(0, 1), imgui.ImVec2(1, 0))  # GL rows are bottom-up
         self.hovered = imgui.is_item_hovered()
         if lens.show_lights:
+            self._light_signs(scene, origin)
             self._legend(scene, origin)
         if lens.factor_view is not None:
             self._factor_view_banner(lens.factor_view, origin)
@@ -259,24 +262,63 @@ class Viewport:
             left = end.x + 0.3 * em if end.x + 0.3 * em + width < origin.x + self.size[0] else end.x - 0.3 * em - width
             draw.add_text(imgui.ImVec2(left, end.y - 0.5 * em), u32, segment.label)  # inside the image
 
-    def _legend(self, scene: Scene, origin: imgui.ImVec2) -> None:
-        """The enabled lights, each with its diffuse colour and kind, in the image's top-left corner."""
-        draw_list = imgui.get_window_draw_list()
+    def _light_signs(self, scene: Scene, origin: imgui.ImVec2) -> None:
+        """Every enabled light visible from every direction: its number beside its marker; a directional
+        light seen end-on (no arrow can show it) as ⊙ (its light comes towards you) or ⊗ (goes away from you);
+        a light off the image or behind the eye as an arrow on the image's edge pointing where it is. Each is
+        outlined, so a black or negative light shows too."""
+        view = camera_math.view_matrix(scene.camera)
+        projection = camera_math.projection_matrix(scene.camera, self.size[0] / max(self.size[1], 1))
+        draw = imgui.get_window_draw_list()
+        colours = theme.palette()
         em = imgui.get_font_size()
-        y = origin.y + 0.4 * em
-        for index, light in enumerate(scene.lights):
-            if not light.enabled:
+        lo, hi = imgui.ImVec2(origin.x, origin.y), imgui.ImVec2(origin.x + self.size[0], origin.y + self.size[1])
+        draw.push_clip_rect(lo, hi, True)
+        for anchor in light_anchors(scene, view):
+            fill = theme.u32((*swatch_color(scene.lights[anchor.index]), 1.0))
+            outline = theme.u32(colours.marker_outline)
+            clip = projection @ view @ np.append(anchor.position_world, 1.0)
+            label = f"L{anchor.index}"
+            where = edge_position(clip, self.size, 1.2 * em)
+            if where is None:  # on the image
+                x = origin.x + (clip[0] / clip[3] + 1) / 2 * self.size[0]
+                y = origin.y + (1 - clip[1] / clip[3]) / 2 * self.size[1]
+                if anchor.end_on:
+                    _end_on_sign(draw, imgui.ImVec2(x, y), 0.9 * em, fill, outline, anchor.toward_viewer)
+                _label(draw, imgui.ImVec2(x + 0.9 * em, y - 1.4 * em), label, colours)
                 continue
-            r, g, b = swatch_color(light)
-            x = origin.x + 0.5 * em
-            draw_list.add_rect_filled(imgui.ImVec2(x, y + 0.15 * em), imgui.ImVec2(x + 0.7 * em, y + 0.85 * em),
-                                      imgui.color_convert_float4_to_u32(imgui.ImVec4(r, g, b, 1.0)))
-            draw_list.add_rect(imgui.ImVec2(x, y + 0.15 * em), imgui.ImVec2(x + 0.7 * em, y + 0.85 * em),
-                               imgui.color_convert_float4_to_u32(imgui.ImVec4(0.6, 0.6, 0.6, 1.0)))
-            draw_list.add_text(imgui.ImVec2(x + 1.0 * em, y),
-                               imgui.color_convert_float4_to_u32(imgui.ImVec4(0.85, 0.85, 0.85, 1.0)),
-                               f"GL_LIGHT{index}  {light.kind}, {light.space} space")
+            x, y, dx, dy = where
+            tip = imgui.ImVec2(origin.x + x, origin.y + y)
+            _edge_arrow(draw, tip, dx, dy, em, fill, outline)
+            _label(draw, imgui.ImVec2(tip.x - dx * 1.6 * em - 0.6 * em, tip.y - dy * 1.6 * em - 0.5 * em), label,
+                   colours)
+        draw.pop_clip_rect()
+
+    def _legend(self, scene: Scene, origin: imgui.ImVec2) -> None:
+        """The enabled lights, each with its diffuse colour and kind, on a dark box in the image's top-left
+        corner (over the markers, never under them); each swatch outlined, so a black light still shows."""
+        lines = [(light, f"GL_LIGHT{index}  {light.kind}, {light.space} space")
+                 for index, light in enumerate(scene.lights) if light.enabled]
+        if not lines:
+            return
+        draw_list = imgui.get_window_draw_list()
+        colours = theme.palette()
+        em = imgui.get_font_size()
+        width = max(imgui.calc_text_size(text).x for _, text in lines) + 1.6 * em
+        x, y = origin.x + 0.3 * em, origin.y + 0.3 * em
+        right = min(x + width, origin.x + self.size[0])
+        draw_list.push_clip_rect(origin, imgui.ImVec2(origin.x + self.size[0], origin.y + self.size[1]), True)
+        draw_list.add_rect_filled(imgui.ImVec2(x, y), imgui.ImVec2(right, y + (1.1 * len(lines) + 0.3) * em),
+                                  theme.u32(colours.legend_bg))
+        y += 0.2 * em
+        for light, text in lines:
+            swatch_min = imgui.ImVec2(x + 0.3 * em, y + 0.15 * em)
+            swatch_max = imgui.ImVec2(x + 1.0 * em, y + 0.85 * em)
+            draw_list.add_rect_filled(swatch_min, swatch_max, theme.u32((*swatch_color(light), 1.0)))
+            draw_list.add_rect(swatch_min, swatch_max, theme.u32(colours.marker_outline), 0.0, 1.5)
+            draw_list.add_text(imgui.ImVec2(x + 1.3 * em, y), theme.u32(colours.legend_text), text)
             y += 1.1 * em
+        draw_list.pop_clip_rect()
 
     def _term_caption(self, state: LabState, origin: imgui.ImVec2) -> None:
         """With the panel hidden, say which terms are off or soloed, so a key press is never a silent change."""
@@ -291,17 +333,20 @@ class Viewport:
                      origin)
 
     def _banner(self, text: str, origin: imgui.ImVec2) -> None:
-        """A line of text on a dark band at the bottom of the image."""
+        """Text on a dark band at the bottom of the image, wrapped to the image's width."""
         em = imgui.get_font_size()
-        width = imgui.calc_text_size(text).x
+        lines = wrap_lines(text, max(self.size[0] - 2 * em, em), lambda line: imgui.calc_text_size(line).x)
+        width = max(imgui.calc_text_size(line).x for line in lines)
         x = origin.x + (self.size[0] - width) / 2
-        y = origin.y + self.size[1] - 1.6 * em
+        y = origin.y + self.size[1] - (1.2 * len(lines) + 0.4) * em
         draw_list = imgui.get_window_draw_list()
+        colours = theme.palette()
         draw_list.add_rect_filled(imgui.ImVec2(x - 0.5 * em, y - 0.2 * em),
-                                  imgui.ImVec2(x + width + 0.5 * em, y + 1.2 * em),
-                                  imgui.color_convert_float4_to_u32(imgui.ImVec4(0.0, 0.0, 0.0, 0.7)))
-        draw_list.add_text(imgui.ImVec2(x, y), imgui.color_convert_float4_to_u32(imgui.ImVec4(1.0, 0.8, 0.3, 1.0)),
-                           text)
+                                  imgui.ImVec2(x + width + 0.5 * em, y + (1.2 * len(lines) + 0.1) * em),
+                                  theme.u32(colours.banner_bg))
+        for line in lines:
+            draw_list.add_text(imgui.ImVec2(x, y), theme.u32(colours.banner_text), line)
+            y += 1.2 * em
 
     def _mouse(self, cam: Camera, dragging: bool) -> None:
         """Left drag orbits, right or middle drag pans, the wheel zooms."""
@@ -391,6 +436,66 @@ def _arrow(draw: imgui.ImDrawList, start: imgui.ImVec2, end: imgui.ImVec2, colou
                              imgui.ImVec2(end.x - ux - 0.4 * uy, end.y - uy + 0.4 * ux), colour)
 
 
+def edge_position(clip: np.ndarray, size: tuple[int, int], inset: float
+                  ) -> tuple[float, float, float, float] | None:
+    """For a clip-space point (4,) off the image (or behind the eye): where on the image's edge, `inset`
+    pixels in, an arrow towards it sits, and the arrow's unit direction on screen (x right, y down):
+    (x, y, dx, dy) in image pixels. None for a point on the image."""
+    width, height = size
+    if clip[3] > 1e-6:
+        ndc = clip[:2] / clip[3]
+        if abs(ndc[0]) <= 1.0 and abs(ndc[1]) <= 1.0:
+            return None
+        direction = np.array([ndc[0], -ndc[1]]) * [width / 2, height / 2]
+    else:  # behind the eye: the direction the eye would have to turn to, from the centre
+        direction = np.array([clip[0], -clip[1]], dtype=float) * [width / 2, height / 2]
+        if not np.any(direction):
+            direction = np.array([0.0, 1.0])  # straight behind: point down, towards the viewer's back
+    half = np.array([width / 2 - inset, height / 2 - inset])
+    scale = float(np.min(half / np.maximum(np.abs(direction), 1e-9)))
+    x, y = np.array([width / 2, height / 2]) + direction * scale
+    dx, dy = direction / np.linalg.norm(direction)
+    return float(x), float(y), float(dx), float(dy)
+
+
+def _edge_arrow(draw: imgui.ImDrawList, tip: imgui.ImVec2, dx: float, dy: float, em: float, fill: int,
+                outline: int) -> None:
+    """A filled triangle 1.1 em long pointing along (dx, dy), its tip at `tip`, outlined."""
+    base = imgui.ImVec2(tip.x - dx * 1.1 * em, tip.y - dy * 1.1 * em)
+    side = (-dy * 0.55 * em, dx * 0.55 * em)
+    left, right = imgui.ImVec2(base.x + side[0], base.y + side[1]), imgui.ImVec2(base.x - side[0], base.y - side[1])
+    draw.add_triangle(tip, left, right, theme.u32((0.0, 0.0, 0.0, 1.0)), 4.0)
+    draw.add_triangle_filled(tip, left, right, fill)
+    draw.add_triangle(tip, left, right, outline, 2.0)
+
+
+def _end_on_sign(draw: imgui.ImDrawList, centre: imgui.ImVec2, radius: float, fill: int, outline: int,
+                 toward_viewer: bool) -> None:
+    """A directional light's arrow seen end-on, as a physics figure draws it: ⊙ for light coming towards the
+    viewer (the arrow's point), ⊗ for light going away (its tail feathers). On a half-dark disc with a light
+    outline, so it shows on a white highlight and on a black surface alike."""
+    draw.add_circle_filled(centre, 1.25 * radius, theme.u32((0.0, 0.0, 0.0, 0.6)))
+    for colour, thickness in ((outline, 0.36 * radius), (fill, 0.14 * radius)):
+        draw.add_circle(centre, radius, colour, 0, thickness)
+        if toward_viewer:
+            draw.add_circle_filled(centre, 0.25 * radius, colour)
+        else:
+            r = 0.7 * radius
+            draw.add_line(imgui.ImVec2(centre.x - r, centre.y - r), imgui.ImVec2(centre.x + r, centre.y + r), colour,
+                          thickness)
+            draw.add_line(imgui.ImVec2(centre.x - r, centre.y + r), imgui.ImVec2(centre.x + r, centre.y - r), colour,
+                          thickness)
+
+
+def _label(draw: imgui.ImDrawList, where: imgui.ImVec2, text: str, colours: theme.Palette) -> None:
+    """A light's number on the legend's dark box."""
+    size = imgui.calc_text_size(text)
+    pad = 0.15 * imgui.get_font_size()
+    draw.add_rect_filled(imgui.ImVec2(where.x - pad, where.y), imgui.ImVec2(where.x + size.x + pad, where.y + size.y),
+                         theme.u32(colours.legend_bg))
+    draw.add_text(where, theme.u32(colours.legend_text), text)
+
+
 def toolbar(state: LabState) -> None:
     """Object, tessellation, shading, view and light controls; they wrap onto more lines when narrow."""
     view, lens = state.scene.view, state.lens
@@ -406,17 +511,20 @@ def toolbar(state: LabState) -> None:
             imgui.same_line()
 
     label_gap = imgui.get_style().item_inner_spacing.x
-    next_item(7 * em + label_gap + text_width("Object").x, first=True)
-    imgui.set_next_item_width(7 * em)
-    if imgui.begin_combo("Object", view.object):
+    next_item(5 * em, first=True)  # no label beside it: the value says what it is, a tooltip the rest
+    imgui.set_next_item_width(5 * em)
+    if imgui.begin_combo("##object", view.object):
         for kind in OBJECTS:
             if imgui.selectable(kind, kind == view.object)[0]:
                 view.object = kind
         imgui.end_combo()
-    next_item(7 * em + label_gap + text_width("Tessellation").x)
-    imgui.set_next_item_width(7 * em)
-    _, view.tessellation = imgui.slider_int("Tessellation", view.tessellation, *TESSELLATION_RANGE,
-                                            flags=imgui.SliderFlags_.always_clamp)
+    imgui.set_item_tooltip("The object lit by the equation.")
+    next_item(5 * em)
+    imgui.set_next_item_width(5 * em)
+    _, view.tessellation = imgui.slider_int("##tessellation", view.tessellation, *TESSELLATION_RANGE,
+                                            "tess. %d", imgui.SliderFlags_.always_clamp)
+    imgui.set_item_tooltip("Tessellation: how finely the object is cut into triangles. Per vertex, GL lights only "
+                           "the vertices, so a coarse mesh shows it.")
     for shading in SHADINGS:
         label = shading.replace("_", "-")
         next_item(imgui.get_frame_height() + label_gap + text_width(label).x)
@@ -428,8 +536,8 @@ def toolbar(state: LabState) -> None:
         state.scene.camera = copy.deepcopy(state.document.saved_scene.camera)
     next_item(imgui.get_frame_height() + label_gap + text_width("Show lights").x)
     _, lens.show_lights = imgui.checkbox("Show lights", lens.show_lights)
-    next_item(8 * em + label_gap + text_width("Move light").x)
-    imgui.set_next_item_width(8 * em)
+    next_item(7 * em + label_gap + text_width("Move light").x)
+    imgui.set_next_item_width(7 * em)
     selected = lens.selected_light
     label = "none" if selected is None else f"GL_LIGHT{selected}"
     if imgui.begin_combo("Move light", label):
