@@ -121,3 +121,71 @@ def test_adding_a_symbolic_link_loop_as_a_folder_says_so_in_one_line(state: LabS
     assert not actions.add_preset_folder(state, f"{loop}\nsecond line")
     assert state.error is not None and "\n" not in state.error and "is not a folder" in state.error
     assert state.preset_folders() == []
+
+
+def lesson(name: str) -> Path:
+    from app.core.presets import preset_files
+    from app.core.resources import presets_dir
+
+    return next(path for path in preset_files(presets_dir()) if path.stem.startswith(name))
+
+
+def test_orbiting_or_a_new_view_never_asks_and_undo_brings_the_scene_back(state: LabState, tmp_path: Path) -> None:
+    first, second = a_preset(tmp_path, "first"), a_preset(tmp_path, "second")
+    actions.open_preset(state, first)
+    state.scene.camera.eye = [3.0, 1.0, 2.0]  # an orbit
+    state.scene.view.object, state.scene.view.shading = "teapot", "per_vertex"
+    state.document.commit_edit()
+    turned = state.scene.copy()
+    actions.open_guarded(state, second)
+    assert state.question is None and state.scene.name == "second"
+    assert state.document.undo()
+    assert state.scene == turned and state.document.path == first.resolve() and state.document.dirty
+    assert state.document.redo() and state.scene.name == "second" and state.document.path == second.resolve()
+
+
+def test_a_lessons_copy_never_asks_its_edits_stay_one_undo_away(state: LabState) -> None:
+    actions.open_guarded(state, lesson("03"), shipped=True)
+    state.scene.lights[0].position = [0.5, 0.5, 1.0, 0.0]  # a dragged light: more than the view
+    state.document.commit_edit()
+    dragged = state.scene.copy()
+    assert state.document.lesson and not state.document.only_view_changed
+    actions.open_guarded(state, lesson("04"), shipped=True)
+    assert state.question is None and state.scene.name.startswith("4")
+    assert state.document.undo() and state.scene == dragged and state.document.lesson
+    assert state.document.path is None
+
+
+def test_the_teachers_own_file_still_asks_before_its_lighting_edits_are_replaced(state: LabState,
+                                                                                  tmp_path: Path) -> None:
+    first = a_preset(tmp_path, "first")
+    actions.open_preset(state, first)
+    edit(state)
+    actions.open_guarded(state, lesson("04"), shipped=True)
+    assert state.question is not None and state.scene.name == "first"
+    actions.answer(state, "discard")
+    assert state.scene.name.startswith("4") and state.document.undo()
+    assert state.scene.material.front.shininess == 77.0 and state.document.path == first.resolve()
+
+
+def test_an_untitled_scene_of_ones_own_asks_a_saved_one_stops_being_a_lesson(state: LabState, tmp_path: Path) -> None:
+    edit(state)  # GL's defaults, edited: kept nowhere else
+    actions.open_guarded(state, lesson("04"), shipped=True)
+    assert state.question is not None
+    actions.answer(state, "cancel")
+    actions.open_preset(state, lesson("04"), shipped=True)
+    edit(state)
+    assert not state.document.replaces_work
+    state.document.save(tmp_path / "mine.json")
+    edit(state)
+    state.scene.material.front.shininess = 5.0
+    assert not state.document.lesson and state.document.replaces_work
+
+
+def test_the_session_remembers_that_the_scene_is_a_lessons_copy(tmp_path: Path) -> None:
+    state = LabState(Document(tmp_path / "home"))
+    actions.open_preset(state, lesson("04"), shipped=True)
+    edit(state)
+    restored = Document(tmp_path / "home")
+    restored.restore_session()
+    assert restored.lesson and restored.dirty and not restored.replaces_work and restored.notes == []

@@ -79,15 +79,18 @@ def chosen_path(state: LabState, path: str | None) -> None:
 
 
 def guard(state: LabState, action: Callable[[], object]) -> None:
-    """Run `action` (which replaces the scene) now, or after the user agrees to lose unsaved changes."""
+    """Run `action` (which replaces the scene) now, or after the user agrees to lose unsaved changes. It asks
+    only where work would be replaced (document.replaces_work): never for a turned camera or a changed view,
+    nor for a lesson's copy; the scene before stays one undo away in every case."""
     document = state.document
-    if not document.dirty:
+    if not document.replaces_work:
         action()
         return
     if document.path is not None:
         text = f"{document.path.name} has unsaved changes. Discard them?"
     else:
         text = "This scene has changes that are not saved in any file. Discard them?"
+    text += " Until you quit, Edit > Undo brings them back."
     state.question = Question(text, action, can_save=document.path is not None)
 
 

@@ -43,42 +43,68 @@ def home_dir() -> Path:
     return Path(os.environ.get("XDG_CONFIG_HOME", Path.home() / ".config")) / "lighting-lab"
 
 
+@dataclass(frozen=True)
+class Step:
+    """One entry of the history: a scene, and which document it belongs to (a number; opening a preset
+    starts a new one, so undo can step back across the open to the scene and file before it)."""
+
+    scene: Scene
+    document: int
+
+
+@dataclass(frozen=True)
+class Origin:
+    """Where a document's scene came from: its file (or none), as last loaded or saved there, and whether it
+    is an untitled copy of a shipped lesson."""
+
+    path: Path | None
+    fingerprint: str | None
+    saved_scene: Scene
+    lesson: bool
+
+
 @dataclass
 class History:
     """Undo/redo of whole-scene snapshots. `commit` records the scene after an edit is finished."""
 
-    undo_stack: list[Scene] = field(default_factory=list)
-    redo_stack: list[Scene] = field(default_factory=list)
-    current: Scene = field(default_factory=Scene)
+    undo_stack: list[Step] = field(default_factory=list)
+    redo_stack: list[Step] = field(default_factory=list)
+    current: Step = field(default_factory=lambda: Step(Scene(), 0))
 
-    def reset(self, scene: Scene) -> None:
+    def reset(self, scene: Scene, document: int = 0) -> None:
         self.undo_stack.clear()
         self.redo_stack.clear()
-        self.current = scene.copy()
+        self.current = Step(scene.copy(), document)
 
-    def commit(self, scene: Scene) -> bool:
-        """Record `scene` as a new step if it differs from the last one. Returns True if it did."""
-        if scene == self.current:
+    def commit(self, scene: Scene, document: int | None = None) -> bool:
+        """Record `scene` as a new step if it differs from the last one, or belongs to another document
+        (the default: the current one). Returns True if it did."""
+        document = self.current.document if document is None else document
+        if scene == self.current.scene and document == self.current.document:
             return False
         self.undo_stack.append(self.current)
         del self.undo_stack[:-MAX_UNDO]
         self.redo_stack.clear()
-        self.current = scene.copy()
+        self.current = Step(scene.copy(), document)
         return True
 
-    def undo(self) -> Scene | None:
+    def undo(self) -> Step | None:
         if not self.undo_stack:
             return None
         self.redo_stack.append(self.current)
         self.current = self.undo_stack.pop()
-        return self.current.copy()
+        return self.current
 
-    def redo(self) -> Scene | None:
+    def redo(self) -> Step | None:
         if not self.redo_stack:
             return None
         self.undo_stack.append(self.current)
         self.current = self.redo_stack.pop()
-        return self.current.copy()
+        return self.current
+
+    def documents(self) -> set[int]:
+        """The documents the history still holds steps of."""
+        return {step.document for step in (*self.undo_stack, self.current, *self.redo_stack)}
 
 
 @dataclass
@@ -106,7 +132,10 @@ class Document:
         self.path: Path | None = None  # the preset file the scene came from or was saved to
         self.saved_scene = self.scene.copy()  # the scene as it is on disk at `path`
         self.fingerprint: str | None = None  # "sha256:…" of the bytes at `path` as last loaded or saved here
+        self.lesson = False  # the scene is an untitled copy of a shipped lesson (open_shipped)
         self.history = History()
+        self._origins: dict[int, Origin] = {}  # the documents left by an open, that undo can step back to
+        self._document = 0  # the number of the current one in the history
         self.history.reset(self.scene)
         self.settings = Settings()
         self.notes: list[str] = []  # one line per session or settings file that restore_session had to repair
@@ -122,6 +151,21 @@ class Document:
     def dirty(self) -> bool:
         """True if the scene differs from its file (or from the defaults, for a scene never saved)."""
         return self.scene != self.saved_scene
+
+    @property
+    def only_view_changed(self) -> bool:
+        """True if the scene differs from its file only in the camera and the view (object, tessellation,
+        shading): what orbiting, zooming and the toolbar change, not the lighting."""
+        scene = self.scene.copy()
+        scene.camera, scene.view = self.saved_scene.camera, self.saved_scene.view
+        return scene == self.saved_scene
+
+    @property
+    def replaces_work(self) -> bool:
+        """True if replacing the scene (opening another preset) should ask first: the scene has changes
+        beyond the camera and the view, in the teacher's own file or in an untitled scene of their own.
+        Either way the scene before an open stays one undo away; a lesson's copy can be opened again."""
+        return self.dirty and not self.lesson and not self.only_view_changed
 
     @property
     def title(self) -> str:
@@ -151,13 +195,25 @@ class Document:
     def redo(self) -> bool:
         return self._step_to(self.history.redo())
 
-    def _step_to(self, scene: Scene | None) -> bool:
-        """Show a scene from the history (None: there was no step to take)."""
-        if scene is None:
+    def _step_to(self, step: Step | None) -> bool:
+        """Show a scene from the history (None: there was no step to take), with its file if the step
+        crosses an open."""
+        if step is None:
             return False
-        self.scene = scene
+        if step.document != self._document:
+            self._origins[self._document] = self._origin()
+            self._restore_origin(self._origins.pop(step.document))
+            self._document = step.document
+        self.scene = step.scene.copy()
         self.save_session()
         return True
+
+    def _origin(self) -> Origin:
+        return Origin(self.path, self.fingerprint, self.saved_scene.copy(), self.lesson)
+
+    def _restore_origin(self, origin: Origin) -> None:
+        self.path, self.fingerprint, self.lesson = origin.path, origin.fingerprint, origin.lesson
+        self.saved_scene = origin.saved_scene.copy()
 
     # ---- files ----
 
@@ -166,22 +222,27 @@ class Document:
         fingerprint = _fingerprint_of(Path(path))  # before loading: if the file changes meanwhile, Save asks
         scene = presets.load(path)
         target = Path(path).resolve()  # after loading, which refuses a symbolic link loop in one line
-        self._adopt(scene, target, fingerprint)
+        self._adopt(scene, target, fingerprint, lesson=False)
         self.settings.add_recent(target)
         self.save_session()
 
     def open_shipped(self, path: Path) -> None:
         """Open a shipped preset as an untitled copy, so Save never writes into the installed package."""
-        self._adopt(presets.load(path), None, None)
+        self._adopt(presets.load(path), None, None, lesson=True)
         self.save_session()
 
-    def _adopt(self, scene: Scene, path: Path | None, fingerprint: str | None) -> None:
-        """Make a freshly loaded scene the document: nothing unsaved, a new history."""
+    def _adopt(self, scene: Scene, path: Path | None, fingerprint: str | None, lesson: bool) -> None:
+        """Make a freshly loaded scene the document, with nothing unsaved; one undo step brings back the
+        scene before it, as it was, with its file."""
+        self.history.commit(self.scene)  # the last edit, if it was not committed yet
+        self._origins[self._document] = self._origin()
+        self._document = max(self.history.documents() | set(self._origins)) + 1
         self.scene = scene
-        self.path = path
-        self.fingerprint = fingerprint
+        self.path, self.fingerprint, self.lesson = path, fingerprint, lesson
         self.saved_scene = scene.copy()
-        self.history.reset(scene)
+        self.history.commit(scene, self._document)
+        kept = self.history.documents()
+        self._origins = {number: origin for number, origin in self._origins.items() if number in kept}
 
     def save(self, path: str | os.PathLike[str] | None = None) -> None:
         """Save to `path` (or the current file). Raises presets.PresetError; the old file stays intact.
@@ -192,6 +253,7 @@ class Document:
             raise presets.PresetError("<scene>", "", "the scene has no file yet; use Save As")
         presets.save(self.scene, target)
         self.path = target.resolve()
+        self.lesson = False
         self.fingerprint = _fingerprint(_preset_bytes(self.scene, target))  # what was written, not re-read
         self.saved_scene = self.scene.copy()
         self.settings.add_recent(self.path)
@@ -289,6 +351,7 @@ class Document:
             "fingerprint": self.fingerprint,
             "saved_scene": _preset_json(self.saved_scene),
             "scene": _preset_json(self.scene),
+            "lesson": self.lesson,
         }
         return (json.dumps(record, indent=2) + "\n").encode("ascii")
 
@@ -364,7 +427,7 @@ class Document:
         except _Unusable as problem:
             self._set_aside(file, problem, "starting with GL's defaults")
             return
-        fields = _Fields(file.name, record, _SESSION_KEYS, required=_SESSION_KEYS)
+        fields = _Fields(file.name, record, (*_SESSION_KEYS, "lesson"), required=_SESSION_KEYS)
         scene = fields.scene("scene", "the scene starts from GL's defaults")
         problems = len(fields.problems)
         path = fields.path("path", _UNTITLED)
@@ -376,6 +439,7 @@ class Document:
             self.path = Path(path) if paired and path is not None else None
             self.fingerprint = fingerprint if self.path is not None else None
             self.saved_scene = saved_scene if paired and saved_scene is not None else opengl_defaults()
+            self.lesson = self.path is None and fields.boolean("lesson", False, "reset to false")
         if fields.problems:
             self._keep_beside(file, data, fields.problems)
 
