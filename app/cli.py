@@ -16,7 +16,7 @@ import argparse
 import json
 import os
 import sys
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
 
 from app import __version__
@@ -132,9 +132,8 @@ def _main_parser() -> argparse.ArgumentParser:
     parser = _OneLineParser(
         prog="lighting-lab",
         description="Lighting Lab: the OpenGL 1.x/2.1 lighting equation, term by term.",
-        epilog="commands without a window:\n"
-               "  render   render a preset to PNG (lighting-lab render --help)\n"
-               "  probe    the equation at one pixel of a preset's picture (lighting-lab probe --help)",
+        epilog="commands without a window:\n" + "\n".join(
+            f"  {name:<8} {summary} (lighting-lab {name} --help)" for name, (summary, _) in COMMANDS.items()),
         formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("preset", nargs="?", help="a preset to open (default: the last session)")
     parser.add_argument("--version", action="version", version=f"lighting-lab {__version__}")
@@ -255,14 +254,18 @@ def export_command(argv: Sequence[str]) -> int:
     return 0
 
 
+# The commands without a window, as --help lists them: name -> (summary, what runs it).
+COMMANDS: dict[str, tuple[str, Callable[[Sequence[str]], int]]] = {
+    "render": ("render a preset to PNG", render_command),
+    "probe": ("the equation at one pixel of a preset's picture", probe_command),
+    "export": ("write a preset as OpenGL 1.x/2.1 C code", export_command),
+}
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
-    if argv and argv[0] == "render":
-        return render_command(argv[1:])
-    if argv and argv[0] == "probe":
-        return probe_command(argv[1:])
-    if argv and argv[0] == "export":
-        return export_command(argv[1:])
+    if argv and argv[0] in COMMANDS:
+        return COMMANDS[argv[0]][1](argv[1:])
     args = _main_parser().parse_args(argv)
     from app.ui.host import run_app
 

@@ -30,7 +30,8 @@ def session_scene(home: Path) -> Scene:
     return document.scene
 
 
-def run_scenario(scenario: str, home: Path, out: Path, native_dialogs: bool = False) -> dict:
+def run_scenario(scenario: str, home: Path, out: Path, native_dialogs: bool = False,
+                 screen: str = XVFB_SCREEN, timeout: float = 180) -> dict:
     out.mkdir(parents=True, exist_ok=True)
     (out / "Pictures").mkdir(exist_ok=True)
     env = dict(os.environ, LIGHTING_LAB_HOME=str(home), HOME=str(out))
@@ -39,8 +40,8 @@ def run_scenario(scenario: str, home: Path, out: Path, native_dialogs: bool = Fa
     if not env.get("DISPLAY"):
         if shutil.which("xvfb-run") is None:
             pytest.skip("no display and no xvfb-run (apt install xvfb xauth)")
-        command = ["xvfb-run", "-a", "-s", XVFB_SCREEN, *command]
-    result = subprocess.run(command, cwd=REPO, env=env, capture_output=True, text=True, timeout=180)
+        command = ["xvfb-run", "-a", "-s", screen, *command]
+    result = subprocess.run(command, cwd=REPO, env=env, capture_output=True, text=True, timeout=timeout)
     report = out / "result.json"
     assert report.exists(), f"the app did not finish the scenario:\n{result.stdout[-3000:]}\n{result.stderr[-3000:]}"
     outcome = json.loads(report.read_text())
@@ -91,6 +92,19 @@ def test_the_preset_browser_opens_a_lesson_and_a_teachers_folder(tmp_path) -> No
 def test_orbit_zoom_pan_markers_and_the_light_gizmo(tmp_path) -> None:
     outcome = run_scenario("viewport", tmp_path / "home", tmp_path)
     assert len(outcome["checks"]) >= 11
+
+
+def test_every_resolution_scale_and_theme_fits_and_is_readable(tmp_path) -> None:
+    """1280×720, 1600×900 and 1920×1080 × UI scale 1, 1.5, 2 × both themes: every view's items inside it with
+    a width, the 3D view at least 40% of the window, WCAG AA contrast, and scale 1 → 2 → 1 as a fresh start."""
+    outcome = run_scenario("layout", tmp_path / "home", tmp_path, screen="-screen 0 1920x1080x24 -nolisten tcp",
+                           timeout=400)
+    assert len([c for c in outcome["checks"] if "every item inside its view" in c]) == 3 * 3 * 2 * 4
+
+
+def test_every_enabled_light_is_seen_end_on_off_screen_and_when_black(tmp_path) -> None:
+    outcome = run_scenario("markers", tmp_path / "home", tmp_path)
+    assert any("outlined ⊗" in check for check in outcome["checks"])
 
 
 def test_a_hidpi_screen_scales_the_whole_ui(tmp_path) -> None:
@@ -257,5 +271,18 @@ def test_the_idle_app_draws_nothing_yet_a_key_wakes_it_at_once(tmp_path) -> None
         while time.monotonic() < deadline and session_scene(home).terms.diffuse:
             time.sleep(0.1)
         assert not session_scene(home).terms.diffuse, "the key press did not reach the idle app"
+        # A presenter remote's Shift+6: its four events at one instant, to the idle app. It shows att_i alone
+        # (the view, not saved) and must not toggle the attenuation term, then or at the next key.
+        # ImGui took the Shift release in with the 6 about one time in three: six chords catch that.
+        time.sleep(4.0)
+        for _ in range(6):
+            subprocess.run(["xdotool", "key", "--delay", "0", "shift+6"], env=x_env, timeout=30, check=True)
+            time.sleep(0.5)
+        subprocess.run(["xdotool", "key", "4"], env=x_env, timeout=30, check=True)
+        deadline = time.monotonic() + 5
+        while time.monotonic() < deadline and not session_scene(home).terms.diffuse:
+            time.sleep(0.1)
+        terms = session_scene(home).terms
+        assert terms.diffuse and terms.attenuation, f"after Shift+6s then 4: diffuse on, attenuation untouched: {terms}"
     finally:
         stop(process)

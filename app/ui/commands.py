@@ -32,9 +32,17 @@ class Keys:
         return "+".join([*(["Ctrl"] if self.ctrl else []), *(["Shift"] if self.shift else []), name])
 
     def pressed(self) -> bool:
-        io = imgui.get_io()
-        return (io.key_ctrl == self.ctrl and io.key_shift == self.shift
+        """The key went down this frame with exactly these modifiers held. A modifier let go in the same
+        frame still counts as held: a presenter remote sends Shift+6 as four events at one instant, and
+        ImGui may take Shift's release in with the 6 (it spreads an instant's events over frames)."""
+        return (_held("ctrl") == self.ctrl and _held("shift") == self.shift
                 and imgui.is_key_pressed(getattr(imgui.Key, self.key), False))
+
+
+def _held(modifier: str) -> bool:
+    """Ctrl (Cmd on a Mac, as ImGui maps it) or Shift is down, or was let go this frame."""
+    key = getattr(imgui.Key, f"mod_{modifier}")
+    return imgui.is_key_down(key) or imgui.is_key_released(key)
 
 
 @dataclass(frozen=True)
