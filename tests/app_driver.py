@@ -8,6 +8,7 @@ It writes OUT/result.json ({"checks": [...], "failures": [...]}) and screenshots
 from __future__ import annotations
 
 import json
+import os
 import sys
 import time
 import traceback
@@ -15,7 +16,7 @@ from collections.abc import Callable
 from pathlib import Path
 
 # isort: off
-from imgui_bundle import imgui
+from imgui_bundle import hello_imgui, imgui
 from imgui_bundle.immapp import testing
 # isort: on
 
@@ -27,6 +28,7 @@ from app.core.lighting import evaluate
 from app.core.model import opengl_defaults
 from app.ui.dialogs import TITLES
 from app.ui.host import ADD_ONS, LightingLab
+from app.ui.layout import widget_label
 from app.ui.views.browser import PresetBrowser
 from app.ui.views.viewport import Viewport
 
@@ -100,7 +102,7 @@ def viewport_rgb(ctx: Context, app: LightingLab, pixel: tuple[int, int]) -> np.n
     return viewport_image(ctx, app)[pixel[1], pixel[0]].astype(float) / 255.0
 
 
-SHININESS = "//**/s_rm  GL_SHININESS##front"
+SHININESS = "//Lighting/**/" + widget_label("material.shininess", "front")
 
 
 def scenario_edit(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> None:
@@ -439,14 +441,20 @@ def scenario_browser(ctx: Context, app: LightingLab, out: Path, checks: Checks) 
     checks.check(app.state.scene == presets.load(lesson), f"one click opened {lesson.name}")
     checks.check(app.state.document.path is None,
                  "a shipped preset opens as an untitled copy (Save never writes into it)")
-    app.state.scene.material.front.shininess = 7.0  # an edit to the untitled copy
+    app.state.scene.material.front.shininess = 7.0  # an edit to the untitled copy, and an orbit
+    app.state.scene.camera.eye = [2.0, 2.0, 3.0]
+    edited = app.state.scene.copy()
     settle(ctx)
     ctx.item_click(f"//**/##{lessons[1].stem}")
     settle(ctx, 3)
-    checks.check(ctx.item_exists("//Before going on/Discard changes"), "an edited lesson is not discarded unasked")
-    ctx.item_click("//Before going on/Discard changes")
+    checks.check(not ctx.item_exists("//Before going on") and app.state.scene == presets.load(lessons[1]),
+                 "an edited and orbited lesson: one click opens the next one, no question")
+    ctx.key_press(chord(imgui.Key.z, imgui.Key.mod_ctrl))
     settle(ctx, 3)
-    checks.check(app.state.scene == presets.load(lessons[1]), "after Discard the next lesson opened")
+    checks.check(app.state.scene == edited, "Ctrl+Z brings back the edited lesson, as it was")
+    ctx.key_press(chord(imgui.Key.z, imgui.Key.mod_ctrl, imgui.Key.mod_shift))
+    settle(ctx, 3)
+    checks.check(app.state.scene == presets.load(lessons[1]), "Ctrl+Shift+Z goes to the next lesson again")
 
     own = out / "my-presets"
     own.mkdir()
@@ -561,7 +569,6 @@ def scenario_viewport(ctx: Context, app: LightingLab, out: Path, checks: Checks)
 
 def scenario_hidpi(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> None:
     """On a 192-dpi screen everything is twice as big, the UI scale multiplies on top."""
-    from imgui_bundle import hello_imgui
 
     settle(ctx)
     factor = hello_imgui.dpi_window_size_factor()
@@ -799,6 +806,170 @@ def scenario_plots(ctx: Context, app: LightingLab, out: Path, checks: Checks) ->
     checks.check(view.marked is None, "without a pin nothing is marked")
 
 
+def window_pixels(ctx: Context, out: Path, name: str) -> np.ndarray:
+    """The whole window as shown (ImGui's drawing over the 3D image included), (H, W, 3) uint8."""
+    from PIL import Image
+
+    path = out / f"{name}.png"
+    testing.capture(ctx, str(path))
+    return np.array(Image.open(path).convert("RGB"))
+
+
+def ring(pixels: np.ndarray, centre: tuple[float, float], inner: float, outer: float) -> np.ndarray:
+    """The pixels (N, 3) between radius `inner` and `outer` around `centre` (x, y)."""
+    ys, xs = np.mgrid[:pixels.shape[0], :pixels.shape[1]]
+    distance = np.hypot(xs - centre[0], ys - centre[1])
+    return pixels[(distance >= inner) & (distance <= outer)]
+
+
+def scenario_markers(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> None:
+    """Every enabled light is seen: GL's headlight end-on as ⊗ even when black, a light off the image as an
+    arrow on the image's edge, and black or negative lights outlined."""
+    scene = app.state.scene
+    em = imgui.get_font_size()
+    settle(ctx, 6)
+    x0, y0 = viewport(app).image_origin
+    width, height = viewport(app).size
+    centre = screen_position(app, np.array([0.0, 0.0, 1.9]))  # the headlight's arrow tail, on the line of sight
+    white = window_pixels(ctx, out, "markers-white-headlight")
+    dark = int((ring(white, centre, 0.35 * em, 1.1 * em).max(axis=1) < 110).sum())
+    checks.check(dark > 20, f"GL's white headlight over its bright highlight: the ⊗'s dark outline shows ({dark} px)")
+    scene.lights[0].diffuse = [-1.0, -1.0, -1.0, 1.0]  # a negative headlight: dark sphere, black marker colour
+    settle(ctx, 6)
+    shown = window_pixels(ctx, out, "markers-headlight")
+    bright = int((ring(shown, centre, 0.7 * em, 1.1 * em).min(axis=1) > 200).sum())
+    checks.check(bright > 20, f"the black headlight, seen end-on, is drawn as an outlined ⊗: {bright} light pixels")
+    ctx.item_click("//**/Show lights")
+    settle(ctx, 4)
+    hidden = window_pixels(ctx, out, "markers-hidden")
+    dark = int((ring(hidden, centre, 0.7 * em, 1.1 * em).min(axis=1) > 200).sum())
+    checks.check(dark == 0, f"with Show lights off the ⊗ is gone: {dark} light pixels")
+    ctx.item_click("//**/Show lights")
+
+    scene.lights[1].enabled = True
+    scene.lights[1].diffuse = [1.0, 0.0, 0.0, 1.0]
+    scene.lights[1].position = [40.0, 0.0, 0.0, 1.0]  # far right of the view, in eye space
+    settle(ctx, 6)
+    edge = window_pixels(ctx, out, "markers-off-screen")
+    band = edge[int(y0 + 0.3 * height):int(y0 + 0.7 * height), int(x0 + width - 2.5 * em):int(x0 + width)]
+    red = int(((band[..., 0] > 180) & (band[..., 1] < 60) & (band[..., 2] < 60)).sum())
+    checks.check(red > 30, f"a light off the image's right edge: a red arrow on that edge ({red} red pixels)")
+    scene.lights[1].position = [0.0, 0.0, 40.0, 1.0]  # behind the eye
+    settle(ctx, 6)
+    behind = window_pixels(ctx, out, "markers-behind")
+    bottom = behind[int(y0 + height - 2.5 * em):int(y0 + height), int(x0):int(x0 + width)]
+    red = int(((bottom[..., 0] > 180) & (bottom[..., 1] < 60) & (bottom[..., 2] < 60)).sum())
+    checks.check(red > 30, f"a light behind the eye: a red arrow on the bottom edge ({red} red pixels)")
+
+
+LAYOUT_SIZES = ((1280, 720), (1600, 900), (1920, 1080))
+LAYOUT_SCALES = (1.0, 1.5, 2.0)
+SIDE_VIEWS = ("Lighting", "Presets", "Probe", "Plots")
+MIN_VIEWPORT_SHARE = 0.40
+
+
+def overflowing_items(ctx: Context, title: str) -> list[str]:
+    """The items of window `title`, on screen, that stick out of its visible region left or right or have no
+    width, and the window itself if its contents are wider than it (text included); [] when all fit."""
+    from imgui_bundle.imgui import internal
+
+    window = internal.find_window_by_name(title)
+    if window is None or window.hidden or not window.active:
+        return [f"{title}: not shown"]
+    problems = []
+    items = imgui.test_engine.TestItemList()
+    ctx.gather_items(items, f"//{title}", -1)
+    room = window.inner_rect.max.x - window.inner_rect.min.x - 2 * window.window_padding.x  # as ImGui's ScrollMax.x
+    if window.content_size.x > room + 0.5:
+        widest = sorted((items.get_by_index(n) for n in range(items.get_size())), key=lambda i: -i.rect_full.max.x)[:3]
+        problems.append(f"{title}: contents {window.content_size.x:.0f} px wide in {room:.0f} px (widest: " + ", ".join(
+            f"the item at ({i.rect_full.min.x:.0f}, {i.rect_full.min.y:.0f}) to "
+            f"{i.rect_full.max.x - window.inner_rect.max.x + window.window_padding.x:+.0f} px" for i in widest) + ")")
+    for n in range(items.get_size()):
+        item = items.get_by_index(n)
+        rect, clip = item.rect_full, item.window.inner_clip_rect
+        if item.window.name != title and not item.window.name.startswith(f"{title}/"):
+            continue  # a popup or the dock host
+        if rect.max.y <= clip.min.y or rect.min.y >= clip.max.y or rect.max.y <= rect.min.y:
+            continue  # scrolled out of sight, or nothing drawn
+        label = imgui.test_engine.find_item_debug_label(imgui.get_current_context(), item.id_) or str(item.id_)
+        if rect.max.x - rect.min.x < 1.0:
+            problems.append(f"{title}: {label!r} has no width")
+        elif rect.min.x < clip.min.x - 1.0 or rect.max.x > clip.max.x + 1.0:
+            problems.append(f"{title}: {label!r} spans x {rect.min.x:.0f}..{rect.max.x:.0f}, "
+                            f"the window shows {clip.min.x:.0f}..{clip.max.x:.0f}")
+    return problems
+
+
+def set_look(ctx: Context, app: LightingLab, scale: float, high_contrast: bool) -> None:
+    """The UI scale and theme, set as View > UI scale and View > High-contrast theme set them (the menus
+    themselves are driven in scenario_presentation; here the matrix of setups must stay quick)."""
+    def change() -> None:
+        settings = app.state.document.settings
+        settings.ui_scale, settings.high_contrast = scale, high_contrast
+
+    app.call_soon(change)
+    settle(ctx, 3)
+
+
+def scenario_layout(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> None:
+    """Every resolution, UI scale and theme of a lecture: nothing cut or zero-wide in any view, the 3D view
+    keeps its share of the window, and the text meets WCAG AA contrast. Writes a screenshot of each."""
+    import glfw
+
+    from app.ui import theme, window
+
+    window_handle = app.glfw_window()
+    shots = bool(os.environ.get("LIGHTING_LAB_LAYOUT_SHOTS"))  # tests/presenting_screenshots.py sets it
+    scene = app.state.scene
+    scene.lights[1].enabled = True  # a light header opened, with its every field, and a spot light's cone
+    scene.lights[1].position = [1.0, 1.0, 2.0, 1.0]
+    scene.lights[1].spot_cutoff = 30.0
+    app.state.document.commit_edit()
+    settle(ctx)
+    scene.lights[1].diffuse = [1.0, 0.6, 0.2, 1.0]
+    scene.lights[1].specular = [1.0, 1.0, 1.0, 1.0]
+    scene.material.front.specular, scene.material.front.shininess = [0.6, 0.6, 0.6, 1.0], 30.0
+    app.state.document.commit_edit()
+    upper_left = (viewport(app).size[0] // 2 - viewport(app).size[1] // 8, viewport(app).size[1] * 3 // 8)
+    app.call_soon(lambda: viewport(app).pin_at(app.state, upper_left))  # a pin: the Probe and Plots in full
+    settle(ctx)
+    header = ctx.item_info("//Lighting/**/GL_LIGHT1").rect_full  # its middle is the enabled checkbox: click left
+    ctx.mouse_move_to_pos(imgui.ImVec2(header.min.x + 0.5 * imgui.get_font_size(), (header.min.y + header.max.y) / 2))
+    ctx.mouse_click(0)
+    fresh = {}
+    for high_contrast in (False, True):
+        set_look(ctx, app, 1.0, high_contrast)
+        fresh[high_contrast] = window.style_sizes()
+        checks.check(theme.low_contrast_pairs() == [], f"{'high contrast' if high_contrast else 'dark'} theme: every "
+                     f"text at least 4.5:1, lines 3:1 {theme.low_contrast_pairs()}")
+    for width, height in LAYOUT_SIZES:
+        glfw.set_window_size(window_handle, width, height)
+        settle(ctx, 6)
+        for high_contrast in (False, True):
+            for scale in LAYOUT_SCALES:
+                set_look(ctx, app, scale, high_contrast)
+                setup = f"{width}×{height} at {scale:g}× {'high contrast' if high_contrast else 'dark'}"
+                share = viewport(app).size[0] * viewport(app).size[1] / (width * height)
+                checks.check(share >= MIN_VIEWPORT_SHARE, f"{setup}: the 3D view has {share:.0%} of the window")
+                for title in SIDE_VIEWS:
+                    ctx.window_focus(f"//{title}")
+                    settle(ctx, 3)
+                    problems = overflowing_items(ctx, title) + overflowing_items(ctx, "Viewport")
+                    checks.check(not problems, f"{setup}, {title} in front: every item inside its view " + "; ".join(
+                        dict.fromkeys(problems)))
+                    if shots:
+                        testing.capture(ctx, str(out / f"layout-{width}x{height}-{scale:g}x-{title}-"
+                                                 f"{'contrast' if high_contrast else 'dark'}.png"))
+                ctx.window_focus("//Lighting")
+    for high_contrast in (False, True):
+        set_look(ctx, app, 2.0, high_contrast)
+        set_look(ctx, app, 1.0, high_contrast)
+        changed = {name: (value, fresh[high_contrast][name]) for name, value in window.style_sizes().items()
+                   if value != fresh[high_contrast].get(name)}
+        checks.check(not changed, f"scale 1 → 2 → 1: every style size as at 1 ({changed})")
+
+
 SCENARIOS: dict[str, Callable[[Context, LightingLab, Path, Checks], None]] = {
     "edit": scenario_edit,
     "files": scenario_files,
@@ -813,6 +984,8 @@ SCENARIOS: dict[str, Callable[[Context, LightingLab, Path, Checks], None]] = {
     "factor_view": scenario_factor_view,
     "probe": scenario_probe,
     "plots": scenario_plots,
+    "layout": scenario_layout,
+    "markers": scenario_markers,
 }
 
 
@@ -836,6 +1009,11 @@ def main(scenario: str, home: Path, out: Path) -> int:
         if ctx.is_error():
             checks.failures.append("the test engine reported an error (an item was not found?)")
 
+    def register_tests() -> None:  # the layout matrix runs longer than the engine's default minute
+        io = imgui.test_engine.get_io(hello_imgui.get_imgui_test_engine())
+        io.config_watchdog_warning, io.config_watchdog_kill_test = 240.0, 300.0
+
+    params.callbacks.register_tests = register_tests
     try:
         testing.run(test_function=test, runner_params=params, add_ons_params=ADD_ONS)
     except RuntimeError as error:

@@ -156,9 +156,20 @@ def test_each_lesson_has_a_name_notes_with_the_keys_and_a_small_picture() -> Non
     with Image.open(sheet) as image:
         assert image.width <= 1200
     assert sheet.stat().st_size < 150_000
-    readme_pictures = ["materials.png", "opengl-defaults.png", "app.png"]
+    readme_pictures = ["materials.png", "opengl-defaults.png", "app.png", "presenting"]
     assert sorted(p.name for p in PICTURES.iterdir()) == sorted([*(f"{s}.png" for s in LESSON_STEMS),
                                                                   *readme_pictures])
+
+
+def test_the_presenting_pictures_are_the_scripts_and_the_readme_shows_each() -> None:
+    from tests.presenting_screenshots import CHOSEN
+
+    folder = PICTURES / "presenting"
+    assert sorted(p.name for p in folder.iterdir()) == sorted(CHOSEN)
+    readme = (REPO / "README.md").read_text(encoding="utf-8")
+    for name in CHOSEN:
+        assert f"presets/pictures/presenting/{name}" in readme
+        assert (folder / name).stat().st_size < 150_000
 
 
 # ---- the 24 classic materials (spec.md §6, teapots.c) ----
