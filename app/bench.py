@@ -147,6 +147,9 @@ def main(argv: list[str] | None = None) -> None:
         teaching_views(renderer)
     print("Renderer.warm when a lesson opens (a new process; compile, and draw once, every variant a toggle needs):")
     warm_figures(report)
+    print("the in-app frame during scripted drags (the real app, its Test Engine dragging the mouse, "
+          "1280×720 window, busy_scene), its parts medians of the app's own frame clock:")
+    drag_figures(report)
     if not args.no_idle:
         idle_cpu()
     if args.json:
@@ -384,6 +387,39 @@ def fixed_function_gl(report: Report) -> Iterator[FixedFunctionDraw | None]:
             yield draw
         finally:
             draw.close()
+
+
+def drag_figures(report: Report) -> None:
+    """app/bench_app.py in its own process (the app's runner owns its GL context): the whole frame and its
+    parts while dragging the s_rm slider and while orbiting, against the scene pass alone at the same size."""
+    import os
+    import shutil
+    import subprocess
+    import sys
+    import tempfile
+
+    with tempfile.TemporaryDirectory() as scratch:
+        out = Path(scratch) / "drags.json"
+        command = [sys.executable, "-m", "app.bench_app", str(out)]
+        if not os.environ.get("DISPLAY"):
+            if not shutil.which("xvfb-run"):
+                report.note("in-app drags: skipped (no display and no xvfb-run)")
+                return
+            command = ["xvfb-run", "-a", "-s", "-screen 0 1280x800x24 -nolisten tcp", *command]
+        subprocess.run(command, env=dict(os.environ, HOME=scratch), capture_output=True, timeout=600, check=False)
+        if not out.exists():
+            report.note("in-app drags: the app did not finish the scripted drags")
+            return
+        results = json.loads(out.read_text(encoding="utf-8"))
+    alone = results["scene_alone"]
+    width, height = results["viewport"]
+    for name in ("slider", "orbit"):
+        parts = results[name]["medians"]
+        what = "s_rm slider drag" if name == "slider" else "orbit drag"
+        report.add(Figure(f"in-app frame, {what} ({results[name]['frames']} frames)", parts["frame"],
+                          f"the scene pass alone at {width}×{height}", alone))
+        for part in ("scene", "ui_build", "ui_draw", "swap"):
+            report.add(Figure(f"  of which {part.replace('_', ' ')}", parts[part]))
 
 
 def idle_cpu(seconds: float = 20.0) -> None:

@@ -395,6 +395,13 @@ def scenario_presentation(ctx: Context, app: LightingLab, out: Path, checks: Che
     checks.check(len(taken) == 2 and None not in taken and len(set(taken)) == 2 and len(shots) == 3,
                  f"two screenshots at once are two more files (-2, -3 … in the same second): {shots}")
 
+    ctx.menu_click("//##MainMenuBar/View/Frame time")
+    settle(ctx, 8)
+    parts = app.clock.medians()
+    checks.check(app.state.show_frame_time and parts.get("frame", 0.0) > 0.0 and set(parts) == {
+        "scene", "ui_build", "ui_draw", "swap", "frame"}, f"View > Frame time: the status line reads out {parts}")
+    ctx.menu_click("//##MainMenuBar/View/Frame time")
+
     ctx.key_press(chord(imgui.Key.f1))
     settle(ctx)
     checks.check(app.state.show_keys and ctx.item_exists("//Keys"), "F1 opened the keys help")

@@ -59,3 +59,25 @@ def test_the_rule_catches_grey_on_white(imgui_context) -> None:
     theme.apply_colours(True)
     imgui.get_style().set_color_(imgui.Col_.text_disabled, imgui.ImVec4(0.6, 0.6, 0.6, 1.0))  # white_is_white's
     assert any(line.startswith("text_disabled on window_bg") for line in theme.low_contrast_pairs())
+
+
+def test_the_frame_clock_splits_each_frame_into_its_parts(monkeypatch) -> None:
+    from app.ui import frame_clock
+
+    now = iter([0.0, 0.010, 0.012, 0.015, 1.0, 1.020, 1.021, 1.030])
+    monkeypatch.setattr(frame_clock.time, "perf_counter", lambda: next(now))
+    clock = frame_clock.FrameClock()
+    assert clock.text() == "frame time: no frame measured yet"
+    for scene in (0.006, 0.0):  # a frame that drew the scene for 6 ms, then one that did not draw it
+        clock.start()
+        clock.scene = scene
+        clock.built()
+        clock.drawn()
+        clock.swapped()
+    first, second = clock.frames
+    assert first == pytest.approx({"scene": 0.006, "ui_build": 0.004, "ui_draw": 0.002, "swap": 0.003,
+                                   "frame": 0.015})
+    assert second == pytest.approx({"scene": 0.0, "ui_build": 0.020, "ui_draw": 0.001, "swap": 0.009,
+                                    "frame": 0.030})
+    assert clock.medians()["frame"] == pytest.approx(0.0225)
+    assert clock.text().startswith("frame 22.5 ms: scene 3.0 · UI 12.0")

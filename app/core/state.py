@@ -84,6 +84,7 @@ class LabState:
     switches: TermSwitchState = field(default_factory=TermSwitchState)  # what a solo restores
     show_panel: bool = True
     show_keys: bool = False  # the F1 list of commands
+    show_frame_time: bool = False  # View > Frame time: where a frame's time goes, in the status line
     status: str = ""  # one line in the status bar
     error: str | None = None  # one line, shown until dismissed; the scene is left as it was
     question: Question | None = None

@@ -99,6 +99,9 @@ COMMANDS: tuple[Command, ...] = (
     Command("view.screenshot", "Screenshot of the 3D view", lambda app: app.screenshot(), "View", (Keys("f12"),)),
     Command("view.high_contrast", "High-contrast theme", lambda app: app.toggle_high_contrast(), "View",
             checked=lambda app: app.state.document.settings.high_contrast),
+    Command("view.frame_time", "Frame time", lambda app: setattr(app.state, "show_frame_time",
+                                                               not app.state.show_frame_time), "View",
+            checked=lambda app: app.state.show_frame_time),
     Command("help.keys", "Keys", lambda app: setattr(app.state, "show_keys", not app.state.show_keys), "Help",
             (Keys("f1"),), checked=lambda app: app.state.show_keys),
 )

@@ -27,6 +27,7 @@ from app.core.files import one_line, write_new_png
 from app.core.state import LabState
 from app.ui import commands, menus, window
 from app.ui.dialogs import Dialogs
+from app.ui.frame_clock import FrameClock
 from app.ui.views import VIEWS, View
 from app.ui.views.browser import preset_sources
 from app.ui.views.viewport import FULL_WINDOW, Viewport
@@ -49,6 +50,7 @@ class LightingLab:
         self.windowed_geometry: tuple[int, int, int, int] | None = None
         self.last_title = ""
         self.theme_applied: tuple[float, bool] | None = None
+        self.clock = FrameClock()  # where each frame's time goes (View > Frame time, python -m app.bench)
         self.params: hello_imgui.RunnerParams | None = None
         self.soon: list[Callable[[], object]] = []  # run at the start of the next frame, on the GUI thread
         self.waker: window.Waker | None = None
@@ -113,6 +115,10 @@ class LightingLab:
         params.callbacks.show_menus = lambda: menus.show_menus(self)
         params.callbacks.show_status = self.show_status
         params.callbacks.show_gui = self.show_gui
+        params.callbacks.pre_new_frame = self.clock.start
+        params.callbacks.before_imgui_render = self._ui_built
+        params.callbacks.before_swap = self.clock.drawn
+        params.callbacks.after_swap = self.clock.swapped
         params.callbacks.confirm_exit = lambda: actions.request_quit(self.state)
         self.params = params
         return params
@@ -213,9 +219,17 @@ class LightingLab:
             hello_imgui.request_refresh()
         self.update_title()
 
+    def _ui_built(self) -> None:
+        viewport = self.views.get("Viewport")
+        self.clock.scene = viewport.scene_seconds if isinstance(viewport, Viewport) else 0.0
+        self.clock.built()
+
     def show_status(self) -> None:
         imgui.text(one_line(self.state.document.autosave_error or self.state.status
                             or "Click the object to pin a point (Probe view); Alt + hover previews one. F1: keys"))
+        if self.state.show_frame_time:
+            imgui.same_line(0.0, hello_imgui.em_size(2.0))
+            imgui.text_disabled(self.clock.text())
 
     def on_drop(self, _window: object, paths: list[str]) -> None:
         """A file dropped onto the window opens as a preset (the first one, if several)."""

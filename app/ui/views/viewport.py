@@ -4,6 +4,7 @@ gizmo to drag the selected light. Redraws the scene only when the scene, the len
 from __future__ import annotations
 
 import copy
+import time
 
 import numpy as np
 from imgui_bundle import hello_imgui, imgui
@@ -44,6 +45,8 @@ class Viewport:
         self.target: RenderTarget | None = None
         self._drawn: tuple[Scene, Lens, tuple[int, int]] | None = None  # what was last drawn
         self.gizmo_active = False
+        self.scene_seconds = 0.0  # the last frame's scene pass (0 if it did not draw), for the frame clock
+        self.measure = False  # finish GL after the scene pass, so that its time is its own (frame time shown)
         self.hovered = False
         self.drag_button: int | None = None  # the mouse button of a camera drag under way
         self.image_origin = (0.0, 0.0)  # where the image was last drawn, in window pixels
@@ -63,10 +66,15 @@ class Viewport:
     def draw_scene(self, scene: Scene, lens: Lens, size: tuple[int, int]) -> bool:
         """Render into the viewport texture if the scene, the lens or the size changed. True if it drew."""
         self._resize((max(size[0], MIN_SIZE), max(size[1], MIN_SIZE)))
+        self.scene_seconds = 0.0
         if self._drawn == (scene, lens, self.size):
             return False
         assert self.target is not None
+        start = time.perf_counter()
         self.renderer.render_to_target(scene, self.target, lens)
+        if self.measure:
+            self.renderer.ctx.finish()  # the scene's own time, not left for the UI draw to wait for
+        self.scene_seconds = time.perf_counter() - start
         self._drawn = (scene.copy(), copy.copy(lens), self.size)
         return True
 
@@ -116,6 +124,7 @@ class Viewport:
         ImGuizmo only takes the mouse when no ImGui item is hovered.
         """
         scene, lens = state.scene, state.lens
+        self.measure = state.show_frame_time
         available = imgui.get_content_region_avail()
         drew = self.draw_scene(scene, lens, (int(available.x), int(available.y)))
         assert self.target is not None

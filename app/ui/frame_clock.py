@@ -1,0 +1,65 @@
+"""Where a frame of the app goes: the scene pass (the 3D view's render), the UI build (every view's gui but
+the scene pass), the UI draw (ImGui's draw lists to GL) and the swap. Read out by View > Frame time in the
+status line, and by `python -m app.bench`'s scripted drags (app/bench_app.py).
+
+UI layer: the host calls its marks from hello_imgui's frame callbacks; plain arithmetic otherwise.
+"""
+
+from __future__ import annotations
+
+import statistics
+import time
+from collections import deque
+from dataclasses import dataclass, field
+
+PARTS = ("scene", "ui_build", "ui_draw", "swap")
+WINDOW = 120  # frames the readout takes its medians over
+
+
+@dataclass
+class FrameClock:
+    """Marks along one frame, and the parts of the last WINDOW frames, in seconds."""
+
+    frames: deque[dict[str, float]] = field(default_factory=lambda: deque(maxlen=WINDOW))
+    scene: float = 0.0  # the scene pass of this frame, as the viewport reports it (0 when it did not draw)
+    _start: float | None = None
+    _built: float = 0.0
+    _drawn: float = 0.0
+
+    def start(self) -> None:
+        """A frame begins (hello_imgui's pre_new_frame: after the wait for events)."""
+        self._start, self.scene = time.perf_counter(), 0.0
+
+    def built(self) -> None:
+        """Every view has built its UI (before_imgui_render)."""
+        self._built = time.perf_counter()
+
+    def drawn(self) -> None:
+        """ImGui's draw lists are drawn (before_swap)."""
+        self._drawn = time.perf_counter()
+
+    def swapped(self) -> None:
+        """The frame is on screen (after_swap): record its parts."""
+        if self._start is None:
+            return
+        now = time.perf_counter()
+        self.frames.append({"scene": self.scene, "ui_build": max(self._built - self._start - self.scene, 0.0),
+                            "ui_draw": self._drawn - self._built, "swap": now - self._drawn,
+                            "frame": now - self._start})
+        self._start = None
+
+    def medians(self, last: int | None = None) -> dict[str, float]:
+        """The median of each part and of the whole frame ("frame") over the last `last` frames (all kept)."""
+        frames = list(self.frames)[-last:] if last else list(self.frames)
+        if not frames:
+            return {}
+        return {name: statistics.median(frame[name] for frame in frames) for name in (*PARTS, "frame")}
+
+    def text(self) -> str:
+        """The status line's readout: "frame 12.3 ms: scene 8.1 · UI 2.0 · draw 1.2 · swap 1.0 (medians)"."""
+        parts = self.medians()
+        if not parts:
+            return "frame time: no frame measured yet"
+        ms = {name: 1000.0 * seconds for name, seconds in parts.items()}
+        return (f"frame {ms['frame']:.1f} ms: scene {ms['scene']:.1f} · UI {ms['ui_build']:.1f} · "
+                f"draw {ms['ui_draw']:.1f} · swap {ms['swap']:.1f} (medians of {len(self.frames)} frames)")
