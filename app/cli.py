@@ -1,8 +1,8 @@
 """The `lighting-lab` command: open the app, `render` a preset to PNG headless, or `probe` one pixel of it.
 
     lighting-lab [PRESET.json]
-    lighting-lab render PRESET.json -o OUT.png [--size WxH] [--shading per_vertex|per_fragment]
-    lighting-lab probe PRESET.json --pixel X,Y [--size WxH] [--shading per_vertex|per_fragment] [--json]
+    lighting-lab render PRESET.json -o OUT.png [--size WxH] [--shading flat|per_vertex|per_fragment]
+    lighting-lab probe PRESET.json --pixel X,Y [--size WxH] [--shading flat|per_vertex|per_fragment] [--json]
     lighting-lab export PRESET.json (--c OUT.c [--size WxH] | --c-snippet [OUT])
 
 Bad input gets one line on stderr and exit status 2; a missing GL or display gets one line and 1, and so
@@ -86,7 +86,8 @@ def _render_parser() -> argparse.ArgumentParser:
     parser.add_argument("--size", type=_image_size, default=(800, 600), metavar="WxH",
                         help="image size in pixels (default 800x600)")
     parser.add_argument("--shading", choices=SHADINGS,
-                        help="override the preset's shading mode")
+                        help="override the preset's shading mode (flat and per_vertex are what GL 1.x/2.1 "
+                             "draws, with glShadeModel(GL_FLAT) and GL_SMOOTH)")
     return parser
 
 
@@ -96,7 +97,8 @@ def _probe_parser() -> argparse.ArgumentParser:
         description="The lighting equation taken apart at one pixel of a preset's picture (headless, through "
                     "EGL): every term, every light's factors raw and clamped, the sums before and after the "
                     "clamp, and the colour the picture shows there. Per vertex it also shows the three "
-                    "vertices' colours and weights the pixel is interpolated from.")
+                    "vertices' colours and weights the pixel is interpolated from; flat, the three vertices' "
+                    "colours and which one (the last) the whole triangle takes.")
     parser.add_argument("preset", help="the preset file (.json) to probe")
     parser.add_argument("--pixel", type=_pixel, required=True, metavar="X,Y",
                         help="the pixel: X right, Y down from the top-left, as in the PNG that render writes "
@@ -104,7 +106,8 @@ def _probe_parser() -> argparse.ArgumentParser:
     parser.add_argument("--size", type=_image_size, default=(800, 600), metavar="WxH",
                         help="picture size in pixels (default 800x600, as render's)")
     parser.add_argument("--shading", choices=SHADINGS,
-                        help="override the preset's shading mode")
+                        help="override the preset's shading mode (flat and per_vertex are what GL 1.x/2.1 "
+                             "draws, with glShadeModel(GL_FLAT) and GL_SMOOTH)")
     parser.add_argument("--json", action="store_true",
                         help="print every number as JSON, keyed by its symbol")
     return parser
@@ -204,7 +207,7 @@ def probe_command(argv: Sequence[str]) -> int:
              "pick a pixel on the object")
         return EXIT_OFF_THE_OBJECT
     readout = analysis.readout(scene, hit.position, hit.normal, hit.face)
-    blend = analysis.triangle_blend(scene, hit.triangle, hit.position, hit.face) if shading == "per_vertex" else None
+    blend = analysis.pixel_blend(scene, shading, hit.triangle, hit.position, hit.face)
     if args.json:
         report = {"preset": args.preset, "size": [width, height], "pixel": [x, y], "shading": shading,
                   **analysis.as_json(readout), "shown": [int(v) / 255.0 for v in shown]}

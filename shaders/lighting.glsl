@@ -96,6 +96,16 @@ uniform int factor_view;
 const int FACTOR_VIEW_ATTENUATION = 1;
 const int FACTOR_VIEW_SPOT = 2;
 
+// Flat shading (glShadeModel(GL_FLAT), GL 2.1 §2.14.7) is the per-vertex pair compiled with FLAT_SHADING, as a
+// variant and as the uniform-driven fallback: the vertex colours are `flat`, so every fragment of a triangle
+// gets the lit colours of its provoking vertex, the last of its three (GL_LAST_VERTEX_CONVENTION: GL 2.1's
+// rule, which the renderer sets at every pass). Otherwise they are interpolated (GL_SMOOTH, Gouraud).
+#ifdef FLAT_SHADING
+#define VERTEX_COLOR_INTERPOLATION flat
+#else
+#define VERTEX_COLOR_INTERPOLATION smooth
+#endif
+
 const float ATTENUATION_DENOMINATOR_MIN = 1e-6;  // app.model: att_i ≤ 10⁶, never 1/0
 
 // v / |v|, or 0 where v = 0 (GLSL's normalize is undefined there). A multiplication by the inverse square

@@ -1,11 +1,12 @@
 #version 330 core
-// Gouraud shading: picks the interpolated front or back colour by the window-space orientation.
+// Gouraud (or flat) shading: picks the interpolated (or provoking vertex's) front or back colour by the
+// window-space orientation.
 #include "lighting.glsl"
 
-in vec4 v_front_primary;
-in vec4 v_front_secondary;
-in vec4 v_back_primary;
-in vec4 v_back_secondary;
+VERTEX_COLOR_INTERPOLATION in vec4 v_front_primary;
+VERTEX_COLOR_INTERPOLATION in vec4 v_front_secondary;
+VERTEX_COLOR_INTERPOLATION in vec4 v_back_primary;
+VERTEX_COLOR_INTERPOLATION in vec4 v_back_secondary;
 
 out vec4 frag_color;
 

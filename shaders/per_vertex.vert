@@ -1,5 +1,6 @@
 #version 330 core
-// Gouraud shading, as GL 1.x does: the equation at each vertex, front and back colours interpolated.
+// Gouraud shading, as GL 1.x does: the equation at each vertex, front and back colours interpolated; with
+// FLAT_SHADING (lighting.glsl) each triangle takes its last vertex's colours instead, as glShadeModel(GL_FLAT).
 #include "lighting.glsl"
 
 uniform mat4 model_view;     // object → eye
@@ -9,10 +10,10 @@ uniform mat3 normal_matrix;  // inverse transpose of model_view's 3×3
 in vec3 in_position;  // object space
 in vec3 in_normal;    // object space, unit
 
-out vec4 v_front_primary;
-out vec4 v_front_secondary;
-out vec4 v_back_primary;
-out vec4 v_back_secondary;
+VERTEX_COLOR_INTERPOLATION out vec4 v_front_primary;
+VERTEX_COLOR_INTERPOLATION out vec4 v_front_secondary;
+VERTEX_COLOR_INTERPOLATION out vec4 v_back_primary;
+VERTEX_COLOR_INTERPOLATION out vec4 v_back_secondary;
 
 void main() {
     vec4 position_eye = model_view * vec4(in_position, 1.0);

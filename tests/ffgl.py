@@ -2,7 +2,8 @@
 
 A helper module for tests, not a test file. It opens a legacy compatibility-profile context through
 EGL (no window, no X), loads a `Scene` into glLight/glMaterial/glLightModel state and returns the lit
-vertex colours GL computes, as floats (spec.md §4.5 used the same method for its measured vectors).
+vertex colours GL computes, as floats (spec.md §4.5 used the same method for its measured vectors), or
+the picture GL draws of the scene's mesh, glShadeModel(GL_SMOOTH) or glShadeModel(GL_FLAT).
 """
 
 from __future__ import annotations
@@ -16,7 +17,8 @@ from typing import Any, NoReturn
 
 import numpy as np
 
-from app.core.camera import view_matrix
+from app.core.camera import projection_matrix, view_matrix
+from app.core.geometry import build_mesh
 from app.core.model import MAX_LIGHTS, Material, Scene
 
 # GL_3D_COLOR in RGBA mode: x, y, z (window space), r, g, b, a per vertex (GL 2.1 spec §5.3, Table 5.2).
@@ -273,7 +275,70 @@ class FixedFunctionGL:
                     positions[start:stop], normals[start:stop], offset)
         return colors
 
-    def _load_lighting_state(self, scene: Scene) -> None:
+    def image(self, scene: Scene, size: tuple[int, int], first_vertex: bool = False) -> np.ndarray:
+        """What the driver's fixed-function pipeline draws of the scene at `size` (width, height): (H, W, 3)
+        uint8, top row first, as RenderTarget.read_rgb gives the app's picture.
+
+        The scene's mesh (app/core/geometry.py, its index order) under the app's view and projection matrices
+        (app/core/camera.py), lit by glLight/glMaterial/glLightModel, GL_NORMALIZE on, the depth test on, the
+        background cleared, into a framebuffer object: glShadeModel(GL_FLAT) for a "flat" scene, GL_SMOOTH for a
+        "per_vertex" one (GL cannot draw "per_fragment"). Switched-off terms become GL state
+        (scene_with_terms_as_gl_state). `first_vertex` switches the provoking vertex to
+        GL_FIRST_VERTEX_CONVENTION (GL 3.2), a wrong picture for tests that must tell the two apart.
+        """
+        GL = self._GL
+        if scene.view.shading == "per_fragment":
+            raise ValueError("GL's fixed-function pipeline lights vertices only: draw 'flat' or 'per_vertex'")
+        scene = scene_with_terms_as_gl_state(scene)
+        width, height = size
+        mesh = build_mesh(scene.view.object, scene.view.tessellation)
+        positions = np.ascontiguousarray(mesh.positions, dtype=np.float32)
+        normals = np.ascontiguousarray(mesh.normals, dtype=np.float32)
+        indices = np.ascontiguousarray(mesh.indices, dtype=np.uint32).reshape(-1)
+        self._make_current()
+        framebuffer = GL.glGenFramebuffers(1)
+        colour, depth = GL.glGenRenderbuffers(2)
+        try:
+            GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, framebuffer)
+            for renderbuffer, storage, attachment in ((colour, GL.GL_RGBA8, GL.GL_COLOR_ATTACHMENT0),
+                                                      (depth, GL.GL_DEPTH_COMPONENT24, GL.GL_DEPTH_ATTACHMENT)):
+                GL.glBindRenderbuffer(GL.GL_RENDERBUFFER, renderbuffer)
+                GL.glRenderbufferStorage(GL.GL_RENDERBUFFER, storage, width, height)
+                GL.glFramebufferRenderbuffer(GL.GL_FRAMEBUFFER, attachment, GL.GL_RENDERBUFFER, renderbuffer)
+            if GL.glCheckFramebufferStatus(GL.GL_FRAMEBUFFER) != GL.GL_FRAMEBUFFER_COMPLETE:
+                raise RuntimeError("the reference's framebuffer object is incomplete")
+            self._load_lighting_state(scene, GL.GL_FLAT if scene.view.shading == "flat" else GL.GL_SMOOTH)
+            GL.glProvokingVertex(GL.GL_FIRST_VERTEX_CONVENTION if first_vertex else GL.GL_LAST_VERTEX_CONVENTION)
+            GL.glViewport(0, 0, width, height)
+            GL.glMatrixMode(GL.GL_PROJECTION)
+            GL.glLoadMatrixd(np.ascontiguousarray(projection_matrix(scene.camera, width / height).T))
+            GL.glMatrixMode(GL.GL_MODELVIEW)
+            GL.glLoadMatrixd(np.ascontiguousarray(view_matrix(scene.camera).T))  # the model matrix is the identity
+            GL.glEnable(GL.GL_DEPTH_TEST)
+            GL.glDepthFunc(GL.GL_LESS)
+            GL.glClearColor(*scene.view.background, 1.0)
+            GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)
+            GL.glVertexPointer(3, GL.GL_FLOAT, 0, positions)
+            GL.glNormalPointer(GL.GL_FLOAT, 0, normals)
+            GL.glDrawElements(GL.GL_TRIANGLES, indices.size, GL.GL_UNSIGNED_INT, indices)
+            GL.glPixelStorei(GL.GL_PACK_ALIGNMENT, 1)
+            data = GL.glReadPixels(0, 0, width, height, GL.GL_RGB, GL.GL_UNSIGNED_BYTE)
+            error = GL.glGetError()
+            if error != GL.GL_NO_ERROR:
+                raise RuntimeError(f"drawing the reference picture raised GL error 0x{error:04x}")
+        finally:
+            GL.glProvokingVertex(GL.GL_LAST_VERTEX_CONVENTION)
+            GL.glDisable(GL.GL_DEPTH_TEST)
+            GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, 0)
+            GL.glDeleteRenderbuffers(2, [colour, depth])
+            GL.glDeleteFramebuffers(1, [framebuffer])
+            GL.glViewport(0, 0, _PBUFFER_SIZE, _PBUFFER_SIZE)
+        pixels = np.frombuffer(data, dtype=np.uint8).reshape(height, width, 3)
+        return pixels[::-1].copy()
+
+    def _load_lighting_state(self, scene: Scene, shade_model: int | None = None) -> None:
+        """The scene's glLight/glMaterial/glLightModel state, with glShadeModel(`shade_model`), GL_SMOOTH unless
+        given (feedback reads a triangle's own vertex colours only under GL_SMOOTH)."""
         GL = self._GL
         GL.glGetError()  # stale errors from elsewhere must not be blamed on this scene
         for gl_face, material in ((GL.GL_FRONT, scene.material.front), (GL.GL_BACK, scene.material.back)):
@@ -315,7 +380,7 @@ class FixedFunctionGL:
         GL.glDisable(GL.GL_CULL_FACE)
         GL.glDisable(GL.GL_TEXTURE_2D)
         GL.glDisable(GL.GL_FOG)
-        GL.glShadeModel(GL.GL_SMOOTH)
+        GL.glShadeModel(GL.GL_SMOOTH if shade_model is None else shade_model)
         GL.glFrontFace(GL.GL_CCW)
         GL.glPolygonMode(GL.GL_FRONT_AND_BACK, GL.GL_FILL)
         error = GL.glGetError()

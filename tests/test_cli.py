@@ -70,7 +70,7 @@ BAD_INPUT = [
     (["render", "{tmp}/broken.json", "-o", "{tmp}/out.png"], "lights[0].spot_cutoff"),
     (["render", "{tmp}/good.json", "-o", "{tmp}/out.png", "--size", "big"], "WIDTHxHEIGHT"),
     (["render", "{tmp}/good.json", "-o", "{tmp}/out.png", "--size", "0x10"], "1–16384"),
-    (["render", "{tmp}/good.json", "-o", "{tmp}/out.png", "--shading", "flat"], "invalid choice"),
+    (["render", "{tmp}/good.json", "-o", "{tmp}/out.png", "--shading", "phong"], "invalid choice"),
     (["render", "{tmp}/good.json"], "-o"),
     (["render", "{tmp}/good.json", "-o", "{tmp}/no/such/folder/out.png"], "does not exist"),
     (["render", "{tmp}/good.json", "-o", "{tmp}"], "is a folder"),
@@ -82,7 +82,7 @@ BAD_INPUT = [
     (["probe", "{tmp}/good.json", "--pixel", "-1,1"], "--pixel"),
     (["probe", "{tmp}/good.json", "--pixel", "80,10", "--size", "80x60"], "outside the 80x60 picture"),
     (["probe", "{tmp}/good.json", "--pixel", "1,1", "--size", "0x10"], "1–16384"),
-    (["probe", "{tmp}/good.json", "--pixel", "1,1", "--shading", "flat"], "invalid choice"),
+    (["probe", "{tmp}/good.json", "--pixel", "1,1", "--shading", "phong"], "invalid choice"),
 ]
 
 
@@ -106,7 +106,7 @@ def test_help_lists_the_commands_without_a_window() -> None:
     assert lighting_lab("probe", "--help").returncode == 0
 
 
-PROBED = [("11-light-behind-surface", "per_fragment"), ("13-two-sided", "per_vertex")]
+PROBED = [("11-light-behind-surface", "per_fragment"), ("13-two-sided", "per_vertex"), ("13-two-sided", "flat")]
 PROBE_SIZE = (96, 72)
 
 
@@ -114,7 +114,8 @@ PROBE_SIZE = (96, 72)
 @pytest.mark.parametrize(("name", "shading"), PROBED)
 def test_probe_names_the_colour_of_renders_png_at_that_pixel(tmp_path, name, shading) -> None:
     """X right and Y down from the top-left, as in the PNG: the probe reads the same pixel, and per
-    fragment the equation there, per vertex the vertices' blend, is its colour."""
+    fragment the equation there, per vertex the vertices' blend, flat the provoking vertex's colour, is its
+    colour."""
     preset = str(PRESETS / "lessons" / f"{name}.json")
     out = tmp_path / "figure.png"
     size = "{}x{}".format(*PROBE_SIZE)
@@ -130,12 +131,16 @@ def test_probe_names_the_colour_of_renders_png_at_that_pixel(tmp_path, name, sha
         assert text.returncode == 0, text.stderr
         assert f"shown at the pixel = ({pixel[0]}, {pixel[1]}, {pixel[2]})/255" in text.stdout
         assert ("interpolated from the three vertices' colours" in text.stdout) == (shading == "per_vertex")
+        assert ("the colours of its provoking vertex, vertex 3" in text.stdout) == (shading == "flat")
         found = lighting_lab("probe", preset, "--size", size, "--pixel", f"{x},{y}", "--shading", shading, "--json")
         assert found.returncode == 0, found.stderr
         report = json.loads(found.stdout)
         assert report["pixel"] == [x, y] and report["shading"] == shading
         np.testing.assert_allclose(report["shown"], pixel / 255.0)
-        colour = report["c"] if shading == "per_fragment" else report["blend"]["c (interpolated)"]
+        if shading == "per_fragment":
+            colour = report["c"]
+        else:
+            colour = report["blend"]["c (provoking vertex)" if shading == "flat" else "c (interpolated)"]
         assert np.abs(np.array(colour[:3]) - pixel / 255.0).max() <= 2 / 255, (x, y)
 
 

@@ -1,5 +1,6 @@
 """`lighting-lab export`: the C snippet sets exactly the scene's non-default GL state, and the C program, built
-with the system's C compiler and run under Xvfb, draws what `lighting-lab render --shading per_vertex` draws.
+with the system's C compiler and run under Xvfb, draws what `lighting-lab render --shading per_vertex` draws
+(`--shading flat` for a flat preset, which the program draws with glShadeModel(GL_FLAT)).
 
 The compiled tests need cc, pkg-config, GLFW 3 and libGL development files and Xvfb (Debian: apt install
 build-essential pkg-config libglfw3-dev libgl-dev xvfb). Where LIGHTING_LAB_REQUIRE_REFERENCE=1 (CI) a missing
@@ -25,8 +26,8 @@ from hypothesis import given, settings
 
 from app.core import presets
 from app.core.camera import light_in_eye_space, view_matrix
-from app.core.export_c import c_program, c_snippet, scene_as_gl_state
-from app.core.model import MAX_LIGHTS, LightModel, Material, Scene, default_light, opengl_defaults
+from app.core.export_c import c_program, c_snippet, gl_shading, scene_as_gl_state
+from app.core.model import MAX_LIGHTS, SHADINGS, LightModel, Material, Scene, default_light, opengl_defaults
 from tests.conftest import PRESETS, REPO
 from tests.ffgl import REQUIRE_REFERENCE, reference_required
 from tests.strategies import scenes
@@ -71,6 +72,7 @@ class GLState:
 
     def __init__(self, view: np.ndarray) -> None:
         self.lighting = False
+        self.shade_model = "GL_SMOOTH"
         self.front, self.back = Material(), Material()
         self.model = LightModel()
         self.lights = [default_light(i) for i in range(MAX_LIGHTS)]
@@ -87,6 +89,8 @@ class GLState:
                 self.lighting = True
             elif name == "glEnable":
                 self.lights[int(args[0].removeprefix("GL_LIGHT"))].enabled = True
+            elif name == "glShadeModel":
+                self.shade_model = args[0]
             elif name in ("glMaterialfv", "glMaterialf"):
                 value = arrays[args[2]] if name == "glMaterialfv" else _number(args[2])
                 faces = {"GL_FRONT": [self.front], "GL_BACK": [self.back],
@@ -139,6 +143,7 @@ def assert_gives_the_scene(snippet: str, scene: Scene) -> None:
     state = GLState(view)
     state.run(snippet)
     assert state.lighting
+    assert state.shade_model == ("GL_FLAT" if scene.view.shading == "flat" else "GL_SMOOTH")
     assert state.model == gl_scene.light_model
     assert state.front == gl_scene.material.front
     if gl_scene.light_model.two_side:
@@ -165,6 +170,17 @@ def test_the_default_scene_needs_only_lighting_and_light_0_on() -> None:
     assert [(name, args) for name, args, _ in calls(snippet)] == [("glEnable", ["GL_LIGHTING"]),
                                                                   ("glEnable", ["GL_LIGHT0"])]
     assert "static void set_up_lighting(void)" in snippet
+
+
+def test_a_flat_scene_calls_gl_shade_model_flat_and_no_other_does() -> None:
+    for shading in SHADINGS:
+        scene = opengl_defaults()
+        scene.view.shading = shading
+        snippet = c_snippet(scene)
+        shade_calls = [args for name, args, _ in calls(snippet) if name == "glShadeModel"]
+        assert shade_calls == ([["GL_FLAT"]] if shading == "flat" else []), shading
+        assert_gives_the_scene(snippet, scene)
+        assert f"--shading {'flat' if shading == 'flat' else 'per_vertex'}` draws." in c_program(scene, (8, 8))
 
 
 def test_a_changed_value_is_set_once_with_its_symbol() -> None:
@@ -306,18 +322,20 @@ def every_kind_of_state() -> Scene:
 
 
 @pytest.mark.gl
+@pytest.mark.parametrize("shading", ["per_vertex", "flat"])
 def test_a_scene_with_every_kind_of_state_draws_the_same(build_flags: list[str], display: str, renderer,
-                                                         tmp_path: Path) -> None:
+                                                         tmp_path: Path, shading: str) -> None:
     from app.gpu.offscreen import render_image
 
     scene = every_kind_of_state()
+    scene.view.shading = shading
     source = tmp_path / "every.c"
     source.write_text(c_program(scene, SIZE), encoding="utf-8")
     result = subprocess.run(["cc", "-std=c99", "-pedantic", "-Wall", "-Wextra", "-Werror", str(source), *build_flags,
                              "-lm", "-o", str(tmp_path / "every")], capture_output=True, text=True, timeout=300)
     assert result.returncode == 0, result.stderr[-3000:]
     drawn = run_program(tmp_path / "every", display, SIZE, tmp_path / "frame.ppm")
-    rendered = render_image(renderer, scene, SIZE, "per_vertex")
+    rendered = render_image(renderer, scene, SIZE, gl_shading(scene))
     share, largest, count = compare(drawn, rendered, scene.view.background)
     assert count > 0.02 * SIZE[0] * SIZE[1] and share >= SHARE_WITHIN, (share, largest, count)
 
@@ -413,7 +431,7 @@ def test_the_exported_program_draws_what_render_draws(preset: Path, programs: di
 
     scene = presets.load(preset)
     drawn = run_program(programs[preset], display, SIZE, tmp_path / "frame.ppm")
-    rendered = render_image(renderer, scene, SIZE, "per_vertex")
+    rendered = render_image(renderer, scene, SIZE, gl_shading(scene))
     share, largest, count = compare(drawn, rendered, scene.view.background)
     assert count > 0.02 * SIZE[0] * SIZE[1], "the object is visible"
     assert share >= SHARE_WITHIN, f"{preset.stem}: only {share:.2%} of {count} pixels within {TOLERANCE}/255 " \

@@ -13,7 +13,8 @@ import os
 import subprocess
 import sys
 from collections import Counter
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -750,3 +751,118 @@ def test_behind_a_90_degree_spot_light_is_outside_the_cone(ffgl: FixedFunctionGL
     ours = _lit_one(scene, position, normal)
     np.testing.assert_allclose(ours.color[0], gl, atol=TOLERANCE,
                                err_msg=f"evaluate spot_i = {ours.lights[0].spot[0]} behind a 90° spot light")
+
+
+# ---- part 4: pictures: the app's flat and per-vertex shading against the driver's own drawing ----
+# The same mesh in the same index order, the same view and projection matrices, drawn by the app's renderer
+# and by the driver's fixed-function pipeline with glShadeModel(GL_FLAT) or GL_SMOOTH. Flat shading takes each
+# triangle's colour from its provoking vertex, GL's last (GL 2.1 §2.14.7): the control below draws GL with the
+# first vertex instead and shows that the comparison tells them apart.
+
+PICTURE_SIZE = (240, 180)
+PICTURE_TOLERANCE = 2  # of 255, per channel: float32 lighting on both sides, one rounding to 8 bits each
+PICTURE_SHARE = 0.995  # of the object's pixels: a pixel on a shared edge may fall to either triangle
+
+
+@pytest.fixture(scope="module")
+def rendered_by_app() -> Iterator[Callable[[Scene], np.ndarray]]:
+    """The app's picture of a scene at PICTURE_SIZE (render_image), drawn by a headless renderer on a thread of
+    its own: each thread has its own current context, so the app's moderngl context and the reference's
+    (this module's `ffgl`, on the main thread) never displace each other, as in app/bench.py. (A second
+    FixedFunctionGL would share the first one's EGL display, and closing it would terminate that display.)"""
+    from app.gpu.offscreen import headless_renderer, render_image
+
+    with ThreadPoolExecutor(max_workers=1, thread_name_prefix="app-renderer") as worker:
+        opened = headless_renderer()
+        renderer = worker.submit(opened.__enter__).result()
+        try:
+            yield lambda scene: worker.submit(render_image, renderer, scene, PICTURE_SIZE).result()
+        finally:
+            worker.submit(opened.__exit__, None, None, None).result()
+
+
+def picture_scenes() -> dict[str, Scene]:
+    """Coarse meshes whose three vertices of a triangle are lit differently, so the provoking vertex shows."""
+    scenes: dict[str, Scene] = {}
+
+    scene = opengl_defaults()  # a positional, attenuated world light and a local viewer: no two vertices alike
+    scene.view.object, scene.view.tessellation = "sphere", 10
+    scene.material.front = Material([0.0, 0.0, 0.0, 1.0], [0.2, 0.1, 0.1, 1.0], [0.8, 0.5, 0.3, 1.0],
+                                    [0.9, 0.9, 0.9, 1.0], 20.0)
+    scene.light_model.local_viewer = True
+    light = scene.lights[0]
+    light.space, light.position = "world", [1.5, 2.0, 2.0, 1.0]
+    light.linear_attenuation = 0.1
+    scenes["sphere_point_light_local_viewer"] = scene
+
+    scene = opengl_defaults()  # the back faces seen from below, two-sided, under a spot light
+    scene.view.object, scene.view.tessellation = "plane", 6
+    scene.camera.eye, scene.camera.target = [0.5, -3.0, 3.5], [0.0, 0.3, 0.0]
+    scene.light_model.two_side = True
+    scene.material.back = Material([0.0, 0.0, 0.0, 1.0], [0.3, 0.0, 0.3, 1.0], [0.1, 0.9, 0.2, 1.0],
+                                   [0.0, 0.0, 0.0, 1.0], 0.0)
+    light = scene.lights[0]
+    light.space, light.position = "world", [0.3, -1.5, 0.2, 1.0]
+    light.spot_direction, light.spot_cutoff, light.spot_exponent = [0.0, 1.0, 0.0], 50.0, 2.0
+    scenes["plane_from_below_two_sided_spot"] = scene
+
+    scene = opengl_defaults()  # separate specular: c_pri and c_sec both taken from the provoking vertex
+    scene.view.object, scene.view.tessellation = "teapot", 6
+    scene.camera.eye = [2.0, 1.5, 3.5]
+    scene.light_model.color_control = "separate_specular_color"
+    scene.material.front.specular, scene.material.front.shininess = [1.0, 1.0, 1.0, 1.0], 12.0
+    scene.lights[0].position = [1.0, 1.0, 1.0, 0.0]
+    scene.lights[0].diffuse = [0.9, -0.3, 0.2, 1.0]  # negative: the clamps of c_pri and of the sum differ
+    second = scene.lights[3]
+    second.enabled, second.space, second.position = True, "world", [-2.0, 0.5, 1.0, 1.0]
+    second.diffuse, second.specular = [0.1, 0.3, 0.8, 1.0], [0.2, 0.2, 1.0, 1.0]
+    scenes["teapot_separate_specular_two_lights"] = scene
+
+    scene = opengl_defaults()  # term switches become GL state; an eye-space spot on the torus
+    scene.view.object, scene.view.tessellation = "torus", 12
+    scene.camera.eye = [0.0, 2.5, 3.5]
+    scene.material.front.emission = [0.1, 0.0, 0.2, 1.0]
+    scene.material.front.specular, scene.material.front.shininess = [0.6, 0.6, 0.6, 1.0], 30.0
+    scene.lights[0].position = [0.0, 0.0, 2.0, 1.0]
+    scene.lights[0].spot_cutoff, scene.lights[0].spot_exponent = 30.0, 4.0
+    scene.terms.global_ambient = False
+    scenes["torus_eye_spot_global_ambient_off"] = scene
+    return scenes
+
+
+def picture_difference(drawn: np.ndarray, rendered: np.ndarray, background: list[float]) -> tuple[float, int, int]:
+    """(share of the object's pixels within PICTURE_TOLERANCE, the largest difference, the object's pixels);
+    the object is every pixel that differs from the background in either picture."""
+    clear = np.round(np.array(background) * 255.0)
+    on_object = (np.abs(drawn - clear).max(axis=2) > 0) | (np.abs(rendered - clear).max(axis=2) > 0)
+    difference = np.abs(drawn.astype(int) - rendered.astype(int)).max(axis=2)[on_object]
+    return float((difference <= PICTURE_TOLERANCE).mean()), int(difference.max()), int(on_object.sum())
+
+
+@pytest.mark.parametrize("shading", ["flat", "per_vertex"])
+@pytest.mark.parametrize("name", picture_scenes())
+def test_the_renderer_draws_what_fixed_function_gl_draws(ffgl: FixedFunctionGL, rendered_by_app, name: str,
+                                                         shading: str) -> None:
+    """glShadeModel(GL_FLAT) against the app's flat shading, GL_SMOOTH against its per-vertex shading."""
+    scene = picture_scenes()[name]
+    scene.view.shading = shading
+    drawn = ffgl.image(scene, PICTURE_SIZE)
+    rendered = rendered_by_app(scene)
+    share, largest, count = picture_difference(drawn, rendered, scene.view.background)
+    assert count > 0.05 * PICTURE_SIZE[0] * PICTURE_SIZE[1], "the object is in the picture"
+    assert share >= PICTURE_SHARE, f"{name} {shading}: {share:.2%} of {count} pixels within " \
+                                   f"{PICTURE_TOLERANCE}/255 (largest difference {largest})"
+
+
+@pytest.mark.parametrize("name", picture_scenes())
+def test_the_provoking_vertex_is_what_the_comparison_sees(ffgl: FixedFunctionGL, rendered_by_app, name: str) -> None:
+    """The control: GL drawing flat from each triangle's first vertex (glProvokingVertex), or smooth, is far
+    from the app's flat picture, so the test above would catch a wrong provoking vertex or no flat at all."""
+    scene = picture_scenes()[name]
+    scene.view.shading = "flat"
+    rendered = rendered_by_app(scene)
+    first, _, _ = picture_difference(ffgl.image(scene, PICTURE_SIZE, first_vertex=True), rendered,
+                                     scene.view.background)
+    scene.view.shading = "per_vertex"
+    smooth, _, _ = picture_difference(ffgl.image(scene, PICTURE_SIZE), rendered, scene.view.background)
+    assert first < 0.8 and smooth < 0.8, (first, smooth)

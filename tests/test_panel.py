@@ -208,6 +208,8 @@ def test_help_texts_say_which_shading_is_gl_and_what_per_vertex_changes() -> Non
     assert "same equation at every pixel" in SHADING["per_fragment"]
     assert "as GL 1.x/2.1 draws it" in PROBE_NOTE["per_vertex"] and "blends" in PROBE_NOTE["per_vertex"]
     assert "GL 1.x/2.1 lights the vertices only" in PROBE_NOTE["per_fragment"]
+    assert "glShadeModel(GL_FLAT)" in SHADING["flat"] and "§2.14.7" in SHADING["flat"]
+    assert "provoking vertex: the last" in SHADING["flat"] and "last vertex" in PROBE_NOTE["flat"]
     # Separate specular is not "the same picture without texture": per vertex the two modes differ.
     colour_control = entry("light_model.color_control").meaning
     assert "Per vertex (what GL draws) they differ" in colour_control

@@ -17,6 +17,7 @@ from hypothesis import HealthCheck, given, settings
 from app.core import presets
 from app.core.model import (
     MAX_LIGHTS,
+    SHADINGS,
     TERM_NAMES,
     Camera,
     Light,
@@ -170,6 +171,23 @@ def test_dumps_writes_every_key_in_design_order_with_all_lights() -> None:
     assert list(data["terms"]) == list(TERM_NAMES) == [f.name for f in dataclasses.fields(Terms)]
     assert list(data["view"]) == [f.name for f in dataclasses.fields(View)]
     assert list(data["camera"]) == [f.name for f in dataclasses.fields(Camera)]
+
+
+def test_a_flat_scene_is_written_as_version_2_every_other_as_version_1() -> None:
+    """The lowest version that holds the scene: an older Lighting Lab (version 1 only) still opens every preset
+    that does not shade flat, and refuses a flat one as "from a newer Lighting Lab"."""
+    for shading in SHADINGS:
+        scene = opengl_defaults()
+        scene.view.shading = shading
+        data = json.loads(dumps(scene))
+        assert data["version"] == (2 if shading == "flat" else 1), shading
+        assert loads(dumps(scene)) == scene
+    flat = opengl_defaults()
+    flat.view.shading = "flat"
+    assert loads(preset(version=2, view={"shading": "flat"})).view.shading == "flat"
+    assert loads(preset(version=2)) == loads(preset())  # version 2 without flat reads as version 1 does
+    with pytest.raises(PresetError, match='needs "version": 2'):
+        loads(dumps(flat).replace('"version": 2', '"version": 1'))
 
 
 def test_dumps_layout_two_space_indent_utf8_trailing_newline() -> None:
@@ -447,7 +465,9 @@ BAD: list[tuple[str, Any, str, str]] = [
      'use one of "single_color", "separate_specular_color"'),
     ("bad-space", LIGHT0 % '"space": "object"', "lights[0].space", 'use one of "eye", "world"'),
     ("bad-object", preset(view={"object": "cylinder"}), "view.object", '"cylinder" is not allowed; use one of'),
-    ("bad-shading", preset(view={"shading": "phong"}), "view.shading", '"per_vertex", "per_fragment"'),
+    ("bad-shading", preset(view={"shading": "phong"}), "view.shading", '"flat", "per_vertex", "per_fragment"'),
+    ("flat-in-version-1", preset(view={"shading": "flat"}), "view.shading",
+     '"flat" needs "version": 2 (version 1 has "per_vertex", "per_fragment" only); write "version": 2'),
     ("enum-not-string", preset(view={"shading": 1}), "view.shading", "1 is not allowed"),
     ("tessellation-3", preset(view={"tessellation": 3}), "view.tessellation", "3 is not allowed; use 4–256"),
     ("tessellation-257", preset(view={"tessellation": 257}), "view.tessellation", "use 4–256"),
@@ -481,8 +501,8 @@ BAD: list[tuple[str, Any, str, str]] = [
     ("missing-format", '{"version": 1}', "format", "missing"),
     ("wrong-format", '{"format": "blender-scene", "version": 1}', "format", "not a Lighting Lab preset"),
     ("missing-version", '{"format": "lighting-lab-preset"}', "version", 'add "version": 1'),
-    ("version-2", '{"format": "lighting-lab-preset", "version": 2, "new_key": {}}', "version",
-     "from a newer Lighting Lab (this one reads version 1); upgrade Lighting Lab"),
+    ("version-3", '{"format": "lighting-lab-preset", "version": 3, "new_key": {}}', "version",
+     "from a newer Lighting Lab (this one reads versions 1–2); upgrade Lighting Lab"),
     ("version-string", '{"format": "lighting-lab-preset", "version": "1"}', "version", '"1" is not an integer'),
     ("version-float", '{"format": "lighting-lab-preset", "version": 1.0}', "version", "not an integer"),
     ("version-true", '{"format": "lighting-lab-preset", "version": true}', "version", "not an integer"),

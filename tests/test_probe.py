@@ -1,5 +1,6 @@
 """The equation at a pixel (app.core.analysis and the renderer's probe): the readout's terms add up to
-evaluate; per fragment its colour is the rendered pixel, per vertex the three vertices' blend is; the
+evaluate; per fragment its colour is the rendered pixel, per vertex the three vertices' blend is, flat the
+provoking vertex's colour is; the
 probe names the triangle drawn at the pixel; Copy's text and Export's CSV carry the same numbers."""
 
 from __future__ import annotations
@@ -141,6 +142,40 @@ def test_per_vertex_the_vertices_blend_is_the_rendered_pixel(renderer, name) -> 
         worst = max(worst, float(np.abs(blend.color[:3] - image[y, x]).max()))
     assert hits >= 20
     assert worst <= PIXEL_TOLERANCE, f"{name}: the blend is {worst * 255:.2f}/255 off the pixel"
+
+
+@pytest.mark.gl
+@pytest.mark.parametrize("name", LESSONS)
+def test_flat_the_provoking_vertexs_colour_is_the_rendered_pixel(renderer, name) -> None:
+    """Flat (glShadeModel(GL_FLAT)): the whole triangle is its last vertex's colours, which the readout's lines
+    and JSON name, while the equation at the point and the vertices' blend may differ from the pixel."""
+    scene = lesson(name)
+    image = render_image(renderer, scene, SIZE, "flat").astype(np.float64) / 255.0
+    worst, hits, differs = 0.0, 0, False
+    for x, y in grid_pixels():
+        hit = renderer.probe_hit(scene, SIZE, (x, y))
+        if hit is None:
+            continue
+        hits += 1
+        shown, last = image[y, x], hit
+        blend = analysis.pixel_blend(scene, "flat", hit.triangle, hit.position, hit.face)
+        assert blend is not None and blend.flat
+        np.testing.assert_array_equal(blend.shading_weights, [0.0, 0.0, 1.0])
+        worst = max(worst, float(np.abs(blend.color[:3] - image[y, x]).max()))
+        smooth = analysis.pixel_blend(scene, "per_vertex", hit.triangle, hit.position, hit.face)
+        assert smooth is not None
+        differs |= float(np.abs(smooth.color[:3] - blend.color[:3]).max()) > 2 * PIXEL_TOLERANCE
+    assert hits >= 20
+    assert worst <= PIXEL_TOLERANCE, f"{name}: the provoking vertex is {worst * 255:.2f}/255 off the pixel"
+    if name != "10-spot-per-fragment":  # no vertex of its coarse plane is in the cone: all have one colour
+        assert differs, f"{name}: flat and per vertex must differ somewhere for this test to mean anything"
+    r = analysis.readout(scene, last.position, last.normal, last.face)
+    lines = analysis.shown_lines(r, shown * 255, blend) + analysis.blend_lines(blend)
+    assert "the provoking vertex's colour" in lines[1] and "vertex 3's colour" in lines[1]
+    assert sum("← provoking" in line for line in lines) == 1 and lines[-1].startswith("pixel = clamp(c_pri_3")
+    data = analysis.blend_json(blend)
+    assert data["provoking k"] == 3 and data["c (provoking vertex)"] == blend.color.tolist()
+    assert "c (provoking vertex)" in analysis.as_csv(r, shown * 255, blend)
 
 
 @pytest.mark.gl

@@ -3,7 +3,8 @@
 Per fragment, pixel by pixel: a test-only pass writes each pixel's triangle id, the pixel's eye-space
 position and normal are then reconstructed exactly (ray–triangle barycentrics = perspective-correct
 interpolation) and lit with the numpy equation. Per vertex: transform feedback captures the colours
-the vertex shader computes at every vertex, and flat-coloured pixels check the fragment stage.
+the vertex shader computes at every vertex, and flat-coloured pixels check the fragment stage. Flat: every
+pixel inside a triangle is the numpy equation at the triangle's provoking (last) vertex.
 The renderer draws with its specialised variants (app/gpu/programs.py); transform feedback checks both a
 variant and the uniform-driven program, and tests/test_specialised.py compares the two on random scenes.
 """
@@ -23,7 +24,7 @@ from hypothesis import strategies as st
 from app.core import geometry
 from app.core.camera import projection_matrix, to_eye_space, view_matrix
 from app.core.lighting import evaluate
-from app.core.model import Material, Scene, opengl_defaults
+from app.core.model import PROVOKING_VERTEX, Material, Scene, opengl_defaults
 from app.core.resources import shaders_dir
 from app.core.state import Lens
 from app.gpu.offscreen import render_image
@@ -346,6 +347,50 @@ def test_per_vertex_pixels_are_the_colour_sum_of_the_vertex_colours(renderer) ->
     assert np.abs(pixels[~background] - expected).max() <= 1 / 255
 
 
+@pytest.mark.parametrize("name", lit_scenes())
+@pytest.mark.parametrize("two_side", [False, True])
+@pytest.mark.parametrize("kind", ["sphere", "plane"])
+@pytest.mark.parametrize("specialised", [True, False], ids=["specialised", "uniform-driven"])
+def test_flat_pixels_are_the_equation_at_each_triangles_last_vertex(renderer, name, two_side, kind,
+                                                                     specialised) -> None:
+    """glShadeModel(GL_FLAT): each triangle in the colours of its provoking vertex, the last of its three in
+    index order (GL 2.1 §2.14.7), front or back by the triangle's facing; checked on every pixel whose 3×3
+    neighbourhood lies in one triangle."""
+    scene = lit_scenes()[name]
+    scene.view.object, scene.view.tessellation = kind, 8
+    scene.camera.eye, scene.camera.target = cameras()["above" if kind == "sphere" else "below"]
+    scene.light_model.two_side = two_side
+    scene.material.back.diffuse = [0.1, 0.9, 0.2, 1.0]
+    mesh = geometry.build_mesh(kind, 8)
+    renderer.specialised = specialised
+    try:
+        pixels = render_image(renderer, scene, SIZE, "flat").astype(np.float64) / 255.0
+    finally:
+        renderer.specialised = True
+    ids = triangle_ids(renderer.ctx, scene, mesh)
+    inside = ids > 0
+    for dy in (-1, 0, 1):
+        for dx in (-1, 0, 1):
+            inside &= np.roll(np.roll(ids, dy, axis=0), dx, axis=1) == ids
+    inside[[0, -1], :] = inside[:, [0, -1]] = False
+    rows, cols = np.nonzero(inside)
+    assert len(rows) > 500, "the object covers too few pixels for a meaningful comparison"
+    triangles = mesh.indices[ids[rows, cols] - 1]
+    view = view_matrix(scene.camera)
+    positions, normals = to_eye_space(view, mesh.positions, mesh.normals)
+    corners = positions[triangles]  # (count, 3, 3), eye space
+    front = np.einsum("ij,ij->i", np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0]),
+                      -corners[:, 0]) > 0
+    provoking = triangles[:, PROVOKING_VERTEX]
+    expected = np.empty((len(rows), 3))
+    for face, selected in (("front", front), ("back", ~front)):
+        if selected.any():
+            lit = evaluate(scene, positions[provoking[selected]], normals[provoking[selected]], face, view)
+            expected[selected] = lit.color[:, :3]
+    assert np.abs(pixels[rows, cols] - expected).max() <= PIXEL_TOLERANCE
+    assert (~front).any() == (kind == "plane"), "the plane is seen from below: its back faces"
+
+
 def test_a_shader_that_fails_to_compile_keeps_the_last_good_program(renderer, tmp_path, monkeypatch) -> None:
     good = dict(renderer.programs)
     broken = tmp_path / "shaders"
@@ -378,7 +423,7 @@ def test_shaders_compile_on_a_context_that_is_exactly_gl_3_3() -> None:
             "from app.core.model import opengl_defaults\n"
             "with headless_renderer() as r:\n"
             "    assert r.ctx.version_code == 330, r.ctx.version_code\n"
-            "    for shading in ('per_vertex', 'per_fragment'):\n"
+            "    for shading in ('flat', 'per_vertex', 'per_fragment'):\n"
             "        render_image(r, opengl_defaults(), (32, 32), shading)\n"
             "print('ok')\n")
     result = subprocess.run([sys.executable, "-c", code], cwd=REPO, env=env, capture_output=True, text=True,

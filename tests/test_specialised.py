@@ -153,13 +153,15 @@ def test_each_light_kind_and_flag_makes_its_own_variant() -> None:
 
 
 def toggled_scenes(scene: Scene, lens: Lens) -> Iterator[tuple[Scene, Lens]]:
-    """What one key or click makes of the scene: every action of ACTIONS, the other shading, each light-model
+    """What one key or click makes of the scene: every action of ACTIONS, each other shading, each light-model
     flag, each light switched, made directional or positional, given a cone or not."""
     for action in ACTIONS:
         copy, copy_lens = scene.copy(), dataclasses.replace(lens)
         act(copy, copy_lens, *action)
         yield copy, copy_lens
-    yield scene, dataclasses.replace(lens, shading="per_vertex" if lens.shading == "per_fragment" else "per_fragment")
+    for shading in SHADINGS:
+        if shading != (lens.shading or scene.view.shading):
+            yield scene, dataclasses.replace(lens, shading=shading)
     for flag in ("local_viewer", "two_side"):
         copy = scene.copy()
         setattr(copy.light_model, flag, not getattr(copy.light_model, flag))

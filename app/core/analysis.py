@@ -35,7 +35,7 @@ from app.core.lighting import (
     safe_normalize,
     spot_factor,
 )
-from app.core.model import Scene, Shading
+from app.core.model import PROVOKING_VERTEX, Scene, Shading
 from app.core.state import Pin
 from app.core.term_switches import ADDITIVE_TERMS
 
@@ -328,7 +328,8 @@ def vector_segments(scene: Scene, r: Readout, length: float = VECTOR_LENGTH) -> 
 @dataclass(frozen=True)
 class VertexBlend:
     """Per vertex (Gouraud, as GL 1.x/2.1 draws it) a pixel is not the equation at its point: it is the
-    colours lit at the triangle's three vertices, interpolated (GL 2.1 §3.5.1), then summed (§3.9)."""
+    colours lit at the triangle's three vertices, interpolated (GL 2.1 §3.5.1), then summed (§3.9). Flat
+    (glShadeModel(GL_FLAT), GL 2.1 §2.14.7) it is the colours of one of them, the provoking vertex: the last."""
 
     vertices: np.ndarray  # (3,) int, the triangle's rows of the mesh's positions and normals
     positions: np.ndarray  # V_k (3, 3), the vertices, eye space
@@ -337,23 +338,30 @@ class VertexBlend:
     primary: np.ndarray  # c_pri at each vertex (3, 4), clamped to [0, 1] (GL 2.1 §2.14.6)
     secondary: np.ndarray  # c_sec at each vertex (3, 4), clamped; (0, 0, 0, 1) under single colour
     weights: np.ndarray  # w_k (3,), Σ w_k = 1: the barycentric coordinates of the point in the eye-space
-    # triangle, which are GL's perspective-correct weights at the pixel
+    # triangle, which are GL's perspective-correct weights at the pixel (per vertex; flat uses none)
+    flat: bool = False  # flat shading: the pixel is the provoking vertex's colours, not a blend
+
+    @property
+    def shading_weights(self) -> np.ndarray:
+        """(3,) what each vertex gives the pixel: w_k per vertex; flat, 1 for the provoking vertex, else 0."""
+        return np.eye(3)[PROVOKING_VERTEX] if self.flat else self.weights
 
     @property
     def primary_blend(self) -> np.ndarray:
-        """(4,) Σ_k w_k·c_pri,k: the interpolated primary colour."""
-        blended: np.ndarray = self.weights @ self.primary
+        """(4,) Σ_k w_k·c_pri,k: the interpolated primary colour (flat: the provoking vertex's)."""
+        blended: np.ndarray = self.shading_weights @ self.primary
         return blended
 
     @property
     def secondary_blend(self) -> np.ndarray:
-        """(4,) Σ_k w_k·c_sec,k: the interpolated secondary colour."""
-        blended: np.ndarray = self.weights @ self.secondary
+        """(4,) Σ_k w_k·c_sec,k: the interpolated secondary colour (flat: the provoking vertex's)."""
+        blended: np.ndarray = self.shading_weights @ self.secondary
         return blended
 
     @property
     def color(self) -> np.ndarray:
-        """(4,) the pixel: clamp(Σ w_k·c_pri,k + Σ w_k·c_sec,k), alpha from c_pri (GL 2.1 §3.9)."""
+        """(4,) the pixel: clamp(Σ w_k·c_pri,k + Σ w_k·c_sec,k), alpha from c_pri (GL 2.1 §3.9); flat, the
+        provoking vertex's clamp(c_pri + c_sec)."""
         color: np.ndarray = color_sum(self.primary_blend[None], self.secondary_blend[None])[0]
         return color
 
@@ -373,30 +381,47 @@ def barycentric(triangle: np.ndarray, point: np.ndarray) -> np.ndarray:
 
 
 def vertex_blend(scene: Scene, mesh_positions: np.ndarray, mesh_normals: np.ndarray,
-                 triangle_vertices: np.ndarray, position_eye: np.ndarray, face: Face) -> VertexBlend:
-    """How per-vertex shading colours the point `position_eye` (3,), eye space, of one triangle.
+                 triangle_vertices: np.ndarray, position_eye: np.ndarray, face: Face, flat: bool = False
+                 ) -> VertexBlend:
+    """How per-vertex (or, `flat`, flat) shading colours the point `position_eye` (3,), eye space, of one
+    triangle.
 
     mesh_positions, mesh_normals: (N, 3) the object's mesh, object (= world) space; triangle_vertices: (3,)
-    the triangle's rows of them (a row of Mesh.indices); face: the face drawn there. Each vertex is lit
-    with evaluate, the front or back colour as GL selects (the per_vertex shader's twin).
+    the triangle's rows of them (a row of Mesh.indices, in its order: the last is flat's provoking vertex);
+    face: the face drawn there. Each vertex is lit with evaluate, the front or back colour as GL selects
+    (the per_vertex shader's twin).
     """
     vertices = np.asarray(triangle_vertices, dtype=np.int64).reshape(3)
     positions, normals = to_eye_space(view_matrix(scene.camera), np.asarray(mesh_positions)[vertices],
                                       np.asarray(mesh_normals)[vertices])
     lit = evaluate(scene, positions, normals, face)
     return VertexBlend(vertices=vertices, positions=positions, normals=safe_normalize(normals), face=face,
-                       primary=lit.primary, secondary=lit.secondary, weights=barycentric(positions, position_eye))
+                       primary=lit.primary, secondary=lit.secondary, weights=barycentric(positions, position_eye),
+                       flat=flat)
 
 
-def triangle_blend(scene: Scene, triangle: int, position_eye: np.ndarray, face: Face) -> VertexBlend:
+def triangle_blend(scene: Scene, triangle: int, position_eye: np.ndarray, face: Face, flat: bool = False
+                   ) -> VertexBlend:
     """vertex_blend on triangle `triangle` (a row of Mesh.indices, as the renderer's probe names it) of the
     scene's object, at its tessellation."""
     mesh = build_mesh(scene.view.object, scene.view.tessellation)
-    return vertex_blend(scene, mesh.positions, mesh.normals, mesh.indices[triangle], position_eye, face)
+    return vertex_blend(scene, mesh.positions, mesh.normals, mesh.indices[triangle], position_eye, face, flat)
+
+
+def pixel_blend(scene: Scene, shading: Shading, triangle: int, position_eye: np.ndarray, face: Face
+                ) -> VertexBlend | None:
+    """What makes the pixel at `position_eye` of triangle `triangle` in `shading`: the vertices' blend per
+    vertex, the provoking vertex flat, None per fragment (there the pixel is the equation at the point)."""
+    if shading == "per_fragment":
+        return None
+    return triangle_blend(scene, triangle, position_eye, face, flat=shading == "flat")
 
 
 def blend_lines(blend: VertexBlend) -> list[str]:
-    """The per-vertex blend as lines of plain text: each vertex's colours and weight, and the pixel."""
+    """The blend as lines of plain text: each vertex's colours and weight (flat: which one is provoking),
+    and the pixel."""
+    if blend.flat:
+        return _flat_lines(blend)
     lines = ["per vertex (Gouraud, as GL 1.x/2.1 draws it) the pixel is not the equation at V: it is interpolated "
              "from the three vertices' colours, with w_k the barycentric coordinates of V in the triangle "
              "(perspective-correct, GL 2.1 §3.5.1)"]
@@ -409,6 +434,20 @@ def blend_lines(blend: VertexBlend) -> list[str]:
     return lines
 
 
+def _flat_lines(blend: VertexBlend) -> list[str]:
+    k_provoking = PROVOKING_VERTEX + 1
+    lines = [f"flat (glShadeModel(GL_FLAT), GL 2.1 §2.14.7) the pixel is not the equation at V: the whole triangle "
+             f"takes the colours of its provoking vertex, vertex {k_provoking}, the last of its three"]
+    for k in range(3):
+        mark = "  ← provoking: the triangle's colour" if k == PROVOKING_VERTEX else ""
+        lines.append(f"  vertex {k + 1} (#{int(blend.vertices[k])}) at V = {triple(blend.positions[k])}:  "
+                     f"c_pri = {triple(blend.primary[k, :3])}, c_sec = {triple(blend.secondary[k, :3])}{mark}")
+    lines.append(f"pixel = clamp(c_pri_{k_provoking} + c_sec_{k_provoking}) = "
+                 f"clamp({triple(blend.primary_blend[:3])} + {triple(blend.secondary_blend[:3])}) = "
+                 f"{triple(blend.color[:3])}  (colour sum, GL 2.1 §3.9)")
+    return lines
+
+
 def shown_lines(r: Readout, shown: np.ndarray, blend: VertexBlend | None = None) -> list[str]:
     """The colour a rendered image shows at the probed pixel, `shown` (3,) 8-bit, beside the equation's
     value at the point, and per vertex (`blend` given) beside the vertices' blend the pixel really is."""
@@ -417,6 +456,9 @@ def shown_lines(r: Readout, shown: np.ndarray, blend: VertexBlend | None = None)
     lines = [f"shown at the pixel = ({eight_bit})/255 = {triple(pixel / 255.0)}"]
     if blend is None:
         lines.append(f"  the equation at V: c = {triple(r.color[:3])}  (per fragment the pixel is c, in 8 bits)")
+    elif blend.flat:
+        lines.append(f"  the provoking vertex's colour: {triple(blend.color[:3])}  (flat the pixel is vertex "
+                     f"{PROVOKING_VERTEX + 1}'s colour, in 8 bits; the equation at V gives c = {triple(r.color[:3])})")
     else:
         lines.append(f"  the vertices' blend: {triple(blend.color[:3])}  (per vertex the pixel is this blend, "
                      f"in 8 bits; the equation at V gives c = {triple(r.color[:3])})")
@@ -424,14 +466,17 @@ def shown_lines(r: Readout, shown: np.ndarray, blend: VertexBlend | None = None)
 
 
 def blend_json(blend: VertexBlend) -> dict[str, object]:
-    """The blend's numbers keyed by their symbols (k = 1, 2, 3 in each list)."""
-    return {
+    """The blend's numbers keyed by their symbols (k = 1, 2, 3 in each list); flat, the provoking vertex's k
+    and its colour instead of the interpolated sums."""
+    data: dict[str, object] = {
         "vertices": [int(v) for v in blend.vertices], "face": blend.face,
         "V_k": blend.positions.tolist(), "n_k": blend.normals.tolist(), "w_k": blend.weights.tolist(),
         "c_pri_k": blend.primary.tolist(), "c_sec_k": blend.secondary.tolist(),
-        "Σ w_k·c_pri_k": blend.primary_blend.tolist(), "Σ w_k·c_sec_k": blend.secondary_blend.tolist(),
-        "c (interpolated)": blend.color.tolist(),
     }
+    if blend.flat:
+        return data | {"provoking k": PROVOKING_VERTEX + 1, "c (provoking vertex)": blend.color.tolist()}
+    return data | {"Σ w_k·c_pri_k": blend.primary_blend.tolist(), "Σ w_k·c_sec_k": blend.secondary_blend.tolist(),
+                   "c (interpolated)": blend.color.tolist()}
 
 
 CSV_HEADER = ("symbol", "light", "r or x", "g or y", "b or z", "value")
@@ -473,7 +518,7 @@ def as_csv(r: Readout, shown: np.ndarray | None = None, blend: VertexBlend | Non
             row(f"w_{k + 1}", None, float(blend.weights[k]))
             row(f"c_pri_{k + 1}", None, blend.primary[k].tolist())
             row(f"c_sec_{k + 1}", None, blend.secondary[k].tolist())
-        row("c (interpolated)", None, blend.color.tolist())
+        row("c (provoking vertex)" if blend.flat else "c (interpolated)", None, blend.color.tolist())
     if shown is not None:
         row("shown (8-bit/255)", None, [float(v) / 255.0 for v in np.asarray(shown).reshape(3)])
     return out.getvalue()

@@ -1,10 +1,12 @@
 """The scene as OpenGL 1.x/2.1 C code: the glLight/glMaterial/glLightModel calls that set it (`c_snippet`),
-and a whole GLFW 3 program that draws the app's per-vertex picture with fixed-function lighting (`c_program`).
+and a whole GLFW 3 program that draws the app's per-vertex (or flat) picture with fixed-function lighting
+(`c_program`).
 
 Pure core: must not import moderngl, glfw or imgui_bundle; it writes text and runs nothing.
 The snippet sets only state that differs from GL's initial values (GL 2.1 Tables 6.12, 6.13) and can change
 the picture, each call commented with the spec symbol it sets; tests/test_export.py compiles the program for
-every shipped preset and compares its frame with `lighting-lab render --shading per_vertex`.
+every shipped preset and compares its frame with `lighting-lab render --shading per_vertex` (`flat` for a flat
+preset).
 """
 
 from __future__ import annotations
@@ -256,6 +258,8 @@ def _header_lines(scene: Scene, gl_scene: Scene) -> list[str]:
         lines.append(" * GL has no term switches; the app's switched-off terms are written as the GL state that")
         lines.append(" * gives the same picture:")
         lines += [f" *   {name} off: {TERM_AS_GL_STATE[name]}" for name in terms_off]
+    if scene.view.shading == "flat":
+        lines.append(" * The preset shades flat: glShadeModel(GL_FLAT), each triangle in its last vertex's colour.")
     if scene.view.shading == "per_fragment":
         lines.append(" * The preset shades per fragment, which GL 1.x/2.1 cannot: GL lights each vertex and")
         lines.append(" * interpolates the colours (glShadeModel(GL_SMOOTH), its default), as the app's per-vertex")
@@ -296,6 +300,9 @@ def c_snippet(scene: Scene) -> str:
     parameter = "const GLfloat view[16]" if world_lines else "void"
     lines += [f"static void {SNIPPET_FUNCTION}({parameter})", "{",
               "    glEnable(GL_LIGHTING);  /* lighting on: each vertex gets the lit colour c (GL 2.1 §2.14.1) */"]
+    if scene.view.shading == "flat":
+        lines.append("    glShadeModel(GL_FLAT);  /* flat shading: each triangle takes the colour of its provoking "
+                     "vertex, the last (GL 2.1 §2.14.7) */")
     if material:
         lines += ["", "    /* the material (glMaterial) */", *material]
     if model:
@@ -343,8 +350,15 @@ def _flat(values: np.ndarray) -> str:
     return ", ".join(_c_number(v) for v in values.tolist())
 
 
+def gl_shading(scene: Scene) -> str:
+    """The shading GL 1.x/2.1 draws the scene in: "flat" for a flat scene, else "per_vertex" (GL cannot shade
+    per fragment, so a per-fragment scene is drawn per vertex)."""
+    return "flat" if scene.view.shading == "flat" else "per_vertex"
+
+
 def c_program(scene: Scene, size: tuple[int, int] = DEFAULT_WINDOW_SIZE) -> str:
-    """A complete C program (GLFW 3 and GL 1.x/2.1) that draws the scene as the app's per-vertex renderer does.
+    """A complete C program (GLFW 3 and GL 1.x/2.1) that draws the scene as the app's per-vertex renderer does
+    (its flat shading, for a flat scene: the snippet calls glShadeModel(GL_FLAT)).
 
     The same mesh (app/core/geometry.py, as static arrays drawn with glDrawElements), the app's own view
     matrix and projection (app/core/camera.py), the background, the depth test, and the lighting state of
@@ -363,7 +377,7 @@ def c_program(scene: Scene, size: tuple[int, int] = DEFAULT_WINDOW_SIZE) -> str:
     parts = [
         f"/* \"{name}\": a Lighting Lab scene as an OpenGL 1.x/2.1 program with fixed-function lighting.",
         " * Written by `lighting-lab export PRESET --c FILE.c`; it draws what `lighting-lab render PRESET",
-        " * --shading per_vertex` draws.",
+        f" * --shading {gl_shading(scene)}` draws.",
         " *",
         " * Build: cc FILE.c $(pkg-config --cflags --libs glfw3 gl) -lm -o scene",
         f" * Run:   ./scene [--size WxH] [--ppm OUT.ppm]   (window {width}x{height} by default; Esc closes it)",

@@ -287,9 +287,15 @@ ENTRIES: dict[str, HelpEntry] = {
 
 # The shading control's tooltips: which picture is GL's.
 SHADING: dict[str, str] = {
+    "flat": (
+        "Flat: the equation at each vertex, as per vertex, but each triangle is filled with one vertex's colours, "
+        "its provoking vertex: the last of its three (GL 2.1 §2.14.7). This is what OpenGL 1.x/2.1 draws with "
+        "glShadeModel(GL_FLAT): every facet shows, and a highlight jumps from triangle to triangle."
+    ),
     "per_vertex": (
         "Per vertex (Gouraud): the equation at each vertex, its colours c_pri and c_sec interpolated across "
-        "each triangle (GL 2.1 §2.14.7). This is what OpenGL 1.x/2.1 fixed-function lighting computes."
+        "each triangle (GL 2.1 §2.14.7). This is what OpenGL 1.x/2.1 fixed-function lighting computes, and draws "
+        "by default (glShadeModel(GL_SMOOTH))."
     ),
     "per_fragment": (
         "Per fragment: the same equation at every pixel, with the interpolated eye position and the renormalised "
@@ -300,6 +306,10 @@ SHADING: dict[str, str] = {
 
 # The probe's (Alt + hover) line under its colour: whether the pixel is the equation at that point.
 PROBE_NOTE: dict[str, str] = {
+    "flat": (
+        "the equation at this point; the pixel, flat as GL draws it with glShadeModel(GL_FLAT), is the colour of "
+        "the triangle's last vertex"
+    ),
     "per_vertex": (
         "the equation at this point; the pixel, per vertex as GL 1.x/2.1 draws it, blends the vertices' colours"
     ),

@@ -23,12 +23,15 @@ TESSELLATION_RANGE = (4, 256)
 ColorControl = Literal["single_color", "separate_specular_color"]
 Space = Literal["eye", "world"]
 ObjectKind = Literal["sphere", "teapot", "torus", "cube", "plane"]
-Shading = Literal["per_vertex", "per_fragment"]
+Shading = Literal["flat", "per_vertex", "per_fragment"]
 
 COLOR_CONTROLS: tuple[ColorControl, ...] = ("single_color", "separate_specular_color")
 SPACES: tuple[Space, ...] = ("eye", "world")
 OBJECTS: tuple[ObjectKind, ...] = ("sphere", "teapot", "torus", "cube", "plane")
-SHADINGS: tuple[Shading, ...] = ("per_vertex", "per_fragment")
+SHADINGS: tuple[Shading, ...] = ("flat", "per_vertex", "per_fragment")
+# Flat shading colours a whole triangle with one vertex's lit colours: for independent triangles (GL_TRIANGLES)
+# triangle i takes vertex 3i, its last (GL 2.1 §2.14.7; GL 3.2's GL_LAST_VERTEX_CONVENTION, the default).
+PROVOKING_VERTEX = 2  # of a triangle's three vertices, in index-buffer order
 TERM_NAMES: tuple[str, ...] = (
     "emission", "global_ambient", "ambient", "diffuse", "specular", "attenuation", "spot",
 )
@@ -124,6 +127,8 @@ class View:
     """What is drawn and how."""
 
     object: ObjectKind = "sphere"
+    # "flat": glShadeModel(GL_FLAT), one colour per triangle; "per_vertex": Gouraud, GL's default (GL_SMOOTH);
+    # "per_fragment": the same equation at every pixel, which GL 1.x/2.1 does not draw
     shading: Shading = "per_fragment"
     tessellation: int = 64
     background: list[float] = field(default_factory=lambda: [0.1, 0.1, 0.1])  # RGB, no gamma

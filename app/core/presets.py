@@ -1,4 +1,5 @@
-"""Presets: JSON files in format version 1 (design.md) to and from a Scene, with one-line errors.
+"""Presets: JSON files in format version 1 or 2 (design.md; version 2 adds flat shading) to and from a Scene,
+with one-line errors.
 
 Pure core: must not import moderngl, glfw or imgui_bundle (a test checks it).
 """
@@ -59,7 +60,13 @@ from app.core.model import (
 from app.core.resources import presets_dir
 
 FORMAT = "lighting-lab-preset"
-VERSION = 1
+VERSION = 2  # the newest format version this Lighting Lab reads
+FIRST_VERSION = 1
+# The format version that brought each shading in (the others are version 1's). A preset is written with the
+# lowest version that holds it, so an older Lighting Lab still opens every preset that does not use "flat"
+# and refuses one that does, saying it is from a newer Lighting Lab (design.md: "a file from a newer version
+# is refused with a message that says so").
+SHADING_SINCE_VERSION = {"flat": 2}
 MAX_PRESET_BYTES = 1024 * 1024  # a larger file is refused before it is parsed
 
 # The keys of each object, in the order of design.md's example; dumps writes them in this order.
@@ -144,7 +151,7 @@ def loads(text: str, source: str = "<text>") -> Scene:
     text = text.removeprefix("\ufeff")  # a UTF-8 byte order mark, as some Windows editors write
     if not text.strip():
         _fail(source, "", f'is empty; a preset is one JSON object {{"format": "{FORMAT}", "version": '
-              f'{VERSION}, ...}}')
+              f'{FIRST_VERSION}, ...}}')
     try:
         data = parse_json(text)
     except json.JSONDecodeError as error:
@@ -195,8 +202,8 @@ def _parse_int(text: str) -> int | float:
 def read_scene(source: str, data: object) -> Scene:
     if not isinstance(data, dict):
         _fail(source, "", f"the top level is {describe(data)}, not an object; a preset is one JSON object "
-              f'{{"format": "{FORMAT}", "version": {VERSION}, ...}}')
-    _check_format_and_version(source, data)
+              f'{{"format": "{FORMAT}", "version": {FIRST_VERSION}, ...}}')
+    version = _check_format_and_version(source, data)
     top = Section(source, "", data, _TOP_KEYS)
     top.string("$schema", "")  # where an editor finds the JSON Schema; nothing for the scene
     return Scene(
@@ -206,30 +213,32 @@ def read_scene(source: str, data: object) -> Scene:
         light_model=_read_light_model(top.section("light_model", _LIGHT_MODEL_KEYS)),
         lights=_read_lights(top),
         terms=_read_terms(top.section("terms", TERM_NAMES)),
-        view=_read_view(top.section("view", _VIEW_KEYS)),
+        view=_read_view(top.section("view", _VIEW_KEYS), version),
         camera=_read_camera(top.section("camera", _CAMERA_KEYS)),
     )
 
 
-def _check_format_and_version(source: str, data: dict[str, object]) -> None:
-    """Checked before anything else: a newer file may hold keys this version does not know."""
+def _check_format_and_version(source: str, data: dict[str, object]) -> int:
+    """Checked before anything else: a newer file may hold keys this version does not know. Returns the
+    file's version."""
     if "format" not in data:
         _fail(source, "format", f'missing; a Lighting Lab preset starts with "format": "{FORMAT}"')
     if data["format"] != FORMAT:
         _fail(source, "format", f'{describe(data["format"])} is not "{FORMAT}", so this is not a '
               "Lighting Lab preset; choose a preset file")
     if "version" not in data:
-        _fail(source, "version", f'missing; add "version": {VERSION}')
+        _fail(source, "version", f'missing; add "version": {FIRST_VERSION}')
     version = data["version"]
     if isinstance(version, bool) or not isinstance(version, int):
-        _fail(source, "version", f'{describe(version)} is not an integer; write "version": {VERSION} '
+        _fail(source, "version", f'{describe(version)} is not an integer; write "version": {FIRST_VERSION} '
               "(no quotes)")
     if version > VERSION:
-        _fail(source, "version", f"{version} is from a newer Lighting Lab (this one reads version "
-              f"{VERSION}); upgrade Lighting Lab to open this preset")
-    if version < VERSION:
-        _fail(source, "version", f'{version} is not allowed; the first version is {VERSION}, write '
-              f'"version": {VERSION}')
+        _fail(source, "version", f"{version} is from a newer Lighting Lab (this one reads versions "
+              f"{FIRST_VERSION}–{VERSION}); upgrade Lighting Lab to open this preset")
+    if version < FIRST_VERSION:
+        _fail(source, "version", f'{version} is not allowed; the first version is {FIRST_VERSION}, write '
+              f'"version": {FIRST_VERSION}')
+    return version
 
 
 def _read_materials(section: Section) -> Materials:
@@ -302,11 +311,18 @@ def _read_terms(section: Section) -> Terms:
     return Terms(**{name: section.boolean(name, getattr(default, name)) for name in TERM_NAMES})
 
 
-def _read_view(section: Section) -> View:
+def _read_view(section: Section, version: int) -> View:
     default = View()
+    kind = section.choice("object", default.object, OBJECTS)
+    shading = section.choice("shading", default.shading, SHADINGS)
+    since = SHADING_SINCE_VERSION.get(shading, FIRST_VERSION)
+    if since > version:
+        older = [name for name in SHADINGS if SHADING_SINCE_VERSION.get(name, FIRST_VERSION) <= version]
+        section.fail("shading", f'"{shading}" needs "version": {since} (version {version} has '
+                     f'{_quoted(older, quote=chr(34))} only); write "version": {since}')
     return View(
-        object=section.choice("object", default.object, OBJECTS),
-        shading=section.choice("shading", default.shading, SHADINGS),
+        object=kind,
+        shading=shading,
         tessellation=section.integer("tessellation", default.tessellation, _in_range(TESSELLATION_RANGE)),
         background=section.vector("background", default.background, (3,), _RGB),
     )
@@ -529,11 +545,16 @@ def _dumps(scene: Scene, source: str, schema: str) -> str:
     return _format_json(data) + "\n"
 
 
+def written_version(scene: Scene) -> int:
+    """The lowest format version that holds `scene`: 2 where it is shaded flat, else 1."""
+    return SHADING_SINCE_VERSION.get(scene.view.shading, FIRST_VERSION)
+
+
 def _scene_to_json(scene: Scene) -> dict[str, object]:
     material, model, view, camera = scene.material, scene.light_model, scene.view, scene.camera
     return {
         "format": FORMAT,
-        "version": VERSION,
+        "version": written_version(scene),
         "name": scene.name,
         "notes": scene.notes,
         "material": {"front": _material_to_json(material.front), "back": _material_to_json(material.back)},

@@ -25,6 +25,9 @@ from app.core.term_switches import ADDITIVE_TERMS
 UNIFORM_SHADERS = "LIGHTING_LAB_UNIFORM_SHADERS"
 FACTOR_VIEWS: dict[FactorView | None, int] = {None: 0, "attenuation": 1, "spot": 2}  # lighting.glsl's factor_view
 MAX_CACHED_VARIANTS = 96  # random edits (app/soak.py) must not fill the GPU with programs
+# The #defines a shading adds to its shaders' source, in a variant and in the uniform-driven fallback alike:
+# flat is the per-vertex pair with flat vertex colours (shaders/lighting.glsl, FLAT_SHADING).
+SHADING_DEFINES: dict[str, dict[str, str]] = {"flat": {"FLAT_SHADING": ""}}
 # Why compiled variants are not kept on disk by this module (bench prints it): say so rather than fake it.
 PROGRAM_BINARY_NOTE = (
     "variants are not stored with glProgramBinary: moderngl 5.13 exposes neither glGetProgramBinary nor "
@@ -87,7 +90,7 @@ class Variant:
         """The #defines of this variant, named as shaders/lighting.glsl reads them."""
         glsl = {True: "true", False: "false"}
         slots = range(max(self.light_count, 1))  # GLSL has no empty arrays: one unread entry for no light
-        defines = {"SPECIALISED": "", "LIGHT_COUNT": str(self.light_count),
+        defines = {**SHADING_DEFINES.get(self.shading, {}), "SPECIALISED": "", "LIGHT_COUNT": str(self.light_count),
                    "POSITIONAL_LIGHTS": ", ".join(glsl[bool(self.positional >> slot & 1)] for slot in slots),
                    "SPOT_LIGHTS": ", ".join(glsl[bool(self.spot >> slot & 1)] for slot in slots)}
         defines |= {f"TERM_{name.upper()}": glsl[on] for name, on in zip(TERM_NAMES, self.terms, strict=True)}
@@ -125,7 +128,7 @@ def variant_for(scene: Scene, shading: Shading, factor_view: FactorView | None =
 
 def variants_to_warm(scene: Scene, lens: Lens) -> list[Variant]:
     """The variants that draw `scene` as `lens` shows it and one toggle away from it, nearest first, each once:
-    the scene itself; in the other shading; each term switched; each additive term soloed; all terms on; each
+    the scene itself; in each other shading; each term switched; each additive term soloed; all terms on; each
     factor shown (or no longer shown); each light-model flag switched; then for each light: switched on or off,
     directional or positional, with a cone or without."""
     shading: Shading = lens.shading or scene.view.shading

@@ -22,19 +22,23 @@ from app.core.resources import shaders_dir
 from app.core.state import FIGURE, Lens
 from app.gpu.programs import (
     FACTOR_VIEWS,
+    SHADING_DEFINES,
     Variant,
     VariantCache,
     load_shader_source,
     uniform_shaders_forced,
     variant_for,
     variants_to_warm,
+    with_defines,
 )
 from app.gpu.uniforms import lighting_block
 
 GL_VERSION_REQUIRED = 330
-# Each program's vertex and fragment shader in shaders/. The probe shares per_fragment's vertex stage, so
-# it sees the very position and normal that per-pixel shading lights.
+# Each program's vertex and fragment shader in shaders/. Flat is the per-vertex pair compiled with
+# programs.SHADING_DEFINES["flat"]. The probe shares per_fragment's vertex stage, so it sees the very position
+# and normal that per-pixel shading lights.
 PROGRAMS = {
+    "flat": ("per_vertex.vert", "per_vertex.frag"),
     "per_vertex": ("per_vertex.vert", "per_vertex.frag"),
     "per_fragment": ("per_fragment.vert", "per_fragment.frag"),
     "marker": ("marker.vert", "marker.frag"),
@@ -154,7 +158,7 @@ class Renderer:
                 f"OpenGL {ctx.version_code // 100}.{ctx.version_code % 100 // 10} found; Lighting Lab needs 3.3. "
                 "Update the graphics driver, or run with Mesa (LIBGL_ALWAYS_SOFTWARE=1).")
         self.ctx = ctx
-        self.programs: dict[str, moderngl.Program] = {}  # by PROGRAMS' names; per_vertex/per_fragment: the fallback
+        self.programs: dict[str, moderngl.Program] = {}  # by PROGRAMS' names; the shadings' names: the fallback
         self.specialised = not uniform_shaders_forced() if specialised is None else specialised
         self.variants = VariantCache(ctx, self._drop_vertex_arrays)
         self.shader_error: str | None = None
@@ -182,6 +186,8 @@ class Renderer:
             sources = {name: (load_shader_source(folder / vertex), load_shader_source(folder / fragment))
                        for name, (vertex, fragment) in PROGRAMS.items()}
             for name, (vertex, fragment) in sources.items():
+                if name in SHADING_DEFINES:
+                    vertex, fragment = (with_defines(source, SHADING_DEFINES[name]) for source in (vertex, fragment))
                 new_programs[name] = self.ctx.program(vertex_shader=vertex, fragment_shader=fragment)
             check = VariantCache(self.ctx, lambda variant: None)  # the defines' code paths must compile too
             check.set_sources({shading: sources[shading] for shading in SHADINGS})
@@ -369,6 +375,7 @@ class Renderer:
         self.ctx.enable(moderngl.DEPTH_TEST)
         self.ctx.disable(moderngl.CULL_FACE | moderngl.BLEND)
         self.ctx.front_face = "ccw"
+        self.ctx.provoking_vertex = moderngl.LAST_VERTEX_CONVENTION  # flat shading's vertex, as GL 2.1 has it
         framebuffer.clear(*clear_color, depth=1.0)
 
     def _draw_markers(self, scene: Scene, aspect: float) -> None:

@@ -91,14 +91,13 @@ class ProbeView:
             wrapped(line)
 
     def _shown(self, state: LabState, readout: analysis.Readout) -> None:
-        """The colour the 3D view shows at the pin beside the equation's; per vertex, the vertices' blend."""
+        """The colour the 3D view shows at the pin beside the equation's; per vertex the vertices' blend, flat
+        the provoking vertex's colour."""
         shown = state.pin_pixel
         if shown is None:
             imgui.text_disabled("The pin is hidden from this view (behind the object or off the image).")
             return
-        blend = None
-        if state.shading == "per_vertex":
-            blend = analysis.triangle_blend(state.scene, shown.triangle, readout.position, readout.face)
+        blend = analysis.pixel_blend(state.scene, state.shading, shown.triangle, readout.position, readout.face)
         _swatch(np.array(shown.rgb) / 255.0, hello_imgui.em_size())
         imgui.same_line()
         imgui.begin_group()
