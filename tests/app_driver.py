@@ -56,6 +56,13 @@ def settle(ctx: Context, frames: int = 4) -> None:
     ctx.yield_(frames)
 
 
+def choose_shading(ctx: Context, label: str) -> None:
+    """Pick a shading ("flat", "per-vertex", "per-fragment") in the 3D view's toolbar combo."""
+    ctx.set_ref("//Viewport")
+    ctx.combo_click(f"##shading/{label}")
+    ctx.set_ref("")
+
+
 def sphere_pixel(app: LightingLab, normal_world: np.ndarray) -> tuple[tuple[int, int], np.ndarray]:
     """Where the unit sphere's point with this outward normal lands in the viewport image, and what
     the numpy equation says its colour is there (eye space from the scene camera)."""
@@ -195,7 +202,7 @@ def scenario_factor_view(ctx: Context, app: LightingLab, out: Path, checks: Chec
     surface = np.abs(image - background).max(axis=2) > 1
     checks.check(int(((lit < 2) & surface).sum()) > 5000, "the plane outside the cone is black: no ambient")
     testing.capture(ctx, str(out / "app-factor-view.png"))
-    ctx.item_click("//**/per-vertex")
+    choose_shading(ctx, "per-vertex")
     settle(ctx, 3)
     checks.check(int((viewport_image(ctx, app).max(axis=2) > 200).sum()) == 0,
                  "per vertex the cone falls between the vertices: spot_i is 0 at all of them")
@@ -703,7 +710,7 @@ def scenario_probe(ctx: Context, app: LightingLab, out: Path, checks: Checks) ->
     shown = app.state.pin_pixel
     checks.check(shown is not None and np.allclose(np.array(shown.rgb) / 255.0, pixels[1], atol=0.5 / 255),
                  f"the Probe view's shown colour is the image's pixel at the pin: {shown}")
-    ctx.item_click("//**/per-vertex")
+    choose_shading(ctx, "per-vertex")
     settle(ctx, 4)
     shown = app.state.pin_pixel
     pinned = analysis.pinned_readout(app.state.scene, lens.pin)
@@ -713,6 +720,19 @@ def scenario_probe(ctx: Context, app: LightingLab, out: Path, checks: Checks) ->
                      f"per vertex the three vertices' blend {blend.color[:3].round(3)} is the pixel {shown.rgb}")
     else:
         checks.check(False, "per vertex the pin's pixel and readout are there")
+    choose_shading(ctx, "flat")
+    settle(ctx, 4)
+    shown = app.state.pin_pixel
+    pinned = analysis.pinned_readout(app.state.scene, lens.pin)
+    checks.check(app.state.scene.view.shading == "flat", "the toolbar's shading combo picked flat")
+    if shown is not None and pinned is not None:
+        flat = analysis.pixel_blend(app.state.scene, "flat", shown.triangle, pinned.position, pinned.face)
+        checks.check(flat is not None and float(np.abs(flat.color[:3] - np.array(shown.rgb) / 255.0).max())
+                     <= 2 / 255, f"flat the triangle's last vertex's colour is the pixel {shown.rgb}")
+    else:
+        checks.check(False, "flat the pin's pixel and readout are there")
+    choose_shading(ctx, "per-vertex")
+    settle(ctx, 4)
     ctx.window_focus("//Probe")
     settle(ctx, 3)
     testing.capture(ctx, str(out / "app-probe-vectors.png"))

@@ -12,11 +12,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from app.core import presets, term_switches
+from app.core import analysis, presets, term_switches
 from app.core.camera import orbit, projection_matrix, view_matrix
 from app.core.geometry import build_mesh
 from app.core.lighting import evaluate, eye_space_lights, eye_vector, half_vector, light_vector
-from app.core.model import TERM_NAMES, Scene
+from app.core.model import PROVOKING_VERTEX, SHADINGS, TERM_NAMES, Scene
 from app.core.state import Lens
 from app.gpu.renderer import Renderer
 from tests.conftest import PRESETS, REPO
@@ -70,7 +70,7 @@ LESSON_STEMS = [
     "01-emission-alone", "02-global-ambient-only", "03-lambert-diffuse", "04-specular-low-shininess",
     "05-specular-high-shininess", "06-infinite-viewer", "07-local-viewer", "08-attenuation",
     "09-spot-per-vertex-coarse", "10-spot-per-fragment", "11-light-behind-surface", "12-directional-spot",
-    "13-two-sided", "14-separate-specular", "15-eye-vs-world-light", "16-coloured-lights",
+    "13-two-sided", "14-separate-specular", "15-eye-vs-world-light", "16-coloured-lights", "17-flat-shading",
 ]
 KEY_HELP = ("1–7 toggle emission, global ambient, ambient, diffuse, specular, attenuation, spot; "
             "Shift+1–5 solo one of the first five; 0 turns all on")
@@ -233,11 +233,13 @@ def test_material_preset_is_lit_as_in_teapots_c(path: Path) -> None:
 # unless the sentence names the other one.
 
 SHADING_SENTENCE = {
+    "flat": "Shading: flat (glShadeModel(GL_FLAT)), as GL 1.x/2.1 draws it with that setting.",
     "per_vertex": "Shading: per vertex (Gouraud), as GL 1.x/2.1 draws it.",
     "per_fragment": "Shading: per fragment, the same equation at every pixel, which GL 1.x/2.1 does not do",
 }
 PER_FRAGMENT_LESSONS = {"04-specular-low-shininess", "05-specular-high-shininess", "10-spot-per-fragment",
                         "11-light-behind-surface"}
+FLAT_LESSONS = {"17-flat-shading"}
 
 
 def press(scene: Scene, *keys: str) -> Scene:
@@ -281,12 +283,16 @@ def brightness(pixels: np.ndarray) -> np.ndarray:
 
 def test_each_lesson_says_which_shading_its_picture_is() -> None:
     """GL 1.x/2.1 lights per vertex; a per-fragment lesson says so, and why it is per fragment."""
+    assert set(SHADING_SENTENCE) == set(SHADINGS)
     for stem in LESSON_STEMS:
+        expected = ("per_fragment" if stem in PER_FRAGMENT_LESSONS else "flat" if stem in FLAT_LESSONS
+                    else "per_vertex")
         scene = lesson(stem)
-        assert scene.view.shading == ("per_fragment" if stem in PER_FRAGMENT_LESSONS else "per_vertex"), stem
+        assert scene.view.shading == expected, stem
         assert SHADING_SENTENCE[scene.view.shading] in scene.notes, stem
-        other = "per_fragment" if scene.view.shading == "per_vertex" else "per_vertex"
-        assert SHADING_SENTENCE[other] not in scene.notes, stem
+        for other in SHADINGS:
+            if other != scene.view.shading:
+                assert SHADING_SENTENCE[other] not in scene.notes, stem
         if scene.view.shading == "per_fragment":
             assert "per-vertex" in scene.notes, f"{stem}: say what GL's per-vertex picture shows"
 
@@ -824,6 +830,81 @@ def test_16_each_coloured_light_adds_its_own_hue_and_all_three_make_a_grey(rende
     assert np.abs(centre - c[facing] * 255).max() <= 2
 
 
+def test_17_flat_each_triangle_is_its_last_vertexs_colour_and_the_highlight_whole_triangles(
+        renderer: Renderer) -> None:
+    """Every triangle one colour, its last vertex's; the highlight a few whole triangles, those whose last vertex
+    is the brightest vertex, on one side of it; dragging light 0 makes them jump to other triangles."""
+    from tests.test_shaders import SIZE as ID_SIZE
+    from tests.test_shaders import triangle_ids
+
+    scene = lesson("17-flat-shading")
+    assert (scene.view.object, scene.view.shading, scene.view.tessellation) == ("sphere", "flat", 16)
+    mesh = build_mesh("sphere", 16)
+    last = mesh.indices[:, PROVOKING_VERTEX]
+    highlights = []
+    for position in ([1.0, 0.8, 0.6, 0.0], [0.0, 1.0, 1.0, 0.0], [-1.0, 0.0, 1.0, 0.0]):  # light 0 dragged
+        moved = scene.copy()
+        moved.lights[0].position = position
+        target = renderer.create_target(ID_SIZE)
+        try:
+            renderer.render(moved, target.framebuffer, Lens(show_lights=False))
+            pixels = target.read_rgb().astype(np.int16)
+        finally:
+            renderer.release_target(target)
+        ids = triangle_ids(renderer.ctx, moved, mesh)
+        inside = ids > 0  # pixels whose 3×3 neighbourhood lies in one triangle
+        for dy in (-1, 0, 1):
+            for dx in (-1, 0, 1):
+                inside &= np.roll(np.roll(ids, dy, axis=0), dx, axis=1) == ids
+        triangles = ids[inside] - 1
+        _, V, n = mesh_in_eye_space(moved)
+        vertex_colours = np.round(evaluate(moved, V, n).color[:, :3] * 255.0)
+        # Each triangle one colour: the equation at its last vertex.
+        assert np.abs(pixels[inside] - vertex_colours[last[triangles]]).max() <= 1
+        seen = np.unique(triangles)
+        value = vertex_colours.sum(axis=1)
+        brightest = value[np.unique(mesh.indices[seen])].max()
+        bright = set(np.unique(triangles[brightness(pixels[inside]) >= brightest - 3]).tolist())
+        assert 1 <= len(bright) <= 4, bright
+        assert all(value[last[t]] >= brightest - 3 for t in bright), "their last vertex is the brightest"
+        # On one side of it: a triangle with the brightest vertex as its first or second corner is darker.
+        corners = {int(v) for t in bright for v in mesh.indices[t] if value[v] >= brightest - 3}
+        beside = [t for t in seen if set(mesh.indices[t][:PROVOKING_VERTEX].tolist()) & corners and t not in bright]
+        assert beside and all(value[last[t]] < brightest - 30 for t in beside)
+        highlights.append(frozenset(bright))
+    assert len(set(highlights)) == 3, "the bright facets jump to other triangles as the light moves"
+    # Pin a point: the Probe lists the triangle's three vertices and marks the last, whose colour the pixel is.
+    hit = renderer.probe_hit(scene, ID_SIZE, (ID_SIZE[0] // 2, ID_SIZE[1] // 2))
+    assert hit is not None
+    blend = analysis.pixel_blend(scene, "flat", hit.triangle, hit.position, hit.face)
+    assert blend is not None
+    lines = analysis.blend_lines(blend)
+    assert [line.startswith("  vertex ") for line in lines] == [False, True, True, True, False]
+    assert "← provoking" in lines[3] and f"#{last[hit.triangle]}" in lines[3]
+
+
+def test_17_per_vertex_the_facets_are_gone_and_a_finer_mesh_brings_flat_closer(renderer: Renderer) -> None:
+    scene = lesson("17-flat-shading")
+
+    def largest_step(pixels: np.ndarray, mask: np.ndarray) -> int:
+        """The largest colour step between neighbouring pixels inside the object."""
+        inner = mask & np.roll(mask, 1, 0) & np.roll(mask, -1, 0) & np.roll(mask, 1, 1) & np.roll(mask, -1, 1)
+        steps = np.maximum(np.abs(pixels - np.roll(pixels, 1, 1)).max(axis=2),
+                           np.abs(pixels - np.roll(pixels, 1, 0)).max(axis=2))
+        return int(steps[inner].max())
+
+    flat, smooth = picture(renderer, scene), picture(renderer, scene, "per_vertex")
+    mask = object_mask(flat, scene) & object_mask(smooth, scene)
+    assert largest_step(flat, mask) > 60 and largest_step(smooth, mask) < 15  # facets, then none
+    finer = scene.copy()
+    finer.view.tessellation = 64
+    fine_flat, fine_smooth = picture(renderer, finer), picture(renderer, finer, "per_vertex")
+    fine_mask = object_mask(fine_flat, finer) & object_mask(fine_smooth, finer)
+    coarse_gap = np.abs(flat - smooth).max(axis=2)[mask].mean()
+    fine_gap = np.abs(fine_flat - fine_smooth).max(axis=2)[fine_mask].mean()
+    assert fine_gap < 0.5 * coarse_gap, (coarse_gap, fine_gap)
+
+
 # ---- the texts a student sees ----
 
 INTERNAL_CITATIONS = [
@@ -868,7 +949,8 @@ def test_the_readme_says_which_shading_each_picture_is() -> None:
     for stem in LESSON_STEMS:
         (row,) = [line for line in text.splitlines() if line.startswith(f"| {int(stem[:2])} · ")]
         shading = row.split("|")[3].strip()
-        expected = "per vertex (GL)" if lesson(stem).view.shading == "per_vertex" else "per fragment"
+        expected = {"flat": "flat (GL)", "per_vertex": "per vertex (GL)", "per_fragment": "per fragment"}[
+            lesson(stem).view.shading]
         assert shading == expected, stem
         assert f"presets/pictures/{stem}.png" in row
     (caption,) = [p for p in text.split("\n\n") if "`presets/opengl-defaults.json` (GL's initial state" in p]

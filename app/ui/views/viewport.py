@@ -534,12 +534,19 @@ def toolbar(state: LabState) -> None:
                                             "tess. %d", imgui.SliderFlags_.always_clamp)
     imgui.set_item_tooltip("Tessellation: how finely the object is cut into triangles. Per vertex, GL lights only "
                            "the vertices, so a coarse mesh shows it.")
-    for shading in SHADINGS:
-        label = shading.replace("_", "-")
-        next_item(imgui.get_frame_height() + label_gap + text_width(label).x)
-        if imgui.radio_button(label, view.shading == shading):
-            view.shading = shading
-        imgui.set_item_tooltip(help_text.SHADING[shading])
+    # One combo, not a radio button a shading: three radios would push the toolbar onto a third line at 2×.
+    labels = {shading: shading.replace("_", "-") for shading in SHADINGS}
+    shading_width = (max(text_width(f"shading: {label}").x for label in labels.values())
+                     + imgui.get_frame_height() + 2 * imgui.get_style().frame_padding.x)
+    next_item(shading_width)
+    imgui.set_next_item_width(shading_width)
+    if imgui.begin_combo("##shading", f"shading: {labels[view.shading]}"):
+        for shading, label in labels.items():
+            if imgui.selectable(label, view.shading == shading)[0]:
+                view.shading = shading
+            imgui.set_item_tooltip(help_text.SHADING[shading])
+        imgui.end_combo()
+    imgui.set_item_tooltip(help_text.SHADING[view.shading])
     next_item(text_width("Reset view").x + 2 * imgui.get_style().frame_padding.x)
     if imgui.button("Reset view"):  # the camera the scene was opened or saved with (GL's default for new ones)
         state.scene.camera = copy.deepcopy(state.document.saved_scene.camera)
