@@ -243,6 +243,8 @@ class Renderer:
             return 0
         start = time.perf_counter()
         cold = [variant for variant in variants_to_warm(scene, lens) if variant not in self.variants]
+        if not cold:
+            return 0
         target = RenderTarget(self.ctx, (8, 8))  # the viewport's formats: 8-bit RGBA and a depth buffer
         try:
             while cold and (seconds is None or time.perf_counter() - start < seconds):
