@@ -18,6 +18,7 @@ from typing import Any, NoReturn
 import numpy as np
 
 from app.core.camera import projection_matrix, view_matrix
+from app.core.export_c import scene_as_gl_state as scene_with_terms_as_gl_state  # the export maps switches so too
 from app.core.geometry import build_mesh
 from app.core.model import MAX_LIGHTS, Material, Scene
 
@@ -460,38 +461,3 @@ def _load_material(GL: ModuleType, gl_face: int, material: Material) -> None:
     GL.glMaterialfv(gl_face, GL.GL_DIFFUSE, _rgba(material.diffuse))
     GL.glMaterialfv(gl_face, GL.GL_SPECULAR, _rgba(material.specular))
     GL.glMaterialf(gl_face, GL.GL_SHININESS, float(material.shininess))
-
-
-def scene_with_terms_as_gl_state(scene: Scene) -> Scene:
-    """A copy of `scene` with every term switch on and the switched-off terms zeroed in GL state instead.
-
-    GL 2.1 §2.14.1 (spec.md §1.3) term by term:
-    emission off        ⇔ e_cm.rgb = 0, both faces (alpha comes from d_cm, so e_cm.a is kept);
-    global_ambient off  ⇔ a_cs.rgb = 0 (a_cm*a_cs is its only use);
-    ambient off         ⇔ a_cli.rgb = 0 for every light (a_cm*a_cli, the per-light ambient);
-    diffuse off         ⇔ d_cli.rgb = 0 (d_cm keeps its alpha, the lit alpha);
-    specular off        ⇔ s_cli.rgb = 0 (so c_sec = 0 as well);
-    attenuation off     ⇔ (k0, k1, k2) = (1, 0, 0), att_i = 1;
-    spot off            ⇔ spot cutoff 180, spot_i = 1.
-    """
-    gl_scene = scene.copy()
-    terms = gl_scene.terms
-    if not terms.emission:
-        for material in (gl_scene.material.front, gl_scene.material.back):
-            material.emission = [0.0, 0.0, 0.0, material.emission[3]]
-    if not terms.global_ambient:
-        gl_scene.light_model.ambient = [0.0, 0.0, 0.0, gl_scene.light_model.ambient[3]]
-    for light in gl_scene.lights:
-        if not terms.ambient:
-            light.ambient = [0.0, 0.0, 0.0, light.ambient[3]]
-        if not terms.diffuse:
-            light.diffuse = [0.0, 0.0, 0.0, light.diffuse[3]]
-        if not terms.specular:
-            light.specular = [0.0, 0.0, 0.0, light.specular[3]]
-        if not terms.attenuation:
-            light.constant_attenuation, light.linear_attenuation, light.quadratic_attenuation = 1.0, 0.0, 0.0
-        if not terms.spot:
-            light.spot_cutoff = 180.0
-    for name in vars(terms):
-        setattr(terms, name, True)
-    return gl_scene
