@@ -132,3 +132,12 @@ def test_a_light_off_the_image_is_pointed_at_from_its_edge(clip, expected) -> No
 
     got = edge_position(np.array(clip), (200, 100), 10.0)
     assert got == (None if expected is None else pytest.approx(expected))
+
+
+def test_vector_labels_that_would_pile_up_are_stacked_clear_of_each_other() -> None:
+    from app.ui.views.viewport import clear_of
+
+    placed: list[tuple[float, float, float, float]] = []
+    spots = [clear_of(placed, (100.0, 50.0, 40.0, 14.0)) for _ in range(3)]  # three vectors ending together
+    assert spots == [(100.0, 50.0), (100.0, 65.0), (100.0, 80.0)]
+    assert clear_of(placed, (300.0, 50.0, 40.0, 14.0)) == (300.0, 50.0)  # a label elsewhere stays put

@@ -254,6 +254,7 @@ class Viewport:
 
     def _vectors(self, state: LabState, origin: imgui.ImVec2, draw: imgui.ImDrawList, em: float) -> None:
         scene = state.scene
+        placed: list[tuple[float, float, float, float]] = []  # the labels drawn so far: none covers another
         for segment in self._segments(state):
             if segment.name not in state.lens.vectors:
                 continue
@@ -267,9 +268,13 @@ class Viewport:
             outline = imgui.color_convert_float4_to_u32(imgui.ImVec4(0, 0, 0, 0.8))
             _arrow(draw, start, end, outline, 5.0, em, segment.dashed)  # an outline keeps dark colours visible
             _arrow(draw, start, end, u32, 2.5, em, segment.dashed)
-            width = imgui.calc_text_size(segment.label).x
-            left = end.x + 0.3 * em if end.x + 0.3 * em + width < origin.x + self.size[0] else end.x - 0.3 * em - width
-            draw.add_text(imgui.ImVec2(left, end.y - 0.5 * em), u32, segment.label)  # inside the image
+            size = imgui.calc_text_size(segment.label)
+            right_room = end.x + 0.3 * em + size.x < origin.x + self.size[0]
+            left = end.x + 0.3 * em if right_room else end.x - 0.3 * em - size.x
+            x, y = clear_of(placed, (left, end.y - 0.5 * em, size.x, size.y))
+            draw.add_rect_filled(imgui.ImVec2(x - 0.15 * em, y), imgui.ImVec2(x + size.x + 0.15 * em, y + size.y),
+                                 theme.u32(theme.palette().legend_bg))  # readable on a bright surface too
+            draw.add_text(imgui.ImVec2(x, y), u32, segment.label)  # inside the image
 
     def _light_signs(self, scene: Scene, origin: imgui.ImVec2) -> None:
         """Every enabled light visible from every direction: its number beside its marker; a directional
@@ -443,6 +448,23 @@ def _arrow(draw: imgui.ImDrawList, start: imgui.ImVec2, end: imgui.ImVec2, colou
     ux, uy = dx / length * 0.6 * em, dy / length * 0.6 * em  # the head: 0.6 em long, 0.48 em wide
     draw.add_triangle_filled(end, imgui.ImVec2(end.x - ux + 0.4 * uy, end.y - uy - 0.4 * ux),
                              imgui.ImVec2(end.x - ux - 0.4 * uy, end.y - uy + 0.4 * ux), colour)
+
+
+def clear_of(placed: list[tuple[float, float, float, float]], label: tuple[float, float, float, float]
+             ) -> tuple[float, float]:
+    """Where a label (x, y, width, height) goes so that it covers none of the `placed` ones: moved down a
+    line at a time from where it wants to be (vectors that end near each other, as at a headlight, would
+    pile their labels up). Appends the label's final rectangle to `placed`; returns its (x, y)."""
+    x, y, width, height = label
+
+    def overlaps(other: tuple[float, float, float, float]) -> bool:
+        ox, oy, ow, oh = other
+        return x < ox + ow and ox < x + width and y < oy + oh and oy < y + height
+
+    while any(overlaps(other) for other in placed):
+        y = max(oy + oh for ox, oy, ow, oh in placed if overlaps((ox, oy, ow, oh))) + 1.0
+    placed.append((x, y, width, height))
+    return x, y
 
 
 def edge_position(clip: np.ndarray, size: tuple[int, int], inset: float
