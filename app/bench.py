@@ -148,7 +148,7 @@ def main(argv: list[str] | None = None) -> None:
     print("Renderer.warm when a lesson opens (a new process; compile, and draw once, every variant a toggle needs):")
     warm_figures(report)
     print("the in-app frame during scripted drags (the real app, its Test Engine dragging the mouse, "
-          "1280×720 window, busy_scene), its parts medians of the app's own frame clock:")
+          "1280×720 window, busy_scene), its parts averaged by the app's own frame clock:")
     drag_figures(report)
     if not args.no_idle:
         idle_cpu()
@@ -414,7 +414,7 @@ def drag_figures(report: Report) -> None:
     alone = results["scene_alone"]
     width, height = results["viewport"]
     for name in ("slider", "orbit"):
-        parts = results[name]["medians"]
+        parts = results[name]["averages"]
         what = "s_rm slider drag" if name == "slider" else "orbit drag"
         report.add(Figure(f"in-app frame, {what} ({results[name]['frames']} frames)", parts["frame"],
                           f"the scene pass alone at {width}×{height}", alone))

@@ -61,7 +61,7 @@ def main(out: Path) -> int:
                                                        viewport.image_origin[1] + viewport.size[1] * 0.5))):
                 app.clock.frames.clear()
                 drag(ctx, start, 1.0 if name == "slider" else 2.0, FRAMES)
-                results[name] = {"medians": app.clock.medians(FRAMES), "frames": len(app.clock.frames)}
+                results[name] = {"averages": app.clock.averages(FRAMES), "frames": len(app.clock.frames)}
             times: list[float] = []
 
             def scene_alone() -> None:  # the same pass, on the GUI thread, with nothing else in the frame

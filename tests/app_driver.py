@@ -404,7 +404,7 @@ def scenario_presentation(ctx: Context, app: LightingLab, out: Path, checks: Che
 
     ctx.menu_click("//##MainMenuBar/View/Frame time")
     settle(ctx, 8)
-    parts = app.clock.medians()
+    parts = app.clock.averages()
     checks.check(app.state.show_frame_time and parts.get("frame", 0.0) > 0.0 and set(parts) == {
         "scene", "ui_build", "ui_draw", "swap", "frame"}, f"View > Frame time: the status line reads out {parts}")
     ctx.menu_click("//##MainMenuBar/View/Frame time")

@@ -79,5 +79,5 @@ def test_the_frame_clock_splits_each_frame_into_its_parts(monkeypatch) -> None:
                                    "frame": 0.015})
     assert second == pytest.approx({"scene": 0.0, "ui_build": 0.020, "ui_draw": 0.001, "swap": 0.009,
                                     "frame": 0.030})
-    assert clock.medians()["frame"] == pytest.approx(0.0225)
+    assert clock.averages()["frame"] == pytest.approx(0.0225)
     assert clock.text().startswith("frame 22.5 ms: scene 3.0 · UI 12.0")

@@ -13,7 +13,7 @@ from collections import deque
 from dataclasses import dataclass, field
 
 PARTS = ("scene", "ui_build", "ui_draw", "swap")
-WINDOW = 120  # frames the readout takes its medians over
+WINDOW = 120  # frames the readout averages over
 
 
 @dataclass
@@ -48,18 +48,20 @@ class FrameClock:
                             "frame": now - self._start})
         self._start = None
 
-    def medians(self, last: int | None = None) -> dict[str, float]:
-        """The median of each part and of the whole frame ("frame") over the last `last` frames (all kept)."""
+    def averages(self, last: int | None = None) -> dict[str, float]:
+        """The mean of each part and of the whole frame ("frame") over the last `last` frames (all kept).
+        Means, not medians: the parts add up to the frame, and frames that skip the scene pass count as
+        they are (a median of a mix of frames with and without it is neither)."""
         frames = list(self.frames)[-last:] if last else list(self.frames)
         if not frames:
             return {}
-        return {name: statistics.median(frame[name] for frame in frames) for name in (*PARTS, "frame")}
+        return {name: statistics.fmean(frame[name] for frame in frames) for name in (*PARTS, "frame")}
 
     def text(self) -> str:
-        """The status line's readout: "frame 12.3 ms: scene 8.1 · UI 2.0 · draw 1.2 · swap 1.0 (medians)"."""
-        parts = self.medians()
+        """The status line's readout: "frame 12.3 ms: scene 8.1 · UI 2.0 · draw 1.2 · swap 1.0 (averages)"."""
+        parts = self.averages()
         if not parts:
             return "frame time: no frame measured yet"
         ms = {name: 1000.0 * seconds for name, seconds in parts.items()}
         return (f"frame {ms['frame']:.1f} ms: scene {ms['scene']:.1f} · UI {ms['ui_build']:.1f} · "
-                f"draw {ms['ui_draw']:.1f} · swap {ms['swap']:.1f} (medians of {len(self.frames)} frames)")
+                f"draw {ms['ui_draw']:.1f} · swap {ms['swap']:.1f} (averages of {len(self.frames)} frames)")

@@ -135,9 +135,11 @@ class LightingLab:
         for spec in VIEWS:
             dockable = hello_imgui.DockableWindow(spec.title, spec.dock, lambda title=spec.title: self._view_gui(title))
             dockable.can_be_closed = False
-            # Never a horizontal scrollbar: the views wrap and stack to their width (app/ui/layout.py).
+            # Never a horizontal scrollbar: the views wrap and stack to their width (app/ui/layout.py). The 3D
+            # view draws no background of its own: its picture covers it (a quarter of ImGui's draw on llvmpipe).
             dockable.imgui_window_flags = no_tabbing | (
-                0 if spec.scrolls else imgui.WindowFlags_.no_scrollbar | imgui.WindowFlags_.no_scroll_with_mouse)
+                0 if spec.scrolls else imgui.WindowFlags_.no_scrollbar | imgui.WindowFlags_.no_scroll_with_mouse
+                | imgui.WindowFlags_.no_background)
             dockable.focus_window_at_next_frame = spec.focus_at_start
             dockables.append(dockable)
         docking.dockable_windows = dockables
