@@ -272,9 +272,7 @@ class Viewport:
             right_room = end.x + 0.3 * em + size.x < origin.x + self.size[0]
             left = end.x + 0.3 * em if right_room else end.x - 0.3 * em - size.x
             x, y = clear_of(placed, (left, end.y - 0.5 * em, size.x, size.y))
-            draw.add_rect_filled(imgui.ImVec2(x - 0.15 * em, y), imgui.ImVec2(x + size.x + 0.15 * em, y + size.y),
-                                 theme.u32(theme.palette().legend_bg))  # readable on a bright surface too
-            draw.add_text(imgui.ImVec2(x, y), u32, segment.label)  # inside the image
+            _label(draw, imgui.ImVec2(x, y), segment.label, theme.palette(), u32)  # readable on a bright surface
 
     def _light_signs(self, scene: Scene, origin: imgui.ImVec2) -> None:
         """Every enabled light visible from every direction: its number beside its marker; a directional
@@ -518,13 +516,15 @@ def _end_on_sign(draw: imgui.ImDrawList, centre: imgui.ImVec2, radius: float, fi
                           thickness)
 
 
-def _label(draw: imgui.ImDrawList, where: imgui.ImVec2, text: str, colours: theme.Palette) -> None:
-    """A light's number on the legend's dark box."""
+def _label(draw: imgui.ImDrawList, where: imgui.ImVec2, text: str, colours: theme.Palette,
+           text_colour: int | None = None) -> None:
+    """A label over the 3D picture (a light's number, a vector's name) on the legend's dark box, in the
+    legend's text colour unless `text_colour` is given."""
     size = imgui.calc_text_size(text)
     pad = 0.15 * imgui.get_font_size()
     draw.add_rect_filled(imgui.ImVec2(where.x - pad, where.y), imgui.ImVec2(where.x + size.x + pad, where.y + size.y),
                          theme.u32(colours.legend_bg))
-    draw.add_text(where, theme.u32(colours.legend_text), text)
+    draw.add_text(where, theme.u32(colours.legend_text) if text_colour is None else text_colour, text)
 
 
 def toolbar(state: LabState) -> None:
