@@ -12,6 +12,7 @@ from pathlib import Path
 
 from app.core import presets, term_switches
 from app.core.files import one_line
+from app.core.i18n import _
 from app.core.state import LabState, Question
 
 
@@ -19,7 +20,8 @@ def open_preset(state: LabState, path: str | os.PathLike[str], shipped: bool = F
     """Open a preset now; on failure the loader's one-line message is the error and the scene stays."""
     document = state.document
     opener = document.open_shipped if shipped else document.open
-    ok = _file_action(state, lambda: opener(Path(path)), f"Opened {Path(path).name}", "Not opened")
+    done = _("Opened {name}").format(name=Path(path).name)
+    ok = _file_action(state, lambda: opener(Path(path)), done, _("Not opened"))
     if ok:
         state.switches.forget()
     return ok
@@ -56,9 +58,10 @@ def save_to(state: LabState, path: str | os.PathLike[str], overwrite: bool = Fal
                 then()
 
         state.question = Question(question, overwrite_then, can_save=False, proceed="overwrite")
-        state.status = f"Not saved yet: {question}"
+        state.status = _("Not saved yet: {question}").format(question=question)
         return False
-    return _file_action(state, lambda: state.document.save(target), f"Saved {target}", "Not saved")
+    done = _("Saved {path}").format(path=target)
+    return _file_action(state, lambda: state.document.save(target), done, _("Not saved"))
 
 
 def ask_save_as(state: LabState) -> None:
@@ -87,10 +90,10 @@ def guard(state: LabState, action: Callable[[], object]) -> None:
         action()
         return
     if document.path is not None:
-        text = f"{document.path.name} has unsaved changes. Discard them?"
+        text = _("{name} has unsaved changes. Discard them?").format(name=document.path.name)
     else:
-        text = "This scene has changes that are not saved in any file. Discard them?"
-    text += " Until you quit, Edit > Undo brings them back."
+        text = _("This scene has changes that are not saved in any file. Discard them?")
+    text += " " + _("Until you quit, Edit > Undo brings them back.")
     state.question = Question(text, action, can_save=document.path is not None)
 
 
@@ -110,7 +113,7 @@ def request_quit(state: LabState) -> bool:
     (everything else survives in the session)."""
     document = state.document
     if document.dirty and document.path is not None and not state.quit_confirmed:
-        state.question = Question(f"Save the changes to {document.path.name} before closing?",
+        state.question = Question(_("Save the changes to {name} before closing?").format(name=document.path.name),
                                   lambda: _confirm_quit(state), can_save=True)
         return False
     state.exit_requested = True
@@ -129,14 +132,14 @@ def ask_preset_folder(state: LabState) -> None:
 def add_preset_folder(state: LabState, folder: str | os.PathLike[str]) -> bool:
     path = Path(os.path.realpath(os.path.expanduser(folder)))  # a symbolic link loop is no folder: no raise
     if not path.is_dir():
-        state.error = one_line(f"{os.fsdecode(folder)} is not a folder; choose a folder that holds preset "
-                               "(.json) files")
+        state.error = one_line(_("{folder} is not a folder; choose a folder that holds preset (.json) files")
+                               .format(folder=os.fsdecode(folder)))
         return False
     folders = state.document.settings.preset_folders
     if str(path) not in folders:
         folders.append(str(path))
         state.document.save_session()
-    state.status = one_line(f"Added the preset folder {path}")
+    state.status = one_line(_("Added the preset folder {path}").format(path=path))
     return True
 
 

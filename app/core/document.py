@@ -22,6 +22,7 @@ from typing import TypeVar
 
 from app.core import presets
 from app.core.files import FileTooLarge, NotARegularFile, atomic_write_bytes, new_file, one_line, read_regular_file
+from app.core.i18n import LANGUAGES, _, lesson_text
 from app.core.model import Scene, check_range, opengl_defaults
 
 MAX_UNDO = 200
@@ -115,6 +116,7 @@ class Settings:
     ui_scale: float = 1.0
     high_contrast: bool = False
     preset_folders: list[str] = field(default_factory=list)
+    language: str | None = None  # "en", "ko" as chosen in View > Language; None: the system locale's
 
     def add_recent(self, path: Path) -> None:
         text = str(path.resolve())
@@ -169,7 +171,7 @@ class Document:
 
     @property
     def title(self) -> str:
-        name = self.path.name if self.path else (self.scene.name or "untitled")
+        name = self.path.name if self.path else (lesson_text(self.scene.name) if self.scene.name else _("untitled"))
         return f"{name}{' *' if self.dirty else ''} — Lighting Lab"
 
     # ---- editing ----
@@ -267,14 +269,17 @@ class Document:
         or another Lighting Lab wrote it, or the session's fingerprint is unknown).
         """
         target = Path(path)
-        reasons = []
-        if _read_only(target):
-            reasons.append("is read-only (it stays read-only)")
-        if self._changed_on_disk(target):
-            reasons.append("changed on disk since it was opened or last saved here")
-        if not reasons:
+        read_only, changed = _read_only(target), self._changed_on_disk(target)
+        if read_only and changed:
+            text = _("{name} is read-only (it stays read-only) and changed on disk since it was opened or last "
+                     "saved here. Overwrite it with this scene?")
+        elif read_only:
+            text = _("{name} is read-only (it stays read-only). Overwrite it with this scene?")
+        elif changed:
+            text = _("{name} changed on disk since it was opened or last saved here. Overwrite it with this scene?")
+        else:
             return None
-        return one_line(f"{target.name} {' and '.join(reasons)}. Overwrite it with this scene?")
+        return one_line(text.format(name=target.name))
 
     def _changed_on_disk(self, target: Path) -> bool:
         try:
@@ -315,12 +320,14 @@ class Document:
         try:
             writes = ((self.session_file, self._session_bytes()), (self.settings_file, self._settings_bytes()))
         except presets.PresetError as error:
-            return self._autosaved([f"nothing saved: the scene holds an illegal value ({error})"])
+            return self._autosaved([_("nothing saved: the scene holds an illegal value ({error})")
+                                    .format(error=error)])
         failures = []
-        for (file, data), what in zip(writes, ("the scene is", "the settings are"), strict=True):
+        for (file, data), what in zip(writes, (_("the scene is not saved"), _("the settings are not saved")),
+                                      strict=True):
             if file in self._held:
-                failures.append(f"{what} not saved: {file.name} was left as found, since it could not be moved "
-                                "aside; move it away and restart")
+                failures.append(_("{what}: {name} was left as found, since it could not be moved aside; move it "
+                                  "away and restart").format(what=what, name=file.name))
                 continue
             if self._written.get(file) == data:
                 continue
@@ -328,8 +335,8 @@ class Document:
                 self.home.mkdir(parents=True, exist_ok=True)
                 atomic_write_bytes(file, data)
             except OSError as error:
-                failures.append(f"{what} not saved: {file.name} could not be written in {self.home} "
-                                f"({error.strerror or error})")
+                failures.append(_("{what}: {name} could not be written in {folder} ({reason})").format(
+                    what=what, name=file.name, folder=self.home, reason=error.strerror or error))
             else:
                 self._written[file] = data
         return self._autosaved(failures)
@@ -338,8 +345,8 @@ class Document:
         if not failures:
             self.autosave_error = None
             return True
-        self.autosave_error = one_line(f"Autosave failed, {'; '.join(failures)} (retrying every "
-                                       f"{AUTOSAVE_RETRY_S:g} s)")
+        self.autosave_error = one_line(_("Autosave failed, {failures} (retrying every {seconds} s)").format(
+            failures="; ".join(failures), seconds=f"{AUTOSAVE_RETRY_S:g}"))
         self._retry_at = time.monotonic() + AUTOSAVE_RETRY_S
         return False
 
@@ -365,6 +372,8 @@ class Document:
             "recent_files": settings.recent_files,
             "preset_folders": settings.preset_folders,
         }
+        if settings.language is not None:  # absent: follow the system locale (files from before it load too)
+            record["language"] = settings.language
         return (json.dumps(record, indent=2) + "\n").encode("ascii")
 
     def restore_session(self) -> str | None:
@@ -406,6 +415,7 @@ class Document:
             ui_scale=fields.number("ui_scale", 1.0, _check_ui_scale, "reset to 1"),
             high_contrast=fields.boolean("high_contrast", False, "reset to false"),
             preset_folders=fields.paths("preset_folders", None),
+            language=fields.choice("language", tuple(LANGUAGES), "the system's language is used"),
         )
         if fields.problems:
             self._keep_beside(file, data, fields.problems)
@@ -513,7 +523,7 @@ MAX_SESSION_BYTES = 4 * presets.MAX_PRESET_BYTES  # two scenes, with room to spa
 MAX_SETTINGS_BYTES = presets.MAX_PRESET_BYTES
 _UNTITLED = "the scene is kept, untitled (use Save As)"
 _SESSION_KEYS = ("format", "version", "path", "fingerprint", "saved_scene", "scene")
-_SETTINGS_KEYS = ("format", "version", "ui_scale", "high_contrast", "recent_files", "preset_folders")
+_SETTINGS_KEYS = ("format", "version", "ui_scale", "high_contrast", "recent_files", "preset_folders", "language")
 _LEGACY_KEYS = ("path", "saved_scene")  # settings.json before the session record
 _FINGERPRINT = re.compile(r"sha256:[0-9a-f]{64}")
 _T = TypeVar("_T")
@@ -605,6 +615,14 @@ class _Fields:
 
     def boolean(self, key: str, default: bool, consequence: str) -> bool:
         return self._read(key, default, consequence, lambda section: section.boolean(key, default))
+
+    def choice(self, key: str, choices: tuple[str, ...], consequence: str) -> str | None:
+        """One of `choices`, or None if absent or not one of them (a problem naming the field)."""
+        value = self.record.get(key)
+        if value is None or value in choices:
+            return value if isinstance(value, str) else None
+        self.problems.append(f"{key}: {presets.describe(value)} is not one of {', '.join(choices)}; {consequence}")
+        return None
 
     def paths(self, key: str, limit: int | None) -> list[str]:
         """A list of absolute paths; a bad entry is dropped, the others kept (at most `limit`)."""
