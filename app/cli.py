@@ -2,6 +2,8 @@
 
     lighting-lab [PRESET.json]
     lighting-lab render PRESET.json -o OUT.png [--size WxH] [--shading flat|per_vertex|per_fragment]
+        [--view decomposition|clamp|split|compare|student-rule|phong] [--against B.json] [--split 0.5]
+        [--phong-variant half|reflection|half-clamped|reflection-clamped|gl] [--beside] [--per-light] [--wipe]
     lighting-lab probe PRESET.json --pixel X,Y [--size WxH] [--shading flat|per_vertex|per_fragment] [--json]
     lighting-lab export PRESET.json (--c OUT.c [--size WxH] | --c-snippet [OUT])
 
@@ -18,10 +20,19 @@ import os
 import sys
 from collections.abc import Callable, Sequence
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from app import __version__
+from app.core.equations import PHONG_VARIANTS
 from app.core.files import is_symlink_loop, kind_of, one_line
 from app.core.model import SHADINGS
+from app.core.views_state import FIGURE_VIEWS
+
+if TYPE_CHECKING:
+    import numpy as np
+
+    from app.core.model import Scene
+    from app.gpu.renderer import Renderer
 
 EXIT_BAD_INPUT = 2
 EXIT_NO_GL = 1
@@ -88,7 +99,34 @@ def _render_parser() -> argparse.ArgumentParser:
     parser.add_argument("--shading", choices=SHADINGS,
                         help="override the preset's shading mode (flat and per_vertex are what GL 1.x/2.1 "
                              "draws, with glShadeModel(GL_FLAT) and GL_SMOOTH)")
+    parser.add_argument("--view", choices=FIGURE_VIEWS,
+                        help="a figure instead of the plain picture: decomposition (the terms adding up), clamp "
+                             "(the pixels the clamp changes), split (per vertex | per fragment), compare (PRESET "
+                             "as A against --against B), student-rule (f_i keyed on n⊙ĥ_i, wrong), phong (the "
+                             "textbook formula). student-rule, phong and clamp write one picture at --size, "
+                             "over the same camera as the plain render, unless --beside")
+    parser.add_argument("--against", metavar="B.json", help="compare: the preset drawn as B")
+    parser.add_argument("--split", type=_fraction, default=0.5, metavar="0.5",
+                        help="split (and compare --wipe): the divider, 0–1 of the width (default 0.5)")
+    parser.add_argument("--phong-variant", choices=PHONG_VARIANTS, default="half",
+                        help="phong: the half vector H or the reflection vector R·V, f_att clamped to 1 or not; "
+                             "gl keeps every GL addition (default half: the textbook formula)")
+    parser.add_argument("--beside", action="store_true",
+                        help="student-rule, phong, clamp, split: the labelled figure beside GL's picture (or with "
+                             "the difference) instead of the picture alone")
+    parser.add_argument("--per-light", action="store_true", help="decomposition: each light's terms apart")
+    parser.add_argument("--wipe", action="store_true", help="compare: one picture wiped from A to B at --split")
     return parser
+
+
+def _fraction(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"'{text}' is not a number from 0 to 1, e.g. 0.5") from None
+    if not 0.0 <= value <= 1.0:
+        raise argparse.ArgumentTypeError(f"{text} is outside 0–1; 0 is the left edge, 1 the right")
+    return value
 
 
 def _probe_parser() -> argparse.ArgumentParser:
@@ -152,8 +190,12 @@ def render_command(argv: Sequence[str]) -> int:
     if problem is not None:
         _say("render", problem)
         return EXIT_BAD_INPUT
+    if (args.view == "compare") != (args.against is not None):
+        _say("render", "--against B.json goes with --view compare, and --view compare needs it")
+        return EXIT_BAD_INPUT
     try:
         scene = presets.load(args.preset)
+        against = presets.load(args.against) if args.against is not None else None
     except presets.PresetError as error:
         _say("render", str(error))
         return EXIT_BAD_INPUT
@@ -164,7 +206,10 @@ def render_command(argv: Sequence[str]) -> int:
 
     try:
         with headless_renderer() as renderer:
-            pixels = render_image(renderer, scene, args.size, args.shading)
+            if args.view is None:
+                pixels = render_image(renderer, scene, args.size, args.shading)
+            else:
+                pixels = _figure(renderer, args, scene, against)
     except RendererError as error:
         _say("render", str(error))
         return EXIT_NO_GL
@@ -174,6 +219,40 @@ def render_command(argv: Sequence[str]) -> int:
         _say("render", f"cannot write {output}: {error.strerror or error}")
         return EXIT_BAD_INPUT
     return 0
+
+
+def _figure(renderer: Renderer, args: argparse.Namespace, scene: Scene, against: Scene | None) -> np.ndarray:
+    """The --view figure as an (H, W, 3) uint8 array."""
+    from app.core.state import Lens
+    from app.core.views_state import CompareOptions, DecompositionOptions, SplitOptions
+    from app.gpu import figures
+
+    lens = Lens(show_lights=False, shading=args.shading)
+    size = args.size
+    with figures.Figures(renderer) as draw:
+        if args.view == "decomposition":
+            options = DecompositionOptions(per_light=args.per_light)
+            return figures.decomposition_figure(draw.decomposition(scene, size, lens, options))
+        if args.view == "clamp":
+            overlay = draw.clamp_overlay(scene, size, lens)
+            if not args.beside:
+                return overlay.image
+            return figures.clamp_figure(draw.image(scene, size, lens), overlay)
+        if args.view == "split":
+            split = SplitOptions(position=args.split)
+            picture, comparison = draw.split(scene, size, lens, split)
+            return figures.split_figure(picture, comparison, split) if args.beside else picture
+        if args.view == "compare":
+            assert against is not None
+            comparison, differences = draw.compare(scene, against, size, lens)
+            mode = CompareOptions(mode="wipe" if args.wipe else "beside", wipe=args.split)
+            return figures.compare_figure(comparison, differences, mode)
+        if args.view == "student-rule":
+            comparison = draw.student_rule(scene, size, lens)
+            return figures.student_rule_figure(comparison) if args.beside else comparison.b
+        phong = PHONG_VARIANTS[args.phong_variant]
+        comparison = draw.phong(scene, size, lens, phong)
+        return figures.phong_figure(comparison, phong) if args.beside else comparison.b
 
 
 def probe_command(argv: Sequence[str]) -> int:

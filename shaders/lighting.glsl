@@ -70,6 +70,10 @@ const bool term_specular = TERM_SPECULAR;
 const bool term_attenuation = TERM_ATTENUATION;
 const bool term_spot = TERM_SPOT;
 const int factor_view = FACTOR_VIEW;
+const int f_key = F_KEY;
+const int specular_vector = SPECULAR_VECTOR;
+const bool clamp_attenuation = CLAMP_ATTENUATION;
+const bool unclamped = UNCLAMPED;
 // Each enabled light's kind: lights[i] is at a point (P_pli's w ≠ 0), lights[i] has a cone (c_rli ≠ 180).
 // A loop that indexes an array of its own trip count is unrolled by Mesa whatever its size, and then each
 // light's kind is a constant.
@@ -86,6 +90,10 @@ uniform bool term_specular;
 uniform bool term_attenuation;
 uniform bool term_spot;
 uniform int factor_view;
+uniform int f_key;
+uniform int specular_vector;
+uniform bool clamp_attenuation;
+uniform bool unclamped;
 #define LIGHT_COUNT light_count
 #define LOCAL_VIEWER light_model.local_viewer
 #define TWO_SIDE light_model.two_side
@@ -95,6 +103,20 @@ uniform int factor_view;
 #endif
 const int FACTOR_VIEW_ATTENUATION = 1;
 const int FACTOR_VIEW_SPOT = 2;
+
+// The figures' equations (app/core/lighting.py, Equation), fixed by a variant as the rest is; GL's equation is
+// F_KEY_N_DOT_VP, SPECULAR_VECTOR_HALF, no attenuation clamp, and every figure but the decomposition clamps.
+//   f_key: what f_i is keyed on: n·VP_pli (GL 2.1 eq. 2.2), n·ĥ_i (the student's rule, wrong), or nothing
+//          (f_i = 1, the textbook formula has no f_i).
+//   specular_vector: the highlight's cosine: n·ĥ_i (eq. 2.3's half vector) or R·VP_e (the reflection vector).
+//   clamp_attenuation: the textbook's f_att = min(att_i, 1) scales the three terms instead of att_i.
+//   unclamped: c_pri = the whole sum before any clamp (§2.14.6 not applied), alpha 1, c_sec = 0, and the colour
+//              sum adds without clamping: the decomposition and the clamp overlay read it from float targets.
+const int F_KEY_N_DOT_VP = 0;
+const int F_KEY_N_DOT_H = 1;
+const int F_KEY_NONE = 2;
+const int SPECULAR_VECTOR_HALF = 0;
+const int SPECULAR_VECTOR_REFLECTION = 1;
 
 // Flat shading (glShadeModel(GL_FLAT), GL 2.1 §2.14.7) is the per-vertex pair compiled with FLAT_SHADING, as a
 // variant and as the uniform-driven fallback: the vertex colours are `flat`, so every fragment of a triangle
@@ -165,6 +187,18 @@ float specular_switch(float n_dot_vp) {
     return n_dot_vp > 0.0 ? 1.0 : 0.0;
 }
 
+// What f_i is keyed on (f_key): GL's n·VP_pli, the student's n·ĥ_i, or 1 (no f_i: specular_switch gives 1).
+float specular_key(float n_dot_vp, float n_dot_h) {
+    if (f_key == F_KEY_N_DOT_H) return n_dot_h;
+    if (f_key == F_KEY_NONE) return 1.0;
+    return n_dot_vp;
+}
+
+// R, the reflection of VP_pli about n: 2(n·VP_pli)n − VP_pli (unit when n and VP_pli are), eye space.
+vec3 reflection_vector(vec3 VP, vec3 n) {
+    return 2.0 * dot(n, VP) * n - VP;
+}
+
 // f_i·(n⊙ĥ_i)^s_rm from the unclamped n·VP_pli and n·ĥ_i. With s_rm = 0 the factor is f_i (0⁰ = 1).
 float specular_factor(float n_dot_vp, float n_dot_h, float shininess) {
     float f = specular_switch(n_dot_vp);
@@ -189,21 +223,28 @@ void lit_colors(vec3 V, vec3 n, MaterialState material, out vec4 primary, out ve
         vec3 VP = light_vector(light, IS_POSITIONAL(i), V, distance);  // VP_pli, unit, eye space
         float att = term_attenuation ? attenuation(light, IS_POSITIONAL(i), distance) : 1.0;
         float spot = term_spot ? spot_factor(light, IS_SPOT(i), VP) : 1.0;
-        float scale = att * spot;  // scales all three terms, the per-light ambient included
+        // att_i·spot_i scales all three terms, the per-light ambient included (the textbook's f_att: min(att_i, 1))
+        float scale = (clamp_attenuation ? min(att, 1.0) : att) * spot;
         factor_shown += (factor_view == FACTOR_VIEW_SPOT ? spot : att) * light.diffuse.rgb;
         float n_dot_vp = dot(n, VP);  // n·VP_pli, unclamped: f_i needs its sign
         float n_dot_h = dot(n, half_vector(VP, toward_eye));  // n·ĥ_i, unclamped
+        float specular_cosine = specular_vector == SPECULAR_VECTOR_REFLECTION
+            ? dot(reflection_vector(VP, n), toward_eye) : n_dot_h;  // n·ĥ_i, or R·VP_e; unclamped
         // Each term is a per-vertex scale times a product of two uniform colours (as app/core/lighting.py has
         // it): the product is computed once for all the vertices a SIMD lane group shades.
         if (term_ambient) ambient_and_diffuse += scale * (material.ambient.rgb * light.ambient.rgb);
         if (term_diffuse) ambient_and_diffuse += scale * diffuse_factor(n_dot_vp)
                                                  * (material.diffuse.rgb * light.diffuse.rgb);
-        if (term_specular) specular += scale * specular_factor(n_dot_vp, n_dot_h, material.shininess)
+        if (term_specular) specular += scale * specular_factor(specular_key(n_dot_vp, n_dot_h), specular_cosine,
+                                                               material.shininess)
                                        * (material.specular.rgb * light.specular.rgb);
     }
     float alpha = clamp(material.diffuse.a, 0.0, 1.0);  // A is d_cm's alpha
     if (factor_view != 0) {
         primary = vec4(clamp(factor_shown, 0.0, 1.0), 1.0);
+        secondary = vec4(0.0, 0.0, 0.0, 1.0);
+    } else if (unclamped) {  // the sum before the clamp; alpha 1 marks the pixels the object covers
+        primary = vec4(unlit + ambient_and_diffuse + specular, 1.0);
         secondary = vec4(0.0, 0.0, 0.0, 1.0);
     } else if (SEPARATE_SPECULAR_COLOR) {
         primary = vec4(clamp(unlit + ambient_and_diffuse, 0.0, 1.0), alpha);
@@ -214,7 +255,8 @@ void lit_colors(vec3 V, vec3 n, MaterialState material, out vec4 primary, out ve
     }
 }
 
-// Colour sum (GL 2.1 §3.9): clamp(c_pri + c_sec), alpha from c_pri.
+// Colour sum (GL 2.1 §3.9): clamp(c_pri + c_sec), alpha from c_pri; not clamped in the `unclamped` figures.
 vec4 color_sum(vec4 primary, vec4 secondary) {
-    return vec4(clamp(primary.rgb + secondary.rgb, 0.0, 1.0), primary.a);
+    vec3 sum = primary.rgb + secondary.rgb;
+    return vec4(unclamped ? sum : clamp(sum, 0.0, 1.0), primary.a);
 }

@@ -33,11 +33,28 @@ from app.core.model import ATTENUATION_DENOMINATOR_MIN, Light, LightModel, Mater
 FloatArray = NDArray[np.float64]
 Face = Literal["front", "back"]
 FactorView = Literal["attenuation", "spot"]  # the factor view of lit_colors: that factor alone
+FKey = Literal["n_dot_vp", "n_dot_h", "none"]
+SpecularVector = Literal["half", "reflection"]
 
 NO_SPOT = -1.0  # spot_cos_cutoff for c_rli = 180 (no spot), as GLSL 1.20's gl_LightSource[i].spotCosCutoff
 # evaluate lights this many vertices at a time, so that each term's temporaries stay in the CPU's cache; every
 # step is row by row, so the result does not depend on it
 CHUNK_ROWS = 16_384
+
+
+@dataclass(frozen=True)
+class Equation:
+    """Which equation lit_colors evaluates: GL's (the default), or a figure's variant of it (app/core/equations.py).
+
+    GL 2.1 eq. 2.2 keys f_i on n·VP_pli and eq. 2.3 takes the half vector ĥ_i; att_i (eq. 2.4) is not clamped.
+    """
+
+    f_key: FKey = "n_dot_vp"  # f_i = 1 where this is > 0: n·VP_pli (GL), n·ĥ_i (the student's rule), none (f_i = 1)
+    specular_vector: SpecularVector = "half"  # the highlight's cosine: n·ĥ_i, or R·VP_e with R reflection_vector
+    clamp_attenuation: bool = False  # the textbook's f_att = min(att_i, 1) in place of att_i
+
+
+GL_EQUATION = Equation()
 
 
 @dataclass(frozen=True)
@@ -176,6 +193,20 @@ def specular_switch(n_dot_vp: FloatArray) -> FloatArray:
     return (n_dot_vp > 0.0).astype(np.float64)
 
 
+def specular_key(n_dot_vp: FloatArray, n_dot_h: FloatArray, f_key: FKey) -> FloatArray:
+    """What f_i is keyed on (N,): GL's n·VP_pli (eq. 2.2), the student's n·ĥ_i, or 1 (no f_i: f_i = 1)."""
+    if f_key == "n_dot_h":
+        return n_dot_h
+    if f_key == "none":
+        return np.ones_like(n_dot_vp)
+    return n_dot_vp
+
+
+def reflection_vector(VP: FloatArray, n: FloatArray) -> FloatArray:
+    """R (N, 3), VP_pli reflected about n: 2(n·VP_pli)n − VP_pli, eye space (unit when both are)."""
+    return 2.0 * dot(n, VP)[..., None] * n - VP
+
+
 def specular_factor(n_dot_vp: FloatArray, n_dot_h: FloatArray, shininess: float) -> FloatArray:
     """f_i·(n⊙ĥ_i)^s_rm (N,) from the unclamped n·VP_pli and n·ĥ_i. s_rm is a scalar exponent; 0⁰ = 1, so
     with s_rm = 0 the factor is f_i even where n⊙ĥ_i = 0."""
@@ -284,18 +315,24 @@ def rgb(color: list[float]) -> FloatArray:
 
 
 def light_terms(
-    eye_light: EyeLight, material: Material, terms: Terms, V: FloatArray, n: FloatArray, toward_eye: FloatArray
+    eye_light: EyeLight, material: Material, terms: Terms, V: FloatArray, n: FloatArray, toward_eye: FloatArray,
+    equation: Equation = GL_EQUATION,
 ) -> LightTerms:
     """Light i's term of the sum at N vertices V (N, 3) with unit normals n (N, 3), eye space: the body
-    of lit_colors' loop over the lights."""
+    of lit_colors' loop over the lights. `equation` other than GL's changes f_i's key, the highlight's vector and
+    att_i's clamp (LightTerms.att and .f stay GL's att_i and f_i; the scales are the equation's)."""
     light = eye_light.light
     VP, distance = light_vector(eye_light.position, V)  # VP_pli, unit, eye space
     count = len(V)
     att = attenuation(light, distance) if terms.attenuation else np.ones(count)
     spot = spot_factor(eye_light, VP) if terms.spot else np.ones(count)
-    scale = att * spot  # att_i·spot_i scales all three terms, the per-light ambient included
+    # att_i·spot_i scales all three terms, the per-light ambient included (the textbook's f_att: min(att_i, 1))
+    scale = (np.minimum(att, 1.0) if equation.clamp_attenuation else att) * spot
     n_dot_vp = dot(n, VP)  # n·VP_pli, unclamped: f_i needs its sign
     n_dot_h = dot(n, half_vector(VP, toward_eye))  # n·ĥ_i, unclamped
+    specular_cosine = (dot(reflection_vector(VP, n), np.broadcast_to(toward_eye, V.shape))
+                       if equation.specular_vector == "reflection" else n_dot_h)  # n·ĥ_i or R·VP_e, unclamped
+    specular = specular_factor(specular_key(n_dot_vp, n_dot_h, equation.f_key), specular_cosine, material.shininess)
     n_odot_vp = diffuse_factor(n_dot_vp)
     zero = np.zeros(count)
     return LightTerms(
@@ -307,7 +344,7 @@ def light_terms(
         f=specular_switch(n_dot_vp),
         ambient_scale=scale if terms.ambient else zero,
         diffuse_scale=scale * n_odot_vp if terms.diffuse else zero,
-        specular_scale=scale * specular_factor(n_dot_vp, n_dot_h, material.shininess) if terms.specular else zero,
+        specular_scale=scale * specular if terms.specular else zero,
         ambient_color=rgb(material.ambient) * rgb(light.ambient),
         diffuse_color=rgb(material.diffuse) * rgb(light.diffuse),
         specular_color=rgb(material.specular) * rgb(light.specular),
@@ -331,6 +368,8 @@ def lit_colors(
     light_model: LightModel,
     terms: Terms,
     factor_view: FactorView | None = None,
+    equation: Equation = GL_EQUATION,
+    unclamped: bool = False,
 ) -> LitColors:
     """c_pri and c_sec (N, 4), each clamped to [0, 1] (GL 2.1 §2.14.6), at N vertices V (N, 3) with unit
     normals n (N, 3), eye space, lit with `material` (the face's).
@@ -338,14 +377,15 @@ def lit_colors(
     The GLSL twin reads eye_lights, light_model, terms and factor_view from its uniforms and writes only
     the two colours; this one also returns the terms they were summed from. factor_view "attenuation" or
     "spot" is the factor view: c_pri = Σ_i att_i·d_cli or Σ_i spot_i·d_cli (no material, no n⊙VP_pli),
-    clamped, alpha 1, and c_sec = 0; the terms stay those of the lit colour.
+    clamped, alpha 1, and c_sec = 0; the terms stay those of the lit colour. `equation`: GL's, or a figure's
+    variant (light_terms). `unclamped`: c_pri = the whole sum before any clamp, alpha 1, c_sec = 0.
     """
     count = len(V)
     emission = rgb(material.emission) if terms.emission else np.zeros(3)  # e_cm
     global_ambient = rgb(material.ambient) * rgb(light_model.ambient) if terms.global_ambient else np.zeros(3)
     unlit = emission + global_ambient  # the scene colour, never attenuated
     toward_eye = eye_vector(V, light_model.local_viewer)  # VP_e, eye space
-    lights = [light_terms(eye_light, material, terms, V, n, toward_eye) for eye_light in eye_lights]
+    lights = [light_terms(eye_light, material, terms, V, n, toward_eye, equation) for eye_light in eye_lights]
     ambient_and_diffuse = _sum_of(
         [t.ambient_scale for t in lights] + [t.diffuse_scale for t in lights],
         [t.ambient_color for t in lights] + [t.diffuse_color for t in lights], count)
@@ -359,6 +399,9 @@ def lit_colors(
         factor_shown = _sum_of([t.spot if factor_view == "spot" else t.att for t in lights],
                                [rgb(eye_light.light.diffuse) for eye_light in eye_lights], count)
         np.clip(factor_shown, 0.0, 1.0, out=primary[:, :3])
+        primary[:, 3] = 1.0
+    elif unclamped:
+        primary[:, :3] = unlit + ambient_and_diffuse + specular
         primary[:, 3] = 1.0
     elif light_model.color_control == "separate_specular_color":
         np.clip(unlit + ambient_and_diffuse, 0.0, 1.0, out=primary[:, :3])
@@ -376,10 +419,12 @@ def lit_colors(
     )
 
 
-def color_sum(primary: FloatArray, secondary: FloatArray) -> FloatArray:
-    """Colour sum (GL 2.1 §3.9): clamp(c_pri + c_sec) (N, 4), alpha from c_pri."""
+def color_sum(primary: FloatArray, secondary: FloatArray, unclamped: bool = False) -> FloatArray:
+    """Colour sum (GL 2.1 §3.9): clamp(c_pri + c_sec) (N, 4), alpha from c_pri; not clamped if `unclamped`."""
     color = primary.copy()
-    np.clip(primary[:, :3] + secondary[:, :3], 0.0, 1.0, out=color[:, :3])
+    color[:, :3] = primary[:, :3] + secondary[:, :3]
+    if not unclamped:
+        np.clip(color[:, :3], 0.0, 1.0, out=color[:, :3])
     return color
 
 
@@ -390,6 +435,8 @@ def evaluate(
     face: Face = "front",
     view: FloatArray | None = None,
     factor_view: FactorView | None = None,
+    equation: Equation = GL_EQUATION,
+    unclamped: bool = False,
 ) -> LightingResult:
     """Light N vertices as GL would: lit_colors, then color_sum.
 
@@ -397,7 +444,8 @@ def evaluate(
     normalised here (GL_NORMALIZE). face: "back" lights the back face (the back material and −n when
     two-sided; the front material and n otherwise, as GL does). view: world → eye (4, 4) for lights in
     "world" space; defaults to the scene camera's view matrix. factor_view: "attenuation" or "spot" gives
-    the colours the renderer's factor view shows (lit_colors' branch), with the same terms.
+    the colours the renderer's factor view shows (lit_colors' branch), with the same terms. equation and
+    unclamped: a figure's variant of the equation, and the sum before the clamp (lit_colors).
 
     More than CHUNK_ROWS vertices are lit CHUNK_ROWS at a time, on every core; the result is the same, bit for
     bit, as lighting them in one go.
@@ -413,14 +461,14 @@ def evaluate(
             n = -n
         # column-major: each coordinate of the chunk's (rows, 3) vectors is one contiguous run
         return lit_colors(np.asfortranarray(V[rows]), n, material, eye_lights, scene.light_model, scene.terms,
-                          factor_view)
+                          factor_view, equation, unclamped)
 
     count = len(V)
     if count <= CHUNK_ROWS:
         lit = lit_chunk(slice(0, count))
         return LightingResult(primary=lit.primary, secondary=lit.secondary, emission=lit.emission,
                               global_ambient=lit.global_ambient, lights=lit.lights,
-                              color=color_sum(lit.primary, lit.secondary))
+                              color=color_sum(lit.primary, lit.secondary, unclamped))
     primary, secondary, color = np.empty((count, 4)), np.empty((count, 4)), np.empty((count, 4))
     per_vertex = {name: [np.empty(count) for _ in eye_lights] for name in _PER_VERTEX_TERMS}
 
@@ -428,7 +476,7 @@ def evaluate(
         rows = slice(start, start + CHUNK_ROWS)
         lit = lit_chunk(rows)
         primary[rows], secondary[rows] = lit.primary, lit.secondary
-        color[rows] = color_sum(lit.primary, lit.secondary)
+        color[rows] = color_sum(lit.primary, lit.secondary, unclamped)
         for name, arrays in per_vertex.items():
             for array, chunk_terms in zip(arrays, lit.lights, strict=True):
                 array[rows] = getattr(chunk_terms, name)

@@ -12,7 +12,7 @@ from pathlib import Path
 from typing import Literal
 
 from app.core.document import Document
-from app.core.lighting import Face
+from app.core.lighting import GL_EQUATION, Equation, Face
 from app.core.model import Scene, Shading
 from app.core.term_switches import TermSwitchState
 
@@ -44,6 +44,10 @@ class Lens:
     pins: list[Pin] = field(default_factory=list)  # numbered 1, 2, … in the view
     active_pin: int | None = None  # the pin the probe view reads out and the vectors are drawn at
     vectors: set[VectorName] = field(default_factory=lambda: set(VECTOR_NAMES))  # drawn at the active pin
+    # The figures' (app/gpu/figures.py): a variant of the equation (the student's rule, textbook Phong), and the
+    # sum before the clamp into a float target; GL's clamped equation by default.
+    equation: Equation = GL_EQUATION
+    unclamped: bool = False
 
     @property
     def pin(self) -> Pin | None:

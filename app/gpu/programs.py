@@ -16,7 +16,7 @@ from pathlib import Path
 
 import moderngl
 
-from app.core.lighting import EyeLight, eye_space_lights
+from app.core.lighting import GL_EQUATION, Equation, EyeLight, eye_space_lights
 from app.core.model import SHADINGS, SPOT_CUTOFF_NONE, TERM_NAMES, Scene, Shading
 from app.core.state import FactorView, Lens
 from app.core.term_switches import ADDITIVE_TERMS
@@ -24,6 +24,8 @@ from app.core.term_switches import ADDITIVE_TERMS
 #: Set (to anything but "" or "0") to draw with the uniform-driven programs only, never a variant.
 UNIFORM_SHADERS = "LIGHTING_LAB_UNIFORM_SHADERS"
 FACTOR_VIEWS: dict[FactorView | None, int] = {None: 0, "attenuation": 1, "spot": 2}  # lighting.glsl's factor_view
+F_KEYS = {"n_dot_vp": 0, "n_dot_h": 1, "none": 2}  # lighting.glsl's f_key
+SPECULAR_VECTORS = {"half": 0, "reflection": 1}  # lighting.glsl's specular_vector
 MAX_CACHED_VARIANTS = 96  # random edits (app/soak.py) must not fill the GPU with programs
 # The #defines a shading adds to its shaders' source, in a variant and in the uniform-driven fallback alike:
 # flat is the per-vertex pair with flat vertex colours (shaders/lighting.glsl, FLAT_SHADING).
@@ -85,6 +87,8 @@ class Variant:
     local_viewer: bool  # v_bs
     two_side: bool  # t_bs
     separate_specular_color: bool  # c_es = SEPARATE_SPECULAR_COLOR
+    equation: Equation = GL_EQUATION  # GL's equation, or a figure's variant of it (the student's rule, textbook Phong)
+    unclamped: bool = False  # the sum before the clamp, for a float target (the decomposition, the clamp overlay)
 
     def defines(self) -> dict[str, str]:
         """The #defines of this variant, named as shaders/lighting.glsl reads them."""
@@ -96,12 +100,17 @@ class Variant:
         defines |= {f"TERM_{name.upper()}": glsl[on] for name, on in zip(TERM_NAMES, self.terms, strict=True)}
         defines |= {"FACTOR_VIEW": str(self.factor_view), "LOCAL_VIEWER": glsl[self.local_viewer],
                     "TWO_SIDE": glsl[self.two_side], "SEPARATE_SPECULAR_COLOR": glsl[self.separate_specular_color]}
+        defines |= {"F_KEY": str(F_KEYS[self.equation.f_key]),
+                    "SPECULAR_VECTOR": str(SPECULAR_VECTORS[self.equation.specular_vector]),
+                    "CLAMP_ATTENUATION": glsl[self.equation.clamp_attenuation], "UNCLAMPED": glsl[self.unclamped]}
         return defines
 
 
 def variant_for(scene: Scene, shading: Shading, factor_view: FactorView | None = None,
-                eye_lights: list[EyeLight] | None = None) -> Variant:
-    """The variant that draws `scene` in `shading`, showing the lit colour or the factor `factor_view`.
+                eye_lights: list[EyeLight] | None = None, equation: Equation = GL_EQUATION,
+                unclamped: bool = False) -> Variant:
+    """The variant that draws `scene` in `shading`, showing the lit colour or the factor `factor_view`, by GL's
+    equation or a figure's `equation`, clamped or (`unclamped`) the sum before the clamp.
 
     eye_lights: eye_space_lights(scene), where the caller has them already.
     """
@@ -113,17 +122,23 @@ def variant_for(scene: Scene, shading: Shading, factor_view: FactorView | None =
     if shown:  # the factor view shows Σ att_i·d_cli or Σ spot_i·d_cli: no material, no n, no other term
         terms |= {name: True for name in ("emission", "global_ambient", "ambient", "diffuse", "specular")}
         local_viewer = two_side = separate_specular_color = False
-    if not terms["specular"]:  # VP_e and c_sec only serve the specular term
+        equation, unclamped = GL_EQUATION, False
+    if not terms["specular"]:  # VP_e, c_sec, f_i and the highlight's vector only serve the specular term
         local_viewer = separate_specular_color = False
+        equation = Equation(clamp_attenuation=equation.clamp_attenuation)
+    if unclamped:  # c_sec is not split off: the figure shows c_pri + c_sec before either clamp
+        separate_specular_color = False
     lit_by_lights = shown or terms["ambient"] or terms["diffuse"] or terms["specular"]
     if not lit_by_lights:
         eye_lights = []
     elif eye_lights is None:
         eye_lights = eye_space_lights(scene)
     positional = sum(1 << slot for slot, light in enumerate(eye_lights) if light.position[3] != 0.0)
+    if not (terms["attenuation"] and positional):  # att_i = 1 everywhere: min(att_i, 1) changes nothing
+        equation = Equation(equation.f_key, equation.specular_vector)
     spot = sum(1 << slot for slot, light in enumerate(eye_lights) if light.is_spot) if terms["spot"] else 0
     return Variant(shading, len(eye_lights), positional, spot, tuple(terms.values()), shown, local_viewer, two_side,
-                   separate_specular_color)
+                   separate_specular_color, equation, unclamped)
 
 
 def variants_to_warm(scene: Scene, lens: Lens) -> list[Variant]:
@@ -132,7 +147,7 @@ def variants_to_warm(scene: Scene, lens: Lens) -> list[Variant]:
     factor shown (or no longer shown); each light-model flag switched; then for each light: switched on or off,
     directional or positional, with a cone or without."""
     shading: Shading = lens.shading or scene.view.shading
-    variants = [variant_for(scene, shading, lens.factor_view),
+    variants = [variant_for(scene, shading, lens.factor_view, equation=lens.equation, unclamped=lens.unclamped),
                 *(variant_for(scene, other, lens.factor_view) for other in SHADINGS if other != shading)]
     variants += [variant_for(toggled, shading, shown) for toggled, shown in _one_toggle_away(scene, lens.factor_view)]
     return list(dict.fromkeys(variants))

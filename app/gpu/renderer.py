@@ -21,8 +21,10 @@ from app.core.model import SHADINGS, TERM_NAMES, Scene, Shading
 from app.core.resources import shaders_dir
 from app.core.state import FIGURE, Lens
 from app.gpu.programs import (
+    F_KEYS,
     FACTOR_VIEWS,
     SHADING_DEFINES,
+    SPECULAR_VECTORS,
     Variant,
     VariantCache,
     load_shader_source,
@@ -218,7 +220,7 @@ class Renderer:
         """
         shading: Shading = lens.shading or scene.view.shading
         if self.specialised:
-            variant = variant_for(scene, shading, lens.factor_view, eye_lights)
+            variant = variant_for(scene, shading, lens.factor_view, eye_lights, lens.equation, lens.unclamped)
             try:
                 return variant, self.variants.program(variant)
             except moderngl.Error as error:
@@ -341,12 +343,14 @@ class Renderer:
 
     # ---- drawing ----
 
-    def render(self, scene: Scene, framebuffer: moderngl.Framebuffer, lens: Lens = FIGURE) -> None:
-        """Clear `framebuffer` to the scene background and draw the lit object over its whole viewport,
-        as `lens` asks: its shading (default the scene's), a factor shown alone, the light markers.
-        The default lens draws a figure: the object alone, in the scene's shading."""
+    def render(self, scene: Scene, framebuffer: moderngl.Framebuffer, lens: Lens = FIGURE,
+               clear: tuple[float, float, float, float] | None = None) -> None:
+        """Clear `framebuffer` to the scene background (or `clear`, RGBA) and draw the lit object over its whole
+        viewport, as `lens` asks: its shading (default the scene's), a factor shown alone, the light markers, a
+        figure's equation, the sum before the clamp. The default lens draws a figure: the object alone, in the
+        scene's shading."""
         width, height = framebuffer.size
-        self._begin_pass(framebuffer, (*scene.view.background, 1.0))
+        self._begin_pass(framebuffer, clear or (*scene.view.background, 1.0))
         view, eye_lights = self._eye_space(scene)
         key, program = self.lighting_program(scene, lens, eye_lights)
         self.bind_scene(program, scene, width / max(height, 1), lens, view, eye_lights)
@@ -409,6 +413,12 @@ class Renderer:
             for name in TERM_NAMES:
                 program[f"term_{name}"].value = bool(getattr(scene.terms, name))
             program["factor_view"].value = FACTOR_VIEWS[lens.factor_view]
+            equation = lens.equation
+            for name, value in (("f_key", F_KEYS[equation.f_key]),
+                                ("specular_vector", SPECULAR_VECTORS[equation.specular_vector]),
+                                ("clamp_attenuation", equation.clamp_attenuation), ("unclamped", lens.unclamped)):
+                if name in program:  # the compiler drops what a scene cannot reach (no specular term: no f_key)
+                    program[name].value = value
         program["LightingState"].binding = 0
         self._ubo.bind_to_uniform_block(0)
 
