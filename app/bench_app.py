@@ -55,7 +55,7 @@ def main(out: Path) -> int:
             ctx.yield_(10)
             viewport = app.view("Viewport")
             assert isinstance(viewport, Viewport)
-            slider = ctx.item_info("//Lighting/**/" + widget_label("material.shininess", "front")).rect_full
+            slider = ctx.item_info("//###Lighting/**/" + widget_label("material.shininess", "front")).rect_full
             for name, start in (("slider", imgui.ImVec2(slider.min.x + 10, (slider.min.y + slider.max.y) / 2)),
                                 ("orbit", imgui.ImVec2(viewport.image_origin[0] + viewport.size[0] * 0.5,
                                                        viewport.image_origin[1] + viewport.size[1] * 0.5))):

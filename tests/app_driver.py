@@ -52,13 +52,32 @@ def chord(key: imgui.Key, *mods: imgui.Key) -> int:
     return value
 
 
+def menu_path(path: str) -> str:
+    """A menu path as the user reads it in English ("File/Open…") as the Test Engine reference that finds it
+    in any language: every menu and item is "shown text###stable ID" (the top menus' and submenus' ID their
+    English name, a command's item its id in app/ui/commands.py); parts that are IDs already stay."""
+    from app.ui import commands
+
+    top, *items = path.split("/")
+    parts = [f"###{top}"]
+    for item in items:
+        command = next((c for c in commands.COMMANDS if c.menu == top and c.label == item), None)
+        if command is not None:
+            parts.append(f"###{command.id}")
+        elif item.startswith("###") or item.endswith("×"):  # an ID already, or a UI scale ("1.5×", not translated)
+            parts.append(item)
+        else:
+            parts.append({"Recent files": "###recent"}.get(item, f"###{item}"))
+    return "//##MainMenuBar/" + "/".join(parts)
+
+
 def settle(ctx: Context, frames: int = 4) -> None:
     ctx.yield_(frames)
 
 
 def choose_shading(ctx: Context, label: str) -> None:
     """Pick a shading ("flat", "per-vertex", "per-fragment") in the 3D view's toolbar combo."""
-    ctx.set_ref("//Viewport")
+    ctx.set_ref("//###Viewport")
     ctx.combo_click(f"##shading/{label}")
     ctx.set_ref("")
 
@@ -109,7 +128,7 @@ def viewport_rgb(ctx: Context, app: LightingLab, pixel: tuple[int, int]) -> np.n
     return viewport_image(ctx, app)[pixel[1], pixel[0]].astype(float) / 255.0
 
 
-SHININESS = "//Lighting/**/" + widget_label("material.shininess", "front")
+SHININESS = "//###Lighting/**/" + widget_label("material.shininess", "front")
 
 
 def scenario_edit(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> None:
@@ -159,7 +178,7 @@ def scenario_edit(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> 
     settle(ctx)
     checks.check(terms.emission and terms.global_ambient and terms.ambient and not terms.diffuse
                  and terms.specular, "Shift+5 again restored the switches")
-    ctx.item_click("//**/diffuse##term")
+    ctx.item_click("//**/###term.diffuse")
     settle(ctx)
     checks.check(terms.diffuse, "the diffuse checkbox switched it back on")
     testing.capture(ctx, str(out / "app-edit.png"))
@@ -189,7 +208,7 @@ def scenario_factor_view(ctx: Context, app: LightingLab, out: Path, checks: Chec
     settle(ctx)
     scene = app.state.scene
     before = scene.copy()
-    ctx.item_click("//**/Show lights")  # the white cone marker would count as lit pixels
+    ctx.item_click("//**/###Show lights")  # the white cone marker would count as lit pixels
     ctx.key_press(chord(imgui.Key._7, imgui.Key.mod_shift))
     settle(ctx, 3)
     checks.check(app.state.lens.factor_view == "spot", "Shift+7 shows spot_i alone")
@@ -206,19 +225,19 @@ def scenario_factor_view(ctx: Context, app: LightingLab, out: Path, checks: Chec
     settle(ctx, 3)
     checks.check(int((viewport_image(ctx, app).max(axis=2) > 200).sum()) == 0,
                  "per vertex the cone falls between the vertices: spot_i is 0 at all of them")
-    ctx.item_click("//**/Show##spot")
+    ctx.item_click("//**/###show.spot")
     settle(ctx, 3)
     checks.check(app.state.lens.factor_view is None, "Show again returns to the lit colour")
 
 
 def open_by_path(ctx: Context, title: str, path: Path) -> None:
     """File > Open… / Save As… with the in-app path dialog (no native dialog tool on this machine)."""
-    ctx.menu_click(f"//##MainMenuBar/File/{title}")
+    ctx.menu_click(menu_path(f"File/{title}"))
     settle(ctx, 3)
     popup = TITLES["open"] if title.startswith("Open") else TITLES["save"]
-    ctx.item_click(f"//{popup}/##path")
+    ctx.item_click(f"//###{popup}/##path")
     ctx.key_chars_replace(str(path))
-    ctx.item_click(f"//{popup}/OK")
+    ctx.item_click(f"//###{popup}/###OK")
     settle(ctx, 3)
 
 
@@ -243,7 +262,7 @@ def scenario_files(ctx: Context, app: LightingLab, out: Path, checks: Checks) ->
                  f"the loader's message is shown: {app.state.error}")
     checks.check(app.state.scene == before, "a broken preset leaves the scene untouched")
     testing.capture(ctx, str(out / "app-broken-preset.png"))
-    ctx.item_click("//Problem/OK")
+    ctx.item_click("//###Problem/###OK")
     settle(ctx)
     checks.check(app.state.error is None, "OK dismissed the message")
 
@@ -259,25 +278,25 @@ def scenario_files(ctx: Context, app: LightingLab, out: Path, checks: Checks) ->
 
     ctx.item_input_value(SHININESS, 99.0)
     settle(ctx)
-    ctx.menu_click("//##MainMenuBar/File/Open…")
+    ctx.menu_click(menu_path("File/Open…"))
     settle(ctx, 3)
-    checks.check(ctx.item_exists("//Before going on/Cancel"), "opening asks before discarding changes")
-    ctx.item_click("//Before going on/Cancel")
+    checks.check(ctx.item_exists("//###Before going on/###Cancel"), "opening asks before discarding changes")
+    ctx.item_click("//###Before going on/###Cancel")
     settle(ctx)
     checks.check(app.state.scene.material.front.shininess == 99.0, "Cancel kept the edit")
-    ctx.menu_click("//##MainMenuBar/File/Open…")
+    ctx.menu_click(menu_path("File/Open…"))
     settle(ctx, 3)
-    ctx.item_click("//Before going on/Discard changes")
+    ctx.item_click("//###Before going on/###Discard changes")
     settle(ctx, 3)
-    ctx.item_click(f"//{TITLES['open']}/##path")
+    ctx.item_click(f"//###{TITLES['open']}/##path")
     ctx.key_chars_replace(str(saved))
-    ctx.item_click(f"//{TITLES['open']}/OK")
+    ctx.item_click(f"//###{TITLES['open']}/###OK")
     settle(ctx, 3)
     reopened = app.state.scene
     checks.check(reopened.material.front.shininess == 33.0 and reopened.view.object == "torus",
                  "reopening the saved file gives the saved scene")
 
-    ctx.menu_click("//##MainMenuBar/File/Reset to OpenGL defaults")
+    ctx.menu_click(menu_path("File/Reset to OpenGL defaults"))
     settle(ctx, 3)
     checks.check(app.state.scene == opengl_defaults(), "Reset gives GL's defaults (no question: undoable)")
     ctx.key_press(chord(imgui.Key.z, imgui.Key.mod_ctrl))
@@ -285,7 +304,7 @@ def scenario_files(ctx: Context, app: LightingLab, out: Path, checks: Checks) ->
     checks.check(app.state.scene == presets.load(saved), "Ctrl+Z undid the reset")
     recent = app.state.document.settings.recent_files
     checks.check(recent[:2] == [str(saved.resolve()), str(good.resolve())], f"recent files, newest first: {recent}")
-    ctx.menu_click("//##MainMenuBar/File/Recent files/###recent1")
+    ctx.menu_click(menu_path("File/Recent files/###recent1"))
     settle(ctx, 3)
     checks.check(app.state.document.path == good.resolve(), "File > Recent files reopened good.json")
     app.on_drop(None, [str(saved)])  # what GLFW's drop callback receives for a file dropped on the window
@@ -293,7 +312,7 @@ def scenario_files(ctx: Context, app: LightingLab, out: Path, checks: Checks) ->
     checks.check(app.state.scene == presets.load(saved), "a dropped preset opens")
     app.on_drop(None, [str(good)])
     settle(ctx)
-    checks.check(not ctx.item_exists("//Before going on/Cancel"), "no question: nothing was unsaved")
+    checks.check(not ctx.item_exists("//###Before going on/###Cancel"), "no question: nothing was unsaved")
     checks.check(app.state.scene == presets.load(good), "a dropped preset opens")
 
 
@@ -333,10 +352,10 @@ def scenario_odd_home(ctx: Context, app: LightingLab, out: Path, checks: Checks)
     settle(ctx)
     ctx.key_press(chord(imgui.Key.s, imgui.Key.mod_ctrl))
     settle(ctx, 3)
-    checks.check(ctx.item_exists("//Before going on/Overwrite"), "Ctrl+S onto a read-only file asks")
+    checks.check(ctx.item_exists("//###Before going on/###Overwrite"), "Ctrl+S onto a read-only file asks")
     testing.capture(ctx, str(out / "app-read-only.png"))
     checks.check(presets.load(lesson).material.front.shininess == 0.0, "nothing written before the answer")
-    ctx.item_click("//Before going on/Overwrite")
+    ctx.item_click("//###Before going on/###Overwrite")
     settle(ctx, 3)
     checks.check(presets.load(lesson).material.front.shininess == 21.0, "Overwrite saved it")
 
@@ -402,37 +421,37 @@ def scenario_presentation(ctx: Context, app: LightingLab, out: Path, checks: Che
     checks.check(len(taken) == 2 and None not in taken and len(set(taken)) == 2 and len(shots) == 3,
                  f"two screenshots at once are two more files (-2, -3 … in the same second): {shots}")
 
-    ctx.menu_click("//##MainMenuBar/View/Frame time")
+    ctx.menu_click(menu_path("View/Frame time"))
     settle(ctx, 8)
     parts = app.clock.averages()
     checks.check(app.state.show_frame_time and parts.get("frame", 0.0) > 0.0 and set(parts) == {
         "scene", "ui_build", "ui_draw", "swap", "frame"}, f"View > Frame time: the status line reads out {parts}")
-    ctx.menu_click("//##MainMenuBar/View/Frame time")
+    ctx.menu_click(menu_path("View/Frame time"))
 
     ctx.key_press(chord(imgui.Key.f1))
     settle(ctx)
-    checks.check(app.state.show_keys and ctx.item_exists("//Keys"), "F1 opened the keys help")
+    checks.check(app.state.show_keys and ctx.item_exists("//###Keys"), "F1 opened the keys help")
     testing.capture(ctx, str(out / "app-help.png"))
     ctx.key_press(chord(imgui.Key.f1))
 
     from app.ui import window
 
     font_before, sizes_before = imgui.get_font_size(), window.style_sizes()
-    ctx.menu_click("//##MainMenuBar/View/UI scale/2×")
+    ctx.menu_click(menu_path("View/UI scale/2×"))
     settle(ctx, 4)
     checks.check(app.state.document.settings.ui_scale == 2.0, "View > UI scale > 2× set the scale")
     checks.check(imgui.get_font_size() >= 1.9 * font_before, f"fonts doubled: {font_before} → {imgui.get_font_size()}")
     testing.capture(ctx, str(out / "app-scale-2x.png"))
-    ctx.menu_click("//##MainMenuBar/View/High-contrast theme")
-    ctx.menu_click("//##MainMenuBar/View/UI scale/1.5×")
-    ctx.menu_click("//##MainMenuBar/View/UI scale/1×")
-    ctx.menu_click("//##MainMenuBar/View/High-contrast theme")
+    ctx.menu_click(menu_path("View/High-contrast theme"))
+    ctx.menu_click(menu_path("View/UI scale/1.5×"))
+    ctx.menu_click(menu_path("View/UI scale/1×"))
+    ctx.menu_click(menu_path("View/High-contrast theme"))
     settle(ctx, 4)
     changed = {name: (value, sizes_before[name]) for name, value in window.style_sizes().items()
                if name in sizes_before and value != sizes_before[name]}
     checks.check(not changed, f"2× → high contrast → 1.5× → 1× → default theme: every style size as at the start "
                               f"({changed})")
-    ctx.menu_click("//##MainMenuBar/View/High-contrast theme")
+    ctx.menu_click(menu_path("View/High-contrast theme"))
     settle(ctx, 4)
     checks.check(app.state.document.settings.high_contrast, "the high-contrast theme is on")
     testing.capture(ctx, str(out / "app-high-contrast.png"))
@@ -442,7 +461,7 @@ def scenario_browser(ctx: Context, app: LightingLab, out: Path, checks: Checks) 
     """The preset browser: thumbnails render, one click opens a shipped lesson; a teacher's folder."""
     from app.core.resources import presets_dir
 
-    ctx.window_focus("//Presets")
+    ctx.window_focus("//###Presets")
     settle(ctx, 40)  # a few thumbnails a frame
     lessons = sorted((presets_dir() / "lessons").glob("*.json"))
     checks.check(len(lessons) >= 10, f"{len(lessons)} lessons are shipped")
@@ -461,7 +480,7 @@ def scenario_browser(ctx: Context, app: LightingLab, out: Path, checks: Checks) 
     settle(ctx)
     ctx.item_click(f"//**/##{lessons[1].stem}")
     settle(ctx, 3)
-    checks.check(not ctx.item_exists("//Before going on") and app.state.scene == presets.load(lessons[1]),
+    checks.check(not ctx.item_exists("//###Before going on") and app.state.scene == presets.load(lessons[1]),
                  "an edited and orbited lesson: one click opens the next one, no question")
     ctx.key_press(chord(imgui.Key.z, imgui.Key.mod_ctrl))
     settle(ctx, 3)
@@ -477,18 +496,18 @@ def scenario_browser(ctx: Context, app: LightingLab, out: Path, checks: Checks) 
     mine.view.object = "cube"
     presets.save(mine, own / "mine.json")
     (own / "broken.json").write_text("{ not json")
-    ctx.item_click("//**/Add a folder of presets…")
+    ctx.item_click("//**/###add folder")
     settle(ctx, 3)
-    ctx.item_click("//Add a folder of presets/##path")
+    ctx.item_click("//###Add a folder of presets/##path")
     ctx.key_chars_replace(str(own))
-    ctx.item_click("//Add a folder of presets/OK")
+    ctx.item_click("//###Add a folder of presets/###OK")
     settle(ctx, 30)
     checks.check(str(own.resolve()) in app.state.document.settings.preset_folders,
                  "the folder was added and is remembered")
     broken_entry = browser(app).entries.get(own.resolve() / "broken.json")
     checks.check(broken_entry is not None and broken_entry.error is not None and "broken.json" in broken_entry.error,
                  "a broken preset in the folder shows the loader's message")
-    ctx.scroll_to_bottom("//Presets")  # the teacher's folder is listed after the shipped presets
+    ctx.scroll_to_bottom("//###Presets")  # the teacher's folder is listed after the shipped presets
     settle(ctx, 3)
     ctx.item_click("//**/##mine")
     settle(ctx)
@@ -529,7 +548,7 @@ def scenario_viewport(ctx: Context, app: LightingLab, out: Path, checks: Checks)
     ctx.mouse_drag_with_delta(imgui.ImVec2(0, 60), imgui.MouseButton_.right)
     settle(ctx)
     checks.check(not np.allclose(scene.camera.target, target), "a right drag panned the view")
-    ctx.item_click("//**/Reset view")
+    ctx.item_click("//**/###Reset view")
     settle(ctx)
     x0, y0 = viewport(app).image_origin
     ctx.mouse_move_to_pos(imgui.ImVec2(x0 + viewport(app).size[0] / 2, y0 + viewport(app).size[1] / 2))
@@ -561,7 +580,7 @@ def scenario_viewport(ctx: Context, app: LightingLab, out: Path, checks: Checks)
     checks.check(marker[0] > 150 and marker[1] < 80 and marker[2] < 80,
                  f"the point light is drawn as a red marker where it is: {marker}")
 
-    ctx.set_ref("//Viewport")
+    ctx.set_ref("//###Viewport")
     ctx.combo_click("Move light/GL_LIGHT1")
     ctx.set_ref("")
     settle(ctx, 3)
@@ -633,7 +652,7 @@ def scenario_native_dialogs(ctx: Context, app: LightingLab, out: Path, checks: C
     scene.name = "opened through zenity"
     presets.save(scene, good)
     settle(ctx)
-    ctx.menu_click("//##MainMenuBar/File/Open…")
+    ctx.menu_click(menu_path("File/Open…"))
     settle(ctx, 2)
     type_into_dialog("Open a preset", good, location_shortcut=True)
     checks.check(wait_for(ctx, lambda: app.state.scene.name == "opened through zenity"),
@@ -641,7 +660,7 @@ def scenario_native_dialogs(ctx: Context, app: LightingLab, out: Path, checks: C
     app.state.scene.material.front.shininess = 12.0
     settle(ctx)
     saved = out / "saved-natively.json"
-    ctx.menu_click("//##MainMenuBar/File/Save As…")
+    ctx.menu_click(menu_path("File/Save As…"))
     settle(ctx, 2)
     type_into_dialog("Save the preset as", saved, location_shortcut=False)
     checks.check(wait_for(ctx, saved.exists), "the native Save As dialog wrote the file")
@@ -672,10 +691,10 @@ def scenario_probe(ctx: Context, app: LightingLab, out: Path, checks: Checks) ->
     checks.check(readout is not None and readout.lights[0].f == 0 and readout.lights[0].n_dot_h > 0.3,
                  "on the dark side f_i = 0 although n·ĥ_i > 0")
     checks.check(scene.camera.eye == [0.0, 0.0, 3.6], "the click did not turn the camera")
-    ctx.window_focus("//Probe")
+    ctx.window_focus("//###Probe")
     settle(ctx, 3)
-    checks.check(ctx.item_exists("//Probe/Copy"), "the Probe view shows the readout")
-    ctx.item_click("//Probe/Copy")
+    checks.check(ctx.item_exists("//###Probe/###Copy"), "the Probe view shows the readout")
+    ctx.item_click("//###Probe/###Copy")
     settle(ctx)
     checks.check("f_i = 0" in imgui.get_clipboard_text() and "n·ĥ_i" in imgui.get_clipboard_text(),
                  "Copy put the readout on the clipboard")
@@ -690,9 +709,9 @@ def scenario_probe(ctx: Context, app: LightingLab, out: Path, checks: Checks) ->
     settle(ctx, 3)
     checks.check(len(lens.pins) == 2 and lens.active_pin == 1, "a second click added pin 2")
     powers, pixels = [], []
-    ctx.window_focus("//Lighting")
+    ctx.window_focus("//###Lighting")
     settle(ctx, 3)
-    ctx.item_click("//Lighting/###scene notes")  # fold the lesson's notes: the material comes into view
+    ctx.item_click("//###Lighting/###scene notes")  # fold the lesson's notes: the material comes into view
     settle(ctx, 3)
     for shininess in (3.0, 30.0):
         ctx.item_input_value(SHININESS, shininess)
@@ -733,14 +752,14 @@ def scenario_probe(ctx: Context, app: LightingLab, out: Path, checks: Checks) ->
         checks.check(False, "flat the pin's pixel and readout are there")
     choose_shading(ctx, "per-vertex")
     settle(ctx, 4)
-    ctx.window_focus("//Probe")
+    ctx.window_focus("//###Probe")
     settle(ctx, 3)
     testing.capture(ctx, str(out / "app-probe-vectors.png"))
     ctx.mouse_move_to_pos(viewport_centre(app))
     ctx.mouse_drag_with_delta(imgui.ImVec2(90, 0))
     settle(ctx)
     checks.check(app.state.scene.camera.eye != [0.0, 0.0, 3.6], "orbited")
-    ctx.item_click("//**/Reset view")
+    ctx.item_click("//**/###Reset view")
     settle(ctx)
     checks.check(app.state.scene.camera.eye == [0.0, 0.0, 3.6], "Reset view returns to the lesson's own camera")
 
@@ -764,12 +783,12 @@ def scenario_plots(ctx: Context, app: LightingLab, out: Path, checks: Checks) ->
     point = np.array([0.3, 0.5, 0.8]) / np.linalg.norm([0.3, 0.5, 0.8])  # on the unit sphere, inside the cone
     app.state.lens.pins.append(Pin(position=point.tolist(), normal=point.tolist(), face="front"))
     app.state.lens.active_pin = len(app.state.lens.pins) - 1
-    ctx.window_focus("//Plots")
+    ctx.window_focus("//###Plots")
     settle(ctx, 4)
     view = app.view("Plots")
     assert isinstance(view, PlotsView)
     for plot in ("##attenuation", "##spot", "##angle", "##lobes"):
-        checks.check(ctx.item_exists(f"//Plots/{plot}"), f"the Plots view shows {plot[2:]}")
+        checks.check(ctx.item_exists(f"//###Plots/{plot}"), f"the Plots view shows {plot[2:]}")
     readout = analysis.pinned_readout(app.state.scene, app.state.lens.pin)
     mark = curves.marked(readout, 0) if readout is not None else None
     checks.check(view.marked == mark, "the view marks the pin's readout on its plots")
@@ -820,7 +839,7 @@ def scenario_plots(ctx: Context, app: LightingLab, out: Path, checks: Checks) ->
 
     app.state.scene.lights[0].spot_exponent = 40.0  # as the s_rli slider would: the plot follows the scene
     settle(ctx, 3)
-    ctx.scroll_to_bottom("//Plots")
+    ctx.scroll_to_bottom("//###Plots")
     settle(ctx, 3)
     testing.capture(ctx, str(out / "app-plots-lobes.png"))
     readout = analysis.pinned_readout(app.state.scene, app.state.lens.pin)
@@ -866,12 +885,12 @@ def scenario_markers(ctx: Context, app: LightingLab, out: Path, checks: Checks) 
     shown = window_pixels(ctx, out, "markers-headlight")
     bright = int((ring(shown, centre, 0.7 * em, 1.1 * em).min(axis=1) > 200).sum())
     checks.check(bright > 20, f"the black headlight, seen end-on, is drawn as an outlined ⊗: {bright} light pixels")
-    ctx.item_click("//**/Show lights")
+    ctx.item_click("//**/###Show lights")
     settle(ctx, 4)
     hidden = window_pixels(ctx, out, "markers-hidden")
     dark = int((ring(hidden, centre, 0.7 * em, 1.1 * em).min(axis=1) > 200).sum())
     checks.check(dark == 0, f"with Show lights off the ⊗ is gone: {dark} light pixels")
-    ctx.item_click("//**/Show lights")
+    ctx.item_click("//**/###Show lights")
 
     scene.lights[1].enabled = True
     scene.lights[1].diffuse = [1.0, 0.0, 0.0, 1.0]
@@ -900,12 +919,13 @@ def overflowing_items(ctx: Context, title: str) -> list[str]:
     width, and the window itself if its contents are wider than it (text included); [] when all fit."""
     from imgui_bundle.imgui import internal
 
-    window = internal.find_window_by_name(title)
+    window = internal.find_window_by_name(f"###{title}")  # "Lighting###Lighting", "조명###Lighting"
     if window is None or window.hidden or not window.active:
         return [f"{title}: not shown"]
+    name = window.name
     problems = []
     items = imgui.test_engine.TestItemList()
-    ctx.gather_items(items, f"//{title}", -1)
+    ctx.gather_items(items, f"//###{title}", -1)
     room = window.inner_rect.max.x - window.inner_rect.min.x - 2 * window.window_padding.x  # as ImGui's ScrollMax.x
     if window.content_size.x > room + 0.5:
         widest = sorted((items.get_by_index(n) for n in range(items.get_size())), key=lambda i: -i.rect_full.max.x)[:3]
@@ -915,7 +935,7 @@ def overflowing_items(ctx: Context, title: str) -> list[str]:
     for n in range(items.get_size()):
         item = items.get_by_index(n)
         rect, clip = item.rect_full, item.window.inner_clip_rect
-        if item.window.name != title and not item.window.name.startswith(f"{title}/"):
+        if item.window.name != name and not item.window.name.startswith(f"{name}/"):
             continue  # a popup or the dock host
         if rect.max.y <= clip.min.y or rect.min.y >= clip.max.y or rect.max.y <= rect.min.y:
             continue  # scrolled out of sight, or nothing drawn
@@ -961,7 +981,7 @@ def scenario_layout(ctx: Context, app: LightingLab, out: Path, checks: Checks) -
     upper_left = (viewport(app).size[0] // 2 - viewport(app).size[1] // 8, viewport(app).size[1] * 3 // 8)
     app.call_soon(lambda: viewport(app).pin_at(app.state, upper_left))  # a pin: the Probe and Plots in full
     settle(ctx)
-    header = ctx.item_info("//Lighting/**/GL_LIGHT1").rect_full  # its middle is the enabled checkbox: click left
+    header = ctx.item_info("//###Lighting/**/GL_LIGHT1").rect_full  # its middle is the enabled checkbox: click left
     ctx.mouse_move_to_pos(imgui.ImVec2(header.min.x + 0.5 * imgui.get_font_size(), (header.min.y + header.max.y) / 2))
     ctx.mouse_click(0)
     fresh = {}
@@ -980,7 +1000,7 @@ def scenario_layout(ctx: Context, app: LightingLab, out: Path, checks: Checks) -
                 share = viewport(app).size[0] * viewport(app).size[1] / (width * height)
                 checks.check(share >= MIN_VIEWPORT_SHARE, f"{setup}: the 3D view has {share:.0%} of the window")
                 for title in SIDE_VIEWS:
-                    ctx.window_focus(f"//{title}")
+                    ctx.window_focus(f"//###{title}")
                     settle(ctx, 3)
                     problems = overflowing_items(ctx, title) + overflowing_items(ctx, "Viewport")
                     checks.check(not problems, f"{setup}, {title} in front: every item inside its view " + "; ".join(
@@ -988,7 +1008,7 @@ def scenario_layout(ctx: Context, app: LightingLab, out: Path, checks: Checks) -
                     if shots:
                         testing.capture(ctx, str(out / f"layout-{width}x{height}-{scale:g}x-{title}-"
                                                  f"{'contrast' if high_contrast else 'dark'}.png"))
-                ctx.window_focus("//Lighting")
+                ctx.window_focus("//###Lighting")
     for high_contrast in (False, True):
         set_look(ctx, app, 2.0, high_contrast)
         set_look(ctx, app, 1.0, high_contrast)
@@ -1019,7 +1039,7 @@ SCENARIOS: dict[str, Callable[[Context, LightingLab, Path, Checks], None]] = {
 def main(scenario: str, home: Path, out: Path) -> int:
     started = time.perf_counter()
     checks = Checks()
-    app = LightingLab(None, home)
+    app = LightingLab(None, home, language="en")  # the scenarios read English labels; i18n ones switch
     params = app.runner_params((1280, 720))
     params.ini_disable = True
     # The Test Engine steps frames itself; the app's true idle (tested on the real start-up path in

@@ -118,7 +118,7 @@ def run_session(out_json: Path, shots: Path) -> None:
         ctx.item_click("model/" + panel.widget_label("light_model.color_control", "model"))
         ctx.yield_(2)
         ctx.item_click("//$FOCUSED/$$1/GL_SEPARATE_SPECULAR_COLOR")  # imgui.combo pushes each item's index
-        ctx.item_click("**/back  GL_BACK")
+        ctx.item_click("**/###back")
         ctx.item_input_value("**/" + panel.widget_label("material.shininess", "back"), 20.0)
         checkpoints["front_shininess_after_back_edit"] = scene.material.front.shininess
         ctx.item_open("**/" + panel.light_header_label(2))

@@ -673,7 +673,7 @@ def _gist(rule: str) -> str:
 
 def _unknown_key(key: str, keys: tuple[str, ...]) -> str:
     """ "unknown key", with the loader's guess at the key meant if it has one ("(did you mean 'ui_scale'?)")."""
-    _, _, guess = presets.unknown_key_rule(key, keys).partition("; ")
+    _rule, _sep, guess = presets.unknown_key_rule(key, keys).partition("; ")
     return f"unknown key ({guess})" if guess.startswith("did you mean") else "unknown key"
 
 

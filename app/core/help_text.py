@@ -9,10 +9,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-ANY_COLOUR = ("any real per component, as in GL: negative and > 1 are legal (only the lit result is clamped to "
-              "[0, 1]); Lighting Lab keeps every number within ±1e6")
-C_PRI = "c_pri, GL 2.1 §2.14.1 p. 62"
-NOT_GL_STATE = "Lighting Lab switch (not GL state)"
+from app.core.i18n import N_, _
 
 
 @dataclass(frozen=True)
@@ -31,291 +28,402 @@ class HelpEntry:
         return self.gl_name.split(" (")[0]
 
 
-_F_I = (
-    "f_i = 1 only if n·VP_pli > 0 (eq. 2.2): the test is on the direction to the light, not on n·h_i. "
-    "The highlight disappears when the light is behind the surface, even where n·ĥ_i > 0."
-)
-_ATT_MISCONCEPTION = (
-    "att_i is not 'about 1/distance': it is 1/(k_0i + k_1i·d + k_2i·d²), which is 1/d only for k = (0, 1, 0). "
-    "It scales the light's ambient term too, not only diffuse and specular, and it is exactly 1 for a "
-    "directional light (w = 0)."
-)
-_ATT_EQUATION = (
-    "att_i = 1 / (k_0i + k_1i·d + k_2i·d²), d = ‖VP_pli‖ = distance from the vertex to the light, for a "
-    "positional light; att_i = 1 for a directional light (eq. 2.4). It multiplies all three per-light terms."
-)
-_ATT_RANGE = (
-    "≥ 0 (GL_INVALID_VALUE if negative, GL 2.1 Table 2.10). All three 0 is legal in GL, but att_i = 1/0 follows, "
-    "so refusing it is Lighting Lab's own rule"
-)
-_SPOT_EQUATION = (
-    "spot_i = (P_pliV⊙ŝ_dli)^s_rli if P_pliV⊙ŝ_dli ≥ cos(c_rli); 0 outside the cone; 1 if c_rli = 180 (eq. 2.5). "
-    "P_pliV = unit vector from the light to the vertex. Lighting Lab, like Mesa, makes the cone test on the "
-    "unclamped cosine P_pliV·ŝ_dli: a deviation from eq. 2.5 that matters only at c_rli = 90 with s_rli = 0, "
-    "where eq. 2.5 would also light the half-space behind the light (spot_i = 0⁰ = 1 there)."
-)
-_SPOT_ANY_LIGHT = (
-    "spot_i = 1 only when c_rli = 180, for directional lights too: a directional light with c_rli ≠ 180 "
-    "gets one constant spot factor for the whole object (possibly 0)."
-)
-
-ENTRIES: dict[str, HelpEntry] = {
-    # ---- material (front and back are independent, same defaults) ----
+ENTRIES: dict[str, HelpEntry] = {  # English; tooltip() translates each field where it is drawn
     "material.emission": HelpEntry(
-        "e_cm", "GL_EMISSION (glMaterial)",
-        "Emissive colour of the material: light the surface gives off itself. Added unconditionally; no "
-        "light, normal, attenuation or spot affects it.",
-        ANY_COLOUR, "(0, 0, 0, 1)", f"c = e_cm + … (first term of {C_PRI})",
-        "e_cm is not the object's 'basic colour' (that is mostly d_cm): it shows even with every light off.",
+        symbol='e_cm',
+        gl_name='GL_EMISSION (glMaterial)',
+        meaning=N_('Emissive colour of the material: light the surface gives off itself. Added '
+            'unconditionally; no light, normal, attenuation or spot affects it.'),
+        legal_range=N_('any real per component, as in GL: negative and > 1 are legal (only the lit result is '
+            'clamped to [0, 1]); Lighting Lab keeps every number within ±1e6'),
+        default='(0, 0, 0, 1)',
+        equation=N_('c = e_cm + … (first term of c_pri, GL 2.1 §2.14.1 p. 62)'),
+        misconception=N_("e_cm is not the object's 'basic colour' (that is mostly d_cm): it shows even with every "
+            'light off.'),
     ),
     "material.ambient": HelpEntry(
-        "a_cm", "GL_AMBIENT (glMaterial)",
-        "Ambient reflectance of the material.",
-        ANY_COLOUR, "(0.2, 0.2, 0.2, 1)",
-        f"a_cm*a_cs (scene ambient) and att_i·spot_i·a_cm*a_cli (each light), {C_PRI}",
-        "a_cm is not a 'global' colour of its own: it multiplies the scene ambient a_cs and every light's a_cli.",
+        symbol='a_cm',
+        gl_name='GL_AMBIENT (glMaterial)',
+        meaning=N_('Ambient reflectance of the material.'),
+        legal_range=N_('any real per component, as in GL: negative and > 1 are legal (only the lit result is '
+            'clamped to [0, 1]); Lighting Lab keeps every number within ±1e6'),
+        default='(0.2, 0.2, 0.2, 1)',
+        equation=N_('a_cm*a_cs (scene ambient) and att_i·spot_i·a_cm*a_cli (each light), c_pri, GL 2.1 '
+            '§2.14.1 p. 62'),
+        misconception=N_("a_cm is not a 'global' colour of its own: it multiplies the scene ambient a_cs and "
+            "every light's a_cli."),
     ),
     "material.diffuse": HelpEntry(
-        "d_cm", "GL_DIFFUSE (glMaterial)",
-        "Diffuse reflectance of the material: the object's main colour under white light. Its alpha is the "
-        "alpha of the lit colour.",
-        ANY_COLOUR, "(0.8, 0.8, 0.8, 1)",
-        f"att_i·spot_i·max(n·VP_pli, 0)·d_cm*d_cli, VP_pli = unit vector from the vertex to light i, {C_PRI}",
+        symbol='d_cm',
+        gl_name='GL_DIFFUSE (glMaterial)',
+        meaning=N_("Diffuse reflectance of the material: the object's main colour under white light. Its "
+            'alpha is the alpha of the lit colour.'),
+        legal_range=N_('any real per component, as in GL: negative and > 1 are legal (only the lit result is '
+            'clamped to [0, 1]); Lighting Lab keeps every number within ±1e6'),
+        default='(0.8, 0.8, 0.8, 1)',
+        equation=N_('att_i·spot_i·max(n·VP_pli, 0)·d_cm*d_cli, VP_pli = unit vector from the vertex to light '
+            'i, c_pri, GL 2.1 §2.14.1 p. 62'),
     ),
     "material.specular": HelpEntry(
-        "s_cm", "GL_SPECULAR (glMaterial)",
-        "Specular colour of the material (a colour, Phong's k_s). The default black means no highlight.",
-        ANY_COLOUR, "(0, 0, 0, 1)",
-        "att_i·spot_i·f_i·max(n·ĥ_i, 0)^s_rm·s_cm*s_cli; " + _F_I,
-        "s_cm is the colour of the highlight, not its size: the size is set by the exponent s_rm.",
+        symbol='s_cm',
+        gl_name='GL_SPECULAR (glMaterial)',
+        meaning=N_("Specular colour of the material (a colour, Phong's k_s). The default black means no "
+            'highlight.'),
+        legal_range=N_('any real per component, as in GL: negative and > 1 are legal (only the lit result is '
+            'clamped to [0, 1]); Lighting Lab keeps every number within ±1e6'),
+        default='(0, 0, 0, 1)',
+        equation=N_('att_i·spot_i·f_i·max(n·ĥ_i, 0)^s_rm·s_cm*s_cli; f_i = 1 only if n·VP_pli > 0 (eq. 2.2): '
+            'the test is on the direction to the light, not on n·h_i. The highlight disappears when '
+            'the light is behind the surface, even where n·ĥ_i > 0.'),
+        misconception=N_('s_cm is the colour of the highlight, not its size: the size is set by the exponent s_rm.'),
     ),
     "material.shininess": HelpEntry(
-        "s_rm", "GL_SHININESS (glMaterial)",
-        "Specular exponent of the material (one real number, Phong's n): larger = smaller, sharper highlight. "
-        "0 gives s_cm*s_cli wherever the light is in front of the surface (0^0 = 1).",
-        "[0, 128] (GL_INVALID_VALUE outside)", "0",
-        "max(n·ĥ_i, 0)^s_rm in the specular term; ĥ_i = normalised half vector h_i (eq. 2.3)",
-        "s_rm is a scalar exponent, not a colour vector; the specular colour is s_cm.",
+        symbol='s_rm',
+        gl_name='GL_SHININESS (glMaterial)',
+        meaning=N_("Specular exponent of the material (one real number, Phong's n): larger = smaller, "
+            'sharper highlight. 0 gives s_cm*s_cli wherever the light is in front of the surface '
+            '(0^0 = 1).'),
+        legal_range=N_('[0, 128] (GL_INVALID_VALUE outside)'),
+        default='0',
+        equation=N_('max(n·ĥ_i, 0)^s_rm in the specular term; ĥ_i = normalised half vector h_i (eq. 2.3)'),
+        misconception=N_('s_rm is a scalar exponent, not a colour vector; the specular colour is s_cm.'),
     ),
-    # ---- light model ----
     "light_model.ambient": HelpEntry(
-        "a_cs", "GL_LIGHT_MODEL_AMBIENT (glLightModel)",
-        "Ambient colour of the scene: there even with every light disabled. Never attenuated.",
-        ANY_COLOUR, "(0.2, 0.2, 0.2, 1)", f"a_cm*a_cs, {C_PRI}",
+        symbol='a_cs',
+        gl_name='GL_LIGHT_MODEL_AMBIENT (glLightModel)',
+        meaning=N_('Ambient colour of the scene: there even with every light disabled. Never attenuated.'),
+        legal_range=N_('any real per component, as in GL: negative and > 1 are legal (only the lit result is '
+            'clamped to [0, 1]); Lighting Lab keeps every number within ±1e6'),
+        default='(0.2, 0.2, 0.2, 1)',
+        equation='a_cm*a_cs, c_pri, GL 2.1 §2.14.1 p. 62',
     ),
     "light_model.local_viewer": HelpEntry(
-        "v_bs", "GL_LIGHT_MODEL_LOCAL_VIEWER (glLightModel)",
-        "On: the viewer is at the eye (0, 0, 0) and the view direction changes over the object. Off: the "
-        "viewer is infinitely far away along +z, view direction (0, 0, 1). Changes only the specular term.",
-        "TRUE / FALSE", "FALSE",
-        "h_i = VP_pli + VP_e (on) or h_i = VP_pli + (0, 0, 1) (off), eq. 2.3",
+        symbol='v_bs',
+        gl_name='GL_LIGHT_MODEL_LOCAL_VIEWER (glLightModel)',
+        meaning=N_('On: the viewer is at the eye (0, 0, 0) and the view direction changes over the object. '
+            'Off: the viewer is infinitely far away along +z, view direction (0, 0, 1). Changes only '
+            'the specular term.'),
+        legal_range=N_('TRUE / FALSE'),
+        default=N_('FALSE'),
+        equation=N_('h_i = VP_pli + VP_e (on) or h_i = VP_pli + (0, 0, 1) (off), eq. 2.3'),
     ),
     "light_model.two_side": HelpEntry(
-        "t_bs", "GL_LIGHT_MODEL_TWO_SIDE (glLightModel)",
-        "On: back faces are lit with the back material and the reversed normal −n. Off: back faces get the "
-        "front material and the outward n, as if they were outside: the inside of an open object is dark when "
-        "the light is on the viewer's side, and lit when the light is behind the object.",
-        "TRUE / FALSE", "FALSE", "GL 2.1 §2.14.1 p. 63: the back colour replaces n with −n",
+        symbol='t_bs',
+        gl_name='GL_LIGHT_MODEL_TWO_SIDE (glLightModel)',
+        meaning=N_('On: back faces are lit with the back material and the reversed normal −n. Off: back '
+            'faces get the front material and the outward n, as if they were outside: the inside of '
+            "an open object is dark when the light is on the viewer's side, and lit when the light "
+            'is behind the object.'),
+        legal_range=N_('TRUE / FALSE'),
+        default=N_('FALSE'),
+        equation=N_('GL 2.1 §2.14.1 p. 63: the back colour replaces n with −n'),
     ),
     "light_model.color_control": HelpEntry(
-        "c_es", "GL_LIGHT_MODEL_COLOR_CONTROL (glLightModel)",
-        "SINGLE_COLOR: the specular term is part of the primary colour. SEPARATE_SPECULAR_COLOR: it goes into a "
-        "secondary colour c_sec, added after texturing, so a texture does not darken the highlight. Without "
-        "texture, and with no negative colour, both modes give the same colour at any one point, so per-fragment "
-        "pictures are the same. Per vertex (what GL draws) they differ wherever a vertex has c_pri + c_sec > 1: "
-        "c_pri and c_sec are clamped at each vertex (§2.14.6), interpolated separately, and only then summed "
-        "and clamped (§3.9).",
-        "GL_SINGLE_COLOR or GL_SEPARATE_SPECULAR_COLOR (GL 1.2+)", "GL_SINGLE_COLOR",
-        f"{C_PRI}; colour sum §3.9",
+        symbol='c_es',
+        gl_name='GL_LIGHT_MODEL_COLOR_CONTROL (glLightModel)',
+        meaning=N_('SINGLE_COLOR: the specular term is part of the primary colour. SEPARATE_SPECULAR_COLOR: '
+            'it goes into a secondary colour c_sec, added after texturing, so a texture does not '
+            'darken the highlight. Without texture, and with no negative colour, both modes give the '
+            'same colour at any one point, so per-fragment pictures are the same. Per vertex (what '
+            'GL draws) they differ wherever a vertex has c_pri + c_sec > 1: c_pri and c_sec are '
+            'clamped at each vertex (§2.14.6), interpolated separately, and only then summed and '
+            'clamped (§3.9).'),
+        legal_range='GL_SINGLE_COLOR or GL_SEPARATE_SPECULAR_COLOR (GL 1.2+)',
+        default='GL_SINGLE_COLOR',
+        equation=N_('c_pri, GL 2.1 §2.14.1 p. 62; colour sum §3.9'),
     ),
-    # ---- lights ----
     "light.enabled": HelpEntry(
-        "i", "GL_LIGHTi (glEnable)",
-        "Only enabled lights are summed: a disabled light's whole term, its ambient included, is removed.",
-        "TRUE / FALSE", "FALSE for every light", "Σ over the enabled lights i",
+        symbol='i',
+        gl_name='GL_LIGHTi (glEnable)',
+        meaning=N_("Only enabled lights are summed: a disabled light's whole term, its ambient included, is "
+            'removed.'),
+        legal_range=N_('TRUE / FALSE'),
+        default=N_('FALSE for every light'),
+        equation=N_('Σ over the enabled lights i'),
     ),
     "light.space": HelpEntry(
-        "—", "modelview at glLight time",
-        "eye: position and spot direction are eye coordinates, as glLight under an identity modelview (the light "
-        "moves with the camera: a headlight). world: the camera's view matrix moves them every frame, as glLight "
-        "after gluLookAt (position by the 4×4 matrix, spot direction by its upper 3×3).",
-        "eye / world", "eye (this app)", "lighting is always computed in eye coordinates (GL 2.1 §2.14.1)",
+        symbol='—',
+        gl_name=N_('modelview at glLight time'),
+        meaning=N_('eye: position and spot direction are eye coordinates, as glLight under an identity '
+            "modelview (the light moves with the camera: a headlight). world: the camera's view "
+            'matrix moves them every frame, as glLight after gluLookAt (position by the 4×4 matrix, '
+            'spot direction by its upper 3×3).'),
+        legal_range=N_('eye / world'),
+        default=N_('eye (this app)'),
+        equation=N_('lighting is always computed in eye coordinates (GL 2.1 §2.14.1)'),
     ),
     "light.position": HelpEntry(
-        "P_pli", "GL_POSITION (glLight)",
-        "Homogeneous position (x, y, z, w). w = 0: a directional light coming from direction (x, y, z), the "
-        "same at every vertex. w ≠ 0: a positional light at (x/w, y/w, z/w).",
-        "4 numbers within ±1e6; a directional light (w = 0) needs (x, y, z) ≠ 0; a point xyz/w stays within ±1e6",
-        "(0, 0, 1, 0): directional, shining along −z",
-        "VP_pli = unit vector from the vertex to the light; att_i uses the distance ‖VP_pli‖ (eq. 2.4)",
-        "The unit vector VP_pli and the distance ‖VP_pli‖ are two different quantities.",
+        symbol='P_pli',
+        gl_name='GL_POSITION (glLight)',
+        meaning=N_('Homogeneous position (x, y, z, w). w = 0: a directional light coming from direction (x, '
+            'y, z), the same at every vertex. w ≠ 0: a positional light at (x/w, y/w, z/w).'),
+        legal_range=N_('4 numbers within ±1e6; a directional light (w = 0) needs (x, y, z) ≠ 0; a point xyz/w '
+            'stays within ±1e6'),
+        default=N_('(0, 0, 1, 0): directional, shining along −z'),
+        equation=N_('VP_pli = unit vector from the vertex to the light; att_i uses the distance ‖VP_pli‖ '
+            '(eq. 2.4)'),
+        misconception=N_('The unit vector VP_pli and the distance ‖VP_pli‖ are two different quantities.'),
     ),
     "light.directional": HelpEntry(
-        "w of P_pli", "GL_POSITION w (glLight)",
-        "Directional sets w = 0: (x, y, z) is then the direction towards the light. Positional sets w = 1, "
-        "keeping (x, y, z): the light sits at that point.",
-        "w = 0 or w ≠ 0", "w = 0 (directional)",
-        "att_i = 1 exactly for a directional light (eq. 2.4); spot_i still applies if c_rli ≠ 180 (eq. 2.5)",
+        symbol='w of P_pli',
+        gl_name='GL_POSITION w (glLight)',
+        meaning=N_('Directional sets w = 0: (x, y, z) is then the direction towards the light. Positional '
+            'sets w = 1, keeping (x, y, z): the light sits at that point.'),
+        legal_range='w = 0 or w ≠ 0',
+        default=N_('w = 0 (directional)'),
+        equation=N_('att_i = 1 exactly for a directional light (eq. 2.4); spot_i still applies if c_rli ≠ '
+            '180 (eq. 2.5)'),
     ),
     "light.ambient": HelpEntry(
-        "a_cli", "GL_AMBIENT (glLight)",
-        "Ambient intensity of light i: a property of the light, not of the material.",
-        ANY_COLOUR, "(0, 0, 0, 1) for every light",
-        f"att_i·spot_i·a_cm*a_cli, {C_PRI}",
-        "a_cli is not a 'local ambient reflection colour': it is the light's ambient intensity, multiplied by "
-        "the material's a_cm and by att_i·spot_i.",
+        symbol='a_cli',
+        gl_name='GL_AMBIENT (glLight)',
+        meaning=N_('Ambient intensity of light i: a property of the light, not of the material.'),
+        legal_range=N_('any real per component, as in GL: negative and > 1 are legal (only the lit result is '
+            'clamped to [0, 1]); Lighting Lab keeps every number within ±1e6'),
+        default=N_('(0, 0, 0, 1) for every light'),
+        equation='att_i·spot_i·a_cm*a_cli, c_pri, GL 2.1 §2.14.1 p. 62',
+        misconception=N_("a_cli is not a 'local ambient reflection colour': it is the light's ambient intensity, "
+            "multiplied by the material's a_cm and by att_i·spot_i."),
     ),
     "light.diffuse": HelpEntry(
-        "d_cli", "GL_DIFFUSE (glLight)",
-        "Diffuse intensity of light i.",
-        ANY_COLOUR, "light 0: (1, 1, 1, 1); lights 1–7: (0, 0, 0, 1)",
-        f"att_i·spot_i·max(n·VP_pli, 0)·d_cm*d_cli, {C_PRI}",
+        symbol='d_cli',
+        gl_name='GL_DIFFUSE (glLight)',
+        meaning=N_('Diffuse intensity of light i.'),
+        legal_range=N_('any real per component, as in GL: negative and > 1 are legal (only the lit result is '
+            'clamped to [0, 1]); Lighting Lab keeps every number within ±1e6'),
+        default=N_('light 0: (1, 1, 1, 1); lights 1–7: (0, 0, 0, 1)'),
+        equation='att_i·spot_i·max(n·VP_pli, 0)·d_cm*d_cli, c_pri, GL 2.1 §2.14.1 p. 62',
     ),
     "light.specular": HelpEntry(
-        "s_cli", "GL_SPECULAR (glLight)",
-        "Specular intensity of light i.",
-        ANY_COLOUR, "light 0: (1, 1, 1, 1); lights 1–7: (0, 0, 0, 1)",
-        "att_i·spot_i·f_i·max(n·ĥ_i, 0)^s_rm·s_cm*s_cli",
-        _F_I,
+        symbol='s_cli',
+        gl_name='GL_SPECULAR (glLight)',
+        meaning=N_('Specular intensity of light i.'),
+        legal_range=N_('any real per component, as in GL: negative and > 1 are legal (only the lit result is '
+            'clamped to [0, 1]); Lighting Lab keeps every number within ±1e6'),
+        default=N_('light 0: (1, 1, 1, 1); lights 1–7: (0, 0, 0, 1)'),
+        equation='att_i·spot_i·f_i·max(n·ĥ_i, 0)^s_rm·s_cm*s_cli',
+        misconception=N_('f_i = 1 only if n·VP_pli > 0 (eq. 2.2): the test is on the direction to the light, not '
+            'on n·h_i. The highlight disappears when the light is behind the surface, even where '
+            'n·ĥ_i > 0.'),
     ),
     "light.spot_direction": HelpEntry(
-        "s_dli", "GL_SPOT_DIRECTION (glLight)",
-        "Axis of the spot cone, used normalised (ŝ_dli). Matters only when c_rli ≠ 180.",
-        "3 numbers within ±1e6, not all 0", "(0, 0, −1)", _SPOT_EQUATION,
+        symbol='s_dli',
+        gl_name='GL_SPOT_DIRECTION (glLight)',
+        meaning=N_('Axis of the spot cone, used normalised (ŝ_dli). Matters only when c_rli ≠ 180.'),
+        legal_range=N_('3 numbers within ±1e6, not all 0'),
+        default='(0, 0, −1)',
+        equation=N_('spot_i = (P_pliV⊙ŝ_dli)^s_rli if P_pliV⊙ŝ_dli ≥ cos(c_rli); 0 outside the cone; 1 if '
+            'c_rli = 180 (eq. 2.5). P_pliV = unit vector from the light to the vertex. Lighting Lab, '
+            'like Mesa, makes the cone test on the unclamped cosine P_pliV·ŝ_dli: a deviation from '
+            'eq. 2.5 that matters only at c_rli = 90 with s_rli = 0, where eq. 2.5 would also light '
+            'the half-space behind the light (spot_i = 0⁰ = 1 there).'),
     ),
     "light.spot_exponent": HelpEntry(
-        "s_rli", "GL_SPOT_EXPONENT (glLight)",
-        "Spot exponent: inside the cone the light is scaled by cos(angle to the axis)^s_rli. Larger = more "
-        "concentrated on the axis; 0 = even across the cone.",
-        "[0, 128] (GL_INVALID_VALUE outside)", "0", _SPOT_EQUATION,
-        "s_rli is an exponent, not an angle; the cone's half-angle is c_rli.",
+        symbol='s_rli',
+        gl_name='GL_SPOT_EXPONENT (glLight)',
+        meaning=N_('Spot exponent: inside the cone the light is scaled by cos(angle to the axis)^s_rli. '
+            'Larger = more concentrated on the axis; 0 = even across the cone.'),
+        legal_range=N_('[0, 128] (GL_INVALID_VALUE outside)'),
+        default='0',
+        equation=N_('spot_i = (P_pliV⊙ŝ_dli)^s_rli if P_pliV⊙ŝ_dli ≥ cos(c_rli); 0 outside the cone; 1 if '
+            'c_rli = 180 (eq. 2.5). P_pliV = unit vector from the light to the vertex. Lighting Lab, '
+            'like Mesa, makes the cone test on the unclamped cosine P_pliV·ŝ_dli: a deviation from '
+            'eq. 2.5 that matters only at c_rli = 90 with s_rli = 0, where eq. 2.5 would also light '
+            'the half-space behind the light (spot_i = 0⁰ = 1 there).'),
+        misconception=N_("s_rli is an exponent, not an angle; the cone's half-angle is c_rli."),
     ),
     "light.spot_cutoff": HelpEntry(
-        "c_rli", "GL_SPOT_CUTOFF (glLight)",
-        "Half-angle of the spot cone in degrees (the full cone is 2·c_rli). Outside the cone spot_i = 0. The "
-        "test compares cosines: inside when P_pliV·ŝ_dli ≥ cos(c_rli).",
-        "[0, 90], or exactly 180 = no spot (anything else, e.g. 120, is GL_INVALID_VALUE)", "180 (no spot)",
-        _SPOT_EQUATION, _SPOT_ANY_LIGHT,
+        symbol='c_rli',
+        gl_name='GL_SPOT_CUTOFF (glLight)',
+        meaning=N_('Half-angle of the spot cone in degrees (the full cone is 2·c_rli). Outside the cone '
+            'spot_i = 0. The test compares cosines: inside when P_pliV·ŝ_dli ≥ cos(c_rli).'),
+        legal_range=N_('[0, 90], or exactly 180 = no spot (anything else, e.g. 120, is GL_INVALID_VALUE)'),
+        default='180 (no spot)',
+        equation=N_('spot_i = (P_pliV⊙ŝ_dli)^s_rli if P_pliV⊙ŝ_dli ≥ cos(c_rli); 0 outside the cone; 1 if '
+            'c_rli = 180 (eq. 2.5). P_pliV = unit vector from the light to the vertex. Lighting Lab, '
+            'like Mesa, makes the cone test on the unclamped cosine P_pliV·ŝ_dli: a deviation from '
+            'eq. 2.5 that matters only at c_rli = 90 with s_rli = 0, where eq. 2.5 would also light '
+            'the half-space behind the light (spot_i = 0⁰ = 1 there).'),
+        misconception=N_('spot_i = 1 only when c_rli = 180, for directional lights too: a directional light with '
+            'c_rli ≠ 180 gets one constant spot factor for the whole object (possibly 0).'),
     ),
     "light.no_spot": HelpEntry(
-        "c_rli = 180", "GL_SPOT_CUTOFF 180 (glLight)",
-        "Checked: c_rli = 180, so spot_i = 1 whatever the spot direction and exponent. Unchecked: a cone with "
-        "half-angle c_rli in [0, 90]; values between 90 and 180 are illegal in GL.",
-        "180, or [0, 90]", "180 (checked)", _SPOT_EQUATION, _SPOT_ANY_LIGHT,
+        symbol='c_rli = 180',
+        gl_name='GL_SPOT_CUTOFF 180 (glLight)',
+        meaning=N_('Checked: c_rli = 180, so spot_i = 1 whatever the spot direction and exponent. '
+            'Unchecked: a cone with half-angle c_rli in [0, 90]; values between 90 and 180 are '
+            'illegal in GL.'),
+        legal_range='180, or [0, 90]',
+        default=N_('180 (checked)'),
+        equation=N_('spot_i = (P_pliV⊙ŝ_dli)^s_rli if P_pliV⊙ŝ_dli ≥ cos(c_rli); 0 outside the cone; 1 if '
+            'c_rli = 180 (eq. 2.5). P_pliV = unit vector from the light to the vertex. Lighting Lab, '
+            'like Mesa, makes the cone test on the unclamped cosine P_pliV·ŝ_dli: a deviation from '
+            'eq. 2.5 that matters only at c_rli = 90 with s_rli = 0, where eq. 2.5 would also light '
+            'the half-space behind the light (spot_i = 0⁰ = 1 there).'),
+        misconception=N_('spot_i = 1 only when c_rli = 180, for directional lights too: a directional light with '
+            'c_rli ≠ 180 gets one constant spot factor for the whole object (possibly 0).'),
     ),
     "light.constant_attenuation": HelpEntry(
-        "k_0i", "GL_CONSTANT_ATTENUATION (glLight)",
-        "Constant part of the attenuation denominator.",
-        _ATT_RANGE, "1 (so the default att_i = 1: no fall-off)", _ATT_EQUATION, _ATT_MISCONCEPTION,
+        symbol='k_0i',
+        gl_name='GL_CONSTANT_ATTENUATION (glLight)',
+        meaning=N_('Constant part of the attenuation denominator.'),
+        legal_range=N_('≥ 0 (GL_INVALID_VALUE if negative, GL 2.1 Table 2.10). All three 0 is legal in GL, but '
+            "att_i = 1/0 follows, so refusing it is Lighting Lab's own rule"),
+        default=N_('1 (so the default att_i = 1: no fall-off)'),
+        equation=N_('att_i = 1 / (k_0i + k_1i·d + k_2i·d²), d = ‖VP_pli‖ = distance from the vertex to the '
+            'light, for a positional light; att_i = 1 for a directional light (eq. 2.4). It '
+            'multiplies all three per-light terms.'),
+        misconception=N_("att_i is not 'about 1/distance': it is 1/(k_0i + k_1i·d + k_2i·d²), which is 1/d only "
+            "for k = (0, 1, 0). It scales the light's ambient term too, not only diffuse and "
+            'specular, and it is exactly 1 for a directional light (w = 0).'),
     ),
     "light.linear_attenuation": HelpEntry(
-        "k_1i", "GL_LINEAR_ATTENUATION (glLight)",
-        "Linear part of the attenuation denominator: multiplied by the distance d.",
-        _ATT_RANGE, "0", _ATT_EQUATION, _ATT_MISCONCEPTION,
+        symbol='k_1i',
+        gl_name='GL_LINEAR_ATTENUATION (glLight)',
+        meaning=N_('Linear part of the attenuation denominator: multiplied by the distance d.'),
+        legal_range=N_('≥ 0 (GL_INVALID_VALUE if negative, GL 2.1 Table 2.10). All three 0 is legal in GL, but '
+            "att_i = 1/0 follows, so refusing it is Lighting Lab's own rule"),
+        default='0',
+        equation=N_('att_i = 1 / (k_0i + k_1i·d + k_2i·d²), d = ‖VP_pli‖ = distance from the vertex to the '
+            'light, for a positional light; att_i = 1 for a directional light (eq. 2.4). It '
+            'multiplies all three per-light terms.'),
+        misconception=N_("att_i is not 'about 1/distance': it is 1/(k_0i + k_1i·d + k_2i·d²), which is 1/d only "
+            "for k = (0, 1, 0). It scales the light's ambient term too, not only diffuse and "
+            'specular, and it is exactly 1 for a directional light (w = 0).'),
     ),
     "light.quadratic_attenuation": HelpEntry(
-        "k_2i", "GL_QUADRATIC_ATTENUATION (glLight)",
-        "Quadratic part of the attenuation denominator: multiplied by d² (physical fall-off).",
-        _ATT_RANGE, "0", _ATT_EQUATION, _ATT_MISCONCEPTION,
+        symbol='k_2i',
+        gl_name='GL_QUADRATIC_ATTENUATION (glLight)',
+        meaning=N_('Quadratic part of the attenuation denominator: multiplied by d² (physical fall-off).'),
+        legal_range=N_('≥ 0 (GL_INVALID_VALUE if negative, GL 2.1 Table 2.10). All three 0 is legal in GL, but '
+            "att_i = 1/0 follows, so refusing it is Lighting Lab's own rule"),
+        default='0',
+        equation=N_('att_i = 1 / (k_0i + k_1i·d + k_2i·d²), d = ‖VP_pli‖ = distance from the vertex to the '
+            'light, for a positional light; att_i = 1 for a directional light (eq. 2.4). It '
+            'multiplies all three per-light terms.'),
+        misconception=N_("att_i is not 'about 1/distance': it is 1/(k_0i + k_1i·d + k_2i·d²), which is 1/d only "
+            "for k = (0, 1, 0). It scales the light's ambient term too, not only diffuse and "
+            'specular, and it is exactly 1 for a directional light (w = 0).'),
     ),
     "light.reset": HelpEntry(
-        "—", "GL_LIGHTi initial state",
-        "Sets every parameter of this light to GL's initial state and keeps nothing, so the light ends up "
-        "disabled. Light 0 gets white diffuse and specular, lights 1–7 black (GL 2.1 Table 2.10).",
+        symbol='—',
+        gl_name=N_('GL_LIGHTi initial state'),
+        meaning=N_("Sets every parameter of this light to GL's initial state and keeps nothing, so the "
+            'light ends up disabled. Light 0 gets white diffuse and specular, lights 1–7 black (GL '
+            '2.1 Table 2.10).'),
     ),
-    # ---- term switches (not GL state) ----
     "term.emission": HelpEntry(
-        "e_cm", NOT_GL_STATE,
-        "Off: removes the emission e_cm from the sum. Solo: only e_cm, a flat colour no light changes.",
-        equation=f"first term of {C_PRI}",
+        symbol='e_cm',
+        gl_name=N_('Lighting Lab switch (not GL state)'),
+        meaning=N_('Off: removes the emission e_cm from the sum. Solo: only e_cm, a flat colour no light '
+            'changes.'),
+        equation=N_('first term of c_pri, GL 2.1 §2.14.1 p. 62'),
     ),
     "term.global_ambient": HelpEntry(
-        "a_cm*a_cs", NOT_GL_STATE,
-        "Off: removes the scene ambient a_cm*a_cs. Solo: only a_cm*a_cs, a flat colour no light changes.",
-        equation=f"second term of {C_PRI}, never attenuated",
+        symbol='a_cm*a_cs',
+        gl_name=N_('Lighting Lab switch (not GL state)'),
+        meaning=N_('Off: removes the scene ambient a_cm*a_cs. Solo: only a_cm*a_cs, a flat colour no light '
+            'changes.'),
+        equation=N_('second term of c_pri, GL 2.1 §2.14.1 p. 62, never attenuated'),
     ),
     "term.ambient": HelpEntry(
-        "att_i·spot_i·a_cm*a_cli", NOT_GL_STATE,
-        "Off: removes every light's ambient term. Solo: only those, still multiplied by att_i·spot_i, so a spot "
-        "cone and distance fall-off show even in the ambient.",
-        equation=f"first per-light term of {C_PRI}",
+        symbol='att_i·spot_i·a_cm*a_cli',
+        gl_name=N_('Lighting Lab switch (not GL state)'),
+        meaning=N_("Off: removes every light's ambient term. Solo: only those, still multiplied by "
+            'att_i·spot_i, so a spot cone and distance fall-off show even in the ambient.'),
+        equation=N_('first per-light term of c_pri, GL 2.1 §2.14.1 p. 62'),
     ),
     "term.diffuse": HelpEntry(
-        "att_i·spot_i·max(n·VP_pli, 0)·d_cm*d_cli", NOT_GL_STATE,
-        "Off: removes every light's diffuse term. Solo: only the Lambert shading, brightest where the surface "
-        "faces the light.",
-        equation=f"second per-light term of {C_PRI}",
+        symbol='att_i·spot_i·max(n·VP_pli, 0)·d_cm*d_cli',
+        gl_name=N_('Lighting Lab switch (not GL state)'),
+        meaning=N_("Off: removes every light's diffuse term. Solo: only the Lambert shading, brightest "
+            'where the surface faces the light.'),
+        equation=N_('second per-light term of c_pri, GL 2.1 §2.14.1 p. 62'),
     ),
     "term.specular": HelpEntry(
-        "att_i·spot_i·f_i·max(n·ĥ_i, 0)^s_rm·s_cm*s_cli", NOT_GL_STATE,
-        "Off: removes every light's specular term (c_sec with SEPARATE_SPECULAR_COLOR). Solo: only the highlights "
-        "(black everywhere if s_cm is black, the default).",
-        equation=f"third per-light term of {C_PRI}; f_i: eq. 2.2, h_i: eq. 2.3",
-        misconception=_F_I,
+        symbol='att_i·spot_i·f_i·max(n·ĥ_i, 0)^s_rm·s_cm*s_cli',
+        gl_name=N_('Lighting Lab switch (not GL state)'),
+        meaning=N_("Off: removes every light's specular term (c_sec with SEPARATE_SPECULAR_COLOR). Solo: "
+            'only the highlights (black everywhere if s_cm is black, the default).'),
+        equation=N_('third per-light term of c_pri, GL 2.1 §2.14.1 p. 62; f_i: eq. 2.2, h_i: eq. 2.3'),
+        misconception=N_('f_i = 1 only if n·VP_pli > 0 (eq. 2.2): the test is on the direction to the light, not '
+            'on n·h_i. The highlight disappears when the light is behind the surface, even where '
+            'n·ĥ_i > 0.'),
     ),
     "term.attenuation": HelpEntry(
-        "att_i", NOT_GL_STATE,
-        "A factor, not a term: it multiplies each light's ambient, diffuse and specular. Off: att_i = 1 for every "
-        "light (no distance fall-off). Solo leaves it as it is.",
-        equation=_ATT_EQUATION, misconception=_ATT_MISCONCEPTION,
+        symbol='att_i',
+        gl_name=N_('Lighting Lab switch (not GL state)'),
+        meaning=N_("A factor, not a term: it multiplies each light's ambient, diffuse and specular. Off: "
+            'att_i = 1 for every light (no distance fall-off). Solo leaves it as it is.'),
+        equation=N_('att_i = 1 / (k_0i + k_1i·d + k_2i·d²), d = ‖VP_pli‖ = distance from the vertex to the '
+            'light, for a positional light; att_i = 1 for a directional light (eq. 2.4). It '
+            'multiplies all three per-light terms.'),
+        misconception=N_("att_i is not 'about 1/distance': it is 1/(k_0i + k_1i·d + k_2i·d²), which is 1/d only "
+            "for k = (0, 1, 0). It scales the light's ambient term too, not only diffuse and "
+            'specular, and it is exactly 1 for a directional light (w = 0).'),
     ),
     "term.spot": HelpEntry(
-        "spot_i", NOT_GL_STATE,
-        "A factor, not a term: it multiplies each light's ambient, diffuse and specular. Off: spot_i = 1 for every "
-        "light (no cones). Solo leaves it as it is.",
-        equation=_SPOT_EQUATION, misconception=_SPOT_ANY_LIGHT,
+        symbol='spot_i',
+        gl_name=N_('Lighting Lab switch (not GL state)'),
+        meaning=N_("A factor, not a term: it multiplies each light's ambient, diffuse and specular. Off: "
+            'spot_i = 1 for every light (no cones). Solo leaves it as it is.'),
+        equation=N_('spot_i = (P_pliV⊙ŝ_dli)^s_rli if P_pliV⊙ŝ_dli ≥ cos(c_rli); 0 outside the cone; 1 if '
+            'c_rli = 180 (eq. 2.5). P_pliV = unit vector from the light to the vertex. Lighting Lab, '
+            'like Mesa, makes the cone test on the unclamped cosine P_pliV·ŝ_dli: a deviation from '
+            'eq. 2.5 that matters only at c_rli = 90 with s_rli = 0, where eq. 2.5 would also light '
+            'the half-space behind the light (spot_i = 0⁰ = 1 there).'),
+        misconception=N_('spot_i = 1 only when c_rli = 180, for directional lights too: a directional light with '
+            'c_rli ≠ 180 gets one constant spot factor for the whole object (possibly 0).'),
     ),
     "term.solo": HelpEntry(
-        "solo", NOT_GL_STATE,
-        "Show only this term: it goes on, the other four added terms go off. Press Solo again (or its Shift+key) "
-        "to restore the switches as they were before. Soloing another term moves the solo. The factors "
-        "attenuation and spot stay as they are; the sum is clamped to [0, 1] after the switches.",
+        symbol=N_('solo'),
+        gl_name=N_('Lighting Lab switch (not GL state)'),
+        meaning=N_('Show only this term: it goes on, the other four added terms go off. Press Solo again '
+            '(or its Shift+key) to restore the switches as they were before. Soloing another term '
+            'moves the solo. The factors attenuation and spot stay as they are; the sum is clamped '
+            'to [0, 1] after the switches.'),
     ),
     "term.show": HelpEntry(
-        "show", NOT_GL_STATE,
-        "Draws one factor alone instead of the lit colour: every enabled light adds its att_i (or spot_i) "
-        "times its own colour d_cli, with no material and no n·VP, so the view shows where attenuation falls "
-        "off or where the spot cone reaches (per vertex, too: see how Gouraud shading smears a cone). Press "
-        "Show again (or Shift+6 / Shift+7) to return to the lit colour. Nothing of the scene changes.",
+        symbol=N_('show'),
+        gl_name=N_('Lighting Lab switch (not GL state)'),
+        meaning=N_('Draws one factor alone instead of the lit colour: every enabled light adds its att_i '
+            '(or spot_i) times its own colour d_cli, with no material and no n·VP, so the view shows '
+            'where attenuation falls off or where the spot cone reaches (per vertex, too: see how '
+            'Gouraud shading smears a cone). Press Show again (or Shift+6 / Shift+7) to return to '
+            'the lit colour. Nothing of the scene changes.'),
     ),
     "term.all_on": HelpEntry(
-        "all on", NOT_GL_STATE,
-        "Switches every term and factor on: the full GL equation. Forgets any solo and any factor view.",
+        symbol=N_('all on'),
+        gl_name=N_('Lighting Lab switch (not GL state)'),
+        meaning=N_('Switches every term and factor on: the full GL equation. Forgets any solo and any '
+            'factor view.'),
     ),
 }
 
 
-# The shading control's tooltips: which picture is GL's.
+# The shading control's tooltips: which picture is GL's (English; translated where drawn).
 SHADING: dict[str, str] = {
-    "flat": (
-        "Flat: the equation at each vertex, as per vertex, but each triangle is filled with one vertex's colours, "
-        "its provoking vertex: the last of its three (GL 2.1 §2.14.7). This is what OpenGL 1.x/2.1 draws with "
-        "glShadeModel(GL_FLAT): every facet shows, and a highlight jumps from triangle to triangle."
-    ),
-    "per_vertex": (
-        "Per vertex (Gouraud): the equation at each vertex, its colours c_pri and c_sec interpolated across "
-        "each triangle (GL 2.1 §2.14.7). This is what OpenGL 1.x/2.1 fixed-function lighting computes, and draws "
-        "by default (glShadeModel(GL_SMOOTH))."
-    ),
-    "per_fragment": (
-        "Per fragment: the same equation at every pixel, with the interpolated eye position and the renormalised "
-        "normal. Not what OpenGL 1.x/2.1 computes (it lights the vertices only): it is what a fragment shader "
-        "gives, with sharper highlights and spot cones on a coarse mesh."
-    ),
+    "flat": N_('Flat: the equation at each vertex, as per vertex, but each triangle is filled with one '
+            "vertex's colours, its provoking vertex: the last of its three (GL 2.1 §2.14.7). This is "
+            'what OpenGL 1.x/2.1 draws with glShadeModel(GL_FLAT): every facet shows, and a '
+            'highlight jumps from triangle to triangle.'),
+    "per_vertex": N_('Per vertex (Gouraud): the equation at each vertex, its colours c_pri and c_sec '
+            'interpolated across each triangle (GL 2.1 §2.14.7). This is what OpenGL 1.x/2.1 '
+            'fixed-function lighting computes, and draws by default (glShadeModel(GL_SMOOTH)).'),
+    "per_fragment": N_('Per fragment: the same equation at every pixel, with the interpolated eye position and '
+            'the renormalised normal. Not what OpenGL 1.x/2.1 computes (it lights the vertices '
+            'only): it is what a fragment shader gives, with sharper highlights and spot cones on a '
+            'coarse mesh.'),
 }
 
 # The probe's (Alt + hover) line under its colour: whether the pixel is the equation at that point.
 PROBE_NOTE: dict[str, str] = {
-    "flat": (
-        "the equation at this point; the pixel, flat as GL draws it with glShadeModel(GL_FLAT), is the colour of "
-        "the triangle's last vertex"
-    ),
-    "per_vertex": (
-        "the equation at this point; the pixel, per vertex as GL 1.x/2.1 draws it, blends the vertices' colours"
-    ),
-    "per_fragment": (
-        "the equation at this point, as per-fragment shading draws it; GL 1.x/2.1 lights the vertices only"
-    ),
+    "flat": N_('the equation at this point; the pixel, flat as GL draws it with glShadeModel(GL_FLAT), '
+            "is the colour of the triangle's last vertex"),
+    "per_vertex": N_('the equation at this point; the pixel, per vertex as GL 1.x/2.1 draws it, blends the '
+            "vertices' colours"),
+    "per_fragment": N_('the equation at this point, as per-fragment shading draws it; GL 1.x/2.1 lights the '
+            'vertices only'),
 }
 
 
@@ -335,13 +443,13 @@ def label(key: str) -> str:
 def tooltip(key: str) -> str:
     """The entry as multi-line text for a help marker: header, meaning, then the lines that apply."""
     found = entry(key)
-    lines = [f"{found.symbol}   {found.gl_name}", found.meaning]
+    lines = [f"{_(found.symbol)}   {_(found.gl_name)}", _(found.meaning)]
     if found.legal_range:
-        lines.append(f"Range: {found.legal_range}")
+        lines.append(_("Range: {text}").format(text=_(found.legal_range)))
     if found.default:
-        lines.append(f"GL default: {found.default}")
+        lines.append(_("GL default: {text}").format(text=_(found.default)))
     if found.equation:
-        lines.append(f"Equation: {found.equation}")
+        lines.append(_("Equation: {text}").format(text=_(found.equation)))
     if found.misconception:
-        lines.append(f"Common mistake: {found.misconception}")
+        lines.append(_("Common mistake: {text}").format(text=_(found.misconception)))
     return "\n".join(lines)

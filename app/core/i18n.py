@@ -112,6 +112,13 @@ def lesson_text(text: str) -> str:
     return _lessons.gettext(text) if text else text
 
 
+def tr_id(message: str, key: str) -> str:
+    """An ImGui label shown in the current language with an ID that stays the same in every language:
+    "Öffnen###file.open". Windows, menus, tabs and widgets keep their state (and tests find them) across a
+    live change of language."""
+    return f"{_(message)}###{key}"
+
+
 def N_(message: str) -> str:
     """Marks `message` for extraction without translating it now (tables built at import time)."""
     return message

@@ -12,6 +12,7 @@ from typing import TYPE_CHECKING
 from imgui_bundle import imgui
 
 from app.core import actions, term_switches
+from app.core.i18n import N_, _, tr_id
 
 if TYPE_CHECKING:
     from app.ui.host import LightingLab
@@ -47,7 +48,8 @@ def _held(modifier: str) -> bool:
 
 @dataclass(frozen=True)
 class Command:
-    """One thing the user can do: `menu` places it ("File/…"), `keys` bind it, F1 lists it."""
+    """One thing the user can do: `menu` places it ("File/…"), `keys` bind it, F1 lists it. `label` is the
+    English text (marked with N_), translated where it is drawn: `text`; `id` is its ImGui ID in every language."""
 
     id: str
     label: str
@@ -56,20 +58,41 @@ class Command:
     keys: tuple[Keys, ...] = ()
     enabled: Callable[[LightingLab], bool] | None = None
     checked: Callable[[LightingLab], bool] | None = None
+    term: str | None = None  # the term a term command's label names ({term})
 
     @property
     def key_label(self) -> str:
         return " / ".join(keys.label for keys in self.keys)
 
+    @property
+    def text(self) -> str:
+        """The label in the current language (a term's name filled in, itself translated)."""
+        if self.term is None:
+            return _(self.label)
+        return _(self.label).format(term=_(TERM_NAMES_SHOWN[self.term]))
+
+
+TERM_NAMES_SHOWN = {  # a term's name as menus and the panel show it (translated where drawn)
+    "emission": N_("emission"), "global_ambient": N_("global ambient"), "ambient": N_("ambient"),
+    "diffuse": N_("diffuse"), "specular": N_("specular"), "attenuation": N_("attenuation"), "spot": N_("spot"),
+}
+MENUS = {"File": N_("File"), "Edit": N_("Edit"), "Terms": N_("Terms"), "Presets": N_("Presets"), "View": N_("View"),
+         "Help": N_("Help")}
+
+
+def menu_label(menu: str) -> str:
+    """A top-level menu's label: translated, with the English name as its ID ("파일###File")."""
+    return tr_id(MENUS[menu], menu)
+
 
 def _term_command(shortcut: term_switches.Shortcut) -> Command:
-    names = {"toggle": "Switch {} on/off", "solo": "Solo {} (again: restore)", "show": "Show {} alone (again: return)"}
-    label = "All terms on" if shortcut.term is None else names[shortcut.action].format(
-        shortcut.term.replace("_", " "))
+    names = {"toggle": N_("Switch {term} on/off"), "solo": N_("Solo {term} (again: restore)"),
+             "show": N_("Show {term} alone (again: return)")}
+    label = N_("All terms on") if shortcut.term is None else names[shortcut.action]
     return Command(
         id=f"terms.{shortcut.action}.{shortcut.term or 'all'}", label=label, menu="Terms",
         keys=(Keys(f"_{shortcut.key.name}", shift=shortcut.key.shift),),
-        run=lambda app: actions.apply_term_shortcut(app.state, shortcut),
+        run=lambda app: actions.apply_term_shortcut(app.state, shortcut), term=shortcut.term,
     )
 
 
@@ -80,38 +103,38 @@ def _toggle_panel(app: LightingLab) -> None:
 
 
 COMMANDS: tuple[Command, ...] = (
-    Command("file.open", "Open…", lambda app: actions.ask_open(app.state), "File", (Keys("o", ctrl=True),)),
-    Command("file.save", "Save", lambda app: actions.save(app.state), "File", (Keys("s", ctrl=True),)),
-    Command("file.save_as", "Save As…", lambda app: actions.ask_save_as(app.state), "File",
+    Command("file.open", N_("Open…"), lambda app: actions.ask_open(app.state), "File", (Keys("o", ctrl=True),)),
+    Command("file.save", N_("Save"), lambda app: actions.save(app.state), "File", (Keys("s", ctrl=True),)),
+    Command("file.save_as", N_("Save As…"), lambda app: actions.ask_save_as(app.state), "File",
             (Keys("s", ctrl=True, shift=True),)),
-    Command("file.reset", "Reset to OpenGL defaults", lambda app: actions.reset_to_defaults(app.state), "File"),
-    Command("file.quit", "Quit", lambda app: actions.request_quit(app.state), "File"),
-    Command("edit.undo", "Undo", lambda app: actions.undo(app.state), "Edit", (Keys("z", ctrl=True),),
+    Command("file.reset", N_("Reset to OpenGL defaults"), lambda app: actions.reset_to_defaults(app.state), "File"),
+    Command("file.quit", N_("Quit"), lambda app: actions.request_quit(app.state), "File"),
+    Command("edit.undo", N_("Undo"), lambda app: actions.undo(app.state), "Edit", (Keys("z", ctrl=True),),
             enabled=lambda app: bool(app.state.document.history.undo_stack)),
-    Command("edit.redo", "Redo", lambda app: actions.redo(app.state), "Edit",
+    Command("edit.redo", N_("Redo"), lambda app: actions.redo(app.state), "Edit",
             (Keys("z", ctrl=True, shift=True), Keys("y", ctrl=True)),
             enabled=lambda app: bool(app.state.document.history.redo_stack)),
     *(_term_command(shortcut) for shortcut in term_switches.SHORTCUTS),
-    Command("view.fullscreen", "Fullscreen", lambda app: app.toggle_fullscreen(), "View", (Keys("f11"),),
+    Command("view.fullscreen", N_("Fullscreen"), lambda app: app.toggle_fullscreen(), "View", (Keys("f11"),),
             checked=lambda app: app.windowed_geometry is not None),
-    Command("view.panel", "Show panel", _toggle_panel, "View", (Keys("tab"),),
+    Command("view.panel", N_("Show panel"), _toggle_panel, "View", (Keys("tab"),),
             checked=lambda app: app.state.show_panel),
-    Command("view.screenshot", "Screenshot of the 3D view", lambda app: app.screenshot(), "View", (Keys("f12"),)),
-    Command("view.high_contrast", "High-contrast theme", lambda app: app.toggle_high_contrast(), "View",
+    Command("view.screenshot", N_("Screenshot of the 3D view"), lambda app: app.screenshot(), "View", (Keys("f12"),)),
+    Command("view.high_contrast", N_("High-contrast theme"), lambda app: app.toggle_high_contrast(), "View",
             checked=lambda app: app.state.document.settings.high_contrast),
-    Command("view.frame_time", "Frame time", lambda app: setattr(app.state, "show_frame_time",
+    Command("view.frame_time", N_("Frame time"), lambda app: setattr(app.state, "show_frame_time",
                                                                not app.state.show_frame_time), "View",
             checked=lambda app: app.state.show_frame_time),
-    Command("help.keys", "Keys", lambda app: setattr(app.state, "show_keys", not app.state.show_keys), "Help",
+    Command("help.keys", N_("Keys"), lambda app: setattr(app.state, "show_keys", not app.state.show_keys), "Help",
             (Keys("f1"),), checked=lambda app: app.state.show_keys),
 )
 BY_ID = {command.id: command for command in COMMANDS}
 
 # What F1 lists besides the commands: the mouse, which no table of keys can hold.
 MOUSE_HELP = (
-    ("Left drag / right drag / wheel", "orbit / pan / zoom the 3D view"),
-    ("Click the object", "pin that point: the Probe view reads it out, the vectors are drawn there"),
-    ("Alt + hover the object", "the equation's terms at that point"),
+    (N_("Left drag / right drag / wheel"), N_("orbit / pan / zoom the 3D view")),
+    (N_("Click the object"), N_("pin that point: the Probe view reads it out, the vectors are drawn there")),
+    (N_("Alt + hover the object"), N_("the equation's terms at that point")),
 )
 
 
@@ -132,10 +155,11 @@ def menu_items(app: LightingLab, menu: str) -> None:
         enabled = command.enabled is None or command.enabled(app)
         checked = command.checked is not None and command.checked(app)
         shortcut = command.keys[0].label if command.keys else ""
-        if imgui.menu_item(command.label, shortcut, checked, enabled)[0]:
+        if imgui.menu_item(f"{command.text}###{command.id}", shortcut, checked, enabled)[0]:
             command.run(app)
 
 
 def keys_help() -> list[tuple[str, str]]:
     """(keys, meaning) for F1: every command that has a key, then the mouse."""
-    return [(command.key_label, command.label) for command in COMMANDS if command.keys] + list(MOUSE_HELP)
+    return ([(command.key_label, command.text) for command in COMMANDS if command.keys]
+            + [(_(mouse), _(meaning)) for mouse, meaning in MOUSE_HELP])

@@ -16,14 +16,26 @@ from imgui_bundle import hello_imgui, imgui
 from imgui_bundle import portable_file_dialogs as pfd
 
 from app.core import actions
+from app.core.i18n import N_, _, tr_id
 from app.core.resources import presets_dir
 from app.core.state import LabState
 from app.ui import commands
 
-PRESET_FILTERS = ["Lighting Lab presets (*.json)", "*.json", "All files", "*"]
-TITLES = {"open": "Open a preset", "save": "Save the preset as", "folder": "Add a folder of presets"}
-QUESTION_TITLE = "Before going on"  # unsaved changes, or a file that is read-only or changed on disk
-PROCEED_LABELS = {"discard": "Discard changes", "overwrite": "Overwrite"}  # Question.proceed's button
+TITLES = {"open": N_("Open a preset"), "save": N_("Save the preset as"), "folder": N_("Add a folder of presets")}
+QUESTION_TITLE = N_("Before going on")  # unsaved changes, or a file that is read-only or changed on disk
+PROCEED_LABELS = {"discard": N_("Discard changes"), "overwrite": N_("Overwrite")}  # Question.proceed's button
+PROBLEM_TITLE = N_("Problem")
+# Popups and buttons are shown translated, with their English text as the ID in every language ("###OK"):
+# tests/app_driver.py finds them as "//###Problem/###OK".
+
+
+def preset_filters() -> list[str]:
+    """The file dialogs' filters, in the current language."""
+    return [_("Lighting Lab presets (*.json)"), "*.json", _("All files"), "*"]
+
+
+def _button(text: str, width_em: float, em: float) -> bool:
+    return imgui.button(tr_id(text, text), imgui.ImVec2(width_em * em, 0))
 
 
 def native_dialogs_available() -> bool:
@@ -64,11 +76,11 @@ class Dialogs:
         if not native_dialogs_available():
             self.path_text = str(Path.home()) if kind == "folder" else default
         elif kind == "open":
-            self.native = pfd.open_file(TITLES[kind], str(presets_dir()), PRESET_FILTERS)
+            self.native = pfd.open_file(_(TITLES[kind]), str(presets_dir()), preset_filters())
         elif kind == "save":
-            self.native = pfd.save_file(TITLES[kind], default, PRESET_FILTERS)
+            self.native = pfd.save_file(_(TITLES[kind]), default, preset_filters())
         else:
-            self.native = pfd.select_folder(TITLES[kind], str(Path.home()))
+            self.native = pfd.select_folder(_(TITLES[kind]), str(Path.home()))
 
     def _poll_native(self, state: LabState) -> None:
         dialog = self.native
@@ -81,20 +93,20 @@ class Dialogs:
 
     def _path_popup(self, state: LabState, em: float) -> None:
         assert self.asked is not None
-        title = TITLES[self.asked]
+        title = tr_id(TITLES[self.asked], TITLES[self.asked])
         imgui.open_popup(title)
         imgui.set_next_window_size(imgui.ImVec2(40 * em, 0))
         if not imgui.begin_popup_modal(title, None, imgui.WindowFlags_.always_auto_resize)[0]:
             return
-        imgui.text("Folder path:" if self.asked == "folder" else "File path:")
+        imgui.text(_("Folder path:") if self.asked == "folder" else _("File path:"))
         imgui.set_next_item_width(38 * em)
         entered, self.path_text = imgui.input_text("##path", self.path_text, imgui.InputTextFlags_.enter_returns_true)
-        if imgui.button("OK", imgui.ImVec2(8 * em, 0)) or entered:
+        if _button(N_("OK"), 8, em) or entered:
             self.asked = None
             imgui.close_current_popup()
             actions.chosen_path(state, self.path_text)
         imgui.same_line()
-        if imgui.button("Cancel", imgui.ImVec2(8 * em, 0)):
+        if _button(N_("Cancel"), 8, em):
             self.asked = None
             imgui.close_current_popup()
             actions.chosen_path(state, None)
@@ -102,15 +114,16 @@ class Dialogs:
 
 
 def _error_popup(state: LabState, em: float) -> None:
+    title = tr_id(PROBLEM_TITLE, PROBLEM_TITLE)
     if state.error is not None:
-        imgui.open_popup("Problem")
+        imgui.open_popup(title)
     imgui.set_next_window_size(imgui.ImVec2(34 * em, 0))
-    if imgui.begin_popup_modal("Problem", None, imgui.WindowFlags_.always_auto_resize)[0]:
+    if imgui.begin_popup_modal(title, None, imgui.WindowFlags_.always_auto_resize)[0]:
         imgui.push_text_wrap_pos(32 * em)
         imgui.text(state.error or "")
         imgui.pop_text_wrap_pos()
-        imgui.text_disabled("The current scene was left as it was.")
-        if imgui.button("OK", imgui.ImVec2(8 * em, 0)) or imgui.is_key_pressed(imgui.Key.escape):
+        imgui.text_disabled(_("The current scene was left as it was."))
+        if _button(N_("OK"), 8, em) or imgui.is_key_pressed(imgui.Key.escape):
             state.error = None
             imgui.close_current_popup()
         imgui.end_popup()
@@ -118,21 +131,22 @@ def _error_popup(state: LabState, em: float) -> None:
 
 def _question_popup(state: LabState, em: float) -> None:
     question = state.question
+    title = tr_id(QUESTION_TITLE, QUESTION_TITLE)
     if question is not None:
-        imgui.open_popup(QUESTION_TITLE)
-    if not imgui.begin_popup_modal(QUESTION_TITLE, None, imgui.WindowFlags_.always_auto_resize)[0]:
+        imgui.open_popup(title)
+    if not imgui.begin_popup_modal(title, None, imgui.WindowFlags_.always_auto_resize)[0]:
         return
     imgui.text(question.text if question is not None else "")
     choice = None
     if question is not None and question.can_save:
-        if imgui.button("Save", imgui.ImVec2(8 * em, 0)):
+        if _button(N_("Save"), 8, em):
             choice = "save"
         imgui.same_line()
     proceed = question.proceed if question is not None else "discard"
-    if imgui.button(PROCEED_LABELS[proceed], imgui.ImVec2(10 * em, 0)):
+    if _button(PROCEED_LABELS[proceed], 10, em):
         choice = proceed
     imgui.same_line()
-    if imgui.button("Cancel", imgui.ImVec2(8 * em, 0)) or imgui.is_key_pressed(imgui.Key.escape):
+    if _button(N_("Cancel"), 8, em) or imgui.is_key_pressed(imgui.Key.escape):
         choice = "cancel"
     if choice is not None or question is None:
         imgui.close_current_popup()
@@ -143,7 +157,7 @@ def _question_popup(state: LabState, em: float) -> None:
 
 def _keys_window(state: LabState, em: float) -> None:
     imgui.set_next_window_size(imgui.ImVec2(44 * em, 0), imgui.Cond_.appearing)
-    visible, state.show_keys = imgui.begin("Keys", state.show_keys)
+    visible, state.show_keys = imgui.begin(tr_id("Keys", "Keys"), state.show_keys)
     if visible and imgui.begin_table("keys", 2, imgui.TableFlags_.row_bg | imgui.TableFlags_.borders_inner_v):
         for keys, meaning in commands.keys_help():
             imgui.table_next_row()

@@ -24,6 +24,7 @@ import glfw
 from app.core import actions, presets
 from app.core.document import Document
 from app.core.files import one_line, write_new_png
+from app.core.i18n import LANGUAGES, _, choose_language, current_language, set_language
 from app.core.state import LabState
 from app.ui import commands, menus, window
 from app.ui.dialogs import Dialogs
@@ -40,9 +41,11 @@ SIGNALS = tuple(getattr(signal, name) for name in ("SIGINT", "SIGTERM", "SIGHUP"
 class LightingLab:
     """The app: one LabState, the views of the registry, and the window around them."""
 
-    def __init__(self, preset: str | None = None, home: Path | None = None) -> None:
+    def __init__(self, preset: str | None = None, home: Path | None = None, language: str | None = None) -> None:
         self.state = LabState(Document(home))
         self.startup_note = self.state.document.restore_session()
+        # --lang (`language`), else View > Language as saved, else the system locale (LANGUAGE, LC_ALL, …)
+        set_language(choose_language(language, self.state.document.settings.language, os.environ))
         self.startup_preset = preset
         self.renderer = None
         self.views: dict[str, View] = {}
@@ -55,6 +58,7 @@ class LightingLab:
         self.soon: list[Callable[[], object]] = []  # run at the start of the next frame, on the GUI thread
         self.waker: window.Waker | None = None
         self.folders_seen: tuple[float, ...] = ()
+        self.dock_labels: dict[str, str] = {}  # a view's title → the label its dockable window has now
 
     def call_soon(self, function: Callable[[], object]) -> None:
         """Run `function` at the start of the next frame, on the GUI thread (where GL may be used): for
@@ -82,6 +86,23 @@ class LightingLab:
         self.state.status = f"Closing ({signal.Signals(signum).name})…"
         if self.params is not None:
             self.params.app_shall_exit = True
+
+    @property
+    def language(self) -> str:
+        return current_language()
+
+    def set_language(self, code: str) -> None:
+        """Switch every string the app draws to `code` now (View > Language), the views' titles included;
+        their IDs stay, so the docking layout and every widget's state are kept."""
+        set_language(code)
+        if self.params is not None:
+            docking = hello_imgui.get_runner_params().docking_params
+            for spec in VIEWS:
+                old = self.dock_labels.get(spec.title)
+                if old is not None:
+                    docking.dockable_window_of_name(old).label = self.dock_labels[spec.title] = spec.label
+        self.state.status = _("Language: {name}").format(name=LANGUAGES.get(code, code))
+        self.last_title = ""  # the title bar too
 
     def view(self, title: str) -> View:
         """The view of that title (after the window started), e.g. view("Viewport")."""
@@ -133,7 +154,8 @@ class LightingLab:
         no_tabbing = imgui.WindowFlags_.no_nav_inputs
         dockables = []
         for spec in VIEWS:
-            dockable = hello_imgui.DockableWindow(spec.title, spec.dock, lambda title=spec.title: self._view_gui(title))
+            self.dock_labels[spec.title] = spec.label
+            dockable = hello_imgui.DockableWindow(spec.label, spec.dock, lambda title=spec.title: self._view_gui(title))
             dockable.can_be_closed = False
             # Never a horizontal scrollbar: the views wrap and stack to their width (app/ui/layout.py). The 3D
             # view draws no background of its own: its picture covers it (a quarter of ImGui's draw on llvmpipe).
@@ -228,7 +250,7 @@ class LightingLab:
 
     def show_status(self) -> None:
         imgui.text(one_line(self.state.document.autosave_error or self.state.status
-                            or "Click the object to pin a point (Probe view); Alt + hover previews one. F1: keys"))
+                            or _("Click the object to pin a point (Probe view); Alt + hover previews one. F1: keys")))
         if self.state.show_frame_time:
             imgui.same_line(0.0, hello_imgui.em_size(2.0))
             imgui.text_disabled(self.clock.text())
@@ -252,9 +274,10 @@ class LightingLab:
             folder.mkdir(parents=True, exist_ok=True)
             path = write_new_png(viewport.read_pixels(), folder, f"lighting-lab-{stamp}")
         except OSError as error:
-            self.state.error = one_line(f"The screenshot could not be written to {folder}: {error.strerror or error}")
+            self.state.error = one_line(_("The screenshot could not be written to {folder}: {reason}").format(
+                folder=folder, reason=error.strerror or error))
             return None
-        self.state.status = one_line(f"Screenshot saved to {path}")
+        self.state.status = one_line(_("Screenshot saved to {path}").format(path=path))
         return path
 
     def toggle_fullscreen(self) -> None:
@@ -272,8 +295,9 @@ class LightingLab:
             self.last_title = title
 
 
-def run_app(preset: str | None = None) -> int:
-    """Open the app (optionally with a preset). Returns the process exit status."""
+def run_app(preset: str | None = None, language: str | None = None) -> int:
+    """Open the app (optionally with a preset, and in `language`, "en" or "ko": the command line's --lang;
+    None follows View > Language, else the system locale). Returns the process exit status."""
     if preset is not None:  # before any window: a broken, missing or odd file (a FIFO…) gets the loader's line
         try:
             presets.load(preset)
@@ -284,7 +308,7 @@ def run_app(preset: str | None = None) -> int:
     if problem:
         print(one_line(f"lighting-lab: {problem}"), file=sys.stderr)
         return 1
-    app = LightingLab(preset)
+    app = LightingLab(preset, language=language)
     app.handle_signals()
     try:
         immapp.run(app.runner_params(), add_ons_params=ADD_ONS)

@@ -12,6 +12,7 @@ from imgui_bundle import imgui
 
 from app.core import actions
 from app.core.files import one_line
+from app.core.i18n import LANGUAGES, lesson_text, tr_id
 from app.ui import commands, window
 from app.ui.views.browser import PresetBrowser, group_title, preset_sources
 
@@ -22,31 +23,32 @@ if TYPE_CHECKING:
 def show_menus(app: LightingLab) -> None:
     """The menu bar: the command table's items, plus the lists that change (recent files, presets, scales)."""
     settings = app.state.document.settings
-    if imgui.begin_menu("File"):
+    if imgui.begin_menu(commands.menu_label("File")):
         commands.menu_items(app, "File")
-        if imgui.begin_menu("Recent files", bool(settings.recent_files)):
+        if imgui.begin_menu(tr_id("Recent files", "recent"), bool(settings.recent_files)):
             for index, path in enumerate(settings.recent_files):
                 if imgui.menu_item(f"{one_line(path)}###recent{index}", "", False)[0]:
                     actions.open_guarded(app.state, path)
             imgui.end_menu()
         imgui.end_menu()
     for menu in ("Edit", "Terms"):
-        if imgui.begin_menu(menu):
+        if imgui.begin_menu(commands.menu_label(menu)):
             commands.menu_items(app, menu)
             imgui.end_menu()
-    if imgui.begin_menu("Presets"):
+    if imgui.begin_menu(commands.menu_label("Presets")):
         presets_menu(app)
         imgui.end_menu()
-    if imgui.begin_menu("View"):
+    if imgui.begin_menu(commands.menu_label("View")):
         commands.menu_items(app, "View")
-        if imgui.begin_menu("UI scale"):
+        language_menu(app)
+        if imgui.begin_menu(tr_id("UI scale", "UI scale")):
             for scale in window.UI_SCALES:
                 if imgui.menu_item(f"{scale:g}×", "", settings.ui_scale == scale)[0]:
                     settings.ui_scale = scale
                     app.state.document.save_session()
             imgui.end_menu()
         imgui.end_menu()
-    if imgui.begin_menu("Help"):
+    if imgui.begin_menu(commands.menu_label("Help")):
         commands.menu_items(app, "Help")
         imgui.end_menu()
 
@@ -57,14 +59,14 @@ def presets_menu(app: LightingLab) -> None:
     if not isinstance(browser, PresetBrowser):
         return
     for index, source in enumerate(preset_sources(app.state)):
-        if index > 0 and not imgui.begin_menu(source.title):
+        if index > 0 and not imgui.begin_menu(f"{source.text}###source{index}"):
             continue
         for group, paths in browser.groups.get(source.folder, {}).items():
-            if group and not imgui.begin_menu(group_title(group)):
+            if group and not imgui.begin_menu(f"{group_title(group)}###{group.replace('/', '_')}"):
                 continue
             for path in paths:
                 entry = browser.entries.get(path)
-                label = entry.name if entry is not None else path.stem
+                label = lesson_text(entry.name) if entry is not None else path.stem
                 if imgui.menu_item(f"{label}###{path}", "", False)[0]:
                     actions.open_guarded(app.state, path, source.shipped)
             if group:
@@ -72,5 +74,17 @@ def presets_menu(app: LightingLab) -> None:
         if index > 0:
             imgui.end_menu()
     imgui.separator()
-    if imgui.menu_item("Add a folder of presets…", "", False)[0]:
+    if imgui.menu_item(tr_id("Add a folder of presets…", "add folder"), "", False)[0]:
         actions.ask_preset_folder(app.state)
+
+
+def language_menu(app: LightingLab) -> None:
+    """View > Language: each language under its own name (never translated), remembered in settings.json."""
+    settings = app.state.document.settings
+    if imgui.begin_menu(tr_id("Language", "Language")):
+        for code, name in LANGUAGES.items():
+            if imgui.menu_item(f"{name}###lang.{code}", "", app.language == code)[0]:
+                settings.language = code
+                app.set_language(code)
+                app.state.document.save_session()
+        imgui.end_menu()

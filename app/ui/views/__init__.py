@@ -10,6 +10,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Protocol
 
+from app.core.i18n import N_, tr_id
 from app.core.state import LabState
 from app.gpu.renderer import Renderer
 from app.ui.views.browser import PresetBrowser
@@ -30,7 +31,8 @@ class View(Protocol):
 
 @dataclass(frozen=True)
 class ViewSpec:
-    """One dockable view: its window title, where it docks, and how to make it once GL is up."""
+    """One dockable view: its window title (English, and its ImGui ID "###title" in every language), where it
+    docks, and how to make it once GL is up."""
 
     title: str
     dock: str
@@ -38,11 +40,16 @@ class ViewSpec:
     scrolls: bool = True  # False for the 3D view: the mouse wheel zooms it
     focus_at_start: bool = False  # its tab is in front when the app opens
 
+    @property
+    def label(self) -> str:
+        """The window's label: its title translated, its ID the English title ("조명###Lighting")."""
+        return tr_id(self.title, self.title)
+
 
 VIEWS: tuple[ViewSpec, ...] = (
-    ViewSpec("Viewport", MAIN, Viewport, scrolls=False),
-    ViewSpec("Presets", SIDE, PresetBrowser),
-    ViewSpec("Lighting", SIDE, lambda renderer: PanelView(), focus_at_start=True),
-    ViewSpec("Probe", SIDE, ProbeView),
-    ViewSpec("Plots", SIDE, PlotsView),
+    ViewSpec(N_("Viewport"), MAIN, Viewport, scrolls=False),
+    ViewSpec(N_("Presets"), SIDE, PresetBrowser),
+    ViewSpec(N_("Lighting"), SIDE, lambda renderer: PanelView(), focus_at_start=True),
+    ViewSpec(N_("Probe"), SIDE, ProbeView),
+    ViewSpec(N_("Plots"), SIDE, PlotsView),
 )

@@ -13,6 +13,7 @@ from imgui_bundle import hello_imgui, imgui
 
 from app.core import actions, preset_folders, presets
 from app.core.files import one_line
+from app.core.i18n import N_, _, lesson_text, tr_id
 from app.core.model import Scene
 from app.core.resources import presets_dir
 from app.core.state import LabState
@@ -50,9 +51,16 @@ class Entry:
 class Source:
     """A folder of presets: the shipped one, or one the teacher added."""
 
-    title: str
+    title: str  # in English; `text` is what the browser and the menus show
     folder: Path
     shipped: bool
+
+    @property
+    def text(self) -> str:
+        """Its title, in the current language."""
+        if self.shipped:
+            return _("Shipped presets")
+        return one_line(_("Your folder: {name}").format(name=self.folder.name or self.folder))
 
 
 def preset_sources(state: LabState) -> list[Source]:
@@ -62,12 +70,19 @@ def preset_sources(state: LabState) -> list[Source]:
         for folder in state.preset_folders()]
 
 
+SHIPPED_GROUPS = {"lessons": N_("Lessons"), "materials": N_("Materials"), "gems": N_("gems"), "metals": N_("metals"),
+                  "plastics": N_("plastics")}  # the shipped folders' names; a teacher's are shown as named
+
+
 def group_title(relative: str) -> str:
-    """'lessons' → 'Lessons', 'materials/gems' → 'Materials · gems', '' → 'General'."""
+    """'lessons' → 'Lessons', 'materials/gems' → 'Materials · gems', '' → 'General' (translated)."""
     if not relative:
-        return "General"
+        return _("General")
     parts = relative.split("/")
-    return one_line(" · ".join([parts[0].capitalize(), *parts[1:]]))
+    shown = [_(SHIPPED_GROUPS[part]) if part in SHIPPED_GROUPS else part for part in parts]
+    if parts[0] not in SHIPPED_GROUPS:
+        shown[0] = parts[0].capitalize()
+    return one_line(" · ".join(shown))
 
 
 def ordered(groups: dict[str, list[Path]]) -> dict[str, list[Path]]:
@@ -186,16 +201,16 @@ class PresetBrowser:
         if self._render_pending(size) or unread:
             hello_imgui.request_refresh()  # keep frames coming until every preset is read and drawn
 
-        if imgui.button("Add a folder of presets…"):
+        if imgui.button(tr_id("Add a folder of presets…", "add folder")):
             actions.ask_preset_folder(state)
-        imgui.set_item_tooltip("Your own presets appear here with the shipped ones, and are remembered.")
+        imgui.set_item_tooltip(_("Your own presets appear here with the shipped ones, and are remembered."))
         for source_index, source in enumerate(sources):
-            imgui.separator_text(source.title)
+            imgui.separator_text(source.text)
             if not source.shipped:
                 imgui.push_id(f"folder_{source_index}")
                 imgui.text_disabled(one_line(str(source.folder)))
                 imgui.same_line()
-                if imgui.small_button("Remove from the list"):
+                if imgui.small_button(tr_id("Remove from the list", "remove")):
                     actions.remove_preset_folder(state, source.folder)
                 imgui.pop_id()
             folder_scan = self.scans.get(source.folder)
@@ -205,7 +220,7 @@ class PresetBrowser:
                 imgui.pop_text_wrap_pos()
             groups = self.groups.get(source.folder, {})
             if not groups:
-                imgui.text_disabled("No presets (.json files) in this folder.")
+                imgui.text_disabled(_("No presets (.json files) in this folder."))
             for relative, paths in groups.items():
                 flags = imgui.TreeNodeFlags_.default_open if relative in ("lessons", "") else 0
                 # IDs without "/": the test engine reads "/" in a reference as a path separator.
@@ -223,7 +238,7 @@ class PresetBrowser:
             imgui.table_next_column()
             size = imgui.ImVec2(THUMBNAIL_EM[0] * em, THUMBNAIL_EM[1] * em)
             # A plain button (its ID "##<stem>" lets tests find it) with the thumbnail drawn on it.
-            label = "(cannot open)" if entry.error else ("" if entry.thumbnail else "…")
+            label = _("(cannot open)") if entry.error else ("" if entry.thumbnail else "…")
             clicked = imgui.button(f"{label}##{path.stem}", size)
             if entry.thumbnail is not None:
                 inset = imgui.get_style().frame_padding.y
@@ -233,12 +248,12 @@ class PresetBrowser:
                     imgui.ImVec2(high.x - inset, high.y - inset), imgui.ImVec2(0, 1), imgui.ImVec2(1, 0))
             if imgui.begin_item_tooltip():
                 imgui.push_text_wrap_pos(28 * em)
-                imgui.text(entry.name)
-                imgui.text_disabled(entry.error or entry.notes or path.name)
+                imgui.text(lesson_text(entry.name))
+                imgui.text_disabled(entry.error or lesson_text(entry.notes) or path.name)
                 imgui.pop_text_wrap_pos()
                 imgui.end_tooltip()
             imgui.push_text_wrap_pos(imgui.get_cursor_pos_x() + THUMBNAIL_EM[0] * em)
-            imgui.text_wrapped(entry.name)
+            imgui.text_wrapped(lesson_text(entry.name))
             imgui.pop_text_wrap_pos()
             if clicked:
                 actions.open_guarded(state, path, source.shipped)

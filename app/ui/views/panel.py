@@ -11,6 +11,7 @@ import numpy as np
 from imgui_bundle import hello_imgui, imgui
 
 from app.core import help_text, term_switches
+from app.core.i18n import N_, _, lesson_text, tr_id
 from app.core.model import (
     COLOR_CONTROLS,
     MAX_MAGNITUDE,
@@ -37,6 +38,7 @@ from app.core.state import LabState, Lens
 from app.core.term_switches import TermSwitchState
 from app.ui import theme
 from app.ui.layout import Fields, checkbox, help_marker, same_line_if_fits, swatch_button, widget_label, wrapped
+from app.ui.views.viewport import SPACE_NAMES
 
 __all__ = ["PanelView", "draw_panel", "widget_label"]
 
@@ -53,19 +55,24 @@ COLOR_FLAGS = (
 CLAMP = imgui.SliderFlags_.always_clamp  # Ctrl+click typed values are clamped into the legal range too
 DEFAULT_CONE_DEG = 30.0  # c_rli given to a light when "c_rli = 180  no spot" is first unticked
 
-TERM_DISPLAY: dict[str, tuple[str, str]] = {  # term -> (name shown, symbol shown)
-    "emission": ("emission", "e_cm"),
-    "global_ambient": ("global ambient", "a_cm*a_cs"),
-    "ambient": ("ambient", "a_cm*a_cli"),
-    "diffuse": ("diffuse", "(n⊙VP_pli) d_cm*d_cli"),
-    "specular": ("specular", "f_i (n⊙ĥ_i)^s_rm s_cm*s_cli"),
-    "attenuation": ("attenuation", "× att_i   factor"),
-    "spot": ("spot", "× spot_i   factor"),
+TERM_DISPLAY: dict[str, tuple[str, str]] = {  # term -> (name shown, symbol shown); translated where drawn
+    "emission": (N_("emission"), "e_cm"),
+    "global_ambient": (N_("global ambient"), "a_cm*a_cs"),
+    "ambient": (N_("ambient"), "a_cm*a_cli"),
+    "diffuse": (N_("diffuse"), "(n⊙VP_pli) d_cm*d_cli"),
+    "specular": (N_("specular"), "f_i (n⊙ĥ_i)^s_rm s_cm*s_cli"),
+    "attenuation": (N_("attenuation"), "× att_i   " + N_("factor")),
+    "spot": (N_("spot"), "× spot_i   " + N_("factor")),
 }
-EQUATION = (
-    "c = e_cm + a_cm*a_cs + Σ_i att_i·spot_i·[ a_cm*a_cli + (n⊙VP_pli) d_cm*d_cli "
-    "+ f_i (n⊙ĥ_i)^s_rm s_cm*s_cli ]   (⊙: the dot product clamped at 0)"
-)
+EQUATION = ("c = e_cm + a_cm*a_cs + Σ_i att_i·spot_i·[ a_cm*a_cli + (n⊙VP_pli) d_cm*d_cli "
+            "+ f_i (n⊙ĥ_i)^s_rm s_cm*s_cli ]")
+EQUATION_NOTE = N_("(⊙: the dot product clamped at 0)")
+
+
+def term_symbol(name: str) -> str:
+    """The symbol column of a term's row, "× att_i   factor" with the word translated."""
+    symbol = TERM_DISPLAY[name][1]
+    return symbol.replace("factor", _("factor")) if symbol.endswith("factor") else symbol
 
 
 @dataclass
@@ -83,52 +90,58 @@ class PanelState:
 
 
 def term_label(name: str) -> str:
-    """The on/off checkbox of a term, e.g. "global ambient##term"."""
-    return f"{TERM_DISPLAY[name][0]}##term"
+    """The on/off checkbox of a term, e.g. "global ambient###term.global_ambient" (its ID the same in every
+    language)."""
+    return tr_id(TERM_DISPLAY[name][0], f"term.{name}")
 
 
 def solo_label(name: str) -> str:
-    return f"Solo##{name}"
+    return tr_id("Solo", f"solo.{name}")
 
 
 def show_label(name: str) -> str:
-    """The "Show" button of a factor, e.g. "Show##spot"."""
-    return f"Show##{name}"
+    """The "Show" button of a factor, e.g. "Show###show.spot"."""
+    return tr_id("Show", f"show.{name}")
 
 
 def light_header_label(index: int) -> str:
     return f"GL_LIGHT{index}"
 
 
-def light_enabled_label(index: int, text: str = "enabled") -> str:
-    return f"{text}###light{index}.enabled"
+def light_enabled_label(index: int, text: str | None = None) -> str:
+    return f"{_('enabled') if text is None else text}###light{index}.enabled"
 
 
-NO_SPOT_TEXT = "c_rli = 180  no spot"
-SPACE_TEXT = "space  eye / world"
+def no_spot_text() -> str:
+    return "c_rli = 180  " + _("no spot")
+
+
+def space_text() -> str:
+    return _("space  eye / world")
 
 
 def no_spot_label(index: int) -> str:
-    return f"{NO_SPOT_TEXT}###light{index}.light.no_spot"
+    return f"{no_spot_text()}###light{index}.light.no_spot"
 
 
 def directional_label(index: int) -> str:
-    return f"directional (w = 0)##light{index}"
+    return f"{_('directional')} (w = 0)###light{index}.directional"
 
 
 def positional_label(index: int) -> str:
-    return f"positional (w = 1)##light{index}"
+    return f"{_('positional')} (w = 1)###light{index}.positional"
 
 
 def space_label(index: int) -> str:
-    return f"{SPACE_TEXT}###light{index}.light.space"
+    return f"{space_text()}###light{index}.light.space"
 
 
 def reset_label(index: int) -> str:
-    return f"Reset to GL defaults###reset light{index}"
+    return f"{_('Reset to GL defaults')}###reset light{index}"
 
 
-ALL_ON_LABEL = "All on##terms"
+def all_on_label() -> str:
+    return tr_id("All on", "terms.all_on")
 
 
 # ---- small helpers ----
@@ -139,11 +152,12 @@ def _term_table_width() -> float:
     style = imgui.get_style()
     text = imgui.calc_text_size
     checkbox = imgui.get_frame_height() + style.item_inner_spacing.x
-    symbol = max(text(TERM_DISPLAY[name][1]).x for name in TERM_NAMES) + text("  (?)").x
-    solo = text("Solo").x + 2 * style.frame_padding.x
+    symbol = max(text(term_symbol(name)).x for name in TERM_NAMES) + text("  (?)").x
+    solo = max(text(_("Solo")).x, text(_("Show")).x, hello_imgui.em_size(3.5) - 2 * style.frame_padding.x) \
+        + 2 * style.frame_padding.x
     keys = text("5   Shift+5").x
-    return (checkbox + text("global ambient").x + symbol + solo + keys + 8 * style.cell_padding.x
-            + 4 * style.item_spacing.x)
+    name = max(text(_(TERM_DISPLAY[term][0])).x for term in TERM_NAMES)
+    return checkbox + name + symbol + solo + keys + 8 * style.cell_padding.x + 4 * style.item_spacing.x
 
 
 def _tidy(value: float) -> float:
@@ -163,7 +177,7 @@ def _refuse(ui: PanelState, note_key: str, why: str | None) -> bool:
 def _show_note(ui: PanelState, note_key: str) -> None:
     note = ui.notes.get(note_key)
     if note is not None:
-        wrapped(f"Refused: {note}", theme.vec4(theme.palette().note))
+        wrapped(_("Refused: {why}").format(why=note), theme.vec4(theme.palette().note))
 
 
 def _color(ui: PanelState, fields: Fields, owner: Material | LightModel | Light, attr: str, key: str,
@@ -195,19 +209,19 @@ def _exponent(ui: PanelState, fields: Fields, owner: Material | Light, attr: str
 def draw_term_switches(terms: Terms, switches: TermSwitchState, lens: Lens) -> None:
     """The seven switches: a table with name, symbol, on/off, Solo and the keyboard shortcut, in four columns
     where the panel is wide enough, else in two (the symbol under the name, the key under the button)."""
-    imgui.separator_text("Terms of the equation")
-    wrapped(EQUATION, disabled=True)
+    imgui.separator_text(_("Terms of the equation"))
+    wrapped(f"{EQUATION}   {_(EQUATION_NOTE)}", disabled=True)
 
     solo_now = term_switches.active_solo(terms, switches)
     wide = imgui.get_content_region_avail().x >= _term_table_width()
     flags = imgui.TableFlags_.row_bg | imgui.TableFlags_.borders_inner_h | imgui.TableFlags_.sizing_fixed_fit
     if imgui.begin_table("terms", 4 if wide else 2, flags):
-        imgui.table_setup_column("term (on)", imgui.TableColumnFlags_.width_stretch if not wide else 0)
+        imgui.table_setup_column(tr_id("term (on)", "term"), imgui.TableColumnFlags_.width_stretch if not wide else 0)
         if wide:
-            imgui.table_setup_column("symbol", imgui.TableColumnFlags_.width_stretch)
-        imgui.table_setup_column("solo / show")
+            imgui.table_setup_column(tr_id("symbol", "symbol"), imgui.TableColumnFlags_.width_stretch)
+        imgui.table_setup_column(tr_id("solo / show", "solo"))
         if wide:
-            imgui.table_setup_column("key")
+            imgui.table_setup_column(tr_id("key", "key"))
         imgui.table_headers_row()
         for name in TERM_NAMES:
             imgui.table_next_row()
@@ -218,7 +232,7 @@ def draw_term_switches(terms: Terms, switches: TermSwitchState, lens: Lens) -> N
             if wide:
                 imgui.table_next_column()
                 imgui.align_text_to_frame_padding()
-            wrapped(TERM_DISPLAY[name][1])
+            wrapped(term_symbol(name))
             help_marker(f"term.{name}")
             imgui.table_next_column()
             keys = _term_button(terms, switches, lens, name, solo_now)
@@ -230,26 +244,28 @@ def draw_term_switches(terms: Terms, switches: TermSwitchState, lens: Lens) -> N
                 wrapped(keys, disabled=True)
         imgui.end_table()
 
-    if imgui.button(ALL_ON_LABEL):
+    if imgui.button(all_on_label()):
         term_switches.all_on(terms, switches, lens)
     imgui.same_line()
     imgui.begin_group()
-    wrapped(f"key {term_switches.shortcut_label('all_on', None)}", disabled=True)
+    wrapped(_("key {key}").format(key=term_switches.shortcut_label("all_on", None)), disabled=True)
     imgui.end_group()
     help_marker("term.all_on")
-    how = "how Solo works"
+    how = _("how Solo works")
     same_line_if_fits(imgui.calc_text_size(how).x, hello_imgui.em_size(2.0))
     imgui.text_disabled(how)
     help_marker("term.solo")
     if solo_now is not None:
         key = term_switches.shortcut_label("solo", solo_now)
-        wrapped(f"Solo: {TERM_DISPLAY[solo_now][0]}. Press Solo again ({key}) to restore.")
+        wrapped(_("Solo: {term}. Press Solo again ({key}) to restore.").format(term=_(TERM_DISPLAY[solo_now][0]),
+                                                                                key=key))
     if lens.factor_view is not None:
         name = lens.factor_view
         key = term_switches.shortcut_label("show", name)
-        wrapped(f"The view shows {TERM_DISPLAY[name][0]} alone. Press Show again ({key}) to return.")
-    wrapped("att_i and spot_i are factors of each light's ambient, diffuse and specular; Solo leaves them as they "
-            "are, and Show draws one of them alone.", disabled=True)
+        wrapped(_("The view shows {term} alone. Press Show again ({key}) to return.").format(
+            term=_(TERM_DISPLAY[name][0]), key=key))
+    wrapped(_("att_i and spot_i are factors of each light's ambient, diffuse and specular; Solo leaves them as they "
+              "are, and Show draws one of them alone."), disabled=True)
 
 
 def _term_button(terms: Terms, switches: TermSwitchState, lens: Lens, name: str, solo_now: str | None) -> str:
@@ -292,15 +308,15 @@ def draw_material(material: Material, face: str, ui: PanelState) -> None:
 
 def draw_materials(scene: Scene, ui: PanelState) -> None:
     """Front and back material as two tabs."""
-    imgui.separator_text("Material  (glMaterial)")
+    imgui.separator_text(_("Material") + "  (glMaterial)")
     if imgui.begin_tab_bar("faces"):
-        if imgui.begin_tab_item_simple("front  GL_FRONT"):
+        if imgui.begin_tab_item_simple(f"{_('front')}  GL_FRONT###front"):
             draw_material(scene.material.front, "front", ui)
             imgui.end_tab_item()
-        if imgui.begin_tab_item_simple("back  GL_BACK"):
+        if imgui.begin_tab_item_simple(f"{_('back')}  GL_BACK###back"):
             if not scene.light_model.two_side:
-                wrapped("Used only with t_bs GL_LIGHT_MODEL_TWO_SIDE on; otherwise back faces use the front "
-                        "material.", disabled=True)
+                wrapped(_("Used only with t_bs GL_LIGHT_MODEL_TWO_SIDE on; otherwise back faces use the front "
+                          "material."), disabled=True)
             draw_material(scene.material.back, "back", ui)
             imgui.end_tab_item()
         imgui.end_tab_bar()
@@ -308,12 +324,12 @@ def draw_materials(scene: Scene, ui: PanelState) -> None:
 
 def draw_light_model(model: LightModel, ui: PanelState) -> None:
     """glLightModel state: a_cs, local viewer, two-sided, colour control."""
-    imgui.separator_text("Light model  (glLightModel)")
+    imgui.separator_text(_("Light model") + "  (glLightModel)")
     imgui.push_id("model")
     with Fields("light_model.ambient", "light_model.color_control") as fields:
         _color(ui, fields, model, "ambient", "light_model.ambient", "model")
-        _, model.local_viewer = checkbox("light_model.local_viewer", "model", model.local_viewer)
-        _, model.two_side = checkbox("light_model.two_side", "model", model.two_side)
+        _changed, model.local_viewer = checkbox("light_model.local_viewer", "model", model.local_viewer)
+        _changed, model.two_side = checkbox("light_model.two_side", "model", model.two_side)
         names = ["GL_SINGLE_COLOR", "GL_SEPARATE_SPECULAR_COLOR"]
         changed, index = imgui.combo(fields.label("light_model.color_control", "model"),
                                      COLOR_CONTROLS.index(model.color_control), names)
@@ -324,7 +340,9 @@ def draw_light_model(model: LightModel, ui: PanelState) -> None:
 
 
 def _light_summary(light: Light) -> str:
-    return f"{light.kind} {light.spot_cutoff:g}°" if light.is_spot else light.kind
+    from app.ui.views.viewport import light_kind
+
+    return f"{light_kind(light)} {light.spot_cutoff:g}°" if light.is_spot else light_kind(light)
 
 
 def draw_light_header(scene: Scene, index: int) -> bool:
@@ -337,8 +355,9 @@ def draw_light_header(scene: Scene, index: int) -> bool:
     imgui.same_line(imgui.calc_text_size(light_header_label(index)).x + imgui.get_frame_height()
                     + 2 * style.frame_padding.x + hello_imgui.em_size(0.5))
     box = imgui.get_frame_height() + style.item_inner_spacing.x
-    text = "enabled" if imgui.get_content_region_avail().x >= box + imgui.calc_text_size("enabled").x else ""
-    _, light.enabled = imgui.checkbox(light_enabled_label(index, text), light.enabled)
+    enabled = _("enabled")
+    text = enabled if imgui.get_content_region_avail().x >= box + imgui.calc_text_size(enabled).x else ""
+    _changed, light.enabled = imgui.checkbox(light_enabled_label(index, text), light.enabled)
     swatch = imgui.ImVec2(hello_imgui.em_size(1.6), imgui.get_frame_height())
     if same_line_if_fits(swatch.x):
         swatch_button(f"d_cli##swatch{index}", light, swatch)
@@ -354,8 +373,8 @@ def draw_light(scene: Scene, index: int, ui: PanelState) -> None:
     scope = f"light{index}"
     with Fields("light.position", "light.spot_direction", "light.constant_attenuation", "light.linear_attenuation",
                 "light.quadratic_attenuation", "light.ambient", "light.spot_cutoff") as fields:
-        changed, space = imgui.combo(fields.label("light.space", scope, SPACE_TEXT), SPACES.index(light.space),
-                                     list(SPACES))
+        changed, space = imgui.combo(fields.label("light.space", scope, space_text()), SPACES.index(light.space),
+                                     [_(SPACE_NAMES[name]) for name in SPACES])
         if changed:
             light.space = SPACES[space]
         fields.help("light.space")
@@ -364,10 +383,10 @@ def draw_light(scene: Scene, index: int, ui: PanelState) -> None:
         for attr in ("ambient", "diffuse", "specular"):
             _color(ui, fields, light, attr, f"light.{attr}", scope)
 
-        imgui.separator_text("spot  spot_i, eq. 2.5")
+        imgui.separator_text(_("spot") + "  spot_i, eq. 2.5")
         _spot(ui, fields, light, index)
 
-        imgui.separator_text("attenuation  att_i, eq. 2.4")
+        imgui.separator_text(_("attenuation") + "  att_i, eq. 2.4")
         _attenuation(ui, fields, light, index)
 
     imgui.spacing()
@@ -411,7 +430,7 @@ def _spot(ui: PanelState, fields: Fields, light: Light, index: int) -> None:
 
     _exponent(ui, fields, light, "spot_exponent", "light.spot_exponent", scope)
 
-    changed, no_spot = checkbox("light.no_spot", scope, not light.is_spot, NO_SPOT_TEXT)
+    changed, no_spot = checkbox("light.no_spot", scope, not light.is_spot, no_spot_text())
     if changed:
         if no_spot:
             ui.cone_cutoff[index] = light.spot_cutoff
@@ -444,13 +463,13 @@ def _attenuation(ui: PanelState, fields: Fields, light: Light, index: int) -> No
             if _refuse(ui, note_key, check_attenuation(*k)):
                 setattr(light, attr, k[names.index(attr)])
     if light.is_directional:
-        wrapped("Directional light: att_i = 1 whatever k (eq. 2.4).", disabled=True)
+        wrapped(_("Directional light: att_i = 1 whatever k (eq. 2.4)."), disabled=True)
     _show_note(ui, note_key)
 
 
 def draw_lights(scene: Scene, ui: PanelState) -> None:
     """Lights 0-7, each under its own collapsing header."""
-    imgui.separator_text("Lights  (glLight)")
+    imgui.separator_text(_("Lights") + "  (glLight)")
     for index in range(len(scene.lights)):
         imgui.push_id(f"light{index}")
         if draw_light_header(scene, index):
@@ -479,11 +498,11 @@ class PanelView:
             return
         scene = state.scene
         if scene.notes:  # the lesson's notes, in full contrast for a projector; folds away when known
-            title = f"{scene.name or 'Notes'}###scene notes"
+            title = f"{lesson_text(scene.name) or _('Notes')}###scene notes"
             if imgui.collapsing_header(title, imgui.TreeNodeFlags_.default_open):
-                wrapped(scene.notes)
+                wrapped(lesson_text(scene.notes))
         elif scene.name:
-            wrapped(scene.name)
+            wrapped(lesson_text(scene.name))
         draw_panel(scene, self.ui, state.switches, state.lens)
 
     def release(self) -> None:

@@ -17,14 +17,16 @@ from imgui_bundle import hello_imgui, imgui, implot
 
 from app.core import analysis, curves
 from app.core.analysis import Readout
+from app.core.i18n import N_, _, tr_id
 from app.core.lighting import eye_space_lights, material_for
 from app.core.model import SPOT_CUTOFF_MAX_CONE, Light, Scene
 from app.core.state import LabState
 from app.gpu.renderer import Renderer
 from app.ui import theme
 from app.ui.layout import help_marker, next_item_width, wrapped
+from app.ui.views.viewport import light_kind
 
-NO_PIN = "pin a point on the object (click it) to mark it here"
+NO_PIN = N_("Pin a point on the object (click it) to mark it here.")
 PLOT_HEIGHT_EM = 11.0
 LEGEND_ROOM_EM = 1.5  # added to a plot per entry of its legend, which sits above it, an entry a line
 LOBE_ASPECT = 0.6  # the polar view's height / width: it shows x ∈ [−1.25, 1.25], y ∈ [−0.25, 1.25]
@@ -150,15 +152,16 @@ class PlotsView:
         enabled = [index for index, light in enumerate(scene.lights) if light.enabled]
         self.cutoff_line, self.marked = None, None
         if not enabled:
-            wrapped("No light is enabled: switch one on in the Lighting view to plot its factors.")
+            wrapped(_("No light is enabled: switch one on in the Lighting view to plot its factors."))
             return
         if self.light_index not in enabled:
             self.light_index = enabled[0]
         index = self.light_index
-        next_item_width(14, "Light##plots")
-        if imgui.begin_combo("Light##plots", f"GL_LIGHT{index} ({scene.lights[index].kind})"):
+        light_label = tr_id("Light", "plots.light")
+        next_item_width(14, light_label)
+        if imgui.begin_combo(light_label, f"GL_LIGHT{index} ({light_kind(scene.lights[index])})"):
             for i in enabled:
-                if imgui.selectable(f"GL_LIGHT{i} ({scene.lights[i].kind})", i == index)[0]:
+                if imgui.selectable(f"GL_LIGHT{i} ({light_kind(scene.lights[i])})###light{i}", i == index)[0]:
                     self.light_index = index = i
             imgui.end_combo()
         light = scene.lights[index]
@@ -166,11 +169,12 @@ class PlotsView:
         readout = self._pinned_readout(state)
         mark = self.marked = curves.marked(readout, index) if readout is not None else None
         if readout is None or mark is None or state.lens.active_pin is None:
-            wrapped(NO_PIN.capitalize() + ".")
+            wrapped(_(NO_PIN))
             pin = ""
         else:
-            pin = f"pin {state.lens.active_pin + 1}"
-            wrapped(f"Marked on each plot: {pin} ({readout.face} face), with the Probe view's numbers.")
+            pin = _("pin {number}").format(number=state.lens.active_pin + 1)
+            face = _("front face") if readout.face == "front" else _("back face")
+            wrapped(_("Marked on each plot: {pin} ({face}), with the Probe view's numbers.").format(pin=pin, face=face))
 
         self._attenuation(scene, light, index, mark, pin)
         self._spot(scene, light, index, mark, pin)
@@ -185,7 +189,7 @@ class PlotsView:
     # ---- att_i(d) ----
 
     def _attenuation(self, scene: Scene, light: Light, i: int, mark: curves.Marked | None, pin: str) -> None:
-        title(f"att_{i}(d)   attenuation, eq. 2.4", "light.constant_attenuation")
+        title(f"att_{i}(d)   " + _("attenuation, eq. 2.4"), "light.constant_attenuation")
         marked = mark.attenuation if mark is not None else None
         d_max = curves.distance_range(marked[0] if marked is not None else None)
         k = (light.constant_attenuation, light.linear_attenuation, light.quadratic_attenuation)
@@ -194,27 +198,31 @@ class PlotsView:
         y_max = max(data.y_max, marked[1] * 1.15) if marked is not None else data.y_max
         size = imgui.ImVec2(-1, hello_imgui.em_size(PLOT_HEIGHT_EM + 2 * LEGEND_ROOM_EM))
         if implot.begin_plot("##attenuation", size, PLOT_FLAGS):
-            implot.setup_axes(axis_label("d = ‖VP_pli‖ (distance to the light)", "d = ‖VP_pli‖"), f"att_{i}")
+            implot.setup_axes(axis_label("d = ‖VP_pli‖ " + _("(distance to the light)"), "d = ‖VP_pli‖"), f"att_{i}")
             implot.setup_axes_limits(0.0, d_max, 0.0, y_max, imgui.Cond_.always)
             implot.setup_legend(implot.Location_.north, LEGEND_ABOVE)
-            implot.plot_line("min(att_i, 1), textbook", *data.textbook_dashes, spec=line_spec(ink("grey"), dash=True))
-            implot.plot_line("att_i, GL", data.curve.distance, data.curve.att, spec=line_spec(ink("attenuation"), 2.5))
+            implot.plot_line("min(att_i, 1), " + _("textbook") + "###textbook", *data.textbook_dashes,
+                             spec=line_spec(ink("grey"), dash=True))
+            implot.plot_line("att_i, GL###att", data.curve.distance, data.curve.att,
+                             spec=line_spec(ink("attenuation"), 2.5))
             if marked is not None:
-                mark_point(*marked, ink("attenuation"), f"{pin}: att_{i} = {marked[1]:.4g} at d = {marked[0]:.3g}",
+                mark_point(*marked, ink("attenuation"), _("{pin}: {symbol} = {value} at d = {distance}").format(
+                    pin=pin, symbol=f"att_{i}", value=f"{marked[1]:.4g}", distance=f"{marked[0]:.3g}"),
                            left=marked[0] > 0.5 * d_max)
             implot.end_plot()
         if light.is_directional:
-            caption("Directional light (w = 0): att_i = 1 at every distance (eq. 2.4); k does not matter.")
+            caption(_("Directional light (w = 0): att_i = 1 at every distance (eq. 2.4); k does not matter."))
         else:
-            caption(f"att_i = 1/(k_0i + k_1i·d + k_2i·d²), k = ({k[0]:g}, {k[1]:g}, {k[2]:g}). GL does not clamp "
-                    "it: it exceeds 1 where the denominator is below 1; dashed, the textbook min(att_i, 1).")
+            caption(f"att_i = 1/(k_0i + k_1i·d + k_2i·d²), k = ({k[0]:g}, {k[1]:g}, {k[2]:g}). "
+                    + _("GL does not clamp it: it exceeds 1 where the denominator is below 1; dashed, the textbook "
+                        "min(att_i, 1)."))
         if not scene.terms.attenuation:
-            caption("The attenuation switch is off: the equation uses att_i = 1 now.")
+            caption(_("The attenuation switch is off: the equation uses att_i = 1 now."))
 
     # ---- spot_i(angle) ----
 
     def _spot(self, scene: Scene, light: Light, i: int, mark: curves.Marked | None, pin: str) -> None:
-        title(f"spot_{i}(angle)   spot factor, eq. 2.5", "light.spot_cutoff")
+        title(_("{symbol}(angle)   spot factor, eq. 2.5").format(symbol=f"spot_{i}"), "light.spot_cutoff")
         marked = mark.spot if mark is not None else None
 
         def make() -> curves.SpotCurve:
@@ -225,16 +233,16 @@ class PlotsView:
         wide = not light.is_spot or (marked is not None and marked[0] > SPOT_CUTOFF_MAX_CONE)
         self.dragging_cutoff = False
         if implot.begin_plot("##spot", imgui.ImVec2(-1, hello_imgui.em_size(PLOT_HEIGHT_EM)), PLOT_FLAGS):
-            implot.setup_axes(axis_label("angle between ŝ_dli and the ray from the light to V (degrees)",
-                                         "angle of ŝ_dli to the ray to V (°)", "angle (°)"), f"spot_{i}")
+            implot.setup_axes(axis_label(_("angle between ŝ_dli and the ray from the light to V (degrees)"),
+                                         _("angle of ŝ_dli to the ray to V (°)"), _("angle (°)")), f"spot_{i}")
             implot.setup_axes_limits(0.0, 180.0 if wide else SPOT_CUTOFF_MAX_CONE, 0.0, 1.15, imgui.Cond_.always)
             implot.setup_legend(implot.Location_.north_east)
-            implot.plot_line(f"spot_i, s_rli = {light.spot_exponent:g}", curve.angle_deg, curve.spot,
+            implot.plot_line(f"spot_i, s_rli = {light.spot_exponent:g}###spot", curve.angle_deg, curve.spot,
                              spec=line_spec(ink("spot"), 2.5))
             if light.is_spot:
                 thickness = 0.2 * hello_imgui.em_size()
-                changed, cutoff, _, _, held = implot.drag_line_x(0, light.spot_cutoff, ink("cutoff"), thickness,
-                                                                   out_held=False)
+                changed, cutoff, _c, _h, held = implot.drag_line_x(0, light.spot_cutoff, ink("cutoff"), thickness,
+                                                                    out_held=False)
                 if changed:
                     light.spot_cutoff = round(min(max(cutoff, 0.0), SPOT_CUTOFF_MAX_CONE), CUTOFF_DECIMALS)
                 implot.tag_x(light.spot_cutoff, ink("cutoff"), f"c_rli {light.spot_cutoff:g}°")
@@ -242,34 +250,38 @@ class PlotsView:
                 self.cutoff_line = (at.x, at.y)
                 self.dragging_cutoff = bool(held)
             if marked is not None:
-                mark_point(*marked, ink("spot"), f"{pin}: spot_{i} = {marked[1]:.4g} at {marked[0]:.1f}°",
+                mark_point(*marked, ink("spot"), _("{pin}: {symbol} = {value} at {angle}°").format(
+                    pin=pin, symbol=f"spot_{i}", value=f"{marked[1]:.4g}", angle=f"{marked[0]:.1f}"),
                            left=marked[0] > 0.6 * (180.0 if wide else SPOT_CUTOFF_MAX_CONE))
             implot.end_plot()
         if light.is_spot:
-            caption(f"(cos angle)^s_rli inside the cone, 0 outside: the cutoff c_rli = {light.spot_cutoff:g}° is the "
-                    "red line: drag it to set c_rli (0–90°); Ctrl+Z undoes a drag.")
+            caption(_("(cos angle)^s_rli inside the cone, 0 outside: the cutoff c_rli = {cutoff}° is the red line: "
+                      "drag it to set c_rli (0–90°); Ctrl+Z undoes a drag.").format(cutoff=f"{light.spot_cutoff:g}"))
         else:
-            caption("c_rli = 180: not a spot light, spot_i = 1 at every angle (eq. 2.5). Untick \"c_rli = 180\" "
-                    "in the Lighting view to give it a cone.")
+            caption(_("c_rli = 180: not a spot light, spot_i = 1 at every angle (eq. 2.5). Untick \"c_rli = 180\" "
+                      "in the Lighting view to give it a cone."))
         if not scene.terms.spot:
-            caption("The spot switch is off: the equation uses spot_i = 1 now.")
+            caption(_("The spot switch is off: the equation uses spot_i = 1 now."))
 
     # ---- n⊙VP_pli and f_i·(n⊙ĥ_i)^s_rm over θ ----
 
     def _angle(self, data: AnglePlot, i: int, mark: curves.Marked | None, pin: str, shininess: float,
                facing: bool) -> None:
-        title("n⊙VP_pli and f_i·(n⊙ĥ_i)^s_rm over θ   eqs. 2.2, 2.3", "material.shininess")
+        title(_("n⊙VP_pli and f_i·(n⊙ĥ_i)^s_rm over θ   eqs. 2.2, 2.3"), "material.shininess")
         size = imgui.ImVec2(-1, hello_imgui.em_size(PLOT_HEIGHT_EM + 4 * LEGEND_ROOM_EM))
         if implot.begin_plot("##angle", size, PLOT_FLAGS):
-            implot.setup_axes(axis_label(f"θ = angle from n to VP_pl{i} (degrees)", "θ (°)"), "factor")
+            implot.setup_axes(axis_label(_("θ = angle from n to {symbol} (degrees)").format(symbol=f"VP_pl{i}"),
+                                         "θ (°)"), _("factor"))
             implot.setup_axes_limits(0.0, 180.0, 0.0, 1.15, imgui.Cond_.always)
             implot.setup_legend(implot.Location_.north, LEGEND_ABOVE)
-            implot.plot_line("if f_i tested n·ĥ_i (wrong)", *data.misread_dashes,
+            implot.plot_line(_("if f_i tested n·ĥ_i (wrong)") + "###misread", *data.misread_dashes,
                              spec=line_spec(ink("grey"), dash=True))
-            implot.plot_line("n⊙VP_pli, diffuse", data.theta, data.n_odot_vp, spec=line_spec(ink("diffuse"), 2.5))
-            implot.plot_line(f"f_i·(n⊙ĥ_i)^s_rm, s_rm = {shininess:g}", data.theta, data.specular,
+            implot.plot_line("n⊙VP_pli, " + _("diffuse") + "###diffuse", data.theta, data.n_odot_vp,
+                             spec=line_spec(ink("diffuse"), 2.5))
+            implot.plot_line(f"f_i·(n⊙ĥ_i)^s_rm, s_rm = {shininess:g}###specular", data.theta, data.specular,
                              spec=line_spec(ink("specular"), 2.5))
-            implot.plot_inf_lines("θ > 90°: light behind the surface, f_i = 0", np.array([curves.F_CUT_DEG]),
+            implot.plot_inf_lines(_("θ > 90°: light behind the surface, f_i = 0") + "###behind",
+                                  np.array([curves.F_CUT_DEG]),
                                   spec=line_spec(ink("cutoff"), 1.5))
             if mark is not None:  # the diffuse value up and left, the specular one right: apart where they meet
                 mark_point(*mark.diffuse, ink("diffuse"), f"n⊙VP = {mark.diffuse[1]:.3g}", left=True)
@@ -277,23 +289,24 @@ class PlotsView:
                            below=mark.specular[1] > 0.3)
             implot.end_plot()
         if facing:
-            caption("No pin: the surface faces the viewer (n = VP_e = (0, 0, 1)) and the light is swept in a plane "
-                    "through n. The factors alone, before att_i·spot_i and the colours.")
+            caption(_("No pin: the surface faces the viewer (n = VP_e = (0, 0, 1)) and the light is swept in a plane "
+                      "through n. The factors alone, before att_i·spot_i and the colours."))
         else:
-            caption(f"The light swept in the plane of n and VP_pl{i} at {pin}, the viewer fixed at its VP_e (so the "
-                    "curves pass through the pin). The factors alone, before att_i·spot_i and the colours.")
-        caption("Past θ = 90° the light is behind the surface: f_i = 0 (eq. 2.2) removes the highlight although "
-                "n·ĥ_i may still be > 0 (dashed: what a test on n·ĥ_i would keep).")
+            caption(_("The light swept in the plane of n and {symbol} at {pin}, the viewer fixed at its VP_e (so the "
+                      "curves pass through the pin). The factors alone, before att_i·spot_i and the colours.").format(
+                symbol=f"VP_pl{i}", pin=pin))
+        caption(_("Past θ = 90° the light is behind the surface: f_i = 0 (eq. 2.2) removes the highlight although "
+                  "n·ĥ_i may still be > 0 (dashed: what a test on n·ĥ_i would keep)."))
 
     # ---- the polar lobes ----
 
     def _lobe(self, data: AnglePlot, plane: curves.SweepPlane, i: int, mark: curves.Marked | None, pin: str) -> None:
-        title("polar lobes: the same factors around n", "material.shininess")
+        title(_("polar lobes: the same factors around n"), "material.shininess")
         width = imgui.get_content_region_avail().x
         legend = hello_imgui.em_size(2 * LEGEND_ROOM_EM)
         size = imgui.ImVec2(-1, max(width * LOBE_ASPECT, hello_imgui.em_size(8)) + legend)
         if implot.begin_plot("##lobes", size, PLOT_FLAGS | implot.Flags_.equal):
-            implot.setup_axes("along t (in the surface)", "along n")
+            implot.setup_axes(_("along t (in the surface)"), _("along n"))
             implot.setup_axes_limits(-1.25, 1.25, -0.25, 1.25, imgui.Cond_.always)
             implot.setup_legend(implot.Location_.north, LEGEND_ABOVE)
             implot.plot_line("##surface", np.array([-1.25, 1.25]), np.array([0.0, 0.0]),
@@ -309,9 +322,9 @@ class PlotsView:
                 mark_point(*mark.specular_lobe, ink("specular"), f"{mark.specular[1]:.3g}")
             implot.end_plot()
         eye_note = "" if abs(float(plane.toward_eye @ np.cross(plane.normal, plane.tangent))) < 1e-6 else \
-            " (VP_e leaves the plane: drawn projected onto it)"
-        caption("Each curve's distance from the point is the factor for a light in that direction; n points up, "
-                f"the surface is the grey line. Below it f_i = 0 and n⊙VP_pli = 0.{eye_note}")
+            " " + _("(VP_e leaves the plane: drawn projected onto it)")
+        caption(_("Each curve's distance from the point is the factor for a light in that direction; n points up, "
+                  "the surface is the grey line. Below it f_i = 0 and n⊙VP_pli = 0.") + eye_note)
 
 
 def title(text: str, help_key: str) -> None:

@@ -14,10 +14,12 @@ from imgui_bundle import hello_imgui, imgui
 
 from app.core import analysis
 from app.core.files import atomic_write_bytes
+from app.core.i18n import _, tr_id
 from app.core.state import VECTOR_NAMES, LabState
 from app.gpu.renderer import Renderer
 from app.ui import theme
 from app.ui.layout import button_width, fits_columns, same_line_if_fits, toggle_width, wrapped
+from app.ui.views.viewport import KIND_NAMES
 
 VECTOR_LABELS = {"n": "n", "VP": "VP_pli", "VP_e": "VP_e", "h": "ĥ_i", "spot": "ŝ_dli"}
 
@@ -56,26 +58,26 @@ class ProbeView:
         lens = state.lens
         em = hello_imgui.em_size()
         if not lens.pins:
-            wrapped("Click the object in the 3D view to pin a point: its numbers appear here and its vectors are "
-                    "drawn there. Alt + hover previews any point.")
+            wrapped(_("Click the object in the 3D view to pin a point: its numbers appear here and its vectors are "
+                      "drawn there. Alt + hover previews any point."))
             return
         self._pins(state)
         readout, lines = self.readout(state)
         if readout is None:
-            wrapped("Choose a pin above.")
+            wrapped(_("Choose a pin above."))
             return
-        if imgui.button("Copy"):
+        if imgui.button(tr_id("Copy", "Copy")):
             imgui.set_clipboard_text("\n".join(lines))
-            state.status = "The readout is on the clipboard"
-        imgui.set_item_tooltip("Put the whole readout on the clipboard as text, for slides.")
-        same_line_if_fits(button_width("Export JSON"))
-        if imgui.button("Export JSON"):
+            state.status = _("The readout is on the clipboard")
+        imgui.set_item_tooltip(_("Put the whole readout on the clipboard as text, for slides."))
+        same_line_if_fits(button_width(_("Export JSON")))
+        if imgui.button(tr_id("Export JSON", "Export JSON")):
             self.export_note = export(analysis.as_json(readout), Path.cwd() / "lighting-lab-probe.json")
-        imgui.set_item_tooltip("Write every number with its symbol as the key to lighting-lab-probe.json here.")
-        same_line_if_fits(button_width("Export CSV"))
-        if imgui.button("Export CSV"):
+        imgui.set_item_tooltip(_("Write every number with its symbol as the key to lighting-lab-probe.json here."))
+        same_line_if_fits(button_width(_("Export CSV")))
+        if imgui.button(tr_id("Export CSV", "Export CSV")):
             self.export_note = export(analysis.as_csv(readout), Path.cwd() / "lighting-lab-probe.csv")
-        imgui.set_item_tooltip("Write every number, one row per symbol, to lighting-lab-probe.csv here.")
+        imgui.set_item_tooltip(_("Write every number, one row per symbol, to lighting-lab-probe.csv here."))
         if self.export_note:
             wrapped(self.export_note, disabled=True)
         for line in lines[:3]:
@@ -95,7 +97,7 @@ class ProbeView:
         the provoking vertex's colour."""
         shown = state.pin_pixel
         if shown is None:
-            imgui.text_disabled("The pin is hidden from this view (behind the object or off the image).")
+            imgui.text_disabled(_("The pin is hidden from this view (behind the object or off the image)."))
             return
         blend = analysis.pixel_blend(state.scene, state.shading, shown.triangle, readout.position, readout.face)
         _swatch(np.array(shown.rgb) / 255.0, hello_imgui.em_size())
@@ -104,24 +106,27 @@ class ProbeView:
         for line in analysis.shown_lines(readout, np.array(shown.rgb), blend):
             wrapped(line)
         imgui.end_group()
-        if blend is not None and imgui.tree_node("The three vertices"):
+        if blend is not None and imgui.tree_node(tr_id("The three vertices", "vertices")):
             for line in analysis.blend_lines(blend):
                 wrapped(line)
             imgui.tree_pop()
 
     def _pins(self, state: LabState) -> None:
         lens = state.lens
-        imgui.text("Pins:")
+        imgui.text(_("Pins:"))
         for index, pin in enumerate(lens.pins):
             same_line_if_fits(toggle_width(f"{index + 1}"))
             if imgui.radio_button(f"{index + 1}##pin", lens.active_pin == index):
                 lens.active_pin = index
-            imgui.set_item_tooltip(f"{pin.face} face at {analysis.triple(np.array(pin.position))} (world space)")
-        same_line_if_fits(imgui.calc_text_size("Clear pins").x + 2 * imgui.get_style().frame_padding.x)
-        if imgui.small_button("Clear pins"):
+            face = _("front face") if pin.face == "front" else _("back face")
+            imgui.set_item_tooltip(_("{face} at {position} (world space)").format(
+                face=face, position=analysis.triple(np.array(pin.position))))
+        clear = _("Clear pins")
+        same_line_if_fits(imgui.calc_text_size(clear).x + 2 * imgui.get_style().frame_padding.x)
+        if imgui.small_button(f"{clear}###Clear pins"):
             lens.pins.clear()
             lens.active_pin = None
-        imgui.text("Vectors:")
+        imgui.text(_("Vectors:"))
         for name in VECTOR_NAMES:
             same_line_if_fits(toggle_width(VECTOR_LABELS[name]))
             changed, shown = imgui.checkbox(f"{VECTOR_LABELS[name]}##vector", name in lens.vectors)
@@ -136,7 +141,8 @@ class ProbeView:
                     else imgui.get_style().color_(imgui.Col_.text_disabled))
 
         symbols = [("+ " if index else "  ") + term.symbol for index, term in enumerate(readout.terms)]
-        values = [analysis.triple(term.value) + ("" if term.on else "  off: adds nothing") for term in readout.terms]
+        off = "  " + _("off: adds nothing")
+        values = [analysis.triple(term.value) + ("" if term.on else off) for term in readout.terms]
         side_by_side = fits_columns(em, symbols, values)
         flags = imgui.TableFlags_.row_bg | imgui.TableFlags_.sizing_fixed_fit
         if not imgui.begin_table("terms", 3 if side_by_side else 2, flags):
@@ -161,26 +167,28 @@ class ProbeView:
         imgui.end_table()
 
     def _light(self, f: analysis.LightFactors) -> None:
-        if not imgui.collapsing_header(f"GL_LIGHT{f.index}  {f.kind}###light{f.index}",
+        if not imgui.collapsing_header(f"GL_LIGHT{f.index}  {_(KIND_NAMES.get(f.kind, f.kind))}###light{f.index}",
                                        imgui.TreeNodeFlags_.default_open):
             return
-        att_note = "" if f.att == f.att_formula else "  (switched off: the equation uses 1)"
-        spot_note = "" if f.spot == f.spot_formula else "  (switched off: the equation uses 1)"
-        rows = [("VP_pli (unit, toward the light)", analysis.triple(f.VP))]
+        switched_off = "  " + _("(switched off: the equation uses 1)")
+        att_note = "" if f.att == f.att_formula else switched_off
+        spot_note = "" if f.spot == f.spot_formula else switched_off
+        rows = [("VP_pli " + _("(unit, toward the light)"), analysis.triple(f.VP))]
         if f.distance is not None and f.denominator is not None:
-            rows += [("‖VP_pli‖ (distance)", f"{f.distance:.4f}"),
+            rows += [("‖VP_pli‖ " + _("(distance)"), f"{f.distance:.4f}"),
                      ("k_0i + k_1i·d + k_2i·d²", f"{f.denominator:.4f}"),
                      ("att_i (eq. 2.4)", f"{f.att_formula:.4f}{att_note}")]
         else:
-            rows.append(("att_i (eq. 2.4)", "1: directional"))
+            rows.append(("att_i (eq. 2.4)", _("1: directional")))
         if f.spot_cos is not None and f.spot_cos_cutoff is not None:
-            rows += [("P_pliV·ŝ_dli vs cos(c_rli)", f"{f.spot_cos:.4f} vs {f.spot_cos_cutoff:.4f}")]
+            rows += [("P_pliV·ŝ_dli vs cos(c_rli)", _("{cosine} vs {cutoff}").format(cosine=f"{f.spot_cos:.4f}",
+                                                                              cutoff=f"{f.spot_cos_cutoff:.4f}"))]
         rows += [("spot_i (eq. 2.5)", f"{f.spot_formula:.4f}{spot_note}"),
                  ("n·VP_pli → n⊙VP_pli", f"{f.n_dot_vp:.4f} → {f.n_odot_vp:.4f}   θ = {f.angle_to_light_deg:.1f}°"),
                  ("ĥ_i (eq. 2.3)", analysis.triple(f.h)),
                  ("n·ĥ_i → n⊙ĥ_i", f"{f.n_dot_h:.4f} → {f.n_odot_h:.4f}"),
                  ("(n⊙ĥ_i)^s_rm", f"{f.specular_power:.4f}")]
-        if not fits_columns(0.0, [name for name, _ in rows], [value for _, value in rows]):
+        if not fits_columns(0.0, [name for name, _value in rows], [value for _name, value in rows]):
             for name, value in rows:  # too narrow for two columns: each value under its name
                 wrapped(name, disabled=True)
                 imgui.indent()

@@ -13,8 +13,9 @@ from imgui_bundle import imguizmo as imguizmo_module
 from app.core import analysis, help_text, term_switches
 from app.core import camera as camera_math
 from app.core.camera import light_in_world_space
+from app.core.i18n import N_, _, tr_id
 from app.core.markers import ARROW_DISTANCE, ARROW_LENGTH, light_anchors, swatch_color
-from app.core.model import OBJECTS, SHADINGS, TESSELLATION_RANGE, Camera, Scene, check_position
+from app.core.model import OBJECTS, SHADINGS, TERM_NAMES, TESSELLATION_RANGE, Camera, Light, Scene, check_position
 from app.core.state import LabState, Lens, Pin, PinPixel
 from app.gpu.renderer import Renderer, RenderTarget
 from app.ui import theme
@@ -94,11 +95,11 @@ class Viewport:
     def gui(self, state: LabState) -> None:
         """The docked window: the toolbar, then the image (or a note while the image fills the window)."""
         if not state.show_panel:
-            imgui.text_disabled("The 3D view fills the window; Tab brings the panel back.")
+            imgui.text_disabled(_("The 3D view fills the window; Tab brings the panel back."))
             return
         toolbar(state)
         if self.renderer.shader_error:
-            imgui.text_colored(theme.vec4(theme.palette().error), "Shader error (showing the last good shaders):")
+            imgui.text_colored(theme.vec4(theme.palette().error), _("Shader error (showing the last good shaders):"))
             imgui.text_wrapped(self.renderer.shader_error)
         self.image(state)
 
@@ -182,7 +183,7 @@ class Viewport:
         lens.pins.append(Pin([float(v) for v in world[:3]], [float(v) for v in normal / np.linalg.norm(normal)],
                              face))
         lens.active_pin = len(lens.pins) - 1
-        state.status = f"Pinned point {len(lens.pins)}: the Probe view reads it out"
+        state.status = _("Pinned point {number}: the Probe view reads it out").format(number=len(lens.pins))
         return True
 
     def _read_pin_pixel(self, state: LabState) -> None:
@@ -309,7 +310,8 @@ class Viewport:
     def _legend(self, scene: Scene, origin: imgui.ImVec2) -> None:
         """The enabled lights, each with its diffuse colour and kind, on a dark box in the image's top-left
         corner (over the markers, never under them); each swatch outlined, so a black light still shows."""
-        lines = [(light, f"GL_LIGHT{index}  {light.kind}, {light.space} space")
+        lines = [(light, f"GL_LIGHT{index}  " + _("{kind}, {space} space").format(kind=light_kind(light),
+                                                                                  space=_(SPACE_NAMES[light.space])))
                  for index, light in enumerate(scene.lights) if light.enabled]
         if not lines:
             return
@@ -334,15 +336,15 @@ class Viewport:
 
     def _term_caption(self, state: LabState, origin: imgui.ImVec2) -> None:
         """With the panel hidden, say which terms are off or soloed, so a key press is never a silent change."""
-        text = term_switches.caption(state.scene.terms, state.switches, state.lens.factor_view)
+        text = term_caption(state)
         if text:
-            self._banner(f"Terms {text}  (Tab shows the panel)", origin)
+            self._banner(_("Terms {what}  (Tab shows the panel)").format(what=text), origin)
 
     def _factor_view_banner(self, factor_view: str, origin: imgui.ImVec2) -> None:
         """Say plainly that the image is not the lit colour but one factor."""
         symbol = "att_i" if factor_view == "attenuation" else "spot_i"
-        self._banner(f"Showing {symbol} alone: each light's {symbol} times its colour d_cli (Show again to return)",
-                     origin)
+        self._banner(_("Showing {symbol} alone: each light's {symbol} times its colour d_cli (Show again to return)")
+                     .format(symbol=symbol), origin)
 
     def _banner(self, text: str, origin: imgui.ImVec2) -> None:
         """Text on a dark band at the bottom of the image, wrapped to the image's width."""
@@ -385,7 +387,7 @@ class Viewport:
             return
         light = scene.lights[index]
         view = camera_math.view_matrix(scene.camera)
-        position, _ = light_in_world_space(light, view)
+        position, _direction = light_in_world_space(light, view)
         directional = position[3] == 0.0
         # A directional light's gizmo sits at its arrow's tail; dragging it turns the direction.
         tail_distance = ARROW_DISTANCE + ARROW_LENGTH
@@ -544,45 +546,76 @@ def toolbar(state: LabState) -> None:
     label_gap = imgui.get_style().item_inner_spacing.x
     next_item(5 * em, first=True)  # no label beside it: the value says what it is, a tooltip the rest
     imgui.set_next_item_width(5 * em)
-    if imgui.begin_combo("##object", view.object):
+    if imgui.begin_combo("##object", _(OBJECT_NAMES[view.object])):
         for kind in OBJECTS:
-            if imgui.selectable(kind, kind == view.object)[0]:
+            if imgui.selectable(tr_id(OBJECT_NAMES[kind], kind), kind == view.object)[0]:
                 view.object = kind
         imgui.end_combo()
-    imgui.set_item_tooltip("The object lit by the equation.")
+    imgui.set_item_tooltip(_("The object lit by the equation."))
     next_item(5 * em)
     imgui.set_next_item_width(5 * em)
-    _, view.tessellation = imgui.slider_int("##tessellation", view.tessellation, *TESSELLATION_RANGE,
-                                            "tess. %d", imgui.SliderFlags_.always_clamp)
-    imgui.set_item_tooltip("Tessellation: how finely the object is cut into triangles. Per vertex, GL lights only "
-                           "the vertices, so a coarse mesh shows it.")
+    _changed, view.tessellation = imgui.slider_int("##tessellation", view.tessellation, *TESSELLATION_RANGE,
+                                            _("tess. %d"), imgui.SliderFlags_.always_clamp)
+    imgui.set_item_tooltip(_("Tessellation: how finely the object is cut into triangles. Per vertex, GL lights only "
+                             "the vertices, so a coarse mesh shows it."))
     # One combo, not a radio button a shading: three radios would push the toolbar onto a third line at 2×.
-    labels = {shading: shading.replace("_", "-") for shading in SHADINGS}
-    shading_width = (max(text_width(f"shading: {label}").x for label in labels.values())
+    labels = {shading: _(SHADING_NAMES[shading]) for shading in SHADINGS}
+    shading_width = (max(text_width(_("shading: {name}").format(name=label)).x for label in labels.values())
                      + imgui.get_frame_height() + 2 * imgui.get_style().frame_padding.x)
     next_item(shading_width)
     imgui.set_next_item_width(shading_width)
-    if imgui.begin_combo("##shading", f"shading: {labels[view.shading]}"):
+    if imgui.begin_combo("##shading", _("shading: {name}").format(name=labels[view.shading])):
         for shading, label in labels.items():
-            if imgui.selectable(label, view.shading == shading)[0]:
+            if imgui.selectable(f"{label}###{shading}", view.shading == shading)[0]:
                 view.shading = shading
-            imgui.set_item_tooltip(help_text.SHADING[shading])
+            imgui.set_item_tooltip(_(help_text.SHADING[shading]))
         imgui.end_combo()
-    imgui.set_item_tooltip(help_text.SHADING[view.shading])
-    next_item(text_width("Reset view").x + 2 * imgui.get_style().frame_padding.x)
-    if imgui.button("Reset view"):  # the camera the scene was opened or saved with (GL's default for new ones)
+    imgui.set_item_tooltip(_(help_text.SHADING[view.shading]))
+    reset, show, move = _("Reset view"), _("Show lights"), _("Move light")
+    next_item(text_width(reset).x + 2 * imgui.get_style().frame_padding.x)
+    if imgui.button(f"{reset}###Reset view"):  # the camera the scene was opened or saved with (GL's default)
         state.scene.camera = copy.deepcopy(state.document.saved_scene.camera)
-    next_item(imgui.get_frame_height() + label_gap + text_width("Show lights").x)
-    _, lens.show_lights = imgui.checkbox("Show lights", lens.show_lights)
-    next_item(7 * em + label_gap + text_width("Move light").x)
+    next_item(imgui.get_frame_height() + label_gap + text_width(show).x)
+    _changed, lens.show_lights = imgui.checkbox(f"{show}###Show lights", lens.show_lights)
+    next_item(7 * em + label_gap + text_width(move).x)
     imgui.set_next_item_width(7 * em)
     selected = lens.selected_light
-    label = "none" if selected is None else f"GL_LIGHT{selected}"
-    if imgui.begin_combo("Move light", label):
-        if imgui.selectable("none", selected is None)[0]:
+    label = _("none") if selected is None else f"GL_LIGHT{selected}"
+    if imgui.begin_combo(f"{move}###Move light", label):
+        if imgui.selectable(tr_id("none", "none"), selected is None)[0]:
             lens.selected_light = None
         for index, light in enumerate(state.scene.lights):
             if light.enabled and imgui.selectable(f"GL_LIGHT{index}", selected == index)[0]:
                 lens.selected_light = index
         imgui.end_combo()
-    imgui.set_item_tooltip("Drag the gizmo in the view to move this light's position.")
+    imgui.set_item_tooltip(_("Drag the gizmo in the view to move this light's position."))
+
+
+OBJECT_NAMES = {"sphere": N_("sphere"), "teapot": N_("teapot"), "torus": N_("torus"), "cube": N_("cube"),
+                "plane": N_("plane")}
+SHADING_NAMES = {"flat": N_("flat"), "per_vertex": N_("per-vertex"), "per_fragment": N_("per-fragment")}
+SPACE_NAMES = {"eye": N_("eye"), "world": N_("world")}
+KIND_NAMES = {"directional": N_("directional"), "positional": N_("positional"),
+              "directional spot": N_("directional spot"), "positional spot": N_("positional spot")}
+
+
+def light_kind(light: Light) -> str:
+    """The light's kind ("positional spot"…) in the current language."""
+    return _(KIND_NAMES[light.kind])
+
+
+def term_caption(state: LabState) -> str:
+    """One line saying what the picture leaves out or shows alone ("" when every term is on and nothing is
+    shown alone), for the 3D view while the panel, and with it the term table, is hidden."""
+    from app.ui.commands import TERM_NAMES_SHOWN
+
+    terms, factor_view = state.scene.terms, state.lens.factor_view
+    if factor_view is not None:
+        return _("showing {symbol} alone").format(symbol="att_i" if factor_view == "attenuation" else "spot_i")
+    solo_term = term_switches.active_solo(terms, state.switches)
+    parts = [_("solo: {term}").format(term=_(TERM_NAMES_SHOWN[solo_term]))] if solo_term is not None else []
+    off = [_(TERM_NAMES_SHOWN[name]) for name in TERM_NAMES if not term_switches.get(terms, name)
+           and (solo_term is None or name in term_switches.FACTOR_TERMS)]
+    if off:
+        parts.append(_("off: {terms}").format(terms=", ".join(off)))
+    return "; ".join(parts)
