@@ -225,5 +225,5 @@ def title(text: str, width: int, size: int = 18) -> RGB8:
 
 
 def difference_legend(largest: int, width: int) -> RGB8:
-    return text_image([(_("black: equal; white: the largest difference, {steps}/255").format(steps=largest),
+    return text_image([(_("black: equal; white: {steps}/255").format(steps=largest),
                         False)], width, 13, MUTED)

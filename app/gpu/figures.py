@@ -247,7 +247,7 @@ def beside_figure(comparison: Comparison, a_symbol: str, a_caption: str, b_symbo
 def student_rule_figure(comparison: Comparison) -> RGB8:
     return beside_figure(
         comparison, "f_i = 1 ⇔ n⊙VP_pli ≠ 0", _("GL's rule (GL 2.1 eq. 2.2)"),
-        "f_i = 1 ⇔ n⊙ĥ_i ≠ 0", _("WRONG: the student's rule, keyed on n⊙ĥ_i"),
+        "f_i = 1 ⇔ n⊙ĥ_i ≠ 0", _("WRONG: the student's rule"),
         [(_("The wrong rule lights a highlight where the light is behind the surface (n·VP_pli ≤ 0) "
             "but n·ĥ_i > 0."), False)])
 
@@ -267,7 +267,7 @@ def phong_figure(comparison: Comparison, options: PhongOptions) -> RGB8:
 
 def split_figure(picture: RGB8, comparison: Comparison, options: SplitOptions) -> RGB8:
     panels = [Panel(fig.with_divider(picture, options.position), f"{options.left} | {options.right}",
-                    _("left: the equation at the vertices, colours interpolated; right: the equation per pixel")),
+                    _("left: per vertex (Gouraud); right: per pixel")),
               Panel(comparison.difference, "|A − B|", "",
                     fig.difference_legend(comparison.largest, comparison.a.shape[1]))]
     return fig.row(panels)
