@@ -2,7 +2,7 @@
 merge them into each language's .po, and compile the .mo files the app reads.
 
     python -m tools.catalogues extract   # the .pot from app/**.py (babel.cfg), then each .po updated from it
-    python -m tools.catalogues compile   # every app/locale/*/LC_MESSAGES/*.po → .mo (the lessons domain too)
+    python -m tools.catalogues compile   # every app/locale/*/LC_MESSAGES/lighting_lab.po → .mo
 
 tests/test_i18n.py fails when the committed .pot, .po or .mo is not what these would make now.
 """
@@ -34,6 +34,11 @@ def extracted() -> Catalog:
             str(REPO), method_map, keywords=KEYWORDS, comment_tags=COMMENT_TAGS, strip_comment_tags=True):
         if filename.startswith("app/"):
             catalog.add(message, None, [(filename, lineno)], auto_comments=comments, context=context)
+    for entry in catalog:
+        # The app formats with str.format ("{name}"), never with %: Babel's guess of python-format from a
+        # "% o" in "{percent:.1f}% of …" would make msgfmt --check refuse a translation that moves the %.
+        if "%d" not in str(entry.id):
+            entry.flags.discard("python-format")
     return catalog
 
 
@@ -53,6 +58,9 @@ def extract() -> None:
         with po.open("rb") as file:
             catalog = read_po(file, locale=po.parent.parent.name)
         catalog.update(read_template(), no_fuzzy_matching=True)
+        for entry in catalog:
+            if "%d" not in str(entry.id):
+                entry.flags.discard("python-format")
         buffer = io.BytesIO()
         write_po(buffer, catalog, width=100, include_lineno=False, sort_output=True, ignore_obsolete=True)
         po.write_bytes(buffer.getvalue())
@@ -73,7 +81,7 @@ def mo_bytes(po: Path) -> bytes:
 
 
 def compile_all() -> None:
-    for po in sorted(LOCALE.glob("*/LC_MESSAGES/*.po")):
+    for po in sorted(LOCALE.glob(f"*/LC_MESSAGES/{DOMAIN}.po")):  # the lessons domain has its own tool
         po.with_suffix(".mo").write_bytes(mo_bytes(po))
         print(po.with_suffix(".mo").relative_to(REPO))
 
