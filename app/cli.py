@@ -1,6 +1,6 @@
 """The `lighting-lab` command: open the app, `render` a preset to PNG headless, or `probe` one pixel of it.
 
-    lighting-lab [PRESET.json]
+    lighting-lab [PRESET.json] [--lang en|ko]
     lighting-lab render PRESET.json -o OUT.png [--size WxH] [--shading flat|per_vertex|per_fragment]
         [--view decomposition|clamp|split|compare|student-rule|phong] [--against B.json] [--split 0.5]
         [--phong-variant half|reflection|half-clamped|reflection-clamped|gl] [--beside] [--per-light] [--wipe]
@@ -25,6 +25,7 @@ from typing import TYPE_CHECKING
 from app import __version__
 from app.core.equations import PHONG_VARIANTS
 from app.core.files import is_symlink_loop, kind_of, one_line
+from app.core.i18n import LANGUAGES, choose_language, set_language
 from app.core.model import SHADINGS
 from app.core.views_state import FIGURE_VIEWS
 
@@ -87,6 +88,18 @@ def _pixel(text: str) -> tuple[int, int]:
     return int(x), int(y)
 
 
+def _add_language(parser: argparse.ArgumentParser, what: str) -> None:
+    parser.add_argument("--lang", choices=LANGUAGES, metavar="|".join(LANGUAGES),
+                        help=f"the language of {what}: " + ", ".join(f"{code} ({name})" for code, name in
+                                                                     LANGUAGES.items())
+                        + "; default: the system locale (LANGUAGE, LC_ALL, LC_MESSAGES, LANG), else English")
+
+
+def _use_language(requested: str | None) -> None:
+    """--lang, else the system locale: the headless commands keep no settings of their own."""
+    set_language(choose_language(requested, None, os.environ))
+
+
 def _render_parser() -> argparse.ArgumentParser:
     parser = _OneLineParser(
         prog="lighting-lab render",
@@ -116,6 +129,7 @@ def _render_parser() -> argparse.ArgumentParser:
                              "the difference) instead of the picture alone")
     parser.add_argument("--per-light", action="store_true", help="decomposition: each light's terms apart")
     parser.add_argument("--wipe", action="store_true", help="compare: one picture wiped from A to B at --split")
+    _add_language(parser, "the figures' words")
     return parser
 
 
@@ -148,6 +162,7 @@ def _probe_parser() -> argparse.ArgumentParser:
                              "draws, with glShadeModel(GL_FLAT) and GL_SMOOTH)")
     parser.add_argument("--json", action="store_true",
                         help="print every number as JSON, keyed by its symbol")
+    _add_language(parser, "the text output (the JSON keys are symbols and stay as they are)")
     return parser
 
 
@@ -178,6 +193,7 @@ def _main_parser() -> argparse.ArgumentParser:
         formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("preset", nargs="?", help="a preset to open (default: the last session)")
     parser.add_argument("--version", action="version", version=f"lighting-lab {__version__}")
+    _add_language(parser, "the app (View > Language changes it, and remembers it)")
     return parser
 
 
@@ -185,6 +201,7 @@ def render_command(argv: Sequence[str]) -> int:
     from app.core import presets
 
     args = _render_parser().parse_args(argv)
+    _use_language(args.lang)
     output = Path(args.output)
     problem = _output_problem(output)
     if problem is not None:
@@ -259,6 +276,7 @@ def probe_command(argv: Sequence[str]) -> int:
     from app.core import analysis, presets
 
     args = _probe_parser().parse_args(argv)
+    _use_language(args.lang)
     (width, height), (x, y) = args.size, args.pixel
     if not (x < width and y < height):
         _say("probe", f"pixel {x},{y} is outside the {width}x{height} picture; use X 0–{width - 1} and "
@@ -351,4 +369,4 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = _main_parser().parse_args(argv)
     from app.ui.host import run_app
 
-    return run_app(args.preset)
+    return run_app(args.preset, language=args.lang)

@@ -233,3 +233,9 @@ def test_the_app_refuses_a_preset_that_is_no_file_before_it_opens_a_window(tmp_p
     assert result.returncode == 2, result.stderr
     lines = result.stderr.strip().splitlines()
     assert len(lines) == 1 and str(target) in lines[0] and "Traceback" not in result.stderr, result.stderr
+
+
+def test_lang_takes_only_a_shipped_language() -> None:
+    result = lighting_lab("render", str(PRESETS / "opengl-defaults.json"), "-o", "/tmp/never.png", "--lang", "fr")
+    assert_one_line_error(result, 2, "--lang", "en", "ko")
+    assert not Path("/tmp/never.png").exists()
