@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 import sys
 import time
 import traceback
@@ -1017,7 +1018,120 @@ def scenario_layout(ctx: Context, app: LightingLab, out: Path, checks: Checks) -
         checks.check(not changed, f"scale 1 → 2 → 1: every style size as at 1 ({changed})")
 
 
+# What may be drawn outside the pseudo-locale's ⟦…⟧: the spec's symbols and GL names, numbers, key names,
+# the languages' own names, file names and paths, and punctuation; a word of English prose may not.
+UNTRANSLATED_OK = re.compile(r"""
+    [^\W\d_]\w*_\w+          # a symbol or GL name: e_cm, VP_pli, GL_LIGHT0, GL_SHININESS
+  | gl[A-Z]\w*|glu[A-Z]\w*    # a GL command: glMaterial, gluLookAt
+  | [+\-−]?\d[\d.,:×x%°]*     # a number, a scale (1.5×), a size, a percentage
+  | (?:Ctrl|Shift|Alt|Tab|F\d+|Esc)(?:\+\w+)?  # a key
+  | [A-Z]\d                    # a light's marker, L0
+  | [a-zA-Z]                    # one letter: n, c, d, k, w, x, y, z (the spec's single-letter symbols)
+  | English|한국어|Lighting\ Lab|OpenGL|GL|eq|att|spot|cos|max|min|RGB|JSON|CSV|Probe|eye|world
+""", re.VERBOSE)
+
+
+def untranslated_text(text: str) -> list[str]:
+    """The words of `text` outside every ⟦…⟧ that are English prose (not UNTRANSLATED_OK)."""
+    outside, inner = text, re.compile(r"⟦[^⟦⟧]*⟧")
+    while inner.search(outside):  # innermost first: "⟦Switch ⟦diffuse⟧ on/off⟧"
+        outside = inner.sub(" ", outside)
+    return [word for word in re.findall(r"[^\W\d_][\w'’]*(?:[-_]\w+)*", outside)
+            if not UNTRANSLATED_OK.fullmatch(word)]
+
+
+def drawn_text(ctx: Context, title: str) -> list[str]:
+    """Every label of an item on screen in window `title` (the text before "##"/"###", as ImGui shows it)."""
+    items = imgui.test_engine.TestItemList()
+    ctx.gather_items(items, f"//###{title}", -1)
+    texts = []
+    for n in range(items.get_size()):
+        label = imgui.test_engine.find_item_debug_label(imgui.get_current_context(), items.get_by_index(n).id_)
+        if label:
+            texts.append(label.split("##")[0])
+    return texts
+
+
+def visible_strings(ctx: Context) -> dict[str, list[str]]:
+    """What the views, the menu bar and the status line draw now: the items' labels of every view, the
+    window titles and the menus' labels."""
+    from app.ui import commands
+    from app.ui.views import VIEWS
+
+    strings = {spec.title: drawn_text(ctx, spec.title) for spec in VIEWS}
+    strings["windows"] = [spec.label.split("##")[0] for spec in VIEWS]
+    strings["menus"] = [commands.menu_label(menu).split("##")[0] for menu in commands.MENUS]
+    strings["menu items"] = [command.text for command in commands.COMMANDS if command.menu]
+    return strings
+
+
+def scenario_pseudo_locale(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> None:
+    """Switch live to the pseudo-locale (every translated string as ⟦…⟧): every text on screen in every view,
+    every menu and window title, the status line and a help tooltip is marked, so none is drawn untranslated."""
+    from app.core import help_text, i18n
+
+    app.state.scene.lights[1].enabled = True
+    app.state.scene.lights[1].spot_cutoff = 30.0
+    app.call_soon(lambda: app.set_language(i18n.PSEUDO))
+    settle(ctx, 4)
+    ctx.item_open("//###Lighting/**/GL_LIGHT1")
+    for spec_title in ("Presets", "Lighting", "Probe", "Plots"):
+        ctx.window_focus(f"//###{spec_title}")
+        settle(ctx, 4)
+        for where, texts in visible_strings(ctx).items():
+            for text in texts:
+                bad = untranslated_text(text)
+                checks.check(not bad, f"{spec_title} in front, {where}: {text!r} is marked as translated {bad}")
+    status = app.state.status
+    checks.check(not untranslated_text(status), f"the status line is translated: {status!r}")
+    tooltip = help_text.tooltip("light.spot_cutoff")
+    checks.check(not untranslated_text(tooltip), f"a help tooltip is translated: {tooltip!r}")
+    testing.capture(ctx, str(out / "pseudo-locale.png"))
+    app.call_soon(lambda: app.set_language("en"))
+    settle(ctx, 3)
+
+
+def scenario_korean(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> None:
+    """View > Language > 한국어, live: the menus, window titles and panel labels change to the catalogue's,
+    widgets keep their IDs (the same references find them), the choice is saved; the Korean screenshot."""
+    import glfw
+
+    from app.core import i18n
+    from app.ui.views import panel
+
+    before = visible_strings(ctx)
+    ctx.menu_click("//##MainMenuBar/###View/###Language/###lang.ko")
+    settle(ctx, 4)
+    checks.check(i18n.current_language() == "ko", "View > Language > 한국어 switched the language")
+    checks.check(app.state.document.settings.language == "ko", "the choice is in the settings")
+    saved = json.loads((app.state.document.home / "settings.json").read_text("utf-8"))
+    checks.check(saved.get("language") == "ko", f"settings.json remembers it: {saved.get('language')!r}")
+    after = visible_strings(ctx)
+    for where in ("menus", "windows", "menu items", "Lighting"):
+        changed = set(after[where]) - set(before[where])
+        checks.check(len(changed) >= min(3, len(after[where])), f"{where}: the labels changed ({sorted(changed)[:5]})")
+    hangul = re.compile("[가-힣]")
+    checks.check(all(hangul.search(text) for text in after["menus"]), f"every menu is Korean: {after['menus']}")
+    checks.check(ctx.item_exists("//###Lighting/**/" + panel.term_label("diffuse")), "a term's checkbox keeps its ID")
+    ctx.item_click("//###Lighting/**/" + panel.term_label("diffuse"))
+    settle(ctx)
+    checks.check(not app.state.scene.terms.diffuse, "and works in Korean")
+    ctx.item_click("//###Lighting/**/" + panel.term_label("diffuse"))
+    glfw.set_window_size(app.glfw_window(), 1600, 900)
+    app.state.scene.lights[1].enabled = True
+    app.state.scene.lights[1].spot_cutoff = 30.0
+    settle(ctx, 8)
+    ctx.item_open("//###Lighting/**/GL_LIGHT1")
+    settle(ctx, 6)
+    testing.capture(ctx, str(out / "korean-1600x900.png"))
+    ctx.menu_click("//##MainMenuBar/###View/###Language/###lang.en")
+    settle(ctx, 3)
+    checks.check(visible_strings(ctx)["menus"] == before["menus"], "back to English live")
+
+
 SCENARIOS: dict[str, Callable[[Context, LightingLab, Path, Checks], None]] = {
+    "pseudo_locale": scenario_pseudo_locale,
+    "korean": scenario_korean,
     "edit": scenario_edit,
     "files": scenario_files,
     "session_write": scenario_session_write,

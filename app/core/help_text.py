@@ -216,7 +216,7 @@ ENTRIES: dict[str, HelpEntry] = {  # English; tooltip() translates each field wh
             'c_rli = 180 (eq. 2.5). P_pliV = unit vector from the light to the vertex. Lighting Lab, '
             'like Mesa, makes the cone test on the unclamped cosine P_pliV·ŝ_dli: a deviation from '
             'eq. 2.5 that matters only at c_rli = 90 with s_rli = 0, where eq. 2.5 would also light '
-            'the half-space behind the light (spot_i = 0⁰ = 1 there).'),
+            'the half-space behind the light (spot_i = 0^0 = 1 there).'),
     ),
     "light.spot_exponent": HelpEntry(
         symbol='s_rli',
@@ -229,7 +229,7 @@ ENTRIES: dict[str, HelpEntry] = {  # English; tooltip() translates each field wh
             'c_rli = 180 (eq. 2.5). P_pliV = unit vector from the light to the vertex. Lighting Lab, '
             'like Mesa, makes the cone test on the unclamped cosine P_pliV·ŝ_dli: a deviation from '
             'eq. 2.5 that matters only at c_rli = 90 with s_rli = 0, where eq. 2.5 would also light '
-            'the half-space behind the light (spot_i = 0⁰ = 1 there).'),
+            'the half-space behind the light (spot_i = 0^0 = 1 there).'),
         misconception=N_("s_rli is an exponent, not an angle; the cone's half-angle is c_rli."),
     ),
     "light.spot_cutoff": HelpEntry(
@@ -243,7 +243,7 @@ ENTRIES: dict[str, HelpEntry] = {  # English; tooltip() translates each field wh
             'c_rli = 180 (eq. 2.5). P_pliV = unit vector from the light to the vertex. Lighting Lab, '
             'like Mesa, makes the cone test on the unclamped cosine P_pliV·ŝ_dli: a deviation from '
             'eq. 2.5 that matters only at c_rli = 90 with s_rli = 0, where eq. 2.5 would also light '
-            'the half-space behind the light (spot_i = 0⁰ = 1 there).'),
+            'the half-space behind the light (spot_i = 0^0 = 1 there).'),
         misconception=N_('spot_i = 1 only when c_rli = 180, for directional lights too: a directional light with '
             'c_rli ≠ 180 gets one constant spot factor for the whole object (possibly 0).'),
     ),
@@ -259,7 +259,7 @@ ENTRIES: dict[str, HelpEntry] = {  # English; tooltip() translates each field wh
             'c_rli = 180 (eq. 2.5). P_pliV = unit vector from the light to the vertex. Lighting Lab, '
             'like Mesa, makes the cone test on the unclamped cosine P_pliV·ŝ_dli: a deviation from '
             'eq. 2.5 that matters only at c_rli = 90 with s_rli = 0, where eq. 2.5 would also light '
-            'the half-space behind the light (spot_i = 0⁰ = 1 there).'),
+            'the half-space behind the light (spot_i = 0^0 = 1 there).'),
         misconception=N_('spot_i = 1 only when c_rli = 180, for directional lights too: a directional light with '
             'c_rli ≠ 180 gets one constant spot factor for the whole object (possibly 0).'),
     ),
@@ -371,7 +371,7 @@ ENTRIES: dict[str, HelpEntry] = {  # English; tooltip() translates each field wh
             'c_rli = 180 (eq. 2.5). P_pliV = unit vector from the light to the vertex. Lighting Lab, '
             'like Mesa, makes the cone test on the unclamped cosine P_pliV·ŝ_dli: a deviation from '
             'eq. 2.5 that matters only at c_rli = 90 with s_rli = 0, where eq. 2.5 would also light '
-            'the half-space behind the light (spot_i = 0⁰ = 1 there).'),
+            'the half-space behind the light (spot_i = 0^0 = 1 there).'),
         misconception=N_('spot_i = 1 only when c_rli = 180, for directional lights too: a directional light with '
             'c_rli ≠ 180 gets one constant spot factor for the whole object (possibly 0).'),
     ),

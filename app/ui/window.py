@@ -77,12 +77,19 @@ def toggle_fullscreen(window: object, windowed: tuple[int, int, int, int] | None
     return None
 
 
+KOREAN_FONT = Path(__file__).resolve().parent.parent / "fonts" / "lighting-lab-hangul.ttf"  # tools/subset_korean_font
+
+
 def load_fonts() -> None:
     """hello_imgui's default font, with the math symbols it lacks (⊙, ∈, →, ≠ …) merged in from the Latin
-    Modern Math font that imgui-bundle ships, so the spec's notation shows as written."""
+    Modern Math font that imgui-bundle ships, so the spec's notation shows as written, and the Korean
+    subset of NanumGothic shipped in the package (app/fonts), so 한국어 shows on a machine without Korean
+    fonts. Merged fonts are one ImGui font: ImGui ≥ 1.92 draws its glyphs at whatever size a UI scale asks."""
     hello_imgui.imgui_default_settings.load_default_font_with_font_awesome_icons()
     hello_imgui.load_font("fonts/latex/latinmodern-math.otf", DEFAULT_FONT_SIZE,
                           hello_imgui.FontLoadingParams(merge_to_last_font=True))
+    hello_imgui.load_font(str(KOREAN_FONT), DEFAULT_FONT_SIZE,
+                          hello_imgui.FontLoadingParams(merge_to_last_font=True, inside_assets=False))
 
 
 def screenshot_folder() -> Path:

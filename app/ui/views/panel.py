@@ -109,7 +109,7 @@ def light_header_label(index: int) -> str:
 
 
 def light_enabled_label(index: int, text: str | None = None) -> str:
-    return f"{_('enabled') if text is None else text}###light{index}.enabled"
+    return (_("enabled") if text is None else text) + f"###light{index}.enabled"
 
 
 def no_spot_text() -> str:
@@ -125,11 +125,11 @@ def no_spot_label(index: int) -> str:
 
 
 def directional_label(index: int) -> str:
-    return f"{_('directional')} (w = 0)###light{index}.directional"
+    return _("directional") + f" (w = 0)###light{index}.directional"
 
 
 def positional_label(index: int) -> str:
-    return f"{_('positional')} (w = 1)###light{index}.positional"
+    return _("positional") + f" (w = 1)###light{index}.positional"
 
 
 def space_label(index: int) -> str:
@@ -137,7 +137,7 @@ def space_label(index: int) -> str:
 
 
 def reset_label(index: int) -> str:
-    return f"{_('Reset to GL defaults')}###reset light{index}"
+    return _("Reset to GL defaults") + f"###reset light{index}"
 
 
 def all_on_label() -> str:
@@ -310,10 +310,10 @@ def draw_materials(scene: Scene, ui: PanelState) -> None:
     """Front and back material as two tabs."""
     imgui.separator_text(_("Material") + "  (glMaterial)")
     if imgui.begin_tab_bar("faces"):
-        if imgui.begin_tab_item_simple(f"{_('front')}  GL_FRONT###front"):
+        if imgui.begin_tab_item_simple(_("front") + "  GL_FRONT###front"):
             draw_material(scene.material.front, "front", ui)
             imgui.end_tab_item()
-        if imgui.begin_tab_item_simple(f"{_('back')}  GL_BACK###back"):
+        if imgui.begin_tab_item_simple(_("back") + "  GL_BACK###back"):
             if not scene.light_model.two_side:
                 wrapped(_("Used only with t_bs GL_LIGHT_MODEL_TWO_SIDE on; otherwise back faces use the front "
                           "material."), disabled=True)
@@ -498,7 +498,7 @@ class PanelView:
             return
         scene = state.scene
         if scene.notes:  # the lesson's notes, in full contrast for a projector; folds away when known
-            title = f"{lesson_text(scene.name) or _('Notes')}###scene notes"
+            title = (lesson_text(scene.name) or _("Notes")) + "###scene notes"
             if imgui.collapsing_header(title, imgui.TreeNodeFlags_.default_open):
                 wrapped(lesson_text(scene.notes))
         elif scene.name:
