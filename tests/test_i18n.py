@@ -82,7 +82,7 @@ def test_the_glossary_terms_are_used() -> None:
     text = " ".join(str(m.string) for m in read(APP_PO))
     for term in ("난반사", "확산 반사", "정반사", "주변광", "방사", "감쇠", "스포트라이트", "반사 지수", "하프 벡터",
                  "법선 벡터", "광원", "재질", "정점 단위", "프래그먼트 단위", "클램프", "차단각", "지수", "찻주전자",
-                 "실행 취소", "다시 실행", "양면 조명" if "양면 조명" in text else "뒷면"):
+                 "실행 취소", "다시 실행", "양면 조명", "로컬 뷰어", "분리 정반사 색", "눈 좌표계"):
         assert term in text, term
 
 
