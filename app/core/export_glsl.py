@@ -1,0 +1,611 @@
+"""The scene's lighting as a GLSL 330 vertex/fragment pair specialised to it (`glsl_pair`, `write_glsl`): the GL 2.1
+equation (§2.14.1, eqs. 2.1–2.5) per fragment, every value a constant; `lighting-lab export PRESET --glsl DIR`.
+
+Pure core: must not import moderngl, glfw or imgui_bundle; it writes text and runs nothing. The pair computes what
+shaders/lighting.glsl computes for the scene's per-fragment picture, term for term and in the same order, with
+what cannot change this scene's colour left out; tests/test_export_glsl.py compiles it for every shipped preset and
+compares its frame with the renderer's (`lighting-lab render PRESET --shading per_fragment`).
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import textwrap
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from app.core.camera import projection_matrix, view_matrix
+from app.core.files import NotARegularFile, atomic_write_bytes, kind_of
+from app.core.lighting import EyeLight, eye_space_lights
+from app.core.model import ATTENUATION_DENOMINATOR_MIN, Material, Scene
+
+DEFAULT_SIZE = (800, 600)  # as `lighting-lab render`: the projection's aspect ratio is width / height
+VERTEX_FILE = "lighting.vert"
+FRAGMENT_FILE = "lighting.frag"
+VERSION_LINE = "#version 330 core"
+ADDITIVE = ("emission", "global_ambient", "ambient", "diffuse", "specular")  # the terms a switch removes
+
+
+class GlslExportError(OSError):
+    """The shader pair cannot be written where it was asked for; the message says why and what to do."""
+
+
+# ---- numbers ----
+
+
+def glsl_float(value: float) -> str:
+    """A GLSL float literal of the float32 the app uploads for `value`, in its shortest round-trip form:
+    0.8, 76.8, 1.0, 1e-06."""
+    text = str(np.float32(value) + np.float32(0.0))  # -0.0 as 0.0: the same picture, easier to read
+    return text if any(mark in text for mark in ".e") else f"{text}.0"
+
+
+def _vec3(values: Iterable[float]) -> str:
+    return "vec3(" + ", ".join(glsl_float(v) for v in values) + ")"
+
+
+def _mat(matrix: np.ndarray) -> str:
+    """A mat3/mat4 constructor of a (k, k) matrix (numpy's rows act on column vectors), column by column."""
+    size = matrix.shape[0]
+    columns = [", ".join(glsl_float(v) for v in matrix[:, column]) for column in range(size)]
+    indent = " " * 4
+    return f"mat{size}(\n" + ",\n".join(indent + column for column in columns) + ")"
+
+
+def _f32(values: Sequence[float] | np.ndarray) -> np.ndarray:
+    """The float32 values the app uploads, as float64 for the arithmetic done here."""
+    return np.asarray(values, dtype=np.float32).astype(np.float64)
+
+
+def _comment(text: str) -> str:
+    """`text` as one printable line inside a // comment (a preset's name may hold anything)."""
+    return "".join(ch if ch.isprintable() else " " for ch in text)
+
+
+# ---- what the scene needs ----
+
+
+@dataclass(frozen=True)
+class _LightPlan:
+    """What one enabled light adds to this scene's colour, and which of its factors are not exactly 1."""
+
+    slot: int  # i of GL_LIGHTi
+    eye_light: EyeLight
+    ambient: bool  # att_i·spot_i·a_cm*a_cli is in the sum
+    diffuse: bool  # att_i·spot_i·(n⊙VP_pli) d_cm*d_cli
+    specular: bool  # att_i·spot_i·f_i (n⊙ĥ_i)^s_rm s_cm*s_cli
+    attenuation: str  # "none" (att_i = 1), "constant" (k_1i = k_2i = 0) or "distance"
+    spot: str  # "none" (spot_i = 1), "constant" (a directional light's cone) or "cone"
+    constant_attenuation: float  # att_i where attenuation is "constant"
+    constant_spot: float  # spot_i where spot is "constant"
+
+    @property
+    def positional(self) -> bool:
+        return bool(self.eye_light.position[3] != 0.0)
+
+
+def _nonzero_product(a: Sequence[float], b: Sequence[float]) -> bool:
+    """Whether the colour product a*b (RGB) can be anything but exactly 0."""
+    return bool(np.any(_f32(a[:3]) * _f32(b[:3]) != 0.0))
+
+
+def _directional_spot(eye_light: EyeLight) -> float:
+    """spot_i (eq. 2.5) of a directional light with a cone: one number for every V, as lighting.glsl computes it."""
+    VP = _f32(eye_light.position[:3])
+    cos_angle = float(-VP @ _f32(eye_light.spot_direction))  # P_pliV·ŝ_dli
+    if cos_angle < float(np.float32(eye_light.spot_cos_cutoff)):
+        return 0.0
+    exponent = float(np.float32(eye_light.light.spot_exponent))
+    return 1.0 if exponent == 0.0 else float(max(cos_angle, 0.0) ** exponent)
+
+
+def _plan_light(scene: Scene, eye_light: EyeLight, faces: list[Material]) -> _LightPlan | None:
+    """What `eye_light` adds with the scene's switches and values; None where it adds nothing anywhere."""
+    light, terms = eye_light.light, scene.terms
+    ambient = terms.ambient and any(_nonzero_product(face.ambient, light.ambient) for face in faces)
+    diffuse = terms.diffuse and any(_nonzero_product(face.diffuse, light.diffuse) for face in faces)
+    specular = terms.specular and any(_nonzero_product(face.specular, light.specular) for face in faces)
+    if not (ambient or diffuse or specular):
+        return None
+    positional = eye_light.position[3] != 0.0
+    spot, constant_spot = "none", 1.0
+    if terms.spot and eye_light.is_spot:
+        if positional:
+            spot = "cone"
+        else:
+            constant_spot = _directional_spot(eye_light)
+            if constant_spot == 0.0:  # the whole object is outside the cone
+                return None
+            spot = "none" if constant_spot == 1.0 else "constant"
+    attenuation, constant_attenuation = "none", 1.0
+    if terms.attenuation and positional:
+        k0, k1, k2 = (float(np.float32(k)) for k in (light.constant_attenuation, light.linear_attenuation,
+                                                     light.quadratic_attenuation))
+        if k1 != 0.0 or k2 != 0.0:
+            attenuation = "distance"
+        elif k0 != 1.0:
+            attenuation = "constant"
+            constant_attenuation = 1.0 / max(k0, ATTENUATION_DENOMINATOR_MIN)
+    return _LightPlan(eye_light.index, eye_light, ambient, diffuse, specular, attenuation, spot,
+                      constant_attenuation, constant_spot)
+
+
+@dataclass(frozen=True)
+class _Plan:
+    """The specialisation: every choice the pair makes for the scene."""
+
+    faces: list[tuple[str, Material]]  # ("front", m), and ("back", m) when two-sided
+    emission: bool  # e_cm is in the sum
+    global_ambient: bool  # a_cm*a_cs
+    lights: list[_LightPlan]
+    local_viewer: bool  # v_bs, where a highlight needs VP_e
+    separate_specular: bool  # c_es = SEPARATE_SPECULAR_COLOR, where there is a specular term
+    shininess: str  # "zero" (s_rm = 0 on every face lit), "nonzero" or "mixed"
+
+    @property
+    def two_side(self) -> bool:
+        return len(self.faces) == 2
+
+    @property
+    def specular(self) -> bool:
+        return any(light.specular for light in self.lights)
+
+    @property
+    def half_vector(self) -> bool:
+        """Whether n·ĥ_i is needed: a highlight with s_rm ≠ 0 on some face."""
+        return self.specular and self.shininess != "zero"
+
+
+def _plan(scene: Scene) -> _Plan:
+    model, terms = scene.light_model, scene.terms
+    faces = [("front", scene.material.front)]
+    if model.two_side:
+        faces.append(("back", scene.material.back))
+    materials = [material for _, material in faces]
+    lights = [plan for plan in (_plan_light(scene, eye_light, materials) for eye_light in eye_space_lights(scene))
+              if plan is not None]
+    emission = terms.emission and any(bool(np.any(_f32(m.emission[:3]) != 0.0)) for m in materials)
+    global_ambient = terms.global_ambient and any(_nonzero_product(m.ambient, model.ambient) for m in materials)
+    zero = [float(np.float32(m.shininess)) == 0.0 for m in materials]
+    shininess = "zero" if all(zero) else "nonzero" if not any(zero) else "mixed"
+    specular = any(light.specular for light in lights)
+    return _Plan(faces, emission, global_ambient, lights,
+                 local_viewer=specular and shininess != "zero" and model.local_viewer,
+                 separate_specular=specular and model.color_control == "separate_specular_color",
+                 shininess=shininess)
+
+
+# ---- the header both files share ----
+
+
+def _header(scene: Scene, plan: _Plan, size: tuple[int, int], stage: str) -> list[str]:
+    name = _comment(scene.name or "untitled")
+    width, height = size
+    camera = scene.camera
+    off = [term for term in (*ADDITIVE, "attenuation", "spot") if not getattr(scene.terms, term)]
+    lines = [
+        VERSION_LINE,
+        f"// Lighting Lab scene \"{name}\": {stage} of its lighting per fragment",
+        "// (the GL 2.1 lighting equation, §2.14.1, eqs. 2.1–2.5, evaluated at every pixel).",
+        "// Written by `lighting-lab export PRESET --glsl DIR` (app/core/export_glsl.py); the pair draws what",
+        f"// `lighting-lab render PRESET --shading per_fragment --size {width}x{height}` draws.",
+        "// Specialised to this scene: every material, light and light-model value is a constant; disabled lights,",
+        "// switched-off terms and terms whose colour product is 0 are left out, and so are att_i and spot_i where",
+        "// they are exactly 1 (a directional light, k = (1, 0, 0), no cone).",
+    ]
+    if off:
+        lines.append(f"// The app's term switches are honoured as its render honours them; off here: {', '.join(off)}.")
+    else:
+        lines.append("// The app's term switches are honoured as its render honours them; all are on here.")
+    eye, target, up = (", ".join(f"{v:g}" for v in vector) for vector in (camera.eye, camera.target, camera.up))
+    lines += [
+        f"// The camera is folded in: gluLookAt(eye ({eye}), target ({target}), up ({up})) and",
+        f"// gluPerspective({camera.fov_y_deg:g}, {width}/{height}, {camera.near:g}, {camera.far:g}); the object's "
+        "model matrix is the identity.",
+        "// Lights are in eye space for this camera (a world-space light as glLight after gluLookAt keeps it, an",
+        "// eye-space one as given): export again for another view.",
+        "// Interface: in vec3 position, normal (object space, the app's mesh: app/core/geometry.py); no uniforms.",
+        "// Draw with the depth test on, no culling, glFrontFace(GL_CCW); no gamma step (the lit colour as it is).",
+    ]
+    return lines
+
+
+# ---- the vertex shader ----
+
+
+def _vertex_source(scene: Scene, plan: _Plan, size: tuple[int, int]) -> str:
+    view = view_matrix(scene.camera)
+    width, height = size
+    projection = projection_matrix(scene.camera, width / max(height, 1))
+    normal_matrix = np.linalg.inv(view[:3, :3]).T  # as the renderer computes it (a rotation: view's 3×3)
+    lines = _header(scene, plan, size, "the vertex shader")
+    lines += [
+        "",
+        "// object → eye: the view matrix, as the renderer uploads it",
+        f"const mat4 model_view = {_mat(view)};",
+        "// the inverse transpose of model_view's 3×3, for normals",
+        f"const mat3 normal_matrix = {_mat(normal_matrix)};",
+        "// eye → clip",
+        f"const mat4 projection = {_mat(projection)};",
+        "",
+        "in vec3 position;  // object space",
+        "in vec3 normal;    // object space, unit",
+        "",
+        "out vec3 position_eye;  // V, eye space",
+        "out vec3 normal_eye;    // n, eye space, renormalised per fragment",
+        "",
+        "void main() {",
+        "    vec4 V = model_view * vec4(position, 1.0);  // V, eye space",
+        "    position_eye = V.xyz;",
+        "    normal_eye = normal_matrix * normal;",
+        "    gl_Position = projection * V;",
+        "}",
+    ]
+    return "\n".join(lines) + "\n"
+
+
+# ---- the fragment shader ----
+
+
+def _material_lines(plan: _Plan) -> list[str]:
+    """The Material struct with the members this scene reads, and one constant of it per face lit."""
+    members: list[tuple[str, str, str, str]] = []  # (type, name, symbol, GL name or meaning)
+    if plan.emission:
+        members.append(("vec3", "emission", "e_cm", "GL_EMISSION"))
+    if plan.global_ambient or any(light.ambient for light in plan.lights):
+        members.append(("vec3", "ambient", "a_cm", "GL_AMBIENT"))
+    if any(light.diffuse for light in plan.lights):
+        members.append(("vec3", "diffuse", "d_cm", "GL_DIFFUSE"))
+    if plan.specular:
+        members.append(("vec3", "specular", "s_cm", "GL_SPECULAR"))
+        if plan.shininess != "zero":
+            members.append(("float", "shininess", "s_rm", "GL_SHININESS, the specular exponent"))
+    members.append(("float", "alpha", "A", "d_cm's alpha clamped to [0, 1]: the lit alpha"))
+    width = max(len(f"{kind} {name};") for kind, name, _, _ in members)
+    lines = ["// ---- the material (glMaterial; GL 2.1 Table 2.10), only what this scene reads ----",
+             "struct Material {"]
+    lines += [f"    {f'{kind} {name};':<{width}}  // {symbol}, {meaning}" for kind, name, symbol, meaning in members]
+    lines.append("};")
+    for face, material in plan.faces:
+        values = []
+        for kind, name, _, _ in members:
+            if name == "alpha":
+                values.append(glsl_float(min(max(float(np.float32(material.diffuse[3])), 0.0), 1.0)))
+            elif kind == "float":
+                values.append(glsl_float(getattr(material, name)))
+            else:
+                values.append(_vec3(getattr(material, name)[:3]))
+        gl_face = "GL_FRONT" if face == "front" else "GL_BACK, two-sided lighting's back faces"
+        lines.append(f"const Material {face}_material = Material(  // {gl_face}")
+        lines += [f"    {value}{',' if i < len(values) - 1 else ''}  // {members[i][2]}"
+                  for i, value in enumerate(values)]
+        lines.append(");")
+    return lines
+
+
+def _light_constant_lines(scene: Scene, plan: _Plan) -> list[str]:
+    lines: list[str] = []
+    if plan.global_ambient:
+        lines += ["", "// ---- the light model (glLightModel) ----",
+                  f"const vec3 a_cs = {_vec3(scene.light_model.ambient[:3])};  // a_cs, GL_LIGHT_MODEL_AMBIENT"]
+    for light in plan.lights:
+        i, eye_light = light.slot, light.eye_light
+        source = eye_light.light
+        space = "world space, here in eye space for this camera" if source.space == "world" else "eye space"
+        lines += ["", f"// ---- light {i} (GL_LIGHT{i}): {source.kind}, given in {space} ----"]
+        if light.positional:
+            lines.append(f"const vec3 P_pl{i} = {_vec3(eye_light.position[:3])};  "
+                         f"// P_pl{i}, eye space: GL_POSITION's xyz/w")
+        else:
+            lines.append(f"const vec3 VP_pl{i} = {_vec3(eye_light.position[:3])};  "
+                         f"// VP_pl{i}: GL_POSITION's xyz, unit, eye space (w = 0: the same at every V)")
+        if light.ambient:
+            lines.append(f"const vec3 a_cl{i} = {_vec3(source.ambient[:3])};  // a_cl{i}, GL_AMBIENT")
+        if light.diffuse:
+            lines.append(f"const vec3 d_cl{i} = {_vec3(source.diffuse[:3])};  // d_cl{i}, GL_DIFFUSE")
+        if light.specular:
+            lines.append(f"const vec3 s_cl{i} = {_vec3(source.specular[:3])};  // s_cl{i}, GL_SPECULAR")
+        if light.attenuation == "distance":
+            for k, attribute, gl_name in ((0, "constant_attenuation", "GL_CONSTANT_ATTENUATION"),
+                                          (1, "linear_attenuation", "GL_LINEAR_ATTENUATION"),
+                                          (2, "quadratic_attenuation", "GL_QUADRATIC_ATTENUATION")):
+                value = getattr(source, attribute)
+                if k == 0 or value != 0.0:
+                    lines.append(f"const float k_{k}{i} = {glsl_float(value)};  // k_{k}{i}, {gl_name}")
+        elif light.attenuation == "constant":
+            lines.append(f"const float att_{i} = {glsl_float(light.constant_attenuation)};  "
+                         f"// att_{i} = 1/k_0{i} (eq. 2.4): k_1{i} = k_2{i} = 0, the same at every V")
+        if light.spot == "cone":
+            lines += [f"const vec3 s_dl{i} = {_vec3(eye_light.spot_direction)};  "
+                      f"// ŝ_dl{i}: GL_SPOT_DIRECTION, unit, eye space",
+                      f"const float cos_c_rl{i} = {glsl_float(eye_light.spot_cos_cutoff)};  "
+                      f"// cos(c_rl{i}), GL_SPOT_CUTOFF {source.spot_cutoff:g}° as a cosine"]
+            if source.spot_exponent != 0.0:
+                lines.append(f"const float s_rl{i} = {glsl_float(source.spot_exponent)};  "
+                             f"// s_rl{i}, GL_SPOT_EXPONENT")
+        elif light.spot == "constant":
+            lines.append(f"const float spot_{i} = {glsl_float(light.constant_spot)};  // spot_{i} = "
+                         f"(P_pl{i}V⊙ŝ_dl{i})^s_rl{i} (eq. 2.5), cone {source.spot_cutoff:g}°, exponent "
+                         f"{source.spot_exponent:g}: directional, the same at every V")
+        if not light.positional and plan.half_vector and light.specular and not plan.local_viewer:
+            half = _f32(eye_light.position[:3]) + np.array([0.0, 0.0, 1.0])
+            length = float(np.sqrt(half @ half))
+            unit = half / length if length > 0.0 else half * 0.0
+            note = "" if length > 0.0 else "; h_i = 0 (the light shines at the viewer): taken as 0, no highlight"
+            lines.append(f"const vec3 h_hat_{i} = {_vec3(unit)};  // ĥ_{i} = normalize(VP_pl{i} + (0, 0, 1)) "
+                         f"(eq. 2.3): infinite viewer, the same at every V{note}")
+    return lines
+
+
+def _light_block(plan: _Plan, light: _LightPlan) -> list[str]:
+    """The body of the sum for one light: its terms added to ambient_and_diffuse and specular."""
+    i, source = light.slot, light.eye_light.light
+    body: list[str] = []
+    needs_vp = light.diffuse or light.specular or light.spot == "cone"
+    vp = "VP"
+    if light.positional and (needs_vp or light.attenuation == "distance"):
+        body += [f"vec3 to_light = P_pl{i} - V;  // from V to P_pl{i}, eye space",
+                 "float squared = dot(to_light, to_light);",
+                 f"float inverse = squared > 0.0 ? inversesqrt(squared) : 0.0;  // 1/‖VP_pl{i}‖, 0 at the light"]
+        if needs_vp:
+            body.append(f"vec3 VP = to_light * inverse;  // VP_pl{i}, unit, eye space")
+        if light.attenuation == "distance":
+            body.append(f"float distance = squared * inverse;  // ‖VP_pl{i}‖")
+    elif not light.positional:
+        vp = f"VP_pl{i}"
+    factors: list[str] = []
+    if light.attenuation == "distance":
+        k1, k2 = source.linear_attenuation != 0.0, source.quadratic_attenuation != 0.0
+        denominator = " + ".join([f"k_0{i}", *([f"k_1{i} * distance"] if k1 else []),
+                                  *([f"k_2{i} * distance * distance"] if k2 else [])])
+        if float(np.float32(source.constant_attenuation)) < ATTENUATION_DENOMINATOR_MIN:  # never 1/0
+            denominator = f"max({denominator}, {glsl_float(ATTENUATION_DENOMINATOR_MIN)})"
+        body.append(f"float att = 1.0 / ({denominator});  // att_{i} (eq. 2.4)")
+        factors.append("att")
+    elif light.attenuation == "constant":
+        factors.append(f"att_{i}")
+    if light.spot == "cone":
+        body.append(f"float cos_angle = dot(-{vp}, s_dl{i});  // P_pl{i}V·ŝ_dl{i}, unclamped for the cone test")
+        inside = (f"pow(max(cos_angle, 0.0), s_rl{i})" if source.spot_exponent != 0.0 else "1.0")
+        body.append(f"float spot = cos_angle < cos_c_rl{i} ? 0.0 : {inside};  // spot_{i} (eq. 2.5)"
+                    + ("" if source.spot_exponent != 0.0 else f": s_rl{i} = 0, 1 inside the cone"))
+        factors.append("spot")
+    elif light.spot == "constant":
+        factors.append(f"spot_{i}")
+    scale = ""
+    if len(factors) == 2:
+        body.append(f"float scale = {factors[0]} * {factors[1]};  "
+                    "// att_i·spot_i scales all three terms, the per-light ambient included")
+        scale = "scale * "
+    elif factors:
+        scale = f"{factors[0]} * "
+    symbols = "·".join(f"{name}_{i}" for name in ("att", "spot")
+                       if (name == "att" and light.attenuation != "none") or (name == "spot" and light.spot != "none"))
+    symbols = f"{symbols}·" if symbols else ""
+    if light.ambient:
+        ambient = f"{scale}(material.ambient * a_cl{i})" if scale else f"material.ambient * a_cl{i}"
+        body.append(f"ambient_and_diffuse += {ambient};  // {symbols}a_cm*a_cl{i}")
+    if light.diffuse or light.specular:
+        body.append(f"float n_dot_vp = dot(n, {vp});  // n·VP_pl{i}, unclamped: f_{i} needs its sign")
+    if light.diffuse:
+        body.append(f"ambient_and_diffuse += {scale}max(n_dot_vp, 0.0) * (material.diffuse * d_cl{i});  "
+                    f"// {symbols}(n⊙VP_pl{i}) d_cm*d_cl{i}")
+    if light.specular:
+        body.append(f"float f = n_dot_vp > 0.0 ? 1.0 : 0.0;  // f_{i} (eq. 2.2): the light in front of the surface")
+        if plan.shininess == "zero":
+            highlight, note = "f", f"f_{i} (n⊙ĥ_{i})^s_rm = f_{i}: s_rm = 0, and 0⁰ = 1"
+        else:
+            if plan.local_viewer or light.positional:
+                body.append(f"float n_dot_h = dot(n, safe_normalize({vp} + toward_eye));  // n·ĥ_{i} (eq. 2.3)")
+            else:
+                body.append(f"float n_dot_h = dot(n, h_hat_{i});  // n·ĥ_{i} (eq. 2.3)")
+            power = "f * pow(max(n_dot_h, 0.0), material.shininess)"
+            if plan.shininess == "mixed":
+                body.append(f"float highlight = material.shininess == 0.0 ? f : {power};  "
+                            f"// f_{i} (n⊙ĥ_{i})^s_rm; f_{i} where s_rm = 0 (0⁰ = 1)")
+            else:
+                body.append(f"float highlight = {power};  // f_{i} (n⊙ĥ_{i})^s_rm")
+            highlight, note = "highlight", f"f_{i} (n⊙ĥ_{i})^s_rm"
+        body.append(f"specular += {scale}{highlight} * (material.specular * s_cl{i});  "
+                    f"// {symbols}{note} s_cm*s_cl{i}")
+    kind = source.kind
+    return [f"    {{  // light {i}: {kind}", *(f"        {line}" for line in body), "    }"]
+
+
+def _fragment_source(scene: Scene, plan: _Plan, size: tuple[int, int]) -> str:
+    body: list[str] = []
+    unlit = []
+    if plan.emission:
+        unlit.append(("material.emission", "e_cm"))
+    if plan.global_ambient:
+        unlit.append(("material.ambient * a_cs", "a_cm*a_cs"))
+    if unlit:
+        body.append(f"    vec3 unlit = {unlit[0][0]};  // {unlit[0][1]}: the scene colour, never attenuated")
+        body += [f"    unlit += {expression};  // {symbol}" for expression, symbol in unlit[1:]]
+    sums = []
+    if any(light.ambient or light.diffuse for light in plan.lights):
+        body.append("    vec3 ambient_and_diffuse = vec3(0.0);")
+        sums.append("ambient_and_diffuse")
+    if plan.specular:
+        body.append("    vec3 specular = vec3(0.0);")
+    if plan.local_viewer:
+        body.append("    vec3 toward_eye = safe_normalize(-V);  // VP_e (eq. 2.3): the local viewer, at the eye")
+    elif plan.half_vector and any(light.positional and light.specular for light in plan.lights):
+        body.append("    const vec3 toward_eye = vec3(0.0, 0.0, 1.0);  // VP_e (eq. 2.3): the viewer at (0, 0, ∞)")
+    for light in plan.lights:
+        body += _light_block(plan, light)
+    primary_terms = (["unlit"] if unlit else []) + sums
+    if plan.separate_specular:
+        primary = " + ".join(primary_terms) or "vec3(0.0)"
+        body += [f"    vec3 primary = clamp({primary}, 0.0, 1.0);  // c_pri, clamped (§2.14.6)",
+                 "    vec3 secondary = clamp(specular, 0.0, 1.0);  // c_sec, separate specular colour, clamped "
+                 "(§2.14.6)",
+                 "    return vec4(clamp(primary + secondary, 0.0, 1.0), material.alpha);  "
+                 "// colour sum (§3.9), alpha A from c_pri"]
+    else:
+        total = " + ".join(primary_terms + (["specular"] if plan.specular else [])) or "vec3(0.0)"
+        body += [f"    vec3 primary = clamp({total}, 0.0, 1.0);  // c_pri, clamped (§2.14.6)",
+                 "    return vec4(primary, material.alpha);  // colour sum (§3.9): c_sec = 0, so c = c_pri"]
+    text = "\n".join(body)
+    uses_v = re.search(r"\bV\b", text) is not None
+    uses_n = re.search(r"\bn\b", text) is not None
+    parameters = ", ".join([*(["vec3 V"] if uses_v else []), *(["vec3 n"] if uses_n else []),
+                            "Material material"])
+    arguments_front = ", ".join([*(["position_eye"] if uses_v else []), *(["n"] if uses_n else [])])
+    arguments_back = ", ".join([*(["position_eye"] if uses_v else []), *(["-n"] if uses_n else [])])
+    needs_normalize = uses_n or "safe_normalize" in text
+
+    lines = _header(scene, plan, size, "the fragment shader")
+    lines += ["//",
+              "//   c = e_cm + a_cm*a_cs + Σ_i att_i·spot_i·[ a_cm*a_cli + (n⊙VP_pli) d_cm*d_cli "
+              "+ f_i (n⊙ĥ_i)^s_rm s_cm*s_cli ]",
+              "//",
+              f"// Here: {_summary(plan)}.",
+              "// As shaders/lighting.glsl, where GL leaves a result undefined: a zero vector's unit vector is 0",
+              "// (h_i = 0, V at a light), 0⁰ = 1 (s_rm = 0: the highlight is f_i), and att_i's denominator is at",
+              "// least 1e-06.",
+              ""]
+    if uses_v:
+        lines.append("in vec3 position_eye;  // V, eye space, interpolated")
+    if uses_n:
+        lines.append("in vec3 normal_eye;    // n, eye space, interpolated (renormalised below)")
+    lines += ["", "out vec4 frag_color;", ""]
+    lines += _material_lines(plan)
+    lines += _light_constant_lines(scene, plan)
+    if needs_normalize:
+        lines += ["",
+                  "// v / |v|, or 0 where v = 0 (GLSL's normalize is undefined there)",
+                  "vec3 safe_normalize(vec3 v) {",
+                  "    float squared = dot(v, v);",
+                  "    return squared > 0.0 ? v * inversesqrt(squared) : vec3(0.0);",
+                  "}"]
+    lines += ["",
+              f"// The lit colour c at V{' with unit normal n' if uses_n else ''}, eye space (GL 2.1 §2.14.1):",
+              "// c_pri and c_sec clamped (§2.14.6), then their sum clamped (§3.9).",
+              f"vec4 lit_color({parameters}) {{", *body, "}", "",
+              "void main() {"]
+    if uses_n:
+        lines.append("    vec3 n = safe_normalize(normal_eye);  // n, unit, eye space (0 where it vanishes)")
+    if plan.two_side:
+        lines += ["    // t_bs: front faces take the front material and n, back faces the back material and −n",
+                  f"    frag_color = gl_FrontFacing ? lit_color({arguments_front + ', ' if arguments_front else ''}"
+                  "front_material)",
+                  f"                                : lit_color({arguments_back + ', ' if arguments_back else ''}"
+                  "back_material);"]
+    else:
+        lines.append(f"    frag_color = lit_color({arguments_front + ', ' if arguments_front else ''}front_material);"
+                     "  // one-sided (t_bs false): the front material and n on both faces")
+    lines.append("}")
+    return "\n".join(lines) + "\n"
+
+
+def _summary(plan: _Plan) -> str:
+    """The terms and flags of the specialised sum, in words."""
+    parts = [*(["e_cm"] if plan.emission else []), *(["a_cm*a_cs"] if plan.global_ambient else [])]
+    for light in plan.lights:
+        terms = [name for name, on in (("ambient", light.ambient), ("diffuse", light.diffuse),
+                                       ("specular", light.specular)) if on]
+        parts.append(f"light {light.slot} ({'/'.join(terms)})")
+    flags = [("local viewer" if plan.local_viewer else "infinite viewer") if plan.half_vector else "",
+             "two-sided" if plan.two_side else "one-sided",
+             "separate specular colour" if plan.separate_specular else "single colour"]
+    return (", ".join(parts) or "nothing lights the object") + "; " + ", ".join(flag for flag in flags if flag)
+
+
+# ---- the pair ----
+
+
+MAX_LINE = 120  # longer lines put their comment on a line of its own above the code, or wrap
+
+
+def _laid_out(source: str) -> str:
+    """`source` with every line longer than MAX_LINE made shorter: a comment-only line wrapped, a trailing
+    comment moved to a line of its own above its code (same indentation)."""
+    lines: list[str] = []
+    for line in source.splitlines():
+        if len(line) <= MAX_LINE:
+            lines.append(line)
+            continue
+        indent = line[:len(line) - len(line.lstrip())]
+        if line.lstrip().startswith("//"):
+            lines += textwrap.wrap(line.lstrip()[2:].strip(), MAX_LINE - len(indent) - 3,
+                                   initial_indent=f"{indent}// ", subsequent_indent=f"{indent}// ",
+                                   break_on_hyphens=False)
+            continue
+        code, mark, comment = line.partition("  // ")
+        if not mark:
+            lines.append(line)
+            continue
+        lines += textwrap.wrap(comment, MAX_LINE - len(indent) - 3, initial_indent=f"{indent}// ",
+                               subsequent_indent=f"{indent}// ", break_on_hyphens=False)
+        lines.append(code)
+    return "\n".join(lines) + "\n"
+
+
+def glsl_pair(scene: Scene, size: tuple[int, int] = DEFAULT_SIZE) -> tuple[str, str]:
+    """The scene's per-fragment lighting as (vertex, fragment) GLSL 330 core sources specialised to it.
+
+    The vertex shader reads `in vec3 position; in vec3 normal;` (object space: the app's mesh) and has the camera
+    folded in (the view matrix and the projection for `size` (width, height), as the renderer draws a target of
+    that size); the fragment shader holds every lighting value as a constant, with the eye-space light positions
+    of this camera. No uniforms. Each text starts with `#version 330 core` and ends with a newline.
+    """
+    plan = _plan(scene)
+    return _laid_out(_vertex_source(scene, plan, size)), _laid_out(_fragment_source(scene, plan, size))
+
+
+def write_glsl(scene: Scene, folder: str | os.PathLike[str], size: tuple[int, int] = DEFAULT_SIZE) -> list[Path]:
+    """Write glsl_pair(scene, size) as `folder/lighting.vert` and `folder/lighting.frag`; returns their paths.
+
+    The folder is created if it is missing. Each file is replaced atomically (a temporary file renamed over it:
+    never half-written), and both targets are checked before either is written, so a target that cannot be
+    replaced leaves both files as they were. Raises GlslExportError, with a one-line message that says what to
+    do, where the folder or a file cannot be written.
+    """
+    vertex, fragment = glsl_pair(scene, size)
+    directory = Path(folder)
+    try:
+        kind = kind_of(os.stat(directory).st_mode)
+    except FileNotFoundError:
+        kind = "missing"
+    except OSError as error:
+        raise GlslExportError(f"cannot use '{directory}' for the GLSL pair: {error.strerror or error}; "
+                              "give a folder you can write to") from error
+    if kind is None:
+        raise GlslExportError(f"'{directory}' is a file, not a folder; give a folder for {VERTEX_FILE} and "
+                              f"{FRAGMENT_FILE}")
+    if kind == "missing":
+        try:
+            directory.mkdir(parents=True, exist_ok=True)
+        except OSError as error:
+            raise GlslExportError(f"cannot create the folder '{directory}' for the GLSL pair: "
+                                  f"{error.strerror or error}; give a folder you can write to") from error
+    elif kind != "a folder":
+        raise GlslExportError(f"'{directory}' is {kind}, not a folder; give a folder for {VERTEX_FILE} and "
+                              f"{FRAGMENT_FILE}")
+    outputs = [(directory / VERTEX_FILE, vertex), (directory / FRAGMENT_FILE, fragment)]
+    for path, _ in outputs:
+        try:
+            target_kind = kind_of(os.stat(path).st_mode)
+        except FileNotFoundError:
+            continue
+        except OSError as error:
+            raise GlslExportError(f"cannot write {path}: {error.strerror or error}") from error
+        if target_kind is not None:
+            raise GlslExportError(f"'{path}' is {target_kind}, not a file a shader can replace; move it away or "
+                                  "give another folder")
+    if not os.access(directory, os.W_OK):
+        raise GlslExportError(f"cannot write into the folder '{directory}': permission denied; give a folder you "
+                              "can write to")
+    for path, text in outputs:
+        try:
+            atomic_write_bytes(path, text.encode("utf-8"))
+        except NotARegularFile as error:
+            raise GlslExportError(f"'{path}' is {error.kind}, not a file a shader can replace") from error
+        except OSError as error:
+            raise GlslExportError(f"cannot write {path}: {error.strerror or error}") from error
+    return [path for path, _ in outputs]

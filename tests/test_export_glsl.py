@@ -1,0 +1,273 @@
+"""`export_glsl`: the exported GLSL 330 pair compiles under moderngl and draws, for every shipped preset and for
+scenes that reach what the presets do not, the renderer's per-fragment picture within TOLERANCE; it is really
+specialised (no uniforms, no disabled light, no switched-off term); write_glsl writes atomically and says clearly
+what is wrong with a folder it cannot write.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Iterator
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from app import presets
+from app.core import files
+from app.core.export_glsl import (
+    FRAGMENT_FILE,
+    VERSION_LINE,
+    VERTEX_FILE,
+    GlslExportError,
+    glsl_float,
+    glsl_pair,
+    write_glsl,
+)
+from app.core.geometry import build_mesh
+from app.core.model import Scene, opengl_defaults
+from app.core.state import Lens
+from tests.conftest import PRESETS
+
+SIZE = (320, 240)  # the pictures compared: 4:3 as the default 800x600, a sixth of the pixels
+TOLERANCE = 2  # of 255, per channel, on every pixel (the object's and the background's); measured: 1
+ROUNDED_PIXELS = SIZE[0] * SIZE[1] // 1000  # pixels that may differ at all (measured: at most 4 of 76800)
+SHIPPED = sorted([*PRESETS.glob("lessons/*.json"), *PRESETS.glob("materials/*/*.json"),
+                  PRESETS / "opengl-defaults.json"])
+PER_FRAGMENT = Lens(show_lights=False, shading="per_fragment")
+
+
+# ---- scenes that reach what the shipped presets do not ----
+
+
+def _everything() -> Scene:
+    """Three lights of every kind, local viewer, two-sided, separate specular, seen from under a plane (back faces)."""
+    scene = opengl_defaults()
+    scene.name = "everything at once"
+    scene.view.object = "plane"
+    scene.view.tessellation = 8
+    scene.camera.eye = [1.0, -2.5, 3.0]
+    front, back = scene.material.front, scene.material.back
+    front.emission, front.specular, front.shininess = [0.05, 0.0, 0.1, 1.0], [0.8, 0.8, 0.8, 1.0], 20.0
+    back.emission, back.ambient, back.diffuse = [0.0, 0.1, 0.0, 1.0], [0.3, 0.1, 0.1, 1.0], [0.2, 0.5, 0.9, 0.5]
+    back.specular, back.shininess = [1.0, 0.9, 0.5, 1.0], 64.0
+    model = scene.light_model
+    model.local_viewer, model.two_side, model.color_control = True, True, "separate_specular_color"
+    spot = scene.lights[0]
+    spot.space, spot.position, spot.spot_direction = "world", [0.3, -1.5, 0.4, 1.0], [0.0, 1.0, 0.0]
+    spot.spot_cutoff, spot.spot_exponent = 50.0, 6.0
+    spot.constant_attenuation, spot.linear_attenuation, spot.quadratic_attenuation = 0.5, 0.3, 0.2
+    spot.ambient = [0.1, 0.1, 0.2, 1.0]
+    head = scene.lights[1]
+    head.enabled, head.position = True, [-0.4, 0.2, 1.0, 0.0]
+    head.diffuse, head.specular, head.ambient = [0.3, 0.2, 0.1, 1.0], [0.5, 0.5, 0.5, 1.0], [0.05, 0.05, 0.05, 1.0]
+    point = scene.lights[2]
+    point.enabled, point.space, point.position = True, "world", [-1.0, -0.5, -0.5, 2.0]
+    point.diffuse, point.specular, point.constant_attenuation = [0.6, 0.3, 0.9, 1.0], [0.4, 0.4, 0.4, 1.0], 2.0
+    scene.lights[3].enabled = False
+    scene.lights[3].diffuse = [9.0, 9.0, 9.0, 1.0]  # off: must not appear
+    return scene
+
+
+def _directional_spots() -> Scene:
+    """Directional lights with cones (one constant spot_i inside, one outside: dropped), s_rm = 0 (0⁰ = 1), a
+    mixed two-sided shininess, and a spot with exponent 0 at c_rli = 90 with the attenuation term switched off."""
+    scene = opengl_defaults()
+    scene.name = "directional spots"
+    scene.view.object = "torus"
+    scene.view.tessellation = 32
+    scene.camera.eye = [0.5, 3.0, 3.5]
+    scene.material.front.specular, scene.material.front.shininess = [0.6, 0.6, 0.6, 1.0], 0.0
+    scene.material.back.specular, scene.material.back.shininess = [0.6, 0.2, 0.2, 1.0], 10.0
+    scene.light_model.two_side = True
+    inside = scene.lights[0]
+    inside.position, inside.spot_direction, inside.spot_cutoff, inside.spot_exponent = (
+        [0.2, 0.5, 1.0, 0.0], [-0.1, -0.4, -1.0], 30.0, 3.0)
+    outside = scene.lights[1]
+    outside.enabled, outside.position, outside.diffuse = True, [1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 1.0]
+    outside.spot_direction, outside.spot_cutoff = [0.0, 0.0, -1.0], 10.0
+    wide = scene.lights[2]
+    wide.enabled, wide.space, wide.position = True, "world", [0.0, 2.0, 0.0, 1.0]
+    wide.diffuse, wide.specular = [0.4, 0.4, 0.1, 1.0], [0.3, 0.3, 0.3, 1.0]
+    wide.spot_direction, wide.spot_cutoff, wide.spot_exponent = [0.0, -1.0, 0.0], 90.0, 0.0
+    wide.constant_attenuation, wide.quadratic_attenuation = 0.2, 1.0
+    scene.terms.attenuation = False
+    return scene
+
+
+def _solo_specular() -> Scene:
+    """The specular term alone on the teapot, a spot switched off (spot_i = 1), an infinite viewer with a
+    positional light and a directional one."""
+    scene = opengl_defaults()
+    scene.name = "specular solo"
+    scene.view.object = "teapot"
+    scene.view.tessellation = 16
+    scene.material.front.specular, scene.material.front.shininess = [1.0, 1.0, 1.0, 1.0], 40.0
+    scene.lights[0].position, scene.lights[0].spot_cutoff = [1.0, 1.0, 3.0, 1.0], 5.0
+    scene.lights[0].linear_attenuation = 0.1
+    scene.lights[1].enabled, scene.lights[1].position = True, [-1.0, 0.5, 0.5, 0.0]
+    scene.lights[1].specular = [0.8, 0.4, 0.0, 1.0]
+    for term in ("emission", "global_ambient", "ambient", "diffuse", "spot"):
+        setattr(scene.terms, term, False)
+    return scene
+
+
+SYNTHETIC = {"everything": _everything, "directional-spots": _directional_spots, "solo-specular": _solo_specular}
+
+
+# ---- drawing the exported pair ----
+
+
+@pytest.fixture(scope="module")
+def draw(renderer: object) -> Iterator[object]:
+    """draw(scene) -> (exported pair's image, renderer's per-fragment image), both (H, W, 3) uint8, on the module's
+    one context and one target."""
+    import moderngl
+
+    from app.gpu.renderer import Renderer
+
+    assert isinstance(renderer, Renderer)
+    ctx = renderer.ctx
+    target = renderer.create_target(SIZE)
+
+    def images(scene: Scene) -> tuple[np.ndarray, np.ndarray]:
+        renderer.render_to_target(scene, target, PER_FRAGMENT)
+        expected = target.read_rgb()
+        vertex, fragment = glsl_pair(scene, SIZE)
+        program = ctx.program(vertex_shader=vertex, fragment_shader=fragment)
+        mesh = build_mesh(scene.view.object, scene.view.tessellation)
+        vbo = ctx.buffer(np.hstack([mesh.positions, mesh.normals]).astype(np.float32).tobytes())
+        ibo = ctx.buffer(mesh.indices.astype(np.uint32).tobytes())
+        # a scene without diffuse or specular terms reads no normal: the compiler drops the attribute
+        layout = ("3f 3f", "position", "normal") if "normal" in program else ("3f 12x", "position")
+        vao = ctx.vertex_array(program, [(vbo, *layout)], index_buffer=ibo, index_element_size=4)
+        try:
+            target.framebuffer.use()
+            ctx.viewport = (0, 0, *SIZE)
+            ctx.enable(moderngl.DEPTH_TEST)
+            ctx.disable(moderngl.CULL_FACE | moderngl.BLEND)
+            ctx.front_face = "ccw"
+            target.framebuffer.clear(*scene.view.background, 1.0, depth=1.0)
+            vao.render(moderngl.TRIANGLES)
+            return target.read_rgb(), expected
+        finally:
+            for resource in (vao, ibo, vbo, program):
+                resource.release()
+
+    yield images
+    renderer.release_target(target)
+
+
+def _assert_same_picture(exported: np.ndarray, expected: np.ndarray) -> None:
+    """Every pixel within TOLERANCE, and all but a few (float rounding at a clamp or a threshold) exactly equal:
+    a term missing or added, however small, would change the many pixels it lights."""
+    difference = np.abs(exported.astype(np.int16) - expected.astype(np.int16)).max(axis=2)
+    assert int(difference.max()) <= TOLERANCE
+    assert int(np.count_nonzero(difference)) <= ROUNDED_PIXELS
+
+
+@pytest.mark.gl
+@pytest.mark.parametrize("path", SHIPPED, ids=[str(path.relative_to(PRESETS)) for path in SHIPPED])
+def test_shipped_preset_draws_the_renderers_picture(draw, path: Path) -> None:
+    scene = presets.load(path)
+    exported, expected = draw(scene)
+    assert len(np.unique(exported.reshape(-1, 3), axis=0)) > 1, "the object is drawn"
+    _assert_same_picture(exported, expected)
+
+
+@pytest.mark.gl
+@pytest.mark.parametrize("name", SYNTHETIC)
+def test_scene_beyond_the_presets_draws_the_renderers_picture(draw, name: str) -> None:
+    exported, expected = draw(SYNTHETIC[name]())
+    _assert_same_picture(exported, expected)
+
+
+# ---- the text: specialised, no uniforms, round-trip numbers ----
+
+
+def _code(source: str) -> str:
+    """The source without its // comments."""
+    return "\n".join(line.split("//", 1)[0] for line in source.splitlines())
+
+
+@pytest.mark.parametrize("path", SHIPPED, ids=[str(path.relative_to(PRESETS)) for path in SHIPPED])
+def test_no_uniform_state(path: Path) -> None:
+    for source in glsl_pair(presets.load(path)):
+        assert source.startswith(VERSION_LINE + "\n") and source.endswith("}\n")
+        assert "uniform" not in _code(source)
+
+
+def test_disabled_light_and_switched_off_terms_are_absent() -> None:
+    fragment = _code(glsl_pair(_everything())[1])
+    assert "_cl3" not in fragment and "9.0" not in fragment  # light 3 is off
+    assert all(f"_cl{i}" in fragment for i in range(3))
+    solo = _code(glsl_pair(_solo_specular())[1])
+    for absent in ("emission", "a_cs", "ambient", "diffuse", "a_cl", "d_cl", "spot", "cos_c_rl"):
+        assert absent not in solo, absent
+    assert "s_cl0" in solo and "s_cl1" in solo and "att" in solo  # the highlight, attenuated by light 0's distance
+
+
+def test_factors_exactly_one_are_absent() -> None:
+    """att_i = 1 (directional, or k = (1, 0, 0)) and spot_i = 1 (c_rli = 180) leave no code; a directional
+    spot is one constant, and a cone that misses the whole object removes its light."""
+    defaults = _code(glsl_pair(opengl_defaults())[1])
+    for absent in ("att", "spot", "k_0", "distance", "position_eye", "to_light"):
+        assert absent not in defaults, absent
+    assert "const vec3 VP_pl0 = vec3(0.0, 0.0, 1.0);" in defaults  # GL_LIGHT0's default direction, constant
+    spots = _code(glsl_pair(_directional_spots())[1])
+    assert "const float spot_0 =" in spots and "_cl1" not in spots  # light 1's cone misses the object
+    assert "att" not in spots and "k_02" not in spots  # the attenuation term is off
+    assert "float spot = cos_angle < cos_c_rl2 ? 0.0 : 1.0;" in spots  # s_rl2 = 0: 1 inside the cone
+
+
+def test_numbers_round_trip_to_the_uploaded_float32() -> None:
+    for value in (0.8, 76.8, 1.0, 1e-6, 0.1 + 2e-9, 123456.789, -0.0, 0.633, 1 / 3):
+        text = glsl_float(value)
+        assert np.float32(float(text)) == np.float32(value)
+        assert re.fullmatch(r"-?\d+\.\d+(e[+-]\d+)?|-?\d+(\.\d+)?e[+-]\d+", text), text
+
+
+# ---- writing ----
+
+
+def test_write_glsl_writes_the_pair(tmp_path: Path) -> None:
+    scene = presets.load(PRESETS / "lessons" / "13-two-sided.json")
+    paths = write_glsl(scene, tmp_path / "new" / "folder")
+    assert [path.name for path in paths] == [VERTEX_FILE, FRAGMENT_FILE]
+    assert tuple(path.read_text(encoding="utf-8") for path in paths) == glsl_pair(scene)
+
+
+def test_write_glsl_is_atomic(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    (tmp_path / VERTEX_FILE).write_text("old vertex")
+
+    def fail(source: str, destination: str) -> None:
+        raise OSError(28, "No space left on device")
+
+    monkeypatch.setattr(files.os, "replace", fail)
+    with pytest.raises(GlslExportError, match=r"cannot write .*lighting\.vert: No space left on device"):
+        write_glsl(opengl_defaults(), tmp_path)
+    assert (tmp_path / VERTEX_FILE).read_text() == "old vertex"
+    assert sorted(path.name for path in tmp_path.iterdir()) == [VERTEX_FILE]  # no temporary file left
+
+
+def test_write_glsl_refuses_a_file_as_the_folder(tmp_path: Path) -> None:
+    path = tmp_path / "shaders"
+    path.write_text("not a folder")
+    with pytest.raises(GlslExportError, match=r"is a file, not a folder; give a folder for lighting\.vert"):
+        write_glsl(opengl_defaults(), path)
+    assert path.read_text() == "not a folder"
+
+
+def test_write_glsl_checks_both_targets_first(tmp_path: Path) -> None:
+    (tmp_path / VERTEX_FILE).write_text("old vertex")
+    (tmp_path / FRAGMENT_FILE).mkdir()
+    with pytest.raises(GlslExportError, match=r"lighting\.frag' is a folder, not a file a shader can replace"):
+        write_glsl(opengl_defaults(), tmp_path)
+    assert (tmp_path / VERTEX_FILE).read_text() == "old vertex"
+
+
+def test_write_glsl_says_why_a_folder_cannot_be_made(tmp_path: Path) -> None:
+    (tmp_path / "file").write_text("")
+    message = r"cannot use '.*file/sub' for the GLSL pair: Not a directory; give a folder you can write to$"
+    with pytest.raises(GlslExportError, match=message):
+        write_glsl(opengl_defaults(), tmp_path / "file" / "sub")
