@@ -60,7 +60,7 @@ def rename(font: TTFont) -> None:
 
 
 def main(source: Path = SOURCE) -> None:
-    font = TTFont(source)
+    font = TTFont(source, recalcTimestamp=False)  # the same input gives the same bytes
     chars = wanted(font)
     options = subset.Options()
     options.layout_features = ["*"]
