@@ -6,15 +6,15 @@ what is wrong with a folder it cannot write.
 
 from __future__ import annotations
 
+import os
 import re
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from pathlib import Path
 
 import numpy as np
 import pytest
 
 from app import presets
-from app.core import files
 from app.core.export_glsl import (
     FRAGMENT_FILE,
     VERSION_LINE,
@@ -117,9 +117,11 @@ SYNTHETIC = {"everything": _everything, "directional-spots": _directional_spots,
 
 # ---- drawing the exported pair ----
 
+Draw = Callable[[Scene], tuple[np.ndarray, np.ndarray]]
+
 
 @pytest.fixture(scope="module")
-def draw(renderer: object) -> Iterator[object]:
+def draw(renderer: object) -> Iterator[Draw]:
     """draw(scene) -> (exported pair's image, renderer's per-fragment image), both (H, W, 3) uint8, on the module's
     one context and one target."""
     import moderngl
@@ -147,7 +149,8 @@ def draw(renderer: object) -> Iterator[object]:
             ctx.enable(moderngl.DEPTH_TEST)
             ctx.disable(moderngl.CULL_FACE | moderngl.BLEND)
             ctx.front_face = "ccw"
-            target.framebuffer.clear(*scene.view.background, 1.0, depth=1.0)
+            red, green, blue = scene.view.background
+            target.framebuffer.clear(color=(red, green, blue, 1.0), depth=1.0)
             vao.render(moderngl.TRIANGLES)
             return target.read_rgb(), expected
         finally:
@@ -168,7 +171,7 @@ def _assert_same_picture(exported: np.ndarray, expected: np.ndarray) -> None:
 
 @pytest.mark.gl
 @pytest.mark.parametrize("path", SHIPPED, ids=[str(path.relative_to(PRESETS)) for path in SHIPPED])
-def test_shipped_preset_draws_the_renderers_picture(draw, path: Path) -> None:
+def test_shipped_preset_draws_the_renderers_picture(draw: Draw, path: Path) -> None:
     scene = presets.load(path)
     exported, expected = draw(scene)
     assert len(np.unique(exported.reshape(-1, 3), axis=0)) > 1, "the object is drawn"
@@ -177,7 +180,7 @@ def test_shipped_preset_draws_the_renderers_picture(draw, path: Path) -> None:
 
 @pytest.mark.gl
 @pytest.mark.parametrize("name", SYNTHETIC)
-def test_scene_beyond_the_presets_draws_the_renderers_picture(draw, name: str) -> None:
+def test_scene_beyond_the_presets_draws_the_renderers_picture(draw: Draw, name: str) -> None:
     exported, expected = draw(SYNTHETIC[name]())
     _assert_same_picture(exported, expected)
 
@@ -243,7 +246,7 @@ def test_write_glsl_is_atomic(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -
     def fail(source: str, destination: str) -> None:
         raise OSError(28, "No space left on device")
 
-    monkeypatch.setattr(files.os, "replace", fail)
+    monkeypatch.setattr(os, "replace", fail)
     with pytest.raises(GlslExportError, match=r"cannot write .*lighting\.vert: No space left on device"):
         write_glsl(opengl_defaults(), tmp_path)
     assert (tmp_path / VERTEX_FILE).read_text() == "old vertex"

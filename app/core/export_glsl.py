@@ -155,6 +155,11 @@ class _Plan:
         return any(light.specular for light in self.lights)
 
     @property
+    def reads_normal(self) -> bool:
+        """Whether n is needed: a diffuse or specular term."""
+        return any(light.diffuse or light.specular for light in self.lights)
+
+    @property
     def half_vector(self) -> bool:
         """Whether n·ĥ_i is needed: a highlight with s_rm ≠ 0 on some face."""
         return self.specular and self.shininess != "zero"
@@ -233,7 +238,8 @@ def _vertex_source(scene: Scene, plan: _Plan, size: tuple[int, int]) -> str:
         f"const mat4 projection = {_mat(projection)};",
         "",
         "in vec3 position;  // object space",
-        "in vec3 normal;    // object space, unit",
+        "in vec3 normal;    // object space, unit" + ("" if plan.reads_normal else
+                                                     "; unread here (no diffuse or specular term): inactive"),
         "",
         "out vec3 position_eye;  // V, eye space",
         "out vec3 normal_eye;    // n, eye space, renormalised per fragment",
@@ -450,7 +456,7 @@ def _fragment_source(scene: Scene, plan: _Plan, size: tuple[int, int]) -> str:
         total = " + ".join(primary_terms + (["specular"] if plan.specular else [])) or "vec3(0.0)"
         body += [f"    vec3 primary = clamp({total}, 0.0, 1.0);  // c_pri, clamped (§2.14.6)",
                  "    return vec4(primary, material.alpha);  // colour sum (§3.9): c_sec = 0, so c = c_pri"]
-    text = "\n".join(body)
+    text = "\n".join(line.split("//", 1)[0] for line in body)  # the code, without its comments
     uses_v = re.search(r"\bV\b", text) is not None
     uses_n = re.search(r"\bn\b", text) is not None
     parameters = ", ".join([*(["vec3 V"] if uses_v else []), *(["vec3 n"] if uses_n else []),
