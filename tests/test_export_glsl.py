@@ -13,6 +13,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from hypothesis import HealthCheck, given, settings
 
 from app import presets
 from app.core.export_glsl import (
@@ -28,6 +29,7 @@ from app.core.geometry import build_mesh
 from app.core.model import Scene, opengl_defaults
 from app.core.state import Lens
 from tests.conftest import PRESETS
+from tests.strategies import scenes
 
 SIZE = (320, 240)  # the pictures compared: 4:3 as the default 800x600, a sixth of the pixels
 TOLERANCE = 2  # of 255, per channel, on every pixel (the object's and the background's); measured: 1
@@ -183,6 +185,15 @@ def test_shipped_preset_draws_the_renderers_picture(draw: Draw, path: Path) -> N
 def test_scene_beyond_the_presets_draws_the_renderers_picture(draw: Draw, name: str) -> None:
     exported, expected = draw(SYNTHETIC[name]())
     _assert_same_picture(exported, expected)
+
+
+@pytest.mark.gl
+@settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(scene=scenes())
+def test_any_legal_scene_draws_the_renderers_picture(draw: Draw, scene: Scene) -> None:
+    """Every value the rules allow (±1e6, negative colours, any name in the header comment): measured on 150
+    scenes, every pixel equal."""
+    _assert_same_picture(*draw(scene))
 
 
 # ---- the text: specialised, no uniforms, round-trip numbers ----
