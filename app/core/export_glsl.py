@@ -490,7 +490,7 @@ def _fragment_source(scene: Scene, plan: _Plan, size: tuple[int, int]) -> str:
                   "    return squared > 0.0 ? v * inversesqrt(squared) : vec3(0.0);",
                   "}"]
     lines += ["",
-              f"// The lit colour c at V{' with unit normal n' if uses_n else ''}, eye space (GL 2.1 §2.14.1):",
+              f"// The lit colour c{_at(uses_v, uses_n)} with `material` (GL 2.1 §2.14.1):",
               "// c_pri and c_sec clamped (§2.14.6), then their sum clamped (§3.9).",
               f"vec4 lit_color({parameters}) {{", *body, "}", "",
               "void main() {"]
@@ -507,6 +507,17 @@ def _fragment_source(scene: Scene, plan: _Plan, size: tuple[int, int]) -> str:
                      "  // one-sided (t_bs false): the front material and n on both faces")
     lines.append("}")
     return "\n".join(lines) + "\n"
+
+
+def _at(uses_v: bool, uses_n: bool) -> str:
+    """Where lit_color evaluates c, in words, from what it reads."""
+    if uses_v and uses_n:
+        return " at V with unit normal n (eye space)"
+    if uses_v:
+        return " at V (eye space)"
+    if uses_n:
+        return " for the unit normal n (eye space)"
+    return " (the same at every fragment)"
 
 
 def _summary(plan: _Plan) -> str:
