@@ -79,6 +79,34 @@ def chosen_path(state: LabState, path: str | None) -> None:
         save_to(state, path if path.endswith(".json") else path + ".json")
     elif kind == "folder":
         add_preset_folder(state, path)
+    elif kind == "compare":
+        compare_with_file(state, path)
+
+
+def keep_as_a(state: LabState) -> None:
+    """The A/B compare's "Keep as A": A is a copy of the scene as it is now; B goes on being the scene."""
+    state.compare_a = state.scene.copy()
+    state.compare_a_name = _("the scene as kept")
+    state.status = _("Kept as A: edit the scene (B) to compare")
+
+
+def ask_compare_file(state: LabState) -> None:
+    """The A/B compare's "A from file…": ask for a preset to show as A (the scene is not touched)."""
+    state.wants_path = "compare"
+
+
+def compare_with_file(state: LabState, path: str | os.PathLike[str]) -> bool:
+    """Read the preset at `path` as A. A file that is not a preset gives the loader's one-line error, and A and
+    the scene stay as they were."""
+    try:
+        scene = presets.load(path)
+    except presets.PresetError as error:
+        state.error = str(error)
+        state.status = _("Not read as A: {error}").format(error=error)
+        return False
+    state.compare_a, state.compare_a_name = scene, Path(path).name
+    state.status = one_line(_("A is {name}").format(name=Path(path).name))
+    return True
 
 
 def guard(state: LabState, action: Callable[[], object]) -> None:

@@ -15,9 +15,10 @@ from app.core.document import Document
 from app.core.lighting import GL_EQUATION, Equation, Face
 from app.core.model import Scene, Shading
 from app.core.term_switches import TermSwitchState
+from app.core.views_state import ViewsState
 
 FactorView = Literal["attenuation", "spot"]
-PathRequest = Literal["open", "save", "folder"]
+PathRequest = Literal["open", "save", "folder", "compare"]  # compare: a preset to show as A
 Proceed = Literal["discard", "overwrite"]
 VectorName = Literal["n", "VP", "VP_e", "h", "spot"]
 VECTOR_NAMES: tuple[VectorName, ...] = ("n", "VP", "VP_e", "h", "spot")
@@ -96,6 +97,11 @@ class LabState:
     wants_path: PathRequest | None = None  # an action that needs a file or folder chosen
     quit_confirmed: bool = False  # the user agreed to close without saving
     exit_requested: bool = False  # the host should close the window now
+    views: ViewsState = field(default_factory=ViewsState)  # what the side-by-side views are set to (issue 11)
+    # A of the A/B compare: a copy of the scene as it was kept ("Keep as A") or read from a preset file, and
+    # what it is called there. B is the scene itself; A is never edited.
+    compare_a: Scene | None = None
+    compare_a_name: str = ""
 
     @property
     def scene(self) -> Scene:

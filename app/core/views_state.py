@@ -14,6 +14,9 @@ from app.core.model import Shading
 FigureView = Literal["decomposition", "clamp", "split", "compare", "student-rule", "phong"]
 FIGURE_VIEWS: tuple[FigureView, ...] = ("decomposition", "clamp", "split", "compare", "student-rule", "phong")
 CompareMode = Literal["beside", "wipe"]
+# What the 3D view shows: the lit picture, or one of the side-by-side views drawn in its place.
+Picture = Literal["normal", "clamp", "split", "student-rule", "phong", "compare"]
+PICTURES: tuple[Picture, ...] = ("normal", "clamp", "split", "student-rule", "phong", "compare")
 
 
 @dataclass(frozen=True)
@@ -46,3 +49,5 @@ class ViewsState:
     split: SplitOptions = field(default_factory=SplitOptions)
     compare: CompareOptions = field(default_factory=CompareOptions)
     phong: PhongOptions = field(default_factory=PhongOptions)
+    picture: Picture = "normal"  # what the 3D view shows
+    split_difference: bool = False  # the split view shows |per vertex − per fragment| instead of the two sides

@@ -21,7 +21,8 @@ from app.core.resources import presets_dir
 from app.core.state import LabState
 from app.ui import commands
 
-TITLES = {"open": N_("Open a preset"), "save": N_("Save the preset as"), "folder": N_("Add a folder of presets")}
+TITLES = {"open": N_("Open a preset"), "save": N_("Save the preset as"), "folder": N_("Add a folder of presets"),
+          "compare": N_("A preset to compare with (A)")}
 QUESTION_TITLE = N_("Before going on")  # unsaved changes, or a file that is read-only or changed on disk
 PROCEED_LABELS = {"discard": N_("Discard changes"), "overwrite": N_("Overwrite")}  # Question.proceed's button
 PROBLEM_TITLE = N_("Problem")
@@ -75,7 +76,7 @@ class Dialogs:
         default = str(state.document.path or Path.cwd() / "scene.json")
         if not native_dialogs_available():
             self.path_text = str(Path.home()) if kind == "folder" else default
-        elif kind == "open":
+        elif kind in ("open", "compare"):
             self.native = pfd.open_file(_(TITLES[kind]), str(presets_dir()), preset_filters())
         elif kind == "save":
             self.native = pfd.save_file(_(TITLES[kind]), default, preset_filters())

@@ -272,7 +272,7 @@ class LightingLab:
         stamp = datetime.datetime.now().strftime("%Y%m%d-%H%M%S")
         try:
             folder.mkdir(parents=True, exist_ok=True)
-            path = write_new_png(viewport.read_pixels(), folder, f"lighting-lab-{stamp}")
+            path = write_new_png(viewport.shown_pixels(), folder, f"lighting-lab-{stamp}")
         except OSError as error:
             self.state.error = one_line(_("The screenshot could not be written to {folder}: {reason}").format(
                 folder=folder, reason=error.strerror or error))

@@ -54,6 +54,9 @@ class Viewport:
         self.press: tuple[float, float] | None = None  # where a left press on the image began (a click pins)
         self._pin_seen: tuple[int | None, int] = (None, 0)  # the pins when the pin's pixel was last read
         self._segments_for: tuple[Scene, object, list[analysis.Segment]] | None = None
+        from app.ui.views.figure_modes import PictureModes
+
+        self.modes = PictureModes(renderer)  # the other pictures it can show (issue 11): Picture in its toolbar
 
     # ---- GL ----
 
@@ -84,11 +87,17 @@ class Viewport:
         assert self.target is not None
         return self.target.read_rgb()
 
+    def shown_pixels(self) -> np.ndarray:
+        """What the view shows, (H, W, 3) uint8, for F12: the lit picture, or the current picture mode's figure."""
+        figure = self.modes.figure() if self.modes.active else None
+        return self.read_pixels() if figure is None else figure
+
     def release(self) -> None:
         if self.target is not None:
             self.renderer.release_target(self.target)
         self.target = None
         self._drawn = None
+        self.modes.release()
 
     # ---- ImGui ----
 
@@ -126,6 +135,12 @@ class Viewport:
         """
         scene, lens = state.scene, state.lens
         self.measure = state.show_frame_time
+        self.modes.active = state.views.picture != "normal"
+        if self.modes.active:
+            state.pin_pixel = None
+            self.modes.gui(state, self)
+            self.scene_seconds = self.modes.seconds
+            return
         available = imgui.get_content_region_avail()
         drew = self.draw_scene(scene, lens, (int(available.x), int(available.y)))
         assert self.target is not None
@@ -589,6 +604,11 @@ def toolbar(state: LabState) -> None:
                 lens.selected_light = index
         imgui.end_combo()
     imgui.set_item_tooltip(_("Drag the gizmo in the view to move this light's position."))
+    from app.ui.views import figure_modes
+
+    width = figure_modes.picture_combo_width()
+    next_item(width)
+    figure_modes.picture_combo(state, width)
 
 
 OBJECT_NAMES = {"sphere": N_("sphere"), "teapot": N_("teapot"), "torus": N_("torus"), "cube": N_("cube"),
