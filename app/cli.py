@@ -5,7 +5,7 @@
         [--view decomposition|clamp|split|compare|student-rule|phong] [--against B.json] [--split 0.5]
         [--phong-variant half|reflection|half-clamped|reflection-clamped|gl] [--beside] [--per-light] [--wipe]
     lighting-lab probe PRESET.json --pixel X,Y [--size WxH] [--shading flat|per_vertex|per_fragment] [--json]
-    lighting-lab export PRESET.json (--c OUT.c [--size WxH] | --c-snippet [OUT])
+    lighting-lab export PRESET.json (--c OUT.c [--size WxH] | --c-snippet [OUT] | --glsl DIR [--size WxH])
 
 Bad input gets one line on stderr and exit status 2; a missing GL or display gets one line and 1, and so
 does a probed pixel that shows the background. Every message is one line, with line breaks in file names
@@ -172,15 +172,20 @@ def _export_parser() -> argparse.ArgumentParser:
         description="Write a preset as OpenGL 1.x/2.1 C code: the glLight/glMaterial/glLightModel calls that set "
                     "what differs from GL's defaults, each commented with its spec symbol (--c-snippet), or a "
                     "complete GLFW 3 program that draws the preset's per-vertex picture with fixed-function "
-                    "lighting (--c). Nothing needs GL to write them.")
+                    "lighting (--c), or a GLSL 330 vertex/fragment pair that computes its lighting per fragment, "
+                    "specialised to it (--glsl). Nothing needs GL to write them.")
     parser.add_argument("preset", help="the preset file (.json) to export")
     what = parser.add_mutually_exclusive_group(required=True)
     what.add_argument("--c", metavar="OUT.c", help="write a complete C program (build and run: see its first lines)")
     what.add_argument("--c-snippet", nargs="?", const="-", metavar="OUT",
                       help="write the lighting calls as one C function (to standard output without OUT)")
+    what.add_argument("--glsl", metavar="DIR",
+                      help="write the preset's per-fragment lighting as a GLSL 330 pair specialised to it: "
+                           "DIR/lighting.vert and DIR/lighting.frag (DIR is made if missing); it draws what "
+                           "render --shading per_fragment draws at --size")
     parser.add_argument("--size", type=_image_size, default=(800, 600), metavar="WxH",
-                        help="the program's window size (default 800x600, as render's); the program also "
-                             "takes --size WxH")
+                        help="the program's window size (default 800x600, as render's; the program also "
+                             "takes --size WxH), or the exported shaders' aspect ratio")
     return parser
 
 
@@ -329,6 +334,15 @@ def export_command(argv: Sequence[str]) -> int:
     except presets.PresetError as error:
         _say("export", str(error))
         return EXIT_BAD_INPUT
+    if args.glsl is not None:
+        from app.core import export_glsl
+
+        try:
+            export_glsl.write_glsl(scene, args.glsl, args.size)
+        except export_glsl.GlslExportError as error:
+            _say("export", str(error))
+            return EXIT_BAD_INPUT
+        return 0
     if args.c is not None:
         output, text = args.c, export_c.c_program(scene, args.size)
     else:
@@ -358,7 +372,7 @@ def export_command(argv: Sequence[str]) -> int:
 COMMANDS: dict[str, tuple[str, Callable[[Sequence[str]], int]]] = {
     "render": ("render a preset to PNG", render_command),
     "probe": ("the equation at one pixel of a preset's picture", probe_command),
-    "export": ("write a preset as OpenGL 1.x/2.1 C code", export_command),
+    "export": ("write a preset as OpenGL 1.x/2.1 C code or a GLSL 330 shader pair", export_command),
 }
 
 

@@ -239,3 +239,19 @@ def test_lang_takes_only_a_shipped_language() -> None:
     result = lighting_lab("render", str(PRESETS / "opengl-defaults.json"), "-o", "/tmp/never.png", "--lang", "fr")
     assert_one_line_error(result, 2, "--lang", "en", "ko")
     assert not Path("/tmp/never.png").exists()
+
+
+def test_export_glsl_writes_the_pair_and_refuses_a_file_as_folder(tmp_path) -> None:
+    preset = str(PRESETS / "lessons" / "10-spot-per-fragment.json")
+    out = tmp_path / "shaders"
+    result = lighting_lab("export", preset, "--glsl", str(out))
+    assert result.returncode == 0, result.stderr
+    vertex, fragment = (out / "lighting.vert").read_text(), (out / "lighting.frag").read_text()
+    assert vertex.startswith("#version 330 core") and fragment.startswith("#version 330 core")
+    assert "(eq. 2.5)" in fragment  # lesson 10's light has a cone: spot_0 is computed
+    assert not any(line.lstrip().startswith("uniform") for line in (vertex + fragment).splitlines())
+    blocker = tmp_path / "a-file"
+    blocker.write_text("keep me")
+    result = lighting_lab("export", preset, "--glsl", str(blocker))
+    assert_one_line_error(result, 2, "not a folder")
+    assert blocker.read_text() == "keep me"
