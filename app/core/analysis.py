@@ -19,6 +19,7 @@ import numpy as np
 from app.core import help_text
 from app.core.camera import to_eye_space, view_matrix
 from app.core.geometry import build_mesh
+from app.core.i18n import N_, _
 from app.core.lighting import (
     EyeLight,
     Face,
@@ -128,24 +129,45 @@ class Readout:
         return color
 
 
+# The words of the readout, translated where a line is made (app.core.i18n); symbols, numbers and GL names
+# stay outside the messages or in {placeholders}.
+FACE_WORDS = {"front": N_("front face"), "back": N_("back face")}
+KIND_WORDS = {"directional": N_("directional"), "positional": N_("positional"),
+              "directional spot": N_("directional spot"), "positional spot": N_("positional spot")}
+
+
+def face_word(face: str) -> str:
+    """"front face" / "back face" in the current language."""
+    return _(FACE_WORDS[face]) if face in FACE_WORDS else face
+
+
+def kind_word(kind: str) -> str:
+    """A light's kind ("positional spot", …) in the current language."""
+    return _(KIND_WORDS[kind]) if kind in KIND_WORDS else kind
+
+
 def _f_reason(n_dot_vp: float, n_dot_h: float) -> str:
     if n_dot_vp > 0.0:
-        return f"f_i = 1: n·VP_pli = {n_dot_vp:.3f} > 0, the light is in front of the surface (eq. 2.2)"
-    behind = f"f_i = 0: n·VP_pli = {n_dot_vp:.3f} ≤ 0, the light is behind the surface (eq. 2.2)"
+        return _("f_i = 1: n·VP_pli = {n_dot_vp} > 0, the light is in front of the surface (eq. 2.2)").format(
+            n_dot_vp=f"{n_dot_vp:.3f}")
     if n_dot_h > 0.0:
-        behind += f"; no highlight although n·ĥ_i = {n_dot_h:.3f} > 0"
-    return behind
+        return _("f_i = 0: n·VP_pli = {n_dot_vp} ≤ 0, the light is behind the surface (eq. 2.2); no highlight "
+                 "although n·ĥ_i = {n_dot_h} > 0").format(n_dot_vp=f"{n_dot_vp:.3f}", n_dot_h=f"{n_dot_h:.3f}")
+    return _("f_i = 0: n·VP_pli = {n_dot_vp} ≤ 0, the light is behind the surface (eq. 2.2)").format(
+        n_dot_vp=f"{n_dot_vp:.3f}")
 
 
 def _spot_reason(eye_light: EyeLight, spot_cos: float | None, spot: float) -> str:
     if spot_cos is None:
-        return "spot_i = 1: c_rli = 180, not a spot light (eq. 2.5)"
-    cutoff = eye_light.light.spot_cutoff
+        return _("spot_i = 1: c_rli = 180, not a spot light (eq. 2.5)")
+    numbers = {"cos": f"{spot_cos:.3f}", "cutoff": f"{eye_light.light.spot_cutoff:g}",
+               "cos_cutoff": f"{eye_light.spot_cos_cutoff:.3f}"}
     if spot_cos >= eye_light.spot_cos_cutoff:
-        return (f"inside the cone: P_pliV·ŝ_dli = {spot_cos:.3f} ≥ cos({cutoff:g}°) = {eye_light.spot_cos_cutoff:.3f}, "
-                f"spot_i = {spot_cos:.3f}^{eye_light.light.spot_exponent:g} = {spot:.3f} (eq. 2.5)")
-    return (f"outside the cone: P_pliV·ŝ_dli = {spot_cos:.3f} < cos({cutoff:g}°) = {eye_light.spot_cos_cutoff:.3f}, "
-            "spot_i = 0 (eq. 2.5)")
+        return _("inside the cone: P_pliV·ŝ_dli = {cos} ≥ cos({cutoff}°) = {cos_cutoff}, "
+                 "spot_i = {cos}^{exponent} = {spot} (eq. 2.5)").format(
+            **numbers, exponent=f"{eye_light.light.spot_exponent:g}", spot=f"{spot:.3f}")
+    return _("outside the cone: P_pliV·ŝ_dli = {cos} < cos({cutoff}°) = {cos_cutoff}, spot_i = 0 (eq. 2.5)"
+             ).format(**numbers)
 
 
 def light_factors(scene: Scene, eye_light: EyeLight, V: np.ndarray, n: np.ndarray, face: Face) -> LightFactors:
@@ -228,23 +250,27 @@ def triple(values: np.ndarray) -> str:
 
 def text_lines(r: Readout, shading: Shading) -> list[str]:
     """The readout as lines of plain text, the equation written out with the numbers of this point."""
+    viewer = (_("VP_e = {VP_e}  (local viewer: toward the eye)") if r.local_viewer
+              else _("VP_e = {VP_e}  (infinite viewer: (0, 0, 1))"))
     lines = [
-        f"{r.face} face at V = {triple(r.position)}, n = {triple(r.normal)}  (eye space)",
-        "VP_e = " + triple(r.toward_eye) + ("  (local viewer: toward the eye)" if r.local_viewer
-                                             else "  (infinite viewer: (0, 0, 1))"),
-        help_text.PROBE_NOTE[shading],
+        _("{face} at V = {V}, n = {n}  (eye space)").format(face=face_word(r.face), V=triple(r.position),
+                                                            n=triple(r.normal)),
+        viewer.format(VP_e=triple(r.toward_eye)),
+        _(help_text.PROBE_NOTE[shading]),
         "c = e_cm + a_cm*a_cs + Σ_i att_i·spot_i·[ a_cm*a_cli + (n⊙VP_pli) d_cm*d_cli + f_i (n⊙ĥ_i)^s_rm s_cm*s_cli ]",
     ]
     for term in r.terms:
-        state = "" if term.on else "   [switched off: adds nothing]"
+        state = "" if term.on else "   " + _("[switched off: adds nothing]")
         lines.append(f"  {term.symbol:<44} {triple(term.value)}{state}")
     for f in r.lights:
-        lines.append(f"GL_LIGHT{f.index} ({f.kind}): VP_pl{f.index} = {triple(f.VP)}")
+        lines.append(f"GL_LIGHT{f.index} ({kind_word(f.kind)}): VP_pl{f.index} = {triple(f.VP)}")
         if f.distance is not None and f.denominator is not None:
-            lines.append(f"  ‖VP_pli‖ = {f.distance:.3f};  k_0i + k_1i·d + k_2i·d² = {f.denominator:.4f};  "
-                         f"att_i = {f.att_formula:.4f} (eq. 2.4)")
+            lines.append("  " + _("‖VP_pli‖ = {distance};  k_0i + k_1i·d + k_2i·d² = {denominator};  "
+                                  "att_i = {att} (eq. 2.4)").format(distance=f"{f.distance:.3f}",
+                                                                     denominator=f"{f.denominator:.4f}",
+                                                                     att=f"{f.att_formula:.4f}"))
         else:
-            lines.append("  directional: att_i = 1 (eq. 2.4)")
+            lines.append("  " + _("directional: att_i = 1 (eq. 2.4)"))
         lines.append(f"  {f.spot_reason}")
         lines.append(f"  n·VP_pli = {f.n_dot_vp:.4f} → n⊙VP_pli = {f.n_odot_vp:.4f}  (θ = {f.angle_to_light_deg:.1f}°)")
         lines.append(f"  ĥ_i = {triple(f.h)};  n·ĥ_i = {f.n_dot_h:.4f} → n⊙ĥ_i = {f.n_odot_h:.4f};  "
@@ -252,8 +278,9 @@ def text_lines(r: Readout, shading: Shading) -> list[str]:
         lines.append(f"  {f.f_reason}")
     before = r.primary_sum + r.secondary_sum
     split = f"  (c_pri {triple(r.primary_sum)} + c_sec {triple(r.secondary_sum)})" if r.separate_specular else ""
-    lines.append(f"sum before the clamp = {triple(before)}{split}")
-    lines.append(f"c = {triple(r.color[:3])}, alpha {r.color[3]:.3f}  (each colour clamped to [0, 1], GL 2.1 §2.14.6)")
+    lines.append(_("sum before the clamp = {sum}").format(sum=triple(before)) + split)
+    lines.append(_("c = {c}, alpha {alpha}  (each colour clamped to [0, 1], GL 2.1 §2.14.6)").format(
+        c=triple(r.color[:3]), alpha=f"{r.color[3]:.3f}"))
     return lines
 
 
@@ -307,18 +334,20 @@ def vector_segments(scene: Scene, r: Readout, length: float = VECTOR_LENGTH) -> 
     to show the angle to the cutoff."""
     V = r.position
     segments = [Segment("n", "n", V, V + length * r.normal)]
-    viewer = "VP_e (local viewer)" if r.local_viewer else "VP_e = (0, 0, 1): viewer at infinity"
+    viewer = _("VP_e (local viewer)") if r.local_viewer else _("VP_e = (0, 0, 1): viewer at infinity")
     segments.append(Segment("VP_e", viewer, V, V + length * r.toward_eye, dashed=not r.local_viewer))
     for f, eye_light in zip(r.lights, eye_space_lights(scene), strict=True):
         i = f.index
-        segments.append(Segment("VP", f"VP_pl{i}  θ = {f.angle_to_light_deg:.0f}° to n", V, V + length * f.VP, i))
+        label = _("VP_pl{i}  θ = {angle}° to n").format(i=i, angle=f"{f.angle_to_light_deg:.0f}")
+        segments.append(Segment("VP", label, V, V + length * f.VP, i))
         if float(np.linalg.norm(f.h)) > 0.0:
             segments.append(Segment("h", f"ĥ_{i}  n·ĥ = {f.n_dot_h:.2f}", V, V + length * f.h, i))
         if f.spot_angle_deg is not None:
             cutoff = eye_light.light.spot_cutoff
             source = eye_light.position[:3] if eye_light.position[3] != 0.0 else V - 2.0 * length * f.VP
-            segments.append(Segment("spot", f"ŝ_d{i}: {f.spot_angle_deg:.0f}° off the axis, cutoff {cutoff:g}°",
-                                    source, source + length * eye_light.spot_direction, i))
+            label = _("ŝ_d{i}: {angle}° off the axis, cutoff {cutoff}°").format(
+                i=i, angle=f"{f.spot_angle_deg:.0f}", cutoff=f"{cutoff:g}")
+            segments.append(Segment("spot", label, source, source + length * eye_light.spot_direction, i))
     return segments
 
 
@@ -422,29 +451,33 @@ def blend_lines(blend: VertexBlend) -> list[str]:
     and the pixel."""
     if blend.flat:
         return _flat_lines(blend)
-    lines = ["per vertex (Gouraud, as GL 1.x/2.1 draws it) the pixel is not the equation at V: it is interpolated "
-             "from the three vertices' colours, with w_k the barycentric coordinates of V in the triangle "
-             "(perspective-correct, GL 2.1 §3.5.1)"]
+    lines = [_("per vertex (Gouraud, as GL 1.x/2.1 draws it) the pixel is not the equation at V: it is "
+               "interpolated from the three vertices' colours, with w_k the barycentric coordinates of V in the "
+               "triangle (perspective-correct, GL 2.1 §3.5.1)")]
     for k in range(3):
-        lines.append(f"  vertex {k + 1} (#{int(blend.vertices[k])}) at V = {triple(blend.positions[k])}, "
-                     f"w_{k + 1} = {blend.weights[k]:.4f}:  c_pri = {triple(blend.primary[k, :3])}, "
-                     f"c_sec = {triple(blend.secondary[k, :3])}")
-    lines.append(f"pixel = clamp(Σ w_k·c_pri + Σ w_k·c_sec) = clamp({triple(blend.primary_blend[:3])} + "
-                 f"{triple(blend.secondary_blend[:3])}) = {triple(blend.color[:3])}  (colour sum, GL 2.1 §3.9)")
+        lines.append("  " + _("vertex {k} (#{row}) at V = {V}, w_{k} = {weight}:  c_pri = {c_pri}, c_sec = {c_sec}"
+                              ).format(k=k + 1, row=int(blend.vertices[k]), V=triple(blend.positions[k]),
+                                       weight=f"{blend.weights[k]:.4f}", c_pri=triple(blend.primary[k, :3]),
+                                       c_sec=triple(blend.secondary[k, :3])))
+    lines.append(_("pixel = clamp(Σ w_k·c_pri + Σ w_k·c_sec) = clamp({c_pri} + {c_sec}) = {c}  (colour sum, "
+                   "GL 2.1 §3.9)").format(c_pri=triple(blend.primary_blend[:3]),
+                                          c_sec=triple(blend.secondary_blend[:3]), c=triple(blend.color[:3])))
     return lines
 
 
 def _flat_lines(blend: VertexBlend) -> list[str]:
     k_provoking = PROVOKING_VERTEX + 1
-    lines = [f"flat (glShadeModel(GL_FLAT), GL 2.1 §2.14.7) the pixel is not the equation at V: the whole triangle "
-             f"takes the colours of its provoking vertex, vertex {k_provoking}, the last of its three"]
+    lines = [_("flat (glShadeModel(GL_FLAT), GL 2.1 §2.14.7) the pixel is not the equation at V: the whole "
+               "triangle takes the colours of its provoking vertex, vertex {k}, the last of its three"
+               ).format(k=k_provoking)]
     for k in range(3):
-        mark = "  ← provoking: the triangle's colour" if k == PROVOKING_VERTEX else ""
-        lines.append(f"  vertex {k + 1} (#{int(blend.vertices[k])}) at V = {triple(blend.positions[k])}:  "
-                     f"c_pri = {triple(blend.primary[k, :3])}, c_sec = {triple(blend.secondary[k, :3])}{mark}")
-    lines.append(f"pixel = clamp(c_pri_{k_provoking} + c_sec_{k_provoking}) = "
-                 f"clamp({triple(blend.primary_blend[:3])} + {triple(blend.secondary_blend[:3])}) = "
-                 f"{triple(blend.color[:3])}  (colour sum, GL 2.1 §3.9)")
+        mark = "  " + _("← provoking: the triangle's colour") if k == PROVOKING_VERTEX else ""
+        lines.append("  " + _("vertex {k} (#{row}) at V = {V}:  c_pri = {c_pri}, c_sec = {c_sec}").format(
+            k=k + 1, row=int(blend.vertices[k]), V=triple(blend.positions[k]), c_pri=triple(blend.primary[k, :3]),
+            c_sec=triple(blend.secondary[k, :3])) + mark)
+    lines.append(_("pixel = clamp(c_pri_{k} + c_sec_{k}) = clamp({c_pri} + {c_sec}) = {c}  (colour sum, GL 2.1 §3.9)"
+                   ).format(k=k_provoking, c_pri=triple(blend.primary_blend[:3]),
+                            c_sec=triple(blend.secondary_blend[:3]), c=triple(blend.color[:3])))
     return lines
 
 
@@ -453,15 +486,18 @@ def shown_lines(r: Readout, shown: np.ndarray, blend: VertexBlend | None = None)
     value at the point, and per vertex (`blend` given) beside the vertices' blend the pixel really is."""
     pixel = np.asarray(shown, dtype=np.float64).reshape(3)
     eight_bit = ", ".join(str(int(v)) for v in pixel)
-    lines = [f"shown at the pixel = ({eight_bit})/255 = {triple(pixel / 255.0)}"]
+    lines = [_("shown at the pixel = ({eight_bit})/255 = {shown}").format(eight_bit=eight_bit,
+                                                                         shown=triple(pixel / 255.0))]
+    c = triple(r.color[:3])
     if blend is None:
-        lines.append(f"  the equation at V: c = {triple(r.color[:3])}  (per fragment the pixel is c, in 8 bits)")
+        lines.append("  " + _("the equation at V: c = {c}  (per fragment the pixel is c, in 8 bits)").format(c=c))
     elif blend.flat:
-        lines.append(f"  the provoking vertex's colour: {triple(blend.color[:3])}  (flat the pixel is vertex "
-                     f"{PROVOKING_VERTEX + 1}'s colour, in 8 bits; the equation at V gives c = {triple(r.color[:3])})")
+        lines.append("  " + _("the provoking vertex's colour: {blend}  (flat the pixel is vertex {k}'s colour, in "
+                              "8 bits; the equation at V gives c = {c})").format(
+            blend=triple(blend.color[:3]), k=PROVOKING_VERTEX + 1, c=c))
     else:
-        lines.append(f"  the vertices' blend: {triple(blend.color[:3])}  (per vertex the pixel is this blend, "
-                     f"in 8 bits; the equation at V gives c = {triple(r.color[:3])})")
+        lines.append("  " + _("the vertices' blend: {blend}  (per vertex the pixel is this blend, in 8 bits; the "
+                              "equation at V gives c = {c})").format(blend=triple(blend.color[:3]), c=c))
     return lines
 
 

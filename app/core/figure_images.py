@@ -51,6 +51,9 @@ def _font_files() -> tuple[Path | None, Path | None]:
     return (words if words.is_file() else None), (symbols if symbols.is_file() else None)
 
 
+HANGUL_FONT = Path(__file__).resolve().parent.parent / "fonts" / "lighting-lab-hangul.ttf"  # the shipped subset
+
+
 @lru_cache(maxsize=16)
 def font(size: int, symbols: bool = False) -> ImageFont.FreeTypeFont | ImageFont.ImageFont:
     """The figure font at `size` px: Latin Modern Math for symbols (it has ⊙, Σ, ĥ, ∘), DroidSans for words."""
@@ -61,14 +64,71 @@ def font(size: int, symbols: bool = False) -> ImageFont.FreeTypeFont | ImageFont
     return ImageFont.truetype(str(chosen), size)
 
 
+@lru_cache(maxsize=8)
+def _cmap(path: Path) -> frozenset[int]:
+    """The code points `path`'s font has a glyph for (fontTools' best cmap), read once."""
+    from fontTools.ttLib import TTFont
+
+    with TTFont(str(path), lazy=True) as face:
+        return frozenset(face.getBestCmap())
+
+
+@lru_cache(maxsize=16)
+def _hangul_font(size: int) -> ImageFont.FreeTypeFont:
+    return ImageFont.truetype(str(HANGUL_FONT), size)
+
+
+def font_runs(text: str, symbols: bool = False) -> list[tuple[str, Path | None]]:
+    """`text` cut into runs, each with the font file that draws it: the line's own font (DroidSans for words,
+    Latin Modern Math for symbols) wherever it has the character, else the shipped Korean subset
+    (HANGUL_FONT) where that has it (Hangul: DroidSans has none, so Korean words would be tofu). None: Pillow's
+    default font, when imgui-bundle's fonts are not found."""
+    primary = _font_files()[1 if symbols else 0]
+    if primary is None:
+        return [(text, None)] if text else []
+    own = _cmap(primary)
+    korean = _cmap(HANGUL_FONT) if HANGUL_FONT.is_file() else frozenset()
+    runs: list[tuple[str, Path | None]] = []
+    for character in text:
+        code = ord(character)
+        chosen = HANGUL_FONT if code not in own and code in korean else primary
+        if runs and runs[-1][1] == chosen:
+            runs[-1] = (runs[-1][0] + character, chosen)
+        else:
+            runs.append((character, chosen))
+    return runs
+
+
+def _face(path: Path | None, size: int, symbols: bool) -> ImageFont.FreeTypeFont | ImageFont.ImageFont:
+    return _hangul_font(size) if path == HANGUL_FONT else font(size, symbols)
+
+
+def draw_text(draw: ImageDraw.ImageDraw, xy: tuple[float, float], text: str, size: int, symbols: bool,
+              fill: tuple[int, int, int]) -> None:
+    """`text` with its top-left at `xy` (Pillow's "la" anchor), run by run in the fonts font_runs chooses, all
+    on the line font's baseline."""
+    runs = font_runs(text, symbols)
+    line_font = font(size, symbols)
+    if len(runs) <= 1:  # one font: drawn exactly as before there was a fallback
+        draw.text(xy, text, font=line_font, fill=fill)
+        return
+    x, y = xy
+    baseline = y + (line_font.getmetrics()[0] if isinstance(line_font, ImageFont.FreeTypeFont) else size)
+    for run, path in runs:
+        face = _face(path, size, symbols)
+        draw.text((x, baseline), run, font=face, fill=fill, anchor="ls")
+        x += draw.textlength(run, font=face)
+
+
 def text_image(lines: list[tuple[str, bool]], width: int, size: int = 16, color: tuple[int, int, int] = TEXT
                ) -> RGB8:
-    """Lines of text (text, is_symbols) left-aligned on the figure background, `width` pixels wide."""
+    """Lines of text (text, is_symbols) left-aligned on the figure background, `width` pixels wide; characters
+    the line's font lacks (Hangul) are drawn in the Korean subset (font_runs)."""
     height = max(1, int(len(lines) * size * 1.35) + 6)
     canvas = Image.new("RGB", (max(width, 1), height), BACKGROUND)
     draw = ImageDraw.Draw(canvas)
     for row, (line, symbols) in enumerate(lines):
-        draw.text((6, 3 + row * size * 1.35), line, font=font(size, symbols), fill=color)
+        draw_text(draw, (6, 3 + row * size * 1.35), line, size, symbols, color)
     return np.asarray(canvas, dtype=np.uint8).copy()
 
 
