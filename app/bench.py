@@ -145,6 +145,7 @@ def main(argv: list[str] | None = None) -> None:
         with fixed_function_gl(report) as fixed_function:
             frame_figures(renderer, fixed_function, report)
         teaching_views(renderer)
+        picture_modes(renderer, report)
     print("Renderer.warm when a lesson opens (a new process; compile, and draw once, every variant a toggle needs):")
     warm_figures(report)
     print("the in-app frame during scripted drags (the real app, its Test Engine dragging the mouse, "
@@ -483,6 +484,55 @@ def teaching_views(renderer: Renderer) -> None:
             print(f"  {name:58} {seconds * 1000:6.2f} ms = {seconds / scene_pass:5.2f}× the scene pass")
     finally:
         renderer.release_target(target)
+
+
+def picture_modes(renderer: Renderer, report: Report, size: tuple[int, int] = (990, 640)) -> None:
+    """What each of the 3D view's picture modes (issue 11) costs when its inputs change, against the normal render
+    of the same scene and size in this run: the view's size in a 1280×720 window with the panel docked beside it
+    (the beside modes draw three pictures of a third of its width, square), and the Decomposition view's seven
+    pictures. A divider or wipe drag renders nothing: it costs a wipe and a texture write, also measured here."""
+    import dataclasses
+
+    from app.core import figure_images
+    from app.core.equations import TEXTBOOK
+    from app.core.state import Lens
+    from app.core.views_state import DecompositionOptions, SplitOptions
+    from app.gpu.figures import Figures
+    from app.ui.views.figure_modes import beside_size
+
+    scene = busy_scene()
+    scene.material.front.shininess = 12.0
+    lens = Lens(show_lights=False)
+    beside = beside_size(size, 3, 60.0, 9.0)[1]
+    strip = (130, 130)
+    with Figures(renderer) as figures:
+        a_scene = scene.copy()
+        a_scene.material.front.shininess = 60.0
+        left, right = figures.image(scene, size, dataclasses.replace(lens, shading="per_vertex")), \
+            figures.image(scene, size, dataclasses.replace(lens, shading="per_fragment"))
+        texture = renderer.ctx.texture(size, 3, alignment=1)
+        runs: dict[str, Callable[[], float | None]] = {
+            "normal": lambda: (figures.image(scene, size, lens), None)[1],
+            "clamp overlay": lambda: (figures.clamp_overlay(scene, size, lens), None)[1],
+            "split (per vertex | per fragment)": lambda: (figures.split(scene, size, lens, SplitOptions()), None)[1],
+            f"student's rule (3 pictures of {beside[0]}×{beside[1]})": lambda: (
+                figures.student_rule(scene, beside, lens), None)[1],
+            f"textbook Phong (3 pictures of {beside[0]}×{beside[1]})": lambda: (
+                figures.phong(scene, beside, lens, TEXTBOOK), None)[1],
+            f"A/B compare (3 pictures of {beside[0]}×{beside[1]})": lambda: (
+                figures.compare(a_scene, scene, beside, lens), None)[1],
+            "Decomposition view (5 terms, 130×130)": lambda: (
+                figures.decomposition(scene, strip, lens, DecompositionOptions()), None)[1],
+            "divider drag: wipe + texture write, no render": lambda: (
+                texture.write(figure_images.wipe(left, right, 0.3).tobytes(), alignment=1), None)[1],
+        }
+        print(f"picture modes of the 3D view at {size[0]}×{size[1]}, when their inputs change (each includes reading "
+              "its pictures back), against the normal picture drawn and read back in the same rounds:")
+        medians = paired_medians(runs, 9)
+        texture.release()
+    for name, seconds in medians.items():
+        if name != "normal":
+            report.add(Figure(f"picture mode: {name}", seconds, "normal picture", medians["normal"]))
 
 
 def _curves(scene: Scene, readout: analysis.Readout) -> object:

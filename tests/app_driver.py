@@ -1129,6 +1129,225 @@ def scenario_korean(ctx: Context, app: LightingLab, out: Path, checks: Checks) -
     checks.check(visible_strings(ctx)["menus"] == before["menus"], "back to English live")
 
 
+def figures_scene():
+    """A shiny sphere cut coarsely, lit from the side and a little behind (where n·VP_pli ≤ 0 < n·ĥ_i the
+    student's rule lights a highlight), with a second, positional light: every picture mode shows something."""
+    scene = opengl_defaults()
+    scene.name = "figures"
+    scene.lights[0].position = [1.0, 0.3, -0.6, 0.0]
+    scene.lights[1].enabled = True
+    scene.lights[1].position = [-1.5, 1.0, 2.0, 1.0]
+    scene.lights[1].diffuse, scene.lights[1].specular = [0.4, 0.5, 0.9, 1.0], [0.9, 0.3, 0.2, 1.0]
+    scene.lights[1].linear_attenuation, scene.lights[1].constant_attenuation = 0.1, 0.2
+    scene.material.front.specular = [0.9, 0.9, 0.9, 1.0]
+    scene.material.front.shininess = 12.0
+    scene.view.tessellation = 10
+    return scene
+
+
+def on_gui_thread(ctx: Context, app: LightingLab, function: Callable[[], object]) -> object:
+    """`function()` run on the GUI thread (GL lives there), its result returned."""
+    done: list[object] = []
+    app.call_soon(lambda: done.append(function()))
+    settle(ctx, 2)
+    assert done, "the GUI thread did not run it"
+    return done[0]
+
+
+def drag_divider(ctx: Context, app: LightingLab, to: float) -> list[int]:
+    """Drag the shown divider to `to` (0–1 of the picture) in eight steps; the renders counted at each step."""
+    modes = viewport(app).modes
+    assert modes.divider is not None
+    x, left, width = modes.divider
+    y = viewport(app).image_origin[1] + 0.6 * viewport(app).size[1]
+    ctx.mouse_move_to_pos(imgui.ImVec2(x, y))
+    settle(ctx, 2)
+    ctx.mouse_down(0)
+    renders = []
+    for step in range(1, 9):
+        ctx.mouse_move_to_pos(imgui.ImVec2(x + (left + to * width - x) * step / 8, y))
+        settle(ctx, 1)
+        renders.append(modes.renders)
+    ctx.mouse_up(0)
+    settle(ctx, 2)
+    return renders
+
+
+def shown_texture(ctx: Context, app: LightingLab, name: str = "main") -> np.ndarray:
+    """The texture of the picture mode as the GPU holds it, (H, W, 3), top row first."""
+    modes = viewport(app).modes
+
+    def read() -> np.ndarray:
+        texture = modes.textures._held[name]
+        width, height = texture.size
+        return np.frombuffer(texture.read(alignment=1), dtype=np.uint8).reshape(height, width, 3).copy()
+
+    return on_gui_thread(ctx, app, read)  # type: ignore[return-value]
+
+
+def scenario_figures(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> None:
+    """Issue 11 in the app: the split's divider drag, the student's rule, the walk from textbook Phong to GL, Keep as
+    A and an edit, the wipe, A from a broken file, the decomposition with a term off, and the clamp overlay."""
+    import dataclasses
+
+    shots = bool(os.environ.get("LIGHTING_LAB_FIGURE_SHOTS"))  # the README's pictures, at 1600×900
+    if shots:
+        import glfw
+
+        glfw.set_window_size(app.glfw_window(), 1600, 900)
+        settle(ctx, 6)
+    app.state.document.replace_scene(figures_scene())
+    settle(ctx)
+    modes = viewport(app).modes
+
+    ctx.set_ref("//###Viewport")
+    ctx.combo_click("##picture/###split")
+    ctx.set_ref("")
+    settle(ctx, 4)
+    checks.check(app.state.views.picture == "split", "the toolbar's Picture combo shows the split")
+    checks.check(modes.split_sides is not None and modes.largest > 0,
+                 f"per vertex and per fragment differ on a coarse sphere: {modes.largest}/255")
+    size = viewport(app).size if modes.split_sides is None else modes.split_sides[0].shape[1::-1]
+    scene = app.state.scene
+    lens = dataclasses.replace(app.state.lens, show_lights=False)
+    per_vertex, per_fragment = on_gui_thread(ctx, app, lambda: (
+        modes.figures.image(scene, size, dataclasses.replace(lens, shading="per_vertex")),
+        modes.figures.image(scene, size, dataclasses.replace(lens, shading="per_fragment"))))
+
+    def sides_are(picture: np.ndarray, position: float) -> bool:
+        column = int(round(position * picture.shape[1]))
+        return (np.array_equal(picture[:, :column], per_vertex[:, :column])
+                and np.array_equal(picture[:, column:], per_fragment[:, column:]))
+
+    shown = shown_texture(ctx, app)
+    checks.check(sides_are(shown, 0.5), "left of the divider is the per-vertex render, right of it the per-fragment")
+    if shots:
+        settle(ctx, 6)
+        testing.capture(ctx, str(out / "app-split.png"))
+    before = modes.renders
+    renders = drag_divider(ctx, app, 0.25)
+    position = app.state.views.split.position
+    checks.check(abs(position - 0.25) < 0.02, f"dragging the divider moved it to a quarter: {position:.3f}")
+    checks.check(renders == [before] * len(renders) and modes.renders == before,
+                 f"the drag rendered nothing: {before} → {renders}")
+    shown = shown_texture(ctx, app)
+    checks.check(sides_are(shown, position) and not sides_are(shown, 0.5),
+                 "the boundary moved with the divider; the columns are still the two renders")
+    x, left, width = modes.divider or (0.0, 0.0, 1.0)
+    checks.check(abs((x - left) / width - position) < 1e-6, "the divider is drawn where the boundary is")
+    ctx.item_click("//###Viewport/###split.difference")
+    settle(ctx, 3)
+    difference = shown_texture(ctx, app)
+    checks.check(app.state.views.split_difference and difference.max() > 0
+                 and not np.array_equal(difference, shown), "the difference toggle shows |per vertex − per fragment|")
+    ctx.item_click("//###Viewport/###split.difference")
+
+    ctx.set_ref("//###Viewport")
+    ctx.combo_click("##picture/###student-rule")
+    ctx.set_ref("")
+    settle(ctx, 4)
+    comparison = modes.comparison
+    checks.check(comparison is not None and comparison.largest > 20,
+                 f"the student's rule draws a highlight GL does not: {getattr(comparison, 'largest', None)}/255")
+    if shots:
+        testing.capture(ctx, str(out / "app-student-rule.png"))
+
+    ctx.item_click("//###Picture/###picture.phong")
+    settle(ctx, 4)
+    checks.check(modes.comparison is not None and modes.largest > 0, "the textbook formula differs from GL's")
+    if shots:
+        testing.capture(ctx, str(out / "app-phong.png"))
+    ctx.item_click("//###Picture/**/###phong.all")
+    settle(ctx, 4)
+    checks.check(modes.largest == 0, f"with every GL addition the textbook picture is GL's: {modes.largest}/255")
+    ctx.item_click("//###Picture/**/###phong.none")
+    ctx.item_click("//###Picture/**/###phong.specular_switch")
+    settle(ctx, 4)
+    checks.check(app.state.views.phong.additions == {"specular_switch"}, "one addition switched on by its checkbox")
+
+    ctx.item_click("//###Picture/###picture.compare")
+    settle(ctx, 3)
+    ctx.item_click("//###Viewport/###compare.keep")
+    settle(ctx, 3)
+    checks.check(app.state.compare_a == app.state.scene, "Keep as A keeps the scene as it is")
+    checks.check(modes.differences == [] and modes.largest == 0, "before an edit A and B are the same")
+    ctx.window_focus("//###Lighting")
+    settle(ctx, 2)
+    ctx.item_input_value(SHININESS, 60.0)
+    settle(ctx, 4)
+    paths = [difference.path for difference in modes.differences]
+    checks.check(paths == ["material.front.shininess"], f"the edit is the parameter listed: {paths}")
+    difference = shown_texture(ctx, app, "difference").max(axis=2)
+    corners = np.concatenate([difference[:4, :4].ravel(), difference[-4:, -4:].ravel()])
+    checks.check(difference.max() > 20 and corners.max() == 0,
+                 "the difference image is bright on the object (the highlight changed) and black on the background")
+    if shots:
+        ctx.window_focus("//###Picture")
+        settle(ctx, 3)
+        testing.capture(ctx, str(out / "app-compare.png"))
+    ctx.item_click("//###Viewport/###compare.wipe")
+    settle(ctx, 4)
+    before = modes.renders
+    renders = drag_divider(ctx, app, 0.7)
+    checks.check(abs(app.state.views.compare.wipe - 0.7) < 0.02 and renders == [before] * len(renders),
+                 f"the wipe's divider moves with the drag and renders nothing: {app.state.views.compare.wipe:.3f}")
+    a_side, b_side = modes.compare_sides or (None, None)
+    shown = shown_texture(ctx, app)
+    column = int(round(app.state.views.compare.wipe * shown.shape[1]))
+    checks.check(a_side is not None and np.array_equal(shown[:, :column], a_side[:, :column])
+                 and np.array_equal(shown[:, column:], b_side[:, column:]), "A left of the wipe, B right of it")
+    if shots:
+        testing.capture(ctx, str(out / "app-wipe.png"))
+    kept = app.state.compare_a
+    broken = out / "broken-a.json"
+    broken.write_text('{"format": "lighting-lab-preset", "version": 1, "material": {"front": {"shininess": 300}}}')
+    ctx.item_click("//###Viewport/###compare.file")
+    settle(ctx, 3)
+    ctx.item_click(f"//###{TITLES['compare']}/##path")
+    ctx.key_chars_replace(str(broken))
+    ctx.item_click(f"//###{TITLES['compare']}/###OK")
+    settle(ctx, 3)
+    error = app.state.error or ""
+    checks.check("material.front.shininess" in error and "\n" not in error, f"a broken A gives one line: {error}")
+    checks.check(app.state.compare_a is kept and app.state.scene.material.front.shininess == 60.0,
+                 "a broken A loses nothing: A and the scene stay")
+    ctx.item_click("//###Problem/###OK")
+    settle(ctx)
+
+    app.state.views.picture = "normal"
+    app.state.scene.lights[0].position = [0.5, 0.6, 1.0, 0.0]  # from the front: every term shows
+    ctx.window_focus("//###Decomposition")
+    settle(ctx, 4)
+    view = app.view("Decomposition")
+    result = getattr(view, "result", None)
+    checks.check(result is not None and [term.name for term in result.terms]
+                 == ["emission", "global_ambient", "ambient", "diffuse", "specular"], "the five terms are drawn")
+    if result is not None:
+        total = sum(term.color for term in result.terms)
+        checks.check(float(np.abs(total - result.total).max()) < 1e-4, "the terms add up to the sum before the clamp")
+    app.state.scene.terms.diffuse = False
+    settle(ctx, 4)
+    images = view.textures.images  # type: ignore[attr-defined]
+    labels = [shown.lines for shown in view.shown]  # type: ignore[attr-defined]
+    diffuse = images["term3"]
+    background = np.round(np.array(app.state.scene.view.background) * 255).astype(int)
+    checks.check(labels[3][1] == "switched off" and np.abs(diffuse.astype(int) - background).max() <= 1,
+                 f"the switched-off diffuse term is an empty picture with its label: {labels[3]}")
+    checks.check(images["term4"].max() > 100, "the specular term still shows its highlight")
+    if shots:
+        testing.capture(ctx, str(out / "app-decomposition.png"))
+    app.state.scene.terms.diffuse = True
+
+    app.state.scene.lights[1].diffuse = [2.0, 2.0, 2.0, 1.0]
+    ctx.set_ref("//###Viewport")
+    ctx.combo_click("##picture/###clamp")
+    ctx.set_ref("")
+    settle(ctx, 4)
+    checks.check(0.0 < modes.share < 1.0, f"the clamp overlay's share of clamped pixels: {modes.share:.1%}")
+    if shots:
+        testing.capture(ctx, str(out / "app-clamp.png"))
+
+
 SCENARIOS: dict[str, Callable[[Context, LightingLab, Path, Checks], None]] = {
     "pseudo_locale": scenario_pseudo_locale,
     "korean": scenario_korean,
@@ -1147,6 +1366,7 @@ SCENARIOS: dict[str, Callable[[Context, LightingLab, Path, Checks], None]] = {
     "plots": scenario_plots,
     "layout": scenario_layout,
     "markers": scenario_markers,
+    "figures": scenario_figures,
 }
 
 

@@ -71,7 +71,7 @@ class DecompositionView:
         em = imgui.get_font_size()
         gap = 1.6 * em  # room for the + and = between the pictures
         line = imgui.get_text_line_height_with_spacing()
-        label_height, legend_height = 3 * line, 3.2 * em
+        label_height, legend_height = 4 * line, 3.2 * em
         available = imgui.get_content_region_avail()
         side = _picture_side(available.x, available.y, count, gap, label_height + legend_height,
                              MIN_PICTURE_EM * em)
@@ -139,9 +139,10 @@ class DecompositionView:
             row, column = divmod(index, columns)
             x, y = origin.x + column * (side + gap), origin.y + row * cell
             lines = [part for number, words in enumerate(shown.lines)
-                     for part in wrap_lines(words, side, lambda s: imgui.calc_text_size(s).x)[:2 if number else 1]]
-            for number, words in enumerate(lines[:3]):
-                draw.add_text(imgui.ImVec2(x, y + number * line), colour if number == 0 else muted, words)
+                     for part in wrap_lines(words, side, lambda s: imgui.calc_text_size(s).x)[:2]]
+            symbol_lines = len(wrap_lines(shown.lines[0], side, lambda s: imgui.calc_text_size(s).x)[:2])
+            for number, words in enumerate(lines[:4]):
+                draw.add_text(imgui.ImVec2(x, y + number * line), colour if number < symbol_lines else muted, words)
             imgui.set_cursor_screen_pos(imgui.ImVec2(x, y + label_height))
             self.textures.show(shown.texture, (side, side))
             draw.add_rect(imgui.get_item_rect_min(), imgui.get_item_rect_max(), theme.u32(colours.marker_outline))

@@ -533,7 +533,10 @@ class PictureView:
             shading=shading_word(state.shading)))
         wrapped(f"I_λ = I_aλ·k_aλ + Σ {attenuation}(d_i)·I_lλ·{{k_dλ (N∘L_i) + k_sλ {vector}}}")
         imgui.separator_text(_("Mapping:"))
-        if imgui.begin_table("##mapping", 3, imgui.TableFlags_.borders_inner_h | imgui.TableFlags_.sizing_fixed_fit):
+        if imgui.begin_table("##mapping", 3, imgui.TableFlags_.borders_inner_h):
+            imgui.table_setup_column("textbook", imgui.TableColumnFlags_.width_fixed)
+            imgui.table_setup_column("GL", imgui.TableColumnFlags_.width_fixed)
+            imgui.table_setup_column("note", imgui.TableColumnFlags_.width_stretch)
             for row in MAPPING:
                 imgui.table_next_row()
                 imgui.table_next_column()
