@@ -25,7 +25,7 @@ from typing import TYPE_CHECKING
 from app import __version__
 from app.core.equations import PHONG_VARIANTS
 from app.core.files import is_symlink_loop, kind_of, one_line
-from app.core.i18n import LANGUAGES, choose_language, set_language
+from app.core.i18n import LANGUAGES, _, choose_language, set_language
 from app.core.model import SHADINGS
 from app.core.views_state import FIGURE_VIEWS
 
@@ -57,17 +57,21 @@ def _output_problem(output: Path) -> str | None:
     """Why `render -o OUTPUT` cannot write there, or None: the PNG replaces only a regular file, never a
     FIFO, device or folder (nor a symbolic link loop)."""
     if not output.parent.is_dir():
-        return f"the folder '{output.parent}' for {output.name} does not exist; create it first"
+        return _("the folder '{folder}' for {name} does not exist; create it first").format(
+            folder=output.parent, name=output.name)
     try:
         kind = kind_of(os.stat(output).st_mode)
     except FileNotFoundError:
         return None
     except OSError as error:
         if is_symlink_loop(error):
-            return f"'{output}' is a symbolic link loop (the link leads back to itself); remove it or give another name"
-        return f"cannot check '{output}' ({error.strerror or error}); give another file name"
+            return _("'{path}' is a symbolic link loop (the link leads back to itself); remove it or give another "
+                     "name").format(path=output)
+        return _("cannot check '{path}' ({reason}); give another file name").format(
+            path=output, reason=error.strerror or error)
     if kind is not None:
-        return f"'{output}' is {kind}, not a file that a PNG can replace; give a file name such as out.png"
+        return _("'{path}' is {kind}, not a file that a PNG can replace; give a file name such as out.png").format(
+            path=output, kind=kind)
     return None
 
 
@@ -213,7 +217,7 @@ def render_command(argv: Sequence[str]) -> int:
         _say("render", problem)
         return EXIT_BAD_INPUT
     if (args.view == "compare") != (args.against is not None):
-        _say("render", "--against B.json goes with --view compare, and --view compare needs it")
+        _say("render", _("--against B.json goes with --view compare, and --view compare needs it"))
         return EXIT_BAD_INPUT
     try:
         scene = presets.load(args.preset)
@@ -238,7 +242,7 @@ def render_command(argv: Sequence[str]) -> int:
     try:
         write_png(pixels, output)  # refuses a FIFO or device swapped in while it rendered, too
     except OSError as error:
-        _say("render", f"cannot write {output}: {error.strerror or error}")
+        _say("render", _("cannot write {path}: {reason}").format(path=output, reason=error.strerror or error))
         return EXIT_BAD_INPUT
     return 0
 
@@ -284,8 +288,8 @@ def probe_command(argv: Sequence[str]) -> int:
     _use_language(args.lang)
     (width, height), (x, y) = args.size, args.pixel
     if not (x < width and y < height):
-        _say("probe", f"pixel {x},{y} is outside the {width}x{height} picture; use X 0–{width - 1} and "
-             f"Y 0–{height - 1}")
+        _say("probe", _("pixel {x},{y} is outside the {width}x{height} picture; use X 0–{last_x} and Y 0–{last_y}"
+                        ).format(x=x, y=y, width=width, height=height, last_x=width - 1, last_y=height - 1))
         return EXIT_BAD_INPUT
     try:
         scene = presets.load(args.preset)
@@ -305,8 +309,8 @@ def probe_command(argv: Sequence[str]) -> int:
         _say("probe", str(error))
         return EXIT_NO_GL
     if hit is None:
-        _say("probe", f"pixel {x},{y} of the {width}x{height} picture shows the background, not the object; "
-             "pick a pixel on the object")
+        _say("probe", _("pixel {x},{y} of the {width}x{height} picture shows the background, not the object; "
+                        "pick a pixel on the object").format(x=x, y=y, width=width, height=height))
         return EXIT_OFF_THE_OBJECT
     readout = analysis.readout(scene, hit.position, hit.normal, hit.face)
     blend = analysis.pixel_blend(scene, shading, hit.triangle, hit.position, hit.face)
@@ -354,16 +358,17 @@ def export_command(argv: Sequence[str]) -> int:
         return 0
     path = Path(output)
     if not path.parent.is_dir():
-        _say("export", f"the folder '{path.parent}' for {path.name} does not exist; create it first")
+        _say("export", _("the folder '{folder}' for {name} does not exist; create it first").format(
+            folder=path.parent, name=path.name))
         return EXIT_BAD_INPUT
     try:
         atomic_write_bytes(path, text.encode("utf-8"))
     except NotARegularFile as error:
-        _say("export", f"'{path}' is {error.kind}, not a file that C code can replace; give a file name such as "
-             "scene.c")
+        _say("export", _("'{path}' is {kind}, not a file that C code can replace; give a file name such as "
+                         "scene.c").format(path=path, kind=error.kind))
         return EXIT_BAD_INPUT
     except OSError as error:
-        _say("export", f"cannot write {path}: {error.strerror or error}")
+        _say("export", _("cannot write {path}: {reason}").format(path=path, reason=error.strerror or error))
         return EXIT_BAD_INPUT
     return 0
 

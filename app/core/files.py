@@ -17,15 +17,17 @@ import unicodedata
 from pathlib import Path
 from typing import TYPE_CHECKING
 
+from app.core.i18n import N_, _
+
 if TYPE_CHECKING:
     import numpy as np
 
 _KINDS = (  # (test, what it is in a message); anything else that is not a regular file is "a special file"
-    (stat.S_ISDIR, "a folder"),
-    (stat.S_ISFIFO, "a named pipe (FIFO)"),
-    (stat.S_ISSOCK, "a socket"),
-    (stat.S_ISCHR, "a character device"),
-    (stat.S_ISBLK, "a block device"),
+    (stat.S_ISDIR, N_("a folder")),
+    (stat.S_ISFIFO, N_("a named pipe (FIFO)")),
+    (stat.S_ISSOCK, N_("a socket")),
+    (stat.S_ISCHR, N_("a character device")),
+    (stat.S_ISBLK, N_("a block device")),
 )
 _NON_BLOCKING = getattr(os, "O_NONBLOCK", 0)  # POSIX; on Windows a FIFO cannot be opened this way at all
 _MAX_NEW_NAMES = 10_000  # stem-2 … stem-10000, then give up (a folder that full is a mistake)
@@ -38,7 +40,7 @@ class NotARegularFile(OSError):
     """
 
     def __init__(self, path: str | os.PathLike[str], kind: str) -> None:
-        super().__init__(errno.EINVAL, f"{kind}, not a regular file", os.fsdecode(path))
+        super().__init__(errno.EINVAL, _("{kind}, not a regular file").format(kind=kind), os.fsdecode(path))
         self.kind = kind
 
 
@@ -46,7 +48,7 @@ class FileTooLarge(OSError):
     """The file holds more bytes than the reader accepts. size: its size in bytes, as far as it was read."""
 
     def __init__(self, path: str | os.PathLike[str], size: int) -> None:
-        super().__init__(errno.EFBIG, f"{size} bytes, more than expected", os.fsdecode(path))
+        super().__init__(errno.EFBIG, _("{size} bytes, more than expected").format(size=size), os.fsdecode(path))
         self.size = size
 
 
@@ -54,7 +56,7 @@ def kind_of(mode: int) -> str | None:
     """What a stat mode names, for a message ("a folder", "a named pipe (FIFO)"…); None for a regular file."""
     if stat.S_ISREG(mode):
         return None
-    return next((kind for test, kind in _KINDS if test(mode)), "a special file")
+    return _(next((kind for test, kind in _KINDS if test(mode)), N_("a special file")))  # in the current language
 
 
 def is_symlink_loop(error: OSError) -> bool:
@@ -101,8 +103,8 @@ def new_file(folder: str | os.PathLike[str], stem: str, suffix: str) -> Path:
         except FileExistsError:
             continue
         return path
-    raise FileExistsError(errno.EEXIST, f"{stem}{suffix} to {stem}-{_MAX_NEW_NAMES}{suffix} all exist",
-                          os.fsdecode(folder))
+    raise FileExistsError(errno.EEXIST, _("{first} to {last} all exist").format(
+        first=f"{stem}{suffix}", last=f"{stem}-{_MAX_NEW_NAMES}{suffix}"), os.fsdecode(folder))
 
 
 def atomic_write_bytes(path: str | os.PathLike[str], data: bytes) -> None:

@@ -12,6 +12,8 @@ import math
 from dataclasses import dataclass, field
 from typing import Literal
 
+from app.core.i18n import N_, _
+
 MAX_LIGHTS = 8  # GL_MAX_LIGHTS on Mesa; the minimum GL 2.1 §2.14.1 allows
 
 SHININESS_RANGE = (0.0, 128.0)  # GL_SHININESS s_rm, Table 2.10
@@ -193,10 +195,10 @@ def _number_text(value: float) -> str:
 def check_finite(value: float) -> str | None:
     """A finite number within ±MAX_MAGNITUDE."""
     if not math.isfinite(value):
-        return f"{_number_text(value)} is not a finite number; write a plain number"
+        return _("{value} is not a finite number; write a plain number").format(value=_number_text(value))
     if abs(value) > MAX_MAGNITUDE:
-        return (f"{_number_text(value)} is too large; Lighting Lab takes numbers within ±1e6 "
-                "(GL computes in 32-bit floats, where larger values overflow the equation)")
+        return _("{value} is too large; Lighting Lab takes numbers within ±1e6 (GL computes in 32-bit floats, "
+                 "where larger values overflow the equation)").format(value=_number_text(value))
     return None
 
 
@@ -207,14 +209,15 @@ def check_numbers(values: list[float]) -> str | None:
 
 def check_range(value: float, low: float, high: float) -> str | None:
     if not math.isfinite(value) or not low <= value <= high:
-        return f"{_number_text(value)} is not allowed; use {low:g}–{high:g}"
+        return _("{value} is not allowed; use {low}–{high}").format(value=_number_text(value), low=f"{low:g}",
+                                                                    high=f"{high:g}")
     return None
 
 
 def check_spot_cutoff(value: float) -> str | None:
     if math.isfinite(value) and (0.0 <= value <= SPOT_CUTOFF_MAX_CONE or value == SPOT_CUTOFF_NONE):
         return None
-    return f"{_number_text(value)} is not allowed; use 0–90, or 180 for no spot"
+    return _("{value} is not allowed; use 0–90, or 180 for no spot").format(value=_number_text(value))
 
 
 def check_attenuation_factor(value: float) -> str | None:
@@ -223,11 +226,12 @@ def check_attenuation_factor(value: float) -> str | None:
     if problem is not None:
         return problem
     if value < 0.0:
-        return f"{_number_text(value)} is not allowed; attenuation factors must be ≥ 0 (GL 2.1 Table 2.10)"
+        return _("{value} is not allowed; attenuation factors must be ≥ 0 (GL 2.1 Table 2.10)").format(
+            value=_number_text(value))
     return None
 
 
-ALL_ZERO_ATTENUATION = (
+ALL_ZERO_ATTENUATION = N_(  # in English; _(ALL_ZERO_ATTENUATION) where it is shown
     "k_0i, k_1i and k_2i are all 0; GL allows that (Table 2.10 asks only for ≥ 0), but att_i = 1/0 "
     "follows, so Lighting Lab refuses it: make one of them > 0"
 )
@@ -240,7 +244,7 @@ def check_attenuation(k0: float, k1: float, k2: float) -> str | None:
         if problem is not None:
             return problem
     if k0 == 0.0 and k1 == 0.0 and k2 == 0.0:
-        return ALL_ZERO_ATTENUATION
+        return _(ALL_ZERO_ATTENUATION)
     return None
 
 
@@ -250,7 +254,7 @@ def check_direction(values: list[float]) -> str | None:
     if problem is not None:
         return problem
     if all(v == 0.0 for v in values):
-        return "(0, 0, 0) has no direction; give a non-zero vector"
+        return _("(0, 0, 0) has no direction; give a non-zero vector")
     return None
 
 
@@ -262,32 +266,33 @@ def check_position(values: list[float]) -> str | None:
     xyz, w = values[:3], values[3]
     if w == 0.0:
         if all(v == 0.0 for v in xyz):
-            return ("(0, 0, 0, 0) is no light: w = 0 makes it directional, and (x, y, z) = (0, 0, 0) has no "
-                    "direction; give x, y or z a value, or set w = 1 for a light at a point")
+            return _("(0, 0, 0, 0) is no light: w = 0 makes it directional, and (x, y, z) = (0, 0, 0) has no "
+                     "direction; give x, y or z a value, or set w = 1 for a light at a point")
         return None
     if any(abs(v) > MAX_MAGNITUDE * abs(w) for v in xyz):
-        return (f"the light's point xyz/w lies beyond ±1e6 (w = {_number_text(w)}); make w larger, or set w = 0 "
-                "for a directional light")
+        return _("the light's point xyz/w lies beyond ±1e6 (w = {w}); make w larger, or set w = 0 for a "
+                 "directional light").format(w=_number_text(w))
     return None
 
 
 def check_fov(value: float) -> str | None:
     if math.isfinite(value) and FOV_MIN_DEG <= value < 180.0:
         return None
-    return f"{_number_text(value)} is not allowed; use an angle of at least 0.01° and less than 180°, such as 45"
+    return _("{value} is not allowed; use an angle of at least 0.01° and less than 180°, such as 45").format(
+        value=_number_text(value))
 
 
 def check_near(value: float) -> str | None:
     if math.isfinite(value) and value > 0.0:
         return None
-    return f"{_number_text(value)} is not allowed; near must be > 0, such as 0.1"
+    return _("{value} is not allowed; near must be > 0, such as 0.1").format(value=_number_text(value))
 
 
 def check_far(near: float, far: float) -> str | None:
     if far > near:
         return None
-    return (f"{_number_text(far)} is not allowed; far must be greater than near "
-            f"({_number_text(near)})")
+    return _("{far} is not allowed; far must be greater than near ({near})").format(far=_number_text(far),
+                                                                                   near=_number_text(near))
 
 
 _PARALLEL_SINE = 1e-6  # |up × view direction| of unit vectors below this counts as parallel
@@ -303,7 +308,7 @@ def _unit(vector: list[float]) -> list[float]:
 
 def check_target(eye: list[float], target: list[float]) -> str | None:
     if all(t == e for t, e in zip(target, eye, strict=True)):
-        return "equals the eye, so there is no view direction; move the eye or the target"
+        return _("equals the eye, so there is no view direction; move the eye or the target")
     return None
 
 
@@ -316,8 +321,8 @@ def check_up(eye: list[float], target: list[float], up: list[float]) -> str | No
         return None
     across = min(([1, 0, 0], [0, 1, 0], [0, 0, 1]), key=lambda axis: abs(forward[axis.index(1)]))
     shown = ", ".join(_number_text(v) for v in up)
-    return (f"[{shown}] is parallel to the view direction (eye to target), so the camera's roll is undefined; "
-            f"use an up vector across it, such as {across}")
+    return _("[{up}] is parallel to the view direction (eye to target), so the camera's roll is undefined; use "
+             "an up vector across it, such as {across}").format(up=shown, across=across)
 
 
 def scene_problem(scene: Scene) -> tuple[str, str] | None:
@@ -338,7 +343,8 @@ def scene_problem(scene: Scene) -> tuple[str, str] | None:
     if problem is not None:
         return "light_model.ambient", problem
     if len(scene.lights) != MAX_LIGHTS:
-        return "lights", f"the scene holds {len(scene.lights)} lights; a scene holds exactly {MAX_LIGHTS}"
+        return "lights", _("the scene holds {count} lights; a scene holds exactly {lights}").format(
+            count=len(scene.lights), lights=MAX_LIGHTS)
     for index, light in enumerate(scene.lights):
         found = _light_problem(light)
         if found is not None:

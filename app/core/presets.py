@@ -23,6 +23,7 @@ from app.core.files import (
     one_line,
     read_regular_file,
 )
+from app.core.i18n import N_, _, ngettext
 from app.core.model import (
     ALL_ZERO_ATTENUATION,
     ATTENUATION_KEYS,
@@ -62,6 +63,7 @@ from app.core.resources import presets_dir
 FORMAT = "lighting-lab-preset"
 VERSION = 2  # the newest format version this Lighting Lab reads
 FIRST_VERSION = 1
+_EXAMPLE = f'{{"format": "{FORMAT}", "version": {FIRST_VERSION}, ...}}'  # a preset's first keys, in messages
 # The format version that brought each shading in (the others are version 1's). A preset is written with the
 # lowest version that holds it, so an older Lighting Lab still opens every preset that does not use "flat"
 # and refuses one that does, saying it is from a newer Lighting Lab (design.md: "a file from a newer version
@@ -83,10 +85,10 @@ _LIGHT_KEYS = (
 _VIEW_KEYS = ("object", "shading", "tessellation", "background")
 _CAMERA_KEYS = ("eye", "target", "up", "fov_y_deg", "near", "far")
 
-_COLOR = "4 numbers [r, g, b, a], or 3 [r, g, b] for alpha 1"
-_POSITION = "4 numbers [x, y, z, w], w = 0 for a directional light"
-_DIRECTION = "3 numbers [x, y, z]"
-_RGB = "3 numbers [r, g, b]"
+_COLOR = N_("4 numbers [r, g, b, a], or 3 [r, g, b] for alpha 1")  # what to write, translated where shown
+_POSITION = N_("4 numbers [x, y, z, w], w = 0 for a directional light")
+_DIRECTION = N_("3 numbers [x, y, z]")
+_RGB = N_("3 numbers [r, g, b]")
 _LONGEST_INT_TEXT = 400  # longer integer literals are beyond any float; parse them as ±inf
 
 _Choice = TypeVar("_Choice", bound=str)
@@ -124,22 +126,23 @@ def load(path: str | os.PathLike[str]) -> Scene:
     try:
         data = read_regular_file(path, MAX_PRESET_BYTES)
     except FileNotFoundError as error:
-        raise PresetError(source, "", "no such file; check the file name and folder") from error
+        raise PresetError(source, "", _("no such file; check the file name and folder")) from error
     except FileTooLarge as error:
-        rule = "is larger than 1 MiB, far more than any preset; check that this is the right file"
+        rule = _("is larger than 1 MiB, far more than any preset; check that this is the right file")
         raise PresetError(source, "", rule) from error
     except PermissionError as error:
-        rule = "permission denied; make the file readable or copy it elsewhere"
+        rule = _("permission denied; make the file readable or copy it elsewhere")
         raise PresetError(source, "", rule) from error
     except OSError as error:
-        rule = _file_problem(error, "not a preset file; choose a .json file") or (
-            f"cannot be read ({error.strerror or error}); check the file")
+        rule = _file_problem(error, _("is {kind}, not a preset file; choose a .json file")) or _(
+            "cannot be read ({reason}); check the file").format(reason=error.strerror or error)
         raise PresetError(source, "", rule) from error
     try:
         text = data.decode("utf-8")
     except UnicodeDecodeError as error:
         line = data.count(b"\n", 0, error.start) + 1
-        rule = f"is not valid UTF-8 (byte 0x{data[error.start]:02x} on line {line}); save it as UTF-8"
+        rule = _("is not valid UTF-8 (byte {byte} on line {line}); save it as UTF-8").format(
+            byte=f"0x{data[error.start]:02x}", line=line)
         raise PresetError(source, "", rule) from error
     return loads(text, source)
 
@@ -147,20 +150,19 @@ def load(path: str | os.PathLike[str]) -> Scene:
 def loads(text: str, source: str = "<text>") -> Scene:
     """Read a preset from JSON text; `source` names it in error messages. Raises PresetError."""
     if len(text) > MAX_PRESET_BYTES or len(text.encode("utf-8", "surrogatepass")) > MAX_PRESET_BYTES:
-        _fail(source, "", "is larger than 1 MiB, far more than any preset; check that this is the right text")
+        _fail(source, "", _("is larger than 1 MiB, far more than any preset; check that this is the right text"))
     text = text.removeprefix("\ufeff")  # a UTF-8 byte order mark, as some Windows editors write
     if not text.strip():
-        _fail(source, "", f'is empty; a preset is one JSON object {{"format": "{FORMAT}", "version": '
-              f'{FIRST_VERSION}, ...}}')
+        _fail(source, "", _("is empty; a preset is one JSON object {example}").format(example=_EXAMPLE))
     try:
         data = parse_json(text)
     except json.JSONDecodeError as error:
         problem = error.msg.removesuffix(" at").removesuffix(" starting")  # "Unterminated string starting at"
-        rule = (f"is not valid JSON at line {error.lineno}, column {error.colno} ({problem}); fix the text there "
-                "(often a missing comma, quote or bracket)")
+        rule = _("is not valid JSON at line {line}, column {column} ({problem}); fix the text there (often a "
+                 "missing comma, quote or bracket)").format(line=error.lineno, column=error.colno, problem=problem)
         raise PresetError(source, "", rule) from error
     except RecursionError as error:
-        rule = "is nested too deeply to be a preset; check that this is the right file"
+        rule = _("is nested too deeply to be a preset; check that this is the right file")
         raise PresetError(source, "", rule) from error
     return read_scene(source, data)
 
@@ -201,8 +203,8 @@ def _parse_int(text: str) -> int | float:
 
 def read_scene(source: str, data: object) -> Scene:
     if not isinstance(data, dict):
-        _fail(source, "", f"the top level is {describe(data)}, not an object; a preset is one JSON object "
-              f'{{"format": "{FORMAT}", "version": {FIRST_VERSION}, ...}}')
+        _fail(source, "", _("the top level is {value}, not an object; a preset is one JSON object {example}").format(
+            value=describe(data), example=_EXAMPLE))
     version = _check_format_and_version(source, data)
     top = Section(source, "", data, _TOP_KEYS)
     top.string("$schema", "")  # where an editor finds the JSON Schema; nothing for the scene
@@ -222,22 +224,24 @@ def _check_format_and_version(source: str, data: dict[str, object]) -> int:
     """Checked before anything else: a newer file may hold keys this version does not know. Returns the
     file's version."""
     if "format" not in data:
-        _fail(source, "format", f'missing; a Lighting Lab preset starts with "format": "{FORMAT}"')
+        _fail(source, "format", _('missing; a Lighting Lab preset starts with "format": "{format}"').format(
+            format=FORMAT))
     if data["format"] != FORMAT:
-        _fail(source, "format", f'{describe(data["format"])} is not "{FORMAT}", so this is not a '
-              "Lighting Lab preset; choose a preset file")
+        _fail(source, "format", _('{value} is not "{format}", so this is not a Lighting Lab preset; choose a '
+                                  "preset file").format(value=describe(data["format"]), format=FORMAT))
     if "version" not in data:
-        _fail(source, "version", f'missing; add "version": {FIRST_VERSION}')
+        _fail(source, "version", _('missing; add "version": {first}').format(first=FIRST_VERSION))
     version = data["version"]
     if isinstance(version, bool) or not isinstance(version, int):
-        _fail(source, "version", f'{describe(version)} is not an integer; write "version": {FIRST_VERSION} '
-              "(no quotes)")
+        _fail(source, "version", _('{value} is not an integer; write "version": {first} (no quotes)').format(
+            value=describe(version), first=FIRST_VERSION))
     if version > VERSION:
-        _fail(source, "version", f"{version} is from a newer Lighting Lab (this one reads versions "
-              f"{FIRST_VERSION}–{VERSION}); upgrade Lighting Lab to open this preset")
+        _fail(source, "version", _("{version} is from a newer Lighting Lab (this one reads versions "
+                                   "{first}–{last}); upgrade Lighting Lab to open this preset").format(
+            version=version, first=FIRST_VERSION, last=VERSION))
     if version < FIRST_VERSION:
-        _fail(source, "version", f'{version} is not allowed; the first version is {FIRST_VERSION}, write '
-              f'"version": {FIRST_VERSION}')
+        _fail(source, "version", _('{version} is not allowed; the first version is {first}, write "version": '
+                                   "{first}").format(version=version, first=FIRST_VERSION))
     return version
 
 
@@ -275,11 +279,11 @@ def _read_lights(top: Section) -> list[Light]:
     lights = [default_light(i) for i in range(MAX_LIGHTS)]
     entries = top.values.get("lights", [])
     if not isinstance(entries, list):
-        _fail(top.source, "lights", f"{describe(entries)} is not an array; write a list of light objects "
-              "[{...}]")
+        _fail(top.source, "lights", _("{value} is not an array; write a list of light objects [{{...}}]").format(
+            value=describe(entries)))
     if len(entries) > MAX_LIGHTS:
-        _fail(top.source, "lights", f"has {len(entries)} entries; GL has {MAX_LIGHTS} lights (GL_LIGHT0..7), "
-              f"remove {len(entries) - MAX_LIGHTS}")
+        _fail(top.source, "lights", _("has {count} entries; GL has {lights} lights (GL_LIGHT0..7), remove {extra}"
+                                      ).format(count=len(entries), lights=MAX_LIGHTS, extra=len(entries) - MAX_LIGHTS))
     for index, entry in enumerate(entries):
         lights[index] = _read_light(Section(top.source, f"lights[{index}]", entry, _LIGHT_KEYS), index)
     return lights
@@ -302,7 +306,7 @@ def _read_light(section: Section, index: int) -> Light:
         **{key: section.number(key, getattr(default, key), check_attenuation_factor) for key in ATTENUATION_KEYS},
     )
     if check_attenuation(light.constant_attenuation, light.linear_attenuation, light.quadratic_attenuation):
-        section.fail("", ALL_ZERO_ATTENUATION)  # each factor alone passed, so the three are all 0
+        section.fail("", _(ALL_ZERO_ATTENUATION))  # each factor alone passed, so the three are all 0
     return light
 
 
@@ -340,8 +344,8 @@ def _read_camera(section: Section) -> Camera:
     )
     problem = check_far(camera.near, camera.far)
     if problem is not None and "far" not in section.values:
-        section.fail("near", f"{_number_text(camera.near)} is not allowed; near must be less than far "
-                     f"({_number_text(camera.far)}, the default), or give a larger far")
+        section.fail("near", _("{near} is not allowed; near must be less than far ({far}, the default), or give a "
+                               "larger far").format(near=_number_text(camera.near), far=_number_text(camera.far)))
     if problem is not None:
         section.fail("far", problem)
     problem = check_target(camera.eye, camera.target)
@@ -362,10 +366,10 @@ class Section:
 
     def __init__(self, source: str, path: str, value: object, keys: Sequence[str]) -> None:
         if not isinstance(value, dict):
-            _fail(source, path, f"{describe(value)} is not an object; write {{...}} with keys such as "
-                  f"{_quoted(keys[:3])}")
+            _fail(source, path, _("{value} is not an object; write {{...}} with keys such as {keys}").format(
+                value=describe(value), keys=_quoted(keys[:3])))
         for key in value.duplicates if isinstance(value, _JsonObject) else ():
-            _fail(source, _join(path, key), "appears twice in one object; keep one of them")
+            _fail(source, _join(path, key), _("appears twice in one object; keep one of them"))
         for key in value:
             if key not in keys:
                 _fail(source, _join(path, key), unknown_key_rule(key, keys))
@@ -390,7 +394,8 @@ class Section:
             return default
         value = self.values[key]
         if isinstance(value, bool) or not isinstance(value, int):
-            self.fail(key, f"{describe(value)} is not an integer; write a whole number, no decimal point")
+            self.fail(key, _("{value} is not an integer; write a whole number, no decimal point").format(
+                value=describe(value)))
         problem = check(value)
         if problem is not None:
             self.fail(key, problem)
@@ -401,7 +406,8 @@ class Section:
             return default
         value = self.values[key]
         if not isinstance(value, bool):
-            self.fail(key, f"{describe(value)} is not true or false; write true or false (no quotes)")
+            self.fail(key, _("{value} is not true or false; write true or false (no quotes)").format(
+                value=describe(value)))
         return value
 
     def string(self, key: str, default: str) -> str:
@@ -409,12 +415,13 @@ class Section:
             return default
         value = self.values[key]
         if not isinstance(value, str):
-            self.fail(key, f"{describe(value)} is not a string; write text in double quotes")
+            self.fail(key, _("{value} is not a string; write text in double quotes").format(value=describe(value)))
         try:
             value.encode("utf-8")
         except UnicodeEncodeError as error:
-            self.fail(key, f"holds an unpaired UTF-16 surrogate (\\u{ord(value[error.start]):04x}) at "
-                      f"character {error.start}, which UTF-8 cannot store; remove it")
+            self.fail(key, _("holds an unpaired UTF-16 surrogate ({code}) at character {position}, which UTF-8 "
+                             "cannot store; remove it").format(code=f"\\u{ord(value[error.start]):04x}",
+                                                               position=error.start))
         return value
 
     def choice(self, key: str, default: _Choice, allowed: tuple[_Choice, ...]) -> _Choice:
@@ -424,7 +431,8 @@ class Section:
         for option in allowed:
             if isinstance(value, str) and value == option:
                 return option
-        self.fail(key, f"{describe(value)} is not allowed; use one of {_quoted(allowed, quote=chr(34))}")
+        self.fail(key, _("{value} is not allowed; use one of {choices}").format(
+            value=describe(value), choices=_quoted(allowed, quote=chr(34))))
 
     def color(self, key: str, default: list[float]) -> list[float]:
         rgba = self.vector(key, default, (4, 3), _COLOR)
@@ -439,10 +447,11 @@ class Section:
         path = _join(self.path, key)
         value = self.values[key]
         if not isinstance(value, list):
-            _fail(self.source, path, f"{describe(value)} is not an array; write {meaning}")
+            _fail(self.source, path, _("{value} is not an array; write {meaning}").format(
+                value=describe(value), meaning=_(meaning)))
         if len(value) not in lengths:
-            entries = "entry" if len(value) == 1 else "entries"
-            _fail(self.source, path, f"has {len(value)} {entries}; write {meaning}")
+            _fail(self.source, path, ngettext("has {count} entry; write {meaning}", "has {count} entries; write "
+                                              "{meaning}", len(value)).format(count=len(value), meaning=_(meaning)))
         vector = [_number(self.source, f"{path}[{i}]", v) for i, v in enumerate(value)]
         problem = check(vector) if check is not None else None
         if problem is not None:
@@ -453,9 +462,11 @@ class Section:
 def _number(source: str, path: str, value: object, check: _Check | None = None) -> float:
     """A finite JSON number (int or float, never true/false), returned as a float."""
     if isinstance(value, _NonFinite):
-        _fail(source, path, f"{value.text} is not allowed; presets hold finite numbers only, write a number")
+        _fail(source, path, _("{value} is not allowed; presets hold finite numbers only, write a number").format(
+            value=value.text))
     if isinstance(value, bool) or not isinstance(value, (int, float)):
-        _fail(source, path, f"{describe(value)} is not a number; write a number such as 0.5 (no quotes)")
+        _fail(source, path, _("{value} is not a number; write a number such as 0.5 (no quotes)").format(
+            value=describe(value)))
     try:
         number = float(value)
     except OverflowError:
@@ -525,21 +536,22 @@ def save(scene: Scene, path: str | os.PathLike[str]) -> None:
     data = _dumps(scene, source, schema_reference(path)).encode("utf-8")
     folder = os.path.dirname(os.path.realpath(path))
     if not os.path.isdir(folder):
-        _fail(source, "", f"the folder {folder} does not exist; create it or choose another folder")
+        _fail(source, "", _("the folder {folder} does not exist; create it or choose another folder").format(
+            folder=folder))
     try:
         atomic_write_bytes(path, data)
     except OSError as error:
         reason = error.strerror or str(error)
-        rule = _file_problem(error, "not a file to save into; choose another file name") or (
-            f"cannot be written ({reason}); check that the folder is writable and the disk is not full, or "
-            "choose another place")
+        rule = _file_problem(error, _("is {kind}, not a file to save into; choose another file name")) or _(
+            "cannot be written ({reason}); check that the folder is writable and the disk is not full, or choose "
+            "another place").format(reason=reason)
         raise PresetError(source, "", rule) from error
 
 
 def _dumps(scene: Scene, source: str, schema: str) -> str:
     if len(scene.lights) != MAX_LIGHTS:
-        _fail(source, "lights", f"the scene holds {len(scene.lights)} lights; a scene holds exactly "
-              f"{MAX_LIGHTS}")
+        _fail(source, "lights", _("the scene holds {count} lights; a scene holds exactly {lights}").format(
+            count=len(scene.lights), lights=MAX_LIGHTS))
     data = {"$schema": schema, **_scene_to_json(scene)}
     read_scene(source, data)  # the same rules as loading: an illegal value is never written
     return _format_json(data) + "\n"
@@ -629,8 +641,8 @@ def unknown_key_rule(key: str, keys: Sequence[str]) -> str:
         close = [known for known in keys if known.startswith(key.lower())]
         close = close if len(close) == 1 else []
     if close:
-        return f"unknown key; did you mean '{close[0]}'?"
-    return f"unknown key; the keys here are {_quoted(keys)}"
+        return _("unknown key; did you mean '{key}'?").format(key=close[0])
+    return _("unknown key; the keys here are {keys}").format(keys=_quoted(keys))
 
 
 def _quoted(words: Sequence[str], quote: str = "'") -> str:
@@ -650,26 +662,27 @@ def describe(value: object) -> str:
     if isinstance(value, int | float):
         return _number_text(value)
     if isinstance(value, dict):
-        return "an object"
+        return _("an object")
     if isinstance(value, list):
-        return "an array"
-    return f"a {type(value).__name__}"
+        return _("an array")
+    return _("a {type}").format(type=type(value).__name__)
 
 
 def _number_text(value: float) -> str:
     """A number as written: 120 for 120.0, so messages echo what the user typed."""
     if isinstance(value, int) and value.bit_length() > 128:
-        return "a huge integer"
+        return _("a huge integer")
     if isinstance(value, float) and value.is_integer() and abs(value) < 1e16:
         return str(int(value))
     return repr(value)
 
 
 def _file_problem(error: OSError, not_a_file: str) -> str | None:
-    """The rule for a path that is no regular file (`not_a_file` says what to do), or None for other errors."""
+    """The rule for a path that is no regular file (`not_a_file`: the whole rule, translated, with {kind} for
+    what the path is), or None for other errors."""
     if isinstance(error, NotARegularFile):
-        return f"is {error.kind}, {not_a_file}"
+        return not_a_file.format(kind=error.kind)
     if is_symlink_loop(error):
-        return ("is a symbolic link loop (the link leads back to itself); fix or remove the link, or choose the "
-                "file it should point to")
+        return _("is a symbolic link loop (the link leads back to itself); fix or remove the link, or choose the "
+                 "file it should point to")
     return None
