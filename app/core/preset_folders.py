@@ -14,6 +14,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from app.core.files import one_line
+from app.core.i18n import _
 from app.core.presets import is_preset_name
 
 MAX_DEPTH = 4  # folder levels below a preset folder that are searched
@@ -45,11 +46,12 @@ class FolderScan:
     def note(self) -> str | None:
         """One line for the browser when the folder was cut short, else None."""
         if self.full:
-            return one_line(f"Showing the first {self.count} presets of {self.folder} (the browser lists at most "
-                            f"{MAX_PRESETS} presets in {MAX_FOLDERS} folders); split it into smaller folders")
+            return one_line(_("Showing the first {count} presets of {folder} (the browser lists at most {presets} "
+                              "presets in {folders} folders); split it into smaller folders").format(
+                count=self.count, folder=self.folder, presets=MAX_PRESETS, folders=MAX_FOLDERS))
         if self.too_deep:
-            return one_line(f"Folders more than {MAX_DEPTH} levels down in {self.folder} are not searched; move "
-                            "their presets up")
+            return one_line(_("Folders more than {depth} levels down in {folder} are not searched; move their "
+                              "presets up").format(depth=MAX_DEPTH, folder=self.folder))
         return None
 
     def changed(self) -> bool:
