@@ -1,0 +1,360 @@
+"""The exported code as lines of coloured spans for the Code view, and the numbers of the C snippet bound to
+the scene fields they set (`glLightfv(GL_LIGHT0, GL_DIFFUSE, d_cl0)`'s second float: lights[0].diffuse[1]).
+
+Pure core: must not import moderngl, glfw or imgui_bundle. Bindings come from a table keyed on (function,
+pname), read off export_c's text, so a call it does not know stays plain text. A number is bound only where
+the text is the scene's own value: what export_c writes for a switched-off term (d_cli = 0 for diffuse off)
+is GL state derived from the switches, not the scene's value, and stays plain text.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+from typing import Literal
+
+from app.core import export_c
+from app.core.model import (
+    ATTENUATION_KEYS,
+    MAX_MAGNITUDE,
+    SHININESS_RANGE,
+    SPOT_CUTOFF_MAX_CONE,
+    SPOT_EXPONENT_RANGE,
+    Scene,
+    check_attenuation,
+    check_direction,
+    check_numbers,
+    check_position,
+    check_range,
+    check_spot_cutoff,
+)
+
+Kind = Literal["keyword", "gl_name", "number", "comment", "punctuation", "identifier", "string", "space"]
+Rule = Literal["colour", "shininess", "spot_exponent", "spot_cutoff", "attenuation", "position", "direction"]
+KINDS: tuple[Kind, ...] = ("keyword", "gl_name", "number", "comment", "punctuation", "identifier", "string",
+                           "space")
+
+C_KEYWORDS = frozenset((
+    "const", "static", "void", "int", "unsigned", "char", "float", "double", "return", "if", "else", "for",
+    "while", "struct", "sizeof", "GLfloat", "GLdouble", "GLint", "GLuint", "GLenum", "GLboolean",
+))
+GLSL_KEYWORDS = frozenset((
+    "const", "void", "float", "int", "bool", "true", "false", "return", "if", "else", "for", "while", "in", "out",
+    "inout", "uniform", "layout", "flat", "smooth", "struct", "vec2", "vec3", "vec4", "mat3", "mat4", "location",
+))
+
+_TOKEN = re.compile(r"""
+    (?P<comment>/\*.*?\*/|//[^\n]*)
+  | (?P<string>"(?:\\.|[^"\\\n])*")
+  | (?P<preprocessor>\#[ \t]*[A-Za-z_]\w*)
+  | (?P<number>0[xX][0-9A-Fa-f]+|(?:\d+\.\d*|\.\d+|\d+)(?:[eE][+-]?\d+)?[fFuUlL]*)
+  | (?P<word>[A-Za-z_]\w*)
+  | (?P<space>[ \t]+)
+  | (?P<newline>\n)
+  | (?P<other>.)
+""", re.VERBOSE | re.DOTALL)
+_UNARY_AFTER = frozenset("{(,=")  # a '-' after one of these (or at the start) is a number's sign
+COMPONENT_NAMES = {"colour": "RGBA", "position": "xyzw", "direction": "xyz"}
+
+
+# ---- bindings ----
+
+
+@dataclass(frozen=True)
+class Binding:
+    """One number of the snippet and the scene field(s) it sets.
+
+    fields: attribute paths into the scene ("lights[0].diffuse", "material.front.shininess"); two for a
+    GL_FRONT_AND_BACK call, which sets both faces. component: the index into a vector field, None for a scalar.
+    symbol: the spec's symbol with its component ("d_cl0[1]"); gl_name: the pname ("GL_DIFFUSE").
+    low, high: the drag's legal range; speed: its change per pixel.
+    """
+
+    fields: tuple[str, ...]
+    component: int | None
+    rule: Rule
+    symbol: str
+    gl_name: str
+    target: str  # GL_LIGHT0, GL_FRONT, GL_LIGHT_MODEL_AMBIENT
+    low: float
+    high: float
+    speed: float
+
+
+@dataclass(frozen=True)
+class _Parameter:
+    """A (function, pname) the table knows: which field of which owner it sets, by what rule."""
+
+    attribute: str
+    symbol: str  # {i}: the light's number
+    rule: Rule
+    term: str | None  # the term switch that, off, makes export_c write derived GL state instead of the field
+
+
+_COLOUR_RANGE = (-MAX_MAGNITUDE, MAX_MAGNITUDE)  # GL allows any finite real; this app bounds magnitudes
+_RANGES: dict[Rule, tuple[float, float, float]] = {  # low, high, change per pixel
+    "colour": (*_COLOUR_RANGE, 0.005),
+    "shininess": (*SHININESS_RANGE, 0.25),
+    "spot_exponent": (*SPOT_EXPONENT_RANGE, 0.25),
+    "spot_cutoff": (0.0, SPOT_CUTOFF_MAX_CONE, 0.25),
+    "attenuation": (0.0, MAX_MAGNITUDE, 0.005),
+    "position": (*_COLOUR_RANGE, 0.02),
+    "direction": (*_COLOUR_RANGE, 0.02),
+}
+_MATERIAL: dict[str, _Parameter] = {
+    "GL_EMISSION": _Parameter("emission", "e_cm", "colour", "emission"),
+    "GL_AMBIENT": _Parameter("ambient", "a_cm", "colour", None),
+    "GL_DIFFUSE": _Parameter("diffuse", "d_cm", "colour", None),
+    "GL_SPECULAR": _Parameter("specular", "s_cm", "colour", None),
+}
+_SHININESS = _Parameter("shininess", "s_rm", "shininess", None)
+_LIGHT_VECTORS: dict[str, _Parameter] = {
+    "GL_AMBIENT": _Parameter("ambient", "a_cl{i}", "colour", "ambient"),
+    "GL_DIFFUSE": _Parameter("diffuse", "d_cl{i}", "colour", "diffuse"),
+    "GL_SPECULAR": _Parameter("specular", "s_cl{i}", "colour", "specular"),
+    "GL_POSITION": _Parameter("position", "P_pl{i}", "position", None),
+    "GL_SPOT_DIRECTION": _Parameter("spot_direction", "s_dl{i}", "direction", "spot"),
+}
+_LIGHT_SCALARS: dict[str, _Parameter] = {
+    "GL_SPOT_EXPONENT": _Parameter("spot_exponent", "s_rl{i}", "spot_exponent", "spot"),
+    "GL_SPOT_CUTOFF": _Parameter("spot_cutoff", "c_rl{i}", "spot_cutoff", "spot"),
+    "GL_CONSTANT_ATTENUATION": _Parameter("constant_attenuation", "k_0{i}", "attenuation", "attenuation"),
+    "GL_LINEAR_ATTENUATION": _Parameter("linear_attenuation", "k_1{i}", "attenuation", "attenuation"),
+    "GL_QUADRATIC_ATTENUATION": _Parameter("quadratic_attenuation", "k_2{i}", "attenuation", "attenuation"),
+}
+_LIGHT_MODEL_AMBIENT = _Parameter("ambient", "a_cs", "colour", "global_ambient")
+# (function, pname) → what it sets; the owner comes from the call's first argument (a face or a light).
+PARAMETERS: dict[tuple[str, str], _Parameter] = {
+    **{("glMaterialfv", pname): parameter for pname, parameter in _MATERIAL.items()},
+    ("glMaterialf", "GL_SHININESS"): _SHININESS,
+    ("glMaterialfv", "GL_SHININESS"): _SHININESS,
+    ("glLightModelfv", "GL_LIGHT_MODEL_AMBIENT"): _LIGHT_MODEL_AMBIENT,
+    **{("glLightfv", pname): parameter for pname, parameter in _LIGHT_VECTORS.items()},
+    **{("glLightf", pname): parameter for pname, parameter in _LIGHT_SCALARS.items()},
+    **{("glLightfv", pname): parameter for pname, parameter in _LIGHT_SCALARS.items()},
+}
+_FACES = {"GL_FRONT": ("front",), "GL_BACK": ("back",), "GL_FRONT_AND_BACK": ("front", "back")}
+_LIGHT = re.compile(r"GL_LIGHT([0-7])")
+
+
+def _resolve(scene: Scene, path: str) -> tuple[object, str]:
+    """The object holding the last attribute of `path`, and that attribute: "lights[2].diffuse"."""
+    *owners, attribute = path.split(".")
+    owner: object = scene
+    for part in owners:
+        match = re.fullmatch(r"(\w+)\[(\d+)\]", part)
+        owner = getattr(owner, match[1])[int(match[2])] if match else getattr(owner, part)
+    return owner, attribute
+
+
+def _field_value(scene: Scene, path: str, component: int | None) -> float:
+    owner, attribute = _resolve(scene, path)
+    value = getattr(owner, attribute)
+    return float(value if component is None else value[component])
+
+
+def bound_value(scene: Scene, binding: Binding) -> float:
+    """The scene's value of the number (its first field's, for GL_FRONT_AND_BACK)."""
+    return _field_value(scene, binding.fields[0], binding.component)
+
+
+def _rule_problem(rule: Rule, owner: object, attribute: str, new: object) -> str | None:
+    """The rule of app/core/model.py that the new field value breaks, in its own words; None if legal."""
+    if rule == "colour":
+        return check_numbers(new)  # type: ignore[arg-type]
+    if rule == "position":
+        return check_position(new)  # type: ignore[arg-type]
+    if rule == "direction":
+        return check_direction(new)  # type: ignore[arg-type]
+    if rule == "spot_cutoff":
+        return check_spot_cutoff(new)  # type: ignore[arg-type]
+    if rule == "attenuation":
+        k = [new if key == attribute else getattr(owner, key) for key in ATTENUATION_KEYS]
+        return check_attenuation(*k)  # type: ignore[arg-type]
+    low, high = SHININESS_RANGE if rule == "shininess" else SPOT_EXPONENT_RANGE
+    return check_range(new, low, high)  # type: ignore[arg-type]
+
+
+def apply_edit(scene: Scene, binding: Binding, value: float) -> str | None:
+    """Set the bound field(s) of `scene` to `value` if the scene's rules allow it; returns None when set, else
+    the rule broken (and the scene is left as it was)."""
+    changes = []
+    for path in binding.fields:
+        owner, attribute = _resolve(scene, path)
+        old = getattr(owner, attribute)
+        new: object = float(value)
+        if binding.component is not None:
+            new = [float(value) if n == binding.component else v for n, v in enumerate(old)]
+        problem = _rule_problem(binding.rule, owner, attribute, new)
+        if problem is not None:
+            return problem
+        changes.append((owner, attribute, new))
+    for owner, attribute, new in changes:
+        setattr(owner, attribute, new)
+    return None
+
+
+# ---- tokens ----
+
+
+@dataclass
+class Span:
+    """A run of one kind of text on one line; `binding` is set on a number that edits the scene."""
+
+    text: str
+    kind: Kind
+    binding: Binding | None = None
+
+
+@dataclass
+class Code:
+    """Text as lines of spans; joining every line's spans with newlines gives the text back."""
+
+    text: str
+    lines: list[list[Span]] = field(default_factory=list)
+
+    def bound(self) -> list[Span]:
+        """Every bound number, in reading order."""
+        return [span for line in self.lines for span in line if span.binding is not None]
+
+
+def tokenise(text: str, keywords: frozenset[str] = C_KEYWORDS) -> list[Span]:
+    """C or GLSL text as a flat list of spans, newlines as "space" spans of "\\n" (a comment that runs over
+    lines is one span here). gl*/GL_*/gl_* words are GL names, `keywords` and #directives are keywords."""
+    spans: list[Span] = []
+    significant = ""  # the last non-space text, to tell a sign from a minus
+    for match in _TOKEN.finditer(text):
+        kind, token = match.lastgroup, match[0]
+        if kind == "number" and spans and spans[-1].text == "-" and (not significant or significant in _UNARY_AFTER):
+            spans.pop()
+            token = "-" + token
+        elif kind == "other" and token == "-":
+            spans.append(Span(token, "punctuation"))
+            continue  # `significant` stays what came before the '-'
+        if kind in ("space", "newline"):
+            spans.append(Span(token, "space"))
+            continue
+        significant = token
+        if kind == "word":
+            is_gl = re.match(r"gl[A-Z_]|GL_", token) is not None
+            spans.append(Span(token, "gl_name" if is_gl else "keyword" if token in keywords else "identifier"))
+        elif kind == "preprocessor":
+            spans.append(Span(token, "keyword"))
+        elif kind == "other":
+            spans.append(Span(token, "punctuation"))
+        else:
+            spans.append(Span(token, kind))  # type: ignore[arg-type]
+    return spans
+
+
+def _as_lines(spans: list[Span]) -> list[list[Span]]:
+    lines: list[list[Span]] = [[]]
+    for span in spans:
+        parts = span.text.split("\n")
+        for n, part in enumerate(parts):
+            if n:
+                lines.append([])
+            if part:
+                lines[-1].append(Span(part, span.kind, span.binding))
+    if lines and not lines[-1]:
+        lines.pop()  # the text's final newline
+    return lines
+
+
+def _calls(spans: list[Span]) -> list[tuple[str, list[list[int]]]]:
+    """Every `glName(arg, arg, ...)`: its name and each argument as indices of its significant spans."""
+    significant = [n for n, span in enumerate(spans) if span.kind not in ("space", "comment")]
+    calls = []
+    for position, n in enumerate(significant[:-1]):
+        if spans[n].kind != "gl_name" or spans[significant[position + 1]].text != "(":
+            continue
+        arguments: list[list[int]] = [[]]
+        depth = 0
+        for m in significant[position + 2:]:
+            text = spans[m].text
+            if text == ")" and depth == 0:
+                calls.append((spans[n].text, arguments))
+                break
+            depth += {"(": 1, "{": 1, ")": -1, "}": -1}.get(text, 0)
+            if text == "," and depth == 0:
+                arguments.append([])
+            else:
+                arguments[-1].append(m)
+    return calls
+
+
+def _arrays(spans: list[Span]) -> dict[str, list[int]]:
+    """`NAME[] = {n, n, ...}`: each array's name and the indices of its number spans."""
+    significant = [n for n, span in enumerate(spans) if span.kind not in ("space", "comment")]
+    texts = [spans[n].text for n in significant]
+    arrays: dict[str, list[int]] = {}
+    for position, n in enumerate(significant):
+        if spans[n].kind == "identifier" and texts[position + 1:position + 5] == ["[", "]", "=", "{"]:
+            numbers = []
+            for m in significant[position + 5:]:
+                if spans[m].text == "}":
+                    break
+                if spans[m].kind == "number":
+                    numbers.append(m)
+            arrays[spans[n].text] = numbers
+    return arrays
+
+
+def _owner_paths(function: str, target: str) -> tuple[str, ...] | None:
+    """The scene paths a call's first argument names: a face's material, a light, or the light model."""
+    if function.startswith("glMaterial"):
+        faces = _FACES.get(target)
+        return None if faces is None else tuple(f"material.{face}" for face in faces)
+    if function.startswith("glLightModel"):
+        return ("light_model",)
+    match = _LIGHT.fullmatch(target)
+    return None if match is None else (f"lights[{match[1]}]",)
+
+
+def _bind(scene: Scene, spans: list[Span]) -> None:
+    """Set the binding of every number of a known (function, pname) that is the scene's own value."""
+    arrays = _arrays(spans)
+    for function, arguments in _calls(spans):
+        # glLightModel*(pname, value); glLight*(light, pname, value); glMaterial*(face, pname, value)
+        names = 1 if function.startswith("glLightModel") else 2
+        if len(arguments) != names + 1 or any(len(argument) != 1 for argument in arguments):
+            continue
+        target, pname = spans[arguments[0][0]].text, spans[arguments[names - 1][0]].text
+        parameter = PARAMETERS.get((function, pname))
+        owners = _owner_paths(function, target)
+        if parameter is None or owners is None:
+            continue
+        if parameter.term is not None and not getattr(scene.terms, parameter.term):
+            continue  # export_c wrote the switch's GL state (0, 1-0-0 or 180), not the scene's field
+        value_span = arguments[names][0]
+        vector = function.endswith("v")
+        numbers = arrays.get(spans[value_span].text, []) if vector else [value_span]
+        light = _LIGHT.fullmatch(target)
+        symbol = parameter.symbol.format(i=light[1] if light else "")
+        low, high, speed = _RANGES[parameter.rule]
+        fields = tuple(f"{owner}.{parameter.attribute}" for owner in owners)
+        scalar = parameter.rule in ("shininess", "spot_exponent", "spot_cutoff", "attenuation")
+        for component, n in enumerate(numbers):
+            if spans[n].kind != "number":
+                continue
+            binding = Binding(fields, None if scalar else component, parameter.rule,
+                              symbol if scalar else f"{symbol}[{component}]", pname, target, low, high, speed)
+            try:
+                values = {_field_value(scene, path, binding.component) for path in fields}
+            except (IndexError, TypeError):
+                continue  # more numbers than the field has components: not what the table says
+            if len(values) == 1 and export_c.c_float(values.pop()) == spans[n].text:
+                spans[n].binding = binding
+
+
+def c_code(scene: Scene) -> Code:
+    """export_c.c_snippet(scene) as lines of spans, its scene parameters bound."""
+    text = export_c.c_snippet(scene)
+    spans = tokenise(text, C_KEYWORDS)
+    _bind(scene, spans)
+    return Code(text, _as_lines(spans))
+
+
+def glsl_code(text: str) -> Code:
+    """GLSL source as lines of spans (nothing bound: its numbers are derived from the scene)."""
+    return Code(text, _as_lines(tokenise(text, GLSL_KEYWORDS)))

@@ -1,0 +1,176 @@
+"""The Code view's tokens and live numbers (app/core/code_tokens.py), without a window: every bound number of
+the C snippet is the scene value it claims, an edit through it changes exactly that field, and the numbers
+export_c derives from the term switches stay plain text."""
+
+from __future__ import annotations
+
+import dataclasses
+import re
+
+import pytest
+
+from app.core import code_tokens, export_c, presets
+from app.core.code_tokens import Binding, apply_edit, bound_value, c_code, glsl_code, tokenise
+from app.core.export_glsl import glsl_pair
+from app.core.model import TERM_NAMES, Scene, opengl_defaults
+from tests.conftest import PRESETS
+
+SHIPPED = sorted([*PRESETS.glob("lessons/*.json"), *PRESETS.glob("materials/*/*.json"),
+                  PRESETS / "opengl-defaults.json"])
+
+
+def _leaves(value: object, path: str = "") -> dict[str, object]:
+    """Every scalar of a scene by its path ("lights[0].diffuse[1]")."""
+    if dataclasses.is_dataclass(value):
+        return {k: v for f in dataclasses.fields(value) for k, v in
+                _leaves(getattr(value, f.name), f"{path}.{f.name}" if path else f.name).items()}
+    if isinstance(value, list):
+        return {k: v for n, item in enumerate(value) for k, v in _leaves(item, f"{path}[{n}]").items()}
+    return {path: value}
+
+
+def changed_paths(before: Scene, after: Scene) -> set[str]:
+    old, new = _leaves(before), _leaves(after)
+    return {path for path in old if old[path] != new[path]}
+
+
+def claimed_paths(binding: Binding) -> set[str]:
+    suffix = "" if binding.component is None else f"[{binding.component}]"
+    return {path + suffix for path in binding.fields}
+
+
+def numbers(scene: Scene) -> list[tuple[int, code_tokens.Span]]:
+    """Every number span of the snippet with its line number."""
+    return [(n, span) for n, line in enumerate(c_code(scene).lines) for span in line if span.kind == "number"]
+
+
+def derived_lines(text: str) -> set[int]:
+    """The lines whose numbers export_c derives instead of copying a scene field: a call its comment marks as
+    a switched-off term's GL state ("0 here: the app's … term is off"), with the array it reads; the #define
+    of a GL 1.2 token and the function's view[16] parameter."""
+    lines = text.split("\n")
+    derived = {n for n, line in enumerate(lines) if line.startswith("#define") or "view[16]" in line}
+    for n, line in enumerate(lines):
+        if "0 here: the app's" in line:
+            derived.add(n)
+            array = re.search(r", (\w+)\);", line)
+            if array is not None and n > 0 and f" {array[1]}[] = " in lines[n - 1]:
+                derived.add(n - 1)
+    return derived
+
+
+def variants(path) -> list[Scene]:
+    """The preset as shipped, and with each term switched off in turn."""
+    scene = presets.load(path)
+    found = [scene]
+    for term in TERM_NAMES:
+        off = scene.copy()
+        setattr(off.terms, term, False)
+        found.append(off)
+    return found
+
+
+def test_the_spans_give_the_text_back_and_have_a_kind_each() -> None:
+    scene = presets.load(PRESETS / "lessons" / "10-spot-per-fragment.json")
+    for code in (c_code(scene), glsl_code(glsl_pair(scene)[1])):
+        assert "\n".join("".join(span.text for span in line) for line in code.lines) + "\n" == code.text
+        assert {span.kind for line in code.lines for span in line} <= set(code_tokens.KINDS)
+
+
+def test_kinds_of_a_c_line() -> None:
+    spans = [s for s in tokenise("    glLightf(GL_LIGHT0, GL_SPOT_CUTOFF, -30.0f);  /* c_rl0 */") if s.kind != "space"]
+    assert [(s.text, s.kind) for s in spans] == [
+        ("glLightf", "gl_name"), ("(", "punctuation"), ("GL_LIGHT0", "gl_name"), (",", "punctuation"),
+        ("GL_SPOT_CUTOFF", "gl_name"), (",", "punctuation"), ("-30.0f", "number"), (")", "punctuation"),
+        (";", "punctuation"), ("/* c_rl0 */", "comment")]
+    spans = [s for s in tokenise('static const GLfloat x = a - 1e-06f; "s"') if s.kind != "space"]
+    assert [(s.text, s.kind) for s in spans] == [
+        ("static", "keyword"), ("const", "keyword"), ("GLfloat", "keyword"), ("x", "identifier"),
+        ("=", "punctuation"), ("a", "identifier"), ("-", "punctuation"), ("1e-06f", "number"),
+        (";", "punctuation"), ('"s"', "string")]
+
+
+def test_a_comment_over_lines_is_comment_on_each_line() -> None:
+    code = code_tokens.Code("", code_tokens._as_lines(tokenise("/* one\n * two */ x\n")))
+    assert [[(s.text, s.kind) for s in line] for line in code.lines] == [
+        [("/* one", "comment")], [(" * two */", "comment"), (" ", "space"), ("x", "identifier")]]
+
+
+@pytest.mark.parametrize("path", SHIPPED, ids=lambda p: p.stem)
+def test_every_bound_number_is_the_scene_value_it_claims(path) -> None:
+    for scene in variants(path):
+        code = c_code(scene)
+        assert code.text == export_c.c_snippet(scene)
+        for span in code.bound():
+            assert span.text == export_c.c_float(bound_value(scene, span.binding)), span.binding
+            for field in span.binding.fields:
+                single = dataclasses.replace(span.binding, fields=(field,))
+                assert bound_value(scene, single) == bound_value(scene, span.binding)
+
+
+@pytest.mark.parametrize("path", SHIPPED, ids=lambda p: p.stem)
+def test_unbound_numbers_are_exactly_those_export_c_derives(path) -> None:
+    for scene in variants(path):
+        derived = derived_lines(export_c.c_snippet(scene))
+        for line, span in numbers(scene):
+            assert (span.binding is None) == (line in derived), (line, span.text, scene.terms)
+
+
+@pytest.mark.parametrize("path", SHIPPED, ids=lambda p: p.stem)
+def test_an_edit_changes_exactly_its_field_and_the_code_follows(path) -> None:
+    scene = presets.load(path)
+    for n, span in enumerate(c_code(scene).bound()):
+        binding = span.binding
+        edited = scene.copy()
+        old = bound_value(scene, binding)
+        new = old + 0.125 if old + 0.125 <= binding.high else old - 0.125
+        if binding.rule == "attenuation" and old == 0.0:
+            new = 0.125
+        assert apply_edit(edited, binding, new) is None, binding
+        assert changed_paths(scene, edited) == claimed_paths(binding)
+        assert bound_value(edited, binding) == new
+        after = [s for s in c_code(edited).bound() if s.binding == binding]
+        assert [s.text for s in after] == [export_c.c_float(new)], (n, binding)
+
+
+def test_front_and_back_edit_both_faces() -> None:
+    scene = opengl_defaults()
+    scene.light_model.two_side = True
+    for face in (scene.material.front, scene.material.back):
+        face.shininess = 20.0
+    (shininess,) = [s for s in c_code(scene).bound() if s.binding.gl_name == "GL_SHININESS"]
+    assert shininess.binding.target == "GL_FRONT_AND_BACK"
+    assert apply_edit(scene, shininess.binding, 64.0) is None
+    assert scene.material.front.shininess == scene.material.back.shininess == 64.0
+
+
+def test_refused_edits_leave_the_scene_and_say_why() -> None:
+    scene = opengl_defaults()
+    scene.material.front.shininess = 20.0
+    scene.lights[0].position = [0.0, 0.0, 0.0, 1.0]
+    scene.lights[0].spot_cutoff = 30.0
+    scene.lights[0].linear_attenuation = 0.5
+    scene.lights[0].constant_attenuation = 0.0
+    bound = {s.binding.symbol: s.binding for s in c_code(scene).bound()}
+    before = scene.copy()
+    assert "0–128" in (apply_edit(scene, bound["s_rm"], 200.0) or "")
+    assert "0–90" in (apply_edit(scene, bound["c_rl0"], 95.0) or "")
+    assert "all 0" in (apply_edit(scene, bound["k_10"], 0.0) or "")
+    assert "finite" in (apply_edit(scene, bound["P_pl0[3]"], float("nan")) or "")
+    assert scene == before
+    assert bound["s_rm"].low == 0.0 and bound["s_rm"].high == 128.0
+
+
+def test_a_call_the_table_does_not_know_is_plain_text() -> None:
+    text = "    glMaterialf(GL_FRONT, GL_SOMETHING_NEW, 2.0f);\n    glNormal3f(0.0f, 1.0f, 0.0f);\n"
+    spans = tokenise(text)
+    code_tokens._bind(opengl_defaults(), spans)
+    assert all(span.binding is None for span in spans)
+    assert [span.text for span in spans if span.kind == "number"] == ["2.0f", "0.0f", "1.0f", "0.0f"]
+
+
+def test_glsl_is_coloured_and_has_no_bindings() -> None:
+    vertex, fragment = glsl_pair(opengl_defaults())
+    code = glsl_code(fragment)
+    kinds = {span.text: span.kind for line in code.lines for span in line}
+    assert kinds["vec3"] == "keyword" and kinds["#version"] == "keyword" and code.bound() == []
