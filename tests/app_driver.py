@@ -1196,15 +1196,14 @@ def scenario_figures(ctx: Context, app: LightingLab, out: Path, checks: Checks) 
 
         glfw.set_window_size(app.glfw_window(), 1600, 900)
         settle(ctx, 6)
+        testing.capture(ctx, str(out / "resized.png"))  # the first capture after a resize shows the old frame
     app.state.document.replace_scene(figures_scene())
     settle(ctx)
     modes = viewport(app).modes
 
-    ctx.set_ref("//###Viewport")
-    ctx.combo_click("##picture/###split")
-    ctx.set_ref("")
+    ctx.menu_click("//##MainMenuBar/###Picture/###picture.split")
     settle(ctx, 4)
-    checks.check(app.state.views.picture == "split", "the toolbar's Picture combo shows the split")
+    checks.check(app.state.views.picture == "split", "Picture > per vertex | per fragment shows the split")
     checks.check(modes.split_sides is not None and modes.largest > 0,
                  f"per vertex and per fragment differ on a coarse sphere: {modes.largest}/255")
     size = viewport(app).size if modes.split_sides is None else modes.split_sides[0].shape[1::-1]
@@ -1221,9 +1220,6 @@ def scenario_figures(ctx: Context, app: LightingLab, out: Path, checks: Checks) 
 
     shown = shown_texture(ctx, app)
     checks.check(sides_are(shown, 0.5), "left of the divider is the per-vertex render, right of it the per-fragment")
-    if shots:
-        settle(ctx, 6)
-        testing.capture(ctx, str(out / "app-split.png"))
     before = modes.renders
     renders = drag_divider(ctx, app, 0.25)
     position = app.state.views.split.position
@@ -1242,9 +1238,7 @@ def scenario_figures(ctx: Context, app: LightingLab, out: Path, checks: Checks) 
                  and not np.array_equal(difference, shown), "the difference toggle shows |per vertex − per fragment|")
     ctx.item_click("//###Viewport/###split.difference")
 
-    ctx.set_ref("//###Viewport")
-    ctx.combo_click("##picture/###student-rule")
-    ctx.set_ref("")
+    ctx.menu_click("//##MainMenuBar/###Picture/###picture.student-rule")
     settle(ctx, 4)
     comparison = modes.comparison
     checks.check(comparison is not None and comparison.largest > 20,
@@ -1316,6 +1310,8 @@ def scenario_figures(ctx: Context, app: LightingLab, out: Path, checks: Checks) 
 
     app.state.views.picture = "normal"
     app.state.scene.lights[0].position = [0.5, 0.6, 1.0, 0.0]  # from the front: every term shows
+    app.state.scene.lights[0].ambient = [0.15, 0.15, 0.3, 1.0]
+    app.state.scene.material.front.emission = [0.12, 0.04, 0.0, 1.0]
     ctx.window_focus("//###Decomposition")
     settle(ctx, 4)
     view = app.view("Decomposition")
@@ -1339,13 +1335,16 @@ def scenario_figures(ctx: Context, app: LightingLab, out: Path, checks: Checks) 
     app.state.scene.terms.diffuse = True
 
     app.state.scene.lights[1].diffuse = [2.0, 2.0, 2.0, 1.0]
-    ctx.set_ref("//###Viewport")
-    ctx.combo_click("##picture/###clamp")
-    ctx.set_ref("")
+    ctx.menu_click("//##MainMenuBar/###Picture/###picture.clamp")
     settle(ctx, 4)
     checks.check(0.0 < modes.share < 1.0, f"the clamp overlay's share of clamped pixels: {modes.share:.1%}")
     if shots:
         testing.capture(ctx, str(out / "app-clamp.png"))
+        app.state.document.replace_scene(figures_scene())
+        app.state.views.split = dataclasses.replace(app.state.views.split, position=0.5)
+        ctx.menu_click("//##MainMenuBar/###Picture/###picture.split")
+        settle(ctx, 6)
+        testing.capture(ctx, str(out / "app-split.png"))
 
 
 SCENARIOS: dict[str, Callable[[Context, LightingLab, Path, Checks], None]] = {

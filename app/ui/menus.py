@@ -1,4 +1,4 @@
-"""The menu bar: File, Edit, Terms, Presets, View and Help, from the command table (app/ui/commands.py) plus
+"""The menu bar: File, Edit, Terms, Presets, View, Picture and Help, from the command table (app/ui/commands.py) plus
 the lists that change: recent files, the preset folders (from the browser's cache), the UI scales.
 
 UI layer.
@@ -14,6 +14,7 @@ from app.core import actions
 from app.core.files import one_line
 from app.core.i18n import LANGUAGES, lesson_text, tr_id
 from app.ui import commands, window
+from app.ui.views import figure_modes
 from app.ui.views.browser import PresetBrowser, group_title, preset_sources
 
 if TYPE_CHECKING:
@@ -47,6 +48,9 @@ def show_menus(app: LightingLab) -> None:
                     settings.ui_scale = scale
                     app.state.document.save_session()
             imgui.end_menu()
+        imgui.end_menu()
+    if imgui.begin_menu(tr_id("Picture", "Picture")):
+        figure_modes.picture_menu(app.state)
         imgui.end_menu()
     if imgui.begin_menu(commands.menu_label("Help")):
         commands.menu_items(app, "Help")

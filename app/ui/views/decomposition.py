@@ -138,9 +138,10 @@ class DecompositionView:
         for index, shown in enumerate(self.shown):
             row, column = divmod(index, columns)
             x, y = origin.x + column * (side + gap), origin.y + row * cell
-            lines = [part for number, words in enumerate(shown.lines)
-                     for part in wrap_lines(words, side, lambda s: imgui.calc_text_size(s).x)[:2]]
-            symbol_lines = len(wrap_lines(shown.lines[0], side, lambda s: imgui.calc_text_size(s).x)[:2])
+            symbol = wrap_lines(shown.lines[0], side, lambda s: imgui.calc_text_size(s).x)[:2]
+            symbol_lines = len(symbol)
+            lines = symbol + [part for words in shown.lines[1:]
+                              for part in wrap_lines(words, side, lambda s: imgui.calc_text_size(s).x)]
             for number, words in enumerate(lines[:4]):
                 draw.add_text(imgui.ImVec2(x, y + number * line), colour if number < symbol_lines else muted, words)
             imgui.set_cursor_screen_pos(imgui.ImVec2(x, y + label_height))

@@ -271,8 +271,10 @@ class PictureModes:
             return [[_("GL's equation (GL 2.1 §2.14.1)"), "c", shading],
                     [_("the textbook formula"), "I_λ", shading], difference]
         name = state.compare_a_name
-        return [["A: " + name, _("a copy, not edited"), shading], ["B: " + _("the scene"), _("as it is now"), shading],
-                difference]
+        kept = state.compare_a
+        a_shading = shading if kept is None else shading_word(state.lens.shading or kept.view.shading)
+        return [["A: " + name, _("a copy, not edited"), a_shading],
+                ["B: " + _("the scene"), _("as it is now"), shading], difference]
 
     def _beside(self, panels: list[Panel], columns: int, size: tuple[int, int], gap: float, label_height: float
                 ) -> None:
@@ -394,26 +396,11 @@ def _orbit(state: LabState, viewport: object, hovered: bool) -> None:
     viewport._mouse(state.scene.camera, viewport.drag_button is not None)
 
 
-def picture_combo(state: LabState, width: float) -> None:
-    """The 3D view's toolbar combo: which picture it shows."""
-    views = state.views
-    imgui.set_next_item_width(width)
-    if imgui.begin_combo("##picture", picture_label(views.picture)):
-        for mode in PICTURES:
-            if imgui.selectable(f"{_(PICTURE_NAMES[mode])}###{mode}", views.picture == mode)[0]:
-                choose(state, mode)
-        imgui.end_combo()
-    imgui.set_item_tooltip(_("What the 3D view shows: the lit picture, or one of the side-by-side views. The "
-                             "Picture view says what each shows and holds its settings."))
-
-
-def picture_label(mode: Picture) -> str:
-    return _("picture: {name}").format(name=_(PICTURE_NAMES[mode]))
-
-
-def picture_combo_width() -> float:
-    return (max(imgui.calc_text_size(picture_label(mode)).x for mode in PICTURES)
-            + imgui.get_frame_height() + 2 * imgui.get_style().frame_padding.x)
+def picture_menu(state: LabState) -> None:
+    """The menu bar's Picture menu: what the 3D view shows, the lit picture or one of the side-by-side views."""
+    for mode in PICTURES:
+        if imgui.menu_item(f"{_(PICTURE_NAMES[mode])}###picture.{mode}", "", state.views.picture == mode)[0]:
+            choose(state, mode)
 
 
 def choose(state: LabState, mode: Picture) -> None:
@@ -431,7 +418,13 @@ def mode_row(state: LabState) -> None:
     """The settings a teacher reaches for while showing a mode, in a row over its pictures."""
     views = state.views
     mode = views.picture
+    back = _("Back to the lit picture")
+    if imgui.button(f"{back}###picture.back"):
+        views.picture = "normal"
+    imgui.set_item_tooltip(_("{mode} is shown; the Picture menu and the Picture view choose another.").format(
+        mode=_(PICTURE_NAMES[mode])))
     if mode == "split":
+        same_line_if_fits(11 * imgui.get_font_size())
         _side_combo(state, "left", _("left"))
         same_line_if_fits(10 * imgui.get_font_size())
         _side_combo(state, "right", _("right"))
@@ -440,6 +433,7 @@ def mode_row(state: LabState) -> None:
         _changed, views.split_difference = imgui.checkbox(f"{text}###split.difference", views.split_difference)
         imgui.set_item_tooltip(_("Show where and by how much the two sides differ, instead of the two sides."))
     elif mode == "compare":
+        same_line_if_fits(imgui.calc_text_size(_("Keep as A")).x + 2 * imgui.get_style().frame_padding.x)
         compare_buttons(state)
 
 
@@ -493,17 +487,19 @@ class PictureView:
         shading = shading_word(state.shading)
         mode = views.picture
         if mode == "normal":
-            wrapped(_("The 3D view shows the lit picture, {shading}. Choose another picture here or in its "
-                      "toolbar (picture: …).").format(shading=shading))
+            wrapped(_("The 3D view shows the lit picture, {shading}. Choose another picture here or in the Picture "
+                      "menu.").format(shading=shading))
         elif mode == "clamp":
             wrapped(_("Drawn {shading}: the stripes mark the pixels where some channel of c_pri + c_sec lies outside "
                       "[0, 1] before GL clamps it: magenta above 1, cyan below 0 (GL 2.1 §2.14.6, §3.9). Per "
-                      "vertex, the sums are the vertices' interpolated.").format(shading=shading))
+                      "vertex, the sum marked is the vertices' sums interpolated across each triangle.").format(
+                shading=shading))
         elif mode == "split":
             self._split(state)
         elif mode == "student-rule":
-            wrapped(_("Left, GL's rule: f_i = 1 where n⊙VP_pli ≠ 0, else 0 (GL 2.1 eq. 2.2). Middle, the student's "
-                      "rule, which is wrong: f_i keyed on n⊙ĥ_i. Both drawn {shading}.").format(shading=shading))
+            wrapped(_("First picture, GL's rule: f_i = 1 where n⊙VP_pli ≠ 0, else 0 (GL 2.1 eq. 2.2). Second, the "
+                      "student's rule, which is wrong: f_i keyed on n⊙ĥ_i. Both drawn {shading}; the third is their "
+                      "difference.").format(shading=shading))
             wrapped(_("The wrong rule lights a highlight where the light is behind the surface (n·VP_pli ≤ 0) "
                       "but n·ĥ_i > 0."))
         elif mode == "phong":
@@ -569,9 +565,9 @@ class PictureView:
             options = dataclasses.replace(options, additions=TEXTBOOK.additions)
         same_line_if_fits(14 * imgui.get_font_size())
         if imgui.button(_("All: GL's equation") + "###phong.all"):
-            options = dataclasses.replace(options, additions=ALL_ADDITIONS.additions)
-        wrapped(_("With every addition on and the half vector, the middle picture is GL's and the difference is "
-                  "black."), disabled=True)
+            options = ALL_ADDITIONS  # every addition, the half vector, f_att not clamped
+        wrapped(_("With every addition on, the half vector and f_att not clamped, the second picture is GL's and "
+                  "the difference is black."), disabled=True)
         views.phong = options
 
     def _compare(self, state: LabState) -> None:
@@ -580,8 +576,9 @@ class PictureView:
             wrapped(_("Nothing to compare with yet: press Keep as A to keep the scene as it is now, then edit it "
                       "(B); or read A from a preset file."))
             return
-        wrapped(_("A: {name}; B: the scene. Both drawn {shading}, each with its own camera.").format(
-            name=state.compare_a_name, shading=shading_word(state.shading)))
+        wrapped(_("A: {name}, drawn {a_shading}; B: the scene, drawn {b_shading}; each with its own camera.").format(
+            name=state.compare_a_name, a_shading=shading_word(state.lens.shading or state.compare_a.view.shading),
+            b_shading=shading_word(state.shading)))
         imgui.set_next_item_width(12 * imgui.get_font_size())
         compare = state.views.compare
         if compare.mode == "wipe":

@@ -604,11 +604,6 @@ def toolbar(state: LabState) -> None:
                 lens.selected_light = index
         imgui.end_combo()
     imgui.set_item_tooltip(_("Drag the gizmo in the view to move this light's position."))
-    from app.ui.views import figure_modes
-
-    width = figure_modes.picture_combo_width()
-    next_item(width)
-    figure_modes.picture_combo(state, width)
 
 
 OBJECT_NAMES = {"sphere": N_("sphere"), "teapot": N_("teapot"), "torus": N_("torus"), "cube": N_("cube"),
