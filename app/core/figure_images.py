@@ -67,7 +67,7 @@ def font(size: int, symbols: bool = False) -> ImageFont.FreeTypeFont | ImageFont
 @lru_cache(maxsize=8)
 def _cmap(path: Path) -> frozenset[int]:
     """The code points `path`'s font has a glyph for (fontTools' best cmap), read once."""
-    from fontTools.ttLib import TTFont
+    from fontTools.ttLib import TTFont  # type: ignore[import-untyped]
 
     with TTFont(str(path), lazy=True) as face:
         return frozenset(face.getBestCmap())
@@ -80,18 +80,20 @@ def _hangul_font(size: int) -> ImageFont.FreeTypeFont:
 
 def font_runs(text: str, symbols: bool = False) -> list[tuple[str, Path | None]]:
     """`text` cut into runs, each with the font file that draws it: the line's own font (DroidSans for words,
-    Latin Modern Math for symbols) wherever it has the character, else the shipped Korean subset
-    (HANGUL_FONT) where that has it (Hangul: DroidSans has none, so Korean words would be tofu). None: Pillow's
-    default font, when imgui-bundle's fonts are not found."""
-    primary = _font_files()[1 if symbols else 0]
+    Latin Modern Math for symbols) wherever it has the character, else the other of the two, else the shipped
+    Korean subset (HANGUL_FONT: DroidSans has no Hangul, so Korean words would be tofu), in that order; a
+    character none has stays with the line's font. None: Pillow's default font, when imgui-bundle's fonts are
+    not found."""
+    words, maths = _font_files()
+    primary, other = (maths, words) if symbols else (words, maths)
     if primary is None:
         return [(text, None)] if text else []
-    own = _cmap(primary)
-    korean = _cmap(HANGUL_FONT) if HANGUL_FONT.is_file() else frozenset()
+    chain = [path for path in (primary, other, HANGUL_FONT) if path is not None and path.is_file()]
     runs: list[tuple[str, Path | None]] = []
     for character in text:
         code = ord(character)
-        chosen = HANGUL_FONT if code not in own and code in korean else primary
+        chosen = next((path for path in chain if code in _cmap(path)), primary) if code not in _cmap(primary) \
+            else primary
         if runs and runs[-1][1] == chosen:
             runs[-1] = (runs[-1][0] + character, chosen)
         else:
@@ -100,7 +102,13 @@ def font_runs(text: str, symbols: bool = False) -> list[tuple[str, Path | None]]
 
 
 def _face(path: Path | None, size: int, symbols: bool) -> ImageFont.FreeTypeFont | ImageFont.ImageFont:
-    return _hangul_font(size) if path == HANGUL_FONT else font(size, symbols)
+    """The font of a run at `size` px (font_runs' path)."""
+    words, maths = _font_files()
+    if path == HANGUL_FONT:
+        return _hangul_font(size)
+    if path is not None and path == (words if symbols else maths):
+        return font(size, not symbols)
+    return font(size, symbols)
 
 
 def draw_text(draw: ImageDraw.ImageDraw, xy: tuple[float, float], text: str, size: int, symbols: bool,
