@@ -1347,6 +1347,109 @@ def scenario_figures(ctx: Context, app: LightingLab, out: Path, checks: Checks) 
         testing.capture(ctx, str(out / "app-split.png"))
 
 
+def live_number(ctx: Context, key: str) -> imgui.ImVec2:
+    """The middle of the Code view's live number `key` ("GL_FRONT.GL_SHININESS.s_rm") on screen."""
+    rect = ctx.item_info(f"//###Code/**/##{key}").rect_full
+    return imgui.ImVec2((rect.min.x + rect.max.x) / 2, (rect.min.y + rect.max.y) / 2)
+
+
+def scenario_code(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> None:
+    """The Code view: drag a live number of the C calls sideways, the scene and the text follow, Ctrl+Z undoes
+    the whole drag; Ctrl+click types one; Copy puts each tab's text on the clipboard; the code is made again only
+    when the scene changes. At 1600×900 it writes the README's picture (app-code.png)."""
+    import glfw
+
+    from app.core import export_c, export_glsl
+    from app.ui.views.code import CodeView
+
+    scene = opengl_defaults()
+    scene.material.front.specular, scene.material.front.shininess = [0.6, 0.6, 0.6, 1.0], 20.0
+    scene.lights[0].diffuse = [0.9, 0.8, 0.7, 1.0]
+    app.state.document.replace_scene(scene)
+    ctx.window_focus("//###Code")
+    settle(ctx, 4)
+    view = app.view("Code")
+    assert isinstance(view, CodeView)
+    shininess, red = "GL_FRONT.GL_SHININESS.s_rm", "GL_LIGHT0.GL_DIFFUSE.d_cl0[0]"
+    checks.check(ctx.item_exists(f"//###Code/**/##{shininess}") and ctx.item_exists(f"//###Code/**/##{red}"),
+                 "the C tab shows s_rm and d_cl0's red as live numbers")
+    made = view.regenerations
+    settle(ctx, 6)
+    checks.check(view.regenerations == made, f"idle frames make no code: {made} → {view.regenerations}")
+
+    before = app.state.scene.material.front.shininess
+    start = live_number(ctx, shininess)
+    ctx.mouse_move_to_pos(start)
+    settle(ctx, 2)
+    ctx.mouse_down(0)
+    active = []
+    for step in range(1, 9):
+        ctx.mouse_move_to_pos(imgui.ImVec2(start.x + 6 * step, start.y))
+        settle(ctx, 1)
+        active.append(imgui.is_any_item_active())
+    ctx.mouse_up(0)
+    settle(ctx, 3)
+    dragged = app.state.scene.material.front.shininess
+    text = view.c_code(app.state.scene).text
+    checks.check(all(active), f"while dragged the number is ImGui's active item, so no undo step is cut: {active}")
+    checks.check(before < dragged <= 128.0, f"dragging s_rm right raised it: {before} → {dragged}")
+    checks.check(f"GL_SHININESS, {export_c.c_float(dragged)});" in text and text == export_c.c_snippet(
+        app.state.scene), f"the C text shows the new s_rm {export_c.c_float(dragged)}")
+    ctx.key_press(chord(imgui.Key.z, imgui.Key.mod_ctrl))
+    settle(ctx, 3)
+    checks.check(app.state.scene.material.front.shininess == before, "one Ctrl+Z undid the whole drag")
+    checks.check(f"GL_SHININESS, {export_c.c_float(before)});" in view.c_code(app.state.scene).text,
+                 "and the C text shows s_rm as before")
+
+    ctx.item_input_value(f"//###Code/**/##{red}", 0.25)
+    settle(ctx, 3)
+    checks.check(app.state.scene.lights[0].diffuse == [0.25, 0.8, 0.7, 1.0],
+                 f"Ctrl+click and typing set d_cl0's red: {app.state.scene.lights[0].diffuse}")
+    checks.check("{0.25f, 0.8f, 0.7f, 1.0f}" in view.c_code(app.state.scene).text, "the C text shows it")
+
+    ctx.item_click("//###Code/**/###code.copy_c")
+    settle(ctx)
+    checks.check(imgui.get_clipboard_text() == export_c.c_snippet(app.state.scene),
+                 "Copy put the whole C text on the clipboard")
+    ctx.item_click("//###Code/**/###code.glsl")
+    settle(ctx, 3)
+    ctx.item_click("//###Code/**/###code.fragment")
+    settle(ctx, 3)
+    ctx.item_click("//###Code/**/###code.copy_fragment")
+    settle(ctx)
+    vertex, fragment = export_glsl.glsl_pair(app.state.scene)
+    checks.check(imgui.get_clipboard_text() == fragment, "Copy put the whole fragment shader on the clipboard")
+    ctx.item_click("//###Code/**/###code.vertex")
+    settle(ctx, 3)
+    ctx.item_click("//###Code/**/###code.copy_vertex")
+    settle(ctx)
+    checks.check(imgui.get_clipboard_text() == vertex, "Copy put the whole vertex shader on the clipboard")
+    made = view.regenerations
+    settle(ctx, 6)
+    checks.check(view.regenerations == made, "idle frames make no GLSL either")
+
+    from app.core.resources import presets_dir
+
+    glfw.set_window_size(app.glfw_window(), 1600, 900)
+    checks.check(actions.open_preset(app.state, presets_dir() / "lessons" / "10-spot-per-fragment.json",
+                                     shipped=True), "lesson 10 opened")
+    ctx.item_click("//###Code/**/###code.c")
+    settle(ctx, 8)
+    from imgui_bundle.imgui import internal
+
+    edge = internal.find_window_by_name("###Viewport").rect().max  # drag the dock's splitter: a wider column
+    ctx.mouse_move_to_pos(imgui.ImVec2(edge.x + 2, edge.y / 2))
+    ctx.mouse_down(0)
+    ctx.mouse_move_to_pos(imgui.ImVec2(edge.x - 330, edge.y / 2))
+    ctx.mouse_up(0)
+    settle(ctx, 4)
+    spot = "GL_LIGHT0.GL_SPOT_CUTOFF.c_rl0"
+    if ctx.item_exists(f"//###Code/**/##{spot}"):
+        ctx.mouse_move_to_pos(live_number(ctx, spot))
+        settle(ctx, 40)  # the tooltip waits for the mouse to rest
+    testing.capture(ctx, str(out / "app-code.png"))
+
+
 SCENARIOS: dict[str, Callable[[Context, LightingLab, Path, Checks], None]] = {
     "pseudo_locale": scenario_pseudo_locale,
     "korean": scenario_korean,
@@ -1366,6 +1469,7 @@ SCENARIOS: dict[str, Callable[[Context, LightingLab, Path, Checks], None]] = {
     "layout": scenario_layout,
     "markers": scenario_markers,
     "figures": scenario_figures,
+    "code": scenario_code,
 }
 
 

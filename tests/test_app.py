@@ -286,3 +286,9 @@ def test_the_idle_app_draws_nothing_yet_a_key_wakes_it_at_once(tmp_path) -> None
         assert terms.diffuse and terms.attenuation, f"after Shift+6s then 4: diffuse on, attenuation untouched: {terms}"
     finally:
         stop(process)
+
+
+def test_the_code_views_live_numbers_edit_the_scene_undoably_and_copy_copies(tmp_path) -> None:
+    outcome = run_scenario("code", tmp_path / "home", tmp_path, screen="-screen 0 1920x1080x24 -nolisten tcp")
+    assert len(outcome["checks"]) >= 15
+    assert (tmp_path / "app-code.png").exists()

@@ -55,6 +55,8 @@ class Palette:
     marker_outline: Rgba  # around every light marker and swatch, so a black light is still seen
     terms: dict[str, Rgba] = field(default_factory=dict)  # the probe's colour per kind of term
     plot: dict[str, Rgba] = field(default_factory=dict)  # the plots' lines
+    code: dict[str, Rgba] = field(default_factory=dict)  # the Code view's text, per kind of span (code_tokens)
+    code_hover: Rgba = (0.5, 0.5, 0.5, 1.0)  # behind a live number of the Code view under the mouse
 
 
 DARK = Palette(
@@ -73,6 +75,10 @@ DARK = Palette(
     plot={"attenuation": (0.25, 0.75, 0.35, 1.0), "spot": (0.9, 0.65, 0.0, 1.0), "cutoff": (1.0, 0.35, 0.3, 1.0),
           "diffuse": (0.95, 0.55, 0.15, 1.0), "specular": (0.35, 0.6, 1.0, 1.0), "grey": (0.6, 0.6, 0.6, 1.0),
           "eye": (0.3, 0.85, 0.95, 1.0)},
+    code={"keyword": (0.55, 0.72, 1.0, 1.0), "gl_name": (0.45, 0.85, 0.8, 1.0), "number": (1.0, 0.74, 0.42, 1.0),
+          "comment": (0.6, 0.78, 0.52, 1.0), "punctuation": (0.8, 0.8, 0.8, 1.0),
+          "identifier": (0.92, 0.92, 0.92, 1.0), "string": (1.0, 0.62, 0.62, 1.0), "space": (0.92, 0.92, 0.92, 1.0)},
+    code_hover=(0.22, 0.28, 0.41, 1.0),
 )
 HIGH_CONTRAST = Palette(
     note=(0.6, 0.2, 0.0, 1.0),
@@ -90,6 +96,10 @@ HIGH_CONTRAST = Palette(
     plot={"attenuation": (0.0, 0.45, 0.1, 1.0), "spot": (0.55, 0.35, 0.0, 1.0), "cutoff": (0.75, 0.0, 0.0, 1.0),
           "diffuse": (0.7, 0.3, 0.0, 1.0), "specular": (0.0, 0.25, 0.8, 1.0), "grey": (0.35, 0.35, 0.35, 1.0),
           "eye": (0.0, 0.4, 0.5, 1.0)},
+    code={"keyword": (0.0, 0.2, 0.7, 1.0), "gl_name": (0.0, 0.38, 0.38, 1.0), "number": (0.62, 0.24, 0.0, 1.0),
+          "comment": (0.18, 0.38, 0.1, 1.0), "punctuation": (0.2, 0.2, 0.2, 1.0), "identifier": (0.0, 0.0, 0.0, 1.0),
+          "string": (0.6, 0.0, 0.2, 1.0), "space": (0.0, 0.0, 0.0, 1.0)},
+    code_hover=(0.82, 0.9, 1.0, 1.0),
 )
 
 # ImGui style colours set over each hello_imgui base theme: every window opaque (so what is under a text is
@@ -211,6 +221,11 @@ def low_contrast_pairs() -> list[str]:
     check("text_disabled on the active row", style_colour("text_disabled"), row, TEXT_CONTRAST)
     for name, colour in colours.terms.items():
         check(f"probe term {name} on window_bg", colour, window, TEXT_CONTRAST)
+    code_bg = over(style_colour("child_bg"), window)  # the Code view draws its code in a child region
+    for name, colour in colours.code.items():
+        check(f"code {name} on child_bg", colour, code_bg, TEXT_CONTRAST)
+    check("a live number under the mouse, dragged or typed", colours.code["number"], over(colours.code_hover, code_bg),
+          TEXT_CONTRAST)
     plot_bg = over(style_colour("frame_bg"), window)
     for name, colour in colours.plot.items():
         check(f"plot line {name} on its frame", colour, plot_bg, GRAPHIC_CONTRAST)

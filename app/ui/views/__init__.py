@@ -14,6 +14,7 @@ from app.core.i18n import N_, tr_id
 from app.core.state import LabState
 from app.gpu.renderer import Renderer
 from app.ui.views.browser import PresetBrowser
+from app.ui.views.code import CodeView
 from app.ui.views.decomposition import DecompositionView
 from app.ui.views.figure_modes import PictureView
 from app.ui.views.panel import PanelView
@@ -54,6 +55,7 @@ VIEWS: tuple[ViewSpec, ...] = (
     ViewSpec(N_("Lighting"), SIDE, lambda renderer: PanelView(), focus_at_start=True),
     ViewSpec(N_("Probe"), SIDE, ProbeView),
     ViewSpec(N_("Plots"), SIDE, PlotsView),
+    ViewSpec(N_("Code"), SIDE, CodeView),
     ViewSpec(N_("Picture"), SIDE, PictureView),
     ViewSpec(N_("Decomposition"), SIDE, DecompositionView),
 )

@@ -1,0 +1,178 @@
+"""The Code view: the scene as legacy GL C calls and as a GLSL 330 pair, syntax-coloured, live, with a Copy
+button per tab. The C snippet's scene numbers are drag widgets drawn as text, as in Nate Robins' tutors: drag
+one sideways (or Ctrl+click / double-click it and type) and the scene, the picture and the code follow.
+
+UI layer. What the text is and which number sets which field is app/core/code_tokens.py's; the view draws it.
+Code does not wrap: each text sits in its own child region, which scrolls sideways (the view itself never does).
+"""
+
+from __future__ import annotations
+
+from imgui_bundle import imgui
+
+from app.core import code_tokens
+from app.core.code_tokens import Binding, Code, Span, apply_edit, bound_value
+from app.core.export_glsl import glsl_pair
+from app.core.i18n import _, tr_id
+from app.core.model import Scene
+from app.core.state import LabState
+from app.gpu.renderer import Renderer
+from app.ui import theme
+from app.ui.layout import wrapped
+from app.ui.views.panel import _tidy
+
+CLAMP = imgui.SliderFlags_.always_clamp  # a typed value is clamped into the legal range too
+TEXT_CHILD = "code_text"  # the child regions' IDs start so (tests/app_driver.py lets them scroll sideways)
+_COMPONENTS = {"colour": "RGBA", "position": "xyzw", "direction": "xyz"}
+
+
+def copy_label(which: str) -> str:
+    """The Copy button of a tab: "Copy###code.copy_c", "…_vertex", "…_fragment"."""
+    return tr_id("Copy", f"code.copy_{which}")
+
+
+def number_id(binding: Binding) -> str:
+    """A live number's widget ID: "GL_FRONT.GL_SHININESS.s_rm", "GL_LIGHT0.GL_DIFFUSE.d_cl0[1]"."""
+    return f"{binding.target}.{binding.gl_name}.{binding.symbol}"
+
+
+def number_tooltip(binding: Binding) -> str:
+    """What a live number sets, in the spec's symbol and GL's names, and how to change it."""
+    where = f"{binding.gl_name}, {binding.target}"
+    letters = _COMPONENTS.get(binding.rule)
+    if letters is not None and binding.component is not None:
+        where += f", {letters[binding.component]}"
+    return (f"{binding.symbol}   ({where})\n"
+            + _("Drag sideways to change it; Ctrl+click or double-click to type a value.") + "\n"
+            + _("Range: {low} to {high}").format(low=f"{binding.low:g}", high=f"{binding.high:g}"))
+
+
+class CodeView:
+    """The dockable "Code" view. The code is made again only when the scene changes (a copy of the scene it
+    was made for is kept and compared), and the GLSL only while its tab is shown."""
+
+    def __init__(self, renderer: Renderer | None = None) -> None:
+        self._c: tuple[Scene, Code] | None = None
+        self._glsl: tuple[Scene, Code, Code] | None = None
+        self.note: str | None = None  # why the last edit was refused
+        self.regenerations = 0  # how often code was made, C and GLSL together (tests check the cache)
+        self._active = ""  # the live number that was active last frame: drawn with a background while typed
+
+    def c_code(self, scene: Scene) -> Code:
+        if self._c is None or self._c[0] != scene:
+            self._c = (scene.copy(), code_tokens.c_code(scene))
+            self.regenerations += 1
+        return self._c[1]
+
+    def glsl_code(self, scene: Scene) -> tuple[Code, Code]:
+        if self._glsl is None or self._glsl[0] != scene:
+            vertex, fragment = glsl_pair(scene)
+            self._glsl = (scene.copy(), code_tokens.glsl_code(vertex), code_tokens.glsl_code(fragment))
+            self.regenerations += 1
+        return self._glsl[1], self._glsl[2]
+
+    def release(self) -> None:
+        """Nothing to release: the view holds no GPU objects."""
+
+    def gui(self, state: LabState) -> None:
+        if not imgui.begin_tab_bar("code.tabs"):
+            return
+        if imgui.begin_tab_item_simple(tr_id("C (GL 1.x)", "code.c")):
+            self._c_tab(state)
+            imgui.end_tab_item()
+        if imgui.begin_tab_item_simple(tr_id("GLSL 330", "code.glsl")):
+            self._glsl_tab(state)
+            imgui.end_tab_item()
+        imgui.end_tab_bar()
+
+    def _c_tab(self, state: LabState) -> None:
+        code = self.c_code(state.scene)
+        self._copy_button(state, "c", code.text, _("The C calls are on the clipboard"))
+        wrapped(_("glLight, glMaterial and glLightModel calls for what differs from GL's defaults. Drag an underlined "
+                  "number sideways (or Ctrl+click it and type) to change the scene: one undo step, and the picture "
+                  "and the code follow. Plain numbers are derived. The code does not wrap: scroll it sideways."),
+                disabled=True)
+        if self.note is not None:
+            wrapped(_("Refused: {why}").format(why=self.note), theme.vec4(theme.palette().note))
+        self._code_region("c", code, state)
+
+    def _glsl_tab(self, state: LabState) -> None:
+        vertex, fragment = self.glsl_code(state.scene)
+        wrapped(_("A GLSL 330 pair that computes this state's lighting per fragment, specialised to it: every value "
+                  "a constant, the camera folded in (aspect 800×600, as lighting-lab export --glsl)."), disabled=True)
+        if not imgui.begin_tab_bar("code.shaders"):
+            return
+        for which, title, code in (("vertex", _("vertex shader"), vertex), ("fragment", _("fragment shader"),
+                                                                              fragment)):
+            if imgui.begin_tab_item_simple(f"{title}###code.{which}"):
+                self._copy_button(state, which, code.text, _("The {shader} is on the clipboard").format(shader=title))
+                self._code_region(which, code, state)
+                imgui.end_tab_item()
+        imgui.end_tab_bar()
+
+    def _copy_button(self, state: LabState, which: str, text: str, status: str) -> None:
+        if imgui.button(copy_label(which)):
+            imgui.set_clipboard_text(text)
+            state.status = status
+        imgui.set_item_tooltip(_("Put the whole text of this tab on the clipboard."))
+
+    def _code_region(self, which: str, code: Code, state: LabState) -> None:
+        """The code in a bordered child region filling the rest of the view, scrolling both ways."""
+        imgui.begin_child(f"{TEXT_CHILD}_{which}", imgui.ImVec2(0.0, 0.0), imgui.ChildFlags_.borders,
+                          imgui.WindowFlags_.horizontal_scrollbar)
+        colours = theme.palette().code
+        imgui.push_style_var(imgui.StyleVar_.item_spacing, imgui.ImVec2(0.0, imgui.get_style().item_spacing.y))
+        clipper = imgui.ListClipper()
+        clipper.begin(len(code.lines), imgui.get_text_line_height_with_spacing())
+        active = ""
+        while clipper.step():
+            for number in range(clipper.display_start, clipper.display_end):
+                line = code.lines[number]
+                if not line:
+                    imgui.new_line()
+                for n, span in enumerate(line):
+                    if n:
+                        imgui.same_line()
+                    if span.binding is None:
+                        imgui.text_colored(theme.vec4(colours[span.kind]), span.text)
+                    elif self._live_number(state, span):
+                        active = self._key(span.binding)
+        clipper.end()
+        imgui.pop_style_var()
+        imgui.end_child()
+        if which == "c":
+            self._active = active
+
+    @staticmethod
+    def _key(binding: Binding) -> str:
+        return number_id(binding)
+
+    def _live_number(self, state: LabState, span: Span) -> bool:
+        """A bound number as a drag widget that looks like its text: the number's colour, underlined, a
+        background under the mouse and while it is dragged or typed. Returns whether it is active."""
+        binding = span.binding
+        assert binding is not None
+        colours = theme.palette()
+        key = self._key(binding)
+        imgui.set_next_item_width(imgui.calc_text_size(span.text).x)
+        imgui.push_style_var(imgui.StyleVar_.frame_padding, imgui.ImVec2(0.0, 0.0))
+        imgui.push_style_var(imgui.StyleVar_.frame_border_size, 0.0)
+        highlight = theme.vec4(colours.code_hover)
+        imgui.push_style_color(imgui.Col_.frame_bg, highlight if key == self._active else imgui.ImVec4(0, 0, 0, 0))
+        imgui.push_style_color(imgui.Col_.frame_bg_hovered, highlight)
+        imgui.push_style_color(imgui.Col_.frame_bg_active, highlight)
+        imgui.push_style_color(imgui.Col_.text, theme.vec4(colours.code["number"]))
+        # its ID names the call and component, so it stays while the code around it changes (tests find it so)
+        changed, value = imgui.drag_float(f"##{key}", bound_value(state.scene, binding), binding.speed,
+                                          binding.low, binding.high, span.text.replace("%", "%%"), CLAMP)
+        imgui.pop_style_color(4)
+        imgui.pop_style_var(2)
+        low, high = imgui.get_item_rect_min(), imgui.get_item_rect_max()
+        imgui.get_window_draw_list().add_line(imgui.ImVec2(low.x, high.y - 1.0), imgui.ImVec2(high.x, high.y - 1.0),
+                                              theme.u32(colours.code["number"]), 1.0)
+        imgui.set_item_tooltip(number_tooltip(binding))
+        active = imgui.is_item_active()
+        if changed:
+            self.note = apply_edit(state.scene, binding, _tidy(value))
+        return active
+
