@@ -9,6 +9,7 @@ from dataclasses import dataclass, field
 from typing import Literal
 
 from app.core.equations import PhongOptions
+from app.core.i18n import N_
 from app.core.model import Shading
 
 FigureView = Literal["decomposition", "clamp", "split", "compare", "student-rule", "phong"]
@@ -17,6 +18,11 @@ CompareMode = Literal["beside", "wipe"]
 # What the 3D view shows: the lit picture, or one of the side-by-side views drawn in its place.
 Picture = Literal["normal", "clamp", "split", "student-rule", "phong", "compare"]
 PICTURES: tuple[Picture, ...] = ("normal", "clamp", "split", "student-rule", "phong", "compare")
+SIDE_NAMES: dict[Shading, str] = {  # a side of the split, as its label over the picture says (translate when drawn)
+    "per_vertex": N_("per vertex (GL 1.x/2.1, Gouraud)"),
+    "per_fragment": N_("per fragment (the equation per pixel)"),
+    "flat": N_("flat (GL_FLAT: one vertex's colour per triangle)"),
+}
 
 
 @dataclass(frozen=True)

@@ -24,6 +24,7 @@ from app.core.state import FIGURE, Lens
 from app.core.views_state import (
     DEFAULT_DECOMPOSITION,
     DEFAULT_SPLIT,
+    SIDE_NAMES,
     CompareOptions,
     DecompositionOptions,
     SplitOptions,
@@ -267,7 +268,8 @@ def phong_figure(comparison: Comparison, options: PhongOptions) -> RGB8:
 
 def split_figure(picture: RGB8, comparison: Comparison, options: SplitOptions) -> RGB8:
     panels = [Panel(fig.with_divider(picture, options.position), f"{options.left} | {options.right}",
-                    _("left: per vertex (Gouraud); right: per pixel")),
+                    _("left: {left}; right: {right}").format(left=_(SIDE_NAMES[options.left]),
+                                                              right=_(SIDE_NAMES[options.right]))),
               Panel(comparison.difference, "|A − B|", "",
                     fig.difference_legend(comparison.largest, comparison.a.shape[1]))]
     return fig.row(panels)

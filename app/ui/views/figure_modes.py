@@ -23,7 +23,7 @@ from app.core.figure_images import RGB8
 from app.core.i18n import N_, _, tr_id
 from app.core.model import SHADINGS, Scene, Shading
 from app.core.state import LabState, Lens
-from app.core.views_state import PICTURES, Picture, ViewsState
+from app.core.views_state import PICTURES, SIDE_NAMES, Picture, ViewsState
 from app.gpu import figures as layouts
 from app.gpu.figures import Comparison, Figures
 from app.gpu.renderer import Renderer
@@ -33,11 +33,6 @@ from app.ui.layout import same_line_if_fits, wrap_lines, wrapped
 PICTURE_NAMES: dict[Picture, str] = {
     "normal": N_("the lit picture"), "clamp": N_("clamp overlay"), "split": N_("per vertex | per fragment"),
     "student-rule": N_("the student's rule"), "phong": N_("textbook Phong"), "compare": N_("A/B compare"),
-}
-SIDE_NAMES: dict[Shading, str] = {  # a side of the split, as its label over the picture says
-    "per_vertex": N_("per vertex (GL 1.x/2.1, Gouraud)"),
-    "per_fragment": N_("per fragment (the equation per pixel)"),
-    "flat": N_("flat (GL_FLAT: one vertex's colour per triangle)"),
 }
 PICTURE_TITLE = N_("Picture")  # the dockable view with the modes' settings (its ID "###Picture")
 DIVIDER_GRIP_EM = 0.8  # the width of the divider's handle
