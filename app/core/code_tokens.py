@@ -54,7 +54,8 @@ _TOKEN = re.compile(r"""
   | (?P<other>.)
 """, re.VERBOSE | re.DOTALL)
 _UNARY_AFTER = frozenset("{(,=")  # a '-' after one of these (or at the start) is a number's sign
-COMPONENT_NAMES = {"colour": "RGBA", "position": "xyzw", "direction": "xyz"}
+_GROUP_KINDS: dict[str, Kind] = {"comment": "comment", "string": "string", "preprocessor": "keyword",
+                                 "number": "number", "space": "space", "newline": "space", "other": "punctuation"}
 
 
 # ---- bindings ----
@@ -158,21 +159,18 @@ def bound_value(scene: Scene, binding: Binding) -> float:
     return _field_value(scene, binding.fields[0], binding.component)
 
 
-def _rule_problem(rule: Rule, owner: object, attribute: str, new: object) -> str | None:
+def _rule_problem(rule: Rule, owner: object, attribute: str, new: float | list[float]) -> str | None:
     """The rule of app/core/model.py that the new field value breaks, in its own words; None if legal."""
-    if rule == "colour":
-        return check_numbers(new)  # type: ignore[arg-type]
-    if rule == "position":
-        return check_position(new)  # type: ignore[arg-type]
-    if rule == "direction":
-        return check_direction(new)  # type: ignore[arg-type]
+    if isinstance(new, list):
+        vector_rules = {"colour": check_numbers, "position": check_position, "direction": check_direction}
+        return vector_rules[rule](new)
     if rule == "spot_cutoff":
-        return check_spot_cutoff(new)  # type: ignore[arg-type]
+        return check_spot_cutoff(new)
     if rule == "attenuation":
-        k = [new if key == attribute else getattr(owner, key) for key in ATTENUATION_KEYS]
-        return check_attenuation(*k)  # type: ignore[arg-type]
+        k = [new if key == attribute else float(getattr(owner, key)) for key in ATTENUATION_KEYS]
+        return check_attenuation(*k)
     low, high = SHININESS_RANGE if rule == "shininess" else SPOT_EXPONENT_RANGE
-    return check_range(new, low, high)  # type: ignore[arg-type]
+    return check_range(new, low, high)
 
 
 def apply_edit(scene: Scene, binding: Binding, value: float) -> str | None:
@@ -182,7 +180,7 @@ def apply_edit(scene: Scene, binding: Binding, value: float) -> str | None:
     for path in binding.fields:
         owner, attribute = _resolve(scene, path)
         old = getattr(owner, attribute)
-        new: object = float(value)
+        new: float | list[float] = float(value)
         if binding.component is not None:
             new = [float(value) if n == binding.component else v for n, v in enumerate(old)]
         problem = _rule_problem(binding.rule, owner, attribute, new)
@@ -231,19 +229,13 @@ def tokenise(text: str, keywords: frozenset[str] = C_KEYWORDS) -> list[Span]:
         elif kind == "other" and token == "-":
             spans.append(Span(token, "punctuation"))
             continue  # `significant` stays what came before the '-'
-        if kind in ("space", "newline"):
-            spans.append(Span(token, "space"))
-            continue
-        significant = token
         if kind == "word":
             is_gl = re.match(r"gl[A-Z_]|GL_", token) is not None
             spans.append(Span(token, "gl_name" if is_gl else "keyword" if token in keywords else "identifier"))
-        elif kind == "preprocessor":
-            spans.append(Span(token, "keyword"))
-        elif kind == "other":
-            spans.append(Span(token, "punctuation"))
         else:
-            spans.append(Span(token, kind))  # type: ignore[arg-type]
+            spans.append(Span(token, _GROUP_KINDS[kind or "other"]))
+        if kind not in ("space", "newline"):
+            significant = token
     return spans
 
 
