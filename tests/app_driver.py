@@ -31,6 +31,7 @@ from app.ui.dialogs import TITLES
 from app.ui.host import ADD_ONS, LightingLab
 from app.ui.layout import widget_label
 from app.ui.views.browser import PresetBrowser
+from app.ui.views.code import TEXT_CHILD
 from app.ui.views.viewport import Viewport
 
 Context = imgui.test_engine.TestContext
@@ -911,7 +912,7 @@ def scenario_markers(ctx: Context, app: LightingLab, out: Path, checks: Checks) 
 
 LAYOUT_SIZES = ((1280, 720), (1600, 900), (1920, 1080))
 LAYOUT_SCALES = (1.0, 1.5, 2.0)
-SIDE_VIEWS = ("Lighting", "Presets", "Probe", "Plots")
+SIDE_VIEWS = ("Lighting", "Presets", "Probe", "Plots", "Code")
 MIN_VIEWPORT_SHARE = 0.40
 
 
@@ -938,6 +939,8 @@ def overflowing_items(ctx: Context, title: str) -> list[str]:
         rect, clip = item.rect_full, item.window.inner_clip_rect
         if item.window.name != name and not item.window.name.startswith(f"{name}/"):
             continue  # a popup or the dock host
+        if item.window.name.startswith(f"{name}/{TEXT_CHILD}"):
+            continue  # the Code view's code: it does not wrap, its own child region scrolls sideways
         if rect.max.y <= clip.min.y or rect.min.y >= clip.max.y or rect.max.y <= rect.min.y:
             continue  # scrolled out of sight, or nothing drawn
         label = imgui.test_engine.find_item_debug_label(imgui.get_current_context(), item.id_) or str(item.id_)
@@ -1243,6 +1246,20 @@ def scenario_figures(ctx: Context, app: LightingLab, out: Path, checks: Checks) 
     comparison = modes.comparison
     checks.check(comparison is not None and comparison.largest > 20,
                  f"the student's rule draws a highlight GL does not: {getattr(comparison, 'largest', None)}/255")
+    taken: list[Path | None] = []
+    app.call_soon(lambda: taken.append(app.screenshot()))  # F12 in a picture mode: that mode's labelled figure
+    settle(ctx)
+    if comparison is not None and taken and taken[0] is not None:
+        from PIL import Image
+
+        from app.gpu.figures import student_rule_figure
+
+        saved = np.array(Image.open(taken[0]))
+        checks.check(np.array_equal(saved, student_rule_figure(comparison)),
+                     "F12 in the student's-rule mode saves its labelled figure (as render --view student-rule "
+                     "--beside draws it)")
+    else:
+        checks.check(False, f"F12 in the student's-rule mode wrote no file ({app.state.status}, {app.state.error})")
     if shots:
         testing.capture(ctx, str(out / "app-student-rule.png"))
 
