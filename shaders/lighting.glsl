@@ -104,6 +104,31 @@ uniform bool unclamped;
 const int FACTOR_VIEW_ATTENUATION = 1;
 const int FACTOR_VIEW_SPOT = 2;
 
+// What GL does to the transformed normal (M⁻¹)ᵀn (GL 2.1 §2.11.3), and ColorMaterial (§2.14.3): which face's
+// material tracks the vertex colour (the front material lights back faces too unless two-sided), and which
+// colour(s). A variant fixes them; the fallback reads uniforms. GL_RESCALE_NORMAL's factor f changes with the
+// object transform, so it is a uniform in both.
+#ifdef SPECIALISED
+const int normal_rule = NORMAL_RULE;
+const bool color_material_front = COLOR_MATERIAL_FRONT;
+const bool color_material_back = COLOR_MATERIAL_BACK;
+const int color_material_mode = COLOR_MATERIAL_MODE;
+#else
+uniform int normal_rule;
+uniform bool color_material_front;
+uniform bool color_material_back;
+uniform int color_material_mode;
+#endif
+uniform float normal_scale;  // f = 1/√(m31² + m32² + m33²) of M⁻¹ (camera.rescale_factor)
+const int NORMAL_RULE_NONE = 0;
+const int NORMAL_RULE_RESCALE_NORMAL = 1;
+const int NORMAL_RULE_NORMALIZE = 2;
+const int COLOR_MATERIAL_EMISSION = 0;
+const int COLOR_MATERIAL_AMBIENT = 1;
+const int COLOR_MATERIAL_DIFFUSE = 2;
+const int COLOR_MATERIAL_SPECULAR = 3;
+const int COLOR_MATERIAL_AMBIENT_AND_DIFFUSE = 4;
+
 // The figures' equations (app/core/lighting.py, Equation), fixed by a variant as the rest is; GL's equation is
 // F_KEY_N_DOT_VP, SPECULAR_VECTOR_HALF, no attenuation clamp, and every figure but the decomposition clamps.
 //   f_key: what f_i is keyed on: n·VP_pli (GL 2.1 eq. 2.2), n·ĥ_i (the student's rule, wrong), or nothing
@@ -135,6 +160,24 @@ const float ATTENUATION_DENOMINATOR_MIN = 1e-6;  // app.model: att_i ≤ 10⁶, 
 vec3 safe_normalize(vec3 v) {
     float squared = dot(v, v);
     return squared > 0.0 ? v * inversesqrt(squared) : vec3(0.0);
+}
+
+// The eye normal the equation uses, from (M⁻¹)ᵀn: GL_NORMALIZE makes it unit, GL_RESCALE_NORMAL multiplies it
+// by f, neither leaves it as transformed (every dot product with it then scales by its length).
+vec3 scaled_normal(vec3 n, int rule, float rescale) {
+    if (rule == NORMAL_RULE_NORMALIZE) return safe_normalize(n);
+    if (rule == NORMAL_RULE_RESCALE_NORMAL) return n * rescale;
+    return n;
+}
+
+// The material with glColorMaterial's colour(s) replaced by the vertex's current colour (GL 2.1 §2.14.3).
+MaterialState tracked_material(MaterialState material, vec4 color, int mode) {
+    MaterialState tracked = material;
+    if (mode == COLOR_MATERIAL_EMISSION) tracked.emission = color;
+    if (mode == COLOR_MATERIAL_AMBIENT || mode == COLOR_MATERIAL_AMBIENT_AND_DIFFUSE) tracked.ambient = color;
+    if (mode == COLOR_MATERIAL_DIFFUSE || mode == COLOR_MATERIAL_AMBIENT_AND_DIFFUSE) tracked.diffuse = color;
+    if (mode == COLOR_MATERIAL_SPECULAR) tracked.specular = color;
+    return tracked;
 }
 
 // VP_pli, the unit vector from V to the light (0 at the light itself); `distance` gets ‖VP_pli‖,
@@ -207,7 +250,7 @@ float specular_factor(float n_dot_vp, float n_dot_h, float shininess) {
     return f * pow(n_odot_h, shininess);
 }
 
-// c_pri and c_sec, each clamped to [0, 1] (GL 2.1 §2.14.6), for vertex V with unit normal n.
+// c_pri and c_sec, each clamped to [0, 1] (GL 2.1 §2.14.6), for vertex V with normal n (scaled_normal's).
 // The factor view is a branch of it: c_pri = Σ_i att_i·d_cli or Σ_i spot_i·d_cli, c_sec = 0.
 void lit_colors(vec3 V, vec3 n, MaterialState material, out vec4 primary, out vec4 secondary) {
     vec3 unlit = vec3(0.0);  // the scene colour, never attenuated

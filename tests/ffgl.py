@@ -17,9 +17,9 @@ from typing import Any, NoReturn
 
 import numpy as np
 
-from app.core.camera import projection_matrix, view_matrix
+from app.core.camera import model_matrix, projection_matrix, view_matrix
 from app.core.export_c import scene_as_gl_state as scene_with_terms_as_gl_state  # the export maps switches so too
-from app.core.geometry import build_mesh
+from app.core.geometry import build_mesh, vertex_colors
 from app.core.model import MAX_LIGHTS, Material, Scene
 
 # GL_3D_COLOR in RGBA mode: x, y, z (window space), r, g, b, a per vertex (GL 2.1 spec §5.3, Table 5.2).
@@ -215,17 +215,35 @@ class FixedFunctionGL:
     # ---- the oracle ----
 
     def lit_colors(self, scene: Scene, positions_eye: np.ndarray, normals_eye: np.ndarray,
-                   face: str = "front") -> np.ndarray:
+                   face: str = "front", colors: np.ndarray | None = None) -> np.ndarray:
         """GL's lit colour of each vertex: (N, 4) float64 RGBA, clamped to [0, 1].
 
-        positions_eye, normals_eye: (N, 3), eye space (drawn under MODELVIEW = identity, GL_NORMALIZE on).
+        positions_eye, normals_eye: (N, 3), eye space (drawn under MODELVIEW = identity, with the scene's
+        GL_NORMALIZE / GL_RESCALE_NORMAL, whose f is 1 there). colors: (N, 4) each vertex's glColor (a
+        GL_COLOR_ARRAY), which the scene's ColorMaterial tracks; default the scene's vertex_color.color.
         face: "front" draws GL_POINTS (points always take the front colour); "back" draws one clockwise
         triangle per vertex, which GL lights with the back colour (the back material and −n when
         two_side is on, else the front colour).
         With SEPARATE_SPECULAR_COLOR the result is the colour sum clamp(c_pri + c_sec) of GL 2.1 §3.9,
         what the framebuffer would get; `primary_secondary` gives the two parts.
         """
-        primary, secondary = self.primary_secondary(scene, positions_eye, normals_eye, face)
+        primary, secondary = self.primary_secondary(scene, positions_eye, normals_eye, face, colors)
+        if secondary is None:
+            return primary
+        summed = primary.copy()
+        summed[:, :3] = np.clip(primary[:, :3] + secondary[:, :3], 0.0, 1.0)
+        return summed
+
+    def lit_object(self, scene: Scene, positions: np.ndarray, normals: np.ndarray, face: str = "front",
+                   colors: np.ndarray | None = None) -> np.ndarray:
+        """GL's lit colour (N, 4) of vertices given in object space (N, 3), drawn under the modelview
+        View · R · S of the scene's camera and transform, as glLight's placement and then glRotate/glScale
+        leave it: GL itself transforms the normals by (M⁻¹)ᵀ and applies GL_NORMALIZE / GL_RESCALE_NORMAL.
+        colors: (N, 4) glColor per vertex; default the scene's pattern over these positions."""
+        if colors is None:
+            colors = vertex_colors(positions, scene.vertex_color)
+        model_view = view_matrix(scene.camera) @ model_matrix(scene.transform)
+        primary, secondary = self.primary_secondary(scene, positions, normals, face, colors, model_view)
         if secondary is None:
             return primary
         summed = primary.copy()
@@ -233,27 +251,42 @@ class FixedFunctionGL:
         return summed
 
     def primary_secondary(self, scene: Scene, positions_eye: np.ndarray, normals_eye: np.ndarray,
-                          face: str = "front") -> tuple[np.ndarray, np.ndarray | None]:
+                          face: str = "front", colors: np.ndarray | None = None,
+                          model_view: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray | None]:
         """GL's clamped (c_pri, c_sec), each (N, 4); c_sec is None with SINGLE_COLOR.
 
         Feedback returns only the primary colour. c_sec is measured with a second draw of the same scene
         in SINGLE_COLOR mode with every term but the specular one zeroed: that colour is exactly the
         clamped specular sum Σ att·spot·f·(n⊙ĥ)^s_rm s_cm*s_cli (GL 2.1 §2.14.1), alpha aside (c_sec.a = 1).
         """
-        primary = self._lit(scene, positions_eye, normals_eye, face)
+        primary = self._lit(scene, positions_eye, normals_eye, face, colors, model_view)
         if scene.light_model.color_control != "separate_specular_color":
             return primary, None
         specular_only = scene.copy()
         specular_only.light_model.color_control = "single_color"
         for name in ("emission", "global_ambient", "ambient", "diffuse"):
             setattr(specular_only.terms, name, False)
-        secondary = self._lit(scene_with_terms_as_gl_state(specular_only), positions_eye, normals_eye, face)
+        if colors is not None and scene.color_material.enabled and scene.color_material.mode == "emission":
+            colors = np.array(colors, dtype=np.float64)  # e_cm is glColor: zeroed as the emission term is
+            colors[:, :3] = 0.0
+        secondary = self._lit(scene_with_terms_as_gl_state(specular_only), positions_eye, normals_eye, face, colors,
+                              model_view)
         secondary[:, 3] = 1.0
         return primary, secondary
 
-    def _lit(self, scene: Scene, positions_eye: np.ndarray, normals_eye: np.ndarray, face: str) -> np.ndarray:
-        positions = np.ascontiguousarray(positions_eye, dtype=np.float32).reshape(-1, 3)
-        normals = np.ascontiguousarray(normals_eye, dtype=np.float32).reshape(-1, 3)
+    def _lit(self, scene: Scene, positions_given: np.ndarray, normals_given: np.ndarray, face: str,
+             colors: np.ndarray | None = None, model_view: np.ndarray | None = None) -> np.ndarray:
+        """Feedback colours of points (front) or back-facing triangles (back) at the given vertices: eye space
+        under an identity modelview, or object space under `model_view` (4, 4)."""
+        given = np.ascontiguousarray(positions_given, dtype=np.float32).reshape(-1, 3)
+        normals = np.ascontiguousarray(normals_given, dtype=np.float32).reshape(-1, 3)
+        if colors is None:
+            colors = np.broadcast_to(np.asarray(scene.vertex_color.color), (len(given), 4))
+        rgba = np.ascontiguousarray(colors, dtype=np.float32).reshape(-1, 4)
+        if model_view is None:
+            model_view = np.identity(4)
+        # eye-space positions, for the projection box and the back triangles' corners
+        positions = (given.astype(np.float64) @ model_view[:3, :3].T + model_view[:3, 3]).astype(np.float32)
         if positions.shape != normals.shape:
             raise ValueError(f"positions {positions.shape} and normals {normals.shape} differ in shape")
         if face not in ("front", "back"):
@@ -261,20 +294,23 @@ class FixedFunctionGL:
         if not all(getattr(scene.terms, name) for name in vars(scene.terms)):
             raise ValueError("GL has no term switches: pass scene_with_terms_as_gl_state(scene)")
         self._make_current()
-        self._load_lighting_state(scene)
+        self._load_lighting_state(scene, faces=False)
         # A CW triangle (V, V + (0,d,0), V + (d,0,0)): window-space area −d²/2 < 0 with an orthographic
         # projection, so glFrontFace(GL_CCW) makes it back-facing. Only V's own colour is read.
         offset = 0.05 * max(1.0, float(np.ptp(positions[:, :2]))) if len(positions) else 1.0
         self._load_projection(positions, offset)
-        colors = np.empty((len(positions), 4))
+        self._GL.glLoadMatrixd(np.ascontiguousarray(model_view.T, dtype=np.float64))
+        inverse = np.linalg.inv(model_view)
+        lit = np.empty((len(positions), 4))
         for start in range(0, len(positions), _BATCH):
             stop = min(start + _BATCH, len(positions))
             if face == "front":
-                colors[start:stop] = self._feedback_points(positions[start:stop], normals[start:stop])
+                lit[start:stop] = self._feedback_points(given[start:stop], normals[start:stop], rgba[start:stop])
             else:
-                colors[start:stop] = self._feedback_back_triangles(
-                    positions[start:stop], normals[start:stop], offset)
-        return colors
+                lit[start:stop] = self._feedback_back_triangles(
+                    positions[start:stop], normals[start:stop], rgba[start:stop], offset, inverse)
+        self._GL.glLoadIdentity()
+        return lit
 
     def image(self, scene: Scene, size: tuple[int, int], first_vertex: bool = False) -> np.ndarray:
         """What the driver's fixed-function pipeline draws of the scene at `size` (width, height): (H, W, 3)
@@ -295,6 +331,7 @@ class FixedFunctionGL:
         mesh = build_mesh(scene.view.object, scene.view.tessellation)
         positions = np.ascontiguousarray(mesh.positions, dtype=np.float32)
         normals = np.ascontiguousarray(mesh.normals, dtype=np.float32)
+        rgba = np.ascontiguousarray(vertex_colors(mesh.positions, scene.vertex_color), dtype=np.float32)
         indices = np.ascontiguousarray(mesh.indices, dtype=np.uint32).reshape(-1)
         self._make_current()
         framebuffer = GL.glGenFramebuffers(1)
@@ -314,13 +351,15 @@ class FixedFunctionGL:
             GL.glMatrixMode(GL.GL_PROJECTION)
             GL.glLoadMatrixd(np.ascontiguousarray(projection_matrix(scene.camera, width / height).T))
             GL.glMatrixMode(GL.GL_MODELVIEW)
-            GL.glLoadMatrixd(np.ascontiguousarray(view_matrix(scene.camera).T))  # the model matrix is the identity
+            # the lights are placed (in _load_lighting_state), then the object transform: View · R · S
+            GL.glLoadMatrixd(np.ascontiguousarray((view_matrix(scene.camera) @ model_matrix(scene.transform)).T))
             GL.glEnable(GL.GL_DEPTH_TEST)
             GL.glDepthFunc(GL.GL_LESS)
             GL.glClearColor(*scene.view.background, 1.0)
             GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)
             GL.glVertexPointer(3, GL.GL_FLOAT, 0, positions)
             GL.glNormalPointer(GL.GL_FLOAT, 0, normals)
+            GL.glColorPointer(4, GL.GL_FLOAT, 0, rgba)
             GL.glDrawElements(GL.GL_TRIANGLES, indices.size, GL.GL_UNSIGNED_INT, indices)
             GL.glPixelStorei(GL.GL_PACK_ALIGNMENT, 1)
             data = GL.glReadPixels(0, 0, width, height, GL.GL_RGB, GL.GL_UNSIGNED_BYTE)
@@ -330,6 +369,8 @@ class FixedFunctionGL:
         finally:
             GL.glProvokingVertex(GL.GL_LAST_VERTEX_CONVENTION)
             GL.glDisable(GL.GL_DEPTH_TEST)
+            GL.glDisable(GL.GL_CULL_FACE)
+            GL.glFrontFace(GL.GL_CCW)
             GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, 0)
             GL.glDeleteRenderbuffers(2, [colour, depth])
             GL.glDeleteFramebuffers(1, [framebuffer])
@@ -337,11 +378,15 @@ class FixedFunctionGL:
         pixels = np.frombuffer(data, dtype=np.uint8).reshape(height, width, 3)
         return pixels[::-1].copy()
 
-    def _load_lighting_state(self, scene: Scene, shade_model: int | None = None) -> None:
-        """The scene's glLight/glMaterial/glLightModel state, with glShadeModel(`shade_model`), GL_SMOOTH unless
-        given (feedback reads a triangle's own vertex colours only under GL_SMOOTH)."""
+    def _load_lighting_state(self, scene: Scene, shade_model: int | None = None, faces: bool = True) -> None:
+        """The scene's glLight/glMaterial/glLightModel/glColorMaterial state, its normal rule, with
+        glShadeModel(`shade_model`), GL_SMOOTH unless given (feedback reads a triangle's own vertex colours only
+        under GL_SMOOTH), and with `faces` the scene's glFrontFace and culling (else GL_CCW, no culling: feedback
+        picks the face by the winding of its own triangles)."""
         GL = self._GL
         GL.glGetError()  # stale errors from elsewhere must not be blamed on this scene
+        # glMaterial sets a tracked colour only while ColorMaterial is off (GL 2.1 §2.14.3)
+        GL.glDisable(GL.GL_COLOR_MATERIAL)
         for gl_face, material in ((GL.GL_FRONT, scene.material.front), (GL.GL_BACK, scene.material.back)):
             _load_material(GL, gl_face, material)
         model = scene.light_model
@@ -375,14 +420,22 @@ class FixedFunctionGL:
             (GL.glEnable if light.enabled else GL.glDisable)(gl_light)
         GL.glLoadIdentity()  # vertices and normals are already in eye space
         GL.glEnable(GL.GL_LIGHTING)
-        GL.glEnable(GL.GL_NORMALIZE)
-        GL.glDisable(GL.GL_RESCALE_NORMAL)
-        GL.glDisable(GL.GL_COLOR_MATERIAL)
-        GL.glDisable(GL.GL_CULL_FACE)
+        rule = scene.transform.normals
+        (GL.glEnable if rule == "normalize" else GL.glDisable)(GL.GL_NORMALIZE)
+        (GL.glEnable if rule == "rescale_normal" else GL.glDisable)(GL.GL_RESCALE_NORMAL)
+        color_material = scene.color_material
+        GL.glColorMaterial(_GL_FACES[color_material.face], _GL_COLOR_MATERIAL_MODES[color_material.mode])
+        (GL.glEnable if color_material.enabled else GL.glDisable)(GL.GL_COLOR_MATERIAL)
+        GL.glEnableClientState(GL.GL_COLOR_ARRAY)
         GL.glDisable(GL.GL_TEXTURE_2D)
         GL.glDisable(GL.GL_FOG)
         GL.glShadeModel(GL.GL_SMOOTH if shade_model is None else shade_model)
-        GL.glFrontFace(GL.GL_CCW)
+        GL.glFrontFace(GL.GL_CW if faces and scene.faces.front_face == "cw" else GL.GL_CCW)
+        if faces and scene.faces.cull_face != "none":
+            GL.glCullFace(GL.GL_BACK if scene.faces.cull_face == "back" else GL.GL_FRONT)
+            GL.glEnable(GL.GL_CULL_FACE)
+        else:
+            GL.glDisable(GL.GL_CULL_FACE)
         GL.glPolygonMode(GL.GL_FRONT_AND_BACK, GL.GL_FILL)
         error = GL.glGetError()
         if error != GL.GL_NO_ERROR:
@@ -411,7 +464,8 @@ class FixedFunctionGL:
         GL.glOrtho(low[0], high[0], low[1], high[1], -high[2], -low[2])
         GL.glMatrixMode(GL.GL_MODELVIEW)
 
-    def _feedback(self, mode: int, positions: np.ndarray, normals: np.ndarray, floats: int) -> np.ndarray:
+    def _feedback(self, mode: int, positions: np.ndarray, normals: np.ndarray, colors: np.ndarray,
+                  floats: int) -> np.ndarray:
         """Draw the arrays in GL_FEEDBACK mode (GL_3D_COLOR) and return the raw feedback floats."""
         GL = self._GL
         from OpenGL.raw.GL.VERSION import GL_1_0 as raw  # the wrapped calls would parse records in Python
@@ -420,6 +474,7 @@ class FixedFunctionGL:
         raw.glFeedbackBuffer(buffer.size, GL.GL_3D_COLOR, buffer.ctypes.data_as(ctypes.POINTER(ctypes.c_float)))
         GL.glVertexPointer(3, GL.GL_FLOAT, 0, positions)
         GL.glNormalPointer(GL.GL_FLOAT, 0, normals)
+        GL.glColorPointer(4, GL.GL_FLOAT, 0, colors)
         raw.glRenderMode(GL.GL_FEEDBACK)
         GL.glDrawArrays(mode, 0, len(positions))
         written = raw.glRenderMode(GL.GL_RENDER)
@@ -427,20 +482,26 @@ class FixedFunctionGL:
             raise RuntimeError(f"feedback wrote {written} floats, expected {floats} (clipped or overflowed)")
         return buffer[:floats]
 
-    def _feedback_points(self, positions: np.ndarray, normals: np.ndarray) -> np.ndarray:
+    def _feedback_points(self, positions: np.ndarray, normals: np.ndarray, colors: np.ndarray) -> np.ndarray:
         GL = self._GL
-        records = self._feedback(GL.GL_POINTS, positions, normals, len(positions) * _POINT_RECORD)
+        records = self._feedback(GL.GL_POINTS, positions, normals, colors, len(positions) * _POINT_RECORD)
         records = records.reshape(len(positions), _POINT_RECORD)
         if not np.all(records[:, 0] == GL.GL_POINT_TOKEN):
             raise RuntimeError("feedback records are not all GL_POINT_TOKEN")
         return records[:, 4:8].astype(np.float64)
 
-    def _feedback_back_triangles(self, positions: np.ndarray, normals: np.ndarray, offset: float) -> np.ndarray:
+    def _feedback_back_triangles(self, positions: np.ndarray, normals: np.ndarray, colors: np.ndarray,
+                                 offset: float, inverse_model_view: np.ndarray) -> np.ndarray:
+        """positions: eye space; the corners are drawn in object space (inverse_model_view maps them there)."""
         GL = self._GL
-        corners = np.repeat(positions, 3, axis=0)
+        corners = np.repeat(positions.astype(np.float64), 3, axis=0)
         corners[1::3, 1] += offset  # V + (0, d, 0)
         corners[2::3, 0] += offset  # V + (d, 0, 0)
-        records = self._feedback(GL.GL_TRIANGLES, corners, np.repeat(normals, 3, axis=0),
+        corners = corners @ inverse_model_view[:3, :3].T + inverse_model_view[:3, 3]
+        if np.array_equal(inverse_model_view, np.identity(4)):
+            corners[0::3] = positions  # V itself, exactly as given
+        records = self._feedback(GL.GL_TRIANGLES, np.ascontiguousarray(corners, dtype=np.float32),
+                                 np.repeat(normals, 3, axis=0), np.repeat(colors, 3, axis=0),
                                  len(positions) * _TRIANGLE_RECORD)
         records = records.reshape(len(positions), _TRIANGLE_RECORD)
         if not (np.all(records[:, 0] == GL.GL_POLYGON_TOKEN) and np.all(records[:, 1] == 3)):
@@ -449,6 +510,11 @@ class FixedFunctionGL:
         # V is the corner with the smallest window x + y, whichever order GL reports the corners in.
         first = np.argmin(vertices[:, :, 0] + vertices[:, :, 1], axis=1)
         return vertices[np.arange(len(positions)), first, 3:7].astype(np.float64)
+
+
+_GL_FACES = {"front": 0x0404, "back": 0x0405, "front_and_back": 0x0408}  # GL_FRONT, GL_BACK, GL_FRONT_AND_BACK
+_GL_COLOR_MATERIAL_MODES = {"emission": 0x1600, "ambient": 0x1200, "diffuse": 0x1201, "specular": 0x1202,
+                            "ambient_and_diffuse": 0x1602}  # GL_EMISSION, GL_AMBIENT, …, GL_AMBIENT_AND_DIFFUSE
 
 
 def _rgba(color: list[float]) -> np.ndarray:

@@ -21,8 +21,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from app.core.camera import view_matrix
-from app.core.lighting import LightingResult, evaluate
+from app.core.camera import model_matrix, normal_matrix, rescale_factor, view_matrix
+from app.core.geometry import vertex_colors
+from app.core.lighting import LightingResult, evaluate, evaluate_object, scaled_normal
 from app.core.model import MAX_LIGHTS, Material, Scene, Terms, check_attenuation, default_light, opengl_defaults
 from tests.ffgl import (
     REQUIRE_REFERENCE,
@@ -89,6 +90,35 @@ class MeasuredVector:
     normal: tuple[float, float, float]
     expected: tuple[float, float, float, float]
     face: str = "front"
+    color: tuple[float, float, float, float] = (1.0, 1.0, 1.0, 1.0)  # glColor, which ColorMaterial tracks
+    space: str = "eye"  # "object": position and normal in object space, under View · R · S (lit_object)
+
+    def through_gl(self, ffgl: FixedFunctionGL) -> np.ndarray:
+        colors = np.array([self.color])
+        if self.space == "object":
+            return ffgl.lit_object(self.scene, np.array([self.position]), np.array([self.normal]), self.face, colors)
+        return ffgl.lit_colors(self.scene, np.array([self.position]), np.array([self.normal]), self.face, colors)
+
+    def through_evaluate(self) -> np.ndarray:
+        colors = np.array([self.color])
+        if self.space == "object":
+            return evaluate_object(self.scene, np.array([self.position]), np.array([self.normal]), self.face,
+                                   colors).color
+        return evaluate(self.scene, np.array([self.position]), np.array([self.normal]), self.face,
+                        colors=colors).color
+
+
+def _with(scene: Scene, **changes: object) -> Scene:
+    """`scene` with the new state's fields changed: color_material_enabled, normals, scale, identity_view."""
+    if changes.get("color_material_enabled"):
+        scene.color_material.enabled = True
+    if "normals" in changes:
+        scene.transform.normals = changes["normals"]  # type: ignore[assignment]
+    if "scale" in changes:
+        scene.transform.scale = list(changes["scale"])  # type: ignore[call-overload]
+    if changes.get("identity_view"):  # the eye at the origin looking down −z: View = I, so MV = R · S
+        scene.camera.eye, scene.camera.target = [0.0, 0.0, 0.0], [0.0, 0.0, -1.0]
+    return scene
 
 
 MEASURED = [
@@ -129,14 +159,34 @@ MEASURED = [
                    (0, 0, -5), (0, 0, -1), (1.0, 0.0, 0.2, 0.25), face="back"),
     MeasuredVector("E12 two_side=0", _defaults_with(back=E12_BACK), (0, 0, -5), (0, 0, -1), _grey(0.04),
                    face="back"),
+    # E8: ColorMaterial at its defaults (GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE): a_cm = d_cm = glColor
+    MeasuredVector("E8", _with(_defaults_with(), color_material_enabled=True), (0, 0, -5), (0, 0, 1),
+                   (0.6, 0.3, 0.0, 0.5), color=(0.5, 0.25, 0.0, 0.5)),
+    MeasuredVector("E8 off", _defaults_with(), (0, 0, -5), (0, 0, 1), _grey(0.84), color=(0.5, 0.25, 0.0, 0.5)),
+    # E9: a normal of length 2; without GL_NORMALIZE every dot product doubles (unclamped 1.64)
+    MeasuredVector("E9 NORMALIZE off", _with(_defaults_with(), normals="none"), (0, 0, -5), (0, 0, 2), _grey(1.0)),
+    MeasuredVector("E9 NORMALIZE on", _with(_defaults_with(), normals="normalize"), (0, 0, -5), (0, 0, 2),
+                   _grey(0.84)),
+    # E10: MV = scale(2), a unit object normal: (M⁻¹)ᵀn has length 0.5 without GL_RESCALE_NORMAL
+    MeasuredVector("E10 RESCALE off", _with(_defaults_with(), normals="none", scale=(2, 2, 2), identity_view=True),
+                   (0, 0, -2.5), (0, 0, 1), _grey(0.44), space="object"),
+    MeasuredVector("E10 RESCALE on", _with(_defaults_with(), normals="rescale_normal", scale=(2, 2, 2),
+                                           identity_view=True),
+                   (0, 0, -2.5), (0, 0, 1), _grey(0.84), space="object"),
 ]
 
 
 @pytest.mark.parametrize("vector", MEASURED, ids=[v.name for v in MEASURED])
 def test_measured_vector_through_harness(ffgl: FixedFunctionGL, vector: MeasuredVector) -> None:
-    got = ffgl.lit_colors(vector.scene, np.array([vector.position]), np.array([vector.normal]), vector.face)
+    got = vector.through_gl(ffgl)
     np.testing.assert_allclose(got[0], vector.expected, rtol=0, atol=TOLERANCE,
                                err_msg=f"{vector.name} through FixedFunctionGL")
+
+
+@pytest.mark.parametrize("vector", MEASURED, ids=[v.name for v in MEASURED])
+def test_measured_vector_through_evaluate(vector: MeasuredVector) -> None:
+    np.testing.assert_allclose(vector.through_evaluate()[0], vector.expected, rtol=0, atol=TOLERANCE,
+                               err_msg=f"{vector.name} through evaluate")
 
 
 def test_e5d_parts(ffgl: FixedFunctionGL) -> None:
@@ -148,8 +198,13 @@ def test_e5d_parts(ffgl: FixedFunctionGL) -> None:
     np.testing.assert_allclose(secondary[0], _grey(0.141111), atol=TOLERANCE)
 
 
-# The measured vectors E8 (ColorMaterial), E9 (GL_NORMALIZE off) and E10 (a scaled modelview) need state the
-# scene model does not have yet; they join MEASURED when it does (the "rest of GL's lighting state" issue).
+def test_e8_tracked_colour_stays_after_color_material_is_disabled(ffgl: FixedFunctionGL) -> None:
+    """§2.14.3: "the replaced values remain": GL keeps d_cm = glColor after ColorMaterial is disabled, until
+    glMaterial sets it again; the harness reloads glMaterial with ColorMaterial off, so each scene starts fresh."""
+    e8 = next(v for v in MEASURED if v.name == "E8")
+    e8.through_gl(ffgl)
+    off = next(v for v in MEASURED if v.name == "E8 off")
+    np.testing.assert_allclose(off.through_gl(ffgl)[0], _grey(0.84), atol=TOLERANCE)
 
 
 # ---- the harness itself ----
@@ -469,9 +524,10 @@ class EyeGeometry:
     spot_cos: np.ndarray  # P_pliV→·ŝ_dli
 
 
-def _eye_geometry(gl_scene: Scene, V: np.ndarray, n: np.ndarray, face: str) -> EyeGeometry:
+def _eye_geometry(gl_scene: Scene, V: np.ndarray, n: np.ndarray, face: str, unit: bool = True) -> EyeGeometry:
+    """`unit` False: n is the normal the equation uses (scaled_normal's), lengths kept."""
     view = view_matrix(gl_scene.camera)
-    unit_n = n / np.linalg.norm(n, axis=1, keepdims=True)
+    unit_n = n / np.linalg.norm(n, axis=1, keepdims=True) if unit else n
     if face == "back" and gl_scene.light_model.two_side:
         unit_n = -unit_n
     toward_eye = (-V / np.linalg.norm(V, axis=1, keepdims=True) if gl_scene.light_model.local_viewer
@@ -497,9 +553,9 @@ def _eye_geometry(gl_scene: Scene, V: np.ndarray, n: np.ndarray, face: str) -> E
 
 
 def _excluded(gl_scene: Scene, V: np.ndarray, n: np.ndarray, face: str,
-              reasons: Counter[str] | None = None) -> np.ndarray:
+              reasons: Counter[str] | None = None, unit: bool = True) -> np.ndarray:
     """(N,) bool: the vertices at one of the excluded corners listed above (counted in `reasons`)."""
-    g = _eye_geometry(gl_scene, V, n, face)
+    g = _eye_geometry(gl_scene, V, n, face, unit)
     lights = [light for light in gl_scene.lights if light.enabled]
     material = (gl_scene.material.back if face == "back" and gl_scene.light_model.two_side
                 else gl_scene.material.front)
@@ -519,7 +575,9 @@ def _excluded(gl_scene: Scene, V: np.ndarray, n: np.ndarray, face: str,
         drop("f_i: |n·VP| <= 1e-4", np.abs(g.n_dot_vp[i]) <= N_DOT_VP_MARGIN)
         drop("h = 0", g.h_length[i] < H_MIN)
         shininess, base = material.shininess, g.n_dot_h[i]
-        specular_on = (g.n_dot_vp[i] > 0) & bool(any(material.specular[:3]) and any(light.specular[:3]))
+        tracked_specular = gl_scene.color_material.enabled and gl_scene.color_material.mode == "specular"
+        specular_on = (g.n_dot_vp[i] > 0) & bool((tracked_specular or any(material.specular[:3]))
+                                                  and any(light.specular[:3]))
         with np.errstate(divide="ignore", over="ignore"):
             if shininess == 0.0 and not degenerate_lit:
                 drop("0^0: s_rm = 0, n.h ~ 0", specular_on & (base <= ZERO_POW_BASE))
@@ -636,6 +694,102 @@ def test_random_scenes_cover_every_parameter() -> None:
     assert sum(reasons.values()) < 0.05 * vertices, f"{sum(reasons.values())} of {vertices} excluded: {reasons}"
 
 
+# ---- part 2b: the object transform, GL_NORMALIZE / GL_RESCALE_NORMAL and ColorMaterial on random scenes ----
+# The same random scenes, now drawn from object space under View · R · S (a random rotation and a non-uniform
+# scale per axis, negative too), with a random normal rule and a random ColorMaterial (face, mode, and the
+# vertex colours of a random pattern), against GL doing the transform, the normal rule and the tracking itself.
+
+# [Mesa: ColorMaterial GL_BACK] glColorMaterial(GL_BACK, mode) gives a wrong back colour on Mesa 22.3.6 llvmpipe
+#   (green and blue off, red right; GL_FRONT and GL_FRONT_AND_BACK are right): two-sided back faces of such a
+#   scene are not compared (test_why_excluded_mesa_color_material_back shows it; spec.md §4.5, E8b).
+OBJECT_FAMILIES = 24
+SCALE_RANGE = (0.6, 1.6)  # |scale| per axis: the eye normal's length stays within ~[0.6, 1.7] under "none", so
+#   (n·ĥ)^128 stays within float32 (1.7^128 ≈ 1e29)
+
+
+def _random_object_state(rng: np.random.Generator, scene: Scene) -> None:
+    transform = scene.transform
+    transform.scale = _f32(rng.uniform(*SCALE_RANGE, 3) * rng.choice([1.0, 1.0, 1.0, -1.0], 3))
+    if rng.random() < 0.3:
+        transform.scale = [transform.scale[0]] * 3  # uniform: GL_RESCALE_NORMAL gives unit normals
+    transform.rotation_axis = _f32(_unit(rng))
+    transform.rotation_deg = _f32(rng.uniform(-180.0, 180.0))[0]
+    transform.normals = ("none", "rescale_normal", "normalize")[int(rng.integers(3))]  # type: ignore[assignment]
+    color_material = scene.color_material
+    color_material.enabled = bool(rng.random() < 0.8)
+    color_material.face = ("front", "back", "front_and_back")[int(rng.integers(3))]  # type: ignore[assignment]
+    modes = ("emission", "ambient", "diffuse", "specular", "ambient_and_diffuse")
+    color_material.mode = modes[int(rng.integers(len(modes)))]  # type: ignore[assignment]
+    scene.vertex_color.pattern = ("single", "gradient", "checker")[int(rng.integers(3))]  # type: ignore[assignment]
+    scene.vertex_color.color, scene.vertex_color.second_color = _color(rng), _color(rng)
+
+
+def _object_cases(block: int, blocks: int) -> Iterator[tuple[str, Scene, np.ndarray, np.ndarray]]:
+    """(name, scene, positions (N, 3) object space, normals (N, 3) object space), deterministic."""
+    for family in range(block, OBJECT_FAMILIES, blocks):
+        structure = _random_structure(np.random.default_rng([SEED, 1, family]))
+        for member in range(SCENES_PER_FAMILY // 2):
+            rng = np.random.default_rng([SEED, 1, family, member])
+            scene, centre = _random_scene(rng, structure)
+            _random_object_state(rng, scene)
+            V, n = _random_vertices(rng, scene, centre, VERTICES_PER_FACE // 2)
+            model_view = view_matrix(scene.camera) @ model_matrix(scene.transform)
+            inverse = np.linalg.inv(model_view)
+            positions = V @ inverse[:3, :3].T + inverse[:3, 3]
+            normals = n @ model_view[:3, :3]  # (M⁻¹)ᵀ of these is along n again
+            normals /= np.linalg.norm(normals, axis=1, keepdims=True)  # unit object normals, as a mesh has
+            yield (f"{family}.{member}", scene, np.array(_f32(positions)).reshape(-1, 3),
+                   np.array(_f32(normals)).reshape(-1, 3))
+
+
+@pytest.mark.parametrize("block", range(2))
+def test_object_transform_normals_and_color_material_match_fixed_function_gl(ffgl: FixedFunctionGL,
+                                                                              block: int) -> None:
+    failures, compared = [], 0
+    for name, scene, positions, normals in _object_cases(block, 2):
+        gl_scene = scene_with_terms_as_gl_state(scene)
+        model_view = view_matrix(scene.camera) @ model_matrix(scene.transform)
+        V = positions.astype(np.float64) @ model_view[:3, :3].T + model_view[:3, 3]
+        rule = scene.transform.normals
+        n = scaled_normal(normals.astype(np.float64) @ normal_matrix(model_view).T, rule,
+                          rescale_factor(model_view))
+        colors = vertex_colors(positions, gl_scene.vertex_color)
+        back_tracked_alone = scene.color_material.enabled and scene.color_material.face == "back"
+        for face in ("front", "back"):
+            if face == "back" and scene.light_model.two_side and back_tracked_alone:
+                continue  # [Mesa: ColorMaterial GL_BACK]
+            keep = np.flatnonzero(~_excluded(gl_scene, V, n, face, unit=False))
+            gl = ffgl.lit_object(gl_scene, positions[keep], normals[keep], face, colors[keep])
+            ours = evaluate_object(scene, positions[keep], normals[keep], face,
+                                   vertex_colors(positions, scene.vertex_color)[keep]).color
+            compared += len(keep)
+            worst = float(np.abs(ours - gl).max()) if len(keep) else 0.0
+            if worst > TOLERANCE:
+                row = int(np.argmax(np.abs(ours - gl).max(axis=1)))
+                failures.append(f"scene {name} face={face}: max |evaluate − GL| = {worst:.3g}: GL {gl[row].tolist()} "
+                                f"evaluate {ours[row].tolist()}\n  transform={scene.transform} "
+                                f"color_material={scene.color_material} vertex_color={scene.vertex_color}\n  "
+                                + _describe(scene))
+    assert compared > 1000
+    assert not failures, f"{len(failures)} scene/face pairs differ by > {TOLERANCE}:\n" + "\n".join(failures[:3])
+
+
+def test_object_cases_cover_the_new_state() -> None:
+    seen: Counter[str] = Counter()
+    for _, scene, _, _ in (*_object_cases(0, 2), *_object_cases(1, 2)):
+        seen[scene.transform.normals] += 1
+        seen[f"cm {scene.color_material.mode}"] += scene.color_material.enabled
+        seen[f"cm {scene.color_material.face}"] += scene.color_material.enabled
+        seen[scene.vertex_color.pattern] += 1
+        seen["non-uniform"] += len(set(scene.transform.scale)) > 1
+        seen["mirrored"] += bool(np.prod(scene.transform.scale) < 0)
+        seen["two-sided"] += scene.light_model.two_side
+    for feature in ("none", "rescale_normal", "normalize", "cm emission", "cm ambient", "cm diffuse", "cm specular",
+                    "cm ambient_and_diffuse", "cm front", "cm back", "cm front_and_back", "single", "gradient",
+                    "checker", "non-uniform", "mirrored", "two-sided"):
+        assert seen[feature] >= 2, f"only {seen[feature]} scenes with {feature}: {dict(seen)}"
+
+
 # ---- part 3: the spec's own value at each excluded corner (evaluate alone), and why GL is excluded ----
 
 
@@ -735,6 +889,25 @@ def test_why_excluded_mesa_zero_to_the_zero(ffgl: FixedFunctionGL) -> None:
     scene.light_model.two_side = True
     scene.material.back.shininess = 5.0
     _driver_differs(ffgl, scene, (5, 0, 0), (1, 0, 0), _grey(0.04))
+
+
+def test_why_excluded_mesa_color_material_back(ffgl: FixedFunctionGL) -> None:
+    """[Mesa: ColorMaterial GL_BACK] E8b: two-sided, glColorMaterial(GL_BACK, GL_DIFFUSE), glColor (.5, .25, .1, .5),
+    back specular (.3, .3, .3), s_rm = 0, a back face facing the light: the spec gives 0.04 + d_cm + s_cm =
+    (0.84, 0.59, 0.44, 0.5); Mesa 22.3.6 gives (0.84, 1, 1, 0.5). GL_FRONT_AND_BACK gives the spec's value."""
+    scene = _defaults_with(model=dict(two_side=True))
+    scene.color_material.enabled, scene.color_material.face, scene.color_material.mode = True, "back", "diffuse"
+    scene.material.back.specular = [0.3, 0.3, 0.3, 1.0]
+    position, normal, color = np.array([[0.0, 0.0, -5.0]]), np.array([[0.0, 0.0, -1.0]]), np.array([[.5, .25, .1, .5]])
+    spec = evaluate(scene, position, normal, "back", colors=color).color[0]
+    np.testing.assert_allclose(spec, (0.84, 0.59, 0.44, 0.5), atol=1e-12)
+    scene.color_material.face = "front_and_back"
+    np.testing.assert_allclose(ffgl.lit_colors(scene, position, normal, "back", color)[0], spec, atol=TOLERANCE)
+    scene.color_material.face = "back"
+    gl = ffgl.lit_colors(scene, position, normal, "back", color)[0]
+    if np.allclose(gl, spec, atol=TOLERANCE):
+        pytest.skip(f"{ffgl.renderer} follows the spec here: this exclusion could be dropped")
+    np.testing.assert_allclose(gl, (0.84, 1.0, 1.0, 0.5), atol=TOLERANCE)
 
 
 def test_behind_a_90_degree_spot_light_is_outside_the_cone(ffgl: FixedFunctionGL) -> None:
@@ -866,3 +1039,74 @@ def test_the_provoking_vertex_is_what_the_comparison_sees(ffgl: FixedFunctionGL,
     scene.view.shading = "per_vertex"
     smooth, _, _ = picture_difference(ffgl.image(scene, PICTURE_SIZE), rendered, scene.view.background)
     assert first < 0.8 and smooth < 0.8, (first, smooth)
+
+
+def object_picture_scenes() -> dict[str, Scene]:
+    """The object transform, the normal rules, ColorMaterial with each pattern, glFrontFace and culling, drawn."""
+    scenes: dict[str, Scene] = {}
+
+    scene = opengl_defaults()  # a squashed, turned sphere without GL_NORMALIZE, tracked ambient and diffuse
+    scene.view.object, scene.view.tessellation = "sphere", 16
+    scene.transform.scale, scene.transform.rotation_axis, scene.transform.rotation_deg = [1.4, 0.5, 1.0], \
+        [0.0, 0.0, 1.0], 30.0
+    scene.transform.normals = "none"
+    scene.color_material.enabled = True
+    scene.vertex_color.pattern, scene.vertex_color.color = "gradient", [1.0, 0.2, 0.1, 1.0]
+    scene.vertex_color.second_color = [0.1, 0.3, 1.0, 1.0]
+    scene.material.front.specular, scene.material.front.shininess = [0.5, 0.5, 0.5, 1.0], 20.0
+    scene.lights[0].position = [1.0, 1.0, 1.0, 0.0]
+    scenes["sphere_squashed_no_normalize_gradient"] = scene
+
+    scene = opengl_defaults()  # GL_RESCALE_NORMAL on a uniformly scaled teapot, ColorMaterial tracking emission
+    scene.view.object, scene.view.tessellation = "teapot", 6
+    scene.transform.scale, scene.transform.rotation_deg = [0.9, 0.9, 0.9], -40.0
+    scene.transform.normals = "rescale_normal"
+    scene.color_material.enabled, scene.color_material.mode = True, "emission"
+    scene.vertex_color.pattern, scene.vertex_color.color = "checker", [0.3, 0.0, 0.0, 1.0]
+    scene.vertex_color.second_color = [0.0, 0.0, 0.3, 1.0]
+    scenes["teapot_rescale_checker_emission"] = scene
+
+    scene = opengl_defaults()  # the torus wound clockwise-front, back faces culled: GL draws its inside
+    scene.view.object, scene.view.tessellation = "torus", 16
+    scene.camera.eye = [0.0, 2.5, 3.5]
+    scene.faces.front_face, scene.faces.cull_face = "cw", "back"
+    scene.light_model.two_side = True
+    scene.material.back.diffuse = [0.9, 0.6, 0.1, 1.0]
+    scenes["torus_cw_cull_back_two_sided"] = scene
+
+    scene = opengl_defaults()  # front faces culled on a plane seen from above: nothing but the background
+    scene.view.object, scene.view.tessellation = "cube", 4
+    scene.camera.eye = [2.0, 2.0, 3.0]
+    scene.faces.cull_face = "front"
+    scene.light_model.two_side = True
+    scene.color_material.enabled, scene.color_material.mode = True, "diffuse"
+    scene.vertex_color.color = [0.2, 0.9, 0.3, 1.0]
+    scenes["cube_cull_front_inside_seen"] = scene
+    return scenes
+
+
+@pytest.mark.parametrize("shading", ["flat", "per_vertex"])
+@pytest.mark.parametrize("name", object_picture_scenes())
+def test_the_renderer_draws_the_object_state_as_fixed_function_gl_does(ffgl: FixedFunctionGL, rendered_by_app,
+                                                                       name: str, shading: str) -> None:
+    scene = object_picture_scenes()[name]
+    scene.view.shading = shading
+    drawn = ffgl.image(scene, PICTURE_SIZE)
+    rendered = rendered_by_app(scene)
+    share, largest, count = picture_difference(drawn, rendered, scene.view.background)
+    assert count > 0.015 * PICTURE_SIZE[0] * PICTURE_SIZE[1], "the object is in the picture"
+    assert share >= PICTURE_SHARE, f"{name} {shading}: {share:.2%} of {count} pixels within " \
+                                   f"{PICTURE_TOLERANCE}/255 (largest difference {largest})"
+
+
+def test_culling_and_front_face_change_the_picture(ffgl: FixedFunctionGL) -> None:
+    """The control: culling the other face, or the other winding, gives GL a different picture of these scenes."""
+    for name, scene in object_picture_scenes().items():
+        if scene.faces.cull_face == "none":
+            continue
+        scene.view.shading = "per_vertex"
+        drawn = ffgl.image(scene, PICTURE_SIZE)
+        scene.faces.front_face = "ccw" if scene.faces.front_face == "cw" else "cw"
+        other = ffgl.image(scene, PICTURE_SIZE)
+        share, _, _ = picture_difference(drawn, other, scene.view.background)
+        assert share < 0.8, name

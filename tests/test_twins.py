@@ -26,6 +26,8 @@ NUMPY_ONLY = {
     "light_terms": "the body of lit_colors' loop over the lights, a function to return each light's terms",
     "rgb": "a colour's first three components; GLSL writes .rgb",
     "dot": "GLSL's built-in dot, row by row",
+    "evaluate_object": "evaluate from object space: the modelview and (M⁻¹)ᵀ the vertex shaders apply",
+    "tracked_face": "whether ColorMaterial tracks the face's material; a variant's COLOR_MATERIAL_FRONT/BACK",
 }
 
 TOP_LEVEL_FUNCTION = re.compile(r"^\w+ (\w+)\(", re.MULTILINE)

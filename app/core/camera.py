@@ -10,7 +10,7 @@ import math
 
 import numpy as np
 
-from app.core.model import Camera, Light
+from app.core.model import Camera, Light, Transform
 
 
 def unit(vector: np.ndarray) -> np.ndarray:
@@ -48,6 +48,40 @@ def perspective(fov_y_deg: float, aspect: float, near: float, far: float) -> np.
 
 def view_matrix(camera: Camera) -> np.ndarray:
     return look_at(np.array(camera.eye), np.array(camera.target), np.array(camera.up))
+
+
+def rotation_matrix(angle_deg: float, axis: list[float]) -> np.ndarray:
+    """glRotate(angle, x, y, z) (4, 4): counter-clockwise by angle_deg about the unit axis (GL 2.1 §2.11.2)."""
+    x, y, z = unit(np.asarray(axis, dtype=np.float64))
+    angle = math.radians(angle_deg)
+    c, s = math.cos(angle), math.sin(angle)
+    rotation = np.identity(4)
+    rotation[:3, :3] = [[x * x * (1 - c) + c, x * y * (1 - c) - z * s, x * z * (1 - c) + y * s],
+                        [y * x * (1 - c) + z * s, y * y * (1 - c) + c, y * z * (1 - c) - x * s],
+                        [x * z * (1 - c) - y * s, y * z * (1 - c) + x * s, z * z * (1 - c) + c]]
+    return rotation
+
+
+def model_matrix(transform: Transform) -> np.ndarray:
+    """The object's model matrix (4, 4), object → world: glRotate then glScale, R · S (the identity by default)."""
+    model = np.identity(4)
+    if transform.rotation_deg != 0.0:
+        model = rotation_matrix(transform.rotation_deg, transform.rotation_axis)
+    model[:3, :3] = model[:3, :3] * np.asarray(transform.scale, dtype=np.float64)  # R · diag(scale)
+    return model
+
+
+def normal_matrix(model_view: np.ndarray) -> np.ndarray:
+    """(M⁻¹)ᵀ of the modelview's upper 3×3 (3, 3): object normals to eye normals (GL 2.1 §2.11.3)."""
+    result: np.ndarray = np.linalg.inv(model_view[:3, :3]).T
+    return result
+
+
+def rescale_factor(model_view: np.ndarray) -> float:
+    """GL_RESCALE_NORMAL's f = 1/√(m31² + m32² + m33²), m_3j the third row of M⁻¹'s upper 3×3 (GL 2.1 §2.11.3;
+    Mesa's STATE_NORMAL_SCALE): a unit object normal comes out unit when M scales uniformly."""
+    third_row = np.linalg.inv(model_view[:3, :3])[2]
+    return float(1.0 / math.sqrt(float(third_row @ third_row)))
 
 
 def to_eye_space(view: np.ndarray, positions: np.ndarray, normals: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

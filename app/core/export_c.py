@@ -81,6 +81,10 @@ def scene_as_gl_state(scene: Scene) -> Scene:
     if not terms.emission:
         for material in (gl_scene.material.front, gl_scene.material.back):
             material.emission = [0.0, 0.0, 0.0, material.emission[3]]
+        if gl_scene.color_material.enabled and gl_scene.color_material.mode == "emission":  # e_cm is glColor
+            vertex_color = gl_scene.vertex_color
+            vertex_color.color = [0.0, 0.0, 0.0, vertex_color.color[3]]
+            vertex_color.second_color = [0.0, 0.0, 0.0, vertex_color.second_color[3]]
     if not terms.global_ambient:
         gl_scene.light_model.ambient = [0.0, 0.0, 0.0, gl_scene.light_model.ambient[3]]
     for light in gl_scene.lights:

@@ -13,7 +13,7 @@ from functools import lru_cache
 import numpy as np
 
 from app.core import teapot_data
-from app.core.model import OBJECTS, TESSELLATION_RANGE
+from app.core.model import CHECKER_CELL, OBJECTS, TESSELLATION_RANGE, VertexColor
 
 TORUS_MAJOR_RADIUS = 0.7  # R: centre of the tube to the y axis; R + r = 1 fits the unit sphere
 TORUS_MINOR_RADIUS = 0.3  # r: radius of the tube
@@ -85,6 +85,24 @@ def _build_mesh_cached(kind: str, tessellation: int) -> Mesh:
     if kind == "cube":
         return cube(max(1, tessellation // 8))
     return plane(tessellation)
+
+
+def vertex_colors(positions: np.ndarray, vertex_color: VertexColor) -> np.ndarray:
+    """The current colour glColor of each vertex (N, 4) float64, from object-space positions (N, 3) and the
+    scene's pattern (model.VertexColor): one colour, a gradient along object x, or a checker of CHECKER_CELL
+    cubes. The same colours go to the GPU, to the numpy equation and to the C export."""
+    positions = np.asarray(positions, dtype=np.float64).reshape(-1, 3)
+    first = np.asarray(vertex_color.color, dtype=np.float64)
+    second = np.asarray(vertex_color.second_color, dtype=np.float64)
+    if vertex_color.pattern == "gradient" and len(positions):
+        x = positions[:, 0]
+        span = float(x.max() - x.min())
+        t = (x - x.min()) / span if span > 0.0 else np.zeros(len(x))
+        return first + t[:, None] * (second - first)
+    if vertex_color.pattern == "checker":
+        cells = np.floor(positions / CHECKER_CELL).astype(np.int64).sum(axis=1)
+        return np.where((cells % 2 == 0)[:, None], first, second)
+    return np.broadcast_to(first, (len(positions), 4)).copy()
 
 
 def uv_sphere(segments: int, radius: float = 1.0) -> Mesh:

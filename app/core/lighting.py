@@ -1,8 +1,8 @@
 """The OpenGL 2.1 lighting equation (GL 2.1 §2.14.1) in numpy: the executable spec of shaders/lighting.glsl.
 
 Pure core: must not import moderngl, glfw or imgui_bundle. Each function of the GLSL has a twin of the same
-name here (safe_normalize, light_vector, attenuation, spot_factor, eye_vector, half_vector, diffuse_factor,
-specular_switch, specular_factor, lit_colors, color_sum; tests/test_twins.py checks it), and one name means one
+name here (safe_normalize, scaled_normal, tracked_material, light_vector, attenuation, spot_factor, eye_vector,
+half_vector, diffuse_factor, specular_switch, specular_factor, lit_colors, color_sum; tests/test_twins.py checks it), and one name means one
 quantity in both: n_dot_vp is the unclamped n·VP_pli, n_odot_vp the clamped n⊙VP_pli, likewise n_dot_h and
 n_odot_h. The factor view is a branch of lit_colors in both. All vectors are in eye space; arrays are
 float64, vectorised over N.
@@ -27,8 +27,18 @@ from typing import Any, Literal
 import numpy as np
 from numpy.typing import NDArray
 
-from app.core.camera import light_in_eye_space, unit, view_matrix
-from app.core.model import ATTENUATION_DENOMINATOR_MIN, Light, LightModel, Material, Scene, Terms
+from app.core.camera import light_in_eye_space, model_matrix, normal_matrix, rescale_factor, unit, view_matrix
+from app.core.geometry import vertex_colors
+from app.core.model import (
+    ATTENUATION_DENOMINATOR_MIN,
+    ColorMaterialMode,
+    Light,
+    LightModel,
+    Material,
+    NormalRule,
+    Scene,
+    Terms,
+)
 
 FloatArray = NDArray[np.float64]
 Face = Literal["front", "back"]
@@ -124,6 +134,46 @@ def _unit_and_length(v: FloatArray) -> tuple[FloatArray, FloatArray]:
     length = np.sqrt(dot(v, v))
     inverse = np.divide(1.0, length, out=np.zeros_like(length), where=length > 0.0)
     return v * inverse[..., None], length
+
+
+def scaled_normal(n: FloatArray, rule: NormalRule, rescale: float) -> FloatArray:
+    """The eye normal (N, 3) the equation uses, from (M⁻¹)ᵀn (N, 3) by GL's rule (GL 2.1 §2.11.3): "normalize"
+    (GL_NORMALIZE) makes it unit; "rescale_normal" (GL_RESCALE_NORMAL) multiplies it by `rescale`, the f of
+    camera.rescale_factor; "none" leaves it as transformed, so every dot product with it scales by its length."""
+    if rule == "normalize":
+        return safe_normalize(n)
+    if rule == "rescale_normal":
+        return n * rescale
+    return n
+
+
+@dataclass(frozen=True)
+class TrackedMaterial:
+    """A face's material with ColorMaterial applied: each colour (4,) for the whole object, or (N, 4), the
+    vertices' current colours, where glColorMaterial's mode tracks it."""
+
+    emission: FloatArray
+    ambient: FloatArray
+    diffuse: FloatArray
+    specular: FloatArray
+    shininess: float
+
+
+AnyMaterial = Material | TrackedMaterial
+TRACKED_COLORS: dict[ColorMaterialMode, tuple[str, ...]] = {
+    "emission": ("emission",), "ambient": ("ambient",), "diffuse": ("diffuse",), "specular": ("specular",),
+    "ambient_and_diffuse": ("ambient", "diffuse"),
+}
+
+
+def tracked_material(material: Material, color: FloatArray, mode: ColorMaterialMode) -> TrackedMaterial:
+    """`material` with the colour(s) glColorMaterial's `mode` names replaced by the current colour `color`
+    (N, 4) (GL 2.1 §2.14.3): e_cm, a_cm, d_cm (its alpha then is the lit alpha), s_cm, or a_cm and d_cm."""
+    colors = {key: np.asarray(getattr(material, key), dtype=np.float64)
+              for key in ("emission", "ambient", "diffuse", "specular")}
+    for key in TRACKED_COLORS[mode]:
+        colors[key] = np.asarray(color, dtype=np.float64)
+    return TrackedMaterial(shininess=material.shininess, **colors)
 
 
 def light_vector(position: FloatArray, V: FloatArray) -> tuple[FloatArray, FloatArray]:
@@ -265,9 +315,9 @@ class LightTerms:
     ambient_scale: FloatArray  # att·spot (N,); 0 where the ambient switch is off
     diffuse_scale: FloatArray  # att·spot·(n⊙VP_pli) (N,); 0 where the diffuse switch is off
     specular_scale: FloatArray  # att·spot·f_i·(n⊙ĥ_i)^s_rm (N,); 0 where the specular switch is off
-    ambient_color: FloatArray  # a_cm*a_cli (3,)
-    diffuse_color: FloatArray  # d_cm*d_cli (3,)
-    specular_color: FloatArray  # s_cm*s_cli (3,)
+    ambient_color: FloatArray  # a_cm*a_cli (3,), or (N, 3) where ColorMaterial tracks a_cm
+    diffuse_color: FloatArray  # d_cm*d_cli (3,), or (N, 3) where ColorMaterial tracks d_cm
+    specular_color: FloatArray  # s_cm*s_cli (3,), or (N, 3) where ColorMaterial tracks s_cm
 
     @property
     def ambient(self) -> FloatArray:
@@ -291,8 +341,8 @@ class LitColors:
 
     primary: FloatArray  # (N, 4) c_pri, clamped to [0, 1]
     secondary: FloatArray  # (N, 4) c_sec, clamped; (0,0,0,1) under single_color
-    emission: FloatArray  # (N, 3) e_cm (a read-only broadcast view); 0 where the switch is off
-    global_ambient: FloatArray  # (N, 3) a_cm*a_cs (a read-only broadcast view); 0 where the switch is off
+    emission: FloatArray  # (N, 3) e_cm (a read-only broadcast view unless tracked); 0 where the switch is off
+    global_ambient: FloatArray  # (N, 3) a_cm*a_cs (a read-only broadcast view unless tracked); 0 where off
     lights: list[LightTerms]  # one per enabled light, in index order
 
 
@@ -310,12 +360,13 @@ def material_for(scene: Scene, face: Face) -> Material:
     return scene.material.front
 
 
-def rgb(color: list[float]) -> FloatArray:
-    return np.asarray(color[:3], dtype=np.float64)
+def rgb(color: list[float] | FloatArray) -> FloatArray:
+    """The RGB of a colour: (3,) of one RGBA colour, (N, 3) of per-vertex colours (N, 4)."""
+    return np.asarray(color, dtype=np.float64)[..., :3]
 
 
 def light_terms(
-    eye_light: EyeLight, material: Material, terms: Terms, V: FloatArray, n: FloatArray, toward_eye: FloatArray,
+    eye_light: EyeLight, material: AnyMaterial, terms: Terms, V: FloatArray, n: FloatArray, toward_eye: FloatArray,
     equation: Equation = GL_EQUATION,
 ) -> LightTerms:
     """Light i's term of the sum at N vertices V (N, 3) with unit normals n (N, 3), eye space: the body
@@ -352,18 +403,18 @@ def light_terms(
 
 
 def _sum_of(scales: list[FloatArray], colors: list[FloatArray], count: int) -> FloatArray:
-    """Σ_k scales[k] (N,) × colors[k] (3,) as (N, 3), term by term in order, so that every row is rounded the
-    same way whatever N is (a matrix product's rounding depends on N, and evaluate works in chunks)."""
+    """Σ_k scales[k] (N,) × colors[k] (3,) or (N, 3) as (N, 3), term by term in order, so that every row is
+    rounded the same way whatever N is (a matrix product's rounding depends on N, and evaluate works in chunks)."""
     total, product = np.zeros((3, count)), np.empty((3, count))  # one row per channel, returned transposed
     for scale, color in zip(scales, colors, strict=True):
-        total += np.multiply(color[:, None], scale, out=product)
+        total += np.multiply(color.T if color.ndim == 2 else color[:, None], scale, out=product)
     return total.T
 
 
 def lit_colors(
     V: FloatArray,
     n: FloatArray,
-    material: Material,
+    material: AnyMaterial,
     eye_lights: list[EyeLight],
     light_model: LightModel,
     terms: Terms,
@@ -371,8 +422,9 @@ def lit_colors(
     equation: Equation = GL_EQUATION,
     unclamped: bool = False,
 ) -> LitColors:
-    """c_pri and c_sec (N, 4), each clamped to [0, 1] (GL 2.1 §2.14.6), at N vertices V (N, 3) with unit
-    normals n (N, 3), eye space, lit with `material` (the face's).
+    """c_pri and c_sec (N, 4), each clamped to [0, 1] (GL 2.1 §2.14.6), at N vertices V (N, 3) with normals n
+    (N, 3) as scaled_normal gives them, eye space, lit with `material` (the face's, tracked_material's where
+    ColorMaterial applies).
 
     The GLSL twin reads eye_lights, light_model, terms and factor_view from its uniforms and writes only
     the two colours; this one also returns the terms they were summed from. factor_view "attenuation" or
@@ -391,7 +443,7 @@ def lit_colors(
         [t.ambient_color for t in lights] + [t.diffuse_color for t in lights], count)
     specular = _sum_of([t.specular_scale for t in lights], [t.specular_color for t in lights], count)
 
-    alpha = float(np.clip(material.diffuse[3], 0.0, 1.0))  # A is d_cm's alpha
+    alpha = np.clip(np.asarray(material.diffuse, dtype=np.float64)[..., 3], 0.0, 1.0)  # A is d_cm's alpha
     primary = np.empty((count, 4))
     secondary = np.zeros((count, 4))
     secondary[:, 3] = 1.0
@@ -428,6 +480,14 @@ def color_sum(primary: FloatArray, secondary: FloatArray, unclamped: bool = Fals
     return color
 
 
+def tracked_face(scene: Scene, face: Face) -> bool:
+    """Whether ColorMaterial replaces colours of the material that lights `face` (the back material only lights
+    back faces in two-sided mode; otherwise the front material, and glColorMaterial's front, does)."""
+    color_material = scene.color_material
+    side = "back" if face == "back" and scene.light_model.two_side else "front"
+    return color_material.enabled and color_material.face in (side, "front_and_back")
+
+
 def evaluate(
     scene: Scene,
     positions: FloatArray,
@@ -437,30 +497,42 @@ def evaluate(
     factor_view: FactorView | None = None,
     equation: Equation = GL_EQUATION,
     unclamped: bool = False,
+    colors: FloatArray | None = None,
 ) -> LightingResult:
     """Light N vertices as GL would: lit_colors, then color_sum.
 
-    positions: (N, 3) vertex positions V, eye space. normals: (N, 3) normals n, eye space; they are
-    normalised here (GL_NORMALIZE). face: "back" lights the back face (the back material and −n when
-    two-sided; the front material and n otherwise, as GL does). view: world → eye (4, 4) for lights in
-    "world" space; defaults to the scene camera's view matrix. factor_view: "attenuation" or "spot" gives
-    the colours the renderer's factor view shows (lit_colors' branch), with the same terms. equation and
-    unclamped: a figure's variant of the equation, and the sum before the clamp (lit_colors).
+    positions: (N, 3) vertex positions V, eye space. normals: (N, 3) eye normals (M⁻¹)ᵀn, before GL's normal
+    rule: scaled_normal applies the scene's (transform.normals; GL_RESCALE_NORMAL's f from view · model).
+    face: "back" lights the back face (the back material and −n when two-sided; the front material and n
+    otherwise, as GL does). view: world → eye (4, 4) for lights in "world" space; defaults to the scene camera's
+    view matrix. factor_view: "attenuation" or "spot" gives the colours the renderer's factor view shows
+    (lit_colors' branch), with the same terms. equation and unclamped: a figure's variant of the equation, and
+    the sum before the clamp (lit_colors). colors: (N, 4) each vertex's current colour (glColor), which
+    ColorMaterial tracks; default the scene's vertex_color.color at every vertex (evaluate_object gives the
+    pattern's).
 
     More than CHUNK_ROWS vertices are lit CHUNK_ROWS at a time, on every core; the result is the same, bit for
     bit, as lighting them in one go.
     """
     V = np.asarray(positions, dtype=np.float64).reshape(-1, 3)
     normals = np.asarray(normals, dtype=np.float64).reshape(-1, 3)
+    if view is None:
+        view = view_matrix(scene.camera)
     material, eye_lights = material_for(scene, face), eye_space_lights(scene, view)
     flip = face == "back" and scene.light_model.two_side
+    rule = scene.transform.normals
+    rescale = rescale_factor(view @ model_matrix(scene.transform)) if rule == "rescale_normal" else 1.0
+    tracked = tracked_face(scene, face)
+    current = (np.broadcast_to(np.asarray(scene.vertex_color.color, dtype=np.float64), (len(V), 4))
+               if colors is None else np.asarray(colors, dtype=np.float64).reshape(-1, 4))
 
     def lit_chunk(rows: slice) -> LitColors:
-        n = safe_normalize(np.asfortranarray(normals[rows]))  # unit, eye space
+        n = scaled_normal(np.asfortranarray(normals[rows]), rule, rescale)  # eye space
         if flip:
             n = -n
+        face_material = tracked_material(material, current[rows], scene.color_material.mode) if tracked else material
         # column-major: each coordinate of the chunk's (rows, 3) vectors is one contiguous run
-        return lit_colors(np.asfortranarray(V[rows]), n, material, eye_lights, scene.light_model, scene.terms,
+        return lit_colors(np.asfortranarray(V[rows]), n, face_material, eye_lights, scene.light_model, scene.terms,
                           factor_view, equation, unclamped)
 
     count = len(V)
@@ -471,6 +543,9 @@ def evaluate(
                               color=color_sum(lit.primary, lit.secondary, unclamped))
     primary, secondary, color = np.empty((count, 4)), np.empty((count, 4)), np.empty((count, 4))
     per_vertex = {name: [np.empty(count) for _ in eye_lights] for name in _PER_VERTEX_TERMS}
+    if tracked:  # the colour products differ from vertex to vertex too
+        per_vertex |= {name: [np.empty((count, 3)) for _ in eye_lights] for name in _PRODUCTS}
+        emission, global_ambient = np.empty((count, 3)), np.empty((count, 3))
 
     def fill(start: int) -> LitColors:
         rows = slice(start, start + CHUNK_ROWS)
@@ -480,19 +555,46 @@ def evaluate(
         for name, arrays in per_vertex.items():
             for array, chunk_terms in zip(arrays, lit.lights, strict=True):
                 array[rows] = getattr(chunk_terms, name)
+        if tracked:
+            emission[rows], global_ambient[rows] = lit.emission, lit.global_ambient
         return lit
 
     # numpy lets go of the GIL inside each operation, so chunks on other cores run while one thread is in Python
     with ThreadPoolExecutor(max_workers=os.cpu_count() or 1) as pool:
         *_, lit = pool.map(fill, range(0, count, CHUNK_ROWS))
     lights = []
-    for i, chunk_terms in enumerate(lit.lights):  # the last chunk's colour products serve for all
+    for i, chunk_terms in enumerate(lit.lights):  # untracked, the last chunk's colour products serve for all
         whole: dict[str, Any] = {name: arrays[i] for name, arrays in per_vertex.items()}
         lights.append(replace(chunk_terms, **whole))
-    return LightingResult(primary=primary, secondary=secondary,
-                          emission=np.broadcast_to(lit.emission[0], (count, 3)),
-                          global_ambient=np.broadcast_to(lit.global_ambient[0], (count, 3)),
+    if not tracked:
+        emission = np.broadcast_to(lit.emission[0], (count, 3))
+        global_ambient = np.broadcast_to(lit.global_ambient[0], (count, 3))
+    return LightingResult(primary=primary, secondary=secondary, emission=emission, global_ambient=global_ambient,
                           lights=lights, color=color)
 
 
+def evaluate_object(
+    scene: Scene,
+    positions: FloatArray,
+    normals: FloatArray,
+    face: Face = "front",
+    colors: FloatArray | None = None,
+) -> LightingResult:
+    """Light N vertices given in object space, as GL does under the modelview M = View · R · S (the camera's view
+    and the scene's transform): V = M·p, n = (M⁻¹)ᵀn (GL 2.1 §2.11.3), then evaluate with the scene's normal rule.
+
+    positions, normals: (N, 3) object space. colors: (N, 4) the vertices' current colours; default the scene's
+    pattern over these positions (geometry.vertex_colors; a gradient spans their x range).
+    """
+    positions = np.asarray(positions, dtype=np.float64).reshape(-1, 3)
+    view = view_matrix(scene.camera)
+    model_view = view @ model_matrix(scene.transform)
+    V = positions @ model_view[:3, :3].T + model_view[:3, 3]
+    n = np.asarray(normals, dtype=np.float64).reshape(-1, 3) @ normal_matrix(model_view).T
+    if colors is None:
+        colors = vertex_colors(positions, scene.vertex_color)
+    return evaluate(scene, V, n, face, view, colors=colors)
+
+
+_PRODUCTS = ("ambient_color", "diffuse_color", "specular_color")
 _PER_VERTEX_TERMS = ("att", "spot", "n_odot_vp", "n_odot_h", "f", "ambient_scale", "diffuse_scale", "specular_scale")

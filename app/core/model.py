@@ -26,11 +26,26 @@ ColorControl = Literal["single_color", "separate_specular_color"]
 Space = Literal["eye", "world"]
 ObjectKind = Literal["sphere", "teapot", "torus", "cube", "plane"]
 Shading = Literal["flat", "per_vertex", "per_fragment"]
+ColorMaterialFace = Literal["front", "back", "front_and_back"]
+ColorMaterialMode = Literal["emission", "ambient", "diffuse", "specular", "ambient_and_diffuse"]
+VertexColorPattern = Literal["single", "gradient", "checker"]
+NormalRule = Literal["none", "rescale_normal", "normalize"]
+FrontFace = Literal["ccw", "cw"]
+CullFace = Literal["none", "back", "front"]
 
 COLOR_CONTROLS: tuple[ColorControl, ...] = ("single_color", "separate_specular_color")
 SPACES: tuple[Space, ...] = ("eye", "world")
 OBJECTS: tuple[ObjectKind, ...] = ("sphere", "teapot", "torus", "cube", "plane")
 SHADINGS: tuple[Shading, ...] = ("flat", "per_vertex", "per_fragment")
+COLOR_MATERIAL_FACES: tuple[ColorMaterialFace, ...] = ("front", "back", "front_and_back")
+COLOR_MATERIAL_MODES: tuple[ColorMaterialMode, ...] = (
+    "emission", "ambient", "diffuse", "specular", "ambient_and_diffuse",
+)
+VERTEX_COLOR_PATTERNS: tuple[VertexColorPattern, ...] = ("single", "gradient", "checker")
+NORMAL_RULES: tuple[NormalRule, ...] = ("none", "rescale_normal", "normalize")
+FRONT_FACES: tuple[FrontFace, ...] = ("ccw", "cw")
+CULL_FACES: tuple[CullFace, ...] = ("none", "back", "front")
+SCALE_MIN = 1e-3  # |scale| per axis at least this: glScale(0) makes the modelview singular, its normals undefined
 # Flat shading colours a whole triangle with one vertex's lit colours: for independent triangles (GL_TRIANGLES)
 # triangle i takes vertex 3i, its last (GL 2.1 §2.14.7; GL 3.2's GL_LAST_VERTEX_CONVENTION, the default).
 PROVOKING_VERTEX = 2  # of a triangle's three vertices, in index-buffer order
@@ -148,6 +163,58 @@ class Camera:
     far: float = 100.0
 
 
+@dataclass
+class ColorMaterial:
+    """glColorMaterial(face, mode) and GL_COLOR_MATERIAL (GL 2.1 §2.14.3): while enabled, the chosen material
+    colour(s) of the chosen face(s) are the vertex's current colour (glColor). GL's defaults: off,
+    GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE."""
+
+    enabled: bool = False
+    face: ColorMaterialFace = "front_and_back"
+    mode: ColorMaterialMode = "ambient_and_diffuse"  # a_cm and d_cm; GL_SHININESS cannot be tracked
+
+
+@dataclass
+class VertexColor:
+    """The current colour glColor of each vertex (RGBA, any finite real). With lighting on it shows only through
+    ColorMaterial. "single": `color` everywhere (GL's initial current colour is (1, 1, 1, 1)); "gradient": from
+    `color` at the mesh's smallest object-space x to `second_color` at its largest, linear in x; "checker":
+    `color` and `second_color` alternating over object-space cubes of side CHECKER_CELL."""
+
+    pattern: VertexColorPattern = "single"
+    color: list[float] = field(default_factory=lambda: [1.0, 1.0, 1.0, 1.0])
+    second_color: list[float] = field(default_factory=lambda: [0.0, 0.0, 0.0, 1.0])
+
+
+CHECKER_CELL = 0.5  # object-space side of the checker's cubes
+
+
+@dataclass
+class Transform:
+    """The object's model matrix, glRotate(rotation_deg, rotation_axis) then glScale(scale) after the view (and
+    after the lights are placed), so M = View · R · S; and what GL does to the normals it transforms by
+    (M⁻¹)ᵀ (GL 2.1 §2.11.3). Lighting Lab's default is GL_NORMALIZE on, unlike GL's initial state (both off):
+    presets before format version 3 were all lit with normalised normals, as teapots.c lights its teapots."""
+
+    scale: list[float] = field(default_factory=lambda: [1.0, 1.0, 1.0])  # per object axis; may be negative
+    rotation_axis: list[float] = field(default_factory=lambda: [0.0, 1.0, 0.0])  # object space, not all 0
+    rotation_deg: float = 0.0  # about rotation_axis, counter-clockwise looking down the axis (glRotate)
+    normals: NormalRule = "normalize"  # "none", "rescale_normal" (GL_RESCALE_NORMAL), "normalize" (GL_NORMALIZE)
+
+    @property
+    def is_identity(self) -> bool:
+        return self.scale == [1.0, 1.0, 1.0] and self.rotation_deg == 0.0
+
+
+@dataclass
+class Faces:
+    """glFrontFace and face culling (GL 2.1 §2.14.7, §3.5.1): which winding is front, and which faces are not
+    drawn. GL's defaults: GL_CCW, culling off."""
+
+    front_face: FrontFace = "ccw"
+    cull_face: CullFace = "none"  # "back"/"front": glEnable(GL_CULL_FACE) with glCullFace(GL_BACK/GL_FRONT)
+
+
 def _default_lights() -> list[Light]:
     return [default_light(i) for i in range(MAX_LIGHTS)]
 
@@ -164,13 +231,18 @@ class Scene:
     terms: Terms = field(default_factory=Terms)
     view: View = field(default_factory=View)
     camera: Camera = field(default_factory=Camera)
+    color_material: ColorMaterial = field(default_factory=ColorMaterial)
+    vertex_color: VertexColor = field(default_factory=VertexColor)
+    transform: Transform = field(default_factory=Transform)
+    faces: Faces = field(default_factory=Faces)
 
     def copy(self) -> Scene:
         return copy.deepcopy(self)
 
 
 def opengl_defaults() -> Scene:
-    """GL's initial lighting state with GL_LIGHT0 enabled: the scene of presets/opengl-defaults.json."""
+    """GL's initial lighting state with GL_LIGHT0 enabled: the scene of presets/opengl-defaults.json (with
+    Lighting Lab's GL_NORMALIZE on, see Transform)."""
     scene = Scene(name="OpenGL defaults")
     scene.lights[0].enabled = True
     return scene
@@ -275,6 +347,17 @@ def check_position(values: list[float]) -> str | None:
     return None
 
 
+def check_scale(values: list[float]) -> str | None:
+    """The object's scale per axis: finite, and no axis nearer 0 than SCALE_MIN (a singular modelview)."""
+    problem = check_numbers(values)
+    if problem is not None:
+        return problem
+    if any(abs(v) < SCALE_MIN for v in values):
+        return ("a scale of (nearly) 0 flattens the object and leaves its normals undefined; use a factor of at "
+                "least 0.001 (or at most -0.001) on every axis")
+    return None
+
+
 def check_fov(value: float) -> str | None:
     if math.isfinite(value) and FOV_MIN_DEG <= value < 180.0:
         return None
@@ -355,6 +438,16 @@ def scene_problem(scene: Scene) -> tuple[str, str] | None:
     problem = check_numbers(view.background)
     if problem is not None:
         return "view.background", problem
+    for key in ("color", "second_color"):
+        problem = check_numbers(getattr(scene.vertex_color, key))
+        if problem is not None:
+            return f"vertex_color.{key}", problem
+    transform = scene.transform
+    checks = [("scale", check_scale(transform.scale)), ("rotation_axis", check_direction(transform.rotation_axis)),
+              ("rotation_deg", check_finite(transform.rotation_deg))]
+    found = next(((key, problem) for key, problem in checks if problem is not None), None)
+    if found is not None:
+        return f"transform.{found[0]}", found[1]
     return _camera_problem(scene.camera)
 
 

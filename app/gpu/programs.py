@@ -16,8 +16,8 @@ from pathlib import Path
 
 import moderngl
 
-from app.core.lighting import GL_EQUATION, Equation, EyeLight, eye_space_lights
-from app.core.model import SHADINGS, SPOT_CUTOFF_NONE, TERM_NAMES, Scene, Shading
+from app.core.lighting import GL_EQUATION, Equation, EyeLight, eye_space_lights, tracked_face
+from app.core.model import COLOR_MATERIAL_MODES, NORMAL_RULES, SHADINGS, SPOT_CUTOFF_NONE, TERM_NAMES, Scene, Shading
 from app.core.state import FactorView, Lens
 from app.core.term_switches import ADDITIVE_TERMS
 
@@ -26,6 +26,8 @@ UNIFORM_SHADERS = "LIGHTING_LAB_UNIFORM_SHADERS"
 FACTOR_VIEWS: dict[FactorView | None, int] = {None: 0, "attenuation": 1, "spot": 2}  # lighting.glsl's factor_view
 F_KEYS = {"n_dot_vp": 0, "n_dot_h": 1, "none": 2}  # lighting.glsl's f_key
 SPECULAR_VECTORS = {"half": 0, "reflection": 1}  # lighting.glsl's specular_vector
+NORMAL_RULE_CODES = {rule: code for code, rule in enumerate(NORMAL_RULES)}  # lighting.glsl's normal_rule
+COLOR_MATERIAL_CODES = {mode: code for code, mode in enumerate(COLOR_MATERIAL_MODES)}  # color_material_mode
 MAX_CACHED_VARIANTS = 96  # random edits (app/soak.py) must not fill the GPU with programs
 # The #defines a shading adds to its shaders' source, in a variant and in the uniform-driven fallback alike:
 # flat is the per-vertex pair with flat vertex colours (shaders/lighting.glsl, FLAT_SHADING).
@@ -89,6 +91,10 @@ class Variant:
     separate_specular_color: bool  # c_es = SEPARATE_SPECULAR_COLOR
     equation: Equation = GL_EQUATION  # GL's equation, or a figure's variant of it (the student's rule, textbook Phong)
     unclamped: bool = False  # the sum before the clamp, for a float target (the decomposition, the clamp overlay)
+    normal_rule: int = NORMAL_RULE_CODES["normalize"]  # NORMAL_RULE_CODES' value of transform.normals
+    color_material_front: bool = False  # ColorMaterial tracks the material that lights front faces
+    color_material_back: bool = False  # … the back material (two-sided only)
+    color_material_mode: int = 0  # COLOR_MATERIAL_CODES' value; 0 where nothing is tracked
 
     def defines(self) -> dict[str, str]:
         """The #defines of this variant, named as shaders/lighting.glsl reads them."""
@@ -103,6 +109,9 @@ class Variant:
         defines |= {"F_KEY": str(F_KEYS[self.equation.f_key]),
                     "SPECULAR_VECTOR": str(SPECULAR_VECTORS[self.equation.specular_vector]),
                     "CLAMP_ATTENUATION": glsl[self.equation.clamp_attenuation], "UNCLAMPED": glsl[self.unclamped]}
+        defines |= {"NORMAL_RULE": str(self.normal_rule), "COLOR_MATERIAL_FRONT": glsl[self.color_material_front],
+                    "COLOR_MATERIAL_BACK": glsl[self.color_material_back],
+                    "COLOR_MATERIAL_MODE": str(self.color_material_mode)}
         return defines
 
 
@@ -137,8 +146,11 @@ def variant_for(scene: Scene, shading: Shading, factor_view: FactorView | None =
     if not (terms["attenuation"] and positional):  # att_i = 1 everywhere: min(att_i, 1) changes nothing
         equation = Equation(equation.f_key, equation.specular_vector)
     spot = sum(1 << slot for slot, light in enumerate(eye_lights) if light.is_spot) if terms["spot"] else 0
+    tracks = (False, False) if shown else (tracked_face(scene, "front"), two_side and tracked_face(scene, "back"))
+    mode = COLOR_MATERIAL_CODES[scene.color_material.mode] if any(tracks) else 0
+    normal_rule = NORMAL_RULE_CODES["normalize" if shown else scene.transform.normals]  # the factor view reads no n
     return Variant(shading, len(eye_lights), positional, spot, tuple(terms.values()), shown, local_viewer, two_side,
-                   separate_specular_color, equation, unclamped)
+                   separate_specular_color, equation, unclamped, normal_rule, *tracks, mode)
 
 
 def variants_to_warm(scene: Scene, lens: Lens) -> list[Variant]:

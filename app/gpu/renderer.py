@@ -14,15 +14,17 @@ import moderngl
 import numpy as np
 
 from app.core import geometry
-from app.core.camera import projection_matrix, view_matrix
-from app.core.lighting import EyeLight, Face, eye_space_lights
+from app.core.camera import model_matrix, projection_matrix, rescale_factor, view_matrix
+from app.core.lighting import EyeLight, Face, eye_space_lights, tracked_face
 from app.core.markers import light_markers
-from app.core.model import SHADINGS, TERM_NAMES, Scene, Shading
+from app.core.model import SHADINGS, TERM_NAMES, Faces, Scene, Shading, VertexColor
 from app.core.resources import shaders_dir
 from app.core.state import FIGURE, Lens
 from app.gpu.programs import (
+    COLOR_MATERIAL_CODES,
     F_KEYS,
     FACTOR_VIEWS,
+    NORMAL_RULE_CODES,
     SHADING_DEFINES,
     SPECULAR_VECTORS,
     Variant,
@@ -84,12 +86,16 @@ class _MeshBuffers:
     ibo: moderngl.Buffer
     vaos: dict[str | Variant, moderngl.VertexArray]  # one per program that drew it: a name of PROGRAMS, or a variant
     index_size: int  # bytes per index: 2, or 4 for a mesh of more than 65536 vertices
+    positions: np.ndarray  # (N, 3) object space, for the vertex colours
+    colors: moderngl.Buffer  # (N, 4) float32: each vertex's current colour (geometry.vertex_colors)
+    colors_key: tuple[object, ...] = ()  # the VertexColor the colours were made from
 
     def release(self) -> None:
         for vao in self.vaos.values():
             vao.release()
         self.vbo.release()
         self.ibo.release()
+        self.colors.release()
 
 
 @dataclass(frozen=True)
@@ -97,7 +103,8 @@ class ProbeHit:
     """The surface under one pixel, as the renderer's probe finds it."""
 
     position: np.ndarray  # V (3,), eye space, interpolated as per-fragment shading interpolates it
-    normal: np.ndarray  # n (3,), unit, eye space, the interpolated normal renormalised (not yet −n)
+    normal: np.ndarray  # n (3,), eye space: (M⁻¹)ᵀn as per-fragment shading has it before the normal rule (unit
+    #                     under an identity transform), not yet −n
     face: Face  # "front" or "back", as GL selects it from the window-space orientation
     triangle: int  # gl_PrimitiveID: the row of the object's Mesh.indices drawn at the pixel
 
@@ -274,9 +281,11 @@ class Renderer:
 
     # ---- meshes ----
 
-    def _mesh(self, kind: str, tessellation: int, program_key: str | Variant) -> tuple[moderngl.VertexArray, int]:
+    def _mesh(self, kind: str, tessellation: int, program_key: str | Variant,
+              vertex_color: VertexColor | None = None) -> tuple[moderngl.VertexArray, int]:
         """The mesh's vertex array for the program `program_key` (a name of PROGRAMS, or a variant), and its
-        index count."""
+        index count. vertex_color: the scene's per-vertex colours, written into the mesh's colour buffer when they
+        changed (default: GL's initial current colour, white)."""
         key = (kind, tessellation)
         buffers = self._meshes.get(key)
         if buffers is None:
@@ -287,19 +296,29 @@ class Renderer:
             index_type = np.uint16 if len(mesh.positions) <= 1 << 16 else np.uint32
             buffers = _MeshBuffers(self.ctx.buffer(interleaved.tobytes()),
                                    self.ctx.buffer(mesh.indices.astype(index_type).tobytes()), {},
-                                   np.dtype(index_type).itemsize)
+                                   np.dtype(index_type).itemsize, mesh.positions,
+                                   self.ctx.buffer(reserve=len(mesh.positions) * 16))
             self._meshes[key] = buffers
             while len(self._meshes) > MAX_CACHED_MESHES:  # a tessellation slider must not fill the GPU
                 _, oldest = self._meshes.popitem(last=False)
                 oldest.release()
         self._meshes.move_to_end(key)
+        vertex_color = vertex_color or VertexColor()
+        colors_key = (vertex_color.pattern, tuple(vertex_color.color), tuple(vertex_color.second_color))
+        if colors_key != buffers.colors_key:
+            colors = geometry.vertex_colors(buffers.positions, vertex_color)
+            buffers.colors.write(np.ascontiguousarray(colors, dtype=np.float32).tobytes())
+            buffers.colors_key = colors_key
         vao = buffers.vaos.get(program_key)
         if vao is None:
             program = (self.variants.program(program_key) if isinstance(program_key, Variant)
                        else self.programs[program_key])
             # A variant with no diffuse or specular term reads no normal: the compiler dropped in_normal.
             attributes = ("3f 3f", "in_position", "in_normal") if "in_normal" in program else ("3f 12x", "in_position")
-            vao = self.ctx.vertex_array(program, [(buffers.vbo, *attributes)],
+            content = [(buffers.vbo, *attributes)]
+            if "in_color" in program:  # only where ColorMaterial tracks a colour: else the compiler dropped it
+                content.append((buffers.colors, "4f", "in_color"))
+            vao = self.ctx.vertex_array(program, content,
                                         index_buffer=buffers.ibo, index_element_size=buffers.index_size)
             buffers.vaos[program_key] = vao
         return vao, buffers.ibo.size // buffers.index_size
@@ -354,8 +373,11 @@ class Renderer:
         view, eye_lights = self._eye_space(scene)
         key, program = self.lighting_program(scene, lens, eye_lights)
         self.bind_scene(program, scene, width / max(height, 1), lens, view, eye_lights)
-        vao, index_count = self._mesh(scene.view.object, scene.view.tessellation, key)
+        vao, index_count = self._mesh(scene.view.object, scene.view.tessellation, key, scene.vertex_color)
+        self._set_faces(scene.faces)
         vao.render(moderngl.TRIANGLES, vertices=index_count)
+        self.ctx.disable(moderngl.CULL_FACE)
+        self.ctx.front_face = "ccw"
         if lens.show_lights:
             self._draw_markers(scene, width / max(height, 1))
 
@@ -384,6 +406,16 @@ class Renderer:
         self.ctx.provoking_vertex = moderngl.LAST_VERTEX_CONVENTION  # flat shading's vertex, as GL 2.1 has it
         framebuffer.clear(*clear_color, depth=1.0)
 
+    def _set_faces(self, faces: Faces) -> None:
+        """glFrontFace and glCullFace/GL_CULL_FACE for the object (gl_FrontFacing follows glFrontFace, so the
+        two-sided choice does too); the markers are drawn with GL's defaults again."""
+        self.ctx.front_face = faces.front_face
+        if faces.cull_face == "none":
+            self.ctx.disable(moderngl.CULL_FACE)
+        else:
+            self.ctx.cull_face = faces.cull_face
+            self.ctx.enable(moderngl.CULL_FACE)
+
     def _draw_markers(self, scene: Scene, aspect: float) -> None:
         program = self.programs["marker"]
         view = view_matrix(scene.camera)
@@ -408,7 +440,10 @@ class Renderer:
         if block != self._ubo_contents:
             self._ubo.write(block)
             self._ubo_contents = block
-        _bind_matrices(program, view, projection_matrix(scene.camera, aspect))  # identity model matrix
+        model_view = view @ model_matrix(scene.transform)
+        _bind_matrices(program, model_view, projection_matrix(scene.camera, aspect))
+        if "normal_scale" in program:  # GL_RESCALE_NORMAL's f (the compiler drops it under another rule)
+            program["normal_scale"].value = rescale_factor(model_view)
         if "factor_view" in program:  # the uniform-driven fallback
             for name in TERM_NAMES:
                 program[f"term_{name}"].value = bool(getattr(scene.terms, name))
@@ -418,6 +453,12 @@ class Renderer:
                                 ("specular_vector", SPECULAR_VECTORS[equation.specular_vector]),
                                 ("clamp_attenuation", equation.clamp_attenuation), ("unclamped", lens.unclamped)):
                 if name in program:  # the compiler drops what a scene cannot reach (no specular term: no f_key)
+                    program[name].value = value
+            tracks = (tracked_face(scene, "front"), scene.light_model.two_side and tracked_face(scene, "back"))
+            for name, value in (("normal_rule", NORMAL_RULE_CODES[scene.transform.normals]),
+                                ("color_material_front", tracks[0]), ("color_material_back", tracks[1]),
+                                ("color_material_mode", COLOR_MATERIAL_CODES[scene.color_material.mode])):
+                if name in program:
                     program[name].value = value
         program["LightingState"].binding = 0
         self._ubo.bind_to_uniform_block(0)
@@ -447,9 +488,13 @@ class Renderer:
         self._begin_pass(target.framebuffer, (0.0, 0.0, 0.0, 0.0))
         self.ctx.scissor = (x, y, 1, 1)  # only the one pixel is rasterised
         program = self.programs["probe"]
-        _bind_matrices(program, view_matrix(scene.camera), projection_matrix(scene.camera, width / max(height, 1)))
+        _bind_matrices(program, view_matrix(scene.camera) @ model_matrix(scene.transform),
+                       projection_matrix(scene.camera, width / max(height, 1)))
         vao, index_count = self._mesh(scene.view.object, scene.view.tessellation, "probe")
+        self._set_faces(scene.faces)  # a culled face is not under the pixel
         vao.render(moderngl.TRIANGLES, vertices=index_count)
+        self.ctx.disable(moderngl.CULL_FACE)
+        self.ctx.front_face = "ccw"
         self.ctx.scissor = None
         position, normal, triangle = (target.read_float_pixel(x, y, attachment) for attachment in (0, 1, 2))
         self._use_window_framebuffer()
