@@ -12,6 +12,13 @@ from hypothesis import strategies as st
 
 from app.core.model import (
     COLOR_CONTROLS,
+    COLOR_MATERIAL_FACES,
+    COLOR_MATERIAL_MODES,
+    CULL_FACES,
+    FRONT_FACES,
+    NORMAL_RULES,
+    SCALE_RANGE,
+    VERTEX_COLOR_PATTERNS,
     FOV_MIN_DEG,
     MAX_LIGHTS,
     MAX_MAGNITUDE,
@@ -20,14 +27,19 @@ from app.core.model import (
     SPACES,
     TERM_NAMES,
     Camera,
+    ColorMaterial,
+    Faces,
     Light,
     LightModel,
     Material,
     Materials,
     Scene,
     Terms,
+    Transform,
+    VertexColor,
     View,
     check_attenuation,
+    check_direction,
     check_position,
     check_up,
 )
@@ -90,6 +102,18 @@ def cameras(draw: st.DrawFn) -> Camera:
     return Camera(eye, target, up, fov, near, far)
 
 
+scale_factors = st.one_of(st.floats(min_value=SCALE_RANGE[0], max_value=SCALE_RANGE[1]),
+                          st.floats(min_value=0.5, max_value=2.0), st.sampled_from([1.0, 2.0, 0.5]))
+
+
+@st.composite
+def transforms(draw: st.DrawFn) -> Transform:
+    scale = [draw(scale_factors) * draw(st.sampled_from([1.0, 1.0, -1.0])) for _ in range(3)]
+    axis = draw(st.lists(legal, min_size=3, max_size=3))
+    assume(check_direction(axis) is None)
+    return Transform(scale, axis, draw(st.one_of(legal, st.floats(-360.0, 360.0))), draw(st.sampled_from(NORMAL_RULES)))
+
+
 @st.composite
 def scenes(draw: st.DrawFn) -> Scene:
     return Scene(
@@ -103,4 +127,9 @@ def scenes(draw: st.DrawFn) -> Scene:
         view=View(draw(st.sampled_from(OBJECTS)), draw(st.sampled_from(SHADINGS)),
                   draw(st.integers(min_value=4, max_value=256)), draw(st.lists(legal, min_size=3, max_size=3))),
         camera=draw(cameras()),
+        color_material=ColorMaterial(draw(st.booleans()), draw(st.sampled_from(COLOR_MATERIAL_FACES)),
+                                     draw(st.sampled_from(COLOR_MATERIAL_MODES))),
+        vertex_color=VertexColor(draw(st.sampled_from(VERTEX_COLOR_PATTERNS)), draw(colours), draw(colours)),
+        transform=draw(transforms()),
+        faces=Faces(draw(st.sampled_from(FRONT_FACES)), draw(st.sampled_from(CULL_FACES))),
     )

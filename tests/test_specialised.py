@@ -107,6 +107,16 @@ def two_sided_plane() -> Scene:
     return scene
 
 
+def scaled_coloured_scene() -> Scene:
+    """The normal rule and ColorMaterial show: a non-uniformly scaled sphere, a tracked gradient, two-sided."""
+    scene = rich_scene()
+    scene.transform.scale, scene.transform.rotation_deg, scene.transform.normals = [1.5, 0.6, 1.0], 25.0, "none"
+    scene.color_material.enabled = True
+    scene.vertex_color.pattern = "gradient"
+    scene.vertex_color.color, scene.vertex_color.second_color = [1.0, 0.2, 0.0, 1.0], [0.0, 0.3, 1.0, 1.0]
+    return scene
+
+
 def flip_term(name: str) -> Callable[[Variant], Variant]:
     index = TERM_NAMES.index(name)
     return lambda variant: dataclasses.replace(
@@ -124,6 +134,9 @@ WRONG_FIELDS: dict[str, tuple[Callable[[], Scene], Callable[[Variant], Variant]]
     "two_side": (two_sided_plane, lambda v: dataclasses.replace(v, two_side=not v.two_side)),
     "separate_specular_color": (rich_scene, lambda v: dataclasses.replace(
         v, separate_specular_color=not v.separate_specular_color)),
+    "normal_rule": (scaled_coloured_scene, lambda v: dataclasses.replace(v, normal_rule=2)),
+    "color_material_front": (scaled_coloured_scene, lambda v: dataclasses.replace(v, color_material_front=False)),
+    "color_material_mode": (scaled_coloured_scene, lambda v: dataclasses.replace(v, color_material_mode=3)),
 }
 
 

@@ -45,7 +45,8 @@ VERTEX_COLOR_PATTERNS: tuple[VertexColorPattern, ...] = ("single", "gradient", "
 NORMAL_RULES: tuple[NormalRule, ...] = ("none", "rescale_normal", "normalize")
 FRONT_FACES: tuple[FrontFace, ...] = ("ccw", "cw")
 CULL_FACES: tuple[CullFace, ...] = ("none", "back", "front")
-SCALE_MIN = 1e-3  # |scale| per axis at least this: glScale(0) makes the modelview singular, its normals undefined
+SCALE_RANGE = (0.01, 100.0)  # |scale| per axis: glScale(0) makes the modelview singular (its normals undefined),
+#   and far outside this range an unnormalised normal's (n⊙ĥ_i)^s_rm overflows GL's 32-bit floats
 # Flat shading colours a whole triangle with one vertex's lit colours: for independent triangles (GL_TRIANGLES)
 # triangle i takes vertex 3i, its last (GL 2.1 §2.14.7; GL 3.2's GL_LAST_VERTEX_CONVENTION, the default).
 PROVOKING_VERTEX = 2  # of a triangle's three vertices, in index-buffer order
@@ -348,13 +349,15 @@ def check_position(values: list[float]) -> str | None:
 
 
 def check_scale(values: list[float]) -> str | None:
-    """The object's scale per axis: finite, and no axis nearer 0 than SCALE_MIN (a singular modelview)."""
+    """The object's scale per axis: |factor| within SCALE_RANGE (either sign: a negative factor mirrors)."""
     problem = check_numbers(values)
     if problem is not None:
         return problem
-    if any(abs(v) < SCALE_MIN for v in values):
-        return ("a scale of (nearly) 0 flattens the object and leaves its normals undefined; use a factor of at "
-                "least 0.001 (or at most -0.001) on every axis")
+    low, high = SCALE_RANGE
+    for value in values:
+        if not low <= abs(value) <= high:
+            return (f"{_number_text(value)} is not allowed; scale each axis by 0.01–100 (or −100 to −0.01 to "
+                    "mirror it): 0 flattens the object and leaves its normals undefined")
     return None
 
 
