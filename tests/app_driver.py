@@ -1423,6 +1423,12 @@ def scenario_code(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> 
     checks.check(app.state.scene.lights[0].diffuse == [0.25, 0.8, 0.7, 1.0],
                  f"Ctrl+click and typing set d_cl0's red: {app.state.scene.lights[0].diffuse}")
     checks.check("{0.25f, 0.8f, 0.7f, 1.0f}" in view.c_code(app.state.scene).text, "the C text shows it")
+    green = "GL_LIGHT0.GL_DIFFUSE.d_cl0[1]"
+    ctx.item_double_click(f"//###Code/**/##{green}")
+    ctx.key_chars_replace_enter("0.5")
+    settle(ctx, 3)
+    checks.check(app.state.scene.lights[0].diffuse == [0.25, 0.5, 0.7, 1.0],
+                 f"a double-click and typing set d_cl0's green: {app.state.scene.lights[0].diffuse}")
 
     ctx.item_click("//###Code/**/###code.copy_c")
     settle(ctx)
