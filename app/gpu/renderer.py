@@ -245,7 +245,8 @@ class Renderer:
         and draw it once off screen, since llvmpipe compiles a program's machine code at its first draw.
 
         Call it when a scene is opened, so that a toggle never waits for a compile. With `seconds` it stops
-        once that much time has passed; call it again (on a later frame) while it returns more than 0.
+        once that much time has passed (after one variant at least); call it again (on a later frame) while it
+        returns more than 0.
         Returns how many of those variants are still not ready; 0 with the uniform-driven fallback.
         """
         if not self.specialised:
@@ -256,7 +257,7 @@ class Renderer:
             return 0
         target = RenderTarget(self.ctx, (8, 8))  # the viewport's formats: 8-bit RGBA and a depth buffer
         try:
-            while cold and (seconds is None or time.perf_counter() - start < seconds):
+            while cold:  # one variant at least, so that a small budget still gets on
                 variant = cold.pop(0)
                 self._begin_pass(target.framebuffer, (0.0, 0.0, 0.0, 1.0))
                 program = self.variants.program(variant)
@@ -264,6 +265,8 @@ class Renderer:
                 vao, index_count = self._mesh(*WARM_MESH, variant)
                 vao.render(moderngl.TRIANGLES, vertices=index_count)
                 self.ctx.finish()
+                if seconds is not None and time.perf_counter() - start >= seconds:
+                    break
         except moderngl.Error as error:
             self._stop_specialising(error)
             cold = []
