@@ -190,6 +190,44 @@ def test_a_flat_scene_is_written_as_version_2_every_other_as_version_1() -> None
         loads(dumps(flat).replace('"version": 2', '"version": 1'))
 
 
+def test_the_object_state_is_written_as_version_3_and_read_back() -> None:
+    """Each piece of the object state that differs from what versions 1 and 2 drew with makes a version 3 file,
+    which reads back as the same scene; the same scene at defaults stays version 1 (or 2 when flat)."""
+    edits = {
+        "color_material": lambda s: setattr(s.color_material, "enabled", True),
+        "color_material.mode": lambda s: setattr(s.color_material, "mode", "emission"),
+        "vertex_color": lambda s: setattr(s.vertex_color, "pattern", "checker"),
+        "transform.scale": lambda s: setattr(s.transform, "scale", [2.0, 0.5, -1.0]),
+        "transform.rotation": lambda s: setattr(s.transform, "rotation_deg", 30.0),
+        "transform.normals": lambda s: setattr(s.transform, "normals", "rescale_normal"),
+        "faces.front_face": lambda s: setattr(s.faces, "front_face", "cw"),
+        "faces.cull_face": lambda s: setattr(s.faces, "cull_face", "back"),
+    }
+    for name, edit in edits.items():
+        for shading in ("per_vertex", "flat"):
+            scene = opengl_defaults()
+            scene.view.shading = shading
+            edit(scene)
+            data = json.loads(dumps(scene))
+            assert data["version"] == 3, name
+            assert list(data)[-4:] == ["color_material", "vertex_color", "transform", "faces"], name
+            assert loads(dumps(scene)) == scene, name
+    assert "transform" not in json.loads(dumps(opengl_defaults()))
+
+
+def test_version_1_and_2_files_migrate_to_what_they_were_drawn_with() -> None:
+    """No ColorMaterial, no transform, GL_NORMALIZE on (what the app did to every normal), CCW, no culling."""
+    for version, view in ((1, {}), (2, {"shading": "flat"})):
+        scene = loads(preset(version=version, view=view))
+        assert not scene.color_material.enabled
+        assert scene.transform.scale == [1.0, 1.0, 1.0] and scene.transform.rotation_deg == 0.0
+        assert scene.transform.normals == "normalize"
+        assert (scene.faces.front_face, scene.faces.cull_face) == ("ccw", "none")
+        assert json.loads(dumps(scene))["version"] == version  # saved again, it stays at its version
+    # a version 3 file that leaves the sections out takes the same values
+    assert loads(preset(version=3)) == loads(preset(version=1))
+
+
 def test_dumps_layout_two_space_indent_utf8_trailing_newline() -> None:
     scene = Scene(name="Ünïcode — 光", notes="line one\nline two")
     text = dumps(scene)
@@ -501,8 +539,25 @@ BAD: list[tuple[str, Any, str, str]] = [
     ("missing-format", '{"version": 1}', "format", "missing"),
     ("wrong-format", '{"format": "blender-scene", "version": 1}', "format", "not a Lighting Lab preset"),
     ("missing-version", '{"format": "lighting-lab-preset"}', "version", 'add "version": 1'),
-    ("version-3", '{"format": "lighting-lab-preset", "version": 3, "new_key": {}}', "version",
-     "from a newer Lighting Lab (this one reads versions 1–2); upgrade Lighting Lab"),
+    ("version-4", '{"format": "lighting-lab-preset", "version": 4, "new_key": {}}', "version",
+     "from a newer Lighting Lab (this one reads versions 1–3); upgrade Lighting Lab"),
+    ("transform-in-version-2", preset(version=2, transform={"scale": [2, 1, 1]}), "transform",
+     'needs "version": 3 (version 2 has no transform); write "version": 3'),
+    ("scale-zero", preset(version=3, transform={"scale": [1, 0, 1]}), "transform.scale",
+     "0 is not allowed; scale each axis by 0.01–100"),
+    ("scale-huge", preset(version=3, transform={"scale": [1, 1, 1000]}), "transform.scale",
+     "1000 is not allowed; scale each axis by 0.01–100"),
+    ("rotation-axis-zero", preset(version=3, transform={"rotation_axis": [0, 0, 0]}), "transform.rotation_axis",
+     "has no direction"),
+    ("normals-typo", preset(version=3, transform={"normals": "normalise"}), "transform.normals", "normalize"),
+    ("color-material-shininess", preset(version=3, color_material={"mode": "shininess"}), "color_material.mode",
+     "emission"),
+    ("color-material-face", preset(version=3, color_material={"face": "front_left"}), "color_material.face",
+     "front_and_back"),
+    ("vertex-color-pattern", preset(version=3, vertex_color={"pattern": "stripes"}), "vertex_color.pattern",
+     "checker"),
+    ("front-face", preset(version=3, faces={"front_face": "clockwise"}), "faces.front_face", "cw"),
+    ("cull-face", preset(version=3, faces={"cull_face": "both"}), "faces.cull_face", "front"),
     ("version-string", '{"format": "lighting-lab-preset", "version": "1"}', "version", '"1" is not an integer'),
     ("version-float", '{"format": "lighting-lab-preset", "version": 1.0}', "version", "not an integer"),
     ("version-true", '{"format": "lighting-lab-preset", "version": true}', "version", "not an integer"),

@@ -356,8 +356,8 @@ def check_scale(values: list[float]) -> str | None:
     low, high = SCALE_RANGE
     for value in values:
         if not low <= abs(value) <= high:
-            return (f"{_number_text(value)} is not allowed; scale each axis by 0.01–100 (or −100 to −0.01 to "
-                    "mirror it): 0 flattens the object and leaves its normals undefined")
+            return _("{value} is not allowed; scale each axis by 0.01–100 (or −100 to −0.01 to mirror it): 0 "
+                     "flattens the object and leaves its normals undefined").format(value=_number_text(value))
     return None
 
 

@@ -1,5 +1,6 @@
-"""Presets: JSON files in format version 1 or 2 (design.md; version 2 adds flat shading) to and from a Scene,
-with one-line errors.
+"""Presets: JSON files in format version 1, 2 or 3 (design.md; version 2 adds flat shading, version 3 the object
+state: ColorMaterial, the vertex colours, the object transform with its normal rule, and the faces) to and from a
+Scene, with one-line errors.
 
 Pure core: must not import moderngl, glfw or imgui_bundle (a test checks it).
 """
@@ -28,7 +29,12 @@ from app.core.model import (
     ALL_ZERO_ATTENUATION,
     ATTENUATION_KEYS,
     COLOR_CONTROLS,
+    COLOR_MATERIAL_FACES,
+    COLOR_MATERIAL_MODES,
+    CULL_FACES,
+    FRONT_FACES,
     MAX_LIGHTS,
+    NORMAL_RULES,
     OBJECTS,
     SHADINGS,
     SHININESS_RANGE,
@@ -36,13 +42,18 @@ from app.core.model import (
     SPOT_EXPONENT_RANGE,
     TERM_NAMES,
     TESSELLATION_RANGE,
+    VERTEX_COLOR_PATTERNS,
     Camera,
+    ColorMaterial,
+    Faces,
     Light,
     LightModel,
     Material,
     Materials,
     Scene,
     Terms,
+    Transform,
+    VertexColor,
     View,
     check_attenuation,
     check_attenuation_factor,
@@ -53,6 +64,7 @@ from app.core.model import (
     check_near,
     check_position,
     check_range,
+    check_scale,
     check_spot_cutoff,
     check_target,
     check_up,
@@ -61,7 +73,7 @@ from app.core.model import (
 from app.core.resources import presets_dir
 
 FORMAT = "lighting-lab-preset"
-VERSION = 2  # the newest format version this Lighting Lab reads
+VERSION = 3  # the newest format version this Lighting Lab reads
 FIRST_VERSION = 1
 _EXAMPLE = f'{{"format": "{FORMAT}", "version": {FIRST_VERSION}, ...}}'  # a preset's first keys, in messages
 # The format version that brought each shading in (the others are version 1's). A preset is written with the
@@ -69,11 +81,17 @@ _EXAMPLE = f'{{"format": "{FORMAT}", "version": {FIRST_VERSION}, ...}}'  # a pre
 # and refuses one that does, saying it is from a newer Lighting Lab (design.md: "a file from a newer version
 # is refused with a message that says so").
 SHADING_SINCE_VERSION = {"flat": 2}
+# Version 3 brought these sections. A file of an older version has none of them: it was drawn with what their
+# defaults say (ColorMaterial off, white vertices, no object transform, GL_NORMALIZE on, GL_CCW, no culling),
+# which _object_state_before_version_3 gives it; a scene that differs from them is written as version 3.
+OBJECT_STATE_VERSION = 3
+OBJECT_STATE_KEYS = ("color_material", "vertex_color", "transform", "faces")
 MAX_PRESET_BYTES = 1024 * 1024  # a larger file is refused before it is parsed
 
 # The keys of each object, in the order of design.md's example; dumps writes them in this order.
 _TOP_KEYS = (
     "$schema", "format", "version", "name", "notes", "material", "light_model", "lights", "terms", "view", "camera",
+    *OBJECT_STATE_KEYS,
 )
 _MATERIALS_KEYS = ("front", "back")
 _MATERIAL_KEYS = ("emission", "ambient", "diffuse", "specular", "shininess")
@@ -84,11 +102,16 @@ _LIGHT_KEYS = (
 )
 _VIEW_KEYS = ("object", "shading", "tessellation", "background")
 _CAMERA_KEYS = ("eye", "target", "up", "fov_y_deg", "near", "far")
+_COLOR_MATERIAL_KEYS = ("enabled", "face", "mode")
+_VERTEX_COLOR_KEYS = ("pattern", "color", "second_color")
+_TRANSFORM_KEYS = ("scale", "rotation_axis", "rotation_deg", "normals")
+_FACES_KEYS = ("front_face", "cull_face")
 
 _COLOR = N_("4 numbers [r, g, b, a], or 3 [r, g, b] for alpha 1")  # what to write, translated where shown
 _POSITION = N_("4 numbers [x, y, z, w], w = 0 for a directional light")
 _DIRECTION = N_("3 numbers [x, y, z]")
 _RGB = N_("3 numbers [r, g, b]")
+_SCALE = N_("3 numbers [x, y, z], a factor per object axis")
 _LONGEST_INT_TEXT = 400  # longer integer literals are beyond any float; parse them as ±inf
 
 _Choice = TypeVar("_Choice", bound=str)
@@ -217,7 +240,50 @@ def read_scene(source: str, data: object) -> Scene:
         terms=_read_terms(top.section("terms", TERM_NAMES)),
         view=_read_view(top.section("view", _VIEW_KEYS), version),
         camera=_read_camera(top.section("camera", _CAMERA_KEYS)),
+        **_read_object_state(top, version),
     )
+
+
+def _read_object_state(top: Section, version: int) -> dict[str, object]:
+    """The sections version 3 brought, by Scene field; for an older file, what it was drawn with."""
+    if version < OBJECT_STATE_VERSION:
+        for key in OBJECT_STATE_KEYS:
+            if key in top.values:
+                top.fail(key, _('needs "version": {since} (version {version} has no {key}); write "version": '
+                                '{since}').format(since=OBJECT_STATE_VERSION, version=version, key=key))
+        return _object_state_before_version_3()
+    color_material = top.section("color_material", _COLOR_MATERIAL_KEYS)
+    vertex_color = top.section("vertex_color", _VERTEX_COLOR_KEYS)
+    transform = top.section("transform", _TRANSFORM_KEYS)
+    faces = top.section("faces", _FACES_KEYS)
+    cm, vc, tr, fa = ColorMaterial(), VertexColor(), Transform(), Faces()
+    return {
+        "color_material": ColorMaterial(
+            enabled=color_material.boolean("enabled", cm.enabled),
+            face=color_material.choice("face", cm.face, COLOR_MATERIAL_FACES),
+            mode=color_material.choice("mode", cm.mode, COLOR_MATERIAL_MODES)),
+        "vertex_color": VertexColor(
+            pattern=vertex_color.choice("pattern", vc.pattern, VERTEX_COLOR_PATTERNS),
+            color=vertex_color.color("color", vc.color),
+            second_color=vertex_color.color("second_color", vc.second_color)),
+        "transform": Transform(
+            scale=transform.vector("scale", tr.scale, (3,), _SCALE, check_scale),
+            rotation_axis=transform.vector("rotation_axis", tr.rotation_axis, (3,), _DIRECTION, check_direction),
+            rotation_deg=transform.number("rotation_deg", tr.rotation_deg),
+            normals=transform.choice("normals", tr.normals, NORMAL_RULES)),
+        "faces": Faces(front_face=faces.choice("front_face", fa.front_face, FRONT_FACES),
+                       cull_face=faces.choice("cull_face", fa.cull_face, CULL_FACES)),
+    }
+
+
+def _object_state_before_version_3() -> dict[str, object]:
+    """The migration of a version 1 or 2 file: the object state every Lighting Lab before version 3 drew with.
+    No ColorMaterial (the vertex colour white, unused while lighting is on), the object untransformed, each
+    normal renormalised in eye space (as GL_NORMALIZE: what those versions' numpy, shaders and C export did),
+    glFrontFace(GL_CCW) and no culling."""
+    return {"color_material": ColorMaterial(enabled=False), "vertex_color": VertexColor(),
+            "transform": Transform(scale=[1.0, 1.0, 1.0], rotation_deg=0.0, normals="normalize"),
+            "faces": Faces(front_face="ccw", cull_face="none")}
 
 
 def _check_format_and_version(source: str, data: dict[str, object]) -> int:
@@ -558,7 +624,11 @@ def _dumps(scene: Scene, source: str, schema: str) -> str:
 
 
 def written_version(scene: Scene) -> int:
-    """The lowest format version that holds `scene`: 2 where it is shaded flat, else 1."""
+    """The lowest format version that holds `scene`: 3 where its object state differs from what version 1 and 2
+    files were drawn with, else 2 where it is shaded flat, else 1."""
+    before = _object_state_before_version_3()
+    if any(getattr(scene, key) != value for key, value in before.items()):
+        return OBJECT_STATE_VERSION
     return SHADING_SINCE_VERSION.get(scene.view.shading, FIRST_VERSION)
 
 
@@ -581,6 +651,17 @@ def _scene_to_json(scene: Scene) -> dict[str, object]:
             "background": _out(view.background),
         },
         "camera": {key: _out(getattr(camera, key)) for key in _CAMERA_KEYS},
+        **(_object_state_to_json(scene) if written_version(scene) >= OBJECT_STATE_VERSION else {}),
+    }
+
+
+def _object_state_to_json(scene: Scene) -> dict[str, object]:
+    """Version 3's sections, every key; an older version's file leaves them out (its version says them)."""
+    return {
+        "color_material": {key: getattr(scene.color_material, key) for key in _COLOR_MATERIAL_KEYS},
+        "vertex_color": {key: _out(getattr(scene.vertex_color, key)) for key in _VERTEX_COLOR_KEYS},
+        "transform": {key: _out(getattr(scene.transform, key)) for key in _TRANSFORM_KEYS},
+        "faces": {key: getattr(scene.faces, key) for key in _FACES_KEYS},
     }
 
 
