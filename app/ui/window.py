@@ -80,6 +80,10 @@ def toggle_fullscreen(window: object, windowed: tuple[int, int, int, int] | None
 KOREAN_FONT = Path(__file__).resolve().parent.parent / "fonts" / "lighting-lab-hangul.ttf"  # tools/subset_korean_font
 
 
+CODE_FONT = "fonts/Inconsolata-Medium.ttf"  # in imgui-bundle's assets, with its OFL licence
+_code_font: imgui.ImFont | None = None
+
+
 def load_fonts() -> None:
     """hello_imgui's default font, with the math symbols it lacks (⊙, ∈, →, ≠ …) merged in from the Latin
     Modern Math font that imgui-bundle ships, so the spec's notation shows as written, and the Korean
@@ -90,6 +94,19 @@ def load_fonts() -> None:
                           hello_imgui.FontLoadingParams(merge_to_last_font=True))
     hello_imgui.load_font(str(KOREAN_FONT), DEFAULT_FONT_SIZE,
                           hello_imgui.FontLoadingParams(merge_to_last_font=True, inside_assets=False))
+    global _code_font
+    _code_font = hello_imgui.load_font(CODE_FONT, DEFAULT_FONT_SIZE)  # a font of its own, the same merged in
+    hello_imgui.load_font("fonts/latex/latinmodern-math.otf", DEFAULT_FONT_SIZE,
+                          hello_imgui.FontLoadingParams(merge_to_last_font=True))
+    hello_imgui.load_font(str(KOREAN_FONT), DEFAULT_FONT_SIZE,
+                          hello_imgui.FontLoadingParams(merge_to_last_font=True, inside_assets=False))
+
+
+def code_font() -> imgui.ImFont | None:
+    """Inconsolata (OFL, shipped with imgui-bundle), the monospaced font of the Code view, with the same math
+    symbols and Hangul merged in as the UI font (its tooltips are translated); None before the fonts are
+    loaded, which imgui.push_font takes as "keep the current font"."""
+    return _code_font
 
 
 def screenshot_folder() -> Path:

@@ -17,7 +17,7 @@ from app.core.i18n import _, tr_id
 from app.core.model import Scene
 from app.core.state import LabState
 from app.gpu.renderer import Renderer
-from app.ui import theme
+from app.ui import theme, window
 from app.ui.layout import wrapped
 from app.ui.views.panel import _tidy
 
@@ -121,6 +121,7 @@ class CodeView:
         imgui.begin_child(f"{TEXT_CHILD}_{which}", imgui.ImVec2(0.0, 0.0), imgui.ChildFlags_.borders,
                           imgui.WindowFlags_.horizontal_scrollbar)
         colours = theme.palette().code
+        imgui.push_font(window.code_font(), 0.0)  # monospaced, at the UI's size
         imgui.push_style_var(imgui.StyleVar_.item_spacing, imgui.ImVec2(0.0, imgui.get_style().item_spacing.y))
         clipper = imgui.ListClipper()
         clipper.begin(len(code.lines), imgui.get_text_line_height_with_spacing())
@@ -139,6 +140,7 @@ class CodeView:
                         active = self._key(span.binding)
         clipper.end()
         imgui.pop_style_var()
+        imgui.pop_font()
         imgui.end_child()
         if which == "c":
             self._active = active
