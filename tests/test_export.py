@@ -80,6 +80,10 @@ class GLState:
         self.eye_directions = [np.array([0.0, 0.0, -1.0]) for _ in range(MAX_LIGHTS)]
         self.view = view
         self.modelview: np.ndarray | None = None  # None: the caller's, unknown
+        self.enabled: set[str] = set()  # GL_NORMALIZE, GL_RESCALE_NORMAL, GL_COLOR_MATERIAL, GL_CULL_FACE
+        self.color_material = ("GL_FRONT_AND_BACK", "GL_AMBIENT_AND_DIFFUSE")
+        self.front_face, self.cull_face = "GL_CCW", "GL_BACK"
+        self.object_transform: list[tuple[str, list[float]]] = []  # glRotatef / glScalef, in order
 
     def run(self, snippet: str) -> None:
         arrays = {name: [_number(v) for v in values.split(",")] for name, values in _ARRAY.findall(snippet)}
@@ -87,6 +91,17 @@ class GLState:
         for name, args, _ in calls(snippet):
             if name == "glEnable" and args[0] == "GL_LIGHTING":
                 self.lighting = True
+            elif name == "glEnable" and args[0] in ("GL_NORMALIZE", "GL_RESCALE_NORMAL", "GL_COLOR_MATERIAL",
+                                                   "GL_CULL_FACE"):
+                self.enabled.add(args[0])
+            elif name == "glColorMaterial":
+                self.color_material = (args[0], args[1])
+            elif name == "glFrontFace":
+                self.front_face = args[0]
+            elif name == "glCullFace":
+                self.cull_face = args[0]
+            elif name in ("glRotatef", "glScalef"):
+                self.object_transform.append((name, [_number(arg) for arg in args]))
             elif name == "glEnable":
                 self.lights[int(args[0].removeprefix("GL_LIGHT"))].enabled = True
             elif name == "glShadeModel":
@@ -144,6 +159,26 @@ def assert_gives_the_scene(snippet: str, scene: Scene) -> None:
     state.run(snippet)
     assert state.lighting
     assert state.shade_model == ("GL_FLAT" if scene.view.shading == "flat" else "GL_SMOOTH")
+    transform = scene.transform
+    if transform.scale != [1.0, 1.0, 1.0]:  # else the rule cannot change the picture: unit normals stay unit
+        wanted_rule = {"normalize": {"GL_NORMALIZE"}, "rescale_normal": {"GL_RESCALE_NORMAL"}, "none": set()}
+        assert state.enabled & {"GL_NORMALIZE", "GL_RESCALE_NORMAL"} == wanted_rule[transform.normals]
+    cm = scene.color_material
+    assert ("GL_COLOR_MATERIAL" in state.enabled) == cm.enabled
+    if cm.enabled:
+        assert state.color_material == ({"front": "GL_FRONT", "back": "GL_BACK", "front_and_back": "GL_FRONT_AND_BACK"}
+                                        [cm.face], "GL_" + cm.mode.upper())
+    assert state.front_face == ("GL_CW" if scene.faces.front_face == "cw" else "GL_CCW")
+    assert ("GL_CULL_FACE" in state.enabled) == (scene.faces.cull_face != "none")
+    if scene.faces.cull_face != "none":
+        assert state.cull_face == "GL_" + scene.faces.cull_face.upper()
+    expected_transform = ([("glRotatef", [transform.rotation_deg, *transform.rotation_axis])]
+                          if transform.rotation_deg != 0.0 else [])
+    expected_transform += [("glScalef", transform.scale)] if transform.scale != [1.0, 1.0, 1.0] else []
+    assert len(state.object_transform) == len(expected_transform)
+    for (name, values), (wanted_name, wanted) in zip(state.object_transform, expected_transform, strict=True):
+        assert name == wanted_name
+        np.testing.assert_allclose(np.float32(values), np.float32(wanted), rtol=1e-6)  # glRotatef takes floats
     assert state.model == gl_scene.light_model
     assert state.front == gl_scene.material.front
     if gl_scene.light_model.two_side:
@@ -335,6 +370,44 @@ def test_a_scene_with_every_kind_of_state_draws_the_same(build_flags: list[str],
                              "-lm", "-o", str(tmp_path / "every")], capture_output=True, text=True, timeout=300)
     assert result.returncode == 0, result.stderr[-3000:]
     drawn = run_program(tmp_path / "every", display, SIZE, tmp_path / "frame.ppm")
+    rendered = render_image(renderer, scene, SIZE, gl_shading(scene))
+    share, largest, count = compare(drawn, rendered, scene.view.background)
+    assert count > 0.02 * SIZE[0] * SIZE[1] and share >= SHARE_WITHIN, (share, largest, count)
+
+
+def object_state_scenes() -> dict[str, Scene]:
+    """The object state through the C export: a turned, non-uniformly scaled object without GL_NORMALIZE, a
+    tracked gradient, glFrontFace(GL_CW) with back faces culled; and GL_RESCALE_NORMAL with a tracked checker."""
+    squashed = every_kind_of_state()
+    squashed.transform.scale, squashed.transform.rotation_axis = [1.3, 0.6, 1.0], [0.3, 1.0, 0.2]
+    squashed.transform.rotation_deg, squashed.transform.normals = 35.0, "none"
+    squashed.color_material.enabled, squashed.color_material.face = True, "front"
+    squashed.vertex_color.pattern = "gradient"
+    squashed.vertex_color.color, squashed.vertex_color.second_color = [1.0, 0.3, 0.1, 1.0], [0.1, 0.4, 1.0, 1.0]
+    squashed.faces.front_face, squashed.faces.cull_face = "cw", "back"
+    rescaled = every_kind_of_state()
+    rescaled.view.object, rescaled.view.tessellation = "teapot", 8
+    rescaled.transform.scale, rescaled.transform.normals = [0.8, 0.8, 0.8], "rescale_normal"
+    rescaled.color_material.enabled, rescaled.color_material.mode = True, "emission"
+    rescaled.vertex_color.pattern, rescaled.vertex_color.color = "checker", [0.3, 0.0, 0.1, 1.0]
+    rescaled.terms.ambient = True
+    return {"squashed_cw_cull_gradient": squashed, "rescaled_checker_emission": rescaled}
+
+
+@pytest.mark.gl
+@pytest.mark.parametrize("name", object_state_scenes())
+def test_the_object_state_draws_the_same(build_flags: list[str], display: str, renderer, tmp_path: Path,
+                                         name: str) -> None:
+    from app.gpu.offscreen import render_image
+
+    scene = object_state_scenes()[name]
+    scene.view.shading = "per_vertex"
+    source = tmp_path / "object.c"
+    source.write_text(c_program(scene, SIZE), encoding="utf-8")
+    result = subprocess.run(["cc", "-std=c99", "-pedantic", "-Wall", "-Wextra", "-Werror", str(source), *build_flags,
+                             "-lm", "-o", str(tmp_path / "object")], capture_output=True, text=True, timeout=300)
+    assert result.returncode == 0, result.stderr[-3000:]
+    drawn = run_program(tmp_path / "object", display, SIZE, tmp_path / "frame.ppm")
     rendered = render_image(renderer, scene, SIZE, gl_shading(scene))
     share, largest, count = compare(drawn, rendered, scene.view.background)
     assert count > 0.02 * SIZE[0] * SIZE[1] and share >= SHARE_WITHIN, (share, largest, count)

@@ -26,7 +26,7 @@ from app.core.export_glsl import (
     write_glsl,
 )
 from app.core.geometry import build_mesh
-from app.core.model import Scene, opengl_defaults
+from app.core.model import ColorMaterial, Faces, Scene, Transform, opengl_defaults
 from app.core.state import Lens
 from tests.conftest import PRESETS
 from tests.strategies import scenes
@@ -192,7 +192,9 @@ def test_scene_beyond_the_presets_draws_the_renderers_picture(draw: Draw, name: 
 @given(scene=scenes())
 def test_any_legal_scene_draws_the_renderers_picture(draw: Draw, scene: Scene) -> None:
     """Every value the rules allow (±1e6, negative colours, any name in the header comment): measured on 150
-    scenes, every pixel equal."""
+    scenes, every pixel equal. The object state the pair does not follow yet (ColorMaterial, the transform, the
+    faces) is reset: such scenes are refused (test_a_scene_with_object_state_is_refused_in_one_line)."""
+    scene.color_material, scene.transform, scene.faces = ColorMaterial(), Transform(), Faces()
     _assert_same_picture(*draw(scene))
 
 
@@ -285,3 +287,23 @@ def test_write_glsl_says_why_a_folder_cannot_be_made(tmp_path: Path) -> None:
     message = r"cannot use '.*file/sub' for the GLSL pair: Not a directory; give a folder you can write to$"
     with pytest.raises(GlslExportError, match=message):
         write_glsl(opengl_defaults(), tmp_path / "file" / "sub")
+
+
+def test_a_scene_with_object_state_is_refused_in_one_line(tmp_path: Path) -> None:
+    """ColorMaterial, an object transform and glFrontFace/culling are not in the GLSL pair yet: refused, nothing
+    written; the normal rule alone (no transform) is exported."""
+    from app.core.export_glsl import GlslExportError, glsl_pair, write_glsl
+    from app.core.model import opengl_defaults
+
+    for edit in (lambda s: setattr(s.color_material, "enabled", True),
+                 lambda s: setattr(s.transform, "scale", [2.0, 1.0, 1.0]),
+                 lambda s: setattr(s.faces, "cull_face", "back")):
+        scene = opengl_defaults()
+        edit(scene)
+        with pytest.raises(GlslExportError, match="does not follow .* yet; export this scene as C") as error:
+            write_glsl(scene, tmp_path / "out")
+        assert "\n" not in str(error.value)
+        assert not (tmp_path / "out").exists()
+    scene = opengl_defaults()
+    scene.transform.normals = "none"
+    assert glsl_pair(scene)

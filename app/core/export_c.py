@@ -16,7 +16,7 @@ from collections.abc import Iterable
 import numpy as np
 
 from app.core.camera import light_in_eye_space, view_matrix
-from app.core.geometry import build_mesh
+from app.core.geometry import build_mesh, vertex_colors
 from app.core.model import (
     MAX_LIGHTS,
     SPOT_CUTOFF_NONE,
@@ -28,6 +28,12 @@ from app.core.model import (
 
 DEFAULT_WINDOW_SIZE = (800, 600)  # as `lighting-lab render`
 SNIPPET_FUNCTION = "set_up_lighting"
+TRANSFORM_FUNCTION = "apply_object_transform"
+_GL_FACE_NAMES = {"front": "GL_FRONT", "back": "GL_BACK", "front_and_back": "GL_FRONT_AND_BACK"}
+_GL_COLOR_MATERIAL_MODES = {"emission": "GL_EMISSION", "ambient": "GL_AMBIENT", "diffuse": "GL_DIFFUSE",
+                            "specular": "GL_SPECULAR", "ambient_and_diffuse": "GL_AMBIENT_AND_DIFFUSE"}
+_TRACKED_SYMBOLS = {"emission": "e_cm", "ambient": "a_cm", "diffuse": "d_cm", "specular": "s_cm",
+                    "ambient_and_diffuse": "a_cm and d_cm"}
 
 # What each term switch of the app becomes in GL state, which has no switches (GL 2.1 §2.14.1 term by term).
 TERM_AS_GL_STATE = {
@@ -307,8 +313,11 @@ def c_snippet(scene: Scene) -> str:
     if scene.view.shading == "flat":
         lines.append("    glShadeModel(GL_FLAT);  /* flat shading: each triangle takes the colour of its provoking "
                      "vertex, the last (GL 2.1 §2.14.7) */")
+    lines += _normal_lines(scene)
     if material:
         lines += ["", "    /* the material (glMaterial) */", *material]
+    lines += _color_material_lines(scene)
+    lines += _face_lines(scene)
     if model:
         lines += ["", "    /* the light model (glLightModel) */", *model]
     for index in range(MAX_LIGHTS):
@@ -331,7 +340,65 @@ def c_snippet(scene: Scene) -> str:
                       *world_lines]
         lines.append("    glPopMatrix();")
     lines.append("}")
+    if not scene.transform.is_identity:
+        lines += ["", *_transform_function(scene)]
     return "\n".join(lines) + "\n"
+
+
+def _normal_lines(scene: Scene) -> list[str]:
+    """GL_NORMALIZE or GL_RESCALE_NORMAL (GL 2.1 §2.11.3); neither is GL's initial state. Written only where the
+    object is scaled: the mesh's normals are unit and a rotation or the view keeps them so, so the rule cannot
+    change the picture otherwise."""
+    rule = scene.transform.normals
+    if scene.transform.scale == [1.0, 1.0, 1.0]:
+        return []
+    if rule == "normalize":
+        return ["    glEnable(GL_NORMALIZE);  /* each eye normal (M⁻¹)ᵀn is made unit (GL 2.1 §2.11.3) */"]
+    if rule == "rescale_normal":
+        return ["    glEnable(GL_RESCALE_NORMAL);  /* each eye normal is scaled by f = 1/√(m31²+m32²+m33²) of M⁻¹ "
+                "(GL 2.1 §2.11.3) */"]
+    return ["    /* neither GL_NORMALIZE nor GL_RESCALE_NORMAL: the eye normals (M⁻¹)ᵀn are used as they are, and",
+            "       the dot products scale with their length (GL 2.1 §2.11.3) */"]
+
+
+def _color_material_lines(scene: Scene) -> list[str]:
+    """glColorMaterial after the glMaterial calls, so that they set the colours it does not track (§2.14.3)."""
+    color_material = scene.color_material
+    if not color_material.enabled:
+        return []
+    face, mode = _GL_FACE_NAMES[color_material.face], _GL_COLOR_MATERIAL_MODES[color_material.mode]
+    return ["", "    /* ColorMaterial: the vertex colour (glColor, the mesh's colour array) stands for "
+            f"{_TRACKED_SYMBOLS[color_material.mode]} (GL 2.1 §2.14.3) */",
+            f"    glColorMaterial({face}, {mode});",
+            "    glEnable(GL_COLOR_MATERIAL);"]
+
+
+def _face_lines(scene: Scene) -> list[str]:
+    faces = scene.faces
+    lines = []
+    if faces.front_face == "cw":
+        lines.append("    glFrontFace(GL_CW);  /* clockwise triangles are front faces (GL 2.1 §2.14.7) */")
+    if faces.cull_face != "none":
+        lines += [f"    glCullFace({_GL_FACE_NAMES[faces.cull_face]});  /* {faces.cull_face} faces are not drawn "
+                  "(GL 2.1 §3.5.1) */",
+                  "    glEnable(GL_CULL_FACE);"]
+    return ["", "    /* faces */", *lines] if lines else []
+
+
+def _transform_function(scene: Scene) -> list[str]:
+    """The object transform, glRotate then glScale: M = View · R · S. Called on the modelview after the view is
+    loaded and after set_up_lighting placed the lights, so that it moves the object and not the lights."""
+    transform = scene.transform
+    lines = ["/* The object transform: call it with the view matrix on the modelview, after set_up_lighting has",
+             " * placed the lights (a later glRotate/glScale does not move them), before drawing. */",
+             f"static void {TRANSFORM_FUNCTION}(void)", "{", "    glMatrixMode(GL_MODELVIEW);"]
+    if transform.rotation_deg != 0.0:
+        axis = ", ".join(c_float(v) for v in transform.rotation_axis)
+        lines.append(f"    glRotatef({c_float(transform.rotation_deg)}, {axis});  /* R: degrees about the axis */")
+    if transform.scale != [1.0, 1.0, 1.0]:
+        factors = ", ".join(c_float(v) for v in transform.scale)
+        lines.append(f"    glScalef({factors});  /* S: per object axis */")
+    return [*lines, "}"]
 
 
 # ---- the whole program ----
@@ -352,6 +419,17 @@ def _c_number(value: float | int) -> str:
 
 def _flat(values: np.ndarray) -> str:
     return ", ".join(_c_number(v) for v in values.tolist())
+
+
+def _color_array_lines(scene: Scene, positions: np.ndarray) -> list[str]:
+    """Each vertex's glColor (geometry.vertex_colors of the scene's pattern), where ColorMaterial tracks it; with
+    the emission term off and e_cm tracked, the colours are 0 (scene_as_gl_state)."""
+    if not scene.color_material.enabled:
+        return []
+    colors = vertex_colors(positions, scene_as_gl_state(scene).vertex_color).astype(np.float32)
+    pattern = scene.vertex_color.pattern
+    return [f"static const GLfloat colors[VERTEX_COUNT][4] = {{  /* glColor per vertex: {pattern} */",
+            _c_rows(colors, 3), "};"]
 
 
 def gl_shading(scene: Scene) -> str:
@@ -433,6 +511,7 @@ def c_program(scene: Scene, size: tuple[int, int] = DEFAULT_WINDOW_SIZE) -> str:
         "static const GLuint indices[INDEX_COUNT] = {  /* triangles, counter-clockwise seen from outside */",
         _c_rows(mesh.indices.astype(np.int64), 6).replace("{", "").replace("}", ""),
         "};",
+        *_color_array_lines(scene, mesh.positions),
         "",
         "/* ---- drawing ---- */",
         "",
@@ -443,11 +522,16 @@ def c_program(scene: Scene, size: tuple[int, int] = DEFAULT_WINDOW_SIZE) -> str:
         "    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);",
         "    load_projection(width, height);",
         "    glMatrixMode(GL_MODELVIEW);",
-        "    glLoadMatrixf(camera_view);  /* the object's model matrix is the identity */",
+        *(["    glLoadMatrixf(camera_view);  /* the object's model matrix is the identity */"]
+          if scene.transform.is_identity else
+          ["    glLoadMatrixf(camera_view);",
+           f"    {TRANSFORM_FUNCTION}();  /* then the object transform: View · R · S, the lights already placed */"]),
         "    glEnableClientState(GL_VERTEX_ARRAY);",
         "    glEnableClientState(GL_NORMAL_ARRAY);",
         "    glVertexPointer(3, GL_FLOAT, 0, positions);",
         "    glNormalPointer(GL_FLOAT, 0, normals);",
+        *(["    glEnableClientState(GL_COLOR_ARRAY);", "    glColorPointer(4, GL_FLOAT, 0, colors);"]
+          if scene.color_material.enabled else []),
         "    glDrawElements(GL_TRIANGLES, INDEX_COUNT, GL_UNSIGNED_INT, indices);",
         "}",
         "",
@@ -538,7 +622,6 @@ int main(int argc, char **argv)
 
     @SET_UP_LIGHTING@;
     glEnable(GL_DEPTH_TEST);  /* the nearest surface wins, as in the app */
-    glEnable(GL_NORMALIZE);  /* the app renormalises each eye-space normal; the mesh's are unit already */
     error = glGetError();
     if (error != GL_NO_ERROR)
         fprintf(stderr, "scene: GL error 0x%04x while setting up the lighting\n", error);

@@ -21,7 +21,7 @@ import numpy as np
 from app.core.camera import projection_matrix, view_matrix
 from app.core.files import NotARegularFile, atomic_write_bytes, kind_of
 from app.core.lighting import EyeLight, eye_space_lights
-from app.core.model import ATTENUATION_DENOMINATOR_MIN, Material, Scene
+from app.core.model import ATTENUATION_DENOMINATOR_MIN, Faces, Material, Scene
 
 DEFAULT_SIZE = (800, 600)  # as `lighting-lab render`: the projection's aspect ratio is width / height
 VERTEX_FILE = "lighting.vert"
@@ -571,8 +571,24 @@ def glsl_pair(scene: Scene, size: tuple[int, int] = DEFAULT_SIZE) -> tuple[str, 
     that size); the fragment shader holds every lighting value as a constant, with the eye-space light positions
     of this camera. No uniforms. Each text starts with `#version 330 core` and ends with a newline.
     """
+    problem = unsupported_state(scene)
+    if problem is not None:
+        raise GlslExportError(problem)
     plan = _plan(scene)
     return _laid_out(_vertex_source(scene, plan, size)), _laid_out(_fragment_source(scene, plan, size))
+
+
+def unsupported_state(scene: Scene) -> str | None:
+    """Why the GLSL pair cannot hold `scene` (one line that says what to do), or None: it does not follow
+    ColorMaterial, the object transform or glFrontFace/culling yet (the C export does). The normal rule alone
+    cannot change the picture of an untransformed mesh, whose normals are unit."""
+    found = [name for name, present in (("ColorMaterial", scene.color_material.enabled),
+                                        ("an object transform", not scene.transform.is_identity),
+                                        ("glFrontFace/culling", scene.faces != Faces())) if present]
+    if not found:
+        return None
+    return (f"the GLSL export does not follow {', '.join(found)} yet; export this scene as C (--c or "
+            "--c-snippet), or turn them off to export its GLSL")
 
 
 def write_glsl(scene: Scene, folder: str | os.PathLike[str], size: tuple[int, int] = DEFAULT_SIZE) -> list[Path]:

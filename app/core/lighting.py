@@ -2,10 +2,10 @@
 
 Pure core: must not import moderngl, glfw or imgui_bundle. Each function of the GLSL has a twin of the same
 name here (safe_normalize, scaled_normal, tracked_material, light_vector, attenuation, spot_factor, eye_vector,
-half_vector, diffuse_factor, specular_switch, specular_factor, lit_colors, color_sum; tests/test_twins.py checks it), and one name means one
-quantity in both: n_dot_vp is the unclamped n·VP_pli, n_odot_vp the clamped n⊙VP_pli, likewise n_dot_h and
-n_odot_h. The factor view is a branch of lit_colors in both. All vectors are in eye space; arrays are
-float64, vectorised over N.
+half_vector, diffuse_factor, specular_switch, specular_factor, lit_colors, color_sum; tests/test_twins.py checks
+it), and one name means one quantity in both: n_dot_vp is the unclamped n·VP_pli, n_odot_vp the clamped
+n⊙VP_pli, likewise n_dot_h and n_odot_h. The factor view is a branch of lit_colors in both. All vectors are in
+eye space; arrays are float64, vectorised over N.
 
 Where GL leaves a result undefined, this module (and its GLSL twin) gives it one meaning, so that no legal
 scene (app.model's rules) yields NaN or inf: a unit vector of a zero vector is 0 (VP_pli at the light

@@ -14,7 +14,7 @@ import numbers
 import os
 from collections.abc import Callable, Sequence
 from pathlib import Path
-from typing import NoReturn, TypeVar
+from typing import Any, NoReturn, TypeVar
 
 from app.core.files import (
     FileTooLarge,
@@ -244,7 +244,7 @@ def read_scene(source: str, data: object) -> Scene:
     )
 
 
-def _read_object_state(top: Section, version: int) -> dict[str, object]:
+def _read_object_state(top: Section, version: int) -> dict[str, Any]:
     """The sections version 3 brought, by Scene field; for an older file, what it was drawn with."""
     if version < OBJECT_STATE_VERSION:
         for key in OBJECT_STATE_KEYS:
@@ -276,7 +276,7 @@ def _read_object_state(top: Section, version: int) -> dict[str, object]:
     }
 
 
-def _object_state_before_version_3() -> dict[str, object]:
+def _object_state_before_version_3() -> dict[str, Any]:
     """The migration of a version 1 or 2 file: the object state every Lighting Lab before version 3 drew with.
     No ColorMaterial (the vertex colour white, unused while lighting is on), the object untransformed, each
     normal renormalised in eye space (as GL_NORMALIZE: what those versions' numpy, shaders and C export did),
