@@ -152,6 +152,9 @@ PARAMETER_KEYS = (
     "light.enabled", "light.space", "light.position", "light.directional", "light.ambient", "light.diffuse",
     "light.specular", "light.spot_direction", "light.spot_exponent", "light.spot_cutoff", "light.no_spot",
     "light.constant_attenuation", "light.linear_attenuation", "light.quadratic_attenuation",
+    "color_material.enabled", "color_material.face", "color_material.mode", "vertex_color.pattern",
+    "vertex_color.color", "vertex_color.second_color", "transform.scale", "transform.rotation_axis",
+    "transform.rotation_deg", "transform.normals", "faces.front_face", "faces.cull_face",
 )
 
 

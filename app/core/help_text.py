@@ -398,6 +398,123 @@ ENTRIES: dict[str, HelpEntry] = {  # English; tooltip() translates each field wh
         meaning=N_('Switches every term and factor on: the full GL equation. Forgets any solo and any '
             'factor view.'),
     ),
+    "color_material.enabled": HelpEntry(
+        symbol='c',
+        gl_name='GL_COLOR_MATERIAL (glEnable)',
+        meaning=N_('On: the material colour(s) chosen by mode, of the face(s) chosen by face, are each '
+            "vertex's current colour c (glColor) instead of the glMaterial value. Off: with lighting on, "
+            'the vertex colours change nothing.'),
+        legal_range=N_('on / off'),
+        default=N_('off'),
+        equation=N_('GL 2.1 §2.14.3: c replaces e_cm, a_cm, d_cm or s_cm in the equation of §2.14.1'),
+        misconception=N_('glColor does not colour a lit object by itself: without GL_COLOR_MATERIAL only the '
+            'glMaterial colours count once lighting is on.'),
+    ),
+    "color_material.face": HelpEntry(
+        symbol=N_('face'),
+        gl_name='face (glColorMaterial)',
+        meaning=N_('Whose material tracks the vertex colour: the front material, the back material (it lights '
+            'back faces only with two-sided lighting), or both.'),
+        legal_range='GL_FRONT, GL_BACK, GL_FRONT_AND_BACK',
+        default='GL_FRONT_AND_BACK',
+        equation=N_('GL 2.1 §2.14.3'),
+    ),
+    "color_material.mode": HelpEntry(
+        symbol=N_('mode'),
+        gl_name='mode (glColorMaterial)',
+        meaning=N_('Which material colour the vertex colour stands for: e_cm, a_cm, d_cm, s_cm, or a_cm and d_cm '
+            'together. With d_cm tracked, the lit alpha is the vertex colour\'s alpha. s_rm cannot be '
+            'tracked.'),
+        legal_range='GL_EMISSION, GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR, GL_AMBIENT_AND_DIFFUSE',
+        default='GL_AMBIENT_AND_DIFFUSE',
+        equation=N_('GL 2.1 §2.14.3'),
+    ),
+    "vertex_color.pattern": HelpEntry(
+        symbol='c',
+        gl_name=N_('glColor (per vertex)'),
+        meaning=N_("How each vertex's current colour is chosen: one colour everywhere, a gradient from the "
+            'first colour at the smallest object x to the second at the largest, or a checker of the two '
+            'over object-space cubes of side 0.5.'),
+        legal_range=N_('one colour, gradient, checker'),
+        default=N_('one colour, (1, 1, 1, 1): GL\'s initial current colour'),
+        equation=N_('GL 2.1 §2.14.3: it enters the equation only through ColorMaterial'),
+    ),
+    "vertex_color.color": HelpEntry(
+        symbol='c',
+        gl_name='GL_CURRENT_COLOR (glColor)',
+        meaning=N_('The first vertex colour: the only one with "one colour", the start of the gradient, one '
+            'of the checker\'s two.'),
+        legal_range=N_('any real per component, as in GL: negative and > 1 are legal (only the lit result is '
+            'clamped to [0, 1]); Lighting Lab keeps every number within ±1e6'),
+        default='(1, 1, 1, 1)',
+    ),
+    "vertex_color.second_color": HelpEntry(
+        symbol="c'",
+        gl_name='GL_CURRENT_COLOR (glColor)',
+        meaning=N_('The second vertex colour: the end of the gradient, the checker\'s other colour.'),
+        legal_range=N_('any real per component, as in GL: negative and > 1 are legal (only the lit result is '
+            'clamped to [0, 1]); Lighting Lab keeps every number within ±1e6'),
+        default='(0, 0, 0, 1)',
+    ),
+    "transform.scale": HelpEntry(
+        symbol='S',
+        gl_name='glScale',
+        meaning=N_('The object\'s scale per object axis, applied after the lights are placed, so it moves the '
+            'object and not the lights. GL transforms normals by (M⁻¹)ᵀ: a non-uniform or non-unit scale '
+            'changes their length, and without GL_NORMALIZE every dot product with n scales with it.'),
+        legal_range=N_('0.01 to 100 per axis, or −100 to −0.01 (a negative factor mirrors the object)'),
+        default='(1, 1, 1)',
+        equation=N_('M = View · R · S; n = (M⁻¹)ᵀ n_object, GL 2.1 §2.11.3'),
+    ),
+    "transform.rotation_axis": HelpEntry(
+        symbol='R',
+        gl_name=N_('glRotate (axis)'),
+        meaning=N_('The axis the object turns about, in object space.'),
+        legal_range=N_('any direction, not (0, 0, 0)'),
+        default='(0, 1, 0)',
+        equation=N_('GL 2.1 §2.11.2'),
+    ),
+    "transform.rotation_deg": HelpEntry(
+        symbol='R',
+        gl_name=N_('glRotate (angle)'),
+        meaning=N_('The angle in degrees the object turns about the axis, counter-clockwise looking down the '
+            'axis toward the origin. A rotation keeps unit normals unit.'),
+        legal_range=N_('any angle in degrees'),
+        default='0',
+        equation=N_('GL 2.1 §2.11.2'),
+    ),
+    "transform.normals": HelpEntry(
+        symbol='n',
+        gl_name='GL_NORMALIZE / GL_RESCALE_NORMAL (glEnable)',
+        meaning=N_('What GL does to the transformed normal (M⁻¹)ᵀn before lighting. GL_NORMALIZE: makes it '
+            'unit. GL_RESCALE_NORMAL: multiplies it by f = 1/√(m31² + m32² + m33²) of M⁻¹, which makes it '
+            'unit only when the scale is uniform. Neither: it is used as it is, so a scaled-up object gets '
+            'darker (shorter normals) and a squashed one brighter along the squashed axis.'),
+        legal_range=N_('neither, GL_RESCALE_NORMAL, GL_NORMALIZE'),
+        default=N_('GL: neither. Lighting Lab: GL_NORMALIZE, as every preset before format version 3'),
+        equation=N_('GL 2.1 §2.11.3'),
+        misconception=N_('glScale does not only resize the object: it also scales its normals, and the lighting '
+            'with them, unless GL_NORMALIZE is on.'),
+    ),
+    "faces.front_face": HelpEntry(
+        symbol=N_('front'),
+        gl_name='glFrontFace',
+        meaning=N_('Which winding in the window is a front face: counter-clockwise or clockwise. It decides '
+            'which faces get the back colour (two-sided lighting) and which are culled. Lighting Lab\'s '
+            'meshes are counter-clockwise seen from outside; the GLUT teapot is clockwise.'),
+        legal_range='GL_CCW, GL_CW',
+        default='GL_CCW',
+        equation=N_('GL 2.1 §2.14.1 (p. 63) and §3.5.1'),
+    ),
+    "faces.cull_face": HelpEntry(
+        symbol=N_('cull'),
+        gl_name='GL_CULL_FACE / glCullFace',
+        meaning=N_('Faces that are not drawn at all: none, the back faces, or the front faces (then only the '
+            'inside of a closed object shows, lit as back faces).'),
+        legal_range=N_('none, GL_BACK, GL_FRONT'),
+        default=N_('none (GL_CULL_FACE off; glCullFace GL_BACK)'),
+        equation=N_('GL 2.1 §3.5.1'),
+    ),
 }
 
 

@@ -14,23 +14,32 @@ from app.core import help_text, term_switches
 from app.core.i18n import N_, _, lesson_text, tr_id
 from app.core.model import (
     COLOR_CONTROLS,
+    COLOR_MATERIAL_FACES,
+    COLOR_MATERIAL_MODES,
+    CULL_FACES,
+    FRONT_FACES,
     MAX_MAGNITUDE,
+    NORMAL_RULES,
     SHININESS_RANGE,
     SPACES,
     SPOT_CUTOFF_MAX_CONE,
     SPOT_CUTOFF_NONE,
     SPOT_EXPONENT_RANGE,
     TERM_NAMES,
+    VERTEX_COLOR_PATTERNS,
     Light,
     LightModel,
     Material,
     Scene,
     Terms,
+    VertexColor,
     check_attenuation,
     check_direction,
+    check_finite,
     check_numbers,
     check_position,
     check_range,
+    check_scale,
     check_spot_cutoff,
     default_light,
 )
@@ -180,7 +189,7 @@ def _show_note(ui: PanelState, note_key: str) -> None:
         wrapped(_("Refused: {why}").format(why=note), theme.vec4(theme.palette().note))
 
 
-def _color(ui: PanelState, fields: Fields, owner: Material | LightModel | Light, attr: str, key: str,
+def _color(ui: PanelState, fields: Fields, owner: Material | LightModel | Light | VertexColor, attr: str, key: str,
            scope: str) -> None:
     """An RGBA colour parameter: any finite real per component; a non-finite edit is refused."""
     values: list[float] = getattr(owner, attr)
@@ -383,10 +392,10 @@ def draw_light(scene: Scene, index: int, ui: PanelState) -> None:
         for attr in ("ambient", "diffuse", "specular"):
             _color(ui, fields, light, attr, f"light.{attr}", scope)
 
-        imgui.separator_text(_("spot") + "  spot_i, eq. 2.5")
+        imgui.separator_text(_("spot") + "  spot_i, " + _("eq. {number}").format(number="2.5"))
         _spot(ui, fields, light, index)
 
-        imgui.separator_text(_("attenuation") + "  att_i, eq. 2.4")
+        imgui.separator_text(_("attenuation") + "  att_i, " + _("eq. {number}").format(number="2.4"))
         _attenuation(ui, fields, light, index)
 
     imgui.spacing()
@@ -479,12 +488,84 @@ def draw_lights(scene: Scene, ui: PanelState) -> None:
         imgui.pop_id()
 
 
+# The object state's choices as the panel shows them: GL's names, or a word where GL has none.
+NORMAL_RULE_NAMES = {"none": N_("neither"), "rescale_normal": "GL_RESCALE_NORMAL", "normalize": "GL_NORMALIZE"}
+PATTERN_NAMES = {"single": N_("one colour"), "gradient": N_("gradient"), "checker": N_("checker")}
+FACE_NAMES = {"front": "GL_FRONT", "back": "GL_BACK", "front_and_back": "GL_FRONT_AND_BACK"}
+MODE_NAMES = {mode: f"GL_{mode.upper()}" for mode in COLOR_MATERIAL_MODES}
+FRONT_FACE_NAMES = {"ccw": "GL_CCW", "cw": "GL_CW"}
+CULL_NAMES = {"none": N_("none"), "back": "GL_BACK", "front": "GL_FRONT"}
+
+
+def _choice(fields: Fields, key: str, scope: str, value: str, choices: tuple[str, ...], names: dict[str, str]) -> str:
+    """A combo of `choices` shown by `names` (translated where a name is a word); returns the chosen value."""
+    changed, index = imgui.combo(fields.label(key, scope), choices.index(value), [_(names[c]) for c in choices])
+    fields.help(key)
+    return choices[index] if changed else value
+
+
+def _vector3(ui: PanelState, fields: Fields, owner: object, attr: str, key: str, scope: str, speed: float,
+             check: object) -> None:
+    """Three numbers (the scale, the rotation axis); an edit the rule refuses is not taken and says why."""
+    changed, new = imgui.drag_float3(fields.label(key, scope), list(getattr(owner, attr)), speed)
+    fields.help(key)
+    note_key = f"{scope}.{attr}"
+    if changed and _refuse(ui, note_key, check(list(new))):  # type: ignore[operator]
+        setattr(owner, attr, [_tidy(v) for v in new])
+    _show_note(ui, note_key)
+
+
+def draw_object(scene: Scene, ui: PanelState) -> None:
+    """The object: its transform and normal rule (GL 2.1 §2.11.3), its vertex colours and ColorMaterial
+    (§2.14.3), and which faces are front and drawn (glFrontFace, culling)."""
+    imgui.separator_text(_("Object") + "  (glScale, glRotate, glColor)")
+    imgui.push_id("object")
+    transform, vertex_color, color_material, faces = scene.transform, scene.vertex_color, scene.color_material, \
+        scene.faces
+    with Fields("transform.scale", "transform.rotation_axis", "transform.rotation_deg", "transform.normals") as fields:
+        _vector3(ui, fields, transform, "scale", "transform.scale", "object", 0.01, check_scale)
+        _vector3(ui, fields, transform, "rotation_axis", "transform.rotation_axis", "object", 0.01, check_direction)
+        changed, angle = imgui.slider_float(fields.label("transform.rotation_deg", "object"), transform.rotation_deg,
+                                            -180.0, 180.0, "%.1f°")
+        fields.help("transform.rotation_deg")
+        if changed and check_finite(angle) is None:
+            transform.rotation_deg = _tidy(angle)
+        transform.normals = _choice(fields, "transform.normals", "object", transform.normals, NORMAL_RULES,
+                                    NORMAL_RULE_NAMES)  # type: ignore[assignment]
+    if transform.normals == "none" and transform.scale != [1.0, 1.0, 1.0]:
+        wrapped(_("Neither GL_NORMALIZE nor GL_RESCALE_NORMAL: the scaled normals keep their new length, and the "
+                  "lighting scales with it."), disabled=True)
+    imgui.separator_text(_("Vertex colour / ColorMaterial") + "  (glColor, glColorMaterial)")
+    with Fields("color_material.enabled", "color_material.face", "color_material.mode", "vertex_color.pattern",
+                "vertex_color.color", "vertex_color.second_color") as fields:
+        _changed, color_material.enabled = checkbox("color_material.enabled", "object", color_material.enabled)
+        if not color_material.enabled:
+            wrapped(_("Off: with lighting on, the vertex colours change nothing."), disabled=True)
+        color_material.face = _choice(fields, "color_material.face", "object", color_material.face,
+                                      COLOR_MATERIAL_FACES, FACE_NAMES)  # type: ignore[assignment]
+        color_material.mode = _choice(fields, "color_material.mode", "object", color_material.mode,
+                                      COLOR_MATERIAL_MODES, MODE_NAMES)  # type: ignore[assignment]
+        vertex_color.pattern = _choice(fields, "vertex_color.pattern", "object", vertex_color.pattern,
+                                       VERTEX_COLOR_PATTERNS, PATTERN_NAMES)  # type: ignore[assignment]
+        _color(ui, fields, vertex_color, "color", "vertex_color.color", "object")
+        if vertex_color.pattern != "single":
+            _color(ui, fields, vertex_color, "second_color", "vertex_color.second_color", "object")
+    imgui.separator_text(_("Faces") + "  (glFrontFace, glCullFace)")
+    with Fields("faces.front_face", "faces.cull_face") as fields:
+        faces.front_face = _choice(fields, "faces.front_face", "object", faces.front_face, FRONT_FACES,
+                                   FRONT_FACE_NAMES)  # type: ignore[assignment]
+        faces.cull_face = _choice(fields, "faces.cull_face", "object", faces.cull_face, CULL_FACES,
+                                  CULL_NAMES)  # type: ignore[assignment]
+    imgui.pop_id()
+
+
 def draw_panel(scene: Scene, ui: PanelState, switches: TermSwitchState, lens: Lens) -> None:
     """Draw the contents of the already-begun "Lighting" window and edit `scene` (and `lens`) in place."""
     draw_term_switches(scene.terms, switches, lens)
     draw_materials(scene, ui)
     draw_light_model(scene.light_model, ui)
     draw_lights(scene, ui)
+    draw_object(scene, ui)
 
 
 class PanelView:
