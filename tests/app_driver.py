@@ -1021,28 +1021,6 @@ def scenario_layout(ctx: Context, app: LightingLab, out: Path, checks: Checks) -
         checks.check(not changed, f"scale 1 → 2 → 1: every style size as at 1 ({changed})")
 
 
-# What may be drawn outside the pseudo-locale's ⟦…⟧: the spec's symbols and GL names, numbers, key names,
-# the languages' own names, file names and paths, and punctuation; a word of English prose may not.
-UNTRANSLATED_OK = re.compile(r"""
-    [^\W\d_]\w*_\w+          # a symbol or GL name: e_cm, VP_pli, GL_LIGHT0, GL_SHININESS
-  | gl[A-Z]\w*|glu[A-Z]\w*    # a GL command: glMaterial, gluLookAt
-  | [+\-−]?\d[\d.,:×x%°]*     # a number, a scale (1.5×), a size, a percentage
-  | (?:Ctrl|Shift|Alt|Tab|F\d+|Esc)(?:\+\w+)?  # a key
-  | [A-Z]\d                    # a light's marker, L0
-  | [a-zA-Z]                    # one letter: n, c, d, k, w, x, y, z (the spec's single-letter symbols)
-  | English|한국어|Lighting\ Lab|OpenGL|GL|eq|att|spot|cos|max|min|RGB|JSON|CSV|Probe|eye|world
-""", re.VERBOSE)
-
-
-def untranslated_text(text: str) -> list[str]:
-    """The words of `text` outside every ⟦…⟧ that are English prose (not UNTRANSLATED_OK)."""
-    outside, inner = text, re.compile(r"⟦[^⟦⟧]*⟧")
-    while inner.search(outside):  # innermost first: "⟦Switch ⟦diffuse⟧ on/off⟧"
-        outside = inner.sub(" ", outside)
-    return [word for word in re.findall(r"[^\W\d_][\w'’]*(?:[-_]\w+)*", outside)
-            if not UNTRANSLATED_OK.fullmatch(word)]
-
-
 def drawn_text(ctx: Context, title: str) -> list[str]:
     """Every label of an item on screen in window `title` (the text before "##"/"###", as ImGui shows it)."""
     items = imgui.test_engine.TestItemList()
@@ -1068,28 +1046,144 @@ def visible_strings(ctx: Context) -> dict[str, list[str]]:
     return strings
 
 
-def scenario_pseudo_locale(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> None:
-    """Switch live to the pseudo-locale (every translated string as ⟦…⟧): every text on screen in every view,
-    every menu and window title, the status line and a help tooltip is marked, so none is drawn untranslated."""
-    from app.core import help_text, i18n
+def hover(ctx: Context, position: imgui.ImVec2, frames: int = 40) -> None:
+    """Rest the mouse at `position` until the tooltip shows (ImGui waits for the mouse to stay still)."""
+    ctx.mouse_move_to_pos(position)
+    settle(ctx, frames)
 
+
+def right_of(ctx: Context, ref: str, em: float = 1.0) -> imgui.ImVec2:
+    """A point `em` to the right of item `ref`, at its middle height: where its "(?)" help marker is."""
+    rect = ctx.item_info(ref).rect_full
+    return imgui.ImVec2(rect.max.x + imgui.get_style().item_spacing.x + hello_imgui.em_size(em) / 2,
+                        (rect.min.y + rect.max.y) / 2)
+
+
+def visit_every_view_and_mode(ctx: Context, app: LightingLab, out: Path) -> list[str]:
+    """Bring every side view to the front, every picture mode into the 3D view, open each menu, F1's window, a
+    tooltip of each kind and an error message, letting each draw a few frames; returns what was visited."""
+    from app.core.resources import presets_dir
+    from app.ui import commands
+    from app.ui.views import VIEWS
+
+    visited = []
+    actions.open_preset(app.state, presets_dir() / "lessons" / "11-light-behind-surface.json", shipped=True)
     app.state.scene.lights[1].enabled = True
     app.state.scene.lights[1].spot_cutoff = 30.0
-    app.call_soon(lambda: app.set_language(i18n.PSEUDO))
     settle(ctx, 4)
+    x, y = screen_position(app, np.array([0.0, 0.0, 1.0]))
+    ctx.mouse_move_to_pos(imgui.ImVec2(x, y))
+    ctx.mouse_click(0)  # a pinned point: the Probe view reads it out, the vectors are labelled in the 3D view
+    settle(ctx, 4)
+    visited.append("3D view with a pinned point")
     ctx.item_open("//###Lighting/**/GL_LIGHT1")
-    for spec_title in ("Presets", "Lighting", "Probe", "Plots"):
-        ctx.window_focus(f"//###{spec_title}")
+    for spec in VIEWS:
+        if spec.title != "Viewport":
+            ctx.window_focus(f"//###{spec.title}")
+            settle(ctx, 4)
+            visited.append(spec.title)
+    if ctx.item_exists("//###Probe/**/###vertices"):
+        ctx.item_open("//###Probe/**/###vertices")
+    ctx.set_ref("//###Viewport")
+    ctx.combo_click("##shading/###per_vertex")  # the combo's list, and the Probe view's three vertices
+    ctx.set_ref("")
+    ctx.window_focus("//###Probe")
+    settle(ctx, 4)
+    app.state.scene.view.shading = "per_fragment"
+    ctx.window_focus("//###Lighting")
+    settle(ctx, 3)
+    ctx.scroll_to_item_y(SHININESS)
+    settle(ctx, 2)
+    hover(ctx, right_of(ctx, SHININESS))  # a help marker's tooltip
+    visited.append("a help marker's tooltip")
+    ctx.window_focus("//###Code")
+    settle(ctx, 3)
+    spot = "GL_LIGHT1.GL_SPOT_CUTOFF.c_rl1"
+    if ctx.item_exists(f"//###Code/**/##{spot}"):
+        hover(ctx, live_number(ctx, spot))  # a live number's tooltip
+        visited.append("a live number's tooltip")
+    for mode in ("clamp", "split", "student-rule", "phong", "compare"):
+        ctx.menu_click(f"//##MainMenuBar/###Picture/###picture.{mode}")
+        settle(ctx, 5)
+        if mode == "split":
+            ctx.item_click("//###Viewport/###split.difference")
+            settle(ctx, 3)
+            ctx.item_click("//###Viewport/###split.difference")
+        if mode == "compare":
+            ctx.item_click("//###Viewport/###compare.keep")
+            settle(ctx, 3)
+            app.state.scene.material.front.shininess = 60.0  # A kept, B edited: the list of differences
+            settle(ctx, 5)
+            ctx.item_click("//###Viewport/###compare.wipe")
+            settle(ctx, 4)
+        hover(ctx, right_of(ctx, "//###Viewport/###picture.back", -0.5) if ctx.item_exists(
+            "//###Viewport/###picture.back") else imgui.ImVec2(5, 5), 20)  # a button's set_item_tooltip
+        visited.append(f"Picture: {mode}")
+    app.state.views.picture = "normal"
+    ctx.window_focus("//###Decomposition")
+    settle(ctx, 5)
+    visited.append("Decomposition")
+    hover_items = {menu: next((f"###{c.id}" for c in commands.COMMANDS if c.menu == menu), "###add folder")
+                   for menu in commands.MENUS}
+    hover_items["View"] = "###Language"  # opens View > Language
+    for menu, item in [*hover_items.items(), ("View", "###UI scale"), ("Picture", "###picture.normal")]:
+        ctx.menu_action(imgui.test_engine.TestAction.hover, f"//##MainMenuBar/###{menu}/{item}")
+        settle(ctx, 3)
+        visited.append(f"menu {menu}")
+        ctx.key_press(chord(imgui.Key.escape))
+        settle(ctx, 2)
+    ctx.key_press(chord(imgui.Key.f1))  # the keys' help
+    settle(ctx, 4)
+    visited.append("F1 help")
+    ctx.key_press(chord(imgui.Key.f1))
+    broken = out / "broken.json"
+    broken.write_text('{"format": "lighting-lab-preset", "version": 1, "material": {"front": {"shininess": 300}}}')
+    ctx.menu_click(menu_path("File/Open…"))
+    settle(ctx, 3)
+    ctx.item_click(f"//###{TITLES['open']}/##path")
+    ctx.key_chars_replace(str(broken))
+    settle(ctx, 2)
+    ctx.item_click(f"//###{TITLES['open']}/###OK")
+    settle(ctx, 4)
+    visited.append("the path dialog and an error message")
+    testing.capture(ctx, str(out / "pseudo-locale-error.png"))
+    ctx.item_click("//###Problem/###OK")
+    settle(ctx, 3)
+    return visited
+
+
+def scenario_pseudo_locale(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> None:
+    """Switch live to the pseudo-locale (every translated string as ⟦…⟧), then visit every view, picture mode,
+    menu, F1's window, tooltips and an error message with every text-drawing function recorded
+    (tests/drawn_strings.py): each string drawn is marked, or is what drawn_strings.UNTRANSLATED_OK allows."""
+    from app.core import i18n
+    from tests import drawn_strings
+
+    recorder = drawn_strings.Recorder()
+    recorder.install()
+    try:
+        checks.check(recorder.probe(), "wrapping imgui's functions sees the app's calls")
+        app.call_soon(lambda: app.set_language(i18n.PSEUDO))
         settle(ctx, 4)
-        for where, texts in visible_strings(ctx).items():
-            for text in texts:
-                bad = untranslated_text(text)
-                checks.check(not bad, f"{spec_title} in front, {where}: {text!r} is marked as translated {bad}")
+        with drawn_strings.recording(recorder):
+            visited = visit_every_view_and_mode(ctx, app, out)
+            testing.capture(ctx, str(out / "pseudo-locale.png"))
+    finally:
+        recorder.uninstall()
+    strings = recorder.strings()
+    functions = sorted({d.function for d in recorder.drawn})
+    found = drawn_strings.untranslated(recorder.drawn)
+    for text, (function, words) in sorted(found.items()):
+        checks.check(False, f"{function} drew {text!r}: untranslated {words}")
+    checks.check(len(strings) > 300, f"{len(strings)} strings recorded by {functions} in {visited}")
+    (out / "drawn.json").write_text(json.dumps({"visited": visited, "functions": functions,
+                                                "strings": sorted(strings)}, ensure_ascii=False, indent=0))
+    for where, texts in visible_strings(ctx).items():
+        for text in texts if where in ("windows", "menus", "menu items") else ():
+            bad = drawn_strings.untranslated_text(text)
+            checks.check(not bad, f"{where}: {text!r} is marked as translated {bad}")
     status = app.state.status
-    checks.check(not untranslated_text(status), f"the status line is translated: {status!r}")
-    tooltip = help_text.tooltip("light.spot_cutoff")
-    checks.check(not untranslated_text(tooltip), f"a help tooltip is translated: {tooltip!r}")
-    testing.capture(ctx, str(out / "pseudo-locale.png"))
+    checks.check(not drawn_strings.untranslated_text(status), f"the status line is translated: {status!r}")
     app.call_soon(lambda: app.set_language("en"))
     settle(ctx, 3)
 

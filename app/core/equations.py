@@ -63,18 +63,19 @@ class GLAddition:
     key: Addition
     symbol: str  # as the spec writes it; never translated
     what: str  # N_-marked words: what GL adds (translate with _ when drawn)
-    source: str  # where GL 2.1 says it
+    source: str  # where GL 2.1 says it: N_-marked ("eq." and "Table" are words), translate with _ when drawn
 
 
 GL_ADDITIONS: tuple[GLAddition, ...] = (
-    GLAddition("emission", "e_cm", N_("the material's emission, added unlit"), "GL 2.1 §2.14.1, the c_pri equation"),
-    GLAddition("spot", "spot_i", N_("the spotlight factor"), "GL 2.1 eq. 2.5"),
+    GLAddition("emission", "e_cm", N_("the material's emission, added unlit"),
+               N_("GL 2.1 §2.14.1, the c_pri equation")),
+    GLAddition("spot", "spot_i", N_("the spotlight factor"), N_("GL 2.1 eq. 2.5")),
     GLAddition("light_ambient", "a_cm*a_cli", N_("each light's own ambient term, attenuated"),
-               "GL 2.1 §2.14.1, the c_pri equation"),
+               N_("GL 2.1 §2.14.1, the c_pri equation")),
     GLAddition("separate_light_colors", "d_cli, s_cli",
-               N_("separate diffuse and specular light colours (off: d_cli for both)"), "GL 2.1 Table 2.10"),
-    GLAddition("specular_switch", "f_i", N_("no highlight where n·VP_pli ≤ 0"), "GL 2.1 eq. 2.2"),
-    GLAddition("local_viewer", "v_bs", N_("the viewer at the eye (off: at (0, 0, ∞))"), "GL 2.1 eq. 2.3"),
+               N_("separate diffuse and specular light colours (off: d_cli for both)"), N_("GL 2.1 Table 2.10")),
+    GLAddition("specular_switch", "f_i", N_("no highlight where n·VP_pli ≤ 0"), N_("GL 2.1 eq. 2.2")),
+    GLAddition("local_viewer", "v_bs", N_("the viewer at the eye (off: at (0, 0, ∞))"), N_("GL 2.1 eq. 2.3")),
     GLAddition("two_side", "t_bs", N_("back faces lit with the back material and −n"), "GL 2.1 §2.14.1"),
     GLAddition("separate_specular", "c_es", N_("c_sec clamped apart from c_pri, then summed"),
                "GL 2.1 §2.14.1, §2.14.6, §3.9"),
@@ -94,7 +95,7 @@ class MappingRow:
 MAPPING: tuple[MappingRow, ...] = (
     MappingRow("I_aλ·k_aλ", "a_cs*a_cm"),
     MappingRow("f_att(d_i)", "att_i", N_("eq. 2.4; the textbook may clamp it to 1")),
-    MappingRow("I_lλ", "d_cli and s_cli", N_("one colour in the textbook: d_cli where GL's are not kept apart")),
+    MappingRow("I_lλ", "d_cli, s_cli", N_("one colour in the textbook: d_cli where GL's are not kept apart")),
     MappingRow("k_dλ", "d_cm"),
     MappingRow("k_sλ", "s_cm", N_("a colour (GL_SPECULAR)")),
     MappingRow("n", "s_rm", N_("the exponent (GL_SHININESS)")),

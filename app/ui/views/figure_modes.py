@@ -525,9 +525,9 @@ class PictureView:
         wrapped(f"I_λ = I_aλ·k_aλ + Σ {attenuation}(d_i)·I_lλ·{{k_dλ (N∘L_i) + k_sλ {vector}}}")
         imgui.separator_text(_("Mapping:"))
         if imgui.begin_table("##mapping", 3, imgui.TableFlags_.borders_inner_h):
-            imgui.table_setup_column("textbook", imgui.TableColumnFlags_.width_fixed)
+            imgui.table_setup_column(_("textbook"), imgui.TableColumnFlags_.width_fixed)
             imgui.table_setup_column("GL", imgui.TableColumnFlags_.width_fixed)
-            imgui.table_setup_column("note", imgui.TableColumnFlags_.width_stretch)
+            imgui.table_setup_column(_("note"), imgui.TableColumnFlags_.width_stretch)
             for row in MAPPING:
                 imgui.table_next_row()
                 imgui.table_next_column()
@@ -553,7 +553,7 @@ class PictureView:
         for addition in GL_ADDITIONS:
             changed, on = imgui.checkbox(f"###phong.{addition.key}", addition.key in options.additions)
             imgui.same_line()
-            wrapped(f"{addition.symbol}: {_(addition.what)} ({addition.source})")
+            wrapped(f"{addition.symbol}: {_(addition.what)} ({_(addition.source)})")
             if changed:
                 options = options.with_addition(addition.key, on)
         if imgui.button(_("None: the textbook formula") + "###phong.none"):

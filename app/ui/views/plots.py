@@ -285,7 +285,7 @@ class PlotsView:
                                   spec=line_spec(ink("cutoff"), 1.5))
             if mark is not None:  # the diffuse value up and left, the specular one right: apart where they meet
                 mark_point(*mark.diffuse, ink("diffuse"), f"n⊙VP = {mark.diffuse[1]:.3g}", left=True)
-                mark_point(*mark.specular, ink("specular"), f"spec = {mark.specular[1]:.3g}",
+                mark_point(*mark.specular, ink("specular"), f"(n⊙ĥ)^s_rm = {mark.specular[1]:.3g}",
                            below=mark.specular[1] > 0.3)
             implot.end_plot()
         if facing:

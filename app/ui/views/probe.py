@@ -177,15 +177,16 @@ class ProbeView:
         if f.distance is not None and f.denominator is not None:
             rows += [("‖VP_pli‖ " + _("(distance)"), f"{f.distance:.4f}"),
                      ("k_0i + k_1i·d + k_2i·d²", f"{f.denominator:.4f}"),
-                     ("att_i (eq. 2.4)", f"{f.att_formula:.4f}{att_note}")]
+                     ("att_i " + _("(eq. {number})").format(number="2.4"), f"{f.att_formula:.4f}{att_note}")]
         else:
-            rows.append(("att_i (eq. 2.4)", _("1: directional")))
+            rows.append(("att_i " + _("(eq. {number})").format(number="2.4"), _("1: directional")))
         if f.spot_cos is not None and f.spot_cos_cutoff is not None:
-            rows += [("P_pliV·ŝ_dli vs cos(c_rli)", _("{cosine} vs {cutoff}").format(cosine=f"{f.spot_cos:.4f}",
+            rows += [(_("{cosine} vs {cutoff}").format(cosine="P_pliV·ŝ_dli", cutoff="cos(c_rli)"),
+                      _("{cosine} vs {cutoff}").format(cosine=f"{f.spot_cos:.4f}",
                                                                               cutoff=f"{f.spot_cos_cutoff:.4f}"))]
-        rows += [("spot_i (eq. 2.5)", f"{f.spot_formula:.4f}{spot_note}"),
+        rows += [("spot_i " + _("(eq. {number})").format(number="2.5"), f"{f.spot_formula:.4f}{spot_note}"),
                  ("n·VP_pli → n⊙VP_pli", f"{f.n_dot_vp:.4f} → {f.n_odot_vp:.4f}   θ = {f.angle_to_light_deg:.1f}°"),
-                 ("ĥ_i (eq. 2.3)", analysis.triple(f.h)),
+                 ("ĥ_i " + _("(eq. {number})").format(number="2.3"), analysis.triple(f.h)),
                  ("n·ĥ_i → n⊙ĥ_i", f"{f.n_dot_h:.4f} → {f.n_odot_h:.4f}"),
                  ("(n⊙ĥ_i)^s_rm", f"{f.specular_power:.4f}")]
         if not fits_columns(0.0, [name for name, _value in rows], [value for _name, value in rows]):
