@@ -71,6 +71,7 @@ LESSON_STEMS = [
     "05-specular-high-shininess", "06-infinite-viewer", "07-local-viewer", "08-attenuation",
     "09-spot-per-vertex-coarse", "10-spot-per-fragment", "11-light-behind-surface", "12-directional-spot",
     "13-two-sided", "14-separate-specular", "15-eye-vs-world-light", "16-coloured-lights", "17-flat-shading",
+    "18-glcolor-with-lighting",
 ]
 KEY_HELP = ("1–7 toggle emission, global ambient, ambient, diffuse, specular, attenuation, spot; "
             "Shift+1–5 solo one of the first five; 0 turns all on")
@@ -930,6 +931,45 @@ def shipped_texts() -> list[tuple[str, str]]:
         texts += [(f"app/{path.name}:{node.lineno}", node.value) for node in ast.walk(tree)
                   if isinstance(node, ast.Constant) and isinstance(node.value, str) and id(node) not in docstrings]
     return texts
+
+
+def test_18_the_vertex_colours_stand_for_a_cm_and_d_cm_and_do_nothing_without_color_material(
+        renderer: Renderer) -> None:
+    """On: red on the left, blue on the right. Off: the glMaterial grey, the same whatever the vertex colours."""
+    scene = lesson("18-glcolor-with-lighting")
+    assert scene.color_material.enabled and scene.vertex_color.pattern == "gradient"
+    assert (scene.color_material.face, scene.color_material.mode) == ("front_and_back", "ambient_and_diffuse")
+    on = picture(renderer, scene)
+    mask = object_mask(on, scene)
+    columns = np.nonzero(mask.any(axis=0))[0]
+    quarter = (columns.max() - columns.min()) // 4
+    left, right = mask.copy(), mask.copy()
+    left[:, columns.min() + quarter:] = False
+    right[:, : columns.max() - quarter] = False
+    assert on[left][:, 0].mean() > on[left][:, 2].mean() + 30  # red on the left
+    assert on[right][:, 2].mean() > on[right][:, 0].mean() + 30  # blue on the right
+    off = scene.copy()
+    off.color_material.enabled = False
+    grey = picture(renderer, off)
+    assert np.abs(grey[mask][:, 0] - grey[mask][:, 1]).max() <= 1
+    assert np.abs(grey[mask][:, 1] - grey[mask][:, 2]).max() <= 1
+    other = off.copy()
+    other.vertex_color.pattern, other.vertex_color.color = "checker", [0.0, 1.0, 0.0, 1.0]
+    assert np.array_equal(picture(renderer, other), grey)
+
+
+def test_18_with_gl_diffuse_the_side_away_from_the_light_turns_a_dim_grey(renderer: Renderer) -> None:
+    """Where the light does not reach (only the ambient terms: the picture does not change when keys 4 and 5
+    switch diffuse and specular off), ambient_and_diffuse shows the vertex colour, GL_DIFFUSE a dim grey."""
+    scene = lesson("18-glcolor-with-lighting")
+    full = picture(renderer, scene)
+    unlit = object_mask(full, scene) & (np.abs(full - picture(renderer, press(scene, "4", "5"))).max(axis=2) == 0)
+    assert unlit.sum() > 500
+    assert (full[unlit].max(axis=1) - full[unlit].min(axis=1)).mean() > 20  # coloured
+    diffuse_only = scene.copy()
+    diffuse_only.color_material.mode = "diffuse"
+    dim = picture(renderer, diffuse_only)[unlit]
+    assert (dim.max(axis=1) - dim.min(axis=1)).max() <= 1 and dim.max() < 60  # grey, and dim
 
 
 def test_no_shipped_text_cites_the_internal_reference() -> None:
