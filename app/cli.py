@@ -78,17 +78,19 @@ def _output_problem(output: Path) -> str | None:
 def _image_size(text: str) -> tuple[int, int]:
     width, sep, height = text.lower().partition("x")
     if not sep or not width.isdigit() or not height.isdigit():
-        raise argparse.ArgumentTypeError(f"size '{text}' is not WIDTHxHEIGHT, e.g. 800x600")
+        raise argparse.ArgumentTypeError(_("size '{text}' is not WIDTHxHEIGHT, e.g. 800x600").format(text=text))
     size = int(width), int(height)
     if not all(1 <= side <= MAX_IMAGE_SIDE for side in size):
-        raise argparse.ArgumentTypeError(f"size '{text}': each side must be 1–{MAX_IMAGE_SIDE} pixels")
+        raise argparse.ArgumentTypeError(_("size '{text}': each side must be 1–{largest} pixels").format(
+            text=text, largest=MAX_IMAGE_SIDE))
     return size
 
 
 def _pixel(text: str) -> tuple[int, int]:
     x, sep, y = text.replace(" ", "").partition(",")
     if not sep or not x.isdigit() or not y.isdigit():
-        raise argparse.ArgumentTypeError(f"pixel '{text}' is not X,Y (X right, Y down from the top-left), e.g. 400,300")
+        raise argparse.ArgumentTypeError(
+            _("pixel '{text}' is not X,Y (X right, Y down from the top-left), e.g. 400,300").format(text=text))
     return int(x), int(y)
 
 
@@ -102,6 +104,21 @@ def _add_language(parser: argparse.ArgumentParser, what: str) -> None:
 def _use_language(requested: str | None) -> None:
     """--lang, else the system locale: the headless commands keep no settings of their own."""
     set_language(choose_language(requested, None, os.environ))
+
+
+def _language_before_parsing(argv: Sequence[str]) -> None:
+    """The language of the messages argparse gives while it parses (a bad --size or --pixel), from
+    `--lang X` or `--lang=X` wherever it stands, else the system locale; a language not shipped is left for
+    argparse to refuse."""
+    requested = None
+    for index, arg in enumerate(argv):
+        if arg == "--lang" and index + 1 < len(argv):
+            requested = argv[index + 1]
+        elif arg.startswith("--lang="):
+            requested = arg.partition("=")[2]
+    if requested is not None and requested.strip().lower() not in LANGUAGES:
+        requested = None
+    _use_language(requested)
 
 
 def _render_parser() -> argparse.ArgumentParser:
@@ -141,9 +158,10 @@ def _fraction(text: str) -> float:
     try:
         value = float(text)
     except ValueError:
-        raise argparse.ArgumentTypeError(f"'{text}' is not a number from 0 to 1, e.g. 0.5") from None
+        message = _("'{text}' is not a number from 0 to 1, e.g. 0.5").format(text=text)
+        raise argparse.ArgumentTypeError(message) from None
     if not 0.0 <= value <= 1.0:
-        raise argparse.ArgumentTypeError(f"{text} is outside 0–1; 0 is the left edge, 1 the right")
+        raise argparse.ArgumentTypeError(_("{text} is outside 0–1; 0 is the left edge, 1 the right").format(text=text))
     return value
 
 
@@ -190,6 +208,7 @@ def _export_parser() -> argparse.ArgumentParser:
     parser.add_argument("--size", type=_image_size, default=(800, 600), metavar="WxH",
                         help="the program's window size (default 800x600, as render's; the program also "
                              "takes --size WxH), or the exported shaders' aspect ratio")
+    _add_language(parser, "its messages (the code it writes is commented in English, with the spec's symbols)")
     return parser
 
 
@@ -333,6 +352,7 @@ def export_command(argv: Sequence[str]) -> int:
     from app.core.files import NotARegularFile, atomic_write_bytes
 
     args = _export_parser().parse_args(argv)
+    _use_language(args.lang)
     try:
         scene = presets.load(args.preset)
     except presets.PresetError as error:
@@ -383,6 +403,7 @@ COMMANDS: dict[str, tuple[str, Callable[[Sequence[str]], int]]] = {
 
 def main(argv: Sequence[str] | None = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
+    _language_before_parsing(argv)
     if argv and argv[0] in COMMANDS:
         return COMMANDS[argv[0]][1](argv[1:])
     args = _main_parser().parse_args(argv)
