@@ -1,6 +1,7 @@
-"""Where a frame of the app goes: the scene pass (the 3D view's render), the UI build (every view's gui but
-the scene pass), the UI draw (ImGui's draw lists to GL) and the swap. Read out by View > Frame time in the
-status line, and by `python -m app.bench`'s scripted drags (app/bench_app.py).
+"""Where a frame of the app goes: the scene pass (the 3D view's render), the idle work (thumbnails drawn and
+shader variants warmed, app/ui/warmup.py), the UI build (every view's gui but those), the UI draw (ImGui's
+draw lists to GL) and the swap. Read out by View > Frame time in the status line, and by `python -m
+app.bench`'s scripted drags (app/bench_app.py).
 
 UI layer: the host calls its marks from hello_imgui's frame callbacks; plain arithmetic otherwise.
 """
@@ -12,7 +13,7 @@ import time
 from collections import deque
 from dataclasses import dataclass, field
 
-PARTS = ("scene", "ui_build", "ui_draw", "swap")
+PARTS = ("scene", "idle_work", "ui_build", "ui_draw", "swap")
 WINDOW = 120  # frames the readout averages over
 
 
@@ -22,13 +23,14 @@ class FrameClock:
 
     frames: deque[dict[str, float]] = field(default_factory=lambda: deque(maxlen=WINDOW))
     scene: float = 0.0  # the scene pass of this frame, as the viewport reports it (0 when it did not draw)
+    idle_work: float = 0.0  # thumbnails and shader warm-up done in this frame, as the host adds them up
     _start: float | None = None
     _built: float = 0.0
     _drawn: float = 0.0
 
     def start(self) -> None:
         """A frame begins (hello_imgui's pre_new_frame: after the wait for events)."""
-        self._start, self.scene = time.perf_counter(), 0.0
+        self._start, self.scene, self.idle_work = time.perf_counter(), 0.0, 0.0
 
     def built(self) -> None:
         """Every view has built its UI (before_imgui_render)."""
@@ -43,7 +45,8 @@ class FrameClock:
         if self._start is None:
             return
         now = time.perf_counter()
-        self.frames.append({"scene": self.scene, "ui_build": max(self._built - self._start - self.scene, 0.0),
+        self.frames.append({"scene": self.scene, "idle_work": self.idle_work,
+                            "ui_build": max(self._built - self._start - self.scene - self.idle_work, 0.0),
                             "ui_draw": self._drawn - self._built, "swap": now - self._drawn,
                             "frame": now - self._start})
         self._start = None
@@ -57,6 +60,11 @@ class FrameClock:
             return {}
         return {name: statistics.fmean(frame[name] for frame in frames) for name in (*PARTS, "frame")}
 
+    def longest(self, last: int | None = None) -> float:
+        """The longest whole frame of the last `last` frames (all kept), in seconds; 0 before any."""
+        frames = list(self.frames)[-last:] if last else list(self.frames)
+        return max((frame["frame"] for frame in frames), default=0.0)
+
     def text(self) -> str:
         """The status line's readout: "frame 12.3 ms: scene 8.1 · UI 2.0 · draw 1.2 · swap 1.0 (averages)"."""
         parts = self.averages()
@@ -64,4 +72,6 @@ class FrameClock:
             return "frame time: no frame measured yet"
         ms = {name: 1000.0 * seconds for name, seconds in parts.items()}
         return (f"frame {ms['frame']:.1f} ms: scene {ms['scene']:.1f} · UI {ms['ui_build']:.1f} · "
-                f"draw {ms['ui_draw']:.1f} · swap {ms['swap']:.1f} (averages of {len(self.frames)} frames)")
+                f"draw {ms['ui_draw']:.1f} · swap {ms['swap']:.1f}"
+                + (f" · idle work {ms['idle_work']:.1f}" if parts["idle_work"] else "")
+                + f" (averages of {len(self.frames)} frames)")

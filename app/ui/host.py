@@ -11,6 +11,7 @@ import datetime
 import os
 import signal
 import sys
+import time
 from collections.abc import Callable
 from pathlib import Path
 
@@ -30,8 +31,9 @@ from app.ui import commands, menus, window
 from app.ui.dialogs import Dialogs
 from app.ui.frame_clock import FrameClock
 from app.ui.views import VIEWS, View
-from app.ui.views.browser import preset_sources
+from app.ui.views.browser import PresetBrowser, preset_sources
 from app.ui.views.viewport import FULL_WINDOW, Viewport
+from app.ui.warmup import ShaderWarmup
 
 ADD_ONS = immapp.AddOnsParams(with_implot=True)  # ImPlot, for the views that plot the equation's curves
 IDLE_FPS = 1 / 600  # with no input, a frame every 10 minutes: the app waits for events and uses no CPU
@@ -57,6 +59,7 @@ class LightingLab:
         self.params: hello_imgui.RunnerParams | None = None
         self.soon: list[Callable[[], object]] = []  # run at the start of the next frame, on the GUI thread
         self.waker: window.Waker | None = None
+        self.warmup: ShaderWarmup | None = None  # the variants a toggle or a thumbnail needs, readied in idle time
         self.folders_seen: tuple[float, ...] = ()
         self.dock_labels: dict[str, str] = {}  # a view's title → the label its dockable window has now
 
@@ -182,6 +185,10 @@ class LightingLab:
             print(f"lighting-lab: {error}", file=sys.stderr)
             os._exit(1)  # the runner cannot be left cleanly from post_init; nothing is unsaved yet
         self.views = {spec.title: spec.make(self.renderer) for spec in VIEWS}
+        self.warmup = ShaderWarmup(self.renderer, glfw.post_empty_event)  # glfw may wake the app from any thread
+        browser = self.views.get("Presets")
+        if isinstance(browser, PresetBrowser):
+            browser.warmup = self.warmup
         glfw.set_drop_callback(self.glfw_window(), self.on_drop)
         self.waker = window.Waker(self._needs_frame, self.close_for_signal)
         if self.startup_preset:
@@ -199,6 +206,8 @@ class LightingLab:
     def before_exit(self) -> None:
         if self.waker is not None:
             self.waker.stop()
+        if self.warmup is not None:
+            self.warmup.release()
         self.state.document.commit_edit()
         self.state.document.save_session()
         for view in self.views.values():
@@ -242,10 +251,31 @@ class LightingLab:
             # next input.
             hello_imgui.request_refresh()
         self.update_title()
+        self._warm_up(viewport)
+
+    def _warm_up(self, viewport: View | None) -> None:
+        """Idle-time work, on frames with no input: ready the shader variants one toggle away from the scene
+        shown (app/ui/warmup.py), a few a frame, frames coming while some are left; then idle again."""
+        if self.warmup is None:
+            return
+        self.warmup.follow(self.state.scene, self.state.lens)
+        io = imgui.get_io()
+        busy = (imgui.is_any_item_active() or any(io.mouse_down) or (isinstance(viewport, Viewport) and
+                viewport.gizmo_active) or imgui.get_current_context().input_events_queue.size() > 0)
+        if not self.warmup.pending or busy:
+            return  # input brings the next frame; the warm-up goes on at the first frame without any
+        start = time.perf_counter()
+        if self.warmup.step():
+            hello_imgui.request_refresh()
+        self.clock.idle_work += time.perf_counter() - start
 
     def _ui_built(self) -> None:
         viewport = self.views.get("Viewport")
         self.clock.scene = viewport.scene_seconds if isinstance(viewport, Viewport) else 0.0
+        browser = self.views.get("Presets")
+        if isinstance(browser, PresetBrowser):
+            self.clock.idle_work += browser.thumbnail_seconds
+            browser.thumbnail_seconds = 0.0
         self.clock.built()
 
     def show_status(self) -> None:

@@ -18,9 +18,12 @@ from app.core.model import Scene
 from app.core.resources import presets_dir
 from app.core.state import LabState
 from app.gpu.renderer import Renderer, RenderTarget
+from app.ui.warmup import ShaderWarmup
 
 THUMBNAIL_EM = (8.0, 6.0)  # width, height of a thumbnail, in em
-THUMBNAILS_PER_FRAME = 2  # render a few a frame so the window stays responsive
+# Thumbnails are drawn for about this long a frame (one at least), then the next frame goes on: a frame stays
+# under 100 ms while the browser fills, on a cold start as when a folder changes.
+THUMBNAIL_SECONDS_PER_FRAME = 0.030
 RESCAN_SECONDS = 2.0  # how often the folders are stat'ed for changes
 CHECKS_PER_RESCAN = 200  # preset files whose mtime is checked each time, in turn: an edit in place shows up
 READ_SECONDS_PER_FRAME = 0.008  # new presets are read a few ms a frame: a folder of 2000 never stalls one
@@ -103,6 +106,11 @@ class PresetBrowser:
         self.unread: deque[Path] = deque()  # listed presets not read yet (read_unread reads them, frame by frame)
         self.last_scan = -RESCAN_SECONDS
         self.thumbnail_size = (0, 0)
+        # Set by the host: thumbnails whose shader variant is not compiled yet wait for its background compile
+        # (none: each is compiled here when drawn, one such a frame).
+        self.warmup: ShaderWarmup | None = None
+        self.drawn_last_frame = 0  # thumbnails drawn by the last render_pending, for tests and the bench
+        self.thumbnail_seconds = 0.0  # the time that took
 
     def _refresh(self, path: Path) -> None:
         """Load (or reload, if the file changed) one preset's entry."""
@@ -167,26 +175,43 @@ class PresetBrowser:
                 break
         return bool(self.unread)
 
-    def _render_pending(self, size: tuple[int, int]) -> bool:
-        """Render up to THUMBNAILS_PER_FRAME missing thumbnails. Returns True if some are still missing."""
+    def render_pending(self, size: tuple[int, int], seconds: float = THUMBNAIL_SECONDS_PER_FRAME,
+                       most: int | None = None) -> bool:
+        """Draw missing thumbnails for about `seconds` (one at least, `most` at most), in the order shown. A thumbnail
+        whose shader variant is not compiled on this thread is drawn only as a frame's first (its compile
+        takes 50–80 ms on llvmpipe), or, with a warm-up, once the background process has compiled it.
+        Returns True if some can be drawn on the next frame (False also while the rest wait for the
+        background process, which wakes the app when it is done)."""
         if size != self.thumbnail_size:  # the UI scale changed: draw them all again at the new size
             for entry in self.entries.values():
                 if entry.thumbnail is not None:
                     self.renderer.release_target(entry.thumbnail)
                     entry.thumbnail = None
             self.thumbnail_size = size
-        budget = THUMBNAILS_PER_FRAME
+        start = time.perf_counter()
+        drawn = 0
+        more = False
         for paths in (p for groups in self.groups.values() for p in groups.values()):
             for path in paths:
                 entry = self.entries.get(path)
                 if entry is None or entry.scene is None or entry.thumbnail is not None:
                     continue
-                if budget == 0:
-                    return True
+                if self.warmup is not None and not self.warmup.ready(entry.scene):
+                    continue  # asked for in the background
+                out_of_time = time.perf_counter() - start >= seconds
+                compiles = self.warmup is not None and not self.warmup.compiled(entry.scene)
+                if drawn and (out_of_time or compiles or drawn == most):
+                    more = True
+                    break
                 entry.thumbnail = self.renderer.create_target(size)
                 self.renderer.render_to_target(entry.scene, entry.thumbnail)
-                budget -= 1
-        return False
+                drawn += 1
+            if more:
+                break
+        if drawn:
+            self.renderer.ctx.finish()  # its time is this frame's, not the swap's
+        self.drawn_last_frame, self.thumbnail_seconds = drawn, time.perf_counter() - start
+        return more
 
     def gui(self, state: LabState) -> None:
         """Draw the browser window's contents; a click opens a preset (asking first about unsaved changes)."""
@@ -198,7 +223,7 @@ class PresetBrowser:
             self.last_scan = now
         size = (int(THUMBNAIL_EM[0] * em), int(THUMBNAIL_EM[1] * em))
         unread = self.read_unread()
-        if self._render_pending(size) or unread:
+        if self.render_pending(size) or unread:
             hello_imgui.request_refresh()  # keep frames coming until every preset is read and drawn
 
         if imgui.button(tr_id("Add a folder of presets…", "add folder")):
