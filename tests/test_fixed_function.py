@@ -701,7 +701,7 @@ def test_random_scenes_cover_every_parameter() -> None:
 
 # [Mesa: ColorMaterial GL_BACK] glColorMaterial(GL_BACK, mode) gives a wrong back colour on Mesa 22.3.6 llvmpipe
 #   (green and blue off, red right; GL_FRONT and GL_FRONT_AND_BACK are right): two-sided back faces of such a
-#   scene are not compared (test_why_excluded_mesa_color_material_back shows it; spec.md §4.5, E8b).
+#   scene are not compared (test_why_excluded_mesa_color_material_back measures it: "E8b").
 OBJECT_FAMILIES = 24
 SCALE_RANGE = (0.6, 1.6)  # |scale| per axis: the eye normal's length stays within ~[0.6, 1.7] under "none", so
 #   (n·ĥ)^128 stays within float32 (1.7^128 ≈ 1e29)

@@ -27,6 +27,7 @@ NUMPY_ONLY = {
     "rgb": "a colour's first three components; GLSL writes .rgb",
     "dot": "GLSL's built-in dot, row by row",
     "evaluate_object": "evaluate from object space: the modelview and (M⁻¹)ᵀ the vertex shaders apply",
+    "used_normals": "scaled_normal with the scene's rule and f, for the probe; the GLSL mains call scaled_normal",
     "tracked_face": "whether ColorMaterial tracks the face's material; a variant's COLOR_MATERIAL_FRONT/BACK",
 }
 

@@ -35,6 +35,7 @@ from app.core.lighting import (
     material_for,
     safe_normalize,
     spot_factor,
+    used_normals,
 )
 from app.core.model import PROVOKING_VERTEX, Scene, Shading
 from app.core.state import Pin
@@ -214,8 +215,9 @@ def light_factors(scene: Scene, eye_light: EyeLight, V: np.ndarray, n: np.ndarra
 def readout(scene: Scene, position: np.ndarray, normal: np.ndarray, face: Face = "front") -> Readout:
     """The equation at eye-space point `position` (3,) with normal `normal` (3,) on `face`, taken apart."""
     V = np.asarray(position, dtype=np.float64).reshape(3)
-    given = safe_normalize(np.asarray(normal, dtype=np.float64).reshape(1, 3))  # (1, 3)
-    n = -given[0] if face == "back" and scene.light_model.two_side else given[0]  # as the face is lit
+    given = np.asarray(normal, dtype=np.float64).reshape(1, 3)  # (M⁻¹)ᵀn (1, 3): evaluate applies the normal rule
+    used = used_normals(scene, given)[0]  # as the equation uses it: unit under GL_NORMALIZE
+    n = -used if face == "back" and scene.light_model.two_side else used  # as the face is lit
     result = evaluate(scene, V[None], given, face)
     every = scene.copy()  # the same equation with every additive term on: what each term would add
     every.terms = dataclasses.replace(every.terms, **dict.fromkeys(ADDITIVE_TERMS, True))

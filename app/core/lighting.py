@@ -147,6 +147,18 @@ def scaled_normal(n: FloatArray, rule: NormalRule, rescale: float) -> FloatArray
     return n
 
 
+def used_normals(scene: Scene, normals: FloatArray, view: FloatArray | None = None) -> FloatArray:
+    """The normals (N, 3) the equation uses, from eye normals (M⁻¹)ᵀn (N, 3): scaled_normal by the scene's rule,
+    GL_RESCALE_NORMAL's f from view · model (view: the camera's by default), as evaluate applies it."""
+    rule = scene.transform.normals
+    if rule != "rescale_normal":
+        return scaled_normal(np.asarray(normals, dtype=np.float64), rule, 1.0)
+    if view is None:
+        view = view_matrix(scene.camera)
+    rescale = rescale_factor(view @ model_matrix(scene.transform))
+    return scaled_normal(np.asarray(normals, dtype=np.float64), rule, rescale)
+
+
 @dataclass(frozen=True)
 class TrackedMaterial:
     """A face's material with ColorMaterial applied: each colour (4,) for the whole object, or (N, 4), the
