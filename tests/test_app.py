@@ -258,6 +258,14 @@ def test_the_idle_app_draws_nothing_yet_a_key_wakes_it_at_once(tmp_path) -> None
             fields = Path(f"/proc/{app_pid}/stat").read_text().rsplit(")", 1)[1].split()
             return (int(fields[11]) + int(fields[12])) / ticks
 
+        # With an empty Mesa shader cache the idle-time warm-up (app/ui/warmup.py) can still be loading the
+        # lesson's variants, compiled by its background process: it must end, within 30 s, and then nothing.
+        settled = time.monotonic() + 30
+        while time.monotonic() < settled:
+            before = cpu_seconds()
+            time.sleep(1.0)
+            if cpu_seconds() - before < 0.02:
+                break
         before, start = cpu_seconds(), time.monotonic()
         time.sleep(3.0)
         idle_share = (cpu_seconds() - before) / (time.monotonic() - start)
