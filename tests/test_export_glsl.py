@@ -23,6 +23,7 @@ from app.core.export_glsl import (
     GlslExportError,
     glsl_float,
     glsl_pair,
+    unsupported_state,
     write_glsl,
 )
 from app.core.geometry import build_mesh
@@ -34,8 +35,10 @@ from tests.strategies import scenes
 SIZE = (320, 240)  # the pictures compared: 4:3 as the default 800x600, a sixth of the pixels
 TOLERANCE = 2  # of 255, per channel, on every pixel (the object's and the background's); measured: 1
 ROUNDED_PIXELS = SIZE[0] * SIZE[1] // 1000  # pixels that may differ at all (measured: at most 4 of 76800)
-SHIPPED = sorted([*PRESETS.glob("lessons/*.json"), *PRESETS.glob("materials/*/*.json"),
-                  PRESETS / "opengl-defaults.json"])
+EVERY_SHIPPED = sorted([*PRESETS.glob("lessons/*.json"), *PRESETS.glob("materials/*/*.json"),
+                        PRESETS / "opengl-defaults.json"])
+# The shipped presets the pair holds: not those with ColorMaterial, a transform or faces (refused, see below).
+SHIPPED = [path for path in EVERY_SHIPPED if unsupported_state(presets.load(path)) is None]
 PER_FRAGMENT = Lens(show_lights=False, shading="per_fragment")
 
 
@@ -307,3 +310,10 @@ def test_a_scene_with_object_state_is_refused_in_one_line(tmp_path: Path) -> Non
     scene = opengl_defaults()
     scene.transform.normals = "none"
     assert glsl_pair(scene)
+
+
+def test_only_the_lessons_with_object_state_are_left_out() -> None:
+    left_out = sorted(path.stem for path in set(EVERY_SHIPPED) - set(SHIPPED))
+    assert left_out == ["18-glcolor-with-lighting"]
+    with pytest.raises(GlslExportError, match="ColorMaterial"):
+        glsl_pair(presets.load(PRESETS / "lessons" / "18-glcolor-with-lighting.json"))
