@@ -151,6 +151,10 @@ def main(argv: list[str] | None = None) -> None:
     print("the in-app frame during scripted drags (the real app, its Test Engine dragging the mouse, "
           "1280×720 window, busy_scene), its parts averaged by the app's own frame clock:")
     drag_figures(report)
+    print("idle work (issue 13): the longest frame while the Presets view fills its thumbnails, and the first "
+          "toggle's frame, before (two thumbnails a frame, no warm-up) and after, with Mesa's shader cache empty "
+          "and then filled by that run:")
+    idle_work_figures(report)
     if not args.no_idle:
         idle_cpu()
     if args.json:
@@ -421,6 +425,58 @@ def drag_figures(report: Report) -> None:
                           f"the scene pass alone at {width}×{height}", alone))
         for part in ("scene", "ui_build", "ui_draw", "swap"):
             report.add(Figure(f"  of which {part.replace('_', ' ')}", parts[part]))
+
+
+def _bench_app(scenario: str, home: Path, cache: Path, before: bool) -> dict[str, dict[str, object]] | None:
+    """One app/bench_app.py scenario in its own process, with `cache` as Mesa's shader cache folder."""
+    import os
+    import shutil
+    import subprocess
+    import sys
+
+    out = home / f"{scenario}-{'before' if before else 'after'}.json"
+    command = [sys.executable, "-m", "app.bench_app", str(out), scenario, *(["--before"] if before else [])]
+    if not os.environ.get("DISPLAY"):
+        if not shutil.which("xvfb-run"):
+            return None
+        command = ["xvfb-run", "-a", "-s", "-screen 0 1280x800x24 -nolisten tcp", *command]
+    subprocess.run(command, env=dict(os.environ, HOME=str(home), XDG_CACHE_HOME=str(cache)), capture_output=True,
+                   timeout=600, check=False)
+    return json.loads(out.read_text(encoding="utf-8")) if out.exists() else None
+
+
+def idle_work_figures(report: Report) -> None:
+    """The longest frame while the browser fills (every shipped preset's thumbnail) and the first toggle's frame
+    (key 4 on busy_scene, after its warm-up), after issue 13 against before it, each pair in the same run: with
+    an empty Mesa shader cache (a new one for each), then with the cache the cold run filled."""
+    import tempfile
+
+    with tempfile.TemporaryDirectory() as scratch:
+        for scenario, what in (("thumbnails", "longest frame while the thumbnails fill"),
+                               ("toggle", "first toggle's frame (diffuse off, busy_scene)")):
+            warm_cache = Path(scratch) / f"{scenario}-cache"
+            for cache_state in ("empty", "filled"):
+                runs = {}
+                for before in (True, False):
+                    home = Path(scratch) / f"{scenario}-{cache_state}-{before}"
+                    home.mkdir()
+                    cache = home / "cache" if cache_state == "empty" and before else warm_cache
+                    runs[before] = _bench_app(scenario, home, cache, before)
+                if runs[True] is None or runs[False] is None:
+                    report.note(f"{what}: skipped (no display, or the app did not finish)")
+                    return
+                after, old = runs[False][scenario], runs[True][scenario]
+                report.add(Figure(f"{what}, Mesa cache {cache_state}", float(after["longest"]),  # type: ignore[arg-type]
+                                  "before", float(old["longest"])))  # type: ignore[arg-type]
+                if scenario == "toggle":
+                    report.note(f"toggle, Mesa cache {cache_state}: variants compiled at the toggle "
+                                f"{old['compiled_at_toggle']} before, {after['compiled_at_toggle']} after (its warm-up "
+                                f"took {after['warm_seconds']:.1f} s, {after['warm_frames']} frames, longest "
+                                f"{1000 * float(after['warm_longest']):.0f} ms)")  # type: ignore[arg-type]
+                else:
+                    report.note(f"thumbnails, Mesa cache {cache_state}: {after['presets']} presets in "
+                                f"{after['frames']} frames ({after['seconds']:.1f} s) after, {old['frames']} frames "
+                                f"({old['seconds']:.1f} s) before")
 
 
 def idle_cpu(seconds: float = 20.0) -> None:

@@ -75,9 +75,11 @@ def test_the_frame_clock_splits_each_frame_into_its_parts(monkeypatch) -> None:
         clock.drawn()
         clock.swapped()
     first, second = clock.frames
-    assert first == pytest.approx({"scene": 0.006, "idle_work": 0.0, "ui_build": 0.004, "ui_draw": 0.002, "swap": 0.003,
+    assert first == pytest.approx({"scene": 0.006, "idle_work": 0.0, "ui_build": 0.004, "ui_draw": 0.002,
+                                   "swap": 0.003,
                                    "frame": 0.015})
-    assert second == pytest.approx({"scene": 0.0, "idle_work": 0.0, "ui_build": 0.020, "ui_draw": 0.001, "swap": 0.009,
+    assert second == pytest.approx({"scene": 0.0, "idle_work": 0.0, "ui_build": 0.020, "ui_draw": 0.001,
+                                    "swap": 0.009,
                                     "frame": 0.030})
     assert clock.averages()["frame"] == pytest.approx(0.0225)
     assert clock.text().startswith("frame 22.5 ms: scene 3.0 · UI 12.0")
