@@ -176,3 +176,46 @@ def test_probe_errors_follow_lang() -> None:
     assert "\n" not in line and line.startswith("lighting-lab probe: ") and HANGUL.search(line) and "200,10" in line
     missing = lighting_lab("probe", str(REPO / "no-such.json"), "--pixel", "1,1", "--lang", "ko")
     assert missing.returncode == 2 and "그런 파일이 없다" in missing.stderr and len(missing.stderr.splitlines()) == 1
+
+
+def _repair_note(home: Path, settings: dict[str, object]) -> str:
+    """The note a start with this settings.json gives, in the language the app would start in."""
+    import json
+
+    from app.core.document import Document
+
+    (home / "settings.json").write_text(json.dumps(settings), encoding="utf-8")
+    document = Document(home)
+    i18n.set_language(i18n.choose_language(None, document.saved_language(), {}))  # as the host does
+    note = document.restore_session()
+    assert note is not None
+    return note
+
+
+def test_the_session_repair_notes_are_in_the_saved_language_with_range_and_guess_kept(tmp_path: Path) -> None:
+    settings = {"format": "lighting-lab-settings", "version": 1, "ui_scale": 0, "ui_scal": 2, "language": "ko"}
+    note = _repair_note(tmp_path, settings)
+    assert HANGUL.search(note) and "\n" not in note
+    # the field, the range to use and the key meant survive the translation; no English sentence is left
+    for kept in ("settings.json", "ui_scale", "0.5–4", "'ui_scale'", "settings.json.bad"):
+        assert kept in note, (kept, note)
+    for english in ("reset to", "unknown key", "did you mean", "dropped", "was kept as", "is not allowed"):
+        assert english not in note, (english, note)
+    (tmp_path / "en").mkdir()
+    english = _repair_note(tmp_path / "en", {**settings, "language": "en"})
+    assert "ui_scale: 0 is not allowed (use 0.5–4); reset to 1" in english
+    assert "ui_scal: unknown key (did you mean 'ui_scale'?); dropped" in english
+
+
+def test_a_file_that_cannot_be_read_is_said_so_in_korean(tmp_path: Path) -> None:
+    from app.core.document import Document
+
+    (tmp_path / "settings.json").write_text('{"language": "ko", ', encoding="utf-8")  # cut short: not JSON
+    (tmp_path / "session.json").write_text("[1, 2]", encoding="utf-8")
+    i18n.set_language("ko")
+    note = Document(tmp_path).restore_session()
+    assert note is not None and HANGUL.search(note)
+    assert "settings.json" in note and "session.json" in note and "JSON" in note
+    for english in ("could not be read", "is not valid JSON", "holds", "using the default settings",
+                    "starting with GL's defaults", "moved to"):
+        assert english not in note, (english, note)

@@ -22,7 +22,7 @@ from typing import TypeVar
 
 from app.core import presets
 from app.core.files import FileTooLarge, NotARegularFile, atomic_write_bytes, new_file, one_line, read_regular_file
-from app.core.i18n import LANGUAGES, _, lesson_text
+from app.core.i18n import LANGUAGES, N_, _, lesson_text
 from app.core.model import Scene, check_range, opengl_defaults
 
 MAX_UNDO = 200
@@ -376,6 +376,17 @@ class Document:
             record["language"] = settings.language
         return (json.dumps(record, indent=2) + "\n").encode("ascii")
 
+    def saved_language(self) -> str | None:
+        """settings.json's "language" as View > Language saved it, read before restore_session so that the
+        notes it writes are in that language; None if there is none, or the file cannot be read (then
+        restore_session says why)."""
+        try:
+            found = _read_record(self.settings_file, MAX_SETTINGS_BYTES)
+        except _Unusable:
+            return None
+        language = None if found is None else found[1].get("language")
+        return language if isinstance(language, str) and language in LANGUAGES else None
+
     def restore_session(self) -> str | None:
         """Restore the last session's scene, its file and the settings, from whatever the home folder holds.
 
@@ -405,17 +416,17 @@ class Document:
             data, record = found
             legacy = "format" not in record and "version" not in record
             if not legacy:
-                _check_format(record, SETTINGS_FORMAT, "a Lighting Lab settings file")
+                _check_format(record, SETTINGS_FORMAT, N_("a Lighting Lab settings file"))
         except _Unusable as problem:
-            self._set_aside(file, problem, "using the default settings")
+            self._set_aside(file, problem, N_("using the default settings"))
             return None
         fields = _Fields(file.name, record, _SETTINGS_KEYS + (_LEGACY_KEYS if legacy else ()))
         self.settings = Settings(
             recent_files=fields.paths("recent_files", MAX_RECENT),
-            ui_scale=fields.number("ui_scale", 1.0, _check_ui_scale, "reset to 1"),
-            high_contrast=fields.boolean("high_contrast", False, "reset to false"),
+            ui_scale=fields.number("ui_scale", 1.0, _check_ui_scale, N_("reset to 1")),
+            high_contrast=fields.boolean("high_contrast", False, N_("reset to false")),
             preset_folders=fields.paths("preset_folders", None),
-            language=fields.choice("language", tuple(LANGUAGES), "the system's language is used"),
+            language=fields.choice("language", tuple(LANGUAGES), N_("the system's language is used")),
         )
         if fields.problems:
             self._keep_beside(file, data, fields.problems)
@@ -433,12 +444,12 @@ class Document:
             if record.get("format") == presets.FORMAT:
                 self._migrate(_read_scene(file.name, record), legacy)
                 return
-            _check_format(record, SESSION_FORMAT, "a Lighting Lab session")
+            _check_format(record, SESSION_FORMAT, N_("a Lighting Lab session"))
         except _Unusable as problem:
-            self._set_aside(file, problem, "starting with GL's defaults")
+            self._set_aside(file, problem, N_("starting with GL's defaults"))
             return
         fields = _Fields(file.name, record, (*_SESSION_KEYS, "lesson"), required=_SESSION_KEYS)
-        scene = fields.scene("scene", "the scene starts from GL's defaults")
+        scene = fields.scene("scene", N_("the scene starts from GL's defaults"))
         problems = len(fields.problems)
         path = fields.path("path", _UNTITLED)
         fingerprint = fields.fingerprint("fingerprint", _UNTITLED)
@@ -449,7 +460,7 @@ class Document:
             self.path = Path(path) if paired and path is not None else None
             self.fingerprint = fingerprint if self.path is not None else None
             self.saved_scene = saved_scene if paired and saved_scene is not None else opengl_defaults()
-            self.lesson = self.path is None and fields.boolean("lesson", False, "reset to false")
+            self.lesson = self.path is None and fields.boolean("lesson", False, N_("reset to false"))
         if fields.problems:
             self._keep_beside(file, data, fields.problems)
 
@@ -472,17 +483,21 @@ class Document:
         if confirmed:
             self.path, self.fingerprint, self.saved_scene = Path(path), fingerprint, saved_scene
         else:
-            self.notes.append(one_line(f"{self.session_file.name}: the last scene is kept, untitled: "
-                                       f"{Path(path).name} no longer holds it as saved (use Save As)"))
+            self.notes.append(one_line(_("{session}: the last scene is kept, untitled: {file} no longer holds it "
+                                         "as saved (use Save As)").format(session=self.session_file.name,
+                                                                          file=Path(path).name)))
 
     def _keep_beside(self, file: Path, data: bytes, problems: list[str]) -> None:
         """A file with bad fields: a copy of it is kept as NAME.bad (NAME-2.bad…), then it is rewritten
         from what was restored. If no copy can be made, it is never overwritten."""
-        aside, kept = self._aside(file, ".bad", lambda copy: atomic_write_bytes(copy, data), "copied aside")
+        aside, kept = self._aside(file, ".bad", lambda copy: atomic_write_bytes(copy, data),
+                                  N_("it could not be copied aside ({reason}), so it is left as it is and not "
+                                     "autosaved"))
         if aside is not None:
             self._repair = True
-            kept = f"the file was kept as {aside.name}"
-        self.notes.append(one_line(f"{file.name}: {'; '.join(problems)} ({kept})"))
+            kept = _("the file was kept as {name}").format(name=aside.name)
+        self.notes.append(one_line(_("{file}: {problems} ({kept})").format(file=file.name, problems="; ".join(problems),
+                                                                         kept=kept)))
 
     def _set_aside(self, file: Path, problem: _Unusable, consequence: str) -> None:
         """A file that cannot be used at all: moved aside as NAME.bad or NAME.newer, never overwritten."""
@@ -491,12 +506,15 @@ class Document:
                 aside.unlink()  # a folder cannot be renamed over the file that holds its new name
             os.replace(file, aside)
 
-        aside, kept = self._aside(file, ".newer" if problem.newer else ".bad", move, "moved aside")
+        aside, kept = self._aside(file, ".newer" if problem.newer else ".bad", move,
+                                  N_("it could not be moved aside ({reason}), so it is left as it is and not "
+                                     "autosaved"))
         if aside is not None:
-            kept = f"the file was moved to {aside.name}"
-        self.notes.append(one_line(f"{file.name} could not be read: it {problem.rule}; {consequence} ({kept})"))
+            kept = _("the file was moved to {name}").format(name=aside.name)
+        self.notes.append(one_line(_("{file} could not be read: {reason}; {consequence} ({kept})").format(
+            file=file.name, reason=problem.rule, consequence=_(consequence), kept=kept)))
 
-    def _aside(self, file: Path, suffix: str, put: Callable[[Path], None], done: str) -> tuple[Path | None, str]:
+    def _aside(self, file: Path, suffix: str, put: Callable[[Path], None], failed: str) -> tuple[Path | None, str]:
         """Put `file` aside under a new NAME<suffix> with `put`: (that path, ""). On failure the half-made
         name is removed and `file` held (never autosaved over): (None, why, in words for the note)."""
         aside: Path | None = None
@@ -508,8 +526,7 @@ class Document:
                 with contextlib.suppress(OSError):
                     aside.unlink()
             self._held.add(file)
-            return None, (f"it could not be {done} ({error.strerror or error}), so it is left as it is and "
-                          "not autosaved")
+            return None, _(failed).format(reason=error.strerror or error)
         return aside, ""
 
 
@@ -521,7 +538,7 @@ SETTINGS_FORMAT = "lighting-lab-settings"
 RECORD_VERSION = 1  # of both files
 MAX_SESSION_BYTES = 4 * presets.MAX_PRESET_BYTES  # two scenes, with room to spare
 MAX_SETTINGS_BYTES = presets.MAX_PRESET_BYTES
-_UNTITLED = "the scene is kept, untitled (use Save As)"
+_UNTITLED = N_("the scene is kept, untitled (use Save As)")
 _SESSION_KEYS = ("format", "version", "path", "fingerprint", "saved_scene", "scene")
 _SETTINGS_KEYS = ("format", "version", "ui_scale", "high_contrast", "recent_files", "preset_folders", "language")
 _LEGACY_KEYS = ("path", "saved_scene")  # settings.json before the session record
@@ -530,7 +547,8 @@ _T = TypeVar("_T")
 
 
 class _Unusable(Exception):
-    """A session or settings file that cannot be used at all. rule: what it is ("is not valid JSON…")."""
+    """A session or settings file that cannot be used at all. rule: what it is, a clause of its own ("it is not
+    valid JSON…"), in the current language."""
 
     def __init__(self, rule: str, newer: bool = False) -> None:
         super().__init__(rule)
@@ -546,37 +564,40 @@ def _read_record(file: Path, limit: int) -> tuple[bytes, dict[str, object]] | No
     except FileNotFoundError:
         return None
     except NotARegularFile as error:
-        raise _Unusable(f"is {error.kind}, not a file") from error
+        raise _Unusable(_("it is {kind}, not a file").format(kind=error.kind)) from error
     except FileTooLarge as error:
-        raise _Unusable(f"is larger than {limit // presets.MAX_PRESET_BYTES} MiB") from error
+        raise _Unusable(_("it is larger than {size} MiB").format(size=limit // presets.MAX_PRESET_BYTES)) from error
     except OSError as error:
-        raise _Unusable(f"cannot be opened ({error.strerror or error})") from error
+        raise _Unusable(_("it cannot be opened ({reason})").format(reason=error.strerror or error)) from error
     try:
         text = data.decode("utf-8").removeprefix("\ufeff")
         record = presets.parse_json(text)
     except UnicodeDecodeError as error:
-        raise _Unusable(f"is not valid UTF-8 (byte 0x{data[error.start]:02x} at offset {error.start})") from error
+        raise _Unusable(_("it is not valid UTF-8 (byte {byte} at offset {offset})").format(
+            byte=f"0x{data[error.start]:02x}", offset=error.start)) from error
     except json.JSONDecodeError as error:
-        raise _Unusable(f"is not valid JSON at line {error.lineno}, column {error.colno} ({error.msg})") from error
+        raise _Unusable(_("it is not valid JSON at line {line}, column {column} ({reason})").format(
+            line=error.lineno, column=error.colno, reason=error.msg)) from error
     except RecursionError as error:
         raise _Unusable("is nested too deeply") from error
     if not isinstance(record, dict):
-        raise _Unusable(f"holds {presets.describe(record)}, not an object")
+        raise _Unusable(_("it holds {value}, not an object").format(value=presets.describe(record)))
     return data, record
 
 
 def _check_format(record: dict[str, object], name: str, what: str) -> None:
     """Checked before any field: a newer file may hold fields this version does not know."""
     if record.get("format") != name:
-        raise _Unusable(f'is not {what} (its "format" is {presets.describe(record.get("format"))}, not "{name}")')
+        raise _Unusable(_('it is not {what} (its "format" is {value}, not "{name}")').format(
+            what=_(what), value=presets.describe(record.get("format")), name=name))
     version = record.get("version")
     if isinstance(version, bool) or not isinstance(version, int):
-        raise _Unusable(f'has "version" {presets.describe(version)}, not an integer')
+        raise _Unusable(_('it has "version" {value}, not an integer').format(value=presets.describe(version)))
     if version > RECORD_VERSION:
-        raise _Unusable(f"is from a newer Lighting Lab (version {version}; this one reads version {RECORD_VERSION})",
-                        newer=True)
+        raise _Unusable(_("it is from a newer Lighting Lab (version {version}; this one reads version {ours})").format(
+            version=version, ours=RECORD_VERSION), newer=True)
     if version < RECORD_VERSION:
-        raise _Unusable(f"has version {version}, which no Lighting Lab wrote")
+        raise _Unusable(_("it has version {version}, which no Lighting Lab wrote").format(version=version))
 
 
 def _read_scene(source: str, value: object) -> Scene:
@@ -584,8 +605,8 @@ def _read_scene(source: str, value: object) -> Scene:
     try:
         return presets.read_scene(source, value)
     except presets.PresetError as error:
-        raise _Unusable(f"holds a scene that is not valid ({error.path + ': ' if error.path else ''}"
-                        f"{error.rule})") from error
+        raise _Unusable(_("it holds a scene that is not valid ({problem})").format(
+            problem=f"{error.path}: {error.rule}" if error.path else error.rule)) from error
 
 
 class _Fields:
@@ -597,9 +618,9 @@ class _Fields:
         self.source = source
         self.record = record
         duplicates: list[str] = getattr(record, "duplicates", [])
-        self.problems = [f"{key}: appears twice; the last one was read" for key in duplicates]
-        self.problems += [f"{key}: {_unknown_key(key, keys)}; dropped" for key in record if key not in keys]
-        self.problems += [f"{key}: missing" for key in required if key not in record]
+        self.problems = [_("{key}: appears twice; the last one was read").format(key=key) for key in duplicates]
+        self.problems += [_unknown_key(key, keys) for key in record if key not in keys]
+        self.problems += [_("{key}: missing").format(key=key) for key in required if key not in record]
 
     def _read(self, key: str, default: _T, consequence: str, read: Callable[[presets.Section], _T]) -> _T:
         if key not in self.record:
@@ -607,7 +628,8 @@ class _Fields:
         try:
             return read(presets.Section(self.source, "", {key: self.record[key]}, (key,)))
         except presets.PresetError as error:
-            self.problems.append(f"{error.path}: {_gist(error.rule)}; {consequence}")
+            self.problems.append(_("{key}: {problem}; {consequence}").format(key=error.path, problem=_gist(error.rule),
+                                                                             consequence=_(consequence)))
             return default
 
     def number(self, key: str, default: float, check: Callable[[float], str | None], consequence: str) -> float:
@@ -621,20 +643,22 @@ class _Fields:
         value = self.record.get(key)
         if value is None or value in choices:
             return value if isinstance(value, str) else None
-        self.problems.append(f"{key}: {presets.describe(value)} is not one of {', '.join(choices)}; {consequence}")
+        self.problems.append(_("{key}: {value} is not one of {choices}; {consequence}").format(
+            key=key, value=presets.describe(value), choices=", ".join(choices), consequence=_(consequence)))
         return None
 
     def paths(self, key: str, limit: int | None) -> list[str]:
         """A list of absolute paths; a bad entry is dropped, the others kept (at most `limit`)."""
         value = self.record.get(key, [])
         if not isinstance(value, list):
-            self.problems.append(f"{key}: {presets.describe(value)} is not an array; reset to an empty list")
+            self.problems.append(_("{key}: {value} is not an array; reset to an empty list").format(
+                key=key, value=presets.describe(value)))
             return []
         paths: list[str] = []
         for index, entry in enumerate(value):
             problem = _path_problem(entry)
             if problem is not None:
-                self.problems.append(f"{key}[{index}]: {problem}; dropped")
+                self.problems.append(_("{key}: {problem}; dropped").format(key=f"{key}[{index}]", problem=problem))
             elif entry not in paths:
                 paths.append(entry)
         return paths[:limit]
@@ -643,14 +667,16 @@ class _Fields:
         value = self.record.get(key)
         problem = None if value is None else _path_problem(value)
         if problem is not None:
-            self.problems.append(f"{key}: {problem}; {consequence}")
+            self.problems.append(_("{key}: {problem}; {consequence}").format(key=key, problem=problem,
+                                                                             consequence=_(consequence)))
         return value if isinstance(value, str) and problem is None else None
 
     def fingerprint(self, key: str, consequence: str) -> str | None:
         value = self.record.get(key)
         if value is None or (isinstance(value, str) and _FINGERPRINT.fullmatch(value)):
             return value
-        self.problems.append(f"{key}: {presets.describe(value)} is not a sha256 fingerprint; {consequence}")
+        self.problems.append(_("{key}: {value} is not a sha256 fingerprint; {consequence}").format(
+            key=key, value=presets.describe(value), consequence=_(consequence)))
         return None
 
     def scene(self, key: str, consequence: str) -> Scene | None:
@@ -660,31 +686,40 @@ class _Fields:
             return presets.read_scene(self.source, self.record[key])
         except presets.PresetError as error:
             where = f"{key}.{error.path}" if error.path else key
-            self.problems.append(f"{where}: {_gist(error.rule)}; {consequence}")
+            self.problems.append(_("{key}: {problem}; {consequence}").format(key=where, problem=_gist(error.rule),
+                                                                             consequence=_(consequence)))
             return None
+
+
+_RANGE = re.compile(r"-?\d[\d.]*–-?\d")  # "0.5–4": numbers and the en dash stay as they are in every language
 
 
 def _gist(rule: str) -> str:
     """A rule without the loader's advice on writing the file ("…; write a number such as 0.5"), which does
-    not fit a file the app repairs itself; a range to use ("use 0.5–4") is kept, in brackets."""
-    what, _, advice = rule.partition("; ")
-    return f"{what} ({advice})" if advice.startswith("use ") else what
+    not fit a file the app repairs itself; a range to use ("use 0.5–4") is kept, in brackets. The advice is
+    told apart by its range, not by its words, so the rule may be in any language (each catalogue keeps the
+    "; " between a rule and its advice, and the numbers)."""
+    what, _sep, advice = rule.partition("; ")
+    return f"{what} ({advice})" if _RANGE.search(advice) else what
 
 
 def _unknown_key(key: str, keys: tuple[str, ...]) -> str:
-    """ "unknown key", with the loader's guess at the key meant if it has one ("(did you mean 'ui_scale'?)")."""
-    _rule, _sep, guess = presets.unknown_key_rule(key, keys).partition("; ")
-    return f"unknown key ({guess})" if guess.startswith("did you mean") else "unknown key"
+    """The problem of a key the file should not have, with the loader's guess at the key meant if it has one
+    ("ui_scal: unknown key (did you mean 'ui_scale'?); dropped")."""
+    guess = presets.close_key(key, keys)
+    if guess is None:
+        return _("{key}: unknown key; dropped").format(key=key)
+    return _("{key}: unknown key (did you mean '{guess}'?); dropped").format(key=key, guess=guess)
 
 
 def _path_problem(value: object) -> str | None:
     """Why `value` is not a file or folder path as the app writes them (absolute), or None."""
     if not isinstance(value, str):
-        return f"{presets.describe(value)} is not a string"
+        return _("{value} is not a string").format(value=presets.describe(value))
     if "\0" in value:
-        return f"{presets.describe(value)} holds a NUL character, which no path can"
+        return _("{value} holds a NUL character, which no path can").format(value=presets.describe(value))
     if not os.path.isabs(value):
-        return f"{presets.describe(value)} is not an absolute path"
+        return _("{value} is not an absolute path").format(value=presets.describe(value))
     return None
 
 

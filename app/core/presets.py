@@ -716,13 +716,19 @@ def _join(path: str, key: str) -> str:
     return segment if not path else f"{path}{segment}" if segment.startswith("[") else f"{path}.{segment}"
 
 
-def unknown_key_rule(key: str, keys: Sequence[str]) -> str:
+def close_key(key: str, keys: Sequence[str]) -> str | None:
+    """The key of `keys` that `key` was most likely meant to be (a typo, another case, an abbreviation), or None."""
     close = difflib.get_close_matches(key, keys, n=1) or difflib.get_close_matches(key.lower(), keys, n=1)
     if not close and len(key) >= 3:  # an abbreviation: "fov" for "fov_y_deg"
         close = [known for known in keys if known.startswith(key.lower())]
         close = close if len(close) == 1 else []
-    if close:
-        return _("unknown key; did you mean '{key}'?").format(key=close[0])
+    return close[0] if close else None
+
+
+def unknown_key_rule(key: str, keys: Sequence[str]) -> str:
+    guess = close_key(key, keys)
+    if guess is not None:
+        return _("unknown key; did you mean '{key}'?").format(key=guess)
     return _("unknown key; the keys here are {keys}").format(keys=_quoted(keys))
 
 

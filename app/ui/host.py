@@ -44,10 +44,13 @@ class LightingLab:
     """The app: one LabState, the views of the registry, and the window around them."""
 
     def __init__(self, preset: str | None = None, home: Path | None = None, language: str | None = None) -> None:
-        self.state = LabState(Document(home))
-        self.startup_note = self.state.document.restore_session()
-        # --lang (`language`), else View > Language as saved, else the system locale (LANGUAGE, LC_ALL, …)
-        set_language(choose_language(language, self.state.document.settings.language, os.environ))
+        document = Document(home)
+        # --lang (`language`), else View > Language as saved, else the system locale (LANGUAGE, LC_ALL, …);
+        # set before the session is restored, so that what it has to say about a repaired file is in it
+        set_language(choose_language(language, document.saved_language(), os.environ))
+        self.state = LabState(document)
+        self.startup_note = document.restore_session()
+        set_language(choose_language(language, document.settings.language, os.environ))
         self.startup_preset = preset
         self.renderer = None
         self.views: dict[str, View] = {}
