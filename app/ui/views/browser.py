@@ -73,8 +73,9 @@ def preset_sources(state: LabState) -> list[Source]:
         for folder in state.preset_folders()]
 
 
+# the shipped folders' names; a teacher's are shown as named
 SHIPPED_GROUPS = {"lessons": N_("Lessons"), "materials": N_("Materials"), "gems": N_("gems"), "metals": N_("metals"),
-                  "plastics": N_("plastics")}  # the shipped folders' names; a teacher's are shown as named
+                  "plastics": N_("plastics"), "rubbers": N_("rubbers")}
 
 
 def group_title(relative: str) -> str:
