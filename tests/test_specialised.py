@@ -211,9 +211,10 @@ def test_warm_stops_when_its_time_is_up_and_goes_on_later(renderer) -> None:
     scene, lens = rich_scene(), Lens(show_lights=False)
     renderer.variants.clear()
     compiled = renderer.variants.compiled
-    left = renderer.warm(scene, lens, seconds=0.0)
-    assert left == len(programs.variants_to_warm(scene, lens)) and renderer.variants.compiled == compiled
-    assert renderer.warm(scene, lens, seconds=0.05) < left  # at least one done per call
+    wanted = len(programs.variants_to_warm(scene, lens))
+    left = renderer.warm(scene, lens, seconds=0.0)  # no time at all: still one variant, so that it gets on
+    assert left == wanted - 1 and renderer.variants.compiled == compiled + 1
+    assert renderer.warm(scene, lens, seconds=0.0) == left - 1
     assert renderer.warm(scene, lens) == 0
 
 
