@@ -157,9 +157,14 @@ def test_each_lesson_has_a_name_notes_with_the_keys_and_a_small_picture() -> Non
     with Image.open(sheet) as image:
         assert image.width <= 1200
     assert sheet.stat().st_size < 150_000
-    readme_pictures = ["materials.png", "opengl-defaults.png", "app.png", "presenting"]
+    folders = ["presenting", "views", "views-app", "code", "korean"]  # the README's other pictures, by section
+    readme_pictures = ["materials.png", "opengl-defaults.png", "app.png", *folders]
     assert sorted(p.name for p in PICTURES.iterdir()) == sorted([*(f"{s}.png" for s in LESSON_STEMS),
                                                                   *readme_pictures])
+    readme = (REPO / "README.md").read_text(encoding="utf-8")
+    for folder in folders:  # each picture there is one the README shows
+        for picture in (PICTURES / folder).iterdir():
+            assert f"presets/pictures/{folder}/{picture.name}" in readme, picture
 
 
 def test_the_presenting_pictures_are_the_scripts_and_the_readme_shows_each() -> None:
