@@ -464,9 +464,14 @@ def scenario_browser(ctx: Context, app: LightingLab, out: Path, checks: Checks) 
     from app.core.resources import presets_dir
 
     ctx.window_focus("//###Presets")
-    settle(ctx, 40)  # a few thumbnails a frame
     lessons = sorted((presets_dir() / "lessons").glob("*.json"))
     checks.check(len(lessons) >= 10, f"{len(lessons)} lessons are shipped")
+
+    def all_drawn() -> bool:  # ~30 ms of thumbnails a frame, each variant compiled in the background first
+        entries = browser(app).entries
+        return all(p in entries and entries[p].thumbnail is not None for p in lessons)
+
+    wait_for(ctx, all_drawn, 120.0)  # on an empty Mesa shader cache the compiles take a while
     drawn = [browser(app).entries[p].thumbnail is not None for p in lessons if p in browser(app).entries]
     checks.check(len(drawn) == len(lessons) and all(drawn), "every lesson has a thumbnail")
     testing.capture(ctx, str(out / "app-browser.png"))
