@@ -412,7 +412,7 @@ ENTRIES: dict[str, HelpEntry] = {  # English; tooltip() translates each field wh
     ),
     "color_material.face": HelpEntry(
         symbol=N_('face'),
-        gl_name='face (glColorMaterial)',
+        gl_name='glColorMaterial (face)',
         meaning=N_('Whose material tracks the vertex colour: the front material, the back material (it lights '
             'back faces only with two-sided lighting), or both.'),
         legal_range='GL_FRONT, GL_BACK, GL_FRONT_AND_BACK',
@@ -421,7 +421,7 @@ ENTRIES: dict[str, HelpEntry] = {  # English; tooltip() translates each field wh
     ),
     "color_material.mode": HelpEntry(
         symbol=N_('mode'),
-        gl_name='mode (glColorMaterial)',
+        gl_name='glColorMaterial (mode)',
         meaning=N_('Which material colour the vertex colour stands for: e_cm, a_cm, d_cm, s_cm, or a_cm and d_cm '
             'together. With d_cm tracked, the lit alpha is the vertex colour\'s alpha. s_rm cannot be '
             'tracked.'),
@@ -460,11 +460,11 @@ ENTRIES: dict[str, HelpEntry] = {  # English; tooltip() translates each field wh
         symbol='S',
         gl_name='glScale',
         meaning=N_('The object\'s scale per object axis, applied after the lights are placed, so it moves the '
-            'object and not the lights. GL transforms normals by (M⁻¹)ᵀ: a non-uniform or non-unit scale '
+            'object and not the lights. GL transforms normals by (M⁻¹)^T: a non-uniform or non-unit scale '
             'changes their length, and without GL_NORMALIZE every dot product with n scales with it.'),
         legal_range=N_('0.01 to 100 per axis, or −100 to −0.01 (a negative factor mirrors the object)'),
         default='(1, 1, 1)',
-        equation=N_('M = View · R · S; n = (M⁻¹)ᵀ n_object, GL 2.1 §2.11.3'),
+        equation=N_('M = View · R · S; n = (M⁻¹)^T n_object, GL 2.1 §2.11.3'),
     ),
     "transform.rotation_axis": HelpEntry(
         symbol='R',
@@ -486,7 +486,7 @@ ENTRIES: dict[str, HelpEntry] = {  # English; tooltip() translates each field wh
     "transform.normals": HelpEntry(
         symbol='n',
         gl_name='GL_NORMALIZE / GL_RESCALE_NORMAL (glEnable)',
-        meaning=N_('What GL does to the transformed normal (M⁻¹)ᵀn before lighting. GL_NORMALIZE: makes it '
+        meaning=N_('What GL does to the transformed normal (M⁻¹)^T n before lighting. GL_NORMALIZE: makes it '
             'unit. GL_RESCALE_NORMAL: multiplies it by f = 1/√(m31² + m32² + m33²) of M⁻¹, which makes it '
             'unit only when the scale is uniform. Neither: it is used as it is, so a scaled-up object gets '
             'darker (shorter normals) and a squashed one brighter along the squashed axis.'),
@@ -552,9 +552,10 @@ def entry(key: str) -> HelpEntry:
 
 
 def label(key: str) -> str:
-    """The visible widget label: symbol and GL name, e.g. "s_rm  GL_SHININESS" (no ## suffix)."""
+    """The visible widget label: symbol and GL name, e.g. "s_rm  GL_SHININESS" (no ## suffix); a symbol that is
+    a word ("front", "cull") in the current language."""
     found = entry(key)
-    return f"{found.symbol}  {found.gl_token}"
+    return f"{_(found.symbol)}  {found.gl_token}"
 
 
 def tooltip(key: str) -> str:
