@@ -1,5 +1,6 @@
 """`export_glsl`: the exported GLSL 330 pair compiles under moderngl and draws, for every shipped preset and for
-scenes that reach what the presets do not, the renderer's per-fragment picture within TOLERANCE; it is really
+scenes that reach what the presets do not (the object transform under each normal rule, ColorMaterial in each
+mode and face, glFrontFace and culling), the renderer's per-fragment picture within TOLERANCE; it is really
 specialised (no uniforms, no disabled light, no switched-off term); write_glsl writes atomically and says clearly
 what is wrong with a folder it cannot write.
 """
@@ -23,11 +24,10 @@ from app.core.export_glsl import (
     GlslExportError,
     glsl_float,
     glsl_pair,
-    unsupported_state,
     write_glsl,
 )
-from app.core.geometry import build_mesh
-from app.core.model import ColorMaterial, Faces, Scene, Transform, opengl_defaults
+from app.core.geometry import build_mesh, vertex_colors
+from app.core.model import COLOR_MATERIAL_MODES, NORMAL_RULES, Scene, opengl_defaults
 from app.core.state import Lens
 from tests.conftest import PRESETS
 from tests.strategies import scenes
@@ -35,10 +35,8 @@ from tests.strategies import scenes
 SIZE = (320, 240)  # the pictures compared: 4:3 as the default 800x600, a sixth of the pixels
 TOLERANCE = 2  # of 255, per channel, on every pixel (the object's and the background's); measured: 1
 ROUNDED_PIXELS = SIZE[0] * SIZE[1] // 1000  # pixels that may differ at all (measured: at most 4 of 76800)
-EVERY_SHIPPED = sorted([*PRESETS.glob("lessons/*.json"), *PRESETS.glob("materials/*/*.json"),
-                        PRESETS / "opengl-defaults.json"])
-# The shipped presets the pair holds: not those with ColorMaterial, a transform or faces (refused, see below).
-SHIPPED = [path for path in EVERY_SHIPPED if unsupported_state(presets.load(path)) is None]
+SHIPPED = sorted([*PRESETS.glob("lessons/*.json"), *PRESETS.glob("materials/*/*.json"),
+                  PRESETS / "opengl-defaults.json"])
 PER_FRAGMENT = Lens(show_lights=False, shading="per_fragment")
 
 
@@ -117,7 +115,98 @@ def _solo_specular() -> Scene:
     return scene
 
 
-SYNTHETIC = {"everything": _everything, "directional-spots": _directional_spots, "solo-specular": _solo_specular}
+def _scaled(rule: str) -> Scene:
+    """A sphere rotated and scaled non-uniformly (2, 0.5, 1) under the normal rule `rule`, with a highlight: the
+    normals' length (M⁻¹)ᵀn changes n·VP and n·ĥ unless GL_NORMALIZE makes them unit."""
+    scene = opengl_defaults()
+    scene.name = f"scaled, normals {rule}"
+    scene.view.tessellation = 32
+    scene.material.front.specular, scene.material.front.shininess = [0.7, 0.7, 0.7, 1.0], 30.0
+    scene.lights[0].position = [0.5, 0.7, 1.0, 0.0]
+    scene.lights[1].enabled, scene.lights[1].position = True, [-1.0, 0.5, 1.0, 1.0]
+    scene.lights[1].diffuse, scene.lights[1].specular = [0.3, 0.4, 0.2, 1.0], [0.5, 0.5, 0.5, 1.0]
+    scene.transform.scale, scene.transform.normals = [2.0, 0.5, 1.0], rule  # type: ignore[assignment]
+    scene.transform.rotation_axis, scene.transform.rotation_deg = [1.0, 1.0, 0.0], 30.0
+    return scene
+
+
+def _uniform_scale(rule: str) -> Scene:
+    """The torus scaled by 1.6 in every axis (and mirrored in x): the normals (M⁻¹)ᵀn are 1/1.6 long, and
+    GL_RESCALE_NORMAL's f = 1.6 makes them unit again."""
+    scene = opengl_defaults()
+    scene.name = f"uniform scale, normals {rule}"
+    scene.view.object, scene.view.tessellation = "torus", 32
+    scene.material.front.specular, scene.material.front.shininess = [0.5, 0.5, 0.5, 1.0], 12.0
+    scene.transform.scale, scene.transform.normals = [-1.6, 1.6, 1.6], rule  # type: ignore[assignment]
+    scene.camera.eye = [0.0, 2.0, 5.0]
+    return scene
+
+
+CHECKER = ([0.9, 0.2, 0.1, 1.0], [0.1, 0.6, 0.95, 0.4])  # colour, second colour: also an alpha below 1
+
+
+def _color_material(mode: str, face: str, two_side: bool, pattern: str, front_face: str = "ccw") -> Scene:
+    """ColorMaterial(face, mode) on a coarse teapot seen from above, a vertex-colour checker or gradient, every
+    colour of the material non-zero so that each tracked one shows, a highlight for GL_SPECULAR, a second light
+    from below. glFrontFace(GL_CW) makes the whole outside back faces: two-sided, the back material lights it."""
+    scene = opengl_defaults()
+    scene.name = f"ColorMaterial {face} {mode}{' two-sided' if two_side else ''}, {pattern}"
+    scene.view.object, scene.view.tessellation = "teapot", 8
+    scene.camera.eye = [1.0, 2.5, 3.5]
+    for material in (scene.material.front, scene.material.back):
+        material.emission, material.specular, material.shininess = [0.05, 0.02, 0.0, 1.0], [0.4, 0.4, 0.4, 1.0], 16.0
+    scene.material.back.diffuse, scene.material.back.ambient = [0.2, 0.7, 0.3, 1.0], [0.1, 0.3, 0.1, 1.0]
+    scene.light_model.two_side = two_side
+    scene.lights[0].position = [0.3, 1.0, 0.6, 0.0]
+    scene.lights[1].enabled, scene.lights[1].position = True, [0.0, -1.0, 0.3, 0.0]  # lights the inside too
+    scene.lights[1].diffuse, scene.lights[1].ambient = [0.5, 0.4, 0.6, 1.0], [0.1, 0.1, 0.1, 1.0]
+    scene.lights[1].specular = [0.6, 0.6, 0.6, 1.0]
+    scene.color_material.enabled = True
+    scene.color_material.face, scene.color_material.mode = face, mode  # type: ignore[assignment]
+    scene.vertex_color.pattern = pattern  # type: ignore[assignment]
+    scene.vertex_color.color, scene.vertex_color.second_color = (list(c) for c in CHECKER)
+    scene.faces.front_face = front_face  # type: ignore[assignment]
+    return scene
+
+
+def _cw_culled() -> Scene:
+    """glFrontFace(GL_CW) with back faces culled, two-sided: the cube's outside (CCW) is now back and culled, so
+    its inside shows, as front faces with the front material and n; and the same with front faces culled."""
+    scene = opengl_defaults()
+    scene.name = "CW front face, back faces culled"
+    scene.view.object, scene.view.tessellation = "cube", 4
+    scene.camera.eye = [2.0, 1.5, 3.0]
+    scene.material.back.diffuse = [0.9, 0.3, 0.1, 1.0]
+    scene.light_model.two_side = True
+    scene.lights[0].position = [-1.0, -0.5, -1.0, 0.0]  # from behind: it lights the inside faces' n
+    scene.faces.front_face, scene.faces.cull_face = "cw", "back"
+    return scene
+
+
+def _ccw_front_culled() -> Scene:
+    scene = _cw_culled()
+    scene.name = "CCW front face, front faces culled, a rotated torus"
+    scene.view.object, scene.view.tessellation = "torus", 24
+    scene.transform.rotation_axis, scene.transform.rotation_deg = [1.0, 0.0, 0.0], 60.0
+    scene.faces.front_face, scene.faces.cull_face = "ccw", "front"
+    return scene
+
+
+SYNTHETIC = {
+    "everything": _everything, "directional-spots": _directional_spots, "solo-specular": _solo_specular,
+    **{f"scaled-{rule}": (lambda rule=rule: _scaled(rule)) for rule in NORMAL_RULES},
+    **{f"uniform-scale-{rule}": (lambda rule=rule: _uniform_scale(rule)) for rule in NORMAL_RULES},
+    **{f"color-material-{mode}": (lambda mode=mode, i=i: _color_material(mode, "front_and_back", True,
+                                                                         ("checker", "gradient")[i % 2],
+                                                                         ("ccw", "cw")[i % 2]))
+       for i, mode in enumerate(COLOR_MATERIAL_MODES)},
+    "color-material-front-two-sided": lambda: _color_material("ambient_and_diffuse", "front", True, "checker", "cw"),
+    "color-material-back-two-sided": lambda: _color_material("diffuse", "back", True, "gradient", "cw"),
+    "color-material-front-one-sided": lambda: _color_material("ambient", "front", False, "gradient"),
+    "color-material-back-one-sided": lambda: _color_material("ambient_and_diffuse", "back", False, "checker"),
+    "color-material-single": lambda: _color_material("emission", "front_and_back", False, "single"),
+    "cw-back-culled": _cw_culled, "ccw-front-culled": _ccw_front_culled,
+}
 
 
 # ---- drawing the exported pair ----
@@ -144,22 +233,34 @@ def draw(renderer: object) -> Iterator[Draw]:
         program = ctx.program(vertex_shader=vertex, fragment_shader=fragment)
         mesh = build_mesh(scene.view.object, scene.view.tessellation)
         vbo = ctx.buffer(np.hstack([mesh.positions, mesh.normals]).astype(np.float32).tobytes())
+        colors = ctx.buffer(vertex_colors(mesh.positions, scene.vertex_color).astype(np.float32).tobytes())
         ibo = ctx.buffer(mesh.indices.astype(np.uint32).tobytes())
         # a scene without diffuse or specular terms reads no normal: the compiler drops the attribute
         layout = ("3f 3f", "position", "normal") if "normal" in program else ("3f 12x", "position")
-        vao = ctx.vertex_array(program, [(vbo, *layout)], index_buffer=ibo, index_element_size=4)
+        content = [(vbo, *layout)]
+        if "color" in program:  # ColorMaterial tracks a colour that reaches the picture
+            content.append((colors, "4f", "color"))
+        vao = ctx.vertex_array(program, content, index_buffer=ibo, index_element_size=4)
         try:
             target.framebuffer.use()
             ctx.viewport = (0, 0, *SIZE)
             ctx.enable(moderngl.DEPTH_TEST)
-            ctx.disable(moderngl.CULL_FACE | moderngl.BLEND)
-            ctx.front_face = "ccw"
+            ctx.disable(moderngl.BLEND)
+            # the face state the header asks for: glFrontFace, and glEnable(GL_CULL_FACE) with glCullFace
+            ctx.front_face = scene.faces.front_face
+            if scene.faces.cull_face == "none":
+                ctx.disable(moderngl.CULL_FACE)
+            else:
+                ctx.cull_face = scene.faces.cull_face
+                ctx.enable(moderngl.CULL_FACE)
             red, green, blue = scene.view.background
             target.framebuffer.clear(color=(red, green, blue, 1.0), depth=1.0)
             vao.render(moderngl.TRIANGLES)
             return target.read_rgb(), expected
         finally:
-            for resource in (vao, ibo, vbo, program):
+            ctx.disable(moderngl.CULL_FACE)
+            ctx.front_face = "ccw"
+            for resource in (vao, ibo, colors, vbo, program):
                 resource.release()
 
     yield images
@@ -194,10 +295,8 @@ def test_scene_beyond_the_presets_draws_the_renderers_picture(draw: Draw, name: 
 @settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(scene=scenes())
 def test_any_legal_scene_draws_the_renderers_picture(draw: Draw, scene: Scene) -> None:
-    """Every value the rules allow (±1e6, negative colours, any name in the header comment): measured on 150
-    scenes, every pixel equal. The object state the pair does not follow yet (ColorMaterial, the transform, the
-    faces) is reset: such scenes are refused (test_a_scene_with_object_state_is_refused_in_one_line)."""
-    scene.color_material, scene.transform, scene.faces = ColorMaterial(), Transform(), Faces()
+    """Every value the rules allow (±1e6, negative colours, any name in the header comment), with ColorMaterial,
+    the vertex colours, the transform, the normal rule and the face state drawn too."""
     _assert_same_picture(*draw(scene))
 
 
@@ -207,6 +306,13 @@ def test_any_legal_scene_draws_the_renderers_picture(draw: Draw, scene: Scene) -
 def _code(source: str) -> str:
     """The source without its // comments."""
     return "\n".join(line.split("//", 1)[0] for line in source.splitlines())
+
+
+def _header(source: str) -> str:
+    """The comment lines at the top of the source as one line of text (the layout wraps them anywhere)."""
+    lines = source.splitlines()[1:]
+    end = next(i for i, line in enumerate(lines) if not line.startswith("//"))
+    return " ".join(line[2:].strip() for line in lines[:end])
 
 
 @pytest.mark.parametrize("path", SHIPPED, ids=[str(path.relative_to(PRESETS)) for path in SHIPPED])
@@ -292,28 +398,39 @@ def test_write_glsl_says_why_a_folder_cannot_be_made(tmp_path: Path) -> None:
         write_glsl(opengl_defaults(), tmp_path / "file" / "sub")
 
 
-def test_a_scene_with_object_state_is_refused_in_one_line(tmp_path: Path) -> None:
-    """ColorMaterial, an object transform and glFrontFace/culling are not in the GLSL pair yet: refused, nothing
-    written; the normal rule alone (no transform) is exported."""
-    from app.core.export_glsl import GlslExportError, glsl_pair, write_glsl
-    from app.core.model import opengl_defaults
+def test_the_header_states_the_face_state_the_transform_and_the_normal_rule() -> None:
+    """Culling and glFrontFace are pipeline state, not shader code: the header says how to draw."""
+    vertex, fragment = glsl_pair(_cw_culled())
+    for source in (vertex, fragment):
+        assert "Draw with the depth test on, glEnable(GL_CULL_FACE), glCullFace(GL_BACK), glFrontFace(GL_CW)" in (
+            _header(source))
+    assert "gl_FrontFacing" in _code(fragment)
+    defaults = _header(glsl_pair(opengl_defaults())[0])
+    assert "no culling, glFrontFace(GL_CCW)" in defaults and "model matrix is the identity" in defaults
+    scaled = glsl_pair(_scaled("none"))
+    assert "glRotate(30, 1, 1, 0) then glScale(2, 0.5, 1) after the view" in _header(scaled[0])
+    assert "neither GL_NORMALIZE nor GL_RESCALE_NORMAL" in _header(scaled[1])
+    assert "normal_length" in _code(scaled[0]) and "normal_length" in _code(scaled[1])
+    assert "vec3 n = safe_normalize(normal_eye) * normal_length;" in scaled[1]
+    rescaled = _code(glsl_pair(_uniform_scale("rescale_normal"))[1])
+    assert "const float rescale_f = 1.6;" in rescaled  # (M⁻¹)ᵀn is 1/1.6 long: f = 1.6 makes it unit
+    assert "normal_length" not in _code(glsl_pair(_uniform_scale("normalize"))[1])
 
-    for edit in (lambda s: setattr(s.color_material, "enabled", True),
-                 lambda s: setattr(s.transform, "scale", [2.0, 1.0, 1.0]),
-                 lambda s: setattr(s.faces, "cull_face", "back")):
-        scene = opengl_defaults()
-        edit(scene)
-        with pytest.raises(GlslExportError, match="does not follow .* yet; export this scene as C") as error:
-            write_glsl(scene, tmp_path / "out")
-        assert "\n" not in str(error.value)
-        assert not (tmp_path / "out").exists()
-    scene = opengl_defaults()
-    scene.transform.normals = "none"
-    assert glsl_pair(scene)
+
+def test_color_material_reads_the_vertex_colour_only_where_a_face_tracks_it() -> None:
+    """`in vec4 color;` is in the interface exactly where ColorMaterial replaces a colour of a material the pair
+    lights with: glColorMaterial(GL_BACK, ...) one-sided tracks nothing (the front material lights both sides)."""
+    vertex, fragment = glsl_pair(_color_material("ambient_and_diffuse", "front_and_back", True, "checker"))
+    assert "in vec4 color;" in _code(vertex) and "in vec4 color, each vertex's current colour" in _header(vertex)
+    assert "tracked_material(front_material, vertex_color)" in fragment
+    assert "tracked_material(back_material, vertex_color)" in fragment
+    assert "glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE) with GL_COLOR_MATERIAL on" in _header(vertex)
+    front_only = glsl_pair(_color_material("diffuse", "front", True, "gradient"))[1]
+    assert "tracked_material(front_material" in front_only and "tracked_material(back_material" not in front_only
+    untracked = glsl_pair(_color_material("diffuse", "back", False, "gradient"))
+    assert not any(re.search(r"\b(vertex_)?color\b|tracked_material", _code(source)) for source in untracked)
 
 
-def test_only_the_lessons_with_object_state_are_left_out() -> None:
-    left_out = sorted(path.stem for path in set(EVERY_SHIPPED) - set(SHIPPED))
-    assert left_out == ["18-glcolor-with-lighting"]
-    with pytest.raises(GlslExportError, match="ColorMaterial"):
-        glsl_pair(presets.load(PRESETS / "lessons" / "18-glcolor-with-lighting.json"))
+def test_lesson_18_exports_its_vertex_colours() -> None:
+    vertex, fragment = glsl_pair(presets.load(PRESETS / "lessons" / "18-glcolor-with-lighting.json"))
+    assert "in vec4 color;" in _code(vertex) and "material.diffuse = color.rgb;" in _code(fragment)

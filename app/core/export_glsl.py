@@ -2,9 +2,11 @@
 equation (§2.14.1, eqs. 2.1–2.5) per fragment, every value a constant; `lighting-lab export PRESET --glsl DIR`.
 
 Pure core: must not import moderngl, glfw or imgui_bundle; it writes text and runs nothing. The pair computes what
-shaders/lighting.glsl computes for the scene's per-fragment picture, term for term and in the same order, with
-what cannot change this scene's colour left out; tests/test_export_glsl.py compiles it for every shipped preset and
-compares its frame with the renderer's (`lighting-lab render PRESET --shading per_fragment`).
+shaders/per_fragment.* compute for the scene's per-fragment picture, term for term and in the same order, with
+what cannot change this scene's colour left out: the object transform folded into the constant matrices, the
+normal rule (GL 2.1 §2.11.3) and ColorMaterial (§2.14.3, the vertex colour an input) as the app applies them;
+tests/test_export_glsl.py compiles it for every shipped preset and compares its frame with the renderer's
+(`lighting-lab render PRESET --shading per_fragment`).
 """
 
 from __future__ import annotations
@@ -18,16 +20,19 @@ from pathlib import Path
 
 import numpy as np
 
-from app.core.camera import projection_matrix, view_matrix
+from app.core.camera import model_matrix, normal_matrix, projection_matrix, rescale_factor, view_matrix
 from app.core.files import NotARegularFile, atomic_write_bytes, kind_of
-from app.core.lighting import EyeLight, eye_space_lights
-from app.core.model import ATTENUATION_DENOMINATOR_MIN, Faces, Material, Scene
+from app.core.lighting import TRACKED_COLORS, EyeLight, eye_space_lights, tracked_face
+from app.core.model import ATTENUATION_DENOMINATOR_MIN, Material, Scene
 
 DEFAULT_SIZE = (800, 600)  # as `lighting-lab render`: the projection's aspect ratio is width / height
 VERTEX_FILE = "lighting.vert"
 FRAGMENT_FILE = "lighting.frag"
 VERSION_LINE = "#version 330 core"
 ADDITIVE = ("emission", "global_ambient", "ambient", "diffuse", "specular")  # the terms a switch removes
+GL_MODES = {"emission": "GL_EMISSION", "ambient": "GL_AMBIENT", "diffuse": "GL_DIFFUSE", "specular": "GL_SPECULAR",
+            "ambient_and_diffuse": "GL_AMBIENT_AND_DIFFUSE"}
+GL_FACES = {"front": "GL_FRONT", "back": "GL_BACK", "front_and_back": "GL_FRONT_AND_BACK"}
 
 
 class GlslExportError(OSError):
@@ -93,6 +98,28 @@ def _nonzero_product(a: Sequence[float], b: Sequence[float]) -> bool:
     return bool(np.any(_f32(a[:3]) * _f32(b[:3]) != 0.0))
 
 
+@dataclass(frozen=True)
+class _Face:
+    """One material the pair lights with: its face, its glMaterial values, and the colours ColorMaterial
+    replaces by the vertex colour there (§2.14.3; empty where the face's material is not tracked)."""
+
+    name: str  # "front" (front faces, and back faces when one-sided) or "back" (two-sided back faces)
+    material: Material
+    tracked: tuple[str, ...]  # of "emission", "ambient", "diffuse", "specular"
+    vertex_colors: tuple[tuple[float, ...], ...]  # the colours a vertex can have (a pattern's two ends)
+
+    def values(self, key: str) -> list[Sequence[float]]:
+        """Every value colour `key` takes on this face: the vertex colours where it is tracked (every colour
+        between two of them is their mix, so a channel that is 0 at both ends is 0 everywhere), else the
+        material's."""
+        return list(self.vertex_colors) if key in self.tracked else [getattr(self.material, key)]
+
+
+def _any_product(faces: Sequence[_Face], key: str, other: Sequence[float]) -> bool:
+    """Whether a colour product key*other can be anything but exactly 0 on some face."""
+    return any(_nonzero_product(value, other) for face in faces for value in face.values(key))
+
+
 def _directional_spot(eye_light: EyeLight) -> float:
     """spot_i (eq. 2.5) of a directional light with a cone: one number for every V, as lighting.glsl computes it."""
     VP = _f32(eye_light.position[:3])
@@ -103,12 +130,12 @@ def _directional_spot(eye_light: EyeLight) -> float:
     return 1.0 if exponent == 0.0 else float(max(cos_angle, 0.0) ** exponent)
 
 
-def _plan_light(scene: Scene, eye_light: EyeLight, faces: list[Material]) -> _LightPlan | None:
+def _plan_light(scene: Scene, eye_light: EyeLight, faces: list[_Face]) -> _LightPlan | None:
     """What `eye_light` adds with the scene's switches and values; None where it adds nothing anywhere."""
     light, terms = eye_light.light, scene.terms
-    ambient = terms.ambient and any(_nonzero_product(face.ambient, light.ambient) for face in faces)
-    diffuse = terms.diffuse and any(_nonzero_product(face.diffuse, light.diffuse) for face in faces)
-    specular = terms.specular and any(_nonzero_product(face.specular, light.specular) for face in faces)
+    ambient = terms.ambient and _any_product(faces, "ambient", light.ambient)
+    diffuse = terms.diffuse and _any_product(faces, "diffuse", light.diffuse)
+    specular = terms.specular and _any_product(faces, "specular", light.specular)
     if not (ambient or diffuse or specular):
         return None
     positional = eye_light.position[3] != 0.0
@@ -138,13 +165,20 @@ def _plan_light(scene: Scene, eye_light: EyeLight, faces: list[Material]) -> _Li
 class _Plan:
     """The specialisation: every choice the pair makes for the scene."""
 
-    faces: list[tuple[str, Material]]  # ("front", m), and ("back", m) when two-sided
+    faces: list[_Face]  # the front, and the back when two-sided
     emission: bool  # e_cm is in the sum
     global_ambient: bool  # a_cm*a_cs
     lights: list[_LightPlan]
     local_viewer: bool  # v_bs, where a highlight needs VP_e
     separate_specular: bool  # c_es = SEPARATE_SPECULAR_COLOR, where there is a specular term
     shininess: str  # "zero" (s_rm = 0 on every face lit), "nonzero" or "mixed"
+    normal_rule: str  # the scene's transform.normals: "none", "rescale_normal" or "normalize" (§2.11.3)
+    rescale: float  # GL_RESCALE_NORMAL's f for the model-view (used with "rescale_normal")
+
+    @property
+    def tracks(self) -> bool:
+        """Whether a face's material follows the vertex colour (ColorMaterial): the pair reads `color`."""
+        return any(face.tracked for face in self.faces)
 
     @property
     def two_side(self) -> bool:
@@ -165,23 +199,32 @@ class _Plan:
         return self.specular and self.shininess != "zero"
 
 
+def _model_view(scene: Scene) -> np.ndarray:
+    """object → eye (4, 4): the view times the object's model matrix R·S, as the renderer uploads it."""
+    return np.asarray(view_matrix(scene.camera) @ model_matrix(scene.transform))
+
+
 def _plan(scene: Scene) -> _Plan:
     model, terms = scene.light_model, scene.terms
-    faces = [("front", scene.material.front)]
+    pattern = scene.vertex_color
+    colors = (tuple(pattern.color),) if pattern.pattern == "single" else (tuple(pattern.color),
+                                                                        tuple(pattern.second_color))
+    mode = TRACKED_COLORS[scene.color_material.mode]
+    faces = [_Face("front", scene.material.front, mode if tracked_face(scene, "front") else (), colors)]
     if model.two_side:
-        faces.append(("back", scene.material.back))
-    materials = [material for _, material in faces]
-    lights = [plan for plan in (_plan_light(scene, eye_light, materials) for eye_light in eye_space_lights(scene))
+        faces.append(_Face("back", scene.material.back, mode if tracked_face(scene, "back") else (), colors))
+    lights = [plan for plan in (_plan_light(scene, eye_light, faces) for eye_light in eye_space_lights(scene))
               if plan is not None]
-    emission = terms.emission and any(bool(np.any(_f32(m.emission[:3]) != 0.0)) for m in materials)
-    global_ambient = terms.global_ambient and any(_nonzero_product(m.ambient, model.ambient) for m in materials)
-    zero = [float(np.float32(m.shininess)) == 0.0 for m in materials]
+    emission = terms.emission and _any_product(faces, "emission", [1.0, 1.0, 1.0])
+    global_ambient = terms.global_ambient and _any_product(faces, "ambient", model.ambient)
+    zero = [float(np.float32(face.material.shininess)) == 0.0 for face in faces]
     shininess = "zero" if all(zero) else "nonzero" if not any(zero) else "mixed"
     specular = any(light.specular for light in lights)
     return _Plan(faces, emission, global_ambient, lights,
                  local_viewer=specular and shininess != "zero" and model.local_viewer,
                  separate_specular=specular and model.color_control == "separate_specular_color",
-                 shininess=shininess)
+                 shininess=shininess, normal_rule=scene.transform.normals,
+                 rescale=rescale_factor(_model_view(scene)))
 
 
 # ---- the header both files share ----
@@ -209,45 +252,110 @@ def _header(scene: Scene, plan: _Plan, size: tuple[int, int], stage: str) -> lis
     eye, target, up = (", ".join(f"{v:g}" for v in vector) for vector in (camera.eye, camera.target, camera.up))
     lines += [
         f"// The camera is folded in: gluLookAt(eye ({eye}), target ({target}), up ({up})) and",
-        f"// gluPerspective({camera.fov_y_deg:g}, {width}/{height}, {camera.near:g}, {camera.far:g}); the object's "
-        "model matrix is the identity.",
+        f"// gluPerspective({camera.fov_y_deg:g}, {width}/{height}, {camera.near:g}, {camera.far:g}); "
+        f"{_model_words(scene)}",
         "// Lights are in eye space for this camera (a world-space light as glLight after gluLookAt keeps it, an",
         "// eye-space one as given): export again for another view.",
-        "// Interface: in vec3 position, normal (object space, the app's mesh: app/core/geometry.py); no uniforms.",
-        "// Draw with the depth test on, no culling, glFrontFace(GL_CCW); no gamma step (the lit colour as it is).",
+        f"// Normals: {_NORMAL_RULE_WORDS[plan.normal_rule]}",
+        "// Interface: in vec3 position, normal (object space, the app's mesh: app/core/geometry.py)"
+        + (f"; in vec4 color, each vertex's current colour glColor (geometry.vertex_colors), which ColorMaterial "
+           f"tracks: {_color_material_words(scene, plan)}" if plan.tracks else "")
+        + "; no uniforms.",
+        f"// Draw with the depth test on, {_faces_words(scene)}; no gamma step (the lit colour as it is).",
     ]
     return lines
+
+
+_NORMAL_RULE_WORDS = {
+    "normalize": "GL_NORMALIZE (GL 2.1 §2.11.3): n = (M⁻¹)ᵀn made unit at every pixel.",
+    "rescale_normal": "GL_RESCALE_NORMAL (GL 2.1 §2.11.3): n = f·(M⁻¹)ᵀn, f = 1/√(m31² + m32² + m33²) of M⁻¹ (unit "
+                      "under a uniform scale), GL_NORMALIZE off; per pixel, the interpolated direction made unit at "
+                      "the interpolated length ‖(M⁻¹)ᵀn‖, as the app draws it.",
+    "none": "neither GL_NORMALIZE nor GL_RESCALE_NORMAL (GL's initial state, GL 2.1 §2.11.3): n = (M⁻¹)ᵀn as "
+            "transformed, its length scaling every n·VP and n·ĥ; per pixel, the interpolated direction made unit at "
+            "the interpolated length ‖(M⁻¹)ᵀn‖, as the app draws it.",
+}
+
+
+def _model_words(scene: Scene) -> str:
+    """The object's model matrix, in GL calls."""
+    transform = scene.transform
+    if transform.is_identity:
+        return "the object's model matrix is the identity."
+    calls = []
+    if transform.rotation_deg != 0.0:
+        axis = ", ".join(f"{v:g}" for v in transform.rotation_axis)
+        calls.append(f"glRotate({transform.rotation_deg:g}, {axis})")
+    if transform.scale != [1.0, 1.0, 1.0]:
+        calls.append(f"glScale({', '.join(f'{v:g}' for v in transform.scale)})")
+    return f"so is the object's model matrix, {' then '.join(calls)} after the view (M = View·R·S)."
+
+
+def _color_material_words(scene: Scene, plan: _Plan) -> str:
+    """glColorMaterial's face and mode, and which material(s) of this pair follow the colour."""
+    color_material = scene.color_material
+    tracked = [face.name for face in plan.faces if face.tracked]
+    materials = " and ".join(f"{name}_material" for name in tracked)
+    return (f"glColorMaterial({GL_FACES[color_material.face]}, {GL_MODES[color_material.mode]}) with "
+            f"GL_COLOR_MATERIAL on (GL 2.1 §2.14.3): {materials} take it for "
+            f"{', '.join(_SYMBOLS[key] for key in TRACKED_COLORS[color_material.mode])}")
+
+
+_SYMBOLS = {"emission": "e_cm", "ambient": "a_cm", "diffuse": "d_cm (and the lit alpha A)", "specular": "s_cm"}
+
+
+def _faces_words(scene: Scene) -> str:
+    """glFrontFace and culling as the scene has them: pipeline state the draw call sets, not the shaders."""
+    faces = scene.faces
+    front = f"glFrontFace(GL_{faces.front_face.upper()})"
+    if faces.cull_face == "none":
+        return f"no culling, {front} (gl_FrontFacing: {faces.front_face.upper()} windings are front)"
+    return (f"glEnable(GL_CULL_FACE), glCullFace(GL_{faces.cull_face.upper()}), {front} (gl_FrontFacing: "
+            f"{faces.front_face.upper()} windings are front)")
 
 
 # ---- the vertex shader ----
 
 
 def _vertex_source(scene: Scene, plan: _Plan, size: tuple[int, int]) -> str:
-    view = view_matrix(scene.camera)
+    model_view = _model_view(scene)
     width, height = size
     projection = projection_matrix(scene.camera, width / max(height, 1))
-    normal_matrix = np.linalg.inv(view[:3, :3]).T  # as the renderer computes it (a rotation: view's 3×3)
+    length = plan.reads_normal and plan.normal_rule != "normalize"
     lines = _header(scene, plan, size, "the vertex shader")
     lines += [
         "",
-        "// object → eye: the view matrix, as the renderer uploads it",
-        f"const mat4 model_view = {_mat(view)};",
-        "// the inverse transpose of model_view's 3×3, for normals",
-        f"const mat3 normal_matrix = {_mat(normal_matrix)};",
+        ("// object → eye: the view matrix, as the renderer uploads it" if scene.transform.is_identity else
+         "// object → eye: the view matrix times the model matrix R·S, as the renderer uploads it"),
+        f"const mat4 model_view = {_mat(model_view)};",
+        "// (M⁻¹)ᵀ, the inverse transpose of model_view's 3×3, for normals (GL 2.1 §2.11.3)",
+        f"const mat3 normal_matrix = {_mat(normal_matrix(model_view))};",
         "// eye → clip",
         f"const mat4 projection = {_mat(projection)};",
         "",
         "in vec3 position;  // object space",
         "in vec3 normal;    // object space, unit" + ("" if plan.reads_normal else
                                                      "; unread here (no diffuse or specular term): inactive"),
+    ]
+    if plan.tracks:
+        lines.append("in vec4 color;     // glColor, the vertex's current colour, which ColorMaterial tracks")
+    lines += [
         "",
         "out vec3 position_eye;  // V, eye space",
-        "out vec3 normal_eye;    // n, eye space, renormalised per fragment",
+        "out vec3 normal_eye;    // (M⁻¹)ᵀn, eye space: its direction is renormalised per fragment",
+    ]
+    if length:
+        lines.append("out float normal_length;  // ‖(M⁻¹)ᵀn‖, interpolated: the length the normal rule starts from")
+    if plan.tracks:
+        lines.append("out vec4 vertex_color;  // glColor, interpolated")
+    lines += [
         "",
         "void main() {",
         "    vec4 V = model_view * vec4(position, 1.0);  // V, eye space",
         "    position_eye = V.xyz;",
         "    normal_eye = normal_matrix * normal;",
+        *(["    normal_length = length(normal_eye);"] if length else []),
+        *(["    vertex_color = color;"] if plan.tracks else []),
         "    gl_Position = projection * V;",
         "}",
     ]
@@ -276,7 +384,8 @@ def _material_lines(plan: _Plan) -> list[str]:
              "struct Material {"]
     lines += [f"    {f'{kind} {name};':<{width}}  // {symbol}, {meaning}" for kind, name, symbol, meaning in members]
     lines.append("};")
-    for face, material in plan.faces:
+    for face in plan.faces:
+        material = face.material
         values = []
         for kind, name, _, _ in members:
             if name == "alpha":
@@ -285,16 +394,35 @@ def _material_lines(plan: _Plan) -> list[str]:
                 values.append(glsl_float(getattr(material, name)))
             else:
                 values.append(_vec3(getattr(material, name)[:3]))
-        gl_face = "GL_FRONT" if face == "front" else "GL_BACK, two-sided lighting's back faces"
-        lines.append(f"const Material {face}_material = Material(  // {gl_face}")
+        gl_face = "GL_FRONT" if face.name == "front" else "GL_BACK, two-sided lighting's back faces"
+        if face.tracked:
+            gl_face += "; ColorMaterial replaces " + ", ".join(_SYMBOLS[key] for key in face.tracked) + " below"
+        lines.append(f"const Material {face.name}_material = Material(  // {gl_face}")
         lines += [f"    {value}{',' if i < len(values) - 1 else ''}  // {members[i][2]}"
                   for i, value in enumerate(values)]
         lines.append(");")
+    if plan.tracks:
+        mode = next(face.tracked for face in plan.faces if face.tracked)
+        present = {name for _, name, _, _ in members}
+        lines += ["",
+                  "// ColorMaterial (GL 2.1 §2.14.3): `material` with the tracked colour(s) replaced by the vertex's "
+                  "current colour",
+                  "Material tracked_material(Material material, vec4 color) {"]
+        for key in mode:
+            if key in present:
+                lines.append(f"    material.{key} = color.rgb;  // {_SYMBOLS[key].split(' ')[0]}")
+            if key == "diffuse":
+                lines.append("    material.alpha = clamp(color.a, 0.0, 1.0);  // A, d_cm's alpha: the lit alpha")
+        lines += ["    return material;", "}"]
     return lines
 
 
 def _light_constant_lines(scene: Scene, plan: _Plan) -> list[str]:
     lines: list[str] = []
+    if plan.reads_normal and plan.normal_rule == "rescale_normal":
+        lines += ["", "// ---- the normal rule (glEnable(GL_RESCALE_NORMAL), GL 2.1 §2.11.3) ----",
+                  f"const float rescale_f = {glsl_float(plan.rescale)};  // f = 1/√(m31² + m32² + m33²), "
+                  "m_3j the third row of model_view's M⁻¹"]
     if plan.global_ambient:
         lines += ["", "// ---- the light model (glLightModel) ----",
                   f"const vec3 a_cs = {_vec3(scene.light_model.ambient[:3])};  // a_cs, GL_LIGHT_MODEL_AMBIENT"]
@@ -478,7 +606,11 @@ def _fragment_source(scene: Scene, plan: _Plan, size: tuple[int, int]) -> str:
     if uses_v:
         lines.append("in vec3 position_eye;  // V, eye space, interpolated")
     if uses_n:
-        lines.append("in vec3 normal_eye;    // n, eye space, interpolated (renormalised below)")
+        lines.append("in vec3 normal_eye;    // (M⁻¹)ᵀn, eye space, interpolated (its direction renormalised below)")
+        if plan.normal_rule != "normalize":
+            lines.append("in float normal_length;  // ‖(M⁻¹)ᵀn‖, interpolated")
+    if plan.tracks:
+        lines.append("in vec4 vertex_color;  // glColor, interpolated")
     lines += ["", "out vec4 frag_color;", ""]
     lines += _material_lines(plan)
     lines += _light_constant_lines(scene, plan)
@@ -490,33 +622,46 @@ def _fragment_source(scene: Scene, plan: _Plan, size: tuple[int, int]) -> str:
                   "    return squared > 0.0 ? v * inversesqrt(squared) : vec3(0.0);",
                   "}"]
     lines += ["",
-              f"// The lit colour c{_at(uses_v, uses_n)} with `material` (GL 2.1 §2.14.1):",
+              f"// The lit colour c{_at(uses_v, uses_n, plan.normal_rule == 'normalize')} with `material` "
+              "(GL 2.1 §2.14.1):",
               "// c_pri and c_sec clamped (§2.14.6), then their sum clamped (§3.9).",
               f"vec4 lit_color({parameters}) {{", *body, "}", "",
               "void main() {"]
     if uses_n:
-        lines.append("    vec3 n = safe_normalize(normal_eye);  // n, unit, eye space (0 where it vanishes)")
+        lines.append(_NORMAL_LINES[plan.normal_rule])
+    front_material, back_material = (f"tracked_material({face.name}_material, vertex_color)" if face.tracked
+                                     else f"{face.name}_material" for face in (*plan.faces, plan.faces[0])[:2])
     if plan.two_side:
         lines += ["    // t_bs: front faces take the front material and n, back faces the back material and −n",
                   f"    frag_color = gl_FrontFacing ? lit_color({arguments_front + ', ' if arguments_front else ''}"
-                  "front_material)",
+                  f"{front_material})",
                   f"                                : lit_color({arguments_back + ', ' if arguments_back else ''}"
-                  "back_material);"]
+                  f"{back_material});"]
     else:
-        lines.append(f"    frag_color = lit_color({arguments_front + ', ' if arguments_front else ''}front_material);"
+        lines.append(f"    frag_color = lit_color({arguments_front + ', ' if arguments_front else ''}{front_material});"
                      "  // one-sided (t_bs false): the front material and n on both faces")
     lines.append("}")
     return "\n".join(lines) + "\n"
 
 
-def _at(uses_v: bool, uses_n: bool) -> str:
+_NORMAL_LINES = {
+    "normalize": "    vec3 n = safe_normalize(normal_eye);  // n, unit, eye space (0 where it vanishes): GL_NORMALIZE",
+    "rescale_normal": "    vec3 n = safe_normalize(normal_eye) * normal_length * rescale_f;  // n = f·(M⁻¹)ᵀn, eye "
+                      "space: GL_RESCALE_NORMAL, the direction renormalised at its interpolated length",
+    "none": "    vec3 n = safe_normalize(normal_eye) * normal_length;  // n = (M⁻¹)ᵀn, eye space, not made unit "
+            "(neither GL_NORMALIZE nor GL_RESCALE_NORMAL): the direction renormalised at its interpolated length",
+}
+
+
+def _at(uses_v: bool, uses_n: bool, unit: bool = True) -> str:
     """Where lit_color evaluates c, in words, from what it reads."""
+    normal = "unit normal n" if unit else "normal n (not unit: the normal rule's)"
     if uses_v and uses_n:
-        return " at V with unit normal n (eye space)"
+        return f" at V with {normal} (eye space)"
     if uses_v:
         return " at V (eye space)"
     if uses_n:
-        return " for the unit normal n (eye space)"
+        return f" for the {normal} (eye space)"
     return " (the same at every fragment)"
 
 
@@ -567,28 +712,15 @@ def glsl_pair(scene: Scene, size: tuple[int, int] = DEFAULT_SIZE) -> tuple[str, 
     """The scene's per-fragment lighting as (vertex, fragment) GLSL 330 core sources specialised to it.
 
     The vertex shader reads `in vec3 position; in vec3 normal;` (object space: the app's mesh) and has the camera
-    folded in (the view matrix and the projection for `size` (width, height), as the renderer draws a target of
-    that size); the fragment shader holds every lighting value as a constant, with the eye-space light positions
-    of this camera. No uniforms. Each text starts with `#version 330 core` and ends with a newline.
+    and the object's model matrix folded in (model-view = view · R · S, and the projection for `size` (width,
+    height), as the renderer draws a target of that size); the fragment shader holds every lighting value as a
+    constant, with the eye-space light positions of this camera. No uniforms. Each text starts with
+    `#version 330 core` and ends with a newline. The normal rule and ColorMaterial are applied as the app's
+    per-fragment shader applies them, and where ColorMaterial tracks a colour the vertex shader also reads
+    `in vec4 color;` (geometry.vertex_colors). glFrontFace and culling are the draw call's: the header says how.
     """
-    problem = unsupported_state(scene)
-    if problem is not None:
-        raise GlslExportError(problem)
     plan = _plan(scene)
     return _laid_out(_vertex_source(scene, plan, size)), _laid_out(_fragment_source(scene, plan, size))
-
-
-def unsupported_state(scene: Scene) -> str | None:
-    """Why the GLSL pair cannot hold `scene` (one line that says what to do), or None: it does not follow
-    ColorMaterial, the object transform or glFrontFace/culling yet (the C export does). The normal rule alone
-    cannot change the picture of an untransformed mesh, whose normals are unit."""
-    found = [name for name, present in (("ColorMaterial", scene.color_material.enabled),
-                                        ("an object transform", not scene.transform.is_identity),
-                                        ("glFrontFace/culling", scene.faces != Faces())) if present]
-    if not found:
-        return None
-    return (f"the GLSL export does not follow {', '.join(found)} yet; export this scene as C (--c or "
-            "--c-snippet), or turn them off to export its GLSL")
 
 
 def write_glsl(scene: Scene, folder: str | os.PathLike[str], size: tuple[int, int] = DEFAULT_SIZE) -> list[Path]:
