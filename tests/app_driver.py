@@ -1226,9 +1226,46 @@ def scenario_korean(ctx: Context, app: LightingLab, out: Path, checks: Checks) -
     ctx.item_open("//###Lighting/**/GL_LIGHT1")
     settle(ctx, 6)
     testing.capture(ctx, str(out / "korean-1600x900.png"))
+    korean_views(ctx, app, out, checks)
     ctx.menu_click("//##MainMenuBar/###View/###Language/###lang.en")
     settle(ctx, 3)
     checks.check(visible_strings(ctx)["menus"] == before["menus"], "back to English live")
+
+
+def korean_views(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> None:
+    """The README's Korean pictures at 1600×900 (tests/korean_screenshots.py copies them): the Picture view in
+    textbook Phong mode, the Decomposition view, the Probe view with a pinned point and the Code view."""
+    app.state.document.replace_scene(figures_scene())
+    ctx.menu_click("//##MainMenuBar/###Picture/###picture.phong")
+    ctx.window_focus("//###Picture")
+    settle(ctx, 8)
+    checks.check(app.state.views.picture == "phong", "Picture > textbook Phong in Korean")
+    testing.capture(ctx, str(out / "korean-phong.png"))
+    app.state.views.picture = "normal"
+    ctx.window_focus("//###Decomposition")
+    settle(ctx, 8)
+    testing.capture(ctx, str(out / "korean-decomposition.png"))
+    x, y = screen_position(app, np.array([0.0, 0.0, 1.0]))  # the dark side: f_i = 0 although n·ĥ_i > 0
+    ctx.mouse_move_to_pos(imgui.ImVec2(x, y))
+    ctx.mouse_click(0)
+    ctx.mouse_move_to_pos(imgui.ImVec2(60, 800))  # out of the pictures (the viewport's empty corner)
+    settle(ctx, 3)
+    checks.check(len(app.state.lens.pins) == 1, f"a click pinned a point in Korean: {app.state.lens.pins}")
+    ctx.window_focus("//###Probe")
+    settle(ctx, 8)
+    testing.capture(ctx, str(out / "korean-probe.png"))
+    ctx.window_focus("//###Code")
+    settle(ctx, 4)
+    from imgui_bundle.imgui import internal
+
+    edge = internal.find_window_by_name("###Viewport").rect().max  # a wider column, as the Code scenario's
+    ctx.mouse_move_to_pos(imgui.ImVec2(edge.x + 2, edge.y / 2))
+    ctx.mouse_down(0)
+    ctx.mouse_move_to_pos(imgui.ImVec2(edge.x - 330, edge.y / 2))
+    ctx.mouse_up(0)
+    ctx.mouse_move_to_pos(imgui.ImVec2(60, 800))
+    settle(ctx, 8)
+    testing.capture(ctx, str(out / "korean-code.png"))
 
 
 def figures_scene():
