@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 
 from app.core import analysis, presets, term_switches
-from app.core.camera import orbit, projection_matrix, view_matrix
+from app.core.camera import model_matrix, normal_matrix, orbit, projection_matrix, rescale_factor, view_matrix
 from app.core.geometry import build_mesh
 from app.core.lighting import evaluate, eye_space_lights, eye_vector, half_vector, light_vector
 from app.core.model import PROVOKING_VERTEX, SHADINGS, TERM_NAMES, Scene
@@ -71,7 +71,7 @@ LESSON_STEMS = [
     "05-specular-high-shininess", "06-infinite-viewer", "07-local-viewer", "08-attenuation",
     "09-spot-per-vertex-coarse", "10-spot-per-fragment", "11-light-behind-surface", "12-directional-spot",
     "13-two-sided", "14-separate-specular", "15-eye-vs-world-light", "16-coloured-lights", "17-flat-shading",
-    "18-glcolor-with-lighting",
+    "18-glcolor-with-lighting", "19-scaled-normals",
 ]
 KEY_HELP = ("1–7 toggle emission, global ambient, ambient, diffuse, specular, attenuation, spot; "
             "Shift+1–5 solo one of the first five; 0 turns all on")
@@ -975,6 +975,78 @@ def test_18_with_gl_diffuse_the_side_away_from_the_light_turns_a_dim_grey(render
     diffuse_only.color_material.mode = "diffuse"
     dim = picture(renderer, diffuse_only)[unlit]
     assert (dim.max(axis=1) - dim.min(axis=1)).max() <= 1 and dim.max() < 60  # grey, and dim
+
+
+def with_normals(scene: Scene, rule: str, scale: list[float] | None = None) -> Scene:
+    """A copy of the scene with the normal rule `rule` (and the scale `scale`), as the Object section sets them."""
+    changed = scene.copy()
+    changed.transform.normals = rule  # type: ignore[assignment]
+    if scale is not None:
+        changed.transform.scale = scale
+    return changed
+
+
+def test_19_scale_2_without_a_normal_rule_halves_the_normals_the_diffuse_term_and_kills_the_highlight(
+        renderer: Renderer) -> None:
+    """GL's initial state (neither rule) after glScale(2, 2, 2): (M⁻¹)ᵀn is half as long, so the lit part is
+    a_cm's terms plus half the diffuse term, no pixel has the highlight, and the unlit side is unchanged."""
+    scene = lesson("19-scaled-normals")
+    assert scene.transform.scale == [2.0, 2.0, 2.0] and scene.transform.normals == "none"
+    model_view = view_matrix(scene.camera) @ model_matrix(scene.transform)
+    assert np.allclose(np.linalg.norm(normal_matrix(model_view) @ unit([0.3, -0.5, 0.8]), axis=-1), 0.5)
+    none, normalized = picture(renderer, scene), picture(renderer, with_normals(scene, "normalize"))
+    mask = object_mask(normalized, scene)
+    assert brightness(none)[mask].mean() < brightness(normalized)[mask].mean() - 60  # darker
+    # the diffuse term alone (specular off), above the ambient terms (diffuse off too): half as bright
+    ambient = picture(renderer, press(scene, "4", "5"))
+    half = picture(renderer, press(scene, "5"))[..., 1] - ambient[..., 1]
+    full = picture(renderer, press(with_normals(scene, "normalize"), "5"))[..., 1] - ambient[..., 1]
+    lit = mask & (full > 20)
+    assert lit.sum() > 5000
+    assert np.abs(half[lit] - full[lit] / 2.0).max() <= 1.5  # green: never clamped
+    # the highlight: s_cm*s_cli lifts blue far above what diffuse and ambient reach (0.045 + 0.3 at most)
+    assert (normalized[mask][:, 2] > 150).sum() > 50 and none[mask][:, 2].max() < 100
+    # where the light does not reach (the picture is the ambient terms' alone), nothing changes
+    unlit = mask & (np.abs(normalized - ambient).max(axis=2) == 0)
+    assert unlit.sum() > 200
+    assert np.abs(none[unlit] - normalized[unlit]).max() <= 1
+
+
+def test_19_rescale_normal_fixes_a_uniform_scale_as_normalize_does(renderer: Renderer) -> None:
+    """f = 1/√(m31² + m32² + m33²) of M⁻¹ is 2 after glScale(2, 2, 2): GL_RESCALE_NORMAL's picture is
+    GL_NORMALIZE's within 1/255."""
+    scene = lesson("19-scaled-normals")
+    assert rescale_factor(view_matrix(scene.camera) @ model_matrix(scene.transform)) == pytest.approx(2.0)
+    rescaled = picture(renderer, with_normals(scene, "rescale_normal"))
+    normalized = picture(renderer, with_normals(scene, "normalize"))
+    assert np.abs(rescaled - normalized).max() <= 1
+    assert np.abs(rescaled - picture(renderer, scene)).max() > 100  # and it is a change: the highlight is back
+
+
+def test_19_for_scale_2_1_1_rescale_normal_changes_nothing_and_only_normalize_lights_the_ends(
+        renderer: Renderer) -> None:
+    """Scale (2, 1, 1): M⁻¹'s third row is (0, 0, 1), f = 1, so GL_RESCALE_NORMAL's picture is the one without a
+    rule; the normals facing left and right are shortened, and the lit parts of both ends are dimmer than
+    GL_NORMALIZE lights them."""
+    scene = lesson("19-scaled-normals")
+    scale = [2.0, 1.0, 1.0]
+    stretched = with_normals(scene, "rescale_normal", scale)
+    assert rescale_factor(view_matrix(scene.camera) @ model_matrix(stretched.transform)) == pytest.approx(1.0)
+    rescaled = picture(renderer, stretched)
+    assert np.abs(rescaled - picture(renderer, with_normals(scene, "none", scale))).max() <= 1
+    normalized = picture(renderer, with_normals(scene, "normalize", scale))
+    assert np.abs(rescaled - normalized).max() > 30  # it differs from GL_NORMALIZE
+    mask = object_mask(normalized, scene)
+    columns = np.nonzero(mask.any(axis=0))[0]
+    quarter = (columns.max() - columns.min()) // 4
+    ambient = picture(renderer, press(with_normals(scene, "normalize", scale), "4", "5"))
+    for end in (slice(None, columns.min() + quarter), slice(columns.max() - quarter, None)):
+        lit = mask.copy()
+        lit[:, :] = False
+        lit[:, end] = mask[:, end]
+        lit &= np.abs(normalized - ambient).max(axis=2) > 10
+        assert lit.sum() > 300
+        assert brightness(rescaled)[lit].mean() < brightness(normalized)[lit].mean() - 20
 
 
 def test_no_shipped_text_cites_the_internal_reference() -> None:
