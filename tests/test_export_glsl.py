@@ -10,6 +10,7 @@ from __future__ import annotations
 import os
 import re
 from collections.abc import Callable, Iterator
+from functools import partial
 from pathlib import Path
 
 import numpy as np
@@ -192,19 +193,18 @@ def _ccw_front_culled() -> Scene:
     return scene
 
 
-SYNTHETIC = {
+SYNTHETIC: dict[str, Callable[[], Scene]] = {
     "everything": _everything, "directional-spots": _directional_spots, "solo-specular": _solo_specular,
-    **{f"scaled-{rule}": (lambda rule=rule: _scaled(rule)) for rule in NORMAL_RULES},
-    **{f"uniform-scale-{rule}": (lambda rule=rule: _uniform_scale(rule)) for rule in NORMAL_RULES},
-    **{f"color-material-{mode}": (lambda mode=mode, i=i: _color_material(mode, "front_and_back", True,
-                                                                         ("checker", "gradient")[i % 2],
-                                                                         ("ccw", "cw")[i % 2]))
+    **{f"scaled-{rule}": partial(_scaled, rule) for rule in NORMAL_RULES},
+    **{f"uniform-scale-{rule}": partial(_uniform_scale, rule) for rule in NORMAL_RULES},
+    **{f"color-material-{mode}": partial(_color_material, mode, "front_and_back", True, ("checker", "gradient")[i % 2],
+                                         ("ccw", "cw")[i % 2])
        for i, mode in enumerate(COLOR_MATERIAL_MODES)},
-    "color-material-front-two-sided": lambda: _color_material("ambient_and_diffuse", "front", True, "checker", "cw"),
-    "color-material-back-two-sided": lambda: _color_material("diffuse", "back", True, "gradient", "cw"),
-    "color-material-front-one-sided": lambda: _color_material("ambient", "front", False, "gradient"),
-    "color-material-back-one-sided": lambda: _color_material("ambient_and_diffuse", "back", False, "checker"),
-    "color-material-single": lambda: _color_material("emission", "front_and_back", False, "single"),
+    "color-material-front-two-sided": partial(_color_material, "ambient_and_diffuse", "front", True, "checker", "cw"),
+    "color-material-back-two-sided": partial(_color_material, "diffuse", "back", True, "gradient", "cw"),
+    "color-material-front-one-sided": partial(_color_material, "ambient", "front", False, "gradient"),
+    "color-material-back-one-sided": partial(_color_material, "ambient_and_diffuse", "back", False, "checker"),
+    "color-material-single": partial(_color_material, "emission", "front_and_back", False, "single"),
     "cw-back-culled": _cw_culled, "ccw-front-culled": _ccw_front_culled,
 }
 
