@@ -143,14 +143,14 @@ def check_marks_on_curves(scene: Scene, readout: analysis.Readout, interpolate: 
         assert mark.specular[1] == factors.f * factors.specular_power
         plane = curves.sweep_plane(readout, factors)
         at_pin = curves.angle_curves(plane, shininess, np.array([theta]))
-        assert at_pin.n_odot_vp[0] == pytest.approx(diffuse, abs=1e-9)
-        if abs(factors.n_dot_vp) > 1e-9:  # f_i is not on its edge
-            assert at_pin.specular[0] == pytest.approx(mark.specular[1], abs=1e-6)
+        assert at_pin.n_odot_vp[0] == pytest.approx(diffuse, rel=1e-9, abs=1e-9)
+        if abs(factors.n_dot_vp) > 1e-9:  # f_i is not on its edge; relative: a long normal (§2.11.3) makes it huge
+            assert at_pin.specular[0] == pytest.approx(mark.specular[1], rel=1e-9, abs=1e-6)
             assert at_pin.f[0] == factors.f
         x, y = at_pin.lobe(at_pin.specular)
-        assert (x[0], y[0]) == pytest.approx(mark.specular_lobe, abs=1e-6)
+        assert (x[0], y[0]) == pytest.approx(mark.specular_lobe, rel=1e-9, abs=1e-6)
         x, y = at_pin.lobe(at_pin.n_odot_vp)
-        assert (x[0], y[0]) == pytest.approx(mark.diffuse_lobe, abs=1e-9)
+        assert (x[0], y[0]) == pytest.approx(mark.diffuse_lobe, rel=1e-9, abs=1e-9)
         if interpolate:
             full = curves.angle_curves(plane, shininess)
             assert np.interp(theta, full.theta_deg, full.n_odot_vp) == pytest.approx(diffuse, abs=1e-3)

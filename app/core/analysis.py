@@ -84,11 +84,13 @@ class LightFactors:
     f_reason: str
     specular_power: float  # (n⊙ĥ_i)^s_rm, 0⁰ = 1
     spot_reason: str
+    normal_length: float = 1.0  # ‖n‖ as the equation uses n: 1 under GL_NORMALIZE, else what (M⁻¹)ᵀ left (§2.11.3)
 
     @property
     def angle_to_light_deg(self) -> float:
-        """θ between n and VP_pli, in degrees."""
-        return math.degrees(math.acos(float(np.clip(self.n_dot_vp, -1.0, 1.0))))
+        """θ between n and VP_pli, in degrees (n·VP_pli = ‖n‖ cos θ: a scaled normal scales the product, not θ)."""
+        cosine = self.n_dot_vp / self.normal_length if self.normal_length > 0.0 else 0.0
+        return math.degrees(math.acos(float(np.clip(cosine, -1.0, 1.0))))
 
     @property
     def spot_angle_deg(self) -> float | None:
@@ -101,7 +103,8 @@ class Readout:
     """The equation at one point, term by term and light by light, before and after the clamp."""
 
     position: np.ndarray  # V (3,), eye space
-    normal: np.ndarray  # n (3,), unit, eye space, as the face is lit (−n for a two-sided back face)
+    normal: np.ndarray  # n (3,), eye space, as the equation uses it (unit under GL_NORMALIZE) and as the face is
+    # lit (−n for a two-sided back face)
     face: Face
     local_viewer: bool
     toward_eye: np.ndarray  # VP_e (3,): normalised −V for a local viewer, else (0, 0, 1)
@@ -172,7 +175,8 @@ def _spot_reason(eye_light: EyeLight, spot_cos: float | None, spot: float) -> st
 
 
 def light_factors(scene: Scene, eye_light: EyeLight, V: np.ndarray, n: np.ndarray, face: Face) -> LightFactors:
-    """Light i's factors at eye-space point V (3,) with unit normal n (3,) as lit (already −n if so)."""
+    """Light i's factors at eye-space point V (3,) with normal n (3,) as the equation uses it and as lit
+    (already −n if so): unit under GL_NORMALIZE, else as long as the normal rule leaves it."""
     light = eye_light.light
     points = V[None]
     VP, distance = light_vector(eye_light.position, points)
@@ -209,6 +213,7 @@ def light_factors(scene: Scene, eye_light: EyeLight, V: np.ndarray, n: np.ndarra
         f_reason=_f_reason(n_dot_vp, n_dot_h),
         specular_power=power,
         spot_reason=_spot_reason(eye_light, spot_cos, spot_formula),
+        normal_length=float(np.linalg.norm(n)),
     )
 
 

@@ -106,14 +106,15 @@ class SweepPlane:
     """Where the θ plots move the light: VP_pli(θ) = cos θ·n + sin θ·t, a unit vector in the plane of n and
     t, while the viewer stays put (VP_e fixed). θ is the angle from n to VP_pli; θ > 0 toward t."""
 
-    normal: FloatArray  # n (3,), unit, eye space
+    normal: FloatArray  # n's direction (3,), unit, eye space
     tangent: FloatArray  # t (3,), unit, ⟂ n: toward the pinned point's light
     toward_eye: FloatArray  # VP_e (3,), unit, eye space, as eq. 2.3 uses it
+    normal_length: float = 1.0  # ‖n‖ as the equation uses it: 1 under GL_NORMALIZE, else what §2.11.3 left
 
     @property
     def key(self) -> tuple[float, ...]:
         """The plane as numbers, for a cache."""
-        return tuple(np.concatenate([self.normal, self.tangent, self.toward_eye]).tolist())
+        return (*np.concatenate([self.normal, self.tangent, self.toward_eye]).tolist(), self.normal_length)
 
     def in_plane(self, v: FloatArray) -> tuple[float, float]:
         """(v·t, v·n): a vector (3,) as the polar lobe view draws it, n up (projected, if v leaves the plane)."""
@@ -128,12 +129,13 @@ FACING_VIEWER = SweepPlane(normal=np.array([0.0, 0.0, 1.0]), tangent=np.array([1
 def sweep_plane(readout: Readout, factors: LightFactors) -> SweepPlane:
     """The plane of the pinned point's n and its VP_pli, with its own VP_e: at θ = the pin's angle the
     swept light is the real one, so the curves pass through the pin's readout."""
-    n = readout.normal
+    length = float(np.linalg.norm(readout.normal))  # not 1 where a scaled normal is not normalised (§2.11.3)
+    n = readout.normal / length if length > 0.0 else np.array([0.0, 0.0, 1.0])
     tangent = factors.VP - dot(n, factors.VP) * n
     if np.linalg.norm(tangent) < 1e-9:  # the light straight along ±n: any plane through n holds it
         tangent = readout.toward_eye - dot(n, readout.toward_eye) * n
     tangent = unit(tangent) if np.linalg.norm(tangent) >= 1e-9 else _perpendicular(n)
-    return SweepPlane(normal=n, tangent=tangent, toward_eye=readout.toward_eye)
+    return SweepPlane(normal=n, tangent=tangent, toward_eye=readout.toward_eye, normal_length=length)
 
 
 @dataclass(frozen=True)
@@ -158,8 +160,9 @@ def angle_curves(plane: SweepPlane, shininess: float, theta_deg: FloatArray | No
     theta = np.linspace(-180.0, 180.0, 2 * SAMPLES - 1) if theta_deg is None else np.asarray(theta_deg, float)
     radians = np.radians(theta)[:, None]
     VP = np.cos(radians) * plane.normal + np.sin(radians) * plane.tangent  # VP_pli(θ) (N, 3), unit
-    n_dot_vp = dot(VP, plane.normal)
-    n_dot_h = dot(half_vector(VP, plane.toward_eye), plane.normal)
+    n = plane.normal_length * plane.normal  # n as the equation uses it: its length scales both products
+    n_dot_vp = dot(VP, n)
+    n_dot_h = dot(half_vector(VP, plane.toward_eye), n)
     return AngleCurves(
         theta_deg=theta,
         n_odot_vp=diffuse_factor(n_dot_vp),
