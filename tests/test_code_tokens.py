@@ -174,3 +174,18 @@ def test_glsl_is_coloured_and_has_no_bindings() -> None:
     code = glsl_code(fragment)
     kinds = {span.text: span.kind for line in code.lines for span in line}
     assert kinds["vec3"] == "keyword" and kinds["#version"] == "keyword" and code.bound() == []
+
+
+def test_the_object_transform_numbers_are_live_and_keep_the_scale_rule() -> None:
+    scene = presets.load(PRESETS / "lessons" / "19-scaled-normals.json")  # glScalef(2, 2, 2)
+    scene.transform.rotation_deg, scene.transform.rotation_axis = 30.0, [1.0, 1.0, 0.0]
+    spans = [span for span in c_code(scene).bound() if span.binding.gl_name in ("glScalef", "glRotatef")]
+    assert [(s.binding.fields[0], s.binding.component, s.text) for s in spans] == [
+        ("transform.rotation_deg", None, "30.0f"), ("transform.rotation_axis", 0, "1.0f"),
+        ("transform.rotation_axis", 1, "1.0f"), ("transform.rotation_axis", 2, "0.0f"),
+        ("transform.scale", 0, "2.0f"), ("transform.scale", 1, "2.0f"), ("transform.scale", 2, "2.0f")]
+    scale_x = spans[4].binding
+    assert apply_edit(scene, scale_x, 0.5) is None and scene.transform.scale == [0.5, 2.0, 2.0]
+    assert "glScalef(0.5f, 2.0f, 2.0f);" in c_code(scene).text  # the code follows the edit
+    problem = apply_edit(scene, scale_x, 0.0)  # glScale(0) would make the modelview singular: refused
+    assert problem is not None and "0.01–100" in problem and scene.transform.scale == [0.5, 2.0, 2.0]

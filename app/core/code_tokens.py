@@ -17,20 +17,24 @@ from app.core import export_c
 from app.core.model import (
     ATTENUATION_KEYS,
     MAX_MAGNITUDE,
+    SCALE_RANGE,
     SHININESS_RANGE,
     SPOT_CUTOFF_MAX_CONE,
     SPOT_EXPONENT_RANGE,
     Scene,
     check_attenuation,
     check_direction,
+    check_finite,
     check_numbers,
     check_position,
     check_range,
+    check_scale,
     check_spot_cutoff,
 )
 
 Kind = Literal["keyword", "gl_name", "number", "comment", "punctuation", "identifier", "string", "space"]
-Rule = Literal["colour", "shininess", "spot_exponent", "spot_cutoff", "attenuation", "position", "direction"]
+Rule = Literal["colour", "shininess", "spot_exponent", "spot_cutoff", "attenuation", "position", "direction",
+               "scale", "angle", "axis"]
 KINDS: tuple[Kind, ...] = ("keyword", "gl_name", "number", "comment", "punctuation", "identifier", "string",
                            "space")
 
@@ -101,6 +105,9 @@ _RANGES: dict[Rule, tuple[float, float, float]] = {  # low, high, change per pix
     "attenuation": (0.0, MAX_MAGNITUDE, 0.005),
     "position": (*_COLOUR_RANGE, 0.02),
     "direction": (*_COLOUR_RANGE, 0.02),
+    "scale": (-SCALE_RANGE[1], SCALE_RANGE[1], 0.01),  # |S| < 0.01 is refused by check_scale as the drag passes 0
+    "angle": (-360.0, 360.0, 0.5),
+    "axis": (*_COLOUR_RANGE, 0.02),
 }
 _MATERIAL: dict[str, _Parameter] = {
     "GL_EMISSION": _Parameter("emission", "e_cm", "colour", "emission"),
@@ -134,6 +141,13 @@ PARAMETERS: dict[tuple[str, str], _Parameter] = {
     **{("glLightf", pname): parameter for pname, parameter in _LIGHT_SCALARS.items()},
     **{("glLightfv", pname): parameter for pname, parameter in _LIGHT_SCALARS.items()},
 }
+# The object transform's calls (export_c's apply_object_transform): each argument's field, component and symbol.
+# The symbol is S or R (the model matrix View · R · S); the "target" is the GL parameter's own name.
+TRANSFORM_CALLS: dict[str, list[tuple[str, int | None, Rule, str]]] = {
+    "glScalef": [("transform.scale", k, "scale", "xyz"[k]) for k in range(3)],
+    "glRotatef": [("transform.rotation_deg", None, "angle", "angle"),
+                  *(("transform.rotation_axis", k, "axis", "xyz"[k]) for k in range(3))],
+}
 _FACES = {"GL_FRONT": ("front",), "GL_BACK": ("back",), "GL_FRONT_AND_BACK": ("front", "back")}
 _LIGHT = re.compile(r"GL_LIGHT([0-7])")
 
@@ -162,8 +176,11 @@ def bound_value(scene: Scene, binding: Binding) -> float:
 def _rule_problem(rule: Rule, owner: object, attribute: str, new: float | list[float]) -> str | None:
     """The rule of app/core/model.py that the new field value breaks, in its own words; None if legal."""
     if isinstance(new, list):
-        vector_rules = {"colour": check_numbers, "position": check_position, "direction": check_direction}
+        vector_rules = {"colour": check_numbers, "position": check_position, "direction": check_direction,
+                        "scale": check_scale, "axis": check_direction}
         return vector_rules[rule](new)
+    if rule == "angle":
+        return check_finite(new)
     if rule == "spot_cutoff":
         return check_spot_cutoff(new)
     if rule == "attenuation":
@@ -307,6 +324,9 @@ def _bind(scene: Scene, spans: list[Span]) -> None:
     """Set the binding of every number of a known (function, pname) that is the scene's own value."""
     arrays = _arrays(spans)
     for function, arguments in _calls(spans):
+        if function in TRANSFORM_CALLS:
+            _bind_transform(scene, spans, function, arguments)
+            continue
         # glLightModel*(pname, value); glLight*(light, pname, value); glMaterial*(face, pname, value)
         names = 1 if function.startswith("glLightModel") else 2
         if len(arguments) != names + 1 or any(len(argument) != 1 for argument in arguments):
@@ -337,6 +357,19 @@ def _bind(scene: Scene, spans: list[Span]) -> None:
                 continue  # more numbers than the field has components: not what the table says
             if len(values) == 1 and export_c.c_float(values.pop()) == spans[n].text:
                 spans[n].binding = binding
+
+
+def _bind_transform(scene: Scene, spans: list[Span], function: str, arguments: list[list[int]]) -> None:
+    """glScalef(x, y, z) and glRotatef(angle, x, y, z) of the object transform: each number is its field."""
+    parameters = TRANSFORM_CALLS[function]
+    if len(arguments) != len(parameters) or any(len(argument) != 1 for argument in arguments):
+        return
+    symbol = "S" if function == "glScalef" else "R"
+    for (path, component, rule, name), (n,) in zip(parameters, arguments, strict=True):
+        low, high, speed = _RANGES[rule]
+        binding = Binding((path,), component, rule, symbol, function, name, low, high, speed)
+        if spans[n].kind == "number" and export_c.c_float(_field_value(scene, path, component)) == spans[n].text:
+            spans[n].binding = binding
 
 
 def c_code(scene: Scene) -> Code:
