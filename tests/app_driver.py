@@ -78,9 +78,10 @@ def settle(ctx: Context, frames: int = 4) -> None:
 
 
 def choose_shading(ctx: Context, label: str) -> None:
-    """Pick a shading ("flat", "per-vertex", "per-fragment") in the 3D view's toolbar combo."""
+    """Pick a shading ("flat", "per-vertex", "per-fragment") in the 3D view's toolbar combo (its items' IDs are
+    the scene's names, "###per_vertex", in every language)."""
     ctx.set_ref("//###Viewport")
-    ctx.combo_click(f"##shading/{label}")
+    ctx.combo_click(f"##shading/###{label.replace('-', '_')}")
     ctx.set_ref("")
 
 
@@ -426,8 +427,9 @@ def scenario_presentation(ctx: Context, app: LightingLab, out: Path, checks: Che
     ctx.menu_click(menu_path("View/Frame time"))
     settle(ctx, 8)
     parts = app.clock.averages()
-    checks.check(app.state.show_frame_time and parts.get("frame", 0.0) > 0.0 and set(parts) == {
-        "scene", "ui_build", "ui_draw", "swap", "frame"}, f"View > Frame time: the status line reads out {parts}")
+    checks.check(app.state.show_frame_time and parts.get("frame", 0.0) > 0.0 and set(parts) - {"idle_work"} == {
+        "scene", "ui_build", "ui_draw", "swap", "frame"},  # idle_work: thumbnails and shader warm-up, while any
+                 f"View > Frame time: the status line reads out {parts}")
     ctx.menu_click(menu_path("View/Frame time"))
 
     ctx.key_press(chord(imgui.Key.f1))
@@ -937,7 +939,9 @@ def overflowing_items(ctx: Context, title: str) -> list[str]:
     if window.content_size.x > room + 0.5:
         widest = sorted((items.get_by_index(n) for n in range(items.get_size())), key=lambda i: -i.rect_full.max.x)[:3]
         problems.append(f"{title}: contents {window.content_size.x:.0f} px wide in {room:.0f} px (widest: " + ", ".join(
-            f"the item at ({i.rect_full.min.x:.0f}, {i.rect_full.min.y:.0f}) to "
+            f"{imgui.test_engine.find_item_debug_label(imgui.get_current_context(), i.id_) or i.id_!r} at "
+            f"({i.rect_full.min.x:.0f}, {i.rect_full.min.y:.0f}), "
+            f"{i.rect_full.max.x - i.rect_full.min.x:.0f} px wide, to "
             f"{i.rect_full.max.x - window.inner_rect.max.x + window.window_padding.x:+.0f} px" for i in widest) + ")")
     for n in range(items.get_size()):
         item = items.get_by_index(n)

@@ -54,6 +54,23 @@ def _lines(text: str, width: float) -> list[str]:
     return lines
 
 
+def heading(text: str, detail: str = "") -> None:
+    """A section heading: ImGui's separator with its text ("Faces  (glFrontFace, glCullFace)"), which cannot
+    wrap: where the whole line does not fit, the separator holds `text` alone if that fits, and the rest
+    wraps below it by words."""
+    whole = f"{text}  {detail}" if detail else text
+    room = imgui.get_content_region_avail().x - 2 * imgui.get_style().separator_text_padding.x
+    if imgui.calc_text_size(whole).x <= room:
+        imgui.separator_text(whole)
+    elif imgui.calc_text_size(text).x <= room:
+        imgui.separator_text(text)
+        if detail:
+            wrapped(detail)
+    else:
+        imgui.separator()
+        wrapped(whole)
+
+
 def wrapped(text: str, colour: imgui.ImVec4 | None = None, *, disabled: bool = False) -> None:
     """Text wrapped to the space left on the line, each line its own item: ImGui's item spacing between them
     keeps an accent (ĥ) clear of the line above, which ImGui's own wrapping packs too tight."""

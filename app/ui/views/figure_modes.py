@@ -28,7 +28,7 @@ from app.gpu import figures as layouts
 from app.gpu.figures import Comparison, Figures
 from app.gpu.renderer import Renderer
 from app.ui import theme
-from app.ui.layout import same_line_if_fits, wrap_lines, wrapped
+from app.ui.layout import heading, same_line_if_fits, wrap_lines, wrapped
 
 PICTURE_NAMES: dict[Picture, str] = {
     "normal": N_("the lit picture"), "clamp": N_("clamp overlay"), "split": N_("per vertex | per fragment"),
@@ -538,7 +538,7 @@ class PictureView:
                 if row.note:
                     wrapped(_(row.note), disabled=True)
             imgui.end_table()
-        imgui.separator_text(_("The textbook's variant"))
+        heading(_("The textbook's variant"))
         if imgui.radio_button(_("half vector: (N∘H_i)^n") + "###phong.half", options.specular_vector == "half"):
             options = dataclasses.replace(options, specular_vector="half")
         same_line_if_fits(12 * imgui.get_font_size())
@@ -549,7 +549,7 @@ class PictureView:
                                           options.clamp_attenuation)
         if changed:
             options = dataclasses.replace(options, clamp_attenuation=clamped)
-        imgui.separator_text(_("What GL adds (switch each on to walk to GL's equation)"))
+        heading(_("What GL adds (switch each on to walk to GL's equation)"))
         for addition in GL_ADDITIONS:
             changed, on = imgui.checkbox(f"###phong.{addition.key}", addition.key in options.additions)
             imgui.same_line()
@@ -580,7 +580,7 @@ class PictureView:
             changed, wipe = imgui.slider_float("###compare.position", compare.wipe, 0.0, 1.0, _("wipe %.2f"))
             if changed:
                 state.views.compare = dataclasses.replace(compare, wipe=wipe)
-        imgui.separator_text(_("Parameters that differ:"))
+        heading(_("Parameters that differ:"))
         from app.core.scene_diff import scene_differences
 
         differences = scene_differences(state.compare_a, state.scene)

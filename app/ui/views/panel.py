@@ -46,7 +46,16 @@ from app.core.model import (
 from app.core.state import LabState, Lens
 from app.core.term_switches import TermSwitchState
 from app.ui import theme
-from app.ui.layout import Fields, checkbox, help_marker, same_line_if_fits, swatch_button, widget_label, wrapped
+from app.ui.layout import (
+    Fields,
+    checkbox,
+    heading,
+    help_marker,
+    same_line_if_fits,
+    swatch_button,
+    widget_label,
+    wrapped,
+)
 from app.ui.views.viewport import SPACE_NAMES
 
 __all__ = ["PanelView", "draw_panel", "widget_label"]
@@ -218,7 +227,7 @@ def _exponent(ui: PanelState, fields: Fields, owner: Material | Light, attr: str
 def draw_term_switches(terms: Terms, switches: TermSwitchState, lens: Lens) -> None:
     """The seven switches: a table with name, symbol, on/off, Solo and the keyboard shortcut, in four columns
     where the panel is wide enough, else in two (the symbol under the name, the key under the button)."""
-    imgui.separator_text(_("Terms of the equation"))
+    heading(_("Terms of the equation"))
     wrapped(f"{EQUATION}   {_(EQUATION_NOTE)}", disabled=True)
 
     solo_now = term_switches.active_solo(terms, switches)
@@ -317,7 +326,7 @@ def draw_material(material: Material, face: str, ui: PanelState) -> None:
 
 def draw_materials(scene: Scene, ui: PanelState) -> None:
     """Front and back material as two tabs."""
-    imgui.separator_text(_("Material") + "  (glMaterial)")
+    heading(_("Material"), "(glMaterial)")
     if imgui.begin_tab_bar("faces"):
         if imgui.begin_tab_item_simple(_("front") + "  GL_FRONT###front"):
             draw_material(scene.material.front, "front", ui)
@@ -333,7 +342,7 @@ def draw_materials(scene: Scene, ui: PanelState) -> None:
 
 def draw_light_model(model: LightModel, ui: PanelState) -> None:
     """glLightModel state: a_cs, local viewer, two-sided, colour control."""
-    imgui.separator_text(_("Light model") + "  (glLightModel)")
+    heading(_("Light model"), "(glLightModel)")
     imgui.push_id("model")
     with Fields("light_model.ambient", "light_model.color_control") as fields:
         _color(ui, fields, model, "ambient", "light_model.ambient", "model")
@@ -478,7 +487,7 @@ def _attenuation(ui: PanelState, fields: Fields, light: Light, index: int) -> No
 
 def draw_lights(scene: Scene, ui: PanelState) -> None:
     """Lights 0-7, each under its own collapsing header."""
-    imgui.separator_text(_("Lights") + "  (glLight)")
+    heading(_("Lights"), "(glLight)")
     for index in range(len(scene.lights)):
         imgui.push_id(f"light{index}")
         if draw_light_header(scene, index):
@@ -518,7 +527,7 @@ def _vector3(ui: PanelState, fields: Fields, owner: object, attr: str, key: str,
 def draw_object(scene: Scene, ui: PanelState) -> None:
     """The object: its transform and normal rule (GL 2.1 §2.11.3), its vertex colours and ColorMaterial
     (§2.14.3), and which faces are front and drawn (glFrontFace, culling)."""
-    imgui.separator_text(_("Object") + "  (glScale, glRotate, glColor)")
+    heading(_("Object"), "(glScale, glRotate, glColor)")
     imgui.push_id("object")
     transform, vertex_color, color_material, faces = scene.transform, scene.vertex_color, scene.color_material, \
         scene.faces
@@ -535,7 +544,7 @@ def draw_object(scene: Scene, ui: PanelState) -> None:
     if transform.normals == "none" and transform.scale != [1.0, 1.0, 1.0]:
         wrapped(_("Neither GL_NORMALIZE nor GL_RESCALE_NORMAL: the scaled normals keep their new length, and the "
                   "lighting scales with it."), disabled=True)
-    imgui.separator_text(_("Vertex colour / ColorMaterial") + "  (glColor, glColorMaterial)")
+    heading(_("Vertex colour / ColorMaterial"), "(glColor, glColorMaterial)")
     with Fields("color_material.enabled", "color_material.face", "color_material.mode", "vertex_color.pattern",
                 "vertex_color.color", "vertex_color.second_color") as fields:
         _changed, color_material.enabled = checkbox("color_material.enabled", "object", color_material.enabled)
@@ -550,7 +559,7 @@ def draw_object(scene: Scene, ui: PanelState) -> None:
         _color(ui, fields, vertex_color, "color", "vertex_color.color", "object")
         if vertex_color.pattern != "single":
             _color(ui, fields, vertex_color, "second_color", "vertex_color.second_color", "object")
-    imgui.separator_text(_("Faces") + "  (glFrontFace, glCullFace)")
+    heading(_("Faces"), "(glFrontFace, glCullFace)")
     with Fields("faces.front_face", "faces.cull_face") as fields:
         faces.front_face = _choice(fields, "faces.front_face", "object", faces.front_face, FRONT_FACES,
                                    FRONT_FACE_NAMES)  # type: ignore[assignment]
