@@ -28,27 +28,33 @@ CHOSEN = {
 }
 
 
-def main() -> int:
-    with tempfile.TemporaryDirectory(prefix="lighting-lab-shots-") as scratch:
+def copy_pictures(scenario: str, chosen: dict[str, str], pictures: Path, **env_extra: str) -> int:
+    """Run `scenario` of tests/app_driver.py in the real app (under its own Xvfb when there is no display) and
+    copy its screenshots `chosen` (README name -> the scenario's file) into `pictures`; 1 if it failed."""
+    with tempfile.TemporaryDirectory(prefix=f"lighting-lab-{scenario}-") as scratch:
         home, out = Path(scratch) / "home", Path(scratch) / "out"
         out.mkdir()
         env = dict(os.environ, LIGHTING_LAB_HOME=str(home), HOME=str(out), LIGHTING_LAB_NATIVE_DIALOGS="0",
-                   LIGHTING_LAB_LAYOUT_SHOTS="1")
-        command = [sys.executable, "-m", "tests.app_driver", "layout", str(home), str(out)]
+                   **env_extra)
+        command = [sys.executable, "-m", "tests.app_driver", scenario, str(home), str(out)]
         if not env.get("DISPLAY"):
             command = ["xvfb-run", "-a", "-s", SCREEN, *command]
         subprocess.run(command, cwd=REPO, env=env, check=False, capture_output=True)
         report = out / "result.json"
         failures = json.loads(report.read_text())["failures"] if report.exists() else ["the app did not finish"]
         if failures:
-            print("the layout scenario failed, no pictures copied:\n" + "\n".join(failures), file=sys.stderr)
+            print(f"the {scenario} scenario failed, no pictures copied:\n" + "\n".join(failures), file=sys.stderr)
             return 1
-        PICTURES.mkdir(parents=True, exist_ok=True)
-        for name, shot in CHOSEN.items():  # a UI has few colours: a palette keeps each picture small
+        pictures.mkdir(parents=True, exist_ok=True)
+        for name, shot in chosen.items():  # a UI has few colours: a palette keeps each picture small
             with Image.open(out / shot) as image:
-                image.convert("RGB").quantize(256).save(PICTURES / name, optimize=True)
-            print(PICTURES / name)
+                image.convert("RGB").quantize(256).save(pictures / name, optimize=True)
+            print(pictures / name)
     return 0
+
+
+def main() -> int:
+    return copy_pictures("layout", CHOSEN, PICTURES, LIGHTING_LAB_LAYOUT_SHOTS="1")
 
 
 if __name__ == "__main__":
