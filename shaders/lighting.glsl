@@ -154,6 +154,7 @@ const int SPECULAR_VECTOR_REFLECTION = 1;
 #endif
 
 const float ATTENUATION_DENOMINATOR_MIN = 1e-6;  // app.model: att_i ≤ 10⁶, never 1/0
+const float SPECULAR_FACTOR_MAX = 1e38;  // app.model: f_i·(n⊙ĥ_i)^s_rm of a long normal (§2.11.3) stays finite
 
 // v / |v|, or 0 where v = 0 (GLSL's normalize is undefined there). A multiplication by the inverse square
 // root, as Mesa's fixed-function programs normalise: no division and no square root, the slow ones on a CPU.
@@ -247,7 +248,7 @@ float specular_factor(float n_dot_vp, float n_dot_h, float shininess) {
     float f = specular_switch(n_dot_vp);
     if (shininess == 0.0) return f;
     float n_odot_h = max(n_dot_h, 0.0);  // n⊙ĥ_i
-    return f * pow(n_odot_h, shininess);
+    return min(f * pow(n_odot_h, shininess), SPECULAR_FACTOR_MAX);  // a long normal's power stays finite
 }
 
 // c_pri and c_sec, each clamped to [0, 1] (GL 2.1 §2.14.6), for vertex V with normal n (scaled_normal's).

@@ -99,7 +99,11 @@ def test_every_resolution_scale_and_theme_fits_and_is_readable(tmp_path) -> None
     a width, the 3D view at least 40% of the window, WCAG AA contrast, and scale 1 → 2 → 1 as a fresh start."""
     outcome = run_scenario("layout", tmp_path / "home", tmp_path, screen="-screen 0 1920x1080x24 -nolisten tcp",
                            timeout=400)
-    assert len([c for c in outcome["checks"] if "every item inside its view" in c]) == 3 * 3 * 2 * 4
+    from tests.app_driver import LAYOUT_SCALES, LAYOUT_SIZES, SIDE_VIEWS
+
+    setups = len(LAYOUT_SIZES) * len(LAYOUT_SCALES) * 2 * len(SIDE_VIEWS)  # × both themes
+    assert (len(LAYOUT_SIZES), len(LAYOUT_SCALES), len(SIDE_VIEWS)) == (3, 3, 5)
+    assert len([c for c in outcome["checks"] if "every item inside its view" in c]) == setups
 
 
 def test_every_enabled_light_is_seen_end_on_off_screen_and_when_black(tmp_path) -> None:

@@ -31,6 +31,7 @@ from app.core.camera import light_in_eye_space, model_matrix, normal_matrix, res
 from app.core.geometry import vertex_colors
 from app.core.model import (
     ATTENUATION_DENOMINATOR_MIN,
+    SPECULAR_FACTOR_MAX,
     ColorMaterialMode,
     Light,
     LightModel,
@@ -271,12 +272,13 @@ def reflection_vector(VP: FloatArray, n: FloatArray) -> FloatArray:
 
 def specular_factor(n_dot_vp: FloatArray, n_dot_h: FloatArray, shininess: float) -> FloatArray:
     """f_i·(n⊙ĥ_i)^s_rm (N,) from the unclamped n·VP_pli and n·ĥ_i. s_rm is a scalar exponent; 0⁰ = 1, so
-    with s_rm = 0 the factor is f_i even where n⊙ĥ_i = 0."""
+    with s_rm = 0 the factor is f_i even where n⊙ĥ_i = 0. At most SPECULAR_FACTOR_MAX (a long normal)."""
     f = specular_switch(n_dot_vp)
     if shininess == 0.0:
         return f
     n_odot_h = np.maximum(n_dot_h, 0.0)  # n⊙ĥ_i
     f *= _power(n_odot_h, shininess)
+    np.minimum(f, SPECULAR_FACTOR_MAX, out=f)
     return f
 
 

@@ -254,6 +254,10 @@ def opengl_defaults() -> Scene:
 # loader, the panel, the CLI and the JSON Schema's tests all use these, so a rule is stated once.
 
 MAX_MAGNITUDE = 1e6  # this app's bound on every number: GL computes in 32-bit floats, which overflow past 3.4e38
+# f_i·(n⊙ĥ_i)^s_rm is at most this: a normal longer than 1 (GL_NORMALIZE off and a scaled object, GL 2.1
+# §2.11.3) raised to s_rm ≤ 128 can pass float32's 3.4e38, where GL's inf times a colour 0 is NaN; any value
+# this large is clamped to 1 (or 0) in the lit colour all the same, so the picture does not change.
+SPECULAR_FACTOR_MAX = 1e38
 ATTENUATION_DENOMINATOR_MIN = 1e-6  # k0 + k1·d + k2·d² below this is taken as this: att_i ≤ 10⁶, never 1/0
 FOV_MIN_DEG = 0.01  # fov_y_deg ≥ this and < 180: a narrower angle overflows the 32-bit projection matrix
 
