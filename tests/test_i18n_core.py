@@ -219,3 +219,14 @@ def test_a_file_that_cannot_be_read_is_said_so_in_korean(tmp_path: Path) -> None
     for english in ("could not be read", "is not valid JSON", "holds", "using the default settings",
                     "starting with GL's defaults", "moved to"):
         assert english not in note, (english, note)
+
+
+def test_without_a_display_the_app_says_so_in_the_chosen_language() -> None:
+    import os
+
+    env = {key: value for key, value in os.environ.items() if key not in ("DISPLAY", "WAYLAND_DISPLAY")}
+    result = subprocess.run([sys.executable, "-m", "app", "--lang", "ko"], cwd=REPO, capture_output=True,
+                            text=True, timeout=120, env=env)
+    assert result.returncode == 1 and result.stdout == ""
+    line, = result.stderr.strip().splitlines()
+    assert HANGUL.search(line) and "xvfb-run -a lighting-lab" in line and "DISPLAY" in line

@@ -346,7 +346,8 @@ def run_app(preset: str | None = None, language: str | None = None) -> int:
     try:
         immapp.run(app.runner_params(), add_ons_params=ADD_ONS)
     except RuntimeError as error:
-        print(one_line(f"lighting-lab: the window could not start ({error}); it needs OpenGL 3.3 "
-                       "(update the graphics driver, or try LIBGL_ALWAYS_SOFTWARE=1)"), file=sys.stderr)
+        print(one_line("lighting-lab: " + _("the window could not start ({reason}); it needs OpenGL 3.3 (update "
+                                            "the graphics driver, or try LIBGL_ALWAYS_SOFTWARE=1)").format(
+            reason=error)), file=sys.stderr)
         return 1
     return 0

@@ -22,6 +22,7 @@ import glfw
 
 from app.core.document import Settings
 from app.core.files import one_line
+from app.core.i18n import _
 from app.ui import theme
 
 TITLE = "Lighting Lab"
@@ -118,8 +119,8 @@ def check_display() -> str | None:
     """None if a window with OpenGL 3.3 can be opened, else a one-line reason with what to do, carrying
     GLFW's own words (e.g. "X11: Failed to open display :1")."""
     if sys.platform.startswith("linux") and not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
-        return ("no display found (DISPLAY is not set): start it from a desktop session, or under a virtual "
-                "screen with `xvfb-run -a lighting-lab`; `lighting-lab render` makes PNGs without one")
+        return _("no display found (DISPLAY is not set): start it from a desktop session, or under a virtual "
+                 "screen with `xvfb-run -a lighting-lab`; `lighting-lab render` makes PNGs without one")
     reasons: list[str] = []
 
     def keep_reason(_code: int, description: bytes | None) -> None:  # reported in the message instead
@@ -128,8 +129,8 @@ def check_display() -> str | None:
     previous = glfw.set_error_callback(keep_reason)
     try:
         if not glfw.init():
-            return one_line(f"GLFW could not open the display ({_said(reasons)}); check DISPLAY, or run under "
-                            "`xvfb-run -a lighting-lab`")
+            return one_line(_("GLFW could not open the display ({reason}); check DISPLAY, or run under "
+                              "`xvfb-run -a lighting-lab`").format(reason=_said(reasons)))
         # The runner's window needs an OpenGL 3.3 core context: try for one in a hidden window first, so
         # a driver without it gets this message rather than a failed assertion.
         glfw.default_window_hints()
@@ -140,8 +141,9 @@ def check_display() -> str | None:
         glfw.window_hint(glfw.OPENGL_FORWARD_COMPAT, glfw.TRUE)
         probe = glfw.create_window(32, 32, TITLE, None, None)
         if not probe:
-            return one_line(f"this display offers no OpenGL 3.3 core context ({_said(reasons)}); update the "
-                            "graphics driver, or use Mesa's software renderer (LIBGL_ALWAYS_SOFTWARE=1)")
+            return one_line(_("this display offers no OpenGL 3.3 core context ({reason}); update the graphics "
+                              "driver, or use Mesa's software renderer (LIBGL_ALWAYS_SOFTWARE=1)").format(
+                reason=_said(reasons)))
         glfw.destroy_window(probe)
         return None
     finally:
@@ -151,7 +153,7 @@ def check_display() -> str | None:
 
 def _said(reasons: list[str]) -> str:
     """GLFW's error descriptions, as it gave them ("GLFW gave no reason" if it gave none)."""
-    return "; ".join(dict.fromkeys(reason for reason in reasons if reason)) or "GLFW gave no reason"
+    return "; ".join(dict.fromkeys(reason for reason in reasons if reason)) or _("GLFW gave no reason")
 
 
 class Waker:
@@ -207,7 +209,7 @@ def folders_signature(folders: list[Path]) -> tuple[float, ...]:
     times: list[float] = []
     for folder in folders:
         level = [folder]
-        for _ in range(3):
+        for _depth in range(3):
             next_level = []
             for path in level:
                 try:
