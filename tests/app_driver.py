@@ -1275,16 +1275,10 @@ def korean_views(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> N
 def figures_scene():
     """A shiny sphere cut coarsely, lit from the side and a little behind (where n·VP_pli ≤ 0 < n·ĥ_i the
     student's rule lights a highlight), with a second, positional light: every picture mode shows something."""
-    scene = opengl_defaults()
+    from tests.test_views_figures import grazing_scene
+
+    scene = grazing_scene(shininess=12.0, tessellation=10)
     scene.name = "figures"
-    scene.lights[0].position = [1.0, 0.3, -0.6, 0.0]
-    scene.lights[1].enabled = True
-    scene.lights[1].position = [-1.5, 1.0, 2.0, 1.0]
-    scene.lights[1].diffuse, scene.lights[1].specular = [0.4, 0.5, 0.9, 1.0], [0.9, 0.3, 0.2, 1.0]
-    scene.lights[1].linear_attenuation, scene.lights[1].constant_attenuation = 0.1, 0.2
-    scene.material.front.specular = [0.9, 0.9, 0.9, 1.0]
-    scene.material.front.shininess = 12.0
-    scene.view.tessellation = 10
     return scene
 
 

@@ -29,8 +29,9 @@ def figures(renderer):
         yield instance
 
 
-def grazing_scene() -> Scene:
-    """A light from the side and a little behind: where n·VP_pli ≤ 0 < n·ĥ_i the student's rule lights a highlight."""
+def grazing_scene(shininess: float = 3.0, tessellation: int = 48) -> Scene:
+    """A light from the side and a little behind: where n·VP_pli ≤ 0 < n·ĥ_i the student's rule lights a highlight;
+    a second light, positional and attenuated."""
     scene = opengl_defaults()
     scene.lights[0].position = [1.0, 0.3, -0.6, 0.0]
     scene.lights[1].enabled = True
@@ -38,8 +39,8 @@ def grazing_scene() -> Scene:
     scene.lights[1].diffuse, scene.lights[1].specular = [0.4, 0.5, 0.9, 1.0], [0.9, 0.3, 0.2, 1.0]
     scene.lights[1].linear_attenuation, scene.lights[1].constant_attenuation = 0.1, 0.2
     scene.material.front.specular = [0.9, 0.9, 0.9, 1.0]
-    scene.material.front.shininess = 3.0
-    scene.view.tessellation = 48
+    scene.material.front.shininess = shininess
+    scene.view.tessellation = tessellation
     return scene
 
 
