@@ -37,7 +37,7 @@ from app.core.lighting import (
     spot_factor,
     used_normals,
 )
-from app.core.model import PROVOKING_VERTEX, Scene, Shading
+from app.core.model import PROVOKING_VERTEX, SPECULAR_FACTOR_MAX, Scene, Shading
 from app.core.state import Pin
 from app.core.term_switches import ADDITIVE_TERMS
 
@@ -82,7 +82,7 @@ class LightFactors:
     n_odot_h: float  # n⊙ĥ_i = max(n·ĥ_i, 0)
     f: int  # f_i (eq. 2.2)
     f_reason: str
-    specular_power: float  # (n⊙ĥ_i)^s_rm, 0⁰ = 1
+    specular_power: float  # (n⊙ĥ_i)^s_rm, 0⁰ = 1, at most SPECULAR_FACTOR_MAX (as the equation has it)
     spot_reason: str
     normal_length: float = 1.0  # ‖n‖ as the equation uses n: 1 under GL_NORMALIZE, else what (M⁻¹)ᵀ left (§2.11.3)
 
@@ -188,7 +188,8 @@ def light_factors(scene: Scene, eye_light: EyeLight, V: np.ndarray, n: np.ndarra
     spot_formula = float(spot_factor(eye_light, VP)[0])
     spot_cos = float(-dot(VP[0], eye_light.spot_direction)) if eye_light.is_spot else None
     shininess = material_for(scene, face).shininess
-    power = 1.0 if shininess == 0.0 else max(n_dot_h, 0.0) ** shininess
+    with np.errstate(over="ignore"):  # a long normal's power (§2.11.3) is capped as the equation caps it
+        power = 1.0 if shininess == 0.0 else min(float(np.power(max(n_dot_h, 0.0), shininess)), SPECULAR_FACTOR_MAX)
     positional = not light.is_directional
     d = float(distance[0])
     return LightFactors(
