@@ -16,7 +16,7 @@ from concurrent.futures import ThreadPoolExecutor
 from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -395,36 +395,39 @@ def fixed_function_gl(report: Report) -> Iterator[FixedFunctionDraw | None]:
 
 
 def drag_figures(report: Report) -> None:
-    """app/bench_app.py in its own process (the app's runner owns its GL context): the whole frame and its
-    parts while dragging the s_rm slider and while orbiting, against the scene pass alone at the same size."""
+    """app/bench_app.py's drags in their own processes (the app's runner owns its GL context), as the app draws
+    now and as it drew before (bench_app.draw_as_before): each drag's whole frame against the scene pass alone at
+    the same size, timed between stretches of that drag, its parts, and the frame against the one before."""
     import os
-    import shutil
-    import subprocess
-    import sys
     import tempfile
 
+    # Mesa's shader cache as the user's app has it: the drags are not about first compiles (idle_work_figures is)
+    user_cache = Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache")
     with tempfile.TemporaryDirectory() as scratch:
-        out = Path(scratch) / "drags.json"
-        command = [sys.executable, "-m", "app.bench_app", str(out)]
-        if not os.environ.get("DISPLAY"):
-            if not shutil.which("xvfb-run"):
-                report.note("in-app drags: skipped (no display and no xvfb-run)")
+        runs = {}
+        for before in (False, True):
+            home = Path(scratch) / f"drags-{before}"
+            home.mkdir()
+            runs[before] = _bench_app("drags", home, user_cache, before)
+            if runs[before] is None:
+                report.note("in-app drags: skipped (no display and no xvfb-run, or the app did not finish)")
                 return
-            command = ["xvfb-run", "-a", "-s", "-screen 0 1280x800x24 -nolisten tcp", *command]
-        subprocess.run(command, env=dict(os.environ, HOME=scratch), capture_output=True, timeout=600, check=False)
-        if not out.exists():
-            report.note("in-app drags: the app did not finish the scripted drags")
-            return
-        results = json.loads(out.read_text(encoding="utf-8"))
-    alone = results["scene_alone"]
-    width, height = results["viewport"]
-    for name in ("slider", "orbit"):
-        parts = results[name]["averages"]
-        what = "s_rm slider drag" if name == "slider" else "orbit drag"
-        report.add(Figure(f"in-app frame, {what} ({results[name]['frames']} frames)", parts["frame"],
+    after: dict[str, Any] = runs[False]  # type: ignore[assignment]
+    old: dict[str, Any] = runs[True]  # type: ignore[assignment]
+    alone = float(after["scene_alone"])
+    width, height = after["viewport"]
+    for name in ("slider", "orbit", "slider_every_frame", "orbit_every_frame"):
+        parts, old_frame = after[name]["averages"], float(old[name]["averages"]["frame"])
+        what = "s_rm slider drag" if name.startswith("slider") else "orbit drag"
+        pace = "a move every frame" if name.endswith("every_frame") else "a move every other frame"
+        report.add(Figure(f"in-app frame, {what}, {pace}", parts["frame"],
                           f"the scene pass alone at {width}×{height}", alone))
+        report.add(Figure("  against the frame as drawn before", parts["frame"], "before", old_frame))
         for part in ("scene", "ui_build", "ui_draw", "swap"):
             report.add(Figure(f"  of which {part.replace('_', ' ')}", parts[part]))
+        report.note(f"{name}: {after[name]['frames']} frames, {after[name]['scene_frames']} of them with a scene "
+                    f"pass; before: {1000 * old_frame:.1f} ms, {old_frame / float(old['scene_alone']):.2f}× its own "
+                    "scene pass alone")
 
 
 def _bench_app(scenario: str, home: Path, cache: Path, before: bool) -> dict[str, dict[str, object]] | None:

@@ -2,14 +2,15 @@
 `python -m app.bench` (which runs this in its own process, under Xvfb where there is no display):
 `python -m app.bench_app OUT.json [drags|thumbnails|toggle] [--before]`.
 
-The real app, driven by the ImGui Test Engine with the mouse as a user drags: the s_rm slider, then an
-orbit of the 3D view, FRAMES frames each in a 1280×720 window on bench.busy_scene. Each frame is split into
-its parts by the app's own FrameClock (app/ui/frame_clock.py); the scene pass alone is then timed at the
-viewport's size in the same process.
+`drags`: the real app, driven by the ImGui Test Engine with the mouse as a user drags: the s_rm slider, then
+an orbit of the 3D view, FRAMES mouse moves each in a 1280×720 window on bench.busy_scene. Each frame is split
+into its parts by the app's own FrameClock (app/ui/frame_clock.py); the scene pass alone is timed at the
+viewport's size between stretches of each drag, in the same process. `--before` draws the frames as the app
+did before issue 13's frame work (draw_as_before).
 
 `thumbnails`: the Presets view shown at start, every frame until each shipped preset has its thumbnail: the
 longest frame. `toggle`: busy_scene open, idle until its warm-up is done, then key 4 (the diffuse term): the
-longest of the frames that follow. `--before` does both as the app did before issue 13's idle work: two
+longest of the frames that follow. `--before` does these as the app did before issue 13's idle work: two
 thumbnails a frame whatever they cost, and no warm-up. Mesa's shader cache is whatever XDG_CACHE_HOME and
 MESA_SHADER_CACHE_DISABLE give this process (app.bench runs it cold and warm).
 """
@@ -23,6 +24,7 @@ import statistics
 import sys
 import tempfile
 import time
+from collections import deque
 from collections.abc import Callable
 from pathlib import Path
 
@@ -33,55 +35,89 @@ from imgui_bundle.immapp import testing
 
 from app.bench import busy_scene
 from app.core.resources import presets_dir
+from app.ui.frame_clock import PARTS
 from app.ui.host import ADD_ONS, LightingLab
 from app.ui.layout import widget_label
 from app.ui.views.browser import PresetBrowser
 from app.ui.views.viewport import Viewport
 
-FRAMES = 300
+FRAMES = 300  # mouse moves in each drag
+STRETCHES = 5  # the drag's moves in this many stretches, the scene pass alone timed after each
+SCENE_ALONE = 12
+DRAGS = (("slider", False), ("orbit", False), ("slider", True), ("orbit", True))  # (what, a move every frame)
 WINDOW = (1280, 720)
 WAIT_SECONDS = 120.0  # for the thumbnails or the warm-up to finish
 
 
-def drag(ctx: imgui.test_engine.TestContext, start: imgui.ImVec2, step: float, frames: int) -> None:
-    """Press at `start`, move `step` px right a frame (back and forth), release: a user's drag."""
-    ctx.mouse_move_to_pos(start)
-    ctx.mouse_down(0)
-    x = start.x
-    for frame in range(frames):
-        x += step if (frame // 60) % 2 == 0 else -step
-        ctx.mouse_move_to_pos(imgui.ImVec2(x, start.y))
-    ctx.mouse_up(0)
-
-
 def drags(ctx: imgui.test_engine.TestContext, app: LightingLab, results: dict[str, object]) -> None:
+    """Each of DRAGS: the mouse pressed, then STRETCHES stretches of moves (back and forth; a move every frame,
+    or at the Test Engine's pace, every other frame), the scene pass alone timed SCENE_ALONE times between two
+    stretches with the button still down, then the release. The frames of the stretches are averaged; the scene
+    pass alone is the median of its runs."""
     app.state.show_frame_time = True  # the scene pass finishes GL: its time is its own
+    app.clock.frames = deque(maxlen=100_000)  # every frame of a drag, not the readout's last WINDOW
     ctx.yield_(10)
+    warmup = app.warmup  # its background compiler would share the cores with the drags: let it finish first
+    frames_until(ctx, app, lambda: warmup is None or not warmup.pending)
     viewport = app.view("Viewport")
     assert isinstance(viewport, Viewport)
     slider = ctx.item_info("//###Lighting/**/" + widget_label("material.shininess", "front")).rect_full
-    for name, start in (("slider", imgui.ImVec2(slider.min.x + 10, (slider.min.y + slider.max.y) / 2)),
-                        ("orbit", imgui.ImVec2(viewport.image_origin[0] + viewport.size[0] * 0.5,
-                                               viewport.image_origin[1] + viewport.size[1] * 0.5))):
-        app.clock.frames.clear()
-        drag(ctx, start, 1.0 if name == "slider" else 2.0, FRAMES)
-        results[name] = {"averages": app.clock.averages(FRAMES), "frames": len(app.clock.frames)}
-    times: list[float] = []
+    alone: list[float] = []
 
-    def scene_alone() -> None:  # the same pass, on the GUI thread, with nothing else in the frame
+    def scene_alone() -> None:  # the same pass, on the GUI thread, with nothing else in its time
         scene, target = app.state.scene, viewport.target
         assert target is not None
-        for step in range(60):
+        times = []
+        for step in range(SCENE_ALONE + 2):
             scene.material.front.shininess = 10.0 + step
             start = time.perf_counter()
             app.renderer.render_to_target(scene, target, app.state.lens)
             app.renderer.ctx.finish()
             times.append(time.perf_counter() - start)
+        alone.extend(times[2:])
 
-    app.call_soon(scene_alone)
-    ctx.yield_(3)
-    results["scene_alone"] = statistics.median(times[5:]) if len(times) > 5 else None
+    starts = {"slider": (imgui.ImVec2(slider.min.x + 10, (slider.min.y + slider.max.y) / 2), 1.0),
+              "orbit": (imgui.ImVec2(viewport.image_origin[0] + viewport.size[0] * 0.5,
+                                     viewport.image_origin[1] + viewport.size[1] * 0.5), 2.0)}
+    for name, every_frame in DRAGS:
+        start, step = starts[name]
+        frames: list[dict[str, float]] = []
+        ctx.mouse_move_to_pos(start)
+        ctx.mouse_down(0)
+        x = start.x
+        for stretch in range(STRETCHES):
+            app.clock.frames.clear()
+            for _move in range(FRAMES // STRETCHES):
+                x += step if stretch % 2 == 0 else -step
+                if every_frame:  # as a mouse sends moves while the app draws back to back: one each frame
+                    ctx.mouse_teleport_to_pos(imgui.ImVec2(x, start.y), imgui.test_engine.TestOpFlags_.no_yield)
+                    ctx.yield_(1)
+                else:  # the Test Engine's own pace: a move every other frame
+                    ctx.mouse_move_to_pos(imgui.ImVec2(x, start.y))
+            frames.extend(app.clock.frames)
+            app.call_soon(scene_alone)
+            ctx.yield_(2)
+        ctx.mouse_up(0)
+        ctx.yield_(2)
+        results[name + ("_every_frame" if every_frame else "")] = {
+            "averages": {part: statistics.fmean(frame[part] for frame in frames) for part in (*PARTS, "frame")},
+            "frames": len(frames), "scene_frames": sum(1 for frame in frames if frame["scene"] > 0)}
+    results["scene_alone"] = statistics.median(alone) if alone else None
     results["viewport"] = list(viewport.size)
+
+
+def draw_as_before(app: LightingLab, params: hello_imgui.RunnerParams) -> None:
+    """The frame as the app drew it before issue 13's frame work: hello_imgui's 8 samples, the dock space's
+    background under the docked views and each view's own, the picture an ImGui image (blended, drawn after
+    the window's background)."""
+    from app.ui import layout
+    from app.ui.views import viewport
+
+    params.renderer_backend_options.open_gl_options.anti_aliasing_samples = 8
+    params.docking_params.main_dock_space_node_flags |= imgui.DockNodeFlags_.passthru_central_node
+    setattr(layout, "in_dock_space", lambda: False)  # noqa: B010 (each module's own name for it)
+    setattr(viewport, "in_dock_space", lambda: False)  # noqa: B010
+    app.window_flags["Viewport"] |= imgui.WindowFlags_.no_background
 
 
 def frames_until(ctx: imgui.test_engine.TestContext, app: LightingLab, done: Callable[[], bool]) -> list[float]:
@@ -142,13 +178,15 @@ def main(out: Path, scenario: str = "drags", before: bool = False) -> int:
         app = LightingLab(None, Path(home))
         app.state.document.replace_scene(busy_scene())
         params = app.runner_params(WINDOW)
+        if before and scenario == "drags":
+            draw_as_before(app, params)
         params.ini_disable = True
         params.fps_idling.enable_idling = False
         post_init = params.callbacks.post_init
 
         def set_up() -> None:
             post_init()
-            if before:  # as before issue 13's idle work: no warm-up, two thumbnails a frame
+            if before and scenario != "drags":  # as before issue 13's idle work: no warm-up, two thumbnails a frame
                 assert app.warmup is not None
                 app.warmup.release()
                 app.warmup = None

@@ -619,6 +619,111 @@ def scenario_hidpi(ctx: Context, app: LightingLab, out: Path, checks: Checks) ->
     checks.check(em >= 26.0, f"fonts follow the DPI: 1 em = {em} px")
     checks.check(viewport(app).size[0] >= 1000, f"the 3D view uses the bigger window: {viewport(app).size}")
     testing.capture(ctx, str(out / "app-hidpi.png"))
+    app.state.lens.show_lights = False  # nothing drawn over the picture
+    ctx.mouse_move_to_pos(imgui.ImVec2(5, imgui.get_io().display_size.y - 5))
+    settle(ctx, 4)
+    shown, texture = picture_on_screen(ctx, app, out, "app-hidpi-picture")
+    checks.check(shown.shape == texture.shape and np.array_equal(shown, texture),
+                 f"the screen shows the 3D view's picture exactly, {texture.shape[1]}×{texture.shape[0]}")
+
+
+def picture_on_screen(ctx: Context, app: LightingLab, out: Path, name: str) -> tuple[np.ndarray, np.ndarray]:
+    """The 3D view's rectangle of the window as shown, and its texture: (H, W, 3) uint8 each."""
+    pixels = window_pixels(ctx, out, name)
+    x0, y0 = (round(value) for value in viewport(app).image_origin)
+    width, height = viewport(app).size
+    return pixels[y0:y0 + height, x0:x0 + width], viewport_image(ctx, app)
+
+
+def drawn_area(app: LightingLab) -> dict[str, float]:
+    """What ImGui drew in the frame just drawn (run after its draw, app.after_draw): each draw list's triangles'
+    area inside their clip rectangles, in px², by the list's owner window."""
+    import ctypes
+
+    areas: dict[str, float] = {}
+    for draw_list in imgui.get_draw_data().cmd_lists:
+        vertices, indices = draw_list.vtx_buffer.size(), draw_list.idx_buffer.size()
+        if not vertices or not indices:
+            continue
+        # ImDrawVert: pos (2 floats), uv (2 floats), colour (4 bytes); imgui-bundle's ImDrawIdx is 32-bit
+        vertex = np.ctypeslib.as_array((ctypes.c_float * (vertices * 5)).from_address(
+            draw_list.vtx_buffer.data_address())).reshape(vertices, 5)[:, :2].astype(float)
+        index = np.ctypeslib.as_array((ctypes.c_uint32 * indices).from_address(
+            draw_list.idx_buffer.data_address())).astype(np.int64)
+        area = 0.0
+        for command in draw_list.cmd_buffer:
+            chosen = index[command.idx_offset:command.idx_offset + command.elem_count] + command.vtx_offset
+            assert chosen.size == 0 or chosen.max() < vertices, "ImDrawIdx is not 32-bit here"
+            clip = command.clip_rect
+            for triangle in vertex[chosen].reshape(-1, 3, 2):
+                area += clipped_area(triangle, (clip.x, clip.y, clip.z, clip.w))
+        areas[draw_list._owner_name] = areas.get(draw_list._owner_name, 0.0) + area
+    return areas
+
+
+def clipped_area(triangle: np.ndarray, rect: tuple[float, float, float, float]) -> float:
+    """The area of a triangle (3, 2) inside rect (x0, y0, x1, y1): Sutherland–Hodgman, then the shoelace."""
+    polygon = [tuple(point) for point in triangle]
+    for axis, bound, keep_above in ((0, rect[0], True), (0, rect[2], False), (1, rect[1], True), (1, rect[3], False)):
+        clipped = []
+        for a, b in zip(polygon, polygon[1:] + polygon[:1]):
+            a_in, b_in = ((p[axis] >= bound) == keep_above or p[axis] == bound for p in (a, b))
+            if a_in:
+                clipped.append(a)
+            if a_in != b_in:
+                t = (bound - a[axis]) / (b[axis] - a[axis])
+                clipped.append((a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])))
+        polygon = clipped
+        if not polygon:
+            return 0.0
+    return abs(sum(x0 * y1 - x1 * y0 for (x0, y0), (x1, y1) in zip(polygon, polygon[1:] + polygon[:1]))) / 2
+
+
+def scenario_picture(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> None:
+    """The 3D view's picture reaches the screen exactly, docked (put on the framebuffer by the renderer before
+    ImGui draws) and floating (an ImGui image); ImGui paints each pixel of the window less than once a frame;
+    the window is not multisampled."""
+    app.state.lens.show_lights = False  # nothing drawn over the picture
+    ctx.mouse_move_to_pos(imgui.ImVec2(1270, 710))  # no hover, no tooltip
+    settle(ctx, 6)
+    samples = on_gui_thread(ctx, app, lambda: app.renderer.ctx.screen.samples)
+    checks.check(samples == 0, f"the window's framebuffer has no multisampling: {samples} samples")
+    shown, texture = picture_on_screen(ctx, app, out, "app-picture-docked")
+    checks.check(shown.shape == texture.shape and np.array_equal(shown, texture),
+                 f"docked, the screen shows the 3D view's picture exactly: {shown.shape}, largest difference "
+                 f"{np.abs(shown.astype(int) - texture).max() if shown.shape == texture.shape else 'n/a'}")
+    areas: list[dict[str, float]] = []
+    app.after_draw.append(lambda: areas.append(drawn_area(app)))
+    settle(ctx, 2)
+    width, height = (imgui.get_io().display_size.x, imgui.get_io().display_size.y)
+    painted = sum(areas[0].values()) / (width * height) if areas else float("nan")
+    checks.check(painted < 0.6, f"ImGui paints {painted:.2f}× the window's area a frame (< 0.6×: no layer of "
+                 f"background under the views, the picture not among them): {areas[0] if areas else None}")
+    flags = hello_imgui.get_runner_params().docking_params.dockable_window_of_name(
+        app.dock_labels["Lighting"]).imgui_window_flags
+    checks.check(bool(flags & imgui.WindowFlags_.no_background), "a docked view draws no background")
+
+    checks.check(viewport(app).presented, "docked, the renderer put the picture on the framebuffer")
+    settings = app.state.document.settings
+    for high_contrast in (True, False):  # under the docked views is the window's clear colour: the theme's
+        settings.high_contrast = high_contrast
+        settle(ctx, 4)
+        pixels = window_pixels(ctx, out, f"app-picture-theme-{int(high_contrast)}")
+        x0, y0 = viewport(app).image_origin
+        margin = pixels[round(y0) + 20, round(x0) - 3].astype(int)  # the 3D view's padding, left of the picture
+        colour = imgui.get_style().color_(imgui.Col_.window_bg)
+        expected = np.round(np.array([colour.x, colour.y, colour.z]) * 255)
+        checks.check(np.abs(margin - expected).max() <= 1, f"{'high-contrast' if high_contrast else 'dark'} theme: "
+                     f"the docked views' background is the theme's window background: {margin} vs {expected}")
+    ctx.dock_clear(app.dock_labels["Viewport"])  # no tab to drag it out by: its tab bar is hidden
+    settle(ctx, 6)
+    checks.check(not viewport(app).presented, "floating, the 3D view is an ImGui image")
+    shown, texture = picture_on_screen(ctx, app, out, "app-picture-floating")
+    checks.check(shown.shape == texture.shape and np.array_equal(shown, texture),
+                 "floating, the screen shows the 3D view's picture exactly")
+    flags = hello_imgui.get_runner_params().docking_params.dockable_window_of_name(
+        app.dock_labels["Viewport"]).imgui_window_flags
+    checks.check(not flags & imgui.WindowFlags_.no_background, "floating, the 3D view has a background")
 
 
 def type_into_dialog(title: str, path: Path, location_shortcut: bool) -> None:
@@ -1627,6 +1732,7 @@ SCENARIOS: dict[str, Callable[[Context, LightingLab, Path, Checks], None]] = {
     "markers": scenario_markers,
     "figures": scenario_figures,
     "code": scenario_code,
+    "picture": scenario_picture,
 }
 
 

@@ -94,6 +94,14 @@ def test_orbit_zoom_pan_markers_and_the_light_gizmo(tmp_path) -> None:
     assert len(outcome["checks"]) >= 11
 
 
+def test_the_picture_reaches_the_screen_exactly_with_no_layers_of_background_under_it(tmp_path) -> None:
+    """Docked, the renderer puts the 3D view's picture on the framebuffer before ImGui draws; floating, ImGui
+    draws it: the same pixels either way. No multisampling, no background layers under the docked views
+    (python -m app.bench: these took half of each frame on llvmpipe), the theme's colour under them."""
+    outcome = run_scenario("picture", tmp_path / "home", tmp_path)
+    assert len(outcome["checks"]) >= 11
+
+
 def test_every_resolution_scale_and_theme_fits_and_is_readable(tmp_path) -> None:
     """1280×720, 1600×900 and 1920×1080 × UI scale 1, 1.5, 2 × both themes: every view's items inside it with
     a width, the 3D view at least 40% of the window, WCAG AA contrast, and scale 1 → 2 → 1 as a fresh start."""

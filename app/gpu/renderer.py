@@ -47,6 +47,7 @@ PROGRAMS = {
     "per_fragment": ("per_fragment.vert", "per_fragment.frag"),
     "marker": ("marker.vert", "marker.frag"),
     "probe": ("per_fragment.vert", "probe.frag"),
+    "present": ("present.vert", "present.frag"),
 }
 MARKER_MESHES = {"point": ("sphere_marker", 16), "spot": ("cone", 24), "directional": ("arrow", 16)}
 MAX_CACHED_MESHES = 16
@@ -178,6 +179,7 @@ class Renderer:
         self._ubo_contents = b""
         self._eye_space_key: tuple[object, ...] | None = None
         self._eye_space_cache: tuple[np.ndarray, list[EyeLight]] = (np.identity(4), [])
+        self._present_vao: moderngl.VertexArray | None = None  # present()'s quad, made from gl_VertexID
         if not self.reload_shaders():
             raise RendererError(f"the shaders do not compile: {self.shader_error}")
 
@@ -212,6 +214,7 @@ class Renderer:
         for program in self.programs.values():
             program.release()
         self._release_meshes()  # their vertex arrays belong to the old programs
+        self._release_present()
         self.programs = new_programs
         self.shader_error = None
         return True
@@ -358,6 +361,33 @@ class Renderer:
         """Draw into `target`, then bind the window's framebuffer again (ImGui draws into it next)."""
         self.render(scene, target.framebuffer, lens)
         self._use_window_framebuffer()
+
+    def present(self, target: RenderTarget, rect: tuple[int, int, int, int],
+                clip: tuple[int, int, int, int] | None = None) -> None:
+        """Copy `target`'s picture onto the window's framebuffer at `rect` (x, y from the bottom left, width,
+        height, in framebuffer pixels), only inside `clip` (the same form) if given: unblended and nearest,
+        before ImGui draws its windows over the rest. The app's 3D view is put on screen this way rather than
+        as an ImGui image, which ImGui would draw blended, after the rest of its window: on llvmpipe that
+        costs a tenth of a frame while dragging (python -m app.bench)."""
+        screen = self.ctx.screen
+        if screen is None:
+            return
+        if self._present_vao is None:
+            self._present_vao = self.ctx.vertex_array(self.programs["present"], [])
+        kept = screen.viewport
+        screen.use()
+        self.ctx.disable(moderngl.BLEND | moderngl.DEPTH_TEST | moderngl.CULL_FACE)
+        self.ctx.viewport = rect
+        self.ctx.scissor = clip
+        target.texture.use(0)
+        self._present_vao.render(moderngl.TRIANGLE_STRIP, vertices=4)
+        self.ctx.scissor = None
+        self.ctx.viewport = kept
+
+    def _release_present(self) -> None:
+        if self._present_vao is not None:
+            self._present_vao.release()
+            self._present_vao = None
 
     def _use_window_framebuffer(self) -> None:
         if self.ctx.screen is not None:  # a headless context has no window framebuffer
@@ -513,6 +543,7 @@ class Renderer:
             target.release()
         self._targets.clear()
         self._release_meshes()
+        self._release_present()
         self.variants.clear()
         for program in self.programs.values():
             program.release()

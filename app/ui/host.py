@@ -27,7 +27,7 @@ from app.core.document import Document
 from app.core.files import one_line, write_new_png
 from app.core.i18n import LANGUAGES, _, choose_language, current_language, set_language
 from app.core.state import LabState
-from app.ui import commands, menus, window
+from app.ui import commands, layout, menus, window
 from app.ui.dialogs import Dialogs
 from app.ui.frame_clock import FrameClock
 from app.ui.views import VIEWS, View
@@ -61,10 +61,13 @@ class LightingLab:
         self.clock = FrameClock()  # where each frame's time goes (View > Frame time, python -m app.bench)
         self.params: hello_imgui.RunnerParams | None = None
         self.soon: list[Callable[[], object]] = []  # run at the start of the next frame, on the GUI thread
+        # run once after this frame's ImGui draw, before the swap (what ImGui drew is still there to read)
+        self.after_draw: list[Callable[[], object]] = []
         self.waker: window.Waker | None = None
         self.warmup: ShaderWarmup | None = None  # the variants a toggle or a thumbnail needs, readied in idle time
         self.folders_seen: tuple[float, ...] = ()
         self.dock_labels: dict[str, str] = {}  # a view's title → the label its dockable window has now
+        self.window_flags: dict[str, int] = {}  # a view's title → its window flags but the background's
 
     def call_soon(self, function: Callable[[], object]) -> None:
         """Run `function` at the start of the next frame, on the GUI thread (where GL may be used): for
@@ -144,9 +147,12 @@ class LightingLab:
         params.callbacks.show_gui = self.show_gui
         params.callbacks.pre_new_frame = self.clock.start
         params.callbacks.before_imgui_render = self._ui_built
-        params.callbacks.before_swap = self.clock.drawn
+        params.callbacks.before_swap = self._drawn
         params.callbacks.after_swap = self.clock.swapped
         params.callbacks.confirm_exit = lambda: actions.request_quit(self.state)
+        # No multisampling (hello_imgui asks for 8 samples): ImGui antialiases its own text and shapes, the 3D
+        # view is drawn into a texture of its own, and on llvmpipe the samples took half of each frame.
+        params.renderer_backend_options.open_gl_options.anti_aliasing_samples = 0
         self.params = params
         return params
 
@@ -155,7 +161,11 @@ class LightingLab:
         docking.docking_splits = [hello_imgui.DockingSplit("MainDockSpace", "PanelSpace", imgui.Dir.right, 0.38)]
         # The 3D view alone in its node needs no tab: the height goes to the picture (40% of the window
         # at 2× on 1280×720); the side's views keep their tabs.
-        docking.main_dock_space_node_flags |= imgui.DockNodeFlags_.auto_hide_tab_bar
+        # Not hello_imgui's PassthruCentralNode: with it the dock space paints the window background over the
+        # whole window under the docked views, a second layer of the window to draw each frame on llvmpipe.
+        # The views docked in it draw no background either (_view_gui): the window's clear colour, the
+        # theme's window background (window.apply_style), is theirs.
+        docking.main_dock_space_node_flags = imgui.DockNodeFlags_.auto_hide_tab_bar
         # Tab belongs to the app (hide the panel), so ImGui must not also use it to move between fields.
         no_tabbing = imgui.WindowFlags_.no_nav_inputs
         dockables = []
@@ -163,11 +173,9 @@ class LightingLab:
             self.dock_labels[spec.title] = spec.label
             dockable = hello_imgui.DockableWindow(spec.label, spec.dock, lambda title=spec.title: self._view_gui(title))
             dockable.can_be_closed = False
-            # Never a horizontal scrollbar: the views wrap and stack to their width (app/ui/layout.py). The 3D
-            # view draws no background of its own: its picture covers it (a quarter of ImGui's draw on llvmpipe).
-            dockable.imgui_window_flags = no_tabbing | (
-                0 if spec.scrolls else imgui.WindowFlags_.no_scrollbar | imgui.WindowFlags_.no_scroll_with_mouse
-                | imgui.WindowFlags_.no_background)
+            # Never a horizontal scrollbar: the views wrap and stack to their width (app/ui/layout.py).
+            self.window_flags[spec.title] = dockable.imgui_window_flags = no_tabbing | (
+                0 if spec.scrolls else imgui.WindowFlags_.no_scrollbar | imgui.WindowFlags_.no_scroll_with_mouse)
             dockable.focus_window_at_next_frame = spec.focus_at_start
             dockables.append(dockable)
         docking.dockable_windows = dockables
@@ -176,6 +184,12 @@ class LightingLab:
     def _view_gui(self, title: str) -> None:
         if title in self.views:
             self.views[title].gui(self.state)
+        # Docked in the main dock space, a view needs no background: the clear colour under it is the same
+        # colour. Floating, it needs one, from its next frame.
+        flags = self.window_flags[title] | (imgui.WindowFlags_.no_background if layout.in_dock_space() else 0)
+        dockable = hello_imgui.get_runner_params().docking_params.dockable_window_of_name(self.dock_labels[title])
+        if dockable.imgui_window_flags != flags:
+            dockable.imgui_window_flags = flags
 
     def post_init(self) -> None:
         import moderngl
@@ -280,6 +294,13 @@ class LightingLab:
             self.clock.idle_work += browser.thumbnail_seconds
             browser.thumbnail_seconds = 0.0
         self.clock.built()
+        if isinstance(viewport, Viewport):
+            viewport.present()  # the 3D view's picture, under what ImGui draws next (part of the UI draw)
+
+    def _drawn(self) -> None:
+        self.clock.drawn()
+        while self.after_draw:
+            self.after_draw.pop(0)()
 
     def show_status(self) -> None:
         imgui.text(one_line(self.state.document.autosave_error or self.state.status

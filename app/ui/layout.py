@@ -54,6 +54,29 @@ def _lines(text: str, width: float) -> list[str]:
     return lines
 
 
+def in_dock_space() -> bool:
+    """Is the current window docked in a dock space (the main window's), not floating alone or in a floating
+    dock node? Over such a window only floating windows and popups are drawn, and under it only the window's
+    clear colour: it can go without a background of its own, and the 3D view's picture can be put on the
+    framebuffer before ImGui draws (Viewport.present)."""
+    node = imgui.internal.get_window_dock_node()
+    while node is not None and node.parent_node is not None:
+        node = node.parent_node
+    return node is not None and node.is_dock_space()
+
+
+def framebuffer_rect(top_left: imgui.ImVec2, bottom_right: imgui.ImVec2) -> tuple[int, int, int, int]:
+    """A rectangle of the main viewport, in ImGui's coordinates, as GL's window coordinates: (x, y from the
+    bottom left, width, height) in framebuffer pixels, the display's framebuffer scale applied; edges rounded
+    to the pixel whose centre they pass, as the rasteriser decides which pixels an ImGui quad covers."""
+    io = imgui.get_io()
+    scale, origin = io.display_framebuffer_scale, imgui.get_main_viewport().pos
+    left, right = (round((x - origin.x) * scale.x) for x in (top_left.x, bottom_right.x))
+    top, bottom = (round((y - origin.y) * scale.y) for y in (top_left.y, bottom_right.y))
+    height = round(io.display_size.y * scale.y)
+    return (left, height - bottom, max(right - left, 0), max(bottom - top, 0))
+
+
 def heading(text: str, detail: str = "") -> None:
     """A section heading: ImGui's separator with its text ("Faces  (glFrontFace, glCullFace)"), which cannot
     wrap: where the whole line does not fit, the separator holds `text` alone if that fits, and the rest

@@ -61,6 +61,8 @@ def apply_style(settings: Settings) -> None:
     style = imgui.get_style()
     style.scale_all_sizes(settings.ui_scale)
     style.font_scale_main = settings.ui_scale
+    if hello_imgui.is_using_hello_imgui():  # the window's clear colour: what the docked views draw on
+        hello_imgui.get_runner_params().imgui_window_params.background_color = style.color_(imgui.Col_.window_bg)
 
 
 def toggle_fullscreen(window: object, windowed: tuple[int, int, int, int] | None) -> tuple[int, int, int, int] | None:

@@ -19,7 +19,7 @@ from app.core.model import OBJECTS, SHADINGS, TERM_NAMES, TESSELLATION_RANGE, Ca
 from app.core.state import LabState, Lens, Pin, PinPixel
 from app.gpu.renderer import Renderer, RenderTarget
 from app.ui import theme
-from app.ui.layout import wrap_lines
+from app.ui.layout import framebuffer_rect, in_dock_space, wrap_lines
 
 gizmo = imguizmo_module.im_guizmo
 FULL_WINDOW = "##full window view"  # the window the 3D view fills while the panel is hidden
@@ -51,6 +51,10 @@ class Viewport:
         self.hovered = False
         self.drag_button: int | None = None  # the mouse button of a camera drag under way
         self.image_origin = (0.0, 0.0)  # where the image was last drawn, in window pixels
+        # where present() puts the picture this frame: its rectangle and the window's clip rectangle, each
+        # (x, y from the bottom left, width, height) in framebuffer pixels; None: ImGui draws it, or nothing
+        self.present_at: tuple[tuple[int, int, int, int], tuple[int, int, int, int]] | None = None
+        self.presented = False  # whether the last frame's picture was put on the framebuffer by present()
         self.press: tuple[float, float] | None = None  # where a left press on the image began (a click pins)
         self._pin_seen: tuple[int | None, int] = (None, 0)  # the pins when the pin's pixel was last read
         self._segments_for: tuple[Scene, object, list[analysis.Segment]] | None = None
@@ -148,8 +152,7 @@ class Viewport:
             self._read_pin_pixel(state)
         origin = imgui.get_cursor_screen_pos()
         self.image_origin = (origin.x, origin.y)
-        imgui.image(imgui.ImTextureRef(self.target.texture_id), imgui.ImVec2(*self.size),
-                    imgui.ImVec2(0, 1), imgui.ImVec2(1, 0))  # GL rows are bottom-up
+        self._place_picture(origin)
         self.hovered = imgui.is_item_hovered()
         if lens.show_lights:
             self._light_signs(scene, origin)
@@ -165,6 +168,31 @@ class Viewport:
             self._mouse(scene.camera, self.drag_button is not None)
         if self.hovered and imgui.get_io().key_alt:
             self._probe_tooltip(scene, origin)
+
+    def _place_picture(self, origin: imgui.ImVec2) -> None:
+        """The picture as an item at `origin`: docked in the dock space, a placeholder, and present() puts
+        the picture on the framebuffer there before ImGui draws (nothing of ImGui's is under it there);
+        floating, an ImGui image, drawn in the window's turn among the other windows."""
+        assert self.target is not None
+        size = imgui.ImVec2(*self.size)
+        self.present_at = None
+        if not in_dock_space():
+            imgui.image(imgui.ImTextureRef(self.target.texture_id), size,
+                        imgui.ImVec2(0, 1), imgui.ImVec2(1, 0))  # GL rows are bottom-up
+            return
+        imgui.dummy(size)
+        if imgui.is_item_visible():
+            draw_list = imgui.get_window_draw_list()
+            self.present_at = (framebuffer_rect(origin, imgui.ImVec2(origin.x + size.x, origin.y + size.y)),
+                               framebuffer_rect(draw_list.get_clip_rect_min(), draw_list.get_clip_rect_max()))
+
+    def present(self) -> None:
+        """Put the picture where this frame's gui placed it (the host calls this after every view's gui and
+        before ImGui draws); nothing if it was not placed for present() this frame."""
+        self.presented = self.present_at is not None and self.target is not None
+        if self.present_at is not None and self.target is not None:
+            self.renderer.present(self.target, *self.present_at)
+        self.present_at = None
 
     def _track_drag(self, state: LabState, origin: imgui.ImVec2) -> None:
         """A camera drag starts with a click on the image (not on the gizmo) and ends on release; a left
