@@ -123,3 +123,38 @@ def test_the_background_compiler_readies_a_thumbnails_variant_and_wakes_the_app(
         assert any((tmp_path / "cache").rglob("*")), "the compiler's variant is in Mesa's on-disk cache"
     finally:
         warmup.release()
+
+
+def test_an_idle_background_compiler_ends_and_a_new_one_starts_when_needed(renderer, tmp_path, monkeypatch) -> None:
+    """The background process says "idle" after its idle time with no job; the app then ends it (its memory
+    back) and starts another for the next job, which is done as the first was."""
+    from app.ui.warmup import ShaderWarmup
+
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "cache"))
+    woken: list[float] = []
+    warmup = ShaderWarmup(renderer, wake=lambda: woken.append(time.monotonic()), background=True, idle_seconds=0.5)
+    first, second = opengl_defaults(), opengl_defaults()
+    first.terms.specular, second.terms.diffuse = False, False
+    renderer.variants.clear()
+
+    def wait_until(condition, seconds: float = 120.0) -> bool:
+        deadline = time.monotonic() + seconds
+        while not condition() and time.monotonic() < deadline:
+            time.sleep(0.05)
+        return condition()
+
+    try:
+        assert not warmup.ready(first) and warmup.process_running
+        assert wait_until(lambda: warmup.ready(first)), "the first job was never done"
+        process = warmup._process
+        assert process is not None
+        woken.clear()
+        assert wait_until(lambda: bool(woken), 10.0), "the idle compiler did not wake the app to say so"
+        warmup.follow(first, FIGURE)  # the frame it woke: the app ends it
+        assert not warmup.process_running and process.wait(timeout=10) == 0
+        assert warmup.background, "an idle end is not a failure: the next job goes to a new process"
+        assert not warmup.ready(second) and warmup.process_running and warmup._process is not process
+        assert wait_until(lambda: warmup.ready(second)), "the new process never did the second job"
+    finally:
+        warmup.release()
+    assert not warmup.process_running

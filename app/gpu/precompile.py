@@ -1,9 +1,13 @@
 """The background shader compiler: a process of its own that compiles lighting variants on a headless EGL
 context, so that Mesa's on-disk shader cache holds them before the app's GL thread asks for them.
 
-`python -m app.gpu.precompile` reads one job a line on stdin (JSON: {"id", "preset", "shading", "factor_view",
-"toggles"}) and writes the job's id on stdout when it is done. A job compiles and draws once the variant that
-draws the preset (a thumbnail's), or, with "toggles", every variant one toggle away (Renderer.warm). The app
+`python -m app.gpu.precompile [IDLE_SECONDS]` reads one job a line on stdin (JSON: {"id", "preset", "shading",
+"factor_view", "toggles"}) and writes the job's id on stdout when it is done. A job compiles and draws once the
+variant that draws the preset (a thumbnail's), or, with "toggles", every variant one toggle away
+(Renderer.warm). After IDLE_SECONDS (default IDLE_SECONDS) with no job it writes "idle" and goes on waiting:
+the app, if it has no job out, then closes its input and the process ends, its memory (about 120 MiB, most
+of it the GL context) given back; the app starts another when it next needs one. The app, not this process,
+decides, so a job on its way is never lost. The app
 then finds each in Mesa's cache in a few milliseconds instead of compiling it for 50–200 ms on its own
 thread (app/ui/warmup.py). Its own process: a GL context on another thread of the app would share the
 app's GLX state (and EGL then GLX in one process is fatal, docs/setup-notes).
@@ -29,6 +33,7 @@ def job_lens(job: dict[str, object]) -> Lens:
 
 
 WARM_SLICE_SECONDS = 0.1  # a lesson's warm-up gives way to a thumbnail's job this often
+IDLE_SECONDS = 60.0  # no job for this long: say "idle" (app/ui/warmup.py may then end this process)
 
 
 def _read_jobs(jobs: queue.PriorityQueue[tuple[bool, int, dict[str, object]]]) -> None:
@@ -40,7 +45,7 @@ def _read_jobs(jobs: queue.PriorityQueue[tuple[bool, int, dict[str, object]]]) -
     jobs.put((True, sys.maxsize, {}))  # the end of the input: the last job
 
 
-def main() -> int:
+def main(idle_seconds: float = IDLE_SECONDS) -> int:
     from app.gpu.offscreen import headless_renderer
 
     with contextlib.suppress(OSError):
@@ -49,8 +54,15 @@ def main() -> int:
     threading.Thread(target=_read_jobs, args=(jobs,), daemon=True).start()
     with headless_renderer() as renderer:
         target = renderer.create_target((8, 8))  # the viewport's and the thumbnails' formats
+        said_idle = False
         while True:
-            toggles, job_id, job = jobs.get()
+            try:
+                toggles, job_id, job = jobs.get(timeout=None if said_idle else idle_seconds)
+            except queue.Empty:
+                print("idle", flush=True)
+                said_idle = True
+                continue
+            said_idle = False
             if not job:
                 return 0
             try:
@@ -69,4 +81,4 @@ def main() -> int:
 
 
 if __name__ == "__main__":
-    raise SystemExit(main())
+    raise SystemExit(main(*(float(argument) for argument in sys.argv[1:2])))

@@ -21,6 +21,7 @@ from pathlib import Path
 from app.core import presets
 from app.core.model import Scene
 from app.core.state import FIGURE, Lens
+from app.gpu.precompile import IDLE_SECONDS
 from app.gpu.programs import Variant, variant_for, variants_to_warm
 from app.gpu.renderer import Renderer
 
@@ -55,14 +56,16 @@ class ShaderWarmup:
     thread when a background compile is done (the host passes glfw.post_empty_event, so the idle app wakes)."""
 
     def __init__(self, renderer: Renderer, wake: Callable[[], None] = lambda: None,
-                 background: bool | None = None) -> None:
+                 background: bool | None = None, idle_seconds: float = IDLE_SECONDS) -> None:
         self.renderer = renderer
         self.wake = wake
         self.background = disk_cache_on() if background is None else background
+        self.idle_seconds = idle_seconds  # the background process says "idle" after this long with no job
         self._process: subprocess.Popen[str] | None = None
         self._outbox: queue.SimpleQueue[str | None] = queue.SimpleQueue()  # job lines its writer thread sends
         self._lock = threading.Lock()
         self._finished: set[int] = set()  # job ids the background process reported (its reader thread adds)
+        self._idle = False  # the background process said "idle" (its reader thread sets it)
         self._jobs: dict[int, list[Variant]] = {}  # jobs sent, by id: the variants each readies
         self._on_disk: set[Variant] = set()  # variants the background process has put in Mesa's cache
         self._requested: set[Variant] = set()
@@ -81,15 +84,16 @@ class ShaderWarmup:
         if self._process is None:
             try:
                 self._process = subprocess.Popen(
-                    [sys.executable, "-m", "app.gpu.precompile"], cwd=REPO, stdin=subprocess.PIPE,
-                    stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True, bufsize=1)
+                    [sys.executable, "-m", "app.gpu.precompile", str(self.idle_seconds)], cwd=REPO,
+                    stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True, bufsize=1)
             except OSError:
                 self.background = False
                 return None
+            self._outbox = queue.SimpleQueue()  # this process's own: an ended one's writer may still read its own
             threading.Thread(target=self._read, args=(self._process,), name="lighting-lab precompile reader",
                              daemon=True).start()
-            threading.Thread(target=self._write, args=(self._process,), name="lighting-lab precompile writer",
-                             daemon=True).start()
+            threading.Thread(target=self._write, args=(self._process, self._outbox),
+                             name="lighting-lab precompile writer", daemon=True).start()
         job_id, self._next_id = self._next_id, self._next_id + 1
         self._jobs[job_id] = variants
         job = {"id": job_id, "preset": presets.dumps(scene), "shading": lens.shading,
@@ -97,10 +101,10 @@ class ShaderWarmup:
         self._outbox.put(json.dumps(job))  # a full pipe must not block this thread
         return job_id
 
-    def _write(self, process: subprocess.Popen[str]) -> None:
+    def _write(self, process: subprocess.Popen[str], outbox: queue.SimpleQueue[str | None]) -> None:
         assert process.stdin is not None
         try:
-            while (line := self._outbox.get()) is not None:
+            while (line := outbox.get()) is not None:
                 process.stdin.write(line + "\n")
                 process.stdin.flush()
             process.stdin.close()
@@ -111,18 +115,37 @@ class ShaderWarmup:
         assert process.stdout is not None
         for line in process.stdout:
             word = line.split(maxsplit=1)[0] if line.strip() else ""
-            if word.isdigit():
+            if word.isdigit() or word == "idle":
                 with self._lock:
-                    self._finished.add(int(word))
+                    if word == "idle":
+                        self._idle = True
+                    else:
+                        self._finished.add(int(word))
                 self.wake()
-        self.background = False  # it ended (or failed to start its context): this thread compiles from now on
-        self.wake()
+        if process is self._process:  # it ended by itself (or failed to start its context): this thread compiles
+            self.background = False
+            self.wake()
 
     def _collect(self) -> None:
+        """Take in what the background process reported; end it if it said it was idle and no job is out."""
         with self._lock:
             finished, self._finished = self._finished, set()
+            idle, self._idle = self._idle, False
         for job_id in finished:
             self._on_disk.update(self._jobs.pop(job_id, []))
+        if idle and not self._jobs and self._process is not None:
+            self._end_process(wait=False)  # a job sent after it said so keeps it: it says so again later
+
+    def _end_process(self, wait: bool) -> None:
+        process, self._process = self._process, None
+        if process is None:
+            return
+        self._outbox.put(None)  # its writer closes its input: it ends at the end of its input
+        if wait:
+            try:
+                process.wait(timeout=2.0)
+            except subprocess.TimeoutExpired:
+                process.kill()
 
     def _job_done(self, job_id: int) -> bool:
         self._collect()
@@ -159,6 +182,7 @@ class ShaderWarmup:
     def follow(self, scene: Scene, lens: Lens) -> None:
         """Called with the scene shown, each frame: when what its toggles reach changed (a lesson opened, a term
         or a light switched), warm the variants one toggle away from it from now on."""
+        self._collect()  # also ends an idle background process (it wakes the app to have this called)
         key = toggle_key(scene, lens)
         if key != self._lesson_key:
             self._lesson_key = key
@@ -190,13 +214,12 @@ class ShaderWarmup:
             self._lesson = None
         return left > 0
 
+    @property
+    def process_running(self) -> bool:
+        """Whether a background process is there now (started on first need, ended when idle)."""
+        return self._process is not None and self._process.poll() is None
+
     def release(self) -> None:
         """End the background process (it ends by itself at the end of its input)."""
-        process, self._process = self._process, None
         self.wake = lambda: None  # the window is about to go
-        if process is not None:
-            self._outbox.put(None)  # the writer closes its input
-            try:
-                process.wait(timeout=2.0)
-            except subprocess.TimeoutExpired:
-                process.kill()
+        self._end_process(wait=True)
