@@ -20,12 +20,20 @@ def unit(vector: np.ndarray) -> np.ndarray:
     return result
 
 
+def cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """a × b of two 3-vectors: np.cross's very products and differences, without its general machinery (a
+    tenth of its time; the camera and the light markers take several a frame while a drag goes on)."""
+    a0, a1, a2 = float(a[0]), float(a[1]), float(a[2])
+    b0, b1, b2 = float(b[0]), float(b[1]), float(b[2])
+    return np.array([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0])
+
+
 def look_at(eye: np.ndarray, target: np.ndarray, up: np.ndarray) -> np.ndarray:
     """gluLookAt: world → eye. The eye ends at the origin looking down −z with `up` along +y."""
     eye = np.asarray(eye, dtype=np.float64)
     forward = unit(np.asarray(target, dtype=np.float64) - eye)
-    side = unit(np.cross(forward, unit(np.asarray(up, dtype=np.float64))))
-    true_up = np.cross(side, forward)
+    side = unit(cross(forward, unit(np.asarray(up, dtype=np.float64))))
+    true_up = cross(side, forward)
     view = np.identity(4)
     view[0, :3] = side
     view[1, :3] = true_up
@@ -110,12 +118,14 @@ def light_in_eye_space(light: Light, view: np.ndarray) -> tuple[np.ndarray, np.n
     return position.copy(), direction.copy()
 
 
-def light_in_world_space(light: Light, view: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """The light's position (4,) and spot direction (3,) in world space (an "eye" light moves with the eye)."""
+def light_in_world_space(light: Light, view: np.ndarray, view_inverse: np.ndarray | None = None
+                         ) -> tuple[np.ndarray, np.ndarray]:
+    """The light's position (4,) and spot direction (3,) in world space (an "eye" light moves with the eye).
+    view_inverse: np.linalg.inv(view), where the caller has it (once for all the lights)."""
     position = np.asarray(light.position, dtype=np.float64)
     direction = np.asarray(light.spot_direction, dtype=np.float64)
     if light.space == "eye":
-        inverse = np.linalg.inv(view)
+        inverse = np.linalg.inv(view) if view_inverse is None else view_inverse
         return inverse @ position, inverse[:3, :3] @ direction
     return position, direction
 
@@ -134,7 +144,7 @@ def orbit(camera: Camera, yaw_deg: float, pitch_deg: float) -> None:
     elevation = math.degrees(math.asin(float(np.clip(direction @ up, -1.0, 1.0))))
     pitch_deg = float(np.clip(elevation + pitch_deg, -89.0, 89.0)) - elevation
     offset = _rotate(offset, up, math.radians(yaw_deg))
-    side = np.cross(up, offset)
+    side = cross(up, offset)
     if np.linalg.norm(side) > 1e-12:
         offset = _rotate(offset, side / np.linalg.norm(side), -math.radians(pitch_deg))
     camera.eye = [float(v) for v in target + offset]
@@ -160,4 +170,4 @@ def pan(camera: Camera, dx: float, dy: float) -> None:
 def _rotate(v: np.ndarray, axis: np.ndarray, angle: float) -> np.ndarray:
     """Rodrigues' rotation of v about the unit axis by angle (radians)."""
     c, s = math.cos(angle), math.sin(angle)
-    return v * c + np.cross(axis, v) * s + axis * float(axis @ v) * (1.0 - c)
+    return v * c + cross(axis, v) * s + axis * float(axis @ v) * (1.0 - c)

@@ -12,7 +12,7 @@ from typing import Literal
 import numpy as np
 from numpy.typing import NDArray
 
-from app.core.camera import light_in_world_space
+from app.core.camera import cross, light_in_world_space
 from app.core.model import Light, Scene
 
 FloatArray = NDArray[np.float64]
@@ -42,22 +42,22 @@ def frame_pointing_along(direction: FloatArray) -> FloatArray:
     """(3, 3) rotation that maps −z onto the unit vector along `direction`."""
     z_axis = -direction / np.linalg.norm(direction)
     helper = np.array([0.0, 1.0, 0.0]) if abs(z_axis[1]) < 0.9 else np.array([1.0, 0.0, 0.0])
-    x_axis = np.cross(helper, z_axis)
+    x_axis = cross(helper, z_axis)
     x_axis /= np.linalg.norm(x_axis)
-    y_axis = np.cross(z_axis, x_axis)
+    y_axis = cross(z_axis, x_axis)
     return np.column_stack([x_axis, y_axis, z_axis])
 
 
 def _transform(rotation: FloatArray, scale: FloatArray, origin: FloatArray) -> FloatArray:
     model = np.identity(4)
-    model[:3, :3] = rotation @ np.diag(scale)
+    model[:3, :3] = rotation * scale  # rotation @ diag(scale): column j times scale[j]
     model[:3, 3] = origin
     return model
 
 
 def swatch_color(light: Light) -> tuple[float, float, float]:
     """The colour a light's marker and legend swatch are drawn in: its d_cli, clamped to [0, 1]."""
-    r, g, b = (float(np.clip(c, 0.0, 1.0)) for c in light.diffuse[:3])
+    r, g, b = (min(max(float(c), 0.0), 1.0) for c in light.diffuse[:3])
     return r, g, b
 
 
@@ -80,10 +80,11 @@ def _travel(position_world: FloatArray) -> FloatArray:
 def light_anchors(scene: Scene, view: FloatArray) -> list[Anchor]:
     """An anchor per enabled light, end-on arrows included: what the viewport labels and keeps in sight."""
     anchors = []
+    inverse = np.linalg.inv(view)
     for index, light in enumerate(scene.lights):
         if not light.enabled:
             continue
-        position, _ = light_in_world_space(light, view)
+        position, _ = light_in_world_space(light, view, inverse)
         if position[3] == 0.0:
             travel = _travel(position)
             along_sight = float(view[2, :3] @ travel)  # the eye looks along −z: > 0 means towards the eye
@@ -100,11 +101,12 @@ def light_markers(scene: Scene, view: FloatArray) -> list[Marker]:
     direction opening by its cutoff, directional light → arrow along the direction light travels (none
     when the arrow would be seen end-on)."""
     markers = []
+    inverse = np.linalg.inv(view)
     for index, light in enumerate(scene.lights):
         if not light.enabled:
             continue
         color = swatch_color(light)
-        position, spot_direction = light_in_world_space(light, view)
+        position, spot_direction = light_in_world_space(light, view, inverse)
         if position[3] == 0.0:
             travel = _travel(position)
             if abs(float(view[2, :3] @ travel)) > END_ON_COSINE:

@@ -16,7 +16,7 @@ from pathlib import Path
 
 import moderngl
 
-from app.core.lighting import GL_EQUATION, Equation, EyeLight, eye_space_lights, tracked_face
+from app.core.lighting import GL_EQUATION, Equation, tracked_face
 from app.core.model import COLOR_MATERIAL_MODES, NORMAL_RULES, SHADINGS, SPOT_CUTOFF_NONE, TERM_NAMES, Scene, Shading
 from app.core.state import FactorView, Lens
 from app.core.term_switches import ADDITIVE_TERMS
@@ -116,12 +116,12 @@ class Variant:
 
 
 def variant_for(scene: Scene, shading: Shading, factor_view: FactorView | None = None,
-                eye_lights: list[EyeLight] | None = None, equation: Equation = GL_EQUATION,
-                unclamped: bool = False) -> Variant:
+                equation: Equation = GL_EQUATION, unclamped: bool = False) -> Variant:
     """The variant that draws `scene` in `shading`, showing the lit colour or the factor `factor_view`, by GL's
     equation or a figure's `equation`, clamped or (`unclamped`) the sum before the clamp.
 
-    eye_lights: eye_space_lights(scene), where the caller has them already.
+    The lights' slots are the enabled lights in order, as eye_space_lights gives them; a light's kind does not
+    depend on the camera (the view matrix keeps w), so the variant is found without one.
     """
     terms = {name: bool(getattr(scene.terms, name)) for name in TERM_NAMES}
     model = scene.light_model
@@ -138,18 +138,15 @@ def variant_for(scene: Scene, shading: Shading, factor_view: FactorView | None =
     if unclamped:  # c_sec is not split off: the figure shows c_pri + c_sec before either clamp
         separate_specular_color = False
     lit_by_lights = shown or terms["ambient"] or terms["diffuse"] or terms["specular"]
-    if not lit_by_lights:
-        eye_lights = []
-    elif eye_lights is None:
-        eye_lights = eye_space_lights(scene)
-    positional = sum(1 << slot for slot, light in enumerate(eye_lights) if light.position[3] != 0.0)
+    lights = [light for light in scene.lights if light.enabled] if lit_by_lights else []
+    positional = sum(1 << slot for slot, light in enumerate(lights) if light.position[3] != 0.0)
     if not (terms["attenuation"] and positional):  # att_i = 1 everywhere: min(att_i, 1) changes nothing
         equation = Equation(equation.f_key, equation.specular_vector)
-    spot = sum(1 << slot for slot, light in enumerate(eye_lights) if light.is_spot) if terms["spot"] else 0
+    spot = sum(1 << slot for slot, light in enumerate(lights) if light.is_spot) if terms["spot"] else 0
     tracks = (False, False) if shown else (tracked_face(scene, "front"), two_side and tracked_face(scene, "back"))
     mode = COLOR_MATERIAL_CODES[scene.color_material.mode] if any(tracks) else 0
     normal_rule = NORMAL_RULE_CODES["normalize" if shown else scene.transform.normals]  # the factor view reads no n
-    return Variant(shading, len(eye_lights), positional, spot, tuple(terms.values()), shown, local_viewer, two_side,
+    return Variant(shading, len(lights), positional, spot, tuple(terms.values()), shown, local_viewer, two_side,
                    separate_specular_color, equation, unclamped, normal_rule, *tracks, mode)
 
 

@@ -219,18 +219,16 @@ class Renderer:
         self.shader_error = None
         return True
 
-    def lighting_program(self, scene: Scene, lens: Lens = FIGURE, eye_lights: list[EyeLight] | None = None
-                         ) -> tuple[str | Variant, moderngl.Program]:
+    def lighting_program(self, scene: Scene, lens: Lens = FIGURE) -> tuple[str | Variant, moderngl.Program]:
         """The program that lights `scene` as `lens` asks, with its key: a Variant, compiled now if it is new,
-        or the shading's name for the uniform-driven fallback (`specialised` False). eye_lights:
-        eye_space_lights(scene), where the caller has them already.
+        or the shading's name for the uniform-driven fallback (`specialised` False).
 
         A variant that fails to compile (a bug in the defines' code paths) turns specialisation off, says so
         in `shader_error`, and the fallback draws: the lesson goes on.
         """
         shading: Shading = lens.shading or scene.view.shading
         if self.specialised:
-            variant = variant_for(scene, shading, lens.factor_view, eye_lights, lens.equation, lens.unclamped)
+            variant = variant_for(scene, shading, lens.factor_view, lens.equation, lens.unclamped)
             try:
                 return variant, self.variants.program(variant)
             except moderngl.Error as error:
@@ -404,7 +402,7 @@ class Renderer:
         width, height = framebuffer.size
         self._begin_pass(framebuffer, clear or (*scene.view.background, 1.0))
         view, eye_lights = self._eye_space(scene)
-        key, program = self.lighting_program(scene, lens, eye_lights)
+        key, program = self.lighting_program(scene, lens)
         self.bind_scene(program, scene, width / max(height, 1), lens, view, eye_lights)
         vao, index_count = self._mesh(scene.view.object, scene.view.tessellation, key, scene.vertex_color)
         self._set_faces(scene.faces)
