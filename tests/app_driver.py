@@ -666,7 +666,7 @@ def clipped_area(triangle: np.ndarray, rect: tuple[float, float, float, float]) 
     polygon = [tuple(point) for point in triangle]
     for axis, bound, keep_above in ((0, rect[0], True), (0, rect[2], False), (1, rect[1], True), (1, rect[3], False)):
         clipped = []
-        for a, b in zip(polygon, polygon[1:] + polygon[:1]):
+        for a, b in zip(polygon, polygon[1:] + polygon[:1], strict=True):
             a_in, b_in = ((p[axis] >= bound) == keep_above or p[axis] == bound for p in (a, b))
             if a_in:
                 clipped.append(a)
@@ -676,7 +676,8 @@ def clipped_area(triangle: np.ndarray, rect: tuple[float, float, float, float]) 
         polygon = clipped
         if not polygon:
             return 0.0
-    return abs(sum(x0 * y1 - x1 * y0 for (x0, y0), (x1, y1) in zip(polygon, polygon[1:] + polygon[:1]))) / 2
+    edges = zip(polygon, polygon[1:] + polygon[:1], strict=True)
+    return abs(sum(x0 * y1 - x1 * y0 for (x0, y0), (x1, y1) in edges)) / 2
 
 
 def scenario_picture(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> None:
