@@ -705,6 +705,21 @@ def scenario_picture(ctx: Context, app: LightingLab, out: Path, checks: Checks) 
     checks.check(bool(flags & imgui.WindowFlags_.no_background), "a docked view draws no background")
 
     checks.check(viewport(app).presented, "docked, the renderer put the picture on the framebuffer")
+    ctx.key_press(chord(imgui.Key.tab))  # presenting: the full-window view alone, its picture put directly
+    ctx.mouse_move_to_pos(imgui.ImVec2(1279, 0))  # the cursor is drawn: on the menu bar, clear of the picture
+    settle(ctx, 6)
+    checks.check(viewport(app).presented and app.presenting, "presenting, the picture goes on the framebuffer")
+    shown, texture = picture_on_screen(ctx, app, out, "app-picture-presenting")
+    # ImGui clips a window's content one pixel inside its border, the picture included, as ImGui's image did
+    checks.check(shown.shape == texture.shape and np.array_equal(shown[1:-1, 1:-1], texture[1:-1, 1:-1])
+                 and texture.shape[1] == 1280, f"presenting, the screen shows the whole-window picture exactly "
+                 f"inside the window's clip rectangle: {texture.shape}")
+    ctx.key_press(chord(imgui.Key.tab))
+    settle(ctx, 6)
+    checks.check(app.state.show_panel and not app.presenting and ctx.item_exists(SHININESS)
+                 and app.side_view_shown == "Lighting", "back from presenting, the Lighting tab is in front")
+    checks.check(viewport(app).presented, "docked again, the picture goes on the framebuffer")
+    ctx.mouse_move_to_pos(imgui.ImVec2(1270, 710))
     settings = app.state.document.settings
     for high_contrast in (True, False):  # under the docked views is the window's clear colour: the theme's
         settings.high_contrast = high_contrast

@@ -95,11 +95,12 @@ def test_orbit_zoom_pan_markers_and_the_light_gizmo(tmp_path) -> None:
 
 
 def test_the_picture_reaches_the_screen_exactly_with_no_layers_of_background_under_it(tmp_path) -> None:
-    """Docked, the renderer puts the 3D view's picture on the framebuffer before ImGui draws; floating, ImGui
-    draws it: the same pixels either way. No multisampling, no background layers under the docked views
-    (python -m app.bench: these took half of each frame on llvmpipe), the theme's colour under them."""
+    """Docked, and presenting (Tab), the renderer puts the 3D view's picture on the framebuffer before ImGui
+    draws; floating, ImGui draws it: the same pixels either way. No multisampling, no background layers under
+    the docked views (python -m app.bench: these took half of each frame on llvmpipe), the theme's colour under
+    them; back from presenting, the dock layout and its tab are as they were."""
     outcome = run_scenario("picture", tmp_path / "home", tmp_path)
-    assert len(outcome["checks"]) >= 11
+    assert len(outcome["checks"]) >= 15
 
 
 def test_every_resolution_scale_and_theme_fits_and_is_readable(tmp_path) -> None:

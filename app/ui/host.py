@@ -68,6 +68,8 @@ class LightingLab:
         self.folders_seen: tuple[float, ...] = ()
         self.dock_labels: dict[str, str] = {}  # a view's title → the label its dockable window has now
         self.window_flags: dict[str, int] = {}  # a view's title → its window flags but the background's
+        self.presenting = False  # the docked views are hidden: the full-window 3D view is the only window
+        self.side_view_shown: str | None = None  # the side's view whose tab was in front last (its gui ran)
 
     def call_soon(self, function: Callable[[], object]) -> None:
         """Run `function` at the start of the next frame, on the GUI thread (where GL may be used): for
@@ -145,7 +147,7 @@ class LightingLab:
         params.callbacks.show_menus = lambda: menus.show_menus(self)
         params.callbacks.show_status = self.show_status
         params.callbacks.show_gui = self.show_gui
-        params.callbacks.pre_new_frame = self.clock.start
+        params.callbacks.pre_new_frame = self._pre_new_frame
         params.callbacks.before_imgui_render = self._ui_built
         params.callbacks.before_swap = self._drawn
         params.callbacks.after_swap = self.clock.swapped
@@ -181,9 +183,37 @@ class LightingLab:
         docking.dockable_windows = dockables
         return docking
 
+    def _pre_new_frame(self) -> None:
+        self.clock.start()
+        self._follow_presenting()
+
+    def _follow_presenting(self) -> None:
+        """While the panel is hidden (Tab) the full-window 3D view is the only window: the docked views are
+        hidden (ImGui keeps the dock layout for their return), the empty dock space paints nothing
+        (PassthruCentralNode, an empty central node's only effect) and neither does the status bar, so nothing
+        of ImGui's lies under the full window and its picture goes on the framebuffer directly, as the docked
+        3D view's does. Back from presenting, the side's tab that was in front is in front again."""
+        presenting = not self.state.show_panel
+        if presenting == self.presenting:
+            return
+        runner = hello_imgui.get_runner_params()
+        docking = runner.docking_params
+        for spec in VIEWS:
+            dockable = docking.dockable_window_of_name(self.dock_labels[spec.title])
+            dockable.is_visible = not presenting
+            if not presenting and spec.title == self.side_view_shown:
+                dockable.focus_window_at_next_frame = True
+        passthru = imgui.DockNodeFlags_.passthru_central_node
+        docking.main_dock_space_node_flags = (docking.main_dock_space_node_flags | passthru if presenting
+                                              else docking.main_dock_space_node_flags & ~passthru)
+        runner.imgui_window_params.show_status_bar = not presenting
+        self.presenting = presenting
+
     def _view_gui(self, title: str) -> None:
         if title in self.views:
             self.views[title].gui(self.state)
+            if title != "Viewport":
+                self.side_view_shown = title
         # Docked in the main dock space, a view needs no background: the clear colour under it is the same
         # colour. Floating, it needs one, from its next frame.
         flags = self.window_flags[title] | (imgui.WindowFlags_.no_background if layout.in_dock_space() else 0)
@@ -257,7 +287,7 @@ class LightingLab:
             hello_imgui.request_refresh()  # poll the running file dialog until it answers
         viewport = self.views.get("Viewport")
         if not state.show_panel and isinstance(viewport, Viewport):
-            viewport.full_window(state)
+            viewport.full_window(state, alone=self.presenting)
         if not imgui.is_any_item_active() and not (isinstance(viewport, Viewport) and viewport.gizmo_active):
             state.document.commit_edit()
         if state.exit_requested and self.params is not None:

@@ -116,22 +116,25 @@ class Viewport:
             imgui.text_wrapped(self.renderer.shader_error)
         self.image(state)
 
-    def full_window(self, state: LabState) -> None:
-        """With the panel hidden (Tab), the 3D view alone fills the window: for presenting."""
+    def full_window(self, state: LabState, alone: bool = False) -> None:
+        """With the panel hidden (Tab), the 3D view alone fills the window: for presenting. `alone`: no other
+        window is drawn under it (the host hid the docked views), so it needs no background of its own (the
+        clear colour is the same) and its picture goes on the framebuffer directly (present)."""
         work = imgui.get_main_viewport()
         imgui.set_next_window_pos(work.work_pos)
         imgui.set_next_window_size(work.work_size)
         flags = (imgui.WindowFlags_.no_decoration | imgui.WindowFlags_.no_saved_settings
                  | imgui.WindowFlags_.no_nav_inputs | imgui.WindowFlags_.no_docking
-                 | imgui.WindowFlags_.no_scroll_with_mouse)
+                 | imgui.WindowFlags_.no_scroll_with_mouse | (imgui.WindowFlags_.no_background if alone else 0))
         imgui.push_style_var(imgui.StyleVar_.window_padding, imgui.ImVec2(0, 0))
         if imgui.begin(FULL_WINDOW, None, flags)[0]:
-            self.image(state)
+            self.image(state, direct=alone)
         imgui.end()
         imgui.pop_style_var()
 
-    def image(self, state: LabState) -> None:
-        """The image, the light gizmo, then mouse handling.
+    def image(self, state: LabState, direct: bool | None = None) -> None:
+        """The image, the light gizmo, then mouse handling. direct: whether the picture may go on the
+        framebuffer directly (_place_picture); default: where the window is docked in the dock space.
 
         A drag belongs to the camera only if it started on the image (and not on the gizmo), so a drag
         that starts on a panel slider never turns the camera. The image is a plain image, not a button:
@@ -152,7 +155,7 @@ class Viewport:
             self._read_pin_pixel(state)
         origin = imgui.get_cursor_screen_pos()
         self.image_origin = (origin.x, origin.y)
-        self._place_picture(origin)
+        self._place_picture(origin, in_dock_space() if direct is None else direct)
         self.hovered = imgui.is_item_hovered()
         if lens.show_lights:
             self._light_signs(scene, origin)
@@ -169,14 +172,15 @@ class Viewport:
         if self.hovered and imgui.get_io().key_alt:
             self._probe_tooltip(scene, origin)
 
-    def _place_picture(self, origin: imgui.ImVec2) -> None:
-        """The picture as an item at `origin`: docked in the dock space, a placeholder, and present() puts
-        the picture on the framebuffer there before ImGui draws (nothing of ImGui's is under it there);
-        floating, an ImGui image, drawn in the window's turn among the other windows."""
+    def _place_picture(self, origin: imgui.ImVec2, direct: bool) -> None:
+        """The picture as an item at `origin`. `direct` (docked in the dock space, or the full window with no
+        window under it): a placeholder, and present() puts the picture on the framebuffer there before ImGui
+        draws (nothing of ImGui's is under it there); else an ImGui image, drawn in the window's turn among
+        the other windows."""
         assert self.target is not None
         size = imgui.ImVec2(*self.size)
         self.present_at = None
-        if not in_dock_space():
+        if not direct:
             imgui.image(imgui.ImTextureRef(self.target.texture_id), size,
                         imgui.ImVec2(0, 1), imgui.ImVec2(1, 0))  # GL rows are bottom-up
             return
