@@ -414,20 +414,20 @@ def drag_figures(report: Report) -> None:
                 return
     after: dict[str, Any] = runs[False]  # type: ignore[assignment]
     old: dict[str, Any] = runs[True]  # type: ignore[assignment]
-    alone = float(after["scene_alone"])
-    width, height = after["viewport"]
-    for name in ("slider", "orbit", "slider_every_frame", "orbit_every_frame"):
-        parts, old_frame = after[name]["averages"], float(old[name]["averages"]["frame"])
+    for name in ("slider", "orbit", "slider_every_frame", "orbit_every_frame", "orbit_every_frame_presenting"):
+        drag, old_drag = after[name], old[name]
+        parts, old_frame = drag["averages"], float(old_drag["averages"]["frame"])
         what = "s_rm slider drag" if name.startswith("slider") else "orbit drag"
-        pace = "a move every frame" if name.endswith("every_frame") else "a move every other frame"
-        report.add(Figure(f"in-app frame, {what}, {pace}", parts["frame"],
-                          f"the scene pass alone at {width}×{height}", alone))
+        pace = "a move every frame" if "every_frame" in name else "a move every other frame"
+        width, height = drag["viewport"]
+        report.add(Figure(f"in-app frame, {what}, {pace}{', presenting' if name.endswith('presenting') else ''}",
+                          parts["frame"], f"the scene pass alone at {width}×{height}", float(drag["scene_alone"])))
         report.add(Figure("  against the frame as drawn before", parts["frame"], "before", old_frame))
         for part in ("scene", "ui_build", "ui_draw", "swap"):
             report.add(Figure(f"  of which {part.replace('_', ' ')}", parts[part]))
-        report.note(f"{name}: {after[name]['frames']} frames, {after[name]['scene_frames']} of them with a scene "
-                    f"pass; before: {1000 * old_frame:.1f} ms, {old_frame / float(old['scene_alone']):.2f}× its own "
-                    "scene pass alone")
+        report.note(f"{name}: {drag['frames']} frames, {drag['scene_frames']} of them with a scene pass; before: "
+                    f"{1000 * old_frame:.1f} ms, {old_frame / float(old_drag['scene_alone']):.2f}× its own scene "
+                    "pass alone")
 
 
 def _bench_app(scenario: str, home: Path, cache: Path, before: bool) -> dict[str, dict[str, object]] | None:

@@ -44,7 +44,9 @@ from app.ui.views.viewport import Viewport
 FRAMES = 300  # mouse moves in each drag
 STRETCHES = 5  # the drag's moves in this many stretches, the scene pass alone timed after each
 SCENE_ALONE = 12
-DRAGS = (("slider", False), ("orbit", False), ("slider", True), ("orbit", True))  # (what, a move every frame)
+# (what, a move every frame, presenting: the panel hidden, Tab)
+DRAGS = (("slider", False, False), ("orbit", False, False), ("slider", True, False), ("orbit", True, False),
+         ("orbit", True, True))
 WINDOW = (1280, 720)
 WAIT_SECONDS = 120.0  # for the thumbnails or the warm-up to finish
 
@@ -62,9 +64,7 @@ def drags(ctx: imgui.test_engine.TestContext, app: LightingLab, results: dict[st
     viewport = app.view("Viewport")
     assert isinstance(viewport, Viewport)
     slider = ctx.item_info("//###Lighting/**/" + widget_label("material.shininess", "front")).rect_full
-    alone: list[float] = []
-
-    def scene_alone() -> None:  # the same pass, on the GUI thread, with nothing else in its time
+    def scene_alone(alone: list[float]) -> None:  # the same pass, on the GUI thread, with nothing else in its time
         scene, target = app.state.scene, viewport.target
         assert target is not None
         times = []
@@ -76,12 +76,15 @@ def drags(ctx: imgui.test_engine.TestContext, app: LightingLab, results: dict[st
             times.append(time.perf_counter() - start)
         alone.extend(times[2:])
 
-    starts = {"slider": (imgui.ImVec2(slider.min.x + 10, (slider.min.y + slider.max.y) / 2), 1.0),
-              "orbit": (imgui.ImVec2(viewport.image_origin[0] + viewport.size[0] * 0.5,
-                                     viewport.image_origin[1] + viewport.size[1] * 0.5), 2.0)}
-    for name, every_frame in DRAGS:
-        start, step = starts[name]
+    for name, every_frame, presenting in DRAGS:
+        app.state.show_panel = not presenting
+        ctx.yield_(6)
+        centre = imgui.ImVec2(viewport.image_origin[0] + viewport.size[0] * 0.5,
+                              viewport.image_origin[1] + viewport.size[1] * 0.5)
+        start, step = (imgui.ImVec2(slider.min.x + 10, (slider.min.y + slider.max.y) / 2), 1.0) if name == "slider" \
+            else (centre, 2.0)
         frames: list[dict[str, float]] = []
+        alone: list[float] = []
         ctx.mouse_move_to_pos(start)
         ctx.mouse_down(0)
         x = start.x
@@ -95,21 +98,22 @@ def drags(ctx: imgui.test_engine.TestContext, app: LightingLab, results: dict[st
                 else:  # the Test Engine's own pace: a move every other frame
                     ctx.mouse_move_to_pos(imgui.ImVec2(x, start.y))
             frames.extend(app.clock.frames)
-            app.call_soon(scene_alone)
+            app.call_soon(functools.partial(scene_alone, alone))
             ctx.yield_(2)
         ctx.mouse_up(0)
         ctx.yield_(2)
-        results[name + ("_every_frame" if every_frame else "")] = {
+        key = name + ("_every_frame" if every_frame else "") + ("_presenting" if presenting else "")
+        results[key] = {
             "averages": {part: statistics.fmean(frame[part] for frame in frames) for part in (*PARTS, "frame")},
-            "frames": len(frames), "scene_frames": sum(1 for frame in frames if frame["scene"] > 0)}
-    results["scene_alone"] = statistics.median(alone) if alone else None
-    results["viewport"] = list(viewport.size)
+            "frames": len(frames), "scene_frames": sum(1 for frame in frames if frame["scene"] > 0),
+            "scene_alone": statistics.median(alone), "viewport": list(viewport.size)}
+    app.state.show_panel = True
 
 
 def draw_as_before(app: LightingLab, params: hello_imgui.RunnerParams) -> None:
     """The frame as the app drew it before issue 13's frame work: hello_imgui's 8 samples, the dock space's
     background under the docked views and each view's own, the picture an ImGui image (blended, drawn after
-    the window's background)."""
+    the window's background); presenting, the full window with its background over the docked views."""
     from app.ui import layout
     from app.ui.views import viewport
 
@@ -118,6 +122,7 @@ def draw_as_before(app: LightingLab, params: hello_imgui.RunnerParams) -> None:
     setattr(layout, "in_dock_space", lambda: False)  # noqa: B010 (each module's own name for it)
     setattr(viewport, "in_dock_space", lambda: False)  # noqa: B010
     app.window_flags["Viewport"] |= imgui.WindowFlags_.no_background
+    setattr(app, "_follow_presenting", lambda: None)  # noqa: B010 (presenting drew over the docked views)
 
 
 def frames_until(ctx: imgui.test_engine.TestContext, app: LightingLab, done: Callable[[], bool]) -> list[float]:
