@@ -4,7 +4,7 @@ context, so that Mesa's on-disk shader cache holds them before the app's GL thre
 `python -m app.gpu.precompile [IDLE_SECONDS]` reads one job a line on stdin (JSON: {"id", "preset", "shading",
 "factor_view", "toggles"}) and writes the job's id on stdout when it is done. A job compiles and draws once the
 variant that draws the preset (a thumbnail's), or, with "toggles", every variant one toggle away
-(Renderer.warm). After IDLE_SECONDS (default IDLE_SECONDS) with no job it writes "idle" and goes on waiting:
+(Renderer.warm). After IDLE_SECONDS (default 60) with no job it writes "idle" and goes on waiting:
 the app, if it has no job out, then closes its input and the process ends, its memory (about 120 MiB, most
 of it the GL context) given back; the app starts another when it next needs one. The app, not this process,
 decides, so a job on its way is never lost. The app

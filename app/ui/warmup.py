@@ -108,6 +108,7 @@ class ShaderWarmup:
                 process.stdin.write(line + "\n")
                 process.stdin.flush()
             process.stdin.close()
+            process.wait()  # it ends at the end of its input: reap it
         except (OSError, ValueError):
             self.background = False
 
