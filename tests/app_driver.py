@@ -1728,6 +1728,25 @@ def scenario_code(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> 
     testing.capture(ctx, str(out / "app-code.png"))
 
 
+def scenario_quit_presenting(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> None:
+    """Tab (presenting: the docked views hidden), then the app ends with it still on: the layout is saved."""
+    settle(ctx)
+    ctx.key_press(chord(imgui.Key.tab))
+    settle(ctx, 6)
+    checks.check(app.presenting, "presenting when the app ends")
+
+
+def scenario_after_presenting(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> None:
+    """The next start, after the app ended while presenting: every view is back, docked where it was."""
+    settle(ctx, 8)
+    checks.check(app.state.show_panel and not app.presenting, "the panel is shown")
+    checks.check(viewport(app).presented and 700 < viewport(app).size[0] < 900,
+                 f"the 3D view is docked where it was: {viewport(app).size}")
+    checks.check(ctx.item_exists(SHININESS), "the Lighting view is there with its sliders")
+    testing.capture(ctx, str(out / "app-after-presenting.png"))
+
+
+KEEPS_LAYOUT = {"quit_presenting", "after_presenting"}  # scenarios with the layout file (imgui-layout.ini) on
 SCENARIOS: dict[str, Callable[[Context, LightingLab, Path, Checks], None]] = {
     "pseudo_locale": scenario_pseudo_locale,
     "korean": scenario_korean,
@@ -1749,6 +1768,8 @@ SCENARIOS: dict[str, Callable[[Context, LightingLab, Path, Checks], None]] = {
     "figures": scenario_figures,
     "code": scenario_code,
     "picture": scenario_picture,
+    "quit_presenting": scenario_quit_presenting,
+    "after_presenting": scenario_after_presenting,
 }
 
 
@@ -1757,7 +1778,7 @@ def main(scenario: str, home: Path, out: Path) -> int:
     checks = Checks()
     app = LightingLab(None, home, language="en")  # the scenarios read English labels; i18n ones switch
     params = app.runner_params((1280, 720))
-    params.ini_disable = True
+    params.ini_disable = scenario not in KEEPS_LAYOUT
     # The Test Engine steps frames itself; the app's true idle (tested on the real start-up path in
     # tests/test_app.py) would make it wait for input between its steps.
     params.fps_idling.enable_idling = False

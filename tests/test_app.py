@@ -103,6 +103,14 @@ def test_the_picture_reaches_the_screen_exactly_with_no_layers_of_background_und
     assert len(outcome["checks"]) >= 15
 
 
+def test_ending_the_app_while_presenting_keeps_the_layout(tmp_path) -> None:
+    home = tmp_path / "home"
+    run_scenario("quit_presenting", home, tmp_path / "first")
+    assert (home / "imgui-layout.ini").exists()
+    outcome = run_scenario("after_presenting", home, tmp_path / "second")
+    assert len(outcome["checks"]) >= 4
+
+
 def test_every_resolution_scale_and_theme_fits_and_is_readable(tmp_path) -> None:
     """1280×720, 1600×900 and 1920×1080 × UI scale 1, 1.5, 2 × both themes: every view's items inside it with
     a width, the 3D view at least 40% of the window, WCAG AA contrast, and scale 1 → 2 → 1 as a fresh start."""

@@ -175,6 +175,7 @@ class LightingLab:
             self.dock_labels[spec.title] = spec.label
             dockable = hello_imgui.DockableWindow(spec.label, spec.dock, lambda title=spec.title: self._view_gui(title))
             dockable.can_be_closed = False
+            dockable.remember_is_visible = False  # hidden only while presenting (_follow_presenting), never saved so
             # Never a horizontal scrollbar: the views wrap and stack to their width (app/ui/layout.py).
             self.window_flags[spec.title] = dockable.imgui_window_flags = no_tabbing | (
                 0 if spec.scrolls else imgui.WindowFlags_.no_scrollbar | imgui.WindowFlags_.no_scroll_with_mouse)
@@ -251,6 +252,8 @@ class LightingLab:
         return self.state.document.autosave_error is not None or (bool(seen) and seen != self.folders_seen)
 
     def before_exit(self) -> None:
+        self.state.show_panel = True
+        self._follow_presenting()  # the docked views back before the layout is saved
         if self.waker is not None:
             self.waker.stop()
         if self.warmup is not None:
