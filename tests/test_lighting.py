@@ -270,8 +270,8 @@ PER_VERTEX_TERMS = ["att", "spot", "n_odot_vp", "n_odot_h", "f", "ambient_scale"
 
 @pytest.mark.parametrize("factor_view", [None, "spot"])
 def test_evaluate_in_chunks_equals_evaluate_of_its_parts_exactly(factor_view) -> None:
-    """evaluate works CHUNK_ROWS vertices at a time; no row may depend on how many rows there are or where the
-    chunks fall."""
+    """evaluate works in chunks of at most CHUNK_ROWS vertices; no row may depend on how many rows there are or
+    where the chunks fall."""
     scene = opengl_defaults()
     scene.material.front.specular, scene.material.front.shininess = [1.0, 1.0, 1.0, 1.0], 40.0
     for index, light in enumerate(scene.lights):
@@ -281,7 +281,7 @@ def test_evaluate_in_chunks_equals_evaluate_of_its_parts_exactly(factor_view) ->
     rng = np.random.default_rng(2)
     count = 4 * lighting.CHUNK_ROWS + 3
     V, n = rng.normal(size=(count, 3)), rng.normal(size=(count, 3))
-    whole = lighting.evaluate(scene, V, n, factor_view=factor_view)  # 4 full chunks and 3 rows
+    whole = lighting.evaluate(scene, V, n, factor_view=factor_view)  # 5 chunks
     for split in (count // 2, lighting.CHUNK_ROWS - 1):  # parts of other sizes, chunked elsewhere
         parts = [lighting.evaluate(scene, V[rows], n[rows], factor_view=factor_view)
                  for rows in (slice(0, split), slice(split, count))]

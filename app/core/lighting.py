@@ -48,9 +48,10 @@ FKey = Literal["n_dot_vp", "n_dot_h", "none"]
 SpecularVector = Literal["half", "reflection"]
 
 NO_SPOT = -1.0  # spot_cos_cutoff for c_rli = 180 (no spot), as GLSL 1.20's gl_LightSource[i].spotCosCutoff
-# evaluate lights this many vertices at a time, so that each term's temporaries stay in the CPU's cache; every
-# step is row by row, so the result does not depend on it
-CHUNK_ROWS = 16_384
+# evaluate lights this many vertices at a time, so that each term's temporaries (256 KiB an array) stay in the
+# CPU's cache; every step is row by row, so the result does not depend on it. 32768 rather than 16384: about a
+# tenth less time at 1M × 8 lights on 2 cores (fewer numpy calls; runs that alternate the two)
+CHUNK_ROWS = 32_768
 
 
 @dataclass(frozen=True)
@@ -525,8 +526,8 @@ def evaluate(
     ColorMaterial tracks; default the scene's vertex_color.color at every vertex (evaluate_object gives the
     pattern's).
 
-    More than CHUNK_ROWS vertices are lit CHUNK_ROWS at a time, on every core; the result is the same, bit for
-    bit, as lighting them in one go.
+    More than CHUNK_ROWS vertices are lit in chunks of equal size (at most CHUNK_ROWS), on every core; the result is
+    the same, bit for bit, as lighting them in one go.
     """
     V = np.asarray(positions, dtype=np.float64).reshape(-1, 3)
     normals = np.asarray(normals, dtype=np.float64).reshape(-1, 3)
@@ -561,8 +562,10 @@ def evaluate(
         per_vertex |= {name: [np.empty((count, 3)) for _ in eye_lights] for name in _PRODUCTS}
         emission, global_ambient = np.empty((count, 3)), np.empty((count, 3))
 
+    size = -(-count // -(-count // CHUNK_ROWS))  # chunks of at most CHUNK_ROWS, all alike: the cores share evenly
+
     def fill(start: int) -> LitColors:
-        rows = slice(start, start + CHUNK_ROWS)
+        rows = slice(start, start + size)
         lit = lit_chunk(rows)
         primary[rows], secondary[rows] = lit.primary, lit.secondary
         color[rows] = color_sum(lit.primary, lit.secondary, unclamped)
@@ -575,7 +578,7 @@ def evaluate(
 
     # numpy lets go of the GIL inside each operation, so chunks on other cores run while one thread is in Python
     with ThreadPoolExecutor(max_workers=os.cpu_count() or 1) as pool:
-        *_, lit = pool.map(fill, range(0, count, CHUNK_ROWS))
+        *_, lit = pool.map(fill, range(0, count, size))
     lights = []
     for i, chunk_terms in enumerate(lit.lights):  # untracked, the last chunk's colour products serve for all
         whole: dict[str, Any] = {name: arrays[i] for name, arrays in per_vertex.items()}
