@@ -327,6 +327,8 @@ class LightingLab:
             self.clock.idle_work += browser.thumbnail_seconds
             browser.thumbnail_seconds = 0.0
         self.clock.built()
+        if self.state.show_panel == self.presenting:  # Tab (or View > Panel) this frame: the next one follows it
+            hello_imgui.request_refresh()
         if isinstance(viewport, Viewport):
             viewport.present()  # the 3D view's picture, under what ImGui draws next (part of the UI draw)
 
