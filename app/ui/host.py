@@ -191,7 +191,8 @@ class LightingLab:
     def _follow_presenting(self) -> None:
         """While the panel is hidden (Tab) the full-window 3D view is the only window: the docked views are
         hidden (ImGui keeps the dock layout for their return), the empty dock space paints nothing
-        (PassthruCentralNode, an empty central node's only effect) and neither does the status bar, so nothing
+        (PassthruCentralNode: an empty central node then draws no background) and neither does the status bar
+        (hidden too), so nothing
         of ImGui's lies under the full window and its picture goes on the framebuffer directly, as the docked
         3D view's does. Back from presenting, the side's tab that was in front is in front again."""
         presenting = not self.state.show_panel
