@@ -192,9 +192,9 @@ class LightingLab:
         """While the panel is hidden (Tab) the full-window 3D view is the only window: the docked views are
         hidden (ImGui keeps the dock layout for their return), the empty dock space paints nothing
         (PassthruCentralNode: an empty central node then draws no background) and neither does the status bar
-        (hidden too), so nothing
-        of ImGui's lies under the full window and its picture goes on the framebuffer directly, as the docked
-        3D view's does. Back from presenting, the side's tab that was in front is in front again."""
+        (hidden too), so nothing of ImGui's lies under the full window and its picture goes on the framebuffer
+        directly, as the docked 3D view's does. Back from presenting, the side's tab that was in front is in
+        front again."""
         presenting = not self.state.show_panel
         if presenting == self.presenting:
             return
