@@ -1773,6 +1773,9 @@ SCENARIOS: dict[str, Callable[[Context, LightingLab, Path, Checks], None]] = {
 }
 
 
+FIRST_FRAME_HANG_S = 120.0
+
+
 def main(scenario: str, home: Path, out: Path) -> int:
     started = time.perf_counter()
     checks = Checks()
@@ -1784,8 +1787,9 @@ def main(scenario: str, home: Path, out: Path) -> int:
     params.fps_idling.enable_idling = False
 
     def test(ctx: Context) -> None:
+        # A hang guard, far above normal (about 0.3 s here, more on a loaded machine): speed is app.bench's.
         first_frame = time.perf_counter() - started
-        checks.check(first_frame < 5.0, f"the first frame came {first_frame:.2f} s after start")
+        checks.check(first_frame < FIRST_FRAME_HANG_S, f"no first frame in {first_frame:.0f} s: the start hangs")
         try:
             SCENARIOS[scenario](ctx, app, out, checks)
         except Exception:  # noqa: BLE001 — reported as a failure with its traceback

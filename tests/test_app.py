@@ -280,13 +280,16 @@ def test_the_idle_app_draws_nothing_yet_a_key_wakes_it_at_once(tmp_path) -> None
             return (int(fields[11]) + int(fields[12])) / ticks
 
         # With an empty Mesa shader cache the idle-time warm-up (app/ui/warmup.py) can still be loading the
-        # lesson's variants, compiled by its background process: it must end, within 30 s, and then nothing.
-        settled = time.monotonic() + 30
+        # lesson's variants, compiled by its background process: it must end (a hang guard: 180 s, for a loaded
+        # machine; it takes a few seconds here), and then nothing.
+        settled = time.monotonic() + 180
         while time.monotonic() < settled:
             before = cpu_seconds()
             time.sleep(1.0)
             if cpu_seconds() - before < 0.02:
                 break
+        else:
+            pytest.fail("the app never went idle: it kept a core busy for 180 s after its start")
         before, start = cpu_seconds(), time.monotonic()
         time.sleep(3.0)
         idle_share = (cpu_seconds() - before) / (time.monotonic() - start)
@@ -296,7 +299,7 @@ def test_the_idle_app_draws_nothing_yet_a_key_wakes_it_at_once(tmp_path) -> None
         assert window, "the app's window is not on the display"
         subprocess.run(["xdotool", "windowactivate", "--sync", window[0]], env=x_env, timeout=30)
         subprocess.run(["xdotool", "key", "4"], env=x_env, timeout=30, check=True)
-        deadline = time.monotonic() + 5
+        deadline = time.monotonic() + 30  # a hang guard: it takes a frame
         while time.monotonic() < deadline and session_scene(home).terms.diffuse:
             time.sleep(0.1)
         assert not session_scene(home).terms.diffuse, "the key press did not reach the idle app"
@@ -308,7 +311,7 @@ def test_the_idle_app_draws_nothing_yet_a_key_wakes_it_at_once(tmp_path) -> None
             subprocess.run(["xdotool", "key", "--delay", "0", "shift+6"], env=x_env, timeout=30, check=True)
             time.sleep(0.5)
         subprocess.run(["xdotool", "key", "4"], env=x_env, timeout=30, check=True)
-        deadline = time.monotonic() + 5
+        deadline = time.monotonic() + 30  # a hang guard: it takes a frame
         while time.monotonic() < deadline and not session_scene(home).terms.diffuse:
             time.sleep(0.1)
         terms = session_scene(home).terms

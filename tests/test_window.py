@@ -44,12 +44,22 @@ def test_the_waker_wakes_for_a_signal_at_once_and_for_what_should_wake_asks(monk
     assert not waker.thread.is_alive()
 
 
+def past_the_file_clock(scratch: Path) -> None:
+    """Wait until a file written now gets a later modification time than one written just before: the
+    file system's clock moves in ticks (a few ms, more under load), so a fixed short sleep may not pass one."""
+    probe = scratch / "clock-probe"
+    probe.write_text("")
+    first = probe.stat().st_mtime
+    assert wait_for(lambda: (probe.write_text(""), probe.stat().st_mtime)[1] != first, seconds=30.0)
+    probe.unlink()
+
+
 def test_a_new_preset_in_a_folder_changes_the_signature(tmp_path: Path) -> None:
     (tmp_path / "lessons" / "deep").mkdir(parents=True)
-    before = window.folders_signature([tmp_path])
-    time.sleep(0.02)
+    before = window.folders_signature([tmp_path / "lessons"])
+    past_the_file_clock(tmp_path)
     (tmp_path / "lessons" / "deep" / "new.json").write_text("{}")
-    assert window.folders_signature([tmp_path]) != before
+    assert window.folders_signature([tmp_path / "lessons"]) != before
     assert window.folders_signature([tmp_path / "missing"]) == (-1.0,)
 
 
@@ -62,7 +72,7 @@ def test_the_idle_app_asks_for_a_frame_when_a_preset_folder_changes_or_the_autos
     app = LightingLab(None, tmp_path / "home")
     actions.add_preset_folder(app.state, own)
     assert not app._needs_frame() and not app._needs_frame()  # the first look only learns the folders
-    time.sleep(0.02)
+    past_the_file_clock(tmp_path)
     (own / "new.json").write_text("{}")
     assert app._needs_frame(), "a preset added to the teacher's folder brings a frame (the browser shows it)"
     assert not app._needs_frame()
