@@ -871,7 +871,7 @@ def _departs_from_the_spec(ffgl: FixedFunctionGL, gl: np.ndarray, spec: np.ndarr
 
 def _driver_differs(ffgl: FixedFunctionGL, scene: Scene, position: tuple[float, ...], normal: tuple[float, ...],
                     seen: tuple[float, ...]) -> None:
-    """At one vertex, the driver's lit colour departs from the spec's (evaluate); `seen` as in _departs_from_the_spec."""
+    """At one vertex the driver's lit colour departs from the spec's (evaluate); `seen` as in _departs_from_the_spec."""
     spec = _lit_one(scene, position, normal).color[0]
     gl = ffgl.lit_colors(scene, np.array([position]), np.array([normal]))[0]
     _departs_from_the_spec(ffgl, gl, spec, seen)
