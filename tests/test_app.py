@@ -214,6 +214,45 @@ def test_without_opengl_3_3_the_app_says_so_in_one_line(tmp_path) -> None:
     assert len(lines) == 1 and "OpenGL 3.3" in lines[0] and "Traceback" not in result.stderr, result.stderr
 
 
+def test_the_app_starts_where_nothing_can_be_written_and_ends_cleanly(tmp_path) -> None:
+    """A guest or kiosk account: the config folder cannot be made (here it would be below a regular file, which
+    holds for root too). The window opens, and SIGTERM ends it as Quit does, with nothing written anywhere."""
+    import signal
+    import time
+
+    if not shutil.which("xdotool"):
+        pytest.skip("needs xdotool (apt install xdotool)")
+    (tmp_path / "file").write_text("")
+    pid_file = tmp_path / "app.pid"
+    env = dict(os.environ, LIGHTING_LAB_HOME=str(tmp_path / "file" / "lighting-lab"))
+    launch = (f"import os, sys; open({str(pid_file)!r}, 'w').write(str(os.getpid())); "
+              "os.execv(sys.executable, [sys.executable, '-m', 'app'])")
+    command = [sys.executable, "-c", launch]
+    if not env.get("DISPLAY"):
+        command = ["xvfb-run", "-a", "-s", XVFB_SCREEN, *command]
+    process = subprocess.Popen(command, cwd=REPO, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                               start_new_session=True)
+    try:
+        deadline, window = time.monotonic() + 120, []  # a hang guard: the window is up in about a second
+        while time.monotonic() < deadline and process.poll() is None and not window:
+            time.sleep(0.3)
+            if pid_file.exists() and pid_file.read_text():
+                environ = dict(item.split("=", 1) for item in Path(f"/proc/{pid_file.read_text()}/environ")
+                               .read_bytes().decode().split("\0") if "=" in item)
+                x_env = {**os.environ, **{k: environ[k] for k in ("DISPLAY", "XAUTHORITY") if k in environ}}
+                window = subprocess.run(["xdotool", "search", "--name", "Lighting Lab"], env=x_env,
+                                        capture_output=True, text=True, timeout=30).stdout.split()
+        assert process.poll() is None and window, process.communicate()[1].decode()[-2000:]
+        time.sleep(1.0)  # a few frames
+        os.kill(int(pid_file.read_text()), signal.SIGTERM)
+        _, stderr = process.communicate(timeout=60)
+        assert process.returncode == 0, stderr.decode()[-2000:]
+        assert "could not start" not in stderr.decode() and "Traceback" not in stderr.decode()
+        assert sorted(path.name for path in tmp_path.iterdir()) == ["app.pid", "file"], "nothing else written"
+    finally:
+        stop(process)
+
+
 def test_the_plots_mark_the_pin_and_dragging_the_cutoff_line_is_undoable(tmp_path) -> None:
     outcome = run_scenario("plots", tmp_path / "home", tmp_path)
     assert len(outcome["checks"]) >= 15
@@ -324,3 +363,27 @@ def test_the_code_views_live_numbers_edit_the_scene_undoably_and_copy_copies(tmp
     outcome = run_scenario("code", tmp_path / "home", tmp_path, screen="-screen 0 1920x1080x24 -nolisten tcp")
     assert len(outcome["checks"]) >= 15
     assert (tmp_path / "app-code.png").exists()
+
+
+def test_a_signal_before_the_first_frame_ends_the_app_quietly(tmp_path) -> None:
+    """SIGTERM as the window comes up, before any frame is drawn (a logout at the wrong moment): hello_imgui's
+    exit screenshot then fails an ImGui check, which was reported as an OpenGL problem. It ends as Quit does."""
+    home = tmp_path / "home"
+    code = ("import signal\n"
+            "from pathlib import Path\n"
+            "from app.ui import host\n"
+            f"app = host.LightingLab(None, Path({str(home)!r}))\n"
+            "app.handle_signals()\n"
+            "params = app.runner_params()\n"
+            "started = params.callbacks.post_init\n"
+            "def post_init():\n"
+            "    started()\n"
+            "    app.close_for_signal(signal.SIGTERM)  # what the signal's handler does, before any frame\n"
+            "params.callbacks.post_init = post_init\n"
+            "raise SystemExit(host.run_window(app, params))\n")
+    command = [sys.executable, "-c", code]
+    if not os.environ.get("DISPLAY"):
+        command = ["xvfb-run", "-a", "-s", XVFB_SCREEN, *command]
+    result = subprocess.run(command, cwd=REPO, capture_output=True, text=True, timeout=120)
+    assert result.returncode == 0 and "lighting-lab:" not in result.stderr, result.stderr[-2000:]
+    assert (home / "session.json").is_file(), "the session is saved as Quit saves it"

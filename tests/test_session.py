@@ -704,3 +704,44 @@ def test_save_as_onto_a_read_only_file_asks_too(state: LabState, tmp_path: Path)
     actions.chosen_path(state, str(target))
     assert state.question is not None and "theirs.json is read-only" in state.question.text
     assert presets.load(target).material.front.shininess == 5.0
+
+
+# ---- a home where nothing can be written ----
+
+
+def test_a_home_that_cannot_be_made_starts_with_nothing_saved_and_says_so_once(tmp_path: Path) -> None:
+    """A home whose folder cannot exist (here: below a regular file, which even root cannot make a folder of;
+    a guest account whose home does not exist is the same): one line says nothing will be saved and what to
+    do; the restore finds no files without a note of its own; the autosave writes nothing and never retries."""
+    (tmp_path / "file").write_text("a regular file")
+    document = Document(tmp_path / "file" / "lighting-lab")
+    note = document.check_home()
+    assert note is not None and "Nothing will be saved" in note and "LIGHTING_LAB_HOME" in note, note
+    assert "\n" not in note and document.unwritable_home == note
+    assert document.restore_session() is None, "no second note for files that cannot be there"
+    edit(document, 7.0)
+    assert document.save_session() is False
+    assert document.autosave_error is None, "said once at start, not as a failing autosave retried for ever"
+    assert (tmp_path / "file").read_text() == "a regular file"
+
+
+def test_a_read_only_home_restores_its_session_and_saves_nothing(tmp_path: Path,
+                                                                 monkeypatch: pytest.MonkeyPatch) -> None:
+    """A locked lab account: the home holds last term's session but cannot be written (a read-only file
+    system: EROFS, which holds for root too). The session comes back; nothing in the folder changes."""
+    home = tmp_path / "home"
+    document = restarted(home)
+    edit(document, 9.0)
+    before = {file.name: file.read_bytes() for file in home.iterdir()}
+
+    def read_only(*_args: object, **_kwargs: object) -> object:
+        raise OSError(errno.EROFS, os.strerror(errno.EROFS))
+
+    monkeypatch.setattr(document_module.tempfile, "NamedTemporaryFile", read_only)
+    document = Document(home)
+    assert "Read-only file system" in str(document.check_home())
+    assert document.restore_session() is None
+    assert document.scene.material.front.shininess == 9.0, "the session is restored"
+    edit(document, 10.0)
+    assert {file.name: file.read_bytes() for file in home.iterdir()} == before
+    assert document.autosave_error is None

@@ -78,3 +78,23 @@ def test_the_idle_app_asks_for_a_frame_when_a_preset_folder_changes_or_the_autos
     assert not app._needs_frame()
     app.state.document.autosave_error = "Autosave failed: the disk is full"
     assert app._needs_frame(), "a failed autosave brings frames to retry it"
+
+
+def test_where_nothing_can_be_written_the_app_keeps_its_layout_in_memory_and_says_so(tmp_path: Path) -> None:
+    from app.ui.host import LightingLab
+
+    (tmp_path / "file").write_text("")
+    app = LightingLab(None, tmp_path / "file" / "lighting-lab")
+    assert app.startup_note is not None and "Nothing will be saved" in app.startup_note
+    assert app.runner_params().ini_disable, "hello_imgui would fail making the layout file's folder"
+    assert not LightingLab(None, tmp_path / "home").runner_params().ini_disable
+
+
+def test_each_start_up_failure_is_reported_as_what_it_is() -> None:
+    from app.ui.host import start_failure
+
+    files = start_failure("filesystem error: cannot create directories: Not a directory [/x/.config]")
+    assert "could not be written" in files and "LIGHTING_LAB_HOME" in files and "OpenGL" not in files
+    check = start_failure("IM_ASSERT( g.WithinFrameScope ) --- imgui.cpp:1234")
+    assert "internal check" in check and "OpenGL" not in check
+    assert "OpenGL 3.3" in start_failure("Could not create a window")

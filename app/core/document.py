@@ -14,6 +14,7 @@ import os
 import re
 import stat
 import sys
+import tempfile
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -146,6 +147,7 @@ class Document:
         self._held: set[Path] = set()  # files found unusable that could not be moved aside: never overwritten
         self._retry_at = 0.0  # time.monotonic() after which a failed autosave is tried again
         self._repair = False  # restore_session found something to rewrite in the current format
+        self.unwritable_home: str | None = None  # why nothing can be saved in `home` (check_home); None: it can
 
     # ---- state ----
 
@@ -310,13 +312,34 @@ class Document:
     def settings_file(self) -> Path:
         return self.home / "settings.json"
 
+    def check_home(self) -> str | None:
+        """Whether the session and settings can be saved: the home folder is made if missing, and a file is
+        written in it and removed. Returns None if they can, else one line saying why not and what to do, kept
+        in `unwritable_home`; the app then runs with nothing saved (a read-only home of a locked lab or kiosk
+        account, a home that does not exist) and save_session neither writes nor retries."""
+        try:
+            self.home.mkdir(parents=True, exist_ok=True)
+            with tempfile.NamedTemporaryFile(dir=self.home, prefix=".write-test-"):
+                pass
+        except OSError as error:
+            self.unwritable_home = one_line(_(
+                "Nothing will be saved this session: {folder} cannot be written ({reason}); to keep sessions, "
+                "set LIGHTING_LAB_HOME to a folder you can write").format(
+                folder=self.home, reason=error.strerror or error))
+        else:
+            self.unwritable_home = None
+        return self.unwritable_home
+
     def save_session(self) -> bool:
         """Autosave the session record (scene, file, fingerprint) and the settings: each file in one atomic
         write, and only when its content changed. The user's preset files are never touched.
 
         Returns True when both are on disk. A failure is not fatal: `autosave_error` says so in one line
-        until an autosave succeeds, and commit_edit tries again every AUTOSAVE_RETRY_S seconds.
+        until an autosave succeeds, and commit_edit tries again every AUTOSAVE_RETRY_S seconds. Where
+        check_home found that nothing can be written, nothing is tried (it said so once) and this is False.
         """
+        if self.unwritable_home is not None:
+            return False
         try:
             writes = ((self.session_file, self._session_bytes()), (self.settings_file, self._settings_bytes()))
         except presets.PresetError as error:
@@ -561,7 +584,7 @@ def _read_record(file: Path, limit: int) -> tuple[bytes, dict[str, object]] | No
     Infinity kept apart from numbers); None if there is no file. Raises _Unusable."""
     try:
         data = read_regular_file(file, limit)
-    except FileNotFoundError:
+    except (FileNotFoundError, NotADirectoryError):  # no file; or its folder is a file (check_home says so)
         return None
     except NotARegularFile as error:
         raise _Unusable(_("it is {kind}, not a file").format(kind=error.kind)) from error

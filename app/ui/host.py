@@ -49,7 +49,9 @@ class LightingLab:
         # set before the session is restored, so that what it has to say about a repaired file is in it
         set_language(choose_language(language, document.saved_language(), os.environ))
         self.state = LabState(document)
-        self.startup_note = document.restore_session()
+        unwritable = document.check_home()
+        restored = document.restore_session()
+        self.startup_note = " · ".join(note for note in (unwritable, restored) if note) or None
         set_language(choose_language(language, document.settings.language, os.environ))
         self.startup_preset = preset
         self.renderer = None
@@ -140,6 +142,8 @@ class LightingLab:
         params.fps_idling.fps_idle = IDLE_FPS  # a true idle: the Waker brings the frames that are needed
         params.ini_folder_type = hello_imgui.IniFolderType.absolute_path
         params.ini_filename = str(self.state.document.home / "imgui-layout.ini")
+        # Where nothing can be written, hello_imgui would fail making the file's folder: the layout stays in memory.
+        params.ini_disable = self.state.document.unwritable_home is not None
         params.docking_params = self._docking()
         params.callbacks.load_additional_fonts = window.load_fonts
         params.callbacks.post_init = self.post_init
@@ -242,8 +246,8 @@ class LightingLab:
         self.waker = window.Waker(self._needs_frame, self.close_for_signal)
         if self.startup_preset:
             actions.open_preset(self.state, self.startup_preset)
-        elif self.startup_note:
-            self.state.status = self.startup_note
+        if self.startup_note:  # after the open's own line, which would hide it
+            self.state.status = " · ".join(note for note in (self.state.status, self.startup_note) if note)
 
     def _needs_frame(self) -> bool:
         """Asked by the Waker every 2 s while the app idles: a preset folder changed (the browser shows it),
@@ -400,11 +404,34 @@ def run_app(preset: str | None = None, language: str | None = None) -> int:
         return 1
     app = LightingLab(preset, language=language)
     app.handle_signals()
+    return run_window(app, app.runner_params())
+
+
+def run_window(app: LightingLab, params: hello_imgui.RunnerParams) -> int:
+    """Run the app's window until it closes; the exit status, with a start-up failure said in one line."""
     try:
-        immapp.run(app.runner_params(), add_ons_params=ADD_ONS)
+        immapp.run(params, add_ons_params=ADD_ONS)
     except RuntimeError as error:
-        print(one_line("lighting-lab: " + _("the window could not start ({reason}); it needs OpenGL 3.3 (update "
-                                            "the graphics driver, or try LIBGL_ALWAYS_SOFTWARE=1)").format(
-            reason=error)), file=sys.stderr)
+        if app.state.exit_requested:
+            # A signal before the first frame: hello_imgui's exit screenshot then fails ImGui's check (there is
+            # no frame to read). The app was asked to end and has ended; the session is saved as Quit saves it.
+            app.state.document.commit_edit()
+            app.state.document.save_session()
+            return 0
+        print(one_line("lighting-lab: " + start_failure(str(error))), file=sys.stderr)
         return 1
     return 0
+
+
+def start_failure(reason: str) -> str:
+    """The one line for a runner that failed as it started, saying what failed: a file hello_imgui could not
+    write, one of ImGui's own checks, or else the window and its OpenGL context (check_display has already
+    tried for an OpenGL 3.3 context, so that is rare)."""
+    if "filesystem error" in reason:
+        return _("the window could not start: a file could not be written ({reason}); set LIGHTING_LAB_HOME to "
+                 "a folder you can write").format(reason=reason)
+    if "IM_ASSERT" in reason or "Assert" in reason:
+        return _("the window could not start: an internal check of the user interface failed ({reason}); "
+                 "please report it").format(reason=reason)
+    return _("the window could not start ({reason}); it needs OpenGL 3.3 (update the graphics driver, or try "
+             "LIBGL_ALWAYS_SOFTWARE=1)").format(reason=reason)
