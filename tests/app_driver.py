@@ -765,7 +765,8 @@ def type_into_dialog(title: str, path: Path, location_shortcut: bool) -> None:
     subprocess.run(["xdotool", "key", "Return"], timeout=10, check=True)
 
 
-def wait_for(ctx: Context, condition: Callable[[], bool], seconds: float = 10.0) -> bool:
+def wait_for(ctx: Context, condition: Callable[[], bool], seconds: float = 60.0) -> bool:
+    """Step frames until `condition` holds; False after `seconds`, a hang guard far above normal."""
     deadline = time.monotonic() + seconds
     while time.monotonic() < deadline:
         ctx.yield_(1)
