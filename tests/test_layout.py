@@ -61,6 +61,18 @@ def test_the_rule_catches_grey_on_white(imgui_context) -> None:
     assert any(line.startswith("text_disabled on window_bg") for line in theme.low_contrast_pairs())
 
 
+@pytest.mark.parametrize("high_contrast", [False, True], ids=["dark", "high contrast"])
+def test_the_rule_checks_the_text_over_a_sliders_handle(imgui_context, high_contrast: bool) -> None:
+    theme.apply_colours(high_contrast)
+    style = imgui.get_style()
+    text = style.color_(imgui.Col_.text)
+    style.set_color_(imgui.Col_.slider_grab_active, imgui.ImVec4(text.x, text.y, text.z, 1.0))  # 1:1 while dragging
+    assert any(line.startswith("text on slider_grab_active") for line in theme.low_contrast_pairs())
+    frame = style.color_(imgui.Col_.frame_bg)
+    style.set_color_(imgui.Col_.slider_grab, imgui.ImVec4(frame.x, frame.y, frame.z, 1.0))  # a handle not seen
+    assert any(line.startswith("slider_grab on frame_bg") for line in theme.low_contrast_pairs())
+
+
 def test_the_frame_clock_splits_each_frame_into_its_parts(monkeypatch) -> None:
     from app.ui import frame_clock
 

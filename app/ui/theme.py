@@ -105,6 +105,7 @@ HIGH_CONTRAST = Palette(
 # ImGui style colours set over each hello_imgui base theme: every window opaque (so what is under a text is
 # known and the contrast rule can be checked), dim text dark enough (or light enough) to be read.
 _DARK_STYLE: dict[str, Rgba] = {
+    "text": (1.0, 1.0, 1.0, 1.0),  # white, so a slider's value reads over its handle as over its frame
     "window_bg": (0.14, 0.14, 0.15, 1.0),
     "popup_bg": (0.11, 0.11, 0.12, 1.0),
     "text_disabled": (0.66, 0.66, 0.68, 1.0),
@@ -112,8 +113,11 @@ _DARK_STYLE: dict[str, Rgba] = {
     "header_hovered": (0.22, 0.28, 0.41, 1.0),
     "header_active": (0.20, 0.25, 0.37, 1.0),
     "button": (0.26, 0.27, 0.29, 1.0),
-    "frame_bg_hovered": (0.22, 0.28, 0.41, 1.0),
-    "frame_bg_active": (0.20, 0.25, 0.37, 1.0),
+    "frame_bg": (0.10, 0.10, 0.11, 1.0),  # frames darker than the window, the handle lighter than both
+    "frame_bg_hovered": (0.12, 0.16, 0.26, 1.0),
+    "frame_bg_active": (0.12, 0.15, 0.25, 1.0),
+    "slider_grab": (0.45, 0.45, 0.45, 1.0),
+    "slider_grab_active": (0.27, 0.44, 0.78, 1.0),
     "tab_selected": (0.16, 0.29, 0.54, 1.0),
     "tab_hovered": (0.2, 0.33, 0.6, 1.0),
     "table_row_bg_alt": (0.18, 0.18, 0.19, 1.0),
@@ -127,7 +131,7 @@ _HIGH_CONTRAST_STYLE: dict[str, Rgba] = {
     "border": (0.0, 0.0, 0.0, 1.0),
     "frame_bg": (0.96, 0.96, 0.96, 1.0),
     "frame_bg_hovered": (0.82, 0.9, 1.0, 1.0),
-    "frame_bg_active": (0.72, 0.84, 1.0, 1.0),
+    "frame_bg_active": (0.78, 0.88, 1.0, 1.0),
     "button": (0.85, 0.85, 0.85, 1.0),
     "button_hovered": (0.75, 0.86, 1.0, 1.0),
     "button_active": (0.65, 0.8, 1.0, 1.0),
@@ -135,8 +139,8 @@ _HIGH_CONTRAST_STYLE: dict[str, Rgba] = {
     "header_hovered": (0.75, 0.86, 1.0, 1.0),
     "header_active": (0.65, 0.8, 1.0, 1.0),
     "check_mark": (0.0, 0.0, 0.0, 1.0),
-    "slider_grab": (0.25, 0.25, 0.25, 1.0),
-    "slider_grab_active": (0.0, 0.0, 0.0, 1.0),
+    "slider_grab": (0.5, 0.5, 0.5, 1.0),  # mid grey: black text over it 4.5:1, and 3:1 against its frame
+    "slider_grab_active": (0.2, 0.45, 0.9, 1.0),
     "separator": (0.3, 0.3, 0.3, 1.0),
     "table_row_bg_alt": (0.94, 0.94, 0.94, 1.0),
     "table_header_bg": (0.82, 0.82, 0.84, 1.0),
@@ -157,11 +161,17 @@ _HIGH_CONTRAST_STYLE: dict[str, Rgba] = {
 }
 BASE_THEMES = {False: hello_imgui.ImGuiTheme_.darcula_darker, True: hello_imgui.ImGuiTheme_.white_is_white}
 
+# A slider's handle against the frame it slides in, in each state (WCAG 1.4.11: a component's parts 3:1).
+HANDLE_ON = (("slider_grab", "frame_bg"), ("slider_grab", "frame_bg_hovered"),
+             ("slider_grab_active", "frame_bg_active"))
+
 # The backgrounds each kind of text is drawn on in this app: the contrast test checks every pair.
 TEXT_ON = {
-    "text": ("window_bg", "popup_bg", "menu_bar_bg", "frame_bg", "frame_bg_hovered", "button", "button_hovered",
-             "header", "header_hovered", "table_row_bg_alt", "table_header_bg", "tab", "tab_selected",
-             "tab_dimmed_selected", "tab_hovered", "title_bg_active"),
+    "text": ("window_bg", "popup_bg", "menu_bar_bg", "frame_bg", "frame_bg_hovered", "frame_bg_active", "button",
+             "button_hovered", "button_active", "header", "header_hovered", "header_active", "table_row_bg_alt",
+             "table_header_bg", "tab", "tab_selected", "tab_dimmed", "tab_dimmed_selected", "tab_hovered", "title_bg",
+             "title_bg_active", "text_selected_bg",
+             "slider_grab", "slider_grab_active"),  # a slider's value is drawn over its handle, dragged or not
     "text_disabled": ("window_bg", "popup_bg", "menu_bar_bg", "table_row_bg_alt", "frame_bg"),
 }
 
@@ -212,6 +222,8 @@ def low_contrast_pairs() -> list[str]:
         for background in backgrounds:
             check(f"{text} on {background}", style_colour(text), over(style_colour(background), window),
                   TEXT_CONTRAST)
+    for handle, frame in HANDLE_ON:
+        check(f"{handle} on {frame}", style_colour(handle), over(style_colour(frame), window), GRAPHIC_CONTRAST)
     colours = palette()
     check("note on window_bg", colours.note, window, TEXT_CONTRAST)
     check("error on window_bg", colours.error, window, TEXT_CONTRAST)
