@@ -31,7 +31,7 @@ from app.ui.dialogs import TITLES
 from app.ui.host import ADD_ONS, LightingLab
 from app.ui.layout import widget_label
 from app.ui.views.browser import PresetBrowser
-from app.ui.views.code import TEXT_CHILD
+from app.ui.views.code import TEXT_CHILD, CodeView
 from app.ui.views.viewport import Viewport
 
 Context = imgui.test_engine.TestContext
@@ -108,6 +108,12 @@ def image_position(app: LightingLab, point_world: np.ndarray) -> tuple[float, fl
 def viewport(app: LightingLab) -> Viewport:
     view = app.view("Viewport")
     assert isinstance(view, Viewport)
+    return view
+
+
+def code_view(app: LightingLab) -> CodeView:
+    view = app.view("Code")
+    assert isinstance(view, CodeView)
     return view
 
 
@@ -1041,6 +1047,7 @@ def scenario_markers(ctx: Context, app: LightingLab, out: Path, checks: Checks) 
 LAYOUT_SIZES = ((1280, 720), (1600, 900), (1920, 1080))
 LAYOUT_SCALES = (1.0, 1.5, 2.0)
 SIDE_VIEWS = ("Lighting", "Presets", "Probe", "Plots", "Code")
+MIN_CODE_LINES = 6  # the Code view shows at least this many lines of code at every size and scale
 MIN_VIEWPORT_SHARE = 0.40
 
 
@@ -1139,6 +1146,9 @@ def scenario_layout(ctx: Context, app: LightingLab, out: Path, checks: Checks) -
                     problems = overflowing_items(ctx, title) + overflowing_items(ctx, "Viewport")
                     checks.check(not problems, f"{setup}, {title} in front: every item inside its view " + "; ".join(
                         dict.fromkeys(problems)))
+                    if title == "Code":
+                        shown = code_view(app).lines_shown
+                        checks.check(shown >= MIN_CODE_LINES, f"{setup}: the Code view shows {shown} lines of code")
                     if shots:
                         testing.capture(ctx, str(out / f"layout-{width}x{height}-{scale:g}x-{title}-"
                                                  f"{'contrast' if high_contrast else 'dark'}.png"))
@@ -1632,7 +1642,6 @@ def scenario_code(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> 
     import glfw
 
     from app.core import export_c, export_glsl
-    from app.ui.views.code import CodeView
 
     scene = opengl_defaults()
     scene.material.front.specular, scene.material.front.shininess = [0.6, 0.6, 0.6, 1.0], 20.0

@@ -57,6 +57,7 @@ class CodeView:
         self.note: str | None = None  # why the last edit was refused
         self.regenerations = 0  # how often code was made, C and GLSL together (tests check the cache)
         self._active = ""  # the live number that was active last frame: drawn with a background while typed
+        self.lines_shown = 0  # how many lines of code the region last drawn had room for (tests check the layout)
 
     def c_code(self, scene: Scene) -> Code:
         if self._c is None or self._c[0] != scene:
@@ -88,18 +89,19 @@ class CodeView:
     def _c_tab(self, state: LabState) -> None:
         code = self.c_code(state.scene)
         self._copy_button(state, "c", code.text, _("The C calls are on the clipboard"))
-        wrapped(_("glLight, glMaterial and glLightModel calls for what differs from GL's defaults. Drag an underlined "
-                  "number sideways (or Ctrl+click it and type) to change the scene: one undo step, and the picture "
-                  "and the code follow. Plain numbers are derived. The code does not wrap: scroll it sideways."),
-                disabled=True)
+        self._about("c", _("glLight, glMaterial and glLightModel calls for what differs from GL's defaults. Drag an "
+                           "underlined number sideways (or Ctrl+click it and type) to change the scene: one undo "
+                           "step, and the picture and the code follow. Plain numbers are derived. The code does not "
+                           "wrap: scroll it sideways."))
         if self.note is not None:
             wrapped(_("Refused: {why}").format(why=self.note), theme.vec4(theme.palette().note))
         self._code_region("c", code, state)
 
     def _glsl_tab(self, state: LabState) -> None:
         vertex, fragment = self.glsl_code(state.scene)
-        wrapped(_("A GLSL 330 pair that computes this state's lighting per fragment, specialised to it: every value "
-                  "a constant, the camera folded in (aspect 800×600, as lighting-lab export --glsl)."), disabled=True)
+        self._about("glsl", _("A GLSL 330 pair that computes this state's lighting per fragment, specialised to "
+                              "it: every value a constant, the camera folded in (aspect 800×600, as lighting-lab "
+                              "export --glsl)."))
         if not imgui.begin_tab_bar("code.shaders"):
             return
         for which, title, code in (("vertex", _("vertex shader"), vertex), ("fragment", _("fragment shader"),
@@ -109,6 +111,13 @@ class CodeView:
                 self._code_region(which, code, state)
                 imgui.end_tab_item()
         imgui.end_tab_bar()
+
+    @staticmethod
+    def _about(which: str, text: str) -> None:
+        """What the tab shows and how to use it, under a node that starts closed, so the code keeps the height."""
+        if imgui.tree_node(tr_id("About this code", f"code.about_{which}")):
+            wrapped(text, disabled=True)
+            imgui.tree_pop()
 
     def _copy_button(self, state: LabState, which: str, text: str, status: str) -> None:
         if imgui.button(copy_label(which)):
@@ -123,6 +132,7 @@ class CodeView:
         colours = theme.palette().code
         imgui.push_font(window.code_font(), 0.0)  # monospaced, at the UI's size
         imgui.push_style_var(imgui.StyleVar_.item_spacing, imgui.ImVec2(0.0, imgui.get_style().item_spacing.y))
+        self.lines_shown = int(imgui.get_content_region_avail().y // imgui.get_text_line_height_with_spacing())
         clipper = imgui.ListClipper()
         clipper.begin(len(code.lines), imgui.get_text_line_height_with_spacing())
         active = ""
