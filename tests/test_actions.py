@@ -189,3 +189,44 @@ def test_the_session_remembers_that_the_scene_is_a_lessons_copy(tmp_path: Path) 
     restored = Document(tmp_path / "home")
     restored.restore_session()
     assert restored.lesson and restored.dirty and not restored.replaces_work and restored.notes == []
+
+
+def test_reset_to_defaults_from_a_lesson_makes_an_untitled_scene_that_asks(state: LabState, tmp_path: Path) -> None:
+    actions.open_preset(state, lesson("05"), shipped=True)
+    actions.reset_to_defaults(state)
+    assert state.document.path is None and not state.document.lesson and not state.document.dirty
+    for light in state.scene.lights:  # eight lights configured on the defaults: the user's own work
+        light.enabled, light.diffuse = True, [0.2, 0.4, 0.6, 1.0]
+    state.document.commit_edit()
+    actions.open_guarded(state, lesson("06"), shipped=True)
+    assert state.question is not None and state.scene.lights[7].enabled
+    actions.answer(state, "cancel")
+    restored = Document(tmp_path / "home")  # the session keeps it the user's own: still asks after a restart
+    restored.restore_session()
+    assert not restored.lesson and restored.replaces_work
+
+
+def test_reset_from_a_file_leaves_the_file_alone_and_undo_brings_it_back(state: LabState, tmp_path: Path) -> None:
+    first = a_preset(tmp_path, "first")
+    actions.open_preset(state, first)
+    edit(state)
+    actions.reset_to_defaults(state)
+    assert state.document.path is None and state.scene == opengl_defaults()
+    actions.save(state)
+    assert state.wants_path == "save" and presets.load(first).name == "first"  # Save asks for a new file
+    actions.undo(state)
+    assert state.document.path == first.resolve() and state.scene.material.front.shininess == 77.0
+
+
+def test_the_status_line_follows_undo_redo_and_reset(state: LabState, tmp_path: Path) -> None:
+    actions.open_preset(state, a_preset(tmp_path, "first"))
+    assert state.status.startswith("Opened first.json")
+    edit(state)
+    actions.undo(state)
+    assert "Opened" not in state.status and state.status.startswith("Undone: first.json")
+    actions.redo(state)
+    assert state.status.startswith("Redone: first.json")
+    actions.reset_to_defaults(state)
+    assert state.status.startswith("Reset to OpenGL defaults")
+    actions.redo(state)
+    assert state.status == "Nothing to redo"

@@ -179,16 +179,26 @@ def remove_preset_folder(state: LabState, folder: Path) -> None:
 
 
 def undo(state: LabState) -> None:
-    state.document.undo()
+    """Edit > Undo; the status line says what happened, so a message about the scene before does not stay."""
+    if state.document.undo():
+        state.status = one_line(_("Undone: {name} (Edit > Redo does it again)").format(name=state.document.name))
+    else:
+        state.status = _("Nothing to undo")
 
 
 def redo(state: LabState) -> None:
-    state.document.redo()
+    if state.document.redo():
+        state.status = one_line(_("Redone: {name}").format(name=state.document.name))
+    else:
+        state.status = _("Nothing to redo")
 
 
 def reset_to_defaults(state: LabState) -> None:
-    """GL's initial state with GL_LIGHT0 on; one undo step, so nothing is lost and nothing is asked."""
+    """GL's initial state with GL_LIGHT0 on, as a new untitled scene; one undo step, so nothing is lost and
+    nothing is asked."""
     state.document.reset_to_defaults()
+    state.switches.forget()
+    state.status = _("Reset to OpenGL defaults, untitled (Edit > Undo brings back the scene before)")
 
 
 def apply_term_shortcut(state: LabState, shortcut: term_switches.Shortcut) -> None:

@@ -170,9 +170,13 @@ class Document:
         return self.dirty and not self.lesson and not self.only_view_changed
 
     @property
+    def name(self) -> str:
+        """The scene's file name, else its preset name (a lesson's translated), else "untitled"."""
+        return self.path.name if self.path else (lesson_text(self.scene.name) if self.scene.name else _("untitled"))
+
+    @property
     def title(self) -> str:
-        name = self.path.name if self.path else (lesson_text(self.scene.name) if self.scene.name else _("untitled"))
-        return f"{name}{' *' if self.dirty else ''} — Lighting Lab"
+        return f"{self.name}{' *' if self.dirty else ''} — Lighting Lab"
 
     # ---- editing ----
 
@@ -298,7 +302,11 @@ class Document:
             return True
 
     def reset_to_defaults(self) -> None:
-        self.replace_scene(opengl_defaults())
+        """GL's initial state as a new untitled scene of the user's own (not a lesson's copy, not the file it
+        came from), so the unsaved-changes question guards what is built on it; one undo step brings back the
+        scene before, with its file."""
+        self._adopt(opengl_defaults(), None, None, lesson=False)
+        self.save_session()
 
     # ---- session: the scene and settings survive closing and crashes ----
 
