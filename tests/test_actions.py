@@ -230,3 +230,19 @@ def test_the_status_line_follows_undo_redo_and_reset(state: LabState, tmp_path: 
     assert state.status.startswith("Reset to OpenGL defaults")
     actions.redo(state)
     assert state.status == "Nothing to redo"
+
+
+@pytest.mark.parametrize("bad", ["broken", "missing", "folder"])
+def test_a_drop_or_recent_that_cannot_be_read_says_why_and_asks_nothing(state: LabState, tmp_path: Path,
+                                                                      bad: str) -> None:
+    path = tmp_path / f"{bad}.json"
+    if bad == "broken":
+        path.write_text('{"format": "lighting-lab-preset", "version": 1, "material": {"front": {"shininess": 300}}}')
+    elif bad == "folder":
+        path.mkdir()
+    edit(state)  # unsaved work: a readable file would ask first
+    actions.open_guarded(state, path)
+    assert state.question is None and state.error is not None and "\n" not in state.error
+    assert state.status.startswith("Not opened") and state.scene.material.front.shininess == 77.0
+    actions.open_guarded(state, a_preset(tmp_path, "good"))
+    assert state.question is not None, "a file that can be read still asks"

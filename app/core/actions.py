@@ -28,7 +28,15 @@ def open_preset(state: LabState, path: str | os.PathLike[str], shipped: bool = F
 
 
 def open_guarded(state: LabState, path: str | os.PathLike[str], shipped: bool = False) -> None:
-    """Open a preset, after asking if unsaved changes would be lost (a click in the browser, a drop)."""
+    """Open a preset, after asking if unsaved changes would be lost (a click in the browser, a drop, Recent).
+    The file is read first: one that cannot be opened gives its one-line error and no question."""
+    if state.document.replaces_work:
+        try:
+            presets.load(path)
+        except presets.PresetError as error:
+            state.error = str(error)
+            state.status = f"{_('Not opened')}: {error}"
+            return
     guard(state, lambda: open_preset(state, path, shipped))
 
 
