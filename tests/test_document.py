@@ -116,3 +116,15 @@ def test_saving_the_session_never_touches_the_users_files(tmp_path) -> None:
     document.commit_edit()
     assert target.read_bytes() == original
     assert json.loads((home / "session.json").read_text())["scene"]["material"]["front"]["shininess"] == 5.0
+
+
+def test_save_as_suggests_the_files_name_or_the_scenes_name_as_a_file_name(tmp_path) -> None:
+    document = Document(tmp_path / "home")
+    document.scene.name = ""
+    assert document.suggested_file_name == "scene.json"
+    document.scene.name = "5 · Highlight size: shininess 100"
+    assert document.suggested_file_name == "5-highlight-size-shininess-100.json"
+    document.scene.name = "../../etc/passwd"  # never a path
+    assert document.suggested_file_name == "etc-passwd.json"
+    document.save(tmp_path / "mine.json")
+    assert document.suggested_file_name == "mine.json"

@@ -26,6 +26,7 @@ from app.core.i18n import LANGUAGES, N_, _, lesson_text
 from app.core.model import Scene, check_range, opengl_defaults
 
 MAX_UNDO = 200
+MAX_SLUG = 64  # characters of a name made into a file name
 MAX_RECENT = 10
 UI_SCALE_RANGE = (0.5, 4.0)  # settings.json's ui_scale; the View > UI scale menu offers steps inside it
 AUTOSAVE_RETRY_S = 5.0  # while the autosave fails, commit_edit tries again this often
@@ -173,6 +174,15 @@ class Document:
     def name(self) -> str:
         """The scene's file name, else its preset name (a lesson's translated), else "untitled"."""
         return self.path.name if self.path else (lesson_text(self.scene.name) if self.scene.name else _("untitled"))
+
+    @property
+    def suggested_file_name(self) -> str:
+        """What Save As offers: the scene's file name, else its name as a file name ("5 · Highlight size:
+        shininess 100" → "5-highlight-size-shininess-100.json"), else "scene.json"."""
+        if self.path is not None:
+            return self.path.name
+        slug = re.sub(r"[\W_]+", "-", lesson_text(self.scene.name).casefold()).strip("-")[:MAX_SLUG]
+        return f"{slug.rstrip('-') or 'scene'}.json"
 
     @property
     def title(self) -> str:

@@ -73,7 +73,8 @@ class Dialogs:
         kind = state.wants_path
         assert kind is not None
         self.asked = kind
-        default = str(state.document.path or Path.cwd() / "scene.json")
+        document = state.document
+        default = str(document.path or Path.cwd() / document.suggested_file_name)
         if not native_dialogs_available():
             self.path_text = str(Path.home()) if kind == "folder" else default
         elif kind in ("open", "compare"):
