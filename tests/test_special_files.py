@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import math
 import os
+import re
 import socket
 import subprocess
 import sys
@@ -398,3 +399,22 @@ def test_the_display_error_carries_glfws_reason() -> None:
     lines = result.stdout.strip().splitlines()
     assert len(lines) == 1, result.stdout
     assert lines[0].startswith("GLFW could not open the display (") and ":4999" in lines[0], lines[0]
+
+
+def test_the_presets_menu_names_each_lesson_by_its_translated_title_before_the_browser_read_it() -> None:
+    from app.core import i18n
+    from app.core.resources import presets_dir
+    from app.ui.views.browser import PresetBrowser, Source
+
+    browser = PresetBrowser(NoGL())  # type: ignore[arg-type]
+    browser.rescan([Source("Shipped presets", presets_dir(), True)])  # listed, none read yet
+    lessons = browser.groups[presets_dir()]["lessons"]
+    assert not browser.read_now(lessons, math.inf)
+    i18n.set_language("ko")
+    try:
+        titles = [browser.title(path) for path in lessons]
+    finally:
+        i18n.set_language("en")
+    assert titles[5] == "6 · 로컬 뷰어 꺼짐" and lessons[5].stem == "06-infinite-viewer"
+    assert all(re.search("[가-힣]", title) for title in titles), titles  # every one translated, no file name
+    assert not browser.unread or not set(browser.unread) & set(lessons), "read once, not again frame by frame"

@@ -8,17 +8,19 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
-from imgui_bundle import imgui
+from imgui_bundle import hello_imgui, imgui
 
 from app.core import actions
 from app.core.files import one_line
-from app.core.i18n import LANGUAGES, lesson_text, tr_id
+from app.core.i18n import LANGUAGES, tr_id
 from app.ui import commands, window
 from app.ui.views import figure_modes
 from app.ui.views.browser import PresetBrowser, group_title, preset_sources
 
 if TYPE_CHECKING:
     from app.ui.host import LightingLab
+
+MENU_READ_SECONDS = 0.05  # presets an open menu reads in a frame: a lessons folder at once, 2000 files in turns
 
 
 def show_menus(app: LightingLab) -> None:
@@ -62,16 +64,19 @@ def presets_menu(app: LightingLab) -> None:
     browser = app.views.get("Presets")
     if not isinstance(browser, PresetBrowser):
         return
-    for index, source in enumerate(preset_sources(app.state)):
+    sources = preset_sources(app.state)
+    if set(browser.groups) != {source.folder for source in sources}:
+        browser.rescan(sources)  # the Presets view has not been shown yet
+    for index, source in enumerate(sources):
         if index > 0 and not imgui.begin_menu(f"{source.text}###source{index}"):
             continue
         for group, paths in browser.groups.get(source.folder, {}).items():
             if group and not imgui.begin_menu(f"{group_title(group)}###{group.replace('/', '_')}"):
                 continue
+            if browser.read_now(paths, MENU_READ_SECONDS):  # the open menu's presets, named at once
+                hello_imgui.request_refresh()
             for path in paths:
-                entry = browser.entries.get(path)
-                label = lesson_text(entry.name) if entry is not None else path.stem
-                if imgui.menu_item(f"{label}###{path}", "", False)[0]:
+                if imgui.menu_item(f"{browser.title(path)}###{path}", "", False)[0]:
                     actions.open_guarded(app.state, path, source.shipped)
             if group:
                 imgui.end_menu()

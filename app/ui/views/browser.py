@@ -176,6 +176,25 @@ class PresetBrowser:
                 break
         return bool(self.unread)
 
+    def read_now(self, paths: list[Path], seconds: float = READ_SECONDS_PER_FRAME) -> bool:
+        """Read the presets of `paths` not read yet, for about `seconds` (one at least), before the rest: what a
+        menu shows. Returns True if some of them are still unread."""
+        deadline = time.perf_counter() + seconds
+        wanted = [path for path in paths if path not in self.entries]
+        for path in wanted:
+            self._refresh(path)
+            if time.perf_counter() >= deadline:
+                break
+        if wanted:
+            self.unread = deque(path for path in self.unread if path not in self.entries)
+        return any(path not in self.entries for path in paths)
+
+    def title(self, path: Path) -> str:
+        """What a preset is called in the browser and the menus: its name (a shipped lesson's translated), else
+        its file's name while it is not read yet."""
+        entry = self.entries.get(path)
+        return lesson_text(entry.name) if entry is not None else path.stem
+
     def render_pending(self, size: tuple[int, int], seconds: float = THUMBNAIL_SECONDS_PER_FRAME,
                        most: int | None = None) -> bool:
         """Draw missing thumbnails for about `seconds` (one at least, `most` at most), in the order shown. A thumbnail
