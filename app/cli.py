@@ -39,6 +39,7 @@ EXIT_BAD_INPUT = 2
 EXIT_NO_GL = 1
 EXIT_OFF_THE_OBJECT = 1
 MAX_IMAGE_SIDE = 16384
+EXPORT_SIZE = (800, 600)  # export --c's window and --glsl's aspect without --size, as render's picture
 
 
 class _OneLineParser(argparse.ArgumentParser):
@@ -75,11 +76,25 @@ def _output_problem(output: Path) -> str | None:
     return None
 
 
+def _png_name_problem(output: Path) -> str | None:
+    """Why `render -o OUTPUT` refuses the name: the picture is a PNG, so the name ends in .png."""
+    if output.suffix.lower() == ".png":
+        return None
+    return _("'{name}' does not end in .png, but the picture is written as a PNG; give a name such as "
+             "{stem}.png").format(name=output.name, stem=output.stem or "out")
+
+
+def _integer(text: str) -> int | None:
+    """A whole number with an optional minus sign ("-5"), else None."""
+    return int(text) if text.removeprefix("-").isdigit() else None
+
+
 def _image_size(text: str) -> tuple[int, int]:
-    width, sep, height = text.lower().partition("x")
-    if not sep or not width.isdigit() or not height.isdigit():
+    width_text, sep, height_text = text.lower().partition("x")
+    width, height = _integer(width_text), _integer(height_text)
+    if not sep or width is None or height is None:
         raise argparse.ArgumentTypeError(_("size '{text}' is not WIDTHxHEIGHT, e.g. 800x600").format(text=text))
-    size = int(width), int(height)
+    size = width, height
     if not all(1 <= side <= MAX_IMAGE_SIDE for side in size):
         raise argparse.ArgumentTypeError(_("size '{text}': each side must be 1–{largest} pixels").format(
             text=text, largest=MAX_IMAGE_SIDE))
@@ -87,11 +102,30 @@ def _image_size(text: str) -> tuple[int, int]:
 
 
 def _pixel(text: str) -> tuple[int, int]:
-    x, sep, y = text.replace(" ", "").partition(",")
-    if not sep or not x.isdigit() or not y.isdigit():
+    x_text, sep, y_text = text.replace(" ", "").partition(",")
+    x, y = _integer(x_text), _integer(y_text)
+    if not sep or x is None or y is None:
         raise argparse.ArgumentTypeError(
             _("pixel '{text}' is not X,Y (X right, Y down from the top-left), e.g. 400,300").format(text=text))
-    return int(x), int(y)
+    if x < 0 or y < 0:
+        raise argparse.ArgumentTypeError(_("pixel '{text}': X and Y count from 0 at the top-left pixel, so neither "
+                                           "is negative; e.g. 0,0 or 400,300").format(text=text))
+    return x, y
+
+
+DASHED_VALUES = ("--size", "--pixel")  # options whose value may start with "-" ("-1,5"), which argparse would
+# take for an option ("expected one argument"): the value is kept, and its check says what is wrong with it
+
+
+def _dashed_values(argv: Sequence[str]) -> list[str]:
+    """argv with `--pixel -1,5` as `--pixel=-1,5`, so that the value reaches its own check."""
+    joined: list[str] = []
+    for arg in argv:
+        if joined and joined[-1] in DASHED_VALUES and arg[:1] == "-" and arg[1:2].isdigit():
+            joined[-1] = f"{joined[-1]}={arg}"
+        else:
+            joined.append(arg)
+    return joined
 
 
 def _add_language(parser: argparse.ArgumentParser, what: str) -> None:
@@ -205,9 +239,9 @@ def _export_parser() -> argparse.ArgumentParser:
                       help="write the preset's per-fragment lighting as a GLSL 330 pair specialised to it: "
                            "DIR/lighting.vert and DIR/lighting.frag (DIR is made if missing); it draws what "
                            "render --shading per_fragment draws at --size")
-    parser.add_argument("--size", type=_image_size, default=(800, 600), metavar="WxH",
-                        help="the program's window size (default 800x600, as render's; the program also "
-                             "takes --size WxH), or the exported shaders' aspect ratio")
+    parser.add_argument("--size", type=_image_size, metavar="WxH",
+                        help="with --c, the program's window size (default 800x600, as render's; the program "
+                             "also takes --size WxH); with --glsl, the exported shaders' aspect ratio")
     _add_language(parser, "its messages (the code it writes is commented in English, with the spec's symbols)")
     return parser
 
@@ -228,10 +262,10 @@ def _main_parser() -> argparse.ArgumentParser:
 def render_command(argv: Sequence[str]) -> int:
     from app.core import presets
 
-    args = _render_parser().parse_args(argv)
+    args = _render_parser().parse_args(_dashed_values(argv))
     _use_language(args.lang)
     output = Path(args.output)
-    problem = _output_problem(output)
+    problem = _output_problem(output) or _png_name_problem(output)
     if problem is not None:
         _say("render", problem)
         return EXIT_BAD_INPUT
@@ -303,7 +337,7 @@ def _figure(renderer: Renderer, args: argparse.Namespace, scene: Scene, against:
 def probe_command(argv: Sequence[str]) -> int:
     from app.core import analysis, presets
 
-    args = _probe_parser().parse_args(argv)
+    args = _probe_parser().parse_args(_dashed_values(argv))
     _use_language(args.lang)
     (width, height), (x, y) = args.size, args.pixel
     if not (x < width and y < height):
@@ -351,8 +385,13 @@ def export_command(argv: Sequence[str]) -> int:
     from app.core import export_c, presets
     from app.core.files import NotARegularFile, atomic_write_bytes
 
-    args = _export_parser().parse_args(argv)
+    args = _export_parser().parse_args(_dashed_values(argv))
     _use_language(args.lang)
+    if args.size is not None and args.c_snippet is not None:
+        _say("export", _("--size goes with --c or --glsl: the calls of --c-snippet have no window or aspect; "
+                         "leave --size out"))
+        return EXIT_BAD_INPUT
+    size = args.size or EXPORT_SIZE
     try:
         scene = presets.load(args.preset)
     except presets.PresetError as error:
@@ -362,13 +401,13 @@ def export_command(argv: Sequence[str]) -> int:
         from app.core import export_glsl
 
         try:
-            export_glsl.write_glsl(scene, args.glsl, args.size)
+            export_glsl.write_glsl(scene, args.glsl, size)
         except export_glsl.GlslExportError as error:
             _say("export", str(error))
             return EXIT_BAD_INPUT
         return 0
     if args.c is not None:
-        output, text = args.c, export_c.c_program(scene, args.size)
+        output, text = args.c, export_c.c_program(scene, size)
     else:
         output, text = args.c_snippet, export_c.c_snippet(scene)
     if output == "-":

@@ -79,7 +79,14 @@ BAD_INPUT = [
     (["probe", "{tmp}/broken.json", "--pixel", "1,1"], "lights[0].spot_cutoff"),
     (["probe", "{tmp}/good.json"], "--pixel"),
     (["probe", "{tmp}/good.json", "--pixel", "1;1"], "X,Y"),
-    (["probe", "{tmp}/good.json", "--pixel", "-1,1"], "--pixel"),
+    (["probe", "{tmp}/good.json", "--pixel", "-1,5"], "pixel '-1,5': X and Y count from 0"),
+    (["probe", "{tmp}/good.json", "--pixel", "3,-1"], "neither is negative"),
+    (["probe", "{tmp}/good.json", "--pixel", "1,1", "--size", "-5x5"], "size '-5x5': each side must be 1–16384"),
+    (["render", "{tmp}/good.json", "-o", "{tmp}/out.png", "--size", "-5x5"], "each side must be 1–16384"),
+    (["render", "{tmp}/good.json", "-o", "{tmp}/x.txt"], "'x.txt' does not end in .png"),
+    (["render", "{tmp}/good.json", "-o", "{tmp}/out"], "give a name such as out.png"),
+    (["export", "{tmp}/good.json", "--c-snippet", "--size", "80x60"], "--size goes with --c or --glsl"),
+    (["export", "{tmp}/good.json", "--c-snippet", "{tmp}/out.c", "--size", "80x60"], "leave --size out"),
     (["probe", "{tmp}/good.json", "--pixel", "80,10", "--size", "80x60"], "outside the 80x60 picture"),
     (["probe", "{tmp}/good.json", "--pixel", "1,1", "--size", "0x10"], "1–16384"),
     (["probe", "{tmp}/good.json", "--pixel", "1,1", "--shading", "phong"], "invalid choice"),
@@ -95,6 +102,7 @@ def test_bad_input_gets_one_line_exit_2_and_no_file(tmp_path, args, needle) -> N
     result = lighting_lab(*[arg.format(tmp=tmp_path) for arg in args])
     assert_one_line_error(result, 2, needle)
     assert not (tmp_path / "out.png").exists()
+    assert not [path.name for path in tmp_path.iterdir() if path.name not in ("good.json", "broken.json")]
 
 
 def test_help_lists_the_commands_without_a_window() -> None:
