@@ -704,3 +704,28 @@ def test_save_as_onto_a_read_only_file_asks_too(state: LabState, tmp_path: Path)
     actions.chosen_path(state, str(target))
     assert state.question is not None and "theirs.json is read-only" in state.question.text
     assert presets.load(target).material.front.shininess == 5.0
+
+
+@pytest.mark.skipif(not hasattr(os, "mkfifo"), reason="named pipes are POSIX")
+@pytest.mark.parametrize(("kind", "needle"), [("fifo", "is a named pipe (FIFO), not a preset file"),
+                                              ("device", "is a character device, not a preset file"),
+                                              ("folder", "is a folder, not a preset file"),
+                                              ("loop", "is a symbolic link loop")])
+def test_a_session_whose_file_is_now_no_file_says_so_and_keeps_the_scene_untitled(tmp_path: Path, kind: str,
+                                                                                   needle: str) -> None:
+    home, lesson, record = a_session(tmp_path)
+    target = tmp_path / f"{kind}.json"
+    if kind == "fifo":
+        os.mkfifo(target)
+    elif kind == "folder":
+        target.mkdir()
+    elif kind == "loop":
+        target.symlink_to(target.name)
+    else:
+        target = Path(os.devnull)
+    (home / "session.json").write_text(json.dumps({**record, "path": str(target)}))
+    document = Document(home)
+    note = document.restore_session() or ""
+    assert f"path: '{target}' {needle}" in note and "the scene is kept, untitled" in note, note
+    assert "\n" not in note and document.path is None and document.scene.material.front.shininess == 9.0
+    assert document.replaces_work, "an untitled scene of one's own: another open asks first"

@@ -21,7 +21,16 @@ from pathlib import Path
 from typing import TypeVar
 
 from app.core import presets
-from app.core.files import FileTooLarge, NotARegularFile, atomic_write_bytes, new_file, one_line, read_regular_file
+from app.core.files import (
+    FileTooLarge,
+    NotARegularFile,
+    atomic_write_bytes,
+    is_symlink_loop,
+    kind_of,
+    new_file,
+    one_line,
+    read_regular_file,
+)
 from app.core.i18n import LANGUAGES, N_, _, lesson_text
 from app.core.model import Scene, check_range, opengl_defaults
 
@@ -682,8 +691,9 @@ class _Fields:
         return paths[:limit]
 
     def path(self, key: str, consequence: str) -> str | None:
+        """The scene's file: an absolute path to a regular file, or to nothing (Save writes it again)."""
         value = self.record.get(key)
-        problem = None if value is None else _path_problem(value)
+        problem = None if value is None else _path_problem(value) or _special_file_problem(value)
         if problem is not None:
             self.problems.append(_("{key}: {problem}; {consequence}").format(key=key, problem=problem,
                                                                              consequence=_(consequence)))
@@ -739,6 +749,20 @@ def _path_problem(value: object) -> str | None:
     if not os.path.isabs(value):
         return _("{value} is not an absolute path").format(value=presets.describe(value))
     return None
+
+
+def _special_file_problem(path: str) -> str | None:
+    """Why the scene's file at `path` (absolute) is no preset file: a folder, a FIFO, a device, a symbolic link
+    loop; None for a regular file or nothing there. Only stat'ed: a FIFO is never opened."""
+    try:
+        kind = kind_of(os.stat(path).st_mode)
+    except OSError as error:
+        if is_symlink_loop(error):
+            return _("'{path}' is a symbolic link loop, not a preset file").format(path=one_line(path))
+        return None
+    if kind is None:
+        return None
+    return _("'{path}' is {kind}, not a preset file").format(path=one_line(path), kind=kind)
 
 
 def _check_ui_scale(scale: float) -> str | None:
