@@ -1328,6 +1328,57 @@ def scenario_pseudo_locale(ctx: Context, app: LightingLab, out: Path, checks: Ch
     settle(ctx, 3)
 
 
+def scenario_status_line(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> None:
+    """The status line after undo and reset, a line too long for the window cut with "…" and shown in full on a
+    click (View > Messages, every message of the session, wrapped), as at 1280×720 and 2×."""
+    from app.core.resources import presets_dir
+    from tests import drawn_strings
+
+    lesson = presets_dir() / "lessons" / "05-specular-high-shininess.json"
+    app.call_soon(lambda: actions.open_preset(app.state, lesson, shipped=True))
+    settle(ctx)
+    checks.check(app.state.status.startswith("Opened 05-"), f"the open says so: {app.state.status!r}")
+    app.state.scene.material.front.shininess = 7.0
+    app.state.document.commit_edit()
+    app.call_soon(lambda: app.run("edit.undo"))
+    settle(ctx)
+    checks.check(app.state.status.startswith("Undone") and "Opened" not in app.state.status,
+                 f"undo replaces it: {app.state.status!r}")
+    app.call_soon(lambda: app.run("file.reset"))
+    settle(ctx)
+    checks.check(app.state.status.startswith("Reset to OpenGL defaults"), f"so does reset: {app.state.status!r}")
+    set_look(ctx, app, 2.0, False)
+    long = ("settings.json: " + "; ".join(f"preset_folders[{i}]: 5 is not a string; dropped" for i in range(12))
+            + " (the file was kept as settings.json.bad) END-OF-NOTE")
+    app.call_soon(lambda: setattr(app.state, "status", long))
+    recorder = drawn_strings.Recorder()
+    recorder.install()
+    try:
+        with drawn_strings.recording(recorder):
+            settle(ctx, 3)
+        shown = [text for text in recorder.strings() if text.startswith("settings.json: preset_folders[0]")]
+        checks.check(bool(shown) and all(text.endswith("…") and "END-OF-NOTE" not in text for text in shown),
+                     f"a line wider than the window is cut with an ellipsis: {shown}")
+        testing.capture(ctx, str(out / "app-status-cut.png"))
+        size = imgui.get_io().display_size
+        ctx.mouse_move_to_pos(imgui.ImVec2(hello_imgui.em_size(6.0), size.y - 0.6 * imgui.get_frame_height()))
+        ctx.mouse_click(0)
+        recorder.drawn.clear()
+        with drawn_strings.recording(recorder):
+            settle(ctx, 4)
+        checks.check(app.state.show_messages and ctx.item_exists("//###Messages"), "a click opens View > Messages")
+        strings = recorder.strings()
+        checks.check(any("END-OF-NOTE" in text for text in strings), "its whole text is there, wrapped")
+        checks.check(any(text.startswith("Opened 05-") for text in strings), "with the session's earlier lines")
+        testing.capture(ctx, str(out / "app-messages.png"))
+    finally:
+        recorder.uninstall()
+    ctx.menu_click(menu_path("View/Messages"))
+    settle(ctx)
+    checks.check(not app.state.show_messages, "View > Messages closes it again")
+    set_look(ctx, app, 1.0, False)
+
+
 def scenario_korean(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> None:
     """View > Language > 한국어, live: the menus, window titles and panel labels change to the catalogue's,
     widgets keep their IDs (the same references find them), the choice is saved; the Korean screenshot."""
@@ -1759,6 +1810,7 @@ KEEPS_LAYOUT = {"quit_presenting", "after_presenting"}  # scenarios with the lay
 SCENARIOS: dict[str, Callable[[Context, LightingLab, Path, Checks], None]] = {
     "pseudo_locale": scenario_pseudo_locale,
     "korean": scenario_korean,
+    "status_line": scenario_status_line,
     "edit": scenario_edit,
     "files": scenario_files,
     "session_write": scenario_session_write,

@@ -84,6 +84,12 @@ def test_fullscreen_panel_screenshot_help_scale_and_theme(tmp_path) -> None:
         assert (tmp_path / name).exists()
 
 
+def test_the_status_line_follows_undo_and_reset_and_a_long_one_is_cut_and_shown_in_full(tmp_path) -> None:
+    outcome = run_scenario("status_line", tmp_path / "home", tmp_path)
+    assert len(outcome["checks"]) >= 9
+    assert (tmp_path / "app-messages.png").exists()
+
+
 def test_the_preset_browser_opens_a_lesson_and_a_teachers_folder(tmp_path) -> None:
     outcome = run_scenario("browser", tmp_path / "home", tmp_path)
     assert len(outcome["checks"]) >= 8

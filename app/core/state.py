@@ -6,6 +6,7 @@ into it; the renderer draws a Scene as a Lens asks; nothing here is GL state tha
 
 from __future__ import annotations
 
+import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -69,6 +70,17 @@ class PinPixel:
     triangle: int  # the row of the object's Mesh.indices under the pixel (its vertices blend per vertex)
 
 
+MAX_MESSAGES = 500  # status lines a session keeps
+
+
+@dataclass(frozen=True)
+class Message:
+    """A status line as View > Messages lists it."""
+
+    time: str  # "14:05:09", local time
+    text: str
+
+
 @dataclass
 class Question:
     """A yes/no question the UI must ask before `action` runs (it replaces or closes the scene, or overwrites
@@ -90,7 +102,9 @@ class LabState:
     show_panel: bool = True
     show_keys: bool = False  # the F1 list of commands
     show_frame_time: bool = False  # View > Frame time: where a frame's time goes, in the status line
-    status: str = ""  # one line in the status bar
+    _status: str = ""  # the status line's text: `status`
+    messages: list[Message] = field(default_factory=list)  # every status line of the session, oldest first
+    show_messages: bool = False  # View > Messages: the session's status lines, in full
     error: str | None = None  # one line, shown until dismissed; the scene is left as it was
     question: Question | None = None
     pin_pixel: PinPixel | None = None  # set by the 3D view each time it draws; None while the pin is hidden
@@ -102,6 +116,23 @@ class LabState:
     # what it is called there. B is the scene itself; A is never edited.
     compare_a: Scene | None = None
     compare_a_name: str = ""
+
+    @property
+    def status(self) -> str:
+        """One line in the status bar: what the last action did, or why it did not. Each new one is also kept in
+        `messages` (the status bar shows one line; View > Messages shows them all)."""
+        return self._status
+
+    @status.setter
+    def status(self, text: str) -> None:
+        self._status = text
+        self.log(text)
+
+    def log(self, text: str) -> None:
+        """Keep `text` in `messages`, unless it is empty or the last one already."""
+        if text and (not self.messages or self.messages[-1].text != text):
+            self.messages.append(Message(time.strftime("%H:%M:%S"), text))
+            del self.messages[:-MAX_MESSAGES]
 
     @property
     def scene(self) -> Scene:

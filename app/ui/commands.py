@@ -125,6 +125,9 @@ COMMANDS: tuple[Command, ...] = (
     Command("view.frame_time", N_("Frame time"), lambda app: setattr(app.state, "show_frame_time",
                                                                not app.state.show_frame_time), "View",
             checked=lambda app: app.state.show_frame_time),
+    Command("view.messages", N_("Messages"), lambda app: setattr(app.state, "show_messages",
+                                                                not app.state.show_messages), "View",
+            checked=lambda app: app.state.show_messages),
     Command("help.keys", N_("Keys"), lambda app: setattr(app.state, "show_keys", not app.state.show_keys), "Help",
             (Keys("f1"),), checked=lambda app: app.state.show_keys),
 )

@@ -20,6 +20,7 @@ from app.core.i18n import N_, _, tr_id
 from app.core.resources import presets_dir
 from app.core.state import LabState
 from app.ui import commands
+from app.ui.layout import wrapped
 
 TITLES = {"open": N_("Open a preset"), "save": N_("Save the preset as"), "folder": N_("Add a folder of presets"),
           "compare": N_("A preset to compare with (A)")}
@@ -68,6 +69,8 @@ class Dialogs:
             self._path_popup(state, em)
         if state.show_keys:
             _keys_window(state, em)
+        if state.show_messages:
+            _messages_window(state, em)
 
     def _start(self, state: LabState) -> None:
         kind = state.wants_path
@@ -168,4 +171,26 @@ def _keys_window(state: LabState, em: float) -> None:
             imgui.table_next_column()
             imgui.text_wrapped(meaning)
         imgui.end_table()
+    imgui.end()
+
+
+def _messages_window(state: LabState, em: float) -> None:
+    """View > Messages: every status line of the session, oldest first, each in full and wrapped."""
+    display = imgui.get_io().display_size
+    imgui.set_next_window_size(imgui.ImVec2(min(44 * em, display.x - 2 * em), min(20 * em, display.y - 4 * em)),
+                               imgui.Cond_.appearing)
+    imgui.set_next_window_pos(imgui.ImVec2(display.x / 2, display.y / 2), imgui.Cond_.appearing,
+                              imgui.ImVec2(0.5, 0.5))
+    visible, state.show_messages = imgui.begin(tr_id("Messages", "Messages"), state.show_messages)
+    if imgui.is_window_appearing():
+        imgui.set_window_focus()  # over the docked views, whatever was clicked to open it
+    if visible:
+        if not state.messages:
+            imgui.text_disabled(_("No messages yet in this session."))
+        for message in state.messages:
+            imgui.text_disabled(message.time)
+            imgui.same_line()
+            wrapped(message.text)
+        if imgui.get_scroll_y() >= imgui.get_scroll_max_y():
+            imgui.set_scroll_here_y(1.0)  # the newest stays in sight, unless the user scrolled up
     imgui.end()

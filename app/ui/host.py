@@ -55,6 +55,7 @@ class LightingLab:
         self.renderer = None
         self.views: dict[str, View] = {}
         self.dialogs = Dialogs()
+        self.logged_autosave_error: str | None = None  # the autosave's failure last put in the messages
         self.windowed_geometry: tuple[int, int, int, int] | None = None
         self.last_title = ""
         self.theme_applied: tuple[float, bool] | None = None
@@ -339,11 +340,27 @@ class LightingLab:
             self.after_draw.pop(0)()
 
     def show_status(self) -> None:
-        imgui.text(one_line(self.state.document.autosave_error or self.state.status
-                            or _("Click the object to pin a point (Probe view); Alt + hover previews one. F1: keys")))
-        if self.state.show_frame_time:
-            imgui.same_line(0.0, hello_imgui.em_size(2.0))
-            imgui.text_disabled(self.clock.text())
+        """The latest status line, cut with "…" where it is wider than the window; hovered it shows in full,
+        and a click opens View > Messages, every status line of the session."""
+        state = self.state
+        error = state.document.autosave_error
+        if error != self.logged_autosave_error:
+            self.logged_autosave_error = error
+            state.log(error or "")
+        text = one_line(error or state.status
+                        or _("Click the object to pin a point (Probe view); Alt + hover previews one. F1: keys"))
+        clock = self.clock.text() if state.show_frame_time else ""
+        spacing = hello_imgui.em_size(2.0)
+        room = imgui.get_content_region_avail().x - (imgui.calc_text_size(clock).x + spacing if clock else 0.0)
+        shown = fitted(text, room)
+        imgui.text(shown)
+        hint = _("Click: every message of this session (View > Messages)")
+        layout.tooltip(hint if shown == text else f"{text}\n\n{hint}")
+        if imgui.is_item_clicked():
+            state.show_messages = True
+        if clock:
+            imgui.same_line(0.0, spacing)
+            imgui.text_disabled(clock)
 
     def on_drop(self, _window: object, paths: list[str]) -> None:
         """A file dropped onto the window opens as a preset (the first one, if several)."""
@@ -383,6 +400,20 @@ class LightingLab:
         if title != self.last_title:
             glfw.set_window_title(self.glfw_window(), title)
             self.last_title = title
+
+
+def fitted(text: str, width: float) -> str:
+    """`text`, or its longest start that fits in `width` pixels with "…" after it."""
+    if imgui.calc_text_size(text).x <= width:
+        return text
+    low, high = 0, len(text)  # the longest start that fits: low fits, high does not
+    while high - low > 1:
+        middle = (low + high) // 2
+        if imgui.calc_text_size(text[:middle].rstrip() + "…").x <= width:
+            low = middle
+        else:
+            high = middle
+    return text[:low].rstrip() + "…"
 
 
 def run_app(preset: str | None = None, language: str | None = None) -> int:

@@ -120,6 +120,9 @@ _DARK_STYLE: dict[str, Rgba] = {
     "slider_grab_active": (0.27, 0.44, 0.78, 1.0),
     "tab_selected": (0.16, 0.29, 0.54, 1.0),
     "tab_hovered": (0.2, 0.33, 0.6, 1.0),
+    "title_bg": (0.10, 0.10, 0.11, 1.0),  # opaque: a floating window's title bar hides the view under it
+    "title_bg_active": (0.16, 0.29, 0.54, 1.0),
+    "title_bg_collapsed": (0.10, 0.10, 0.11, 1.0),
     "table_row_bg_alt": (0.18, 0.18, 0.19, 1.0),
 }
 _HIGH_CONTRAST_STYLE: dict[str, Rgba] = {
