@@ -34,8 +34,9 @@ def open_guarded(state: LabState, path: str | os.PathLike[str], shipped: bool = 
         try:
             presets.load(path)
         except presets.PresetError as error:
+            failed = _("Not opened")
             state.error = str(error)
-            state.status = f"{_('Not opened')}: {error}"
+            state.status = f"{failed}: {error}"
             return
     guard(state, lambda: open_preset(state, path, shipped))
 
