@@ -1379,6 +1379,36 @@ def scenario_status_line(ctx: Context, app: LightingLab, out: Path, checks: Chec
     set_look(ctx, app, 1.0, False)
 
 
+def scenario_lessons_menu(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> None:
+    """Presets > Lessons in Korean at start, before the Presets view was ever shown: every lesson under its
+    translated title, none under its file name."""
+    import re as regex
+
+    from app.core.resources import presets_dir
+    from tests import drawn_strings
+
+    app.call_soon(lambda: app.set_language("ko"))
+    settle(ctx)
+    stems = {path.stem for path in (presets_dir() / "lessons").glob("*.json")}
+    recorder = drawn_strings.Recorder()
+    recorder.install()
+    try:
+        with drawn_strings.recording(recorder):
+            ctx.menu_action(imgui.test_engine.TestAction.hover, "//##MainMenuBar/###Presets/###lessons")
+            settle(ctx, 3)
+            testing.capture(ctx, str(out / "app-lessons-menu-ko.png"))
+    finally:
+        recorder.uninstall()
+    items = [d.text for d in recorder.drawn if d.function == "menu_item" and regex.match(r"\d+ · ", d.text)]
+    checks.check(len(set(items)) == len(stems), f"{len(set(items))} lessons in the menu of {len(stems)}")
+    checks.check(all(regex.search("[가-힣]", text) for text in items), f"each under its Korean title: {items}")
+    named = sorted({f"{d.function}: {d.text}" for d in recorder.drawn if d.text in stems})
+    checks.check(not named, f"no lesson under its file name {named}")
+    ctx.key_press(imgui.Key.escape)
+    app.call_soon(lambda: app.set_language("en"))
+    settle(ctx)
+
+
 def scenario_korean(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> None:
     """View > Language > 한국어, live: the menus, window titles and panel labels change to the catalogue's,
     widgets keep their IDs (the same references find them), the choice is saved; the Korean screenshot."""
@@ -1811,6 +1841,7 @@ SCENARIOS: dict[str, Callable[[Context, LightingLab, Path, Checks], None]] = {
     "pseudo_locale": scenario_pseudo_locale,
     "korean": scenario_korean,
     "status_line": scenario_status_line,
+    "lessons_menu": scenario_lessons_menu,
     "edit": scenario_edit,
     "files": scenario_files,
     "session_write": scenario_session_write,

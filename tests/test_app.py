@@ -90,6 +90,11 @@ def test_the_status_line_follows_undo_and_reset_and_a_long_one_is_cut_and_shown_
     assert (tmp_path / "app-messages.png").exists()
 
 
+def test_the_lessons_menu_shows_translated_titles_before_the_presets_view_is_shown(tmp_path) -> None:
+    outcome = run_scenario("lessons_menu", tmp_path / "home", tmp_path)
+    assert len(outcome["checks"]) >= 4
+
+
 def test_the_preset_browser_opens_a_lesson_and_a_teachers_folder(tmp_path) -> None:
     outcome = run_scenario("browser", tmp_path / "home", tmp_path)
     assert len(outcome["checks"]) >= 8

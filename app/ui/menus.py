@@ -20,7 +20,10 @@ from app.ui.views.browser import PresetBrowser, group_title, preset_sources
 if TYPE_CHECKING:
     from app.ui.host import LightingLab
 
-MENU_READ_SECONDS = 0.05  # presets an open menu reads in a frame: a lessons folder at once, 2000 files in turns
+# What an open menu reads in a frame: MENU_READS presets at least (a lessons folder at once, whatever the
+# first reads cost), then for MENU_READ_SECONDS (a folder of 2000 in turns, never a long stall)
+MENU_READS = 64
+MENU_READ_SECONDS = 0.05
 
 
 def show_menus(app: LightingLab) -> None:
@@ -73,7 +76,7 @@ def presets_menu(app: LightingLab) -> None:
         for group, paths in browser.groups.get(source.folder, {}).items():
             if group and not imgui.begin_menu(f"{group_title(group)}###{group.replace('/', '_')}"):
                 continue
-            if browser.read_now(paths, MENU_READ_SECONDS):  # the open menu's presets, named at once
+            if browser.read_now(paths, MENU_READ_SECONDS, MENU_READS):  # the open menu's presets, named at once
                 hello_imgui.request_refresh()
             for path in paths:
                 if imgui.menu_item(f"{browser.title(path)}###{path}", "", False)[0]:

@@ -176,14 +176,14 @@ class PresetBrowser:
                 break
         return bool(self.unread)
 
-    def read_now(self, paths: list[Path], seconds: float = READ_SECONDS_PER_FRAME) -> bool:
-        """Read the presets of `paths` not read yet, for about `seconds` (one at least), before the rest: what a
-        menu shows. Returns True if some of them are still unread."""
+    def read_now(self, paths: list[Path], seconds: float = READ_SECONDS_PER_FRAME, least: int = 1) -> bool:
+        """Read the presets of `paths` not read yet, `least` of them at least and then for about `seconds`,
+        before the rest: what a menu shows. Returns True if some of them are still unread."""
         deadline = time.perf_counter() + seconds
         wanted = [path for path in paths if path not in self.entries]
-        for path in wanted:
+        for count, path in enumerate(wanted, 1):
             self._refresh(path)
-            if time.perf_counter() >= deadline:
+            if count >= least and time.perf_counter() >= deadline:
                 break
         if wanted:
             self.unread = deque(path for path in self.unread if path not in self.entries)
