@@ -693,7 +693,9 @@ class _Fields:
     def path(self, key: str, consequence: str) -> str | None:
         """The scene's file: an absolute path to a regular file, or to nothing (Save writes it again)."""
         value = self.record.get(key)
-        problem = None if value is None else _path_problem(value) or _special_file_problem(value)
+        problem = None if value is None else _path_problem(value)
+        if problem is None and isinstance(value, str):
+            problem = _special_file_problem(value)
         if problem is not None:
             self.problems.append(_("{key}: {problem}; {consequence}").format(key=key, problem=problem,
                                                                              consequence=_(consequence)))
