@@ -31,7 +31,7 @@ from app.ui.dialogs import TITLES
 from app.ui.host import ADD_ONS, LightingLab
 from app.ui.layout import widget_label
 from app.ui.views.browser import PresetBrowser
-from app.ui.views.code import TEXT_CHILD
+from app.ui.views.code import TEXT_CHILD, CodeView
 from app.ui.views.viewport import Viewport
 
 Context = imgui.test_engine.TestContext
@@ -108,6 +108,12 @@ def image_position(app: LightingLab, point_world: np.ndarray) -> tuple[float, fl
 def viewport(app: LightingLab) -> Viewport:
     view = app.view("Viewport")
     assert isinstance(view, Viewport)
+    return view
+
+
+def code_view(app: LightingLab) -> CodeView:
+    view = app.view("Code")
+    assert isinstance(view, CodeView)
     return view
 
 
@@ -1042,6 +1048,7 @@ def scenario_markers(ctx: Context, app: LightingLab, out: Path, checks: Checks) 
 LAYOUT_SIZES = ((1280, 720), (1600, 900), (1920, 1080))
 LAYOUT_SCALES = (1.0, 1.5, 2.0)
 SIDE_VIEWS = ("Lighting", "Presets", "Probe", "Plots", "Code")
+MIN_CODE_LINES = 6  # the Code view shows at least this many lines of code at every size and scale
 MIN_VIEWPORT_SHARE = 0.40
 
 
@@ -1140,6 +1147,9 @@ def scenario_layout(ctx: Context, app: LightingLab, out: Path, checks: Checks) -
                     problems = overflowing_items(ctx, title) + overflowing_items(ctx, "Viewport")
                     checks.check(not problems, f"{setup}, {title} in front: every item inside its view " + "; ".join(
                         dict.fromkeys(problems)))
+                    if title == "Code":
+                        shown = code_view(app).lines_shown
+                        checks.check(shown >= MIN_CODE_LINES, f"{setup}: the Code view shows {shown} lines of code")
                     if shots:
                         testing.capture(ctx, str(out / f"layout-{width}x{height}-{scale:g}x-{title}-"
                                                  f"{'contrast' if high_contrast else 'dark'}.png"))
@@ -1317,6 +1327,87 @@ def scenario_pseudo_locale(ctx: Context, app: LightingLab, out: Path, checks: Ch
     checks.check(not drawn_strings.untranslated_text(status), f"the status line is translated: {status!r}")
     app.call_soon(lambda: app.set_language("en"))
     settle(ctx, 3)
+
+
+def scenario_status_line(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> None:
+    """The status line after undo and reset, a line too long for the window cut with "…" and shown in full on a
+    click (View > Messages, every message of the session, wrapped), as at 1280×720 and 2×."""
+    from app.core.resources import presets_dir
+    from tests import drawn_strings
+
+    lesson = presets_dir() / "lessons" / "05-specular-high-shininess.json"
+    app.call_soon(lambda: actions.open_preset(app.state, lesson, shipped=True))
+    settle(ctx)
+    checks.check(app.state.status.startswith("Opened 05-"), f"the open says so: {app.state.status!r}")
+    app.state.scene.material.front.shininess = 7.0
+    app.state.document.commit_edit()
+    app.call_soon(lambda: app.run("edit.undo"))
+    settle(ctx)
+    checks.check(app.state.status.startswith("Undone") and "Opened" not in app.state.status,
+                 f"undo replaces it: {app.state.status!r}")
+    app.call_soon(lambda: app.run("file.reset"))
+    settle(ctx)
+    checks.check(app.state.status.startswith("Reset to OpenGL defaults"), f"so does reset: {app.state.status!r}")
+    set_look(ctx, app, 2.0, False)
+    long = ("settings.json: " + "; ".join(f"preset_folders[{i}]: 5 is not a string; dropped" for i in range(12))
+            + " (the file was kept as settings.json.bad) END-OF-NOTE")
+    app.call_soon(lambda: setattr(app.state, "status", long))
+    recorder = drawn_strings.Recorder()
+    recorder.install()
+    try:
+        with drawn_strings.recording(recorder):
+            settle(ctx, 3)
+        shown = [text for text in recorder.strings() if text.startswith("settings.json: preset_folders[0]")]
+        checks.check(bool(shown) and all(text.endswith("…") and "END-OF-NOTE" not in text for text in shown),
+                     f"a line wider than the window is cut with an ellipsis: {shown}")
+        testing.capture(ctx, str(out / "app-status-cut.png"))
+        size = imgui.get_io().display_size
+        ctx.mouse_move_to_pos(imgui.ImVec2(hello_imgui.em_size(6.0), size.y - 0.6 * imgui.get_frame_height()))
+        ctx.mouse_click(0)
+        recorder.drawn.clear()
+        with drawn_strings.recording(recorder):
+            settle(ctx, 4)
+        checks.check(app.state.show_messages and ctx.item_exists("//###Messages"), "a click opens View > Messages")
+        strings = recorder.strings()
+        checks.check(any("END-OF-NOTE" in text for text in strings), "its whole text is there, wrapped")
+        checks.check(any(text.startswith("Opened 05-") for text in strings), "with the session's earlier lines")
+        testing.capture(ctx, str(out / "app-messages.png"))
+    finally:
+        recorder.uninstall()
+    ctx.menu_click(menu_path("View/Messages"))
+    settle(ctx)
+    checks.check(not app.state.show_messages, "View > Messages closes it again")
+    set_look(ctx, app, 1.0, False)
+
+
+def scenario_lessons_menu(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> None:
+    """Presets > Lessons in Korean at start, before the Presets view was ever shown: every lesson under its
+    translated title, none under its file name."""
+    import re as regex
+
+    from app.core.resources import presets_dir
+    from tests import drawn_strings
+
+    app.call_soon(lambda: app.set_language("ko"))
+    settle(ctx)
+    stems = {path.stem for path in (presets_dir() / "lessons").glob("*.json")}
+    recorder = drawn_strings.Recorder()
+    recorder.install()
+    try:
+        with drawn_strings.recording(recorder):
+            ctx.menu_action(imgui.test_engine.TestAction.hover, "//##MainMenuBar/###Presets/###lessons")
+            settle(ctx, 3)
+            testing.capture(ctx, str(out / "app-lessons-menu-ko.png"))
+    finally:
+        recorder.uninstall()
+    items = [d.text for d in recorder.drawn if d.function == "menu_item" and regex.match(r"\d+ · ", d.text)]
+    checks.check(len(set(items)) == len(stems), f"{len(set(items))} lessons in the menu of {len(stems)}")
+    checks.check(all(regex.search("[가-힣]", text) for text in items), f"each under its Korean title: {items}")
+    named = sorted({f"{d.function}: {d.text}" for d in recorder.drawn if d.text in stems})
+    checks.check(not named, f"no lesson under its file name {named}")
+    ctx.key_press(imgui.Key.escape)
+    app.call_soon(lambda: app.set_language("en"))
+    settle(ctx)
 
 
 def scenario_korean(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> None:
@@ -1633,7 +1724,6 @@ def scenario_code(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> 
     import glfw
 
     from app.core import export_c, export_glsl
-    from app.ui.views.code import CodeView
 
     scene = opengl_defaults()
     scene.material.front.specular, scene.material.front.shininess = [0.6, 0.6, 0.6, 1.0], 20.0
@@ -1751,6 +1841,8 @@ KEEPS_LAYOUT = {"quit_presenting", "after_presenting"}  # scenarios with the lay
 SCENARIOS: dict[str, Callable[[Context, LightingLab, Path, Checks], None]] = {
     "pseudo_locale": scenario_pseudo_locale,
     "korean": scenario_korean,
+    "status_line": scenario_status_line,
+    "lessons_menu": scenario_lessons_menu,
     "edit": scenario_edit,
     "files": scenario_files,
     "session_write": scenario_session_write,

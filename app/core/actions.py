@@ -28,7 +28,16 @@ def open_preset(state: LabState, path: str | os.PathLike[str], shipped: bool = F
 
 
 def open_guarded(state: LabState, path: str | os.PathLike[str], shipped: bool = False) -> None:
-    """Open a preset, after asking if unsaved changes would be lost (a click in the browser, a drop)."""
+    """Open a preset, after asking if unsaved changes would be lost (a click in the browser, a drop, Recent).
+    The file is read first: one that cannot be opened gives its one-line error and no question."""
+    if state.document.replaces_work:
+        try:
+            presets.load(path)
+        except presets.PresetError as error:
+            failed = _("Not opened")
+            state.error = str(error)
+            state.status = f"{failed}: {error}"
+            return
     guard(state, lambda: open_preset(state, path, shipped))
 
 
@@ -179,16 +188,26 @@ def remove_preset_folder(state: LabState, folder: Path) -> None:
 
 
 def undo(state: LabState) -> None:
-    state.document.undo()
+    """Edit > Undo; the status line says what happened, so a message about the scene before does not stay."""
+    if state.document.undo():
+        state.status = one_line(_("Undone: {name} (Edit > Redo does it again)").format(name=state.document.name))
+    else:
+        state.status = _("Nothing to undo")
 
 
 def redo(state: LabState) -> None:
-    state.document.redo()
+    if state.document.redo():
+        state.status = one_line(_("Redone: {name}").format(name=state.document.name))
+    else:
+        state.status = _("Nothing to redo")
 
 
 def reset_to_defaults(state: LabState) -> None:
-    """GL's initial state with GL_LIGHT0 on; one undo step, so nothing is lost and nothing is asked."""
+    """GL's initial state with GL_LIGHT0 on, as a new untitled scene; one undo step, so nothing is lost and
+    nothing is asked."""
     state.document.reset_to_defaults()
+    state.switches.forget()
+    state.status = _("Reset to OpenGL defaults, untitled (Edit > Undo brings back the scene before)")
 
 
 def apply_term_shortcut(state: LabState, shortcut: term_switches.Shortcut) -> None:

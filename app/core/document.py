@@ -22,11 +22,21 @@ from pathlib import Path
 from typing import TypeVar
 
 from app.core import presets
-from app.core.files import FileTooLarge, NotARegularFile, atomic_write_bytes, new_file, one_line, read_regular_file
+from app.core.files import (
+    FileTooLarge,
+    NotARegularFile,
+    atomic_write_bytes,
+    is_symlink_loop,
+    kind_of,
+    new_file,
+    one_line,
+    read_regular_file,
+)
 from app.core.i18n import LANGUAGES, N_, _, lesson_text
 from app.core.model import Scene, check_range, opengl_defaults
 
 MAX_UNDO = 200
+MAX_SLUG = 64  # characters of a name made into a file name
 MAX_RECENT = 10
 UI_SCALE_RANGE = (0.5, 4.0)  # settings.json's ui_scale; the View > UI scale menu offers steps inside it
 AUTOSAVE_RETRY_S = 5.0  # while the autosave fails, commit_edit tries again this often
@@ -172,9 +182,22 @@ class Document:
         return self.dirty and not self.lesson and not self.only_view_changed
 
     @property
+    def name(self) -> str:
+        """The scene's file name, else its preset name (a lesson's translated), else "untitled"."""
+        return self.path.name if self.path else (lesson_text(self.scene.name) if self.scene.name else _("untitled"))
+
+    @property
+    def suggested_file_name(self) -> str:
+        """What Save As offers: the scene's file name, else its name as a file name ("5 · Highlight size:
+        shininess 100" → "5-highlight-size-shininess-100.json"), else "scene.json"."""
+        if self.path is not None:
+            return self.path.name
+        slug = re.sub(r"[\W_]+", "-", lesson_text(self.scene.name).casefold()).strip("-")[:MAX_SLUG]
+        return f"{slug.rstrip('-') or 'scene'}.json"
+
+    @property
     def title(self) -> str:
-        name = self.path.name if self.path else (lesson_text(self.scene.name) if self.scene.name else _("untitled"))
-        return f"{name}{' *' if self.dirty else ''} — Lighting Lab"
+        return f"{self.name}{' *' if self.dirty else ''} — Lighting Lab"
 
     # ---- editing ----
 
@@ -300,7 +323,11 @@ class Document:
             return True
 
     def reset_to_defaults(self) -> None:
-        self.replace_scene(opengl_defaults())
+        """GL's initial state as a new untitled scene of the user's own (not a lesson's copy, not the file it
+        came from), so the unsaved-changes question guards what is built on it; one undo step brings back the
+        scene before, with its file."""
+        self._adopt(opengl_defaults(), None, None, lesson=False)
+        self.save_session()
 
     # ---- session: the scene and settings survive closing and crashes ----
 
@@ -687,8 +714,11 @@ class _Fields:
         return paths[:limit]
 
     def path(self, key: str, consequence: str) -> str | None:
+        """The scene's file: an absolute path to a regular file, or to nothing (Save writes it again)."""
         value = self.record.get(key)
         problem = None if value is None else _path_problem(value)
+        if problem is None and isinstance(value, str):
+            problem = _special_file_problem(value)
         if problem is not None:
             self.problems.append(_("{key}: {problem}; {consequence}").format(key=key, problem=problem,
                                                                              consequence=_(consequence)))
@@ -744,6 +774,20 @@ def _path_problem(value: object) -> str | None:
     if not os.path.isabs(value):
         return _("{value} is not an absolute path").format(value=presets.describe(value))
     return None
+
+
+def _special_file_problem(path: str) -> str | None:
+    """Why the scene's file at `path` (absolute) is no preset file: a folder, a FIFO, a device, a symbolic link
+    loop; None for a regular file or nothing there. Only stat'ed: a FIFO is never opened."""
+    try:
+        kind = kind_of(os.stat(path).st_mode)
+    except OSError as error:
+        if is_symlink_loop(error):
+            return _("'{path}' is a symbolic link loop, not a preset file").format(path=one_line(path))
+        return None
+    if kind is None:
+        return None
+    return _("'{path}' is {kind}, not a preset file").format(path=one_line(path), kind=kind)
 
 
 def _check_ui_scale(scale: float) -> str | None:

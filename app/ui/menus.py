@@ -8,17 +8,22 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
-from imgui_bundle import imgui
+from imgui_bundle import hello_imgui, imgui
 
 from app.core import actions
 from app.core.files import one_line
-from app.core.i18n import LANGUAGES, lesson_text, tr_id
+from app.core.i18n import LANGUAGES, tr_id
 from app.ui import commands, window
 from app.ui.views import figure_modes
 from app.ui.views.browser import PresetBrowser, group_title, preset_sources
 
 if TYPE_CHECKING:
     from app.ui.host import LightingLab
+
+# What an open menu reads in a frame: MENU_READS presets at least (a lessons folder at once, whatever the
+# first reads cost), then for MENU_READ_SECONDS (a folder of 2000 in turns, never a long stall)
+MENU_READS = 64
+MENU_READ_SECONDS = 0.05
 
 
 def show_menus(app: LightingLab) -> None:
@@ -62,16 +67,19 @@ def presets_menu(app: LightingLab) -> None:
     browser = app.views.get("Presets")
     if not isinstance(browser, PresetBrowser):
         return
-    for index, source in enumerate(preset_sources(app.state)):
+    sources = preset_sources(app.state)
+    if set(browser.groups) != {source.folder for source in sources}:
+        browser.rescan(sources)  # the Presets view has not been shown yet
+    for index, source in enumerate(sources):
         if index > 0 and not imgui.begin_menu(f"{source.text}###source{index}"):
             continue
         for group, paths in browser.groups.get(source.folder, {}).items():
             if group and not imgui.begin_menu(f"{group_title(group)}###{group.replace('/', '_')}"):
                 continue
+            if browser.read_now(paths, MENU_READ_SECONDS, MENU_READS):  # the open menu's presets, named at once
+                hello_imgui.request_refresh()
             for path in paths:
-                entry = browser.entries.get(path)
-                label = lesson_text(entry.name) if entry is not None else path.stem
-                if imgui.menu_item(f"{label}###{path}", "", False)[0]:
+                if imgui.menu_item(f"{browser.title(path)}###{path}", "", False)[0]:
                     actions.open_guarded(app.state, path, source.shipped)
             if group:
                 imgui.end_menu()
