@@ -1625,6 +1625,120 @@ def live_number(ctx: Context, key: str) -> imgui.ImVec2:
     return imgui.ImVec2((rect.min.x + rect.max.x) / 2, (rect.min.y + rect.max.y) / 2)
 
 
+def decomposition_layout_problems(view: object, picture_side: float, clip: tuple[float, float]) -> list[str]:
+    """What the Decomposition view drew last frame (its `boxes`) that is cut or overlaps: a label, legend or
+    operator outside its picture's column or the view's visible width (clip: x0, x1), two things drawn over each
+    other, a formula or caption not drawn whole."""
+    from app.ui.views.decomposition import DecompositionView
+
+    assert isinstance(view, DecompositionView)
+    boxes, problems = view.boxes, []
+    pictures = {box.picture: box.rect for box in boxes if box.kind == "picture"}
+    for box in boxes:
+        x0, _y0, x1, _y1 = box.rect
+        left = pictures[box.picture][0]
+        right = left + picture_side + (2.0 * imgui.get_font_size() if box.kind == "operator" else 0.0)
+        if x0 < left - 0.5 or x1 > right + 0.5 or x0 < clip[0] - 0.5 or x1 > clip[1] + 0.5:
+            problems.append(f"{box.kind} {box.text!r} spans x {x0:.0f}..{x1:.0f}, its column {left:.0f}..{right:.0f}, "
+                            f"the view shows {clip[0]:.0f}..{clip[1]:.0f}")
+    for number, box in enumerate(boxes):
+        for other in boxes[number + 1:]:
+            a, b = box.rect, other.rect
+            if a[0] < b[2] - 0.5 and b[0] < a[2] - 0.5 and a[1] < b[3] - 0.5 and b[1] < a[3] - 0.5:
+                problems.append(f"{box.kind} {box.text!r} overlaps {other.kind} {other.text!r}")
+    for index, shown in enumerate(view.shown):
+        drawn = {kind: "".join(box.text for box in boxes if box.picture == index and box.kind == kind).replace(" ", "")
+                 for kind in ("symbol", "words", "legend", "scale")}
+        if drawn["symbol"] != shown.lines[0].replace(" ", ""):
+            problems.append(f"the formula {shown.lines[0]!r} is drawn as {drawn['symbol']!r}")
+        if drawn["words"] != "".join(shown.lines[1:]).replace(" ", ""):
+            problems.append(f"the caption {shown.lines[1:]!r} is drawn as {drawn['words']!r}")
+        ends = (f"−{shown.legend:.3g}", f"+{shown.legend:.3g}") if shown.legend is not None else ("", "")
+        if shown.legend is not None and (drawn["legend"] != "negative:meanofR,G,B"
+                                         or not drawn["scale"].startswith(ends[0]) or ends[1] not in drawn["scale"]):
+            problems.append(f"{shown.lines[0]!r}: the legend reads {drawn['legend']!r} {drawn['scale']!r}")
+    return problems
+
+
+def scenario_decomposition(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> None:
+    """Issue 21 in the Decomposition view, on lesson 14 (GL_SEPARATE_SPECULAR_COLOR, per vertex): c_pri and c_sec
+    summed and clamped apart, their colour sum the picture, per vertex and per fragment (where the clamp of the one
+    sum is not); the specular term never drawn as negative; every formula, caption and legend whole and clear of
+    the others at 1280×720 and 1600×900 at UI scales 1, 1.5 and 2; the single-colour mode as it was."""
+    import glfw
+    from imgui_bundle.imgui import internal
+
+    from app.core import figure_images as fig
+    from app.core.resources import presets_dir
+    from app.ui.views.decomposition import DecompositionView
+
+    actions.open_preset(app.state, presets_dir() / "lessons" / "14-separate-specular.json", shipped=True)
+    ctx.window_focus("//###Decomposition")
+    settle(ctx, 4)
+    view = app.view("Decomposition")
+    assert isinstance(view, DecompositionView)
+    separate_labels = ["e_cm", "a_cm*a_cs", "Σ att_i·spot_i·a_cm*a_cli", "Σ att_i·spot_i·(n⊙VP_pli) d_cm*d_cli",
+                       "c_pri", "clamp(c_pri)", "Σ att_i·spot_i·f_i (n⊙ĥ_i)^s_rm s_cm*s_cli", "c_sec", "clamp(c_sec)",
+                       "clamp(c_pri)", "clamp(c_sec)", "clamp"]
+    for width, height in ((1280, 720), (1600, 900)):
+        glfw.set_window_size(app.glfw_window(), width, height)
+        settle(ctx, 6)
+        for scale in (1.0, 1.5, 2.0):
+            set_look(ctx, app, scale, False)
+            ctx.window_focus("//###Decomposition")
+            settle(ctx, 4)
+            setup = f"{width}×{height} at {scale:g}×"
+            result = view.result
+            assert result is not None and result.separate is not None
+            checks.check([shown.lines[0] for shown in view.shown] == separate_labels,
+                         f"{setup}: c_pri's terms = c_pri → clamp(c_pri); Σ specular = c_sec → clamp(c_sec); "
+                         f"clamp(c_pri) + clamp(c_sec) → clamp: {[shown.lines[0] for shown in view.shown]}")
+            final = np.abs(fig.quantize(result.separate.colour_sum()).astype(int) - result.final)[result.covered]
+            checks.check(final.max() <= 1, f"{setup}, per vertex: clamp(clamp(c_pri) + clamp(c_sec)) is the picture "
+                         f"within 1/255 ({final.max()}/255)")
+            specular = next(shown for shown in view.shown if shown.texture == f"term{len(result.terms) - 1}")
+            colours = fig.quantize(result.terms[-1].color)[result.covered]
+            checks.check(specular.legend is None and np.array_equal(
+                view.textures.images[specular.texture][result.covered], colours),
+                f"{setup}: the specular term (never negative) is drawn in its colours, no diverging map "
+                f"(legend {specular.legend}, smallest value {result.terms[-1].color[result.covered].min():.3g})")
+            window = internal.find_window_by_name("###Decomposition")
+            side = next(box.rect[2] - box.rect[0] for box in view.boxes if box.kind == "picture")
+            problems = decomposition_layout_problems(view, side, (window.inner_clip_rect.min.x,
+                                                                  window.inner_clip_rect.max.x))
+            checks.check(not problems, f"{setup}: every formula, caption and legend whole, in its column and clear "
+                         "of the rest: " + "; ".join(problems[:6]))
+            name = f"decomposition-{width}x{height}-{scale:g}x"
+            testing.capture(ctx, str(out / f"{name}.png"))
+            ctx.scroll_to_bottom("//###Decomposition")
+            settle(ctx, 3)
+            testing.capture(ctx, str(out / f"{name}-bottom.png"))
+            ctx.scroll_to_top("//###Decomposition")
+    set_look(ctx, app, 1.0, False)
+    app.state.scene.view.shading = "per_fragment"
+    settle(ctx, 4)
+    result = view.result
+    assert result is not None and result.separate is not None
+    colour_sum = np.abs(fig.quantize(result.separate.colour_sum()).astype(int) - result.final)[result.covered]
+    single_sum = np.abs(fig.quantize(result.total).astype(int) - result.final)[result.covered]
+    checks.check(colour_sum.max() <= 1 and single_sum.max() > 40,
+                 f"per fragment: clamp(clamp(c_pri) + clamp(c_sec)) is the picture within 1/255 ({colour_sum.max()}), "
+                 f"the clamp of the one sum c_pri + c_sec is not ({single_sum.max()}/255 off)")
+    testing.capture(ctx, str(out / "decomposition-separate-per-fragment.png"))
+    app.state.scene.light_model.color_control = "single_color"
+    settle(ctx, 4)
+    result = view.result
+    labels = [shown.lines[0] for shown in view.shown]
+    checks.check(result is not None and result.separate is None and labels == [
+        *separate_labels[:4], separate_labels[6], "c_pri + c_sec", "clamp"], f"single colour: the five terms, their "
+        f"sum and the clamp, as before: {labels}")
+    if result is not None:
+        single = np.abs(fig.quantize(result.total).astype(int) - result.final)[result.covered]
+        checks.check(single.max() <= 1, f"single colour, per fragment: the clamp of the sum is the picture within "
+                     f"1/255 ({single.max()})")
+    testing.capture(ctx, str(out / "decomposition-single.png"))
+
+
 def scenario_code(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> None:
     """The Code view: drag a live number of the C calls sideways, the scene and the text follow, Ctrl+Z undoes
     the whole drag; Ctrl+click types one; Copy puts each tab's text on the clipboard; the code is made again only
@@ -1767,6 +1881,7 @@ SCENARIOS: dict[str, Callable[[Context, LightingLab, Path, Checks], None]] = {
     "markers": scenario_markers,
     "figures": scenario_figures,
     "code": scenario_code,
+    "decomposition": scenario_decomposition,
     "picture": scenario_picture,
     "quit_presenting": scenario_quit_presenting,
     "after_presenting": scenario_after_presenting,

@@ -87,6 +87,18 @@ def test_a_negative_term_is_shown_on_the_diverging_map_not_black() -> None:
     assert not positive.signed and (positive.image == 64).all()
 
 
+def test_a_negative_too_small_to_show_in_8_bits_is_no_reason_for_the_diverging_map() -> None:
+    """Per vertex the interpolation's rounding gives a term that is never negative values such as −1e−13 between
+    vertices: the term is drawn in its colours, as 8 bits round it, not as "negative" (issue 21)."""
+    term = np.full((4, 4, 3), 0.5, dtype=np.float32)
+    term[1, 2] = -1e-13
+    term[2, 1] = 1.0 + 1e-7
+    shown = fig.show_term(term, np.ones((4, 4), bool), (0.0, 0.0, 0.0))
+    assert not shown.signed and not shown.over_one and (shown.image == fig.quantize(term)).all()
+    term[1, 2] = -0.01  # 2.55 steps below 0: a negative that shows
+    assert fig.show_term(term, np.ones((4, 4), bool), (0.0, 0.0, 0.0)).signed
+
+
 def test_the_wipe_takes_a_left_of_the_divider_and_b_right() -> None:
     a, b = np.zeros((2, 10, 3), np.uint8), np.full((2, 10, 3), 9, np.uint8)
     wiped = fig.wipe(a, b, 0.3)

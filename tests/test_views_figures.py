@@ -152,6 +152,67 @@ def test_per_vertex_the_clamp_of_the_sum_is_the_picture_where_no_vertex_clamps(f
     assert np.abs(clamped_sum(bright) - bright.final)[bright.covered].max() > 1
 
 
+def separate_specular_lesson() -> Scene:
+    """Lesson 14: a negative diffuse light and a white highlight, GL_SEPARATE_SPECULAR_COLOR, per vertex."""
+    from app.core import presets
+    from app.core.resources import presets_dir
+
+    scene = presets.load(presets_dir() / "lessons" / "14-separate-specular.json")
+    assert scene.light_model.color_control == "separate_specular_color"
+    return scene
+
+
+@pytest.mark.parametrize("shading", ["per_fragment", "per_vertex", "flat"])
+def test_with_separate_specular_the_clamped_sums_added_and_clamped_are_the_picture(figures, shading) -> None:
+    """GL clamps c_pri (e_cm, a_cm*a_cs, ambient, diffuse) and c_sec (specular) apart, then adds them and clamps
+    again (GL 2.1 §2.14.6, §3.9): that colour sum is the picture within 1/255; the clamp of the one sum c_pri + c_sec
+    is not (issue 21: (7, 45, 84) shown for a pixel drawn (58, 58, 84))."""
+    result = figures.decomposition(separate_specular_lesson(), SIZE, Lens(show_lights=False, shading=shading))
+    sums, covered = result.separate, result.covered
+    assert sums is not None
+    primary = sum(term.color for term in result.terms if not term.secondary)
+    secondary = sum(term.color for term in result.terms if term.secondary)
+    assert np.abs(primary - sums.primary).max() < FLOAT_ROUNDING
+    assert np.abs(secondary - sums.secondary).max() < FLOAT_ROUNDING
+    assert sums.primary_clamped.min() >= 0.0 and sums.secondary_clamped.max() <= 1.0
+    colour_sum = np.rint(sums.colour_sum() * 255.0)
+    assert np.abs(colour_sum - result.final)[covered].max() <= 1
+    assert np.abs(clamped_sum(result) - result.final)[covered].max() > 40
+    if shading == "per_fragment":  # clamped where the pixel is lit: the clamp of the pixel's own sums
+        assert np.abs(sums.primary_clamped - np.clip(sums.primary, 0.0, 1.0))[covered].max() < 1e-5
+
+
+def test_per_vertex_clamp_c_pri_is_clamped_at_the_vertices_then_interpolated(figures) -> None:
+    """Per vertex clamp(c_pri) is not the clamp of the interpolated c_pri where the vertices of a triangle clamp
+    differently: GL clamps at each vertex, then interpolates (GL 2.1 §2.14.6)."""
+    scene = separate_specular_lesson()
+    scene.view.tessellation = 8
+    sums = figures.decomposition(scene, SIZE, Lens(show_lights=False, shading="per_vertex")).separate
+    assert sums is not None
+    assert np.abs(sums.primary_clamped - np.clip(sums.primary, 0.0, 1.0)).max() > 8 / 255
+
+
+def test_the_single_colour_mode_has_no_separate_sums(figures) -> None:
+    scene = separate_specular_lesson()
+    scene.light_model.color_control = "single_color"
+    result = figures.decomposition(scene, SIZE, PER_FRAGMENT)
+    assert result.separate is None
+    assert np.abs(clamped_sum(result) - result.final)[result.covered].max() <= 1
+
+
+# Sizes at which llvmpipe's per-vertex interpolation gives lesson 14's specular term values such as −1e−13 between
+# vertices (found by rendering sizes 40–460); on any driver the term must be drawn in its colours.
+@pytest.mark.parametrize("side", [196, 235, 253, 355])
+def test_a_per_vertex_term_that_is_never_negative_is_not_drawn_as_negative(figures, side) -> None:
+    from app.core import figure_images as fig
+
+    result = figures.decomposition(separate_specular_lesson(), (side, side), Lens(show_lights=False))
+    specular = result.terms[-1]
+    assert specular.name == "specular" and specular.color[result.covered].min() > -fig.SEEN
+    shown = fig.show_term(specular.color, result.covered, result.background)
+    assert not shown.signed and (shown.image[result.covered] == fig.quantize(specular.color)[result.covered]).all()
+
+
 def test_the_sum_before_the_clamp_matches_numpy(figures) -> None:
     scene = bright_scene()
     mesh = geometry.build_mesh(scene.view.object, scene.view.tessellation)

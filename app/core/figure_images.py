@@ -29,6 +29,7 @@ BELOW_ZERO = np.array([0, 230, 255], dtype=np.uint8)  # cyan stripes: a channel 
 NEGATIVE = np.array([60, 140, 255], dtype=np.float32)  # the diverging map's ends (0 is black)
 POSITIVE = np.array([255, 150, 40], dtype=np.float32)
 HATCH_PERIOD = 8  # pixels per pair of stripes
+SEEN = 0.5 / 255.0  # how far outside [0, 1] a colour must be to differ in 8 bits from the end it clamps to
 
 
 def quantize(color: NDArray[np.floating]) -> RGB8:
@@ -173,9 +174,13 @@ class ShownTerm:
 def show_term(term: NDArray[np.floating], covered: NDArray[np.bool_], background: tuple[float, ...]) -> ShownTerm:
     """A term (H, W, 3), unclamped, as a picture: its colours where no channel is negative, else the mean of its
     three channels on the diverging map, so that a negative colour is seen, not clipped to black. Pixels not
-    `covered` by the object show the background."""
-    negative = bool((term[covered] < 0.0).any())
-    over_one = bool((term[covered] > 1.0).any())
+    `covered` by the object show the background.
+
+    A channel counts as below 0 (or above 1) only by more than half an 8-bit step (SEEN): closer, it rounds to
+    the same 8-bit value as 0 (or 1), so the colour picture shows it truly. Per vertex the interpolation's
+    rounding gives a term that is never negative values such as −1e−13 between vertices (on llvmpipe)."""
+    negative = bool((term[covered] < -SEEN).any())
+    over_one = bool((term[covered] > 1.0 + SEEN).any())
     if negative:
         mean = term.mean(axis=2)
         scale = float(np.abs(mean[covered]).max()) or 1.0

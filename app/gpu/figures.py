@@ -37,6 +37,7 @@ TERM_SYMBOLS = {"emission": "e_cm", "global_ambient": "a_cm*a_cs", "ambient": "�
                 "diffuse": "Σ att_i·spot_i·(n⊙VP_pli) d_cm*d_cli",
                 "specular": "Σ att_i·spot_i·f_i (n⊙ĥ_i)^s_rm s_cm*s_cli"}
 PER_LIGHT = ("ambient", "diffuse", "specular")
+SECONDARY = "specular"  # the term GL_SEPARATE_SPECULAR_COLOR puts in c_sec; the others make c_pri (GL 2.1 §2.14.6)
 
 
 @dataclass(frozen=True)
@@ -49,6 +50,11 @@ class Term:
     on: bool  # the scene's switch for the term: a switched-off term is 0 and shown empty with its label
 
     @property
+    def secondary(self) -> bool:
+        """Is it part of c_sec with GL_SEPARATE_SPECULAR_COLOR (the specular term), not of c_pri?"""
+        return self.name == SECONDARY
+
+    @property
     def symbol(self) -> str:
         symbol = TERM_SYMBOLS[self.name]
         if self.light is not None:
@@ -56,6 +62,23 @@ class Term:
             symbol = symbol.replace("ĥ_i", f"ĥ_{self.light}").replace("a_cli", f"a_cl{self.light}")
             symbol = symbol.replace("d_cli", f"d_cl{self.light}").replace("s_cli", f"s_cl{self.light}")
         return symbol
+
+
+@dataclass(frozen=True)
+class SeparateSums:
+    """GL_SEPARATE_SPECULAR_COLOR's two sums (GL 2.1 §2.14.6), each before and after its own clamp: c_pri of
+    e_cm, a_cm*a_cs and the ambient and diffuse terms, c_sec of the specular terms. The colour sum (§3.9) then adds
+    the two clamped colours and clamps again. Images (H, W, 3) float32, top row first, 0 off the object."""
+
+    primary: FloatImage  # c_pri before the clamp (per vertex: the vertices' sums interpolated)
+    secondary: FloatImage  # c_sec before the clamp
+    primary_clamped: FloatImage  # clamp(c_pri) as GL has it: per vertex clamped at each vertex, then interpolated
+    secondary_clamped: FloatImage  # clamp(c_sec), the same way
+
+    def colour_sum(self) -> FloatImage:
+        """clamp(clamp(c_pri) + clamp(c_sec)) (GL 2.1 §3.9): the picture GL draws, before its 8-bit rounding."""
+        result: FloatImage = np.clip(self.primary_clamped + self.secondary_clamped, 0.0, 1.0)
+        return result
 
 
 @dataclass(frozen=True)
@@ -67,6 +90,7 @@ class Decomposition:
     covered: np.ndarray  # (H, W) bool, where the object is drawn
     final: RGB8  # the normal render (clamped per vertex or per fragment, 8-bit)
     background: tuple[float, ...]
+    separate: SeparateSums | None = None  # with GL_SEPARATE_SPECULAR_COLOR: c_pri and c_sec, clamped apart
 
 
 @dataclass(frozen=True)
@@ -123,12 +147,23 @@ class Figures:
         data = np.frombuffer(target.framebuffer.read(components=4, dtype="f4"), dtype=np.float32)
         return data.reshape(height, width, 4)[::-1].copy()
 
+    def clamped_image(self, scene: Scene, size: tuple[int, int], lens: Lens = FIGURE) -> FloatImage:
+        """The picture GL draws before its 8-bit rounding, read from a float target: (H, W, 3) float32 in [0, 1],
+        0 off the object. Per vertex GL clamps at each vertex and interpolates the clamped colours (§2.14.6)."""
+        target = self._target(size, "f4")
+        self.renderer.render(scene, target.framebuffer, dataclasses.replace(lens, unclamped=False),
+                             clear=(0.0, 0.0, 0.0, 0.0))
+        width, height = size
+        data = np.frombuffer(target.framebuffer.read(components=4, dtype="f4"), dtype=np.float32)
+        return data.reshape(height, width, 4)[::-1, :, :3].copy()
+
     # ---- the views ----
 
     def decomposition(self, scene: Scene, size: tuple[int, int], lens: Lens = FIGURE,
                       options: DecompositionOptions = DEFAULT_DECOMPOSITION) -> Decomposition:
         """Each term of the equation drawn alone (the other additive terms off, att_i and spot_i as the scene has
-        them), unclamped; their sum; and the picture GL draws."""
+        them), unclamped; their sum; and the picture GL draws. With GL_SEPARATE_SPECULAR_COLOR also c_pri and c_sec
+        apart, each before and after its clamp (`separate`)."""
         whole = self.sum_image(scene, size, lens)
         covered = whole[..., 3] > 0.5
         terms = []
@@ -143,7 +178,17 @@ class Figures:
                     color = self.sum_image(_solo(scene, name, light), size, lens)[..., :3]
                 terms.append(Term(name, light, color, on))
         final = self.image(scene, size, lens)
-        return Decomposition(terms, whole[..., :3], covered, final, tuple(scene.view.background))
+        separate = None
+        if scene.light_model.color_control == "separate_specular_color":
+            primary, secondary = _without(scene, SECONDARY), _solo(scene, SECONDARY, None)
+            zero = np.zeros_like(whole[..., :3])
+            specular_on = bool(scene.terms.specular)
+            separate = SeparateSums(
+                self.sum_image(primary, size, lens)[..., :3],
+                self.sum_image(secondary, size, lens)[..., :3] if specular_on else zero,
+                self.clamped_image(primary, size, lens),
+                self.clamped_image(secondary, size, lens) if specular_on else zero)
+        return Decomposition(terms, whole[..., :3], covered, final, tuple(scene.view.background), separate)
 
     def clamp_overlay(self, scene: Scene, size: tuple[int, int], lens: Lens = FIGURE) -> ClampOverlay:
         """The pixels where some channel of c_pri + c_sec leaves [0, 1] before the clamp, hatched over the picture,
@@ -204,6 +249,13 @@ def _solo(scene: Scene, name: str, light: int | None) -> Scene:
     return copy
 
 
+def _without(scene: Scene, name: str) -> Scene:
+    """A copy of `scene` with the additive term `name` off, the others as the scene has them."""
+    copy = scene.copy()
+    setattr(copy.terms, name, False)
+    return copy
+
+
 def _compared(a: RGB8, b: RGB8) -> Comparison:
     picture, largest = fig.difference(a, b)
     return Comparison(a, b, picture, largest)
@@ -211,20 +263,60 @@ def _compared(a: RGB8, b: RGB8) -> Comparison:
 
 # ---- figures: the views laid out with labels (every word through _) ----
 
-def decomposition_figure(result: Decomposition) -> RGB8:
-    """The equation as pictures: each term + … = the sum before the clamp, then the clamped picture. A term with
-    a negative channel is drawn on the diverging map (the RGB mean) with its legend."""
-    panels = []
-    for term in result.terms:
-        shown = fig.show_term(term.color, result.covered, result.background)
-        caption = _("switched off") if not term.on else ""
-        panels.append(Panel(shown.image, term.symbol, caption, _signed_legend(shown, term.color.shape[1])))
-    total = fig.show_term(result.total, result.covered, result.background)
-    caption = _("before the clamp") + (" · " + _("values above 1 shown as 1") if total.over_one else "")
-    panels.append(Panel(total.image, "c_pri + c_sec", caption, _signed_legend(total, result.total.shape[1])))
-    panels.append(Panel(result.final, "clamp", _("the picture GL draws (GL 2.1 §2.14.6, §3.9)")))
-    operators = ["+"] * (len(result.terms) - 1) + ["=", "→"]
-    return fig.row(panels, operators)
+def decomposition_figure(result: Decomposition, shading: str = "per_fragment") -> RGB8:
+    """The equation as pictures: each term + … = the sum before the clamp, then the clamped picture. With
+    GL_SEPARATE_SPECULAR_COLOR three rows: c_pri's terms = c_pri → clamp(c_pri); the specular terms = c_sec →
+    clamp(c_sec); clamp(c_pri) + clamp(c_sec) → the picture (GL 2.1 §2.14.6, §3.9). `shading` ("per_fragment",
+    "per_vertex" or "flat": the lens's) says how the clamps are captioned. A term with a negative channel is drawn
+    on the diverging map (the RGB mean) with its legend."""
+    terms = [_term_panel(term, result) for term in result.terms]
+    final = Panel(result.final, "clamp", _("the picture GL draws (GL 2.1 §2.14.6, §3.9)"))
+    if result.separate is None:
+        total = _sum_panel(result.total, "c_pri + c_sec", result)
+        return fig.row([*terms, total, final], ["+"] * (len(terms) - 1) + ["=", "→"])
+    sums, clamped = result.separate, clamp_words(shading)
+    rows = []
+    for symbol, parts, before, after in (
+            ("c_pri", [panel for panel, term in zip(terms, result.terms, strict=True) if not term.secondary],
+             sums.primary, sums.primary_clamped),
+            ("c_sec", [panel for panel, term in zip(terms, result.terms, strict=True) if term.secondary],
+             sums.secondary, sums.secondary_clamped)):
+        after_panel = Panel(_clamped_picture(after, result), f"clamp({symbol})", clamped)
+        panels = [*parts, _sum_panel(before, symbol, result), after_panel]
+        operators = [*["+"] * (len(parts) - 1), "="] if parts else []
+        rows.append(fig.row(panels, [*operators, "→"]))
+    rows.append(fig.row([Panel(_clamped_picture(sums.primary_clamped, result), "clamp(c_pri)", clamped),
+                         Panel(_clamped_picture(sums.secondary_clamped, result), "clamp(c_sec)", clamped), final],
+                        ["+", "→"]))
+    return fig.stack(rows)
+
+
+def clamp_words(shading: str) -> str:
+    """How GL clamps c_pri or c_sec in `shading` ("per_fragment", "per_vertex", "flat"), as a picture's caption: at
+    the fragment, at each vertex and then interpolated, or at each vertex (GL 2.1 §2.14.6)."""
+    if shading == "per_fragment":
+        return _("clamped to [0, 1]")
+    if shading == "per_vertex":
+        return _("clamped at each vertex, then interpolated")
+    return _("clamped at each vertex")
+
+
+def _term_panel(term: Term, result: Decomposition) -> Panel:
+    shown = fig.show_term(term.color, result.covered, result.background)
+    caption = _("switched off") if not term.on else ""
+    return Panel(shown.image, term.symbol, caption, _signed_legend(shown, term.color.shape[1]))
+
+
+def _clamped_picture(image: FloatImage, result: Decomposition) -> RGB8:
+    """A clamped colour (in [0, 1]) as 8 bits, the background where the object is not drawn."""
+    return fig.show_term(image, result.covered, result.background).image
+
+
+def _sum_panel(image: FloatImage, symbol: str, result: Decomposition) -> Panel:
+    """A sum before the clamp (c_pri + c_sec, c_pri or c_sec)."""
+    shown = fig.show_term(image, result.covered, result.background)
+    caption = _("before the clamp") + (" · " + _("values above 1 shown as 1") if shown.over_one else "")
+    return Panel(shown.image, symbol, caption, _signed_legend(shown, image.shape[1]))
 
 
 def _signed_legend(shown: fig.ShownTerm, width: int) -> RGB8 | None:
