@@ -1,6 +1,7 @@
 """Tier 4, issue 11 in the real app under Xvfb (tests/app_driver.py's "figures" scenario): the split's divider
 drag moves the boundary and renders nothing, the student's rule and the walk from textbook Phong to GL's picture,
-Keep as A then an edit, the wipe, A from a broken file, the Decomposition view with a term off, the clamp overlay; the Decomposition view on lesson 14 ("decomposition")."""
+Keep as A then an edit, the wipe, A from a broken file, the Decomposition view with a term off, the clamp overlay;
+and issue 21's Decomposition view on lesson 14 (the "decomposition" scenario)."""
 
 from __future__ import annotations
 
