@@ -152,13 +152,20 @@ def diverging(values: NDArray[np.floating], scale: float) -> RGB8:
 
 
 def legend_bar(width: int, scale: float, title: str) -> RGB8:
-    """The diverging map's legend: a bar from −scale to +scale with its ends and 0 labelled."""
-    bar = diverging(np.tile(np.linspace(-scale, scale, max(width - 12, 2)), (10, 1)), scale)
-    text = text_image([(title, False), (f"−{scale:.3g}          0          +{scale:.3g}", True)], width, 13)
-    canvas = np.full((text.shape[0] + 14, width, 3), BACKGROUND, dtype=np.uint8)
-    canvas[:text.shape[0]] = text
-    canvas[text.shape[0] + 2:text.shape[0] + 12, 6:6 + bar.shape[1]] = bar
-    return canvas
+    """The diverging map's legend: its title, then −scale, 0 and +scale over the bar's left end, middle and right
+    end, then the bar from −scale to +scale."""
+    size, left, length = 13, 6, max(width - 12, 2)
+    bar = diverging(np.tile(np.linspace(-scale, scale, length), (10, 1)), scale)
+    text = text_image([(title, False), ("", True)], width, size)
+    canvas = Image.fromarray(np.vstack([text, np.full((14, width, 3), BACKGROUND, dtype=np.uint8)]))
+    draw = ImageDraw.Draw(canvas)
+    face = font(size, symbols=True)
+    for value, where in ((f"−{scale:.3g}", 0.0), ("0", 0.5), (f"+{scale:.3g}", 1.0)):
+        draw_text(draw, (left + where * (length - draw.textlength(value, font=face)), 3 + size * 1.35), value, size,
+                  True, TEXT)
+    result = np.asarray(canvas, dtype=np.uint8).copy()
+    result[text.shape[0] + 2:text.shape[0] + 12, left:left + bar.shape[1]] = bar
+    return result
 
 
 @dataclass(frozen=True)

@@ -203,7 +203,7 @@ class DecompositionView:
                     size = imgui.calc_text_size(shown.operator)
                     self._text(draw, x + side + (gap - size.x) / 2, top + (side - size.y) / 2, shown.operator,
                                colour, "operator", index)
-            y += label_height + side + legend_height
+            y += label_height + side + legend_height + 0.3 * em  # a little room above the next row's labels
         imgui.set_cursor_screen_pos(origin)
         imgui.dummy(imgui.ImVec2(min(width, columns * (side + gap)), y - origin.y))
 
@@ -282,11 +282,11 @@ def _rows(shown: list[Shown], columns: int) -> list[list[int]]:
 
 def formula_lines(symbol: str, width: float, measure: Callable[[str], float]) -> list[str]:
     """A formula as written ("Σ att_i·spot_i·(n⊙VP_pli) d_cm*d_cli") broken into lines no wider than `width`:
-    after a "·", "*" or "^" or at a space (never right after "Σ"), inside a symbol only where it alone is wider than
-    the line."""
+    after a "·" or "^" or at a space (never right after "Σ"), inside a symbol only where it alone is wider than the
+    line. A product of colours (d_cm*d_cli) stays whole where it fits."""
     lines: list[str] = []
     line = ""
-    for piece in re.split(r"(?<=[·*^])|(?<=[^Σ] )", symbol):
+    for piece in re.split(r"(?<=[·^])|(?<=[^Σ] )", symbol):
         if line and measure((line + piece).rstrip()) > width:
             lines.append(line.rstrip())
             line = ""
