@@ -182,9 +182,9 @@ class DecompositionView:
         y = origin.y
         for row in _rows(self.shown, columns):
             label_height = max(len(symbol) + len(words) for symbol, words in (labels[i] for i in row)) * line
+            row_legends = [legend for legend in (legends[i] for i in row) if legend is not None]
             legend_height = max((0.2 * em + (len(caption) + len(scale)) * line + LEGEND_BAR_EM * em + 0.4 * em
-                                 for caption, scale in (legends[i] for i in row if legends[i] is not None)),
-                                default=0.0)
+                                 for caption, scale in row_legends), default=0.0)
             for column, index in enumerate(row):
                 shown, x = self.shown[index], origin.x + column * (side + gap)
                 symbol, words = labels[index]
@@ -223,9 +223,9 @@ class DecompositionView:
             self._text(draw, x, y + number * line, text, colour, "legend", index)
         top = y + len(caption) * line
         bottom = top + LEGEND_BAR_EM * imgui.get_font_size()
-        negative, positive = (imgui.color_convert_float4_to_u32(imgui.ImVec4(*(end / 255.0), 1.0))
-                              for end in (fig.NEGATIVE, fig.POSITIVE))
-        black = imgui.color_convert_float4_to_u32(imgui.ImVec4(0.0, 0.0, 0.0, 1.0))
+        negative, positive, black = (imgui.color_convert_float4_to_u32(imgui.ImVec4(
+            float(end[0]) / 255.0, float(end[1]) / 255.0, float(end[2]) / 255.0, 1.0))
+            for end in (fig.NEGATIVE, fig.POSITIVE, (0.0, 0.0, 0.0)))  # the diverging map's ends and its 0
         middle = x + width / 2
         draw.add_rect_filled_multi_color(imgui.ImVec2(x, top), imgui.ImVec2(middle, bottom),
                                          negative, black, black, negative)
