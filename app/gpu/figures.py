@@ -270,7 +270,7 @@ def decomposition_figure(result: Decomposition, shading: str = "per_fragment") -
     "per_vertex" or "flat": the lens's) says how the clamps are captioned. A term with a negative channel is drawn
     on the diverging map (the RGB mean) with its legend."""
     terms = [_term_panel(term, result) for term in result.terms]
-    final = Panel(result.final, "clamp", _("the picture GL draws (GL 2.1 §2.14.6, §3.9)"))
+    final = Panel(result.final, _("clamp"), _("the picture GL draws (GL 2.1 §2.14.6, §3.9)"))
     if result.separate is None:
         total = _sum_panel(result.total, "c_pri + c_sec", result)
         return fig.row([*terms, total, final], ["+"] * (len(terms) - 1) + ["=", "→"])

@@ -114,7 +114,7 @@ class DecompositionView:
         self.textures.images.clear()
         terms = [self._term(index, term, result) for index, term in enumerate(result.terms)]
         self.textures.put("final", result.final)
-        final = Shown("final", ["clamp", _("the picture GL draws (GL 2.1 §2.14.6, §3.9)")], "")
+        final = Shown("final", [_("clamp"), _("the picture GL draws (GL 2.1 §2.14.6, §3.9)")], "")
         if result.separate is None:
             total = self._put("sum", result.total, result)
             caption = _("before the clamp") + (" · " + _("values above 1 shown as 1") if total.over_one else "")
