@@ -277,8 +277,7 @@ def _figure(renderer: Renderer, args: argparse.Namespace, scene: Scene, against:
     with figures.Figures(renderer) as draw:
         if args.view == "decomposition":
             options = DecompositionOptions(per_light=args.per_light)
-            return figures.decomposition_figure(draw.decomposition(scene, size, lens, options),
-                                                args.shading or scene.view.shading)
+            return figures.decomposition_figure(draw.decomposition(scene, size, lens, options))
         if args.view == "clamp":
             overlay = draw.clamp_overlay(scene, size, lens)
             if not args.beside:

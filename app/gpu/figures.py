@@ -18,7 +18,7 @@ from app.core import figure_images as fig
 from app.core.equations import GL_ADDITIONS, MAPPING, STUDENT_RULE, TEXTBOOK, PhongOptions, phong_equation, phong_scene
 from app.core.figure_images import RGB8, FloatImage, Panel
 from app.core.i18n import _
-from app.core.model import Scene
+from app.core.model import Scene, Shading
 from app.core.scene_diff import Difference, scene_differences
 from app.core.state import FIGURE, Lens
 from app.core.views_state import (
@@ -90,6 +90,7 @@ class Decomposition:
     covered: np.ndarray  # (H, W) bool, where the object is drawn
     final: RGB8  # the normal render (clamped per vertex or per fragment, 8-bit)
     background: tuple[float, ...]
+    shading: Shading  # as drawn: the lens's, else the scene's
     separate: SeparateSums | None = None  # with GL_SEPARATE_SPECULAR_COLOR: c_pri and c_sec, clamped apart
 
 
@@ -188,7 +189,8 @@ class Figures:
                 self.sum_image(secondary, size, lens)[..., :3] if specular_on else zero,
                 self.clamped_image(primary, size, lens),
                 self.clamped_image(secondary, size, lens) if specular_on else zero)
-        return Decomposition(terms, whole[..., :3], covered, final, tuple(scene.view.background), separate)
+        return Decomposition(terms, whole[..., :3], covered, final, tuple(scene.view.background),
+                             lens.shading or scene.view.shading, separate)
 
     def clamp_overlay(self, scene: Scene, size: tuple[int, int], lens: Lens = FIGURE) -> ClampOverlay:
         """The pixels where some channel of c_pri + c_sec leaves [0, 1] before the clamp, hatched over the picture,
@@ -263,18 +265,17 @@ def _compared(a: RGB8, b: RGB8) -> Comparison:
 
 # ---- figures: the views laid out with labels (every word through _) ----
 
-def decomposition_figure(result: Decomposition, shading: str = "per_fragment") -> RGB8:
+def decomposition_figure(result: Decomposition) -> RGB8:
     """The equation as pictures: each term + … = the sum before the clamp, then the clamped picture. With
     GL_SEPARATE_SPECULAR_COLOR three rows: c_pri's terms = c_pri → clamp(c_pri); the specular terms = c_sec →
-    clamp(c_sec); clamp(c_pri) + clamp(c_sec) → the picture (GL 2.1 §2.14.6, §3.9). `shading` ("per_fragment",
-    "per_vertex" or "flat": the lens's) says how the clamps are captioned. A term with a negative channel is drawn
-    on the diverging map (the RGB mean) with its legend."""
+    clamp(c_sec); clamp(c_pri) + clamp(c_sec) → the picture (GL 2.1 §2.14.6, §3.9). A term with a negative
+    channel is drawn on the diverging map (the RGB mean) with its legend."""
     terms = [_term_panel(term, result) for term in result.terms]
     final = Panel(result.final, _("clamp"), _("the picture GL draws (GL 2.1 §2.14.6, §3.9)"))
     if result.separate is None:
         total = _sum_panel(result.total, "c_pri + c_sec", result)
         return fig.row([*terms, total, final], ["+"] * (len(terms) - 1) + ["=", "→"])
-    sums, clamped = result.separate, clamp_words(shading)
+    sums, clamped = result.separate, clamp_words(result.shading)
     rows = []
     for symbol, parts, before, after in (
             ("c_pri", [panel for panel, term in zip(terms, result.terms, strict=True) if not term.secondary],
@@ -291,9 +292,9 @@ def decomposition_figure(result: Decomposition, shading: str = "per_fragment") -
     return fig.stack(rows)
 
 
-def clamp_words(shading: str) -> str:
-    """How GL clamps c_pri or c_sec in `shading` ("per_fragment", "per_vertex", "flat"), as a picture's caption: at
-    the fragment, at each vertex and then interpolated, or at each vertex (GL 2.1 §2.14.6)."""
+def clamp_words(shading: Shading) -> str:
+    """How GL clamps c_pri or c_sec in `shading`, as a picture's caption: at the fragment, at each vertex and then
+    interpolated, or at each vertex (GL 2.1 §2.14.6)."""
     if shading == "per_fragment":
         return _("clamped to [0, 1]")
     if shading == "per_vertex":
@@ -315,8 +316,12 @@ def _clamped_picture(image: FloatImage, result: Decomposition) -> RGB8:
 def _sum_panel(image: FloatImage, symbol: str, result: Decomposition) -> Panel:
     """A sum before the clamp (c_pri + c_sec, c_pri or c_sec)."""
     shown = fig.show_term(image, result.covered, result.background)
-    caption = _("before the clamp") + (" · " + _("values above 1 shown as 1") if shown.over_one else "")
-    return Panel(shown.image, symbol, caption, _signed_legend(shown, image.shape[1]))
+    return Panel(shown.image, symbol, sum_caption(shown), _signed_legend(shown, image.shape[1]))
+
+
+def sum_caption(shown: fig.ShownTerm) -> str:
+    """The caption of a sum before the clamp, as show_term drew it."""
+    return _("before the clamp") + (" · " + _("values above 1 shown as 1") if shown.over_one else "")
 
 
 def _signed_legend(shown: fig.ShownTerm, width: int) -> RGB8 | None:
@@ -391,5 +396,6 @@ def compare_figure(comparison: Comparison, differences: list[Difference], option
     return fig.stack([top, fig.text_image(lines, top.shape[1], 15)])
 
 
-__all__ = ["ClampOverlay", "Comparison", "Decomposition", "Figures", "Term", "beside_figure", "clamp_figure",
-           "compare_figure", "decomposition_figure", "phong_figure", "split_figure", "student_rule_figure"]
+__all__ = ["ClampOverlay", "Comparison", "Decomposition", "Figures", "SeparateSums", "Term", "beside_figure",
+           "clamp_figure", "clamp_words", "compare_figure", "decomposition_figure", "phong_figure", "split_figure",
+           "student_rule_figure", "sum_caption"]

@@ -21,7 +21,7 @@ from app.core import figure_images as fig
 from app.core.i18n import N_, _
 from app.core.state import LabState
 from app.core.views_state import DecompositionOptions
-from app.gpu.figures import Decomposition, Figures, Term, clamp_words
+from app.gpu.figures import Decomposition, Figures, Term, clamp_words, sum_caption
 from app.gpu.renderer import Renderer
 from app.ui import theme
 from app.ui.layout import wrap_lines, wrapped
@@ -117,12 +117,11 @@ class DecompositionView:
         final = Shown("final", [_("clamp"), _("the picture GL draws (GL 2.1 §2.14.6, §3.9)")], "")
         if result.separate is None:
             total = self._put("sum", result.total, result)
-            caption = _("before the clamp") + (" · " + _("values above 1 shown as 1") if total.over_one else "")
             self.shown = [*_joined(terms, "="),
-                          Shown("sum", ["c_pri + c_sec", caption], "→", _legend(total)), final]
+                          Shown("sum", ["c_pri + c_sec", sum_caption(total)], "→", _legend(total)), final]
             return
         sums = result.separate
-        clamped = clamp_words(state.shading)
+        clamped = clamp_words(result.shading)
         secondary = {index for index, term in enumerate(result.terms) if term.secondary}
         rows: list[list[Shown]] = []
         for name, symbol, parts, before, after in (
@@ -133,7 +132,7 @@ class DecompositionView:
             unclamped = self._put(name, before, result)
             self._put(f"{name}.clamped", after, result)
             rows.append([*_joined(parts, "="),
-                         Shown(name, [symbol, _("before the clamp")], "→", _legend(unclamped)),
+                         Shown(name, [symbol, sum_caption(unclamped)], "→", _legend(unclamped)),
                          Shown(f"{name}.clamped", [f"clamp({symbol})", clamped], "")])
         rows.append([Shown("primary.clamped", ["clamp(c_pri)", clamped], "+"),
                      Shown("secondary.clamped", ["clamp(c_sec)", clamped], "→"), final])
