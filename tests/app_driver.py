@@ -1715,6 +1715,28 @@ def scenario_decomposition(ctx: Context, app: LightingLab, out: Path, checks: Ch
             testing.capture(ctx, str(out / f"{name}-bottom.png"))
             ctx.scroll_to_top("//###Decomposition")
     set_look(ctx, app, 1.0, False)
+    app.state.scene.lights[1].enabled = True  # each light apart: c_pri and c_sec over the lights' parts
+    app.state.scene.lights[1].diffuse, app.state.scene.lights[1].specular = [0.3, 0.2, 0.1, 1.0], [0.5, 0.5, 0.5, 1.0]
+    ctx.item_click("//###Decomposition/###decomposition.per_light")
+    settle(ctx, 4)
+    labels = [shown.lines[0] for shown in view.shown]
+    checks.check(labels == ["e_cm", "a_cm*a_cs", "att_0·spot_0·a_cm*a_cl0", "att_1·spot_1·a_cm*a_cl1",
+                            "att_0·spot_0·(n⊙VP_pl0) d_cm*d_cl0", "att_1·spot_1·(n⊙VP_pl1) d_cm*d_cl1", "c_pri",
+                            "clamp(c_pri)", "att_0·spot_0·f_0 (n⊙ĥ_0)^s_rm s_cm*s_cl0",
+                            "att_1·spot_1·f_1 (n⊙ĥ_1)^s_rm s_cm*s_cl1", "c_sec", "clamp(c_sec)", "clamp(c_pri)",
+                            "clamp(c_sec)", "clamp"],
+                 f"each light apart: each light's parts in c_pri's and c_sec's rows {labels}")
+    result = view.result
+    assert result is not None and result.separate is not None
+    final = np.abs(fig.quantize(result.separate.colour_sum()).astype(int) - result.final)[result.covered]
+    checks.check(final.max() <= 1, f"each light apart, two lights: the colour sum is the picture ({final.max()}/255)")
+    window = internal.find_window_by_name("###Decomposition")
+    side = next(box.rect[2] - box.rect[0] for box in view.boxes if box.kind == "picture")
+    problems = decomposition_layout_problems(view, side, (window.inner_clip_rect.min.x, window.inner_clip_rect.max.x))
+    checks.check(not problems, "each light apart: nothing cut or overlapping: " + "; ".join(problems[:6]))
+    testing.capture(ctx, str(out / "decomposition-per-light.png"))
+    ctx.item_click("//###Decomposition/###decomposition.per_light")
+    app.state.scene.lights[1].enabled = False
     app.state.scene.view.shading = "per_fragment"
     settle(ctx, 4)
     result = view.result
