@@ -1759,6 +1759,14 @@ def scenario_decomposition(ctx: Context, app: LightingLab, out: Path, checks: Ch
         checks.check(single.max() <= 1, f"single colour, per fragment: the clamp of the sum is the picture within "
                      f"1/255 ({single.max()})")
     testing.capture(ctx, str(out / "decomposition-single.png"))
+    renders = view.renders
+    ctx.menu_click("//##MainMenuBar/###View/###Language/###lang.ko")
+    settle(ctx, 4)
+    words = [shown.lines[1] for shown in view.shown[:2]]
+    checks.check(words == ["방사", "전역 주변광"] and view.renders == renders + 1,
+                 f"View > Language > 한국어 relabels the pictures at once: {words}")
+    ctx.menu_click("//##MainMenuBar/###View/###Language/###lang.en")
+    settle(ctx, 3)
 
 
 def scenario_code(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> None:

@@ -22,4 +22,4 @@ def test_decomposition_with_separate_specular_sums_and_clamps_apart_and_cuts_not
     picture; the specular term not drawn as negative; every formula, caption and legend whole and clear of the rest
     at 1280×720 and 1600×900 at UI scales 1, 1.5 and 2; the single-colour mode as before."""
     outcome = run_scenario("decomposition", tmp_path / "home", tmp_path)
-    assert len(outcome["checks"]) >= 28
+    assert len(outcome["checks"]) >= 32

@@ -18,7 +18,7 @@ import numpy as np
 from imgui_bundle import imgui
 
 from app.core import figure_images as fig
-from app.core.i18n import N_, _
+from app.core.i18n import N_, _, current_language
 from app.core.state import LabState
 from app.core.views_state import DecompositionOptions
 from app.gpu.figures import Decomposition, Figures, Term, clamp_words, sum_caption
@@ -103,13 +103,14 @@ class DecompositionView:
 
     def _compute(self, state: LabState, size: tuple[int, int]) -> None:
         lens = figure_lens(state)
-        inputs = (state.scene, lens, size, state.views.decomposition)
+        language = current_language()  # the labels are made here: View > Language makes them again
+        inputs = (state.scene, lens, size, state.views.decomposition, language)
         if inputs == self._inputs:
             return
         result = self.figures.decomposition(state.scene, size, lens, state.views.decomposition)
         use_window_framebuffer(self.renderer)
         self.renders += 1
-        self._inputs = (state.scene.copy(), dataclasses.replace(lens), size, state.views.decomposition)
+        self._inputs = (state.scene.copy(), dataclasses.replace(lens), size, state.views.decomposition, language)
         self.result = result
         self.textures.images.clear()
         terms = [self._term(index, term, result) for index, term in enumerate(result.terms)]
