@@ -21,8 +21,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from app.core import presets
 from app.core.camera import model_matrix, normal_matrix, rescale_factor, view_matrix
-from app.core.geometry import vertex_colors
+from app.core.geometry import build_mesh, vertex_colors
 from app.core.lighting import LightingResult, evaluate, evaluate_object, scaled_normal
 from app.core.model import MAX_LIGHTS, Material, Scene, Terms, check_attenuation, default_light, opengl_defaults
 from tests.ffgl import (
@@ -205,6 +206,41 @@ def test_e8_tracked_colour_stays_after_color_material_is_disabled(ffgl: FixedFun
     e8.through_gl(ffgl)
     off = next(v for v in MEASURED if v.name == "E8 off")
     np.testing.assert_allclose(off.through_gl(ffgl)[0], _grey(0.84), atol=TOLERANCE)
+
+
+def test_18_after_only_gldisable_gl_keeps_the_last_glcolor_where_the_app_shows_the_glmaterial_grey(
+        ffgl: FixedFunctionGL) -> None:
+    """Lesson 18's notes: Lighting Lab shows a snapshot (the material as glMaterial set it, ColorMaterial off),
+    which is what GL draws when glMaterial follows glDisable(GL_COLOR_MATERIAL); a program that only calls
+    glDisable lights the sphere in the last colour glColor sent while ColorMaterial was on (§2.14.3)."""
+    scene = presets.load(REPO / "presets" / "lessons" / "18-glcolor-with-lighting.json")
+    assert scene.color_material.enabled and scene.color_material.mode == "ambient_and_diffuse"
+    mesh = build_mesh(scene.view.object, scene.view.tessellation)
+    view = view_matrix(scene.camera)
+    positions = mesh.positions.astype(np.float64) @ view[:3, :3].T + view[:3, 3]  # eye space
+    normals = mesh.normals.astype(np.float64) @ np.linalg.inv(view[:3, :3])  # (M⁻¹)ᵀn, eye space
+    colors = vertex_colors(mesh.positions, scene.vertex_color)
+    GL = ffgl._GL
+    ffgl.lit_colors(scene, positions, normals, colors=colors)  # the gradient drawn with ColorMaterial on
+    # a colour array leaves the current colour undefined after glDrawArrays: the program's last glColor call
+    last = [float(c) for c in np.asarray(colors, dtype=np.float32)[-1]]
+    GL.glColor4f(*last)
+    GL.glDisable(GL.GL_COLOR_MATERIAL)  # and then nothing but glDisable
+    only_disabled = ffgl._feedback_points(np.ascontiguousarray(positions, dtype=np.float32),
+                                          np.ascontiguousarray(normals, dtype=np.float32),
+                                          np.ascontiguousarray(colors, dtype=np.float32))
+    kept = scene.copy()
+    kept.color_material.enabled = False
+    for material in (kept.material.front, kept.material.back):
+        material.ambient, material.diffuse = list(last), list(last)
+    np.testing.assert_allclose(only_disabled, ffgl.lit_colors(kept, positions, normals), atol=TOLERANCE)
+    off = scene.copy()
+    off.color_material.enabled = False
+    snapshot = evaluate(off, positions, normals).color  # what the app draws: the glMaterial grey
+    np.testing.assert_allclose(ffgl.lit_colors(off, positions, normals, colors=colors), snapshot, atol=TOLERANCE)
+    assert np.ptp(snapshot[:, :3], axis=1).max() < 1e-9  # grey
+    assert np.ptp(only_disabled[:, :3], axis=1).max() > 0.2  # one colour, not grey
+    assert np.abs(only_disabled - snapshot).max() > 0.2
 
 
 # ---- the harness itself ----

@@ -783,6 +783,39 @@ def test_14_with_colours_at_least_0_the_modes_agree_per_fragment_but_not_per_ver
     assert largest[16] > largest[64] + 10  # more on a coarser mesh
 
 
+def test_14_per_vertex_the_modes_differ_only_where_the_clamped_sums_cross_1(renderer: Renderer) -> None:
+    """The help of light_model.color_control: with colours ≥ 0 the modes agree at every vertex; per vertex they
+    differ only inside triangles where clamp(c_pri) + clamp(c_sec) is above 1 at some vertices and below 1 at
+    others, and there separate specular is brighter."""
+    scene = lesson("14-separate-specular")
+    scene.lights[0].diffuse = [0.6, 0.6, 0.6, 1.0]
+    _, V, n = mesh_in_eye_space(scene)
+
+    def both(separate: Scene) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        single = separate.copy()
+        single.light_model.color_control = "single_color"
+        result = evaluate(separate, V, n)
+        assert np.array_equal(result.color, evaluate(single, V, n).color)  # at every vertex
+        sums = result.primary[:, :3] + result.secondary[:, :3]  # each part clamped at its vertex
+        return sums, picture(renderer, separate), picture(renderer, single)
+
+    dim = scene.copy()  # every vertex below 1: the same pictures
+    dim.lights[0].diffuse, dim.lights[0].specular = [0.3, 0.3, 0.3, 1.0], [0.3, 0.3, 0.3, 1.0]
+    sums, separate, single = both(dim)
+    assert sums.max() < 1.0 and sums.max() > 0.5
+    assert np.abs(separate - single).max() <= 1
+    no_highlight = scene.copy()  # c_pri alone above 1 at some vertices: the unclamped sum crosses 1, not this one
+    no_highlight.lights[0].diffuse = [2.0, 2.0, 2.0, 1.0]
+    no_highlight.material.front.specular = [0.0, 0.0, 0.0, 1.0]
+    sums, separate, single = both(no_highlight)
+    unclamped = evaluate(no_highlight, V, n, unclamped=True).primary[:, :3]  # c_pri + c_sec before any clamp
+    assert sums.max() <= 1.0 and (unclamped > 1.0).any() and (unclamped < 1.0).any()
+    assert np.abs(separate - single).max() <= 1
+    sums, separate, single = both(scene)  # the lesson's highlight: some vertices above 1, their neighbours below
+    assert (sums > 1.0).any() and (sums < 1.0).any()
+    assert (separate >= single - 1).all() and (separate - single).max() >= 10
+
+
 def test_15_orbiting_moves_the_world_light_in_eye_space_not_the_eye_light() -> None:
     scene = lesson("15-eye-vs-world-light")
     assert [light.space for light in scene.lights[:2]] == ["eye", "world"]

@@ -69,6 +69,77 @@ def test_minimal_preset_is_the_default_scene_with_all_lights_off() -> None:
     assert len(scene.lights) == MAX_LIGHTS
 
 
+# GL's initial state of what a preset holds (GL 2.1 Tables 6.12–6.13 and the current colour, glFrontFace,
+# culling, the normal rules), written out from the spec rather than from app/core/model.py.
+GL_INITIAL: dict[str, Any] = {
+    **{f"material.{face}.{key}": value for face in ("front", "back") for key, value in (
+        ("emission", [0, 0, 0, 1]), ("ambient", [0.2, 0.2, 0.2, 1]), ("diffuse", [0.8, 0.8, 0.8, 1]),
+        ("specular", [0, 0, 0, 1]), ("shininess", 0))},
+    "light_model.ambient": [0.2, 0.2, 0.2, 1], "light_model.local_viewer": False, "light_model.two_side": False,
+    "light_model.color_control": "single_color",
+    **{f"lights[{i}].{key}": value for i in range(MAX_LIGHTS) for key, value in (
+        ("enabled", False), ("position", [0, 0, 1, 0]), ("ambient", [0, 0, 0, 1]),
+        ("diffuse", [1, 1, 1, 1] if i == 0 else [0, 0, 0, 1]), ("specular", [1, 1, 1, 1] if i == 0 else [0, 0, 0, 1]),
+        ("spot_direction", [0, 0, -1]), ("spot_exponent", 0), ("spot_cutoff", 180), ("constant_attenuation", 1),
+        ("linear_attenuation", 0), ("quadratic_attenuation", 0))},
+    "color_material.enabled": False, "color_material.face": "front_and_back",
+    "color_material.mode": "ambient_and_diffuse",
+    "vertex_color.pattern": "single", "vertex_color.color": [1, 1, 1, 1], "vertex_color.second_color": [0, 0, 0, 1],
+    "transform.scale": [1, 1, 1], "transform.rotation_axis": [0, 1, 0], "transform.rotation_deg": 0,
+    "transform.normals": "none", "faces.front_face": "ccw", "faces.cull_face": "none",
+    "view.shading": "per_vertex",
+}
+# Where a minimal preset with one listed light is not GL's initial state, and what is not GL state at all: the
+# README's list ("These defaults are Lighting Lab's own"), each as the words it says it in.
+NOT_GL = {
+    "lights[0].enabled": "a light listed in `lights` is `enabled`",
+    "transform.normals": "`normals` is `normalize`",
+    "view.shading": "`shading` is `per_fragment`",
+}
+OWN = {
+    **{f"lights[{i}].space": "`space` is `eye`" for i in range(MAX_LIGHTS)},
+    "view.object": "`object` is `sphere`", "view.tessellation": "`tessellation` is 64",
+    "view.background": "`background` is [0.1, 0.1, 0.1]",
+    "camera.eye": "`eye` is [0, 0, 5]", "camera.target": "`target` is [0, 0, 0]", "camera.up": "`up` is [0, 1, 0]",
+    "camera.fov_y_deg": "`fov_y_deg` is 45", "camera.near": "`near` is 0.1", "camera.far": "`far` is 100",
+    **{f"terms.{name}": "every switch in `terms` is on" for name in TERM_NAMES},
+    "name": "`name` and `notes` are empty", "notes": "`name` and `notes` are empty",
+}
+
+
+def flat_fields(obj: Any, path: str = "") -> dict[str, Any]:
+    """Every leaf of a scene by its preset path: "lights[0].enabled", "view.shading", "name"."""
+    found: dict[str, Any] = {}
+    for f in dataclasses.fields(obj):
+        value, where = getattr(obj, f.name), f"{path}.{f.name}" if path else f.name
+        if dataclasses.is_dataclass(value):
+            found |= flat_fields(value, where)
+        elif isinstance(value, list) and value and dataclasses.is_dataclass(value[0]):
+            for i, item in enumerate(value):
+                found |= flat_fields(item, f"{where}[{i}]")
+        else:
+            found[where] = value
+    return found
+
+
+def test_the_readme_lists_every_default_that_is_not_gls() -> None:
+    """A minimal preset with one listed light is GL's initial state except where the README's preset format
+    says it is not, and the README gives each of those keys the value the loader gives it."""
+    loaded = flat_fields(loads(preset(lights=[{}])))
+    assert set(loaded) == set(GL_INITIAL) | set(OWN), "a key is neither GL state nor in the README's list"
+    assert {path for path, value in GL_INITIAL.items() if loaded[path] != value} == set(NOT_GL)
+    expected = {"lights[0].enabled": True, "transform.normals": "normalize", "view.shading": "per_fragment",
+                **{f"lights[{i}].space": "eye" for i in range(MAX_LIGHTS)}, "view.object": "sphere",
+                "view.tessellation": 64, "view.background": [0.1, 0.1, 0.1], "camera.eye": [0, 0, 5],
+                "camera.target": [0, 0, 0], "camera.up": [0, 1, 0], "camera.fov_y_deg": 45, "camera.near": 0.1,
+                "camera.far": 100, **{f"terms.{name}": True for name in TERM_NAMES}, "name": "", "notes": ""}
+    assert {path: loaded[path] for path in expected} == expected
+    readme = (REPO / "README.md").read_text(encoding="utf-8")
+    section = " ".join(readme.split("## The preset format", 1)[1].split("\n## ", 1)[0].split())
+    for path, words in {**NOT_GL, **OWN}.items():
+        assert words in section, f"README's preset format does not say {words!r} ({path})"
+
+
 def test_listed_light_zero_is_enabled_with_white_diffuse_and_specular() -> None:
     scene = loads(preset(lights=[{}]))
     assert scene.lights[0].enabled

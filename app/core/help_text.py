@@ -125,9 +125,10 @@ ENTRIES: dict[str, HelpEntry] = {  # English; tooltip() translates each field wh
             'it goes into a secondary colour c_sec, added after texturing, so a texture does not '
             'darken the highlight. Without texture, and with no negative colour, both modes give the '
             'same colour at any one point, so per-fragment pictures are the same. Per vertex (what '
-            'GL draws) they differ wherever a vertex has c_pri + c_sec > 1: c_pri and c_sec are '
-            'clamped at each vertex (§2.14.6), interpolated separately, and only then summed and '
-            'clamped (§3.9).'),
+            'GL draws) they agree at every vertex too, but c_pri and c_sec are clamped at each vertex '
+            '(§2.14.6), interpolated separately, and only then summed and clamped (§3.9): they differ '
+            'inside a triangle where clamp(c_pri) + clamp(c_sec) is above 1 at some of its vertices '
+            'and below 1 at others, and there SEPARATE_SPECULAR_COLOR is brighter.'),
         legal_range='GL_SINGLE_COLOR or GL_SEPARATE_SPECULAR_COLOR (GL 1.2+)',
         default='GL_SINGLE_COLOR',
         equation=N_('c_pri, GL 2.1 §2.14.1 p. 62; colour sum §3.9'),
@@ -403,12 +404,15 @@ ENTRIES: dict[str, HelpEntry] = {  # English; tooltip() translates each field wh
         gl_name='GL_COLOR_MATERIAL (glEnable)',
         meaning=N_('On: the material colour(s) chosen by mode, of the face(s) chosen by face, are each '
             "vertex's current colour c (glColor) instead of the glMaterial value. Off: with lighting on, "
-            'the vertex colours change nothing.'),
+            'the vertex colours change nothing, and Lighting Lab shows the material as glMaterial set it (a '
+            'snapshot of GL\'s state). A real program keeps the last glColor in the tracked colours after '
+            'glDisable, until glMaterial sets them again: the replacements are permanent (§2.14.3).'),
         legal_range=N_('on / off'),
         default=N_('off'),
         equation=N_('GL 2.1 §2.14.3: c replaces e_cm, a_cm, d_cm or s_cm in the equation of §2.14.1'),
         misconception=N_('glColor does not colour a lit object by itself: without GL_COLOR_MATERIAL only the '
-            'glMaterial colours count once lighting is on.'),
+            'material colours count once lighting is on (those glMaterial set, or the last glColor '
+            'GL_COLOR_MATERIAL put in them before it was switched off).'),
     ),
     "color_material.face": HelpEntry(
         symbol=N_('face'),
