@@ -95,6 +95,88 @@ def test_the_misconception_notes_quote_the_summary_where_it_errs() -> None:
         assert words in text, words
 
 
+# A particle written for the reader to choose ("점 1을(를)", "{name}(으)로"), and one after a placeholder whose
+# form hangs on the placeholder's last sound: 을/를, 이/가, 은/는, 과/와, 으로/로 (the copula 이다, 이므로, 인 fits
+# any noun). A message names a fixed noun after the placeholder instead ("{name} 파일을", "{value} 값은").
+CHOSEN_PARTICLE = re.compile(r"\((?:으|이|을|를|은|는|가|과|와)\)")
+PARTICLE_AFTER_PLACEHOLDER = re.compile(r"\}['\"\]]?(?:을|를|은|는|과|와|으로|로|이|가)(?![다라므니어며])")
+
+
+def korean_messages() -> list[tuple[str, str]]:
+    """(msgid, msgstr) of both Korean catalogues, plural forms joined."""
+    pairs = []
+    for po in sorted(KO.glob("*.po")):
+        for message in read(po):
+            if message.id:
+                msgid = message.id if isinstance(message.id, str) else message.id[0]
+                msgstr = message.string if isinstance(message.string, str) else " ".join(message.string)
+                pairs.append((msgid, msgstr))
+    return pairs
+
+
+def test_no_translation_leaves_a_particle_to_choose_or_hangs_one_on_a_placeholder() -> None:
+    for msgid, msgstr in korean_messages():
+        assert not CHOSEN_PARTICLE.search(msgstr), f"{msgid[:60]!r}: {msgstr!r} leaves the particle to choose"
+        assert not PARTICLE_AFTER_PLACEHOLDER.search(msgstr), f"{msgid[:60]!r}: {msgstr!r} hangs a particle on {{…}}"
+    i18n.set_language("ko")
+    assert i18n._("Pinned point {number}: the Probe view reads it out").format(number=1).startswith("1번 점을")
+    assert i18n._("Opened {name}").format(name="05-specular-high-shininess.json") == \
+        "05-specular-high-shininess.json 파일을 열었다"
+
+
+def test_the_infinite_viewer_is_one_korean_term() -> None:
+    """무한 뷰어 (GLOSSARY.md) wherever the UI names the infinite viewer; the summary's 무한 관찰자 only quoted."""
+    term = "무한 뷰어"
+    glossary = (KO.parent / "GLOSSARY.md").read_text(encoding="utf-8")
+    assert f"| infinite viewer | {term} |" in glossary
+    named = [(i, s) for i, s in korean_messages() if re.search("infinite viewer|viewer at infinity", i, re.I)]
+    assert len(named) >= 3
+    for msgid, msgstr in named:
+        assert term in msgstr, f"{msgid[:60]!r}: {msgstr!r}"
+    readme = (REPO / "README.md").read_text(encoding="utf-8")
+    for where, text in [*korean_messages(), ("README.md", readme)]:
+        assert "무한히 먼 관찰자" not in text, where
+        assert "무한 관찰자" not in text.replace("'무한 관찰자'", ""), where
+
+
+def test_an_abbreviated_label_is_a_korean_word_not_a_cut_one() -> None:
+    """English abbreviates "tess. 64"; Korean writes a whole word ("분할 64"), never "테셀. 64"."""
+    for msgid, msgstr in korean_messages():
+        if re.match(r"\w+\. %", msgid):
+            assert not re.search(r"[가-힣]\.", msgstr), f"{msgid!r}: {msgstr!r}"
+
+
+def test_a_settings_file_nested_too_deeply_is_named_in_korean(tmp_path: Path) -> None:
+    i18n.set_language("ko")
+    (tmp_path / "settings.json").write_text("[" * 100_000)
+    note = Document(tmp_path).restore_session()
+    assert note is not None and "nested" not in note and "너무 깊이 중첩되어 있다" in note, note
+
+
+@pytest.mark.gl
+def test_every_label_over_the_decomposition_pictures_is_translated(renderer: object, tmp_path: Path) -> None:
+    """Each picture's label, the "clamp" over the final picture too: marked in the pseudo-locale (or a symbol,
+    tests/drawn_strings.py's rule), and the final one Korean in Korean."""
+    from app.core.state import LabState
+    from app.ui.views.decomposition import DecompositionView
+    from tests import drawn_strings
+
+    for language in (i18n.PSEUDO, "ko"):
+        i18n.set_language(language)
+        view = DecompositionView(renderer)  # type: ignore[arg-type]
+        try:
+            view._compute(LabState(Document(tmp_path)), (32, 32))
+            labels = [shown.lines for shown in view.shown]
+        finally:
+            view.release()
+        assert len(labels) >= 3
+        if language == i18n.PSEUDO:
+            for lines in labels:
+                assert not drawn_strings.untranslated_text(" ".join(lines)), lines
+        else:
+            assert labels[-1][0] == "클램프", labels[-1]
+
+
 def test_no_message_is_translated_inside_an_f_string() -> None:
     """Babel does not look into f-strings: f"{_('front')}" would be shown untranslated in every language."""
     for path in (REPO / "app").rglob("*.py"):

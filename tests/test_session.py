@@ -418,6 +418,7 @@ UNUSABLE = [
     (b"", "is not valid JSON", ".bad"),
     (b"\xff\xfe{}", "is not valid UTF-8", ".bad"),
     (b"[1, 2]", "holds an array, not an object", ".bad"),
+    (b"[" * 100_000, "is nested too deeply", ".bad"),
     (b'{"format": "something-else", "version": 1}', 'is not a Lighting Lab', ".bad"),
     (b'{"format": "FORMAT", "version": "1"}', 'has "version" "1", not an integer', ".bad"),
     (b'{"format": "FORMAT", "version": 0}', "has version 0", ".bad"),

@@ -579,7 +579,7 @@ def _read_record(file: Path, limit: int) -> tuple[bytes, dict[str, object]] | No
         raise _Unusable(_("it is not valid JSON at line {line}, column {column} ({reason})").format(
             line=error.lineno, column=error.colno, reason=error.msg)) from error
     except RecursionError as error:
-        raise _Unusable("is nested too deeply") from error
+        raise _Unusable(_("it is nested too deeply")) from error
     if not isinstance(record, dict):
         raise _Unusable(_("it holds {value}, not an object").format(value=presets.describe(record)))
     return data, record

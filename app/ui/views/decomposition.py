@@ -116,7 +116,7 @@ class DecompositionView:
         legend = self._legend("sum", total.scale, size[0]) if total.signed else None
         shown.append(Shown("sum", ["c_pri + c_sec", caption], "→", legend))
         self.textures.put("final", result.final)
-        shown.append(Shown("final", ["clamp", _("the picture GL draws (GL 2.1 §2.14.6, §3.9)")], ""))
+        shown.append(Shown("final", [_("clamp"), _("the picture GL draws (GL 2.1 §2.14.6, §3.9)")], ""))
         self.shown = shown
 
     def _legend(self, name: str, scale: float, width: int) -> str:
