@@ -405,8 +405,8 @@ ENTRIES: dict[str, HelpEntry] = {  # English; tooltip() translates each field wh
         meaning=N_('On: the material colour(s) chosen by mode, of the face(s) chosen by face, are each '
             "vertex's current colour c (glColor) instead of the glMaterial value. Off: with lighting on, "
             'the vertex colours change nothing, and Lighting Lab shows the material as glMaterial set it (a '
-            'snapshot of GL\'s state). A real program keeps the last glColor in the tracked colours after '
-            'glDisable, until glMaterial sets them again: the replacements are permanent (§2.14.3).'),
+            'snapshot of GL\'s state). A real program keeps the last colour glColor sent in the tracked colours '
+            'after glDisable, until glMaterial sets them again: the replacements are permanent (§2.14.3).'),
         legal_range=N_('on / off'),
         default=N_('off'),
         equation=N_('GL 2.1 §2.14.3: c replaces e_cm, a_cm, d_cm or s_cm in the equation of §2.14.1'),
