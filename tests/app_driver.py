@@ -61,15 +61,16 @@ def menu_path(path: str) -> str:
     from app.ui import commands
 
     top, *items = path.split("/")
-    parts = [f"###{top}"]
+    parts, menu = [f"###{top}"], top
     for item in items:
-        command = next((c for c in commands.COMMANDS if c.menu == top and c.label == item), None)
+        command = next((c for c in commands.COMMANDS if c.menu == menu and c.label == item), None)
         if command is not None:
             parts.append(f"###{command.id}")
         elif item.startswith("###") or item.endswith("×"):  # an ID already, or a UI scale ("1.5×", not translated)
             parts.append(item)
         else:
             parts.append({"Recent files": "###recent"}.get(item, f"###{item}"))
+            menu = item  # a submenu: View/Views/Probe
     return "//##MainMenuBar/" + "/".join(parts)
 
 

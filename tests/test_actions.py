@@ -110,7 +110,7 @@ def test_the_command_table_has_unique_ids_and_keys_and_f1_lists_every_key() -> N
     for command in commands.COMMANDS:
         if command.keys:
             assert listed[command.key_label] == command.text
-    assert {command.menu for command in commands.COMMANDS} <= {"File", "Edit", "Terms", "View", "Help", None}
+    assert {command.menu for command in commands.COMMANDS} <= {"File", "Edit", "Terms", "View", "Views", "Help", None}
     labels = {keys.label for keys in keys}
     assert {"Ctrl+Z", "Ctrl+Shift+Z", "Ctrl+Y", "F11", "F12", "F1", "Tab", "1", "Shift+7", "0"} <= labels
 

@@ -233,3 +233,34 @@ def test_the_readme_scripting_example_runs(tmp_path: Path) -> None:
     result = subprocess.run([sys.executable, "-c", code], cwd=REPO, capture_output=True, text=True, timeout=60)
     assert result.returncode == 0, result.stderr
     assert (tmp_path / "copy.json").is_file() and result.stdout.strip()
+
+
+def ui_import_graph() -> dict[str, set[str]]:
+    """app/ui's modules → the app/ui modules each imports anywhere in it (at the top, in a function, or for the
+    type checker only): a name such as app.ui.views.viewport.FULL_WINDOW counts as its module."""
+    files = {".".join(path.relative_to(REPO).with_suffix("").parts).removesuffix(".__init__"): path
+             for path in (REPO / "app" / "ui").rglob("*.py")}
+    return {module: {name for name in imported_modules(path) if name in files and name != module}
+            for module, path in files.items()}
+
+
+def reachable(graph: dict[str, set[str]], start: str) -> set[str]:
+    seen, todo = set(), [start]
+    while todo:
+        for name in graph[todo.pop()] - seen:
+            seen.add(name)
+            todo.append(name)
+    return seen
+
+
+def test_only_the_host_knows_the_host_and_the_commands_and_menus_are_in_no_import_circle() -> None:
+    """The commands and menus reach the window through the Shell protocol (app/ui/shell.py), not the host: no
+    module of app/ui imports app.ui.host, directly or through others, and no import path from the command
+    table, the menus or the shell leads back to them (once a 12-file circle through the host)."""
+    graph = ui_import_graph()
+    assert {"app.ui.host", "app.ui.commands", "app.ui.menus", "app.ui.shell"} <= graph.keys()
+    knows_host = sorted(module for module in graph
+                        if module != "app.ui.host" and "app.ui.host" in reachable(graph, module))
+    assert not knows_host, f"these import the host: {knows_host}"
+    for module in ("app.ui.commands", "app.ui.menus", "app.ui.shell", "app.ui.dialogs"):
+        assert module not in reachable(graph, module), f"{module} imports itself through {sorted(graph[module])}"

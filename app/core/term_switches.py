@@ -9,6 +9,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Literal
 
+from app.core.i18n import N_
 from app.core.model import TERM_NAMES, Terms
 
 if TYPE_CHECKING:
@@ -20,6 +21,10 @@ ADDITIVE_TERMS: tuple[str, ...] = ("emission", "global_ambient", "ambient", "dif
 FACTOR_TERMS: tuple[str, ...] = ("attenuation", "spot")
 
 Action = Literal["toggle", "solo", "show", "all_on"]
+TERM_NAMES_SHOWN = {  # a term's name as menus, the panel and the 3D view's caption show it (translated where drawn)
+    "emission": N_("emission"), "global_ambient": N_("global ambient"), "ambient": N_("ambient"),
+    "diffuse": N_("diffuse"), "specular": N_("specular"), "attenuation": N_("attenuation"), "spot": N_("spot"),
+}
 
 
 def _check_name(name: str, allowed: tuple[str, ...]) -> None:

@@ -1,26 +1,27 @@
 """Every command of the app as data: one table drives the menus, the keyboard and the F1 list of keys.
 
-UI layer. A command's `run` gets the host (LightingLab); most only call a UI-free action on its state.
+UI layer. A command's `run` gets the state and the shell (app/ui/shell.py: what the window around the views
+does); most only call a UI-free action on the state. Each view of the registry has a command of its own.
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
 
 from imgui_bundle import imgui
 
 from app.core import actions, term_switches
 from app.core.i18n import N_, _, tr_id
-
-if TYPE_CHECKING:
-    from app.ui.host import LightingLab
+from app.core.state import LabState
+from app.core.term_switches import TERM_NAMES_SHOWN
+from app.ui.shell import Shell
+from app.ui.views import VIEWS
 
 
 @dataclass(frozen=True)
 class Keys:
-    """A key with its modifiers; `key` names an imgui.Key member ("z", "f11", "_4", "tab")."""
+    """A key with its modifiers; `key` names an imgui.Key member ("z", "f11", "_4", "tab", "escape")."""
 
     key: str
     ctrl: bool = False
@@ -29,7 +30,7 @@ class Keys:
     @property
     def label(self) -> str:
         name = self.key.removeprefix("_").upper() if len(self.key.removeprefix("_")) == 1 else self.key.upper()
-        name = {"TAB": "Tab"}.get(name, name)
+        name = {"TAB": "Tab", "ESCAPE": "Esc"}.get(name, name)
         return "+".join([*(["Ctrl"] if self.ctrl else []), *(["Shift"] if self.shift else []), name])
 
     def pressed(self) -> bool:
@@ -53,11 +54,11 @@ class Command:
 
     id: str
     label: str
-    run: Callable[[LightingLab], object]
-    menu: str | None = None  # "File", "Edit", "Terms", "View", "Help"; None: keys only
+    run: Callable[[LabState, Shell], object]
+    menu: str | None = None  # "File", "Edit", "Terms", "View", "Help", or the submenu "Views"; None: keys only
     keys: tuple[Keys, ...] = ()
-    enabled: Callable[[LightingLab], bool] | None = None
-    checked: Callable[[LightingLab], bool] | None = None
+    enabled: Callable[[LabState, Shell], bool] | None = None
+    checked: Callable[[LabState, Shell], bool] | None = None
     term: str | None = None  # the term a term command's label names ({term})
 
     @property
@@ -72,17 +73,14 @@ class Command:
         return _(self.label).format(term=_(TERM_NAMES_SHOWN[self.term]))
 
 
-TERM_NAMES_SHOWN = {  # a term's name as menus and the panel show it (translated where drawn)
-    "emission": N_("emission"), "global_ambient": N_("global ambient"), "ambient": N_("ambient"),
-    "diffuse": N_("diffuse"), "specular": N_("specular"), "attenuation": N_("attenuation"), "spot": N_("spot"),
-}
 MENUS = {"File": N_("File"), "Edit": N_("Edit"), "Terms": N_("Terms"), "Presets": N_("Presets"), "View": N_("View"),
          "Help": N_("Help")}
+SUBMENUS = {"Views": N_("Views")}  # View > Views: one item per view of the registry
 
 
 def menu_label(menu: str) -> str:
-    """A top-level menu's label: translated, with the English name as its ID ("파일###File")."""
-    return tr_id(MENUS[menu], menu)
+    """A menu's label: translated, with the English name as its ID ("파일###File")."""
+    return tr_id({**MENUS, **SUBMENUS}[menu], menu)
 
 
 def _term_command(shortcut: term_switches.Shortcut) -> Command:
@@ -92,41 +90,63 @@ def _term_command(shortcut: term_switches.Shortcut) -> Command:
     return Command(
         id=f"terms.{shortcut.action}.{shortcut.term or 'all'}", label=label, menu="Terms",
         keys=(Keys(f"_{shortcut.key.name}", shift=shortcut.key.shift),),
-        run=lambda app: actions.apply_term_shortcut(app.state, shortcut), term=shortcut.term,
+        run=lambda state, shell: actions.apply_term_shortcut(state, shortcut), term=shortcut.term,
     )
 
 
-def _toggle_panel(app: LightingLab) -> None:
+def _view_command(number: int, title: str) -> Command:
+    """Show view `title` (a registry title, itself the label) and bring it to the front: Ctrl+number."""
+    return Command(f"view.show.{title}", title, lambda state, shell: shell.show_view(title), "Views",
+                   (Keys(f"_{number}", ctrl=True),))
+
+
+def _toggle_panel(state: LabState, shell: Shell) -> None:
     if imgui.is_any_item_active():
         return  # Tab inside a field belongs to the field
-    app.state.show_panel = not app.state.show_panel
+    state.show_panel = not state.show_panel
+
+
+def _toggle_high_contrast(state: LabState, shell: Shell) -> None:
+    settings = state.document.settings
+    settings.high_contrast = not settings.high_contrast
+    state.document.save_session()
+
+
+def _back_to_the_lit_picture(state: LabState, shell: Shell) -> None:
+    state.views.picture = "normal"
 
 
 COMMANDS: tuple[Command, ...] = (
-    Command("file.open", N_("Open…"), lambda app: actions.ask_open(app.state), "File", (Keys("o", ctrl=True),)),
-    Command("file.save", N_("Save"), lambda app: actions.save(app.state), "File", (Keys("s", ctrl=True),)),
-    Command("file.save_as", N_("Save As…"), lambda app: actions.ask_save_as(app.state), "File",
+    Command("file.open", N_("Open…"), lambda state, shell: actions.ask_open(state), "File", (Keys("o", ctrl=True),)),
+    Command("file.save", N_("Save"), lambda state, shell: actions.save(state), "File", (Keys("s", ctrl=True),)),
+    Command("file.save_as", N_("Save As…"), lambda state, shell: actions.ask_save_as(state), "File",
             (Keys("s", ctrl=True, shift=True),)),
-    Command("file.reset", N_("Reset to OpenGL defaults"), lambda app: actions.reset_to_defaults(app.state), "File"),
-    Command("file.quit", N_("Quit"), lambda app: actions.request_quit(app.state), "File"),
-    Command("edit.undo", N_("Undo"), lambda app: actions.undo(app.state), "Edit", (Keys("z", ctrl=True),),
-            enabled=lambda app: bool(app.state.document.history.undo_stack)),
-    Command("edit.redo", N_("Redo"), lambda app: actions.redo(app.state), "Edit",
+    Command("file.reset", N_("Reset to OpenGL defaults"), lambda state, shell: actions.reset_to_defaults(state),
+            "File"),
+    Command("file.quit", N_("Quit"), lambda state, shell: actions.request_quit(state), "File"),
+    Command("edit.undo", N_("Undo"), lambda state, shell: actions.undo(state), "Edit", (Keys("z", ctrl=True),),
+            enabled=lambda state, shell: bool(state.document.history.undo_stack)),
+    Command("edit.redo", N_("Redo"), lambda state, shell: actions.redo(state), "Edit",
             (Keys("z", ctrl=True, shift=True), Keys("y", ctrl=True)),
-            enabled=lambda app: bool(app.state.document.history.redo_stack)),
+            enabled=lambda state, shell: bool(state.document.history.redo_stack)),
     *(_term_command(shortcut) for shortcut in term_switches.SHORTCUTS),
-    Command("view.fullscreen", N_("Fullscreen"), lambda app: app.toggle_fullscreen(), "View", (Keys("f11"),),
-            checked=lambda app: app.windowed_geometry is not None),
+    Command("view.fullscreen", N_("Fullscreen"), lambda state, shell: shell.toggle_fullscreen(), "View",
+            (Keys("f11"),), checked=lambda state, shell: shell.fullscreen),
     Command("view.panel", N_("Show panel"), _toggle_panel, "View", (Keys("tab"),),
-            checked=lambda app: app.state.show_panel),
-    Command("view.screenshot", N_("Screenshot of the 3D view"), lambda app: app.screenshot(), "View", (Keys("f12"),)),
-    Command("view.high_contrast", N_("High-contrast theme"), lambda app: app.toggle_high_contrast(), "View",
-            checked=lambda app: app.state.document.settings.high_contrast),
-    Command("view.frame_time", N_("Frame time"), lambda app: setattr(app.state, "show_frame_time",
-                                                               not app.state.show_frame_time), "View",
-            checked=lambda app: app.state.show_frame_time),
-    Command("help.keys", N_("Keys"), lambda app: setattr(app.state, "show_keys", not app.state.show_keys), "Help",
-            (Keys("f1"),), checked=lambda app: app.state.show_keys),
+            checked=lambda state, shell: state.show_panel),
+    Command("view.screenshot", N_("Screenshot of the 3D view"), lambda state, shell: shell.screenshot(), "View",
+            (Keys("f12"),)),
+    Command("view.high_contrast", N_("High-contrast theme"), _toggle_high_contrast, "View",
+            checked=lambda state, shell: state.document.settings.high_contrast),
+    Command("view.frame_time", N_("Frame time"),
+            lambda state, shell: setattr(state, "show_frame_time", not state.show_frame_time), "View",
+            checked=lambda state, shell: state.show_frame_time),
+    *(_view_command(number, spec.title) for number, spec in enumerate(VIEWS, start=1)),
+    # Esc: the lit picture again from any Picture mode (the Picture menu shows the key by its lit picture)
+    Command("picture.lit", N_("Back to the lit picture"), _back_to_the_lit_picture, None, (Keys("escape"),),
+            enabled=lambda state, shell: state.views.picture != "normal"),
+    Command("help.keys", N_("Keys"), lambda state, shell: setattr(state, "show_keys", not state.show_keys), "Help",
+            (Keys("f1"),), checked=lambda state, shell: state.show_keys),
 )
 BY_ID = {command.id: command for command in COMMANDS}
 
@@ -138,25 +158,28 @@ MOUSE_HELP = (
 )
 
 
-def handle_keys(app: LightingLab) -> None:
-    """Run every command whose key was pressed this frame (not while typing into a field)."""
+def handle_keys(state: LabState, shell: Shell) -> None:
+    """Run every command whose key was pressed this frame (not while typing into a field; Esc not while a popup,
+    a question or a menu, is open: it closes that first)."""
     if imgui.get_io().want_text_input:
         return
+    popup = imgui.is_popup_open("", imgui.PopupFlags_.any_popup_id)
     for command in COMMANDS:
-        if any(keys.pressed() for keys in command.keys) and (command.enabled is None or command.enabled(app)):
-            command.run(app)
+        if (any(keys.pressed() and not (popup and keys.key == "escape") for keys in command.keys)
+                and (command.enabled is None or command.enabled(state, shell))):
+            command.run(state, shell)
 
 
-def menu_items(app: LightingLab, menu: str) -> None:
+def menu_items(state: LabState, shell: Shell, menu: str) -> None:
     """The table's items of one menu, in table order."""
     for command in COMMANDS:
         if command.menu != menu:
             continue
-        enabled = command.enabled is None or command.enabled(app)
-        checked = command.checked is not None and command.checked(app)
+        enabled = command.enabled is None or command.enabled(state, shell)
+        checked = command.checked is not None and command.checked(state, shell)
         shortcut = command.keys[0].label if command.keys else ""
         if imgui.menu_item(f"{command.text}###{command.id}", shortcut, checked, enabled)[0]:
-            command.run(app)
+            command.run(state, shell)
 
 
 def keys_help() -> list[tuple[str, str]]:

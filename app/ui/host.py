@@ -2,12 +2,14 @@
 
 `run_app(preset)` is what `lighting-lab [PRESET]` runs. `LightingLab.runner_params()` builds the runner,
 so tests drive the very same app with the ImGui Test Engine, through its public `state`, `view(title)`
-and `run(command_id)`.
+and `run(command_id)`. The host is the runner's wiring: it implements the shell the commands and menus use
+(app/ui/shell.py) and calls the views' optional hooks (app/ui/views/__init__.py), knowing no view by its class.
 """
 
 from __future__ import annotations
 
 import datetime
+import functools
 import os
 import signal
 import sys
@@ -27,21 +29,24 @@ from app.core.document import Document
 from app.core.files import one_line, write_new_png
 from app.core.i18n import LANGUAGES, _, choose_language, current_language, set_language
 from app.core.state import LabState
+from app.gpu.renderer import Renderer
 from app.ui import commands, layout, menus, window
 from app.ui.dialogs import Dialogs
 from app.ui.frame_clock import FrameClock
-from app.ui.views import VIEWS, View
-from app.ui.views.browser import PresetBrowser, preset_sources
-from app.ui.views.viewport import FULL_WINDOW, Viewport
+from app.ui.views import SIDE, VIEWS, Hooks, View
+from app.ui.views.browser import preset_sources
+from app.ui.views.viewport import FULL_WINDOW
 from app.ui.warmup import ShaderWarmup
 
 ADD_ONS = immapp.AddOnsParams(with_implot=True)  # ImPlot, for the views that plot the equation's curves
 IDLE_FPS = 1 / 600  # with no input, a frame every 10 minutes: the app waits for events and uses no CPU
 SIGNALS = tuple(getattr(signal, name) for name in ("SIGINT", "SIGTERM", "SIGHUP") if hasattr(signal, name))
+SIDE_TITLES = frozenset(spec.title for spec in VIEWS if spec.dock == SIDE)  # the views docked beside the 3D view
 
 
 class LightingLab:
-    """The app: one LabState, the views of the registry, and the window around them."""
+    """The app: one LabState, the views of the registry, and the window around them (the Shell of
+    app/ui/shell.py)."""
 
     def __init__(self, preset: str | None = None, home: Path | None = None, language: str | None = None) -> None:
         document = Document(home)
@@ -52,8 +57,9 @@ class LightingLab:
         self.startup_note = document.restore_session()
         set_language(choose_language(language, document.settings.language, os.environ))
         self.startup_preset = preset
-        self.renderer = None
+        self.renderer: Renderer | None = None
         self.views: dict[str, View] = {}
+        self.hooks = Hooks()  # the views that have each optional hook (app/ui/views/__init__.py)
         self.dialogs = Dialogs()
         self.windowed_geometry: tuple[int, int, int, int] | None = None
         self.last_title = ""
@@ -119,9 +125,20 @@ class LightingLab:
         """The view of that title (after the window started), e.g. view("Viewport")."""
         return self.views[title]
 
+    def show_view(self, title: str) -> None:
+        """View > Views (Ctrl+1…): the view of that title in front, its dock's tab selected; the panel shown if
+        it was hidden (presenting), and that view in front as it returns."""
+        if not self.state.show_panel:
+            self.state.show_panel = True
+            if title in SIDE_TITLES:
+                self.side_view_shown = title
+        if self.params is not None:
+            docking = hello_imgui.get_runner_params().docking_params
+            docking.dockable_window_of_name(self.dock_labels[title]).focus_window_at_next_frame = True
+
     def run(self, command_id: str) -> None:
         """Run a command of the table (app/ui/commands.py) by its id, as its menu item or key does."""
-        commands.BY_ID[command_id].run(self)
+        commands.BY_ID[command_id].run(self.state, self)
 
     # ---- runner ----
 
@@ -144,7 +161,7 @@ class LightingLab:
         params.callbacks.load_additional_fonts = window.load_fonts
         params.callbacks.post_init = self.post_init
         params.callbacks.before_exit = self.before_exit
-        params.callbacks.show_menus = lambda: menus.show_menus(self)
+        params.callbacks.show_menus = lambda: menus.show_menus(self.state, self)
         params.callbacks.show_status = self.show_status
         params.callbacks.show_gui = self.show_gui
         params.callbacks.pre_new_frame = self._pre_new_frame
@@ -173,7 +190,7 @@ class LightingLab:
         dockables = []
         for spec in VIEWS:
             self.dock_labels[spec.title] = spec.label
-            dockable = hello_imgui.DockableWindow(spec.label, spec.dock, lambda title=spec.title: self._view_gui(title))
+            dockable = hello_imgui.DockableWindow(spec.label, spec.dock, functools.partial(self._view_gui, spec.title))
             dockable.can_be_closed = False
             dockable.remember_is_visible = False  # hidden only while presenting (_follow_presenting), never saved so
             # Never a horizontal scrollbar: the views wrap and stack to their width (app/ui/layout.py).
@@ -214,7 +231,7 @@ class LightingLab:
     def _view_gui(self, title: str) -> None:
         if title in self.views:
             self.views[title].gui(self.state)
-            if title != "Viewport":
+            if title in SIDE_TITLES:
                 self.side_view_shown = title
         # Docked in the main dock space, a view needs no background: the clear colour under it is the same
         # colour. Floating, it needs one, from its next frame.
@@ -226,7 +243,7 @@ class LightingLab:
     def post_init(self) -> None:
         import moderngl
 
-        from app.gpu.renderer import Renderer, RendererError
+        from app.gpu.renderer import RendererError
 
         try:
             self.renderer = Renderer(moderngl.create_context())
@@ -234,11 +251,12 @@ class LightingLab:
             print(f"lighting-lab: {error}", file=sys.stderr)
             os._exit(1)  # the runner cannot be left cleanly from post_init; nothing is unsaved yet
         self.views = {spec.title: spec.make(self.renderer) for spec in VIEWS}
+        self.hooks = Hooks.of(self.views.values())
         self.warmup = ShaderWarmup(self.renderer, glfw.post_empty_event)  # glfw may wake the app from any thread
-        browser = self.views.get("Presets")
-        if isinstance(browser, PresetBrowser):
-            browser.warmup = self.warmup
-        glfw.set_drop_callback(self.glfw_window(), self.on_drop)
+        for view in self.hooks.warms_up:
+            view.warmup = self.warmup
+        # pyGLFW calls it with the paths as one list (it unpacks GLFW's count and array); its stub has GLFW's C form
+        glfw.set_drop_callback(self.glfw_window(), self.on_drop)  # type: ignore[arg-type]
         self.waker = window.Waker(self._needs_frame, self.close_for_signal)
         if self.startup_preset:
             actions.open_preset(self.state, self.startup_preset)
@@ -266,7 +284,7 @@ class LightingLab:
         if self.renderer is not None:
             self.renderer.release()
 
-    def glfw_window(self):  # type: ignore[no-untyped-def]
+    def glfw_window(self) -> window.GlfwWindow:
         from imgui_bundle.glfw_utils import glfw_window_hello_imgui
 
         return glfw_window_hello_imgui()
@@ -283,16 +301,16 @@ class LightingLab:
             window.apply_style(settings)
             self.theme_applied = (settings.ui_scale, settings.high_contrast)
         was_shown = state.show_panel
-        commands.handle_keys(self)
+        commands.handle_keys(state, self)
         if was_shown and not state.show_panel:
             imgui.set_window_focus(FULL_WINDOW)  # keys and the mouse go to the full-window view
         self.dialogs.gui(state)
         if self.dialogs.native is not None:
             hello_imgui.request_refresh()  # poll the running file dialog until it answers
-        viewport = self.views.get("Viewport")
-        if not state.show_panel and isinstance(viewport, Viewport):
-            viewport.full_window(state, alone=self.presenting)
-        if not imgui.is_any_item_active() and not (isinstance(viewport, Viewport) and viewport.gizmo_active):
+        if not state.show_panel:
+            for view in self.hooks.fills_window:
+                view.full_window(state, alone=self.presenting)
+        if not imgui.is_any_item_active() and not self._a_view_is_busy():
             state.document.commit_edit()
         if state.exit_requested and self.params is not None:
             self.params.app_shall_exit = True
@@ -302,17 +320,20 @@ class LightingLab:
             # next input.
             hello_imgui.request_refresh()
         self.update_title()
-        self._warm_up(viewport)
+        self._warm_up()
 
-    def _warm_up(self, viewport: View | None) -> None:
+    def _a_view_is_busy(self) -> bool:
+        return any(view.busy for view in self.hooks.busy)
+
+    def _warm_up(self) -> None:
         """Idle-time work, on frames with no input: ready the shader variants one toggle away from the scene
         shown (app/ui/warmup.py), a few a frame, frames coming while some are left; then idle again."""
         if self.warmup is None:
             return
         self.warmup.follow(self.state.scene, self.state.lens)
         io = imgui.get_io()
-        busy = (imgui.is_any_item_active() or any(io.mouse_down) or (isinstance(viewport, Viewport) and
-                viewport.gizmo_active) or imgui.get_current_context().input_events_queue.size() > 0)
+        busy = (imgui.is_any_item_active() or any(io.mouse_down) or self._a_view_is_busy()
+                or imgui.get_current_context().input_events_queue.size() > 0)
         if not self.warmup.pending or busy:
             return  # input brings the next frame; the warm-up goes on at the first frame without any
         start = time.perf_counter()
@@ -321,17 +342,13 @@ class LightingLab:
         self.clock.idle_work += time.perf_counter() - start
 
     def _ui_built(self) -> None:
-        viewport = self.views.get("Viewport")
-        self.clock.scene = viewport.scene_seconds if isinstance(viewport, Viewport) else 0.0
-        browser = self.views.get("Presets")
-        if isinstance(browser, PresetBrowser):
-            self.clock.idle_work += browser.thumbnail_seconds
-            browser.thumbnail_seconds = 0.0
+        self.clock.scene = sum(view.scene_seconds for view in self.hooks.draws_scene)
+        self.clock.idle_work += sum(view.take_idle_seconds() for view in self.hooks.works_when_idle)
         self.clock.built()
         if self.state.show_panel == self.presenting:  # Tab (or View > Panel) this frame: the next one follows it
             hello_imgui.request_refresh()
-        if isinstance(viewport, Viewport):
-            viewport.present()  # the 3D view's picture, under what ImGui draws next (part of the UI draw)
+        for view in self.hooks.presents:
+            view.present()  # the 3D view's picture, under what ImGui draws next (part of the UI draw)
 
     def _drawn(self) -> None:
         self.clock.drawn()
@@ -355,14 +372,15 @@ class LightingLab:
     def screenshot(self) -> Path | None:
         """F12: the 3D view as lighting-lab-YYYYMMDD-HHMMSS.png in the screenshot folder; another one in the
         same second is …-2.png, …-3.png: a screenshot never replaces one."""
-        viewport = self.views.get("Viewport")
-        if not isinstance(viewport, Viewport) or viewport.target is None:
+        pixels = next((shown for view in self.hooks.fills_window if (shown := view.shown_pixels()) is not None),
+                      None)
+        if pixels is None:
             return None
         folder = window.screenshot_folder()
         stamp = datetime.datetime.now().strftime("%Y%m%d-%H%M%S")
         try:
             folder.mkdir(parents=True, exist_ok=True)
-            path = write_new_png(viewport.shown_pixels(), folder, f"lighting-lab-{stamp}")
+            path = write_new_png(pixels, folder, f"lighting-lab-{stamp}")
         except OSError as error:
             self.state.error = one_line(_("The screenshot could not be written to {folder}: {reason}").format(
                 folder=folder, reason=error.strerror or error))
@@ -370,13 +388,12 @@ class LightingLab:
         self.state.status = one_line(_("Screenshot saved to {path}").format(path=path))
         return path
 
+    @property
+    def fullscreen(self) -> bool:
+        return self.windowed_geometry is not None
+
     def toggle_fullscreen(self) -> None:
         self.windowed_geometry = window.toggle_fullscreen(self.glfw_window(), self.windowed_geometry)
-
-    def toggle_high_contrast(self) -> None:
-        settings = self.state.document.settings
-        settings.high_contrast = not settings.high_contrast
-        self.state.document.save_session()
 
     def update_title(self) -> None:
         title = self.state.document.title

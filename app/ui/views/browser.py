@@ -184,10 +184,10 @@ class PresetBrowser:
         Returns True if some can be drawn on the next frame (False also while the rest wait for the
         background process, which wakes the app when it is done)."""
         if size != self.thumbnail_size:  # the UI scale changed: draw them all again at the new size
-            for entry in self.entries.values():
-                if entry.thumbnail is not None:
-                    self.renderer.release_target(entry.thumbnail)
-                    entry.thumbnail = None
+            for drawn_entry in self.entries.values():
+                if drawn_entry.thumbnail is not None:
+                    self.renderer.release_target(drawn_entry.thumbnail)
+                    drawn_entry.thumbnail = None
             self.thumbnail_size = size
         start = time.perf_counter()
         drawn = 0
@@ -284,6 +284,11 @@ class PresetBrowser:
             if clicked:
                 actions.open_guarded(state, path, source.shipped)
         imgui.end_table()
+
+    def take_idle_seconds(self) -> float:
+        """The time thumbnails took since the host last asked (its WorksWhenIdle hook, for the frame clock)."""
+        seconds, self.thumbnail_seconds = self.thumbnail_seconds, 0.0
+        return seconds
 
     def release(self) -> None:
         for entry in self.entries.values():

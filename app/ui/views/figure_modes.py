@@ -22,6 +22,7 @@ from app.core.equations import ALL_ADDITIONS, GL_ADDITIONS, MAPPING, TEXTBOOK
 from app.core.figure_images import RGB8
 from app.core.i18n import N_, _, tr_id
 from app.core.model import SHADINGS, Scene, Shading
+from app.core.scene_diff import Difference
 from app.core.state import LabState, Lens
 from app.core.views_state import PICTURES, SIDE_NAMES, Picture, ViewsState
 from app.gpu import figures as layouts
@@ -138,7 +139,7 @@ class PictureModes:
         self.divider: tuple[float, float, float] | None = None
         self.share = 0.0
         self.largest = 0
-        self.differences: list[object] = []
+        self.differences: list[Difference] = []
         self._composed: tuple[object, ...] | None = None
         self.dragging = False
         self.active = False  # the 3D view shows a mode, not the lit picture (set by the Viewport each frame)
@@ -223,7 +224,7 @@ class PictureModes:
         elif self.comparison is not None and mode == "phong":
             result = layouts.phong_figure(self.comparison, views.phong)
         elif self.comparison is not None and mode == "compare":
-            result = layouts.compare_figure(self.comparison, self.differences, views.compare)  # type: ignore[arg-type]
+            result = layouts.compare_figure(self.comparison, self.differences, views.compare)
         use_window_framebuffer(self.renderer)
         return result
 
@@ -391,10 +392,12 @@ def _orbit(state: LabState, viewport: object, hovered: bool) -> None:
     viewport._mouse(state.scene.camera, viewport.drag_button is not None)
 
 
-def picture_menu(state: LabState) -> None:
-    """The menu bar's Picture menu: what the 3D view shows, the lit picture or one of the side-by-side views."""
+def picture_menu(state: LabState, back_key: str = "") -> None:
+    """The menu bar's Picture menu: what the 3D view shows, the lit picture (`back_key` beside it: the key that
+    returns to it) or one of the side-by-side views."""
     for mode in PICTURES:
-        if imgui.menu_item(f"{_(PICTURE_NAMES[mode])}###picture.{mode}", "", state.views.picture == mode)[0]:
+        shortcut = back_key if mode == "normal" else ""
+        if imgui.menu_item(f"{_(PICTURE_NAMES[mode])}###picture.{mode}", shortcut, state.views.picture == mode)[0]:
             choose(state, mode)
 
 
@@ -439,7 +442,8 @@ def _side_combo(state: LabState, side: str, word: str) -> None:
     if imgui.begin_combo(f"###split.{side}", f"{word}: {shading_word(chosen)}"):
         for shading in SHADINGS:
             if imgui.selectable(f"{shading_word(shading)}###{shading}", shading == chosen)[0]:
-                state.views.split = dataclasses.replace(split, **{side: shading})
+                state.views.split = (dataclasses.replace(split, left=shading) if side == "left"
+                                     else dataclasses.replace(split, right=shading))
         imgui.end_combo()
 
 

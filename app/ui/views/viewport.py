@@ -91,10 +91,18 @@ class Viewport:
         assert self.target is not None
         return self.target.read_rgb()
 
-    def shown_pixels(self) -> np.ndarray:
-        """What the view shows, (H, W, 3) uint8, for F12: the lit picture, or the current picture mode's figure."""
+    def shown_pixels(self) -> np.ndarray | None:
+        """What the view shows, (H, W, 3) uint8, for F12: the lit picture, or the current picture mode's figure;
+        None before it drew."""
         figure = self.modes.figure() if self.modes.active else None
-        return self.read_pixels() if figure is None else figure
+        if figure is not None:
+            return figure
+        return None if self.target is None else self.read_pixels()
+
+    @property
+    def busy(self) -> bool:
+        """A light's gizmo is being dragged: the edit is still open (the host's Busy hook)."""
+        return self.gizmo_active
 
     def release(self) -> None:
         if self.target is not None:
@@ -462,9 +470,9 @@ class Viewport:
         new_position = world if light.space == "world" else view @ world
         if not directional:
             new_position *= light.position[3]  # keep the user's w; the point is still xyz/w
-        position = [float(v) for v in new_position]
-        if check_position(position) is None:  # the same rule as the panel and presets (no drag to a NaN)
-            light.position = position
+        dragged_to = [float(v) for v in new_position]
+        if check_position(dragged_to) is None:  # the same rule as the panel and presets (no drag to a NaN)
+            light.position = dragged_to
 
     def _probe_tooltip(self, scene: Scene, origin: imgui.ImVec2) -> None:
         """Alt + hover: the numpy equation's terms at the surface point under the mouse, from the
@@ -654,14 +662,13 @@ def light_kind(light: Light) -> str:
 def term_caption(state: LabState) -> str:
     """One line saying what the picture leaves out or shows alone ("" when every term is on and nothing is
     shown alone), for the 3D view while the panel, and with it the term table, is hidden."""
-    from app.ui.commands import TERM_NAMES_SHOWN
-
     terms, factor_view = state.scene.terms, state.lens.factor_view
     if factor_view is not None:
         return _("showing {symbol} alone").format(symbol="att_i" if factor_view == "attenuation" else "spot_i")
     solo_term = term_switches.active_solo(terms, state.switches)
-    parts = [_("solo: {term}").format(term=_(TERM_NAMES_SHOWN[solo_term]))] if solo_term is not None else []
-    off = [_(TERM_NAMES_SHOWN[name]) for name in TERM_NAMES if not term_switches.get(terms, name)
+    shown = term_switches.TERM_NAMES_SHOWN
+    parts = [_("solo: {term}").format(term=_(shown[solo_term]))] if solo_term is not None else []
+    off = [_(shown[name]) for name in TERM_NAMES if not term_switches.get(terms, name)
            and (solo_term is None or name in term_switches.FACTOR_TERMS)]
     if off:
         parts.append(_("off: {terms}").format(terms=", ".join(off)))
