@@ -90,7 +90,11 @@ def test_ruff_is_clean() -> None:
     assert result.returncode == 0, result.stdout + result.stderr
 
 
-def test_mypy_is_clean_on_the_pure_core() -> None:
+def test_mypy_strict_is_clean_on_the_core_the_gpu_layer_and_the_ui() -> None:
+    import tomllib
+
+    config = tomllib.loads((REPO / "pyproject.toml").read_text(encoding="utf-8"))["tool"]["mypy"]
+    assert config["strict"] and {"app/core", "app/gpu", "app/ui"} <= set(config["files"])
     result = subprocess.run([tool("mypy")], cwd=REPO, capture_output=True, text=True, timeout=300)
     assert result.returncode == 0, result.stdout + result.stderr
 

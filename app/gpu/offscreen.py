@@ -16,7 +16,8 @@ from app.gpu.renderer import GL_VERSION_REQUIRED, Renderer, RendererError
 def create_headless_context() -> moderngl.Context:
     """A standalone OpenGL 3.3 core context through EGL (Mesa llvmpipe is enough)."""
     try:
-        return moderngl.create_standalone_context(require=GL_VERSION_REQUIRED, backend="egl")
+        # moderngl's stub types each of **settings as a dict; backend="egl" is its documented use
+        return moderngl.create_standalone_context(require=GL_VERSION_REQUIRED, backend="egl")  # type: ignore[arg-type]
     except Exception as error:  # moderngl raises bare Exceptions for a missing EGL or GL version
         reason = str(error).strip().splitlines()[0] if str(error).strip() else type(error).__name__
         raise RendererError(

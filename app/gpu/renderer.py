@@ -61,15 +61,23 @@ class RendererError(RuntimeError):
 _MARKER_BUILDERS = {"sphere_marker": geometry.uv_sphere, "cone": geometry.cone, "arrow": geometry.arrow}
 
 
+def uniform(program: moderngl.Program, name: str) -> moderngl.Uniform:
+    """The uniform `name` of `program` (a program's members are uniforms, uniform blocks, attributes and varyings;
+    moderngl types `program[name]` as any of them)."""
+    member = program[name]
+    assert isinstance(member, moderngl.Uniform), f"{name} is not a uniform of the program"
+    return member
+
+
 def _bind_matrices(program: moderngl.Program, model_view: np.ndarray, projection: np.ndarray) -> None:
     """A program's model_view, projection and normal_matrix (the inverse transpose of model_view's 3×3).
 
     A variant that needs no normal (no diffuse or specular term) has no normal_matrix: the compiler drops it.
     """
-    program["model_view"].write(column_major(model_view))
-    program["projection"].write(column_major(projection))
+    uniform(program, "model_view").write(column_major(model_view))
+    uniform(program, "projection").write(column_major(projection))
     if "normal_matrix" in program:
-        program["normal_matrix"].write(column_major(np.linalg.inv(model_view[:3, :3]).T))
+        uniform(program, "normal_matrix").write(column_major(np.linalg.inv(model_view[:3, :3]).T))
 
 
 def _marker_mesh(kind: str, segments: int) -> geometry.Mesh:
@@ -149,8 +157,10 @@ class RenderTarget:
         return np.frombuffer(data, dtype=np.float32).astype(np.float64)
 
     def release(self) -> None:
-        for resource in (self.framebuffer, self.depth, *self.textures):
-            resource.release()
+        self.framebuffer.release()
+        self.depth.release()
+        for texture in self.textures:
+            texture.release()
 
 
 class Renderer:
@@ -400,7 +410,8 @@ class Renderer:
         figure's equation, the sum before the clamp. The default lens draws a figure: the object alone, in the
         scene's shading."""
         width, height = framebuffer.size
-        self._begin_pass(framebuffer, clear or (*scene.view.background, 1.0))
+        red, green, blue = scene.view.background[:3]
+        self._begin_pass(framebuffer, clear or (red, green, blue, 1.0))
         view, eye_lights = self._eye_space(scene)
         key, program = self.lighting_program(scene, lens)
         self.bind_scene(program, scene, width / max(height, 1), lens, view, eye_lights)
@@ -427,7 +438,7 @@ class Renderer:
             self._eye_space_key = key
         return self._eye_space_cache
 
-    def _begin_pass(self, framebuffer: moderngl.Framebuffer, clear_color: tuple[float, ...]) -> None:
+    def _begin_pass(self, framebuffer: moderngl.Framebuffer, clear_color: tuple[float, float, float, float]) -> None:
         """The GL state every pass needs, set at its start (no pass relies on what the last one left)."""
         framebuffer.use()
         self.ctx.viewport = (0, 0, *framebuffer.size)
@@ -435,7 +446,7 @@ class Renderer:
         self.ctx.disable(moderngl.CULL_FACE | moderngl.BLEND)
         self.ctx.front_face = "ccw"
         self.ctx.provoking_vertex = moderngl.LAST_VERTEX_CONVENTION  # flat shading's vertex, as GL 2.1 has it
-        framebuffer.clear(*clear_color, depth=1.0)
+        framebuffer.clear(color=clear_color, depth=1.0)
 
     def _set_faces(self, faces: Faces) -> None:
         """glFrontFace and glCullFace/GL_CULL_FACE for the object (gl_FrontFacing follows glFrontFace, so the
@@ -453,7 +464,7 @@ class Renderer:
         projection = projection_matrix(scene.camera, aspect)
         for marker in light_markers(scene, view):
             _bind_matrices(program, view @ marker.model, projection)
-            program["color"].value = marker.color
+            uniform(program, "color").value = marker.color
             vao, index_count = self._mesh(*MARKER_MESHES[marker.kind], "marker")
             vao.render(moderngl.TRIANGLES, vertices=index_count)
 
@@ -474,24 +485,26 @@ class Renderer:
         model_view = view @ model_matrix(scene.transform)
         _bind_matrices(program, model_view, projection_matrix(scene.camera, aspect))
         if "normal_scale" in program:  # GL_RESCALE_NORMAL's f (the compiler drops it under another rule)
-            program["normal_scale"].value = rescale_factor(model_view)
+            uniform(program, "normal_scale").value = rescale_factor(model_view)
         if "factor_view" in program:  # the uniform-driven fallback
             for name in TERM_NAMES:
-                program[f"term_{name}"].value = bool(getattr(scene.terms, name))
-            program["factor_view"].value = FACTOR_VIEWS[lens.factor_view]
+                uniform(program, f"term_{name}").value = bool(getattr(scene.terms, name))
+            uniform(program, "factor_view").value = FACTOR_VIEWS[lens.factor_view]
             equation = lens.equation
             for name, value in (("f_key", F_KEYS[equation.f_key]),
                                 ("specular_vector", SPECULAR_VECTORS[equation.specular_vector]),
                                 ("clamp_attenuation", equation.clamp_attenuation), ("unclamped", lens.unclamped)):
                 if name in program:  # the compiler drops what a scene cannot reach (no specular term: no f_key)
-                    program[name].value = value
+                    uniform(program, name).value = value
             tracks = (tracked_face(scene, "front"), scene.light_model.two_side and tracked_face(scene, "back"))
             for name, value in (("normal_rule", NORMAL_RULE_CODES[scene.transform.normals]),
                                 ("color_material_front", tracks[0]), ("color_material_back", tracks[1]),
                                 ("color_material_mode", COLOR_MATERIAL_CODES[scene.color_material.mode])):
                 if name in program:
-                    program[name].value = value
-        program["LightingState"].binding = 0
+                    uniform(program, name).value = value
+        block_member = program["LightingState"]
+        assert isinstance(block_member, moderngl.UniformBlock)
+        block_member.binding = 0
         self._ubo.bind_to_uniform_block(0)
 
     # ---- the probe ----

@@ -158,7 +158,8 @@ def _question_popup(state: LabState, em: float) -> None:
 
 def _keys_window(state: LabState, em: float) -> None:
     imgui.set_next_window_size(imgui.ImVec2(44 * em, 0), imgui.Cond_.appearing)
-    visible, state.show_keys = imgui.begin(tr_id("Keys", "Keys"), state.show_keys)
+    visible, still_open = imgui.begin(tr_id("Keys", "Keys"), state.show_keys)
+    state.show_keys = bool(still_open)  # its close button
     if visible and imgui.begin_table("keys", 2, imgui.TableFlags_.row_bg | imgui.TableFlags_.borders_inner_v):
         for keys, meaning in commands.keys_help():
             imgui.table_next_row()

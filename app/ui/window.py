@@ -14,6 +14,7 @@ import sys
 import threading
 from collections.abc import Callable
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 # isort: off
 from imgui_bundle import hello_imgui, imgui
@@ -24,6 +25,11 @@ from app.core.document import Settings
 from app.core.files import one_line
 from app.core.i18n import _
 from app.ui import theme
+
+if TYPE_CHECKING:
+    import ctypes
+
+    GlfwWindow = ctypes._Pointer[glfw._GLFWwindow]  # what hello_imgui's window is to pyGLFW
 
 TITLE = "Lighting Lab"
 DEFAULT_FONT_SIZE = 14.5  # hello_imgui's default font size; the merged symbols match it
@@ -65,7 +71,8 @@ def apply_style(settings: Settings) -> None:
         hello_imgui.get_runner_params().imgui_window_params.background_color = style.color_(imgui.Col_.window_bg)
 
 
-def toggle_fullscreen(window: object, windowed: tuple[int, int, int, int] | None) -> tuple[int, int, int, int] | None:
+def toggle_fullscreen(window: GlfwWindow,
+                      windowed: tuple[int, int, int, int] | None) -> tuple[int, int, int, int] | None:
     """Fullscreen on the primary monitor, or back to `windowed` (x, y, width, height); returns the new
     windowed geometry to remember (None while windowed)."""
     if windowed is None:
@@ -76,7 +83,8 @@ def toggle_fullscreen(window: object, windowed: tuple[int, int, int, int] | None
         glfw.set_window_monitor(window, monitor, 0, 0, mode.size.width, mode.size.height, mode.refresh_rate)
         return (x, y, width, height)
     x, y, width, height = windowed
-    glfw.set_window_monitor(window, None, x, y, width, height, 0)
+    # monitor None: windowed again (glfwSetWindowMonitor's NULL); pyGLFW's stub has no None for it
+    glfw.set_window_monitor(window, None, x, y, width, height, 0)  # type: ignore[arg-type]
     return None
 
 
@@ -128,7 +136,8 @@ def check_display() -> str | None:
     def keep_reason(_code: int, description: bytes | None) -> None:  # reported in the message instead
         reasons.append((description or b"").decode("utf-8", "replace"))
 
-    previous = glfw.set_error_callback(keep_reason)
+    # pyGLFW hands the description over as bytes (or None), which its stub calls str
+    previous = glfw.set_error_callback(keep_reason)  # type: ignore[arg-type]
     try:
         if not glfw.init():
             return one_line(_("GLFW could not open the display ({reason}); check DISPLAY, or run under "
@@ -150,7 +159,7 @@ def check_display() -> str | None:
         return None
     finally:
         glfw.terminate()
-        glfw.set_error_callback(previous)
+        glfw.set_error_callback(previous)  # type: ignore[arg-type]  # None (there was none) is glfw's own default
 
 
 def _said(reasons: list[str]) -> str:

@@ -5,7 +5,9 @@ UI layer: imgui_bundle widgets only, no GL. PanelView.gui(state) draws the docke
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass, field
+from typing import TypeVar
 
 import numpy as np
 from imgui_bundle import hello_imgui, imgui
@@ -501,12 +503,16 @@ def draw_lights(scene: Scene, ui: PanelState) -> None:
 NORMAL_RULE_NAMES = {"none": N_("neither"), "rescale_normal": "GL_RESCALE_NORMAL", "normalize": "GL_NORMALIZE"}
 PATTERN_NAMES = {"single": N_("one colour"), "gradient": N_("gradient"), "checker": N_("checker")}
 FACE_NAMES = {"front": "GL_FRONT", "back": "GL_BACK", "front_and_back": "GL_FRONT_AND_BACK"}
-MODE_NAMES = {mode: f"GL_{mode.upper()}" for mode in COLOR_MATERIAL_MODES}
+MODE_NAMES: dict[str, str] = {mode: f"GL_{mode.upper()}" for mode in COLOR_MATERIAL_MODES}
 FRONT_FACE_NAMES = {"ccw": "GL_CCW", "cw": "GL_CW"}
 CULL_NAMES = {"none": N_("none"), "back": "GL_BACK", "front": "GL_FRONT"}
 
 
-def _choice(fields: Fields, key: str, scope: str, value: str, choices: tuple[str, ...], names: dict[str, str]) -> str:
+Choice = TypeVar("Choice", bound=str)  # one of a field's values: a Literal of the model
+
+
+def _choice(fields: Fields, key: str, scope: str, value: Choice, choices: tuple[Choice, ...],
+            names: Mapping[str, str]) -> Choice:
     """A combo of `choices` shown by `names` (translated where a name is a word); returns the chosen value."""
     changed, index = imgui.combo(fields.label(key, scope), choices.index(value), [_(names[c]) for c in choices])
     fields.help(key)
@@ -540,7 +546,7 @@ def draw_object(scene: Scene, ui: PanelState) -> None:
         if changed and check_finite(angle) is None:
             transform.rotation_deg = _tidy(angle)
         transform.normals = _choice(fields, "transform.normals", "object", transform.normals, NORMAL_RULES,
-                                    NORMAL_RULE_NAMES)  # type: ignore[assignment]
+                                    NORMAL_RULE_NAMES)
     if transform.normals == "none" and transform.scale != [1.0, 1.0, 1.0]:
         wrapped(_("Neither GL_NORMALIZE nor GL_RESCALE_NORMAL: the scaled normals keep their new length, and the "
                   "lighting scales with it."), disabled=True)
@@ -551,20 +557,20 @@ def draw_object(scene: Scene, ui: PanelState) -> None:
         if not color_material.enabled:
             wrapped(_("Off: with lighting on, the vertex colours change nothing."), disabled=True)
         color_material.face = _choice(fields, "color_material.face", "object", color_material.face,
-                                      COLOR_MATERIAL_FACES, FACE_NAMES)  # type: ignore[assignment]
+                                      COLOR_MATERIAL_FACES, FACE_NAMES)
         color_material.mode = _choice(fields, "color_material.mode", "object", color_material.mode,
-                                      COLOR_MATERIAL_MODES, MODE_NAMES)  # type: ignore[assignment]
+                                      COLOR_MATERIAL_MODES, MODE_NAMES)
         vertex_color.pattern = _choice(fields, "vertex_color.pattern", "object", vertex_color.pattern,
-                                       VERTEX_COLOR_PATTERNS, PATTERN_NAMES)  # type: ignore[assignment]
+                                       VERTEX_COLOR_PATTERNS, PATTERN_NAMES)
         _color(ui, fields, vertex_color, "color", "vertex_color.color", "object")
         if vertex_color.pattern != "single":
             _color(ui, fields, vertex_color, "second_color", "vertex_color.second_color", "object")
     heading(_("Faces"), "(glFrontFace, glCullFace)")
     with Fields("faces.front_face", "faces.cull_face") as fields:
         faces.front_face = _choice(fields, "faces.front_face", "object", faces.front_face, FRONT_FACES,
-                                   FRONT_FACE_NAMES)  # type: ignore[assignment]
+                                   FRONT_FACE_NAMES)
         faces.cull_face = _choice(fields, "faces.cull_face", "object", faces.cull_face, CULL_FACES,
-                                  CULL_NAMES)  # type: ignore[assignment]
+                                  CULL_NAMES)
     imgui.pop_id()
 
 
