@@ -1747,6 +1747,86 @@ def scenario_after_presenting(ctx: Context, app: LightingLab, out: Path, checks:
     testing.capture(ctx, str(out / "app-after-presenting.png"))
 
 
+def shown_in_front(title: str) -> tuple[bool, str]:
+    """Whether view `title`'s window is drawn (its tab selected, not hidden) and has the keyboard focus; and the
+    name of the window that has it."""
+    from imgui_bundle.imgui import internal
+
+    window = internal.find_window_by_name(f"###{title}")
+    focused = imgui.get_current_context().nav_window
+    name = focused.name if focused is not None else ""
+    return window is not None and window.active and not window.hidden and name.endswith(f"###{title}"), name
+
+
+def scenario_view_keys(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> None:
+    """Every view of the registry has a key (Ctrl+1…) and a View > Views item that bring it to the front, also
+    from presenting and at 2× where the side's tabs overflow; Esc returns to the lit picture from every Picture
+    mode, but closes an open menu first."""
+    from app.core.views_state import PICTURES
+    from app.ui import commands
+    from app.ui.views import SIDE, VIEWS
+
+    settle(ctx)
+    set_look(ctx, app, 2.0, False)
+    settle(ctx, 4)
+    testing.capture(ctx, str(out / "views-2x.png"))
+    for spec in VIEWS:
+        keys = commands.BY_ID[f"view.show.{spec.title}"].keys[0]
+        ctx.key_press(chord(getattr(imgui.Key, keys.key), imgui.Key.mod_ctrl))
+        settle(ctx, 4)
+        shown, focused = shown_in_front(spec.title)
+        checks.check(shown and (spec.dock != SIDE or app.side_view_shown == spec.title),
+                     f"{keys.label}: {spec.title} in front and focused (focus: {focused!r})")
+    testing.capture(ctx, str(out / "views-2x-last-key.png"))
+    from imgui_bundle.imgui import internal
+
+    node = internal.find_window_by_name("###Lighting").dock_node  # the side's dock node: its tabs overflow at 2×
+    corner, half = node.rect().min, 0.5 * imgui.get_frame_height()
+    ctx.mouse_move_to_pos(imgui.ImVec2(corner.x + half, corner.y + half))  # the dock node's list of its tabs
+    ctx.mouse_click(0)
+    settle(ctx, 3)
+    testing.capture(ctx, str(out / "views-2x-tab-list.png"))
+    checks.check(imgui.is_popup_open("", imgui.PopupFlags_.any_popup_id), "at 2× the button left of the side's "
+                 "tabs opens the list of every side view (ImGui's dock node menu)")
+    ctx.mouse_click(0)
+    settle(ctx, 3)
+    for spec in reversed(VIEWS):
+        ctx.menu_click(menu_path(f"View/Views/{spec.title}"))
+        settle(ctx, 4)
+        shown, focused = shown_in_front(spec.title)
+        checks.check(shown, f"View > Views > {spec.title}: in front and focused (focus: {focused!r})")
+    ctx.key_press(chord(imgui.Key.tab))
+    settle(ctx)
+    probe = commands.BY_ID["view.show.Probe"].keys[0]
+    ctx.key_press(chord(getattr(imgui.Key, probe.key), imgui.Key.mod_ctrl))
+    settle(ctx, 6)
+    shown, focused = shown_in_front("Probe")
+    checks.check(app.state.show_panel and shown and app.side_view_shown == "Probe",
+                 f"presenting, {probe.label}: the panel is back with the Probe in front (focus: {focused!r}, "
+                 f"panel {app.state.show_panel}, shown {shown}, side {app.side_view_shown})")
+    set_look(ctx, app, 1.0, False)
+    for mode in PICTURES[1:]:
+        ctx.menu_click(f"//##MainMenuBar/###Picture/###picture.{mode}")
+        settle(ctx, 4)
+        chosen = app.state.views.picture
+        ctx.key_press(chord(imgui.Key.escape))
+        settle(ctx, 4)
+        checks.check(chosen == mode and app.state.views.picture == "normal",
+                     f"Esc in the {mode} picture: the lit picture again ({chosen} → {app.state.views.picture})")
+    ctx.menu_click("//##MainMenuBar/###Picture/###picture.clamp")
+    settle(ctx, 4)
+    ctx.menu_click("//##MainMenuBar/###View")  # a menu open: Esc closes it, the picture stays
+    settle(ctx, 2)
+    ctx.key_press(chord(imgui.Key.escape))
+    settle(ctx, 4)
+    checks.check(app.state.views.picture == "clamp", f"Esc with a menu open closes the menu only "
+                 f"({app.state.views.picture})")
+    checks.check(not imgui.is_popup_open("", imgui.PopupFlags_.any_popup_id), "that Esc closed the menu")
+    ctx.key_press(chord(imgui.Key.escape))
+    settle(ctx, 4)
+    checks.check(app.state.views.picture == "normal", "then Esc again: the lit picture")
+
+
 KEEPS_LAYOUT = {"quit_presenting", "after_presenting"}  # scenarios with the layout file (imgui-layout.ini) on
 SCENARIOS: dict[str, Callable[[Context, LightingLab, Path, Checks], None]] = {
     "pseudo_locale": scenario_pseudo_locale,
@@ -1771,6 +1851,7 @@ SCENARIOS: dict[str, Callable[[Context, LightingLab, Path, Checks], None]] = {
     "picture": scenario_picture,
     "quit_presenting": scenario_quit_presenting,
     "after_presenting": scenario_after_presenting,
+    "view_keys": scenario_view_keys,
 }
 
 

@@ -115,6 +115,42 @@ def test_the_command_table_has_unique_ids_and_keys_and_f1_lists_every_key() -> N
     assert {"Ctrl+Z", "Ctrl+Shift+Z", "Ctrl+Y", "F11", "F12", "F1", "Tab", "1", "Shift+7", "0"} <= labels
 
 
+def test_every_view_of_the_registry_has_a_command_with_a_key_and_a_menu_item_and_esc_returns_to_the_lit_picture(
+        state: LabState) -> None:
+    """Derived from VIEWS: a view added to the registry gets its View > Views item and its key (F1 lists it)."""
+    pytest.importorskip("imgui_bundle")
+    from app.ui import commands
+    from app.ui.views import VIEWS
+
+    listed = dict(commands.keys_help())
+    for spec in VIEWS:
+        shows = [c for c in commands.COMMANDS if c.id == f"view.show.{spec.title}"]
+        assert len(shows) == 1, f"{spec.title} has no command of its own"
+        command = shows[0]
+        assert command.menu == "Views" and command.label == spec.title and command.keys
+        assert listed[command.key_label] == command.text
+        shown: list[str] = []
+        command.run(state, _Shell(shown))
+        assert shown == [spec.title]
+    back = commands.BY_ID["picture.lit"]
+    assert back.key_label == "Esc" and listed["Esc"] == back.text
+    assert back.enabled is not None and not back.enabled(state, _Shell([]))
+    state.views.picture = "split"
+    assert back.enabled(state, _Shell([]))
+    back.run(state, _Shell([]))
+    assert state.views.picture == "normal"
+
+
+class _Shell:
+    """The shell with only show_view: what a view's command needs."""
+
+    def __init__(self, shown: list[str]) -> None:
+        self.shown = shown
+
+    def show_view(self, title: str) -> None:
+        self.shown.append(title)
+
+
 def test_adding_a_symbolic_link_loop_as_a_folder_says_so_in_one_line(state: LabState, tmp_path: Path) -> None:
     loop = tmp_path / "loop"
     loop.symlink_to(tmp_path / "loop")

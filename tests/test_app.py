@@ -123,6 +123,17 @@ def test_every_resolution_scale_and_theme_fits_and_is_readable(tmp_path) -> None
     assert len([c for c in outcome["checks"] if "every item inside its view" in c]) == setups
 
 
+def test_every_view_has_a_key_and_a_menu_item_that_bring_it_forward_and_esc_returns_to_the_lit_picture(
+        tmp_path) -> None:
+    from app.core.views_state import PICTURES
+    from app.ui.views import VIEWS
+
+    outcome = run_scenario("view_keys", tmp_path / "home", tmp_path)
+    checks = outcome["checks"]
+    assert len([c for c in checks if "in front and focused" in c]) == 2 * len(VIEWS)
+    assert len([c for c in checks if "the lit picture again" in c]) == len(PICTURES) - 1
+
+
 def test_every_enabled_light_is_seen_end_on_off_screen_and_when_black(tmp_path) -> None:
     outcome = run_scenario("markers", tmp_path / "home", tmp_path)
     assert any("outlined ⊗" in check for check in outcome["checks"])

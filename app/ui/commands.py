@@ -10,6 +10,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 from imgui_bundle import imgui
+from imgui_bundle.imgui import internal
 
 from app.core import actions, term_switches
 from app.core.i18n import N_, _, tr_id
@@ -159,11 +160,14 @@ MOUSE_HELP = (
 
 
 def handle_keys(state: LabState, shell: Shell) -> None:
-    """Run every command whose key was pressed this frame (not while typing into a field; Esc not while a popup,
-    a question or a menu, is open: it closes that first)."""
+    """Run every command whose key was pressed this frame (not while typing into a field). Esc with a popup open
+    is that popup's: it closes a menu or a combo (ImGui's keyboard navigation, which would, is off) and is left
+    to a question (app/ui/dialogs.py answers it), and it runs no command."""
     if imgui.get_io().want_text_input:
         return
     popup = imgui.is_popup_open("", imgui.PopupFlags_.any_popup_id)
+    if popup and imgui.is_key_pressed(imgui.Key.escape, False) and internal.get_top_most_popup_modal() is None:
+        internal.close_popups_except_modals()
     for command in COMMANDS:
         if (any(keys.pressed() and not (popup and keys.key == "escape") for keys in command.keys)
                 and (command.enabled is None or command.enabled(state, shell))):

@@ -132,6 +132,13 @@ class LightingLab:
             self.state.show_panel = True
             if title in SIDE_TITLES:
                 self.side_view_shown = title
+            # The docked views and the status bar come back next frame, and the status bar takes the focus as it
+            # appears: the view asks for it after that frame.
+            self.call_soon(lambda: self.after_draw.append(lambda: self._focus_view(title)))
+            return
+        self._focus_view(title)
+
+    def _focus_view(self, title: str) -> None:
         if self.params is not None:
             docking = hello_imgui.get_runner_params().docking_params
             docking.dockable_window_of_name(self.dock_labels[title]).focus_window_at_next_frame = True
