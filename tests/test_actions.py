@@ -127,7 +127,8 @@ def test_every_view_of_the_registry_has_a_command_with_a_key_and_a_menu_item_and
         shows = [c for c in commands.COMMANDS if c.id == f"view.show.{spec.title}"]
         assert len(shows) == 1, f"{spec.title} has no command of its own"
         command = shows[0]
-        assert command.menu == "Views" and command.label == spec.title and command.keys
+        assert command.menu == "Views" and command.label == spec.title
+        assert command.keys, f"{spec.title} has no key (Ctrl+1…Ctrl+9 are taken): give the views another row of keys"
         assert listed[command.key_label] == command.text
         shown: list[str] = []
         command.run(state, _Shell(shown))

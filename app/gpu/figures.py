@@ -89,7 +89,21 @@ class Comparison:
 
 class Figures:
     """Draws the views with `renderer` (which it does not own); keeps one target per (size, format) for redraws.
-    Call release() when done."""
+    Call release() when done.
+
+        figures.image(scene, size, lens) -> (H, W, 3) uint8
+        figures.sum_image(scene, size, lens) -> (H, W, 4) float32   # c_pri + c_sec unclamped, alpha = covered
+        figures.decomposition(scene, size, lens, DecompositionOptions) -> Decomposition
+        figures.clamp_overlay(scene, size, lens) -> ClampOverlay(image, above, below, share)
+        figures.split(scene, size, lens, SplitOptions) -> (picture, Comparison(a, b, difference, largest))
+        figures.student_rule(scene, size, lens) -> Comparison      # a: GL, b: the wrong rule
+        figures.phong(scene, size, lens, PhongOptions) -> Comparison  # a: GL, b: textbook with the kept additions
+        figures.compare(a_scene, b_scene, size, lens) -> (Comparison, list[Difference])
+
+    The results are numpy arrays; to show one with `imgui.image`, upload it to a texture, or draw
+    `renderer.render(scene, target.framebuffer, lens)` with the figure's lens directly.
+    `Renderer.render(..., clear=RGBA)` clears to any colour (the float targets clear to alpha 0: alpha marks
+    the object)."""
 
     def __init__(self, renderer: Renderer) -> None:
         self.renderer = renderer

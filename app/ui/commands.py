@@ -96,9 +96,10 @@ def _term_command(shortcut: term_switches.Shortcut) -> Command:
 
 
 def _view_command(number: int, title: str) -> Command:
-    """Show view `title` (a registry title, itself the label) and bring it to the front: Ctrl+number."""
+    """Show view `title` (a registry title, itself the label) and bring it to the front: Ctrl+number, for the
+    first nine views (a tenth has no digit left: tests/test_actions.py says so)."""
     return Command(f"view.show.{title}", title, lambda state, shell: shell.show_view(title), "Views",
-                   (Keys(f"_{number}", ctrl=True),))
+                   (Keys(f"_{number}", ctrl=True),) if number <= 9 else ())
 
 
 def _toggle_panel(state: LabState, shell: Shell) -> None:
