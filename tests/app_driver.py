@@ -30,6 +30,7 @@ from app.core.model import opengl_defaults
 from app.ui.dialogs import TITLES
 from app.ui.host import ADD_ONS, LightingLab
 from app.ui.layout import widget_label
+from app.ui.views import SIDE, VIEWS
 from app.ui.views.browser import PresetBrowser
 from app.ui.views.code import TEXT_CHILD
 from app.ui.views.viewport import Viewport
@@ -1041,7 +1042,7 @@ def scenario_markers(ctx: Context, app: LightingLab, out: Path, checks: Checks) 
 
 LAYOUT_SIZES = ((1280, 720), (1600, 900), (1920, 1080))
 LAYOUT_SCALES = (1.0, 1.5, 2.0)
-SIDE_VIEWS = ("Lighting", "Presets", "Probe", "Plots", "Code")
+SIDE_VIEWS = tuple(spec.title for spec in VIEWS if spec.dock == SIDE)  # every view of the side, from the registry
 MIN_VIEWPORT_SHARE = 0.40
 
 
@@ -1876,8 +1877,10 @@ def main(scenario: str, home: Path, out: Path) -> int:
             checks.failures.append("the test engine reported an error (an item was not found?)")
 
     def register_tests() -> None:  # the layout matrix runs longer than the engine's default minute
+        # a hang guard only: the layout matrix (every side view of the registry, 7 now) takes about 4.5 min on 2
+        # busy cores, and grows with each view
         io = imgui.test_engine.get_io(hello_imgui.get_imgui_test_engine())
-        io.config_watchdog_warning, io.config_watchdog_kill_test = 240.0, 300.0
+        io.config_watchdog_warning, io.config_watchdog_kill_test = 600.0, 840.0
 
     params.callbacks.register_tests = register_tests
     try:

@@ -115,11 +115,13 @@ def test_every_resolution_scale_and_theme_fits_and_is_readable(tmp_path) -> None
     """1280×720, 1600×900 and 1920×1080 × UI scale 1, 1.5, 2 × both themes: every view's items inside it with
     a width, the 3D view at least 40% of the window, WCAG AA contrast, and scale 1 → 2 → 1 as a fresh start."""
     outcome = run_scenario("layout", tmp_path / "home", tmp_path, screen="-screen 0 1920x1080x24 -nolisten tcp",
-                           timeout=400)
+                           timeout=900)  # a hang guard: the engine's watchdog (app_driver) ends the test first
+    from app.ui.views import SIDE, VIEWS
     from tests.app_driver import LAYOUT_SCALES, LAYOUT_SIZES, SIDE_VIEWS
 
     setups = len(LAYOUT_SIZES) * len(LAYOUT_SCALES) * 2 * len(SIDE_VIEWS)  # × both themes
-    assert (len(LAYOUT_SIZES), len(LAYOUT_SCALES), len(SIDE_VIEWS)) == (3, 3, 5)
+    assert (len(LAYOUT_SIZES), len(LAYOUT_SCALES)) == (3, 3)
+    assert set(SIDE_VIEWS) == {spec.title for spec in VIEWS if spec.dock == SIDE}, "a side view is not laid out"
     assert len([c for c in outcome["checks"] if "every item inside its view" in c]) == setups
 
 
