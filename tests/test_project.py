@@ -268,3 +268,26 @@ def test_only_the_host_knows_the_host_and_the_commands_and_menus_are_in_no_impor
     assert not knows_host, f"these import the host: {knows_host}"
     for module in ("app.ui.commands", "app.ui.menus", "app.ui.shell", "app.ui.dialogs"):
         assert module not in reachable(graph, module), f"{module} imports itself through {sorted(graph[module])}"
+
+
+def test_the_hooks_the_host_calls_find_the_views_that_do_that(renderer) -> None:
+    """The host knows the views only through the registry and the optional hooks, found by isinstance on
+    runtime-checkable Protocols: a hook renamed in a view would silently stop being called, so each hook must find
+    the views that need it (the 3D view presents, draws the scene, can be busy, fills the window; the preset
+    browser works when idle and uses the warm-up)."""
+    pytest.importorskip("imgui_bundle")
+    from app.ui.views import VIEWS, Hooks
+
+    views = {spec.title: spec.make(renderer) for spec in VIEWS}
+    try:
+        hooks = Hooks.of(views.values())
+        titles = {name: [title for title, view in views.items() if any(view is hooked for hooked in held)]
+                  for name, held in vars(hooks).items()}
+        assert titles == {"presents": ["Viewport"], "draws_scene": ["Viewport"], "busy": ["Viewport"],
+                          "works_when_idle": ["Presets"], "warms_up": ["Presets"], "fills_window": ["Viewport"]}
+        classes = {f"{spec.make.__module__}.{spec.make.__name__}" for spec in VIEWS}
+        named = imported_modules(REPO / "app" / "ui" / "host.py") & classes
+        assert not named, f"the host imports a view's class: {sorted(named)}"
+    finally:
+        for view in views.values():
+            view.release()
