@@ -109,7 +109,7 @@ def test_the_command_table_has_unique_ids_and_keys_and_f1_lists_every_key() -> N
     listed = dict(commands.keys_help())
     for command in commands.COMMANDS:
         if command.keys:
-            assert listed[command.key_label] == command.text
+            assert listed[command.key_label] == command.meaning and command.text in command.meaning
     assert {command.menu for command in commands.COMMANDS} <= {"File", "Edit", "Terms", "View", "Views", "Help", None}
     labels = {keys.label for keys in keys}
     assert {"Ctrl+Z", "Ctrl+Shift+Z", "Ctrl+Y", "F11", "F12", "F1", "Tab", "1", "Shift+7", "0"} <= labels
@@ -129,12 +129,12 @@ def test_every_view_of_the_registry_has_a_command_with_a_key_and_a_menu_item_and
         command = shows[0]
         assert command.menu == "Views" and command.label == spec.title
         assert command.keys, f"{spec.title} has no key (Ctrl+1…Ctrl+9 are taken): give the views another row of keys"
-        assert listed[command.key_label] == command.text
+        assert listed[command.key_label] == f"Show view: {spec.title}"
         shown: list[str] = []
         command.run(state, _Shell(shown))
         assert shown == [spec.title]
     back = commands.BY_ID["picture.lit"]
-    assert back.key_label == "Esc" and listed["Esc"] == back.text
+    assert back.key_label == "Esc" and listed["Esc"] == "Back to the lit picture"
     assert back.enabled is not None and not back.enabled(state, _Shell([]))
     state.views.picture = "split"
     assert back.enabled(state, _Shell([]))

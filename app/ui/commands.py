@@ -73,6 +73,12 @@ class Command:
             return _(self.label)
         return _(self.label).format(term=_(TERM_NAMES_SHOWN[self.term]))
 
+    @property
+    def meaning(self) -> str:
+        """What F1 says the command does: its text, or for a view's command (its text the view's title) which
+        view it shows."""
+        return _("Show view: {view}").format(view=self.text) if self.menu == "Views" else self.text
+
 
 MENUS = {"File": N_("File"), "Edit": N_("Edit"), "Terms": N_("Terms"), "Presets": N_("Presets"), "View": N_("View"),
          "Help": N_("Help")}
@@ -189,5 +195,5 @@ def menu_items(state: LabState, shell: Shell, menu: str) -> None:
 
 def keys_help() -> list[tuple[str, str]]:
     """(keys, meaning) for F1: every command that has a key, then the mouse."""
-    return ([(command.key_label, command.text) for command in COMMANDS if command.keys]
+    return ([(command.key_label, command.meaning) for command in COMMANDS if command.keys]
             + [(_(mouse), _(meaning)) for mouse, meaning in MOUSE_HELP])
