@@ -23,13 +23,18 @@ import sys
 import threading
 
 from app.core import presets
-from app.core.state import Lens
+from app.core.model import SHADINGS
+from app.core.state import FactorView, Lens
+
+FACTOR_VIEWS: tuple[FactorView, ...] = ("attenuation", "spot")
 
 
 def job_lens(job: dict[str, object]) -> Lens:
-    """The lens a job draws with: the object alone, in the job's shading and factor view."""
-    shading, factor_view = job.get("shading"), job.get("factor_view")
-    return Lens(show_lights=False, shading=shading, factor_view=factor_view)  # type: ignore[arg-type]
+    """The lens a job draws with: the object alone, in the job's shading and factor view (a JSON job's strings,
+    each one of the names the app writes, app/ui/warmup.py; none: the scene's shading, no factor alone)."""
+    shading = next((name for name in SHADINGS if name == job.get("shading")), None)
+    factor_view = next((name for name in FACTOR_VIEWS if name == job.get("factor_view")), None)
+    return Lens(show_lights=False, shading=shading, factor_view=factor_view)
 
 
 WARM_SLICE_SECONDS = 0.1  # a lesson's warm-up gives way to a thumbnail's job this often

@@ -112,8 +112,9 @@ def _packer(layout: np.dtype) -> struct.Struct:
     """A `struct` packer of one std140 struct of basic members laid out as `layout`: its members' values in
     declaration order, the padding between them skipped ("<4f4f4f4f3ffffff" for a LightState)."""
     parts, end = ["<"], 0
+    assert layout.fields is not None, "a struct's dtype"
     for name in layout.names or ():
-        kind, offset = layout.fields[name][:2]  # type: ignore[index]
+        kind, offset = layout.fields[name][:2]
         padding = f"{offset - end}x" if offset > end else ""
         parts.append(f"{padding}{kind.shape[0] if kind.shape else ''}{kind.base.char}")
         end = offset + kind.itemsize
@@ -135,7 +136,8 @@ def _put(block: bytearray, packer: struct.Struct, name: str, layout: np.dtype, v
             flat.extend(value)
         else:
             flat.append(value)
-    offset = _MEMBERS[f"{name}.{layout.names[0]}"][0]  # type: ignore[index]
+    assert layout.names, "a struct's dtype"
+    offset = _MEMBERS[f"{name}.{layout.names[0]}"][0]
     packer.pack_into(block, offset, *flat)
 
 

@@ -52,7 +52,7 @@ class Dialogs:
     """The running file dialog (if any) and the in-app path dialog's text."""
 
     def __init__(self) -> None:
-        self.native: object | None = None  # a running portable-file-dialogs dialog
+        self.native: pfd.open_file | pfd.save_file | pfd.select_folder | None = None  # a running native dialog
         self.asked: str | None = None  # the request the dialog on screen answers
         self.path_text = ""
 
@@ -85,11 +85,11 @@ class Dialogs:
 
     def _poll_native(self, state: LabState) -> None:
         dialog = self.native
-        if dialog is None or not dialog.ready(0):  # type: ignore[attr-defined]
+        if dialog is None or not dialog.ready(0):
             return
-        result = dialog.result()  # type: ignore[attr-defined]
+        result = dialog.result()
         self.native, self.asked = None, None
-        chosen = result[0] if isinstance(result, list) and result else result
+        chosen = (result[0] if result else None) if isinstance(result, list) else result  # open_file: a list
         actions.chosen_path(state, chosen or None)
 
     def _path_popup(self, state: LabState, em: float) -> None:

@@ -35,8 +35,9 @@ def contrast_ratio(foreground: tuple[float, ...], background: tuple[float, ...])
 def over(colour: Rgba, under: Rgba) -> Rgba:
     """`colour` alpha-blended over an opaque `under`, as ImGui draws it (channels clamped to [0, 1])."""
     alpha = min(max(colour[3], 0.0), 1.0)
-    mixed = (min(max(c, 0.0), 1.0) * alpha + u * (1.0 - alpha) for c, u in zip(colour[:3], under[:3], strict=True))
-    return (*mixed, 1.0)  # type: ignore[return-value]
+    red, green, blue = (min(max(c, 0.0), 1.0) * alpha + u * (1.0 - alpha)
+                        for c, u in zip(colour[:3], under[:3], strict=True))
+    return (red, green, blue, 1.0)
 
 
 @dataclass(frozen=True)

@@ -13,6 +13,7 @@ import dataclasses
 import math
 import time
 
+import moderngl
 import numpy as np
 from imgui_bundle import hello_imgui, imgui
 
@@ -24,7 +25,7 @@ from app.core.i18n import N_, _, tr_id
 from app.core.model import SHADINGS, Scene, Shading
 from app.core.scene_diff import Difference
 from app.core.state import LabState, Lens
-from app.core.views_state import PICTURES, SIDE_NAMES, Picture, ViewsState
+from app.core.views_state import PICTURES, SIDE_NAMES, CompareMode, Picture, ViewsState
 from app.gpu import figures as layouts
 from app.gpu.figures import Comparison, Figures
 from app.gpu.renderer import Renderer
@@ -52,33 +53,31 @@ class Textures:
 
     def __init__(self, renderer: Renderer) -> None:
         self.ctx = renderer.ctx
-        self._held: dict[str, object] = {}
+        self._held: dict[str, moderngl.Texture] = {}
         self.images: dict[str, RGB8] = {}  # what each texture holds now (tests read it)
 
     def put(self, name: str, image: RGB8) -> None:
-        import moderngl
-
         height, width = image.shape[:2]
         texture = self._held.get(name)
-        if texture is None or texture.size != (width, height):  # type: ignore[attr-defined]
+        if texture is None or texture.size != (width, height):
             if texture is not None:
-                texture.release()  # type: ignore[attr-defined]
+                texture.release()
             texture = self.ctx.texture((width, height), 3, alignment=1)
             texture.filter = (moderngl.NEAREST, moderngl.NEAREST)
             self._held[name] = texture
         data = np.ascontiguousarray(image, dtype=np.uint8)
-        texture.write(data.tobytes(), alignment=1)  # type: ignore[attr-defined]
+        texture.write(data.tobytes(), alignment=1)
         self.images[name] = data
 
     def show(self, name: str, size: tuple[float, float] | None = None) -> None:
         """imgui.image of the texture `name` at `size` (its own size by default)."""
         texture = self._held[name]
-        width, height = texture.size if size is None else size  # type: ignore[attr-defined]
-        imgui.image(imgui.ImTextureRef(int(texture.glo)), imgui.ImVec2(width, height))  # type: ignore[attr-defined]
+        width, height = texture.size if size is None else size
+        imgui.image(imgui.ImTextureRef(int(texture.glo)), imgui.ImVec2(width, height))
 
     def release(self) -> None:
         for texture in self._held.values():
-            texture.release()  # type: ignore[attr-defined]
+            texture.release()
         self._held.clear()
         self.images.clear()
 
@@ -458,10 +457,11 @@ def compare_buttons(state: LabState) -> None:
     if imgui.button(f"{from_file}###compare.file"):
         actions.ask_compare_file(state)
     imgui.set_item_tooltip(_("A is read from a preset file; the scene is not touched."))
-    for mode, word in (("beside", _("side by side")), ("wipe", _("wipe"))):
+    modes: tuple[tuple[CompareMode, str], ...] = (("beside", _("side by side")), ("wipe", _("wipe")))
+    for mode, word in modes:
         same_line_if_fits(imgui.get_frame_height() + imgui.calc_text_size(word).x + imgui.get_style().item_spacing.x)
         if imgui.radio_button(f"{word}###compare.{mode}", views.compare.mode == mode):
-            views.compare = dataclasses.replace(views.compare, mode=mode)  # type: ignore[arg-type]
+            views.compare = dataclasses.replace(views.compare, mode=mode)
 
 
 class PictureView:

@@ -5,7 +5,7 @@ UI layer: imgui_bundle widgets only, no GL. PanelView.gui(state) draws the docke
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from typing import TypeVar
 
@@ -520,12 +520,12 @@ def _choice(fields: Fields, key: str, scope: str, value: Choice, choices: tuple[
 
 
 def _vector3(ui: PanelState, fields: Fields, owner: object, attr: str, key: str, scope: str, speed: float,
-             check: object) -> None:
+             check: Callable[[list[float]], str | None]) -> None:
     """Three numbers (the scale, the rotation axis); an edit the rule refuses is not taken and says why."""
     changed, new = imgui.drag_float3(fields.label(key, scope), list(getattr(owner, attr)), speed)
     fields.help(key)
     note_key = f"{scope}.{attr}"
-    if changed and _refuse(ui, note_key, check(list(new))):  # type: ignore[operator]
+    if changed and _refuse(ui, note_key, check(list(new))):
         setattr(owner, attr, [_tidy(v) for v in new])
     _show_note(ui, note_key)
 
