@@ -126,12 +126,25 @@ def test_every_resolution_scale_and_theme_fits_and_is_readable(tmp_path) -> None
     """1280×720, 1600×900 and 1920×1080 × UI scale 1, 1.5, 2 × both themes: every view's items inside it with
     a width, the 3D view at least 40% of the window, WCAG AA contrast, and scale 1 → 2 → 1 as a fresh start."""
     outcome = run_scenario("layout", tmp_path / "home", tmp_path, screen="-screen 0 1920x1080x24 -nolisten tcp",
-                           timeout=400)
+                           timeout=900)  # a hang guard: the engine's watchdog (app_driver) ends the test first
+    from app.ui.views import SIDE, VIEWS
     from tests.app_driver import LAYOUT_SCALES, LAYOUT_SIZES, SIDE_VIEWS
 
     setups = len(LAYOUT_SIZES) * len(LAYOUT_SCALES) * 2 * len(SIDE_VIEWS)  # × both themes
-    assert (len(LAYOUT_SIZES), len(LAYOUT_SCALES), len(SIDE_VIEWS)) == (3, 3, 5)
+    assert (len(LAYOUT_SIZES), len(LAYOUT_SCALES)) == (3, 3)
+    assert set(SIDE_VIEWS) == {spec.title for spec in VIEWS if spec.dock == SIDE}, "a side view is not laid out"
     assert len([c for c in outcome["checks"] if "every item inside its view" in c]) == setups
+
+
+def test_every_view_has_a_key_and_a_menu_item_that_bring_it_forward_and_esc_returns_to_the_lit_picture(
+        tmp_path) -> None:
+    from app.core.views_state import PICTURES
+    from app.ui.views import VIEWS
+
+    outcome = run_scenario("view_keys", tmp_path / "home", tmp_path)
+    checks = outcome["checks"]
+    assert len([c for c in checks if "in front and focused" in c]) == 2 * len(VIEWS)
+    assert len([c for c in checks if "the lit picture again" in c]) == len(PICTURES) - 1
 
 
 def test_every_enabled_light_is_seen_end_on_off_screen_and_when_black(tmp_path) -> None:

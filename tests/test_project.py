@@ -90,7 +90,11 @@ def test_ruff_is_clean() -> None:
     assert result.returncode == 0, result.stdout + result.stderr
 
 
-def test_mypy_is_clean_on_the_pure_core() -> None:
+def test_mypy_strict_is_clean_on_the_core_the_gpu_layer_and_the_ui() -> None:
+    import tomllib
+
+    config = tomllib.loads((REPO / "pyproject.toml").read_text(encoding="utf-8"))["tool"]["mypy"]
+    assert config["strict"] and {"app/core", "app/gpu", "app/ui"} <= set(config["files"])
     result = subprocess.run([tool("mypy")], cwd=REPO, capture_output=True, text=True, timeout=300)
     assert result.returncode == 0, result.stdout + result.stderr
 
@@ -233,3 +237,57 @@ def test_the_readme_scripting_example_runs(tmp_path: Path) -> None:
     result = subprocess.run([sys.executable, "-c", code], cwd=REPO, capture_output=True, text=True, timeout=60)
     assert result.returncode == 0, result.stderr
     assert (tmp_path / "copy.json").is_file() and result.stdout.strip()
+
+
+def ui_import_graph() -> dict[str, set[str]]:
+    """app/ui's modules → the app/ui modules each imports anywhere in it (at the top, in a function, or for the
+    type checker only): a name such as app.ui.views.viewport.FULL_WINDOW counts as its module."""
+    files = {".".join(path.relative_to(REPO).with_suffix("").parts).removesuffix(".__init__"): path
+             for path in (REPO / "app" / "ui").rglob("*.py")}
+    return {module: {name for name in imported_modules(path) if name in files and name != module}
+            for module, path in files.items()}
+
+
+def reachable(graph: dict[str, set[str]], start: str) -> set[str]:
+    seen, todo = set(), [start]
+    while todo:
+        for name in graph[todo.pop()] - seen:
+            seen.add(name)
+            todo.append(name)
+    return seen
+
+
+def test_only_the_host_knows_the_host_and_the_commands_and_menus_are_in_no_import_circle() -> None:
+    """The commands and menus reach the window through the Shell protocol (app/ui/shell.py), not the host: no
+    module of app/ui imports app.ui.host, directly or through others, and no import path from the command
+    table, the menus or the shell leads back to them (once a 12-file circle through the host)."""
+    graph = ui_import_graph()
+    assert {"app.ui.host", "app.ui.commands", "app.ui.menus", "app.ui.shell"} <= graph.keys()
+    knows_host = sorted(module for module in graph
+                        if module != "app.ui.host" and "app.ui.host" in reachable(graph, module))
+    assert not knows_host, f"these import the host: {knows_host}"
+    for module in ("app.ui.commands", "app.ui.menus", "app.ui.shell", "app.ui.dialogs"):
+        assert module not in reachable(graph, module), f"{module} imports itself through {sorted(graph[module])}"
+
+
+def test_the_hooks_the_host_calls_find_the_views_that_do_that(renderer) -> None:
+    """The host knows the views only through the registry and the optional hooks, found by isinstance on
+    runtime-checkable Protocols: a hook renamed in a view would silently stop being called, so each hook must find
+    the views that need it (the 3D view presents, draws the scene, can be busy, fills the window; the preset
+    browser works when idle and uses the warm-up)."""
+    pytest.importorskip("imgui_bundle")
+    from app.ui.views import VIEWS, Hooks
+
+    views = {spec.title: spec.make(renderer) for spec in VIEWS}
+    try:
+        hooks = Hooks.of(views.values())
+        titles = {name: [title for title, view in views.items() if any(view is hooked for hooked in held)]
+                  for name, held in vars(hooks).items()}
+        assert titles == {"presents": ["Viewport"], "draws_scene": ["Viewport"], "busy": ["Viewport"],
+                          "works_when_idle": ["Presets"], "warms_up": ["Presets"], "fills_window": ["Viewport"]}
+        classes = {f"{spec.make.__module__}.{spec.make.__name__}" for spec in VIEWS}
+        named = imported_modules(REPO / "app" / "ui" / "host.py") & classes
+        assert not named, f"the host imports a view's class: {sorted(named)}"
+    finally:
+        for view in views.values():
+            view.release()

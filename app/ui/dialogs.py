@@ -53,7 +53,7 @@ class Dialogs:
     """The running file dialog (if any) and the in-app path dialog's text."""
 
     def __init__(self) -> None:
-        self.native: object | None = None  # a running portable-file-dialogs dialog
+        self.native: pfd.open_file | pfd.save_file | pfd.select_folder | None = None  # a running native dialog
         self.asked: str | None = None  # the request the dialog on screen answers
         self.path_text = ""
 
@@ -89,11 +89,11 @@ class Dialogs:
 
     def _poll_native(self, state: LabState) -> None:
         dialog = self.native
-        if dialog is None or not dialog.ready(0):  # type: ignore[attr-defined]
+        if dialog is None or not dialog.ready(0):
             return
-        result = dialog.result()  # type: ignore[attr-defined]
+        result = dialog.result()
         self.native, self.asked = None, None
-        chosen = result[0] if isinstance(result, list) and result else result
+        chosen = (result[0] if result else None) if isinstance(result, list) else result  # open_file: a list
         actions.chosen_path(state, chosen or None)
 
     def _path_popup(self, state: LabState, em: float) -> None:
@@ -162,7 +162,8 @@ def _question_popup(state: LabState, em: float) -> None:
 
 def _keys_window(state: LabState, em: float) -> None:
     imgui.set_next_window_size(imgui.ImVec2(44 * em, 0), imgui.Cond_.appearing)
-    visible, state.show_keys = imgui.begin(tr_id("Keys", "Keys"), state.show_keys)
+    visible, still_open = imgui.begin(tr_id("Keys", "Keys"), state.show_keys)
+    state.show_keys = bool(still_open)  # its close button
     if visible and imgui.begin_table("keys", 2, imgui.TableFlags_.row_bg | imgui.TableFlags_.borders_inner_v):
         for keys, meaning in commands.keys_help():
             imgui.table_next_row()
@@ -181,7 +182,8 @@ def _messages_window(state: LabState, em: float) -> None:
                                imgui.Cond_.appearing)
     imgui.set_next_window_pos(imgui.ImVec2(display.x / 2, display.y / 2), imgui.Cond_.appearing,
                               imgui.ImVec2(0.5, 0.5))
-    visible, state.show_messages = imgui.begin(tr_id("Messages", "Messages"), state.show_messages)
+    visible, still_open = imgui.begin(tr_id("Messages", "Messages"), state.show_messages)
+    state.show_messages = bool(still_open)  # its close button
     if imgui.is_window_appearing():
         imgui.set_window_focus()  # over the docked views, whatever was clicked to open it
     if visible:

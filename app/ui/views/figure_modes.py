@@ -13,6 +13,7 @@ import dataclasses
 import math
 import time
 
+import moderngl
 import numpy as np
 from imgui_bundle import hello_imgui, imgui
 
@@ -22,8 +23,9 @@ from app.core.equations import ALL_ADDITIONS, GL_ADDITIONS, MAPPING, TEXTBOOK
 from app.core.figure_images import RGB8
 from app.core.i18n import N_, _, tr_id
 from app.core.model import SHADINGS, Scene, Shading
+from app.core.scene_diff import Difference
 from app.core.state import LabState, Lens
-from app.core.views_state import PICTURES, SIDE_NAMES, Picture, ViewsState
+from app.core.views_state import PICTURES, SIDE_NAMES, CompareMode, Picture, ViewsState
 from app.gpu import figures as layouts
 from app.gpu.figures import Comparison, Figures
 from app.gpu.renderer import Renderer
@@ -51,33 +53,31 @@ class Textures:
 
     def __init__(self, renderer: Renderer) -> None:
         self.ctx = renderer.ctx
-        self._held: dict[str, object] = {}
+        self._held: dict[str, moderngl.Texture] = {}
         self.images: dict[str, RGB8] = {}  # what each texture holds now (tests read it)
 
     def put(self, name: str, image: RGB8) -> None:
-        import moderngl
-
         height, width = image.shape[:2]
         texture = self._held.get(name)
-        if texture is None or texture.size != (width, height):  # type: ignore[attr-defined]
+        if texture is None or texture.size != (width, height):
             if texture is not None:
-                texture.release()  # type: ignore[attr-defined]
+                texture.release()
             texture = self.ctx.texture((width, height), 3, alignment=1)
             texture.filter = (moderngl.NEAREST, moderngl.NEAREST)
             self._held[name] = texture
         data = np.ascontiguousarray(image, dtype=np.uint8)
-        texture.write(data.tobytes(), alignment=1)  # type: ignore[attr-defined]
+        texture.write(data.tobytes(), alignment=1)
         self.images[name] = data
 
     def show(self, name: str, size: tuple[float, float] | None = None) -> None:
         """imgui.image of the texture `name` at `size` (its own size by default)."""
         texture = self._held[name]
-        width, height = texture.size if size is None else size  # type: ignore[attr-defined]
-        imgui.image(imgui.ImTextureRef(int(texture.glo)), imgui.ImVec2(width, height))  # type: ignore[attr-defined]
+        width, height = texture.size if size is None else size
+        imgui.image(imgui.ImTextureRef(int(texture.glo)), imgui.ImVec2(width, height))
 
     def release(self) -> None:
         for texture in self._held.values():
-            texture.release()  # type: ignore[attr-defined]
+            texture.release()
         self._held.clear()
         self.images.clear()
 
@@ -138,7 +138,7 @@ class PictureModes:
         self.divider: tuple[float, float, float] | None = None
         self.share = 0.0
         self.largest = 0
-        self.differences: list[object] = []
+        self.differences: list[Difference] = []
         self._composed: tuple[object, ...] | None = None
         self.dragging = False
         self.active = False  # the 3D view shows a mode, not the lit picture (set by the Viewport each frame)
@@ -223,7 +223,7 @@ class PictureModes:
         elif self.comparison is not None and mode == "phong":
             result = layouts.phong_figure(self.comparison, views.phong)
         elif self.comparison is not None and mode == "compare":
-            result = layouts.compare_figure(self.comparison, self.differences, views.compare)  # type: ignore[arg-type]
+            result = layouts.compare_figure(self.comparison, self.differences, views.compare)
         use_window_framebuffer(self.renderer)
         return result
 
@@ -391,10 +391,12 @@ def _orbit(state: LabState, viewport: object, hovered: bool) -> None:
     viewport._mouse(state.scene.camera, viewport.drag_button is not None)
 
 
-def picture_menu(state: LabState) -> None:
-    """The menu bar's Picture menu: what the 3D view shows, the lit picture or one of the side-by-side views."""
+def picture_menu(state: LabState, back_key: str = "") -> None:
+    """The menu bar's Picture menu: what the 3D view shows, the lit picture (`back_key` beside it: the key that
+    returns to it) or one of the side-by-side views."""
     for mode in PICTURES:
-        if imgui.menu_item(f"{_(PICTURE_NAMES[mode])}###picture.{mode}", "", state.views.picture == mode)[0]:
+        shortcut = back_key if mode == "normal" else ""
+        if imgui.menu_item(f"{_(PICTURE_NAMES[mode])}###picture.{mode}", shortcut, state.views.picture == mode)[0]:
             choose(state, mode)
 
 
@@ -439,7 +441,8 @@ def _side_combo(state: LabState, side: str, word: str) -> None:
     if imgui.begin_combo(f"###split.{side}", f"{word}: {shading_word(chosen)}"):
         for shading in SHADINGS:
             if imgui.selectable(f"{shading_word(shading)}###{shading}", shading == chosen)[0]:
-                state.views.split = dataclasses.replace(split, **{side: shading})
+                state.views.split = (dataclasses.replace(split, left=shading) if side == "left"
+                                     else dataclasses.replace(split, right=shading))
         imgui.end_combo()
 
 
@@ -454,10 +457,11 @@ def compare_buttons(state: LabState) -> None:
     if imgui.button(f"{from_file}###compare.file"):
         actions.ask_compare_file(state)
     imgui.set_item_tooltip(_("A is read from a preset file; the scene is not touched."))
-    for mode, word in (("beside", _("side by side")), ("wipe", _("wipe"))):
+    modes: tuple[tuple[CompareMode, str], ...] = (("beside", _("side by side")), ("wipe", _("wipe")))
+    for mode, word in modes:
         same_line_if_fits(imgui.get_frame_height() + imgui.calc_text_size(word).x + imgui.get_style().item_spacing.x)
         if imgui.radio_button(f"{word}###compare.{mode}", views.compare.mode == mode):
-            views.compare = dataclasses.replace(views.compare, mode=mode)  # type: ignore[arg-type]
+            views.compare = dataclasses.replace(views.compare, mode=mode)
 
 
 class PictureView:
