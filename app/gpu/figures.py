@@ -118,7 +118,9 @@ class Figures:
 
         figures.image(scene, size, lens) -> (H, W, 3) uint8
         figures.sum_image(scene, size, lens) -> (H, W, 4) float32   # c_pri + c_sec unclamped, alpha = covered
-        figures.decomposition(scene, size, lens, DecompositionOptions) -> Decomposition
+        figures.clamped_image(scene, size, lens) -> (H, W, 3) float32   # the picture before its 8-bit rounding
+        figures.decomposition(scene, size, lens, DecompositionOptions) -> Decomposition(terms, total, covered,
+            final, separate)   # separate: SeparateSums (c_pri, c_sec, their clamps) with GL_SEPARATE_SPECULAR_COLOR
         figures.clamp_overlay(scene, size, lens) -> ClampOverlay(image, above, below, share)
         figures.split(scene, size, lens, SplitOptions) -> (picture, Comparison(a, b, difference, largest))
         figures.student_rule(scene, size, lens) -> Comparison      # a: GL, b: the wrong rule
