@@ -821,6 +821,7 @@ def scenario_probe(ctx: Context, app: LightingLab, out: Path, checks: Checks) ->
     checks.check(readout is not None and readout.lights[0].f == 0 and readout.lights[0].n_dot_h > 0.3,
                  "on the dark side f_i = 0 although n·ĥ_i > 0")
     checks.check(scene.camera.eye == [0.0, 0.0, 3.6], "the click did not turn the camera")
+    checks.check(app.side_view_shown == "Probe", f"pinning brought the Probe forward: {app.side_view_shown} in front")
     ctx.window_focus("//###Probe")
     settle(ctx, 3)
     checks.check(ctx.item_exists("//###Probe/###Copy"), "the Probe view shows the readout")
@@ -892,6 +893,41 @@ def scenario_probe(ctx: Context, app: LightingLab, out: Path, checks: Checks) ->
     ctx.item_click("//**/###Reset view")
     settle(ctx)
     checks.check(app.state.scene.camera.eye == [0.0, 0.0, 3.6], "Reset view returns to the lesson's own camera")
+    pins_belong_to_their_surface(ctx, app, out, checks)
+
+
+def pins_belong_to_their_surface(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> None:
+    """Lesson 11's pins, then lesson 10 (a plane): no old pin, vector or readout is drawn over the new scene; undo
+    brings the sphere and its pins back."""
+    from app.core.resources import presets_dir
+    from tests import drawn_strings
+
+    pinned = len(app.state.lens.pins)
+    checks.check(app.state.pin is not None, "lesson 11 has its pins before the next lesson opens")
+    checks.check(actions.open_preset(app.state, presets_dir() / "lessons" / "10-spot-per-fragment.json",
+                                     shipped=True), "lesson 10 opened")
+    settle(ctx, 3)
+    recorder = drawn_strings.Recorder()
+    recorder.install()
+    try:
+        with drawn_strings.recording(recorder):
+            for title in ("Probe", "Plots", "Viewport"):
+                ctx.window_focus(f"//###{title}")
+                settle(ctx, 3)
+    finally:
+        recorder.uninstall()
+    drawn = recorder.strings()
+    pin_words = re.compile(r"outside the cone|Marked on each plot|^VP_pl\d  θ = |^ĥ_\d  n·ĥ = |^n$")
+    stale = sorted(text for text in drawn if pin_words.search(text))
+    checks.check(not stale, f"on lesson 10's plane nothing of lesson 11's pins is drawn: {stale[:4]}")
+    checks.check("Click the object in the 3D view" in " ".join(d.text for d in recorder.drawn),
+                 "the Probe view asks for a pin on the plane")
+    checks.check(app.state.pin is None and app.state.pin_pixel is None, "no pin is read out on the plane")
+    testing.capture(ctx, str(out / "app-probe-next-lesson.png"))
+    actions.undo(app.state)
+    settle(ctx, 3)
+    checks.check(app.state.scene.view.object == "sphere" and len(app.state.pins) == pinned
+                 and app.state.pin_pixel is not None, "undo brings lesson 11's sphere back with its pins")
 
 
 def scenario_plots(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> None:
@@ -911,8 +947,7 @@ def scenario_plots(ctx: Context, app: LightingLab, out: Path, checks: Checks) ->
     scene.material.front.shininess = 30.0
     app.state.document.replace_scene(scene)
     point = np.array([0.3, 0.5, 0.8]) / np.linalg.norm([0.3, 0.5, 0.8])  # on the unit sphere, inside the cone
-    app.state.lens.pins.append(Pin(position=point.tolist(), normal=point.tolist(), face="front"))
-    app.state.lens.active_pin = len(app.state.lens.pins) - 1
+    actions.pin_point(app.state, Pin(position=point.tolist(), normal=point.tolist(), face="front"))
     ctx.window_focus("//###Plots")
     settle(ctx, 4)
     view = app.view("Plots")
@@ -976,8 +1011,7 @@ def scenario_plots(ctx: Context, app: LightingLab, out: Path, checks: Checks) ->
     checks.check(readout is not None and view.marked == curves.marked(readout, 0) and view.marked.spot is not None
                  and view.marked.spot[1] == readout.lights[0].spot_formula,
                  "after the edits the marks are the new readout's")
-    app.state.lens.pins.clear()
-    app.state.lens.active_pin = None
+    actions.clear_pins(app.state)
     settle(ctx, 3)
     checks.check(view.marked is None, "without a pin nothing is marked")
 

@@ -7,10 +7,11 @@ from pathlib import Path
 
 import pytest
 
-from app.core import actions, presets
+from app.core import actions, analysis, presets
 from app.core.document import Document
 from app.core.model import opengl_defaults
-from app.core.state import LabState
+from app.core.state import LabState, Pin
+from tests.conftest import PRESETS
 
 
 @pytest.fixture
@@ -189,3 +190,54 @@ def test_the_session_remembers_that_the_scene_is_a_lessons_copy(tmp_path: Path) 
     restored = Document(tmp_path / "home")
     restored.restore_session()
     assert restored.lesson and restored.dirty and not restored.replaces_work and restored.notes == []
+
+
+def a_pin(z: float = 1.0) -> Pin:
+    return Pin([0.0, 0.0, z], [0.0, 0.0, 1.0], "front")
+
+
+def test_pins_belong_to_the_surface_they_were_put_on(state: LabState) -> None:
+    """Pins on lesson 11's sphere, then lesson 10's plane: no old pin is shown or read out there (no vectors, no
+    "outside the cone"); undo back to the sphere shows them again."""
+    lessons = PRESETS / "lessons"
+    actions.open_preset(state, lessons / "11-light-behind-surface.json", shipped=True)
+    actions.pin_point(state, a_pin())
+    actions.pin_point(state, Pin([0.6, 0.0, 0.8], [0.6, 0.0, 0.8], "front"))
+    assert len(state.pins) == 2 and state.pin is state.lens.pins[1]
+    actions.open_preset(state, lessons / "10-spot-per-fragment.json", shipped=True)
+    assert state.pins == [] and state.pin is None
+    readout = analysis.pinned_readout(state.scene, state.pin)
+    assert readout is None
+    actions.undo(state)
+    assert state.scene.view.object == "sphere" and len(state.pins) == 2
+    actions.redo(state)
+    assert state.pins == []
+    actions.pin_point(state, a_pin(0.0))  # a pin on the plane: the sphere's go
+    assert len(state.pins) == 1 and len(state.lens.pins) == 1
+    actions.undo(state)
+    assert state.pins == []
+
+
+def test_another_object_or_mesh_hides_the_pins_and_undo_shows_them(state: LabState) -> None:
+    actions.pin_point(state, a_pin())
+    for change in ("object", "tessellation"):
+        if change == "object":
+            state.scene.view.object = "torus"
+        else:
+            state.scene.view.tessellation += 8
+        assert state.pins == [] and state.pin is None, change
+        state.document.commit_edit()
+        actions.undo(state)
+        assert len(state.pins) == 1 and state.pin is not None, change
+
+
+def test_pins_stay_through_edits_of_the_same_surface_and_at_most_nine(state: LabState) -> None:
+    for k in range(actions.MAX_PINS + 1):
+        actions.pin_point(state, a_pin(1.0 - 0.01 * k))
+    edit(state)
+    state.scene.camera.eye = [1.0, 2.0, 3.0]
+    assert len(state.pins) == actions.MAX_PINS and state.lens.active_pin == actions.MAX_PINS - 1
+    assert state.pins[0].position[2] == pytest.approx(0.99)  # the first went
+    assert state.wants_view == ("Probe", "Plots")
+    actions.clear_pins(state)
+    assert state.pins == [] and state.pin is None

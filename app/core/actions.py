@@ -13,7 +13,9 @@ from pathlib import Path
 from app.core import presets, term_switches
 from app.core.files import one_line
 from app.core.i18n import _
-from app.core.state import LabState, Question
+from app.core.state import LabState, Pin, Question
+
+MAX_PINS = 9  # a tenth pin replaces the first
 
 
 def open_preset(state: LabState, path: str | os.PathLike[str], shipped: bool = False) -> bool:
@@ -193,6 +195,26 @@ def reset_to_defaults(state: LabState) -> None:
 
 def apply_term_shortcut(state: LabState, shortcut: term_switches.Shortcut) -> None:
     term_switches.apply_shortcut(state.scene.terms, state.switches, state.lens, shortcut)
+
+
+def pin_point(state: LabState, pin: Pin) -> None:
+    """Pin a point of the surface shown and make it the active pin. Pins left on another surface (a preset,
+    object or mesh before) go: a pin belongs to the surface it was put on."""
+    lens = state.lens
+    if lens.pins_surface != state.surface:
+        lens.pins.clear()
+        lens.pins_surface = state.surface
+    if len(lens.pins) >= MAX_PINS:
+        lens.pins.pop(0)
+    lens.pins.append(pin)
+    lens.active_pin = len(lens.pins) - 1
+    state.wants_view = ("Probe", "Plots")  # the readout comes forward, unless a view that shows it is in front
+    state.status = _("Pinned point {number}: the Probe view reads it out").format(number=len(lens.pins))
+
+
+def clear_pins(state: LabState) -> None:
+    state.lens.pins.clear()
+    state.lens.active_pin = None
 
 
 def _file_action(state: LabState, action: Callable[[], None], done: str, failed: str) -> bool:

@@ -170,6 +170,12 @@ class Document:
         return self.dirty and not self.lesson and not self.only_view_changed
 
     @property
+    def number(self) -> int:
+        """Which document of the history is shown: opening a preset starts a new one, undo across the open
+        goes back to the one before (state.Surface keeps it, so pins stay with their scene)."""
+        return self._document
+
+    @property
     def title(self) -> str:
         name = self.path.name if self.path else (lesson_text(self.scene.name) if self.scene.name else _("untitled"))
         return f"{name}{' *' if self.dirty else ''} — Lighting Lab"

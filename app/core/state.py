@@ -13,7 +13,7 @@ from typing import Literal
 
 from app.core.document import Document
 from app.core.lighting import GL_EQUATION, Equation, Face
-from app.core.model import Scene, Shading
+from app.core.model import ObjectKind, Scene, Shading
 from app.core.term_switches import TermSwitchState
 from app.core.views_state import ViewsState
 
@@ -34,6 +34,16 @@ class Pin:
     face: Face  # the side of the surface that was clicked
 
 
+@dataclass(frozen=True)
+class Surface:
+    """The surface pins were put on: the document (opening a preset starts another), its object and its mesh.
+    A pin is a point of this surface only; on any other it would float or sink, so it is not shown there."""
+
+    document: int  # Document.number
+    object: ObjectKind
+    tessellation: int
+
+
 @dataclass
 class Lens:
     """What is shown of the scene and how (a view's choice, not GL state: presets do not keep it)."""
@@ -42,7 +52,8 @@ class Lens:
     show_lights: bool = True  # a marker for every enabled light
     selected_light: int | None = None  # the light the gizmo moves
     shading: Shading | None = None  # overrides scene.view.shading (the command line's --shading)
-    pins: list[Pin] = field(default_factory=list)  # numbered 1, 2, … in the view
+    pins: list[Pin] = field(default_factory=list)  # numbered 1, 2, … in the view; LabState.pins: those shown
+    pins_surface: Surface | None = None  # the surface the pins are on (shown only while it is the one shown)
     active_pin: int | None = None  # the pin the probe view reads out and the vectors are drawn at
     vectors: set[VectorName] = field(default_factory=lambda: set(VECTOR_NAMES))  # drawn at the active pin
     # The figures' (app/gpu/figures.py): a variant of the equation (the student's rule, textbook Phong), and the
@@ -95,6 +106,8 @@ class LabState:
     question: Question | None = None
     pin_pixel: PinPixel | None = None  # set by the 3D view each time it draws; None while the pin is hidden
     wants_path: PathRequest | None = None  # an action that needs a file or folder chosen
+    # views (VIEWS titles) that show what an action made: the first is brought in front unless one is in front
+    wants_view: tuple[str, ...] = ()
     quit_confirmed: bool = False  # the user agreed to close without saving
     exit_requested: bool = False  # the host should close the window now
     views: ViewsState = field(default_factory=ViewsState)  # what the side-by-side views are set to (issue 11)
@@ -110,6 +123,24 @@ class LabState:
     @property
     def shading(self) -> Shading:
         return self.lens.shading or self.document.scene.view.shading
+
+    @property
+    def surface(self) -> Surface:
+        """The surface shown now: the document's object at its tessellation."""
+        view = self.document.scene.view
+        return Surface(self.document.number, view.object, view.tessellation)
+
+    @property
+    def pins(self) -> list[Pin]:
+        """The pins on the surface shown: every view draws and reads out these only. Another preset, object or
+        mesh hides the pins of the one before (an undo back to it shows them again); a new pin there clears
+        them (actions.pin_point)."""
+        return self.lens.pins if self.lens.pins_surface == self.surface else []
+
+    @property
+    def pin(self) -> Pin | None:
+        """The active pin, if it is on the surface shown."""
+        return self.lens.pin if self.pins else None
 
     def preset_folders(self) -> list[Path]:
         return [Path(folder) for folder in self.document.settings.preset_folders]

@@ -140,7 +140,7 @@ class PlotsView:
         return entry[1]
 
     def _pinned_readout(self, state: LabState) -> Readout | None:
-        pin = state.lens.pin
+        pin = state.pin
         pin_key = None if pin is None else (tuple(pin.position), tuple(pin.normal), pin.face)
         if self._readout_key is None or self._readout_key[1] != pin_key or self._readout_key[0] != state.scene:
             self._readout = analysis.pinned_readout(state.scene, pin)

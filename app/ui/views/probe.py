@@ -12,7 +12,7 @@ from pathlib import Path
 import numpy as np
 from imgui_bundle import hello_imgui, imgui
 
-from app.core import analysis
+from app.core import actions, analysis
 from app.core.files import atomic_write_bytes
 from app.core.i18n import _, tr_id
 from app.core.state import VECTOR_NAMES, LabState
@@ -43,7 +43,7 @@ class ProbeView:
     def readout(self, state: LabState) -> tuple[analysis.Readout | None, list[str]]:
         """The readout at the active pin and its text, computed again only when the scene, pin or shading
         changed (not on frames where only the mouse moved)."""
-        pin = state.lens.pin
+        pin = state.pin
         inputs = (state.scene, None if pin is None else (tuple(pin.position), pin.face), state.shading)
         if inputs != self._inputs:
             self._readout = analysis.pinned_readout(state.scene, pin)
@@ -55,9 +55,8 @@ class ProbeView:
         """Nothing to release: the view holds no GPU objects."""
 
     def gui(self, state: LabState) -> None:
-        lens = state.lens
         em = hello_imgui.em_size()
-        if not lens.pins:
+        if not state.pins:
             wrapped(_("Click the object in the 3D view to pin a point: its numbers appear here and its vectors are "
                       "drawn there. Alt + hover previews any point."))
             return
@@ -114,7 +113,7 @@ class ProbeView:
     def _pins(self, state: LabState) -> None:
         lens = state.lens
         imgui.text(_("Pins:"))
-        for index, pin in enumerate(lens.pins):
+        for index, pin in enumerate(state.pins):
             same_line_if_fits(toggle_width(f"{index + 1}"))
             if imgui.radio_button(f"{index + 1}##pin", lens.active_pin == index):
                 lens.active_pin = index
@@ -124,8 +123,7 @@ class ProbeView:
         clear = _("Clear pins")
         same_line_if_fits(imgui.calc_text_size(clear).x + 2 * imgui.get_style().frame_padding.x)
         if imgui.small_button(f"{clear}###Clear pins"):
-            lens.pins.clear()
-            lens.active_pin = None
+            actions.clear_pins(state)
         imgui.text(_("Vectors:"))
         for name in VECTOR_NAMES:
             same_line_if_fits(toggle_width(VECTOR_LABELS[name]))

@@ -10,7 +10,7 @@ import numpy as np
 from imgui_bundle import hello_imgui, imgui
 from imgui_bundle import imguizmo as imguizmo_module
 
-from app.core import analysis, help_text, term_switches
+from app.core import actions, analysis, help_text, term_switches
 from app.core import camera as camera_math
 from app.core.camera import light_in_world_space
 from app.core.i18n import N_, _, tr_id
@@ -24,7 +24,6 @@ from app.ui.layout import framebuffer_rect, in_dock_space, wrap_lines
 gizmo = imguizmo_module.im_guizmo
 FULL_WINDOW = "##full window view"  # the window the 3D view fills while the panel is hidden
 CLICK_SLOP = 4.0  # a left press and release closer than this (px) is a click: it pins the point
-MAX_PINS = 9
 PIN_SEEN_DISTANCE = 0.02  # the surface under the pin's pixel is the pin's own if this close (world units)
 VECTOR_COLOURS = {"n": (1.0, 1.0, 1.0), "VP_e": (0.3, 0.9, 1.0), "h": (1.0, 0.55, 0.9)}  # VP, ŝ: the light's
 
@@ -56,7 +55,7 @@ class Viewport:
         self.present_at: tuple[tuple[int, int, int, int], tuple[int, int, int, int]] | None = None
         self.presented = False  # whether the last frame's picture was put on the framebuffer by present()
         self.press: tuple[float, float] | None = None  # where a left press on the image began (a click pins)
-        self._pin_seen: tuple[int | None, int] = (None, 0)  # the pins when the pin's pixel was last read
+        self._pin_seen: tuple[object, int] = (None, 0)  # the pins when the pin's pixel was last read
         self._segments_for: tuple[Scene, object, list[analysis.Segment]] | None = None
         from app.ui.views.figure_modes import PictureModes
 
@@ -151,7 +150,7 @@ class Viewport:
         available = imgui.get_content_region_avail()
         drew = self.draw_scene(scene, lens, (int(available.x), int(available.y)))
         assert self.target is not None
-        if drew or self._pin_seen != (lens.active_pin, len(lens.pins)):
+        if drew or self._pin_seen != self._pins_key(state):
             self._read_pin_pixel(state)
         origin = imgui.get_cursor_screen_pos()
         self.image_origin = (origin.x, origin.y)
@@ -224,22 +223,23 @@ class Viewport:
         inverse = np.linalg.inv(camera_math.view_matrix(scene.camera))
         world = inverse @ np.append(position_eye, 1.0)
         normal = inverse[:3, :3] @ normal_eye
-        lens = state.lens
-        if len(lens.pins) >= MAX_PINS:
-            lens.pins.pop(0)
-        lens.pins.append(Pin([float(v) for v in world[:3]], [float(v) for v in normal / np.linalg.norm(normal)],
-                             face))
-        lens.active_pin = len(lens.pins) - 1
-        state.status = _("Pinned point {number}: the Probe view reads it out").format(number=len(lens.pins))
+        actions.pin_point(state, Pin([float(v) for v in world[:3]],
+                                     [float(v) for v in normal / np.linalg.norm(normal)], face))
         return True
+
+    @staticmethod
+    def _pins_key(state: LabState) -> tuple[object, int]:
+        """What the pin's pixel depends on besides the picture: the active pin shown, and how many are shown."""
+        pin = state.pin
+        return (None if pin is None else (tuple(pin.position), pin.face)), len(state.pins)
 
     def _read_pin_pixel(self, state: LabState) -> None:
         """Read what the image shows at the active pin, and the triangle there, into state.pin_pixel (None if
         the pin is off the image or hidden behind other surface)."""
-        lens, scene = state.lens, state.scene
-        self._pin_seen = (lens.active_pin, len(lens.pins))
+        scene = state.scene
+        self._pin_seen = self._pins_key(state)
         state.pin_pixel = None
-        pin = lens.pin
+        pin = state.pin
         if pin is None or self.target is None:
             return
         view = camera_math.view_matrix(scene.camera)
@@ -265,13 +265,13 @@ class Viewport:
     def _overlay(self, state: LabState, origin: imgui.ImVec2) -> None:
         """The pins, numbered, and the equation's vectors at the active pin, labelled, over the image."""
         scene, lens = state.scene, state.lens
-        if not lens.pins:
+        if not state.pins:
             return
         draw = imgui.get_window_draw_list()
         em = imgui.get_font_size()
         view = camera_math.view_matrix(scene.camera)
         imgui.push_clip_rect(origin, imgui.ImVec2(origin.x + self.size[0], origin.y + self.size[1]), True)
-        for number, pin in enumerate(lens.pins, start=1):
+        for number, pin in enumerate(state.pins, start=1):
             eye = view @ np.append(pin.position, 1.0)
             where = self._screen(scene, origin, eye[:3])
             if where is None:
@@ -292,7 +292,7 @@ class Viewport:
 
     def _segments(self, state: LabState) -> list[analysis.Segment]:
         """The vectors at the active pin, computed again only when the scene or the pin changed."""
-        pin = state.lens.pin
+        pin = state.pin
         key = None if pin is None else (tuple(pin.position), pin.face)
         if self._segments_for is None or self._segments_for[0] != state.scene or self._segments_for[1] != key:
             readout = analysis.pinned_readout(state.scene, pin)
