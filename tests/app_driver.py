@@ -231,6 +231,42 @@ def scenario_factor_view(ctx: Context, app: LightingLab, out: Path, checks: Chec
     ctx.item_click("//**/###show.spot")
     settle(ctx, 3)
     checks.check(app.state.lens.factor_view is None, "Show again returns to the lit colour")
+    switched_off_factor(ctx, app, out, checks)
+
+
+def switched_off_factor(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> None:
+    """Key 6, then Shift+6, on lesson 8: att_i is switched off, so the picture is the light's colour wherever it
+    reaches, one flat colour, and the banner says that the factor is off instead of showing it."""
+    from app.core.resources import presets_dir
+    from tests import drawn_strings
+
+    lesson = presets_dir() / "lessons" / "08-attenuation.json"
+    checks.check(actions.open_preset(app.state, lesson, shipped=True), "the attenuation lesson opened")
+    settle(ctx)
+    ctx.key_press(imgui.Key._6)
+    settle(ctx, 2)
+    ctx.key_press(chord(imgui.Key._6, imgui.Key.mod_shift))
+    recorder = drawn_strings.Recorder()
+    recorder.install()
+    try:
+        with drawn_strings.recording(recorder):
+            settle(ctx, 3)
+    finally:
+        recorder.uninstall()
+    scene = app.state.scene
+    checks.check(not scene.terms.attenuation and app.state.lens.factor_view == "attenuation",
+                 "6 switched att_i off and Shift+6 shows it alone")
+    drawn = " ".join(d.text for d in recorder.drawn)
+    checks.check("att_i is switched off (key 6)" in drawn and "Showing att_i alone" not in drawn,
+                 f"the banner says that att_i is switched off: {drawn[-300:]}")
+    image = viewport_image(ctx, app).astype(int)
+    background = np.round(np.array(scene.view.background) * 255).astype(int)
+    surface = image[np.abs(image - background).max(axis=2) > 1]
+    colour = np.round(np.array(scene.lights[0].diffuse[:3]) * 255)
+    checks.check(len(surface) > 5000 and float(np.abs(surface - colour).max()) <= 1,
+                 f"the plane is the light's colour d_cl0 {colour} everywhere: {len(surface)} px, "
+                 f"{np.unique(surface, axis=0)[:3]}")
+    testing.capture(ctx, str(out / "app-factor-view-switched-off.png"))
 
 
 def open_by_path(ctx: Context, title: str, path: Path) -> None:

@@ -141,3 +141,21 @@ def test_vector_labels_that_would_pile_up_are_stacked_clear_of_each_other() -> N
     spots = [clear_of(placed, (100.0, 50.0, 40.0, 14.0)) for _ in range(3)]  # three vectors ending together
     assert spots == [(100.0, 50.0), (100.0, 65.0), (100.0, 80.0)]
     assert clear_of(placed, (300.0, 50.0, 40.0, 14.0)) == (300.0, 50.0)  # a label elsewhere stays put
+
+
+@pytest.mark.parametrize(("factor", "key"), [("attenuation", "6"), ("spot", "7")])
+def test_showing_a_switched_off_factor_says_it_is_off_not_that_it_is_shown(factor, key, tmp_path) -> None:
+    """Key 6 then Shift+6 on lesson 8: att_i is 1 everywhere, and the words say so (spot_i, key 7, alike)."""
+    from app.core.document import Document
+    from app.core.state import LabState
+    from app.ui.views.viewport import factor_view_banner, term_caption
+
+    state = LabState(Document(tmp_path / "home"))
+    state.lens.factor_view = factor
+    symbol = "att_i" if factor == "attenuation" else "spot_i"
+    assert factor_view_banner(state).startswith(f"Showing {symbol} alone")
+    assert term_caption(state) == f"showing {symbol} alone"
+    setattr(state.scene.terms, factor, False)
+    banner = factor_view_banner(state)
+    assert "Showing" not in banner and f"{symbol} is switched off (key {key})" in banner and f"{symbol} = 1" in banner
+    assert "switched off" in term_caption(state) and f"{symbol} = 1 everywhere" in term_caption(state)

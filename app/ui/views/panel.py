@@ -280,8 +280,13 @@ def draw_term_switches(terms: Terms, switches: TermSwitchState, lens: Lens) -> N
     if lens.factor_view is not None:
         name = lens.factor_view
         key = term_switches.shortcut_label("show", name)
-        wrapped(_("The view shows {term} alone. Press Show again ({key}) to return.").format(
-            term=_(TERM_DISPLAY[name][0]), key=key))
+        if term_switches.get(terms, name):
+            wrapped(_("The view shows {term} alone. Press Show again ({key}) to return.").format(
+                term=_(TERM_DISPLAY[name][0]), key=key))
+        else:
+            wrapped(_("The view shows {term} alone, but it is switched off, so the equation uses 1 for it "
+                      "everywhere: press {toggle} to switch it on, or Show again ({key}) to return.").format(
+                term=_(TERM_DISPLAY[name][0]), toggle=term_switches.shortcut_label("toggle", name), key=key))
     wrapped(_("att_i and spot_i are factors of each light's ambient, diffuse and specular; Solo leaves them as they "
               "are, and Show draws one of them alone."), disabled=True)
 

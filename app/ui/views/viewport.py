@@ -160,7 +160,7 @@ class Viewport:
             self._light_signs(scene, origin)
             self._legend(scene, origin)
         if lens.factor_view is not None:
-            self._factor_view_banner(lens.factor_view, origin)
+            self._banner(factor_view_banner(state), origin)
         elif not state.show_panel:
             self._term_caption(state, origin)
         self._light_gizmo(scene, lens.selected_light, origin)
@@ -386,12 +386,6 @@ class Viewport:
         text = term_caption(state)
         if text:
             self._banner(_("Terms {what}  (Tab shows the panel)").format(what=text), origin)
-
-    def _factor_view_banner(self, factor_view: str, origin: imgui.ImVec2) -> None:
-        """Say plainly that the image is not the lit colour but one factor."""
-        symbol = "att_i" if factor_view == "attenuation" else "spot_i"
-        self._banner(_("Showing {symbol} alone: each light's {symbol} times its colour d_cli (Show again to return)")
-                     .format(symbol=symbol), origin)
 
     def _banner(self, text: str, origin: imgui.ImVec2) -> None:
         """Text on a dark band at the bottom of the image, wrapped to the image's width."""
@@ -658,7 +652,10 @@ def term_caption(state: LabState) -> str:
 
     terms, factor_view = state.scene.terms, state.lens.factor_view
     if factor_view is not None:
-        return _("showing {symbol} alone").format(symbol="att_i" if factor_view == "attenuation" else "spot_i")
+        symbol = FACTOR_SYMBOLS[factor_view]
+        if not term_switches.get(terms, factor_view):
+            return _("showing {symbol} alone, but it is switched off: {symbol} = 1 everywhere").format(symbol=symbol)
+        return _("showing {symbol} alone").format(symbol=symbol)
     solo_term = term_switches.active_solo(terms, state.switches)
     parts = [_("solo: {term}").format(term=_(TERM_NAMES_SHOWN[solo_term]))] if solo_term is not None else []
     off = [_(TERM_NAMES_SHOWN[name]) for name in TERM_NAMES if not term_switches.get(terms, name)
@@ -666,3 +663,20 @@ def term_caption(state: LabState) -> str:
     if off:
         parts.append(_("off: {terms}").format(terms=", ".join(off)))
     return "; ".join(parts)
+
+
+FACTOR_SYMBOLS = {"attenuation": "att_i", "spot": "spot_i"}
+
+
+def factor_view_banner(state: LabState) -> str:
+    """What the picture is while a factor is shown alone (Show): that factor in each light's colour, or, with the
+    factor's switch off, the equation's 1 in each light's colour, which shows nothing of the factor."""
+    factor_view = state.lens.factor_view
+    assert factor_view is not None
+    symbol = FACTOR_SYMBOLS[factor_view]
+    if not term_switches.get(state.scene.terms, factor_view):
+        return _("{symbol} is switched off (key {key}): the equation uses {symbol} = 1, so this picture is each "
+                 "light's colour d_cli wherever it reaches, not {symbol}. Press {key} to switch it on, or Show again "
+                 "to return").format(symbol=symbol, key=term_switches.shortcut_label("toggle", factor_view))
+    return _("Showing {symbol} alone: each light's {symbol} times its colour d_cli (Show again to return)").format(
+        symbol=symbol)
