@@ -984,6 +984,8 @@ def scenario_plots(ctx: Context, app: LightingLab, out: Path, checks: Checks) ->
     app.state.document.replace_scene(scene)
     point = np.array([0.3, 0.5, 0.8]) / np.linalg.norm([0.3, 0.5, 0.8])  # on the unit sphere, inside the cone
     actions.pin_point(app.state, Pin(position=point.tolist(), normal=point.tolist(), face="front"))
+    settle(ctx, 3)
+    checks.check(app.side_view_shown == "Probe", "pinning brought the Probe forward")
     ctx.window_focus("//###Plots")
     settle(ctx, 4)
     view = app.view("Plots")
@@ -1050,6 +1052,38 @@ def scenario_plots(ctx: Context, app: LightingLab, out: Path, checks: Checks) ->
     actions.clear_pins(app.state)
     settle(ctx, 3)
     checks.check(view.marked is None, "without a pin nothing is marked")
+    plot_marks_past_the_terminator(ctx, app, out, checks)
+
+
+def plot_marks_past_the_terminator(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> None:
+    """Lesson 11, a pin past the terminator: the mark on the f_i·(n⊙ĥ_i)^s_rm curve is labelled with that
+    product, 0, not with (n⊙ĥ_i)^s_rm, which the Probe shows > 0 there."""
+    from app.core import analysis
+    from app.core.resources import presets_dir
+    from app.core.state import Pin
+    from tests import drawn_strings
+
+    lesson = presets_dir() / "lessons" / "11-light-behind-surface.json"
+    checks.check(actions.open_preset(app.state, lesson, shipped=True), "lesson 11 opened")
+    point = (np.array([0.3, 0.0, 0.95]) / np.linalg.norm([0.3, 0.0, 0.95])).tolist()  # past it, near ĥ_0
+    actions.pin_point(app.state, Pin(point, point, "front"))
+    readout = analysis.pinned_readout(app.state.scene, app.state.pin)
+    checks.check(readout is not None and readout.lights[0].f == 0 and readout.lights[0].specular_power > 0.3,
+                 "the pin is past the terminator, with (n⊙ĥ_0)^s_rm > 0")
+    settle(ctx, 3)
+    checks.check(app.side_view_shown == "Plots", "a pin while the Plots are in front leaves them in front")
+    ctx.scroll_to_item_y("//###Plots/##angle")
+    recorder = drawn_strings.Recorder()
+    recorder.install()
+    try:
+        with drawn_strings.recording(recorder):
+            settle(ctx, 3)
+    finally:
+        recorder.uninstall()
+    drawn = recorder.strings()
+    checks.check("f_0·(n⊙ĥ_0)^s_rm = 0" in drawn and not any(text.startswith("(n⊙ĥ") for text in drawn),
+                 f"the specular mark is labelled with what is plotted: {sorted(t for t in drawn if 's_rm =' in t)}")
+    testing.capture(ctx, str(out / "app-plots-past-the-terminator.png"))
 
 
 def window_pixels(ctx: Context, out: Path, name: str) -> np.ndarray:

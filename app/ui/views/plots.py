@@ -284,8 +284,9 @@ class PlotsView:
                                   np.array([curves.F_CUT_DEG]),
                                   spec=line_spec(ink("cutoff"), 1.5))
             if mark is not None:  # the diffuse value up and left, the specular one right: apart where they meet
-                mark_point(*mark.diffuse, ink("diffuse"), f"n⊙VP = {mark.diffuse[1]:.3g}", left=True)
-                mark_point(*mark.specular, ink("specular"), f"(n⊙ĥ)^s_rm = {mark.specular[1]:.3g}",
+                # each labelled with the curve it is on: past θ = 90° the specular curve is 0 by f_i, not (n⊙ĥ_i)^s_rm
+                mark_point(*mark.diffuse, ink("diffuse"), f"n⊙VP_pl{i} = {mark.diffuse[1]:.3g}", left=True)
+                mark_point(*mark.specular, ink("specular"), f"f_{i}·(n⊙ĥ_{i})^s_rm = {mark.specular[1]:.3g}",
                            below=mark.specular[1] > 0.3)
             implot.end_plot()
         if facing:
