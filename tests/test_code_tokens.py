@@ -189,3 +189,16 @@ def test_the_object_transform_numbers_are_live_and_keep_the_scale_rule() -> None
     assert "glScalef(0.5f, 2.0f, 2.0f);" in c_code(scene).text  # the code follows the edit
     problem = apply_edit(scene, scale_x, 0.0)  # glScale(0) would make the modelview singular: refused
     assert problem is not None and "0.01–100" in problem and scene.transform.scale == [0.5, 2.0, 2.0]
+
+
+def test_the_cutoffs_tooltip_names_both_legal_ranges() -> None:
+    """GL_SPOT_CUTOFF takes 0–90 or 180: the live number's tooltip says both, not "0 to 90" alone."""
+    from app.ui.views.code import number_tooltip
+
+    scene = presets.load(PRESETS / "lessons" / "10-spot-per-fragment.json")
+    bindings = [span.binding for line in c_code(scene).lines for span in line if span.binding is not None]
+    cutoff = next(binding for binding in bindings if binding.rule == "spot_cutoff")
+    tooltip = number_tooltip(cutoff)
+    assert "Range: 0 to 90, or 180: no spot light" in tooltip
+    exponent = next(binding for binding in bindings if binding.rule == "spot_exponent")
+    assert number_tooltip(exponent).endswith("Range: 0 to 128")

@@ -14,7 +14,7 @@ from app.core import code_tokens
 from app.core.code_tokens import Binding, Code, Span, apply_edit, bound_value
 from app.core.export_glsl import glsl_pair
 from app.core.i18n import _, tr_id
-from app.core.model import Scene
+from app.core.model import SPOT_CUTOFF_NONE, Scene
 from app.core.state import LabState
 from app.gpu.renderer import Renderer
 from app.ui import theme, window
@@ -42,9 +42,14 @@ def number_tooltip(binding: Binding) -> str:
     letters = _COMPONENTS.get(binding.rule)
     if letters is not None and binding.component is not None:
         where += f", {letters[binding.component]}"
+    low, high = f"{binding.low:g}", f"{binding.high:g}"
+    if binding.rule == "spot_cutoff":  # GL's other legal value is not on the drag's scale
+        legal = _("Range: {low} to {high}, or {none}: no spot light (tick \"{switch}\" in the Lighting view)").format(
+            low=low, high=high, none=f"{SPOT_CUTOFF_NONE:g}", switch=f"c_rli = {SPOT_CUTOFF_NONE:g}")
+    else:
+        legal = _("Range: {low} to {high}").format(low=low, high=high)
     return (f"{binding.symbol}   ({where})\n"
-            + _("Drag sideways to change it; Ctrl+click or double-click to type a value.") + "\n"
-            + _("Range: {low} to {high}").format(low=f"{binding.low:g}", high=f"{binding.high:g}"))
+            + _("Drag sideways to change it; Ctrl+click or double-click to type a value.") + "\n" + legal)
 
 
 class CodeView:
