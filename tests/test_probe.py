@@ -97,6 +97,11 @@ def test_per_vertex_two_sided_the_back_face_blends_the_back_colours() -> None:
     blend = analysis.vertex_blend(scene, mesh.positions, mesh.normals, mesh.indices[5], V[0], "back")
     np.testing.assert_allclose(blend.weights, [1 / 3] * 3, atol=1e-9)
     assert blend.color[2] > 0.5 and blend.color[0] < 0.1, "lit blue by the back material, the light on −n's side"
+    readout = analysis.readout(scene, V[0], mesh.normals[mesh.indices[5][0]].astype(float) @ view_matrix(
+        scene.camera)[:3, :3].T, "back")
+    np.testing.assert_allclose(blend.normals, np.tile(readout.normal, (3, 1)), atol=1e-9)  # one convention: −n
+    json = analysis.blend_json(blend)
+    assert np.allclose(json["n_k"], [readout.normal] * 3)
 
 
 # ---- on GL: the probe at pixels of the rendered picture ----

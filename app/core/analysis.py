@@ -370,7 +370,8 @@ class VertexBlend:
 
     vertices: np.ndarray  # (3,) int, the triangle's rows of the mesh's positions and normals
     positions: np.ndarray  # V_k (3, 3), the vertices, eye space
-    normals: np.ndarray  # n_k (3, 3), unit, eye space, as the mesh gives them (evaluate takes −n itself)
+    normals: np.ndarray  # n_k (3, 3), unit, eye space, as the face is lit: −n_k on a two-sided back face, the
+    # convention of Readout.normal (probe --json's "n" and the blend's "n_k" agree)
     face: Face  # the face GL selects for the whole triangle from its window-space orientation
     primary: np.ndarray  # c_pri at each vertex (3, 4), clamped to [0, 1] (GL 2.1 §2.14.6)
     secondary: np.ndarray  # c_sec at each vertex (3, 4), clamped; (0, 0, 0, 1) under single colour
@@ -431,8 +432,9 @@ def vertex_blend(scene: Scene, mesh_positions: np.ndarray, mesh_normals: np.ndar
     vertices = np.asarray(triangle_vertices, dtype=np.int64).reshape(3)
     positions, normals = to_eye_space(view_matrix(scene.camera), np.asarray(mesh_positions)[vertices],
                                       np.asarray(mesh_normals)[vertices])
-    lit = evaluate(scene, positions, normals, face)
-    return VertexBlend(vertices=vertices, positions=positions, normals=safe_normalize(normals), face=face,
+    lit = evaluate(scene, positions, normals, face)  # evaluate takes −n itself
+    as_lit = -1.0 if face == "back" and scene.light_model.two_side else 1.0
+    return VertexBlend(vertices=vertices, positions=positions, normals=as_lit * safe_normalize(normals), face=face,
                        primary=lit.primary, secondary=lit.secondary, weights=barycentric(positions, position_eye),
                        flat=flat)
 
