@@ -1140,6 +1140,74 @@ def scenario_markers(ctx: Context, app: LightingLab, out: Path, checks: Checks) 
     bottom = behind[int(y0 + height - 2.5 * em):int(y0 + height), int(x0):int(x0 + width)]
     red = int(((bottom[..., 0] > 180) & (bottom[..., 1] < 60) & (bottom[..., 2] < 60)).sum())
     checks.check(red > 30, f"a light behind the eye: a red arrow on the bottom edge ({red} red pixels)")
+    markers_kept_apart(ctx, app, out, checks)
+
+
+def markers_kept_apart(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> None:
+    """Eight lights at GL's defaults are one sign with all their numbers, the white headlight's; a black point light
+    over the dark background is ringed; a light's label stays inside the image; the legend leaves an arrow's tail
+    in sight."""
+    from tests import drawn_strings
+
+    em = imgui.get_font_size()
+    scene = opengl_defaults()
+    for light in scene.lights:
+        light.enabled = True  # all at GL's default place, (0, 0, 1, 0): L1–7 black, L0 white
+    app.state.document.replace_scene(scene)
+    recorder = drawn_strings.Recorder()
+    recorder.install()
+    try:
+        with drawn_strings.recording(recorder):
+            settle(ctx, 4)
+    finally:
+        recorder.uninstall()
+    labels = sorted(text for text in recorder.strings() if re.fullmatch(r"L[\d,–L]+", text))
+    checks.check(labels == ["L0–L7"], f"eight lights at one place: one sign labelled L0–L7: {labels}")
+    centre = screen_position(app, np.array([0.0, 0.0, 1.9]))
+    shown = window_pixels(ctx, out, "markers-eight-defaults")
+    # the ⊗'s middle ring is the drawn light's colour: white (GL_LIGHT0), not a black one's
+    white = int((ring(shown, centre, 0.8 * em, 0.95 * em).min(axis=1) > 235).sum())
+    checks.check(white > 10, f"the shared sign is the white headlight's: {white} white pixels on its ring")
+
+    scene = opengl_defaults()
+    black = scene.lights[1]
+    black.enabled, black.space, black.diffuse = True, "world", [0.0, 0.0, 0.0, 1.0]
+    black.position = [1.5, -0.9, 0.0, 1.0]  # beside the sphere, over the dark background
+    top = scene.lights[2]
+    top.enabled, top.space, top.position = True, "world", [0.0, 1.55, 0.0, 1.0]  # at the image's top edge
+    app.state.document.replace_scene(scene)
+    settle(ctx, 4)
+    x, y = screen_position(app, np.array(black.position[:3]))
+    shown = window_pixels(ctx, out, "markers-black-point-light")
+    bright = int((ring(shown, (x, y), 0.3 * em, 1.0 * em).min(axis=1) > 180).sum())
+    checks.check(bright > 10, f"a black point light over the dark background is ringed: {bright} light pixels")
+    view = viewport(app)
+    x0, y0 = view.image_origin
+    width, height = view.size
+    outside = [rect for rect in view.sign_rects if rect[0] < x0 - 0.5 or rect[1] < y0 - 0.5
+               or rect[0] + rect[2] > x0 + width + 0.5 or rect[1] + rect[3] > y0 + height + 0.5]
+    checks.check(not outside, f"every light's sign and label is inside the image: {outside}")
+
+    scene = opengl_defaults()
+    light = scene.lights[0]
+    light.space = "world"
+    scene.camera.eye = [0.0, 0.0, 2.6]  # closer: an arrow's tail (1.9 from the centre) reaches the corner
+    # the tail where the legend's first line is: the ray through that pixel, where it is 1.9 from the centre
+    ndc = np.array([(1.6 * em) / width * 2 - 1, 1 - (0.9 * em) / height * 2, 1.0, 1.0])
+    inverse = np.linalg.inv(projection_matrix(scene.camera, width / height) @ view_matrix(scene.camera))
+    far = inverse @ ndc
+    eye, ray = np.array(scene.camera.eye), far[:3] / far[3] - np.array(scene.camera.eye)
+    ray /= np.linalg.norm(ray)
+    t = -(eye @ ray) - np.sqrt((eye @ ray) ** 2 - (eye @ eye - 1.9 ** 2))  # the nearer crossing
+    tail = eye + t * ray
+    light.position = [*map(float, tail / 1.9), 0.0]
+    app.state.document.replace_scene(scene)
+    settle(ctx, 4)
+    tx, ty = screen_position(app, tail)
+    legend = view.legend_rect
+    covered = legend is not None and (legend[0] < tx < legend[0] + legend[2] and legend[1] < ty < legend[1] + legend[3])
+    checks.check(legend is not None and not covered, f"the legend {legend} moved off the arrow's tail at {tx, ty}")
+    window_pixels(ctx, out, "markers-legend-moved")
 
 
 LAYOUT_SIZES = ((1280, 720), (1600, 900), (1920, 1080))

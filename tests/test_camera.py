@@ -134,13 +134,52 @@ def test_a_light_off_the_image_is_pointed_at_from_its_edge(clip, expected) -> No
     assert got == (None if expected is None else pytest.approx(expected))
 
 
-def test_vector_labels_that_would_pile_up_are_stacked_clear_of_each_other() -> None:
-    from app.ui.views.viewport import clear_of
+def test_vector_labels_at_a_pin_cover_neither_each_other_nor_an_arrow() -> None:
+    """VP_e, VP_pl0 and ĥ_0 ending close together (lesson 11's pin, seen nearly end-on): spread, so that no label
+    hides the VP arrow or another label."""
+    from app.ui.views.viewport import _crosses, _overlap, place_labels
 
-    placed: list[tuple[float, float, float, float]] = []
-    spots = [clear_of(placed, (100.0, 50.0, 40.0, 14.0)) for _ in range(3)]  # three vectors ending together
-    assert spots == [(100.0, 50.0), (100.0, 65.0), (100.0, 80.0)]
-    assert clear_of(placed, (300.0, 50.0, 40.0, 14.0)) == (300.0, 50.0)  # a label elsewhere stays put
+    pin = (480.0, 370.0)
+    arrows = [(pin, (700.0, 300.0), (170.0, 16.0)),  # VP_pl0  θ = 74° to n
+              (pin, (660.0, 300.0), (120.0, 16.0)),  # ĥ_0  n·ĥ = 0.94
+              (pin, (590.0, 368.0), (190.0, 16.0)),  # VP_e = (0, 0, 1): viewer at infinity
+              (pin, (600.0, 369.0), (20.0, 16.0))]  # n
+    corners = place_labels(arrows, 4.0, (0.0, 0.0, 800.0, 640.0))
+    rects = [(x, y, size[0], size[1]) for (x, y), (_start, _end, size) in zip(corners, arrows, strict=True)]
+    for k, rect in enumerate(rects):
+        assert not any(_overlap(rect, other) for other in rects[:k]), (k, rects)
+        assert not any(_crosses(rect, start, end) for start, end, _size in arrows), (k, rect)
+        assert rect[0] >= 0.0 and rect[0] + rect[2] <= 800.0
+    lone = place_labels([((100.0, 100.0), (200.0, 100.0), (40.0, 14.0))], 4.0, (0.0, 0.0, 800.0, 640.0))
+    assert lone == [(204.0, 93.0)]  # alone: just past its arrow's end
+
+
+def test_a_black_lights_label_is_not_drawn_black_on_the_dark_label_box() -> None:
+    from app.ui import theme
+
+    assert theme.label_ink((0.0, 0.0, 0.0, 1.0)) == theme.palette().legend_text
+    assert theme.label_ink((1.0, 0.55, 0.9, 1.0)) == (1.0, 0.55, 0.9, 1.0)  # a readable colour is kept
+
+
+def test_lights_at_one_place_are_one_sign_with_all_their_numbers_and_the_brightest_colour() -> None:
+    """GL's defaults with all eight lights enabled: all at (0, 0, 1, 0); the white headlight is the one drawn."""
+    from app.core.markers import light_numbers, light_places
+
+    scene = opengl_defaults()
+    for light in scene.lights:
+        light.enabled = True
+    view = camera.view_matrix(scene.camera)
+    (place,) = light_places(scene, view)
+    assert place.label == "L0–L7" and place.anchor.index == 0
+    for light in scene.lights:
+        light.space = "world"  # fixed in the world, not to the eye: seen from the side, the arrows are drawn
+    scene.camera.eye = [2.0, 1.0, 3.0]  # one of them, white
+    view = camera.view_matrix(scene.camera)
+    markers = light_markers(scene, view)
+    assert [m.index for m in markers] == [0] and markers[0].color == (1.0, 1.0, 1.0)
+    scene.lights[0].enabled = False
+    assert light_places(scene, camera.view_matrix(scene.camera))[0].label == "L1–L7"
+    assert [light_numbers(n) for n in ([3], [0, 1], [0, 1, 2, 5], [0, 2, 3])] == ["L3", "L0,1", "L0–2,5", "L0,2,3"]
 
 
 @pytest.mark.parametrize(("factor", "key"), [("attenuation", "6"), ("spot", "7")])

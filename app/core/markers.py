@@ -96,11 +96,57 @@ def light_anchors(scene: Scene, view: FloatArray) -> list[Anchor]:
     return anchors
 
 
+def light_numbers(indices: list[int] | tuple[int, ...]) -> str:
+    """The label of lights drawn at one place: "L3", "L0,1", "L0–L7" (one run of three or more), "L0–2,5"."""
+    numbers = sorted(set(indices))
+    runs: list[list[int]] = []
+    for number in numbers:
+        if runs and number == runs[-1][-1] + 1:
+            runs[-1].append(number)
+        else:
+            runs.append([number])
+    if len(runs) == 1 and len(runs[0]) >= 3:
+        return f"L{runs[0][0]}–L{runs[0][-1]}"
+    pieces = [f"{run[0]}–{run[-1]}" if len(run) >= 3 else ",".join(map(str, run)) for run in runs]
+    return "L" + ",".join(pieces)
+
+
+def brightness(light: Light) -> float:
+    """How bright a light's marker colour is (its clamped d_cli's mean): of lights drawn at one place, the brightest
+    is drawn, so GL's white headlight is not hidden under the black GL_LIGHT1–7 at the same default place."""
+    return sum(swatch_color(light)) / 3.0
+
+
+@dataclass(frozen=True)
+class Place:
+    """Lights shown at one place (GL's defaults put all eight directional lights at (0, 0, 1, 0)): one sign, all
+    their numbers."""
+
+    anchor: Anchor  # the brightest light's, which is drawn
+    indices: tuple[int, ...]  # every light there, in order
+
+    @property
+    def label(self) -> str:
+        return light_numbers(self.indices)
+
+
+def light_places(scene: Scene, view: FloatArray) -> list[Place]:
+    """light_anchors, with the lights that are shown at the same place (and in the same way) as one Place."""
+    places: dict[tuple[object, ...], list[Anchor]] = {}
+    for anchor in light_anchors(scene, view):
+        key = (anchor.kind == "directional", anchor.end_on, anchor.toward_viewer,
+               *np.round(anchor.position_world, 6).tolist())
+        places.setdefault(key, []).append(anchor)
+    return [Place(max(anchors, key=lambda a: (brightness(scene.lights[a.index]), -a.index)),
+                  tuple(a.index for a in anchors)) for anchors in places.values()]
+
+
 def light_markers(scene: Scene, view: FloatArray) -> list[Marker]:
     """A marker per enabled light: point light → sphere, spot light → cone at the light along its spot
     direction opening by its cutoff, directional light → arrow along the direction light travels (none
-    when the arrow would be seen end-on)."""
-    markers = []
+    when the arrow would be seen end-on). Lights whose markers would be the same shape at the same place are
+    one marker, in the brightest one's colour (the depth test would keep the first drawn, whatever its colour)."""
+    markers: list[Marker] = []
     inverse = np.linalg.inv(view)
     for index, light in enumerate(scene.lights):
         if not light.enabled:
@@ -125,4 +171,14 @@ def light_markers(scene: Scene, view: FloatArray) -> list[Marker]:
         else:
             model = _transform(np.identity(3), np.full(3, POINT_RADIUS), point)
             markers.append(Marker(index, "point", model, color, point))
-    return markers
+    return _one_per_place(scene, markers)
+
+
+def _one_per_place(scene: Scene, markers: list[Marker]) -> list[Marker]:
+    kept: dict[tuple[object, ...], Marker] = {}
+    for marker in markers:
+        key = (marker.kind, *np.round(marker.model, 9).ravel().tolist())
+        other = kept.get(key)
+        if other is None or brightness(scene.lights[marker.index]) > brightness(scene.lights[other.index]):
+            kept[key] = marker
+    return list(kept.values())

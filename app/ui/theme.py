@@ -188,6 +188,16 @@ def style_colour(name: str) -> Rgba:
     return (colour.x, colour.y, colour.z, colour.w)
 
 
+def label_ink(colour: Rgba) -> Rgba:
+    """The text colour of a label on the legend's dark box over the 3D view: `colour` (a vector's, a light's) where
+    it has TEXT_CONTRAST on that box (over the dark background), else the legend's own text colour: a black or
+    negative light's VP_pli would be black on black, a pure blue one 2.4:1."""
+    colours = palette()
+    if contrast_ratio(colour, over(colours.legend_bg, (0.0, 0.0, 0.0, 1.0))) >= TEXT_CONTRAST:
+        return colour
+    return colours.legend_text
+
+
 def u32(rgba: Rgba) -> int:
     """A colour as ImGui's draw lists take it."""
     return imgui.color_convert_float4_to_u32(imgui.ImVec4(*rgba))

@@ -14,7 +14,7 @@ from app.core import actions, analysis, help_text, term_switches
 from app.core import camera as camera_math
 from app.core.camera import light_in_world_space
 from app.core.i18n import N_, _, tr_id
-from app.core.markers import ARROW_DISTANCE, ARROW_LENGTH, light_anchors, swatch_color
+from app.core.markers import ARROW_DISTANCE, ARROW_LENGTH, POINT_RADIUS, light_places, swatch_color
 from app.core.model import OBJECTS, SHADINGS, TERM_NAMES, TESSELLATION_RANGE, Camera, Light, Scene, check_position
 from app.core.state import LabState, Lens, Pin, PinPixel
 from app.gpu.renderer import Renderer, RenderTarget
@@ -25,6 +25,7 @@ gizmo = imguizmo_module.im_guizmo
 FULL_WINDOW = "##full window view"  # the window the 3D view fills while the panel is hidden
 CLICK_SLOP = 4.0  # a left press and release closer than this (px) is a click: it pins the point
 PIN_SEEN_DISTANCE = 0.02  # the surface under the pin's pixel is the pin's own if this close (world units)
+DARK_LUMINANCE = 0.2  # a vector's colour darker than this gets a light outline (a black light's VP_pli)
 VECTOR_COLOURS = {"n": (1.0, 1.0, 1.0), "VP_e": (0.3, 0.9, 1.0), "h": (1.0, 0.55, 0.9)}  # VP, ŝ: the light's
 
 ORBIT_DEG_PER_EM = 6.0  # mouse drag → camera turn, per em of mouse travel
@@ -57,6 +58,8 @@ class Viewport:
         self.press: tuple[float, float] | None = None  # where a left press on the image began (a click pins)
         self._pin_seen: tuple[object, int] = (None, 0)  # the pins when the pin's pixel was last read
         self._segments_for: tuple[Scene, object, list[analysis.Segment]] | None = None
+        self.sign_rects: list[tuple[float, float, float, float]] = []  # the lights' signs and labels last drawn
+        self.legend_rect: tuple[float, float, float, float] | None = None  # the lights' legend last drawn
         from app.ui.views.figure_modes import PictureModes
 
         self.modes = PictureModes(renderer)  # the other pictures it can show (issue 11): Picture in its toolbar
@@ -301,8 +304,11 @@ class Viewport:
         return self._segments_for[2]
 
     def _vectors(self, state: LabState, origin: imgui.ImVec2, draw: imgui.ImDrawList, em: float) -> None:
+        """The vectors at the active pin, each outlined so a dark one shows, labelled past its end, the labels
+        spread so that none covers another or an arrow."""
         scene = state.scene
-        placed: list[tuple[float, float, float, float]] = []  # the labels drawn so far: none covers another
+        colours = theme.palette()
+        drawn: list[tuple[analysis.Segment, imgui.ImVec2, imgui.ImVec2, theme.Rgba]] = []
         for segment in self._segments(state):
             if segment.name not in state.lens.vectors:
                 continue
@@ -312,51 +318,81 @@ class Viewport:
             colour = VECTOR_COLOURS.get(segment.name, (1.0, 1.0, 1.0))
             if segment.light is not None and segment.name in ("VP", "spot"):
                 colour = swatch_color(scene.lights[segment.light])
-            u32 = imgui.color_convert_float4_to_u32(imgui.ImVec4(*colour, 1.0))
-            outline = imgui.color_convert_float4_to_u32(imgui.ImVec4(0, 0, 0, 0.8))
-            _arrow(draw, start, end, outline, 5.0, em, segment.dashed)  # an outline keeps dark colours visible
-            _arrow(draw, start, end, u32, 2.5, em, segment.dashed)
-            size = imgui.calc_text_size(segment.label)
-            right_room = end.x + 0.3 * em + size.x < origin.x + self.size[0]
-            left = end.x + 0.3 * em if right_room else end.x - 0.3 * em - size.x
-            x, y = clear_of(placed, (left, end.y - 0.5 * em, size.x, size.y))
-            _label(draw, imgui.ImVec2(x, y), segment.label, theme.palette(), u32)  # readable on a bright surface
+            drawn.append((segment, start, end, (*colour, 1.0)))
+        for segment, start, end, colour in drawn:
+            dark = theme.relative_luminance(colour) < DARK_LUMINANCE  # a black light's: a light outline
+            outline = colours.marker_outline if dark else (0.0, 0.0, 0.0, 0.8)
+            _arrow(draw, start, end, theme.u32(outline), 5.0, em, segment.dashed)
+            _arrow(draw, start, end, theme.u32(colour), 2.5, em, segment.dashed)
+        arrows = [((start.x, start.y), (end.x, end.y), tuple(imgui.calc_text_size(segment.label)))
+                  for segment, start, end, _colour in drawn]
+        signs = self.sign_rects if state.lens.show_lights else []
+        corners = place_labels(arrows, 0.3 * em, (origin.x, origin.y, *self.size), signs)  # type: ignore[arg-type]
+        for (segment, _start, _end, colour), (x, y) in zip(drawn, corners, strict=True):
+            # in the vector's colour where that reads on the label's box, else in the box's own text colour
+            _label(draw, imgui.ImVec2(x, y), segment.label, colours, theme.u32(theme.label_ink(colour)))
 
     def _light_signs(self, scene: Scene, origin: imgui.ImVec2) -> None:
-        """Every enabled light visible from every direction: its number beside its marker; a directional
-        light seen end-on (no arrow can show it) as ⊙ (its light comes towards you) or ⊗ (goes away from you);
-        a light off the image or behind the eye as an arrow on the image's edge pointing where it is. Each is
-        outlined, so a black or negative light shows too."""
+        """Every enabled light visible from every direction: its number beside its marker (lights at one place
+        share one sign, with all their numbers); a point light ringed; a directional light seen end-on (no arrow
+        can show it) as ⊙ (its light comes towards you) or ⊗ (goes away from you); a light off the image or
+        behind the eye as an arrow on the image's edge pointing where it is. Each is outlined, so a black or
+        negative light shows too. Labels stay inside the image; self.sign_rects keeps where each sign went."""
         view = camera_math.view_matrix(scene.camera)
         projection = camera_math.projection_matrix(scene.camera, self.size[0] / max(self.size[1], 1))
         draw = imgui.get_window_draw_list()
         colours = theme.palette()
         em = imgui.get_font_size()
         lo, hi = imgui.ImVec2(origin.x, origin.y), imgui.ImVec2(origin.x + self.size[0], origin.y + self.size[1])
+        self.sign_rects = []
         draw.push_clip_rect(lo, hi, True)
-        for anchor in light_anchors(scene, view):
+        for place in light_places(scene, view):
+            anchor = place.anchor
             fill = theme.u32((*swatch_color(scene.lights[anchor.index]), 1.0))
             outline = theme.u32(colours.marker_outline)
             clip = projection @ view @ np.append(anchor.position_world, 1.0)
-            label = f"L{anchor.index}"
             where = edge_position(clip, self.size, 1.2 * em)
             if where is None:  # on the image
                 x = origin.x + (clip[0] / clip[3] + 1) / 2 * self.size[0]
                 y = origin.y + (1 - clip[1] / clip[3]) / 2 * self.size[1]
                 if anchor.end_on:
                     _end_on_sign(draw, imgui.ImVec2(x, y), 0.9 * em, fill, outline, anchor.toward_viewer)
-                _label(draw, imgui.ImVec2(x + 0.9 * em, y - 1.4 * em), label, colours)
+                elif anchor.kind == "point":
+                    radius = max(self._screen_radius(scene, anchor.position_world, POINT_RADIUS), 0.3 * em)
+                    draw.add_circle(imgui.ImVec2(x, y), radius + 1.5, theme.u32((0.0, 0.0, 0.0, 0.8)), 0, 3.0)
+                    draw.add_circle(imgui.ImVec2(x, y), radius + 1.5, outline, 0, 1.5)
+                self.sign_rects.append((x - em, y - em, 2 * em, 2 * em))
+                self._sign_label(draw, imgui.ImVec2(x + 0.9 * em, y - 1.4 * em), place.label, colours, origin)
                 continue
             x, y, dx, dy = where
             tip = imgui.ImVec2(origin.x + x, origin.y + y)
             _edge_arrow(draw, tip, dx, dy, em, fill, outline)
-            _label(draw, imgui.ImVec2(tip.x - dx * 1.6 * em - 0.6 * em, tip.y - dy * 1.6 * em - 0.5 * em), label,
-                   colours)
+            self.sign_rects.append((tip.x - 1.2 * em, tip.y - 1.2 * em, 2.4 * em, 2.4 * em))
+            self._sign_label(draw, imgui.ImVec2(tip.x - dx * 1.6 * em - 0.6 * em, tip.y - dy * 1.6 * em - 0.5 * em),
+                             place.label, colours, origin)
         draw.pop_clip_rect()
 
+    def _sign_label(self, draw: imgui.ImDrawList, where: imgui.ImVec2, text: str, colours: theme.Palette,
+                    origin: imgui.ImVec2) -> None:
+        """A light's label at `where`, moved inside the image where it would be cut by its edge."""
+        size = imgui.calc_text_size(text)
+        pad = 0.15 * imgui.get_font_size()
+        x = min(max(where.x, origin.x + pad), origin.x + self.size[0] - size.x - pad)
+        y = min(max(where.y, origin.y), origin.y + self.size[1] - size.y)
+        self.sign_rects.append((x - pad, y, size.x + 2 * pad, size.y))
+        _label(draw, imgui.ImVec2(x, y), text, colours)
+
+    def _screen_radius(self, scene: Scene, point_world: np.ndarray, radius: float) -> float:
+        """How many pixels `radius` (world units) at `point_world` spans on the image (0 behind the eye)."""
+        eye = (camera_math.view_matrix(scene.camera) @ np.append(point_world, 1.0))[:3]
+        centre, side = self._screen(scene, imgui.ImVec2(0, 0), eye), self._screen(
+            scene, imgui.ImVec2(0, 0), eye + np.array([radius, 0.0, 0.0]))
+        return 0.0 if centre is None or side is None else abs(side.x - centre.x)
+
     def _legend(self, scene: Scene, origin: imgui.ImVec2) -> None:
-        """The enabled lights, each with its diffuse colour and kind, on a dark box in the image's top-left
-        corner (over the markers, never under them); each swatch outlined, so a black light still shows."""
+        """The enabled lights, each with its diffuse colour and kind, on a dark box in a corner of the image (over
+        the markers, never under them): the top-left one, or the first that covers no light's sign or label;
+        each swatch outlined, so a black light still shows."""
         lines = [(light, f"GL_LIGHT{index}  " + _("{kind}, {space} space").format(kind=light_kind(light),
                                                                                   space=_(SPACE_NAMES[light.space])))
                  for index, light in enumerate(scene.lights) if light.enabled]
@@ -365,12 +401,12 @@ class Viewport:
         draw_list = imgui.get_window_draw_list()
         colours = theme.palette()
         em = imgui.get_font_size()
-        width = max(imgui.calc_text_size(text).x for _, text in lines) + 1.6 * em
-        x, y = origin.x + 0.3 * em, origin.y + 0.3 * em
-        right = min(x + width, origin.x + self.size[0])
+        width = min(max(imgui.calc_text_size(text).x for _, text in lines) + 1.6 * em, self.size[0] - 0.6 * em)
+        height = (1.1 * len(lines) + 0.3) * em
+        x, y = legend_corner((origin.x, origin.y, *self.size), (width, height), 0.3 * em, self.sign_rects)
+        self.legend_rect = (x, y, width, height)
         draw_list.push_clip_rect(origin, imgui.ImVec2(origin.x + self.size[0], origin.y + self.size[1]), True)
-        draw_list.add_rect_filled(imgui.ImVec2(x, y), imgui.ImVec2(right, y + (1.1 * len(lines) + 0.3) * em),
-                                  theme.u32(colours.legend_bg))
+        draw_list.add_rect_filled(imgui.ImVec2(x, y), imgui.ImVec2(x + width, y + height), theme.u32(colours.legend_bg))
         y += 0.2 * em
         for light, text in lines:
             swatch_min = imgui.ImVec2(x + 0.3 * em, y + 0.15 * em)
@@ -491,21 +527,56 @@ def _arrow(draw: imgui.ImDrawList, start: imgui.ImVec2, end: imgui.ImVec2, colou
                              imgui.ImVec2(end.x - ux - 0.4 * uy, end.y - uy + 0.4 * ux), colour)
 
 
-def clear_of(placed: list[tuple[float, float, float, float]], label: tuple[float, float, float, float]
-             ) -> tuple[float, float]:
-    """Where a label (x, y, width, height) goes so that it covers none of the `placed` ones: moved down a
-    line at a time from where it wants to be (vectors that end near each other, as at a headlight, would
-    pile their labels up). Appends the label's final rectangle to `placed`; returns its (x, y)."""
-    x, y, width, height = label
+Point = tuple[float, float]
 
-    def overlaps(other: tuple[float, float, float, float]) -> bool:
-        ox, oy, ow, oh = other
-        return x < ox + ow and ox < x + width and y < oy + oh and oy < y + height
 
-    while any(overlaps(other) for other in placed):
-        y = max(oy + oh for ox, oy, ow, oh in placed if overlaps((ox, oy, ow, oh))) + 1.0
-    placed.append((x, y, width, height))
-    return x, y
+def _crosses(rect: tuple[float, float, float, float], start: Point, end: Point, samples: int = 16) -> bool:
+    """Whether the segment start → end passes through `rect` (x, y, width, height), sampled along its length."""
+    x, y, width, height = rect
+    for k in range(samples + 1):
+        t = k / samples
+        px, py = start[0] + t * (end[0] - start[0]), start[1] + t * (end[1] - start[1])
+        if x <= px <= x + width and y <= py <= y + height:
+            return True
+    return False
+
+
+def place_labels(arrows: list[tuple[Point, Point, Point]], gap: float, bounds: tuple[float, float, float, float],
+                 avoid: list[tuple[float, float, float, float]] | None = None) -> list[Point]:
+    """Where each arrow's label goes: arrows are (start, end, label size (width, height)) on screen, the vectors
+    at a pin, which all start there and may end close together (seen end-on). Each label goes past its arrow's
+    end along the arrow, `gap` away, or, where that covers a label already placed or any arrow (its own
+    included), at the nearest spot further out or to either side that covers none, inside `bounds` (x, y,
+    width, height) where it can be, and clear of the rectangles `avoid` (the lights' signs). Returns each label's
+    top-left corner, in order."""
+    placed: list[tuple[float, float, float, float]] = list(avoid or [])
+    corners: list[Point] = []
+    bx, by, bw, bh = bounds
+    for start, end, (width, height) in arrows:
+        dx, dy = end[0] - start[0], end[1] - start[1]
+        length = (dx * dx + dy * dy) ** 0.5
+        ux, uy = (dx / length, dy / length) if length > 1e-6 else (1.0, 0.0)
+        vx, vy = -uy, ux
+        reach = gap + abs(ux) * width / 2 + abs(uy) * height / 2  # centre past the end: the box clear of it
+        step = 1.1 * height
+        best: tuple[float, tuple[float, float, float, float]] | None = None
+        for out in range(6):
+            for side in (0, 1, -1, 2, -2):
+                cx = end[0] + ux * (reach + out * step) + vx * side * step
+                cy = end[1] + uy * (reach + out * step) + vy * side * step
+                for rect in ((cx - width / 2, cy - height / 2, width, height),  # past the end
+                             (end[0] - gap - width, cy - height / 2, width, height)):  # left of it, by the edge
+                    inside = (bx <= rect[0] and rect[0] + width <= bx + bw and by <= rect[1]
+                              and rect[1] + height <= by + bh)
+                    conflicts = (sum(_overlap(rect, other) for other in placed)
+                                 + sum(_crosses(rect, a, b) for a, b, _size in arrows))
+                    cost = 100 * conflicts + (0 if inside else 50) + out + abs(side) + (rect[0] < cx - width)
+                    if best is None or cost < best[0]:
+                        best = (cost, rect)
+        assert best is not None
+        placed.append(best[1])
+        corners.append((best[1][0], best[1][1]))
+    return corners
 
 
 def edge_position(clip: np.ndarray, size: tuple[int, int], inset: float
@@ -539,6 +610,26 @@ def _edge_arrow(draw: imgui.ImDrawList, tip: imgui.ImVec2, dx: float, dy: float,
     draw.add_triangle(tip, left, right, theme.u32((0.0, 0.0, 0.0, 1.0)), 4.0)
     draw.add_triangle_filled(tip, left, right, fill)
     draw.add_triangle(tip, left, right, outline, 2.0)
+
+
+Rect = tuple[float, float, float, float]  # x, y, width, height (screen pixels)
+
+
+def _overlap(a: Rect, b: Rect) -> bool:
+    return a[0] < b[0] + b[2] and b[0] < a[0] + a[2] and a[1] < b[1] + b[3] and b[1] < a[1] + a[3]
+
+
+def legend_corner(image: Rect, size: tuple[float, float], inset: float, signs: list[Rect]) -> tuple[float, float]:
+    """Where the legend box (`size`) goes in the image: its top-left corner `inset` in, unless that covers one of
+    the light `signs` (a marker or its label, an arrow's tail); then the first corner clockwise that covers none
+    (the bottom ones last: the captions are there); the top left if every corner covers one."""
+    x0, y0, width, height = image
+    left, right = x0 + inset, x0 + width - inset - size[0]
+    top, bottom = y0 + inset, y0 + height - inset - size[1]
+    for corner in ((left, top), (right, top), (right, bottom), (left, bottom)):
+        if not any(_overlap((*corner, *size), sign) for sign in signs):
+            return corner
+    return left, top
 
 
 def _end_on_sign(draw: imgui.ImDrawList, centre: imgui.ImVec2, radius: float, fill: int, outline: int,
