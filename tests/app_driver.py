@@ -1287,6 +1287,8 @@ def scenario_layout(ctx: Context, app: LightingLab, out: Path, checks: Checks) -
     upper_left = (viewport(app).size[0] // 2 - viewport(app).size[1] // 8, viewport(app).size[1] * 3 // 8)
     app.call_soon(lambda: viewport(app).pin_at(app.state, upper_left))  # a pin: the Probe and Plots in full
     settle(ctx)
+    ctx.window_focus("//###Lighting")  # the pin brought the Probe forward
+    settle(ctx)
     header = ctx.item_info("//###Lighting/**/GL_LIGHT1").rect_full  # its middle is the enabled checkbox: click left
     ctx.mouse_move_to_pos(imgui.ImVec2(header.min.x + 0.5 * imgui.get_font_size(), (header.min.y + header.max.y) / 2))
     ctx.mouse_click(0)
@@ -1378,6 +1380,8 @@ def visit_every_view_and_mode(ctx: Context, app: LightingLab, out: Path) -> list
     ctx.mouse_click(0)  # a pinned point: the Probe view reads it out, the vectors are labelled in the 3D view
     settle(ctx, 4)
     visited.append("3D view with a pinned point")
+    ctx.window_focus("//###Lighting")  # the pin brought the Probe forward
+    settle(ctx, 3)
     ctx.item_open("//###Lighting/**/GL_LIGHT1")
     for spec in VIEWS:
         if spec.title != "Viewport":
