@@ -1147,6 +1147,7 @@ def markers_kept_apart(ctx: Context, app: LightingLab, out: Path, checks: Checks
     """Eight lights at GL's defaults are one sign with all their numbers, the white headlight's; a black point light
     over the dark background is ringed; a light's label stays inside the image; the legend leaves an arrow's tail
     in sight."""
+    from app.core.state import Pin
     from tests import drawn_strings
 
     em = imgui.get_font_size()
@@ -1208,6 +1209,22 @@ def markers_kept_apart(ctx: Context, app: LightingLab, out: Path, checks: Checks
     covered = legend is not None and (legend[0] < tx < legend[0] + legend[2] and legend[1] < ty < legend[1] + legend[3])
     checks.check(legend is not None and not covered, f"the legend {legend} moved off the arrow's tail at {tx, ty}")
     window_pixels(ctx, out, "markers-legend-moved")
+
+    scene = opengl_defaults()
+    scene.lights[0].diffuse = [-1.0, -1.0, -1.0, 1.0]  # a negative light: its VP_pl0 drawn in black
+    scene.lights[0].position = [0.6, 0.5, 1.0, 0.0]
+    app.state.document.replace_scene(scene)
+    actions.pin_point(app.state, Pin([0.0, 0.0, 1.0], [0.0, 0.0, 1.0], "front"))
+    settle(ctx, 4)
+    shown = window_pixels(ctx, out, "markers-negative-light-vectors")
+    labels = dict(view.vector_labels)
+    rect = next((r for label, r in labels.items() if label.startswith("VP_pl0")), None)
+    if rect is None:
+        checks.check(False, f"the negative light's VP_pl0 is labelled: {list(labels)}")
+        return
+    x, y, w, h = (int(round(v)) for v in rect)
+    bright = int((shown[y:y + h, x:x + w].min(axis=2) > 180).sum())
+    checks.check(bright > 15, f"the black VP_pl0 label is readable on its dark box: {bright} light pixels")
 
 
 LAYOUT_SIZES = ((1280, 720), (1600, 900), (1920, 1080))

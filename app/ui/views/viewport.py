@@ -60,6 +60,7 @@ class Viewport:
         self._segments_for: tuple[Scene, object, list[analysis.Segment]] | None = None
         self.sign_rects: list[tuple[float, float, float, float]] = []  # the lights' signs and labels last drawn
         self.legend_rect: tuple[float, float, float, float] | None = None  # the lights' legend last drawn
+        self.vector_labels: list[tuple[str, tuple[float, float, float, float]]] = []  # (label, rect) last drawn
         from app.ui.views.figure_modes import PictureModes
 
         self.modes = PictureModes(renderer)  # the other pictures it can show (issue 11): Picture in its toolbar
@@ -268,6 +269,7 @@ class Viewport:
     def _overlay(self, state: LabState, origin: imgui.ImVec2) -> None:
         """The pins, numbered, and the equation's vectors at the active pin, labelled, over the image."""
         scene, lens = state.scene, state.lens
+        self.vector_labels = []
         if not state.pins:
             return
         draw = imgui.get_window_draw_list()
@@ -328,6 +330,8 @@ class Viewport:
                   for segment, start, end, _colour in drawn]
         signs = self.sign_rects if state.lens.show_lights else []
         corners = place_labels(arrows, 0.3 * em, (origin.x, origin.y, *self.size), signs)  # type: ignore[arg-type]
+        self.vector_labels = [(segment.label, (x, y, *size)) for (segment, _s, _e, _c), (x, y), (_a, _b, size)
+                              in zip(drawn, corners, arrows, strict=True)]
         for (segment, _start, _end, colour), (x, y) in zip(drawn, corners, strict=True):
             # in the vector's colour where that reads on the label's box, else in the box's own text colour
             _label(draw, imgui.ImVec2(x, y), segment.label, colours, theme.u32(theme.label_ink(colour)))
