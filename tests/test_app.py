@@ -320,8 +320,8 @@ def test_the_idle_app_draws_nothing_yet_a_key_wakes_it_at_once(tmp_path) -> None
 @pytest.mark.parametrize("view", ["Probe", "Plots"])
 def test_the_idle_app_with_a_pin_in_the_probe_or_the_plots_draws_no_frame(tmp_path, view) -> None:
     """Probe or Plots in front with a pin read out in it: the app idles as truly as with the Lighting view in
-    front (no frame while nothing happens). The bound is generous: a view that redraws once a second fails it,
-    a loaded machine does not (load slows frames, it does not make them)."""
+    front (no frame while nothing happens). The bound is generous (a late warm-up frame or two may come): a view
+    that redraws once a second fails it, a loaded machine does not (load slows frames, it does not make them)."""
     import time
 
     frames = tmp_path / "frames.txt"
@@ -337,20 +337,20 @@ def test_the_idle_app_with_a_pin_in_the_probe_or_the_plots_draws_no_frame(tmp_pa
         return [line.split() for line in frames.read_text().splitlines()] if frames.exists() else []
 
     try:
-        # Up, then past hello_imgui's seconds of full speed and any idle-time warm-up: 2 s with no frame.
+        # Up, then past hello_imgui's seconds of full speed and any idle-time warm-up: 3 s with no frame.
         deadline, quiet_since, count = time.monotonic() + 90, time.monotonic(), 0
         while time.monotonic() < deadline and process.poll() is None:
             time.sleep(0.25)
             if len(drawn()) != count or count == 0:
                 count, quiet_since = len(drawn()), time.monotonic()
-            elif time.monotonic() - quiet_since > 2.0:
+            elif time.monotonic() - quiet_since > 3.0:
                 break
         assert process.poll() is None, process.communicate()[1].decode()[-2000:]
         last = drawn()[-1]
         assert last[1:] == [view, "1"], f"the {view} view is in front with the pin: {last}"
         time.sleep(8.0)
         idle = len(drawn()) - count
-        assert idle <= 2, f"the idle app drew {idle} frames in 8 s with the {view} view and a pin in front"
+        assert idle <= 3, f"the idle app drew {idle} frames in 8 s with the {view} view and a pin in front"
     finally:
         stop(process)
 

@@ -366,7 +366,9 @@ class Viewport:
                     draw.add_circle(imgui.ImVec2(x, y), radius + 1.5, theme.u32((0.0, 0.0, 0.0, 0.8)), 0, 3.0)
                     draw.add_circle(imgui.ImVec2(x, y), radius + 1.5, outline, 0, 1.5)
                 self.sign_rects.append((x - em, y - em, 2 * em, 2 * em))
-                self._sign_label(draw, imgui.ImVec2(x + 0.9 * em, y - 1.4 * em), place.label, colours, origin)
+                above = y - 1.4 * em >= origin.y  # up and to the right of the sign, or below it at the top edge
+                self._sign_label(draw, imgui.ImVec2(x + 0.9 * em, y - 1.4 * em if above else y + 0.5 * em),
+                                 place.label, colours, origin)
                 continue
             x, y, dx, dy = where
             tip = imgui.ImVec2(origin.x + x, origin.y + y)
