@@ -307,7 +307,7 @@ class LightingLab:
 
     def _bring_forward(self) -> None:
         """state.wants_view: its first view's tab to the front, unless one of them is in front already."""
-        wanted, self.state.wants_view = self.state.wants_view, None
+        wanted, self.state.wants_view = self.state.wants_view, ()
         if wanted and self.side_view_shown not in wanted and wanted[0] in self.dock_labels:
             docking = hello_imgui.get_runner_params().docking_params
             docking.dockable_window_of_name(self.dock_labels[wanted[0]]).focus_window_at_next_frame = True

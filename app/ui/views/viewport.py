@@ -317,24 +317,25 @@ class Viewport:
             start, end = self._screen(scene, origin, segment.start), self._screen(scene, origin, segment.end)
             if start is None or end is None:
                 continue
-            colour = VECTOR_COLOURS.get(segment.name, (1.0, 1.0, 1.0))
+            rgb = VECTOR_COLOURS.get(segment.name, (1.0, 1.0, 1.0))
             if segment.light is not None and segment.name in ("VP", "spot"):
-                colour = swatch_color(scene.lights[segment.light])
-            drawn.append((segment, start, end, (*colour, 1.0)))
-        for segment, start, end, colour in drawn:
-            dark = theme.relative_luminance(colour) < DARK_LUMINANCE  # a black light's: a light outline
+                rgb = swatch_color(scene.lights[segment.light])
+            drawn.append((segment, start, end, (*rgb, 1.0)))
+        for segment, start, end, ink in drawn:
+            dark = theme.relative_luminance(ink) < DARK_LUMINANCE  # a black light's: a light outline
             outline = colours.marker_outline if dark else (0.0, 0.0, 0.0, 0.8)
             _arrow(draw, start, end, theme.u32(outline), 5.0, em, segment.dashed)
-            _arrow(draw, start, end, theme.u32(colour), 2.5, em, segment.dashed)
-        arrows = [((start.x, start.y), (end.x, end.y), tuple(imgui.calc_text_size(segment.label)))
-                  for segment, start, end, _colour in drawn]
+            _arrow(draw, start, end, theme.u32(ink), 2.5, em, segment.dashed)
+        sizes = [imgui.calc_text_size(segment.label) for segment, *_rest in drawn]
+        arrows = [((start.x, start.y), (end.x, end.y), (size.x, size.y))
+                  for (_segment, start, end, _colour), size in zip(drawn, sizes, strict=True)]
         signs = self.sign_rects if state.lens.show_lights else []
-        corners = place_labels(arrows, 0.3 * em, (origin.x, origin.y, *self.size), signs)  # type: ignore[arg-type]
+        corners = place_labels(arrows, 0.3 * em, (origin.x, origin.y, float(self.size[0]), float(self.size[1])), signs)
         self.vector_labels = [(segment.label, (x, y, *size)) for (segment, _s, _e, _c), (x, y), (_a, _b, size)
                               in zip(drawn, corners, arrows, strict=True)]
-        for (segment, _start, _end, colour), (x, y) in zip(drawn, corners, strict=True):
+        for (segment, _start, _end, ink), (x, y) in zip(drawn, corners, strict=True):
             # in the vector's colour where that reads on the label's box, else in the box's own text colour
-            _label(draw, imgui.ImVec2(x, y), segment.label, colours, theme.u32(theme.label_ink(colour)))
+            _label(draw, imgui.ImVec2(x, y), segment.label, colours, theme.u32(theme.label_ink(ink)))
 
     def _light_signs(self, scene: Scene, origin: imgui.ImVec2) -> None:
         """Every enabled light visible from every direction: its number beside its marker (lights at one place
