@@ -259,6 +259,8 @@ def switched_off_factor(ctx: Context, app: LightingLab, out: Path, checks: Check
     drawn = " ".join(d.text for d in recorder.drawn)
     checks.check("att_i is switched off (key 6)" in drawn and "Showing att_i alone" not in drawn,
                  f"the banner says that att_i is switched off: {drawn[-300:]}")
+    checks.check("alone, but it is switched off, so the equation uses 1" in drawn,
+                 "the Lighting view says so under its terms too")
     image = viewport_image(ctx, app).astype(int)
     background = np.round(np.array(scene.view.background) * 255).astype(int)
     surface = image[np.abs(image - background).max(axis=2) > 1]
