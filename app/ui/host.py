@@ -306,9 +306,10 @@ class LightingLab:
         self._warm_up(viewport)
 
     def _bring_forward(self) -> None:
-        """state.wants_view: its first view's tab to the front, unless one of them is in front already."""
+        """state.wants_view: its first view's tab to the front, unless one of them is in front already (or the docked
+        views are hidden for presenting: the full-window view keeps the keys)."""
         wanted, self.state.wants_view = self.state.wants_view, ()
-        if wanted and self.side_view_shown not in wanted and wanted[0] in self.dock_labels:
+        if wanted and self.state.show_panel and self.side_view_shown not in wanted and wanted[0] in self.dock_labels:
             docking = hello_imgui.get_runner_params().docking_params
             docking.dockable_window_of_name(self.dock_labels[wanted[0]]).focus_window_at_next_frame = True
             hello_imgui.request_refresh()
