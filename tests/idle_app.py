@@ -1,7 +1,7 @@
 """The app as `lighting-lab PRESET` starts it (immapp.run, no test engine), with a point pinned on the object and
 one view brought forward in its first frame, as a click and a tab would; it appends a line per frame to a file:
-its time (time.monotonic), the side view in front and the number of pins shown. For the idle test of tests/test_app.py:
-`python -m tests.idle_app VIEW PRESET FRAMES_FILE`.
+its time (time.monotonic), the side view in front, the number of pins shown and whether the idle-time warm-up
+still has work (1) or not (0). For the idle test of tests/test_app.py: `python -m tests.idle_app VIEW PRESET FRAMES`.
 """
 
 from __future__ import annotations
@@ -28,7 +28,8 @@ def main(view: str, preset: str, frames: Path) -> int:
             pinned = True
         show_gui(app)
         with frames.open("a") as out:
-            out.write(f"{time.monotonic():.3f} {app.side_view_shown} {len(app.state.pins)}\n")
+            warming = app.warmup is not None and app.warmup.pending
+            out.write(f"{time.monotonic():.3f} {app.side_view_shown} {len(app.state.pins)} {int(warming)}\n")
 
     LightingLab.show_gui = recorded  # type: ignore[method-assign]
     return lighting_lab([preset])

@@ -337,17 +337,18 @@ def test_the_idle_app_with_a_pin_in_the_probe_or_the_plots_draws_no_frame(tmp_pa
         return [line.split() for line in frames.read_text().splitlines()] if frames.exists() else []
 
     try:
-        # Up, then past hello_imgui's seconds of full speed and any idle-time warm-up: 3 s with no frame.
-        deadline, quiet_since, count = time.monotonic() + 90, time.monotonic(), 0
+        # Up, then past hello_imgui's seconds of full speed and the idle-time warm-up (its last frame says it is
+        # done; the background compiler wakes the app for each job): 3 s with no frame.
+        deadline, quiet_since, count = time.monotonic() + 120, time.monotonic(), 0
         while time.monotonic() < deadline and process.poll() is None:
             time.sleep(0.25)
-            if len(drawn()) != count or count == 0:
+            if len(drawn()) != count or count == 0 or drawn()[-1][3:] != ["0"]:  # (a line half written: wait)
                 count, quiet_since = len(drawn()), time.monotonic()
             elif time.monotonic() - quiet_since > 3.0:
                 break
         assert process.poll() is None, process.communicate()[1].decode()[-2000:]
         last = drawn()[-1]
-        assert last[1:] == [view, "1"], f"the {view} view is in front with the pin: {last}"
+        assert last[1:] == [view, "1", "0"], f"the {view} view is in front with the pin, the warm-up done: {last}"
         time.sleep(8.0)
         idle = len(drawn()) - count
         assert idle <= 3, f"the idle app drew {idle} frames in 8 s with the {view} view and a pin in front"
