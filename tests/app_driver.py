@@ -239,6 +239,44 @@ def scenario_factor_view(ctx: Context, app: LightingLab, out: Path, checks: Chec
     ctx.item_click("//**/###show.spot")
     settle(ctx, 3)
     checks.check(app.state.lens.factor_view is None, "Show again returns to the lit colour")
+    switched_off_factor(ctx, app, out, checks)
+
+
+def switched_off_factor(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> None:
+    """Key 6, then Shift+6, on lesson 8: att_i is switched off, so the picture is the light's colour wherever it
+    reaches, one flat colour, and the banner says that the factor is off instead of showing it."""
+    from app.core.resources import presets_dir
+    from tests import drawn_strings
+
+    lesson = presets_dir() / "lessons" / "08-attenuation.json"
+    checks.check(actions.open_preset(app.state, lesson, shipped=True), "the attenuation lesson opened")
+    settle(ctx)
+    ctx.key_press(imgui.Key._6)
+    settle(ctx, 2)
+    ctx.key_press(chord(imgui.Key._6, imgui.Key.mod_shift))
+    recorder = drawn_strings.Recorder()
+    recorder.install()
+    try:
+        with drawn_strings.recording(recorder):
+            settle(ctx, 3)
+    finally:
+        recorder.uninstall()
+    scene = app.state.scene
+    checks.check(not scene.terms.attenuation and app.state.lens.factor_view == "attenuation",
+                 "6 switched att_i off and Shift+6 shows it alone")
+    drawn = " ".join(d.text for d in recorder.drawn)
+    checks.check("att_i is switched off (key 6)" in drawn and "Showing att_i alone" not in drawn,
+                 f"the banner says that att_i is switched off: {drawn[-300:]}")
+    checks.check("alone, but it is switched off, so the equation uses 1" in drawn,
+                 "the Lighting view says so under its terms too")
+    image = viewport_image(ctx, app).astype(int)
+    background = np.round(np.array(scene.view.background) * 255).astype(int)
+    surface = image[np.abs(image - background).max(axis=2) > 1]
+    colour = np.round(np.array(scene.lights[0].diffuse[:3]) * 255)
+    checks.check(len(surface) > 5000 and float(np.abs(surface - colour).max()) <= 1,
+                 f"the plane is the light's colour d_cl0 {colour} everywhere: {len(surface)} px, "
+                 f"{np.unique(surface, axis=0)[:3]}")
+    testing.capture(ctx, str(out / "app-factor-view-switched-off.png"))
 
 
 def open_by_path(ctx: Context, title: str, path: Path) -> None:
@@ -830,6 +868,7 @@ def scenario_probe(ctx: Context, app: LightingLab, out: Path, checks: Checks) ->
     checks.check(readout is not None and readout.lights[0].f == 0 and readout.lights[0].n_dot_h > 0.3,
                  "on the dark side f_i = 0 although n·ĥ_i > 0")
     checks.check(scene.camera.eye == [0.0, 0.0, 3.6], "the click did not turn the camera")
+    checks.check(app.side_view_shown == "Probe", f"pinning brought the Probe forward: {app.side_view_shown} in front")
     ctx.window_focus("//###Probe")
     settle(ctx, 3)
     checks.check(ctx.item_exists("//###Probe/###Copy"), "the Probe view shows the readout")
@@ -901,6 +940,41 @@ def scenario_probe(ctx: Context, app: LightingLab, out: Path, checks: Checks) ->
     ctx.item_click("//**/###Reset view")
     settle(ctx)
     checks.check(app.state.scene.camera.eye == [0.0, 0.0, 3.6], "Reset view returns to the lesson's own camera")
+    pins_belong_to_their_surface(ctx, app, out, checks)
+
+
+def pins_belong_to_their_surface(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> None:
+    """Lesson 11's pins, then lesson 10 (a plane): no old pin, vector or readout is drawn over the new scene; undo
+    brings the sphere and its pins back."""
+    from app.core.resources import presets_dir
+    from tests import drawn_strings
+
+    pinned = len(app.state.lens.pins)
+    checks.check(app.state.pin is not None, "lesson 11 has its pins before the next lesson opens")
+    checks.check(actions.open_preset(app.state, presets_dir() / "lessons" / "10-spot-per-fragment.json",
+                                     shipped=True), "lesson 10 opened")
+    settle(ctx, 3)
+    recorder = drawn_strings.Recorder()
+    recorder.install()
+    try:
+        with drawn_strings.recording(recorder):
+            for title in ("Probe", "Plots", "Viewport"):
+                ctx.window_focus(f"//###{title}")
+                settle(ctx, 3)
+    finally:
+        recorder.uninstall()
+    drawn = recorder.strings()
+    pin_words = re.compile(r"outside the cone|Marked on each plot|^VP_pl\d  θ = |^ĥ_\d  n·ĥ = |^n$")
+    stale = sorted(text for text in drawn if pin_words.search(text))
+    checks.check(not stale, f"on lesson 10's plane nothing of lesson 11's pins is drawn: {stale[:4]}")
+    checks.check("Click the object in the 3D view" in " ".join(d.text for d in recorder.drawn),
+                 "the Probe view asks for a pin on the plane")
+    checks.check(app.state.pin is None and app.state.pin_pixel is None, "no pin is read out on the plane")
+    testing.capture(ctx, str(out / "app-probe-next-lesson.png"))
+    actions.undo(app.state)
+    settle(ctx, 3)
+    checks.check(app.state.scene.view.object == "sphere" and len(app.state.pins) == pinned
+                 and app.state.pin_pixel is not None, "undo brings lesson 11's sphere back with its pins")
 
 
 def scenario_plots(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> None:
@@ -920,8 +994,9 @@ def scenario_plots(ctx: Context, app: LightingLab, out: Path, checks: Checks) ->
     scene.material.front.shininess = 30.0
     app.state.document.replace_scene(scene)
     point = np.array([0.3, 0.5, 0.8]) / np.linalg.norm([0.3, 0.5, 0.8])  # on the unit sphere, inside the cone
-    app.state.lens.pins.append(Pin(position=point.tolist(), normal=point.tolist(), face="front"))
-    app.state.lens.active_pin = len(app.state.lens.pins) - 1
+    actions.pin_point(app.state, Pin(position=point.tolist(), normal=point.tolist(), face="front"))
+    settle(ctx, 3)
+    checks.check(app.side_view_shown == "Probe", "pinning brought the Probe forward")
     ctx.window_focus("//###Plots")
     settle(ctx, 4)
     view = app.view("Plots")
@@ -985,10 +1060,41 @@ def scenario_plots(ctx: Context, app: LightingLab, out: Path, checks: Checks) ->
     checks.check(readout is not None and view.marked == curves.marked(readout, 0) and view.marked.spot is not None
                  and view.marked.spot[1] == readout.lights[0].spot_formula,
                  "after the edits the marks are the new readout's")
-    app.state.lens.pins.clear()
-    app.state.lens.active_pin = None
+    actions.clear_pins(app.state)
     settle(ctx, 3)
     checks.check(view.marked is None, "without a pin nothing is marked")
+    plot_marks_past_the_terminator(ctx, app, out, checks)
+
+
+def plot_marks_past_the_terminator(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> None:
+    """Lesson 11, a pin past the terminator: the mark on the f_i·(n⊙ĥ_i)^s_rm curve is labelled with that
+    product, 0, not with (n⊙ĥ_i)^s_rm, which the Probe shows > 0 there."""
+    from app.core import analysis
+    from app.core.resources import presets_dir
+    from app.core.state import Pin
+    from tests import drawn_strings
+
+    lesson = presets_dir() / "lessons" / "11-light-behind-surface.json"
+    checks.check(actions.open_preset(app.state, lesson, shipped=True), "lesson 11 opened")
+    point = (np.array([0.3, 0.0, 0.95]) / np.linalg.norm([0.3, 0.0, 0.95])).tolist()  # past it, near ĥ_0
+    actions.pin_point(app.state, Pin(point, point, "front"))
+    readout = analysis.pinned_readout(app.state.scene, app.state.pin)
+    checks.check(readout is not None and readout.lights[0].f == 0 and readout.lights[0].specular_power > 0.3,
+                 "the pin is past the terminator, with (n⊙ĥ_0)^s_rm > 0")
+    settle(ctx, 3)
+    checks.check(app.side_view_shown == "Plots", "a pin while the Plots are in front leaves them in front")
+    ctx.scroll_to_item_y("//###Plots/##angle")
+    recorder = drawn_strings.Recorder()
+    recorder.install()
+    try:
+        with drawn_strings.recording(recorder):
+            settle(ctx, 3)
+    finally:
+        recorder.uninstall()
+    drawn = recorder.strings()
+    checks.check("f_0·(n⊙ĥ_0)^s_rm = 0" in drawn and not any(text.startswith("(n⊙ĥ") for text in drawn),
+                 f"the specular mark is labelled with what is plotted: {sorted(t for t in drawn if 's_rm =' in t)}")
+    testing.capture(ctx, str(out / "app-plots-past-the-terminator.png"))
 
 
 def window_pixels(ctx: Context, out: Path, name: str) -> np.ndarray:
@@ -1045,6 +1151,91 @@ def scenario_markers(ctx: Context, app: LightingLab, out: Path, checks: Checks) 
     bottom = behind[int(y0 + height - 2.5 * em):int(y0 + height), int(x0):int(x0 + width)]
     red = int(((bottom[..., 0] > 180) & (bottom[..., 1] < 60) & (bottom[..., 2] < 60)).sum())
     checks.check(red > 30, f"a light behind the eye: a red arrow on the bottom edge ({red} red pixels)")
+    markers_kept_apart(ctx, app, out, checks)
+
+
+def markers_kept_apart(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> None:
+    """Eight lights at GL's defaults are one sign with all their numbers, the white headlight's; a black point light
+    over the dark background is ringed; a light's label stays inside the image; the legend leaves an arrow's tail
+    in sight."""
+    from app.core.state import Pin
+    from tests import drawn_strings
+
+    em = imgui.get_font_size()
+    scene = opengl_defaults()
+    for light in scene.lights:
+        light.enabled = True  # all at GL's default place, (0, 0, 1, 0): L1–7 black, L0 white
+    app.state.document.replace_scene(scene)
+    recorder = drawn_strings.Recorder()
+    recorder.install()
+    try:
+        with drawn_strings.recording(recorder):
+            settle(ctx, 4)
+    finally:
+        recorder.uninstall()
+    labels = sorted(text for text in recorder.strings() if re.fullmatch(r"L[\d,–L]+", text))
+    checks.check(labels == ["L0–L7"], f"eight lights at one place: one sign labelled L0–L7: {labels}")
+    centre = screen_position(app, np.array([0.0, 0.0, 1.9]))
+    shown = window_pixels(ctx, out, "markers-eight-defaults")
+    # the ⊗'s middle ring is the drawn light's colour: white (GL_LIGHT0), not a black one's
+    white = int((ring(shown, centre, 0.8 * em, 0.95 * em).min(axis=1) > 235).sum())
+    checks.check(white > 10, f"the shared sign is the white headlight's: {white} white pixels on its ring")
+
+    scene = opengl_defaults()
+    black = scene.lights[1]
+    black.enabled, black.space, black.diffuse = True, "world", [0.0, 0.0, 0.0, 1.0]
+    black.position = [1.5, -0.9, 0.0, 1.0]  # beside the sphere, over the dark background
+    top = scene.lights[2]
+    top.enabled, top.space, top.position = True, "world", [0.0, 1.55, 0.0, 1.0]  # at the image's top edge
+    app.state.document.replace_scene(scene)
+    settle(ctx, 4)
+    x, y = screen_position(app, np.array(black.position[:3]))
+    shown = window_pixels(ctx, out, "markers-black-point-light")
+    bright = int((ring(shown, (x, y), 0.3 * em, 1.0 * em).min(axis=1) > 180).sum())
+    checks.check(bright > 10, f"a black point light over the dark background is ringed: {bright} light pixels")
+    view = viewport(app)
+    x0, y0 = view.image_origin
+    width, height = view.size
+    outside = [rect for rect in view.sign_rects if rect[0] < x0 - 0.5 or rect[1] < y0 - 0.5
+               or rect[0] + rect[2] > x0 + width + 0.5 or rect[1] + rect[3] > y0 + height + 0.5]
+    checks.check(not outside, f"every light's sign and label is inside the image: {outside}")
+
+    scene = opengl_defaults()
+    light = scene.lights[0]
+    light.space = "world"
+    scene.camera.eye = [0.0, 0.0, 2.6]  # closer: an arrow's tail (1.9 from the centre) reaches the corner
+    # the tail where the legend's first line is: the ray through that pixel, where it is 1.9 from the centre
+    ndc = np.array([(1.6 * em) / width * 2 - 1, 1 - (0.9 * em) / height * 2, 1.0, 1.0])
+    inverse = np.linalg.inv(projection_matrix(scene.camera, width / height) @ view_matrix(scene.camera))
+    far = inverse @ ndc
+    eye, ray = np.array(scene.camera.eye), far[:3] / far[3] - np.array(scene.camera.eye)
+    ray /= np.linalg.norm(ray)
+    t = -(eye @ ray) - np.sqrt((eye @ ray) ** 2 - (eye @ eye - 1.9 ** 2))  # the nearer crossing
+    tail = eye + t * ray
+    light.position = [*map(float, tail / 1.9), 0.0]
+    app.state.document.replace_scene(scene)
+    settle(ctx, 4)
+    tx, ty = screen_position(app, tail)
+    legend = view.legend_rect
+    covered = legend is not None and (legend[0] < tx < legend[0] + legend[2] and legend[1] < ty < legend[1] + legend[3])
+    checks.check(legend is not None and not covered, f"the legend {legend} moved off the arrow's tail at {tx, ty}")
+    window_pixels(ctx, out, "markers-legend-moved")
+
+    scene = opengl_defaults()
+    scene.lights[0].diffuse = [-1.0, -1.0, -1.0, 1.0]  # a negative light: its VP_pl0 drawn in black
+    scene.lights[0].position = [0.6, 0.5, 1.0, 0.0]
+    app.state.document.replace_scene(scene)
+    actions.pin_point(app.state, Pin([0.0, 0.0, 1.0], [0.0, 0.0, 1.0], "front"))
+    settle(ctx, 4)
+    shown = window_pixels(ctx, out, "markers-negative-light-vectors")
+    labels = dict(view.vector_labels)
+    rect = next((r for label, r in labels.items() if label.startswith("VP_pl0")), None)
+    if rect is None:
+        checks.check(False, f"the negative light's VP_pl0 is labelled: {list(labels)}")
+        return
+    x, y, w, h = (int(round(v)) for v in rect)
+    bright = int((shown[y:y + h, x:x + w].min(axis=2) > 180).sum())
+    checks.check(bright > 15, f"the black VP_pl0 label is readable on its dark box: {bright} light pixels")
 
 
 LAYOUT_SIZES = ((1280, 720), (1600, 900), (1920, 1080))
@@ -1124,6 +1315,8 @@ def scenario_layout(ctx: Context, app: LightingLab, out: Path, checks: Checks) -
     app.state.document.commit_edit()
     upper_left = (viewport(app).size[0] // 2 - viewport(app).size[1] // 8, viewport(app).size[1] * 3 // 8)
     app.call_soon(lambda: viewport(app).pin_at(app.state, upper_left))  # a pin: the Probe and Plots in full
+    settle(ctx)
+    ctx.window_focus("//###Lighting")  # the pin brought the Probe forward
     settle(ctx)
     header = ctx.item_info("//###Lighting/**/GL_LIGHT1").rect_full  # its middle is the enabled checkbox: click left
     ctx.mouse_move_to_pos(imgui.ImVec2(header.min.x + 0.5 * imgui.get_font_size(), (header.min.y + header.max.y) / 2))
@@ -1219,6 +1412,8 @@ def visit_every_view_and_mode(ctx: Context, app: LightingLab, out: Path) -> list
     ctx.mouse_click(0)  # a pinned point: the Probe view reads it out, the vectors are labelled in the 3D view
     settle(ctx, 4)
     visited.append("3D view with a pinned point")
+    ctx.window_focus("//###Lighting")  # the pin brought the Probe forward
+    settle(ctx, 3)
     ctx.item_open("//###Lighting/**/GL_LIGHT1")
     for spec in VIEWS:
         if spec.title != "Viewport":

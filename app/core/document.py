@@ -196,6 +196,12 @@ class Document:
         return f"{slug.rstrip('-') or 'scene'}.json"
 
     @property
+    def number(self) -> int:
+        """Which document of the history is shown: opening a preset starts a new one, undo across the open
+        goes back to the one before (state.Surface keeps it, so pins stay with their scene)."""
+        return self._document
+
+    @property
     def title(self) -> str:
         return f"{self.name}{' *' if self.dirty else ''} — Lighting Lab"
 

@@ -332,10 +332,20 @@ class LightingLab:
             # next input.
             hello_imgui.request_refresh()
         self.update_title()
+        self._bring_forward()
         self._warm_up()
 
     def _a_view_is_busy(self) -> bool:
         return any(view.busy for view in self.hooks.busy)
+
+    def _bring_forward(self) -> None:
+        """state.wants_view (a pin asks for the Probe or the Plots): its first view's tab to the front, unless one
+        of them is in front already, or the docked views are hidden for presenting (the full-window view keeps
+        the keys)."""
+        wanted, self.state.wants_view = self.state.wants_view, ()
+        if wanted and self.state.show_panel and self.side_view_shown not in wanted and wanted[0] in self.dock_labels:
+            self._focus_view(wanted[0])
+            hello_imgui.request_refresh()
 
     def _warm_up(self) -> None:
         """Idle-time work, on frames with no input: ready the shader variants one toggle away from the scene
