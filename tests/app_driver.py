@@ -1746,6 +1746,94 @@ def scenario_after_presenting(ctx: Context, app: LightingLab, out: Path, checks:
     testing.capture(ctx, str(out / "app-after-presenting.png"))
 
 
+def notes_box_lines(recorder, frame: int) -> list[str]:
+    """The lines the Lighting view's box of long notes drew in frame `frame` (tests/drawn_strings.py)."""
+    return [d.text for d in recorder.drawn if d.frame == frame and d.function == "text_unformatted"
+            and "/scene notes_" in d.window]
+
+
+def scroll_notes_box(app: LightingLab, to_end: bool) -> None:
+    """Scroll the box of long notes (a child window of the Lighting view) to its end or its start."""
+    context = imgui.get_current_context()
+    for n in range(context.windows.size()):
+        window = context.windows[n]
+        if "/scene notes_" in window.name:
+            imgui.internal.set_scroll_y(window, 1e9 if to_end else 0.0)
+
+
+def scenario_hostile_text(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> None:
+    """A preset whose notes are 500,000 characters without a space (a pasted base64 image): it opens, frames
+    keep coming, the notes scroll in a box of their own from their first line to their last, and the panel's
+    sliders stay in reach; the same for such a name, and for the note in the preset browser's tooltip."""
+    from app.ui.layout import BOX_LINES
+    from app.ui.views.browser import tooltip_lines
+    from tests import drawn_strings
+    from tests.conftest import hostile_preset, pasted_text
+
+    note = pasted_text()
+    folder = out / "pasted"
+    folder.mkdir()
+    pasted = hostile_preset(folder / "pasted.json", name="pasted", notes=note)
+    recorder = drawn_strings.Recorder()
+    recorder.install()
+    try:
+        checks.check(recorder.probe(), "wrapping imgui's functions sees the app's calls")
+        ctx.window_focus("//###Lighting")
+        start = time.perf_counter()
+        checks.check(bool(on_gui_thread(ctx, app, lambda: actions.open_preset(app.state, pasted))),
+                     "the preset with 500,000 characters of notes opens")
+        with drawn_strings.recording(recorder):
+            settle(ctx, 6)
+        seconds = time.perf_counter() - start
+        checks.check(seconds < 60.0, f"its first frames came ({seconds:.2f} s; a hang guard)")
+        checks.check(app.state.scene.notes == note, "the notes are the file's, whole")
+        shown = notes_box_lines(recorder, max(d.frame for d in recorder.drawn))
+        checks.check(0 < len(shown) <= BOX_LINES + 2 and note.startswith("".join(shown)),
+                     f"the box draws the notes' first lines only: {len(shown)} lines")
+        lighting = imgui.internal.find_window_by_name("###Lighting")
+        em = hello_imgui.em_size()
+        checks.check(lighting.content_size.y < 200 * em,
+                     f"the panel is as tall as without the notes: {lighting.content_size.y / em:.0f} em")
+        testing.capture(ctx, str(out / "app-hostile-notes.png"))
+
+        recorder.drawn.clear()
+        for _scroll in range(2):  # the count of lines is an estimate until the end has been wrapped
+            app.call_soon(lambda: scroll_notes_box(app, to_end=True))
+            with drawn_strings.recording(recorder):
+                settle(ctx, 4)
+        shown = notes_box_lines(recorder, max(d.frame for d in recorder.drawn))
+        checks.check(bool(shown) and shown[-1].endswith("END") and note.endswith("".join(shown)),
+                     f"scrolled to its end, the box draws the notes' last lines: {shown[-1:]}")
+        testing.capture(ctx, str(out / "app-hostile-notes-end.png"))
+        checks.check(ctx.item_exists(SHININESS), "the sliders are still in the panel")  # (this scrolls to them)
+
+        named = hostile_preset(folder / "named.json", name=note, notes="")
+        checks.check(bool(on_gui_thread(ctx, app, lambda: actions.open_preset(app.state, named))),
+                     "a preset with a name of 500,000 characters opens")
+        settle(ctx, 6)
+        checks.check(ctx.item_exists(SHININESS) and app.state.scene.name == note,
+                     "its frames come, with the sliders in the panel")
+
+        checks.check(bool(on_gui_thread(ctx, app, lambda: actions.add_preset_folder(app.state, folder))),
+                     "the folder of such presets is added to the browser")
+        ctx.window_focus("//###Presets")
+        wait_for(ctx, lambda: folder.resolve() / "pasted.json" in browser(app).entries, 30.0)
+        ctx.scroll_to_bottom("//###Presets")
+        settle(ctx, 3)
+        recorder.drawn.clear()
+        with drawn_strings.recording(recorder):
+            hover(ctx, ctx.item_info("//**/##pasted").rect_full.get_center())
+        last_frame = max(d.frame for d in recorder.drawn)
+        tooltip = [d.text for d in recorder.drawn
+                   if d.function == "text_disabled" and d.frame == last_frame and "Tooltip" in d.window]
+        lines = on_gui_thread(ctx, app, tooltip_lines)
+        checks.check(len(tooltip) == lines and tooltip[-1].endswith("…") and note.startswith("".join(tooltip)[:-1]),
+                     f"the browser's tooltip shows the notes' first {lines} lines and …: {len(tooltip)}")
+        testing.capture(ctx, str(out / "app-hostile-browser.png"))
+    finally:
+        recorder.uninstall()
+
+
 KEEPS_LAYOUT = {"quit_presenting", "after_presenting"}  # scenarios with the layout file (imgui-layout.ini) on
 SCENARIOS: dict[str, Callable[[Context, LightingLab, Path, Checks], None]] = {
     "pseudo_locale": scenario_pseudo_locale,
@@ -1770,6 +1858,7 @@ SCENARIOS: dict[str, Callable[[Context, LightingLab, Path, Checks], None]] = {
     "picture": scenario_picture,
     "quit_presenting": scenario_quit_presenting,
     "after_presenting": scenario_after_presenting,
+    "hostile_text": scenario_hostile_text,
 }
 
 

@@ -26,3 +26,20 @@ def renderer() -> Iterator[object]:
 
     with headless_renderer() as instance:
         yield instance
+
+
+def pasted_text(length: int = 500_000) -> str:
+    """`length` characters without a space, as a pasted base64 image or URL brings into a preset's notes; it
+    ends in "END", so a test can tell that the end was shown."""
+    head = "data:image/png;base64,"
+    return head + ("iVBORw0KGgoAAAANSUhEUgAAAAEAAAABCAYAAAAfFcSJ+/" * (length // 40))[:length - len(head) - 3] + "END"
+
+
+def hostile_preset(path: Path, **fields: str) -> Path:
+    """The lesson 03 preset written to `path` with its text fields replaced (notes=pasted_text(), …)."""
+    import json
+
+    data = json.loads((PRESETS / "lessons" / "03-lambert-diffuse.json").read_text(encoding="utf-8"))
+    data.update(fields)
+    path.write_text(json.dumps(data), encoding="utf-8")
+    return path

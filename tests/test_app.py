@@ -159,6 +159,13 @@ def test_native_open_and_save_dialogs(tmp_path) -> None:
     assert len(outcome["checks"]) >= 4
 
 
+def test_a_preset_with_500000_characters_of_notes_opens_and_scrolls(tmp_path) -> None:
+    """A pasted base64 image or URL in a preset's notes, with no space to break at: it froze the app."""
+    outcome = run_scenario("hostile_text", tmp_path / "home", tmp_path)
+    assert len(outcome["checks"]) >= 12
+    assert (tmp_path / "app-hostile-notes.png").exists()
+
+
 def start_app(tmp_path: Path, lesson: Path) -> tuple[subprocess.Popen[bytes], Path, int]:
     """`lighting-lab LESSON` as a user starts it (immapp.run, no test engine), under Xvfb if there is no
     display, with its own config folder; returns once it is up and idle: (process, home, the app's pid)."""

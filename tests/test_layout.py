@@ -3,6 +3,8 @@ every resolution, scale and theme by tests/test_app.py's layout scenario)."""
 
 from __future__ import annotations
 
+import time
+
 import pytest
 from hypothesis import given
 from hypothesis import strategies as st
@@ -24,7 +26,37 @@ def test_text_wraps_at_spaces_and_keeps_double_spaces() -> None:
 
 
 def test_a_word_wider_than_the_line_is_cut_inside_it() -> None:
-    assert wrap_lines("GL_LIGHT_MODEL_COLOR_CONTROL", 100, width_of) == ["GL_LIGHT_M", "ODEL_COLOR", "_CONTROL"]
+    assert wrap_lines("glLightModelColorControl", 100, width_of) == ["glLightMod", "elColorCon", "trol"]
+
+
+def test_a_gl_name_wider_than_the_line_breaks_after_an_underscore() -> None:
+    assert wrap_lines("GL_LIGHT_MODEL_COLOR_CONTROL", 100, width_of) == ["GL_LIGHT_", "MODEL_", "COLOR_", "CONTROL"]
+    # at 2× in the panel: not "GL_LIGHT_MODEL_LOCAL_VIE" / "WER"
+    assert wrap_lines("GL_LIGHT_MODEL_LOCAL_VIEWER", 240, width_of) == ["GL_LIGHT_MODEL_LOCAL_", "VIEWER"]
+    assert wrap_lines("on: GL_LIGHT_MODEL_LOCAL_VIEWER", 240, width_of) == ["on:", "GL_LIGHT_MODEL_LOCAL_", "VIEWER"]
+    # a subscript's "_" is not a GL name's: "VP_" / "pli" would part a symbol from its index as much as a cut does
+    assert wrap_lines("att_i·spot_i·(n⊙VP_pli)", 100, width_of) == ["att_i·spot", "_i·(n⊙VP_p", "li)"]
+
+
+def test_a_500000_character_word_is_wrapped_in_time_and_whole() -> None:
+    """A pasted URL or base64 string in a preset's notes: the wrapping measures slices about a line long, a
+    few a line (it measured every prefix of the word, and froze the app on 10,000 characters)."""
+    word = "https://example.com/" + "Ab0+/" * 100_000
+    measured = 0
+
+    def counted(text: str) -> float:
+        nonlocal measured
+        measured += len(text)
+        if measured > 100 * len(word):  # a hang guard, far above the few line lengths a line it takes
+            raise AssertionError("the wrapping measures far more than the text")
+        return width_of(text)
+
+    start = time.perf_counter()
+    lines = wrap_lines(f"see {word} here", 600, counted)
+    assert time.perf_counter() - start < 10.0  # a hang guard: it takes well under a second
+    assert lines[0] == "see" and lines[-1].endswith(" here")
+    assert "".join(lines[1:])[:-len(" here")] == word
+    assert all(width_of(line) == 600 for line in lines[1:-1])  # every cut as late as the line allows
 
 
 @given(st.text(alphabet="ab ĥ⊙_\n", max_size=80), st.integers(min_value=10, max_value=300))

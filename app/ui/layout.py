@@ -7,7 +7,9 @@ UI layer (imgui only); `wrap_lines` is plain text arithmetic, tested without a w
 
 from __future__ import annotations
 
-from collections.abc import Callable
+import itertools
+import re
+from collections.abc import Callable, Generator, Iterator
 
 from imgui_bundle import hello_imgui, imgui
 
@@ -19,28 +21,86 @@ from app.ui import theme
 FLT_MIN = 1.175494e-38  # ImGui's "-FLT_MIN item width": as wide as the space left
 _WRAPPED: dict[tuple[str, float, float], list[str]] = {}  # (text, width, font size) -> lines, for the frames to come
 _WRAPPED_MAX = 512
+LONG_TEXT = 20_000  # characters: a text this long (a shipped lesson's notes have under 2,000) scrolls in a box
+BOX_LINES = 16  # the box's height, in lines
+NAME_GLIMPSE = 120  # characters of a preset's name on one line: a menu item, a heading, under a thumbnail
 
 
 def wrap_lines(text: str, width: float, measure: Callable[[str], float]) -> list[str]:
     """`text` broken into lines no wider than `width` (as `measure` gives widths): at spaces where it can,
-    inside a word only where the word alone is wider than the line. Newlines are kept; so are runs of spaces
-    inside a line ("d_cm  GL_DIFFUSE")."""
-    lines: list[str] = []
+    inside a word only where the word alone is wider than the line, and there after an "_" that begins the
+    next part of a GL name ("GL_LIGHT_MODEL_" / "LOCAL_VIEWER") where the line holds one. Newlines are kept;
+    so are runs of spaces inside a line ("d_cm  GL_DIFFUSE").
+
+    The work grows with the length of the text, not its square: a pasted URL or base64 string of 500,000
+    characters is cut in a few measures a line (`measure` is only given slices about a line long)."""
+    return list(iter_lines(text, width, measure))
+
+
+def iter_lines(text: str, width: float, measure: Callable[[str], float]) -> Iterator[str]:
+    """wrap_lines one line at a time, as far as they are read: a long text's first lines cost no more
+    than a short text's."""
     for paragraph in text.split("\n"):
         line = ""
         for word in paragraph.split(" "):
-            candidate = f"{line} {word}" if line else word
-            if not line or measure(candidate) <= width:
+            if line and measure(candidate := f"{line} {word}") <= width:
                 line = candidate
-            else:
-                lines.append(line)
-                line = word
-            while len(line) > 1 and measure(line) > width:  # one word wider than the line: cut it
-                cut = max(1, max((n for n in range(1, len(line)) if measure(line[:n]) <= width), default=1))
-                lines.append(line[:cut])
-                line = line[cut:]
-        lines.append(line)
-    return lines
+                continue
+            if line:
+                yield line
+            line = word
+            if len(line) > 1 and measure(line) > width:  # one word wider than the line: cut it
+                line = yield from _cut_word(line, width, measure)
+        yield line
+
+
+def _cut_word(word: str, width: float, measure: Callable[[str], float]) -> Generator[str, None, str]:
+    """Yields pieces of `word` that each fit `width` (a piece of one character may not), cut after a GL
+    name's "_" where a piece holds one; returns the last piece, for the line to go on with."""
+    start, guess = 0, 8
+    while True:
+        fitting = _longest_fitting(word, start, width, measure, guess)
+        if start + fitting >= len(word):
+            return word[start:]
+        guess = fitting  # the next piece is most likely as long: two measures find it
+        breaks = [match.end() for match in _GL_NAME_BREAK.finditer(word, start, start + fitting)]
+        end = breaks[-1] if breaks else start + fitting
+        yield word[start:end]
+        start = end
+
+
+_GL_NAME_BREAK = re.compile(r"_(?=[A-Z])")  # an "_" before the next part of a GL name, not a subscript (att_i)
+
+
+def _longest_fitting(word: str, start: int, width: float, measure: Callable[[str], float], guess: int) -> int:
+    """The most characters of `word` from `start` on that fit `width` (1 where not even one does), found by
+    galloping out from `guess` and then bisecting: each measure is of a slice about a line long."""
+    def fits(count: int) -> bool:
+        return measure(word[start:start + count]) <= width
+
+    low, high = 0, len(word) - start + 1  # fits(low) and not fits(high), as far as the search knows
+    probe, step = min(max(guess, 1), high - 1), 1
+    if fits(probe):
+        low = probe
+        while low + step < high:
+            if not fits(low + step):
+                high = low + step
+                break
+            low, step = low + step, step * 2
+    else:
+        high = probe
+        while high - step > low:
+            if fits(high - step):
+                low = high - step
+                break
+            high, step = high - step, step * 2
+    while high - low > 1:
+        middle = (low + high) // 2
+        if fits(middle):
+            low = middle
+        else:
+            high = middle
+    return max(low, 1)
 
 
 def _lines(text: str, width: float) -> list[str]:
@@ -52,6 +112,85 @@ def _lines(text: str, width: float) -> list[str]:
             _WRAPPED.clear()
         lines = _WRAPPED[key] = wrap_lines(text, width, lambda s: imgui.calc_text_size(s).x)
     return lines
+
+
+class _Reading:
+    """A long text's lines at one width, wrapped only as far as they have been shown (iter_lines)."""
+
+    def __init__(self, text: str, width: float) -> None:
+        self.length = len(text)
+        self.lines: list[str] = []
+        self.read = 0  # characters the lines hold (not the spaces and newlines between them): at most those read
+        self.rest: Iterator[str] | None = iter_lines(text, width, lambda s: imgui.calc_text_size(s).x)
+
+    def up_to(self, count: int) -> list[str]:
+        """At least `count` lines where the text has so many."""
+        while self.rest is not None and len(self.lines) < count:
+            line = next(self.rest, None)
+            if line is None:
+                self.rest = None
+            else:
+                self.lines.append(line)
+                self.read += len(line)
+        return self.lines
+
+    def count(self) -> int:
+        """How many lines the text has: exact once read to the end; until then as many as the lines so far
+        would make at the same length each, and at least a box more than have been read, so that scrolling
+        past the lines read reads on (the count shrinks to the truth when the end is reached)."""
+        if self.rest is None:
+            return len(self.lines)
+        return max(len(self.lines) + BOX_LINES, round(len(self.lines) * self.length / max(self.read, 1)))
+
+
+_READING: dict[tuple[str, float, float], _Reading] = {}  # the long texts in the boxes, as far as they were read
+_READING_MAX = 8
+
+
+def long_text(text: str, box_id: str) -> None:
+    """Text wrapped as `wrapped` does; one over LONG_TEXT characters (a pasted URL or base64 string in a
+    preset's notes) scrolls in a box BOX_LINES lines high, where only the lines in sight are wrapped and
+    drawn: 500,000 characters cost a frame what a short note does."""
+    if len(text) <= LONG_TEXT:
+        wrapped(text)
+        return
+    line_height = imgui.get_text_line_height_with_spacing()
+    # A scrollbar from the start: the width, and so the wrapping, does not change when it appears.
+    imgui.begin_child(box_id, imgui.ImVec2(0.0, BOX_LINES * line_height + 2 * imgui.get_style().window_padding.y),
+                      imgui.ChildFlags_.borders, imgui.WindowFlags_.always_vertical_scrollbar)
+    key = (text, round(max(imgui.get_content_region_avail().x, hello_imgui.em_size(2.0))), imgui.get_font_size())
+    reading = _READING.get(key)
+    if reading is None:
+        if len(_READING) >= _READING_MAX:
+            _READING.clear()
+        reading = _READING[key] = _Reading(text, key[1])
+    clipper = imgui.ListClipper()
+    clipper.begin(reading.count(), line_height)
+    while clipper.step():
+        for line in reading.up_to(clipper.display_end)[clipper.display_start:clipper.display_end]:
+            imgui.text_unformatted(line)
+    imgui.end_child()
+
+
+def glimpse(text: str, width: float, count: int) -> list[str]:
+    """The first `count` lines of `text` wrapped to `width` in the current font, the last one ending in "…"
+    where more follows: a preview (a tooltip) that costs as much for 500,000 characters as for 500."""
+    def measure(line: str) -> float:
+        return imgui.calc_text_size(line).x
+
+    lines = list(itertools.islice(iter_lines(text, width, measure), count + 1))
+    if len(lines) > count:
+        last = lines[count - 1].rstrip()
+        while last and measure(last + "…") > width:
+            last = last[:-1]
+        lines[count - 1:] = [last + "…"]
+    return lines
+
+
+def shortened(text: str, limit: int) -> str:
+    """`text`, or its first `limit` characters and "…" where it is longer: a glimpse of a preset's words
+    where a long text has no room to scroll (a tooltip, a menu item)."""
+    return text if len(text) <= limit else text[:limit].rstrip() + "…"
 
 
 def in_dock_space() -> bool:

@@ -14,6 +14,7 @@ from app.core import actions
 from app.core.files import one_line
 from app.core.i18n import LANGUAGES, lesson_text, tr_id
 from app.ui import commands, window
+from app.ui.layout import NAME_GLIMPSE, shortened
 from app.ui.views import figure_modes
 from app.ui.views.browser import PresetBrowser, group_title, preset_sources
 
@@ -70,7 +71,7 @@ def presets_menu(app: LightingLab) -> None:
                 continue
             for path in paths:
                 entry = browser.entries.get(path)
-                label = lesson_text(entry.name) if entry is not None else path.stem
+                label = shortened(lesson_text(entry.name), NAME_GLIMPSE) if entry is not None else path.stem
                 if imgui.menu_item(f"{label}###{path}", "", False)[0]:
                     actions.open_guarded(app.state, path, source.shipped)
             if group:

@@ -18,6 +18,7 @@ from app.core.model import Scene
 from app.core.resources import presets_dir
 from app.core.state import LabState
 from app.gpu.renderer import Renderer, RenderTarget
+from app.ui.layout import NAME_GLIMPSE, glimpse, shortened
 from app.ui.warmup import ShaderWarmup
 
 THUMBNAIL_EM = (8.0, 6.0)  # width, height of a thumbnail, in em
@@ -92,6 +93,12 @@ def group_title(relative: str) -> str:
 def ordered(groups: dict[str, list[Path]]) -> dict[str, list[Path]]:
     """The groups in the order the browser shows them: the lessons first, then by sub-folder."""
     return dict(sorted(groups.items(), key=lambda item: (item[0] != "lessons", item[0])))
+
+
+def tooltip_lines() -> int:
+    """How many lines of a preset's notes its tooltip shows: what fills three quarters of the window's
+    height, so that no tooltip is taller than the screen (a long note ends in "…" there)."""
+    return max(3, int(0.75 * imgui.get_io().display_size.y / imgui.get_text_line_height_with_spacing()) - 3)
 
 
 class PresetBrowser:
@@ -273,13 +280,13 @@ class PresetBrowser:
                     imgui.ImTextureRef(entry.thumbnail.texture_id), imgui.ImVec2(low.x + inset, low.y + inset),
                     imgui.ImVec2(high.x - inset, high.y - inset), imgui.ImVec2(0, 1), imgui.ImVec2(1, 0))
             if imgui.begin_item_tooltip():
-                imgui.push_text_wrap_pos(28 * em)
-                imgui.text(lesson_text(entry.name))
-                imgui.text_disabled(entry.error or lesson_text(entry.notes) or path.name)
-                imgui.pop_text_wrap_pos()
+                for line in glimpse(lesson_text(entry.name), 28 * em, 3):
+                    imgui.text_unformatted(line)
+                for line in glimpse(entry.error or lesson_text(entry.notes) or path.name, 28 * em, tooltip_lines()):
+                    imgui.text_disabled(line)
                 imgui.end_tooltip()
             imgui.push_text_wrap_pos(imgui.get_cursor_pos_x() + THUMBNAIL_EM[0] * em)
-            imgui.text_wrapped(lesson_text(entry.name))
+            imgui.text_wrapped(shortened(lesson_text(entry.name), NAME_GLIMPSE))
             imgui.pop_text_wrap_pos()
             if clicked:
                 actions.open_guarded(state, path, source.shipped)

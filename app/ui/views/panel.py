@@ -47,11 +47,14 @@ from app.core.state import LabState, Lens
 from app.core.term_switches import TermSwitchState
 from app.ui import theme
 from app.ui.layout import (
+    NAME_GLIMPSE,
     Fields,
     checkbox,
     heading,
     help_marker,
+    long_text,
     same_line_if_fits,
+    shortened,
     swatch_button,
     widget_label,
     wrapped,
@@ -588,11 +591,11 @@ class PanelView:
             return
         scene = state.scene
         if scene.notes:  # the lesson's notes, in full contrast for a projector; folds away when known
-            title = (lesson_text(scene.name) or _("Notes")) + "###scene notes"
+            title = (shortened(lesson_text(scene.name), NAME_GLIMPSE) or _("Notes")) + "###scene notes"
             if imgui.collapsing_header(title, imgui.TreeNodeFlags_.default_open):
-                wrapped(lesson_text(scene.notes))
+                long_text(lesson_text(scene.notes), "scene notes")
         elif scene.name:
-            wrapped(lesson_text(scene.name))
+            long_text(lesson_text(scene.name), "scene name")
         draw_panel(scene, self.ui, state.switches, state.lens)
 
     def release(self) -> None:
