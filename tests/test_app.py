@@ -266,6 +266,85 @@ def test_a_second_signal_saves_the_session_and_forces_the_exit(tmp_path) -> None
     assert session_scene(home).material.front.shininess == 42.0  # committed and saved
 
 
+def test_a_session_with_500000_characters_of_notes_opens_again(tmp_path) -> None:
+    """The session keeps the scene, notes and all: such a preset froze every start after it until session.json
+    was deleted. Now `lighting-lab PRESET` and then a plain start draw the notes in the Lighting view, and a
+    signal ends each between two frames, as quit does (a frame that does not end makes the status 128 + 15)."""
+    import signal
+
+    from tests.conftest import hostile_preset, pasted_text
+
+    pasted = hostile_preset(tmp_path / "pasted.json", notes=pasted_text())
+    for start in (pasted, None):
+        process, pid, drawn = start_watched_app(tmp_path, start, "")
+        try:
+            assert drawn, "the Lighting view did not draw within a minute:\n" + stopped_output(process)
+            os.kill(pid, signal.SIGTERM)
+            _, stderr = process.communicate(timeout=60)
+            assert process.returncode == 0, stderr.decode()[-2000:]
+        finally:
+            stop(process)
+        assert session_scene(tmp_path / "home").notes == pasted_text()
+
+
+def start_watched_app(tmp_path: Path, preset: Path | None, then: str) -> tuple[subprocess.Popen[bytes], int, bool]:
+    """The app started as `lighting-lab [PRESET]` runs it (host.run_app), its Lighting view's gui watched: once
+    it has drawn, a file says so, and `then` (Python, indented for the gui's body) runs. Returns (the process,
+    the app's pid, whether the view drew within a minute)."""
+    import time
+
+    pid_file, drawn = tmp_path / "app.pid", tmp_path / "drawn"
+    pid_file.unlink(missing_ok=True)
+    drawn.unlink(missing_ok=True)
+    launch = ("import os, sys, time\n"
+              f"open({str(pid_file)!r}, 'w').write(str(os.getpid()))\n"
+              "from app.ui.views import panel\n"
+              "gui = panel.PanelView.gui\n"
+              "def watched(self, state):\n"
+              "    gui(self, state)\n"
+              f"    open({str(drawn)!r}, 'w').close()\n"
+              f"{then}\n"
+              "panel.PanelView.gui = watched\n"
+              "from app.ui.host import run_app\n"
+              f"sys.exit(run_app({str(preset) if preset else None!r}))\n")
+    command = [sys.executable, "-c", launch]
+    env = dict(os.environ, LIGHTING_LAB_HOME=str(tmp_path / "home"))
+    if not env.get("DISPLAY"):
+        command = ["xvfb-run", "-a", "-s", XVFB_SCREEN, *command]
+    process = subprocess.Popen(command, cwd=REPO, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                               start_new_session=True)
+    deadline = time.monotonic() + 60  # a hang guard
+    while time.monotonic() < deadline and process.poll() is None and not drawn.exists():
+        time.sleep(0.2)
+    return process, int(pid_file.read_text()) if pid_file.exists() else 0, drawn.exists()
+
+
+def stopped_output(process: subprocess.Popen[bytes]) -> str:
+    """What a process started by start_watched_app wrote to stderr, the process ended first (it may be frozen)."""
+    stop(process)
+    return process.communicate(timeout=30)[1].decode()[-2000:]
+
+
+def test_one_signal_ends_the_app_while_its_first_frame_does_not_come(tmp_path) -> None:
+    """A frame that does not end (long notes froze the first one): the runner leaves only between frames, yet
+    one SIGTERM ends the app, the session saved. The frozen frame here is the Lighting view's gui asleep."""
+    import signal
+
+    from app.core import presets
+
+    lesson = REPO / "presets" / "lessons" / "12-directional-spot.json"
+    process, pid, drawn = start_watched_app(tmp_path, lesson, "    time.sleep(3600)")
+    try:
+        assert drawn, "the Lighting view did not draw within a minute:\n" + stopped_output(process)
+        os.kill(pid, signal.SIGTERM)
+        _, stderr = process.communicate(timeout=90)  # a hang guard: it ends about STUCK_FRAME_SECONDS later
+        assert process.returncode == 128 + signal.SIGTERM, stderr.decode()[-2000:]
+        assert "Traceback" not in stderr.decode()
+        assert session_scene(tmp_path / "home") == presets.load(lesson)
+    finally:
+        stop(process)
+
+
 def test_the_idle_app_draws_nothing_yet_a_key_wakes_it_at_once(tmp_path) -> None:
     """A true idle (no frame while nothing happens) must not cost responsiveness: a key pressed after the app
     went idle still acts within a moment (here: 4 switches diffuse off, which the autosave records)."""

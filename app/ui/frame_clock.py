@@ -32,6 +32,12 @@ class FrameClock:
         """A frame begins (hello_imgui's pre_new_frame: after the wait for events)."""
         self._start, self.scene, self.idle_work = time.perf_counter(), 0.0, 0.0
 
+    def running(self) -> float:
+        """How long the frame in progress has taken so far, in seconds; 0 between frames. Read from any thread
+        (the host's signal handling asks it while the GUI thread may be stuck in a frame)."""
+        start = self._start
+        return 0.0 if start is None else time.perf_counter() - start
+
     def built(self) -> None:
         """Every view has built its UI (before_imgui_render)."""
         self._built = time.perf_counter()

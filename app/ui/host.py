@@ -11,6 +11,7 @@ import datetime
 import os
 import signal
 import sys
+import threading
 import time
 from collections.abc import Callable
 from pathlib import Path
@@ -38,6 +39,9 @@ from app.ui.warmup import ShaderWarmup
 ADD_ONS = immapp.AddOnsParams(with_implot=True)  # ImPlot, for the views that plot the equation's curves
 IDLE_FPS = 1 / 600  # with no input, a frame every 10 minutes: the app waits for events and uses no CPU
 SIGNALS = tuple(getattr(signal, name) for name in ("SIGINT", "SIGTERM", "SIGHUP") if hasattr(signal, name))
+# After a signal, a frame that has run this long is not going to end: the app is ended without it (the first
+# frame on llvmpipe under load takes a few seconds; a frozen one never ends).
+STUCK_FRAME_SECONDS = 10.0
 
 
 class LightingLab:
@@ -70,6 +74,7 @@ class LightingLab:
         self.window_flags: dict[str, int] = {}  # a view's title → its window flags but the background's
         self.presenting = False  # the docked views are hidden: the full-window 3D view is the only window
         self.side_view_shown: str | None = None  # the side's view whose tab was in front last (its gui ran)
+        self.leaving = False  # the runner has left its frames (before_exit)
 
     def call_soon(self, function: Callable[[], object]) -> None:
         """Run `function` at the start of the next frame, on the GUI thread (where GL may be used): for
@@ -79,7 +84,8 @@ class LightingLab:
     def handle_signals(self) -> None:
         """SIGINT (Ctrl+C), SIGTERM and SIGHUP end the app as File > Quit does, with no question (nobody may
         be there to answer, and the session keeps unsaved changes): the edit in progress is committed, the
-        session and the layout are saved. A second signal before that is done forces the exit."""
+        session and the layout are saved. A second signal before that is done forces the exit, and so does
+        the first one when a frame does not end (STUCK_FRAME_SECONDS): the session is saved, not the layout."""
         def on_signal(signum: int, _frame: object) -> None:
             if self.waker is None:  # once the window is up, the Waker's thread handles signals
                 self.close_for_signal(signum)
@@ -88,15 +94,30 @@ class LightingLab:
             signal.signal(signum, on_signal)
 
     def close_for_signal(self, signum: int) -> None:
-        if self.state.exit_requested:  # asked twice: save what can be saved, then go now
-            self.state.document.commit_edit()
-            self.state.document.save_session()
-            os._exit(128 + signum)
+        if self.state.exit_requested:  # asked twice
+            self._exit_now(signum)
         self.state.quit_confirmed = True
         self.state.exit_requested = True
         self.state.status = f"Closing ({signal.Signals(signum).name})…"
         if self.params is not None:
             self.params.app_shall_exit = True
+        threading.Thread(target=self._exit_if_stuck, args=(signum,), name="lighting-lab exit", daemon=True).start()
+
+    def _exit_if_stuck(self, signum: int) -> None:
+        """Until the runner is leaving: end the app if the frame in progress has run past STUCK_FRAME_SECONDS,
+        since the runner only leaves between frames (a frozen first frame kept one Ctrl+C from ending it)."""
+        while not self.leaving:
+            if self.clock.running() > STUCK_FRAME_SECONDS:
+                self._exit_now(signum)
+            time.sleep(0.25)
+
+    def _exit_now(self, signum: int) -> None:
+        """Save what can be saved (the edit in progress, the session), then end the process at once."""
+        try:
+            self.state.document.commit_edit()
+            self.state.document.save_session()
+        finally:
+            os._exit(128 + signum)
 
     @property
     def language(self) -> str:
@@ -253,6 +274,7 @@ class LightingLab:
         return self.state.document.autosave_error is not None or (bool(seen) and seen != self.folders_seen)
 
     def before_exit(self) -> None:
+        self.leaving = True
         self.state.show_panel = True
         self._follow_presenting()  # the docked views back before the layout is saved
         if self.waker is not None:
