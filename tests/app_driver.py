@@ -7,6 +7,7 @@ It writes OUT/result.json ({"checks": [...], "failures": [...]}) and screenshots
 
 from __future__ import annotations
 
+import itertools
 import json
 import os
 import re
@@ -1813,6 +1814,9 @@ def scenario_hostile_text(ctx: Context, app: LightingLab, out: Path, checks: Che
         settle(ctx, 6)
         checks.check(ctx.item_exists(SHININESS) and app.state.scene.name == note,
                      "its frames come, with the sliders in the panel")
+        ctx.window_focus("//###Code")  # the name in the C code's comment: the code does not wrap, it scrolls
+        settle(ctx, 6)
+        checks.check(app.side_view_shown == "Code", "the Code view draws it")
 
         checks.check(bool(on_gui_thread(ctx, app, lambda: actions.add_preset_folder(app.state, folder))),
                      "the folder of such presets is added to the browser")
@@ -1832,6 +1836,46 @@ def scenario_hostile_text(ctx: Context, app: LightingLab, out: Path, checks: Che
         testing.capture(ctx, str(out / "app-hostile-browser.png"))
     finally:
         recorder.uninstall()
+
+
+def split_gl_names(recorder) -> list[tuple[str, str]]:
+    """Lines drawn one after the other in a window (text_unformatted: the layout's wrapped lines) where a GL
+    name goes on from one to the next: (the end of the first, the start of the second)."""
+    splits = []
+    for first, second in itertools.pairwise(recorder.drawn):
+        if first.function != "text_unformatted" or second.function != "text_unformatted":
+            continue
+        if (first.frame, first.window) != (second.frame, second.window):
+            continue
+        tail, head = re.search(r"[A-Z0-9_]*$", first.text).group(), re.match(r"[A-Z0-9_]*", second.text).group()
+        if tail and head and (tail + head).startswith("GL_"):
+            splits.append((tail, head))
+    return splits
+
+
+def scenario_gl_names(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> None:
+    """At 2× on 1280×720 the Lighting view's labels wrap: a GL name that has to break does so after an "_"
+    ("GL_LIGHT_MODEL_LOCAL_" / "VIEWER"), never inside a part of it ("…_VIE" / "WER")."""
+    from tests import drawn_strings
+
+    recorder = drawn_strings.Recorder()
+    recorder.install()
+    try:
+        checks.check(recorder.probe(), "wrapping imgui's functions sees the app's calls")
+        ctx.window_focus("//###Lighting")
+        set_look(ctx, app, 2.0, False)
+        with drawn_strings.recording(recorder):
+            settle(ctx, 3)
+    finally:
+        recorder.uninstall()
+    splits = split_gl_names(recorder)
+    checks.check(any(tail == "GL_LIGHT_MODEL_LOCAL_" for tail, _head in splits),
+                 f"at 2× GL_LIGHT_MODEL_LOCAL_VIEWER breaks after its last \"_\": {sorted(set(splits))}")
+    inside = sorted({(tail, head) for tail, head in splits if not tail.endswith("_")})
+    checks.check(not inside, f"no GL name breaks inside a part of it: {inside}")
+    ctx.scroll_to_item_y("//###Lighting/**/" + widget_label("light_model.local_viewer", "model"))
+    settle(ctx, 3)
+    testing.capture(ctx, str(out / "app-gl-names-2x.png"))
 
 
 KEEPS_LAYOUT = {"quit_presenting", "after_presenting"}  # scenarios with the layout file (imgui-layout.ini) on
@@ -1859,6 +1903,7 @@ SCENARIOS: dict[str, Callable[[Context, LightingLab, Path, Checks], None]] = {
     "quit_presenting": scenario_quit_presenting,
     "after_presenting": scenario_after_presenting,
     "hostile_text": scenario_hostile_text,
+    "gl_names": scenario_gl_names,
 }
 
 

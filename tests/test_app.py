@@ -166,6 +166,12 @@ def test_a_preset_with_500000_characters_of_notes_opens_and_scrolls(tmp_path) ->
     assert (tmp_path / "app-hostile-notes.png").exists()
 
 
+def test_at_2x_a_gl_name_breaks_after_an_underscore(tmp_path) -> None:
+    outcome = run_scenario("gl_names", tmp_path / "home", tmp_path)
+    assert len(outcome["checks"]) >= 3
+    assert (tmp_path / "app-gl-names-2x.png").exists()
+
+
 def start_app(tmp_path: Path, lesson: Path) -> tuple[subprocess.Popen[bytes], Path, int]:
     """`lighting-lab LESSON` as a user starts it (immapp.run, no test engine), under Xvfb if there is no
     display, with its own config folder; returns once it is up and idle: (process, home, the app's pid)."""

@@ -18,7 +18,7 @@ from app.core import presets
 from app.core.camera import view_matrix
 from app.core.lighting import evaluate
 from app.core.model import opengl_defaults
-from tests.conftest import PRESETS, REPO
+from tests.conftest import PRESETS, REPO, hostile_preset, pasted_text
 
 
 def lighting_lab(*args: str, env: dict[str, str] | None = None, cwd: Path = REPO,
@@ -63,6 +63,25 @@ def test_render_writes_an_rgb_png_of_the_lit_colours(tmp_path) -> None:
     # A directional light on a flat plane with an infinite viewer gives one colour: cos 45° · 0.8 + 0.04.
     assert expected == pytest.approx([0.04 + 0.8 * np.sqrt(0.5)] * 3)
     assert np.abs(pixel - expected).max() <= 1 / 255  # no gamma step
+
+
+@pytest.mark.gl
+@pytest.mark.parametrize("view", [[], ["--view", "decomposition"], ["--view", "compare", "--against", "{plain}"]],
+                         ids=["picture", "decomposition", "compare"])
+def test_render_draws_a_preset_with_500000_characters_of_words_as_without_them(tmp_path, view) -> None:
+    """A pasted base64 string of 500,000 characters as the notes and the name: `render` writes the very
+    picture or figure of the same preset without them (it draws no preset's words), in no more time than a
+    hang guard allows (lighting_lab's timeout)."""
+    plain = hostile_preset(tmp_path / "plain.json")
+    pasted = hostile_preset(tmp_path / "pasted.json", name=pasted_text(), notes=pasted_text())
+    pictures = []
+    for preset in (plain, pasted):
+        out = tmp_path / f"{preset.stem}.png"
+        args = [arg.format(plain=plain) for arg in view]
+        result = lighting_lab("render", str(preset), "-o", str(out), "--size", "64x48", *args)
+        assert result.returncode == 0, result.stderr
+        pictures.append(np.array(Image.open(out)))
+    assert np.array_equal(*pictures)
 
 
 BAD_INPUT = [
