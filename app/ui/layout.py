@@ -149,14 +149,15 @@ _READING_MAX = 8
 
 def long_text(text: str, box_id: str) -> None:
     """Text wrapped as `wrapped` does; one over LONG_TEXT characters (a pasted URL or base64 string in a
-    preset's notes) scrolls in a box BOX_LINES lines high, where only the lines in sight are wrapped and
-    drawn: 500,000 characters cost a frame what a short note does."""
+    preset's notes) scrolls in a box BOX_LINES lines high (half the view's height at most), where only the
+    lines in sight are wrapped and drawn: 500,000 characters cost a frame what a short note does."""
     if len(text) <= LONG_TEXT:
         wrapped(text)
         return
     line_height = imgui.get_text_line_height_with_spacing()
+    lines = min(BOX_LINES, max(4, int(0.5 * imgui.get_window_height() / line_height)))  # the view's half at most
     # A scrollbar from the start: the width, and so the wrapping, does not change when it appears.
-    imgui.begin_child(box_id, imgui.ImVec2(0.0, BOX_LINES * line_height + 2 * imgui.get_style().window_padding.y),
+    imgui.begin_child(box_id, imgui.ImVec2(0.0, lines * line_height + 2 * imgui.get_style().window_padding.y),
                       imgui.ChildFlags_.borders, imgui.WindowFlags_.always_vertical_scrollbar)
     key = (text, round(max(imgui.get_content_region_avail().x, hello_imgui.em_size(2.0))), imgui.get_font_size())
     reading = _READING.get(key)
