@@ -34,6 +34,7 @@ def test_a_gl_name_wider_than_the_line_breaks_after_an_underscore() -> None:
     # at 2× in the panel: not "GL_LIGHT_MODEL_LOCAL_VIE" / "WER"
     assert wrap_lines("GL_LIGHT_MODEL_LOCAL_VIEWER", 240, width_of) == ["GL_LIGHT_MODEL_LOCAL_", "VIEWER"]
     assert wrap_lines("on: GL_LIGHT_MODEL_LOCAL_VIEWER", 240, width_of) == ["on:", "GL_LIGHT_MODEL_LOCAL_", "VIEWER"]
+    assert wrap_lines("GL_LIGHTMODEL_LOCALVIEWER", 100, width_of) == ["GL_", "LIGHTMODEL", "_LOCALVIEW", "ER"]
     # a subscript's "_" is not a GL name's: "VP_" / "pli" would part a symbol from its index as much as a cut does
     assert wrap_lines("att_i·spot_i·(n⊙VP_pli)", 100, width_of) == ["att_i·spot", "_i·(n⊙VP_p", "li)"]
 
@@ -59,7 +60,7 @@ def test_a_500000_character_word_is_wrapped_in_time_and_whole() -> None:
     assert all(width_of(line) == 600 for line in lines[1:-1])  # every cut as late as the line allows
 
 
-@given(st.text(alphabet="ab ĥ⊙_\n", max_size=80), st.integers(min_value=10, max_value=300))
+@given(st.text(alphabet="aB ĥ⊙_\n", max_size=80), st.integers(min_value=10, max_value=300))
 def test_no_line_is_wider_than_the_room_and_nothing_is_lost(text: str, room: int) -> None:
     lines = wrap_lines(text, room, width_of)
     assert all(width_of(line) <= room for line in lines)

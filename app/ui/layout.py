@@ -63,8 +63,8 @@ def _cut_word(word: str, width: float, measure: Callable[[str], float]) -> Gener
         if start + fitting >= len(word):
             return word[start:]
         guess = fitting  # the next piece is most likely as long: two measures find it
-        breaks = [match.end() for match in _GL_NAME_BREAK.finditer(word, start, start + fitting)]
-        end = breaks[-1] if breaks else start + fitting
+        breaks = [match.end() for match in _GL_NAME_BREAK.finditer(word, start + 1, start + fitting)]
+        end = breaks[-1] if breaks else start + fitting  # (an "_" that begins the piece is no place to end it)
         yield word[start:end]
         start = end
 
