@@ -1808,6 +1808,16 @@ def scenario_hostile_text(ctx: Context, app: LightingLab, out: Path, checks: Che
         testing.capture(ctx, str(out / "app-hostile-notes-end.png"))
         checks.check(ctx.item_exists(SHININESS), "the sliders are still in the panel")  # (this scrolls to them)
 
+        lined = hostile_preset(folder / "lined.json", name="lined", notes="x\n" * 5000)  # 10,000 characters
+        checks.check(bool(on_gui_thread(ctx, app, lambda: actions.open_preset(app.state, lined))),
+                     "a preset whose notes are 5,000 short lines opens")
+        ctx.scroll_to_top("//###Lighting")
+        recorder.drawn.clear()
+        with drawn_strings.recording(recorder):
+            settle(ctx, 4)
+        shown = notes_box_lines(recorder, max(d.frame for d in recorder.drawn))
+        checks.check(0 < len(shown) <= BOX_LINES + 2, f"they scroll in the box too: {len(shown)} lines drawn")
+
         named = hostile_preset(folder / "named.json", name=note, notes="")
         checks.check(bool(on_gui_thread(ctx, app, lambda: actions.open_preset(app.state, named))),
                      "a preset with a name of 500,000 characters opens")

@@ -21,7 +21,8 @@ from app.ui import theme
 FLT_MIN = 1.175494e-38  # ImGui's "-FLT_MIN item width": as wide as the space left
 _WRAPPED: dict[tuple[str, float, float], list[str]] = {}  # (text, width, font size) -> lines, for the frames to come
 _WRAPPED_MAX = 512
-LONG_TEXT = 20_000  # characters: a text this long (a shipped lesson's notes have under 2,000) scrolls in a box
+LONG_TEXT = 20_000  # characters: a text this long (a shipped lesson's notes have under 2,000) scrolls in a box,
+LONG_LINES = 400  # and so does one of this many lines
 BOX_LINES = 16  # the box's height, in lines
 NAME_GLIMPSE = 120  # characters of a preset's name on one line: a menu item, a heading, under a thumbnail
 
@@ -149,9 +150,10 @@ _READING_MAX = 8
 
 def long_text(text: str, box_id: str) -> None:
     """Text wrapped as `wrapped` does; one over LONG_TEXT characters (a pasted URL or base64 string in a
-    preset's notes) scrolls in a box BOX_LINES lines high (half the view's height at most), where only the
-    lines in sight are wrapped and drawn: 500,000 characters cost a frame what a short note does."""
-    if len(text) <= LONG_TEXT:
+    preset's notes) or LONG_LINES lines scrolls in a box BOX_LINES lines high (half the view's height at
+    most), where only the lines in sight are wrapped and drawn: 500,000 characters cost a frame what a short
+    note does."""
+    if len(text) <= LONG_TEXT and text.count("\n") < LONG_LINES:
         wrapped(text)
         return
     line_height = imgui.get_text_line_height_with_spacing()
