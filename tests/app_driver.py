@@ -1753,13 +1753,13 @@ def notes_box_lines(recorder, frame: int) -> list[str]:
             and "/scene notes_" in d.window]
 
 
-def scroll_notes_box(app: LightingLab, to_end: bool) -> None:
-    """Scroll the box of long notes (a child window of the Lighting view) to its end or its start."""
+def scroll_notes_box_to_end() -> None:
+    """Scroll the box of long notes (a child window of the Lighting view) to its end (on the GUI thread)."""
     context = imgui.get_current_context()
     for n in range(context.windows.size()):
         window = context.windows[n]
         if "/scene notes_" in window.name:
-            imgui.internal.set_scroll_y(window, 1e9 if to_end else 0.0)
+            imgui.internal.set_scroll_y(window, 1e9)
 
 
 def scenario_hostile_text(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> None:
@@ -1793,13 +1793,13 @@ def scenario_hostile_text(ctx: Context, app: LightingLab, out: Path, checks: Che
                      f"the box draws the notes' first lines only: {len(shown)} lines")
         lighting = imgui.internal.find_window_by_name("###Lighting")
         em = hello_imgui.em_size()
-        checks.check(lighting.content_size.y < 200 * em,
-                     f"the panel is as tall as without the notes: {lighting.content_size.y / em:.0f} em")
+        checks.check(lighting.content_size.y < 200 * em,  # (8,000 lines of notes would make it over 10,000 em)
+                     f"the panel holds the notes in a box: it is {lighting.content_size.y / em:.0f} em tall")
         testing.capture(ctx, str(out / "app-hostile-notes.png"))
 
         recorder.drawn.clear()
         for _scroll in range(2):  # the count of lines is an estimate until the end has been wrapped
-            app.call_soon(lambda: scroll_notes_box(app, to_end=True))
+            app.call_soon(scroll_notes_box_to_end)
             with drawn_strings.recording(recorder):
                 settle(ctx, 4)
         shown = notes_box_lines(recorder, max(d.frame for d in recorder.drawn))
