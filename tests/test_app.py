@@ -331,9 +331,10 @@ def stopped_output(process: subprocess.Popen[bytes]) -> str:
     return process.communicate(timeout=30)[1].decode()[-2000:]
 
 
-def test_one_signal_ends_the_app_while_its_first_frame_does_not_come(tmp_path) -> None:
+@pytest.mark.parametrize("signal_name", ["SIGINT", "SIGTERM"])
+def test_one_signal_ends_the_app_while_its_first_frame_does_not_come(tmp_path, signal_name) -> None:
     """A frame that does not end (long notes froze the first one): the runner leaves only between frames, yet
-    one SIGTERM ends the app, the session saved. The frozen frame here is the Lighting view's gui asleep."""
+    one Ctrl+C or SIGTERM ends the app, the session saved. The frozen frame is the Lighting view's gui asleep."""
     import signal
 
     from app.core import presets
@@ -342,9 +343,9 @@ def test_one_signal_ends_the_app_while_its_first_frame_does_not_come(tmp_path) -
     process, pid, drawn = start_watched_app(tmp_path, lesson, "    time.sleep(3600)")
     try:
         assert drawn, "the Lighting view did not draw within a minute:\n" + stopped_output(process)
-        os.kill(pid, signal.SIGTERM)
+        os.kill(pid, getattr(signal, signal_name))
         _, stderr = process.communicate(timeout=90)  # a hang guard: it ends about STUCK_FRAME_SECONDS later
-        assert process.returncode == 128 + signal.SIGTERM, stderr.decode()[-2000:]
+        assert process.returncode == 128 + getattr(signal, signal_name), stderr.decode()[-2000:]
         assert "Traceback" not in stderr.decode()
         assert session_scene(tmp_path / "home") == presets.load(lesson)
     finally:
