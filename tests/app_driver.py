@@ -7,6 +7,7 @@ It writes OUT/result.json ({"checks": [...], "failures": [...]}) and screenshots
 
 from __future__ import annotations
 
+import itertools
 import json
 import os
 import re
@@ -2258,6 +2259,147 @@ def scenario_view_keys(ctx: Context, app: LightingLab, out: Path, checks: Checks
     checks.check(app.state.views.picture == "normal", "then Esc again: the lit picture")
 
 
+def notes_box_lines(recorder, frame: int) -> list[str]:
+    """The lines the Lighting view's box of long notes drew in frame `frame` (tests/drawn_strings.py)."""
+    return [d.text for d in recorder.drawn if d.frame == frame and d.function == "text_unformatted"
+            and "/scene notes_" in d.window]
+
+
+def scroll_notes_box_to_end() -> None:
+    """Scroll the box of long notes (a child window of the Lighting view) to its end (on the GUI thread)."""
+    context = imgui.get_current_context()
+    for n in range(context.windows.size()):
+        window = context.windows[n]
+        if "/scene notes_" in window.name:
+            imgui.internal.set_scroll_y(window, 1e9)
+
+
+def scenario_hostile_text(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> None:
+    """A preset whose notes are 500,000 characters without a space (a pasted base64 image): it opens, frames
+    keep coming, the notes scroll in a box of their own from their first line to their last, and the panel's
+    sliders stay in reach; the same for such a name, and for the note in the preset browser's tooltip."""
+    from app.ui.layout import BOX_LINES
+    from app.ui.views.browser import tooltip_lines
+    from tests import drawn_strings
+    from tests.conftest import hostile_preset, pasted_text
+
+    note = pasted_text()
+    folder = out / "pasted"
+    folder.mkdir()
+    pasted = hostile_preset(folder / "pasted.json", name="pasted", notes=note)
+    recorder = drawn_strings.Recorder()
+    recorder.install()
+    try:
+        checks.check(recorder.probe(), "wrapping imgui's functions sees the app's calls")
+        ctx.window_focus("//###Lighting")
+        start = time.perf_counter()
+        checks.check(bool(on_gui_thread(ctx, app, lambda: actions.open_preset(app.state, pasted))),
+                     "the preset with 500,000 characters of notes opens")
+        with drawn_strings.recording(recorder):
+            settle(ctx, 6)
+        seconds = time.perf_counter() - start
+        checks.check(seconds < 60.0, f"its first frames came ({seconds:.2f} s; a hang guard)")
+        checks.check(app.state.scene.notes == note, "the notes are the file's, whole")
+        shown = notes_box_lines(recorder, max(d.frame for d in recorder.drawn))
+        checks.check(0 < len(shown) <= BOX_LINES + 2 and note.startswith("".join(shown)),
+                     f"the box draws the notes' first lines only: {len(shown)} lines")
+        lighting = imgui.internal.find_window_by_name("###Lighting")
+        em = hello_imgui.em_size()
+        checks.check(lighting.content_size.y < 200 * em,  # (8,000 lines of notes would make it over 10,000 em)
+                     f"the panel holds the notes in a box: it is {lighting.content_size.y / em:.0f} em tall")
+        testing.capture(ctx, str(out / "app-hostile-notes.png"))
+
+        recorder.drawn.clear()
+        for _scroll in range(2):  # the count of lines is an estimate until the end has been wrapped
+            app.call_soon(scroll_notes_box_to_end)
+            with drawn_strings.recording(recorder):
+                settle(ctx, 4)
+        shown = notes_box_lines(recorder, max(d.frame for d in recorder.drawn))
+        checks.check(bool(shown) and shown[-1].endswith("END") and note.endswith("".join(shown)),
+                     f"scrolled to its end, the box draws the notes' last lines: {shown[-1:]}")
+        testing.capture(ctx, str(out / "app-hostile-notes-end.png"))
+        checks.check(ctx.item_exists(SHININESS), "the sliders are still in the panel")  # (this scrolls to them)
+
+        lined = hostile_preset(folder / "lined.json", name="lined", notes="x\n" * 5000)  # 10,000 characters
+        checks.check(bool(on_gui_thread(ctx, app, lambda: actions.open_preset(app.state, lined))),
+                     "a preset whose notes are 5,000 short lines opens")
+        ctx.scroll_to_top("//###Lighting")
+        recorder.drawn.clear()
+        with drawn_strings.recording(recorder):
+            settle(ctx, 4)
+        shown = notes_box_lines(recorder, max(d.frame for d in recorder.drawn))
+        checks.check(0 < len(shown) <= BOX_LINES + 2, f"they scroll in the box too: {len(shown)} lines drawn")
+
+        named = hostile_preset(folder / "named.json", name=note, notes="")
+        checks.check(bool(on_gui_thread(ctx, app, lambda: actions.open_preset(app.state, named))),
+                     "a preset with a name of 500,000 characters opens")
+        settle(ctx, 6)
+        checks.check(ctx.item_exists(SHININESS) and app.state.scene.name == note,
+                     "its frames come, with the sliders in the panel")
+        ctx.window_focus("//###Code")  # the name in the C code's comment: the code does not wrap, it scrolls
+        settle(ctx, 6)
+        checks.check(app.side_view_shown == "Code", "the Code view draws it")
+
+        checks.check(bool(on_gui_thread(ctx, app, lambda: actions.add_preset_folder(app.state, folder))),
+                     "the folder of such presets is added to the browser")
+        ctx.window_focus("//###Presets")
+        wait_for(ctx, lambda: folder.resolve() / "pasted.json" in browser(app).entries, 30.0)
+        ctx.scroll_to_bottom("//###Presets")
+        settle(ctx, 3)
+        recorder.drawn.clear()
+        with drawn_strings.recording(recorder):
+            hover(ctx, ctx.item_info("//**/##pasted").rect_full.get_center())
+        last_frame = max(d.frame for d in recorder.drawn)
+        tooltip = [d.text for d in recorder.drawn
+                   if d.function == "text_disabled" and d.frame == last_frame and "Tooltip" in d.window]
+        lines = on_gui_thread(ctx, app, tooltip_lines)
+        checks.check(len(tooltip) == lines and tooltip[-1].endswith("…") and note.startswith("".join(tooltip)[:-1]),
+                     f"the browser's tooltip shows the notes' first {lines} lines and …: {len(tooltip)}")
+        testing.capture(ctx, str(out / "app-hostile-browser.png"))
+    finally:
+        recorder.uninstall()
+
+
+def split_gl_names(recorder) -> list[tuple[str, str]]:
+    """Lines drawn one after the other in a window (text_unformatted: the layout's wrapped lines) where a GL
+    name goes on from one to the next: (the end of the first, the start of the second)."""
+    splits = []
+    for first, second in itertools.pairwise(recorder.drawn):
+        if first.function != "text_unformatted" or second.function != "text_unformatted":
+            continue
+        if (first.frame, first.window) != (second.frame, second.window):
+            continue
+        tail, head = re.search(r"[A-Z0-9_]*$", first.text).group(), re.match(r"[A-Z0-9_]*", second.text).group()
+        if tail and head and (tail + head).startswith("GL_"):
+            splits.append((tail, head))
+    return splits
+
+
+def scenario_gl_names(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> None:
+    """At 2× on 1280×720 the Lighting view's labels wrap: a GL name that has to break does so after an "_"
+    ("GL_LIGHT_MODEL_LOCAL_" / "VIEWER"), never inside a part of it ("…_VIE" / "WER")."""
+    from tests import drawn_strings
+
+    recorder = drawn_strings.Recorder()
+    recorder.install()
+    try:
+        checks.check(recorder.probe(), "wrapping imgui's functions sees the app's calls")
+        ctx.window_focus("//###Lighting")
+        set_look(ctx, app, 2.0, False)
+        with drawn_strings.recording(recorder):
+            settle(ctx, 3)
+    finally:
+        recorder.uninstall()
+    splits = split_gl_names(recorder)
+    checks.check(any(tail == "GL_LIGHT_MODEL_LOCAL_" for tail, _head in splits),
+                 f"at 2× GL_LIGHT_MODEL_LOCAL_VIEWER breaks after its last \"_\": {sorted(set(splits))}")
+    inside = sorted({(tail, head) for tail, head in splits if not tail.endswith("_")})
+    checks.check(not inside, f"no GL name breaks inside a part of it: {inside}")
+    ctx.scroll_to_item_y("//###Lighting/**/" + widget_label("light_model.local_viewer", "model"))
+    settle(ctx, 3)
+    testing.capture(ctx, str(out / "app-gl-names-2x.png"))
+
+
 KEEPS_LAYOUT = {"quit_presenting", "after_presenting"}  # scenarios with the layout file (imgui-layout.ini) on
 SCENARIOS: dict[str, Callable[[Context, LightingLab, Path, Checks], None]] = {
     "pseudo_locale": scenario_pseudo_locale,
@@ -2286,6 +2428,8 @@ SCENARIOS: dict[str, Callable[[Context, LightingLab, Path, Checks], None]] = {
     "quit_presenting": scenario_quit_presenting,
     "after_presenting": scenario_after_presenting,
     "view_keys": scenario_view_keys,
+    "hostile_text": scenario_hostile_text,
+    "gl_names": scenario_gl_names,
 }
 
 

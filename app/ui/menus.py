@@ -14,6 +14,7 @@ from app.core.files import one_line
 from app.core.i18n import LANGUAGES, tr_id
 from app.core.state import LabState
 from app.ui import commands, window
+from app.ui.layout import NAME_GLIMPSE, shortened
 from app.ui.shell import Shell
 from app.ui.views import figure_modes
 from app.ui.views.browser import PresetBrowser, group_title, preset_sources
@@ -80,7 +81,7 @@ def presets_menu(state: LabState, shell: Shell) -> None:
             if browser.read_now(paths, MENU_READ_SECONDS, MENU_READS):  # the open menu's presets, named at once
                 hello_imgui.request_refresh()
             for path in paths:
-                if imgui.menu_item(f"{browser.title(path)}###{path}", "", False)[0]:
+                if imgui.menu_item(f"{shortened(browser.title(path), NAME_GLIMPSE)}###{path}", "", False)[0]:
                     actions.open_guarded(state, path, source.shipped)
             if group:
                 imgui.end_menu()
