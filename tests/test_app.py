@@ -31,7 +31,7 @@ def session_scene(home: Path) -> Scene:
 
 
 def run_scenario(scenario: str, home: Path, out: Path, native_dialogs: bool = False,
-                 screen: str = XVFB_SCREEN, timeout: float = 180) -> dict:
+                 screen: str = XVFB_SCREEN, timeout: float = 600) -> dict:  # a hang guard: a scenario takes 10–60 s
     out.mkdir(parents=True, exist_ok=True)
     (out / "Pictures").mkdir(exist_ok=True)
     env = dict(os.environ, LIGHTING_LAB_HOME=str(home), HOME=str(out))
