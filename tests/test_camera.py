@@ -154,6 +154,30 @@ def test_vector_labels_at_a_pin_cover_neither_each_other_nor_an_arrow() -> None:
     assert lone == [(204.0, 93.0)]  # alone: just past its arrow's end
 
 
+def test_vector_labels_at_2x_stay_inside_the_image_and_off_the_legend() -> None:
+    """The README's 1280×720 picture at UI scale 2: two lights' VP, ĥ and the infinite viewer's VP_e at a pin near
+    the top of a small image, the lights' legend in its top-left corner. Every label is whole inside the image,
+    covers neither the legend nor another label, and no arrow."""
+    from app.ui.views.viewport import _crosses, _overlap, place_labels
+
+    image, legend = (16.0, 158.0, 758.0, 488.0), (24.0, 168.0, 494.0, 72.0)
+    pin = (335.0, 340.0)
+    arrows = [(pin, (285.0, 283.0), (26.0, 30.0)),  # n
+              (pin, (352.0, 318.0), (232.0, 30.0)),  # VP_pl0  θ = 38° to n
+              (pin, (348.0, 320.0), (232.0, 30.0)),  # VP_pl1  θ = 45° to n
+              (pin, (340.0, 322.0), (172.0, 30.0)),  # ĥ_0  n·ĥ = 0.79
+              (pin, (342.0, 321.0), (172.0, 30.0)),  # ĥ_1  n·ĥ = 0.75
+              (pin, (335.0, 300.0), (382.0, 30.0))]  # VP_e = (0, 0, 1): viewer at infinity
+    corners = place_labels(arrows, 4.0, image, [legend])
+    rects = [(x, y, size[0], size[1]) for (x, y), (_start, _end, size) in zip(corners, arrows, strict=True)]
+    for k, rect in enumerate(rects):
+        assert not _overlap(rect, legend), (k, rect)
+        assert not any(_overlap(rect, other) for other in rects[:k]), (k, rects)
+        assert not any(_crosses(rect, start, end) for start, end, _size in arrows), (k, rect)
+        assert image[0] <= rect[0] and rect[0] + rect[2] <= image[0] + image[2], (k, rect)
+        assert image[1] <= rect[1] and rect[1] + rect[3] <= image[1] + image[3], (k, rect)
+
+
 def test_a_black_lights_label_is_not_drawn_black_on_the_dark_label_box() -> None:
     from app.ui import theme
 

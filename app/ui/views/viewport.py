@@ -337,7 +337,8 @@ class Viewport:
         sizes = [imgui.calc_text_size(segment.label) for segment, *_rest in drawn]
         arrows = [((start.x, start.y), (end.x, end.y), (size.x, size.y))
                   for (_segment, start, end, _colour), size in zip(drawn, sizes, strict=True)]
-        signs = self.sign_rects if state.lens.show_lights else []
+        # clear of the lights' signs and of their legend (drawn before, in a corner of the image)
+        signs = [*self.sign_rects, *([self.legend_rect] if self.legend_rect else [])] if state.lens.show_lights else []
         corners = place_labels(arrows, 0.3 * em, (origin.x, origin.y, float(self.size[0]), float(self.size[1])), signs)
         self.vector_labels = [(segment.label, (x, y, *size)) for (segment, _s, _e, _c), (x, y), (_a, _b, size)
                               in zip(drawn, corners, arrows, strict=True)]
@@ -575,19 +576,31 @@ def place_labels(arrows: list[tuple[Point, Point, Point]], gap: float, bounds: t
         reach = gap + abs(ux) * width / 2 + abs(uy) * height / 2  # centre past the end: the box clear of it
         step = 1.1 * height
         best: tuple[float, tuple[float, float, float, float]] | None = None
-        for out in range(6):
+        candidates: list[tuple[float, tuple[float, float, float, float]]] = []  # (how far, rect)
+        for out in range(6):  # past the end along the arrow, then a step to either side
             for side in (0, 1, -1, 2, -2):
                 cx = end[0] + ux * (reach + out * step) + vx * side * step
                 cy = end[1] + uy * (reach + out * step) + vy * side * step
-                for rect in ((cx - width / 2, cy - height / 2, width, height),  # past the end
-                             (end[0] - gap - width, cy - height / 2, width, height)):  # left of it, by the edge
-                    inside = (bx <= rect[0] and rect[0] + width <= bx + bw and by <= rect[1]
-                              and rect[1] + height <= by + bh)
-                    conflicts = (sum(_overlap(rect, other) for other in placed)
-                                 + sum(_crosses(rect, a, b) for a, b, _size in arrows))
-                    cost = 100 * conflicts + (0 if inside else 50) + out + abs(side) + (rect[0] < cx - width)
-                    if best is None or cost < best[0]:
-                        best = (cost, rect)
+                far = out + abs(side)
+                candidates.append((far, (cx - width / 2, cy - height / 2, width, height)))
+                candidates.append((far + 1, (end[0] - gap - width, cy - height / 2, width, height)))  # left of it
+        # Then beside the end, a line up or down at a time: where every spot along the arrow covers something or
+        # leaves the image (a small view at 2×, the legend in its corner, labels far wider than the arrows).
+        for lines in range(9):
+            for sign in ((1,) if lines == 0 else (1, -1)):
+                top = end[1] - height / 2 + sign * lines * step
+                for shift, x in enumerate((end[0] + gap, end[0] - gap - width, end[0] + gap + width / 2,
+                                           end[0] - gap - 1.5 * width)):
+                    candidates.append((12 + lines + shift, (x, top, width, height)))
+        for far, rect in sorted(candidates, key=lambda candidate: candidate[0]):
+            if best is not None and best[0] <= far:
+                break  # the nearest spot that covers nothing inside the image: none further out is better
+            inside = bx <= rect[0] and rect[0] + width <= bx + bw and by <= rect[1] and rect[1] + height <= by + bh
+            conflicts = (sum(_overlap(rect, other) for other in placed)
+                         + sum(_crosses(rect, a, b) for a, b, _size in arrows))
+            cost = 100 * conflicts + (0 if inside else 150) + far
+            if best is None or cost < best[0]:
+                best = (cost, rect)
         assert best is not None
         placed.append(best[1])
         corners.append((best[1][0], best[1][1]))
