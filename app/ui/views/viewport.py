@@ -592,13 +592,13 @@ def place_labels(arrows: list[tuple[Point, Point, Point]], gap: float, bounds: t
                 for shift, x in enumerate((end[0] + gap, end[0] - gap - width, end[0] + gap + width / 2,
                                            end[0] - gap - 1.5 * width)):
                     candidates.append((12 + lines + shift, (x, top, width, height)))
-        for far, rect in sorted(candidates, key=lambda candidate: candidate[0]):
-            if best is not None and best[0] <= far:
+        for distance, rect in sorted(candidates, key=lambda candidate: candidate[0]):
+            if best is not None and best[0] <= distance:
                 break  # the nearest spot that covers nothing inside the image: none further out is better
             inside = bx <= rect[0] and rect[0] + width <= bx + bw and by <= rect[1] and rect[1] + height <= by + bh
             conflicts = (sum(_overlap(rect, other) for other in placed)
                          + sum(_crosses(rect, a, b) for a, b, _size in arrows))
-            cost = 100 * conflicts + (0 if inside else 150) + far
+            cost = 100 * conflicts + (0 if inside else 150) + distance
             if best is None or cost < best[0]:
                 best = (cost, rect)
         assert best is not None
