@@ -213,9 +213,11 @@ def test_help_texts_say_which_shading_is_gl_and_what_per_vertex_changes() -> Non
     assert "GL 1.x/2.1 lights the vertices only" in PROBE_NOTE["per_fragment"]
     assert "glShadeModel(GL_FLAT)" in SHADING["flat"] and "§2.14.7" in SHADING["flat"]
     assert "provoking vertex: the last" in SHADING["flat"] and "last vertex" in PROBE_NOTE["flat"]
-    # Separate specular is not "the same picture without texture": per vertex the two modes differ.
+    # Separate specular is not "the same picture without texture": per vertex the two modes differ, inside a
+    # triangle only (tests/test_preset_library.py renders where).
     colour_control = entry("light_model.color_control").meaning
-    assert "Per vertex (what GL draws) they differ" in colour_control
+    assert "Per vertex (what GL draws) they agree at every vertex" in colour_control
+    assert "they differ inside a triangle" in colour_control
     assert "§2.14.6" in colour_control and "§3.9" in colour_control
     # Two-sided off: back faces are dark only when the light is on the viewer's side.
     two_side = entry("light_model.two_side").meaning
