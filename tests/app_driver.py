@@ -247,7 +247,6 @@ def switched_off_factor(ctx: Context, app: LightingLab, out: Path, checks: Check
     """Key 6, then Shift+6, on lesson 8: att_i is switched off, so the picture is the light's colour wherever it
     reaches, one flat colour, and the banner says that the factor is off instead of showing it."""
     from app.core.resources import presets_dir
-    from tests import drawn_strings
 
     lesson = presets_dir() / "lessons" / "08-attenuation.json"
     checks.check(actions.open_preset(app.state, lesson, shipped=True), "the attenuation lesson opened")
@@ -255,13 +254,7 @@ def switched_off_factor(ctx: Context, app: LightingLab, out: Path, checks: Check
     ctx.key_press(imgui.Key._6)
     settle(ctx, 2)
     ctx.key_press(chord(imgui.Key._6, imgui.Key.mod_shift))
-    recorder = drawn_strings.Recorder()
-    recorder.install()
-    try:
-        with drawn_strings.recording(recorder):
-            settle(ctx, 3)
-    finally:
-        recorder.uninstall()
+    recorder = drawn_while_settling(ctx, 3)
     scene = app.state.scene
     checks.check(not scene.terms.attenuation and app.state.lens.factor_view == "attenuation",
                  "6 switched att_i off and Shift+6 shows it alone")
@@ -812,6 +805,15 @@ def type_into_dialog(title: str, path: Path, location_shortcut: bool) -> None:
     subprocess.run(["xdotool", "key", "Return"], timeout=10, check=True)
 
 
+def drawn_while_settling(ctx: Context, frames: int):  # type: ignore[no-untyped-def]
+    """The strings drawn over the next `frames` frames (a tests/drawn_strings.py Recorder)."""
+    from tests import drawn_strings
+
+    with drawn_strings.installed() as recorder, drawn_strings.recording(recorder):
+        settle(ctx, frames)
+    return recorder
+
+
 def wait_for(ctx: Context, condition: Callable[[], bool], seconds: float = 60.0) -> bool:
     """Step frames until `condition` holds; False after `seconds`, a hang guard far above normal."""
     deadline = time.monotonic() + seconds
@@ -955,15 +957,10 @@ def pins_belong_to_their_surface(ctx: Context, app: LightingLab, out: Path, chec
     checks.check(actions.open_preset(app.state, presets_dir() / "lessons" / "10-spot-per-fragment.json",
                                      shipped=True), "lesson 10 opened")
     settle(ctx, 3)
-    recorder = drawn_strings.Recorder()
-    recorder.install()
-    try:
-        with drawn_strings.recording(recorder):
-            for title in ("Probe", "Plots", "Viewport"):
-                ctx.window_focus(f"//###{title}")
-                settle(ctx, 3)
-    finally:
-        recorder.uninstall()
+    with drawn_strings.installed() as recorder, drawn_strings.recording(recorder):
+        for title in ("Probe", "Plots", "Viewport"):
+            ctx.window_focus(f"//###{title}")
+            settle(ctx, 3)
     drawn = recorder.strings()
     pin_words = re.compile(r"outside the cone|Marked on each plot|^VP_pl\d  θ = |^ĥ_\d  n·ĥ = |^n$")
     stale = sorted(text for text in drawn if pin_words.search(text))
@@ -1073,7 +1070,6 @@ def plot_marks_past_the_terminator(ctx: Context, app: LightingLab, out: Path, ch
     from app.core import analysis
     from app.core.resources import presets_dir
     from app.core.state import Pin
-    from tests import drawn_strings
 
     lesson = presets_dir() / "lessons" / "11-light-behind-surface.json"
     checks.check(actions.open_preset(app.state, lesson, shipped=True), "lesson 11 opened")
@@ -1085,13 +1081,7 @@ def plot_marks_past_the_terminator(ctx: Context, app: LightingLab, out: Path, ch
     settle(ctx, 3)
     checks.check(app.side_view_shown == "Plots", "a pin while the Plots are in front leaves them in front")
     ctx.scroll_to_item_y("//###Plots/##angle")
-    recorder = drawn_strings.Recorder()
-    recorder.install()
-    try:
-        with drawn_strings.recording(recorder):
-            settle(ctx, 3)
-    finally:
-        recorder.uninstall()
+    recorder = drawn_while_settling(ctx, 3)
     drawn = recorder.strings()
     checks.check("f_0·(n⊙ĥ_0)^s_rm = 0" in drawn and not any(text.startswith("(n⊙ĥ") for text in drawn),
                  f"the specular mark is labelled with what is plotted: {sorted(t for t in drawn if 's_rm =' in t)}")
@@ -1160,20 +1150,13 @@ def markers_kept_apart(ctx: Context, app: LightingLab, out: Path, checks: Checks
     over the dark background is ringed; a light's label stays inside the image; the legend leaves an arrow's tail
     in sight."""
     from app.core.state import Pin
-    from tests import drawn_strings
 
     em = imgui.get_font_size()
     scene = opengl_defaults()
     for light in scene.lights:
         light.enabled = True  # all at GL's default place, (0, 0, 1, 0): L1–7 black, L0 white
     app.state.document.replace_scene(scene)
-    recorder = drawn_strings.Recorder()
-    recorder.install()
-    try:
-        with drawn_strings.recording(recorder):
-            settle(ctx, 4)
-    finally:
-        recorder.uninstall()
+    recorder = drawn_while_settling(ctx, 4)
     labels = sorted(text for text in recorder.strings() if re.fullmatch(r"L[\d,–L]+", text))
     checks.check(labels == ["L0–L7"], f"eight lights at one place: one sign labelled L0–L7: {labels}")
     centre = screen_position(app, np.array([0.0, 0.0, 1.9]))
@@ -1498,17 +1481,13 @@ def scenario_pseudo_locale(ctx: Context, app: LightingLab, out: Path, checks: Ch
     from app.core import i18n
     from tests import drawn_strings
 
-    recorder = drawn_strings.Recorder()
-    recorder.install()
-    try:
+    with drawn_strings.installed() as recorder:
         checks.check(recorder.probe(), "wrapping imgui's functions sees the app's calls")
         app.call_soon(lambda: app.set_language(i18n.PSEUDO))
         settle(ctx, 4)
         with drawn_strings.recording(recorder):
             visited = visit_every_view_and_mode(ctx, app, out)
             testing.capture(ctx, str(out / "pseudo-locale.png"))
-    finally:
-        recorder.uninstall()
     strings = recorder.strings()
     functions = sorted({d.function for d in recorder.drawn})
     found = drawn_strings.untranslated(recorder.drawn)
@@ -1550,9 +1529,7 @@ def scenario_status_line(ctx: Context, app: LightingLab, out: Path, checks: Chec
     long = ("settings.json: " + "; ".join(f"preset_folders[{i}]: 5 is not a string; dropped" for i in range(12))
             + " (the file was kept as settings.json.bad) END-OF-NOTE")
     app.call_soon(lambda: setattr(app.state, "status", long))
-    recorder = drawn_strings.Recorder()
-    recorder.install()
-    try:
+    with drawn_strings.installed() as recorder:
         with drawn_strings.recording(recorder):
             settle(ctx, 3)
         shown = [text for text in recorder.strings() if text.startswith("settings.json: preset_folders[0]")]
@@ -1570,8 +1547,6 @@ def scenario_status_line(ctx: Context, app: LightingLab, out: Path, checks: Chec
         checks.check(any("END-OF-NOTE" in text for text in strings), "its whole text is there, wrapped")
         checks.check(any(text.startswith("Opened 05-") for text in strings), "with the session's earlier lines")
         testing.capture(ctx, str(out / "app-messages.png"))
-    finally:
-        recorder.uninstall()
     ctx.menu_click(menu_path("View/Messages"))
     settle(ctx)
     checks.check(not app.state.show_messages, "View > Messages closes it again")
@@ -1589,15 +1564,10 @@ def scenario_lessons_menu(ctx: Context, app: LightingLab, out: Path, checks: Che
     app.call_soon(lambda: app.set_language("ko"))
     settle(ctx)
     stems = {path.stem for path in (presets_dir() / "lessons").glob("*.json")}
-    recorder = drawn_strings.Recorder()
-    recorder.install()
-    try:
-        with drawn_strings.recording(recorder):
-            ctx.menu_action(imgui.test_engine.TestAction.hover, "//##MainMenuBar/###Presets/###lessons")
-            settle(ctx, 3)
-            testing.capture(ctx, str(out / "app-lessons-menu-ko.png"))
-    finally:
-        recorder.uninstall()
+    with drawn_strings.installed() as recorder, drawn_strings.recording(recorder):
+        ctx.menu_action(imgui.test_engine.TestAction.hover, "//##MainMenuBar/###Presets/###lessons")
+        settle(ctx, 3)
+        testing.capture(ctx, str(out / "app-lessons-menu-ko.png"))
     items = [d.text for d in recorder.drawn if d.function == "menu_item" and regex.match(r"\d+ · ", d.text)]
     checks.check(len(set(items)) == len(stems), f"{len(set(items))} lessons in the menu of {len(stems)}")
     checks.check(all(regex.search("[가-힣]", text) for text in items), f"each under its Korean title: {items}")
@@ -2287,9 +2257,7 @@ def scenario_hostile_text(ctx: Context, app: LightingLab, out: Path, checks: Che
     folder = out / "pasted"
     folder.mkdir()
     pasted = hostile_preset(folder / "pasted.json", name="pasted", notes=note)
-    recorder = drawn_strings.Recorder()
-    recorder.install()
-    try:
+    with drawn_strings.installed() as recorder:
         checks.check(recorder.probe(), "wrapping imgui's functions sees the app's calls")
         ctx.window_focus("//###Lighting")
         start = time.perf_counter()
@@ -2356,8 +2324,6 @@ def scenario_hostile_text(ctx: Context, app: LightingLab, out: Path, checks: Che
         checks.check(len(tooltip) == lines and tooltip[-1].endswith("…") and note.startswith("".join(tooltip)[:-1]),
                      f"the browser's tooltip shows the notes' first {lines} lines and …: {len(tooltip)}")
         testing.capture(ctx, str(out / "app-hostile-browser.png"))
-    finally:
-        recorder.uninstall()
 
 
 def split_gl_names(recorder) -> list[tuple[str, str]]:
@@ -2380,16 +2346,12 @@ def scenario_gl_names(ctx: Context, app: LightingLab, out: Path, checks: Checks)
     ("GL_LIGHT_MODEL_LOCAL_" / "VIEWER"), never inside a part of it ("…_VIE" / "WER")."""
     from tests import drawn_strings
 
-    recorder = drawn_strings.Recorder()
-    recorder.install()
-    try:
+    with drawn_strings.installed() as recorder:
         checks.check(recorder.probe(), "wrapping imgui's functions sees the app's calls")
         ctx.window_focus("//###Lighting")
         set_look(ctx, app, 2.0, False)
         with drawn_strings.recording(recorder):
             settle(ctx, 3)
-    finally:
-        recorder.uninstall()
     splits = split_gl_names(recorder)
     checks.check(any(tail == "GL_LIGHT_MODEL_LOCAL_" for tail, _head in splits),
                  f"at 2× GL_LIGHT_MODEL_LOCAL_VIEWER breaks after its last \"_\": {sorted(set(splits))}")

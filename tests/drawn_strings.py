@@ -151,6 +151,17 @@ class Recorder:
 
 
 @contextmanager
+def installed() -> Iterator[Recorder]:
+    """A Recorder wrapping imgui's functions for the block (it records only inside `recording`)."""
+    recorder = Recorder()
+    recorder.install()
+    try:
+        yield recorder
+    finally:
+        recorder.uninstall()
+
+
+@contextmanager
 def recording(recorder: Recorder) -> Iterator[Recorder]:
     recorder.recording = True
     try:
