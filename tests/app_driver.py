@@ -2412,7 +2412,7 @@ def main(scenario: str, home: Path, out: Path) -> int:
         # A hang guard, far above normal (about 0.3 s here, more on a loaded machine): speed is app.bench's.
         first_frame = time.perf_counter() - started
         checks.check(first_frame < FIRST_FRAME_HANG_S,
-                     f"the first frame came ({first_frame:.1f} s after start; a hang guard at {FIRST_FRAME_HANG_S:.0f} s)")
+                     f"the first frame came ({first_frame:.1f} s after start; hang guard: {FIRST_FRAME_HANG_S:.0f} s)")
         try:
             SCENARIOS[scenario](ctx, app, out, checks)
         except Exception:  # noqa: BLE001 — reported as a failure with its traceback
