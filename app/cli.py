@@ -444,7 +444,13 @@ def main(argv: Sequence[str] | None = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
     _language_before_parsing(argv)
     if argv and argv[0] in COMMANDS:
-        return COMMANDS[argv[0]][1](argv[1:])
+        try:
+            return COMMANDS[argv[0]][1](argv[1:])
+        except BrokenPipeError:
+            # The reader went away (`lighting-lab probe … | head`): what it wanted it had; no traceback, and no
+            # second one from Python flushing stdout at exit.
+            os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+            return 0
     args = _main_parser().parse_args(argv)
     from app.ui.host import run_app
 

@@ -282,3 +282,17 @@ def test_export_glsl_writes_the_pair_and_refuses_a_file_as_folder(tmp_path) -> N
     result = lighting_lab("export", preset, "--glsl", str(blocker))
     assert_one_line_error(result, 2, "not a folder")
     assert blocker.read_text() == "keep me"
+
+
+def test_a_reader_that_goes_away_ends_probe_quietly() -> None:
+    """`lighting-lab probe … | head -1`: the pipe's reader leaves before the readout is written. The command
+    ends with status 0 and no traceback (Python reports EPIPE as BrokenPipeError)."""
+    read_end, write_end = os.pipe()
+    os.close(read_end)  # the reader has gone before anything is written
+    try:
+        lesson = PRESETS / "lessons" / "11-light-behind-surface.json"
+        result = subprocess.run([sys.executable, "-m", "app", "probe", str(lesson), "--pixel", "400,300"], cwd=REPO,
+                                stdout=write_end, stderr=subprocess.PIPE, text=True, timeout=120)
+    finally:
+        os.close(write_end)
+    assert result.returncode == 0 and "Traceback" not in result.stderr, result.stderr[-2000:]
