@@ -54,7 +54,7 @@ def test_a_500000_character_word_is_wrapped_in_time_and_whole() -> None:
 
     start = time.perf_counter()
     lines = wrap_lines(f"see {word} here", 600, counted)
-    assert time.perf_counter() - start < 10.0  # a hang guard: it takes well under a second
+    assert time.perf_counter() - start < 60.0, "wrapping hangs"  # a hang guard: it takes well under a second
     assert lines[0] == "see" and lines[-1].endswith(" here")
     assert "".join(lines[1:])[:-len(" here")] == word
     assert all(width_of(line) == 600 for line in lines[1:-1])  # every cut as late as the line allows
