@@ -35,8 +35,8 @@ if TYPE_CHECKING:
 def busy_scene(object_kind: str = "sphere", tessellation: int = 64) -> Scene:
     """Eight enabled positional spot lights with attenuation and a shiny material: the slowest case."""
     scene = opengl_defaults()
-    scene.view.object = object_kind  # type: ignore[assignment]
-    scene.view.tessellation = tessellation
+    scene.shape.kind = object_kind  # type: ignore[assignment]
+    scene.shape.tessellation = tessellation
     scene.material.front.specular = [1.0, 1.0, 1.0, 1.0]
     scene.material.front.shininess = 40.0
     for index, light in enumerate(scene.lights):
@@ -315,7 +315,7 @@ class FixedFunctionDraw:
             GL.glBindRenderbuffer(GL.GL_RENDERBUFFER, renderbuffer)
             GL.glRenderbufferStorage(GL.GL_RENDERBUFFER, storage, width, height)
             GL.glFramebufferRenderbuffer(GL.GL_FRAMEBUFFER, attachment, GL.GL_RENDERBUFFER, renderbuffer)
-        mesh = geometry.build_mesh(scene.view.object, scene.view.tessellation)
+        mesh = geometry.build_mesh(scene.shape.kind, scene.shape.tessellation)
         vertices = np.ascontiguousarray(np.hstack([mesh.positions, mesh.normals]), dtype=np.float32)
         index_type = np.uint16 if len(mesh.positions) <= 1 << 16 else np.uint32  # as the renderer's meshes
         indices = np.ascontiguousarray(mesh.indices, dtype=index_type)

@@ -45,8 +45,8 @@ def random_edit(state: LabState, rng: random.Random, lessons: list[Path]) -> str
         light.enabled = not light.enabled
         light.diffuse = [rng.uniform(-0.5, 1.5) for _ in range(3)] + [1.0]
     elif choice == 2:
-        scene.view.object = rng.choice(OBJECTS)
-        scene.view.tessellation = rng.randint(*TESSELLATION_RANGE)
+        scene.shape.kind = rng.choice(OBJECTS)
+        scene.shape.tessellation = rng.randint(*TESSELLATION_RANGE)
     elif choice == 3:
         scene.view.shading = rng.choice(SHADINGS)
     elif choice == 4:

@@ -290,7 +290,7 @@ def scenario_files(ctx: Context, app: LightingLab, out: Path, checks: Checks) ->
     scene = opengl_defaults()
     scene.name = "good scene"
     scene.material.front.diffuse = [0.9, 0.2, 0.1, 1.0]
-    scene.view.object = "torus"
+    scene.shape.kind = "torus"
     presets.save(scene, good)
     broken = out / "broken.json"
     broken.write_text(good.read_text().replace('"shininess": 0', '"shininess": 300', 1))
@@ -336,7 +336,7 @@ def scenario_files(ctx: Context, app: LightingLab, out: Path, checks: Checks) ->
     ctx.item_click(f"//###{TITLES['open']}/###OK")
     settle(ctx, 3)
     reopened = app.state.scene
-    checks.check(reopened.material.front.shininess == 33.0 and reopened.view.object == "torus",
+    checks.check(reopened.material.front.shininess == 33.0 and reopened.shape.kind == "torus",
                  "reopening the saved file gives the saved scene")
 
     ctx.menu_click(menu_path("File/Reset to OpenGL defaults"))
@@ -542,7 +542,7 @@ def scenario_browser(ctx: Context, app: LightingLab, out: Path, checks: Checks) 
     own.mkdir()
     mine = opengl_defaults()
     mine.name = "my own scene"
-    mine.view.object = "cube"
+    mine.shape.kind = "cube"
     presets.save(mine, own / "mine.json")
     (own / "broken.json").write_text("{ not json")
     ctx.item_click("//**/###add folder")
@@ -971,7 +971,7 @@ def pins_belong_to_their_surface(ctx: Context, app: LightingLab, out: Path, chec
     testing.capture(ctx, str(out / "app-probe-next-lesson.png"))
     actions.undo(app.state)
     settle(ctx, 3)
-    checks.check(app.state.scene.view.object == "sphere" and len(app.state.pins) == pinned
+    checks.check(app.state.scene.shape.kind == "sphere" and len(app.state.pins) == pinned
                  and app.state.pin_pixel is not None, "undo brings lesson 11's sphere back with its pins")
 
 

@@ -19,7 +19,7 @@ import numpy as np
 
 from app.core.camera import model_matrix, projection_matrix, view_matrix
 from app.core.export_c import scene_as_gl_state as scene_with_terms_as_gl_state  # the export maps switches so too
-from app.core.geometry import build_mesh, vertex_colors
+from app.core.geometry import Lines, object_mesh, vertex_colors
 from app.core.model import MAX_LIGHTS, Material, Scene
 
 # GL_3D_COLOR in RGBA mode: x, y, z (window space), r, g, b, a per vertex (GL 2.1 spec §5.3, Table 5.2).
@@ -328,11 +328,6 @@ class FixedFunctionGL:
             raise ValueError("GL's fixed-function pipeline lights vertices only: draw 'flat' or 'per_vertex'")
         scene = scene_with_terms_as_gl_state(scene)
         width, height = size
-        mesh = build_mesh(scene.view.object, scene.view.tessellation)
-        positions = np.ascontiguousarray(mesh.positions, dtype=np.float32)
-        normals = np.ascontiguousarray(mesh.normals, dtype=np.float32)
-        rgba = np.ascontiguousarray(vertex_colors(mesh.positions, scene.vertex_color), dtype=np.float32)
-        indices = np.ascontiguousarray(mesh.indices, dtype=np.uint32).reshape(-1)
         self._make_current()
         framebuffer = GL.glGenFramebuffers(1)
         colour, depth = GL.glGenRenderbuffers(2)
@@ -345,22 +340,13 @@ class FixedFunctionGL:
                 GL.glFramebufferRenderbuffer(GL.GL_FRAMEBUFFER, attachment, GL.GL_RENDERBUFFER, renderbuffer)
             if GL.glCheckFramebufferStatus(GL.GL_FRAMEBUFFER) != GL.GL_FRAMEBUFFER_COMPLETE:
                 raise RuntimeError("the reference's framebuffer object is incomplete")
-            self._load_lighting_state(scene, GL.GL_FLAT if scene.view.shading == "flat" else GL.GL_SMOOTH)
-            GL.glProvokingVertex(GL.GL_FIRST_VERTEX_CONVENTION if first_vertex else GL.GL_LAST_VERTEX_CONVENTION)
             GL.glViewport(0, 0, width, height)
-            GL.glMatrixMode(GL.GL_PROJECTION)
-            GL.glLoadMatrixd(np.ascontiguousarray(projection_matrix(scene.camera, width / height).T))
-            GL.glMatrixMode(GL.GL_MODELVIEW)
-            # the lights are placed (in _load_lighting_state), then the object transform: View · R · S
-            GL.glLoadMatrixd(np.ascontiguousarray((view_matrix(scene.camera) @ model_matrix(scene.transform)).T))
             GL.glEnable(GL.GL_DEPTH_TEST)
             GL.glDepthFunc(GL.GL_LESS)
             GL.glClearColor(*scene.view.background, 1.0)
             GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)
-            GL.glVertexPointer(3, GL.GL_FLOAT, 0, positions)
-            GL.glNormalPointer(GL.GL_FLOAT, 0, normals)
-            GL.glColorPointer(4, GL.GL_FLOAT, 0, rgba)
-            GL.glDrawElements(GL.GL_TRIANGLES, indices.size, GL.GL_UNSIGNED_INT, indices)
+            for index in range(len(scene.objects)):
+                self._draw_object(scene.solo(index), size, first_vertex)
             GL.glPixelStorei(GL.GL_PACK_ALIGNMENT, 1)
             data = GL.glReadPixels(0, 0, width, height, GL.GL_RGB, GL.GL_UNSIGNED_BYTE)
             error = GL.glGetError()
@@ -377,6 +363,33 @@ class FixedFunctionGL:
             GL.glViewport(0, 0, _PBUFFER_SIZE, _PBUFFER_SIZE)
         pixels = np.frombuffer(data, dtype=np.uint8).reshape(height, width, 3)
         return pixels[::-1].copy()
+
+    def _draw_object(self, scene: Scene, size: tuple[int, int], first_vertex: bool) -> None:
+        """Draw the one object of `scene` (a scene.solo(i)) as a program does: its glMaterial, normal rule and
+        face state, GL_LIGHTING on or off, the modelview View · its model matrix, its mesh's arrays (lines for
+        glutWire*)."""
+        GL = self._GL
+        item = scene.objects[0]
+        mesh = object_mesh(item.shape, scene.folder)
+        positions = np.ascontiguousarray(mesh.positions, dtype=np.float32)
+        normals = np.ascontiguousarray(mesh.normals if mesh.normals is not None else np.zeros_like(positions),
+                                       dtype=np.float32)
+        rgba = np.ascontiguousarray(vertex_colors(mesh.positions, item.vertex_color), dtype=np.float32)
+        indices = np.ascontiguousarray(mesh.indices, dtype=np.uint32).reshape(-1)
+        self._load_lighting_state(scene, GL.GL_FLAT if scene.view.shading == "flat" else GL.GL_SMOOTH)
+        (GL.glEnable if item.lighting else GL.glDisable)(GL.GL_LIGHTING)
+        GL.glProvokingVertex(GL.GL_FIRST_VERTEX_CONVENTION if first_vertex else GL.GL_LAST_VERTEX_CONVENTION)
+        width, height = size
+        GL.glMatrixMode(GL.GL_PROJECTION)
+        GL.glLoadMatrixd(np.ascontiguousarray(projection_matrix(scene.camera, width / height).T))
+        GL.glMatrixMode(GL.GL_MODELVIEW)
+        # the lights are placed (in _load_lighting_state), then the object's transform: View · steps · R · S
+        GL.glLoadMatrixd(np.ascontiguousarray((view_matrix(scene.camera) @ model_matrix(item.transform)).T))
+        GL.glVertexPointer(3, GL.GL_FLOAT, 0, positions)
+        GL.glNormalPointer(GL.GL_FLOAT, 0, normals)
+        GL.glColorPointer(4, GL.GL_FLOAT, 0, rgba)
+        mode = GL.GL_LINES if isinstance(mesh, Lines) else GL.GL_TRIANGLES
+        GL.glDrawElements(mode, indices.size, GL.GL_UNSIGNED_INT, indices)
 
     def _load_lighting_state(self, scene: Scene, shade_model: int | None = None, faces: bool = True) -> None:
         """The scene's glLight/glMaterial/glLightModel/glColorMaterial state, its normal rule, with

@@ -21,8 +21,10 @@ from app.core.model import (
     MAX_MAGNITUDE,
     NORMAL_RULES,
     OBJECTS,
+    PROJECTIONS,
     SCALE_RANGE,
     SHADINGS,
+    SHAPE_CALLS,
     SPACES,
     TERM_NAMES,
     VERTEX_COLOR_PATTERNS,
@@ -34,6 +36,9 @@ from app.core.model import (
     Material,
     Materials,
     Scene,
+    SceneObject,
+    Shape,
+    Step,
     Terms,
     Transform,
     VertexColor,
@@ -42,6 +47,9 @@ from app.core.model import (
     check_direction,
     check_position,
     check_up,
+    scene_problem,
+    shape_call,
+    shape_problem,
 )
 
 # Any legal number, with the small values and exact zeros lessons use drawn often.
@@ -111,25 +119,91 @@ def transforms(draw: st.DrawFn) -> Transform:
     scale = [draw(scale_factors) * draw(st.sampled_from([1.0, 1.0, -1.0])) for _ in range(3)]
     axis = draw(st.lists(legal, min_size=3, max_size=3))
     assume(check_direction(axis) is None)
-    return Transform(scale, axis, draw(st.one_of(legal, st.floats(-360.0, 360.0))), draw(st.sampled_from(NORMAL_RULES)))
+    return Transform(scale=scale, rotation_axis=axis, rotation_deg=draw(st.one_of(legal, st.floats(-360.0, 360.0))),
+                     normals=draw(st.sampled_from(NORMAL_RULES)))
 
 
 @st.composite
 def scenes(draw: st.DrawFn) -> Scene:
+    """Scenes of one object with one of the app's shapes and a look-at, perspective camera: what preset versions
+    1–3 hold."""
     return Scene(
         name=draw(st.text(max_size=30)),
         notes=draw(st.text(max_size=100)),
-        material=Materials(materials(draw), materials(draw)),
         light_model=LightModel(draw(colours), draw(st.booleans()), draw(st.booleans()),
                                draw(st.sampled_from(COLOR_CONTROLS))),
         lights=[draw(lights()) for _ in range(MAX_LIGHTS)],
         terms=Terms(*(draw(st.booleans()) for _ in TERM_NAMES)),
-        view=View(draw(st.sampled_from(OBJECTS)), draw(st.sampled_from(SHADINGS)),
-                  draw(st.integers(min_value=4, max_value=256)), draw(st.lists(legal, min_size=3, max_size=3))),
+        view=View(draw(st.sampled_from(SHADINGS)), draw(st.lists(legal, min_size=3, max_size=3))),
         camera=draw(cameras()),
+        objects=[draw(scene_objects(version_3=True))],
+    )
+
+
+@st.composite
+def scene_objects(draw: st.DrawFn, version_3: bool = False) -> SceneObject:
+    """One object; with version_3, one that preset version 3 holds (no name, steps or GL call, lit)."""
+    if version_3:
+        shape = Shape(kind=draw(st.sampled_from(OBJECTS)), tessellation=draw(st.integers(min_value=4, max_value=256)))
+    else:
+        shape = draw(shapes())
+    transform = draw(transforms())
+    if not version_3:
+        transform.steps = draw(st.lists(steps(), max_size=4))
+    lighting = bool(version_3 or not shape.is_wire)
+    return SceneObject(
+        name="" if version_3 else draw(st.text(max_size=12)),
+        shape=shape,
+        material=Materials(materials(draw), materials(draw)),
         color_material=ColorMaterial(draw(st.booleans()), draw(st.sampled_from(COLOR_MATERIAL_FACES)),
                                      draw(st.sampled_from(COLOR_MATERIAL_MODES))),
         vertex_color=VertexColor(draw(st.sampled_from(VERTEX_COLOR_PATTERNS)), draw(colours), draw(colours)),
-        transform=draw(transforms()),
+        transform=transform,
         faces=Faces(draw(st.sampled_from(FRONT_FACES)), draw(st.sampled_from(CULL_FACES))),
+        lighting=lighting if version_3 or shape.is_wire else draw(st.booleans()),
     )
+
+
+@st.composite
+def shapes(draw: st.DrawFn) -> Shape:
+    kind = draw(st.sampled_from([*OBJECTS, *SHAPE_CALLS]))
+    if kind in OBJECTS:
+        return Shape(kind=kind, tessellation=draw(st.integers(min_value=4, max_value=256)))
+    arguments: dict[str, float] = {}
+    for parameter in SHAPE_CALLS[kind]:
+        if parameter.integer:
+            arguments[parameter.name] = float(draw(st.integers(int(parameter.low), int(parameter.high))))
+        else:
+            arguments[parameter.name] = draw(st.floats(parameter.low, parameter.high, exclude_min=parameter.above_low))
+    shape = shape_call(kind, **arguments)
+    assume(shape_problem(shape) is None)
+    return shape
+
+
+@st.composite
+def steps(draw: st.DrawFn) -> Step:
+    call = draw(st.sampled_from(["translate", "rotate", "scale"]))
+    if call == "translate":
+        return Step(call, draw(st.lists(legal, min_size=3, max_size=3)))
+    if call == "scale":
+        return Step(call, [draw(scale_factors) for _ in range(3)])
+    axis = draw(st.lists(legal, min_size=3, max_size=3))
+    assume(check_direction(axis) is None)
+    return Step(call, [draw(st.floats(-360.0, 360.0)), *axis])
+
+
+@st.composite
+def scenes_4(draw: st.DrawFn) -> Scene:
+    """Scenes only preset version 4 holds: several objects, GL calls' shapes, steps, any projection."""
+    scene = draw(scenes())
+    scene.objects = draw(st.lists(scene_objects(), min_size=1, max_size=5))
+    camera = scene.camera
+    camera.projection = draw(st.sampled_from(PROJECTIONS))
+    if camera.projection != "perspective":
+        camera.left, camera.bottom = draw(st.floats(-10.0, -0.01)), draw(st.floats(-10.0, -0.01))
+        camera.right, camera.top = draw(st.floats(0.01, 10.0)), draw(st.floats(0.01, 10.0))
+    if camera.projection == "ortho":
+        camera.near = draw(st.floats(-10.0, 5.0))
+    camera.viewport = draw(st.one_of(st.none(), st.lists(st.integers(1, 4096), min_size=2, max_size=2)))
+    assume(scene_problem(scene) is None)
+    return scene

@@ -172,7 +172,7 @@ def test_orbiting_or_a_new_view_never_asks_and_undo_brings_the_scene_back(state:
     first, second = a_preset(tmp_path, "first"), a_preset(tmp_path, "second")
     actions.open_preset(state, first)
     state.scene.camera.eye = [3.0, 1.0, 2.0]  # an orbit
-    state.scene.view.object, state.scene.view.shading = "teapot", "per_vertex"
+    state.scene.shape.kind, state.scene.view.shading = "teapot", "per_vertex"
     state.document.commit_edit()
     turned = state.scene.copy()
     actions.open_guarded(state, second)
@@ -303,7 +303,7 @@ def test_pins_belong_to_the_surface_they_were_put_on(state: LabState) -> None:
     readout = analysis.pinned_readout(state.scene, state.pin)
     assert readout is None
     actions.undo(state)
-    assert state.scene.view.object == "sphere" and len(state.pins) == 2
+    assert state.scene.shape.kind == "sphere" and len(state.pins) == 2
     actions.redo(state)
     assert state.pins == []
     actions.pin_point(state, a_pin(0.0))  # a pin on the plane: the sphere's go
@@ -316,9 +316,9 @@ def test_another_object_or_mesh_hides_the_pins_and_undo_shows_them(state: LabSta
     actions.pin_point(state, a_pin())
     for change in ("object", "tessellation"):
         if change == "object":
-            state.scene.view.object = "torus"
+            state.scene.shape.kind = "torus"
         else:
-            state.scene.view.tessellation += 8
+            state.scene.shape.tessellation += 8
         assert state.pins == [] and state.pin is None, change
         state.document.commit_edit()
         actions.undo(state)

@@ -46,7 +46,7 @@ def test_version() -> None:
 @pytest.mark.gl
 def test_render_writes_an_rgb_png_of_the_lit_colours(tmp_path) -> None:
     scene = opengl_defaults()
-    scene.view.object = "plane"
+    scene.shape.kind = "plane"
     scene.camera.eye = [0.0, 5.0, 0.5]  # looking down onto the plane: it fills the centre of the image
     scene.lights[0].space = "world"
     scene.lights[0].position = [0.0, 1.0, 1.0, 0.0]

@@ -30,8 +30,11 @@ def _leaves(value: object, path: str = "") -> dict[str, object]:
 
 
 def changed_paths(before: Scene, after: Scene) -> set[str]:
+    """The paths of the scalars that differ, an object's by the path a scene of one object gives it
+    ("material.front.emission[0]", the field Scene.material reads)."""
     old, new = _leaves(before), _leaves(after)
-    return {path for path in old if old[path] != new[path]}
+    prefix = "objects[0]." if len(before.objects) == 1 else ""
+    return {path.removeprefix(prefix) for path in old if old[path] != new[path]}
 
 
 def claimed_paths(binding: Binding) -> set[str]:

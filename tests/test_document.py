@@ -55,7 +55,7 @@ def test_a_broken_preset_changes_nothing(tmp_path) -> None:
 def test_dirty_title_save_and_reopen(tmp_path) -> None:
     document = Document(tmp_path / "home")
     assert not document.dirty and document.title.startswith("OpenGL defaults")
-    document.scene.view.object = "teapot"
+    document.scene.shape.kind = "teapot"
     assert document.dirty and document.title.endswith("* — Lighting Lab")
     with pytest.raises(presets.PresetError, match="Save As"):
         document.save()

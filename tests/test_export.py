@@ -351,7 +351,7 @@ def every_kind_of_state() -> Scene:
     spot.diffuse = [1.0, 0.8, 0.6, 1.0]
     scene.lights[4].spot_cutoff = 60.0  # an eye-space spot, with the ambient term switched off below
     scene.terms.ambient = False
-    scene.view.object, scene.view.tessellation, scene.view.background = "torus", 37, [0.2, 0.05, 0.1]
+    scene.shape.kind, scene.shape.tessellation, scene.view.background = "torus", 37, [0.2, 0.05, 0.1]
     scene.camera.eye, scene.camera.up, scene.camera.fov_y_deg = [2.0, 1.5, 3.5], [0.2, 1.0, 0.0], 38.0
     return scene
 
@@ -386,7 +386,7 @@ def object_state_scenes() -> dict[str, Scene]:
     squashed.vertex_color.color, squashed.vertex_color.second_color = [1.0, 0.3, 0.1, 1.0], [0.1, 0.4, 1.0, 1.0]
     squashed.faces.front_face, squashed.faces.cull_face = "cw", "back"
     rescaled = every_kind_of_state()
-    rescaled.view.object, rescaled.view.tessellation = "teapot", 8
+    rescaled.shape.kind, rescaled.shape.tessellation = "teapot", 8
     rescaled.transform.scale, rescaled.transform.normals = [0.8, 0.8, 0.8], "rescale_normal"
     rescaled.color_material.enabled, rescaled.color_material.mode = True, "emission"
     rescaled.vertex_color.pattern, rescaled.vertex_color.color = "checker", [0.3, 0.0, 0.1, 1.0]

@@ -48,8 +48,8 @@ def _everything() -> Scene:
     """Three lights of every kind, local viewer, two-sided, separate specular, seen from under a plane (back faces)."""
     scene = opengl_defaults()
     scene.name = "everything at once"
-    scene.view.object = "plane"
-    scene.view.tessellation = 8
+    scene.shape.kind = "plane"
+    scene.shape.tessellation = 8
     scene.camera.eye = [1.0, -2.5, 3.0]
     front, back = scene.material.front, scene.material.back
     front.emission, front.specular, front.shininess = [0.05, 0.0, 0.1, 1.0], [0.8, 0.8, 0.8, 1.0], 20.0
@@ -78,8 +78,8 @@ def _directional_spots() -> Scene:
     mixed two-sided shininess, and a spot with exponent 0 at c_rli = 90 with the attenuation term switched off."""
     scene = opengl_defaults()
     scene.name = "directional spots"
-    scene.view.object = "torus"
-    scene.view.tessellation = 32
+    scene.shape.kind = "torus"
+    scene.shape.tessellation = 32
     scene.camera.eye = [0.5, 3.0, 3.5]
     scene.material.front.specular, scene.material.front.shininess = [0.6, 0.6, 0.6, 1.0], 0.0
     scene.material.back.specular, scene.material.back.shininess = [0.6, 0.2, 0.2, 1.0], 10.0
@@ -104,8 +104,8 @@ def _solo_specular() -> Scene:
     positional light and a directional one."""
     scene = opengl_defaults()
     scene.name = "specular solo"
-    scene.view.object = "teapot"
-    scene.view.tessellation = 16
+    scene.shape.kind = "teapot"
+    scene.shape.tessellation = 16
     scene.material.front.specular, scene.material.front.shininess = [1.0, 1.0, 1.0, 1.0], 40.0
     scene.lights[0].position, scene.lights[0].spot_cutoff = [1.0, 1.0, 3.0, 1.0], 5.0
     scene.lights[0].linear_attenuation = 0.1
@@ -121,7 +121,7 @@ def _scaled(rule: str) -> Scene:
     normals' length (M⁻¹)ᵀn changes n·VP and n·ĥ unless GL_NORMALIZE makes them unit."""
     scene = opengl_defaults()
     scene.name = f"scaled, normals {rule}"
-    scene.view.tessellation = 32
+    scene.shape.tessellation = 32
     scene.material.front.specular, scene.material.front.shininess = [0.7, 0.7, 0.7, 1.0], 30.0
     scene.lights[0].position = [0.5, 0.7, 1.0, 0.0]
     scene.lights[1].enabled, scene.lights[1].position = True, [-1.0, 0.5, 1.0, 1.0]
@@ -136,7 +136,7 @@ def _uniform_scale(rule: str) -> Scene:
     GL_RESCALE_NORMAL's f = 1.6 makes them unit again."""
     scene = opengl_defaults()
     scene.name = f"uniform scale, normals {rule}"
-    scene.view.object, scene.view.tessellation = "torus", 32
+    scene.shape.kind, scene.shape.tessellation = "torus", 32
     scene.material.front.specular, scene.material.front.shininess = [0.5, 0.5, 0.5, 1.0], 12.0
     scene.transform.scale, scene.transform.normals = [-1.6, 1.6, 1.6], rule  # type: ignore[assignment]
     scene.camera.eye = [0.0, 2.0, 5.0]
@@ -152,7 +152,7 @@ def _color_material(mode: str, face: str, two_side: bool, pattern: str, front_fa
     from below. glFrontFace(GL_CW) makes the whole outside back faces: two-sided, the back material lights it."""
     scene = opengl_defaults()
     scene.name = f"ColorMaterial {face} {mode}{' two-sided' if two_side else ''}, {pattern}"
-    scene.view.object, scene.view.tessellation = "teapot", 8
+    scene.shape.kind, scene.shape.tessellation = "teapot", 8
     scene.camera.eye = [1.0, 2.5, 3.5]
     for material in (scene.material.front, scene.material.back):
         material.emission, material.specular, material.shininess = [0.05, 0.02, 0.0, 1.0], [0.4, 0.4, 0.4, 1.0], 16.0
@@ -175,7 +175,7 @@ def _cw_culled() -> Scene:
     its inside shows, as front faces with the front material and n; and the same with front faces culled."""
     scene = opengl_defaults()
     scene.name = "CW front face, back faces culled"
-    scene.view.object, scene.view.tessellation = "cube", 4
+    scene.shape.kind, scene.shape.tessellation = "cube", 4
     scene.camera.eye = [2.0, 1.5, 3.0]
     scene.material.back.diffuse = [0.9, 0.3, 0.1, 1.0]
     scene.light_model.two_side = True
@@ -187,7 +187,7 @@ def _cw_culled() -> Scene:
 def _ccw_front_culled() -> Scene:
     scene = _cw_culled()
     scene.name = "CCW front face, front faces culled, a rotated torus"
-    scene.view.object, scene.view.tessellation = "torus", 24
+    scene.shape.kind, scene.shape.tessellation = "torus", 24
     scene.transform.rotation_axis, scene.transform.rotation_deg = [1.0, 0.0, 0.0], 60.0
     scene.faces.front_face, scene.faces.cull_face = "ccw", "front"
     return scene
@@ -231,7 +231,7 @@ def draw(renderer: object) -> Iterator[Draw]:
         expected = target.read_rgb()
         vertex, fragment = glsl_pair(scene, SIZE)
         program = ctx.program(vertex_shader=vertex, fragment_shader=fragment)
-        mesh = build_mesh(scene.view.object, scene.view.tessellation)
+        mesh = build_mesh(scene.shape.kind, scene.shape.tessellation)
         vbo = ctx.buffer(np.hstack([mesh.positions, mesh.normals]).astype(np.float32).tobytes())
         colors = ctx.buffer(vertex_colors(mesh.positions, scene.vertex_color).astype(np.float32).tobytes())
         ibo = ctx.buffer(mesh.indices.astype(np.uint32).tobytes())

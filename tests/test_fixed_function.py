@@ -26,7 +26,18 @@ from app.core import presets
 from app.core.camera import model_matrix, normal_matrix, rescale_factor, view_matrix
 from app.core.geometry import build_mesh, vertex_colors
 from app.core.lighting import LightingResult, evaluate, evaluate_object, scaled_normal
-from app.core.model import MAX_LIGHTS, Material, Scene, Terms, check_attenuation, default_light, opengl_defaults
+from app.core.model import (
+    MAX_LIGHTS,
+    Material,
+    Scene,
+    SceneObject,
+    Shape,
+    Step,
+    Terms,
+    check_attenuation,
+    default_light,
+    opengl_defaults,
+)
 from tests.ffgl import (
     REQUIRE_REFERENCE,
     FixedFunctionGL,
@@ -216,7 +227,7 @@ def test_18_after_only_gldisable_gl_keeps_the_last_glcolor_where_the_app_shows_t
     glDisable lights the sphere in the last colour glColor sent while ColorMaterial was on (§2.14.3)."""
     scene = presets.load(REPO / "presets" / "lessons" / "18-glcolor-with-lighting.json")
     assert scene.color_material.enabled and scene.color_material.mode == "ambient_and_diffuse"
-    mesh = build_mesh(scene.view.object, scene.view.tessellation)
+    mesh = build_mesh(scene.shape.kind, scene.shape.tessellation)
     view = view_matrix(scene.camera)
     positions = mesh.positions.astype(np.float64) @ view[:3, :3].T + view[:3, 3]  # eye space
     normals = mesh.normals.astype(np.float64) @ np.linalg.inv(view[:3, :3])  # (M⁻¹)ᵀn, eye space
@@ -1002,7 +1013,7 @@ def picture_scenes() -> dict[str, Scene]:
     scenes: dict[str, Scene] = {}
 
     scene = opengl_defaults()  # a positional, attenuated world light and a local viewer: no two vertices alike
-    scene.view.object, scene.view.tessellation = "sphere", 10
+    scene.shape.kind, scene.shape.tessellation = "sphere", 10
     scene.material.front = Material([0.0, 0.0, 0.0, 1.0], [0.2, 0.1, 0.1, 1.0], [0.8, 0.5, 0.3, 1.0],
                                     [0.9, 0.9, 0.9, 1.0], 20.0)
     scene.light_model.local_viewer = True
@@ -1012,7 +1023,7 @@ def picture_scenes() -> dict[str, Scene]:
     scenes["sphere_point_light_local_viewer"] = scene
 
     scene = opengl_defaults()  # the back faces seen from below, two-sided, under a spot light
-    scene.view.object, scene.view.tessellation = "plane", 6
+    scene.shape.kind, scene.shape.tessellation = "plane", 6
     scene.camera.eye, scene.camera.target = [0.5, -3.0, 3.5], [0.0, 0.3, 0.0]
     scene.light_model.two_side = True
     scene.material.back = Material([0.0, 0.0, 0.0, 1.0], [0.3, 0.0, 0.3, 1.0], [0.1, 0.9, 0.2, 1.0],
@@ -1023,7 +1034,7 @@ def picture_scenes() -> dict[str, Scene]:
     scenes["plane_from_below_two_sided_spot"] = scene
 
     scene = opengl_defaults()  # separate specular: c_pri and c_sec both taken from the provoking vertex
-    scene.view.object, scene.view.tessellation = "teapot", 6
+    scene.shape.kind, scene.shape.tessellation = "teapot", 6
     scene.camera.eye = [2.0, 1.5, 3.5]
     scene.light_model.color_control = "separate_specular_color"
     scene.material.front.specular, scene.material.front.shininess = [1.0, 1.0, 1.0, 1.0], 12.0
@@ -1035,7 +1046,7 @@ def picture_scenes() -> dict[str, Scene]:
     scenes["teapot_separate_specular_two_lights"] = scene
 
     scene = opengl_defaults()  # term switches become GL state; an eye-space spot on the torus
-    scene.view.object, scene.view.tessellation = "torus", 12
+    scene.shape.kind, scene.shape.tessellation = "torus", 12
     scene.camera.eye = [0.0, 2.5, 3.5]
     scene.material.front.emission = [0.1, 0.0, 0.2, 1.0]
     scene.material.front.specular, scene.material.front.shininess = [0.6, 0.6, 0.6, 1.0], 30.0
@@ -1043,7 +1054,37 @@ def picture_scenes() -> dict[str, Scene]:
     scene.lights[0].spot_cutoff, scene.lights[0].spot_exponent = 30.0, 4.0
     scene.terms.global_ambient = False
     scenes["torus_eye_spot_global_ambient_off"] = scene
+    scenes["three_objects_ortho_one_unlit"] = three_objects()
     return scenes
+
+
+def three_objects() -> Scene:
+    """Several objects under glOrtho, each with its own material, steps, normal rule and faces, one of them
+    unlit with vertex colours: a program's scene of glPushMatrix … glPopMatrix blocks."""
+    scene = opengl_defaults()
+    scene.camera.projection = "ortho"
+    scene.camera.left, scene.camera.right, scene.camera.bottom, scene.camera.top = -2.5, 2.5, -1.9, 1.9
+    scene.camera.near, scene.camera.far = -10.0, 10.0
+    scene.camera.eye, scene.camera.target = [0.0, 0.0, 0.0], [0.0, 0.0, -1.0]  # an identity view, as glLoadIdentity
+    scene.lights[0].position = [1.0, 1.0, 1.0, 0.0]
+    sphere = scene.objects[0]
+    sphere.shape = Shape("sphere", 10)
+    sphere.material.front = Material([0.0, 0.0, 0.0, 1.0], [0.2, 0.1, 0.1, 1.0], [0.8, 0.2, 0.2, 1.0],
+                                     [1.0, 1.0, 1.0, 1.0], 30.0)
+    sphere.transform.steps = [Step("rotate", [20.0, 1.0, 0.0, 0.0]), Step("translate", [-1.3, 0.0, -1.0])]
+    sphere.transform.scale = [0.9, 0.9, 0.9]
+    sphere.transform.normals = "rescale_normal"
+    torus = SceneObject(shape=Shape("torus", 12))
+    torus.material.front.diffuse = [0.2, 0.7, 0.3, 1.0]
+    torus.transform.steps = [Step("rotate", [20.0, 1.0, 0.0, 0.0]), Step("translate", [1.0, 0.2, 0.0]),
+                             Step("rotate", [70.0, 1.0, 0.0, 0.0])]
+    torus.transform.normals = "none"
+    torus.faces.cull_face = "back"
+    cube = SceneObject(shape=Shape("cube", 8), lighting=False)
+    cube.vertex_color.pattern, cube.vertex_color.second_color = "gradient", [1.0, 0.0, 1.0, 1.0]
+    cube.transform.steps = [Step("translate", [0.0, 1.2, 0.5]), Step("scale", [0.5, 0.4, 0.5])]
+    scene.objects += [torus, cube]
+    return scene
 
 
 def picture_difference(drawn: np.ndarray, rendered: np.ndarray, background: list[float]) -> tuple[float, int, int]:
@@ -1089,7 +1130,7 @@ def object_picture_scenes() -> dict[str, Scene]:
     scenes: dict[str, Scene] = {}
 
     scene = opengl_defaults()  # a squashed, turned sphere without GL_NORMALIZE, tracked ambient and diffuse
-    scene.view.object, scene.view.tessellation = "sphere", 16
+    scene.shape.kind, scene.shape.tessellation = "sphere", 16
     scene.transform.scale, scene.transform.rotation_axis, scene.transform.rotation_deg = [1.4, 0.5, 1.0], \
         [0.0, 0.0, 1.0], 30.0
     scene.transform.normals = "none"
@@ -1101,7 +1142,7 @@ def object_picture_scenes() -> dict[str, Scene]:
     scenes["sphere_squashed_no_normalize_gradient"] = scene
 
     scene = opengl_defaults()  # GL_RESCALE_NORMAL on a uniformly scaled teapot, ColorMaterial tracking emission
-    scene.view.object, scene.view.tessellation = "teapot", 6
+    scene.shape.kind, scene.shape.tessellation = "teapot", 6
     scene.transform.scale, scene.transform.rotation_deg = [0.9, 0.9, 0.9], -40.0
     scene.transform.normals = "rescale_normal"
     scene.color_material.enabled, scene.color_material.mode = True, "emission"
@@ -1110,7 +1151,7 @@ def object_picture_scenes() -> dict[str, Scene]:
     scenes["teapot_rescale_checker_emission"] = scene
 
     scene = opengl_defaults()  # the torus wound clockwise-front, back faces culled: GL draws its inside
-    scene.view.object, scene.view.tessellation = "torus", 16
+    scene.shape.kind, scene.shape.tessellation = "torus", 16
     scene.camera.eye = [0.0, 2.5, 3.5]
     scene.faces.front_face, scene.faces.cull_face = "cw", "back"
     scene.light_model.two_side = True
@@ -1118,7 +1159,7 @@ def object_picture_scenes() -> dict[str, Scene]:
     scenes["torus_cw_cull_back_two_sided"] = scene
 
     scene = opengl_defaults()  # front faces culled on a plane seen from above: nothing but the background
-    scene.view.object, scene.view.tessellation = "cube", 4
+    scene.shape.kind, scene.shape.tessellation = "cube", 4
     scene.camera.eye = [2.0, 2.0, 3.0]
     scene.faces.cull_face = "front"
     scene.light_model.two_side = True

@@ -88,7 +88,7 @@ def rgb(color: list[float]) -> np.ndarray:
 
 def mesh_in_eye_space(scene: Scene, view: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The scene object's vertices: world positions (N, 3), eye positions (N, 3), eye normals (N, 3)."""
-    mesh = build_mesh(scene.view.object, scene.view.tessellation)
+    mesh = build_mesh(scene.shape.kind, scene.shape.tessellation)
     view = view_matrix(scene.camera) if view is None else view
     world = mesh.positions.astype(np.float64)
     eye = world @ view[:3, :3].T + view[:3, 3]
@@ -227,7 +227,7 @@ def test_material_preset_is_lit_as_in_teapots_c(path: Path) -> None:
             light.quadratic_attenuation) == (180.0, 1.0, 0.0, 0.0)
     assert not any(other.enabled for other in scene.lights[1:])
     assert all(getattr(scene.terms, name) for name in TERM_NAMES)
-    assert scene.view.object == "teapot"
+    assert scene.shape.kind == "teapot"
     assert scene.view.shading == "per_vertex"  # Gouraud, as teapots.c
 
 
@@ -357,7 +357,7 @@ def test_03_lambert_diffuse_is_n_odot_vp_times_d_cm_d_cli_and_follows_the_light(
     assert light.space == "world" and light.position[3] == 0.0
     assert scene.material.front.specular[:3] == [0.0, 0.0, 0.0]
     _, V, n = mesh_in_eye_space(scene)
-    world_normals = unit(build_mesh(scene.view.object, scene.view.tessellation).normals.astype(np.float64))
+    world_normals = unit(build_mesh(scene.shape.kind, scene.shape.tessellation).normals.astype(np.float64))
     n_odot_vp = np.maximum(world_normals @ unit(light.position[:3]), 0.0)  # in world space: dots don't change
     result = evaluate(scene, V, n)
     diffuse_color = rgb(scene.material.front.diffuse) * rgb(light.diffuse)
@@ -447,7 +447,7 @@ def test_06_07_local_viewer_changes_vp_e_and_moves_the_highlight(renderer: Rende
     same = without_text(local)
     same.light_model.local_viewer = False
     assert same == without_text(infinite)
-    assert local.view.object == "plane"
+    assert local.shape.kind == "plane"
     _, V, n = mesh_in_eye_space(local)
     # Lesson 6: VP_e is (0, 0, 1) everywhere, yet ĥ_i changes across the plane: the light is positional.
     (eye_light,) = eye_space_lights(infinite)
@@ -489,7 +489,7 @@ def test_06_07_local_viewer_changes_vp_e_and_moves_the_highlight(renderer: Rende
 def test_08_attenuation_falls_off_monotonically_from_the_point_under_the_light() -> None:
     scene = lesson("08-attenuation")
     light = scene.lights[0]
-    assert scene.view.object == "plane" and light.position[3] == 1.0 and light.space == "world"
+    assert scene.shape.kind == "plane" and light.position[3] == 1.0 and light.space == "world"
     assert light.linear_attenuation > 0 and light.quadratic_attenuation > 0
     above = np.asarray(light.position[:3]) / light.position[3]
     assert 0 < above[1] <= 1.0 and max(abs(above[0]), abs(above[2])) < 0.5  # close above the plane
@@ -571,7 +571,7 @@ def test_09_10_coarse_plane_per_vertex_loses_the_spot_per_fragment_shows_it(rend
     same = without_text(fine)
     same.view.shading = "per_vertex"
     assert same == without_text(coarse)
-    assert coarse.view.object == "plane" and coarse.view.tessellation == 4  # 4 × 4 cells of 1 × 1
+    assert coarse.shape.kind == "plane" and coarse.shape.tessellation == 4  # 4 × 4 cells of 1 × 1
     light = coarse.lights[0]
     assert light.is_spot and light.position[3] != 0.0
     _, V, n = mesh_in_eye_space(coarse)
@@ -605,7 +605,7 @@ def test_09_a_light_over_a_vertex_flashes_up_a_patch_larger_than_the_cone(render
     assert gouraud.sum() > 2 * cone.sum()  # blocky, angular and far larger than the real cone
     # The classic fix, a finer mesh: at tessellation 64 the spot is back, per vertex.
     finer = scene.copy()
-    finer.view.tessellation = 64
+    finer.shape.tessellation = 64
     assert bright_pixels(picture(renderer, finer)) > 0.8 * bright_pixels(picture(renderer, finer, "per_fragment"))
 
 
@@ -761,7 +761,7 @@ def test_14_separate_specular_keeps_the_highlight_over_a_negative_diffuse(render
 
 def test_14_with_colours_at_least_0_the_modes_agree_per_fragment_but_not_per_vertex(renderer: Renderer) -> None:
     scene = lesson("14-separate-specular")
-    assert scene.view.shading == "per_vertex" and scene.view.tessellation == 64
+    assert scene.view.shading == "per_vertex" and scene.shape.tessellation == 64
     positive = scene.copy()
     positive.lights[0].diffuse = [0.6, 0.6, 0.6, 1.0]
     single = positive.copy()
@@ -775,7 +775,7 @@ def test_14_with_colours_at_least_0_the_modes_agree_per_fragment_but_not_per_ver
     assert ((over_one.primary[:, :3] + over_one.secondary[:, :3]) > 1.0).any()
     largest = {}
     for tessellation in (64, 16):
-        positive.view.tessellation = single.view.tessellation = tessellation
+        positive.shape.tessellation = single.shape.tessellation = tessellation
         separate_pixels, single_pixels = picture(renderer, positive), picture(renderer, single)
         assert (separate_pixels >= single_pixels - 1).all()
         largest[tessellation] = int((separate_pixels - single_pixels).max())
@@ -877,7 +877,7 @@ def test_17_flat_each_triangle_is_its_last_vertexs_colour_and_the_highlight_whol
     from tests.test_shaders import triangle_ids
 
     scene = lesson("17-flat-shading")
-    assert (scene.view.object, scene.view.shading, scene.view.tessellation) == ("sphere", "flat", 16)
+    assert (scene.shape.kind, scene.view.shading, scene.shape.tessellation) == ("sphere", "flat", 16)
     mesh = build_mesh("sphere", 16)
     last = mesh.indices[:, PROVOKING_VERTEX]
     highlights = []
@@ -936,7 +936,7 @@ def test_17_per_vertex_the_facets_are_gone_and_a_finer_mesh_brings_flat_closer(r
     mask = object_mask(flat, scene) & object_mask(smooth, scene)
     assert largest_step(flat, mask) > 60 and largest_step(smooth, mask) < 15  # facets, then none
     finer = scene.copy()
-    finer.view.tessellation = 64
+    finer.shape.tessellation = 64
     fine_flat, fine_smooth = picture(renderer, finer), picture(renderer, finer, "per_vertex")
     fine_mask = object_mask(fine_flat, finer) & object_mask(fine_smooth, finer)
     coarse_gap = np.abs(flat - smooth).max(axis=2)[mask].mean()

@@ -24,6 +24,7 @@ from app.core.model import (
     LightModel,
     Material,
     Scene,
+    Shape,
     Terms,
     View,
     default_light,
@@ -122,10 +123,30 @@ def flat_fields(obj: Any, path: str = "") -> dict[str, Any]:
     return found
 
 
+# Fields a version 1–3 file does not hold (version 4 brought them), and where the others are in such a file.
+_VERSION_4_ONLY = ("camera.projection", "camera.left", "camera.right", "camera.bottom", "camera.top",
+                   "camera.view_matrix", "camera.viewport", "name", "lighting", "shape.parameters", "shape.path",
+                   "shape.part", "transform.steps")
+
+
+def version_3_fields(scene: Scene) -> dict[str, Any]:
+    """flat_fields of a scene of one object, by the paths a version 1–3 file gives them."""
+    found: dict[str, Any] = {}
+    for path, value in flat_fields(scene).items():
+        if path.startswith("objects[0]."):
+            path = path.removeprefix("objects[0].")
+            if path in _VERSION_4_ONLY:
+                continue
+        path = {"shape.kind": "view.object", "shape.tessellation": "view.tessellation"}.get(path, path)
+        if path not in _VERSION_4_ONLY or path == "name":
+            found[path] = value
+    return found
+
+
 def test_the_readme_lists_every_default_that_is_not_gls() -> None:
     """A minimal preset with one listed light is GL's initial state except where the README's preset format
     says it is not, and the README gives each of those keys the value the loader gives it."""
-    loaded = flat_fields(loads(preset(lights=[{}])))
+    loaded = version_3_fields(loads(preset(lights=[{}])))
     assert set(loaded) == set(GL_INITIAL) | set(OWN), "a key is neither GL state nor in the README's list"
     assert {path for path, value in GL_INITIAL.items() if loaded[path] != value} == set(NOT_GL)
     expected = {"lights[0].enabled": True, "transform.normals": "normalize", "view.shading": "per_fragment",
@@ -195,7 +216,7 @@ def test_numbers_written_as_integers_load_as_floats() -> None:
     ))
     for where, value in float_fields(scene):
         assert type(value) is float, where
-    assert type(scene.view.tessellation) is int
+    assert type(scene.shape.tessellation) is int
     assert type(scene.material.front.diffuse) is list
 
 
@@ -211,7 +232,8 @@ def test_every_key_given_is_read() -> None:
     light = scene.lights[5]
     assert (light.enabled, light.space, light.spot_cutoff, light.linear_attenuation) == (True, "world", 30.0, 0.5)
     assert not scene.terms.specular
-    assert scene.view == View("teapot", "per_vertex", 16, [1.0, 0.0, 0.0])
+    assert scene.view == View("per_vertex", [1.0, 0.0, 0.0])
+    assert scene.shape == Shape("teapot", 16)
     assert scene.camera == Camera([1.0, 2.0, 3.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0], 30.0, 0.5, 50.0)
     assert scene.light_model == LightModel([0.2, 0.2, 0.2, 1.0], True, True, "separate_specular_color")
 
@@ -240,8 +262,8 @@ def test_dumps_writes_every_key_in_design_order_with_all_lights() -> None:
         assert list(light) == [f.name for f in dataclasses.fields(Light)]
         assert light["enabled"] is False
     assert list(data["terms"]) == list(TERM_NAMES) == [f.name for f in dataclasses.fields(Terms)]
-    assert list(data["view"]) == [f.name for f in dataclasses.fields(View)]
-    assert list(data["camera"]) == [f.name for f in dataclasses.fields(Camera)]
+    assert list(data["view"]) == ["object", "shading", "tessellation", "background"]  # version 1–3's
+    assert list(data["camera"]) == ["eye", "target", "up", "fov_y_deg", "near", "far"]
 
 
 def test_a_flat_scene_is_written_as_version_2_every_other_as_version_1() -> None:
@@ -331,7 +353,7 @@ def test_dumps_refuses_an_illegal_scene_naming_the_field() -> None:
 @pytest.mark.parametrize(("change", "path"), [
     (lambda s: setattr(s.material.back, "diffuse", [0.0, math.nan, 0.0, 1.0]), "material.back.diffuse[1]"),
     (lambda s: setattr(s.lights[7], "enabled", 1), "lights[7].enabled"),
-    (lambda s: setattr(s.view, "tessellation", 2), "view.tessellation"),
+    (lambda s: setattr(s.shape, "tessellation", 2), "view.tessellation"),
     (lambda s: setattr(s.camera, "far", 0.05), "camera.far"),
     (lambda s: setattr(s.terms, "spot", None), "terms.spot"),
     (lambda s: s.lights.pop(), "lights"),
@@ -610,8 +632,8 @@ BAD: list[tuple[str, Any, str, str]] = [
     ("missing-format", '{"version": 1}', "format", "missing"),
     ("wrong-format", '{"format": "blender-scene", "version": 1}', "format", "not a Lighting Lab preset"),
     ("missing-version", '{"format": "lighting-lab-preset"}', "version", 'add "version": 1'),
-    ("version-4", '{"format": "lighting-lab-preset", "version": 4, "new_key": {}}', "version",
-     "from a newer Lighting Lab (this one reads versions 1–3); upgrade Lighting Lab"),
+    ("version-5", '{"format": "lighting-lab-preset", "version": 5, "new_key": {}}', "version",
+     "from a newer Lighting Lab (this one reads versions 1–4); upgrade Lighting Lab"),
     ("transform-in-version-2", preset(version=2, transform={"scale": [2, 1, 1]}), "transform",
      'needs "version": 3 (version 2 has no transform); write "version": 3'),
     ("scale-zero", preset(version=3, transform={"scale": [1, 0, 1]}), "transform.scale",

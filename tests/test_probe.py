@@ -112,7 +112,7 @@ def test_per_vertex_two_sided_the_back_face_blends_the_back_colours() -> None:
 def test_per_fragment_the_readouts_colour_is_the_rendered_pixel(renderer, name) -> None:
     scene = lesson(name)
     image = render_image(renderer, scene, SIZE, "per_fragment").astype(np.float64) / 255.0
-    ids = triangle_ids(renderer.ctx, scene, geometry.build_mesh(scene.view.object, scene.view.tessellation))
+    ids = triangle_ids(renderer.ctx, scene, geometry.build_mesh(scene.shape.kind, scene.shape.tessellation))
     worst, faces = 0.0, set()
     for x, y in grid_pixels():
         hit = renderer.probe_hit(scene, SIZE, (x, y))
@@ -188,7 +188,7 @@ def test_per_vertex_separate_specular_is_summed_after_the_interpolation(renderer
     """GL 2.1 §3.9: c_pri and c_sec are interpolated apart and summed per pixel, so where a vertex has
     c_pri + c_sec > 1 the pixel is brighter than the vertices' clamped sums interpolated."""
     scene = opengl_defaults()
-    scene.view.tessellation = 8
+    scene.shape.tessellation = 8
     scene.light_model.color_control = "separate_specular_color"
     scene.material.front.diffuse = [0.9, 0.6, 0.3, 1.0]
     scene.material.front.specular = [1.0, 1.0, 1.0, 1.0]

@@ -209,7 +209,7 @@ def cameras() -> dict[str, tuple[list[float], list[float]]]:
 
 
 def render_and_compare(renderer: Renderer, scene: Scene, factor_view: str | None = None) -> float:
-    mesh = geometry.build_mesh(scene.view.object, scene.view.tessellation)
+    mesh = geometry.build_mesh(scene.shape.kind, scene.shape.tessellation)
     target = renderer.create_target(SIZE)
     try:
         lens = Lens(show_lights=False, shading="per_fragment", factor_view=factor_view)
@@ -227,8 +227,8 @@ def render_and_compare(renderer: Renderer, scene: Scene, factor_view: str | None
 @pytest.mark.parametrize("two_side", [False, True])
 def test_per_fragment_plane_matches_numpy_on_every_pixel(renderer, name, camera, two_side) -> None:
     scene = lit_scenes()[name]
-    scene.view.object = "plane"
-    scene.view.tessellation = 8
+    scene.shape.kind = "plane"
+    scene.shape.tessellation = 8
     scene.camera.eye, scene.camera.target = cameras()[camera]
     scene.light_model.two_side = two_side
     scene.material.back.diffuse = [0.1, 0.9, 0.2, 1.0]
@@ -239,8 +239,8 @@ def test_per_fragment_plane_matches_numpy_on_every_pixel(renderer, name, camera,
 @pytest.mark.parametrize("kind", ["sphere", "teapot", "torus", "cube"])
 def test_per_fragment_objects_match_numpy_on_every_pixel(renderer, kind) -> None:
     scene = lit_scenes()["spots_attenuation_local_viewer"]
-    scene.view.object = kind
-    scene.view.tessellation = 24
+    scene.shape.kind = kind
+    scene.shape.tessellation = 24
     scene.camera.eye = [1.5, 1.0, 3.0]
     scene.light_model.two_side = True
     assert render_and_compare(renderer, scene) <= PIXEL_TOLERANCE
@@ -250,8 +250,8 @@ def test_per_fragment_objects_match_numpy_on_every_pixel(renderer, kind) -> None
 @pytest.mark.parametrize("kind", ["plane", "sphere"])
 def test_the_factor_view_matches_numpy_on_every_pixel(renderer, factor, kind) -> None:
     scene = lit_scenes()["spots_attenuation_local_viewer"]
-    scene.view.object = kind
-    scene.view.tessellation = 16
+    scene.shape.kind = kind
+    scene.shape.tessellation = 16
     scene.camera.eye, scene.camera.target = cameras()["above"]
     assert render_and_compare(renderer, scene, factor) <= PIXEL_TOLERANCE
 
@@ -259,8 +259,8 @@ def test_the_factor_view_matches_numpy_on_every_pixel(renderer, factor, kind) ->
 def test_the_factor_view_is_drawn_per_vertex_too(renderer) -> None:
     """Per vertex the factor is computed at the vertices: the coarse plane's spot lands between them."""
     scene = opengl_defaults()
-    scene.view.object = "plane"
-    scene.view.tessellation = 4
+    scene.shape.kind = "plane"
+    scene.shape.tessellation = 4
     scene.camera.eye = [0.0, 4.0, 3.0]
     light = scene.lights[0]
     light.space = "world"
@@ -315,7 +315,7 @@ def vertex_colors(renderer: Renderer, scene: Scene, mesh: geometry.Mesh, special
 @pytest.mark.parametrize("specialised", [True, False], ids=["specialised", "uniform-driven"])
 def test_per_vertex_colours_match_numpy_at_the_vertices(renderer, name, two_side, kind, specialised) -> None:
     scene = lit_scenes()[name]
-    scene.view.object = kind
+    scene.shape.kind = kind
     scene.light_model.two_side = two_side
     scene.material.back.diffuse = [0.1, 0.9, 0.2, 0.5]
     mesh = geometry.build_mesh(kind, 16)
@@ -332,8 +332,8 @@ def test_per_vertex_pixels_are_the_colour_sum_of_the_vertex_colours(renderer) ->
     """With a directional light and an infinite viewer every vertex of the plane has the same colour,
     so every covered pixel must show exactly clamp(c_pri + c_sec) of that colour."""
     scene = opengl_defaults()
-    scene.view.object = "plane"
-    scene.view.tessellation = 4
+    scene.shape.kind = "plane"
+    scene.shape.tessellation = 4
     scene.camera.eye = [0.0, 4.0, 3.0]
     scene.light_model.color_control = "separate_specular_color"
     scene.material.front.specular = [0.6, 0.3, 0.1, 1.0]
@@ -357,7 +357,7 @@ def test_flat_pixels_are_the_equation_at_each_triangles_last_vertex(renderer, na
     index order (GL 2.1 §2.14.7), front or back by the triangle's facing; checked on every pixel whose 3×3
     neighbourhood lies in one triangle."""
     scene = lit_scenes()[name]
-    scene.view.object, scene.view.tessellation = kind, 8
+    scene.shape.kind, scene.shape.tessellation = kind, 8
     scene.camera.eye, scene.camera.target = cameras()["above" if kind == "sphere" else "below"]
     scene.light_model.two_side = two_side
     scene.material.back.diffuse = [0.1, 0.9, 0.2, 1.0]
@@ -436,10 +436,10 @@ def test_the_mesh_cache_stays_bounded_as_the_tessellation_slider_moves(renderer)
 
     scene = opengl_defaults()
     for tessellation in range(4, 40):
-        scene.view.tessellation = tessellation
+        scene.shape.tessellation = tessellation
         render_image(renderer, scene, (32, 24))
     assert len(renderer._meshes) <= MAX_CACHED_MESHES
-    scene.view.tessellation = 4  # long evicted: built again, and still drawn right
+    scene.shape.tessellation = 4  # long evicted: built again, and still drawn right
     assert render_image(renderer, scene, SIZE)[SIZE[1] // 2, SIZE[0] // 2].tolist() == [214, 214, 214]
 
 
@@ -449,8 +449,8 @@ def test_the_probe_finds_the_surface_that_per_pixel_shading_lights(renderer) -> 
     scene.light_model.two_side = True
     rng = np.random.default_rng(7)
     for kind in ("sphere", "teapot", "torus", "plane"):
-        scene.view.object = kind
-        scene.view.tessellation = 24
+        scene.shape.kind = kind
+        scene.shape.tessellation = 24
         scene.camera.eye = [1.5, 1.8, 3.0]
         image = render_image(renderer, scene, SIZE, "per_fragment").astype(np.float64) / 255.0
         hits = 0
@@ -464,7 +464,7 @@ def test_the_probe_finds_the_surface_that_per_pixel_shading_lights(renderer) -> 
             lit = evaluate(scene, position[None], normal[None], face).color[0, :3]
             assert np.abs(lit - image[y, x]).max() <= PIXEL_TOLERANCE, (kind, x, y)
         assert hits >= 5, f"{kind}: the probe found too few surface pixels"
-    scene.view.object = "sphere"
+    scene.shape.kind = "sphere"
     scene.camera.eye = [0.0, 0.0, 5.0]
     assert renderer.probe(scene, SIZE, (0, 0)) is None  # the corner shows only the background
     position, normal, face = renderer.probe(scene, SIZE, (SIZE[0] // 2, SIZE[1] // 2))

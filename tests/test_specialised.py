@@ -81,7 +81,7 @@ def act(scene: Scene, lens: Lens, action: str, name: str | None) -> None:
 def test_random_scenes_draw_the_same_pixels_both_ways(renderer, scene, shading, action, eye, factor) -> None:
     scene.camera.eye, scene.camera.target, scene.camera.up = eye, [0.0, 0.0, 0.0], [0.0, 1.0, 0.0]
     scene.camera.fov_y_deg, scene.camera.near, scene.camera.far = 45.0, 0.1, 100.0  # the object in view
-    scene.view.tessellation = min(scene.view.tessellation, 16)
+    scene.shape.tessellation = min(scene.shape.tessellation, 16)
     lens = Lens(show_lights=False, shading=shading, factor_view=factor)
     act(scene, lens, *action)
     assert difference(renderer, scene, lens) <= 1
@@ -92,8 +92,8 @@ def rich_scene(kind: str = "sphere") -> Scene:
     positional light, a directional spot, a 90° cone), attenuation, a local viewer, separate specular."""
     scene = lit_scenes()["spots_attenuation_local_viewer"]
     scene.light_model.color_control = "separate_specular_color"
-    scene.view.object = kind  # type: ignore[assignment]
-    scene.view.tessellation = 24
+    scene.shape.kind = kind  # type: ignore[assignment]
+    scene.shape.tessellation = 24
     scene.camera.eye = [1.5, 1.0, 3.0]
     return scene
 

@@ -40,12 +40,12 @@ def grazing_scene(shininess: float = 3.0, tessellation: int = 48) -> Scene:
     scene.lights[1].linear_attenuation, scene.lights[1].constant_attenuation = 0.1, 0.2
     scene.material.front.specular = [0.9, 0.9, 0.9, 1.0]
     scene.material.front.shininess = shininess
-    scene.view.tessellation = tessellation
+    scene.shape.tessellation = tessellation
     return scene
 
 
 def numpy_image(scene: Scene, equation: Equation, renderer: Renderer) -> tuple[np.ndarray, np.ndarray]:
-    mesh = geometry.build_mesh(scene.view.object, scene.view.tessellation)
+    mesh = geometry.build_mesh(scene.shape.kind, scene.shape.tessellation)
     with mock.patch.object(test_shaders, "evaluate", partial(evaluate, equation=equation)):
         return expected_pixels(scene, mesh, triangle_ids(renderer.ctx, scene, mesh))
 
@@ -186,7 +186,7 @@ def test_per_vertex_clamp_c_pri_is_clamped_at_the_vertices_then_interpolated(fig
     """Per vertex clamp(c_pri) is not the clamp of the interpolated c_pri where the vertices of a triangle clamp
     differently: GL clamps at each vertex, then interpolates (GL 2.1 §2.14.6)."""
     scene = separate_specular_lesson()
-    scene.view.tessellation = 8
+    scene.shape.tessellation = 8
     sums = figures.decomposition(scene, SIZE, Lens(show_lights=False, shading="per_vertex")).separate
     assert sums is not None
     assert np.abs(sums.primary_clamped - np.clip(sums.primary, 0.0, 1.0)).max() > 8 / 255
@@ -215,7 +215,7 @@ def test_a_per_vertex_term_that_is_never_negative_is_not_drawn_as_negative(figur
 
 def test_the_sum_before_the_clamp_matches_numpy(figures) -> None:
     scene = bright_scene()
-    mesh = geometry.build_mesh(scene.view.object, scene.view.tessellation)
+    mesh = geometry.build_mesh(scene.shape.kind, scene.shape.tessellation)
     with mock.patch.object(test_shaders, "evaluate", partial(evaluate, unclamped=True)):
         mask, expected = expected_pixels(scene, mesh, triangle_ids(figures.renderer.ctx, scene, mesh))
     drawn = figures.sum_image(scene, SIZE, PER_FRAGMENT)
@@ -246,7 +246,7 @@ def test_the_clamp_overlay_marks_the_pixels_that_leave_0_1(figures) -> None:
 
 def test_the_split_is_per_vertex_left_and_per_fragment_right(figures) -> None:
     scene = grazing_scene()
-    scene.view.tessellation = 8
+    scene.shape.tessellation = 8
     picture, comparison = figures.split(scene, SIZE, PER_FRAGMENT, SplitOptions(position=0.25))
     column = SIZE[0] // 4
     vertex = figures.image(scene, SIZE, Lens(show_lights=False, shading="per_vertex"))

@@ -443,7 +443,7 @@ def triangle_blend(scene: Scene, triangle: int, position_eye: np.ndarray, face: 
                    ) -> VertexBlend:
     """vertex_blend on triangle `triangle` (a row of Mesh.indices, as the renderer's probe names it) of the
     scene's object, at its tessellation."""
-    mesh = build_mesh(scene.view.object, scene.view.tessellation)
+    mesh = build_mesh(scene.shape.kind, scene.shape.tessellation)
     return vertex_blend(scene, mesh.positions, mesh.normals, mesh.indices[triangle], position_eye, face, flat)
 
 

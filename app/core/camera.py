@@ -10,7 +10,7 @@ import math
 
 import numpy as np
 
-from app.core.model import Camera, Light, Transform
+from app.core.model import Camera, Light, Step, Transform
 
 
 def unit(vector: np.ndarray) -> np.ndarray:
@@ -54,7 +54,40 @@ def perspective(fov_y_deg: float, aspect: float, near: float, far: float) -> np.
     return projection
 
 
+def frustum(left: float, right: float, bottom: float, top: float, near: float, far: float) -> np.ndarray:
+    """glFrustum: eye → clip space (GL 2.1 §2.11.1, eq. 2.7)."""
+    projection = np.zeros((4, 4))
+    projection[0, 0] = 2.0 * near / (right - left)
+    projection[0, 2] = (right + left) / (right - left)
+    projection[1, 1] = 2.0 * near / (top - bottom)
+    projection[1, 2] = (top + bottom) / (top - bottom)
+    projection[2, 2] = -(far + near) / (far - near)
+    projection[2, 3] = -2.0 * far * near / (far - near)
+    projection[3, 2] = -1.0
+    return projection
+
+
+def ortho(left: float, right: float, bottom: float, top: float, near: float, far: float) -> np.ndarray:
+    """glOrtho: eye → clip space (GL 2.1 §2.11.1, eq. 2.8)."""
+    projection = np.identity(4)
+    projection[0, 0] = 2.0 / (right - left)
+    projection[0, 3] = -(right + left) / (right - left)
+    projection[1, 1] = 2.0 / (top - bottom)
+    projection[1, 3] = -(top + bottom) / (top - bottom)
+    projection[2, 2] = -2.0 / (far - near)
+    projection[2, 3] = -(far + near) / (far - near)
+    return projection
+
+
+def gl_matrix(values: list[float]) -> np.ndarray:
+    """16 numbers column by column, as glLoadMatrix and glMultMatrix take them, as a (4, 4) matrix."""
+    return np.asarray(values, dtype=np.float64).reshape(4, 4).T.copy()
+
+
 def view_matrix(camera: Camera) -> np.ndarray:
+    """World → eye: the camera's view matrix where it has one, else gluLookAt(eye, target, up)."""
+    if camera.view_matrix is not None:
+        return gl_matrix(camera.view_matrix)
     return look_at(np.array(camera.eye), np.array(camera.target), np.array(camera.up))
 
 
@@ -70,12 +103,29 @@ def rotation_matrix(angle_deg: float, axis: list[float]) -> np.ndarray:
     return rotation
 
 
+def step_matrix(step: Step) -> np.ndarray:
+    """The (4, 4) matrix one modelview call multiplies by (GL 2.1 §2.11.2)."""
+    if step.call == "rotate":
+        return rotation_matrix(step.values[0], step.values[1:])
+    if step.call == "matrix":
+        return gl_matrix(step.values)
+    matrix = np.identity(4)
+    if step.call == "translate":
+        matrix[:3, 3] = step.values
+    else:
+        matrix[:3, :3] = np.diag(np.asarray(step.values, dtype=np.float64))
+    return matrix
+
+
 def model_matrix(transform: Transform) -> np.ndarray:
-    """The object's model matrix (4, 4), object → world: glRotate then glScale, R · S (the identity by default)."""
+    """The object's model matrix (4, 4), object → world: its steps in order, then glRotate and glScale:
+    steps · R · S (the identity by default)."""
     model = np.identity(4)
     if transform.rotation_deg != 0.0:
         model = rotation_matrix(transform.rotation_deg, transform.rotation_axis)
     model[:3, :3] = model[:3, :3] * np.asarray(transform.scale, dtype=np.float64)  # R · diag(scale)
+    for step in reversed(transform.steps):
+        model = step_matrix(step) @ model
     return model
 
 
@@ -102,6 +152,13 @@ def to_eye_space(view: np.ndarray, positions: np.ndarray, normals: np.ndarray) -
 
 
 def projection_matrix(camera: Camera, aspect: float) -> np.ndarray:
+    """Eye → clip space by the camera's projection; `aspect` (width / height) is gluPerspective's, the picture's.
+    glFrustum and glOrtho take their numbers as given, so a picture of another aspect stretches them, as GL
+    does."""
+    if camera.projection == "frustum":
+        return frustum(camera.left, camera.right, camera.bottom, camera.top, camera.near, camera.far)
+    if camera.projection == "ortho":
+        return ortho(camera.left, camera.right, camera.bottom, camera.top, camera.near, camera.far)
     return perspective(camera.fov_y_deg, aspect, camera.near, camera.far)
 
 

@@ -33,7 +33,7 @@ from app.core.files import (
     read_regular_file,
 )
 from app.core.i18n import LANGUAGES, N_, _, lesson_text
-from app.core.model import Scene, check_range, opengl_defaults
+from app.core.model import OBJECTS, Scene, check_range, opengl_defaults
 
 MAX_UNDO = 200
 MAX_SLUG = 64  # characters of a name made into a file name
@@ -168,11 +168,16 @@ class Document:
 
     @property
     def only_view_changed(self) -> bool:
-        """True if the scene differs from its file only in the camera and the view (object, tessellation,
-        shading): what orbiting, zooming and the toolbar change, not the lighting."""
-        scene = self.scene.copy()
-        scene.camera, scene.view = self.saved_scene.camera, self.saved_scene.view
-        return scene == self.saved_scene
+        """True if the scene differs from its file only in the camera and the view (the app's shape and
+        tessellation, the shading): what orbiting, zooming and the toolbar change, not the lighting. A GLUT, GLU
+        or mesh file shape is the scene's own, as a program's call is."""
+        scene, saved = self.scene.copy(), self.saved_scene
+        scene.camera, scene.view = saved.camera, saved.view
+        if len(scene.objects) == len(saved.objects):
+            for item, before in zip(scene.objects, saved.objects, strict=True):
+                if item.shape.kind in OBJECTS and before.shape.kind in OBJECTS:
+                    item.shape = before.shape
+        return scene == saved
 
     @property
     def replaces_work(self) -> bool:

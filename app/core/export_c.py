@@ -84,11 +84,13 @@ def scene_as_gl_state(scene: Scene) -> Scene:
     """
     gl_scene = scene.copy()
     terms = gl_scene.terms
-    if not terms.emission:
-        for material in (gl_scene.material.front, gl_scene.material.back):
+    for item in gl_scene.objects if not terms.emission else ():
+        if not item.lighting:
+            continue  # an unlit object has its vertex colours, which no term switch reaches
+        for material in (item.material.front, item.material.back):
             material.emission = [0.0, 0.0, 0.0, material.emission[3]]
-        if gl_scene.color_material.enabled and gl_scene.color_material.mode == "emission":  # e_cm is glColor
-            vertex_color = gl_scene.vertex_color
+        if item.color_material.enabled and item.color_material.mode == "emission":  # e_cm is glColor
+            vertex_color = item.vertex_color
             vertex_color.color = [0.0, 0.0, 0.0, vertex_color.color[3]]
             vertex_color.second_color = [0.0, 0.0, 0.0, vertex_color.second_color[3]]
     if not terms.global_ambient:
@@ -450,7 +452,7 @@ def c_program(scene: Scene, size: tuple[int, int] = DEFAULT_WINDOW_SIZE) -> str:
     width, height = size
     camera = scene.camera
     view = view_matrix(camera)
-    mesh = build_mesh(scene.view.object, scene.view.tessellation)
+    mesh = build_mesh(scene.shape.kind, scene.shape.tessellation)
     view_gl = np.asarray(view.T, dtype=np.float32).reshape(-1)  # column-major, float32 as the app uploads it
     red, green, blue = scene.view.background
     calls_view = _has_world_placement(scene)
@@ -497,7 +499,7 @@ def c_program(scene: Scene, size: tuple[int, int] = DEFAULT_WINDOW_SIZE) -> str:
         "    glLoadMatrixd(projection);",
         "}",
         "",
-        f"/* ---- the mesh: Lighting Lab's {scene.view.object}, tessellation {scene.view.tessellation} "
+        f"/* ---- the mesh: Lighting Lab's {scene.shape.kind}, tessellation {scene.shape.tessellation} "
         "(app/core/geometry.py), object space = world space ---- */",
         "",
         f"#define VERTEX_COUNT {len(mesh.positions)}",

@@ -6,6 +6,7 @@ Pure core: must not import moderngl, glfw or imgui_bundle (a test checks it); nu
 from __future__ import annotations
 
 import math
+import os
 from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import lru_cache
@@ -13,7 +14,7 @@ from functools import lru_cache
 import numpy as np
 
 from app.core import teapot_data
-from app.core.model import CHECKER_CELL, OBJECTS, TESSELLATION_RANGE, VertexColor
+from app.core.model import CHECKER_CELL, MESH_FILE, OBJECTS, SHAPE_CALLS, TESSELLATION_RANGE, Shape, VertexColor
 
 TORUS_MAJOR_RADIUS = 0.7  # R: centre of the tube to the y axis; R + r = 1 fits the unit sphere
 TORUS_MINOR_RADIUS = 0.3  # r: radius of the tube
@@ -54,6 +55,48 @@ class Mesh:
             raise ValueError(f"Mesh has {n} positions but {self.normals.shape[0]} normals")
         if self.indices.size and int(self.indices.max()) >= n:
             raise ValueError(f"Mesh.indices refer to vertex {int(self.indices.max())} of {n}")
+
+
+@dataclass(frozen=True, eq=False)
+class Lines:
+    """Line segments in object space, as glutWire* draws them: positions (N, 3) float32, indices (L, 2) uint32
+    (one row per GL_LINES segment), normals (N, 3) float32 where the call sends them, else None."""
+
+    positions: np.ndarray
+    indices: np.ndarray
+    normals: np.ndarray | None = None
+
+
+def shape_key(shape: Shape, folder: str = "") -> tuple[object, ...]:
+    """What an object's mesh is made from, as a hashable key: keyed_mesh(shape_key(shape)) builds it. The app's
+    shapes have the key (kind, tessellation), as the light markers have."""
+    if shape.kind in OBJECTS:
+        return (shape.kind, shape.tessellation)
+    if shape.kind == MESH_FILE:
+        return (shape.kind, os.path.join(folder, shape.path), shape.part)
+    return (shape.kind, *(float(shape.parameters[p.name]) for p in SHAPE_CALLS[shape.kind]))
+
+
+def object_mesh(shape: Shape, folder: str = "") -> Mesh | Lines:
+    """The mesh of an object's shape, in the shape's own object space: one of the app's shapes (build_mesh),
+    a GLUT or GLU call's (gl_shapes), or a mesh file's part (mesh_files, its path relative to `folder`).
+    Cached; the arrays are read-only."""
+    return keyed_mesh(shape_key(shape, folder))
+
+
+def keyed_mesh(key: tuple[object, ...]) -> Mesh | Lines:
+    """The mesh of shape_key(shape, folder)."""
+    kind = str(key[0])
+    if kind in OBJECTS:
+        return build_mesh(kind, int(key[1]))  # type: ignore[call-overload]
+    if kind == MESH_FILE:
+        from app.core import mesh_files  # noqa: PLC0415 (trimesh is imported only where a scene has a mesh file)
+
+        path, part = str(key[1]), str(key[2])
+        return mesh_files.mesh_part(path, part)
+    from app.core import gl_shapes  # noqa: PLC0415
+
+    return gl_shapes.shape_mesh(kind, *key[1:])  # type: ignore[arg-type]
 
 
 def build_mesh(kind: str, tessellation: int) -> Mesh:

@@ -25,7 +25,9 @@ TESSELLATION_RANGE = (4, 256)
 
 ColorControl = Literal["single_color", "separate_specular_color"]
 Space = Literal["eye", "world"]
-ObjectKind = Literal["sphere", "teapot", "torus", "cube", "plane"]
+ObjectKind = Literal["sphere", "teapot", "torus", "cube", "plane"]  # the app's own shapes
+ProjectionKind = Literal["perspective", "frustum", "ortho"]
+StepCall = Literal["translate", "rotate", "scale", "matrix"]
 Shading = Literal["flat", "per_vertex", "per_fragment"]
 ColorMaterialFace = Literal["front", "back", "front_and_back"]
 ColorMaterialMode = Literal["emission", "ambient", "diffuse", "specular", "ambient_and_diffuse"]
@@ -37,6 +39,11 @@ CullFace = Literal["none", "back", "front"]
 COLOR_CONTROLS: tuple[ColorControl, ...] = ("single_color", "separate_specular_color")
 SPACES: tuple[Space, ...] = ("eye", "world")
 OBJECTS: tuple[ObjectKind, ...] = ("sphere", "teapot", "torus", "cube", "plane")
+PROJECTIONS: tuple[ProjectionKind, ...] = ("perspective", "frustum", "ortho")
+STEP_CALLS: tuple[StepCall, ...] = ("translate", "rotate", "scale", "matrix")
+STEP_LENGTHS: dict[StepCall, int] = {"translate": 3, "rotate": 4, "scale": 3, "matrix": 16}
+MAX_OBJECTS = 64  # a scene's objects: material.c's 12 spheres and teapots.c's 24 teapots with room to spare
+MAX_STEPS = 32  # glTranslate/glRotate/glScale/glMultMatrix calls of one object's modelview part
 SHADINGS: tuple[Shading, ...] = ("flat", "per_vertex", "per_fragment")
 COLOR_MATERIAL_FACES: tuple[ColorMaterialFace, ...] = ("front", "back", "front_and_back")
 COLOR_MATERIAL_MODES: tuple[ColorMaterialMode, ...] = (
@@ -143,19 +150,24 @@ class Terms:
 
 @dataclass
 class View:
-    """What is drawn and how."""
+    """How the scene is drawn (each object's shape is its own: SceneObject.shape)."""
 
-    object: ObjectKind = "sphere"
     # "flat": glShadeModel(GL_FLAT), one colour per triangle; "per_vertex": Gouraud, GL's default (GL_SMOOTH);
     # "per_fragment": the same equation at every pixel, which GL 1.x/2.1 does not draw
     shading: Shading = "per_fragment"
-    tessellation: int = 64
     background: list[float] = field(default_factory=lambda: [0.1, 0.1, 0.1])  # RGB, no gamma
 
 
 @dataclass
 class Camera:
-    """gluLookAt + gluPerspective parameters. World space is right-handed, y up."""
+    """The view and projection, with the numbers a program gives them. World space is right-handed, y up.
+
+    The view: gluLookAt(eye, target, up), or `view_matrix` (16 numbers column by column, as glLoadMatrix takes
+    them) where it is set. The projection: gluPerspective(fov_y_deg, the picture's width/height, near, far),
+    glFrustum(left, right, bottom, top, near, far) or glOrtho(left, right, bottom, top, near, far).
+    `viewport` (width, height) in pixels, where set, is the picture's size (a program's window); without it
+    the picture takes the size it is drawn at.
+    """
 
     eye: list[float] = field(default_factory=lambda: [0.0, 0.0, 5.0])
     target: list[float] = field(default_factory=lambda: [0.0, 0.0, 0.0])
@@ -163,6 +175,13 @@ class Camera:
     fov_y_deg: float = 45.0
     near: float = 0.1
     far: float = 100.0
+    projection: ProjectionKind = "perspective"
+    left: float = -1.0  # frustum and ortho: the near plane's edges (glFrustum, glOrtho)
+    right: float = 1.0
+    bottom: float = -1.0
+    top: float = 1.0
+    view_matrix: list[float] | None = None
+    viewport: list[int] | None = None
 
 
 @dataclass
@@ -193,11 +212,14 @@ CHECKER_CELL = 0.5  # object-space side of the checker's cubes
 
 @dataclass
 class Transform:
-    """The object's model matrix, glRotate(rotation_deg, rotation_axis) then glScale(scale) after the view (and
-    after the lights are placed), so M = View · R · S; and what GL does to the normals it transforms by
+    """The object's model matrix: its `steps` (glTranslate, glRotate, glScale, glMultMatrix as a program calls
+    them), then glRotate(rotation_deg, rotation_axis) and glScale(scale), after the view (and after the lights are
+    placed), so M = View · steps · R · S; and what GL does to the normals it transforms by
     (M⁻¹)ᵀ (GL 2.1 §2.11.3). Lighting Lab's default is GL_NORMALIZE on, unlike GL's initial state (both off):
     presets before format version 3 were all lit with normalised normals, as teapots.c lights its teapots."""
 
+    # The calls before the rotation and scale, in the order a program writes them: M = View · steps · R · S
+    steps: list[Step] = field(default_factory=list)
     scale: list[float] = field(default_factory=lambda: [1.0, 1.0, 1.0])  # per object axis; may be negative
     rotation_axis: list[float] = field(default_factory=lambda: [0.0, 1.0, 0.0])  # object space, not all 0
     rotation_deg: float = 0.0  # about rotation_axis, counter-clockwise looking down the axis (glRotate)
@@ -205,7 +227,7 @@ class Transform:
 
     @property
     def is_identity(self) -> bool:
-        return self.scale == [1.0, 1.0, 1.0] and self.rotation_deg == 0.0
+        return not self.steps and self.scale == [1.0, 1.0, 1.0] and self.rotation_deg == 0.0
 
 
 @dataclass
@@ -217,26 +239,200 @@ class Faces:
     cull_face: CullFace = "none"  # "back"/"front": glEnable(GL_CULL_FACE) with glCullFace(GL_BACK/GL_FRONT)
 
 
+@dataclass
+class Step:
+    """One call of an object's modelview part, as a program writes it (GL 2.1 §2.11.2): glTranslate(x, y, z),
+    glRotate(angle, x, y, z), glScale(x, y, z) or glMultMatrix(m) with m's 16 numbers column by column, as GL
+    takes them."""
+
+    call: StepCall = "translate"
+    values: list[float] = field(default_factory=lambda: [0.0, 0.0, 0.0])
+
+
+@dataclass(frozen=True)
+class ShapeParameter:
+    """One argument of a GLUT or GLU shape call: its name (the C parameter's, in snake case), whether it is a
+    GLint, GL's usual value, and the range Lighting Lab takes (a size or radius > 0; counts small enough for a
+    mesh of at most 256 × 256 quads)."""
+
+    name: str
+    integer: bool
+    default: float
+    low: float
+    high: float
+    above_low: bool = False  # the value must be > low, not ≥ low
+
+
+def _size(name: str, default: float) -> ShapeParameter:
+    return ShapeParameter(name, False, default, 0.0, 100.0, above_low=True)
+
+
+def _count(name: str, default: int, low: int) -> ShapeParameter:
+    return ShapeParameter(name, True, default, low, 256)
+
+
+_SPHERE = (_size("radius", 1.0), _count("slices", 16, 3), _count("stacks", 16, 2))
+_TORUS = (_size("inner_radius", 0.275), _size("outer_radius", 0.85), _count("sides", 15, 3), _count("rings", 15, 3))
+_CONE = (_size("base", 1.0), _size("height", 2.0), _count("slices", 15, 3), _count("stacks", 15, 1))
+# The shapes of GLUT (freeglut 3) and GLU, by the name of the call that draws them; an object drawn by one of
+# them has that call's own object space, orientation and winding.
+SHAPE_CALLS: dict[str, tuple[ShapeParameter, ...]] = {
+    "glutSolidSphere": _SPHERE,
+    "glutSolidTorus": _TORUS,
+    "glutSolidCone": _CONE,
+    "glutSolidCube": (_size("size", 1.0),),
+    "glutSolidTeapot": (_size("size", 1.0),),
+    "glutWireSphere": _SPHERE,
+    "glutWireTorus": _TORUS,
+    "glutWireCone": _CONE,
+    "glutWireCube": (_size("size", 1.0),),
+    "glutWireTeapot": (_size("size", 1.0),),
+    "gluSphere": _SPHERE,
+    "gluCylinder": (ShapeParameter("base", False, 1.0, 0.0, 100.0), ShapeParameter("top", False, 1.0, 0.0, 100.0),
+                    _size("height", 1.0), _count("slices", 16, 3), _count("stacks", 1, 1)),
+    "gluDisk": (ShapeParameter("inner", False, 0.0, 0.0, 100.0), _size("outer", 1.0), _count("slices", 16, 3),
+                _count("loops", 1, 1)),
+}
+MESH_FILE = "mesh_file"  # a shape read from a Wavefront OBJ file (with its MTL)
+SHAPE_KINDS: tuple[str, ...] = (*OBJECTS, *SHAPE_CALLS, MESH_FILE)
+
+
+@dataclass
+class Shape:
+    """What an object draws: one of the app's shapes (OBJECTS, fitted into the unit sphere, at `tessellation`),
+    a GLUT or GLU call (SHAPE_CALLS) with its arguments, or a mesh file's part."""
+
+    kind: str = "sphere"
+    tessellation: int = 64  # the app's shapes only; see geometry.build_mesh
+    parameters: dict[str, float] = field(default_factory=dict)  # a call's arguments by name, every one present
+    path: str = ""  # mesh_file: the OBJ file, relative to the preset's folder ('/' between folders)
+    part: str = ""  # mesh_file: the MTL material whose faces are drawn ("": the faces before any usemtl)
+
+    @property
+    def is_wire(self) -> bool:
+        """Drawn as lines, as glutWire* draws: only unlit objects may be (SceneObject.lighting False)."""
+        return self.kind.startswith("glutWire")
+
+    @property
+    def call(self) -> str:
+        """The shape as the C call that draws it: "glutSolidTorus(0.275, 0.85, 15, 15)"; "" for the app's shapes
+        and mesh files."""
+        if self.kind not in SHAPE_CALLS:
+            return ""
+        values = [_number_text(self.parameters[p.name]) for p in SHAPE_CALLS[self.kind]]
+        quadric = [] if self.kind.startswith("glut") else ["quadric"]
+        return f"{self.kind}({', '.join(quadric + values)})"
+
+
+def shape_call(kind: str, **arguments: float) -> Shape:
+    """The Shape of GLUT or GLU call `kind` with `arguments` by name; the others take SHAPE_CALLS' defaults."""
+    parameters = {p.name: float(arguments.pop(p.name, p.default)) for p in SHAPE_CALLS[kind]}
+    if arguments:
+        raise TypeError(f"{kind} takes no {', '.join(arguments)}")
+    return Shape(kind=kind, parameters=parameters)
+
+
+@dataclass
+class SceneObject:
+    """One object of the scene and its own GL state: what it draws, its material, ColorMaterial and vertex
+    colours, its modelview part, its faces, and whether GL_LIGHTING is on while it is drawn (off: it has the
+    current colour of each vertex, as GL draws it unlit)."""
+
+    name: str = ""
+    shape: Shape = field(default_factory=Shape)
+    material: Materials = field(default_factory=Materials)
+    color_material: ColorMaterial = field(default_factory=ColorMaterial)
+    vertex_color: VertexColor = field(default_factory=VertexColor)
+    transform: Transform = field(default_factory=Transform)
+    faces: Faces = field(default_factory=Faces)
+    lighting: bool = True
+
+
 def _default_lights() -> list[Light]:
     return [default_light(i) for i in range(MAX_LIGHTS)]
 
 
+def _one_object() -> list[SceneObject]:
+    return [SceneObject()]
+
+
 @dataclass
 class Scene:
-    """The whole scene. `lights` always holds exactly MAX_LIGHTS entries; entry i is GL_LIGHTi."""
+    """The whole scene. `lights` always holds exactly MAX_LIGHTS entries; entry i is GL_LIGHTi. `objects` holds
+    1 to MAX_OBJECTS objects, drawn in order, each with its own state; the lights, the light model, the terms,
+    the shading and the camera are the scene's.
+
+    scene.material, .color_material, .vertex_color, .transform, .faces and .shape are objects[0]'s: the state of
+    a scene of one object, as preset versions 1–3 hold it. Every function of one object reads it there, and is
+    called with `scene.solo(i)` for object i of a larger scene.
+    """
 
     name: str = ""
     notes: str = ""
-    material: Materials = field(default_factory=Materials)
     light_model: LightModel = field(default_factory=LightModel)
     lights: list[Light] = field(default_factory=_default_lights)
     terms: Terms = field(default_factory=Terms)
     view: View = field(default_factory=View)
     camera: Camera = field(default_factory=Camera)
-    color_material: ColorMaterial = field(default_factory=ColorMaterial)
-    vertex_color: VertexColor = field(default_factory=VertexColor)
-    transform: Transform = field(default_factory=Transform)
-    faces: Faces = field(default_factory=Faces)
+    objects: list[SceneObject] = field(default_factory=_one_object)
+    # The folder the scene's preset is in, where its mesh files' paths start ("" for a scene of no file: the
+    # working folder). Not part of the scene: presets.load sets it, and two scenes compare without it.
+    folder: str = field(default="", compare=False, repr=False)
+
+    @property
+    def material(self) -> Materials:
+        return self.objects[0].material
+
+    @material.setter
+    def material(self, value: Materials) -> None:
+        self.objects[0].material = value
+
+    @property
+    def color_material(self) -> ColorMaterial:
+        return self.objects[0].color_material
+
+    @color_material.setter
+    def color_material(self, value: ColorMaterial) -> None:
+        self.objects[0].color_material = value
+
+    @property
+    def vertex_color(self) -> VertexColor:
+        return self.objects[0].vertex_color
+
+    @vertex_color.setter
+    def vertex_color(self, value: VertexColor) -> None:
+        self.objects[0].vertex_color = value
+
+    @property
+    def transform(self) -> Transform:
+        return self.objects[0].transform
+
+    @transform.setter
+    def transform(self, value: Transform) -> None:
+        self.objects[0].transform = value
+
+    @property
+    def faces(self) -> Faces:
+        return self.objects[0].faces
+
+    @faces.setter
+    def faces(self, value: Faces) -> None:
+        self.objects[0].faces = value
+
+    @property
+    def shape(self) -> Shape:
+        return self.objects[0].shape
+
+    @shape.setter
+    def shape(self, value: Shape) -> None:
+        self.objects[0].shape = value
+
+    def solo(self, index: int) -> Scene:
+        """This scene with object `index` alone (shared, not copied: an edit of it edits this scene's object)."""
+        alone = object.__new__(Scene)
+        alone.__dict__.update(self.__dict__)
+        alone.objects = [self.objects[index]]
+        return alone
 
     def copy(self) -> Scene:
         """A deep copy (the viewport keeps one a frame while a drag changes the scene: a tenth of deepcopy's
@@ -255,6 +451,8 @@ def _copied(value: object) -> object:
         return value
     if kind is list:
         return [_copied(item) for item in value]  # type: ignore[attr-defined]
+    if kind is dict:
+        return {key: _copied(item) for key, item in value.items()}  # type: ignore[attr-defined]
     if dataclasses.is_dataclass(value) and not isinstance(value, type) and hasattr(value, "__dict__"):
         new = object.__new__(kind)
         new.__dict__.update({name: _copied(item) for name, item in value.__dict__.items()})
@@ -439,17 +637,9 @@ def check_up(eye: list[float], target: list[float], up: list[float]) -> str | No
 def scene_problem(scene: Scene) -> tuple[str, str] | None:
     """The first rule `scene` breaks, as (field path, rule), or None if the whole scene is legal.
 
-    The same rules, in the same words, as the preset loader applies to a file (field paths as in presets).
+    The same rules, in the same words, as the preset loader applies to a file (field paths as in presets: an
+    object's fields under "objects[i]." where the scene has several, else as version 1–3 files name them).
     """
-    for face in ("front", "back"):
-        material: Material = getattr(scene.material, face)
-        for key in ("emission", "ambient", "diffuse", "specular"):
-            problem = check_numbers(getattr(material, key))
-            if problem is not None:
-                return f"material.{face}.{key}", problem
-        problem = check_range(material.shininess, *SHININESS_RANGE)
-        if problem is not None:
-            return f"material.{face}.shininess", problem
     problem = check_numbers(scene.light_model.ambient)
     if problem is not None:
         return "light_model.ambient", problem
@@ -460,23 +650,139 @@ def scene_problem(scene: Scene) -> tuple[str, str] | None:
         found = _light_problem(light)
         if found is not None:
             return f"lights[{index}].{found[0]}".rstrip("."), found[1]
-    view = scene.view
-    if not TESSELLATION_RANGE[0] <= view.tessellation <= TESSELLATION_RANGE[1]:
-        return "view.tessellation", check_range(view.tessellation, *TESSELLATION_RANGE) or ""
-    problem = check_numbers(view.background)
+    problem = check_numbers(scene.view.background)
     if problem is not None:
         return "view.background", problem
+    problem = check_object_count(len(scene.objects))
+    if problem is not None:
+        return "objects", problem
+    for index, item in enumerate(scene.objects):
+        found = object_problem(item)
+        if found is not None:
+            prefix = f"objects[{index}]." if len(scene.objects) > 1 else ""
+            return prefix + found[0], found[1]
+    return _camera_problem(scene.camera)
+
+
+def check_object_count(count: int) -> str | None:
+    if 1 <= count <= MAX_OBJECTS:
+        return None
+    return _("the scene holds {count} objects; a scene holds 1 to {most}").format(count=count, most=MAX_OBJECTS)
+
+
+def object_problem(item: SceneObject) -> tuple[str, str] | None:
+    """The first rule one object breaks, as (field path within the object, rule), or None."""
+    for face in ("front", "back"):
+        material: Material = getattr(item.material, face)
+        for key in ("emission", "ambient", "diffuse", "specular"):
+            problem = check_numbers(getattr(material, key))
+            if problem is not None:
+                return f"material.{face}.{key}", problem
+        problem = check_range(material.shininess, *SHININESS_RANGE)
+        if problem is not None:
+            return f"material.{face}.shininess", problem
+    found = shape_problem(item.shape)
+    if found is not None:
+        return f"shape.{found[0]}".rstrip("."), found[1]
+    if item.shape.is_wire and item.lighting:
+        return "lighting", _("{call} draws lines, which Lighting Lab draws unlit only; set \"lighting\": false, or "
+                             "draw the solid shape").format(call=item.shape.kind)
     for key in ("color", "second_color"):
-        problem = check_numbers(getattr(scene.vertex_color, key))
+        problem = check_numbers(getattr(item.vertex_color, key))
         if problem is not None:
             return f"vertex_color.{key}", problem
-    transform = scene.transform
+    transform = item.transform
+    if len(transform.steps) > MAX_STEPS:
+        return "transform.steps", _("has {count} calls; an object takes at most {most}").format(
+            count=len(transform.steps), most=MAX_STEPS)
+    for index, step in enumerate(transform.steps):
+        problem = check_step(step)
+        if problem is not None:
+            return f"transform.steps[{index}]", problem
     checks = [("scale", check_scale(transform.scale)), ("rotation_axis", check_direction(transform.rotation_axis)),
               ("rotation_deg", check_finite(transform.rotation_deg))]
     found = next(((key, problem) for key, problem in checks if problem is not None), None)
     if found is not None:
         return f"transform.{found[0]}", found[1]
-    return _camera_problem(scene.camera)
+    return None
+
+
+def shape_problem(shape: Shape) -> tuple[str, str] | None:
+    """The first rule a shape breaks, as (key within the shape, rule), or None."""
+    if shape.kind not in SHAPE_KINDS:
+        return "kind", _("{value} is not a shape Lighting Lab draws; use one of {choices}").format(
+            value=shape.kind, choices=", ".join(SHAPE_KINDS))
+    if shape.kind in OBJECTS:
+        problem = check_range(shape.tessellation, *TESSELLATION_RANGE)
+        return None if problem is None else ("tessellation", problem)
+    if shape.kind == MESH_FILE:
+        if not shape.path:
+            return "path", _("is empty; give the OBJ file's name, relative to the preset's folder")
+        return None
+    for parameter in SHAPE_CALLS[shape.kind]:
+        if parameter.name not in shape.parameters:
+            return parameter.name, _("missing; {call} takes {names}").format(
+                call=shape.kind, names=", ".join(p.name for p in SHAPE_CALLS[shape.kind]))
+        problem = check_shape_parameter(parameter, shape.parameters[parameter.name])
+        if problem is not None:
+            return parameter.name, problem
+    if shape.kind == "gluCylinder" and shape.parameters["base"] == 0.0 == shape.parameters["top"]:
+        return "top", _("base and top are both 0, which draws nothing; give one of them a radius")
+    if shape.kind == "gluDisk" and shape.parameters["inner"] >= shape.parameters["outer"]:
+        return "inner", _("{inner} is not allowed; inner must be less than outer ({outer})").format(
+            inner=_number_text(shape.parameters["inner"]), outer=_number_text(shape.parameters["outer"]))
+    return None
+
+
+def check_shape_parameter(parameter: ShapeParameter, value: float) -> str | None:
+    if parameter.integer and not float(value).is_integer():
+        return _("{value} is not a whole number; {name} counts pieces").format(value=_number_text(value),
+                                                                              name=parameter.name)
+    if parameter.above_low and math.isfinite(value) and value <= parameter.low:
+        return _("{value} is not allowed; {name} must be > {low} and at most {high}").format(
+            value=_number_text(value), name=parameter.name, low=_number_text(parameter.low),
+            high=_number_text(parameter.high))
+    return check_range(value, parameter.low, parameter.high)
+
+
+def check_step(step: Step) -> str | None:
+    """One modelview call: its number of values, finite; glRotate's axis not (0, 0, 0); glScale within
+    SCALE_RANGE; glMultMatrix's matrix affine (last row 0, 0, 0, 1) with an invertible 3×3 (its normals)."""
+    if step.call not in STEP_LENGTHS:
+        return _("{value} is not a call Lighting Lab knows; use one of {choices}").format(
+            value=step.call, choices=", ".join(STEP_CALLS))
+    length = STEP_LENGTHS[step.call]
+    if len(step.values) != length:
+        return _("gl{call} takes {length} numbers, not {count}").format(
+            call=step.call.capitalize() if step.call != "matrix" else "MultMatrix", length=length,
+            count=len(step.values))
+    problem = check_numbers(step.values)
+    if problem is not None:
+        return problem
+    if step.call == "rotate":
+        return check_direction(step.values[1:])
+    if step.call == "scale":
+        return check_scale(step.values)
+    if step.call == "matrix":
+        return check_matrix(step.values)
+    return None
+
+
+def check_matrix(values: list[float]) -> str | None:
+    """16 numbers column by column (as glLoadMatrix/glMultMatrix take them): affine, with an invertible 3×3."""
+    problem = check_numbers(values)
+    if problem is not None:
+        return problem
+    if [values[3], values[7], values[11], values[15]] != [0.0, 0.0, 0.0, 1.0]:
+        return _("the matrix's last row is not 0, 0, 0, 1; Lighting Lab takes affine matrices (rotations, "
+                 "scales, shears and translations): numbers 4, 8, 12 and 16 must be 0, 0, 0, 1")
+    a, b, c = values[0:3], values[4:7], values[8:11]
+    determinant = (a[0] * (b[1] * c[2] - b[2] * c[1]) - b[0] * (a[1] * c[2] - a[2] * c[1])
+                   + c[0] * (a[1] * b[2] - a[2] * b[1]))
+    if abs(determinant) < 1e-12:
+        return _("the matrix flattens space (its 3×3 part has determinant 0), which leaves the normals undefined; "
+                 "give it three independent columns")
+    return None
 
 
 def _light_problem(light: Light) -> tuple[str, str] | None:
@@ -501,9 +807,9 @@ def _camera_problem(camera: Camera) -> tuple[str, str] | None:
         ("eye", check_numbers(camera.eye)),
         ("target", check_numbers(camera.target)),
         ("up", check_direction(camera.up)),
-        ("fov_y_deg", check_fov(camera.fov_y_deg)),
-        ("near", check_near(camera.near) or check_finite(camera.near)),
-        ("far", check_finite(camera.far) or check_far(camera.near, camera.far)),
+        *projection_checks(camera),
+        ("view_matrix", check_view_matrix(camera.view_matrix) if camera.view_matrix is not None else None),
+        ("viewport", check_viewport(camera.viewport) if camera.viewport is not None else None),
     ]
     found = next(((key, problem) for key, problem in checks if problem is not None), None)
     if found is not None:
@@ -513,3 +819,49 @@ def _camera_problem(camera: Camera) -> tuple[str, str] | None:
         return "camera.target", problem
     problem = check_up(camera.eye, camera.target, camera.up)
     return ("camera.up", problem) if problem is not None else None
+
+
+def projection_checks(camera: Camera) -> list[tuple[str, str | None]]:
+    """(key, problem) of the numbers the camera's projection takes, as GL refuses them (GL 2.1 §2.11.1:
+    glFrustum's near and far > 0, left ≠ right, bottom ≠ top; glOrtho's near ≠ far), with this app's rules for
+    gluPerspective's angle."""
+    if camera.projection == "perspective":
+        return [("fov_y_deg", check_fov(camera.fov_y_deg)),
+                ("near", check_near(camera.near) or check_finite(camera.near)),
+                ("far", check_finite(camera.far) or check_far(camera.near, camera.far))]
+    checks: list[tuple[str, str | None]] = [
+        (key, check_finite(getattr(camera, key))) for key in ("left", "right", "bottom", "top", "near", "far")]
+    checks += [("right", _("equals left, which GL refuses; give the two edges different values")
+                if camera.left == camera.right else None),
+               ("top", _("equals bottom, which GL refuses; give the two edges different values")
+                if camera.bottom == camera.top else None)]
+    if camera.projection == "frustum":
+        checks += [("near", check_near(camera.near)), ("far", check_far(camera.near, camera.far))]
+    else:
+        checks += [("far", _("equals near, which GL refuses; give the two planes different distances")
+                    if camera.near == camera.far else None)]
+    return checks
+
+
+def check_view_matrix(values: list[float]) -> str | None:
+    """A camera's view matrix: affine and rigid (a rotation and a translation), as gluLookAt's is; a scale
+    belongs to the objects' steps, where GL's normal matrix undoes it."""
+    problem = check_matrix(values)
+    if problem is not None:
+        return problem
+    columns = [values[0:3], values[4:7], values[8:11]]
+    for i, a in enumerate(columns):
+        for j, b in enumerate(columns):
+            if abs(sum(x * y for x, y in zip(a, b, strict=True)) - (1.0 if i == j else 0.0)) > 1e-5:
+                return _("the view matrix is not a rotation and a translation; Lighting Lab takes a rigid view (as "
+                         "gluLookAt makes): put scales and shears into the objects' steps")
+    return None
+
+
+MAX_VIEWPORT = 8192  # pixels a side: GL_MAX_VIEWPORT_DIMS on llvmpipe is larger, a program's window never
+
+
+def check_viewport(values: list[int]) -> str | None:
+    if len(values) == 2 and all(type(v) is int and 1 <= v <= MAX_VIEWPORT for v in values):
+        return None
+    return _("is not a size; write [width, height] in pixels, each 1 to {most}").format(most=MAX_VIEWPORT)

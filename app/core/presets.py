@@ -27,6 +27,25 @@ from app.core.files import (
 from app.core.i18n import N_, _, ngettext
 from app.core.model import (
     ALL_ZERO_ATTENUATION,
+    MAX_STEPS,
+    MESH_FILE,
+    PROJECTIONS,
+    SHAPE_CALLS,
+    SHAPE_KINDS,
+    STEP_CALLS,
+    STEP_LENGTHS,
+    SceneObject,
+    Shape,
+    ShapeParameter,
+    Step,
+    check_object_count,
+    check_shape_parameter,
+    check_step,
+    check_view_matrix,
+    check_viewport,
+    object_problem,
+    projection_checks,
+    shape_problem,
     ATTENUATION_KEYS,
     COLOR_CONTROLS,
     COLOR_MATERIAL_FACES,
@@ -73,7 +92,7 @@ from app.core.model import (
 from app.core.resources import presets_dir
 
 FORMAT = "lighting-lab-preset"
-VERSION = 3  # the newest format version this Lighting Lab reads
+VERSION = 4  # the newest format version this Lighting Lab reads
 FIRST_VERSION = 1
 _EXAMPLE = f'{{"format": "{FORMAT}", "version": {FIRST_VERSION}, ...}}'  # a preset's first keys, in messages
 # The format version that brought each shading in (the others are version 1's). A preset is written with the
@@ -87,6 +106,10 @@ SHADING_SINCE_VERSION = {"flat": 2}
 OBJECT_STATE_VERSION = 3
 OBJECT_STATE_KEYS = ("color_material", "vertex_color", "transform", "faces")
 MAX_PRESET_BYTES = 1024 * 1024  # a larger file is refused before it is parsed
+# Version 4 brought several objects, each with its own shape and object state (the version 3 sections and the
+# material move into "objects"), GLUT's, GLU's and mesh files' shapes, glFrustum and glOrtho, a view matrix and
+# the viewport's size.
+OBJECTS_VERSION = 4
 
 # The keys of each object, in the order of design.md's example; dumps writes them in this order.
 _TOP_KEYS = (
@@ -102,9 +125,18 @@ _LIGHT_KEYS = (
 )
 _VIEW_KEYS = ("object", "shading", "tessellation", "background")
 _CAMERA_KEYS = ("eye", "target", "up", "fov_y_deg", "near", "far")
+# version 4
+_TOP_KEYS_4 = ("$schema", "format", "version", "name", "notes", "light_model", "lights", "terms", "view", "camera",
+               "objects")
+_VIEW_KEYS_4 = ("shading", "background")
+_CAMERA_KEYS_4 = ("eye", "target", "up", "view_matrix", "projection", "viewport")
+_PERSPECTIVE_KEYS = ("kind", "fov_y_deg", "near", "far")
+_BOX_KEYS = ("kind", "left", "right", "bottom", "top", "near", "far")  # glFrustum's and glOrtho's numbers
+_OBJECT_KEYS = ("name", "shape", "material", "color_material", "vertex_color", "transform", "faces", "lighting")
 _COLOR_MATERIAL_KEYS = ("enabled", "face", "mode")
 _VERTEX_COLOR_KEYS = ("pattern", "color", "second_color")
 _TRANSFORM_KEYS = ("scale", "rotation_axis", "rotation_deg", "normals")
+_TRANSFORM_KEYS_WITH_STEPS = ("steps", *_TRANSFORM_KEYS)
 _FACES_KEYS = ("front_face", "cull_face")
 
 _COLOR = N_("4 numbers [r, g, b, a], or 3 [r, g, b] for alpha 1")  # what to write, translated where shown
@@ -112,6 +144,10 @@ _POSITION = N_("4 numbers [x, y, z, w], w = 0 for a directional light")
 _DIRECTION = N_("3 numbers [x, y, z]")
 _RGB = N_("3 numbers [r, g, b]")
 _SCALE = N_("3 numbers [x, y, z], a factor per object axis")
+_MATRIX = N_("16 numbers, column by column as glLoadMatrix takes them")
+_STEP_NUMBERS = {"translate": N_("3 numbers [x, y, z], as glTranslate takes them"),
+                 "rotate": N_("4 numbers [angle, x, y, z], as glRotate takes them"),
+                 "scale": N_("3 numbers [x, y, z], as glScale takes them"), "matrix": _MATRIX}
 _LONGEST_INT_TEXT = 400  # longer integer literals are beyond any float; parse them as ±inf
 
 _Choice = TypeVar("_Choice", bound=str)
@@ -167,7 +203,9 @@ def load(path: str | os.PathLike[str]) -> Scene:
         rule = _("is not valid UTF-8 (byte {byte} on line {line}); save it as UTF-8").format(
             byte=f"0x{data[error.start]:02x}", line=line)
         raise PresetError(source, "", rule) from error
-    return loads(text, source)
+    scene = loads(text, source)
+    scene.folder = os.path.dirname(os.path.abspath(path))
+    return scene
 
 
 def loads(text: str, source: str = "<text>") -> Scene:
@@ -229,32 +267,151 @@ def read_scene(source: str, data: object) -> Scene:
         _fail(source, "", _("the top level is {value}, not an object; a preset is one JSON object {example}").format(
             value=describe(data), example=_EXAMPLE))
     version = _check_format_and_version(source, data)
+    if version >= OBJECTS_VERSION:
+        return _read_scene_4(source, data)
     top = Section(source, "", data, _TOP_KEYS)
     top.string("$schema", "")  # where an editor finds the JSON Schema; nothing for the scene
+    view = top.section("view", _VIEW_KEYS)
+    shape = Shape(kind=view.choice("object", "sphere", OBJECTS),
+                  tessellation=view.integer("tessellation", Shape().tessellation, _in_range(TESSELLATION_RANGE)))
     return Scene(
         name=top.string("name", ""),
         notes=top.string("notes", ""),
-        material=_read_materials(top.section("material", _MATERIALS_KEYS)),
         light_model=_read_light_model(top.section("light_model", _LIGHT_MODEL_KEYS)),
         lights=_read_lights(top),
         terms=_read_terms(top.section("terms", TERM_NAMES)),
-        view=_read_view(top.section("view", _VIEW_KEYS), version),
+        view=_read_view(view, version),
         camera=_read_camera(top.section("camera", _CAMERA_KEYS)),
-        **_read_object_state(top, version),
+        objects=[SceneObject(shape=shape, material=_read_materials(top.section("material", _MATERIALS_KEYS)),
+                             **_read_object_state(top, version))],
     )
 
 
+def _read_scene_4(source: str, data: dict[str, object]) -> Scene:
+    """A version 4 file: the scene's lighting, view and camera, and its list of objects."""
+    for key, moved in (("material", "material"), ("color_material", "color_material"),
+                       ("vertex_color", "vertex_color"), ("transform", "transform"), ("faces", "faces")):
+        if key in data:
+            _fail(source, key, _("version 4 keeps it in each object; move it into objects[i].{key}").format(key=moved))
+    top = Section(source, "", data, _TOP_KEYS_4)
+    top.string("$schema", "")
+    view = top.section("view", _VIEW_KEYS_4)
+    entries = top.values.get("objects", [{}])
+    if not isinstance(entries, list):
+        top.fail("objects", _("{value} is not an array; write a list of objects [{{...}}]").format(
+            value=describe(entries)))
+    problem = check_object_count(len(entries))
+    if problem is not None:
+        top.fail("objects", problem)
+    objects = [_read_object(Section(source, f"objects[{index}]", entry, _OBJECT_KEYS))
+               for index, entry in enumerate(entries)]
+    return Scene(
+        name=top.string("name", ""),
+        notes=top.string("notes", ""),
+        light_model=_read_light_model(top.section("light_model", _LIGHT_MODEL_KEYS)),
+        lights=_read_lights(top),
+        terms=_read_terms(top.section("terms", TERM_NAMES)),
+        view=_read_view(view, OBJECTS_VERSION),
+        camera=_read_camera_4(top.section("camera", _CAMERA_KEYS_4)),
+        objects=objects,
+    )
+
+
+def _read_object(section: Section) -> SceneObject:
+    state = _read_object_sections(section, _TRANSFORM_KEYS_WITH_STEPS)
+    item = SceneObject(name=section.string("name", ""), shape=_read_shape(section),
+                       material=_read_materials(section.section("material", _MATERIALS_KEYS)),
+                       lighting=section.boolean("lighting", True), **state)
+    found = object_problem(item)
+    if found is not None:
+        section.fail(found[0], found[1])
+    return item
+
+
+def _read_shape(parent: Section) -> Shape:
+    raw = parent.values.get("shape", {})
+    kind_value = raw.get("kind", "sphere") if isinstance(raw, dict) else "sphere"
+    kind = kind_value if isinstance(kind_value, str) and kind_value in SHAPE_KINDS else None
+    if kind in SHAPE_CALLS:
+        keys: tuple[str, ...] = ("kind", *(p.name for p in SHAPE_CALLS[kind]))
+    elif kind == MESH_FILE:
+        keys = ("kind", "path", "part")
+    else:
+        keys = ("kind", "tessellation")
+    section = parent.section("shape", keys)
+    kind = section.choice("kind", "sphere", SHAPE_KINDS)
+    if kind in SHAPE_CALLS:
+        parameters = {p.name: section.number(p.name, p.default, _shape_check(p)) for p in SHAPE_CALLS[kind]}
+        shape = Shape(kind=kind, parameters=parameters)
+    elif kind == MESH_FILE:
+        shape = Shape(kind=kind, path=section.string("path", ""), part=section.string("part", ""))
+        problem = check_mesh_path(shape.path)
+        if problem is not None:
+            section.fail("path", problem)
+    else:
+        shape = Shape(kind=kind, tessellation=section.integer("tessellation", Shape().tessellation,
+                                                              _in_range(TESSELLATION_RANGE)))
+    found = shape_problem(shape)
+    if found is not None:
+        section.fail(found[0], found[1])
+    return shape
+
+
+def _shape_check(parameter: ShapeParameter) -> _Check:
+    return lambda value: check_shape_parameter(parameter, value)
+
+
+def check_mesh_path(path: str) -> str | None:
+    """A mesh file's path as a preset writes it: relative to the preset's folder, '/' between folders, never
+    leaving the folder (no '..', not absolute)."""
+    if not path:
+        return _("is empty; give the OBJ file's name, relative to the preset's folder")
+    parts = path.replace("\\", "/").split("/")
+    if path.startswith(("/", "\\")) or (len(path) > 1 and path[1] == ":") or ".." in parts:
+        return _("{path} leaves the preset's folder; a mesh file's path must stay inside it: copy the file next "
+                 "to the preset and write its name").format(path=json.dumps(path, ensure_ascii=False))
+    return None
+
+
+def _read_steps(section: Section) -> list[Step]:
+    entries = section.values.get("steps", [])
+    if not isinstance(entries, list):
+        section.fail("steps", _('{value} is not an array; write a list such as [{{"translate": [0, 1, 0]}}, '
+                                '{{"rotate": [90, 1, 0, 0]}}]').format(value=describe(entries)))
+    if len(entries) > MAX_STEPS:
+        section.fail("steps", _("has {count} calls; an object takes at most {most}").format(
+            count=len(entries), most=MAX_STEPS))
+    steps = []
+    for index, entry in enumerate(entries):
+        path = f"steps[{index}]"
+        if not isinstance(entry, dict) or len(entry) != 1:
+            section.fail(path, _('{value} is not one call; write an object with one key: "translate", "rotate", '
+                                 '"scale" or "matrix"').format(value=describe(entry)))
+        step_section = Section(section.source, _join(section.path, path), entry, STEP_CALLS)
+        call = next(iter(entry))
+        step = Step(call=call, values=step_section.vector(call, [], (STEP_LENGTHS[call],), _STEP_NUMBERS[call]))
+        problem = check_step(step)
+        if problem is not None:
+            step_section.fail(call, problem)
+        steps.append(step)
+    return steps
+
+
 def _read_object_state(top: Section, version: int) -> dict[str, Any]:
-    """The sections version 3 brought, by Scene field; for an older file, what it was drawn with."""
+    """The sections version 3 brought, by SceneObject field; for an older file, what it was drawn with."""
     if version < OBJECT_STATE_VERSION:
         for key in OBJECT_STATE_KEYS:
             if key in top.values:
                 top.fail(key, _('needs "version": {since} (version {version} has no {key}); write "version": '
                                 '{since}').format(since=OBJECT_STATE_VERSION, version=version, key=key))
         return _object_state_before_version_3()
+    return _read_object_sections(top, _TRANSFORM_KEYS)
+
+
+def _read_object_sections(top: Section, transform_keys: tuple[str, ...]) -> dict[str, Any]:
     color_material = top.section("color_material", _COLOR_MATERIAL_KEYS)
     vertex_color = top.section("vertex_color", _VERTEX_COLOR_KEYS)
-    transform = top.section("transform", _TRANSFORM_KEYS)
+    transform = top.section("transform", transform_keys)
     faces = top.section("faces", _FACES_KEYS)
     cm, vc, tr, fa = ColorMaterial(), VertexColor(), Transform(), Faces()
     return {
@@ -267,6 +424,7 @@ def _read_object_state(top: Section, version: int) -> dict[str, Any]:
             color=vertex_color.color("color", vc.color),
             second_color=vertex_color.color("second_color", vc.second_color)),
         "transform": Transform(
+            steps=_read_steps(transform) if "steps" in transform_keys else [],
             scale=transform.vector("scale", tr.scale, (3,), _SCALE, check_scale),
             rotation_axis=transform.vector("rotation_axis", tr.rotation_axis, (3,), _DIRECTION, check_direction),
             rotation_deg=transform.number("rotation_deg", tr.rotation_deg),
@@ -383,19 +541,13 @@ def _read_terms(section: Section) -> Terms:
 
 def _read_view(section: Section, version: int) -> View:
     default = View()
-    kind = section.choice("object", default.object, OBJECTS)
     shading = section.choice("shading", default.shading, SHADINGS)
     since = SHADING_SINCE_VERSION.get(shading, FIRST_VERSION)
     if since > version:
         older = [name for name in SHADINGS if SHADING_SINCE_VERSION.get(name, FIRST_VERSION) <= version]
         section.fail("shading", f'"{shading}" needs "version": {since} (version {version} has '
                      f'{_quoted(older, quote=chr(34))} only); write "version": {since}')
-    return View(
-        object=kind,
-        shading=shading,
-        tessellation=section.integer("tessellation", default.tessellation, _in_range(TESSELLATION_RANGE)),
-        background=section.vector("background", default.background, (3,), _RGB),
-    )
+    return View(shading=shading, background=section.vector("background", default.background, (3,), _RGB))
 
 
 def _read_camera(section: Section) -> Camera:
@@ -414,6 +566,40 @@ def _read_camera(section: Section) -> Camera:
                                "larger far").format(near=_number_text(camera.near), far=_number_text(camera.far)))
     if problem is not None:
         section.fail("far", problem)
+    problem = check_target(camera.eye, camera.target)
+    if problem is not None:
+        section.fail("target", problem)
+    problem = check_up(camera.eye, camera.target, camera.up)
+    if problem is not None:
+        section.fail("up", problem)
+    return camera
+
+
+def _read_camera_4(section: Section) -> Camera:
+    """Version 4's camera: the look-at or a view matrix, the projection as its GL call's numbers, the viewport."""
+    default = Camera()
+    raw = section.values.get("projection", {})
+    kind_value = raw.get("kind", "perspective") if isinstance(raw, dict) else "perspective"
+    keys = _BOX_KEYS if kind_value in ("frustum", "ortho") else _PERSPECTIVE_KEYS
+    projection = section.section("projection", keys)
+    camera = Camera(
+        eye=section.vector("eye", default.eye, (3,), _DIRECTION),
+        target=section.vector("target", default.target, (3,), _DIRECTION),
+        up=section.vector("up", default.up, (3,), _DIRECTION, check_direction),
+        projection=projection.choice("kind", default.projection, PROJECTIONS),
+    )
+    for key in keys[1:]:
+        setattr(camera, key, projection.number(key, getattr(default, key)))
+    for key, problem in projection_checks(camera):
+        if problem is not None:
+            projection.fail(key, problem)
+    if "view_matrix" in section.values:
+        camera.view_matrix = section.vector("view_matrix", [], (16,), _MATRIX, check_view_matrix)
+    if "viewport" in section.values:
+        value = section.values["viewport"]
+        if not isinstance(value, list) or check_viewport(value) is not None:
+            section.fail("viewport", check_viewport(value if isinstance(value, list) else []) or "")
+        camera.viewport = [int(v) for v in value]
     problem = check_target(camera.eye, camera.target)
     if problem is not None:
         section.fail("target", problem)
@@ -624,45 +810,101 @@ def _dumps(scene: Scene, source: str, schema: str) -> str:
 
 
 def written_version(scene: Scene) -> int:
-    """The lowest format version that holds `scene`: 3 where its object state differs from what version 1 and 2
-    files were drawn with, else 2 where it is shaded flat, else 1."""
+    """The lowest format version that holds `scene`: 4 where it has several objects or anything else version 4
+    brought (needs_version_4), 3 where its object state differs from what version 1 and 2 files were drawn with,
+    else 2 where it is shaded flat, else 1."""
+    if needs_version_4(scene):
+        return OBJECTS_VERSION
     before = _object_state_before_version_3()
-    if any(getattr(scene, key) != value for key, value in before.items()):
+    if any(getattr(scene.objects[0], key) != value for key, value in before.items()):
         return OBJECT_STATE_VERSION
     return SHADING_SINCE_VERSION.get(scene.view.shading, FIRST_VERSION)
 
 
+def needs_version_4(scene: Scene) -> bool:
+    """Whether the scene holds what only version 4 can say: several objects, an object's name, a shape that is
+    not one of the app's, modelview steps, an unlit object; glFrustum or glOrtho, a view matrix, a viewport."""
+    camera = scene.camera
+    if len(scene.objects) != 1 or camera.projection != "perspective" or camera.view_matrix is not None \
+            or camera.viewport is not None:
+        return True
+    item = scene.objects[0]
+    return bool(item.name or item.shape.kind not in OBJECTS or item.transform.steps or not item.lighting)
+
+
 def _scene_to_json(scene: Scene) -> dict[str, object]:
-    material, model, view, camera = scene.material, scene.light_model, scene.view, scene.camera
-    return {
+    version = written_version(scene)
+    model, view, camera = scene.light_model, scene.view, scene.camera
+    head: dict[str, object] = {
         "format": FORMAT,
-        "version": written_version(scene),
+        "version": version,
         "name": scene.name,
         "notes": scene.notes,
-        "material": {"front": _material_to_json(material.front), "back": _material_to_json(material.back)},
+    }
+    lighting = {
         "light_model": {
             "ambient": _out(model.ambient), "local_viewer": model.local_viewer, "two_side": model.two_side,
             "color_control": model.color_control,
         },
         "lights": [_light_to_json(light) for light in scene.lights],
         "terms": {name: getattr(scene.terms, name) for name in TERM_NAMES},
+    }
+    if version >= OBJECTS_VERSION:
+        return {**head, **lighting, "view": {"shading": view.shading, "background": _out(view.background)},
+                "camera": _camera_to_json_4(camera), "objects": [_object_to_json(item) for item in scene.objects]}
+    item = scene.objects[0]
+    return {
+        **head,
+        "material": _materials_to_json(item.material),
+        **lighting,
         "view": {
-            "object": view.object, "shading": view.shading, "tessellation": _out(view.tessellation),
+            "object": item.shape.kind, "shading": view.shading, "tessellation": _out(item.shape.tessellation),
             "background": _out(view.background),
         },
         "camera": {key: _out(getattr(camera, key)) for key in _CAMERA_KEYS},
-        **(_object_state_to_json(scene) if written_version(scene) >= OBJECT_STATE_VERSION else {}),
+        **(_object_state_to_json(item, _TRANSFORM_KEYS) if version >= OBJECT_STATE_VERSION else {}),
     }
 
 
-def _object_state_to_json(scene: Scene) -> dict[str, object]:
+def _object_state_to_json(item: SceneObject, transform_keys: tuple[str, ...]) -> dict[str, object]:
     """Version 3's sections, every key; an older version's file leaves them out (its version says them)."""
+    transform = {key: _out(getattr(item.transform, key)) for key in transform_keys if key != "steps"}
+    if "steps" in transform_keys:
+        transform = {"steps": [{step.call: _out(step.values)} for step in item.transform.steps], **transform}
     return {
-        "color_material": {key: getattr(scene.color_material, key) for key in _COLOR_MATERIAL_KEYS},
-        "vertex_color": {key: _out(getattr(scene.vertex_color, key)) for key in _VERTEX_COLOR_KEYS},
-        "transform": {key: _out(getattr(scene.transform, key)) for key in _TRANSFORM_KEYS},
-        "faces": {key: getattr(scene.faces, key) for key in _FACES_KEYS},
+        "color_material": {key: getattr(item.color_material, key) for key in _COLOR_MATERIAL_KEYS},
+        "vertex_color": {key: _out(getattr(item.vertex_color, key)) for key in _VERTEX_COLOR_KEYS},
+        "transform": transform,
+        "faces": {key: getattr(item.faces, key) for key in _FACES_KEYS},
     }
+
+
+def _object_to_json(item: SceneObject) -> dict[str, object]:
+    return {"name": item.name, "shape": _shape_to_json(item.shape), "material": _materials_to_json(item.material),
+            **_object_state_to_json(item, _TRANSFORM_KEYS_WITH_STEPS), "lighting": item.lighting}
+
+
+def _shape_to_json(shape: Shape) -> dict[str, object]:
+    if shape.kind in SHAPE_CALLS:
+        return {"kind": shape.kind, **{p.name: _out(shape.parameters.get(p.name)) for p in SHAPE_CALLS[shape.kind]}}
+    if shape.kind == MESH_FILE:
+        return {"kind": shape.kind, "path": shape.path, "part": shape.part}
+    return {"kind": shape.kind, "tessellation": _out(shape.tessellation)}
+
+
+def _camera_to_json_4(camera: Camera) -> dict[str, object]:
+    keys = _BOX_KEYS if camera.projection in ("frustum", "ortho") else _PERSPECTIVE_KEYS
+    data: dict[str, object] = {key: _out(getattr(camera, key)) for key in ("eye", "target", "up")}
+    if camera.view_matrix is not None:
+        data["view_matrix"] = _out(camera.view_matrix)
+    data["projection"] = {"kind": camera.projection, **{key: _out(getattr(camera, key)) for key in keys[1:]}}
+    if camera.viewport is not None:
+        data["viewport"] = list(camera.viewport)
+    return data
+
+
+def _materials_to_json(materials: Materials) -> dict[str, object]:
+    return {"front": _material_to_json(materials.front), "back": _material_to_json(materials.back)}
 
 
 def _material_to_json(material: Material) -> dict[str, object]:
@@ -694,6 +936,8 @@ def _out(value: object) -> object:
 def _format_json(value: object, depth: int = 0) -> str:
     """JSON with objects and lists of objects one item per line, and lists of numbers on one line."""
     inner = "  " * (depth + 1)
+    if isinstance(value, dict) and len(value) == 1 and all(isinstance(v, list) for v in value.values()):
+        return json.dumps(value, ensure_ascii=False, allow_nan=False)  # a modelview step: {"rotate": [90, 1, 0, 0]}
     if isinstance(value, dict) and value:
         items = [f"{inner}{json.dumps(k, ensure_ascii=False)}: {_format_json(v, depth + 1)}"
                  for k, v in value.items()]

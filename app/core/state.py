@@ -158,8 +158,8 @@ class LabState:
     @property
     def surface(self) -> Surface:
         """The surface shown now: the document's object at its tessellation."""
-        view = self.document.scene.view
-        return Surface(self.document.number, view.object, view.tessellation)
+        shape = self.document.scene.shape
+        return Surface(self.document.number, shape.kind, shape.tessellation)
 
     @property
     def pins(self) -> list[Pin]:

@@ -152,13 +152,18 @@ def variant_for(scene: Scene, shading: Shading, factor_view: FactorView | None =
 
 def variants_to_warm(scene: Scene, lens: Lens) -> list[Variant]:
     """The variants that draw `scene` as `lens` shows it and one toggle away from it, nearest first, each once:
-    the scene itself; in each other shading; each term switched; each additive term soloed; all terms on; each
-    factor shown (or no longer shown); each light-model flag switched; then for each light: switched on or off,
-    directional or positional, with a cone or without."""
+    the scene itself (each lit object's variant); in each other shading; each term switched; each additive term
+    soloed; all terms on; each factor shown (or no longer shown); each light-model flag switched; then for each
+    light: switched on or off, directional or positional, with a cone or without. The toggles are warmed for the
+    first lit object: objects of other ColorMaterial or normal rules wait for their compile on the toggle."""
     shading: Shading = lens.shading or scene.view.shading
-    variants = [variant_for(scene, shading, lens.factor_view, equation=lens.equation, unclamped=lens.unclamped),
-                *(variant_for(scene, other, lens.factor_view) for other in SHADINGS if other != shading)]
-    variants += [variant_for(toggled, shading, shown) for toggled, shown in _one_toggle_away(scene, lens.factor_view)]
+    lit = [scene.solo(index) for index, item in enumerate(scene.objects) if item.lighting]
+    variants = [variant_for(solo, shading, lens.factor_view, equation=lens.equation, unclamped=lens.unclamped)
+                for solo in lit]  # what draws the scene, every object's, first
+    for solo in lit[:1]:
+        variants += [variant_for(solo, other, lens.factor_view) for other in SHADINGS if other != shading]
+        variants += [variant_for(toggled, shading, shown) for toggled, shown in _one_toggle_away(solo,
+                                                                                               lens.factor_view)]
     return list(dict.fromkeys(variants))
 
 

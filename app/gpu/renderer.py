@@ -17,7 +17,7 @@ from app.core import geometry
 from app.core.camera import model_matrix, projection_matrix, rescale_factor, view_matrix
 from app.core.lighting import EyeLight, Face, eye_space_lights, tracked_face
 from app.core.markers import light_markers
-from app.core.model import SHADINGS, TERM_NAMES, Faces, Scene, Shading, VertexColor
+from app.core.model import MAX_OBJECTS, SHADINGS, TERM_NAMES, Faces, Scene, Shading, Shape, VertexColor
 from app.core.resources import shaders_dir
 from app.core.state import FIGURE, Lens
 from app.gpu.programs import (
@@ -48,9 +48,14 @@ PROGRAMS = {
     "marker": ("marker.vert", "marker.frag"),
     "probe": ("per_fragment.vert", "probe.frag"),
     "present": ("present.vert", "present.frag"),
+    "unlit": ("unlit.vert", "unlit.frag"),
+    "unlit_flat": ("unlit.vert", "unlit.frag"),
 }
+# Programs compiled with defines of their own (the shadings' are programs.SHADING_DEFINES)
+PROGRAM_DEFINES = {"unlit_flat": {"FLAT_SHADING": "1"}}
 MARKER_MESHES = {"point": ("sphere_marker", 16), "spot": ("cone", 24), "directional": ("arrow", 16)}
-MAX_CACHED_MESHES = 16
+MAX_CACHED_MESHES = 16 + MAX_OBJECTS  # every object's mesh, and some for a tessellation slider to go through
+MAX_VERTEX_COLORS = 8  # colour buffers kept per mesh: objects of one mesh in as many vertex colour patterns
 WARM_MESH = ("cube", 4)  # what warm() draws each variant with: the vertex layout of every object, 768 triangles
 
 
@@ -93,18 +98,22 @@ def column_major(matrix: np.ndarray) -> bytes:
 class _MeshBuffers:
     vbo: moderngl.Buffer
     ibo: moderngl.Buffer
-    vaos: dict[str | Variant, moderngl.VertexArray]  # one per program that drew it: a name of PROGRAMS, or a variant
+    # one per program that drew it (a name of PROGRAMS, or a variant) and vertex colours
+    vaos: dict[tuple[str | Variant, tuple[object, ...]], moderngl.VertexArray]
     index_size: int  # bytes per index: 2, or 4 for a mesh of more than 65536 vertices
     positions: np.ndarray  # (N, 3) object space, for the vertex colours
-    colors: moderngl.Buffer  # (N, 4) float32: each vertex's current colour (geometry.vertex_colors)
-    colors_key: tuple[object, ...] = ()  # the VertexColor the colours were made from
+    # (N, 4) float32 buffers of each vertex's current colour (geometry.vertex_colors), by the VertexColor they
+    # were made from, least recently used first; a vertex array is made per program and colours
+    colors: OrderedDict[tuple[object, ...], moderngl.Buffer]
+    lines: bool = False  # the indices are pairs (glutWire*), drawn as GL_LINES
 
     def release(self) -> None:
         for vao in self.vaos.values():
             vao.release()
         self.vbo.release()
         self.ibo.release()
-        self.colors.release()
+        for colors in self.colors.values():
+            colors.release()
 
 
 @dataclass(frozen=True)
@@ -116,6 +125,7 @@ class ProbeHit:
     #                     under an identity transform), not yet −n
     face: Face  # "front" or "back", as GL selects it from the window-space orientation
     triangle: int  # gl_PrimitiveID: the row of the object's Mesh.indices drawn at the pixel
+    object: int = 0  # the index of the object drawn there, in Scene.objects
 
 
 class RenderTarget:
@@ -182,11 +192,13 @@ class Renderer:
         self.specialised = not uniform_shaders_forced() if specialised is None else specialised
         self.variants = VariantCache(ctx, self._drop_vertex_arrays)
         self.shader_error: str | None = None
-        self._meshes: OrderedDict[tuple[str, int], _MeshBuffers] = OrderedDict()  # least recently used first
+        self._meshes: OrderedDict[tuple[object, ...], _MeshBuffers] = OrderedDict()  # least recently used first
         self._targets: list[RenderTarget] = []
         self._probe_target: RenderTarget | None = None  # the probe's float target, kept for the last size
-        self._ubo = ctx.buffer(reserve=len(lighting_block(Scene(), np.identity(4))))
-        self._ubo_contents = b""
+        block_size = len(lighting_block(Scene(), np.identity(4)))
+        self._ubos = [ctx.buffer(reserve=block_size) for _ in range(MAX_OBJECTS)]  # one per object, by index
+        self._ubo_contents = [b""] * MAX_OBJECTS
+        self.blocks_uploaded = 0  # lighting blocks written since the renderer was made (app.bench reads it)
         self._eye_space_key: tuple[object, ...] | None = None
         self._eye_space_cache: tuple[np.ndarray, list[EyeLight]] = (np.identity(4), [])
         self._present_vao: moderngl.VertexArray | None = None  # present()'s quad, made from gl_VertexID
@@ -207,8 +219,9 @@ class Renderer:
             sources = {name: (load_shader_source(folder / vertex), load_shader_source(folder / fragment))
                        for name, (vertex, fragment) in PROGRAMS.items()}
             for name, (vertex, fragment) in sources.items():
-                if name in SHADING_DEFINES:
-                    vertex, fragment = (with_defines(source, SHADING_DEFINES[name]) for source in (vertex, fragment))
+                defines = SHADING_DEFINES.get(name) or PROGRAM_DEFINES.get(name)  # type: ignore[call-overload]
+                if defines:
+                    vertex, fragment = (with_defines(source, defines) for source in (vertex, fragment))
                 new_programs[name] = self.ctx.program(vertex_shader=vertex, fragment_shader=fragment)
             check = VariantCache(self.ctx, lambda variant: None)  # the defines' code paths must compile too
             check.set_sources({shading: sources[shading] for shading in SHADINGS})
@@ -289,29 +302,42 @@ class Renderer:
     def _drop_vertex_arrays(self, key: str | Variant) -> None:
         """Release the vertex arrays of a program about to be released."""
         for buffers in self._meshes.values():
-            vao = buffers.vaos.pop(key, None)
-            if vao is not None:
-                vao.release()
+            for vao_key in [vao_key for vao_key in buffers.vaos if vao_key[0] == key]:
+                buffers.vaos.pop(vao_key).release()
 
     # ---- meshes ----
 
     def _mesh(self, kind: str, tessellation: int, program_key: str | Variant,
               vertex_color: VertexColor | None = None) -> tuple[moderngl.VertexArray, int]:
-        """The mesh's vertex array for the program `program_key` (a name of PROGRAMS, or a variant), and its
-        index count. vertex_color: the scene's per-vertex colours, written into the mesh's colour buffer when they
-        changed (default: GL's initial current colour, white)."""
-        key = (kind, tessellation)
+        """The vertex array of one of the app's shapes or a marker (`kind` at `tessellation`) for the program
+        `program_key`, and its index count; see _shape_mesh."""
+        return self._mesh_buffers((kind, tessellation), program_key, vertex_color)[:2]
+
+    def _shape_mesh(self, shape: Shape, folder: str, program_key: str | Variant,
+                    vertex_color: VertexColor | None = None) -> tuple[moderngl.VertexArray, int, bool]:
+        """The vertex array of an object's shape for the program `program_key` (a name of PROGRAMS, or a variant),
+        its index count, and whether its indices are lines. vertex_color: the object's per-vertex colours
+        (default: GL's initial current colour, white)."""
+        return self._mesh_buffers(geometry.shape_key(shape, folder), program_key, vertex_color)
+
+    def _mesh_buffers(self, key: tuple[object, ...], program_key: str | Variant, vertex_color: VertexColor | None
+                      ) -> tuple[moderngl.VertexArray, int, bool]:
         buffers = self._meshes.get(key)
         if buffers is None:
-            mesh = _marker_mesh(kind, tessellation) if kind in _MARKER_BUILDERS else geometry.build_mesh(
-                kind, tessellation)
-            interleaved = np.hstack([mesh.positions, mesh.normals]).astype(np.float32)
+            kind = key[0]
+            mesh: geometry.Mesh | geometry.Lines
+            if isinstance(kind, str) and kind in _MARKER_BUILDERS:
+                mesh = _marker_mesh(kind, int(key[1]))  # type: ignore[call-overload]
+            else:
+                mesh = geometry.keyed_mesh(key)
+            lines = isinstance(mesh, geometry.Lines)
+            normals = mesh.normals if mesh.normals is not None else np.zeros_like(mesh.positions)
+            interleaved = np.hstack([mesh.positions, normals]).astype(np.float32)
             # 16-bit indices where they reach every vertex: half the index bytes for the driver to read
             index_type = np.uint16 if len(mesh.positions) <= 1 << 16 else np.uint32
             buffers = _MeshBuffers(self.ctx.buffer(interleaved.tobytes()),
                                    self.ctx.buffer(mesh.indices.astype(index_type).tobytes()), {},
-                                   np.dtype(index_type).itemsize, mesh.positions,
-                                   self.ctx.buffer(reserve=len(mesh.positions) * 16))
+                                   np.dtype(index_type).itemsize, mesh.positions, OrderedDict(), lines)
             self._meshes[key] = buffers
             while len(self._meshes) > MAX_CACHED_MESHES:  # a tessellation slider must not fill the GPU
                 _, oldest = self._meshes.popitem(last=False)
@@ -319,11 +345,18 @@ class Renderer:
         self._meshes.move_to_end(key)
         vertex_color = vertex_color or VertexColor()
         colors_key = (vertex_color.pattern, tuple(vertex_color.color), tuple(vertex_color.second_color))
-        if colors_key != buffers.colors_key:
-            colors = geometry.vertex_colors(buffers.positions, vertex_color)
-            buffers.colors.write(np.ascontiguousarray(colors, dtype=np.float32).tobytes())
-            buffers.colors_key = colors_key
-        vao = buffers.vaos.get(program_key)
+        colors = buffers.colors.get(colors_key)
+        if colors is None:
+            values = geometry.vertex_colors(buffers.positions, vertex_color)
+            colors = self.ctx.buffer(np.ascontiguousarray(values, dtype=np.float32).tobytes())
+            buffers.colors[colors_key] = colors
+            while len(buffers.colors) > MAX_VERTEX_COLORS:
+                old_key, oldest_colors = buffers.colors.popitem(last=False)
+                for vao_key in [vao_key for vao_key in buffers.vaos if vao_key[1] == old_key]:
+                    buffers.vaos.pop(vao_key).release()
+                oldest_colors.release()
+        buffers.colors.move_to_end(colors_key)
+        vao = buffers.vaos.get((program_key, colors_key))
         if vao is None:
             program = (self.variants.program(program_key) if isinstance(program_key, Variant)
                        else self.programs[program_key])
@@ -331,11 +364,11 @@ class Renderer:
             attributes = ("3f 3f", "in_position", "in_normal") if "in_normal" in program else ("3f 12x", "in_position")
             content = [(buffers.vbo, *attributes)]
             if "in_color" in program:  # only where ColorMaterial tracks a colour: else the compiler dropped it
-                content.append((buffers.colors, "4f", "in_color"))
+                content.append((colors, "4f", "in_color"))
             vao = self.ctx.vertex_array(program, content,
                                         index_buffer=buffers.ibo, index_element_size=buffers.index_size)
-            buffers.vaos[program_key] = vao
-        return vao, buffers.ibo.size // buffers.index_size
+            buffers.vaos[(program_key, colors_key)] = vao
+        return vao, buffers.ibo.size // buffers.index_size, buffers.lines
 
     def _release_meshes(self) -> None:
         for buffers in self._meshes.values():
@@ -405,23 +438,39 @@ class Renderer:
 
     def render(self, scene: Scene, framebuffer: moderngl.Framebuffer, lens: Lens = FIGURE,
                clear: tuple[float, float, float, float] | None = None) -> None:
-        """Clear `framebuffer` to the scene background (or `clear`, RGBA) and draw the lit object over its whole
-        viewport, as `lens` asks: its shading (default the scene's), a factor shown alone, the light markers, a
-        figure's equation, the sum before the clamp. The default lens draws a figure: the object alone, in the
-        scene's shading."""
+        """Clear `framebuffer` to the scene background (or `clear`, RGBA) and draw the scene's objects in order
+        over its whole viewport, as `lens` asks: its shading (default the scene's), a factor shown alone, the
+        light markers, a figure's equation, the sum before the clamp. The default lens draws a figure: the
+        objects alone, in the scene's shading."""
         width, height = framebuffer.size
         red, green, blue = scene.view.background[:3]
         self._begin_pass(framebuffer, clear or (red, green, blue, 1.0))
         view, eye_lights = self._eye_space(scene)
-        key, program = self.lighting_program(scene, lens)
-        self.bind_scene(program, scene, width / max(height, 1), lens, view, eye_lights)
-        vao, index_count = self._mesh(scene.view.object, scene.view.tessellation, key, scene.vertex_color)
-        self._set_faces(scene.faces)
-        vao.render(moderngl.TRIANGLES, vertices=index_count)
+        aspect = width / max(height, 1)
+        for index in range(len(scene.objects)):
+            self._draw_object(scene.solo(index) if len(scene.objects) > 1 else scene, index, lens, aspect, view,
+                              eye_lights)
         self.ctx.disable(moderngl.CULL_FACE)
         self.ctx.front_face = "ccw"
         if lens.show_lights:
-            self._draw_markers(scene, width / max(height, 1))
+            self._draw_markers(scene, aspect)
+
+    def _draw_object(self, scene: Scene, slot: int, lens: Lens, aspect: float, view: np.ndarray,
+                     eye_lights: list[EyeLight]) -> None:
+        """Draw the one object of `scene` (a scene.solo(i)): lit by its variant, with its lighting block in
+        uniform buffer `slot`; or unlit, in its vertex colours, as GL draws it with GL_LIGHTING off."""
+        item = scene.objects[0]
+        key: str | Variant
+        if item.lighting:
+            key, program = self.lighting_program(scene, lens)
+            self.bind_scene(program, scene, aspect, lens, view, eye_lights, slot=slot)
+        else:
+            key = "unlit_flat" if (lens.shading or scene.view.shading) == "flat" else "unlit"
+            program = self.programs[key]
+            _bind_matrices(program, view @ model_matrix(item.transform), projection_matrix(scene.camera, aspect))
+        vao, index_count, lines = self._shape_mesh(item.shape, scene.folder, key, item.vertex_color)
+        self._set_faces(item.faces)
+        vao.render(moderngl.LINES if lines else moderngl.TRIANGLES, vertices=index_count)
 
     def _eye_space(self, scene: Scene) -> tuple[np.ndarray, list[EyeLight]]:
         """The camera's view matrix (4, 4) and eye_space_lights(scene, view), computed again only when what they
@@ -469,19 +518,23 @@ class Renderer:
             vao.render(moderngl.TRIANGLES, vertices=index_count)
 
     def bind_scene(self, program: moderngl.Program, scene: Scene, aspect: float, lens: Lens = FIGURE,
-                   view: np.ndarray | None = None, eye_lights: list[EyeLight] | None = None) -> None:
+                   view: np.ndarray | None = None, eye_lights: list[EyeLight] | None = None, slot: int = 0) -> None:
         """Set a lighting program's matrices, term switches, factor view and LightingState block (a variant
         has the switches and the factor view as constants instead of uniforms).
 
-        The block is uploaded only when the lighting state changed since the last call. view (4, 4) and
-        eye_lights: the scene camera's view matrix and eye_space_lights(scene, view), where the caller has them.
+        Each object of a scene has its block in a uniform buffer of its own (`slot`: its index), uploaded only
+        when its lighting state changed since it was last drawn: editing one object uploads one block. view (4, 4)
+        and eye_lights: the scene camera's view matrix and eye_space_lights(scene, view), where the caller has
+        them.
         """
         if view is None:
             view = view_matrix(scene.camera)
         block = lighting_block(scene, view, eye_lights)
-        if block != self._ubo_contents:
-            self._ubo.write(block)
-            self._ubo_contents = block
+        ubo = self._ubos[slot]
+        if block != self._ubo_contents[slot]:
+            ubo.write(block)
+            self._ubo_contents[slot] = block
+            self.blocks_uploaded += 1
         model_view = view @ model_matrix(scene.transform)
         _bind_matrices(program, model_view, projection_matrix(scene.camera, aspect))
         if "normal_scale" in program:  # GL_RESCALE_NORMAL's f (the compiler drops it under another rule)
@@ -505,7 +558,7 @@ class Renderer:
         block_member = program["LightingState"]
         assert isinstance(block_member, moderngl.UniformBlock)
         block_member.binding = 0
-        self._ubo.bind_to_uniform_block(0)
+        ubo.bind_to_uniform_block(0)
 
     # ---- the probe ----
 
@@ -519,7 +572,8 @@ class Renderer:
 
     def probe_hit(self, scene: Scene, size: tuple[int, int], pixel: tuple[int, int]) -> ProbeHit | None:
         """The surface under `pixel` (x right, y down from the top-left) of a view `size` (width, height)
-        of the scene, with the triangle drawn there; None where the object does not cover the pixel."""
+        of the scene, with the object and triangle drawn there; None where no object covers the pixel (or only
+        an object drawn as lines). Its position and normal are in the eye space of that object's modelview."""
         width, height = size
         x, y = pixel[0], height - 1 - pixel[1]  # GL rows are bottom-up
         if not (0 <= x < width and 0 <= y < height):
@@ -532,11 +586,15 @@ class Renderer:
         self._begin_pass(target.framebuffer, (0.0, 0.0, 0.0, 0.0))
         self.ctx.scissor = (x, y, 1, 1)  # only the one pixel is rasterised
         program = self.programs["probe"]
-        _bind_matrices(program, view_matrix(scene.camera) @ model_matrix(scene.transform),
-                       projection_matrix(scene.camera, width / max(height, 1)))
-        vao, index_count = self._mesh(scene.view.object, scene.view.tessellation, "probe")
-        self._set_faces(scene.faces)  # a culled face is not under the pixel
-        vao.render(moderngl.TRIANGLES, vertices=index_count)
+        view, projection = view_matrix(scene.camera), projection_matrix(scene.camera, width / max(height, 1))
+        for index, item in enumerate(scene.objects):
+            if item.shape.is_wire:
+                continue  # a line has no surface to light
+            _bind_matrices(program, view @ model_matrix(item.transform), projection)
+            uniform(program, "object_index").value = float(index)
+            vao, index_count, _lines = self._shape_mesh(item.shape, scene.folder, "probe")
+            self._set_faces(item.faces)  # a culled face is not under the pixel
+            vao.render(moderngl.TRIANGLES, vertices=index_count)
         self.ctx.disable(moderngl.CULL_FACE)
         self.ctx.front_face = "ccw"
         self.ctx.scissor = None
@@ -544,7 +602,8 @@ class Renderer:
         self._use_window_framebuffer()
         if position[3] < 0.5:
             return None
-        return ProbeHit(position[:3], normal[:3], "front" if normal[3] > 0.5 else "back", int(round(triangle[0])))
+        return ProbeHit(position[:3], normal[:3], "front" if normal[3] > 0.5 else "back", int(round(triangle[0])),
+                        int(round(triangle[1])))
 
     def release(self) -> None:
         if self._probe_target is not None:
@@ -559,7 +618,8 @@ class Renderer:
         for program in self.programs.values():
             program.release()
         self.programs.clear()
-        self._ubo.release()
+        for ubo in self._ubos:
+            ubo.release()
 
     def __enter__(self) -> Renderer:
         return self

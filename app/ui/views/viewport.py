@@ -706,15 +706,16 @@ def toolbar(state: LabState) -> None:
     label_gap = imgui.get_style().item_inner_spacing.x
     next_item(5 * em, first=True)  # no label beside it: the value says what it is, a tooltip the rest
     imgui.set_next_item_width(5 * em)
-    if imgui.begin_combo("##object", _(OBJECT_NAMES[view.object])):
+    shape = state.scene.shape
+    if imgui.begin_combo("##object", _(OBJECT_NAMES.get(shape.kind, shape.kind))):
         for kind in OBJECTS:
-            if imgui.selectable(tr_id(OBJECT_NAMES[kind], kind), kind == view.object)[0]:
-                view.object = kind
+            if imgui.selectable(tr_id(OBJECT_NAMES[kind], kind), kind == shape.kind)[0]:
+                shape.kind = kind
         imgui.end_combo()
     imgui.set_item_tooltip(_("The object lit by the equation."))
     next_item(5 * em)
     imgui.set_next_item_width(5 * em)
-    _changed, view.tessellation = imgui.slider_int("##tessellation", view.tessellation, *TESSELLATION_RANGE,
+    _changed, shape.tessellation = imgui.slider_int("##tessellation", shape.tessellation, *TESSELLATION_RANGE,
                                             _("tess. %d"), imgui.SliderFlags_.always_clamp)
     imgui.set_item_tooltip(_("Tessellation: how finely the object is cut into triangles. Per vertex, GL lights only "
                              "the vertices, so a coarse mesh shows it."))
