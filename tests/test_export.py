@@ -18,7 +18,6 @@ import sys
 from collections.abc import Iterator
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
-from typing import NoReturn
 
 import numpy as np
 import pytest
@@ -29,8 +28,8 @@ from app.core.camera import light_in_eye_space, view_matrix
 from app.core.export_c import c_program, c_snippet, gl_shading, scene_as_gl_state
 from app.core.model import MAX_LIGHTS, SHADINGS, LightModel, Material, Scene, default_light, opengl_defaults
 from tests.conftest import PRESETS, REPO
-from tests.ffgl import REQUIRE_REFERENCE, reference_required
 from tests.strategies import scenes
+from tests.toolchain import toolchain_unavailable, xvfb_display
 
 SIZE = (320, 240)  # the pictures compared: small enough to be quick, large enough that edges are < 1%
 TOLERANCE = 3  # of 255, per channel
@@ -413,14 +412,6 @@ def test_the_object_state_draws_the_same(build_flags: list[str], display: str, r
     assert count > 0.02 * SIZE[0] * SIZE[1] and share >= SHARE_WITHIN, (share, largest, count)
 
 
-def toolchain_unavailable(reason: str) -> NoReturn:
-    """A missing compiler, library or Xvfb: a failure where the reference is required (CI), else a skip."""
-    if reference_required():
-        pytest.fail(f"the C toolchain is required here ({REQUIRE_REFERENCE}=1) but unavailable: {reason}",
-                    pytrace=False)
-    pytest.skip(f"no C toolchain ({REQUIRE_REFERENCE}=1 would make this a failure): {reason}")
-
-
 @pytest.fixture(scope="module")
 def build_flags() -> list[str]:
     """cc and the flags to build against GLFW 3 and libGL, from pkg-config."""
@@ -438,21 +429,8 @@ def build_flags() -> list[str]:
 @pytest.fixture(scope="module")
 def display(build_flags: list[str]) -> Iterator[str]:
     """One Xvfb server for the module's programs: its DISPLAY, e.g. ":99"."""
-    read, write = os.pipe()
-    server = subprocess.Popen(["Xvfb", "-displayfd", str(write), "-screen", "0", "1280x800x24", "-nolisten", "tcp"],
-                              pass_fds=(write,), stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
-    os.close(write)
-    try:
-        with os.fdopen(read) as pipe:
-            number = pipe.readline().strip()
-        if not number:
-            server.kill()
-            toolchain_unavailable(f"Xvfb did not start: {server.communicate(timeout=10)[1].decode()[-500:]}")
-        yield f":{number}"
-    finally:
-        if server.poll() is None:
-            server.terminate()
-            server.wait(timeout=10)
+    with xvfb_display() as number:
+        yield number
 
 
 @pytest.fixture(scope="module")
