@@ -175,7 +175,6 @@ def glut_feedback(glut_program: Path, display: str) -> dict[str, tuple[np.ndarra
 
 
 @pytest.mark.gl
-@pytest.mark.window
 @pytest.mark.parametrize("call", GLUT_CALLS, ids=call_id)
 def test_freeglut_sends_the_mesh(call: tuple[str, tuple[float, ...]],
                                  glut_feedback: dict[str, tuple[np.ndarray, np.ndarray, np.ndarray]]) -> None:
@@ -187,7 +186,6 @@ def test_freeglut_sends_the_mesh(call: tuple[str, tuple[float, ...]],
 
 
 @pytest.mark.gl
-@pytest.mark.window
 def test_freeglut_turns_both_client_arrays_off_and_leaves_the_front_face(
         glut_feedback: dict[str, tuple[np.ndarray, np.ndarray, np.ndarray]]) -> None:
     for call, (state, _, _) in glut_feedback.items():
@@ -195,7 +193,6 @@ def test_freeglut_turns_both_client_arrays_off_and_leaves_the_front_face(
 
 
 @pytest.mark.gl
-@pytest.mark.window
 @pytest.mark.parametrize("name", ["glutSolidTeapot", "glutWireTeapot"])
 def test_freeglut_keeps_the_first_teapots_normals(name: str, glut_program: Path, display: str) -> None:
     """In a new process the teapot of size 0.5 is exactly gl_shapes' of size 0.5; a later one of size 1 has the

@@ -1,6 +1,10 @@
 """GLUT's and GLU's shapes exactly as freeglut 3.4 and Mesa's libGLU 9.0 (Debian 12) send them to GL: one function
 per call, with that call's parameters, object space, vertex order, winding and normals.
 
+Each solid is a geometry.Mesh whose rows of `indices` are the triangles GL assembles, in GL's order, so Gouraud
+interpolation and the flat-shading colour come out as GL draws them; unlike geometry's meshes these keep the
+libraries' own normals (float-computed, not renormalised), their degenerate triangles, and the teapot's clockwise
+winding (FRONT_FACE_WINDING). The wire shapes are `Lines`. Results are cached; their arrays are read-only.
 Pure core: must not import moderngl, glfw, imgui_bundle or OpenGL (a test checks it); numpy and stdlib only.
 """
 
@@ -24,6 +28,8 @@ from app.core.geometry import Mesh
 #   GL_TRIANGLE_STRIP  (i, i+1, i+2) for even i, (i+1, i, i+2) for odd i
 #   GL_TRIANGLE_FAN    (0, i+1, i+2)
 #   GL_QUAD_STRIP      quad i of v = 2i: (v+2, v, v+3), (v, v+1, v+3)
+#   (GL_QUADS          (a, b, d), (b, c, d) of quad (a, b, c, d); no call here draws quads: freeglut's cube sends
+#                      its own (a, b, c), (a, c, d) as GL_TRIANGLES)
 # Degenerate triangles (a repeated vertex, as at freeglut's poles) are kept: GL assembles them and draws nothing.
 
 #: The winding of each solid's outside, seen from the side its normals point to, in the order GL receives the
@@ -46,7 +52,9 @@ GLU_MAX_STACKS = 1000  # cylinder stacks and disk loops: 239 slices × 1000 stac
 MAX_SIZE = 100.0  # the largest radius, height or size taken: the lab's scenes are about 1 across
 
 #: Each call's parameters, in its order: (name in snake_case, "float" or "int", default, minimum, maximum), both
-#: ends allowed. The defaults are those of the Red Book programs (light.c, material.c, teapots.c, quadric.c).
+#: ends allowed. The defaults are the Red Book programs' calls: glutSolidSphere(1.0, 20, 16) in light.c, the torus
+#: (0.275, 0.85, 15, 15) and cone (1.0, 2.0, 15, 15) of scene.c, glutSolidTeapot(1.0), and quadric.c's
+#: gluSphere(0.75, 15, 10), gluCylinder(0.5, 0.3, 1.0, 15, 5) and gluDisk(0.25, 1.0, 20, 4).
 SHAPE_PARAMETERS: dict[str, tuple[tuple[str, str, float | int, float | int, float | int], ...]] = {
     "glutSolidSphere": (("radius", "float", 1.0, 0.0, MAX_SIZE),
                         ("slices", "int", 20, 1, GLUT_MAX_DIVISIONS),
@@ -140,9 +148,9 @@ def glut_solid_sphere(radius: float, slices: int, stacks: int) -> Mesh:
     (x = cos, y = sin), so the rings run clockwise seen from +z. Normals are the unit directions (x, y, z) freeglut
     computes in float, the positions those times radius. Drawn as `stacks` GL_TRIANGLE_STRIPs of 2 · slices
     triangles, one per stack; in the two polar strips every second triangle repeats the pole (zero area).
-    GL state: it enables GL_VERTEX_ARRAY and GL_NORMAL_ARRAY, points them at its arrays, draws with
-    glDrawElements and disables both arrays again, whatever they were before; the current normal is then
-    indeterminate (GL 2.1 §2.8). Nothing else (no glFrontFace, no matrix). The outside winds CCW.
+    GL state: it enables GL_VERTEX_ARRAY and GL_NORMAL_ARRAY, points them at its arrays (freed when it returns),
+    draws with glDrawElements and disables both arrays again, whatever they were before; the current normal is
+    then indeterminate (GL 2.1 §2.8). Nothing else: no glFrontFace, no matrix. The outside winds CCW.
     """
     values = _checked("glutSolidSphere", radius, slices, stacks)
     return _glut_sphere(*values)[0]
@@ -227,7 +235,9 @@ def glut_solid_teapot(size: float) -> Mesh:
     patch-major, each grid row-major (row along the patch's first parameter). Normals are ∂P/∂v × ∂P/∂u,
     normalised, except the lid's top row (0, 1, 0) and the bottom's centre row (0, −1, 0). Drawn as one
     GL_TRIANGLES call: per grid cell (a, a + 8, a + 9), (a, a + 9, a + 1), 3136 triangles.
-    Winding: the triangles are clockwise seen from outside, where the normals point; freeglut 3.4 does not call
+    Winding: the triangles are clockwise seen from outside, where the normals point (but for 12 slivers of about
+    1e−5 · size² at the knob, where the lid patch starts from near-duplicate points and folds over, and the
+    zero-area ones at the bottom's centre); freeglut 3.4 does not call
     glFrontFace (GLUT's original did not either), so a program culling or lighting two-sided sets
     glFrontFace(GL_CW) around the call itself, as the Red Book's teapots.c does.
     GL state as glutSolidSphere, and it also enables, fills and disables GL_TEXTURE_COORD_ARRAY (grid (u, v) in
@@ -258,9 +268,9 @@ def glu_sphere(radius: float, slices: int, stacks: int) -> Mesh:
     i = 0 up to slices), then stacks − 2 GL_QUAD_STRIPs from ring 1 down to ring stacks − 1, each vertex pair
     (ring j + 1, ring j). Normals are (sin θ sin φ, cos θ sin φ, cos φ) as GLU computes them in float. Triangles:
     2 · slices per fan and per strip.
-    One GLU quirk is kept: the −z pole's normal is (sin θ_stacks, cos θ_stacks) · sin φ_stacks, cos φ_stacks,
-    indexing the azimuth cache by `stacks`; past `slices` that cache is unset memory, and then this gives
-    x = y = 0 there (GLU's values times sin(float(π)) ≈ −8.7e−8).
+    One GLU quirk is kept: the −z pole's normal is (sin θ_stacks · sin φ_stacks, cos θ_stacks · sin φ_stacks,
+    cos φ_stacks), the azimuth cache indexed by `stacks`, sin φ_stacks = sin(float(π)) ≈ −8.7e−8. With stacks >
+    slices GLU reads that cache past what it set (unset memory); this gives x = y = 0 there.
     GL state: it leaves the current normal at the last normal it sent (that of the last vertex here); nothing
     else. The outside winds CCW.
     """
