@@ -215,24 +215,21 @@ def _read_text(path: str, source: str, limit: int, what: str) -> str:
 _NUMBER = r"[-+]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?"  # one way to match each number: no backtracking blow-up
 _INDEX = r"-?[1-9]\d*"  # OBJ counts from 1; negative: back from the last one read
 _COMMENT_END = r"[ \t]*(?:#[^\n]*)?$"
-# Each statement's lines as tinyobjloader reads them right, and what to write instead.
+# A v, vn or f line that is not as tinyobjloader reads it right (it reads a word it cannot parse as 0): the keyword,
+# then anything but the right words. Each number and index has one way to match, so a long line cannot make the
+# search backtrack for long.
 _STATEMENTS = (
-    ("v", re.compile(rf"^[ \t]*v(?:[ \t]+{_NUMBER}){{3}}(?:(?:[ \t]+{_NUMBER}){{3}}|[ \t]+{_NUMBER})?{_COMMENT_END}",
-                     re.M), "v x y z (or x y z w, or x y z r g b) with numbers such as -1.5e-3"),
-    ("vn", re.compile(rf"^[ \t]*vn(?:[ \t]+{_NUMBER}){{3}}{_COMMENT_END}", re.M),
-     "vn x y z with numbers such as -1.5e-3"),
-    ("f", re.compile(rf"^[ \t]*f(?:[ \t]+{_INDEX}(?:/(?:{_INDEX})?/{_INDEX}|/{_INDEX})?){{3,}}[ \t]*$", re.M),
+    ("v", rf"(?:[ \t]+{_NUMBER}){{3}}(?:(?:[ \t]+{_NUMBER}){{3}}|[ \t]+{_NUMBER})?{_COMMENT_END}",
+     "v x y z (or x y z w, or x y z r g b) with numbers such as -1.5e-3"),
+    ("vn", rf"(?:[ \t]+{_NUMBER}){{3}}{_COMMENT_END}", "vn x y z with numbers such as -1.5e-3"),
+    ("f", rf"(?:[ \t]+{_INDEX}(?:/(?:{_INDEX})?/{_INDEX}|/{_INDEX})?){{3,}}[ \t]*$",
      "f and 3 or more vertices, each v, v/vt, v//vn or v/vt/vn, numbers counted from 1, no comment after them"),
 )
+_STATEMENT_LINES = {keyword: re.compile(rf"^[ \t]*{keyword}(?=[ \t])", re.M) for keyword, _, _ in _STATEMENTS}
+_BAD_STATEMENTS = [(keyword, re.compile(rf"^[ \t]*{keyword}(?=[ \t])(?!{right})[^\n]*", re.M), write)
+                   for keyword, right, write in _STATEMENTS]
 _MTLLIB = re.compile(r"^[ \t]*mtllib[ \t]+([^\n]*)$", re.M)
 _USEMTL = re.compile(r"^[ \t]*usemtl[ \t]+(\S+)", re.M)
-
-
-def _statement_lines(keyword: str) -> re.Pattern[str]:
-    return re.compile(rf"^[ \t]*{keyword}[ \t]", re.M)
-
-
-_STATEMENT_LINES = {keyword: _statement_lines(keyword) for keyword, _, _ in _STATEMENTS}
 
 
 def _read(source: str, target: str, root: str, obj_folder: str,
@@ -242,15 +239,7 @@ def _read(source: str, target: str, root: str, obj_folder: str,
     except FileNotFoundError as error:
         raise MeshFileError(source, "no such file; check its name (the path is relative to the preset's folder)"
                             ) from error
-    counts = _check_statements(text, source)
-    if counts["v"] > MAX_MESH_VERTICES:
-        raise MeshFileError(source, f"has {counts['v']:,} vertices (v lines), more than {MAX_MESH_VERTICES:,}; "
-                                    "use a smaller mesh")
-    if counts["f"] > MAX_MESH_TRIANGLES:
-        raise MeshFileError(source, f"has {counts['f']:,} faces, more than {MAX_MESH_TRIANGLES:,} triangles; use a "
-                                    "smaller mesh")
-    if counts["f"] == 0:
-        raise MeshFileError(source, "has no faces (f lines); a mesh file needs at least one triangle")
+    _check_statements(text, source)
     warnings: list[str] = []
     materials = _read_materials(text, source, root, obj_folder, stamps, warnings)
     used = list(dict.fromkeys(_USEMTL.findall(text)))
@@ -266,19 +255,15 @@ def _read(source: str, target: str, root: str, obj_folder: str,
     return MeshFile(parts, tuple(warnings))
 
 
-def _check_statements(text: str, source: str) -> dict[str, int]:
-    """The number of v, vn and f lines; MeshFileError at the first one tinyobjloader would misread."""
-    counts: dict[str, int] = {}
-    for keyword, good, write in _STATEMENTS:
-        total = _STATEMENT_LINES[keyword].subn("", text)[1]  # subn counts in C; findall would build a list
-        if good.subn("", text)[1] != total:
-            for number, line in enumerate(text.split("\n"), 1):
-                if _STATEMENT_LINES[keyword].match(line) and not good.match(line):
-                    shown = line.strip() if len(line) <= 60 else line.strip()[:57] + "…"
-                    raise MeshFileError(source, f"line {number}: {shown!r} is not a {keyword} line this reader "
-                                                f"takes; write {write}")
-        counts[keyword] = total
-    return counts
+def _check_statements(text: str, source: str) -> None:
+    """MeshFileError at the first v, vn or f line that tinyobjloader would misread."""
+    for keyword, bad, write in _BAD_STATEMENTS:
+        match = bad.search(text)
+        if match:
+            shown = match.group().strip()
+            shown = shown if len(shown) <= 60 else shown[:57] + "…"
+            raise MeshFileError(source, f"line {text.count(chr(10), 0, match.start()) + 1}: {shown!r} is not a "
+                                        f"{keyword} line this reader takes; write {write}")
 
 
 def _parse(text: str, source: str, used: list[str], materials: dict[str, Material]) -> tuple[MeshPart, ...]:
@@ -300,9 +285,14 @@ def _parse(text: str, source: str, used: list[str], materials: dict[str, Materia
     names = [material.name for material in reader.GetMaterials()]
     positions = np.array(attrib.vertices, dtype=np.float64).reshape(-1, 3)  # v, as written
     normals = np.array(attrib.normals, dtype=np.float64).reshape(-1, 3)  # vn, as written
+    if len(positions) > MAX_MESH_VERTICES:
+        raise MeshFileError(source, f"has {len(positions):,} vertices (v lines), more than {MAX_MESH_VERTICES:,}; "
+                                    "use a smaller mesh")
     _check_finite(positions, "v", text, source)
     _check_finite(normals, "vn", text, source)
     corner_counts = _joined(shape.mesh.num_face_vertices for shape in shapes)
+    if not len(corner_counts):
+        raise MeshFileError(source, "has no faces (f lines); a mesh file needs at least one triangle")
     triangles = int((corner_counts - 2).sum())
     if triangles > MAX_MESH_TRIANGLES:
         raise MeshFileError(source, f"has {triangles:,} triangles, more than {MAX_MESH_TRIANGLES:,}; use a smaller "
@@ -357,8 +347,8 @@ def _part_mesh(faces: np.ndarray, corner_counts: np.ndarray, first_corner: np.nd
     facet_rows = len(normal_table) - len(corner_counts) + np.repeat(faces, counts)
     normal_row = np.where(n_index[corners] >= 0, n_index[corners], facet_rows)
     # One vertex per (v, normal row) pair, sorted: the file's v order, then its vn order, then face order.
-    pairs, vertex_of_corner = np.unique(np.stack([v_index[corners], normal_row], axis=1), axis=0,
-                                        return_inverse=True)
+    rows = len(normal_table)
+    pairs, vertex_of_corner = np.unique(v_index[corners] * rows + normal_row, return_inverse=True)
     vertex_of_corner = vertex_of_corner.reshape(-1)
     # Fan: corner 0, i + 1, i + 2 of each polygon, i from 0 to count - 3.
     part_first = np.concatenate(([0], np.cumsum(counts)[:-1])).astype(np.int64)
@@ -366,7 +356,7 @@ def _part_mesh(faces: np.ndarray, corner_counts: np.ndarray, first_corner: np.nd
     start = np.repeat(part_first, fans)
     step = _ranges(fans)
     triangle_corners = np.stack([start, start + step + 1, start + step + 2], axis=1)
-    mesh = Mesh(positions[pairs[:, 0]].astype(np.float32), normal_table[pairs[:, 1]].astype(np.float32),
+    mesh = Mesh(positions[pairs // rows].astype(np.float32), normal_table[pairs % rows].astype(np.float32),
                 vertex_of_corner[triangle_corners].astype(np.uint32))
     for array in (mesh.positions, mesh.normals, mesh.indices):
         array.setflags(write=False)
