@@ -219,15 +219,15 @@ _COMMENT_END = r"[ \t]*(?:#[^\n]*)?$"
 # then anything but the right words. Each number and index has one way to match, so a long line cannot make the
 # search backtrack for long.
 _STATEMENTS = (
-    ("v", rf"(?:[ \t]+{_NUMBER}){{3}}(?:(?:[ \t]+{_NUMBER}){{3}}|[ \t]+{_NUMBER})?{_COMMENT_END}",
+    ("v", "a vertex", rf"(?:[ \t]+{_NUMBER}){{3}}(?:(?:[ \t]+{_NUMBER}){{3}}|[ \t]+{_NUMBER})?{_COMMENT_END}",
      "v x y z (or x y z w, or x y z r g b) with numbers such as -1.5e-3"),
-    ("vn", rf"(?:[ \t]+{_NUMBER}){{3}}{_COMMENT_END}", "vn x y z with numbers such as -1.5e-3"),
-    ("f", rf"(?:[ \t]+{_INDEX}(?:/(?:{_INDEX})?/{_INDEX}|/{_INDEX})?){{3,}}[ \t]*$",
+    ("vn", "a normal", rf"(?:[ \t]+{_NUMBER}){{3}}{_COMMENT_END}", "vn x y z with numbers such as -1.5e-3"),
+    ("f", "a face", rf"(?:[ \t]+{_INDEX}(?:/(?:{_INDEX})?/{_INDEX}|/{_INDEX})?){{3,}}[ \t]*$",
      "f and 3 or more vertices, each v, v/vt, v//vn or v/vt/vn, numbers counted from 1, no comment after them"),
 )
-_STATEMENT_LINES = {keyword: re.compile(rf"^[ \t]*{keyword}(?=[ \t])", re.M) for keyword, _, _ in _STATEMENTS}
-_BAD_STATEMENTS = [(keyword, re.compile(rf"^[ \t]*{keyword}(?=[ \t])(?!{right})[^\n]*", re.M), write)
-                   for keyword, right, write in _STATEMENTS]
+_STATEMENT_LINES = {keyword: re.compile(rf"^[ \t]*{keyword}(?=[ \t])", re.M) for keyword, *_ in _STATEMENTS}
+_BAD_STATEMENTS = [(what, re.compile(rf"^[ \t]*{keyword}(?=[ \t])(?!{right})[^\n]*", re.M), write)
+                   for keyword, what, right, write in _STATEMENTS]
 _MTLLIB = re.compile(r"^[ \t]*mtllib[ \t]+([^\n]*)$", re.M)
 _USEMTL = re.compile(r"^[ \t]*usemtl[ \t]+(\S+)", re.M)
 
@@ -257,13 +257,13 @@ def _read(source: str, target: str, root: str, obj_folder: str,
 
 def _check_statements(text: str, source: str) -> None:
     """MeshFileError at the first v, vn or f line that tinyobjloader would misread."""
-    for keyword, bad, write in _BAD_STATEMENTS:
+    for what, bad, write in _BAD_STATEMENTS:
         match = bad.search(text)
         if match:
             shown = match.group().strip()
             shown = shown if len(shown) <= 60 else shown[:57] + "…"
-            raise MeshFileError(source, f"line {text.count(chr(10), 0, match.start()) + 1}: {shown!r} is not a "
-                                        f"{keyword} line this reader takes; write {write}")
+            raise MeshFileError(source, f"line {text.count(chr(10), 0, match.start()) + 1}: {shown!r} cannot be read "
+                                        f"as {what}; write {write}")
 
 
 def _parse(text: str, source: str, used: list[str], materials: dict[str, Material]) -> tuple[MeshPart, ...]:
@@ -279,7 +279,8 @@ def _parse(text: str, source: str, used: list[str], materials: dict[str, Materia
     config = tinyobjloader.ObjReaderConfig()
     config.triangulate = False  # the fan is made here, from each polygon's first vertex
     if not reader.ParseFromString(_SYNTHETIC_MTLLIB + text, "".join(f"newmtl {n}\n" for n in used), config):
-        raise MeshFileError(source, f"cannot be read as OBJ ({_library_message(reader.Error())}); check the file")
+        raise MeshFileError(source, f"cannot be read as OBJ (tinyobjloader: {_library_message(reader.Error())}); "
+                                    "fix that line (a negative index counts back from the last v before it)")
     attrib = reader.GetAttrib()
     shapes = reader.GetShapes()  # the list attributes: rc13's numpy_* accessors return zeros
     names = [material.name for material in reader.GetMaterials()]
@@ -385,7 +386,8 @@ def _facet_normals(positions: np.ndarray, v_index: np.ndarray, first_corner: np.
 
 
 def _check_finite(values: np.ndarray, keyword: str, text: str, source: str) -> None:
-    bad = ~np.isfinite(values.astype(np.float32)).all(axis=1) if values.size else np.zeros(0, dtype=bool)
+    with np.errstate(over="ignore"):  # a value past float32's range becomes inf: that is what is looked for
+        bad = ~np.isfinite(values.astype(np.float32)).all(axis=1) if values.size else np.zeros(0, dtype=bool)
     if bad.any():
         line = _nth_line(text, _STATEMENT_LINES[keyword], int(np.argmax(bad)))
         raise MeshFileError(source, f"line {line}: a {keyword} value is beyond float's range (±3.4e38); write a "
@@ -477,7 +479,9 @@ def _mtl_numbers(key: str, values: list[str], number: int, source: str) -> list[
         raise MeshFileError(source, f"line {number}: {shown!r} is not numbers this reader takes; write {form}, "
                                     "with numbers such as 0.25")
     numbers = [float(v) for v in values]
-    if not np.isfinite(np.array(numbers, dtype=np.float32)).all():
+    with np.errstate(over="ignore"):
+        finite = np.isfinite(np.array(numbers, dtype=np.float32)).all()
+    if not finite:
         raise MeshFileError(source, f"line {number}: a {key} value is beyond float's range (±3.4e38); write a "
                                     "finite number")
     return numbers * 3 if color and len(numbers) == 1 else numbers
