@@ -177,19 +177,19 @@ def _inside(root: str, base: str, relative: str, source: str, outside: str) -> s
 
 
 def _read_text(path: str, source: str, limit: int, what: str) -> str:
-    """The file's text, lines ending in \\n. `what`: "mesh" or "MTL", for the messages."""
+    """The file's text, lines ending in \\n. `what`: "a mesh" or "an MTL", for the messages."""
     try:
         data = read_regular_file(path, limit)
     except FileNotFoundError:
         raise
     except FileTooLarge as error:
-        raise MeshFileError(source, f"is larger than {limit // _MIB} MiB, more than a {what} file may be; use a "
+        raise MeshFileError(source, f"is larger than {limit // _MIB} MiB, more than {what} file may be; use a "
                                     "smaller mesh (fewer triangles)") from error
     except PermissionError as error:
         raise MeshFileError(source, "permission denied; make the file readable or copy it elsewhere") from error
     except NotARegularFile as error:
-        raise MeshFileError(source, f"is {error.kind}, not a {what} file; name an .{what[:3].lower()} file"
-                            ) from error
+        suffix = ".mtl" if "MTL" in what else ".obj"
+        raise MeshFileError(source, f"is {error.kind}, not {what} file; name a {suffix} file") from error
     except OSError as error:
         if is_symlink_loop(error):
             rule = ("is a symbolic link loop (the link leads back to itself); fix or remove the link, or name the "
@@ -206,7 +206,7 @@ def _read_text(path: str, source: str, limit: int, what: str) -> str:
     nul = text.find("\x00")
     if nul >= 0:
         raise MeshFileError(source, f"holds a NUL character on line {text.count(chr(10), 0, nul) + 1}, so it is "
-                                    f"not a text {what} file; export it as text")
+                                    f"not {what} text file; export it as text")
     return text.removeprefix("\ufeff").replace("\r\n", "\n").replace("\r", "\n")
 
 
@@ -235,7 +235,7 @@ _USEMTL = re.compile(r"^[ \t]*usemtl[ \t]+(\S+)", re.M)
 def _read(source: str, target: str, root: str, obj_folder: str,
           stamps: list[_Stamp]) -> MeshFile:
     try:
-        text = _read_text(target, source, MAX_MESH_FILE_BYTES, "mesh")
+        text = _read_text(target, source, MAX_MESH_FILE_BYTES, "a mesh")
     except FileNotFoundError as error:
         raise MeshFileError(source, "no such file; check its name (the path is relative to the preset's folder)"
                             ) from error
@@ -431,7 +431,7 @@ def _read_materials(text: str, source: str, root: str, obj_folder: str,
         target = _inside(root, obj_folder, name, mtl_source, _MTL_OUTSIDE)
         stamps.append((os.path.join(obj_folder, name), target, _stamp(target)))
         try:
-            mtl_text = _read_text(target, mtl_source, MAX_MTL_FILE_BYTES, "MTL")
+            mtl_text = _read_text(target, mtl_source, MAX_MTL_FILE_BYTES, "an MTL")
         except FileNotFoundError:
             warnings.append(one_line(f"{mtl_source}: no such file (named by {source}'s mtllib), so the faces that "
                                      "use its materials get GL's default material; copy the MTL file next to the "
