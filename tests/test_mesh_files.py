@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import os
 import pickle
+import sys
 import time
 from pathlib import Path
 
@@ -375,6 +376,13 @@ def test_a_material_defined_twice_keeps_the_first_and_warns(tmp_path: Path) -> N
     assert mesh.parts[0].material.diffuse == [1, 0, 0, 1]
     assert mesh.warnings == ("mesh.mtl: line 3: material m is defined again; the first definition is used, so "
                              "rename or remove this one",)
+
+
+def test_without_tinyobjloader_the_message_says_how_to_install_it(tmp_path: Path,
+                                                                   monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setitem(sys.modules, "tinyobjloader", None)  # import tinyobjloader now raises ImportError
+    write(tmp_path, "mesh.obj", f"{TRIANGLE}f 1 2 3\n")
+    assert "reading mesh files needs tinyobjloader; pip install 'tinyobjloader>=2.0.0rc13,<3'" in refusal(tmp_path)
 
 
 def test_the_error_pickles(tmp_path: Path) -> None:

@@ -273,7 +273,11 @@ def _parse(text: str, source: str, used: list[str], materials: dict[str, Materia
     one `newmtl NAME` per usemtl name, read where line 1 (added) names it: so faces of a material no MTL defines
     stay apart, and an mtllib after a usemtl changes nothing (glm reads every mtllib first).
     """
-    import tinyobjloader  # type: ignore[import-not-found]  # compiled, no stubs; imported here: only mesh files need it
+    try:
+        import tinyobjloader  # type: ignore[import-not-found]  # compiled, no stubs; imported here: only mesh files
+    except ImportError as error:
+        raise MeshFileError(source, "cannot be read: reading mesh files needs tinyobjloader; pip install "
+                                    "'tinyobjloader>=2.0.0rc13,<3'") from error
 
     reader = tinyobjloader.ObjReader()
     config = tinyobjloader.ObjReaderConfig()
