@@ -1,6 +1,6 @@
 """Mesh files: a Wavefront OBJ and its MTL materials, read into one mesh and one glMaterial state per material,
-as the GL programs we import (Nate Robins' glm.c) read them. tinyobjloader parses the OBJ; docs-mesh-files.md
-says why, and what this module checks and reads itself.
+as the GL programs we import (Nate Robins' glm.c) read them. tinyobjloader parses the OBJ; ARCHITECTURE.md's
+"Mesh files" (docs-mesh-files.md until merged) says why, and what this module checks and reads itself.
 
 Pure core: must not import moderngl, glfw or imgui_bundle (a test checks it).
 """
@@ -171,7 +171,11 @@ def _inside(root: str, base: str, relative: str, source: str, outside: str) -> s
     if posixpath.isabs(relative) or PureWindowsPath(relative).drive:
         raise MeshFileError(source, outside)
     resolved = os.path.realpath(os.path.join(base, relative))
-    if os.path.commonpath([resolved, root]) != root:
+    try:
+        inside = os.path.commonpath([resolved, root]) == root
+    except ValueError:  # Windows: another drive
+        inside = False
+    if not inside:
         raise MeshFileError(source, outside)
     return resolved
 
