@@ -39,7 +39,8 @@ EXIT_BAD_INPUT = 2
 EXIT_NO_GL = 1
 EXIT_OFF_THE_OBJECT = 1
 MAX_IMAGE_SIDE = 16384
-EXPORT_SIZE = (800, 600)  # export --c's window and --glsl's aspect without --size, as render's picture
+DEFAULT_SIZE = (800, 600)  # render's and probe's picture without --size, where the scene has no viewport
+EXPORT_SIZE = DEFAULT_SIZE  # export --c's window and --glsl's aspect without --size, as render's picture
 
 
 class _OneLineParser(argparse.ArgumentParser):
@@ -162,8 +163,8 @@ def _render_parser() -> argparse.ArgumentParser:
                     "Pixels are the clamped lit colours, with no gamma step.")
     parser.add_argument("preset", help="the preset file (.json) to render")
     parser.add_argument("-o", "--output", required=True, help="the PNG file to write")
-    parser.add_argument("--size", type=_image_size, default=(800, 600), metavar="WxH",
-                        help="image size in pixels (default 800x600)")
+    parser.add_argument("--size", type=_image_size, metavar="WxH",
+                        help="image size in pixels (default: the scene's viewport, else 800x600)")
     parser.add_argument("--shading", choices=SHADINGS,
                         help="override the preset's shading mode (flat and per_vertex are what GL 1.x/2.1 "
                              "draws, with glShadeModel(GL_FLAT) and GL_SMOOTH)")
@@ -211,8 +212,8 @@ def _probe_parser() -> argparse.ArgumentParser:
     parser.add_argument("--pixel", type=_pixel, required=True, metavar="X,Y",
                         help="the pixel: X right, Y down from the top-left, as in the PNG that render writes "
                              "at the same --size")
-    parser.add_argument("--size", type=_image_size, default=(800, 600), metavar="WxH",
-                        help="picture size in pixels (default 800x600, as render's)")
+    parser.add_argument("--size", type=_image_size, metavar="WxH",
+                        help="picture size in pixels (default: the scene's viewport, else 800x600, as render's)")
     parser.add_argument("--shading", choices=SHADINGS,
                         help="override the preset's shading mode (flat and per_vertex are what GL 1.x/2.1 "
                              "draws, with glShadeModel(GL_FLAT) and GL_SMOOTH)")
@@ -278,6 +279,7 @@ def render_command(argv: Sequence[str]) -> int:
     except presets.PresetError as error:
         _say("render", str(error))
         return EXIT_BAD_INPUT
+    args.size = args.size or picture_size(scene)
 
     from app.core.files import write_png
     from app.gpu.offscreen import headless_renderer, render_image
@@ -298,6 +300,12 @@ def render_command(argv: Sequence[str]) -> int:
         _say("render", _("cannot write {path}: {reason}").format(path=output, reason=error.strerror or error))
         return EXIT_BAD_INPUT
     return 0
+
+
+def picture_size(scene: Scene) -> tuple[int, int]:
+    """The picture's size without --size: the scene's viewport (a program's window), else 800x600."""
+    viewport = scene.camera.viewport
+    return (viewport[0], viewport[1]) if viewport is not None else DEFAULT_SIZE
 
 
 def _figure(renderer: Renderer, args: argparse.Namespace, scene: Scene, against: Scene | None) -> np.ndarray:
@@ -339,25 +347,29 @@ def probe_command(argv: Sequence[str]) -> int:
 
     args = _probe_parser().parse_args(_dashed_values(argv))
     _use_language(args.lang)
-    (width, height), (x, y) = args.size, args.pixel
-    if not (x < width and y < height):
-        _say("probe", _("pixel {x},{y} is outside the {width}x{height} picture; use X 0–{last_x} and Y 0–{last_y}"
-                        ).format(x=x, y=y, width=width, height=height, last_x=width - 1, last_y=height - 1))
-        return EXIT_BAD_INPUT
     try:
         scene = presets.load(args.preset)
     except presets.PresetError as error:
         _say("probe", str(error))
         return EXIT_BAD_INPUT
+    args.size = args.size or picture_size(scene)
+    (width, height), (x, y) = args.size, args.pixel
+    if not (x < width and y < height):
+        _say("probe", _("pixel {x},{y} is outside the {width}x{height} picture; use X 0–{last_x} and Y 0–{last_y}"
+                        ).format(x=x, y=y, width=width, height=height, last_x=width - 1, last_y=height - 1))
+        return EXIT_BAD_INPUT
     shading = args.shading or scene.view.shading
 
+    from app.core.camera import fitted_size
     from app.gpu.offscreen import headless_renderer, render_image
     from app.gpu.renderer import RendererError
 
     try:
         with headless_renderer() as renderer:
             shown = render_image(renderer, scene, args.size, shading)[y, x]
-            hit = renderer.probe_hit(scene, args.size, (x, y))
+            fitted = fitted_size(args.size, scene.camera.viewport)  # where render_image drew the scene
+            left, top = (width - fitted[0]) // 2, (height - fitted[1]) // 2
+            hit = renderer.probe_hit(scene, fitted, (x - left, y - top))
     except RendererError as error:
         _say("probe", str(error))
         return EXIT_NO_GL
@@ -365,10 +377,12 @@ def probe_command(argv: Sequence[str]) -> int:
         _say("probe", _("pixel {x},{y} of the {width}x{height} picture shows the background, not the object; "
                         "pick a pixel on the object").format(x=x, y=y, width=width, height=height))
         return EXIT_OFF_THE_OBJECT
-    readout = analysis.readout(scene, hit.position, hit.normal, hit.face)
-    blend = analysis.pixel_blend(scene, shading, hit.triangle, hit.position, hit.face)
+    lit = scene.solo(hit.object) if len(scene.objects) > 1 else scene  # the state of the object at the pixel
+    readout = analysis.readout(lit, hit.position, hit.normal, hit.face)
+    blend = analysis.pixel_blend(lit, shading, hit.triangle, hit.position, hit.face)
     if args.json:
         report = {"preset": args.preset, "size": [width, height], "pixel": [x, y], "shading": shading,
+                  **({"object": hit.object} if len(scene.objects) > 1 else {}),
                   **analysis.as_json(readout), "shown": [int(v) / 255.0 for v in shown]}
         if blend is not None:
             report["blend"] = analysis.blend_json(blend)

@@ -84,7 +84,8 @@ def test_the_text_fields_are_every_string_the_preset_format_has() -> None:
             for value in node:
                 yield from strings(value)
 
-    assert set(strings(schema)) - {"$schema"} == set(lesson_catalogue.TEXT_FIELDS)
+    assert set(strings(schema)) - {"$schema"} == {*lesson_catalogue.TEXT_FIELDS, *lesson_catalogue.OBJECT_TEXT_FIELDS,
+                                                  *lesson_catalogue.FILE_FIELDS}
 
 
 def test_the_template_is_what_the_presets_hold_now() -> None:

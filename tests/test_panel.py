@@ -141,7 +141,8 @@ def run_session(out_json: Path, shots: Path) -> None:
     runner_params.ini_disable = True
     runner_params.renderer_backend_options.open_gl_options.anti_aliasing_samples = 0  # 2x faster on llvmpipe
     testing.run(test_function=drive, runner_params=runner_params)
-    out_json.write_text(json.dumps({"scene": dataclasses.asdict(scene), "checkpoints": checkpoints}))
+    record = dataclasses.asdict(scene) | {"material": dataclasses.asdict(scene.material)}  # objects[0]'s
+    out_json.write_text(json.dumps({"scene": record, "checkpoints": checkpoints}))
 
 
 # ---------------------------------------------------------------- the help texts (pure, no window)
@@ -155,6 +156,7 @@ PARAMETER_KEYS = (
     "color_material.enabled", "color_material.face", "color_material.mode", "vertex_color.pattern",
     "vertex_color.color", "vertex_color.second_color", "transform.scale", "transform.rotation_axis",
     "transform.rotation_deg", "transform.normals", "faces.front_face", "faces.cull_face",
+    "object.name", "object.lighting", "shape.kind", "transform.steps",
 )
 
 

@@ -71,7 +71,8 @@ LESSON_STEMS = [
     "05-specular-high-shininess", "06-infinite-viewer", "07-local-viewer", "08-attenuation",
     "09-spot-per-vertex-coarse", "10-spot-per-fragment", "11-light-behind-surface", "12-directional-spot",
     "13-two-sided", "14-separate-specular", "15-eye-vs-world-light", "16-coloured-lights", "17-flat-shading",
-    "18-glcolor-with-lighting", "19-scaled-normals",
+    "18-glcolor-with-lighting", "19-scaled-normals", "20-plate-of-materials", "21-24-materials-at-once",
+    "22-three-objects-one-light",
 ]
 KEY_HELP = ("1–7 toggle emission, global ambient, ambient, diffuse, specular, attenuation, spot; "
             "Shift+1–5 solo one of the first five; 0 turns all on")

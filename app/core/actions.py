@@ -6,6 +6,7 @@ LabState (`question`, `wants_path`, `error`, `status`) and the UI asks; no actio
 
 from __future__ import annotations
 
+import copy
 import os
 from collections.abc import Callable
 from pathlib import Path
@@ -13,7 +14,8 @@ from pathlib import Path
 from app.core import presets, term_switches
 from app.core.files import one_line
 from app.core.i18n import _
-from app.core.state import LabState, Pin, Question
+from app.core.model import Scene, SceneObject, Step, check_object_count
+from app.core.state import LabState, Lens, Pin, Question
 
 MAX_PINS = 9  # a tenth pin replaces the first
 
@@ -227,8 +229,74 @@ def pin_point(state: LabState, pin: Pin) -> None:
         lens.pins.pop(0)
     lens.pins.append(pin)
     lens.active_pin = len(lens.pins) - 1
+    lens.selected_object = pin.object
     state.wants_view = ("Probe", "Plots")  # the readout comes forward, unless a view that shows it is in front
     state.status = _("Pinned point {number}: the Probe view reads it out").format(number=len(lens.pins))
+
+
+# ---- the scene's objects ----
+# The panel calls these while it draws; the host makes each change one undo step, as it does every edit.
+
+
+def selected_object(scene: Scene, lens: Lens) -> int:
+    """The index of the object the panel edits: the lens's choice, kept inside the scene's objects."""
+    lens.selected_object = min(max(lens.selected_object, 0), len(scene.objects) - 1)
+    return lens.selected_object
+
+
+def add_object(scene: Scene, lens: Lens, item: SceneObject | None = None) -> str | None:
+    """Add an object after the others (a copy of `item`, or a default sphere beside the others) and select
+    it. Returns None, or the rule it would break (the scene holds MAX_OBJECTS already)."""
+    objects = scene.objects
+    problem = check_object_count(len(objects) + 1)
+    if problem is not None:
+        return problem
+    if item is None:
+        item = SceneObject(name=_("object {number}").format(number=len(objects) + 1))
+        item.transform.steps = [Step("translate", [2.5 * len(objects), 0.0, 0.0])]
+    else:
+        item = copy.deepcopy(item)
+    objects.append(item)
+    lens.selected_object = len(objects) - 1
+    return None
+
+
+def duplicate_object(scene: Scene, lens: Lens) -> str | None:
+    """A copy of the selected object after the others, moved along +x by a glTranslate(2.5, 0, 0) before its
+    own steps, so it is seen beside the original; selected."""
+    copied = copy.deepcopy(scene.objects[selected_object(scene, lens)])
+    copied.transform.steps = [Step("translate", [2.5, 0.0, 0.0]), *copied.transform.steps]
+    return add_object(scene, lens, copied)
+
+
+def remove_object(scene: Scene, lens: Lens) -> str | None:
+    """Remove the selected object (undo brings it back). Returns None, or why not: a scene keeps one object."""
+    if len(scene.objects) == 1:
+        return _("a scene holds one object at least; change this one's shape instead")
+    del scene.objects[selected_object(scene, lens)]
+    selected_object(scene, lens)
+    _forget_pins(lens)  # pins name objects by index: those after the removed one would move to another
+    return None
+
+
+def move_object(scene: Scene, lens: Lens, offset: int) -> bool:
+    """Move the selected object `offset` places in the drawing order (−1 earlier, +1 later); it stays
+    selected. False where it is already first (last). With the depth test on, the order changes only pixels
+    where two objects lie at the same depth: the first drawn keeps them (GL_LESS)."""
+    objects = scene.objects
+    index = selected_object(scene, lens)
+    target = index + offset
+    if not 0 <= target < len(objects):
+        return False
+    objects[index], objects[target] = objects[target], objects[index]
+    lens.selected_object = target
+    _forget_pins(lens)
+    return True
+
+
+def _forget_pins(lens: Lens) -> None:
+    lens.pins.clear()
+    lens.active_pin = None
 
 
 def clear_pins(state: LabState) -> None:

@@ -17,8 +17,8 @@ from typing import Literal, cast
 import numpy as np
 
 from app.core import help_text
-from app.core.camera import to_eye_space, view_matrix
-from app.core.geometry import build_mesh
+from app.core.camera import model_matrix, normal_matrix, to_eye_space, view_matrix
+from app.core.geometry import object_mesh, vertex_colors
 from app.core.i18n import N_, _
 from app.core.lighting import (
     EyeLight,
@@ -314,11 +314,12 @@ def as_json(r: Readout) -> dict[str, object]:
 
 
 def pinned_readout(scene: Scene, pin: Pin | None) -> Readout | None:
-    """The readout at a pin (world space), seen from the scene's camera; None without a pin."""
-    if pin is None:
+    """The readout at a pin (world space), seen from the scene's camera, lit with the state of the object it is
+    on; None without a pin (or with a pin on an object the scene no longer has)."""
+    if pin is None or not 0 <= pin.object < len(scene.objects):
         return None
     V, n = to_eye_space(view_matrix(scene.camera), np.array(pin.position), np.array(pin.normal))
-    return readout(scene, V[0], n[0], pin.face)
+    return readout(scene.solo(pin.object) if len(scene.objects) > 1 else scene, V[0], n[0], pin.face)
 
 
 VECTOR_LENGTH = 0.7  # how long the vectors at a pinned point are drawn, in world (= eye) units
@@ -424,15 +425,18 @@ def vertex_blend(scene: Scene, mesh_positions: np.ndarray, mesh_normals: np.ndar
     """How per-vertex (or, `flat`, flat) shading colours the point `position_eye` (3,), eye space, of one
     triangle.
 
-    mesh_positions, mesh_normals: (N, 3) the object's mesh, object (= world) space; triangle_vertices: (3,)
+    mesh_positions, mesh_normals: (N, 3) the object's mesh, object space; triangle_vertices: (3,)
     the triangle's rows of them (a row of Mesh.indices, in its order: the last is flat's provoking vertex);
     face: the face drawn there. Each vertex is lit with evaluate, the front or back colour as GL selects
     (the per_vertex shader's twin).
     """
     vertices = np.asarray(triangle_vertices, dtype=np.int64).reshape(3)
-    positions, normals = to_eye_space(view_matrix(scene.camera), np.asarray(mesh_positions)[vertices],
-                                      np.asarray(mesh_normals)[vertices])
-    lit = evaluate(scene, positions, normals, face)  # evaluate takes −n itself
+    view = view_matrix(scene.camera)
+    model_view = view @ model_matrix(scene.transform)  # the object's modelview (GL 2.1 §2.11.3)
+    positions = np.asarray(mesh_positions, dtype=np.float64)[vertices] @ model_view[:3, :3].T + model_view[:3, 3]
+    normals = np.asarray(mesh_normals, dtype=np.float64)[vertices] @ normal_matrix(model_view).T
+    colors = vertex_colors(np.asarray(mesh_positions), scene.vertex_color)[vertices]  # the whole mesh's pattern
+    lit = evaluate(scene, positions, normals, face, view, colors=colors)  # evaluate takes −n itself
     as_lit = -1.0 if face == "back" and scene.light_model.two_side else 1.0
     return VertexBlend(vertices=vertices, positions=positions, normals=as_lit * safe_normalize(normals), face=face,
                        primary=lit.primary, secondary=lit.secondary, weights=barycentric(positions, position_eye),
@@ -443,7 +447,8 @@ def triangle_blend(scene: Scene, triangle: int, position_eye: np.ndarray, face: 
                    ) -> VertexBlend:
     """vertex_blend on triangle `triangle` (a row of Mesh.indices, as the renderer's probe names it) of the
     scene's object, at its tessellation."""
-    mesh = build_mesh(scene.shape.kind, scene.shape.tessellation)
+    mesh = object_mesh(scene.shape, scene.folder)
+    assert mesh.normals is not None, "a probe never hits lines"
     return vertex_blend(scene, mesh.positions, mesh.normals, mesh.indices[triangle], position_eye, face, flat)
 
 

@@ -228,3 +228,13 @@ def _rotate(v: np.ndarray, axis: np.ndarray, angle: float) -> np.ndarray:
     """Rodrigues' rotation of v about the unit axis by angle (radians)."""
     c, s = math.cos(angle), math.sin(angle)
     return v * c + cross(axis, v) * s + axis * float(axis @ v) * (1.0 - c)
+
+
+def fitted_size(size: tuple[int, int], viewport: list[int] | None) -> tuple[int, int]:
+    """The largest picture of the viewport's aspect ratio inside `size` (width, height): the scene's own window
+    shape, which its projection's numbers were written for; `size` itself where the scene has no viewport."""
+    width, height = size
+    if viewport is None or width <= 0 or height <= 0:
+        return size
+    scale = min(width / viewport[0], height / viewport[1])
+    return max(1, min(width, round(viewport[0] * scale))), max(1, min(height, round(viewport[1] * scale)))

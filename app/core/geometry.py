@@ -6,14 +6,18 @@ Pure core: must not import moderngl, glfw or imgui_bundle (a test checks it); nu
 from __future__ import annotations
 
 import math
-import os
 from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import lru_cache
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from app.core import teapot_data
+from app.core.i18n import _
+
+if TYPE_CHECKING:
+    from app.core.mesh_files import MeshPart
 from app.core.model import CHECKER_CELL, MESH_FILE, OBJECTS, SHAPE_CALLS, TESSELLATION_RANGE, Shape, VertexColor
 
 TORUS_MAJOR_RADIUS = 0.7  # R: centre of the tube to the y axis; R + r = 1 fits the unit sphere
@@ -59,12 +63,33 @@ class Mesh:
 
 @dataclass(frozen=True, eq=False)
 class Lines:
-    """Line segments in object space, as glutWire* draws them: positions (N, 3) float32, indices (L, 2) uint32
-    (one row per GL_LINES segment), normals (N, 3) float32 where the call sends them, else None."""
+    """Line segments in object space, as a glutWire* call draws them.
+
+    positions: (N, 3) float32, object space: the vertices the call sends.
+    normals:   (N, 3) float32, object space: the normal sent with each (GL lights lines with them).
+    indices:   (L, 2) uint32, one row per segment in the order GL draws them; column 1 is the segment's
+               provoking vertex (GL 2.1 Table 2.12: i + 1 of a strip or loop, 2i of GL_LINES), the one a
+               flat-shaded line takes its colour from.
+    The arrays are read-only. eq=False: two Lines compare by identity.
+    """
 
     positions: np.ndarray
+    normals: np.ndarray
     indices: np.ndarray
-    normals: np.ndarray | None = None
+
+    def __post_init__(self) -> None:
+        n = len(self.positions)
+        for name, array, dtype, columns in (("positions", self.positions, np.float32, 3),
+                                            ("normals", self.normals, np.float32, 3),
+                                            ("indices", self.indices, np.uint32, 2)):
+            if array.dtype != dtype or array.ndim != 2 or array.shape[1] != columns:
+                raise ValueError(f"Lines.{name} must be an (N, {columns}) {np.dtype(dtype).name} array, "
+                                 f"got {array.shape} {array.dtype}")
+        if self.normals.shape[0] != n:
+            raise ValueError(f"Lines has {n} positions but {self.normals.shape[0]} normals")
+        if self.indices.size and int(self.indices.max()) >= n:
+            raise ValueError(f"Lines.indices refer to vertex {int(self.indices.max())} of {n}")
+
 
 
 def shape_key(shape: Shape, folder: str = "") -> tuple[object, ...]:
@@ -73,7 +98,7 @@ def shape_key(shape: Shape, folder: str = "") -> tuple[object, ...]:
     if shape.kind in OBJECTS:
         return (shape.kind, shape.tessellation)
     if shape.kind == MESH_FILE:
-        return (shape.kind, os.path.join(folder, shape.path), shape.part)
+        return (shape.kind, folder or ".", shape.path, shape.part)
     return (shape.kind, *(float(shape.parameters[p.name]) for p in SHAPE_CALLS[shape.kind]))
 
 
@@ -90,13 +115,24 @@ def keyed_mesh(key: tuple[object, ...]) -> Mesh | Lines:
     if kind in OBJECTS:
         return build_mesh(kind, int(key[1]))  # type: ignore[call-overload]
     if kind == MESH_FILE:
-        from app.core import mesh_files  # noqa: PLC0415 (trimesh is imported only where a scene has a mesh file)
+        return mesh_file_part(str(key[1]), str(key[2]), str(key[3])).mesh
+    from app.core import gl_shapes  # noqa: PLC0415 (gl_shapes builds on this module's Mesh and Lines)
 
-        path, part = str(key[1]), str(key[2])
-        return mesh_files.mesh_part(path, part)
-    from app.core import gl_shapes  # noqa: PLC0415
+    return gl_shapes.shape_mesh(kind, *(float(value) for value in key[1:]))  # type: ignore[arg-type]
 
-    return gl_shapes.shape_mesh(kind, *key[1:])  # type: ignore[arg-type]
+
+def mesh_file_part(folder: str, path: str, part: str) -> MeshPart:
+    """The part `part` (an MTL material's name) of the mesh file at `path`, relative to `folder`. Raises
+    mesh_files.MeshFileError (one line) where the file cannot be read or has no such part."""
+    from app.core import mesh_files  # noqa: PLC0415 (tinyobjloader loads only where a scene has a mesh file)
+
+    read = mesh_files.read_mesh_file(path, folder)
+    for found in read.parts:
+        if found.name == part:
+            return found
+    names = ", ".join(f'"{found.name}"' for found in read.parts)
+    raise mesh_files.MeshFileError(path, _("has no part {part}; its parts are {names}").format(
+        part=f'"{part}"', names=names))
 
 
 def build_mesh(kind: str, tessellation: int) -> Mesh:
@@ -163,7 +199,7 @@ def uv_sphere(segments: int, radius: float = 1.0) -> Mesh:
     sin_theta[[0, -1]] = 0.0  # poles exactly on the axis
     cos_theta[[0, -1]] = (1.0, -1.0)
     t, p = np.meshgrid(sin_theta, phi, indexing="ij")
-    c, _ = np.meshgrid(cos_theta, phi, indexing="ij")
+    c, _longitude = np.meshgrid(cos_theta, phi, indexing="ij")
     unit = np.stack([t * np.sin(p), c, t * np.cos(p)], axis=-1).reshape(-1, 3)
     indices = _grid_triangles(bands + 1, segments + 1, collapsed_u0=True, collapsed_u1=True)
     mesh = _mesh(unit * radius, unit, indices)
@@ -377,7 +413,7 @@ def _teapot_fit(nets: np.ndarray) -> tuple[np.ndarray, float]:
     best_u, best_v = u[best // 65], u[best % 65]
     window = 1.0 / 64.0
     farthest = 0.0
-    for _ in range(2):
+    for _round in range(2):
         offsets = np.linspace(-window, window, 33)
         us = np.clip(best_u[:, None] + offsets, 0.0, 1.0)  # (32, 33)
         vs = np.clip(best_v[:, None] + offsets, 0.0, 1.0)

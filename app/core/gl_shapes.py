@@ -11,14 +11,13 @@ Pure core: must not import moderngl, glfw, imgui_bundle or OpenGL (a test checks
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
-from dataclasses import dataclass
+from collections.abc import Callable, Sequence
 from functools import lru_cache
 
 import numpy as np
 
 from app.core import teapot_data
-from app.core.geometry import Mesh
+from app.core.geometry import Lines, Mesh
 
 # How GL 2.1 assembles a primitive into triangles, as Mesa does it (GL leaves the split of a quad open; Mesa
 # splits along the diagonal that keeps the quad's provoking vertex in both halves). Every triangle keeps the
@@ -106,36 +105,6 @@ FREEGLUT_TEAPOT_PATCHES: tuple[tuple[int, ...], ...] = (
 _TEAPOT_ROTATED_PATCHES = 6  # rim, body, lid and bottom go round all four quadrants; handle and spout are mirrored
 _TEAPOT_Z_OFFSET = 1.575  # freeglut centres the teapot: y = (z − 1.575) · size / 2
 _F32_PI = float(np.float32(math.pi))  # (GLfloat)M_PI
-
-
-@dataclass(frozen=True, eq=False)
-class Lines:
-    """Line segments in object space, as a glutWire* call draws them.
-
-    positions: (N, 3) float32, object space: the vertices the call sends.
-    normals:   (N, 3) float32, object space: the normal sent with each (GL lights lines with them).
-    indices:   (L, 2) uint32, one row per segment in the order GL draws them; column 1 is the segment's
-               provoking vertex (GL 2.1 Table 2.12: i + 1 of a strip or loop, 2i of GL_LINES), the one a
-               flat-shaded line takes its colour from.
-    The arrays are read-only. eq=False: two Lines compare by identity.
-    """
-
-    positions: np.ndarray
-    normals: np.ndarray
-    indices: np.ndarray
-
-    def __post_init__(self) -> None:
-        n = len(self.positions)
-        for name, array, dtype, columns in (("positions", self.positions, np.float32, 3),
-                                            ("normals", self.normals, np.float32, 3),
-                                            ("indices", self.indices, np.uint32, 2)):
-            if array.dtype != dtype or array.ndim != 2 or array.shape[1] != columns:
-                raise ValueError(f"Lines.{name} must be an (N, {columns}) {np.dtype(dtype).name} array, "
-                                 f"got {array.shape} {array.dtype}")
-        if self.normals.shape[0] != n:
-            raise ValueError(f"Lines has {n} positions but {self.normals.shape[0]} normals")
-        if self.indices.size and int(self.indices.max()) >= n:
-            raise ValueError(f"Lines.indices refer to vertex {int(self.indices.max())} of {n}")
 
 
 # ---- freeglut 3.4 (src/fg_geometry.c, src/fg_teapot.c), drawn through its GL 1.1 vertex-array path ----
@@ -773,3 +742,21 @@ _ABOVE_REASONS = {
     **{(call, "slices"): _GLU_CLAMPS for call in ("gluSphere", "gluCylinder", "gluDisk")},
     ("gluSphere", "stacks"): _GLU_CLAMPS,
 }
+
+
+SOLIDS: dict[str, Callable[..., Mesh]] = {
+    "glutSolidSphere": glut_solid_sphere, "glutSolidTorus": glut_solid_torus, "glutSolidCone": glut_solid_cone,
+    "glutSolidCube": glut_solid_cube, "glutSolidTeapot": glut_solid_teapot,
+    "gluSphere": glu_sphere, "gluCylinder": glu_cylinder, "gluDisk": glu_disk,
+}
+WIRES: dict[str, Callable[..., Lines]] = {
+    "glutWireSphere": glut_wire_sphere, "glutWireTorus": glut_wire_torus, "glutWireCone": glut_wire_cone,
+    "glutWireCube": glut_wire_cube, "glutWireTeapot": glut_wire_teapot,
+}
+
+
+def shape_mesh(call: str, *values: float) -> Mesh | Lines:
+    """The mesh of `call` with its arguments in order (the integers may come as floats, as a scene holds them)."""
+    arguments = [int(value) if kind == "int" else float(value)
+                 for (_name, kind, *_rest), value in zip(SHAPE_PARAMETERS[call], values, strict=True)]
+    return SOLIDS[call](*arguments) if call in SOLIDS else WIRES[call](*arguments)

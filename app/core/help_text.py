@@ -468,7 +468,7 @@ ENTRIES: dict[str, HelpEntry] = {  # English; tooltip() translates each field wh
             'changes their length, and without GL_NORMALIZE every dot product with n scales with it.'),
         legal_range=N_('0.01 to 100 per axis, or −100 to −0.01 (a negative factor mirrors the object)'),
         default='(1, 1, 1)',
-        equation=N_('M = View · R · S; n = (M⁻¹)^T n_object, GL 2.1 §2.11.3'),
+        equation=N_('M = View · steps · R · S; n = (M⁻¹)^T n_object, GL 2.1 §2.11.3'),
     ),
     "transform.rotation_axis": HelpEntry(
         symbol='R',
@@ -518,6 +518,43 @@ ENTRIES: dict[str, HelpEntry] = {  # English; tooltip() translates each field wh
         legal_range=N_('none, GL_BACK, GL_FRONT'),
         default=N_('none (GL_CULL_FACE off; glCullFace GL_BACK)'),
         equation=N_('GL 2.1 §3.5.1'),
+    ),
+    "object.name": HelpEntry(
+        symbol=N_('name'),
+        gl_name=N_('the object\'s name'),
+        meaning=N_('What the object list calls the object; GL has no names for objects, a program draws them one '
+            'after another.'),
+        legal_range=N_('any text'),
+        default=N_('empty: the list shows the call that draws it'),
+    ),
+    "object.lighting": HelpEntry(
+        symbol=N_('lit'),
+        gl_name='GL_LIGHTING (glEnable)',
+        meaning=N_('On: the lighting equation colours the object. Off: each vertex keeps its current colour '
+            '(glColor, the vertex colours below), clamped to [0, 1], as GL draws helper geometry such as a wire '
+            'cube at the light.'),
+        legal_range=N_('on or off; glutWire* shapes are drawn unlit only'),
+        default=N_('on'),
+        equation=N_('GL 2.1 §2.14.1'),
+    ),
+    "shape.kind": HelpEntry(
+        symbol=N_('shape'),
+        gl_name=N_('the call that draws the object'),
+        meaning=N_('One of Lighting Lab\'s shapes (fitted into the unit sphere), or a GLUT or GLU call with the '
+            'numbers a program gives it, in that call\'s own object space: glutSolidSphere and gluSphere have '
+            'their poles on z, glutSolidCone points along +z, glutSolidTeapot is drawn clockwise.'),
+        legal_range=N_('sphere, teapot, torus, cube, plane; glutSolid*/glutWire* Sphere, Torus, Cone, Cube, Teapot; '
+            'gluSphere, gluCylinder, gluDisk; a mesh file\'s part'),
+        default=N_('a sphere'),
+    ),
+    "transform.steps": HelpEntry(
+        symbol=N_('steps'),
+        gl_name='glTranslate / glRotate / glScale / glMultMatrix',
+        meaning=N_('The calls a program makes between glPushMatrix and the object, in the order it makes them: '
+            'each multiplies the modelview on the right, so the last call acts on the object first.'),
+        legal_range=N_('at most 32 calls'),
+        default=N_('none'),
+        equation=N_('M = View · steps · R · S; GL 2.1 §2.11.2'),
     ),
 }
 

@@ -29,6 +29,9 @@ if TYPE_CHECKING:
     from babel.messages.catalog import Catalog
 
 TEXT_FIELDS = ("name", "notes")  # the preset format's text shown to the user (presets/preset.schema.json)
+OBJECT_TEXT_FIELDS = ("name",)  # an object's text shown to the user (the object list)
+# Text that names a file and a material in it, as the files write them: never translated
+FILE_FIELDS = ("path", "part")
 POT_PATH = LOCALE_DIR / f"{LESSONS_DOMAIN}.pot"
 PROJECT = "Lighting Lab"
 HEADER = """\
@@ -53,6 +56,11 @@ def shipped_entries(folder: Path | None = None) -> Iterator[Entry]:
             text: str = getattr(scene, field)
             if text:
                 yield Entry(text, where, field)
+        for index, item in enumerate(scene.objects):
+            for field in OBJECT_TEXT_FIELDS:
+                text = getattr(item, field)
+                if text:
+                    yield Entry(text, where, f"objects[{index}].{field}")
 
 
 def shipped_texts(folder: Path | None = None) -> Iterator[tuple[str, str]]:

@@ -267,31 +267,45 @@ def _size(name: str, default: float) -> ShapeParameter:
     return ShapeParameter(name, False, default, 0.0, 100.0, above_low=True)
 
 
-def _count(name: str, default: int, low: int) -> ShapeParameter:
-    return ShapeParameter(name, True, default, low, 256)
+def _radius(name: str, default: float) -> ShapeParameter:
+    """A GLU radius that may be 0: gluCylinder's base or top (a cone), gluDisk's inner (a full disk)."""
+    return ShapeParameter(name, False, default, 0.0, 100.0)
 
 
-_SPHERE = (_size("radius", 1.0), _count("slices", 16, 3), _count("stacks", 16, 2))
-_TORUS = (_size("inner_radius", 0.275), _size("outer_radius", 0.85), _count("sides", 15, 3), _count("rings", 15, 3))
-_CONE = (_size("base", 1.0), _size("height", 2.0), _count("slices", 15, 3), _count("stacks", 15, 1))
+def _count(name: str, default: int, low: int, high: int) -> ShapeParameter:
+    return ShapeParameter(name, True, default, low, high)
+
+
+GLUT_MAX_DIVISIONS = 250  # freeglut indexes with GLushort: 250 × 250 keeps a shape under 65 536 vertices
+GLU_MAX_SLICES = 239  # GLU draws any larger slices (a sphere's stacks too) as 239
+GLU_MAX_STACKS = 1000  # gluCylinder's stacks and gluDisk's loops
+_SPHERE = (_size("radius", 1.0), _count("slices", 20, 1, GLUT_MAX_DIVISIONS),
+           _count("stacks", 16, 2, GLUT_MAX_DIVISIONS))
+_TORUS = (_size("inner_radius", 0.275), _size("outer_radius", 0.85), _count("sides", 15, 2, GLUT_MAX_DIVISIONS),
+          _count("rings", 15, 2, GLUT_MAX_DIVISIONS))
+_CONE = (_size("base", 1.0), _size("height", 2.0), _count("slices", 15, 1, GLUT_MAX_DIVISIONS),
+         _count("stacks", 15, 1, GLUT_MAX_DIVISIONS))
 # The shapes of GLUT (freeglut 3) and GLU, by the name of the call that draws them; an object drawn by one of
-# them has that call's own object space, orientation and winding.
+# them has that call's own object space, orientation and winding (app/core/gl_shapes.py). The defaults are the
+# Red Book programs' calls (light.c's sphere, scene.c's torus and cone, quadric.c's GLU shapes); each range
+# lies inside what the library takes (gl_shapes.SHAPE_PARAMETERS), without the sizes of 0 that draw nothing.
 SHAPE_CALLS: dict[str, tuple[ShapeParameter, ...]] = {
     "glutSolidSphere": _SPHERE,
     "glutSolidTorus": _TORUS,
     "glutSolidCone": _CONE,
     "glutSolidCube": (_size("size", 1.0),),
-    "glutSolidTeapot": (_size("size", 1.0),),
+    "glutSolidTeapot": (ShapeParameter("size", False, 1.0, 0.001, 100.0),),
     "glutWireSphere": _SPHERE,
     "glutWireTorus": _TORUS,
     "glutWireCone": _CONE,
     "glutWireCube": (_size("size", 1.0),),
-    "glutWireTeapot": (_size("size", 1.0),),
-    "gluSphere": _SPHERE,
-    "gluCylinder": (ShapeParameter("base", False, 1.0, 0.0, 100.0), ShapeParameter("top", False, 1.0, 0.0, 100.0),
-                    _size("height", 1.0), _count("slices", 16, 3), _count("stacks", 1, 1)),
-    "gluDisk": (ShapeParameter("inner", False, 0.0, 0.0, 100.0), _size("outer", 1.0), _count("slices", 16, 3),
-                _count("loops", 1, 1)),
+    "glutWireTeapot": (ShapeParameter("size", False, 1.0, 0.001, 100.0),),
+    "gluSphere": (_size("radius", 0.75), _count("slices", 15, 2, GLU_MAX_SLICES),
+                  _count("stacks", 10, 1, GLU_MAX_SLICES)),
+    "gluCylinder": (_radius("base", 0.5), _radius("top", 0.3), _size("height", 1.0),
+                    _count("slices", 15, 2, GLU_MAX_SLICES), _count("stacks", 5, 1, GLU_MAX_STACKS)),
+    "gluDisk": (_radius("inner", 0.25), ShapeParameter("outer", False, 1.0, 0.001, 100.0),
+                _count("slices", 20, 2, GLU_MAX_SLICES), _count("loops", 4, 1, GLU_MAX_STACKS)),
 }
 MESH_FILE = "mesh_file"  # a shape read from a Wavefront OBJ file (with its MTL)
 SHAPE_KINDS: tuple[str, ...] = (*OBJECTS, *SHAPE_CALLS, MESH_FILE)

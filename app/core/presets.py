@@ -27,25 +27,6 @@ from app.core.files import (
 from app.core.i18n import N_, _, ngettext
 from app.core.model import (
     ALL_ZERO_ATTENUATION,
-    MAX_STEPS,
-    MESH_FILE,
-    PROJECTIONS,
-    SHAPE_CALLS,
-    SHAPE_KINDS,
-    STEP_CALLS,
-    STEP_LENGTHS,
-    SceneObject,
-    Shape,
-    ShapeParameter,
-    Step,
-    check_object_count,
-    check_shape_parameter,
-    check_step,
-    check_view_matrix,
-    check_viewport,
-    object_problem,
-    projection_checks,
-    shape_problem,
     ATTENUATION_KEYS,
     COLOR_CONTROLS,
     COLOR_MATERIAL_FACES,
@@ -53,12 +34,19 @@ from app.core.model import (
     CULL_FACES,
     FRONT_FACES,
     MAX_LIGHTS,
+    MAX_STEPS,
+    MESH_FILE,
     NORMAL_RULES,
     OBJECTS,
+    PROJECTIONS,
     SHADINGS,
+    SHAPE_CALLS,
+    SHAPE_KINDS,
     SHININESS_RANGE,
     SPACES,
     SPOT_EXPONENT_RANGE,
+    STEP_CALLS,
+    STEP_LENGTHS,
     TERM_NAMES,
     TESSELLATION_RANGE,
     VERTEX_COLOR_PATTERNS,
@@ -70,6 +58,10 @@ from app.core.model import (
     Material,
     Materials,
     Scene,
+    SceneObject,
+    Shape,
+    ShapeParameter,
+    Step,
     Terms,
     Transform,
     VertexColor,
@@ -81,13 +73,21 @@ from app.core.model import (
     check_finite,
     check_fov,
     check_near,
+    check_object_count,
     check_position,
     check_range,
     check_scale,
+    check_shape_parameter,
     check_spot_cutoff,
+    check_step,
     check_target,
     check_up,
+    check_view_matrix,
+    check_viewport,
     default_light,
+    object_problem,
+    projection_checks,
+    shape_problem,
 )
 from app.core.resources import presets_dir
 
@@ -205,7 +205,23 @@ def load(path: str | os.PathLike[str]) -> Scene:
         raise PresetError(source, "", rule) from error
     scene = loads(text, source)
     scene.folder = os.path.dirname(os.path.abspath(path))
+    check_mesh_files(scene, source)
     return scene
+
+
+def check_mesh_files(scene: Scene, source: str) -> None:
+    """Read every mesh file the scene draws (relative to scene.folder), so that a missing or broken one refuses
+    the preset with one line instead of failing when it is drawn. Raises PresetError."""
+    from app.core import mesh_files  # noqa: PLC0415 (tinyobjloader loads only where a scene has a mesh file)
+    from app.core.geometry import mesh_file_part  # noqa: PLC0415 (geometry builds on this module's model)
+
+    for index, item in enumerate(scene.objects):
+        if item.shape.kind == MESH_FILE:
+            prefix = f"objects[{index}]." if len(scene.objects) > 1 or needs_version_4(scene) else ""
+            try:
+                mesh_file_part(scene.folder, item.shape.path, item.shape.part)
+            except mesh_files.MeshFileError as error:
+                _fail(source, f"{prefix}shape.path", str(error))
 
 
 def loads(text: str, source: str = "<text>") -> Scene:

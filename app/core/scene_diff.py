@@ -31,10 +31,22 @@ def scene_differences(a: Scene, b: Scene, skip: tuple[str, ...] = NOT_COMPARED) 
     """Every leaf parameter (a number, flag, word or colour) whose value differs between `a` and `b`, in the
     scenes' field order; a colour or vector counts as one parameter. Top-level fields in `skip` are left out."""
     found: list[Difference] = []
+    alone = len(a.objects) == 1 == len(b.objects)
+    if alone:  # a scene of one object, named as a version 1–3 preset names its fields
+        _compare(a.material, b.material, "material", found)
     for item in dataclasses.fields(a):
-        if item.name not in skip:
+        if item.name not in skip and item.name != "folder" and not (alone and item.name == "objects"):
             _compare(getattr(a, item.name), getattr(b, item.name), item.name, found)
+    if alone:
+        for item in dataclasses.fields(a.objects[0]):
+            if item.name != "material":
+                _compare(getattr(a.objects[0], item.name), getattr(b.objects[0], item.name), item.name, found)
+        found = [dataclasses.replace(difference, path=_ONE_OBJECT_PATHS.get(difference.path, difference.path))
+                 for difference in found]
     return found
+
+
+_ONE_OBJECT_PATHS = {"shape.kind": "view.object", "shape.tessellation": "view.tessellation"}
 
 
 def _compare(a: object, b: object, path: str, found: list[Difference]) -> None:

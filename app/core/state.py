@@ -7,12 +7,13 @@ into it; the renderer draws a Scene as a Lens asks; nothing here is GL state tha
 from __future__ import annotations
 
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Hashable
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Literal
 
 from app.core.document import Document
+from app.core.geometry import shape_key
 from app.core.lighting import GL_EQUATION, Equation, Face
 from app.core.model import ObjectKind, Scene, Shading
 from app.core.term_switches import TermSwitchState
@@ -33,6 +34,7 @@ class Pin:
     position: list[float]  # (3,) world space
     normal: list[float]  # (3,) unit, world space, the outward normal of the front face
     face: Face  # the side of the surface that was clicked
+    object: int = 0  # the object it is on, by its index in Scene.objects: its material and state light it
 
 
 @dataclass(frozen=True)
@@ -41,8 +43,9 @@ class Surface:
     A pin is a point of this surface only; on any other it would float or sink, so it is not shown there."""
 
     document: int  # Document.number
-    object: ObjectKind
+    object: ObjectKind | str  # the first object's shape and tessellation
     tessellation: int
+    others: tuple[Hashable, ...] = ()  # every other object's shape (geometry.shape_key)
 
 
 @dataclass
@@ -52,6 +55,7 @@ class Lens:
     factor_view: FactorView | None = None  # show att_i or spot_i alone (the factors' "solo")
     show_lights: bool = True  # a marker for every enabled light
     selected_light: int | None = None  # the light the gizmo moves
+    selected_object: int = 0  # the object the panel edits (Scene.objects' index; a click on it selects it)
     shading: Shading | None = None  # overrides scene.view.shading (the command line's --shading)
     pins: list[Pin] = field(default_factory=list)  # numbered 1, 2, … in the view; LabState.pins: those shown
     pins_surface: Surface | None = None  # the surface the pins are on (shown only while it is the one shown)
@@ -158,8 +162,9 @@ class LabState:
     @property
     def surface(self) -> Surface:
         """The surface shown now: the document's object at its tessellation."""
-        shape = self.document.scene.shape
-        return Surface(self.document.number, shape.kind, shape.tessellation)
+        scene = self.document.scene
+        others = tuple(shape_key(item.shape) for item in scene.objects[1:])
+        return Surface(self.document.number, scene.shape.kind, scene.shape.tessellation, others)
 
     @property
     def pins(self) -> list[Pin]:

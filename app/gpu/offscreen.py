@@ -8,6 +8,7 @@ from contextlib import contextmanager
 import moderngl
 import numpy as np
 
+from app.core.camera import fitted_size
 from app.core.model import Scene, Shading
 from app.core.state import Lens
 from app.gpu.renderer import GL_VERSION_REQUIRED, Renderer, RendererError
@@ -41,11 +42,22 @@ def render_image(renderer: Renderer, scene: Scene, size: tuple[int, int], shadin
     """A figure of the scene at size (width, height), in its own shading or `shading`: an (height, width, 3)
     uint8 RGB array, top row first.
 
-    The pixels are the clamped lit colours quantised to 8 bits, with no gamma step.
+    The pixels are the clamped lit colours quantised to 8 bits, with no gamma step. A scene with a viewport (a
+    program's window) of another shape is drawn at the viewport's aspect ratio, centred, with the background
+    around it: its projection's numbers hold for that window's shape (camera.fitted_size).
     """
-    target = renderer.create_target(size)
+    fitted = fitted_size(size, scene.camera.viewport)
+    target = renderer.create_target(fitted)
     try:
         renderer.render(scene, target.framebuffer, Lens(show_lights=False, shading=shading))
-        return target.read_rgb()
+        picture = target.read_rgb()
     finally:
         renderer.release_target(target)
+    if fitted == size:
+        return picture
+    width, height = size
+    framed = np.empty((height, width, 3), dtype=np.uint8)
+    framed[:] = np.round(np.clip(scene.view.background[:3], 0.0, 1.0) * 255.0).astype(np.uint8)
+    left, top = (width - fitted[0]) // 2, (height - fitted[1]) // 2
+    framed[top:top + fitted[1], left:left + fitted[0]] = picture
+    return framed

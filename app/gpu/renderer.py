@@ -219,7 +219,7 @@ class Renderer:
             sources = {name: (load_shader_source(folder / vertex), load_shader_source(folder / fragment))
                        for name, (vertex, fragment) in PROGRAMS.items()}
             for name, (vertex, fragment) in sources.items():
-                defines = SHADING_DEFINES.get(name) or PROGRAM_DEFINES.get(name)  # type: ignore[call-overload]
+                defines = SHADING_DEFINES.get(name) or PROGRAM_DEFINES.get(name)
                 if defines:
                     vertex, fragment = (with_defines(source, defines) for source in (vertex, fragment))
                 new_programs[name] = self.ctx.program(vertex_shader=vertex, fragment_shader=fragment)

@@ -12,7 +12,7 @@ from typing import TypeVar
 import numpy as np
 from imgui_bundle import hello_imgui, imgui
 
-from app.core import help_text, term_switches
+from app.core import actions, help_text, term_switches
 from app.core.i18n import N_, _, lesson_text, tr_id
 from app.core.model import (
     COLOR_CONTROLS,
@@ -21,19 +21,30 @@ from app.core.model import (
     CULL_FACES,
     FRONT_FACES,
     MAX_MAGNITUDE,
+    MAX_OBJECTS,
+    MAX_STEPS,
+    MESH_FILE,
     NORMAL_RULES,
+    OBJECTS,
+    SHAPE_CALLS,
+    SHAPE_KINDS,
     SHININESS_RANGE,
     SPACES,
     SPOT_CUTOFF_MAX_CONE,
     SPOT_CUTOFF_NONE,
     SPOT_EXPONENT_RANGE,
     TERM_NAMES,
+    TESSELLATION_RANGE,
     VERTEX_COLOR_PATTERNS,
     Light,
     LightModel,
     Material,
     Scene,
+    SceneObject,
+    Shape,
+    Step,
     Terms,
+    Transform,
     VertexColor,
     check_attenuation,
     check_direction,
@@ -42,13 +53,18 @@ from app.core.model import (
     check_position,
     check_range,
     check_scale,
+    check_shape_parameter,
     check_spot_cutoff,
+    check_step,
     default_light,
+    shape_call,
+    shape_problem,
 )
 from app.core.state import LabState, Lens
 from app.core.term_switches import TermSwitchState
 from app.ui import theme
 from app.ui.layout import (
+    FLT_MIN,
     NAME_GLIMPSE,
     Fields,
     checkbox,
@@ -61,7 +77,7 @@ from app.ui.layout import (
     widget_label,
     wrapped,
 )
-from app.ui.views.viewport import SPACE_NAMES
+from app.ui.views.viewport import OBJECT_NAMES, SPACE_NAMES
 
 __all__ = ["PanelView", "draw_panel", "widget_label"]
 
@@ -545,6 +561,7 @@ def draw_object(scene: Scene, ui: PanelState) -> None:
     imgui.push_id("object")
     transform, vertex_color, color_material, faces = scene.transform, scene.vertex_color, scene.color_material, \
         scene.faces
+    draw_steps(transform, ui)
     with Fields("transform.scale", "transform.rotation_axis", "transform.rotation_deg", "transform.normals") as fields:
         _vector3(ui, fields, transform, "scale", "transform.scale", "object", 0.01, check_scale)
         _vector3(ui, fields, transform, "rotation_axis", "transform.rotation_axis", "object", 0.01, check_direction)
@@ -582,13 +599,173 @@ def draw_object(scene: Scene, ui: PanelState) -> None:
     imgui.pop_id()
 
 
+def object_title(item: SceneObject, index: int) -> str:
+    """How the object list names an object: its number, and its name or the call that draws it."""
+    shape = item.shape
+    if shape.kind in OBJECT_NAMES:
+        drawn = _(OBJECT_NAMES[shape.kind])
+    elif shape.kind == MESH_FILE:
+        drawn = f"{shape.path} ({shape.part})" if shape.part else shape.path
+    else:
+        drawn = shape.call
+    unlit = "" if item.lighting else "  " + _("(unlit)")
+    return f"{index}  {lesson_text(item.name) if item.name else drawn}{unlit}"
+
+
+def draw_objects(scene: Scene, ui: PanelState, lens: Lens) -> Scene:
+    """The scene's objects: the list (a click selects one), add, duplicate, remove, reorder, and the selected
+    one's name, lighting switch, shape and modelview steps. Returns the scene the material and object sections
+    edit: the selected object's (scene.solo)."""
+    count = len(scene.objects)
+    index = actions.selected_object(scene, lens)
+    flags = imgui.TreeNodeFlags_.default_open if count > 1 else 0
+    title = _("Objects ({count})").format(count=count) + "###objects"
+    if imgui.collapsing_header(title, flags):
+        imgui.push_id("objects")
+        list_height = imgui.get_text_line_height_with_spacing() * min(count, 8) + imgui.get_style().frame_padding.y * 2
+        if imgui.begin_child("object list", imgui.ImVec2(0.0, list_height), imgui.ChildFlags_.borders):
+            for number, item in enumerate(scene.objects):
+                imgui.push_id(number)
+                if imgui.selectable(object_title(item, number), number == index)[0]:
+                    lens.selected_object = number
+                imgui.pop_id()
+        imgui.end_child()
+        index = _object_buttons(scene, ui, lens)
+        _draw_selected_object(scene.objects[index], ui)
+        imgui.pop_id()
+    return scene.solo(index) if count > 1 else scene
+
+
+def _object_buttons(scene: Scene, ui: PanelState, lens: Lens) -> int:
+    """Add, duplicate, remove, earlier, later; the index selected afterwards."""
+    full = len(scene.objects) >= MAX_OBJECTS
+    imgui.begin_disabled(full)
+    if imgui.button(_("Add") + "###add"):
+        actions.add_object(scene, lens)
+    same_line_if_fits(_button_width(_("Duplicate")))
+    if imgui.button(_("Duplicate") + "###duplicate"):
+        actions.duplicate_object(scene, lens)
+    imgui.end_disabled()
+    if full:
+        imgui.set_item_tooltip(_("A scene holds at most {most} objects").format(most=MAX_OBJECTS))
+    same_line_if_fits(_button_width(_("Remove")))
+    imgui.begin_disabled(len(scene.objects) == 1)
+    if imgui.button(_("Remove") + "###remove"):
+        actions.remove_object(scene, lens)
+    imgui.end_disabled()
+    same_line_if_fits(2 * imgui.get_frame_height() + imgui.get_style().item_spacing.x)
+    if imgui.arrow_button("earlier", imgui.Dir.up):
+        actions.move_object(scene, lens, -1)
+    imgui.set_item_tooltip(_("Draw it earlier"))
+    imgui.same_line()
+    if imgui.arrow_button("later", imgui.Dir.down):
+        actions.move_object(scene, lens, +1)
+    imgui.set_item_tooltip(_("Draw it later"))
+    return actions.selected_object(scene, lens)
+
+
+def _draw_selected_object(item: SceneObject, ui: PanelState) -> None:
+    """The selected object's name, lighting switch, shape and its call's numbers."""
+    with Fields("object.name", "object.lighting", "shape.kind") as fields:
+        _changed, item.name = imgui.input_text(fields.label("object.name", "object"), item.name)
+        fields.help("object.name")
+        imgui.begin_disabled(item.shape.is_wire)
+        _changed, item.lighting = checkbox("object.lighting", "object", item.lighting)
+        imgui.end_disabled()
+        if not item.lighting:
+            wrapped(_("GL_LIGHTING off: the object has its vertex colours (glColor), not the equation's."),
+                    disabled=True)
+        _draw_shape(item, fields)
+
+
+def _draw_shape(item: SceneObject, fields: Fields) -> None:
+    shape = item.shape
+    shown = _(OBJECT_NAMES[shape.kind]) if shape.kind in OBJECT_NAMES else shape.kind
+    if imgui.begin_combo(fields.label("shape.kind", "object"), shown):
+        for kind in SHAPE_KINDS:
+            if kind == MESH_FILE and shape.kind != MESH_FILE:
+                continue  # a mesh file comes in with a preset; its path is not typed here
+            name = tr_id(OBJECT_NAMES[kind], kind) if kind in OBJECT_NAMES else kind
+            if imgui.selectable(name, kind == shape.kind)[0] and kind != shape.kind:
+                item.shape = Shape(kind=kind) if kind in OBJECTS else shape_call(kind)
+                if item.shape.is_wire:
+                    item.lighting = False
+        imgui.end_combo()
+    fields.help("shape.kind")
+    shape = item.shape
+    if shape.kind in OBJECTS:
+        _changed, shape.tessellation = imgui.slider_int(_("tessellation") + "###object.tessellation",
+                                                        shape.tessellation, *TESSELLATION_RANGE, flags=CLAMP)
+    for parameter in SHAPE_CALLS.get(shape.kind, ()):
+        label = f"{parameter.name}###object.shape.{parameter.name}"
+        value = shape.parameters[parameter.name]
+        if parameter.integer:
+            changed, whole = imgui.slider_int(label, int(value), int(parameter.low), int(parameter.high), flags=CLAMP)
+            new = float(whole)
+        else:
+            changed, new = imgui.drag_float(label, value, 0.01, parameter.low, parameter.high, "%.3f", CLAMP)
+        if changed and check_shape_parameter(parameter, new) is None:
+            shape.parameters[parameter.name] = _tidy(new)
+        if changed and shape_problem(shape) is not None:
+            shape.parameters[parameter.name] = value  # gluDisk's inner < outer, gluCylinder's radii
+    if shape.call:
+        imgui.text_disabled(shape.call + ";")
+
+
+def _button_width(text: str) -> float:
+    return imgui.calc_text_size(text).x + 2 * imgui.get_style().frame_padding.x
+
+
+STEP_CALL_NAMES = {"translate": "glTranslate", "rotate": "glRotate", "scale": "glScale", "matrix": "glMultMatrix"}
+
+
+def draw_steps(transform: Transform, ui: PanelState) -> None:
+    """The object's modelview steps, in program order: each call's numbers, remove, and add a call."""
+    heading(_("Steps"), "(glTranslate, glRotate, glScale)")
+    help_marker("transform.steps")
+    remove = None
+    for number, step in enumerate(transform.steps):
+        imgui.push_id(f"step{number}")
+        imgui.align_text_to_frame_padding()
+        imgui.text(STEP_CALL_NAMES[step.call])
+        imgui.same_line()
+        if imgui.small_button("×"):
+            remove = number
+        imgui.set_item_tooltip(_("Remove this call"))
+        if step.call == "matrix":
+            for row in range(4):
+                imgui.text_disabled("  ".join(f"{step.values[row + 4 * column]:g}" for column in range(4)))
+        else:
+            imgui.set_next_item_width(-FLT_MIN)
+            width = len(step.values)
+            values = [float(v) for v in step.values]
+            changed, values = (imgui.drag_float4 if width == 4 else imgui.drag_float3)(
+                "###values", values, 0.01 if step.call != "rotate" else 0.5, 0.0, 0.0, "%.3f")
+            new = [_tidy(v) for v in values]
+            if changed and check_step(Step(step.call, new)) is None:
+                step.values = new
+        imgui.pop_id()
+    if remove is not None:
+        del transform.steps[remove]
+    imgui.begin_disabled(len(transform.steps) >= MAX_STEPS)
+    for call, values in (("translate", [0.0, 0.0, 0.0]), ("rotate", [0.0, 0.0, 1.0, 0.0]),
+                         ("scale", [1.0, 1.0, 1.0])):
+        if call != "translate":
+            same_line_if_fits(_button_width("+ " + STEP_CALL_NAMES[call]))
+        if imgui.button(f"+ {STEP_CALL_NAMES[call]}###add {call}"):
+            transform.steps.append(Step(call, list(values)))  # type: ignore[arg-type]
+    imgui.end_disabled()
+
+
 def draw_panel(scene: Scene, ui: PanelState, switches: TermSwitchState, lens: Lens) -> None:
-    """Draw the contents of the already-begun "Lighting" window and edit `scene` (and `lens`) in place."""
+    """Draw the contents of the already-begun "Lighting" window and edit `scene` (and `lens`) in place. The
+    material and object sections edit the object selected in the object list (Lens.selected_object)."""
     draw_term_switches(scene.terms, switches, lens)
-    draw_materials(scene, ui)
+    selected = draw_objects(scene, ui, lens)
+    draw_materials(selected, ui)
     draw_light_model(scene.light_model, ui)
     draw_lights(scene, ui)
-    draw_object(scene, ui)
+    draw_object(selected, ui)
 
 
 class PanelView:

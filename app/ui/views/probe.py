@@ -98,7 +98,9 @@ class ProbeView:
         if shown is None:
             imgui.text_disabled(_("The pin is hidden from this view (behind the object or off the image)."))
             return
-        blend = analysis.pixel_blend(state.scene, state.shading, shown.triangle, readout.position, readout.face)
+        pin = state.pin
+        scene = state.scene.solo(pin.object) if pin is not None and len(state.scene.objects) > 1 else state.scene
+        blend = analysis.pixel_blend(scene, state.shading, shown.triangle, readout.position, readout.face)
         _swatch(np.array(shown.rgb) / 255.0, hello_imgui.em_size())
         imgui.same_line()
         imgui.begin_group()

@@ -15,7 +15,17 @@ from app.core import camera as camera_math
 from app.core.camera import light_in_world_space
 from app.core.i18n import N_, _, tr_id
 from app.core.markers import ARROW_DISTANCE, ARROW_LENGTH, POINT_RADIUS, light_places, swatch_color
-from app.core.model import OBJECTS, SHADINGS, TERM_NAMES, TESSELLATION_RANGE, Camera, Light, Scene, check_position
+from app.core.model import (
+    OBJECTS,
+    SHADINGS,
+    TERM_NAMES,
+    TESSELLATION_RANGE,
+    Camera,
+    Light,
+    Scene,
+    Shape,
+    check_position,
+)
 from app.core.state import LabState, Lens, Pin, PinPixel
 from app.gpu.renderer import Renderer, RenderTarget
 from app.ui import theme
@@ -160,10 +170,16 @@ class Viewport:
             self.scene_seconds = self.modes.seconds
             return
         available = imgui.get_content_region_avail()
-        drew = self.draw_scene(scene, lens, (int(available.x), int(available.y)))
+        room = (int(available.x), int(available.y))
+        size = camera_math.fitted_size(room, scene.camera.viewport)  # a program's window keeps its shape
+        drew = self.draw_scene(scene, lens, size)
         assert self.target is not None
         if drew or self._pin_seen != self._pins_key(state):
             self._read_pin_pixel(state)
+        if size != room:  # centred in the view, the view's background around it
+            corner = imgui.get_cursor_screen_pos()
+            imgui.set_cursor_screen_pos(imgui.ImVec2(corner.x + (room[0] - size[0]) // 2,
+                                                     corner.y + (room[1] - size[1]) // 2))
         origin = imgui.get_cursor_screen_pos()
         self.image_origin = (origin.x, origin.y)
         self._place_picture(origin, in_dock_space() if direct is None else direct)
@@ -226,17 +242,17 @@ class Viewport:
                     self.press = (mouse.x, mouse.y)
 
     def pin_at(self, state: LabState, pixel: tuple[int, int]) -> bool:
-        """Pin the surface point under `pixel` of the image (x right, y down); False off the object."""
+        """Pin the surface point under `pixel` of the image (x right, y down) and select the object it is on;
+        False off every object."""
         scene = state.scene
-        hit = self.renderer.probe(scene, self.size, pixel)
+        hit = self.renderer.probe_hit(scene, self.size, pixel)
         if hit is None:
             return False
-        position_eye, normal_eye, face = hit
         inverse = np.linalg.inv(camera_math.view_matrix(scene.camera))
-        world = inverse @ np.append(position_eye, 1.0)
-        normal = inverse[:3, :3] @ normal_eye
+        world = inverse @ np.append(hit.position, 1.0)
+        normal = inverse[:3, :3] @ hit.normal
         actions.pin_point(state, Pin([float(v) for v in world[:3]],
-                                     [float(v) for v in normal / np.linalg.norm(normal)], face))
+                                     [float(v) for v in normal / np.linalg.norm(normal)], hit.face, hit.object))
         return True
 
     @staticmethod
@@ -706,17 +722,21 @@ def toolbar(state: LabState) -> None:
     label_gap = imgui.get_style().item_inner_spacing.x
     next_item(5 * em, first=True)  # no label beside it: the value says what it is, a tooltip the rest
     imgui.set_next_item_width(5 * em)
-    shape = state.scene.shape
-    if imgui.begin_combo("##object", _(OBJECT_NAMES.get(shape.kind, shape.kind))):
+    item = state.scene.objects[actions.selected_object(state.scene, state.lens)]
+    shape = item.shape
+    own = shape.kind in OBJECT_NAMES
+    if imgui.begin_combo("##object", _(OBJECT_NAMES[shape.kind]) if own else shape.kind):
         for kind in OBJECTS:
-            if imgui.selectable(tr_id(OBJECT_NAMES[kind], kind), kind == shape.kind)[0]:
-                shape.kind = kind
+            if imgui.selectable(tr_id(OBJECT_NAMES[kind], kind), kind == shape.kind)[0] and kind != shape.kind:
+                item.shape = shape = Shape(kind=kind, tessellation=shape.tessellation if own else 64)
         imgui.end_combo()
-    imgui.set_item_tooltip(_("The object lit by the equation."))
+    imgui.set_item_tooltip(_("The object lit by the equation (the one selected in the panel's object list)."))
     next_item(5 * em)
     imgui.set_next_item_width(5 * em)
+    imgui.begin_disabled(shape.kind not in OBJECT_NAMES)
     _changed, shape.tessellation = imgui.slider_int("##tessellation", shape.tessellation, *TESSELLATION_RANGE,
-                                            _("tess. %d"), imgui.SliderFlags_.always_clamp)
+                                                    _("tess. %d"), imgui.SliderFlags_.always_clamp)
+    imgui.end_disabled()
     imgui.set_item_tooltip(_("Tessellation: how finely the object is cut into triangles. Per vertex, GL lights only "
                              "the vertices, so a coarse mesh shows it."))
     # One combo, not a radio button a shading: three radios would push the toolbar onto a third line at 2×.
