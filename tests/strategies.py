@@ -200,6 +200,7 @@ def scenes_4(draw: st.DrawFn) -> Scene:
     camera = scene.camera
     camera.projection = draw(st.sampled_from(PROJECTIONS))
     if camera.projection != "perspective":
+        camera.fov_y_deg = Camera().fov_y_deg  # a file keeps only the numbers of the projection it has
         camera.left, camera.bottom = draw(st.floats(-10.0, -0.01)), draw(st.floats(-10.0, -0.01))
         camera.right, camera.top = draw(st.floats(0.01, 10.0)), draw(st.floats(0.01, 10.0))
     if camera.projection == "ortho":

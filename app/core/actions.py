@@ -14,7 +14,7 @@ from pathlib import Path
 from app.core import presets, term_switches
 from app.core.files import one_line
 from app.core.i18n import _
-from app.core.model import Scene, SceneObject, Step, check_object_count
+from app.core.model import MESH_FILE, Materials, Scene, SceneObject, Shape, Step, check_object_count
 from app.core.state import LabState, Lens, Pin, Question
 
 MAX_PINS = 9  # a tenth pin replaces the first
@@ -94,6 +94,8 @@ def chosen_path(state: LabState, path: str | None) -> None:
         add_preset_folder(state, path)
     elif kind == "compare":
         compare_with_file(state, path)
+    elif kind == "mesh":
+        add_mesh_file(state, path)
 
 
 def keep_as_a(state: LabState) -> None:
@@ -291,6 +293,46 @@ def move_object(scene: Scene, lens: Lens, offset: int) -> bool:
     objects[index], objects[target] = objects[target], objects[index]
     lens.selected_object = target
     _forget_pins(lens)
+    return True
+
+
+def add_mesh_file(state: LabState, path: str | os.PathLike[str]) -> bool:
+    """Add a Wavefront OBJ file's parts as objects, one per MTL material, each with that material (front and
+    back) and selected the first: one undo step. The file must lie in the scene's folder (the preset's; an
+    untitled scene takes the file's own folder), since a preset keeps the path relative to itself. False, with
+    the reason in the status line, where it does not or cannot be read."""
+    from app.core import mesh_files  # noqa: PLC0415 (tinyobjloader loads only where a scene has a mesh file)
+
+    scene = state.scene
+    absolute = os.path.abspath(path)
+    folder = scene.folder or os.path.dirname(absolute)
+    relative = os.path.relpath(absolute, folder).replace(os.sep, "/")
+    problem = presets.check_mesh_path(relative)
+    if problem is not None:
+        state.status = _("{file} is not in the scene's folder {folder}: copy it there (or save the preset next to "
+                         "it) first, since a preset keeps a mesh file's path relative to itself").format(
+            file=absolute, folder=folder)
+        return False
+    try:
+        read = mesh_files.read_mesh_file(relative, folder)
+    except mesh_files.MeshFileError as error:
+        state.status = str(error)
+        return False
+    problem = check_object_count(len(scene.objects) + len(read.parts))
+    if problem is not None:
+        state.status = problem
+        return False
+    first = len(scene.objects)
+    for part in read.parts:
+        material = Materials(front=copy.deepcopy(part.material), back=copy.deepcopy(part.material))
+        scene.objects.append(SceneObject(name=part.name or os.path.basename(relative),
+                                         shape=Shape(kind=MESH_FILE, path=relative, part=part.name),
+                                         material=material))
+    scene.folder = folder
+    state.lens.selected_object = first
+    state.document.commit_edit()
+    state.status = " ".join(read.warnings) or _("Added {file}: {count} objects, one per material").format(
+        file=relative, count=len(read.parts))
     return True
 
 

@@ -291,6 +291,7 @@ class Document:
             raise presets.PresetError("<scene>", "", "the scene has no file yet; use Save As")
         presets.save(self.scene, target)
         self.path = target.resolve()
+        self.scene.folder = str(self.path.parent)  # where its mesh files' paths start from now on
         self.lesson = False
         self.fingerprint = _fingerprint(_preset_bytes(self.scene, target))  # what was written, not re-read
         self.saved_scene = self.scene.copy()
@@ -517,6 +518,8 @@ class Document:
         saved_scene = fields.scene("saved_scene", _UNTITLED)
         if scene is not None:
             paired = len(fields.problems) == problems and saved_scene is not None
+            if paired and path is not None:
+                scene.folder = saved_scene.folder = str(Path(path).parent)  # type: ignore[union-attr]
             self.scene = scene
             self.path = Path(path) if paired and path is not None else None
             self.fingerprint = fingerprint if self.path is not None else None

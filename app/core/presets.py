@@ -209,9 +209,10 @@ def load(path: str | os.PathLike[str]) -> Scene:
     return scene
 
 
-def check_mesh_files(scene: Scene, source: str) -> None:
+def check_mesh_files(scene: Scene, source: str, rule: str = "{reason}") -> None:
     """Read every mesh file the scene draws (relative to scene.folder), so that a missing or broken one refuses
-    the preset with one line instead of failing when it is drawn. Raises PresetError."""
+    the preset with one line instead of failing when it is drawn. Raises PresetError whose rule is `rule` with
+    the mesh file's problem as {reason}."""
     from app.core import mesh_files  # noqa: PLC0415 (tinyobjloader loads only where a scene has a mesh file)
     from app.core.geometry import mesh_file_part  # noqa: PLC0415 (geometry builds on this module's model)
 
@@ -221,7 +222,7 @@ def check_mesh_files(scene: Scene, source: str) -> None:
             try:
                 mesh_file_part(scene.folder, item.shape.path, item.shape.part)
             except mesh_files.MeshFileError as error:
-                _fail(source, f"{prefix}shape.path", str(error))
+                _fail(source, f"{prefix}shape.path", rule.format(reason=str(error)))
 
 
 def loads(text: str, source: str = "<text>") -> Scene:
@@ -399,11 +400,11 @@ def _read_steps(section: Section) -> list[Step]:
             count=len(entries), most=MAX_STEPS))
     steps = []
     for index, entry in enumerate(entries):
-        path = f"steps[{index}]"
+        path = f"{_join(section.path, 'steps')}[{index}]"
         if not isinstance(entry, dict) or len(entry) != 1:
-            section.fail(path, _('{value} is not one call; write an object with one key: "translate", "rotate", '
-                                 '"scale" or "matrix"').format(value=describe(entry)))
-        step_section = Section(section.source, _join(section.path, path), entry, STEP_CALLS)
+            _fail(section.source, path, _('{value} is not one call; write an object with one key: "translate", '
+                                          '"rotate", "scale" or "matrix"').format(value=describe(entry)))
+        step_section = Section(section.source, path, entry, STEP_CALLS)
         call = next(iter(entry))
         step = Step(call=call, values=step_section.vector(call, [], (STEP_LENGTHS[call],), _STEP_NUMBERS[call]))
         problem = check_step(step)
@@ -806,6 +807,11 @@ def save(scene: Scene, path: str | os.PathLike[str]) -> None:
     if not os.path.isdir(folder):
         _fail(source, "", _("the folder {folder} does not exist; create it or choose another folder").format(
             folder=folder))
+    if any(item.shape.kind == MESH_FILE for item in scene.objects):
+        there = scene.copy()
+        there.folder = os.path.dirname(os.path.abspath(path))
+        check_mesh_files(there, source, _("is not in the folder the preset is saved to ({reason}); copy the mesh "
+                                          "file there first, or save the preset next to it"))
     try:
         atomic_write_bytes(path, data)
     except OSError as error:

@@ -20,7 +20,7 @@ from app.core.term_switches import TermSwitchState
 from app.core.views_state import ViewsState
 
 FactorView = Literal["attenuation", "spot"]
-PathRequest = Literal["open", "save", "folder", "compare"]  # compare: a preset to show as A
+PathRequest = Literal["open", "save", "folder", "compare", "mesh"]  # compare: a preset to show as A; mesh: an OBJ
 Proceed = Literal["discard", "overwrite"]
 VectorName = Literal["n", "VP", "VP_e", "h", "spot"]
 VECTOR_NAMES: tuple[VectorName, ...] = ("n", "VP", "VP_e", "h", "spot")

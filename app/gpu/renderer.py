@@ -199,6 +199,7 @@ class Renderer:
         self._ubos = [ctx.buffer(reserve=block_size) for _ in range(MAX_OBJECTS)]  # one per object, by index
         self._ubo_contents = [b""] * MAX_OBJECTS
         self.blocks_uploaded = 0  # lighting blocks written since the renderer was made (app.bench reads it)
+        self.mesh_error: str | None = None  # the last mesh file that could not be drawn, in one line
         self._eye_space_key: tuple[object, ...] | None = None
         self._eye_space_cache: tuple[np.ndarray, list[EyeLight]] = (np.identity(4), [])
         self._present_vao: moderngl.VertexArray | None = None  # present()'s quad, made from gl_VertexID
@@ -468,7 +469,11 @@ class Renderer:
             key = "unlit_flat" if (lens.shading or scene.view.shading) == "flat" else "unlit"
             program = self.programs[key]
             _bind_matrices(program, view @ model_matrix(item.transform), projection_matrix(scene.camera, aspect))
-        vao, index_count, lines = self._shape_mesh(item.shape, scene.folder, key, item.vertex_color)
+        try:
+            vao, index_count, lines = self._shape_mesh(item.shape, scene.folder, key, item.vertex_color)
+        except ValueError as error:  # a mesh file gone or changed since the preset was opened: draw the rest
+            self.mesh_error = str(error)
+            return
         self._set_faces(item.faces)
         vao.render(moderngl.LINES if lines else moderngl.TRIANGLES, vertices=index_count)
 
@@ -592,7 +597,11 @@ class Renderer:
                 continue  # a line has no surface to light
             _bind_matrices(program, view @ model_matrix(item.transform), projection)
             uniform(program, "object_index").value = float(index)
-            vao, index_count, _lines = self._shape_mesh(item.shape, scene.folder, "probe")
+            try:
+                vao, index_count, _lines = self._shape_mesh(item.shape, scene.folder, "probe")
+            except ValueError as error:
+                self.mesh_error = str(error)
+                continue
             self._set_faces(item.faces)  # a culled face is not under the pixel
             vao.render(moderngl.TRIANGLES, vertices=index_count)
         self.ctx.disable(moderngl.CULL_FACE)

@@ -23,7 +23,7 @@ from app.ui import commands
 from app.ui.layout import wrapped
 
 TITLES = {"open": N_("Open a preset"), "save": N_("Save the preset as"), "folder": N_("Add a folder of presets"),
-          "compare": N_("A preset to compare with (A)")}
+          "compare": N_("A preset to compare with (A)"), "mesh": N_("Add a mesh file (Wavefront OBJ)")}
 QUESTION_TITLE = N_("Before going on")  # unsaved changes, or a file that is read-only or changed on disk
 PROCEED_LABELS = {"discard": N_("Discard changes"), "overwrite": N_("Overwrite")}  # Question.proceed's button
 PROBLEM_TITLE = N_("Problem")
@@ -82,6 +82,10 @@ class Dialogs:
             self.path_text = str(Path.home()) if kind == "folder" else default
         elif kind in ("open", "compare"):
             self.native = pfd.open_file(_(TITLES[kind]), str(presets_dir()), preset_filters())
+        elif kind == "mesh":
+            start = state.scene.folder or str(Path.cwd())
+            self.native = pfd.open_file(_(TITLES[kind]), start, [_("Wavefront OBJ (*.obj)"), "*.obj", _("All files"),
+                                                                 "*"])
         elif kind == "save":
             self.native = pfd.save_file(_(TITLES[kind]), default, preset_filters())
         else:

@@ -612,7 +612,8 @@ def object_title(item: SceneObject, index: int) -> str:
     return f"{index}  {lesson_text(item.name) if item.name else drawn}{unlit}"
 
 
-def draw_objects(scene: Scene, ui: PanelState, lens: Lens) -> Scene:
+def draw_objects(scene: Scene, ui: PanelState, lens: Lens, ask_mesh_file: Callable[[], None] | None = None
+                 ) -> Scene:
     """The scene's objects: the list (a click selects one), add, duplicate, remove, reorder, and the selected
     one's name, lighting switch, shape and modelview steps. Returns the scene the material and object sections
     edit: the selected object's (scene.solo)."""
@@ -631,6 +632,10 @@ def draw_objects(scene: Scene, ui: PanelState, lens: Lens) -> Scene:
                 imgui.pop_id()
         imgui.end_child()
         index = _object_buttons(scene, ui, lens)
+        if ask_mesh_file is not None:
+            if imgui.button(_("Add mesh file…") + "###add mesh"):
+                ask_mesh_file()
+            imgui.set_item_tooltip(_("A Wavefront OBJ in the preset's folder: one object per MTL material"))
         _draw_selected_object(scene.objects[index], ui)
         imgui.pop_id()
     return scene.solo(index) if count > 1 else scene
@@ -757,11 +762,12 @@ def draw_steps(transform: Transform, ui: PanelState) -> None:
     imgui.end_disabled()
 
 
-def draw_panel(scene: Scene, ui: PanelState, switches: TermSwitchState, lens: Lens) -> None:
+def draw_panel(scene: Scene, ui: PanelState, switches: TermSwitchState, lens: Lens,
+               ask_mesh_file: Callable[[], None] | None = None) -> None:
     """Draw the contents of the already-begun "Lighting" window and edit `scene` (and `lens`) in place. The
     material and object sections edit the object selected in the object list (Lens.selected_object)."""
     draw_term_switches(scene.terms, switches, lens)
-    selected = draw_objects(scene, ui, lens)
+    selected = draw_objects(scene, ui, lens, ask_mesh_file)
     draw_materials(selected, ui)
     draw_light_model(scene.light_model, ui)
     draw_lights(scene, ui)
@@ -784,7 +790,7 @@ class PanelView:
                 long_text(lesson_text(scene.notes), "scene notes")
         elif scene.name:
             long_text(lesson_text(scene.name), "scene name")
-        draw_panel(scene, self.ui, state.switches, state.lens)
+        draw_panel(scene, self.ui, state.switches, state.lens, lambda: setattr(state, "wants_path", "mesh"))
 
     def release(self) -> None:
         """Nothing to release: the panel holds no GPU objects."""

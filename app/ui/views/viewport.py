@@ -174,6 +174,9 @@ class Viewport:
         size = camera_math.fitted_size(room, scene.camera.viewport)  # a program's window keeps its shape
         drew = self.draw_scene(scene, lens, size)
         assert self.target is not None
+        if self.renderer.mesh_error is not None:  # said once, in the status line and View > Messages
+            state.status = self.renderer.mesh_error
+            self.renderer.mesh_error = None
         if drew or self._pin_seen != self._pins_key(state):
             self._read_pin_pixel(state)
         if size != room:  # centred in the view, the view's background around it

@@ -1,0 +1,70 @@
+"""Write the part of presets/preset.schema.json that the model's tables make: `$defs.shape`, one alternative per
+shape (the app's own, each GLUT and GLU call of model.SHAPE_CALLS with its parameters' ranges and defaults, a mesh
+file). tests/test_objects.py fails while the file and the tables disagree; run `python -m tools.preset_schema`.
+"""
+
+from __future__ import annotations
+
+import json
+from typing import Any
+
+from app.core.model import OBJECTS, SHAPE_CALLS, TESSELLATION_RANGE
+from app.core.presets import schema_path
+
+LINE = 118  # a value fits on one line up to this width, as the rest of the file is laid out
+
+
+def shape_definition() -> dict[str, Any]:
+    """The JSON Schema of an object's "shape"."""
+    own = {"type": "object", "additionalProperties": False, "required": ["kind"],
+           "properties": {"kind": {"enum": list(OBJECTS)},
+                          "tessellation": {"type": "integer", "minimum": TESSELLATION_RANGE[0],
+                                           "maximum": TESSELLATION_RANGE[1]}},
+           "description": "one of Lighting Lab's own shapes, fitted into the unit sphere"}
+    calls = []
+    for call, parameters in SHAPE_CALLS.items():
+        properties: dict[str, Any] = {"kind": {"const": call}}
+        for parameter in parameters:
+            low = "exclusiveMinimum" if parameter.above_low else "minimum"
+            number = int if parameter.integer else float
+            properties[parameter.name] = {"type": "integer" if parameter.integer else "number",
+                                          low: number(parameter.low), "maximum": number(parameter.high),
+                                          "description": f"default {parameter.default:g}"}
+        calls.append({"type": "object", "additionalProperties": False, "required": ["kind"], "properties": properties,
+                      "description": f"{call}({', '.join(p.name for p in parameters)}), in that call's own object "
+                                     "space and winding"})
+    mesh_file = {"type": "object", "additionalProperties": False, "required": ["kind", "path"], "properties": {
+        "kind": {"const": "mesh_file"},
+        "path": {"type": "string", "minLength": 1,
+                 "not": {"anyOf": [{"pattern": "^[/\\\\]"}, {"pattern": "^.:"},
+                                   {"pattern": "(^|[/\\\\])\\.\\.([/\\\\]|$)"}]},
+                 "description": "a Wavefront OBJ file, relative to the preset's folder and inside it"},
+        "part": {"type": "string",
+                 "description": "the MTL material whose faces this object draws; \"\" for the faces before any usemtl"}},
+        "description": "a part of a mesh file"}
+    return {"oneOf": [own, *calls, mesh_file],
+            "description": "What the object draws; default {\"kind\": \"sphere\", \"tessellation\": 64}."}
+
+
+def formatted(value: object, depth: int = 0, key_width: int = 0) -> str:
+    """JSON laid out as the schema file is: a value on one line where it fits, else one item per line."""
+    line = json.dumps(value, ensure_ascii=False)
+    if len(line) + 2 * depth + key_width <= LINE or not isinstance(value, dict | list) or not value:
+        return line
+    inner = "  " * (depth + 1)
+    if isinstance(value, dict):
+        items = [f"{inner}{json.dumps(key, ensure_ascii=False)}: {formatted(item, depth + 1, len(key) + 4)}"
+                 for key, item in value.items()]
+        return "{\n" + ",\n".join(items) + "\n" + "  " * depth + "}"
+    return "[\n" + ",\n".join(inner + formatted(item, depth + 1) for item in value) + "\n" + "  " * depth + "]"
+
+
+def main() -> None:
+    path = schema_path()
+    schema = json.loads(path.read_text(encoding="utf-8"))
+    schema["$defs"]["shape"] = shape_definition()
+    path.write_text(formatted(schema) + "\n", encoding="utf-8")
+
+
+if __name__ == "__main__":
+    main()
