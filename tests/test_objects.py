@@ -326,3 +326,16 @@ def test_only_the_camera_and_the_apps_shapes_are_view_changes(lab: LabState, tmp
     assert lab.document.only_view_changed
     lab.scene.objects[1].shape.parameters["sides"] = 20.0  # a program's call: the scene's own
     assert not lab.document.only_view_changed
+
+
+def test_a_scene_of_more_than_four_million_vertices_is_refused_in_one_line(tmp_path: Path) -> None:
+    scene = opengl_defaults()
+    scene.objects = [SceneObject(shape=shape_call("gluCylinder", slices=239, stacks=1000)) for _ in range(9)]
+    path = tmp_path / "big.json"  # 9 × 480,000 vertices
+    with pytest.raises(PresetError) as caught:
+        presets.save(scene, path)
+    assert caught.value.path == "objects" and "at most 4,000,000" in str(caught.value)
+    assert not path.exists()
+    scene.objects = scene.objects[:8]  # 3,840,000
+    presets.save(scene, path)
+    assert presets.load(path) == scene

@@ -206,7 +206,24 @@ def load(path: str | os.PathLike[str]) -> Scene:
     scene = loads(text, source)
     scene.folder = os.path.dirname(os.path.abspath(path))
     check_mesh_files(scene, source)
+    check_scene_size(scene, source)
     return scene
+
+
+MAX_SCENE_VERTICES = 4_000_000  # every object's mesh together: what llvmpipe still lights in a few frames a second
+
+
+def check_scene_size(scene: Scene, source: str) -> None:
+    """Refuse a scene whose meshes together hold more than MAX_SCENE_VERTICES vertices. Raises PresetError."""
+    from app.core.geometry import object_mesh  # noqa: PLC0415 (geometry builds on this module's model)
+
+    if len(scene.objects) == 1:
+        return  # one object's mesh is bounded by its own shape's limits
+    total = sum(len(object_mesh(item.shape, scene.folder).positions) for item in scene.objects)
+    if total > MAX_SCENE_VERTICES:
+        _fail(source, "objects", _("the objects' meshes hold {count} vertices together; Lighting Lab draws at most "
+                                   "{most}: use fewer slices and stacks, or fewer objects").format(
+            count=f"{total:,}", most=f"{MAX_SCENE_VERTICES:,}"))
 
 
 def check_mesh_files(scene: Scene, source: str, rule: str = "{reason}") -> None:
@@ -812,6 +829,7 @@ def save(scene: Scene, path: str | os.PathLike[str]) -> None:
         there.folder = os.path.dirname(os.path.abspath(path))
         check_mesh_files(there, source, _("is not in the folder the preset is saved to ({reason}); copy the mesh "
                                           "file there first, or save the preset next to it"))
+    check_scene_size(scene, source)
     try:
         atomic_write_bytes(path, data)
     except OSError as error:

@@ -728,7 +728,11 @@ def toolbar(state: LabState) -> None:
     item = state.scene.objects[actions.selected_object(state.scene, state.lens)]
     shape = item.shape
     own = shape.kind in OBJECT_NAMES
-    if imgui.begin_combo("##object", _(OBJECT_NAMES[shape.kind]) if own else shape.kind):
+    shown = _(OBJECT_NAMES[shape.kind]) if own else shape.kind
+    if not own:  # a GL call's name, whole: "glutSolidTorus"
+        imgui.set_next_item_width(text_width(shown).x + imgui.get_frame_height()
+                                  + 2 * imgui.get_style().frame_padding.x)
+    if imgui.begin_combo("##object", shown):
         for kind in OBJECTS:
             if imgui.selectable(tr_id(OBJECT_NAMES[kind], kind), kind == shape.kind)[0] and kind != shape.kind:
                 item.shape = shape = Shape(kind=kind, tessellation=shape.tessellation if own else 64)
