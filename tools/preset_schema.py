@@ -39,8 +39,8 @@ def shape_definition() -> dict[str, Any]:
                  "not": {"anyOf": [{"pattern": "^[/\\\\]"}, {"pattern": "^.:"},
                                    {"pattern": "(^|[/\\\\])\\.\\.([/\\\\]|$)"}]},
                  "description": "a Wavefront OBJ file, relative to the preset's folder and inside it"},
-        "part": {"type": "string",
-                 "description": "the MTL material whose faces this object draws; \"\" for the faces before any usemtl"}},
+        "part": {"type": "string", "description": "the MTL material whose faces this object draws; \"\" for the faces "
+                                                 "before any usemtl"}},
         "description": "a part of a mesh file"}
     return {"oneOf": [own, *calls, mesh_file],
             "description": "What the object draws; default {\"kind\": \"sphere\", \"tessellation\": 64}."}
