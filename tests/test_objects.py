@@ -339,3 +339,18 @@ def test_a_scene_of_more_than_four_million_vertices_is_refused_in_one_line(tmp_p
     scene.objects = scene.objects[:8]  # 3,840,000
     presets.save(scene, path)
     assert presets.load(path) == scene
+
+
+@pytest.mark.parametrize("path", sorted((PRESETS / "lessons").glob("*.json")), ids=lambda p: p.stem)
+def test_every_lesson_still_draws_its_picture(path: Path, renderer: Any) -> None:
+    """The pictures in presets/pictures were drawn before scenes had several objects (lessons 1–19, preset versions
+    1–3) or with them (20–22): `render --size 400x300` draws each again, within 2/255 on 99.5% of its pixels (the
+    pictures' margin for another Mesa's rounding)."""
+    from PIL import Image
+
+    from app.gpu.offscreen import render_image
+
+    with Image.open(PRESETS / "pictures" / f"{path.stem}.png") as image:
+        picture = np.asarray(image.convert("RGB")).astype(int)
+    drawn = render_image(renderer, presets.load(path), (picture.shape[1], picture.shape[0])).astype(int)
+    assert (np.abs(drawn - picture).max(axis=2) <= 2).mean() >= 0.995
