@@ -64,6 +64,8 @@ def test_the_extractor_finds_every_shipped_name_and_note() -> None:
         data = json.loads(path.read_text(encoding="utf-8"))
         where = path.relative_to(presets_dir().parent).as_posix()
         expected += [(data[field], where) for field in lesson_catalogue.TEXT_FIELDS if data.get(field)]
+        expected += [(item[field], where) for item in data.get("objects", ())
+                     for field in lesson_catalogue.OBJECT_TEXT_FIELDS if item.get(field)]
     found = list(lesson_catalogue.shipped_texts())
     assert found == expected
     assert len({where for _, where in found}) == len(files) >= 17 + 24  # the lessons and the classic materials
@@ -95,8 +97,9 @@ def test_the_template_is_what_the_presets_hold_now() -> None:
     assert written == lesson_catalogue.messages(lesson_catalogue.template()), (
         "app/locale/lessons.pot is out of date; run python -m app.core.lesson_catalogue, then msgmerge each language")
     assert lesson_catalogue.is_current()
+    object_fields = {f"objects[{index}].{field}" for index in range(64) for field in lesson_catalogue.OBJECT_TEXT_FIELDS}
     for msgid, references, comments in written:
-        assert references and set(comments) <= set(lesson_catalogue.TEXT_FIELDS), msgid
+        assert references and set(comments) <= {*lesson_catalogue.TEXT_FIELDS, *object_fields}, msgid
 
 
 def test_the_korean_catalogue_translates_every_message_and_only_those() -> None:

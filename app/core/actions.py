@@ -13,7 +13,7 @@ from pathlib import Path
 
 from app.core import presets, term_switches
 from app.core.files import one_line
-from app.core.i18n import _
+from app.core.i18n import _, ngettext
 from app.core.model import MESH_FILE, Materials, Scene, SceneObject, Shape, Step, check_object_count
 from app.core.state import LabState, Lens, Pin, Question
 
@@ -331,8 +331,9 @@ def add_mesh_file(state: LabState, path: str | os.PathLike[str]) -> bool:
     scene.folder = folder
     state.lens.selected_object = first
     state.document.commit_edit()
-    state.status = " ".join(read.warnings) or _("Added {file}: {count} objects, one per material").format(
-        file=relative, count=len(read.parts))
+    state.status = " ".join(read.warnings) or ngettext(
+        "Added {file}: {count} object, one per material", "Added {file}: {count} objects, one per material",
+        len(read.parts)).format(file=relative, count=len(read.parts))
     return True
 
 

@@ -596,7 +596,7 @@ def label(key: str) -> str:
     """The visible widget label: symbol and GL name, e.g. "s_rm  GL_SHININESS" (no ## suffix); a symbol that is
     a word ("front", "cull") in the current language."""
     found = entry(key)
-    return f"{_(found.symbol)}  {found.gl_token}"
+    return f"{_(found.symbol)}  {_(found.gl_token)}"  # a GL name is no msgid and stays; words are translated
 
 
 def tooltip(key: str) -> str:
