@@ -222,3 +222,18 @@ def test_showing_a_switched_off_factor_says_it_is_off_not_that_it_is_shown(facto
     banner = factor_view_banner(state)
     assert "Showing" not in banner and f"{symbol} is switched off (key {key})" in banner and f"{symbol} = 1" in banner
     assert "switched off" in term_caption(state) and f"{symbol} = 1 everywhere" in term_caption(state)
+
+
+def test_a_view_matrix_turns_into_the_look_at_of_the_same_view_when_the_camera_moves() -> None:
+    from app.core.camera import as_look_at, gl_matrix, orbit, rotation_matrix, view_matrix
+    from app.core.model import Camera
+
+    view = rotation_matrix(20.0, [1.0, 0.0, 0.0])
+    view[:3, 3] = [0.5, -0.25, -6.0]
+    camera = Camera(view_matrix=[float(v) for v in view.T.reshape(-1)])
+    assert np.allclose(view_matrix(camera), view)
+    as_look_at(camera)
+    assert camera.view_matrix is None and np.allclose(view_matrix(camera), view, atol=1e-12)
+    moved = Camera(view_matrix=[float(v) for v in view.T.reshape(-1)])
+    orbit(moved, 10.0, 0.0)
+    assert moved.view_matrix is None and not np.allclose(view_matrix(moved), gl_matrix(list(view.T.reshape(-1))))

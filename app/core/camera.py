@@ -187,11 +187,29 @@ def light_in_world_space(light: Light, view: np.ndarray, view_inverse: np.ndarra
     return position, direction
 
 
+def as_look_at(camera: Camera) -> None:
+    """Replace the camera's view matrix (if it has one) by the look-at that makes the same view: eye = −Rᵀt,
+    looking down the matrix's −z with its +y up, the target at the eye's distance from the world's origin (1 at
+    least). Turning the camera needs a target to turn around."""
+    if camera.view_matrix is None:
+        return
+    view = gl_matrix(camera.view_matrix)
+    rotation, translation = view[:3, :3], view[:3, 3]
+    eye = -rotation.T @ translation
+    forward = -rotation[2]
+    distance = max(float(np.linalg.norm(eye)), 1.0)
+    camera.eye = [float(v) for v in eye]
+    camera.target = [float(v) for v in eye + distance * forward]
+    camera.up = [float(v) for v in rotation[1]]
+    camera.view_matrix = None
+
+
 def orbit(camera: Camera, yaw_deg: float, pitch_deg: float) -> None:
     """Turn the eye around the target: yaw about the up axis, pitch about the camera's side axis.
 
     Pitch stops 1° short of the poles so `up` never becomes parallel to the view direction.
     """
+    as_look_at(camera)
     target = np.array(camera.target, dtype=np.float64)
     up = np.array(camera.up, dtype=np.float64)
     up /= np.linalg.norm(up)
@@ -209,6 +227,7 @@ def orbit(camera: Camera, yaw_deg: float, pitch_deg: float) -> None:
 
 def dolly(camera: Camera, factor: float, min_distance: float = 0.2, max_distance: float = 50.0) -> None:
     """Move the eye toward (factor < 1) or away from (factor > 1) the target."""
+    as_look_at(camera)
     target = np.array(camera.target, dtype=np.float64)
     offset = np.array(camera.eye, dtype=np.float64) - target
     distance = float(np.linalg.norm(offset))
@@ -218,6 +237,7 @@ def dolly(camera: Camera, factor: float, min_distance: float = 0.2, max_distance
 
 def pan(camera: Camera, dx: float, dy: float) -> None:
     """Shift eye and target together along the camera's side (dx) and up (dy) axes, in world units."""
+    as_look_at(camera)
     view = view_matrix(camera)
     shift = dx * view[0, :3] + dy * view[1, :3]
     camera.eye = [float(v) for v in np.array(camera.eye) + shift]
