@@ -97,7 +97,8 @@ def test_the_template_is_what_the_presets_hold_now() -> None:
     assert written == lesson_catalogue.messages(lesson_catalogue.template()), (
         "app/locale/lessons.pot is out of date; run python -m app.core.lesson_catalogue, then msgmerge each language")
     assert lesson_catalogue.is_current()
-    object_fields = {f"objects[{index}].{field}" for index in range(64) for field in lesson_catalogue.OBJECT_TEXT_FIELDS}
+    object_fields = {f"objects[{index}].{field}" for index in range(64)
+                     for field in lesson_catalogue.OBJECT_TEXT_FIELDS}
     for msgid, references, comments in written:
         assert references and set(comments) <= {*lesson_catalogue.TEXT_FIELDS, *object_fields}, msgid
 
