@@ -377,18 +377,22 @@ def probe_command(argv: Sequence[str]) -> int:
         _say("probe", _("pixel {x},{y} of the {width}x{height} picture shows the background, not the object; "
                         "pick a pixel on the object").format(x=x, y=y, width=width, height=height))
         return EXIT_OFF_THE_OBJECT
-    lit = scene.solo(hit.object) if len(scene.objects) > 1 else scene  # the state of the object at the pixel
+    several = len(scene.objects) > 1
+    lit = analysis.object_scene(scene, hit.object)  # the state of the object at the pixel
     readout = analysis.readout(lit, hit.position, hit.normal, hit.face)
     blend = analysis.pixel_blend(lit, shading, hit.triangle, hit.position, hit.face)
     if args.json:
+        modelview = analysis.object_modelview(scene, hit.object)
         report = {"preset": args.preset, "size": [width, height], "pixel": [x, y], "shading": shading,
-                  **({"object": hit.object} if len(scene.objects) > 1 else {}),
+                  **({"object": hit.object, "M (rows)": modelview.tolist()} if several else {}),
                   **analysis.as_json(readout), "shown": [int(v) / 255.0 for v in shown]}
         if blend is not None:
             report["blend"] = analysis.blend_json(blend)
         print(json.dumps(report, ensure_ascii=False, indent=2))
     else:
         lines = analysis.text_lines(readout, shading)
+        if several:  # which object, and its modelview, after the point's line
+            lines[1:1] = analysis.object_lines(scene, hit.object)
         if blend is not None:
             lines += analysis.blend_lines(blend)
         print("\n".join(lines + analysis.shown_lines(readout, shown, blend)))

@@ -37,7 +37,15 @@ from app.core.lighting import (
     spot_factor,
     used_normals,
 )
-from app.core.model import PROVOKING_VERTEX, SPECULAR_FACTOR_MAX, Scene, Shading
+from app.core.model import (
+    PROVOKING_VERTEX,
+    SPECULAR_FACTOR_MAX,
+    Scene,
+    Shading,
+    object_title,
+    shape_text,
+    transform_calls,
+)
 from app.core.state import Pin
 from app.core.term_switches import ADDITIVE_TERMS
 
@@ -313,13 +321,61 @@ def as_json(r: Readout) -> dict[str, object]:
     }
 
 
+def object_scene(scene: Scene, index: int) -> Scene:
+    """The scene with object `index` alone (scene.solo), or the scene itself where it holds one object: what the
+    functions of one object read the object's material, normal rule and transform from."""
+    return scene.solo(index) if len(scene.objects) > 1 else scene
+
+
+def object_modelview(scene: Scene, index: int) -> np.ndarray:
+    """Object `index`'s modelview M = View · steps · R · S (4, 4): object space to eye space (GL 2.1 §2.11.2)."""
+    model_view: np.ndarray = view_matrix(scene.camera) @ model_matrix(scene.objects[index].transform)
+    return model_view
+
+
+def eye_normal(model_view: np.ndarray, direction: np.ndarray) -> np.ndarray:
+    """The eye normal (M⁻¹)ᵀn (3,) of the unit object normal n whose eye normal points along `direction` (3,):
+    what GL's normal transformation makes of it (GL 2.1 §2.11.3), before its normal rule, with the length a scaled
+    modelview gives it. n ∝ Mᵀ·direction, M the modelview's upper 3×3."""
+    toward = np.asarray(direction, dtype=np.float64).reshape(3)
+    n_object = safe_normalize((model_view[:3, :3].T @ toward)[None])[0]
+    result: np.ndarray = normal_matrix(model_view) @ n_object
+    return result
+
+
 def pinned_readout(scene: Scene, pin: Pin | None) -> Readout | None:
     """The readout at a pin (world space), seen from the scene's camera, lit with the state of the object it is
-    on; None without a pin (or with a pin on an object the scene no longer has)."""
+    on: its material, its normal rule and the normal its modelview makes (a pin keeps only the normal's direction;
+    its length under a scale comes from the object's transform, as GL_RESCALE_NORMAL or neither rule lights it).
+    None without a pin (or with a pin on an object the scene no longer has)."""
     if pin is None or not 0 <= pin.object < len(scene.objects):
         return None
     V, n = to_eye_space(view_matrix(scene.camera), np.array(pin.position), np.array(pin.normal))
-    return readout(scene.solo(pin.object) if len(scene.objects) > 1 else scene, V[0], n[0], pin.face)
+    n_eye = eye_normal(object_modelview(scene, pin.object), n[0])
+    return readout(object_scene(scene, pin.object), V[0], n_eye, pin.face)
+
+
+NORMAL_RULE_WORDS = {"none": N_("neither (the normal as transformed)"), "rescale_normal": "GL_RESCALE_NORMAL",
+                     "normalize": "GL_NORMALIZE"}
+
+
+def object_lines(scene: Scene, index: int) -> list[str]:
+    """Object `index` as the Probe names it: its index and name or call, then its modelview M = View · steps · R · S
+    written as the calls and as the matrix (4 rows), which takes its vertices and normals to eye space, where the
+    lights already are (GL 2.1 §2.11.2, §2.11.3, §2.14.1)."""
+    item = scene.objects[index]
+    model_view = object_modelview(scene, index)
+    calls = " · ".join(["View", *transform_calls(item.transform)])
+    rule = item.transform.normals
+    title = object_title(item, index) + (f" — {shape_text(item.shape)}" if item.name else "")
+    lines = [_("on object {title}").format(title=title),
+             _("its modelview M = {calls}, object space to eye space (GL 2.1 §2.11.2):").format(calls=calls)]
+    lines += ["  [" + "  ".join(f"{value:8.3f}" for value in row) + " ]" for row in model_view]
+    lines.append(_("V = M·p and n = (M⁻¹)ᵀ·n_object (GL 2.1 §2.11.3), then {rule}").format(
+        rule=_(NORMAL_RULE_WORDS[rule]) if rule == "none" else NORMAL_RULE_WORDS[rule]))
+    lines.append(_("P_pli and ŝ_dli are in eye space already: a world light moved by View alone, an eye light as "
+                   "given (glLight comes before the object's calls)"))
+    return lines
 
 
 VECTOR_LENGTH = 0.7  # how long the vectors at a pinned point are drawn, in world (= eye) units
@@ -338,11 +394,13 @@ class Segment:
 
 
 def vector_segments(scene: Scene, r: Readout, length: float = VECTOR_LENGTH) -> list[Segment]:
-    """The vectors the equation uses at the readout's point V, each a unit vector drawn `length` long from V:
-    n, VP_pli and ĥ_i per light, VP_e, and for a spot light its axis ŝ_dli drawn from the light (positional)
-    to show the angle to the cutoff."""
+    """The vectors the equation uses at the readout's point V, each drawn as a unit vector `length` long from V
+    (n labelled with its length where a scale left it other than 1): n, VP_pli and ĥ_i per light, VP_e, and for
+    a spot light its axis ŝ_dli drawn from the light (positional) to show the angle to the cutoff."""
     V = r.position
-    segments = [Segment("n", "n", V, V + length * r.normal)]
+    normal_length = float(np.linalg.norm(r.normal))  # not 1 under a scale without GL_NORMALIZE (§2.11.3)
+    shown = "n" if abs(normal_length - 1.0) < 1e-3 else f"n  ‖n‖ = {normal_length:.3g}"
+    segments = [Segment("n", shown, V, V + length * safe_normalize(r.normal[None])[0])]
     viewer = _("VP_e (local viewer)") if r.local_viewer else _("VP_e = (0, 0, 1): viewer at infinity")
     segments.append(Segment("VP_e", viewer, V, V + length * r.toward_eye, dashed=not r.local_viewer))
     for f, eye_light in zip(r.lights, eye_space_lights(scene), strict=True):

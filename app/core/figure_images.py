@@ -11,6 +11,7 @@ import importlib.util
 from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
+from typing import Any, TypeVar
 
 import numpy as np
 from numpy.typing import NDArray
@@ -37,6 +38,23 @@ def quantize(color: NDArray[np.floating]) -> RGB8:
     framebuffer (GL 2.1 §2.14.9)."""
     result: RGB8 = np.rint(np.clip(color, 0.0, 1.0) * 255.0).astype(np.uint8)
     return result
+
+
+ImageT = TypeVar("ImageT", bound=NDArray[Any])
+
+
+def framed(picture: ImageT, size: tuple[int, int], fill: NDArray[Any] | tuple[float, ...]) -> ImageT:
+    """`picture` (h, w, C) centred in an image of `size` (width, height), `fill` (C,) around it: a scene drawn at
+    its viewport's aspect ratio (camera.fitted_size) inside a picture of another shape, as GL draws a program's
+    window. `picture` itself where it has that size already."""
+    width, height = size
+    if picture.shape[:2] == (height, width):
+        return picture
+    result = np.empty((height, width, *picture.shape[2:]), dtype=picture.dtype)
+    result[:] = np.asarray(fill, dtype=picture.dtype)
+    left, top = (width - picture.shape[1]) // 2, (height - picture.shape[0]) // 2
+    result[top:top + picture.shape[0], left:left + picture.shape[1]] = picture
+    return result  # type: ignore[return-value]
 
 
 # ---- fonts ----

@@ -13,7 +13,7 @@ import math
 from dataclasses import dataclass, field
 from typing import Literal
 
-from app.core.i18n import N_, _
+from app.core.i18n import N_, _, lesson_text
 
 MAX_LIGHTS = 8  # GL_MAX_LIGHTS on Mesa; the minimum GL 2.1 §2.14.1 allows
 
@@ -309,6 +309,11 @@ SHAPE_CALLS: dict[str, tuple[ShapeParameter, ...]] = {
 }
 MESH_FILE = "mesh_file"  # a shape read from a Wavefront OBJ file (with its MTL)
 SHAPE_KINDS: tuple[str, ...] = (*OBJECTS, *SHAPE_CALLS, MESH_FILE)
+# The app's own shapes as the UI names them (translated where shown)
+OBJECT_NAMES: dict[str, str] = {"sphere": N_("sphere"), "teapot": N_("teapot"), "torus": N_("torus"),
+                                "cube": N_("cube"), "plane": N_("plane")}
+STEP_CALL_NAMES: dict[str, str] = {"translate": "glTranslate", "rotate": "glRotate", "scale": "glScale",
+                                   "matrix": "glMultMatrix"}
 
 
 @dataclass
@@ -360,6 +365,41 @@ class SceneObject:
     transform: Transform = field(default_factory=Transform)
     faces: Faces = field(default_factory=Faces)
     lighting: bool = True
+
+
+def shape_text(shape: Shape) -> str:
+    """What draws an object, as the object list and the Probe name it: the app's shape (translated), the GLUT or
+    GLU call with its numbers, or the mesh file (and its MTL material)."""
+    if shape.kind in OBJECT_NAMES:
+        return _(OBJECT_NAMES[shape.kind])
+    if shape.kind == MESH_FILE:
+        return f"{shape.path} ({shape.part})" if shape.part else shape.path
+    return shape.call
+
+
+def object_title(item: SceneObject, index: int) -> str:
+    """How the views name an object: its index in Scene.objects, and its name (a shipped lesson's translated) or
+    what draws it; "(unlit)" where GL_LIGHTING is off for it."""
+    unlit = "" if item.lighting else "  " + _("(unlit)")
+    return f"{index}  {lesson_text(item.name) if item.name else shape_text(item.shape)}{unlit}"
+
+
+def step_text(step: Step) -> str:
+    """One modelview call as a program writes it: "glTranslate(0.75, 0, -1)", "glMultMatrix(m)"."""
+    if step.call == "matrix":
+        return "glMultMatrix(m)"
+    return f"{STEP_CALL_NAMES[step.call]}({', '.join(_number_text(v) for v in step.values)})"
+
+
+def transform_calls(transform: Transform) -> list[str]:
+    """The object's modelview calls after the view, in program order: its steps, then glRotate and glScale where
+    they are not the identity (M = View · steps · R · S)."""
+    calls = [step_text(step) for step in transform.steps]
+    if transform.rotation_deg != 0.0:
+        calls.append(step_text(Step("rotate", [transform.rotation_deg, *transform.rotation_axis])))
+    if transform.scale != [1.0, 1.0, 1.0]:
+        calls.append(step_text(Step("scale", list(transform.scale))))
+    return calls
 
 
 def _default_lights() -> list[Light]:

@@ -15,6 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from app.core import figure_images as fig
+from app.core.camera import fitted_size
 from app.core.equations import GL_ADDITIONS, MAPPING, STUDENT_RULE, TEXTBOOK, PhongOptions, phong_equation, phong_scene
 from app.core.figure_images import RGB8, FloatImage, Panel
 from app.core.i18n import _
@@ -148,31 +149,34 @@ class Figures:
     # ---- images ----
 
     def image(self, scene: Scene, size: tuple[int, int], lens: Lens = FIGURE) -> RGB8:
-        """The scene as `lens` shows it: (H, W, 3) uint8, the clamped colour in 8 bits, as the 3D view."""
-        target = self._target(size, "f1")
+        """The scene as `lens` shows it: (H, W, 3) uint8, the clamped colour in 8 bits, as the 3D view. A scene with
+        a viewport of another shape is drawn at its aspect ratio, centred, the background around it (as
+        offscreen.render_image and the 3D view draw it)."""
+        fitted = fitted_size(size, scene.camera.viewport)
+        target = self._target(fitted, "f1")
         self.renderer.render(scene, target.framebuffer, lens)
-        return target.read_rgb()
+        return fig.framed(target.read_rgb(), size, fig.quantize(np.asarray(scene.view.background[:3])))
 
     def sum_image(self, scene: Scene, size: tuple[int, int], lens: Lens = FIGURE) -> FloatImage:
         """The sum before the clamp (c_pri + c_sec, neither clamped) into a float target: (H, W, 4) float32,
-        alpha 1 where the object is drawn and 0 elsewhere. Per vertex (and flat) it is the vertices' sums
-        interpolated (or the provoking vertex's): GL clamps at each vertex before interpolating (GL 2.1 §2.14.6)."""
-        target = self._target(size, "f4")
-        self.renderer.render(scene, target.framebuffer, dataclasses.replace(lens, unclamped=True),
-                             clear=(0.0, 0.0, 0.0, 0.0))
-        width, height = size
-        data = np.frombuffer(target.framebuffer.read(components=4, dtype="f4"), dtype=np.float32)
-        return data.reshape(height, width, 4)[::-1].copy()
+        alpha 1 where an object is drawn and 0 elsewhere (also round a viewport's picture, as `image` frames it).
+        Per vertex (and flat) it is the vertices' sums interpolated (or the provoking vertex's): GL clamps at each
+        vertex before interpolating (GL 2.1 §2.14.6)."""
+        return self._float_image(scene, size, dataclasses.replace(lens, unclamped=True))
 
     def clamped_image(self, scene: Scene, size: tuple[int, int], lens: Lens = FIGURE) -> FloatImage:
         """The picture GL draws before its 8-bit rounding, read from a float target: (H, W, 3) float32 in [0, 1],
-        0 off the object. Per vertex GL clamps at each vertex and interpolates the clamped colours (§2.14.6)."""
-        target = self._target(size, "f4")
-        self.renderer.render(scene, target.framebuffer, dataclasses.replace(lens, unclamped=False),
-                             clear=(0.0, 0.0, 0.0, 0.0))
-        width, height = size
+        0 off the objects. Per vertex GL clamps at each vertex and interpolates the clamped colours (§2.14.6)."""
+        return self._float_image(scene, size, dataclasses.replace(lens, unclamped=False))[..., :3].copy()
+
+    def _float_image(self, scene: Scene, size: tuple[int, int], lens: Lens) -> FloatImage:
+        """The scene drawn into a float target cleared to 0 (alpha 0 off the objects): (H, W, 4) float32, framed
+        as `image` frames it."""
+        width, height = fitted = fitted_size(size, scene.camera.viewport)
+        target = self._target(fitted, "f4")
+        self.renderer.render(scene, target.framebuffer, lens, clear=(0.0, 0.0, 0.0, 0.0))
         data = np.frombuffer(target.framebuffer.read(components=4, dtype="f4"), dtype=np.float32)
-        return data.reshape(height, width, 4)[::-1, :, :3].copy()
+        return fig.framed(data.reshape(height, width, 4)[::-1].copy(), size, (0.0, 0.0, 0.0, 0.0))
 
     # ---- the views ----
 

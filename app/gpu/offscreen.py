@@ -9,6 +9,7 @@ import moderngl
 import numpy as np
 
 from app.core.camera import fitted_size
+from app.core.figure_images import framed, quantize
 from app.core.model import Scene, Shading
 from app.core.state import Lens
 from app.gpu.renderer import GL_VERSION_REQUIRED, Renderer, RendererError
@@ -53,11 +54,4 @@ def render_image(renderer: Renderer, scene: Scene, size: tuple[int, int], shadin
         picture = target.read_rgb()
     finally:
         renderer.release_target(target)
-    if fitted == size:
-        return picture
-    width, height = size
-    framed = np.empty((height, width, 3), dtype=np.uint8)
-    framed[:] = np.round(np.clip(scene.view.background[:3], 0.0, 1.0) * 255.0).astype(np.uint8)
-    left, top = (width - fitted[0]) // 2, (height - fitted[1]) // 2
-    framed[top:top + fitted[1], left:left + fitted[0]] = picture
-    return framed
+    return framed(picture, size, quantize(np.asarray(scene.view.background[:3])))

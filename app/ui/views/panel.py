@@ -25,6 +25,7 @@ from app.core.model import (
     MAX_STEPS,
     MESH_FILE,
     NORMAL_RULES,
+    OBJECT_NAMES,
     OBJECTS,
     SHAPE_CALLS,
     SHAPE_KINDS,
@@ -33,6 +34,7 @@ from app.core.model import (
     SPOT_CUTOFF_MAX_CONE,
     SPOT_CUTOFF_NONE,
     SPOT_EXPONENT_RANGE,
+    STEP_CALL_NAMES,
     TERM_NAMES,
     TESSELLATION_RANGE,
     VERTEX_COLOR_PATTERNS,
@@ -57,6 +59,7 @@ from app.core.model import (
     check_spot_cutoff,
     check_step,
     default_light,
+    object_title,
     shape_call,
     shape_problem,
 )
@@ -77,7 +80,7 @@ from app.ui.layout import (
     widget_label,
     wrapped,
 )
-from app.ui.views.viewport import OBJECT_NAMES, SPACE_NAMES
+from app.ui.views.viewport import SPACE_NAMES
 
 __all__ = ["PanelView", "draw_panel", "widget_label"]
 
@@ -599,19 +602,6 @@ def draw_object(scene: Scene, ui: PanelState) -> None:
     imgui.pop_id()
 
 
-def object_title(item: SceneObject, index: int) -> str:
-    """How the object list names an object: its number, and its name or the call that draws it."""
-    shape = item.shape
-    if shape.kind in OBJECT_NAMES:
-        drawn = _(OBJECT_NAMES[shape.kind])
-    elif shape.kind == MESH_FILE:
-        drawn = f"{shape.path} ({shape.part})" if shape.part else shape.path
-    else:
-        drawn = shape.call
-    unlit = "" if item.lighting else "  " + _("(unlit)")
-    return f"{index}  {lesson_text(item.name) if item.name else drawn}{unlit}"
-
-
 def draw_objects(scene: Scene, ui: PanelState, lens: Lens) -> Scene:
     """The scene's objects: the list (a click selects one), add, duplicate, remove, reorder, and the selected
     one's name, lighting switch, shape and modelview steps. Returns the scene the material and object sections
@@ -714,9 +704,6 @@ def _draw_shape(item: SceneObject, fields: Fields) -> None:
 
 def _button_width(text: str) -> float:
     return imgui.calc_text_size(text).x + 2 * imgui.get_style().frame_padding.x
-
-
-STEP_CALL_NAMES = {"translate": "glTranslate", "rotate": "glRotate", "scale": "glScale", "matrix": "glMultMatrix"}
 
 
 def draw_steps(transform: Transform, ui: PanelState) -> None:

@@ -15,7 +15,7 @@ from typing import Any
 import numpy as np
 from imgui_bundle import hello_imgui, imgui, implot
 
-from app.core import analysis, curves
+from app.core import actions, analysis, curves
 from app.core.analysis import Readout
 from app.core.i18n import N_, _, tr_id
 from app.core.lighting import eye_space_lights, material_for
@@ -141,7 +141,7 @@ class PlotsView:
 
     def _pinned_readout(self, state: LabState) -> Readout | None:
         pin = state.pin
-        pin_key = None if pin is None else (tuple(pin.position), tuple(pin.normal), pin.face)
+        pin_key = None if pin is None else (tuple(pin.position), tuple(pin.normal), pin.face, pin.object)
         if self._readout_key is None or self._readout_key[1] != pin_key or self._readout_key[0] != state.scene:
             self._readout = analysis.pinned_readout(state.scene, pin)
             self._readout_key = (state.scene.copy(), pin_key)
@@ -181,7 +181,10 @@ class PlotsView:
         factors = curves.factors_of(readout, index) if readout is not None else None
         plane = curves.sweep_plane(readout, factors) if readout is not None and factors is not None \
             else curves.FACING_VIEWER
-        shininess = material_for(scene, readout.face if readout is not None else "front").shininess
+        # s_rm of the object under the pin (without a pin, of the object the panel edits)
+        lit = analysis.object_scene(scene, state.pin.object if readout is not None and state.pin is not None
+                                    else actions.selected_object(scene, state.lens))
+        shininess = material_for(lit, readout.face if readout is not None else "front").shininess
         data: AnglePlot = self._cached("angle", (plane.key, shininess), lambda: angle_plot(plane, shininess))
         self._angle(data, index, mark, pin, shininess, plane is curves.FACING_VIEWER)
         self._lobe(data, plane, index, mark, pin)

@@ -39,15 +39,18 @@ class ProbeView:
         self._inputs: tuple[object, ...] | None = None  # (scene, pin, shading) the readout was made for
         self._readout: analysis.Readout | None = None
         self._lines: list[str] = []
+        self._object_lines: list[str] = []  # the pinned object and its modelview (analysis.object_lines)
 
     def readout(self, state: LabState) -> tuple[analysis.Readout | None, list[str]]:
         """The readout at the active pin and its text, computed again only when the scene, pin or shading
         changed (not on frames where only the mouse moved)."""
         pin = state.pin
-        inputs = (state.scene, None if pin is None else (tuple(pin.position), pin.face), state.shading)
+        inputs = (state.scene, None if pin is None else (tuple(pin.position), pin.face, pin.object), state.shading)
         if inputs != self._inputs:
             self._readout = analysis.pinned_readout(state.scene, pin)
             self._lines = [] if self._readout is None else analysis.text_lines(self._readout, state.shading)
+            self._object_lines = [] if self._readout is None or pin is None else \
+                analysis.object_lines(state.scene, pin.object)
             self._inputs = (state.scene.copy(), *inputs[1:])
         return self._readout, self._lines
 
@@ -66,7 +69,7 @@ class ProbeView:
             wrapped(_("Choose a pin above."))
             return
         if imgui.button(tr_id("Copy", "Copy")):
-            imgui.set_clipboard_text("\n".join(lines))
+            imgui.set_clipboard_text("\n".join(lines[:1] + self._object_lines + lines[1:]))
             state.status = _("The readout is on the clipboard")
         imgui.set_item_tooltip(_("Put the whole readout on the clipboard as text, for slides."))
         same_line_if_fits(button_width(_("Export JSON")))
@@ -81,6 +84,7 @@ class ProbeView:
             wrapped(self.export_note, disabled=True)
         for line in lines[:3]:
             wrapped(line)
+        self._object()
         self._shown(state, readout)
         imgui.separator()
         wrapped("c = e_cm + a_cm*a_cs + Σ_i att_i·spot_i·[ … ]")
@@ -91,6 +95,25 @@ class ProbeView:
         for line in lines[-2:]:
             wrapped(line)
 
+    def _object(self) -> None:
+        """The object under the pin, and under a fold its modelview M, which takes its V and n to eye space: the
+        calls, the matrix (4 rows), the normal rule, and where the lights are."""
+        title, calls, *rows, normals, lights = self._object_lines
+        wrapped(title)
+        if not imgui.tree_node(tr_id("its modelview M", "modelview")):
+            return
+        wrapped(calls)
+        if imgui.begin_table("modelview", 4, imgui.TableFlags_.sizing_fixed_fit | imgui.TableFlags_.borders_outer_v):
+            for row in rows:
+                imgui.table_next_row()
+                for value in row.strip(" []").split():
+                    imgui.table_next_column()
+                    imgui.text_unformatted(value)
+            imgui.end_table()
+        wrapped(normals)
+        wrapped(lights, disabled=True)
+        imgui.tree_pop()
+
     def _shown(self, state: LabState, readout: analysis.Readout) -> None:
         """The colour the 3D view shows at the pin beside the equation's; per vertex the vertices' blend, flat
         the provoking vertex's colour."""
@@ -99,7 +122,7 @@ class ProbeView:
             imgui.text_disabled(_("The pin is hidden from this view (behind the object or off the image)."))
             return
         pin = state.pin
-        scene = state.scene.solo(pin.object) if pin is not None and len(state.scene.objects) > 1 else state.scene
+        scene = state.scene if pin is None else analysis.object_scene(state.scene, pin.object)
         blend = analysis.pixel_blend(scene, state.shading, shown.triangle, readout.position, readout.face)
         _swatch(np.array(shown.rgb) / 255.0, hello_imgui.em_size())
         imgui.same_line()

@@ -16,6 +16,7 @@ from app.core.camera import light_in_world_space
 from app.core.i18n import N_, _, tr_id
 from app.core.markers import ARROW_DISTANCE, ARROW_LENGTH, POINT_RADIUS, light_places, swatch_color
 from app.core.model import (
+    OBJECT_NAMES,
     OBJECTS,
     SHADINGS,
     TERM_NAMES,
@@ -322,7 +323,7 @@ class Viewport:
     def _segments(self, state: LabState) -> list[analysis.Segment]:
         """The vectors at the active pin, computed again only when the scene or the pin changed."""
         pin = state.pin
-        key = None if pin is None else (tuple(pin.position), pin.face)
+        key = None if pin is None else (tuple(pin.position), pin.face, pin.object)
         if self._segments_for is None or self._segments_for[0] != state.scene or self._segments_for[1] != key:
             readout = analysis.pinned_readout(state.scene, pin)
             segments = [] if readout is None else analysis.vector_segments(state.scene, readout)
@@ -530,12 +531,15 @@ class Viewport:
 
     def _probe_tooltip(self, scene: Scene, origin: imgui.ImVec2) -> None:
         """Alt + hover: the numpy equation's terms at the surface point under the mouse, from the
-        renderer's probe (the position and normal per-pixel shading uses there)."""
+        renderer's probe (the position and normal per-pixel shading uses there), lit with the state of the object
+        there."""
         mouse = imgui.get_mouse_pos()
-        hit = self.renderer.probe(scene, self.size, (int(mouse.x - origin.x), int(mouse.y - origin.y)))
+        hit = self.renderer.probe_hit(scene, self.size, (int(mouse.x - origin.x), int(mouse.y - origin.y)))
         if hit is None:
             return
-        lines = analysis.text_lines(analysis.readout(scene, *hit), scene.view.shading)
+        lit = analysis.object_scene(scene, hit.object)
+        lines = analysis.text_lines(analysis.readout(lit, hit.position, hit.normal, hit.face), scene.view.shading)
+        lines.insert(1, analysis.object_lines(scene, hit.object)[0])
         imgui.begin_tooltip()
         for line in lines:
             imgui.text(line)
@@ -772,8 +776,6 @@ def toolbar(state: LabState) -> None:
     imgui.set_item_tooltip(_("Drag the gizmo in the view to move this light's position."))
 
 
-OBJECT_NAMES = {"sphere": N_("sphere"), "teapot": N_("teapot"), "torus": N_("torus"), "cube": N_("cube"),
-                "plane": N_("plane")}
 SHADING_NAMES = {"flat": N_("flat"), "per_vertex": N_("per-vertex"), "per_fragment": N_("per-fragment")}
 SPACE_NAMES = {"eye": N_("eye"), "world": N_("world")}
 KIND_NAMES = {"directional": N_("directional"), "positional": N_("positional"),
