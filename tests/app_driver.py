@@ -2361,6 +2361,155 @@ def scenario_gl_names(ctx: Context, app: LightingLab, out: Path, checks: Checks)
     settle(ctx, 3)
     testing.capture(ctx, str(out / "app-gl-names-2x.png"))
 
+def object_position(app: LightingLab, index: int, point: tuple[float, float, float]) -> imgui.ImVec2:
+    """Where object `index`'s object-space `point` is seen in the window (through its modelview)."""
+    from app.core.camera import model_matrix
+
+    world = model_matrix(app.state.scene.objects[index].transform) @ np.array([*point, 1.0])
+    return imgui.ImVec2(*screen_position(app, world[:3]))
+
+
+def undone(ctx: Context, app: LightingLab, what: Callable[[], bool], checks: Checks, step: str) -> None:
+    """Edit > Undo (the menu item), then check `what` holds: the step before is back."""
+    ctx.menu_click(menu_path("Edit/Undo"))
+    settle(ctx, 3)
+    checks.check(what(), f"Edit > Undo brought back the scene before {step}")
+
+
+def scenario_objects(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> None:
+    """Lesson 22's three objects: the panel's list selects one and its Material section edits that one alone; a
+    click in the 3D view selects the object under it and the Probe reads that object's material and modelview; Add,
+    Duplicate, Remove and the order arrows; a library material goes onto the selected object only; Edit > Undo takes
+    back each step. Then lesson 21's 24 objects in the panel at UI scale 1 and 2, in English and Korean."""
+    from app.core import analysis
+    from app.core.resources import presets_dir
+    from app.ui.views.panel import material_library_label
+
+    lesson = presets_dir() / "lessons" / "22-three-objects-one-light.json"
+    checks.check(actions.open_preset(app.state, lesson, shipped=True), "lesson 22 opened")
+    settle(ctx, 3)
+    state, lens = app.state, app.state.lens
+    ctx.item_click("//###Lighting/###scene notes")  # fold the notes: the Objects section comes into view
+    settle(ctx, 3)
+    ctx.item_click("//###Lighting/**/###object1")
+    settle(ctx, 3)
+    checks.check(lens.selected_object == 1, f"a click in the Objects list selected the cone: {lens.selected_object}")
+    before = [item.material.front.shininess for item in state.scene.objects]
+    ctx.scroll_to_item_y(SHININESS)
+    ctx.item_input_value(SHININESS, 25.0)
+    settle(ctx, 3)
+    shininess = [item.material.front.shininess for item in state.scene.objects]
+    checks.check(shininess == [before[0], 25.0, before[2]],
+                 f"the Material section's s_rm edited the cone alone: {before} → {shininess}")
+    undone(ctx, app, lambda: [item.material.front.shininess for item in state.scene.objects] == before, checks,
+           "the s_rm edit")
+    ctx.menu_click(menu_path("Edit/Redo"))
+    settle(ctx, 3)
+    checks.check(state.scene.objects[1].material.front.shininess == 25.0, "Edit > Redo gave the cone s_rm 25 again")
+
+    # A click on the sphere, then on the cone: each becomes the selected object, and the Probe reads its material.
+    readouts = {}
+    for index, point in ((2, (0.3, 0.3, 0.9)), (1, (0.0, 0.0, 0.2))):  # below the torus
+        ctx.mouse_move_to_pos(object_position(app, index, point))
+        ctx.mouse_click(0)
+        settle(ctx, 3)
+        pin = app.state.pin
+        checks.check(pin is not None and pin.object == index and lens.selected_object == index,
+                     f"a click on object {index} pinned it and selected it: pin on {pin and pin.object}, "
+                     f"selected {lens.selected_object}")
+        readouts[index] = analysis.pinned_readout(app.state.scene, pin)
+        ctx.window_focus("//###Probe")
+        recorder = drawn_while_settling(ctx, 3)
+        probe_text = " ".join(d.text for d in recorder.drawn if "Probe" in d.window)
+        checks.check(f"on object {index}" in probe_text and "its modelview M" in probe_text,
+                     f"the Probe names object {index} and folds its modelview under it")
+    sphere, cone = readouts[2], readouts[1]
+    if sphere is not None and cone is not None:
+        power = max(cone.lights[0].n_dot_h, 0.0) ** 25.0
+        checks.check(sphere.lights[0].specular_power == 1.0 and abs(cone.lights[0].specular_power - power) < 1e-9,
+                     f"the Probe's (n⊙ĥ_i)^s_rm is the pinned object's: sphere (s_rm 0) "
+                     f"{sphere.lights[0].specular_power}, cone (s_rm 25) {cone.lights[0].specular_power:.4g}")
+    ctx.item_open("//###Probe/**/###modelview")
+    ctx.mouse_move_to_pos(imgui.ImVec2(20, 700))
+    settle(ctx, 4)
+    testing.capture(ctx, str(out / "app-objects-probe.png"))
+
+    # Add, Duplicate, Remove, later, earlier: each with the buttons, each undone.
+    ctx.window_focus("//###Lighting")
+    settle(ctx, 3)
+    names = [item.name for item in state.scene.objects]
+
+    def as_before() -> bool:
+        return [item.name for item in app.state.scene.objects] == names
+
+    ctx.item_click("//###Lighting/**/###add")
+    settle(ctx, 3)
+    checks.check(len(state.scene.objects) == 4 and lens.selected_object == 3,
+                 f"Add put a fourth object after the others and selected it: {len(state.scene.objects)}")
+    undone(ctx, app, as_before, checks, "Add")
+    ctx.item_click("//###Lighting/**/###object1")
+    ctx.item_click("//###Lighting/**/###duplicate")
+    settle(ctx, 3)
+    copied = state.scene.objects[-1]
+    checks.check(len(state.scene.objects) == 4 and copied.shape == state.scene.objects[1].shape
+                 and copied.transform.steps[1:] == state.scene.objects[1].transform.steps
+                 and lens.selected_object == 3, "Duplicate copied the cone, moved by a glTranslate, and selected it")
+    undone(ctx, app, as_before, checks, "Duplicate")
+    ctx.item_click("//###Lighting/**/###object1")
+    ctx.item_click("//###Lighting/**/###remove")
+    settle(ctx, 3)
+    checks.check([item.name for item in state.scene.objects] == [names[0], names[2]], "Remove took the cone out")
+    undone(ctx, app, as_before, checks, "Remove")
+    ctx.item_click("//###Lighting/**/###object1")
+    ctx.item_click("//###Lighting/**/later")
+    settle(ctx, 3)
+    checks.check([item.name for item in state.scene.objects] == [names[0], names[2], names[1]]
+                 and lens.selected_object == 2, "the down arrow drew the cone later, still selected")
+    ctx.item_click("//###Lighting/**/earlier")
+    ctx.item_click("//###Lighting/**/earlier")
+    settle(ctx, 3)
+    checks.check([item.name for item in state.scene.objects] == [names[1], names[0], names[2]]
+                 and lens.selected_object == 0, "the up arrow twice drew it first")
+    undone(ctx, app, as_before, checks, "the second move up")
+
+    # A library material onto the selected object only.
+    ctx.item_click("//###Lighting/**/###object0")
+    settle(ctx, 3)
+    materials = [presets.dumps(app.state.scene)]
+    others = [item.material for item in state.scene.objects[1:]]
+    ctx.item_click("//###Lighting/**/" + material_library_label())
+    ctx.menu_click("//$FOCUSED/###metals/###brass")
+    settle(ctx, 3)
+    brass = presets.load(presets_dir() / "materials" / "metals" / "brass.json").material
+    scene = app.state.scene
+    checks.check(scene.objects[0].material == brass and [item.material for item in scene.objects[1:]] == others,
+                 "From the library… > metals > brass gave the torus brass, and the others kept theirs")
+    testing.capture(ctx, str(out / "app-objects-brass.png"))
+    undone(ctx, app, lambda: presets.dumps(app.state.scene) == materials[0], checks, "the library material")
+
+    # Lesson 21's 24 objects in the panel: scale 1 and 2, English and Korean; nothing sticks out of the view.
+    checks.check(actions.open_preset(app.state, presets_dir() / "lessons" / "21-24-materials-at-once.json",
+                                     shipped=True), "lesson 21 opened")
+    settle(ctx, 3)
+    lens = app.state.lens
+    for language in ("en", "ko"):
+        ctx.menu_click(f"//##MainMenuBar/###View/###Language/###lang.{language}")
+        for scale in (1.0, 2.0):
+            set_look(ctx, app, scale, False)
+            ctx.window_focus("//###Lighting")
+            settle(ctx, 4)
+            ctx.scroll_to_item_y("//###Lighting/**/###add")  # the list above it, the selected object below
+            for index in (0, 20):  # as a click in the 3D view selects: the list scrolls to it
+                lens.selected_object = index
+                settle(ctx, 3)
+            name = f"app-objects-24-{language}-{scale:g}x.png"
+            testing.capture(ctx, str(out / name))
+            problems = overflowing_items(ctx, "Lighting")
+            checks.check(not problems, f"{name}: the Objects section fits the Lighting view: {problems[:3]}")
+    set_look(ctx, app, 1.0, False)
+    ctx.menu_click("//##MainMenuBar/###View/###Language/###lang.en")
+    settle(ctx, 3)
+
 
 KEEPS_LAYOUT = {"quit_presenting", "after_presenting"}  # scenarios with the layout file (imgui-layout.ini) on
 SCENARIOS: dict[str, Callable[[Context, LightingLab, Path, Checks], None]] = {
@@ -2392,6 +2541,7 @@ SCENARIOS: dict[str, Callable[[Context, LightingLab, Path, Checks], None]] = {
     "view_keys": scenario_view_keys,
     "hostile_text": scenario_hostile_text,
     "gl_names": scenario_gl_names,
+    "objects": scenario_objects,
 }
 
 

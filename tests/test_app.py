@@ -290,6 +290,17 @@ def test_the_app_starts_where_nothing_can_be_written_and_ends_cleanly(tmp_path) 
         stop(process)
 
 
+def test_several_objects_in_the_panel_the_3d_view_and_the_probe(tmp_path) -> None:
+    """Lesson 22: the Objects list selects, the Material section and a library material edit the selected object
+    alone, a click in the 3D view selects and the Probe reads that object; Add, Duplicate, Remove and reorder with
+    the buttons, each undone by Edit > Undo; lesson 21's 24 objects fit the panel at 1× and 2×, English and Korean."""
+    outcome = run_scenario("objects", tmp_path / "home", tmp_path)
+    assert len(outcome["checks"]) >= 20
+    for language in ("en", "ko"):
+        for scale in ("1x", "2x"):
+            assert (tmp_path / f"app-objects-24-{language}-{scale}.png").exists()
+
+
 def test_the_plots_mark_the_pin_and_dragging_the_cutoff_line_is_undoable(tmp_path) -> None:
     outcome = run_scenario("plots", tmp_path / "home", tmp_path)
     assert len(outcome["checks"]) >= 15

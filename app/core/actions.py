@@ -7,14 +7,16 @@ LabState (`question`, `wants_path`, `error`, `status`) and the UI asks; no actio
 from __future__ import annotations
 
 import copy
+import functools
 import os
 from collections.abc import Callable
 from pathlib import Path
 
 from app.core import presets, term_switches
 from app.core.files import one_line
-from app.core.i18n import _
-from app.core.model import Scene, SceneObject, Step, check_object_count
+from app.core.i18n import _, lesson_text
+from app.core.model import Scene, SceneObject, Step, check_object_count, object_title
+from app.core.resources import presets_dir
 from app.core.state import LabState, Lens, Pin, Question
 
 MAX_PINS = 9  # a tenth pin replaces the first
@@ -291,6 +293,40 @@ def move_object(scene: Scene, lens: Lens, offset: int) -> bool:
     objects[index], objects[target] = objects[target], objects[index]
     lens.selected_object = target
     _forget_pins(lens)
+    return True
+
+
+@functools.cache
+def material_presets() -> dict[str, tuple[Path, ...]]:
+    """The library of materials: the shipped presets of presets/materials/<group>/ (teapots.c's 24, spec.md §6) by
+    group ("gems", "metals", …), each in name order. Read once: the shipped folder does not change."""
+    folder = presets_dir() / "materials"
+    groups = sorted(sub for sub in folder.iterdir() if sub.is_dir()) if folder.is_dir() else []
+    return {group.name: tuple(sorted(group.glob("*.json"))) for group in groups}
+
+
+def material_name(path: Path) -> str:
+    """A library material as the panel lists it before it is read: its file's name ("black-plastic.json" → "black
+    plastic", the shipped presets' own names), translated as a shipped lesson's name is."""
+    return lesson_text(path.stem.replace("-", " "))
+
+
+def apply_material(state: LabState, path: str | os.PathLike[str]) -> bool:
+    """Give the object the panel edits the material of the preset at `path` (its front and back glMaterial state):
+    a library material goes onto one object, the lights and the other objects stay as they are. The host makes it
+    one undo step. False, with the loader's one-line message, where the preset does not load."""
+    try:
+        source = presets.load(path)
+    except presets.PresetError as error:
+        state.error = str(error)
+        state.status = _("Material not applied: {error}").format(error=error)
+        return False
+    scene = state.scene
+    index = selected_object(scene, state.lens)
+    scene.objects[index].material = copy.deepcopy(source.material)
+    name = lesson_text(source.name) if source.name else Path(path).stem
+    state.status = one_line(_("Material {material} applied to object {title} (Edit > Undo takes it back)").format(
+        material=name, title=object_title(scene.objects[index], index)))
     return True
 
 

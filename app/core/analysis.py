@@ -369,9 +369,9 @@ def object_lines(scene: Scene, index: int) -> list[str]:
     rule = item.transform.normals
     title = object_title(item, index) + (f" — {shape_text(item.shape)}" if item.name else "")
     lines = [_("on object {title}").format(title=title),
-             _("its modelview M = {calls}, object space to eye space (GL 2.1 §2.11.2):").format(calls=calls)]
+             _("M = {calls}: object space to eye space (GL 2.1 §2.11.2)").format(calls=calls)]
     lines += ["  [" + "  ".join(f"{value:8.3f}" for value in row) + " ]" for row in model_view]
-    lines.append(_("V = M·p and n = (M⁻¹)ᵀ·n_object (GL 2.1 §2.11.3), then {rule}").format(
+    lines.append(_("V = M·p and n = (M⁻¹)^T·n_object (GL 2.1 §2.11.3), then {rule}").format(
         rule=_(NORMAL_RULE_WORDS[rule]) if rule == "none" else NORMAL_RULE_WORDS[rule]))
     lines.append(_("P_pli and ŝ_dli are in eye space already: a world light moved by View alone, an eye light as "
                    "given (glLight comes before the object's calls)"))

@@ -9,7 +9,7 @@ from __future__ import annotations
 import dataclasses
 from dataclasses import dataclass
 
-from app.core.model import Scene
+from app.core.model import Scene, SceneObject
 
 NOT_COMPARED = ("name", "notes")  # words about the scene, not what is drawn
 
@@ -71,4 +71,6 @@ def _short(value: object) -> str:
         return f"{value:.4g}"
     if isinstance(value, list):
         return "(" + ", ".join(_short(item) for item in value) + ")"
+    if isinstance(value, SceneObject):  # an object one scene has and the other not: named, not spelled out
+        return value.name or value.shape.call or value.shape.kind
     return str(value)

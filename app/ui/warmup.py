@@ -152,29 +152,35 @@ class ShaderWarmup:
         self._collect()
         return job_id not in self._jobs
 
-    # ---- one scene's variant (a thumbnail) ----
+    # ---- one scene's variants (a thumbnail) ----
 
-    def variant(self, scene: Scene, lens: Lens = FIGURE) -> Variant:
-        return variant_for(scene, lens.shading or scene.view.shading, lens.factor_view, equation=lens.equation,
-                           unclamped=lens.unclamped)
+    def variants(self, scene: Scene, lens: Lens = FIGURE) -> list[Variant]:
+        """The variants that draw `scene` as `lens` shows it: each lit object's (often one for all)."""
+        shading = lens.shading or scene.view.shading
+        return list(dict.fromkeys(
+            variant_for(scene.solo(index), shading, lens.factor_view, equation=lens.equation,
+                        unclamped=lens.unclamped) for index, item in enumerate(scene.objects) if item.lighting))
 
     def compiled(self, scene: Scene, lens: Lens = FIGURE) -> bool:
-        """Whether drawing `scene` needs no compile at all on this thread (its variant is cached here)."""
-        return not self.renderer.specialised or self.variant(scene, lens) in self.renderer.variants
+        """Whether drawing `scene` needs no compile at all on this thread (its variants are cached here)."""
+        return not self.renderer.specialised or all(variant in self.renderer.variants
+                                                    for variant in self.variants(scene, lens))
 
     def ready(self, scene: Scene, lens: Lens = FIGURE) -> bool:
-        """Whether `scene` can be drawn now without a long compile on this thread: its variant is compiled
-        here or is in Mesa's cache, or there is no background process (then the caller compiles it). Asks the
-        background process for it if not; `wake` is called when it is done."""
+        """Whether `scene` can be drawn now without a long compile on this thread: its variants are compiled
+        here or are in Mesa's cache, or there is no background process (then the caller compiles them). Asks the
+        background process for them if not; `wake` is called when it is done."""
         if not self._uses_background():
             return True
-        variant = self.variant(scene, lens)
         self._collect()
-        if variant in self.renderer.variants or variant in self._on_disk:
+        missing = [variant for variant in self.variants(scene, lens)
+                   if variant not in self.renderer.variants and variant not in self._on_disk]
+        if not missing:
             return True
-        if variant not in self._requested:
-            self._requested.add(variant)
-            if self._send(scene, shown_as(lens), [variant], toggles=False) is None:
+        wanted = [variant for variant in missing if variant not in self._requested]
+        if wanted:
+            self._requested.update(wanted)
+            if self._send(scene, shown_as(lens), wanted, toggles=False) is None:
                 return True
         return not self._uses_background()
 

@@ -12,6 +12,7 @@ from pathlib import Path
 from imgui_bundle import hello_imgui, imgui
 
 from app.core import actions, preset_folders, presets
+from app.core.camera import fitted_size
 from app.core.files import one_line
 from app.core.i18n import N_, _, lesson_text, tr_id
 from app.core.model import Scene
@@ -230,7 +231,8 @@ class PresetBrowser:
                 if drawn and (out_of_time or compiles or drawn == most):
                     more = True
                     break
-                entry.thumbnail = self.renderer.create_target(size)
+                # a program's window keeps its shape (its projection's numbers hold for it): centred in the cell
+                entry.thumbnail = self.renderer.create_target(fitted_size(size, entry.scene.camera.viewport))
                 self.renderer.render_to_target(entry.scene, entry.thumbnail)
                 drawn += 1
             if more:
@@ -295,9 +297,18 @@ class PresetBrowser:
             if entry.thumbnail is not None:
                 inset = imgui.get_style().frame_padding.y
                 low, high = imgui.get_item_rect_min(), imgui.get_item_rect_max()
+                room = (int(high.x - low.x - 2 * inset), int(high.y - low.y - 2 * inset))
+                width, height = fitted_size(room, list(entry.thumbnail.size))
+                corner = imgui.ImVec2(low.x + inset + (room[0] - width) // 2, low.y + inset + (room[1] - height) // 2)
                 imgui.get_window_draw_list().add_image(
-                    imgui.ImTextureRef(entry.thumbnail.texture_id), imgui.ImVec2(low.x + inset, low.y + inset),
-                    imgui.ImVec2(high.x - inset, high.y - inset), imgui.ImVec2(0, 1), imgui.ImVec2(1, 0))
+                    imgui.ImTextureRef(entry.thumbnail.texture_id), corner,
+                    imgui.ImVec2(corner.x + width, corner.y + height), imgui.ImVec2(0, 1), imgui.ImVec2(1, 0))
+            if entry.scene is not None and len(entry.scene.objects) == 1 and imgui.begin_popup_context_item(
+                    f"apply##{path.stem}"):  # a right click: the preset's material, on the object the panel edits
+                if imgui.menu_item(tr_id("Apply its material to the selected object", "apply material"), "",
+                                   False)[0]:
+                    actions.apply_material(state, path)
+                imgui.end_popup()
             if imgui.begin_item_tooltip():
                 for line in glimpse(lesson_text(entry.name), 28 * em, 3):
                     imgui.text_unformatted(line)

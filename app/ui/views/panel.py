@@ -7,6 +7,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import TypeVar
 
 import numpy as np
@@ -80,6 +81,7 @@ from app.ui.layout import (
     widget_label,
     wrapped,
 )
+from app.ui.views.browser import SHIPPED_GROUPS
 from app.ui.views.viewport import SPACE_NAMES
 
 __all__ = ["PanelView", "draw_panel", "widget_label"]
@@ -126,6 +128,10 @@ class PanelState:
     notes: dict[str, str] = field(default_factory=dict)
     # c_rli to go back to when "180 = no spot" is unticked, per light index.
     cone_cutoff: dict[int, float] = field(default_factory=dict)
+    # A library material chosen this frame (its preset's path), for the selected object: PanelView applies it.
+    apply_material: Path | None = None
+    selected_before: int = 0  # Lens.selected_object when the panel last drew: its notes were said of it
+    listed: int = 0  # the selected object when the object list last drew it (scrolled into sight if it was not)
 
 
 # ---- labels: the host's tests drive the panel by these ----
@@ -353,9 +359,13 @@ def draw_material(material: Material, face: str, ui: PanelState) -> None:
     imgui.pop_id()
 
 
-def draw_materials(scene: Scene, ui: PanelState) -> None:
-    """Front and back material as two tabs."""
+def draw_materials(scene: Scene, ui: PanelState, title: str = "") -> None:
+    """Front and back material as two tabs, of the object `title` names (the selected one, in a scene of several),
+    and the library's materials to give it."""
     heading(_("Material"), "(glMaterial)")
+    if title:
+        wrapped(_("of object {title}").format(title=title), disabled=True)
+    _material_library(ui)
     if imgui.begin_tab_bar("faces"):
         if imgui.begin_tab_item_simple(_("front") + "  GL_FRONT###front"):
             draw_material(scene.material.front, "front", ui)
@@ -367,6 +377,28 @@ def draw_materials(scene: Scene, ui: PanelState) -> None:
             draw_material(scene.material.back, "back", ui)
             imgui.end_tab_item()
         imgui.end_tab_bar()
+
+
+def material_library_label() -> str:
+    return tr_id("From the library…", "material library")
+
+
+def _material_library(ui: PanelState) -> None:
+    """A button whose menu lists the library's materials by group; the one chosen goes into `ui.apply_material`
+    (PanelView gives it to the object the section edits: actions.apply_material)."""
+    if imgui.button(material_library_label()):
+        imgui.open_popup("material library")
+    imgui.set_item_tooltip(_("Give this object one of the library's materials (teapots.c's 24): its front and back "
+                             "glMaterial state. The lights and the other objects stay as they are."))
+    if not imgui.begin_popup("material library"):
+        return
+    for group, paths in actions.material_presets().items():
+        if imgui.begin_menu(f"{_(SHIPPED_GROUPS[group]) if group in SHIPPED_GROUPS else group}###{group}"):
+            for path in paths:
+                if imgui.menu_item(f"{actions.material_name(path)}###{path.stem}", "", False)[0]:
+                    ui.apply_material = path
+            imgui.end_menu()
+    imgui.end_popup()
 
 
 def draw_light_model(model: LightModel, ui: PanelState) -> None:
@@ -608,6 +640,10 @@ def draw_objects(scene: Scene, ui: PanelState, lens: Lens) -> Scene:
     edit: the selected object's (scene.solo)."""
     count = len(scene.objects)
     index = actions.selected_object(scene, lens)
+    if index != ui.selected_before:  # the material and object sections' refusals were said of another object
+        for note_key in [key for key in ui.notes if key.split(".")[0] in ("front", "back", "object")]:
+            del ui.notes[note_key]
+        ui.selected_before = index
     flags = imgui.TreeNodeFlags_.default_open if count > 1 else 0
     title = _("Objects ({count})").format(count=count) + "###objects"
     if imgui.collapsing_header(title, flags):
@@ -616,8 +652,12 @@ def draw_objects(scene: Scene, ui: PanelState, lens: Lens) -> Scene:
         if imgui.begin_child("object list", imgui.ImVec2(0.0, list_height), imgui.ChildFlags_.borders):
             for number, item in enumerate(scene.objects):
                 imgui.push_id(number)
-                if imgui.selectable(object_title(item, number), number == index)[0]:
+                if imgui.selectable(f"{object_title(item, number)}###object{number}", number == index)[0]:
                     lens.selected_object = number
+                if number == index and index != ui.listed:  # selected elsewhere too (the 3D view)
+                    if not imgui.is_item_visible():
+                        imgui.set_scroll_here_y()  # the list shows it
+                    ui.listed = index
                 imgui.pop_id()
         imgui.end_child()
         index = _object_buttons(scene, ui, lens)
@@ -683,17 +723,25 @@ def _draw_shape(item: SceneObject, fields: Fields) -> None:
         imgui.end_combo()
     fields.help("shape.kind")
     shape = item.shape
+
+    def label(text: str, key: str) -> str:  # as fields.label: on a line of its own above the widget when stacked
+        if fields.stacked:
+            wrapped(text)
+            return f"###{key}"
+        return f"{text}###{key}"
+
     if shape.kind in OBJECTS:
-        _changed, shape.tessellation = imgui.slider_int(_("tessellation") + "###object.tessellation",
+        _changed, shape.tessellation = imgui.slider_int(label(_("tessellation"), "object.tessellation"),
                                                         shape.tessellation, *TESSELLATION_RANGE, flags=CLAMP)
     for parameter in SHAPE_CALLS.get(shape.kind, ()):
-        label = f"{parameter.name}###object.shape.{parameter.name}"
+        label_id = label(parameter.name, f"object.shape.{parameter.name}")
         value = shape.parameters[parameter.name]
         if parameter.integer:
-            changed, whole = imgui.slider_int(label, int(value), int(parameter.low), int(parameter.high), flags=CLAMP)
+            changed, whole = imgui.slider_int(label_id, int(value), int(parameter.low), int(parameter.high),
+                                              flags=CLAMP)
             new = float(whole)
         else:
-            changed, new = imgui.drag_float(label, value, 0.01, parameter.low, parameter.high, "%.3f", CLAMP)
+            changed, new = imgui.drag_float(label_id, value, 0.01, parameter.low, parameter.high, "%.3f", CLAMP)
         if changed and check_shape_parameter(parameter, new) is None:
             shape.parameters[parameter.name] = _tidy(new)
         if changed and shape_problem(shape) is not None:
@@ -749,7 +797,8 @@ def draw_panel(scene: Scene, ui: PanelState, switches: TermSwitchState, lens: Le
     material and object sections edit the object selected in the object list (Lens.selected_object)."""
     draw_term_switches(scene.terms, switches, lens)
     selected = draw_objects(scene, ui, lens)
-    draw_materials(selected, ui)
+    index = lens.selected_object
+    draw_materials(selected, ui, object_title(scene.objects[index], index) if len(scene.objects) > 1 else "")
     draw_light_model(scene.light_model, ui)
     draw_lights(scene, ui)
     draw_object(selected, ui)
@@ -772,6 +821,9 @@ class PanelView:
         elif scene.name:
             long_text(lesson_text(scene.name), "scene name")
         draw_panel(scene, self.ui, state.switches, state.lens)
+        if self.ui.apply_material is not None:
+            actions.apply_material(state, self.ui.apply_material)
+            self.ui.apply_material = None
 
     def release(self) -> None:
         """Nothing to release: the panel holds no GPU objects."""
