@@ -2423,12 +2423,20 @@ def scenario_objects(ctx: Context, app: LightingLab, out: Path, checks: Checks) 
         probe_text = " ".join(d.text for d in recorder.drawn if "Probe" in d.window)
         checks.check(f"on object {index}" in probe_text and "its modelview M" in probe_text,
                      f"the Probe names object {index} and folds its modelview under it")
+        ctx.window_focus("//###Plots")
+        settle(ctx, 3)
+        plots = app.view("Plots")
+        shown = getattr(plots, "_cache", {}).get("angle", ((None, None), None))[0][1]
+        checks.check(shown == app.state.scene.objects[index].material.front.shininess,
+                     f"the Plots' (n⊙ĥ_i)^s_rm curve has object {index}'s s_rm: {shown}")
     sphere, cone = readouts[2], readouts[1]
     if sphere is not None and cone is not None:
         power = max(cone.lights[0].n_dot_h, 0.0) ** 25.0
         checks.check(sphere.lights[0].specular_power == 1.0 and abs(cone.lights[0].specular_power - power) < 1e-9,
                      f"the Probe's (n⊙ĥ_i)^s_rm is the pinned object's: sphere (s_rm 0) "
                      f"{sphere.lights[0].specular_power}, cone (s_rm 25) {cone.lights[0].specular_power:.4g}")
+    ctx.window_focus("//###Probe")
+    settle(ctx, 3)
     ctx.item_open("//###Probe/**/###modelview")
     ctx.mouse_move_to_pos(imgui.ImVec2(20, 700))
     settle(ctx, 4)

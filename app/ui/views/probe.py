@@ -103,11 +103,16 @@ class ProbeView:
         if not imgui.tree_node(tr_id("its modelview M", "modelview")):
             return
         wrapped(calls)
-        if imgui.begin_table("modelview", 4, imgui.TableFlags_.sizing_fixed_fit | imgui.TableFlags_.borders_outer_v):
-            for row in rows:
+        values = [row.strip(" []").split() for row in rows]
+        widest = max(imgui.calc_text_size(value).x for row in values for value in row)
+        if imgui.begin_table("modelview", 4, imgui.TableFlags_.borders_outer_v):
+            for column in range(4):
+                imgui.table_setup_column(f"m{column}", imgui.TableColumnFlags_.width_fixed, widest)
+            for row in values:
                 imgui.table_next_row()
-                for value in row.strip(" []").split():
-                    imgui.table_next_column()
+                for value in row:
+                    imgui.table_next_column()  # right-aligned: the signs and decimal points line up
+                    imgui.set_cursor_pos_x(imgui.get_cursor_pos_x() + widest - imgui.calc_text_size(value).x)
                     imgui.text_unformatted(value)
             imgui.end_table()
         wrapped(normals)
