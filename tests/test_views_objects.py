@@ -199,6 +199,9 @@ def test_a_pin_is_lit_with_its_objects_material_normal_rule_and_scale(renderer: 
     assert np.linalg.norm(pinned.normal) == pytest.approx(0.5 if rule == "none" else 1.0, abs=1e-3)
     diffuse = next(term for term in pinned.terms if term.kind == "diffuse")
     assert diffuse.value[0] > 5 * diffuse.value[1]  # the sphere's red d_cm, not the torus's grey
+    n = next(segment for segment in analysis.vector_segments(scene, pinned) if segment.name == "n")
+    assert np.linalg.norm(n.end - n.start) == pytest.approx(analysis.VECTOR_LENGTH)  # drawn unit, labelled
+    assert n.label == ("n  ‖n‖ = 0.5" if rule == "none" else "n")
 
 
 def test_the_probe_lines_name_the_object_and_write_its_modelview() -> None:
