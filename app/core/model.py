@@ -11,7 +11,7 @@ import copy
 import dataclasses
 import math
 from dataclasses import dataclass, field
-from typing import Literal
+from typing import Generic, Literal, TypeVar, overload
 
 from app.core.i18n import N_, _, lesson_text
 
@@ -410,6 +410,32 @@ def _one_object() -> list[SceneObject]:
     return [SceneObject()]
 
 
+_Field = TypeVar("_Field")
+
+
+class _FirstObjects(Generic[_Field]):
+    """A field of SceneObject read and written through the Scene: objects[0]'s (scene.material is
+    scene.objects[0].material). Not a dataclass field of the scene: its class attribute has no annotation."""
+
+    def __set_name__(self, owner: type, name: str) -> None:
+        self.name = name
+
+    @overload
+    def __get__(self, scene: None, owner: type | None = None) -> _FirstObjects[_Field]: ...
+
+    @overload
+    def __get__(self, scene: Scene, owner: type | None = None) -> _Field: ...
+
+    def __get__(self, scene: Scene | None, owner: type | None = None) -> _Field | _FirstObjects[_Field]:
+        if scene is None:
+            return self
+        value: _Field = getattr(scene.objects[0], self.name)
+        return value
+
+    def __set__(self, scene: Scene, value: _Field) -> None:
+        setattr(scene.objects[0], self.name, value)
+
+
 @dataclass
 class Scene:
     """The whole scene. `lights` always holds exactly MAX_LIGHTS entries; entry i is GL_LIGHTi. `objects` holds
@@ -433,53 +459,13 @@ class Scene:
     # working folder). Not part of the scene: presets.load sets it, and two scenes compare without it.
     folder: str = field(default="", compare=False, repr=False)
 
-    @property
-    def material(self) -> Materials:
-        return self.objects[0].material
-
-    @material.setter
-    def material(self, value: Materials) -> None:
-        self.objects[0].material = value
-
-    @property
-    def color_material(self) -> ColorMaterial:
-        return self.objects[0].color_material
-
-    @color_material.setter
-    def color_material(self, value: ColorMaterial) -> None:
-        self.objects[0].color_material = value
-
-    @property
-    def vertex_color(self) -> VertexColor:
-        return self.objects[0].vertex_color
-
-    @vertex_color.setter
-    def vertex_color(self, value: VertexColor) -> None:
-        self.objects[0].vertex_color = value
-
-    @property
-    def transform(self) -> Transform:
-        return self.objects[0].transform
-
-    @transform.setter
-    def transform(self, value: Transform) -> None:
-        self.objects[0].transform = value
-
-    @property
-    def faces(self) -> Faces:
-        return self.objects[0].faces
-
-    @faces.setter
-    def faces(self, value: Faces) -> None:
-        self.objects[0].faces = value
-
-    @property
-    def shape(self) -> Shape:
-        return self.objects[0].shape
-
-    @shape.setter
-    def shape(self, value: Shape) -> None:
-        self.objects[0].shape = value
+    # objects[0]'s own state, read and written through the scene (a scene of one object, as versions 1–3 hold it)
+    material = _FirstObjects[Materials]()
+    color_material = _FirstObjects[ColorMaterial]()
+    vertex_color = _FirstObjects[VertexColor]()
+    transform = _FirstObjects[Transform]()
+    faces = _FirstObjects[Faces]()
+    shape = _FirstObjects[Shape]()
 
     def solo(self, index: int) -> Scene:
         """This scene with object `index` alone (shared, not copied: an edit of it edits this scene's object)."""

@@ -309,11 +309,7 @@ def read_scene(source: str, data: object) -> Scene:
     shape = Shape(kind=view.choice("object", "sphere", OBJECTS),
                   tessellation=view.integer("tessellation", Shape().tessellation, _in_range(TESSELLATION_RANGE)))
     return Scene(
-        name=top.string("name", ""),
-        notes=top.string("notes", ""),
-        light_model=_read_light_model(top.section("light_model", _LIGHT_MODEL_KEYS)),
-        lights=_read_lights(top),
-        terms=_read_terms(top.section("terms", TERM_NAMES)),
+        **_read_lighting(top),
         view=_read_view(view, version),
         camera=_read_camera(top.section("camera", _CAMERA_KEYS)),
         objects=[SceneObject(shape=shape, material=_read_materials(top.section("material", _MATERIALS_KEYS)),
@@ -321,12 +317,19 @@ def read_scene(source: str, data: object) -> Scene:
     )
 
 
+def _read_lighting(top: Section) -> dict[str, Any]:
+    """What every version holds alike, by Scene field: the name, the notes, the light model, the lights, the
+    term switches."""
+    return {"name": top.string("name", ""), "notes": top.string("notes", ""),
+            "light_model": _read_light_model(top.section("light_model", _LIGHT_MODEL_KEYS)),
+            "lights": _read_lights(top), "terms": _read_terms(top.section("terms", TERM_NAMES))}
+
+
 def _read_scene_4(source: str, data: dict[str, object]) -> Scene:
     """A version 4 file: the scene's lighting, view and camera, and its list of objects."""
-    for key, moved in (("material", "material"), ("color_material", "color_material"),
-                       ("vertex_color", "vertex_color"), ("transform", "transform"), ("faces", "faces")):
+    for key in ("material", *OBJECT_STATE_KEYS):
         if key in data:
-            _fail(source, key, _("version 4 keeps it in each object; move it into objects[i].{key}").format(key=moved))
+            _fail(source, key, _("version 4 keeps it in each object; move it into objects[i].{key}").format(key=key))
     top = Section(source, "", data, _TOP_KEYS_4)
     top.string("$schema", "")
     view = top.section("view", _VIEW_KEYS_4)
@@ -340,11 +343,7 @@ def _read_scene_4(source: str, data: dict[str, object]) -> Scene:
     objects = [_read_object(Section(source, f"objects[{index}]", entry, _OBJECT_KEYS))
                for index, entry in enumerate(entries)]
     return Scene(
-        name=top.string("name", ""),
-        notes=top.string("notes", ""),
-        light_model=_read_light_model(top.section("light_model", _LIGHT_MODEL_KEYS)),
-        lights=_read_lights(top),
-        terms=_read_terms(top.section("terms", TERM_NAMES)),
+        **_read_lighting(top),
         view=_read_view(view, OBJECTS_VERSION),
         camera=_read_camera_4(top.section("camera", _CAMERA_KEYS_4)),
         objects=objects,
