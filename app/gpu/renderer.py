@@ -14,7 +14,7 @@ import moderngl
 import numpy as np
 
 from app.core import geometry
-from app.core.camera import model_matrix, projection_matrix, rescale_factor, view_matrix
+from app.core.camera import model_matrix, normal_matrix, projection_matrix, rescale_factor, view_matrix
 from app.core.lighting import EyeLight, Face, eye_space_lights, tracked_face
 from app.core.markers import light_markers
 from app.core.model import MAX_OBJECTS, SHADINGS, TERM_NAMES, Faces, Scene, Shading, Shape, VertexColor
@@ -35,7 +35,7 @@ from app.gpu.programs import (
     variants_to_warm,
     with_defines,
 )
-from app.gpu.uniforms import lighting_block
+from app.gpu.uniforms import lighting_block, with_materials
 
 GL_VERSION_REQUIRED = 330
 # Each program's vertex and fragment shader in shaders/. Flat is the per-vertex pair compiled with
@@ -56,6 +56,8 @@ PROGRAM_DEFINES = {"unlit_flat": {"FLAT_SHADING": "1"}}
 MARKER_MESHES = {"point": ("sphere_marker", 16), "spot": ("cone", 24), "directional": ("arrow", 16)}
 MAX_CACHED_MESHES = 16 + MAX_OBJECTS  # every object's mesh, and some for a tessellation slider to go through
 MAX_VERTEX_COLORS = 8  # colour buffers kept per mesh: objects of one mesh in as many vertex colour patterns
+# the lighting programs found during a frame, by what of an object they depend on (Renderer._draw_object)
+_FramePrograms = dict[tuple[object, ...], tuple[str | Variant, moderngl.Program]]
 WARM_MESH = ("cube", 4)  # what warm() draws each variant with: the vertex layout of every object, 768 triangles
 
 
@@ -75,14 +77,20 @@ def uniform(program: moderngl.Program, name: str) -> moderngl.Uniform:
 
 
 def _bind_matrices(program: moderngl.Program, model_view: np.ndarray, projection: np.ndarray) -> None:
-    """A program's model_view, projection and normal_matrix (the inverse transpose of model_view's 3×3).
+    """A program's model_view, projection and normal_matrix (the inverse transpose of model_view's 3×3)."""
+    normal = column_major(normal_matrix(model_view)) if "normal_matrix" in program else b""
+    _write_matrices(program, _ObjectMatrices(column_major(model_view), column_major(projection), normal, 1.0))
+
+
+def _write_matrices(program: moderngl.Program, matrices: _ObjectMatrices) -> None:
+    """A program's model_view, projection and normal_matrix uniforms from their bytes.
 
     A variant that needs no normal (no diffuse or specular term) has no normal_matrix: the compiler drops it.
     """
-    uniform(program, "model_view").write(column_major(model_view))
-    uniform(program, "projection").write(column_major(projection))
+    uniform(program, "model_view").write(matrices.model_view)
+    uniform(program, "projection").write(matrices.projection)
     if "normal_matrix" in program:
-        uniform(program, "normal_matrix").write(column_major(np.linalg.inv(model_view[:3, :3]).T))
+        uniform(program, "normal_matrix").write(matrices.normal_matrix)
 
 
 def _marker_mesh(kind: str, segments: int) -> geometry.Mesh:
@@ -92,6 +100,16 @@ def _marker_mesh(kind: str, segments: int) -> geometry.Mesh:
 def column_major(matrix: np.ndarray) -> bytes:
     """A (4, 4) or (3, 3) matrix (numpy's row-major, acting on column vectors) as GL uniform bytes."""
     return np.ascontiguousarray(matrix.T, dtype=np.float32).tobytes()
+
+
+@dataclass(frozen=True)
+class _ObjectMatrices:
+    """One object's matrices as uniform bytes (column_major), and GL_RESCALE_NORMAL's f for its modelview."""
+
+    model_view: bytes  # View · the object's model matrix
+    projection: bytes
+    normal_matrix: bytes  # (M⁻¹)ᵀ of model_view's 3×3
+    normal_scale: float
 
 
 @dataclass
@@ -199,6 +217,8 @@ class Renderer:
         self._ubos = [ctx.buffer(reserve=block_size) for _ in range(MAX_OBJECTS)]  # one per object, by index
         self._ubo_contents = [b""] * MAX_OBJECTS
         self.blocks_uploaded = 0  # lighting blocks written since the renderer was made (app.bench reads it)
+        # each object slot's matrices, with what they were made from (_object_matrices)
+        self._matrices: list[tuple[tuple[object, ...], _ObjectMatrices] | None] = [None] * MAX_OBJECTS
         self._eye_space_key: tuple[object, ...] | None = None
         self._eye_space_cache: tuple[np.ndarray, list[EyeLight]] = (np.identity(4), [])
         self._present_vao: moderngl.VertexArray | None = None  # present()'s quad, made from gl_VertexID
@@ -447,30 +467,58 @@ class Renderer:
         self._begin_pass(framebuffer, clear or (red, green, blue, 1.0))
         view, eye_lights = self._eye_space(scene)
         aspect = width / max(height, 1)
+        programs: _FramePrograms = {}  # this frame's variants
+        scene_block = lighting_block(scene, view, eye_lights)  # the light model and lights every object shares
         for index in range(len(scene.objects)):
             self._draw_object(scene.solo(index) if len(scene.objects) > 1 else scene, index, lens, aspect, view,
-                              eye_lights)
+                              eye_lights, programs, scene_block)
         self.ctx.disable(moderngl.CULL_FACE)
         self.ctx.front_face = "ccw"
         if lens.show_lights:
             self._draw_markers(scene, aspect)
 
     def _draw_object(self, scene: Scene, slot: int, lens: Lens, aspect: float, view: np.ndarray,
-                     eye_lights: list[EyeLight]) -> None:
+                     eye_lights: list[EyeLight], programs: _FramePrograms, scene_block: bytes) -> None:
         """Draw the one object of `scene` (a scene.solo(i)): lit by its variant, with its lighting block in
-        uniform buffer `slot`; or unlit, in its vertex colours, as GL draws it with GL_LIGHTING off."""
+        uniform buffer `slot`; or unlit, in its vertex colours, as GL draws it with GL_LIGHTING off.
+
+        programs: the variants found so far this frame. An object's variant depends on the object only through
+        its ColorMaterial and normal rule (the rest is the scene's and the lens's), so objects that share them
+        share the variant, and variant_for, which reads every light, runs once for them a frame. scene_block: the
+        frame's lighting_block, of which an object's own block differs only in its materials."""
         item = scene.objects[0]
         key: str | Variant
         if item.lighting:
-            key, program = self.lighting_program(scene, lens)
-            self.bind_scene(program, scene, aspect, lens, view, eye_lights, slot=slot)
+            color_material = item.color_material
+            shared = (color_material.enabled, color_material.face, color_material.mode, item.transform.normals)
+            if shared not in programs:
+                programs[shared] = self.lighting_program(scene, lens)
+            key, program = programs[shared]
+            self.bind_scene(program, scene, aspect, lens, view, eye_lights, slot=slot, scene_block=scene_block)
         else:
             key = "unlit_flat" if (lens.shading or scene.view.shading) == "flat" else "unlit"
             program = self.programs[key]
-            _bind_matrices(program, view @ model_matrix(item.transform), projection_matrix(scene.camera, aspect))
+            _write_matrices(program, self._object_matrices(slot, scene, view, aspect))
         vao, index_count, lines = self._shape_mesh(item.shape, scene.folder, key, item.vertex_color)
         self._set_faces(item.faces)
         vao.render(moderngl.LINES if lines else moderngl.TRIANGLES, vertices=index_count)
+
+    def _object_matrices(self, slot: int, scene: Scene, view: np.ndarray, aspect: float) -> _ObjectMatrices:
+        """The matrices of the one object of `scene` (a scene.solo(i)) drawn from object slot `slot`, computed again
+        only when what they are made of changed: the view (4, 4), the object's transform, the projection and the
+        picture's aspect. Made anew they cost about 50 µs an object in numpy: 3 ms a frame at 64 objects."""
+        transform, camera = scene.transform, scene.camera
+        key = (view.tobytes(), tuple((step.call, *step.values) for step in transform.steps), *transform.scale,
+               *transform.rotation_axis, transform.rotation_deg, aspect, camera.projection, camera.fov_y_deg,
+               camera.near, camera.far, camera.left, camera.right, camera.bottom, camera.top)
+        cached = self._matrices[slot]
+        if cached is not None and cached[0] == key:
+            return cached[1]
+        model_view = view @ model_matrix(transform)
+        matrices = _ObjectMatrices(column_major(model_view), column_major(projection_matrix(camera, aspect)),
+                                   column_major(normal_matrix(model_view)), rescale_factor(model_view))
+        self._matrices[slot] = (key, matrices)
+        return matrices
 
     def _eye_space(self, scene: Scene) -> tuple[np.ndarray, list[EyeLight]]:
         """The camera's view matrix (4, 4) and eye_space_lights(scene, view), computed again only when what they
@@ -518,27 +566,31 @@ class Renderer:
             vao.render(moderngl.TRIANGLES, vertices=index_count)
 
     def bind_scene(self, program: moderngl.Program, scene: Scene, aspect: float, lens: Lens = FIGURE,
-                   view: np.ndarray | None = None, eye_lights: list[EyeLight] | None = None, slot: int = 0) -> None:
+                   view: np.ndarray | None = None, eye_lights: list[EyeLight] | None = None, slot: int = 0,
+                   scene_block: bytes | None = None) -> None:
         """Set a lighting program's matrices, term switches, factor view and LightingState block (a variant
         has the switches and the factor view as constants instead of uniforms).
 
         Each object of a scene has its block in a uniform buffer of its own (`slot`: its index), uploaded only
         when its lighting state changed since it was last drawn: editing one object uploads one block. view (4, 4)
-        and eye_lights: the scene camera's view matrix and eye_space_lights(scene, view), where the caller has
-        them.
+        and eye_lights: the scene camera's view matrix and eye_space_lights(scene, view), and scene_block the
+        lighting_block of the scene with any of its objects, where the caller has them.
         """
         if view is None:
             view = view_matrix(scene.camera)
-        block = lighting_block(scene, view, eye_lights)
+        if scene_block is None:
+            block = lighting_block(scene, view, eye_lights)
+        else:
+            block = with_materials(scene_block, scene.material)
         ubo = self._ubos[slot]
         if block != self._ubo_contents[slot]:
             ubo.write(block)
             self._ubo_contents[slot] = block
             self.blocks_uploaded += 1
-        model_view = view @ model_matrix(scene.transform)
-        _bind_matrices(program, model_view, projection_matrix(scene.camera, aspect))
+        matrices = self._object_matrices(slot, scene, view, aspect)
+        _write_matrices(program, matrices)
         if "normal_scale" in program:  # GL_RESCALE_NORMAL's f (the compiler drops it under another rule)
-            uniform(program, "normal_scale").value = rescale_factor(model_view)
+            uniform(program, "normal_scale").value = matrices.normal_scale
         if "factor_view" in program:  # the uniform-driven fallback
             for name in TERM_NAMES:
                 uniform(program, f"term_{name}").value = bool(getattr(scene.terms, name))
