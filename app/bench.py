@@ -7,6 +7,8 @@ measured in the same run, its two sides alternating.
 from __future__ import annotations
 
 import argparse
+import copy
+import functools
 import json
 import os
 import statistics
@@ -20,15 +22,15 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from app.core import analysis, curves, lighting
-from app.core.model import SHADINGS, Scene, opengl_defaults
+from app.core import analysis, curves, geometry, lighting
+from app.core.model import MAX_OBJECTS, SHADINGS, Material, Scene, SceneObject, Step, opengl_defaults, shape_call
 from app.core.state import Pin
 from app.gpu.programs import PROGRAM_BINARY_NOTE
 
 if TYPE_CHECKING:
     import moderngl
 
-    from app.gpu.renderer import Renderer
+    from app.gpu.renderer import Renderer, RenderTarget
     from tests.ffgl import FixedFunctionGL
 
 
@@ -44,6 +46,50 @@ def busy_scene(object_kind: str = "sphere", tessellation: int = 64) -> Scene:
         light.position = [np.cos(index), 1.5, np.sin(index) + 2.0, 1.0]
         light.diffuse = [0.3, 0.3, 0.3, 1.0]
         light.spot_cutoff, light.spot_exponent, light.linear_attenuation = 50.0, 4.0, 0.2
+    return scene
+
+
+TEAPOTS_LESSON = "lessons/21-24-materials-at-once.json"
+GRID_COLUMNS, GRID_ROWS = 8, 8  # many_objects' places: 64 cells of a glOrtho box 16 wide and 9 tall
+
+
+def teapots_scene() -> Scene:
+    """Lesson 21, Mark Kilgard's teapots.c: 24 glutSolidTeapot(1.0), each after its own glTranslate and
+    glMaterial(GL_FRONT, …), under glOrtho(0, 16, 0, 18, −10, 10), per vertex, one directional light. Its
+    600×600 viewport is dropped, so that the glOrtho box fills the whole picture on both sides of a comparison
+    (the 3D view would draw it 720×720 inside a 1280×720 view)."""
+    from app.core.presets import load
+    from app.core.resources import presets_dir
+
+    scene = load(presets_dir() / TEAPOTS_LESSON)
+    scene.camera.viewport = None
+    return scene
+
+
+def many_objects(count: int = MAX_OBJECTS) -> Scene:
+    """`count` objects (1 to 64) in the first cells of an 8 × 8 grid under glOrtho(0, 16, 0, 9, −10, 10) (the
+    1280×720 picture's shape, 80 pixels a unit there), lit as lesson 21 lights its teapots: glutSolidSphere,
+    glutSolidTorus, glutSolidCone, glutSolidCube and glutSolidTeapot in turn, each after its own glTranslate,
+    with lesson 21's 24 materials in turn, the shininess one higher each time round, so that no two objects
+    have the same material. The objects are the same size whatever `count` is: only their number changes."""
+    lesson = teapots_scene()
+    scene = lesson.copy()
+    camera = scene.camera
+    camera.left, camera.right, camera.bottom, camera.top = 0.0, 2.0 * GRID_COLUMNS, 0.0, 9.0
+    shapes = (("glutSolidSphere", {"radius": 0.45}), ("glutSolidTorus", {"inner_radius": 0.12, "outer_radius": 0.36}),
+              ("glutSolidCone", {"base": 0.4, "height": 0.8}), ("glutSolidCube", {"size": 0.7}),
+              ("glutSolidTeapot", {"size": 0.4}))
+    cell_height = 9.0 / GRID_ROWS
+    scene.objects = []
+    for index in range(count):
+        kind, arguments = shapes[index % len(shapes)]
+        source = lesson.objects[index % len(lesson.objects)]
+        item = SceneObject(name=f"{source.name} {kind}", shape=shape_call(kind, **arguments),
+                           material=copy.deepcopy(source.material), faces=copy.deepcopy(source.faces))
+        item.material.front.shininess = min(128.0, item.material.front.shininess + index // len(lesson.objects))
+        row, column = divmod(index, GRID_COLUMNS)
+        item.transform.steps = [Step("translate", [2.0 * column + 1.0, 9.0 - (row + 0.5) * cell_height, 0.0])]
+        scene.objects.append(item)
     return scene
 
 
@@ -116,46 +162,75 @@ class Report:
 SIZES = ((1280, 720), (1920, 1080))
 MESHES = (("sphere", 64), ("sphere", 256), ("teapot", 64))
 FRAME_REPEATS = 15
+PICTURE_TOLERANCE = 2  # of 255, per channel: float32 lighting on both sides, each rounded to 8 bits once
+
+
+# The parts of a run, in order, for --only
+SECTIONS = ("equation", "first-frame", "frames", "objects", "views", "warm", "drags", "objects-app", "idle-work",
+            "idle")
 
 
 def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(prog="python -m app.bench", description=__doc__)
     parser.add_argument("--json", type=Path, metavar="FILE", help="also write every figure to FILE")
     parser.add_argument("--no-idle", action="store_true", help="skip the 26 s measurement of the idle app")
+    parser.add_argument("--only", nargs="+", choices=SECTIONS, metavar="PART",
+                        help=f"run only these parts of the bench ({', '.join(SECTIONS)}); 'objects' is the "
+                             "scenes of several objects in the renderer and against Mesa, 'objects-app' the "
+                             "in-app frame with 64 objects")
     args = parser.parse_args(argv)
+    wanted = set(args.only or SECTIONS) - ({"idle"} if args.no_idle else set())
     report = Report()
 
-    rng = np.random.default_rng(0)
-    count = 1_000_000
-    positions, normals = rng.normal(size=(count, 3)), rng.normal(size=(count, 3))
-    scene = busy_scene()
-    seconds = median_seconds(lambda: lighting.evaluate(scene, positions, normals), 3)
-    print(f"numpy equation: {count:,} vertices × 8 lights in {seconds:.2f} s ({count / seconds / 1e6:.2f} M/s)")
-    report.figures.append(Figure(f"numpy equation, {count:,} vertices × 8 lights", seconds))
+    if "equation" in wanted:
+        rng = np.random.default_rng(0)
+        count = 1_000_000
+        positions, normals = rng.normal(size=(count, 3)), rng.normal(size=(count, 3))
+        scene = busy_scene()
+        seconds = median_seconds(lambda: lighting.evaluate(scene, positions, normals), 3)
+        print(f"numpy equation: {count:,} vertices × 8 lights in {seconds:.2f} s ({count / seconds / 1e6:.2f} M/s)")
+        report.figures.append(Figure(f"numpy equation, {count:,} vertices × 8 lights", seconds))
 
     from app.gpu.offscreen import headless_renderer
 
-    print("time to first frame (a new process: start, import, EGL context, renderer, first image read back):")
-    first_frame(report)
-    with headless_renderer() as renderer:
-        print(f"renderer: {renderer.ctx.info['GL_RENDERER']}; frames of busy_scene (8 positional spot lights, "
-              "attenuated, shiny), each drawn and finished (glFinish), median of "
-              f"{FRAME_REPEATS} rounds that alternate their order:")
-        report.note(PROGRAM_BINARY_NOTE)
-        with fixed_function_gl(report) as fixed_function:
-            frame_figures(renderer, fixed_function, report)
-        teaching_views(renderer)
-        picture_modes(renderer, report)
-    print("Renderer.warm when a lesson opens (a new process; compile, and draw once, every variant a toggle needs):")
-    warm_figures(report)
-    print("the in-app frame during scripted drags (the real app, its Test Engine dragging the mouse, "
-          "1280×720 window, busy_scene), its parts averaged by the app's own frame clock:")
-    drag_figures(report)
-    print("idle work (issue 13): the longest frame while the Presets view fills its thumbnails, and the first "
-          "toggle's frame, before (two thumbnails a frame, no warm-up) and after, with Mesa's shader cache empty "
-          "and then filled by that run:")
-    idle_work_figures(report)
-    if not args.no_idle:
+    if "first-frame" in wanted:
+        print("time to first frame (a new process: start, import, EGL context, renderer, first image read back):")
+        first_frame(report)
+    if wanted & {"frames", "objects", "views"}:
+        with headless_renderer() as renderer:
+            print(f"renderer: {renderer.ctx.info['GL_RENDERER']}")
+            report.note(PROGRAM_BINARY_NOTE)
+            with fixed_function_gl(report) as fixed_function:
+                if "frames" in wanted:
+                    print("frames of busy_scene (8 positional spot lights, attenuated, shiny), each drawn and finished "
+                          f"(glFinish), median of {FRAME_REPEATS} rounds that alternate their order:")
+                    frame_figures(renderer, fixed_function, report)
+                if "objects" in wanted:
+                    print("scenes of several objects, each with its own material and modelview, drawn and finished, "
+                          f"median of {FRAME_REPEATS} rounds that alternate their order:")
+                    object_figures(renderer, fixed_function, report)
+            if "views" in wanted:
+                teaching_views(renderer)
+                picture_modes(renderer, report)
+    if "warm" in wanted:
+        print("Renderer.warm when a lesson opens (a new process; compile, and draw once, every variant a toggle "
+              "needs):")
+        warm_figures(report)
+    if "drags" in wanted:
+        print("the in-app frame during scripted drags (the real app, its Test Engine dragging the mouse, "
+              "1280×720 window, busy_scene), its parts averaged by the app's own frame clock:")
+        drag_figures(report)
+    if "objects-app" in wanted:
+        print(f"the in-app frame with {MAX_OBJECTS} objects (many_objects) while the s_rm slider of one is dragged "
+              "(the real app, 1280×720 window), its parts averaged by the app's own frame clock, against the same "
+              "with 1 object:")
+        objects_drag_figures(report)
+    if "idle-work" in wanted:
+        print("idle work (issue 13): the longest frame while the Presets view fills its thumbnails, and the first "
+              "toggle's frame, before (two thumbnails a frame, no warm-up) and after, with Mesa's shader cache "
+              "empty and then filled by that run:")
+        idle_work_figures(report)
+    if "idle" in wanted:
         idle_cpu()
     if args.json:
         report.write_json(args.json)
@@ -200,6 +275,100 @@ def frame_figures(renderer: Renderer, fixed_function: FixedFunctionDraw | None, 
                             report.note(f"{name}: the fixed-function image differs by {differ}/255")
         finally:
             renderer.release_target(target)
+
+
+OBJECTS_SIZE = (1280, 720)
+EDIT_COUNTS = (1, 24, MAX_OBJECTS)  # the scenes whose one-object edit is timed: the others' number grows
+
+
+def object_figures(renderer: Renderer, fixed_function: FixedFunctionDraw | None, report: Report) -> None:
+    """Scenes of several objects at 1280×720, each object with its own lighting block: lesson 21's 24 teapots
+    and many_objects' 64, specialised against uniform-driven, and per vertex against the driver's fixed-function
+    pipeline drawing the same objects with the same state (FixedFunctionDraw: each object's glMaterial and
+    modelview every frame, as teapots.c does), whose picture must be ours. Then what editing one object costs:
+    its s_rm changed every frame, as a slider drag changes it, or another object selected, against a frame with
+    no edit, in scenes of 1, 24 and 64 objects, and the lighting blocks each frame uploads."""
+    from app.core.state import Lens
+
+    width, height = OBJECTS_SIZE
+    target = renderer.create_target(OBJECTS_SIZE)
+    try:
+        for label, scene in (("24 teapots (lesson 21)", teapots_scene()), (f"{MAX_OBJECTS} objects", many_objects())):
+            for shading in ("per_vertex", "per_fragment"):
+                lens = Lens(show_lights=False, shading=shading)
+
+                def frame(specialised: bool, scene: Scene = scene, lens: Lens = lens) -> None:
+                    renderer.specialised = specialised
+                    renderer.render(scene, target.framebuffer, lens)
+                    renderer.ctx.finish()
+
+                runs: dict[str, Callable[[], float | None]] = {"specialised": lambda: frame(True),
+                                                               "uniform": lambda: frame(False)}
+                if fixed_function is not None and shading == "per_vertex":
+                    fixed_function.prepare(scene, OBJECTS_SIZE)
+                    runs["fixed-function"] = fixed_function.draw
+                medians = paired_medians(runs, FRAME_REPEATS)
+                renderer.specialised = True
+                name = f"{label} {shading} {width}×{height}"
+                report.add(Figure(f"{name}, specialised", medians["specialised"], "uniform-driven", medians["uniform"]))
+                if fixed_function is not None and "fixed-function" in medians:
+                    report.add(Figure(f"{name}, specialised", medians["specialised"], "Mesa fixed-function",
+                                      medians["fixed-function"]))
+                    frame(True)
+                    share, largest, count = picture_agreement(target.read_rgb(), fixed_function.read_rgb(OBJECTS_SIZE),
+                                                              scene.view.background)
+                    report.note(f"{name}: the fixed-function picture: {share:.2%} of the objects' {count:,} pixels "
+                                f"within {PICTURE_TOLERANCE}/255 of ours, largest difference {largest}/255")
+        edit_figures(renderer, target, report)
+    finally:
+        renderer.release_target(target)
+
+
+def edit_figures(renderer: Renderer, target: RenderTarget, report: Report) -> None:
+    """A frame in which one object's material changed (its s_rm, a new value each frame, as a slider drag
+    changes it), and one in which another object was selected, against a frame with no edit, per vertex at
+    1280×720, in scenes of EDIT_COUNTS objects; with the lighting blocks each kind of frame uploaded
+    (Renderer.blocks_uploaded before and after it)."""
+    from app.core.state import Lens
+
+    width, height = target.size
+    for count in EDIT_COUNTS:
+        scene = many_objects(count)
+        lens = Lens(show_lights=False, shading="per_vertex")
+        edited = scene.objects[count // 2].material.front
+        uploads: dict[str, set[int]] = {"no edit": set(), "edit": set(), "select": set()}
+
+        def frame(kind: str, scene: Scene = scene, lens: Lens = lens, edited: Material = edited,
+                  uploads: dict[str, set[int]] = uploads) -> None:
+            if kind == "edit":
+                edited.shininess = 10.0 + (edited.shininess - 9.0) % 100.0
+            elif kind == "select":
+                lens.selected_object = (lens.selected_object + 1) % len(scene.objects)
+            before = renderer.blocks_uploaded
+            renderer.render(scene, target.framebuffer, lens)
+            renderer.ctx.finish()
+            uploads[kind].add(renderer.blocks_uploaded - before)
+
+        renderer.render(scene, target.framebuffer, lens)  # this scene's blocks in their buffers: the others' gone
+        medians = paired_medians({kind: functools.partial(frame, kind) for kind in uploads}, FRAME_REPEATS)
+        name = f"{count} object{'s' if count > 1 else ''} per_vertex {width}×{height}"
+        report.add(Figure(f"{name}, no edit", medians["no edit"]))
+        report.add(Figure(f"{name}, one object's s_rm changed", medians["edit"], "no edit", medians["no edit"]))
+        report.add(Figure(f"{name}, another object selected", medians["select"], "no edit", medians["no edit"]))
+        report.note(f"{name}: lighting blocks uploaded a frame: "
+                    + ", ".join(f"{kind} {'/'.join(map(str, sorted(seen)))}" for kind, seen in uploads.items()))
+
+
+def picture_agreement(ours: np.ndarray, theirs: np.ndarray, background: list[float]) -> tuple[float, int, int]:
+    """(the share of the objects' pixels within PICTURE_TOLERANCE, the largest difference, the objects' pixels)
+    of two (H, W, 3) uint8 pictures; the objects are every pixel that differs from the background in either,
+    as tests/test_fixed_function.py compares the app's picture with GL's."""
+    clear = np.round(np.array(background[:3]) * 255.0)
+    on_objects = (np.abs(ours - clear).max(axis=2) > 0) | (np.abs(theirs - clear).max(axis=2) > 0)
+    difference = np.abs(ours.astype(int) - theirs.astype(int)).max(axis=2)[on_objects]
+    if difference.size == 0:
+        return 1.0, 0, 0
+    return float((difference <= PICTURE_TOLERANCE).mean()), int(difference.max()), int(on_objects.sum())
 
 
 WARM_SCRIPT = """
@@ -270,12 +439,18 @@ def first_frame(report: Report, repeats: int = 5) -> None:
 
 
 class FixedFunctionDraw:
-    """The driver's own fixed-function lighting drawing busy_scene's mesh into a framebuffer of its own, on the
+    """The driver's own fixed-function lighting drawing a scene's objects into a framebuffer of its own, on the
     compatibility-profile EGL context of tests/ffgl.py (PyOpenGL): the per-vertex shader's reference.
 
     Its context lives on a thread of its own (each thread has its own current context, so neither side ever
-    switches contexts), and that thread times each draw itself. The lighting state is loaded once per scene
-    (glLight, glMaterial) and not timed: the driver's best case.
+    switches contexts), and that thread times each draw itself. Each mesh is in buffer objects, as the
+    renderer's are; they, the lights and the light model (glLight, glLightModel) are loaded once per scene and
+    not timed. A scene of one object has its glMaterial and modelview loaded once too, as light.c does: the
+    driver's best case. With several, each frame does for each object what teapots.c does: its glMaterial (the
+    front, and the back where two-sided lighting reads it), its modelview (glLoadMatrixd of View · its model
+    matrix), then glDrawElements; and its mesh's arrays, normal rule, faces, GL_LIGHTING and vertex colours
+    where they differ from the object's before. The calls go through PyOpenGL's raw bindings with their
+    arguments made beforehand (no glGetError after each), so that Python adds as little as it can.
     """
 
     def __init__(self, reference: FixedFunctionGL, worker: ThreadPoolExecutor) -> None:
@@ -283,11 +458,10 @@ class FixedFunctionDraw:
         self.GL = reference._GL
         self._worker = worker
         self._objects: list[tuple[str, int]] = []
-        self._count = 0
-        self._index_type = 0
+        self._frame_calls: list[tuple[Callable[..., object], tuple[object, ...]]] = []
 
     def prepare(self, scene: Scene, size: tuple[int, int]) -> None:
-        """Load `scene`'s mesh and lighting state and a framebuffer of `size` (width, height)."""
+        """Load `scene`'s meshes and lighting state and a framebuffer of `size` (width, height)."""
         self._worker.submit(self._prepare, scene, size).result()
 
     def draw(self) -> float:
@@ -299,13 +473,12 @@ class FixedFunctionDraw:
         return self._worker.submit(self._read_rgb, size).result()
 
     def _prepare(self, scene: Scene, size: tuple[int, int]) -> None:
-        import ctypes
-
-        from app.core import geometry
-        from app.core.camera import projection_matrix, view_matrix
+        from app.core.camera import projection_matrix
+        from app.core.export_c import scene_as_gl_state
 
         GL = self.GL
         self._release()
+        scene = scene_as_gl_state(scene)  # switched-off terms as GL state, as ffgl.image draws them
         width, height = size
         framebuffer = GL.glGenFramebuffers(1)
         GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, framebuffer)
@@ -315,37 +488,131 @@ class FixedFunctionDraw:
             GL.glBindRenderbuffer(GL.GL_RENDERBUFFER, renderbuffer)
             GL.glRenderbufferStorage(GL.GL_RENDERBUFFER, storage, width, height)
             GL.glFramebufferRenderbuffer(GL.GL_FRAMEBUFFER, attachment, GL.GL_RENDERBUFFER, renderbuffer)
-        mesh = geometry.build_mesh(scene.shape.kind, scene.shape.tessellation)
-        vertices = np.ascontiguousarray(np.hstack([mesh.positions, mesh.normals]), dtype=np.float32)
-        index_type = np.uint16 if len(mesh.positions) <= 1 << 16 else np.uint32  # as the renderer's meshes
-        indices = np.ascontiguousarray(mesh.indices, dtype=index_type)
-        vertex_buffer, index_buffer = GL.glGenBuffers(2)
-        GL.glBindBuffer(GL.GL_ARRAY_BUFFER, vertex_buffer)
-        GL.glBufferData(GL.GL_ARRAY_BUFFER, vertices.nbytes, vertices, GL.GL_STATIC_DRAW)
-        GL.glBindBuffer(GL.GL_ELEMENT_ARRAY_BUFFER, index_buffer)
-        GL.glBufferData(GL.GL_ELEMENT_ARRAY_BUFFER, indices.nbytes, indices, GL.GL_STATIC_DRAW)
-        self._objects = [("framebuffer", framebuffer), ("renderbuffer", colour), ("renderbuffer", depth),
-                         ("buffer", vertex_buffer), ("buffer", index_buffer)]
-        self._count = indices.size
-        self._index_type = GL.GL_UNSIGNED_SHORT if index_type is np.uint16 else GL.GL_UNSIGNED_INT
-        self.reference._load_lighting_state(scene)
+        self._objects = [("framebuffer", framebuffer), ("renderbuffer", colour), ("renderbuffer", depth)]
+        self.reference._load_lighting_state(scene)  # the lights are placed under the view, once
         GL.glViewport(0, 0, width, height)
         GL.glMatrixMode(GL.GL_PROJECTION)
         GL.glLoadMatrixd(np.ascontiguousarray(projection_matrix(scene.camera, width / height).T))
         GL.glMatrixMode(GL.GL_MODELVIEW)
-        GL.glLoadMatrixd(np.ascontiguousarray(view_matrix(scene.camera).T))
-        GL.glVertexPointer(3, GL.GL_FLOAT, 24, ctypes.c_void_p(0))
-        GL.glNormalPointer(GL.GL_FLOAT, 24, ctypes.c_void_p(12))
         GL.glEnable(GL.GL_DEPTH_TEST)
         GL.glClearColor(*scene.view.background, 1.0)
+        per_object = self._object_calls(scene)
+        if len(per_object) == 1:  # one object: its state is loaded once, as light.c loads it in init()
+            *state, draw = per_object[0]
+            for call, arguments in state:
+                call(*arguments)
+            self._frame_calls = [draw]
+        else:
+            self._frame_calls = [call for calls in per_object for call in calls]
+        error = GL.glGetError()
+        if error != GL.GL_NO_ERROR:
+            raise RuntimeError(f"loading the fixed-function scene raised GL error 0x{error:04x}")
 
-    def _draw(self) -> float:
+    def _object_calls(self, scene: Scene) -> list[list[tuple[Callable[..., object], tuple[object, ...]]]]:
+        """The GL calls that draw each object, its draw call last: its state where it differs from the object's
+        before (the first object sets all of it, since it follows the last one of the frame before)."""
         import ctypes
 
+        from OpenGL.raw.GL.VERSION import GL_1_0, GL_1_1, GL_1_5  # type: ignore[attr-defined]
+
+        from app.core.camera import model_matrix, view_matrix
+
+        GL = self.GL
+        view = view_matrix(scene.camera)
+        meshes: dict[tuple[object, ...], tuple[int, int, int, int, int]] = {}
+        colours: dict[tuple[object, ...], int] = {}
+        tracked = any(item.lighting and item.color_material.enabled for item in scene.objects)
+        faces = ((GL.GL_FRONT, "front"), (GL.GL_BACK, "back")) if scene.light_model.two_side else ((GL.GL_FRONT,
+                                                                                                     "front"),)
+        last: dict[str, object] = {}  # the value each piece of state was last set to
+        per_object = []
+        for item in scene.objects:
+            calls: list[tuple[Callable[..., object], tuple[object, ...]]] = []
+
+            def state(name: str, value: object, *set_calls: tuple[Callable[..., object], tuple[object, ...]],
+                      calls: list[tuple[Callable[..., object], tuple[object, ...]]] = calls) -> None:
+                if name not in last or last[name] != value:
+                    calls.extend(set_calls)
+                    last[name] = value
+
+            key = geometry.shape_key(item.shape, scene.folder)
+            mesh = geometry.keyed_mesh(key)
+            if key not in meshes:
+                meshes[key] = self._mesh_buffers(mesh)
+            vertex_buffer, index_buffer, count, index_type, mode = meshes[key]
+            state("mesh", key, (GL_1_5.glBindBuffer, (GL.GL_ARRAY_BUFFER, vertex_buffer)),
+                  (GL_1_1.glVertexPointer, (3, GL.GL_FLOAT, 24, ctypes.c_void_p(0))),
+                  (GL_1_1.glNormalPointer, (GL.GL_FLOAT, 24, ctypes.c_void_p(12))),
+                  (GL_1_5.glBindBuffer, (GL.GL_ELEMENT_ARRAY_BUFFER, index_buffer)))
+            if not item.lighting or item.color_material.enabled:  # glColor reaches the picture
+                vertex_color = item.vertex_color
+                colours_key = (*key, vertex_color.pattern, *vertex_color.color, *vertex_color.second_color)
+                if colours_key not in colours:
+                    colours[colours_key] = self._buffer(GL.GL_ARRAY_BUFFER, geometry.vertex_colors(
+                        mesh.positions, vertex_color).astype(np.float32))
+                state("colours", colours_key, (GL_1_5.glBindBuffer, (GL.GL_ARRAY_BUFFER, colours[colours_key])),
+                      (GL_1_1.glColorPointer, (4, GL.GL_FLOAT, 0, ctypes.c_void_p(0))),
+                      (GL_1_1.glEnableClientState, (GL.GL_COLOR_ARRAY,)))
+            else:
+                state("colours", None, (GL_1_1.glDisableClientState, (GL.GL_COLOR_ARRAY,)))
+            state("lighting", item.lighting, ((GL_1_0.glEnable if item.lighting else GL_1_0.glDisable),
+                                              (GL.GL_LIGHTING,)))
+            rule = item.transform.normals
+            state("normals", rule, ((GL_1_0.glEnable if rule == "normalize" else GL_1_0.glDisable), (GL.GL_NORMALIZE,)),
+                  ((GL_1_0.glEnable if rule == "rescale_normal" else GL_1_0.glDisable), (GL.GL_RESCALE_NORMAL,)))
+            state("front_face", item.faces.front_face,
+                  (GL_1_0.glFrontFace, (GL.GL_CW if item.faces.front_face == "cw" else GL.GL_CCW,)))
+            cull = item.faces.cull_face
+            state("cull_face", cull, *(((GL_1_0.glDisable, (GL.GL_CULL_FACE,)),) if cull == "none" else (
+                (GL_1_0.glCullFace, (GL.GL_BACK if cull == "back" else GL.GL_FRONT,)),
+                (GL_1_0.glEnable, (GL.GL_CULL_FACE,)))))
+            if item.lighting:
+                if tracked:  # glMaterial sets a tracked colour only while ColorMaterial is off (GL 2.1 §2.14.3)
+                    calls.append((GL_1_0.glDisable, (GL.GL_COLOR_MATERIAL,)))
+                for gl_face, side in faces:
+                    material = getattr(item.material, side)
+                    for name in ("emission", "ambient", "diffuse", "specular"):
+                        calls.append((GL_1_0.glMaterialfv, (gl_face, getattr(GL, f"GL_{name.upper()}"),
+                                                            (ctypes.c_float * 4)(*getattr(material, name)))))
+                    calls.append((GL_1_0.glMaterialf, (gl_face, GL.GL_SHININESS, float(material.shininess))))
+                if tracked and item.color_material.enabled:
+                    color_material = item.color_material
+                    calls += [(GL_1_0.glColorMaterial, (getattr(GL, f"GL_{color_material.face.upper()}"),
+                                                        getattr(GL, f"GL_{color_material.mode.upper()}"))),
+                              (GL_1_0.glEnable, (GL.GL_COLOR_MATERIAL,))]
+            model_view = np.ascontiguousarray((view @ model_matrix(item.transform)).T).reshape(-1)
+            calls.append((GL_1_0.glLoadMatrixd, ((ctypes.c_double * 16)(*model_view),)))
+            calls.append((GL_1_1.glDrawElements, (mode, count, index_type, ctypes.c_void_p(0))))
+            per_object.append(calls)
+        return per_object
+
+    def _mesh_buffers(self, mesh: geometry.Mesh | geometry.Lines) -> tuple[int, int, int, int, int]:
+        """A mesh's interleaved positions and normals and its indices in two buffer objects, as the renderer
+        keeps them: (vertex buffer, index buffer, index count, GL index type, GL_TRIANGLES or GL_LINES)."""
+        GL = self.GL
+        normals = mesh.normals if mesh.normals is not None else np.zeros_like(mesh.positions)
+        vertices = np.hstack([mesh.positions, normals]).astype(np.float32)
+        index_type = np.uint16 if len(mesh.positions) <= 1 << 16 else np.uint32  # as the renderer's meshes
+        indices = np.asarray(mesh.indices, dtype=index_type)
+        return (self._buffer(GL.GL_ARRAY_BUFFER, vertices), self._buffer(GL.GL_ELEMENT_ARRAY_BUFFER, indices),
+                indices.size, GL.GL_UNSIGNED_SHORT if index_type is np.uint16 else GL.GL_UNSIGNED_INT,
+                GL.GL_LINES if isinstance(mesh, geometry.Lines) else GL.GL_TRIANGLES)
+
+    def _buffer(self, target: int, data: np.ndarray) -> int:
+        GL = self.GL
+        data = np.ascontiguousarray(data)
+        name = GL.glGenBuffers(1)
+        GL.glBindBuffer(target, name)
+        GL.glBufferData(target, data.nbytes, data, GL.GL_STATIC_DRAW)
+        self._objects.append(("buffer", name))
+        return int(name)
+
+    def _draw(self) -> float:
         GL = self.GL
         start = time.perf_counter()
         GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)
-        GL.glDrawElements(GL.GL_TRIANGLES, self._count, self._index_type, ctypes.c_void_p(0))
+        for call, arguments in self._frame_calls:
+            call(*arguments)
         GL.glFinish()
         return time.perf_counter() - start
 
@@ -430,15 +697,58 @@ def drag_figures(report: Report) -> None:
                     "pass alone")
 
 
-def _bench_app(scenario: str, home: Path, cache: Path, before: bool) -> dict[str, dict[str, object]] | None:
-    """One app/bench_app.py scenario in its own process, with `cache` as Mesa's shader cache folder."""
+def objects_drag_figures(report: Report) -> None:
+    """app/bench_app.py's `objects` scenario, in a process of its own for each count: the s_rm slider of the middle
+    one of many_objects' 64 objects dragged at the Test Engine's pace and with a move every frame, the whole frame
+    against the scene pass alone at the view's size, its parts, its frames a second and the lighting blocks
+    uploaded; then the same with one object of that grid, as what the other 63 add to the frame."""
+    import os
+    import tempfile
+
+    user_cache = Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache")
+    runs: dict[int, dict[str, Any]] = {}
+    with tempfile.TemporaryDirectory() as scratch:
+        for count in (MAX_OBJECTS, 1):
+            home = Path(scratch) / f"objects-{count}"
+            home.mkdir()
+            run = _bench_app("objects", home, user_cache, False, [str(count)])
+            if run is None:
+                report.note("in-app frame with many objects: skipped (no display and no xvfb-run, or the app did "
+                            "not finish)")
+                return
+            runs[count] = run
+    for name in ("slider", "slider_every_frame"):
+        drag, alone = runs[MAX_OBJECTS][name], runs[1][name]
+        parts = drag["averages"]
+        pace = "a move every frame" if name.endswith("every_frame") else "a move every other frame"
+        width, height = drag["viewport"]
+        report.add(Figure(f"in-app frame, {MAX_OBJECTS} objects, s_rm slider drag, {pace}", parts["frame"],
+                          f"the scene pass alone at {width}×{height}", float(drag["scene_alone"])))
+        report.add(Figure("  against the frame with 1 object", parts["frame"], "1 object",
+                          float(alone["averages"]["frame"])))
+        for part in ("scene", "ui_build", "ui_draw", "swap"):
+            report.add(Figure(f"  of which {part.replace('_', ' ')}", parts[part], "1 object",
+                              float(alone["averages"][part])))
+        for count, run in runs.items():
+            figures = run[name]
+            report.note(f"objects {name}, {count} object{'s' if count > 1 else ''}: "
+                        f"{1 / figures['averages']['frame']:.0f} frames a second; {figures['frames']} frames, "
+                        f"{figures['scene_frames']} of them with a scene pass; {figures['blocks_uploaded']} lighting "
+                        f"blocks uploaded in the 3D view's {figures['scene_passes']} scene passes")
+
+
+def _bench_app(scenario: str, home: Path, cache: Path, before: bool, extra: list[str] | None = None
+               ) -> dict[str, dict[str, object]] | None:
+    """One app/bench_app.py scenario in its own process, with `cache` as Mesa's shader cache folder; extra: the
+    scenario's own arguments."""
     import os
     import shutil
     import subprocess
     import sys
 
     out = home / f"{scenario}-{'before' if before else 'after'}.json"
-    command = [sys.executable, "-m", "app.bench_app", str(out), scenario, *(["--before"] if before else [])]
+    command = [sys.executable, "-m", "app.bench_app", str(out), scenario, *(extra or []),
+               *(["--before"] if before else [])]
     if not os.environ.get("DISPLAY"):
         if not shutil.which("xvfb-run"):
             return None

@@ -1,12 +1,14 @@
 """The in-app frame during scripted drags, while the preset browser fills, and at the first toggle, for
 `python -m app.bench` (which runs this in its own process, under Xvfb where there is no display):
-`python -m app.bench_app OUT.json [drags|thumbnails|toggle] [--before]`.
+`python -m app.bench_app OUT.json [drags|objects [COUNT]|thumbnails|toggle] [--before]`.
 
 `drags`: the real app, driven by the ImGui Test Engine with the mouse as a user drags: the s_rm slider, then
 an orbit of the 3D view, FRAMES mouse moves each in a 1280×720 window on bench.busy_scene. Each frame is split
 into its parts by the app's own FrameClock (app/ui/frame_clock.py); the scene pass alone is timed at the
 viewport's size between stretches of each drag, in the same process. `--before` draws the frames as the app
-did before issue 13's frame work (draw_as_before).
+did before issue 13's frame work (draw_as_before). `objects`: the s_rm slider drags alone, on bench.many_objects'
+COUNT objects (64 by default) with the middle one selected (the slider edits its material), with the lighting
+blocks the renderer uploaded in the 3D view's scene passes.
 
 `thumbnails`: the Presets view shown at start, every frame until each shipped preset has its thumbnail: the
 longest frame. `toggle`: busy_scene open, idle until its warm-up is done, then key 4 (the diffuse term): the
@@ -27,13 +29,15 @@ import time
 from collections import deque
 from collections.abc import Callable
 from pathlib import Path
+from typing import Any
 
 # isort: off
 from imgui_bundle import hello_imgui, imgui
 from imgui_bundle.immapp import testing
 # isort: on
 
-from app.bench import busy_scene
+from app.bench import busy_scene, many_objects
+from app.core.model import MAX_OBJECTS
 from app.core.resources import presets_dir
 from app.ui.frame_clock import PARTS
 from app.ui.host import ADD_ONS, LightingLab
@@ -47,15 +51,18 @@ SCENE_ALONE = 12
 # (what, a move every frame, presenting: the panel hidden, Tab)
 DRAGS = (("slider", False, False), ("orbit", False, False), ("slider", True, False), ("orbit", True, False),
          ("orbit", True, True))
+OBJECT_DRAGS = (("slider", False, False), ("slider", True, False))  # the objects scenario's
 WINDOW = (1280, 720)
 WAIT_SECONDS = 120.0  # for the thumbnails or the warm-up to finish
 
 
-def drags(ctx: imgui.test_engine.TestContext, app: LightingLab, results: dict[str, object]) -> None:
-    """Each of DRAGS: the mouse pressed, then STRETCHES stretches of moves (back and forth; a move every frame,
-    or at the Test Engine's pace, every other frame), the scene pass alone timed SCENE_ALONE times between two
-    stretches with the button still down, then the release. The frames of the stretches are averaged; the scene
-    pass alone is the median of its runs."""
+def drags(ctx: imgui.test_engine.TestContext, app: LightingLab, results: dict[str, object],
+          which: tuple[tuple[str, bool, bool], ...] = DRAGS) -> None:
+    """Each of `which` (DRAGS): the mouse pressed, then STRETCHES stretches of moves (back and forth; a move every
+    frame, or at the Test Engine's pace, every other frame), the scene pass alone timed SCENE_ALONE times between
+    two stretches with the button still down, then the release. The frames of the stretches are averaged; the
+    scene pass alone is the median of its runs. Over the stretches, the 3D view's scene passes and the lighting
+    blocks uploaded are counted too."""
     app.state.show_frame_time = True  # the scene pass finishes GL: its time is its own
     app.clock.frames = deque(maxlen=100_000)  # every frame of a drag, not the readout's last WINDOW
     ctx.yield_(10)
@@ -64,6 +71,15 @@ def drags(ctx: imgui.test_engine.TestContext, app: LightingLab, results: dict[st
     viewport = app.view("Viewport")
     assert isinstance(viewport, Viewport)
     slider = ctx.item_info("//###Lighting/**/" + widget_label("material.shininess", "front")).rect_full
+    passes = [0]  # the 3D view's scene passes
+    draw_scene = viewport.draw_scene
+
+    def counted_draw_scene(*arguments: Any) -> bool:
+        drew = draw_scene(*arguments)
+        passes[0] += drew
+        return drew
+
+    setattr(viewport, "draw_scene", counted_draw_scene)  # noqa: B010 (the instance's own, for this run)
     def scene_alone(alone: list[float]) -> None:  # the same pass, on the GUI thread, with nothing else in its time
         scene, target = app.state.scene, viewport.target
         assert target is not None
@@ -76,7 +92,7 @@ def drags(ctx: imgui.test_engine.TestContext, app: LightingLab, results: dict[st
             times.append(time.perf_counter() - start)
         alone.extend(times[2:])
 
-    for name, every_frame, presenting in DRAGS:
+    for name, every_frame, presenting in which:
         app.state.show_panel = not presenting
         ctx.yield_(6)
         centre = imgui.ImVec2(viewport.image_origin[0] + viewport.size[0] * 0.5,
@@ -88,8 +104,10 @@ def drags(ctx: imgui.test_engine.TestContext, app: LightingLab, results: dict[st
         ctx.mouse_move_to_pos(start)
         ctx.mouse_down(0)
         x = start.x
+        uploaded = scene_passes = 0
         for stretch in range(STRETCHES):
             app.clock.frames.clear()
+            blocks, passes_before = app.renderer.blocks_uploaded, passes[0]
             for _move in range(FRAMES // STRETCHES):
                 x += step if stretch % 2 == 0 else -step
                 if every_frame:  # as a mouse sends moves while the app draws back to back: one each frame
@@ -98,6 +116,8 @@ def drags(ctx: imgui.test_engine.TestContext, app: LightingLab, results: dict[st
                 else:  # the Test Engine's own pace: a move every other frame
                     ctx.mouse_move_to_pos(imgui.ImVec2(x, start.y))
             frames.extend(app.clock.frames)
+            uploaded += app.renderer.blocks_uploaded - blocks
+            scene_passes += passes[0] - passes_before
             app.call_soon(functools.partial(scene_alone, alone))
             ctx.yield_(2)
         ctx.mouse_up(0)
@@ -106,7 +126,8 @@ def drags(ctx: imgui.test_engine.TestContext, app: LightingLab, results: dict[st
         results[key] = {
             "averages": {part: statistics.fmean(frame[part] for frame in frames) for part in (*PARTS, "frame")},
             "frames": len(frames), "scene_frames": sum(1 for frame in frames if frame["scene"] > 0),
-            "scene_alone": statistics.median(alone), "viewport": list(viewport.size)}
+            "scene_alone": statistics.median(alone), "viewport": list(viewport.size), "blocks_uploaded": uploaded,
+            "scene_passes": scene_passes, "objects": len(app.state.scene.objects)}
     app.state.show_panel = True
 
 
@@ -174,14 +195,17 @@ def toggle(ctx: imgui.test_engine.TestContext, app: LightingLab, results: dict[s
                          "warm_frames": len(waited), "warm_longest": max(waited, default=0.0)}
 
 
-SCENARIOS = {"drags": drags, "thumbnails": thumbnails, "toggle": toggle}
+SCENARIOS = {"drags": drags, "objects": functools.partial(drags, which=OBJECT_DRAGS), "thumbnails": thumbnails,
+             "toggle": toggle}
 
 
-def main(out: Path, scenario: str = "drags", before: bool = False) -> int:
+def main(out: Path, scenario: str = "drags", before: bool = False, count: int = MAX_OBJECTS) -> int:
+    """Run `scenario` in the real app and write its figures to `out`; count: the objects scenario's objects."""
     results: dict[str, object] = {}
     with tempfile.TemporaryDirectory(prefix="lighting-lab-bench-") as home:
         app = LightingLab(None, Path(home))
-        app.state.document.replace_scene(busy_scene())
+        app.state.document.replace_scene(many_objects(count) if scenario == "objects" else busy_scene())
+        app.state.lens.selected_object = len(app.state.scene.objects) // 2
         params = app.runner_params(WINDOW)
         if before and scenario == "drags":
             draw_as_before(app, params)
@@ -217,4 +241,5 @@ def main(out: Path, scenario: str = "drags", before: bool = False) -> int:
 
 if __name__ == "__main__":
     arguments = [argument for argument in sys.argv[1:] if argument != "--before"]
-    raise SystemExit(main(Path(arguments[0]), *arguments[1:2], before="--before" in sys.argv))
+    raise SystemExit(main(Path(arguments[0]), *arguments[1:2], before="--before" in sys.argv,
+                          count=int(arguments[2]) if len(arguments) > 2 else MAX_OBJECTS))
