@@ -203,5 +203,5 @@ def test_the_cutoffs_tooltip_names_both_legal_ranges() -> None:
     cutoff = next(binding for binding in bindings if binding.rule == "spot_cutoff")
     tooltip = number_tooltip(cutoff)
     assert "Range: 0 to 90, or 180: no spot light" in tooltip
-    exponent = next(binding for binding in bindings if binding.rule == "spot_exponent")
+    exponent = next(binding for binding in bindings if binding.gl_name == "GL_SPOT_EXPONENT")
     assert number_tooltip(exponent).endswith("Range: 0 to 128")

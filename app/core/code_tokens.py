@@ -11,16 +11,14 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass, field
-from typing import Literal
+from typing import Literal, cast
 
-from app.core import export_c
+from app.core import export_c, gl_parameters
+from app.core.gl_parameters import GlParameter
 from app.core.model import (
     ATTENUATION_KEYS,
     MAX_MAGNITUDE,
     SCALE_RANGE,
-    SHININESS_RANGE,
-    SPOT_CUTOFF_MAX_CONE,
-    SPOT_EXPONENT_RANGE,
     Scene,
     check_attenuation,
     check_direction,
@@ -33,8 +31,8 @@ from app.core.model import (
 )
 
 Kind = Literal["keyword", "gl_name", "number", "comment", "punctuation", "identifier", "string", "space"]
-Rule = Literal["colour", "shininess", "spot_exponent", "spot_cutoff", "attenuation", "position", "direction",
-               "scale", "angle", "axis"]
+# A GL parameter's rule (gl_parameters.Rule, for the numbers the snippet binds), or an object transform's number's
+Rule = Literal["colour", "exponent", "spot_cutoff", "attenuation", "position", "direction", "scale", "angle", "axis"]
 KINDS: tuple[Kind, ...] = ("keyword", "gl_name", "number", "comment", "punctuation", "identifier", "string",
                            "space")
 
@@ -86,61 +84,31 @@ class Binding:
     speed: float
 
 
-@dataclass(frozen=True)
-class _Parameter:
-    """A (function, pname) the table knows: which field of which owner it sets, by what rule."""
-
-    attribute: str
-    symbol: str  # {i}: the light's number
-    rule: Rule
-    term: str | None  # the term switch that, off, makes export_c write derived GL state instead of the field
-
-
 _COLOUR_RANGE = (-MAX_MAGNITUDE, MAX_MAGNITUDE)  # GL allows any finite real; this app bounds magnitudes
-_RANGES: dict[Rule, tuple[float, float, float]] = {  # low, high, change per pixel
-    "colour": (*_COLOUR_RANGE, 0.005),
-    "shininess": (*SHININESS_RANGE, 0.25),
-    "spot_exponent": (*SPOT_EXPONENT_RANGE, 0.25),
-    "spot_cutoff": (0.0, SPOT_CUTOFF_MAX_CONE, 0.25),
-    "attenuation": (0.0, MAX_MAGNITUDE, 0.005),
-    "position": (*_COLOUR_RANGE, 0.02),
-    "direction": (*_COLOUR_RANGE, 0.02),
-    "scale": (-SCALE_RANGE[1], SCALE_RANGE[1], 0.01),  # |S| < 0.01 is refused by check_scale as the drag passes 0
-    "angle": (-360.0, 360.0, 0.5),
-    "axis": (*_COLOUR_RANGE, 0.02),
+# A drag's change per pixel, by rule. A GL parameter's legal range is its row's (app/core/gl_parameters.py); the
+# object transform's numbers have these.
+_SPEEDS: dict[Rule, float] = {"colour": 0.005, "exponent": 0.25, "spot_cutoff": 0.25, "attenuation": 0.005,
+                              "position": 0.02, "direction": 0.02, "scale": 0.01, "angle": 0.5, "axis": 0.02}
+_TRANSFORM_RANGES: dict[Rule, tuple[float, float]] = {
+    "scale": (-SCALE_RANGE[1], SCALE_RANGE[1]),  # |S| < 0.01 is refused by check_scale as the drag passes 0
+    "angle": (-360.0, 360.0),
+    "axis": _COLOUR_RANGE,
 }
-_MATERIAL: dict[str, _Parameter] = {
-    "GL_EMISSION": _Parameter("emission", "e_cm", "colour", "emission"),
-    "GL_AMBIENT": _Parameter("ambient", "a_cm", "colour", None),
-    "GL_DIFFUSE": _Parameter("diffuse", "d_cm", "colour", None),
-    "GL_SPECULAR": _Parameter("specular", "s_cm", "colour", None),
+# The functions that set GL lighting parameters: the owner they set (which one comes from the call's first
+# argument: a face or a light; the light model has none).
+_OWNERS: dict[str, gl_parameters.Owner] = {
+    "glMaterialfv": "material", "glMaterialf": "material", "glLightfv": "light", "glLightf": "light",
+    "glLightModelfv": "light_model", "glLightModelf": "light_model",
 }
-_SHININESS = _Parameter("shininess", "s_rm", "shininess", None)
-_LIGHT_VECTORS: dict[str, _Parameter] = {
-    "GL_AMBIENT": _Parameter("ambient", "a_cl{i}", "colour", "ambient"),
-    "GL_DIFFUSE": _Parameter("diffuse", "d_cl{i}", "colour", "diffuse"),
-    "GL_SPECULAR": _Parameter("specular", "s_cl{i}", "colour", "specular"),
-    "GL_POSITION": _Parameter("position", "P_pl{i}", "position", None),
-    "GL_SPOT_DIRECTION": _Parameter("spot_direction", "s_dl{i}", "direction", "spot"),
-}
-_LIGHT_SCALARS: dict[str, _Parameter] = {
-    "GL_SPOT_EXPONENT": _Parameter("spot_exponent", "s_rl{i}", "spot_exponent", "spot"),
-    "GL_SPOT_CUTOFF": _Parameter("spot_cutoff", "c_rl{i}", "spot_cutoff", "spot"),
-    "GL_CONSTANT_ATTENUATION": _Parameter("constant_attenuation", "k_0{i}", "attenuation", "attenuation"),
-    "GL_LINEAR_ATTENUATION": _Parameter("linear_attenuation", "k_1{i}", "attenuation", "attenuation"),
-    "GL_QUADRATIC_ATTENUATION": _Parameter("quadratic_attenuation", "k_2{i}", "attenuation", "attenuation"),
-}
-_LIGHT_MODEL_AMBIENT = _Parameter("ambient", "a_cs", "colour", "global_ambient")
-# (function, pname) → what it sets; the owner comes from the call's first argument (a face or a light).
-PARAMETERS: dict[tuple[str, str], _Parameter] = {
-    **{("glMaterialfv", pname): parameter for pname, parameter in _MATERIAL.items()},
-    ("glMaterialf", "GL_SHININESS"): _SHININESS,
-    ("glMaterialfv", "GL_SHININESS"): _SHININESS,
-    ("glLightModelfv", "GL_LIGHT_MODEL_AMBIENT"): _LIGHT_MODEL_AMBIENT,
-    **{("glLightfv", pname): parameter for pname, parameter in _LIGHT_VECTORS.items()},
-    **{("glLightf", pname): parameter for pname, parameter in _LIGHT_SCALARS.items()},
-    **{("glLightfv", pname): parameter for pname, parameter in _LIGHT_SCALARS.items()},
-}
+
+
+def parameter_of(function: str, pname: str) -> GlParameter | None:
+    """The GL parameter a call sets (glLightfv with GL_DIFFUSE: a light's d_cli), from app/core/gl_parameters.py's
+    table, read at every call; None for a function or pname the table does not hold."""
+    owner = _OWNERS.get(function)
+    return None if owner is None else gl_parameters.by_gl_name(owner, pname)
+
+
 # The object transform's calls (export_c's apply_object_transform): each argument's field, component and symbol.
 # The symbol is S or R (the model matrix View · R · S); the "target" is the GL parameter's own name.
 TRANSFORM_CALLS: dict[str, list[tuple[str, int | None, Rule, str]]] = {
@@ -173,8 +141,9 @@ def bound_value(scene: Scene, binding: Binding) -> float:
     return _field_value(scene, binding.fields[0], binding.component)
 
 
-def _rule_problem(rule: Rule, owner: object, attribute: str, new: float | list[float]) -> str | None:
+def _rule_problem(binding: Binding, owner: object, attribute: str, new: float | list[float]) -> str | None:
     """The rule of app/core/model.py that the new field value breaks, in its own words; None if legal."""
+    rule = binding.rule
     if isinstance(new, list):
         vector_rules = {"colour": check_numbers, "position": check_position, "direction": check_direction,
                         "scale": check_scale, "axis": check_direction}
@@ -186,8 +155,7 @@ def _rule_problem(rule: Rule, owner: object, attribute: str, new: float | list[f
     if rule == "attenuation":
         k = [new if key == attribute else float(getattr(owner, key)) for key in ATTENUATION_KEYS]
         return check_attenuation(*k)
-    low, high = SHININESS_RANGE if rule == "shininess" else SPOT_EXPONENT_RANGE
-    return check_range(new, low, high)
+    return check_range(new, binding.low, binding.high)  # an exponent: its row's range
 
 
 def apply_edit(scene: Scene, binding: Binding, value: float) -> str | None:
@@ -200,7 +168,7 @@ def apply_edit(scene: Scene, binding: Binding, value: float) -> str | None:
         new: float | list[float] = float(value)
         if binding.component is not None:
             new = [float(value) if n == binding.component else v for n, v in enumerate(old)]
-        problem = _rule_problem(binding.rule, owner, attribute, new)
+        problem = _rule_problem(binding, owner, attribute, new)
         if problem is not None:
             return problem
         changes.append((owner, attribute, new))
@@ -332,9 +300,9 @@ def _bind(scene: Scene, spans: list[Span]) -> None:
         if len(arguments) != names + 1 or any(len(argument) != 1 for argument in arguments):
             continue
         target, pname = spans[arguments[0][0]].text, spans[arguments[names - 1][0]].text
-        parameter = PARAMETERS.get((function, pname))
+        parameter = parameter_of(function, pname)
         owners = _owner_paths(function, target)
-        if parameter is None or owners is None:
+        if parameter is None or owners is None or parameter.rule in ("boolean", "choice"):
             continue
         if parameter.term is not None and not getattr(scene.terms, parameter.term):
             continue  # export_c wrote the switch's GL state (0, 1-0-0 or 180), not the scene's field
@@ -342,14 +310,16 @@ def _bind(scene: Scene, spans: list[Span]) -> None:
         vector = function.endswith("v")
         numbers = arrays.get(spans[value_span].text, []) if vector else [value_span]
         light = _LIGHT.fullmatch(target)
-        symbol = parameter.symbol.format(i=light[1] if light else "")
-        low, high, speed = _RANGES[parameter.rule]
+        symbol = parameter.symbol_of(light[1] if light else "")
+        rule = cast(Rule, parameter.rule)  # a number's rule (not boolean or choice: those are glLightModeli's)
+        low, high = parameter.bounds
+        speed = _SPEEDS[rule]
         fields = tuple(f"{owner}.{parameter.attribute}" for owner in owners)
-        scalar = parameter.rule in ("shininess", "spot_exponent", "spot_cutoff", "attenuation")
+        scalar = rule in ("exponent", "spot_cutoff", "attenuation")
         for component, n in enumerate(numbers):
             if spans[n].kind != "number":
                 continue
-            binding = Binding(fields, None if scalar else component, parameter.rule,
+            binding = Binding(fields, None if scalar else component, rule,
                               symbol if scalar else f"{symbol}[{component}]", pname, target, low, high, speed)
             try:
                 values = {_field_value(scene, path, binding.component) for path in fields}
@@ -366,8 +336,8 @@ def _bind_transform(scene: Scene, spans: list[Span], function: str, arguments: l
         return
     symbol = "S" if function == "glScalef" else "R"
     for (path, component, rule, name), (n,) in zip(parameters, arguments, strict=True):
-        low, high, speed = _RANGES[rule]
-        binding = Binding((path,), component, rule, symbol, function, name, low, high, speed)
+        low, high = _TRANSFORM_RANGES[rule]
+        binding = Binding((path,), component, rule, symbol, function, name, low, high, _SPEEDS[rule])
         if spans[n].kind == "number" and export_c.c_float(_field_value(scene, path, component)) == spans[n].text:
             spans[n].binding = binding
 

@@ -15,6 +15,7 @@ from collections.abc import Iterable
 
 import numpy as np
 
+from app.core import gl_parameters
 from app.core.camera import light_in_eye_space, view_matrix
 from app.core.geometry import build_mesh, vertex_colors
 from app.core.model import (
@@ -45,27 +46,6 @@ TERM_AS_GL_STATE = {
     "attenuation": "k_0i, k_1i, k_2i = 1, 0, 0 (att_i = 1)",
     "spot": "c_rli = 180 (spot_i = 1)",
 }
-# One GL parameter: (scene attribute, GL name, symbol, meaning, the term switch that zeroes it or None).
-_Parameter = tuple[str, str, str, str, str | None]
-_MATERIAL_PARAMETERS: tuple[_Parameter, ...] = (
-    ("emission", "GL_EMISSION", "e_cm", "emissive colour", "emission"),
-    ("ambient", "GL_AMBIENT", "a_cm", "ambient reflectance", None),
-    ("diffuse", "GL_DIFFUSE", "d_cm", "diffuse reflectance (its alpha is the lit alpha)", None),
-    ("specular", "GL_SPECULAR", "s_cm", "specular colour", None),
-)
-_SHININESS: _Parameter = ("shininess", "GL_SHININESS", "s_rm", "specular exponent", None)
-_LIGHT_COLOURS: tuple[_Parameter, ...] = (  # the symbol without the light's number
-    ("ambient", "GL_AMBIENT", "a_cl", "ambient intensity", "ambient"),
-    ("diffuse", "GL_DIFFUSE", "d_cl", "diffuse intensity", "diffuse"),
-    ("specular", "GL_SPECULAR", "s_cl", "specular intensity", "specular"),
-)
-_LIGHT_SCALARS: tuple[_Parameter, ...] = (  # {i}: the light's number
-    ("spot_exponent", "GL_SPOT_EXPONENT", "s_rl{i}", "spot exponent", None),
-    ("spot_cutoff", "GL_SPOT_CUTOFF", "c_rl{i}", "spot cutoff, the cone's half-angle in degrees", "spot"),
-    ("constant_attenuation", "GL_CONSTANT_ATTENUATION", "k_0{i}", "constant attenuation", "attenuation"),
-    ("linear_attenuation", "GL_LINEAR_ATTENUATION", "k_1{i}", "linear attenuation", "attenuation"),
-    ("quadratic_attenuation", "GL_QUADRATIC_ATTENUATION", "k_2{i}", "quadratic attenuation", "attenuation"),
-)
 _DEFAULT_POSITION = [0.0, 0.0, 1.0, 0.0]  # P_pli, eye space (GL 2.1 Table 6.13)
 _DEFAULT_SPOT_DIRECTION = [0.0, 0.0, -1.0]  # s_dli, eye space
 _COLOR_CONTROL_TOKENS = (  # GL 1.2 names, absent from the GL 1.1 <GL/gl.h> of some systems
@@ -168,20 +148,20 @@ def _material_lines(gl_scene: Scene, terms_off: set[str]) -> list[str]:
     front, back = gl_scene.material.front, gl_scene.material.back
     two_side = gl_scene.light_model.two_side
     lines: list[str] = []
-    for attribute, pname, symbol, meaning, note in (*_MATERIAL_PARAMETERS, _SHININESS):
-        values = {"GL_FRONT": getattr(front, attribute), "GL_BACK": getattr(back, attribute)}
+    for row in gl_parameters.of("material"):
+        values = {"GL_FRONT": getattr(front, row.attribute), "GL_BACK": getattr(back, row.attribute)}
         faces = [face for face in ("GL_FRONT", "GL_BACK") if (face == "GL_FRONT" or two_side)
-                 and values[face] != getattr(default, attribute)]
+                 and values[face] != getattr(default, row.attribute)]
         if len(faces) == 2 and values["GL_FRONT"] == values["GL_BACK"]:
             faces = ["GL_FRONT_AND_BACK"]
         for face in faces:
             value = values["GL_BACK" if face == "GL_BACK" else "GL_FRONT"]
-            comment = f"{symbol}: {meaning}{_FACE_WORDS[face]}{_switched_off(note, terms_off)}"
+            comment = f"{row.symbol}: {row.meaning}{_FACE_WORDS[face]}{_switched_off(row.term, terms_off)}"
             if isinstance(value, list):
-                name = f"{symbol}_back" if face == "GL_BACK" else symbol
-                _vector_call(lines, "glMaterialfv", f"{face}, {pname}", name, value, comment)
+                name = f"{row.symbol}_back" if face == "GL_BACK" else row.symbol
+                _vector_call(lines, "glMaterialfv", f"{face}, {row.gl_name}", name, value, comment)
             else:
-                lines.append(f"    glMaterialf({face}, {pname}, {c_float(value)});  /* {comment} */")
+                lines.append(f"    glMaterialf({face}, {row.gl_name}, {c_float(value)});  /* {comment} */")
     return lines
 
 
@@ -189,18 +169,17 @@ def _light_model_lines(gl_scene: Scene, terms_off: set[str]) -> list[str]:
     """glLightModel calls for what differs from GL's initial light model (Table 6.12)."""
     model, default = gl_scene.light_model, LightModel()
     lines: list[str] = []
-    if model.ambient != default.ambient:
-        _vector_call(lines, "glLightModelfv", "GL_LIGHT_MODEL_AMBIENT", "a_cs", model.ambient,
-                     f"a_cs: the scene's ambient colour{_switched_off('global_ambient', terms_off)}")
-    if model.local_viewer != default.local_viewer:
-        lines.append("    glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, GL_TRUE);  "
-                     "/* v_bs: local viewer, at (0, 0, 0) in eye coordinates */")
-    if model.two_side != default.two_side:
-        lines.append("    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);  "
-                     "/* t_bs: two-sided, back faces lit with the back material and -n */")
-    if model.color_control != default.color_control:
-        lines.append("    glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SEPARATE_SPECULAR_COLOR);  "
-                     "/* c_es: specular in the secondary colour, added after interpolation */")
+    for row in gl_parameters.of("light_model"):
+        value = getattr(model, row.attribute)
+        if value == getattr(default, row.attribute):
+            continue
+        comment = f"{row.symbol}: {row.meaning}{_switched_off(row.term, terms_off)}"
+        if row.rule == "colour":
+            _vector_call(lines, "glLightModelfv", row.gl_name, row.symbol, value, comment)
+        else:
+            gl_value = gl_parameters.CHOICE_GL_NAMES[value] if row.rule == "choice" else "GL_TRUE" if value \
+                else "GL_FALSE"
+            lines.append(f"    glLightModeli({row.gl_name}, {gl_value});  /* {comment} */")
     return lines
 
 
@@ -210,19 +189,19 @@ def _light_lines(gl_scene: Scene, index: int, terms_off: set[str]) -> list[str]:
     light, default = gl_scene.lights[index], default_light(index)
     target = f"GL_LIGHT{index}"
     lines: list[str] = []
-    for attribute, pname, stem, meaning, note in _LIGHT_COLOURS:
-        values = getattr(light, attribute)
-        if values != getattr(default, attribute):
-            _vector_call(lines, "glLightfv", f"{target}, {pname}", f"{stem}{index}", values,
-                         f"{stem}{index}: {meaning} of light {index}{_switched_off(note, terms_off)}")
-    for attribute, pname, symbol, meaning, note in _LIGHT_SCALARS:
-        value = getattr(light, attribute)
-        if attribute == "spot_exponent" and not light.is_spot:
+    for row in gl_parameters.of("light"):
+        value = getattr(light, row.attribute)
+        if row.rule in ("position", "direction") or value == getattr(default, row.attribute):
+            continue  # positions and spot directions are placed under a modelview: _placement_lines
+        if row.attribute == "spot_exponent" and not light.is_spot:
             continue  # s_rli is used only inside a cone
-        if value != getattr(default, attribute):
-            name = symbol.format(i=index)
-            lines.append(f"    glLightf({target}, {pname}, {c_float(value)});  "
-                         f"/* {name}: {meaning}{_switched_off(note, terms_off)} */")
+        name = row.symbol_of(index)
+        if row.rule == "colour":
+            _vector_call(lines, "glLightfv", f"{target}, {row.gl_name}", name, value,
+                         f"{name}: {row.meaning} of light {index}{_switched_off(row.term, terms_off)}")
+        else:
+            lines.append(f"    glLightf({target}, {row.gl_name}, {c_float(value)});  "
+                         f"/* {name}: {row.meaning}{_switched_off(row.term, terms_off)} */")
     lines.append(f"    glEnable({target});  /* light {index} on: its terms join the sum */")
     return lines
 
@@ -235,6 +214,7 @@ def _placement_lines(gl_scene: Scene, view: np.ndarray) -> tuple[list[str], list
     "world" light after the view matrix. A call is written where the stored eye-space value differs from
     GL's initial (0, 0, 1, 0) and (0, 0, −1); a spot direction only for a spot light (c_rli ≠ 180).
     """
+    position_row, direction_row = (gl_parameters.parameter("light", key) for key in ("position", "spot_direction"))
     eye_lines: list[str] = []
     world_lines: list[str] = []
     for index, light in enumerate(gl_scene.lights):
@@ -245,11 +225,13 @@ def _placement_lines(gl_scene: Scene, view: np.ndarray) -> tuple[list[str], list
         space = "world space, moved by the view" if light.space == "world" else "eye space"
         kind = "directional" if light.is_directional else "positional"
         if [float(v) for v in position] != _DEFAULT_POSITION:
-            _vector_call(lines, "glLightfv", f"GL_LIGHT{index}, GL_POSITION", f"P_pl{index}", light.position,
-                         f"P_pl{index}: light {index}'s position, {space}; w = {light.position[3]:g}: {kind}")
+            name = position_row.symbol_of(index)
+            _vector_call(lines, "glLightfv", f"GL_LIGHT{index}, {position_row.gl_name}", name, light.position,
+                         f"{name}: light {index}'s {position_row.meaning}, {space}; w = {light.position[3]:g}: {kind}")
         if light.is_spot and [float(v) for v in direction] != _DEFAULT_SPOT_DIRECTION:
-            _vector_call(lines, "glLightfv", f"GL_LIGHT{index}, GL_SPOT_DIRECTION", f"s_dl{index}",
-                         light.spot_direction, f"s_dl{index}: light {index}'s spot direction, {space}")
+            name = direction_row.symbol_of(index)
+            _vector_call(lines, "glLightfv", f"GL_LIGHT{index}, {direction_row.gl_name}", name,
+                         light.spot_direction, f"{name}: light {index}'s {direction_row.meaning}, {space}")
     return eye_lines, world_lines
 
 

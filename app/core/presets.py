@@ -16,6 +16,7 @@ from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any, NoReturn, TypeVar
 
+from app.core import gl_parameters
 from app.core.files import (
     FileTooLarge,
     NotARegularFile,
@@ -56,9 +57,7 @@ from app.core.model import (
     NORMAL_RULES,
     OBJECTS,
     SHADINGS,
-    SHININESS_RANGE,
     SPACES,
-    SPOT_EXPONENT_RANGE,
     TERM_NAMES,
     TESSELLATION_RANGE,
     VERTEX_COLOR_PATTERNS,
@@ -117,12 +116,11 @@ _TOP_KEYS = (
     *OBJECT_STATE_KEYS,
 )
 _MATERIALS_KEYS = ("front", "back")
-_MATERIAL_KEYS = ("emission", "ambient", "diffuse", "specular", "shininess")
-_LIGHT_MODEL_KEYS = ("ambient", "local_viewer", "two_side", "color_control")
-_LIGHT_KEYS = (
-    "enabled", "space", "position", "ambient", "diffuse", "specular", "spot_direction", "spot_exponent",
-    "spot_cutoff", "constant_attenuation", "linear_attenuation", "quadratic_attenuation",
-)
+_MATERIAL_KEYS = gl_parameters.keys("material")  # the GL parameters' keys and ranges are gl_parameters' table's
+_LIGHT_MODEL_KEYS = gl_parameters.keys("light_model")
+_LIGHT_KEYS = ("enabled", "space", *gl_parameters.keys("light"))
+_SHININESS_RANGE = gl_parameters.parameter("material", "shininess").bounds
+_SPOT_EXPONENT_RANGE = gl_parameters.parameter("light", "spot_exponent").bounds
 _VIEW_KEYS = ("object", "shading", "tessellation", "background")
 _CAMERA_KEYS = ("eye", "target", "up", "fov_y_deg", "near", "far")
 # version 4
@@ -484,7 +482,7 @@ def _read_material(section: Section) -> Material:
         ambient=section.color("ambient", default.ambient),
         diffuse=section.color("diffuse", default.diffuse),
         specular=section.color("specular", default.specular),
-        shininess=section.number("shininess", default.shininess, _in_range(SHININESS_RANGE)),
+        shininess=section.number("shininess", default.shininess, _in_range(_SHININESS_RANGE)),
     )
 
 
@@ -525,7 +523,7 @@ def _read_light(section: Section, index: int) -> Light:
         spot_direction=section.vector(
             "spot_direction", default.spot_direction, (3,), _DIRECTION, check_direction
         ),
-        spot_exponent=section.number("spot_exponent", default.spot_exponent, _in_range(SPOT_EXPONENT_RANGE)),
+        spot_exponent=section.number("spot_exponent", default.spot_exponent, _in_range(_SPOT_EXPONENT_RANGE)),
         spot_cutoff=section.number("spot_cutoff", default.spot_cutoff, check_spot_cutoff),
         **{key: section.number(key, getattr(default, key), check_attenuation_factor) for key in ATTENUATION_KEYS},
     )

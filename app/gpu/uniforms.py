@@ -11,6 +11,7 @@ import struct
 
 import numpy as np
 
+from app.core import gl_parameters
 from app.core.lighting import EyeLight, eye_space_lights
 from app.core.model import MAX_LIGHTS, Material, Scene
 
@@ -141,10 +142,23 @@ def _put(block: bytearray, packer: struct.Struct, name: str, layout: np.dtype, v
     packer.pack_into(block, offset, *flat)
 
 
+def _table_members(owner: gl_parameters.Owner, layout: np.dtype) -> tuple[str, ...]:
+    """The members of struct `layout` that are GL parameters of gl_parameters' table: a member is named as the
+    parameter's scene attribute, and takes the scene's value as it is."""
+    return tuple(key for key in gl_parameters.keys(owner) if key in (layout.names or ()))
+
+
+_MATERIAL_MEMBERS = _table_members("material", MATERIAL_STATE)  # all five
+_LIGHT_MEMBERS = _table_members("light", LIGHT_STATE)  # a_cli … k_2i; c_rli goes in as its cosine
+_LIGHT_MODEL_MEMBERS = _table_members("light_model", LIGHT_MODEL_STATE)  # a_cs, v_bs, t_bs; c_es as a bool
+
+
+def _by_table(members: tuple[str, ...], source: object) -> dict[str, object]:
+    return {key: getattr(source, key) for key in members}
+
+
 def _fill_material(block: bytearray, name: str, material: Material) -> None:
-    _put(block, _MATERIAL, name, MATERIAL_STATE, {
-        "emission": material.emission, "ambient": material.ambient, "diffuse": material.diffuse,
-        "specular": material.specular, "shininess": material.shininess})
+    _put(block, _MATERIAL, name, MATERIAL_STATE, _by_table(_MATERIAL_MEMBERS, material))
 
 
 def lighting_block(scene: Scene, view: np.ndarray, eye_lights: list[EyeLight] | None = None) -> bytes:
@@ -159,7 +173,7 @@ def lighting_block(scene: Scene, view: np.ndarray, eye_lights: list[EyeLight] | 
     _fill_material(block, "back_material", scene.material.back)
     model = scene.light_model
     _put(block, _LIGHT_MODEL, "light_model", LIGHT_MODEL_STATE, {
-        "ambient": model.ambient, "local_viewer": model.local_viewer, "two_side": model.two_side,
+        **_by_table(_LIGHT_MODEL_MEMBERS, model),
         "separate_specular_color": model.color_control == "separate_specular_color"})
     if eye_lights is None:
         eye_lights = eye_space_lights(scene, view)
@@ -167,9 +181,8 @@ def lighting_block(scene: Scene, view: np.ndarray, eye_lights: list[EyeLight] | 
     for slot, eye_light in enumerate(eye_lights):
         light = eye_light.light
         _put(block, _LIGHT, f"lights[{slot}]", LIGHT_STATE, {
-            "ambient": light.ambient, "diffuse": light.diffuse, "specular": light.specular,
+            **_by_table(_LIGHT_MEMBERS, light),
+            # placed in eye space (position dehomogenised, direction unit) and the cutoff as its cosine
             "position": eye_light.position, "spot_direction": eye_light.spot_direction,
-            "spot_exponent": light.spot_exponent, "constant_attenuation": light.constant_attenuation,
-            "linear_attenuation": light.linear_attenuation, "quadratic_attenuation": light.quadratic_attenuation,
             "spot_cos_cutoff": eye_light.spot_cos_cutoff})
     return bytes(block)
