@@ -12,18 +12,24 @@ preset).
 from __future__ import annotations
 
 from collections.abc import Iterable
+from dataclasses import dataclass, field
 
 import numpy as np
 
 from app.core import gl_parameters
 from app.core.camera import light_in_eye_space, view_matrix
-from app.core.geometry import build_mesh, vertex_colors
+from app.core.geometry import Lines, build_mesh, keyed_mesh, shape_key, vertex_colors
 from app.core.model import (
     MAX_LIGHTS,
+    MESH_FILE,
+    OBJECTS,
+    SHAPE_CALLS,
     SPOT_CUTOFF_NONE,
+    Camera,
     LightModel,
     Material,
     Scene,
+    SceneObject,
     default_light,
 )
 
@@ -273,22 +279,51 @@ def _light_differs(scene: Scene, index: int) -> bool:
     return light != default
 
 
-def c_snippet(scene: Scene) -> str:
-    """The scene's lighting as a C function `set_up_lighting` of GL 1.x/2.1 calls, with a comment.
+def one_object_layout(scene: Scene) -> bool:
+    """Whether the scene is written as one object's lighting and transform (what Lighting Lab wrote before scenes
+    held several objects, kept so): one lit object of the app's own shapes, no modelview steps, and a perspective
+    camera placed by gluLookAt. Every other scene is written object by object (_objects_snippet)."""
+    item, camera = scene.objects[0], scene.camera
+    return (len(scene.objects) == 1 and item.shape.kind in OBJECTS and item.lighting and not item.transform.steps
+            and camera.projection == "perspective" and camera.view_matrix is None)
 
-    The function takes the view matrix (16 GLfloats, column-major, what gluLookAt loads) when a light is in
+
+def c_snippet(scene: Scene) -> str:
+    """The scene as C functions of GL 1.x/2.1 calls, with a comment: `set_up_lighting`, and for a scene written
+    object by object (one_object_layout false) `draw_objects`.
+
+    set_up_lighting takes the view matrix (16 GLfloats, column-major, what gluLookAt loads) when a light is in
     world space, else nothing. It keeps the caller's modelview matrix (glPushMatrix/glPopMatrix) and leaves
-    GL_MODELVIEW as the matrix mode. The text starts with the header comment and ends with a newline.
+    GL_MODELVIEW as the matrix mode. Of one object, it also sets the object's material and state, and
+    `apply_object_transform` its rotation and scale. draw_objects draws every object, each between glPushMatrix
+    and glPopMatrix, with the view on the modelview; its meshes' arrays and draw_mesh are the program's
+    (c_program). The text starts with the header comment and ends with a newline.
     """
+    if not one_object_layout(scene):
+        return _objects_snippet(scene)
     gl_scene = scene_as_gl_state(scene)
     terms_off = {name for name in TERM_AS_GL_STATE if not getattr(scene.terms, name)}
-    view = view_matrix(scene.camera)
     lines = _header_lines(scene, gl_scene)
     material = _material_lines(gl_scene, terms_off)
+    object_state = _normal_lines(scene)
+    if material:
+        object_state += ["", "    /* the material (glMaterial) */", *material]
+    object_state += _color_material_lines(scene)
+    object_state += _face_lines(scene)
+    lines += _lighting_function(scene, gl_scene, terms_off, object_state)
+    if not scene.transform.is_identity:
+        lines += ["", *_transform_function(scene)]
+    return "\n".join(lines) + "\n"
+
+
+def _lighting_function(scene: Scene, gl_scene: Scene, terms_off: set[str], object_state: list[str]) -> list[str]:
+    """set_up_lighting: GL_LIGHTING on, the shade model, `object_state` (one object's state, or nothing), the light
+    model, the lights and their placement; with the GL 1.2 tokens it needs defined before it."""
+    view = view_matrix(scene.camera)
     model = _light_model_lines(gl_scene, terms_off)
     eye_lines, world_lines = _placement_lines(gl_scene, view)
-    uses_color_control = gl_scene.light_model.color_control != LightModel().color_control
-    if uses_color_control:
+    lines: list[str] = []
+    if gl_scene.light_model.color_control != LightModel().color_control:
         for token, value in _COLOR_CONTROL_TOKENS:
             lines += [f"#ifndef {token}", f"#define {token} {value}", "#endif"]
     parameter = "const GLfloat view[16]" if world_lines else "void"
@@ -297,11 +332,7 @@ def c_snippet(scene: Scene) -> str:
     if scene.view.shading == "flat":
         lines.append("    glShadeModel(GL_FLAT);  /* flat shading: each triangle takes the colour of its provoking "
                      "vertex, the last (GL 2.1 §2.14.7) */")
-    lines += _normal_lines(scene)
-    if material:
-        lines += ["", "    /* the material (glMaterial) */", *material]
-    lines += _color_material_lines(scene)
-    lines += _face_lines(scene)
+    lines += object_state
     if model:
         lines += ["", "    /* the light model (glLightModel) */", *model]
     for index in range(MAX_LIGHTS):
@@ -324,9 +355,7 @@ def c_snippet(scene: Scene) -> str:
                       *world_lines]
         lines.append("    glPopMatrix();")
     lines.append("}")
-    if not scene.transform.is_identity:
-        lines += ["", *_transform_function(scene)]
-    return "\n".join(lines) + "\n"
+    return lines
 
 
 def _normal_lines(scene: Scene) -> list[str]:
@@ -385,6 +414,448 @@ def _transform_function(scene: Scene) -> list[str]:
     return [*lines, "}"]
 
 
+# ---- a scene object by object ----
+
+DRAW_FUNCTION = "draw_objects"
+MESH_FUNCTION = "draw_mesh"
+_STATE_BITS = "GL_ENABLE_BIT | GL_LIGHTING_BIT | GL_POLYGON_BIT"
+_MATERIAL_FACES = ("front", "back")
+_NORMAL_ENABLES = {"normalize": ("GL_NORMALIZE",), "rescale_normal": ("GL_RESCALE_NORMAL",), "none": ()}
+
+
+@dataclass
+class _GLState:
+    """What GL holds between two objects' blocks of draw_objects, as far as they set it: each face's material
+    (None where it is not known: a colour ColorMaterial tracked while the last object was drawn), the normal rule's
+    enables, the faces, ColorMaterial and GL_LIGHTING. It starts as set_up_lighting leaves GL: GL's initial state
+    with lighting on."""
+
+    material: dict[str, dict[str, object]] = field(default_factory=lambda: {
+        face: {row.attribute: getattr(Material(), row.attribute) for row in gl_parameters.of("material")}
+        for face in _MATERIAL_FACES})
+    enabled: set[str] = field(default_factory=lambda: {"GL_LIGHTING"})
+    front_face: str = "ccw"
+    cull_face: str = "back"  # glCullFace's mode; whether culling is on is "GL_CULL_FACE" in `enabled`
+    color_material: tuple[str, str] = ("front_and_back", "ambient_and_diffuse")
+
+
+def _enable_line(state: _GLState, capability: str, on: bool, comment: str) -> list[str]:
+    """glEnable/glDisable(capability) where GL's state is not that already."""
+    if (capability in state.enabled) == on:
+        return []
+    (state.enabled.add if on else state.enabled.discard)(capability)
+    return [f"    gl{'Enable' if on else 'Disable'}({capability});  /* {comment} */"]
+
+
+def _tracked(item: SceneObject) -> dict[str, tuple[str, ...]]:
+    """face → the material colours the object's ColorMaterial tracks on it (none where it is off)."""
+    color_material = item.color_material
+    if not color_material.enabled:
+        return {face: () for face in _MATERIAL_FACES}
+    colours = ("ambient", "diffuse") if color_material.mode == "ambient_and_diffuse" else (color_material.mode,)
+    return {face: colours if color_material.face in (face, "front_and_back") else () for face in _MATERIAL_FACES}
+
+
+def _object_material_lines(gl_scene: Scene, item: SceneObject, state: _GLState, suffix: str,
+                           terms_off: set[str]) -> list[str]:
+    """glMaterial calls for what differs from the material GL holds (state), face by face; a value both faces get
+    is set once, for GL_FRONT_AND_BACK. One-sided lighting uses the front material only, so the back one is left
+    out then; so is what the object's own ColorMaterial tracks (its vertex colours set it)."""
+    faces = _MATERIAL_FACES if gl_scene.light_model.two_side else ("front",)
+    tracked = _tracked(item)
+    lines: list[str] = []
+    for row in gl_parameters.of("material"):
+        wanted = {face: getattr(getattr(item.material, face), row.attribute) for face in faces}
+        changed = [face for face in faces if row.attribute not in tracked[face]
+                   and state.material[face][row.attribute] != wanted[face]]
+        for face in changed:
+            state.material[face][row.attribute] = wanted[face]
+        targets = ["GL_FRONT_AND_BACK"] if len(changed) == 2 and wanted["front"] == wanted["back"] else \
+            [_GL_FACE_NAMES[face] for face in changed]
+        for target in targets:
+            value = wanted["back" if target == "GL_BACK" else "front"]
+            comment = f"{row.symbol}: {row.meaning}{_FACE_WORDS[target]}{_switched_off(row.term, terms_off)}"
+            if isinstance(value, list):
+                name = f"{row.symbol}{'_back' if target == 'GL_BACK' else ''}{suffix}"
+                _vector_call(lines, "glMaterialfv", f"{target}, {row.gl_name}", name, value, comment)
+            else:
+                assert isinstance(value, float)
+                lines.append(f"    glMaterialf({target}, {row.gl_name}, {c_float(value)});  /* {comment} */")
+    return lines
+
+
+def _object_normal_lines(item: SceneObject, state: _GLState) -> list[str]:
+    """GL_NORMALIZE / GL_RESCALE_NORMAL as the object's rule asks, where GL's state differs (GL 2.1 §2.11.3).
+    GL_NORMALIZE makes n unit whatever GL_RESCALE_NORMAL did, so with it on the other may stay as it is."""
+    rule = item.transform.normals
+    words = {"GL_NORMALIZE": "each eye normal (M⁻¹)ᵀn is made unit (GL 2.1 §2.11.3)",
+             "GL_RESCALE_NORMAL": "each eye normal is scaled by f = 1/√(m31²+m32²+m33²) of M⁻¹ (GL 2.1 §2.11.3)"}
+    off = "the eye normals (M⁻¹)ᵀn are used as they are (GL 2.1 §2.11.3)"
+    lines = _enable_line(state, "GL_NORMALIZE", rule == "normalize", words["GL_NORMALIZE"] if rule == "normalize"
+                         else "its normals are not made unit (GL 2.1 §2.11.3)")
+    if rule != "normalize":
+        lines += _enable_line(state, "GL_RESCALE_NORMAL", rule == "rescale_normal",
+                              words["GL_RESCALE_NORMAL"] if rule == "rescale_normal" else off)
+    return lines
+
+
+def _object_face_lines(item: SceneObject, state: _GLState) -> list[str]:
+    """glFrontFace and face culling where GL's state differs (GL 2.1 §2.14.1, §3.5.1)."""
+    faces = item.faces
+    lines = []
+    if faces.front_face != state.front_face:
+        state.front_face = faces.front_face
+        winding = "clockwise" if faces.front_face == "cw" else "counter-clockwise"
+        lines.append(f"    glFrontFace(GL_{faces.front_face.upper()});  /* {winding} triangles are front faces "
+                     "(GL 2.1 §2.14.1) */")
+    if faces.cull_face != "none" and faces.cull_face != state.cull_face:
+        state.cull_face = faces.cull_face
+        lines.append(f"    glCullFace({_GL_FACE_NAMES[faces.cull_face]});  /* {faces.cull_face} faces are not drawn "
+                     "(GL 2.1 §3.5.1) */")
+    lines += _enable_line(state, "GL_CULL_FACE", faces.cull_face != "none",
+                          "culling on (GL 2.1 §3.5.1)" if faces.cull_face != "none" else "every face drawn")
+    return lines
+
+
+def _object_color_material_lines(item: SceneObject, state: _GLState, lit: bool) -> list[str]:
+    """glColorMaterial and GL_COLOR_MATERIAL on, for a lit object whose ColorMaterial is on (GL 2.1 §2.14.3); the
+    colours it tracks are not known after the object (the last vertex's colour stays in the material)."""
+    color_material = item.color_material
+    if not (lit and color_material.enabled):
+        return []
+    lines = []
+    wanted = (color_material.face, color_material.mode)
+    if wanted != state.color_material:
+        state.color_material = wanted
+        lines.append(f"    glColorMaterial({_GL_FACE_NAMES[wanted[0]]}, {_GL_COLOR_MATERIAL_MODES[wanted[1]]});  "
+                     f"/* the vertex colour stands for {_TRACKED_SYMBOLS[wanted[1]]} (GL 2.1 §2.14.3) */")
+    lines += _enable_line(state, "GL_COLOR_MATERIAL", True, "ColorMaterial on")
+    for face, colours in _tracked(item).items():
+        for colour in colours:
+            state.material[face][colour] = None
+    return lines
+
+
+def _vertex_colours_seen(item: SceneObject) -> bool:
+    """Whether the object's vertex colours show: drawn unlit, or lit with ColorMaterial on."""
+    return not item.lighting or item.color_material.enabled
+
+
+@dataclass
+class _Meshes:
+    """The arrays the program holds: each distinct mesh of the objects drawn from arrays, in order of first use,
+    and the objects' colour arrays."""
+
+    keys: list[tuple[object, ...]] = field(default_factory=list)
+    colors: dict[int, np.ndarray] = field(default_factory=dict)  # object index → (N, 4) float32 glColor per vertex
+
+    def name(self, key: tuple[object, ...]) -> str:
+        if key not in self.keys:
+            self.keys.append(key)
+        return f"mesh{self.keys.index(key)}"
+
+
+def _draws_arrays(item: SceneObject) -> bool:
+    """Whether the object is drawn from arrays: the app's shapes and mesh files always; a GLUT or GLU shape whose
+    vertex colours show and vary, which its call cannot send (it draws in the one current colour)."""
+    if item.shape.kind not in SHAPE_CALLS:
+        return True
+    return _vertex_colours_seen(item) and item.vertex_color.pattern != "single"
+
+
+def _c_double(value: float) -> str:
+    """A C double literal as a program writes one: 1.0, 0.275, -2.5."""
+    text = repr(float(value))
+    return text if ("." in text or "e" in text or "n" in text) else f"{text}.0"
+
+
+def _shape_call(item: SceneObject) -> str:
+    """The GLUT or GLU call of the object's shape, with its arguments as C literals: glutSolidTorus(0.275, 0.85,
+    15, 15)."""
+    shape = item.shape
+    values = [str(int(shape.parameters[p.name])) if p.integer else _c_double(shape.parameters[p.name])
+              for p in SHAPE_CALLS[shape.kind]]
+    return f"{shape.kind}({', '.join(([] if shape.kind.startswith('glut') else ['quadric']) + values)})"
+
+
+def _draw_lines(gl_scene: Scene, index: int, meshes: _Meshes) -> list[str]:
+    """The object's draw call: its GLUT or GLU call, or draw_mesh of its arrays."""
+    item = gl_scene.objects[index]
+    if not _draws_arrays(item):
+        source = "freeglut" if item.shape.kind.startswith("glut") else "GLU"
+        return [f"    {_shape_call(item)};  /* {source}'s mesh, in the call's own object space */"]
+    key = shape_key(item.shape, gl_scene.folder)
+    name = meshes.name(key)
+    mesh = keyed_mesh(key)
+    colours = "NULL"
+    if _vertex_colours_seen(item) and item.vertex_color.pattern != "single":
+        meshes.colors[index] = vertex_colors(mesh.positions, item.vertex_color).astype(np.float32)
+        colours = f"object{index}_colors"
+    normals = "NULL" if mesh.normals is None else f"{name}_normals"
+    mode = "GL_LINES" if isinstance(mesh, Lines) else "GL_TRIANGLES"
+    return [f"    {MESH_FUNCTION}({mode}, {name}_positions, {normals}, {colours}, {name.upper()}_INDEX_COUNT, "
+            f"{name}_indices);"]
+
+
+def _object_title(gl_scene: Scene, index: int) -> str:
+    """The comment that opens an object's block, `objects[i]` first (the Code view finds the block by it)."""
+    item = gl_scene.objects[index]
+    shape = item.shape
+    if shape.kind in OBJECTS:
+        what = f"Lighting Lab's {shape.kind}, tessellation {shape.tessellation}"
+    elif shape.kind == MESH_FILE:
+        what = f"{_c_comment(shape.path)}" + (f", material {_c_comment(shape.part)}" if shape.part else "")
+    else:
+        what = shape.kind
+    name = f" \"{_c_comment(item.name)}\"" if item.name else ""
+    return f"/* objects[{index}]{name}: {what}, {'lit' if item.lighting else 'unlit: in its vertex colours'} */"
+
+
+def _object_lines(gl_scene: Scene, index: int, state: _GLState, meshes: _Meshes, terms_off: set[str]) -> list[str]:
+    """One object's block of draw_objects: glPushMatrix, its modelview calls, its state where GL's differs, its
+    colour, its draw call, glPopMatrix."""
+    item = gl_scene.objects[index]
+    suffix = f"_{index}" if len(gl_scene.objects) > 1 else ""
+    transform = item.transform
+    lines = [f"    {_object_title(gl_scene, index)}",
+             "    glPushMatrix();  /* its modelview: the view, then its calls in order (GL 2.1 §2.11.2) */"]
+    for number, step in enumerate(transform.steps):
+        values = ", ".join(c_float(v) for v in step.values)
+        if step.call == "matrix":
+            name = f"step{number}{suffix}"
+            lines += [f"    const GLfloat {name}[] = {{{values}}};  /* column by column */",
+                      f"    glMultMatrixf({name});"]
+        else:
+            lines.append(f"    gl{step.call.capitalize()}f({values});")
+    if transform.rotation_deg != 0.0:
+        axis = ", ".join(c_float(v) for v in transform.rotation_axis)
+        lines.append(f"    glRotatef({c_float(transform.rotation_deg)}, {axis});  /* R: degrees about the axis */")
+    if transform.scale != [1.0, 1.0, 1.0]:
+        lines.append(f"    glScalef({', '.join(c_float(v) for v in transform.scale)});  /* S: per object axis */")
+    lit = item.lighting
+    if lit:
+        if not item.color_material.enabled or state.color_material != (item.color_material.face,
+                                                                       item.color_material.mode):
+            lines += _enable_line(state, "GL_COLOR_MATERIAL", False, "ColorMaterial off: GL ignores glMaterial "
+                                  "for the colours it tracks (GL 2.1 §2.14.3)")
+        lines += _object_material_lines(gl_scene, item, state, suffix, terms_off)
+        lines += _object_normal_lines(item, state)
+    if not item.shape.is_wire:
+        lines += _object_face_lines(item, state)
+    lines += _object_color_material_lines(item, state, lit)
+    if _vertex_colours_seen(item) and item.vertex_color.pattern == "single":
+        lines.append(f"    glColor4f({', '.join(c_float(v) for v in item.vertex_color.color)});  "
+                     "/* the current colour: every vertex's */")
+    lines += _enable_line(state, "GL_LIGHTING", lit, "lighting on: each vertex gets the lit colour c (GL 2.1 "
+                          "§2.14.1)" if lit else "lighting off: each vertex keeps its colour (GL 2.1 §2.14)")
+    lines += _draw_lines(gl_scene, index, meshes)
+    lines.append("    glPopMatrix();")
+    return lines
+
+
+def _objects_header_lines(scene: Scene, gl_scene: Scene) -> list[str]:
+    """The header comment of a scene written object by object."""
+    lines = _header_lines(scene, gl_scene)[:-1]
+    count = len(scene.objects)
+    lines[0] = (f"/* Lighting Lab scene \"{_c_comment(scene.name or 'untitled')}\" as OpenGL 1.x/2.1 lighting state "
+                "and drawing")
+    lines += [
+        f" * {DRAW_FUNCTION} draws the scene's {count} object{'s' if count > 1 else ''} in order, each between",
+        " * glPushMatrix and glPopMatrix (GL 2.1 §2.11.2) with its modelview calls, its state and its draw call. Each",
+        " * of its glMaterial, glEnable/glDisable, glFrontFace, glCullFace and glColorMaterial calls sets what differs",
+        " * from the state GL holds when the block starts: before the first object, the state set_up_lighting leaves",
+        " * (GL's initial material, normal rule, faces and ColorMaterial, lighting on); after it, what the previous",
+        " * object left. An object without a glMaterial call has the material of the one before it; a colour that",
+        " * ColorMaterial tracked is set again, as the last vertex's colour stays in the material (GL 2.1 §2.14.3).",
+        f" * glPushAttrib/glPopAttrib around the objects give every frame that same starting state. {MESH_FUNCTION}",
+        " * and the meshN_ and objectN_ arrays are the program's (lighting-lab export PRESET --c).",
+        " */",
+    ]
+    return lines
+
+
+def _objects_snippet(scene: Scene, meshes: _Meshes | None = None) -> str:
+    """c_snippet of a scene written object by object: set_up_lighting (the lights and the light model) and
+    draw_objects. `meshes` collects the arrays the objects draw from, for c_program."""
+    gl_scene = scene_as_gl_state(scene)
+    terms_off = {name for name in TERM_AS_GL_STATE if not getattr(scene.terms, name)}
+    meshes = _Meshes() if meshes is None else meshes
+    lines = _objects_header_lines(scene, gl_scene)
+    lines += _lighting_function(scene, gl_scene, terms_off, [])
+    state = _GLState()
+    body: list[str] = []
+    for index in range(len(gl_scene.objects)):
+        body += ["", *_object_lines(gl_scene, index, state, meshes, terms_off)]
+    lines += ["", "/* The objects, with the view matrix on the modelview and the lights placed. */",
+              f"static void {DRAW_FUNCTION}(void)", "{"]
+    if any(_is_glu(item) and not _draws_arrays(item) for item in gl_scene.objects):
+        lines += ["    static GLUquadric *quadric = NULL;  /* made once: GLU_FILL, GLU_SMOOTH normals, outside */",
+                  "    if (!quadric && !(quadric = gluNewQuadric()))",
+                  "        return;  /* out of memory */"]
+    lines += ["    glMatrixMode(GL_MODELVIEW);",
+              f"    glPushAttrib({_STATE_BITS});  /* the state the blocks change, restored at the end */",
+              *body, "", "    glPopAttrib();", "}"]
+    return "\n".join(lines) + "\n"
+
+
+def _uses_glut(scene: Scene) -> bool:
+    """Whether a GLUT shape is drawn by its call: freeglut 3 draws only into the current GLUT window's context."""
+    return any(item.shape.kind.startswith("glut") and not _draws_arrays(item) for item in scene.objects)
+
+
+def _is_glu(item: SceneObject) -> bool:
+    """Whether the object's shape is a GLU quadric's (gluSphere, gluCylinder, gluDisk)."""
+    return item.shape.kind in SHAPE_CALLS and not item.shape.kind.startswith("glut")
+
+
+def _uses_glu(scene: Scene) -> bool:
+    """Whether the program calls GLU: gluPerspective, or a quadric drawn by its call."""
+    return scene.camera.projection == "perspective" or any(
+        _is_glu(item) and not _draws_arrays(item) for item in scene.objects)
+
+
+def _projection_lines(camera: Camera) -> list[str]:
+    """load_projection: gluPerspective with the window's aspect, or glFrustum / glOrtho with the scene's numbers."""
+    lines = ["static void load_projection(int width, int height)", "{"]
+    if camera.projection == "perspective":
+        lines += ["    const double aspect = (double)width / (double)(height > 0 ? height : 1);",
+                  "    glMatrixMode(GL_PROJECTION);",
+                  "    glLoadIdentity();",
+                  f"    gluPerspective({_c_double(camera.fov_y_deg)}, aspect, {_c_double(camera.near)}, "
+                  f"{_c_double(camera.far)});  /* fov_y in degrees, width / height, near, far (GLU 1.3) */"]
+    else:
+        numbers = ", ".join(_c_double(getattr(camera, key)) for key in ("left", "right", "bottom", "top", "near",
+                                                                         "far"))
+        call = "glFrustum" if camera.projection == "frustum" else "glOrtho"
+        lines += ["    (void)width;  /* the scene's numbers, whatever the window's shape: another shape stretches "
+                  "the picture */",
+                  "    (void)height;",
+                  "    glMatrixMode(GL_PROJECTION);",
+                  "    glLoadIdentity();",
+                  f"    {call}({numbers});  /* left, right, bottom, top, near, far (GL 2.1 §2.11.2) */"]
+    return [*lines, "}"]
+
+
+def _flat_rows(array: np.ndarray, per_line: int) -> str:
+    """A numeric array's values as C initialiser text, `per_line` rows of it a line, no braces within."""
+    rows = [", ".join(_c_number(v) for v in row) for row in array.tolist()]
+    return ",\n".join("    " + ", ".join(rows[i:i + per_line]) for i in range(0, len(rows), per_line))
+
+
+def _mesh_lines(scene: Scene, meshes: _Meshes) -> list[str]:
+    """draw_mesh and the arrays of every mesh and colour array the objects draw from."""
+    if not meshes.keys:
+        return []
+    lines = ["/* ---- the meshes the objects draw from arrays, in their object space ---- */", "",
+             "/* Draws the triangles (or lines) of one mesh; normals and colors may be NULL (not sent). */",
+             f"static void {MESH_FUNCTION}(GLenum mode, const GLfloat *positions, const GLfloat *normals, "
+             "const GLfloat *colors,",
+             "                      GLsizei index_count, const GLuint *indices)",
+             "{",
+             "    glEnableClientState(GL_VERTEX_ARRAY);",
+             "    glVertexPointer(3, GL_FLOAT, 0, positions);",
+             "    if (normals) {",
+             "        glEnableClientState(GL_NORMAL_ARRAY);",
+             "        glNormalPointer(GL_FLOAT, 0, normals);",
+             "    }",
+             "    if (colors) {",
+             "        glEnableClientState(GL_COLOR_ARRAY);",
+             "        glColorPointer(4, GL_FLOAT, 0, colors);",
+             "    }",
+             "    glDrawElements(mode, index_count, GL_UNSIGNED_INT, indices);",
+             "    glDisableClientState(GL_COLOR_ARRAY);  /* freeglut's and GLU's calls send no arrays but their own */",
+             "    glDisableClientState(GL_NORMAL_ARRAY);",
+             "    glDisableClientState(GL_VERTEX_ARRAY);",
+             "}"]
+    for number, key in enumerate(meshes.keys):
+        mesh = keyed_mesh(key)
+        name = f"mesh{number}"
+        kind = str(key[0])
+        what = (f"Lighting Lab's {kind}, tessellation {key[1]} (app/core/geometry.py)" if kind in OBJECTS else
+                f"the OBJ file {_c_comment(str(key[1]))}" + (f", material {_c_comment(str(key[2]))}" if key[2] else "")
+                if kind == MESH_FILE else f"what {kind} sends (app/core/gl_shapes.py)")
+        lines += ["", f"/* {name}: {what} */",
+                  f"#define {name.upper()}_INDEX_COUNT {mesh.indices.size}",
+                  f"static const GLfloat {name}_positions[] = {{",
+                  _flat_rows(mesh.positions, 4), "};"]
+        if mesh.normals is not None:
+            lines += [f"static const GLfloat {name}_normals[] = {{", _flat_rows(mesh.normals, 4), "};"]
+        primitive = "segments" if isinstance(mesh, Lines) else "triangles, in the order GL assembles them"
+        lines += [f"static const GLuint {name}_indices[] = {{  /* {primitive} */",
+                  _flat_rows(mesh.indices.astype(np.int64), 6), "};"]
+    for index, colors in meshes.colors.items():
+        pattern = scene.objects[index].vertex_color.pattern
+        lines += ["", f"static const GLfloat object{index}_colors[] = {{  /* objects[{index}]'s glColor per vertex: "
+                  f"{pattern} */", _flat_rows(colors, 3), "};"]
+    return [*lines, ""]
+
+
+def _objects_program(scene: Scene, size: tuple[int, int]) -> str:
+    """c_program of a scene written object by object."""
+    width, height = size
+    camera = scene.camera
+    meshes = _Meshes()
+    snippet = _objects_snippet(scene, meshes)
+    view_gl = np.asarray(view_matrix(camera).T, dtype=np.float32).reshape(-1)
+    red, green, blue = scene.view.background
+    glut = _uses_glut(scene)
+    packages = "glut glu gl" if glut else "glfw3 glu gl" if _uses_glu(scene) else "glfw3 gl"
+    if camera.view_matrix is not None:
+        view_words = "the scene's view matrix: world to eye, column-major, as glLoadMatrixf takes it"
+    else:
+        eye, target, up = (", ".join(f"{v:g}" for v in vector) for vector in (camera.eye, camera.target, camera.up))
+        view_words = f"gluLookAt(eye {eye}, target {target}, up {up}): world to eye, column-major"
+    includes = ["#include <GL/glut.h>"] if glut else ["#include <GLFW/glfw3.h>",
+                                                      *(["#include <GL/glu.h>"] if _uses_glu(scene) else [])]
+    name = _c_comment(scene.name or "untitled")
+    parts = [
+        f"/* \"{name}\": a Lighting Lab scene as an OpenGL 1.x/2.1 program with fixed-function lighting.",
+        " * Written by `lighting-lab export PRESET --c FILE.c`; it draws what `lighting-lab render PRESET",
+        f" * --shading {gl_shading(scene)}` draws.",
+        " *",
+        f" * Build: cc FILE.c $(pkg-config --cflags --libs {packages}) -lm -o scene",
+        f" * Run:   ./scene [--size WxH] [--ppm OUT.ppm]   (window {width}x{height} by default; Esc closes it)",
+        " *        --ppm draws one frame, writes it as a binary PPM and exits (headless: xvfb-run -a ./scene ...).",
+        *([" * A GLUT program: freeglut draws its shapes only into the context of a current GLUT window."]
+          if glut else []),
+        " */",
+        *includes,
+        "#include <stdio.h>",
+        "#include <stdlib.h>",
+        "#include <string.h>",
+        "",
+        *_mesh_lines(scene, meshes),
+        "/* ---- the lighting and the objects (lighting-lab export PRESET --c-snippet) ---- */",
+        "",
+        snippet.rstrip("\n"),
+        "",
+        "/* ---- the camera ---- */",
+        "",
+        f"/* {view_words} */",
+        f"static const GLfloat camera_view[16] = {{{_flat(view_gl)}}};",
+        "",
+        *_projection_lines(camera),
+        "",
+        "/* ---- drawing ---- */",
+        "",
+        "static void draw(int width, int height)",
+        "{",
+        "    glViewport(0, 0, width, height);  /* the whole window (GL 2.1 §2.11.1) */",
+        f"    glClearColor({c_float(red)}, {c_float(green)}, {c_float(blue)}, 1.0f);",
+        "    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);",
+        "    load_projection(width, height);",
+        "    glMatrixMode(GL_MODELVIEW);",
+        "    glLoadMatrixf(camera_view);  /* the view; each object's block multiplies its own calls onto it */",
+        f"    {DRAW_FUNCTION}();",
+        "}",
+        "",
+        (_GLUT_MAIN if glut else _PROGRAM_MAIN).replace("@WIDTH@", str(width)).replace("@HEIGHT@", str(height))
+        .replace("@TITLE@", _c_string(f"Lighting Lab: {scene.name or 'untitled'}"))
+        .replace("@SET_UP_LIGHTING@", f"{SNIPPET_FUNCTION}({'camera_view' if _has_world_placement(scene) else ''})"),
+    ]
+    return "\n".join(parts)
+
+
 # ---- the whole program ----
 
 
@@ -422,15 +893,28 @@ def gl_shading(scene: Scene) -> str:
     return "flat" if scene.view.shading == "flat" else "per_vertex"
 
 
-def c_program(scene: Scene, size: tuple[int, int] = DEFAULT_WINDOW_SIZE) -> str:
-    """A complete C program (GLFW 3 and GL 1.x/2.1) that draws the scene as the app's per-vertex renderer does
-    (its flat shading, for a flat scene: the snippet calls glShadeModel(GL_FLAT)).
+def window_size(scene: Scene) -> tuple[int, int]:
+    """The exported program's window (width, height) by default: the scene's viewport where it has one, else
+    DEFAULT_WINDOW_SIZE."""
+    viewport = scene.camera.viewport
+    return (viewport[0], viewport[1]) if viewport is not None else DEFAULT_WINDOW_SIZE
 
-    The same mesh (app/core/geometry.py, as static arrays drawn with glDrawElements), the app's own view
-    matrix and projection (app/core/camera.py), the background, the depth test, and the lighting state of
-    c_snippet(scene). `size` (width, height) is the window's default; `--size WxH` changes it at run time and
-    `--ppm FILE` writes the first frame as a binary PPM and exits. The text ends with a newline.
+
+def c_program(scene: Scene, size: tuple[int, int] | None = None) -> str:
+    """A complete C program (GL 1.x/2.1 with GLFW 3, or with freeglut where a GLUT shape is drawn by its call)
+    that draws the scene as the app's per-vertex renderer does (its flat shading, for a flat scene: the snippet
+    calls glShadeModel(GL_FLAT)).
+
+    The same meshes (app/core/geometry.py, as static arrays drawn with glDrawElements) or the same GLUT and GLU
+    calls, the view matrix (app/core/camera.py) and projection, the background, the depth test, and the lighting
+    of c_snippet(scene). `size` (width, height) is the window's default (default window_size(scene));
+    `--size WxH` changes it at run time and `--ppm FILE` writes the first frame as a binary PPM and exits. The
+    text ends with a newline.
     """
+    if size is None:
+        size = window_size(scene)
+    if not one_object_layout(scene):
+        return _objects_program(scene, size)
     width, height = size
     camera = scene.camera
     view = view_matrix(camera)
@@ -526,7 +1010,7 @@ def c_program(scene: Scene, size: tuple[int, int] = DEFAULT_WINDOW_SIZE) -> str:
     return "\n".join(parts)
 
 
-_PROGRAM_MAIN = r"""/* The frame in the back buffer (what the next swap shows) as a binary PPM, top row first. */
+_WRITE_PPM = r"""/* The frame in the back buffer (what the next swap shows) as a binary PPM, top row first. */
 static int write_ppm(const char *path, int width, int height)
 {
     unsigned char *pixels = malloc((size_t)width * (size_t)height * 3);
@@ -555,7 +1039,8 @@ static int write_ppm(const char *path, int width, int height)
     return ok;
 }
 
-static void on_glfw_error(int code, const char *description)
+"""
+_PROGRAM_MAIN = _WRITE_PPM + r"""static void on_glfw_error(int code, const char *description)
 {
     fprintf(stderr, "scene: GLFW error 0x%x: %s\n", code, description);
 }
@@ -624,6 +1109,62 @@ int main(int argc, char **argv)
         glfwPollEvents();
     }
     glfwTerminate();
+    return 0;
+}
+"""
+_GLUT_MAIN = _WRITE_PPM + r"""static const char *ppm_path = NULL;
+static GLenum setup_error = GL_NO_ERROR;
+
+static void display(void)
+{
+    int width = glutGet(GLUT_WINDOW_WIDTH), height = glutGet(GLUT_WINDOW_HEIGHT);
+    draw(width, height);
+    if (ppm_path) {
+        int ok = write_ppm(ppm_path, width, height) && glGetError() == GL_NO_ERROR && setup_error == GL_NO_ERROR;
+        exit(ok ? 0 : 1);
+    }
+    glutSwapBuffers();
+}
+
+static void on_key(unsigned char key, int x, int y)
+{
+    (void)x;
+    (void)y;
+    if (key == 27)  /* Esc */
+        exit(0);
+}
+
+int main(int argc, char **argv)
+{
+    int width = @WIDTH@, height = @HEIGHT@, i;
+    glutInit(&argc, argv);  /* takes GLUT's own options (-display, -geometry, ...) out of argv */
+    for (i = 1; i < argc; ++i) {
+        if (strcmp(argv[i], "--ppm") == 0 && i + 1 < argc) {
+            ppm_path = argv[++i];
+        } else if (strcmp(argv[i], "--size") == 0 && i + 1 < argc) {
+            char end;
+            if (sscanf(argv[++i], "%dx%d%c", &width, &height, &end) != 2 || width < 1 || height < 1) {
+                fprintf(stderr, "scene: size '%s' is not WIDTHxHEIGHT, e.g. 800x600\n", argv[i]);
+                return 2;
+            }
+        } else {
+            fprintf(stderr, "scene: unknown argument '%s'; use [--size WxH] [--ppm OUT.ppm]\n", argv[i]);
+            return 2;
+        }
+    }
+    glutInitDisplayMode(GLUT_RGB | GLUT_DOUBLE | GLUT_DEPTH);  /* no multisampling, no sRGB step */
+    glutInitWindowSize(width, height);
+    glutCreateWindow(@TITLE@);  /* and its context, current: freeglut draws its shapes there */
+
+    @SET_UP_LIGHTING@;
+    glEnable(GL_DEPTH_TEST);  /* the nearest surface wins, as in the app */
+    setup_error = glGetError();
+    if (setup_error != GL_NO_ERROR)
+        fprintf(stderr, "scene: GL error 0x%04x while setting up the lighting\n", setup_error);
+
+    glutDisplayFunc(display);  /* with --ppm, the first frame is written and the program exits */
+    glutKeyboardFunc(on_key);
+    glutMainLoop();
     return 0;
 }
 """
