@@ -26,6 +26,8 @@ def _leaves(value: object, path: str = "") -> dict[str, object]:
                 _leaves(getattr(value, f.name), f"{path}.{f.name}" if path else f.name).items()}
     if isinstance(value, list):
         return {k: v for n, item in enumerate(value) for k, v in _leaves(item, f"{path}[{n}]").items()}
+    if isinstance(value, dict):  # a GLUT or GLU shape's parameters, by name
+        return {f"{path}[{key}]": item for key, item in value.items()}
     return {path: value}
 
 
@@ -105,7 +107,7 @@ def test_every_bound_number_is_the_scene_value_it_claims(path) -> None:
         code = c_code(scene)
         assert code.text == export_c.c_snippet(scene)
         for span in code.bound():
-            assert span.text == export_c.c_float(bound_value(scene, span.binding)), span.binding
+            assert span.text == code_tokens.number_text(span.binding, bound_value(scene, span.binding)), span.binding
             for field in span.binding.fields:
                 single = dataclasses.replace(span.binding, fields=(field,))
                 assert bound_value(scene, single) == bound_value(scene, span.binding)
@@ -122,18 +124,22 @@ def test_unbound_numbers_are_exactly_those_export_c_derives(path) -> None:
 @pytest.mark.parametrize("path", SHIPPED, ids=lambda p: p.stem)
 def test_an_edit_changes_exactly_its_field_and_the_code_follows(path) -> None:
     scene = presets.load(path)
+    objects = {None, 0, 1, len(scene.objects) - 1}  # of a scene of many objects, the first two and the last
     for n, span in enumerate(c_code(scene).bound()):
         binding = span.binding
+        if binding.object not in objects:
+            continue  # the same calls as the objects edited: 24 teapots' edits would take 15 s
         edited = scene.copy()
         old = bound_value(scene, binding)
-        new = old + 0.125 if old + 0.125 <= binding.high else old - 0.125
+        step = 1.0 if binding.rule == "count" else 0.125  # a count of slices or stacks takes whole numbers
+        new = old + step if old + step <= binding.high else old - step
         if binding.rule == "attenuation" and old == 0.0:
             new = 0.125
         assert apply_edit(edited, binding, new) is None, binding
         assert changed_paths(scene, edited) == claimed_paths(binding)
         assert bound_value(edited, binding) == new
         after = [s for s in c_code(edited).bound() if s.binding == binding]
-        assert [s.text for s in after] == [export_c.c_float(new)], (n, binding)
+        assert [s.text for s in after] == [code_tokens.number_text(binding, new)], (n, binding)
 
 
 def test_front_and_back_edit_both_faces() -> None:

@@ -433,6 +433,30 @@ def display(build_flags: list[str]) -> Iterator[str]:
         yield number
 
 
+_BUILD_LINE = re.compile(r"^ \* Build: cc FILE\.c \$\(pkg-config --cflags --libs ([\w ]+)\) -lm -o scene$", re.M)
+
+
+def program_flags(source: str) -> list[str]:
+    """The flags of the libraries the program's own "Build:" line names (GLFW or freeglut, GLU, GL), from
+    pkg-config: so the line is checked too."""
+    line = _BUILD_LINE.search(source)
+    assert line is not None, "the program says how to build it"
+    packages = line[1].split()
+    flags = subprocess.run(["pkg-config", "--cflags", "--libs", *packages], capture_output=True, text=True)
+    if flags.returncode != 0:
+        toolchain_unavailable(f"pkg-config finds no {' or '.join(packages)}: {flags.stderr.strip()} (Debian: apt "
+                              "install libglfw3-dev freeglut3-dev libglu1-mesa-dev libgl-dev)")
+    return shlex.split(flags.stdout)
+
+
+def compile_program(source: Path, binary: Path) -> None:
+    """cc with warnings as errors, C99 and pedantic, against what the program's Build: line names."""
+    flags = program_flags(source.read_text(encoding="utf-8"))
+    result = subprocess.run(["cc", "-std=c99", "-pedantic", "-Wall", "-Wextra", "-Werror", str(source), *flags,
+                             "-lm", "-o", str(binary)], capture_output=True, text=True, timeout=300)
+    assert result.returncode == 0, f"{source.name} does not compile:\n{result.stderr[-3000:]}"
+
+
 @pytest.fixture(scope="module")
 def programs(build_flags: list[str], tmp_path_factory: pytest.TempPathFactory) -> dict[Path, Path]:
     """Every shipped preset's exported program, compiled (in parallel) with warnings as errors: preset → binary."""
@@ -442,9 +466,7 @@ def programs(build_flags: list[str], tmp_path_factory: pytest.TempPathFactory) -
         source = folder / f"{preset.stem}.c"
         source.write_text(c_program(presets.load(preset), SIZE), encoding="utf-8")
         binary = folder / preset.stem
-        result = subprocess.run(["cc", "-std=c99", "-pedantic", "-Wall", "-Wextra", "-Werror", str(source),
-                                 *build_flags, "-lm", "-o", str(binary)], capture_output=True, text=True, timeout=300)
-        assert result.returncode == 0, f"{source.name} does not compile:\n{result.stderr[-3000:]}"
+        compile_program(source, binary)
         return preset, binary
 
     with ThreadPoolExecutor(max_workers=max(2, os.cpu_count() or 2)) as pool:

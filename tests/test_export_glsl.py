@@ -25,10 +25,11 @@ from app.core.export_glsl import (
     GlslExportError,
     glsl_float,
     glsl_pair,
+    glsl_pairs,
     write_glsl,
 )
-from app.core.geometry import build_mesh, vertex_colors
-from app.core.model import COLOR_MATERIAL_MODES, NORMAL_RULES, Scene, opengl_defaults
+from app.core.geometry import Lines, object_mesh, vertex_colors
+from app.core.model import COLOR_MATERIAL_MODES, NORMAL_RULES, Scene, SceneObject, opengl_defaults
 from app.core.state import Lens
 from tests.conftest import PRESETS
 from tests.strategies import scenes
@@ -229,34 +230,38 @@ def draw(renderer: object) -> Iterator[Draw]:
     def images(scene: Scene) -> tuple[np.ndarray, np.ndarray]:
         renderer.render_to_target(scene, target, PER_FRAGMENT)
         expected = target.read_rgb()
-        vertex, fragment = glsl_pair(scene, SIZE)
+        target.framebuffer.use()
+        ctx.viewport = (0, 0, *SIZE)
+        red, green, blue = scene.view.background
+        target.framebuffer.clear(color=(red, green, blue, 1.0), depth=1.0)
+        for index, (_, vertex, fragment) in enumerate(glsl_pairs(scene, SIZE)):  # each object with its own pair
+            draw_object(scene.objects[index], scene.folder, vertex, fragment)
+        return target.read_rgb(), expected
+
+    def draw_object(item: SceneObject, folder: str, vertex: str, fragment: str) -> None:
         program = ctx.program(vertex_shader=vertex, fragment_shader=fragment)
-        mesh = build_mesh(scene.shape.kind, scene.shape.tessellation)
-        vbo = ctx.buffer(np.hstack([mesh.positions, mesh.normals]).astype(np.float32).tobytes())
-        colors = ctx.buffer(vertex_colors(mesh.positions, scene.vertex_color).astype(np.float32).tobytes())
+        mesh = object_mesh(item.shape, folder)
+        normals = mesh.normals if mesh.normals is not None else np.zeros_like(mesh.positions)
+        vbo = ctx.buffer(np.hstack([mesh.positions, normals]).astype(np.float32).tobytes())
+        colors = ctx.buffer(vertex_colors(mesh.positions, item.vertex_color).astype(np.float32).tobytes())
         ibo = ctx.buffer(mesh.indices.astype(np.uint32).tobytes())
         # a scene without diffuse or specular terms reads no normal: the compiler drops the attribute
         layout = ("3f 3f", "position", "normal") if "normal" in program else ("3f 12x", "position")
         content = [(vbo, *layout)]
-        if "color" in program:  # ColorMaterial tracks a colour that reaches the picture
+        if "color" in program:  # ColorMaterial tracks a colour that reaches the picture, or the object is unlit
             content.append((colors, "4f", "color"))
         vao = ctx.vertex_array(program, content, index_buffer=ibo, index_element_size=4)
         try:
-            target.framebuffer.use()
-            ctx.viewport = (0, 0, *SIZE)
             ctx.enable(moderngl.DEPTH_TEST)
             ctx.disable(moderngl.BLEND)
             # the face state the header asks for: glFrontFace, and glEnable(GL_CULL_FACE) with glCullFace
-            ctx.front_face = scene.faces.front_face
-            if scene.faces.cull_face == "none":
+            ctx.front_face = item.faces.front_face
+            if item.faces.cull_face == "none":
                 ctx.disable(moderngl.CULL_FACE)
             else:
-                ctx.cull_face = scene.faces.cull_face
+                ctx.cull_face = item.faces.cull_face
                 ctx.enable(moderngl.CULL_FACE)
-            red, green, blue = scene.view.background
-            target.framebuffer.clear(color=(red, green, blue, 1.0), depth=1.0)
-            vao.render(moderngl.TRIANGLES)
-            return target.read_rgb(), expected
+            vao.render(moderngl.LINES if isinstance(mesh, Lines) else moderngl.TRIANGLES)
         finally:
             ctx.disable(moderngl.CULL_FACE)
             ctx.front_face = "ccw"
@@ -317,7 +322,7 @@ def _header(source: str) -> str:
 
 @pytest.mark.parametrize("path", SHIPPED, ids=[str(path.relative_to(PRESETS)) for path in SHIPPED])
 def test_no_uniform_state(path: Path) -> None:
-    for source in glsl_pair(presets.load(path)):
+    for source in (source for _, *pair in glsl_pairs(presets.load(path)) for source in pair):
         assert source.startswith(VERSION_LINE + "\n") and source.endswith("}\n")
         assert "uniform" not in _code(source)
 

@@ -30,6 +30,7 @@ from app.core.model import (
     Material,
     Scene,
     SceneObject,
+    VertexColor,
     default_light,
 )
 
@@ -282,10 +283,11 @@ def _light_differs(scene: Scene, index: int) -> bool:
 def one_object_layout(scene: Scene) -> bool:
     """Whether the scene is written as one object's lighting and transform (what Lighting Lab wrote before scenes
     held several objects, kept so): one lit object of the app's own shapes, no modelview steps, and a perspective
-    camera placed by gluLookAt. Every other scene is written object by object (_objects_snippet)."""
+    camera placed by gluLookAt with no viewport of its own. Every other scene is written object by object
+    (_objects_snippet)."""
     item, camera = scene.objects[0], scene.camera
     return (len(scene.objects) == 1 and item.shape.kind in OBJECTS and item.lighting and not item.transform.steps
-            and camera.projection == "perspective" and camera.view_matrix is None)
+            and camera.projection == "perspective" and camera.view_matrix is None and camera.viewport is None)
 
 
 def c_snippet(scene: Scene) -> str:
@@ -543,11 +545,12 @@ def _vertex_colours_seen(item: SceneObject) -> bool:
 
 @dataclass
 class _Meshes:
-    """The arrays the program holds: each distinct mesh of the objects drawn from arrays, in order of first use,
-    and the objects' colour arrays."""
+    """The arrays the program holds: each distinct mesh of the objects drawn from arrays (by geometry.shape_key),
+    in order of first use, and the objects whose colour arrays it holds (object index → the mesh's key and the
+    object's vertex colours, as GL state)."""
 
     keys: list[tuple[object, ...]] = field(default_factory=list)
-    colors: dict[int, np.ndarray] = field(default_factory=dict)  # object index → (N, 4) float32 glColor per vertex
+    colors: dict[int, tuple[tuple[object, ...], VertexColor]] = field(default_factory=dict)
 
     def name(self, key: tuple[object, ...]) -> str:
         if key not in self.keys:
@@ -563,8 +566,8 @@ def _draws_arrays(item: SceneObject) -> bool:
     return _vertex_colours_seen(item) and item.vertex_color.pattern != "single"
 
 
-def _c_double(value: float) -> str:
-    """A C double literal as a program writes one: 1.0, 0.275, -2.5."""
+def c_double(value: float) -> str:
+    """A C double literal as a program writes one, the shortest that gives `value` back: 1.0, 0.275, -2.5."""
     text = repr(float(value))
     return text if ("." in text or "e" in text or "n" in text) else f"{text}.0"
 
@@ -573,7 +576,7 @@ def _shape_call(item: SceneObject) -> str:
     """The GLUT or GLU call of the object's shape, with its arguments as C literals: glutSolidTorus(0.275, 0.85,
     15, 15)."""
     shape = item.shape
-    values = [str(int(shape.parameters[p.name])) if p.integer else _c_double(shape.parameters[p.name])
+    values = [str(int(shape.parameters[p.name])) if p.integer else c_double(shape.parameters[p.name])
               for p in SHAPE_CALLS[shape.kind]]
     return f"{shape.kind}({', '.join(([] if shape.kind.startswith('glut') else ['quadric']) + values)})"
 
@@ -586,14 +589,12 @@ def _draw_lines(gl_scene: Scene, index: int, meshes: _Meshes) -> list[str]:
         return [f"    {_shape_call(item)};  /* {source}'s mesh, in the call's own object space */"]
     key = shape_key(item.shape, gl_scene.folder)
     name = meshes.name(key)
-    mesh = keyed_mesh(key)
     colours = "NULL"
     if _vertex_colours_seen(item) and item.vertex_color.pattern != "single":
-        meshes.colors[index] = vertex_colors(mesh.positions, item.vertex_color).astype(np.float32)
+        meshes.colors[index] = (key, item.vertex_color)
         colours = f"object{index}_colors"
-    normals = "NULL" if mesh.normals is None else f"{name}_normals"
-    mode = "GL_LINES" if isinstance(mesh, Lines) else "GL_TRIANGLES"
-    return [f"    {MESH_FUNCTION}({mode}, {name}_positions, {normals}, {colours}, {name.upper()}_INDEX_COUNT, "
+    mode = "GL_LINES" if item.shape.is_wire else "GL_TRIANGLES"
+    return [f"    {MESH_FUNCTION}({mode}, {name}_positions, {name}_normals, {colours}, {name.upper()}_INDEX_COUNT, "
             f"{name}_indices);"]
 
 
@@ -721,10 +722,10 @@ def _projection_lines(camera: Camera) -> list[str]:
         lines += ["    const double aspect = (double)width / (double)(height > 0 ? height : 1);",
                   "    glMatrixMode(GL_PROJECTION);",
                   "    glLoadIdentity();",
-                  f"    gluPerspective({_c_double(camera.fov_y_deg)}, aspect, {_c_double(camera.near)}, "
-                  f"{_c_double(camera.far)});  /* fov_y in degrees, width / height, near, far (GLU 1.3) */"]
+                  f"    gluPerspective({c_double(camera.fov_y_deg)}, aspect, {c_double(camera.near)}, "
+                  f"{c_double(camera.far)});  /* fov_y in degrees, width / height, near, far (GLU 1.3) */"]
     else:
-        numbers = ", ".join(_c_double(getattr(camera, key)) for key in ("left", "right", "bottom", "top", "near",
+        numbers = ", ".join(c_double(getattr(camera, key)) for key in ("left", "right", "bottom", "top", "near",
                                                                          "far"))
         call = "glFrustum" if camera.projection == "frustum" else "glOrtho"
         lines += ["    (void)width;  /* the scene's numbers, whatever the window's shape: another shape stretches "
@@ -778,16 +779,43 @@ def _mesh_lines(scene: Scene, meshes: _Meshes) -> list[str]:
                   f"#define {name.upper()}_INDEX_COUNT {mesh.indices.size}",
                   f"static const GLfloat {name}_positions[] = {{",
                   _flat_rows(mesh.positions, 4), "};"]
-        if mesh.normals is not None:
-            lines += [f"static const GLfloat {name}_normals[] = {{", _flat_rows(mesh.normals, 4), "};"]
+        lines += [f"static const GLfloat {name}_normals[] = {{", _flat_rows(mesh.normals, 4), "};"]
         primitive = "segments" if isinstance(mesh, Lines) else "triangles, in the order GL assembles them"
         lines += [f"static const GLuint {name}_indices[] = {{  /* {primitive} */",
                   _flat_rows(mesh.indices.astype(np.int64), 6), "};"]
-    for index, colors in meshes.colors.items():
-        pattern = scene.objects[index].vertex_color.pattern
+    for index, (key, vertex_color) in meshes.colors.items():
+        colors = vertex_colors(keyed_mesh(key).positions, vertex_color).astype(np.float32)
         lines += ["", f"static const GLfloat object{index}_colors[] = {{  /* objects[{index}]'s glColor per vertex: "
-                  f"{pattern} */", _flat_rows(colors, 3), "};"]
+                  f"{vertex_color.pattern} */", _flat_rows(colors, 3), "};"]
     return [*lines, ""]
+
+
+def _draw_function_head(scene: Scene) -> list[str]:
+    """draw()'s viewport, clear and projection. A scene with a viewport of its own (the window its projection's
+    numbers were written for) is drawn in the largest rectangle of that shape in the window, centred, as
+    `lighting-lab render` draws it (camera.fitted_size: the same double arithmetic, rint's ties to even as
+    Python's round); without one, in the whole window."""
+    red, green, blue = scene.view.background
+    lines = ["static void draw(int width, int height)", "{"]
+    viewport = scene.camera.viewport
+    if viewport is None:
+        lines.append("    glViewport(0, 0, width, height);  /* the whole window (GL 2.1 §2.11.1) */")
+        size = "width, height"
+    else:
+        lines += [f"    /* the scene's window shape, {viewport[0]}x{viewport[1]}, as large as the window holds it, "
+                  "centred */",
+                  f"    const double scale = fmin((double)width / {viewport[0]}.0, "
+                  f"(double)height / {viewport[1]}.0);",
+                  f"    const int shown_width = (int)fmax(1.0, fmin(width, rint({viewport[0]}.0 * scale)));",
+                  f"    const int shown_height = (int)fmax(1.0, fmin(height, rint({viewport[1]}.0 * scale)));",
+                  "    const int left = (width - shown_width) / 2, top = (height - shown_height) / 2;",
+                  "    glViewport(left, height - top - shown_height, shown_width, shown_height);  /* GL 2.1 §2.11.1 */"]
+        size = "shown_width, shown_height"
+    return [*lines,
+            f"    glClearColor({c_float(red)}, {c_float(green)}, {c_float(blue)}, 1.0f);",
+            "    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);  /* the whole window: the viewport does not "
+            "limit it */",
+            f"    load_projection({size});"]
 
 
 def _objects_program(scene: Scene, size: tuple[int, int]) -> str:
@@ -797,7 +825,6 @@ def _objects_program(scene: Scene, size: tuple[int, int]) -> str:
     meshes = _Meshes()
     snippet = _objects_snippet(scene, meshes)
     view_gl = np.asarray(view_matrix(camera).T, dtype=np.float32).reshape(-1)
-    red, green, blue = scene.view.background
     glut = _uses_glut(scene)
     packages = "glut glu gl" if glut else "glfw3 glu gl" if _uses_glu(scene) else "glfw3 gl"
     if camera.view_matrix is not None:
@@ -820,6 +847,7 @@ def _objects_program(scene: Scene, size: tuple[int, int]) -> str:
           if glut else []),
         " */",
         *includes,
+        "#include <math.h>",
         "#include <stdio.h>",
         "#include <stdlib.h>",
         "#include <string.h>",
@@ -838,12 +866,7 @@ def _objects_program(scene: Scene, size: tuple[int, int]) -> str:
         "",
         "/* ---- drawing ---- */",
         "",
-        "static void draw(int width, int height)",
-        "{",
-        "    glViewport(0, 0, width, height);  /* the whole window (GL 2.1 §2.11.1) */",
-        f"    glClearColor({c_float(red)}, {c_float(green)}, {c_float(blue)}, 1.0f);",
-        "    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);",
-        "    load_projection(width, height);",
+        *_draw_function_head(scene),
         "    glMatrixMode(GL_MODELVIEW);",
         "    glLoadMatrixf(camera_view);  /* the view; each object's block multiplies its own calls onto it */",
         f"    {DRAW_FUNCTION}();",

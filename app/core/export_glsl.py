@@ -23,7 +23,7 @@ import numpy as np
 from app.core.camera import model_matrix, normal_matrix, projection_matrix, rescale_factor, view_matrix
 from app.core.files import NotARegularFile, atomic_write_bytes, kind_of
 from app.core.lighting import TRACKED_COLORS, EyeLight, eye_space_lights, tracked_face
-from app.core.model import ATTENUATION_DENOMINATOR_MIN, Material, Scene
+from app.core.model import ATTENUATION_DENOMINATOR_MIN, MESH_FILE, OBJECTS, Camera, Material, Scene
 
 DEFAULT_SIZE = (800, 600)  # as `lighting-lab render`: the projection's aspect ratio is width / height
 VERTEX_FILE = "lighting.vert"
@@ -230,34 +230,32 @@ def _plan(scene: Scene) -> _Plan:
 # ---- the header both files share ----
 
 
-def _header(scene: Scene, plan: _Plan, size: tuple[int, int], stage: str) -> list[str]:
+def _header(scene: Scene, plan: _Plan, size: tuple[int, int], stage: str, which: str = "") -> list[str]:
     name = _comment(scene.name or "untitled")
     width, height = size
     camera = scene.camera
     off = [term for term in (*ADDITIVE, "attenuation", "spot") if not getattr(scene.terms, term)]
     lines = [
         VERSION_LINE,
-        f"// Lighting Lab scene \"{name}\": {stage} of its lighting per fragment",
+        f"// Lighting Lab scene \"{name}\"{which}: {stage} of its lighting per fragment",
         "// (the GL 2.1 lighting equation, §2.14.1, eqs. 2.1–2.5, evaluated at every pixel).",
         "// Written by `lighting-lab export PRESET --glsl DIR` (app/core/export_glsl.py); the pair draws what",
         f"// `lighting-lab render PRESET --shading per_fragment --size {width}x{height}` draws.",
         "// Specialised to this scene: every material, light and light-model value is a constant; disabled lights,",
         "// switched-off terms and terms whose colour product is 0 are left out, and so are att_i and spot_i where",
         "// they are exactly 1 (a directional light, k = (1, 0, 0), no cone).",
+        *([_SEVERAL_WORDS] if which else []),
     ]
     if off:
         lines.append(f"// The app's term switches are honoured as its render honours them; off here: {', '.join(off)}.")
     else:
         lines.append("// The app's term switches are honoured as its render honours them; all are on here.")
-    eye, target, up = (", ".join(f"{v:g}" for v in vector) for vector in (camera.eye, camera.target, camera.up))
     lines += [
-        f"// The camera is folded in: gluLookAt(eye ({eye}), target ({target}), up ({up})) and",
-        f"// gluPerspective({camera.fov_y_deg:g}, {width}/{height}, {camera.near:g}, {camera.far:g}); "
-        f"{_model_words(scene)}",
+        f"// The camera is folded in: {_camera_words(camera, size)}; {_model_words(scene)}",
         "// Lights are in eye space for this camera (a world-space light as glLight after gluLookAt keeps it, an",
         "// eye-space one as given): export again for another view.",
         f"// Normals: {_NORMAL_RULE_WORDS[plan.normal_rule]}",
-        "// Interface: in vec3 position, normal (object space, the app's mesh: app/core/geometry.py)"
+        f"// Interface: in vec3 position, normal (object space, {_mesh_words(scene)})"
         + (f"; in vec4 color, each vertex's current colour glColor (geometry.vertex_colors), which ColorMaterial "
            f"tracks: {_color_material_words(scene, plan)}" if plan.tracks else "")
         + "; no uniforms.",
@@ -277,18 +275,46 @@ _NORMAL_RULE_WORDS = {
 }
 
 
+def _camera_words(camera: Camera, size: tuple[int, int]) -> str:
+    """The view and the projection folded into the vertex shader, as a program's calls."""
+    width, height = size
+    if camera.view_matrix is not None:
+        view = "the scene's view matrix (glLoadMatrix)"
+    else:
+        eye, target, up = (", ".join(f"{v:g}" for v in vector) for vector in (camera.eye, camera.target, camera.up))
+        view = f"gluLookAt(eye ({eye}), target ({target}), up ({up}))"
+    if camera.projection == "perspective":
+        projection = f"gluPerspective({camera.fov_y_deg:g}, {width}/{height}, {camera.near:g}, {camera.far:g})"
+    else:
+        numbers = ", ".join(f"{getattr(camera, key):g}" for key in ("left", "right", "bottom", "top", "near", "far"))
+        projection = f"gl{camera.projection.capitalize()}({numbers})"
+    return f"{view} and\n// {projection}"
+
+
+def _mesh_words(scene: Scene) -> str:
+    """What the object's mesh is: the attributes the vertex shader reads come from it."""
+    shape = scene.shape
+    if shape.kind in OBJECTS:
+        return "the app's mesh: app/core/geometry.py"
+    if shape.kind == MESH_FILE:
+        return f"the mesh file {_comment(shape.path)}" + (f"'s {_comment(shape.part)} part" if shape.part else "")
+    return f"the mesh {shape.kind} sends: app/core/gl_shapes.py"
+
+
 def _model_words(scene: Scene) -> str:
     """The object's model matrix, in GL calls."""
     transform = scene.transform
     if transform.is_identity:
         return "the object's model matrix is the identity."
-    calls = []
+    calls = [f"gl{'MultMatrix' if step.call == 'matrix' else step.call.capitalize()}("
+             + ", ".join(f"{v:g}" for v in step.values) + ")" for step in transform.steps]
     if transform.rotation_deg != 0.0:
         axis = ", ".join(f"{v:g}" for v in transform.rotation_axis)
         calls.append(f"glRotate({transform.rotation_deg:g}, {axis})")
     if transform.scale != [1.0, 1.0, 1.0]:
         calls.append(f"glScale({', '.join(f'{v:g}' for v in transform.scale)})")
-    return f"so is the object's model matrix, {' then '.join(calls)} after the view (M = View·R·S)."
+    product = "View·steps·R·S" if transform.steps else "View·R·S"
+    return f"so is the object's model matrix, {' then '.join(calls)} after the view (M = {product})."
 
 
 def _color_material_words(scene: Scene, plan: _Plan) -> str:
@@ -317,16 +343,18 @@ def _faces_words(scene: Scene) -> str:
 # ---- the vertex shader ----
 
 
-def _vertex_source(scene: Scene, plan: _Plan, size: tuple[int, int]) -> str:
+def _vertex_source(scene: Scene, plan: _Plan, size: tuple[int, int], which: str) -> str:
     model_view = _model_view(scene)
     width, height = size
     projection = projection_matrix(scene.camera, width / max(height, 1))
     length = plan.reads_normal and plan.normal_rule != "normalize"
-    lines = _header(scene, plan, size, "the vertex shader")
+    lines = _header(scene, plan, size, "the vertex shader", which)
     lines += [
         "",
         ("// object → eye: the view matrix, as the renderer uploads it" if scene.transform.is_identity else
-         "// object → eye: the view matrix times the model matrix R·S, as the renderer uploads it"),
+         "// object → eye: the view matrix times the model matrix R·S, as the renderer uploads it"
+         if not scene.transform.steps else
+         "// object → eye: the view matrix times the model matrix steps·R·S, as the renderer uploads it"),
         f"const mat4 model_view = {_mat(model_view)};",
         "// (M⁻¹)ᵀ, the inverse transpose of model_view's 3×3, for normals (GL 2.1 §2.11.3)",
         f"const mat3 normal_matrix = {_mat(normal_matrix(model_view))};",
@@ -550,7 +578,7 @@ def _light_block(plan: _Plan, light: _LightPlan) -> list[str]:
     return [f"    {{  // light {i}: {kind}", *(f"        {line}" for line in body), "    }"]
 
 
-def _fragment_source(scene: Scene, plan: _Plan, size: tuple[int, int]) -> str:
+def _fragment_source(scene: Scene, plan: _Plan, size: tuple[int, int], which: str) -> str:
     body: list[str] = []
     unlit = []
     if plan.emission:
@@ -593,7 +621,7 @@ def _fragment_source(scene: Scene, plan: _Plan, size: tuple[int, int]) -> str:
     arguments_back = ", ".join([*(["position_eye"] if uses_v else []), *(["-n"] if uses_n else [])])
     needs_normalize = uses_n or "safe_normalize" in text
 
-    lines = _header(scene, plan, size, "the fragment shader")
+    lines = _header(scene, plan, size, "the fragment shader", which)
     lines += ["//",
               "//   c = e_cm + a_cm*a_cs + Σ_i att_i·spot_i·[ a_cm*a_cli + (n⊙VP_pli) d_cm*d_cli "
               "+ f_i (n⊙ĥ_i)^s_rm s_cm*s_cli ]",
@@ -708,30 +736,115 @@ def _laid_out(source: str) -> str:
     return "\n".join(lines) + "\n"
 
 
-def glsl_pair(scene: Scene, size: tuple[int, int] = DEFAULT_SIZE) -> tuple[str, str]:
-    """The scene's per-fragment lighting as (vertex, fragment) GLSL 330 core sources specialised to it.
+_SEVERAL_WORDS = ("// One pair per object: draw the scene's objects in order, each with its own pair and mesh, into "
+                  "one framebuffer with the depth test on.")
 
-    The vertex shader reads `in vec3 position; in vec3 normal;` (object space: the app's mesh) and has the camera
-    and the object's model matrix folded in (model-view = view · R · S, and the projection for `size` (width,
-    height), as the renderer draws a target of that size); the fragment shader holds every lighting value as a
-    constant, with the eye-space light positions of this camera. No uniforms. Each text starts with
-    `#version 330 core` and ends with a newline. The normal rule and ColorMaterial are applied as the app's
-    per-fragment shader applies them, and where ColorMaterial tracks a colour the vertex shader also reads
-    `in vec4 color;` (geometry.vertex_colors). glFrontFace and culling are the draw call's: the header says how.
+
+def glsl_pair(scene: Scene, size: tuple[int, int] = DEFAULT_SIZE, index: int = 0) -> tuple[str, str]:
+    """The per-fragment lighting of object `index` of the scene as (vertex, fragment) GLSL 330 core sources
+    specialised to it.
+
+    The vertex shader reads `in vec3 position; in vec3 normal;` (object space: the object's mesh,
+    geometry.object_mesh) and has the camera and the object's model matrix folded in (model-view = view · steps ·
+    R · S, and the projection for `size` (width, height), as the renderer draws a target of that size); the
+    fragment shader holds every lighting value as a constant, with the eye-space light positions of this camera.
+    No uniforms. Each text starts with `#version 330 core` and ends with a newline. The normal rule and
+    ColorMaterial are applied as the app's per-fragment shader applies them, and where ColorMaterial tracks a
+    colour the vertex shader also reads `in vec4 color;` (geometry.vertex_colors). An object drawn unlit gets a
+    pair that passes its vertex colours on (_unlit_pair). glFrontFace and culling are the draw call's: the header
+    says how.
+
+    A scene of several objects gets a pair per object (glsl_pairs), not one pair for all: each object has its own
+    material, ColorMaterial, normal rule, faces and lighting switch, and its pair is specialised to them exactly as
+    a scene of one object's is (every value a constant, nothing left out that the object needs, nothing for the
+    caller to set), so each pair is the pair the one-object tests check. One shared pair would need the material
+    and the model-view as uniforms (or a constant table and an index), the terms of every object at once, and
+    branches for the normal rules, ColorMaterial and the unlit objects. The cost is repetition: teapots.c's 24
+    teapots are 24 pairs that differ in their material and model-view constants only.
     """
-    plan = _plan(scene)
-    return _laid_out(_vertex_source(scene, plan, size)), _laid_out(_fragment_source(scene, plan, size))
+    several = len(scene.objects) > 1
+    alone = scene.solo(index) if several else scene
+    which = f", objects[{index}] of {len(scene.objects)}" if several else ""
+    if alone.objects[0].name and several:
+        which += f" (\"{_comment(alone.objects[0].name)}\")"
+    if not alone.objects[0].lighting:
+        return _unlit_pair(alone, size, which)
+    plan = _plan(alone)
+    return _laid_out(_vertex_source(alone, plan, size, which)), _laid_out(_fragment_source(alone, plan, size, which))
+
+
+def glsl_pairs(scene: Scene, size: tuple[int, int] = DEFAULT_SIZE) -> list[tuple[str, str, str]]:
+    """(file stem, vertex source, fragment source) of every pair the scene needs, in drawing order: "lighting" for a
+    scene of one object (lighting.vert, lighting.frag), "object0", "object1", … for each object of several."""
+    if len(scene.objects) == 1:
+        return [(VERTEX_FILE.removesuffix(".vert"), *glsl_pair(scene, size))]
+    return [(f"object{index}", *glsl_pair(scene, size, index)) for index in range(len(scene.objects))]
+
+
+def _unlit_pair(scene: Scene, size: tuple[int, int], which: str) -> tuple[str, str]:
+    """The pair of an object drawn with GL_LIGHTING off (the one object of `scene`): each vertex has its current
+    colour, clamped to [0, 1], interpolated across the primitive (GL 2.1 §2.14, §2.14.6)."""
+    width, height = size
+    name = _comment(scene.name or "untitled")
+    model_view = _model_view(scene)
+    projection = projection_matrix(scene.camera, width / max(height, 1))
+    header = [
+        VERSION_LINE,
+        f"// Lighting Lab scene \"{name}\"{which}: {{stage}} of an object drawn unlit (GL_LIGHTING off): each",
+        "// vertex has its current colour glColor, clamped to [0, 1] (GL 2.1 §2.14.6), interpolated across the",
+        "// primitive. Written by `lighting-lab export PRESET --glsl DIR` (app/core/export_glsl.py); the pair draws",
+        f"// what `lighting-lab render PRESET --shading per_fragment --size {width}x{height}` draws of it.",
+        *([_SEVERAL_WORDS] if which else []),
+        f"// The camera is folded in: {_camera_words(scene.camera, size)}; {_model_words(scene)}",
+        f"// Interface: in vec3 position (object space, {_mesh_words(scene)}); in vec4 color, each vertex's",
+        "// current colour (geometry.vertex_colors); no uniforms.",
+        f"// Draw with the depth test on, {_faces_words(scene)}"
+        + ("; as GL_LINES (the mesh's segments)" if scene.shape.is_wire else "") + ".",
+    ]
+    vertex = [
+        *(line.replace("{stage}", "the vertex shader") for line in header),
+        "",
+        "// object → eye: the view matrix times the object's model matrix, as the renderer uploads it",
+        f"const mat4 model_view = {_mat(model_view)};",
+        "// eye → clip",
+        f"const mat4 projection = {_mat(projection)};",
+        "",
+        "in vec3 position;  // object space",
+        "in vec4 color;     // glColor, the vertex's current colour, any real",
+        "",
+        "out vec4 vertex_color;  // clamped, interpolated",
+        "",
+        "void main() {",
+        "    vertex_color = clamp(color, 0.0, 1.0);",
+        "    gl_Position = projection * model_view * vec4(position, 1.0);  // as the renderer's unlit.vert",
+        "}",
+    ]
+    fragment = [
+        *(line.replace("{stage}", "the fragment shader") for line in header),
+        "",
+        "in vec4 vertex_color;  // glColor, clamped and interpolated",
+        "",
+        "out vec4 frag_color;",
+        "",
+        "void main() {",
+        "    frag_color = vertex_color;",
+        "}",
+    ]
+    return _laid_out("\n".join(vertex) + "\n"), _laid_out("\n".join(fragment) + "\n")
 
 
 def write_glsl(scene: Scene, folder: str | os.PathLike[str], size: tuple[int, int] = DEFAULT_SIZE) -> list[Path]:
-    """Write glsl_pair(scene, size) as `folder/lighting.vert` and `folder/lighting.frag`; returns their paths.
+    """Write glsl_pairs(scene, size) into `folder`: `lighting.vert` and `lighting.frag` for a scene of one object,
+    `objectI.vert` and `objectI.frag` for each object I of several; returns their paths, in drawing order.
 
     The folder is created if it is missing. Each file is replaced atomically (a temporary file renamed over it:
-    never half-written), and both targets are checked before either is written, so a target that cannot be
-    replaced leaves both files as they were. Raises GlslExportError, with a one-line message that says what to
+    never half-written), and every target is checked before any is written, so a target that cannot be
+    replaced leaves all the files as they were. Raises GlslExportError, with a one-line message that says what to
     do, where the folder or a file cannot be written.
     """
-    vertex, fragment = glsl_pair(scene, size)
+    pairs = glsl_pairs(scene, size)
+    names = (f"{pairs[0][0]}.vert and {pairs[0][0]}.frag" if len(pairs) == 1 else
+             f"the {len(pairs)} pairs {pairs[0][0]}.vert … {pairs[-1][0]}.frag")
     directory = Path(folder)
     try:
         kind = kind_of(os.stat(directory).st_mode)
@@ -741,8 +854,7 @@ def write_glsl(scene: Scene, folder: str | os.PathLike[str], size: tuple[int, in
         raise GlslExportError(f"cannot use '{directory}' for the GLSL pair: {error.strerror or error}; "
                               "give a folder you can write to") from error
     if kind is None:
-        raise GlslExportError(f"'{directory}' is a file, not a folder; give a folder for {VERTEX_FILE} and "
-                              f"{FRAGMENT_FILE}")
+        raise GlslExportError(f"'{directory}' is a file, not a folder; give a folder for {names}")
     if kind == "missing":
         try:
             directory.mkdir(parents=True, exist_ok=True)
@@ -750,9 +862,9 @@ def write_glsl(scene: Scene, folder: str | os.PathLike[str], size: tuple[int, in
             raise GlslExportError(f"cannot create the folder '{directory}' for the GLSL pair: "
                                   f"{error.strerror or error}; give a folder you can write to") from error
     elif kind != "a folder":
-        raise GlslExportError(f"'{directory}' is {kind}, not a folder; give a folder for {VERTEX_FILE} and "
-                              f"{FRAGMENT_FILE}")
-    outputs = [(directory / VERTEX_FILE, vertex), (directory / FRAGMENT_FILE, fragment)]
+        raise GlslExportError(f"'{directory}' is {kind}, not a folder; give a folder for {names}")
+    outputs = [(directory / f"{stem}{suffix}", text) for stem, vertex, fragment in pairs
+               for suffix, text in ((".vert", vertex), (".frag", fragment))]
     for path, _ in outputs:
         try:
             target_kind = kind_of(os.stat(path).st_mode)

@@ -32,15 +32,17 @@ def copy_label(which: str) -> str:
 
 
 def number_id(binding: Binding) -> str:
-    """A live number's widget ID: "GL_FRONT.GL_SHININESS.s_rm", "GL_LIGHT0.GL_DIFFUSE.d_cl0[1]"."""
-    return f"{binding.target}.{binding.gl_name}.{binding.symbol}"
+    """A live number's widget ID: "GL_FRONT.GL_SHININESS.s_rm", "GL_LIGHT0.GL_DIFFUSE.d_cl0[1]"; an object's
+    number of a scene of several starts with the object: "objects[2].GL_FRONT.GL_DIFFUSE.d_cm[0]"."""
+    where = "" if binding.object is None else f"objects[{binding.object}]."
+    return f"{where}{binding.target}.{binding.gl_name}.{binding.symbol}"
 
 
 def number_tooltip(binding: Binding) -> str:
     """What a live number sets, in the spec's symbol and GL's names, and how to change it."""
     where = f"{binding.gl_name}, {binding.target}"
     letters = _COMPONENTS.get(binding.rule)
-    if letters is not None and binding.component is not None:
+    if letters is not None and isinstance(binding.component, int):
         where += f", {letters[binding.component]}"
     low, high = f"{binding.low:g}", f"{binding.high:g}"
     if binding.rule == "spot_cutoff":  # GL's other legal value is not on the drag's scale
