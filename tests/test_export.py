@@ -1,10 +1,12 @@
-"""`lighting-lab export`: the C snippet sets exactly the scene's non-default GL state, and the C program, built
-with the system's C compiler and run under Xvfb, draws what `lighting-lab render --shading per_vertex` draws
-(`--shading flat` for a flat preset, which the program draws with glShadeModel(GL_FLAT)).
+"""`lighting-lab export`: the C snippet sets exactly the scene's non-default GL state (for a scene of several
+objects, GL holds each object's own state at its draw call), and the C program, built with the system's C
+compiler and run under Xvfb, draws what `lighting-lab render --shading per_vertex` draws (`--shading flat` for a
+flat preset, which the program draws with glShadeModel(GL_FLAT)), for several objects too (scene.c, teapots.c).
 
-The compiled tests need cc, pkg-config, GLFW 3 and libGL development files and Xvfb (Debian: apt install
-build-essential pkg-config libglfw3-dev libgl-dev xvfb). Where LIGHTING_LAB_REQUIRE_REFERENCE=1 (CI) a missing
-one fails the tests with the reason; elsewhere they skip, saying why.
+The compiled tests need cc, pkg-config, GLFW 3, freeglut, GLU and libGL development files and Xvfb (Debian: apt
+install build-essential pkg-config libglfw3-dev freeglut3-dev libglu1-mesa-dev libgl-dev xvfb). Where
+LIGHTING_LAB_REQUIRE_REFERENCE=1 (CI) a missing one fails the tests with the reason; elsewhere they skip, saying
+why.
 """
 
 from __future__ import annotations
@@ -24,11 +26,11 @@ import pytest
 from hypothesis import given, settings
 
 from app.core import presets
-from app.core.camera import light_in_eye_space, view_matrix
+from app.core.camera import light_in_eye_space, step_matrix, view_matrix
 from app.core.export_c import c_program, c_snippet, gl_shading, scene_as_gl_state
-from app.core.model import MAX_LIGHTS, SHADINGS, LightModel, Material, Scene, default_light, opengl_defaults
+from app.core.model import MAX_LIGHTS, SHADINGS, LightModel, Material, Scene, Step, default_light, opengl_defaults
 from tests.conftest import PRESETS, REPO
-from tests.strategies import scenes
+from tests.strategies import scenes, scenes_4
 from tests.toolchain import toolchain_unavailable, xvfb_display
 
 SIZE = (320, 240)  # the pictures compared: small enough to be quick, large enough that edges are < 1%
@@ -522,3 +524,279 @@ def test_the_program_takes_its_window_size_from_the_export(programs: dict[Path, 
     assert (tmp_path / "frame.ppm").read_bytes().startswith(f"P6\n{SIZE[0]} {SIZE[1]}\n255\n".encode())
     bad = subprocess.run([str(binary), "--size", "12"], env=env, capture_output=True, text=True, timeout=60)
     assert bad.returncode == 2 and "WIDTHxHEIGHT" in bad.stderr
+
+
+# ---- several objects: draw_objects, object by object ----
+
+MANY_TOLERANCE = 2  # of 255, per channel: float32 lighting on both sides, one rounding to 8 bits each
+_SNIPPET_CALL = re.compile(r"^\s*(\w+)\((.*)\);")
+_GL_FACE = {"GL_FRONT": ("front",), "GL_BACK": ("back",), "GL_FRONT_AND_BACK": ("front", "back")}
+_COLOUR_MODES = {"GL_EMISSION": ("emission",), "GL_AMBIENT": ("ambient",), "GL_DIFFUSE": ("diffuse",),
+                 "GL_SPECULAR": ("specular",), "GL_AMBIENT_AND_DIFFUSE": ("ambient", "diffuse")}
+UNKNOWN = "unknown"  # a material colour ColorMaterial tracked: the last vertex colour GL drew
+
+
+def many_object_scenes() -> dict[str, Scene]:
+    from tests.many_objects import many_kinds, red_book_scene, red_book_teapots
+    from tests.test_fixed_function import three_objects
+
+    three = three_objects()
+    three.view.shading = "per_vertex"
+    return {"three_objects_ortho_one_unlit": three, "scene_c": red_book_scene(SIZE),
+            "teapots_c": red_book_teapots(SIZE), "many_kinds": many_kinds(SIZE)}
+
+
+class DrawState:
+    """GL's state through draw_objects, call by call from set_up_lighting's (GL's initial state, lighting on),
+    and what it is at each draw call: the modelview, the enables, each face's material (UNKNOWN where
+    ColorMaterial tracked it), glColorMaterial, the faces, the current colour, and what was drawn."""
+
+    def __init__(self, view: np.ndarray) -> None:
+        self.modelview, self.matrices = view.copy(), [view.copy()]
+        self.enabled = {"GL_LIGHTING"}
+        self.material: dict[str, dict[str, object]] = {
+            face: {key: getattr(Material(), key) for key in ("emission", "ambient", "diffuse", "specular",
+                                                             "shininess")} for face in ("front", "back")}
+        self.color_material = ("GL_FRONT_AND_BACK", "GL_AMBIENT_AND_DIFFUSE")
+        self.front_face, self.cull_face, self.colour = "GL_CCW", "GL_BACK", [1.0, 1.0, 1.0, 1.0]
+        self.attributes: list[tuple[object, ...]] = []
+        self.draws: list[dict[str, object]] = []
+
+    def _track(self) -> None:
+        """With GL_COLOR_MATERIAL on, the current colour (or a colour array's) sets the tracked colours."""
+        if "GL_COLOR_MATERIAL" in self.enabled:
+            for face in _GL_FACE[self.color_material[0]]:
+                for key in _COLOUR_MODES[self.color_material[1]]:
+                    self.material[face][key] = UNKNOWN
+
+    def run(self, snippet: str) -> None:
+        body = snippet[snippet.index("static void draw_objects(void)"):]
+        arrays = {name: [_number(v) for v in values.split(",")] for name, values in _ARRAY.findall(body)}
+        for line in body.splitlines():
+            match = _SNIPPET_CALL.match(line)
+            if match is None or match[1] in ("if", "return", "glMatrixMode", "gluNewQuadric"):
+                continue
+            name, args = match[1], [argument.strip() for argument in match[2].split(",")]
+            if name in ("glEnable", "glDisable"):
+                (self.enabled.add if name == "glEnable" else self.enabled.discard)(args[0])
+                if name == "glEnable" and args[0] == "GL_COLOR_MATERIAL":
+                    self._track()
+            elif name == "glPushMatrix":
+                self.matrices.append(self.modelview.copy())
+            elif name == "glPopMatrix":
+                self.modelview = self.matrices.pop()
+            elif name in ("glTranslatef", "glRotatef", "glScalef", "glMultMatrixf"):
+                values = arrays[args[0]] if name == "glMultMatrixf" else [_number(arg) for arg in args]
+                call = {"glTranslatef": "translate", "glRotatef": "rotate", "glScalef": "scale"}.get(name, "matrix")
+                self.modelview = self.modelview @ step_matrix(Step(call, values))  # type: ignore[arg-type]
+            elif name in ("glMaterialfv", "glMaterialf"):
+                value = arrays[args[2]] if name == "glMaterialfv" else _number(args[2])
+                for face in _GL_FACE[args[0]]:
+                    self.material[face][_MATERIAL_NAMES[args[1]]] = value
+            elif name == "glColorMaterial":
+                self.color_material = (args[0], args[1])
+            elif name == "glFrontFace":
+                self.front_face = args[0]
+            elif name == "glCullFace":
+                self.cull_face = args[0]
+            elif name == "glColor4f":
+                self.colour = [_number(arg) for arg in args]
+                self._track()
+            elif name == "glPushAttrib":
+                self.attributes.append((set(self.enabled), {f: dict(m) for f, m in self.material.items()},
+                                        self.color_material, self.front_face, self.cull_face))
+            elif name == "glPopAttrib":
+                enabled, material, self.color_material, self.front_face, self.cull_face = self.attributes.pop()
+                self.enabled, self.material = set(enabled), material  # type: ignore[arg-type]
+            elif name == "draw_mesh" or name.startswith("glu"):
+                colours = args[3] if name == "draw_mesh" else "NULL"
+                self.draws.append({"call": name, "arguments": args, "modelview": self.modelview.copy(),
+                                   "enabled": set(self.enabled), "colour_array": colours,
+                                   "material": {f: dict(m) for f, m in self.material.items()},
+                                   "color_material": self.color_material, "front_face": self.front_face,
+                                   "cull_face": self.cull_face, "colour": list(self.colour)})
+                if colours != "NULL":
+                    self._track()
+                self._track()
+            else:
+                raise AssertionError(f"draw_objects calls {name}, which this reader does not know")
+        assert not self.attributes and len(self.matrices) == 1, "every push has its pop"
+
+
+def _same(value: object, wanted: object) -> bool:
+    """A snippet's number (parsed from its float literal) is the scene's value as a GLfloat."""
+    if isinstance(wanted, list):
+        return isinstance(value, list) and np.array_equal(np.float32(value), np.float32(wanted))
+    return value != UNKNOWN and np.float32(value) == np.float32(wanted)  # type: ignore[arg-type]
+
+
+def assert_draws_the_objects(scene: Scene) -> None:
+    """At each object's draw call GL holds that object's state (its lighting switch, material where it lights,
+    normal rule, ColorMaterial, faces, colours and modelview), whatever the objects before it set."""
+    from app.core.camera import model_matrix
+
+    gl_scene = scene_as_gl_state(scene)
+    state = DrawState(view_matrix(scene.camera))
+    state.run(c_snippet(scene))
+    assert len(state.draws) == len(scene.objects)
+    faces = ("front", "back") if gl_scene.light_model.two_side else ("front",)
+    for index, (item, drawn) in enumerate(zip(gl_scene.objects, state.draws, strict=True)):
+        where = f"objects[{index}]"
+        enabled = drawn["enabled"]
+        assert isinstance(enabled, set)
+        wanted = view_matrix(scene.camera) @ model_matrix(item.transform)
+        np.testing.assert_allclose(drawn["modelview"], wanted, rtol=1e-5, atol=1e-5 * float(np.abs(wanted).max()),
+                                   err_msg=where)
+        arrays = drawn["call"] == "draw_mesh"
+        assert arrays or drawn["arguments"][0] != "" and str(drawn["call"]) == item.shape.kind, where
+        assert ("GL_LIGHTING" in enabled) == item.lighting, where
+        seen = not item.lighting or item.color_material.enabled
+        if seen and item.vertex_color.pattern != "single":
+            assert arrays and drawn["colour_array"] == f"object{index}_colors", where
+        elif seen:
+            assert drawn["colour_array"] == "NULL" and _same(drawn["colour"], item.vertex_color.color), where
+        if not item.shape.is_wire:
+            assert drawn["front_face"] == f"GL_{item.faces.front_face.upper()}", where
+            assert ("GL_CULL_FACE" in enabled) == (item.faces.cull_face != "none"), where
+            if item.faces.cull_face != "none":
+                assert drawn["cull_face"] == f"GL_{item.faces.cull_face.upper()}", where
+        if not item.lighting:
+            continue
+        cm = item.color_material
+        assert ("GL_COLOR_MATERIAL" in enabled) == cm.enabled, where
+        tracked: dict[str, tuple[str, ...]] = {face: () for face in faces}
+        if cm.enabled:
+            assert drawn["color_material"] == ({"front": "GL_FRONT", "back": "GL_BACK",
+                                                "front_and_back": "GL_FRONT_AND_BACK"}[cm.face],
+                                               "GL_" + cm.mode.upper()), where
+            tracked = {face: _COLOUR_MODES["GL_" + cm.mode.upper()] if cm.face in (face, "front_and_back") else ()
+                       for face in faces}
+        material = drawn["material"]
+        assert isinstance(material, dict)
+        for face in faces:
+            for key, value in material[face].items():
+                if key not in tracked[face]:
+                    assert _same(value, getattr(getattr(item.material, face), key)), (where, face, key, value)
+        rule = {"normalize": "GL_NORMALIZE" in enabled,
+                "rescale_normal": "GL_NORMALIZE" not in enabled and "GL_RESCALE_NORMAL" in enabled,
+                "none": not enabled & {"GL_NORMALIZE", "GL_RESCALE_NORMAL"}}
+        assert rule[item.transform.normals], (where, item.transform.normals, enabled)
+
+
+@pytest.mark.parametrize("name", many_object_scenes())
+def test_each_object_is_drawn_with_its_own_state(name: str) -> None:
+    assert_draws_the_objects(many_object_scenes()[name])
+
+
+@settings(max_examples=100, deadline=None)
+@given(scenes_4())
+def test_draw_objects_gives_gl_each_objects_state(scene: Scene) -> None:
+    assert_draws_the_objects(scene)
+    assert_gives_the_lights(c_snippet(scene), scene)
+
+
+def assert_gives_the_lights(snippet: str, scene: Scene) -> None:
+    """set_up_lighting of a scene written object by object: the lights and the light model (GLState reads them;
+    the objects' state is draw_objects')."""
+    gl_scene = scene_as_gl_state(scene)
+    state = GLState(view_matrix(scene.camera))
+    state.run(snippet[:snippet.index("static void draw_objects(void)")])
+    assert state.lighting and state.model == gl_scene.light_model
+    for index, (light, wanted) in enumerate(zip(state.lights, gl_scene.lights, strict=True)):
+        assert light.enabled == wanted.enabled, f"light {index}"
+        if wanted.enabled:
+            position, _ = light_in_eye_space(wanted, view_matrix(scene.camera))
+            assert np.array_equal(state.eye_positions[index], position), f"light {index}'s eye-space position"
+
+
+def test_what_is_written_object_by_object() -> None:
+    """One lit object of the app's shapes under a perspective look-at camera is written as before; steps, a GLUT
+    shape, another projection, a view matrix, a viewport, an unlit object or a second object are not."""
+    from app.core.export_c import one_object_layout
+    from app.core.model import SceneObject, Step, shape_call
+
+    assert all(one_object_layout(presets.load(path)) for path in SHIPPED if len(presets.load(path).objects) == 1
+               and presets.load(path).camera.projection == "perspective")
+    for change in (lambda s: s.transform.steps.append(Step("translate", [1.0, 0.0, 0.0])),
+                   lambda s: setattr(s, "shape", shape_call("glutSolidTeapot")),
+                   lambda s: setattr(s.camera, "projection", "ortho"),
+                   lambda s: setattr(s.camera, "view_matrix", [float(v == 0 or v % 5 == 0) for v in range(16)]),
+                   lambda s: setattr(s.camera, "viewport", [400, 300]),
+                   lambda s: setattr(s.objects[0], "lighting", False),
+                   lambda s: s.objects.append(SceneObject())):
+        scene = opengl_defaults()
+        assert one_object_layout(scene)
+        change(scene)
+        assert not one_object_layout(scene)
+        snippet = c_snippet(scene)
+        assert "static void draw_objects(void)" in snippet and "objects[0]" in snippet
+
+
+def test_the_material_rule_writes_what_differs_from_the_material_gl_holds() -> None:
+    """teapots.c's second teapot sets its four colours; a copy of it after it sets none; an object after a
+    ColorMaterial one sets the colours that tracked, even where they are GL's defaults."""
+    from app.core.model import SceneObject
+
+    scene = many_object_scenes()["teapots_c"]
+    scene.objects = [scene.objects[0], scene.objects[1], SceneObject(), SceneObject()]
+    scene.objects[2].material = scene.objects[1].material
+    scene.objects[3].color_material.enabled = True
+    scene.objects.append(SceneObject())
+    blocks = c_snippet(scene).split("/* objects[")[1:]
+    materials = [re.findall(r"glMaterialf?v?\((GL_\w+), (GL_\w+)", block) for block in blocks]
+    every = [("GL_FRONT", pname) for pname in ("GL_AMBIENT", "GL_DIFFUSE", "GL_SPECULAR", "GL_SHININESS")]
+    assert materials[0] == every and materials[1] == every
+    assert materials[2] == [], "the same material as the object before: nothing to set"
+    assert materials[3] == [("GL_FRONT", "GL_SPECULAR"), ("GL_FRONT", "GL_SHININESS")], "GL's defaults again, " \
+        "but for a_cm and d_cm, which its ColorMaterial tracks"
+    assert materials[4] == [("GL_FRONT", "GL_AMBIENT"), ("GL_FRONT", "GL_DIFFUSE")], "tracked: set again"
+    assert "glDisable(GL_COLOR_MATERIAL)" in blocks[4]
+
+
+@pytest.fixture(scope="module")
+def many_programs(build_flags: list[str], tmp_path_factory: pytest.TempPathFactory) -> dict[str, Path]:
+    """The several-object scenes' programs, compiled in parallel: name → binary."""
+    folder = tmp_path_factory.mktemp("many")
+
+    def build(name: str) -> tuple[str, Path]:
+        source = folder / f"{name}.c"
+        source.write_text(c_program(many_object_scenes()[name], SIZE), encoding="utf-8")
+        compile_program(source, folder / name)
+        return name, folder / name
+
+    with ThreadPoolExecutor(max_workers=max(2, os.cpu_count() or 2)) as pool:
+        return dict(pool.map(build, many_object_scenes()))
+
+
+@pytest.mark.gl
+@pytest.mark.parametrize("name", many_object_scenes())
+def test_a_program_of_several_objects_draws_what_render_draws(name: str, many_programs: dict[str, Path],
+                                                              display: str, renderer, tmp_path: Path) -> None:
+    from app.gpu.offscreen import render_image
+
+    scene = many_object_scenes()[name]
+    drawn = run_program(many_programs[name], display, SIZE, tmp_path / "frame.ppm")
+    rendered = render_image(renderer, scene, SIZE, "per_vertex")
+    clear = np.round(np.array(scene.view.background) * 255.0)
+    on_objects = (np.abs(drawn - clear).max(axis=2) > 0) | (np.abs(rendered - clear).max(axis=2) > 0)
+    difference = np.abs(drawn.astype(int) - rendered.astype(int)).max(axis=2)[on_objects]
+    share = float((difference <= MANY_TOLERANCE).mean())
+    assert on_objects.sum() > 0.1 * SIZE[0] * SIZE[1], "the objects are in the picture"
+    assert share >= SHARE_WITHIN, f"{name}: only {share:.2%} of {on_objects.sum()} pixels within " \
+                                  f"{MANY_TOLERANCE}/255 (largest difference {difference.max()})"
+
+
+@pytest.mark.gl
+def test_a_glut_program_takes_the_scenes_window_and_the_same_command_line(many_programs: dict[str, Path],
+                                                                          display: str, tmp_path: Path) -> None:
+    source = (many_programs["scene_c"].parent / "scene_c.c").read_text(encoding="utf-8")
+    assert "#include <GL/glut.h>" in source and "--libs glut glu gl)" in source and "glfw" not in source.lower()
+    env = dict(os.environ, DISPLAY=display)
+    result = subprocess.run([str(many_programs["scene_c"]), "--ppm", str(tmp_path / "frame.ppm")], env=env,
+                            capture_output=True, timeout=60)
+    assert result.returncode == 0, result.stderr
+    assert (tmp_path / "frame.ppm").read_bytes().startswith(f"P6\n{SIZE[0]} {SIZE[1]}\n255\n".encode())
+    for arguments, needle in ((["--size", "12"], "WIDTHxHEIGHT"), (["--frames"], "unknown argument")):
+        bad = subprocess.run([str(many_programs["scene_c"]), *arguments], env=env, capture_output=True, text=True,
+                             timeout=60)
+        assert bad.returncode == 2 and needle in bad.stderr, bad.stderr
