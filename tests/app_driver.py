@@ -2111,6 +2111,34 @@ def scenario_code(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> 
 
     from app.core.resources import presets_dir
 
+    # several objects: a number in an object's block is that object's; the GLSL tab shows the chosen object's pair
+    checks.check(actions.open_preset(app.state, presets_dir() / "lessons" / "22-three-objects-one-light.json",
+                                     shipped=True), "lesson 22 (scene.c's three objects) opened")
+    ctx.item_click("//###Code/**/###code.c")
+    settle(ctx, 4)
+    app.call_soon(scroll_code_to_end)  # the last object's block: only the lines in sight are drawn
+    settle(ctx, 4)
+    sphere_z = "objects[2].z.glTranslatef.steps[1]"  # the sphere's glTranslatef(0.75, 0, -1)
+    checks.check(ctx.item_exists(f"//###Code/**/##{sphere_z}"), "the sphere's glTranslatef z is a live number")
+    ctx.item_input_value(f"//###Code/**/##{sphere_z}", -0.5)
+    settle(ctx, 3)
+    steps = [item.transform.steps[1].values for item in app.state.scene.objects]
+    checks.check(steps == [[-0.75, 0.5, 0.0], [-0.75, -0.5, 0.0], [0.75, 0.0, -0.5]],
+                 f"typing it moved the sphere alone: {steps}")
+    ctx.item_click("//###Code/**/###code.glsl")
+    settle(ctx, 3)
+    # the combo opens its list as the focused popup ("**" does not find a combo: its path is written out)
+    ctx.item_click("//###Code/###code.tabs/###code.glsl/###code.glsl_object")
+    settle(ctx, 2)
+    ctx.item_click("//$FOCUSED/###object2")
+    settle(ctx, 3)
+    ctx.item_click("//###Code/**/###code.fragment")
+    settle(ctx, 3)
+    ctx.item_click("//###Code/**/###code.copy_fragment")
+    settle(ctx)
+    checks.check(imgui.get_clipboard_text() == export_glsl.glsl_pair(app.state.scene, index=2)[1],
+                 "with objects[2] chosen, Copy put the sphere's fragment shader on the clipboard")
+
     glfw.set_window_size(app.glfw_window(), 1600, 900)
     checks.check(actions.open_preset(app.state, presets_dir() / "lessons" / "10-spot-per-fragment.json",
                                      shipped=True), "lesson 10 opened")
@@ -2233,6 +2261,15 @@ def notes_box_lines(recorder, frame: int) -> list[str]:
     """The lines the Lighting view's box of long notes drew in frame `frame` (tests/drawn_strings.py)."""
     return [d.text for d in recorder.drawn if d.frame == frame and d.function == "text_unformatted"
             and "/scene notes_" in d.window]
+
+
+def scroll_code_to_end() -> None:
+    """Scroll the Code view's C text (its child region) to its last line (on the GUI thread)."""
+    context = imgui.get_current_context()
+    for n in range(context.windows.size()):
+        window = context.windows[n]
+        if f"/{TEXT_CHILD}_c" in window.name:
+            imgui.internal.set_scroll_y(window, 1e9)
 
 
 def scroll_notes_box_to_end() -> None:

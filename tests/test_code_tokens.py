@@ -211,3 +211,71 @@ def test_the_cutoffs_tooltip_names_both_legal_ranges() -> None:
     assert "Range: 0 to 90, or 180: no spot light" in tooltip
     exponent = next(binding for binding in bindings if binding.gl_name == "GL_SPOT_EXPONENT")
     assert number_tooltip(exponent).endswith("Range: 0 to 128")
+
+
+# ---- several objects ----
+
+
+def test_each_objects_numbers_bind_to_its_own_fields() -> None:
+    """In a scene of several objects a number in objects[i]'s block sets objects[i]'s field: its material, its
+    modelview steps, R and S, its glColor and its GLUT or GLU call's arguments; an edit changes only that."""
+    from tests.many_objects import many_kinds
+    from tests.test_fixed_function import three_objects
+
+    for scene in (three_objects(), many_kinds((320, 240))):
+        bound = c_code(scene).bound()
+        kinds = {span.binding.gl_name for span in bound if span.binding.object is not None}
+        assert {"GL_DIFFUSE", "glTranslatef", "glRotatef", "glScalef"} <= kinds
+        for span in bound:
+            binding = span.binding
+            if binding.object is None:
+                assert all(path.startswith(("lights[", "light_model")) for path in binding.fields), binding
+                continue
+            assert all(path.startswith(f"objects[{binding.object}].") for path in binding.fields), binding
+            edited = scene.copy()
+            old = bound_value(scene, binding)
+            step = 1.0 if binding.rule == "count" else 0.125
+            new = old + step if old + step <= binding.high else old - step
+            assert apply_edit(edited, binding, new) is None, binding
+            assert changed_paths(scene, edited) == claimed_paths(binding), binding
+    kinds = {span.binding.gl_name for span in c_code(many_kinds((320, 240))).bound()}
+    assert {"glColor4f", "gluSphere", "gluCylinder", "gluDisk", "glutWireCube"} <= kinds
+
+
+def test_a_scene_of_one_object_keeps_its_paths_object_by_object_too() -> None:
+    """One GLUT teapot with a step is written object by object, and its numbers keep the one-object paths."""
+    from app.core.model import Step, shape_call
+
+    scene = opengl_defaults()
+    scene.shape = shape_call("glutSolidTeapot", size=1.5)
+    scene.transform.steps = [Step("translate", [0.5, 0.0, 0.0])]
+    scene.material.front.diffuse = [0.9, 0.2, 0.1, 1.0]
+    fields = {span.binding.fields[0] for span in c_code(scene).bound()}
+    assert fields == {"material.front.diffuse", "transform.steps[0].values", "shape.parameters"}
+    assert all(span.binding.object is None for span in c_code(scene).bound())
+
+
+def test_every_live_number_of_many_objects_has_its_own_widget_id() -> None:
+    from app.ui.views.code import number_id
+
+    scene = presets.load(PRESETS / "lessons" / "21-24-materials-at-once.json")
+    ids = [number_id(span.binding) for span in c_code(scene).bound()]
+    assert len(ids) == len(set(ids)) > 24 * 13
+    assert "objects[5].GL_FRONT.GL_DIFFUSE.d_cm[1]" in ids
+
+
+def test_a_calls_count_takes_whole_numbers_and_a_step_keeps_its_rule() -> None:
+    from tests.many_objects import red_book_scene
+
+    scene = red_book_scene((320, 240))
+    bound = {(span.binding.object, span.binding.symbol, span.binding.target): span.binding
+             for span in c_code(scene).bound()}
+    sides = bound[(0, "sides", "argument 3")]
+    assert apply_edit(scene, sides, 17.4) is None and scene.objects[0].shape.parameters["sides"] == 17.0
+    assert "glutSolidTorus(0.275, 0.85, 17, 15);" in c_code(scene).text
+    assert "is not allowed" in (apply_edit(scene, bound[(2, "radius", "argument 1")], 0.0) or "")
+    angle = bound[(1, "steps[1]", "angle")]
+    assert apply_edit(scene, angle, 45.0) is None and scene.objects[1].transform.steps[1].values[0] == 45.0
+    axis = bound[(1, "steps[1]", "x")]
+    assert "no direction" in (apply_edit(scene, axis, 0.0) or "")  # glRotate(45, 0, 0, 0): refused
+    assert scene.objects[1].transform.steps[1].values == [45.0, 1.0, 0.0, 0.0]

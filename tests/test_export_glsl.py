@@ -1,6 +1,7 @@
 """`export_glsl`: the exported GLSL 330 pair compiles under moderngl and draws, for every shipped preset and for
 scenes that reach what the presets do not (the object transform under each normal rule, ColorMaterial in each
-mode and face, glFrontFace and culling), the renderer's per-fragment picture within TOLERANCE; it is really
+mode and face, glFrontFace and culling, several objects with a pair each, unlit ones among them), the renderer's
+per-fragment picture within TOLERANCE; it is really
 specialised (no uniforms, no disabled light, no switched-off term); write_glsl writes atomically and says clearly
 what is wrong with a folder it cannot write.
 """
@@ -194,6 +195,17 @@ def _ccw_front_culled() -> Scene:
     return scene
 
 
+def _several(name: str) -> Scene:
+    """A scene of several objects (tests/many_objects.py), per fragment: a pair per object, drawn in order."""
+    from tests.many_objects import many_kinds, red_book_scene, red_book_teapots
+    from tests.test_fixed_function import three_objects
+
+    scene = {"three_objects": three_objects, "scene_c": red_book_scene, "teapots_c": red_book_teapots,
+             "many_kinds": many_kinds}[name](*(() if name == "three_objects" else (SIZE,)))
+    scene.view.shading = "per_fragment"
+    return scene
+
+
 SYNTHETIC: dict[str, Callable[[], Scene]] = {
     "everything": _everything, "directional-spots": _directional_spots, "solo-specular": _solo_specular,
     **{f"scaled-{rule}": partial(_scaled, rule) for rule in NORMAL_RULES},
@@ -207,6 +219,7 @@ SYNTHETIC: dict[str, Callable[[], Scene]] = {
     "color-material-back-one-sided": partial(_color_material, "ambient_and_diffuse", "back", False, "checker"),
     "color-material-single": partial(_color_material, "emission", "front_and_back", False, "single"),
     "cw-back-culled": _cw_culled, "ccw-front-culled": _ccw_front_culled,
+    **{f"several-{name}": partial(_several, name) for name in ("three_objects", "scene_c", "teapots_c", "many_kinds")},
 }
 
 
@@ -439,3 +452,36 @@ def test_color_material_reads_the_vertex_colour_only_where_a_face_tracks_it() ->
 def test_lesson_18_exports_its_vertex_colours() -> None:
     vertex, fragment = glsl_pair(presets.load(PRESETS / "lessons" / "18-glcolor-with-lighting.json"))
     assert "in vec4 color;" in _code(vertex) and "material.diffuse = color.rgb;" in _code(fragment)
+
+
+# ---- several objects: a pair per object ----
+
+
+def test_a_scene_of_several_objects_gets_a_pair_per_object(tmp_path: Path) -> None:
+    scene = _several("three_objects")
+    pairs = glsl_pairs(scene)
+    assert [stem for stem, _, _ in pairs] == ["object0", "object1", "object2"]
+    for index, (_, vertex, fragment) in enumerate(pairs):
+        assert (vertex, fragment) == glsl_pair(scene, index=index)
+        for source in (vertex, fragment):
+            assert f"objects[{index}] of 3" in source.splitlines()[1] and "One pair per object" in _header(source)
+            assert "uniform" not in _code(source)
+    assert "glOrtho(-2.5, 2.5, -1.9, 1.9, -10, 10)" in _header(pairs[0][1])
+    assert "glRotate(20, 1, 0, 0) then glTranslate(-1.3, 0, -1) then glScale(0.9, 0.9, 0.9)" in _header(pairs[0][1])
+    unlit_vertex, unlit_fragment = pairs[2][1:]  # the cube, drawn unlit in its vertex colours
+    assert "drawn unlit (GL_LIGHTING off)" in _header(unlit_vertex)
+    assert "vertex_color = clamp(color, 0.0, 1.0);" in unlit_vertex and "frag_color = vertex_color;" in unlit_fragment
+    assert glsl_pairs(opengl_defaults()) == [("lighting", *glsl_pair(opengl_defaults()))]
+    paths = write_glsl(scene, tmp_path)
+    assert [path.name for path in paths] == [f"object{i}.{kind}" for i in range(3) for kind in ("vert", "frag")]
+    assert [path.read_text(encoding="utf-8") for path in paths] == [text for _, *pair in pairs for text in pair]
+
+
+def test_several_objects_check_every_target_before_writing(tmp_path: Path) -> None:
+    (tmp_path / "object0.vert").write_text("old vertex")
+    (tmp_path / "object2.frag").mkdir()
+    with pytest.raises(GlslExportError, match=r"object2\.frag' is a folder, not a file a shader can replace"):
+        write_glsl(_several("three_objects"), tmp_path)
+    assert (tmp_path / "object0.vert").read_text() == "old vertex"
+    with pytest.raises(GlslExportError, match=r"give a folder for the 3 pairs object0\.vert … object2\.frag"):
+        write_glsl(_several("three_objects"), tmp_path / "object0.vert")

@@ -8,7 +8,7 @@ Code does not wrap: each text sits in its own child region, which scrolls sidewa
 
 from __future__ import annotations
 
-from imgui_bundle import imgui
+from imgui_bundle import hello_imgui, imgui
 
 from app.core import code_tokens
 from app.core.code_tokens import Binding, Code, Span, apply_edit, bound_value
@@ -60,7 +60,8 @@ class CodeView:
 
     def __init__(self, renderer: Renderer | None = None) -> None:
         self._c: tuple[Scene, Code] | None = None
-        self._glsl: tuple[Scene, Code, Code] | None = None
+        self._glsl: tuple[Scene, int, Code, Code] | None = None
+        self.glsl_object = 0  # the object whose pair the GLSL tab shows (export_glsl writes one pair per object)
         self.note: str | None = None  # why the last edit was refused
         self.regenerations = 0  # how often code was made, C and GLSL together (tests check the cache)
         self._active = ""  # the live number that was active last frame: drawn with a background while typed
@@ -72,12 +73,13 @@ class CodeView:
             self.regenerations += 1
         return self._c[1]
 
-    def glsl_code(self, scene: Scene) -> tuple[Code, Code]:
-        if self._glsl is None or self._glsl[0] != scene:
-            vertex, fragment = glsl_pair(scene)
-            self._glsl = (scene.copy(), code_tokens.glsl_code(vertex), code_tokens.glsl_code(fragment))
+    def glsl_code(self, scene: Scene, index: int = 0) -> tuple[Code, Code]:
+        """The pair of object `index` (of a scene of several; the one object's otherwise)."""
+        if self._glsl is None or self._glsl[0] != scene or self._glsl[1] != index:
+            vertex, fragment = glsl_pair(scene, index=index)
+            self._glsl = (scene.copy(), index, code_tokens.glsl_code(vertex), code_tokens.glsl_code(fragment))
             self.regenerations += 1
-        return self._glsl[1], self._glsl[2]
+        return self._glsl[2], self._glsl[3]
 
     def release(self) -> None:
         """Nothing to release: the view holds no GPU objects."""
@@ -105,7 +107,11 @@ class CodeView:
         self._code_region("c", code, state)
 
     def _glsl_tab(self, state: LabState) -> None:
-        vertex, fragment = self.glsl_code(state.scene)
+        objects = state.scene.objects
+        self.glsl_object = min(self.glsl_object, len(objects) - 1)
+        if len(objects) > 1:
+            self._object_choice(state)
+        vertex, fragment = self.glsl_code(state.scene, self.glsl_object if len(objects) > 1 else 0)
         self._about("glsl", _("A GLSL 330 pair that computes this state's lighting per fragment, specialised to "
                               "it: every value a constant, the camera folded in (aspect 800×600, as lighting-lab "
                               "export --glsl)."))
@@ -118,6 +124,21 @@ class CodeView:
                 self._code_region(which, code, state)
                 imgui.end_tab_item()
         imgui.end_tab_bar()
+
+    def _object_choice(self, state: LabState) -> None:
+        """Which object's pair the tab shows: lighting-lab export --glsl writes a pair per object."""
+        def label(index: int) -> str:
+            item = state.scene.objects[index]
+            return f"objects[{index}]" + (f" \"{item.name}\"" if item.name else "") + f": {item.shape.kind}"
+
+        imgui.set_next_item_width(hello_imgui.em_size(20.0))
+        if imgui.begin_combo(tr_id("Object", "code.glsl_object"), label(self.glsl_object)):
+            for index in range(len(state.scene.objects)):
+                if imgui.selectable(f"{label(index)}###object{index}", index == self.glsl_object)[0]:
+                    self.glsl_object = index
+            imgui.end_combo()
+        imgui.set_item_tooltip(_("The scene has several objects, and export --glsl writes a pair for each "
+                                 "(objectN.vert, objectN.frag): choose whose pair to show."))
 
     @staticmethod
     def _about(which: str, text: str) -> None:
