@@ -1,9 +1,8 @@
 """`export_glsl`: the exported GLSL 330 pair compiles under moderngl and draws, for every shipped preset and for
 scenes that reach what the presets do not (the object transform under each normal rule, ColorMaterial in each
 mode and face, glFrontFace and culling, several objects with a pair each, unlit ones among them), the renderer's
-per-fragment picture within TOLERANCE; it is really
-specialised (no uniforms, no disabled light, no switched-off term); write_glsl writes atomically and says clearly
-what is wrong with a folder it cannot write.
+per-fragment picture within TOLERANCE; it is really specialised (no uniforms, no disabled light, no switched-off
+term); write_glsl writes atomically and says clearly what is wrong with a folder it cannot write.
 """
 
 from __future__ import annotations
