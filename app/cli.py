@@ -40,7 +40,6 @@ EXIT_NO_GL = 1
 EXIT_OFF_THE_OBJECT = 1
 MAX_IMAGE_SIDE = 16384
 DEFAULT_SIZE = (800, 600)  # render's and probe's picture without --size, where the scene has no viewport
-EXPORT_SIZE = DEFAULT_SIZE  # export --c's window and --glsl's aspect without --size, as render's picture
 
 
 class _OneLineParser(argparse.ArgumentParser):
@@ -238,11 +237,13 @@ def _export_parser() -> argparse.ArgumentParser:
                       help="write the lighting calls as one C function (to standard output without OUT)")
     what.add_argument("--glsl", metavar="DIR",
                       help="write the preset's per-fragment lighting as a GLSL 330 pair specialised to it: "
-                           "DIR/lighting.vert and DIR/lighting.frag (DIR is made if missing); it draws what "
-                           "render --shading per_fragment draws at --size")
+                           "DIR/lighting.vert and DIR/lighting.frag, or a pair per object (DIR/object0.vert …) for "
+                           "several objects (DIR is made if missing); it draws what render --shading per_fragment "
+                           "draws at --size")
     parser.add_argument("--size", type=_image_size, metavar="WxH",
-                        help="with --c, the program's window size (default 800x600, as render's; the program "
-                             "also takes --size WxH); with --glsl, the exported shaders' aspect ratio")
+                        help="with --c, the program's window size (default: the scene's viewport, else 800x600, as "
+                             "render's; the program also takes --size WxH); with --glsl, the exported shaders' "
+                             "aspect ratio")
     _add_language(parser, "its messages (the code it writes is commented in English, with the spec's symbols)")
     return parser
 
@@ -405,12 +406,12 @@ def export_command(argv: Sequence[str]) -> int:
         _say("export", _("--size goes with --c or --glsl: the calls of --c-snippet have no window or aspect; "
                          "leave --size out"))
         return EXIT_BAD_INPUT
-    size = args.size or EXPORT_SIZE
     try:
         scene = presets.load(args.preset)
     except presets.PresetError as error:
         _say("export", str(error))
         return EXIT_BAD_INPUT
+    size = args.size or picture_size(scene)
     if args.glsl is not None:
         from app.core import export_glsl
 

@@ -691,6 +691,11 @@ def test_each_object_is_drawn_with_its_own_state(name: str) -> None:
 @settings(max_examples=100, deadline=None)
 @given(scenes_4())
 def test_draw_objects_gives_gl_each_objects_state(scene: Scene) -> None:
+    from app.core.export_c import one_object_layout
+
+    if one_object_layout(scene):  # one lit object of the app's shapes, as before: set_up_lighting sets it all
+        assert_gives_the_scene(c_snippet(scene), scene)
+        return
     assert_draws_the_objects(scene)
     assert_gives_the_lights(c_snippet(scene), scene)
 

@@ -20,7 +20,7 @@ from pathlib import Path
 
 import numpy as np
 
-from app.core.camera import model_matrix, normal_matrix, projection_matrix, rescale_factor, view_matrix
+from app.core.camera import fitted_size, model_matrix, normal_matrix, projection_matrix, rescale_factor, view_matrix
 from app.core.files import NotARegularFile, atomic_write_bytes, kind_of
 from app.core.lighting import TRACKED_COLORS, EyeLight, eye_space_lights, tracked_face
 from app.core.model import ATTENUATION_DENOMINATOR_MIN, MESH_FILE, OBJECTS, Camera, Material, Scene
@@ -275,15 +275,22 @@ _NORMAL_RULE_WORDS = {
 }
 
 
+def _aspect(scene: Scene, size: tuple[int, int]) -> float:
+    """gluPerspective's aspect ratio for a picture of `size`: the scene's viewport's shape where it has one (render
+    draws such a scene at that shape, centred: camera.fitted_size), else the picture's."""
+    width, height = fitted_size(size, scene.camera.viewport)
+    return width / max(height, 1)
+
+
 def _camera_words(camera: Camera, size: tuple[int, int]) -> str:
     """The view and the projection folded into the vertex shader, as a program's calls."""
-    width, height = size
     if camera.view_matrix is not None:
         view = "the scene's view matrix (glLoadMatrix)"
     else:
         eye, target, up = (", ".join(f"{v:g}" for v in vector) for vector in (camera.eye, camera.target, camera.up))
         view = f"gluLookAt(eye ({eye}), target ({target}), up ({up}))"
     if camera.projection == "perspective":
+        width, height = fitted_size(size, camera.viewport)
         projection = f"gluPerspective({camera.fov_y_deg:g}, {width}/{height}, {camera.near:g}, {camera.far:g})"
     else:
         numbers = ", ".join(f"{getattr(camera, key):g}" for key in ("left", "right", "bottom", "top", "near", "far"))
@@ -345,8 +352,7 @@ def _faces_words(scene: Scene) -> str:
 
 def _vertex_source(scene: Scene, plan: _Plan, size: tuple[int, int], which: str) -> str:
     model_view = _model_view(scene)
-    width, height = size
-    projection = projection_matrix(scene.camera, width / max(height, 1))
+    projection = projection_matrix(scene.camera, _aspect(scene, size))
     length = plan.reads_normal and plan.normal_rule != "normalize"
     lines = _header(scene, plan, size, "the vertex shader", which)
     lines += [
@@ -787,7 +793,7 @@ def _unlit_pair(scene: Scene, size: tuple[int, int], which: str) -> tuple[str, s
     width, height = size
     name = _comment(scene.name or "untitled")
     model_view = _model_view(scene)
-    projection = projection_matrix(scene.camera, width / max(height, 1))
+    projection = projection_matrix(scene.camera, _aspect(scene, size))
     header = [
         VERSION_LINE,
         f"// Lighting Lab scene \"{name}\"{which}: {{stage}} of an object drawn unlit (GL_LIGHTING off): each",
