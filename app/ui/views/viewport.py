@@ -174,6 +174,9 @@ class Viewport:
         size = camera_math.fitted_size(room, scene.camera.viewport)  # a program's window keeps its shape
         drew = self.draw_scene(scene, lens, size)
         assert self.target is not None
+        if self.renderer.mesh_error is not None:  # said once, in the status line and View > Messages
+            state.status = self.renderer.mesh_error
+            self.renderer.mesh_error = None
         if drew or self._pin_seen != self._pins_key(state):
             self._read_pin_pixel(state)
         if size != room:  # centred in the view, the view's background around it
@@ -725,7 +728,11 @@ def toolbar(state: LabState) -> None:
     item = state.scene.objects[actions.selected_object(state.scene, state.lens)]
     shape = item.shape
     own = shape.kind in OBJECT_NAMES
-    if imgui.begin_combo("##object", _(OBJECT_NAMES[shape.kind]) if own else shape.kind):
+    shown = _(OBJECT_NAMES[shape.kind]) if own else shape.kind
+    if not own:  # a GL call's name, whole: "glutSolidTorus"
+        imgui.set_next_item_width(text_width(shown).x + imgui.get_frame_height()
+                                  + 2 * imgui.get_style().frame_padding.x)
+    if imgui.begin_combo("##object", shown):
         for kind in OBJECTS:
             if imgui.selectable(tr_id(OBJECT_NAMES[kind], kind), kind == shape.kind)[0] and kind != shape.kind:
                 item.shape = shape = Shape(kind=kind, tessellation=shape.tessellation if own else 64)
