@@ -279,3 +279,29 @@ def test_a_calls_count_takes_whole_numbers_and_a_step_keeps_its_rule() -> None:
     axis = bound[(1, "steps[1]", "x")]
     assert "no direction" in (apply_edit(scene, axis, 0.0) or "")  # glRotate(45, 0, 0, 0): refused
     assert scene.objects[1].transform.steps[1].values == [45.0, 1.0, 0.0, 0.0]
+
+
+@pytest.mark.parametrize("name", ["three_objects", "many_kinds", "scene_c"])
+def test_several_objects_numbers_are_bound_unless_derived(name: str) -> None:
+    """Every number of a several-object snippet is bound to the field it shows, or derived (a switched-off term's
+    GL state), with each term switched off in turn: ColorMaterial's e_cm as glColor with emission off included."""
+    from tests.many_objects import many_kinds, red_book_scene
+    from tests.test_fixed_function import three_objects
+
+    scene = {"three_objects": three_objects, "many_kinds": lambda: many_kinds((320, 240)),
+             "scene_c": lambda: red_book_scene((320, 240))}[name]()
+    scene.objects[-1].color_material.enabled, scene.objects[-1].color_material.mode = True, "emission"
+    scene.objects[-1].lighting, scene.objects[-1].vertex_color.pattern = True, "single"
+    for variant in [scene, *(_with_term_off(scene, term) for term in TERM_NAMES)]:
+        code = c_code(variant)
+        derived = derived_lines(code.text)
+        for line, span in ((n, s) for n, spans in enumerate(code.lines) for s in spans if s.kind == "number"):
+            assert (span.binding is None) == (line in derived), (line, span.text, variant.terms)
+            if span.binding is not None:
+                assert span.text == code_tokens.number_text(span.binding, bound_value(variant, span.binding))
+
+
+def _with_term_off(scene: Scene, term: str) -> Scene:
+    off = scene.copy()
+    setattr(off.terms, term, False)
+    return off

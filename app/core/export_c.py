@@ -645,8 +645,10 @@ def _object_lines(gl_scene: Scene, index: int, state: _GLState, meshes: _Meshes,
         lines += _object_face_lines(item, state)
     lines += _object_color_material_lines(item, state, lit)
     if _vertex_colours_seen(item) and item.vertex_color.pattern == "single":
+        derived = lit and item.color_material.enabled and item.color_material.mode == "emission"
         lines.append(f"    glColor4f({', '.join(c_float(v) for v in item.vertex_color.color)});  "
-                     "/* the current colour: every vertex's */")
+                     f"/* the current colour: every vertex's{_switched_off('emission' if derived else None, terms_off)}"
+                     " */")
     lines += _enable_line(state, "GL_LIGHTING", lit, "lighting on: each vertex gets the lit colour c (GL 2.1 "
                           "§2.14.1)" if lit else "lighting off: each vertex keeps its colour (GL 2.1 §2.14)")
     lines += _draw_lines(gl_scene, index, meshes)
