@@ -11,6 +11,7 @@ preset).
 
 from __future__ import annotations
 
+import textwrap
 from collections.abc import Iterable
 from dataclasses import dataclass, field
 
@@ -606,6 +607,8 @@ def _object_title(gl_scene: Scene, index: int) -> str:
         what = f"Lighting Lab's {shape.kind}, tessellation {shape.tessellation}"
     elif shape.kind == MESH_FILE:
         what = f"{_c_comment(shape.path)}" + (f", material {_c_comment(shape.part)}" if shape.part else "")
+    elif _draws_arrays(item):
+        what = f"{shape.kind}'s mesh as arrays: its vertex colours vary, and the call sends one current colour"
     else:
         what = shape.kind
     name = f" \"{_c_comment(item.name)}\"" if item.name else ""
@@ -662,19 +665,21 @@ def _objects_header_lines(scene: Scene, gl_scene: Scene) -> list[str]:
     count = len(scene.objects)
     lines[0] = (f"/* Lighting Lab scene \"{_c_comment(scene.name or 'untitled')}\" as OpenGL 1.x/2.1 lighting state "
                 "and drawing")
-    lines += [
-        f" * {DRAW_FUNCTION} draws the scene's {count} object{'s' if count > 1 else ''} in order, each between",
-        " * glPushMatrix and glPopMatrix (GL 2.1 §2.11.2) with its modelview calls, its state and its draw call. Each",
-        " * of its glMaterial, glEnable/glDisable, glFrontFace, glCullFace and glColorMaterial calls sets what differs",
-        " * from the state GL holds when the block starts: before the first object, the state set_up_lighting leaves",
-        " * (GL's initial material, normal rule, faces and ColorMaterial, lighting on); after it, what the previous",
-        " * object left. An object without a glMaterial call has the material of the one before it; a colour that",
-        " * ColorMaterial tracked is set again, as the last vertex's colour stays in the material (GL 2.1 §2.14.3).",
-        f" * glPushAttrib/glPopAttrib around the objects give every frame that same starting state. {MESH_FUNCTION}",
-        " * and the meshN_ and objectN_ arrays are the program's (lighting-lab export PRESET --c).",
-        " */",
-    ]
-    return lines
+    lines[1] = " * (GL 2.1 spec §2.14; each lighting call is commented with the symbol it sets)."
+    text = (f"{DRAW_FUNCTION} draws the scene's {count} object{'s' if count > 1 else ''} in order, each between "
+            "glPushMatrix and glPopMatrix (GL 2.1 §2.11.2) with its modelview calls, its state and its draw call. "
+            "Each of its glMaterial, glEnable/glDisable, glFrontFace, glCullFace and glColorMaterial calls sets what "
+            "differs from the state GL holds when the block starts: before the first object, the state "
+            "set_up_lighting leaves (GL's initial material, normal rule, faces and ColorMaterial, lighting on); after "
+            "it, what the previous object left. An object without a glMaterial call has the material of the one "
+            "before it; a colour that ColorMaterial tracked is set again, as it holds the last colour drawn "
+            "(ColorMaterial, GL 2.1 §2.14.3). glPushAttrib/glPopAttrib around the objects give every frame that same "
+            "starting state.")
+    if any(_draws_arrays(item) for item in scene.objects):
+        text += (f" {MESH_FUNCTION} and the meshN_ and objectN_ arrays are the program's (lighting-lab export PRESET "
+                 "--c).")
+    return [*lines, *textwrap.wrap(text, 112, initial_indent=" * ", subsequent_indent=" * ",
+                                   break_on_hyphens=False), " */"]
 
 
 def _objects_snippet(scene: Scene, meshes: _Meshes | None = None) -> str:
@@ -730,8 +735,9 @@ def _projection_lines(camera: Camera) -> list[str]:
         numbers = ", ".join(c_double(getattr(camera, key)) for key in ("left", "right", "bottom", "top", "near",
                                                                          "far"))
         call = "glFrustum" if camera.projection == "frustum" else "glOrtho"
-        lines += ["    (void)width;  /* the scene's numbers, whatever the window's shape: another shape stretches "
-                  "the picture */",
+        words = ("the scene's numbers, for its window's shape, which draw keeps" if camera.viewport is not None
+                 else "the scene's numbers, whatever the window's shape: another shape stretches the picture")
+        lines += [f"    (void)width;  /* {words} */",
                   "    (void)height;",
                   "    glMatrixMode(GL_PROJECTION);",
                   "    glLoadIdentity();",
