@@ -1,8 +1,10 @@
 """The exported code as lines of coloured spans for the Code view, and the numbers of the C snippet bound to
 the scene fields they set (`glLightfv(GL_LIGHT0, GL_DIFFUSE, d_cl0)`'s second float: lights[0].diffuse[1]).
 
-Pure core: must not import moderngl, glfw or imgui_bundle. Bindings come from a table keyed on (function,
-pname), read off export_c's text, so a call it does not know stays plain text. A number is bound only where
+Pure core: must not import moderngl, glfw or imgui_bundle. Bindings come from app/core/gl_parameters.py's table,
+by (function, pname), read off export_c's text, so a call it does not know stays plain text; in a scene of
+several objects, a number in an object's block of draw_objects (opened by its `/* objects[i]` comment) is that
+object's, and so are its modelview calls, its glColor and its GLUT or GLU call's arguments. A number is bound only where
 the text is the scene's own value: what export_c writes for a switched-off term (d_cli = 0 for diffuse off)
 is GL state derived from the switches, not the scene's value, and stays plain text.
 """

@@ -1,6 +1,7 @@
-"""The scene as OpenGL 1.x/2.1 C code: the glLight/glMaterial/glLightModel calls that set it (`c_snippet`),
-and a whole GLFW 3 program that draws the app's per-vertex (or flat) picture with fixed-function lighting
-(`c_program`).
+"""The scene as OpenGL 1.x/2.1 C code: the glLight/glMaterial/glLightModel calls that set it and, for a scene
+written object by object, the glPushMatrix … glPopMatrix block that draws each object (`c_snippet`); and a whole
+program that draws the app's per-vertex (or flat) picture with fixed-function lighting (`c_program`): GLFW 3, or
+GLUT where freeglut draws a shape, since freeglut 3 draws only into a current GLUT window's context.
 
 Pure core: must not import moderngl, glfw or imgui_bundle; it writes text and runs nothing.
 The snippet sets only state that differs from GL's initial values (GL 2.1 Tables 6.12, 6.13) and can change

@@ -1,5 +1,6 @@
-"""The scene's lighting as a GLSL 330 vertex/fragment pair specialised to it (`glsl_pair`, `write_glsl`): the GL 2.1
-equation (§2.14.1, eqs. 2.1–2.5) per fragment, every value a constant; `lighting-lab export PRESET --glsl DIR`.
+"""The scene's lighting as a GLSL 330 vertex/fragment pair specialised to it, one per object (`glsl_pair`,
+`glsl_pairs`, `write_glsl`; glsl_pair says why one per object): the GL 2.1 equation (§2.14.1, eqs. 2.1–2.5) per
+fragment, every value a constant; `lighting-lab export PRESET --glsl DIR`.
 
 Pure core: must not import moderngl, glfw or imgui_bundle; it writes text and runs nothing. The pair computes what
 shaders/per_fragment.* compute for the scene's per-fragment picture, term for term and in the same order, with
