@@ -822,12 +822,11 @@ def save(scene: Scene, path: str | os.PathLike[str]) -> None:
     if not os.path.isdir(folder):
         _fail(source, "", _("the folder {folder} does not exist; create it or choose another folder").format(
             folder=folder))
-    if any(item.shape.kind == MESH_FILE for item in scene.objects):
-        there = scene.copy()
-        there.folder = os.path.dirname(os.path.abspath(path))
-        check_mesh_files(there, source, _("is not in the folder the preset is saved to ({reason}); copy the mesh "
-                                          "file there first, or save the preset next to it"))
-    check_scene_size(scene, source)
+    there = scene.copy()  # the scene as the saved file will hold it: its mesh files' paths start from its folder
+    there.folder = os.path.dirname(os.path.abspath(path))
+    check_mesh_files(there, source, _("is not in the folder the preset is saved to ({reason}); copy the mesh file "
+                                      "there first, or save the preset next to it"))
+    check_scene_size(there, source)
     try:
         atomic_write_bytes(path, data)
     except OSError as error:
