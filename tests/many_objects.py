@@ -105,8 +105,9 @@ def red_book_teapots(size: tuple[int, int]) -> Scene:
 def many_kinds(size: tuple[int, int]) -> Scene:
     """What scene.c and teapots.c do not reach: GLU's sphere, cylinder and disk (the quadric made once), an
     unlit glutWireCube, a mesh file's two parts, an app shape with a vertex-colour checker its ColorMaterial
-    tracks, a gradient on a GLUT shape (drawn from arrays), two-sided lighting with back materials, culling,
-    glFrustum and a view matrix with a world-space light, an object without a material of its own."""
+    tracks and a glMultMatrix shear, a gradient on a GLUT shape (drawn from arrays), two-sided lighting with back
+    materials, culling, glFrustum and a view matrix with a world-space light, an object without a material of its
+    own."""
     scene = opengl_defaults()
     scene.name = "many kinds"
     scene.folder = str(PRESETS)
@@ -144,7 +145,8 @@ def many_kinds(size: tuple[int, int]) -> Scene:
     checker.color_material.enabled, checker.color_material.face = True, "front"
     checker.vertex_color.pattern = "checker"
     checker.vertex_color.color, checker.vertex_color.second_color = [0.9, 0.2, 0.1, 1.0], [0.1, 0.3, 0.9, 1.0]
-    checker.transform.steps = [Step("translate", [1.5, -0.9, 0.0])]
+    shear = [1.0, 0.0, 0.0, 0.0, 0.3, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0]  # x += 0.3 y
+    checker.transform.steps = [Step("translate", [1.5, -0.9, 0.0]), Step("matrix", shear)]
     checker.transform.rotation_axis, checker.transform.rotation_deg = [1.0, 1.0, 0.0], 30.0
     checker.transform.scale = [0.5, 0.5, 0.5]
     checker.faces.cull_face = "back"

@@ -236,10 +236,17 @@ def test_each_objects_numbers_bind_to_its_own_fields() -> None:
             old = bound_value(scene, binding)
             step = 1.0 if binding.rule == "count" else 0.125
             new = old + step if old + step <= binding.high else old - step
+            if binding.rule == "matrix" and binding.component in (3, 7, 11, 15):  # the last row of an affine matrix
+                assert "last row is not 0, 0, 0, 1" in (apply_edit(edited, binding, new) or "") and edited == scene
+                continue
             assert apply_edit(edited, binding, new) is None, binding
             assert changed_paths(scene, edited) == claimed_paths(binding), binding
     kinds = {span.binding.gl_name for span in c_code(many_kinds((320, 240))).bound()}
-    assert {"glColor4f", "gluSphere", "gluCylinder", "gluDisk", "glutWireCube"} <= kinds
+    assert {"glColor4f", "gluSphere", "gluCylinder", "gluDisk", "glutWireCube", "glMultMatrixf"} <= kinds
+    shear = [span.binding for span in c_code(many_kinds((320, 240))).bound()
+             if span.binding.gl_name == "glMultMatrixf"]
+    assert [(b.fields, b.component) for b in shear] == [(("objects[6].transform.steps[1].values",), k)
+                                                         for k in range(16)]
 
 
 def test_a_scene_of_one_object_keeps_its_paths_object_by_object_too() -> None:
