@@ -26,6 +26,8 @@ def _leaves(value: object, path: str = "") -> dict[str, object]:
                 _leaves(getattr(value, f.name), f"{path}.{f.name}" if path else f.name).items()}
     if isinstance(value, list):
         return {k: v for n, item in enumerate(value) for k, v in _leaves(item, f"{path}[{n}]").items()}
+    if isinstance(value, dict):  # a GLUT or GLU shape's parameters, by name
+        return {f"{path}[{key}]": item for key, item in value.items()}
     return {path: value}
 
 
@@ -105,7 +107,7 @@ def test_every_bound_number_is_the_scene_value_it_claims(path) -> None:
         code = c_code(scene)
         assert code.text == export_c.c_snippet(scene)
         for span in code.bound():
-            assert span.text == export_c.c_float(bound_value(scene, span.binding)), span.binding
+            assert span.text == code_tokens.number_text(span.binding, bound_value(scene, span.binding)), span.binding
             for field in span.binding.fields:
                 single = dataclasses.replace(span.binding, fields=(field,))
                 assert bound_value(scene, single) == bound_value(scene, span.binding)
@@ -122,18 +124,22 @@ def test_unbound_numbers_are_exactly_those_export_c_derives(path) -> None:
 @pytest.mark.parametrize("path", SHIPPED, ids=lambda p: p.stem)
 def test_an_edit_changes_exactly_its_field_and_the_code_follows(path) -> None:
     scene = presets.load(path)
+    objects = {None, 0, 1, len(scene.objects) - 1}  # of a scene of many objects, the first two and the last
     for n, span in enumerate(c_code(scene).bound()):
         binding = span.binding
+        if binding.object not in objects:
+            continue  # the same calls as the objects edited: 24 teapots' edits would take 15 s
         edited = scene.copy()
         old = bound_value(scene, binding)
-        new = old + 0.125 if old + 0.125 <= binding.high else old - 0.125
+        step = 1.0 if binding.rule == "count" else 0.125  # a count of slices or stacks takes whole numbers
+        new = old + step if old + step <= binding.high else old - step
         if binding.rule == "attenuation" and old == 0.0:
             new = 0.125
         assert apply_edit(edited, binding, new) is None, binding
         assert changed_paths(scene, edited) == claimed_paths(binding)
         assert bound_value(edited, binding) == new
         after = [s for s in c_code(edited).bound() if s.binding == binding]
-        assert [s.text for s in after] == [export_c.c_float(new)], (n, binding)
+        assert [s.text for s in after] == [code_tokens.number_text(binding, new)], (n, binding)
 
 
 def test_front_and_back_edit_both_faces() -> None:
@@ -203,5 +209,106 @@ def test_the_cutoffs_tooltip_names_both_legal_ranges() -> None:
     cutoff = next(binding for binding in bindings if binding.rule == "spot_cutoff")
     tooltip = number_tooltip(cutoff)
     assert "Range: 0 to 90, or 180: no spot light" in tooltip
-    exponent = next(binding for binding in bindings if binding.rule == "spot_exponent")
+    exponent = next(binding for binding in bindings if binding.gl_name == "GL_SPOT_EXPONENT")
     assert number_tooltip(exponent).endswith("Range: 0 to 128")
+
+
+# ---- several objects ----
+
+
+def test_each_objects_numbers_bind_to_its_own_fields() -> None:
+    """In a scene of several objects a number in objects[i]'s block sets objects[i]'s field: its material, its
+    modelview steps, R and S, its glColor and its GLUT or GLU call's arguments; an edit changes only that."""
+    from tests.many_objects import many_kinds
+    from tests.test_fixed_function import three_objects
+
+    for scene in (three_objects(), many_kinds((320, 240))):
+        bound = c_code(scene).bound()
+        kinds = {span.binding.gl_name for span in bound if span.binding.object is not None}
+        assert {"GL_DIFFUSE", "glTranslatef", "glRotatef", "glScalef"} <= kinds
+        for span in bound:
+            binding = span.binding
+            if binding.object is None:
+                assert all(path.startswith(("lights[", "light_model")) for path in binding.fields), binding
+                continue
+            assert all(path.startswith(f"objects[{binding.object}].") for path in binding.fields), binding
+            edited = scene.copy()
+            old = bound_value(scene, binding)
+            step = 1.0 if binding.rule == "count" else 0.125
+            new = old + step if old + step <= binding.high else old - step
+            if binding.rule == "matrix" and binding.component in (3, 7, 11, 15):  # the last row of an affine matrix
+                assert "last row is not 0, 0, 0, 1" in (apply_edit(edited, binding, new) or "") and edited == scene
+                continue
+            assert apply_edit(edited, binding, new) is None, binding
+            assert changed_paths(scene, edited) == claimed_paths(binding), binding
+    kinds = {span.binding.gl_name for span in c_code(many_kinds((320, 240))).bound()}
+    assert {"glColor4f", "gluSphere", "gluCylinder", "gluDisk", "glutWireCube", "glMultMatrixf"} <= kinds
+    shear = [span.binding for span in c_code(many_kinds((320, 240))).bound()
+             if span.binding.gl_name == "glMultMatrixf"]
+    assert [(b.fields, b.component) for b in shear] == [(("objects[6].transform.steps[1].values",), k)
+                                                         for k in range(16)]
+
+
+def test_a_scene_of_one_object_keeps_its_paths_object_by_object_too() -> None:
+    """One GLUT teapot with a step is written object by object, and its numbers keep the one-object paths."""
+    from app.core.model import Step, shape_call
+
+    scene = opengl_defaults()
+    scene.shape = shape_call("glutSolidTeapot", size=1.5)
+    scene.transform.steps = [Step("translate", [0.5, 0.0, 0.0])]
+    scene.material.front.diffuse = [0.9, 0.2, 0.1, 1.0]
+    fields = {span.binding.fields[0] for span in c_code(scene).bound()}
+    assert fields == {"material.front.diffuse", "transform.steps[0].values", "shape.parameters"}
+    assert all(span.binding.object is None for span in c_code(scene).bound())
+
+
+def test_every_live_number_of_many_objects_has_its_own_widget_id() -> None:
+    from app.ui.views.code import number_id
+
+    scene = presets.load(PRESETS / "lessons" / "21-24-materials-at-once.json")
+    ids = [number_id(span.binding) for span in c_code(scene).bound()]
+    assert len(ids) == len(set(ids)) > 24 * 13
+    assert "objects[5].GL_FRONT.GL_DIFFUSE.d_cm[1]" in ids
+
+
+def test_a_calls_count_takes_whole_numbers_and_a_step_keeps_its_rule() -> None:
+    from tests.many_objects import red_book_scene
+
+    scene = red_book_scene((320, 240))
+    bound = {(span.binding.object, span.binding.symbol, span.binding.target): span.binding
+             for span in c_code(scene).bound()}
+    sides = bound[(0, "sides", "argument 3")]
+    assert apply_edit(scene, sides, 17.4) is None and scene.objects[0].shape.parameters["sides"] == 17.0
+    assert "glutSolidTorus(0.275, 0.85, 17, 15);" in c_code(scene).text
+    assert "is not allowed" in (apply_edit(scene, bound[(2, "radius", "argument 1")], 0.0) or "")
+    angle = bound[(1, "steps[1]", "angle")]
+    assert apply_edit(scene, angle, 45.0) is None and scene.objects[1].transform.steps[1].values[0] == 45.0
+    axis = bound[(1, "steps[1]", "x")]
+    assert "no direction" in (apply_edit(scene, axis, 0.0) or "")  # glRotate(45, 0, 0, 0): refused
+    assert scene.objects[1].transform.steps[1].values == [45.0, 1.0, 0.0, 0.0]
+
+
+@pytest.mark.parametrize("name", ["three_objects", "many_kinds", "scene_c"])
+def test_several_objects_numbers_are_bound_unless_derived(name: str) -> None:
+    """Every number of a several-object snippet is bound to the field it shows, or derived (a switched-off term's
+    GL state), with each term switched off in turn: ColorMaterial's e_cm as glColor with emission off included."""
+    from tests.many_objects import many_kinds, red_book_scene
+    from tests.test_fixed_function import three_objects
+
+    scene = {"three_objects": three_objects, "many_kinds": lambda: many_kinds((320, 240)),
+             "scene_c": lambda: red_book_scene((320, 240))}[name]()
+    scene.objects[-1].color_material.enabled, scene.objects[-1].color_material.mode = True, "emission"
+    scene.objects[-1].lighting, scene.objects[-1].vertex_color.pattern = True, "single"
+    for variant in [scene, *(_with_term_off(scene, term) for term in TERM_NAMES)]:
+        code = c_code(variant)
+        derived = derived_lines(code.text)
+        for line, span in ((n, s) for n, spans in enumerate(code.lines) for s in spans if s.kind == "number"):
+            assert (span.binding is None) == (line in derived), (line, span.text, variant.terms)
+            if span.binding is not None:
+                assert span.text == code_tokens.number_text(span.binding, bound_value(variant, span.binding))
+
+
+def _with_term_off(scene: Scene, term: str) -> Scene:
+    off = scene.copy()
+    setattr(off.terms, term, False)
+    return off
