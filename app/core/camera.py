@@ -55,7 +55,7 @@ def perspective(fov_y_deg: float, aspect: float, near: float, far: float) -> np.
 
 
 def frustum(left: float, right: float, bottom: float, top: float, near: float, far: float) -> np.ndarray:
-    """glFrustum: eye → clip space (GL 2.1 §2.11.1, eq. 2.7)."""
+    """glFrustum: eye → clip space (GL 2.1 §2.11.2)."""
     projection = np.zeros((4, 4))
     projection[0, 0] = 2.0 * near / (right - left)
     projection[0, 2] = (right + left) / (right - left)
@@ -68,7 +68,7 @@ def frustum(left: float, right: float, bottom: float, top: float, near: float, f
 
 
 def ortho(left: float, right: float, bottom: float, top: float, near: float, far: float) -> np.ndarray:
-    """glOrtho: eye → clip space (GL 2.1 §2.11.1, eq. 2.8)."""
+    """glOrtho: eye → clip space (GL 2.1 §2.11.2)."""
     projection = np.identity(4)
     projection[0, 0] = 2.0 / (right - left)
     projection[0, 3] = -(right + left) / (right - left)

@@ -862,7 +862,7 @@ def _camera_problem(camera: Camera) -> tuple[str, str] | None:
 
 
 def projection_checks(camera: Camera) -> list[tuple[str, str | None]]:
-    """(key, problem) of the numbers the camera's projection takes, as GL refuses them (GL 2.1 §2.11.1:
+    """(key, problem) of the numbers the camera's projection takes, as GL refuses them (GL 2.1 §2.11.2:
     glFrustum's near and far > 0, left ≠ right, bottom ≠ top; glOrtho's near ≠ far), with this app's rules for
     gluPerspective's angle."""
     if camera.projection == "perspective":
