@@ -252,8 +252,8 @@ class Step:
 @dataclass(frozen=True)
 class ShapeParameter:
     """One argument of a GLUT or GLU shape call: its name (the C parameter's, in snake case), whether it is a
-    GLint, GL's usual value, and the range Lighting Lab takes (a size or radius > 0; counts small enough for a
-    mesh of at most 256 × 256 quads)."""
+    GLint, the value the Red Book programs give it, and the range Lighting Lab takes (a size or radius > 0 where 0
+    draws nothing; counts within what the library draws: GLUT_MAX_DIVISIONS, GLU_MAX_SLICES, GLU_MAX_STACKS)."""
 
     name: str
     integer: bool
