@@ -597,13 +597,18 @@ def _read_camera(section: Section) -> Camera:
                                "larger far").format(near=_number_text(camera.near), far=_number_text(camera.far)))
     if problem is not None:
         section.fail("far", problem)
+    _check_look_at(section, camera)
+    return camera
+
+
+def _check_look_at(section: Section, camera: Camera) -> None:
+    """The look-at's rules that relate its vectors: the target is not the eye, up is not along the view."""
     problem = check_target(camera.eye, camera.target)
     if problem is not None:
         section.fail("target", problem)
     problem = check_up(camera.eye, camera.target, camera.up)
     if problem is not None:
         section.fail("up", problem)
-    return camera
 
 
 def _read_camera_4(section: Section) -> Camera:
@@ -631,12 +636,7 @@ def _read_camera_4(section: Section) -> Camera:
         if not isinstance(value, list) or check_viewport(value) is not None:
             section.fail("viewport", check_viewport(value if isinstance(value, list) else []) or "")
         camera.viewport = [int(v) for v in value]
-    problem = check_target(camera.eye, camera.target)
-    if problem is not None:
-        section.fail("target", problem)
-    problem = check_up(camera.eye, camera.target, camera.up)
-    if problem is not None:
-        section.fail("up", problem)
+    _check_look_at(section, camera)
     return camera
 
 
