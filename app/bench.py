@@ -23,12 +23,21 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from app.core import analysis, curves, geometry, lighting
-from app.core.model import MAX_OBJECTS, SHADINGS, Material, Scene, SceneObject, Step, opengl_defaults, shape_call
+from app.core.model import (
+    MAX_OBJECTS,
+    SHADINGS,
+    Material,
+    Scene,
+    SceneObject,
+    Shading,
+    Step,
+    opengl_defaults,
+    shape_call,
+)
 from app.core.state import Pin
 from app.gpu.programs import PROGRAM_BINARY_NOTE
 
 if TYPE_CHECKING:
-    import moderngl
 
     from app.gpu.renderer import Renderer, RenderTarget
     from tests.ffgl import FixedFunctionGL
@@ -240,7 +249,6 @@ def main(argv: list[str] | None = None) -> None:
 def frame_figures(renderer: Renderer, fixed_function: FixedFunctionDraw | None, report: Report) -> None:
     """Specialised against uniform-driven frames, and per vertex against the driver's fixed-function lighting
     (whose image must be ours: a like-for-like comparison, checked in the same run)."""
-    from app.core.state import Lens
 
     for size in SIZES:
         target = renderer.create_target(size)
@@ -248,33 +256,43 @@ def frame_figures(renderer: Renderer, fixed_function: FixedFunctionDraw | None, 
             for kind, tessellation in MESHES:
                 scene = busy_scene(kind, tessellation)
                 for shading in SHADINGS:
-                    lens = Lens(show_lights=False, shading=shading)
-
-                    def frame(specialised: bool, scene: Scene = scene, lens: Lens = lens,
-                              framebuffer: moderngl.Framebuffer = target.framebuffer) -> None:
-                        renderer.specialised = specialised
-                        renderer.render(scene, framebuffer, lens)
-                        renderer.ctx.finish()
-
-                    runs: dict[str, Callable[[], float | None]] = {"specialised": lambda: frame(True),
-                                                                   "uniform": lambda: frame(False)}
-                    if fixed_function is not None and shading == "per_vertex":
-                        fixed_function.prepare(scene, size)
-                        runs["fixed-function"] = fixed_function.draw
-                    medians = paired_medians(runs, FRAME_REPEATS)
-                    renderer.specialised = True
                     name = f"{kind} {tessellation} {shading} {size[0]}×{size[1]}"
-                    report.add(Figure(f"{name}, specialised", medians["specialised"], "uniform-driven",
-                                      medians["uniform"]))
-                    if fixed_function is not None and "fixed-function" in medians:
-                        report.add(Figure(f"{name}, specialised", medians["specialised"],
-                                          "Mesa fixed-function", medians["fixed-function"]))
-                        frame(True)
-                        differ = np.abs(target.read_rgb().astype(int) - fixed_function.read_rgb(size)).max()
+                    drawn = shading_figures(renderer, fixed_function, report, scene, target, shading, name)
+                    if drawn is not None:
+                        differ = np.abs(drawn[0].astype(int) - drawn[1]).max()
                         if differ > 2:
                             report.note(f"{name}: the fixed-function image differs by {differ}/255")
         finally:
             renderer.release_target(target)
+
+
+def shading_figures(renderer: Renderer, fixed_function: FixedFunctionDraw | None, report: Report, scene: Scene,
+                    target: RenderTarget, shading: Shading, name: str) -> tuple[np.ndarray, np.ndarray] | None:
+    """The scene's frame in `shading` into `target`, specialised against uniform-driven, and per vertex against
+    the driver's fixed-function drawing of it, in paired rounds; the figures go into `report` under `name`.
+    Returns (ours, the fixed-function picture) where the driver drew it, for the caller to compare, else None."""
+    from app.core.state import Lens
+
+    lens = Lens(show_lights=False, shading=shading)
+
+    def frame(specialised: bool) -> None:
+        renderer.specialised = specialised
+        renderer.render(scene, target.framebuffer, lens)
+        renderer.ctx.finish()
+
+    runs: dict[str, Callable[[], float | None]] = {"specialised": lambda: frame(True), "uniform": lambda: frame(False)}
+    if fixed_function is not None and shading == "per_vertex":
+        fixed_function.prepare(scene, target.size)
+        runs["fixed-function"] = fixed_function.draw
+    medians = paired_medians(runs, FRAME_REPEATS)
+    renderer.specialised = True
+    report.add(Figure(f"{name}, specialised", medians["specialised"], "uniform-driven", medians["uniform"]))
+    if fixed_function is None or "fixed-function" not in medians:
+        return None
+    report.add(Figure(f"{name}, specialised", medians["specialised"], "Mesa fixed-function",
+                      medians["fixed-function"]))
+    frame(True)
+    return target.read_rgb(), fixed_function.read_rgb(target.size)
 
 
 OBJECTS_SIZE = (1280, 720)
@@ -288,35 +306,16 @@ def object_figures(renderer: Renderer, fixed_function: FixedFunctionDraw | None,
     modelview every frame, as teapots.c does), whose picture must be ours. Then what editing one object costs:
     its s_rm changed every frame, as a slider drag changes it, or another object selected, against a frame with
     no edit, in scenes of 1, 24 and 64 objects, and the lighting blocks each frame uploads."""
-    from app.core.state import Lens
 
     width, height = OBJECTS_SIZE
     target = renderer.create_target(OBJECTS_SIZE)
     try:
         for label, scene in (("24 teapots (lesson 21)", teapots_scene()), (f"{MAX_OBJECTS} objects", many_objects())):
             for shading in ("per_vertex", "per_fragment"):
-                lens = Lens(show_lights=False, shading=shading)
-
-                def frame(specialised: bool, scene: Scene = scene, lens: Lens = lens) -> None:
-                    renderer.specialised = specialised
-                    renderer.render(scene, target.framebuffer, lens)
-                    renderer.ctx.finish()
-
-                runs: dict[str, Callable[[], float | None]] = {"specialised": lambda: frame(True),
-                                                               "uniform": lambda: frame(False)}
-                if fixed_function is not None and shading == "per_vertex":
-                    fixed_function.prepare(scene, OBJECTS_SIZE)
-                    runs["fixed-function"] = fixed_function.draw
-                medians = paired_medians(runs, FRAME_REPEATS)
-                renderer.specialised = True
                 name = f"{label} {shading} {width}×{height}"
-                report.add(Figure(f"{name}, specialised", medians["specialised"], "uniform-driven", medians["uniform"]))
-                if fixed_function is not None and "fixed-function" in medians:
-                    report.add(Figure(f"{name}, specialised", medians["specialised"], "Mesa fixed-function",
-                                      medians["fixed-function"]))
-                    frame(True)
-                    share, largest, count = picture_agreement(target.read_rgb(), fixed_function.read_rgb(OBJECTS_SIZE),
-                                                              scene.view.background)
+                drawn = shading_figures(renderer, fixed_function, report, scene, target, shading, name)
+                if drawn is not None:
+                    share, largest, count = picture_agreement(*drawn, scene.view.background)
                     report.note(f"{name}: the fixed-function picture: {share:.2%} of the objects' {count:,} pixels "
                                 f"within {PICTURE_TOLERANCE}/255 of ours, largest difference {largest}/255")
         edit_figures(renderer, target, report)

@@ -350,7 +350,7 @@ def add_mesh_file(state: LabState, path: str | os.PathLike[str]) -> bool:
 
 @functools.cache
 def material_presets() -> dict[str, tuple[Path, ...]]:
-    """The library of materials: the shipped presets of presets/materials/<group>/ (teapots.c's 24, spec.md §6) by
+    """The library of materials: the shipped presets of presets/materials/<group>/ (teapots.c's 24) by
     group ("gems", "metals", …), each in name order. Read once: the shipped folder does not change."""
     folder = presets_dir() / "materials"
     groups = sorted(sub for sub in folder.iterdir() if sub.is_dir()) if folder.is_dir() else []

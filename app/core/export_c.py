@@ -1042,6 +1042,22 @@ def c_program(scene: Scene, size: tuple[int, int] | None = None) -> str:
     return "\n".join(parts)
 
 
+# Both programs' command line: --ppm FILE (write the first frame and exit) and --size WxH.
+_ARGUMENTS = r"""    for (i = 1; i < argc; ++i) {
+        if (strcmp(argv[i], "--ppm") == 0 && i + 1 < argc) {
+            @PPM@ = argv[++i];
+        } else if (strcmp(argv[i], "--size") == 0 && i + 1 < argc) {
+            char end;
+            if (sscanf(argv[++i], "%dx%d%c", &width, &height, &end) != 2 || width < 1 || height < 1) {
+                fprintf(stderr, "scene: size '%s' is not WIDTHxHEIGHT, e.g. 800x600\n", argv[i]);
+                return 2;
+            }
+        } else {
+            fprintf(stderr, "scene: unknown argument '%s'; use [--size WxH] [--ppm OUT.ppm]\n", argv[i]);
+            return 2;
+        }
+    }
+"""
 _WRITE_PPM = r"""/* The frame in the back buffer (what the next swap shows) as a binary PPM, top row first. */
 static int write_ppm(const char *path, int width, int height)
 {
@@ -1091,21 +1107,7 @@ int main(int argc, char **argv)
     const char *ppm = NULL;
     GLFWwindow *window;
     GLenum error;
-    for (i = 1; i < argc; ++i) {
-        if (strcmp(argv[i], "--ppm") == 0 && i + 1 < argc) {
-            ppm = argv[++i];
-        } else if (strcmp(argv[i], "--size") == 0 && i + 1 < argc) {
-            char end;
-            if (sscanf(argv[++i], "%dx%d%c", &width, &height, &end) != 2 || width < 1 || height < 1) {
-                fprintf(stderr, "scene: size '%s' is not WIDTHxHEIGHT, e.g. 800x600\n", argv[i]);
-                return 2;
-            }
-        } else {
-            fprintf(stderr, "scene: unknown argument '%s'; use [--size WxH] [--ppm OUT.ppm]\n", argv[i]);
-            return 2;
-        }
-    }
-    glfwSetErrorCallback(on_glfw_error);
+@ARGUMENTS@    glfwSetErrorCallback(on_glfw_error);
     if (!glfwInit())
         return 1;
     glfwWindowHint(GLFW_SAMPLES, 0);  /* no multisampling, as the app's figures */
@@ -1143,7 +1145,7 @@ int main(int argc, char **argv)
     glfwTerminate();
     return 0;
 }
-"""
+""".replace("@ARGUMENTS@", _ARGUMENTS.replace("@PPM@", "ppm"))
 _GLUT_MAIN = _WRITE_PPM + r"""static const char *ppm_path = NULL;
 static GLenum setup_error = GL_NO_ERROR;
 
@@ -1170,21 +1172,7 @@ int main(int argc, char **argv)
 {
     int width = @WIDTH@, height = @HEIGHT@, i;
     glutInit(&argc, argv);  /* takes GLUT's own options (-display, -geometry, ...) out of argv */
-    for (i = 1; i < argc; ++i) {
-        if (strcmp(argv[i], "--ppm") == 0 && i + 1 < argc) {
-            ppm_path = argv[++i];
-        } else if (strcmp(argv[i], "--size") == 0 && i + 1 < argc) {
-            char end;
-            if (sscanf(argv[++i], "%dx%d%c", &width, &height, &end) != 2 || width < 1 || height < 1) {
-                fprintf(stderr, "scene: size '%s' is not WIDTHxHEIGHT, e.g. 800x600\n", argv[i]);
-                return 2;
-            }
-        } else {
-            fprintf(stderr, "scene: unknown argument '%s'; use [--size WxH] [--ppm OUT.ppm]\n", argv[i]);
-            return 2;
-        }
-    }
-    glutInitDisplayMode(GLUT_RGB | GLUT_DOUBLE | GLUT_DEPTH);  /* no multisampling, no sRGB step */
+@ARGUMENTS@    glutInitDisplayMode(GLUT_RGB | GLUT_DOUBLE | GLUT_DEPTH);  /* no multisampling, no sRGB step */
     glutInitWindowSize(width, height);
     glutCreateWindow(@TITLE@);  /* and its context, current: freeglut draws its shapes there */
 
@@ -1199,4 +1187,4 @@ int main(int argc, char **argv)
     glutMainLoop();
     return 0;
 }
-"""
+""".replace("@ARGUMENTS@", _ARGUMENTS.replace("@PPM@", "ppm_path"))
