@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import math
-import time
 from collections.abc import Callable
 
 import numpy as np
@@ -406,9 +405,11 @@ def test_mesh_checks_its_arrays() -> None:
     [(geometry.uv_sphere, 64), (geometry.teapot, 16), (geometry.torus, 64), (geometry.cube, 8),
      (geometry.plane, 64)],
 )
-def test_default_tessellation_builds_without_hanging(function: Callable[[int], Mesh], argument: int) -> None:
-    """The arguments that build_mesh(kind, 64) uses, called directly so that the mesh cache is bypassed. A hang
-    guard only, far above the milliseconds it takes."""
-    start = time.perf_counter()
-    function(argument)
-    assert time.perf_counter() - start < 60.0, "building a default mesh hangs"
+def test_default_tessellation_builds_a_whole_mesh(function: Callable[[int], Mesh], argument: int) -> None:
+    """The arguments that build_mesh(kind, 64) uses, called directly so that the mesh cache is bypassed: every
+    triangle refers to a vertex of the mesh and has an area."""
+    mesh = function(argument)
+    assert len(mesh.indices) > 0 and int(mesh.indices.max()) < len(mesh.positions)
+    corners = mesh.positions[mesh.indices].astype(np.float64)
+    areas = np.linalg.norm(np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0]), axis=1)
+    assert (areas > 0).mean() > 0.99

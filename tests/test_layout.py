@@ -3,8 +3,6 @@ every resolution, scale and theme by tests/test_app.py's layout scenario)."""
 
 from __future__ import annotations
 
-import time
-
 import pytest
 from hypothesis import given
 from hypothesis import strategies as st
@@ -39,7 +37,7 @@ def test_a_gl_name_wider_than_the_line_breaks_after_an_underscore() -> None:
     assert wrap_lines("att_i·spot_i·(n⊙VP_pli)", 100, width_of) == ["att_i·spot", "_i·(n⊙VP_p", "li)"]
 
 
-def test_a_500000_character_word_is_wrapped_in_time_and_whole() -> None:
+def test_a_500000_character_word_is_wrapped_in_few_measures_and_whole() -> None:
     """A pasted URL or base64 string in a preset's notes: the wrapping measures slices about a line long, a
     few a line (it measured every prefix of the word, and froze the app on 10,000 characters)."""
     word = "https://example.com/" + "Ab0+/" * 100_000
@@ -52,9 +50,7 @@ def test_a_500000_character_word_is_wrapped_in_time_and_whole() -> None:
             raise AssertionError("the wrapping measures far more than the text")
         return width_of(text)
 
-    start = time.perf_counter()
-    lines = wrap_lines(f"see {word} here", 600, counted)
-    assert time.perf_counter() - start < 60.0, "wrapping hangs"  # a hang guard: it takes well under a second
+    lines = wrap_lines(f"see {word} here", 600, counted)  # the measure count above is the check, not the clock
     assert lines[0] == "see" and lines[-1].endswith(" here")
     assert "".join(lines[1:])[:-len(" here")] == word
     assert all(width_of(line) == 600 for line in lines[1:-1])  # every cut as late as the line allows
