@@ -3,7 +3,7 @@
  * (an open cylinder's side), GL_TRIANGLE_STRIP (a curved band), GL_TRIANGLE_FAN (a dome) and GL_POLYGON (a
  * hexagon): 6 lit objects. GL_COLOR_MATERIAL (GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE) is on: the band and the
  * dome set glColor at each vertex inside glBegin/glEnd, the others once before glBegin. Under them an unlit floor
- * (glDisable(GL_LIGHTING)): one GL_QUADS of coloured tiles and a GL_TRIANGLES border, glColor per vertex
+ * (glDisable(GL_LIGHTING)): one GL_QUADS of coloured tiles and a border shaded red to blue, glColor per vertex
  * (1 unlit object).
  * Window 400×300, double-buffered, gluPerspective(45, 4/3, 0.5, 40) and gluLookAt(0, 3, 8, 0, 0, 0, 0, 1, 0).
  * GL_LIGHT0 is a headlight: directional (0.3, 0.4, 1, 0), placed under the identity before gluLookAt.
@@ -119,12 +119,9 @@ static void unlit_floor(void)
             glVertex3f(x, 0.0f, z + 1.0f); glVertex3f(x + 1.0f, 0.0f, z + 1.0f);
             glVertex3f(x + 1.0f, 0.0f, z); glVertex3f(x, 0.0f, z);
         }
-    glEnd();
-    glBegin(GL_TRIANGLES);  /* a border strip along the front edge, shaded red to blue */
+    /* a border along the front edge, shaded red to blue */
     glColor3f(0.8f, 0.1f, 0.1f); glVertex3f(-4.0f, 0.0f, 3.5f);
     glColor3f(0.1f, 0.1f, 0.8f); glVertex3f(4.0f, 0.0f, 3.5f);
-    glColor3f(0.1f, 0.1f, 0.8f); glVertex3f(4.0f, 0.0f, 3.0f);
-    glColor3f(0.8f, 0.1f, 0.1f); glVertex3f(-4.0f, 0.0f, 3.5f);
     glColor3f(0.1f, 0.1f, 0.8f); glVertex3f(4.0f, 0.0f, 3.0f);
     glColor3f(0.8f, 0.1f, 0.1f); glVertex3f(-4.0f, 0.0f, 3.0f);
     glEnd();
