@@ -451,11 +451,70 @@ def export_command(argv: Sequence[str]) -> int:
     return 0
 
 
+def _import_parser() -> argparse.ArgumentParser:
+    parser = _OneLineParser(
+        prog="lighting-lab import",
+        description=_("Run a GL 1.x program under apitrace, take one frame (default the first: its drawing up to "
+                      "the first SwapBuffers, or glFlush/glFinish where it is single-buffered), stop the program "
+                      "and write the frame as a preset, each captured mesh an OBJ file beside it. Or import a "
+                      "trace made by apitrace trace. What the scene cannot carry is named on stderr, one line "
+                      "each, and in the preset's notes."),
+        usage="lighting-lab import [-o OUT.json] [--frame N] [--timeout S] -- PROGRAM [ARGS…]\n"
+              "       lighting-lab import TRACE.trace [-o OUT.json] [--frame N]")
+    parser.add_argument("-o", "--output", default=None,
+                        help=_("the preset to write (default: the program's or trace's name, .json, here)"))
+    parser.add_argument("--frame", type=int, default=1, help=_("which frame, from 1 (default 1)"))
+    parser.add_argument("--timeout", type=float, default=30.0,
+                        help=_("seconds the program may take to finish the frame (default 30)"))
+    parser.add_argument("command", nargs=argparse.REMAINDER,
+                        help=_("after --, the program and its arguments; or a .trace file"))
+    parser.add_argument("--lang", choices=LANGUAGES, default=None, help=argparse.SUPPRESS)
+    return parser
+
+
+def import_command(argv: Sequence[str]) -> int:
+    from app import gl_import
+
+    args = _import_parser().parse_args(argv)
+    _use_language(args.lang)
+    command = list(args.command)
+    if command and command[0] == "--":
+        command = command[1:]
+    if not command:
+        _say("import", _("give a program after -- (lighting-lab import -o scene.json -- ./program) or a .trace "
+                         "file"))
+        return EXIT_BAD_INPUT
+    if args.timeout <= 0:
+        _say("import", _("--timeout {value}: give a number of seconds above 0").format(value=args.timeout))
+        return EXIT_BAD_INPUT
+    is_trace = len(command) == 1 and command[0].endswith(".trace") and not args.command[:1] == ["--"]
+    output = Path(args.output or f"{Path(command[0]).stem}.json")
+    if output.suffix != ".json":
+        _say("import", _("-o {name}: the preset's name must end in .json").format(name=output))
+        return EXIT_BAD_INPUT
+    if not (output.parent if str(output.parent) else Path(".")).is_dir():
+        _say("import", _("the folder '{folder}' for {name} does not exist; create it first").format(
+            folder=output.parent, name=output.name))
+        return EXIT_BAD_INPUT
+    try:
+        if is_trace:
+            result = gl_import.import_trace(Path(command[0]), output, args.frame)
+        else:
+            result = gl_import.import_program(command, output, args.frame, args.timeout)
+    except gl_import.GLImportError as error:
+        _say("import", str(error))
+        return EXIT_BAD_INPUT
+    for line in result.not_carried:
+        _say("import", _("not carried: {what}").format(what=line))
+    return 0
+
+
 # The commands without a window, as --help lists them: name -> (summary, what runs it).
 COMMANDS: dict[str, tuple[str, Callable[[Sequence[str]], int]]] = {
     "render": ("render a preset to PNG", render_command),
     "probe": ("the equation at one pixel of a preset's picture", probe_command),
     "export": ("write a preset as OpenGL 1.x/2.1 C code or a GLSL 330 shader pair", export_command),
+    "import": ("a GL program's frame (run under apitrace) or a trace as a preset", import_command),
 }
 
 

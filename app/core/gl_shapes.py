@@ -339,7 +339,7 @@ def _glut_sphere(radius: float, slices: int, stacks: int) -> tuple[Mesh, Lines]:
     meridians = [[0, *(1 + i + j * slices for j in range(stacks - 1)), last] for i in range(slices)]
     rings = [[1 + i * slices + j for j in range(slices)] for i in range(stacks - 1)]
     segments = _line_strip_segments(meridians) + _line_loop_segments(rings)
-    return (_frozen_mesh(positions, normals, _strip_triangles(strips)),
+    return (_frozen_mesh(positions, normals, strip_triangles(strips)),
             _frozen_lines(positions, normals, segments))
 
 
@@ -362,7 +362,7 @@ def _glut_torus(inner_radius: float, outer_radius: float, sides: int, rings: int
         strips.append([k for j in range(rings) for k in (j * sides + i, j * sides + i + step)] + [i, i + step])
     round_tube = [[j * sides + i for i in range(sides)] for j in range(rings)]
     round_axis = [[j * sides + i for j in range(rings)] for i in range(sides)]
-    return (_frozen_mesh(positions, normals, _strip_triangles(strips)),
+    return (_frozen_mesh(positions, normals, strip_triangles(strips)),
             _frozen_lines(positions, normals, _line_loop_segments(round_tube + round_axis)))
 
 
@@ -395,7 +395,7 @@ def _glut_cone(base: float, height: float, slices: int, stacks: int) -> tuple[Me
     all_positions, all_normals = np.concatenate(positions), np.concatenate(normals)
     generators = [[1 + i + slices, 1 + i + (stacks + 1) * slices] for i in range(slices)]
     rings = [[1 + (i + 1) * slices + j for j in range(slices)] for i in range(stacks)]
-    return (_frozen_mesh(all_positions, all_normals, _strip_triangles(strips)),
+    return (_frozen_mesh(all_positions, all_normals, strip_triangles(strips)),
             _frozen_lines(all_positions, all_normals, generators + _line_loop_segments(rings)))
 
 
@@ -577,7 +577,7 @@ def _glu_cylinder(base: float, top: float, height: float, slices: int, stacks: i
             pair.append(np.stack([r * sin_i, r * cos_i, np.full(slices + 1, z, np.float32)], axis=-1))
         positions.append(np.stack(pair, axis=1).reshape(-1, 3))  # (ring j, ring j + 1) at each i
     vertices_per_strip = 2 * (slices + 1)
-    triangles = np.concatenate([_quad_strip_triangles(vertices_per_strip) + j * vertices_per_strip
+    triangles = np.concatenate([quad_strip_triangles(vertices_per_strip) + j * vertices_per_strip
                                 for j in range(stacks)])
     # both vertices of a pair get the normal sent before them
     return _frozen_mesh(np.concatenate(positions), np.tile(np.repeat(normals, 2, axis=0), (stacks, 1)), triangles)
@@ -607,11 +607,11 @@ def _glu_disk(inner: float, outer: float, slices: int, loops: int) -> Mesh:
         strips = loops - 1
         fan = np.concatenate([np.zeros((1, 3), np.float32), ring(loop_radius(loops - 1))[::-1]])
         positions.append(fan)
-        triangles.append(_fan_triangles(len(fan)))
+        triangles.append(fan_triangles(len(fan)))
         first = len(fan)
     for j in range(strips):
         positions.append(np.stack([ring(loop_radius(j)), ring(loop_radius(j + 1))], axis=1).reshape(-1, 3))
-        triangles.append(_quad_strip_triangles(2 * (slices + 1)) + first)
+        triangles.append(quad_strip_triangles(2 * (slices + 1)) + first)
         first += 2 * (slices + 1)
     all_positions = np.concatenate(positions)
     normals = np.broadcast_to(np.array([0.0, 0.0, 1.0], dtype=np.float32), all_positions.shape)
@@ -642,7 +642,7 @@ class _VertexStream:
         ends = [first for _, first in self.primitives[1:]] + [len(self.positions)]
         triangles = []
         for (mode, first), end in zip(self.primitives, ends, strict=True):
-            assemble = _fan_triangles if mode == "fan" else _quad_strip_triangles
+            assemble = fan_triangles if mode == "fan" else quad_strip_triangles
             triangles.append(assemble(end - first) + first)
         return _frozen_mesh(np.array(self.positions, dtype=np.float32), np.array(self.normals, dtype=np.float32),
                             np.concatenate(triangles))
@@ -650,7 +650,7 @@ class _VertexStream:
 
 # ---- primitive assembly (see the table at the top) ----
 
-def _strip_triangles(strips: Sequence[Sequence[int]]) -> np.ndarray:
+def strip_triangles(strips: Sequence[Sequence[int]]) -> np.ndarray:
     """The triangles of GL_TRIANGLE_STRIPs given as vertex-index lists: (T, 3) int64."""
     triangles = []
     for strip in strips:
@@ -661,13 +661,13 @@ def _strip_triangles(strips: Sequence[Sequence[int]]) -> np.ndarray:
     return np.concatenate(triangles)
 
 
-def _fan_triangles(count: int) -> np.ndarray:
+def fan_triangles(count: int) -> np.ndarray:
     """The triangles of a GL_TRIANGLE_FAN of `count` vertices 0 … count − 1: (count − 2, 3) int64."""
     i = np.arange(count - 2)
     return np.stack([np.zeros_like(i), i + 1, i + 2], axis=-1)
 
 
-def _quad_strip_triangles(count: int) -> np.ndarray:
+def quad_strip_triangles(count: int) -> np.ndarray:
     """The triangles of a GL_QUAD_STRIP of `count` vertices 0 … count − 1, as Mesa splits it: (count − 2, 3)."""
     v = np.arange(0, count - 3, 2)
     return np.stack([np.stack([v + 2, v, v + 3], axis=-1), np.stack([v, v + 1, v + 3], axis=-1)],

@@ -1,0 +1,295 @@
+"""A scene from a GL program's frame: the draw groups of app/core/gl_trace.py and GL's state at each, as
+`glretrace -D` dumps it (its "parameters": glGet's values by GL name), made into the lab's objects, lights,
+light model and camera, with one line for each thing the scene cannot carry.
+
+What maps how (GL 2.1 §2.14):
+- The lights as GL holds them: positions and spot directions in eye space (GL transformed them by the modelview
+  current at glLight), so each is an "eye" light and the camera's view is the identity: every object's
+  modelview is its one matrix step, M = the program's GL_MODELVIEW_MATRIX at its draw.
+- The projection: glFrustum's or glOrtho's numbers where GL_PROJECTION_MATRIX is one of them (gluPerspective
+  and gluOrtho2D are), with the viewport's size, so a render at the program's window size is its frame.
+- Each draw group is an object: its mesh (a mesh file written beside the preset), material front and back,
+  ColorMaterial, vertex colours, normal rule (GL_NORMALIZE, GL_RESCALE_NORMAL), faces and GL_LIGHTING.
+
+Pure core: must not import moderngl, glfw or imgui_bundle (a test checks it).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from app.core import gl_trace
+from app.core.geometry import Mesh
+from app.core.model import (
+    MAX_OBJECTS,
+    MESH_FILE,
+    SHININESS_RANGE,
+    SPOT_CUTOFF_NONE,
+    Camera,
+    ColorMaterial,
+    Faces,
+    Light,
+    LightModel,
+    Material,
+    Materials,
+    Scene,
+    SceneObject,
+    Shape,
+    Step,
+    Transform,
+    VertexColor,
+    default_light,
+)
+
+MAX_LIGHTS = 8
+_IDENTITY = [1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0]
+_COLOR_MATERIAL_MODES = {"GL_EMISSION": "emission", "GL_AMBIENT": "ambient", "GL_DIFFUSE": "diffuse",
+                         "GL_SPECULAR": "specular", "GL_AMBIENT_AND_DIFFUSE": "ambient_and_diffuse"}
+_COLOR_MATERIAL_FACES = {"GL_FRONT": "front", "GL_BACK": "back", "GL_FRONT_AND_BACK": "front_and_back"}
+# What the scene cannot carry, by the glIsEnabled name that turns it on.
+_NOT_CARRIED_ENABLES = {
+    "GL_TEXTURE_1D": "texturing (GL_TEXTURE_1D)", "GL_TEXTURE_2D": "texturing (GL_TEXTURE_2D)",
+    "GL_TEXTURE_3D": "texturing (GL_TEXTURE_3D)", "GL_TEXTURE_CUBE_MAP": "texturing (GL_TEXTURE_CUBE_MAP)",
+    "GL_TEXTURE_RECTANGLE": "texturing (GL_TEXTURE_RECTANGLE)", "GL_FOG": "fog (GL_FOG)",
+    "GL_BLEND": "blending (GL_BLEND)", "GL_STENCIL_TEST": "the stencil test (GL_STENCIL_TEST)",
+    "GL_ALPHA_TEST": "the alpha test (GL_ALPHA_TEST)", "GL_COLOR_LOGIC_OP": "a logic op (GL_COLOR_LOGIC_OP)",
+    "GL_POLYGON_STIPPLE": "polygon stipple (GL_POLYGON_STIPPLE)",
+    "GL_TEXTURE_GEN_S": "texture coordinate generation (GL_TEXTURE_GEN_S)",
+    "GL_POLYGON_OFFSET_FILL": "polygon offset (GL_POLYGON_OFFSET_FILL)",
+    **{f"GL_CLIP_PLANE{i}": f"a user clip plane (GL_CLIP_PLANE{i})" for i in range(6)},
+}
+
+
+@dataclass
+class ImportedObject:
+    """One object of the imported scene and the mesh it draws (written as `file_name`)."""
+
+    item: SceneObject
+    mesh: Mesh
+    colors: np.ndarray | None  # (N, 4) per-vertex colours where they vary and matter, else None
+    file_name: str = ""
+
+
+@dataclass
+class ImportedScene:
+    scene: Scene
+    objects: list[ImportedObject]
+    not_carried: list[str] = field(default_factory=list)  # one line each, in the order found
+    window: tuple[int, int] = (0, 0)
+
+
+def _true(parameters: dict[str, Any], name: str) -> bool:
+    return parameters.get(name) in ("GL_TRUE", True, 1)
+
+
+def _floats(values: Any, count: int) -> list[float]:
+    return [float(v) for v in list(values)[:count]]
+
+
+def projection_camera(matrix: Sequence[float], viewport: Sequence[int]) -> tuple[Camera, str | None]:
+    """The camera whose projection is `matrix` (16 numbers, column by column, GL_PROJECTION_MATRIX) and whose
+    view is the identity; (camera, problem): problem names a matrix that is neither glFrustum's nor glOrtho's."""
+    m = np.asarray(matrix, dtype=np.float64).reshape(4, 4).T  # rows
+    camera = Camera(view_matrix=list(_IDENTITY), viewport=[max(1, int(viewport[2])), max(1, int(viewport[3]))])
+    off_diagonal = [m[0, 1], m[1, 0], m[2, 0], m[2, 1]]
+    if np.allclose(m[3], [0.0, 0.0, 0.0, 1.0]) and not any(off_diagonal) and m[0, 2] == 0 and m[1, 2] == 0:
+        a, b, c = m[0, 0], m[1, 1], m[2, 2]
+        if a and b and c:
+            camera.projection = "ortho"
+            camera.left, camera.right = (-1.0 - m[0, 3]) / a, (1.0 - m[0, 3]) / a
+            camera.bottom, camera.top = (-1.0 - m[1, 3]) / b, (1.0 - m[1, 3]) / b
+            # z_ndc = c z + d: near plane z = −n maps to −1, far −f to +1
+            camera.near, camera.far = (1.0 + m[2, 3]) / c, (m[2, 3] - 1.0) / c
+            return camera, None
+    if np.allclose(m[3], [0.0, 0.0, -1.0, 0.0]) and not any(off_diagonal) and m[0, 3] == 0 and m[1, 3] == 0:
+        a, b = m[2, 2], m[2, 3]
+        if a not in (1.0, -1.0) and m[0, 0] and m[1, 1]:
+            near, far = b / (a - 1.0), b / (a + 1.0)
+            if near > 0 and far > 0 and math.isfinite(near) and math.isfinite(far):
+                width, height = 2.0 * near / m[0, 0], 2.0 * near / m[1, 1]
+                camera.projection = "frustum"
+                camera.left = (m[0, 2] * width - width) / 2.0
+                camera.right = camera.left + width
+                camera.bottom = (m[1, 2] * height - height) / 2.0
+                camera.top = camera.bottom + height
+                camera.near, camera.far = near, far
+                return camera, None
+    return camera, ("the projection matrix is neither glFrustum's nor glOrtho's (nor gluPerspective's or "
+                    "gluOrtho2D's); the scene's camera is left as Lighting Lab's default")
+
+
+def _material(values: dict[str, Any]) -> Material:
+    low, high = SHININESS_RANGE
+    return Material(emission=_floats(values["GL_EMISSION"], 4), ambient=_floats(values["GL_AMBIENT"], 4),
+                    diffuse=_floats(values["GL_DIFFUSE"], 4), specular=_floats(values["GL_SPECULAR"], 4),
+                    shininess=min(high, max(low, float(values["GL_SHININESS"]))))
+
+
+def _light(index: int, values: dict[str, Any] | None) -> Light:
+    if values is None:
+        return default_light(index)
+    cutoff = float(values["GL_SPOT_CUTOFF"])
+    return Light(enabled=True, space="eye", position=_floats(values["GL_POSITION"], 4),
+                 ambient=_floats(values["GL_AMBIENT"], 4), diffuse=_floats(values["GL_DIFFUSE"], 4),
+                 specular=_floats(values["GL_SPECULAR"], 4),
+                 spot_direction=_floats(values["GL_SPOT_DIRECTION"], 3),
+                 spot_exponent=float(values["GL_SPOT_EXPONENT"]),
+                 spot_cutoff=SPOT_CUTOFF_NONE if cutoff == SPOT_CUTOFF_NONE else cutoff,
+                 constant_attenuation=float(values["GL_CONSTANT_ATTENUATION"]),
+                 linear_attenuation=float(values["GL_LINEAR_ATTENUATION"]),
+                 quadratic_attenuation=float(values["GL_QUADRATIC_ATTENUATION"]))
+
+
+def lights_of(parameters: dict[str, Any]) -> list[Light]:
+    """The 8 lights as GL holds them at a dump (glretrace dumps the enabled ones; the others keep GL's
+    defaults, disabled)."""
+    return [_light(i, parameters.get(f"GL_LIGHT{i}")) for i in range(MAX_LIGHTS)]
+
+
+def light_model_of(parameters: dict[str, Any]) -> LightModel:
+    control = parameters.get("GL_LIGHT_MODEL_COLOR_CONTROL", "GL_SINGLE_COLOR")
+    return LightModel(ambient=_floats(parameters["GL_LIGHT_MODEL_AMBIENT"], 4),
+                      local_viewer=_true(parameters, "GL_LIGHT_MODEL_LOCAL_VIEWER"),
+                      two_side=_true(parameters, "GL_LIGHT_MODEL_TWO_SIDE"),
+                      color_control="separate_specular_color" if control == "GL_SEPARATE_SPECULAR_COLOR"
+                      else "single_color")
+
+
+def _group_mesh(group: gl_trace.DrawGroup, not_carried: list[str]) -> tuple[Mesh, np.ndarray] | None:
+    positions, normals, colors, indices = [], [], [], []
+    first = 0
+    for primitive in group.primitives:
+        if primitive.mode in gl_trace.POINT_AND_LINE_MODES:
+            not_carried.append(f"{gl_trace.MODE_NAMES[primitive.mode]} at call {primitive.call}: points and lines "
+                               "are not carried (Lighting Lab draws triangles); left out")
+            continue
+        triangles = gl_trace.triangles(primitive.mode, len(primitive.positions))
+        if not len(triangles):
+            continue
+        positions.append(primitive.positions)
+        normals.append(primitive.normals)
+        colors.append(primitive.colors)
+        indices.append(triangles + first)
+        first += len(primitive.positions)
+    if not indices:
+        return None
+    mesh = Mesh(np.concatenate(positions).astype(np.float32), np.concatenate(normals).astype(np.float32),
+                np.concatenate(indices).astype(np.uint32))
+    return mesh, np.concatenate(colors)
+
+
+def _faces(parameters: dict[str, Any]) -> tuple[Faces, str | None]:
+    faces = Faces(front_face="cw" if parameters.get("GL_FRONT_FACE") == "GL_CW" else "ccw")
+    if _true(parameters, "GL_CULL_FACE"):
+        mode = parameters.get("GL_CULL_FACE_MODE", "GL_BACK")
+        if mode == "GL_FRONT_AND_BACK":
+            return faces, "glCullFace(GL_FRONT_AND_BACK) culls every polygon: the object draws nothing"
+        faces.cull_face = "front" if mode == "GL_FRONT" else "back"
+    return faces, None
+
+
+def _vertex_color(colors: np.ndarray, lit: bool, color_material: ColorMaterial,
+                  parameters: dict[str, Any]) -> tuple[VertexColor, np.ndarray | None]:
+    """One colour where every vertex has it (or where the colours do not show: lit without ColorMaterial),
+    else the mesh's own colours."""
+    current = _floats(parameters.get("GL_CURRENT_COLOR", [1, 1, 1, 1]), 4)
+    if not len(colors):
+        return VertexColor(color=current), None
+    shown = not lit or color_material.enabled
+    if not shown or np.all(colors == colors[0]):
+        return VertexColor(color=[float(v) for v in colors[0]]), None
+    return VertexColor(pattern="mesh", color=[float(v) for v in colors[0]]), colors  # type: ignore[arg-type]
+
+
+def build(groups: Sequence[gl_trace.DrawGroup], dumps: dict[int, dict[str, Any]], name: str,
+          frame_problems: Sequence[str] = ()) -> ImportedScene:
+    """The scene of a frame's draw groups, with `dumps[group.state_call]` the GL state of each ("parameters")."""
+    not_carried: list[str] = list(frame_problems)
+    objects: list[ImportedObject] = []
+    shading: set[str] = set()
+    first_lit: dict[str, Any] | None = None
+    reference: dict[str, Any] | None = None
+    for group in groups:
+        p = dumps[group.state_call]
+        reference = reference or p
+        lit = _true(p, "GL_LIGHTING")
+        for key, what in _NOT_CARRIED_ENABLES.items():
+            if _true(p, key):
+                _once(not_carried, f"{what} is not carried: the objects are drawn without it")
+        if p.get("GL_CURRENT_PROGRAM", 0) not in (0, None):
+            _once(not_carried, "shaders (glUseProgram) are not carried: the objects are lit by the fixed-function "
+                               "equation instead")
+        if list(p.get("GL_POLYGON_MODE", ["GL_FILL", "GL_FILL"])) != ["GL_FILL", "GL_FILL"]:
+            _once(not_carried, "glPolygonMode other than GL_FILL is not carried: the polygons are drawn filled")
+        if not _true(p, "GL_DEPTH_TEST"):
+            _once(not_carried, "drawing without the depth test is not carried: Lighting Lab always tests depth")
+        for problem in group.problems:
+            _once(not_carried, problem)
+        captured = _group_mesh(group, not_carried)
+        if captured is None:
+            continue
+        mesh, colors = captured
+        faces, face_problem = _faces(p)
+        if face_problem:
+            _once(not_carried, face_problem)
+            continue
+        if lit:
+            first_lit = first_lit or p
+            if lights_of(p) != lights_of(first_lit):
+                _once(not_carried, f"the lights change between draw calls (call {group.first_call}); the scene has "
+                                   "one set of lights: taken as at the first lit draw")
+            if light_model_of(p) != light_model_of(first_lit):
+                _once(not_carried, "the light model changes between draw calls; taken as at the first lit draw")
+            shading.add(str(p.get("GL_SHADE_MODEL", "GL_SMOOTH")))
+        color_material = ColorMaterial(enabled=_true(p, "GL_COLOR_MATERIAL"),
+                                       face=_COLOR_MATERIAL_FACES.get(p.get("GL_COLOR_MATERIAL_FACE"),
+                                                                      "front_and_back"),  # type: ignore[arg-type]
+                                       mode=_COLOR_MATERIAL_MODES.get(p.get("GL_COLOR_MATERIAL_PARAMETER"),
+                                                                      "ambient_and_diffuse"))  # type: ignore[arg-type]
+        vertex_color, vertex_colors = _vertex_color(colors, lit, color_material, p)
+        normals = ("normalize" if _true(p, "GL_NORMALIZE") else
+                   "rescale_normal" if _true(p, "GL_RESCALE_NORMAL") else "none")
+        modelview = _floats(p["GL_MODELVIEW_MATRIX"], 16)
+        transform = Transform(steps=[Step(call="matrix", values=modelview)], normals=normals)  # type: ignore[arg-type]
+        item = SceneObject(name=f"call {group.first_call}", shape=Shape(kind=MESH_FILE),
+                           material=Materials(front=_material(p["GL_FRONT"]), back=_material(p["GL_BACK"])),
+                           color_material=color_material, vertex_color=vertex_color, transform=transform,
+                           faces=faces, lighting=lit)
+        objects.append(ImportedObject(item, mesh, vertex_colors))
+    if reference is None:
+        raise ValueError("no draw call drew triangles")
+    if len(objects) > MAX_OBJECTS:
+        _once(not_carried, f"the frame draws {len(objects)} objects; a scene holds {MAX_OBJECTS}: the first "
+                           f"{MAX_OBJECTS} are imported")
+        del objects[MAX_OBJECTS:]
+    viewport = [int(v) for v in reference.get("GL_VIEWPORT", [0, 0, 800, 600])]
+    camera, problem = projection_camera(_floats(reference["GL_PROJECTION_MATRIX"], 16), viewport)
+    if problem:
+        _once(not_carried, problem)
+    if viewport[0] or viewport[1]:
+        _once(not_carried, f"the viewport starts at ({viewport[0]}, {viewport[1]}), not the window's corner; the "
+                           "picture is drawn in the whole window")
+    for group in groups:
+        p = dumps[group.state_call]
+        if _floats(p["GL_PROJECTION_MATRIX"], 16) != _floats(reference["GL_PROJECTION_MATRIX"], 16) or \
+                [int(v) for v in p.get("GL_VIEWPORT", viewport)] != viewport:
+            _once(not_carried, f"the projection or viewport changes between draw calls (call {group.first_call}); "
+                               "the scene has one camera: taken as at the first draw")
+    lit_state = first_lit or reference
+    scene = Scene(name=name, light_model=light_model_of(lit_state), lights=lights_of(lit_state), camera=camera,
+                  objects=[o.item for o in objects] if objects else [SceneObject()])
+    scene.view.shading = "flat" if shading == {"GL_FLAT"} else "per_vertex"
+    if len(shading) > 1:
+        _once(not_carried, "glShadeModel changes between draw calls; the scene has one shade model: smooth")
+    scene.view.background = _floats(reference.get("GL_COLOR_CLEAR_VALUE", [0, 0, 0, 1]), 3)
+    return ImportedScene(scene, objects, not_carried, (camera.viewport or [800, 600])[0:2])  # type: ignore[arg-type]
+
+
+def _once(lines: list[str], line: str) -> None:
+    if line not in lines:
+        lines.append(line)
