@@ -25,9 +25,11 @@ def toolchain_unavailable(reason: str) -> NoReturn:
 @contextmanager
 def xvfb_display() -> Iterator[str]:
     """An Xvfb server (1280×800×24, no TCP) for the block: its DISPLAY, e.g. ":99". It picks a free display number
-    itself (-displayfd) and is stopped at the end of the block."""
+    itself (-displayfd) and is stopped at the end of the block. -noreset: as a desktop's server, it stays up when its
+    last client leaves (without it, Xvfb resets then and refuses the next program that connects meanwhile)."""
     read, write = os.pipe()
-    server = subprocess.Popen(["Xvfb", "-displayfd", str(write), "-screen", "0", "1280x800x24", "-nolisten", "tcp"],
+    server = subprocess.Popen(["Xvfb", "-displayfd", str(write), "-noreset", "-screen", "0", "1280x800x24", "-nolisten",
+                               "tcp"],
                               pass_fds=(write,), stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
     os.close(write)
     try:
