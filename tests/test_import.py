@@ -151,9 +151,10 @@ def test_the_import_draws_the_programs_own_frame(name: str, programs: dict[str, 
 
 
 @pytest.mark.parametrize("name", COMPARED)
-def test_the_preset_has_an_object_per_draw_group_and_its_meshes_beside_it(name: str, imports) -> None:
+def test_the_preset_has_an_object_per_draw_group_its_meshes_beside_it_and_no_notice(name: str, imports) -> None:
     out, result = imports(name)
     assert result.returncode == 0, f"{name}: exit {result.returncode}: {result.stderr}"
+    assert not lines(result.stderr), f"{name} draws only what the scene carries, yet: {result.stderr}"
     preset = json.loads(out.read_text(encoding="utf-8"))
     assert preset["format"] == "lighting-lab-preset" and preset["version"] == 4
     objects = preset["objects"]
