@@ -157,6 +157,8 @@ class DrawGroup:
 
     state_call: int
     first_call: int
+    first_index: int = 0  # the group's first draw in the frame's calls with display lists played (_expanded)
+    listed_changes: list[Call] = field(default_factory=list)  # state changes inside a display list, before it
     primitives: list[Primitive] = field(default_factory=list)
     problems: list[str] = field(default_factory=list)
     colours_changed: bool = False  # a glColor between or inside its draws (outside its vertices' own colours)
@@ -417,38 +419,41 @@ def draw_groups(calls: Sequence[Call], lists: dict[int, list[Call]] | None = Non
     state dumps give each group's current colour and normal). Returns (groups, problems): problems are the
     frame's lines of what is not carried that belong to no one group.
 
-    Display lists compiled before the frame are in `lists` (list name → its calls); glCallList plays them here,
-    their draws joining a group that starts at the glCallList. GL's state cannot be dumped inside a list, so a
-    list that changes state before or between its draws is named as not carried.
+    Display lists compiled before the frame are in `lists` (list name → its calls); glCallList plays them here.
+    GL's state cannot be dumped inside a list, so a group that starts inside one is dumped at the glCallList and
+    carries the list's state changes before it (`listed_changes`, applied by apply_listed_changes).
     """
     groups: list[DrawGroup] = []
     problems: list[str] = []
     previous_no = calls[0].no if calls else 0
     current: DrawGroup | None = None
     inside = False
-    changed_in_list: int | None = None  # the glCallList whose list changed state, its draws still to come
-    for call in _expanded(calls, lists or {}, problems):
+    listed_changes: list[Call] = []
+    list_call: int | None = None
+    for index, call in enumerate(_expanded(calls, lists or {}, problems)):
         name, listed = call.name, bool(call.args.get("_listed"))
+        if listed and list_call != call.no:
+            list_call, listed_changes = call.no, []
         if name == "glBegin":
             inside = True
         if inside or name in _DRAW_CALLS:
             if current is None:
-                current = DrawGroup(state_call=previous_no, first_call=call.no)
+                current = DrawGroup(state_call=previous_no, first_call=call.no, first_index=index,
+                                    listed_changes=list(listed_changes) if listed else [])
                 groups.append(current)
-            if listed and changed_in_list == call.no:
-                _note(current, f"the display list called at call {call.no} changes GL state before drawing; "
-                               "its draws are imported with the state at its glCallList")
             if name == "glEnd":
                 inside = False
         elif name in _VERTEX_DATA_CALLS or name in _NEUTRAL or name.startswith(("glColor", "glNormal3")):
             if current is not None and name.startswith("glColor"):
                 current.colours_changed = True
-        elif listed:
-            changed_in_list = call.no  # no state can be dumped inside a list: keep the group, name the change
+            if listed and name.startswith(("glColor", "glNormal3")):
+                listed_changes.append(call)
         else:
             current = None  # a state change: the next draw starts a new group
+            if listed:
+                listed_changes.append(call)
         if not listed:
-            previous_no = call.no
+            previous_no, list_call = call.no, None
     return groups, problems
 
 
@@ -498,16 +503,17 @@ def capture(calls: Sequence[Call], groups: list[DrawGroup], starts: dict[int, tu
     state = _Capture()
     for call in before:
         state.array_state(call)
-    by_first = {group.first_call: group for group in groups}
+    by_index = {group.first_index: group for group in groups}
     group: DrawGroup | None = None
     listed_problems: list[str] = []
-    for call in _expanded(calls, lists or {}, listed_problems):
-        if call.no in by_first and (group is None or group.first_call != call.no):
-            if call.name == "glBegin" or call.name in _DRAW_CALLS:
-                group = by_first[call.no]
-                group.primitives.clear()
-                color, normal = starts.get(group.state_call, ((1.0, 1.0, 1.0, 1.0), (0.0, 0.0, 1.0)))
-                state.start_group(color, normal)
+    for index, call in enumerate(_expanded(calls, lists or {}, listed_problems)):
+        if index in by_index:
+            group = by_index[index]
+            group.primitives.clear()
+            color, normal = starts.get(group.state_call, ((1.0, 1.0, 1.0, 1.0), (0.0, 0.0, 1.0)))
+            state.start_group(color, normal)
+            for change in group.listed_changes:  # a glColor or glNormal in the list before the group
+                state.immediate(change)
         if state.array_state(call):
             continue
         name = call.name

@@ -216,6 +216,8 @@ def build(groups: Sequence[gl_trace.DrawGroup], dumps: dict[int, dict[str, Any]]
     reference: dict[str, Any] | None = None
     for group in groups:
         p = dumps[group.state_call]
+        if group.listed_changes:
+            p = apply_listed_changes(p, group.listed_changes, not_carried)
         reference = reference or p
         lit = _true(p, "GL_LIGHTING")
         for key, what in _NOT_CARRIED_ENABLES.items():
@@ -293,3 +295,114 @@ def build(groups: Sequence[gl_trace.DrawGroup], dumps: dict[int, dict[str, Any]]
 def _once(lines: list[str], line: str) -> None:
     if line not in lines:
         lines.append(line)
+
+
+# ---- state changes inside a display list (GL's state cannot be dumped there) ----
+
+_ENUMS = {0x0404: "GL_FRONT", 0x0405: "GL_BACK", 0x0408: "GL_FRONT_AND_BACK", 0x1200: "GL_AMBIENT",
+          0x1201: "GL_DIFFUSE", 0x1202: "GL_SPECULAR", 0x1203: "GL_POSITION", 0x1204: "GL_SPOT_DIRECTION",
+          0x1205: "GL_SPOT_EXPONENT", 0x1206: "GL_SPOT_CUTOFF", 0x1207: "GL_CONSTANT_ATTENUATION",
+          0x1208: "GL_LINEAR_ATTENUATION", 0x1209: "GL_QUADRATIC_ATTENUATION", 0x1600: "GL_EMISSION",
+          0x1601: "GL_SHININESS", 0x1602: "GL_AMBIENT_AND_DIFFUSE", 0x1700: "GL_MODELVIEW",
+          0x1701: "GL_PROJECTION", 0x1702: "GL_TEXTURE", 0x1D00: "GL_FLAT", 0x1D01: "GL_SMOOTH", 0x0900: "GL_CW",
+          0x0901: "GL_CCW"}
+_LISTED_ENABLES = {0x0B50: "GL_LIGHTING", 0x0BA1: "GL_NORMALIZE", 0x803A: "GL_RESCALE_NORMAL",
+                   0x0B57: "GL_COLOR_MATERIAL", 0x0B44: "GL_CULL_FACE", 0x0B71: "GL_DEPTH_TEST"}
+GL_LIGHT0 = 0x4000
+
+
+def _matrix_of(call: gl_trace.Call) -> np.ndarray | None:
+    """The matrix a glLoadMatrix/glMultMatrix/glTranslate/glRotate/glScale/glFrustum/glOrtho call gives
+    (rows); None for another call."""
+    from app.core import camera as camera_math  # noqa: PLC0415 (camera builds on the model too)
+
+    name, values = call.name.rstrip("fd"), [v for k, v in call.args.items() if k != "_listed"]
+    if name in ("glLoadMatrix", "glMultMatrix"):
+        return np.asarray(values[0], dtype=np.float64).reshape(4, 4).T
+    if name not in ("glTranslate", "glScale", "glRotate") and call.name not in ("glFrustum", "glOrtho"):
+        return None
+    numbers = [float(v) for v in values]
+    if name == "glTranslate":
+        m = np.eye(4)
+        m[:3, 3] = numbers[:3]
+        return m
+    if name == "glScale":
+        return np.diag([*numbers[:3], 1.0])
+    if name == "glRotate":
+        m = np.eye(4)
+        m[:3, :3] = camera_math.rotation_matrix(numbers[0], numbers[1:4])[:3, :3]
+        return m
+    if call.name == "glFrustum":
+        return camera_math.frustum(*numbers[:6])
+    if call.name == "glOrtho":
+        return camera_math.ortho(*numbers[:6])
+    return None
+
+
+def apply_listed_changes(parameters: dict[str, Any], changes: Sequence[gl_trace.Call],
+                         not_carried: list[str]) -> dict[str, Any]:
+    """GL's state after a display list's `changes` (calls made inside the list before a draw), from the state
+    dumped at its glCallList: matrices, glMaterial, glLight, the enables and modes the scene carries. Any other
+    state change is named in not_carried and left out."""
+    import copy  # noqa: PLC0415
+
+    p = copy.deepcopy(parameters)
+    mode = str(p.get("GL_MATRIX_MODE", "GL_MODELVIEW"))
+    key = {"GL_MODELVIEW": "GL_MODELVIEW_MATRIX", "GL_PROJECTION": "GL_PROJECTION_MATRIX"}
+    stacks: dict[str, list[list[float]]] = {"GL_MODELVIEW_MATRIX": [], "GL_PROJECTION_MATRIX": []}
+    for call in changes:
+        name, values = call.name, [v for k, v in call.args.items() if k != "_listed"]
+        target = key.get(mode)
+        if name.startswith(("glColor", "glNormal3")):
+            continue  # vertex data: the capture follows it
+        if name == "glMatrixMode":
+            mode = _ENUMS.get(int(values[0]), "GL_TEXTURE")
+        elif name == "glLoadIdentity" and target:
+            p[target] = list(_IDENTITY)
+        elif name == "glPushMatrix" and target:
+            stacks[target].append(list(p[target]))
+        elif name == "glPopMatrix" and target and stacks[target]:
+            p[target] = stacks[target].pop()
+        elif target and (matrix := _matrix_of(call)) is not None:
+            current = np.asarray(p[target], dtype=np.float64).reshape(4, 4).T
+            result = matrix if name.startswith("glLoadMatrix") else current @ matrix
+            p[target] = [float(v) for v in result.T.reshape(-1)]
+        elif name.startswith("glMaterial"):
+            face, pname = _ENUMS.get(int(values[0]), ""), _ENUMS.get(int(values[1]), "")
+            numbers = values[2] if isinstance(values[2], (list, tuple)) else [values[2]]
+            for side in (["GL_FRONT", "GL_BACK"] if face == "GL_FRONT_AND_BACK" else [face]):
+                for field_name in (["GL_AMBIENT", "GL_DIFFUSE"] if pname == "GL_AMBIENT_AND_DIFFUSE" else [pname]):
+                    p[side][field_name] = (float(numbers[0]) if field_name == "GL_SHININESS"
+                                           else [float(v) for v in numbers[:4]])
+        elif name.startswith("glLight") and not name.startswith("glLightModel"):
+            light, pname = int(values[0]) - GL_LIGHT0, _ENUMS.get(int(values[1]), "")
+            numbers = values[2] if isinstance(values[2], (list, tuple)) else [values[2]]
+            held = p.get(f"GL_LIGHT{light}")
+            if held is None:
+                _once(not_carried, f"{name} on a disabled light inside a display list (call {call.no}) is not "
+                                   "carried")
+                continue
+            modelview = np.asarray(p["GL_MODELVIEW_MATRIX"], dtype=np.float64).reshape(4, 4).T
+            if pname == "GL_POSITION":
+                held[pname] = [float(v) for v in modelview @ np.asarray(numbers[:4], dtype=np.float64)]
+            elif pname == "GL_SPOT_DIRECTION":
+                held[pname] = [float(v) for v in modelview[:3, :3] @ np.asarray(numbers[:3], dtype=np.float64)]
+            elif pname in ("GL_AMBIENT", "GL_DIFFUSE", "GL_SPECULAR"):
+                held[pname] = [float(v) for v in numbers[:4]]
+            else:
+                held[pname] = float(numbers[0])
+        elif name in ("glEnable", "glDisable") and int(values[0]) in _LISTED_ENABLES:
+            p[_LISTED_ENABLES[int(values[0])]] = "GL_TRUE" if name == "glEnable" else "GL_FALSE"
+        elif name == "glShadeModel":
+            p["GL_SHADE_MODEL"] = _ENUMS.get(int(values[0]), "GL_SMOOTH")
+        elif name == "glFrontFace":
+            p["GL_FRONT_FACE"] = _ENUMS.get(int(values[0]), "GL_CCW")
+        elif name == "glCullFace":
+            p["GL_CULL_FACE_MODE"] = _ENUMS.get(int(values[0]), "GL_BACK")
+        elif name == "glColorMaterial":
+            p["GL_COLOR_MATERIAL_FACE"] = _ENUMS.get(int(values[0]), "GL_FRONT_AND_BACK")
+            p["GL_COLOR_MATERIAL_PARAMETER"] = _ENUMS.get(int(values[1]), "GL_AMBIENT_AND_DIFFUSE")
+        else:
+            _once(not_carried, f"{name} inside a display list (call {call.no}) is not carried: the draws after it "
+                               "have the state at the glCallList")
+    return p
