@@ -147,6 +147,7 @@ class Primitive:
     positions: np.ndarray
     normals: np.ndarray
     colors: np.ndarray
+    source: str = "glBegin"  # the call that drew it: glBegin, glDrawArrays, glDrawElements, …
 
 
 @dataclass
@@ -547,7 +548,7 @@ def capture(calls: Sequence[Call], groups: list[DrawGroup], starts: dict[int, tu
             if got is None:
                 _note(group, f"{name} (call {call.no}) with no vertex array enabled draws nothing")
                 continue
-            group.primitives.append(Primitive(call.no, int(call.args["mode"]), *got))
+            group.primitives.append(Primitive(call.no, int(call.args["mode"]), *got, source=name))
     for problem in state.problems:
         if groups:
             _note(groups[0], problem)
@@ -558,6 +559,19 @@ def _primitive(no: int, mode: int, vertices: list[tuple[np.ndarray, np.ndarray, 
         return Primitive(no, mode, np.zeros((0, 3)), np.zeros((0, 3)), np.zeros((0, 4)))
     positions, normals, colors = (np.array([v[k] for v in vertices]) for k in range(3))
     return Primitive(no, mode, positions, normals, colors)
+
+
+def group_title(group: DrawGroup) -> str:
+    """How an object imported from `group` is named: its draw calls as the program made them, and where,
+    "glDrawElements(GL_TRIANGLE_STRIP) ×12, call 43"."""
+    kinds: list[str] = []
+    for primitive in group.primitives:
+        text = f"{primitive.source}({MODE_NAMES.get(primitive.mode, hex(primitive.mode))})"
+        if text not in kinds:
+            kinds.append(text)
+    count = len(group.primitives)
+    shown = " + ".join(kinds[:2]) + (" + …" if len(kinds) > 2 else "")
+    return f"{shown}{f' ×{count}' if count > 1 else ''}, call {group.first_call}"
 
 
 def _note(group: DrawGroup, line: str) -> None:

@@ -258,7 +258,7 @@ def build(groups: Sequence[gl_trace.DrawGroup], dumps: dict[int, dict[str, Any]]
                    "rescale_normal" if _true(p, "GL_RESCALE_NORMAL") else "none")
         modelview = _floats(p["GL_MODELVIEW_MATRIX"], 16)
         transform = Transform(steps=[Step(call="matrix", values=modelview)], normals=normals)  # type: ignore[arg-type]
-        item = SceneObject(name=f"call {group.first_call}", shape=Shape(kind=MESH_FILE),
+        item = SceneObject(name=gl_trace.group_title(group), shape=Shape(kind=MESH_FILE),
                            material=Materials(front=_material(p["GL_FRONT"]), back=_material(p["GL_BACK"])),
                            color_material=color_material, vertex_color=vertex_color, transform=transform,
                            faces=faces, lighting=lit)
