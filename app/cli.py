@@ -466,8 +466,8 @@ def _import_parser() -> argparse.ArgumentParser:
     parser.add_argument("--frame", type=int, default=1, help=_("which frame, from 1 (default 1)"))
     parser.add_argument("--timeout", type=float, default=30.0,
                         help=_("seconds the program may take to finish the frame (default 30)"))
-    parser.add_argument("command", nargs=argparse.REMAINDER,
-                        help=_("after --, the program and its arguments; or a .trace file"))
+    parser.add_argument("trace", nargs="?", default=None,
+                        help=_("a .trace file made by apitrace trace (instead of a program after --)"))
     parser.add_argument("--lang", choices=LANGUAGES, default=None, help=argparse.SUPPRESS)
     return parser
 
@@ -475,20 +475,21 @@ def _import_parser() -> argparse.ArgumentParser:
 def import_command(argv: Sequence[str]) -> int:
     from app import gl_import
 
-    args = _import_parser().parse_args(argv)
+    argv = list(argv)
+    split = argv.index("--") if "--" in argv else len(argv)
+    command = argv[split + 1:]
+    args = _import_parser().parse_args(argv[:split])
     _use_language(args.lang)
-    command = list(args.command)
-    if command and command[0] == "--":
-        command = command[1:]
-    if not command:
+    if bool(command) == (args.trace is not None):
         _say("import", _("give a program after -- (lighting-lab import -o scene.json -- ./program) or a .trace "
-                         "file"))
+                         "file (lighting-lab import program.trace -o scene.json), one of the two"))
         return EXIT_BAD_INPUT
     if args.timeout <= 0:
         _say("import", _("--timeout {value}: give a number of seconds above 0").format(value=args.timeout))
         return EXIT_BAD_INPUT
-    is_trace = len(command) == 1 and command[0].endswith(".trace") and not args.command[:1] == ["--"]
-    output = Path(args.output or f"{Path(command[0]).stem}.json")
+    is_trace = args.trace is not None
+    source = args.trace if is_trace else command[0]
+    output = Path(args.output or f"{Path(source).stem}.json")
     if output.suffix != ".json":
         _say("import", _("-o {name}: the preset's name must end in .json").format(name=output))
         return EXIT_BAD_INPUT
@@ -498,7 +499,7 @@ def import_command(argv: Sequence[str]) -> int:
         return EXIT_BAD_INPUT
     try:
         if is_trace:
-            result = gl_import.import_trace(Path(command[0]), output, args.frame)
+            result = gl_import.import_trace(Path(args.trace), output, args.frame)
         else:
             result = gl_import.import_program(command, output, args.frame, args.timeout)
     except gl_import.GLImportError as error:

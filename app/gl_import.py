@@ -379,5 +379,8 @@ def import_trace(trace: Path, output: Path, frame: int = 1,
     if not trace.is_file():
         raise GLImportError(f"{trace}: no such trace file; give the .trace file apitrace trace wrote")
     calls, name = read_calls(found.apitrace, trace)
+    if not calls:
+        raise GLImportError(f"{trace}: the trace holds no calls (the program was stopped before its first, or the "
+                            "file is cut short); trace the program again")
     with display() as on_display:
         return import_calls(calls, trace, name, output, frame, on_display, progress)
