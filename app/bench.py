@@ -176,7 +176,7 @@ PICTURE_TOLERANCE = 2  # of 255, per channel: float32 lighting on both sides, ea
 
 # The parts of a run, in order, for --only
 SECTIONS = ("equation", "first-frame", "frames", "objects", "views", "warm", "drags", "objects-app", "idle-work",
-            "idle")
+            "idle", "import")
 
 
 def main(argv: list[str] | None = None) -> None:
@@ -241,6 +241,10 @@ def main(argv: list[str] | None = None) -> None:
         idle_work_figures(report)
     if "idle" in wanted:
         idle_cpu()
+    if "import" in wanted:
+        print("lighting-lab import of a 24-object program (tests/import_programs/bench_teapots.c: teapots.c's 24 "
+              "teapots from a display list), median of 3, against the program alone to its first frame:")
+        import_figures(report)
     if args.json:
         report.write_json(args.json)
         print(f"wrote {args.json}")
@@ -910,5 +914,63 @@ def _curves(scene: Scene, readout: analysis.Readout) -> object:
             curves.angle_curves(plane, scene.material.front.shininess), curves.marked(readout, 0))
 
 
+
+IMPORT_GOAL_SECONDS = 10.0
+
+
+def import_figures(report: Report, repeats: int = 3) -> None:
+    """`lighting-lab import` of bench_teapots.c (24 objects): the whole import, its parts, and the program
+    alone from its start to its first frame read back (LIGHTING_LAB_FRAME), under one Xvfb."""
+    import shutil  # noqa: PLC0415
+    import subprocess  # noqa: PLC0415
+    import tempfile  # noqa: PLC0415
+
+    from app import gl_import  # noqa: PLC0415
+
+    source = Path(__file__).resolve().parent.parent / "tests" / "import_programs" / "bench_teapots.c"
+    missing = [tool for tool in ("cc", "apitrace", "glretrace", "Xvfb") if shutil.which(tool) is None]
+    if missing or not source.is_file():
+        print(f"  skipped: needs {', '.join(missing) or source}")
+        return
+    with tempfile.TemporaryDirectory(prefix="lighting-lab-bench-") as work:
+        program = Path(work) / "bench_teapots"
+        built = subprocess.run(["cc", str(source), "-o", str(program), "-lglut", "-lGLU", "-lGL", "-lm"],
+                               capture_output=True, text=True, check=False)
+        if built.returncode != 0:
+            print(f"  skipped: bench_teapots.c does not build (freeglut3-dev, libglu1-mesa-dev?): "
+                  f"{built.stderr.strip().splitlines()[-1:]}")
+            return
+        saved = os.environ.pop("DISPLAY", None)
+        try:
+            with gl_import.display() as on_display:
+                os.environ["DISPLAY"] = on_display
+
+                def alone() -> None:
+                    subprocess.run([str(program)], env={**os.environ, "LIGHTING_LAB_FRAME": f"{work}/own.ppm"},
+                                   check=True, timeout=60, capture_output=True)
+
+                parts: list[dict[str, float]] = []
+
+                def whole() -> None:
+                    result = gl_import.import_program([str(program)], Path(work) / "teapots.json")
+                    parts.append(result.seconds)
+
+                seconds = median_seconds(whole, repeats)
+                baseline = median_seconds(alone, repeats)
+        finally:
+            os.environ.pop("DISPLAY", None)
+            if saved is not None:
+                os.environ["DISPLAY"] = saved
+        report.add(Figure(f"import, 24 objects, goal ≤ {IMPORT_GOAL_SECONDS:g} s", seconds,
+                          "the program alone to its first frame", baseline), unit="s")
+        trace = statistics.median(p.get("trace", 0.0) for p in parts)
+        state = statistics.median(p.get("state", 0.0) for p in parts)
+        rest = statistics.median(p.get("total", 0.0) - p.get("state", 0.0) for p in parts)
+        report.add(Figure("  of which: the program under apitrace (run, stopped)", trace), unit="s")
+        report.add(Figure("  of which: glretrace's state dumps (24 groups, 2 at a time)", state), unit="s")
+        report.add(Figure("  of which: capture, scene and files", rest), unit="s")
+
+
 if __name__ == "__main__":
     main()
+

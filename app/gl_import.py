@@ -304,13 +304,14 @@ def write(imported: trace_scene.ImportedScene, output: Path) -> ImportResult:
     files: dict[str, str] = {}  # content hash → file name
     texts: dict[str, str] = {}
     for item in imported.objects:
-        text = obj_text(item.mesh, item.colors)
-        digest = hashlib.sha256(text.encode()).hexdigest()
-        if digest not in files:
-            files[digest] = f"{stem}-{len(files) + 1}.obj"
-            texts[files[digest]] = text
-        item.file_name = files[digest]
-        item.item.shape.path = item.file_name
+        digest = hashlib.sha256()
+        for array in (item.mesh.positions, item.mesh.normals, item.mesh.indices, item.colors):
+            digest.update(b"-" if array is None else np.ascontiguousarray(array).tobytes())
+        key = digest.hexdigest()
+        if key not in files:
+            files[key] = f"{stem}-{len(files) + 1}.obj"
+            texts[files[key]] = obj_text(item.mesh, item.colors)
+        item.file_name = item.item.shape.path = files[key]
     scene = imported.scene
     notes = [f"Imported from the program's frame by lighting-lab import; {len(imported.objects)} objects."]
     if imported.not_carried:
