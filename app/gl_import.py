@@ -77,7 +77,8 @@ def tools() -> _Tools:
 
 @contextlib.contextmanager
 def display() -> Iterator[str]:
-    """The X display to run on: $DISPLAY where set, else an Xvfb of our own for the block."""
+    """The X display to run on: $DISPLAY where set, else an Xvfb of our own for the block (-noreset: a server
+    resets when its last client leaves, and would refuse glretrace while the traced program's exit resets it)."""
     current = os.environ.get("DISPLAY")
     if current:
         yield current
@@ -87,7 +88,8 @@ def display() -> Iterator[str]:
         raise GLImportError("there is no display ($DISPLAY is not set) and no Xvfb to make one; run this on a "
                             "desktop, or install Xvfb (Debian, Ubuntu: sudo apt install xvfb)")
     read, write = os.pipe()
-    server = subprocess.Popen([xvfb, "-displayfd", str(write), "-screen", "0", "1920x1200x24", "-nolisten", "tcp"],
+    server = subprocess.Popen([xvfb, "-displayfd", str(write), "-screen", "0", "1920x1200x24", "-nolisten", "tcp",
+                               "-noreset"],
                               pass_fds=(write,), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
                               start_new_session=True)
     os.close(write)
