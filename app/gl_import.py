@@ -77,7 +77,8 @@ def tools() -> _Tools:
 
 @contextlib.contextmanager
 def display() -> Iterator[str]:
-    """The X display to run on: $DISPLAY where set, else an Xvfb of our own for the block."""
+    """The X display to run on: $DISPLAY where set, else an Xvfb of our own for the block (-noreset: a server
+    resets when its last client leaves, and would refuse glretrace while the traced program's exit resets it)."""
     current = os.environ.get("DISPLAY")
     if current:
         yield current
@@ -87,7 +88,8 @@ def display() -> Iterator[str]:
         raise GLImportError("there is no display ($DISPLAY is not set) and no Xvfb to make one; run this on a "
                             "desktop, or install Xvfb (Debian, Ubuntu: sudo apt install xvfb)")
     read, write = os.pipe()
-    server = subprocess.Popen([xvfb, "-displayfd", str(write), "-screen", "0", "1920x1200x24", "-nolisten", "tcp"],
+    server = subprocess.Popen([xvfb, "-displayfd", str(write), "-screen", "0", "1920x1200x24", "-nolisten", "tcp",
+                               "-noreset"],
                               pass_fds=(write,), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
                               start_new_session=True)
     os.close(write)
@@ -304,13 +306,14 @@ def write(imported: trace_scene.ImportedScene, output: Path) -> ImportResult:
     files: dict[str, str] = {}  # content hash → file name
     texts: dict[str, str] = {}
     for item in imported.objects:
-        text = obj_text(item.mesh, item.colors)
-        digest = hashlib.sha256(text.encode()).hexdigest()
-        if digest not in files:
-            files[digest] = f"{stem}-{len(files) + 1}.obj"
-            texts[files[digest]] = text
-        item.file_name = files[digest]
-        item.item.shape.path = item.file_name
+        digest = hashlib.sha256()
+        for array in (item.mesh.positions, item.mesh.normals, item.mesh.indices, item.colors):
+            digest.update(b"-" if array is None else np.ascontiguousarray(array).tobytes())
+        key = digest.hexdigest()
+        if key not in files:
+            files[key] = f"{stem}-{len(files) + 1}.obj"
+            texts[files[key]] = obj_text(item.mesh, item.colors)
+        item.file_name = item.item.shape.path = files[key]
     scene = imported.scene
     notes = [f"Imported from the program's frame by lighting-lab import; {len(imported.objects)} objects."]
     if imported.not_carried:
@@ -379,5 +382,8 @@ def import_trace(trace: Path, output: Path, frame: int = 1,
     if not trace.is_file():
         raise GLImportError(f"{trace}: no such trace file; give the .trace file apitrace trace wrote")
     calls, name = read_calls(found.apitrace, trace)
+    if not calls:
+        raise GLImportError(f"{trace}: the trace holds no calls (the program was stopped before its first, or the "
+                            "file is cut short); trace the program again")
     with display() as on_display:
         return import_calls(calls, trace, name, output, frame, on_display, progress)
