@@ -180,6 +180,7 @@ def trace_program(argv: Sequence[str], trace: Path, frame: int, timeout: float, 
     started = time.monotonic()
     wait = FIRST_WAIT
     environment = {**os.environ, "DISPLAY": on_display}
+    made_context = drew = False  # in any run so far: what a timeout's message says
     while True:
         left = timeout - (time.monotonic() - started)
         wait = min(wait, max(0.1, left))
@@ -203,6 +204,8 @@ def trace_program(argv: Sequence[str], trace: Path, frame: int, timeout: float, 
         double = double_buffered(calls)
         if gl_trace.frames_in(calls, double) >= frame:
             return calls
+        made_context = made_context or gl_trace.has_context(calls)
+        drew = drew or gl_trace.first_draw_call(calls) is not None
         name = Path(program).name
         if exited:
             code = process.returncode
@@ -217,9 +220,8 @@ def trace_program(argv: Sequence[str], trace: Path, frame: int, timeout: float, 
                                     "it on its own to see why")
             raise GLImportError(f"{name} ended after {gl_trace.frames_in(calls, double)} frames, before frame "
                                 f"{frame}; ask for an earlier --frame")
-        if time.monotonic() - started >= timeout - 0.05:
-            drew = gl_trace.first_draw_call(calls) is not None
-            what = "making a GL context" if not gl_trace.has_context(calls) else f"frame {frame}"
+        if timeout - (time.monotonic() - started) < min(FIRST_WAIT, timeout / 4):
+            what = f"frame {frame}" if made_context else "making a GL context"
             hint = " (it drew but never swapped buffers or flushed)" if drew else ""
             raise GLImportError(f"{name} ran for {timeout:g} s without finishing {what}{hint}; give it more time "
                                 "with --timeout, or check that it draws")

@@ -53,9 +53,7 @@ _COLOR_MATERIAL_MODES = {"GL_EMISSION": "emission", "GL_AMBIENT": "ambient", "GL
 _COLOR_MATERIAL_FACES = {"GL_FRONT": "front", "GL_BACK": "back", "GL_FRONT_AND_BACK": "front_and_back"}
 # What the scene cannot carry, by the glIsEnabled name that turns it on.
 _NOT_CARRIED_ENABLES = {
-    "GL_TEXTURE_1D": "texturing (GL_TEXTURE_1D)", "GL_TEXTURE_2D": "texturing (GL_TEXTURE_2D)",
-    "GL_TEXTURE_3D": "texturing (GL_TEXTURE_3D)", "GL_TEXTURE_CUBE_MAP": "texturing (GL_TEXTURE_CUBE_MAP)",
-    "GL_TEXTURE_RECTANGLE": "texturing (GL_TEXTURE_RECTANGLE)", "GL_FOG": "fog (GL_FOG)",
+    "GL_FOG": "fog (GL_FOG)",
     "GL_BLEND": "blending (GL_BLEND)", "GL_STENCIL_TEST": "the stencil test (GL_STENCIL_TEST)",
     "GL_ALPHA_TEST": "the alpha test (GL_ALPHA_TEST)", "GL_COLOR_LOGIC_OP": "a logic op (GL_COLOR_LOGIC_OP)",
     "GL_POLYGON_STIPPLE": "polygon stipple (GL_POLYGON_STIPPLE)",
@@ -121,6 +119,24 @@ def projection_camera(matrix: Sequence[float], viewport: Sequence[int]) -> tuple
                 return camera, None
     return camera, ("the projection matrix is neither glFrustum's nor glOrtho's (nor gluPerspective's or "
                     "gluOrtho2D's); the scene's camera is left as Lighting Lab's default")
+
+
+_TEXTURE_TARGETS = ("GL_TEXTURE_1D", "GL_TEXTURE_2D", "GL_TEXTURE_3D", "GL_TEXTURE_CUBE_MAP", "GL_TEXTURE_RECTANGLE")
+
+
+def texturing(parameters: dict[str, Any]) -> list[str]:
+    """The texture targets enabled on any texture unit: glretrace dumps a unit's enabled target as the bound
+    texture's parameters (a dict) in place of GL_FALSE."""
+    enabled: list[str] = []
+    for unit in range(32):
+        held = parameters.get(f"GL_TEXTURE{unit}")
+        if not isinstance(held, dict):
+            continue
+        for target in _TEXTURE_TARGETS:
+            value = held.get(target, "GL_FALSE")
+            if value not in ("GL_FALSE", False, 0, None) and target not in enabled:
+                enabled.append(target)
+    return enabled
 
 
 def _material(values: dict[str, Any]) -> Material:
@@ -223,6 +239,8 @@ def build(groups: Sequence[gl_trace.DrawGroup], dumps: dict[int, dict[str, Any]]
         for key, what in _NOT_CARRIED_ENABLES.items():
             if _true(p, key):
                 _once(not_carried, f"{what} is not carried: the objects are drawn without it")
+        for target in texturing(p):
+            _once(not_carried, f"texturing ({target}) is not carried: the objects are drawn without it")
         if p.get("GL_CURRENT_PROGRAM", 0) not in (0, None):
             _once(not_carried, "shaders (glUseProgram) are not carried: the objects are lit by the fixed-function "
                                "equation instead")
@@ -248,11 +266,10 @@ def build(groups: Sequence[gl_trace.DrawGroup], dumps: dict[int, dict[str, Any]]
             if light_model_of(p) != light_model_of(first_lit):
                 _once(not_carried, "the light model changes between draw calls; taken as at the first lit draw")
             shading.add(str(p.get("GL_SHADE_MODEL", "GL_SMOOTH")))
-        color_material = ColorMaterial(enabled=_true(p, "GL_COLOR_MATERIAL"),
-                                       face=_COLOR_MATERIAL_FACES.get(p.get("GL_COLOR_MATERIAL_FACE"),
-                                                                      "front_and_back"),  # type: ignore[arg-type]
-                                       mode=_COLOR_MATERIAL_MODES.get(p.get("GL_COLOR_MATERIAL_PARAMETER"),
-                                                                      "ambient_and_diffuse"))  # type: ignore[arg-type]
+        color_material = ColorMaterial(
+            enabled=_true(p, "GL_COLOR_MATERIAL"),
+            face=_COLOR_MATERIAL_FACES.get(str(p.get("GL_COLOR_MATERIAL_FACE")), "front_and_back"),  # type: ignore[arg-type]
+            mode=_COLOR_MATERIAL_MODES.get(str(p.get("GL_COLOR_MATERIAL_PARAMETER")), "ambient_and_diffuse"))  # type: ignore[arg-type]
         vertex_color, vertex_colors = _vertex_color(colors, lit, color_material, p)
         normals = ("normalize" if _true(p, "GL_NORMALIZE") else
                    "rescale_normal" if _true(p, "GL_RESCALE_NORMAL") else "none")
@@ -270,9 +287,9 @@ def build(groups: Sequence[gl_trace.DrawGroup], dumps: dict[int, dict[str, Any]]
                            f"{MAX_OBJECTS} are imported")
         del objects[MAX_OBJECTS:]
     viewport = [int(v) for v in reference.get("GL_VIEWPORT", [0, 0, 800, 600])]
-    camera, problem = projection_camera(_floats(reference["GL_PROJECTION_MATRIX"], 16), viewport)
-    if problem:
-        _once(not_carried, problem)
+    camera, projection_problem = projection_camera(_floats(reference["GL_PROJECTION_MATRIX"], 16), viewport)
+    if projection_problem:
+        _once(not_carried, projection_problem)
     if viewport[0] or viewport[1]:
         _once(not_carried, f"the viewport starts at ({viewport[0]}, {viewport[1]}), not the window's corner; the "
                            "picture is drawn in the whole window")
