@@ -547,8 +547,8 @@ class FixedFunctionDraw:
                 vertex_color = item.vertex_color
                 colours_key = (*key, vertex_color.pattern, *vertex_color.color, *vertex_color.second_color)
                 if colours_key not in colours:
-                    colours[colours_key] = self._buffer(GL.GL_ARRAY_BUFFER, geometry.vertex_colors(
-                        mesh.positions, vertex_color).astype(np.float32))
+                    colours[colours_key] = self._buffer(GL.GL_ARRAY_BUFFER, geometry.mesh_vertex_colors(
+                        mesh, vertex_color).astype(np.float32))
                 state("colours", colours_key, (GL_1_5.glBindBuffer, (GL.GL_ARRAY_BUFFER, colours[colours_key])),
                       (GL_1_1.glColorPointer, (4, GL.GL_FLOAT, 0, ctypes.c_void_p(0))),
                       (GL_1_1.glEnableClientState, (GL.GL_COLOR_ARRAY,)))

@@ -27,7 +27,6 @@ from app.core.model import (
     SHAPE_CALLS,
     SPACES,
     TERM_NAMES,
-    VERTEX_COLOR_PATTERNS,
     Camera,
     ColorMaterial,
     Faces,
@@ -50,6 +49,7 @@ from app.core.model import (
     scene_problem,
     shape_call,
     shape_problem,
+    vertex_color_patterns,
 )
 
 # Any legal number, with the small values and exact zeros lessons use drawn often.
@@ -157,7 +157,7 @@ def scene_objects(draw: st.DrawFn, version_3: bool = False) -> SceneObject:
         material=Materials(materials(draw), materials(draw)),
         color_material=ColorMaterial(draw(st.booleans()), draw(st.sampled_from(COLOR_MATERIAL_FACES)),
                                      draw(st.sampled_from(COLOR_MATERIAL_MODES))),
-        vertex_color=VertexColor(draw(st.sampled_from(VERTEX_COLOR_PATTERNS)), draw(colours), draw(colours)),
+        vertex_color=VertexColor(draw(st.sampled_from(vertex_color_patterns(shape))), draw(colours), draw(colours)),
         transform=transform,
         faces=Faces(draw(st.sampled_from(FRONT_FACES)), draw(st.sampled_from(CULL_FACES))),
         lighting=lighting if version_3 or shape.is_wire else draw(st.booleans()),

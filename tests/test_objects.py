@@ -192,10 +192,14 @@ def test_a_broken_version_4_file_is_refused_in_one_line_and_by_the_schema(case: 
 def test_the_schemas_shapes_are_the_models_table() -> None:
     """presets/preset.schema.json's $defs.shape is what tools/preset_schema.py makes of model.SHAPE_CALLS (run
     `python -m tools.preset_schema` after changing the table)."""
-    from tools.preset_schema import shape_definition
+    from tools.preset_schema import mesh_colors_rule, pattern_definition, shape_definition
 
     schema = json.loads(presets.schema_path().read_text(encoding="utf-8"))
     assert schema["$defs"]["shape"] == json.loads(json.dumps(shape_definition()))
+    defs = schema["$defs"]
+    assert defs["versions_1_to_3"]["properties"]["vertex_color"]["properties"]["pattern"] == pattern_definition(False)
+    assert defs["object"]["properties"]["vertex_color"]["properties"]["pattern"] == pattern_definition(True)
+    assert defs["object"]["allOf"] == [json.loads(json.dumps(mesh_colors_rule()))]
 
 
 def test_every_shipped_version_4_preset_validates() -> None:

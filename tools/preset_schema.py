@@ -1,6 +1,8 @@
-"""Write the part of presets/preset.schema.json that the model's tables make: `$defs.shape`, one alternative per
+"""Write the parts of presets/preset.schema.json that the model's tables make: `$defs.shape`, one alternative per
 shape (the app's own, each GLUT and GLU call of model.SHAPE_CALLS with its parameters' ranges and defaults, a mesh
-file). tests/test_objects.py fails while the file and the tables disagree; run `python -m tools.preset_schema`.
+file), and the vertex colour patterns of versions 1–3 and of version 4's objects, with version 4's rule that
+"mesh" (a mesh file's own colours) needs a mesh file's shape. tests/test_objects.py fails while the file and the
+tables disagree; run `python -m tools.preset_schema`.
 """
 
 from __future__ import annotations
@@ -8,8 +10,8 @@ from __future__ import annotations
 import json
 from typing import Any
 
-from app.core.model import OBJECTS, SHAPE_CALLS, TESSELLATION_RANGE
-from app.core.presets import schema_path
+from app.core.model import MESH_COLORS, MESH_FILE, OBJECTS, SHAPE_CALLS, TESSELLATION_RANGE, VERTEX_COLOR_PATTERNS
+from app.core.presets import PATTERNS_BEFORE_VERSION_4, schema_path
 
 LINE = 118  # a value fits on one line up to this width, as the rest of the file is laid out
 
@@ -46,6 +48,22 @@ def shape_definition() -> dict[str, Any]:
             "description": "What the object draws; default {\"kind\": \"sphere\", \"tessellation\": 64}."}
 
 
+def pattern_definition(version_4: bool) -> dict[str, Any]:
+    """The JSON Schema of vertex_color.pattern: in a version 4 object, or in a file of versions 1–3."""
+    return {"enum": list(VERTEX_COLOR_PATTERNS if version_4 else PATTERNS_BEFORE_VERSION_4),
+            "description": "default single" + (f"; {MESH_COLORS}: the mesh file's own colour of each vertex (v x y z r "
+                                               "g b), a mesh file's shape only" if version_4 else "")}
+
+
+def mesh_colors_rule() -> dict[str, Any]:
+    """A version 4 object's rule: the pattern "mesh" needs a mesh file's shape (model.object_problem)."""
+    return {"if": {"required": ["vertex_color"], "properties": {"vertex_color": {
+                "required": ["pattern"], "properties": {"pattern": {"const": MESH_COLORS}}}}},
+            "then": {"required": ["shape"], "properties": {"shape": {
+                "required": ["kind"], "properties": {"kind": {"const": MESH_FILE}}}},
+                "description": f"{MESH_COLORS}: the mesh file's colours, which only a mesh file has"}}
+
+
 def formatted(value: object, depth: int = 0, key_width: int = 0) -> str:
     """JSON laid out as the schema file is: a value on one line where it fits, else one item per line."""
     line = json.dumps(value, ensure_ascii=False)
@@ -62,7 +80,11 @@ def formatted(value: object, depth: int = 0, key_width: int = 0) -> str:
 def main() -> None:
     path = schema_path()
     schema = json.loads(path.read_text(encoding="utf-8"))
-    schema["$defs"]["shape"] = shape_definition()
+    defs = schema["$defs"]
+    defs["shape"] = shape_definition()
+    defs["versions_1_to_3"]["properties"]["vertex_color"]["properties"]["pattern"] = pattern_definition(False)
+    defs["object"]["properties"]["vertex_color"]["properties"]["pattern"] = pattern_definition(True)
+    defs["object"]["allOf"] = [mesh_colors_rule()]
     path.write_text(formatted(schema) + "\n", encoding="utf-8")
 
 

@@ -18,7 +18,7 @@ import numpy as np
 
 from app.core import help_text
 from app.core.camera import model_matrix, normal_matrix, to_eye_space, view_matrix
-from app.core.geometry import object_mesh, vertex_colors
+from app.core.geometry import Mesh, object_mesh, vertex_colors
 from app.core.i18n import N_, _
 from app.core.lighting import (
     EyeLight,
@@ -478,14 +478,15 @@ def barycentric(triangle: np.ndarray, point: np.ndarray) -> np.ndarray:
 
 
 def vertex_blend(scene: Scene, mesh_positions: np.ndarray, mesh_normals: np.ndarray,
-                 triangle_vertices: np.ndarray, position_eye: np.ndarray, face: Face, flat: bool = False
-                 ) -> VertexBlend:
+                 triangle_vertices: np.ndarray, position_eye: np.ndarray, face: Face, flat: bool = False,
+                 mesh_colors: np.ndarray | None = None) -> VertexBlend:
     """How per-vertex (or, `flat`, flat) shading colours the point `position_eye` (3,), eye space, of one
     triangle.
 
     mesh_positions, mesh_normals: (N, 3) the object's mesh, object space; triangle_vertices: (3,)
     the triangle's rows of them (a row of Mesh.indices, in its order: the last is flat's provoking vertex);
-    face: the face drawn there. Each vertex is lit with evaluate, the front or back colour as GL selects
+    face: the face drawn there; mesh_colors: (N, 4) the mesh's own colours (Mesh.colors), which the pattern
+    "mesh" gives the vertices. Each vertex is lit with evaluate, the front or back colour as GL selects
     (the per_vertex shader's twin).
     """
     vertices = np.asarray(triangle_vertices, dtype=np.int64).reshape(3)
@@ -493,7 +494,7 @@ def vertex_blend(scene: Scene, mesh_positions: np.ndarray, mesh_normals: np.ndar
     model_view = view @ model_matrix(scene.transform)  # the object's modelview (GL 2.1 §2.11.3)
     positions = np.asarray(mesh_positions, dtype=np.float64)[vertices] @ model_view[:3, :3].T + model_view[:3, 3]
     normals = np.asarray(mesh_normals, dtype=np.float64)[vertices] @ normal_matrix(model_view).T
-    colors = vertex_colors(np.asarray(mesh_positions), scene.vertex_color)[vertices]  # the whole mesh's pattern
+    colors = vertex_colors(np.asarray(mesh_positions), scene.vertex_color, mesh_colors)[vertices]  # whole mesh
     lit = evaluate(scene, positions, normals, face, view, colors=colors)  # evaluate takes −n itself
     as_lit = -1.0 if face == "back" and scene.light_model.two_side else 1.0
     return VertexBlend(vertices=vertices, positions=positions, normals=as_lit * safe_normalize(normals), face=face,
@@ -507,7 +508,8 @@ def triangle_blend(scene: Scene, triangle: int, position_eye: np.ndarray, face: 
     scene's object, at its tessellation."""
     mesh = object_mesh(scene.shape, scene.folder)
     assert mesh.normals is not None, "a probe never hits lines"
-    return vertex_blend(scene, mesh.positions, mesh.normals, mesh.indices[triangle], position_eye, face, flat)
+    return vertex_blend(scene, mesh.positions, mesh.normals, mesh.indices[triangle], position_eye, face, flat,
+                        mesh.colors if isinstance(mesh, Mesh) else None)
 
 
 def pixel_blend(scene: Scene, shading: Shading, triangle: int, position_eye: np.ndarray, face: Face

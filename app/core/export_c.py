@@ -20,9 +20,10 @@ import numpy as np
 
 from app.core import gl_parameters
 from app.core.camera import light_in_eye_space, view_matrix
-from app.core.geometry import Lines, build_mesh, keyed_mesh, shape_key, vertex_colors
+from app.core.geometry import Lines, build_mesh, keyed_mesh, mesh_vertex_colors, shape_key, vertex_colors
 from app.core.model import (
     MAX_LIGHTS,
+    MESH_COLORS,
     MESH_FILE,
     OBJECTS,
     SHAPE_CALLS,
@@ -80,8 +81,11 @@ def scene_as_gl_state(scene: Scene) -> Scene:
             material.emission = [0.0, 0.0, 0.0, material.emission[3]]
         if item.color_material.enabled and item.color_material.mode == "emission":  # e_cm is glColor
             vertex_color = item.vertex_color
-            vertex_color.color = [0.0, 0.0, 0.0, vertex_color.color[3]]
-            vertex_color.second_color = [0.0, 0.0, 0.0, vertex_color.second_color[3]]
+            if vertex_color.pattern == MESH_COLORS:  # the mesh's colours, alpha 1 each: all become (0, 0, 0, 1)
+                item.vertex_color = VertexColor(pattern="single", color=[0.0, 0.0, 0.0, 1.0])
+            else:
+                vertex_color.color = [0.0, 0.0, 0.0, vertex_color.color[3]]
+                vertex_color.second_color = [0.0, 0.0, 0.0, vertex_color.second_color[3]]
     if not terms.global_ambient:
         gl_scene.light_model.ambient = [0.0, 0.0, 0.0, gl_scene.light_model.ambient[3]]
     for light in gl_scene.lights:
@@ -793,9 +797,10 @@ def _mesh_lines(scene: Scene, meshes: _Meshes) -> list[str]:
         lines += [f"static const GLuint {name}_indices[] = {{  /* {primitive} */",
                   _flat_rows(mesh.indices.astype(np.int64), 6), "};"]
     for index, (key, vertex_color) in meshes.colors.items():
-        colors = vertex_colors(keyed_mesh(key).positions, vertex_color).astype(np.float32)
+        colors = mesh_vertex_colors(keyed_mesh(key), vertex_color).astype(np.float32)
+        pattern = "the mesh file's own (v x y z r g b)" if vertex_color.pattern == MESH_COLORS else vertex_color.pattern
         lines += ["", f"static const GLfloat object{index}_colors[] = {{  /* objects[{index}]'s glColor per vertex: "
-                  f"{vertex_color.pattern} */", _flat_rows(colors, 3), "};"]
+                  f"{pattern} */", _flat_rows(colors, 3), "};"]
     return [*lines, ""]
 
 

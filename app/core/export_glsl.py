@@ -23,8 +23,9 @@ import numpy as np
 
 from app.core.camera import fitted_size, model_matrix, normal_matrix, projection_matrix, rescale_factor, view_matrix
 from app.core.files import NotARegularFile, atomic_write_bytes, kind_of
+from app.core.geometry import mesh_vertex_colors, object_mesh
 from app.core.lighting import TRACKED_COLORS, EyeLight, eye_space_lights, tracked_face
-from app.core.model import ATTENUATION_DENOMINATOR_MIN, MESH_FILE, OBJECTS, Camera, Material, Scene
+from app.core.model import ATTENUATION_DENOMINATOR_MIN, MESH_COLORS, MESH_FILE, OBJECTS, Camera, Material, Scene
 
 DEFAULT_SIZE = (800, 600)  # as `lighting-lab render`: the projection's aspect ratio is width / height
 VERTEX_FILE = "lighting.vert"
@@ -107,7 +108,7 @@ class _Face:
     name: str  # "front" (front faces, and back faces when one-sided) or "back" (two-sided back faces)
     material: Material
     tracked: tuple[str, ...]  # of "emission", "ambient", "diffuse", "specular"
-    vertex_colors: tuple[tuple[float, ...], ...]  # the colours a vertex can have (a pattern's two ends)
+    vertex_colors: tuple[tuple[float, ...], ...]  # the colours a vertex can have (a pattern's ends; _pattern_colors)
 
     def values(self, key: str) -> list[Sequence[float]]:
         """Every value colour `key` takes on this face: the vertex colours where it is tracked (every colour
@@ -205,11 +206,22 @@ def _model_view(scene: Scene) -> np.ndarray:
     return np.asarray(view_matrix(scene.camera) @ model_matrix(scene.transform))
 
 
+def _pattern_colors(scene: Scene) -> tuple[tuple[float, ...], ...]:
+    """The colours a vertex of the scene's object can have, from which every other is mixed: the pattern's one or
+    two, or each distinct colour of the mesh's own ("mesh": geometry.mesh_vertex_colors, as float32 reaches the
+    shader)."""
+    pattern = scene.vertex_color
+    if pattern.pattern == MESH_COLORS:
+        colors = mesh_vertex_colors(object_mesh(scene.shape, scene.folder), pattern).astype(np.float32)
+        return tuple(tuple(float(v) for v in row) for row in np.unique(colors, axis=0))
+    if pattern.pattern == "single":
+        return (tuple(pattern.color),)
+    return (tuple(pattern.color), tuple(pattern.second_color))
+
+
 def _plan(scene: Scene) -> _Plan:
     model, terms = scene.light_model, scene.terms
-    pattern = scene.vertex_color
-    colors = (tuple(pattern.color),) if pattern.pattern == "single" else (tuple(pattern.color),
-                                                                        tuple(pattern.second_color))
+    colors = _pattern_colors(scene)
     mode = TRACKED_COLORS[scene.color_material.mode]
     faces = [_Face("front", scene.material.front, mode if tracked_face(scene, "front") else (), colors)]
     if model.two_side:

@@ -18,7 +18,16 @@ from app.core.i18n import _
 
 if TYPE_CHECKING:
     from app.core.mesh_files import MeshPart
-from app.core.model import CHECKER_CELL, MESH_FILE, OBJECTS, SHAPE_CALLS, TESSELLATION_RANGE, Shape, VertexColor
+from app.core.model import (
+    CHECKER_CELL,
+    MESH_COLORS,
+    MESH_FILE,
+    OBJECTS,
+    SHAPE_CALLS,
+    TESSELLATION_RANGE,
+    Shape,
+    VertexColor,
+)
 
 TORUS_MAJOR_RADIUS = 0.7  # R: centre of the tube to the y axis; R + r = 1 fits the unit sphere
 TORUS_MINOR_RADIUS = 0.3  # r: radius of the tube
@@ -37,6 +46,9 @@ class Mesh:
     normals:   (N, 3) float32, unit length, object space; per vertex, for smooth shading.
     indices:   (M, 3) uint32, one row per triangle, counter-clockwise seen from the side its normals
                point to, so the outside is the front face under glFrontFace(GL_CCW).
+    colors:    (N, 4) float32 RGBA or None: the mesh's own colour of each vertex, the glColor a program sends
+               with it (a mesh file's `v x y z r g b`); the vertex colour pattern "mesh" draws with them. None
+               for a mesh without colours (every shape but a mesh file that has them).
     Meshes built here have read-only arrays (they may be cached and shared). eq=False: two meshes
     compare by identity, since comparing arrays elementwise has no single truth value.
     """
@@ -44,6 +56,7 @@ class Mesh:
     positions: np.ndarray
     normals: np.ndarray
     indices: np.ndarray
+    colors: np.ndarray | None = None
 
     def __post_init__(self) -> None:
         n = len(self.positions)
@@ -59,6 +72,10 @@ class Mesh:
             raise ValueError(f"Mesh has {n} positions but {self.normals.shape[0]} normals")
         if self.indices.size and int(self.indices.max()) >= n:
             raise ValueError(f"Mesh.indices refer to vertex {int(self.indices.max())} of {n}")
+        colors = self.colors
+        if colors is not None and (colors.dtype != np.float32 or colors.shape != (n, 4)):
+            raise ValueError(f"Mesh.colors must be None or an ({n}, 4) float32 array, one RGBA per vertex, "
+                             f"got {colors.shape} {colors.dtype}")
 
 
 @dataclass(frozen=True, eq=False)
@@ -166,11 +183,21 @@ def _build_mesh_cached(kind: str, tessellation: int) -> Mesh:
     return plane(tessellation)
 
 
-def vertex_colors(positions: np.ndarray, vertex_color: VertexColor) -> np.ndarray:
+def vertex_colors(positions: np.ndarray, vertex_color: VertexColor, mesh_colors: np.ndarray | None = None
+                  ) -> np.ndarray:
     """The current colour glColor of each vertex (N, 4) float64, from object-space positions (N, 3) and the
-    scene's pattern (model.VertexColor): one colour, a gradient along object x, or a checker of CHECKER_CELL
-    cubes. The same colours go to the GPU, to the numpy equation and to the C export."""
+    scene's pattern (model.VertexColor): one colour, a gradient along object x, a checker of CHECKER_CELL
+    cubes, or ("mesh") the mesh's own colours `mesh_colors` (N, 4), its Mesh.colors: white (1, 1, 1, 1), GL's
+    initial current colour, where the mesh has none (None), as tinyobjloader reads a `v` line without colour.
+    The same colours go to the GPU, to the numpy equation and to the C and GLSL exports."""
     positions = np.asarray(positions, dtype=np.float64).reshape(-1, 3)
+    if vertex_color.pattern == MESH_COLORS:
+        if mesh_colors is None:
+            return np.ones((len(positions), 4))
+        colors = np.asarray(mesh_colors, dtype=np.float64)
+        if colors.shape != (len(positions), 4):
+            raise ValueError(f"mesh_colors must be ({len(positions)}, 4), one RGBA per position, got {colors.shape}")
+        return colors.copy()
     first = np.asarray(vertex_color.color, dtype=np.float64)
     second = np.asarray(vertex_color.second_color, dtype=np.float64)
     if vertex_color.pattern == "gradient" and len(positions):
@@ -182,6 +209,11 @@ def vertex_colors(positions: np.ndarray, vertex_color: VertexColor) -> np.ndarra
         cells = np.floor(positions / CHECKER_CELL).astype(np.int64).sum(axis=1)
         return np.where((cells % 2 == 0)[:, None], first, second)
     return np.broadcast_to(first, (len(positions), 4)).copy()
+
+
+def mesh_vertex_colors(mesh: Mesh | Lines, vertex_color: VertexColor) -> np.ndarray:
+    """vertex_colors of `mesh`'s positions, with its own colours (Mesh.colors; Lines have none) for "mesh"."""
+    return vertex_colors(mesh.positions, vertex_color, mesh.colors if isinstance(mesh, Mesh) else None)
 
 
 def uv_sphere(segments: int, radius: float = 1.0) -> Mesh:

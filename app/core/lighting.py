@@ -596,12 +596,14 @@ def evaluate_object(
     normals: FloatArray,
     face: Face = "front",
     colors: FloatArray | None = None,
+    mesh_colors: FloatArray | None = None,
 ) -> LightingResult:
     """Light N vertices given in object space, as GL does under the modelview M = View · R · S (the camera's view
     and the scene's transform): V = M·p, n = (M⁻¹)ᵀn (GL 2.1 §2.11.3), then evaluate with the scene's normal rule.
 
     positions, normals: (N, 3) object space. colors: (N, 4) the vertices' current colours; default the scene's
-    pattern over these positions (geometry.vertex_colors; a gradient spans their x range).
+    pattern over these positions (geometry.vertex_colors; a gradient spans their x range), with `mesh_colors`
+    (N, 4), the mesh's own colours (Mesh.colors), for the pattern "mesh".
     """
     positions = np.asarray(positions, dtype=np.float64).reshape(-1, 3)
     view = view_matrix(scene.camera)
@@ -609,7 +611,7 @@ def evaluate_object(
     V = positions @ model_view[:3, :3].T + model_view[:3, 3]
     n = np.asarray(normals, dtype=np.float64).reshape(-1, 3) @ normal_matrix(model_view).T
     if colors is None:
-        colors = vertex_colors(positions, scene.vertex_color)
+        colors = vertex_colors(positions, scene.vertex_color, mesh_colors)
     return evaluate(scene, V, n, face, view, colors=colors)
 
 

@@ -70,7 +70,9 @@ class MeshPart:
           winding (counter-clockwise is the front by OBJ's convention). A face without vn gets its facet normal,
           unit length, from its first three vertices (glm's glmFacetNormals), (0, 0, 0) if they are in a line.
           Vertices are the (v, vn) pairs the faces use, in the order of the file's v lines, then vn lines, then
-          (for facet normals) faces; a v line no face of the part uses is not in it. Arrays are read-only.
+          (for facet normals) faces; a v line no face of the part uses is not in it. colors (N, 4) float32: each
+          vertex's `v x y z r g b` colour, alpha 1, where the file gives any v line a colour (a v line without
+          one is white); None where it gives none. Arrays are read-only.
     material: the glMaterial state (both faces), from the MTL; see read_mesh_file. Shared by the cache: copy it
           (copy.deepcopy) before changing it.
     """
@@ -100,7 +102,8 @@ def read_mesh_file(path: str | os.PathLike[str], folder: str | os.PathLike[str])
     GL's [0, 128]; a key it does not write keeps glm's default (Ka 0.2, Kd 0.8, Ks 0, shininess 65), since
     those are what a glm program draws it with. glm reads neither Ke nor d; here emission = Ke (default 0, GL's)
     and the diffuse alpha, GL's lit alpha, = d, else 1 − Tr, else 1; the other alphas are 1. A colour of one
-    number is grey (MTL's rule; glm would read only red). Nothing else is read: no textures, no other files.
+    number is grey (MTL's rule; glm would read only red). Vertex colours (`v x y z r g b`) are read into each
+    part's Mesh.colors where any v line has one (MeshPart). Nothing else is read: no textures, no other files.
 
     An MTL file that is missing gives a warning, not an error. Everything else raises MeshFileError (one line):
     a path outside the folder (absolute, .. past it, or a symbolic link out of it), for the OBJ or an MTL; a
@@ -232,6 +235,9 @@ _STATEMENTS = (
 _STATEMENT_LINES = {keyword: re.compile(rf"^[ \t]*{keyword}(?=[ \t])", re.M) for keyword, *_ in _STATEMENTS}
 _BAD_STATEMENTS = [(what, re.compile(rf"^[ \t]*{keyword}(?=[ \t])(?!{right})[^\n]*", re.M), write)
                    for keyword, what, right, write in _STATEMENTS]
+# A v line with a colour (x y z r g b), and one with w (x y z w): tinyobjloader reads that w as red (g = b = 1).
+_COLORED_VERTEX = re.compile(rf"^[ \t]*v(?:[ \t]+{_NUMBER}){{6}}{_COMMENT_END}", re.M)
+_W_VERTEX = re.compile(rf"^[ \t]*v(?:[ \t]+{_NUMBER}){{4}}{_COMMENT_END}", re.M)
 _MTLLIB = re.compile(r"^[ \t]*mtllib[ \t]+([^\n]*)$", re.M)
 _USEMTL = re.compile(r"^[ \t]*usemtl[ \t]+(\S+)", re.M)
 
@@ -299,6 +305,7 @@ def _parse(text: str, source: str, used: list[str], materials: dict[str, Materia
                                     "use a smaller mesh")
     _check_finite(positions, "v", text, source)
     _check_finite(normals, "vn", text, source)
+    colors = _vertex_colors(text, attrib.colors, len(positions), source)
     corner_counts = _joined(shape.mesh.num_face_vertices for shape in shapes)
     if not len(corner_counts):
         raise MeshFileError(source, "has no faces (f lines); a mesh file needs at least one triangle")
@@ -338,7 +345,7 @@ def _parse(text: str, source: str, used: list[str], materials: dict[str, Materia
     total_vertices = 0
     for name, name_ids in by_name.items():
         faces = np.flatnonzero(np.isin(material_ids, name_ids))
-        mesh = _part_mesh(faces, corner_counts, first_corner, v_index, n_index, positions, normal_table)
+        mesh = _part_mesh(faces, corner_counts, first_corner, v_index, n_index, positions, normal_table, colors)
         total_vertices += len(mesh.positions)
         if total_vertices > MAX_MESH_VERTICES:
             raise MeshFileError(source, f"needs more than {MAX_MESH_VERTICES:,} vertices (one per v and vn pair "
@@ -348,9 +355,10 @@ def _parse(text: str, source: str, used: list[str], materials: dict[str, Materia
 
 
 def _part_mesh(faces: np.ndarray, corner_counts: np.ndarray, first_corner: np.ndarray, v_index: np.ndarray,
-               n_index: np.ndarray, positions: np.ndarray, normal_table: np.ndarray) -> Mesh:
+               n_index: np.ndarray, positions: np.ndarray, normal_table: np.ndarray, colors: np.ndarray | None
+               ) -> Mesh:
     """The mesh of the file's faces `faces` (in file order). normal_table: the vn values, then one facet normal
-    per face of the file."""
+    per face of the file. colors: (V, 4) RGBA per v line, or None (_vertex_colors)."""
     counts = corner_counts[faces]
     corners = np.repeat(first_corner[faces], counts) + _ranges(counts)  # the part's corners, in file order
     facet_rows = len(normal_table) - len(corner_counts) + np.repeat(faces, counts)
@@ -366,10 +374,31 @@ def _part_mesh(faces: np.ndarray, corner_counts: np.ndarray, first_corner: np.nd
     step = _ranges(fans)
     triangle_corners = np.stack([start, start + step + 1, start + step + 2], axis=1)
     mesh = Mesh(positions[pairs // rows].astype(np.float32), normal_table[pairs % rows].astype(np.float32),
-                vertex_of_corner[triangle_corners].astype(np.uint32))
-    for array in (mesh.positions, mesh.normals, mesh.indices):
-        array.setflags(write=False)
+                vertex_of_corner[triangle_corners].astype(np.uint32),
+                None if colors is None else colors[pairs // rows].astype(np.float32))
+    for array in (mesh.positions, mesh.normals, mesh.indices, mesh.colors):
+        if array is not None:
+            array.setflags(write=False)
     return mesh
+
+
+def _vertex_colors(text: str, library_colors: Sequence[float], count: int, source: str) -> np.ndarray | None:
+    """(count, 4) float64: the RGBA of each v line, in file order, where some v line has a colour (x y z r g b, the
+    common extension of OBJ that tinyobjloader reads into attrib.colors); None where none has. A v line without a
+    colour (x y z) is white, (1, 1, 1), as tinyobjloader reads it; so is one with w (x y z w), whose w tinyobjloader
+    would read as red. Alpha is 1: OBJ has no alpha, and a program sends the colour with glColor3f."""
+    if not _COLORED_VERTEX.search(text):
+        return None
+    rgb = np.array(library_colors, dtype=np.float64).reshape(-1, 3)
+    if len(rgb) != count:
+        raise MeshFileError(source, f"tinyobjloader read {len(rgb)} vertex colours for {count} v lines; write every "
+                                    "v line as x y z or x y z r g b")
+    with_w = [match.start() for match in _W_VERTEX.finditer(text)]
+    if with_w:
+        v_lines = np.fromiter((match.start() for match in _STATEMENT_LINES["v"].finditer(text)), dtype=np.int64)
+        rgb[np.searchsorted(v_lines, with_w)] = 1.0
+    _check_finite(rgb, "v", text, source)
+    return np.hstack([rgb, np.ones((count, 1))])
 
 
 def _joined(lists: Iterable[Sequence[int]]) -> np.ndarray:

@@ -31,7 +31,7 @@ StepCall = Literal["translate", "rotate", "scale", "matrix"]
 Shading = Literal["flat", "per_vertex", "per_fragment"]
 ColorMaterialFace = Literal["front", "back", "front_and_back"]
 ColorMaterialMode = Literal["emission", "ambient", "diffuse", "specular", "ambient_and_diffuse"]
-VertexColorPattern = Literal["single", "gradient", "checker"]
+VertexColorPattern = Literal["single", "gradient", "checker", "mesh"]
 NormalRule = Literal["none", "rescale_normal", "normalize"]
 FrontFace = Literal["ccw", "cw"]
 CullFace = Literal["none", "back", "front"]
@@ -49,7 +49,8 @@ COLOR_MATERIAL_FACES: tuple[ColorMaterialFace, ...] = ("front", "back", "front_a
 COLOR_MATERIAL_MODES: tuple[ColorMaterialMode, ...] = (
     "emission", "ambient", "diffuse", "specular", "ambient_and_diffuse",
 )
-VERTEX_COLOR_PATTERNS: tuple[VertexColorPattern, ...] = ("single", "gradient", "checker")
+VERTEX_COLOR_PATTERNS: tuple[VertexColorPattern, ...] = ("single", "gradient", "checker", "mesh")
+MESH_COLORS: VertexColorPattern = "mesh"  # the mesh file's own colours: a mesh-file shape only
 NORMAL_RULES: tuple[NormalRule, ...] = ("none", "rescale_normal", "normalize")
 FRONT_FACES: tuple[FrontFace, ...] = ("ccw", "cw")
 CULL_FACES: tuple[CullFace, ...] = ("none", "back", "front")
@@ -200,7 +201,10 @@ class VertexColor:
     """The current colour glColor of each vertex (RGBA, any finite real). With lighting on it shows only through
     ColorMaterial. "single": `color` everywhere (GL's initial current colour is (1, 1, 1, 1)); "gradient": from
     `color` at the mesh's smallest object-space x to `second_color` at its largest, linear in x; "checker":
-    `color` and `second_color` alternating over object-space cubes of side CHECKER_CELL."""
+    `color` and `second_color` alternating over object-space cubes of side CHECKER_CELL; "mesh" (MESH_COLORS, a
+    mesh file's shape only): the mesh file's own colour of each vertex (`v x y z r g b`), alpha 1, as a program
+    sends it with glColor3f before each glVertex (white, GL's initial current colour, for a vertex the file gives
+    no colour); `color` and `second_color` are then unused."""
 
     pattern: VertexColorPattern = "single"
     color: list[float] = field(default_factory=lambda: [1.0, 1.0, 1.0, 1.0])
@@ -727,6 +731,9 @@ def object_problem(item: SceneObject) -> tuple[str, str] | None:
     if item.shape.is_wire and item.lighting:
         return "lighting", _("{call} draws lines, which Lighting Lab draws unlit only; set \"lighting\": false, or "
                              "draw the solid shape").format(call=item.shape.kind)
+    if item.vertex_color.pattern == MESH_COLORS and item.shape.kind != MESH_FILE:
+        return "vertex_color.pattern", _('"mesh" takes each vertex\'s colour from a mesh file, and {kind} is not '
+                                         'one; use "single", "gradient" or "checker"').format(kind=item.shape.kind)
     for key in ("color", "second_color"):
         problem = check_numbers(getattr(item.vertex_color, key))
         if problem is not None:
@@ -745,6 +752,12 @@ def object_problem(item: SceneObject) -> tuple[str, str] | None:
     if found is not None:
         return f"transform.{found[0]}", found[1]
     return None
+
+
+def vertex_color_patterns(shape: Shape) -> tuple[VertexColorPattern, ...]:
+    """The vertex colour patterns an object of `shape` may have: every one for a mesh file's shape, all but
+    MESH_COLORS for any other (only a mesh file carries colours of its own)."""
+    return tuple(pattern for pattern in VERTEX_COLOR_PATTERNS if pattern != MESH_COLORS or shape.kind == MESH_FILE)
 
 
 def shape_problem(shape: Shape) -> tuple[str, str] | None:

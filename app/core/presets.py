@@ -36,6 +36,7 @@ from app.core.model import (
     FRONT_FACES,
     MAX_LIGHTS,
     MAX_STEPS,
+    MESH_COLORS,
     MESH_FILE,
     NORMAL_RULES,
     OBJECTS,
@@ -64,6 +65,7 @@ from app.core.model import (
     Terms,
     Transform,
     VertexColor,
+    VertexColorPattern,
     View,
     check_attenuation,
     check_attenuation_factor,
@@ -133,6 +135,8 @@ _BOX_KEYS = ("kind", "left", "right", "bottom", "top", "near", "far")  # glFrust
 _OBJECT_KEYS = ("name", "shape", "material", "color_material", "vertex_color", "transform", "faces", "lighting")
 _COLOR_MATERIAL_KEYS = ("enabled", "face", "mode")
 _VERTEX_COLOR_KEYS = ("pattern", "color", "second_color")
+# Version 3's patterns: "mesh" (a mesh file's own colours) came with version 4, as mesh files did.
+PATTERNS_BEFORE_VERSION_4: tuple[VertexColorPattern, ...] = tuple(p for p in VERTEX_COLOR_PATTERNS if p != MESH_COLORS)
 _TRANSFORM_KEYS = ("scale", "rotation_axis", "rotation_deg", "normals")
 _TRANSFORM_KEYS_WITH_STEPS = ("steps", *_TRANSFORM_KEYS)
 _FACES_KEYS = ("front_face", "cull_face")
@@ -436,10 +440,11 @@ def _read_object_state(top: Section, version: int) -> dict[str, Any]:
                 top.fail(key, _('needs "version": {since} (version {version} has no {key}); write "version": '
                                 '{since}').format(since=OBJECT_STATE_VERSION, version=version, key=key))
         return _object_state_before_version_3()
-    return _read_object_sections(top, _TRANSFORM_KEYS)
+    return _read_object_sections(top, _TRANSFORM_KEYS, PATTERNS_BEFORE_VERSION_4)
 
 
-def _read_object_sections(top: Section, transform_keys: tuple[str, ...]) -> dict[str, Any]:
+def _read_object_sections(top: Section, transform_keys: tuple[str, ...],
+                          patterns: tuple[VertexColorPattern, ...] = VERTEX_COLOR_PATTERNS) -> dict[str, Any]:
     color_material = top.section("color_material", _COLOR_MATERIAL_KEYS)
     vertex_color = top.section("vertex_color", _VERTEX_COLOR_KEYS)
     transform = top.section("transform", transform_keys)
@@ -451,7 +456,7 @@ def _read_object_sections(top: Section, transform_keys: tuple[str, ...]) -> dict
             face=color_material.choice("face", cm.face, COLOR_MATERIAL_FACES),
             mode=color_material.choice("mode", cm.mode, COLOR_MATERIAL_MODES)),
         "vertex_color": VertexColor(
-            pattern=vertex_color.choice("pattern", vc.pattern, VERTEX_COLOR_PATTERNS),
+            pattern=vertex_color.choice("pattern", vc.pattern, patterns),
             color=vertex_color.color("color", vc.color),
             second_color=vertex_color.color("second_color", vc.second_color)),
         "transform": Transform(
@@ -859,13 +864,15 @@ def written_version(scene: Scene) -> int:
 
 def needs_version_4(scene: Scene) -> bool:
     """Whether the scene holds what only version 4 can say: several objects, an object's name, a shape that is
-    not one of the app's, modelview steps, an unlit object; glFrustum or glOrtho, a view matrix, a viewport."""
+    not one of the app's, modelview steps, an unlit object, the mesh's own vertex colours ("mesh", which only a
+    mesh file's shape has anyway); glFrustum or glOrtho, a view matrix, a viewport."""
     camera = scene.camera
     if len(scene.objects) != 1 or camera.projection != "perspective" or camera.view_matrix is not None \
             or camera.viewport is not None:
         return True
     item = scene.objects[0]
-    return bool(item.name or item.shape.kind not in OBJECTS or item.transform.steps or not item.lighting)
+    return bool(item.name or item.shape.kind not in OBJECTS or item.transform.steps or not item.lighting
+                or item.vertex_color.pattern == MESH_COLORS)
 
 
 def _scene_to_json(scene: Scene) -> dict[str, object]:

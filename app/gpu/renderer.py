@@ -17,7 +17,7 @@ from app.core import geometry
 from app.core.camera import model_matrix, normal_matrix, projection_matrix, rescale_factor, view_matrix
 from app.core.lighting import EyeLight, Face, eye_space_lights, tracked_face
 from app.core.markers import light_markers
-from app.core.model import MAX_OBJECTS, SHADINGS, TERM_NAMES, Faces, Scene, Shading, Shape, VertexColor
+from app.core.model import MAX_OBJECTS, MESH_COLORS, SHADINGS, TERM_NAMES, Faces, Scene, Shading, Shape, VertexColor
 from app.core.resources import shaders_dir
 from app.core.state import FIGURE, Lens
 from app.gpu.programs import (
@@ -120,6 +120,7 @@ class _MeshBuffers:
     vaos: dict[tuple[str | Variant, tuple[object, ...]], moderngl.VertexArray]
     index_size: int  # bytes per index: 2, or 4 for a mesh of more than 65536 vertices
     positions: np.ndarray  # (N, 3) object space, for the vertex colours
+    mesh_colors: np.ndarray | None  # (N, 4) the mesh's own colours (Mesh.colors), for the pattern "mesh"
     # (N, 4) float32 buffers of each vertex's current colour (geometry.vertex_colors), by the VertexColor they
     # were made from, least recently used first; a vertex array is made per program and colours
     colors: OrderedDict[tuple[object, ...], moderngl.Buffer]
@@ -358,17 +359,20 @@ class Renderer:
             index_type = np.uint16 if len(mesh.positions) <= 1 << 16 else np.uint32
             buffers = _MeshBuffers(self.ctx.buffer(interleaved.tobytes()),
                                    self.ctx.buffer(mesh.indices.astype(index_type).tobytes()), {},
-                                   np.dtype(index_type).itemsize, mesh.positions, OrderedDict(), lines)
+                                   np.dtype(index_type).itemsize, mesh.positions,
+                                   mesh.colors if isinstance(mesh, geometry.Mesh) else None, OrderedDict(), lines)
             self._meshes[key] = buffers
             while len(self._meshes) > MAX_CACHED_MESHES:  # a tessellation slider must not fill the GPU
                 _, oldest = self._meshes.popitem(last=False)
                 oldest.release()
         self._meshes.move_to_end(key)
         vertex_color = vertex_color or VertexColor()
-        colors_key = (vertex_color.pattern, tuple(vertex_color.color), tuple(vertex_color.second_color))
+        colors_key: tuple[object, ...] = ((MESH_COLORS,) if vertex_color.pattern == MESH_COLORS else  # its own only
+                                          (vertex_color.pattern, tuple(vertex_color.color),
+                                           tuple(vertex_color.second_color)))
         colors = buffers.colors.get(colors_key)
         if colors is None:
-            values = geometry.vertex_colors(buffers.positions, vertex_color)
+            values = geometry.vertex_colors(buffers.positions, vertex_color, buffers.mesh_colors)
             colors = self.ctx.buffer(np.ascontiguousarray(values, dtype=np.float32).tobytes())
             buffers.colors[colors_key] = colors
             while len(buffers.colors) > MAX_VERTEX_COLORS:
