@@ -16,12 +16,14 @@ from app.core import presets, term_switches
 from app.core.files import one_line
 from app.core.i18n import _, lesson_text, ngettext
 from app.core.model import (
+    MESH_COLORS,
     MESH_FILE,
     Materials,
     Scene,
     SceneObject,
     Shape,
     Step,
+    VertexColor,
     check_object_count,
     object_title,
 )
@@ -338,7 +340,11 @@ def add_mesh_file(state: LabState, path: str | os.PathLike[str]) -> bool:
         material = Materials(front=copy.deepcopy(part.material), back=copy.deepcopy(part.material))
         scene.objects.append(SceneObject(name=part.name or os.path.basename(relative),
                                          shape=Shape(kind=MESH_FILE, path=relative, part=part.name),
-                                         material=material))
+                                         material=material,
+                                         # a file with colours is drawn in them where they show (unlit, or
+                                         # ColorMaterial): as the program that wrote it sends them
+                                         vertex_color=VertexColor(pattern=MESH_COLORS if part.mesh.colors is not None
+                                                                  else "single")))
     scene.folder = folder
     state.lens.selected_object = first
     state.document.commit_edit()

@@ -437,9 +437,10 @@ ENTRIES: dict[str, HelpEntry] = {  # English; tooltip() translates each field wh
         symbol='c',
         gl_name=N_('glColor (per vertex)'),
         meaning=N_("How each vertex's current colour is chosen: one colour everywhere, a gradient from the "
-            'first colour at the smallest object x to the second at the largest, or a checker of the two '
-            'over object-space cubes of side 0.5.'),
-        legal_range=N_('one colour, gradient, checker'),
+            'first colour at the smallest object x to the second at the largest, a checker of the two '
+            'over object-space cubes of side 0.5, or, for a mesh file, the colour the file gives each vertex '
+            '(v x y z r g b, alpha 1; white where a v line has none).'),
+        legal_range=N_("one colour, gradient, checker; the mesh file's colours for a mesh file only"),
         default=N_('one colour, (1, 1, 1, 1): GL\'s initial current colour'),
         equation=N_('GL 2.1 §2.14.3: it enters the equation only through ColorMaterial'),
     ),

@@ -760,6 +760,14 @@ def vertex_color_patterns(shape: Shape) -> tuple[VertexColorPattern, ...]:
     return tuple(pattern for pattern in VERTEX_COLOR_PATTERNS if pattern != MESH_COLORS or shape.kind == MESH_FILE)
 
 
+def set_shape(item: SceneObject, shape: Shape) -> None:
+    """Give `item` the shape `shape`, keeping it legal: a pattern the new shape cannot have (the mesh's own
+    colours, off a mesh file) becomes "single", with the pattern's first colour."""
+    item.shape = shape
+    if item.vertex_color.pattern not in vertex_color_patterns(shape):
+        item.vertex_color.pattern = "single"
+
+
 def shape_problem(shape: Shape) -> tuple[str, str] | None:
     """The first rule a shape breaks, as (key within the shape, rule), or None."""
     if shape.kind not in SHAPE_KINDS:

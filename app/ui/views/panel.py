@@ -24,6 +24,7 @@ from app.core.model import (
     MAX_MAGNITUDE,
     MAX_OBJECTS,
     MAX_STEPS,
+    MESH_COLORS,
     MESH_FILE,
     NORMAL_RULES,
     OBJECT_NAMES,
@@ -38,7 +39,6 @@ from app.core.model import (
     STEP_CALL_NAMES,
     TERM_NAMES,
     TESSELLATION_RANGE,
-    VERTEX_COLOR_PATTERNS,
     Light,
     LightModel,
     Material,
@@ -61,8 +61,10 @@ from app.core.model import (
     check_step,
     default_light,
     object_title,
+    set_shape,
     shape_call,
     shape_problem,
+    vertex_color_patterns,
 )
 from app.core.state import LabState, Lens
 from app.core.term_switches import TermSwitchState
@@ -560,7 +562,8 @@ def draw_lights(scene: Scene, ui: PanelState) -> None:
 
 # The object state's choices as the panel shows them: GL's names, or a word where GL has none.
 NORMAL_RULE_NAMES = {"none": N_("neither"), "rescale_normal": "GL_RESCALE_NORMAL", "normalize": "GL_NORMALIZE"}
-PATTERN_NAMES = {"single": N_("one colour"), "gradient": N_("gradient"), "checker": N_("checker")}
+PATTERN_NAMES = {"single": N_("one colour"), "gradient": N_("gradient"), "checker": N_("checker"),
+                 "mesh": N_("The mesh file's colours")}
 FACE_NAMES = {"front": "GL_FRONT", "back": "GL_BACK", "front_and_back": "GL_FRONT_AND_BACK"}
 MODE_NAMES: dict[str, str] = {mode: f"GL_{mode.upper()}" for mode in COLOR_MATERIAL_MODES}
 FRONT_FACE_NAMES = {"ccw": "GL_CCW", "cw": "GL_CW"}
@@ -620,10 +623,12 @@ def draw_object(scene: Scene, ui: PanelState) -> None:
                                       COLOR_MATERIAL_FACES, FACE_NAMES)
         color_material.mode = _choice(fields, "color_material.mode", "object", color_material.mode,
                                       COLOR_MATERIAL_MODES, MODE_NAMES)
+        # "mesh" only where the shape is a mesh file's: no other shape has colours of its own
         vertex_color.pattern = _choice(fields, "vertex_color.pattern", "object", vertex_color.pattern,
-                                       VERTEX_COLOR_PATTERNS, PATTERN_NAMES)
-        _color(ui, fields, vertex_color, "color", "vertex_color.color", "object")
-        if vertex_color.pattern != "single":
+                                       vertex_color_patterns(scene.shape), PATTERN_NAMES)
+        if vertex_color.pattern != MESH_COLORS:  # the mesh's colours need neither of the two
+            _color(ui, fields, vertex_color, "color", "vertex_color.color", "object")
+        if vertex_color.pattern not in ("single", MESH_COLORS):
             _color(ui, fields, vertex_color, "second_color", "vertex_color.second_color", "object")
     heading(_("Faces"), "(glFrontFace, glCullFace)")
     with Fields("faces.front_face", "faces.cull_face") as fields:
@@ -722,7 +727,7 @@ def _draw_shape(item: SceneObject, fields: Fields) -> None:
                 continue  # a mesh file comes in with a preset; its path is not typed here
             name = tr_id(OBJECT_NAMES[kind], kind) if kind in OBJECT_NAMES else kind
             if imgui.selectable(name, kind == shape.kind)[0] and kind != shape.kind:
-                item.shape = Shape(kind=kind) if kind in OBJECTS else shape_call(kind)
+                set_shape(item, Shape(kind=kind) if kind in OBJECTS else shape_call(kind))
                 if item.shape.is_wire:
                     item.lighting = False
         imgui.end_combo()

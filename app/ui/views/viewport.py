@@ -26,6 +26,7 @@ from app.core.model import (
     Scene,
     Shape,
     check_position,
+    set_shape,
 )
 from app.core.state import LabState, Lens, Pin, PinPixel
 from app.gpu.renderer import Renderer, RenderTarget
@@ -739,7 +740,8 @@ def toolbar(state: LabState) -> None:
     if imgui.begin_combo("##object", shown):
         for kind in OBJECTS:
             if imgui.selectable(tr_id(OBJECT_NAMES[kind], kind), kind == shape.kind)[0] and kind != shape.kind:
-                item.shape = shape = Shape(kind=kind, tessellation=shape.tessellation if own else 64)
+                set_shape(item, Shape(kind=kind, tessellation=shape.tessellation if own else 64))
+                shape = item.shape
         imgui.end_combo()
     imgui.set_item_tooltip(_("The object lit by the equation (the one selected in the panel's object list)."))
     next_item(5 * em)
