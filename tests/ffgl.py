@@ -19,7 +19,7 @@ import numpy as np
 
 from app.core.camera import model_matrix, projection_matrix, view_matrix
 from app.core.export_c import scene_as_gl_state as scene_with_terms_as_gl_state  # the export maps switches so too
-from app.core.geometry import Lines, object_mesh, vertex_colors
+from app.core.geometry import Lines, mesh_vertex_colors, object_mesh, vertex_colors
 from app.core.model import MAX_LIGHTS, Material, Scene
 
 # GL_3D_COLOR in RGBA mode: x, y, z (window space), r, g, b, a per vertex (GL 2.1 spec §5.3, Table 5.2).
@@ -374,7 +374,7 @@ class FixedFunctionGL:
         positions = np.ascontiguousarray(mesh.positions, dtype=np.float32)
         normals = np.ascontiguousarray(mesh.normals if mesh.normals is not None else np.zeros_like(positions),
                                        dtype=np.float32)
-        rgba = np.ascontiguousarray(vertex_colors(mesh.positions, item.vertex_color), dtype=np.float32)
+        rgba = np.ascontiguousarray(mesh_vertex_colors(mesh, item.vertex_color), dtype=np.float32)
         indices = np.ascontiguousarray(mesh.indices, dtype=np.uint32).reshape(-1)
         self._load_lighting_state(scene, GL.GL_FLAT if scene.view.shading == "flat" else GL.GL_SMOOTH)
         (GL.glEnable if item.lighting else GL.glDisable)(GL.GL_LIGHTING)

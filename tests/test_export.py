@@ -805,3 +805,22 @@ def test_a_glut_program_takes_the_scenes_window_and_the_same_command_line(many_p
         bad = subprocess.run([str(many_programs["scene_c"]), *arguments], env=env, capture_output=True, text=True,
                              timeout=60)
         assert bad.returncode == 2 and needle in bad.stderr, bad.stderr
+
+
+@pytest.mark.gl
+def test_a_mesh_files_own_colours_draw_the_same(build_flags: list[str], display: str, renderer,
+                                               tmp_path: Path) -> None:
+    """The mesh file's colours (pattern "mesh") as glColorPointer arrays: unlit, and lit through ColorMaterial."""
+    from app.gpu.offscreen import render_image
+    from tests.test_mesh_colors import colours_scene, write_mesh
+
+    write_mesh(tmp_path)
+    scene = colours_scene(tmp_path)
+    source = tmp_path / "colours.c"
+    source.write_text(c_program(scene, SIZE), encoding="utf-8")
+    compile_program(source, tmp_path / "colours")
+    drawn = run_program(tmp_path / "colours", display, SIZE, tmp_path / "frame.ppm")
+    rendered = render_image(renderer, scene, SIZE, gl_shading(scene))
+    share, largest, count = compare(drawn, rendered, scene.view.background)
+    assert count > 0.05 * SIZE[0] * SIZE[1] and share >= SHARE_WITHIN, (share, largest, count)
+    assert len(np.unique(drawn.reshape(-1, 3), axis=0)) > 50, "the colours are mixed across the triangles"

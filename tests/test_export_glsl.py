@@ -28,7 +28,7 @@ from app.core.export_glsl import (
     glsl_pairs,
     write_glsl,
 )
-from app.core.geometry import Lines, object_mesh, vertex_colors
+from app.core.geometry import Lines, mesh_vertex_colors, object_mesh
 from app.core.model import COLOR_MATERIAL_MODES, NORMAL_RULES, Scene, SceneObject, opengl_defaults
 from app.core.state import Lens
 from tests.conftest import PRESETS
@@ -255,7 +255,7 @@ def draw(renderer: object) -> Iterator[Draw]:
         mesh = object_mesh(item.shape, folder)
         normals = mesh.normals if mesh.normals is not None else np.zeros_like(mesh.positions)
         vbo = ctx.buffer(np.hstack([mesh.positions, normals]).astype(np.float32).tobytes())
-        colors = ctx.buffer(vertex_colors(mesh.positions, item.vertex_color).astype(np.float32).tobytes())
+        colors = ctx.buffer(mesh_vertex_colors(mesh, item.vertex_color).astype(np.float32).tobytes())
         ibo = ctx.buffer(mesh.indices.astype(np.uint32).tobytes())
         # a scene without diffuse or specular terms reads no normal: the compiler drops the attribute
         layout = ("3f 3f", "position", "normal") if "normal" in program else ("3f 12x", "position")
@@ -305,6 +305,22 @@ def test_shipped_preset_draws_the_renderers_picture(draw: Draw, path: Path) -> N
 @pytest.mark.parametrize("name", SYNTHETIC)
 def test_scene_beyond_the_presets_draws_the_renderers_picture(draw: Draw, name: str) -> None:
     exported, expected = draw(SYNTHETIC[name]())
+    _assert_same_picture(exported, expected)
+
+
+@pytest.mark.gl
+@pytest.mark.parametrize("mode", ["ambient_and_diffuse", "emission", "specular"])
+def test_a_mesh_files_own_colours_draw_the_renderers_picture(draw: Draw, tmp_path: Path, mode: str) -> None:
+    """The pattern "mesh": each pair reads the mesh's colours as `in vec4 color`, unlit and tracked by ColorMaterial
+    (with a highlight for the tracked s_cm)."""
+    from tests.test_mesh_colors import colours_scene, write_mesh
+
+    write_mesh(tmp_path)
+    scene = colours_scene(tmp_path)
+    scene.objects[1].color_material.mode = mode  # type: ignore[assignment]
+    scene.objects[1].material.front.shininess = 10.0
+    exported, expected = draw(scene)
+    assert len(np.unique(exported.reshape(-1, 3), axis=0)) > 50, "the colours are mixed across the triangles"
     _assert_same_picture(exported, expected)
 
 

@@ -449,3 +449,51 @@ def test_a_ten_thousand_triangle_file_reads_without_hanging(tmp_path: Path) -> N
     assert time.monotonic() - start < 60
     assert mesh.parts[0].mesh.indices.shape == (2 * (n - 1) ** 2, 3)
     assert len(mesh.parts[0].mesh.positions) == n * n
+
+
+# ---- vertex colours (v x y z r g b) ----
+
+
+def test_vertex_colours_are_read_per_vertex_with_alpha_1(tmp_path: Path) -> None:
+    mesh = read(tmp_path, "v 0 0 0 1 0 0\nv 1 0 0 0 1 0\nv 0 1 0 0.25 -0.5 2\nv 1 1 0 0 0 1\n"
+                          "vn 0 0 1\nf 1//1 2//1 3//1\nf 2//1 4//1 3//1\n").parts[0].mesh
+    assert mesh.colors is not None and mesh.colors.dtype == np.float32 and mesh.colors.shape == (4, 4)
+    # Any real, as glColor takes it: negative and > 1 are kept; only the lit result is clamped.
+    assert mesh.colors.tolist() == [[1, 0, 0, 1], [0, 1, 0, 1], [0.25, -0.5, 2, 1], [0, 0, 1, 1]]
+    with pytest.raises(ValueError):
+        mesh.colors[0, 0] = 9
+
+
+def test_a_file_without_vertex_colours_has_none(tmp_path: Path) -> None:
+    assert read(tmp_path, f"{TRIANGLE}f 1 2 3\n").parts[0].mesh.colors is None
+    shipped = read_mesh_file("meshes/octahedron.obj", PRESETS_DIR)
+    assert all(part.mesh.colors is None for part in shipped.parts)
+
+
+def test_in_a_file_with_colours_a_v_line_without_one_is_white_and_w_is_no_colour(tmp_path: Path) -> None:
+    """tinyobjloader reads `v x y z` as white, and the w of `v x y z w` as red (g = b = 1): a w is not a
+    colour, so that vertex is white too."""
+    mesh = read(tmp_path, "v 0 0 0 1 0 0\nv 1 0 0\nv 0 1 0 0.5\nf 1 2 3\n").parts[0].mesh
+    assert mesh.colors is not None
+    assert mesh.colors.tolist() == [[1, 0, 0, 1], [1, 1, 1, 1], [1, 1, 1, 1]]
+
+
+def test_each_part_and_each_split_vertex_keeps_its_v_lines_colour(tmp_path: Path) -> None:
+    obj = ("v 0 0 0 1 0 0\nv 1 0 0 0 1 0\nv 0 1 0 0 0 1\nv 1 1 0 1 1 0\nvn 0 0 1\nvn 0 0 -1\n"
+           "usemtl a\nf 1//1 2//1 3//1\nusemtl b\nf 2//2 4//2 3//2\nf 3//1 2//1 4//1\n")
+    first, second = read(tmp_path, obj).parts
+    assert first.mesh.colors is not None and second.mesh.colors is not None
+    assert first.mesh.colors.tolist() == [[1, 0, 0, 1], [0, 1, 0, 1], [0, 0, 1, 1]]
+    by_position = {tuple(p): tuple(c) for p, c in zip(second.mesh.positions.tolist(), second.mesh.colors.tolist(),
+                                                      strict=True)}
+    assert by_position == {(1, 0, 0): (0, 1, 0, 1), (1, 1, 0): (1, 1, 0, 1), (0, 1, 0): (0, 0, 1, 1)}
+    assert len(second.mesh.positions) == 6  # two normals at each of 3 vertices: split, the colour on both
+
+
+def test_a_colour_beyond_float32_or_not_a_number_is_refused(tmp_path: Path) -> None:
+    write(tmp_path, "mesh.obj", "v 0 0 0 1 0 1e39\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")
+    assert "line 1: a v value is beyond float's range" in refusal(tmp_path)
+    write(tmp_path, "mesh.obj", "v 0 0 0 1 0 x\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")
+    assert "line 1: 'v 0 0 0 1 0 x' cannot be read as a vertex" in refusal(tmp_path)
+    write(tmp_path, "mesh.obj", "v 0 0 0 1 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")  # five numbers: neither w nor rgb
+    assert "cannot be read as a vertex; write v x y z (or x y z w, or x y z r g b)" in refusal(tmp_path)

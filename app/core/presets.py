@@ -358,8 +358,8 @@ def _read_object(section: Section) -> SceneObject:
                        material=_read_materials(section.section("material", _MATERIALS_KEYS)),
                        lighting=section.boolean("lighting", True), **state)
     found = object_problem(item)
-    if found is not None:
-        section.fail(found[0], found[1])
+    if found is not None:  # a field path within the object, such as vertex_color.pattern
+        _fail(section.source, f"{section.path}.{found[0]}" if section.path else found[0], found[1])
     return item
 
 
