@@ -205,6 +205,11 @@ def scenes_4(draw: st.DrawFn) -> Scene:
         camera.right, camera.top = draw(st.floats(0.01, 10.0)), draw(st.floats(0.01, 10.0))
     if camera.projection == "ortho":
         camera.near = draw(st.floats(-10.0, 5.0))
+    if camera.projection == "matrix":  # a file keeps only the 16 numbers: the others are the defaults
+        default = Camera()
+        for key in ("fov_y_deg", "near", "far", "left", "right", "bottom", "top"):
+            setattr(camera, key, getattr(default, key))
+        camera.projection_matrix = draw(st.lists(st.floats(-10.0, 10.0), min_size=16, max_size=16))
     camera.viewport = draw(st.one_of(st.none(), st.lists(st.integers(1, 4096), min_size=2, max_size=2)))
     assume(scene_problem(scene) is None)
     return scene

@@ -16,6 +16,7 @@ from app.core import camera as camera_math
 from app.core import gl_trace, trace_scene
 from app.core.gl_trace import Call
 from app.core.mesh_files import read_mesh_file
+from app.core.model import projection_checks
 
 
 def _calls(*specs: tuple[str, dict[str, object]]) -> list[Call]:
@@ -185,11 +186,22 @@ def test_the_projection_matrix_is_read_back_as_glfrustums_or_glorthos_numbers(
     np.testing.assert_allclose(rebuilt, matrix, rtol=1e-9, atol=1e-12)
 
 
-def test_a_projection_that_is_neither_frustum_nor_ortho_is_named() -> None:
+def test_a_projection_that_is_neither_frustum_nor_ortho_is_carried_as_the_matrix() -> None:
     skewed = camera_math.perspective(40.0, 1.0, 1.0, 20.0) @ camera_math.look_at(
-        np.array([1.0, 2.0, 5.0]), np.zeros(3), np.array([0.0, 1.0, 0.0]))
-    _camera, problem = trace_scene.projection_camera([float(v) for v in skewed.T.reshape(-1)], [0, 0, 10, 10])
-    assert problem is not None and "neither glFrustum's nor glOrtho's" in problem
+        np.array([1.0, 2.0, 5.0]), np.zeros(3), np.array([0.0, 1.0, 0.0]))  # gluLookAt on the projection stack
+    values = [float(v) for v in skewed.T.reshape(-1)]
+    camera, problem = trace_scene.projection_camera(values, [0, 0, 10, 10])
+    assert problem is None and camera.projection == "matrix" and camera.projection_matrix == values
+    assert all(problem is None for _key, problem in projection_checks(camera))
+    for aspect in (1.0, 4 / 3, 0.25):
+        assert camera_math.projection_matrix(camera, aspect).tolist() == skewed.tolist()
+
+
+def test_a_singular_projection_is_named_and_leaves_the_default_camera() -> None:
+    flattened = np.diag([1.0, 1.0, 1.0, 0.0])  # w = 0 for every vertex: GL clips everything away
+    camera, problem = trace_scene.projection_camera([float(v) for v in flattened.T.reshape(-1)], [0, 0, 10, 10])
+    assert problem is not None and "singular" in problem
+    assert camera.projection == "perspective" and camera.projection_matrix is None
 
 
 def test_a_captured_mesh_file_reads_back_to_the_same_float32_numbers(tmp_path: Path) -> None:

@@ -152,9 +152,11 @@ def to_eye_space(view: np.ndarray, positions: np.ndarray, normals: np.ndarray) -
 
 
 def projection_matrix(camera: Camera, aspect: float) -> np.ndarray:
-    """Eye → clip space by the camera's projection; `aspect` (width / height) is gluPerspective's, the picture's.
-    glFrustum and glOrtho take their numbers as given, so a picture of another aspect stretches them, as GL
-    does."""
+    """Eye → clip space by the camera's projection (4, 4); `aspect` (width / height) is gluPerspective's, the
+    picture's. glFrustum, glOrtho and a loaded matrix ("matrix", glLoadMatrix) take their numbers as given, so a
+    picture of another aspect stretches them, as GL does."""
+    if camera.projection == "matrix" and camera.projection_matrix is not None:
+        return gl_matrix(camera.projection_matrix)
     if camera.projection == "frustum":
         return frustum(camera.left, camera.right, camera.bottom, camera.top, camera.near, camera.far)
     if camera.projection == "ortho":

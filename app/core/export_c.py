@@ -19,7 +19,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from app.core import gl_parameters
-from app.core.camera import light_in_eye_space, view_matrix
+from app.core.camera import light_in_eye_space, projection_matrix, view_matrix
 from app.core.geometry import Lines, build_mesh, keyed_mesh, shape_key, vertex_colors
 from app.core.model import (
     MAX_LIGHTS,
@@ -724,9 +724,21 @@ def _uses_glu(scene: Scene) -> bool:
 
 
 def _projection_lines(camera: Camera) -> list[str]:
-    """load_projection: gluPerspective with the window's aspect, or glFrustum / glOrtho with the scene's numbers."""
+    """load_projection: gluPerspective with the window's aspect, glFrustum / glOrtho with the scene's numbers, or
+    glLoadMatrixf with the scene's 16 ("matrix")."""
     lines = ["static void load_projection(int width, int height)", "{"]
-    if camera.projection == "perspective":
+    words = ("the scene's numbers, for its window's shape, which draw keeps" if camera.viewport is not None
+             else "the scene's numbers, whatever the window's shape: another shape stretches the picture")
+    if camera.projection == "matrix":
+        columns = np.asarray(projection_matrix(camera, 1.0).T, dtype=np.float32)
+        lines += ["    static const GLfloat projection[16] = {  /* column by column, as glLoadMatrixf takes it */",
+                  *(f"        {_flat(column)}," for column in columns),
+                  "    };",
+                  f"    (void)width;  /* {words} */",
+                  "    (void)height;",
+                  "    glMatrixMode(GL_PROJECTION);",
+                  "    glLoadMatrixf(projection);  /* the program's own projection matrix (GL 2.1 §2.11.2) */"]
+    elif camera.projection == "perspective":
         lines += ["    const double aspect = (double)width / (double)(height > 0 ? height : 1);",
                   "    glMatrixMode(GL_PROJECTION);",
                   "    glLoadIdentity();",
@@ -736,8 +748,6 @@ def _projection_lines(camera: Camera) -> list[str]:
         numbers = ", ".join(c_double(getattr(camera, key)) for key in ("left", "right", "bottom", "top", "near",
                                                                          "far"))
         call = "glFrustum" if camera.projection == "frustum" else "glOrtho"
-        words = ("the scene's numbers, for its window's shape, which draw keeps" if camera.viewport is not None
-                 else "the scene's numbers, whatever the window's shape: another shape stretches the picture")
         lines += [f"    (void)width;  /* {words} */",
                   "    (void)height;",
                   "    glMatrixMode(GL_PROJECTION);",

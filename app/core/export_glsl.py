@@ -290,7 +290,9 @@ def _camera_words(camera: Camera, size: tuple[int, int]) -> str:
     else:
         eye, target, up = (", ".join(f"{v:g}" for v in vector) for vector in (camera.eye, camera.target, camera.up))
         view = f"gluLookAt(eye ({eye}), target ({target}), up ({up}))"
-    if camera.projection == "perspective":
+    if camera.projection == "matrix":
+        projection = "the scene's projection matrix (glLoadMatrix on GL_PROJECTION)"
+    elif camera.projection == "perspective":
         width, height = fitted_size(size, camera.viewport)
         projection = f"gluPerspective({camera.fov_y_deg:g}, {width}/{height}, {camera.near:g}, {camera.far:g})"
     else:

@@ -26,7 +26,7 @@ TESSELLATION_RANGE = (4, 256)
 ColorControl = Literal["single_color", "separate_specular_color"]
 Space = Literal["eye", "world"]
 ObjectKind = Literal["sphere", "teapot", "torus", "cube", "plane"]  # the app's own shapes
-ProjectionKind = Literal["perspective", "frustum", "ortho"]
+ProjectionKind = Literal["perspective", "frustum", "ortho", "matrix"]
 StepCall = Literal["translate", "rotate", "scale", "matrix"]
 Shading = Literal["flat", "per_vertex", "per_fragment"]
 ColorMaterialFace = Literal["front", "back", "front_and_back"]
@@ -39,7 +39,7 @@ CullFace = Literal["none", "back", "front"]
 COLOR_CONTROLS: tuple[ColorControl, ...] = ("single_color", "separate_specular_color")
 SPACES: tuple[Space, ...] = ("eye", "world")
 OBJECTS: tuple[ObjectKind, ...] = ("sphere", "teapot", "torus", "cube", "plane")
-PROJECTIONS: tuple[ProjectionKind, ...] = ("perspective", "frustum", "ortho")
+PROJECTIONS: tuple[ProjectionKind, ...] = ("perspective", "frustum", "ortho", "matrix")
 STEP_CALLS: tuple[StepCall, ...] = ("translate", "rotate", "scale", "matrix")
 STEP_LENGTHS: dict[StepCall, int] = {"translate": 3, "rotate": 4, "scale": 3, "matrix": 16}
 MAX_OBJECTS = 64  # a scene's objects: material.c's 12 spheres and teapots.c's 24 teapots with room to spare
@@ -164,8 +164,9 @@ class Camera:
 
     The view: gluLookAt(eye, target, up), or `view_matrix` (16 numbers column by column, as glLoadMatrix takes
     them) where it is set. The projection: gluPerspective(fov_y_deg, the picture's width/height, near, far),
-    glFrustum(left, right, bottom, top, near, far) or glOrtho(left, right, bottom, top, near, far).
-    `viewport` (width, height) in pixels, where set, is the picture's size (a program's window); without it
+    glFrustum(left, right, bottom, top, near, far), glOrtho(left, right, bottom, top, near, far), or
+    glLoadMatrix(projection_matrix) ("matrix": 16 numbers column by column, any invertible matrix a program put
+    on GL_PROJECTION, such as a gluLookAt or gluPickMatrix there). `viewport` (width, height) in pixels, where set, is the picture's size (a program's window); without it
     the picture takes the size it is drawn at. A preset keeps the numbers of its own projection only.
     """
 
@@ -182,6 +183,7 @@ class Camera:
     top: float = 1.0
     view_matrix: list[float] | None = None
     viewport: list[int] | None = None
+    projection_matrix: list[float] | None = None  # "matrix": 16 numbers column by column (glLoadMatrix)
 
 
 @dataclass
@@ -864,7 +866,9 @@ def _camera_problem(camera: Camera) -> tuple[str, str] | None:
 def projection_checks(camera: Camera) -> list[tuple[str, str | None]]:
     """(key, problem) of the numbers the camera's projection takes, as GL refuses them (GL 2.1 §2.11.2:
     glFrustum's near and far > 0, left ≠ right, bottom ≠ top; glOrtho's near ≠ far), with this app's rules for
-    gluPerspective's angle."""
+    gluPerspective's angle; a loaded matrix (glLoadMatrix) must be invertible, or it draws nothing."""
+    if camera.projection == "matrix":
+        return [("projection_matrix", check_projection_matrix(camera.projection_matrix))]
     if camera.projection == "perspective":
         return [("fov_y_deg", check_fov(camera.fov_y_deg)),
                 ("near", check_near(camera.near) or check_finite(camera.near)),
@@ -881,6 +885,42 @@ def projection_checks(camera: Camera) -> list[tuple[str, str | None]]:
         checks += [("far", _("equals near, which GL refuses; give the two planes different distances")
                     if camera.near == camera.far else None)]
     return checks
+
+
+def check_projection_matrix(values: list[float] | None) -> str | None:
+    """A loaded projection (glLoadMatrix on GL_PROJECTION): 16 finite numbers column by column, and invertible,
+    since a singular projection flattens every vertex onto a plane or a line and draws nothing."""
+    if values is None or len(values) != 16:
+        return _("is not a matrix; write 16 numbers, column by column as glLoadMatrix takes them")
+    problem = check_numbers(values)
+    if problem is not None:
+        return problem
+    if abs(_relative_determinant(values)) < 1e-12:
+        return _("the projection matrix is singular (determinant 0), so GL would draw nothing; give it four "
+                 "independent columns")
+    return None
+
+
+def _relative_determinant(values: list[float]) -> float:
+    """The determinant of the 4×4 matrix `values` (16 finite numbers) scaled so its largest entry is 1, by
+    Gaussian elimination with partial pivoting: near 0 where the matrix is singular, whatever its units."""
+    scale = max(abs(v) for v in values)
+    if scale == 0.0:
+        return 0.0
+    rows = [[values[row + 4 * column] / scale for column in range(4)] for row in range(4)]
+    determinant = 1.0
+    for column in range(4):
+        pivot = max(range(column, 4), key=lambda row: abs(rows[row][column]))
+        if rows[pivot][column] == 0.0:
+            return 0.0
+        if pivot != column:
+            rows[column], rows[pivot] = rows[pivot], rows[column]
+            determinant = -determinant
+        determinant *= rows[column][column]
+        for row in range(column + 1, 4):
+            factor = rows[row][column] / rows[column][column]
+            rows[row] = [a - factor * b for a, b in zip(rows[row], rows[column], strict=True)]
+    return determinant
 
 
 def check_view_matrix(values: list[float]) -> str | None:

@@ -130,6 +130,7 @@ _VIEW_KEYS_4 = ("shading", "background")
 _CAMERA_KEYS_4 = ("eye", "target", "up", "view_matrix", "projection", "viewport")
 _PERSPECTIVE_KEYS = ("kind", "fov_y_deg", "near", "far")
 _BOX_KEYS = ("kind", "left", "right", "bottom", "top", "near", "far")  # glFrustum's and glOrtho's numbers
+_MATRIX_KEYS = ("kind", "matrix")  # glLoadMatrix's 16 numbers on GL_PROJECTION
 _OBJECT_KEYS = ("name", "shape", "material", "color_material", "vertex_color", "transform", "faces", "lighting")
 _COLOR_MATERIAL_KEYS = ("enabled", "face", "mode")
 _VERTEX_COLOR_KEYS = ("pattern", "color", "second_color")
@@ -616,7 +617,7 @@ def _read_camera_4(section: Section) -> Camera:
     default = Camera()
     raw = section.values.get("projection", {})
     kind_value = raw.get("kind", "perspective") if isinstance(raw, dict) else "perspective"
-    keys = _BOX_KEYS if kind_value in ("frustum", "ortho") else _PERSPECTIVE_KEYS
+    keys = _projection_keys(kind_value)
     projection = section.section("projection", keys)
     camera = Camera(
         eye=section.vector("eye", default.eye, (3,), _DIRECTION),
@@ -624,11 +625,17 @@ def _read_camera_4(section: Section) -> Camera:
         up=section.vector("up", default.up, (3,), _DIRECTION, check_direction),
         projection=projection.choice("kind", default.projection, PROJECTIONS),
     )
-    for key in keys[1:]:
-        setattr(camera, key, projection.number(key, getattr(default, key)))
+    if camera.projection == "matrix":
+        if "matrix" not in projection.values:
+            projection.fail("matrix", _("is missing; a \"matrix\" projection needs it: write {meaning}").format(
+                meaning=_(_MATRIX)))
+        camera.projection_matrix = projection.vector("matrix", [], (16,), _MATRIX)
+    else:
+        for key in keys[1:]:
+            setattr(camera, key, projection.number(key, getattr(default, key)))
     for key, problem in projection_checks(camera):
         if problem is not None:
-            projection.fail(key, problem)
+            projection.fail("matrix" if key == "projection_matrix" else key, problem)
     if "view_matrix" in section.values:
         camera.view_matrix = section.vector("view_matrix", [], (16,), _MATRIX, check_view_matrix)
     if "viewport" in section.values:
@@ -638,6 +645,13 @@ def _read_camera_4(section: Section) -> Camera:
         camera.viewport = [int(v) for v in value]
     _check_look_at(section, camera)
     return camera
+
+
+def _projection_keys(kind: object) -> tuple[str, ...]:
+    """The keys of version 4's `projection` object of this kind: its GL call's numbers."""
+    if kind == "matrix":
+        return _MATRIX_KEYS
+    return _BOX_KEYS if kind in ("frustum", "ortho") else _PERSPECTIVE_KEYS
 
 
 def _in_range(bounds: tuple[float, float]) -> _Check:
@@ -859,7 +873,8 @@ def written_version(scene: Scene) -> int:
 
 def needs_version_4(scene: Scene) -> bool:
     """Whether the scene holds what only version 4 can say: several objects, an object's name, a shape that is
-    not one of the app's, modelview steps, an unlit object; glFrustum or glOrtho, a view matrix, a viewport."""
+    not one of the app's, modelview steps, an unlit object; glFrustum, glOrtho or a loaded projection matrix, a view
+    matrix, a viewport."""
     camera = scene.camera
     if len(scene.objects) != 1 or camera.projection != "perspective" or camera.view_matrix is not None \
             or camera.viewport is not None:
@@ -929,11 +944,14 @@ def _shape_to_json(shape: Shape) -> dict[str, object]:
 
 
 def _camera_to_json_4(camera: Camera) -> dict[str, object]:
-    keys = _BOX_KEYS if camera.projection in ("frustum", "ortho") else _PERSPECTIVE_KEYS
     data: dict[str, object] = {key: _out(getattr(camera, key)) for key in ("eye", "target", "up")}
     if camera.view_matrix is not None:
         data["view_matrix"] = _out(camera.view_matrix)
-    data["projection"] = {"kind": camera.projection, **{key: _out(getattr(camera, key)) for key in keys[1:]}}
+    if camera.projection == "matrix":
+        data["projection"] = {"kind": camera.projection, "matrix": _out(camera.projection_matrix)}
+    else:
+        keys = _projection_keys(camera.projection)
+        data["projection"] = {"kind": camera.projection, **{key: _out(getattr(camera, key)) for key in keys[1:]}}
     if camera.viewport is not None:
         data["viewport"] = list(camera.viewport)
     return data

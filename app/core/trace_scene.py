@@ -43,6 +43,7 @@ from app.core.model import (
     Step,
     Transform,
     VertexColor,
+    check_projection_matrix,
     default_light,
 )
 
@@ -93,7 +94,9 @@ def _floats(values: Any, count: int) -> list[float]:
 
 def projection_camera(matrix: Sequence[float], viewport: Sequence[int]) -> tuple[Camera, str | None]:
     """The camera whose projection is `matrix` (16 numbers, column by column, GL_PROJECTION_MATRIX) and whose
-    view is the identity; (camera, problem): problem names a matrix that is neither glFrustum's nor glOrtho's."""
+    view is the identity; (camera, problem). glFrustum's and glOrtho's matrices come back as those calls' numbers;
+    any other (a gluLookAt or gluPickMatrix on the projection stack, a hand-made matrix) as the matrix itself
+    ("matrix"); problem names a matrix no scene can hold (singular, or not finite)."""
     m = np.asarray(matrix, dtype=np.float64).reshape(4, 4).T  # rows
     camera = Camera(view_matrix=list(_IDENTITY), viewport=[max(1, int(viewport[2])), max(1, int(viewport[3]))])
     off_diagonal = [m[0, 1], m[1, 0], m[2, 0], m[2, 1]]
@@ -119,8 +122,12 @@ def projection_camera(matrix: Sequence[float], viewport: Sequence[int]) -> tuple
                 camera.top = camera.bottom + height
                 camera.near, camera.far = near, far
                 return camera, None
-    return camera, ("the projection matrix is neither glFrustum's nor glOrtho's (nor gluPerspective's or "
-                    "gluOrtho2D's); the scene's camera is left as Lighting Lab's default")
+    camera.projection, camera.projection_matrix = "matrix", [float(v) for v in matrix]
+    if check_projection_matrix(camera.projection_matrix) is not None:  # no scene holds it: it draws nothing
+        camera.projection, camera.projection_matrix = Camera().projection, None
+        return camera, ("the projection matrix is singular or not finite, so GL draws nothing with it; the scene's "
+                        "camera is left as Lighting Lab's default")
+    return camera, None
 
 
 def _material(values: dict[str, Any]) -> Material:

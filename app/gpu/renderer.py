@@ -515,7 +515,8 @@ class Renderer:
         transform, camera = scene.transform, scene.camera
         key = (view.tobytes(), tuple((step.call, *step.values) for step in transform.steps), *transform.scale,
                *transform.rotation_axis, transform.rotation_deg, aspect, camera.projection, camera.fov_y_deg,
-               camera.near, camera.far, camera.left, camera.right, camera.bottom, camera.top)
+               camera.near, camera.far, camera.left, camera.right, camera.bottom, camera.top,
+               *(camera.projection_matrix or ()))
         cached = self._matrices[slot]
         if cached is not None and cached[0] == key:
             return cached[1]
