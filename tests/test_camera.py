@@ -237,3 +237,53 @@ def test_a_view_matrix_turns_into_the_look_at_of_the_same_view_when_the_camera_m
     moved = Camera(view_matrix=[float(v) for v in view.T.reshape(-1)])
     orbit(moved, 10.0, 0.0)
     assert moved.view_matrix is None and not np.allclose(view_matrix(moved), gl_matrix(list(view.T.reshape(-1))))
+
+
+def _columns(matrix: np.ndarray) -> list[float]:
+    return [float(v) for v in matrix.T.reshape(-1)]
+
+
+def test_a_loaded_projection_matrix_is_used_as_given_whatever_the_pictures_aspect() -> None:
+    skewed = camera.perspective(40.0, 1.0, 1.0, 20.0) @ camera.look_at(
+        np.array([1.0, 2.0, 5.0]), np.zeros(3), np.array([0.0, 1.0, 0.0]))  # gluLookAt on GL_PROJECTION
+    scene_camera = Camera(projection="matrix", projection_matrix=_columns(skewed))
+    for aspect in (0.5, 1.0, 16 / 9):
+        assert camera.projection_matrix(scene_camera, aspect).tolist() == skewed.tolist()
+
+
+def test_orbit_dolly_and_pan_move_the_view_and_keep_a_loaded_projection() -> None:
+    projection = _columns(camera.frustum(-0.3, 0.5, -0.4, 0.4, 1.0, 30.0))
+    moved = Camera(projection="matrix", projection_matrix=list(projection))
+    before = camera.view_matrix(moved)
+    camera.orbit(moved, 15.0, 5.0)
+    camera.dolly(moved, 0.8)
+    camera.pan(moved, 0.1, -0.2)
+    assert moved.projection == "matrix" and moved.projection_matrix == projection
+    assert not np.allclose(camera.view_matrix(moved), before)
+
+
+@pytest.mark.parametrize(("values", "words"), [
+    (None, "write 16 numbers"),
+    ([1.0] * 15, "write 16 numbers"),
+    ([1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, math.inf], "not a finite number"),
+    ([0.0] * 16, "singular"),
+    ([1.0, 2.0, 3.0, 4.0] * 4, "singular"),  # four equal columns
+    (_columns(np.diag([1.0, 1.0, 1.0, 0.0])), "singular"),  # w = 0 everywhere
+])
+def test_a_projection_matrix_is_16_finite_numbers_and_invertible(values: list[float] | None, words: str) -> None:
+    from app.core.model import projection_checks
+
+    ((key, problem),) = projection_checks(Camera(projection="matrix", projection_matrix=values))
+    assert key == "projection_matrix" and problem is not None and words in problem and "\n" not in problem
+
+
+@pytest.mark.parametrize("matrix", [
+    camera.perspective(45.0, 1.0, 0.001, 1e5),  # a tiny determinant in big units: still invertible
+    camera.ortho(0.0, 800.0, 0.0, 600.0, -1.0, 1.0),  # gluOrtho2D on a window's pixels
+    camera.frustum(-1e-4, 1e-4, -1e-4, 1e-4, 1e-3, 1.0),
+])
+def test_an_invertible_projection_matrix_passes_whatever_its_scale(matrix: np.ndarray) -> None:
+    from app.core.model import projection_checks
+
+    assert projection_checks(Camera(projection="matrix", projection_matrix=_columns(matrix))) == [
+        ("projection_matrix", None)]

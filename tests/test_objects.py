@@ -13,6 +13,7 @@ import pytest
 from hypothesis import given, settings
 
 from app.core import actions, gl_shapes, presets
+from app.core import camera as camera_math
 from app.core.document import Document
 from app.core.model import (
     MAX_OBJECTS,
@@ -120,6 +121,19 @@ def test_version_4_writes_objects_and_the_projection_with_its_gl_calls_numbers()
     assert schema_accepts(dumps(scene)) is True
 
 
+def test_a_loaded_projection_matrix_is_written_as_its_16_numbers_and_read_back() -> None:
+    scene = opengl_defaults()
+    projection = camera_math.perspective(40.0, 1.0, 1.0, 20.0) @ camera_math.look_at(
+        np.array([1.0, 2.0, 5.0]), np.zeros(3), np.array([0.0, 1.0, 0.0]))  # a gluLookAt on GL_PROJECTION
+    scene.camera.projection = "matrix"
+    scene.camera.projection_matrix = [float(v) for v in projection.T.reshape(-1)]
+    data = json.loads(dumps(scene))
+    assert data["version"] == 4
+    assert data["camera"]["projection"] == {"kind": "matrix", "matrix": scene.camera.projection_matrix}
+    assert schema_accepts(dumps(scene)) is True
+    assert loads(dumps(scene)) == scene
+
+
 REFUSED: list[tuple[str, dict[str, Any], str, str]] = [
     ("too-many-objects", version_4(objects=[{}] * (MAX_OBJECTS + 1)), "objects",
      f"holds {MAX_OBJECTS + 1} objects; a scene holds 1 to {MAX_OBJECTS}"),
@@ -161,6 +175,16 @@ REFUSED: list[tuple[str, dict[str, Any], str, str]] = [
      "camera.projection.right", "equals left"),
     ("ortho-fov", version_4(camera={"projection": {"kind": "ortho", "fov_y_deg": 30}}),
      "camera.projection.fov_y_deg", "unknown key"),
+    ("matrix-missing", version_4(camera={"projection": {"kind": "matrix"}}), "camera.projection.matrix",
+     "is missing"),
+    ("matrix-fifteen-numbers", version_4(camera={"projection": {"kind": "matrix", "matrix": [1] * 15}}),
+     "camera.projection.matrix", "has 15 entries"),
+    ("matrix-singular", version_4(camera={"projection": {"kind": "matrix", "matrix": [1, 0, 0, 0, 0, 1, 0, 0, 0, 0,
+                                                                                      1, 0, 0, 0, 0, 0]}}),
+     "camera.projection.matrix", "singular"),
+    ("matrix-with-near", version_4(camera={"projection": {"kind": "matrix", "near": 1,
+                                                          "matrix": [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]}}),
+     "camera.projection.near", "unknown key"),
     ("view-matrix-scaled", version_4(camera={"view_matrix": [2, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]}),
      "camera.view_matrix", "not a rotation and a translation"),
     ("viewport-zero", version_4(camera={"viewport": [0, 480]}), "camera.viewport", "each 1 to 8192"),
@@ -175,6 +199,7 @@ LOADER_ONLY = {
     "ortho-flat": "near ≠ far relates two numbers",
     "ortho-no-width": "left ≠ right relates two numbers",
     "view-matrix-scaled": "orthonormal columns need products of the numbers",
+    "matrix-singular": "a determinant needs products of the numbers",
 }
 
 

@@ -125,8 +125,8 @@ def flat_fields(obj: Any, path: str = "") -> dict[str, Any]:
 
 # Fields a version 1–3 file does not hold (version 4 brought them), and where the others are in such a file.
 _VERSION_4_ONLY = ("camera.projection", "camera.left", "camera.right", "camera.bottom", "camera.top",
-                   "camera.view_matrix", "camera.viewport", "name", "lighting", "shape.parameters", "shape.path",
-                   "shape.part", "transform.steps", "folder")
+                   "camera.view_matrix", "camera.viewport", "camera.projection_matrix", "name", "lighting",
+                   "shape.parameters", "shape.path", "shape.part", "transform.steps", "folder")
 
 
 def version_3_fields(scene: Scene) -> dict[str, Any]:
