@@ -1125,6 +1125,65 @@ def test_the_provoking_vertex_is_what_the_comparison_sees(ffgl: FixedFunctionGL,
     assert first < 0.8 and smooth < 0.8, (first, smooth)
 
 
+def look_at_on_the_projection_stack(ffgl: FixedFunctionGL, eye: list[float]) -> list[float]:
+    """The classic mistake, made by the driver itself: glMatrixMode(GL_PROJECTION), gluPerspective(40, 4/3, 1,
+    20), then gluLookAt(eye, origin, y up) on the projection stack; GL_PROJECTION_MATRIX read back, 16 numbers
+    column by column, as `lighting-lab import` reads it."""
+    from OpenGL import GLU
+
+    GL = ffgl._GL
+    ffgl._make_current()
+    GL.glMatrixMode(GL.GL_PROJECTION)
+    GL.glLoadIdentity()
+    GLU.gluPerspective(40.0, PICTURE_SIZE[0] / PICTURE_SIZE[1], 1.0, 20.0)
+    GLU.gluLookAt(*eye, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0)
+    matrix = [float(v) for v in np.asarray(GL.glGetDoublev(GL.GL_PROJECTION_MATRIX)).reshape(-1)]
+    GL.glLoadIdentity()
+    GL.glMatrixMode(GL.GL_MODELVIEW)
+    return matrix
+
+
+def look_at_mistake_scene(projection: list[float]) -> Scene:
+    """A sphere lit by a point light and a local viewer, drawn with an identity modelview and `projection`: GL
+    lights in eye space, after the modelview only, so the eye of the lighting is at the sphere's centre."""
+    scene = opengl_defaults()
+    scene.shape.kind, scene.shape.tessellation = "sphere", 12
+    scene.view.shading = "per_vertex"
+    scene.material.front.specular, scene.material.front.shininess = [0.8, 0.8, 0.8, 1.0], 10.0
+    scene.light_model.local_viewer = True
+    scene.lights[0].position, scene.lights[0].linear_attenuation = [2.0, 3.0, 3.0, 1.0], 0.1
+    scene.camera.view_matrix = [1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0]
+    scene.camera.projection, scene.camera.projection_matrix = "matrix", projection
+    return scene
+
+
+@pytest.mark.parametrize("shading", ["flat", "per_vertex"])
+def test_a_gluLookAt_on_the_projection_stack_draws_what_gl_draws(ffgl: FixedFunctionGL, rendered_by_app,
+                                                                 shading: str) -> None:
+    """A projection matrix with gluLookAt folded in (the driver's own GLU made it): the renderer draws what GL
+    draws under it; and the control: the same look-at on the modelview, where it belongs, shows the same
+    sphere in the same place lit otherwise, which is why the mistake is worth a scene."""
+    eye = [1.5, 2.0, 4.0]
+    scene = look_at_mistake_scene(look_at_on_the_projection_stack(ffgl, eye))
+    scene.view.shading = shading
+    drawn = ffgl.image(scene, PICTURE_SIZE)
+    share, largest, count = picture_difference(drawn, rendered_by_app(scene), scene.view.background)
+    assert count > 0.05 * PICTURE_SIZE[0] * PICTURE_SIZE[1], "the sphere is in the picture"
+    assert share >= PICTURE_SHARE, f"{share:.2%} of {count} pixels within {PICTURE_TOLERANCE}/255 (largest " \
+                                   f"difference {largest})"
+    right = scene.copy()
+    right.camera.view_matrix, right.camera.eye = None, eye
+    right.camera.projection, right.camera.fov_y_deg, right.camera.near, right.camera.far = "perspective", 40.0, \
+        1.0, 20.0
+    right.lights[0].space = "world"  # the same light in the world, the lighting's eye now at `eye`
+    placed_right = ffgl.image(right, PICTURE_SIZE)
+    clear = np.round(np.array(scene.view.background) * 255.0)
+    silhouettes = [np.abs(picture - clear).max(axis=2) > 0 for picture in (drawn, placed_right)]
+    assert (silhouettes[0] != silhouettes[1]).mean() < 0.01, "the same sphere in the same place"
+    lit_otherwise, _, _ = picture_difference(drawn, placed_right, scene.view.background)
+    assert lit_otherwise < 0.5, f"the look-at's place changes the lighting ({lit_otherwise:.2%} alike)"
+
+
 def object_picture_scenes() -> dict[str, Scene]:
     """The object transform, the normal rules, ColorMaterial with each pattern, glFrontFace and culling, drawn."""
     scenes: dict[str, Scene] = {}

@@ -10,6 +10,7 @@ from collections.abc import Iterator
 import numpy as np
 import pytest
 
+from app.core import camera as camera_math
 from app.core import presets
 from app.core.model import Scene, Step
 from app.gpu.renderer import Renderer, RenderTarget
@@ -90,3 +91,35 @@ def test_moving_one_object_redraws_it_at_its_new_place_and_uploads_no_block(rend
     assert len(changed) > 0
     assert near(changed, old_place), "only the moved teapot's pixels changed"
     assert changed[:, 1].max() > old_place[1] + 0.8, "it is drawn higher up"
+
+
+def _with_loaded_projection(scene: Scene) -> Scene:
+    """The same scene with its projection given as the matrix its GL call makes ("matrix", glLoadMatrix)."""
+    loaded = scene.copy()
+    loaded.camera.projection = "matrix"
+    loaded.camera.projection_matrix = [float(v) for v in camera_math.projection_matrix(scene.camera, 1.0).T.reshape(-1)]
+    return loaded
+
+
+@pytest.mark.parametrize("kind", ["frustum", "ortho"])
+def test_a_loaded_projection_draws_what_its_gl_call_draws_pixel_for_pixel(renderer: Renderer, target: RenderTarget,
+                                                                          kind: str) -> None:
+    """glLoadMatrix of glFrustum's (or glOrtho's) own matrix is that call: the same picture, to the bit; and an
+    edit of the loaded matrix is drawn at the next frame (the renderer's matrices are cached by what makes them)."""
+    scene = teapots()
+    if kind == "frustum":
+        scene.camera.projection = "frustum"
+        scene.camera.left, scene.camera.right, scene.camera.bottom, scene.camera.top = -1.6, 1.6, -1.8, 1.8
+        scene.camera.near, scene.camera.far = 1.0, 40.0
+        scene.camera.view_matrix = [1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0,
+                                    -8.0, -9.0, -10.0, 1.0]  # teapots.c's grid 10 units in front of the eye
+    renderer.render_to_target(scene, target)
+    by_call = target.read_rgb()
+    loaded = _with_loaded_projection(scene)
+    renderer.render_to_target(loaded, target)
+    assert np.array_equal(target.read_rgb(), by_call)
+    assert np.count_nonzero(np.abs(by_call.astype(int) - by_call[0, 0].astype(int)).max(axis=2)) > 1000
+    assert loaded.camera.projection_matrix is not None
+    loaded.camera.projection_matrix[0] *= 0.5  # half as wide
+    renderer.render_to_target(loaded, target)
+    assert not np.array_equal(target.read_rgb(), by_call)
