@@ -25,6 +25,7 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 
+from app.core import camera as camera_math
 from app.core import presets
 from app.core.camera import light_in_eye_space, step_matrix, view_matrix
 from app.core.export_c import c_program, c_snippet, gl_shading, scene_as_gl_state
@@ -542,8 +543,14 @@ def many_object_scenes() -> dict[str, Scene]:
 
     three = three_objects()
     three.view.shading = "per_vertex"
-    return {"three_objects_ortho_one_unlit": three, "scene_c": red_book_scene(SIZE),
-            "teapots_c": red_book_teapots(SIZE), "many_kinds": many_kinds(SIZE)}
+    looked_at = three_objects()  # gluLookAt on the projection stack: glLoadMatrixf of the product
+    looked_at.view.shading = "per_vertex"
+    projection = camera_math.perspective(40.0, SIZE[0] / SIZE[1], 1.0, 20.0) @ camera_math.look_at(
+        np.array([1.0, 1.5, 6.0]), np.zeros(3), np.array([0.0, 1.0, 0.0]))
+    looked_at.camera.projection = "matrix"
+    looked_at.camera.projection_matrix = [float(v) for v in projection.T.reshape(-1)]
+    return {"three_objects_ortho_one_unlit": three, "three_objects_look_at_on_the_projection": looked_at,
+            "scene_c": red_book_scene(SIZE), "teapots_c": red_book_teapots(SIZE), "many_kinds": many_kinds(SIZE)}
 
 
 class DrawState:
@@ -725,6 +732,8 @@ def test_what_is_written_object_by_object() -> None:
     for change in (lambda s: s.transform.steps.append(Step("translate", [1.0, 0.0, 0.0])),
                    lambda s: setattr(s, "shape", shape_call("glutSolidTeapot")),
                    lambda s: setattr(s.camera, "projection", "ortho"),
+                   lambda s: (setattr(s.camera, "projection", "matrix"),
+                              setattr(s.camera, "projection_matrix", [float(v % 5 == 0) for v in range(16)])),
                    lambda s: setattr(s.camera, "view_matrix", [float(v == 0 or v % 5 == 0) for v in range(16)]),
                    lambda s: setattr(s.camera, "viewport", [400, 300]),
                    lambda s: setattr(s.objects[0], "lighting", False),
@@ -735,6 +744,16 @@ def test_what_is_written_object_by_object() -> None:
         assert not one_object_layout(scene)
         snippet = c_snippet(scene)
         assert "static void draw_objects(void)" in snippet and "objects[0]" in snippet
+
+
+def test_a_loaded_projection_is_written_as_gl_load_matrixf_of_its_16_numbers() -> None:
+    scene = many_object_scenes()["three_objects_look_at_on_the_projection"]
+    source = c_program(scene, SIZE)
+    body = source.split("static void load_projection(int width, int height)", 1)[1].split("\n}\n", 1)[0]
+    assert "glLoadMatrixf(projection);" in body and "gluPerspective" not in body and "glFrustum" not in body
+    numbers = np.float32([float(v) for v in re.findall(r"-?\d[\d.e+-]*", body.split("{", 2)[2].split("}", 1)[0])])
+    assert numbers.tolist() == np.float32(scene.camera.projection_matrix).tolist()  # 9 digits: the same float32
+    assert "#include <GL/glu.h>" not in source  # no GLU call: neither gluPerspective nor a quadric
 
 
 def test_the_material_rule_writes_what_differs_from_the_material_gl_holds() -> None:
