@@ -205,6 +205,15 @@ def _several(name: str) -> Scene:
     return scene
 
 
+def _look_at_on_the_projection() -> Scene:
+    """Three objects under a projection with a gluLookAt folded in, per fragment (the C export's scene)."""
+    from tests.test_export import many_object_scenes
+
+    scene = many_object_scenes()["three_objects_look_at_on_the_projection"]
+    scene.view.shading = "per_fragment"
+    return scene
+
+
 SYNTHETIC: dict[str, Callable[[], Scene]] = {
     "everything": _everything, "directional-spots": _directional_spots, "solo-specular": _solo_specular,
     **{f"scaled-{rule}": partial(_scaled, rule) for rule in NORMAL_RULES},
@@ -219,6 +228,7 @@ SYNTHETIC: dict[str, Callable[[], Scene]] = {
     "color-material-single": partial(_color_material, "emission", "front_and_back", False, "single"),
     "cw-back-culled": _cw_culled, "ccw-front-culled": _ccw_front_culled,
     **{f"several-{name}": partial(_several, name) for name in ("three_objects", "scene_c", "teapots_c", "many_kinds")},
+    "look-at-on-the-projection": _look_at_on_the_projection,
 }
 
 
@@ -360,6 +370,15 @@ def test_factors_exactly_one_are_absent() -> None:
     assert "const float spot_0 =" in spots and "_cl1" not in spots  # light 1's cone misses the object
     assert "att" not in spots and "k_02" not in spots  # the attenuation term is off
     assert "float spot = cos_angle < cos_c_rl2 ? 0.0 : 1.0;" in spots  # s_rl2 = 0: 1 inside the cone
+
+
+def test_a_loaded_projection_is_the_vertex_shaders_projection_constant_column_by_column() -> None:
+    scene = _look_at_on_the_projection()
+    vertex, _fragment = glsl_pair(scene, index=0)
+    assert "the scene's projection matrix (glLoadMatrix on GL_PROJECTION)" in _header(vertex)
+    constant = _code(vertex).split("const mat4 projection = mat4(", 1)[1].split(")", 1)[0]
+    numbers = [np.float32(float(v)) for v in constant.replace("\n", " ").split(",")]
+    assert numbers == np.float32(scene.camera.projection_matrix).tolist()  # mat4(): column by column, as glLoadMatrix
 
 
 def test_numbers_round_trip_to_the_uploaded_float32() -> None:
