@@ -132,6 +132,19 @@ def run_session(out_json: Path, shots: Path) -> None:
         ctx.item_click("**/" + panel.reset_label(2))
         checkpoints["light2_after_reset"] = dataclasses.asdict(scene.lights[2])
 
+        # the camera: gluPerspective turned into its own matrix, a row edited, a singular edit refused
+        ctx.item_open("**/###camera")
+        ctx.item_click("camera/" + panel.projection_label())
+        ctx.yield_(2)
+        ctx.item_click("//$FOCUSED/$$3/glLoadMatrix")
+        checkpoints["matrix_from_perspective"] = list(scene.camera.projection_matrix or [])
+        ctx.item_input_value("camera/" + panel.matrix_row_label(0) + "/$$0", 1.5)
+        checkpoints["matrix_after_edit"] = list(scene.camera.projection_matrix or [])
+        for column in range(4):
+            ctx.item_input_value("camera/" + panel.matrix_row_label(3) + f"/$${column}", 0.0)
+        checkpoints["matrix_note"] = ui.notes.get("camera.projection", "")
+        testing.capture(ctx, str(shots / "panel_camera_matrix.png"))
+
     params = hello_imgui.SimpleRunnerParams()
     params.gui_function = gui
     params.window_title = "panel test"
@@ -349,3 +362,25 @@ def test_screenshots_written(session: dict[str, Any]) -> None:
 
 if __name__ == "__main__":
     run_session(Path(sys.argv[1]), Path(sys.argv[2]))
+
+
+@pytest.mark.window
+def test_a_camera_turned_into_a_loaded_matrix_starts_from_its_projection_and_refuses_a_singular_one(
+        session: dict[str, Any]) -> None:
+    import numpy as np
+
+    from app.core import camera as camera_math
+    from app.core.model import Camera
+    from app.ui.views.panel import MATRIX_ASPECT
+
+    checks = session["checkpoints"]
+    perspective = camera_math.projection_matrix(Camera(), MATRIX_ASPECT)
+    assert checks["matrix_from_perspective"] == [float(v) for v in perspective.T.reshape(-1)]
+    edited = list(checks["matrix_from_perspective"])
+    edited[0] = 1.5
+    assert checks["matrix_after_edit"] == edited
+    assert "singular" in checks["matrix_note"]
+    camera = session["scene"]["camera"]
+    assert camera["projection"] == "matrix"
+    assert camera["projection_matrix"][3::4] != [0.0, 0.0, 0.0, 0.0], "the last row kept one number"
+    assert np.linalg.det(np.array(camera["projection_matrix"]).reshape(4, 4)) != 0.0

@@ -166,8 +166,9 @@ class Camera:
     them) where it is set. The projection: gluPerspective(fov_y_deg, the picture's width/height, near, far),
     glFrustum(left, right, bottom, top, near, far), glOrtho(left, right, bottom, top, near, far), or
     glLoadMatrix(projection_matrix) ("matrix": 16 numbers column by column, any invertible matrix a program put
-    on GL_PROJECTION, such as a gluLookAt or gluPickMatrix there). `viewport` (width, height) in pixels, where set, is the picture's size (a program's window); without it
-    the picture takes the size it is drawn at. A preset keeps the numbers of its own projection only.
+    on GL_PROJECTION, such as a gluLookAt or gluPickMatrix there). `viewport` (width, height) in pixels, where
+    set, is the picture's size (a program's window); without it the picture takes the size it is drawn at. A
+    preset keeps the numbers of its own projection only.
     """
 
     eye: list[float] = field(default_factory=lambda: [0.0, 0.0, 5.0])

@@ -14,6 +14,7 @@ import numpy as np
 from imgui_bundle import hello_imgui, imgui
 
 from app.core import actions, help_text, term_switches
+from app.core import camera as camera_math
 from app.core.i18n import N_, _, lesson_text, tr_id
 from app.core.model import (
     COLOR_CONTROLS,
@@ -28,6 +29,7 @@ from app.core.model import (
     NORMAL_RULES,
     OBJECT_NAMES,
     OBJECTS,
+    PROJECTIONS,
     SHAPE_CALLS,
     SHAPE_KINDS,
     SHININESS_RANGE,
@@ -39,9 +41,11 @@ from app.core.model import (
     TERM_NAMES,
     TESSELLATION_RANGE,
     VERTEX_COLOR_PATTERNS,
+    Camera,
     Light,
     LightModel,
     Material,
+    ProjectionKind,
     Scene,
     SceneObject,
     Shape,
@@ -54,6 +58,7 @@ from app.core.model import (
     check_finite,
     check_numbers,
     check_position,
+    check_projection_matrix,
     check_range,
     check_scale,
     check_shape_parameter,
@@ -61,6 +66,7 @@ from app.core.model import (
     check_step,
     default_light,
     object_title,
+    projection_checks,
     shape_call,
     shape_problem,
 )
@@ -797,6 +803,84 @@ def draw_steps(transform: Transform, ui: PanelState) -> None:
     imgui.end_disabled()
 
 
+PROJECTION_NAMES: dict[str, str] = {"perspective": "gluPerspective", "frustum": "glFrustum", "ortho": "glOrtho",
+                                    "matrix": "glLoadMatrix"}  # the call each kind is; not translated
+PROJECTION_NUMBERS: dict[str, tuple[str, ...]] = {
+    "perspective": ("fov_y_deg", "near", "far"),
+    "frustum": ("left", "right", "bottom", "top", "near", "far"),
+    "ortho": ("left", "right", "bottom", "top", "near", "far"),
+    "matrix": (),
+}
+MATRIX_ASPECT = 800 / 600  # a perspective turned into a matrix without a viewport: render's default picture
+
+
+def projection_label() -> str:
+    return tr_id(N_("Projection"), "camera.projection")
+
+
+def matrix_row_label(row: int) -> str:
+    """The ID of row `row` (0–3) of a loaded projection matrix's four inputs."""
+    return f"###camera.projection_matrix.row{row}"
+
+
+def switch_projection(camera: Camera, kind: ProjectionKind) -> None:
+    """Give the camera the projection `kind`; a camera turned into "matrix" starts from the matrix its kind made
+    (gluPerspective's with the scene's viewport's aspect, else MATRIX_ASPECT), so the picture does not jump."""
+    if kind == camera.projection:
+        return
+    if kind == "matrix":
+        aspect = camera.viewport[0] / camera.viewport[1] if camera.viewport is not None else MATRIX_ASPECT
+        camera.projection_matrix = [float(v) for v in camera_math.projection_matrix(camera, aspect).T.reshape(-1)]
+    camera.projection = kind
+
+
+def draw_camera(scene: Scene, ui: PanelState) -> None:
+    """The camera's projection: which GL call, and its numbers; a loaded matrix (glLoadMatrix) as its four rows.
+    An edit GL would refuse (projection_checks) is not taken and says why."""
+    camera = scene.camera
+    if not imgui.collapsing_header(_("Camera") + "###camera"):
+        return
+    imgui.push_id("camera")
+    imgui.set_next_item_width(hello_imgui.em_size(12))
+    changed, index = imgui.combo(projection_label(), PROJECTIONS.index(camera.projection),
+                                 [PROJECTION_NAMES[kind] for kind in PROJECTIONS])
+    if changed:
+        switch_projection(camera, PROJECTIONS[index])
+        ui.notes.pop("camera.projection", None)
+    for key in PROJECTION_NUMBERS[camera.projection]:
+        imgui.set_next_item_width(hello_imgui.em_size(12))
+        changed, value = imgui.input_float(f"{key}###camera.{key}", getattr(camera, key), 0.0, 0.0, "%.6g")
+        if changed:
+            before = getattr(camera, key)
+            setattr(camera, key, _tidy(value))
+            if not _refuse(ui, "camera.projection", _projection_problem(camera)):
+                setattr(camera, key, before)
+    if camera.projection == "matrix" and camera.projection_matrix is not None:
+        wrapped(_("glLoadMatrixf: GL's projection matrix, as the program loaded it"), disabled=True)
+        matrix = camera.projection_matrix
+        for row in range(4):
+            imgui.set_next_item_width(-FLT_MIN)
+            values = [float(matrix[row + 4 * column]) for column in range(4)]
+            changed, new = imgui.input_float4(matrix_row_label(row), values, "%.6g")
+            if changed:
+                edited = list(matrix)
+                for column in range(4):
+                    edited[row + 4 * column] = _tidy(new[column])
+                if _refuse(ui, "camera.projection", check_projection_matrix(edited)):
+                    camera.projection_matrix = edited
+        wrapped(_("Rows as written on paper; glLoadMatrix takes the 16 numbers column by column. GL lights in eye "
+                  "space, after the modelview only: a gluLookAt put here moves the picture, not the lighting."),
+                disabled=True)
+    _show_note(ui, "camera.projection")
+    imgui.pop_id()
+
+
+def _projection_problem(camera: Camera) -> str | None:
+    """The first problem projection_checks finds, as "key: problem"."""
+    found = next(((key, problem) for key, problem in projection_checks(camera) if problem is not None), None)
+    return None if found is None else f"{found[0]}: {found[1]}"
+
+
 def draw_panel(scene: Scene, ui: PanelState, switches: TermSwitchState, lens: Lens,
                ask_mesh_file: Callable[[], None] | None = None) -> None:
     """Draw the contents of the already-begun "Lighting" window and edit `scene` (and `lens`) in place. The
@@ -808,6 +892,7 @@ def draw_panel(scene: Scene, ui: PanelState, switches: TermSwitchState, lens: Le
     draw_light_model(scene.light_model, ui)
     draw_lights(scene, ui)
     draw_object(selected, ui)
+    draw_camera(scene, ui)
 
 
 class PanelView:
