@@ -77,7 +77,8 @@ def tools() -> _Tools:
 
 @contextlib.contextmanager
 def display() -> Iterator[str]:
-    """The X display to run on: $DISPLAY where set, else an Xvfb of our own for the block."""
+    """The X display to run on: $DISPLAY where set, else an Xvfb of our own for the block (-noreset: a server
+    resets when its last client leaves, and would refuse glretrace while the traced program's exit resets it)."""
     current = os.environ.get("DISPLAY")
     if current:
         yield current
@@ -87,7 +88,8 @@ def display() -> Iterator[str]:
         raise GLImportError("there is no display ($DISPLAY is not set) and no Xvfb to make one; run this on a "
                             "desktop, or install Xvfb (Debian, Ubuntu: sudo apt install xvfb)")
     read, write = os.pipe()
-    server = subprocess.Popen([xvfb, "-displayfd", str(write), "-screen", "0", "1920x1200x24", "-nolisten", "tcp"],
+    server = subprocess.Popen([xvfb, "-displayfd", str(write), "-screen", "0", "1920x1200x24", "-nolisten", "tcp",
+                               "-noreset"],
                               pass_fds=(write,), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
                               start_new_session=True)
     os.close(write)
@@ -178,6 +180,7 @@ def trace_program(argv: Sequence[str], trace: Path, frame: int, timeout: float, 
     started = time.monotonic()
     wait = FIRST_WAIT
     environment = {**os.environ, "DISPLAY": on_display}
+    made_context = drew = False  # in any run so far: what a timeout's message says
     while True:
         left = timeout - (time.monotonic() - started)
         wait = min(wait, max(0.1, left))
@@ -201,6 +204,8 @@ def trace_program(argv: Sequence[str], trace: Path, frame: int, timeout: float, 
         double = double_buffered(calls)
         if gl_trace.frames_in(calls, double) >= frame:
             return calls
+        made_context = made_context or gl_trace.has_context(calls)
+        drew = drew or gl_trace.first_draw_call(calls) is not None
         name = Path(program).name
         if exited:
             code = process.returncode
@@ -215,9 +220,8 @@ def trace_program(argv: Sequence[str], trace: Path, frame: int, timeout: float, 
                                     "it on its own to see why")
             raise GLImportError(f"{name} ended after {gl_trace.frames_in(calls, double)} frames, before frame "
                                 f"{frame}; ask for an earlier --frame")
-        if time.monotonic() - started >= timeout - 0.05:
-            drew = gl_trace.first_draw_call(calls) is not None
-            what = "making a GL context" if not gl_trace.has_context(calls) else f"frame {frame}"
+        if timeout - (time.monotonic() - started) < min(FIRST_WAIT, timeout / 4):
+            what = f"frame {frame}" if made_context else "making a GL context"
             hint = " (it drew but never swapped buffers or flushed)" if drew else ""
             raise GLImportError(f"{name} ran for {timeout:g} s without finishing {what}{hint}; give it more time "
                                 "with --timeout, or check that it draws")
@@ -304,13 +308,14 @@ def write(imported: trace_scene.ImportedScene, output: Path) -> ImportResult:
     files: dict[str, str] = {}  # content hash → file name
     texts: dict[str, str] = {}
     for item in imported.objects:
-        text = obj_text(item.mesh, item.colors)
-        digest = hashlib.sha256(text.encode()).hexdigest()
-        if digest not in files:
-            files[digest] = f"{stem}-{len(files) + 1}.obj"
-            texts[files[digest]] = text
-        item.file_name = files[digest]
-        item.item.shape.path = item.file_name
+        digest = hashlib.sha256()
+        for array in (item.mesh.positions, item.mesh.normals, item.mesh.indices, item.colors):
+            digest.update(b"-" if array is None else np.ascontiguousarray(array).tobytes())
+        key = digest.hexdigest()
+        if key not in files:
+            files[key] = f"{stem}-{len(files) + 1}.obj"
+            texts[files[key]] = obj_text(item.mesh, item.colors)
+        item.file_name = item.item.shape.path = files[key]
     scene = imported.scene
     notes = [f"Imported from the program's frame by lighting-lab import; {len(imported.objects)} objects."]
     if imported.not_carried:
@@ -379,5 +384,8 @@ def import_trace(trace: Path, output: Path, frame: int = 1,
     if not trace.is_file():
         raise GLImportError(f"{trace}: no such trace file; give the .trace file apitrace trace wrote")
     calls, name = read_calls(found.apitrace, trace)
+    if not calls:
+        raise GLImportError(f"{trace}: the trace holds no calls (the program was stopped before its first, or the "
+                            "file is cut short); trace the program again")
     with display() as on_display:
         return import_calls(calls, trace, name, output, frame, on_display, progress)
