@@ -52,6 +52,7 @@ COMPARED = {
     "buffers": Compared((320, 240), lit=3),
     "two_sided": Compared((400, 300), lit=3),
     "teapots": Compared((400, 450), lit=24),
+    "look_at_on_projection": Compared((320, 240), lit=1),  # carried as the projection matrix ("matrix")
 }
 # program → the import's extra arguments; each is refused
 REFUSED = {"crashes": [], "no_gl": [], "clears_only": [], "never_finishes": ["--timeout", "3"]}
@@ -170,6 +171,13 @@ def test_the_preset_has_an_object_per_draw_group_its_meshes_beside_it_and_no_not
     written = {path.name for path in out.parent.iterdir()}
     assert written <= {out.name, *(Path(mesh).name for mesh in meshes),
                        *(Path(mesh).with_suffix(".mtl").name for mesh in meshes)}, written
+
+
+def test_a_gluLookAt_on_the_projection_stack_is_carried_as_the_projection_matrix(imports) -> None:
+    out, result = imports("look_at_on_projection")
+    assert result.returncode == 0, result.stderr
+    projection = json.loads(out.read_text(encoding="utf-8"))["camera"]["projection"]
+    assert projection["kind"] == "matrix" and len(projection["matrix"]) == 16
 
 
 def test_a_trace_made_earlier_imports_the_same(programs: dict[str, Path], display: str, tmp_path: Path) -> None:
