@@ -9,6 +9,8 @@ from __future__ import annotations
 import copy
 import functools
 import os
+import shlex
+import time
 from collections.abc import Callable
 from pathlib import Path
 
@@ -26,7 +28,7 @@ from app.core.model import (
     object_title,
 )
 from app.core.resources import presets_dir
-from app.core.state import LabState, Lens, Pin, Question
+from app.core.state import ImportForm, ImportRequest, LabState, Lens, Pin, Question
 
 MAX_PINS = 9  # a tenth pin replaces the first
 
@@ -107,6 +109,99 @@ def chosen_path(state: LabState, path: str | None) -> None:
         compare_with_file(state, path)
     elif kind == "mesh":
         add_mesh_file(state, path)
+    elif kind == "program" and state.import_form is not None:
+        state.import_form.command = shlex.quote(path)
+        state.import_form.problem = ""
+    elif kind == "trace":
+        state.import_request = ImportRequest(trace=path)
+
+
+# ---- importing a GL program's frame (app/gl_import.py, run off the UI thread by app/ui/importing.py) ----
+
+
+def ask_import_program(state: LabState) -> None:
+    """File > Import GL program…: open its dialog (the command line, the frame, the timeout)."""
+    if state.import_form is None:
+        state.import_form = ImportForm()
+
+
+def ask_import_trace(state: LabState) -> None:
+    """File > Import trace…: ask for a .trace file; the answer starts its import."""
+    state.wants_path = "trace"
+
+
+def browse_program(state: LabState) -> None:
+    """The import dialog's Browse…: ask for the program; the answer becomes the command line."""
+    state.wants_path = "program"
+
+
+def request_import(state: LabState) -> bool:
+    """The import dialog's Import: the form as an ImportRequest for the UI to run, and the dialog closes. False,
+    with the problem in the form (one line), where the command line or a number cannot be used."""
+    form = state.import_form
+    if form is None:
+        return False
+    try:
+        argv = tuple(shlex.split(form.command))
+    except ValueError as error:
+        form.problem = _("The command line cannot be read ({reason}); close the quotes it opens").format(
+            reason=error)
+        return False
+    if not argv:
+        form.problem = _("Give the program to run, with its arguments (Browse… finds it)")
+    elif form.frame < 1:
+        form.problem = _("Frame {frame}: frames count from 1 (the first)").format(frame=form.frame)
+    elif not form.timeout_s > 0:
+        form.problem = _("Timeout {value} s: give a number of seconds above 0").format(value=f"{form.timeout_s:g}")
+    else:
+        state.import_request = ImportRequest(argv=argv, frame=form.frame, timeout_s=form.timeout_s)
+        state.import_form = None
+        return True
+    return False
+
+
+def new_import_folder(home: Path, name: str) -> Path:
+    """A new, empty folder for an import's files: HOME/imports/NAME-YYYYmmdd-HHMMSS (…-2, …-3 in the same
+    second). Raises OSError."""
+    stem = name.strip(". ") or "program"
+    base = home / "imports" / f"{stem}-{time.strftime('%Y%m%d-%H%M%S')}"
+    base.parent.mkdir(parents=True, exist_ok=True)
+    for number in range(1, 1000):
+        folder = base if number == 1 else base.with_name(f"{base.name}-{number}")
+        try:
+            folder.mkdir()
+        except FileExistsError:
+            continue
+        return folder
+    raise FileExistsError(f"{base}: too many imports in one second")
+
+
+def open_imported(state: LabState, preset: Path, name: str, objects: int, not_carried: list[str]) -> None:
+    """An import that succeeded: its preset opens as an untitled scene (after the unsaved-changes question, if
+    any), each thing it did not carry goes into the messages, and the status line sums it up."""
+    def go() -> None:
+        try:
+            state.document.open_untitled(preset)
+        except presets.PresetError as error:
+            state.status = _("Not imported: {error}").format(error=error)
+            return
+        state.switches.forget()
+        for line in not_carried:
+            state.log(one_line(_("Not carried from {name}: {what}").format(name=name, what=line)))
+        summary = ngettext("Imported {count} object from {name}", "Imported {count} objects from {name}",
+                           objects).format(count=objects, name=name)
+        if not_carried:
+            summary += "; " + ngettext("{count} thing not carried (see Messages)",
+                                       "{count} things not carried (see Messages)",
+                                       len(not_carried)).format(count=len(not_carried))
+        state.status = one_line(summary)
+
+    guard(state, go)
+
+
+def import_failed(state: LabState, error: str) -> None:
+    """An import that wrote nothing: its one line on the status line; the scene stays as it was."""
+    state.status = one_line(_("Not imported: {error}").format(error=error))
 
 
 def keep_as_a(state: LabState) -> None:

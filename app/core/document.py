@@ -8,6 +8,7 @@ that file's fingerprint) is one file written at once, so no crash pairs a scene 
 from __future__ import annotations
 
 import contextlib
+import errno
 import hashlib
 import json
 import os
@@ -33,7 +34,7 @@ from app.core.files import (
     read_regular_file,
 )
 from app.core.i18n import LANGUAGES, N_, _, lesson_text
-from app.core.model import OBJECTS, Scene, check_range, opengl_defaults
+from app.core.model import MESH_FILE, OBJECTS, Scene, check_range, opengl_defaults
 
 MAX_UNDO = 200
 MAX_SLUG = 64  # characters of a name made into a file name
@@ -269,6 +270,14 @@ class Document:
         self._adopt(presets.load(path), None, None, lesson=True)
         self.save_session()
 
+    def open_untitled(self, path: str | os.PathLike[str]) -> None:
+        """Load a preset as a new untitled scene of the user's own (an import's, kept in the home folder): Save asks
+        where to save it, and the unsaved-changes question guards what is built on it. Its mesh files resolve from
+        the preset's folder (scene.folder) until it is saved elsewhere. Raises presets.PresetError, changing
+        nothing."""
+        self._adopt(presets.load(path), None, None, lesson=False)
+        self.save_session()
+
     def _adopt(self, scene: Scene, path: Path | None, fingerprint: str | None, lesson: bool) -> None:
         """Make a freshly loaded scene the document, with nothing unsaved; one undo step brings back the
         scene before it, as it was, with its file."""
@@ -289,7 +298,12 @@ class Document:
         target = Path(path) if path is not None else self.path
         if target is None:
             raise presets.PresetError("<scene>", "", "the scene has no file yet; use Save As")
-        presets.save(self.scene, target)
+        brought = bring_mesh_files(self.scene, target)
+        try:
+            presets.save(self.scene, target)
+        except BaseException:
+            brought.undo()
+            raise
         self.path = target.resolve()
         self.scene.folder = str(self.path.parent)  # where its mesh files' paths start from now on
         self.lesson = False
@@ -608,6 +622,94 @@ _SETTINGS_KEYS = ("format", "version", "ui_scale", "high_contrast", "recent_file
 _LEGACY_KEYS = ("path", "saved_scene")  # settings.json before the session record
 _FINGERPRINT = re.compile(r"sha256:[0-9a-f]{64}")
 _T = TypeVar("_T")
+
+
+@dataclass
+class _Brought:
+    """What bring_mesh_files wrote: the files, and the folders it made for them (undo removes them all)."""
+
+    files: list[Path] = field(default_factory=list)
+    folders: list[Path] = field(default_factory=list)
+
+    def undo(self) -> None:
+        for file in self.files:
+            with contextlib.suppress(OSError):
+                file.unlink()
+        for folder in reversed(self.folders):
+            with contextlib.suppress(OSError):
+                folder.rmdir()
+
+
+def bring_mesh_files(scene: Scene, target: Path) -> _Brought:
+    """Copy the mesh files the scene draws (each object's OBJ, relative to scene.folder, and the MTL files it names)
+    into the folder of the preset file `target`, at the same relative paths, where they are not there already, so
+    that the preset saved there finds them. A file of that name that is there with other bytes is never replaced:
+    PresetError, naming it, and nothing is written. All or nothing: every file is written to a temporary name
+    first; on a failure what was written is removed. A mesh file that cannot be read is left to presets.save,
+    which refuses the scene in one line."""
+    source = Path(scene.folder or os.getcwd())
+    there = Path(os.path.abspath(target)).parent
+    brought = _Brought()
+    if not there.is_dir() or os.path.realpath(source) == os.path.realpath(there):
+        return brought
+    from app.core import mesh_files  # noqa: PLC0415 (tinyobjloader loads only where a scene has a mesh file)
+
+    wanted: dict[str, str] = {}  # relative path → the field that names it
+    for index, item in enumerate(scene.objects):
+        if item.shape.kind != MESH_FILE or presets.check_mesh_path(item.shape.path) is not None:
+            continue
+        name = f"objects[{index}].shape.path" if len(scene.objects) > 1 or presets.needs_version_4(scene) \
+            else "shape.path"
+        wanted.setdefault(item.shape.path, name)
+        with contextlib.suppress(mesh_files.MeshFileError):
+            for mtl in mesh_files.material_files(item.shape.path, source):
+                wanted.setdefault(mtl, name)
+    copies: list[tuple[Path, bytes]] = []
+    for relative, name in wanted.items():
+        try:
+            data = read_regular_file(source / relative, mesh_files.MAX_MESH_FILE_BYTES)
+        except OSError:
+            continue  # missing or unreadable: presets.save says so (an MTL that is missing is only a warning)
+        destination = there / relative
+        try:
+            if read_regular_file(destination, mesh_files.MAX_MESH_FILE_BYTES) == data:
+                continue  # already there, the same file
+        except FileNotFoundError:
+            copies.append((destination, data))
+            continue
+        except OSError:
+            pass
+        raise presets.PresetError(os.fspath(target), name, one_line(_(
+            "{file} is already in {folder} and is another file; a mesh file is never copied over another, so "
+            "nothing was saved: save the preset in another folder, or move that file away").format(
+            file=relative, folder=there)))
+    written: list[tuple[Path, Path]] = []  # (temporary, destination)
+    try:
+        for destination, data in copies:
+            missing = [folder for folder in (destination.parent, *destination.parent.parents)
+                       if folder != there and there in folder.parents and not folder.exists()]
+            for folder in reversed(missing):
+                folder.mkdir()
+                brought.folders.append(folder)
+            handle, name = tempfile.mkstemp(prefix=f".{destination.name}.", dir=destination.parent)
+            written.append((Path(name), destination))
+            with os.fdopen(handle, "wb") as stream:
+                stream.write(data)
+        for temporary, destination in written:
+            if destination.exists():  # it appeared meanwhile: never replaced
+                raise FileExistsError(errno.EEXIST, os.strerror(errno.EEXIST), os.fspath(destination))
+            os.replace(temporary, destination)
+            brought.files.append(destination)
+    except OSError as error:
+        for temporary, _destination in written:
+            with contextlib.suppress(OSError):
+                temporary.unlink()
+        brought.undo()
+        raise presets.PresetError(os.fspath(target), "", one_line(_(
+            "the mesh files could not be copied into {folder} ({reason}), so nothing was saved; check that the "
+            "folder is writable and the disk is not full, or choose another place").format(
+            folder=there, reason=error.strerror or error))) from error
+    return brought
 
 
 class _Unusable(Exception):

@@ -134,6 +134,27 @@ def read_mesh_file(path: str | os.PathLike[str], folder: str | os.PathLike[str])
     return mesh_file
 
 
+def material_files(path: str, folder: str | os.PathLike[str]) -> list[str]:
+    """The MTL files the OBJ at `path` names (its mtllib lines), as paths relative to `folder` (the preset's) with /
+    between folder names, in the order it names them: what goes with the OBJ where it is copied. Raises MeshFileError
+    where the OBJ cannot be read, and for an MTL path that leaves the folder."""
+    root = os.path.realpath(folder)
+    target = _inside(root, os.fspath(folder), path, path, _OUTSIDE)
+    try:
+        text = _read_text(target, path, MAX_MESH_FILE_BYTES, "a mesh")
+    except FileNotFoundError as error:
+        raise MeshFileError(path, "no such file; check its name (the path is relative to the preset's folder)"
+                            ) from error
+    obj_folder = os.path.dirname(os.path.join(os.fspath(folder), path))
+    names = [name for match in _MTLLIB.finditer(text) for name in match.group(1).split()]
+    found = []
+    for name in dict.fromkeys(names):
+        mtl_source = posixpath.normpath(posixpath.join(posixpath.dirname(path), name))
+        _inside(root, obj_folder, name, mtl_source, _MTL_OUTSIDE)
+        found.append(mtl_source)
+    return found
+
+
 # ---- the cache ----
 
 _Stamp = tuple[str, str, "tuple[int, int] | None"]  # (path as named, resolved path, (mtime_ns, size) or None)

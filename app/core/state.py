@@ -20,7 +20,8 @@ from app.core.term_switches import TermSwitchState
 from app.core.views_state import ViewsState
 
 FactorView = Literal["attenuation", "spot"]
-PathRequest = Literal["open", "save", "folder", "compare", "mesh"]  # compare: a preset to show as A; mesh: an OBJ
+# compare: a preset to show as A; mesh: an OBJ; program: the import dialog's program; trace: a trace to import
+PathRequest = Literal["open", "save", "folder", "compare", "mesh", "program", "trace"]
 Proceed = Literal["discard", "overwrite"]
 VectorName = Literal["n", "VP", "VP_e", "h", "spot"]
 VECTOR_NAMES: tuple[VectorName, ...] = ("n", "VP", "VP_e", "h", "spot")
@@ -108,6 +109,32 @@ class Question:
 
 
 @dataclass
+class ImportForm:
+    """File > Import GL program…'s dialog as the user fills it: the program's command line (split as a shell
+    splits it), the frame to take (1: the first) and how long the program may take, in seconds."""
+
+    command: str = ""
+    frame: int = 1
+    timeout_s: float = 30.0
+    problem: str = ""  # why Import did not start (one line), shown in the dialog
+
+
+@dataclass(frozen=True)
+class ImportRequest:
+    """An import for the UI to run off its thread (app/ui/importing.py): a program's command line, or a trace."""
+
+    argv: tuple[str, ...] = ()  # the program and its arguments; empty for a trace
+    trace: str | None = None  # a .trace file made by apitrace trace
+    frame: int = 1
+    timeout_s: float = 30.0
+
+    @property
+    def name(self) -> str:
+        """What the import is called: the program's (or the trace's) file name without its folder and suffix."""
+        return Path(self.trace if self.trace is not None else self.argv[0]).stem
+
+
+@dataclass
 class LabState:
     """Everything the views read and write. The host draws `question`, `error` and `wants_path`."""
 
@@ -124,6 +151,9 @@ class LabState:
     question: Question | None = None
     pin_pixel: PinPixel | None = None  # set by the 3D view each time it draws; None while the pin is hidden
     wants_path: PathRequest | None = None  # an action that needs a file or folder chosen
+    import_form: ImportForm | None = None  # File > Import GL program…'s dialog, while it is open
+    import_request: ImportRequest | None = None  # an import the UI should start (app/ui/importing.py takes it)
+    importing: str | None = None  # the name of the program or trace being imported, while an import runs
     # views (VIEWS titles) that show what an action made: the first is brought in front unless one is in front
     wants_view: tuple[str, ...] = ()
     quit_confirmed: bool = False  # the user agreed to close without saving

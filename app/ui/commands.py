@@ -126,6 +126,10 @@ def _back_to_the_lit_picture(state: LabState, shell: Shell) -> None:
 
 COMMANDS: tuple[Command, ...] = (
     Command("file.open", N_("Open…"), lambda state, shell: actions.ask_open(state), "File", (Keys("o", ctrl=True),)),
+    Command("file.import_program", N_("Import GL program…"), lambda state, shell: actions.ask_import_program(state),
+            "File", enabled=lambda state, shell: state.importing is None),
+    Command("file.import_trace", N_("Import trace…"), lambda state, shell: actions.ask_import_trace(state), "File",
+            enabled=lambda state, shell: state.importing is None),
     Command("file.save", N_("Save"), lambda state, shell: actions.save(state), "File", (Keys("s", ctrl=True),)),
     Command("file.save_as", N_("Save As…"), lambda state, shell: actions.ask_save_as(state), "File",
             (Keys("s", ctrl=True, shift=True),)),

@@ -23,7 +23,9 @@ from app.ui import commands
 from app.ui.layout import wrapped
 
 TITLES = {"open": N_("Open a preset"), "save": N_("Save the preset as"), "folder": N_("Add a folder of presets"),
-          "compare": N_("A preset to compare with (A)"), "mesh": N_("Add a mesh file (Wavefront OBJ)")}
+          "compare": N_("A preset to compare with (A)"), "mesh": N_("Add a mesh file (Wavefront OBJ)"),
+          "program": N_("The GL program to import"), "trace": N_("A trace to import (apitrace)")}
+IMPORT_TITLE = N_("Import a GL program")
 QUESTION_TITLE = N_("Before going on")  # unsaved changes, or a file that is read-only or changed on disk
 PROCEED_LABELS = {"discard": N_("Discard changes"), "overwrite": N_("Overwrite")}  # Question.proceed's button
 PROBLEM_TITLE = N_("Problem")
@@ -65,6 +67,8 @@ class Dialogs:
         em = hello_imgui.em_size()
         _error_popup(state, em)
         _question_popup(state, em)
+        if state.import_form is not None and self.asked is None:  # hidden while Browse… asks for the program
+            _import_popup(state, em)
         if self.asked is not None and self.native is None:
             self._path_popup(state, em)
         if state.show_keys:
@@ -79,7 +83,13 @@ class Dialogs:
         document = state.document
         default = str(document.path or Path.cwd() / document.suggested_file_name)
         if not native_dialogs_available():
-            self.path_text = str(Path.home()) if kind == "folder" else default
+            self.path_text = {"folder": str(Path.home()), "program": str(Path.cwd()) + os.sep,
+                              "trace": str(Path.cwd()) + os.sep}.get(kind, default)
+        elif kind == "program":
+            self.native = pfd.open_file(_(TITLES[kind]), str(Path.cwd()), [_("All files"), "*"])
+        elif kind == "trace":
+            self.native = pfd.open_file(_(TITLES[kind]), str(Path.cwd()), [_("apitrace traces (*.trace)"), "*.trace",
+                                                                          _("All files"), "*"])
         elif kind in ("open", "compare"):
             self.native = pfd.open_file(_(TITLES[kind]), str(presets_dir()), preset_filters())
         elif kind == "mesh":
@@ -136,6 +146,48 @@ def _error_popup(state: LabState, em: float) -> None:
             state.error = None
             imgui.close_current_popup()
         imgui.end_popup()
+
+
+def _import_popup(state: LabState, em: float) -> None:
+    """File > Import GL program…: the program's command line (Browse… picks the program), the frame, the timeout;
+    Import hands it to the importer (app/ui/importing.py), which runs it off this thread."""
+    form = state.import_form
+    assert form is not None
+    title = tr_id(IMPORT_TITLE, IMPORT_TITLE)
+    imgui.open_popup(title)
+    imgui.set_next_window_size(imgui.ImVec2(40 * em, 0))
+    if not imgui.begin_popup_modal(title, None, imgui.WindowFlags_.always_auto_resize)[0]:
+        return
+    imgui.push_text_wrap_pos(38 * em)
+    imgui.text_wrapped(_("The program runs under apitrace until it has drawn the frame; what GL drew then opens as an "
+                         "untitled scene, each mesh as an OBJ file."))
+    imgui.text(_("Command line (the program and its arguments):"))
+    imgui.set_next_item_width(29 * em)
+    if imgui.is_window_appearing():
+        imgui.set_keyboard_focus_here()
+    entered, form.command = imgui.input_text("##command", form.command, imgui.InputTextFlags_.enter_returns_true)
+    imgui.same_line()
+    if _button(N_("Browse…"), 8, em):
+        actions.browse_program(state)
+    imgui.set_next_item_width(8 * em)
+    changed, frame = imgui.input_int(tr_id("Frame (1: the first)", "frame"), form.frame)
+    if changed:
+        form.frame = frame
+    imgui.set_next_item_width(8 * em)
+    changed, timeout = imgui.input_float(tr_id("Timeout (s)", "timeout"), form.timeout_s, 1.0, 10.0, "%.0f")
+    if changed:
+        form.timeout_s = timeout
+    if form.problem:
+        imgui.text_wrapped(form.problem)
+    imgui.pop_text_wrap_pos()
+    if _button(N_("Import"), 8, em) or entered:
+        actions.request_import(state)
+    imgui.same_line()
+    if _button(N_("Cancel"), 8, em) or imgui.is_key_pressed(imgui.Key.escape):
+        state.import_form = None
+    if state.import_form is None:
+        imgui.close_current_popup()
+    imgui.end_popup()
 
 
 def _question_popup(state: LabState, em: float) -> None:

@@ -34,6 +34,7 @@ from app.gpu.renderer import Renderer
 from app.ui import commands, layout, menus, window
 from app.ui.dialogs import Dialogs
 from app.ui.frame_clock import FrameClock
+from app.ui.importing import Importer
 from app.ui.views import SIDE, VIEWS, Hooks, View
 from app.ui.views.browser import preset_sources
 from app.ui.views.viewport import FULL_WINDOW
@@ -67,6 +68,7 @@ class LightingLab:
         self.views: dict[str, View] = {}
         self.hooks = Hooks()  # the views that have each optional hook (app/ui/views/__init__.py)
         self.dialogs = Dialogs()
+        self.importer = Importer(glfw.post_empty_event)  # its thread wakes the idle app with its news
         self.logged_autosave_error: str | None = None  # the autosave's failure last put in the messages
         self.windowed_geometry: tuple[int, int, int, int] | None = None
         self.last_title = ""
@@ -338,6 +340,7 @@ class LightingLab:
         commands.handle_keys(state, self)
         if was_shown and not state.show_panel:
             imgui.set_window_focus(FULL_WINDOW)  # keys and the mouse go to the full-window view
+        self.importer.follow(state)
         self.dialogs.gui(state)
         if self.dialogs.native is not None:
             hello_imgui.request_refresh()  # poll the running file dialog until it answers
