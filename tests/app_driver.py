@@ -27,8 +27,8 @@ import numpy as np
 from app.core import actions, presets
 from app.core.camera import projection_matrix, to_eye_space, view_matrix
 from app.core.lighting import evaluate
-from app.core.model import opengl_defaults
-from app.ui.dialogs import TITLES
+from app.core.model import MESH_FILE, opengl_defaults
+from app.ui.dialogs import IMPORT_TITLE, TITLES
 from app.ui.host import ADD_ONS, LightingLab
 from app.ui.layout import widget_label
 from app.ui.views import SIDE, VIEWS
@@ -2556,6 +2556,95 @@ def scenario_objects(ctx: Context, app: LightingLab, out: Path, checks: Checks) 
     settle(ctx, 3)
 
 
+def import_dialog(ctx: Context, command: str) -> None:
+    """File > Import GL program…, the command line typed in, Import."""
+    ctx.menu_click(menu_path("File/Import GL program…"))
+    settle(ctx, 3)
+    ctx.item_click(f"//###{IMPORT_TITLE}/##command")
+    ctx.key_chars_replace(command)
+    ctx.item_click(f"//###{IMPORT_TITLE}/###Import")
+    settle(ctx, 2)
+
+
+def scenario_import(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> None:
+    """File > Import GL program… (Browse… included) and Import trace…: the import runs while the app stays usable,
+    opens untitled from the home folder's imports; a program without GL leaves the scene; Save As elsewhere copies
+    the OBJ files. out/sphere and out/sphere.trace are made by tests/test_app.py."""
+    from app.ui import commands
+
+    program, dialog = out / "sphere", f"//###{IMPORT_TITLE}"
+    settle(ctx)
+    ctx.menu_click(menu_path("File/Import GL program…"))
+    settle(ctx, 3)
+    checks.check(ctx.item_exists(f"{dialog}/##command") and ctx.item_exists(f"{dialog}/###frame"),
+                 "the import dialog is open, with the command line and the frame")
+    ctx.item_click(f"{dialog}/###Browse…")
+    settle(ctx, 3)
+    ctx.item_click(f"//###{TITLES['program']}/##path")
+    ctx.key_chars_replace(str(program))
+    ctx.item_click(f"//###{TITLES['program']}/###OK")
+    settle(ctx, 3)
+    form = app.state.import_form
+    checks.check(form is not None and form.command == str(program), f"Browse… filled the command line: {form}")
+    checks.check(ctx.item_exists(f"{dialog}/##command"), "the dialog is back after Browse…")
+    testing.capture(ctx, str(out / "app-import-dialog.png"))
+    ctx.item_click(f"{dialog}/###Import")
+    settle(ctx, 2)
+    checks.check(app.state.importing == "sphere" and app.state.status.startswith("Importing sphere"),
+                 f"the status line says it is importing: {app.state.status}")
+    item = commands.BY_ID["file.import_program"]
+    checks.check(item.enabled is not None and not item.enabled(app.state, app), "no second import while one runs")
+    ctx.menu_click(menu_path("Help/Keys"))
+    settle(ctx, 2)
+    checks.check(app.state.show_keys and app.state.importing is not None, "the menus work while the import runs")
+    ctx.menu_click(menu_path("Help/Keys"))
+    checks.check(wait_for(ctx, lambda: app.state.importing is None), "the import ended")
+    settle(ctx, 4)
+    scene = app.state.scene
+    checks.check(app.state.status == "Imported 1 object from sphere", f"the status line: {app.state.status}")
+    checks.check(app.state.document.path is None and "sphere, frame 1" in app.state.document.title,
+                 f"the imported scene is untitled: {app.state.document.title}")
+    folder = Path(scene.folder)
+    checks.check(len(scene.objects) == 1 and scene.objects[0].shape.kind == MESH_FILE
+                 and folder.parent == app.state.document.home / "imports" and (folder / "sphere.json").is_file(),
+                 f"the program's sphere, from the home folder's imports: {folder}")
+    picture = viewport_image(ctx, app)
+    height, width = picture.shape[:2]
+    background = np.asarray(scene.view.background[:3]) * 255
+    centre = picture[height // 2, width // 2, :3].astype(float)
+    checks.check(float(np.abs(centre - background).max()) > 20, f"the sphere is drawn at the centre: {centre}")
+    ctx.mouse_move_to_pos(imgui.ImVec2(40, 600))  # off the toolbar, whose tooltip would cover the panel
+    settle(ctx, 2)
+    testing.capture(ctx, str(out / "app-imported.png"))
+
+    before = scene.copy()
+    import_dialog(ctx, "/bin/true")
+    checks.check(wait_for(ctx, lambda: app.state.importing is None), "the failing import ended")
+    settle(ctx, 2)
+    checks.check(app.state.status.startswith("Not imported: true ended (exit code 0) without making a GL context"),
+                 f"a program without GL: one line: {app.state.status}")
+    checks.check(app.state.scene == before and app.state.document.path is None, "and the scene is as it was")
+
+    ctx.menu_click(menu_path("File/Import trace…"))
+    settle(ctx, 3)
+    ctx.item_click(f"//###{TITLES['trace']}/##path")
+    ctx.key_chars_replace(str(out / "sphere.trace"))
+    ctx.item_click(f"//###{TITLES['trace']}/###OK")
+    settle(ctx, 2)
+    checks.check(wait_for(ctx, lambda: app.state.importing is None), "the trace's import ended")
+    settle(ctx, 2)
+    checks.check(app.state.status == "Imported 1 object from sphere" and Path(app.state.scene.folder) != folder,
+                 f"File > Import trace… imported it, in a folder of its own: {app.state.status}")
+
+    saved = out / "class" / "lesson.json"
+    saved.parent.mkdir()
+    open_by_path(ctx, "Save As…", saved)
+    checks.check(saved.is_file() and (saved.parent / "sphere-1.obj").is_file()
+                 and presets.load(saved) == app.state.scene, "Save As copied the OBJ file beside the preset")
+    checks.check(app.state.document.path == saved.resolve() and app.state.scene.folder == str(saved.parent),
+                 "the scene is now that file's")
+
+
 KEEPS_LAYOUT = {"quit_presenting", "after_presenting"}  # scenarios with the layout file (imgui-layout.ini) on
 SCENARIOS: dict[str, Callable[[Context, LightingLab, Path, Checks], None]] = {
     "pseudo_locale": scenario_pseudo_locale,
@@ -2587,6 +2676,7 @@ SCENARIOS: dict[str, Callable[[Context, LightingLab, Path, Checks], None]] = {
     "hostile_text": scenario_hostile_text,
     "gl_names": scenario_gl_names,
     "objects": scenario_objects,
+    "import": scenario_import,
 }
 
 

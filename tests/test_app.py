@@ -9,8 +9,10 @@ from __future__ import annotations
 import json
 import os
 import shutil
+import signal
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import pytest
@@ -554,3 +556,21 @@ def test_a_signal_before_the_first_frame_ends_the_app_quietly(tmp_path) -> None:
     result = subprocess.run(command, cwd=REPO, capture_output=True, text=True, timeout=120)
     assert result.returncode == 0 and "lighting-lab:" not in result.stderr, result.stderr[-2000:]
     assert (home / "session.json").is_file(), "the session is saved as Quit saves it"
+
+
+def test_file_import_runs_a_gl_program_while_the_app_stays_usable_and_opens_its_frame_untitled(tmp_path) -> None:
+    from tests.toolchain import build_sphere_program, xvfb_display
+
+    out = tmp_path / "out"
+    out.mkdir()
+    program = build_sphere_program(out)
+    with xvfb_display() as display:  # a trace for File > Import trace…, made as apitrace's users make one
+        tracer = subprocess.Popen(["apitrace", "trace", "-o", str(out / "sphere.trace"), str(program)],
+                                  env=dict(os.environ, DISPLAY=display), stdout=subprocess.DEVNULL,
+                                  stderr=subprocess.DEVNULL, start_new_session=True)
+        time.sleep(3.0)
+        os.killpg(tracer.pid, signal.SIGTERM)  # the program too: its tracer writes the trace as it ends
+        tracer.wait(timeout=30)
+    outcome = run_scenario("import", tmp_path / "home", out)
+    assert len(outcome["checks"]) >= 15
+    assert (out / "app-import-dialog.png").exists() and (out / "app-imported.png").exists()

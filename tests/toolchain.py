@@ -1,12 +1,15 @@
 """The C toolchain and X server of the tests that build and run real C programs (tests/test_export.py,
-tests/test_gl_shapes.py): one rule for a missing piece, and one Xvfb starter. A helper module, not a test file."""
+tests/test_gl_shapes.py, the import tests): one rule for a missing piece, one Xvfb starter, and the import tests'
+sphere program. A helper module, not a test file."""
 
 from __future__ import annotations
 
 import os
+import shutil
 import subprocess
 from collections.abc import Iterator
 from contextlib import contextmanager
+from pathlib import Path
 from typing import NoReturn
 
 import pytest
@@ -41,3 +44,46 @@ def xvfb_display() -> Iterator[str]:
         if server.poll() is None:
             server.terminate()
             server.wait(timeout=10)
+
+
+# One lit glutSolidSphere, double-buffered: the importer's simplest real program.
+SPHERE_C = r"""
+#include <GL/glut.h>
+static void display(void) {
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glutSolidSphere(1.0, 16, 16);
+    glutSwapBuffers();
+}
+int main(int argc, char **argv) {
+    glutInit(&argc, argv);
+    glutInitDisplayMode(GLUT_DOUBLE | GLUT_RGB | GLUT_DEPTH);
+    glutInitWindowSize(200, 200);
+    glutCreateWindow("sphere");
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glEnable(GL_DEPTH_TEST);
+    glMatrixMode(GL_PROJECTION);
+    gluPerspective(45.0, 1.0, 0.1, 100.0);
+    glMatrixMode(GL_MODELVIEW);
+    gluLookAt(0.0, 0.0, 5.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0);
+    glutDisplayFunc(display);
+    glutMainLoop();
+    return 0;
+}
+"""
+
+
+def build_sphere_program(folder: Path) -> Path:
+    """SPHERE_C compiled in `folder` (cc … -lglut -lGLU -lGL -lm); a skip, or a failure where the C toolchain is
+    required, if cc, freeglut, apitrace or Xvfb is missing."""
+    for tool in ("cc", "apitrace", "glretrace", "Xvfb"):
+        if shutil.which(tool) is None:
+            toolchain_unavailable(f"{tool} is not installed (Debian: apt install build-essential freeglut3-dev "
+                                  "libglu1-mesa-dev apitrace xvfb)")
+    source, program = folder / "sphere.c", folder / "sphere"
+    source.write_text(SPHERE_C)
+    built = subprocess.run(["cc", str(source), "-o", str(program), "-lglut", "-lGLU", "-lGL", "-lm"],
+                           capture_output=True, text=True, timeout=120)
+    if built.returncode != 0:
+        toolchain_unavailable(f"the sphere program does not build: {built.stderr.strip()[-500:]}")
+    return program
