@@ -53,9 +53,7 @@ _COLOR_MATERIAL_MODES = {"GL_EMISSION": "emission", "GL_AMBIENT": "ambient", "GL
 _COLOR_MATERIAL_FACES = {"GL_FRONT": "front", "GL_BACK": "back", "GL_FRONT_AND_BACK": "front_and_back"}
 # What the scene cannot carry, by the glIsEnabled name that turns it on.
 _NOT_CARRIED_ENABLES = {
-    "GL_TEXTURE_1D": "texturing (GL_TEXTURE_1D)", "GL_TEXTURE_2D": "texturing (GL_TEXTURE_2D)",
-    "GL_TEXTURE_3D": "texturing (GL_TEXTURE_3D)", "GL_TEXTURE_CUBE_MAP": "texturing (GL_TEXTURE_CUBE_MAP)",
-    "GL_TEXTURE_RECTANGLE": "texturing (GL_TEXTURE_RECTANGLE)", "GL_FOG": "fog (GL_FOG)",
+    "GL_FOG": "fog (GL_FOG)",
     "GL_BLEND": "blending (GL_BLEND)", "GL_STENCIL_TEST": "the stencil test (GL_STENCIL_TEST)",
     "GL_ALPHA_TEST": "the alpha test (GL_ALPHA_TEST)", "GL_COLOR_LOGIC_OP": "a logic op (GL_COLOR_LOGIC_OP)",
     "GL_POLYGON_STIPPLE": "polygon stipple (GL_POLYGON_STIPPLE)",
@@ -121,6 +119,24 @@ def projection_camera(matrix: Sequence[float], viewport: Sequence[int]) -> tuple
                 return camera, None
     return camera, ("the projection matrix is neither glFrustum's nor glOrtho's (nor gluPerspective's or "
                     "gluOrtho2D's); the scene's camera is left as Lighting Lab's default")
+
+
+_TEXTURE_TARGETS = ("GL_TEXTURE_1D", "GL_TEXTURE_2D", "GL_TEXTURE_3D", "GL_TEXTURE_CUBE_MAP", "GL_TEXTURE_RECTANGLE")
+
+
+def texturing(parameters: dict[str, Any]) -> list[str]:
+    """The texture targets enabled on any texture unit: glretrace dumps a unit's enabled target as the bound
+    texture's parameters (a dict) in place of GL_FALSE."""
+    enabled: list[str] = []
+    for unit in range(32):
+        held = parameters.get(f"GL_TEXTURE{unit}")
+        if not isinstance(held, dict):
+            continue
+        for target in _TEXTURE_TARGETS:
+            value = held.get(target, "GL_FALSE")
+            if value not in ("GL_FALSE", False, 0, None) and target not in enabled:
+                enabled.append(target)
+    return enabled
 
 
 def _material(values: dict[str, Any]) -> Material:
@@ -216,11 +232,15 @@ def build(groups: Sequence[gl_trace.DrawGroup], dumps: dict[int, dict[str, Any]]
     reference: dict[str, Any] | None = None
     for group in groups:
         p = dumps[group.state_call]
+        if group.listed_changes:
+            p = apply_listed_changes(p, group.listed_changes, not_carried)
         reference = reference or p
         lit = _true(p, "GL_LIGHTING")
         for key, what in _NOT_CARRIED_ENABLES.items():
             if _true(p, key):
                 _once(not_carried, f"{what} is not carried: the objects are drawn without it")
+        for target in texturing(p):
+            _once(not_carried, f"texturing ({target}) is not carried: the objects are drawn without it")
         if p.get("GL_CURRENT_PROGRAM", 0) not in (0, None):
             _once(not_carried, "shaders (glUseProgram) are not carried: the objects are lit by the fixed-function "
                                "equation instead")
@@ -246,17 +266,16 @@ def build(groups: Sequence[gl_trace.DrawGroup], dumps: dict[int, dict[str, Any]]
             if light_model_of(p) != light_model_of(first_lit):
                 _once(not_carried, "the light model changes between draw calls; taken as at the first lit draw")
             shading.add(str(p.get("GL_SHADE_MODEL", "GL_SMOOTH")))
-        color_material = ColorMaterial(enabled=_true(p, "GL_COLOR_MATERIAL"),
-                                       face=_COLOR_MATERIAL_FACES.get(p.get("GL_COLOR_MATERIAL_FACE"),
-                                                                      "front_and_back"),  # type: ignore[arg-type]
-                                       mode=_COLOR_MATERIAL_MODES.get(p.get("GL_COLOR_MATERIAL_PARAMETER"),
-                                                                      "ambient_and_diffuse"))  # type: ignore[arg-type]
+        color_material = ColorMaterial(
+            enabled=_true(p, "GL_COLOR_MATERIAL"),
+            face=_COLOR_MATERIAL_FACES.get(str(p.get("GL_COLOR_MATERIAL_FACE")), "front_and_back"),  # type: ignore[arg-type]
+            mode=_COLOR_MATERIAL_MODES.get(str(p.get("GL_COLOR_MATERIAL_PARAMETER")), "ambient_and_diffuse"))  # type: ignore[arg-type]
         vertex_color, vertex_colors = _vertex_color(colors, lit, color_material, p)
         normals = ("normalize" if _true(p, "GL_NORMALIZE") else
                    "rescale_normal" if _true(p, "GL_RESCALE_NORMAL") else "none")
         modelview = _floats(p["GL_MODELVIEW_MATRIX"], 16)
         transform = Transform(steps=[Step(call="matrix", values=modelview)], normals=normals)  # type: ignore[arg-type]
-        item = SceneObject(name=f"call {group.first_call}", shape=Shape(kind=MESH_FILE),
+        item = SceneObject(name=gl_trace.group_title(group), shape=Shape(kind=MESH_FILE),
                            material=Materials(front=_material(p["GL_FRONT"]), back=_material(p["GL_BACK"])),
                            color_material=color_material, vertex_color=vertex_color, transform=transform,
                            faces=faces, lighting=lit)
@@ -268,9 +287,9 @@ def build(groups: Sequence[gl_trace.DrawGroup], dumps: dict[int, dict[str, Any]]
                            f"{MAX_OBJECTS} are imported")
         del objects[MAX_OBJECTS:]
     viewport = [int(v) for v in reference.get("GL_VIEWPORT", [0, 0, 800, 600])]
-    camera, problem = projection_camera(_floats(reference["GL_PROJECTION_MATRIX"], 16), viewport)
-    if problem:
-        _once(not_carried, problem)
+    camera, projection_problem = projection_camera(_floats(reference["GL_PROJECTION_MATRIX"], 16), viewport)
+    if projection_problem:
+        _once(not_carried, projection_problem)
     if viewport[0] or viewport[1]:
         _once(not_carried, f"the viewport starts at ({viewport[0]}, {viewport[1]}), not the window's corner; the "
                            "picture is drawn in the whole window")
@@ -293,3 +312,114 @@ def build(groups: Sequence[gl_trace.DrawGroup], dumps: dict[int, dict[str, Any]]
 def _once(lines: list[str], line: str) -> None:
     if line not in lines:
         lines.append(line)
+
+
+# ---- state changes inside a display list (GL's state cannot be dumped there) ----
+
+_ENUMS = {0x0404: "GL_FRONT", 0x0405: "GL_BACK", 0x0408: "GL_FRONT_AND_BACK", 0x1200: "GL_AMBIENT",
+          0x1201: "GL_DIFFUSE", 0x1202: "GL_SPECULAR", 0x1203: "GL_POSITION", 0x1204: "GL_SPOT_DIRECTION",
+          0x1205: "GL_SPOT_EXPONENT", 0x1206: "GL_SPOT_CUTOFF", 0x1207: "GL_CONSTANT_ATTENUATION",
+          0x1208: "GL_LINEAR_ATTENUATION", 0x1209: "GL_QUADRATIC_ATTENUATION", 0x1600: "GL_EMISSION",
+          0x1601: "GL_SHININESS", 0x1602: "GL_AMBIENT_AND_DIFFUSE", 0x1700: "GL_MODELVIEW",
+          0x1701: "GL_PROJECTION", 0x1702: "GL_TEXTURE", 0x1D00: "GL_FLAT", 0x1D01: "GL_SMOOTH", 0x0900: "GL_CW",
+          0x0901: "GL_CCW"}
+_LISTED_ENABLES = {0x0B50: "GL_LIGHTING", 0x0BA1: "GL_NORMALIZE", 0x803A: "GL_RESCALE_NORMAL",
+                   0x0B57: "GL_COLOR_MATERIAL", 0x0B44: "GL_CULL_FACE", 0x0B71: "GL_DEPTH_TEST"}
+GL_LIGHT0 = 0x4000
+
+
+def _matrix_of(call: gl_trace.Call) -> np.ndarray | None:
+    """The matrix a glLoadMatrix/glMultMatrix/glTranslate/glRotate/glScale/glFrustum/glOrtho call gives
+    (rows); None for another call."""
+    from app.core import camera as camera_math  # noqa: PLC0415 (camera builds on the model too)
+
+    name, values = call.name.rstrip("fd"), [v for k, v in call.args.items() if k != "_listed"]
+    if name in ("glLoadMatrix", "glMultMatrix"):
+        return np.asarray(values[0], dtype=np.float64).reshape(4, 4).T
+    if name not in ("glTranslate", "glScale", "glRotate") and call.name not in ("glFrustum", "glOrtho"):
+        return None
+    numbers = [float(v) for v in values]
+    if name == "glTranslate":
+        m = np.eye(4)
+        m[:3, 3] = numbers[:3]
+        return m
+    if name == "glScale":
+        return np.diag([*numbers[:3], 1.0])
+    if name == "glRotate":
+        m = np.eye(4)
+        m[:3, :3] = camera_math.rotation_matrix(numbers[0], numbers[1:4])[:3, :3]
+        return m
+    if call.name == "glFrustum":
+        return camera_math.frustum(*numbers[:6])
+    if call.name == "glOrtho":
+        return camera_math.ortho(*numbers[:6])
+    return None
+
+
+def apply_listed_changes(parameters: dict[str, Any], changes: Sequence[gl_trace.Call],
+                         not_carried: list[str]) -> dict[str, Any]:
+    """GL's state after a display list's `changes` (calls made inside the list before a draw), from the state
+    dumped at its glCallList: matrices, glMaterial, glLight, the enables and modes the scene carries. Any other
+    state change is named in not_carried and left out."""
+    import copy  # noqa: PLC0415
+
+    p = copy.deepcopy(parameters)
+    mode = str(p.get("GL_MATRIX_MODE", "GL_MODELVIEW"))
+    key = {"GL_MODELVIEW": "GL_MODELVIEW_MATRIX", "GL_PROJECTION": "GL_PROJECTION_MATRIX"}
+    stacks: dict[str, list[list[float]]] = {"GL_MODELVIEW_MATRIX": [], "GL_PROJECTION_MATRIX": []}
+    for call in changes:
+        name, values = call.name, [v for k, v in call.args.items() if k != "_listed"]
+        target = key.get(mode)
+        if name.startswith(("glColor", "glNormal3")):
+            continue  # vertex data: the capture follows it
+        if name == "glMatrixMode":
+            mode = _ENUMS.get(int(values[0]), "GL_TEXTURE")
+        elif name == "glLoadIdentity" and target:
+            p[target] = list(_IDENTITY)
+        elif name == "glPushMatrix" and target:
+            stacks[target].append(list(p[target]))
+        elif name == "glPopMatrix" and target and stacks[target]:
+            p[target] = stacks[target].pop()
+        elif target and (matrix := _matrix_of(call)) is not None:
+            current = np.asarray(p[target], dtype=np.float64).reshape(4, 4).T
+            result = matrix if name.startswith("glLoadMatrix") else current @ matrix
+            p[target] = [float(v) for v in result.T.reshape(-1)]
+        elif name.startswith("glMaterial"):
+            face, pname = _ENUMS.get(int(values[0]), ""), _ENUMS.get(int(values[1]), "")
+            numbers = values[2] if isinstance(values[2], (list, tuple)) else [values[2]]
+            for side in (["GL_FRONT", "GL_BACK"] if face == "GL_FRONT_AND_BACK" else [face]):
+                for field_name in (["GL_AMBIENT", "GL_DIFFUSE"] if pname == "GL_AMBIENT_AND_DIFFUSE" else [pname]):
+                    p[side][field_name] = (float(numbers[0]) if field_name == "GL_SHININESS"
+                                           else [float(v) for v in numbers[:4]])
+        elif name.startswith("glLight") and not name.startswith("glLightModel"):
+            light, pname = int(values[0]) - GL_LIGHT0, _ENUMS.get(int(values[1]), "")
+            numbers = values[2] if isinstance(values[2], (list, tuple)) else [values[2]]
+            held = p.get(f"GL_LIGHT{light}")
+            if held is None:
+                _once(not_carried, f"{name} on a disabled light inside a display list (call {call.no}) is not "
+                                   "carried")
+                continue
+            modelview = np.asarray(p["GL_MODELVIEW_MATRIX"], dtype=np.float64).reshape(4, 4).T
+            if pname == "GL_POSITION":
+                held[pname] = [float(v) for v in modelview @ np.asarray(numbers[:4], dtype=np.float64)]
+            elif pname == "GL_SPOT_DIRECTION":
+                held[pname] = [float(v) for v in modelview[:3, :3] @ np.asarray(numbers[:3], dtype=np.float64)]
+            elif pname in ("GL_AMBIENT", "GL_DIFFUSE", "GL_SPECULAR"):
+                held[pname] = [float(v) for v in numbers[:4]]
+            else:
+                held[pname] = float(numbers[0])
+        elif name in ("glEnable", "glDisable") and int(values[0]) in _LISTED_ENABLES:
+            p[_LISTED_ENABLES[int(values[0])]] = "GL_TRUE" if name == "glEnable" else "GL_FALSE"
+        elif name == "glShadeModel":
+            p["GL_SHADE_MODEL"] = _ENUMS.get(int(values[0]), "GL_SMOOTH")
+        elif name == "glFrontFace":
+            p["GL_FRONT_FACE"] = _ENUMS.get(int(values[0]), "GL_CCW")
+        elif name == "glCullFace":
+            p["GL_CULL_FACE_MODE"] = _ENUMS.get(int(values[0]), "GL_BACK")
+        elif name == "glColorMaterial":
+            p["GL_COLOR_MATERIAL_FACE"] = _ENUMS.get(int(values[0]), "GL_FRONT_AND_BACK")
+            p["GL_COLOR_MATERIAL_PARAMETER"] = _ENUMS.get(int(values[1]), "GL_AMBIENT_AND_DIFFUSE")
+        else:
+            _once(not_carried, f"{name} inside a display list (call {call.no}) is not carried: the draws after it "
+                               "have the state at the glCallList")
+    return p
