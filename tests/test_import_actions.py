@@ -239,3 +239,12 @@ def test_a_save_that_fails_after_the_copies_removes_them(state: LabState, tmp_pa
     assert not actions.save_to(state, target / "lesson.json")
     assert state.error is not None and "No space left" in state.error
     assert list(target.iterdir()) == [], "the copied mesh files and their folder are gone again"
+
+
+def test_an_untitled_imported_scene_finds_its_mesh_files_after_a_restart(state: LabState, tmp_path: Path) -> None:
+    _folder, preset = imported_like(tmp_path)
+    opened_untitled(state, preset)
+    restarted = Document(state.document.home)
+    assert restarted.restore_session() is None
+    assert restarted.path is None and restarted.scene == state.scene
+    assert restarted.scene.folder == str(preset.parent), "the session keeps an untitled scene's folder"

@@ -436,6 +436,10 @@ class Document:
             "scene": _preset_json(self.scene),
             "lesson": self.lesson,
         }
+        if self.path is None and self.scene.folder:
+            # An untitled scene's mesh files (an import's, a mesh added to it) resolve from its folder, which no
+            # preset file gives it at the next start.
+            record["folder"] = os.path.abspath(self.scene.folder)
         return (json.dumps(record, indent=2) + "\n").encode("ascii")
 
     def _settings_bytes(self) -> bytes:
@@ -524,7 +528,7 @@ class Document:
         except _Unusable as problem:
             self._set_aside(file, problem, N_("starting with GL's defaults"))
             return
-        fields = _Fields(file.name, record, (*_SESSION_KEYS, "lesson"), required=_SESSION_KEYS)
+        fields = _Fields(file.name, record, (*_SESSION_KEYS, "lesson", "folder"), required=_SESSION_KEYS)
         scene = fields.scene("scene", N_("the scene starts from GL's defaults"))
         problems = len(fields.problems)
         path = fields.path("path", _UNTITLED)
@@ -539,6 +543,9 @@ class Document:
             self.fingerprint = fingerprint if self.path is not None else None
             self.saved_scene = saved_scene if paired and saved_scene is not None else opengl_defaults()
             self.lesson = self.path is None and fields.boolean("lesson", False, N_("reset to false"))
+            folder = record.get("folder")
+            if self.path is None and isinstance(folder, str) and _path_problem(folder) is None:
+                scene.folder = folder  # where an untitled scene's mesh files are (an import's folder)
         if fields.problems:
             self._keep_beside(file, data, fields.problems)
 

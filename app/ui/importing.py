@@ -73,7 +73,7 @@ class Importer:
         state.importing = request.name
         state.status = one_line(_("Importing {name}… (the app stays usable meanwhile)").format(name=request.name))
         home = state.document.home
-        self.thread = threading.Thread(target=self._run, args=(request, home), name="lighting-lab import", daemon=True)
+        self.thread = threading.Thread(target=self._run, args=(request, home), name="lighting-lab import")
         self.thread.start()
 
     def _run(self, request: ImportRequest, home: Path) -> None:
