@@ -155,19 +155,42 @@ def double_buffered(calls: Sequence[gl_trace.Call]) -> bool:
     return any(call.name in gl_trace.FRAME_END_DOUBLE for call in calls)
 
 
-def _stop(process: subprocess.Popen[bytes]) -> None:
-    """Stop the program and everything it started (its own session): SIGTERM, which makes apitrace's tracer
-    write its file, then SIGKILL."""
-    for sig, wait in ((signal.SIGTERM, STOP_GRACE), (signal.SIGKILL, 5.0)):
-        with contextlib.suppress(ProcessLookupError):
-            os.killpg(process.pid, sig)
-        try:
-            process.wait(timeout=wait)
-            break
-        except subprocess.TimeoutExpired:
+def _session(sid: int) -> list[int]:
+    """The processes of session `sid` (what the program started, the program and apitrace), from /proc."""
+    members = []
+    for entry in os.listdir("/proc"):
+        if not entry.isdigit():
             continue
-    with contextlib.suppress(ProcessLookupError):
-        os.killpg(process.pid, signal.SIGKILL)  # anything the program left behind in its session
+        try:
+            with open(f"/proc/{entry}/stat", encoding="ascii", errors="replace") as stat:
+                fields = stat.read().rsplit(")", 1)[1].split()
+        except OSError:
+            continue
+        if int(fields[3]) == sid and fields[0] != "Z":  # fields after the name: state, ppid, pgrp, session
+            members.append(int(entry))
+    return members
+
+
+def _stop(process: subprocess.Popen[bytes]) -> None:
+    """Stop the program and everything it started (its own session). The program gets SIGTERM, on which
+    apitrace's tracer writes its file; apitrace itself is left to end when the program has (signalled with
+    it, it returns at once, and SIGKILL then would cut the tracer's writing short). What is left after
+    STOP_GRACE gets SIGKILL."""
+    if process.poll() is None:
+        others = [pid for pid in _session(process.pid) if pid != process.pid]
+        for pid in others or [process.pid]:  # apitrace alone: the program is not started yet
+            with contextlib.suppress(ProcessLookupError):
+                os.kill(pid, signal.SIGTERM)
+    deadline = time.monotonic() + STOP_GRACE
+    while time.monotonic() < deadline:
+        if process.poll() is not None and not _session(process.pid):
+            return
+        time.sleep(0.02)
+    for pid in [*_session(process.pid), process.pid]:
+        with contextlib.suppress(ProcessLookupError):
+            os.kill(pid, signal.SIGKILL)
+    with contextlib.suppress(subprocess.TimeoutExpired):
+        process.wait(timeout=5)
 
 
 def trace_program(argv: Sequence[str], trace: Path, frame: int, timeout: float, on_display: str,
