@@ -340,7 +340,9 @@ def write(imported: trace_scene.ImportedScene, output: Path) -> ImportResult:
             texts[files[key]] = obj_text(item.mesh, item.colors)
         item.file_name = item.item.shape.path = files[key]
     scene = imported.scene
-    notes = [f"Imported from the program's frame by lighting-lab import; {len(imported.objects)} objects."]
+    count = len(imported.objects)
+    notes = [f"Imported from the program's frame by lighting-lab import: {count} object{'s' if count != 1 else ''}, "
+             "lit per vertex as GL 1.x/2.1 draws it."]
     if imported.not_carried:
         notes.append("Not carried:")
         notes += [f"- {line}" for line in imported.not_carried]
