@@ -341,8 +341,10 @@ def write(imported: trace_scene.ImportedScene, output: Path) -> ImportResult:
         item.file_name = item.item.shape.path = files[key]
     scene = imported.scene
     count = len(imported.objects)
+    shading = ("shaded flat, as glShadeModel(GL_FLAT) draws it" if imported.scene.view.shading == "flat"
+               else "lit per vertex, as GL 1.x/2.1 draws it")
     notes = [f"Imported from the program's frame by lighting-lab import: {count} object{'s' if count != 1 else ''}, "
-             "lit per vertex as GL 1.x/2.1 draws it."]
+             f"{shading}."]
     if imported.not_carried:
         notes.append("Not carried:")
         notes += [f"- {line}" for line in imported.not_carried]
