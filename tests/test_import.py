@@ -245,3 +245,70 @@ def test_no_apitrace_is_refused_saying_how_to_install_it(programs: dict[str, Pat
     assert len(said) == 1 and "apitrace" in said[0] and "apt install apitrace" in said[0], result.stderr
     assert not any(out.parent.iterdir()) and not any((tmp_path / "cwd").iterdir())
     assert not processes_of(programs["glut_shapes"])
+
+
+def test_every_view_works_on_an_imported_scene_and_its_c_export_draws_the_frame_again(
+        programs: dict[str, Path], display: str, imports, tmp_path: Path) -> None:
+    """The student's own program, imported, in every view: the Probe at a pixel of one of its objects names that
+    object and agrees with the picture; Decomposition, the student's rule, textbook Phong and A/B against an
+    edited copy draw; and `export --c` gives a program that draws the program's frame again."""
+    from tests.test_export import compile_program
+
+    preset, result = imports("glut_shapes")
+    assert result.returncode == 0, result.stderr
+    size = COMPARED["glut_shapes"].size
+    env = display_environment(display)
+    plain = render(preset, size, tmp_path / "plain.png", env)
+    lit = np.argwhere(np.abs(plain.astype(int) - plain[0, 0].astype(int)).sum(axis=2) > 30)
+    y, x = (int(v) for v in lit[len(lit) // 2])
+    probed = lighting_lab(["probe", str(preset), "--pixel", f"{x},{y}", "--shading", "per_vertex", "--json"],
+                          tmp_path, env)
+    assert probed.returncode == 0, probed.stderr
+    report = json.loads(probed.stdout)
+    assert report["object"] in range(COMPARED["glut_shapes"].lit) and len(report["M (rows)"]) == 4
+    shown = np.round(np.array(report["shown"]) * 255).astype(int)
+    assert np.abs(shown - plain[y, x].astype(int)).max() <= TOLERANCE, (shown, plain[y, x])
+
+    scene = json.loads(preset.read_text(encoding="utf-8"))
+    scene["objects"][0]["material"]["front"]["diffuse"] = [0.1, 0.9, 0.1, 1.0]
+    edited = preset.parent / "edited.json"
+    edited.write_text(json.dumps(scene), encoding="utf-8")
+    pictures = {}
+    for view in ("decomposition", "student-rule", "phong", "compare"):
+        png = tmp_path / f"{view}.png"
+        extra = ["--against", str(edited)] if view == "compare" else []
+        drawn = lighting_lab(["render", str(preset), "--view", view, *extra, "--size", f"{size[0]}x{size[1]}",
+                              "-o", str(png)], tmp_path, env)
+        assert drawn.returncode == 0, (view, drawn.stderr)
+        pictures[view] = read_picture(png)
+        assert pictures[view].std() > 1.0, f"{view} drew a blank picture"
+    for view in ("decomposition", "compare"):  # pictures of their own, not the plain frame again
+        assert pictures[view].shape != plain.shape or (pictures[view] != plain).any(), view
+
+    source, binary, frame = tmp_path / "again.c", tmp_path / "again", tmp_path / "again.ppm"
+    exported = lighting_lab(["export", str(preset), "--c", str(source)], tmp_path, env)
+    assert exported.returncode == 0, exported.stderr
+    compile_program(source, binary)
+    subprocess.run([str(binary), "--ppm", str(frame)], env=env, check=True, timeout=120, capture_output=True)
+    share, report_text = compare(own_frame(programs["glut_shapes"], display, tmp_path / "own.ppm"),
+                                 read_picture(frame))
+    assert share >= SHARE_WITHIN, f"export --c draws {share:.2%} of the frame within 2/255: {report_text}"
+
+
+def test_a_program_shaded_flat_imports_flat_and_draws_its_frame(programs: dict[str, Path], display: str,
+                                                                 imports, tmp_path: Path) -> None:
+    """glShadeModel(GL_FLAT) becomes the scene's flat shading, and the render (the scene's own shading, no
+    --shading) gives each triangle its provoking vertex's colour as GL does: the polygon's first vertex, the
+    quads' last."""
+    preset, result = imports("flat")
+    assert result.returncode == 0 and not lines(result.stderr), result.stderr
+    scene = json.loads(preset.read_text(encoding="utf-8"))
+    assert scene["view"]["shading"] == "flat" and "shaded flat" in scene["notes"]
+    png = tmp_path / "flat.png"
+    drawn = lighting_lab(["render", str(preset), "--size", "360x270", "-o", str(png)], tmp_path,
+                         display_environment(display))
+    assert drawn.returncode == 0, drawn.stderr
+    share, report = compare(own_frame(programs["flat"], display, tmp_path / "own.ppm"), read_picture(png))
+    assert share >= SHARE_WITHIN, f"{share:.2%} within 2/255: {report}"
+    per_vertex = render(preset, (360, 270), tmp_path / "smooth.png", display_environment(display))
+    assert compare(read_picture(png), per_vertex)[0] < SHARE_WITHIN  # smooth shading would draw another frame
