@@ -4,8 +4,9 @@ light model and camera, with one line for each thing the scene cannot carry.
 
 What maps how (GL 2.1 §2.14):
 - The lights as GL holds them: positions and spot directions in eye space (GL transformed them by the modelview
-  current at glLight), so each is an "eye" light and the camera's view is the identity: every object's
-  modelview is its one matrix step, M = the program's GL_MODELVIEW_MATRIX at its draw.
+  current at glLight), so each is an "eye" light and the camera's view is the identity (a look-at from the
+  origin down −z, its target at the objects' depth so that turning the camera turns around them): every
+  object's modelview is its one matrix step, M = the program's GL_MODELVIEW_MATRIX at its draw.
 - The projection: glFrustum's or glOrtho's numbers where GL_PROJECTION_MATRIX is one of them (gluPerspective
   and gluOrtho2D are), with the viewport's size, so a render at the program's window size is its frame.
 - Each draw group is an object: its mesh (a mesh file written beside the preset), material front and back,
@@ -297,6 +298,7 @@ def build(groups: Sequence[gl_trace.DrawGroup], dumps: dict[int, dict[str, Any]]
     camera, projection_problem = projection_camera(_floats(reference["GL_PROJECTION_MATRIX"], 16), viewport)
     if projection_problem:
         _once(not_carried, projection_problem)
+    _pivot_on_the_objects(camera, objects)
     if viewport[0] or viewport[1]:
         _once(not_carried, f"the viewport starts at ({viewport[0]}, {viewport[1]}), not the window's corner; the "
                            "picture is drawn in the whole window")
@@ -314,6 +316,23 @@ def build(groups: Sequence[gl_trace.DrawGroup], dumps: dict[int, dict[str, Any]]
         _once(not_carried, "glShadeModel changes between draw calls; the scene has one shade model: smooth")
     scene.view.background = _floats(reference.get("GL_COLOR_CLEAR_VALUE", [0, 0, 0, 1]), 3)
     return ImportedScene(scene, objects, not_carried, (camera.viewport or [800, 600])[0:2])  # type: ignore[arg-type]
+
+
+def _pivot_on_the_objects(camera: Camera, objects: Sequence[ImportedObject]) -> None:
+    """Give the identity view a look-at that turns around the objects: the eye at the origin looking down −z
+    (the same identity view, exactly), the target at the depth of the objects' centre, so that dragging to turn
+    the camera in the app turns it around what the program drew, not around a point just before the eye."""
+    centres = []
+    for imported in objects:
+        positions = np.asarray(imported.mesh.positions, dtype=np.float64)
+        if not len(positions):
+            continue
+        box = (positions.min(axis=0) + positions.max(axis=0)) / 2.0
+        modelview = np.asarray(imported.item.transform.steps[0].values, dtype=np.float64).reshape(4, 4).T
+        centres.append((modelview @ np.append(box, 1.0))[:3])
+    depth = -float(np.mean(centres, axis=0)[2]) if centres else 1.0
+    camera.view_matrix = None
+    camera.eye, camera.target, camera.up = [0.0, 0.0, 0.0], [0.0, 0.0, -max(depth, 1e-3)], [0.0, 1.0, 0.0]
 
 
 def _once(lines: list[str], line: str) -> None:
