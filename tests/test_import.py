@@ -312,3 +312,14 @@ def test_a_program_shaded_flat_imports_flat_and_draws_its_frame(programs: dict[s
     assert share >= SHARE_WITHIN, f"{share:.2%} within 2/255: {report}"
     per_vertex = render(preset, (360, 270), tmp_path / "smooth.png", display_environment(display))
     assert compare(read_picture(png), per_vertex)[0] < SHARE_WITHIN  # smooth shading would draw another frame
+
+
+def test_the_imported_camera_turns_around_the_programs_objects(imports) -> None:
+    """The view stays the identity (a look-at from the origin down −z), and its target, which the app's
+    camera turns around, lies among the objects, between the near and far planes."""
+    preset, result = imports("glut_shapes")
+    assert result.returncode == 0, result.stderr
+    camera = json.loads(preset.read_text(encoding="utf-8"))["camera"]
+    assert camera["eye"] == [0, 0, 0] and camera["up"] == [0, 1, 0] and "view_matrix" not in camera
+    x, y, z = camera["target"]
+    assert x == 0 and y == 0 and camera["projection"]["near"] < -z < camera["projection"]["far"]
