@@ -1,4 +1,5 @@
-"""The `lighting-lab` command: open the app, `render` a preset to PNG headless, or `probe` one pixel of it.
+"""The `lighting-lab` command: open the app, `render` a preset to PNG headless, `probe` one pixel of it, `export`
+it as C or GLSL, or `import` a GL program's frame as a preset.
 
     lighting-lab [PRESET.json] [--lang en|ko]
     lighting-lab render PRESET.json -o OUT.png [--size WxH] [--shading flat|per_vertex|per_fragment]
@@ -6,6 +7,7 @@
         [--phong-variant half|reflection|half-clamped|reflection-clamped|gl] [--beside] [--per-light] [--wipe]
     lighting-lab probe PRESET.json --pixel X,Y [--size WxH] [--shading flat|per_vertex|per_fragment] [--json]
     lighting-lab export PRESET.json (--c OUT.c [--size WxH] | --c-snippet [OUT] | --glsl DIR [--size WxH])
+    lighting-lab import [-o OUT.json] [--frame N] [--timeout S] -- PROGRAM [ARGS…]   (or: import TRACE.trace)
 
 Bad input gets one line on stderr and exit status 2; a missing GL or display gets one line and 1, and so
 does a probed pixel that shows the background. Every message is one line, with line breaks in file names
