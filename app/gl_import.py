@@ -34,14 +34,15 @@ import numpy as np
 
 from app.core import gl_trace, presets, trace_scene
 from app.core.files import one_line
+from app.core.i18n import N_, _, ngettext
 
 DEFAULT_TIMEOUT = 30.0
 FIRST_WAIT = 1.0  # seconds a program runs before it is stopped, doubled while the frame is not yet recorded
 STOP_GRACE = 5.0  # seconds between SIGTERM (the tracer flushes its file) and SIGKILL
 DUMP_WORKERS = 2
 GLX_DOUBLEBUFFER = 5
-INSTALL_APITRACE = ("apitrace is not installed; install it (Debian, Ubuntu: sudo apt install apitrace) and "
-                    "import again")
+INSTALL_APITRACE = N_("apitrace is not installed; install it (Debian, Ubuntu: sudo apt install apitrace) and "
+                       "import again")
 
 
 class GLImportError(Exception):
@@ -71,7 +72,7 @@ def tools() -> _Tools:
     """apitrace and glretrace on PATH, else GLImportError with how to install them."""
     apitrace, glretrace = shutil.which("apitrace"), shutil.which("glretrace")
     if apitrace is None or glretrace is None:
-        raise GLImportError(INSTALL_APITRACE)
+        raise GLImportError(_(INSTALL_APITRACE))
     return _Tools(apitrace, glretrace)
 
 
@@ -85,8 +86,8 @@ def display() -> Iterator[str]:
         return
     xvfb = shutil.which("Xvfb")
     if xvfb is None:
-        raise GLImportError("there is no display ($DISPLAY is not set) and no Xvfb to make one; run this on a "
-                            "desktop, or install Xvfb (Debian, Ubuntu: sudo apt install xvfb)")
+        raise GLImportError(_("there is no display ($DISPLAY is not set) and no Xvfb to make one; run this on a "
+                              "desktop, or install Xvfb (Debian, Ubuntu: sudo apt install xvfb)"))
     read, write = os.pipe()
     server = subprocess.Popen([xvfb, "-displayfd", str(write), "-screen", "0", "1920x1200x24", "-nolisten", "tcp",
                                "-noreset"],
@@ -97,7 +98,7 @@ def display() -> Iterator[str]:
         with os.fdopen(read) as pipe:
             number = pipe.readline().strip()
         if not number:
-            raise GLImportError("Xvfb did not start; check that it runs (Xvfb :99) or set DISPLAY to a display")
+            raise GLImportError(_("Xvfb did not start; check that it runs (Xvfb :99) or set DISPLAY to a display"))
         yield f":{number}"
     finally:
         with contextlib.suppress(ProcessLookupError):
@@ -131,8 +132,8 @@ def read_calls(apitrace: str, trace: Path) -> tuple[list[gl_trace.Call], str]:
             break
     if result.returncode != 0 and not records:
         message = result.stderr.decode(errors="replace").strip().splitlines()
-        raise GLImportError(f"{trace}: apitrace cannot read it ({message[-1] if message else 'no trace'}); "
-                            "give a trace made by apitrace trace")
+        raise GLImportError(_("{trace}: apitrace cannot read it ({said}); give a trace made by apitrace trace").format(
+            trace=trace, said=message[-1] if message else _("no trace")))
     name = ""
     head = subprocess.run([apitrace, "dump", "--calls=0", str(trace)], capture_output=True, timeout=60,
                           check=False).stdout.decode(errors="replace")
@@ -198,7 +199,8 @@ def trace_program(argv: Sequence[str], trace: Path, frame: int, timeout: float, 
     """Run `argv` under apitrace until its trace holds frame `frame`; the trace's calls."""
     program = argv[0]
     if shutil.which(program) is None:
-        raise GLImportError(f"{program}: no such program; give its path (./{program} for one in this folder)")
+        raise GLImportError(_("{program}: no such program; give its path (./{program} for one in this folder)").format(
+            program=program))
     found = tools()
     started = time.monotonic()
     wait = FIRST_WAIT
@@ -210,7 +212,8 @@ def trace_program(argv: Sequence[str], trace: Path, frame: int, timeout: float, 
         with contextlib.suppress(FileNotFoundError):
             trace.unlink()
         if progress:
-            progress(f"running {Path(program).name} under apitrace for {wait:.0f} s")
+            progress(_("running {name} under apitrace for {seconds:.0f} s").format(name=Path(program).name,
+                                                                                    seconds=wait))
         with tempfile.TemporaryFile() as output:
             process = subprocess.Popen([found.apitrace, "trace", "-o", str(trace), *argv], env=environment,
                                        stdin=subprocess.DEVNULL, stdout=output, stderr=output,
@@ -234,20 +237,28 @@ def trace_program(argv: Sequence[str], trace: Path, frame: int, timeout: float, 
             code = process.returncode
             if not gl_trace.has_context(calls):
                 if code < 0 or code > 128 or "caught signal" in said:
-                    raise GLImportError(f"{name} crashed ({_signal_name(code)}) before making a GL context; "
-                                        "run it on its own to see why")
-                raise GLImportError(f"{name} ended (exit code {code}) without making a GL context: it is not a GL "
-                                    "program, or it failed to start (run it on its own to see why)")
+                    raise GLImportError(_("{name} crashed ({signal}) before making a GL context; run it on its "
+                                          "own to see why").format(name=name, signal=_signal_name(code)))
+                raise GLImportError(_("{name} ended (exit code {code}) without making a GL context: it is not a GL "
+                                      "program, or it failed to start (run it on its own to see why)").format(
+                    name=name, code=code))
             if code != 0 and not (code < 0 and -code == signal.SIGTERM):
-                raise GLImportError(f"{name} crashed ({_signal_name(code)}) before finishing frame {frame}; run "
-                                    "it on its own to see why")
-            raise GLImportError(f"{name} ended after {gl_trace.frames_in(calls, double)} frames, before frame "
-                                f"{frame}; ask for an earlier --frame")
+                raise GLImportError(_("{name} crashed ({signal}) before finishing frame {frame}; run it on its own "
+                                      "to see why").format(name=name, signal=_signal_name(code), frame=frame))
+            frames = gl_trace.frames_in(calls, double)
+            raise GLImportError(ngettext("{name} ended after {count} frame, before frame {frame}; ask for an earlier "
+                                         "--frame",
+                                         "{name} ended after {count} frames, before frame {frame}; ask for an "
+                                         "earlier --frame", frames).format(name=name, count=frames, frame=frame))
         if timeout - (time.monotonic() - started) < min(FIRST_WAIT, timeout / 4):
-            what = f"frame {frame}" if made_context else "making a GL context"
-            hint = " (it drew but never swapped buffers or flushed)" if drew else ""
-            raise GLImportError(f"{name} ran for {timeout:g} s without finishing {what}{hint}; give it more time "
-                                "with --timeout, or check that it draws")
+            hint = " " + _("(it drew but never swapped buffers or flushed)") if drew else ""
+            if made_context:
+                message = _("{name} ran for {seconds:g} s without finishing frame {frame}{hint}; give it more time "
+                            "with --timeout, or check that it draws")
+            else:
+                message = _("{name} ran for {seconds:g} s without finishing making a GL context{hint}; give it "
+                            "more time with --timeout, or check that it draws")
+            raise GLImportError(message.format(name=name, seconds=timeout, frame=frame, hint=hint))
         wait *= 2
 
 
@@ -255,7 +266,7 @@ def _signal_name(code: int) -> str:
     number = -code if code < 0 else code - 128
     with contextlib.suppress(ValueError):
         return signal.Signals(number).name
-    return f"exit code {code}"
+    return _("exit code {code}").format(code=code)
 
 
 def dump_state(glretrace: str, trace: Path, call: int, on_display: str) -> dict[str, Any]:
@@ -266,8 +277,9 @@ def dump_state(glretrace: str, trace: Path, call: int, on_display: str) -> dict[
         data = json.loads(result.stdout.decode("utf-8", errors="replace"), strict=False)
     except json.JSONDecodeError:
         said = result.stderr.decode(errors="replace").strip().splitlines()
-        raise GLImportError(f"glretrace cannot replay the trace up to call {call} "
-                            f"({said[-1] if said else 'no output'}); replay it with glretrace to see why") from None
+        raise GLImportError(_("glretrace cannot replay the trace up to call {call} ({said}); replay it with "
+                              "glretrace to see why").format(call=call, said=said[-1] if said else _("no output"))
+                            ) from None
     parameters: dict[str, Any] = data.get("parameters", {})
     framebuffer = data.get("framebuffer", {})
     image = next((v for v in framebuffer.values() if isinstance(v, dict) and "__width__" in v), None)
@@ -285,18 +297,21 @@ def import_calls(calls: list[gl_trace.Call], trace: Path, name: str, output: Pat
     double = double_buffered(calls)
     frame_calls, complete = gl_trace.frame_calls(executed, frame, double)
     if not complete:
-        raise GLImportError(f"the trace holds {gl_trace.frames_in(executed, double)} frames, not frame {frame}; "
-                            "ask for an earlier --frame")
+        frames = gl_trace.frames_in(executed, double)
+        raise GLImportError(ngettext("the trace holds {count} frame, not frame {frame}; ask for an earlier --frame",
+                                     "the trace holds {count} frames, not frame {frame}; ask for an earlier --frame",
+                                     frames).format(count=frames, frame=frame))
     if not gl_trace.has_context(calls):
-        raise GLImportError("the trace has no GL context: the program made none")
+        raise GLImportError(_("the trace has no GL context: the program made none"))
     first = frame_calls[0].no
     before = [c for c in executed if c.no < first]
     groups, problems = gl_trace.draw_groups(frame_calls, lists)
     if not groups:
-        raise GLImportError(f"{name or 'the program'} draws nothing in frame {frame} (no glBegin or glDraw* "
-                            "call); check that it draws, or ask for another --frame")
+        raise GLImportError(_("{name} draws nothing in frame {frame} (no glBegin or glDraw* call); check that it "
+                              "draws, or ask for another --frame").format(name=name or _("the program"), frame=frame))
     if progress:
-        progress(f"reading GL's state at {len(groups)} draw groups")
+        progress(ngettext("reading GL's state at {count} draw group", "reading GL's state at {count} draw groups",
+                          len(groups)).format(count=len(groups)))
     found = tools()
     state_calls = sorted({group.state_call for group in groups})
     with ThreadPoolExecutor(DUMP_WORKERS) as pool:
@@ -310,13 +325,14 @@ def import_calls(calls: list[gl_trace.Call], trace: Path, name: str, output: Pat
     try:
         imported = trace_scene.build(groups, dumps, f"{name or 'GL program'}, frame {frame}", problems)
     except ValueError:
-        raise GLImportError(f"{name or 'the program'} draws no triangles in frame {frame} (only points or lines, "
-                            "which Lighting Lab does not draw)") from None
+        raise GLImportError(_("{name} draws no triangles in frame {frame} (only points or lines, which Lighting Lab "
+                              "does not draw)").format(name=name or _("the program"), frame=frame)) from None
     window = next((d["_window"] for d in dumps.values() if "_window" in d), None)
     if window and imported.scene.camera.viewport and list(window) != imported.scene.camera.viewport:
-        imported.not_carried.append(f"the viewport ({imported.scene.camera.viewport[0]}×"
-                                    f"{imported.scene.camera.viewport[1]}) is not the window ({window[0]}×"
-                                    f"{window[1]}); the scene is drawn at the viewport's size")
+        width, height = imported.scene.camera.viewport[:2]
+        imported.not_carried.append(_("the viewport ({width}×{height}) is not the window ({window_width}×"
+                                      "{window_height}); the scene is drawn at the viewport's size").format(
+            width=width, height=height, window_width=window[0], window_height=window[1]))
     result = write(imported, output)
     timings["total"] = time.monotonic() - started
     result.seconds = timings
@@ -390,7 +406,7 @@ def import_program(argv: Sequence[str], output: Path, frame: int = 1, timeout: f
                    progress: Callable[[str], None] | None = None) -> ImportResult:
     """Run `argv` under apitrace, take frame `frame`, write the scene to `output`."""
     if frame < 1:
-        raise GLImportError(f"--frame {frame}: frames count from 1 (the first)")
+        raise GLImportError(_("--frame {frame}: frames count from 1 (the first)").format(frame=frame))
     tools()
     with tempfile.TemporaryDirectory(prefix="lighting-lab-import-") as work, display() as on_display:
         trace = Path(work) / "program.trace"
@@ -406,13 +422,14 @@ def import_trace(trace: Path, output: Path, frame: int = 1,
                  progress: Callable[[str], None] | None = None) -> ImportResult:
     """Import frame `frame` of a trace made by `apitrace trace` elsewhere."""
     if frame < 1:
-        raise GLImportError(f"--frame {frame}: frames count from 1 (the first)")
+        raise GLImportError(_("--frame {frame}: frames count from 1 (the first)").format(frame=frame))
     found = tools()
     if not trace.is_file():
-        raise GLImportError(f"{trace}: no such trace file; give the .trace file apitrace trace wrote")
+        raise GLImportError(_("{trace}: no such trace file; give the .trace file apitrace trace wrote").format(
+            trace=trace))
     calls, name = read_calls(found.apitrace, trace)
     if not calls:
-        raise GLImportError(f"{trace}: the trace holds no calls (the program was stopped before its first, or the "
-                            "file is cut short); trace the program again")
+        raise GLImportError(_("{trace}: the trace holds no calls (the program was stopped before its first, or the "
+                              "file is cut short); trace the program again").format(trace=trace))
     with display() as on_display:
         return import_calls(calls, trace, name, output, frame, on_display, progress)

@@ -245,3 +245,15 @@ def test_no_apitrace_is_refused_saying_how_to_install_it(programs: dict[str, Pat
     assert len(said) == 1 and "apitrace" in said[0] and "apt install apitrace" in said[0], result.stderr
     assert not any(out.parent.iterdir()) and not any((tmp_path / "cwd").iterdir())
     assert not processes_of(programs["glut_shapes"])
+
+
+def test_a_refusal_is_said_in_korean_with_lang_ko(programs: dict[str, Path], display: str, tmp_path: Path) -> None:
+    """/bin/true makes no GL context: with --lang ko the one line on stderr is the Korean catalogue's (the
+    program's name and the exit code kept), exit 2."""
+    out, result = import_into(tmp_path / "out", Path("/bin/true"), display_environment(display), "--lang", "ko")
+    assert result.returncode == 2, result.stderr
+    said = lines(result.stderr)
+    assert len(said) == 1, f"stderr is not one line: {result.stderr!r}"
+    assert any("\uac00" <= c <= "\ud7a3" for c in said[0]) and "GL 컨텍스트" in said[0], said[0]
+    assert "true" in said[0] and "0" in said[0] and "without making" not in said[0], said[0]
+    assert not any(out.parent.iterdir())

@@ -23,6 +23,8 @@ from typing import Any
 
 import numpy as np
 
+from app.core.i18n import _
+
 # GL enums (GL 2.1, gl.h)
 GL_POINTS, GL_LINES, GL_LINE_LOOP, GL_LINE_STRIP = 0x0000, 0x0001, 0x0002, 0x0003
 GL_TRIANGLES, GL_TRIANGLE_STRIP, GL_TRIANGLE_FAN = 0x0004, 0x0005, 0x0006
@@ -266,7 +268,7 @@ class _Capture:
     def _vertex(self, position: Sequence[float]) -> None:
         w = float(position[3])
         if w == 0.0:
-            self.problems.append("a vertex with w = 0 (a point at infinity) was left out")
+            self.problems.append(_("a vertex with w = 0 (a point at infinity) was left out"))
             return
         xyz = np.array(position[:3], dtype=np.float64) / w
         if self.begin is None:
@@ -285,7 +287,7 @@ class _Capture:
         positions[:, : vertex.size] = positions4
         w = positions[:, 3]
         if np.any(w == 0.0):
-            self.problems.append("vertices with w = 0 (points at infinity) were left out")
+            self.problems.append(_("vertices with w = 0 (points at infinity) were left out"))
             w = np.where(w == 0.0, 1.0, w)
         xyz = positions[:, :3] / w[:, None]
         normal_array = self.arrays[GL_NORMAL_ARRAY]
@@ -309,7 +311,7 @@ class _Capture:
 
     def _read(self, array: _Array, indices: np.ndarray, size: int, normalize: bool = False) -> np.ndarray | None:
         if array.type not in _TYPES:
-            self.problems.append(f"an array of GL type 0x{array.type:04X} was left out")
+            self.problems.append(_("an array of GL type 0x{type:04X} was left out").format(type=array.type))
             return None
         code, width = _TYPES[array.type]
         stride = array.stride or width * size
@@ -318,13 +320,13 @@ class _Capture:
         else:
             buffer = self.buffers.get(array.buffer)
             if buffer is None:
-                self.problems.append("an array in a buffer object with no data (glMapBuffer writes are not read) "
-                                     "was left out")
+                self.problems.append(_("an array in a buffer object with no data (glMapBuffer writes are not read) "
+                                       "was left out"))
                 return None
             data, base = bytes(buffer), array.offset
         needed = base + (int(indices.max()) if len(indices) else 0) * stride + width * size
         if len(indices) and needed > len(data):
-            self.problems.append("an array shorter than its draw call reads was left out")
+            self.problems.append(_("an array shorter than its draw call reads was left out"))
             return None
         starts = base + indices.astype(np.int64) * stride
         offsets = starts[:, None] + np.arange(size)[None, :] * width
@@ -340,7 +342,8 @@ class _Capture:
             return np.arange(int(a["first"]), int(a["first"]) + int(a["count"]))
         count, kind, indices = int(a["count"]), int(a["type"]), a["indices"]
         if kind not in (GL_UNSIGNED_BYTE, GL_UNSIGNED_SHORT, GL_UNSIGNED_INT):
-            self.problems.append(f"{call.name} with index type 0x{kind:04X} was left out")
+            self.problems.append(_("{name} with index type 0x{type:04X} was left out").format(name=call.name,
+                                                                                             type=kind))
             return None
         code, width = _TYPES[kind]
         if isinstance(indices, (bytes, bytearray)):
@@ -348,11 +351,12 @@ class _Capture:
         else:
             buffer = self.buffers.get(self.bound[GL_ELEMENT_ARRAY_BUFFER])
             if buffer is None:
-                self.problems.append(f"{call.name} reading indices from an empty buffer object was left out")
+                self.problems.append(_("{name} reading indices from an empty buffer object was left out").format(
+                    name=call.name))
                 return None
             data = bytes(buffer)[int(indices or 0):]
         if len(data) < count * width:
-            self.problems.append(f"{call.name} with fewer indices than its count was left out")
+            self.problems.append(_("{name} with fewer indices than its count was left out").format(name=call.name))
             return None
         return np.frombuffer(data[: count * width], dtype=np.dtype(code)).astype(np.int64)
 
@@ -466,7 +470,7 @@ def _expanded(calls: Sequence[Call], lists: dict[int, list[Call]], problems: lis
             for listed in lists[int(call.args["list"])]:
                 yield Call(call.no, listed.name, {**listed.args, "_listed": True})
         elif call.name == "glCallLists":
-            problems.append("glCallLists (several display lists by one call) is not read; its draws are left out")
+            problems.append(_("glCallLists (several display lists by one call) is not read; its draws are left out"))
         else:
             yield call
 
@@ -530,8 +534,8 @@ def capture(calls: Sequence[Call], groups: list[DrawGroup], starts: dict[int, tu
             continue
         if state.begin is not None and name.startswith(("glMaterial", "glLight", "glColorMaterial")):
             if group is not None:
-                _note(group, f"{name} inside glBegin/glEnd (call {call.no}) is not carried: the object has the "
-                             "state at its glBegin")
+                _note(group, _("{name} inside glBegin/glEnd (call {call}) is not carried: the object has the state "
+                               "at its glBegin").format(name=name, call=call.no))
             continue
         if state.immediate(call):
             continue
@@ -539,14 +543,15 @@ def capture(calls: Sequence[Call], groups: list[DrawGroup], starts: dict[int, tu
             if group is None:
                 continue
             if name in ("glMultiDrawArrays", "glMultiDrawElements") or name.endswith("Instanced"):
-                _note(group, f"{name} is not read: its draws are left out")
+                _note(group, _("{name} is not read: its draws are left out").format(name=name))
                 continue
             indices = state.draw_indices(call)
             if indices is None:
                 continue
             got = state._array_vertices(indices)
             if got is None:
-                _note(group, f"{name} (call {call.no}) with no vertex array enabled draws nothing")
+                _note(group, _("{name} (call {call}) with no vertex array enabled draws nothing").format(name=name,
+                                                                                              call=call.no))
                 continue
             group.primitives.append(Primitive(call.no, int(call.args["mode"]), *got, source=name))
     for problem in state.problems:

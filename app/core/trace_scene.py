@@ -25,6 +25,7 @@ import numpy as np
 
 from app.core import gl_trace
 from app.core.geometry import Mesh
+from app.core.i18n import N_, _
 from app.core.model import (
     MAX_OBJECTS,
     MESH_FILE,
@@ -52,15 +53,15 @@ _IDENTITY = [1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.
 _COLOR_MATERIAL_MODES = {"GL_EMISSION": "emission", "GL_AMBIENT": "ambient", "GL_DIFFUSE": "diffuse",
                          "GL_SPECULAR": "specular", "GL_AMBIENT_AND_DIFFUSE": "ambient_and_diffuse"}
 _COLOR_MATERIAL_FACES = {"GL_FRONT": "front", "GL_BACK": "back", "GL_FRONT_AND_BACK": "front_and_back"}
-# What the scene cannot carry, by the glIsEnabled name that turns it on.
+# What the scene cannot carry, by the glIsEnabled name that turns it on ({name}: that name), translated when named.
 _NOT_CARRIED_ENABLES = {
-    "GL_FOG": "fog (GL_FOG)",
-    "GL_BLEND": "blending (GL_BLEND)", "GL_STENCIL_TEST": "the stencil test (GL_STENCIL_TEST)",
-    "GL_ALPHA_TEST": "the alpha test (GL_ALPHA_TEST)", "GL_COLOR_LOGIC_OP": "a logic op (GL_COLOR_LOGIC_OP)",
-    "GL_POLYGON_STIPPLE": "polygon stipple (GL_POLYGON_STIPPLE)",
-    "GL_TEXTURE_GEN_S": "texture coordinate generation (GL_TEXTURE_GEN_S)",
-    "GL_POLYGON_OFFSET_FILL": "polygon offset (GL_POLYGON_OFFSET_FILL)",
-    **{f"GL_CLIP_PLANE{i}": f"a user clip plane (GL_CLIP_PLANE{i})" for i in range(6)},
+    "GL_FOG": N_("fog ({name})"),
+    "GL_BLEND": N_("blending ({name})"), "GL_STENCIL_TEST": N_("the stencil test ({name})"),
+    "GL_ALPHA_TEST": N_("the alpha test ({name})"), "GL_COLOR_LOGIC_OP": N_("a logic op ({name})"),
+    "GL_POLYGON_STIPPLE": N_("polygon stipple ({name})"),
+    "GL_TEXTURE_GEN_S": N_("texture coordinate generation ({name})"),
+    "GL_POLYGON_OFFSET_FILL": N_("polygon offset ({name})"),
+    **{f"GL_CLIP_PLANE{i}": N_("a user clip plane ({name})") for i in range(6)},
 }
 
 
@@ -123,8 +124,8 @@ def projection_camera(matrix: Sequence[float], viewport: Sequence[int]) -> tuple
     camera.projection, camera.projection_matrix = "matrix", [float(v) for v in matrix]
     if check_projection_matrix(camera.projection_matrix) is not None:  # no scene holds it: it draws nothing
         camera.projection, camera.projection_matrix = Camera().projection, None
-        return camera, ("the projection matrix is singular or not finite, so GL draws nothing with it; the scene's "
-                        "camera is left as Lighting Lab's default")
+        return camera, _("the projection matrix is singular or not finite, so GL draws nothing with it; the scene's "
+                         "camera is left as Lighting Lab's default")
     return camera, None
 
 
@@ -188,8 +189,9 @@ def _group_mesh(group: gl_trace.DrawGroup, not_carried: list[str]) -> tuple[Mesh
     first = 0
     for primitive in group.primitives:
         if primitive.mode in gl_trace.POINT_AND_LINE_MODES:
-            not_carried.append(f"{gl_trace.MODE_NAMES[primitive.mode]} at call {primitive.call}: points and lines "
-                               "are not carried (Lighting Lab draws triangles); left out")
+            not_carried.append(_("{mode} at call {call}: points and lines are not carried (Lighting Lab draws "
+                                 "triangles); left out").format(mode=gl_trace.MODE_NAMES[primitive.mode],
+                                                                call=primitive.call))
             continue
         triangles = gl_trace.triangles(primitive.mode, len(primitive.positions))
         if not len(triangles):
@@ -211,7 +213,7 @@ def _faces(parameters: dict[str, Any]) -> tuple[Faces, str | None]:
     if _true(parameters, "GL_CULL_FACE"):
         mode = parameters.get("GL_CULL_FACE_MODE", "GL_BACK")
         if mode == "GL_FRONT_AND_BACK":
-            return faces, "glCullFace(GL_FRONT_AND_BACK) culls every polygon: the object draws nothing"
+            return faces, _("glCullFace(GL_FRONT_AND_BACK) culls every polygon: the object draws nothing")
         faces.cull_face = "front" if mode == "GL_FRONT" else "back"
     return faces, None
 
@@ -245,16 +247,18 @@ def build(groups: Sequence[gl_trace.DrawGroup], dumps: dict[int, dict[str, Any]]
         lit = _true(p, "GL_LIGHTING")
         for key, what in _NOT_CARRIED_ENABLES.items():
             if _true(p, key):
-                _once(not_carried, f"{what} is not carried: the objects are drawn without it")
+                _once(not_carried, _("{what} is not carried: the objects are drawn without it").format(
+                    what=_(what).format(name=key)))
         for target in texturing(p):
-            _once(not_carried, f"texturing ({target}) is not carried: the objects are drawn without it")
+            _once(not_carried, _("texturing ({target}) is not carried: the objects are drawn without it").format(
+                target=target))
         if p.get("GL_CURRENT_PROGRAM", 0) not in (0, None):
-            _once(not_carried, "shaders (glUseProgram) are not carried: the objects are lit by the fixed-function "
-                               "equation instead")
+            _once(not_carried, _("shaders (glUseProgram) are not carried: the objects are lit by the fixed-function "
+                                 "equation instead"))
         if list(p.get("GL_POLYGON_MODE", ["GL_FILL", "GL_FILL"])) != ["GL_FILL", "GL_FILL"]:
-            _once(not_carried, "glPolygonMode other than GL_FILL is not carried: the polygons are drawn filled")
+            _once(not_carried, _("glPolygonMode other than GL_FILL is not carried: the polygons are drawn filled"))
         if not _true(p, "GL_DEPTH_TEST"):
-            _once(not_carried, "drawing without the depth test is not carried: Lighting Lab always tests depth")
+            _once(not_carried, _("drawing without the depth test is not carried: Lighting Lab always tests depth"))
         for problem in group.problems:
             _once(not_carried, problem)
         captured = _group_mesh(group, not_carried)
@@ -268,10 +272,10 @@ def build(groups: Sequence[gl_trace.DrawGroup], dumps: dict[int, dict[str, Any]]
         if lit:
             first_lit = first_lit or p
             if lights_of(p) != lights_of(first_lit):
-                _once(not_carried, f"the lights change between draw calls (call {group.first_call}); the scene has "
-                                   "one set of lights: taken as at the first lit draw")
+                _once(not_carried, _("the lights change between draw calls (call {call}); the scene has one set of "
+                                     "lights: taken as at the first lit draw").format(call=group.first_call))
             if light_model_of(p) != light_model_of(first_lit):
-                _once(not_carried, "the light model changes between draw calls; taken as at the first lit draw")
+                _once(not_carried, _("the light model changes between draw calls; taken as at the first lit draw"))
             shading.add(str(p.get("GL_SHADE_MODEL", "GL_SMOOTH")))
         color_material = ColorMaterial(
             enabled=_true(p, "GL_COLOR_MATERIAL"),
@@ -290,28 +294,28 @@ def build(groups: Sequence[gl_trace.DrawGroup], dumps: dict[int, dict[str, Any]]
     if reference is None:
         raise ValueError("no draw call drew triangles")
     if len(objects) > MAX_OBJECTS:
-        _once(not_carried, f"the frame draws {len(objects)} objects; a scene holds {MAX_OBJECTS}: the first "
-                           f"{MAX_OBJECTS} are imported")
+        _once(not_carried, _("the frame draws {count} objects; a scene holds {most}: the first {most} are "
+                             "imported").format(count=len(objects), most=MAX_OBJECTS))
         del objects[MAX_OBJECTS:]
     viewport = [int(v) for v in reference.get("GL_VIEWPORT", [0, 0, 800, 600])]
     camera, projection_problem = projection_camera(_floats(reference["GL_PROJECTION_MATRIX"], 16), viewport)
     if projection_problem:
         _once(not_carried, projection_problem)
     if viewport[0] or viewport[1]:
-        _once(not_carried, f"the viewport starts at ({viewport[0]}, {viewport[1]}), not the window's corner; the "
-                           "picture is drawn in the whole window")
+        _once(not_carried, _("the viewport starts at ({x}, {y}), not the window's corner; the picture is drawn in "
+                             "the whole window").format(x=viewport[0], y=viewport[1]))
     for group in groups:
         p = dumps[group.state_call]
         if _floats(p["GL_PROJECTION_MATRIX"], 16) != _floats(reference["GL_PROJECTION_MATRIX"], 16) or \
                 [int(v) for v in p.get("GL_VIEWPORT", viewport)] != viewport:
-            _once(not_carried, f"the projection or viewport changes between draw calls (call {group.first_call}); "
-                               "the scene has one camera: taken as at the first draw")
+            _once(not_carried, _("the projection or viewport changes between draw calls (call {call}); the scene "
+                                 "has one camera: taken as at the first draw").format(call=group.first_call))
     lit_state = first_lit or reference
     scene = Scene(name=name, light_model=light_model_of(lit_state), lights=lights_of(lit_state), camera=camera,
                   objects=[o.item for o in objects] if objects else [SceneObject()])
     scene.view.shading = "flat" if shading == {"GL_FLAT"} else "per_vertex"
     if len(shading) > 1:
-        _once(not_carried, "glShadeModel changes between draw calls; the scene has one shade model: smooth")
+        _once(not_carried, _("glShadeModel changes between draw calls; the scene has one shade model: smooth"))
     scene.view.background = _floats(reference.get("GL_COLOR_CLEAR_VALUE", [0, 0, 0, 1]), 3)
     return ImportedScene(scene, objects, not_carried, (camera.viewport or [800, 600])[0:2])  # type: ignore[arg-type]
 
@@ -403,8 +407,8 @@ def apply_listed_changes(parameters: dict[str, Any], changes: Sequence[gl_trace.
             numbers = values[2] if isinstance(values[2], (list, tuple)) else [values[2]]
             held = p.get(f"GL_LIGHT{light}")
             if held is None:
-                _once(not_carried, f"{name} on a disabled light inside a display list (call {call.no}) is not "
-                                   "carried")
+                _once(not_carried, _("{name} on a disabled light inside a display list (call {call}) is not "
+                                     "carried").format(name=name, call=call.no))
                 continue
             modelview = np.asarray(p["GL_MODELVIEW_MATRIX"], dtype=np.float64).reshape(4, 4).T
             if pname == "GL_POSITION":
@@ -427,6 +431,6 @@ def apply_listed_changes(parameters: dict[str, Any], changes: Sequence[gl_trace.
             p["GL_COLOR_MATERIAL_FACE"] = _ENUMS.get(int(values[0]), "GL_FRONT_AND_BACK")
             p["GL_COLOR_MATERIAL_PARAMETER"] = _ENUMS.get(int(values[1]), "GL_AMBIENT_AND_DIFFUSE")
         else:
-            _once(not_carried, f"{name} inside a display list (call {call.no}) is not carried: the draws after it "
-                               "have the state at the glCallList")
+            _once(not_carried, _("{name} inside a display list (call {call}) is not carried: the draws after it "
+                                 "have the state at the glCallList").format(name=name, call=call.no))
     return p
