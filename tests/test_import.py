@@ -323,3 +323,13 @@ def test_the_imported_camera_turns_around_the_programs_objects(imports) -> None:
     assert camera["eye"] == [0, 0, 0] and camera["up"] == [0, 1, 0] and "view_matrix" not in camera
     x, y, z = camera["target"]
     assert x == 0 and y == 0 and camera["projection"]["near"] < -z < camera["projection"]["far"]
+def test_a_refusal_is_said_in_korean_with_lang_ko(programs: dict[str, Path], display: str, tmp_path: Path) -> None:
+    """/bin/true makes no GL context: with --lang ko the one line on stderr is the Korean catalogue's (the
+    program's name and the exit code kept), exit 2."""
+    out, result = import_into(tmp_path / "out", Path("/bin/true"), display_environment(display), "--lang", "ko")
+    assert result.returncode == 2, result.stderr
+    said = lines(result.stderr)
+    assert len(said) == 1, f"stderr is not one line: {result.stderr!r}"
+    assert any("\uac00" <= c <= "\ud7a3" for c in said[0]) and "GL 컨텍스트" in said[0], said[0]
+    assert "true" in said[0] and "0" in said[0] and "without making" not in said[0], said[0]
+    assert not any(out.parent.iterdir())
