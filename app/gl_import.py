@@ -357,12 +357,20 @@ def write(imported: trace_scene.ImportedScene, output: Path) -> ImportResult:
         item.file_name = item.item.shape.path = files[key]
     scene = imported.scene
     count = len(imported.objects)
-    shading = ("shaded flat, as glShadeModel(GL_FLAT) draws it" if imported.scene.view.shading == "flat"
-               else "lit per vertex, as GL 1.x/2.1 draws it")
-    notes = [f"Imported from the program's frame by lighting-lab import: {count} object{'s' if count != 1 else ''}, "
-             f"{shading}."]
+    # The notes are in the language the import ran in, as its not-carried lines are.
+    if imported.scene.view.shading == "flat":
+        first = ngettext("Imported from the program's frame by lighting-lab import: {count} object, shaded flat, as "
+                         "glShadeModel(GL_FLAT) draws it.",
+                         "Imported from the program's frame by lighting-lab import: {count} objects, shaded flat, "
+                         "as glShadeModel(GL_FLAT) draws it.", count)
+    else:
+        first = ngettext("Imported from the program's frame by lighting-lab import: {count} object, lit per vertex, "
+                         "as GL 1.x/2.1 draws it.",
+                         "Imported from the program's frame by lighting-lab import: {count} objects, lit per "
+                         "vertex, as GL 1.x/2.1 draws it.", count)
+    notes = [first.format(count=count)]
     if imported.not_carried:
-        notes.append("Not carried:")
+        notes.append(_("Not carried:"))
         notes += [f"- {line}" for line in imported.not_carried]
     scene.notes = "\n".join(notes)
     written: list[Path] = []
