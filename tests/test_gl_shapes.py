@@ -323,10 +323,10 @@ def test_front_face_winding_is_the_winding_on_the_normals_side(name: str) -> Non
 
 def test_the_provoking_vertex_is_last_in_strips_fans_and_quad_strips() -> None:
     """A strip's, fan's and quad strip's triangle ends with its last-sent vertex (GL 2.1 Table 2.12)."""
-    strip = gl_shapes._strip_triangles([[10, 11, 12, 13, 14]])
+    strip = gl_shapes.strip_triangles([[10, 11, 12, 13, 14]])
     np.testing.assert_array_equal(strip, [[10, 11, 12], [12, 11, 13], [12, 13, 14]])
-    np.testing.assert_array_equal(gl_shapes._fan_triangles(5), [[0, 1, 2], [0, 2, 3], [0, 3, 4]])
-    np.testing.assert_array_equal(gl_shapes._quad_strip_triangles(6), [[2, 0, 3], [0, 1, 3], [4, 2, 5], [2, 3, 5]])
+    np.testing.assert_array_equal(gl_shapes.fan_triangles(5), [[0, 1, 2], [0, 2, 3], [0, 3, 4]])
+    np.testing.assert_array_equal(gl_shapes.quad_strip_triangles(6), [[2, 0, 3], [0, 1, 3], [4, 2, 5], [2, 3, 5]])
 
 
 @pytest.mark.parametrize("name", sorted(SHAPE_PARAMETERS))
