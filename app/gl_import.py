@@ -306,6 +306,9 @@ def import_calls(calls: list[gl_trace.Call], trace: Path, name: str, output: Pat
     first = frame_calls[0].no
     before = [c for c in executed if c.no < first]
     groups, problems = gl_trace.draw_groups(frame_calls, lists)
+    if not groups and problems:
+        raise GLImportError(_("{name} draws nothing in frame {frame} that import reads; {problem}").format(
+            name=name or _("the program"), frame=frame, problem=problems[0]))
     if not groups:
         raise GLImportError(_("{name} draws nothing in frame {frame} (no glBegin or glDraw* call); check that it "
                               "draws, or ask for another --frame").format(name=name or _("the program"), frame=frame))

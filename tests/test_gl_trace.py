@@ -222,3 +222,13 @@ def gl_trace_mesh(positions: np.ndarray, normals: np.ndarray, indices: np.ndarra
     from app.core.geometry import Mesh
 
     return Mesh(positions, normals, indices)
+
+
+def test_drawing_that_import_does_not_read_is_named() -> None:
+    """Evaluators and glRect draw without glBegin or glDraw*: named once each, never silently dropped."""
+    calls = _calls(("glEvalMesh2", {"mode": 0x1B02, "i1": 0, "i2": 8, "j1": 0, "j2": 8}),
+                   ("glRectf", {"x1": 0.0, "y1": 0.0, "x2": 1.0, "y2": 1.0}),
+                   ("glEvalMesh2", {"mode": 0x1B02, "i1": 0, "i2": 8, "j1": 0, "j2": 8}))
+    groups, problems = gl_trace.draw_groups(calls)
+    assert groups == [] and len(problems) == 2
+    assert "glEvalMesh2" in problems[0] and "glRectf" in problems[1]

@@ -137,6 +137,8 @@ def first_draw_call(calls: Sequence[Call]) -> Call | None:
 
 _DRAW_CALLS = frozenset({"glDrawArrays", "glDrawElements", "glDrawRangeElements", "glMultiDrawArrays",
                          "glMultiDrawElements", "glDrawArraysInstanced", "glDrawElementsInstanced"})
+# Calls that draw without glBegin or a glDraw*: evaluators (the Red Book's bezsurf.c), glRect, pixel images.
+UNREAD_DRAWS = ("glEvalMesh", "glEvalCoord", "glEvalPoint", "glRect", "glDrawPixels", "glBitmap", "glCopyPixels")
 
 
 @dataclass
@@ -457,6 +459,11 @@ def draw_groups(calls: Sequence[Call], lists: dict[int, list[Call]] | None = Non
             current = None  # a state change: the next draw starts a new group
             if listed:
                 listed_changes.append(call)
+            if name.startswith(UNREAD_DRAWS):
+                line = _("{call} draws what import does not read (evaluators, rectangles, pixel images): left "
+                         "out").format(call=name)
+                if line not in problems:
+                    problems.append(line)
         if not listed:
             previous_no, list_call = call.no, None
     return groups, problems
