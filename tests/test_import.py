@@ -333,3 +333,20 @@ def test_a_refusal_is_said_in_korean_with_lang_ko(programs: dict[str, Path], dis
     assert any("\uac00" <= c <= "\ud7a3" for c in said[0]) and "GL 컨텍스트" in said[0], said[0]
     assert "true" in said[0] and "0" in said[0] and "without making" not in said[0], said[0]
     assert not any(out.parent.iterdir())
+
+
+@pytest.mark.parametrize(("args", "words"), [
+    (["-o", "scene.txt", "--", "/bin/true"], ".json"),
+    (["--frame", "0", "-o", "scene.json", "--", "/bin/true"], "--frame"),
+    (["--timeout", "0", "-o", "scene.json", "--", "/bin/true"], "--timeout"),
+    (["-o", "scene.json"], "give a program"),
+    (["missing.trace", "-o", "scene.json"], "no such trace"),
+    (["empty.trace", "-o", "scene.json"], "holds no calls"),
+    (["-o", "no-folder/scene.json", "--", "/bin/true"], "does not exist"),
+])
+def test_bad_arguments_and_traces_are_refused_in_one_line(args: list[str], words: str, programs: dict[str, Path],
+                                                          display: str, tmp_path: Path) -> None:
+    (tmp_path / "empty.trace").write_bytes(b"")
+    result = lighting_lab(["import", *args], tmp_path, display_environment(display))
+    assert result.returncode == 2 and len(lines(result.stderr)) == 1 and words in result.stderr, result.stderr
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["empty.trace"]  # nothing written
