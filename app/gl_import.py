@@ -6,8 +6,9 @@ Not the pure core: this module runs programs. app/core/gl_trace.py cuts the fram
 their vertices; app/core/trace_scene.py makes the scene.
 
 apitrace's tracer writes its trace when the program ends (it flushes on a signal too), so a frame is known to be
-recorded only after the program is stopped: the program runs, is stopped (SIGTERM, then SIGKILL) after a wait,
-and runs again with twice the wait while its trace holds fewer frames than asked for, until --timeout.
+recorded only after the program is stopped: the program runs, is stopped after a wait (SIGTERM to the traced
+program, on which the tracer writes its file; SIGKILL only for what is still running after STOP_GRACE), and
+runs again with twice the wait while its trace holds fewer frames than asked for, until --timeout.
 """
 
 from __future__ import annotations
@@ -38,7 +39,7 @@ from app.core.i18n import N_, _, ngettext
 
 DEFAULT_TIMEOUT = 30.0
 FIRST_WAIT = 1.0  # seconds a program runs before it is stopped, doubled while the frame is not yet recorded
-STOP_GRACE = 5.0  # seconds between SIGTERM (the tracer flushes its file) and SIGKILL
+STOP_GRACE = 5.0  # seconds between SIGTERM (the tracer writes its file) and SIGKILL of what is left
 DUMP_WORKERS = 2
 GLX_DOUBLEBUFFER = 5
 INSTALL_APITRACE = N_("apitrace is not installed; install it (Debian, Ubuntu: sudo apt install apitrace) and "
