@@ -70,6 +70,7 @@ from app.core.model import (
     set_shape,
     shape_call,
     shape_problem,
+    shape_text,
     vertex_color_patterns,
 )
 from app.core.state import LabState, Lens
@@ -726,7 +727,8 @@ def _draw_selected_object(item: SceneObject, ui: PanelState) -> None:
 
 def _draw_shape(item: SceneObject, fields: Fields) -> None:
     shape = item.shape
-    shown = _(OBJECT_NAMES[shape.kind]) if shape.kind in OBJECT_NAMES else shape.kind
+    shown = (_(OBJECT_NAMES[shape.kind]) if shape.kind in OBJECT_NAMES else shape_text(shape)
+             if shape.kind == MESH_FILE else shape.kind)  # a mesh file by its path, not the kind "mesh_file"
     if imgui.begin_combo(fields.label("shape.kind", "object"), shown):
         for kind in SHAPE_KINDS:
             if kind == MESH_FILE and shape.kind != MESH_FILE:

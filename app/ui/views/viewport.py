@@ -16,6 +16,7 @@ from app.core.camera import light_in_world_space
 from app.core.i18n import N_, _, tr_id
 from app.core.markers import ARROW_DISTANCE, ARROW_LENGTH, POINT_RADIUS, light_places, swatch_color
 from app.core.model import (
+    MESH_FILE,
     OBJECT_NAMES,
     OBJECTS,
     SHADINGS,
@@ -27,6 +28,7 @@ from app.core.model import (
     Shape,
     check_position,
     set_shape,
+    shape_text,
 )
 from app.core.state import LabState, Lens, Pin, PinPixel
 from app.gpu.renderer import Renderer, RenderTarget
@@ -733,8 +735,8 @@ def toolbar(state: LabState) -> None:
     item = state.scene.objects[actions.selected_object(state.scene, state.lens)]
     shape = item.shape
     own = shape.kind in OBJECT_NAMES
-    shown = _(OBJECT_NAMES[shape.kind]) if own else shape.kind
-    if not own:  # a GL call's name, whole: "glutSolidTorus"
+    shown = _(OBJECT_NAMES[shape.kind]) if own else shape_text(shape) if shape.kind == MESH_FILE else shape.kind
+    if not own:  # a GL call's name, whole: "glutSolidTorus"; a mesh file's path: "scene-1.obj"
         imgui.set_next_item_width(text_width(shown).x + imgui.get_frame_height()
                                   + 2 * imgui.get_style().frame_padding.x)
     if imgui.begin_combo("##object", shown):
