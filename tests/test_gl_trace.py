@@ -110,7 +110,6 @@ def test_vertex_data_calls_keep_a_group_and_state_changes_split_it() -> None:
     )
     groups, _problems = gl_trace.draw_groups(calls)
     assert [(g.state_call, g.first_call) for g in groups] == [(2, 3), (7, 8)]
-    assert groups[0].colours_changed
     gl_trace.capture(calls, groups, {2: ((0.5, 0.5, 0.5, 1.0), (0, 0, 1)), 7: ((0, 1, 0, 1), (0, 0, 1))})
     first, second = groups[0].primitives
     assert first.colors[0].tolist() == [0.5, 0.5, 0.5, 1.0]  # the current colour the state dump gives

@@ -16,7 +16,6 @@ Pure core: must not import moderngl, glfw or imgui_bundle (a test checks it).
 
 from __future__ import annotations
 
-import struct
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 from typing import Any
@@ -60,8 +59,7 @@ _VERTEX_DATA_CALLS = frozenset({
     "glVertexPointer", "glNormalPointer", "glColorPointer", "glTexCoordPointer", "glSecondaryColorPointer",
     "glFogCoordPointer", "glEdgeFlagPointer", "glIndexPointer", "glEnableClientState", "glDisableClientState",
     "glClientActiveTexture", "glBindBuffer", "glBufferData", "glBufferSubData", "glGenBuffers", "glDeleteBuffers",
-    "glIsBuffer", "glGetError", "glGetString", "glGetIntegerv", "glGetFloatv", "glGetDoublev", "glGetBooleanv",
-    "glEdgeFlag", "glEdgeFlagv",
+    "glIsBuffer", "glEdgeFlag", "glEdgeFlagv",
 })
 _IGNORED = frozenset({"glGetError", "glGetString", "glGetIntegerv", "glGetFloatv", "glGetDoublev",
                       "glGetBooleanv", "glXGetProcAddress", "glXGetProcAddressARB", "glXQueryExtensionsString",
@@ -78,9 +76,6 @@ class Call:
     no: int
     name: str
     args: dict[str, Any]
-
-    def arg(self, index: int) -> Any:
-        return list(self.args.values())[index]
 
 
 def calls_from_pickle(records: Iterable[tuple[Any, ...]]) -> list[Call]:
@@ -166,7 +161,6 @@ class DrawGroup:
     listed_changes: list[Call] = field(default_factory=list)  # state changes inside a display list, before it
     primitives: list[Primitive] = field(default_factory=list)
     problems: list[str] = field(default_factory=list)
-    colours_changed: bool = False  # a glColor between or inside its draws (outside its vertices' own colours)
 
 
 @dataclass
@@ -253,7 +247,6 @@ class _Capture:
             self.normal = np.array(_normalized(values, _SUFFIX_TYPES.get(name[9:].rstrip("v"), GL_FLOAT))[:3])
             return True
         if name.startswith("glVertex") and name[8:9] in "234" and values is not None:
-            position = [*values, 0.0, 0.0, 1.0][:3] + [1.0]
             if len(values) == 2:
                 position = [values[0], values[1], 0.0, 1.0]
             elif len(values) == 3:
@@ -451,8 +444,6 @@ def draw_groups(calls: Sequence[Call], lists: dict[int, list[Call]] | None = Non
             if name == "glEnd":
                 inside = False
         elif name in _VERTEX_DATA_CALLS or name in _NEUTRAL or name.startswith(("glColor", "glNormal3")):
-            if current is not None and name.startswith("glColor"):
-                current.colours_changed = True
             if listed and name.startswith(("glColor", "glNormal3")):
                 listed_changes.append(call)
         else:
@@ -589,8 +580,3 @@ def group_title(group: DrawGroup) -> str:
 def _note(group: DrawGroup, line: str) -> None:
     if line not in group.problems:
         group.problems.append(line)
-
-
-def pack_float(value: float) -> float:
-    """`value` as GL stores it: a 32-bit float."""
-    return float(struct.unpack("<f", struct.pack("<f", value))[0])

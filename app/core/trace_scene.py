@@ -360,29 +360,18 @@ GL_LIGHT0 = 0x4000
 
 def _matrix_of(call: gl_trace.Call) -> np.ndarray | None:
     """The matrix a glLoadMatrix/glMultMatrix/glTranslate/glRotate/glScale/glFrustum/glOrtho call gives
-    (rows); None for another call."""
+    (rows), from the camera module's own matrices; None for another call."""
     from app.core import camera as camera_math  # noqa: PLC0415 (camera builds on the model too)
 
     name, values = call.name.rstrip("fd"), [v for k, v in call.args.items() if k != "_listed"]
-    if name in ("glLoadMatrix", "glMultMatrix"):
-        return np.asarray(values[0], dtype=np.float64).reshape(4, 4).T
-    if name not in ("glTranslate", "glScale", "glRotate") and call.name not in ("glFrustum", "glOrtho"):
-        return None
-    numbers = [float(v) for v in values]
-    if name == "glTranslate":
-        m = np.eye(4)
-        m[:3, 3] = numbers[:3]
-        return m
-    if name == "glScale":
-        return np.diag([*numbers[:3], 1.0])
-    if name == "glRotate":
-        m = np.eye(4)
-        m[:3, :3] = camera_math.rotation_matrix(numbers[0], numbers[1:4])[:3, :3]
-        return m
-    if call.name == "glFrustum":
-        return camera_math.frustum(*numbers[:6])
-    if call.name == "glOrtho":
-        return camera_math.ortho(*numbers[:6])
+    steps = {"glLoadMatrix": "matrix", "glMultMatrix": "matrix", "glTranslate": "translate", "glScale": "scale",
+             "glRotate": "rotate"}
+    if name in steps:
+        numbers = [float(v) for v in values[0]] if steps[name] == "matrix" else [float(v) for v in values]
+        return camera_math.step_matrix(Step(call=steps[name], values=numbers))  # type: ignore[arg-type]
+    if call.name in ("glFrustum", "glOrtho"):
+        make = camera_math.frustum if call.name == "glFrustum" else camera_math.ortho
+        return make(*(float(v) for v in values[:6]))
     return None
 
 
