@@ -2645,6 +2645,71 @@ def scenario_import(ctx: Context, app: LightingLab, out: Path, checks: Checks) -
                  "the scene is now that file's")
 
 
+TAP_LESSON = "10-spot-per-fragment.json"  # the issue's own: a plane under a spot, per fragment
+TAP_TABS = ("Probe", "Plots", "Code", "Picture", "Decomposition", "Presets", "Lighting")
+
+
+def scenario_tap_targets(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> None:
+    """Where tests/test_taps.py taps, found by the Test Engine: the same app, lesson and window size, the same
+    steps done in the same order (each layout the same as the one the taps meet). Writes OUT/targets.json, a list of
+    {"name", "at": [x, y], "to": [x, y] (a drag's end)} in window pixels, and the font size ("em")."""
+    from imgui_bundle.imgui import internal
+
+    from app.core.resources import presets_dir
+
+    checks.check(actions.open_preset(app.state, presets_dir() / "lessons" / TAP_LESSON), "the lesson opened")
+    settle(ctx, 6)
+    steps: list[dict[str, object]] = []
+
+    def centre(rect: imgui.internal.ImRect) -> list[float]:
+        return [round((rect.min.x + rect.max.x) / 2), round((rect.min.y + rect.max.y) / 2)]
+
+    def tap(name: str, at: list[float], to: list[float] | None = None) -> None:
+        steps.append({"name": name, "at": at} | ({"to": to} if to else {}))
+        ctx.mouse_move_to_pos(imgui.ImVec2(*at))
+        if to is None:
+            ctx.mouse_click(0)
+        else:
+            ctx.mouse_down(0)
+            ctx.mouse_move_to_pos(imgui.ImVec2(*to))
+            ctx.mouse_up(0)
+        settle(ctx, 4)
+
+    for title in TAP_TABS:
+        tap(f"tab {title}", centre(internal.find_window_by_name(app.dock_labels[title]).dc.dock_tab_item_rect))
+        checks.check(app.side_view_shown == title, f"the {title} tab came to the front")
+    solo = centre(ctx.item_info("//**/###solo.diffuse").rect_full)
+    tap("solo diffuse", solo)
+    tap("solo diffuse again", solo)
+    term = ctx.item_info("//**/###term.specular").rect_full
+    tap("specular off", [round(term.min.x + imgui.get_frame_height() / 2), centre(term)[1]])
+    # The (?) after "how Solo works", the last one on the "All on" row: placed as the panel places it.
+    all_on = ctx.item_info("//**/###terms.all_on").rect_full
+    style = imgui.get_style()
+    x = (all_on.max.x + style.item_spacing.x + imgui.calc_text_size("key 0").x + style.item_spacing.x
+         + imgui.calc_text_size("(?)").x + hello_imgui.em_size(2.0) + imgui.calc_text_size("how Solo works").x
+         + style.item_spacing.x + imgui.calc_text_size("(?)").x / 2)
+    tap("help", [round(x), centre(all_on)[1]])
+    checks.check(imgui.is_popup_open("", imgui.PopupFlags_.any_popup_id | imgui.PopupFlags_.any_popup_level),
+                 "a click on the (?) opened its help")
+    toolbar = ctx.item_info("//###Viewport/###Reset view").rect_full
+    tap("toolbar's empty end", [round(viewport(app).image_origin[0] + viewport(app).size[0] - 10), centre(toolbar)[1]])
+    slider = ctx.item_info("//###Viewport/##tessellation").rect_full
+    tap("tessellation", centre(slider), [round(slider.max.x - 4), centre(slider)[1]])
+    x0, y0 = viewport(app).image_origin
+    width, height = viewport(app).size
+    tap("pin", [round(x0 + 0.3 * width), round(y0 + 0.85 * height)])
+    checks.check(len(app.state.lens.pins) == 1, "the plane was pinned there")
+    tap("orbit", [round(x0 + 0.8 * width), round(y0 + 0.15 * height)],
+        [round(x0 + 0.8 * width - 6 * imgui.get_font_size()), round(y0 + 0.15 * height)])
+    view_menu = ctx.item_info("//##MainMenuBar/##MenuBar/###View").rect_full
+    tap("View menu", centre(view_menu))
+    item = ctx.item_info("//###Menu_00/###view.frame_time").rect_full
+    tap("Frame time", centre(item))
+    checks.check(app.state.show_frame_time, "View > Frame time was picked")
+    (out / "targets.json").write_text(json.dumps({"em": imgui.get_font_size(), "steps": steps}, indent=1))
+
+
 KEEPS_LAYOUT = {"quit_presenting", "after_presenting"}  # scenarios with the layout file (imgui-layout.ini) on
 SCENARIOS: dict[str, Callable[[Context, LightingLab, Path, Checks], None]] = {
     "pseudo_locale": scenario_pseudo_locale,
@@ -2677,6 +2742,7 @@ SCENARIOS: dict[str, Callable[[Context, LightingLab, Path, Checks], None]] = {
     "gl_names": scenario_gl_names,
     "objects": scenario_objects,
     "import": scenario_import,
+    "tap_targets": scenario_tap_targets,
 }
 
 

@@ -35,6 +35,7 @@ from app.ui import commands, layout, menus, window
 from app.ui.dialogs import Dialogs
 from app.ui.frame_clock import FrameClock
 from app.ui.importing import Importer
+from app.ui.pointer import TapInput
 from app.ui.views import SIDE, VIEWS, Hooks, View
 from app.ui.views.browser import preset_sources
 from app.ui.views.viewport import FULL_WINDOW
@@ -79,6 +80,7 @@ class LightingLab:
         # run once after this frame's ImGui draw, before the swap (what ImGui drew is still there to read)
         self.after_draw: list[Callable[[], object]] = []
         self.waker: window.Waker | None = None
+        self.pointer: TapInput | None = None  # the pointer's events, taps made clicks (app/ui/pointer.py)
         self.warmup: ShaderWarmup | None = None  # the variants a toggle or a thumbnail needs, readied in idle time
         self.folders_seen: tuple[float, ...] = ()
         self.dock_labels: dict[str, str] = {}  # a view's title → the label its dockable window has now
@@ -238,6 +240,8 @@ class LightingLab:
 
     def _pre_new_frame(self) -> None:
         self.clock.start()
+        if self.pointer is not None:
+            self.pointer.new_frame()
         self._follow_presenting()
 
     def _follow_presenting(self) -> None:
@@ -292,6 +296,7 @@ class LightingLab:
             view.warmup = self.warmup
         # pyGLFW calls it with the paths as one list (it unpacks GLFW's count and array); its stub has GLFW's C form
         glfw.set_drop_callback(self.glfw_window(), self.on_drop)  # type: ignore[arg-type]
+        self.pointer = TapInput(self.glfw_window())
         self.waker = window.Waker(self._needs_frame, self.close_for_signal)
         if self.startup_preset:
             actions.open_preset(self.state, self.startup_preset)
@@ -311,6 +316,8 @@ class LightingLab:
         self._follow_presenting()  # the docked views back before the layout is saved
         if self.waker is not None:
             self.waker.stop()
+        if self.pointer is not None:
+            self.pointer.release()
         if self.warmup is not None:
             self.warmup.release()
         self.state.document.commit_edit()
@@ -351,10 +358,10 @@ class LightingLab:
             state.document.commit_edit()
         if state.exit_requested and self.params is not None:
             self.params.app_shall_exit = True
-        if imgui.get_current_context().input_events_queue.size() > 0:
+        if imgui.get_current_context().input_events_queue.size() > 0 or (self.pointer and self.pointer.pending):
             # ImGui spreads events of one instant over frames (a presenter remote's Shift+6 arrives as four at
-            # once): draw the next frame now, or the idle app would keep the rest, and Shift held, till the
-            # next input.
+            # once), and so does the pointer's TapInput (a tap's press a frame after its jump): draw the next frame
+            # now, or the idle app would keep the rest, and Shift held, till the next input.
             hello_imgui.request_refresh()
         self.update_title()
         self._bring_forward()

@@ -253,11 +253,21 @@ def wrapped(text: str, colour: imgui.ImVec4 | None = None, *, disabled: bool = F
 
 
 def help_marker(key: str) -> None:
-    """A "(?)" after the last item that shows help_text.tooltip(key) when hovered, as in the Dear ImGui demo;
-    on the next line where this one has no room for it."""
+    """A "(?)" after the last item that shows help_text.tooltip(key) when hovered, as in the Dear ImGui demo,
+    and keeps it open when clicked or tapped (a finger has no hover), until a click or tap elsewhere; on the next
+    line where this one has no room for it."""
     same_line_if_fits(imgui.calc_text_size("(?)").x)
     imgui.text_disabled("(?)")
-    tooltip(help_text.tooltip(key))
+    text = help_text.tooltip(key)
+    popup = f"##help.{key}"
+    if imgui.is_item_clicked():
+        imgui.open_popup(popup)
+    if imgui.begin_popup(popup):
+        for line in _lines(text, hello_imgui.em_size(32)):
+            imgui.text_unformatted(line)
+        imgui.end_popup()
+    elif not imgui.is_popup_open(popup):
+        tooltip(text)
 
 
 def same_line_if_fits(width: float, spacing: float = -1.0) -> bool:

@@ -383,11 +383,9 @@ def _orbit(state: LabState, viewport: object, hovered: bool) -> None:
         return
     viewport.hovered = hovered
     if viewport.drag_button is not None and not imgui.is_mouse_down(viewport.drag_button):
-        viewport.drag_button = None
+        viewport.end_drag()
     if viewport.drag_button is None and hovered:
-        for button in (imgui.MouseButton_.left, imgui.MouseButton_.right, imgui.MouseButton_.middle):
-            if imgui.is_mouse_clicked(button):
-                viewport.drag_button = button
+        viewport.start_drag()
     viewport._mouse(state.scene.camera, viewport.drag_button is not None)
 
 

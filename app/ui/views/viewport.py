@@ -70,6 +70,7 @@ class Viewport:
         self.present_at: tuple[tuple[int, int, int, int], tuple[int, int, int, int]] | None = None
         self.presented = False  # whether the last frame's picture was put on the framebuffer by present()
         self.press: tuple[float, float] | None = None  # where a left press on the image began (a click pins)
+        self.dragged_to: tuple[float, float] | None = None  # where the camera drag under way last moved the camera
         self._pin_seen: tuple[object, int] = (None, 0)  # the pins when the pin's pixel was last read
         self._segments_for: tuple[Scene, object, list[analysis.Segment]] | None = None
         self.sign_rects: list[tuple[float, float, float, float]] = []  # the lights' signs and labels last drawn
@@ -240,13 +241,21 @@ class Viewport:
                 mouse = imgui.get_mouse_pos()
                 if abs(mouse.x - self.press[0]) + abs(mouse.y - self.press[1]) < CLICK_SLOP:
                     self.pin_at(state, (int(mouse.x - origin.x), int(mouse.y - origin.y)))
-            self.drag_button, self.press = None, None
+            self.end_drag()
         if self.drag_button is None and self.hovered and not self.gizmo_active:
-            for button in (imgui.MouseButton_.left, imgui.MouseButton_.right, imgui.MouseButton_.middle):
-                if imgui.is_mouse_clicked(button):
-                    self.drag_button = button
-                    mouse = imgui.get_mouse_pos()
-                    self.press = (mouse.x, mouse.y)
+            self.start_drag()
+
+    def start_drag(self) -> None:
+        """A camera drag begins with the first button pressed this frame (left, right, middle), where it was
+        pressed; none if no button was."""
+        for button in (imgui.MouseButton_.left, imgui.MouseButton_.right, imgui.MouseButton_.middle):
+            if imgui.is_mouse_clicked(button):
+                mouse = imgui.get_mouse_pos()
+                self.drag_button, self.press, self.dragged_to = button, (mouse.x, mouse.y), (mouse.x, mouse.y)
+                return
+
+    def end_drag(self) -> None:
+        self.drag_button, self.press, self.dragged_to = None, None, None
 
     def pin_at(self, state: LabState, pixel: tuple[int, int]) -> bool:
         """Pin the surface point under `pixel` of the image (x right, y down) and select the object it is on;
@@ -479,13 +488,19 @@ class Viewport:
             y += 1.2 * em
 
     def _mouse(self, cam: Camera, dragging: bool) -> None:
-        """Left drag orbits, right or middle drag pans, the wheel zooms."""
+        """Left drag orbits, right or middle drag pans, the wheel zooms. A drag moves the camera by the pointer's
+        travel from where it pressed, not by ImGui's mouse delta: a finger that lands far from where the pointer
+        last was (a tap, a touch board) jumps there with its press, and that jump is no drag."""
         io = imgui.get_io()
         if self.hovered and io.mouse_wheel != 0.0:
             camera_math.dolly(cam, ZOOM_PER_WHEEL_STEP ** io.mouse_wheel)
-        if not dragging:
+        if not dragging or self.dragged_to is None:
             return
-        delta = io.mouse_delta
+        mouse = imgui.get_mouse_pos()
+        if not imgui.is_mouse_pos_valid(mouse):
+            return
+        delta = imgui.ImVec2(mouse.x - self.dragged_to[0], mouse.y - self.dragged_to[1])
+        self.dragged_to = (mouse.x, mouse.y)
         if delta.x == 0.0 and delta.y == 0.0:
             return
         em = imgui.get_font_size()
