@@ -304,7 +304,8 @@ def test_the_session_is_one_record_of_scene_file_and_fingerprint(tmp_path: Path)
     assert record["scene"]["material"]["front"]["shininess"] == 8.0
     assert record["saved_scene"]["material"]["front"]["shininess"] == 7.0
     settings = json.loads((home / "settings.json").read_text())
-    assert set(settings) == {"format", "version", "ui_scale", "high_contrast", "recent_files", "preset_folders"}
+    assert set(settings) == {"format", "version", "ui_scale", "high_contrast", "touch_controls", "recent_files",
+                             "preset_folders"}
 
 
 def test_without_a_session_file_the_defaults_are_untitled(tmp_path: Path) -> None:
@@ -331,7 +332,8 @@ def test_unchanged_files_are_not_rewritten(tmp_path: Path, monkeypatch: pytest.M
 
 
 GOOD_SETTINGS = {"format": "lighting-lab-settings", "version": 1, "ui_scale": 2.0, "high_contrast": True,
-                 "recent_files": ["/lessons/a.json", "/lessons/b.json"], "preset_folders": ["/teacher"]}
+                 "touch_controls": True, "recent_files": ["/lessons/a.json", "/lessons/b.json"],
+                 "preset_folders": ["/teacher"]}
 
 BAD_FIELDS = [
     ("ui_scale", "big", 1.0, 'ui_scale: "big" is not a number; reset to 1'),
@@ -348,6 +350,9 @@ BAD_FIELDS = [
     ("high_contrast", "true", False, "high_contrast"),
     ("high_contrast", 1, False, "high_contrast: 1 is not true or false"),
     ("high_contrast", None, False, "high_contrast: null"),
+    ("touch_controls", "yes", False, 'touch_controls: "yes" is not true or false; reset to false'),
+    ("touch_controls", 0, False, "touch_controls: 0 is not true or false"),
+    ("touch_controls", None, False, "touch_controls: null"),
     ("recent_files", "abc", [], 'recent_files: "abc" is not an array; reset to an empty list'),
     ("recent_files", {"a": 1}, [], "recent_files: an object is not an array"),
     ("recent_files", None, [], "recent_files: null is not an array"),
@@ -375,8 +380,9 @@ def test_a_bad_settings_field_is_reset_alone_and_the_file_kept(
     assert note.startswith("settings.json: ") and note.endswith("(the file was kept as settings.json.bad)")
     expected = {**GOOD_SETTINGS, field: default}
     settings = document.settings
-    assert (settings.ui_scale, settings.high_contrast, settings.recent_files, settings.preset_folders) == (
-        expected["ui_scale"], expected["high_contrast"], expected["recent_files"], expected["preset_folders"])
+    assert (settings.ui_scale, settings.high_contrast, settings.touch_controls, settings.recent_files,
+            settings.preset_folders) == (expected["ui_scale"], expected["high_contrast"], expected["touch_controls"],
+                                         expected["recent_files"], expected["preset_folders"])
     assert (home / "settings.json.bad").read_bytes() == original
     assert restarted(home).notes == [] and restarted(home).settings == settings  # repaired on disk
     edit(document, 4.0)

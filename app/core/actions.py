@@ -344,6 +344,16 @@ def pin_point(state: LabState, pin: Pin) -> None:
     state.status = _("Pinned point {number}: the Probe view reads it out").format(number=len(lens.pins))
 
 
+def activate_pin(state: LabState, index: int) -> None:
+    """Make pin `index` (of those shown) the active pin, as a click on its disc in the 3D view does, and select
+    the object it is on, as pinning it did."""
+    lens = state.lens
+    lens.active_pin = index
+    lens.selected_object = lens.pins[index].object
+    state.wants_view = ("Probe", "Plots")
+    state.status = _("Pin {number} is active: the Probe view reads it out").format(number=index + 1)
+
+
 # ---- the scene's objects ----
 # The panel calls these while it draws; the host makes each change one undo step, as it does every edit.
 

@@ -129,6 +129,7 @@ class Settings:
     high_contrast: bool = False
     preset_folders: list[str] = field(default_factory=list)
     language: str | None = None  # "en", "ko" as chosen in View > Language; None: the system locale's
+    touch_controls: bool = False  # View > Touch controls: buttons over the 3D view, targets a finger can hit
 
     def add_recent(self, path: Path) -> None:
         text = str(path.resolve())
@@ -449,6 +450,7 @@ class Document:
             "version": RECORD_VERSION,
             "ui_scale": settings.ui_scale,
             "high_contrast": settings.high_contrast,
+            "touch_controls": settings.touch_controls,
             "recent_files": settings.recent_files,
             "preset_folders": settings.preset_folders,
         }
@@ -507,6 +509,7 @@ class Document:
             high_contrast=fields.boolean("high_contrast", False, N_("reset to false")),
             preset_folders=fields.paths("preset_folders", None),
             language=fields.choice("language", tuple(LANGUAGES), N_("the system's language is used")),
+            touch_controls=fields.boolean("touch_controls", False, N_("reset to false")),
         )
         if fields.problems:
             self._keep_beside(file, data, fields.problems)
@@ -625,7 +628,8 @@ MAX_SESSION_BYTES = 4 * presets.MAX_PRESET_BYTES  # two scenes, with room to spa
 MAX_SETTINGS_BYTES = presets.MAX_PRESET_BYTES
 _UNTITLED = N_("the scene is kept, untitled (use Save As)")
 _SESSION_KEYS = ("format", "version", "path", "fingerprint", "saved_scene", "scene")
-_SETTINGS_KEYS = ("format", "version", "ui_scale", "high_contrast", "recent_files", "preset_folders", "language")
+_SETTINGS_KEYS = ("format", "version", "ui_scale", "high_contrast", "touch_controls", "recent_files", "preset_folders",
+                  "language")
 _LEGACY_KEYS = ("path", "saved_scene")  # settings.json before the session record
 _FINGERPRINT = re.compile(r"sha256:[0-9a-f]{64}")
 _T = TypeVar("_T")

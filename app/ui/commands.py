@@ -120,6 +120,12 @@ def _toggle_high_contrast(state: LabState, shell: Shell) -> None:
     state.document.save_session()
 
 
+def _toggle_touch_controls(state: LabState, shell: Shell) -> None:
+    settings = state.document.settings
+    settings.touch_controls = not settings.touch_controls
+    state.document.save_session()
+
+
 def _back_to_the_lit_picture(state: LabState, shell: Shell) -> None:
     state.views.picture = "normal"
 
@@ -150,6 +156,8 @@ COMMANDS: tuple[Command, ...] = (
             (Keys("f12"),)),
     Command("view.high_contrast", N_("High-contrast theme"), _toggle_high_contrast, "View",
             checked=lambda state, shell: state.document.settings.high_contrast),
+    Command("view.touch_controls", N_("Touch controls"), _toggle_touch_controls, "View",
+            checked=lambda state, shell: state.document.settings.touch_controls),
     Command("view.frame_time", N_("Frame time"),
             lambda state, shell: setattr(state, "show_frame_time", not state.show_frame_time), "View",
             checked=lambda state, shell: state.show_frame_time),
@@ -169,6 +177,9 @@ BY_ID = {command.id: command for command in COMMANDS}
 MOUSE_HELP = (
     (N_("Left drag / right drag / wheel"), N_("orbit / pan / zoom the 3D view")),
     (N_("Click the object"), N_("pin that point: the Probe view reads it out, the vectors are drawn there")),
+    (N_("Click a pin"), N_("make it the active pin, the one the Probe view reads out")),
+    (N_("View > Touch controls"), N_("for a finger or a pen: zoom buttons and Pan (a one-finger drag then pans) in a "
+                                     "corner of the 3D view, and every target at least 9 mm")),
     (N_("Alt + hover the object"), N_("the equation's terms at that point")),
 )
 

@@ -72,7 +72,7 @@ class LightingLab:
         self.logged_autosave_error: str | None = None  # the autosave's failure last put in the messages
         self.windowed_geometry: tuple[int, int, int, int] | None = None
         self.last_title = ""
-        self.theme_applied: tuple[float, bool] | None = None
+        self.theme_applied: tuple[float, bool, bool] | None = None  # (ui_scale, high_contrast, touch_controls)
         self.clock = FrameClock()  # where each frame's time goes (View > Frame time, python -m app.bench)
         self.params: hello_imgui.RunnerParams | None = None
         self.soon: list[Callable[[], object]] = []  # run at the start of the next frame, on the GUI thread
@@ -333,9 +333,10 @@ class LightingLab:
             self.soon.pop(0)()
         imguizmo_module.im_guizmo.begin_frame()
         settings = state.document.settings
-        if (settings.ui_scale, settings.high_contrast) != self.theme_applied:
+        look = (settings.ui_scale, settings.high_contrast, settings.touch_controls)
+        if look != self.theme_applied:
             window.apply_style(settings)
-            self.theme_applied = (settings.ui_scale, settings.high_contrast)
+            self.theme_applied = look
         was_shown = state.show_panel
         commands.handle_keys(state, self)
         if was_shown and not state.show_panel:

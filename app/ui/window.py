@@ -34,6 +34,10 @@ if TYPE_CHECKING:
 TITLE = "Lighting Lab"
 DEFAULT_FONT_SIZE = 14.5  # hello_imgui's default font size; the merged symbols match it
 UI_SCALES = (0.75, 1.0, 1.25, 1.5, 2.0, 2.5, 3.0)
+TOUCH_TARGET_MM = 9.0  # the smallest target a fingertip hits reliably (View > Touch controls)
+FALLBACK_DPI = 96.0  # where the monitor gives no believable size
+PLAUSIBLE_DPI = (50.0, 600.0)  # no screen has a density outside this: a size giving one is wrong
+MM_PER_INCH = 25.4
 
 
 _PRISTINE: dict[str, object] = {}  # the style's sizes before the app first scaled it (after the DPI scale)
@@ -53,10 +57,54 @@ def style_sizes() -> dict[str, object]:
     return sizes
 
 
+def pixels_per_mm(width_px: int, width_mm: int) -> float:
+    """Pixels per millimetre of a monitor `width_px` wide in its video mode (screen coordinates, ImGui's units)
+    and `width_mm` wide as it reports itself; FALLBACK_DPI's where it reports 0 mm (unknown) or a size that
+    makes a density outside PLAUSIBLE_DPI (an EDID giving the aspect ratio, 16×9 mm, as its size)."""
+    if width_px > 0 and width_mm > 0:
+        dpi = width_px / width_mm * MM_PER_INCH
+        if PLAUSIBLE_DPI[0] <= dpi <= PLAUSIBLE_DPI[1]:
+            return width_px / width_mm
+    return FALLBACK_DPI / MM_PER_INCH
+
+
+_screen_pixels_per_mm = FALLBACK_DPI / MM_PER_INCH  # measure_screen's, kept between style changes
+
+
+def measure_screen(window: GlfwWindow) -> float:
+    """Pixels per mm of the monitor the window's centre is on (or the one it is fullscreen on, else the primary),
+    kept for touch_target: measured when the style is applied, not every frame."""
+    global _screen_pixels_per_mm
+    monitor = glfw.get_window_monitor(window)
+    if not monitor:
+        x, y = glfw.get_window_pos(window)
+        width, height = glfw.get_window_size(window)
+        centre = (x + width / 2, y + height / 2)
+        for candidate in glfw.get_monitors():
+            left, top = glfw.get_monitor_pos(candidate)
+            mode = glfw.get_video_mode(candidate)
+            if left <= centre[0] < left + mode.size.width and top <= centre[1] < top + mode.size.height:
+                monitor = candidate
+                break
+        else:
+            monitor = glfw.get_primary_monitor()
+    if monitor:
+        width_mm, _height_mm = glfw.get_monitor_physical_size(monitor)
+        _screen_pixels_per_mm = pixels_per_mm(glfw.get_video_mode(monitor).size.width, width_mm)
+    return _screen_pixels_per_mm
+
+
+def touch_target(settings: Settings) -> float:
+    """TOUCH_TARGET_MM in window pixels at the screen's density while View > Touch controls is on, else 0: the
+    size a view makes each target at least."""
+    return TOUCH_TARGET_MM * _screen_pixels_per_mm if settings.touch_controls else 0.0
+
+
 def apply_style(settings: Settings) -> None:
     """Theme and UI scale (a projector multiplier on top of the monitor's DPI scale), rebuilt from the
     style as it was before the first change: any order of changes gives what a fresh start with these
-    settings gives (scaling the current style again would pile each scale on the last)."""
+    settings gives (scaling the current style again would pile each scale on the last). With touch controls
+    on, every framed widget is at least touch_target() high, and a slider's grab and a scrollbar that wide."""
     style = imgui.get_style()
     if not _PRISTINE:
         _PRISTINE.update(style_sizes())
@@ -67,6 +115,16 @@ def apply_style(settings: Settings) -> None:
     style = imgui.get_style()
     style.scale_all_sizes(settings.ui_scale)
     style.font_scale_main = settings.ui_scale
+    if hello_imgui.is_using_hello_imgui():
+        from imgui_bundle.glfw_utils import glfw_window_hello_imgui
+
+        measure_screen(glfw_window_hello_imgui())
+    target = touch_target(settings)
+    if target:
+        font_size = style.font_size_base * style.font_scale_main * style.font_scale_dpi  # what ImGui draws at
+        style.frame_padding = imgui.ImVec2(style.frame_padding.x, max(style.frame_padding.y, (target - font_size) / 2))
+        style.grab_min_size = max(style.grab_min_size, target)
+        style.scrollbar_size = max(style.scrollbar_size, target)
     if hello_imgui.is_using_hello_imgui():  # the window's clear colour: what the docked views draw on
         hello_imgui.get_runner_params().imgui_window_params.background_color = style.color_(imgui.Col_.window_bg)
 

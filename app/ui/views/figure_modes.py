@@ -29,7 +29,7 @@ from app.core.views_state import PICTURES, SIDE_NAMES, CompareMode, Picture, Vie
 from app.gpu import figures as layouts
 from app.gpu.figures import Comparison, Figures
 from app.gpu.renderer import Renderer
-from app.ui import theme
+from app.ui import theme, window
 from app.ui.layout import heading, same_line_if_fits, wrap_lines, wrapped
 
 PICTURE_NAMES: dict[Picture, str] = {
@@ -316,7 +316,7 @@ class PictureModes:
                               _("magenta stripes: a channel above 1 before the clamp; cyan: below 0 "
                                 "(GL 2.1 §2.14.6, §3.9)"), shading_word(state.shading)], size)
         if labels is not None:
-            moved = self._divider(mode, origin, size, position, labels)
+            moved = self._divider(mode, origin, size, position, labels, window.touch_target(state.document.settings))
             if moved is not None:
                 if mode == "split":
                     views.split = dataclasses.replace(views.split, position=moved)
@@ -325,12 +325,14 @@ class PictureModes:
         _orbit(state, viewport, hovered and not self.dragging)
 
     def _divider(self, mode: str, origin: imgui.ImVec2, size: tuple[int, int], position: float,
-                 labels: tuple[str, str]) -> float | None:
-        """The vertical divider over the picture and its handle; dragging it gives the new position (0–1)."""
+                 labels: tuple[str, str], touch_target: float = 0.0) -> float | None:
+        """The vertical divider over the picture and its handle; dragging it gives the new position (0–1). Its
+        handle takes the mouse DIVIDER_GRIP_EM wide, or `touch_target` pixels (touch controls) where that is wider;
+        it is drawn thinner."""
         em = imgui.get_font_size()
         x = origin.x + position * size[0]
         self.divider = (x, origin.x, float(size[0]))
-        grip = DIVIDER_GRIP_EM * em
+        grip = max(DIVIDER_GRIP_EM * em, touch_target)
         imgui.set_cursor_screen_pos(imgui.ImVec2(x - grip / 2, origin.y))
         imgui.invisible_button(f"###{mode}.divider", imgui.ImVec2(grip, size[1]))
         active = imgui.is_item_active()

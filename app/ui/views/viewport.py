@@ -32,7 +32,7 @@ from app.core.model import (
 )
 from app.core.state import LabState, Lens, Pin, PinPixel
 from app.gpu.renderer import Renderer, RenderTarget
-from app.ui import theme
+from app.ui import theme, window
 from app.ui.layout import framebuffer_rect, in_dock_space, wrap_lines
 
 gizmo = imguizmo_module.im_guizmo
@@ -44,6 +44,12 @@ VECTOR_COLOURS = {"n": (1.0, 1.0, 1.0), "VP_e": (0.3, 0.9, 1.0), "h": (1.0, 0.55
 
 ORBIT_DEG_PER_EM = 6.0  # mouse drag → camera turn, per em of mouse travel
 ZOOM_PER_WHEEL_STEP = 0.9
+TOUCH_ZOOM_STEPS = 2  # a touch control's zoom button zooms as this many wheel steps do
+PIN_RADIUS_EM = 0.55  # a pin's disc as drawn (touch controls: at least half a touch target)
+GIZMO_SIZE = 0.1  # ImGuizmo's own size (set_gizmo_size_clip_space), with touch controls off
+# With touch controls, the gizmo's arrows are this many touch targets long, so that its plane handles (from 0.5 to
+# 0.8 of an arrow's length) are one target across.
+TOUCH_GIZMO_TARGETS = 10 / 3
 MIN_SIZE = 16
 
 
@@ -75,6 +81,10 @@ class Viewport:
         self.sign_rects: list[tuple[float, float, float, float]] = []  # the lights' signs and labels last drawn
         self.legend_rect: tuple[float, float, float, float] | None = None  # the lights' legend last drawn
         self.vector_labels: list[tuple[str, tuple[float, float, float, float]]] = []  # (label, rect) last drawn
+        self.banner_rect: tuple[float, float, float, float] | None = None  # the caption at the bottom last drawn
+        self.touch_pan = False  # touch controls' Pan: a left drag pans instead of orbiting
+        self.touch_rects: dict[str, tuple[float, float, float, float]] = {}  # the touch controls last drawn, by ID
+        self._gizmo_style: dict[str, float] = {}  # ImGuizmo's own style, before touch controls changed it
         from app.ui.views.figure_modes import PictureModes
 
         self.modes = PictureModes(renderer)  # the other pictures it can show (issue 11): Picture in its toolbar
@@ -194,15 +204,18 @@ class Viewport:
         if lens.show_lights:
             self._light_signs(scene, origin)
             self._legend(scene, origin)
+        self.banner_rect = None
         if lens.factor_view is not None:
             self._banner(factor_view_banner(state), origin)
         elif not state.show_panel:
             self._term_caption(state, origin)
+        self._touch_controls(state, origin)
+        self._size_gizmo(window.touch_target(state.document.settings))
         self._light_gizmo(scene, lens.selected_light, origin)
         self._overlay(state, origin)
         self._track_drag(state, origin)
         if not self.gizmo_active:
-            self._mouse(scene.camera, self.drag_button is not None)
+            self._move_camera(scene.camera)
         if self.hovered and imgui.get_io().key_alt:
             self._probe_tooltip(scene, origin)
 
@@ -239,7 +252,10 @@ class Viewport:
             if self.drag_button == imgui.MouseButton_.left and self.press is not None:
                 mouse = imgui.get_mouse_pos()
                 if abs(mouse.x - self.press[0]) + abs(mouse.y - self.press[1]) < CLICK_SLOP:
-                    self.pin_at(state, (int(mouse.x - origin.x), int(mouse.y - origin.y)))
+                    if (pin := self.pin_under(state, mouse)) is not None:
+                        actions.activate_pin(state, pin)
+                    else:
+                        self.pin_at(state, (int(mouse.x - origin.x), int(mouse.y - origin.y)))
             self.drag_button, self.press = None, None
         if self.drag_button is None and self.hovered and not self.gizmo_active:
             for button in (imgui.MouseButton_.left, imgui.MouseButton_.right, imgui.MouseButton_.middle):
@@ -261,6 +277,24 @@ class Viewport:
         actions.pin_point(state, Pin([float(v) for v in world[:3]],
                                      [float(v) for v in normal / np.linalg.norm(normal)], hit.face, hit.object))
         return True
+
+    def pin_under(self, state: LabState, mouse: imgui.ImVec2) -> int | None:
+        """The index of the pin whose disc, as _overlay draws it, is under `mouse` (window pixels), the last drawn
+        (the one on top) where discs overlap; None if no disc is there: a click there pins a new point."""
+        scene = state.scene
+        view = camera_math.view_matrix(scene.camera)
+        radius = self._pin_radius(state)
+        origin = imgui.ImVec2(*self.image_origin)
+        for index in reversed(range(len(state.pins))):
+            where = self._screen(scene, origin, (view @ np.append(state.pins[index].position, 1.0))[:3])
+            if where is not None and (where.x - mouse.x) ** 2 + (where.y - mouse.y) ** 2 <= radius ** 2:
+                return index
+        return None
+
+    @staticmethod
+    def _pin_radius(state: LabState) -> float:
+        """A pin's disc's radius in pixels: PIN_RADIUS_EM, with touch controls at least half a touch target."""
+        return max(PIN_RADIUS_EM * imgui.get_font_size(), window.touch_target(state.document.settings) / 2)
 
     @staticmethod
     def _pins_key(state: LabState) -> tuple[object, int]:
@@ -306,6 +340,7 @@ class Viewport:
         draw = imgui.get_window_draw_list()
         em = imgui.get_font_size()
         view = camera_math.view_matrix(scene.camera)
+        radius = self._pin_radius(state)
         imgui.push_clip_rect(origin, imgui.ImVec2(origin.x + self.size[0], origin.y + self.size[1]), True)
         for number, pin in enumerate(state.pins, start=1):
             eye = view @ np.append(pin.position, 1.0)
@@ -317,8 +352,8 @@ class Viewport:
             fill = imgui.ImVec4(1.0, 0.85, 0.2, 1.0) if active else imgui.ImVec4(0.95, 0.95, 0.95, 1.0)
             if not facing:
                 fill.w = 0.45
-            draw.add_circle_filled(where, 0.55 * em, imgui.color_convert_float4_to_u32(fill))
-            draw.add_circle(where, 0.55 * em, imgui.color_convert_float4_to_u32(imgui.ImVec4(0, 0, 0, 1)), 0, 2.0)
+            draw.add_circle_filled(where, radius, imgui.color_convert_float4_to_u32(fill))
+            draw.add_circle(where, radius, imgui.color_convert_float4_to_u32(imgui.ImVec4(0, 0, 0, 1)), 0, 2.0)
             label = str(number)
             size = imgui.calc_text_size(label)
             draw.add_text(imgui.ImVec2(where.x - size.x / 2, where.y - size.y / 2),
@@ -469,6 +504,7 @@ class Viewport:
         width = max(imgui.calc_text_size(line).x for line in lines)
         x = origin.x + (self.size[0] - width) / 2
         y = origin.y + self.size[1] - (1.2 * len(lines) + 0.4) * em
+        self.banner_rect = (x - 0.5 * em, y - 0.2 * em, width + em, (1.2 * len(lines) + 0.3) * em)
         draw_list = imgui.get_window_draw_list()
         colours = theme.palette()
         draw_list.add_rect_filled(imgui.ImVec2(x - 0.5 * em, y - 0.2 * em),
@@ -495,6 +531,79 @@ class Viewport:
             distance = float(np.linalg.norm(np.subtract(cam.eye, cam.target)))
             world_per_pixel = distance * np.tan(np.radians(cam.fov_y_deg) / 2) * 2 / max(self.size[1], 1)
             camera_math.pan(cam, -delta.x * world_per_pixel, delta.y * world_per_pixel)
+
+    def _move_camera(self, cam: Camera) -> None:
+        """The mouse moves the camera (_mouse); with touch controls' Pan on, a left drag is handed to _mouse as the
+        right button's, so it pans as a right drag does: a finger has no right button."""
+        button = self.drag_button
+        if self.touch_pan and button == imgui.MouseButton_.left:
+            self.drag_button = imgui.MouseButton_.right
+        self._mouse(cam, button is not None)
+        self.drag_button = button
+
+    def _touch_controls(self, state: LabState, origin: imgui.ImVec2) -> None:
+        """View > Touch controls: what a finger cannot do with a wheel or a right button, as buttons in a corner of
+        the picture clear of the lights' legend, their signs and the caption: zoom in, zoom out (TOUCH_ZOOM_STEPS
+        wheel steps each) and Pan (while it is on, a left drag pans: _move_camera). Each is at least a touch target
+        square. Over them the picture counts as not hovered, so a press there starts no camera drag and pins
+        nothing; they are ImGui items, drawn in the frames that come anyway."""
+        self.touch_rects = {}
+        settings = state.document.settings
+        if not settings.touch_controls:
+            self.touch_pan = False
+            return
+        style = imgui.get_style()
+        em = imgui.get_font_size()
+        buttons = (("+", "touch.zoom_in", _("Zoom in: the camera moves closer to the point it looks at, as two steps "
+                                             "of the mouse wheel do")),
+                   ("−", "touch.zoom_out", _("Zoom out: the camera moves away from the point it looks at, as two "
+                                             "steps of the mouse wheel do")),
+                   (_("Pan"), "touch.pan", _("Pan: while this is on, a one-finger drag on the picture moves the view "
+                                             "sideways, as a right drag does, instead of orbiting; a tap still pins "
+                                             "a point. Tap again to orbit")))
+        side = max(window.touch_target(settings), imgui.get_frame_height(),
+                   max(imgui.calc_text_size(label).x for label, _id, _tip in buttons) + 2 * style.frame_padding.x)
+        gap = style.item_spacing.y
+        size = (side, len(buttons) * side + (len(buttons) - 1) * gap)
+        avoid = [*self.sign_rects, *([self.legend_rect] if self.legend_rect else [])] if state.lens.show_lights else []
+        x, y = legend_corner((origin.x, origin.y, *self.size), size, 0.3 * em, avoid + [
+            *([self.banner_rect] if self.banner_rect else [])])
+        for label, item_id, tip in buttons:
+            imgui.set_cursor_screen_pos(imgui.ImVec2(x, y))
+            pan = item_id == "touch.pan"
+            pressed = pan and self.touch_pan  # a toggle: drawn pressed while it is on
+            if pressed:
+                imgui.push_style_color(imgui.Col_.button, style.color_(imgui.Col_.button_active))
+            if imgui.button(f"{label}###{item_id}", imgui.ImVec2(side, side)):
+                if pan:
+                    self.touch_pan = not self.touch_pan
+                else:
+                    steps = TOUCH_ZOOM_STEPS if item_id == "touch.zoom_in" else -TOUCH_ZOOM_STEPS
+                    camera_math.dolly(state.scene.camera, ZOOM_PER_WHEEL_STEP ** steps)
+            if pressed:
+                imgui.pop_style_color()
+            imgui.set_item_tooltip(tip)
+            if imgui.is_item_hovered() or imgui.is_item_active():
+                self.hovered = False
+            self.touch_rects[item_id] = (x, y, side, side)
+            y += side + gap
+
+    def _size_gizmo(self, target: float) -> None:
+        """ImGuizmo's size and lines: its own, or with touch controls (`target`, a touch target in pixels, > 0)
+        arrows TOUCH_GIZMO_TARGETS targets long and lines as thick as ImGuizmo's hit band lets them be drawn."""
+        style = gizmo.get_style()
+        names = ("translation_line_thickness", "translation_line_arrow_size", "center_circle_size")
+        if not self._gizmo_style:
+            self._gizmo_style = {name: getattr(style, name) for name in names}
+        if not target:
+            gizmo.set_gizmo_size_clip_space(GIZMO_SIZE)
+            for name, value in self._gizmo_style.items():
+                setattr(style, name, value)
+            return
+        # ImGuizmo's arrow is its size × half the picture's longer side long (GetSegmentLengthClipSpace)
+        gizmo.set_gizmo_size_clip_space(min(max(GIZMO_SIZE, TOUCH_GIZMO_TARGETS * target * 2 / max(self.size)), 0.5))
+        style.translation_line_thickness = max(self._gizmo_style["translation_line_thickness"], 0.2 * target)
+        style.translation_line_arrow_size = max(self._gizmo_style["translation_line_arrow_size"], 0.3 * target)
 
     def _light_gizmo(self, scene: Scene, index: int | None, origin: imgui.ImVec2) -> None:
         """A translate gizmo on the selected light; dragging it moves the light's position."""
