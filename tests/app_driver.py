@@ -2645,6 +2645,180 @@ def scenario_import(ctx: Context, app: LightingLab, out: Path, checks: Checks) -
                  "the scene is now that file's")
 
 
+TOUCH_BUTTONS = ("touch.zoom_in", "touch.zoom_out", "touch.pan")
+
+
+def touch_button(ctx: Context, item_id: str, window: str = "###Viewport") -> imgui.test_engine.TestItemInfo:
+    """A touch control of the 3D view, docked (window "###Viewport") or filling the window (FULL_WINDOW)."""
+    return ctx.item_info(f"//{window}/###{item_id}", imgui.test_engine.TestOpFlags_.no_error)
+
+
+def camera_pose(app: LightingLab) -> tuple[np.ndarray, np.ndarray, float]:
+    """The camera's target, its unit view direction (target − eye) and its distance eye–target."""
+    camera = app.state.scene.camera
+    offset = np.subtract(camera.target, camera.eye)
+    distance = float(np.linalg.norm(offset))
+    return np.array(camera.target, dtype=float), offset / distance, distance
+
+
+def click_two_pins(ctx: Context, app: LightingLab) -> None:
+    """Click the sphere at two points apart: pins 1 and 2, the second one active."""
+    for point in ((-0.4, 0.2, 0.9), (0.4, -0.2, 0.9)):
+        x, y = screen_position(app, np.array(point) / np.linalg.norm(point))
+        ctx.mouse_move_to_pos(imgui.ImVec2(x, y))
+        ctx.mouse_click(0)
+        settle(ctx, 3)
+
+
+def scenario_touch_controls(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> None:
+    """View > Touch controls (issue 26): off by default; on through the menu, the 3D view has zoom and Pan
+    buttons that zoom, pan instead of orbiting, and take their clicks from the picture; sliders, grabs, the
+    divider's handle and pins are at least 9 mm at the screen's DPI; a click on a pin's disc makes it active."""
+    from app.ui import window
+    from app.ui.views.viewport import FULL_WINDOW
+
+    settings = app.state.document.settings
+    settle(ctx)
+    checks.check(not settings.touch_controls, "touch controls are off by default")
+    checks.check(not any(ctx.item_exists(f"//###Viewport/###{item}") for item in TOUCH_BUTTONS),
+                 "no touch control over the 3D view while they are off")
+    steps = len(app.state.document.history.undo_stack)
+    ctx.menu_click(menu_path("View/Touch controls"))
+    settle(ctx, 4)
+    checks.check(settings.touch_controls, "View > Touch controls turned them on")
+    checks.check(len(app.state.document.history.undo_stack) == steps, "turning them on is no undo step")
+    saved = json.loads((app.state.document.home / "settings.json").read_text("utf-8"))
+    checks.check(saved.get("touch_controls") is True, f"settings.json keeps it: {saved.get('touch_controls')!r}")
+    target = window.touch_target(settings)
+    per_mm = target / window.TOUCH_TARGET_MM
+    checks.check(target > 0, f"9 mm is {target:.1f} px here ({per_mm:.3f} px/mm, {per_mm * 25.4:.1f} dpi)")
+    for item in TOUCH_BUTTONS:
+        rect = touch_button(ctx, item).rect_full
+        width, height = rect.max.x - rect.min.x, rect.max.y - rect.min.y
+        checks.check(min(width, height) >= target - 0.5, f"{item}: {width:.0f}×{height:.0f} px, 9 mm at least")
+    slider = ctx.item_info(SHININESS).rect_full
+    height = slider.max.y - slider.min.y
+    checks.check(height >= target - 0.5, f"a slider's frame is {height:.1f} px high, 9 mm = {target:.1f} px")
+    grab = imgui.get_style().grab_min_size
+    checks.check(grab >= target - 0.5, f"a slider's grab is {grab:.1f} px, 9 mm at least")
+
+    # The sphere fills the picture, so that any click that reached the picture would pin a point.
+    app.state.scene.camera.eye = [0.0, 0.0, 1.6]
+    settle(ctx)
+    lens = app.state.lens
+    for item, closer in (("touch.zoom_in", True), ("touch.zoom_out", False)):
+        before_target, before_direction, before_distance = camera_pose(app)
+        ctx.item_click(f"//###Viewport/###{item}")
+        settle(ctx)
+        after_target, after_direction, after_distance = camera_pose(app)
+        expected = before_distance * 0.9 ** (2 if closer else -2)
+        checks.check(abs(after_distance - expected) < 1e-6,
+                     f"{item}: eye–target {before_distance:.3f} → {after_distance:.3f} (two wheel steps)")
+        checks.check(np.allclose(after_target, before_target) and np.allclose(after_direction, before_direction),
+                     f"{item}: the camera did not turn or pan")
+        checks.check(not lens.pins, f"{item}: the click pinned nothing: {lens.pins}")
+
+    def drag(pan: bool) -> None:
+        before_target, before_direction, _distance = camera_pose(app)
+        ctx.mouse_move_to_pos(viewport_centre(app))
+        ctx.mouse_drag_with_delta(imgui.ImVec2(100, 40))
+        settle(ctx)
+        after_target, after_direction, _distance = camera_pose(app)
+        moved = float(np.linalg.norm(after_target - before_target))
+        turned = float(np.degrees(np.arccos(np.clip(np.dot(before_direction, after_direction), -1.0, 1.0))))
+        if pan:
+            checks.check(moved > 0.05 and turned < 1e-4,
+                         f"Pan on: a left drag panned (target moved {moved:.3f}, view turned {turned:.2g}°)")
+        else:
+            checks.check(moved < 1e-9 and turned > 5.0,
+                         f"Pan off: a left drag orbited (target moved {moved:.2g}, view turned {turned:.1f}°)")
+        checks.check(not lens.pins, "the drag pinned nothing")
+
+    ctx.item_click("//###Viewport/###touch.pan")
+    settle(ctx)
+    checks.check(viewport(app).touch_pan, "the Pan button turned Pan on")
+    checks.check(not lens.pins, "the Pan button's click pinned nothing")
+    drag(pan=True)
+    testing.capture(ctx, str(out / "app-touch-controls-pan.png"))
+    ctx.item_click("//###Viewport/###touch.pan")
+    settle(ctx)
+    checks.check(not viewport(app).touch_pan, "the Pan button again turned Pan off")
+    drag(pan=False)
+
+    # Pins: drawn 9 mm across; a click on a pin's disc, off its centre, makes it active and adds none.
+    ctx.item_click("//**/###Reset view")
+    settle(ctx)
+    click_two_pins(ctx, app)
+    checks.check(len(lens.pins) == 2 and lens.active_pin == 1, f"two clicks pinned two points: {len(lens.pins)}")
+    if len(lens.pins) == 2:
+        x, y = screen_position(app, np.array(lens.pins[0].position))
+        ctx.mouse_move_to_pos(imgui.ImVec2(x + 0.4 * target, y))  # on the 9 mm disc, beyond the mouse's
+        ctx.mouse_click(0)
+        settle(ctx, 3)
+        checks.check(len(lens.pins) == 2 and lens.active_pin == 0,
+                     f"a click on pin 1's disc, {0.4 * target:.0f} px off its centre, made it active "
+                     f"({len(lens.pins)} pins, active {lens.active_pin})")
+    testing.capture(ctx, str(out / "app-touch-controls.png"))
+
+    # The divider's handle.
+    ctx.menu_click("//##MainMenuBar/###Picture/###picture.split")
+    settle(ctx, 4)
+    handle = ctx.item_info("//###Viewport/###split.divider").rect_full
+    width = handle.max.x - handle.min.x
+    checks.check(width >= target - 0.5, f"the split's divider takes the mouse {width:.1f} px wide, 9 mm at least")
+    testing.capture(ctx, str(out / "app-touch-controls-split.png"))
+    app.state.views.picture = "normal"
+    settle(ctx)
+
+    # Presenting (Tab): the full-window view has them too; then 2× and Korean, for the pictures.
+    app.state.lens.selected_light = 0  # the gizmo, in its touch size
+    ctx.key_press(chord(imgui.Key.tab))
+    settle(ctx, 4)
+    checks.check(all(touch_button(ctx, item, FULL_WINDOW).id_ != 0 for item in TOUCH_BUTTONS),
+                 "presenting, the full-window view has the touch controls")
+    testing.capture(ctx, str(out / "app-touch-controls-presenting.png"))
+    ctx.key_press(chord(imgui.Key.tab))
+    settle(ctx, 4)
+    app.call_soon(lambda: setattr(settings, "ui_scale", 2.0))
+    settle(ctx, 4)
+    rect = touch_button(ctx, "touch.pan").rect_full
+    checks.check(rect.max.x - rect.min.x >= window.touch_target(settings) - 0.5, "at 2× the buttons are 9 mm at least")
+    testing.capture(ctx, str(out / "app-touch-controls-2x.png"))
+    app.call_soon(lambda: setattr(settings, "ui_scale", 1.0))
+    app.call_soon(lambda: app.set_language("ko"))
+    settle(ctx, 4)
+    testing.capture(ctx, str(out / "app-touch-controls-ko.png"))
+    app.call_soon(lambda: app.set_language("en"))
+    settle(ctx, 2)
+
+
+def scenario_touch_controls_after(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> None:
+    """The next start: touch controls are still on; off through the menu, the buttons go and a slider is its
+    mouse size again, and a click on a pin's drawn disc still makes it active."""
+    settings = app.state.document.settings
+    settle(ctx)
+    checks.check(settings.touch_controls, "touch controls are still on at the next start")
+    checks.check(all(ctx.item_exists(f"//###Viewport/###{item}") for item in TOUCH_BUTTONS),
+                 "the touch controls are over the 3D view")
+    ctx.menu_click(menu_path("View/Touch controls"))
+    settle(ctx, 4)
+    checks.check(not settings.touch_controls and not any(ctx.item_exists(f"//###Viewport/###{item}")
+                                                         for item in TOUCH_BUTTONS),
+                 "View > Touch controls again turned them off: the buttons are gone")
+    slider = ctx.item_info(SHININESS).rect_full
+    checks.check(slider.max.y - slider.min.y < 1.5 * hello_imgui.em_size(),
+                 f"a slider is its mouse size again: {slider.max.y - slider.min.y:.1f} px high")
+    lens = app.state.lens
+    click_two_pins(ctx, app)
+    if len(lens.pins) == 2:
+        x, y = screen_position(app, np.array(lens.pins[0].position))
+        ctx.mouse_move_to_pos(imgui.ImVec2(x + 0.3 * hello_imgui.em_size(), y))  # on the drawn disc (0.55 em)
+        ctx.mouse_click(0)
+        settle(ctx, 3)
+    checks.check(len(lens.pins) == 2 and lens.active_pin == 0,
+                 f"a click on pin 1's drawn disc made it active ({len(lens.pins)} pins, active {lens.active_pin})")
+
+
 KEEPS_LAYOUT = {"quit_presenting", "after_presenting"}  # scenarios with the layout file (imgui-layout.ini) on
 SCENARIOS: dict[str, Callable[[Context, LightingLab, Path, Checks], None]] = {
     "pseudo_locale": scenario_pseudo_locale,
@@ -2677,6 +2851,8 @@ SCENARIOS: dict[str, Callable[[Context, LightingLab, Path, Checks], None]] = {
     "gl_names": scenario_gl_names,
     "objects": scenario_objects,
     "import": scenario_import,
+    "touch_controls": scenario_touch_controls,
+    "touch_controls_after": scenario_touch_controls_after,
 }
 
 

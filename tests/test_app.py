@@ -124,6 +124,18 @@ def test_ending_the_app_while_presenting_keeps_the_layout(tmp_path) -> None:
     assert len(outcome["checks"]) >= 4
 
 
+def test_touch_controls_zoom_pan_take_their_clicks_and_make_targets_9_mm(tmp_path) -> None:
+    """View > Touch controls (issue 26), off by default: zoom and Pan buttons over the 3D view that never also
+    pin or turn the camera, sliders, grabs, the divider's handle and pins at least 9 mm, a click on a pin's disc
+    making it active; the setting survives a restart, and off again the mouse's sizes are back."""
+    home = tmp_path / "home"
+    outcome = run_scenario("touch_controls", home, tmp_path / "first")
+    assert len(outcome["checks"]) >= 25
+    for name in ("app-touch-controls.png", "app-touch-controls-presenting.png", "app-touch-controls-2x.png"):
+        assert (tmp_path / "first" / name).exists()
+    run_scenario("touch_controls_after", home, tmp_path / "second")
+
+
 def test_every_resolution_scale_and_theme_fits_and_is_readable(tmp_path) -> None:
     """1280×720, 1600×900 and 1920×1080 × UI scale 1, 1.5, 2 × both themes: every view's items inside it with
     a width, the 3D view at least 40% of the window, WCAG AA contrast, and scale 1 → 2 → 1 as a fresh start."""

@@ -1,5 +1,6 @@
 """The window's waker: what brings a frame to the truly idle app (a signal, a changed preset folder, an
-autosave to retry), without a window: glfw.post_empty_event is replaced by a recorder."""
+autosave to retry), without a window: glfw.post_empty_event is replaced by a recorder. And the screen's pixels
+per millimetre, which size touch controls' targets."""
 
 from __future__ import annotations
 
@@ -12,6 +13,7 @@ import pytest
 
 pytest.importorskip("imgui_bundle")
 
+from app.core.document import Settings  # noqa: E402
 from app.ui import window  # noqa: E402  (after the skip: it needs imgui_bundle and glfw)
 
 
@@ -98,3 +100,35 @@ def test_each_start_up_failure_is_reported_as_what_it_is() -> None:
     check = start_failure("IM_ASSERT( g.WithinFrameScope ) --- imgui.cpp:1234")
     assert "internal check" in check and "OpenGL" not in check
     assert "OpenGL 3.3" in start_failure("Could not create a window")
+
+
+FALLBACK_PER_MM = 96 / 25.4
+
+
+@pytest.mark.parametrize(("width_px", "width_mm", "per_mm"), [
+    (1920, 527, 1920 / 527),  # a 24-inch monitor, 92.5 dpi
+    (3840, 294, 3840 / 294),  # a 13-inch 4K laptop, 332 dpi
+    (1280, 338, 1280 / 338),  # Xvfb's 96 dpi
+    (800, 155, 800 / 155),  # a 7-inch touch screen, 131 dpi
+])
+def test_a_believable_monitor_size_gives_its_own_pixels_per_mm(width_px: int, width_mm: int, per_mm: float) -> None:
+    assert window.pixels_per_mm(width_px, width_mm) == pytest.approx(per_mm)
+
+
+@pytest.mark.parametrize(("width_px", "width_mm"), [
+    (1920, 0),  # the monitor does not know its size
+    (1920, -5),
+    (0, 300),  # no video mode
+    (1920, 16),  # an EDID giving its aspect ratio (16×9) as its size: 3048 dpi
+    (1920, 10),
+    (1024, 1600),  # a projector's EDID claiming 1.6 m at 1024 px: 16 dpi
+    (3840, 100_000),
+])
+def test_a_monitor_of_no_size_or_an_absurd_one_falls_back_to_96_dpi(width_px: int, width_mm: int) -> None:
+    assert window.pixels_per_mm(width_px, width_mm) == pytest.approx(FALLBACK_PER_MM)
+
+
+def test_the_touch_target_is_9_mm_while_touch_controls_are_on_and_nothing_while_off() -> None:
+    # no screen measured in this process (no window): 96 dpi
+    assert window.touch_target(Settings(touch_controls=True)) == pytest.approx(9.0 * FALLBACK_PER_MM)
+    assert window.touch_target(Settings()) == 0.0

@@ -178,8 +178,8 @@ MOUSE_HELP = (
     (N_("Left drag / right drag / wheel"), N_("orbit / pan / zoom the 3D view")),
     (N_("Click the object"), N_("pin that point: the Probe view reads it out, the vectors are drawn there")),
     (N_("Click a pin"), N_("make it the active pin, the one the Probe view reads out")),
-    (N_("View > Touch controls"), N_("for a finger or a pen: zoom buttons and Pan (a one-finger drag then pans) in a "
-                                     "corner of the 3D view, and every target at least 9 mm")),
+    (N_("View > Touch controls"), N_("for a finger or a pen: zoom buttons and Pan (then a one-finger drag pans) in a "
+                                     "corner of the 3D view; sliders, buttons, pins and the divider at least 9 mm")),
     (N_("Alt + hover the object"), N_("the equation's terms at that point")),
 )
 

@@ -395,8 +395,10 @@ class Viewport:
         sizes = [imgui.calc_text_size(segment.label) for segment, *_rest in drawn]
         arrows = [((start.x, start.y), (end.x, end.y), (size.x, size.y))
                   for (_segment, start, end, _colour), size in zip(drawn, sizes, strict=True)]
-        # clear of the lights' signs and of their legend (drawn before, in a corner of the image)
+        # clear of the lights' signs and of their legend (drawn before, in a corner of the image), and of the touch
+        # controls
         signs = [*self.sign_rects, *([self.legend_rect] if self.legend_rect else [])] if state.lens.show_lights else []
+        signs += self.touch_rects.values()
         corners = place_labels(arrows, 0.3 * em, (origin.x, origin.y, float(self.size[0]), float(self.size[1])), signs)
         self.vector_labels = [(segment.label, (x, y, *size)) for (segment, _s, _e, _c), (x, y), (_a, _b, size)
                               in zip(drawn, corners, arrows, strict=True)]
@@ -558,9 +560,9 @@ class Viewport:
                                              "of the mouse wheel do")),
                    ("−", "touch.zoom_out", _("Zoom out: the camera moves away from the point it looks at, as two "
                                              "steps of the mouse wheel do")),
-                   (_("Pan"), "touch.pan", _("Pan: while this is on, a one-finger drag on the picture moves the view "
-                                             "sideways, as a right drag does, instead of orbiting; a tap still pins "
-                                             "a point. Tap again to orbit")))
+                   (_("Pan"), "touch.pan", _("Pan: while this is on, a one-finger drag on the picture moves the camera "
+                                             "sideways, as a right drag does, instead of orbiting it; a tap still "
+                                             "pins a point. Press it again to orbit")))
         side = max(window.touch_target(settings), imgui.get_frame_height(),
                    max(imgui.calc_text_size(label).x for label, _id, _tip in buttons) + 2 * style.frame_padding.x)
         gap = style.item_spacing.y
