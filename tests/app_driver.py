@@ -2770,8 +2770,27 @@ def scenario_touch_controls(ctx: Context, app: LightingLab, out: Path, checks: C
     app.state.views.picture = "normal"
     settle(ctx)
 
+    # The light gizmo: its arrows TOUCH_GIZMO_TARGETS touch targets long. ImGuizmo takes the mouse within a fixed
+    # 12 px of an arrow and 10 px of its centre, whatever its size: measured here, for the record.
+    from app.core.markers import ARROW_DISTANCE, ARROW_LENGTH
+
+    app.state.scene.lights[0].space = "world"  # at (0, 0, 1, 0): the gizmo at its arrow's tail, seen from the front
+    app.state.lens.selected_light = 0
+    settle(ctx)
+    cx, cy = screen_position(app, np.array([0.0, 0.0, ARROW_DISTANCE + ARROW_LENGTH]))
+
+    def over(dx: float, dy: float) -> bool:
+        ctx.mouse_move_to_pos(imgui.ImVec2(cx + dx, cy + dy))
+        settle(ctx, 2)
+        return viewport(app).gizmo_active
+
+    along = max((d for d in range(0, int(5 * target), 4) if over(d, 0)), default=0)
+    across = max((d for d in range(0, 30, 2) if over(0.6 * along, d) and over(0.6 * along, -d)), default=0)
+    checks.check(along >= 3 * target, f"the gizmo's arrow takes the mouse {along} px from its centre "
+                 f"({along / per_mm:.0f} mm), and ±{across} px across it ({2 * across / per_mm:.1f} mm, ImGuizmo's)")
+    testing.capture(ctx, str(out / "app-touch-controls-gizmo.png"))
+
     # Presenting (Tab): the full-window view has them too; then 2× and Korean, for the pictures.
-    app.state.lens.selected_light = 0  # the gizmo, in its touch size
     ctx.key_press(chord(imgui.Key.tab))
     settle(ctx, 4)
     checks.check(all(touch_button(ctx, item, FULL_WINDOW).id_ != 0 for item in TOUCH_BUTTONS),

@@ -592,7 +592,9 @@ class Viewport:
 
     def _size_gizmo(self, target: float) -> None:
         """ImGuizmo's size and lines: its own, or with touch controls (`target`, a touch target in pixels, > 0)
-        arrows TOUCH_GIZMO_TARGETS targets long and lines as thick as ImGuizmo's hit band lets them be drawn."""
+        arrows TOUCH_GIZMO_TARGETS targets long, so its plane handles are a target across, and thicker lines. Across
+        an arrow and at its centre ImGuizmo takes the mouse a fixed 12 and 10 px away, whatever its size: there the
+        targets stay ImGuizmo's (the lines are drawn no wider than that)."""
         style = gizmo.get_style()
         names = ("translation_line_thickness", "translation_line_arrow_size", "center_circle_size")
         if not self._gizmo_style:
