@@ -57,7 +57,8 @@ class Viewport:
     """Shows the scene drawn by the renderer into a target the size of the window's content region.
 
     Public, for the host and tests: `size` (the image in pixels), `image_origin` (its top-left corner in
-    window pixels), `gizmo_active` (a light is being dragged), `read_pixels()`.
+    window pixels), `gizmo_active` (a light is being dragged), `read_pixels()`, `touch_pan` (View > Touch controls'
+    Pan is on), `pin_under(state, mouse)`.
     """
 
     def __init__(self, renderer: Renderer) -> None:
