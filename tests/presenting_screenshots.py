@@ -2,7 +2,8 @@
 
 It runs the layout scenario of tests/app_driver.py (every resolution, scale and theme, the same setups the
 layout test checks) with its screenshots on, under its own Xvfb when there is no display, and copies the
-ones the README shows into presets/pictures/presenting/.
+ones the README shows into presets/pictures/presenting/, and the touch_controls scenario's picture of View > Touch
+controls.
 """
 
 from __future__ import annotations
@@ -54,7 +55,8 @@ def copy_pictures(scenario: str, chosen: dict[str, str], pictures: Path, **env_e
 
 
 def main() -> int:
-    return copy_pictures("layout", CHOSEN, PICTURES, LIGHTING_LAB_LAYOUT_SHOTS="1")
+    return (copy_pictures("layout", CHOSEN, PICTURES, LIGHTING_LAB_LAYOUT_SHOTS="1")
+            | copy_pictures("touch_controls", {"touch-controls.png": "app-touch-controls.png"}, PICTURES))
 
 
 if __name__ == "__main__":

@@ -88,6 +88,16 @@ class TappedApp:
         """A finger's tap: the pointer jumps there and presses and lifts, in one go."""
         self.xdotool("mousemove", at[0], at[1], "click", 1)
 
+    def click(self, at: list[float]) -> dict:
+        """A mouse's click on the idle app: the pointer moves there, rests (a frame draws its hover), then clicks.
+        Returns the frame drawn once the app is idle again."""
+        self.wait_idle()
+        self.xdotool("mousemove", at[0], at[1])
+        time.sleep(IDLE_S)
+        self.xdotool("click", 1)
+        time.sleep(IDLE_S)
+        return self.wait_idle()
+
     def drag(self, at: list[float], to: list[float], steps: int = 8) -> None:
         """A finger's drag: it lands at `at` (the jump and the press in one go), slides to `to` and lifts."""
         self.xdotool("mousemove", at[0], at[1], "mousedown", 1)
@@ -167,6 +177,12 @@ def test_taps_work_as_clicks_on_the_idle_app(tmp_path, monkeypatch) -> None:
         assert after["pins"] == 1, "a drag pins nothing"
         tap("View menu", lambda frame: frame["popup"], "the View menu open")
         tap("Frame time", lambda frame: frame["frame_time"] and not frame["popup"], "View > Frame time on, menu closed")
+        # A mouse's click, the pointer resting there first, keeps its pointer (and hover): it is no tap
+        assert app.click(steps["background"]["at"])["pointer"], "after a mouse's click the pointer is still there"
+        tap("View menu again", lambda frame: frame["popup"], "the View menu open")
+        tap("Touch controls", lambda frame: frame["touch_controls"], "View > Touch controls on")
+        # With View > Touch controls on, every press is a finger's: after it, nothing stays hovered
+        assert not app.click(steps["background"]["at"])["pointer"], "with touch controls the pointer leaves"
     finally:
         app.stop()
     assert "Traceback" not in app.log.read_text()

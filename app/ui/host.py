@@ -73,7 +73,7 @@ class LightingLab:
         self.logged_autosave_error: str | None = None  # the autosave's failure last put in the messages
         self.windowed_geometry: tuple[int, int, int, int] | None = None
         self.last_title = ""
-        self.theme_applied: tuple[float, bool] | None = None
+        self.theme_applied: tuple[float, bool, bool] | None = None  # (ui_scale, high_contrast, touch_controls)
         self.clock = FrameClock()  # where each frame's time goes (View > Frame time, python -m app.bench)
         self.params: hello_imgui.RunnerParams | None = None
         self.soon: list[Callable[[], object]] = []  # run at the start of the next frame, on the GUI thread
@@ -296,7 +296,7 @@ class LightingLab:
             view.warmup = self.warmup
         # pyGLFW calls it with the paths as one list (it unpacks GLFW's count and array); its stub has GLFW's C form
         glfw.set_drop_callback(self.glfw_window(), self.on_drop)  # type: ignore[arg-type]
-        self.pointer = TapInput(self.glfw_window())
+        self.pointer = TapInput(self.glfw_window(), lambda: self.state.document.settings.touch_controls)
         self.waker = window.Waker(self._needs_frame, self.close_for_signal)
         if self.startup_preset:
             actions.open_preset(self.state, self.startup_preset)
@@ -340,9 +340,10 @@ class LightingLab:
             self.soon.pop(0)()
         imguizmo_module.im_guizmo.begin_frame()
         settings = state.document.settings
-        if (settings.ui_scale, settings.high_contrast) != self.theme_applied:
+        look = (settings.ui_scale, settings.high_contrast, settings.touch_controls)
+        if look != self.theme_applied:
             window.apply_style(settings)
-            self.theme_applied = (settings.ui_scale, settings.high_contrast)
+            self.theme_applied = look
         was_shown = state.show_panel
         commands.handle_keys(state, self)
         if was_shown and not state.show_panel:

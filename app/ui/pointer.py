@@ -43,6 +43,8 @@ import glfw
 if TYPE_CHECKING:
     from app.ui.window import GlfwWindow
 
+# pyGLFW's ctypes parts (its library and callback types), which its stubs leave out
+_PYGLFW: Any = glfw
 POINTER_GONE = -3.4028234663852886e38  # -FLT_MAX: ImGui's "no pointer" position (the pointer left the window)
 # A press this soon after the pointer jumped is a finger's or a pen's that landed: a mouse moves in small steps and
 # slows down before it clicks. A jump: the pointer came from nowhere (after a tap lifted it), or this far at once.
@@ -66,16 +68,16 @@ class TapInput:
         self.down: set[int] = set()
         # pyGLFW's own setters return only callbacks set from Python; GLFW's C setters return the one they
         # replace, here ImGui's backend's (the same libglfw: imgui_bundle's, see app/ui/host.py's imports).
-        library = glfw._glfw  # noqa: SLF001 — GLFW's C functions, which pyGLFW wraps
-        self._c_position = glfw._GLFWcursorposfun(self._position)  # noqa: SLF001
-        self._c_button = glfw._GLFWmousebuttonfun(self._button)  # noqa: SLF001
+        library = _PYGLFW._glfw  # noqa: SLF001 — GLFW's C functions, which pyGLFW wraps
+        self._c_position = _PYGLFW._GLFWcursorposfun(self._position)  # noqa: SLF001
+        self._c_button = _PYGLFW._GLFWmousebuttonfun(self._button)  # noqa: SLF001
         self.backend_position = library.glfwSetCursorPosCallback(window, self._c_position)
         self.backend_button = library.glfwSetMouseButtonCallback(window, self._c_button)
         # A window that opened under the pointer had no "enter" event, and ImGui's backend then reads the pointer's
         # position from GLFW at every frame (its fallback for a pointer it has not seen come in): a lifted finger
         # would be back at once. Its enter callback, called at the first event of the pointer's, tells it the
         # pointer is in (GLFW's leave and enter events keep it right after that).
-        self.backend_enter = library.glfwSetCursorEnterCallback(window, glfw._GLFWcursorenterfun(0))  # noqa: SLF001
+        self.backend_enter = library.glfwSetCursorEnterCallback(window, _PYGLFW._GLFWcursorenterfun(0))  # noqa: SLF001
         library.glfwSetCursorEnterCallback(window, self.backend_enter)  # its own again
         self.entered = False
 
@@ -143,6 +145,6 @@ class TapInput:
 
     def release(self) -> None:
         """Give the window's callbacks back to ImGui's backend (before it restores its own at shutdown)."""
-        library = glfw._glfw  # noqa: SLF001
+        library = _PYGLFW._glfw  # noqa: SLF001
         library.glfwSetCursorPosCallback(self.window, self.backend_position)
         library.glfwSetMouseButtonCallback(self.window, self.backend_button)
