@@ -817,7 +817,7 @@ def idle_cpu(seconds: float = 20.0) -> None:
         try:
             assert process.stdout is not None
             pid = int(process.stdout.readline())
-            time.sleep(6.0)  # started, then past the 3 s of full speed after the last event
+            time.sleep(6.0)  # started, then well past the second of full speed after the last event
 
             def cpu_seconds() -> float:
                 fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()

@@ -2859,6 +2859,27 @@ def scenario_touch_controls(ctx: Context, app: LightingLab, out: Path, checks: C
     checks.check(along >= 3 * target, f"the gizmo's arrow takes the mouse {along} px from its centre "
                  f"({along / per_mm:.0f} mm), and ±{across} px across it ({2 * across / per_mm:.1f} mm, ImGuizmo's)")
     testing.capture(ctx, str(out / "app-touch-controls-gizmo.png"))
+    # Over the gizmo's centre a handle a touch target across, where ImGuizmo takes the mouse within 10 px only: a
+    # drag from 0.35 of a target off the centre (between the arrows) moves the light under the finger, across the
+    # picture at its depth; the camera stays.
+    light = app.state.scene.lights[0]
+    before, eye = list(light.position), list(app.state.scene.camera.eye)
+    start = imgui.ImVec2(cx + 0.35 * target, cy - 0.35 * target)
+    ctx.mouse_move_to_pos(start)
+    settle(ctx, 2)
+    checks.check(viewport(app).gizmo_active, "the touch handle over the gizmo's centre takes the pointer 0.35 off")
+    ctx.mouse_down(0)
+    for step in range(1, 7):
+        ctx.mouse_move_to_pos(imgui.ImVec2(start.x + 5 * step, start.y))
+        settle(ctx, 1)
+    ctx.mouse_up(0)
+    settle(ctx, 3)
+    tail = np.array(light.position[:3]) / np.linalg.norm(light.position[:3]) * (ARROW_DISTANCE + ARROW_LENGTH)
+    moved_x, moved_y = screen_position(app, tail)
+    checks.check(light.position != before and abs(moved_x - (cx + 30)) < 2.0 and abs(moved_y - cy) < 2.0,
+                 f"dragging the touch handle 30 px right moved the light's gizmo 30 px right: from ({cx:.0f}, "
+                 f"{cy:.0f}) to ({moved_x:.1f}, {moved_y:.1f})")
+    checks.check(app.state.scene.camera.eye == eye and len(lens.pins) == 2, "and turned no camera, pinned nothing")
 
     # Presenting (Tab): the full-window view has them too; then 2× and Korean, for the pictures.
     ctx.key_press(chord(imgui.Key.tab))

@@ -453,7 +453,7 @@ def test_the_idle_app_draws_nothing_yet_a_key_wakes_it_at_once(tmp_path) -> None
         environ = dict(item.split("=", 1) for item in
                        Path(f"/proc/{app_pid}/environ").read_bytes().decode().split("\0") if "=" in item)
         x_env = {**os.environ, **{k: environ[k] for k in ("DISPLAY", "XAUTHORITY") if k in environ}}
-        time.sleep(4.0)  # past hello_imgui's 3 s of full speed after the last event: idle now
+        time.sleep(4.0)  # well past the app's second of full speed after the last event: idle now
         ticks = os.sysconf("SC_CLK_TCK")
 
         def cpu_seconds() -> float:
@@ -521,7 +521,7 @@ def test_the_idle_app_with_a_pin_in_the_probe_or_the_plots_draws_no_frame(tmp_pa
         return [line.split() for line in frames.read_text().splitlines()] if frames.exists() else []
 
     try:
-        # Up, then past hello_imgui's seconds of full speed and the idle-time warm-up (its last frame says it is
+        # Up, then past the app's second of full speed and the idle-time warm-up (its last frame says it is
         # done; the background compiler wakes the app for each job): 3 s with no frame.
         deadline, quiet_since, count = time.monotonic() + 120, time.monotonic(), 0
         while time.monotonic() < deadline and process.poll() is None:

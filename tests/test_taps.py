@@ -25,8 +25,8 @@ import pytest
 from tests.test_app import REPO, run_scenario
 
 SCREEN = ("-screen", "0", "1280x800x24", "-nolisten", "tcp", "-noreset")  # tests/test_app.py's XVFB_SCREEN
-IDLE_S = 1.0  # no frame for this long: the app is idle (hello_imgui's 3 s of full speed after an event are over)
-HANG_S = 60.0  # hang guards, far above normal (an idle wait takes about 4 s, a tap's result a frame)
+IDLE_S = 0.6  # no frame for this long: the app is idle (its second of full speed after an event is over)
+HANG_S = 60.0  # hang guards, far above normal (an idle wait takes about 2 s, a tap's result a frame)
 ORBIT_DEG_PER_EM = 6.0  # app/ui/views/viewport.py: a drag turns the camera this much per em of travel
 
 

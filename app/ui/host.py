@@ -43,6 +43,10 @@ from app.ui.warmup import ShaderWarmup
 
 ADD_ONS = immapp.AddOnsParams(with_implot=True)  # ImPlot, for the views that plot the equation's curves
 IDLE_FPS = 1 / 600  # with no input, a frame every 10 minutes: the app waits for events and uses no CPU
+# Frames at full speed after the last input, then the true idle (hello_imgui's default is 3 s): long enough for
+# ImGui's hover delays (a tooltip after 0.15 to 0.4 s at rest), short enough that a tap or a click costs a laptop's
+# or a board's software renderer one second of redrawn frames, not three.
+ACTIVE_AFTER_INPUT_S = 1.0
 SIGNALS = tuple(getattr(signal, name) for name in ("SIGINT", "SIGTERM", "SIGHUP") if hasattr(signal, name))
 SIDE_TITLES = frozenset(spec.title for spec in VIEWS if spec.dock == SIDE)  # the views docked beside the 3D view
 # After a signal, a frame that has run this long is not going to end: the app is ended without it (the first
@@ -190,6 +194,7 @@ class LightingLab:
             hello_imgui.DefaultImGuiWindowType.provide_full_screen_dock_space)
         params.imgui_window_params.enable_viewports = False
         params.fps_idling.fps_idle = IDLE_FPS  # a true idle: the Waker brings the frames that are needed
+        params.fps_idling.time_active_after_last_event = ACTIVE_AFTER_INPUT_S
         params.ini_folder_type = hello_imgui.IniFolderType.absolute_path
         params.ini_filename = str(self.state.document.home / "imgui-layout.ini")
         # Where nothing can be written, hello_imgui would fail making the file's folder: the layout stays in memory.

@@ -87,6 +87,7 @@ class Viewport:
         self.touch_pan = False  # touch controls' Pan: a left drag pans instead of orbiting
         self.touch_rects: dict[str, tuple[float, float, float, float]] = {}  # the touch controls last drawn, by ID
         self._gizmo_style: dict[str, float] = {}  # ImGuizmo's own style, before touch controls changed it
+        self.touch_handle_active = False  # touch controls' handle over the gizmo's centre is being dragged
         from app.ui.views.figure_modes import PictureModes
 
         self.modes = PictureModes(renderer)  # the other pictures it can show (issue 11): Picture in its toolbar
@@ -213,7 +214,7 @@ class Viewport:
             self._term_caption(state, origin)
         self._touch_controls(state, origin)
         self._size_gizmo(window.touch_target(state.document.settings))
-        self._light_gizmo(scene, lens.selected_light, origin)
+        self._light_gizmo(scene, lens.selected_light, origin, window.touch_target(state.document.settings))
         self._overlay(state, origin)
         self._track_drag(state, origin)
         if not self.gizmo_active:
@@ -609,8 +610,9 @@ class Viewport:
     def _size_gizmo(self, target: float) -> None:
         """ImGuizmo's size and lines: its own, or with touch controls (`target`, a touch target in pixels, > 0)
         arrows TOUCH_GIZMO_TARGETS targets long, so its plane handles are a target across, and thicker lines. Across
-        an arrow and at its centre ImGuizmo takes the mouse a fixed 12 and 10 px away, whatever its size: there the
-        targets stay ImGuizmo's (the lines are drawn no wider than that)."""
+        an arrow and at its centre ImGuizmo takes the mouse a fixed 12 and 10 px away, whatever its size: across an
+        arrow the target stays ImGuizmo's (the lines are drawn no wider than that), and at its centre
+        _touch_handle gives one a touch target across."""
         style = gizmo.get_style()
         names = ("translation_line_thickness", "translation_line_arrow_size", "center_circle_size")
         if not self._gizmo_style:
@@ -625,9 +627,10 @@ class Viewport:
         style.translation_line_thickness = max(self._gizmo_style["translation_line_thickness"], 0.2 * target)
         style.translation_line_arrow_size = max(self._gizmo_style["translation_line_arrow_size"], 0.3 * target)
 
-    def _light_gizmo(self, scene: Scene, index: int | None, origin: imgui.ImVec2) -> None:
-        """A translate gizmo on the selected light; dragging it moves the light's position."""
-        self.gizmo_active = False
+    def _light_gizmo(self, scene: Scene, index: int | None, origin: imgui.ImVec2, touch_target: float = 0.0) -> None:
+        """A translate gizmo on the selected light; dragging it moves the light's position. With touch controls
+        (`touch_target` > 0, in pixels) a handle that wide over its centre too (_touch_handle)."""
+        self.gizmo_active = self.touch_handle_active = False
         if index is None or not scene.lights[index].enabled:
             return
         light = scene.lights[index]
@@ -639,6 +642,7 @@ class Viewport:
         anchor = (position[:3] / np.linalg.norm(position[:3]) * tail_distance if directional
                   else position[:3] / position[3])
         projection = camera_math.projection_matrix(scene.camera, self.size[0] / max(self.size[1], 1))
+        handled = self._touch_handle(index, projection @ view, anchor, origin, touch_target)
         model = np.identity(4)
         model[:3, 3] = anchor
         object_matrix = gizmo.Matrix16(list(model.T.reshape(-1)))
@@ -650,10 +654,13 @@ class Viewport:
                                    gizmo.Matrix16(list(projection.T.reshape(-1))),
                                    gizmo.OPERATION.translate, gizmo.MODE.world, object_matrix)
         gizmo.pop_id()
-        self.gizmo_active = gizmo.is_using() or gizmo.is_over()
-        if not changed:
+        self.gizmo_active = gizmo.is_using() or gizmo.is_over() or self.touch_handle_active
+        if handled is not None:
+            moved = handled
+        elif changed:
+            moved = np.array(object_matrix.values, dtype=np.float64).reshape(4, 4).T[:3, 3]
+        else:
             return
-        moved = np.array(object_matrix.values, dtype=np.float64).reshape(4, 4).T[:3, 3]
         world = np.append(moved, 0.0 if directional else 1.0)
         if directional:
             world[:3] /= np.linalg.norm(world[:3]) or 1.0
@@ -663,6 +670,36 @@ class Viewport:
         dragged_to = [float(v) for v in new_position]
         if check_position(dragged_to) is None:  # the same rule as the panel and presets (no drag to a NaN)
             light.position = dragged_to
+
+    def _touch_handle(self, index: int, clip_from_world: np.ndarray, anchor: np.ndarray, origin: imgui.ImVec2,
+                      target: float) -> np.ndarray | None:
+        """With touch controls (`target` > 0, a touch target in pixels): a round handle that wide over the gizmo's
+        centre, where ImGuizmo itself takes the pointer only within 10 px. Dragging it moves the light's anchor in
+        the plane facing the camera through it, under the finger; returns the anchor's new world position while
+        it moves, else None. Over it the picture counts as not hovered (no camera drag, no pin) and ImGuizmo, which
+        takes the mouse only where no item is hovered, leaves it alone."""
+        if not target:
+            return None
+        clip = clip_from_world @ np.append(anchor, 1.0)
+        if clip[3] <= 1e-6:
+            return None  # behind the eye: no handle
+        ndc = clip[:3] / clip[3]
+        width, height = float(self.size[0]), float(max(self.size[1], 1))
+        centre = imgui.ImVec2(origin.x + (ndc[0] + 1) / 2 * width, origin.y + (1 - ndc[1]) / 2 * height)
+        imgui.set_cursor_screen_pos(imgui.ImVec2(centre.x - target / 2, centre.y - target / 2))
+        imgui.invisible_button(f"###light{index}.touch handle", imgui.ImVec2(target, target))
+        active = imgui.is_item_active()
+        if active or imgui.is_item_hovered():
+            self.hovered = False
+        self.touch_handle_active = active
+        imgui.set_item_tooltip(_("Drag: the light moves across the picture, at the same depth"))
+        imgui.get_window_draw_list().add_circle(centre, target / 2, theme.u32((0.92, 0.92, 0.92, 0.6)), 0, 1.5)
+        delta = imgui.get_io().mouse_delta
+        if not active or (delta.x == 0.0 and delta.y == 0.0):
+            return None
+        moved = np.array([ndc[0] + 2 * delta.x / width, ndc[1] - 2 * delta.y / height, ndc[2], 1.0])
+        world = np.linalg.inv(clip_from_world) @ moved
+        return world[:3] / world[3] if abs(world[3]) > 1e-12 else None
 
     def _probe_tooltip(self, scene: Scene, origin: imgui.ImVec2) -> None:
         """Alt + hover: the numpy equation's terms at the surface point under the mouse, from the
