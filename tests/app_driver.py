@@ -2707,6 +2707,9 @@ def scenario_tap_targets(ctx: Context, app: LightingLab, out: Path, checks: Chec
     item = ctx.item_info("//###Menu_00/###view.frame_time").rect_full
     tap("Frame time", centre(item))
     checks.check(app.state.show_frame_time, "View > Frame time was picked")
+    tap("shading combo", centre(ctx.item_info("//###Viewport/##shading").rect_full))
+    tap("per vertex", centre(ctx.item_info("//##Combo_00/###per_vertex").rect_full))
+    checks.check(app.state.scene.view.shading == "per_vertex", "per vertex was picked in the shading combo")
     steps.append({"name": "background", "at": [round(x0 + 0.97 * width), round(y0 + 0.5 * height)]})
     tap("View menu again", centre(view_menu))
     item = ctx.item_info("//###Menu_00/###view.touch_controls").rect_full

@@ -1,6 +1,6 @@
 """The app as `lighting-lab PRESET` starts it (immapp.run, no test engine), writing one JSON line per frame of what
-a tap can change: the side view in front, the pins, the camera, the term switches, the tessellation, View > Frame
-time and View > Touch controls, whether a popup is open and whether ImGui has a pointer at all. For
+a tap can change: the side view in front, the pins, the camera, the term switches, the tessellation, the shading,
+View > Frame time and View > Touch controls, whether a popup is open and whether ImGui has a pointer at all. For
 tests/test_taps.py, which taps it with xdotool as a touch screen does: `python -m tests.tap_app PRESET FRAMES`.
 """
 
@@ -28,7 +28,8 @@ def main(preset: str, frames: Path) -> int:
         line = {"t": time.monotonic(), "side": app.side_view_shown, "pins": len(state.lens.pins),
                 "eye": list(scene.camera.eye), "target": list(scene.camera.target),
                 "terms": dataclasses.asdict(scene.terms), "tessellation": scene.objects[0].shape.tessellation,
-                "frame_time": state.show_frame_time, "touch_controls": state.document.settings.touch_controls,
+                "shading": scene.view.shading, "frame_time": state.show_frame_time,
+                "touch_controls": state.document.settings.touch_controls,
                 "popup": imgui.is_popup_open("", imgui.PopupFlags_.any_popup_id | imgui.PopupFlags_.any_popup_level),
                 "pointer": imgui.is_mouse_pos_valid()}
         with frames.open("a") as out:

@@ -453,7 +453,7 @@ def test_the_idle_app_draws_nothing_yet_a_key_wakes_it_at_once(tmp_path) -> None
         environ = dict(item.split("=", 1) for item in
                        Path(f"/proc/{app_pid}/environ").read_bytes().decode().split("\0") if "=" in item)
         x_env = {**os.environ, **{k: environ[k] for k in ("DISPLAY", "XAUTHORITY") if k in environ}}
-        time.sleep(4.0)  # well past the app's second of full speed after the last event: idle now
+        time.sleep(2.0)  # past the app's second of full speed after the last event: idle now
         ticks = os.sysconf("SC_CLK_TCK")
 
         def cpu_seconds() -> float:
@@ -487,7 +487,7 @@ def test_the_idle_app_draws_nothing_yet_a_key_wakes_it_at_once(tmp_path) -> None
         # A presenter remote's Shift+6: its four events at one instant, to the idle app. It shows att_i alone
         # (the view, not saved) and must not toggle the attenuation term, then or at the next key.
         # ImGui took the Shift release in with the 6 about one time in three: six chords catch that.
-        time.sleep(4.0)
+        time.sleep(2.0)
         for _ in range(6):
             subprocess.run(["xdotool", "key", "--delay", "0", "shift+6"], env=x_env, timeout=30, check=True)
             time.sleep(0.5)
@@ -522,13 +522,13 @@ def test_the_idle_app_with_a_pin_in_the_probe_or_the_plots_draws_no_frame(tmp_pa
 
     try:
         # Up, then past the app's second of full speed and the idle-time warm-up (its last frame says it is
-        # done; the background compiler wakes the app for each job): 3 s with no frame.
+        # done; the background compiler wakes the app for each job): 2 s with no frame.
         deadline, quiet_since, count = time.monotonic() + 120, time.monotonic(), 0
         while time.monotonic() < deadline and process.poll() is None:
             time.sleep(0.25)
             if len(drawn()) != count or count == 0 or drawn()[-1][3:] != ["0"]:  # (a line half written: wait)
                 count, quiet_since = len(drawn()), time.monotonic()
-            elif time.monotonic() - quiet_since > 3.0:
+            elif time.monotonic() - quiet_since > 2.0:
                 break
         assert process.poll() is None, process.communicate()[1].decode()[-2000:]
         last = drawn()[-1]

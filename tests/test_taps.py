@@ -124,7 +124,8 @@ def azimuth(frame: dict) -> float:
 def test_taps_work_as_clicks_on_the_idle_app(tmp_path, monkeypatch) -> None:
     """Every side view's tab, Solo (and Solo again), a term's switch, a (?) help, a slider dragged, a point pinned
     (the camera stays put), the camera orbited by a drag (from where the finger landed: no jump), a menu and its
-    item: each by a tap on the idle app, each drawn at once; after each lift the pointer is gone (nothing hovered)."""
+    item, a combo and its item: each by a tap on the idle app, each drawn at once; after each lift the pointer is
+    gone (nothing hovered). A mouse's click keeps its pointer; with View > Touch controls on, it does not."""
     if not (shutil.which("xdotool") and shutil.which("Xvfb")):
         pytest.skip("needs xdotool and Xvfb (apt install xdotool xvfb)")
     monkeypatch.delenv("DISPLAY", raising=False)  # both runs on an Xvfb of their own: the window at (0, 0)
@@ -177,6 +178,9 @@ def test_taps_work_as_clicks_on_the_idle_app(tmp_path, monkeypatch) -> None:
         assert after["pins"] == 1, "a drag pins nothing"
         tap("View menu", lambda frame: frame["popup"], "the View menu open")
         tap("Frame time", lambda frame: frame["frame_time"] and not frame["popup"], "View > Frame time on, menu closed")
+        tap("shading combo", lambda frame: frame["popup"], "the shading combo open")
+        tap("per vertex", lambda frame: frame["shading"] == "per_vertex" and not frame["popup"],
+            "per vertex picked, the combo closed")
         # A mouse's click, the pointer resting there first, keeps its pointer (and hover): it is no tap
         assert app.click(steps["background"]["at"])["pointer"], "after a mouse's click the pointer is still there"
         tap("View menu again", lambda frame: frame["popup"], "the View menu open")
