@@ -2700,6 +2700,7 @@ def scenario_tap_targets(ctx: Context, app: LightingLab, out: Path, checks: Chec
     width, height = viewport(app).size
     tap("pin", [round(x0 + 0.3 * width), round(y0 + 0.85 * height)])
     checks.check(len(app.state.lens.pins) == 1, "the plane was pinned there")
+    steps[-1]["pinned"] = list(app.state.lens.pins[0].position) if app.state.lens.pins else None
     tap("orbit", [round(x0 + 0.8 * width), round(y0 + 0.15 * height)],
         [round(x0 + 0.8 * width - 6 * imgui.get_font_size()), round(y0 + 0.15 * height)])
     view_menu = ctx.item_info("//##MainMenuBar/##MenuBar/###View").rect_full

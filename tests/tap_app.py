@@ -1,7 +1,8 @@
 """The app as `lighting-lab PRESET` starts it (immapp.run, no test engine), writing one JSON line per frame of what
-a tap can change: the side view in front, the pins, the camera, the term switches, the tessellation, the shading,
-View > Frame time and View > Touch controls, whether a popup is open and whether ImGui has a pointer at all. For
-tests/test_taps.py, which taps it with xdotool as a touch screen does: `python -m tests.tap_app PRESET FRAMES`.
+a tap can change: the side view in front, the pins (and where the last one is), the camera, the term switches, the
+tessellation, the shading, View > Frame time and View > Touch controls, whether a popup is open and whether ImGui
+has a pointer at all. For tests/test_taps.py, which taps it with xdotool as a touch screen does:
+`python -m tests.tap_app PRESET FRAMES`.
 """
 
 from __future__ import annotations
@@ -26,6 +27,7 @@ def main(preset: str, frames: Path) -> int:
         state = app.state
         scene = state.scene
         line = {"t": time.monotonic(), "side": app.side_view_shown, "pins": len(state.lens.pins),
+                "pinned": list(state.lens.pins[-1].position) if state.lens.pins else None,
                 "eye": list(scene.camera.eye), "target": list(scene.camera.target),
                 "terms": dataclasses.asdict(scene.terms), "tessellation": scene.objects[0].shape.tessellation,
                 "shading": scene.view.shading, "frame_time": state.show_frame_time,

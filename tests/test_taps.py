@@ -169,6 +169,9 @@ def test_taps_work_as_clicks_on_the_idle_app(tmp_path, monkeypatch) -> None:
         before, after = tap("pin", lambda frame: frame["pins"] == 1 and frame["side"] == "Probe",
                             "a point pinned, and the Probe brought forward")
         assert (after["eye"], after["target"]) == (before["eye"], before["target"]), "the tap did not turn the camera"
+        assert np.allclose(after["pinned"], steps["pin"]["pinned"], atol=1e-6), (
+            f"the tap pinned the point under it, where a click there pins: {after['pinned']} vs "
+            f"{steps['pin']['pinned']}")
         before, after = tap("orbit", lambda frame: True, "the camera orbited", changed="eye")
         turned = (azimuth(after) - azimuth(before) + 180.0) % 360.0 - 180.0
         travel = (steps["orbit"]["at"][0] - steps["orbit"]["to"][0]) / located["em"]
