@@ -23,8 +23,8 @@ mouse-button callbacks and hands every event on to the backend's own):
 Every press keeps its frame: the host draws frames while events are held here or queued in ImGui
 (host.show_gui), so an idle app loses none of them.
 
-GLFW itself tells a touch from a mouse nowhere but on Windows (its events carry no source on X11, Wayland or
-macOS), which is why a tap is known by what it does. UI layer (GLFW and ImGui).
+GLFW's pointer events carry no source (ImGui's GLFW backend reads one from the Windows message on Windows only),
+which is why a tap is known here by what it does. UI layer (GLFW and ImGui).
 """
 
 from __future__ import annotations
