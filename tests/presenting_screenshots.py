@@ -27,6 +27,7 @@ CHOSEN = {
     "1920x1080-1x-contrast-plots.png": "layout-1920x1080-1x-Plots-contrast.png",
     "1280x720-2x-contrast-probe.png": "layout-1280x720-2x-Probe-contrast.png",
 }
+TOUCH_CHOSEN = {"touch-controls.png": "app-touch-controls.png"}  # the touch_controls scenario's, View > Touch controls
 
 
 def copy_pictures(scenario: str, chosen: dict[str, str], pictures: Path, **env_extra: str) -> int:
@@ -56,7 +57,7 @@ def copy_pictures(scenario: str, chosen: dict[str, str], pictures: Path, **env_e
 
 def main() -> int:
     return (copy_pictures("layout", CHOSEN, PICTURES, LIGHTING_LAB_LAYOUT_SHOTS="1")
-            | copy_pictures("touch_controls", {"touch-controls.png": "app-touch-controls.png"}, PICTURES))
+            | copy_pictures("touch_controls", TOUCH_CHOSEN, PICTURES))
 
 
 if __name__ == "__main__":

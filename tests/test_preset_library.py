@@ -170,12 +170,12 @@ def test_each_lesson_has_a_name_notes_with_the_keys_and_a_small_picture() -> Non
 
 
 def test_the_presenting_pictures_are_the_scripts_and_the_readme_shows_each() -> None:
-    from tests.presenting_screenshots import CHOSEN
+    from tests.presenting_screenshots import CHOSEN, TOUCH_CHOSEN
 
     folder = PICTURES / "presenting"
-    assert sorted(p.name for p in folder.iterdir()) == sorted(CHOSEN)
+    assert sorted(p.name for p in folder.iterdir()) == sorted([*CHOSEN, *TOUCH_CHOSEN])
     readme = (REPO / "README.md").read_text(encoding="utf-8")
-    for name in CHOSEN:
+    for name in [*CHOSEN, *TOUCH_CHOSEN]:
         assert f"presets/pictures/presenting/{name}" in readme
         assert (folder / name).stat().st_size < 150_000
 
