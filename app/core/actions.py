@@ -338,20 +338,24 @@ def pin_point(state: LabState, pin: Pin) -> None:
     if len(lens.pins) >= MAX_PINS:
         lens.pins.pop(0)
     lens.pins.append(pin)
-    lens.active_pin = len(lens.pins) - 1
-    lens.selected_object = pin.object
-    state.wants_view = ("Probe", "Plots")  # the readout comes forward, unless a view that shows it is in front
+    _make_active(state, len(lens.pins) - 1)
     state.status = _("Pinned point {number}: the Probe view reads it out").format(number=len(lens.pins))
 
 
 def activate_pin(state: LabState, index: int) -> None:
     """Make pin `index` (of those shown) the active pin, as a click on its disc in the 3D view does, and select
     the object it is on, as pinning it did."""
+    _make_active(state, index)
+    state.status = _("Pin {number} is active: the Probe view reads it out").format(number=index + 1)
+
+
+def _make_active(state: LabState, index: int) -> None:
+    """Pin `index` the active pin, its object selected, and its readout forward unless a view that shows it is
+    in front."""
     lens = state.lens
     lens.active_pin = index
     lens.selected_object = lens.pins[index].object
     state.wants_view = ("Probe", "Plots")
-    state.status = _("Pin {number} is active: the Probe view reads it out").format(number=index + 1)
 
 
 # ---- the scene's objects ----

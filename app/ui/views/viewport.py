@@ -213,12 +213,13 @@ class Viewport:
         elif not state.show_panel:
             self._term_caption(state, origin)
         self._touch_controls(state, origin)
-        self._size_gizmo(window.touch_target(state.document.settings))
-        self._light_gizmo(scene, lens.selected_light, origin, window.touch_target(state.document.settings))
+        touch_target = window.touch_target(state.document.settings)
+        self._size_gizmo(touch_target)
+        self._light_gizmo(scene, lens.selected_light, origin, touch_target)
         self._overlay(state, origin)
         self._track_drag(state, origin)
         if not self.gizmo_active:
-            self._move_camera(scene.camera)
+            self._mouse(scene.camera, self.drag_button is not None, left_pans=self.touch_pan)
         if self.hovered and imgui.get_io().key_alt:
             self._probe_tooltip(scene, origin)
 
@@ -527,10 +528,11 @@ class Viewport:
             draw_list.add_text(imgui.ImVec2(x, y), theme.u32(colours.banner_text), line)
             y += 1.2 * em
 
-    def _mouse(self, cam: Camera, dragging: bool) -> None:
-        """Left drag orbits, right or middle drag pans, the wheel zooms. A drag moves the camera by the pointer's
-        travel from where it pressed, not by ImGui's mouse delta: a finger that lands far from where the pointer
-        last was (a tap, a touch board) jumps there with its press, and that jump is no drag."""
+    def _mouse(self, cam: Camera, dragging: bool, left_pans: bool = False) -> None:
+        """Left drag orbits, right or middle drag pans, the wheel zooms; `left_pans` (touch controls' Pan): a left
+        drag pans too, as a right drag does, since a finger has no right button. A drag moves the camera by the
+        pointer's travel from where it pressed, not by ImGui's mouse delta: a finger that lands far from where the
+        pointer last was (a tap, a touch board) jumps there with its press, and that jump is no drag."""
         io = imgui.get_io()
         if self.hovered and io.mouse_wheel != 0.0:
             camera_math.dolly(cam, ZOOM_PER_WHEEL_STEP ** io.mouse_wheel)
@@ -544,27 +546,18 @@ class Viewport:
         if delta.x == 0.0 and delta.y == 0.0:
             return
         em = imgui.get_font_size()
-        if self.drag_button == imgui.MouseButton_.left:
+        if self.drag_button == imgui.MouseButton_.left and not left_pans:
             camera_math.orbit(cam, -delta.x / em * ORBIT_DEG_PER_EM, -delta.y / em * ORBIT_DEG_PER_EM)
         else:
             distance = float(np.linalg.norm(np.subtract(cam.eye, cam.target)))
             world_per_pixel = distance * np.tan(np.radians(cam.fov_y_deg) / 2) * 2 / max(self.size[1], 1)
             camera_math.pan(cam, -delta.x * world_per_pixel, delta.y * world_per_pixel)
 
-    def _move_camera(self, cam: Camera) -> None:
-        """The mouse moves the camera (_mouse); with touch controls' Pan on, a left drag is handed to _mouse as the
-        right button's, so it pans as a right drag does: a finger has no right button."""
-        button = self.drag_button
-        if self.touch_pan and button == imgui.MouseButton_.left:
-            self.drag_button = imgui.MouseButton_.right
-        self._mouse(cam, button is not None)
-        self.drag_button = button
-
     def _touch_controls(self, state: LabState, origin: imgui.ImVec2) -> None:
         """View > Touch controls: what a finger cannot do with a wheel or a right button, as buttons in a corner of
         the picture clear of the lights' legend, their signs and the caption: zoom in, zoom out (TOUCH_ZOOM_STEPS
-        wheel steps each) and Pan (while it is on, a left drag pans: _move_camera). Each is at least a touch target
-        square. Over them the picture counts as not hovered, so a press there starts no camera drag and pins
+        wheel steps each) and Pan (while it is on, a left drag pans: _mouse's left_pans). Each is a touch target
+        square or larger. Over them the picture counts as not hovered, so a press there starts no camera drag and pins
         nothing; they are ImGui items, drawn in the frames that come anyway."""
         self.touch_rects = {}
         settings = state.document.settings
