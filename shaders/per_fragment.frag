@@ -16,12 +16,12 @@ void main() {
     vec4 primary;
     vec4 secondary;
     if (gl_FrontFacing || !TWO_SIDE) {
-        MaterialState front = color_material_front
-            ? tracked_material(front_material, v_color, color_material_mode) : front_material;
+        MaterialState front = front_material;  // an if, not ?: (GLSL ES 3.00 has no ?: of structs: the web page)
+        if (color_material_front) front = tracked_material(front_material, v_color, color_material_mode);
         lit_colors(v_position_eye, n, front, primary, secondary);
     } else {  // a back face, two-sided: the back material with −n
-        MaterialState back = color_material_back
-            ? tracked_material(back_material, v_color, color_material_mode) : back_material;
+        MaterialState back = back_material;
+        if (color_material_back) back = tracked_material(back_material, v_color, color_material_mode);
         lit_colors(v_position_eye, -n, back, primary, secondary);
     }
     frag_color = color_sum(primary, secondary);

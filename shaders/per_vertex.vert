@@ -20,12 +20,12 @@ void main() {
     vec4 position_eye = model_view * vec4(in_position, 1.0);
     vec3 V = position_eye.xyz;                                                      // eye space
     vec3 n = scaled_normal(normal_matrix * in_normal, normal_rule, normal_scale);  // eye space
-    MaterialState front = color_material_front
-        ? tracked_material(front_material, in_color, color_material_mode) : front_material;
+    MaterialState front = front_material;  // an if, not ?: (GLSL ES 3.00 has no ?: of structs: the web page)
+    if (color_material_front) front = tracked_material(front_material, in_color, color_material_mode);
     lit_colors(V, n, front, v_front_primary, v_front_secondary);
     if (TWO_SIDE) {  // t_bs: the back material with −n
-        MaterialState back = color_material_back
-            ? tracked_material(back_material, in_color, color_material_mode) : back_material;
+        MaterialState back = back_material;
+        if (color_material_back) back = tracked_material(back_material, in_color, color_material_mode);
         lit_colors(V, -n, back, v_back_primary, v_back_secondary);
     } else {
         v_back_primary = v_front_primary;
