@@ -231,8 +231,9 @@ def _export_parser() -> argparse.ArgumentParser:
                     "what differs from GL's defaults, each commented with its spec symbol (--c-snippet), or a "
                     "complete GLFW 3 program that draws the preset's per-vertex picture with fixed-function "
                     "lighting (--c), or a GLSL 330 vertex/fragment pair that computes its lighting per fragment, "
-                    "specialised to it (--glsl). Nothing needs GL to write them.")
-    parser.add_argument("preset", help="the preset file (.json) to export")
+                    "specialised to it (--glsl), or the lesson as one self-contained web page (--html), or a "
+                    "folder of lessons as pages with an index (--html-pack). Only --html-pack's pictures need GL.")
+    parser.add_argument("preset", help="the preset file (.json) to export; with --html-pack, a folder of presets")
     what = parser.add_mutually_exclusive_group(required=True)
     what.add_argument("--c", metavar="OUT.c", help="write a complete C program (build and run: see its first lines)")
     what.add_argument("--c-snippet", nargs="?", const="-", metavar="OUT",
@@ -242,10 +243,17 @@ def _export_parser() -> argparse.ArgumentParser:
                            "DIR/lighting.vert and DIR/lighting.frag, or a pair per object (DIR/object0.vert …) for "
                            "several objects (DIR is made if missing); it draws what render --shading per_fragment "
                            "draws at --size")
+    what.add_argument("--html", metavar="OUT.html",
+                      help="write the lesson as one web page that works offline in any browser with WebGL2: the 3D "
+                           "view, the notes, the term switches and keys, the panel, and the equation at a clicked "
+                           "point; OUT.html#figure shows the picture alone at --size")
+    what.add_argument("--html-pack", metavar="DIR",
+                      help="write every preset of the folder as a page in DIR (made if missing) and DIR/index.html "
+                           "with their pictures and titles")
     parser.add_argument("--size", type=_image_size, metavar="WxH",
                         help="with --c, the program's window size (default: the scene's viewport, else 800x600, as "
                              "render's; the program also takes --size WxH); with --glsl, the exported shaders' "
-                             "aspect ratio")
+                             "aspect ratio; with --html and --html-pack, the picture's size in #figure")
     _add_language(parser, "its messages (the code it writes is commented in English, with the spec's symbols)")
     return parser
 
@@ -412,12 +420,16 @@ def export_command(argv: Sequence[str]) -> int:
         _say("export", _("--size goes with --c or --glsl: the calls of --c-snippet have no window or aspect; "
                          "leave --size out"))
         return EXIT_BAD_INPUT
+    if args.html_pack is not None:
+        return _export_pack(args)
     try:
         scene = presets.load(args.preset)
     except presets.PresetError as error:
         _say("export", str(error))
         return EXIT_BAD_INPUT
     size = args.size or picture_size(scene)
+    if args.html is not None:
+        return _export_page(scene, Path(args.html), size, Path(args.preset).name)
     if args.glsl is not None:
         from app.core import export_glsl
 
@@ -449,6 +461,62 @@ def export_command(argv: Sequence[str]) -> int:
         return EXIT_BAD_INPUT
     except OSError as error:
         _say("export", _("cannot write {path}: {reason}").format(path=path, reason=error.strerror or error))
+        return EXIT_BAD_INPUT
+    return 0
+
+
+def _export_page(scene: Scene, output: Path, size: tuple[int, int], source_name: str) -> int:
+    from app.core import web_page
+
+    problem = _output_problem(output)
+    if problem is None and output.suffix.lower() not in (".html", ".htm"):
+        problem = _("{name} does not end in .html; give a page's name such as lesson.html").format(name=output.name)
+    if problem is not None:
+        _say("export", problem)
+        return EXIT_BAD_INPUT
+    try:
+        web_page.write_page(scene, output, size, source_name)
+    except web_page.WebPageError as error:
+        _say("export", str(error))
+        return EXIT_BAD_INPUT
+    except OSError as error:
+        _say("export", _("cannot write {path}: {reason}").format(path=output, reason=error.strerror or error))
+        return EXIT_BAD_INPUT
+    return 0
+
+
+def _export_pack(args: argparse.Namespace) -> int:
+    from app.core import presets, web_page
+
+    folder, output = Path(args.preset), Path(args.html_pack)
+    if not folder.is_dir():
+        _say("export", _("{folder} is not a folder; --html-pack takes a folder of presets, such as "
+                         "presets/lessons").format(folder=folder))
+        return EXIT_BAD_INPUT
+    if output.exists() and not output.is_dir():
+        _say("export", _("{path} is not a folder; give a folder for the pages (it is made if missing)").format(
+            path=output))
+        return EXIT_BAD_INPUT
+
+    from app.core.files import png_bytes
+    from app.gpu.offscreen import headless_renderer, render_image
+    from app.gpu.renderer import RendererError
+
+    try:
+        with headless_renderer() as renderer:
+            web_page.write_pack(folder, output, args.size,
+                                lambda scene, size: png_bytes(render_image(renderer, scene, size)), picture_size)
+    except presets.PresetError as error:
+        _say("export", str(error))
+        return EXIT_BAD_INPUT
+    except web_page.WebPageError as error:
+        _say("export", str(error))
+        return EXIT_BAD_INPUT
+    except RendererError as error:
+        _say("export", str(error))
+        return EXIT_NO_GL
+    except OSError as error:
+        _say("export", _("cannot write in {path}: {reason}").format(path=output, reason=error.strerror or error))
         return EXIT_BAD_INPUT
     return 0
 

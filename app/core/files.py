@@ -178,6 +178,11 @@ def write_new_png(pixels: np.ndarray, folder: str | os.PathLike[str], stem: str)
     return path
 
 
+def png_bytes(pixels: np.ndarray) -> bytes:
+    """An (H, W, 3) uint8 array as the bytes of an RGB PNG file (a web page inlines them)."""
+    return _png(pixels)
+
+
 def _png(pixels: np.ndarray) -> bytes:
     from PIL import Image  # imported here: only screenshots and figures need it
 
