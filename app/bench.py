@@ -176,7 +176,7 @@ PICTURE_TOLERANCE = 2  # of 255, per channel: float32 lighting on both sides, ea
 
 # The parts of a run, in order, for --only
 SECTIONS = ("equation", "first-frame", "frames", "objects", "views", "warm", "drags", "objects-app", "idle-work",
-            "idle", "import")
+            "idle", "import", "web")
 
 
 def main(argv: list[str] | None = None) -> None:
@@ -245,6 +245,11 @@ def main(argv: list[str] | None = None) -> None:
         print("lighting-lab import of a 24-object program (tests/import_programs/bench_teapots.c: teapots.c's 24 "
               "teapots from a display list), median of 3, against the program alone to its first frame:")
         import_figures(report)
+    if "web" in wanted:
+        print(f"the lesson's web page (export --html) in headless Chromium, SwiftShader WebGL2, {WEB_SIZE[0]}×"
+              f"{WEB_SIZE[1]}: a frame while the camera turns, drawn and finished, median of {WEB_FRAMES}, against "
+              "render's scene pass of the same scene and size (Mesa llvmpipe), median of 15:")
+        web_figures(report)
     if args.json:
         report.write_json(args.json)
         print(f"wrote {args.json}")
@@ -971,6 +976,62 @@ def import_figures(report: Report, repeats: int = 3) -> None:
         report.add(Figure("  of which: capture, scene and files", rest), unit="s")
 
 
+
+WEB_SIZE = (800, 600)
+WEB_FRAMES = 30
+WEB_LESSONS = ("16-coloured-lights.json", "05-specular-high-shininess.json")
+CHROMIUM = Path("/usr/bin/chromium")
+CHROMIUM_ARGS = ["--no-sandbox", "--disable-gpu", "--use-angle=swiftshader", "--enable-unsafe-swiftshader",
+                 "--disable-background-networking", "--disable-component-update", "--disable-sync", "--no-first-run"]
+
+
+def web_figures(report: Report) -> None:
+    """The page's frame while orbiting (page.js timeFrames), per vertex and per fragment, beside the renderer's."""
+    import tempfile
+
+    from app.core import presets, web_page
+    from app.core.resources import presets_dir
+    from app.core.state import Lens
+    from app.gpu.offscreen import headless_renderer
+
+    try:
+        from playwright.sync_api import sync_playwright
+    except ImportError:
+        report.note("web: Playwright is not installed (the test extras have it): no web page figures")
+        return
+    if not CHROMIUM.exists():
+        report.note("web: Debian's chromium is not installed (apt install chromium): no web page figures")
+        return
+    with tempfile.TemporaryDirectory() as folder, sync_playwright() as playwright, \
+            headless_renderer() as renderer:
+        browser = playwright.chromium.launch(executable_path=str(CHROMIUM), args=CHROMIUM_ARGS)
+        target = renderer.create_target(WEB_SIZE)
+        try:
+            for name in WEB_LESSONS:
+                scene = presets.load(presets_dir() / "lessons" / name)
+                path = Path(folder) / "lesson.html"
+                web_page.write_page(scene, path, WEB_SIZE)
+                page = browser.new_page(viewport={"width": 1280, "height": 800}, device_scale_factor=1)
+                page.goto(path.as_uri() + "#figure")
+                page.wait_for_function("window.lab && (window.lab.ready || window.lab.error)")
+                for shading in ("per_vertex", "per_fragment"):
+                    page.evaluate(f"window.lab.preset.view.shading = '{shading}'")
+                    page.evaluate("window.lab.timeFrames(5)")  # warm up: compile, first upload
+                    seconds = float(page.evaluate(f"window.lab.timeFrames({WEB_FRAMES})"))
+                    lens = Lens(show_lights=False, shading=shading)  # type: ignore[arg-type]
+
+                    def scene_pass(lens: Lens = lens) -> None:
+                        renderer.render(scene, target.framebuffer, lens)
+                        renderer.ctx.finish()
+
+                    baseline = median_seconds(scene_pass, 15)
+                    report.add(Figure(f"web page, {name[:2]} ({len(scene.objects)} object), {shading}, "
+                                      f"{1 / seconds:.0f} fps", seconds, "render's scene pass", baseline))
+                page.close()
+        finally:
+            renderer.release_target(target)
+            browser.close()
+
+
 if __name__ == "__main__":
     main()
-

@@ -41,7 +41,6 @@ EXIT_BAD_INPUT = 2
 EXIT_NO_GL = 1
 EXIT_OFF_THE_OBJECT = 1
 MAX_IMAGE_SIDE = 16384
-DEFAULT_SIZE = (800, 600)  # render's and probe's picture without --size, where the scene has no viewport
 
 
 class _OneLineParser(argparse.ArgumentParser):
@@ -315,8 +314,9 @@ def render_command(argv: Sequence[str]) -> int:
 
 def picture_size(scene: Scene) -> tuple[int, int]:
     """The picture's size without --size: the scene's viewport (a program's window), else 800x600."""
-    viewport = scene.camera.viewport
-    return (viewport[0], viewport[1]) if viewport is not None else DEFAULT_SIZE
+    from app.core.web_page import picture_size as scene_picture_size
+
+    return scene_picture_size(scene)
 
 
 def _figure(renderer: Renderer, args: argparse.Namespace, scene: Scene, against: Scene | None) -> np.ndarray:
@@ -505,7 +505,7 @@ def _export_pack(args: argparse.Namespace) -> int:
     try:
         with headless_renderer() as renderer:
             web_page.write_pack(folder, output, args.size,
-                                lambda scene, size: png_bytes(render_image(renderer, scene, size)), picture_size)
+                                lambda scene, size: png_bytes(render_image(renderer, scene, size)))
     except presets.PresetError as error:
         _say("export", str(error))
         return EXIT_BAD_INPUT

@@ -318,6 +318,18 @@ def scenario_files(ctx: Context, app: LightingLab, out: Path, checks: Checks) ->
     checks.check(saved.exists() and presets.load(saved) == app.state.scene, "Save As wrote the scene")
     checks.check(not app.state.document.dirty and "*" not in app.state.document.title,
                  "after saving nothing is unsaved")
+    page = out / "saved.html"  # File > Export web page…: the scene as one page, in the in-app path dialog
+    ctx.menu_click(menu_path("File/Export web page…"))
+    settle(ctx, 3)
+    ctx.item_click(f"//###{TITLES['web']}/##path")
+    ctx.key_chars_replace(str(page))
+    ctx.item_click(f"//###{TITLES['web']}/###OK")
+    settle(ctx, 3)
+    data = page.read_text(encoding="utf-8").split('<script type="application/json" id="lab-data">', 1)[-1]
+    exported = presets.loads(json.dumps(json.loads(data.split("</script>", 1)[0])["preset"]))
+    checks.check(page.exists() and exported == app.state.scene, "Export web page wrote the scene into the page")
+    checks.check("saved.html" in app.state.status and app.state.error is None,
+                 f"the status bar says where the page went: {app.state.status}")
 
     ctx.item_input_value(SHININESS, 99.0)
     settle(ctx)

@@ -96,6 +96,31 @@ def ask_save_as(state: LabState) -> None:
     state.wants_path = "save"
 
 
+def ask_export_web(state: LabState) -> None:
+    """File > Export web page…: ask for the .html file; the answer writes it."""
+    state.wants_path = "web"
+
+
+def export_web(state: LabState, path: str | os.PathLike[str]) -> bool:
+    """Write the scene as one self-contained web page (app.core.web_page) in the app's language, its #figure the
+    size `render` draws; a problem is the one-line error, and no file is half-written."""
+    from app.core import web_page
+
+    target = os.fsdecode(path)
+    document = state.document
+    source = document.path.name if document.path is not None else document.suggested_file_name
+    try:
+        web_page.write_page(state.scene, target, web_page.picture_size(state.scene), source)
+    except (web_page.WebPageError, OSError) as error:
+        reason = error.strerror if isinstance(error, OSError) and error.strerror else str(error)
+        state.error = one_line(_("Not exported: {reason}").format(reason=reason))
+        state.status = state.error
+        return False
+    state.status = one_line(_("Exported the web page {path}: it works offline in any browser with WebGL2").format(
+        path=target))
+    return True
+
+
 def chosen_path(state: LabState, path: str | None) -> None:
     """The answer to `wants_path`: a file or folder, or None if the user cancelled."""
     kind, state.wants_path = state.wants_path, None
@@ -116,6 +141,8 @@ def chosen_path(state: LabState, path: str | None) -> None:
         state.import_form.problem = ""
     elif kind == "trace":
         state.import_request = ImportRequest(trace=path)
+    elif kind == "web":
+        export_web(state, path if path.lower().endswith((".html", ".htm")) else path + ".html")
 
 
 # ---- importing a GL program's frame (app/gl_import.py, run off the UI thread by app/ui/importing.py) ----

@@ -21,7 +21,7 @@ from app.core.views_state import ViewsState
 
 FactorView = Literal["attenuation", "spot"]
 # compare: a preset to show as A; mesh: an OBJ; program: the import dialog's program; trace: a trace to import
-PathRequest = Literal["open", "save", "folder", "compare", "mesh", "program", "trace"]
+PathRequest = Literal["open", "save", "folder", "compare", "mesh", "program", "trace", "web"]
 Proceed = Literal["discard", "overwrite"]
 VectorName = Literal["n", "VP", "VP_e", "h", "spot"]
 VECTOR_NAMES: tuple[VectorName, ...] = ("n", "VP", "VP_e", "h", "spot")

@@ -44,6 +44,7 @@ from app.core.resources import shaders_dir
 WEB_DIR = Path(__file__).resolve().parent.parent / "web"  # app/web: the page's code, style and vendored library
 FONT_PATH = Path(__file__).resolve().parent.parent / "fonts" / "lighting-lab-hangul.ttf"
 MAX_PAGE_BYTES = 3 * 1024 * 1024  # a page a teacher can mail
+DEFAULT_SIZE = (800, 600)  # render's and probe's picture, and a page's #figure, where the scene has no viewport
 
 # The page's programs: (vertex file, fragment file, the #defines a shading adds), as the renderer's PROGRAMS.
 PROGRAMS: dict[str, tuple[str, str, dict[str, str]]] = {
@@ -59,7 +60,6 @@ _INCLUDE = re.compile(r'^\s*#include\s+"([^"]+)"\s*$')
 
 # What the page shows, in the export's language (each through _() when the page is made).
 TEXT: dict[str, str] = {
-    "title_suffix": N_("Lighting Lab"),
     "terms": N_("Terms"),
     "shading": N_("Shading"),
     "per_vertex": N_("per vertex (Gouraud), as GL 1.x/2.1"),
@@ -91,6 +91,8 @@ TEXT: dict[str, str] = {
     "probe_blended": N_("The picture is drawn {shading}: its colour here blends the lit colours of the triangle's "
                         "vertices, so it can differ from c."),
     "shown": N_("shown"),
+    "probe_no_float": N_("This browser cannot draw into float targets (WebGL2's EXT_color_buffer_float), which the "
+                         "equation's numbers are read from; the picture, the keys and the panel work."),
     "no_webgl": N_("This page needs WebGL2, which this browser does not offer: use a current Chromium, Firefox or "
                    "Safari with hardware acceleration on, or open the lesson in Lighting Lab."),
     "not_preset": N_("Not opened: {name} is not a Lighting Lab preset ({reason}); the scene is unchanged."),
@@ -101,8 +103,9 @@ TEXT: dict[str, str] = {
     "off": N_("off: {terms}"),
     "solo": N_("solo: {term}"),
     "showing": N_("showing {factor} alone"),
-    "lit": N_("lit"),
-    "unlit": N_("unlit (GL_LIGHTING off)"),
+    "local_viewer": N_("v_bs (local viewer)"),
+    "two_side": N_("t_bs (two-sided)"),
+    "back_suffix": N_(" (back)"),
 }
 # The names of the terms, as the app's panel writes them.
 TERM_LABELS: dict[str, str] = {
@@ -186,11 +189,22 @@ def scene_data(scene: Scene) -> dict[str, object]:
     return {"objects": objects, "meshes": meshes}
 
 
+def picture_size(scene: Scene) -> tuple[int, int]:
+    """The picture's size without --size: the scene's viewport (a program's window), else 800x600."""
+    viewport = scene.camera.viewport
+    return (viewport[0], viewport[1]) if viewport is not None else DEFAULT_SIZE
+
+
 def _font_face() -> str:
-    """The app's Hangul font as an inlined @font-face, for a Korean page on a machine without Korean fonts."""
+    """The app's Hangul font, inlined, first in the page's fonts: a Korean page reads on a machine without Korean
+    fonts. First, not last: Chromium takes a Hangul syllable after a digit or a Latin letter from the system's
+    fallback font before the page's later fonts, and draws it as a box where the system has no Korean."""
     data = base64.b64encode(FONT_PATH.read_bytes()).decode("ascii")
+    family = "'Lighting Lab Hangul', system-ui, sans-serif"
     return ("@font-face{font-family:'Lighting Lab Hangul';src:url(data:font/ttf;base64," + data
-            + ") format('truetype');}\n")
+            + ") format('truetype');}\n"
+            + f"html, body, button, input, select {{font-family: {family};}}\n"
+            + f"#panel .lil-gui {{--font-family: {family};}}\n")
 
 
 def _script_json(value: object) -> str:
@@ -218,7 +232,7 @@ def page_html(scene: Scene, size: tuple[int, int], source_name: str = "lesson.js
     style = (WEB_DIR / "vendor" / "lil-gui.min.css").read_text(encoding="utf-8") + "\n" + \
         (WEB_DIR / "page.css").read_text(encoding="utf-8")
     if language == "ko":
-        style = _font_face() + style
+        style += _font_face()
     template = (WEB_DIR / "page.html").read_text(encoding="utf-8")
     parts = {
         "{{lang}}": html.escape(language),
@@ -273,7 +287,7 @@ def index_html(entries: Sequence[PackEntry], thumbnails: Sequence[bytes]) -> str
                      f'{picture}"><span>{title}</span></a>')
     style = (WEB_DIR / "index.css").read_text(encoding="utf-8")
     if language == "ko":
-        style = _font_face() + style
+        style += _font_face()
     heading = html.escape(_("Lighting Lab: the lessons"))
     return (f'<!DOCTYPE html>\n<html lang="{html.escape(language)}"><head><meta charset="utf-8">'
             f'<meta name="viewport" content="width=device-width, initial-scale=1"><title>{heading}</title>'
@@ -284,12 +298,11 @@ def index_html(entries: Sequence[PackEntry], thumbnails: Sequence[bytes]) -> str
 
 
 def write_pack(folder: Path, output: Path, size: tuple[int, int] | None,
-               picture: Callable[[Scene, tuple[int, int]], bytes],
-               default_size: Callable[[Scene], tuple[int, int]]) -> list[Path]:
+               picture: Callable[[Scene, tuple[int, int]], bytes]) -> list[Path]:
     """Every preset of `folder` as a page in `output` (made if missing), and index.html with their pictures
     (`picture(scene, size)`: PNG bytes); the pages written, index last. Nothing is written if a preset is broken."""
     entries = pack_entries(folder)
-    pages = [(entry, page_html(entry.scene, size or default_size(entry.scene), entry.path.name).encode("utf-8"))
+    pages = [(entry, page_html(entry.scene, size or picture_size(entry.scene), entry.path.name).encode("utf-8"))
              for entry in entries]
     for entry, data in pages:
         if len(data) > MAX_PAGE_BYTES:

@@ -139,6 +139,7 @@ COMMANDS: tuple[Command, ...] = (
     Command("file.save", N_("Save"), lambda state, shell: actions.save(state), "File", (Keys("s", ctrl=True),)),
     Command("file.save_as", N_("Save As…"), lambda state, shell: actions.ask_save_as(state), "File",
             (Keys("s", ctrl=True, shift=True),)),
+    Command("file.export_web", N_("Export web page…"), lambda state, shell: actions.ask_export_web(state), "File"),
     Command("file.reset", N_("Reset to OpenGL defaults"), lambda state, shell: actions.reset_to_defaults(state),
             "File"),
     Command("file.quit", N_("Quit"), lambda state, shell: actions.request_quit(state), "File"),

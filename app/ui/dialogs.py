@@ -24,7 +24,8 @@ from app.ui.layout import wrapped
 
 TITLES = {"open": N_("Open a preset"), "save": N_("Save the preset as"), "folder": N_("Add a folder of presets"),
           "compare": N_("A preset to compare with (A)"), "mesh": N_("Add a mesh file (Wavefront OBJ)"),
-          "program": N_("The GL program to import"), "trace": N_("A trace to import (apitrace)")}
+          "program": N_("The GL program to import"), "trace": N_("A trace to import (apitrace)"),
+          "web": N_("Export the lesson as a web page")}
 IMPORT_TITLE = N_("Import a GL program")
 QUESTION_TITLE = N_("Before going on")  # unsaved changes, or a file that is read-only or changed on disk
 PROCEED_LABELS = {"discard": N_("Discard changes"), "overwrite": N_("Overwrite")}  # Question.proceed's button
@@ -84,7 +85,8 @@ class Dialogs:
         default = str(document.path or Path.cwd() / document.suggested_file_name)
         if not native_dialogs_available():
             self.path_text = {"folder": str(Path.home()), "program": str(Path.cwd()) + os.sep,
-                              "trace": str(Path.cwd()) + os.sep}.get(kind, default)
+                              "trace": str(Path.cwd()) + os.sep,
+                              "web": str(Path(default).with_suffix(".html"))}.get(kind, default)
         elif kind == "program":
             self.native = pfd.open_file(_(TITLES[kind]), str(Path.cwd()), [_("All files"), "*"])
         elif kind == "trace":
@@ -98,6 +100,9 @@ class Dialogs:
                                                                  "*"])
         elif kind == "save":
             self.native = pfd.save_file(_(TITLES[kind]), default, preset_filters())
+        elif kind == "web":
+            self.native = pfd.save_file(_(TITLES[kind]), str(Path(default).with_suffix(".html")),
+                                        [_("Web pages (*.html)"), "*.html"])
         else:
             self.native = pfd.select_folder(_(TITLES[kind]), str(Path.home()))
 

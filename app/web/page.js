@@ -388,7 +388,7 @@ function resize() {
 }
 
 // ---- the probe: the equation at a pixel, each term drawn alone by the per-fragment shader into a float target ----
-let probeTarget = null;
+let probeTarget = null, floatTargets = false;
 function floatTarget(width, height) {
   if (probeTarget && probeTarget.width === width && probeTarget.height === height) return probeTarget;
   const textures = [0, 1, 2].map(() => {
@@ -432,6 +432,7 @@ function readPass(x, y, rect, options, attachments = 1, pass = null) {
 }
 const ONES = [1, 1, 1, 1];
 function probeAt(canvasX, canvasY) {
+  if (!floatTargets) return { x: canvasX, y: canvasY, noFloat: true };
   const rect = sceneRect(canvas.width, canvas.height);
   const x = canvasX - rect.left, y = canvasY - rect.top;
   if (x < 0 || y < 0 || x >= rect.w || y >= rect.h) return null;
@@ -485,6 +486,7 @@ function showProbe() {
   const probe = lab.probe;
   if (!probe) { body.textContent = T.probe_hint; return; }
   if (probe.background) { body.textContent = T.probe_background; return; }
+  if (probe.noFloat) { body.textContent = T.probe_no_float; return; }
   const r = probe.read;
   const rows = [["V", vector(r.V)], ["n", vector(r.n)], ["e_cm", swatch(r.emission) + vector(r.emission)],
     ["a_cm*a_cs", swatch(r.global_ambient) + vector(r.global_ambient)]];
@@ -576,6 +578,7 @@ canvas.addEventListener("pointerup", (event) => {
     draw();
     lab.probe = probeAt(x, y);
     showProbe();
+    document.getElementById("probe").scrollIntoView({ block: "nearest", behavior: "smooth" });
   } else if (press) requestAnimationFrame(probeAgain);
   press = null;
 });
@@ -718,7 +721,7 @@ function buildPanel() {
   for (const face of faces) {
     const m = materials[face];
     const folder = faces.length > 1 ? material.addFolder(T[face]) : material;
-    const suffix = face === "back" ? " (back)" : "";
+    const suffix = face === "back" ? T.back_suffix : "";
     colour(folder, m.emission, `e_cm${suffix}`);
     colour(folder, m.ambient, `a_cm${suffix}`);
     colour(folder, m.diffuse, `d_cm${suffix}`);
@@ -728,8 +731,8 @@ function buildPanel() {
 
   const model = gui.addFolder(T.light_model);
   colour(model, preset.light_model.ambient, "a_cs");
-  model.add(preset.light_model, "local_viewer").name("v_bs (local viewer)").onChange(changed);
-  model.add(preset.light_model, "two_side").name("t_bs (two-sided)").onChange(() => { buildPanel(); changed(); });
+  model.add(preset.light_model, "local_viewer").name(T.local_viewer).onChange(changed);
+  model.add(preset.light_model, "two_side").name(T.two_side).onChange(() => { buildPanel(); changed(); });
   model.add(preset.light_model, "color_control", ["single_color", "separate_specular_color"]).name("c_es").onChange(changed);
 
   preset.lights.forEach((light, i) => {
@@ -773,6 +776,20 @@ window.lab = {
   draw() { resize(); draw(); },
   probeAt(x, y) { draw(); lab.probe = probeAt(x, y); showProbe(); return lab.probe; },
   orbit(yaw, pitch) { orbit(lab.preset.camera, yaw, pitch); },
+  // The median seconds of `count` frames while the camera turns 1° a frame, each drawn and finished (a pixel read
+  // back waits for the GPU): what a drag costs, for python -m app.bench.
+  timeFrames(count) {
+    const times = [], pixel = new Uint8Array(4);
+    for (let k = 0; k < count; k++) {
+      const start = performance.now();
+      orbit(lab.preset.camera, 1, 0);
+      draw();
+      gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
+      times.push(performance.now() - start);
+    }
+    times.sort((a, b) => a - b);
+    return times[count >> 1] / 1000;
+  },
   openText,
   problemOf,
 };
@@ -782,7 +799,8 @@ function start() {
   document.getElementById("lesson-notes").textContent = DATA.notes;
   document.getElementById("keys").textContent = T.keys;
   document.getElementById("probe-title").textContent = T.probe_title;
-  if (!gl || !gl.getExtension("EXT_color_buffer_float")) {
+  floatTargets = !!(gl && gl.getExtension("EXT_color_buffer_float"));  // the probe's; the picture needs none
+  if (!gl) {
     window.lab.error = T.no_webgl;
     say(T.no_webgl, true);
     document.getElementById("status").classList.add("shown");
