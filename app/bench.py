@@ -1020,7 +1020,7 @@ def web_figures(report: Report) -> None:
                     seconds = float(page.evaluate(f"window.lab.timeFrames({WEB_FRAMES})"))
                     lens = Lens(show_lights=False, shading=shading)  # type: ignore[arg-type]
 
-                    def scene_pass(lens: Lens = lens) -> None:
+                    def scene_pass(lens: Lens = lens, scene: Scene = scene) -> None:
                         renderer.render(scene, target.framebuffer, lens)
                         renderer.ctx.finish()
 

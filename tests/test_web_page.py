@@ -7,6 +7,7 @@ The page's picture is compared with `lighting-lab render`'s (the app's renderer 
 
 from __future__ import annotations
 
+import copy
 import io
 import json
 import subprocess
@@ -301,3 +302,61 @@ def test_export_html_refuses_a_missing_folder_and_a_name_without_html(tmp_path) 
                                 capture_output=True, text=True, cwd=REPO, timeout=120)
         assert result.returncode == 2 and needle in result.stderr and len(result.stderr.strip().splitlines()) == 1
         assert not target.exists()
+
+
+def _column_major(matrix: np.ndarray) -> list[float]:
+    return [float(v) for v in matrix.T.reshape(16)]
+
+
+def projections_and_object_states() -> dict[str, Scene]:
+    """Lesson 22's three objects under every projection but its own glOrtho, and with each object state the page
+    draws from its data: GL_LIGHTING off, culling and winding, ColorMaterial with a checker, GL_RESCALE_NORMAL."""
+    from app.core.camera import look_at, perspective
+    from app.core.model import ColorMaterial, Faces, VertexColor
+
+    base = presets.load(REPO / "presets" / "lessons" / "22-three-objects-one-light.json")
+    frustum = base.copy()
+    camera = frustum.camera
+    camera.projection, camera.viewport = "frustum", None
+    camera.left, camera.right, camera.bottom, camera.top, camera.near, camera.far = -0.6, 0.5, -0.4, 0.45, 1.0, 20.0
+    camera.eye, camera.target = [0.5, 1.0, 4.0], [0.0, 0.0, 0.0]
+    matrix = base.copy()
+    camera = matrix.camera
+    camera.projection, camera.viewport = "matrix", None
+    camera.projection_matrix = _column_major(perspective(40.0, 4 / 3, 1.0, 20.0))
+    camera.view_matrix = _column_major(look_at(np.array([1.0, 2.0, 6.0]), np.zeros(3), np.array([0.0, 1.0, 0.0])))
+    states = base.copy()
+    torus, cone, sphere = states.objects
+    torus.lighting = False
+    torus.vertex_color = VertexColor("gradient", [1.0, 0.2, 0.1, 1.0], [0.1, 0.3, 1.0, 1.0])
+    cone.faces = Faces("cw", "back")
+    sphere.color_material = ColorMaterial(True, "front", "diffuse")
+    sphere.vertex_color = VertexColor("checker", [1.0, 0.1, 0.1, 1.0], [0.1, 0.2, 1.0, 1.0])
+    sphere.transform.normals, sphere.transform.scale = "rescale_normal", [1.3, 1.3, 1.3]
+    states.light_model.two_side = True
+    return {"frustum": frustum, "matrix": matrix, "states": states}
+
+
+@pytest.mark.parametrize("name", ["frustum", "matrix", "states"])
+def test_every_projection_and_object_state_draws_what_render_draws(page, renderer, tmp_path, name) -> None:
+    scene = projections_and_object_states()[name]
+    open_page(page, write_page(scene, tmp_path), figure=True)
+    for shading in SHADINGS:
+        page.evaluate(f"window.lab.preset.view.shading = {json.dumps(shading)}")
+        shown = canvas_pixels(page)
+        assert_same_picture(shown, rendered(renderer, scene, FIGURE_SIZE, shading), f"{name}, {shading}")
+    background = np.rint(np.asarray(scene.view.background) * 255)
+    assert (np.abs(shown.astype(int) - background).max(axis=2) > 10).mean() > 0.05, "the objects are in sight"
+
+
+def test_a_page_over_3_mb_is_refused_and_nothing_is_written(tmp_path) -> None:
+    scene = presets.load(REPO / "presets" / "opengl-defaults.json")
+    scene.objects[0].shape.kind, scene.objects[0].shape.tessellation = "teapot", 64
+    for offset in (-1.5, 1.5, 3.0):  # four teapots: their meshes differ by nothing but the transform, so share one
+        item = copy.deepcopy(scene.objects[0])
+        item.shape.tessellation = 63 + int(offset * 2)  # … unless their tessellations differ
+        scene.objects.append(item)
+    path = tmp_path / "big.html"
+    with pytest.raises(web_page.WebPageError, match="MB"):
+        web_page.write_page(scene, path, FIGURE_SIZE)
+    assert not path.exists()

@@ -43,7 +43,7 @@ from app.core.resources import shaders_dir
 
 WEB_DIR = Path(__file__).resolve().parent.parent / "web"  # app/web: the page's code, style and vendored library
 FONT_PATH = Path(__file__).resolve().parent.parent / "fonts" / "lighting-lab-hangul.ttf"
-MAX_PAGE_BYTES = 3 * 1024 * 1024  # a page a teacher can mail
+MAX_PAGE_BYTES = 3_000_000  # 3 MB: a page a teacher can mail
 DEFAULT_SIZE = (800, 600)  # render's and probe's picture, and a page's #figure, where the scene has no viewport
 
 # The page's programs: (vertex file, fragment file, the #defines a shading adds), as the renderer's PROGRAMS.
@@ -253,7 +253,7 @@ def write_page(scene: Scene, path: str | Path, size: tuple[int, int], source_nam
     if len(data) > MAX_PAGE_BYTES:
         raise WebPageError(_("the page would be {size:.1f} MB, over the {limit} MB a page may be; lower the "
                              "objects' tessellation or use fewer mesh files").format(
-                                 size=len(data) / 1e6, limit=MAX_PAGE_BYTES // (1024 * 1024)))
+                                 size=len(data) / 1e6, limit=MAX_PAGE_BYTES // 1_000_000))
     atomic_write_bytes(Path(path), data)
     return len(data)
 
@@ -308,7 +308,7 @@ def write_pack(folder: Path, output: Path, size: tuple[int, int] | None,
         if len(data) > MAX_PAGE_BYTES:
             raise WebPageError(_("the page of {name} would be {size:.1f} MB, over the {limit} MB a page may be"
                                  ).format(name=entry.path.name, size=len(data) / 1e6,
-                                          limit=MAX_PAGE_BYTES // (1024 * 1024)))
+                                          limit=MAX_PAGE_BYTES // 1_000_000))
     thumbnails = [picture(entry.scene, (240, 180)) for entry in entries]
     output.mkdir(parents=True, exist_ok=True)
     written = []
