@@ -20,7 +20,7 @@ import pytest
 from PIL import Image
 
 from app.core import presets, web_page
-from app.core.i18n import set_language
+from app.core.i18n import _, lesson_text, set_language
 from app.core.model import SHADINGS, Scene
 
 REPO = Path(__file__).resolve().parent.parent
@@ -148,7 +148,7 @@ def test_a_drag_turns_the_camera_as_the_apps_orbit(page, tmp_path) -> None:
         page.mouse.move(x + 10 * step, y + 5 * step)
     page.mouse.up()
     expected = scene.copy()
-    for _ in range(8):  # each move turns by its own travel, once the pointer is 4 px from where it pressed
+    for _move in range(8):  # each move turns by its own travel, once the pointer is 4 px from where it pressed
         orbit(expected.camera, -10 / 16 * 6.0, -5 / 16 * 6.0)  # ORBIT_DEG_PER_EM per em (16 px) of travel
     assert page.evaluate("window.lab.preset.camera.eye") == pytest.approx(expected.camera.eye, abs=1e-12)
     assert expected.camera.eye != scene.camera.eye
@@ -279,7 +279,13 @@ def test_html_pack_writes_every_lesson_and_an_index_in_korean(page, tmp_path) ->
     page.wait_for_function("window.lab && (window.lab.ready || window.lab.error)")
     assert page.evaluate("window.lab.error") is None
     assert page.locator("#lesson-title").inner_text().startswith("1 ·")
-    assert "조명" in page.locator("#panel").inner_text() or "초기화" in page.locator("#panel").inner_text()
+    set_language("ko")
+    try:
+        reset, notes = _("Reset to the lesson"), lesson_text(presets.load(LESSONS[0]).notes)
+    finally:
+        set_language("en")
+    assert reset != "Reset to the lesson" and reset in page.locator("#panel").inner_text()
+    assert page.locator("#lesson-notes").inner_text() == notes != presets.load(LESSONS[0]).notes
 
 
 def test_a_browser_without_webgl2_gets_one_line_that_says_what_to_do(playwright, tmp_path) -> None:

@@ -236,7 +236,7 @@ def page_html(scene: Scene, size: tuple[int, int], source_name: str = "lesson.js
     template = (WEB_DIR / "page.html").read_text(encoding="utf-8")
     parts = {
         "{{lang}}": html.escape(language),
-        "{{title}}": html.escape(f"{lesson_text(scene.name) or _('Untitled')} · {_('Lighting Lab')}"),
+        "{{title}}": html.escape(" · ".join((lesson_text(scene.name) or _("Untitled"), _("Lighting Lab")))),
         "{{style}}": style.replace("</", "<\\/"),
         "{{licence}}": (WEB_DIR / "vendor" / "lil-gui-LICENSE.md").read_text(encoding="utf-8").replace("--", "- -"),
         "{{library}}": (WEB_DIR / "vendor" / "lil-gui.umd.min.js").read_text(encoding="utf-8").replace("</", "<\\/"),
