@@ -7,6 +7,7 @@ It writes OUT/result.json ({"checks": [...], "failures": [...]}) and screenshots
 
 from __future__ import annotations
 
+import dataclasses
 import itertools
 import json
 import os
@@ -2944,6 +2945,119 @@ def scenario_touch_controls_after(ctx: Context, app: LightingLab, out: Path, che
     checks.check(len(lens.pins) == 2 and lens.active_pin == 0,
                  f"a click on pin 1's drawn disc made it active ({len(lens.pins)} pins, active {lens.active_pin})")
 
+def scenario_challenges(ctx: Context, app: LightingLab, out: Path, checks: Checks) -> None:
+    """The Challenges view (issue 24) plays the first level of every set: the right answers, given through the
+    view's own buttons, keys, answer box and sliders, give full stars; in the first set a wrong answer shows the
+    hint, a second wrong one the answer with why. The keys 1–7 answer "which term?" and leave the scene's terms;
+    the results go into results.jsonl, File > Export results writes them as CSV, and Results of a class… shows a
+    folder of CSV files as one table."""
+    from app.core import challenges
+    from app.ui.views.challenges import ChallengesView, results_path
+
+    ctx.window_focus("//###Challenges")
+    settle(ctx, 4)
+    view = app.view("Challenges")
+    assert isinstance(view, ChallengesView)
+    checks.check(view.round is not None and view.round.current is not None, "the view opens on a round")
+    ids = [s.id for s in view.sets]
+    checks.check(ids == ["which-term", "match", "predict", "gl-or-not"], f"the four shipped sets: {ids}")
+    base = "//###Challenges"
+    terms_before = dataclasses.asdict(app.state.scene.terms)
+    for set_id in ids:
+        ctx.item_click(f"{base}/###challenges.set")
+        settle(ctx, 2)
+        ctx.item_click(f"//##Combo_00/###set.{set_id}")
+        settle(ctx, 3)
+        ctx.item_input_value(f"{base}/###challenges.seed", 7)
+        settle(ctx, 3)
+        run = view.round
+        checks.check(run is not None and run.challenge_set.id == set_id and run.level == 1 and run.seed == 7,
+                     f"{set_id}: level 1, seed 7 chosen in the view")
+        if run is None:
+            continue
+        expected = [c.id for c in challenges.draw_round(run.challenge_set, 1, 7)]
+        checks.check([c.id for c in run.challenges] == expected, f"{set_id}: the seed's challenges")
+        wrong_first = set_id == "which-term"
+        for number in range(len(run.challenges)):
+            challenge = run.current
+            assert challenge is not None
+            if number == 0 and wrong_first:
+                wrong = next(t for t in challenge.choices if t != challenge.answer)
+                ctx.item_click(f"{base}/###answer.{wrong}")
+                settle(ctx, 3)
+                checks.check(run.feedback == "hint" and run.message != "",
+                             f"a wrong answer shows the hint: {run.message}")
+                testing.capture(ctx, str(out / "app-challenges-hint.png"))
+                ctx.item_click(f"{base}/###answer.{wrong}")
+                settle(ctx, 3)
+                named = challenges.term_name(str(challenge.answer))
+                checks.check(run.feedback == "answer" and named in run.message,
+                             f"a second wrong answer shows the answer ({named}) with why: {run.message}")
+                testing.capture(ctx, str(out / "app-challenges-answer.png"))
+            elif challenge.kind == "which_term":
+                key = list(challenge.choices).index(str(challenge.answer)) + 1
+                ctx.key_press(getattr(imgui.Key, f"_{key}"))  # the key answers: the scene's terms stay
+                settle(ctx, 3)
+            elif challenge.kind == "which_equation":
+                ctx.item_click(f"{base}/###answer.{challenge.answer}")
+                settle(ctx, 3)
+            elif challenge.kind == "predict":
+                assert isinstance(challenge.answer, float)
+                ctx.item_input_value(f"{base}/###challenges.typed", challenge.answer)
+                ctx.item_click(f"{base}/###challenges.check")
+                settle(ctx, 3)
+                if number == 0:
+                    testing.capture(ctx, str(out / "app-challenges-predict.png"))
+            else:
+                assert isinstance(challenge.answer, dict)
+                if number == 0:
+                    testing.capture(ctx, str(out / "app-challenges-match.png"))
+                for path, value in challenge.answer.items():
+                    ctx.item_input_value(f"{base}/###free.{path}", float(value))
+                settle(ctx, 3)
+                ctx.item_click(f"{base}/###challenges.check")
+                settle(ctx, 3)
+            meant = "answer" if number == 0 and wrong_first else "correct"
+            checks.check(run.feedback == meant, f"{challenge.id}: {run.feedback} as meant ({meant}) {run.message}")
+            if number == 0 and set_id == "gl-or-not":
+                testing.capture(ctx, str(out / "app-challenges-gl-or-not.png"))
+            ctx.item_click(f"{base}/###challenges.next")
+            settle(ctx, 3)
+        checks.check(run.done, f"{set_id}: the round is over")
+        most = challenges.MAX_STARS
+        wanted = (challenges.stars(run.max_score - challenges.POINTS_FIRST_TRY, run.max_score) if wrong_first
+                  else most)
+        checks.check(run.stars == wanted, f"{set_id}: {run.stars} of {most} stars ({run.score}/{run.max_score})")
+        if set_id == "match":
+            testing.capture(ctx, str(out / "app-challenges-round-over.png"))
+    checks.check(dataclasses.asdict(app.state.scene.terms) == terms_before, "the keys 1–7 left the scene's terms")
+    rows = challenges.read_results(results_path().read_text(encoding="utf-8"))
+    checks.check(len(rows) == sum(s.levels[0].count for s in view.sets),
+                 f"every answered challenge is a line of results.jsonl: {len(rows)}")
+    checks.check(view.best.get(("match", 1)) == challenges.MAX_STARS, "the level's best stars are kept")
+
+    exported = out / "class" / "ana.csv"
+    exported.parent.mkdir()
+    ctx.menu_click(menu_path("File/Export results…"))
+    settle(ctx, 3)
+    ctx.item_click(f"//###{TITLES['results']}/##path")
+    ctx.key_chars_replace(str(exported))
+    ctx.item_click(f"//###{TITLES['results']}/###OK")
+    settle(ctx, 3)
+    checks.check(exported.exists() and len(exported.read_text().splitlines()) == len(rows) + 1,
+                 "File > Export results wrote a CSV line per answered challenge")
+    (exported.parent / "ben.csv").write_text(exported.read_text())
+    ctx.item_click(f"{base}/###challenges.class")
+    settle(ctx, 3)
+    ctx.item_click(f"//###{TITLES['results_folder']}/##path")
+    ctx.key_chars_replace(str(exported.parent))
+    ctx.item_click(f"//###{TITLES['results_folder']}/###OK")
+    settle(ctx, 4)
+    students = sorted({str(row["student"]) for row in view.table})
+    checks.check(students == ["ana", "ben"] and len(view.table) == 2 * len(rows),
+                 f"Results of a class shows both students' files as one table: {students}, {len(view.table)} rows")
+    testing.capture(ctx, str(out / "app-challenges-class.png"))
+
 
 KEEPS_LAYOUT = {"quit_presenting", "after_presenting"}  # scenarios with the layout file (imgui-layout.ini) on
 SCENARIOS: dict[str, Callable[[Context, LightingLab, Path, Checks], None]] = {
@@ -2980,6 +3094,7 @@ SCENARIOS: dict[str, Callable[[Context, LightingLab, Path, Checks], None]] = {
     "tap_targets": scenario_tap_targets,
     "touch_controls": scenario_touch_controls,
     "touch_controls_after": scenario_touch_controls_after,
+    "challenges": scenario_challenges,
 }
 
 

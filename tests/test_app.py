@@ -586,3 +586,9 @@ def test_file_import_runs_a_gl_program_while_the_app_stays_usable_and_opens_its_
     outcome = run_scenario("import", tmp_path / "home", out)
     assert len(outcome["checks"]) >= 15
     assert (out / "app-import-dialog.png").exists() and (out / "app-imported.png").exists()
+
+
+def test_the_challenges_view_plays_the_first_level_of_every_set(tmp_path) -> None:
+    outcome = run_scenario("challenges", tmp_path / "home", tmp_path)
+    assert len(outcome["checks"]) >= 40
+    assert (tmp_path / "app-challenges-match.png").exists()

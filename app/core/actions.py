@@ -121,6 +121,38 @@ def export_web(state: LabState, path: str | os.PathLike[str]) -> bool:
     return True
 
 
+def ask_export_results(state: LabState) -> None:
+    """File > Export results…: ask for the .csv file; the answer writes it."""
+    state.wants_path = "results"
+
+
+def export_results(state: LabState, path: str | os.PathLike[str]) -> bool:
+    """Write every answered challenge of the results file (the config folder's results.jsonl) as CSV."""
+    from app.core import challenges, practice
+    from app.core.document import home_dir
+    from app.core.files import atomic_write_bytes
+
+    target = os.fsdecode(path)
+    try:
+        text = (home_dir() / practice.RESULTS_FILE).read_text(encoding="utf-8")
+    except FileNotFoundError:
+        text = ""
+    except OSError as error:
+        state.error = one_line(_("Not exported: {reason}").format(reason=error.strerror or error))
+        return False
+    rows = challenges.read_results(text)
+    try:
+        atomic_write_bytes(target, challenges.results_csv(rows).encode("utf-8"))
+    except OSError as error:
+        state.error = one_line(_("Not exported: {reason}").format(reason=error.strerror or error))
+        state.status = state.error
+        return False
+    state.status = one_line(ngettext("Exported {count} answered challenge to {path}",
+                                     "Exported {count} answered challenges to {path}", len(rows)).format(
+        count=len(rows), path=target))
+    return True
+
+
 def chosen_path(state: LabState, path: str | None) -> None:
     """The answer to `wants_path`: a file or folder, or None if the user cancelled."""
     kind, state.wants_path = state.wants_path, None
@@ -141,6 +173,10 @@ def chosen_path(state: LabState, path: str | None) -> None:
         state.import_form.problem = ""
     elif kind == "trace":
         state.import_request = ImportRequest(trace=path)
+    elif kind == "results":
+        export_results(state, path if path.lower().endswith(".csv") else path + ".csv")
+    elif kind == "results_folder":
+        state.results_folder = path
     elif kind == "web":
         export_web(state, path if path.lower().endswith((".html", ".htm")) else path + ".html")
 

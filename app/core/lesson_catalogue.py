@@ -35,7 +35,8 @@ FILE_FIELDS = ("path", "part")
 POT_PATH = LOCALE_DIR / f"{LESSONS_DOMAIN}.pot"
 PROJECT = "Lighting Lab"
 HEADER = """\
-# The names and notes of Lighting Lab's shipped presets (gettext domain "lessons"), keyed by their English text.
+# The names and notes of Lighting Lab's shipped presets and the texts of its challenge sets (gettext domain
+# "lessons"), keyed by their English text.
 # Made by `python -m app.core.lesson_catalogue` from presets/**/*.json; do not edit by hand."""
 
 
@@ -63,6 +64,24 @@ def shipped_entries(folder: Path | None = None) -> Iterator[Entry]:
                     yield Entry(text, where, f"objects[{index}].{field}")
 
 
+def challenge_entries(folder: Path | None = None) -> Iterator[Entry]:
+    """Each text a student reads of the challenge sets in `folder`'s challenges folder (default: the shipped
+    ones): title, description, and each level's title and question, read through the set loader."""
+    from app.core import challenges
+
+    root = presets_dir() if folder is None else folder
+    for path in sorted((root / presets.CHALLENGES_FOLDER).glob("*.json")):
+        if path.name.endswith(".schema.json"):
+            continue
+        challenge_set = challenges.load_set(path)
+        where = path.relative_to(root.parent).as_posix()
+        yield Entry(challenge_set.title, where, "title")
+        yield Entry(challenge_set.description, where, "description")
+        for number, level in enumerate(challenge_set.levels):
+            yield Entry(level.title, where, f"levels[{number}].title")
+            yield Entry(level.question, where, f"levels[{number}].question")
+
+
 def shipped_texts(folder: Path | None = None) -> Iterator[tuple[str, str]]:
     """(text, where) for each shipped preset's name and notes; see shipped_entries."""
     for entry in shipped_entries(folder):
@@ -75,7 +94,7 @@ def template(folder: Path | None = None) -> Catalog:
     from babel.messages.catalog import Catalog
 
     catalog = Catalog(project=PROJECT, domain=LESSONS_DOMAIN, header_comment=HEADER, charset="utf-8", fuzzy=False)
-    for entry in shipped_entries(folder):
+    for entry in [*shipped_entries(folder), *challenge_entries(folder)]:
         # The file alone, no line number: moving a key within a preset is not a change of the catalogue.
         location = cast("tuple[str, int]", (entry.where, None))  # Babel's types say int; its code takes None
         message = catalog.get(entry.text)

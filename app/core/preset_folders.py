@@ -15,7 +15,7 @@ from pathlib import Path
 
 from app.core.files import one_line
 from app.core.i18n import _
-from app.core.presets import is_preset_name
+from app.core.presets import CHALLENGES_FOLDER, is_preset_name
 
 MAX_DEPTH = 4  # folder levels below a preset folder that are searched
 MAX_PRESETS = 2000  # preset files listed per preset folder
@@ -61,8 +61,9 @@ class FolderScan:
 
 
 def scan(folder: Path) -> FolderScan:
-    """Walk `folder` breadth-first in name order, at most MAX_DEPTH levels down, skipping dot-folders and
-    symbolic links to folders (no loops), and listing regular .json files that are not JSON Schemas.
+    """Walk `folder` breadth-first in name order, at most MAX_DEPTH levels down, skipping dot-folders, folders
+    named CHALLENGES_FOLDER (challenge sets) and symbolic links to folders (no loops), and listing regular .json
+    files that are not JSON Schemas.
 
     A FIFO, a device or a broken link named *.json is left out without being opened. Stops after
     MAX_PRESETS presets or MAX_FOLDERS folders.
@@ -111,7 +112,7 @@ def _list(folder: Path) -> tuple[list[Path], list[Path]]:
             for entry in entries:
                 try:
                     if entry.is_dir(follow_symlinks=False):
-                        if not entry.name.startswith("."):
+                        if not entry.name.startswith(".") and entry.name != CHALLENGES_FOLDER:
                             folders.append(Path(entry.path))
                     elif is_preset_name(entry.name) and entry.is_file():  # a stat only for a symbolic link
                         presets.append(Path(entry.path))

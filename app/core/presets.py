@@ -812,10 +812,14 @@ def is_preset_name(name: str) -> bool:
     return name.endswith(".json") and not name.endswith(".schema.json")
 
 
+CHALLENGES_FOLDER = "challenges"  # challenge sets (core/challenges.py) live there, not presets: never listed
+
+
 def preset_files(folder: Path) -> list[Path]:
-    """The preset files under `folder`, sorted (the shipped library; the browser walks folders with bounds,
-    in core/preset_folders)."""
-    return sorted(path for path in folder.rglob("*.json") if is_preset_name(path.name))
+    """The preset files under `folder`, sorted, but those in CHALLENGES_FOLDER folders (the shipped library; the
+    browser walks folders with bounds, in core/preset_folders)."""
+    return sorted(path for path in folder.rglob("*.json") if is_preset_name(path.name)
+                  and CHALLENGES_FOLDER not in path.relative_to(folder).parts[:-1])
 
 
 def dumps(scene: Scene, schema: str | None = None) -> str:

@@ -21,7 +21,8 @@ from app.core.views_state import ViewsState
 
 FactorView = Literal["attenuation", "spot"]
 # compare: a preset to show as A; mesh: an OBJ; program: the import dialog's program; trace: a trace to import
-PathRequest = Literal["open", "save", "folder", "compare", "mesh", "program", "trace", "web"]
+PathRequest = Literal["open", "save", "folder", "compare", "mesh", "program", "trace", "web", "results",
+                      "results_folder"]
 Proceed = Literal["discard", "overwrite"]
 VectorName = Literal["n", "VP", "VP_e", "h", "spot"]
 VECTOR_NAMES: tuple[VectorName, ...] = ("n", "VP", "VP_e", "h", "spot")
@@ -163,6 +164,10 @@ class LabState:
     # what it is called there. B is the scene itself; A is never edited.
     compare_a: Scene | None = None
     compare_a_name: str = ""
+    # The Challenges view (issue 24): it answers with the keys 1–7 while it has the focus and asks "which term?",
+    # so they do not switch the scene's terms then; the folder of a class's results CSV files it shows.
+    digit_keys_taken: bool = False
+    results_folder: str | None = None
 
     @property
     def status(self) -> str:

@@ -140,6 +140,8 @@ COMMANDS: tuple[Command, ...] = (
     Command("file.save_as", N_("Save As…"), lambda state, shell: actions.ask_save_as(state), "File",
             (Keys("s", ctrl=True, shift=True),)),
     Command("file.export_web", N_("Export web page…"), lambda state, shell: actions.ask_export_web(state), "File"),
+    Command("file.export_results", N_("Export results…"), lambda state, shell: actions.ask_export_results(state),
+            "File"),
     Command("file.reset", N_("Reset to OpenGL defaults"), lambda state, shell: actions.reset_to_defaults(state),
             "File"),
     Command("file.quit", N_("Quit"), lambda state, shell: actions.request_quit(state), "File"),
@@ -195,6 +197,8 @@ def handle_keys(state: LabState, shell: Shell) -> None:
     if popup and imgui.is_key_pressed(imgui.Key.escape, False) and internal.get_top_most_popup_modal() is None:
         internal.close_popups_except_modals()
     for command in COMMANDS:
+        if state.digit_keys_taken and command.id.startswith("terms."):
+            continue  # the Challenges view answers "which term?" with them
         if (any(keys.pressed() and not (popup and keys.key == "escape") for keys in command.keys)
                 and (command.enabled is None or command.enabled(state, shell))):
             command.run(state, shell)

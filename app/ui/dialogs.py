@@ -25,7 +25,8 @@ from app.ui.layout import wrapped
 TITLES = {"open": N_("Open a preset"), "save": N_("Save the preset as"), "folder": N_("Add a folder of presets"),
           "compare": N_("A preset to compare with (A)"), "mesh": N_("Add a mesh file (Wavefront OBJ)"),
           "program": N_("The GL program to import"), "trace": N_("A trace to import (apitrace)"),
-          "web": N_("Export the lesson as a web page")}
+          "web": N_("Export the lesson as a web page"), "results": N_("Export the challenges' results as"),
+          "results_folder": N_("A folder of results files (.csv), one per student")}
 IMPORT_TITLE = N_("Import a GL program")
 QUESTION_TITLE = N_("Before going on")  # unsaved changes, or a file that is read-only or changed on disk
 PROCEED_LABELS = {"discard": N_("Discard changes"), "overwrite": N_("Overwrite")}  # Question.proceed's button
@@ -86,7 +87,9 @@ class Dialogs:
         if not native_dialogs_available():
             self.path_text = {"folder": str(Path.home()), "program": str(Path.cwd()) + os.sep,
                               "trace": str(Path.cwd()) + os.sep,
-                              "web": str(Path(default).with_suffix(".html"))}.get(kind, default)
+                              "web": str(Path(default).with_suffix(".html")),
+                              "results": str(Path.cwd() / "results.csv"),
+                              "results_folder": str(Path.cwd())}.get(kind, default)
         elif kind == "program":
             self.native = pfd.open_file(_(TITLES[kind]), str(Path.cwd()), [_("All files"), "*"])
         elif kind == "trace":
@@ -100,6 +103,9 @@ class Dialogs:
                                                                  "*"])
         elif kind == "save":
             self.native = pfd.save_file(_(TITLES[kind]), default, preset_filters())
+        elif kind == "results":
+            self.native = pfd.save_file(_(TITLES[kind]), str(Path.cwd() / "results.csv"),
+                                        [_("CSV files (*.csv)"), "*.csv"])
         elif kind == "web":
             self.native = pfd.save_file(_(TITLES[kind]), str(Path(default).with_suffix(".html")),
                                         [_("Web pages (*.html)"), "*.html"])

@@ -19,6 +19,7 @@ from app.core.i18n import N_, tr_id
 from app.core.state import LabState
 from app.gpu.renderer import Renderer
 from app.ui.views.browser import PresetBrowser
+from app.ui.views.challenges import ChallengesView
 from app.ui.views.code import CodeView
 from app.ui.views.decomposition import DecompositionView
 from app.ui.views.figure_modes import PictureView
@@ -137,4 +138,5 @@ VIEWS: tuple[ViewSpec, ...] = (
     ViewSpec(N_("Code"), SIDE, CodeView),
     ViewSpec(N_("Picture"), SIDE, PictureView),
     ViewSpec(N_("Decomposition"), SIDE, DecompositionView),
+    ViewSpec(N_("Challenges"), SIDE, ChallengesView),
 )
