@@ -1,5 +1,6 @@
 """The `lighting-lab` command: open the app, `render` a preset to PNG headless, `probe` one pixel of it, `export`
-it as C or GLSL, or `import` a GL program's frame as a preset.
+it as C or GLSL, `import` a GL program's frame as a preset, or print a `challenge` round as a worksheet and score
+answers to it.
 
     lighting-lab [PRESET.json] [--lang en|ko]
     lighting-lab render PRESET.json -o OUT.png [--size WxH] [--shading flat|per_vertex|per_fragment]
@@ -8,6 +9,9 @@ it as C or GLSL, or `import` a GL program's frame as a preset.
     lighting-lab probe PRESET.json --pixel X,Y [--size WxH] [--shading flat|per_vertex|per_fragment] [--json]
     lighting-lab export PRESET.json (--c OUT.c [--size WxH] | --c-snippet [OUT] | --glsl DIR [--size WxH])
     lighting-lab import [-o OUT.json] [--frame N] [--timeout S] -- PROGRAM [ARGS…]   (or: import TRACE.trace)
+    lighting-lab challenge --list
+    lighting-lab challenge SET [--level L] [--seed S] --sheet OUT.pdf --key KEY.json
+    lighting-lab challenge SET [--level L] --seed S --check ANSWERS.json [--json]
 
 Bad input gets one line on stderr and exit status 2; a missing GL or display gets one line and 1, and so
 does a probed pixel that shows the background. Every message is one line, with line breaks in file names
@@ -17,6 +21,7 @@ escaped; a preset or an output that is not a regular file (a FIFO, a device, a f
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import os
 import sys
@@ -34,6 +39,8 @@ from app.core.views_state import FIGURE_VIEWS
 if TYPE_CHECKING:
     import numpy as np
 
+    from app.core.challenges import ChallengeSet, Pictures
+    from app.core.lighting import Equation
     from app.core.model import Scene
     from app.gpu.renderer import Renderer
 
@@ -55,9 +62,10 @@ def _say(command: str, message: str) -> None:
     print(one_line(f"lighting-lab {command}: {message}"), file=sys.stderr)
 
 
-def _output_problem(output: Path) -> str | None:
+def _output_problem(output: Path, not_a_file: str | None = None) -> str | None:
     """Why `render -o OUTPUT` cannot write there, or None: the PNG replaces only a regular file, never a
-    FIFO, device or folder (nor a symbolic link loop)."""
+    FIFO, device or folder (nor a symbolic link loop). `not_a_file`: the message (with {path} and {kind}) for a
+    file of another kind than a PNG."""
     if not output.parent.is_dir():
         return _("the folder '{folder}' for {name} does not exist; create it first").format(
             folder=output.parent, name=output.name)
@@ -72,8 +80,8 @@ def _output_problem(output: Path) -> str | None:
         return _("cannot check '{path}' ({reason}); give another file name").format(
             path=output, reason=error.strerror or error)
     if kind is not None:
-        return _("'{path}' is {kind}, not a file that a PNG can replace; give a file name such as out.png").format(
-            path=output, kind=kind)
+        return (not_a_file or _("'{path}' is {kind}, not a file that a PNG can replace; give a file name such as "
+                                "out.png")).format(path=output, kind=kind)
     return None
 
 
@@ -262,7 +270,7 @@ def _main_parser() -> argparse.ArgumentParser:
         prog="lighting-lab",
         description="Lighting Lab: the OpenGL 1.x/2.1 lighting equation, term by term.",
         epilog="commands without a window:\n" + "\n".join(
-            f"  {name:<8} {summary} (lighting-lab {name} --help)" for name, (summary, _) in COMMANDS.items()),
+            f"  {name:<9} {summary} (lighting-lab {name} --help)" for name, (summary, _) in COMMANDS.items()),
         formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("preset", nargs="?", help="a preset to open (default: the last session)")
     parser.add_argument("--version", action="version", version=f"lighting-lab {__version__}")
@@ -580,12 +588,227 @@ def import_command(argv: Sequence[str]) -> int:
     return 0
 
 
+def _challenge_parser() -> argparse.ArgumentParser:
+    parser = _OneLineParser(
+        prog="lighting-lab challenge",
+        description="Practice without the window: list the challenge sets, write a round of one as a printable "
+                    "worksheet (PDF) with its answer key (JSON), or score a file of answers in the key's shape. "
+                    "The same set, level and seed always give the same round.",
+        usage="lighting-lab challenge --list\n"
+              "       lighting-lab challenge SET [--level L] [--seed S] --sheet OUT.pdf --key KEY.json\n"
+              "       lighting-lab challenge SET [--level L] --seed S --check ANSWERS.json [--json]")
+    parser.add_argument("set", nargs="?", metavar="SET",
+                        help="a challenge set's id (see --list) or the path of a challenge set file (.json)")
+    parser.add_argument("--list", action="store_true", help="print the shipped sets' ids, one a line")
+    parser.add_argument("--level", type=_whole_number, default=1, metavar="L", help="the level, from 1 (default 1)")
+    parser.add_argument("--seed", type=_whole_number, default=None, metavar="S",
+                        help="which round: the same seed gives the same challenges (default 1 for --sheet; "
+                             "--check needs the sheet's)")
+    parser.add_argument("--sheet", metavar="OUT.pdf", help="write the round as an A4 worksheet (needs GL)")
+    parser.add_argument("--key", metavar="KEY.json", help="write the round's answer key, with --sheet")
+    parser.add_argument("--check", metavar="ANSWERS.json",
+                        help="score answers in the key's shape (match challenges are drawn, so they need GL)")
+    parser.add_argument("--json", action="store_true", help="with --check, print the score as JSON")
+    _add_language(parser, "the worksheet and the messages")
+    return parser
+
+
+def _whole_number(text: str) -> int:
+    number = _integer(text)
+    if number is None or number < 0:
+        raise argparse.ArgumentTypeError(_("'{text}' is not a whole number of 0 or more").format(text=text))
+    return number
+
+
+MAX_ANSWERS_BYTES = 1_000_000  # an answers file: a key is a few kilobytes
+
+
+def challenge_command(argv: Sequence[str]) -> int:
+    from app.core import challenges
+
+    args = _challenge_parser().parse_args(argv)
+    _use_language(args.lang)
+    problem = _challenge_usage_problem(args)
+    if problem is not None:
+        _say("challenge", problem)
+        return EXIT_BAD_INPUT
+    try:
+        if args.list:
+            print("\n".join(challenge_set.id for challenge_set in challenges.shipped_sets()))
+            return 0
+        challenge_set = challenges.find_set(args.set)
+        if args.check is not None:
+            return _check_answers(challenge_set, args.level, args.seed, Path(args.check), args.json)
+        return _write_sheet(challenge_set, args.level, 1 if args.seed is None else args.seed, Path(args.sheet),
+                            Path(args.key))
+    except challenges.ChallengeError as error:
+        _say("challenge", str(error))
+        return EXIT_BAD_INPUT
+
+
+def _challenge_usage_problem(args: argparse.Namespace) -> str | None:
+    """Which of the three forms the options do not make, or None."""
+    writes = args.sheet is not None or args.key is not None
+    if args.list:
+        if args.set is not None or writes or args.check is not None or args.json:
+            return _("--list takes nothing else; give it alone")
+        return None
+    if args.set is None:
+        return _("give a challenge set (its id, see --list), or --list")
+    if args.check is not None:
+        if writes:
+            return _("--check scores answers and writes nothing; leave --sheet and --key out")
+        if args.seed is None:
+            return _("--check needs --seed S, the seed the sheet was made with")
+        return None
+    if args.json:
+        return _("--json goes with --check")
+    if args.sheet is None or args.key is None:
+        return _("give --sheet OUT.pdf and --key KEY.json together, or --check ANSWERS.json")
+    for name, suffix, example in ((args.sheet, ".pdf", "sheet.pdf"), (args.key, ".json", "key.json")):
+        path = Path(name)
+        if path.suffix.lower() != suffix:
+            return _("'{name}' does not end in {suffix}; give a name such as {example}").format(
+                name=path.name, suffix=suffix, example=example)
+        problem = _output_problem(path, _("'{path}' is {kind}, not a file that can be replaced; give a file name "
+                                          "such as {example}").format(path="{path}", kind="{kind}", example=example))
+        if problem is not None:
+            return problem
+    return None
+
+
+def _write_sheet(challenge_set: ChallengeSet, level: int, seed: int, sheet: Path, key: Path) -> int:
+    """The worksheet and its key, both or neither: the PDF is made in memory first, the key written after it."""
+    from app.core import challenges, worksheet
+    from app.core.files import atomic_write_bytes
+    from app.gpu import challenge_pictures
+    from app.gpu.figures import Figures
+    from app.gpu.offscreen import headless_renderer
+    from app.gpu.renderer import RendererError
+
+    round_ = challenges.draw_round(challenge_set, level, seed)
+    try:
+        with headless_renderer() as renderer, Figures(renderer) as figures:
+            pictures = [challenge_pictures.render(figures, challenge) for challenge in round_]
+    except RendererError as error:
+        _say("challenge", str(error))
+        return EXIT_NO_GL
+    try:
+        made = worksheet.worksheet(challenge_set, level, seed, round_, pictures)
+    except worksheet.WorksheetError as error:
+        _say("challenge", str(error))
+        return EXIT_NO_GL
+    if made.missing:
+        _say("challenge", _("the worksheet's fonts lack {characters}; they show as gaps").format(
+            characters=" ".join(f"{c} (U+{ord(c):04X})" for c in sorted(made.missing))))
+    key_text = json.dumps(challenges.key_json(challenge_set, level, seed, round_), indent=2, ensure_ascii=False)
+    written: Path | None = None
+    for path, data in ((sheet, made.data), (key, (key_text + "\n").encode("utf-8"))):
+        try:
+            atomic_write_bytes(path, data)
+        except OSError as error:
+            if written is not None:
+                written.unlink(missing_ok=True)  # no sheet without its key
+            _say("challenge", _("cannot write {path}: {reason}").format(path=path, reason=error.strerror or error))
+            return EXIT_BAD_INPUT
+        written = path
+    return 0
+
+
+def _check_answers(challenge_set: ChallengeSet, level: int, seed: int, answers: Path, as_json: bool) -> int:
+    """Score ANSWERS.json against the round; GL only where a match challenge compares pictures."""
+    from app.core import challenges
+    from app.core.files import read_regular_file
+    from app.gpu.renderer import RendererError
+
+    try:
+        data = json.loads(read_regular_file(answers, MAX_ANSWERS_BYTES).decode("utf-8"))
+    except OSError as error:
+        _say("challenge", _("cannot read {path}: {reason}").format(path=answers, reason=error.strerror or error))
+        return EXIT_BAD_INPUT
+    except (UnicodeDecodeError, json.JSONDecodeError) as error:
+        _say("challenge", _("{path} is not JSON ({reason}); give the answers in the key's shape").format(
+            path=answers, reason=error))
+        return EXIT_BAD_INPUT
+    problem = _other_round(data, challenge_set.id, level, seed)
+    if problem is not None:
+        _say("challenge", _("{path} holds answers to {theirs}, not to {ours}; give the set, --level and --seed "
+                            "of its sheet").format(path=answers, theirs=problem[0], ours=problem[1]))
+        return EXIT_BAD_INPUT
+    try:
+        with contextlib.ExitStack() as held:
+            result = challenges.check_answers(challenge_set, level, seed, data, _pictures_on_demand(held))
+    except RendererError as error:
+        _say("challenge", str(error))
+        return EXIT_NO_GL
+    if as_json:
+        print(json.dumps(result, indent=2, ensure_ascii=False))
+        return 0
+    rows = result["challenges"]
+    assert isinstance(rows, list)
+    for row in rows:
+        verdict = _("correct") if row["correct"] else _("wrong")  # not "right": that msgid is the direction
+        line = f"{row['id']}  {verdict}  " + _("expected: {answer}").format(answer=_answer_text(row["expected"]))
+        if "delta_e" in row:
+            line += "  " + _("ΔE00 {value}").format(value=row["delta_e"])
+        print(line)
+    print(_("score {score}/{max_score}").format(score=result["score"], max_score=result["max_score"]))
+    return 0
+
+
+def _pictures_on_demand(held: contextlib.ExitStack) -> Pictures:
+    """challenges.Pictures that starts GL at its first picture, held open by `held`: a file of the wrong shape
+    is refused, and a round without match challenges (or with no answer in range) scored, without GL."""
+    draw: Pictures | None = None
+
+    def pictures(scene: Scene, equation: Equation) -> np.ndarray:
+        nonlocal draw
+        if draw is None:
+            from app.gpu import challenge_pictures
+            from app.gpu.figures import Figures
+            from app.gpu.offscreen import headless_renderer
+
+            draw = challenge_pictures.drawer(held.enter_context(Figures(held.enter_context(headless_renderer()))))
+        return draw(scene, equation)
+
+    return pictures
+
+
+def _other_round(data: object, set_id: str, level: int, seed: int) -> tuple[str, str] | None:
+    """(the file's round, the command's) where ANSWERS.json names its set, level or seed (as a key does) and
+    they are not the command's: every id would miss, and the score would say 0 for the wrong reason."""
+    if not isinstance(data, dict):
+        return None
+    ours = {"set": set_id, "level": level, "seed": seed}
+    theirs = {name: data[name] for name in ours if name in data}
+    if all(value == ours[name] for name, value in theirs.items()):
+        return None
+
+    def text(values: dict[str, object]) -> str:
+        return _("{set} level {level} seed {seed}").format(**{name: values.get(name, "?") for name in ours})
+
+    return text(theirs), text(ours)
+
+
+def _answer_text(answer: object) -> str:
+    """An expected answer as a line shows it: match's as symbol = value, a number without trailing zeros."""
+    from app.core import challenges
+
+    if isinstance(answer, dict):
+        return ", ".join(f"{challenges.symbol(path)} = {challenges.number_text(value)}"
+                         for path, value in answer.items())
+    if isinstance(answer, float):
+        return challenges.number_text(answer)
+    return str(answer)
+
+
 # The commands without a window, as --help lists them: name -> (summary, what runs it).
 COMMANDS: dict[str, tuple[str, Callable[[Sequence[str]], int]]] = {
     "render": ("render a preset to PNG", render_command),
     "probe": ("the equation at one pixel of a preset's picture", probe_command),
     "export": ("write a preset as OpenGL 1.x/2.1 C code or a GLSL 330 shader pair", export_command),
     "import": ("a GL program's frame (run under apitrace) or a trace as a preset", import_command),
+    "challenge": ("challenge sets: a printable worksheet and its key, or score answers", challenge_command),
 }
 
 

@@ -129,7 +129,7 @@ def test_help_lists_the_commands_without_a_window() -> None:
     assert result.returncode == 0
     commands = [line.split()[0] for line in result.stdout.split("commands without a window:")[1].splitlines()
                 if line.strip()]
-    assert commands == ["render", "probe", "export", "import"]
+    assert commands == ["render", "probe", "export", "import", "challenge"]
     assert lighting_lab("probe", "--help").returncode == 0
     assert lighting_lab("import", "--help").returncode == 0
 
