@@ -808,7 +808,7 @@ def question_text(challenge: Challenge) -> str:
     if challenge.kind == "predict":
         quantity = QUANTITIES[challenge.quantity]
         asked = _(quantity) if " " in quantity else quantity  # a symbol stays as written
-        return text if asked in text else f"{text} {_('Asked for:')} {asked}"
+        return text if asked in text else _("{question} Asked for: {quantity}").format(question=text, quantity=asked)
     return text
 
 
