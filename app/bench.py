@@ -1013,7 +1013,9 @@ def web_figures(report: Report) -> None:
                 web_page.write_page(scene, path, WEB_SIZE)
                 page = browser.new_page(viewport={"width": 1280, "height": 800}, device_scale_factor=1)
                 page.goto(path.as_uri() + "#figure")
-                page.wait_for_function("window.lab && (window.lab.ready || window.lab.error)")
+                if not page.evaluate("window.lab.ready"):  # the page's script has run by its load event
+                    report.note(f"web: the page did not start: {page.evaluate('window.lab.error')}")
+                    return
                 for shading in ("per_vertex", "per_fragment"):
                     page.evaluate(f"window.lab.preset.view.shading = '{shading}'")
                     page.evaluate("window.lab.timeFrames(5)")  # warm up: compile, first upload

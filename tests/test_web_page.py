@@ -12,6 +12,7 @@ import io
 import json
 import subprocess
 import sys
+import time
 from collections.abc import Iterator
 from pathlib import Path
 
@@ -66,6 +67,16 @@ def page(browser) -> Iterator[object]:
     context.close()
 
 
+def wait_until(page, expression: str, seconds: float = 60.0) -> None:
+    """Poll `expression` in the page until it is true: a hang guard far above normal. Not Playwright's
+    wait_for_function, whose polling evaluates a string in the page, which the page's Content-Security-Policy
+    (no 'unsafe-eval') refuses."""
+    deadline = time.monotonic() + seconds
+    while not page.evaluate(expression):
+        assert time.monotonic() < deadline, f"the page never got to {expression}"
+        page.wait_for_timeout(20)
+
+
 def write_page(scene: Scene, folder: Path, size: tuple[int, int] = FIGURE_SIZE, name: str = "lesson") -> Path:
     path = folder / f"{name}.html"
     web_page.write_page(scene, path, size, f"{name}.json")
@@ -74,7 +85,7 @@ def write_page(scene: Scene, folder: Path, size: tuple[int, int] = FIGURE_SIZE, 
 
 def open_page(page, path: Path, figure: bool = False) -> None:
     page.goto(path.as_uri() + ("#figure" if figure else ""))
-    page.wait_for_function("window.lab && (window.lab.ready || window.lab.error)")
+    wait_until(page, "window.lab && (window.lab.ready || window.lab.error)")
     assert page.evaluate("window.lab.error") is None
     assert page.errors == []
 
@@ -124,7 +135,7 @@ def test_a_slider_and_a_key_on_the_page_draw_what_render_draws_for_the_same_edit
     assert page.evaluate("window.lab.preset.material.front.shininess") == 12
     page.locator("#view").press("4")  # the diffuse term off, as the app's key 4
     page.evaluate("location.hash = 'figure'")
-    page.wait_for_function("document.body.classList.contains('figure')")
+    wait_until(page, "document.body.classList.contains('figure')")
     edited = scene.copy()
     edited.material.front.shininess = 12.0
     edited.terms.diffuse = False
@@ -245,19 +256,19 @@ def test_a_downloaded_preset_opens_in_the_app_and_on_the_page(page, tmp_path) ->
     page.get_by_text("Reset to the lesson").click()
     assert page.evaluate("window.lab.preset.terms.specular") is True
     page.locator("#open-file").set_input_files(str(saved))
-    page.wait_for_function("window.lab.preset.terms.specular === false")
+    wait_until(page, "window.lab.preset.terms.specular === false")
     assert "Opened" in page.locator("#status").inner_text()
 
     other = tmp_path / "other.json"  # another lesson: other objects than the page draws
     other.write_text((REPO / "presets" / "lessons" / "22-three-objects-one-light.json").read_text())
     before = page.evaluate("JSON.stringify(window.lab.preset)")
     page.locator("#open-file").set_input_files(str(other))
-    page.wait_for_function("document.getElementById('status').textContent.includes('other.json')")
+    wait_until(page, "document.getElementById('status').textContent.includes('other.json')")
     assert "other objects" in page.locator("#status").inner_text()
     broken = tmp_path / "broken.json"
     broken.write_text('{"format": "lighting-lab-preset", "version": 1, "material": ')
     page.locator("#open-file").set_input_files(str(broken))
-    page.wait_for_function("document.getElementById('status').textContent.includes('broken.json')")
+    wait_until(page, "document.getElementById('status').textContent.includes('broken.json')")
     assert "Not opened" in page.locator("#status").inner_text()
     assert page.evaluate("JSON.stringify(window.lab.preset)") == before, "the scene is unchanged"
 
@@ -276,7 +287,7 @@ def test_html_pack_writes_every_lesson_and_an_index_in_korean(page, tmp_path) ->
     assert page.locator("a.card img").first.evaluate("image => image.naturalWidth") == 240
     assert page.evaluate("document.documentElement.lang") == "ko"
     cards.first.click()
-    page.wait_for_function("window.lab && (window.lab.ready || window.lab.error)")
+    wait_until(page, "window.lab && (window.lab.ready || window.lab.error)")
     assert page.evaluate("window.lab.error") is None
     assert page.locator("#lesson-title").inner_text().startswith("1 ·")
     set_language("ko")
@@ -294,7 +305,7 @@ def test_a_browser_without_webgl2_gets_one_line_that_says_what_to_do(playwright,
     try:
         page = instance.new_page()
         page.goto(path.as_uri())
-        page.wait_for_function("window.lab && window.lab.error")
+        wait_until(page, "window.lab && window.lab.error")
         status = page.locator("#status").inner_text()
         assert "WebGL2" in status and len(status.splitlines()) == 1
     finally:

@@ -42,7 +42,7 @@ def main() -> int:
                 set_language("en")
             page = browser.new_page(viewport={"width": 1280, "height": 800}, device_scale_factor=1)
             page.goto(path.as_uri())
-            page.wait_for_function("window.lab && (window.lab.ready || window.lab.error)")
+            assert page.evaluate("window.lab.ready"), page.evaluate("window.lab.error")  # ready by its load event
             box = page.locator("#view").bounding_box()
             page.mouse.click(box["x"] + box["width"] * fx, box["y"] + box["height"] * fy)
             page.wait_for_timeout(300)
