@@ -808,8 +808,13 @@ def question_text(challenge: Challenge) -> str:
     if challenge.kind == "predict":
         quantity = QUANTITIES[challenge.quantity]
         asked = _(quantity) if " " in quantity else quantity  # a symbol stays as written
-        return text if asked in text else _("{question} Asked for: {quantity}").format(question=text, quantity=asked)
-    return text
+        if asked not in text:
+            text = _("{question} Asked for: {quantity}").format(question=text, quantity=asked)
+    if any(kind in challenge.pictures for kind in ("per_vertex", "per_fragment", "flat")):
+        return text  # the pictures are the shadings: their labels say which
+    shading = challenge.scene.view.shading
+    return _("{question} The pictures: {shading}.").format(question=text,
+                                                         shading=_(EQUATION_LABELS[shading]))
 
 
 def inputs_lines(challenge: Challenge) -> list[str]:
