@@ -3058,6 +3058,25 @@ def scenario_challenges(ctx: Context, app: LightingLab, out: Path, checks: Check
                  f"Results of a class shows both students' files as one table: {students}, {len(view.table)} rows")
     testing.capture(ctx, str(out / "app-challenges-class.png"))
 
+    own = out / "teacher" / "challenges"  # a preset folder added in the Presets view: its challenges/ sets
+    own.mkdir(parents=True)
+    from app.core.resources import presets_dir
+
+    shipped = presets_dir() / "challenges"
+    data = json.loads((shipped / "3-predict.json").read_text(encoding="utf-8"))
+    data.update(id="my-predict", title="My predictions", base=str(shipped / data["base"]))  # absolute: kept
+    for level in data["levels"]:
+        if "base" in level:
+            level["base"] = str(shipped / level["base"])
+    (own / "mine.json").write_text(json.dumps(data), encoding="utf-8")
+    (own / "broken.json").write_text('{"format": "lighting-lab-challenges", "version": 1', encoding="utf-8")
+    actions.add_preset_folder(app.state, own.parent)
+    settle(ctx, 4)
+    checks.check([s.id for s in view.sets][-1:] == ["my-predict"], f"an added folder's set is listed: "
+                 f"{[s.id for s in view.sets]}")
+    checks.check("broken.json" in view.set_problem and "\n" not in view.set_problem,
+                 f"a broken set gets one line: {view.set_problem}")
+
 
 KEEPS_LAYOUT = {"quit_presenting", "after_presenting"}  # scenarios with the layout file (imgui-layout.ini) on
 SCENARIOS: dict[str, Callable[[Context, LightingLab, Path, Checks], None]] = {

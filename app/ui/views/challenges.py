@@ -16,7 +16,7 @@ from pathlib import Path
 
 from imgui_bundle import hello_imgui, imgui
 
-from app.core import challenges, practice
+from app.core import challenges, practice, presets
 from app.core.challenges import ChallengeError, ChallengeSet
 from app.core.document import home_dir
 from app.core.i18n import _, lesson_text, tr_id
@@ -43,7 +43,8 @@ class ChallengesView:
         self.figures = Figures(renderer)
         self.textures = Textures(renderer)
         self.sets: list[ChallengeSet] = []
-        self.problem = ""  # a set or round that could not be read or drawn: one line
+        self.problem = ""  # a round that could not be drawn: one line
+        self.set_problem = ""  # a set of an added folder that could not be read: one line
         self.set_index = 0
         self.level = 1
         self.seed = 1
@@ -55,15 +56,22 @@ class ChallengesView:
         self.best: dict[tuple[str, int], int] = {}  # (set, level) → the most stars of a whole round
         self.table: list[dict[str, object]] = []  # Results of a class: every student's rows
         self.table_folder = ""
-        self._load_sets()
+        self._folders: tuple[str, ...] | None = None  # the preset folders whose challenges/ sets are listed
 
     # ---- the sets, rounds and results ----
 
-    def _load_sets(self) -> None:
-        try:
-            self.sets = challenges.shipped_sets()
-        except ChallengeError as error:
-            self.problem = str(error)
+    def _load_sets(self, folders: tuple[str, ...]) -> None:
+        """The shipped sets, then those in the `challenges` folder of each preset folder added in the Presets view
+        (as the shipped ones are in presets/challenges); a set that cannot be read is left out, with its line."""
+        self.sets, problems = [], []
+        for path in challenges.set_files([Path(folder) / presets.CHALLENGES_FOLDER for folder in folders]):
+            try:
+                self.sets.append(challenges.load_set(path))
+            except ChallengeError as error:
+                problems.append(str(error))
+        self.set_problem = problems[0] if problems else ""
+        self._folders = folders
+        self.set_index = min(self.set_index, max(len(self.sets) - 1, 0))
         self._read_best()
 
     def _read_best(self) -> None:
@@ -144,12 +152,17 @@ class ChallengesView:
     # ---- the view ----
 
     def gui(self, state: LabState) -> None:
+        folders = tuple(state.document.settings.preset_folders)
+        if folders != self._folders:
+            self._load_sets(folders)
         if not self.sets:
-            wrapped(self.problem or _("No challenge set was found."), theme.vec4(theme.palette().note))
+            wrapped(self.set_problem or _("No challenge set was found."), theme.vec4(theme.palette().note))
             return
         if self.round is None and not self.problem:
             self.start(seed=self.seed)
         self._chooser()
+        if self.set_problem:
+            wrapped(self.set_problem, theme.vec4(theme.palette().note))
         if self.problem:
             wrapped(self.problem, theme.vec4(theme.palette().note))
         if self.round is not None:
