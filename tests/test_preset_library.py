@@ -159,7 +159,7 @@ def test_each_lesson_has_a_name_notes_with_the_keys_and_a_small_picture() -> Non
         assert image.width <= 1200
     assert sheet.stat().st_size < 150_000
     # the README's other pictures, by section
-    folders = ["presenting", "views", "views-app", "code", "korean", "import", "web"]
+    folders = ["presenting", "views", "views-app", "code", "korean", "import", "web", "challenges"]
     readme_pictures = ["materials.png", "opengl-defaults.png", "app.png", *folders]
     assert sorted(p.name for p in PICTURES.iterdir()) == sorted([*(f"{s}.png" for s in LESSON_STEMS),
                                                                   *readme_pictures])
