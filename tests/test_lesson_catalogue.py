@@ -58,7 +58,8 @@ def korean_catalogue() -> dict[str, tuple[str, bool]]:
 
 
 def test_the_extractor_finds_every_shipped_name_and_note() -> None:
-    files = sorted(p for p in presets_dir().rglob("*.json") if not p.name.endswith(".schema.json"))
+    files = sorted(p for p in presets_dir().rglob("*.json") if not p.name.endswith(".schema.json")
+                   and "challenges" not in p.parts)  # challenge sets: test_the_template_has_every_challenge_text
     expected = []
     for path in files:
         data = json.loads(path.read_text(encoding="utf-8"))
@@ -99,8 +100,11 @@ def test_the_template_is_what_the_presets_hold_now() -> None:
     assert lesson_catalogue.is_current()
     object_fields = {f"objects[{index}].{field}" for index in range(64)
                      for field in lesson_catalogue.OBJECT_TEXT_FIELDS}
+    challenge_fields = {"title", "description", *(f"levels[{index}].{field}" for index in range(20)
+                                                  for field in ("title", "question"))}
     for msgid, references, comments in written:
-        assert references and set(comments) <= {*lesson_catalogue.TEXT_FIELDS, *object_fields}, msgid
+        assert references and set(comments) <= {*lesson_catalogue.TEXT_FIELDS, *object_fields, *challenge_fields}, \
+            msgid
 
 
 def test_the_korean_catalogue_translates_every_message_and_only_those() -> None:
@@ -208,3 +212,14 @@ def test_the_template_command_checks(tmp_path: Path) -> None:
     assert lesson_catalogue.main(["--check", "--output", str(stale)]) == 0
     assert lesson_catalogue.messages(lesson_catalogue.read(stale)) == lesson_catalogue.messages(
         lesson_catalogue.read(lesson_catalogue.POT_PATH))
+
+
+def test_the_template_has_every_challenge_text() -> None:
+    """The shipped challenge sets' titles, descriptions, level titles and questions are in the lessons catalogue,
+    so lesson_text shows them in Korean."""
+    from app.core import challenges
+
+    template = {message for message, _where, _comments in lesson_catalogue.messages(lesson_catalogue.template())}
+    texts = [text for challenge_set in challenges.shipped_sets() for text in challenge_set.texts]
+    assert len(texts) == 4 * 2 + 2 * sum(len(s.levels) for s in challenges.shipped_sets())
+    assert set(texts) <= template
