@@ -177,3 +177,19 @@ def test_the_colour_difference_is_colour_sciences_ciede2000() -> None:
     grey = np.full((4, 3), 0.5)
     assert challenges.score_delta_e(grey, grey) == 0.0
     assert challenges.score_delta_e(grey, grey + 0.1) > 5.0
+
+
+@pytest.mark.parametrize("seed", SEEDS)
+def test_the_textbooks_reflection_vector_makes_a_smaller_highlight_as_the_hint_says(seed) -> None:
+    """gl-or-not's hint: at the same s_rm, the textbook's R·VP_e gives a smaller highlight than GL's n·ĥ_i."""
+    for challenge in challenges.draw_round(challenges.find_set("gl-or-not"), 2, seed):
+        spreads = {}
+        for picture in ("gl", "textbook"):
+            scene = challenges.picture_scene(challenge.scene, picture).copy()
+            for term in challenges.ADDITIVE:
+                setattr(scene.terms, term, term == "specular")
+            where = challenges.sample(scene)
+            spreads[picture] = challenges._spread(challenges.vertex_colours(scene, where,
+                                                                            challenges.picture_equation(picture)))
+        assert 0.0 < spreads["textbook"] < spreads["gl"], spreads
+    assert "smaller highlight" in challenges.hint(challenge, None)

@@ -533,7 +533,8 @@ def picture_equation(picture: str) -> Equation:
 
 @dataclass(frozen=True)
 class Picture:
-    """One picture of a challenge: its label, the scene and the equation it is drawn with."""
+    """One picture of a challenge: its label (English: translated where it is shown, with _()), the scene and the
+    equation it is drawn with."""
 
     label: str
     scene: Scene
@@ -541,7 +542,7 @@ class Picture:
 
 
 def pictures_of(challenge: Challenge, answer: dict[str, float] | None = None) -> list[Picture]:
-    """The pictures a challenge shows, in order, labelled in the current language: which_term the scene with
+    """The pictures a challenge shows, in order, labelled (in English, for _()): which_term the scene with
     every term on and the picture to name; match the target and the student's scene (with `answer`'s values);
     predict the scene (the point is marked on it: point_pixel); which_equation A, B, (C)."""
     if challenge.kind == "which_term":
@@ -549,13 +550,13 @@ def pictures_of(challenge: Challenge, answer: dict[str, float] | None = None) ->
         for name in TERM_NAMES:
             setattr(everything.terms, name, True)
         assert challenge.shown is not None
-        return [Picture(_("every term on"), everything), Picture(_("which term?"), challenge.shown)]
+        return [Picture(N_("every term on"), everything), Picture(N_("which term?"), challenge.shown)]
     if challenge.kind == "match":
         assert challenge.start is not None
         mine = answered_scene(challenge, answer) if answer is not None else challenge.start
-        return [Picture(_("target"), challenge.scene), Picture(_("yours"), mine)]
+        return [Picture(N_("target"), challenge.scene), Picture(N_("yours"), mine)]
     if challenge.kind == "predict":
-        return [Picture(_("the marked point"), challenge.scene)]
+        return [Picture(N_("the marked point"), challenge.scene)]
     return [Picture(letter, picture_scene(challenge.scene, kind), picture_equation(kind))
             for letter, kind in zip(challenge.choices, challenge.pictures, strict=True)]
 
@@ -684,8 +685,8 @@ def hint(challenge: Challenge, answer: object) -> str:
             return _("Look at the whole object: the term you are after adds the same colour at every point, "
                      "whatever the light and the normal.")
         if expected == "ambient":
-            return _("The term you are after is the light's own ambient: it is flat like a_cm*a_cs, but it goes "
-                     "with the light (att_i·spot_i scale it).")
+            return _("The term you are after is flat like a_cm*a_cs, but it belongs to the light: att_i·spot_i "
+                     "scale it.")
         if expected == "diffuse":
             return _("Look at the shading from light to dark across the object: it follows n⊙VP_pli.")
         if expected == "specular":
@@ -707,8 +708,8 @@ def hint(challenge: Challenge, answer: object) -> str:
         if "flat" in challenge.pictures and challenge.answer == challenge.choices[challenge.pictures.index("flat")]:
             return _("glShadeModel(GL_FLAT) fills each triangle with one colour, its last vertex's: look for facets.")
         if "gl" in challenge.pictures:
-            return _("GL keys f_i on n⊙VP_pli (eq. 2.2): no highlight where the light is behind the surface. The "
-                     "textbook's reflection vector makes a rounder, wider highlight than ĥ_i.")
+            return _("GL keys f_i on n⊙VP_pli (eq. 2.2): no highlight where the light is behind the surface. At the "
+                     "same s_rm, the textbook's reflection vector makes a smaller highlight than GL's ĥ_i.")
         return _("GL 1.x/2.1 lights each vertex and blends the colours across a triangle: a highlight or a cone "
                  "between the vertices is smeared or lost.")
     return match_hint(challenge, answer)
@@ -809,7 +810,7 @@ def question_text(challenge: Challenge) -> str:
         quantity = QUANTITIES[challenge.quantity]
         asked = _(quantity) if " " in quantity else quantity  # a symbol stays as written
         if asked not in text:
-            text = _("{question} Asked for: {quantity}").format(question=text, quantity=asked)
+            text = _("{question} Asked for: {quantity}.").format(question=text, quantity=asked)
     if any(kind in challenge.pictures for kind in ("per_vertex", "per_fragment", "flat")):
         return text  # the pictures are the shadings: their labels say which
     shading = challenge.scene.view.shading

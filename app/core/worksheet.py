@@ -250,7 +250,7 @@ def _pictures(pdf: FPDF, challenge: Challenge, shown: Sequence[tuple[str, np.nda
         pdf.rect(x, top, width, height)
         pdf.set_font(WORDS, size=9)
         pdf.set_xy(x, top + height + 0.5)
-        pdf.cell(width, 4.5, label, align="C")
+        pdf.cell(width, 4.5, _(label), align="C")
         x += width + GAP
     if challenge.kind == "predict":
         pdf.set_font(CODE, size=INPUTS_SIZE)

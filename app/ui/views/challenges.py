@@ -25,7 +25,7 @@ from app.core.state import LabState
 from app.gpu.figures import Figures
 from app.gpu.renderer import Renderer
 from app.ui import theme
-from app.ui.layout import wrapped
+from app.ui.layout import button_width, next_item_width, same_line_if_fits, wrapped
 from app.ui.views.figure_modes import Textures, use_window_framebuffer
 
 STAR_POINTS = 5
@@ -171,9 +171,8 @@ class ChallengesView:
         self._results_gui(state)
 
     def _chooser(self) -> None:
-        em = hello_imgui.em_size()
         current = self.sets[self.set_index]
-        imgui.set_next_item_width(min(18 * em, imgui.get_content_region_avail().x))
+        next_item_width(18, tr_id("Set", "challenges.set"))
         if imgui.begin_combo(tr_id("Set", "challenges.set"), lesson_text(current.title)):
             for index, challenge_set in enumerate(self.sets):
                 if imgui.selectable(f"{lesson_text(challenge_set.title)}###set.{challenge_set.id}",
@@ -182,7 +181,7 @@ class ChallengesView:
                     self.start(seed=self.seed)
             imgui.end_combo()
         level = current.levels[self.level - 1]
-        imgui.set_next_item_width(min(18 * em, imgui.get_content_region_avail().x))
+        next_item_width(18, tr_id("Level", "challenges.level"))
         if imgui.begin_combo(tr_id("Level", "challenges.level"), self._level_label(current, self.level, level.title)):
             for number, each in enumerate(current.levels, start=1):
                 if imgui.selectable(f"{self._level_label(current, number, each.title)}###level.{number}",
@@ -190,12 +189,12 @@ class ChallengesView:
                     self.level = number
                     self.start(seed=self.seed)
             imgui.end_combo()
-        imgui.set_next_item_width(8 * em)
+        next_item_width(8, tr_id("Seed", "challenges.seed"))
         changed, seed = imgui.input_int(tr_id("Seed", "challenges.seed"), self.seed, 1, 10,
                                         imgui.InputTextFlags_.enter_returns_true)
         if changed and seed >= 0:
             self.start(seed=seed)
-        imgui.same_line()
+        same_line_if_fits(button_width(tr_id("New round", "challenges.new_round")))
         if imgui.button(tr_id("New round", "challenges.new_round")):
             self.start()
         if imgui.is_item_hovered():
@@ -218,9 +217,9 @@ class ChallengesView:
             wrapped(_("Press New round for new numbers, or choose another level."))
             state.digit_keys_taken = False
             return
-        imgui.same_line()
-        imgui.text_disabled(_("challenge {number} of {count}").format(number=run.index + 1,
-                                                                      count=len(run.challenges)))
+        progress = _("challenge {number} of {count}").format(number=run.index + 1, count=len(run.challenges))
+        same_line_if_fits(imgui.calc_text_size(progress).x)
+        imgui.text_disabled(progress)
         wrapped(challenges.question_text(challenge))
         self._pictures()
         self._show_pictures()
@@ -230,21 +229,21 @@ class ChallengesView:
         if challenge.kind == "which_term":
             self._term_buttons(answering)
         elif challenge.kind == "which_equation":
-            for letter in challenge.choices:
+            for number, letter in enumerate(challenge.choices):
+                if number:
+                    same_line_if_fits(4 * hello_imgui.em_size())
                 imgui.begin_disabled(not answering)
                 if imgui.button(f"{letter}###answer.{letter}", imgui.ImVec2(4 * hello_imgui.em_size(), 0)):
                     self.answer(letter)
                 imgui.end_disabled()
-                imgui.same_line()
-            imgui.new_line()
         elif challenge.kind == "predict":
             for line in challenges.inputs_lines(challenge):
                 imgui.text(line)
-            imgui.set_next_item_width(10 * hello_imgui.em_size())
+            next_item_width(10, tr_id("Your answer", "challenges.typed"))
             imgui.begin_disabled(not answering)
             _typed, self.typed = imgui.input_float(tr_id("Your answer", "challenges.typed"), self.typed, 0.0, 0.0,
                                                    "%.4f")
-            imgui.same_line()
+            same_line_if_fits(button_width(tr_id("Check", "challenges.check")))
             if imgui.button(tr_id("Check", "challenges.check")):
                 self.answer(float(self.typed))
             imgui.end_disabled()
@@ -264,19 +263,19 @@ class ChallengesView:
                 imgui.same_line()
             imgui.begin_group()
             self.textures.show(f"picture{number}", (width, height))
-            imgui.text(label)
+            imgui.text(_(label))  # translated as drawn: a live change of language shows at once
             imgui.end_group()
 
     def _term_buttons(self, answering: bool) -> None:
         imgui.begin_disabled(not answering)
         for key, term in enumerate(TERM_NAMES, start=1):
             label = f"{key} · {challenges.term_name(term)}###answer.{term}"
+            if key > 1:
+                same_line_if_fits(button_width(label))
             if imgui.button(label) or (answering and imgui.is_window_focused(
                     imgui.FocusedFlags_.root_and_child_windows) and not imgui.get_io().want_text_input
                     and imgui.is_key_pressed(getattr(imgui.Key, f"_{key}"), False)):
                 self.answer(term)
-            if key not in (3, 7):
-                imgui.same_line()
         imgui.end_disabled()
 
     def _free_sliders(self, answering: bool) -> None:
@@ -285,7 +284,7 @@ class ChallengesView:
         imgui.begin_disabled(not answering)
         for entry in challenge.free:
             flags = imgui.SliderFlags_.logarithmic.value if entry.get("log") else 0
-            imgui.set_next_item_width(min(16 * hello_imgui.em_size(), imgui.get_content_region_avail().x * 0.6))
+            next_item_width(16, entry["symbol"])
             _moved, value = imgui.slider_float(f"{entry['symbol']}###free.{entry['path']}", self.values[entry["path"]],
                                           entry["low"], entry["high"], "%.2f", flags)
             self.values[entry["path"]] = float(value)
@@ -293,9 +292,10 @@ class ChallengesView:
             self.answer(None)
         imgui.end_disabled()
         if self.round is not None and self.round.delta_e is not None:
-            imgui.same_line()
-            imgui.text(_("ΔE00 {value:.1f}, passes at {limit:g}").format(value=self.round.delta_e,
-                                                                     limit=challenge.pass_delta_e))
+            score = _("ΔE00 {value:.1f}, passes at {limit:g}").format(value=self.round.delta_e,
+                                                                     limit=challenge.pass_delta_e)
+            same_line_if_fits(imgui.calc_text_size(score).x)
+            imgui.text(score)
 
     def _feedback(self, challenge: challenges.Challenge) -> None:
         run = self.round
@@ -317,7 +317,7 @@ class ChallengesView:
     def _results_gui(self, state: LabState) -> None:
         if imgui.button(tr_id("Export results…", "challenges.export")):
             state.wants_path = "results"
-        imgui.same_line()
+        same_line_if_fits(button_width(tr_id("Results of a class…", "challenges.class")))
         if imgui.button(tr_id("Results of a class…", "challenges.class")):
             state.wants_path = "results_folder"
         if state.results_folder is not None and state.results_folder != self.table_folder:
