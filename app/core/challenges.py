@@ -795,7 +795,8 @@ WHY_ALONE = {  # what the picture shows with the term alone
     "global_ambient": N_("alone, it is one flat colour, a_cm*a_cs, at every point: no light, normal or viewer in it."),
     "ambient": N_("alone, it is a_cm*a_cli times att_i·spot_i: flat, unless the light falls off or has a cone."),
     "diffuse": N_("alone, it is the shading from light to dark that follows n⊙VP_pli, with no highlight."),
-    "specular": N_("alone, it is the highlight only: f_i·(n⊙ĥ_i)^s_rm·s_cm*s_cli, black elsewhere."),
+    "specular": N_("alone, it is the highlight only: att_i·spot_i·f_i·(n⊙ĥ_i)^s_rm·s_cm*s_cli, fading to black away "
+                   "from it."),
 }
 
 

@@ -308,9 +308,9 @@ class ChallengesView:
                     theme.vec4(theme.palette().note))
         elif run.feedback == "answer":
             wrapped(run.message, theme.vec4(theme.palette().note))
-            if challenge.kind == "predict":
-                for line in challenges.worked_lines(challenge):
-                    imgui.text(line)
+        if run.finished and challenge.kind == "predict":  # the Probe's readout, worked, once it is over
+            for line in challenges.worked_lines(challenge):
+                imgui.text(line)
         if run.finished and imgui.button(tr_id("Next", "challenges.next")):
             self.next()
 
