@@ -514,10 +514,7 @@ def _export_pack(args: argparse.Namespace) -> int:
         with headless_renderer() as renderer:
             web_page.write_pack(folder, output, args.size,
                                 lambda scene, size: png_bytes(render_image(renderer, scene, size)))
-    except presets.PresetError as error:
-        _say("export", str(error))
-        return EXIT_BAD_INPUT
-    except web_page.WebPageError as error:
+    except (presets.PresetError, web_page.WebPageError) as error:
         _say("export", str(error))
         return EXIT_BAD_INPUT
     except RendererError as error:

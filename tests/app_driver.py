@@ -278,7 +278,12 @@ def open_by_path(ctx: Context, title: str, path: Path) -> None:
     """File > Open… / Save As… with the in-app path dialog (no native dialog tool on this machine)."""
     ctx.menu_click(menu_path(f"File/{title}"))
     settle(ctx, 3)
-    popup = TITLES["open"] if title.startswith("Open") else TITLES["save"]
+    answer_path(ctx, "open" if title.startswith("Open") else "save", path)
+
+
+def answer_path(ctx: Context, kind: str, path: Path) -> None:
+    """Type `path` into the in-app path dialog of the request `kind` (dialogs.TITLES) and press OK."""
+    popup = TITLES[kind]
     ctx.item_click(f"//###{popup}/##path")
     ctx.key_chars_replace(str(path))
     ctx.item_click(f"//###{popup}/###OK")
@@ -322,10 +327,7 @@ def scenario_files(ctx: Context, app: LightingLab, out: Path, checks: Checks) ->
     page = out / "saved.html"  # File > Export web page…: the scene as one page, in the in-app path dialog
     ctx.menu_click(menu_path("File/Export web page…"))
     settle(ctx, 3)
-    ctx.item_click(f"//###{TITLES['web']}/##path")
-    ctx.key_chars_replace(str(page))
-    ctx.item_click(f"//###{TITLES['web']}/###OK")
-    settle(ctx, 3)
+    answer_path(ctx, "web", page)
     data = page.read_text(encoding="utf-8").split('<script type="application/json" id="lab-data">', 1)[-1]
     exported = presets.loads(json.dumps(json.loads(data.split("</script>", 1)[0])["preset"]))
     checks.check(page.exists() and exported == app.state.scene, "Export web page wrote the scene into the page")
@@ -3040,19 +3042,14 @@ def scenario_challenges(ctx: Context, app: LightingLab, out: Path, checks: Check
     exported.parent.mkdir()
     ctx.menu_click(menu_path("File/Export results…"))
     settle(ctx, 3)
-    ctx.item_click(f"//###{TITLES['results']}/##path")
-    ctx.key_chars_replace(str(exported))
-    ctx.item_click(f"//###{TITLES['results']}/###OK")
-    settle(ctx, 3)
+    answer_path(ctx, "results", exported)
     checks.check(exported.exists() and len(exported.read_text().splitlines()) == len(rows) + 1,
                  "File > Export results wrote a CSV line per answered challenge")
     (exported.parent / "ben.csv").write_text(exported.read_text())
     ctx.item_click(f"{base}/###challenges.class")
     settle(ctx, 3)
-    ctx.item_click(f"//###{TITLES['results_folder']}/##path")
-    ctx.key_chars_replace(str(exported.parent))
-    ctx.item_click(f"//###{TITLES['results_folder']}/###OK")
-    settle(ctx, 4)
+    answer_path(ctx, "results_folder", exported.parent)
+    settle(ctx)
     students = sorted({str(row["student"]) for row in view.table})
     checks.check(students == ["ana", "ben"] and len(view.table) == 2 * len(rows),
                  f"Results of a class shows both students' files as one table: {students}, {len(view.table)} rows")

@@ -193,3 +193,14 @@ def test_the_textbooks_reflection_vector_makes_a_smaller_highlight_as_the_hint_s
                                                                             challenges.picture_equation(picture)))
         assert 0.0 < spreads["textbook"] < spreads["gl"], spreads
     assert "smaller highlight" in challenges.hint(challenge, None)
+
+
+def test_colour_science_leaves_numpys_print_options_as_they_were() -> None:
+    """colour-science sets NumPy's legacy print options at import; the exports' numbers must not change."""
+    import subprocess
+    import sys
+
+    code = ("import numpy as np; before = str(np.float32(123456.79)); from app.core import challenges; "
+            "challenges._colour(); print(before == str(np.float32(123456.79)) == '123456.79')")
+    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=REPO, timeout=120)
+    assert result.stdout.strip() == "True", result.stdout + result.stderr

@@ -578,9 +578,16 @@ def point_pixel(challenge: Challenge, size: tuple[int, int]) -> tuple[float, flo
 
 
 def _colour() -> Any:
-    with warnings.catch_warnings():  # colour-science warns of the optional SciPy and Matplotlib at import
-        warnings.simplefilter("ignore")
-        import colour
+    """colour-science, imported quietly and without its side effect: at import it sets NumPy's print options to
+    1.13's legacy (str(np.float32(123456.79)) is then '123457.0'), which would change every number the GLSL and
+    C exports write afterwards, so they are put back."""
+    options = np.get_printoptions()
+    try:
+        with warnings.catch_warnings():  # it warns of the optional SciPy and Matplotlib at import
+            warnings.simplefilter("ignore")
+            import colour
+    finally:
+        np.set_printoptions(**options)
     return colour
 
 

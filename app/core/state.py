@@ -165,7 +165,8 @@ class LabState:
     compare_a: Scene | None = None
     compare_a_name: str = ""
     # The Challenges view (issue 24): it answers with the keys 1–7 while it has the focus and asks "which term?",
-    # so they do not switch the scene's terms then; the folder of a class's results CSV files it shows.
+    # so they do not switch the scene's terms then (it claims them in each frame it draws; the host lets go of the
+    # claim after the frame's keys); the folder of a class's results CSV files it shows.
     digit_keys_taken: bool = False
     results_folder: str | None = None
 

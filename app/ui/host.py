@@ -351,6 +351,7 @@ class LightingLab:
             self.theme_applied = look
         was_shown = state.show_panel
         commands.handle_keys(state, self)
+        state.digit_keys_taken = False  # the Challenges view claims them again this frame if it has the focus
         if was_shown and not state.show_panel:
             imgui.set_window_focus(FULL_WINDOW)  # keys and the mouse go to the full-window view
         self.importer.follow(state)
