@@ -377,3 +377,20 @@ def test_a_page_over_3_mb_is_refused_and_nothing_is_written(tmp_path) -> None:
     with pytest.raises(web_page.WebPageError, match="MB"):
         web_page.write_page(scene, path, FIGURE_SIZE)
     assert not path.exists()
+
+
+@pytest.mark.parametrize("name", ["09-spot-per-vertex-coarse.json", "13-two-sided.json", "14-separate-specular.json",
+                                  "18-glcolor-with-lighting.json", "22-three-objects-one-light.json"])
+def test_the_pages_specialised_variants_draw_what_its_uniform_driven_programs_draw(page, tmp_path, name) -> None:
+    """The page draws with variants (the switches as #define constants, as the app's programs.Variant) and falls
+    back to nothing else; the uniform-driven programs, which its probe uses, must give the same picture."""
+    open_page(page, write_page(presets.load(REPO / "presets" / "lessons" / name), tmp_path), figure=True)
+    for shading in SHADINGS:
+        page.evaluate(f"window.lab.preset.view.shading = {json.dumps(shading)}")
+        page.keyboard.press("Digit2")  # a switch off too: a variant of its own
+        page.evaluate("window.lab.specialised = true")
+        specialised = canvas_pixels(page)
+        page.evaluate("window.lab.specialised = false")
+        uniform = canvas_pixels(page)
+        assert int(np.abs(specialised.astype(int) - uniform.astype(int)).max()) <= 1, f"{name}, {shading}"
+    page.evaluate("window.lab.specialised = true")

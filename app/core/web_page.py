@@ -5,10 +5,10 @@ meshes and vertex colours, the shaders, the page's code (app/web/page.js, page.c
 app/web/vendor, MIT, its licence inlined) and the words in the export's language are all inside it. It draws with
 WebGL2, whose GLSL ES 3.00 shaders are made here from the app's own sources (shaders/lighting.glsl and the shading
 pairs), only their first line changed: `#version 300 es`, the precisions ES asks for and the defines a shading
-adds (programs.SHADING_DEFINES). The page drives them as the renderer drives the uniform-driven fallback
-(LIGHTING_LAB_UNIFORM_SHADERS=1): the same uniforms and the same std140 block, packed by the names the driver
-reports. At a clicked point it reads the equation's terms back from the same per-fragment shader, each drawn to a
-float target (page.js, "the probe").
+adds (programs.SHADING_DEFINES). The page specialises them with the #defines of programs.Variant, as the app
+does, and otherwise drives them as the renderer drives its uniform-driven fallback: the same uniforms and the
+same std140 block, packed by the names the driver reports. At a clicked point it reads the equation's terms back
+from the same per-fragment shader, uniform-driven, each drawn to a float target (page.js, "the probe").
 
 Pure core: must not import moderngl, glfw or imgui_bundle. Its pictures for `--html-pack` come from the caller.
 """

@@ -184,9 +184,25 @@ const canvas = document.getElementById("view");
 const gl = canvas.getContext("webgl2", { antialias: false, preserveDrawingBuffer: true, premultipliedAlpha: false, alpha: false });
 const ATTRIBUTES = { in_position: 0, in_normal: 1, in_color: 2 };
 const programs = {};
-function program(name) {
-  if (programs[name]) return programs[name];
-  const source = DATA.programs[name];
+// A program of DATA.programs, or (`defines` given) a variant of it: the same source with #defines after its
+// precisions, as app/gpu/programs.py specialises it (Variant.defines), compiled once and kept (the least recently
+// used dropped beyond MAX_VARIANTS).
+const MAX_VARIANTS = 24;
+function withDefines(text, defines) {
+  const lines = Object.entries(defines).map(([name, value]) => `#define ${name} ${value}`.trimEnd());
+  return text.replace("precision highp int;\n", `precision highp int;\n${lines.join("\n")}\n`);
+}
+function program(name, defines = null) {
+  const key = defines ? `${name} ${JSON.stringify(defines)}` : name;
+  if (programs[key]) {
+    const found = programs[key];
+    delete programs[key];
+    programs[key] = found;  // the most recently used last
+    return found;
+  }
+  const plain = DATA.programs[name];
+  const source = defines ? { vertex: withDefines(plain.vertex, defines), fragment: withDefines(plain.fragment, defines) }
+    : plain;
   const shader = (type, text) => {
     const s = gl.createShader(type);
     gl.shaderSource(s, text); gl.compileShader(s);
@@ -217,8 +233,36 @@ function program(name) {
       members[gl.getActiveUniform(p, index).name.replace(/^LightingState\./, "")] = offsets[k];
     });
   }
-  programs[name] = { p, uniforms, members, blockSize };
-  return programs[name];
+  programs[key] = { p, uniforms, members, blockSize };
+  const variants = Object.keys(programs).filter((k) => k.includes(" "));
+  if (variants.length > MAX_VARIANTS) {
+    gl.deleteProgram(programs[variants[0]].p);
+    delete programs[variants[0]];
+  }
+  return programs[key];
+}
+
+// The #defines of the variant that draws `object` as the fallback would with these switches (programs.Variant
+// .defines): every switch a constant, so the compiler drops what cannot apply. Unlike variant_for it does not
+// normalise what cannot change the colour (fewer variants there); the picture is the same.
+let specialised = true;
+function variantDefines(preset, object, terms, factorView, lights) {
+  const glsl = (on) => (on ? "true" : "false");
+  const slots = lights.length ? lights : [null];  // GLSL has no empty arrays: one unread entry for no light
+  const model = preset.light_model;
+  const colorMaterial = object.color_material;
+  return {
+    SPECIALISED: "", LIGHT_COUNT: String(lights.length),  // flat's FLAT_SHADING is in its program's source
+    POSITIONAL_LIGHTS: slots.map((eye) => glsl(eye && eye.position[3] !== 0)).join(", "),
+    SPOT_LIGHTS: slots.map((eye) => glsl(eye && eye.spot_cos_cutoff !== NO_SPOT)).join(", "),
+    ...Object.fromEntries(TERMS.map((term) => [`TERM_${term.toUpperCase()}`, glsl(terms[term])])),
+    FACTOR_VIEW: String({ attenuation: 1, spot: 2 }[factorView] || 0), LOCAL_VIEWER: glsl(model.local_viewer),
+    TWO_SIDE: glsl(model.two_side), SEPARATE_SPECULAR_COLOR: glsl(model.color_control === "separate_specular_color"),
+    F_KEY: "0", SPECULAR_VECTOR: "0", CLAMP_ATTENUATION: "false", UNCLAMPED: "false",
+    NORMAL_RULE: String(object.normal_rule), COLOR_MATERIAL_FRONT: glsl(tracked(object, preset, "front")),
+    COLOR_MATERIAL_BACK: glsl(model.two_side && tracked(object, preset, "back")),
+    COLOR_MATERIAL_MODE: String(colorMaterial.mode),
+  };
 }
 
 const bytes = (b64) => { const s = atob(b64); const a = new Uint8Array(s.length); for (let i = 0; i < s.length; i++) a[i] = s.charCodeAt(i); return a.buffer; };
@@ -300,7 +344,8 @@ function drawScene(preset, width, height, options = {}) {
     const modelView = Mat.mul(view, object.model);
     let prog;
     if (object.lighting) {
-      prog = program(options.program || shading);
+      prog = options.program || !specialised ? program(options.program || shading)
+        : program(shading, variantDefines(preset, object, terms, options.factorView, lights));
       gl.useProgram(prog.p);
       const materials = options.materials ? options.materials(index) : objectMaterials(preset, index);
       if (prog.members) {  // the probe's program has no lighting block
@@ -776,6 +821,10 @@ window.lab = {
   draw() { resize(); draw(); },
   probeAt(x, y) { draw(); lab.probe = probeAt(x, y); showProbe(); return lab.probe; },
   orbit(yaw, pitch) { orbit(lab.preset.camera, yaw, pitch); },
+  // Draw with the specialised variants (true, the default) or the uniform-driven programs only, as
+  // LIGHTING_LAB_UNIFORM_SHADERS=1 does in the app: the tests compare the two.
+  set specialised(on) { specialised = !!on; },
+  get specialised() { return specialised; },
   // The median seconds of `count` frames while the camera turns 1° a frame, each drawn and finished (a pixel read
   // back waits for the GPU): what a drag costs, for python -m app.bench.
   timeFrames(count) {
