@@ -304,10 +304,6 @@ class Challenge:
     shown: Scene | None = None  # which_term: the picture's scene (the term off or alone)
     mode: str = ""  # which_term: "off" or "alone"
 
-    @property
-    def points(self) -> int:
-        return POINTS_FIRST_TRY
-
 
 def _rng(set_id: str, level: int, seed: int) -> random.Random:
     return random.Random(f"lighting-lab/{set_id}/{level}/{seed}")  # seeded by text: the same on every machine
@@ -493,11 +489,11 @@ def _draw_which_equation(scene: Scene, level: Level, rng: random.Random, before:
                          ) -> Challenge | None:
     pictures = list(level.spec["pictures"])
     rng.shuffle(pictures)
-    where = sample(scene)
-    colours = [vertex_colours(picture_scene(scene, p), where, picture_equation(p)) for p in pictures]
-    if any(p in ("per_fragment", "flat") for p in pictures):
-        pass  # shadings differ inside triangles: the level's ranges (a coarse mesh, a tight highlight) see to it
-    else:
+    # Shadings differ inside the triangles, not at the vertices: the level's ranges (a coarse mesh, a tight
+    # highlight or cone) see to those. Equations must differ at the vertices.
+    if not any(p in ("per_vertex", "per_fragment", "flat") for p in pictures):
+        where = sample(scene)
+        colours = [vertex_colours(picture_scene(scene, p), where, picture_equation(p)) for p in pictures]
         for i in range(len(colours)):
             for j in range(i):
                 if not differs(colours[i], colours[j], 0.08):

@@ -39,7 +39,7 @@ from app.core.model import (
     SPOT_EXPONENT_RANGE,
     Scene,
 )
-from app.core.resources import shaders_dir
+from app.core.resources import shader_source, shaders_dir
 
 WEB_DIR = Path(__file__).resolve().parent.parent / "web"  # app/web: the page's code, style and vendored library
 FONT_PATH = Path(__file__).resolve().parent.parent / "fonts" / "lighting-lab-hangul.ttf"
@@ -56,7 +56,6 @@ PROGRAMS: dict[str, tuple[str, str, dict[str, str]]] = {
     "probe": ("per_fragment.vert", "probe.frag", {}),
 }
 _VERSION = "#version 330 core"
-_INCLUDE = re.compile(r'^\s*#include\s+"([^"]+)"\s*$')
 
 # What the page shows, in the export's language (each through _() when the page is made).
 TEXT: dict[str, str] = {
@@ -128,14 +127,7 @@ def es_source(file_name: str, defines: dict[str, str], folder: Path | None = Non
     precision in place of `#version 330 core`, then the defines; everything else as the app compiles it.
     ES has no gl_PrimitiveID: the probe's triangle number (which the page does not read) is 0 there."""
     folder = shaders_dir() if folder is None else folder
-    lines = []
-    for number, line in enumerate((folder / file_name).read_text(encoding="utf-8").splitlines(), start=1):
-        match = _INCLUDE.match(line)  # as programs.load_shader_source: messages keep each file's line numbers
-        if match:
-            lines += ["#line 1 1", (folder / match.group(1)).read_text(encoding="utf-8"), f"#line {number + 1} 0"]
-        else:
-            lines.append(line)
-    first, rest = "\n".join(lines).split("\n", 1)
+    first, rest = shader_source(folder / file_name).rstrip("\n").split("\n", 1)
     if first.strip() != _VERSION:
         raise ValueError(f"{file_name} starts with {first!r}, not {_VERSION!r}")
     rest = rest.replace("float(gl_PrimitiveID)", "0.0")

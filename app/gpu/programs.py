@@ -7,7 +7,6 @@ uniform-driven programs, compiled from the same source without the defines, are 
 from __future__ import annotations
 
 import os
-import re
 import time
 from collections import OrderedDict
 from collections.abc import Callable, Iterator
@@ -18,6 +17,7 @@ import moderngl
 
 from app.core.lighting import GL_EQUATION, Equation, tracked_face
 from app.core.model import COLOR_MATERIAL_MODES, NORMAL_RULES, SHADINGS, SPOT_CUTOFF_NONE, TERM_NAMES, Scene, Shading
+from app.core.resources import shader_source
 from app.core.state import FactorView, Lens
 from app.core.term_switches import ADDITIVE_TERMS
 
@@ -38,7 +38,6 @@ PROGRAM_BINARY_NOTE = (
     "glProgramBinary and cannot wrap a program object it did not link itself, so a binary could not be "
     "turned back into a moderngl.Program; Mesa's own on-disk shader cache (~/.cache/mesa_shader_cache, "
     "on unless MESA_SHADER_CACHE_DISABLE is set) keeps the compiled code of each variant between runs")
-_INCLUDE = re.compile(r'^\s*#include\s+"([^"]+)"\s*$')
 
 
 def uniform_shaders_forced() -> bool:
@@ -47,20 +46,8 @@ def uniform_shaders_forced() -> bool:
 
 
 def load_shader_source(path: Path) -> str:
-    """GLSL source with `#include "file"` lines replaced by the file, `#line` kept right after.
-
-    The included file is numbered as source string 1, so a compiler message "1:23" points at line 23
-    of the include and "0:12" at line 12 of the main file.
-    """
-    lines = []
-    for number, line in enumerate(path.read_text(encoding="utf-8").splitlines(), start=1):
-        match = _INCLUDE.match(line)
-        if match:
-            included = (path.parent / match.group(1)).read_text(encoding="utf-8")
-            lines += ["#line 1 1", included, f"#line {number + 1} 0"]
-        else:
-            lines.append(line)
-    return "\n".join(lines) + "\n"
+    """GLSL source with its includes inlined (core/resources.shader_source)."""
+    return shader_source(path)
 
 
 def with_defines(source: str, defines: dict[str, str]) -> str:

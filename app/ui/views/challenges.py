@@ -56,6 +56,7 @@ class ChallengesView:
         self.best: dict[tuple[str, int], int] = {}  # (set, level) → the most stars of a whole round
         self.table: list[dict[str, object]] = []  # Results of a class: every student's rows
         self.table_folder = ""
+        self.totals = ""  # each student's total of that table, one line
         self._folders: tuple[str, ...] | None = None  # the preset folders whose challenges/ sets are listed
 
     # ---- the sets, rounds and results ----
@@ -323,6 +324,7 @@ class ChallengesView:
         if state.results_folder is not None and state.results_folder != self.table_folder:
             self.table_folder = state.results_folder
             self.table, problems = read_class(Path(state.results_folder))
+            self.totals = class_totals(self.table)
             if problems:
                 state.status = problems[0]
         if self.table:
@@ -342,13 +344,18 @@ class ChallengesView:
                     imgui.table_next_column()
                     imgui.text(str(row.get(column, "")))
             imgui.end_table()
-        totals: dict[str, int] = {}
-        for row in self.table:
-            try:
-                totals[str(row["student"])] = totals.get(str(row["student"]), 0) + int(str(row["score"]))
-            except (KeyError, ValueError):
-                continue
-        wrapped("; ".join(f"{student}: {total}" for student, total in sorted(totals.items())))
+        wrapped(self.totals)
+
+
+def class_totals(rows: list[dict[str, object]]) -> str:
+    """Each student's total score of a class's table, as one line ("ana: 18; ben: 12")."""
+    totals: dict[str, int] = {}
+    for row in rows:
+        try:
+            totals[str(row["student"])] = totals.get(str(row["student"]), 0) + int(str(row["score"]))
+        except (KeyError, ValueError):
+            continue
+    return "; ".join(f"{student}: {total}" for student, total in sorted(totals.items()))
 
 
 def read_class(folder: Path) -> tuple[list[dict[str, object]], list[str]]:
