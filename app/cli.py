@@ -1,13 +1,15 @@
 """The `lighting-lab` command: open the app, `render` a preset to PNG headless, `probe` one pixel of it, `export`
-it as C or GLSL, `import` a GL program's frame as a preset, or print a `challenge` round as a worksheet and score
-answers to it.
+it as C, GLSL or a web page, `import` a GL program's frame as a preset, or print a `challenge` round as a worksheet
+and score answers to it.
 
     lighting-lab [PRESET.json] [--lang en|ko]
     lighting-lab render PRESET.json -o OUT.png [--size WxH] [--shading flat|per_vertex|per_fragment]
         [--view decomposition|clamp|split|compare|student-rule|phong] [--against B.json] [--split 0.5]
         [--phong-variant half|reflection|half-clamped|reflection-clamped|gl] [--beside] [--per-light] [--wipe]
     lighting-lab probe PRESET.json --pixel X,Y [--size WxH] [--shading flat|per_vertex|per_fragment] [--json]
-    lighting-lab export PRESET.json (--c OUT.c [--size WxH] | --c-snippet [OUT] | --glsl DIR [--size WxH])
+    lighting-lab export PRESET.json (--c OUT.c [--size WxH] | --c-snippet [OUT] | --glsl DIR [--size WxH]
+        | --html OUT.html [--size WxH] [--lang en|ko])
+    lighting-lab export FOLDER --html-pack DIR [--size WxH] [--lang en|ko]
     lighting-lab import [-o OUT.json] [--frame N] [--timeout S] -- PROGRAM [ARGS…]   (or: import TRACE.trace)
     lighting-lab challenge --list
     lighting-lab challenge SET [--level L] [--seed S] --sheet OUT.pdf --key KEY.json
